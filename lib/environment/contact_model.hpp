@@ -35,8 +35,15 @@ struct StiffnessSchedule {
   double at(double t_s) const noexcept;
 };
 
+// What happens when the force (1.84) would pull:
+//  unilateral: the tool leaves the surface (contact ends when f would become negative);
+//  bilateral:  the thesis' (1.84) read literally: once touched, the environment mass stays
+//              attached to the tool (f may become negative; the contact never ends).
+enum class ContactLaw { unilateral, bilateral };
+
 struct EnvironmentParameters {
   Surface surface = PlaneSurface{};
+  ContactLaw contact = ContactLaw::unilateral;
   double mass_kg = 0.3;            // M_e
   double damping_N_s_m = 1.0;      // B_e
   StiffnessSchedule stiffness;     // k_e(t)

@@ -73,6 +73,12 @@ class JsonReader {
     return x;
   }
 
+  bool boolean(const json& parent, const std::string& parent_key, const std::string& name) const {
+    const json& v = child(parent, parent_key, name);
+    if (!v.is_boolean()) fail(join(parent_key, name), "expected true or false, got " + type_name(v));
+    return v.get<bool>();
+  }
+
   // A number in (0, hi].
   double positive(const json& parent, const std::string& parent_key, const std::string& name,
                   double hi) const {

@@ -59,10 +59,11 @@ ModelErrorSpec read_model_error(const Reader& r, const json& root) {
 ControllerSpec read_controller(const Reader& r, const json& root, int n) {
   const std::string key = "controller";
   const json& j = r.child(root, "", key);
-  r.only(j, key, {"type", "gains"});
+  r.only(j, key, {"type", "friction_compensation", "gains"});
   ControllerSpec c;
   c.type = r.text(j, key, "type");
   if (c.type.empty()) r.fail(key + ".type", "expected a controller name, got an empty string");
+  c.friction_compensation = r.boolean(j, key, "friction_compensation");
   const std::string gk = key + ".gains";
   const json& g = r.child(j, key, "gains");
   const bool dnl = c.type == "dnl_pid";
@@ -140,8 +141,16 @@ SphereTaskParameters read_sphere(const Reader& r, const json& j, const std::stri
 EnvironmentParameters read_environment(const Reader& r, const json& root) {
   const std::string key = "environment";
   const json& j = r.child(root, "", key);
-  r.only(j, key, {"M_e_kg", "B_e_N_s_m", "k_e", "disturbance"});
+  r.only(j, key, {"contact", "M_e_kg", "B_e_N_s_m", "k_e", "disturbance"});
   EnvironmentParameters env;
+  const std::string contact = r.text(j, key, "contact");
+  if (contact == "unilateral") {
+    env.contact = ContactLaw::unilateral;
+  } else if (contact == "bilateral") {
+    env.contact = ContactLaw::bilateral;
+  } else {
+    r.fail(key + ".contact", "expected \"unilateral\" or \"bilateral\", got \"" + contact + "\"");
+  }
   env.mass_kg = r.number(j, key, "M_e_kg", 0.0, 1e4);
   env.damping_N_s_m = r.number(j, key, "B_e_N_s_m", 0.0, 1e7);
   const std::string kk = key + ".k_e";
@@ -274,7 +283,8 @@ bool operator==(const Scenario& a, const Scenario& b) {
     return false;
   const auto& ga = a.controller.gains;
   const auto& gb = b.controller.gains;
-  if (a.controller.type != b.controller.type || !close(ga.Kp, gb.Kp) || !close(ga.Kv, gb.Kv) ||
+  if (a.controller.type != b.controller.type ||
+      a.controller.friction_compensation != b.controller.friction_compensation || !close(ga.Kp, gb.Kp) || !close(ga.Kv, gb.Kv) ||
       !close(ga.Lambda, gb.Lambda) || !close(ga.K_D, gb.K_D) || !close(ga.K_f, gb.K_f) ||
       !close(ga.K_fv, gb.K_fv) || !close(ga.K_fi, gb.K_fi) || !close(ga.F_desired_N, gb.F_desired_N))
     return false;
@@ -286,7 +296,7 @@ bool operator==(const Scenario& a, const Scenario& b) {
   }
   const auto& ea = a.environment;
   const auto& eb = b.environment;
-  if (!close(ea.mass_kg, eb.mass_kg) || !close(ea.damping_N_s_m, eb.damping_N_s_m) ||
+  if (ea.contact != eb.contact || !close(ea.mass_kg, eb.mass_kg) || !close(ea.damping_N_s_m, eb.damping_N_s_m) ||
       !close(ea.stiffness.initial_N_m, eb.stiffness.initial_N_m) ||
       ea.stiffness.steps.size() != eb.stiffness.steps.size() ||
       !close(ea.disturbance.start_s, eb.disturbance.start_s) ||
@@ -397,6 +407,7 @@ std::string scenario_to_json(const Scenario& s) {
 
   ojson c;
   c["type"] = s.controller.type;
+  c["friction_compensation"] = s.controller.friction_compensation;
   ojson g = ojson::object();
   const auto& gs = s.controller.gains;
   if (!gs.Kp.empty()) g["Kp"] = gs.Kp;
@@ -448,6 +459,7 @@ std::string scenario_to_json(const Scenario& s) {
   root["task"] = t;
 
   ojson e;
+  e["contact"] = s.environment.contact == ContactLaw::unilateral ? "unilateral" : "bilateral";
   e["M_e_kg"] = s.environment.mass_kg;
   e["B_e_N_s_m"] = s.environment.damping_N_s_m;
   ojson steps = ojson::array();
@@ -482,6 +494,10 @@ std::string scenario_to_json(const Scenario& s) {
 Scenario default_scenario(TaskKind kind, const std::string& controller_type) {
   Scenario s;
   s.controller.type = controller_type;
+  // The thesis' "exact model" (case 1) knows the friction too; the model-error cases change
+  // the inertial parameters only, so the ten experiment files keep this on (SPEC.md leaves
+  // it to the scenario).
+  s.controller.friction_compensation = true;
   const bool planar = kind == TaskKind::planar;
   const std::size_t n = planar ? 3 : 6;
   if (planar) {

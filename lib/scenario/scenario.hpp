@@ -9,13 +9,13 @@
 //   the embedded model); tool_length_m: l6 (copied into the task parameters);
 //   model_error: {"kind": "none"} | {"kind": "scaled", "percent"}
 //              | {"kind": "random_box", "percent", "seed"};
-//   controller: {"type": string, "gains": {Kp, Kv, Lambda, K_D (diagonals, 3 entries for the
+//   controller: {"type": string, "friction_compensation": bool, "gains": {Kp, Kv, Lambda, K_D (diagonals, 3 entries for the
 //     planar task, 6 for the sphere task), K_f, K_fv, K_fi, F_desired_N}}: dnl_pid needs Kp,
 //     Kv (and rejects Lambda, K_D); passive_pid needs Lambda, K_D (and rejects Kp, Kv); any
 //     other type accepts any of the four; every type needs the force gains;
 //   task: {"kind": "planar", PlanarTaskParameters fields} | {"kind": "sphere",
 //     SphereTaskParameters fields}, without tool_length_m (top level), _rad fields as _deg;
-//   environment: {M_e_kg, B_e_N_s_m, k_e: {initial_N_m, steps: [{time_s, stiffness_N_m}]},
+//   environment: {contact: "unilateral" | "bilateral", M_e_kg, B_e_N_s_m, k_e: {initial_N_m, steps: [{time_s, stiffness_N_m}]},
 //     disturbance: {start_s, duration_s, amplitude_N}} (the surface follows from the task);
 //   simulation: {integrator: "rk4" | "dopri5", step_s, max_step_s, absolute_tolerance,
 //     relative_tolerance, end_time_s, controller_sample_period_s: number | "continuous",
@@ -68,6 +68,10 @@ struct ControllerGains {
 
 struct ControllerSpec {
   std::string type = "dnl_pid";  // "dnl_pid", "passive_pid", or another controller's name
+  // Whether the controller's model contains the joint friction (1.80) (its H_hat, and the
+  // passive law's friction term). SPEC.md: friction is not in the controller's model unless
+  // the scenario says so; the plant always has it.
+  bool friction_compensation = false;
   ControllerGains gains;
 };
 

@@ -11,6 +11,10 @@
 namespace puma {
 namespace {
 
+struct ContactChattering : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
 using Dopri5 = odeint::runge_kutta_dopri5<State>;
@@ -126,7 +130,12 @@ class Run {
   double event_value(const State& x, double t) const {
     if (!all_finite(x)) return NAN;
     const Evaluation e = evaluate(x, t);
-    return in_contact_ ? e.plant.contact_force_N : e.plant.gap_m;
+    // Out of contact the onset needs the tool a hair (contact_hysteresis_m) inside the
+    // environment's place: a release located at f = 0 leaves gap = 0 with zero relative
+    // velocity and acceleration, and without the hysteresis rounding noise would re-trigger
+    // the onset at once, for ever (Zeno chattering at the event tolerance).
+    if (in_contact_ && sm_.environment->contact == ContactLaw::bilateral) return 1.0;  // never releases
+    return in_contact_ ? e.plant.contact_force_N : e.plant.gap_m - o_.contact_hysteresis_m;
   }
   bool crossed(double g0, double g1) const {
     return in_contact_ ? (g0 >= 0 && g1 < 0) : (g0 <= 0 && g1 > 0);
@@ -226,6 +235,9 @@ class Run {
     ev.normal_speed_m_s = geo.pen.delta_dot_m_s;
     (in_contact_ ? ev.force_N : ev.gap_m) = event_value(x, t);
     s.contact_events.push_back(ev);
+    if (static_cast<long>(s.contact_events.size()) > o_.max_contact_events) {
+      throw ContactChattering(format("contact chattering: more than %ld onset/release events", o_.max_contact_events));
+    }
     if (!in_contact_) {
       qd = impact_rates(sm_, q, qd, x[env_index() + 1]);
       geo = contact_geometry(sm_, q, qd);
@@ -406,6 +418,12 @@ class Run {
         }
       }
       s.end_time_s = t;
+    } catch (const ContactChattering& e) {
+      s.status = SimulationStatus::failed;
+      s.end_time_s = t;
+      s.quantity = "contact events";
+      s.value = static_cast<double>(s.contact_events.size());
+      s.message = "failed at t = " + format("%.9g s: ", t) + e.what();
     } catch (const std::exception& e) {
       s.status = SimulationStatus::failed;
       s.end_time_s = t;
@@ -458,6 +476,9 @@ void validate(const SimulationOptions& o) {
   positive(o.max_joint_speed_rad_s, "max_joint_speed_rad_s");
   positive(o.max_penetration_m, "max_penetration_m");
   positive(o.event_time_tolerance_s, "event_time_tolerance_s");
+  if (!(std::isfinite(o.contact_hysteresis_m) && o.contact_hysteresis_m >= 0))
+    throw std::invalid_argument("simulation option contact_hysteresis_m must be finite and >= 0");
+  if (o.max_contact_events < 1) throw std::invalid_argument("simulation option max_contact_events must be >= 1");
 }
 
 SimulationResult simulate(const SimulationModel& sm, const Controller& controller,

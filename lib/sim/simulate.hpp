@@ -37,6 +37,8 @@ struct SimulationOptions {
   double max_joint_speed_rad_s = 100;  // divergence bounds
   double max_penetration_m = 0.05;
   double event_time_tolerance_s = 1e-10;  // width of the bracket that locates a contact event
+  double contact_hysteresis_m = 1e-9;  // onset when the tool is this far inside the environment's place
+  long max_contact_events = 20000;     // more onsets + releases: the run fails as "contact chattering"
 };
 
 // Throws std::invalid_argument naming the option that is not finite or not positive.

@@ -15,5 +15,6 @@ add_executable(puma
   verification_support.cpp
   verification_dynamics.cpp
   verification_report.cpp
-  report.cpp)
+  report.cpp
+  sim.cpp)
 target_link_libraries(puma PRIVATE puma560 nlohmann_json::nlohmann_json)

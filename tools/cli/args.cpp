@@ -46,7 +46,10 @@ std::optional<double> to_double(const std::string& token) {
 std::string help_text(const CommandSpec& spec) {
   std::ostringstream out;
   out << "usage: puma " << spec.name;
+  for (const OptionSpec& o : spec.options)
+    if (o.kind == OptionKind::positional) out << " " << o.name;
   for (const OptionSpec& o : spec.options) {
+    if (o.kind == OptionKind::positional) continue;
     std::string item = o.name;
     if (o.kind != OptionKind::flag) item += " " + o.metavar;
     out << " " << (o.required ? item : "[" + item + "]");
@@ -54,7 +57,8 @@ std::string help_text(const CommandSpec& spec) {
   out << "\n\n" << spec.description << "\n\noptions:\n";
   std::size_t width = std::string("-h, --help").size();
   auto label = [](const OptionSpec& o) {
-    return o.kind == OptionKind::flag ? o.name : o.name + " " + o.metavar;
+    return o.kind == OptionKind::flag || o.kind == OptionKind::positional ? o.name
+                                                                          : o.name + " " + o.metavar;
   };
   for (const OptionSpec& o : spec.options) width = std::max(width, label(o).size());
   auto row = [&](const std::string& l, const std::string& help) {
@@ -88,8 +92,16 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
     }
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& token = args[i];
-    if (!is_option_token(token))
+    if (!is_option_token(token)) {
+      const auto positional = std::find_if(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) {
+        return o.kind == OptionKind::positional && !out.has(o.name);
+      });
+      if (positional != spec.options.end()) {
+        out.set(positional->name, token);
+        continue;
+      }
       throw UsageError("unexpected argument " + quoted(token) + " (options start with --)");
+    }
     std::string name = token;
     std::optional<std::string> inline_value;
     if (const auto eq = token.find('='); eq != std::string::npos) {
@@ -97,7 +109,7 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
       inline_value = token.substr(eq + 1);
     }
     const OptionSpec* o = find_option(spec, name);
-    if (!o) throw UsageError("unknown option " + quoted(name));
+    if (!o || o->kind == OptionKind::positional) throw UsageError("unknown option " + quoted(name));
     if (out.has(name)) throw UsageError("option " + name + " given more than once");
     if (o->kind == OptionKind::flag) {
       if (inline_value) throw UsageError("option " + name + " takes no value");
@@ -120,7 +132,8 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
   }
   for (const OptionSpec& o : spec.options)
     if (o.required && !out.has(o.name))
-      throw UsageError("missing required option " + o.name + " " + o.metavar);
+      throw UsageError(o.kind == OptionKind::positional ? "missing " + o.name
+                                                        : "missing required option " + o.name + " " + o.metavar);
   return out;
 }
 

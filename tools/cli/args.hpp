@@ -24,6 +24,7 @@ enum class OptionKind {
   flag,     // --json: no value
   value,    // --tool 0.1: exactly one token (or --tool=0.1)
   numbers,  // --q 0,0.1,... : one token, or several tokens up to the next --option
+  positional,  // FILE: a bare argument (name = metavar, stored under that name); at most one
 };
 
 struct OptionSpec {

@@ -19,6 +19,7 @@ const Command& jac_command();
 const Command& dyn_command();
 const Command& verify_command();
 const Command& report_command();
+const Command& sim_command();
 
 // Shared by `verify` and `report`: the options of the verification, and its body, which
 // writes DIR/summary.json and DIR/report.md to --out or, without it, to `default_out_dir`

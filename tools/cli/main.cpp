@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "model/model.hpp"
+#include "scenario/scenario.hpp"
 
 namespace {
 
@@ -19,9 +20,10 @@ using puma::cli::Command;
 constexpr int kExitUsage = 2;
 constexpr int kExitInternal = 3;
 
-std::array<const Command*, 6> commands() {
-  return {&puma::cli::fk_command(),  &puma::cli::ik_command(),     &puma::cli::jac_command(),
-          &puma::cli::dyn_command(), &puma::cli::verify_command(), &puma::cli::report_command()};
+std::array<const Command*, 7> commands() {
+  return {&puma::cli::fk_command(),     &puma::cli::ik_command(),     &puma::cli::jac_command(),
+          &puma::cli::dyn_command(),    &puma::cli::sim_command(),    &puma::cli::verify_command(),
+          &puma::cli::report_command()};
 }
 
 const Command* find_command(const std::string& name) {
@@ -95,6 +97,9 @@ int run(int argc, char** argv) {
   } catch (const puma::cli::UsageError& e) {
     std::cerr << prefix << "error: " << e.what() << "\nRun 'puma " << command->spec.name
               << " --help' for usage.\n";
+    return kExitUsage;
+  } catch (const puma::ScenarioError& e) {
+    std::cerr << prefix << "invalid scenario: " << e.what() << "\n";
     return kExitUsage;
   } catch (const puma::ModelError& e) {
     std::cerr << prefix << "invalid model: " << e.what() << "\n";

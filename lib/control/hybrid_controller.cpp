@@ -1,0 +1,196 @@
+#include "control/hybrid_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "dynamics/coriolis.hpp"
+#include "dynamics/friction.hpp"
+#include "dynamics/inverse_dynamics.hpp"
+#include "dynamics/joint_space_inertia.hpp"
+#include "sim/plant.hpp"
+
+namespace puma {
+
+namespace {
+
+template <class V>
+void require_positive(const V& v, Eigen::Index size, const std::string& what) {
+  if (v.size() != size) {
+    throw std::invalid_argument("hybrid controller: " + what + " needs " + std::to_string(size) +
+                                " entries, got " + std::to_string(v.size()));
+  }
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i]) || v[i] <= 0) {
+      throw std::invalid_argument("hybrid controller: " + what + "[" + std::to_string(i) +
+                                  "] must be finite and > 0");
+    }
+  }
+}
+
+void require_non_negative(double v, const char* what) {
+  if (!std::isfinite(v) || v < 0) {
+    throw std::invalid_argument(std::string("hybrid controller: ") + what + " must be finite and >= 0");
+  }
+}
+
+// The rows of S J_c that S keeps (the position-controlled directions) and the Gram matrix
+// inverse G = (B B^T)^-1, so that the pseudo-inverse of the full-row-rank B is B^T G.
+struct SelectedRows {
+  std::vector<int> rows;
+  TaskJacobian B;     // m_s x n
+  TaskMatrix G;       // m_s x m_s
+  double sigma_min = 0;
+};
+
+SelectedRows select_rows(const TaskCoordinates& c, double min_sigma) {
+  SelectedRows s;
+  for (int i = 0; i < c.m; ++i) {
+    if (c.selection[i] != 0) s.rows.push_back(i);
+  }
+  const TaskJacobian Jc = c.P * c.J;  // J_c of (3.35)/(3.63)
+  s.B = Jc(s.rows, Eigen::all);
+  const TaskMatrix BBt = s.B * s.B.transpose();
+  const Eigen::SelfAdjointEigenSolver<TaskMatrix> eig(BBt);
+  const double lambda_min = eig.eigenvalues().minCoeff();
+  s.sigma_min = std::sqrt(std::max(lambda_min, 0.0));
+  if (!(s.sigma_min > min_sigma)) {
+    throw std::domain_error("hybrid controller: S J_c is singular (sigma_min = " +
+                            std::to_string(s.sigma_min) + ")");
+  }
+  s.G = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
+        eig.eigenvectors().transpose();
+  return s;
+}
+
+}  // namespace
+
+HybridController::HybridController(DynamicModel estimate, std::vector<int> free_joints,
+                                   std::shared_ptr<const TaskReference> reference,
+                                   PositionLawGains gains, ForceLoopGains force_gains,
+                                   HybridControllerOptions options)
+    : estimate_(std::move(estimate)),
+      free_joints_(std::move(free_joints)),
+      reference_(std::move(reference)),
+      gains_(std::move(gains)),
+      force_(force_gains),
+      options_(options) {
+  if (!reference_) throw std::invalid_argument("hybrid controller: no task reference");
+  const ControlSpace space = reference_->space();
+  const std::vector<int>& expected = space == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints;
+  if (free_joints_ != expected) {
+    throw std::invalid_argument(space == ControlSpace::planar
+                                    ? "hybrid controller: the planar task needs free joints 2, 3, 5"
+                                    : "hybrid controller: the spatial task needs all six joints free");
+  }
+  const int m = task_dimension(space);
+  const auto n = static_cast<Eigen::Index>(free_joints_.size());
+  if (const auto* d = std::get_if<DnlGains>(&gains_)) {
+    require_positive(d->Kp, m, "Kp");
+    require_positive(d->Kv, m, "Kv");
+  } else {
+    const auto& p = std::get<PassiveGains>(gains_);
+    require_positive(p.Lambda, m, "Lambda");
+    require_positive(p.K_D, n, "K_D");
+  }
+  require_non_negative(force_.K_f, "K_f");
+  require_non_negative(force_.K_fv, "K_fv");
+  require_non_negative(force_.K_fi, "K_fi");
+  if (!std::isfinite(force_.F_desired_N)) {
+    throw std::invalid_argument("hybrid controller: F_desired_N must be finite");
+  }
+}
+
+HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
+  HybridEvaluation ev;
+  const ReferenceSample ref = reference_->sample(in.t_s);
+  const bool passive = is_passive();
+  ev.coordinates = task_coordinates(estimate_.kinematics, free_joints_, reference_->space(), ref,
+                                    in.q_rad, in.qd_rad_s, /*with_J_dot=*/passive,
+                                    options_.min_sin_beta);
+  const TaskCoordinates& c = ev.coordinates;
+  const SelectedRows sel = select_rows(c, options_.min_singular_value);
+  ev.sigma_min = sel.sigma_min;
+  const Eigen::VectorXd qd = in.qd_rad_s(free_joints_);
+  const TaskVector e_c = c.P * c.e_X;          // X^d - X, control coordinates
+  const TaskVector e_c_dot = c.P * c.e_X_dot;  // rotated rate error
+
+  JointVector tau_p = JointVector::Zero();
+  if (const auto* dnl = std::get_if<DnlGains>(&gains_)) {
+    // (3.19)-(3.20): u = X_dd^d + K_v e_dot + K_p e, all in the control coordinates, and
+    // q_dd* = (S J_c)^+ (u - J_c_dot q_dot), J_c_dot q_dot = P J_dot q_dot (3.37).
+    const TaskVector u = c.P * c.Xd_ddot + dnl->Kv.cwiseProduct(e_c_dot) + dnl->Kp.cwiseProduct(e_c);
+    const TaskVector y = (u - c.P * c.J_dot_qdot)(sel.rows);
+    ev.qdd_command_rad_s2 = sel.B.transpose() * (sel.G * y);
+    JointVector qdd = JointVector::Zero();
+    qdd(free_joints_) = ev.qdd_command_rad_s2;
+    tau_p = inverse_dynamics(estimate_, in.q_rad, in.qd_rad_s, qdd);  // A_hat q_dd* + H_hat
+  } else {
+    const auto& g = std::get<PassiveGains>(gains_);
+    // v_x = S (P X_dot^d + Lambda P e); q_dot_r = B^+ v_x with B = S J_c; its exact
+    // derivative q_dd_r = B^+ v_x_dot + (d/dt B^+) v_x, with
+    // d/dt B^+ = B_dot^T G - B^T G (B_dot B^T + B B_dot^T) G for B^+ = B^T G.
+    const TaskVector v_full = c.P * c.Xd_dot + g.Lambda.cwiseProduct(e_c);
+    const TaskVector e_c_rate = c.P_dot * c.e_X + c.P * c.e_X_dot;  // d/dt (P e)
+    const TaskVector vdot_full =
+        c.P_dot * c.Xd_dot + c.P * c.Xd_ddot + g.Lambda.cwiseProduct(e_c_rate);
+    const TaskVector v = v_full(sel.rows);
+    const TaskVector vdot = vdot_full(sel.rows);
+    const TaskJacobian Jc_dot = c.P_dot * c.J + c.P * c.J_dot;
+    const TaskJacobian B_dot = Jc_dot(sel.rows, Eigen::all);
+    const TaskMatrix Gram_dot = B_dot * sel.B.transpose() + sel.B * B_dot.transpose();
+    const Eigen::VectorXd Gv = sel.G * v;
+    ev.qd_reference_rad_s = sel.B.transpose() * Gv;
+    ev.qdd_reference_rad_s2 = sel.B.transpose() * (sel.G * vdot) + B_dot.transpose() * Gv -
+                              sel.B.transpose() * (sel.G * (Gram_dot * Gv));
+    ev.r_rad_s = qd - ev.qd_reference_rad_s;  // (3.42)
+
+    JointVector qd_r = JointVector::Zero(), qdd_r = JointVector::Zero();
+    qd_r(free_joints_) = ev.qd_reference_rad_s;
+    qdd_r(free_joints_) = ev.qdd_reference_rad_s2;
+    const Matrix6 A_hat = joint_space_inertia(estimate_, in.q_rad);
+    const Matrix6 C_hat = coriolis_matrix(estimate_, in.q_rad, in.qd_rad_s);
+    tau_p = A_hat * qdd_r + C_hat * qd_r + gravity_torque(estimate_, in.q_rad);
+    if (estimate_.options.include_friction) tau_p += friction_torque(estimate_, in.qd_rad_s);
+    JointVector damping = JointVector::Zero();
+    damping(free_joints_) = g.K_D.cwiseProduct(ev.r_rad_s);
+    tau_p -= damping;
+  }
+  if (options_.compensate_measured_force) {
+    const Matrix6 J6 = [&] {
+      Matrix6 J = Matrix6::Zero();
+      for (std::size_t j = 0; j < free_joints_.size(); ++j) J.col(free_joints_[j]) = c.J_0E.col(static_cast<Eigen::Index>(j));
+      return J;
+    }();
+    tau_p += J6.transpose() * in.measured_wrench_0E;  // + J^T F_e (3.18)
+  }
+  ev.tau_position_N_m = tau_p(free_joints_);
+
+  // (3.28) along z_c: the bracket times the z_c row of J_c.
+  ev.tau_force_N_m = Eigen::VectorXd::Zero(c.n);
+  ev.force_integrating = c.mode == ControlMode::contact && in.in_contact;
+  if (c.mode == ControlMode::contact) {
+    const Eigen::VectorXd Jn = (c.P.row(c.normal_row) * c.J).transpose();  // n_in^T J_v
+    const double xn_dot = Jn.dot(qd);
+    const double integral = in.state.empty() ? 0.0 : in.state[0];
+    const double F = in.measured_force_N;
+    ev.force_command_N = force_.F_desired_N + force_.K_f * (force_.F_desired_N - F) -
+                         force_.K_fv * xn_dot + force_.K_fi * integral;
+    ev.tau_force_N_m = Jn * ev.force_command_N;
+  }
+  ev.tau_N_m.setZero();
+  ev.tau_N_m(free_joints_) = ev.tau_position_N_m + ev.tau_force_N_m;  // (3.29)
+  return ev;
+}
+
+JointVector HybridController::torque(const ControllerInput& in) const { return evaluate(in).tau_N_m; }
+
+void HybridController::state_rate(const ControllerInput& in, std::span<double> rate) const {
+  const ReferenceSample ref = reference_->sample(in.t_s);
+  const bool integrating = ref.mode == ControlMode::contact && in.in_contact;
+  rate[0] = integrating ? force_.F_desired_N - in.measured_force_N : 0.0;
+}
+
+}  // namespace puma

@@ -1,0 +1,105 @@
+// The parallel hybrid force/position controllers of chapter 3 (§3.3.3, §3.4.3):
+//   Gamma = Gamma_p + Gamma_F                                              (3.29)
+// with the force loop (3.28) along the compliance normal z_c, the same for both laws:
+//   Gamma_F = [(I - S) J_c]^T [F^d + K_f (F^d - F) - K_fv X_dot + K_fi int (F^d - F) dt]
+// and one of two position loops through the pseudo-inverse (S J_c)^+ (Fisher-Mujtaba,
+// (2.18)-(2.20)):
+//  DNL (nonlinear decoupling), (3.18)-(3.20) with the estimate (2.24):
+//   q_dd* = (S J_c)^+ (u - J_c_dot q_dot),  u = X_dd^d + K_v e_dot + K_p e   (3.19)
+//   Gamma_p = A_hat q_dd* + H_hat + J^T F_e
+//  Passive (Slotine-Li), in the dimensionally consistent form of SPEC.md replacing the
+//  printed (3.51)-(3.53):
+//   v_x = S (X_dot^d + Lambda e),  q_dot_r = (S J_c)^+ v_x,  q_dd_r = d/dt q_dot_r (exact)
+//   Gamma_p = A_hat q_dd_r + C_hat(q, q_dot) q_dot_r + g_hat - K_D (q_dot - q_dot_r) + J^T F_e
+// with e = X^d - X (3.22) in the control coordinates (task_coordinates.hpp) and C the
+// Christoffel-consistent Coriolis matrix. F_e is the measured wrench (1.85) the tool exerts
+// on the environment; H_hat contains the friction when the estimate's friction is switched on.
+//
+// Mode switching is explicit: the reference's mode (free motion before the planned arrival
+// on the surface, contact after) sets S; the force integrator runs only in contact mode
+// while the sensor reports contact (no wind-up in free space or before the touch).
+// Derivations: proofs/hybrid_control.md.
+#pragma once
+
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "control/task_coordinates.hpp"
+#include "dynamics/dynamic_model.hpp"
+#include "sim/controller.hpp"
+
+namespace puma {
+
+struct DnlGains {
+  TaskVector Kp;  // diagonal, per control coordinate [1/s^2]
+  TaskVector Kv;  // [1/s]
+};
+
+struct PassiveGains {
+  TaskVector Lambda;  // diagonal, per control coordinate [1/s]
+  Eigen::VectorXd K_D;  // diagonal, per free joint [N m s/rad]
+};
+
+using PositionLawGains = std::variant<DnlGains, PassiveGains>;
+
+struct ForceLoopGains {
+  double K_f = 100;    // proportional [-]
+  double K_fv = 500;   // velocity damping along z_c [N s/m]
+  double K_fi = 100;   // integral [1/s]
+  double F_desired_N = 10;  // F^d along z_c (the tool pushes on the environment)
+};
+
+struct HybridControllerOptions {
+  // The + J^T F_e term of (3.18) with the measured wrench (both laws).
+  bool compensate_measured_force = true;
+  // sigma_min of S J_c below this stops the law with std::domain_error (the simulator
+  // reports the run as failed at that time) instead of commanding huge torques.
+  double min_singular_value = 1e-6;
+  double min_sin_beta = 1e-6;  // spatial: Euler representation singularity guard
+};
+
+// Everything one evaluation computes (for traces, tests and the Lyapunov check).
+struct HybridEvaluation {
+  TaskCoordinates coordinates;
+  bool force_integrating = false;     // contact mode and the sensor in contact
+  double force_command_N = 0;         // the bracket of (3.28) (0 in free mode)
+  Eigen::VectorXd tau_position_N_m;   // Gamma_p, free joints
+  Eigen::VectorXd tau_force_N_m;      // Gamma_F, free joints
+  Eigen::VectorXd qdd_command_rad_s2; // DNL: q_dd*
+  Eigen::VectorXd qd_reference_rad_s; // Passive: q_dot_r
+  Eigen::VectorXd qdd_reference_rad_s2;  // Passive: q_dd_r
+  Eigen::VectorXd r_rad_s;            // Passive: r = q_dot - q_dot_r (3.42)
+  double sigma_min = 0;               // of S J_c (selected rows)
+  JointVector tau_N_m = JointVector::Zero();  // Gamma of (3.29), zero on locked joints
+};
+
+class HybridController final : public Controller {
+ public:
+  // Throws std::invalid_argument: gains of the wrong size, non-finite or non-positive;
+  // free joints that do not fit the reference's space.
+  HybridController(DynamicModel estimate, std::vector<int> free_joints,
+                   std::shared_ptr<const TaskReference> reference, PositionLawGains gains,
+                   ForceLoopGains force_gains, HybridControllerOptions options = {});
+
+  int state_size() const override { return 1; }  // int (F^d - F) dt [N s]
+  JointVector torque(const ControllerInput& in) const override;
+  void state_rate(const ControllerInput& in, std::span<double> rate) const override;
+
+  HybridEvaluation evaluate(const ControllerInput& in) const;
+
+  const TaskReference& reference() const noexcept { return *reference_; }
+  const DynamicModel& estimate() const noexcept { return estimate_; }
+  const std::vector<int>& free_joints() const noexcept { return free_joints_; }
+  bool is_passive() const noexcept { return gains_.index() == 1; }
+
+ private:
+  DynamicModel estimate_;
+  std::vector<int> free_joints_;
+  std::shared_ptr<const TaskReference> reference_;
+  PositionLawGains gains_;
+  ForceLoopGains force_;
+  HybridControllerOptions options_;
+};
+
+}  // namespace puma

@@ -1,0 +1,99 @@
+// puma sim: run one scenario file (a thesis experiment, lib/scenario) through the closed-loop
+// simulator with its hybrid controller, and write the CSV trace and the summary JSON
+// (lib/experiment). Deterministic: the same file gives byte-identical output.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "command.hpp"
+#include "experiment/experiment.hpp"
+
+namespace puma::cli {
+
+namespace {
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  f.close();
+  if (!f) throw std::invalid_argument("cannot write " + path.string());
+}
+
+std::string text_summary(const Experiment& e, const ExperimentResult& r) {
+  const ExperimentSummary& s = r.summary;
+  char buf[512];
+  std::string out = "puma sim: " + s.name + " (" + e.scenario.controller.type + ")\n";
+  std::snprintf(buf, sizeof buf, "  status %s at t = %.6g s%s%s\n",
+                s.simulation.status == SimulationStatus::completed ? "completed"
+                : s.simulation.status == SimulationStatus::diverged ? "DIVERGED" : "FAILED",
+                s.simulation.end_time_s, s.simulation.message.empty() ? "" : ": ",
+                s.simulation.message.c_str());
+  out += buf;
+  if (s.free_motion.present) {
+    std::snprintf(buf, sizeof buf, "  free motion  max |e_p| %.3e m, max |e_o| %.3e deg\n",
+                  s.free_motion.max_position_error_m, s.free_motion.max_orientation_error_deg);
+    out += buf;
+  }
+  if (s.contact.present) {
+    const PhaseSummary& c = s.contact;
+    std::snprintf(buf, sizeof buf,
+                  "  contact      onset t = %.4f s at normal speed %.3e m/s; settled (t >= %.3g s):\n"
+                  "               max |e_c| x %.3e y %.3e z %.3e m, max |e_o| %.3e deg, max |F - F^d| %.3e N\n",
+                  s.contact_onset_time_s, s.contact_onset_normal_speed_m_s, c.settled_from_s,
+                  c.settled_max_abs_compliance_error_m[0], c.settled_max_abs_compliance_error_m[1],
+                  c.settled_max_abs_compliance_error_m[2], c.settled_max_abs_orientation_error_deg.maxCoeff(),
+                  c.settled_max_force_error_N);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "  joint limits %s, torque limits %s\n",
+                s.joint_limits_respected ? "respected" : "VIOLATED",
+                s.torque_limits_respected ? "respected" : "EXCEEDED");
+  out += buf;
+  return out;
+}
+
+int run_sim(const ParsedArgs& args) {
+  const std::string file = *args.value("FILE");
+  const Scenario scenario = load_scenario_file(file);
+  const Experiment experiment =
+      make_experiment(scenario, std::filesystem::path(file).parent_path().string());
+  const ExperimentResult result = run_experiment(experiment);
+  const std::string summary = summary_json(experiment, result);
+  if (const std::string* out = args.value("--out")) {
+    std::error_code ec;
+    std::filesystem::create_directories(*out, ec);
+    if (ec) throw std::invalid_argument("cannot create the output folder " + *out + ": " + ec.message());
+    write_file(std::filesystem::path(*out) / "trace.csv", trace_csv(result.rows));
+    write_file(std::filesystem::path(*out) / "summary.json", summary);
+    if (!args.has("--quiet")) std::cout << text_summary(experiment, result);
+  } else {
+    std::cout << summary;
+  }
+  return result.summary.simulation.status == SimulationStatus::completed ? 0 : 1;
+}
+
+}  // namespace
+
+const Command& sim_command() {
+  static const Command c{
+      {"sim", "run a scenario file (a thesis experiment) and write its trace and summary",
+       "Runs the closed-loop simulation a scenario file describes (format\n"
+       "puma560-scenario/1, see scenarios/): the PUMA 560 with friction, the environment of\n"
+       "(1.84)-(1.85), the hybrid DNL/PID or Passive/PID controller with the scenario's\n"
+       "model error, from the inverse kinematics of the first trajectory sample at rest.\n"
+       "With --out DIR it writes DIR/trace.csv (one row per logged sample: time, mode,\n"
+       "contact flag, q, q_dot, torques, tool position and its desired value, errors in the\n"
+       "base and the compliance frames, forces, normal velocity, penetration, sigma_min,\n"
+       "force integral, Lyapunov V) and DIR/summary.json (per phase: errors, force error,\n"
+       "peak torques against the limits, joint-limit margin, sigma_min) and prints a short\n"
+       "summary; without --out it prints summary.json.",
+       {{"FILE", OptionKind::positional, "FILE", "the scenario file (JSON)", true},
+        {"--out", OptionKind::value, "DIR", "write trace.csv and summary.json into DIR (created)"},
+        {"--quiet", OptionKind::flag, "", "with --out: print nothing"}},
+       "Exit status: 0 when the simulation completed, 1 when it diverged or failed (the\n"
+       "summary says when and why), 2 on bad usage or a bad scenario file."},
+      run_sim};
+  return c;
+}
+
+}  // namespace puma::cli
