@@ -527,6 +527,10 @@ Scenario default_scenario(TaskKind kind, const std::string& controller_type) {
     s.controller.gains.Kv.assign(n, 158.0);
   }
   s.environment.stiffness.initial_N_m = 2000;
+  // (1.84) read literally (the environment mass stays with the tool once touched): with the
+  // thesis' force gains a unilateral contact separates and chatters right after the touch
+  // (proofs/hybrid_control.md).
+  s.environment.contact = ContactLaw::bilateral;
   return s;
 }
 

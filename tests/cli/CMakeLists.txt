@@ -10,6 +10,7 @@ add_executable(cli_tests
   test_ik.cpp
   test_jac.cpp
   test_model_file.cpp
+  test_sim.cpp
   test_verify.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main
@@ -17,7 +18,15 @@ target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main
 target_compile_definitions(cli_tests PRIVATE
   PUMA_BINARY="$<TARGET_FILE:puma>"
   PUMA_MODEL_FILE="${CMAKE_CURRENT_SOURCE_DIR}/../../lib/model/puma560_akb.json"
+  PUMA_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios"
   PUMA_EXPECTED_VERSION="${PROJECT_VERSION}"
   PUMA_EXPECTED_COMMIT="${PUMA_GIT_COMMIT}")
 add_dependencies(cli_tests puma)
 gtest_discover_tests(cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
+# tools/plot-experiment (the thesis' experiment figures, gnuplot): short planar and 3-D runs
+# of the built `puma sim`, every panel as SVG and PNG, and the refusals of a bad trace.
+add_test(NAME cli.plot_experiment
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_experiment_test.sh
+                 $<TARGET_FILE:puma> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.plot_experiment PROPERTIES LABELS cli TIMEOUT 180)

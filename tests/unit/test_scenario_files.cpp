@@ -113,6 +113,11 @@ TEST(ScenarioFiles, GainsAsPrinted) {
         EXPECT_DOUBLE_EQ(s->environment.mass_kg, 0.3);
         EXPECT_DOUBLE_EQ(s->environment.damping_N_s_m, 1.0);
         EXPECT_DOUBLE_EQ(s->environment.stiffness.initial_N_m, 2000);
+        // (1.84) read literally: the environment mass stays with the tool (the unilateral
+        // law separates under the thesis' force gains, proofs/hybrid_control.md), and the
+        // controller's model knows the friction (the model error is inertial only).
+        EXPECT_EQ(s->environment.contact, ContactLaw::bilateral) << s->name;
+        EXPECT_TRUE(s->controller.friction_compensation) << s->name;
       }
     }
   }

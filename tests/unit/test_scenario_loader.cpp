@@ -159,6 +159,30 @@ TEST(ScenarioLoader, GainsRequiredByTheControllerType) {
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.F_desired_N", "missing"));
 }
 
+TEST(ScenarioLoader, ContactLawAndFrictionCompensation) {
+  json j = default_json(TaskKind::planar);
+  j["environment"].erase("contact");
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.contact", "missing"));
+  j = default_json(TaskKind::planar);
+  j["environment"]["contact"] = "sticky";
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.contact", "expected \"unilateral\" or \"bilateral\""));
+  j = default_json(TaskKind::planar);
+  j["controller"].erase("friction_compensation");
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.friction_compensation", "missing"));
+  j = default_json(TaskKind::planar);
+  j["controller"]["friction_compensation"] = 1;
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.friction_compensation", "expected true or false"));
+  for (const char* law : {"unilateral", "bilateral"}) {
+    j = default_json(TaskKind::sphere);
+    j["environment"]["contact"] = law;
+    j["controller"]["friction_compensation"] = false;
+    const Scenario s = parse_scenario(j.dump(), "law.json");
+    EXPECT_EQ(s.environment.contact, std::string(law) == "unilateral" ? ContactLaw::unilateral : ContactLaw::bilateral);
+    EXPECT_FALSE(s.controller.friction_compensation);
+    EXPECT_EQ(parse_scenario(scenario_to_json(s), "round trip"), s);
+  }
+}
+
 TEST(ScenarioLoader, WrongTypes) {
   json j = default_json(TaskKind::planar);
   j["name"] = 3;
