@@ -329,13 +329,37 @@ TEST(HybridControl, BadGainsAndSingularConfigurationsAreReported) {
   EXPECT_NE(r.summary.message.find("singular"), std::string::npos) << r.summary.message;
 }
 
-// Why the 3-D DNL runs diverge (proofs/hybrid_control.md, finding): with a high-gain position
-// loop through (S J_c)^+, the only joint motion the position loop leaves to the force loop is
-// the null space N of B = S' J_c (Euclidean metric). The force torque J_n^T w then moves the
-// tool along the normal with the mobility mu = (J_n N)(N^T A^-1 J_n^T), against J_n A^-1 J_n^T
-// without the position loop. On the sphere task mu is three orders of magnitude smaller (and
-// of either sign); on the planar task it is a fair fraction.
-double mobility_ratio(const Experiment& e, const JointVector& q, double t) {
+// With a unilateral contact the thesis' force loop (F^d + K_f (F^d - F) = 1010 N at the
+// touch) drives the tool in faster than the environment (sqrt(k_e / M_e) = 82 rad/s) can
+// follow: the contact separates and re-impacts in a rapid sequence. The simulator stops
+// such a run as failed ("contact chattering") instead of integrating a Zeno sequence.
+TEST(HybridControl, UnilateralContactUnderTheThesisForceGainsChattersAndIsReported) {
+  Scenario s = load_scenario_file(scenario_path("planar_dnl_case1"));
+  s.environment.contact = ContactLaw::unilateral;
+  s.simulation.end_time_s = 3.5;
+  s.simulation.max_contact_events = 100;
+  const ExperimentResult r = run_experiment(make_experiment(s));
+  EXPECT_EQ(r.summary.simulation.status, SimulationStatus::failed) << r.summary.simulation.message;
+  EXPECT_EQ(r.summary.simulation.quantity, "contact events");
+  EXPECT_NE(r.summary.simulation.message.find("contact chattering"), std::string::npos);
+  EXPECT_GE(r.summary.contact_releases, 1);
+  EXPECT_GT(r.summary.simulation.contact_events.size(), 50u);  // touch-and-go impacts
+  EXPECT_LT(r.summary.simulation.end_time_s, 3.1);  // right after the touch at t = 3 s
+  s.environment.contact = ContactLaw::bilateral;   // the thesis' reading: no separation
+  const ExperimentResult b = run_experiment(make_experiment(s));
+  EXPECT_EQ(b.summary.simulation.status, SimulationStatus::completed) << b.summary.simulation.message;
+  EXPECT_EQ(b.summary.contact_releases, 0);
+}
+
+// Why the 3-D DNL runs diverge (proofs/hybrid_control.md, section 7): with a high-gain
+// position loop through (S J_c)^+, the only joint motion the position loop leaves to the
+// force loop is the null space N of B = S' J_c (Euclidean metric). The force torque J_n^T w
+// then moves the tool along the normal with the mobility mu = (J_n N)(N^T A^-1 J_n^T) (a
+// point mass 1/mu), against J_n A^-1 J_n^T without the position loop. The force loop on a
+// mass m with the bilateral environment, m s^3 + K_fv s^2 + K_f k_e s + K_fi k_e (with the
+// J^T F_e compensation), is stable (Routh) iff m < K_fv K_f / K_fi, i.e. mu > K_fi / (K_fv K_f)
+// = 2e-3 for the thesis' gains. The planar arrival pose is above that, the sphere's below.
+double force_mobility(const Experiment& e, const JointVector& q, double t) {
   const ReferenceSample ref = e.reference->sample(t);
   const TaskCoordinates c = task_coordinates(e.truth.kinematics, e.plant.free_joints, e.reference->space(), ref, q,
                                              JointVector::Zero(), false);
@@ -348,11 +372,10 @@ double mobility_ratio(const Experiment& e, const JointVector& q, double t) {
   const Eigen::VectorXd N = svd.matrixV().col(c.n - 1);
   const Eigen::RowVectorXd Jn = Jc.row(c.normal_row);
   const Eigen::MatrixXd A = joint_space_inertia(e.truth, q)(e.plant.free_joints, e.plant.free_joints);
-  const Eigen::VectorXd AinvJn = A.ldlt().solve(Jn.transpose());
-  return Jn.dot(N) * N.dot(AinvJn) / Jn.dot(AinvJn);
+  return Jn.dot(N) * N.dot(A.ldlt().solve(Jn.transpose()));
 }
 
-TEST(HybridControl, DnlSphereForceMobilityThroughThePseudoInverseIsNearZero) {
+TEST(HybridControl, DnlSphereForceMobilityThroughThePseudoInverseIsBelowTheStabilityBound) {
   const Experiment sphere = make_experiment(load_scenario_file(scenario_path("sphere_dnl_case1")));
   const Experiment planar = make_experiment(load_scenario_file(scenario_path("planar_dnl_case1")));
   // The arrival poses (end of the free phase), by the simulated runs themselves.
@@ -362,14 +385,17 @@ TEST(HybridControl, DnlSphereForceMobilityThroughThePseudoInverseIsNearZero) {
     x.scenario.simulation.log_interval_s = t;
     return run_experiment(x).rows.back().q_rad;
   };
+  const ControllerGains& g = sphere.scenario.controller.gains;
+  const double mu_critical = g.K_fi / (g.K_fv * g.K_f);
+  ASSERT_NEAR(mu_critical, 2e-3, 1e-15);
   const double ts = std::get<SphereTaskParameters>(sphere.scenario.task).approach_duration_s;
   const double tp = std::get<PlanarTaskParameters>(planar.scenario.task).free_duration_s;
-  const double mu_sphere = mobility_ratio(sphere, arrival(sphere, ts), ts);
-  const double mu_planar = mobility_ratio(planar, arrival(planar, tp), tp);
-  RecordProperty("mobility_ratio_sphere", std::to_string(mu_sphere));
-  RecordProperty("mobility_ratio_planar", std::to_string(mu_planar));
-  EXPECT_LT(std::abs(mu_sphere), 1e-2) << "sphere: " << mu_sphere;
-  EXPECT_GT(mu_planar, 0.1) << "planar: " << mu_planar;
+  const double mu_sphere = force_mobility(sphere, arrival(sphere, ts), ts);
+  const double mu_planar = force_mobility(planar, arrival(planar, tp), tp);
+  RecordProperty("mobility_sphere", std::to_string(mu_sphere));
+  RecordProperty("mobility_planar", std::to_string(mu_planar));
+  EXPECT_LT(mu_sphere, 0.5 * mu_critical) << "sphere: " << mu_sphere;
+  EXPECT_GT(mu_planar, 5 * mu_critical) << "planar: " << mu_planar;
 }
 
 }  // namespace
