@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "model/build_info.hpp"  // the data's provenance travels with the model
+
 namespace puma {
 
 inline constexpr int kDof = 6;

@@ -115,6 +115,15 @@ TEST(CliSim, MalformedScenariosAreRejectedNamingFileAndKey) {
   EXPECT_NE(r.err.find("controller.type"), std::string::npos) << r.err;
 }
 
+TEST(CliSim, CheckReportsTheMarginsOfEveryThesisScenario) {
+  for (const char* name : {"planar_dnl_case1", "planar_passive_case3", "sphere_dnl_case2", "sphere_passive_case1"}) {
+    const Outcome r = run_puma({"sim", std::string(PUMA_SCENARIO_DIR) + "/" + name + ".json", "--check"});
+    EXPECT_EQ(r.exit_code, 0) << name << r.out << r.err;
+    EXPECT_NE(r.out.find("reachable, inside the joint limits, away from singularities"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("sigma_min"), std::string::npos) << r.out;
+  }
+}
+
 TEST(CliSim, AnUnstableScenarioIsReportedAsDivergedWithItsTime) {
   // The DNL law sampled every 10 ms with K_p = 1e7: K_p T^2 = 1000 >> 4, unstable in a few
   // samples.

@@ -57,6 +57,15 @@ int run_sim(const ParsedArgs& args) {
   const Scenario scenario = load_scenario_file(file);
   const Experiment experiment =
       make_experiment(scenario, std::filesystem::path(file).parent_path().string());
+  if (args.has("--check")) {
+    // make_experiment already refused an unreachable task; report the margins.
+    const bool ok = meets(experiment.reachability);
+    std::cout << "puma sim --check: " << scenario.name << ": "
+              << (ok ? "reachable, inside the joint limits, away from singularities"
+                     : "reachable but closer to a limit or a singularity than the criteria allow")
+              << "\n  " << to_string(experiment.reachability) << "\n";
+    return ok ? 0 : 1;
+  }
   const ExperimentResult result = run_experiment(experiment);
   const std::string summary = summary_json(experiment, result);
   if (const std::string* out = args.value("--out")) {
@@ -89,7 +98,11 @@ const Command& sim_command() {
        "summary; without --out it prints summary.json.",
        {{"FILE", OptionKind::positional, "FILE", "the scenario file (JSON)", true},
         {"--out", OptionKind::value, "DIR", "write trace.csv and summary.json into DIR (created)"},
-        {"--quiet", OptionKind::flag, "", "with --out: print nothing"}},
+        {"--quiet", OptionKind::flag, "", "with --out: print nothing"},
+        {"--check", OptionKind::flag, "",
+         "do not simulate: check that the desired trajectory is reachable by IK inside\n"
+         "the joint limits, sigma_min >= 0.02, joint margin >= 5 deg, |sin beta| >= sin 10 deg\n"
+         "(exit 1 when a margin is not met)"}},
        "Exit status: 0 when the simulation completed, 1 when it diverged or failed (the\n"
        "summary says when and why), 2 on bad usage or a bad scenario file."},
       run_sim};
