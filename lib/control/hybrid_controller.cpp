@@ -123,7 +123,13 @@ HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
     // q_dd* = (S J_c)^+ (u - J_c_dot q_dot), J_c_dot q_dot = P J_dot q_dot (3.37).
     const TaskVector u = c.P * c.Xd_ddot + dnl->Kv.cwiseProduct(e_c_dot) + dnl->Kp.cwiseProduct(e_c);
     const TaskVector y = (u - c.P * c.J_dot_qdot)(sel.rows);
-    ev.qdd_command_rad_s2 = sel.B.transpose() * (sel.G * y);
+    if (options_.dnl_inverse == PseudoInverse::euclidean) {
+      ev.qdd_command_rad_s2 = sel.B.transpose() * (sel.G * y);
+    } else {
+      const Eigen::MatrixXd A_hat = joint_space_inertia(estimate_, in.q_rad)(free_joints_, free_joints_);
+      const Eigen::MatrixXd AinvBt = A_hat.ldlt().solve(sel.B.transpose());
+      ev.qdd_command_rad_s2 = AinvBt * (sel.B * AinvBt).ldlt().solve(Eigen::VectorXd(y));
+    }
     JointVector qdd = JointVector::Zero();
     qdd(free_joints_) = ev.qdd_command_rad_s2;
     tau_p = inverse_dynamics(estimate_, in.q_rad, in.qd_rad_s, qdd);  // A_hat q_dd* + H_hat

@@ -50,7 +50,20 @@ struct ForceLoopGains {
   double F_desired_N = 10;  // F^d along z_c (the tool pushes on the environment)
 };
 
+// Which generalised inverse of S J_c the DNL position loop uses.
+enum class PseudoInverse {
+  // (S J_c)^+, the Moore-Penrose inverse (Euclidean metric in joint space): the thesis'
+  // (3.18), after Fisher and Mujtaba.
+  euclidean,
+  // A_hat^-1 B^T (B A_hat^-1 B^T)^-1 (the inertia-weighted, dynamically consistent inverse):
+  // the position torques then lie in the range of B^T, so the force loop keeps the
+  // operational-space mobility 1 / Lambda_nn > 0 along the normal (proofs/hybrid_control.md,
+  // section 7). Not in the thesis: the remedy for its 3-D DNL divergence.
+  inertia_weighted,
+};
+
 struct HybridControllerOptions {
+  PseudoInverse dnl_inverse = PseudoInverse::euclidean;
   // The + J^T F_e term of (3.18) with the measured wrench (both laws).
   bool compensate_measured_force = true;
   // sigma_min of S J_c below this stops the law with std::domain_error (the simulator

@@ -95,7 +95,9 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
   }
   const ForceLoopGains fg{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
   try {
-    e.controller = std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference, law, fg);
+    HybridControllerOptions co;
+    co.dnl_inverse = scenario.controller.pseudo_inverse;
+    e.controller = std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference, law, fg, co);
   } catch (const std::invalid_argument& ex) {
     throw ScenarioError(scenario.name + ": " + ex.what());
   }

@@ -59,11 +59,19 @@ ModelErrorSpec read_model_error(const Reader& r, const json& root) {
 ControllerSpec read_controller(const Reader& r, const json& root, int n) {
   const std::string key = "controller";
   const json& j = r.child(root, "", key);
-  r.only(j, key, {"type", "friction_compensation", "gains"});
+  r.only(j, key, {"type", "friction_compensation", "pseudo_inverse", "gains"});
   ControllerSpec c;
   c.type = r.text(j, key, "type");
   if (c.type.empty()) r.fail(key + ".type", "expected a controller name, got an empty string");
   c.friction_compensation = r.boolean(j, key, "friction_compensation");
+  const std::string pinv = r.text(j, key, "pseudo_inverse");
+  if (pinv == "euclidean") {
+    c.pseudo_inverse = PseudoInverse::euclidean;
+  } else if (pinv == "inertia_weighted") {
+    c.pseudo_inverse = PseudoInverse::inertia_weighted;
+  } else {
+    r.fail(key + ".pseudo_inverse", "expected \"euclidean\" or \"inertia_weighted\", got \"" + pinv + "\"");
+  }
   const std::string gk = key + ".gains";
   const json& g = r.child(j, key, "gains");
   const bool dnl = c.type == "dnl_pid";
@@ -284,7 +292,8 @@ bool operator==(const Scenario& a, const Scenario& b) {
   const auto& ga = a.controller.gains;
   const auto& gb = b.controller.gains;
   if (a.controller.type != b.controller.type ||
-      a.controller.friction_compensation != b.controller.friction_compensation || !close(ga.Kp, gb.Kp) || !close(ga.Kv, gb.Kv) ||
+      a.controller.friction_compensation != b.controller.friction_compensation ||
+      a.controller.pseudo_inverse != b.controller.pseudo_inverse || !close(ga.Kp, gb.Kp) || !close(ga.Kv, gb.Kv) ||
       !close(ga.Lambda, gb.Lambda) || !close(ga.K_D, gb.K_D) || !close(ga.K_f, gb.K_f) ||
       !close(ga.K_fv, gb.K_fv) || !close(ga.K_fi, gb.K_fi) || !close(ga.F_desired_N, gb.F_desired_N))
     return false;
@@ -408,6 +417,7 @@ std::string scenario_to_json(const Scenario& s) {
   ojson c;
   c["type"] = s.controller.type;
   c["friction_compensation"] = s.controller.friction_compensation;
+  c["pseudo_inverse"] = s.controller.pseudo_inverse == PseudoInverse::euclidean ? "euclidean" : "inertia_weighted";
   ojson g = ojson::object();
   const auto& gs = s.controller.gains;
   if (!gs.Kp.empty()) g["Kp"] = gs.Kp;

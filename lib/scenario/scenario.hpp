@@ -9,7 +9,8 @@
 //   the embedded model); tool_length_m: l6 (copied into the task parameters);
 //   model_error: {"kind": "none"} | {"kind": "scaled", "percent"}
 //              | {"kind": "random_box", "percent", "seed"};
-//   controller: {"type": string, "friction_compensation": bool, "gains": {Kp, Kv, Lambda, K_D (diagonals, 3 entries for the
+//   controller: {"type": string, "friction_compensation": bool,
+//     "pseudo_inverse": "euclidean" | "inertia_weighted", "gains": {Kp, Kv, Lambda, K_D (diagonals, 3 entries for the
 //     planar task, 6 for the sphere task), K_f, K_fv, K_fi, F_desired_N}}: dnl_pid needs Kp,
 //     Kv (and rejects Lambda, K_D); passive_pid needs Lambda, K_D (and rejects Kp, Kv); any
 //     other type accepts any of the four; every type needs the force gains;
@@ -31,6 +32,7 @@
 #include <variant>
 #include <vector>
 
+#include "control/hybrid_controller.hpp"
 #include "environment/contact_model.hpp"
 #include "model/model.hpp"
 #include "sim/simulate.hpp"
@@ -72,6 +74,8 @@ struct ControllerSpec {
   // passive law's friction term). SPEC.md: friction is not in the controller's model unless
   // the scenario says so; the plant always has it.
   bool friction_compensation = false;
+  // dnl_pid: the generalised inverse of S J_c, "euclidean" (the thesis) or "inertia_weighted".
+  PseudoInverse pseudo_inverse = PseudoInverse::euclidean;
   ControllerGains gains;
 };
 

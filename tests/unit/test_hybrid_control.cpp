@@ -398,5 +398,26 @@ TEST(HybridControl, DnlSphereForceMobilityThroughThePseudoInverseIsBelowTheStabi
   EXPECT_GT(mu_planar, 5 * mu_critical) << "planar: " << mu_planar;
 }
 
+// The remedy (not in the thesis): the DNL loop through the inertia-weighted inverse
+// A^-1 B^T (B A^-1 B^T)^-1 puts the position torques in the range of B^T, so the force loop
+// keeps the positive operational-space mobility along the normal. The thesis' (S J_c)^+
+// diverges on the same run before t = 4.5 s.
+TEST(HybridControl, InertiaWeightedInverseRestoresThe3dDnlForceLoop) {
+  Scenario thesis = load_scenario_file(scenario_path("sphere_dnl_case1"));
+  Scenario remedy = load_scenario_file(scenario_path("variants/sphere_dnl_case1_inertia_weighted"));
+  ASSERT_EQ(thesis.controller.pseudo_inverse, PseudoInverse::euclidean);
+  ASSERT_EQ(remedy.controller.pseudo_inverse, PseudoInverse::inertia_weighted);
+  thesis.simulation.end_time_s = remedy.simulation.end_time_s = 4.5;
+  const ExperimentResult a = run_experiment(make_experiment(thesis));
+  EXPECT_EQ(a.summary.simulation.status, SimulationStatus::diverged) << a.summary.simulation.message;
+  const ExperimentResult b = run_experiment(make_experiment(remedy));
+  ASSERT_EQ(b.summary.simulation.status, SimulationStatus::completed) << b.summary.simulation.message;
+  EXPECT_LT(b.summary.contact.settled_max_force_error_N, 0.5);
+  EXPECT_LT(b.summary.contact.settled_max_abs_compliance_error_m.head<2>().maxCoeff(), 1e-4);  // x_c, y_c
+  EXPECT_LT(b.summary.contact.settled_max_abs_orientation_error_deg.maxCoeff(), 0.05);
+  // Free motion (S = I): both inverses are J_c^-1, the runs agree.
+  EXPECT_NEAR(a.summary.free_motion.max_position_error_m, b.summary.free_motion.max_position_error_m, 1e-12);
+}
+
 }  // namespace
 }  // namespace puma

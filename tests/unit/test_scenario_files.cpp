@@ -20,7 +20,7 @@ const fs::path kScenarioDir = fs::path(PUMA_SOURCE_DIR) / "scenarios";
 
 std::vector<fs::path> scenario_files() {
   std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(kScenarioDir))
+  for (const auto& e : fs::recursive_directory_iterator(kScenarioDir))  // with variants/
     if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
@@ -30,7 +30,7 @@ Scenario load(const std::string& stem) { return load_scenario_file((kScenarioDir
 
 TEST(ScenarioFiles, EveryFileLoadsAndItsTaskIsReachable) {
   const auto files = scenario_files();
-  ASSERT_GE(files.size(), 10u);
+  ASSERT_GE(files.size(), 13u);  // the ten experiments and the variants
   for (const auto& f : files) {
     SCOPED_TRACE(f.string());
     Scenario s;
@@ -118,6 +118,7 @@ TEST(ScenarioFiles, GainsAsPrinted) {
         // controller's model knows the friction (the model error is inertial only).
         EXPECT_EQ(s->environment.contact, ContactLaw::bilateral) << s->name;
         EXPECT_TRUE(s->controller.friction_compensation) << s->name;
+        EXPECT_EQ(s->controller.pseudo_inverse, PseudoInverse::euclidean) << s->name;  // (3.18) as printed
       }
     }
   }

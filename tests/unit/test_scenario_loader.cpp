@@ -172,6 +172,12 @@ TEST(ScenarioLoader, ContactLawAndFrictionCompensation) {
   j = default_json(TaskKind::planar);
   j["controller"]["friction_compensation"] = 1;
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.friction_compensation", "expected true or false"));
+  j = default_json(TaskKind::planar);
+  j["controller"]["pseudo_inverse"] = "moore";
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.pseudo_inverse", "expected \"euclidean\" or \"inertia_weighted\""));
+  j = default_json(TaskKind::planar);
+  j["controller"]["pseudo_inverse"] = "inertia_weighted";
+  EXPECT_EQ(parse_scenario(j.dump(), "w.json").controller.pseudo_inverse, PseudoInverse::inertia_weighted);
   for (const char* law : {"unilateral", "bilateral"}) {
     j = default_json(TaskKind::sphere);
     j["environment"]["contact"] = law;
