@@ -29,6 +29,7 @@ endif()
 
 add_subdirectory(lib)
 add_subdirectory(tools/cli)
+add_subdirectory(analysis)
 
 if(PUMA_BUILD_TESTS)
   enable_testing()

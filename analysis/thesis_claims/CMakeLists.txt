@@ -1,0 +1,14 @@
+# thesis_claims: runs the ten Ch. 3 experiments and evaluates the thesis' claims on them.
+# The claim logic (facts from a run, verdicts, rendering) is a small library of its own so
+# the tests (tests/analysis) can check it on synthetic runs; main.cpp parses options, runs
+# the experiments in parallel and writes the files.
+find_package(Threads REQUIRED)
+
+add_library(thesis_claims_lib STATIC claims.cpp claims_report.cpp)
+target_include_directories(thesis_claims_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(thesis_claims_lib PUBLIC puma560 PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(thesis_claims main.cpp)
+target_link_libraries(thesis_claims PRIVATE thesis_claims_lib puma560 nlohmann_json::nlohmann_json Threads::Threads)
+# Default --scenarios: the scenarios/ folder of this source tree.
+target_compile_definitions(thesis_claims PRIVATE PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

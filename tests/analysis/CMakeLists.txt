@@ -1,0 +1,2 @@
+# Tests of the analysis programs (label "analysis"), one folder a program as in analysis/.
+add_subdirectory(thesis_claims)
