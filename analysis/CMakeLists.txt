@@ -1,3 +1,4 @@
 # Analysis programs: one folder each, a thin main over library functions, writing
 # machine-readable results (JSON/CSV) and a Markdown table for the reports.
 add_subdirectory(thesis_claims)
+add_subdirectory(singularity_map)

@@ -1,2 +1,3 @@
 # Tests of the analysis programs (label "analysis"), one folder a program as in analysis/.
 add_subdirectory(thesis_claims)
+add_subdirectory(singularity_map)

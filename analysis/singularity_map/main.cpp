@@ -1,0 +1,164 @@
+// singularity_map: the singular loci of the PUMA 560 (issue 6). Checks the closed form of
+// det J, builds the arrangement of the singular curves in the (theta2, theta3) joint-limit
+// box with CGAL, counts and labels the aspects, cross-checks them on a grid, checks
+// non-cuspidality, and exports the Cartesian images. Everything is in singularity_map.hpp;
+// this file parses options and writes the files (report.hpp).
+// Exit status: 0 when it ran (whatever the verdicts), 2 on bad usage or input, 3 on an
+// internal error.
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "model/model.hpp"
+#include "report.hpp"
+#include "singularity_map.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kExitUsage = 2;
+constexpr int kExitInternal = 3;
+
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  puma::singularity_map::MapOptions map;
+  fs::path out = "reports/singularity_map";
+  std::string model_file;
+};
+
+const char* kHelp =
+    "usage: singularity_map [--out DIR] [--samples N] [--seed S] [--threads T] [--grid N]\n"
+    "                       [--tolerance RAD] [--model FILE]\n"
+    "\n"
+    "Singular loci of the PUMA 560 in joint space (det J = a2 (d4 c3 - a3 s3)\n"
+    "(d4 s23 + a2 c2 + a3 c23) s5): checks the closed form against the numeric determinant\n"
+    "at N random states; builds the CGAL arrangement of the shoulder and elbow curves in the\n"
+    "(theta2, theta3) joint-limit box (polylines within RAD of the curves, default 1e-7, and\n"
+    "a refinement study), counts its faces (the aspects), their areas and IK branch labels,\n"
+    "and cross-checks them by a flood fill of the factors' signs on an N x N grid (default\n"
+    "1000); checks that no pose has two IK solutions in one aspect (N random poses); exports\n"
+    "the Cartesian images (shoulder cylinder, elbow spheres).\n"
+    "Writes into DIR (default reports/singularity_map): singularity_map.json (format\n"
+    "puma560-singularity-map/1), curves.csv, aspect_map.svg, cartesian_section.svg and\n"
+    "*.off meshes. --samples N (default 100000), --seed S (default 1), --threads T (default\n"
+    "2; the results do not depend on T). --model FILE replaces the embedded model data.\n"
+    "Prints a summary on stdout and progress on stderr.\n"
+    "Exit status: 0 when it ran (even when a check fails), 2 on bad usage or input, 3 on an\n"
+    "internal error.\n";
+
+long long parse_integer(const std::string& option, const std::string& v, long long lo, long long hi) {
+  std::size_t used = 0;
+  long long n = 0;
+  try {
+    n = std::stoll(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size() || n < lo || n > hi)
+    throw InputError(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "], got '" + v + "'");
+  return n;
+}
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw InputError("option " + a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kHelp;
+      std::exit(0);
+    } else if (a == "--out") {
+      o.out = value();
+    } else if (a == "--samples") {
+      o.map.samples = static_cast<int>(parse_integer(a, value(), 1, 100000000));
+    } else if (a == "--seed") {
+      const std::string v = value();
+      std::size_t used = 0;
+      unsigned long long s = 0;
+      try {
+        s = std::stoull(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != v.size() || v[0] == '-') throw InputError("--seed expects a non-negative integer, got '" + v + "'");
+      o.map.seed = s;
+    } else if (a == "--threads") {
+      o.map.threads = static_cast<int>(parse_integer(a, value(), 1, 256));
+    } else if (a == "--grid") {
+      o.map.grid = static_cast<int>(parse_integer(a, value(), 8, 20000));
+    } else if (a == "--tolerance") {
+      const std::string v = value();
+      std::size_t used = 0;
+      double t = 0;
+      try {
+        t = std::stod(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != v.size() || !(t >= 1e-12 && t < 0.1))
+        throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" + v + "'");
+      o.map.tolerance_rad = t;
+    } else if (a == "--model") {
+      o.model_file = value();
+    } else {
+      throw InputError("unknown argument '" + a + "' (see --help)");
+    }
+  }
+  return o;
+}
+
+int run(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  puma::Model model;
+  try {
+    model = o.model_file.empty() ? puma::default_model() : puma::load_model_file(o.model_file);
+  } catch (const puma::ModelError& e) {
+    throw InputError(e.what());
+  }
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (!fs::is_directory(o.out))
+    throw InputError("cannot create the output folder '" + o.out.string() + "'" + (ec ? ": " + ec.message() : ""));
+  puma::singularity_map::MapResults r;
+  try {
+    r = puma::singularity_map::run_singularity_map(model, o.map);
+  } catch (const puma::ModelError& e) {
+    throw InputError(e.what());  // the DH table does not have the PUMA 560 structure
+  }
+  const auto files = puma::singularity_map::write_outputs(r, o.out);
+  std::cout << puma::singularity_map::summary_text(r);
+  std::fprintf(stderr, "singularity_map: wrote %zu files into %s\n", files.size(), o.out.string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const InputError& e) {
+    std::cerr << "singularity_map: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "singularity_map: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "singularity_map: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  } catch (...) {
+    std::cerr << "singularity_map: internal error\n";
+    return kExitInternal;
+  }
+}
