@@ -58,7 +58,8 @@ TEST(Singularities, EachFactorZeroMakesTheJacobianRankDeficient) {
   q = (JointVector() << 0.2, -0.6, std::atan2(p.d4_m, p.a3_m), 0.3, 0.8, 0.5).finished();
   EXPECT_NEAR(singular_factors(p, q).elbow_m, 0, 1e-15);
   EXPECT_LT(singular_value_measures(geometric_jacobian(p, q)).sigma_min, 1e-12);
-  // Shoulder: d4 s23 + a2 c2 + a3 c23 = 0, i.e. the wrist centre on the axis of joint 1:
+  // Shoulder: d4 s23 + a2 c2 + a3 c23 = 0, i.e. the wrist centre on the cylinder of radius
+  // |d2 + d3| about z0 (1Px = 0; it cannot reach the axis itself since d2 + d3 != 0):
   // with theta3 = 0, tan(theta2) = -(a2 + a3)/d4.
   q = (JointVector() << 0.2, std::atan2(-(p.a2_m + p.a3_m), p.d4_m), 0.0, 0.3, 0.8, 0.5).finished();
   EXPECT_NEAR(singular_factors(p, q).shoulder_m, 0, 1e-15);
