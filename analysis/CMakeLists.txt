@@ -2,3 +2,4 @@
 # machine-readable results (JSON/CSV) and a Markdown table for the reports.
 add_subdirectory(thesis_claims)
 add_subdirectory(singularity_map)
+add_subdirectory(workspace)

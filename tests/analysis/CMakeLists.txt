@@ -1,3 +1,4 @@
 # Tests of the analysis programs (label "analysis"), one folder a program as in analysis/.
 add_subdirectory(thesis_claims)
 add_subdirectory(singularity_map)
+add_subdirectory(workspace)
