@@ -2,3 +2,4 @@
 add_subdirectory(thesis_claims)
 add_subdirectory(singularity_map)
 add_subdirectory(workspace)
+add_subdirectory(ik_verify)

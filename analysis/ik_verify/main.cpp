@@ -1,0 +1,216 @@
+// ik_verify: checks the analytic inverse kinematics (lib/kinematics/inverse_kinematics.hpp)
+// on random and adversarial poses, against the generating configuration, the DH-product
+// forward kinematics and, on a subsample, the independent numeric solver
+// (lib/kinematics/numeric_inverse_kinematics.hpp). The sweep itself is ik_sweep.hpp; this
+// file parses the options, runs it, prints the summary and writes
+//   OUT/ik_verify.json (puma560-ik-verify/1), OUT/worst_cases.csv, OUT/timing.json.
+// Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an
+// internal error.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "ik_report.hpp"
+#include "ik_sweep.hpp"
+#include "model/model.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kExitUsage = 2;
+constexpr int kExitInternal = 3;
+
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  puma::ik_verify::SweepSettings sweep;
+  fs::path out = "reports/ik_verify";
+  int threads = 2;
+  std::string model_file;  // empty: the embedded model
+  bool quiet = false;
+};
+
+const char* kHelp =
+    "usage: ik_verify [--samples N] [--seed S] [--threads T] [--numeric-samples M]\n"
+    "                 [--numeric-starts K] [--tool L6] [--model FILE] [--out DIR] [--quiet]\n"
+    "\n"
+    "Verifies the analytic inverse kinematics on N poses (default 1000000): random configurations\n"
+    "inside the joint limits and adversarial sets (near the wrist, elbow and shoulder singular\n"
+    "surfaces, at joint-limit edges, at multiples of pi/2), half of them with a tool of length L6\n"
+    "(default 0.1 m). For every pose: all analytic solutions, each one's residual by the DH product,\n"
+    "whether the generating q is recovered, the joint-limit filter. On a subsample of M poses\n"
+    "(default 2000; 0 to skip) an independent multi-start Levenberg-Marquardt solver searches all\n"
+    "solutions (on the torus and in the limit box, K starts each, default 48) to find missing ones;\n"
+    "it is far slower.\n"
+    "Writes OUT/ik_verify.json (format puma560-ik-verify/1; byte-identical for any --threads),\n"
+    "OUT/worst_cases.csv and OUT/timing.json (throughput); default OUT: reports/ik_verify.\n"
+    "Prints a summary on stdout and progress on stderr (--quiet: none). --seed S (default 1) fixes\n"
+    "every pose; --threads T (default 2).\n"
+    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an internal\n"
+    "error.\n";
+
+long long parse_integer(const std::string& option, const std::string& v, long long min) {
+  std::size_t used = 0;
+  long long n = 0;
+  try {
+    n = std::stoll(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (v.empty() || used != v.size() || n < min)
+    throw InputError(option + " expects an integer of at least " + std::to_string(min) + ", got '" + v + "'");
+  return n;
+}
+
+std::uint64_t parse_seed(const std::string& v) {
+  std::size_t used = 0;
+  unsigned long long n = 0;
+  try {
+    if (!v.empty() && v[0] != '-') n = std::stoull(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (v.empty() || used != v.size()) throw InputError("--seed expects a non-negative integer, got '" + v + "'");
+  return n;
+}
+
+double parse_number(const std::string& option, const std::string& v) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (v.empty() || used != v.size() || !std::isfinite(x) || x < 0)
+    throw InputError(option + " expects a non-negative number, got '" + v + "'");
+  return x;
+}
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw InputError("option " + a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kHelp;
+      std::exit(0);
+    } else if (a == "--samples") {
+      o.sweep.samples = parse_integer(a, value(), 1);
+    } else if (a == "--seed") {
+      o.sweep.seed = parse_seed(value());
+    } else if (a == "--threads") {
+      const long long t = parse_integer(a, value(), 1);
+      if (t > 1024) throw InputError("--threads expects at most 1024, got " + std::to_string(t));
+      o.threads = static_cast<int>(t);
+    } else if (a == "--numeric-samples") {
+      o.sweep.numeric_samples = parse_integer(a, value(), 0);
+    } else if (a == "--numeric-starts") {
+      const long long n = parse_integer(a, value(), 1);
+      if (n > 100000) throw InputError("--numeric-starts expects at most 100000, got " + std::to_string(n));
+      o.sweep.numeric.starts = static_cast<int>(n);
+    } else if (a == "--tool") {
+      o.sweep.tool_length_m = parse_number(a, value());
+    } else if (a == "--model") {
+      o.model_file = value();
+    } else if (a == "--out") {
+      o.out = value();
+    } else if (a == "--quiet") {
+      o.quiet = true;
+    } else {
+      throw InputError("unknown argument '" + a + "' (see --help)");
+    }
+  }
+  return o;
+}
+
+// Creates the output folder and proves it writable before the (long) run.
+void prepare_output(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out))
+    throw InputError("cannot create the output folder '" + out.string() + "'" + (ec ? ": " + ec.message() : ""));
+  const fs::path probe = out / ".ik_verify_write_test";
+  {
+    std::ofstream f(probe, std::ios::binary);
+    f << "x";
+    f.close();
+    if (!f) throw InputError("the output folder '" + out.string() + "' is not writable");
+  }
+  fs::remove(probe, ec);
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  f.close();
+  if (!f) throw std::runtime_error("cannot write " + path.string());
+}
+
+int run(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  puma::Model model;
+  try {
+    model = o.model_file.empty() ? puma::default_model() : puma::load_model_file(o.model_file);
+  } catch (const puma::ModelError& e) {
+    throw InputError(e.what());
+  }
+  try {
+    puma::ik_verify::validate_settings(o.sweep, o.threads);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  prepare_output(o.out);
+
+  // Progress on stderr, at most twice a second.
+  auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  const puma::ik_verify::ProgressFn progress = [&](const char* phase, std::int64_t done, std::int64_t total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total && now - last < std::chrono::milliseconds(500)) return;
+    last = now;
+    std::fprintf(stderr, "\rik_verify: %s %lld/%lld poses%s", phase, static_cast<long long>(done),
+                 static_cast<long long>(total), done == total ? "\n" : "");
+    std::fflush(stderr);
+  };
+  const puma::ik_verify::SweepResult r =
+      puma::ik_verify::run_sweep(model, o.sweep, o.threads, o.quiet ? puma::ik_verify::ProgressFn{} : progress);
+  write_file(o.out / "ik_verify.json", puma::ik_verify::sweep_json(r));
+  write_file(o.out / "worst_cases.csv", puma::ik_verify::worst_cases_csv(r));
+  write_file(o.out / "timing.json", puma::ik_verify::timing_json(r, o.threads));
+  if (!o.quiet) {
+    std::cout << puma::ik_verify::summary_text(r, o.threads);
+    std::cout << "wrote " << (o.out / "ik_verify.json").string() << ", worst_cases.csv, timing.json\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const InputError& e) {
+    std::cerr << "ik_verify: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "ik_verify: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  } catch (...) {
+    std::cerr << "ik_verify: internal error\n";
+    return kExitInternal;
+  }
+}
