@@ -95,8 +95,12 @@ std::optional<double> alias_within_limits(double x, double lower, double upper,
   std::optional<double> best;
   const double target = seed ? *seed : 0.0;
   for (int k = -2; k <= 2; ++k) {
-    const double cand = x + k * kTwoPi;
-    if (cand < lower || cand > upper) continue;
+    double cand = x + k * kTwoPi;
+    // A solution exactly on a limit comes back from the closed form a few ulps outside it:
+    // accept it within kJointLimitToleranceRad and put it on the limit (found by
+    // analysis/ik_verify on its joint-limit-edge poses).
+    if (cand < lower - kJointLimitToleranceRad || cand > upper + kJointLimitToleranceRad) continue;
+    cand = std::clamp(cand, lower, upper);
     if (!seed && k == 0) return cand;
     if (!best || std::abs(cand - target) < std::abs(*best - target)) best = cand;
   }

@@ -31,6 +31,10 @@ struct IkBranch {
   Wrist wrist = Wrist::no_flip;
 };
 
+// The joint-limit filter accepts an angle this far outside a limit and puts it on the limit:
+// a configuration exactly on a limit comes back from the closed form a few ulps outside.
+inline constexpr double kJointLimitToleranceRad = 1e-12;
+
 // Per-solution flags (bit mask).
 enum IkFlag : std::uint32_t {
   kIkShoulderSingular = 1u << 0,  // the two theta1 branches coincide (wrist on the cylinder

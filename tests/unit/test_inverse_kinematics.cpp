@@ -285,6 +285,31 @@ TEST(InverseKinematics, JointLimitFilterKeepsOnlySolutionsInsideTheLimits) {
   EXPECT_GT(total_rejected, 0);  // the filter did something
 }
 
+TEST(InverseKinematics, AConfigurationExactlyOnAJointLimitIsKept) {
+  // Found by analysis/ik_verify: theta1 exactly at -160 deg came back one ulp below the
+  // limit and the solution (with its wrist-flip partner) was rejected.
+  const auto& p = params();
+  IkOptions opt;
+  opt.apply_joint_limits = true;
+  for (int j = 0; j < 6; ++j) {
+    for (const bool upper : {false, true}) {
+      JointVector q;
+      q << -0.4, -0.16367936889702817, 0.6, -1.0936961617246987, 0.40830542866422559, 0.052251380962886174;
+      q[j] = upper ? p.upper_limit_rad[j] : p.lower_limit_rad[j];
+      IkOptions seeded = opt;  // the seed picks the 2 pi alias of joints 4 and 6 (> 360 deg ranges)
+      seeded.seed_rad = q;
+      const IkResult r = inverse_kinematics(p, forward_kinematics(p, q), seeded);
+      bool found = false;
+      for (int i = 0; i < r.count; ++i) {
+        const JointVector& s = r.solutions[i].q_rad;
+        EXPECT_TRUE((s.array() >= p.lower_limit_rad.array()).all() && (s.array() <= p.upper_limit_rad.array()).all());
+        found = found || (s - q).cwiseAbs().maxCoeff() < 1e-9;
+      }
+      EXPECT_TRUE(found) << "joint " << j + 1 << (upper ? " upper" : " lower") << ": " << q.transpose();
+    }
+  }
+}
+
 TEST(InverseKinematics, PoseOnlyReachableOutsideTheLimitsSaysSo) {
   // |theta5| > 100 deg in every solution happens for some poses; find one and check.
   const auto& p = params();
