@@ -1,5 +1,6 @@
 # Analysis programs: one folder each, a thin main over library functions, writing
 # machine-readable results (JSON/CSV) and a Markdown table for the reports.
+add_subdirectory(common)
 add_subdirectory(thesis_claims)
 add_subdirectory(singularity_map)
 add_subdirectory(workspace)

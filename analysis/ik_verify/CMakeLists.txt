@@ -9,4 +9,4 @@ target_include_directories(ik_verify_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ik_verify_lib PUBLIC puma560 Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(ik_verify main.cpp)
-target_link_libraries(ik_verify PRIVATE ik_verify_lib puma560)
+target_link_libraries(ik_verify PRIVATE ik_verify_lib analysis_common puma560)

@@ -21,17 +21,14 @@
 #include "ik_report.hpp"
 #include "ik_sweep.hpp"
 #include "model/model.hpp"
+#include "output.hpp"
+#include "program_options.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kExitUsage = 2;
-constexpr int kExitInternal = 3;
-
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using puma::analysis::InputError;
 
 struct Options {
   puma::ik_verify::SweepSettings sweep;
@@ -60,31 +57,6 @@ const char* kHelp =
     "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an internal\n"
     "error.\n";
 
-long long parse_integer(const std::string& option, const std::string& v, long long min) {
-  std::size_t used = 0;
-  long long n = 0;
-  try {
-    n = std::stoll(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (v.empty() || used != v.size() || n < min)
-    throw InputError(option + " expects an integer of at least " + std::to_string(min) + ", got '" + v + "'");
-  return n;
-}
-
-std::uint64_t parse_seed(const std::string& v) {
-  std::size_t used = 0;
-  unsigned long long n = 0;
-  try {
-    if (!v.empty() && v[0] != '-') n = std::stoull(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (v.empty() || used != v.size()) throw InputError("--seed expects a non-negative integer, got '" + v + "'");
-  return n;
-}
-
 double parse_number(const std::string& option, const std::string& v) {
   std::size_t used = 0;
   double x = 0;
@@ -99,28 +71,21 @@ double parse_number(const std::string& option, const std::string& v) {
 }
 
 Options parse_options(int argc, char** argv) {
+  using puma::analysis::parse_integer_at_least;
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      std::exit(0);
-    } else if (a == "--samples") {
-      o.sweep.samples = parse_integer(a, value(), 1);
+  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+    if (a == "--samples") {
+      o.sweep.samples = parse_integer_at_least(a, value(), 1);
     } else if (a == "--seed") {
-      o.sweep.seed = parse_seed(value());
+      o.sweep.seed = puma::analysis::parse_seed(value());
     } else if (a == "--threads") {
-      const long long t = parse_integer(a, value(), 1);
+      const long long t = parse_integer_at_least(a, value(), 1);
       if (t > 1024) throw InputError("--threads expects at most 1024, got " + std::to_string(t));
       o.threads = static_cast<int>(t);
     } else if (a == "--numeric-samples") {
-      o.sweep.numeric_samples = parse_integer(a, value(), 0);
+      o.sweep.numeric_samples = parse_integer_at_least(a, value(), 0);
     } else if (a == "--numeric-starts") {
-      const long long n = parse_integer(a, value(), 1);
+      const long long n = parse_integer_at_least(a, value(), 1);
       if (n > 100000) throw InputError("--numeric-starts expects at most 100000, got " + std::to_string(n));
       o.sweep.numeric.starts = static_cast<int>(n);
     } else if (a == "--tool") {
@@ -132,49 +97,24 @@ Options parse_options(int argc, char** argv) {
     } else if (a == "--quiet") {
       o.quiet = true;
     } else {
-      throw InputError("unknown argument '" + a + "' (see --help)");
+      return false;
     }
-  }
+    return true;
+  });
   return o;
-}
-
-// Creates the output folder and proves it writable before the (long) run.
-void prepare_output(const fs::path& out) {
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out))
-    throw InputError("cannot create the output folder '" + out.string() + "'" + (ec ? ": " + ec.message() : ""));
-  const fs::path probe = out / ".ik_verify_write_test";
-  {
-    std::ofstream f(probe, std::ios::binary);
-    f << "x";
-    f.close();
-    if (!f) throw InputError("the output folder '" + out.string() + "' is not writable");
-  }
-  fs::remove(probe, ec);
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw std::runtime_error("cannot write " + path.string());
 }
 
 int run(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
-  puma::Model model;
-  try {
-    model = o.model_file.empty() ? puma::default_model() : puma::load_model_file(o.model_file);
-  } catch (const puma::ModelError& e) {
-    throw InputError(e.what());
-  }
+  const puma::Model model = puma::analysis::load_model(o.model_file);
   try {
     puma::ik_verify::validate_settings(o.sweep, o.threads);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
-  prepare_output(o.out);
+  // Creates the output folder and proves it writable before the (long) run.
+  puma::analysis::create_output_folder(o.out);
+  puma::analysis::check_output_writable(o.out, ".ik_verify_write_test");
 
   // Progress on stderr, at most twice a second.
   auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
@@ -188,9 +128,9 @@ int run(int argc, char** argv) {
   };
   const puma::ik_verify::SweepResult r =
       puma::ik_verify::run_sweep(model, o.sweep, o.threads, o.quiet ? puma::ik_verify::ProgressFn{} : progress);
-  write_file(o.out / "ik_verify.json", puma::ik_verify::sweep_json(r));
-  write_file(o.out / "worst_cases.csv", puma::ik_verify::worst_cases_csv(r));
-  write_file(o.out / "timing.json", puma::ik_verify::timing_json(r, o.threads));
+  puma::analysis::write_file(o.out / "ik_verify.json", puma::ik_verify::sweep_json(r));
+  puma::analysis::write_file(o.out / "worst_cases.csv", puma::ik_verify::worst_cases_csv(r));
+  puma::analysis::write_file(o.out / "timing.json", puma::ik_verify::timing_json(r, o.threads));
   if (!o.quiet) {
     std::cout << puma::ik_verify::summary_text(r, o.threads);
     std::cout << "wrote " << (o.out / "ik_verify.json").string() << ", worst_cases.csv, timing.json\n";
@@ -201,16 +141,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const InputError& e) {
-    std::cerr << "ik_verify: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "ik_verify: internal error: " << e.what() << "\n";
-    return kExitInternal;
-  } catch (...) {
-    std::cerr << "ik_verify: internal error\n";
-    return kExitInternal;
-  }
+  return puma::analysis::run_main("ik_verify", [&] { return run(argc, argv); });
 }

@@ -23,7 +23,7 @@ add_library(singularity_map_lib STATIC
   report.cpp)
 target_include_directories(singularity_map_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singularity_map_lib PUBLIC puma560 singularity_map_cgal Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE analysis_common nlohmann_json::nlohmann_json)
 
 add_executable(singularity_map main.cpp)
-target_link_libraries(singularity_map PRIVATE singularity_map_lib puma560)
+target_link_libraries(singularity_map PRIVATE singularity_map_lib analysis_common puma560)

@@ -14,6 +14,8 @@
 #include <string>
 
 #include "model/model.hpp"
+#include "output.hpp"
+#include "program_options.hpp"
 #include "report.hpp"
 #include "singularity_map.hpp"
 
@@ -21,12 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kExitUsage = 2;
-constexpr int kExitInternal = 3;
-
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using puma::analysis::InputError;
 
 struct Options {
   puma::singularity_map::MapOptions map;
@@ -54,50 +51,20 @@ const char* kHelp =
     "Exit status: 0 when it ran (even when a check fails), 2 on bad usage or input, 3 on an\n"
     "internal error.\n";
 
-long long parse_integer(const std::string& option, const std::string& v, long long lo, long long hi) {
-  std::size_t used = 0;
-  long long n = 0;
-  try {
-    n = std::stoll(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != v.size() || n < lo || n > hi)
-    throw InputError(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                     "], got '" + v + "'");
-  return n;
-}
-
 Options parse_options(int argc, char** argv) {
+  using puma::analysis::parse_integer_in;
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      std::exit(0);
-    } else if (a == "--out") {
+  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+    if (a == "--out") {
       o.out = value();
     } else if (a == "--samples") {
-      o.map.samples = static_cast<int>(parse_integer(a, value(), 1, 100000000));
+      o.map.samples = static_cast<int>(parse_integer_in(a, value(), 1, 100000000));
     } else if (a == "--seed") {
-      const std::string v = value();
-      std::size_t used = 0;
-      unsigned long long s = 0;
-      try {
-        s = std::stoull(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != v.size() || v[0] == '-') throw InputError("--seed expects a non-negative integer, got '" + v + "'");
-      o.map.seed = s;
+      o.map.seed = puma::analysis::parse_seed(value());
     } else if (a == "--threads") {
-      o.map.threads = static_cast<int>(parse_integer(a, value(), 1, 256));
+      o.map.threads = static_cast<int>(parse_integer_in(a, value(), 1, 256));
     } else if (a == "--grid") {
-      o.map.grid = static_cast<int>(parse_integer(a, value(), 8, 20000));
+      o.map.grid = static_cast<int>(parse_integer_in(a, value(), 8, 20000));
     } else if (a == "--tolerance") {
       const std::string v = value();
       std::size_t used = 0;
@@ -113,24 +80,17 @@ Options parse_options(int argc, char** argv) {
     } else if (a == "--model") {
       o.model_file = value();
     } else {
-      throw InputError("unknown argument '" + a + "' (see --help)");
+      return false;
     }
-  }
+    return true;
+  });
   return o;
 }
 
 int run(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
-  puma::Model model;
-  try {
-    model = o.model_file.empty() ? puma::default_model() : puma::load_model_file(o.model_file);
-  } catch (const puma::ModelError& e) {
-    throw InputError(e.what());
-  }
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (!fs::is_directory(o.out))
-    throw InputError("cannot create the output folder '" + o.out.string() + "'" + (ec ? ": " + ec.message() : ""));
+  const puma::Model model = puma::analysis::load_model(o.model_file);
+  puma::analysis::create_output_folder(o.out);
   puma::singularity_map::MapResults r;
   try {
     r = puma::singularity_map::run_singularity_map(model, o.map);
@@ -146,19 +106,11 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const InputError& e) {
-    std::cerr << "singularity_map: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "singularity_map: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "singularity_map: internal error: " << e.what() << "\n";
-    return kExitInternal;
-  } catch (...) {
-    std::cerr << "singularity_map: internal error\n";
-    return kExitInternal;
-  }
+  return puma::analysis::run_main("singularity_map", [&] {
+    try {
+      return run(argc, argv);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());  // bad settings refused by the analysis: bad input
+    }
+  });
 }

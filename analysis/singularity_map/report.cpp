@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output.hpp"
 #include "svg_plots.hpp"
 
 namespace puma::singularity_map {
@@ -30,12 +31,7 @@ std::string fmt(const char* f, double a) {
   return b;
 }
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-}
+using puma::analysis::write_file;
 
 }  // namespace
 

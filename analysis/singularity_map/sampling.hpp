@@ -8,27 +8,14 @@
 #include <functional>
 #include <string>
 
+#include "kinematics/numeric_inverse_kinematics.hpp"
+
 namespace puma::singularity_map {
 
-// splitmix64 (Steele, Lea & Flood, OOPSLA 2014): a 64-bit counter passed through a fixed
-// mixing function. Portable and exactly specified, unlike the standard distributions.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t state) noexcept : state_(state) {}
-  std::uint64_t next() noexcept {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1): the top 53 bits as a double.
-  double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  // Uniform in [lo, hi).
-  double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
-
- private:
-  std::uint64_t state_;
-};
+// splitmix64 (Steele, Lea & Flood, OOPSLA 2014), the generator of the library
+// (kinematics/numeric_inverse_kinematics.hpp): portable and exactly specified, unlike the
+// standard distributions. uniform() is in [0, 1), uniform(lo, hi) in [lo, hi).
+using SplitMix64 = puma::SplitMix64;
 
 // Named streams, so the checks draw independent numbers from one --seed.
 enum class Stream : std::uint64_t { determinant = 1, label_constancy = 2, cuspidality = 3 };

@@ -22,6 +22,8 @@
 #include "claims_report.hpp"
 #include "experiment/experiment.hpp"
 #include "model/model.hpp"
+#include "output.hpp"
+#include "program_options.hpp"
 #include "scenario/scenario.hpp"
 #if __has_include("model/build_info.hpp")
 #include "model/build_info.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT (else: compile definitions of puma560)
@@ -31,13 +33,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kExitUsage = 2;
-constexpr int kExitInternal = 3;
-
 // Bad usage or bad input: exit 2.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using puma::analysis::InputError;
+using puma::analysis::write_file;
 
 struct Options {
   fs::path scenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
@@ -60,16 +58,8 @@ const char* kHelp =
 
 Options parse_options(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      std::exit(0);
-    } else if (a == "--scenarios") {
+  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+    if (a == "--scenarios") {
       o.scenarios = value();
     } else if (a == "--out") {
       o.out = value();
@@ -85,9 +75,10 @@ Options parse_options(int argc, char** argv) {
       if (used != v.size() || n < 1) throw InputError("--threads expects a positive integer, got '" + v + "'");
       o.threads = n;
     } else {
-      throw InputError("unknown argument '" + a + "' (see --help)");
+      return false;
     }
-  }
+    return true;
+  });
   return o;
 }
 
@@ -129,13 +120,6 @@ std::vector<Job> load_jobs(const fs::path& dir) {
       throw InputError("files " + jobs[i - 1].file + " and " + jobs[i].file + " have the same scenario name '" +
                        jobs[i].experiment.scenario.name + "'");
   return jobs;
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw std::runtime_error("cannot write " + path.string());
 }
 
 // Runs one experiment, writes its summary and trace, keeps only its facts (the trace is big).
@@ -190,10 +174,7 @@ void run_all(std::vector<Job>& jobs, const fs::path& out, int threads, const pum
 int run(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
   std::vector<Job> jobs = load_jobs(o.scenarios);
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec || !fs::is_directory(o.out)) throw InputError("cannot create the output folder '" + o.out.string() + "'" +
-                                                       (ec ? ": " + ec.message() : ""));
+  puma::analysis::create_output_folder(o.out);
   const puma::claims::Criteria criteria;
   const auto t0 = std::chrono::steady_clock::now();
   run_all(jobs, o.out, o.threads, criteria);
@@ -213,16 +194,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const InputError& e) {
-    std::cerr << "thesis_claims: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "thesis_claims: internal error: " << e.what() << "\n";
-    return kExitInternal;
-  } catch (...) {
-    std::cerr << "thesis_claims: internal error\n";
-    return kExitInternal;
-  }
+  return puma::analysis::run_main("thesis_claims", [&] { return run(argc, argv); });
 }

@@ -21,4 +21,4 @@ target_link_libraries(workspace_lib PUBLIC puma560 Threads::Threads
                       PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
 
 add_executable(workspace main.cpp)
-target_link_libraries(workspace PRIVATE workspace_lib puma560)
+target_link_libraries(workspace PRIVATE workspace_lib analysis_common puma560)

@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "model/model.hpp"
+#include "output.hpp"
+#include "program_options.hpp"
 #include "plots.hpp"
 #include "report.hpp"
 #include "workspace.hpp"
@@ -30,12 +32,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kExitUsage = 2;
-constexpr int kExitInternal = 3;
-
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using puma::analysis::InputError;
+using puma::analysis::write_file;
 
 const char* kHelp =
     "usage: workspace [--samples N] [--levels L] [--seed S] [--threads T] [--out DIR]\n"
@@ -78,16 +76,8 @@ struct Cli {
 Cli parse(int argc, char** argv) {
   Cli c;
   puma::workspace::Options& o = c.options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      std::exit(0);
-    } else if (a == "--samples") {
+  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+    if (a == "--samples") {
       o.samples = parse_number<std::size_t>(a, value());
     } else if (a == "--levels") {
       o.levels = parse_number<int>(a, value());
@@ -121,22 +111,16 @@ Cli parse(int argc, char** argv) {
     } else if (a == "--model") {
       c.model_file = value();
     } else {
-      throw InputError("unknown argument '" + a + "' (see --help)");
+      return false;
     }
-  }
+    return true;
+  });
   try {
     puma::workspace::validate(o);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
   return c;
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw std::runtime_error("cannot write " + path.string());
 }
 
 // One line per stage, and a percentage on long ones (at most every 10 %).
@@ -168,22 +152,14 @@ class ProgressPrinter {
 
 int run(int argc, char** argv) {
   const Cli cli = parse(argc, argv);
-  puma::Model model;
-  try {
-    model = cli.model_file.empty() ? puma::default_model() : puma::load_model_file(cli.model_file);
-  } catch (const puma::ModelError& e) {
-    throw InputError(e.what());
-  }
+  const puma::Model model = puma::analysis::load_model(cli.model_file);
   puma::KinematicParameters p;
   try {
     p = puma::kinematic_parameters(model, cli.options.tool_length_m);
   } catch (const std::exception& e) {
     throw InputError(e.what());
   }
-  std::error_code ec;
-  fs::create_directories(cli.out, ec);
-  if (ec || !fs::is_directory(cli.out))
-    throw InputError("cannot create the output folder '" + cli.out.string() + "'" + (ec ? ": " + ec.message() : ""));
+  puma::analysis::create_output_folder(cli.out);
 
   ProgressPrinter printer;
   const puma::workspace::Result r = puma::workspace::run_workspace(
@@ -244,16 +220,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const InputError& e) {
-    std::cerr << "workspace: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "workspace: internal error: " << e.what() << "\n";
-    return kExitInternal;
-  } catch (...) {
-    std::cerr << "workspace: internal error\n";
-    return kExitInternal;
-  }
+  return puma::analysis::run_main("workspace", [&] { return run(argc, argv); });
 }

@@ -14,20 +14,13 @@
 #include <Eigen/Geometry>
 
 #include "kinematics/kinematic_parameters.hpp"
+#include "kinematics/numeric_inverse_kinematics.hpp"
 
 namespace puma::workspace {
 
-// splitmix64 (Steele, Lea & Flood 2014): portable, unlike std::uniform_real_distribution.
-struct SplitMix64 {
-  std::uint64_t state = 0;
-  std::uint64_t next() noexcept {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-};
+// splitmix64 (Steele, Lea & Flood 2014): portable, unlike std::uniform_real_distribution;
+// the generator of the library (kinematics/numeric_inverse_kinematics.hpp).
+using SplitMix64 = puma::SplitMix64;
 
 // Independent sample streams of one run (one per use, so adding a use moves no other sample).
 enum class Stream : std::uint64_t {

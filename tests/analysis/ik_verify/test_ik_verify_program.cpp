@@ -1,10 +1,6 @@
 // The ik_verify program as a user runs it: a tiny sweep (the smoke test of the default
 // suite), its files, byte-identical results across thread counts, and clear refusals of bad
 // input with exit status 2.
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,71 +11,25 @@
 #include <string>
 #include <vector>
 
+#include "run_program.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
+using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A fresh folder per test, removed at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "ik_verify_test_XXXXXX").string();
-    if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
-    path = t;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-// Runs the binary without a shell, stdout and stderr captured through files.
-Outcome ik_verify(std::vector<std::string> args) {
-  const TempDir io;
-  const fs::path out = io.path / "stdout", err = io.path / "stderr";
-  args.insert(args.begin(), IK_VERIFY_BINARY);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    const int fo = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    const int fe = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    if (fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0) _exit(126);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+// Runs the binary without a shell, stdout and stderr captured.
+Outcome ik_verify(const std::vector<std::string>& args) { return run_program(IK_VERIFY_BINARY, args); }
 
 TEST(IkVerifyProgram, SmokeRunWritesItsFilesAndFindsNoGenericDefect) {
   const TempDir dir;
-  const Outcome r = ik_verify({"--samples", "400", "--numeric-samples", "12", "--seed", "3", "--out", dir.path.string()});
+  const Outcome r = ik_verify({"--samples", "400", "--numeric-samples", "12", "--seed", "3", "--out", dir.path().string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("numeric cross-check on a subsample of 12 poses"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("throughput"), std::string::npos);
 
-  const nlohmann::json j = nlohmann::json::parse(slurp(dir.path / "ik_verify.json"));
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir.path() / "ik_verify.json"));
   EXPECT_EQ(j["format"], "puma560-ik-verify/1");
   EXPECT_EQ(j["settings"]["samples"], 400);
   EXPECT_EQ(j["settings"]["numeric_samples"], 12);
@@ -99,9 +49,9 @@ TEST(IkVerifyProgram, SmokeRunWritesItsFilesAndFindsNoGenericDefect) {
   for (const auto& s : j["pose_sets"]) per_set += s["poses"].get<int>();
   EXPECT_EQ(per_set, 400);
 
-  const std::string csv = slurp(dir.path / "worst_cases.csv");
+  const std::string csv = slurp(dir.path() / "worst_cases.csv");
   EXPECT_EQ(csv.rfind("group,index,set,", 0), 0u);
-  const nlohmann::json t = nlohmann::json::parse(slurp(dir.path / "timing.json"));
+  const nlohmann::json t = nlohmann::json::parse(slurp(dir.path() / "timing.json"));
   EXPECT_EQ(t["format"], "puma560-ik-verify-timing/1");
   EXPECT_GT(t["analytic_poses_per_second"].get<double>(), 0.0);
 }
@@ -111,15 +61,15 @@ TEST(IkVerifyProgram, ResultsAreByteIdenticalForAnyThreadCount) {
   const std::vector<std::string> common = {"--samples", "5000", "--numeric-samples", "8", "--seed", "11", "--quiet"};
   auto with = [&](const TempDir& d, const char* threads) {
     std::vector<std::string> a = common;
-    a.insert(a.end(), {"--threads", threads, "--out", d.path.string()});
+    a.insert(a.end(), {"--threads", threads, "--out", d.path().string()});
     return a;
   };
   ASSERT_EQ(ik_verify(with(one, "1")).exit_code, 0);
   ASSERT_EQ(ik_verify(with(two, "2")).exit_code, 0);
-  const std::string a = slurp(one.path / "ik_verify.json"), b = slurp(two.path / "ik_verify.json");
+  const std::string a = slurp(one.path() / "ik_verify.json"), b = slurp(two.path() / "ik_verify.json");
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, b);
-  EXPECT_EQ(slurp(one.path / "worst_cases.csv"), slurp(two.path / "worst_cases.csv"));
+  EXPECT_EQ(slurp(one.path() / "worst_cases.csv"), slurp(two.path() / "worst_cases.csv"));
 }
 
 TEST(IkVerifyProgram, RefusesBadInputWithExitStatusTwo) {
@@ -128,7 +78,7 @@ TEST(IkVerifyProgram, RefusesBadInputWithExitStatusTwo) {
     std::vector<std::string> args;
     std::string message;
   };
-  const fs::path file = dir.path / "a_file";
+  const fs::path file = dir.path() / "a_file";
   std::ofstream(file) << "x";
   const std::vector<Bad> cases = {
       {{"--samples", "many"}, "--samples expects an integer"},
@@ -141,11 +91,11 @@ TEST(IkVerifyProgram, RefusesBadInputWithExitStatusTwo) {
       {{"--samples"}, "option --samples needs a value"},
       {{"--frobnicate"}, "unknown argument '--frobnicate'"},
       {{"--out", (file / "sub").string()}, "cannot create the output folder"},
-      {{"--model", (dir.path / "missing.json").string()}, "missing.json"},
+      {{"--model", (dir.path() / "missing.json").string()}, "missing.json"},
   };
   for (const Bad& c : cases) {
     std::vector<std::string> args = c.args;
-    if (c.args[0] != "--out") args.insert(args.begin(), {"--out", (dir.path / "out").string()});
+    if (c.args[0] != "--out") args.insert(args.begin(), {"--out", (dir.path() / "out").string()});
     const Outcome r = ik_verify(args);
     EXPECT_EQ(r.exit_code, 2) << c.args[0] << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << "stderr: " << r.err;

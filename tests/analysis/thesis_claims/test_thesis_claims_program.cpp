@@ -14,11 +14,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using puma_analysis_test::Outcome;
-using puma_analysis_test::run_program;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
-using puma_analysis_test::write_text;
+using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
 
 const fs::path kScenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
 

@@ -1,0 +1,39 @@
+#include "output.hpp"
+
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "program_options.hpp"
+
+namespace puma::analysis {
+
+namespace fs = std::filesystem;
+
+void create_output_folder(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out))
+    throw InputError("cannot create the output folder '" + out.string() + "'" + (ec ? ": " + ec.message() : ""));
+}
+
+void check_output_writable(const fs::path& out, const std::string& probe_name) {
+  const fs::path probe = out / probe_name;
+  {
+    std::ofstream f(probe, std::ios::binary);
+    f << "x";
+    f.close();
+    if (!f) throw InputError("the output folder '" + out.string() + "' is not writable");
+  }
+  std::error_code ec;
+  fs::remove(probe, ec);
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  f.close();
+  if (!f) throw std::runtime_error("cannot write " + path.string());
+}
+
+}  // namespace puma::analysis

@@ -1,0 +1,20 @@
+// The output folder and files of the analysis programs.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace puma::analysis {
+
+// Creates `out` (and its parents); InputError "cannot create the output folder '<out>'[: why]"
+// when that fails or it is not a folder.
+void create_output_folder(const std::filesystem::path& out);
+
+// Proves `out` writable by writing and removing the file out/<probe_name> (before a long run);
+// InputError "the output folder '<out>' is not writable" otherwise.
+void check_output_writable(const std::filesystem::path& out, const std::string& probe_name);
+
+// Writes `text` to `path` byte for byte; std::runtime_error "cannot write <path>" on failure.
+void write_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace puma::analysis
