@@ -114,11 +114,16 @@ bool within_limits(const KinematicParameters& p, const JointVector& q) noexcept 
   return true;
 }
 
-// True when every joint of q has a 2 pi alias inside its limits.
+// True when every joint of q has a 2 pi alias inside its limits, up to the filter's
+// documented tolerance (kJointLimitToleranceRad: an angle on a limit may come back from the
+// closed form a few ulps outside; the filter keeps it and puts it on the limit).
 bool has_alias_within_limits(const KinematicParameters& p, const JointVector& q) noexcept {
   for (int j = 0; j < kDof; ++j) {
     bool ok = false;
-    for (int k = -2; k <= 2 && !ok; ++k) ok = inside(p, j, q[j] + k * kTwoPi);
+    for (int k = -2; k <= 2 && !ok; ++k) {
+      const double x = q[j] + k * kTwoPi;
+      ok = x >= p.lower_limit_rad[j] - kJointLimitToleranceRad && x <= p.upper_limit_rad[j] + kJointLimitToleranceRad;
+    }
     if (!ok) return false;
   }
   return true;
