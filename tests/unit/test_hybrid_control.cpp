@@ -264,8 +264,12 @@ void expect_force_converges(const std::string& name) {
   EXPECT_NEAR(end.penetration_m, s.controller.gains.F_desired_N / 2000.0, 1e-6);
 }
 
-TEST(HybridControl, ForceConvergesToTheDesiredForceDnl) { expect_force_converges("planar_dnl_case1"); }
-TEST(HybridControl, ForceConvergesToTheDesiredForcePassive) { expect_force_converges("planar_passive_case1"); }
+TEST(HybridControl, ForceConvergesToTheDesiredForceDnl) {
+  EXPECT_NO_FATAL_FAILURE(expect_force_converges("planar_dnl_case1"));
+}
+TEST(HybridControl, ForceConvergesToTheDesiredForcePassive) {
+  EXPECT_NO_FATAL_FAILURE(expect_force_converges("planar_passive_case1"));
+}
 
 TEST(HybridControl, ForceIntegratorIsFrozenOutsideContact) {
   const Experiment e = make_experiment(load_scenario_file(scenario_path("planar_dnl_case1")));
