@@ -45,15 +45,6 @@ double tangential_error(const ExperimentRow& r) {
 
 double rotation_deg(const ExperimentRow& r) { return r.e_base_rot_rad.norm() * kRadToDeg; }
 
-const char* status_name(SimulationStatus s) {
-  switch (s) {
-    case SimulationStatus::completed: return "completed";
-    case SimulationStatus::diverged: return "diverged";
-    case SimulationStatus::failed: return "failed";
-  }
-  return "unknown";
-}
-
 // The environment events of a scenario, in time order: disturbance edges and stiffness steps.
 struct EventSpec {
   double t_s;
@@ -117,7 +108,7 @@ ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torqu
     else f.has_disturbance = true;
   }
 
-  f.status = status_name(summary.simulation.status);
+  f.status = to_string(summary.simulation.status);
   f.reached_s = summary.simulation.end_time_s;
   f.message = summary.simulation.message;
 

@@ -369,15 +369,6 @@ ojson phase_json(const PhaseSummary& p, bool contact) {
   return j;
 }
 
-const char* status_name(SimulationStatus s) {
-  switch (s) {
-    case SimulationStatus::completed: return "completed";
-    case SimulationStatus::diverged: return "diverged";
-    case SimulationStatus::failed: return "failed";
-  }
-  return "unknown";
-}
-
 }  // namespace
 
 std::string summary_json(const Experiment& e, const ExperimentResult& r) {
@@ -387,7 +378,7 @@ std::string summary_json(const Experiment& e, const ExperimentResult& r) {
   j["scenario"] = s.name;
   j["controller"] = e.scenario.controller.type;
   ojson sim;
-  sim["status"] = status_name(s.simulation.status);
+  sim["status"] = to_string(s.simulation.status);
   sim["end_time_s"] = s.simulation.end_time_s;
   if (s.simulation.status != SimulationStatus::completed) {
     sim["quantity"] = s.simulation.quantity;

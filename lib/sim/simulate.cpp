@@ -481,6 +481,15 @@ void validate(const SimulationOptions& o) {
   if (o.max_contact_events < 1) throw std::invalid_argument("simulation option max_contact_events must be >= 1");
 }
 
+const char* to_string(SimulationStatus s) noexcept {
+  switch (s) {
+    case SimulationStatus::completed: return "completed";
+    case SimulationStatus::diverged: return "diverged";
+    case SimulationStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
 SimulationResult simulate(const SimulationModel& sm, const Controller& controller,
                           const InitialState& x0, const SimulationOptions& options) {
   validate(sm);

@@ -64,6 +64,9 @@ struct TraceSample {
 
 enum class SimulationStatus { completed, diverged, failed };
 
+// "completed", "diverged", "failed": the names the summaries and reports print.
+const char* to_string(SimulationStatus s) noexcept;
+
 struct ContactEvent {
   double t_s = 0;
   bool onset = true;             // false: release
