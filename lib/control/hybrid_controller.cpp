@@ -165,12 +165,7 @@ HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
     tau_p -= damping;
   }
   if (options_.compensate_measured_force) {
-    const Matrix6 J6 = [&] {
-      Matrix6 J = Matrix6::Zero();
-      for (std::size_t j = 0; j < free_joints_.size(); ++j) J.col(free_joints_[j]) = c.J_0E.col(static_cast<Eigen::Index>(j));
-      return J;
-    }();
-    tau_p += J6.transpose() * in.measured_wrench_0E;  // + J^T F_e (3.18)
+    tau_p(free_joints_) += c.J_0E.transpose() * in.measured_wrench_0E;  // + J^T F_e (3.18)
   }
   ev.tau_position_N_m = tau_p(free_joints_);
 
