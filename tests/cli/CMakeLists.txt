@@ -4,6 +4,7 @@
 add_executable(cli_tests
   run_puma.cpp
   test_args.cpp
+  test_check_dh.cpp
   test_dyn.cpp
   test_fk.cpp
   test_help.cpp

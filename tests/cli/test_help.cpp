@@ -18,6 +18,8 @@ const std::map<std::string, std::vector<std::string>> kOptions = {
       "--model", "--json"}},
     {"verify", {"--samples", "--seed", "--model", "--json", "--out"}},
     {"report", {"--samples", "--seed", "--model", "--json", "--out"}},
+    {"sim", {"--out", "--quiet", "--check"}},
+    {"check-dh", {"--model", "--reference", "--json", "--out"}},
 };
 
 TEST(Help, MainHelpListsEveryCommandAndExitsZero) {

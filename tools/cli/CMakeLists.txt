@@ -16,5 +16,6 @@ add_executable(puma
   verification_dynamics.cpp
   verification_report.cpp
   report.cpp
-  sim.cpp)
+  sim.cpp
+  check_dh.cpp)
 target_link_libraries(puma PRIVATE puma560 nlohmann_json::nlohmann_json)

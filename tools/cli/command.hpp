@@ -20,6 +20,7 @@ const Command& dyn_command();
 const Command& verify_command();
 const Command& report_command();
 const Command& sim_command();
+const Command& check_dh_command();
 
 // Shared by `verify` and `report`: the options of the verification, and its body, which
 // writes DIR/summary.json and DIR/report.md to --out or, without it, to `default_out_dir`

@@ -20,10 +20,10 @@ using puma::cli::Command;
 constexpr int kExitUsage = 2;
 constexpr int kExitInternal = 3;
 
-std::array<const Command*, 7> commands() {
+std::array<const Command*, 8> commands() {
   return {&puma::cli::fk_command(),     &puma::cli::ik_command(),     &puma::cli::jac_command(),
           &puma::cli::dyn_command(),    &puma::cli::sim_command(),    &puma::cli::verify_command(),
-          &puma::cli::report_command()};
+          &puma::cli::report_command(), &puma::cli::check_dh_command()};
 }
 
 const Command* find_command(const std::string& name) {
@@ -44,7 +44,7 @@ std::string main_help() {
       "radians unless --deg).\n\ncommands:\n";
   for (const Command* c : commands()) {
     std::string name = c->spec.name;
-    name.resize(9, ' ');
+    name.resize(10, ' ');
     s += "  " + name + c->spec.summary + "\n";
   }
   s += "\noptions:\n"

@@ -1,0 +1,118 @@
+// puma check-dh as a CI guard sees it: exit 0 on the shipped file, exit 1 with a readable
+// diff naming the changed entry on a mutated copy, exit 2 on unreadable or non-JSON input;
+// --reference, --json and --out.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "run_puma.hpp"
+
+namespace puma_cli_test {
+namespace {
+
+std::string mutated_copy(const TempDir& dir, const std::string& name,
+                         const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json j = model_file_json();
+  edit(j);
+  return dir.write(name, j.dump(2));
+}
+
+TEST(CheckDhCli, ShippedDataFilePasses) {
+  const Outcome r = run_puma({"check-dh", "--model", PUMA_MODEL_FILE});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("check-dh: PASS"), std::string::npos) << r.out;
+  const Outcome e = run_puma({"check-dh"});
+  EXPECT_EQ(e.exit_code, 0) << e.out << e.err;
+}
+
+TEST(CheckDhCli, OneDigitChangeInTheTableFailsWithADiffLine) {
+  const TempDir dir;
+  const std::string file = mutated_copy(dir, "a2.json", [](nlohmann::json& j) {
+    j["joints"][2]["dh"]["a_prev_m"] = 0.4319;
+  });
+  const Outcome r = run_puma({"check-dh", "--model", file});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("joints[2].dh.a_prev_m (elbow): reference 0.4318, file 0.4319"),
+            std::string::npos)
+      << r.out;
+  // The consequence is shown too: the wrist centre at qz moves by the same 0.1 mm.
+  EXPECT_NE(r.out.find("qz l6=0 DH product p_0E.x (m): reference 0.4115, file 0.4116"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("check-dh: FAIL"), std::string::npos);
+}
+
+TEST(CheckDhCli, OneDigitChangeInAnInertialParameterFails) {
+  const TempDir dir;
+  const std::string file = mutated_copy(dir, "m3.json", [](nlohmann::json& j) {
+    j["joints"][2]["link"]["mass_kg"] = 4.9;
+  });
+  const Outcome r = run_puma({"check-dh", "--model", file, "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const nlohmann::json out = r.json();
+  EXPECT_FALSE(out.at("pass").get<bool>());
+  const nlohmann::json& values = out.at("groups").at(1);
+  EXPECT_EQ(values.at("name"), "values");
+  ASSERT_EQ(values.at("differences").size(), 1u);
+  EXPECT_EQ(values.at("differences")[0].at("key"), "joints[2].link.mass_kg (elbow)");
+  EXPECT_EQ(values.at("differences")[0].at("actual").get<double>(), 4.9);
+}
+
+TEST(CheckDhCli, StructurallyInvalidFileIsAFailedCheckWithTheLoaderMessage) {
+  const TempDir dir;
+  const std::string file = mutated_copy(dir, "alpha.json", [](nlohmann::json& j) {
+    j["joints"][1]["dh"]["alpha_prev_deg"] = -91;
+  });
+  const Outcome r = run_puma({"check-dh", "--model", file});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("alpha_prev must be -90"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("joints[1].dh.alpha_prev_deg (shoulder): reference -90, file -91"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("not run: the file is invalid"), std::string::npos) << r.out;
+}
+
+TEST(CheckDhCli, UnreadableOrNonJsonFileIsBadInput) {
+  const TempDir dir;
+  const Outcome missing = run_puma({"check-dh", "--model", (dir.path() / "none.json").string()});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("cannot read"), std::string::npos) << missing.err;
+  const Outcome broken = run_puma({"check-dh", "--model", dir.write("b.json", "{ \"format\": ")});
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_NE(broken.err.find("not a JSON document"), std::string::npos) << broken.err;
+  const Outcome unknown = run_puma({"check-dh", "--frobnicate"});
+  EXPECT_EQ(unknown.exit_code, 2);
+}
+
+TEST(CheckDhCli, ACalibratedFileCanBeItsOwnReference) {
+  const TempDir dir;
+  const std::string file = mutated_copy(dir, "calibrated.json", [](nlohmann::json& j) {
+    j["joints"][3]["dh"]["d_m"] = 0.4333;
+    j["joints"][4]["link"]["mass_kg"] = 0.35;
+  });
+  EXPECT_EQ(run_puma({"check-dh", "--model", file, "--reference", file}).exit_code, 0);
+  // ... and the shipped file against it shows both entries.
+  const Outcome r = run_puma({"check-dh", "--reference", file});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("joints[3].dh.d_m (wrist_roll): reference 0.4333, file 0.4331"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("joints[4].link.mass_kg (wrist_bend)"), std::string::npos) << r.out;
+}
+
+TEST(CheckDhCli, OutWritesJsonAndMarkdown) {
+  const TempDir dir;
+  const std::filesystem::path out = dir.path() / "guard";
+  const Outcome r = run_puma({"check-dh", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream js(out / "check_dh.json");
+  ASSERT_TRUE(js.good());
+  const nlohmann::json j = nlohmann::json::parse(js);
+  EXPECT_EQ(j.at("format"), "puma560-check-dh/1");
+  EXPECT_EQ(j.at("groups").size(), 4u);
+  EXPECT_TRUE(std::filesystem::exists(out / "check_dh.md"));
+}
+
+}  // namespace
+}  // namespace puma_cli_test

@@ -1,0 +1,206 @@
+// puma check-dh's guard (lib/model_check): the shipped data file passes; a one-digit change
+// in any DH entry and in any inertial parameter is caught and named. Each mutation changes
+// the last significant digit of the entry's shortest decimal form (0.4318 -> 0.4319,
+// 0.000291 -> 0.000292, 0 -> 1, -90 -> -91), the smallest edit a typo makes.
+#include <charconv>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "model/model.hpp"
+#include "model_check/check_dh.hpp"
+
+namespace {
+
+using puma::check_dh;
+using puma::DhCheckGroup;
+using puma::DhCheckReport;
+
+const std::string kFile = "lib/model/puma560_akb.json";
+
+DhCheckReport check(const std::string& text) {
+  return check_dh(text, kFile, puma::reference_entries(), "reference");
+}
+
+const DhCheckGroup& group(const DhCheckReport& r, const std::string& name) {
+  for (const DhCheckGroup& g : r.groups)
+    if (g.name == name) return g;
+  throw std::runtime_error("no group " + name);
+}
+
+// x with the last significant digit of its shortest decimal form changed by one.
+double one_digit_change(double x) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed);
+  std::string s(buf, res.ptr);
+  for (std::size_t i = s.size(); i-- > 0;) {
+    if (s[i] >= '0' && s[i] <= '9') {
+      s[i] = s[i] == '9' ? '8' : static_cast<char>(s[i] + 1);
+      break;
+    }
+  }
+  return std::stod(s);
+}
+
+// The embedded data file with the leaf at JSON pointer `pointer` given a one-digit change.
+std::string mutated(const std::string& pointer, double* old_value = nullptr, double* new_value = nullptr) {
+  nlohmann::json j = nlohmann::json::parse(puma::embedded_model_json());
+  const nlohmann::json::json_pointer ptr(pointer);
+  const double v = j.at(ptr).get<double>();
+  const double w = one_digit_change(v);
+  if (old_value) *old_value = v;
+  if (new_value) *new_value = w;
+  j[ptr] = w;
+  return j.dump(2);
+}
+
+std::vector<std::string> dh_pointers() {
+  std::vector<std::string> p;
+  for (int i = 0; i < puma::kDof; ++i)
+    for (const char* k : {"alpha_prev_deg", "a_prev_m", "d_m"})
+      p.push_back("/joints/" + std::to_string(i) + "/dh/" + k);
+  return p;
+}
+
+std::vector<std::string> inertial_pointers() {
+  std::vector<std::string> p;
+  for (int i = 0; i < puma::kDof; ++i) {
+    const std::string j = "/joints/" + std::to_string(i);
+    p.push_back(j + "/link/mass_kg");
+    for (int k = 0; k < 3; ++k) p.push_back(j + "/link/com_m/" + std::to_string(k));
+    for (const char* k : {"xx", "yy", "zz", "xy", "xz", "yz"})
+      p.push_back(j + "/link/inertia_com_kg_m2/" + k);
+    p.push_back(j + "/motor/inertia_kg_m2");
+    p.push_back(j + "/motor/gear_ratio");
+  }
+  return p;
+}
+
+// "/joints/2/dh/a_prev_m" -> "joints[2].dh.a_prev_m", the key spelling of the report.
+std::string report_key(const std::string& pointer) {
+  std::string out;
+  std::size_t start = 1;
+  while (start <= pointer.size()) {
+    std::size_t end = pointer.find('/', start);
+    if (end == std::string::npos) end = pointer.size();
+    const std::string seg = pointer.substr(start, end - start);
+    if (!seg.empty() && std::isdigit(static_cast<unsigned char>(seg[0])))
+      out += "[" + seg + "]";
+    else
+      out += (out.empty() ? "" : ".") + seg;
+    start = end + 1;
+  }
+  return out;
+}
+
+TEST(CheckDh, OneDigitChangeHelperChangesExactlyTheLastSignificantDigit) {
+  EXPECT_EQ(one_digit_change(0.4318), 0.4319);
+  EXPECT_EQ(one_digit_change(291e-6), 292e-6);
+  EXPECT_EQ(one_digit_change(0.0), 1.0);
+  EXPECT_EQ(one_digit_change(-90.0), -91.0);
+  EXPECT_EQ(one_digit_change(107.815), 107.816);
+  EXPECT_EQ(one_digit_change(0.0129), 0.0128);
+}
+
+TEST(CheckDh, ShippedDataFilePassesEveryGroup) {
+  const DhCheckReport r = check(std::string(puma::embedded_model_json()));
+  ASSERT_EQ(r.groups.size(), 4u);
+  for (const DhCheckGroup& g : r.groups) {
+    EXPECT_TRUE(g.ran && g.pass) << g.name << ": " << g.summary;
+    EXPECT_GT(g.compared, 0) << g.name;
+  }
+  EXPECT_TRUE(r.pass());
+  EXPECT_EQ(group(r, "values").compared, static_cast<int>(puma::reference_entries().size()));
+}
+
+// The reference is typed independently of the data file; its DH part is also SPEC Table 1.1.
+TEST(CheckDh, ReferenceDhPartIsSpecTable11) {
+  const double alpha[6] = {0, -90, 0, 90, -90, 90};
+  const double a[6] = {0, 0, 0.4318, -0.0203, 0, 0};
+  const double d[6] = {0, 0.2435, -0.0934, 0.4331, 0, 0};
+  int found = 0;
+  for (const puma::DataEntry& e : puma::reference_entries())
+    for (int i = 0; i < 6; ++i) {
+      const std::string p = "joints[" + std::to_string(i) + "].dh.";
+      if (e.key == p + "alpha_prev_deg") {
+        EXPECT_EQ(e.value, alpha[i]) << e.key;
+        ++found;
+      }
+      if (e.key == p + "a_prev_m") {
+        EXPECT_EQ(e.value, a[i]) << e.key;
+        ++found;
+      }
+      if (e.key == p + "d_m") {
+        EXPECT_EQ(e.value, d[i]) << e.key;
+        ++found;
+      }
+    }
+  EXPECT_EQ(found, 18);
+}
+
+// Every DH entry: the values diff names it, and, independently of the reference typing, the
+// kinematics see it: either the structure check rejects the file or FK at the named poses or
+// the singular loci differ from the hand values.
+TEST(CheckDh, EveryOneDigitChangeOfADhEntryIsCaughtAndNamed) {
+  for (const std::string& ptr : dh_pointers()) {
+    SCOPED_TRACE(ptr);
+    double before = 0, after = 0;
+    const DhCheckReport r = check(mutated(ptr, &before, &after));
+    EXPECT_FALSE(r.pass());
+    const DhCheckGroup& values = group(r, "values");
+    ASSERT_EQ(values.differences.size(), 1u);
+    EXPECT_EQ(values.differences[0].key.rfind(report_key(ptr), 0), 0u) << values.differences[0].key;
+    EXPECT_EQ(values.differences[0].reference, before);
+    EXPECT_EQ(values.differences[0].actual, after);
+    const bool kinematics_see_it = !group(r, "data_file").pass ||
+                                   !group(r, "named_poses").pass ||
+                                   !group(r, "singular_factors").pass;
+    EXPECT_TRUE(kinematics_see_it);
+  }
+}
+
+TEST(CheckDh, EveryOneDigitChangeOfAnInertialParameterIsCaughtAndNamed) {
+  int rejected_by_loader = 0;
+  const std::vector<std::string> pointers = inertial_pointers();
+  for (const std::string& ptr : pointers) {
+    SCOPED_TRACE(ptr);
+    double before = 0, after = 0;
+    const DhCheckReport r = check(mutated(ptr, &before, &after));
+    EXPECT_FALSE(r.pass());
+    const DhCheckGroup& values = group(r, "values");
+    ASSERT_EQ(values.differences.size(), 1u);
+    EXPECT_EQ(values.differences[0].key.rfind(report_key(ptr), 0), 0u) << values.differences[0].key;
+    EXPECT_EQ(values.differences[0].actual, after);
+    EXPECT_NE(before, after);
+    rejected_by_loader += group(r, "data_file").pass ? 0 : 1;
+  }
+  // Some changes (a product of inertia 0 -> 1 kg m^2) also make the tensor non-physical.
+  EXPECT_LT(rejected_by_loader, static_cast<int>(pointers.size()));
+}
+
+TEST(CheckDh, MutatedFileAgainstItselfAsReferencePasses) {
+  const std::string text = mutated("/joints/2/dh/a_prev_m");
+  const DhCheckReport r = check_dh(text, "calibrated.json", puma::data_entries(text, "calibrated.json"),
+                                   "calibrated.json");
+  // The values match the new reference, and the hand values follow the reference's lengths.
+  EXPECT_TRUE(r.pass());
+}
+
+TEST(CheckDh, MissingEntryIsReportedNotIgnored) {
+  nlohmann::json j = nlohmann::json::parse(puma::embedded_model_json());
+  j["joints"][3]["link"].erase("mass_kg");
+  const DhCheckReport r = check(j.dump());
+  EXPECT_FALSE(group(r, "data_file").pass);
+  const DhCheckGroup& values = group(r, "values");
+  ASSERT_EQ(values.differences.size(), 1u);
+  EXPECT_EQ(values.differences[0].note, "missing from the file");
+  EXPECT_FALSE(group(r, "named_poses").ran);
+}
+
+TEST(CheckDh, TextThatIsNotJsonThrowsModelError) {
+  EXPECT_THROW(check("{ \"format\": "), puma::ModelError);
+}
+
+}  // namespace

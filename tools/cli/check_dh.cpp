@@ -1,0 +1,183 @@
+// puma check-dh: the guard users run in their own CI. Compares a model data file (default:
+// the embedded one) against the published reference (lib/model_check/reference_values.cpp,
+// or --reference FILE) and prints every difference as a diff line; see
+// lib/model_check/check_dh.hpp for the four groups of checks.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "command.hpp"
+#include "common_options.hpp"
+#include "json_output.hpp"
+#include "model/model.hpp"
+#include "model_check/check_dh.hpp"
+
+namespace puma::cli {
+
+namespace {
+
+std::string read_text(const std::string& path, const char* option) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError(std::string(option) + ": cannot read '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string number(double x) {
+  if (std::isnan(x)) return "-";
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+Json report_json(const DhCheckReport& r) {
+  Json j;
+  j["format"] = "puma560-check-dh/1";
+  j["file"] = r.file;
+  j["reference"] = r.reference;
+  j["pass"] = r.pass();
+  Json groups = Json::array();
+  for (const DhCheckGroup& g : r.groups) {
+    Json d = Json::array();
+    for (const DhCheckDifference& x : g.differences) {
+      Json e;
+      e["key"] = x.key;
+      e["reference"] = x.reference;
+      e["actual"] = x.actual;
+      if (!x.note.empty()) e["note"] = x.note;
+      d.push_back(e);
+    }
+    groups.push_back({{"name", g.name},
+                      {"description", g.description},
+                      {"ran", g.ran},
+                      {"pass", g.ran && g.pass},
+                      {"compared", g.compared},
+                      {"worst_deviation", g.worst_deviation},
+                      {"tolerance", g.tolerance},
+                      {"summary", g.summary},
+                      {"differences", d}});
+  }
+  j["groups"] = groups;
+  return j;
+}
+
+// The one-screen diff: a line per group, then each difference indented under it.
+std::string report_text(const DhCheckReport& r) {
+  std::ostringstream s;
+  s << "check-dh: " << r.file << "\n  against " << r.reference << "\n\n";
+  int failed = 0;
+  for (const DhCheckGroup& g : r.groups) {
+    const bool ok = g.ran && g.pass;
+    failed += ok ? 0 : 1;
+    std::string name = g.name;
+    name.resize(18, ' ');
+    s << "  " << name << (ok ? "pass  " : g.ran ? "FAIL  " : "----  ") << g.summary << "\n";
+    for (const DhCheckDifference& d : g.differences) {
+      s << "      " << d.key << ": ";
+      if (!d.note.empty())
+        s << d.note << (std::isnan(d.actual) && d.key != "validation" ? " (reference " + number(d.reference) + ")" : "");
+      else
+        s << "reference " << number(d.reference) << ", file " << number(d.actual) << " (diff "
+          << (d.actual - d.reference >= 0 ? "+" : "") << number(d.actual - d.reference) << ")";
+      s << "\n";
+    }
+  }
+  s << "\n"
+    << (failed == 0 ? "check-dh: PASS (every group)"
+                    : "check-dh: FAIL (" + std::to_string(failed) + " of " +
+                          std::to_string(r.groups.size()) + " groups did not pass)")
+    << "\n";
+  return s.str();
+}
+
+std::string markdown(const DhCheckReport& r) {
+  std::ostringstream s;
+  s << "# check-dh\n\nFile `" << r.file << "` against " << r.reference << ".\n\n"
+    << "| group | result | compared | worst deviation | tolerance | summary |\n"
+    << "|---|---|---|---|---|---|\n";
+  for (const DhCheckGroup& g : r.groups)
+    s << "| " << g.name << " | " << (g.ran ? (g.pass ? "pass" : "**FAIL**") : "not run") << " | "
+      << g.compared << " | " << number(g.worst_deviation) << " | " << number(g.tolerance) << " | "
+      << g.summary << " |\n";
+  for (const DhCheckGroup& g : r.groups) {
+    if (g.differences.empty()) continue;
+    s << "\n## " << g.name << ": differences\n\n| quantity | reference | file |\n|---|---|---|\n";
+    for (const DhCheckDifference& d : g.differences)
+      s << "| " << d.key << " | " << number(d.reference) << " | "
+        << (d.note.empty() ? number(d.actual) : d.note) << " |\n";
+  }
+  return s.str();
+}
+
+int run_check_dh(const ParsedArgs& args) {
+  std::string file_text, file_origin;
+  if (const std::string* m = args.value("--model")) {
+    file_text = read_text(*m, "--model");
+    file_origin = *m;
+  } else {
+    file_text = std::string(embedded_model_json());
+    file_origin = "<embedded lib/model/puma560_akb.json>";
+  }
+  DataEntries reference = reference_entries();
+  std::string reference_origin = reference_description();
+  if (const std::string* ref = args.value("--reference")) {
+    const std::string text = read_text(*ref, "--reference");
+    parse_model(text, *ref);  // a reference must itself be a valid data file (ModelError: 2)
+    reference = data_entries(text, *ref);
+    reference_origin = "reference file " + *ref;
+  }
+  const DhCheckReport report = check_dh(file_text, file_origin, reference, reference_origin);
+  const Json j = report_json(report);
+  if (const std::string* out = args.value("--out")) {
+    std::error_code ec;
+    std::filesystem::create_directories(*out, ec);
+    std::ofstream js(*out + "/check_dh.json"), md(*out + "/check_dh.md");
+    if (ec || !js || !md) throw UsageError("--out: cannot write to '" + *out + "'");
+    js << dump_json(j);
+    md << markdown(report);
+  }
+  std::cout << (args.has("--json") ? dump_json(j) : report_text(report));
+  return report.pass() ? 0 : 1;
+}
+
+}  // namespace
+
+const Command& check_dh_command() {
+  static const Command c{
+      {"check-dh", "guard: a model data file against the published DH table and parameters",
+       "Checks a model data file (default: the embedded lib/model/puma560_akb.json) the\n"
+       "way a CI guard would, and prints every difference:\n"
+       "  data_file         the file parses and passes the loader's validation\n"
+       "  values            every numeric entry (DH table, joint and torque limits, masses,\n"
+       "                    centres of mass, inertias, motor inertias, gear ratios,\n"
+       "                    friction, gravity, tool length) equals the reference\n"
+       "                    (relative 1e-12)\n"
+       "  named_poses       FK of the file's table at qz, qr, qstretch (DH product and\n"
+       "                    closed form, l6 = 0 and 0.1 m) equals the values derived by\n"
+       "                    hand from the reference table (1e-12 m)\n"
+       "  singular_factors  the stored closed form det J = a2 (d4 c3 - a3 s3)(d4 s23 +\n"
+       "                    a2 c2 + a3 c23) s5 equals the file's numeric det J at 200\n"
+       "                    states, the file's Jacobian is singular on the elbow, shoulder\n"
+       "                    and wrist loci of the reference table, and the elbow angle\n"
+       "                    atan2(d4, a3) and shoulder radius |d2 + d3| match (1e-12)\n"
+       "The reference is thesis Table 1.1 with the Armstrong-Khatib-Burdick 1986 parameters\n"
+       "as tabulated by Corke, typed by hand in lib/model_check/reference_values.cpp, or\n"
+       "--reference FILE (another valid data file, e.g. your calibrated model).",
+       {model_option(),
+        {"--reference", OptionKind::value, "FILE",
+         "compare against FILE (a valid model data file) instead of the\nbuilt-in reference"},
+        json_option(),
+        {"--out", OptionKind::value, "DIR",
+         "also write DIR/check_dh.json and DIR/check_dh.md (DIR is created)"}},
+       "Exit status: 0 when every group passes, 1 when any differs (an invalid --model\n"
+       "file is a failed data_file group, with the loader's message), 2 on bad usage, an\n"
+       "unreadable or non-JSON file, or an invalid --reference file."},
+      run_check_dh};
+  return c;
+}
+
+}  // namespace puma::cli
