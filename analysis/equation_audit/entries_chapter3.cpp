@@ -1,0 +1,4 @@
+#include "audit_entry.hpp"
+namespace puma::equation_audit {
+std::vector<AuditEntry> chapter3_entries() { return {}; }
+}
