@@ -1,0 +1,18 @@
+// The linearised force loop for other force gains without linearising again: the bracket (3.28)
+// depends on the state only through F = k_e delta, x_n' = J_n q' and z, so its linear part is
+//   C_u = K_f C_z - K_fv [0, J_n],   k_z = K_fi
+// (C_z = -dF/dx), and the position part of the controller does not involve the force gains. The
+// equilibrium q does not depend on them either (only z_eq = -F^d / K_fi does, with an exact model).
+#pragma once
+
+#include "control/hybrid_controller.hpp"
+#include "linear_loop.hpp"
+
+namespace puma::gain_margins {
+
+// The model with (K_f, K_fv, K_fi) replaced; J_n is the z_c row of J_c at the equilibrium, and
+// the plant state is (q, q_dot) of J_n.size() joints each.
+ForceLoopModel with_force_gains(const ForceLoopModel& m, const Eigen::RowVectorXd& J_n,
+                                const ForceLoopGains& g);
+
+}  // namespace puma::gain_margins

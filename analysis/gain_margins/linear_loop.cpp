@@ -1,0 +1,205 @@
+#include "linear_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace puma::gain_margins {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The state (x_p, z) of size N + 1 with the controller's u = C_u x_p + k_z z.
+Eigen::RowVectorXd output_row(const ForceLoopModel& m) {
+  const Eigen::Index N = m.A_p.rows();
+  Eigen::RowVectorXd C(N + 1);
+  C << m.C_u, m.k_z;
+  return C;
+}
+
+}  // namespace
+
+OpenLoop continuous_open_loop(const ForceLoopModel& m) {
+  const Eigen::Index N = m.A_p.rows();
+  OpenLoop l;
+  l.A = Eigen::MatrixXd::Zero(N + 1, N + 1);
+  l.A.topLeftCorner(N, N) = m.A_p + m.B_p * m.K_pos;
+  l.A.bottomLeftCorner(1, N) = m.C_z;
+  l.B = Eigen::VectorXd::Zero(N + 1);
+  l.B.head(N) = m.B_p * m.b_dir;
+  l.C = output_row(m);
+  return l;
+}
+
+void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double T,
+                     Eigen::MatrixXd& Phi, Eigen::MatrixXd& Gamma) {
+  const Eigen::Index N = A.rows(), n = B.cols();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(N + n, N + n);
+  M.topLeftCorner(N, N) = A * T;
+  M.topRightCorner(N, n) = B * T;
+  const Eigen::MatrixXd E = M.exp();
+  Phi = E.topLeftCorner(N, N);
+  Gamma = E.topRightCorner(N, n);
+}
+
+OpenLoop sampled_open_loop(const ForceLoopModel& m, double T) {
+  if (!(T > 0) || !std::isfinite(T)) throw std::invalid_argument("sampled_open_loop: T_s must be > 0");
+  const Eigen::Index N = m.A_p.rows();
+  Eigen::MatrixXd Phi, Gamma;
+  zero_order_hold(m.A_p, m.B_p, T, Phi, Gamma);
+  OpenLoop l;
+  l.sample_period_s = T;
+  l.A = Eigen::MatrixXd::Zero(N + 1, N + 1);
+  l.A.topLeftCorner(N, N) = Phi + Gamma * m.K_pos;
+  l.A.bottomLeftCorner(1, N) = T * m.C_z;  // forward Euler: z[k+1] = z[k] + T z'[k]
+  l.A(N, N) = 1;
+  l.B = Eigen::VectorXd::Zero(N + 1);
+  l.B.head(N) = Gamma * m.b_dir;
+  l.C = output_row(m);
+  return l;
+}
+
+Eigen::MatrixXd closed_loop_matrix(const OpenLoop& l, double kappa) { return l.A + kappa * l.B * l.C; }
+
+Stability stability_of_matrix(const Eigen::MatrixXd& A_cl, double T) {
+  Stability s;
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A_cl, /*computeEigenvectors=*/false);
+  const Eigen::VectorXcd ev = es.eigenvalues();
+  auto growth = [&](std::complex<double> l) {
+    return T > 0 ? std::log(std::abs(l)) / T : l.real();
+  };
+  for (Eigen::Index i = 0; i < ev.size(); ++i) s.eigenvalues.push_back(ev[i]);
+  std::sort(s.eigenvalues.begin(), s.eigenvalues.end(), [&](auto a, auto b) {
+    const double ga = growth(a), gb = growth(b);
+    if (ga != gb) return ga > gb;
+    if (a.real() != b.real()) return a.real() > b.real();
+    return a.imag() > b.imag();
+  });
+  const std::complex<double> d = s.eigenvalues.front();
+  s.growth_rate_s = growth(d);
+  s.dominant_frequency_rad_s = T > 0 ? std::abs(std::arg(d)) / T : std::abs(d.imag());
+  s.stable = s.growth_rate_s < 0;
+  return s;
+}
+
+Stability stability(const OpenLoop& l, double kappa) {
+  return stability_of_matrix(closed_loop_matrix(l, kappa), l.sample_period_s);
+}
+
+std::complex<double> loop_gain(const OpenLoop& l, double w) {
+  using C = std::complex<double>;
+  const C s = l.sampled() ? std::exp(C(0, w * l.sample_period_s)) : C(0, w);
+  const Eigen::Index N = l.A.rows();
+  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(N, N) - l.A.cast<C>();
+  const Eigen::VectorXcd x = M.partialPivLu().solve(l.B.cast<C>());
+  return -(l.C.cast<C>() * x)(0);
+}
+
+Margins margins(const OpenLoop& l, double w_min, double w_max, int grid) {
+  Margins m;
+  m.nominal_stable = stability(l).stable;
+  m.gain_margin_upper = kInf;
+  m.gain_margin_lower = 0;
+  m.phase_margin_deg = kInf;
+  const double w_nyquist = l.sampled() ? std::numbers::pi / l.sample_period_s : kInf;
+  const double w_hi = std::min(w_max, w_nyquist);
+  std::vector<double> w(static_cast<std::size_t>(grid));
+  for (int i = 0; i < grid; ++i) {
+    w[static_cast<std::size_t>(i)] =
+        w_min * std::pow(w_hi / w_min, static_cast<double>(i) / static_cast<double>(grid - 1));
+  }
+  // Bisection on a scalar function of omega between two grid points with opposite signs.
+  auto refine = [&](auto f, double a, double b) {
+    double fa = f(a);
+    for (int it = 0; it < 80; ++it) {
+      const double c = std::sqrt(a * b);
+      const double fc = f(c);
+      if ((fc < 0) == (fa < 0)) {
+        a = c;
+        fa = fc;
+      } else {
+        b = c;
+      }
+    }
+    return std::sqrt(a * b);
+  };
+  auto imag = [&](double x) { return loop_gain(l, x).imag(); };
+  auto logmag = [&](double x) { return std::log(std::abs(loop_gain(l, x))); };
+  auto phase_crossover = [&](double wc) {
+    const std::complex<double> L = loop_gain(l, wc);
+    if (!(L.real() < 0)) return;
+    ++m.phase_crossovers;
+    const double factor = 1.0 / std::abs(L);
+    if (factor > 1 && factor < m.gain_margin_upper) {
+      m.gain_margin_upper = factor;
+      m.phase_crossover_upper_rad_s = wc;
+    }
+    if (factor < 1 && factor > m.gain_margin_lower) {
+      m.gain_margin_lower = factor;
+      m.phase_crossover_lower_rad_s = wc;
+    }
+  };
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const std::complex<double> La = loop_gain(l, w[i]), Lb = loop_gain(l, w[i + 1]);
+    if ((La.imag() < 0) != (Lb.imag() < 0)) phase_crossover(refine(imag, w[i], w[i + 1]));
+    if ((std::abs(La) < 1) != (std::abs(Lb) < 1)) {
+      const double wc = refine(logmag, w[i], w[i + 1]);
+      ++m.gain_crossovers;
+      double pm = 180.0 + std::arg(loop_gain(l, wc)) * 180.0 / std::numbers::pi;
+      if (pm > 180) pm -= 360;
+      if (std::abs(pm) < std::abs(m.phase_margin_deg)) {
+        m.phase_margin_deg = pm;
+        m.gain_crossover_rad_s = wc;
+      }
+    }
+  }
+  // At the Nyquist frequency L of a sampled loop is real: a phase crossover when negative.
+  if (l.sampled() && w_max >= w_nyquist) phase_crossover(w_nyquist);
+  return m;
+}
+
+KappaBoundaries kappa_boundaries(const OpenLoop& l, double kappa_min, double kappa_max, int grid) {
+  KappaBoundaries b{kInf, 0};
+  auto stable = [&](double k) { return stability(l, k).stable; };
+  auto bisect = [&](double a, double c) {  // stable(a) != stable(c)
+    const bool sa = stable(a);
+    for (int it = 0; it < 60; ++it) {
+      const double m = std::sqrt(a * c);
+      if (stable(m) == sa) a = m; else c = m;
+    }
+    return std::sqrt(a * c);
+  };
+  // Upward from 1.
+  double prev = 1;
+  bool s_prev = stable(1);
+  const double up = std::pow(kappa_max, 1.0 / grid), down = std::pow(kappa_min, 1.0 / grid);
+  for (int i = 1; i <= grid; ++i) {
+    const double k = std::pow(up, i);
+    const bool s = stable(k);
+    if (s != s_prev) {
+      b.upper = bisect(prev, k);
+      break;
+    }
+    prev = k;
+  }
+  prev = 1;
+  for (int i = 1; i <= grid; ++i) {
+    const double k = std::pow(down, i);
+    const bool s = stable(k);
+    if (s != s_prev) {
+      b.lower = bisect(k, prev);
+      break;
+    }
+    prev = k;
+  }
+  return b;
+}
+
+}  // namespace puma::gain_margins

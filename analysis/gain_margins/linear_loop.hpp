@@ -1,0 +1,99 @@
+// The force loop as a linear single-loop system, continuous or sampled, and what the analysis
+// asks of it: closed-loop eigenvalues, stability, the loop transfer function and its gain and
+// phase margins. Derivation: proofs/gain_margins.md.
+//
+// A loop is split the way the implemented controller is (lib/control/hybrid_controller.cpp):
+//   plant       x_p' = A_p x_p + B_p tau                (the robot with the environment attached)
+//   controller  tau  = K_pos x_p + b_dir u              (position law + J^T F_e compensation,
+//                                                         and the force torque J_n^T u)
+//               u    = C_u x_p + k_z z                   (the bracket of (3.28), linear part)
+//               z'   = C_z x_p                           (the integral of F^d - F)
+// x_p and z are deviations from an equilibrium; constant terms (F^d) are left out.
+// Continuous: the controller acts at every instant. Sampled (period T_s), as lib/sim's
+// ControllerTiming::sampled does it: tau and the integrator's rate are computed from the state
+// at t_k and held until t_k+1 (zero-order hold, no computation delay), so
+//   x_p[k+1] = Phi x_p[k] + Gamma tau[k],  Phi = exp(A_p T_s),  Gamma = int_0^T_s exp(A_p s) ds B_p
+//   z[k+1]   = z[k] + T_s C_z x_p[k]       (forward Euler).
+// The loop is broken at u: the open loop has input u, output y = C_u x_p + k_z z, and the closed
+// loop is u = kappa y (kappa = 1 nominal); L = -y/u, so the closed loop is 1 + kappa L = 0.
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace puma::gain_margins {
+
+struct ForceLoopModel {
+  Eigen::MatrixXd A_p;      // N x N
+  Eigen::MatrixXd B_p;      // N x n
+  Eigen::MatrixXd K_pos;    // n x N
+  Eigen::VectorXd b_dir;    // n: torque per newton of u (J_n^T)
+  Eigen::RowVectorXd C_u;   // 1 x N
+  double k_z = 0;           // K_fi [1/s]
+  Eigen::RowVectorXd C_z;   // 1 x N  (-k_e J_n on the position block)
+};
+
+// The open loop of the state (x_p, z), broken at u. sample_period_s = 0: continuous.
+struct OpenLoop {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd B;
+  Eigen::RowVectorXd C;
+  double sample_period_s = 0;
+  bool sampled() const noexcept { return sample_period_s > 0; }
+};
+
+OpenLoop continuous_open_loop(const ForceLoopModel& m);
+// Throws std::invalid_argument unless T_s > 0.
+OpenLoop sampled_open_loop(const ForceLoopModel& m, double sample_period_s);
+
+// (Phi, Gamma) of x' = A x + B u under a zero-order hold of period T: the blocks of
+// exp([[A, B], [0, 0]] T) (Van Loan).
+void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double T,
+                     Eigen::MatrixXd& Phi, Eigen::MatrixXd& Gamma);
+
+// A + kappa B C.
+Eigen::MatrixXd closed_loop_matrix(const OpenLoop& l, double kappa = 1);
+
+struct Stability {
+  bool stable = false;
+  // Continuous: max Re(lambda) [1/s]. Sampled: ln(max |lambda|) / T_s [1/s], the growth rate per
+  // second of the dominant mode (< 0: stable), comparable with the continuous one.
+  double growth_rate_s = 0;
+  double dominant_frequency_rad_s = 0;  // |Im lambda| (continuous) or |arg lambda| / T_s
+  std::vector<std::complex<double>> eigenvalues;  // sorted by decreasing growth
+};
+Stability stability(const OpenLoop& l, double kappa = 1);
+Stability stability_of_matrix(const Eigen::MatrixXd& A_cl, double sample_period_s);
+
+// L(j w) = -C (jw I - A)^-1 B, or with z = exp(j w T_s) for a sampled loop.
+std::complex<double> loop_gain(const OpenLoop& l, double omega_rad_s);
+
+struct Margins {
+  // Phase crossovers (L real negative): the factor 1/|L| on the loop gain that puts the loop
+  // on the stability boundary. upper: the smallest factor > 1 (inf when none: the gain can be
+  // raised without limit), lower: the largest factor < 1 (0 when none).
+  double gain_margin_upper = 0, gain_margin_lower = 0;
+  double phase_crossover_upper_rad_s = 0, phase_crossover_lower_rad_s = 0;
+  // Gain crossovers (|L| = 1): the smallest 180 deg + arg L over all of them [deg].
+  double phase_margin_deg = 0;
+  double gain_crossover_rad_s = 0;
+  int gain_crossovers = 0, phase_crossovers = 0;
+  bool nominal_stable = false;
+};
+// Searches [omega_min, omega_max] (sampled: omega_max is capped at the Nyquist pi/T_s, which is
+// examined exactly) on a log grid of `grid` points, refining every crossing by bisection.
+Margins margins(const OpenLoop& l, double omega_min_rad_s, double omega_max_rad_s, int grid = 4000);
+
+// The stability boundaries in kappa found from the eigenvalues alone (the cross-check of the
+// gain margins): scans kappa on a log grid in [kappa_min, kappa_max] and bisects every change of
+// stability. upper: the first kappa > 1 where the stable nominal loop becomes unstable (inf when
+// none in range), lower: the last kappa < 1 (0 when none).
+struct KappaBoundaries {
+  double upper = 0, lower = 0;
+};
+KappaBoundaries kappa_boundaries(const OpenLoop& l, double kappa_min = 1e-4, double kappa_max = 1e4,
+                                 int grid = 200);
+
+}  // namespace puma::gain_margins
