@@ -1,0 +1,249 @@
+// JSON, Markdown and the summary of the worst-case study (report.hpp).
+#include "report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace puma::worst_case {
+namespace {
+
+using nlohmann::ordered_json;
+
+std::string fmt(double v, const char* f = "%.4g") {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+ordered_json vec(const Eigen::VectorXd& v) {
+  ordered_json a = ordered_json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+ordered_json free_vec(const JointVector& v, const std::vector<int>& fj) {
+  ordered_json a = ordered_json::array();
+  for (int j : fj) a.push_back(v(j));
+  return a;
+}
+
+const TaskInfo& info_of(const StudyResult& r, const Problem& p) {
+  for (const TaskInfo& t : r.tasks)
+    if (t.task == p.task && t.law == p.law) return t;
+  return r.tasks.front();
+}
+
+// The largest |delta| entries, as "name +50%".
+std::string top_parameters(const Problem& p, int count) {
+  const Eigen::VectorXd& d = p.optimum.delta.delta;
+  std::vector<std::pair<double, int>> order;
+  for (Eigen::Index k = 0; k < d.size(); ++k) order.emplace_back(-std::abs(d(k)), static_cast<int>(k));
+  std::stable_sort(order.begin(), order.end());
+  std::string s;
+  for (int k = 0; k < count && k < static_cast<int>(order.size()); ++k) {
+    const int j = order[static_cast<std::size_t>(k)].second;
+    if (!s.empty()) s += ", ";
+    s += p.parameter_names[static_cast<std::size_t>(j)] + " " + fmt(100 * d(j), "%+.0f") + "%";
+  }
+  return s;
+}
+
+std::string units(const Problem& p) {
+  if (p.law == "dnl") return p.orientation ? "rad/s^2" : "m/s^2";
+  return p.orientation ? "rad/s" : "m/s";
+}
+
+}  // namespace
+
+std::string study_json(const StudyResult& r) {
+  const StudyOptions& o = r.options;
+  ordered_json j;
+  j["format"] = "puma560-worst-case/1";
+  j["settings"] = {{"box_percents", o.box_percents},
+                   {"min_inertia_ratio", o.min_inertia_ratio},
+                   {"sample_period_s", o.sample_period_s},
+                   {"rate_factor", o.rate_factor},
+                   {"box_evaluations", o.box_evaluations},
+                   {"isres_evaluations", o.isres_evaluations},
+                   {"polish_evaluations", o.polish_evaluations},
+                   {"refine", o.refine},
+                   {"seed", o.seed},
+                   {"position_budget_m", o.position_budget_m},
+                   {"orientation_budget_rad", o.orientation_budget_rad}};
+  ordered_json tasks = ordered_json::array();
+  for (const TaskInfo& t : r.tasks) {
+    tasks.push_back({{"task", t.task},
+                     {"law", t.law},
+                     {"scenario", t.scenario},
+                     {"free_joints_1based", [&] { std::vector<int> v; for (int k : t.free_joints) v.push_back(k + 1); return v; }()},
+                     {"trajectory_samples", t.samples},
+                     {"active_parameters", t.active_parameters},
+                     {"zero_parameters", t.zero_parameters},
+                     {"gains", t.gains},
+                     {"damping", t.damping},
+                     {"kp_times_impulse_l1", t.impulse_l1_times_gain},
+                     {"box_q_lower_rad", vec(t.q_lower)},
+                     {"box_q_upper_rad", vec(t.q_upper)},
+                     {"box_qd_max_rad_s", vec(t.qd_max)},
+                     {"box_qdd_max_rad_s2", vec(t.qdd_max)}});
+  }
+  j["tasks"] = tasks;
+  ordered_json probs = ordered_json::array();
+  for (const Problem& p : r.problems) {
+    const TaskInfo& t = info_of(r, p);
+    const DeltaOptimum& d = p.optimum.delta;
+    ordered_json delta = ordered_json::object();
+    for (Eigen::Index k = 0; k < d.delta.size(); ++k) delta[p.parameter_names[static_cast<std::size_t>(k)]] = d.delta(k);
+    probs.push_back({{"task", p.task},
+                     {"law", p.law},
+                     {"box_percent", p.box_percent},
+                     {"state_set", p.state_set},
+                     {"direction", p.direction_name},
+                     {"residual_units", units(p)},
+                     {"worst_residual", d.f},
+                     {"linear_bound_frozen_matrix", d.linear_bound},
+                     {"after_alternation", d.after_alternation},
+                     {"after_isres", d.after_global},
+                     {"after_slsqp", d.after_polish},
+                     {"evaluations", d.evaluations},
+                     {"state_evaluations", p.optimum.state_evaluations},
+                     {"inertia_ratio", d.inertia_ratio},
+                     {"constraint_active", d.constraint_active},
+                     {"physically_consistent", p.physically_consistent},
+                     {"consistency_message", p.consistency_message},
+                     {"state", {{"t_s", p.optimum.state.t_s},
+                                {"q_rad", free_vec(p.optimum.state.q_rad, t.free_joints)},
+                                {"qd_rad_s", free_vec(p.optimum.state.qd_rad_s, t.free_joints)},
+                                {"qdd_rad_s2", free_vec(p.optimum.state.qdd_rad_s2, t.free_joints)}}},
+                     {"delta", delta},
+                     {"ipopt", {{"solved", p.ipopt.solved},
+                                {"status", p.ipopt.status},
+                                {"iterations", p.ipopt.iterations},
+                                {"worst_residual", p.ipopt.f},
+                                {"relative_gap_to_nlopt", p.ipopt_relative_gap},
+                                {"ipopt_kkt_error", p.ipopt.ipopt_kkt_error},
+                                {"kkt_residual_recomputed", p.ipopt.kkt_residual()},
+                                {"stationarity", p.ipopt.stationarity},
+                                {"complementarity", p.ipopt.complementarity},
+                                {"primal_infeasibility", p.ipopt.primal_infeasibility}}},
+                     {"thesis_gain", p.gain},
+                     {"steady_state_error", p.steady_error},
+                     {"budget", p.budget},
+                     {"required_gain_3_27", p.required_gain},
+                     {"thesis_gain_sufficient", p.gain_sufficient}});
+  }
+  j["problems"] = probs;
+  ordered_json sims = ordered_json::array();
+  for (const SimulationCheck& s : r.simulations) {
+    sims.push_back({{"task", s.task},
+                    {"law", s.law},
+                    {"box_percent", s.box_percent},
+                    {"delta_of_direction", s.direction_name},
+                    {"status", s.result.status},
+                    {"end_time_s", s.result.end_time_s},
+                    {"max_abs_error", s.result.max_abs_error},
+                    {"sup_residual_along_free_phase", s.result.sup_residual},
+                    {"predicted_bound", s.result.predicted_bound},
+                    {"bound_from_worst_case", s.worst_case_bound},
+                    {"largest_ratio_simulated_to_predicted", [&] { double m = 0; for (std::size_t i = 0; i < s.result.max_abs_error.size(); ++i) m = std::max(m, s.result.max_abs_error[i] / s.result.predicted_bound[i]); return m; }()},
+                    {"prediction_kind", s.law == "dnl" ? "bound (second-order impulse response L1 norm)" : "quasi-static (r-dynamics neglected)"},
+                    {"within_bound", s.result.within_bound}});
+  }
+  j["simulations"] = sims;
+  j["verdicts"] = verdicts(r);
+  return j.dump(2) + "\n";
+}
+
+std::string verdicts(const StudyResult& r) {
+  std::ostringstream s;
+  for (const TaskInfo& t : r.tasks) {
+    for (const std::string set : {"trajectory", "box"}) {
+      bool any = false;
+      std::string line = t.task + " " + t.law + " (" + set + "): ";
+      std::string parts;
+      for (double x : r.options.box_percents) {
+        double worst_ratio = 0;
+        std::string dir;
+        double req = 0;
+        for (const Problem& p : r.problems) {
+          if (p.task != t.task || p.law != t.law || p.state_set != set || p.box_percent != x) continue;
+          any = true;
+          if (p.required_gain / p.gain > worst_ratio) {
+            worst_ratio = p.required_gain / p.gain;
+            dir = p.direction_name;
+            req = p.required_gain;
+          }
+        }
+        if (!parts.empty()) parts += "; ";
+        parts += fmt(x, "%.0f") + " %: " + (worst_ratio <= 1 ? "enough" : "NOT enough") + " (needs " + fmt(req, "%.3g") +
+                 " on " + dir + ", " + fmt(worst_ratio, "%.2g") + "x)";
+      }
+      if (!any) continue;
+      const std::string gain = t.law == "dnl" ? "K_p = " + fmt(t.gains[0], "%.0f") : "Lambda = " + fmt(t.gains[0], "%.0f") +
+                                                  " (K_D = " + fmt(t.damping[0], "%.0f") + ")";
+      s << line << gain << ": " << parts << "\n";
+    }
+  }
+  return s.str();
+}
+
+std::string study_markdown(const StudyResult& r) {
+  std::ostringstream s;
+  s << "# worst_case: model error against the thesis' gains\n\n";
+  s << "Residual f of (3.25) (DNL, m/s² or rad/s²) and its passive analogue (m/s or rad/s), worst |f_i| over "
+       "|δ_k| ≤ x (nonzero parameters; Â ⪰ " << r.options.min_inertia_ratio << " A), steady error |f|/gain, "
+       "the gain (3.27) needs for 1 mm / 0.1°, and Ipopt's confirmation.\n\n";
+  s << "## Verdicts\n\n```\n" << verdicts(r) << "```\n\n";
+  s << "## Worst cases\n\n";
+  s << "| task | law | x % | states | direction | worst f | linear bound | steady error | required gain | thesis gain | "
+       "enough | Ipopt f (gap) | KKT | ρ(Â) | consistent | t (s) | largest δ |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Problem& p : r.problems) {
+    const DeltaOptimum& d = p.optimum.delta;
+    s << "| " << p.task << " | " << p.law << " | " << fmt(p.box_percent, "%.0f") << " | " << p.state_set << " | "
+      << p.direction_name << " | " << fmt(d.f, "%.4g") << " " << units(p) << " | " << fmt(d.linear_bound) << " | "
+      << fmt(p.steady_error, "%.3g") << (p.orientation ? " rad" : " m") << " | " << fmt(p.required_gain, "%.3g") << " | "
+      << fmt(p.gain, "%.0f") << " | " << (p.gain_sufficient ? "yes" : "**no**") << " | " << fmt(p.ipopt.f, "%.4g") << " ("
+      << fmt(p.ipopt_relative_gap, "%.1e") << ") | " << fmt(p.ipopt.kkt_residual(), "%.1e") << " | "
+      << fmt(d.inertia_ratio, "%.3f") << " | " << (p.physically_consistent ? "yes" : "no") << " | "
+      << fmt(p.optimum.state.t_s, "%.2f") << " | " << top_parameters(p, 3) << " |\n";
+  }
+  s << "\n## Simulation cross-check (free phase, worst-case δ)\n\n";
+  s << "| task | law | x % | δ of | status | max simulated |e_i| | predicted bound | within |\n|---|---|---|---|---|---|---|---|\n";
+  for (const SimulationCheck& c : r.simulations) {
+    std::string e, b;
+    for (std::size_t i = 0; i < c.result.max_abs_error.size(); ++i) {
+      e += (i ? ", " : "") + fmt(c.result.max_abs_error[i], "%.3g");
+      b += (i ? ", " : "") + fmt(c.result.predicted_bound[i], "%.3g");
+    }
+    s << "| " << c.task << " | " << c.law << " | " << fmt(c.box_percent, "%.0f") << " | " << c.direction_name << " | "
+      << c.result.status << " | " << e << " | " << b << " | " << (c.result.within_bound ? "yes" : "**no**") << " |\n";
+  }
+  return s.str();
+}
+
+std::string study_summary(const StudyResult& r) {
+  std::ostringstream s;
+  s << "worst_case: worst model-error residual of (3.25) / passive analogue, required gains (3.27) for 1 mm / 0.1 deg\n";
+  s << verdicts(r);
+  int ipopt_ok = 0, count = 0;
+  double worst_kkt = 0, worst_gap = 0;
+  for (const Problem& p : r.problems) {
+    ++count;
+    if (!p.ipopt.solved || p.ipopt.primal_infeasibility > 1e-8) continue;  // not a confirmation
+    ++ipopt_ok;
+    worst_kkt = std::max(worst_kkt, p.ipopt.kkt_residual());
+    worst_gap = std::max(worst_gap, p.ipopt_relative_gap);
+  }
+  s << "Ipopt: " << ipopt_ok << "/" << count << " solved and feasible; over those, largest recomputed KKT residual " << fmt(worst_kkt, "%.2e")
+    << ", largest relative improvement over NLopt " << fmt(worst_gap, "%.2e") << "\n";
+  int within = 0;
+  for (const SimulationCheck& c : r.simulations) within += c.result.within_bound ? 1 : 0;
+  s << "Simulations: " << within << "/" << r.simulations.size() << " within the predicted bound\n";
+  return s.str();
+}
+
+}  // namespace puma::worst_case
