@@ -1,0 +1,191 @@
+// A(q), g(q) and the Christoffel symbols of the PUMA 560 for any scalar type (double for the
+// check against lib/dynamics, Interval for the certified bounds over boxes of the joint
+// space), from the same model parameters lib/dynamics uses (DynamicModel: modified-DH rows,
+// standard inertial parameters about the link-frame origins, rotor inertias, gravity).
+//
+// Algorithm (a second one, independent of the CRBA and Newton-Euler of lib/dynamics): the
+// kinetic energy of link i, with v the velocity of the origin O_i, omega its angular velocity,
+// h = m r its first moment and I_O its inertia about O_i (all in frame-1 coordinates),
+//   T_i = 1/2 m |v|^2 + v . (omega x h) + 1/2 omega^T I_O omega,
+// with v = sum_j v_j qd_j, omega = sum_j w_j qd_j the geometric-Jacobian columns
+// (w_j = z_j, v_j = z_j x (p_i - p_j), j <= i), gives Thesis (1.79)'s
+//   A_jk = sum_i [m v_j.v_k + v_j.(w_k x h) + v_k.(w_j x h) + w_j^T I_O w_k] (+ Jm G^2 on the diagonal),
+// and the potential U = g0 sum_i (m p_i + R_i h)_z gives
+//   g_j = dU/dq_j = g0 e_z . [z_j x sum_{i >= j} (m_i (p_i - p_j) + R_i h_i)].
+// Everything is expressed in frame 1 (z_1 = z_0 up, alpha_0 = a_0 = d_1 = 0), so q_1 does not
+// appear at all: A, g and Gamma are independent of q_1 by construction.
+// Christoffel symbols: Gamma_ijk = 1/2 (dA_ij/dq_k + dA_ik/dq_j - dA_jk/dq_i), with dA/dq
+// by forward-mode differentiation (dual.hpp).
+#pragma once
+
+#include <array>
+
+#include "dual.hpp"
+#include "dynamics/dynamic_model.hpp"
+
+namespace puma::lyapunov {
+
+template <class T>
+using Mat6 = std::array<std::array<T, 6>, 6>;
+template <class T>
+using Vec6 = std::array<T, 6>;
+template <class T>
+using Vec3 = std::array<T, 3>;
+template <class T>
+using Mat3 = std::array<std::array<T, 3>, 3>;
+
+namespace detail {
+
+template <class T>
+Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+template <class T>
+T dot(const Vec3<T>& a, const Vec3<T>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class T>
+Vec3<T> sub(const Vec3<T>& a, const Vec3<T>& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+
+// Origins p_i and rotations R_i (columns x_i, y_i, z_i) of the six link frames in frame 1.
+template <class T>
+struct Chain {
+  std::array<Mat3<T>, 6> R;
+  std::array<Vec3<T>, 6> p;
+};
+
+template <class T>
+Chain<T> chain_in_frame1(const DynamicModel& dm, const Vec6<T>& q) {
+  const KinematicParameters& k = dm.kinematics;
+  Chain<T> c;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) c.R[0][a][b] = T(a == b ? 1.0 : 0.0);
+  c.p[0] = {T(0.0), T(0.0), T(0.0)};
+  for (int i = 1; i < 6; ++i) {
+    // Thesis (1.2): R_{i-1,i} and the origin of frame i in frame i-1 (as link_recursion.hpp).
+    const T ct = scalar_cos(q[i]), st = scalar_sin(q[i]);
+    const double ca = k.cos_alpha_prev[i], sa = k.sin_alpha_prev[i];
+    Mat3<T> Rp;
+    Rp[0] = {ct, -st, T(0.0)};
+    Rp[1] = {st * ca, ct * ca, T(-sa)};
+    Rp[2] = {st * sa, ct * sa, T(ca)};
+    const Vec3<T> pp = {T(k.a_prev_m[i]), T(-sa * k.d_m[i]), T(ca * k.d_m[i])};
+    const Mat3<T>& R = c.R[i - 1];
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) c.R[i][a][b] = R[a][0] * Rp[0][b] + R[a][1] * Rp[1][b] + R[a][2] * Rp[2][b];
+      c.p[i][a] = c.p[i - 1][a] + (R[a][0] * pp[0] + R[a][1] * pp[1] + R[a][2] * pp[2]);
+    }
+  }
+  return c;
+}
+
+template <class T>
+Vec3<T> column(const Mat3<T>& R, int j) {
+  return {R[0][j], R[1][j], R[2][j]};
+}
+
+template <class T>
+Vec3<T> rotate(const Mat3<T>& R, const Eigen::Vector3d& v) {
+  Vec3<T> out;
+  for (int a = 0; a < 3; ++a) out[a] = R[a][0] * v[0] + R[a][1] * v[1] + R[a][2] * v[2];
+  return out;
+}
+
+}  // namespace detail
+
+// A(q) [kg m^2]. q[0] (joint 1) is not used.
+template <class T>
+Mat6<T> inertia_matrix(const DynamicModel& dm, const Vec6<T>& q) {
+  using namespace detail;
+  const Chain<T> c = chain_in_frame1(dm, q);
+  Mat6<T> A;
+  for (auto& row : A) row.fill(T(0.0));
+  std::array<Vec3<T>, 6> z;
+  for (int j = 0; j < 6; ++j) z[j] = column(c.R[j], 2);
+  for (int i = 0; i < 6; ++i) {
+    const LinkInertialParameters& L = dm.links[i];
+    const Vec3<T> h = rotate(c.R[i], L.first_moment_kg_m);  // R_i h
+    std::array<Vec3<T>, 6> v, Iw_local, w_local;
+    for (int j = 0; j <= i; ++j) {
+      v[j] = cross(z[j], sub(c.p[i], c.p[j]));
+      // w_j in link-i axes: R_i^T z_j; then I_O (R_i^T z_j).
+      for (int a = 0; a < 3; ++a)
+        w_local[j][a] = c.R[i][0][a] * z[j][0] + c.R[i][1][a] * z[j][1] + c.R[i][2][a] * z[j][2];
+      for (int a = 0; a < 3; ++a)
+        Iw_local[j][a] = w_local[j][0] * L.inertia_origin_kg_m2(a, 0) + w_local[j][1] * L.inertia_origin_kg_m2(a, 1) +
+                         w_local[j][2] * L.inertia_origin_kg_m2(a, 2);
+    }
+    for (int j = 0; j <= i; ++j) {
+      const Vec3<T> wj_x_h = cross(z[j], h);
+      for (int k = j; k <= i; ++k) {
+        const Vec3<T> wk_x_h = cross(z[k], h);
+        const T a = L.mass_kg * dot(v[j], v[k]) + dot(v[j], wk_x_h) + dot(v[k], wj_x_h) + dot(w_local[j], Iw_local[k]);
+        A[j][k] = A[j][k] + a;
+      }
+    }
+  }
+  for (int j = 0; j < 6; ++j) {
+    if (dm.options.include_rotor_inertia) A[j][j] = A[j][j] + T(dm.rotor_inertia_kg_m2[j]);
+    for (int k = 0; k < j; ++k) A[j][k] = A[k][j];
+  }
+  return A;
+}
+
+// g(q) [N m]: the gravity torque of (1.79), gravity g0 along -z0. q[0] is not used.
+template <class T>
+Vec6<T> gravity_vector(const DynamicModel& dm, const Vec6<T>& q) {
+  using namespace detail;
+  const Chain<T> c = chain_in_frame1(dm, q);
+  Vec6<T> g;
+  // s_j = sum_{i >= j} (m_i (p_i - p_j) + R_i h_i), built from the tip inwards:
+  // M = sum_{i>=j} m_i, S = sum_{i>=j} (m_i p_i + R_i h_i); s_j = S - M p_j.
+  double M = 0;
+  Vec3<T> S = {T(0.0), T(0.0), T(0.0)};
+  for (int j = 5; j >= 0; --j) {
+    const LinkInertialParameters& L = dm.links[j];
+    const Vec3<T> h = rotate(c.R[j], L.first_moment_kg_m);
+    M += L.mass_kg;
+    for (int a = 0; a < 3; ++a) S[a] = S[a] + (c.p[j][a] * L.mass_kg + h[a]);
+    Vec3<T> s;
+    for (int a = 0; a < 3; ++a) s[a] = S[a] - c.p[j][a] * M;
+    const Vec3<T> z = column(c.R[j], 2);
+    // e_z . (z x s) = z_x s_y - z_y s_x
+    g[j] = (z[0] * s[1] - z[1] * s[0]) * dm.gravity_m_s2;
+  }
+  return g;
+}
+
+// The inertia matrix and its derivatives dA/dq_k, k = 0..5.
+template <class T>
+struct InertiaWithGradient {
+  Mat6<T> A;
+  std::array<Mat6<T>, 6> dA;  // dA[k][i][j] = d A_ij / d q_k
+};
+
+template <class T>
+InertiaWithGradient<T> inertia_with_gradient(const DynamicModel& dm, const Vec6<T>& q) {
+  Vec6<Dual<T>> qd;
+  for (int k = 0; k < 6; ++k) qd[k] = Dual<T>(q[k], k);
+  const Mat6<Dual<T>> Ad = inertia_matrix(dm, qd);
+  InertiaWithGradient<T> out;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      out.A[i][j] = Ad[i][j].v;
+      for (int k = 0; k < 6; ++k) out.dA[k][i][j] = Ad[i][j].d[k];
+    }
+  return out;
+}
+
+// Gamma[k][i][j] = Gamma_ijk, the convention of lib/dynamics/coriolis.hpp: C_ij = sum_k Gamma_ijk qd_k.
+template <class T>
+std::array<Mat6<T>, 6> christoffel_from_gradient(const std::array<Mat6<T>, 6>& dA) {
+  std::array<Mat6<T>, 6> G;
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) G[k][i][j] = (dA[k][i][j] + dA[j][i][k] - dA[i][j][k]) * 0.5;
+  return G;
+}
+
+}  // namespace puma::lyapunov
