@@ -83,6 +83,10 @@ OperatingSetup make_operating_setup(const Experiment& e, double t0_s, double k_e
   s.t0_s = t0_s;
   s.force = force;
   s.plant = e.plant;
+  // Joint friction off in the plant and the controller's model (proofs/gain_margins.md section 3):
+  // the scenarios compensate it exactly, and at q_dot = 0 its smooth sign has a slope of
+  // Tc / (1 mrad/s), a stiff artificial damper that a held (ZOH) compensation cannot cancel.
+  s.plant.robot.options.include_friction = false;
   if (!s.plant.environment) throw std::invalid_argument("operating setup: the experiment has no environment");
   EnvironmentParameters& env = *s.plant.environment;
   env.contact = ContactLaw::bilateral;
@@ -109,7 +113,9 @@ OperatingSetup make_operating_setup(const Experiment& e, double t0_s, double k_e
   }
   HybridControllerOptions co;
   co.dnl_inverse = e.scenario.controller.pseudo_inverse;
-  s.controller = std::make_shared<HybridController>(estimate, e.plant.free_joints, frozen, law, force, co);
+  DynamicModel est = estimate;
+  est.options.include_friction = false;
+  s.controller = std::make_shared<HybridController>(est, e.plant.free_joints, frozen, law, force, co);
 
   ReachabilityOptions ro;
   ro.lock_planar_joints = e.scenario.task_kind() == TaskKind::planar;
@@ -196,7 +202,6 @@ Equilibrium find_equilibrium(const OperatingSetup& s) {
       if (r_new.norm() < r.norm() || r_new.norm() < 1e-12) break;
       step *= 0.5;
     }
-    if (std::getenv("GM_DEBUG")) std::fprintf(stderr, "it %d |r| %.3e step %.3g |dv| %.3e\n", it, r_new.norm(), step, dv.norm());
     v = v_new;
     r = r_new;
     if (dv.head(n).lpNorm<Eigen::Infinity>() * step < 1e-13 || r.norm() < 1e-11) {
@@ -306,6 +311,7 @@ PositionLoopLinearisation linearise_position_loop(const Experiment& e, double t0
   s.t0_s = t0_s;
   s.plant = e.plant;
   s.plant.environment.reset();
+  s.plant.robot.options.include_friction = false;  // as in make_operating_setup
   class FreeMode final : public TaskReference {
    public:
     FreeMode(std::shared_ptr<const TaskReference> b, double t0) : f_(std::move(b), t0) {}
@@ -333,7 +339,9 @@ PositionLoopLinearisation linearise_position_loop(const Experiment& e, double t0
   }
   HybridControllerOptions co;
   co.dnl_inverse = e.scenario.controller.pseudo_inverse;
-  const HybridController ctl(estimate, e.plant.free_joints, ref, law, ForceLoopGains{}, co);
+  DynamicModel est = estimate;
+  est.options.include_friction = false;
+  const HybridController ctl(est, e.plant.free_joints, ref, law, ForceLoopGains{}, co);
   const auto& free = s.plant.free_joints;
   const Eigen::Index n = static_cast<Eigen::Index>(free.size());
   PositionLoopLinearisation P;

@@ -103,8 +103,8 @@ TEST(PointMassLoop, GainMarginLowerIsTheRouthKappa) {
   EXPECT_NEAR(g.gain_margin_lower, kappa, 1e-7);
   EXPECT_TRUE(std::isinf(g.gain_margin_upper));
   EXPECT_NEAR(kappa_boundaries(l).lower, kappa, 1e-7);
-  // At the boundary the crossing pair is at omega^2 = K_f k_e / (m + M_e) (a2 / a0 of the cubic).
-  EXPECT_NEAR(g.phase_crossover_lower_rad_s, std::sqrt(100.0 * 2000 / 30.3), 1e-5);
+  // At the boundary the crossing pair is at omega^2 = a2 / a0 = kappa K_f k_e / (m + M_e).
+  EXPECT_NEAR(g.phase_crossover_lower_rad_s, std::sqrt(kappa * 100.0 * 2000 / 30.3), 1e-5);
 }
 
 // x(t) of the physical equations (robot mass, environment mass-damper-spring attached, PID
@@ -122,7 +122,7 @@ TEST(PointMassLoop, StateSpaceModelMatchesADirectSimulationOfTheEquations) {
   };
   Eigen::Vector3d s(Fd / p.k_e_N_m, 0.01, -Fd / p.K_fi);
   const double h = 1e-5, T = 0.3;
-  for (int i = 0; i < static_cast<int>(T / h); ++i) {
+  for (long i = 0; i < std::lround(T / h); ++i) {
     const Eigen::Vector3d k1 = rhs(s), k2 = rhs(s + h / 2 * k1), k3 = rhs(s + h / 2 * k2), k4 = rhs(s + h * k3);
     s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
@@ -190,9 +190,11 @@ TEST(PointMassLoop, SampledMarginsAgreeWithTheEigenvalueBoundary) {
   EXPECT_NEAR(g.gain_margin_upper, kb.upper, 1e-6 * kb.upper);
   EXPECT_GT(g.gain_margin_upper, 1);
   PointMassLoop edge = p;
-  edge.k_e_N_m = a * 0.999;
+  edge.k_e_N_m = a * (1 - 1e-6);
   const Margins ge = margins(sampled_open_loop(point_mass_model(edge), T), 1e-2, 1e9);
-  EXPECT_NEAR(ge.gain_margin_upper, 1, 0.01);
+  // On the k_e boundary the loop is on the boundary: one of its margin factors is 1.
+  EXPECT_LT(std::min(std::abs(ge.gain_margin_upper - 1), std::abs(ge.gain_margin_lower - 1)), 1e-3)
+      << ge.gain_margin_upper << " " << ge.gain_margin_lower;
 }
 
 // The DNL position loop e'' + K_v e' + K_p e = 0 under a ZOH: Jury's conditions give
