@@ -55,6 +55,31 @@ constexpr Classification kOrder[] = {Classification::holds, Classification::hold
                                      Classification::substantive, Classification::unresolved, Classification::definition,
                                      Classification::not_auditable, Classification::text_erratum};
 
+// Findings outside the three audited ranges, kept from the earlier hand-written errata; they
+// are checked by the tests named, not re-derived by this program.
+constexpr const char* kOutsideTheRanges = R"(
+## Outside the audited ranges (checked by tests, not by this program)
+
+Dynamics, §1.3.5 (the issue's ranges stop at (1.76)):
+
+| eq. | as printed | corrected | checked by |
+|---|---|---|---|
+| (1.79), size of B | `n × (n−1)/2` | `n × n(n−1)/2` (one column per product `q̇_j q̇_k`, j < k: 15 for the PUMA) | `Dynamics.FactorisedFormReproducesCoriolisTorque` |
+| (1.79), names | `C(q)` is used for the centrifugal matrix acting on `[q̇²]` | the library calls that matrix `C_centrifugal` and keeps `C(q, q̇)` for the full Coriolis/centrifugal matrix (`C q̇ = B[q̇q̇] + C_cent[q̇²]`) that the passive law needs (`proofs/coriolis_matrix.md`) | `Dynamics.FactorisedFormReproducesCoriolisTorque` |
+| (1.80) | `F_e,i e^{−|q̇_i|^{B_i}} Sign(q̇_i)`: the exponent of a velocity | `F_s,i exp(−(|q̇_i|/q̇_s,i)^{δ_i}) sgn(q̇_i)` with a velocity scale `q̇_s,i`, dimensionless; the Coulomb level differs with the sense of motion in the source data | `Dynamics.FrictionIsLinkSideCoulombViscousAndStribeck` |
+| (1.81) | the matrix form omits the Stribeck term of (1.80) | the library implements (1.80) in full; (1.81) is its special case with `F_e = 0` | same |
+
+The planar reduced model (§3.3, Annex D): its closed-form dynamics (not given by the thesis) and the
+text of §3.3 ("the torques of joints 1, 4, 6 are zero": joint 1 needs a holding torque) are in
+`proofs/errata_planar.md`; the trajectory decisions in `proofs/trajectories.md`; the controllers
+in `proofs/hybrid_control.md` (including the classification of the printed (3.51)-(3.53)).
+
+Branch labels of the inverse kinematics (not specified by the thesis): the library labels the
+eight solutions by geometry (`lib/kinematics/inverse_kinematics.hpp`): shoulder `left` ⇔ the + root
+of (1.31) ⇔ 1Px > 0; elbow `up` ⇔ `sign(1Px)·sign(d4 c3 − a3 s3) < 0`; wrist `no_flip` ⇔ s5 ≥ 0.
+Checked by `InverseKinematics.BranchLabelsMatchTheGeometryOfEachSolution`.
+)";
+
 }  // namespace
 
 std::vector<RangeCoverage> coverage(const AuditResult& r) {
@@ -253,6 +278,7 @@ std::string errata_markdown(const AuditResult& r) {
       any = true;
     }
   if (!any) o << "None: every number of the three ranges has an entry.\n";
+  o << kOutsideTheRanges;
   return o.str();
 }
 

@@ -293,7 +293,7 @@ std::vector<AuditEntry> chapter1_entries() {
       return VectorXd(euler_zyz_printed(rotation_zyz(kPi * s.x(0), kPi * s.x(1), kPi * s.x(2))));
     };
     e.reference = [](const AuditContext&, const AuditState& s) { return VectorXd(Vector3d(kPi * s.x(0), kPi * s.x(1), kPi * s.x(2))); };
-    e.tests = {"EulerZyz.AnglesRoundTripThroughTheRotation"};
+    e.tests = {"EulerZyz.RegularCaseRecoversAngles"};
     out.push_back(e);
   }
   for (int pi_case = 0; pi_case < 2; ++pi_case) {
@@ -308,7 +308,7 @@ std::vector<AuditEntry> chapter1_entries() {
     e.reference = [pi_case](const AuditContext&, const AuditState& s) {
       return flat(rotation_zyz(kPi * s.x(0), pi_case ? kPi : 0.0, kPi * s.x(2)));
     };
-    e.tests = {"EulerZyz.SingularCasesReproduceTheRotation"};
+    e.tests = {pi_case ? "EulerZyz.BetaPiCaseKeepsGammaMinusAlpha" : "EulerZyz.BetaZeroCaseKeepsAlphaPlusGamma"};
     out.push_back(e);
   }
   out.push_back(definition("(1.18)", {"1.18"}, "operational coordinates X = (P, α, β, γ)", "definition of X; used by (1.62)-(1.67)"));
@@ -783,7 +783,7 @@ std::vector<AuditEntry> chapter1_entries() {
       return fd1_angles([&](double t) { return task_pose(k, s.q + t * s.qd); });
     };
     e.tolerance = 1e-7;
-    e.tests = {"GeometricJacobian.AnalyticJacobianEqualsFiniteDifferencesOfPositionAndEulerAngles"};
+    e.tests = {"AnalyticJacobian.EqualsFiniteDifferencesOfPositionAndEulerAngles"};
     out.push_back(e);
   }
   {
@@ -833,7 +833,7 @@ std::vector<AuditEntry> chapter1_entries() {
     e.corrected = [columns](const AuditContext& c, const AuditState& s) { return columns(c, s, true); };
     e.reference = [](const AuditContext& c, const AuditState& s) { return VectorXd(twist_fd(c.kinematics(s.l6), s.q, s.qd, 6)); };
     e.tolerance = 1e-7;
-    e.tests = {"GeometricJacobian.EqualsFiniteDifferencesOfForwardKinematics", "KdlOracle.GeometricJacobianEqualsKdl"};
+    e.tests = {"GeometricJacobian.EqualsFiniteDifferencesOfForwardKinematics", "KdlOracle.WristPointJacobianAgreesWithTheOracleJacobianAtFrameSix"};
     out.push_back(e);
   }
   out.push_back(definition("(1.71)", {"1.71"}, "0J_6 = [0J_6,1 ... 0J_6,6]", "notation: the columns of (1.70) side by side"));
@@ -851,7 +851,7 @@ std::vector<AuditEntry> chapter1_entries() {
       return fd2_angles([&](double t) { return task_pose(k, s.q + t * s.qd + 0.5 * t * t * s.qdd); });
     };
     e.tolerance = 1e-5;
-    e.tests = {"GeometricJacobian.JdotQdotEqualsSecondFiniteDifference"};
+    e.tests = {"GeometricJacobian.JdotQdotIsTheAccelerationAtZeroJointAcceleration"};
     out.push_back(e);
   }
   out.push_back(definition("(1.73)", {"1.73"}, "J̇(q, q̇) = dJ/dt", "definition; used (by finite differences) in the audit of (1.72)"));
