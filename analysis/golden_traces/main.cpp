@@ -1,0 +1,369 @@
+// golden_traces: the golden reference sets of tests/golden/traces (the ten thesis
+// experiments, downsampled, and the IK and dynamics reference sets) — recording them,
+// assembling them with tolerances derived from measured spread, and comparing fresh runs.
+//   golden_traces record   --out DIR [--step-scale S] [--only NAME] [--threads T]
+//   golden_traces assemble --reference DIR --variant DIR LABEL [--variant DIR LABEL ...]
+//                          --reason TEXT --date DATE --out DIR
+//   golden_traces compare  [--golden DIR] [--only NAME] [--out DIR] [--threads T]
+// tools/regen-golden drives record and assemble; the test suite and the main job run compare.
+// Exit status: record/assemble 0 when done; compare 0 when every set is within tolerance,
+// 1 when any is not; 2 bad usage or input; 3 internal error.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "golden_compare.hpp"
+#include "golden_runs.hpp"
+#include "golden_tolerance.hpp"
+#include "model/model.hpp"
+#include "output.hpp"
+#include "program_options.hpp"
+
+#ifndef PUMA_SOURCE_DIR
+#define PUMA_SOURCE_DIR "."
+#endif
+#ifndef PUMA_CXX_FLAGS
+#define PUMA_CXX_FLAGS "unknown"
+#endif
+
+namespace fs = std::filesystem;
+using puma::analysis::InputError;
+namespace golden = puma::golden;
+
+namespace {
+
+const char* kHelp =
+    "usage: golden_traces record   --out DIR [--step-scale S] [--only NAME] [--threads T]\n"
+    "       golden_traces assemble --reference DIR --variant DIR LABEL [--variant DIR LABEL ...]\n"
+    "                              --reason TEXT --date DATE --out DIR\n"
+    "       golden_traces compare  [--golden DIR] [--only NAME] [--out DIR] [--threads T]\n"
+    "\n"
+    "Golden reference sets: the ten thesis experiments of scenarios/ (every 50 ms: q, qd, tau,\n"
+    "tool position, compliance-frame errors, measured force, force integral, V; with the run's\n"
+    "status and end time), the IK reference set (64 FK poses and their eight IK solutions) and\n"
+    "the dynamics reference set (64 states: RNE torque, gravity torque, A(q)).\n"
+    "  record    runs every set (or --only NAME) and writes DIR/<name>.csv at full precision,\n"
+    "            with the integration step of every scenario times S (default 1).\n"
+    "  assemble  writes the golden folder: the reference CSVs with a provenance header (commit,\n"
+    "            compiler, flags, integrator, step, date, reason) and manifest.json with the\n"
+    "            per-signal, per-second tolerances max(10 x spread, 1e-12 x scale), the spread\n"
+    "            being the largest |variant - reference| over the variants.\n"
+    "  compare   runs every set and compares it with the golden folder (default\n"
+    "            tests/golden/traces of the source tree); prints the largest deviation per set\n"
+    "            and writes OUT/golden_traces.json and OUT/golden_traces.md (largest deviation\n"
+    "            per signal) when --out is given.\n"
+    "--scenarios DIR overrides the scenario folder (default scenarios/ of the source tree).\n"
+    "Exit status: compare 0 when every set is within tolerance, 1 otherwise; 2 on bad usage or\n"
+    "bad input; 3 on an internal error.\n";
+
+struct Options {
+  std::string mode;
+  fs::path out, golden = fs::path(PUMA_SOURCE_DIR) / "tests/golden/traces",
+                reference, scenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
+  std::vector<std::pair<fs::path, std::string>> variants;
+  std::string only, reason, date;
+  double step_scale = 1;
+  int threads = 2;
+  bool quiet = false;
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError("cannot read " + p.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> selected(const Options& o) {
+  const std::vector<std::string> all = golden::set_names(o.scenarios.string());
+  if (o.only.empty()) return all;
+  for (const std::string& n : all)
+    if (n == o.only) return {n};
+  throw InputError("--only: no golden set '" + o.only + "'");
+}
+
+// Runs `names` on `threads` threads; results in the order of `names` (deterministic).
+std::vector<golden::GoldenSet> run_sets(const std::vector<std::string>& names, const Options& o) {
+  std::vector<golden::GoldenSet> sets(names.size());
+  std::vector<std::string> errors(names.size());
+  std::mutex m;
+  std::size_t next = 0, done = 0;
+  auto worker = [&] {
+    for (;;) {
+      std::size_t i;
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (next >= names.size()) return;
+        i = next++;
+      }
+      try {
+        sets[i] = golden::make_set(names[i], o.scenarios.string(), o.step_scale);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+      std::lock_guard<std::mutex> lock(m);
+      ++done;
+      if (!o.quiet) std::cerr << "golden_traces: [" << done << "/" << names.size() << "] " << names[i] << "\n";
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, std::min<int>(o.threads, static_cast<int>(names.size()))); ++t)
+    pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (!errors[i].empty()) throw std::runtime_error(names[i] + ": " + errors[i]);
+  return sets;
+}
+
+std::string compiler() {
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("gcc ") + __VERSION__;
+#else
+  return "unknown";
+#endif
+}
+
+int record(const Options& o) {
+  if (o.out.empty()) throw InputError("record needs --out DIR");
+  puma::analysis::create_output_folder(o.out);
+  const std::vector<std::string> names = selected(o);
+  for (golden::GoldenSet& s : run_sets(names, o)) {
+    s.provenance.insert(s.provenance.begin(), {{"commit", puma::build_commit()},
+                                               {"compiler", compiler()},
+                                               {"flags", PUMA_CXX_FLAGS}});
+    puma::analysis::write_file(o.out / (s.name + ".csv"), golden::to_csv(s));
+  }
+  std::cout << "recorded " << names.size() << " sets in " << o.out.string() << "\n";
+  return 0;
+}
+
+golden::GoldenSet load_set(const fs::path& dir, const std::string& name) {
+  const fs::path p = dir / (name + ".csv");
+  try {
+    return golden::parse_csv(read_file(p), name, p.string());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+std::string provenance_value(const golden::GoldenSet& s, const std::string& key) {
+  for (const auto& [k, v] : s.provenance)
+    if (k == key) return v;
+  return "";
+}
+
+int assemble(const Options& o) {
+  if (o.reference.empty() || o.variants.empty() || o.out.empty() || o.reason.empty() || o.date.empty())
+    throw InputError("assemble needs --reference, at least one --variant, --reason, --date and --out");
+  puma::analysis::create_output_folder(o.out);
+  golden::Manifest m;
+  m.rule.window_s = golden::kToleranceWindow_s;
+  for (const auto& [dir, label] : o.variants) m.variants.push_back(label);
+  const std::vector<std::string> names = golden::set_names(o.scenarios.string());
+  for (const std::string& name : names) {
+    golden::GoldenSet ref = load_set(o.reference, name);
+    std::vector<golden::GoldenSet> vars;
+    for (const auto& [dir, label] : o.variants) vars.push_back(load_set(dir, name));
+    m.sets.push_back(golden::derive_tolerances(ref, vars, m.rule));
+    if (!m.sets.back().status_agrees)
+      std::cerr << "golden_traces: warning: " << name << ": a variant ended with another status\n";
+    if (m.generated.empty())
+      m.generated = {{"commit", provenance_value(ref, "commit")},
+                     {"compiler", provenance_value(ref, "compiler")},
+                     {"flags", provenance_value(ref, "flags")},
+                     {"date", o.date},
+                     {"reason", o.reason}};
+    ref.provenance.emplace_back("date", o.date);
+    ref.provenance.emplace_back("reason", o.reason);
+    ref.provenance.emplace_back("tolerances", "manifest.json (derived from: " + m.variants.front() +
+                                                  (m.variants.size() > 1 ? ", ..." : "") + ")");
+    puma::analysis::write_file(o.out / (name + ".csv"), golden::to_csv(ref));
+  }
+  puma::analysis::write_file(o.out / "manifest.json", golden::manifest_json(m));
+  std::cout << "assembled " << names.size() << " golden sets in " << o.out.string() << "\n";
+  return 0;
+}
+
+nlohmann::ordered_json comparison_json(const std::vector<golden::SetComparison>& cs, const golden::Manifest& m) {
+  nlohmann::ordered_json j;
+  j["format"] = "puma560-golden-comparison/1";
+  j["golden_generated"] = m.generated;
+  bool pass = true;
+  nlohmann::ordered_json sets = nlohmann::ordered_json::array();
+  for (const golden::SetComparison& c : cs) {
+    pass = pass && c.pass;
+    nlohmann::ordered_json sig = nlohmann::ordered_json::array();
+    for (const golden::SignalDeviation& d : c.signals)
+      sig.push_back({{"signal", d.signal}, {"max_abs_deviation", d.max_abs_deviation},
+                     {"worst_ratio", d.worst_ratio}, {"tolerance_at_worst", d.tolerance}, {"at", d.at}});
+    sets.push_back({{"name", c.name}, {"pass", c.pass}, {"golden_status", c.golden_status},
+                    {"fresh_status", c.fresh_status}, {"end_time_deviation_s", c.end_time_deviation_s},
+                    {"end_time_tolerance_s", c.end_time_tolerance_s}, {"golden_rows", c.golden_rows},
+                    {"fresh_rows", c.fresh_rows}, {"problems", c.problems}, {"signals", sig}});
+  }
+  j["pass"] = pass;
+  j["sets"] = sets;
+  return j;
+}
+
+std::string fmt(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
+}
+
+std::string comparison_markdown(const std::vector<golden::SetComparison>& cs, const golden::Manifest& m) {
+  std::ostringstream s;
+  s << "# Golden comparisons\n\nGolden sets of tests/golden/traces, generated at commit `"
+    << m.generated.at("commit") << "` (" << m.generated.at("compiler") << ", " << m.generated.at("date")
+    << "; reason: " << m.generated.at("reason") << "). Tolerances: max(" << fmt(m.rule.safety)
+    << " × spread, " << fmt(m.rule.relative_floor) << " × scale) per signal and " << fmt(m.rule.window_s)
+    << " s window; spread from: ";
+  for (std::size_t i = 0; i < m.variants.size(); ++i) s << (i ? "; " : "") << m.variants[i];
+  s << ".\n\n| set | result | status | rows | worst signal | max deviation | ratio to tolerance |\n"
+       "|---|---|---|---|---|---|---|\n";
+  for (const golden::SetComparison& c : cs) {
+    const golden::SignalDeviation* worst = nullptr;
+    for (const auto& d : c.signals)
+      if (!worst || d.worst_ratio > worst->worst_ratio) worst = &d;
+    s << "| " << c.name << " | " << (c.pass ? "pass" : "**FAIL**") << " | " << c.fresh_status << " | "
+      << c.compared_rows << " | " << (worst ? worst->signal : "-") << " | "
+      << (worst ? fmt(worst->max_abs_deviation) : "-") << " | " << (worst ? fmt(worst->worst_ratio) : "-")
+      << " |\n";
+  }
+  // Largest deviation per signal over all sets.
+  std::map<std::string, golden::SignalDeviation> by_signal;
+  std::map<std::string, std::string> where;
+  for (const golden::SetComparison& c : cs)
+    for (const auto& d : c.signals) {
+      auto it = by_signal.find(d.signal);
+      if (it == by_signal.end() || d.worst_ratio > it->second.worst_ratio) {
+        by_signal[d.signal] = d;
+        where[d.signal] = c.name;
+      }
+    }
+  s << "\n## Largest deviation per signal\n\n| signal | set | max deviation | tolerance there | ratio |\n"
+       "|---|---|---|---|---|\n";
+  for (const auto& [sig, d] : by_signal)
+    s << "| " << sig << " | " << where[sig] << " | " << fmt(d.max_abs_deviation) << " | " << fmt(d.tolerance)
+      << " | " << fmt(d.worst_ratio) << " |\n";
+  for (const golden::SetComparison& c : cs)
+    for (const std::string& p : c.problems) s << "\n- " << c.name << ": " << p;
+  s << "\n";
+  return s.str();
+}
+
+int compare(const Options& o) {
+  const fs::path manifest_path = o.golden / "manifest.json";
+  golden::Manifest m;
+  try {
+    m = golden::parse_manifest(read_file(manifest_path), manifest_path.string());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  if (!o.out.empty()) puma::analysis::create_output_folder(o.out);
+  const std::vector<std::string> names = selected(o);
+  const std::vector<golden::GoldenSet> fresh = run_sets(names, o);
+  std::vector<golden::SetComparison> cs;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const golden::GoldenSet g = load_set(o.golden, names[i]);
+    golden::SetTolerances t;
+    try {
+      t = golden::find_set(m, names[i]);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    cs.push_back(golden::compare_set(g, t, m.rule, fresh[i]));
+  }
+  bool pass = true;
+  std::cout << "golden comparisons (" << o.golden.string() << ", generated at " << m.generated["commit"] << ")\n";
+  for (const golden::SetComparison& c : cs) {
+    pass = pass && c.pass;
+    double worst = 0;
+    std::string worst_sig = "-";
+    for (const auto& d : c.signals)
+      if (d.worst_ratio >= worst) {
+        worst = d.worst_ratio;
+        worst_sig = d.signal;
+      }
+    std::string name = c.name;
+    name.resize(22, ' ');
+    std::cout << "  " << name << (c.pass ? "pass  " : "FAIL  ") << c.fresh_status << ", "
+              << (worst == 0 ? std::string("bit-identical to the golden file")
+                             : "worst " + worst_sig + " at " + fmt(worst) + " of its tolerance")
+              << "\n";
+    for (const std::string& p : c.problems) std::cout << "      " << p << "\n";
+  }
+  if (!o.out.empty()) {
+    puma::analysis::write_file(o.out / "golden_traces.json", comparison_json(cs, m).dump(1) + "\n");
+    puma::analysis::write_file(o.out / "golden_traces.md", comparison_markdown(cs, m));
+  }
+  std::cout << (pass ? "every golden set within tolerance\n" : "GOLDEN MISMATCH\n");
+  return pass ? 0 : 1;
+}
+
+int run(int argc, char** argv) {
+  if (argc < 2) throw InputError("expected a mode: record, assemble or compare (see --help)");
+  Options o;
+  o.mode = argv[1];
+  if (o.mode == "--help" || o.mode == "-h") {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (o.mode != "record" && o.mode != "assemble" && o.mode != "compare")
+    throw InputError("unknown mode '" + o.mode + "' (record, assemble or compare)");
+  std::vector<char*> rest = {argv[0]};
+  for (int i = 2; i < argc; ++i) rest.push_back(argv[i]);
+  fs::path pending_variant;
+  bool expecting_label = false;
+  puma::analysis::parse_arguments(
+      static_cast<int>(rest.size()), rest.data(), kHelp,
+      [&](const std::string& a, const puma::analysis::OptionValue& value) {
+        if (expecting_label) {
+          o.variants.emplace_back(pending_variant, a);
+          expecting_label = false;
+          return true;
+        }
+        if (a == "--out") o.out = value();
+        else if (a == "--golden") o.golden = value();
+        else if (a == "--reference") o.reference = value();
+        else if (a == "--scenarios") o.scenarios = value();
+        else if (a == "--variant") {
+          pending_variant = value();
+          expecting_label = true;
+        } else if (a == "--only") o.only = value();
+        else if (a == "--reason") o.reason = value();
+        else if (a == "--date") o.date = value();
+        else if (a == "--quiet") o.quiet = true;
+        else if (a == "--threads") o.threads = static_cast<int>(puma::analysis::parse_integer_in("--threads", value(), 1, 64));
+        else if (a == "--step-scale") {
+          const std::string v = value();
+          try {
+            o.step_scale = std::stod(v);
+          } catch (const std::exception&) {
+            o.step_scale = -1;
+          }
+          if (!(o.step_scale > 0 && o.step_scale <= 1))
+            throw InputError("--step-scale expects a number in (0, 1], got '" + v + "'");
+        } else return false;
+        return true;
+      });
+  if (expecting_label) throw InputError("--variant DIR needs a LABEL after it");
+  if (o.mode == "record") return record(o);
+  if (o.mode == "assemble") return assemble(o);
+  return compare(o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return puma::analysis::run_main("golden_traces", [&] { return run(argc, argv); });
+}

@@ -1,0 +1,148 @@
+// The golden-set machinery on hand-made sets: the CSV reads back bit for bit and rejects
+// malformed files; tolerances are safety x spread per window with a floor; the comparison
+// flags a deviation above tolerance, a changed status and a shifted end time.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "golden_compare.hpp"
+#include "golden_set.hpp"
+#include "golden_tolerance.hpp"
+
+namespace {
+
+using namespace puma::golden;
+
+GoldenSet trace(std::vector<std::vector<double>> rows, std::string status = "completed", double end = 2.5) {
+  GoldenSet s;
+  s.name = "toy";
+  s.signals = {"t_s", "a", "b"};
+  s.rows = std::move(rows);
+  s.status = std::move(status);
+  s.end_time_s = end;
+  return s;
+}
+
+// Rows every 0.5 s from 0 to 2.5 s: a = t, b = 100 sin t.
+GoldenSet reference() {
+  std::vector<std::vector<double>> rows;
+  for (int k = 0; k <= 5; ++k) {
+    const double t = 0.5 * k;
+    rows.push_back({t, t, 100 * std::sin(t)});
+  }
+  return trace(rows);
+}
+
+TEST(GoldenSet, CsvRoundTripIsBitExact) {
+  GoldenSet s = reference();
+  s.rows[1][1] = 0.1 + 0.2;  // not a short decimal
+  s.rows[2][2] = -1.0 / 3.0;
+  s.provenance = {{"commit", "abc"}, {"reason", "test: a, b"}};
+  const GoldenSet r = parse_csv(to_csv(s), "toy", "toy.csv");
+  EXPECT_EQ(r.signals, s.signals);
+  ASSERT_EQ(r.rows.size(), s.rows.size());
+  for (std::size_t i = 0; i < s.rows.size(); ++i)
+    for (std::size_t j = 0; j < s.rows[i].size(); ++j) EXPECT_EQ(r.rows[i][j], s.rows[i][j]);
+  EXPECT_EQ(r.status, "completed");
+  EXPECT_EQ(r.end_time_s, 2.5);
+  EXPECT_EQ(r.provenance, s.provenance);
+}
+
+TEST(GoldenSet, MalformedFilesAreRejectedNamingTheLine) {
+  const std::string good = to_csv(reference());
+  auto expect_error = [](const std::string& text, const std::string& needle) {
+    try {
+      parse_csv(text, "toy", "toy.csv");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\n", "no header line"));
+  EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\nt_s,a\n", "no data rows"));
+  EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\nt_s,a\n0,1,2\n", "toy.csv:3: 3 fields"));
+  EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\nt_s,a\n0,nan\n", "'nan' is not a finite number"));
+  EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\nt_s,a\n0,1x\n", "'1x'"));
+  EXPECT_NO_FATAL_FAILURE(expect_error("t_s,a\n0,1\n", "no '# end_time_s:' line"));
+  EXPECT_NO_FATAL_FAILURE(expect_error("#bad\n" + good, "expected '# key: value'"));
+}
+
+TEST(GoldenTolerance, IsSafetyTimesTheSpreadPerWindowWithAFloor) {
+  const GoldenSet ref = reference();
+  GoldenSet v1 = ref, v2 = ref;
+  v1.rows[1][1] += 1e-6;  // t = 0.5: window 0
+  v2.rows[3][1] -= 3e-6;  // t = 1.5: window 1
+  v2.rows[4][2] += 2e-4;  // t = 2.0: window 2, signal b
+  ToleranceRule rule;
+  rule.window_s = 1.0;
+  const SetTolerances t = derive_tolerances(ref, {v1, v2}, rule);
+  const SignalTolerance& a = t.signals.at("a");
+  ASSERT_EQ(a.tolerance.size(), 3u);
+  // (x + d) - x recovers d only to the rounding of x: compare to 1e-9 relative.
+  EXPECT_NEAR(a.spread[0], 1e-6, 1e-15);
+  EXPECT_NEAR(a.tolerance[0], 1e-5, 1e-14);
+  EXPECT_NEAR(a.tolerance[1], 3e-5, 3e-14);
+  EXPECT_EQ(a.tolerance[2], 1e-12 * 2.5);  // no spread: the floor, 1e-12 x max|a|
+  const SignalTolerance& b = t.signals.at("b");
+  EXPECT_EQ(b.tolerance[0], 1e-12 * 100 * std::sin(1.5));
+  EXPECT_NEAR(b.tolerance[2], 2e-3, 2e-12);
+  EXPECT_TRUE(t.status_agrees);
+  EXPECT_EQ(t.end_time_tolerance_s, 1e-9);
+}
+
+TEST(GoldenCompare, WithinTolerancePassesAboveFailsNamingSignalAndTime) {
+  const GoldenSet ref = reference();
+  GoldenSet v = ref;
+  v.rows[3][1] += 1e-6;
+  const ToleranceRule rule;
+  const SetTolerances t = derive_tolerances(ref, {v}, rule);  // a: 1e-5 in window 1
+  GoldenSet fresh = ref;
+  fresh.rows[2][1] += 0.9e-5;  // t = 1.0, window 1
+  EXPECT_TRUE(compare_set(ref, t, rule, fresh).pass);
+  fresh.rows[2][1] += 0.2e-5;
+  const SetComparison c = compare_set(ref, t, rule, fresh);
+  EXPECT_FALSE(c.pass);
+  ASSERT_EQ(c.problems.size(), 1u);
+  EXPECT_NE(c.problems[0].find("a: |fresh - golden| = 1.1e-05 > tolerance 1e-05 at t = 1"), std::string::npos)
+      << c.problems[0];
+  // The same deviation in a window without spread is far above its floor.
+  GoldenSet late = ref;
+  late.rows[5][1] += 1e-9;
+  EXPECT_FALSE(compare_set(ref, t, rule, late).pass);
+}
+
+TEST(GoldenCompare, StatusEndTimeAndRowCountAreCompared) {
+  const GoldenSet ref = reference();
+  const ToleranceRule rule;
+  const SetTolerances t = derive_tolerances(ref, {ref}, rule);
+  GoldenSet diverged = ref;
+  diverged.status = "diverged";
+  EXPECT_FALSE(compare_set(ref, t, rule, diverged).pass);
+  GoldenSet later = ref;
+  later.end_time_s += 1e-6;
+  EXPECT_FALSE(compare_set(ref, t, rule, later).pass);
+  GoldenSet shorter = ref;
+  shorter.rows.resize(3);
+  EXPECT_FALSE(compare_set(ref, t, rule, shorter).pass);
+  GoldenSet nan = ref;
+  nan.rows[1][2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(compare_set(ref, t, rule, nan).pass);
+}
+
+TEST(GoldenManifest, RoundTripsAndRejectsMalformedText) {
+  Manifest m;
+  m.generated = {{"commit", "abc"}, {"date", "2026-12-12"}, {"reason", "r"}};
+  m.variants = {"step halved"};
+  m.sets.push_back(derive_tolerances(reference(), {reference()}, m.rule));
+  const Manifest r = parse_manifest(manifest_json(m), "manifest.json");
+  EXPECT_EQ(r.generated, m.generated);
+  EXPECT_EQ(r.variants, m.variants);
+  ASSERT_EQ(r.sets.size(), 1u);
+  EXPECT_EQ(find_set(r, "toy").signals.at("b").tolerance, m.sets[0].signals.at("b").tolerance);
+  EXPECT_THROW(parse_manifest("{}", "m.json"), std::invalid_argument);
+  EXPECT_THROW(parse_manifest("{\"format\": \"other\"}", "m.json"), std::invalid_argument);
+  EXPECT_THROW(find_set(r, "none"), std::invalid_argument);
+}
+
+}  // namespace
