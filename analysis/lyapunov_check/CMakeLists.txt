@@ -11,9 +11,9 @@ add_library(lyapunov_check_lib STATIC
 target_include_directories(lyapunov_check_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lyapunov_check_lib PUBLIC puma560 Boost::headers Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json)
-# Boost.Interval switches the rounding mode around each operation: keep the compiler from
-# folding or moving floating-point code across those switches (interval.hpp).
-target_compile_options(lyapunov_check_lib PUBLIC -frounding-math)
+# The interval arithmetic rounds to nearest and widens each result by one ulp (interval.hpp):
+# no a*b+c may be contracted into an FMA before the widening.
+target_compile_options(lyapunov_check_lib PUBLIC -ffp-contract=off)
 
 add_executable(lyapunov_check main.cpp)
 target_link_libraries(lyapunov_check PRIVATE lyapunov_check_lib analysis_common puma560)

@@ -1,8 +1,18 @@
 // The interval scalar of the certified bounds: Boost.Interval on double with outward-rounded
-// + - * / sqrt (rounding mode switched per operation and restored after it, so the code
-// between operations, std::sin/std::cos included, runs in round-to-nearest), and our own
-// rigorous enclosures of sin and cos (Boost's transcendental policy for double only switches
-// the rounding mode around std::sin, which libm does not promise to honour).
+// + - * / sqrt, and our own rigorous enclosures of sin and cos.
+//
+// Rounding policy (OutwardRounding below): every operation is computed in the default
+// round-to-nearest mode and its result moved outward by one ulp (to the next double below for
+// a lower end, above for an upper end). IEEE 754 makes + - * / and sqrt correctly rounded, so
+// the exact result x of an operation on doubles lies strictly between the neighbours of
+// RN(x): pred(RN(x)) <= x <= succ(RN(x)) (else a neighbour would be nearer), also in the
+// subnormal range (gradual underflow is correctly rounded too). The enclosures are one ulp
+// wider than with directed rounding, but no rounding-mode switch is needed, which makes an
+// operation about ten times cheaper than Boost's rounded_arith_std (that switches the mode
+// around every operation) and leaves std::sin/std::cos in the mode libm is specified for.
+// Requirements: SSE2 double arithmetic (x86_64, no x87 excess precision) and no contraction of
+// a*b+c into an FMA between the operation and its widening (-ffp-contract=off,
+// analysis/lyapunov_check/CMakeLists.txt).
 //
 // Why sin_enclosure is rigorous: glibc documents the maximal known error of sin and cos on
 // x86_64 as 1 ulp in round-to-nearest (GNU C Library manual, "Errors in Math Functions");
@@ -12,12 +22,12 @@
 // plus +1 and/or -1 when an extremum point pi/2 + k pi may lie in [a, b] (tested with a
 // 1e-9 rad margin, conservative: including an extremum only widens the result). Argument
 // widths of 2 pi or more give [-1, 1]. The same for cos with extrema at k pi.
-// Compile every user of these functions with -frounding-math (analysis/lyapunov_check/
-// CMakeLists.txt does) so the compiler neither folds nor reorders across the mode switches.
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <boost/numeric/interval.hpp>
@@ -25,8 +35,48 @@
 namespace puma::lyapunov {
 
 namespace ivl = boost::numeric::interval_lib;
-using Interval = boost::numeric::interval<
-    double, ivl::policies<ivl::save_state<ivl::rounded_arith_std<double>>, ivl::checking_strict<double>>>;
+
+// The next double above x (x itself for +inf and NaN), by the bit pattern: for finite
+// non-zero x the ordering of doubles of one sign is that of their bit patterns.
+inline double next_up(double x) {
+  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  auto bits = std::bit_cast<std::uint64_t>(x);
+  bits = x > 0 ? bits + 1 : bits - 1;
+  return std::bit_cast<double>(bits);
+}
+inline double next_down(double x) { return -next_up(-x); }
+
+// Boost.Interval rounding policy: round to nearest, then one ulp outward (see above).
+struct OutwardRounding {
+  void init() {}
+  template <class U>
+  double conv_down(const U& v) {
+    const double d = static_cast<double>(v);
+    return static_cast<U>(d) == v ? d : next_down(d);
+  }
+  template <class U>
+  double conv_up(const U& v) {
+    const double d = static_cast<double>(v);
+    return static_cast<U>(d) == v ? d : next_up(d);
+  }
+  double add_down(double x, double y) { return next_down(x + y); }
+  double add_up(double x, double y) { return next_up(x + y); }
+  double sub_down(double x, double y) { return next_down(x - y); }
+  double sub_up(double x, double y) { return next_up(x - y); }
+  double mul_down(double x, double y) { return next_down(x * y); }
+  double mul_up(double x, double y) { return next_up(x * y); }
+  double div_down(double x, double y) { return next_down(x / y); }
+  double div_up(double x, double y) { return next_up(x / y); }
+  double median(double x, double y) { return 0.5 * (x + y); }  // any point inside will do
+  double sqrt_down(double x) { return next_down(std::sqrt(x)); }
+  double sqrt_up(double x) { return next_up(std::sqrt(x)); }
+  double int_down(double x) { return std::floor(x); }
+  double int_up(double x) { return std::ceil(x); }
+};
+
+using Interval =
+    boost::numeric::interval<double, ivl::policies<ivl::save_state_nothing<OutwardRounding>, ivl::checking_strict<double>>>;
 
 // Scalar helpers shared by the double and Interval instantiations of the templated dynamics.
 inline double scalar_sin(double x) { return std::sin(x); }
