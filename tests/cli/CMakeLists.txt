@@ -31,3 +31,8 @@ add_test(NAME cli.plot_experiment
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_experiment_test.sh
                  $<TARGET_FILE:puma> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.plot_experiment PROPERTIES LABELS cli TIMEOUT 180)
+
+# The main job (`puma report --quick`, every step with tiny sample counts) and its HTML page
+# in headless Chromium.
+add_test(NAME cli.report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:puma>)
+set_tests_properties(cli.report_html PROPERTIES LABELS cli TIMEOUT 900)

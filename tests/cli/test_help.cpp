@@ -17,7 +17,7 @@ const std::map<std::string, std::vector<std::string>> kOptions = {
      {"--q", "--qd", "--qdd", "--deg", "--no-motor-inertia", "--no-friction", "--wrench", "--tool",
       "--model", "--json"}},
     {"verify", {"--samples", "--seed", "--model", "--json", "--out"}},
-    {"report", {"--samples", "--seed", "--model", "--json", "--out"}},
+    {"report", {"--out", "--quick", "--threads", "--only", "--source", "--quiet"}},
     {"sim", {"--out", "--quiet", "--check"}},
     {"check-dh", {"--model", "--reference", "--json", "--out"}},
 };

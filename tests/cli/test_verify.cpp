@@ -244,32 +244,64 @@ TEST(VerifyCommand, UnwritableOutDirectoryIsBadInput) {
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
 }
 
-TEST(ReportCommand, WritesReportsLatestInTheCurrentDirectory) {
+// `puma report` (the main job) on a subset of its steps; the whole job with --quick and its
+// HTML in Chromium is cli.report_html (tests/cli/report_html_test.sh).
+TEST(ReportCommand, WritesItsStepsAndDocumentsUnderReportsLatestOfTheCurrentDirectory) {
   const TempDir dir;
-  const Outcome r = run_puma({"report"}, dir.path());
+  const Outcome r = run_puma({"report", "--only", "verify,check_dh", "--quick", "--quiet"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const fs::path latest = dir.path() / "reports" / "latest";
-  ASSERT_TRUE(fs::exists(latest / "summary.json"));
-  ASSERT_TRUE(fs::exists(latest / "report.md"));
+  for (const char* f : {"summary.json", "timing.json", "report.md", "index.html", "verify/summary.json",
+                        "verify/report.md", "check_dh/check_dh.json", "check_dh/check_dh.md"})
+    EXPECT_TRUE(fs::exists(latest / f)) << f;
   const nlohmann::json s = nlohmann::json::parse(slurp(latest / "summary.json"));
-  EXPECT_TRUE(s["all_pass"].get<bool>());
-  EXPECT_EQ(s["settings"]["samples"], 10000);
-  EXPECT_EQ(s["settings"]["seed"], 1);
-  // The same as `verify` with the default settings.
-  const Outcome v = run_puma({"verify", "--json"});
-  EXPECT_EQ(v.out, slurp(latest / "summary.json"));
-  EXPECT_NE(r.out.find("reports/latest/summary.json"), std::string::npos) << r.out;
+  EXPECT_EQ(s["format"], "puma560-report/1");
+  EXPECT_TRUE(s["pass"].get<bool>());
+  ASSERT_EQ(s["steps"].size(), 2u);
+  EXPECT_EQ(s["steps"][0]["name"], "verify");
+  EXPECT_EQ(s["steps"][0]["status"], "pass");
+  EXPECT_EQ(s["steps"][0]["headlines"][0]["value"], 14);  // checks passed
+  // The verify step is `puma verify` with the quick sample count.
+  const Outcome v = run_puma({"verify", "--samples", "200", "--json"});
+  EXPECT_EQ(v.out, slurp(latest / "verify" / "summary.json"));
+  EXPECT_NE(r.out.find("report: PASS"), std::string::npos) << r.out;
 }
 
-TEST(ReportCommand, AcceptsTheOptionsOfVerifyAndRejectsOthers) {
+TEST(ReportCommand, AFailingCheckFailsTheReportAndIsShownAsFailed) {
   const TempDir dir;
-  const Outcome r = run_puma({"report", "--samples", "7", "--seed", "4"}, dir.path());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::json s =
-      nlohmann::json::parse(slurp(dir.path() / "reports" / "latest" / "summary.json"));
-  EXPECT_EQ(s["settings"]["samples"], 7);
-  EXPECT_EQ(s["settings"]["seed"], 4);
-  EXPECT_EQ(run_puma({"report", "--limits"}, dir.path()).exit_code, 2);
+  // A source tree whose golden dynamics set has one torque changed in its 10th digit.
+  const fs::path src = dir.path() / "src";
+  fs::create_directories(src / "tests" / "golden");
+  fs::copy(fs::path(PUMA_SCENARIO_DIR), src / "scenarios", fs::copy_options::recursive);
+  fs::copy(fs::path(PUMA_SCENARIO_DIR) / ".." / "tests" / "golden" / "traces", src / "tests" / "golden" / "traces",
+           fs::copy_options::recursive);
+  const fs::path csv = src / "tests" / "golden" / "traces" / "dynamics_reference.csv";
+  std::string text = slurp(csv);
+  const std::size_t row = text.find('\n', text.find("q1,")) + 1;  // first data row
+  std::size_t field = row;
+  for (int k = 0; k < 18; ++k) field = text.find(',', field) + 1;  // the tau1 column
+  const std::size_t end = text.find(',', field);
+  const double tau1 = std::stod(text.substr(field, end - field));
+  char changed[64];
+  std::snprintf(changed, sizeof changed, "%.17g", tau1 * (1 + 1e-9));
+  text.replace(field, end - field, changed);
+  { std::ofstream(csv) << text; }
+  const Outcome r = run_puma({"report", "--only", "golden", "--quick", "--quiet", "--source", src.string(),
+                              "--out", (dir.path() / "out").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const nlohmann::json s = nlohmann::json::parse(slurp(dir.path() / "out" / "summary.json"));
+  EXPECT_FALSE(s["pass"].get<bool>());
+  EXPECT_EQ(s["steps"][0]["status"], "fail");
+  EXPECT_NE(slurp(dir.path() / "out" / "index.html").find("<div id=\"result\" class=\"fail\">FAIL"),
+            std::string::npos);
+}
+
+TEST(ReportCommand, RejectsUnknownOptionsAndSteps) {
+  const TempDir dir;
+  EXPECT_EQ(run_puma({"report", "--samples", "7"}, dir.path()).exit_code, 2);
+  const Outcome r = run_puma({"report", "--only", "nosuch"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no step 'nosuch'"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "check_dh_report.hpp"
 #include "command.hpp"
 #include "common_options.hpp"
 #include "json_output.hpp"
@@ -34,7 +35,9 @@ std::string number(double x) {
   return s.str();
 }
 
-Json report_json(const DhCheckReport& r) {
+}  // namespace
+
+Json check_dh_json(const DhCheckReport& r) {
   Json j;
   j["format"] = "puma560-check-dh/1";
   j["file"] = r.file;
@@ -65,6 +68,8 @@ Json report_json(const DhCheckReport& r) {
   return j;
 }
 
+namespace {
+
 // The one-screen diff: a line per group, then each difference indented under it.
 std::string report_text(const DhCheckReport& r) {
   std::ostringstream s;
@@ -94,7 +99,9 @@ std::string report_text(const DhCheckReport& r) {
   return s.str();
 }
 
-std::string markdown(const DhCheckReport& r) {
+}  // namespace
+
+std::string check_dh_markdown(const DhCheckReport& r) {
   std::ostringstream s;
   s << "# check-dh\n\nFile `" << r.file << "` against " << r.reference << ".\n\n"
     << "| group | result | compared | worst deviation | tolerance | summary |\n"
@@ -112,6 +119,8 @@ std::string markdown(const DhCheckReport& r) {
   }
   return s.str();
 }
+
+namespace {
 
 int run_check_dh(const ParsedArgs& args) {
   std::string file_text, file_origin;
@@ -131,14 +140,14 @@ int run_check_dh(const ParsedArgs& args) {
     reference_origin = "reference file " + *ref;
   }
   const DhCheckReport report = check_dh(file_text, file_origin, reference, reference_origin);
-  const Json j = report_json(report);
+  const Json j = check_dh_json(report);
   if (const std::string* out = args.value("--out")) {
     std::error_code ec;
     std::filesystem::create_directories(*out, ec);
     std::ofstream js(*out + "/check_dh.json"), md(*out + "/check_dh.md");
     if (ec || !js || !md) throw UsageError("--out: cannot write to '" + *out + "'");
     js << dump_json(j);
-    md << markdown(report);
+    md << check_dh_markdown(report);
   }
   std::cout << (args.has("--json") ? dump_json(j) : report_text(report));
   return report.pass() ? 0 : 1;

@@ -1,29 +1,294 @@
-// puma report: `puma verify` writing reports/latest/ (the project's main job; see
-// tools/run-report).
+// puma report: the main job. Runs every step of report_steps.hpp (the verification, the
+// check-dh guard, the analysis programs, the ten experiments with the claims table and their
+// figures, the golden comparisons, ...) into one report folder, with a progress display on
+// stderr, and writes summary.json, timing.json, report.md and the self-contained
+// index.html from the steps' own outputs (report_document.hpp).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "check_dh_report.hpp"
 #include "command.hpp"
+#include "common_options.hpp"
+#include "json_output.hpp"
+#include "model/model.hpp"
+#include "model_check/check_dh.hpp"
+#include "report_document.hpp"
+#include "report_steps.hpp"
+#include "scenario/scenario.hpp"
+#include "verification.hpp"
+
+extern char** environ;
+
+#ifndef PUMA_SOURCE_DIR
+#define PUMA_SOURCE_DIR "."
+#endif
 
 namespace puma::cli {
 
 namespace {
 
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
 constexpr const char* kReportDir = "reports/latest";
 
-int run_report(const ParsedArgs& args) { return run_verification_command(args, kReportDir); }
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary | std::ios::trunc);
+  f << text;
+  f.close();
+  if (!f) throw UsageError("cannot write '" + p.string() + "'");
+}
+
+std::string last_line(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    const std::size_t cr = line.find_last_of('\r');
+    if (cr != std::string::npos) line = line.substr(cr + 1);
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+// The progress display: one line per step; on a terminal the running step's line shows its
+// elapsed time and the last progress line the program printed on stderr.
+class Progress {
+ public:
+  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), tty_(isatty(2)) {}
+  void start(std::size_t k, const std::string& name) {
+    k_ = k;
+    name_ = name;
+    t0_ = Clock::now();
+    if (!quiet_ && !tty_) std::cerr << "[" << k_ << "/" << total_ << "] " << name_ << " ...\n";
+  }
+  void tick(const std::string& detail) {
+    if (quiet_ || !tty_) return;
+    std::string line = "[" + std::to_string(k_) + "/" + std::to_string(total_) + "] " + name_ + "  " +
+                       std::to_string(static_cast<int>(elapsed())) + " s  " + detail;
+    if (line.size() > 110) line.resize(110);
+    std::cerr << "\r\033[K" << line << std::flush;
+  }
+  void finish(const StepOutcome& o) {
+    if (quiet_) return;
+    std::ostringstream s;
+    s.precision(3);
+    s << "[" << k_ << "/" << total_ << "] " << name_ << ": " << o.status << " (" << o.seconds << " s)";
+    if (!o.message.empty()) s << " — " << o.message;
+    std::cerr << (tty_ ? "\r\033[K" : "") << s.str() << "\n";
+  }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+ private:
+  std::size_t total_, k_ = 0;
+  bool quiet_, tty_;
+  std::string name_;
+  Clock::time_point t0_;
+};
+
+// Runs argv with stdout and stderr in `dir`/stdout.txt and stderr.txt; returns the exit code
+// (-1 when it could not start, 128 + signal when killed).
+int run_process(const std::vector<std::string>& argv, const fs::path& dir, Progress& progress) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  for (;;) {
+    const pid_t w = waitpid(pid, &status, WNOHANG);
+    if (w == pid) break;
+    if (w < 0) return -1;
+    progress.tick(last_line(err));
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+fs::path bin_dir() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path(".") : self.parent_path();
+}
+
+std::string tail_of(const fs::path& p, std::size_t lines) {
+  std::ifstream in(p);
+  std::vector<std::string> all;
+  for (std::string l; std::getline(in, l);) all.push_back(l);
+  std::string s;
+  for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) s += all[i] + " ";
+  return s;
+}
+
+// Two of the ten scenarios, shortened, for --quick (the claims table then evaluates what
+// these runs can show; the others are "not evaluable").
+void write_quick_scenarios(const fs::path& source, const fs::path& dir) {
+  fs::create_directories(dir);
+  for (const char* name : {"planar_dnl_case1", "sphere_passive_case1"}) {
+    Scenario s = load_scenario_file((source / "scenarios" / (std::string(name) + ".json")).string());
+    s.simulation.end_time_s = name[0] == 'p' ? 4.0 : 4.0;
+    write_text(dir / (std::string(name) + ".json"), scenario_to_json(s));
+  }
+}
+
+StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Progress& progress) {
+  const fs::path dir = fs::path(settings.out_dir) / step.name;
+  fs::create_directories(dir);
+  StepOutcome o;
+  const auto t0 = Clock::now();
+  try {
+    if (step.runner == StepRunner::builtin_verify) {
+      VerifySettings vs;
+      vs.samples = std::stoull(step.args.at(0));
+      const Json summary = run_verification(default_model(), vs);
+      write_verification_files(summary, dir.string());
+      write_text(dir / "stdout.txt", summary_table(summary));
+      o.exit_code = all_checks_pass(summary) ? 0 : 1;
+    } else if (step.runner == StepRunner::builtin_check_dh) {
+      const DhCheckReport r = check_dh(embedded_model_json(), "<embedded lib/model/puma560_akb.json>",
+                                       reference_entries(), reference_description());
+      write_text(dir / "check_dh.json", dump_json(check_dh_json(r)));
+      write_text(dir / "check_dh.md", check_dh_markdown(r));
+      o.exit_code = r.pass() ? 0 : 1;
+    } else if (step.runner == StepRunner::script) {
+      // The figures: the plot script on every experiment folder of thesis_claims.
+      const fs::path claims = fs::path(settings.out_dir) / "thesis_claims";
+      std::vector<fs::path> runs;
+      if (fs::is_directory(claims))
+        for (const auto& e : fs::directory_iterator(claims))
+          if (fs::exists(e.path() / "trace.csv")) runs.push_back(e.path());
+      std::sort(runs.begin(), runs.end());
+      int failures = 0;
+      for (const fs::path& run : runs) {
+        const int rc = run_process({step.program, run.string()}, dir, progress);
+        if (rc != 0) ++failures;
+      }
+      o.exit_code = failures == 0 && !runs.empty() ? 0 : 1;
+      if (runs.empty()) o.message = "no experiment traces to plot";
+      else if (failures) o.message = std::to_string(failures) + " of " + std::to_string(runs.size()) + " plots failed";
+    } else {
+      const fs::path binary = bin_dir() / step.program;
+      if (!fs::exists(binary)) {
+        o.status = "error";
+        o.exit_code = -1;
+        o.message = "program " + binary.string() + " not built";
+      } else {
+        std::vector<std::string> argv = {binary.string()};
+        argv.insert(argv.end(), step.args.begin(), step.args.end());
+        argv.push_back("--out");
+        argv.push_back(dir.string());
+        o.exit_code = run_process(argv, dir, progress);
+      }
+    }
+  } catch (const std::exception& e) {
+    o.exit_code = -1;
+    o.message = e.what();
+  }
+  o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (o.status.empty()) {
+    if (o.exit_code == 0) o.status = step.kind == StepKind::check ? "pass" : "ran";
+    else if (o.exit_code == 1 && (step.kind == StepKind::check || step.runner == StepRunner::script)) o.status = "fail";
+    else o.status = "error";
+  }
+  if (o.message.empty() && o.status == "fail") o.message = "the check failed (exit 1)";
+  if (o.message.empty() && o.status == "error")
+    o.message = "exit status " + std::to_string(o.exit_code) + ": " + tail_of(dir / "stderr.txt", 3);
+  return o;
+}
+
+int run_report(const ParsedArgs& args) {
+  ReportSettings s;
+  s.quick = args.has("--quick");
+  if (const std::string* t = args.value("--threads")) s.threads = static_cast<int>(parse_integer(*t, 1, 64, "--threads"));
+  s.out_dir = args.value("--out") ? *args.value("--out") : kReportDir;
+  s.source_dir = args.value("--source") ? *args.value("--source") : PUMA_SOURCE_DIR;
+  if (!fs::exists(fs::path(s.source_dir) / "scenarios"))
+    throw UsageError("--source: '" + s.source_dir + "' has no scenarios/ folder");
+  std::error_code ec;
+  fs::create_directories(s.out_dir, ec);
+  if (ec || !fs::is_directory(s.out_dir)) throw UsageError("--out: cannot create '" + s.out_dir + "'");
+  if (s.quick) write_quick_scenarios(s.source_dir, fs::path(s.out_dir) / "quick_scenarios");
+
+  std::vector<ReportStep> steps = report_steps(s);
+  if (const std::string* only = args.value("--only")) {
+    std::vector<ReportStep> kept;
+    std::istringstream in(*only);
+    for (std::string name; std::getline(in, name, ',');) {
+      const auto it = std::find_if(steps.begin(), steps.end(), [&](const ReportStep& x) { return x.name == name; });
+      if (it == steps.end()) throw UsageError("--only: no step '" + name + "'");
+      kept.push_back(*it);
+    }
+    steps = kept;
+  }
+  Progress progress(steps.size(), args.has("--quiet"));
+  std::vector<StepOutcome> outcomes;
+  Json timing = Json::array();
+  const auto t0 = Clock::now();
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    progress.start(i + 1, steps[i].name);
+    outcomes.push_back(run_step(steps[i], s, progress));
+    progress.finish(outcomes.back());
+    timing.push_back({{"step", steps[i].name}, {"seconds", outcomes.back().seconds}});
+  }
+  const Json summary = report_summary(steps, outcomes, s);
+  const fs::path out(s.out_dir);
+  write_text(out / "summary.json", dump_json(summary));
+  write_text(out / "timing.json",
+             dump_json(Json{{"total_seconds", std::chrono::duration<double>(Clock::now() - t0).count()}, {"steps", timing}}));
+  write_text(out / "report.md", report_markdown_document(summary, steps, s.out_dir));
+  write_text(out / "index.html", report_html_document(summary, steps, s.out_dir));
+  const bool pass = summary.at("pass").get<bool>();
+  std::cout << "report: " << (pass ? "PASS" : "FAIL") << " (" << steps.size() << " steps) -> " << s.out_dir
+            << "/index.html, report.md, summary.json\n";
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (!outcome_ok(outcomes[i])) std::cout << "  " << steps[i].name << ": " << outcomes[i].status << " — " << outcomes[i].message << "\n";
+  return pass ? 0 : 1;
+}
 
 }  // namespace
 
 const Command& report_command() {
   static const Command c{
-      {"report", "run verify (default settings) and write reports/latest/",
-       "Alias of `puma verify --out reports/latest`: with no option it runs the\n"
-       "verification with the default settings (10000 samples, seed 1, the embedded model)\n"
-       "and writes reports/latest/summary.json and reports/latest/report.md, relative to\n"
-       "the current directory (created if needed). The options of verify may override\n"
-       "the defaults.",
-       verification_options(kReportDir),
-       "Exit status: 0 when every check passes, 1 when any check fails, 2 on bad usage or\n"
-       "bad input (including an invalid --model file or an output folder that cannot be\n"
-       "written)."},
+      {"report", "the main job: every check and analysis, into one report folder",
+       "Runs the whole verification and writes the report: the kinematics and dynamics\n"
+       "verification, the check-dh guard, ik_verify, singularity_map, workspace, the ten\n"
+       "thesis experiments with the claims table and their figures, worst_case,\n"
+       "lyapunov_check, gain_margins, the equation audit (with the generated errata) and\n"
+       "the golden comparisons (the analysis programs are found next to this binary).\n"
+       "Each step writes into DIR/<step>/ (its own JSON, Markdown, figures, stdout.txt and\n"
+       "stderr.txt); then\n"
+       "DIR/summary.json (every headline number and the status of every step), timing.json,\n"
+       "report.md and the self-contained index.html are generated from those files. A\n"
+       "progress line on stderr shows the running step, its elapsed time and its own\n"
+       "progress. --quick uses tiny sample counts (two shortened experiments) for tests.",
+       {{"--out", OptionKind::value, "DIR", "the report folder (created); default reports/latest"},
+        {"--quick", OptionKind::flag, "", "tiny sample counts: seconds, for the test suite"},
+        {"--threads", OptionKind::value, "N", "threads of each analysis program; default 2"},
+        {"--only", OptionKind::value, "STEPS", "comma-separated step names to run (the report covers only them)"},
+        {"--source", OptionKind::value, "DIR",
+         "the source tree (scenarios/, tools/, tests/golden/traces); default the\none this binary was built from"},
+        {"--quiet", OptionKind::flag, "", "no progress display"}},
+       "Exit status: 0 when every step ran and every check passed (a thesis claim that does\n"
+       "not hold is a finding, not a failure), 1 when a check failed or a step could not\n"
+       "run, 2 on bad usage."},
       run_report};
   return c;
 }
