@@ -28,7 +28,7 @@ const char* kHelp =
     "                  [--box-percents P1,P2,...] [--min-inertia-ratio A] [--sample-period DT]\n"
     "                  [--rate-factor F] [--box-evaluations N] [--isres-evaluations N]\n"
     "                  [--polish-evaluations N] [--refine K] [--tasks planar,sphere]\n"
-    "                  [--no-simulation] [--no-ipopt] [--quiet]\n"
+    "                  [--simulation-log-interval DT] [--no-simulation] [--no-ipopt] [--quiet]\n"
     "\n"
     "Worst case of the model-error residual f of (3.25) (DNL) and of its passive analogue over\n"
     "relative errors |delta_k| <= x of every nonzero inertial parameter (default x = 10, 50, 100 %),\n"

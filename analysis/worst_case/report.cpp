@@ -139,19 +139,47 @@ std::string study_json(const StudyResult& r) {
   j["problems"] = probs;
   ordered_json sims = ordered_json::array();
   for (const SimulationCheck& s : r.simulations) {
-    sims.push_back({{"task", s.task},
-                    {"law", s.law},
-                    {"box_percent", s.box_percent},
-                    {"delta_of_direction", s.direction_name},
-                    {"status", s.result.status},
-                    {"end_time_s", s.result.end_time_s},
-                    {"max_abs_error", s.result.max_abs_error},
-                    {"sup_residual_along_free_phase", s.result.sup_residual},
-                    {"predicted_bound", s.result.predicted_bound},
-                    {"bound_from_worst_case", s.worst_case_bound},
-                    {"largest_ratio_simulated_to_predicted", [&] { double m = 0; for (std::size_t i = 0; i < s.result.max_abs_error.size(); ++i) m = std::max(m, s.result.max_abs_error[i] / s.result.predicted_bound[i]); return m; }()},
-                    {"prediction_kind", s.law == "dnl" ? "bound (second-order impulse response L1 norm)" : "quasi-static (r-dynamics neglected)"},
-                    {"within_bound", s.result.within_bound}});
+    const CrossCheck& c = s.result;
+    auto largest = [](const std::vector<double>& v) { double m = 0; for (double x : v) m = std::max(m, x); return m; };
+    ordered_json sim = {{"task", s.task},
+                        {"law", s.law},
+                        {"box_percent", s.box_percent},
+                        {"delta_of_direction", s.direction_name},
+                        {"status", c.status},
+                        {"end_time_s", c.end_time_s},
+                        {"samples", c.samples},
+                        {"max_abs_error", c.max_abs_error},
+                        {"rigorous_bound", c.rigorous_bound},
+                        {"ratio_simulated_to_rigorous_bound", c.ratio_to_bound},
+                        {"largest_ratio_simulated_to_rigorous_bound", largest(c.ratio_to_bound)},
+                        {"within_rigorous_bound", c.within_rigorous_bound},
+                        {"bound_kind", s.law == "dnl" ? "||h||_1 sup|f_i| along the simulated run (+ frame-rotation and initial terms)"
+                                                       : "comparison lemma on sqrt(r^T A_hat r) along the simulated run, then e_d + Lambda e = -P J r"},
+                        {"bound_is_rigorous", c.rigorous},
+                        {"initial_condition_term", c.initial_term},
+                        {"compliance_frame_rate_max_rad_s", c.frame_rate_max},
+                        {"sup_residual_actual", c.sup_residual_actual}};
+    if (s.law == "dnl") {
+      sim["error_dynamics_identity_residual_relative"] = c.identity_residual;
+    } else {
+      sim["sup_quasi_static_residual_actual"] = c.sup_quasi_static_actual;
+      sim["rho_max"] = c.rho_max;
+      sim["rho_bar_max"] = c.rho_bar_max;
+      sim["mu_min_1_s"] = c.mu_min;
+      sim["comparison_lemma_holds"] = c.comparison_holds;
+    }
+    sim["sup_residual_desired"] = c.sup_residual_desired;
+    sim["predicted_from_desired"] = c.predicted_from_desired;
+    sim["actual_over_desired_sup_residual"] = c.actual_over_desired;
+    sim["largest_actual_over_desired"] = largest(c.actual_over_desired);
+    sim["largest_ratio_simulated_to_predicted_from_desired"] = [&] {
+      double m = 0;
+      for (std::size_t i = 0; i < c.max_abs_error.size(); ++i)
+        if (c.predicted_from_desired[i] > 0) m = std::max(m, c.max_abs_error[i] / c.predicted_from_desired[i]);
+      return m;
+    }();
+    sim["bound_from_worst_case"] = s.worst_case_bound;
+    sims.push_back(sim);
   }
   j["simulations"] = sims;
   j["verdicts"] = verdicts(r);
@@ -212,15 +240,23 @@ std::string study_markdown(const StudyResult& r) {
       << fmt(p.optimum.state.t_s, "%.2f") << " | " << top_parameters(p, 3) << " |\n";
   }
   s << "\n## Simulation cross-check (free phase, worst-case δ)\n\n";
-  s << "| task | law | x % | δ of | status | max simulated |e_i| | predicted bound | within |\n|---|---|---|---|---|---|---|---|\n";
+  s << "Rigorous: DNL |e_i| <= c_0 + ||h||_1 sup|f_i| (+ frame-rotation term), f at the simulated states; passive via the "
+       "comparison lemma on sqrt(rᵀÂr). Prediction: the same from the desired-trajectory samples (passive: quasi-static).\n\n";
+  s << "| task | law | x % | δ of | status | max simulated |e_i| | rigorous bound | ratio | within | predicted (desired) | "
+       "sup|f| actual / desired |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SimulationCheck& c : r.simulations) {
-    std::string e, b;
+    std::string e, b, q;
+    double ratio = 0, excess = 0;
     for (std::size_t i = 0; i < c.result.max_abs_error.size(); ++i) {
       e += (i ? ", " : "") + fmt(c.result.max_abs_error[i], "%.3g");
-      b += (i ? ", " : "") + fmt(c.result.predicted_bound[i], "%.3g");
+      b += (i ? ", " : "") + fmt(c.result.rigorous_bound[i], "%.3g");
+      q += (i ? ", " : "") + fmt(c.result.predicted_from_desired[i], "%.3g");
+      ratio = std::max(ratio, c.result.ratio_to_bound[i]);
+      excess = std::max(excess, c.result.actual_over_desired[i]);
     }
     s << "| " << c.task << " | " << c.law << " | " << fmt(c.box_percent, "%.0f") << " | " << c.direction_name << " | "
-      << c.result.status << " | " << e << " | " << b << " | " << (c.result.within_bound ? "yes" : "**no**") << " |\n";
+      << c.result.status << " | " << e << " | " << b << " | " << fmt(ratio, "%.3f") << " | "
+      << (c.result.within_rigorous_bound ? "yes" : "**no**") << " | " << q << " | " << fmt(excess, "%.3f") << " |\n";
   }
   return s.str();
 }
@@ -241,8 +277,19 @@ std::string study_summary(const StudyResult& r) {
   s << "Ipopt: " << ipopt_ok << "/" << count << " solved and feasible; over those, largest recomputed KKT residual " << fmt(worst_kkt, "%.2e")
     << ", largest relative improvement over NLopt " << fmt(worst_gap, "%.2e") << "\n";
   int within = 0;
-  for (const SimulationCheck& c : r.simulations) within += c.result.within_bound ? 1 : 0;
-  s << "Simulations: " << within << "/" << r.simulations.size() << " within the predicted bound\n";
+  double lo = 1e300, hi = 0, excess = 0;
+  for (const SimulationCheck& c : r.simulations) {
+    within += c.result.within_rigorous_bound ? 1 : 0;
+    for (std::size_t i = 0; i < c.result.ratio_to_bound.size(); ++i) {
+      if (c.result.max_abs_error[i] < 1e-3 * c.result.rigorous_bound[i]) continue;  // rows the delta does not excite
+      lo = std::min(lo, c.result.ratio_to_bound[i]);
+      hi = std::max(hi, c.result.ratio_to_bound[i]);
+      excess = std::max(excess, c.result.actual_over_desired[i]);
+    }
+  }
+  s << "Simulations: " << within << "/" << r.simulations.size() << " within the rigorous bound along the run (simulated/bound "
+    << fmt(r.simulations.empty() ? 0 : lo, "%.3f") << " .. " << fmt(hi, "%.3f") << "); sup|f| actual/desired up to "
+    << fmt(excess, "%.3f") << "\n";
   return s.str();
 }
 

@@ -206,7 +206,8 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
       s.direction = p.direction;
       s.direction_name = p.direction_name;
       s.result = simulate_worst_case(c.experiment, c.setup, full_delta(c.setup, p.optimum.delta.delta), c.free_samples,
-                                     p.direction, c.free_end_s);
+                                     p.direction, c.free_end_s,
+                                     CrossCheckOptions{o.simulation_log_interval_s});
       const double factor = c.setup.law == PositionLaw::passive ? 1.0 / p.gain
                                                                 : c.info.impulse_l1_times_gain / p.gain;
       s.worst_case_bound = factor * std::abs(p.optimum.delta.f);

@@ -28,6 +28,7 @@ struct StudyOptions {
   int polish_evaluations = 300;
   int refine = 2;                               // trajectory samples given the full search
   bool simulate = true;
+  double simulation_log_interval_s = 1e-3;     // the samples the cross-check's sups are taken at
   bool ipopt = true;
   int threads = 2;
   std::uint64_t seed = 1;
