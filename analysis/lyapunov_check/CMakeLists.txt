@@ -7,7 +7,7 @@ find_package(Threads REQUIRED)
 find_package(Boost REQUIRED)
 
 add_library(lyapunov_check_lib STATIC
-  certified_bounds.cpp skew_check.cpp slotine_li.cpp passive_runs.cpp lyapunov_check.cpp report.cpp)
+  certified_bounds.cpp interval_matrix.cpp skew_check.cpp slotine_li.cpp passive_runs.cpp lyapunov_check.cpp report.cpp)
 target_include_directories(lyapunov_check_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lyapunov_check_lib PUBLIC puma560 Boost::headers Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json)

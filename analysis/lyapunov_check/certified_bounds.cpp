@@ -12,7 +12,9 @@
 #include "dynamics/coriolis.hpp"
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_space_inertia.hpp"
+#include "centred_forms.hpp"
 #include "interval.hpp"
+#include "interval_matrix.hpp"
 #include "splitmix.hpp"
 #include "templated_dynamics.hpp"
 
@@ -22,7 +24,6 @@ namespace {
 
 using IMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>;
 
-Interval hull(double lo, double hi) { return Interval(lo, hi); }
 double up(const Interval& x) { return x.upper(); }
 
 // Entrywise radius matrix R >= |M - mid| (upward rounded) and the midpoint.
@@ -186,6 +187,16 @@ void to_lo_hi(const M& m, int n, IMat& lo, IMat& hi) {
 
 IMat midpoint_matrix(const IMat& lo, const IMat& hi) { return 0.5 * (lo + hi); }
 
+void to_lo_hi_matrix(const IntervalMatrix& m, IMat& lo, IMat& hi) {
+  lo.resize(m.rows, m.cols);
+  hi.resize(m.rows, m.cols);
+  for (int i = 0; i < m.rows; ++i)
+    for (int j = 0; j < m.cols; ++j) {
+      lo(i, j) = m(i, j).lower();
+      hi(i, j) = m(i, j).upper();
+    }
+}
+
 // Rayleigh quotient x^T M x / x^T x over the interval matrix M (rigorous enclosure).
 Interval rayleigh(const IMat& lo, const IMat& hi, const Eigen::VectorXd& x) {
   Interval num(0.0), den(0.0);
@@ -218,45 +229,164 @@ Vec6<Interval> offsets(const Box& b, const Vec6<double>& mid) {
   return d;
 }
 
-// Mean-value form intersected with the natural enclosure: for q in the box,
-// f(q) in f(mid) + sum_k df/dq_k(box) (q_k - mid_k) (mean value theorem per entry), which
-// shrinks linearly with the box width where the natural interval extension does not.
-Mat6<Interval> inertia_enclosure(const DynamicModel& dm, const Box& b, const Vec6<double>& mid) {
-  const Vec6<Interval> qb = box_intervals(b), d = offsets(b, mid);
-  Vec6<Interval> qm;
-  for (int k = 0; k < 6; ++k) qm[k] = Interval(mid[k]);
-  const InertiaWithGradient<Interval> ag = inertia_with_gradient(dm, qb);
-  const Mat6<Interval> Am = inertia_matrix(dm, qm);
-  Mat6<Interval> out;
+IntervalMatrix to_interval_matrix(const Mat6<Interval>& m) {
+  IntervalMatrix out(6, 6);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) out(i, j) = m[i][j];
+  return out;
+}
+
+// X += Y * s (entrywise, s an interval).
+void add_scaled(IntervalMatrix& X, const IntervalMatrix& Y, const Interval& s) {
+  for (std::size_t e = 0; e < X.a.size(); ++e) X.a[e] += Y.a[e] * s;
+}
+
+// X := X intersected with Y entrywise (both enclose the same set of matrices, so they overlap;
+// rounding aside, keep X where they do not).
+void intersect_with(IntervalMatrix& X, const IntervalMatrix& Y) {
+  for (std::size_t e = 0; e < X.a.size(); ++e)
+    if (boost::numeric::overlap(X.a[e], Y.a[e])) X.a[e] = boost::numeric::intersect(X.a[e], Y.a[e]);
+}
+
+IntervalMatrix identity_interval(int n) {
+  IntervalMatrix I(n, n);
+  for (int i = 0; i < n; ++i) I(i, i) = Interval(1.0);
+  return I;
+}
+
+Eigen::MatrixXd symmetric_midpoint(const IntervalMatrix& X) {
+  const Eigen::MatrixXd m = midpoints(X);
+  return 0.5 * (m + m.transpose());
+}
+
+// Eigenvalue bounds of A(q) over the box (A's centred form in the eigenbasis V of A(c), then
+// the Cholesky certificate of interval_matrix.hpp; Weyl's bound on the centred form in the
+// joint basis as a fallback for wide boxes; the better of the two rigorous bounds is kept).
+template <int N>
+EigenEnclosure inertia_eigen_bounds(const DynamicModel& dm, const Vec6<Interval>& qb, const Vec6<Interval>& qc,
+                                    const Vec6<Interval>& delta, Eigen::MatrixXd& Ac_out) {
+  const MatrixCentredForm f = inertia_centred_form<N>(dm, qb, qc);
+  const IntervalMatrix centre = to_interval_matrix(f.centre);
+  Ac_out = symmetric_midpoint(centre);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Ac_out);
+  const Eigen::MatrixXd& V = es.eigenvectors();
+  IntervalMatrix B = congruence(V, centre);
+  IntervalMatrix joint = centre;  // centred form in joint coordinates (for Weyl)
+  for (int k = 0; k < 6; ++k) {
+    if (slot_of<N>(k) < 0) continue;
+    const IntervalMatrix dk = to_interval_matrix(f.d[k]);
+    add_scaled(B, congruence(V, dk), delta[k]);
+    add_scaled(joint, dk, delta[k]);
+  }
+  const IntervalMatrix natural = to_interval_matrix(f.natural);
+  intersect_with(B, congruence(V, natural));
+  intersect_with(joint, natural);
+  const IntervalMatrix G = congruence(V, identity_interval(6));
+  EigenEnclosure e;
+  e.lambda_min_lower = certified_lambda_min_lower(B, G);
+  e.lambda_max_upper = certified_lambda_max_upper(B, G);
+  IMat lo(6, 6), hi(6, 6);
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
-      Interval mv = Am[i][j];
-      for (int k = 0; k < 6; ++k) mv += ag.dA[k][i][j] * d[k];
-      out[i][j] = boost::numeric::intersect(ag.A[i][j], mv);
+      lo(i, j) = joint(i, j).lower();
+      hi(i, j) = joint(i, j).upper();
     }
-  return out;
+  const EigenEnclosure w = eigen_enclosure(lo, hi);
+  e.lambda_min_lower = std::max(e.lambda_min_lower, w.lambda_min_lower);
+  e.lambda_max_upper = std::min(e.lambda_max_upper, w.lambda_max_upper);
+  return e;
 }
 
-Vec6<Interval> gravity_enclosure(const DynamicModel& dm, const Box& b, const Vec6<double>& mid) {
-  const Vec6<Interval> qb = box_intervals(b), d = offsets(b, mid);
-  Vec6<Dual<Interval>> qdual;
-  Vec6<Interval> qm;
+// Upper bound of ||g(q)||_2 over the box. With g(q) = g(c) + J d (d = q - c, each row of J the
+// gradient of g_i at some point of the box, J in [J](box)):
+//   ||g||^2 = ||g(c)||^2 + 2 sum_k (g(c)^T J_k) d_k + ||J d||^2
+//          <= ||g(c)||^2 + 2 sum_k |g(c)^T [J_k]| r_k + (sum_k ||[J_k]|| r_k)^2,
+// J_k the column k, r_k = max |d_k|: the first-order term keeps its projection on g(c) (tight),
+// only the second-order term is bounded crudely. The natural extension bounds it too.
+template <int N>
+double gravity_norm_upper(const DynamicModel& dm, const Vec6<Interval>& qb, const Vec6<Interval>& qc,
+                          const Vec6<Interval>& delta) {
+  const VectorCentredForm f = gravity_centred_form<N>(dm, qb, qc);
+  Interval gg(0.0), first(0.0), second(0.0);
+  for (int i = 0; i < 6; ++i) gg += boost::numeric::square(f.centre[i]);
   for (int k = 0; k < 6; ++k) {
-    qdual[k] = Dual<Interval>(qb[k], k);
-    qm[k] = Interval(mid[k]);
+    if (slot_of<N>(k) < 0) continue;
+    const Interval r(boost::numeric::norm(delta[k]));
+    Interval proj(0.0), col(0.0);
+    for (int i = 0; i < 6; ++i) {
+      proj += f.centre[i] * f.d[k][i];
+      col += Interval(magnitude(f.d[k][i])) * Interval(magnitude(f.d[k][i]));
+    }
+    first += Interval(magnitude(proj)) * r;
+    second += boost::numeric::sqrt(col) * r;
   }
-  const Vec6<Dual<Interval>> gd = gravity_vector(dm, qdual);
-  const Vec6<Interval> gm = gravity_vector(dm, qm);
-  Vec6<Interval> out;
-  for (int i = 0; i < 6; ++i) {
-    Interval mv = gm[i];
-    for (int k = 0; k < 6; ++k) mv += gd[i].d[k] * d[k];
-    out[i] = boost::numeric::intersect(gd[i].v, mv);
+  const double centred = up(boost::numeric::sqrt(gg + first * 2.0 + boost::numeric::square(second)));
+  Vec6<Interval> mv = f.centre;  // component-wise centred form
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < 6; ++i) mv[i] += f.d[k][i] * delta[k];
+  for (int i = 0; i < 6; ++i)
+    if (boost::numeric::overlap(mv[i], f.natural[i])) mv[i] = boost::numeric::intersect(mv[i], f.natural[i]);
+  return std::min(centred, interval_norm_upper(mv));
+}
+
+// Upper bounds of ||Gamma_k(q)||_2^2 over the box, k = 0..5, and the centre matrices. With
+// Gamma_k(q) = Gamma_k(c) + E, E = sum_l D_l d_l (D_l in [dGamma_k/dq_l](box)):
+//   Gamma_k^T Gamma_k = Gamma_k(c)^T Gamma_k(c) + sum_l (Gamma_k(c)^T D_l + D_l^T Gamma_k(c)) d_l + E^T E,
+// enclosed in the eigenbasis W of Gamma_k(c)^T Gamma_k(c) (its right singular vectors) and
+// certified by the Cholesky bound of lambda_max; the norm bound of the natural and the centred
+// interval matrices (spectral_norm_upper) as a fallback, the smallest kept.
+template <int N>
+std::array<double, 6> christoffel_norm2_upper(const DynamicModel& dm, const Vec6<Interval>& qb,
+                                              const Vec6<Interval>& qc, const Vec6<Interval>& delta,
+                                              std::array<IntervalMatrix, 6>& centres) {
+  const std::array<MatrixCentredForm, 6> cf = christoffel_centred_form<N>(dm, qb, qc);
+  std::array<double, 6> out{};
+  for (int k = 0; k < 6; ++k) {
+    const IntervalMatrix Gc = to_interval_matrix(cf[k].centre);
+    centres[k] = Gc;
+    const IntervalMatrix GcT = transpose(Gc);
+    const Eigen::MatrixXd Gm = midpoints(Gc);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Gm.transpose() * Gm);
+    const Eigen::MatrixXd& W = es.eigenvectors();
+    IntervalMatrix B = congruence(W, multiply(GcT, Gc));
+    IntervalMatrix E(6, 6);
+    for (int l = 0; l < 6; ++l) {
+      if (slot_of<N>(l) < 0) continue;
+      const IntervalMatrix D = to_interval_matrix(cf[k].d[l]);
+      const IntervalMatrix P = multiply(GcT, D);
+      IntervalMatrix M = P;
+      const IntervalMatrix PT = transpose(P);
+      for (std::size_t e = 0; e < M.a.size(); ++e) M.a[e] += PT.a[e];
+      add_scaled(B, congruence(W, M), delta[l]);
+      add_scaled(E, D, delta[l]);
+    }
+    IntervalMatrix Wi(6, 6);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) Wi(i, j) = Interval(W(i, j));
+    const IntervalMatrix F = multiply(E, Wi);
+    const IntervalMatrix FtF = multiply(transpose(F), F);
+    for (std::size_t e = 0; e < B.a.size(); ++e) B.a[e] += FtF.a[e];
+    const IntervalMatrix nat = to_interval_matrix(cf[k].natural);
+    intersect_with(B, congruence(W, multiply(transpose(nat), nat)));
+    const double nu = certified_lambda_max_upper(B, congruence(W, identity_interval(6)));
+    // Fallbacks: ||.||_2 of the natural and of the centred interval matrices.
+    IntervalMatrix cm = Gc;
+    for (std::size_t e = 0; e < cm.a.size(); ++e) cm.a[e] += E.a[e];
+    intersect_with(cm, nat);
+    IMat lo(6, 6), hi(6, 6);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        lo(i, j) = cm(i, j).lower();
+        hi(i, j) = cm(i, j).upper();
+      }
+    const double s = spectral_norm_upper(lo, hi);
+    out[k] = std::min(nu, up(Interval(s) * Interval(s)));
   }
   return out;
 }
 
-BoxValue evaluate(const DynamicModel& dm, Quantity qty, const Box& b) {
+template <int N>
+BoxValue evaluate_n(const DynamicModel& dm, Quantity qty, const Box& b) {
   const Vec6<Interval> qb = box_intervals(b);
   Vec6<Interval> qm;
   Vec6<double> qd;
@@ -264,11 +394,12 @@ BoxValue evaluate(const DynamicModel& dm, Quantity qty, const Box& b) {
     qd[k] = 0.5 * (b.lo[k] + b.hi[k]);
     qm[k] = Interval(qd[k]);
   }
+  const Vec6<Interval> delta = offsets(b, qd);
   BoxValue v;
   IMat lo, hi;
   if (qty == Quantity::neg_lambda_min || qty == Quantity::lambda_max) {
-    to_lo_hi(inertia_enclosure(dm, b, qd), 6, lo, hi);
-    const EigenEnclosure e = eigen_enclosure(lo, hi);
+    Eigen::MatrixXd Ac;
+    const EigenEnclosure e = inertia_eigen_bounds<N>(dm, qb, qm, delta, Ac);
     IMat plo, phi;
     to_lo_hi(inertia_matrix(dm, qm), 6, plo, phi);
     Eigen::SelfAdjointEigenSolver<IMat> es(midpoint_matrix(plo, phi));
@@ -282,19 +413,15 @@ BoxValue evaluate(const DynamicModel& dm, Quantity qty, const Box& b) {
       v.point_value = es.eigenvalues()(5);
     }
   } else if (qty == Quantity::coriolis) {
-    const auto G = christoffel_from_gradient(inertia_with_gradient(dm, qb).dA);
+    std::array<IntervalMatrix, 6> centres;
+    const std::array<double, 6> n2 = christoffel_norm2_upper<N>(dm, qb, qm, delta, centres);
     Interval sum(0.0);
-    for (int k = 0; k < 6; ++k) {
-      to_lo_hi(G[k], 6, lo, hi);
-      const double s = spectral_norm_upper(lo, hi);
-      sum += Interval(s) * Interval(s);
-    }
+    for (double x : n2) sum += Interval(x);
     v.upper = up(boost::numeric::sqrt(sum));
-    const auto Gp = christoffel_from_gradient(inertia_with_gradient(dm, qm).dA);
     Interval lsum(0.0);
     double dsum = 0;
     for (int k = 0; k < 6; ++k) {
-      to_lo_hi(Gp[k], 6, lo, hi);
+      to_lo_hi_matrix(centres[k], lo, hi);
       Eigen::JacobiSVD<IMat> svd(midpoint_matrix(lo, hi), Eigen::ComputeFullV);
       const Eigen::VectorXd u = svd.matrixV().col(0);
       dsum += svd.singularValues()(0) * svd.singularValues()(0);
@@ -312,7 +439,7 @@ BoxValue evaluate(const DynamicModel& dm, Quantity qty, const Box& b) {
     v.point_lower = boost::numeric::sqrt(Interval(lsum.lower())).lower();
     v.point_value = std::sqrt(dsum);
   } else {
-    v.upper = interval_norm_upper(gravity_enclosure(dm, b, qd));
+    v.upper = gravity_norm_upper<N>(dm, qb, qm, delta);
     const Vec6<Interval> gp = gravity_vector(dm, qm);
     v.point_lower = interval_norm_lower(gp);
     double s = 0;
@@ -320,6 +447,11 @@ BoxValue evaluate(const DynamicModel& dm, Quantity qty, const Box& b) {
     v.point_value = std::sqrt(s);
   }
   return v;
+}
+
+// N = 4 differentiation variables (q2..q5) when q6 is fixed, 5 (q2..q6) otherwise.
+BoxValue evaluate(const DynamicModel& dm, Quantity qty, const Box& b, bool q6_fixed) {
+  return q6_fixed ? evaluate_n<4>(dm, qty, b) : evaluate_n<5>(dm, qty, b);
 }
 
 template <class F>
@@ -346,6 +478,7 @@ struct ByUpper {
 
 CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const Box& root,
                                    const std::vector<int>& dims, const CertificationSettings& s) {
+  const bool q6_fixed = std::find(dims.begin(), dims.end(), 5) == dims.end();
   std::vector<Box> boxes;
   {
     // Initial uniform grid over the subdivided joints.
@@ -374,7 +507,7 @@ CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const B
   auto evaluate_all = [&](std::vector<Box>& bs) {
     std::vector<BoxValue> vals(bs.size());
     parallel_for(static_cast<long>(bs.size()), s.threads,
-                 [&](long i) { vals[static_cast<std::size_t>(i)] = evaluate(dm, qty, bs[static_cast<std::size_t>(i)]); });
+                 [&](long i) { vals[static_cast<std::size_t>(i)] = evaluate(dm, qty, bs[static_cast<std::size_t>(i)], q6_fixed); });
     for (std::size_t i = 0; i < bs.size(); ++i) {  // in order: deterministic
       bs[i].upper = vals[i].upper;
       if (vals[i].point_lower > best_lower) best_lower = vals[i].point_lower;
