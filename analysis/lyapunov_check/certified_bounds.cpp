@@ -157,12 +157,14 @@ struct Box {
   std::array<double, 6> lo{}, hi{};
   long id = 0;
   double upper = 0;  // certified upper bound of f over the box
+  int split = -1;    // joint to bisect next (largest first-order spread), -1: the widest
 };
 
 struct BoxValue {
   double upper = 0;        // sup of f over the box (certified)
   double point_lower = 0;  // f at the midpoint, rigorous lower bound
   double point_value = 0;  // f at the midpoint, double
+  std::array<double, 6> smear{};  // per joint: |df/dq_k|(box) r_k, the spread it causes (split heuristic)
 };
 
 // The quantities, each maximised: f = -lambda_min, lambda_max, k_C, k_g.
@@ -264,7 +266,8 @@ Eigen::MatrixXd symmetric_midpoint(const IntervalMatrix& X) {
 // joint basis as a fallback for wide boxes; the better of the two rigorous bounds is kept).
 template <int N>
 EigenEnclosure inertia_eigen_bounds(const DynamicModel& dm, const Vec6<Interval>& qb, const Vec6<Interval>& qc,
-                                    const Vec6<Interval>& delta, Eigen::MatrixXd& Ac_out) {
+                                    const Vec6<Interval>& delta, Eigen::MatrixXd& Ac_out,
+                                    std::array<double, 6>& smear_min, std::array<double, 6>& smear_max) {
   const MatrixCentredForm f = inertia_centred_form<N>(dm, qb, qc);
   const IntervalMatrix centre = to_interval_matrix(f.centre);
   Ac_out = symmetric_midpoint(centre);
@@ -275,7 +278,13 @@ EigenEnclosure inertia_eigen_bounds(const DynamicModel& dm, const Vec6<Interval>
   for (int k = 0; k < 6; ++k) {
     if (slot_of<N>(k) < 0) continue;
     const IntervalMatrix dk = to_interval_matrix(f.d[k]);
-    add_scaled(B, congruence(V, dk), delta[k]);
+    const IntervalMatrix Ck = congruence(V, dk);
+    add_scaled(B, Ck, delta[k]);
+    const double r = boost::numeric::norm(delta[k]);
+    for (int j = 0; j < 6; ++j) {
+      smear_min[k] += magnitude(Ck(0, j)) * r;
+      smear_max[k] += magnitude(Ck(5, j)) * r;
+    }
     add_scaled(joint, dk, delta[k]);
   }
   const IntervalMatrix natural = to_interval_matrix(f.natural);
@@ -305,7 +314,7 @@ EigenEnclosure inertia_eigen_bounds(const DynamicModel& dm, const Vec6<Interval>
 // only the second-order term is bounded crudely. The natural extension bounds it too.
 template <int N>
 double gravity_norm_upper(const DynamicModel& dm, const Vec6<Interval>& qb, const Vec6<Interval>& qc,
-                          const Vec6<Interval>& delta) {
+                          const Vec6<Interval>& delta, std::array<double, 6>& smear) {
   const VectorCentredForm f = gravity_centred_form<N>(dm, qb, qc);
   Interval gg(0.0), first(0.0), second(0.0);
   for (int i = 0; i < 6; ++i) gg += boost::numeric::square(f.centre[i]);
@@ -318,6 +327,7 @@ double gravity_norm_upper(const DynamicModel& dm, const Vec6<Interval>& qb, cons
       col += Interval(magnitude(f.d[k][i])) * Interval(magnitude(f.d[k][i]));
     }
     first += Interval(magnitude(proj)) * r;
+    smear[k] = up(boost::numeric::sqrt(col) * r);
     second += boost::numeric::sqrt(col) * r;
   }
   const double centred = up(boost::numeric::sqrt(gg + first * 2.0 + boost::numeric::square(second)));
@@ -338,7 +348,7 @@ double gravity_norm_upper(const DynamicModel& dm, const Vec6<Interval>& qb, cons
 template <int N>
 std::array<double, 6> christoffel_norm2_upper(const DynamicModel& dm, const Vec6<Interval>& qb,
                                               const Vec6<Interval>& qc, const Vec6<Interval>& delta,
-                                              std::array<IntervalMatrix, 6>& centres) {
+                                              std::array<IntervalMatrix, 6>& centres, std::array<double, 6>& smear) {
   const std::array<MatrixCentredForm, 6> cf = christoffel_centred_form<N>(dm, qb, qc);
   std::array<double, 6> out{};
   for (int k = 0; k < 6; ++k) {
@@ -353,6 +363,7 @@ std::array<double, 6> christoffel_norm2_upper(const DynamicModel& dm, const Vec6
     for (int l = 0; l < 6; ++l) {
       if (slot_of<N>(l) < 0) continue;
       const IntervalMatrix D = to_interval_matrix(cf[k].d[l]);
+      for (const Interval& x : D.a) smear[l] += magnitude(x) * boost::numeric::norm(delta[l]);
       const IntervalMatrix P = multiply(GcT, D);
       IntervalMatrix M = P;
       const IntervalMatrix PT = transpose(P);
@@ -399,7 +410,9 @@ BoxValue evaluate_n(const DynamicModel& dm, Quantity qty, const Box& b) {
   IMat lo, hi;
   if (qty == Quantity::neg_lambda_min || qty == Quantity::lambda_max) {
     Eigen::MatrixXd Ac;
-    const EigenEnclosure e = inertia_eigen_bounds<N>(dm, qb, qm, delta, Ac);
+    std::array<double, 6> smear_min{}, smear_max{};
+    const EigenEnclosure e = inertia_eigen_bounds<N>(dm, qb, qm, delta, Ac, smear_min, smear_max);
+    v.smear = qty == Quantity::neg_lambda_min ? smear_min : smear_max;
     IMat plo, phi;
     to_lo_hi(inertia_matrix(dm, qm), 6, plo, phi);
     Eigen::SelfAdjointEigenSolver<IMat> es(midpoint_matrix(plo, phi));
@@ -414,7 +427,7 @@ BoxValue evaluate_n(const DynamicModel& dm, Quantity qty, const Box& b) {
     }
   } else if (qty == Quantity::coriolis) {
     std::array<IntervalMatrix, 6> centres;
-    const std::array<double, 6> n2 = christoffel_norm2_upper<N>(dm, qb, qm, delta, centres);
+    const std::array<double, 6> n2 = christoffel_norm2_upper<N>(dm, qb, qm, delta, centres, v.smear);
     Interval sum(0.0);
     for (double x : n2) sum += Interval(x);
     v.upper = up(boost::numeric::sqrt(sum));
@@ -439,7 +452,7 @@ BoxValue evaluate_n(const DynamicModel& dm, Quantity qty, const Box& b) {
     v.point_lower = boost::numeric::sqrt(Interval(lsum.lower())).lower();
     v.point_value = std::sqrt(dsum);
   } else {
-    v.upper = gravity_norm_upper<N>(dm, qb, qm, delta);
+    v.upper = gravity_norm_upper<N>(dm, qb, qm, delta, v.smear);
     const Vec6<Interval> gp = gravity_vector(dm, qm);
     v.point_lower = interval_norm_lower(gp);
     double s = 0;
@@ -510,6 +523,14 @@ CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const B
                  [&](long i) { vals[static_cast<std::size_t>(i)] = evaluate(dm, qty, bs[static_cast<std::size_t>(i)], q6_fixed); });
     for (std::size_t i = 0; i < bs.size(); ++i) {  // in order: deterministic
       bs[i].upper = vals[i].upper;
+      // Split next along the joint with the largest spread, unless the box is much wider along
+      // another one (keeps boxes from turning into slivers).
+      int split = dims.front(), widest = dims.front();
+      for (int d : dims) {
+        if (vals[i].smear[d] > vals[i].smear[split]) split = d;
+        if (bs[i].hi[d] - bs[i].lo[d] > bs[i].hi[widest] - bs[i].lo[widest]) widest = d;
+      }
+      bs[i].split = (bs[i].hi[widest] - bs[i].lo[widest] > 8 * (bs[i].hi[split] - bs[i].lo[split])) ? widest : split;
       if (vals[i].point_lower > best_lower) best_lower = vals[i].point_lower;
       if (vals[i].point_value > best_value) {
         best_value = vals[i].point_value;
@@ -527,9 +548,10 @@ CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const B
     for (int b = 0; b < kBatch && !queue.empty() && !converged(queue.top().upper); ++b) {
       const Box top = queue.top();
       queue.pop();
-      int widest = dims.front();
-      for (int d : dims)
-        if (top.hi[d] - top.lo[d] > top.hi[widest] - top.lo[widest]) widest = d;
+      int widest = top.split >= 0 ? top.split : dims.front();
+      if (top.split < 0)
+        for (int d : dims)
+          if (top.hi[d] - top.lo[d] > top.hi[widest] - top.lo[widest]) widest = d;
       const double m = 0.5 * (top.lo[widest] + top.hi[widest]);
       Box l = top, r = top;
       l.hi[widest] = m;

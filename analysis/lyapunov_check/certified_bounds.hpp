@@ -34,7 +34,7 @@ namespace puma::lyapunov {
 
 struct CertificationSettings {
   int initial_divisions = 4;     // per subdivided joint, initial uniform grid
-  long max_boxes = 1000;         // per quantity: boxes evaluated by the refinement (budget)
+  long max_boxes = 4000;         // per quantity: boxes evaluated by the refinement (budget)
   double relative_gap = 1e-2;    // stop when (upper - lower) <= gap |lower|
   int threads = 1;
 };

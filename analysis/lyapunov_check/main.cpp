@@ -43,7 +43,7 @@ const char* kHelp =
     "   shortens every run (smoke tests);\n"
     " - lambda_min/max of A(q), k_C (||C|| <= k_C ||qd||) and max ||g|| over the joint-limit box,\n"
     "   certified by interval arithmetic (branch and bound from a D^4 grid, default D 4, at most B\n"
-    "   boxes per quantity, default 1000, until the relative gap G, default 0.01), against M random\n"
+    "   boxes per quantity, default 4000, until the relative gap G, default 0.01), against M random\n"
     "   configurations (default 20000).\n"
     "Writes OUT/lyapunov_check.json, lyapunov_check.md, lyapunov_bounds_table.md, timing.json\n"
     "(default OUT: reports/lyapunov_check); --proofs FILE rewrites the generated table of FILE\n"

@@ -141,3 +141,26 @@ TEST(CertifiedBounds, EncloseEverySampledValueOnACoarseBudget) {
 }
 
 }  // namespace
+
+namespace {
+
+// The headline certificate on a sub-box of the joint space around the sampled minimiser of
+// lambda_min: positive and within 5 % of the sampled minimum with a small budget (the previous
+// natural-extension + Weyl method gave a negative bound here).
+TEST(CertifiedBounds, LambdaMinIsCertifiedPositiveAndTightOnASubBox) {
+  const puma::Model model = puma::default_model();
+  const puma::DynamicModel dm = puma::dynamic_model(model);
+  puma::JointVector c;
+  c << 0, -3.3, 2.2, -0.1, -0.4, 0;
+  const puma::JointVector lo = c.array() - 0.3, hi = c.array() + 0.3;
+  puma::lyapunov::CertificationSettings s;
+  s.initial_divisions = 1;
+  s.max_boxes = 40;
+  s.threads = 1;
+  const puma::lyapunov::CertificationResult r = puma::lyapunov::certify_bounds(dm, lo, hi, s, 500, 3);
+  EXPECT_EQ(r.samples_outside, 0);
+  EXPECT_GT(r.lambda_min.certified_lower, 0.95 * r.sampled_lambda_min);
+  EXPECT_LE(r.lambda_min.certified_lower, r.sampled_lambda_min);
+}
+
+}  // namespace
