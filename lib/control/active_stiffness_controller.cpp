@@ -1,0 +1,53 @@
+#include "control/active_stiffness_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "control/compliance_jacobian.hpp"
+#include "dynamics/inverse_dynamics.hpp"
+#include "sim/plant.hpp"
+
+namespace puma {
+
+ActiveStiffnessController::ActiveStiffnessController(DynamicModel estimate, std::vector<int> free_joints,
+                                                     ControlSpace space, const Eigen::Matrix3d& R_c0,
+                                                     std::shared_ptr<const JointReference> reference,
+                                                     Eigen::VectorXd K_c, Eigen::VectorXd K_v)
+    : estimate_(std::move(estimate)),
+      free_joints_(std::move(free_joints)),
+      space_(space),
+      R_c0_(R_c0),
+      reference_(std::move(reference)),
+      K_c_(std::move(K_c)),
+      K_v_(std::move(K_v)) {
+  if (!reference_) throw std::invalid_argument("active stiffness: no joint reference");
+  const bool planar = space_ == ControlSpace::planar;
+  if (free_joints_ != (planar ? kPlanarFreeJoints : kAllJoints)) {
+    throw std::invalid_argument("active stiffness: free joints do not fit the space");
+  }
+  if (K_c_.size() != (planar ? 3 : 6) || K_v_.size() != static_cast<Eigen::Index>(free_joints_.size())) {
+    throw std::invalid_argument("active stiffness: K_c needs one entry per compliance coordinate, K_v per joint");
+  }
+  if (!K_c_.allFinite() || !K_v_.allFinite() || K_c_.minCoeff() < 0 || K_v_.minCoeff() < 0) {
+    throw std::invalid_argument("active stiffness: K_c and K_v must be finite and >= 0");
+  }
+}
+
+Eigen::MatrixXd ActiveStiffnessController::joint_stiffness(double t_s) const {
+  const JointReferenceSample d = reference_->sample(t_s);
+  const Eigen::MatrixXd J = compliance_jacobian(estimate_.kinematics, space_, R_c0_, d.q_rad);
+  return J.transpose() * K_c_.asDiagonal() * J;  // Thesis (2.12)
+}
+
+JointVector ActiveStiffnessController::torque(const ControllerInput& in) const {
+  const JointReferenceSample d = reference_->sample(in.t_s);
+  const Eigen::MatrixXd K_q = joint_stiffness(in.t_s);
+  const Eigen::VectorXd e = (d.q_rad - in.q_rad)(free_joints_);
+  const Eigen::VectorXd e_dot = (d.qd_rad_s - in.qd_rad_s)(free_joints_);
+  const JointVector Q = gravity_torque(estimate_, in.q_rad);
+  JointVector out = JointVector::Zero();
+  out(free_joints_) = K_q * e + K_v_.cwiseProduct(e_dot) + Q(free_joints_);  // Thesis (2.13)
+  return out;
+}
+
+}  // namespace puma
