@@ -36,7 +36,7 @@ JointVector push_pose() {
 }
 constexpr double kPlaneInclinationRad = -1.17;
 
-struct Setup {
+struct PushSetup {
   DynamicModel dm = exact_robot();
   StaticPush push = make_static_push(dm, ControlSpace::planar, push_pose(), planar_plane_normal(kPlaneInclinationRad));
   ForceLoopGains force;  // thesis: K_f 100, K_fv 500, K_fi 100, F^d 10 N
@@ -55,14 +55,14 @@ struct Setup {
 };
 
 TEST(RaibertCraig, ThePushPoseIsAnEquilibriumOfBothForms) {
-  const Setup s;
+  const PushSetup s;
   for (SelectionInverse inv : {SelectionInverse::jacobian_inverse, SelectionInverse::pseudo_inverse}) {
     EXPECT_LT(s.linearise(inv).rates.norm(), 1e-9);
   }
 }
 
 TEST(RaibertCraig, JacobianInverseLoopHasAnUnstablePairWhereThePseudoInverseLoopIsStable) {
-  const Setup s;
+  const PushSetup s;
   const ClosedLoopLinearisation Jinv = s.linearise(SelectionInverse::jacobian_inverse);
   const ClosedLoopLinearisation pinv = s.linearise(SelectionInverse::pseudo_inverse);
   EXPECT_GT(Jinv.max_real_part, 5.0) << Jinv.eigenvalues.transpose();
@@ -70,7 +70,7 @@ TEST(RaibertCraig, JacobianInverseLoopHasAnUnstablePairWhereThePseudoInverseLoop
 }
 
 TEST(RaibertCraig, JacobianInverseRunDivergesWhileThePseudoInverseRunHoldsTheForce) {
-  const Setup s;
+  const PushSetup s;
   SimulationOptions so;
   so.end_time_s = 3.0;
   so.step_s = 2e-4;
@@ -88,7 +88,7 @@ TEST(RaibertCraig, JacobianInverseRunDivergesWhileThePseudoInverseRunHoldsTheFor
   auto deviation_at = [&](double t) {
     for (const TraceSample& ts : rj.trace)
       if (ts.t_s >= t - 1e-9) return (ts.q_rad - x0.q_rad).norm();
-    return NAN;
+    return std::nan("");
   };
   const double slope = std::log(deviation_at(0.8) / deviation_at(0.3)) / 0.5;
   EXPECT_NEAR(slope, sigma, 0.2 * sigma);
@@ -104,7 +104,7 @@ TEST(RaibertCraig, JacobianInverseRunDivergesWhileThePseudoInverseRunHoldsTheFor
 // minimum-norm one is orthogonal, so only K_p (S J_c)^+ S J_c (K_p = k I) is a symmetric
 // (potential) stiffness; the J^-1 one has a skew part, a circulatory field.
 TEST(RaibertCraig, OnlyThePseudoInversePositionStiffnessIsSymmetric) {
-  const Setup s;
+  const PushSetup s;
   const Eigen::MatrixXd Jc = compliance_jacobian(s.dm.kinematics, ControlSpace::planar, s.push.R_c0, push_pose());
   const Eigen::Vector3d S(1, 0, 1);  // x_c and phi position-controlled, z_c force-controlled
   for (SelectionInverse inv : {SelectionInverse::jacobian_inverse, SelectionInverse::pseudo_inverse}) {
@@ -120,7 +120,7 @@ TEST(RaibertCraig, OnlyThePseudoInversePositionStiffnessIsSymmetric) {
 }
 
 TEST(RaibertCraig, BothFormsAreTheInverseJacobianInFreeMotion) {
-  const Setup s;
+  const PushSetup s;
   const Eigen::MatrixXd Jc = compliance_jacobian(s.dm.kinematics, ControlSpace::planar, s.push.R_c0, push_pose());
   const Eigen::Vector3d S = Eigen::Vector3d::Ones();
   const Eigen::MatrixXd a = selection_map(Jc, S, SelectionInverse::jacobian_inverse);
