@@ -1,0 +1,122 @@
+// The adaptive Slotine-Li law (2.29)-(2.30) with chi_hat_dot = -Gamma^-1 Y_r^T r
+// (lib/control/adaptive_slotine_li_controller, proofs/adaptive_control.md): the regressor
+// Y_r reproduces A q_dd_r + C q_dot_r + g with the Christoffel C of lib/dynamics/coriolis;
+// with an exact regressor (no friction in the plant) V = 1/2 r^T A r + 1/2 chi~^T Gamma chi~
+// never increases; on the thesis' 100 % model error the tracking error converges.
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "control/adaptive_slotine_li_controller.hpp"
+#include "dynamics/coriolis.hpp"
+#include "dynamics/inverse_dynamics.hpp"
+#include "dynamics/joint_space_inertia.hpp"
+#include "dynamics/model_error.hpp"
+#include "model/model.hpp"
+#include "sim/simulate.hpp"
+
+namespace puma {
+namespace {
+
+DynamicModel robot() {
+  DynamicModel dm = dynamic_model(default_model());
+  dm.kinematics = kinematic_parameters(default_model(), 0.1);
+  dm.options.include_friction = false;  // the plant is exactly Y chi
+  return dm;
+}
+
+TEST(AdaptiveSlotineLi, RegressorIsAqddrPlusChristoffelCqdrPlusG) {
+  const DynamicModel dm = robot();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1.5, 1.5);
+  for (int s = 0; s < 20; ++s) {
+    JointVector q, qd, qd_r, qdd_r;
+    for (int j = 0; j < kDof; ++j) {
+      q[j] = U(rng);
+      qd[j] = U(rng);
+      qd_r[j] = U(rng);
+      qdd_r[j] = U(rng);
+    }
+    const JointVector expected = joint_space_inertia(dm, q) * qdd_r + coriolis_matrix(dm, q, qd) * qd_r + gravity_torque(dm, q);
+    const JointVector got = slotine_li_regressor(dm, q, qd, qd_r, qdd_r) * parameter_vector(dm);
+    EXPECT_LT((got - expected).norm(), 1e-9 * (1 + expected.norm()));
+  }
+}
+
+struct AdaptiveRun {
+  SimulationResult result;
+  std::vector<double> V;     // along the trace
+  std::vector<double> e_max; // max |q^d - q| along the trace
+};
+
+AdaptiveRun run(double t_end) {
+  const DynamicModel truth = robot();
+  SimulationModel sm;
+  sm.robot = truth;
+  sm.free_joints = kPlanarFreeJoints;
+  JointVector q0 = JointVector::Zero(), a = JointVector::Zero(), w = JointVector::Zero();
+  q0[1] = -0.8;
+  q0[2] = 0.9;
+  q0[4] = 0.3;
+  a[1] = 0.4;
+  a[2] = -0.5;
+  a[4] = 0.6;
+  w[1] = 2.0;
+  w[2] = 2.7;
+  w[4] = 3.3;
+  const auto ref = std::make_shared<CosineJointReference>(q0, a, w);
+  SlotineLiAdaptiveGains g;
+  g.Lambda_1_s = Eigen::Vector3d::Constant(5.0);
+  g.K_D_N_m_s_rad = Eigen::Vector3d::Constant(30.0);
+  g.Gamma_inverse = ParameterVector::Constant(20.0);
+  const DynamicModel estimate = scaled_model(truth, 1.0);  // the thesis' 100 % model error
+  const SlotineLiAdaptiveController c(estimate, kPlanarFreeJoints, ref, g);
+  InitialState x0;
+  x0.q_rad = q0;
+  x0.q_rad[1] += 0.05;
+  SimulationOptions o;
+  o.end_time_s = t_end;
+  o.step_s = 5e-4;
+  o.log_interval_s = 0.01;
+  AdaptiveRun out;
+  out.result = simulate(sm, c, x0, o);
+  const ParameterVector chi = parameter_vector(truth);
+  for (const TraceSample& s : out.result.trace) {
+    ControllerInput in;
+    in.t_s = s.t_s;
+    in.q_rad = s.q_rad;
+    in.qd_rad_s = s.qd_rad_s;
+    const JointVector r = c.sliding_variable(in);
+    const ParameterVector chi_err = Eigen::Map<const ParameterVector>(s.controller_state.data()) - chi;
+    out.V.push_back(0.5 * r.dot(joint_space_inertia(truth, s.q_rad) * r) +
+                    0.5 * chi_err.dot(g.Gamma_inverse.cwiseInverse().cwiseProduct(chi_err)));
+    out.e_max.push_back((ref->sample(s.t_s).q_rad - s.q_rad).cwiseAbs().maxCoeff());
+  }
+  return out;
+}
+
+TEST(AdaptiveSlotineLi, LyapunovFunctionNeverIncreasesWithAnExactRegressor) {
+  const AdaptiveRun r = run(2.0);
+  ASSERT_EQ(r.result.summary.status, SimulationStatus::completed) << r.result.summary.message;
+  double worst_increase = 0;
+  for (std::size_t k = 1; k < r.V.size(); ++k) worst_increase = std::max(worst_increase, r.V[k] - r.V[k - 1]);
+  EXPECT_LE(worst_increase, 1e-9 * r.V.front());
+  EXPECT_LT(r.V.back(), r.V.front());  // and it does decrease (K_D r^T r > 0 along the run)
+}
+
+TEST(AdaptiveSlotineLi, TrackingErrorConvergesUnderTheHundredPercentModelError) {
+  const AdaptiveRun r = run(6.0);
+  ASSERT_EQ(r.result.summary.status, SimulationStatus::completed) << r.result.summary.message;
+  double first = 0, last = 0;
+  for (std::size_t k = 0; k < r.e_max.size(); ++k) {
+    const double t = r.result.trace[k].t_s;
+    if (t <= 1.0) first = std::max(first, r.e_max[k]);
+    if (t >= 5.0) last = std::max(last, r.e_max[k]);
+  }
+  EXPECT_LT(last, 0.1 * first) << "first second " << first << " rad, last second " << last << " rad";
+}
+
+}  // namespace
+}  // namespace puma
