@@ -6,22 +6,22 @@
 //   k_C = sup_q sqrt(sum_k ||Gamma_k(q)||_2^2), so that ||C(q, qd)||_2 <= k_C ||qd||_2
 //         (C = sum_k qd_k Gamma_k, triangle inequality and Cauchy-Schwarz),
 //   k_g = sup_q ||g(q)||_2.
-// Each is a branch-and-bound over boxes of (q2, q3, q4, q5[, q6]) (q1 never enters: the
-// templated dynamics work in frame 1; q6 is fixed when link 6 is axially symmetric about z6,
-// which is checked exactly on the parameters, else it is subdivided too): on every box an
-// interval evaluation (templated_dynamics.hpp over Interval) gives a rigorous upper bound of
-// the quantity (maximised; lambda_min as -lambda_min), and a rigorous value at the box midpoint
-// gives a lower bound of the extremum. The box with the largest upper bound is split along its
-// widest joint until that upper bound is within `relative_gap` of the best lower bound (or the
-// box budget runs out: then the reported enclosure is wider, never wrong).
+// Each is a best-first branch and bound over boxes of (q2, q3, q4, q5[, q6]) (q1 never enters:
+// the templated dynamics work in frame 0; q6 is fixed when link 6 is axially symmetric about
+// z6, which is checked exactly on the parameters, else it is subdivided too): on every box the
+// centred forms of centred_forms.hpp give a rigorous upper bound of the quantity (maximised;
+// lambda_min as -lambda_min), and a rigorous value at the box centre gives a lower bound of the
+// extremum. The box with the largest upper bound is bisected along the joint with the largest
+// first-order spread until that bound is within `relative_gap` of the best lower bound (or the
+// box budget runs out: then the reported enclosure is wider, never wrong). Boxes are evaluated
+// in batches in parallel and merged in a fixed order: results identical for any thread count.
 //
-// Eigenvalues of an interval symmetric matrix [A_mid - R, A_mid + R]: Weyl's inequality,
-// |lambda_k(A) - lambda_k(A_mid)| <= ||A - A_mid||_2 <= || R ||_2 <= ||R||_inf (R >= 0 symmetric),
-// with lambda_min(A_mid) > mu (lambda_max(A_mid) < nu) certified by an interval Cholesky
-// factorisation of A_mid - mu I (nu I - A_mid) that succeeds (every pivot's lower bound > 0),
-// mu, nu from Eigen's double eigenvalues moved outward by 1e-9 relative.
-// Spectral norm of an interval matrix: ||M||_2 <= s_mid + sqrt(||R||_1 ||R||_inf), with
-// ||M_mid||_2 < s_mid certified by the interval Cholesky of s_mid^2 I - M_mid^T M_mid.
+// Eigenvalues of A over a box: the centred form taken into the eigenbasis V of A(centre), and
+// the Cholesky certificate of interval_matrix.hpp (B - t V^T V PD => lambda_min > t), with
+// Weyl's inequality on the joint-basis centred form as a fallback (eigen_enclosure below:
+// |lambda_k(A) - lambda_k(A_mid)| <= ||R||_inf, the midpoint's eigenvalues certified by an
+// interval Cholesky of A_mid - mu I). ||Gamma_k||_2^2 = lambda_max(Gamma_k^T Gamma_k) the same way
+// in the eigenbasis of Gamma_k(c)^T Gamma_k(c); fallback ||M||_2 <= s_mid + sqrt(||R||_1 ||R||_inf).
 #pragma once
 
 #include <cstdint>
