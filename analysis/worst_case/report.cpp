@@ -120,16 +120,28 @@ std::string study_json(const StudyResult& r) {
                                 {"qd_rad_s", free_vec(p.optimum.state.qd_rad_s, t.free_joints)},
                                 {"qdd_rad_s2", free_vec(p.optimum.state.qdd_rad_s2, t.free_joints)}}},
                      {"delta", delta},
-                     {"ipopt", {{"solved", p.ipopt.solved},
+                     {"ipopt", {{"ran", p.ipopt.ran},
+                                {"certified", p.ipopt.solved},
                                 {"status", p.ipopt.status},
+                                {"failure_reason", p.ipopt.failure_reason},
                                 {"iterations", p.ipopt.iterations},
+                                {"attempts", p.ipopt.attempts},
                                 {"worst_residual", p.ipopt.f},
                                 {"relative_gap_to_nlopt", p.ipopt_relative_gap},
+                                {"improved_worst_case", p.improved_by_ipopt},
+                                {"nlopt_worst_residual", p.improved_by_ipopt ? p.nlopt_worst_residual : d.f},
                                 {"ipopt_kkt_error", p.ipopt.ipopt_kkt_error},
-                                {"kkt_residual_recomputed", p.ipopt.kkt_residual()},
-                                {"stationarity", p.ipopt.stationarity},
-                                {"complementarity", p.ipopt.complementarity},
-                                {"primal_infeasibility", p.ipopt.primal_infeasibility}}},
+                                {"lifted_kkt_residual", p.ipopt.kkt_residual()},
+                                {"lifted_stationarity", p.ipopt.stationarity},
+                                {"lifted_complementarity", p.ipopt.complementarity},
+                                {"lifted_primal_infeasibility", p.ipopt.primal_infeasibility},
+                                {"original_kkt_residual_relative", p.ipopt.original.residual},
+                                {"original_infeasibility", p.ipopt.original_infeasibility},
+                                {"original_constraint_multiplier", p.ipopt.original.constraint_multiplier},
+                                {"original_multiplier_min_eigenvalue_before_projection", p.ipopt.original.multiplier_min_eigenvalue},
+                                {"original_active_eigenvalues", p.ipopt.original.active_eigenvalues},
+                                {"original_at_bounds", p.ipopt.original.at_bounds},
+                                {"original_free_components", p.ipopt.original.free_components}}},
                      {"thesis_gain", p.gain},
                      {"steady_state_error", p.steady_error},
                      {"budget", p.budget},
@@ -235,7 +247,7 @@ std::string study_markdown(const StudyResult& r) {
       << p.direction_name << " | " << fmt(d.f, "%.4g") << " " << units(p) << " | " << fmt(d.linear_bound) << " | "
       << fmt(p.steady_error, "%.3g") << (p.orientation ? " rad" : " m") << " | " << fmt(p.required_gain, "%.3g") << " | "
       << fmt(p.gain, "%.0f") << " | " << (p.gain_sufficient ? "yes" : "**no**") << " | " << fmt(p.ipopt.f, "%.4g") << " ("
-      << fmt(p.ipopt_relative_gap, "%.1e") << ") | " << fmt(p.ipopt.kkt_residual(), "%.1e") << " | "
+      << fmt(p.ipopt_relative_gap, "%.1e") << ") | " << (p.ipopt.solved ? fmt(p.ipopt.original.residual, "%.1e") : "**" + p.ipopt.failure_reason + "**") << " | "
       << fmt(d.inertia_ratio, "%.3f") << " | " << (p.physically_consistent ? "yes" : "no") << " | "
       << fmt(p.optimum.state.t_s, "%.2f") << " | " << top_parameters(p, 3) << " |\n";
   }
@@ -265,17 +277,27 @@ std::string study_summary(const StudyResult& r) {
   std::ostringstream s;
   s << "worst_case: worst model-error residual of (3.25) / passive analogue, required gains (3.27) for 1 mm / 0.1 deg\n";
   s << verdicts(r);
-  int ipopt_ok = 0, count = 0;
-  double worst_kkt = 0, worst_gap = 0;
+  int ipopt_ok = 0, count = 0, improved = 0;
+  double worst_kkt = 0, worst_lifted = 0, worst_gap = 0, worst_drop = 0;
+  std::map<std::string, int> failures;
   for (const Problem& p : r.problems) {
+    if (!p.ipopt.ran) continue;
     ++count;
-    if (!p.ipopt.solved || p.ipopt.primal_infeasibility > 1e-8) continue;  // not a confirmation
+    if (!p.ipopt.solved) {
+      ++failures[p.ipopt.failure_reason];
+      continue;
+    }
     ++ipopt_ok;
-    worst_kkt = std::max(worst_kkt, p.ipopt.kkt_residual());
+    improved += p.improved_by_ipopt ? 1 : 0;
+    worst_kkt = std::max(worst_kkt, p.ipopt.original.residual);
+    worst_lifted = std::max(worst_lifted, p.ipopt.kkt_residual());
     worst_gap = std::max(worst_gap, p.ipopt_relative_gap);
+    worst_drop = std::min(worst_drop, p.ipopt_relative_gap);
   }
-  s << "Ipopt: " << ipopt_ok << "/" << count << " solved and feasible; over those, largest recomputed KKT residual " << fmt(worst_kkt, "%.2e")
-    << ", largest relative improvement over NLopt " << fmt(worst_gap, "%.2e") << "\n";
+  s << "Ipopt (lifted smooth problem): " << ipopt_ok << "/" << count << " KKT-certified; largest original-space KKT residual "
+    << fmt(worst_kkt, "%.1e") << " (lifted " << fmt(worst_lifted, "%.1e") << "); Ipopt/NLopt - 1 in [" << fmt(worst_drop, "%.1e")
+    << ", " << fmt(worst_gap, "%.1e") << "], " << improved << " worst cases raised to Ipopt's point\n";
+  for (const auto& [reason, k] : failures) s << "  not certified: " << k << " x " << reason << "\n";
   int within = 0;
   double lo = 1e300, hi = 0, excess = 0;
   for (const SimulationCheck& c : r.simulations) {

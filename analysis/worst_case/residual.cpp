@@ -103,6 +103,51 @@ double ResidualAtState::component(int i, const Eigen::VectorXd& delta, Eigen::Ve
   return f;
 }
 
+Eigen::MatrixXd AffineMatrixFamily::at(const Eigen::VectorXd& delta) const {
+  Eigen::MatrixXd M = base;
+  for (std::size_t j = 0; j < slopes.size(); ++j) M += delta(static_cast<Eigen::Index>(j)) * slopes[j];
+  return M;
+}
+
+AffineMatrixFamily ResidualAtState::inertia_family() const {
+  const std::vector<int>& fj = setup_->free_joints;
+  const auto n = static_cast<Eigen::Index>(fj.size());
+  AffineMatrixFamily F;
+  F.base = true_inertia();
+  F.slopes.assign(static_cast<std::size_t>(dimension()), Eigen::MatrixXd::Zero(n, n));
+  for (Eigen::Index c = 0; c < n; ++c) {
+    JointVector e = JointVector::Zero();
+    e(fj[static_cast<std::size_t>(c)]) = 1;
+    const Regressor Ya = regressor(setup_->truth, state_.q_rad, JointVector::Zero(), e) - Y_gravity_;
+    for (int j = 0; j < dimension(); ++j) {
+      const int k = setup_->active[static_cast<std::size_t>(j)];
+      for (Eigen::Index r = 0; r < n; ++r) F.slopes[static_cast<std::size_t>(j)](r, c) = chi_(k) * Ya(fj[static_cast<std::size_t>(r)], k);
+    }
+  }
+  return F;
+}
+
+AffineMatrixFamily ResidualAtState::matrix_family() const {
+  if (setup_->law == PositionLaw::dnl) return inertia_family();
+  const std::vector<int>& fj = setup_->free_joints;
+  const auto n = static_cast<Eigen::Index>(fj.size());
+  AffineMatrixFamily F;
+  F.base = matrix(Eigen::VectorXd::Zero(dimension()));
+  F.slopes.assign(static_cast<std::size_t>(dimension()), Eigen::MatrixXd::Zero(n, n));
+  for (Eigen::Index c = 0; c < n; ++c) {
+    JointVector e = JointVector::Zero();
+    e(fj[static_cast<std::size_t>(c)]) = 1;
+    const Regressor Yp = regressor(setup_->truth, state_.q_rad, state_.qd_rad_s + e, JointVector::Zero());
+    const Regressor Ym = regressor(setup_->truth, state_.q_rad, state_.qd_rad_s - e, JointVector::Zero());
+    for (int j = 0; j < dimension(); ++j) {
+      const int k = setup_->active[static_cast<std::size_t>(j)];
+      for (Eigen::Index r = 0; r < n; ++r)
+        F.slopes[static_cast<std::size_t>(j)](r, c) = 0.25 * chi_(k) * (Yp(fj[static_cast<std::size_t>(r)], k) - Ym(fj[static_cast<std::size_t>(r)], k));
+    }
+  }
+  return F;
+}
+
 double ResidualAtState::inertia_ratio(const Eigen::VectorXd& delta, Eigen::VectorXd* grad) const {
   const DynamicModel est = estimate_for(*setup_, delta);
   const std::vector<int>& fj = setup_->free_joints;

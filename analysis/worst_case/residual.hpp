@@ -64,6 +64,14 @@ DynamicModel estimate_for(const ResidualSetup& s, const Eigen::VectorXd& delta_a
 // The full 66-vector of delta (zero on inactive parameters).
 ParameterVector full_delta(const ResidualSetup& s, const Eigen::VectorXd& delta_active);
 
+// A matrix affine in delta: M(delta) = base + sum_j delta_j slopes[j] (j over the active
+// parameters). A_hat and C_hat are linear in chi_hat = chi (1 + delta), so both are of this form.
+struct AffineMatrixFamily {
+  Eigen::MatrixXd base;
+  std::vector<Eigen::MatrixXd> slopes;
+  Eigen::MatrixXd at(const Eigen::VectorXd& delta) const;
+};
+
 class ResidualAtState {
  public:
   ResidualAtState(const ResidualSetup& setup, const ArmState& state);
@@ -86,6 +94,15 @@ class ResidualAtState {
 
   // The linear map delta -> f for M frozen at M(delta_for_matrix): m x dimension.
   Eigen::MatrixXd frozen_gain(const Eigen::VectorXd& delta_for_matrix) const;
+
+  // A_hat(delta) (free joints) as an affine family: column j of the slope of parameter k is
+  // chi_k [Y(q, 0, e_j) - Y(q, 0, 0)]_k (n regressor calls).
+  AffineMatrixFamily inertia_family() const;
+  // M(delta) of matrix(): A_hat (DNL) or C_hat(q, q_d) + K_D (passive; column j of the slope
+  // chi_k 1/4 [Y(q, q_d + e_j, 0) - Y(q, q_d - e_j, 0)]_k by polarisation, see above).
+  AffineMatrixFamily matrix_family() const;
+  // The true inertia A (free joints) and its Cholesky factor L.
+  Eigen::MatrixXd true_inertia() const { return L_ * L_.transpose(); }
 
   // lambda_min of L^-1 A_hat L^-T (A = L L^T the true inertia, free joints): how much of
   // the true inertia the estimate keeps in its weakest direction (1 when exact; <= 0 when

@@ -158,16 +158,26 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
     Problem& p = job.p;
     const DeltaOptimum& d = p.optimum.delta;
     for (int k : c.setup.active) p.parameter_names.push_back(parameter_name(k));
+    if (o.ipopt && d.f != 0.0) {
+      const ResidualAtState r(c.setup, p.optimum.state);
+      p.ipopt = confirm_with_ipopt(r, p.direction, d.f > 0 ? 1.0 : -1.0, p.box_percent / 100.0, o.min_inertia_ratio, d.delta);
+      p.ipopt_relative_gap = (std::abs(p.ipopt.f) - std::abs(d.f)) / std::abs(d.f);
+      // A certified (feasible, KKT) Ipopt point above NLopt's is the better worst case.
+      if (p.ipopt.solved && p.ipopt_relative_gap > 0) {
+        p.nlopt_worst_residual = d.f;
+        p.improved_by_ipopt = true;
+        DeltaOptimum& best = p.optimum.delta;
+        best.delta = p.ipopt.delta;
+        best.f = p.ipopt.f;
+        best.inertia_ratio = p.ipopt.inertia_ratio;
+        best.constraint_active = best.inertia_ratio < o.min_inertia_ratio + 1e-6;
+      }
+    }
     try {
       validate_physical_consistency(estimate_for(c.setup, d.delta));
     } catch (const std::invalid_argument& ex) {
       p.physically_consistent = false;
       p.consistency_message = ex.what();
-    }
-    if (o.ipopt && d.f != 0.0) {
-      const ResidualAtState r(c.setup, p.optimum.state);
-      p.ipopt = confirm_with_ipopt(r, p.direction, d.f > 0 ? 1.0 : -1.0, p.box_percent / 100.0, o.min_inertia_ratio, d.delta);
-      p.ipopt_relative_gap = (std::abs(p.ipopt.f) - std::abs(d.f)) / std::abs(d.f);
     }
     p.gain = c.info.gains[static_cast<std::size_t>(p.direction)];
     p.budget = p.orientation ? o.orientation_budget_rad : o.position_budget_m;

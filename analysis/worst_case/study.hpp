@@ -50,6 +50,8 @@ struct Problem {  // one (task, law, x, state set, direction)
   std::string consistency_message;
   IpoptConfirmation ipopt;
   double ipopt_relative_gap = 0;             // (|f_ipopt| - |f_nlopt|) / |f_nlopt|
+  bool improved_by_ipopt = false;            // the certified Ipopt point replaced NLopt's
+  double nlopt_worst_residual = 0;           // NLopt's f then
   double gain = 0;                           // the thesis' K_p,ii (DNL) or Lambda_ii (passive)
   double steady_error = 0;                   // |f| / gain [m or rad]
   double budget = 0;                         // e_imp,i
