@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -39,58 +40,70 @@ OriginalKkt original_kkt(const ResidualAtState& r, int i, double sign, double bo
     if (es.eigenvalues()(p) - min_inertia_ratio <= 1e-4) near.push_back(static_cast<int>(p));
   k.constraint_active = !near.empty();
   k.active_eigenvalues = static_cast<int>(near.size());
-  const int P = static_cast<int>(near.size());
-  Eigen::MatrixXd U(Sm.rows(), P);
-  for (int p = 0; p < P; ++p) U.col(p) = Li.transpose() * es.eigenvectors().col(near[static_cast<std::size_t>(p)]);
-  // Features h_k(pq) = (2 - [p == q]) u_p^T B_k u_q over the pairs p <= q.
-  const int Q = P * (P + 1) / 2;
-  Eigen::MatrixXd H(K, Q);
-  for (Eigen::Index j = 0; j < K; ++j) {
-    const Eigen::MatrixXd UBU = U.transpose() * Af.slopes[static_cast<std::size_t>(j)] * U;
-    int c = 0;
-    for (int p = 0; p < P; ++p)
-      for (int q = p; q < P; ++q) H(j, c++) = (p == q ? 1.0 : 2.0) * UBU(p, q);
-  }
-  // Weighted least squares a + H xi = 0, weight min(1, d_j / x) with d_j the distance to the
-  // nearer bound (the components at a bound carry their own multipliers).
+  // Weights min(1, d_j / x), d_j the distance to the nearer bound (the components at a
+  // bound carry their own multipliers).
   Eigen::VectorXd w(K);
   for (Eigen::Index j = 0; j < K; ++j) {
     const double d = std::min(x - delta(j), delta(j) + x);
     w(j) = std::min(1.0, std::max(0.0, d) / x);
     (d > kActiveDistance * x ? k.free_components : k.at_bounds) += 1;
   }
-  Eigen::MatrixXd Xi = Eigen::MatrixXd::Zero(P, P);
-  if (Q > 0) {
-    const Eigen::MatrixXd WH = w.asDiagonal() * H;
-    const Eigen::VectorXd xi = WH.completeOrthogonalDecomposition().solve(Eigen::VectorXd(-w.cwiseProduct(a)));
-    int c = 0;
+  // Any valid multiplier certifies: try the P = 0, 1, ... smallest eigenvectors and keep the
+  // smallest residual (an eigenvalue 1e-5 above alpha is better left out than given a
+  // multiplier of the wrong sign).
+  double best = std::numeric_limits<double>::infinity();
+  for (int P = 0; P <= static_cast<int>(near.size()); ++P) {
+    Eigen::MatrixXd U(Sm.rows(), P);
+    for (int p = 0; p < P; ++p) U.col(p) = Li.transpose() * es.eigenvectors().col(near[static_cast<std::size_t>(p)]);
+    // Features h_k(pq) = (2 - [p == q]) u_p^T B_k u_q over the pairs p <= q.
+    const int Q = P * (P + 1) / 2;
+    Eigen::MatrixXd H(K, Q);
+    for (Eigen::Index j = 0; j < K; ++j) {
+      const Eigen::MatrixXd UBU = U.transpose() * Af.slopes[static_cast<std::size_t>(j)] * U;
+      int c = 0;
+      for (int p = 0; p < P; ++p)
+        for (int q = p; q < P; ++q) H(j, c++) = (p == q ? 1.0 : 2.0) * UBU(p, q);
+    }
+    // Weighted least squares a + H xi = 0.
+    Eigen::MatrixXd Xi = Eigen::MatrixXd::Zero(P, P);
+    double xi_min_seen = 0;
+    if (Q > 0) {
+      const Eigen::MatrixXd WH = w.asDiagonal() * H;
+      const Eigen::VectorXd xi = WH.completeOrthogonalDecomposition().solve(Eigen::VectorXd(-w.cwiseProduct(a)));
+      int c = 0;
+      for (int p = 0; p < P; ++p)
+        for (int q = p; q < P; ++q) Xi(p, q) = Xi(q, p) = xi(c++);
+      // Project on the PSD cone (a multiplier of a >= constraint).
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ex(Xi);
+      xi_min_seen = ex.eigenvalues()(0);
+      Xi = ex.eigenvectors() * ex.eigenvalues().cwiseMax(0.0).asDiagonal() * ex.eigenvectors().transpose();
+    }
+    Eigen::VectorXd xi_psd(Q);
+    {
+      int c = 0;
+      for (int p = 0; p < P; ++p)
+        for (int q = p; q < P; ++q) xi_psd(c++) = Xi(p, q);
+    }
+    // Per component, s = a + H xi must vanish unless a bound in the direction of s blocks it;
+    // an interior-point solution stops a distance d ~ mu / s inside such a bound, so the
+    // measure is |s| min(1, d / x) (stationarity when free, complementarity s d near the
+    // bound), plus the constraint's complementarity <Xi, U^T (A_hat - alpha A) U>.
+    double res = 0;
     for (int p = 0; p < P; ++p)
-      for (int q = p; q < P; ++q) Xi(p, q) = Xi(q, p) = xi(c++);
-    // Project on the PSD cone (a multiplier of a >= constraint).
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ex(Xi);
-    k.multiplier_min_eigenvalue = ex.eigenvalues()(0);
-    Xi = ex.eigenvectors() * ex.eigenvalues().cwiseMax(0.0).asDiagonal() * ex.eigenvectors().transpose();
+      res = std::max(res, std::abs(Xi(p, p)) * std::max(0.0, es.eigenvalues()(near[static_cast<std::size_t>(p)]) - min_inertia_ratio));
+    for (Eigen::Index j = 0; j < K; ++j) {
+      const double s = a(j) + (Q > 0 ? H.row(j).dot(xi_psd) : 0.0);
+      const double d = s > 0 ? x - delta(j) : delta(j) + x;
+      res = std::max(res, std::abs(s) * std::min(1.0, std::max(0.0, d) / x));
+    }
+    if (res < best) {
+      best = res;
+      k.constraint_multiplier = Q > 0 ? Xi.trace() : 0.0;
+      k.multiplier_min_eigenvalue = Q > 0 ? xi_min_seen : 0.0;
+      k.multiplier_eigenvectors = P;
+    }
   }
-  k.constraint_multiplier = Q > 0 ? Xi.trace() : 0.0;
-  Eigen::VectorXd xi_psd(Q);
-  {
-    int c = 0;
-    for (int p = 0; p < P; ++p)
-      for (int q = p; q < P; ++q) xi_psd(c++) = Xi(p, q);
-  }
-  // Per component, s = a + H xi must vanish unless a bound in the direction of s blocks it;
-  // an interior-point solution stops a distance d ~ mu / s inside such a bound, so the
-  // measure is |s| min(1, d / x) (stationarity when free, complementarity s d near the
-  // bound), plus the constraint's complementarity <Xi, U^T (A_hat - alpha A) U>.
-  double res = 0;
-  for (int p = 0; p < P; ++p)
-    res = std::max(res, std::abs(Xi(p, p)) * std::max(0.0, es.eigenvalues()(near[static_cast<std::size_t>(p)]) - min_inertia_ratio));
-  for (Eigen::Index j = 0; j < K; ++j) {
-    const double s = a(j) + (Q > 0 ? H.row(j).dot(xi_psd) : 0.0);
-    const double d = s > 0 ? x - delta(j) : delta(j) + x;
-    res = std::max(res, std::abs(s) * std::min(1.0, std::max(0.0, d) / x));
-  }
-  k.residual = res / scale;
+  k.residual = best / scale;
   return k;
 }
 

@@ -16,9 +16,10 @@
 //    complementarity of the bounds, equality violation (all unscaled);
 //  - multiplier-free KKT of the ORIGINAL problem at Ipopt's delta, with the constraint as
 //    A_hat - alpha A >= 0 (its multiplier Z = U Xi U^T >= 0 on the eigenvectors near alpha, so a
-//    multiple lambda_min is handled) fitted by least squares on the components off their
-//    bounds (within kActiveDistance counts as on), then the stationarity residual
-//    there and the sign conditions of the bound multipliers, relative to ||grad f||_inf.
+//    multiple lambda_min is handled; the 0, 1, ... smallest eigenvectors are tried, the best
+//    kept) fitted by weighted least squares, then per component |s_k| min(1, d_k / x),
+//    s = s grad f + H xi and d_k the distance to the bound s_k pushes towards (stationarity
+//    when free, bound complementarity near it), relative to ||grad f||_inf.
 // Not thread-safe (MUMPS): call from one thread.
 #pragma once
 
@@ -32,7 +33,8 @@ struct OriginalKkt {
   double residual = 0;        // relative to ||s grad f||_inf
   double constraint_multiplier = 0;  // trace of the PSD multiplier of A_hat - alpha A >= 0
   double multiplier_min_eigenvalue = 0;  // of the fitted Xi before the PSD projection (< 0: wrong sign)
-  int active_eigenvalues = 0;        // eigenvalues of L^-1 A_hat L^-T within 1e-4 of alpha
+  int active_eigenvalues = 0;
+  int multiplier_eigenvectors = 0;  // how many of them the best multiplier uses        // eigenvalues of L^-1 A_hat L^-T within 1e-4 of alpha
   int at_bounds = 0, free_components = 0;
   bool constraint_active = false;
 };

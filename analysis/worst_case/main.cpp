@@ -35,7 +35,7 @@ const char* kHelp =
     "subject to the estimate's inertia keeping at least A (default 0.1) of the true one in its\n"
     "weakest direction, on the thesis trajectories (scenarios/*_case1.json, sampled every DT s,\n"
     "default 0.01) and in the joint-limit box with |qd|, |qdd| <= F x the trajectories' maxima\n"
-    "(default F = 1; N DIRECT-L evaluations, default 300; 0 skips the box). Global stage NLopt ISRES,\n"
+    "(default F = 1; N DIRECT-L evaluations, default 150; 0 skips the box). Global stage NLopt ISRES,\n"
     "local SLSQP, confirmation Ipopt with its KKT residual; the gain (3.27) needs for 1 mm / 0.1 deg;\n"
     "a simulation of each worst case (free phase) against the predicted bound.\n"
     "--quick: 50 % only, the planar task, tiny budgets (the smoke test).\n"

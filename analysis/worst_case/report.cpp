@@ -140,6 +140,7 @@ std::string study_json(const StudyResult& r) {
                                 {"original_constraint_multiplier", p.ipopt.original.constraint_multiplier},
                                 {"original_multiplier_min_eigenvalue_before_projection", p.ipopt.original.multiplier_min_eigenvalue},
                                 {"original_active_eigenvalues", p.ipopt.original.active_eigenvalues},
+                                {"original_multiplier_eigenvectors", p.ipopt.original.multiplier_eigenvectors},
                                 {"original_at_bounds", p.ipopt.original.at_bounds},
                                 {"original_free_components", p.ipopt.original.free_components}}},
                      {"thesis_gain", p.gain},
