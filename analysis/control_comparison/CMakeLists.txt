@@ -1,0 +1,12 @@
+# control_comparison: every chapter-2 structure of lib/control on the thesis' planar and 3-D
+# contact tasks, with the same trace metrics. The runs and metrics are a small library so
+# the tests (tests/analysis/control_comparison) can cross-check them against lib/experiment.
+find_package(Threads REQUIRED)
+
+add_library(control_comparison_lib STATIC comparison.cpp comparison_report.cpp)
+target_include_directories(control_comparison_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(control_comparison_lib PUBLIC puma560 PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(control_comparison main.cpp)
+target_link_libraries(control_comparison PRIVATE control_comparison_lib analysis_common puma560 Threads::Threads)
+target_compile_definitions(control_comparison PRIVATE PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

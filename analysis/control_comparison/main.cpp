@@ -1,0 +1,119 @@
+// control_comparison: runs every chapter-2 structure of lib/control on the thesis' planar and
+// 3-D contact tasks (case 1) and writes OUT/control_comparison.json and .md
+// (comparison.hpp, comparison_report.hpp). Runs go in parallel (--threads); rows are kept in
+// (task, structure) order, so the files are byte-identical for any thread count.
+// Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "comparison.hpp"
+#include "comparison_report.hpp"
+#include "output.hpp"
+#include "program_options.hpp"
+#include "scenario/scenario.hpp"
+
+namespace fs = std::filesystem;
+using namespace puma::analysis;
+
+namespace {
+
+const char* kHelp =
+    "usage: control_comparison [--scenarios DIR] [--out DIR] [--threads N] [--quick] [--tasks planar,sphere]\n"
+    "\n"
+    "Runs the chapter-2 control structures (thesis DNL/PID and Passive/PID, Raibert-Craig J^-1\n"
+    "and (S J)^+, active stiffness, impedance without and with force sensing, external hybrid,\n"
+    "computed torque, decentralised PID, adaptive Slotine-Li, adaptive computed torque) on the\n"
+    "planar and sphere tasks of the case-1 scenario files of DIR (default: the scenarios/ folder\n"
+    "of the source tree) and writes OUT/control_comparison.json (format\n"
+    "puma560-control-comparison/1) and OUT/control_comparison.md (default OUT:\n"
+    "reports/control_comparison). --threads N (default 2) runs at once, the files do not depend\n"
+    "on N. --quick: every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke test).\n"
+    "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_main("control_comparison", [&]() {
+    ComparisonSettings s;
+    s.scenarios_dir = (fs::path(PUMA_SOURCE_DIR) / "scenarios").string();
+    fs::path out = "reports/control_comparison";
+    int threads = 2;
+    std::vector<std::string> tasks = {"planar", "sphere"};
+    parse_arguments(argc, argv, kHelp, [&](const std::string& a, const OptionValue& value) {
+      if (a == "--scenarios") {
+        s.scenarios_dir = value();
+      } else if (a == "--out") {
+        out = value();
+      } else if (a == "--threads") {
+        threads = static_cast<int>(parse_integer_in("--threads", value(), 1, 256));
+      } else if (a == "--quick") {
+        s.quick = true;
+      } else if (a == "--tasks") {
+        const std::string v = value();
+        tasks.clear();
+        for (const std::string t : {"planar", "sphere"}) {
+          if (v.find(t) != std::string::npos) tasks.push_back(t);
+        }
+        if (tasks.empty() || (v != "planar" && v != "sphere" && v != "planar,sphere" && v != "sphere,planar")) {
+          throw InputError("--tasks expects planar, sphere or planar,sphere, got '" + v + "'");
+        }
+      } else {
+        return false;
+      }
+      return true;
+    });
+    if (!fs::is_directory(s.scenarios_dir)) throw InputError("no scenario folder '" + s.scenarios_dir + "'");
+    create_output_folder(out);
+    check_output_writable(out, ".control_comparison_probe");
+    std::vector<TaskSetup> setups;
+    for (const std::string& t : tasks) {
+      try {
+        setups.push_back(make_task_setup(s, t));
+      } catch (const puma::ScenarioError& e) {
+        throw InputError(e.what());
+      }
+    }
+    struct Job {
+      std::size_t setup;
+      std::string id;
+    };
+    std::vector<Job> jobs;
+    for (std::size_t i = 0; i < setups.size(); ++i) {
+      for (const std::string& id : structure_ids()) jobs.push_back({i, id});
+    }
+    std::vector<StructureRow> rows(jobs.size());
+    std::vector<std::string> errors(jobs.size());
+    std::atomic<std::size_t> next{0};
+    std::mutex log;
+    auto worker = [&]() {
+      for (std::size_t k; (k = next++) < jobs.size();) {
+        try {
+          rows[k] = run_structure(setups[jobs[k].setup], jobs[k].id, s);
+        } catch (const std::exception& e) {
+          errors[k] = e.what();
+        }
+        const std::lock_guard<std::mutex> lock(log);
+        std::fprintf(stderr, "control_comparison: %s %s: %s\n", setups[jobs[k].setup].task.c_str(),
+                     jobs[k].id.c_str(), errors[k].empty() ? rows[k].metrics.status.c_str() : errors[k].c_str());
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      if (!errors[k].empty()) {
+        throw std::runtime_error(setups[jobs[k].setup].task + " " + jobs[k].id + ": " + errors[k]);
+      }
+    }
+    write_file(out / "control_comparison.json", comparison_json(s, rows));
+    write_file(out / "control_comparison.md", comparison_markdown(s, rows));
+    std::cout << comparison_summary(rows);
+    return kExitOk;
+  });
+}
