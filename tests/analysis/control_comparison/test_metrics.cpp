@@ -74,7 +74,7 @@ TEST(TaskJointReference, ReproducesTheCartesianTaskAndItsRates) {
   const TaskSetup t = make_task_setup(quick_settings(), "sphere");
   const Experiment& e = t.dnl;
   const TaskJointReference jr(e.truth.kinematics, e.plant.free_joints, e.reference, e.initial_state.q_rad, 3.0);
-  for (double time : {0.0, 0.7, 1.3, 2.0, 2.6}) {
+  for (double time : {0.3, 0.7, 1.3, 1.7, 2.6}) {  // away from the bang-bang switches (0, 0.5, 1.5, 2 s)
     const JointReferenceSample a = jr.sample(time);
     const TaskSample d = e.reference->sample(time).desired;
     EXPECT_LT((forward_kinematics(e.truth.kinematics, a.q_rad).translation() - d.p_0E_m).norm(), 1e-12) << time;
