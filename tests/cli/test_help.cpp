@@ -1,7 +1,9 @@
 // --help documents every command and every option; --version names version and commit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <sstream>
 
 #include "run_puma.hpp"
 
@@ -11,7 +13,7 @@ namespace {
 // The options of each command, as the contract lists them.
 const std::map<std::string, std::vector<std::string>> kOptions = {
     {"fk", {"--q", "--deg", "--tool", "--model", "--json"}},
-    {"ik", {"--pose", "--tool", "--limits", "--seed", "--deg", "--model", "--json"}},
+    {"ik", {"--pose", "--tool", "--limits", "--seed", "--seed-metric", "--deg", "--model", "--json"}},
     {"jac", {"--q", "--deg", "--tool", "--frame", "--point", "--model", "--json"}},
     {"dyn",
      {"--q", "--qd", "--qdd", "--deg", "--no-motor-inertia", "--no-friction", "--wrench", "--tool",
@@ -30,6 +32,32 @@ TEST(Help, MainHelpListsEveryCommandAndExitsZero) {
       EXPECT_NE(r.out.find("  " + cmd + " "), std::string::npos) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find("--version"), std::string::npos);
   }
+}
+
+// The command list of `puma --help` is exactly the commands above: a new subcommand must be
+// added here (and so gets the option checks below), and none is listed twice.
+TEST(Help, MainHelpListsExactlyTheKnownCommands) {
+  const std::string out = run_puma({"--help"}).out;
+  const auto start = out.find("commands:\n");
+  ASSERT_NE(start, std::string::npos) << out;
+  const auto end = out.find("\n\n", start);
+  std::istringstream lines(out.substr(start, end - start));
+  std::string line;
+  std::getline(lines, line);  // "commands:"
+  std::vector<std::string> listed;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string name;
+    words >> name;
+    listed.push_back(name);
+  }
+  std::vector<std::string> known;
+  for (const auto& [cmd, opts] : kOptions) known.push_back(cmd);
+  std::vector<std::string> sorted = listed;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, known) << out;
+  // Every listed command answers its own --help.
+  for (const std::string& cmd : listed) EXPECT_EQ(run_puma({cmd, "--help"}).exit_code, 0) << cmd;
 }
 
 TEST(Help, EveryCommandHelpMentionsEachOfItsOptions) {
@@ -75,6 +103,14 @@ TEST(Version, PrintsVersionAndCommit) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out, std::string("puma ") + PUMA_EXPECTED_VERSION + " (commit " +
                        PUMA_EXPECTED_COMMIT + ")\n");
+}
+
+TEST(Version, CommitIsAGitHashWhenBuiltFromACheckout) {
+  // "unknown" only when the source was not a git checkout; a checkout gives 12 hex digits.
+  const std::string commit = PUMA_EXPECTED_COMMIT;
+  if (commit == "unknown") GTEST_SKIP() << "built outside a git checkout";
+  EXPECT_EQ(commit.size(), 12u) << commit;
+  EXPECT_EQ(commit.find_first_not_of("0123456789abcdef"), std::string::npos) << commit;
 }
 
 }  // namespace
