@@ -15,6 +15,10 @@ option(PUMA_BUILD_BENCHMARKS "Build the Google Benchmark comparisons against KDL
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+include(GNUInstallDirs)
+# Installed headers keep the include layout of the code: <prefix>/include/puma560/<topic>/*.hpp.
+set(PUMA_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/puma560)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 
@@ -31,9 +35,16 @@ add_subdirectory(lib)
 add_subdirectory(tools/cli)
 add_subdirectory(analysis)
 
+# cmake --install: library, headers, CMake package, data file, programs (cmake/puma560Install.cmake).
+include(cmake/puma560Install.cmake)
+
 if(PUMA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The installed tree used by a downstream project (find_package(puma560)), and the bad-input
+  # contract of every installed program (README.md, "Bad input").
+  add_subdirectory(tests/package)
+  add_subdirectory(tests/bad_input)
 endif()
 
 if(PUMA_BUILD_BENCHMARKS)

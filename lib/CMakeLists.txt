@@ -14,8 +14,14 @@ add_library(puma560 ${PUMA_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/embedded
             ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_library(puma560::puma560 ALIAS puma560)
 target_include_directories(puma560 PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(puma560 PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${PUMA_INSTALL_INCLUDEDIR}>)
+# nlohmann_json is header-only and used by .cpp files only: BUILD_INTERFACE keeps it out of the
+# exported link interface (a static library's private deps are otherwise exported as
+# $<LINK_ONLY:...>, which would make every downstream project find nlohmann_json for nothing).
+target_link_libraries(puma560 PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# The public headers use C++20 (std::span in lib/sim): consumers inherit the standard.
+target_compile_features(puma560 PUBLIC cxx_std_20)
 target_precompile_headers(puma560 PRIVATE <Eigen/Core> <Eigen/Geometry> <Eigen/Cholesky>
                           <Eigen/Eigenvalues> <Eigen/SVD>)
 # The version and commit are in the generated build_info.cpp (not compile definitions, which

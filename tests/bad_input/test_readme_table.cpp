@@ -1,0 +1,72 @@
+// The "Bad input" table of README.md names, in each row, the tests that back it; every
+// name there must be a real test (a renamed or deleted test breaks the table, not silently).
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+namespace puma_bad_input_test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The section from "## Bad input" to the next "## ".
+std::string bad_input_section() {
+  const std::string readme = slurp(fs::path(PUMA_SOURCE_DIR) / "README.md");
+  const auto start = readme.find("\n## Bad input\n");
+  if (start == std::string::npos) return "";
+  const auto end = readme.find("\n## ", start + 1);
+  return readme.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+// Every "TEST(Suite, Name)" / "TEST_F(Suite, Name)" under tests/, as "Suite.Name".
+std::set<std::string> defined_tests() {
+  std::set<std::string> names;
+  const std::regex test_macro(R"(\bTEST(?:_F|_P)?\(\s*([A-Za-z0-9_]+)\s*,\s*([A-Za-z0-9_]+)\s*\))");
+  for (const auto& f : fs::recursive_directory_iterator(fs::path(PUMA_SOURCE_DIR) / "tests")) {
+    if (!f.is_regular_file() || f.path().extension() != ".cpp") continue;
+    const std::string text = slurp(f.path());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), test_macro); it != std::sregex_iterator(); ++it)
+      names.insert((*it)[1].str() + "." + (*it)[2].str());
+  }
+  return names;
+}
+
+TEST(BadInput, EveryTestNamedInTheReadmeTableExists) {
+  const std::string section = bad_input_section();
+  ASSERT_FALSE(section.empty()) << "README.md has no '## Bad input' section";
+  const std::set<std::string> defined = defined_tests();
+  ASSERT_GT(defined.size(), 100u);
+  // Table rows: "| class | example | behaviour | `Suite.Name`, ... |".
+  const std::regex cited(R"(`([A-Z][A-Za-z0-9]*)\.([A-Z][A-Za-z0-9_]*)`)");
+  int rows = 0, names = 0;
+  std::istringstream lines(section);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("| ", 0) != 0 || line.rfind("| bad input", 0) == 0) continue;
+    const std::string tests_cell = line.substr(line.rfind(" | ", line.size() - 3));
+    int in_row = 0;
+    for (auto it = std::sregex_iterator(tests_cell.begin(), tests_cell.end(), cited); it != std::sregex_iterator();
+         ++it, ++in_row) {
+      const std::string name = (*it)[1].str() + "." + (*it)[2].str();
+      EXPECT_TRUE(defined.count(name)) << "README.md cites " << name << ", which is not a test";
+    }
+    EXPECT_GT(in_row, 0) << "a row backed by no test: " << line.substr(0, 80);
+    names += in_row;
+    ++rows;
+  }
+  EXPECT_GE(rows, 10) << section;
+  EXPECT_GE(names, rows);
+}
+
+}  // namespace
+}  // namespace puma_bad_input_test

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# The installed package as a user meets it: `cmake --install` of this build into a temporary
+# prefix, the installed files, the installed `puma --version`, and a downstream project
+# (tests/package/downstream) configured with find_package(puma560) against that prefix only,
+# built and run; its numbers are checked against hand-derived values at qz.
+#
+# usage: downstream_test.sh BUILD_DIR SOURCE_DIR VERSION COMMIT GENERATOR CXX "CXXFLAGS" \
+#                           "LDFLAGS" PROGRAM...
+set -euo pipefail
+build_dir="$1" source_dir="$2" version="$3" commit="$4" generator="$5" cxx="$6"
+cxx_flags="$7" ld_flags="$8"
+shift 8
+programs=("$@")
+
+work="$(mktemp -d "${TMPDIR:-/tmp}/puma560-package.XXXXXX")"
+trap 'rm -rf "$work"' EXIT
+prefix="$work/prefix"
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+
+# --- install ---------------------------------------------------------------------------------
+cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log" 2>&1 ||
+  { cat "$work/install.log" >&2; echo "FAIL: cmake --install" >&2; exit 1; }
+
+for f in lib/libpuma560.a \
+         lib/cmake/puma560/puma560Config.cmake lib/cmake/puma560/puma560ConfigVersion.cmake \
+         lib/cmake/puma560/puma560Targets.cmake \
+         include/puma560/kinematics/forward_kinematics.hpp include/puma560/model/model.hpp \
+         include/puma560/dynamics/inverse_dynamics.hpp include/puma560/sim/simulate.hpp \
+         share/puma560/puma560_akb.json share/puma560/scenarios/planar_dnl_case1.json \
+         share/puma560/scenarios/variants/planar_dnl_case1_unilateral.json \
+         share/puma560/tests/golden/traces \
+         share/puma560/tools/plot-experiment share/puma560/lib/model/puma560_akb.json; do
+  [ -e "$prefix/$f" ] || fail "not installed: $f"
+done
+for p in "${programs[@]}" puma-plot-experiment; do
+  [ -x "$prefix/bin/$p" ] || fail "program not installed: bin/$p"
+done
+# Internal headers stay internal; every installed header compiles without the source tree.
+[ ! -e "$prefix/include/puma560/io" ] || fail "internal header folder include/puma560/io installed"
+cmp -s "$source_dir/lib/model/puma560_akb.json" "$prefix/share/puma560/puma560_akb.json" ||
+  fail "share/puma560/puma560_akb.json differs from lib/model/puma560_akb.json"
+# The exported package must not point back into the source or build tree.
+if grep -l -e "$source_dir" -e "$build_dir" "$prefix"/lib/cmake/puma560/*.cmake >/dev/null; then
+  fail "the exported package refers to the source or build tree:"
+  grep -n -e "$source_dir" -e "$build_dir" "$prefix"/lib/cmake/puma560/*.cmake >&2
+fi
+
+# --- the installed programs -------------------------------------------------------------------
+got="$("$prefix/bin/puma" --version)"
+[ "$got" = "puma $version (commit $commit)" ] || fail "installed puma --version: '$got'"
+help="$("$prefix/bin/puma" --help)" || fail "installed puma --help"
+grep -q "  check-dh " <<<"$help" || fail "installed puma --help lacks check-dh"
+"$prefix/bin/puma" fk --q "0 0 0 0 0 0" --model "$prefix/share/puma560/puma560_akb.json" --json \
+  >"$work/fk.json" || fail "installed puma fk with the installed model file"
+"$prefix/bin/puma-plot-experiment" --help >/dev/null || fail "puma-plot-experiment --help"
+
+# --- the downstream project -------------------------------------------------------------------
+# Same compiler and flags as this build (an instrumented library needs an instrumented link).
+if ! (cmake -S "$source_dir/tests/package/downstream" -B "$work/downstream" -G "$generator" \
+        -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
+        -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_EXE_LINKER_FLAGS="$ld_flags" &&
+      cmake --build "$work/downstream") >"$work/downstream.log" 2>&1; then
+  cat "$work/downstream.log" >&2
+  echo "FAIL: the downstream project does not configure or build against the installed tree" >&2
+  exit 1
+fi
+# It really used the installed package, not a tree found some other way.
+grep -q "puma560_DIR:PATH=$prefix/lib/cmake/puma560" "$work/downstream/CMakeCache.txt" ||
+  fail "the downstream project found puma560 elsewhere: $(grep puma560_DIR "$work/downstream/CMakeCache.txt")"
+"$work/downstream/downstream" >"$work/out.txt" || { cat "$work/out.txt"; fail "downstream run"; }
+cat "$work/out.txt"
+
+# expect NAME TOLERANCE V1 V2 ...: the printed line NAME has these values within TOLERANCE.
+expect() {
+  local name="$1" tol="$2"
+  shift 2
+  local line
+  line="$(grep "^$name " "$work/out.txt" || true)"
+  [ -n "$line" ] || { fail "downstream printed no $name"; return; }
+  awk -v tol="$tol" -v want="$*" -v name="$name" '{
+      n = split(want, w, " ");
+      if (NF - 1 != n) { printf "FAIL: %s has %d values, expected %d\n", name, NF - 1, n; exit 1 }
+      for (i = 1; i <= n; ++i) {
+        d = $(i + 1) - w[i]; if (d < 0) d = -d;
+        if (d > tol) { printf "FAIL: %s[%d] = %s, expected %s (tolerance %s)\n", name, i, $(i + 1), w[i], tol; exit 1 }
+      } }' <<<"$line" >&2 || failures=$((failures + 1))
+}
+grep -qx "version $version" "$work/out.txt" || fail "downstream: library version is not $version"
+# SPEC.md: at qz the wrist centre is (a2 + a3, d2 + d3, d4) = (0.4318 - 0.0203, 0.2435 - 0.0934, 0.4331).
+expect wrist_centre_qz_m 1e-12 0.4115 0.1501 0.4331
+expect tool_position_qz_m 1e-12 0.4115 0.1501 0.4331
+# g(qz) by hand from the data file (statics, not the library): joint axes 1, 4, 6 are vertical
+# at qz (no gravity moment); joints 2, 3, 5 turn about y0, so tau_i = -g sum_{k>=i} m_k (x_Ck - x_Oi)
+# with the link COMs in frame 0 at qz: x_C2 = 0.068 (m2 = 17.4), x_C3 = a2 = 0.4318 (m3 = 4.8),
+# x_C4 = x_C5 = x_C6 = a2 + a3 = 0.4115 (m4 + m5 + m6 = 1.25), x_O2 = 0, x_O3 = 0.4318, x_O5 = 0.4115:
+#   tau2 = -9.81 (17.4*0.068 + 4.8*0.4318 + 1.25*0.4115) = -36.98580915 N m
+#   tau3 = -9.81 * 1.25 * (0.4115 - 0.4318)              =   0.24892875 N m
+# (friction is zero at rest; Corke's puma560 gives the same |tau3| = 0.2489).
+expect inverse_dynamics_rest_qz_N_m 1e-9 0 -36.98580915 0.24892875 0 0 0
+expect inverse_dynamics_rest_qz_embedded_N_m 1e-9 0 -36.98580915 0.24892875 0 0 0
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures check(s) failed" >&2
+  exit 1
+fi
+echo "installed package: every check passed"
