@@ -77,6 +77,11 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
                     {"typographical errors", "/counts/typographical error", ""},
                     {"substantive errors", "/counts/substantive error", ""},
                     {"unresolved", "/counts/unresolved", ""}}});
+  steps.push_back({"control_comparison", "The control structures of chapter 2 on the same tasks", StepKind::analysis,
+                   StepRunner::program, "control_comparison",
+                   q ? std::vector<std::string>{"--quick", "--tasks", "planar", "--scenarios", scenarios, "--threads", threads}
+                     : std::vector<std::string>{"--scenarios", scenarios, "--threads", threads},
+                   "control_comparison.json", {"control_comparison.md"}, {}, {}});
   steps.push_back({"golden", "Golden comparisons", StepKind::check, StepRunner::program, "golden_traces",
                    q ? std::vector<std::string>{"compare", "--only", "dynamics_reference", "--golden", golden_dir,
                                                 "--scenarios", scenarios, "--threads", threads, "--quiet"}
