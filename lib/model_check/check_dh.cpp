@@ -248,10 +248,20 @@ bool DhCheckReport::pass() const {
 }
 
 DataEntries data_entries(std::string_view json_text, std::string_view origin) {
+  // flatten() below recurses once per nesting level: a pathological file ("[[[[...") would
+  // overflow the stack. A model data file nests 4 levels; anything past kMaxDepth is refused
+  // while parsing (the callback sees the depth of every value).
+  constexpr int kMaxDepth = 64;
+  const auto limit_depth = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth > kMaxDepth)
+      throw ModelError(std::string(origin) + ": not a model data file: nested deeper than " +
+                       std::to_string(kMaxDepth) + " levels");
+    return true;
+  };
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
+    j = nlohmann::json::parse(json_text, limit_depth);
+  } catch (const nlohmann::json::exception& e) {  // syntax errors, and numbers overflowing a double
     throw ModelError(std::string(origin) + ": not a JSON document: " + e.what());
   }
   DataEntries out;

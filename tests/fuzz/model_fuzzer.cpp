@@ -1,0 +1,18 @@
+// Fuzz target: the model data file loader, parse_model (lib/model), followed by the
+// structure check kinematic_parameters() that every consumer of a --model file runs.
+// Documented errors: ModelError. Anything else escaping (another exception, a crash, a
+// sanitizer report) is a bug.
+#include "fuzz_input.hpp"
+#include "kinematics/kinematic_parameters.hpp"
+#include "model/model.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > puma::fuzz::kMaxInputBytes) return 0;
+  const std::string text = puma::fuzz::as_text(data, size);
+  try {
+    const puma::Model model = puma::parse_model(text, "<fuzz>");
+    (void)puma::kinematic_parameters(model);
+  } catch (const puma::ModelError&) {
+  }
+  return 0;
+}

@@ -1,0 +1,28 @@
+// Fuzz target: the scenario file loader, parse_scenario (lib/scenario). A scenario that
+// parses must also survive the documented round trip parse_scenario(scenario_to_json(s)) == s.
+// Documented errors: ScenarioError. Anything else escaping, a failed round trip, a crash or
+// a sanitizer report is a bug.
+#include <cstdlib>
+#include <iostream>
+
+#include "fuzz_input.hpp"
+#include "scenario/scenario.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > puma::fuzz::kMaxInputBytes) return 0;
+  const std::string text = puma::fuzz::as_text(data, size);
+  puma::Scenario s;
+  try {
+    s = puma::parse_scenario(text, "<fuzz>");
+  } catch (const puma::ScenarioError&) {
+    return 0;
+  }
+  const std::string written = puma::scenario_to_json(s);
+  // A valid scenario written back must parse (no ScenarioError is allowed here) and equal s.
+  const puma::Scenario again = puma::parse_scenario(written, "<fuzz round trip>");
+  if (!(again == s)) {
+    std::cerr << "scenario round trip changed the scenario; written:\n" << written << "\n";
+    std::abort();
+  }
+  return 0;
+}
