@@ -36,3 +36,10 @@ set_tests_properties(cli.plot_experiment PROPERTIES LABELS cli TIMEOUT 180)
 # in headless Chromium.
 add_test(NAME cli.report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:puma>)
 set_tests_properties(cli.report_html PROPERTIES LABELS cli TIMEOUT 900)
+
+# Determinism (issue 9): verify, check-dh, sim, report --quick (--threads 1 vs 2) and
+# golden_traces record give byte-identical JSON/CSV/Markdown across runs and thread counts.
+add_test(NAME cli.determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
+                 $<TARGET_FILE:puma> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.determinism PROPERTIES LABELS "cli;determinism" TIMEOUT 300)
