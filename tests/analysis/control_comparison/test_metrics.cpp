@@ -53,12 +53,12 @@ void expect_metrics_match_the_experiment_summary(const Experiment& e) {
 
 TEST(ControlComparisonMetrics, AgreeWithTheExperimentSummaryOnThePlanarDnlRun) {
   const TaskSetup t = make_task_setup(quick_settings(), "planar");
-  expect_metrics_match_the_experiment_summary(t.dnl);
+  EXPECT_NO_FATAL_FAILURE(expect_metrics_match_the_experiment_summary(t.dnl));
 }
 
 TEST(ControlComparisonMetrics, AgreeWithTheExperimentSummaryOnThePlanarPassiveRun) {
   const TaskSetup t = make_task_setup(quick_settings(), "planar");
-  expect_metrics_match_the_experiment_summary(t.passive);
+  EXPECT_NO_FATAL_FAILURE(expect_metrics_match_the_experiment_summary(t.passive));
 }
 
 TEST(ControlComparisonMetrics, TheThesisRowIsTheExperimentRun) {
