@@ -85,6 +85,17 @@ TEST(CheckDhCli, UnreadableOrNonJsonFileIsBadInput) {
   EXPECT_EQ(unknown.exit_code, 2);
 }
 
+// Found by the check_dh fuzzer: a number beyond double range, and a deeply nested document,
+// are bad input (exit 2, naming the file), not an internal error or a stack overflow.
+TEST(CheckDhCli, NumberBeyondDoubleRangeAndDeepNestingAreBadInput) {
+  const TempDir dir;
+  const Outcome big = run_puma({"check-dh", "--model", dir.write("big.json", "{\"gravity_m_s2\": 1e400}")});
+  EXPECT_EQ(big.exit_code, 2) << big.out << big.err;
+  EXPECT_NE(big.err.find("big.json"), std::string::npos) << big.err;
+  const Outcome deep = run_puma({"check-dh", "--model", dir.write("deep.json", std::string(100000, '[') + std::string(100000, ']'))});
+  EXPECT_EQ(deep.exit_code, 2) << deep.err;
+}
+
 TEST(CheckDhCli, ACalibratedFileCanBeItsOwnReference) {
   const TempDir dir;
   const std::string file = mutated_copy(dir, "calibrated.json", [](nlohmann::json& j) {
