@@ -64,3 +64,11 @@ target_include_directories(fuzz_replay_escape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 add_test(NAME fuzz_replay.detects_escape
          COMMAND fuzz_replay_escape ${CMAKE_CURRENT_SOURCE_DIR}/escape_input)
 set_tests_properties(fuzz_replay.detects_escape PROPERTIES LABELS "unit;fuzz-replay" WILL_FAIL TRUE)
+
+# Every replay binary, for builds that pick their targets (tools/run-tests' sanitizer pass
+# runs the unit label, which includes these tests).
+set(_fuzz_replay_binaries fuzz_replay_escape)
+foreach(t ${PUMA_FUZZ_TARGETS})
+  list(APPEND _fuzz_replay_binaries fuzz_replay_${t})
+endforeach()
+add_custom_target(fuzz_replay DEPENDS ${_fuzz_replay_binaries})
