@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -82,5 +83,24 @@ std::vector<AuditEntry> chapter1_entries();
 std::vector<AuditEntry> chapter3_entries();
 std::vector<AuditEntry> annex_d_entries();
 std::vector<AuditEntry> all_entries();  // in thesis order
+
+// An entry of `chapter` ("1", "3", "D") with its id, the equation numbers it covers and what
+// it computes; the entries_*.cpp files fill in the printed and reference forms.
+inline AuditEntry make_entry(std::string chapter, std::string id, std::vector<std::string> numbers,
+                             std::string computes) {
+  AuditEntry e;
+  e.id = std::move(id);
+  e.numbers = std::move(numbers);
+  e.chapter = std::move(chapter);
+  e.computes = std::move(computes);
+  return e;
+}
+
+// A definition (no numeric content), with the reason it has none.
+inline AuditEntry make_definition(AuditEntry e, std::string reason) {
+  e.kind = EntryKind::definition;
+  e.reason = std::move(reason);
+  return e;
+}
 
 }  // namespace puma::equation_audit

@@ -21,11 +21,7 @@ using Eigen::Vector3d;
 using Eigen::VectorXd;
 
 AuditEntry entry(std::string id, std::vector<std::string> numbers, std::string computes) {
-  AuditEntry e;
-  e.id = std::move(id);
-  e.numbers = std::move(numbers);
-  e.chapter = "D";
-  e.computes = std::move(computes);
+  AuditEntry e = make_entry("D", std::move(id), std::move(numbers), std::move(computes));
   // Annex D is written for the wrist centre: no tool.
   e.adjust = [](AuditState& s) { s.l6 = 0; };
   return e;

@@ -22,19 +22,11 @@ using Eigen::Vector3d;
 using Eigen::VectorXd;
 
 AuditEntry entry(std::string id, std::vector<std::string> numbers, std::string computes) {
-  AuditEntry e;
-  e.id = std::move(id);
-  e.numbers = std::move(numbers);
-  e.chapter = "1";
-  e.computes = std::move(computes);
-  return e;
+  return make_entry("1", std::move(id), std::move(numbers), std::move(computes));
 }
 
 AuditEntry definition(std::string id, std::vector<std::string> numbers, std::string computes, std::string reason) {
-  AuditEntry e = entry(std::move(id), std::move(numbers), std::move(computes));
-  e.kind = EntryKind::definition;
-  e.reason = std::move(reason);
-  return e;
+  return make_definition(entry(std::move(id), std::move(numbers), std::move(computes)), std::move(reason));
 }
 
 Matrix4d homogeneous(const Matrix3d& R, const Vector3d& p) {

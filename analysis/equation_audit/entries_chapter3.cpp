@@ -32,18 +32,10 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 AuditEntry entry(std::string id, std::vector<std::string> numbers, std::string computes) {
-  AuditEntry e;
-  e.id = std::move(id);
-  e.numbers = std::move(numbers);
-  e.chapter = "3";
-  e.computes = std::move(computes);
-  return e;
+  return make_entry("3", std::move(id), std::move(numbers), std::move(computes));
 }
 AuditEntry definition(std::string id, std::vector<std::string> numbers, std::string computes, std::string reason) {
-  AuditEntry e = entry(std::move(id), std::move(numbers), std::move(computes));
-  e.kind = EntryKind::definition;
-  e.reason = std::move(reason);
-  return e;
+  return make_definition(entry(std::move(id), std::move(numbers), std::move(computes)), std::move(reason));
 }
 double in(double x, double lo, double hi) { return lo + (hi - lo) * 0.5 * (x + 1); }  // x in [-1, 1]
 
