@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/planar_cosine_reference.hpp"
+
 #include "control/adaptive_computed_torque_controller.hpp"
 #include "dynamics/joint_space_inertia.hpp"
 #include "dynamics/model_error.hpp"
@@ -35,17 +37,7 @@ AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {
   SimulationModel sm;
   sm.robot = truth;
   sm.free_joints = kPlanarFreeJoints;
-  JointVector q0 = JointVector::Zero(), a = JointVector::Zero(), w = JointVector::Zero();
-  q0[1] = -0.8;
-  q0[2] = 0.9;
-  q0[4] = 0.3;
-  a[1] = 0.4;
-  a[2] = -0.5;
-  a[4] = 0.6;
-  w[1] = 2.0;
-  w[2] = 2.7;
-  w[4] = 3.3;
-  const auto ref = std::make_shared<CosineJointReference>(q0, a, w);
+  const auto ref = puma::testing::planar_cosine_reference();
   AdaptiveComputedTorqueGains g;
   g.Kp = Eigen::Vector3d::Constant(100.0);
   g.Kv = Eigen::Vector3d::Constant(20.0);
@@ -59,7 +51,7 @@ AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {
   const DynamicModel estimate = scaled_model(truth, 1.0);  // the thesis' 100 % model error
   const AdaptiveComputedTorqueController c(estimate, kPlanarFreeJoints, ref, g);
   InitialState x0;
-  x0.q_rad = q0;
+  x0.q_rad = puma::testing::planar_cosine_centre();
   x0.q_rad[1] += 0.05;
   SimulationOptions o;
   o.end_time_s = t_end;

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/planar_cosine_reference.hpp"
+
 #include "control/adaptive_slotine_li_controller.hpp"
 #include "dynamics/coriolis.hpp"
 #include "dynamics/inverse_dynamics.hpp"
@@ -56,17 +58,7 @@ AdaptiveRun run(double t_end) {
   SimulationModel sm;
   sm.robot = truth;
   sm.free_joints = kPlanarFreeJoints;
-  JointVector q0 = JointVector::Zero(), a = JointVector::Zero(), w = JointVector::Zero();
-  q0[1] = -0.8;
-  q0[2] = 0.9;
-  q0[4] = 0.3;
-  a[1] = 0.4;
-  a[2] = -0.5;
-  a[4] = 0.6;
-  w[1] = 2.0;
-  w[2] = 2.7;
-  w[4] = 3.3;
-  const auto ref = std::make_shared<CosineJointReference>(q0, a, w);
+  const auto ref = puma::testing::planar_cosine_reference();
   SlotineLiAdaptiveGains g;
   g.Lambda_1_s = Eigen::Vector3d::Constant(5.0);
   g.K_D_N_m_s_rad = Eigen::Vector3d::Constant(30.0);
@@ -74,7 +66,7 @@ AdaptiveRun run(double t_end) {
   const DynamicModel estimate = scaled_model(truth, 1.0);  // the thesis' 100 % model error
   const SlotineLiAdaptiveController c(estimate, kPlanarFreeJoints, ref, g);
   InitialState x0;
-  x0.q_rad = q0;
+  x0.q_rad = puma::testing::planar_cosine_centre();
   x0.q_rad[1] += 0.05;
   SimulationOptions o;
   o.end_time_s = t_end;
