@@ -26,6 +26,11 @@ function(puma_add_test)
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "RC_PARAMS=${T_RC_PARAMS}")
 endfunction()
 
+# Formatting: every C++ file as .clang-format says (clang-format 14); tools/check-format --fix
+# reformats.
+add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format)
+set_tests_properties(format.check PROPERTIES LABELS "lint" TIMEOUT 300)
+
 add_subdirectory(unit)
 add_subdirectory(property)
 add_subdirectory(golden)

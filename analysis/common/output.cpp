@@ -14,7 +14,8 @@ void create_output_folder(const fs::path& out) {
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out))
-    throw InputError("cannot create the output folder '" + out.string() + "'" + (ec ? ": " + ec.message() : ""));
+    throw InputError("cannot create the output folder '" + out.string() + "'" +
+                     (ec ? ": " + ec.message() : ""));
 }
 
 void check_output_writable(const fs::path& out, const std::string& probe_name) {

@@ -6,8 +6,9 @@
 
 namespace puma::analysis {
 
-void parse_arguments(int argc, char** argv, const char* help,
-                     const std::function<bool(const std::string& option, const OptionValue& value)>& handle) {
+void parse_arguments(
+    int argc, char** argv, const char* help,
+    const std::function<bool(const std::string& option, const OptionValue& value)>& handle) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const OptionValue value = [&]() -> std::string {
@@ -40,15 +41,17 @@ bool whole_integer(const std::string& v, long long& n) {
 long long parse_integer_at_least(const std::string& option, const std::string& v, long long min) {
   long long n = 0;
   if (!whole_integer(v, n) || n < min)
-    throw InputError(option + " expects an integer of at least " + std::to_string(min) + ", got '" + v + "'");
+    throw InputError(option + " expects an integer of at least " + std::to_string(min) + ", got '" +
+                     v + "'");
   return n;
 }
 
-long long parse_integer_in(const std::string& option, const std::string& v, long long lo, long long hi) {
+long long parse_integer_in(const std::string& option, const std::string& v, long long lo,
+                           long long hi) {
   long long n = 0;
   if (!whole_integer(v, n) || n < lo || n > hi)
-    throw InputError(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                     "], got '" + v + "'");
+    throw InputError(option + " expects an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + v + "'");
   return n;
 }
 
@@ -60,7 +63,8 @@ std::uint64_t parse_seed(const std::string& v) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (v.empty() || used != v.size()) throw InputError("--seed expects a non-negative integer, got '" + v + "'");
+  if (v.empty() || used != v.size())
+    throw InputError("--seed expects a non-negative integer, got '" + v + "'");
   return n;
 }
 

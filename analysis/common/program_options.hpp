@@ -30,14 +30,16 @@ using OptionValue = std::function<std::string()>;
 // Walks argv[1..]: --help or -h prints `help` on stdout and exits 0; every other argument is
 // passed to `handle`, which reads its value through `value` and returns false for an
 // argument it does not know (InputError "unknown argument '<a>' (see --help)").
-void parse_arguments(int argc, char** argv, const char* help,
-                     const std::function<bool(const std::string& option, const OptionValue& value)>& handle);
+void parse_arguments(
+    int argc, char** argv, const char* help,
+    const std::function<bool(const std::string& option, const OptionValue& value)>& handle);
 
 // An integer >= min; else InputError "<option> expects an integer of at least <min>, got '<v>'".
 long long parse_integer_at_least(const std::string& option, const std::string& v, long long min);
 
 // An integer in [lo, hi]; else InputError "<option> expects an integer in [<lo>, <hi>], got '<v>'".
-long long parse_integer_in(const std::string& option, const std::string& v, long long lo, long long hi);
+long long parse_integer_in(const std::string& option, const std::string& v, long long lo,
+                           long long hi);
 
 // A non-negative 64-bit integer (the --seed); else InputError
 // "--seed expects a non-negative integer, got '<v>'".

@@ -29,13 +29,16 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-double rotation_angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * kRadToDeg; }
+double rotation_angle_deg(const Eigen::Matrix3d& R) {
+  return Eigen::AngleAxisd(R).angle() * kRadToDeg;
+}
 
 }  // namespace
 
 RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& reference,
-                         const KinematicParameters& kinematics, const JointVector& torque_limits_N_m,
-                         double F_desired_N, double settle_window_s) {
+                         const KinematicParameters& kinematics,
+                         const JointVector& torque_limits_N_m, double F_desired_N,
+                         double settle_window_s) {
   RunMetrics m;
   m.status = to_string(sim.summary.status);
   m.end_time_s = sim.summary.end_time_s;
@@ -79,8 +82,10 @@ RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& refer
     if (s.t_s >= settled_from) {
       m.settled_present = true;
       ++settled_n;
-      m.hybrid_settled_max_tangential_error_m = std::max(m.hybrid_settled_max_tangential_error_m, et);
-      m.hybrid_settled_max_orientation_error_deg = std::max(m.hybrid_settled_max_orientation_error_deg, eo);
+      m.hybrid_settled_max_tangential_error_m =
+          std::max(m.hybrid_settled_max_tangential_error_m, et);
+      m.hybrid_settled_max_orientation_error_deg =
+          std::max(m.hybrid_settled_max_orientation_error_deg, eo);
       m.settled_max_force_error_N = std::max(m.settled_max_force_error_N, ef);
       sum_f2 += ef * ef;
     }
@@ -93,8 +98,8 @@ RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& refer
 
 const std::vector<std::string>& structure_ids() {
   static const std::vector<std::string> ids = {
-      "dnl_pid",          "passive_pid",       "raibert_craig_jinv", "raibert_craig_pinv",
-      "active_stiffness", "impedance",         "impedance_force",    "external_hybrid",
+      "dnl_pid",          "passive_pid",       "raibert_craig_jinv",  "raibert_craig_pinv",
+      "active_stiffness", "impedance",         "impedance_force",     "external_hybrid",
       "computed_torque",  "decentralised_pid", "adaptive_slotine_li", "adaptive_computed_torque"};
   return ids;
 }
@@ -110,9 +115,10 @@ TaskSetup make_task_setup(const ComparisonSettings& s, const std::string& task) 
   TaskSetup t;
   t.task = task;
   t.dnl = make_experiment(dnl);
-  t.contact_time_s = t.dnl.reference->space() == ControlSpace::planar
-                         ? dynamic_cast<const PlanarTaskReference&>(*t.dnl.reference).trajectory().contact_time_s
-                         : dynamic_cast<const SphereTaskReference&>(*t.dnl.reference).trajectory().contact_time_s;
+  t.contact_time_s =
+      t.dnl.reference->space() == ControlSpace::planar
+          ? dynamic_cast<const PlanarTaskReference&>(*t.dnl.reference).trajectory().contact_time_s
+          : dynamic_cast<const SphereTaskReference&>(*t.dnl.reference).trajectory().contact_time_s;
   if (s.quick) {
     dnl.simulation.end_time_s = std::min(dnl.simulation.end_time_s, t.contact_time_s + 0.6);
     dnl.simulation.step_s = 2e-4;
@@ -147,10 +153,12 @@ std::shared_ptr<const TaskReference> pushed(const TaskSetup& t, double K_normal_
   return std::make_shared<PushedTaskReference>(e.reference, t.contact_time_s, d0, 0.5, sphere);
 }
 
-std::shared_ptr<const JointReference> joint_reference(const TaskSetup& t, std::shared_ptr<const TaskReference> ref) {
+std::shared_ptr<const JointReference> joint_reference(const TaskSetup& t,
+                                                      std::shared_ptr<const TaskReference> ref) {
   const Experiment& e = t.dnl;
-  return std::make_shared<TaskJointReference>(e.truth.kinematics, e.plant.free_joints, std::move(ref),
-                                              e.initial_state.q_rad, e.scenario.simulation.end_time_s + 0.01);
+  return std::make_shared<TaskJointReference>(e.truth.kinematics, e.plant.free_joints,
+                                              std::move(ref), e.initial_state.q_rad,
+                                              e.scenario.simulation.end_time_s + 0.01);
 }
 
 }  // namespace
@@ -169,7 +177,8 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
   const DnlGains thesis_dnl{constant(m, 25000), constant(m, 158)};
   std::unique_ptr<Controller> owned;
   const Controller* c = nullptr;
-  const std::string push_text = "no force loop: reference pushed d0 = F^d (1/K_n + 1/k_e) into the surface";
+  const std::string push_text =
+      "no force loop: reference pushed d0 = F^d (1/K_n + 1/k_e) into the surface";
   if (id == "dnl_pid" || id == "passive_pid") {
     row.label = id == "dnl_pid" ? "DNL/PID (thesis)" : "Passive/PID (thesis)";
     row.equations = id == "dnl_pid" ? "(3.17)-(3.29)" : "(3.38)-(3.53), SPEC form";
@@ -183,7 +192,8 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     row.force_handling = "PID force loop (3.28) along z_c";
     row.gains = "joint PD K_p 1000 N m/rad, K_v 50 N m s/rad; force loop of the scenario";
     owned = std::make_unique<RaibertCraigController>(
-        e.estimate, e.plant.free_joints, e.reference, JointPdGains{constant(n, 1000), constant(n, 50)}, force,
+        e.estimate, e.plant.free_joints, e.reference,
+        JointPdGains{constant(n, 1000), constant(n, 50)}, force,
         jinv ? SelectionInverse::jacobian_inverse : SelectionInverse::pseudo_inverse);
   } else if (id == "active_stiffness") {
     row.label = "Active stiffness";
@@ -197,15 +207,16 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     } else {
       K_c << K, K, K, Kr, Kr, Kr;
     }
-    owned = std::make_unique<ActiveStiffnessController>(e.estimate, e.plant.free_joints, e.reference->space(),
-                                                        Eigen::Matrix3d::Identity(), joint_reference(t, pushed(t, K)),
-                                                        K_c, constant(n, 50));
+    owned = std::make_unique<ActiveStiffnessController>(
+        e.estimate, e.plant.free_joints, e.reference->space(), Eigen::Matrix3d::Identity(),
+        joint_reference(t, pushed(t, K)), K_c, constant(n, 50));
   } else if (id == "impedance") {
     row.label = "Impedance, no force sensor";
     row.equations = "(2.14)-(2.15), Fig. 2.8";
     const double K = 20000, B = 600, Kr = 200, Br = 10;
     row.force_handling = push_text + fmt(", K_n = %g N/m", K);
-    row.gains = fmt("K = %g N/m, B = %g N s/m; rotation %g N m/rad", K, B, Kr) + fmt(", %g N m s/rad", Br);
+    row.gains =
+        fmt("K = %g N/m, B = %g N s/m; rotation %g N m/rad", K, B, Kr) + fmt(", %g N m s/rad", Br);
     Eigen::VectorXd K_c(m), B_c(m);
     if (planar) {
       K_c << K, K, Kr;
@@ -214,7 +225,8 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
       K_c << K, K, K, Kr, Kr, Kr;
       B_c << B, B, B, Br, Br, Br;
     }
-    owned = std::make_unique<ImpedanceController>(e.estimate, e.plant.free_joints, pushed(t, K), K_c, B_c);
+    owned = std::make_unique<ImpedanceController>(e.estimate, e.plant.free_joints, pushed(t, K),
+                                                  K_c, B_c);
   } else if (id == "impedance_force") {
     row.label = "Impedance, force sensor";
     row.equations = "(2.16), Fig. 2.9";
@@ -230,8 +242,9 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     row.equations = "Fig. 2.15";
     row.force_handling = "PI force -> position increment along z_c";
     row.gains = "C_p 0, C_i 2e-4 m/(N s); inner DNL K_p 25000, K_v 158";
-    owned = std::make_unique<ExternalHybridController>(e.estimate, e.plant.free_joints, e.reference, thesis_dnl,
-                                                       ExternalForceLoopGains{0.0, 2e-4, g.F_desired_N});
+    owned = std::make_unique<ExternalHybridController>(
+        e.estimate, e.plant.free_joints, e.reference, thesis_dnl,
+        ExternalForceLoopGains{0.0, 2e-4, g.F_desired_N});
   } else if (id == "computed_torque") {
     row.label = "Computed torque (desired state)";
     row.equations = "(2.21)-(2.22)";
@@ -239,14 +252,15 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     row.gains = "PID 400 N m/rad, 40 N m s/rad, 200 N m/(rad s)";
     owned = std::make_unique<ComputedTorqueController>(
         e.estimate, e.plant.free_joints, joint_reference(t, pushed(t, 0)),
-        JointPidGains{constant(n, 400), constant(n, 40), constant(n, 200)}, ModelPoint::desired_state);
+        JointPidGains{constant(n, 400), constant(n, 40), constant(n, 200)},
+        ModelPoint::desired_state);
   } else if (id == "decentralised_pid") {
     row.label = "Decentralised PID";
     row.equations = "(2.25)-(2.26)";
     row.force_handling = push_text + " (K_n = inf); q^d = IK of it";
     row.gains = "triple pole at -15 rad/s on a_j = max A_jj";
-    const InertiaDiagonalMaximum a =
-        max_inertia_diagonal(e.estimate, e.model.lower_limits_rad(), e.model.upper_limits_rad(), 2000);
+    const InertiaDiagonalMaximum a = max_inertia_diagonal(e.estimate, e.model.lower_limits_rad(),
+                                                          e.model.upper_limits_rad(), 2000);
     owned = std::make_unique<DecentralisedPidController>(
         e.plant.free_joints, joint_reference(t, pushed(t, 0)),
         decentralised_pid_gains(e.estimate, a.a_kg_m2, e.plant.free_joints, constant(n, 15)));
@@ -271,16 +285,17 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     ag.Psi = constant(n, 5);
     ag.Gamma_inverse = ParameterVector::Constant(20.0);
     ag.acceleration_filter_s = 0.005;
-    row.gains = "K_p 400 1/s^2, K_v 40 1/s, Psi 5 1/s, Gamma^-1 = 20 I; q_dd from a 5 ms filter of q_dot";
-    owned = std::make_unique<AdaptiveComputedTorqueController>(e.estimate, e.plant.free_joints,
-                                                               joint_reference(t, pushed(t, 0)), ag);
+    row.gains =
+        "K_p 400 1/s^2, K_v 40 1/s, Psi 5 1/s, Gamma^-1 = 20 I; q_dd from a 5 ms filter of q_dot";
+    owned = std::make_unique<AdaptiveComputedTorqueController>(
+        e.estimate, e.plant.free_joints, joint_reference(t, pushed(t, 0)), ag);
   } else {
     throw std::invalid_argument("unknown structure '" + id + "'");
   }
   if (!c) c = owned.get();
   const SimulationResult sim = simulate(e.plant, *c, e.initial_state, e.scenario.simulation);
-  row.metrics = trace_metrics(sim, *e.reference, e.truth.kinematics, e.model.torque_limits_N_m(), g.F_desired_N,
-                              s.settle_window_s);
+  row.metrics = trace_metrics(sim, *e.reference, e.truth.kinematics, e.model.torque_limits_N_m(),
+                              g.F_desired_N, s.settle_window_s);
   return row;
 }
 

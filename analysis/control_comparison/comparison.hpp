@@ -25,7 +25,7 @@ namespace puma::analysis {
 struct RunMetrics {
   std::string status = "completed";  // completed / diverged / failed (SimulationStatus)
   double end_time_s = 0;
-  std::string message;                // the simulator's message when not completed
+  std::string message;  // the simulator's message when not completed
   bool free_present = false, contact_present = false, settled_present = false;
   double free_max_position_error_m = 0;
   double free_max_orientation_error_deg = 0;
@@ -33,41 +33,43 @@ struct RunMetrics {
   double hybrid_settled_max_tangential_error_m = 0;  // settled
   double hybrid_max_orientation_error_deg = 0;
   double hybrid_settled_max_orientation_error_deg = 0;
-  double max_force_error_N = 0;          // contact mode
+  double max_force_error_N = 0;  // contact mode
   double settled_max_force_error_N = 0;
   double settled_rms_force_error_N = 0;
-  double peak_measured_force_N = 0;      // contact mode
-  double force_overshoot_N = 0;          // max(0, peak - F^d)
-  double onset_time_s = -1;              // first contact onset, -1 if none
-  double onset_normal_speed_m_s = 0;     // delta_dot at it
+  double peak_measured_force_N = 0;   // contact mode
+  double force_overshoot_N = 0;       // max(0, peak - F^d)
+  double onset_time_s = -1;           // first contact onset, -1 if none
+  double onset_normal_speed_m_s = 0;  // delta_dot at it
   int contact_releases = 0;
-  double peak_torque_ratio = 0;          // max_j max_t |tau_j| / limit_j
-  int peak_torque_joint = 0;             // 1..6
+  double peak_torque_ratio = 0;  // max_j max_t |tau_j| / limit_j
+  int peak_torque_joint = 0;     // 1..6
   bool torque_limits_respected = true;
 };
 
 // The metrics above from a simulation of `reference` (the task's), with the tool's
 // kinematics, the torque limits and F^d.
 RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& reference,
-                         const KinematicParameters& kinematics, const JointVector& torque_limits_N_m,
-                         double F_desired_N, double settle_window_s = 0.5);
+                         const KinematicParameters& kinematics,
+                         const JointVector& torque_limits_N_m, double F_desired_N,
+                         double settle_window_s = 0.5);
 
 // One structure on one task.
 struct StructureRow {
-  std::string task;        // "planar" / "sphere"
-  std::string id;          // e.g. "raibert_craig_pinv"
-  std::string label;       // table text
-  std::string equations;   // thesis equations / figure
+  std::string task;            // "planar" / "sphere"
+  std::string id;              // e.g. "raibert_craig_pinv"
+  std::string label;           // table text
+  std::string equations;       // thesis equations / figure
   std::string force_handling;  // how the contact force is obtained
-  std::string gains;       // the gains used (text)
+  std::string gains;           // the gains used (text)
   bool applicable = true;
-  std::string note;        // why not applicable, or a remark
+  std::string note;  // why not applicable, or a remark
   RunMetrics metrics;
 };
 
 struct ComparisonSettings {
-  std::string scenarios_dir;  // holds planar_{dnl,passive}_case1.json, sphere_{dnl,passive}_case1.json
-  bool quick = false;         // runs end 0.6 s after the planned contact time, RK4 step 0.2 ms
+  std::string
+      scenarios_dir;   // holds planar_{dnl,passive}_case1.json, sphere_{dnl,passive}_case1.json
+  bool quick = false;  // runs end 0.6 s after the planned contact time, RK4 step 0.2 ms
   double settle_window_s = 0.5;
 };
 
@@ -85,6 +87,7 @@ TaskSetup make_task_setup(const ComparisonSettings& s, const std::string& task);
 
 // Builds and runs one structure on one task (deterministic; safe to call from several
 // threads on the same setup).
-StructureRow run_structure(const TaskSetup& setup, const std::string& id, const ComparisonSettings& s);
+StructureRow run_structure(const TaskSetup& setup, const std::string& id,
+                           const ComparisonSettings& s);
 
 }  // namespace puma::analysis

@@ -18,12 +18,13 @@ json metrics_json(const RunMetrics& m) {
   j["free_phase"] = {{"present", m.free_present},
                      {"max_position_error_m", m.free_max_position_error_m},
                      {"max_orientation_error_deg", m.free_max_orientation_error_deg}};
-  j["hybrid_phase"] = {{"present", m.contact_present},
-                       {"settled_present", m.settled_present},
-                       {"max_tangential_error_m", m.hybrid_max_tangential_error_m},
-                       {"settled_max_tangential_error_m", m.hybrid_settled_max_tangential_error_m},
-                       {"max_orientation_error_deg", m.hybrid_max_orientation_error_deg},
-                       {"settled_max_orientation_error_deg", m.hybrid_settled_max_orientation_error_deg}};
+  j["hybrid_phase"] = {
+      {"present", m.contact_present},
+      {"settled_present", m.settled_present},
+      {"max_tangential_error_m", m.hybrid_max_tangential_error_m},
+      {"settled_max_tangential_error_m", m.hybrid_settled_max_tangential_error_m},
+      {"max_orientation_error_deg", m.hybrid_max_orientation_error_deg},
+      {"settled_max_orientation_error_deg", m.hybrid_settled_max_orientation_error_deg}};
   j["force"] = {{"max_error_N", m.max_force_error_N},
                 {"settled_max_error_N", m.settled_max_force_error_N},
                 {"settled_rms_error_N", m.settled_rms_force_error_N},
@@ -59,10 +60,15 @@ std::string comparison_json(const ComparisonSettings& s, const std::vector<Struc
                    {"settle_window_s", s.settle_window_s},
                    {"scenarios", "<task>_dnl_case1.json, <task>_passive_case1.json"}};
   j["metric_definitions"] = {
-      {"free_phase", "reference in free-motion mode: max |p^d - p| (m), max angle of R^d R^T (deg)"},
-      {"hybrid_phase", "reference in contact mode: max(|x_c|, |y_c|) of R_c0 (p^d - p) (m), angle of R^d R^T (deg); "
-                       "settled from first onset + settle window"},
-      {"force", "|F - F^d|, F = k_e delta the measured force (1.85), contact mode; overshoot = max(0, max F - F^d)"},
+      {"free_phase",
+       "reference in free-motion mode: max |p^d - p| (m), max angle of R^d R^T (deg)"},
+      {"hybrid_phase",
+       "reference in contact mode: max(|x_c|, |y_c|) of R_c0 (p^d - p) (m), angle of R^d R^T "
+       "(deg); "
+       "settled from first onset + settle window"},
+      {"force",
+       "|F - F^d|, F = k_e delta the measured force (1.85), contact mode; overshoot = max(0, max F "
+       "- F^d)"},
       {"torque", "max over t and joints of |tau_j| / limit_j"},
       {"contact_transient", "normal speed delta_dot at the first contact onset"}};
   json tasks = json::object();
@@ -82,17 +88,27 @@ std::string comparison_json(const ComparisonSettings& s, const std::vector<Struc
   return j.dump(2) + "\n";
 }
 
-std::string comparison_markdown(const ComparisonSettings& s, const std::vector<StructureRow>& rows) {
+std::string comparison_markdown(const ComparisonSettings& s,
+                                const std::vector<StructureRow>& rows) {
   std::string md = "# Chapter-2 control structures on the thesis tasks\n\n";
-  md += std::string("Case 1 of the thesis (exact model, no disturbance, k_e = 2000 N/m, F^d = 10 N)") +
-        (s.quick ? ", **quick run** (ends 0.6 s after the planned contact (RK4 step 0.2 ms))" : "") +
-        ". Free: max |p^d - p| and orientation angle; hybrid (settled, from onset + " + g3(s.settle_window_s) +
-        " s): max(|x_c|, |y_c|) and orientation angle; force |F - F^d| with the measured force; torque: peak |tau| / limit.\n";
+  md +=
+      std::string(
+          "Case 1 of the thesis (exact model, no disturbance, k_e = 2000 N/m, F^d = 10 N)") +
+      (s.quick ? ", **quick run** (ends 0.6 s after the planned contact (RK4 step 0.2 ms))" : "") +
+      ". Free: max |p^d - p| and orientation angle; hybrid (settled, from onset + " +
+      g3(s.settle_window_s) +
+      " s): max(|x_c|, |y_c|) and orientation angle; force |F - F^d| with the measured force; "
+      "torque: peak |tau| / limit.\n";
   for (const std::string task : {"planar", "sphere"}) {
-    md += "\n## " + std::string(task == "planar" ? "Planar task (joints 2, 3, 5)" : "3-D sphere task (six joints)") +
+    md += "\n## " +
+          std::string(task == "planar" ? "Planar task (joints 2, 3, 5)"
+                                       : "3-D sphere task (six joints)") +
           "\n\n";
-    md += "| structure | eq. | status | free pos (m) | free ori (deg) | hybrid x_c,y_c (m) | hybrid ori (deg) | "
-          "F err max (N) | F err settled (N) | F overshoot (N) | onset speed (m/s) | torque/limit | force |\n";
+    md +=
+        "| structure | eq. | status | free pos (m) | free ori (deg) | hybrid x_c,y_c (m) | hybrid "
+        "ori (deg) | "
+        "F err max (N) | F err settled (N) | F overshoot (N) | onset speed (m/s) | torque/limit | "
+        "force |\n";
     md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const StructureRow& r : rows) {
       if (r.task != task) continue;
@@ -109,8 +125,9 @@ std::string comparison_markdown(const ComparisonSettings& s, const std::vector<S
             (m.contact_present ? g3(m.max_force_error_N) : "-") + " | " +
             (m.settled_present ? g3(m.settled_max_force_error_N) : "-") + " | " +
             (m.contact_present ? g3(m.force_overshoot_N) : "-") + " | " +
-            (m.onset_time_s >= 0 ? g3(m.onset_normal_speed_m_s) : "no contact") + " | " + g3(m.peak_torque_ratio) +
-            " (j" + std::to_string(m.peak_torque_joint) + ") | " + r.force_handling + " |\n";
+            (m.onset_time_s >= 0 ? g3(m.onset_normal_speed_m_s) : "no contact") + " | " +
+            g3(m.peak_torque_ratio) + " (j" + std::to_string(m.peak_torque_joint) + ") | " +
+            r.force_handling + " |\n";
     }
   }
   md += "\nGains of each row: `control_comparison.json` (`gains`).\n";
@@ -120,14 +137,15 @@ std::string comparison_markdown(const ComparisonSettings& s, const std::vector<S
 std::string comparison_summary(const std::vector<StructureRow>& rows) {
   std::string s;
   char b[300];
-  std::snprintf(b, sizeof b, "%-7s %-32s %-20s %9s %9s %9s %9s %7s\n", "task", "structure", "status", "free_pos",
-                "hyb_xcyc", "F_max", "F_settl", "tau/lim");
+  std::snprintf(b, sizeof b, "%-7s %-32s %-20s %9s %9s %9s %9s %7s\n", "task", "structure",
+                "status", "free_pos", "hyb_xcyc", "F_max", "F_settl", "tau/lim");
   s += b;
   for (const StructureRow& r : rows) {
     const RunMetrics& m = r.metrics;
-    std::snprintf(b, sizeof b, "%-7s %-32s %-20s %9.2e %9.2e %9.3g %9.3g %7.2f\n", r.task.c_str(), r.label.c_str(),
-                  status_text(r).c_str(), m.free_max_position_error_m, m.hybrid_settled_max_tangential_error_m,
-                  m.max_force_error_N, m.settled_max_force_error_N, m.peak_torque_ratio);
+    std::snprintf(b, sizeof b, "%-7s %-32s %-20s %9.2e %9.2e %9.3g %9.3g %7.2f\n", r.task.c_str(),
+                  r.label.c_str(), status_text(r).c_str(), m.free_max_position_error_m,
+                  m.hybrid_settled_max_tangential_error_m, m.max_force_error_N,
+                  m.settled_max_force_error_N, m.peak_torque_ratio);
     s += b;
   }
   return s;

@@ -24,7 +24,8 @@ using namespace puma::analysis;
 namespace {
 
 const char* kHelp =
-    "usage: control_comparison [--scenarios DIR] [--out DIR] [--threads N] [--quick] [--tasks planar,sphere]\n"
+    "usage: control_comparison [--scenarios DIR] [--out DIR] [--threads N] [--quick] [--tasks "
+    "planar,sphere]\n"
     "\n"
     "Runs the chapter-2 control structures (thesis DNL/PID and Passive/PID, Raibert-Craig J^-1\n"
     "and (S J)^+, active stiffness, impedance without and with force sensing, external hybrid,\n"
@@ -33,7 +34,8 @@ const char* kHelp =
     "of the source tree) and writes OUT/control_comparison.json (format\n"
     "puma560-control-comparison/1) and OUT/control_comparison.md (default OUT:\n"
     "reports/control_comparison). --threads N (default 2) runs at once, the files do not depend\n"
-    "on N. --quick: every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke test).\n"
+    "on N. --quick: every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke "
+    "test).\n"
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
 }  // namespace
@@ -60,7 +62,8 @@ int main(int argc, char** argv) {
         for (const std::string t : {"planar", "sphere"}) {
           if (v.find(t) != std::string::npos) tasks.push_back(t);
         }
-        if (tasks.empty() || (v != "planar" && v != "sphere" && v != "planar,sphere" && v != "sphere,planar")) {
+        if (tasks.empty() ||
+            (v != "planar" && v != "sphere" && v != "planar,sphere" && v != "sphere,planar")) {
           throw InputError("--tasks expects planar, sphere or planar,sphere, got '" + v + "'");
         }
       } else {
@@ -68,7 +71,8 @@ int main(int argc, char** argv) {
       }
       return true;
     });
-    if (!fs::is_directory(s.scenarios_dir)) throw InputError("no scenario folder '" + s.scenarios_dir + "'");
+    if (!fs::is_directory(s.scenarios_dir))
+      throw InputError("no scenario folder '" + s.scenarios_dir + "'");
     create_output_folder(out);
     check_output_writable(out, ".control_comparison_probe");
     std::vector<TaskSetup> setups;
@@ -100,7 +104,8 @@ int main(int argc, char** argv) {
         }
         const std::lock_guard<std::mutex> lock(log);
         std::fprintf(stderr, "control_comparison: %s %s: %s\n", setups[jobs[k].setup].task.c_str(),
-                     jobs[k].id.c_str(), errors[k].empty() ? rows[k].metrics.status.c_str() : errors[k].c_str());
+                     jobs[k].id.c_str(),
+                     errors[k].empty() ? rows[k].metrics.status.c_str() : errors[k].c_str());
       }
     };
     std::vector<std::thread> pool;

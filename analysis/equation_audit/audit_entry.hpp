@@ -63,20 +63,20 @@ struct AuditEntry {
   std::string chapter;               // "1", "3" or "D"
   std::string computes;              // what the formula computes
   EntryKind kind = EntryKind::numeric;
-  Evaluate printed;                  // literal as printed
-  Evaluate reference;                // the verified value it must equal
-  Evaluate corrected;                // empty unless a correction is proposed
+  Evaluate printed;                         // literal as printed
+  Evaluate reference;                       // the verified value it must equal
+  Evaluate corrected;                       // empty unless a correction is proposed
   std::function<void(AuditState&)> adjust;  // restricts the random state (optional)
   std::function<bool(const AuditContext&, const AuditState&)> accept;  // rejects states (optional)
-  double tolerance = 1e-9;           // on max|printed - reference| / max(1, max|reference|)
-  std::string printed_text;          // the formula as printed (as read from the extraction)
-  std::string corrected_text;        // the corrected form
-  std::string consequence;           // what the error changes, and what the library does
-  std::string notation_note;         // non-empty: "holds up to notation" when it holds
-  std::string reading_note;          // where the extracted text is ambiguous
-  std::string reason;                // definition / not auditable / text: why
+  double tolerance = 1e-9;     // on max|printed - reference| / max(1, max|reference|)
+  std::string printed_text;    // the formula as printed (as read from the extraction)
+  std::string corrected_text;  // the corrected form
+  std::string consequence;     // what the error changes, and what the library does
+  std::string notation_note;   // non-empty: "holds up to notation" when it holds
+  std::string reading_note;    // where the extracted text is ambiguous
+  std::string reason;          // definition / not auditable / text: why
   FailureClass failure_class = FailureClass::typo;
-  std::vector<std::string> tests;    // the tests that check the library's form
+  std::vector<std::string> tests;  // the tests that check the library's form
 };
 
 std::vector<AuditEntry> chapter1_entries();

@@ -16,7 +16,9 @@ Eigen::VectorXd join(std::initializer_list<Eigen::VectorXd> parts) {
 
 Eigen::VectorXd scalar(double v) { return Eigen::VectorXd::Constant(1, v); }
 
-Eigen::VectorXd fd1(const std::function<Eigen::VectorXd(double)>& f, double h) { return (f(h) - f(-h)) / (2 * h); }
+Eigen::VectorXd fd1(const std::function<Eigen::VectorXd(double)>& f, double h) {
+  return (f(h) - f(-h)) / (2 * h);
+}
 
 Eigen::VectorXd fd2(const std::function<Eigen::VectorXd(double)>& f, double h) {
   return (f(h) - 2 * f(0) + f(-h)) / (h * h);

@@ -14,9 +14,15 @@ namespace puma::equation_audit {
 
 constexpr double kPi = 3.14159265358979323846;
 
-inline Eigen::Matrix3d rot_z(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
-inline Eigen::Matrix3d rot_y(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-inline Eigen::Matrix3d rot_x(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+inline Eigen::Matrix3d rot_z(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+inline Eigen::Matrix3d rot_y(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+inline Eigen::Matrix3d rot_x(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
 inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
@@ -42,7 +48,8 @@ Eigen::VectorXd fd1_angles(const std::function<Eigen::VectorXd(double)>& f, doub
 // Second derivative of an angle vector, differences wrapped.
 Eigen::VectorXd fd2_angles(const std::function<Eigen::VectorXd(double)>& f, double h = 1e-4);
 // Angular velocity (frame of the left factor) of R(t) at t = 0: vee(R_dot R^T).
-Eigen::Vector3d angular_velocity_fd(const std::function<Eigen::Matrix3d(double)>& R, double h = 1e-5);
+Eigen::Vector3d angular_velocity_fd(const std::function<Eigen::Matrix3d(double)>& R,
+                                    double h = 1e-5);
 
 // Z-Y-Z Euler angles (canonical, beta in (0, pi)) computed with (1.15) as printed (verified
 // by the audit entry (1.15)); used by later entries so they do not depend on lib/.
@@ -50,7 +57,9 @@ Eigen::Vector3d euler_zyz_printed(const Eigen::Matrix3d& R);
 // E_zyz of (1.63) as printed: omega = E (alpha, beta, gamma)_dot.
 Eigen::Matrix3d euler_rate_matrix_printed(double alpha, double beta);
 // R_zyz of (1.14) from independent axis rotations.
-inline Eigen::Matrix3d rotation_zyz(double a, double b, double g) { return rot_z(a) * rot_y(b) * rot_z(g); }
+inline Eigen::Matrix3d rotation_zyz(double a, double b, double g) {
+  return rot_z(a) * rot_y(b) * rot_z(g);
+}
 
 // Cosines and sines of the six joints (index 1..6) and of theta2 + theta3, as in the thesis.
 struct Trig {

@@ -15,7 +15,8 @@ struct Range {
   const char* prefix;
   int first, last;
 };
-constexpr Range kRanges[] = {{"(1.2)-(1.76)", "1.", 2, 76}, {"(3.1)-(3.65)", "3.", 1, 65}, {"(D.1)-(D.19)", "D.", 1, 19}};
+constexpr Range kRanges[] = {
+    {"(1.2)-(1.76)", "1.", 2, 76}, {"(3.1)-(3.65)", "3.", 1, 65}, {"(D.1)-(D.19)", "D.", 1, 19}};
 
 std::string number_text(double v) {
   if (!std::isfinite(v)) return "inf";
@@ -36,14 +37,20 @@ std::string tests_text(const AuditEntry& e) {
 std::string cell(std::string s) {
   std::string out;
   for (char ch : s) {
-    if (ch == '|') out += "\\|";
-    else if (ch == '\n') out += ' ';
-    else out += ch;
+    if (ch == '|')
+      out += "\\|";
+    else if (ch == '\n')
+      out += ' ';
+    else
+      out += ch;
   }
   return out.empty() ? "—" : out;
 }
 
-bool failing(Classification c) { return c == Classification::typo || c == Classification::substantive || c == Classification::unresolved; }
+bool failing(Classification c) {
+  return c == Classification::typo || c == Classification::substantive ||
+         c == Classification::unresolved;
+}
 
 std::map<Classification, int> counts(const AuditResult& r) {
   std::map<Classification, int> n;
@@ -51,9 +58,10 @@ std::map<Classification, int> counts(const AuditResult& r) {
   return n;
 }
 
-constexpr Classification kOrder[] = {Classification::holds, Classification::holds_up_to_notation, Classification::typo,
-                                     Classification::substantive, Classification::unresolved, Classification::definition,
-                                     Classification::not_auditable, Classification::text_erratum};
+constexpr Classification kOrder[] = {
+    Classification::holds,         Classification::holds_up_to_notation, Classification::typo,
+    Classification::substantive,   Classification::unresolved,           Classification::definition,
+    Classification::not_auditable, Classification::text_erratum};
 
 // Findings outside the three audited ranges, kept from the earlier hand-written errata; they
 // are checked by the tests named, not re-derived by this program.
@@ -86,7 +94,10 @@ std::vector<RangeCoverage> coverage(const AuditResult& r) {
   std::map<std::string, int> best;  // number -> 3 numeric, 2 definition, 1 not auditable
   for (std::size_t i = 0; i < r.entries.size(); ++i) {
     const AuditEntry& e = r.entries[i];
-    const int rank = e.kind == EntryKind::numeric ? 3 : e.kind == EntryKind::definition ? 2 : e.kind == EntryKind::not_auditable ? 1 : 0;
+    const int rank = e.kind == EntryKind::numeric         ? 3
+                     : e.kind == EntryKind::definition    ? 2
+                     : e.kind == EntryKind::not_auditable ? 1
+                                                          : 0;
     for (const auto& n : e.numbers) best[n] = std::max(best[n], rank);
   }
   std::vector<RangeCoverage> out;
@@ -98,10 +109,14 @@ std::vector<RangeCoverage> coverage(const AuditResult& r) {
       ++c.total;
       const auto it = best.find(n);
       const int rank = it == best.end() ? 0 : it->second;
-      if (rank == 3) ++c.numeric;
-      else if (rank == 2) ++c.definition;
-      else if (rank == 1) ++c.not_auditable;
-      else c.missing.push_back("(" + n + ")");
+      if (rank == 3)
+        ++c.numeric;
+      else if (rank == 2)
+        ++c.definition;
+      else if (rank == 1)
+        ++c.not_auditable;
+      else
+        c.missing.push_back("(" + n + ")");
     }
     out.push_back(c);
   }
@@ -118,8 +133,12 @@ std::string audit_json(const AuditResult& r) {
   j["counts"] = cnt;
   nlohmann::ordered_json cov = nlohmann::ordered_json::array();
   for (const auto& c : coverage(r))
-    cov.push_back({{"range", c.name}, {"total", c.total}, {"numeric", c.numeric}, {"definition", c.definition},
-                   {"not_auditable", c.not_auditable}, {"missing", c.missing}});
+    cov.push_back({{"range", c.name},
+                   {"total", c.total},
+                   {"numeric", c.numeric},
+                   {"definition", c.definition},
+                   {"not_auditable", c.not_auditable},
+                   {"missing", c.missing}});
   j["coverage"] = cov;
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
   for (const auto& x : r.results) {
@@ -135,10 +154,14 @@ std::string audit_json(const AuditResult& r) {
       o["rejected_states"] = x.rejected_states;
       o["tolerance"] = e.tolerance;
       o["printed_failures"] = x.printed_failures;
-      o["printed_max_deviation"] = std::isfinite(x.printed_max_deviation) ? nlohmann::ordered_json(x.printed_max_deviation) : nlohmann::ordered_json("inf");
+      o["printed_max_deviation"] = std::isfinite(x.printed_max_deviation)
+                                       ? nlohmann::ordered_json(x.printed_max_deviation)
+                                       : nlohmann::ordered_json("inf");
       if (e.corrected) {
         o["corrected_failures"] = x.corrected_failures;
-        o["corrected_max_deviation"] = std::isfinite(x.corrected_max_deviation) ? nlohmann::ordered_json(x.corrected_max_deviation) : nlohmann::ordered_json("inf");
+        o["corrected_max_deviation"] = std::isfinite(x.corrected_max_deviation)
+                                           ? nlohmann::ordered_json(x.corrected_max_deviation)
+                                           : nlohmann::ordered_json("inf");
       }
     }
     o["printed"] = e.printed_text;
@@ -156,40 +179,48 @@ std::string audit_json(const AuditResult& r) {
 
 std::string audit_markdown(const AuditResult& r) {
   std::ostringstream o;
-  o << "# Equation audit (seed " << r.settings.seed << ", " << r.settings.samples << " states per equation)\n\n";
-  o << "| eq. | computes | class | samples | printed max dev. (fails) | corrected max dev. (fails) | tol. |\n|---|---|---|---|---|---|---|\n";
+  o << "# Equation audit (seed " << r.settings.seed << ", " << r.settings.samples
+    << " states per equation)\n\n";
+  o << "| eq. | computes | class | samples | printed max dev. (fails) | corrected max dev. (fails) "
+       "| tol. |\n|---|---|---|---|---|---|---|\n";
   for (const auto& x : r.results) {
     const AuditEntry& e = *x.entry;
     o << "| " << e.id << " | " << cell(e.computes) << " | " << to_string(x.classification) << " | ";
     if (e.kind == EntryKind::numeric) {
-      o << x.samples << " | " << number_text(x.printed_max_deviation) << " (" << x.printed_failures << ") | ";
-      if (e.corrected) o << number_text(x.corrected_max_deviation) << " (" << x.corrected_failures << ")";
-      else o << "—";
+      o << x.samples << " | " << number_text(x.printed_max_deviation) << " (" << x.printed_failures
+        << ") | ";
+      if (e.corrected)
+        o << number_text(x.corrected_max_deviation) << " (" << x.corrected_failures << ")";
+      else
+        o << "—";
       o << " | " << number_text(e.tolerance) << " |\n";
     } else {
       o << "— | — | — | — |\n";
     }
   }
-  o << "\n## Coverage\n\n| range | numbers | numeric | definition | not auditable | missing |\n|---|---|---|---|---|---|\n";
+  o << "\n## Coverage\n\n| range | numbers | numeric | definition | not auditable | missing "
+       "|\n|---|---|---|---|---|---|\n";
   for (const auto& c : coverage(r)) {
     std::string missing;
     for (const auto& m : c.missing) missing += (missing.empty() ? "" : ", ") + m;
-    o << "| " << c.name << " | " << c.total << " | " << c.numeric << " | " << c.definition << " | " << c.not_auditable << " | "
-      << (missing.empty() ? "none" : missing) << " |\n";
+    o << "| " << c.name << " | " << c.total << " | " << c.numeric << " | " << c.definition << " | "
+      << c.not_auditable << " | " << (missing.empty() ? "none" : missing) << " |\n";
   }
   return o.str();
 }
 
 std::string summary_text(const AuditResult& r) {
   std::ostringstream o;
-  o << "equation_audit: " << r.entries.size() << " entries, " << r.settings.samples << " random states each (seed "
-    << r.settings.seed << ")\n";
+  o << "equation_audit: " << r.entries.size() << " entries, " << r.settings.samples
+    << " random states each (seed " << r.settings.seed << ")\n";
   const auto n = counts(r);
-  for (Classification c : kOrder) o << "  " << to_string(c) << ": " << (n.count(c) ? n.at(c) : 0) << "\n";
+  for (Classification c : kOrder)
+    o << "  " << to_string(c) << ": " << (n.count(c) ? n.at(c) : 0) << "\n";
   o << "coverage (numbers with an entry: numeric + definition + not auditable / total):\n";
   for (const auto& c : coverage(r)) {
-    o << "  " << c.name << ": " << c.numeric + c.definition + c.not_auditable << "/" << c.total << " (numeric " << c.numeric
-      << ", definition " << c.definition << ", not auditable " << c.not_auditable << ")";
+    o << "  " << c.name << ": " << c.numeric + c.definition + c.not_auditable << "/" << c.total
+      << " (numeric " << c.numeric << ", definition " << c.definition << ", not auditable "
+      << c.not_auditable << ")";
     if (!c.missing.empty()) {
       o << ", missing";
       for (const auto& m : c.missing) o << " " << m;
@@ -198,7 +229,9 @@ std::string summary_text(const AuditResult& r) {
   }
   o << "not holding as printed:";
   for (const auto& x : r.results)
-    if (failing(x.classification)) o << " " << x.entry->id << (x.classification == Classification::unresolved ? "(UNRESOLVED)" : "");
+    if (failing(x.classification))
+      o << " " << x.entry->id
+        << (x.classification == Classification::unresolved ? "(UNRESOLVED)" : "");
   o << "\n";
   return o.str();
 }
@@ -208,62 +241,80 @@ std::string errata_markdown(const AuditResult& r) {
   o << "# Equation audit of the thesis: chapters 1 and 3, Annex D\n\n"
        "<!-- GENERATED FILE: do not edit by hand. Regenerate with\n"
        "       build/bin/equation_audit --errata proofs/errata.md\n"
-       "     (analysis/equation_audit; the entries are in entries_chapter1.cpp, entries_chapter3.cpp,\n"
-       "     entries_annex_d.cpp). tests/analysis/equation_audit checks that this file equals the output. -->\n\n"
+       "     (analysis/equation_audit; the entries are in entries_chapter1.cpp, "
+       "entries_chapter3.cpp,\n"
+       "     entries_annex_d.cpp). tests/analysis/equation_audit checks that this file equals the "
+       "output. -->\n\n"
        "Every numbered equation of (1.2)-(1.76), (3.1)-(3.65) and (D.1)-(D.19) has an entry in\n"
-       "`analysis/equation_audit`: the formula typed in literally as printed, compared at random states\n"
-       "with the verified library (`lib/`, itself checked against KDL and finite differences), with finite\n"
-       "differences or with a closed property; the classification below is computed by the program from that\n"
-       "comparison. A formula that fails is classified as a typographical or substantive error only if its\n"
+       "`analysis/equation_audit`: the formula typed in literally as printed, compared at random "
+       "states\n"
+       "with the verified library (`lib/`, itself checked against KDL and finite differences), "
+       "with finite\n"
+       "differences or with a closed property; the classification below is computed by the program "
+       "from that\n"
+       "comparison. A formula that fails is classified as a typographical or substantive error "
+       "only if its\n"
        "corrected form, also implemented, passes at every state. Deviations per equation are in\n"
-       "`equation_audit.json` / `equation_audit.md` of a run (`build/bin/equation_audit --out DIR`).\n\n";
+       "`equation_audit.json` / `equation_audit.md` of a run (`build/bin/equation_audit --out "
+       "DIR`).\n\n";
   const auto n = counts(r);
   o << "| class | entries |\n|---|---|\n";
-  for (Classification c : kOrder) o << "| " << to_string(c) << " | " << (n.count(c) ? n.at(c) : 0) << " |\n";
-  o << "\n| range | numbers | audited numerically | definitions / identities | not auditable | without entry |\n|---|---|---|---|---|---|\n";
+  for (Classification c : kOrder)
+    o << "| " << to_string(c) << " | " << (n.count(c) ? n.at(c) : 0) << " |\n";
+  o << "\n| range | numbers | audited numerically | definitions / identities | not auditable | "
+       "without entry |\n|---|---|---|---|---|---|\n";
   for (const auto& c : coverage(r))
-    o << "| " << c.name << " | " << c.total << " | " << c.numeric << " | " << c.definition << " | " << c.not_auditable << " | "
-      << c.missing.size() << " |\n";
+    o << "| " << c.name << " | " << c.total << " | " << c.numeric << " | " << c.definition << " | "
+      << c.not_auditable << " | " << c.missing.size() << " |\n";
 
   o << "\n## Equations that do not hold as printed\n\n"
-       "| eq. | class | as printed | corrected | consequence | checked by |\n|---|---|---|---|---|---|\n";
+       "| eq. | class | as printed | corrected | consequence | checked by "
+       "|\n|---|---|---|---|---|---|\n";
   for (const auto& x : r.results) {
     if (!failing(x.classification)) continue;
     const AuditEntry& e = *x.entry;
     std::string printed = e.printed_text;
     if (!e.reading_note.empty()) printed += " (reading: " + e.reading_note + ")";
-    o << "| " << e.id << " | " << to_string(x.classification) << " | " << cell(printed) << " | " << cell(e.corrected_text) << " | "
-      << cell(e.consequence) << " | " << cell(tests_text(e)) << " |\n";
+    o << "| " << e.id << " | " << to_string(x.classification) << " | " << cell(printed) << " | "
+      << cell(e.corrected_text) << " | " << cell(e.consequence) << " | " << cell(tests_text(e))
+      << " |\n";
   }
-  o << "\n## Errata in the text (found by reading, no numeric content)\n\n| where | as printed | corrected |\n|---|---|---|\n";
+  o << "\n## Errata in the text (found by reading, no numeric content)\n\n| where | as printed | "
+       "corrected |\n|---|---|---|\n";
   for (const auto& x : r.results)
     if (x.classification == Classification::text_erratum)
-      o << "| " << x.entry->id << " | " << cell(x.entry->printed_text) << " | " << cell(x.entry->corrected_text) << " |\n";
+      o << "| " << x.entry->id << " | " << cell(x.entry->printed_text) << " | "
+        << cell(x.entry->corrected_text) << " |\n";
 
   o << "\n## Holds up to notation\n\n| eq. | computes | note | checked by |\n|---|---|---|---|\n";
   for (const auto& x : r.results)
     if (x.classification == Classification::holds_up_to_notation) {
       std::string note = x.entry->notation_note;
       if (!x.entry->reading_note.empty()) note += " (reading: " + x.entry->reading_note + ")";
-      o << "| " << x.entry->id << " | " << cell(x.entry->computes) << " | " << cell(note) << " | " << cell(tests_text(*x.entry)) << " |\n";
+      o << "| " << x.entry->id << " | " << cell(x.entry->computes) << " | " << cell(note) << " | "
+        << cell(tests_text(*x.entry)) << " |\n";
     }
 
   o << "\n## Holds as printed\n\n";
   for (const char* ch : {"1", "3", "D"}) {
     std::string list;
     for (const auto& x : r.results)
-      if (x.classification == Classification::holds && x.entry->chapter == ch) list += (list.empty() ? "" : ", ") + x.entry->id;
-    o << "- " << (std::string(ch) == "D" ? "Annex D" : "Chapter " + std::string(ch)) << ": " << (list.empty() ? "none" : list) << "\n";
+      if (x.classification == Classification::holds && x.entry->chapter == ch)
+        list += (list.empty() ? "" : ", ") + x.entry->id;
+    o << "- " << (std::string(ch) == "D" ? "Annex D" : "Chapter " + std::string(ch)) << ": "
+      << (list.empty() ? "none" : list) << "\n";
   }
   o << "\nReading notes on equations that hold:\n\n";
   for (const auto& x : r.results)
     if (x.classification == Classification::holds && !x.entry->reading_note.empty())
       o << "- " << x.entry->id << ": " << x.entry->reading_note << "\n";
 
-  o << "\n## Definitions, notation and identities (no numeric content)\n\n| eq. | what | why not compared |\n|---|---|---|\n";
+  o << "\n## Definitions, notation and identities (no numeric content)\n\n| eq. | what | why not "
+       "compared |\n|---|---|---|\n";
   for (const auto& x : r.results)
     if (x.classification == Classification::definition)
-      o << "| " << x.entry->id << " | " << cell(x.entry->computes) << " | " << cell(x.entry->reason) << " |\n";
+      o << "| " << x.entry->id << " | " << cell(x.entry->computes) << " | " << cell(x.entry->reason)
+        << " |\n";
 
   o << "\n## Not audited\n\n";
   bool any = false;

@@ -15,9 +15,9 @@ namespace puma::equation_audit {
 struct RangeCoverage {
   std::string name;  // "(1.2)-(1.76)"
   int total = 0;
-  int numeric = 0;       // covered by a numeric entry
-  int definition = 0;    // only by definition entries
-  int not_auditable = 0; // only by not-auditable entries
+  int numeric = 0;                   // covered by a numeric entry
+  int definition = 0;                // only by definition entries
+  int not_auditable = 0;             // only by not-auditable entries
   std::vector<std::string> missing;  // numbers no entry covers
 };
 std::vector<RangeCoverage> coverage(const AuditResult& r);

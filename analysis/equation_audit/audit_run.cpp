@@ -35,7 +35,9 @@ AuditContext make_context(const Model& model) {
   return c;
 }
 
-KinematicParameters AuditContext::kinematics(double tool_length_m) const { return kinematic_parameters(model, tool_length_m); }
+KinematicParameters AuditContext::kinematics(double tool_length_m) const {
+  return kinematic_parameters(model, tool_length_m);
+}
 
 PlanarDynamicParameters AuditContext::planar_with_tool(double tool_length_m) const {
   PlanarDynamicParameters p = planar;
@@ -55,9 +57,12 @@ std::uint64_t splitmix64(std::uint64_t& x) {
 }  // namespace
 
 AuditState random_state(std::uint64_t seed, std::size_t entry_index, std::uint64_t draw) {
-  std::uint64_t x = seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(entry_index) << 32) ^ draw;
+  std::uint64_t x =
+      seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(entry_index) << 32) ^ draw;
   splitmix64(x);
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(splitmix64(x) >> 11) * 0x1.0p-53); };
+  auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(splitmix64(x) >> 11) * 0x1.0p-53);
+  };
   constexpr double pi = 3.14159265358979323846;
   AuditState s;
   for (int i = 0; i < 6; ++i) s.q(i) = uniform(-pi, pi);
@@ -76,8 +81,8 @@ double deviation(const Eigen::VectorXd& printed, const Eigen::VectorXd& referenc
   return (printed - reference).cwiseAbs().maxCoeff() / scale;
 }
 
-EntryResult audit_entry(const AuditContext& context, const AuditEntry& entry, std::size_t entry_index,
-                        const AuditSettings& settings) {
+EntryResult audit_entry(const AuditContext& context, const AuditEntry& entry,
+                        std::size_t entry_index, const AuditSettings& settings) {
   EntryResult r;
   r.entry = &entry;
   switch (entry.kind) {
@@ -89,7 +94,8 @@ EntryResult audit_entry(const AuditContext& context, const AuditEntry& entry, st
   std::uint64_t draw = 0;
   const std::uint64_t max_draws = 1000ull * static_cast<std::uint64_t>(settings.samples) + 1000;
   while (r.samples < settings.samples) {
-    if (draw >= max_draws) throw std::runtime_error("entry " + entry.id + ": the generator rejects almost every state");
+    if (draw >= max_draws)
+      throw std::runtime_error("entry " + entry.id + ": the generator rejects almost every state");
     AuditState s = random_state(settings.seed, entry_index, draw++);
     if (entry.adjust) entry.adjust(s);
     if (entry.accept && !entry.accept(context, s)) {
@@ -108,15 +114,18 @@ EntryResult audit_entry(const AuditContext& context, const AuditEntry& entry, st
     }
   }
   if (r.printed_failures == 0)
-    r.classification = entry.notation_note.empty() ? Classification::holds : Classification::holds_up_to_notation;
+    r.classification =
+        entry.notation_note.empty() ? Classification::holds : Classification::holds_up_to_notation;
   else if (entry.corrected && r.corrected_failures == 0)
-    r.classification = entry.failure_class == FailureClass::typo ? Classification::typo : Classification::substantive;
+    r.classification = entry.failure_class == FailureClass::typo ? Classification::typo
+                                                                 : Classification::substantive;
   else
     r.classification = Classification::unresolved;
   return r;
 }
 
-AuditResult run_audit(const AuditContext& context, std::vector<AuditEntry> entries, const AuditSettings& settings) {
+AuditResult run_audit(const AuditContext& context, std::vector<AuditEntry> entries,
+                      const AuditSettings& settings) {
   if (settings.samples < 1) throw std::invalid_argument("samples must be at least 1");
   if (settings.threads < 1) throw std::invalid_argument("threads must be at least 1");
   AuditResult out;

@@ -25,12 +25,12 @@ std::string to_string(Classification c);
 struct EntryResult {
   const AuditEntry* entry = nullptr;
   Classification classification = Classification::definition;
-  int samples = 0;                 // states compared
-  int printed_failures = 0;        // states where the printed form exceeds the tolerance
-  double printed_max_deviation = 0;   // max over states (+inf when non-finite)
+  int samples = 0;                   // states compared
+  int printed_failures = 0;          // states where the printed form exceeds the tolerance
+  double printed_max_deviation = 0;  // max over states (+inf when non-finite)
   int corrected_failures = 0;
   double corrected_max_deviation = 0;
-  int rejected_states = 0;         // draws refused by the entry's accept()
+  int rejected_states = 0;  // draws refused by the entry's accept()
 };
 
 struct AuditSettings {
@@ -52,10 +52,11 @@ double deviation(const Eigen::VectorXd& printed, const Eigen::VectorXd& referenc
 // The random state of sample `index` of entry `entry_index` (before the entry's adjust).
 AuditState random_state(std::uint64_t seed, std::size_t entry_index, std::uint64_t draw);
 
-EntryResult audit_entry(const AuditContext& context, const AuditEntry& entry, std::size_t entry_index,
-                        const AuditSettings& settings);
+EntryResult audit_entry(const AuditContext& context, const AuditEntry& entry,
+                        std::size_t entry_index, const AuditSettings& settings);
 
 // Throws std::invalid_argument when samples < 1 or threads < 1.
-AuditResult run_audit(const AuditContext& context, std::vector<AuditEntry> entries, const AuditSettings& settings);
+AuditResult run_audit(const AuditContext& context, std::vector<AuditEntry> entries,
+                      const AuditSettings& settings);
 
 }  // namespace puma::equation_audit

@@ -34,10 +34,14 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 AuditEntry entry(std::string id, std::vector<std::string> numbers, std::string computes) {
   return make_entry("3", std::move(id), std::move(numbers), std::move(computes));
 }
-AuditEntry definition(std::string id, std::vector<std::string> numbers, std::string computes, std::string reason) {
-  return make_definition(entry(std::move(id), std::move(numbers), std::move(computes)), std::move(reason));
+AuditEntry definition(std::string id, std::vector<std::string> numbers, std::string computes,
+                      std::string reason) {
+  return make_definition(entry(std::move(id), std::move(numbers), std::move(computes)),
+                         std::move(reason));
 }
-double in(double x, double lo, double hi) { return lo + (hi - lo) * 0.5 * (x + 1); }  // x in [-1, 1]
+double in(double x, double lo, double hi) {
+  return lo + (hi - lo) * 0.5 * (x + 1);
+}  // x in [-1, 1]
 
 // ---- trajectory ---------------------------------------------------------------------------
 
@@ -98,7 +102,8 @@ Planar planar(const AuditContext& c, const AuditState& s) {
   return m;
 }
 bool planar_regular(const AuditContext& c, const AuditState& s) {
-  return std::abs(planar_jacobian_determinant(planar_parameters(c.kinematics(s.l6)), planar_joints_of(s.q))) > 0.01;
+  return std::abs(planar_jacobian_determinant(planar_parameters(c.kinematics(s.l6)),
+                                              planar_joints_of(s.q))) > 0.01;
 }
 // Reference motion and gains read from x.
 struct Reference {
@@ -127,7 +132,9 @@ Matrix3d selection(const AuditState& s) {
   return S;
 }
 // The plant (3.50) without friction: q_ddot = A^-1 (Γ - H - J^T F_e).
-Vector3d plant(const Planar& m, const Vector3d& tau, const Vector3d& F_e) { return m.A.ldlt().solve(tau - m.H() - m.J.transpose() * F_e); }
+Vector3d plant(const Planar& m, const Vector3d& tau, const Vector3d& F_e) {
+  return m.A.ldlt().solve(tau - m.H() - m.J.transpose() * F_e);
+}
 
 // ---- spatial -------------------------------------------------------------------------------
 
@@ -141,7 +148,10 @@ bool spatial_regular(const AuditContext& c, const AuditState& s) {
 struct Compliance {
   Matrix3d R_0c;
   Vector3d w_c;
-  Matrix3d R_c0(double t) const { return (Eigen::AngleAxisd(t * w_c.norm(), w_c.normalized()).toRotationMatrix() * R_0c).transpose(); }
+  Matrix3d R_c0(double t) const {
+    return (Eigen::AngleAxisd(t * w_c.norm(), w_c.normalized()).toRotationMatrix() * R_0c)
+        .transpose();
+  }
 };
 Compliance compliance(const AuditState& s, bool moving) {
   Compliance c;
@@ -156,7 +166,8 @@ VectorXd compliance_pose(const KinematicParameters& k, const JointVector& q, con
 }
 bool compliance_regular(const AuditContext& c, const AuditState& s) {
   if (!spatial_regular(c, s)) return false;
-  const Matrix3d R = compliance(s, true).R_c0(0) * forward_kinematics_dh(c.kinematics(s.l6), s.q).rotation();
+  const Matrix3d R =
+      compliance(s, true).R_c0(0) * forward_kinematics_dh(c.kinematics(s.l6), s.q).rotation();
   return std::abs(R(2, 2)) < 0.98;
 }
 // P of (3.61)-(3.63) as printed: diag(R_c0, cE^-1 R_c0 0E).
@@ -165,27 +176,35 @@ Mat6 printed_P(const KinematicParameters& k, const JointVector& q, const Matrix3
   const Vector3d e0 = euler_zyz_printed(R), ec = euler_zyz_printed(R_c0 * R);
   Mat6 P = Mat6::Zero();
   P.topLeftCorner<3, 3>() = R_c0;
-  P.bottomRightCorner<3, 3>() = euler_rate_matrix_printed(ec(0), ec(1)).inverse() * R_c0 * euler_rate_matrix_printed(e0(0), e0(1));
+  P.bottomRightCorner<3, 3>() = euler_rate_matrix_printed(ec(0), ec(1)).inverse() * R_c0 *
+                                euler_rate_matrix_printed(e0(0), e0(1));
   return P;
 }
-Mat6 analytic_J(const KinematicParameters& k, const JointVector& q) { return analytic_jacobian(k, q).J; }
+Mat6 analytic_J(const KinematicParameters& k, const JointVector& q) {
+  return analytic_jacobian(k, q).J;
+}
 
 }  // namespace
 
 std::vector<AuditEntry> chapter3_entries() {
   std::vector<AuditEntry> out;
-  const std::vector<std::string> planar_task_tests = {"TrajectoryPlanarTask.OrientationFollowsEq32AndTheToolIsAlongTheInwardNormalInContact",
-                                                      "TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
+  const std::vector<std::string> planar_task_tests = {
+      "TrajectoryPlanarTask.OrientationFollowsEq32AndTheToolIsAlongTheInwardNormalInContact",
+      "TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
   // (3.1)-(3.2): against the library's planar task in phase 1.
   {
-    AuditEntry e = entry("(3.1)-(3.2)", {"3.1", "3.2"}, "semicircle position and tool orientation of phase 1");
+    AuditEntry e =
+        entry("(3.1)-(3.2)", {"3.1", "3.2"}, "semicircle position and tool orientation of phase 1");
     e.printed_text = "xE = O''x + ρ cos α, zE = O''z + ρ sin α, yE = d2 + d3;  β = ½ (α + β0 - π)";
-    e.notation_note = "β is the polar angle of the tool axis z_E in the (x0, z0) plane (π/2 - φ, φ = θ2 + θ3 + θ5 of (D.3))";
+    e.notation_note =
+        "β is the polar angle of the tool axis z_E in the (x0, z0) plane (π/2 - φ, φ = θ2 + θ3 + "
+        "θ5 of (D.3))";
     e.printed = [](const AuditContext&, const AuditState& s) {
       const PlanarTaskParameters p = random_task(s);
       const PlanarTrajectory traj = make_planar_trajectory(p, 0.1501);
       const double t = in(s.x(8), 0, p.free_duration_s), alpha = evaluate(traj.alpha, t).s;
-      return VectorXd(Eigen::Vector4d(p.centre_x_m + p.radius_m * std::cos(alpha), 0.1501, p.centre_z_m + p.radius_m * std::sin(alpha),
+      return VectorXd(Eigen::Vector4d(p.centre_x_m + p.radius_m * std::cos(alpha), 0.1501,
+                                      p.centre_z_m + p.radius_m * std::sin(alpha),
                                       0.5 * (alpha + p.plane_angle_rad - kPi)));
     };
     e.reference = [](const AuditContext&, const AuditState& s) {
@@ -196,7 +215,8 @@ std::vector<AuditEntry> chapter3_entries() {
       const PlanarTrajectory traj = make_planar_trajectory(p, 0.1501);
       const double alpha = evaluate(traj.alpha, in(s.x(8), 0, p.free_duration_s)).s;
       const double b = 0.5 * (alpha + p.plane_angle_rad - kPi);
-      return VectorXd(Eigen::Vector4d(x.cartesian.p_0E_m.x(), x.cartesian.p_0E_m.y(), x.cartesian.p_0E_m.z(),
+      return VectorXd(Eigen::Vector4d(x.cartesian.p_0E_m.x(), x.cartesian.p_0E_m.y(),
+                                      x.cartesian.p_0E_m.z(),
                                       b + wrap(polar_angle_of_tool_axis(x.cartesian.R_0E) - b)));
     };
     e.tests = planar_task_tests;
@@ -204,23 +224,32 @@ std::vector<AuditEntry> chapter3_entries() {
   }
   for (int k = 0; k < 3; ++k) {
     const std::string n = "3." + std::to_string(3 + k);
-    AuditEntry e = entry("(" + n + ")", {n}, std::string("bang-bang profile of α, ") +
-                                                 (k == 0 ? "acceleration phase" : k == 1 ? "constant-rate phase" : "deceleration phase"));
+    AuditEntry e =
+        entry("(" + n + ")", {n},
+              std::string("bang-bang profile of α, ") + (k == 0   ? "acceleration phase"
+                                                         : k == 1 ? "constant-rate phase"
+                                                                  : "deceleration phase"));
     e.printed_text = k == 0 ? "α = α0 - ½ aα t², α̇ = -aα t, α̈ = -aα (0 ≤ t ≤ t1)"
-                   : k == 1 ? "α = α0 - vα (t - t1/2), α̇ = -vα, α̈ = 0 (t1 ≤ t ≤ tf - t1)"
-                            : "α = αf + ½ aα (t - tf)², α̇ = aα (t - tf), α̈ = aα (tf - t1 ≤ t ≤ tf)";
-    e.reading_note = "with vα, aα of (3.6) for any α0, αf (the end values of (3.6) are audited there)";
+                     : k == 1
+                         ? "α = α0 - vα (t - t1/2), α̇ = -vα, α̈ = 0 (t1 ≤ t ≤ tf - t1)"
+                         : "α = αf + ½ aα (t - tf)², α̇ = aα (t - tf), α̈ = aα (tf - t1 ≤ t ≤ tf)";
+    e.reading_note =
+        "with vα, aα of (3.6) for any α0, αf (the end values of (3.6) are audited there)";
     e.printed = [k](const AuditContext&, const AuditState& s) {
       const PrintedBangBang b{kPi * s.x(0), kPi * s.x(1), in(s.x(2), 1, 5), 0};
       PrintedBangBang bb = b;
       bb.t1 = in(s.x(3), 0.05, 0.5) * b.tf;
-      const double t = k == 0 ? in(s.x(4), 0, bb.t1) : k == 1 ? in(s.x(4), bb.t1, bb.tf - bb.t1) : in(s.x(4), bb.tf - bb.t1, bb.tf);
+      const double t = k == 0   ? in(s.x(4), 0, bb.t1)
+                       : k == 1 ? in(s.x(4), bb.t1, bb.tf - bb.t1)
+                                : in(s.x(4), bb.tf - bb.t1, bb.tf);
       return VectorXd(bb.at(t));
     };
     e.reference = [k](const AuditContext&, const AuditState& s) {
       const double tf = in(s.x(2), 1, 5), t1 = in(s.x(3), 0.05, 0.5) * tf;
       const BangBangProfile prof = bang_bang_profile(kPi * s.x(0), kPi * s.x(1), tf, t1);
-      const double t = k == 0 ? in(s.x(4), 0, t1) : k == 1 ? in(s.x(4), t1, tf - t1) : in(s.x(4), tf - t1, tf);
+      const double t = k == 0   ? in(s.x(4), 0, t1)
+                       : k == 1 ? in(s.x(4), t1, tf - t1)
+                                : in(s.x(4), tf - t1, tf);
       const ProfileSample v = evaluate(prof, t);
       return VectorXd(Vector3d(v.s, v.s_dot, v.s_ddot));
     };
@@ -228,12 +257,18 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.6)", {"3.6"}, "end values of α: the semicircle must end where the slide (3.14) starts, with its orientation");
+    AuditEntry e = entry("(3.6)", {"3.6"},
+                         "end values of α: the semicircle must end where the slide (3.14) starts, "
+                         "with its orientation");
     e.printed_text = "vα = -(αf - α0)/(tf - t1), aα = vα/t1, α0 = β0, αf = β0 + π";
-    e.corrected_text = "α0 = β0 + π, αf = β0 (run the semicircle from B to A, clockwise as the text asks): it then ends at "
-                       "r = ρ of (3.13)-(3.14) with β = β0 - π/2";
-    e.consequence = "as printed the path jumps by 2ρ (the other end of the diameter) and the orientation by π/2 at the start of the "
-                    "slide; lib/trajectory runs α from β0 + π down to β0 (proofs/trajectories.md)";
+    e.corrected_text =
+        "α0 = β0 + π, αf = β0 (run the semicircle from B to A, clockwise as the text asks): it "
+        "then ends at "
+        "r = ρ of (3.13)-(3.14) with β = β0 - π/2";
+    e.consequence =
+        "as printed the path jumps by 2ρ (the other end of the diameter) and the orientation by "
+        "π/2 at the start of the "
+        "slide; lib/trajectory runs α from β0 + π down to β0 (proofs/trajectories.md)";
     e.failure_class = FailureClass::substantive;
     auto mismatch = [](const AuditState& s, bool fixed) {
       const PlanarTaskParameters p = random_task(s);
@@ -241,23 +276,31 @@ std::vector<AuditEntry> chapter3_entries() {
       const double a_end = fixed ? b0 : b0 + kPi;  // αf
       const double beta_end = 0.5 * (a_end + b0 - kPi);
       // end of (3.1) at α = αf against the start of (3.14) at r = r0 = ρ.
-      return VectorXd(Vector3d(rho * std::cos(a_end) - rho * std::cos(b0), rho * std::sin(a_end) - rho * std::sin(b0),
+      return VectorXd(Vector3d(rho * std::cos(a_end) - rho * std::cos(b0),
+                               rho * std::sin(a_end) - rho * std::sin(b0),
                                wrap(beta_end - (b0 - kPi / 2))));
     };
     e.printed = [mismatch](const AuditContext&, const AuditState& s) { return mismatch(s, false); };
-    e.corrected = [mismatch](const AuditContext&, const AuditState& s) { return mismatch(s, true); };
+    e.corrected = [mismatch](const AuditContext&, const AuditState& s) {
+      return mismatch(s, true);
+    };
     e.reference = [](const AuditContext&, const AuditState&) { return VectorXd(Vector3d::Zero()); };
-    e.tests = {"TrajectoryPlanarTask.SemicircleEndsAtRestWhereTheSlidingStartsWithTheSameOrientation"};
+    e.tests = {
+        "TrajectoryPlanarTask.SemicircleEndsAtRestWhereTheSlidingStartsWithTheSameOrientation"};
     out.push_back(e);
   }
-  out.push_back(definition("(3.7)", {"3.7"}, "the phase-1 pose (3.1)-(3.2) restated", "restates (3.1) and (3.2) (with O for O''), audited there"));
+  out.push_back(definition("(3.7)", {"3.7"}, "the phase-1 pose (3.1)-(3.2) restated",
+                           "restates (3.1) and (3.2) (with O for O''), audited there"));
   {
     AuditEntry e = entry("(3.8)-(3.9)", {"3.8", "3.9"}, "velocities and accelerations of phase 1");
-    e.printed_text = "ẋE = -ρ sin α α̇, żE = ρ cos α α̇, β̇ = ½ α̇;  ẍE = -ρ cos α α̇² - ρ sin α α̈, z̈E = -ρ sin α α̇² + ρ cos α α̈, β̈ = ½ α̈";
+    e.printed_text =
+        "ẋE = -ρ sin α α̇, żE = ρ cos α α̇, β̇ = ½ α̇;  ẍE = -ρ cos α α̇² - ρ sin α α̈, z̈E = -ρ sin α α̇² "
+        "+ ρ cos α α̈, β̈ = ½ α̈";
     auto pose = [](const AuditState& s, double t) {
       const PlanarTaskParameters p = random_task(s);
       const double alpha = evaluate(make_planar_trajectory(p, 0.1501).alpha, t).s;
-      return VectorXd(Vector3d(p.centre_x_m + p.radius_m * std::cos(alpha), p.centre_z_m + p.radius_m * std::sin(alpha),
+      return VectorXd(Vector3d(p.centre_x_m + p.radius_m * std::cos(alpha),
+                               p.centre_z_m + p.radius_m * std::sin(alpha),
                                0.5 * (alpha + p.plane_angle_rad - kPi)));
     };
     auto time = [](const AuditState& s) {
@@ -265,14 +308,17 @@ std::vector<AuditEntry> chapter3_entries() {
       // inside one bang-bang interval (away from the switching instants, where α̈ jumps)
       const double t1 = p.free_acceleration_time_s, T = p.free_duration_s;
       const int k = s.x(9) < -0.33 ? 0 : s.x(9) < 0.33 ? 1 : 2;
-      return k == 0 ? in(s.x(10), 0.01, t1 - 0.01) : k == 1 ? in(s.x(10), t1 + 0.01, T - t1 - 0.01) : in(s.x(10), T - t1 + 0.01, T - 0.01);
+      return k == 0   ? in(s.x(10), 0.01, t1 - 0.01)
+             : k == 1 ? in(s.x(10), t1 + 0.01, T - t1 - 0.01)
+                      : in(s.x(10), T - t1 + 0.01, T - 0.01);
     };
     e.printed = [time](const AuditContext&, const AuditState& s) {
       const PlanarTaskParameters p = random_task(s);
       const ProfileSample a = evaluate(make_planar_trajectory(p, 0.1501).alpha, time(s));
       const double r = p.radius_m, c = std::cos(a.s), sn = std::sin(a.s);
       Vec6 v;
-      v << -r * sn * a.s_dot, r * c * a.s_dot, 0.5 * a.s_dot, -r * c * a.s_dot * a.s_dot - r * sn * a.s_ddot,
+      v << -r * sn * a.s_dot, r * c * a.s_dot, 0.5 * a.s_dot,
+          -r * c * a.s_dot * a.s_dot - r * sn * a.s_ddot,
           -r * sn * a.s_dot * a.s_dot + r * c * a.s_ddot, 0.5 * a.s_ddot;
       return VectorXd(v);
     };
@@ -282,7 +328,8 @@ std::vector<AuditEntry> chapter3_entries() {
       return join({fd1(f), fd2(f, 1e-4)});
     };
     e.tolerance = 1e-5;
-    e.tests = {"TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
+    e.tests = {
+        "TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
     out.push_back(e);
   }
   // (3.10)-(3.13): the r profile of phase 2, starting at t_f1.
@@ -290,8 +337,8 @@ std::vector<AuditEntry> chapter3_entries() {
     double tf1, T2, t1, t2, r0, rf;
   };
   auto slide = [](const AuditState& s) {
-    return Slide{in(s.x(0), 1, 4), in(s.x(1), 3, 8), in(s.x(2), 0.2, 0.9), in(s.x(3), 0.3, 1.5), in(s.x(4), 0.05, 0.15),
-                 -in(s.x(4), 0.05, 0.15)};
+    return Slide{in(s.x(0), 1, 4),     in(s.x(1), 3, 8),       in(s.x(2), 0.2, 0.9),
+                 in(s.x(3), 0.3, 1.5), in(s.x(4), 0.05, 0.15), -in(s.x(4), 0.05, 0.15)};
   };
   auto lib_r = [slide](const AuditState& s, double t) {
     const Slide d = slide(s);
@@ -301,11 +348,14 @@ std::vector<AuditEntry> chapter3_entries() {
   {
     AuditEntry e = entry("(3.10)", {"3.10"}, "bang-bang of r, acceleration phase");
     e.printed_text = "r = r0 - ½ ar (t - tf1)², ṙ = -ar (t - tf1), r̈ = -ar, for tf1 ≤ t ≤ t2";
-    e.notation_note = "the interval must read tf1 ≤ t ≤ tf1 + t2 (t2 is a duration in (3.13), ar = vr/t2)";
+    e.notation_note =
+        "the interval must read tf1 ≤ t ≤ tf1 + t2 (t2 is a duration in (3.13), ar = vr/t2)";
     e.printed = [slide](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
-      const double vr = -(d.rf - d.r0) / (d.T2 - d.t2), ar = vr / d.t2, t = in(s.x(5), d.tf1, d.tf1 + d.t2);
-      return VectorXd(Vector3d(d.r0 - 0.5 * ar * (t - d.tf1) * (t - d.tf1), -ar * (t - d.tf1), -ar));
+      const double vr = -(d.rf - d.r0) / (d.T2 - d.t2), ar = vr / d.t2,
+                   t = in(s.x(5), d.tf1, d.tf1 + d.t2);
+      return VectorXd(
+          Vector3d(d.r0 - 0.5 * ar * (t - d.tf1) * (t - d.tf1), -ar * (t - d.tf1), -ar));
     };
     e.reference = [slide, lib_r](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
@@ -318,15 +368,22 @@ std::vector<AuditEntry> chapter3_entries() {
     AuditEntry e = entry("(3.11)", {"3.11"}, "bang-bang of r, constant-rate phase");
     e.printed_text = "r = a0 - vr (t - tf - t1/2), ṙ = -vr, r̈ = 0";
     e.corrected_text = "r = r0 - vr (t - tf1 - t2/2)";
-    e.reading_note = "a0 read as r0 and tf as tf1 (the only symbols that exist); t1 is the acceleration time of phase 1";
-    e.consequence = "as printed r jumps by vr (t1 - t2)/2 at t = tf1 + t2 unless t1 = t2; lib/trajectory uses the continuous form";
+    e.reading_note =
+        "a0 read as r0 and tf as tf1 (the only symbols that exist); t1 is the acceleration time of "
+        "phase 1";
+    e.consequence =
+        "as printed r jumps by vr (t1 - t2)/2 at t = tf1 + t2 unless t1 = t2; lib/trajectory uses "
+        "the continuous form";
     e.failure_class = FailureClass::typo;
     auto r = [slide](const AuditState& s, bool fixed) {
       const Slide d = slide(s);
-      const double vr = -(d.rf - d.r0) / (d.T2 - d.t2), t = in(s.x(5), d.tf1 + d.t2, d.tf1 + d.T2 - d.t2);
+      const double vr = -(d.rf - d.r0) / (d.T2 - d.t2),
+                   t = in(s.x(5), d.tf1 + d.t2, d.tf1 + d.T2 - d.t2);
       return VectorXd(Vector3d(d.r0 - vr * (t - d.tf1 - (fixed ? d.t2 : d.t1) / 2), -vr, 0));
     };
-    e.accept = [slide](const AuditContext&, const AuditState& s) { return std::abs(slide(s).t1 - slide(s).t2) > 0.05; };
+    e.accept = [slide](const AuditContext&, const AuditState& s) {
+      return std::abs(slide(s).t1 - slide(s).t2) > 0.05;
+    };
     e.printed = [r](const AuditContext&, const AuditState& s) { return r(s, false); };
     e.corrected = [r](const AuditContext&, const AuditState& s) { return r(s, true); };
     e.reference = [slide, lib_r](const AuditContext&, const AuditState& s) {
@@ -341,7 +398,8 @@ std::vector<AuditEntry> chapter3_entries() {
     e.printed_text = "r = rf + ½ ar (t - tf2)², ṙ = ar (t - tf2), r̈ = ar";
     e.printed = [slide](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
-      const double tf2 = d.tf1 + d.T2, vr = -(d.rf - d.r0) / (d.T2 - d.t2), ar = vr / d.t2, t = in(s.x(5), tf2 - d.t2, tf2);
+      const double tf2 = d.tf1 + d.T2, vr = -(d.rf - d.r0) / (d.T2 - d.t2), ar = vr / d.t2,
+                   t = in(s.x(5), tf2 - d.t2, tf2);
       return VectorXd(Vector3d(d.rf + 0.5 * ar * (t - tf2) * (t - tf2), ar * (t - tf2), ar));
     };
     e.reference = [slide, lib_r](const AuditContext&, const AuditState& s) {
@@ -356,7 +414,9 @@ std::vector<AuditEntry> chapter3_entries() {
     e.printed_text = "vr = -(rf - r0)/(tf - t2), ar = vr/t2, r0 = ρ, rf = -ρ";
     e.corrected_text = "vr = -(rf - r0)/((tf2 - tf1) - t2): the phase lasts tf2 - tf1";
     e.reading_note = "tf read as the end time tf2 of phase 2 (phase 1 uses tf for its own end)";
-    e.consequence = "with tf the absolute end time the profile does not reach rf; lib/trajectory uses the phase duration";
+    e.consequence =
+        "with tf the absolute end time the profile does not reach rf; lib/trajectory uses the "
+        "phase duration";
     e.failure_class = FailureClass::typo;
     auto v = [slide](const AuditState& s, bool fixed) {
       const Slide d = slide(s);
@@ -374,9 +434,12 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.14)", {"3.14"}, "position and orientation on the diameter AB (phase 2)");
+    AuditEntry e =
+        entry("(3.14)", {"3.14"}, "position and orientation on the diameter AB (phase 2)");
     e.printed_text = "xE = Ox + r cos β0, yE = d2 + d3, zE = Oz + r sin β0, β = β0 - π/2";
-    e.notation_note = "O stands for O'' of (3.1); β is the polar angle of z_E (the tool axis is then the inward normal of the plane)";
+    e.notation_note =
+        "O stands for O'' of (3.1); β is the polar angle of z_E (the tool axis is then the inward "
+        "normal of the plane)";
     auto t_of = [](const AuditState& s) {
       const PlanarTaskParameters p = random_task(s);
       return in(s.x(8), p.free_duration_s, p.free_duration_s + p.sliding_duration_s);
@@ -385,12 +448,14 @@ std::vector<AuditEntry> chapter3_entries() {
       const PlanarTaskParameters p = random_task(s);
       const PlanarTrajectory traj = make_planar_trajectory(p, 0.1501);
       const double r = evaluate(traj.r, t_of(s)).s, b0 = p.plane_angle_rad;
-      return VectorXd(Eigen::Vector4d(p.centre_x_m + r * std::cos(b0), 0.1501, p.centre_z_m + r * std::sin(b0), b0 - kPi / 2));
+      return VectorXd(Eigen::Vector4d(p.centre_x_m + r * std::cos(b0), 0.1501,
+                                      p.centre_z_m + r * std::sin(b0), b0 - kPi / 2));
     };
     e.reference = [t_of](const AuditContext&, const AuditState& s) {
       const PlanarTaskSample x = task_sample(s, t_of(s));
       const double b = random_task(s).plane_angle_rad - kPi / 2;
-      return VectorXd(Eigen::Vector4d(x.cartesian.p_0E_m.x(), x.cartesian.p_0E_m.y(), x.cartesian.p_0E_m.z(),
+      return VectorXd(Eigen::Vector4d(x.cartesian.p_0E_m.x(), x.cartesian.p_0E_m.y(),
+                                      x.cartesian.p_0E_m.z(),
                                       b + wrap(polar_angle_of_tool_axis(x.cartesian.R_0E) - b)));
     };
     e.tests = planar_task_tests;
@@ -399,7 +464,8 @@ std::vector<AuditEntry> chapter3_entries() {
   for (int second = 0; second < 2; ++second) {
     AuditEntry e = entry(second ? "(3.16)" : "(3.15)", {second ? "3.16" : "3.15"},
                          second ? "accelerations on AB" : "velocities on AB");
-    e.printed_text = second ? "ẍE = ṙ cos β0, ÿE = 0, z̈E = ṙ sin β0, φ̈ = 0" : "ẋE = ṙ cos β0, ẏE = 0, żE = ṙ sin β0, β̇ = 0";
+    e.printed_text = second ? "ẍE = ṙ cos β0, ÿE = 0, z̈E = ṙ sin β0, φ̈ = 0"
+                            : "ẋE = ṙ cos β0, ẏE = 0, żE = ṙ sin β0, β̇ = 0";
     if (second) {
       e.corrected_text = "ẍE = r̈ cos β0, z̈E = r̈ sin β0, β̈ = 0 (a dot missing, φ for β)";
       e.consequence = "none in the library (lib/trajectory differentiates (3.14) twice)";
@@ -409,9 +475,9 @@ std::vector<AuditEntry> chapter3_entries() {
     auto time = [slide](const AuditState& s) {
       const Slide d = slide(s);
       const int k = s.x(9) < -0.33 ? 0 : s.x(9) < 0.33 ? 1 : 2;
-      return k == 0 ? in(s.x(10), d.tf1 + 0.01, d.tf1 + d.t2 - 0.01)
-           : k == 1 ? in(s.x(10), d.tf1 + d.t2 + 0.01, d.tf1 + d.T2 - d.t2 - 0.01)
-                    : in(s.x(10), d.tf1 + d.T2 - d.t2 + 0.01, d.tf1 + d.T2 - 0.01);
+      return k == 0   ? in(s.x(10), d.tf1 + 0.01, d.tf1 + d.t2 - 0.01)
+             : k == 1 ? in(s.x(10), d.tf1 + d.t2 + 0.01, d.tf1 + d.T2 - d.t2 - 0.01)
+                      : in(s.x(10), d.tf1 + d.T2 - d.t2 + 0.01, d.tf1 + d.T2 - 0.01);
     };
     auto rates = [slide, time, lib_r, second](const AuditState& s, bool fixed) {
       const VectorXd r = lib_r(s, time(s));
@@ -419,35 +485,42 @@ std::vector<AuditEntry> chapter3_entries() {
       return VectorXd(Eigen::Vector4d(d * std::cos(b0), 0, d * std::sin(b0), 0));
     };
     e.printed = [rates](const AuditContext&, const AuditState& s) { return rates(s, false); };
-    if (second) e.corrected = [rates](const AuditContext&, const AuditState& s) { return rates(s, true); };
+    if (second)
+      e.corrected = [rates](const AuditContext&, const AuditState& s) { return rates(s, true); };
     e.reference = [time, lib_r, second](const AuditContext&, const AuditState& s) {
       const double b0 = in(s.x(11), -0.6, 0.6), t0 = time(s);
       auto f = [&](double t) {
         const double r = lib_r(s, t0 + t)(0);
-        return VectorXd(Eigen::Vector4d(0.7 + r * std::cos(b0), 0.1501, 0.15 + r * std::sin(b0), b0 - kPi / 2));
+        return VectorXd(
+            Eigen::Vector4d(0.7 + r * std::cos(b0), 0.1501, 0.15 + r * std::sin(b0), b0 - kPi / 2));
       };
       return second ? fd2(f) : fd1(f);
     };
     e.tolerance = 1e-6;
-    e.tests = {"TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
+    e.tests = {
+        "TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
     out.push_back(e);
   }
   // ---- DNL/PID ----
   {
     AuditEntry e = entry("(3.17)", {"3.17"}, "the robot's dynamics in task space (planar model)");
     e.printed_text = "Γ = A J^-1 (Ẍ - J̇ q̇) + H + J^T F_e";
-    e.reading_note = "audited on the planar model, where X = (xE, zE, φ) and J is also the geometric Jacobian, so J^T F_e is unambiguous";
+    e.reading_note =
+        "audited on the planar model, where X = (xE, zE, φ) and J is also the geometric Jacobian, "
+        "so J^T F_e is unambiguous";
     e.accept = planar_regular;
     e.printed = [](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
       const Vector3d F = 20 * s.x.segment<3>(12);
       const Vector3d Xdd = fd2([&](double t) {
-        return VectorXd(planar_forward_kinematics(m.p, m.q + t * m.qd + 0.5 * t * t * planar_joints_of(s.qdd)));
+        return VectorXd(
+            planar_forward_kinematics(m.p, m.q + t * m.qd + 0.5 * t * t * planar_joints_of(s.qdd)));
       });
       return VectorXd(m.A * m.J.inverse() * (Xdd - m.Jdot * m.qd) + m.H() + m.J.transpose() * F);
     };
     e.reference = [](const AuditContext& c, const AuditState& s) {
-      return VectorXd(planar_inverse_dynamics(c.planar_with_tool(s.l6), planar_joints_of(s.q), planar_joints_of(s.qd), planar_joints_of(s.qdd),
+      return VectorXd(planar_inverse_dynamics(c.planar_with_tool(s.l6), planar_joints_of(s.q),
+                                              planar_joints_of(s.qd), planar_joints_of(s.qdd),
                                               20 * s.x.segment<3>(12)));
     };
     e.tolerance = 1e-5;
@@ -457,12 +530,16 @@ std::vector<AuditEntry> chapter3_entries() {
   // The DNL law (3.18) with the measured force equal to the actual one, applied to the model.
   auto dnl = [](const Planar& m, const Reference& r, const Matrix3d& S, const Vector3d& F_e) {
     const Vector3d u = r.Xd_ddot + r.Kv * (r.Xd_dot - m.Xdot) + r.Kp * (r.Xd - m.X);
-    return Vector3d(m.A * pseudo_inverse(S * m.J) * (u - m.Jdot * m.qd) + m.H() + m.J.transpose() * F_e);
+    return Vector3d(m.A * pseudo_inverse(S * m.J) * (u - m.Jdot * m.qd) + m.H() +
+                    m.J.transpose() * F_e);
   };
   {
-    AuditEntry e = entry("(3.18)", {"3.18"}, "DNL position law: the selected task accelerations follow u");
+    AuditEntry e =
+        entry("(3.18)", {"3.18"}, "DNL position law: the selected task accelerations follow u");
     e.printed_text = "Γ_p = A (S J)^+ (u - J̇ q̇) + H + J^T F_e";
-    e.reading_note = "compared through its effect on the model: S (J q̈ + J̇ q̇) = S u (exact model, measured F_e = actual)";
+    e.reading_note =
+        "compared through its effect on the model: S (J q̈ + J̇ q̇) = S u (exact model, measured F_e "
+        "= actual)";
     e.accept = planar_regular;
     e.printed = [dnl](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
@@ -474,22 +551,31 @@ std::vector<AuditEntry> chapter3_entries() {
     e.reference = [](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
       const Reference r = reference_of(m, s);
-      return VectorXd(selection(s) * (r.Xd_ddot + r.Kv * (r.Xd_dot - m.Xdot) + r.Kp * (r.Xd - m.X)));
+      return VectorXd(selection(s) *
+                      (r.Xd_ddot + r.Kv * (r.Xd_dot - m.Xdot) + r.Kp * (r.Xd - m.X)));
     };
     e.tolerance = 1e-8;
     e.tests = {"HybridControl.DnlExactModelErrorFollowsTheSecondOrderEquation"};
     out.push_back(e);
   }
-  out.push_back(definition("(3.19)-(3.20)", {"3.19", "3.20"}, "the PD correction u and its substitution into (3.18)",
+  out.push_back(definition("(3.19)-(3.20)", {"3.19", "3.20"},
+                           "the PD correction u and its substitution into (3.18)",
                            "definition of u; (3.20) is (3.18) with (3.19) substituted"));
   {
-    AuditEntry e = entry("(3.21)", {"3.21"}, "closed-loop error in the position-controlled directions, Γ = Γ_p + Γ_F");
-    e.printed_text = "ë_X + Kv ė_X + Kp e_X = 0 (in the position-controlled directions, exact model)";
-    e.corrected_text = "S (ë_X + Kv ė_X + Kp e_X) = -S J A^-1 Γ_F (exact model, measured F_e = actual): zero in free motion, "
-                       "but in contact the force torque Γ_F = [(I - S) J]^T b couples into the position directions through the "
-                       "off-diagonal block of J A^-1 J^T";
-    e.consequence = "the decoupling claimed for the hybrid law holds only in free motion; in contact the position error is driven "
-                    "by the force loop (proofs/hybrid_control.md §2 measures the coupling on the thesis' runs)";
+    AuditEntry e = entry("(3.21)", {"3.21"},
+                         "closed-loop error in the position-controlled directions, Γ = Γ_p + Γ_F");
+    e.printed_text =
+        "ë_X + Kv ė_X + Kp e_X = 0 (in the position-controlled directions, exact model)";
+    e.corrected_text =
+        "S (ë_X + Kv ė_X + Kp e_X) = -S J A^-1 Γ_F (exact model, measured F_e = actual): zero in "
+        "free motion, "
+        "but in contact the force torque Γ_F = [(I - S) J]^T b couples into the position "
+        "directions through the "
+        "off-diagonal block of J A^-1 J^T";
+    e.consequence =
+        "the decoupling claimed for the hybrid law holds only in free motion; in contact the "
+        "position error is driven "
+        "by the force loop (proofs/hybrid_control.md §2 measures the coupling on the thesis' runs)";
     e.failure_class = FailureClass::substantive;
     e.accept = planar_regular;
     auto lhs = [dnl](const AuditContext& c, const AuditState& s, Vector3d& coupling) {
@@ -520,8 +606,10 @@ std::vector<AuditEntry> chapter3_entries() {
   }
   out.push_back(definition("(3.22)", {"3.22"}, "e_X = X^d - X", "definition of the error"));
   {
-    AuditEntry e = entry("(3.23)", {"3.23"}, "gains from the damping and natural frequency of the error equation");
-    e.printed_text = "ë + 2ξω ė + ω² e = 0, Kp = ω², Kv = 2ξω; ξ = 1/2: Kv = √Kp; ξ = √2/2: Kv = √(2 Kp)";
+    AuditEntry e = entry("(3.23)", {"3.23"},
+                         "gains from the damping and natural frequency of the error equation");
+    e.printed_text =
+        "ë + 2ξω ė + ω² e = 0, Kp = ω², Kv = 2ξω; ξ = 1/2: Kv = √Kp; ξ = √2/2: Kv = √(2 Kp)";
     e.printed = [](const AuditContext&, const AuditState& s) {
       const double Kp = in(s.x(0), 100, 30000);
       return VectorXd(Eigen::Vector2d(std::sqrt(Kp), std::sqrt(2 * Kp)));
@@ -535,17 +623,23 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = definition("(3.24)", {"3.24"}, "the DNL law with the estimates Â, Ĥ",
-                              "definition (printed with the label (2.24)); its effect is audited in (3.25)-(3.26)");
+    AuditEntry e = definition(
+        "(3.24)", {"3.24"}, "the DNL law with the estimates Â, Ĥ",
+        "definition (printed with the label (2.24)); its effect is audited in (3.25)-(3.26)");
     out.push_back(e);
   }
   // Model error: Â = (1 + x) A, Ĥ = (1 + x) H (every inertial parameter scaled, SPEC.md).
   auto model_error = [](const AuditState& s) { return in(s.x(23), 0.2, 1.0); };
   {
-    AuditEntry e = entry("(3.25)", {"3.25"}, "closed-loop error of the DNL law with model error (free motion)");
+    AuditEntry e = entry("(3.25)", {"3.25"},
+                         "closed-loop error of the DNL law with model error (free motion)");
     e.printed_text = "ë + Kv ė + Kp e = J Â^-1 [(A - Â) J^-1 θ̈ + H - Ĥ]";
-    e.corrected_text = "ë + Kv ė + Kp e = J Â^-1 [(A - Â) θ̈ + H - Ĥ] (J^-1 applied to a joint acceleration is dimensionally wrong)";
-    e.consequence = "none at rest (the term vanishes with θ̈, so (3.26) is unaffected); the library's analysis uses the corrected form";
+    e.corrected_text =
+        "ë + Kv ė + Kp e = J Â^-1 [(A - Â) θ̈ + H - Ĥ] (J^-1 applied to a joint acceleration is "
+        "dimensionally wrong)";
+    e.consequence =
+        "none at rest (the term vanishes with θ̈, so (3.26) is unaffected); the library's analysis "
+        "uses the corrected form";
     e.failure_class = FailureClass::typo;
     e.accept = planar_regular;
     auto run = [model_error](const AuditContext& c, const AuditState& s, int which) {
@@ -555,7 +649,8 @@ std::vector<AuditEntry> chapter3_entries() {
       const Vector3d u = r.Xd_ddot + r.Kv * (r.Xd_dot - m.Xdot) + r.Kp * (r.Xd - m.X);
       const Matrix3d A_hat = (1 + x) * m.A;
       const Vector3d H_hat = (1 + x) * m.H();
-      const Vector3d qdd = plant(m, A_hat * m.J.inverse() * (u - m.Jdot * m.qd) + H_hat, Vector3d::Zero());
+      const Vector3d qdd =
+          plant(m, A_hat * m.J.inverse() * (u - m.Jdot * m.qd) + H_hat, Vector3d::Zero());
       if (which == 0) {
         const Vector3d e_ddot = r.Xd_ddot - (m.J * qdd + m.Jdot * m.qd);
         return VectorXd(e_ddot + r.Kv * (r.Xd_dot - m.Xdot) + r.Kp * (r.Xd - m.X));
@@ -571,9 +666,11 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.26)", {"3.26"}, "steady-state DNL error under model error (at rest, constant reference)");
+    AuditEntry e = entry("(3.26)", {"3.26"},
+                         "steady-state DNL error under model error (at rest, constant reference)");
     e.printed_text = "e_x,p = Kp^-1 J Â^-1 [(A - Â) J^-1 θ̈ + H - Ĥ]";
-    e.notation_note = "inherits the J^-1 θ̈ of (3.25), which vanishes at rest; at rest H - Ĥ = g - ĝ";
+    e.notation_note =
+        "inherits the J^-1 θ̈ of (3.25), which vanishes at rest; at rest H - Ĥ = g - ĝ";
     e.accept = planar_regular;
     auto state = [](const AuditContext& c, AuditState s) {
       s.qd.setZero();
@@ -584,28 +681,36 @@ std::vector<AuditEntry> chapter3_entries() {
       const Reference r = reference_of(m, s);
       const double x = model_error(s);
       const Vector3d qdd = Vector3d::Zero();
-      return VectorXd(r.Kp.inverse() * m.J * ((1 + x) * m.A).inverse() * ((m.A - (1 + x) * m.A) * m.J.inverse() * qdd + m.g - (1 + x) * m.g));
+      return VectorXd(r.Kp.inverse() * m.J * ((1 + x) * m.A).inverse() *
+                      ((m.A - (1 + x) * m.A) * m.J.inverse() * qdd + m.g - (1 + x) * m.g));
     };
     e.reference = [state, model_error](const AuditContext& c, const AuditState& s) {
       // The error e for which the DNL law holds the model at rest: Â J^-1 Kp e + ĝ = g.
       const Planar m = state(c, s);
       const Reference r = reference_of(m, s);
       const double x = model_error(s);
-      return VectorXd(((1 + x) * m.A * m.J.inverse() * r.Kp).fullPivLu().solve(m.g - (1 + x) * m.g));
+      return VectorXd(
+          ((1 + x) * m.A * m.J.inverse() * r.Kp).fullPivLu().solve(m.g - (1 + x) * m.g));
     };
     e.tolerance = 1e-9;
     e.tests = {"HybridControl.DnlSteadyStateErrorUnderModelErrorMatches326"};
     out.push_back(e);
   }
-  out.push_back(definition("(3.27)", {"3.27"}, "gain rule Kp,ii ≥ |f_i,max| / |e_imp,i|",
-                           "a design inequality: with a diagonal Kp it restates |e_i| = |f_i| / Kp,ii of (3.26)"));
+  out.push_back(definition(
+      "(3.27)", {"3.27"}, "gain rule Kp,ii ≥ |f_i,max| / |e_imp,i|",
+      "a design inequality: with a diagonal Kp it restates |e_i| = |f_i| / Kp,ii of (3.26)"));
   {
     AuditEntry e = entry("(3.28)", {"3.28"}, "PID force law through the force-controlled rows");
     e.printed_text = "Γ_F = [(I - S) J]^T [F^d + Kf (F^d - F) - Kfv Ẋ + Kfp ∫(F^d - F) dτ]";
-    e.notation_note = "the bracket mixes the scalar force terms with the vector Ẋ; (I - S) keeps only its normal row, so it reads "
-                      "J_n^T (F^d + Kf (F^d - F) - Kfv ẋ_n + Kfi ∫(F^d - F)); Kfp is the integral gain called Kfi in §3.3.4";
+    e.notation_note =
+        "the bracket mixes the scalar force terms with the vector Ẋ; (I - S) keeps only its normal "
+        "row, so it reads "
+        "J_n^T (F^d + Kf (F^d - F) - Kfv ẋ_n + Kfi ∫(F^d - F)); Kfp is the integral gain called "
+        "Kfi in §3.3.4";
     e.accept = planar_regular;
-    auto terms = [](const AuditState& s) { return Eigen::Vector4d(10 + 5 * s.x(0), 10 + 5 * s.x(1), 0.1 * s.x(2), 100); };
+    auto terms = [](const AuditState& s) {
+      return Eigen::Vector4d(10 + 5 * s.x(0), 10 + 5 * s.x(1), 0.1 * s.x(2), 100);
+    };
     e.printed = [terms](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
       const Eigen::Vector4d t = terms(s);  // F^d, F, ∫, Kf
@@ -618,12 +723,14 @@ std::vector<AuditEntry> chapter3_entries() {
       const Planar m = planar(c, s);
       const Eigen::Vector4d t = terms(s);
       const Eigen::RowVector3d Jn = m.J.row(1);
-      return VectorXd(Jn.transpose() * (t(0) + t(3) * (t(0) - t(1)) - 500 * m.Xdot(1) + 100 * t(2)));
+      return VectorXd(Jn.transpose() *
+                      (t(0) + t(3) * (t(0) - t(1)) - 500 * m.Xdot(1) + 100 * t(2)));
     };
     e.tests = {"HybridControl.ForceConvergesToTheDesiredForceDnl"};
     out.push_back(e);
   }
-  out.push_back(definition("(3.29)", {"3.29"}, "Γ = Γ_p + Γ_F", "definition of the applied torque"));
+  out.push_back(
+      definition("(3.29)", {"3.29"}, "Γ = Γ_p + Γ_F", "definition of the applied torque"));
   // ---- planar compliance frame ----
   auto Rc = [](double b) {
     Matrix3d R;
@@ -632,19 +739,26 @@ std::vector<AuditEntry> chapter3_entries() {
   };
   {
     AuditEntry e = entry("(3.30)-(3.31)", {"3.30", "3.31"}, "planar compliance-frame coordinates");
-    e.printed_text = "cX_E = [[-s cβ0, -c cβ0, 0], [c cβ0, -s cβ0, 0], [0, 0, 1]] 0X_E + (0, 0, cβ0), X = (x, z, β)";
-    e.notation_note = "the matrix is a rotation (by cβ0 + π/2; its rows are x_c, z_c in frame 0), the angle offset cβ0 cancels "
-                      "in every error; the figure fixing cβ0 is missing from the extracted text";
+    e.printed_text =
+        "cX_E = [[-s cβ0, -c cβ0, 0], [c cβ0, -s cβ0, 0], [0, 0, 1]] 0X_E + (0, 0, cβ0), X = (x, "
+        "z, β)";
+    e.notation_note =
+        "the matrix is a rotation (by cβ0 + π/2; its rows are x_c, z_c in frame 0), the angle "
+        "offset cβ0 cancels "
+        "in every error; the figure fixing cβ0 is missing from the extracted text";
     e.printed = [Rc](const AuditContext&, const AuditState& s) {
       const Matrix3d R = Rc(kPi * s.x(0));
       return join({flat(Matrix3d(R.transpose() * R)), scalar(R.determinant())});
     };
-    e.reference = [](const AuditContext&, const AuditState&) { return join({flat(Matrix3d::Identity()), scalar(1)}); };
+    e.reference = [](const AuditContext&, const AuditState&) {
+      return join({flat(Matrix3d::Identity()), scalar(1)});
+    };
     e.tests = {"HybridControl.DnlExactModelErrorFollowsTheSecondOrderEquation"};
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.32)", {"3.32"}, "rate of the compliance coordinates with a turning frame");
+    AuditEntry e =
+        entry("(3.32)", {"3.32"}, "rate of the compliance coordinates with a turning frame");
     e.printed_text = "cẊ = R(cβ0) 0Ẋ + cβ̇0 [[-c, s, 0], [-s, -c, 0], [0, 0, 0]] 0X + (0, 0, cβ̇0)";
     e.accept = planar_regular;
     auto cX = [Rc](const Planar& m, const AuditState& s, double t) {
@@ -668,7 +782,8 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.33)-(3.35)", {"3.33", "3.34", "3.35"}, "compliance-frame rates and J_c = R J (constant frame)");
+    AuditEntry e = entry("(3.33)-(3.35)", {"3.33", "3.34", "3.35"},
+                         "compliance-frame rates and J_c = R J (constant frame)");
     e.printed_text = "cẊ = R(cβ0) 0Ẋ = R(cβ0) J θ̇ = J_c θ̇, J_c = R(cβ0) J";
     e.accept = planar_regular;
     e.printed = [Rc](const AuditContext& c, const AuditState& s) {
@@ -677,14 +792,17 @@ std::vector<AuditEntry> chapter3_entries() {
     };
     e.reference = [Rc](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
-      return fd1([&](double t) { return VectorXd(Rc(kPi * s.x(0)) * planar_forward_kinematics(m.p, m.q + t * m.qd)); });
+      return fd1([&](double t) {
+        return VectorXd(Rc(kPi * s.x(0)) * planar_forward_kinematics(m.p, m.q + t * m.qd));
+      });
     };
     e.tolerance = 1e-8;
     e.tests = {"PlanarJacobian.EqualsFiniteDifferencesOfPlanarForwardKinematics"};
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.36)-(3.37)", {"3.36", "3.37"}, "compliance-frame accelerations, J̇_c = R J̇ (constant frame)");
+    AuditEntry e = entry("(3.36)-(3.37)", {"3.36", "3.37"},
+                         "compliance-frame accelerations, J̇_c = R J̇ (constant frame)");
     e.printed_text = "cẌ = J_c θ̈ + J̇_c θ̇, J̇_c = R(cβ0) J̇";
     e.accept = planar_regular;
     e.printed = [Rc](const AuditContext& c, const AuditState& s) {
@@ -695,17 +813,23 @@ std::vector<AuditEntry> chapter3_entries() {
     e.reference = [Rc](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
       const Vector3d qdd = planar_joints_of(s.qdd);
-      return fd2([&](double t) { return VectorXd(Rc(kPi * s.x(0)) * planar_forward_kinematics(m.p, m.q + t * m.qd + 0.5 * t * t * qdd)); });
+      return fd2([&](double t) {
+        return VectorXd(Rc(kPi * s.x(0)) *
+                        planar_forward_kinematics(m.p, m.q + t * m.qd + 0.5 * t * t * qdd));
+      });
     };
     e.tolerance = 1e-5;
     e.tests = {"PlanarJacobian.DerivativeEqualsFiniteDifferenceAlongThePathAndTheSixDofDerivative"};
     out.push_back(e);
   }
   // The printed J̇ entries after (3.37).
-  auto printed_Jdot = [](const PlanarParameters& p, const PlanarJoints& q, const PlanarJoints& qd, bool fix22, bool fix_tool) {
+  auto printed_Jdot = [](const PlanarParameters& p, const PlanarJoints& q, const PlanarJoints& qd,
+                         bool fix22, bool fix_tool) {
     const double c2 = std::cos(q(0)), s2 = std::sin(q(0)), c3 = std::cos(q(1)), s3 = std::sin(q(1));
-    const double c23 = std::cos(q(0) + q(1)), s23 = std::sin(q(0) + q(1)), c235 = std::cos(q.sum()), s235 = std::sin(q.sum());
-    const double t2 = qd(0), t23 = qd(0) + qd(1), t235 = qd.sum(), a2 = p.a2_m, a3 = p.a3_m, d4 = p.d4_m, l6 = p.tool_length_m;
+    const double c23 = std::cos(q(0) + q(1)), s23 = std::sin(q(0) + q(1)), c235 = std::cos(q.sum()),
+                 s235 = std::sin(q.sum());
+    const double t2 = qd(0), t23 = qd(0) + qd(1), t235 = qd.sum(), a2 = p.a2_m, a3 = p.a3_m,
+                 d4 = p.d4_m, l6 = p.tool_length_m;
     const double tool1 = fix_tool ? s235 : c235, tool2 = fix_tool ? c235 : s235;  // rows 1 and 2
     (void)c3;
     Matrix3d J;
@@ -726,7 +850,9 @@ std::vector<AuditEntry> chapter3_entries() {
     AuditEntry e = entry("(3.37) J̇22", {"3.37"}, "entry (2,2) of the printed J̇ (wrist, l6 = 0)");
     e.printed_text = "J̇22 = a3 s3 (θ̇2 + θ̇3) - d4 c23 (θ̇2 + θ̇3) - l6 s235 (θ̇2 + θ̇3 + θ̇5)";
     e.corrected_text = "J̇22 = a3 s23 (θ̇2 + θ̇3) - d4 c23 (θ̇2 + θ̇3) + tool term (as J̇21 and (D.16))";
-    e.consequence = "as printed J̇ q̇ of the DNL law (3.18) is wrong in the z row; the library differentiates (D.12)";
+    e.consequence =
+        "as printed J̇ q̇ of the DNL law (3.18) is wrong in the z row; the library differentiates "
+        "(D.12)";
     e.failure_class = FailureClass::typo;
     e.adjust = [](AuditState& s) { s.l6 = 0; };
     e.printed = [printed_Jdot](const AuditContext& c, const AuditState& s) {
@@ -743,12 +869,17 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.37) tool terms", {"3.37"}, "tool terms of the printed J̇ (l6 > 0, J̇22 corrected)");
+    AuditEntry e =
+        entry("(3.37) tool terms", {"3.37"}, "tool terms of the printed J̇ (l6 > 0, J̇22 corrected)");
     e.printed_text = "rows 1 and 2 of J̇ carry -l6 c235 θ̇235 and -l6 s235 θ̇235";
-    e.corrected_text = "-l6 s235 θ̇235 (row 1) and -l6 c235 θ̇235 (row 2): the derivative of the tool along z6 = (s235, 0, c235) "
-                       "of (D.1) and (1.13); the printed terms belong to a tool along (c235, 0, s235)";
-    e.consequence = "with a tool (the scenarios use l6 = 0.1 m) J̇ q̇ of the DNL law is wrong by O(l6 φ̇²) in the x and z rows; "
-                    "the library uses the derivative of its planar Jacobian";
+    e.corrected_text =
+        "-l6 s235 θ̇235 (row 1) and -l6 c235 θ̇235 (row 2): the derivative of the tool along z6 = "
+        "(s235, 0, c235) "
+        "of (D.1) and (1.13); the printed terms belong to a tool along (c235, 0, s235)";
+    e.consequence =
+        "with a tool (the scenarios use l6 = 0.1 m) J̇ q̇ of the DNL law is wrong by O(l6 φ̇²) in the "
+        "x and z rows; "
+        "the library uses the derivative of its planar Jacobian";
     e.failure_class = FailureClass::substantive;
     e.printed = [printed_Jdot](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
@@ -770,7 +901,8 @@ std::vector<AuditEntry> chapter3_entries() {
   auto joint_ref = [](const Planar& m, const AuditState& s) {
     return JointRef{m.q + 0.1 * s.x.segment<3>(0), 0.5 * s.x.segment<3>(3), 2 * s.x.segment<3>(6)};
   };
-  out.push_back(definition("(3.38)", {"3.38"}, "passive law Γ = A v̇ + C v + g - K_D (θ̇ - v)", "definition of the law; its closed loop is audited in (3.43)-(3.45)"));
+  out.push_back(definition("(3.38)", {"3.38"}, "passive law Γ = A v̇ + C v + g - K_D (θ̇ - v)",
+                           "definition of the law; its closed loop is audited in (3.43)-(3.45)"));
   {
     AuditEntry e = entry("(3.39)", {"3.39"}, "the robot's dynamics without contact (planar model)");
     e.printed_text = "Γ = A(θ) θ̈ + C(θ, θ̇) θ̇ + g(θ)";
@@ -779,12 +911,14 @@ std::vector<AuditEntry> chapter3_entries() {
       return VectorXd(m.A * planar_joints_of(s.qdd) + m.C * m.qd + m.g);
     };
     e.reference = [](const AuditContext& c, const AuditState& s) {
-      return VectorXd(planar_inverse_dynamics(c.planar_with_tool(s.l6), planar_joints_of(s.q), planar_joints_of(s.qd), planar_joints_of(s.qdd)));
+      return VectorXd(planar_inverse_dynamics(c.planar_with_tool(s.l6), planar_joints_of(s.q),
+                                              planar_joints_of(s.qd), planar_joints_of(s.qdd)));
     };
     e.tests = {"PlanarDynamics.InverseDynamicsEqualsRows235OfNewtonEulerWithFrictionAndToolWrench"};
     out.push_back(e);
   }
-  out.push_back(definition("(3.40)", {"3.40"}, "reference velocity v = θ̇^d - Λ (θ - θ^d)", "definition; note e = θ - θ^d here, the opposite sign of (3.22)"));
+  out.push_back(definition("(3.40)", {"3.40"}, "reference velocity v = θ̇^d - Λ (θ - θ^d)",
+                           "definition; note e = θ - θ^d here, the opposite sign of (3.22)"));
   {
     AuditEntry e = entry("(3.41)-(3.42)", {"3.41", "3.42"}, "v̇ and the sliding variable r");
     e.printed_text = "v̇ = θ̈^d - Λ (θ̇ - θ̇^d);  r = θ̇ - v = ė + Λ e";
@@ -800,7 +934,8 @@ std::vector<AuditEntry> chapter3_entries() {
       const Reference g = reference_of(m, s);
       const JointRef r = joint_ref(m, s);
       auto v = [&](double t) {
-        const Vector3d th = m.q + t * m.qd, thd = r.qd_des + t * r.qd_dot + 0.5 * t * t * r.qd_ddot, thd_dot = r.qd_dot + t * r.qd_ddot;
+        const Vector3d th = m.q + t * m.qd, thd = r.qd_des + t * r.qd_dot + 0.5 * t * t * r.qd_ddot,
+                       thd_dot = r.qd_dot + t * r.qd_ddot;
         return VectorXd(thd_dot - g.Lambda * (th - thd));
       };
       return join({fd1(v), VectorXd(m.qd - v(0))});
@@ -837,18 +972,24 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"HybridControl.PassiveExactModelLyapunovDerivativeIsMinusRKr"};
     out.push_back(e);
   }
-  out.push_back(definition("(3.44)", {"3.44"}, "Lyapunov function V = ½ rᵀ A r", "definition; its derivative is audited in (3.45)"));
+  out.push_back(definition("(3.44)", {"3.44"}, "Lyapunov function V = ½ rᵀ A r",
+                           "definition; its derivative is audited in (3.45)"));
   {
-    AuditEntry e = entry("(3.45)", {"3.45"}, "derivative of V along the closed loop (Christoffel-consistent C)");
+    AuditEntry e = entry("(3.45)", {"3.45"},
+                         "derivative of V along the closed loop (Christoffel-consistent C)");
     e.printed_text = "V̇ = rᵀ A ṙ + ½ rᵀ Ȧ r = -rᵀ K_D r + ½ rᵀ (Ȧ - 2C) r";
-    e.reading_note = "(Ȧ - 2C) is skew for the Christoffel C the library uses, so the last term is zero and V̇ = -rᵀ K_D r";
+    e.reading_note =
+        "(Ȧ - 2C) is skew for the Christoffel C the library uses, so the last term is zero and V̇ = "
+        "-rᵀ K_D r";
     e.printed = [passive_loop](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
       const Reference g = reference_of(m, s);
       const PassiveLoop L = passive_loop(m, g, s);
       const PlanarDynamicParameters dp = c.planar_with_tool(s.l6);
       const Matrix3d A_dot = Eigen::Map<const Matrix3d>(
-          fd1([&](double t) { return flat(planar_dynamic_terms(dp, m.q + t * m.qd, m.qd).A); }).data());
+          fd1([&](double t) {
+            return flat(planar_dynamic_terms(dp, m.q + t * m.qd, m.qd).A);
+          }).data());
       const Vector3d r_dot = L.qdd - L.v_dot;
       const double line1 = L.r.dot(m.A * r_dot) + 0.5 * L.r.dot(A_dot * L.r);
       const double line2 = -L.r.dot(g.KD * L.r) + 0.5 * L.r.dot((A_dot - 2 * m.C) * L.r);
@@ -868,11 +1009,14 @@ std::vector<AuditEntry> chapter3_entries() {
       return VectorXd(Vector3d::Constant(Vdot(0)));
     };
     e.tolerance = 1e-7;
-    e.tests = {"HybridControl.PassiveExactModelLyapunovDerivativeIsMinusRKr", "PlanarDynamics.InertiaDerivativeMinusTwiceCIsSkewSymmetric"};
+    e.tests = {"HybridControl.PassiveExactModelLyapunovDerivativeIsMinusRKr",
+               "PlanarDynamics.InertiaDerivativeMinusTwiceCIsSkewSymmetric"};
     out.push_back(e);
   }
-  out.push_back(definition("(3.46)", {"3.46"}, "ė + Λ e = 0 once r = 0", "consequence of (3.42) with r = 0; no further numeric content"));
-  out.push_back(definition("(3.47)", {"3.47"}, "passive law with the estimates Â, Ĉ, ĝ", "definition; its closed loop is audited in (3.48)-(3.49)"));
+  out.push_back(definition("(3.46)", {"3.46"}, "ė + Λ e = 0 once r = 0",
+                           "consequence of (3.42) with r = 0; no further numeric content"));
+  out.push_back(definition("(3.47)", {"3.47"}, "passive law with the estimates Â, Ĉ, ĝ",
+                           "definition; its closed loop is audited in (3.48)-(3.49)"));
   {
     AuditEntry e = entry("(3.48)", {"3.48"}, "closed loop of the passive law with model error");
     e.printed_text = "-Â ë - (Â Λ + Ĉ + K_D) ė - (Ĉ + K_D) Λ e = (A - Â) θ̈ + (C - Ĉ) θ̇ + (g - ĝ)";
@@ -881,12 +1025,14 @@ std::vector<AuditEntry> chapter3_entries() {
       const Reference g = reference_of(m, s);
       const JointRef rf = joint_ref(m, s);
       const double x = model_error(s);
-      const Vector3d v = rf.qd_dot - g.Lambda * (m.q - rf.qd_des), v_dot = rf.qd_ddot - g.Lambda * (m.qd - rf.qd_dot);
+      const Vector3d v = rf.qd_dot - g.Lambda * (m.q - rf.qd_des),
+                     v_dot = rf.qd_ddot - g.Lambda * (m.qd - rf.qd_dot);
       const Vector3d tau = (1 + x) * (m.A * v_dot + m.C * v + m.g) - g.KD * (m.qd - v);
       const Vector3d qdd = plant(m, tau, Vector3d::Zero());
       const Vector3d e_ = m.q - rf.qd_des, e_dot = m.qd - rf.qd_dot, e_ddot = qdd - rf.qd_ddot;
       const Matrix3d Ah = (1 + x) * m.A, Ch = (1 + x) * m.C;
-      return VectorXd(-Ah * e_ddot - (Ah * g.Lambda + Ch + g.KD) * e_dot - (Ch + g.KD) * g.Lambda * e_ -
+      return VectorXd(-Ah * e_ddot - (Ah * g.Lambda + Ch + g.KD) * e_dot -
+                      (Ch + g.KD) * g.Lambda * e_ -
                       ((m.A - Ah) * qdd + (m.C - Ch) * m.qd + (m.g - (1 + x) * m.g)));
     };
     e.reference = [](const AuditContext&, const AuditState&) { return VectorXd(Vector3d::Zero()); };
@@ -895,7 +1041,9 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.49)", {"3.49"}, "steady-state passive error under model error (at rest, constant reference)");
+    AuditEntry e =
+        entry("(3.49)", {"3.49"},
+              "steady-state passive error under model error (at rest, constant reference)");
     e.printed_text = "e_p = -[(Ĉ + K_D) Λ]^-1 [(A - Â) θ̈ + (C - Ĉ) θ̇ + (g - ĝ)]";
     e.printed = [model_error](const AuditContext& c, const AuditState& s) {
       AuditState r = s;
@@ -903,10 +1051,12 @@ std::vector<AuditEntry> chapter3_entries() {
       const Planar m = planar(c, r);
       const Reference g = reference_of(m, r);
       const double x = model_error(s);
-      return VectorXd(-((1 + x) * m.C + g.KD) .operator*(g.Lambda).inverse() * (m.g - (1 + x) * m.g));
+      return VectorXd(-((1 + x) * m.C + g.KD).operator*(g.Lambda).inverse() *
+                      (m.g - (1 + x) * m.g));
     };
     e.reference = [model_error](const AuditContext& c, const AuditState& s) {
-      // e = θ - θ^d holding the model at rest under (3.47) with a constant reference: ĝ + K_D Λ e... solved directly.
+      // e = θ - θ^d holding the model at rest under (3.47) with a constant reference: ĝ + K_D Λ
+      // e... solved directly.
       AuditState r = s;
       r.qd.setZero();
       const Planar m = planar(c, r);
@@ -928,34 +1078,47 @@ std::vector<AuditEntry> chapter3_entries() {
       return VectorXd(m.A * planar_joints_of(s.qdd) + m.C * m.qd + m.g + m.J.transpose() * F);
     };
     e.reference = [](const AuditContext& c, const AuditState& s) {
-      return VectorXd(planar_inverse_dynamics(c.planar_with_tool(s.l6), planar_joints_of(s.q), planar_joints_of(s.qd), planar_joints_of(s.qdd),
+      return VectorXd(planar_inverse_dynamics(c.planar_with_tool(s.l6), planar_joints_of(s.q),
+                                              planar_joints_of(s.qd), planar_joints_of(s.qdd),
                                               20 * s.x.segment<3>(12)));
     };
     e.tests = {"PlanarDynamics.InverseDynamicsEqualsRows235OfNewtonEulerWithFrictionAndToolWrench"};
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.51)-(3.53)", {"3.51", "3.52", "3.53"}, "passive law in task space: its closed loop must be A ṙ + C r + K_D r = 0 (residual relative to the torque terms)");
-    e.printed_text = "v̇x = J^-1 cẊ^d - Λ J^-1 (cX - cX^d);  v̇x = J^-1 (cẌ^d - J̇ J^-1 cẊ^d) - Λ J^-1 (cẊ - cẊ^d);  "
-                     "Γ_p = A [S J_c]^+ v̇x + C [S J_c]^+ vx - K_D [S J_c]^+ (cẊ - vx) + g";
-    e.corrected_text = "vx = S (Ẋ^d - Λ (X - X^d)) (Cartesian), q̇_r = (S J_c)^+ vx, q̈_r = d/dt q̇_r, "
-                       "Γ_p = A q̈_r + C q̇_r + g - K_D (q̇ - q̇_r) (SPEC.md; proofs/hybrid_control.md §4)";
-    e.consequence = "(3.51) labels the velocity v̇x and maps it to joint space with J^-1 (Λ then acts in joint space, ignoring S); "
-                    "(3.52) is not the derivative of (3.51); (3.53) applies [S J_c]^+ to joint quantities and subtracts a joint "
-                    "quantity from cẊ. The closed loop is not A ṙ + C r + K_D r = 0, so (3.45) does not apply. lib/control "
-                    "implements the corrected law";
-    e.reading_note = "audited in free motion (S = I, compliance frame = frame 0) with a diagonal, non-isotropic Λ as in the 3-D "
-                     "experiments; vx of (3.51) is read as the velocity";
+    AuditEntry e = entry("(3.51)-(3.53)", {"3.51", "3.52", "3.53"},
+                         "passive law in task space: its closed loop must be A ṙ + C r + K_D r = 0 "
+                         "(residual relative to the torque terms)");
+    e.printed_text =
+        "v̇x = J^-1 cẊ^d - Λ J^-1 (cX - cX^d);  v̇x = J^-1 (cẌ^d - J̇ J^-1 cẊ^d) - Λ J^-1 (cẊ - "
+        "cẊ^d);  "
+        "Γ_p = A [S J_c]^+ v̇x + C [S J_c]^+ vx - K_D [S J_c]^+ (cẊ - vx) + g";
+    e.corrected_text =
+        "vx = S (Ẋ^d - Λ (X - X^d)) (Cartesian), q̇_r = (S J_c)^+ vx, q̈_r = d/dt q̇_r, "
+        "Γ_p = A q̈_r + C q̇_r + g - K_D (q̇ - q̇_r) (SPEC.md; proofs/hybrid_control.md §4)";
+    e.consequence =
+        "(3.51) labels the velocity v̇x and maps it to joint space with J^-1 (Λ then acts in joint "
+        "space, ignoring S); "
+        "(3.52) is not the derivative of (3.51); (3.53) applies [S J_c]^+ to joint quantities and "
+        "subtracts a joint "
+        "quantity from cẊ. The closed loop is not A ṙ + C r + K_D r = 0, so (3.45) does not apply. "
+        "lib/control "
+        "implements the corrected law";
+    e.reading_note =
+        "audited in free motion (S = I, compliance frame = frame 0) with a diagonal, non-isotropic "
+        "Λ as in the 3-D "
+        "experiments; vx of (3.51) is read as the velocity";
     e.failure_class = FailureClass::substantive;
     e.accept = planar_regular;
-    // Residual A ṙ + C r + K_D r of the closed loop, r = q̇ - q̇_r with the consistent q̇_r, q̈_r by finite differences of
-    // q̇_r along the motion.
+    // Residual A ṙ + C r + K_D r of the closed loop, r = q̇ - q̇_r with the consistent q̇_r, q̈_r by
+    // finite differences of q̇_r along the motion.
     auto residual = [](const AuditContext& c, const AuditState& s, bool fixed) {
       const Planar m = planar(c, s);
       const Reference g = reference_of(m, s);
       auto qr_dot = [&](double t, const Vector3d& qdd) {
         const Vector3d q = m.q + t * m.qd + 0.5 * t * t * qdd, qd = m.qd + t * qdd;
-        const Vector3d X = planar_forward_kinematics(m.p, q), Xd = g.Xd + t * g.Xd_dot + 0.5 * t * t * g.Xd_ddot,
+        const Vector3d X = planar_forward_kinematics(m.p, q),
+                       Xd = g.Xd + t * g.Xd_dot + 0.5 * t * t * g.Xd_ddot,
                        Xd_dot = g.Xd_dot + t * g.Xd_ddot;
         (void)qd;
         return Vector3d(planar_jacobian(m.p, q).inverse() * (Xd_dot - g.Lambda * (X - Xd)));
@@ -963,49 +1126,66 @@ std::vector<AuditEntry> chapter3_entries() {
       Vector3d tau;
       if (fixed) {
         const Vector3d qr = qr_dot(0, Vector3d::Zero());
-        const Vector3d qrdd = m.J.inverse() * (g.Xd_ddot - g.Lambda * (m.Xdot - g.Xd_dot) - m.Jdot * qr);
+        const Vector3d qrdd =
+            m.J.inverse() * (g.Xd_ddot - g.Lambda * (m.Xdot - g.Xd_dot) - m.Jdot * qr);
         tau = m.A * qrdd + m.C * qr + m.g - g.KD * (m.qd - qr);
       } else {
         const Matrix3d Ji = m.J.inverse();
         const Vector3d vx = Ji * g.Xd_dot - g.Lambda * Ji * (m.X - g.Xd);
-        const Vector3d vx_dot = Ji * (g.Xd_ddot - m.Jdot * Ji * g.Xd_dot) - g.Lambda * Ji * (m.Xdot - g.Xd_dot);
+        const Vector3d vx_dot =
+            Ji * (g.Xd_ddot - m.Jdot * Ji * g.Xd_dot) - g.Lambda * Ji * (m.Xdot - g.Xd_dot);
         tau = m.A * Ji * vx_dot + m.C * Ji * vx - g.KD * Ji * (m.Xdot - vx) + m.g;
       }
       const Vector3d qdd = plant(m, tau, Vector3d::Zero());
       const Vector3d qr = qr_dot(0, qdd);
-      // Richardson-extrapolated central difference (O(h^4)): q̇_r changes fast near the elbow singularity.
+      // Richardson-extrapolated central difference (O(h^4)): q̇_r changes fast near the elbow
+      // singularity.
       auto f = [&](double t) { return VectorXd(qr_dot(t, qdd)); };
       const Vector3d qrdd = (4 * fd1(f, 0.5e-4) - fd1(f, 1e-4)) / 3;
       const Vector3d r = m.qd - qr;
       // relative to the size of the terms (q̈_r by finite differences carries their rounding)
-      const double scale = std::max({1.0, (m.A * qrdd).cwiseAbs().maxCoeff(), (m.A * qdd).cwiseAbs().maxCoeff(),
-                                     (g.KD * r).cwiseAbs().maxCoeff()});
+      const double scale =
+          std::max({1.0, (m.A * qrdd).cwiseAbs().maxCoeff(), (m.A * qdd).cwiseAbs().maxCoeff(),
+                    (g.KD * r).cwiseAbs().maxCoeff()});
       return VectorXd((m.A * (qdd - qrdd) + m.C * r + g.KD * r) / scale);
     };
-    e.printed = [residual](const AuditContext& c, const AuditState& s) { return residual(c, s, false); };
-    e.corrected = [residual](const AuditContext& c, const AuditState& s) { return residual(c, s, true); };
+    e.printed = [residual](const AuditContext& c, const AuditState& s) {
+      return residual(c, s, false);
+    };
+    e.corrected = [residual](const AuditContext& c, const AuditState& s) {
+      return residual(c, s, true);
+    };
     e.reference = [](const AuditContext&, const AuditState&) { return VectorXd(Vector3d::Zero()); };
     e.tolerance = 1e-5;  // relative to the largest torque term (finite-difference q̈_r: about 2e-6)
     e.accept = [](const AuditContext& c, const AuditState& s) {
-      return std::abs(planar_jacobian_determinant(planar_parameters(c.kinematics(s.l6)), planar_joints_of(s.q))) > 0.03;
+      return std::abs(planar_jacobian_determinant(planar_parameters(c.kinematics(s.l6)),
+                                                  planar_joints_of(s.q))) > 0.03;
     };
-    e.tests = {"HybridControl.PassiveExactModelLyapunovDerivativeIsMinusRKr", "HybridControl.PassiveReferenceAccelerationIsTheDerivativeOfTheReferenceVelocity"};
+    e.tests = {"HybridControl.PassiveExactModelLyapunovDerivativeIsMinusRKr",
+               "HybridControl.PassiveReferenceAccelerationIsTheDerivativeOfTheReferenceVelocity"};
     out.push_back(e);
   }
   // ---- sphere task ----
   {
-    AuditEntry e = entry("(3.54)", {"3.54"}, "tool position on the sphere in spherical coordinates");
+    AuditEntry e =
+        entry("(3.54)", {"3.54"}, "tool position on the sphere in spherical coordinates");
     e.printed_text = "0xE = ρ sin u cos v, 0yE = ρ sin u sin v, 0zE = ρ cos u";
-    e.corrected_text = "p = c + ρ (sin u cos v, sin u sin v, cos u), c the sphere's centre (given in §3.4.1)";
-    e.consequence = "as printed the path is on a sphere centred at the base origin, not on the environment; lib/trajectory adds the centre";
+    e.corrected_text =
+        "p = c + ρ (sin u cos v, sin u sin v, cos u), c the sphere's centre (given in §3.4.1)";
+    e.consequence =
+        "as printed the path is on a sphere centred at the base origin, not on the environment; "
+        "lib/trajectory adds the centre";
     e.failure_class = FailureClass::typo;
     auto point = [](const AuditState& s, bool fixed) {
       const Vector3d centre(in(s.x(0), 0.3, 0.6), in(s.x(1), 0.3, 0.7), in(s.x(2), 0.0, 0.4));
       const double rho = in(s.x(3), 0.1, 0.2), u = in(s.x(4), 0.2, 2.9), v = kPi * s.x(5);
-      const Vector3d p = rho * Vector3d(std::sin(u) * std::cos(v), std::sin(u) * std::sin(v), std::cos(u)) + (fixed ? centre : Vector3d::Zero());
+      const Vector3d p =
+          rho * Vector3d(std::sin(u) * std::cos(v), std::sin(u) * std::sin(v), std::cos(u)) +
+          (fixed ? centre : Vector3d::Zero());
       // distance to the sphere's surface and the direction from its centre against (u, v)
       const Vector3d n = (p - centre).normalized();
-      return VectorXd(Eigen::Vector3d((p - centre).norm() - rho, std::acos(std::clamp(n.z(), -1.0, 1.0)) - u,
+      return VectorXd(Eigen::Vector3d((p - centre).norm() - rho,
+                                      std::acos(std::clamp(n.z(), -1.0, 1.0)) - u,
                                       wrap(std::atan2(n.y(), n.x()) - v)));
     };
     e.printed = [point](const AuditContext&, const AuditState& s) { return point(s, false); };
@@ -1015,9 +1195,12 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.55)", {"3.55"}, "tool orientation on the sphere: the tool axis along the inward normal");
+    AuditEntry e = entry("(3.55)", {"3.55"},
+                         "tool orientation on the sphere: the tool axis along the inward normal");
     e.printed_text = "α = v, β = u + π, γ = v";
-    e.notation_note = "β = u + π lies outside the canonical range (0, π); the canonical triple of the same rotation is (v + π, π - u, v + π)";
+    e.notation_note =
+        "β = u + π lies outside the canonical range (0, π); the canonical triple of the same "
+        "rotation is (v + π, π - u, v + π)";
     e.printed = [](const AuditContext&, const AuditState& s) {
       const double u = in(s.x(4), 0.2, 2.9), v = kPi * s.x(5);
       return VectorXd(rotation_zyz(v, u + kPi, v).col(2));
@@ -1029,11 +1212,15 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"TrajectorySphereTask.Eq355EulerAnglesAreTheCanonicalTriple"};
     out.push_back(e);
   }
-  out.push_back(definition("(3.56)-(3.57)", {"3.56", "3.57"}, "compliance-frame pose (R_c0 p, Euler(R_c0 R_0E)) and twist diag(R_c0, R_c0) V",
-                           "definitions of the projected pose and twist; with c = E the orientation part is constant (the "
-                           "thesis' own « Problème », which leads to Fig. 3.20')"));
+  out.push_back(
+      definition("(3.56)-(3.57)", {"3.56", "3.57"},
+                 "compliance-frame pose (R_c0 p, Euler(R_c0 R_0E)) and twist diag(R_c0, R_c0) V",
+                 "definitions of the projected pose and twist; with c = E the orientation part is "
+                 "constant (the "
+                 "thesis' own « Problème », which leads to Fig. 3.20')"));
   {
-    AuditEntry e = entry("(3.58)-(3.59)", {"3.58", "3.59"}, "Euler rates from the twist and back, frame 0");
+    AuditEntry e =
+        entry("(3.58)-(3.59)", {"3.58", "3.59"}, "Euler rates from the twist and back, frame 0");
     e.printed_text = "0Ẋ = diag(I3, 0E^-1) 0V_E;  0V_E = diag(I3, 0E) 0Ẋ";
     e.accept = spatial_regular;
     e.printed = [](const AuditContext& c, const AuditState& s) {
@@ -1045,7 +1232,8 @@ std::vector<AuditEntry> chapter3_entries() {
         const Pose X = forward_kinematics_dh(k, s.q + t * s.qd);
         return join({VectorXd(X.translation()), VectorXd(euler_zyz_printed(X.rotation()))});
       });
-      return join({VectorXd(V.head<3>()), VectorXd(E.inverse() * V.tail<3>()), VectorXd(Xd.head(3)), VectorXd(E * Xd.tail(3))});
+      return join({VectorXd(V.head<3>()), VectorXd(E.inverse() * V.tail<3>()), VectorXd(Xd.head(3)),
+                   VectorXd(E * Xd.tail(3))});
     };
     e.reference = [](const AuditContext& c, const AuditState& s) {
       const KinematicParameters k = c.kinematics(s.l6);
@@ -1062,19 +1250,28 @@ std::vector<AuditEntry> chapter3_entries() {
   }
   // (3.60)-(3.61) with a compliance frame that is constant (3.60) or turns (3.61).
   for (int moving = 0; moving < 2; ++moving) {
-    AuditEntry e = entry(moving ? "(3.61)" : "(3.60)", {moving ? "3.61" : "3.60"},
-                         moving ? "rates of the compliance-frame pose (3.56) for a turning frame (c = E^d on the sphere)"
-                                : "Euler rates of the compliance-frame orientation (constant frame)");
+    AuditEntry e =
+        entry(moving ? "(3.61)" : "(3.60)", {moving ? "3.61" : "3.60"},
+              moving ? "rates of the compliance-frame pose (3.56) for a turning frame (c = E^d on "
+                       "the sphere)"
+                     : "Euler rates of the compliance-frame orientation (constant frame)");
     e.printed_text = moving ? "cẊ = diag(cR0, cE^-1 cR0 0E) 0Ẋ" : "cẊ = diag(I3, cE^-1) cV_E";
     if (moving) {
-      e.corrected_text = "cẊ = diag(cR0, cE^-1 cR0 0E) 0Ẋ + (ċR0 0p, -cE^-1 cR0 ω_c): the derivative of (3.56) also has the rate of "
-                         "cR0 (ω_c the angular velocity of frame c)";
-      e.consequence = "for the sphere task (c = E^d, turning) the printed rates are not the derivative of (3.56), and ċR0 0p depends "
-                      "on where frame 0 is; lib/control rotates each base-frame error instead (Pe, Pė), which is origin-free "
-                      "(proofs/hybrid_control.md §2)";
+      e.corrected_text =
+          "cẊ = diag(cR0, cE^-1 cR0 0E) 0Ẋ + (ċR0 0p, -cE^-1 cR0 ω_c): the derivative of (3.56) "
+          "also has the rate of "
+          "cR0 (ω_c the angular velocity of frame c)";
+      e.consequence =
+          "for the sphere task (c = E^d, turning) the printed rates are not the derivative of "
+          "(3.56), and ċR0 0p depends "
+          "on where frame 0 is; lib/control rotates each base-frame error instead (Pe, Pė), which "
+          "is origin-free "
+          "(proofs/hybrid_control.md §2)";
       e.failure_class = FailureClass::substantive;
     } else {
-      e.notation_note = "holds for a compliance frame fixed in frame 0 (cV_E = diag(cR0, cR0) 0V_E of (3.57)); see (3.61) for a turning frame";
+      e.notation_note =
+          "holds for a compliance frame fixed in frame 0 (cV_E = diag(cR0, cR0) 0V_E of (3.57)); "
+          "see (3.61) for a turning frame";
     }
     e.accept = compliance_regular;
     auto rates = [moving](const AuditContext& c, const AuditState& s, bool fixed) {
@@ -1085,7 +1282,8 @@ std::vector<AuditEntry> chapter3_entries() {
       const Vec6 V = geometric_jacobian(k, s.q) * s.qd;
       const Vector3d ec = euler_zyz_printed(R_c0 * X.rotation());
       const Matrix3d Ec = euler_rate_matrix_printed(ec(0), ec(1));
-      if (!moving) return join({VectorXd(R_c0 * V.head<3>()), VectorXd(Ec.inverse() * (R_c0 * V.tail<3>()))});
+      if (!moving)
+        return join({VectorXd(R_c0 * V.head<3>()), VectorXd(Ec.inverse() * (R_c0 * V.tail<3>()))});
       const Vec6 Xd0 = analytic_J(k, s.q) * s.qd;
       const Mat6 P = printed_P(k, s.q, R_c0);
       Vec6 out = P * Xd0;
@@ -1097,7 +1295,10 @@ std::vector<AuditEntry> chapter3_entries() {
       return VectorXd(out);
     };
     e.printed = [rates](const AuditContext& c, const AuditState& s) { return rates(c, s, false); };
-    if (moving) e.corrected = [rates](const AuditContext& c, const AuditState& s) { return rates(c, s, true); };
+    if (moving)
+      e.corrected = [rates](const AuditContext& c, const AuditState& s) {
+        return rates(c, s, true);
+      };
     e.reference = [moving](const AuditContext& c, const AuditState& s) {
       const KinematicParameters k = c.kinematics(s.l6);
       const Compliance cf = compliance(s, moving == 1);
@@ -1108,10 +1309,13 @@ std::vector<AuditEntry> chapter3_entries() {
     out.push_back(e);
   }
   {
-    AuditEntry e = entry("(3.62)-(3.63)", {"3.62", "3.63"}, "compliance-frame Jacobian J_c = diag(cR0, cE^-1 cR0 0E) J");
+    AuditEntry e = entry("(3.62)-(3.63)", {"3.62", "3.63"},
+                         "compliance-frame Jacobian J_c = diag(cR0, cE^-1 cR0 0E) J");
     e.printed_text = "cẊ = diag(cR0, cE^-1 cR0 0E) J θ̇ = J_c θ̇";
-    e.notation_note = "holds for a compliance frame fixed in frame 0 (J the analytic Jacobian (1.67)); for the turning frame of the "
-                      "sphere task it inherits (3.61)";
+    e.notation_note =
+        "holds for a compliance frame fixed in frame 0 (J the analytic Jacobian (1.67)); for the "
+        "turning frame of the "
+        "sphere task it inherits (3.61)";
     e.accept = compliance_regular;
     e.printed = [](const AuditContext& c, const AuditState& s) {
       const KinematicParameters k = c.kinematics(s.l6);
@@ -1127,22 +1331,29 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"HybridControl.DnlExactModelErrorFollowsTheSecondOrderEquation"};
     out.push_back(e);
   }
-  // J̇_c: the derivative of J_c = P J along q̇ (constant frame), analytically for the corrected (3.65).
-  auto Jc_of = [](const KinematicParameters& k, const JointVector& q, const Matrix3d& R_c0) { return Mat6(printed_P(k, q, R_c0) * analytic_J(k, q)); };
+  // J̇_c: the derivative of J_c = P J along q̇ (constant frame), analytically for the corrected
+  // (3.65).
+  auto Jc_of = [](const KinematicParameters& k, const JointVector& q, const Matrix3d& R_c0) {
+    return Mat6(printed_P(k, q, R_c0) * analytic_J(k, q));
+  };
   {
-    AuditEntry e = entry("(3.64)", {"3.64"}, "compliance-frame accelerations cẌ = J_c θ̈ + J̇_c θ̇ (J̇_c = dJ_c/dt, constant frame)");
+    AuditEntry e =
+        entry("(3.64)", {"3.64"},
+              "compliance-frame accelerations cẌ = J_c θ̈ + J̇_c θ̇ (J̇_c = dJ_c/dt, constant frame)");
     e.printed_text = "cẌ = J_c θ̈ + J̇_c θ̇";
     e.accept = compliance_regular;
     e.printed = [Jc_of](const AuditContext& c, const AuditState& s) {
       const KinematicParameters k = c.kinematics(s.l6);
       const Matrix3d R_c0 = compliance(s, false).R_c0(0);
-      const VectorXd Jdot_qd = fd1([&](double t) { return VectorXd(Jc_of(k, s.q + t * s.qd, R_c0) * s.qd); });
+      const VectorXd Jdot_qd =
+          fd1([&](double t) { return VectorXd(Jc_of(k, s.q + t * s.qd, R_c0) * s.qd); });
       return VectorXd(Jc_of(k, s.q, R_c0) * s.qdd + Jdot_qd);
     };
     e.reference = [](const AuditContext& c, const AuditState& s) {
       const KinematicParameters k = c.kinematics(s.l6);
       const Matrix3d R_c0 = compliance(s, false).R_c0(0);
-      return fd2_angles([&](double t) { return compliance_pose(k, s.q + t * s.qd + 0.5 * t * t * s.qdd, R_c0); });
+      return fd2_angles(
+          [&](double t) { return compliance_pose(k, s.q + t * s.qd + 0.5 * t * t * s.qdd, R_c0); });
     };
     e.tolerance = 1e-4;
     e.tests = {"HybridControl.DnlExactModelErrorFollowsTheSecondOrderEquation"};
@@ -1151,10 +1362,14 @@ std::vector<AuditEntry> chapter3_entries() {
   {
     AuditEntry e = entry("(3.65)", {"3.65"}, "J̇_c of the 3-D compliance frame");
     e.printed_text = "J̇_c = diag(ċR0, cE^-1 ċR0 0E) J";
-    e.corrected_text = "J̇_c = Ṗ J + P J̇ with P = diag(cR0, cE^-1 cR0 0E): the printed form keeps only the rate of cR0 and drops P J̇ "
-                       "and the rates of the Euler matrices cE^-1, 0E (the planar (3.37) has the P J̇ term)";
-    e.consequence = "for a constant frame the printed J̇_c is zero, so the J̇_c θ̇ compensation of the DNL law disappears; lib/control "
-                    "uses P J̇ q̇ with P the rotation of base-frame quantities (proofs/hybrid_control.md §2)";
+    e.corrected_text =
+        "J̇_c = Ṗ J + P J̇ with P = diag(cR0, cE^-1 cR0 0E): the printed form keeps only the rate of "
+        "cR0 and drops P J̇ "
+        "and the rates of the Euler matrices cE^-1, 0E (the planar (3.37) has the P J̇ term)";
+    e.consequence =
+        "for a constant frame the printed J̇_c is zero, so the J̇_c θ̇ compensation of the DNL law "
+        "disappears; lib/control "
+        "uses P J̇ q̇ with P the rotation of base-frame quantities (proofs/hybrid_control.md §2)";
     e.failure_class = FailureClass::substantive;
     e.accept = compliance_regular;
     e.printed = [](const AuditContext& c, const AuditState& s) {
@@ -1162,10 +1377,12 @@ std::vector<AuditEntry> chapter3_entries() {
       const Matrix3d R_c0_dot = Matrix3d::Zero();  // constant frame
       const Matrix3d R_c0 = compliance(s, false).R_c0(0);
       const Pose X = forward_kinematics_dh(k, s.q);
-      const Vector3d e0 = euler_zyz_printed(X.rotation()), ec = euler_zyz_printed(R_c0 * X.rotation());
+      const Vector3d e0 = euler_zyz_printed(X.rotation()),
+                     ec = euler_zyz_printed(R_c0 * X.rotation());
       Mat6 D = Mat6::Zero();
       D.topLeftCorner<3, 3>() = R_c0_dot;
-      D.bottomRightCorner<3, 3>() = euler_rate_matrix_printed(ec(0), ec(1)).inverse() * R_c0_dot * euler_rate_matrix_printed(e0(0), e0(1));
+      D.bottomRightCorner<3, 3>() = euler_rate_matrix_printed(ec(0), ec(1)).inverse() * R_c0_dot *
+                                    euler_rate_matrix_printed(e0(0), e0(1));
       return VectorXd(D * analytic_J(k, s.q) * s.qd);
     };
     e.corrected = [](const AuditContext& c, const AuditState& s) {
@@ -1173,9 +1390,12 @@ std::vector<AuditEntry> chapter3_entries() {
       const Matrix3d R_c0 = compliance(s, false).R_c0(0);
       const Pose X = forward_kinematics_dh(k, s.q);
       const Vec6 V = geometric_jacobian(k, s.q) * s.qd;
-      const Vector3d e0 = euler_zyz_printed(X.rotation()), ec = euler_zyz_printed(R_c0 * X.rotation());
-      const Matrix3d E0 = euler_rate_matrix_printed(e0(0), e0(1)), Ec = euler_rate_matrix_printed(ec(0), ec(1));
-      const Vector3d e0_dot = E0.inverse() * V.tail<3>(), ec_dot = Ec.inverse() * (R_c0 * V.tail<3>());
+      const Vector3d e0 = euler_zyz_printed(X.rotation()),
+                     ec = euler_zyz_printed(R_c0 * X.rotation());
+      const Matrix3d E0 = euler_rate_matrix_printed(e0(0), e0(1)),
+                     Ec = euler_rate_matrix_printed(ec(0), ec(1));
+      const Vector3d e0_dot = E0.inverse() * V.tail<3>(),
+                     ec_dot = Ec.inverse() * (R_c0 * V.tail<3>());
       const EulerZyz a0{e0(0), e0(1), e0(2)}, ac{ec(0), ec(1), ec(2)};
       const Matrix3d E0_dot = euler_zyz_rate_matrix_derivative(a0, e0_dot(0), e0_dot(1));
       const Matrix3d Ec_dot = euler_zyz_rate_matrix_derivative(ac, ec_dot(0), ec_dot(1));
@@ -1183,7 +1403,8 @@ std::vector<AuditEntry> chapter3_entries() {
       Mat6 P_dot = Mat6::Zero();
       P_dot.bottomRightCorner<3, 3>() = -Eci * Ec_dot * Eci * R_c0 * E0 + Eci * R_c0 * E0_dot;
       // J̇ of the analytic Jacobian diag(I, E0^-1) J_0E.
-      const Mat6 J0E = geometric_jacobian(k, s.q), J0E_dot = geometric_jacobian_derivative(k, s.q, s.qd);
+      const Mat6 J0E = geometric_jacobian(k, s.q),
+                 J0E_dot = geometric_jacobian_derivative(k, s.q, s.qd);
       Mat6 Dinv = Mat6::Identity(), Dinv_dot = Mat6::Zero();
       Dinv.bottomRightCorner<3, 3>() = E0.inverse();
       Dinv_dot.bottomRightCorner<3, 3>() = -E0.inverse() * E0_dot * E0.inverse();

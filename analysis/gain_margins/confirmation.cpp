@@ -19,7 +19,9 @@ class StartedController final : public Controller {
   int state_size() const override { return c_.state_size(); }
   std::vector<double> initial_state() const override { return x0_; }
   JointVector torque(const ControllerInput& in) const override { return c_.torque(in); }
-  void state_rate(const ControllerInput& in, std::span<double> rate) const override { c_.state_rate(in, rate); }
+  void state_rate(const ControllerInput& in, std::span<double> rate) const override {
+    c_.state_rate(in, rate);
+  }
 
  private:
   const Controller& c_;
@@ -28,8 +30,8 @@ class StartedController final : public Controller {
 
 }  // namespace
 
-double envelope_growth_rate(const std::vector<double>& t, const std::vector<double>& y, double window_s,
-                            double fit_from_s) {
+double envelope_growth_rate(const std::vector<double>& t, const std::vector<double>& y,
+                            double window_s, double fit_from_s) {
   std::vector<double> wt, wl;
   std::size_t i = 0;
   while (i < t.size()) {
@@ -61,8 +63,8 @@ double envelope_growth_rate(const std::vector<double>& t, const std::vector<doub
   return num / den;
 }
 
-ConfirmationRun confirm(const Experiment& e, double t0_s, double k_e, double T, const DynamicModel& est,
-                        const ConfirmationOptions& o) {
+ConfirmationRun confirm(const Experiment& e, double t0_s, double k_e, double T,
+                        const DynamicModel& est, const ConfirmationOptions& o) {
   ConfirmationRun r;
   r.k_e_N_m = k_e;
   r.sample_period_s = T;
@@ -70,7 +72,8 @@ ConfirmationRun confirm(const Experiment& e, double t0_s, double k_e, double T, 
   const ForceLoopGains fg{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
   const OperatingSetup s = make_operating_setup(e, t0_s, k_e, fg, est);
   const RobotLinearisation L = linearise(s);
-  const Stability st = stability(T > 0 ? sampled_open_loop(L.loop, T) : continuous_open_loop(L.loop));
+  const Stability st =
+      stability(T > 0 ? sampled_open_loop(L.loop, T) : continuous_open_loop(L.loop));
   r.predicted_growth_rate_s = st.growth_rate_s;
   r.predicted_stable = st.stable;
 
@@ -95,10 +98,11 @@ ConfirmationRun confirm(const Experiment& e, double t0_s, double k_e, double T, 
     r.max_force_error_N = std::max(r.max_force_error_N, std::abs(y.back()));
   }
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= r.end_time_s - o.window_s) r.final_force_error_N = std::max(r.final_force_error_N, std::abs(y[i]));
+    if (t[i] >= r.end_time_s - o.window_s)
+      r.final_force_error_N = std::max(r.final_force_error_N, std::abs(y[i]));
   r.fitted_growth_rate_s = envelope_growth_rate(t, y, o.window_s, r.end_time_s / 3);
-  r.simulated_stable = sim.summary.status == SimulationStatus::completed && std::isfinite(r.fitted_growth_rate_s) &&
-                       r.fitted_growth_rate_s < 0;
+  r.simulated_stable = sim.summary.status == SimulationStatus::completed &&
+                       std::isfinite(r.fitted_growth_rate_s) && r.fitted_growth_rate_s < 0;
   return r;
 }
 

@@ -17,22 +17,22 @@ namespace puma::gain_margins {
 
 struct ConfirmationRun {
   double k_e_N_m = 0;
-  double sample_period_s = 0;     // 0: continuous
+  double sample_period_s = 0;          // 0: continuous
   double predicted_growth_rate_s = 0;  // dominant mode of the linearisation (sampled: ln|z|/T)
   bool predicted_stable = false;
-  double fitted_growth_rate_s = 0;     // from the trace (NaN when too short)
+  double fitted_growth_rate_s = 0;  // from the trace (NaN when too short)
   bool simulated_stable = false;
-  std::string status;             // lib/sim status ("completed", "diverged", ...)
+  std::string status;  // lib/sim status ("completed", "diverged", ...)
   double end_time_s = 0;
   double max_force_error_N = 0;
-  double final_force_error_N = 0; // max |F - F^d| over the last window
+  double final_force_error_N = 0;  // max |F - F^d| over the last window
 };
 
 struct ConfirmationOptions {
   double duration_s = 1.5;
-  double integral_kick_N_s = 0.01;   // dz: K_fi dz = 1 N with the thesis' K_fi
-  double step_s = 1e-4;              // RK4 step (divides every T_s used)
-  double window_s = 0.05;            // envelope window
+  double integral_kick_N_s = 0.01;  // dz: K_fi dz = 1 N with the thesis' K_fi
+  double step_s = 1e-4;             // RK4 step (divides every T_s used)
+  double window_s = 0.05;           // envelope window
 };
 
 // One run at k_e, with the thesis' force gains and the given controller model and timing.
@@ -41,8 +41,8 @@ ConfirmationRun confirm(const Experiment& e, double t0_s, double k_e_N_m, double
 
 // The envelope growth rate of a signal sampled at times t (see the file comment); NaN when fewer
 // than three windows fall in the fitted range.
-double envelope_growth_rate(const std::vector<double>& t, const std::vector<double>& y, double window_s,
-                            double fit_from_s);
+double envelope_growth_rate(const std::vector<double>& t, const std::vector<double>& y,
+                            double window_s, double fit_from_s);
 
 }  // namespace puma::gain_margins
 
@@ -57,7 +57,7 @@ struct BoundaryConfirmation {
   double t0_s = 0;
   double model_error_percent = 0;
   double sample_period_s = 0;
-  std::string end;               // "upper" or "lower"
+  std::string end;  // "upper" or "lower"
   double boundary_k_e_N_m = 0;
   ConfirmationRun inside, outside;
   bool confirmed = false;

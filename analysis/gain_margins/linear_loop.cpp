@@ -50,7 +50,8 @@ void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double 
 }
 
 OpenLoop sampled_open_loop(const ForceLoopModel& m, double T) {
-  if (!(T > 0) || !std::isfinite(T)) throw std::invalid_argument("sampled_open_loop: T_s must be > 0");
+  if (!(T > 0) || !std::isfinite(T))
+    throw std::invalid_argument("sampled_open_loop: T_s must be > 0");
   const Eigen::Index N = m.A_p.rows();
   Eigen::MatrixXd Phi, Gamma;
   zero_order_hold(m.A_p, m.B_p, T, Phi, Gamma);
@@ -66,7 +67,9 @@ OpenLoop sampled_open_loop(const ForceLoopModel& m, double T) {
   return l;
 }
 
-Eigen::MatrixXd closed_loop_matrix(const OpenLoop& l, double kappa) { return l.A + kappa * l.B * l.C; }
+Eigen::MatrixXd closed_loop_matrix(const OpenLoop& l, double kappa) {
+  return l.A + kappa * l.B * l.C;
+}
 
 Stability stability_of_matrix(const Eigen::MatrixXd& A_cl, double T) {
   Stability s;
@@ -172,7 +175,10 @@ KappaBoundaries kappa_boundaries(const OpenLoop& l, double kappa_min, double kap
     const bool sa = stable(a);
     for (int it = 0; it < 60; ++it) {
       const double m = std::sqrt(a * c);
-      if (stable(m) == sa) a = m; else c = m;
+      if (stable(m) == sa)
+        a = m;
+      else
+        c = m;
     }
     return std::sqrt(a * c);
   };

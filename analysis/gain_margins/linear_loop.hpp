@@ -26,13 +26,13 @@
 namespace puma::gain_margins {
 
 struct ForceLoopModel {
-  Eigen::MatrixXd A_p;      // N x N
-  Eigen::MatrixXd B_p;      // N x n
-  Eigen::MatrixXd K_pos;    // n x N
-  Eigen::VectorXd b_dir;    // n: torque per newton of u (J_n^T)
-  Eigen::RowVectorXd C_u;   // 1 x N
-  double k_z = 0;           // K_fi [1/s]
-  Eigen::RowVectorXd C_z;   // 1 x N  (-k_e J_n on the position block)
+  Eigen::MatrixXd A_p;     // N x N
+  Eigen::MatrixXd B_p;     // N x n
+  Eigen::MatrixXd K_pos;   // n x N
+  Eigen::VectorXd b_dir;   // n: torque per newton of u (J_n^T)
+  Eigen::RowVectorXd C_u;  // 1 x N
+  double k_z = 0;          // K_fi [1/s]
+  Eigen::RowVectorXd C_z;  // 1 x N  (-k_e J_n on the position block)
 };
 
 // The open loop of the state (x_p, z), broken at u. sample_period_s = 0: continuous.
@@ -61,7 +61,7 @@ struct Stability {
   // Continuous: max Re(lambda) [1/s]. Sampled: ln(max |lambda|) / T_s [1/s], the growth rate per
   // second of the dominant mode (< 0: stable), comparable with the continuous one.
   double growth_rate_s = 0;
-  double dominant_frequency_rad_s = 0;  // |Im lambda| (continuous) or |arg lambda| / T_s
+  double dominant_frequency_rad_s = 0;            // |Im lambda| (continuous) or |arg lambda| / T_s
   std::vector<std::complex<double>> eigenvalues;  // sorted by decreasing growth
 };
 Stability stability(const OpenLoop& l, double kappa = 1);

@@ -39,43 +39,56 @@ const char* kHelp =
     "                    [--confirm-duration S]\n"
     "\n"
     "Stability of the thesis' PID force loop (3.28) with the DNL and Passive position loops: the\n"
-    "implemented controller and the robot plant linearised about contact equilibria at three points of\n"
-    "the planar and 3-D tasks (planar_dnl/passive_case1, sphere_dnl/passive_case1 and the inertia-weighted\n"
-    "DNL variant of DIR, default the source tree's scenarios/), model errors 0/50/100 %, continuous and\n"
-    "ZOH-sampled controller (T_s 0.1, 0.5, 1, 2, 5 ms), k_e from 1e2 to 1e6 N/m. Reports gain and phase\n"
-    "margins of the thesis gains, the stable interval of k_e per T_s, the Routh region in (K_f, K_fv, K_fi)\n"
-    "of the point-mass and of the full model, the position loop's damping and T_s limit, and confirms\n"
+    "implemented controller and the robot plant linearised about contact equilibria at three "
+    "points of\n"
+    "the planar and 3-D tasks (planar_dnl/passive_case1, sphere_dnl/passive_case1 and the "
+    "inertia-weighted\n"
+    "DNL variant of DIR, default the source tree's scenarios/), model errors 0/50/100 %, "
+    "continuous and\n"
+    "ZOH-sampled controller (T_s 0.1, 0.5, 1, 2, 5 ms), k_e from 1e2 to 1e6 N/m. Reports gain and "
+    "phase\n"
+    "margins of the thesis gains, the stable interval of k_e per T_s, the Routh region in (K_f, "
+    "K_fv, K_fi)\n"
+    "of the point-mass and of the full model, the position loop's damping and T_s limit, and "
+    "confirms\n"
     "boundaries with full-robot simulations of S seconds (default 1.5; --no-sim skips them).\n"
-    "--quick: one scenario pair, one point, no model error, T_s 1 ms, coarse scan (the smoke test).\n"
+    "--quick: one scenario pair, one point, no model error, T_s 1 ms, coarse scan (the smoke "
+    "test).\n"
     "Writes OUT/gain_margins.json and OUT/gain_margins.md (default OUT reports/gain_margins),\n"
     "byte-identical for any --threads (default 2). Summary on stdout, progress on stderr.\n"
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
 Options parse_options(int argc, char** argv) {
   Options o;
-  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-    if (a == "--out") {
-      o.out = value();
-    } else if (a == "--scenarios") {
-      o.scenarios = value();
-    } else if (a == "--threads") {
-      o.threads = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 256));
-    } else if (a == "--quick") {
-      o.quick = true;
-    } else if (a == "--no-sim") {
-      o.simulate = false;
-    } else if (a == "--confirm-duration") {
-      const std::string v = value();
-      std::size_t used = 0;
-      double x = 0;
-      try { x = std::stod(v, &used); } catch (const std::exception&) { used = 0; }
-      if (used != v.size() || !(x >= 0.3 && x <= 20)) throw InputError("--confirm-duration expects seconds in [0.3, 20], got '" + v + "'");
-      o.confirm_duration_s = x;
-    } else {
-      return false;
-    }
-    return true;
-  });
+  puma::analysis::parse_arguments(
+      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+        if (a == "--out") {
+          o.out = value();
+        } else if (a == "--scenarios") {
+          o.scenarios = value();
+        } else if (a == "--threads") {
+          o.threads = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 256));
+        } else if (a == "--quick") {
+          o.quick = true;
+        } else if (a == "--no-sim") {
+          o.simulate = false;
+        } else if (a == "--confirm-duration") {
+          const std::string v = value();
+          std::size_t used = 0;
+          double x = 0;
+          try {
+            x = std::stod(v, &used);
+          } catch (const std::exception&) {
+            used = 0;
+          }
+          if (used != v.size() || !(x >= 0.3 && x <= 20))
+            throw InputError("--confirm-duration expects seconds in [0.3, 20], got '" + v + "'");
+          o.confirm_duration_s = x;
+        } else {
+          return false;
+        }
+        return true;
+      });
   return o;
 }
 
@@ -85,7 +98,11 @@ void parallel_for(std::size_t count, int threads, const F& f) {
   std::vector<std::string> errors(count);
   auto worker = [&] {
     for (std::size_t i; (i = next++) < count;) {
-      try { f(i); } catch (const std::exception& e) { errors[i] = e.what(); }
+      try {
+        f(i);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
     }
   };
   std::vector<std::thread> pool;
@@ -98,8 +115,9 @@ void parallel_for(std::size_t count, int threads, const F& f) {
 int run(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
   SweepSettings s;
-  std::vector<std::string> names = {"planar_dnl_case1.json", "planar_passive_case1.json", "sphere_dnl_case1.json",
-                                    "sphere_passive_case1.json", "variants/sphere_dnl_case1_inertia_weighted.json"};
+  std::vector<std::string> names = {"planar_dnl_case1.json", "planar_passive_case1.json",
+                                    "sphere_dnl_case1.json", "sphere_passive_case1.json",
+                                    "variants/sphere_dnl_case1_inertia_weighted.json"};
   if (o.quick) {
     names = {"planar_dnl_case1.json", "sphere_dnl_case1.json"};
     s.points_per_task = {0};
@@ -110,7 +128,8 @@ int run(int argc, char** argv) {
   }
   for (const auto& n : names) {
     const fs::path p = o.scenarios / n;
-    if (!fs::exists(p)) throw InputError("scenario file " + p.string() + " not found (see --scenarios)");
+    if (!fs::exists(p))
+      throw InputError("scenario file " + p.string() + " not found (see --scenarios)");
     s.scenario_files.push_back(p.string());
   }
   puma::analysis::create_output_folder(o.out);
@@ -133,17 +152,27 @@ int run(int argc, char** argv) {
   if (o.simulate) {
     // Which boundaries to confirm: for each scenario at point 0 without model error, the upper
     // k_e end of the first T_s >= 1 ms that has one, and any bounded end of the continuous loop.
-    struct Job { std::size_t scenario; const CaseResult* c; std::size_t timing; bool upper; };
+    struct Job {
+      std::size_t scenario;
+      const CaseResult* c;
+      std::size_t timing;
+      bool upper;
+    };
     std::vector<Job> jobs;
     std::vector<std::shared_ptr<const puma::Experiment>> exps;
-    for (const auto& f : s.scenario_files) exps.push_back(std::make_shared<const puma::Experiment>(puma::make_experiment(puma::load_scenario_file(f))));
+    for (const auto& f : s.scenario_files)
+      exps.push_back(std::make_shared<const puma::Experiment>(
+          puma::make_experiment(puma::load_scenario_file(f))));
     for (std::size_t i = 0; i < exps.size(); ++i) {
       for (const CaseResult& c : r.sweep.cases) {
-        if (c.scenario != exps[i]->scenario.name || c.point != 0 || c.model_error_percent != 0 || !c.equilibrium_found) continue;
+        if (c.scenario != exps[i]->scenario.name || c.point != 0 || c.model_error_percent != 0 ||
+            !c.equilibrium_found)
+          continue;
         if (c.k_e[0].thesis_stable && c.k_e[0].lower_bounded) jobs.push_back({i, &c, 0, false});
         if (c.k_e[0].thesis_stable && c.k_e[0].upper_bounded) jobs.push_back({i, &c, 0, true});
         for (std::size_t t = 1; t < c.k_e.size(); ++t) {
-          if (c.k_e[t].sample_period_s >= 1e-3 - 1e-12 && c.k_e[t].thesis_stable && c.k_e[t].upper_bounded) {
+          if (c.k_e[t].sample_period_s >= 1e-3 - 1e-12 && c.k_e[t].thesis_stable &&
+              c.k_e[t].upper_bounded) {
             jobs.push_back({i, &c, t, true});
             break;
           }
@@ -166,7 +195,8 @@ int run(int argc, char** argv) {
         const bool inside = k % 2 == 0;
         const double factor = (j.upper == inside) ? 0.8 : 1.25;
         const puma::Experiment& e = *exps[j.scenario];
-        const ConfirmationRun run = confirm(e, c.t0_s, boundary * factor, ki.sample_period_s, estimate_with_error(e, 0), co);
+        const ConfirmationRun run = confirm(e, c.t0_s, boundary * factor, ki.sample_period_s,
+                                            estimate_with_error(e, 0), co);
         BoundaryConfirmation& b = r.confirmations[k / 2];
         (inside ? b.inside : b.outside) = run;
         if (inside) {
@@ -184,18 +214,22 @@ int run(int argc, char** argv) {
         mc.scenario = e.scenario.name;
         mc.point = 0;
         mc.t0_s = task_point_time_s(e, 0);
-        mc.run = confirm(e, mc.t0_s, e.scenario.environment.stiffness.initial_N_m, 0, estimate_with_error(e, 0), co);
+        mc.run = confirm(e, mc.t0_s, e.scenario.environment.stiffness.initial_N_m, 0,
+                         estimate_with_error(e, 0), co);
       }
       std::lock_guard<std::mutex> lock(m);
       const int d = ++done;
-      std::fprintf(stderr, "\rgain_margins: simulations %d/%zu%s", d, runs, static_cast<std::size_t>(d) == runs ? "\n" : "");
+      std::fprintf(stderr, "\rgain_margins: simulations %d/%zu%s", d, runs,
+                   static_cast<std::size_t>(d) == runs ? "\n" : "");
       std::fflush(stderr);
     });
-    for (auto& b : r.confirmations) b.confirmed = b.inside.simulated_stable && !b.outside.simulated_stable;
+    for (auto& b : r.confirmations)
+      b.confirmed = b.inside.simulated_stable && !b.outside.simulated_stable;
   }
   puma::analysis::write_file(o.out / "gain_margins.json", report_json(r));
   puma::analysis::write_file(o.out / "gain_margins.md", report_markdown(r));
-  std::cout << summary_text(r) << "wrote " << (o.out / "gain_margins.json").string() << ", gain_margins.md\n";
+  std::cout << summary_text(r) << "wrote " << (o.out / "gain_margins.json").string()
+            << ", gain_margins.md\n";
   return 0;
 }
 

@@ -25,7 +25,8 @@ ForceLoopModel point_mass_model(const PointMassLoop& p) {
 
 std::vector<double> point_mass_polynomial(const PointMassLoop& p) {
   const double c = p.compensate_measured_force ? 1.0 : 0.0;
-  return {p.mass_kg + p.M_e_kg, p.K_fv + p.B_e_N_s_m, (p.K_f + 1 - c) * p.k_e_N_m, p.K_fi * p.k_e_N_m};
+  return {p.mass_kg + p.M_e_kg, p.K_fv + p.B_e_N_s_m, (p.K_f + 1 - c) * p.k_e_N_m,
+          p.K_fi * p.k_e_N_m};
 }
 
 PointMassRouth point_mass_routh(const PointMassLoop& p) {

@@ -71,9 +71,12 @@ std::string report_json(const Report& r) {
   st["thesis_k_e_N_m"] = s.settings.thesis_k_e_N_m;
   st["bisection_steps"] = s.settings.bisection_steps;
   st["assumptions"] =
-      "linearisation of lib/control/hybrid_controller and lib/sim/plant about the contact equilibrium "
-      "(frozen reference, bilateral contact, q_dot = 0); sampled: controller torque and integrator rate "
-      "from the state at t_k, held (ZOH, no delay), forward-Euler integral, measured force and velocity "
+      "linearisation of lib/control/hybrid_controller and lib/sim/plant about the contact "
+      "equilibrium "
+      "(frozen reference, bilateral contact, q_dot = 0); sampled: controller torque and integrator "
+      "rate "
+      "from the state at t_k, held (ZOH, no delay), forward-Euler integral, measured force and "
+      "velocity "
       "at t_k; gain margins multiply the whole bracket (3.28) (K_f, K_fv, K_fi together)";
   j["settings"] = st;
   j["dnl_position_loop_zoh_limit_closed_form_s"] = num(r.dnl_zoh_limit_closed_form_s);
@@ -143,11 +146,12 @@ std::string report_json(const Report& r) {
                         {"scan_stable", k.scan_stable}});
     }
     o["k_e_stable_interval"] = ke;
-    o["position_loop"] = Json{{"slowest_rate_per_s", num(c.position.slowest_rate_s)},
-                              {"min_damping", num(c.position.min_damping)},
-                              {"least_damped_natural_frequency_rad_s", num(c.position.natural_frequency_rad_s)},
-                              {"max_stable_sample_period_s", num(c.position.max_stable_sample_period_s)},
-                              {"growth_rate_per_sample_period_per_s", c.position.growth_per_sample_period}};
+    o["position_loop"] =
+        Json{{"slowest_rate_per_s", num(c.position.slowest_rate_s)},
+             {"min_damping", num(c.position.min_damping)},
+             {"least_damped_natural_frequency_rad_s", num(c.position.natural_frequency_rad_s)},
+             {"max_stable_sample_period_s", num(c.position.max_stable_sample_period_s)},
+             {"growth_rate_per_sample_period_per_s", c.position.growth_per_sample_period}};
     cases.push_back(o);
   }
   j["cases"] = cases;
@@ -167,7 +171,10 @@ std::string report_json(const Report& r) {
   j["boundary_confirmations"] = conf;
   Json mc = Json::array();
   for (const ModelCheck& m : r.model_checks)
-    mc.push_back(Json{{"scenario", m.scenario}, {"task_point", m.point}, {"t0_s", num(m.t0_s)}, {"run", run_json(m.run)}});
+    mc.push_back(Json{{"scenario", m.scenario},
+                      {"task_point", m.point},
+                      {"t0_s", num(m.t0_s)},
+                      {"run", run_json(m.run)}});
   j["model_checks"] = mc;
   return j.dump(1) + "\n";
 }
@@ -177,73 +184,93 @@ std::string report_markdown(const Report& r) {
   std::ostringstream o;
   o << "# gain_margins: the force loop's stability boundary\n\n"
     << "Thesis gains K_f = 100, K_fv = 500, K_fi = 100, k_e = " << s.settings.thesis_k_e_N_m
-    << " N/m. Gain margins multiply the whole bracket (3.28); `upper` = factor that can be added, `lower` = factor the gain "
-       "can be reduced to (dB). Sampled = ZOH, controller sampled every T_s. Derivation: proofs/gain_margins.md.\n\n";
+    << " N/m. Gain margins multiply the whole bracket (3.28); `upper` = factor that can be added, "
+       "`lower` = factor the gain "
+       "can be reduced to (dB). Sampled = ZOH, controller sampled every T_s. Derivation: "
+       "proofs/gain_margins.md.\n\n";
   o << "## Thesis gains, per case\n\n"
-    << "| scenario | point | error % | Lambda_nn kg | mu 1/kg | timing | stable | growth 1/s | GM up (dB) | GM low (dB) | PM deg | kappa up/low (eig) | stable k_e [N/m] |\n"
+    << "| scenario | point | error % | Lambda_nn kg | mu 1/kg | timing | stable | growth 1/s | GM "
+       "up (dB) | GM low (dB) | PM deg | kappa up/low (eig) | stable k_e [N/m] |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CaseResult& c : s.cases) {
     if (!c.equilibrium_found) {
-      o << "| " << c.scenario << " | " << c.point << " | " << c.model_error_percent << " | no equilibrium: " << c.failure
-        << " |||||||||\n";
+      o << "| " << c.scenario << " | " << c.point << " | " << c.model_error_percent
+        << " | no equilibrium: " << c.failure << " |||||||||\n";
       continue;
     }
     for (std::size_t i = 0; i < c.loops.size(); ++i) {
       const LoopResult& l = c.loops[i];
       const KeInterval& k = c.k_e[i];
       const std::string interval =
-          k.thesis_stable ? (k.lower_bounded ? fmt("%.4g", k.lower_N_m) : std::string("<") + fmt("%.0e", k.lower_N_m)) + " … " +
-                                (k.upper_bounded ? fmt("%.4g", k.upper_N_m) : std::string(">") + fmt("%.0e", k.upper_N_m))
+          k.thesis_stable ? (k.lower_bounded ? fmt("%.4g", k.lower_N_m)
+                                             : std::string("<") + fmt("%.0e", k.lower_N_m)) +
+                                " … " +
+                                (k.upper_bounded ? fmt("%.4g", k.upper_N_m)
+                                                 : std::string(">") + fmt("%.0e", k.upper_N_m))
                           : "unstable at thesis k_e";
-      o << "| " << c.scenario << " | " << c.point << " | " << c.model_error_percent << " | " << fmt("%.3g", c.Lambda_nn_kg)
-        << " | " << fmt("%.3g", c.pseudo_inverse == "euclidean" ? c.mobility_per_kg : c.mobility_weighted_per_kg) << " | "
-        << timing_name(l.sample_period_s) << " | " << (l.stability.stable ? "yes" : "**no**") << " | "
-        << fmt("%.3g", l.stability.growth_rate_s) << " | " << fmt("%.1f", db(l.margins.gain_margin_upper)) << " | "
-        << (l.margins.gain_margin_lower > 0 ? fmt("%.1f", db(l.margins.gain_margin_lower)) : std::string("none")) << " | "
-        << fmt("%.1f", l.margins.phase_margin_deg) << " | " << fmt("%.4g", l.kappa.upper) << " / "
-        << fmt("%.4g", l.kappa.lower) << " | " << interval << " |\n";
+      o << "| " << c.scenario << " | " << c.point << " | " << c.model_error_percent << " | "
+        << fmt("%.3g", c.Lambda_nn_kg) << " | "
+        << fmt("%.3g",
+               c.pseudo_inverse == "euclidean" ? c.mobility_per_kg : c.mobility_weighted_per_kg)
+        << " | " << timing_name(l.sample_period_s) << " | "
+        << (l.stability.stable ? "yes" : "**no**") << " | "
+        << fmt("%.3g", l.stability.growth_rate_s) << " | "
+        << fmt("%.1f", db(l.margins.gain_margin_upper)) << " | "
+        << (l.margins.gain_margin_lower > 0 ? fmt("%.1f", db(l.margins.gain_margin_lower))
+                                            : std::string("none"))
+        << " | " << fmt("%.1f", l.margins.phase_margin_deg) << " | " << fmt("%.4g", l.kappa.upper)
+        << " / " << fmt("%.4g", l.kappa.lower) << " | " << interval << " |\n";
     }
   }
   o << "\n## Reduced point-mass loops against the full linearisation (model error 0)\n\n"
-    << "p(s) = (m + M_e) s^3 + (K_fv + B_e) s^2 + K_f k_e s + K_fi k_e; Routh: (K_fv + B_e) K_f > (m + M_e) K_fi.\n\n"
-    << "| scenario | point | model | m kg | Routh stable | max K_fi | min K_fv | full: min K_fv | full: max K_fi | worst root mismatch |\n"
+    << "p(s) = (m + M_e) s^3 + (K_fv + B_e) s^2 + K_f k_e s + K_fi k_e; Routh: (K_fv + B_e) K_f > "
+       "(m + M_e) K_fi.\n\n"
+    << "| scenario | point | model | m kg | Routh stable | max K_fi | min K_fv | full: min K_fv | "
+       "full: max K_fi | worst root mismatch |\n"
     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CaseResult& c : s.cases) {
     if (!c.equilibrium_found || c.model_error_percent != 0) continue;
     for (const ReducedModel& m : c.reduced) {
-      o << "| " << c.scenario << " | " << c.point << " | " << m.name << " | " << fmt("%.4g", m.mass_kg) << " | "
-        << (m.routh.stable ? "yes" : "no") << " | " << fmt("%.4g", m.routh.max_stable_K_fi) << " | "
-        << fmt("%.4g", m.routh.min_stable_K_fv) << " | " << fmt("%.4g", c.min_stable_K_fv) << " | "
-        << fmt("%.4g", c.max_stable_K_fi) << " | " << fmt("%.2g", m.worst_root_mismatch) << " |\n";
+      o << "| " << c.scenario << " | " << c.point << " | " << m.name << " | "
+        << fmt("%.4g", m.mass_kg) << " | " << (m.routh.stable ? "yes" : "no") << " | "
+        << fmt("%.4g", m.routh.max_stable_K_fi) << " | " << fmt("%.4g", m.routh.min_stable_K_fv)
+        << " | " << fmt("%.4g", c.min_stable_K_fv) << " | " << fmt("%.4g", c.max_stable_K_fi)
+        << " | " << fmt("%.2g", m.worst_root_mismatch) << " |\n";
     }
   }
   o << "\n## Position loop in free motion at the task points (model error 0)\n\n"
-    << "| scenario | point | slowest rate 1/s | min damping | its omega_n rad/s | max stable T_s |\n|---|---|---|---|---|---|\n";
+    << "| scenario | point | slowest rate 1/s | min damping | its omega_n rad/s | max stable T_s "
+       "|\n|---|---|---|---|---|---|\n";
   for (const CaseResult& c : s.cases) {
     if (!c.equilibrium_found || c.model_error_percent != 0) continue;
-    o << "| " << c.scenario << " | " << c.point << " | " << fmt("%.4g", c.position.slowest_rate_s) << " | "
-      << fmt("%.4f", c.position.min_damping) << " | " << fmt("%.4g", c.position.natural_frequency_rad_s) << " | "
+    o << "| " << c.scenario << " | " << c.point << " | " << fmt("%.4g", c.position.slowest_rate_s)
+      << " | " << fmt("%.4f", c.position.min_damping) << " | "
+      << fmt("%.4g", c.position.natural_frequency_rad_s) << " | "
       << fmt("%.4g ms", c.position.max_stable_sample_period_s * 1e3) << " |\n";
   }
-  o << "\nDNL closed form: T_s < 2 K_v / K_p = " << fmt("%.4g ms", r.dnl_zoh_limit_closed_form_s * 1e3) << ".\n";
+  o << "\nDNL closed form: T_s < 2 K_v / K_p = "
+    << fmt("%.4g ms", r.dnl_zoh_limit_closed_form_s * 1e3) << ".\n";
   o << "\n## Boundary confirmations by the full robot simulation\n\n"
-    << "| scenario | point | timing | end | k_e* N/m | inside k_e: predicted / fitted growth 1/s, verdict | outside k_e: predicted / fitted, verdict | confirmed |\n"
+    << "| scenario | point | timing | end | k_e* N/m | inside k_e: predicted / fitted growth 1/s, "
+       "verdict | outside k_e: predicted / fitted, verdict | confirmed |\n"
     << "|---|---|---|---|---|---|---|---|\n";
   auto run_cell = [](const ConfirmationRun& x) {
-    return fmt("%.4g", x.k_e_N_m) + ": " + fmt("%.3g", x.predicted_growth_rate_s) + " / " + fmt("%.3g", x.fitted_growth_rate_s) +
-           ", " + (x.simulated_stable ? "stable" : "unstable") + " (" + x.status + ")";
+    return fmt("%.4g", x.k_e_N_m) + ": " + fmt("%.3g", x.predicted_growth_rate_s) + " / " +
+           fmt("%.3g", x.fitted_growth_rate_s) + ", " +
+           (x.simulated_stable ? "stable" : "unstable") + " (" + x.status + ")";
   };
   for (const BoundaryConfirmation& b : r.confirmations) {
-    o << "| " << b.scenario << " | " << b.point << " | " << timing_name(b.sample_period_s) << " | " << b.end << " | "
-      << fmt("%.4g", b.boundary_k_e_N_m) << " | " << run_cell(b.inside) << " | " << run_cell(b.outside) << " | "
-      << (b.confirmed ? "yes" : "**no**") << " |\n";
+    o << "| " << b.scenario << " | " << b.point << " | " << timing_name(b.sample_period_s) << " | "
+      << b.end << " | " << fmt("%.4g", b.boundary_k_e_N_m) << " | " << run_cell(b.inside) << " | "
+      << run_cell(b.outside) << " | " << (b.confirmed ? "yes" : "**no**") << " |\n";
   }
   o << "\n## Model checks (thesis gains and k_e, full robot simulation vs linearisation)\n\n"
-    << "| scenario | point | timing | predicted growth 1/s | fitted growth 1/s | status |\n|---|---|---|---|---|---|\n";
+    << "| scenario | point | timing | predicted growth 1/s | fitted growth 1/s | status "
+       "|\n|---|---|---|---|---|---|\n";
   for (const ModelCheck& m : r.model_checks) {
-    o << "| " << m.scenario << " | " << m.point << " | " << timing_name(m.run.sample_period_s) << " | "
-      << fmt("%.3g", m.run.predicted_growth_rate_s) << " | " << fmt("%.3g", m.run.fitted_growth_rate_s) << " | "
-      << m.run.status << " |\n";
+    o << "| " << m.scenario << " | " << m.point << " | " << timing_name(m.run.sample_period_s)
+      << " | " << fmt("%.3g", m.run.predicted_growth_rate_s) << " | "
+      << fmt("%.3g", m.run.fitted_growth_rate_s) << " | " << m.run.status << " |\n";
   }
   return o.str();
 }
@@ -251,9 +278,10 @@ std::string report_markdown(const Report& r) {
 std::string summary_text(const Report& r) {
   const SweepResult& s = r.sweep;
   std::ostringstream o;
-  o << "gain_margins: force loop (3.28), K_f 100, K_fv 500, K_fi 100, k_e " << s.settings.thesis_k_e_N_m
-    << " N/m, task point 0 (contact onset), exact model\n";
-  o << "  scenario                          cont: GM low  PM    | largest stable k_e [N/m] per T_s:";
+  o << "gain_margins: force loop (3.28), K_f 100, K_fv 500, K_fi 100, k_e "
+    << s.settings.thesis_k_e_N_m << " N/m, task point 0 (contact onset), exact model\n";
+  o << "  scenario                          cont: GM low  PM    | largest stable k_e [N/m] per "
+       "T_s:";
   for (double T : s.settings.sample_periods_s) o << " " << fmt("%g", T * 1e3) << "ms";
   o << "\n";
   for (const CaseResult& c : s.cases) {
@@ -265,13 +293,19 @@ std::string summary_text(const Report& r) {
       continue;
     }
     const LoopResult& l = c.loops.front();
-    std::snprintf(line, sizeof line, "  %-33s %s %7s %6s |", c.scenario.c_str(), l.stability.stable ? "    " : "UNST",
-                  l.margins.gain_margin_lower > 0 ? fmt("%.1fdB", db(l.margins.gain_margin_lower)).c_str() : "none",
+    std::snprintf(line, sizeof line, "  %-33s %s %7s %6s |", c.scenario.c_str(),
+                  l.stability.stable ? "    " : "UNST",
+                  l.margins.gain_margin_lower > 0
+                      ? fmt("%.1fdB", db(l.margins.gain_margin_lower)).c_str()
+                      : "none",
                   fmt("%.0f", l.margins.phase_margin_deg).c_str());
     o << line;
     for (std::size_t i = 1; i < c.k_e.size(); ++i) {
       const KeInterval& k = c.k_e[i];
-      o << " " << (k.thesis_stable ? (k.upper_bounded ? fmt("%.3g", k.upper_N_m) : ">" + fmt("%.0e", k.upper_N_m)) : "unst");
+      o << " "
+        << (k.thesis_stable
+                ? (k.upper_bounded ? fmt("%.3g", k.upper_N_m) : ">" + fmt("%.0e", k.upper_N_m))
+                : "unst");
     }
     o << "\n";
   }
@@ -279,15 +313,18 @@ std::string summary_text(const Report& r) {
     if (c.point != 0 || c.model_error_percent != 0 || !c.equilibrium_found) continue;
     for (const ReducedModel& m : c.reduced) {
       if (m.name != (c.controller == "passive_pid" ? "Lambda_nn" : "mobility")) continue;
-      o << "  Routh (point mass m = " << fmt("%.3g", m.mass_kg) << " kg, " << c.scenario << "): stable iff (K_fv + 1) K_f > "
-        << fmt("%.3g", m.mass_kg + 0.3) << " K_fi; full model: K_fv > " << fmt("%.3g", c.min_stable_K_fv) << ", K_fi < "
+      o << "  Routh (point mass m = " << fmt("%.3g", m.mass_kg) << " kg, " << c.scenario
+        << "): stable iff (K_fv + 1) K_f > " << fmt("%.3g", m.mass_kg + 0.3)
+        << " K_fi; full model: K_fv > " << fmt("%.3g", c.min_stable_K_fv) << ", K_fi < "
         << fmt("%.4g", c.max_stable_K_fi) << "\n";
     }
   }
   int confirmed = 0;
   for (const auto& b : r.confirmations) confirmed += b.confirmed ? 1 : 0;
-  o << "  boundary confirmations by full-robot simulation: " << confirmed << " of " << r.confirmations.size() << "\n";
-  o << "  position loop: DNL ZOH limit 2 K_v / K_p = " << fmt("%.4g", r.dnl_zoh_limit_closed_form_s * 1e3) << " ms\n";
+  o << "  boundary confirmations by full-robot simulation: " << confirmed << " of "
+    << r.confirmations.size() << "\n";
+  o << "  position loop: DNL ZOH limit 2 K_v / K_p = "
+    << fmt("%.4g", r.dnl_zoh_limit_closed_form_s * 1e3) << " ms\n";
   (void)nominal_case;
   return o.str();
 }

@@ -20,7 +20,8 @@ constexpr double kStepQ = 1e-6;
 constexpr double kStepQd = 1e-6;
 constexpr double kStepZ = 1e-6;
 
-JointVector with_free(const JointVector& base, const std::vector<int>& free, const Eigen::VectorXd& v) {
+JointVector with_free(const JointVector& base, const std::vector<int>& free,
+                      const Eigen::VectorXd& v) {
   JointVector q = base;
   for (std::size_t r = 0; r < free.size(); ++r) q(free[r]) = v(static_cast<Eigen::Index>(r));
   return q;
@@ -37,8 +38,8 @@ Eigen::VectorXd plant_rate(const OperatingSetup& s, const JointVector& q, const 
                            const JointVector& tau) {
   const ContactGeometry geo = contact_geometry(s.plant, q, qd);
   const bool contact = s.plant.environment.has_value();
-  const PlantRates pr = plant_rates(s.plant, s.t0_s, q, qd, geo, geo.pen.delta_m, geo.pen.delta_dot_m_s,
-                                    contact, tau);
+  const PlantRates pr = plant_rates(s.plant, s.t0_s, q, qd, geo, geo.pen.delta_m,
+                                    geo.pen.delta_dot_m_s, contact, tau);
   const auto& free = s.plant.free_joints;
   const Eigen::Index n = static_cast<Eigen::Index>(free.size());
   Eigen::VectorXd out(2 * n);
@@ -87,14 +88,16 @@ OperatingSetup make_operating_setup(const Experiment& e, double t0_s, double k_e
   // the scenarios compensate it exactly, and at q_dot = 0 its smooth sign has a slope of
   // Tc / (1 mrad/s), a stiff artificial damper that a held (ZOH) compensation cannot cancel.
   s.plant.robot.options.include_friction = false;
-  if (!s.plant.environment) throw std::invalid_argument("operating setup: the experiment has no environment");
+  if (!s.plant.environment)
+    throw std::invalid_argument("operating setup: the experiment has no environment");
   EnvironmentParameters& env = *s.plant.environment;
   env.contact = ContactLaw::bilateral;
   env.stiffness = StiffnessSchedule{k_e_N_m, {}};
   env.disturbance = SquarePulse{};
   auto frozen = std::make_shared<FrozenReference>(e.reference, t0_s);
   if (frozen->sample(t0_s).mode != ControlMode::contact) {
-    throw std::invalid_argument("operating setup: t0 = " + std::to_string(t0_s) + " s is not in the contact phase");
+    throw std::invalid_argument("operating setup: t0 = " + std::to_string(t0_s) +
+                                " s is not in the contact phase");
   }
   PositionLawGains law;
   if (position_gains) {
@@ -105,24 +108,28 @@ OperatingSetup make_operating_setup(const Experiment& e, double t0_s, double k_e
     if (e.controller->is_passive()) {
       PassiveGains pg;
       pg.Lambda = Eigen::Map<const Eigen::VectorXd>(g.Lambda.data(), m);
-      pg.K_D = Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
+      pg.K_D =
+          Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
       law = pg;
     } else {
-      law = DnlGains{Eigen::Map<const Eigen::VectorXd>(g.Kp.data(), m), Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), m)};
+      law = DnlGains{Eigen::Map<const Eigen::VectorXd>(g.Kp.data(), m),
+                     Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), m)};
     }
   }
   HybridControllerOptions co;
   co.dnl_inverse = e.scenario.controller.pseudo_inverse;
   DynamicModel est = estimate;
   est.options.include_friction = false;
-  s.controller = std::make_shared<HybridController>(est, e.plant.free_joints, frozen, law, force, co);
+  s.controller =
+      std::make_shared<HybridController>(est, e.plant.free_joints, frozen, law, force, co);
 
   ReachabilityOptions ro;
   ro.lock_planar_joints = e.scenario.task_kind() == TaskKind::planar;
   const auto ref = e.reference;
   const ReachabilityReport rr = check_reachability(
       e.truth.kinematics, [ref](double t) { return ref->sample(t).desired; }, 0.0, t0_s, ro);
-  if (!rr.reachable) throw std::invalid_argument("operating setup: X^d(t0) is not reachable: " + rr.first_failure);
+  if (!rr.reachable)
+    throw std::invalid_argument("operating setup: X^d(t0) is not reachable: " + rr.first_failure);
   s.q_guess_rad = rr.q_end_rad;
   return s;
 }
@@ -270,14 +277,18 @@ RobotLinearisation linearise(const OperatingSetup& s) {
     JointVector tp = tau0, tm = tau0;
     tp(free[static_cast<std::size_t>(j)]) += 1;
     tm(free[static_cast<std::size_t>(j)]) -= 1;
-    m.B_p.col(j) = (plant_rate(s, q0, JointVector::Zero(), tp) - plant_rate(s, q0, JointVector::Zero(), tm)) / 2;
+    m.B_p.col(j) =
+        (plant_rate(s, q0, JointVector::Zero(), tp) - plant_rate(s, q0, JointVector::Zero(), tm)) /
+        2;
   }
   {
     const double h = kStepZ * std::max(1.0, std::abs(z0));
     const double zp = z0 + h, zm = z0 - h;
     const ControllerInput ip = sensed_input(s, q0, JointVector::Zero(), zp),
                           im = sensed_input(s, q0, JointVector::Zero(), zm);
-    m.k_z = (s.controller->evaluate(ip).force_command_N - s.controller->evaluate(im).force_command_N) / (2 * h);
+    m.k_z =
+        (s.controller->evaluate(ip).force_command_N - s.controller->evaluate(im).force_command_N) /
+        (2 * h);
   }
   m.b_dir = L.J_n.transpose();
   // tau = tau_position + J_n^T u: what is not the bracket's is the position loop's.
@@ -305,7 +316,8 @@ Eigen::MatrixXd PositionLoopLinearisation::closed_loop(double T) const {
 }
 
 PositionLoopLinearisation linearise_position_loop(const Experiment& e, double t0_s,
-                                                  const DynamicModel& estimate, const JointVector& q_rad) {
+                                                  const DynamicModel& estimate,
+                                                  const JointVector& q_rad) {
   // Free space, free-motion mode at the pose X^d(t0).
   OperatingSetup s;
   s.t0_s = t0_s;
@@ -322,6 +334,7 @@ PositionLoopLinearisation linearise_position_loop(const Experiment& e, double t0
       r.desired.phase = TaskPhase::free_motion;
       return r;
     }
+
    private:
     FrozenReference f_;
   };
@@ -332,10 +345,12 @@ PositionLoopLinearisation linearise_position_loop(const Experiment& e, double t0
   if (e.controller->is_passive()) {
     PassiveGains pg;
     pg.Lambda = Eigen::Map<const Eigen::VectorXd>(g.Lambda.data(), mdim);
-    pg.K_D = Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
+    pg.K_D =
+        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
     law = pg;
   } else {
-    law = DnlGains{Eigen::Map<const Eigen::VectorXd>(g.Kp.data(), mdim), Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), mdim)};
+    law = DnlGains{Eigen::Map<const Eigen::VectorXd>(g.Kp.data(), mdim),
+                   Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), mdim)};
   }
   HybridControllerOptions co;
   co.dnl_inverse = e.scenario.controller.pseudo_inverse;
@@ -370,13 +385,17 @@ PositionLoopLinearisation linearise_position_loop(const Experiment& e, double t0
       qdm(joint) -= h;
     }
     P.A_p.col(j) = (plant_rate(s, qp, qdp, tau0) - plant_rate(s, qm, qdm, tau0)) / (2 * h);
-    P.K.col(j) = (free_part(ctl.torque(input(qp, qdp)), free) - free_part(ctl.torque(input(qm, qdm)), free)) / (2 * h);
+    P.K.col(j) = (free_part(ctl.torque(input(qp, qdp)), free) -
+                  free_part(ctl.torque(input(qm, qdm)), free)) /
+                 (2 * h);
   }
   for (Eigen::Index j = 0; j < n; ++j) {
     JointVector tp = tau0, tm = tau0;
     tp(free[static_cast<std::size_t>(j)]) += 1;
     tm(free[static_cast<std::size_t>(j)]) -= 1;
-    P.B_p.col(j) = (plant_rate(s, q_rad, JointVector::Zero(), tp) - plant_rate(s, q_rad, JointVector::Zero(), tm)) / 2;
+    P.B_p.col(j) = (plant_rate(s, q_rad, JointVector::Zero(), tp) -
+                    plant_rate(s, q_rad, JointVector::Zero(), tm)) /
+                   2;
   }
   P.A_free = joint_space_inertia(s.plant.robot, q_rad)(free, free);
   return P;

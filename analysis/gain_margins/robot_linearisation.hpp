@@ -33,10 +33,10 @@ class FrozenReference final : public TaskReference {
 
 // One operating point: the plant, the controller on the frozen reference, and where to start.
 struct OperatingSetup {
-  SimulationModel plant;                              // truth + environment (k_e set)
+  SimulationModel plant;                               // truth + environment (k_e set)
   std::shared_ptr<const HybridController> controller;  // estimate, gains, frozen reference
   ForceLoopGains force;
-  double t0_s = 0;            // reference instant
+  double t0_s = 0;                                // reference instant
   JointVector q_guess_rad = JointVector::Zero();  // IK of X^d(t0) on the scenario's branch
 };
 
@@ -45,17 +45,18 @@ struct OperatingSetup {
 // error) and the controller's options. The IK guess follows the reachability branch up to t0.
 // position_gains: the experiment's when empty. Throws std::invalid_argument when t0 is not in
 // the contact phase.
-OperatingSetup make_operating_setup(const Experiment& e, double t0_s, double k_e_N_m,
-                                    const ForceLoopGains& force, const DynamicModel& estimate,
-                                    const std::optional<PositionLawGains>& position_gains = std::nullopt);
+OperatingSetup make_operating_setup(
+    const Experiment& e, double t0_s, double k_e_N_m, const ForceLoopGains& force,
+    const DynamicModel& estimate,
+    const std::optional<PositionLawGains>& position_gains = std::nullopt);
 
 struct Equilibrium {
   bool converged = false;
   JointVector q_rad = JointVector::Zero();
-  double z_N_s = 0;           // the force integral
-  double residual = 0;        // max |q_dd| [rad/s^2] and |delta - F^d/k_e| / (F^d/k_e)
-  double force_N = 0;         // k_e delta
-  double bracket_N = 0;       // (3.28) at the equilibrium (0 with an exact model)
+  double z_N_s = 0;      // the force integral
+  double residual = 0;   // max |q_dd| [rad/s^2] and |delta - F^d/k_e| / (F^d/k_e)
+  double force_N = 0;    // k_e delta
+  double bracket_N = 0;  // (3.28) at the equilibrium (0 with an exact model)
   int iterations = 0;
 };
 // Newton on (q_free, z) from the guess (q_dot = 0), central-difference Jacobian.
@@ -66,13 +67,13 @@ ControllerInput sensed_input(const OperatingSetup& s, const JointVector& q, cons
                              const double& z);
 
 struct RobotLinearisation {
-  ForceLoopModel loop;        // plant state (q_free, q_dot_free); controller as linear_loop.hpp
+  ForceLoopModel loop;  // plant state (q_free, q_dot_free); controller as linear_loop.hpp
   Equilibrium equilibrium;
-  int n = 0;                  // free joints
-  Eigen::MatrixXd A_free;     // true joint-space inertia on the free joints
-  Eigen::RowVectorXd J_n;     // z_c row of J_c (n_in^T J_v) [m/rad]
-  double Lambda_nn_kg = 0;    // 1 / (J_n A^-1 J_n^T): the operational-space mass along z_c
-  double mobility_per_kg = 0; // mu = (J_n N)(N^T A^-1 J_n^T), N the unit null vector of S J_c
+  int n = 0;                   // free joints
+  Eigen::MatrixXd A_free;      // true joint-space inertia on the free joints
+  Eigen::RowVectorXd J_n;      // z_c row of J_c (n_in^T J_v) [m/rad]
+  double Lambda_nn_kg = 0;     // 1 / (J_n A^-1 J_n^T): the operational-space mass along z_c
+  double mobility_per_kg = 0;  // mu = (J_n N)(N^T A^-1 J_n^T), N the unit null vector of S J_c
   double mobility_weighted_per_kg = 0;  // (J_n N)^2 / (N^T A N): with the inertia-weighted inverse
 };
 // Linearises about find_equilibrium(s). Throws std::runtime_error when it does not converge.
@@ -82,8 +83,8 @@ RobotLinearisation linearise(const OperatingSetup& s);
 // the closed-loop matrix of (q_free, q_dot_free) with the controller continuous, and its ZOH
 // discretisation (controller torque held) for T_s > 0.
 struct PositionLoopLinearisation {
-  Eigen::MatrixXd A_p, B_p, K;   // plant and controller gain, tau = K x
-  Eigen::MatrixXd A_free;        // true inertia
+  Eigen::MatrixXd A_p, B_p, K;  // plant and controller gain, tau = K x
+  Eigen::MatrixXd A_free;       // true inertia
   Eigen::MatrixXd closed_loop(double sample_period_s) const;  // 0: continuous
 };
 PositionLoopLinearisation linearise_position_loop(const Experiment& e, double t0_s,

@@ -9,7 +9,8 @@
 namespace puma::gain_margins {
 
 RouthResult routh_hurwitz(const std::vector<double>& a) {
-  if (a.empty() || a.front() == 0) throw std::invalid_argument("routh_hurwitz: leading coefficient is zero");
+  if (a.empty() || a.front() == 0)
+    throw std::invalid_argument("routh_hurwitz: leading coefficient is zero");
   const std::size_t d = a.size() - 1;
   const std::size_t width = d / 2 + 1;
   std::vector<std::vector<double>> rows(d + 1, std::vector<double>(width + 1, 0.0));
@@ -37,7 +38,8 @@ RouthResult routh_hurwitz(const std::vector<double>& a) {
 }
 
 std::vector<std::complex<double>> polynomial_roots(const std::vector<double>& a) {
-  if (a.empty() || a.front() == 0) throw std::invalid_argument("polynomial_roots: leading coefficient is zero");
+  if (a.empty() || a.front() == 0)
+    throw std::invalid_argument("polynomial_roots: leading coefficient is zero");
   const int d = static_cast<int>(a.size()) - 1;
   std::vector<std::complex<double>> out;
   if (d == 0) return out;

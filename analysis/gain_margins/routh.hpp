@@ -10,8 +10,8 @@ namespace puma::gain_margins {
 
 struct RouthResult {
   std::vector<double> first_column;
-  int sign_changes = 0;    // roots in the open right half-plane
-  bool singular = false;   // a zero in the first column (a root on or symmetric about the jw axis)
+  int sign_changes = 0;   // roots in the open right half-plane
+  bool singular = false;  // a zero in the first column (a root on or symmetric about the jw axis)
   bool stable() const noexcept { return !singular && sign_changes == 0; }
 };
 

@@ -54,7 +54,10 @@ double bisect_k_e(const Experiment& e, double t0, const ForceLoopGains& fg, cons
   for (int i = 0; i < steps; ++i) {
     const double m = std::sqrt(a * b);
     const auto s = stable_at(e, t0, m, fg, est, {T});
-    if (s && (*s)[0]) a = m; else b = m;
+    if (s && (*s)[0])
+      a = m;
+    else
+      b = m;
   }
   return std::sqrt(a * b);
 }
@@ -71,7 +74,10 @@ double gain_boundary(const MakeModel& make, double thesis, bool downward, double
     if (!stable(b)) {
       for (int k = 0; k < 60; ++k) {
         const double m = 0.5 * (a + b);
-        if (stable(m)) a = m; else b = m;
+        if (stable(m))
+          a = m;
+        else
+          b = m;
       }
       return 0.5 * (a + b);
     }
@@ -95,7 +101,8 @@ PositionLoopResult position_loop(const Experiment& e, double t0, const DynamicMo
       r.natural_frequency_rad_s = std::abs(l);
     }
   }
-  for (double T : periods) r.growth_per_sample_period.push_back(stability_of_matrix(P.closed_loop(T), T).growth_rate_s);
+  for (double T : periods)
+    r.growth_per_sample_period.push_back(stability_of_matrix(P.closed_loop(T), T).growth_rate_s);
   auto stable = [&](double T) { return stability_of_matrix(P.closed_loop(T), T).stable; };
   double a = 1e-5, b = 0.2;
   if (!stable(a)) {
@@ -105,7 +112,10 @@ PositionLoopResult position_loop(const Experiment& e, double t0, const DynamicMo
   } else {
     for (int i = 0; i < 50; ++i) {
       const double m = std::sqrt(a * b);
-      if (stable(m)) a = m; else b = m;
+      if (stable(m))
+        a = m;
+      else
+        b = m;
     }
     r.max_stable_sample_period_s = std::sqrt(a * b);
   }
@@ -128,7 +138,9 @@ CaseResult run_case(const Experiment& e, const SweepSettings& s, const std::vect
   CaseResult c;
   c.scenario = e.scenario.name;
   c.controller = e.scenario.controller.type;
-  c.pseudo_inverse = e.scenario.controller.pseudo_inverse == PseudoInverse::euclidean ? "euclidean" : "inertia_weighted";
+  c.pseudo_inverse = e.scenario.controller.pseudo_inverse == PseudoInverse::euclidean
+                         ? "euclidean"
+                         : "inertia_weighted";
   c.point = point;
   c.t0_s = task_point_time_s(e, point);
   c.model_error_percent = err;
@@ -166,14 +178,16 @@ CaseResult run_case(const Experiment& e, const SweepSettings& s, const std::vect
   const EnvironmentParameters& env = *e.plant.environment;
   std::vector<std::pair<std::string, double>> masses = {{"Lambda_nn", L.Lambda_nn_kg}};
   if (!e.controller->is_passive()) {
-    const double mu = c.pseudo_inverse == "euclidean" ? L.mobility_per_kg : L.mobility_weighted_per_kg;
+    const double mu =
+        c.pseudo_inverse == "euclidean" ? L.mobility_per_kg : L.mobility_weighted_per_kg;
     masses.emplace_back("mobility", 1.0 / mu);
   }
   for (const auto& [name, mass] : masses) {
     ReducedModel rm;
     rm.name = name;
     rm.mass_kg = mass;
-    PointMassLoop p{mass, env.mass_kg, env.damping_N_s_m, s.thesis_k_e_N_m, fg.K_f, fg.K_fv, fg.K_fi, true};
+    PointMassLoop p{mass,   env.mass_kg, env.damping_N_s_m, s.thesis_k_e_N_m,
+                    fg.K_f, fg.K_fv,     fg.K_fi,           true};
     rm.routh = point_mass_routh(p);
     if (mass + env.mass_kg != 0) rm.roots = polynomial_roots(point_mass_polynomial(p));
     rm.worst_root_mismatch = worst_mismatch(rm.roots, c.eigenvalues);
@@ -182,10 +196,18 @@ CaseResult run_case(const Experiment& e, const SweepSettings& s, const std::vect
 
   // Routh region of the full model (continuous) along K_fv and K_fi.
   c.min_stable_K_fv = gain_boundary(
-      [&](double g) { ForceLoopGains x = fg; x.K_fv = g; return with_force_gains(L.loop, L.J_n, x); },
+      [&](double g) {
+        ForceLoopGains x = fg;
+        x.K_fv = g;
+        return with_force_gains(L.loop, L.J_n, x);
+      },
       fg.K_fv, true, 0.0);
   c.max_stable_K_fi = gain_boundary(
-      [&](double g) { ForceLoopGains x = fg; x.K_fi = g; return with_force_gains(L.loop, L.J_n, x); },
+      [&](double g) {
+        ForceLoopGains x = fg;
+        x.K_fi = g;
+        return with_force_gains(L.loop, L.J_n, x);
+      },
       fg.K_fi, false, kInf);
 
   // k_e scan and the stable interval around the thesis' k_e, per timing.
@@ -262,11 +284,18 @@ SweepResult run_sweep(const SweepSettings& s, int threads, const ProgressFn& pro
   const int per_decade = std::max(1, s.k_e_points_per_decade);
   const double decades = std::log10(s.k_e_max_N_m / s.k_e_min_N_m);
   const int steps = static_cast<int>(std::lround(decades * per_decade));
-  for (int i = 0; i <= steps; ++i) r.k_e_scan_N_m.push_back(s.k_e_min_N_m * std::pow(10.0, i * decades / steps));
+  for (int i = 0; i <= steps; ++i)
+    r.k_e_scan_N_m.push_back(s.k_e_min_N_m * std::pow(10.0, i * decades / steps));
 
   std::vector<std::shared_ptr<const Experiment>> experiments;
-  for (const auto& f : s.scenario_files) experiments.push_back(std::make_shared<const Experiment>(make_experiment(load_scenario_file(f))));
-  struct Job { std::size_t experiment; int point; double err; };
+  for (const auto& f : s.scenario_files)
+    experiments.push_back(
+        std::make_shared<const Experiment>(make_experiment(load_scenario_file(f))));
+  struct Job {
+    std::size_t experiment;
+    int point;
+    double err;
+  };
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < experiments.size(); ++i)
     for (int p : s.points_per_task)
@@ -279,7 +308,8 @@ SweepResult run_sweep(const SweepSettings& s, int threads, const ProgressFn& pro
   auto worker = [&] {
     for (std::size_t j; (j = next++) < jobs.size();) {
       try {
-        r.cases[j] = run_case(*experiments[jobs[j].experiment], s, r.k_e_scan_N_m, jobs[j].point, jobs[j].err);
+        r.cases[j] = run_case(*experiments[jobs[j].experiment], s, r.k_e_scan_N_m, jobs[j].point,
+                              jobs[j].err);
       } catch (const std::exception& ex) {
         errors[j] = ex.what();
       }

@@ -27,7 +27,7 @@ namespace puma::gain_margins {
 
 struct SweepSettings {
   std::vector<std::string> scenario_files;
-  std::vector<int> points_per_task = {0, 1, 2};   // 0: contact onset, 1: mid-path, 2: end of path
+  std::vector<int> points_per_task = {0, 1, 2};  // 0: contact onset, 1: mid-path, 2: end of path
   std::vector<double> model_error_percent = {0, 50, 100};
   std::vector<double> sample_periods_s = {1e-4, 5e-4, 1e-3, 2e-3, 5e-3};
   double k_e_min_N_m = 1e2, k_e_max_N_m = 1e6;
@@ -40,19 +40,19 @@ struct LoopResult {            // one timing (continuous or one T_s) at the thes
   double sample_period_s = 0;  // 0: continuous
   Stability stability;
   Margins margins;
-  KappaBoundaries kappa;       // from the eigenvalues
+  KappaBoundaries kappa;  // from the eigenvalues
 };
 
 struct ReducedModel {
-  std::string name;            // "Lambda_nn" or "mobility"
-  double mass_kg = 0;          // robot-side m (M_e added by the model)
+  std::string name;    // "Lambda_nn" or "mobility"
+  double mass_kg = 0;  // robot-side m (M_e added by the model)
   PointMassRouth routh;
   std::vector<std::complex<double>> roots;
   // The largest relative distance from a root to the nearest eigenvalue of the full model.
   double worst_root_mismatch = 0;
 };
 
-struct KeInterval {            // the stable interval of k_e containing the thesis' k_e
+struct KeInterval {  // the stable interval of k_e containing the thesis' k_e
   double sample_period_s = 0;
   bool thesis_stable = false;
   // Lower/upper ends (bisected); lower = k_e_min when stable down to the scan's end (then
@@ -63,10 +63,10 @@ struct KeInterval {            // the stable interval of k_e containing the thes
 };
 
 struct PositionLoopResult {
-  double slowest_rate_s = 0;          // -max Re lambda (continuous)
-  double min_damping = 0;             // min zeta over complex pairs (1 when all real)
-  double natural_frequency_rad_s = 0; // |lambda| of the least damped pair
-  double max_stable_sample_period_s = 0;  // bisected
+  double slowest_rate_s = 0;                     // -max Re lambda (continuous)
+  double min_damping = 0;                        // min zeta over complex pairs (1 when all real)
+  double natural_frequency_rad_s = 0;            // |lambda| of the least damped pair
+  double max_stable_sample_period_s = 0;         // bisected
   std::vector<double> growth_per_sample_period;  // per settings T_s: ln(max|z|)/T
 };
 
@@ -83,8 +83,9 @@ struct CaseResult {
   std::vector<std::complex<double>> eigenvalues;  // continuous, full model
   std::vector<LoopResult> loops;                  // continuous first, then each T_s
   std::vector<ReducedModel> reduced;
-  double min_stable_K_fv = 0, max_stable_K_fi = 0;  // full model, continuous (0 / inf: none in range)
-  std::vector<KeInterval> k_e;                      // continuous first, then each T_s
+  double min_stable_K_fv = 0,
+         max_stable_K_fi = 0;   // full model, continuous (0 / inf: none in range)
+  std::vector<KeInterval> k_e;  // continuous first, then each T_s
   PositionLoopResult position;
 };
 

@@ -13,8 +13,8 @@ std::string num(double x) {
 }
 }  // namespace
 
-SetComparison compare_set(const GoldenSet& golden, const SetTolerances& tol, const ToleranceRule& rule,
-                          const GoldenSet& fresh) {
+SetComparison compare_set(const GoldenSet& golden, const SetTolerances& tol,
+                          const ToleranceRule& rule, const GoldenSet& fresh) {
   SetComparison c;
   c.name = golden.name;
   c.golden_status = golden.status;
@@ -30,16 +30,20 @@ SetComparison compare_set(const GoldenSet& golden, const SetTolerances& tol, con
   if (fresh.status != golden.status)
     c.problems.push_back("status " + fresh.status + ", golden " + golden.status);
   if (!(c.end_time_deviation_s <= c.end_time_tolerance_s))
-    c.problems.push_back("end time " + num(fresh.end_time_s) + " s, golden " + num(golden.end_time_s) +
-                         " s (tolerance " + num(c.end_time_tolerance_s) + " s)");
+    c.problems.push_back("end time " + num(fresh.end_time_s) + " s, golden " +
+                         num(golden.end_time_s) + " s (tolerance " + num(c.end_time_tolerance_s) +
+                         " s)");
   // A trace that ends within the end-time tolerance may have a row more or less.
-  const double period = is_trace(golden) && golden.rows.size() > 1 ? golden.rows[1][0] - golden.rows[0][0] : 0;
-  const std::size_t allowed = is_trace(golden)
-                                  ? static_cast<std::size_t>(std::ceil(c.end_time_tolerance_s / period)) + 1
-                                  : 0;
-  const std::size_t diff = c.fresh_rows > c.golden_rows ? c.fresh_rows - c.golden_rows : c.golden_rows - c.fresh_rows;
+  const double period =
+      is_trace(golden) && golden.rows.size() > 1 ? golden.rows[1][0] - golden.rows[0][0] : 0;
+  const std::size_t allowed =
+      is_trace(golden) ? static_cast<std::size_t>(std::ceil(c.end_time_tolerance_s / period)) + 1
+                       : 0;
+  const std::size_t diff =
+      c.fresh_rows > c.golden_rows ? c.fresh_rows - c.golden_rows : c.golden_rows - c.fresh_rows;
   if (diff > allowed)
-    c.problems.push_back(std::to_string(c.fresh_rows) + " rows, golden " + std::to_string(c.golden_rows));
+    c.problems.push_back(std::to_string(c.fresh_rows) + " rows, golden " +
+                         std::to_string(c.golden_rows));
   c.compared_rows = std::min(c.fresh_rows, c.golden_rows);
   for (std::size_t k = 0; k < golden.signals.size(); ++k) {
     SignalDeviation d;
@@ -58,8 +62,9 @@ SetComparison compare_set(const GoldenSet& golden, const SetTolerances& tol, con
       }
     }
     if (d.worst_ratio > 1)
-      c.problems.push_back(d.signal + ": |fresh - golden| = " + num(d.deviation_at_worst) + " > tolerance " +
-                           num(d.tolerance) + (is_trace(golden) ? " at t = " : " at row ") + num(d.at));
+      c.problems.push_back(d.signal + ": |fresh - golden| = " + num(d.deviation_at_worst) +
+                           " > tolerance " + num(d.tolerance) +
+                           (is_trace(golden) ? " at t = " : " at row ") + num(d.at));
     c.signals.push_back(d);
   }
   c.pass = c.problems.empty();

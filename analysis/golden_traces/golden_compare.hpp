@@ -14,9 +14,9 @@ struct SignalDeviation {
   std::string signal;
   double max_abs_deviation = 0;
   double deviation_at_worst = 0;  // |fresh - golden| at the row of the worst ratio
-  double tolerance = 0;     // at the row of the worst ratio
-  double worst_ratio = 0;   // max over rows of |fresh - golden| / tolerance
-  double at = 0;            // time (traces) or row index of the worst ratio
+  double tolerance = 0;           // at the row of the worst ratio
+  double worst_ratio = 0;         // max over rows of |fresh - golden| / tolerance
+  double at = 0;                  // time (traces) or row index of the worst ratio
 };
 
 struct SetComparison {

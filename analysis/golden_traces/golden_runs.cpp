@@ -46,7 +46,8 @@ GoldenSet trace_set(const std::string& name, const std::string& scenario_dir, do
   for (int i = 1; i <= kDof; ++i) s.signals.push_back("qd" + std::to_string(i) + "_rad_s");
   for (int i = 1; i <= kDof; ++i) s.signals.push_back("tau" + std::to_string(i) + "_N_m");
   for (const char* c : {"x_m", "y_m", "z_m", "ec_x_m", "ec_y_m", "ec_z_m"}) s.signals.push_back(c);
-  for (const char* c : {"F_measured_N", "force_integral_N_s", "lyapunov_V_J"}) s.signals.push_back(c);
+  for (const char* c : {"F_measured_N", "force_integral_N_s", "lyapunov_V_J"})
+    s.signals.push_back(c);
   // Rows at multiples of the period (the trace is logged at multiples of log_interval_s).
   int next = 0;
   for (const ExperimentRow& row : r.rows) {
@@ -82,7 +83,8 @@ GoldenSet ik_set() {
   GoldenSet s;
   s.name = "ik_reference";
   for (int i = 1; i <= kDof; ++i) s.signals.push_back("q" + std::to_string(i) + "_rad");
-  for (const char* c : {"r11", "r12", "r13", "px_m", "r21", "r22", "r23", "py_m", "r31", "r32", "r33", "pz_m"})
+  for (const char* c :
+       {"r11", "r12", "r13", "px_m", "r21", "r22", "r23", "py_m", "r31", "r32", "r33", "pz_m"})
     s.signals.push_back(c);
   for (int k = 0; k < 8; ++k)
     for (int i = 1; i <= kDof; ++i)
@@ -95,13 +97,15 @@ GoldenSet ik_set() {
     const JointVector q = weyl_state(model, n, 0.5);
     const Pose X = forward_kinematics(p, q);
     const IkResult ik = inverse_kinematics(p, X, opt);
-    if (ik.count != 8 || ik.status != IkStatus::regular || std::abs(std::sin(q[4])) < 0.05) continue;
+    if (ik.count != 8 || ik.status != IkStatus::regular || std::abs(std::sin(q[4])) < 0.05)
+      continue;
     std::array<IkSolution, 8> sols = ik.solutions;
     auto key = [](const IkSolution& a) {
       return static_cast<int>(a.branch.shoulder) * 4 + static_cast<int>(a.branch.elbow) * 2 +
              static_cast<int>(a.branch.wrist);
     };
-    std::sort(sols.begin(), sols.end(), [&](const IkSolution& a, const IkSolution& b) { return key(a) < key(b); });
+    std::sort(sols.begin(), sols.end(),
+              [&](const IkSolution& a, const IkSolution& b) { return key(a) < key(b); });
     std::vector<double> row(q.data(), q.data() + kDof);
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) row.push_back(X.linear()(r, c));
@@ -127,7 +131,8 @@ GoldenSet dynamics_set() {
   for (const char* v : {"q", "qd", "qdd", "tau", "g"})
     for (int i = 1; i <= kDof; ++i) s.signals.push_back(std::string(v) + std::to_string(i));
   for (int r = 1; r <= kDof; ++r)
-    for (int c = r; c <= kDof; ++c) s.signals.push_back("A" + std::to_string(r) + std::to_string(c));
+    for (int c = r; c <= kDof; ++c)
+      s.signals.push_back("A" + std::to_string(r) + std::to_string(c));
   for (int n = 0; n < kReferenceStates; ++n) {
     const JointVector q = weyl_state(model, n, 0.25);
     const JointVector qd = (weyl_state(model, n, 0.75) - q) * 0.5;
@@ -143,7 +148,8 @@ GoldenSet dynamics_set() {
     s.rows.push_back(std::move(row));
   }
   s.end_time_s = 0;
-  s.provenance = {{"what", "RNE without friction, gravity torque, A(q); rotor inertia Jm G^2 included"}};
+  s.provenance = {
+      {"what", "RNE without friction, gravity torque, A(q); rotor inertia Jm G^2 included"}};
   return s;
 }
 

@@ -12,7 +12,7 @@ namespace puma::golden {
 
 inline constexpr double kTracePeriod_s = 0.05;  // one golden row every 50 ms
 inline constexpr double kToleranceWindow_s = 1.0;
-inline constexpr int kReferenceStates = 64;     // rows of the IK and dynamics sets
+inline constexpr int kReferenceStates = 64;  // rows of the IK and dynamics sets
 
 // The names of every golden set, in report order: the ten scenarios of scenarios/, then
 // "ik_reference" and "dynamics_reference".

@@ -103,8 +103,8 @@ GoldenSet parse_csv(const std::string& text, const std::string& name, const std:
     }
     const std::vector<std::string> f = split(line);
     if (f.size() != s.signals.size())
-      throw std::invalid_argument(where + ": " + std::to_string(f.size()) + " fields, the header has " +
-                                  std::to_string(s.signals.size()));
+      throw std::invalid_argument(where + ": " + std::to_string(f.size()) +
+                                  " fields, the header has " + std::to_string(s.signals.size()));
     std::vector<double> row;
     row.reserve(f.size());
     for (const std::string& x : f) row.push_back(parse_field(x, where));

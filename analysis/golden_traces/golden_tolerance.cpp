@@ -20,7 +20,8 @@ SetTolerances derive_tolerances(const GoldenSet& reference, const std::vector<Go
     for (const auto& row : reference.rows) scale = std::max(scale, std::abs(row[c]));
     for (const GoldenSet& v : variants) {
       if (v.signals != reference.signals)
-        throw std::invalid_argument(reference.name + ": a variant has other signals than the reference");
+        throw std::invalid_argument(reference.name +
+                                    ": a variant has other signals than the reference");
       const std::size_t n = std::min(v.rows.size(), reference.rows.size());
       for (std::size_t r = 0; r < n; ++r) {
         const int w = window_of(reference, r, rule.window_s);
@@ -44,7 +45,8 @@ SetTolerances derive_tolerances(const GoldenSet& reference, const std::vector<Go
 double tolerance_at(const SetTolerances& t, const GoldenSet& golden, const std::string& signal,
                     std::size_t row, const ToleranceRule& rule) {
   const auto it = t.signals.find(signal);
-  if (it == t.signals.end()) throw std::invalid_argument(t.name + ": no tolerance for '" + signal + "'");
+  if (it == t.signals.end())
+    throw std::invalid_argument(t.name + ": no tolerance for '" + signal + "'");
   const std::vector<double>& tol = it->second.tolerance;
   const int w = std::min(window_of(golden, row, rule.window_s), static_cast<int>(tol.size()) - 1);
   return tol[w];
@@ -54,7 +56,8 @@ std::string manifest_json(const Manifest& m) {
   nlohmann::ordered_json j;
   j["format"] = "puma560-golden/1";
   j["generated"] = m.generated;
-  j["rule"] = {{"safety", m.rule.safety}, {"relative_floor", m.rule.relative_floor},
+  j["rule"] = {{"safety", m.rule.safety},
+               {"relative_floor", m.rule.relative_floor},
                {"window_s", m.rule.window_s}};
   j["variants"] = m.variants;
   nlohmann::ordered_json sets = nlohmann::ordered_json::object();
@@ -64,7 +67,8 @@ std::string manifest_json(const Manifest& m) {
     sj["end_time_tolerance_s"] = s.end_time_tolerance_s;
     sj["status_agrees"] = s.status_agrees;
     nlohmann::ordered_json sig = nlohmann::ordered_json::object();
-    for (const auto& [name, st] : s.signals) sig[name] = {{"tolerance", st.tolerance}, {"spread", st.spread}};
+    for (const auto& [name, st] : s.signals)
+      sig[name] = {{"tolerance", st.tolerance}, {"spread", st.spread}};
     sj["signals"] = sig;
     sets[s.name] = sj;
   }
@@ -93,8 +97,9 @@ Manifest parse_manifest(const std::string& text, const std::string& origin) {
         st.tolerance = v.at("tolerance").get<std::vector<double>>();
         st.spread = v.at("spread").get<std::vector<double>>();
         if (st.tolerance.empty() || st.tolerance.size() != st.spread.size())
-          throw std::invalid_argument(origin + ": set " + name + " signal " + sig +
-                                      ": tolerance and spread must be non-empty and of equal length");
+          throw std::invalid_argument(
+              origin + ": set " + name + " signal " + sig +
+              ": tolerance and spread must be non-empty and of equal length");
         s.signals[sig] = std::move(st);
       }
       m.sets.push_back(std::move(s));

@@ -63,8 +63,8 @@ const char* kHelp =
 
 struct Options {
   std::string mode;
-  fs::path out, golden = fs::path(PUMA_SOURCE_DIR) / "tests/golden/traces",
-                reference, scenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
+  fs::path out, golden = fs::path(PUMA_SOURCE_DIR) / "tests/golden/traces", reference,
+                scenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
   std::vector<std::pair<fs::path, std::string>> variants;
   std::string only, reason, date;
   double step_scale = 1;
@@ -109,7 +109,8 @@ std::vector<golden::GoldenSet> run_sets(const std::vector<std::string>& names, c
       }
       std::lock_guard<std::mutex> lock(m);
       ++done;
-      if (!o.quiet) std::cerr << "golden_traces: [" << done << "/" << names.size() << "] " << names[i] << "\n";
+      if (!o.quiet)
+        std::cerr << "golden_traces: [" << done << "/" << names.size() << "] " << names[i] << "\n";
     }
   };
   std::vector<std::thread> pool;
@@ -136,9 +137,9 @@ int record(const Options& o) {
   puma::analysis::create_output_folder(o.out);
   const std::vector<std::string> names = selected(o);
   for (golden::GoldenSet& s : run_sets(names, o)) {
-    s.provenance.insert(s.provenance.begin(), {{"commit", puma::build_commit()},
-                                               {"compiler", compiler()},
-                                               {"flags", PUMA_CXX_FLAGS}});
+    s.provenance.insert(
+        s.provenance.begin(),
+        {{"commit", puma::build_commit()}, {"compiler", compiler()}, {"flags", PUMA_CXX_FLAGS}});
     puma::analysis::write_file(o.out / (s.name + ".csv"), golden::to_csv(s));
   }
   std::cout << "recorded " << names.size() << " sets in " << o.out.string() << "\n";
@@ -161,8 +162,10 @@ std::string provenance_value(const golden::GoldenSet& s, const std::string& key)
 }
 
 int assemble(const Options& o) {
-  if (o.reference.empty() || o.variants.empty() || o.out.empty() || o.reason.empty() || o.date.empty())
-    throw InputError("assemble needs --reference, at least one --variant, --reason, --date and --out");
+  if (o.reference.empty() || o.variants.empty() || o.out.empty() || o.reason.empty() ||
+      o.date.empty())
+    throw InputError(
+        "assemble needs --reference, at least one --variant, --reason, --date and --out");
   puma::analysis::create_output_folder(o.out);
   golden::Manifest m;
   m.rule.window_s = golden::kToleranceWindow_s;
@@ -192,7 +195,8 @@ int assemble(const Options& o) {
   return 0;
 }
 
-nlohmann::ordered_json comparison_json(const std::vector<golden::SetComparison>& cs, const golden::Manifest& m) {
+nlohmann::ordered_json comparison_json(const std::vector<golden::SetComparison>& cs,
+                                       const golden::Manifest& m) {
   nlohmann::ordered_json j;
   j["format"] = "puma560-golden-comparison/1";
   j["golden_generated"] = m.generated;
@@ -202,12 +206,21 @@ nlohmann::ordered_json comparison_json(const std::vector<golden::SetComparison>&
     pass = pass && c.pass;
     nlohmann::ordered_json sig = nlohmann::ordered_json::array();
     for (const golden::SignalDeviation& d : c.signals)
-      sig.push_back({{"signal", d.signal}, {"max_abs_deviation", d.max_abs_deviation},
-                     {"worst_ratio", d.worst_ratio}, {"tolerance_at_worst", d.tolerance}, {"at", d.at}});
-    sets.push_back({{"name", c.name}, {"pass", c.pass}, {"golden_status", c.golden_status},
-                    {"fresh_status", c.fresh_status}, {"end_time_deviation_s", c.end_time_deviation_s},
-                    {"end_time_tolerance_s", c.end_time_tolerance_s}, {"golden_rows", c.golden_rows},
-                    {"fresh_rows", c.fresh_rows}, {"problems", c.problems}, {"signals", sig}});
+      sig.push_back({{"signal", d.signal},
+                     {"max_abs_deviation", d.max_abs_deviation},
+                     {"worst_ratio", d.worst_ratio},
+                     {"tolerance_at_worst", d.tolerance},
+                     {"at", d.at}});
+    sets.push_back({{"name", c.name},
+                    {"pass", c.pass},
+                    {"golden_status", c.golden_status},
+                    {"fresh_status", c.fresh_status},
+                    {"end_time_deviation_s", c.end_time_deviation_s},
+                    {"end_time_tolerance_s", c.end_time_tolerance_s},
+                    {"golden_rows", c.golden_rows},
+                    {"fresh_rows", c.fresh_rows},
+                    {"problems", c.problems},
+                    {"signals", sig}});
   }
   j["pass"] = pass;
   j["sets"] = sets;
@@ -220,13 +233,14 @@ std::string fmt(double x) {
   return b;
 }
 
-std::string comparison_markdown(const std::vector<golden::SetComparison>& cs, const golden::Manifest& m) {
+std::string comparison_markdown(const std::vector<golden::SetComparison>& cs,
+                                const golden::Manifest& m) {
   std::ostringstream s;
   s << "# Golden comparisons\n\nGolden sets of tests/golden/traces, generated at commit `"
-    << m.generated.at("commit") << "` (" << m.generated.at("compiler") << ", " << m.generated.at("date")
-    << "; reason: " << m.generated.at("reason") << "). Tolerances: max(" << fmt(m.rule.safety)
-    << " × spread, " << fmt(m.rule.relative_floor) << " × scale) per signal and " << fmt(m.rule.window_s)
-    << " s window; spread from: ";
+    << m.generated.at("commit") << "` (" << m.generated.at("compiler") << ", "
+    << m.generated.at("date") << "; reason: " << m.generated.at("reason") << "). Tolerances: max("
+    << fmt(m.rule.safety) << " × spread, " << fmt(m.rule.relative_floor)
+    << " × scale) per signal and " << fmt(m.rule.window_s) << " s window; spread from: ";
   for (std::size_t i = 0; i < m.variants.size(); ++i) s << (i ? "; " : "") << m.variants[i];
   s << ".\n\n| set | result | status | rows | worst signal | max deviation | ratio to tolerance |\n"
        "|---|---|---|---|---|---|---|\n";
@@ -234,10 +248,10 @@ std::string comparison_markdown(const std::vector<golden::SetComparison>& cs, co
     const golden::SignalDeviation* worst = nullptr;
     for (const auto& d : c.signals)
       if (!worst || d.worst_ratio > worst->worst_ratio) worst = &d;
-    s << "| " << c.name << " | " << (c.pass ? "pass" : "**FAIL**") << " | " << c.fresh_status << " | "
-      << c.compared_rows << " | " << (worst ? worst->signal : "-") << " | "
-      << (worst ? fmt(worst->max_abs_deviation) : "-") << " | " << (worst ? fmt(worst->worst_ratio) : "-")
-      << " |\n";
+    s << "| " << c.name << " | " << (c.pass ? "pass" : "**FAIL**") << " | " << c.fresh_status
+      << " | " << c.compared_rows << " | " << (worst ? worst->signal : "-") << " | "
+      << (worst ? fmt(worst->max_abs_deviation) : "-") << " | "
+      << (worst ? fmt(worst->worst_ratio) : "-") << " |\n";
   }
   // Largest deviation per signal over all sets.
   std::map<std::string, golden::SignalDeviation> by_signal;
@@ -250,11 +264,12 @@ std::string comparison_markdown(const std::vector<golden::SetComparison>& cs, co
         where[d.signal] = c.name;
       }
     }
-  s << "\n## Largest deviation per signal\n\n| signal | set | max deviation | tolerance there | ratio |\n"
+  s << "\n## Largest deviation per signal\n\n| signal | set | max deviation | tolerance there | "
+       "ratio |\n"
        "|---|---|---|---|---|\n";
   for (const auto& [sig, d] : by_signal)
-    s << "| " << sig << " | " << where[sig] << " | " << fmt(d.max_abs_deviation) << " | " << fmt(d.tolerance)
-      << " | " << fmt(d.worst_ratio) << " |\n";
+    s << "| " << sig << " | " << where[sig] << " | " << fmt(d.max_abs_deviation) << " | "
+      << fmt(d.tolerance) << " | " << fmt(d.worst_ratio) << " |\n";
   for (const golden::SetComparison& c : cs)
     for (const std::string& p : c.problems) s << "\n- " << c.name << ": " << p;
   s << "\n";
@@ -284,7 +299,8 @@ int compare(const Options& o) {
     cs.push_back(golden::compare_set(g, t, m.rule, fresh[i]));
   }
   bool pass = true;
-  std::cout << "golden comparisons (" << o.golden.string() << ", generated at " << m.generated["commit"] << ")\n";
+  std::cout << "golden comparisons (" << o.golden.string() << ", generated at "
+            << m.generated["commit"] << ")\n";
   for (const golden::SetComparison& c : cs) {
     pass = pass && c.pass;
     double worst = 0;
@@ -332,18 +348,28 @@ int run(int argc, char** argv) {
           expecting_label = false;
           return true;
         }
-        if (a == "--out") o.out = value();
-        else if (a == "--golden") o.golden = value();
-        else if (a == "--reference") o.reference = value();
-        else if (a == "--scenarios") o.scenarios = value();
+        if (a == "--out")
+          o.out = value();
+        else if (a == "--golden")
+          o.golden = value();
+        else if (a == "--reference")
+          o.reference = value();
+        else if (a == "--scenarios")
+          o.scenarios = value();
         else if (a == "--variant") {
           pending_variant = value();
           expecting_label = true;
-        } else if (a == "--only") o.only = value();
-        else if (a == "--reason") o.reason = value();
-        else if (a == "--date") o.date = value();
-        else if (a == "--quiet") o.quiet = true;
-        else if (a == "--threads") o.threads = static_cast<int>(puma::analysis::parse_integer_in("--threads", value(), 1, 64));
+        } else if (a == "--only")
+          o.only = value();
+        else if (a == "--reason")
+          o.reason = value();
+        else if (a == "--date")
+          o.date = value();
+        else if (a == "--quiet")
+          o.quiet = true;
+        else if (a == "--threads")
+          o.threads =
+              static_cast<int>(puma::analysis::parse_integer_in("--threads", value(), 1, 64));
         else if (a == "--step-scale") {
           const std::string v = value();
           try {
@@ -353,7 +379,8 @@ int run(int argc, char** argv) {
           }
           if (!(o.step_scale > 0 && o.step_scale <= 1))
             throw InputError("--step-scale expects a number in (0, 1], got '" + v + "'");
-        } else return false;
+        } else
+          return false;
         return true;
       });
   if (expecting_label) throw InputError("--variant DIR needs a LABEL after it");

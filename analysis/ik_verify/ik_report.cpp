@@ -10,10 +10,13 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr std::array<IkStatus, 5> kStatuses = {IkStatus::regular, IkStatus::singular, IkStatus::unreachable_shoulder,
-                                               IkStatus::unreachable_elbow, IkStatus::outside_joint_limits};
+constexpr std::array<IkStatus, 5> kStatuses = {
+    IkStatus::regular, IkStatus::singular, IkStatus::unreachable_shoulder,
+    IkStatus::unreachable_elbow, IkStatus::outside_joint_limits};
 
-double ratio(std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+double ratio(std::int64_t a, std::int64_t b) {
+  return b > 0 ? static_cast<double>(a) / static_cast<double>(b) : 0.0;
+}
 
 std::string fmt(const char* f, double x) {
   char buf[64];
@@ -56,9 +59,10 @@ Json counts_json(const Counts& c, bool full) {
   j["generating_q_not_recovered"] = {{"generic", c.not_recovered},
                                      {"near_singular", c.not_recovered_near_singular},
                                      {"rate_per_pose", ratio(c.not_recovered, c.poses)}};
-  j["generating_q_not_recovered_within_limits"] = {{"generic", c.not_recovered_within_limits},
-                                                   {"at_limit_edge", c.not_recovered_at_limit_edge},
-                                                   {"near_singular", c.not_recovered_within_limits_near_singular}};
+  j["generating_q_not_recovered_within_limits"] = {
+      {"generic", c.not_recovered_within_limits},
+      {"at_limit_edge", c.not_recovered_at_limit_edge},
+      {"near_singular", c.not_recovered_within_limits_near_singular}};
   j["duplicate_solutions"] = c.duplicate;
   j["impossible_counts"] = c.impossible_count;
   j["limit_filter_mismatches"] = c.limit_filter_mismatch;
@@ -78,22 +82,26 @@ Json counts_json(const Counts& c, bool full) {
     Json agree = Json::object();
     for (int a = 0; a < kCategoryCount; ++a) {
       Json row = Json::object();
-      for (int b = 0; b < kCategoryCount; ++b) row[to_string(static_cast<Category>(b))] = c.agreement[a][b];
+      for (int b = 0; b < kCategoryCount; ++b)
+        row[to_string(static_cast<Category>(b))] = c.agreement[a][b];
       agree[to_string(static_cast<Category>(a))] = row;
     }
     n["category_agreement_analytic_by_numeric"] = agree;
   }
-  n["category_mismatches"] = {{"generic", c.category_mismatch}, {"near_singular", c.category_mismatch_near_singular}};
+  n["category_mismatches"] = {{"generic", c.category_mismatch},
+                              {"near_singular", c.category_mismatch_near_singular}};
   n["missing_solutions"] = {{"generic", c.missing},
                             {"near_singular", c.missing_near_singular},
                             {"poses_generic", c.poses_with_missing},
                             {"rate_per_pose", ratio(c.poses_with_missing, c.numeric_poses)}};
-  n["missing_within_limits"] = {{"generic", c.missing_within_limits},
-                                {"at_limit_edge", c.missing_within_limits_at_edge},
-                                {"near_singular", c.missing_within_limits_near_singular},
-                                {"poses_generic", c.poses_with_missing_within_limits},
-                                {"rate_per_pose", ratio(c.poses_with_missing_within_limits, c.numeric_poses)}};
-  n["analytic_solutions_not_found_numerically"] = {{"solutions", c.not_found}, {"poses", c.poses_with_not_found}};
+  n["missing_within_limits"] = {
+      {"generic", c.missing_within_limits},
+      {"at_limit_edge", c.missing_within_limits_at_edge},
+      {"near_singular", c.missing_within_limits_near_singular},
+      {"poses_generic", c.poses_with_missing_within_limits},
+      {"rate_per_pose", ratio(c.poses_with_missing_within_limits, c.numeric_poses)}};
+  n["analytic_solutions_not_found_numerically"] = {{"solutions", c.not_found},
+                                                   {"poses", c.poses_with_not_found}};
   j["numeric"] = n;
   return j;
 }
@@ -137,36 +145,46 @@ std::string sweep_json(const SweepResult& r) {
   const SweepSettings& s = r.settings;
   Json j;
   j["format"] = "puma560-ik-verify/1";
-  j["generator"] = {{"program", "analysis/ik_verify"}, {"version", PUMA_VERSION}, {"commit", PUMA_GIT_COMMIT}};
+  j["generator"] = {
+      {"program", "analysis/ik_verify"}, {"version", PUMA_VERSION}, {"commit", PUMA_GIT_COMMIT}};
   j["model"] = r.model_origin;
-  j["settings"] = {
-      {"samples", s.samples},
-      {"seed", s.seed},
-      {"numeric_samples", r.all.numeric_poses},
-      {"tool_lengths_m", {0.0, s.tool_length_m}},
-      {"residual_tolerance", s.residual_tolerance},
-      {"match_tolerance_rad", s.match_tolerance_rad},
-      {"near_singular_threshold", s.near_singular_threshold},
-      {"limit_edge_rad", s.limit_edge_rad},
-      {"numeric_solver",
-       {{"method", "multi-start Levenberg-Marquardt on [dp; log(R_d R^T)], DH-product FK and geometric Jacobian"},
-        {"starts", s.numeric.starts},
-        {"max_iterations", s.numeric.max_iterations},
-        {"tolerance", s.numeric.tolerance},
-        {"cluster_tolerance_rad", s.numeric.cluster_tolerance_rad},
-        {"family_sigma_threshold", s.numeric.family_sigma_threshold},
-        {"family_probe_rad", s.numeric.family_probe_rad},
-        {"family_tolerance", s.numeric.family_tolerance}}}};
+  j["settings"] = {{"samples", s.samples},
+                   {"seed", s.seed},
+                   {"numeric_samples", r.all.numeric_poses},
+                   {"tool_lengths_m", {0.0, s.tool_length_m}},
+                   {"residual_tolerance", s.residual_tolerance},
+                   {"match_tolerance_rad", s.match_tolerance_rad},
+                   {"near_singular_threshold", s.near_singular_threshold},
+                   {"limit_edge_rad", s.limit_edge_rad},
+                   {"numeric_solver",
+                    {{"method",
+                      "multi-start Levenberg-Marquardt on [dp; log(R_d R^T)], DH-product FK and "
+                      "geometric Jacobian"},
+                     {"starts", s.numeric.starts},
+                     {"max_iterations", s.numeric.max_iterations},
+                     {"tolerance", s.numeric.tolerance},
+                     {"cluster_tolerance_rad", s.numeric.cluster_tolerance_rad},
+                     {"family_sigma_threshold", s.numeric.family_sigma_threshold},
+                     {"family_probe_rad", s.numeric.family_probe_rad},
+                     {"family_tolerance", s.numeric.family_tolerance}}}};
   j["notes"] = {
-      "Categories count the analytic solutions without joint limits, modulo 2 pi: 8, 4, 2 or 0 distinct "
-      "solutions, 'infinite' when some branch is a wrist family (sin theta5 = 0), 'other' for a count the PUMA 560 "
+      "Categories count the analytic solutions without joint limits, modulo 2 pi: 8, 4, 2 or 0 "
+      "distinct "
+      "solutions, 'infinite' when some branch is a wrist family (sin theta5 = 0), 'other' for a "
+      "count the PUMA 560 "
       "cannot have.",
-      "Residuals are recomputed with the DH product (1.10) against the target, itself FK_DH(q) of the generating q.",
-      "'near_singular' findings are at configurations within near_singular_threshold of a singular surface, where "
-      "the analytic solver merges the two roots of a branch by design (IkOptions singular tolerances); 'generic' "
-      "findings elsewhere are defects. The goal is zero generic wrong and zero generic missing solutions.",
-      "The numeric cross-check runs on a subsample (numeric.poses of the poses, indices floor(k N / M)): it is about "
-      "a thousand times slower than the closed form. Throughput is in timing.json, not here, so that this file does "
+      "Residuals are recomputed with the DH product (1.10) against the target, itself FK_DH(q) of "
+      "the generating q.",
+      "'near_singular' findings are at configurations within near_singular_threshold of a singular "
+      "surface, where "
+      "the analytic solver merges the two roots of a branch by design (IkOptions singular "
+      "tolerances); 'generic' "
+      "findings elsewhere are defects. The goal is zero generic wrong and zero generic missing "
+      "solutions.",
+      "The numeric cross-check runs on a subsample (numeric.poses of the poses, indices floor(k N "
+      "/ M)): it is about "
+      "a thousand times slower than the closed form. Throughput is in timing.json, not here, so "
+      "that this file does "
       "not depend on the machine or on --threads."};
   j["analytic"] = counts_json(r.all, true);
   Json sets = Json::array();
@@ -186,13 +204,18 @@ std::string sweep_json(const SweepResult& r) {
 
 std::string worst_cases_csv(const SweepResult& r) {
   std::string s =
-      "group,index,set,with_tool,tool_length_m,offset,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,status,"
-      "singularities,category,count,within_limits_count,numeric_category,numeric_count,numeric_within_limits_count,"
-      "worst_position_error_m,worst_rotation_error_rad,recovery_distance_rad,singular_proximity,pose_singular_proximity,"
+      "group,index,set,with_tool,tool_length_m,offset,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,"
+      "status,"
+      "singularities,category,count,within_limits_count,numeric_category,numeric_count,numeric_"
+      "within_limits_count,"
+      "worst_position_error_m,worst_rotation_error_rad,recovery_distance_rad,singular_proximity,"
+      "pose_singular_proximity,"
       "problems\n";
   for (const PoseRecord& p : r.problems)
-    s += record_row((p.problems & kGenericDefects) ? "defect" : "finding", p, r.settings.tool_length_m);
-  for (const PoseRecord& p : r.worst) s += record_row("worst_residual", p, r.settings.tool_length_m);
+    s += record_row((p.problems & kGenericDefects) ? "defect" : "finding", p,
+                    r.settings.tool_length_m);
+  for (const PoseRecord& p : r.worst)
+    s += record_row("worst_residual", p, r.settings.tool_length_m);
   return s;
 }
 
@@ -202,12 +225,17 @@ std::string timing_json(const SweepResult& r, int threads) {
   j["threads"] = threads;
   j["samples"] = r.settings.samples;
   j["analytic_seconds"] = r.analytic_seconds;
-  j["analytic_poses_per_second"] = r.analytic_seconds > 0 ? r.settings.samples / r.analytic_seconds : 0.0;
+  j["analytic_poses_per_second"] =
+      r.analytic_seconds > 0 ? r.settings.samples / r.analytic_seconds : 0.0;
   j["numeric_samples"] = r.all.numeric_poses;
   j["numeric_seconds"] = r.numeric_seconds;
-  j["numeric_poses_per_second"] = r.numeric_seconds > 0 ? r.all.numeric_poses / r.numeric_seconds : 0.0;
-  j["note"] = "analytic: pose generation, two analytic IK calls (with and without the limit filter) and the DH-product "
-              "residual of every solution per pose; numeric: two multi-start searches (torus and limit box) per pose";
+  j["numeric_poses_per_second"] =
+      r.numeric_seconds > 0 ? r.all.numeric_poses / r.numeric_seconds : 0.0;
+  j["note"] =
+      "analytic: pose generation, two analytic IK calls (with and without the limit filter) and "
+      "the DH-product "
+      "residual of every solution per pose; numeric: two multi-start searches (torus and limit "
+      "box) per pose";
   return j.dump(2) + "\n";
 }
 
@@ -217,12 +245,13 @@ std::string summary_text(const SweepResult& r, int threads) {
   std::string o;
   char b[512];
   std::snprintf(b, sizeof b, "ik_verify: %lld poses (seed %llu), l6 = 0 and %g m; model %s\n",
-                static_cast<long long>(c.poses), static_cast<unsigned long long>(s.seed), s.tool_length_m,
-                r.model_origin.c_str());
+                static_cast<long long>(c.poses), static_cast<unsigned long long>(s.seed),
+                s.tool_length_m, r.model_origin.c_str());
   o += b;
   o += "analytic solutions per pose (no limits):";
   for (int k = 0; k < kCategoryCount; ++k) {
-    std::snprintf(b, sizeof b, "  %s: %lld", to_string(static_cast<Category>(k)), static_cast<long long>(c.category[k]));
+    std::snprintf(b, sizeof b, "  %s: %lld", to_string(static_cast<Category>(k)),
+                  static_cast<long long>(c.category[k]));
     o += b;
   }
   o += "\n  inside the joint limits:";
@@ -232,43 +261,60 @@ std::string summary_text(const SweepResult& r, int threads) {
   }
   std::snprintf(b, sizeof b, " inf:%lld\n", static_cast<long long>(c.limited_count[9]));
   o += b;
-  std::snprintf(b, sizeof b, "wrong solutions: %lld generic of %lld (rate %.3g), %lld near-singular\n",
-                static_cast<long long>(c.wrong), static_cast<long long>(c.solutions), ratio(c.wrong, c.solutions),
-                static_cast<long long>(c.wrong_near_singular));
+  std::snprintf(b, sizeof b,
+                "wrong solutions: %lld generic of %lld (rate %.3g), %lld near-singular\n",
+                static_cast<long long>(c.wrong), static_cast<long long>(c.solutions),
+                ratio(c.wrong, c.solutions), static_cast<long long>(c.wrong_near_singular));
   o += b;
-  std::snprintf(b, sizeof b, "worst residual: %.3g (m or rad, pose %lld); away from singularities %.3g (pose %lld)\n",
-                c.worst_residual, static_cast<long long>(c.worst_index), c.worst_residual_generic,
-                static_cast<long long>(c.worst_generic_index));
+  std::snprintf(
+      b, sizeof b,
+      "worst residual: %.3g (m or rad, pose %lld); away from singularities %.3g (pose %lld)\n",
+      c.worst_residual, static_cast<long long>(c.worst_index), c.worst_residual_generic,
+      static_cast<long long>(c.worst_generic_index));
   o += b;
   std::snprintf(b, sizeof b,
-                "generating q not recovered: %lld generic, %lld near-singular; within limits: %lld generic, %lld at a "
+                "generating q not recovered: %lld generic, %lld near-singular; within limits: %lld "
+                "generic, %lld at a "
                 "limit edge, %lld near-singular\n",
-                static_cast<long long>(c.not_recovered), static_cast<long long>(c.not_recovered_near_singular),
-                static_cast<long long>(c.not_recovered_within_limits), static_cast<long long>(c.not_recovered_at_limit_edge),
+                static_cast<long long>(c.not_recovered),
+                static_cast<long long>(c.not_recovered_near_singular),
+                static_cast<long long>(c.not_recovered_within_limits),
+                static_cast<long long>(c.not_recovered_at_limit_edge),
                 static_cast<long long>(c.not_recovered_within_limits_near_singular));
   o += b;
-  std::snprintf(b, sizeof b, "duplicates %lld, impossible counts %lld, limit-filter mismatches %lld, misreported residuals %lld\n",
+  std::snprintf(b, sizeof b,
+                "duplicates %lld, impossible counts %lld, limit-filter mismatches %lld, "
+                "misreported residuals %lld\n",
                 static_cast<long long>(c.duplicate), static_cast<long long>(c.impossible_count),
-                static_cast<long long>(c.limit_filter_mismatch), static_cast<long long>(c.reported_residual_mismatch));
+                static_cast<long long>(c.limit_filter_mismatch),
+                static_cast<long long>(c.reported_residual_mismatch));
   o += b;
   std::snprintf(b, sizeof b,
-                "numeric cross-check on a subsample of %lld poses (--numeric-samples; ~1000x slower than the closed form):\n",
+                "numeric cross-check on a subsample of %lld poses (--numeric-samples; ~1000x "
+                "slower than the closed form):\n",
                 static_cast<long long>(c.numeric_poses));
   o += b;
-  std::snprintf(b, sizeof b,
-                "  missing solutions: %lld generic in %lld poses (rate %.3g per pose), %lld near-singular\n"
-                "  missing inside the limits: %lld generic, %lld at a limit edge, %lld near-singular\n"
-                "  category disagreements: %lld generic, %lld near-singular; analytic solutions the search missed: %lld\n",
-                static_cast<long long>(c.missing), static_cast<long long>(c.poses_with_missing),
-                ratio(c.poses_with_missing, c.numeric_poses), static_cast<long long>(c.missing_near_singular),
-                static_cast<long long>(c.missing_within_limits), static_cast<long long>(c.missing_within_limits_at_edge),
-                static_cast<long long>(c.missing_within_limits_near_singular), static_cast<long long>(c.category_mismatch),
-                static_cast<long long>(c.category_mismatch_near_singular), static_cast<long long>(c.not_found));
+  std::snprintf(
+      b, sizeof b,
+      "  missing solutions: %lld generic in %lld poses (rate %.3g per pose), %lld near-singular\n"
+      "  missing inside the limits: %lld generic, %lld at a limit edge, %lld near-singular\n"
+      "  category disagreements: %lld generic, %lld near-singular; analytic solutions the search "
+      "missed: %lld\n",
+      static_cast<long long>(c.missing), static_cast<long long>(c.poses_with_missing),
+      ratio(c.poses_with_missing, c.numeric_poses), static_cast<long long>(c.missing_near_singular),
+      static_cast<long long>(c.missing_within_limits),
+      static_cast<long long>(c.missing_within_limits_at_edge),
+      static_cast<long long>(c.missing_within_limits_near_singular),
+      static_cast<long long>(c.category_mismatch),
+      static_cast<long long>(c.category_mismatch_near_singular),
+      static_cast<long long>(c.not_found));
   o += b;
-  o += "per set           poses      8      4      2      0    inf  wrong notrec  numeric missing\n";
+  o +=
+      "per set           poses      8      4      2      0    inf  wrong notrec  numeric missing\n";
   for (int k = 0; k < kPoseSetCount; ++k) {
     const Counts& x = r.by_set[k];
-    std::snprintf(b, sizeof b, "  %-17s %8lld %6lld %6lld %6lld %6lld %6lld %6lld %6lld %8lld %7lld\n",
+    std::snprintf(b, sizeof b,
+                  "  %-17s %8lld %6lld %6lld %6lld %6lld %6lld %6lld %6lld %8lld %7lld\n",
                   to_string(static_cast<PoseSet>(k)), static_cast<long long>(x.poses),
                   static_cast<long long>(x.category[3]), static_cast<long long>(x.category[2]),
                   static_cast<long long>(x.category[1]), static_cast<long long>(x.category[0]),
@@ -277,9 +323,11 @@ std::string summary_text(const SweepResult& r, int threads) {
                   static_cast<long long>(x.missing));
     o += b;
   }
-  std::snprintf(b, sizeof b, "throughput (%d threads): analytic %.3g poses/s (%.2f s), numeric %.3g poses/s (%.2f s)\n",
-                threads, r.analytic_seconds > 0 ? c.poses / r.analytic_seconds : 0.0, r.analytic_seconds,
-                r.numeric_seconds > 0 ? c.numeric_poses / r.numeric_seconds : 0.0, r.numeric_seconds);
+  std::snprintf(
+      b, sizeof b,
+      "throughput (%d threads): analytic %.3g poses/s (%.2f s), numeric %.3g poses/s (%.2f s)\n",
+      threads, r.analytic_seconds > 0 ? c.poses / r.analytic_seconds : 0.0, r.analytic_seconds,
+      r.numeric_seconds > 0 ? c.numeric_poses / r.numeric_seconds : 0.0, r.numeric_seconds);
   o += b;
   return o;
 }

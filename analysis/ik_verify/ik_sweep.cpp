@@ -25,7 +25,8 @@ constexpr std::int64_t kChunk = 4096;  // poses per work item of the analytic pa
 // Offsets off a singular surface, log-spaced down to exact.
 constexpr std::array<double, 9> kOffsets = {0.0, 1e-15, 1e-12, 1e-10, 1e-9, 1e-8, 1e-6, 1e-4, 1e-2};
 
-constexpr std::array<double, kPoseSetCount> kWeights = {0.35, 0.10, 0.10, 0.10, 0.10, 0.10, 0.10, 0.05};
+constexpr std::array<double, kPoseSetCount> kWeights = {0.35, 0.10, 0.10, 0.10,
+                                                        0.10, 0.10, 0.10, 0.05};
 
 std::uint64_t mix64(std::uint64_t z) noexcept {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -35,7 +36,8 @@ std::uint64_t mix64(std::uint64_t z) noexcept {
 
 // Independent stream `stream` of pose `index`: a function of (seed, stream, index) only.
 SplitMix64 stream_rng(std::uint64_t seed, std::uint64_t stream, std::int64_t index) noexcept {
-  return SplitMix64{mix64(mix64(seed + 0x9e3779b97f4a7c15ULL * (stream + 1)) ^ static_cast<std::uint64_t>(index))};
+  return SplitMix64{mix64(mix64(seed + 0x9e3779b97f4a7c15ULL * (stream + 1)) ^
+                          static_cast<std::uint64_t>(index))};
 }
 
 // Into [-pi, pi] up to an ulp of 2 pi k: accurate enough for comparisons at 1e-12 and far
@@ -53,7 +55,8 @@ bool inside(const KinematicParameters& p, int j, double x) noexcept {
 
 // theta2 with the shoulder factor d4 s23 + a2 c2 + a3 c23 = A c2 + B s2 zero for this theta3;
 // the root inside the limits when one is.
-double shoulder_singular_theta2(const KinematicParameters& p, double theta3, SplitMix64& rng) noexcept {
+double shoulder_singular_theta2(const KinematicParameters& p, double theta3,
+                                SplitMix64& rng) noexcept {
   const double A = p.d4_m * std::sin(theta3) + p.a2_m + p.a3_m * std::cos(theta3);
   const double B = p.d4_m * std::cos(theta3) - p.a3_m * std::sin(theta3);
   const std::array<double, 2> roots = {std::atan2(-A, B), std::atan2(A, -B)};
@@ -104,7 +107,9 @@ double min_distance(const IkResult& r, const JointVector& q) noexcept {
 
 bool at_limit_edge(const KinematicParameters& p, const JointVector& q, double edge) noexcept {
   for (int j = 0; j < kDof; ++j)
-    if (std::abs(q[j] - p.lower_limit_rad[j]) <= edge || std::abs(q[j] - p.upper_limit_rad[j]) <= edge) return true;
+    if (std::abs(q[j] - p.lower_limit_rad[j]) <= edge ||
+        std::abs(q[j] - p.upper_limit_rad[j]) <= edge)
+      return true;
   return false;
 }
 
@@ -122,7 +127,8 @@ bool has_alias_within_limits(const KinematicParameters& p, const JointVector& q)
     bool ok = false;
     for (int k = -2; k <= 2 && !ok; ++k) {
       const double x = q[j] + k * kTwoPi;
-      ok = x >= p.lower_limit_rad[j] - kJointLimitToleranceRad && x <= p.upper_limit_rad[j] + kJointLimitToleranceRad;
+      ok = x >= p.lower_limit_rad[j] - kJointLimitToleranceRad &&
+           x <= p.upper_limit_rad[j] + kJointLimitToleranceRad;
     }
     if (!ok) return false;
   }
@@ -135,11 +141,13 @@ void validate_settings(const SweepSettings& s, int threads) {
   if (s.samples < 1) throw std::invalid_argument("samples must be at least 1");
   if (s.numeric_samples < 0) throw std::invalid_argument("numeric samples must not be negative");
   if (threads < 1) throw std::invalid_argument("threads must be at least 1");
-  if (!std::isfinite(s.tool_length_m)) throw std::invalid_argument("the tool length must be finite");
-  if (!(s.residual_tolerance > 0) || !(s.match_tolerance_rad > 0) || !(s.near_singular_threshold >= 0) ||
-      !(s.limit_edge_rad >= 0))
+  if (!std::isfinite(s.tool_length_m))
+    throw std::invalid_argument("the tool length must be finite");
+  if (!(s.residual_tolerance > 0) || !(s.match_tolerance_rad > 0) ||
+      !(s.near_singular_threshold >= 0) || !(s.limit_edge_rad >= 0))
     throw std::invalid_argument("tolerances must be positive");
-  if (s.worst_cases < 0 || s.problem_cases < 0) throw std::invalid_argument("case counts must not be negative");
+  if (s.worst_cases < 0 || s.problem_cases < 0)
+    throw std::invalid_argument("case counts must not be negative");
 }
 
 namespace {
@@ -155,7 +163,8 @@ void keep_worst(std::vector<PoseRecord>& v, std::size_t k) {
 }
 
 // Larger value wins, ties go to the lower index: independent of the merge order.
-void update_worst(double value, std::int64_t index, double& worst, std::int64_t& worst_index) noexcept {
+void update_worst(double value, std::int64_t index, double& worst,
+                  std::int64_t& worst_index) noexcept {
   if (worst_index < 0 || value > worst || (value == worst && index < worst_index)) {
     worst = value;
     worst_index = index;
@@ -184,15 +193,21 @@ const char* describe(PoseSet s) {
     case PoseSet::wrist_singular:
       return "random q with theta5 = 0 (3/4) or pi (1/4, outside the limits) plus an offset delta";
     case PoseSet::elbow_singular:
-      return "random q with theta3 at a root of d4 c3 - a3 s3 (stretched 3/4, folded 1/4) plus delta";
+      return "random q with theta3 at a root of d4 c3 - a3 s3 (stretched 3/4, folded 1/4) plus "
+             "delta";
     case PoseSet::shoulder_singular:
-      return "random q with theta2 solving d4 s23 + a2 c2 + a3 c23 = 0 (wrist centre on the shoulder cylinder) plus delta";
+      return "random q with theta2 solving d4 s23 + a2 c2 + a3 c23 = 0 (wrist centre on the "
+             "shoulder cylinder) plus delta";
     case PoseSet::multi_singular:
-      return "elbow and shoulder singular at once (each plus its own delta), wrist singular too half the time";
-    case PoseSet::joint_limit_edge: return "random q with each joint at its lower or upper limit with probability 1/2 (at least one)";
+      return "elbow and shoulder singular at once (each plus its own delta), wrist singular too "
+             "half the time";
+    case PoseSet::joint_limit_edge:
+      return "random q with each joint at its lower or upper limit with probability 1/2 (at least "
+             "one)";
     case PoseSet::round_angles: return "every joint a multiple of pi/2 inside its limits";
     case PoseSet::unreachable:
-      return "the arm stretched (target moved outward), folded (inward) or the wrist centre on the shoulder cylinder "
+      return "the arm stretched (target moved outward), folded (inward) or the wrist centre on the "
+             "shoulder cylinder "
              "(moved toward z0), by delta > 0 metres: no solution";
   }
   return "";
@@ -245,7 +260,8 @@ PoseCase generate_pose(const SweepModel& m, const SweepSettings& s, std::int64_t
   c.with_tool = rng.next() & 1;
   const KinematicParameters& p = m.params(c.with_tool);
   JointVector& q = c.q_rad;
-  for (int j = 0; j < kDof; ++j) q[j] = std::min(rng.uniform(p.lower_limit_rad[j], p.upper_limit_rad[j]), p.upper_limit_rad[j]);
+  for (int j = 0; j < kDof; ++j)
+    q[j] = std::min(rng.uniform(p.lower_limit_rad[j], p.upper_limit_rad[j]), p.upper_limit_rad[j]);
 
   switch (c.set) {
     case PoseSet::random: break;
@@ -304,12 +320,14 @@ PoseCase generate_pose(const SweepModel& m, const SweepSettings& s, std::int64_t
       case 0:  // stretched: |w| at its maximum, pushed outward
         q[2] = std::atan2(p.d4_m, p.a3_m);
         c.X_0E = forward_kinematics_dh(p, q);
-        shift = delta * (c.X_0E.translation() - p.tool_length_m * c.X_0E.linear().col(2)).normalized();
+        shift =
+            delta * (c.X_0E.translation() - p.tool_length_m * c.X_0E.linear().col(2)).normalized();
         break;
       case 1:  // folded: |w| at its minimum, pulled inward
         q[2] = wrap(std::atan2(p.d4_m, p.a3_m) + kPi);
         c.X_0E = forward_kinematics_dh(p, q);
-        shift = -delta * (c.X_0E.translation() - p.tool_length_m * c.X_0E.linear().col(2)).normalized();
+        shift =
+            -delta * (c.X_0E.translation() - p.tool_length_m * c.X_0E.linear().col(2)).normalized();
         break;
       default: {  // on the shoulder cylinder rho = |d2 + d3|, moved toward the axis z0
         q[1] = shoulder_singular_theta2(p, q[2], rng);
@@ -339,14 +357,25 @@ bool matches(const IkSolution& analytic, const JointVector& q, double tol) noexc
 }
 
 std::string problems_to_string(std::uint32_t mask) {
-  static const std::array<const char*, 19> names = {
-      "wrong_solution",          "wrong_solution_near_singular",      "duplicate_solution",
-      "impossible_count",        "not_recovered",                     "not_recovered_near_singular",
-      "not_recovered_within_limits", "not_recovered_at_limit_edge",   "limit_filter_mismatch",
-      "missing_solution",        "missing_solution_near_singular",    "missing_within_limits",
-      "missing_within_limits_at_edge", "missing_within_limits_near_singular", "category_mismatch",
-      "category_mismatch_near_singular", "not_found_numerically",     "reported_residual_mismatch",
-      "not_recovered_within_limits_near_singular"};
+  static const std::array<const char*, 19> names = {"wrong_solution",
+                                                    "wrong_solution_near_singular",
+                                                    "duplicate_solution",
+                                                    "impossible_count",
+                                                    "not_recovered",
+                                                    "not_recovered_near_singular",
+                                                    "not_recovered_within_limits",
+                                                    "not_recovered_at_limit_edge",
+                                                    "limit_filter_mismatch",
+                                                    "missing_solution",
+                                                    "missing_solution_near_singular",
+                                                    "missing_within_limits",
+                                                    "missing_within_limits_at_edge",
+                                                    "missing_within_limits_near_singular",
+                                                    "category_mismatch",
+                                                    "category_mismatch_near_singular",
+                                                    "not_found_numerically",
+                                                    "reported_residual_mismatch",
+                                                    "not_recovered_within_limits_near_singular"};
   std::string s;
   for (std::size_t i = 0; i < names.size(); ++i)
     if (mask & (1u << i)) {
@@ -365,7 +394,8 @@ AnalyticSolutions solve_analytic(const KinematicParameters& p, const Pose& X) {
   return a;
 }
 
-NumericSolutions solve_numeric(const KinematicParameters& p, const SweepSettings& s, const PoseCase& pose) {
+NumericSolutions solve_numeric(const KinematicParameters& p, const SweepSettings& s,
+                               const PoseCase& pose) {
   NumericIkOptions o = s.numeric;
   NumericSolutions n;
   o.within_joint_limits = false;
@@ -379,14 +409,18 @@ NumericSolutions solve_numeric(const KinematicParameters& p, const SweepSettings
   for (const NumericIkSolution& b : n.limited.solutions) {
     NumericIkSolution w = b;
     for (int j = 0; j < kDof; ++j) w.q_rad[j] = wrap(w.q_rad[j]);
-    const bool known = std::any_of(n.unlimited.solutions.begin(), n.unlimited.solutions.end(), [&](const NumericIkSolution& u) {
-      return distance_point(u.q_rad, w.q_rad) <= o.cluster_tolerance_rad;
-    });
+    const bool known =
+        std::any_of(n.unlimited.solutions.begin(), n.unlimited.solutions.end(),
+                    [&](const NumericIkSolution& u) {
+                      return distance_point(u.q_rad, w.q_rad) <= o.cluster_tolerance_rad;
+                    });
     if (!known) n.unlimited.solutions.push_back(w);
   }
-  std::sort(n.unlimited.solutions.begin(), n.unlimited.solutions.end(), [](const NumericIkSolution& a, const NumericIkSolution& b) {
-    return std::lexicographical_compare(a.q_rad.begin(), a.q_rad.end(), b.q_rad.begin(), b.q_rad.end());
-  });
+  std::sort(n.unlimited.solutions.begin(), n.unlimited.solutions.end(),
+            [](const NumericIkSolution& a, const NumericIkSolution& b) {
+              return std::lexicographical_compare(a.q_rad.begin(), a.q_rad.end(), b.q_rad.begin(),
+                                                  b.q_rad.end());
+            });
   return n;
 }
 
@@ -428,10 +462,11 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
         r.problems |= kWrongSolution;
       }
     }
-    if (std::abs(sol.residual() - residual) > s.residual_tolerance) r.problems |= kReportedResidualMismatch;
+    if (std::abs(sol.residual() - residual) > s.residual_tolerance)
+      r.problems |= kReportedResidualMismatch;
     for (int k = i + 1; k < a.count; ++k)
-      if (!is_family(sol) && !is_family(a.solutions[k]) && same_solution(sol.q_rad, a.solutions[k].q_rad, tol) &&
-          prox >= thr)
+      if (!is_family(sol) && !is_family(a.solutions[k]) &&
+          same_solution(sol.q_rad, a.solutions[k].q_rad, tol) && prox >= thr)
         r.problems |= kDuplicateSolution;
   }
 
@@ -450,7 +485,8 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
     if (!has_alias_within_limits(p, a.solutions[i].q_rad)) continue;
     ++expected;
     bool found = false;
-    for (int k = 0; k < lim.count && !found; ++k) found = same_solution(a.solutions[i].q_rad, lim.solutions[k].q_rad, 1e-12);
+    for (int k = 0; k < lim.count && !found; ++k)
+      found = same_solution(a.solutions[i].q_rad, lim.solutions[k].q_rad, 1e-12);
     if (!found) r.problems |= kLimitFilterMismatch;
   }
   if (expected != lim.count) r.problems |= kLimitFilterMismatch;
@@ -460,8 +496,8 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
   // just inside of: that is reported apart.
   if (pose.reachable && r.q_within_limits && recovered && !(min_distance(lim, q) <= tol))
     r.problems |= at_limit_edge(p, q, s.limit_edge_rad) ? kNotRecoveredAtLimitEdge
-                  : r.proximity < thr                    ? kNotRecoveredWithinLimitsNearSingular
-                                                         : kNotRecoveredWithinLimits;
+                  : r.proximity < thr                   ? kNotRecoveredWithinLimitsNearSingular
+                                                        : kNotRecoveredWithinLimits;
 
   if (numeric) {
     r.numeric_checked = true;
@@ -483,9 +519,9 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
       }
     }
     for (int i = 0; i < a.count; ++i) {
-      const bool found = std::any_of(nu.solutions.begin(), nu.solutions.end(), [&](const NumericIkSolution& n) {
-        return matches(a.solutions[i], n.q_rad, tol);
-      });
+      const bool found = std::any_of(
+          nu.solutions.begin(), nu.solutions.end(),
+          [&](const NumericIkSolution& n) { return matches(a.solutions[i], n.q_rad, tol); });
       if (!found) ++r.not_found;
     }
     if (r.not_found > 0) r.problems |= kNotFoundNumerically;
@@ -506,7 +542,8 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
     // fewer, all of them analytic) is a coverage failure of the oracle, reported as such.
     if (r.category != r.numeric_category) {
       const bool numeric_short = r.not_found > 0 && r.missing == 0 && r.missing_near_singular == 0;
-      if (!numeric_short) r.problems |= (r.pose_proximity < thr) ? kCategoryMismatchNearSingular : kCategoryMismatch;
+      if (!numeric_short)
+        r.problems |= (r.pose_proximity < thr) ? kCategoryMismatchNearSingular : kCategoryMismatch;
     }
   }
   return r;
@@ -531,7 +568,8 @@ void add_analytic(Counts& c, const PoseRecord& r, double thr) {
   c.not_recovered_near_singular += (r.problems & kNotRecoveredNearSingular) != 0;
   c.not_recovered_within_limits += (r.problems & kNotRecoveredWithinLimits) != 0;
   c.not_recovered_at_limit_edge += (r.problems & kNotRecoveredAtLimitEdge) != 0;
-  c.not_recovered_within_limits_near_singular += (r.problems & kNotRecoveredWithinLimitsNearSingular) != 0;
+  c.not_recovered_within_limits_near_singular +=
+      (r.problems & kNotRecoveredWithinLimitsNearSingular) != 0;
   c.limit_filter_mismatch += (r.problems & kLimitFilterMismatch) != 0;
   const std::int64_t i = r.pose.index;
   update_worst(r.worst_residual(), i, c.worst_residual, c.worst_index);
@@ -540,7 +578,8 @@ void add_analytic(Counts& c, const PoseRecord& r, double thr) {
   if (r.pose_proximity >= thr) {
     update_worst(r.worst_residual(), i, c.worst_residual_generic, c.worst_generic_index);
     if (r.recovery_distance_rad <= std::numeric_limits<double>::max())
-      c.worst_recovery_distance_generic_rad = std::max(c.worst_recovery_distance_generic_rad, r.recovery_distance_rad);
+      c.worst_recovery_distance_generic_rad =
+          std::max(c.worst_recovery_distance_generic_rad, r.recovery_distance_rad);
   }
 }
 
@@ -569,7 +608,8 @@ void merge(Counts& to, const Counts& f) {
   to.limited_solutions += f.limited_solutions;
   for (int k = 0; k < kCategoryCount; ++k) to.category[k] += f.category[k];
   for (std::size_t k = 0; k < to.status.size(); ++k) to.status[k] += f.status[k];
-  for (std::size_t k = 0; k < to.limited_count.size(); ++k) to.limited_count[k] += f.limited_count[k];
+  for (std::size_t k = 0; k < to.limited_count.size(); ++k)
+    to.limited_count[k] += f.limited_count[k];
   to.with_tool += f.with_tool;
   to.q_within_limits += f.q_within_limits;
   to.wrong += f.wrong;
@@ -584,12 +624,15 @@ void merge(Counts& to, const Counts& f) {
   to.not_recovered_at_limit_edge += f.not_recovered_at_limit_edge;
   to.not_recovered_within_limits_near_singular += f.not_recovered_within_limits_near_singular;
   to.limit_filter_mismatch += f.limit_filter_mismatch;
-  if (f.worst_index >= 0) update_worst(f.worst_residual, f.worst_index, to.worst_residual, to.worst_index);
+  if (f.worst_index >= 0)
+    update_worst(f.worst_residual, f.worst_index, to.worst_residual, to.worst_index);
   to.worst_position_m = std::max(to.worst_position_m, f.worst_position_m);
   to.worst_rotation_rad = std::max(to.worst_rotation_rad, f.worst_rotation_rad);
   if (f.worst_generic_index >= 0)
-    update_worst(f.worst_residual_generic, f.worst_generic_index, to.worst_residual_generic, to.worst_generic_index);
-  to.worst_recovery_distance_generic_rad = std::max(to.worst_recovery_distance_generic_rad, f.worst_recovery_distance_generic_rad);
+    update_worst(f.worst_residual_generic, f.worst_generic_index, to.worst_residual_generic,
+                 to.worst_generic_index);
+  to.worst_recovery_distance_generic_rad =
+      std::max(to.worst_recovery_distance_generic_rad, f.worst_recovery_distance_generic_rad);
   to.numeric_poses += f.numeric_poses;
   to.numeric_solutions += f.numeric_solutions;
   to.numeric_limited_solutions += f.numeric_limited_solutions;
@@ -627,8 +670,8 @@ struct ChunkOut {
 bool is_defect(const PoseRecord& r) noexcept { return (r.problems & kGenericDefects) != 0; }
 
 // Keeps a record in its group while the group is shorter than `cap`.
-void keep_problem(std::vector<PoseRecord>& defects, std::vector<PoseRecord>& findings, const PoseRecord& r,
-                  std::size_t cap) {
+void keep_problem(std::vector<PoseRecord>& defects, std::vector<PoseRecord>& findings,
+                  const PoseRecord& r, std::size_t cap) {
   if (!r.problems) return;
   std::vector<PoseRecord>& v = is_defect(r) ? defects : findings;
   if (v.size() < cap) v.push_back(r);
@@ -661,7 +704,8 @@ void parallel_for(std::int64_t n, int threads, Work work) {
 
 }  // namespace
 
-SweepResult run_sweep(const Model& model, const SweepSettings& s, int threads, const ProgressFn& progress) {
+SweepResult run_sweep(const Model& model, const SweepSettings& s, int threads,
+                      const ProgressFn& progress) {
   validate_settings(s, threads);
   const SweepModel m = make_sweep_model(model, s.tool_length_m);
   const double thr = s.near_singular_threshold;
@@ -744,7 +788,8 @@ SweepResult run_sweep(const Model& model, const SweepSettings& s, int threads, c
   };
   skip_clean();
   while (a < problems.size() || next_numeric != numeric.end()) {
-    if (next_numeric == numeric.end() || (a < problems.size() && problems[a].pose.index < next_numeric->pose.index)) {
+    if (next_numeric == numeric.end() ||
+        (a < problems.size() && problems[a].pose.index < next_numeric->pose.index)) {
       merged.push_back(problems[a++]);
     } else {
       if (a < problems.size() && problems[a].pose.index == next_numeric->pose.index) ++a;

@@ -85,7 +85,9 @@ struct PoseCase {
 struct SweepModel {
   KinematicParameters no_tool;
   KinematicParameters tool;
-  const KinematicParameters& params(bool with_tool) const noexcept { return with_tool ? tool : no_tool; }
+  const KinematicParameters& params(bool with_tool) const noexcept {
+    return with_tool ? tool : no_tool;
+  }
 };
 SweepModel make_sweep_model(const Model& model, double tool_length_m);
 
@@ -104,33 +106,33 @@ bool matches(const IkSolution& analytic, const JointVector& q, double tol) noexc
 
 // Problems found on a pose (bit mask); qualifiers say where.
 enum Problem : std::uint32_t {
-  kWrongSolution = 1u << 0,            // an analytic solution misses the pose (generic config)
+  kWrongSolution = 1u << 0,  // an analytic solution misses the pose (generic config)
   kWrongSolutionNearSingular = 1u << 1,
-  kDuplicateSolution = 1u << 2,        // two analytic solutions coincide (without a family)
-  kImpossibleCount = 1u << 3,          // a solution count the PUMA 560 cannot have
-  kNotRecovered = 1u << 4,             // the generating q is not among the solutions
+  kDuplicateSolution = 1u << 2,  // two analytic solutions coincide (without a family)
+  kImpossibleCount = 1u << 3,    // a solution count the PUMA 560 cannot have
+  kNotRecovered = 1u << 4,       // the generating q is not among the solutions
   kNotRecoveredNearSingular = 1u << 5,
   kNotRecoveredWithinLimits = 1u << 6,  // q inside the limits, not in the limit-filtered set
   kNotRecoveredAtLimitEdge = 1u << 7,   // ... with q at a limit
-  kLimitFilterMismatch = 1u << 8,      // limit-filtered set != solutions with an alias inside
-  kMissingSolution = 1u << 9,          // the numeric solver found one the analytic lacks
+  kLimitFilterMismatch = 1u << 8,       // limit-filtered set != solutions with an alias inside
+  kMissingSolution = 1u << 9,           // the numeric solver found one the analytic lacks
   kMissingSolutionNearSingular = 1u << 10,
   kMissingWithinLimits = 1u << 11,
   kMissingWithinLimitsAtEdge = 1u << 12,
   kMissingWithinLimitsNearSingular = 1u << 13,
-  kCategoryMismatch = 1u << 14,        // numeric and analytic disagree on 0/2/4/8/infinite
+  kCategoryMismatch = 1u << 14,  // numeric and analytic disagree on 0/2/4/8/infinite
   kCategoryMismatchNearSingular = 1u << 15,
-  kNotFoundNumerically = 1u << 16,     // an analytic solution the numeric search missed
-  kReportedResidualMismatch = 1u << 17, // IkSolution's own residual disagrees with the DH check
+  kNotFoundNumerically = 1u << 16,       // an analytic solution the numeric search missed
+  kReportedResidualMismatch = 1u << 17,  // IkSolution's own residual disagrees with the DH check
   kNotRecoveredWithinLimitsNearSingular = 1u << 18,
 };
 // "wrong_solution+missing_solution", "" if none.
 std::string problems_to_string(std::uint32_t mask);
 // Problems that count against the analytic solver away from singularities and limit edges.
-inline constexpr std::uint32_t kGenericDefects = kWrongSolution | kDuplicateSolution | kImpossibleCount |
-                                                 kNotRecovered | kNotRecoveredWithinLimits | kLimitFilterMismatch |
-                                                 kMissingSolution | kMissingWithinLimits | kCategoryMismatch |
-                                                 kReportedResidualMismatch;
+inline constexpr std::uint32_t kGenericDefects =
+    kWrongSolution | kDuplicateSolution | kImpossibleCount | kNotRecovered |
+    kNotRecoveredWithinLimits | kLimitFilterMismatch | kMissingSolution | kMissingWithinLimits |
+    kCategoryMismatch | kReportedResidualMismatch;
 
 // Everything the sweep keeps about one pose.
 struct PoseRecord {
@@ -140,7 +142,7 @@ struct PoseRecord {
   std::uint32_t singularities = 0;
   int count = 0;
   Category category = Category::zero;
-  int wrong = 0, wrong_near_singular = 0;  // solutions with residual > tolerance
+  int wrong = 0, wrong_near_singular = 0;               // solutions with residual > tolerance
   double worst_position_m = 0, worst_rotation_rad = 0;  // over its solutions, DH product
   double recovery_distance_rad = 0;  // from q to the nearest solution (inf when none)
   double proximity = 0;              // singular_proximity(q)
@@ -154,7 +156,8 @@ struct PoseRecord {
   Category numeric_category = Category::zero;
   int numeric_count = 0, numeric_limited_count = 0;
   int missing = 0, missing_near_singular = 0;
-  int missing_within_limits = 0, missing_within_limits_at_edge = 0, missing_within_limits_near_singular = 0;
+  int missing_within_limits = 0, missing_within_limits_at_edge = 0,
+      missing_within_limits_near_singular = 0;
   int not_found = 0;
   std::uint32_t problems = 0;
   double worst_residual() const noexcept {
@@ -173,7 +176,8 @@ struct NumericSolutions {
   NumericIkResult unlimited;  // on the torus, with the box's solutions (wrapped) added
   NumericIkResult limited;    // inside the joint-limit box
 };
-NumericSolutions solve_numeric(const KinematicParameters& p, const SweepSettings& s, const PoseCase& pose);
+NumericSolutions solve_numeric(const KinematicParameters& p, const SweepSettings& s,
+                               const PoseCase& pose);
 
 // Classifies one pose; `numeric` null when the pose is not in the numeric subsample. The
 // residuals are recomputed with the DH product (1.10), not read from the IkSolutions.
@@ -184,8 +188,8 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
 struct Counts {
   std::int64_t poses = 0, solutions = 0, limited_solutions = 0;
   std::array<std::int64_t, kCategoryCount> category{};
-  std::array<std::int64_t, 5> status{};           // by IkStatus
-  std::array<std::int64_t, 10> limited_count{};   // 0..8 solutions inside the limits, [9] infinite
+  std::array<std::int64_t, 5> status{};          // by IkStatus
+  std::array<std::int64_t, 10> limited_count{};  // 0..8 solutions inside the limits, [9] infinite
   std::int64_t with_tool = 0, q_within_limits = 0;
   std::int64_t wrong = 0, wrong_near_singular = 0, poses_with_wrong = 0;
   std::int64_t duplicate = 0, impossible_count = 0, reported_residual_mismatch = 0;
@@ -197,10 +201,11 @@ struct Counts {
   double worst_residual = 0;                            // max of the two, one pose
   double worst_residual_generic = 0;                    // poses with proximity >= threshold
   std::int64_t worst_index = -1, worst_generic_index = -1;
-  double worst_recovery_distance_generic_rad = 0;       // recovered generic poses
+  double worst_recovery_distance_generic_rad = 0;  // recovered generic poses
   // Numeric subsample.
   std::int64_t numeric_poses = 0, numeric_solutions = 0, numeric_limited_solutions = 0;
-  std::array<std::array<std::int64_t, kCategoryCount>, kCategoryCount> agreement{};  // [analytic][numeric]
+  std::array<std::array<std::int64_t, kCategoryCount>, kCategoryCount>
+      agreement{};  // [analytic][numeric]
   std::int64_t category_mismatch = 0, category_mismatch_near_singular = 0;
   std::int64_t missing = 0, missing_near_singular = 0, poses_with_missing = 0;
   std::int64_t missing_within_limits = 0, missing_within_limits_at_edge = 0,
@@ -218,7 +223,7 @@ struct SweepResult {
   std::string model_origin;
   Counts all;
   std::array<Counts, kPoseSetCount> by_set{};
-  std::vector<PoseRecord> worst;     // largest residual first (ties: lower index)
+  std::vector<PoseRecord> worst;  // largest residual first (ties: lower index)
   // Poses with a finding: first those with a generic defect (kGenericDefects), then the
   // others, each group by index and at most settings.problem_cases long; the numeric
   // subsample's records (which repeat the analytic checks) replace the analytic-only ones.
@@ -235,7 +240,8 @@ using ProgressFn = std::function<void(const char* phase, std::int64_t done, std:
 void validate_settings(const SweepSettings& s, int threads);
 
 // The whole sweep on `threads` threads. Throws std::invalid_argument on bad settings.
-SweepResult run_sweep(const Model& model, const SweepSettings& s, int threads, const ProgressFn& progress = {});
+SweepResult run_sweep(const Model& model, const SweepSettings& s, int threads,
+                      const ProgressFn& progress = {});
 
 // The indices of the numeric subsample: floor(k N / M) for k < M = min(numeric_samples, N).
 std::vector<std::int64_t> numeric_subsample(std::int64_t samples, std::int64_t numeric_samples);

@@ -45,16 +45,20 @@ const char* kHelp =
     "Verifies the analytic inverse kinematics on N poses (default 1000000): random configurations\n"
     "inside the joint limits and adversarial sets (near the wrist, elbow and shoulder singular\n"
     "surfaces, at joint-limit edges, at multiples of pi/2), half of them with a tool of length L6\n"
-    "(default 0.1 m). For every pose: all analytic solutions, each one's residual by the DH product,\n"
+    "(default 0.1 m). For every pose: all analytic solutions, each one's residual by the DH "
+    "product,\n"
     "whether the generating q is recovered, the joint-limit filter. On a subsample of M poses\n"
     "(default 2000; 0 to skip) an independent multi-start Levenberg-Marquardt solver searches all\n"
-    "solutions (on the torus and in the limit box, K starts each, default 48) to find missing ones;\n"
+    "solutions (on the torus and in the limit box, K starts each, default 48) to find missing "
+    "ones;\n"
     "it is far slower.\n"
     "Writes OUT/ik_verify.json (format puma560-ik-verify/1; byte-identical for any --threads),\n"
     "OUT/worst_cases.csv and OUT/timing.json (throughput); default OUT: reports/ik_verify.\n"
-    "Prints a summary on stdout and progress on stderr (--quiet: none). --seed S (default 1) fixes\n"
+    "Prints a summary on stdout and progress on stderr (--quiet: none). --seed S (default 1) "
+    "fixes\n"
     "every pose; --threads T (default 2).\n"
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an internal\n"
+    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an "
+    "internal\n"
     "error.\n";
 
 double parse_number(const std::string& option, const std::string& v) {
@@ -73,34 +77,37 @@ double parse_number(const std::string& option, const std::string& v) {
 Options parse_options(int argc, char** argv) {
   using puma::analysis::parse_integer_at_least;
   Options o;
-  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-    if (a == "--samples") {
-      o.sweep.samples = parse_integer_at_least(a, value(), 1);
-    } else if (a == "--seed") {
-      o.sweep.seed = puma::analysis::parse_seed(value());
-    } else if (a == "--threads") {
-      const long long t = parse_integer_at_least(a, value(), 1);
-      if (t > 1024) throw InputError("--threads expects at most 1024, got " + std::to_string(t));
-      o.threads = static_cast<int>(t);
-    } else if (a == "--numeric-samples") {
-      o.sweep.numeric_samples = parse_integer_at_least(a, value(), 0);
-    } else if (a == "--numeric-starts") {
-      const long long n = parse_integer_at_least(a, value(), 1);
-      if (n > 100000) throw InputError("--numeric-starts expects at most 100000, got " + std::to_string(n));
-      o.sweep.numeric.starts = static_cast<int>(n);
-    } else if (a == "--tool") {
-      o.sweep.tool_length_m = parse_number(a, value());
-    } else if (a == "--model") {
-      o.model_file = value();
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else {
-      return false;
-    }
-    return true;
-  });
+  puma::analysis::parse_arguments(
+      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+        if (a == "--samples") {
+          o.sweep.samples = parse_integer_at_least(a, value(), 1);
+        } else if (a == "--seed") {
+          o.sweep.seed = puma::analysis::parse_seed(value());
+        } else if (a == "--threads") {
+          const long long t = parse_integer_at_least(a, value(), 1);
+          if (t > 1024)
+            throw InputError("--threads expects at most 1024, got " + std::to_string(t));
+          o.threads = static_cast<int>(t);
+        } else if (a == "--numeric-samples") {
+          o.sweep.numeric_samples = parse_integer_at_least(a, value(), 0);
+        } else if (a == "--numeric-starts") {
+          const long long n = parse_integer_at_least(a, value(), 1);
+          if (n > 100000)
+            throw InputError("--numeric-starts expects at most 100000, got " + std::to_string(n));
+          o.sweep.numeric.starts = static_cast<int>(n);
+        } else if (a == "--tool") {
+          o.sweep.tool_length_m = parse_number(a, value());
+        } else if (a == "--model") {
+          o.model_file = value();
+        } else if (a == "--out") {
+          o.out = value();
+        } else if (a == "--quiet") {
+          o.quiet = true;
+        } else {
+          return false;
+        }
+        return true;
+      });
   return o;
 }
 
@@ -118,7 +125,8 @@ int run(int argc, char** argv) {
 
   // Progress on stderr, at most twice a second.
   auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-  const puma::ik_verify::ProgressFn progress = [&](const char* phase, std::int64_t done, std::int64_t total) {
+  const puma::ik_verify::ProgressFn progress = [&](const char* phase, std::int64_t done,
+                                                   std::int64_t total) {
     const auto now = std::chrono::steady_clock::now();
     if (done < total && now - last < std::chrono::milliseconds(500)) return;
     last = now;
@@ -126,14 +134,15 @@ int run(int argc, char** argv) {
                  static_cast<long long>(total), done == total ? "\n" : "");
     std::fflush(stderr);
   };
-  const puma::ik_verify::SweepResult r =
-      puma::ik_verify::run_sweep(model, o.sweep, o.threads, o.quiet ? puma::ik_verify::ProgressFn{} : progress);
+  const puma::ik_verify::SweepResult r = puma::ik_verify::run_sweep(
+      model, o.sweep, o.threads, o.quiet ? puma::ik_verify::ProgressFn{} : progress);
   puma::analysis::write_file(o.out / "ik_verify.json", puma::ik_verify::sweep_json(r));
   puma::analysis::write_file(o.out / "worst_cases.csv", puma::ik_verify::worst_cases_csv(r));
   puma::analysis::write_file(o.out / "timing.json", puma::ik_verify::timing_json(r, o.threads));
   if (!o.quiet) {
     std::cout << puma::ik_verify::summary_text(r, o.threads);
-    std::cout << "wrote " << (o.out / "ik_verify.json").string() << ", worst_cases.csv, timing.json\n";
+    std::cout << "wrote " << (o.out / "ik_verify.json").string()
+              << ", worst_cases.csv, timing.json\n";
   }
   return 0;
 }

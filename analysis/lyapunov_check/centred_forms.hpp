@@ -1,6 +1,7 @@
 // Centred (mean-value) forms of A(q), g(q) and the Christoffel matrices over a box of joint
 // angles: for f smooth and q in the box with centre c,
-//   f(q) = f(c) + sum_k df/dq_k(xi) (q_k - c_k)   (mean value theorem, entry by entry, xi in the box)
+//   f(q) = f(c) + sum_k df/dq_k(xi) (q_k - c_k)   (mean value theorem, entry by entry, xi in the
+//   box)
 //        in  f(c) + sum_k [df/dq_k](box) [q_k - c_k],
 // with f(c) evaluated in interval arithmetic at the point c (a few ulps wide) and [df/dq_k](box)
 // the interval extension of the exact derivative (forward differentiation, dual.hpp, evaluated
@@ -44,13 +45,13 @@ Dual<T, N> seeded(const T& value, int joint) {
 }
 
 struct MatrixCentredForm {
-  Mat6<Interval> centre;              // f(c), enclosed
-  std::array<Mat6<Interval>, 6> d;    // [df/dq_k](box), k = 0..5 (zero for inactive joints)
-  Mat6<Interval> natural;             // [f](box), the natural extension
+  Mat6<Interval> centre;            // f(c), enclosed
+  std::array<Mat6<Interval>, 6> d;  // [df/dq_k](box), k = 0..5 (zero for inactive joints)
+  Mat6<Interval> natural;           // [f](box), the natural extension
 };
 struct VectorCentredForm {
   Vec6<Interval> centre;
-  std::array<Vec6<Interval>, 6> d;    // d[k][i] = [dg_i/dq_k](box)
+  std::array<Vec6<Interval>, 6> d;  // d[k][i] = [dg_i/dq_k](box)
   Vec6<Interval> natural;
 };
 
@@ -90,7 +91,8 @@ inline Mat6<Interval> zero_mat() {
 }  // namespace detail
 
 template <int N>
-MatrixCentredForm inertia_centred_form(const DynamicModel& dm, const Vec6<Interval>& box, const Vec6<Interval>& centre) {
+MatrixCentredForm inertia_centred_form(const DynamicModel& dm, const Vec6<Interval>& box,
+                                       const Vec6<Interval>& centre) {
   Vec6<Dual<Interval, N>> qb;
   for (int k = 0; k < 6; ++k) qb[k] = seeded<Interval, N>(box[k], k);
   const Mat6<Dual<Interval, N>> Ab = detail::inertia_both_frames(dm, qb);
@@ -107,7 +109,8 @@ MatrixCentredForm inertia_centred_form(const DynamicModel& dm, const Vec6<Interv
 }
 
 template <int N>
-VectorCentredForm gravity_centred_form(const DynamicModel& dm, const Vec6<Interval>& box, const Vec6<Interval>& centre) {
+VectorCentredForm gravity_centred_form(const DynamicModel& dm, const Vec6<Interval>& box,
+                                       const Vec6<Interval>& centre) {
   Vec6<Dual<Interval, N>> qb;
   for (int k = 0; k < 6; ++k) qb[k] = seeded<Interval, N>(box[k], k);
   const Vec6<Dual<Interval, N>> gb = detail::gravity_both_frames(dm, qb);
@@ -125,7 +128,8 @@ VectorCentredForm gravity_centred_form(const DynamicModel& dm, const Vec6<Interv
 // The six Christoffel matrices: out[k].centre = Gamma_k(c), out[k].d[l] = [dGamma_k/dq_l](box),
 // out[k].natural = [Gamma_k](box). Gamma_ijk = 1/2 (dA_ij/dq_k + dA_ik/dq_j - dA_jk/dq_i).
 template <int N>
-std::array<MatrixCentredForm, 6> christoffel_centred_form(const DynamicModel& dm, const Vec6<Interval>& box,
+std::array<MatrixCentredForm, 6> christoffel_centred_form(const DynamicModel& dm,
+                                                          const Vec6<Interval>& box,
                                                           const Vec6<Interval>& centre) {
   using D1 = Dual<Interval, N>;
   using D2 = Dual<D1, N>;

@@ -9,10 +9,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include "centred_forms.hpp"
 #include "dynamics/coriolis.hpp"
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_space_inertia.hpp"
-#include "centred_forms.hpp"
 #include "interval.hpp"
 #include "interval_matrix.hpp"
 #include "splitmix.hpp"
@@ -32,7 +32,8 @@ void mid_radius(const IMat& lo, const IMat& hi, IMat& mid, IMat& rad) {
   rad.resize(lo.rows(), lo.cols());
   for (Eigen::Index i = 0; i < lo.rows(); ++i)
     for (Eigen::Index j = 0; j < lo.cols(); ++j)
-      rad(i, j) = std::max(up(Interval(hi(i, j)) - Interval(mid(i, j))), up(Interval(mid(i, j)) - Interval(lo(i, j))));
+      rad(i, j) = std::max(up(Interval(hi(i, j)) - Interval(mid(i, j))),
+                           up(Interval(mid(i, j)) - Interval(lo(i, j))));
 }
 
 double inf_norm_upper(const IMat& R) {  // max row sum, upward
@@ -65,7 +66,9 @@ bool shifted_point_pd(const IMat& M, double shift, double sign) {
 bool interval_cholesky_succeeds(const Eigen::MatrixXd& lo, const Eigen::MatrixXd& hi) {
   const Eigen::Index n = lo.rows();
   std::vector<Interval> L(static_cast<std::size_t>(n * n), Interval(0.0));
-  auto at = [&](Eigen::Index i, Eigen::Index j) -> Interval& { return L[static_cast<std::size_t>(i * n + j)]; };
+  auto at = [&](Eigen::Index i, Eigen::Index j) -> Interval& {
+    return L[static_cast<std::size_t>(i * n + j)];
+  };
   for (Eigen::Index j = 0; j < n; ++j) {
     // Symmetric members only: use the hull of (j, i) and (i, j) intersected.
     Interval d = Interval(std::max(lo(j, j), lo(j, j)), std::min(hi(j, j), hi(j, j)));
@@ -131,7 +134,8 @@ double spectral_norm_upper(const Eigen::MatrixXd& lo, const Eigen::MatrixXd& hi)
     for (Eigen::Index i = 0; i < n; ++i)
       for (Eigen::Index j = 0; j < n; ++j) {
         Interval g(0.0);
-        for (Eigen::Index k = 0; k < mid.rows(); ++k) g += Interval(mid(k, i)) * Interval(mid(k, j));
+        for (Eigen::Index k = 0; k < mid.rows(); ++k)
+          g += Interval(mid(k, i)) * Interval(mid(k, j));
         Interval v = -g;
         if (i == j) v += s2;
         glo(i, j) = v.lower();
@@ -147,8 +151,9 @@ double spectral_norm_upper(const Eigen::MatrixXd& lo, const Eigen::MatrixXd& hi)
 bool link6_axially_symmetric(const DynamicModel& dm) {
   const LinkInertialParameters& L = dm.links[5];
   const Eigen::Matrix3d& I = L.inertia_origin_kg_m2;
-  return L.first_moment_kg_m.x() == 0 && L.first_moment_kg_m.y() == 0 && I(0, 0) == I(1, 1) && I(0, 1) == 0 &&
-         I(1, 0) == 0 && I(0, 2) == 0 && I(2, 0) == 0 && I(1, 2) == 0 && I(2, 1) == 0;
+  return L.first_moment_kg_m.x() == 0 && L.first_moment_kg_m.y() == 0 && I(0, 0) == I(1, 1) &&
+         I(0, 1) == 0 && I(1, 0) == 0 && I(0, 2) == 0 && I(2, 0) == 0 && I(1, 2) == 0 &&
+         I(2, 1) == 0;
 }
 
 namespace {
@@ -164,7 +169,8 @@ struct BoxValue {
   double upper = 0;        // sup of f over the box (certified)
   double point_lower = 0;  // f at the midpoint, rigorous lower bound
   double point_value = 0;  // f at the midpoint, double
-  std::array<double, 6> smear{};  // per joint: |df/dq_k|(box) r_k, the spread it causes (split heuristic)
+  std::array<double, 6>
+      smear{};  // per joint: |df/dq_k|(box) r_k, the spread it causes (split heuristic)
 };
 
 // The quantities, each maximised: f = -lambda_min, lambda_max, k_C, k_g.
@@ -204,7 +210,8 @@ Interval rayleigh(const IMat& lo, const IMat& hi, const Eigen::VectorXd& x) {
   Interval num(0.0), den(0.0);
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     den += Interval(x(i)) * Interval(x(i));
-    for (Eigen::Index j = 0; j < x.size(); ++j) num += Interval(x(i)) * Interval(lo(i, j), hi(i, j)) * Interval(x(j));
+    for (Eigen::Index j = 0; j < x.size(); ++j)
+      num += Interval(x(i)) * Interval(lo(i, j), hi(i, j)) * Interval(x(j));
   }
   return num / den;
 }
@@ -227,7 +234,8 @@ double interval_norm_lower(const Vec6<Interval>& v) {
 Vec6<Interval> offsets(const Box& b, const Vec6<double>& mid) {
   Vec6<Interval> d;
   for (int k = 0; k < 6; ++k)
-    d[k] = Interval((Interval(b.lo[k]) - Interval(mid[k])).lower(), (Interval(b.hi[k]) - Interval(mid[k])).upper());
+    d[k] = Interval((Interval(b.lo[k]) - Interval(mid[k])).lower(),
+                    (Interval(b.hi[k]) - Interval(mid[k])).upper());
   return d;
 }
 
@@ -265,9 +273,10 @@ Eigen::MatrixXd symmetric_midpoint(const IntervalMatrix& X) {
 // the Cholesky certificate of interval_matrix.hpp; Weyl's bound on the centred form in the
 // joint basis as a fallback for wide boxes; the better of the two rigorous bounds is kept).
 template <int N>
-EigenEnclosure inertia_eigen_bounds(const DynamicModel& dm, const Vec6<Interval>& qb, const Vec6<Interval>& qc,
-                                    const Vec6<Interval>& delta, Eigen::MatrixXd& Ac_out,
-                                    std::array<double, 6>& smear_min, std::array<double, 6>& smear_max) {
+EigenEnclosure inertia_eigen_bounds(const DynamicModel& dm, const Vec6<Interval>& qb,
+                                    const Vec6<Interval>& qc, const Vec6<Interval>& delta,
+                                    Eigen::MatrixXd& Ac_out, std::array<double, 6>& smear_min,
+                                    std::array<double, 6>& smear_max) {
   const MatrixCentredForm f = inertia_centred_form<N>(dm, qb, qc);
   const IntervalMatrix centre = to_interval_matrix(f.centre);
   Ac_out = symmetric_midpoint(centre);
@@ -313,8 +322,9 @@ EigenEnclosure inertia_eigen_bounds(const DynamicModel& dm, const Vec6<Interval>
 // J_k the column k, r_k = max |d_k|: the first-order term keeps its projection on g(c) (tight),
 // only the second-order term is bounded crudely. The natural extension bounds it too.
 template <int N>
-double gravity_norm_upper(const DynamicModel& dm, const Vec6<Interval>& qb, const Vec6<Interval>& qc,
-                          const Vec6<Interval>& delta, std::array<double, 6>& smear) {
+double gravity_norm_upper(const DynamicModel& dm, const Vec6<Interval>& qb,
+                          const Vec6<Interval>& qc, const Vec6<Interval>& delta,
+                          std::array<double, 6>& smear) {
   const VectorCentredForm f = gravity_centred_form<N>(dm, qb, qc);
   Interval gg(0.0), first(0.0), second(0.0);
   for (int i = 0; i < 6; ++i) gg += boost::numeric::square(f.centre[i]);
@@ -330,25 +340,29 @@ double gravity_norm_upper(const DynamicModel& dm, const Vec6<Interval>& qb, cons
     smear[k] = up(boost::numeric::sqrt(col) * r);
     second += boost::numeric::sqrt(col) * r;
   }
-  const double centred = up(boost::numeric::sqrt(gg + first * 2.0 + boost::numeric::square(second)));
+  const double centred =
+      up(boost::numeric::sqrt(gg + first * 2.0 + boost::numeric::square(second)));
   Vec6<Interval> mv = f.centre;  // component-wise centred form
   for (int k = 0; k < 6; ++k)
     for (int i = 0; i < 6; ++i) mv[i] += f.d[k][i] * delta[k];
   for (int i = 0; i < 6; ++i)
-    if (boost::numeric::overlap(mv[i], f.natural[i])) mv[i] = boost::numeric::intersect(mv[i], f.natural[i]);
+    if (boost::numeric::overlap(mv[i], f.natural[i]))
+      mv[i] = boost::numeric::intersect(mv[i], f.natural[i]);
   return std::min(centred, interval_norm_upper(mv));
 }
 
 // Upper bounds of ||Gamma_k(q)||_2^2 over the box, k = 0..5, and the centre matrices. With
 // Gamma_k(q) = Gamma_k(c) + E, E = sum_l D_l d_l (D_l in [dGamma_k/dq_l](box)):
-//   Gamma_k^T Gamma_k = Gamma_k(c)^T Gamma_k(c) + sum_l (Gamma_k(c)^T D_l + D_l^T Gamma_k(c)) d_l + E^T E,
+//   Gamma_k^T Gamma_k = Gamma_k(c)^T Gamma_k(c) + sum_l (Gamma_k(c)^T D_l + D_l^T Gamma_k(c)) d_l +
+//   E^T E,
 // enclosed in the eigenbasis W of Gamma_k(c)^T Gamma_k(c) (its right singular vectors) and
 // certified by the Cholesky bound of lambda_max; the norm bound of the natural and the centred
 // interval matrices (spectral_norm_upper) as a fallback, the smallest kept.
 template <int N>
 std::array<double, 6> christoffel_norm2_upper(const DynamicModel& dm, const Vec6<Interval>& qb,
                                               const Vec6<Interval>& qc, const Vec6<Interval>& delta,
-                                              std::array<IntervalMatrix, 6>& centres, std::array<double, 6>& smear) {
+                                              std::array<IntervalMatrix, 6>& centres,
+                                              std::array<double, 6>& smear) {
   const std::array<MatrixCentredForm, 6> cf = christoffel_centred_form<N>(dm, qb, qc);
   std::array<double, 6> out{};
   for (int k = 0; k < 6; ++k) {
@@ -427,7 +441,8 @@ BoxValue evaluate_n(const DynamicModel& dm, Quantity qty, const Box& b) {
     }
   } else if (qty == Quantity::coriolis) {
     std::array<IntervalMatrix, 6> centres;
-    const std::array<double, 6> n2 = christoffel_norm2_upper<N>(dm, qb, qm, delta, centres, v.smear);
+    const std::array<double, 6> n2 =
+        christoffel_norm2_upper<N>(dm, qb, qm, delta, centres, v.smear);
     Interval sum(0.0);
     for (double x : n2) sum += Interval(x);
     v.upper = up(boost::numeric::sqrt(sum));
@@ -506,7 +521,8 @@ CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const B
         rest /= s.initial_divisions;
         const double w = (root.hi[d] - root.lo[d]) / s.initial_divisions;
         b.lo[d] = root.lo[d] + w * static_cast<double>(k);
-        b.hi[d] = k + 1 == s.initial_divisions ? root.hi[d] : root.lo[d] + w * static_cast<double>(k + 1);
+        b.hi[d] =
+            k + 1 == s.initial_divisions ? root.hi[d] : root.lo[d] + w * static_cast<double>(k + 1);
       }
       b.id = c;
       boxes[static_cast<std::size_t>(c)] = b;
@@ -519,8 +535,10 @@ CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const B
   long evaluated = 0;
   auto evaluate_all = [&](std::vector<Box>& bs) {
     std::vector<BoxValue> vals(bs.size());
-    parallel_for(static_cast<long>(bs.size()), s.threads,
-                 [&](long i) { vals[static_cast<std::size_t>(i)] = evaluate(dm, qty, bs[static_cast<std::size_t>(i)], q6_fixed); });
+    parallel_for(static_cast<long>(bs.size()), s.threads, [&](long i) {
+      vals[static_cast<std::size_t>(i)] =
+          evaluate(dm, qty, bs[static_cast<std::size_t>(i)], q6_fixed);
+    });
     for (std::size_t i = 0; i < bs.size(); ++i) {  // in order: deterministic
       bs[i].upper = vals[i].upper;
       // Split next along the joint with the largest spread, unless the box is much wider along
@@ -530,7 +548,9 @@ CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const B
         if (vals[i].smear[d] > vals[i].smear[split]) split = d;
         if (bs[i].hi[d] - bs[i].lo[d] > bs[i].hi[widest] - bs[i].lo[widest]) widest = d;
       }
-      bs[i].split = (bs[i].hi[widest] - bs[i].lo[widest] > 8 * (bs[i].hi[split] - bs[i].lo[split])) ? widest : split;
+      bs[i].split = (bs[i].hi[widest] - bs[i].lo[widest] > 8 * (bs[i].hi[split] - bs[i].lo[split]))
+                        ? widest
+                        : split;
       if (vals[i].point_lower > best_lower) best_lower = vals[i].point_lower;
       if (vals[i].point_value > best_value) {
         best_value = vals[i].point_value;
@@ -541,7 +561,9 @@ CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const B
     evaluated += static_cast<long>(bs.size());
   };
   evaluate_all(boxes);
-  auto converged = [&](double upper) { return upper - best_lower <= s.relative_gap * std::abs(best_lower); };
+  auto converged = [&](double upper) {
+    return upper - best_lower <= s.relative_gap * std::abs(best_lower);
+  };
   constexpr int kBatch = 32;
   while (!converged(queue.top().upper) && evaluated < s.max_boxes) {
     std::vector<Box> children;
@@ -580,14 +602,16 @@ CertifiedQuantity branch_and_bound(const DynamicModel& dm, Quantity qty, const B
 
 }  // namespace
 
-CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lower, const JointVector& upper,
-                                   const CertificationSettings& settings, long samples, std::uint64_t seed) {
+CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lower,
+                                   const JointVector& upper, const CertificationSettings& settings,
+                                   long samples, std::uint64_t seed) {
   CertificationResult res;
   res.lower_rad = lower;
   res.upper_rad = upper;
   res.settings = settings;
   res.q6_fixed = link6_axially_symmetric(dm);
-  res.q6_reason = res.q6_fixed ? "link 6: h_x = h_y = 0, I_xx = I_yy, no products of inertia (exact): A, g, C do not depend on q6; q6 = 0"
+  res.q6_reason = res.q6_fixed ? "link 6: h_x = h_y = 0, I_xx = I_yy, no products of inertia "
+                                 "(exact): A, g, C do not depend on q6; q6 = 0"
                                : "link 6 not axially symmetric: q6 subdivided";
   res.subdivided_joints = {1, 2, 3, 4};
   if (!res.q6_fixed) res.subdivided_joints.push_back(5);
@@ -599,7 +623,8 @@ CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lo
   root.lo[0] = root.hi[0] = 0.0;  // q1 does not enter (frame-1 formulation)
   if (res.q6_fixed) root.lo[5] = root.hi[5] = 0.0;
 
-  CertifiedQuantity lmin = branch_and_bound(dm, Quantity::neg_lambda_min, root, res.subdivided_joints, settings);
+  CertifiedQuantity lmin =
+      branch_and_bound(dm, Quantity::neg_lambda_min, root, res.subdivided_joints, settings);
   // f = -lambda_min: flip back.
   res.lambda_min = lmin;
   res.lambda_min.certified_lower = -lmin.certified_upper;
@@ -607,8 +632,10 @@ CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lo
   res.lambda_min.best_sampled = -lmin.best_sampled;
   res.lambda_min.name = "lambda_min_A";
   res.lambda_min.unit = "kg m^2";
-  res.lambda_min.definition = "min over the joint-limit box of the smallest eigenvalue of A(q) (rotor inertias included)";
-  res.lambda_max = branch_and_bound(dm, Quantity::lambda_max, root, res.subdivided_joints, settings);
+  res.lambda_min.definition =
+      "min over the joint-limit box of the smallest eigenvalue of A(q) (rotor inertias included)";
+  res.lambda_max =
+      branch_and_bound(dm, Quantity::lambda_max, root, res.subdivided_joints, settings);
   res.lambda_max.name = "lambda_max_A";
   res.lambda_max.unit = "kg m^2";
   res.lambda_max.definition = "max over the joint-limit box of the largest eigenvalue of A(q)";
@@ -616,7 +643,8 @@ CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lo
   res.coriolis.name = "k_C";
   res.coriolis.unit = "kg m^2";
   res.coriolis.definition =
-      "max over the box of sqrt(sum_k ||Gamma_k(q)||_2^2); ||C(q, qd)||_2 <= k_C ||qd||_2 for every qd";
+      "max over the box of sqrt(sum_k ||Gamma_k(q)||_2^2); ||C(q, qd)||_2 <= k_C ||qd||_2 for "
+      "every qd";
   res.gravity = branch_and_bound(dm, Quantity::gravity, root, res.subdivided_joints, settings);
   res.gravity.name = "k_g";
   res.gravity.unit = "N m";
@@ -650,7 +678,8 @@ CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lo
       const double kg = gravity_torque(dm, q).norm();
       JointVector qd;
       for (int k = 0; k < 6; ++k) qd[k] = 2 * stream.uniform() - 1;
-      const double ratio = Eigen::JacobiSVD<Matrix6>(coriolis_matrix(dm, q, qd)).singularValues()(0) / qd.norm();
+      const double ratio =
+          Eigen::JacobiSVD<Matrix6>(coriolis_matrix(dm, q, qd)).singularValues()(0) / qd.norm();
       p.lmin = std::min(p.lmin, es.eigenvalues()(0));
       p.lmax = std::max(p.lmax, es.eigenvalues()(5));
       p.kc = std::max(p.kc, kc);
@@ -660,7 +689,8 @@ CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lo
       const double t = 1e-12;
       if (es.eigenvalues()(0) < res.lambda_min.certified_lower * (1 - t) ||
           es.eigenvalues()(5) > res.lambda_max.certified_upper * (1 + t) ||
-          kc > res.coriolis.certified_upper * (1 + t) || ratio > res.coriolis.certified_upper * (1 + t) ||
+          kc > res.coriolis.certified_upper * (1 + t) ||
+          ratio > res.coriolis.certified_upper * (1 + t) ||
           kg > res.gravity.certified_upper * (1 + t))
         ++p.outside;
     }

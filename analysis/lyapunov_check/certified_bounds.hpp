@@ -21,7 +21,8 @@
 // Weyl's inequality on the joint-basis centred form as a fallback (eigen_enclosure below:
 // |lambda_k(A) - lambda_k(A_mid)| <= ||R||_inf, the midpoint's eigenvalues certified by an
 // interval Cholesky of A_mid - mu I). ||Gamma_k||_2^2 = lambda_max(Gamma_k^T Gamma_k) the same way
-// in the eigenbasis of Gamma_k(c)^T Gamma_k(c); fallback ||M||_2 <= s_mid + sqrt(||R||_1 ||R||_inf).
+// in the eigenbasis of Gamma_k(c)^T Gamma_k(c); fallback ||M||_2 <= s_mid + sqrt(||R||_1
+// ||R||_inf).
 #pragma once
 
 #include <cstdint>
@@ -33,29 +34,29 @@
 namespace puma::lyapunov {
 
 struct CertificationSettings {
-  int initial_divisions = 4;     // per subdivided joint, initial uniform grid
-  long max_boxes = 4000;         // per quantity: boxes evaluated by the refinement (budget)
-  double relative_gap = 1e-2;    // stop when (upper - lower) <= gap |lower|
+  int initial_divisions = 4;   // per subdivided joint, initial uniform grid
+  long max_boxes = 4000;       // per quantity: boxes evaluated by the refinement (budget)
+  double relative_gap = 1e-2;  // stop when (upper - lower) <= gap |lower|
   int threads = 1;
 };
 
 struct CertifiedQuantity {
-  std::string name;        // "lambda_min_A", ...
+  std::string name;  // "lambda_min_A", ...
   std::string unit;
   std::string definition;
   double certified_lower = 0;  // the extremal value over the box lies in [lower, upper]
   double certified_upper = 0;
-  double best_sampled = 0;     // double evaluation (lib/dynamics) at the best point found
+  double best_sampled = 0;  // double evaluation (lib/dynamics) at the best point found
   JointVector best_q_rad = JointVector::Zero();
   long boxes_evaluated = 0;
-  long boxes_open = 0;         // boxes still in the queue at the end
+  long boxes_open = 0;  // boxes still in the queue at the end
   bool gap_reached = false;
-  double relative_gap = 0;     // (upper - lower) / |lower| reached
+  double relative_gap = 0;            // (upper - lower) / |lower| reached
   double smallest_box_width_rad = 0;  // of the box that bounds the result
 };
 
 struct CertificationResult {
-  JointVector lower_rad, upper_rad;  // the joint-limit box
+  JointVector lower_rad, upper_rad;    // the joint-limit box
   std::vector<int> subdivided_joints;  // 0-based
   bool q6_fixed = false;               // link 6 axially symmetric about z6: A, g independent of q6
   std::string q6_reason;
@@ -63,7 +64,7 @@ struct CertificationResult {
   CertifiedQuantity lambda_min, lambda_max, coriolis, gravity;
   // Random configurations in the box (lib/dynamics, double) against the certified enclosures.
   long samples = 0;
-  long samples_outside = 0;     // any sampled value beyond a certified bound (must be 0)
+  long samples_outside = 0;  // any sampled value beyond a certified bound (must be 0)
   double sampled_lambda_min = 0, sampled_lambda_max = 0, sampled_k_C = 0, sampled_k_g = 0;
   double sampled_coriolis_ratio = 0;  // max ||C(q, qd)||_2 / ||qd|| over random (q, qd): <= k_C
 };
@@ -73,8 +74,10 @@ struct CertificationResult {
 // inertia invariant and nothing is attached beyond it.
 bool link6_axially_symmetric(const DynamicModel& dm);
 
-CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lower_rad, const JointVector& upper_rad,
-                                   const CertificationSettings& settings, long samples, std::uint64_t seed);
+CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lower_rad,
+                                   const JointVector& upper_rad,
+                                   const CertificationSettings& settings, long samples,
+                                   std::uint64_t seed);
 
 // --- building blocks (tested on their own) ---
 

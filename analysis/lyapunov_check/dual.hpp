@@ -17,7 +17,7 @@ struct Dual {
 
   Dual() : v(0.0) { d.fill(T(0.0)); }
   Dual(double c) : v(c) { d.fill(T(0.0)); }  // NOLINT: constants convert implicitly
-  Dual(const T& c, int variable) : v(c) {  // the variable q_variable itself
+  Dual(const T& c, int variable) : v(c) {    // the variable q_variable itself
     d.fill(T(0.0));
     d[static_cast<std::size_t>(variable)] = T(1.0);
   }

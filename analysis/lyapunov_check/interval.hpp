@@ -75,8 +75,8 @@ struct OutwardRounding {
   double int_up(double x) { return std::ceil(x); }
 };
 
-using Interval =
-    boost::numeric::interval<double, ivl::policies<ivl::save_state_nothing<OutwardRounding>, ivl::checking_strict<double>>>;
+using Interval = boost::numeric::interval<
+    double, ivl::policies<ivl::save_state_nothing<OutwardRounding>, ivl::checking_strict<double>>>;
 
 // Scalar helpers shared by the double and Interval instantiations of the templated dynamics.
 inline double scalar_sin(double x) { return std::sin(x); }
@@ -101,7 +101,8 @@ inline int extremum_parities(double lo, double hi, double offset) {
   const double k_lo = std::ceil((lo - kMargin - offset) / kPi);
   const double k_hi = std::floor((hi + kMargin - offset) / kPi);
   int mask = 0;
-  for (double k = k_lo; k <= k_hi && mask != 3; k += 1) mask |= (std::fmod(std::abs(k), 2.0) == 0) ? 1 : 2;
+  for (double k = k_lo; k <= k_hi && mask != 3; k += 1)
+    mask |= (std::fmod(std::abs(k), 2.0) == 0) ? 1 : 2;
   return mask;
 }
 
@@ -122,10 +123,12 @@ Interval periodic_enclosure(const Interval& x, F f, double offset) {
 }  // namespace detail
 
 inline Interval scalar_sin(const Interval& x) {
-  return detail::periodic_enclosure(x, [](double v) { return std::sin(v); }, 1.5707963267948966);
+  return detail::periodic_enclosure(
+      x, [](double v) { return std::sin(v); }, 1.5707963267948966);
 }
 inline Interval scalar_cos(const Interval& x) {
-  return detail::periodic_enclosure(x, [](double v) { return std::cos(v); }, 0.0);
+  return detail::periodic_enclosure(
+      x, [](double v) { return std::cos(v); }, 0.0);
 }
 
 // Largest |v| over the interval (an upper bound), and over a double (|v|).

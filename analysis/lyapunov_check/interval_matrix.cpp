@@ -90,7 +90,8 @@ double bisect(const IntervalMatrix& B, const IntervalMatrix& G, int sign, int it
   // Bracket: hi from the midpoint's smallest eigenvalue, lo from Gershgorin (G ~ I).
   Eigen::MatrixXd mid = midpoints(S);
   mid = (0.5 * (mid + mid.transpose())).eval();
-  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mid, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::VectorXd ev =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(mid, Eigen::EigenvaluesOnly).eigenvalues();
   double hi = ev.minCoeff();
   double lo = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
@@ -114,19 +115,23 @@ double bisect(const IntervalMatrix& B, const IntervalMatrix& G, int sign, int it
   if (ok(hi)) return hi;  // hi certified: no need to bisect (hi is an estimate of the true min)
   for (int it = 0; it < iterations; ++it) {
     const double m = 0.5 * (lo + hi);
-    if (ok(m)) lo = m;
-    else hi = m;
+    if (ok(m))
+      lo = m;
+    else
+      hi = m;
   }
   return lo;
 }
 
 }  // namespace
 
-double certified_lambda_min_lower(const IntervalMatrix& B, const IntervalMatrix& G, int iterations) {
+double certified_lambda_min_lower(const IntervalMatrix& B, const IntervalMatrix& G,
+                                  int iterations) {
   return bisect(B, G, +1, iterations);
 }
 
-double certified_lambda_max_upper(const IntervalMatrix& B, const IntervalMatrix& G, int iterations) {
+double certified_lambda_max_upper(const IntervalMatrix& B, const IntervalMatrix& G,
+                                  int iterations) {
   // lambda_max(X) < t  <=>  lambda_min(-X) > -t.
   return -bisect(B, G, -1, iterations);
 }

@@ -27,9 +27,12 @@ struct IntervalMatrix {
   int rows = 0, cols = 0;
   std::vector<Interval> a;
   IntervalMatrix() = default;
-  IntervalMatrix(int r, int c) : rows(r), cols(c), a(static_cast<std::size_t>(r * c), Interval(0.0)) {}
+  IntervalMatrix(int r, int c)
+      : rows(r), cols(c), a(static_cast<std::size_t>(r * c), Interval(0.0)) {}
   Interval& operator()(int i, int j) { return a[static_cast<std::size_t>(i * cols + j)]; }
-  const Interval& operator()(int i, int j) const { return a[static_cast<std::size_t>(i * cols + j)]; }
+  const Interval& operator()(int i, int j) const {
+    return a[static_cast<std::size_t>(i * cols + j)];
+  }
 };
 
 // V^T X V (V a point matrix, X n x n), each entry an enclosure.
@@ -47,9 +50,11 @@ bool interval_cholesky_pd(const IntervalMatrix& X);
 // The largest t found (bisection, `iterations` steps inside a bracket from Gershgorin's
 // discs and the midpoint's eigenvalues) with B - t G certified PD: a rigorous lower bound of
 // lambda_min over the set B encloses (see above). -infinity if no t could be certified.
-double certified_lambda_min_lower(const IntervalMatrix& B, const IntervalMatrix& G, int iterations = 14);
+double certified_lambda_min_lower(const IntervalMatrix& B, const IntervalMatrix& G,
+                                  int iterations = 14);
 // The smallest t found with t G - B certified PD: a rigorous upper bound of lambda_max.
 // +infinity if none.
-double certified_lambda_max_upper(const IntervalMatrix& B, const IntervalMatrix& G, int iterations = 14);
+double certified_lambda_max_upper(const IntervalMatrix& B, const IntervalMatrix& G,
+                                  int iterations = 14);
 
 }  // namespace puma::lyapunov

@@ -22,18 +22,22 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 Result run_lyapunov_check(const Settings& s, const Progress& progress) {
   namespace fs = std::filesystem;
-  if (s.samples < 1 || s.bound_samples < 0 || s.threads < 1 || s.certification.initial_divisions < 1 ||
-      s.certification.max_boxes < 1 || !(s.certification.relative_gap > 0))
+  if (s.samples < 1 || s.bound_samples < 0 || s.threads < 1 ||
+      s.certification.initial_divisions < 1 || s.certification.max_boxes < 1 ||
+      !(s.certification.relative_gap > 0))
     throw std::invalid_argument("lyapunov_check: invalid settings");
   std::vector<std::string> files;
-  if (!fs::is_directory(s.scenarios_dir)) throw std::invalid_argument("scenario folder '" + s.scenarios_dir + "' does not exist");
+  if (!fs::is_directory(s.scenarios_dir))
+    throw std::invalid_argument("scenario folder '" + s.scenarios_dir + "' does not exist");
   for (const auto& entry : fs::directory_iterator(s.scenarios_dir)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && entry.path().extension() == ".json" && name.find("passive") != std::string::npos)
+    if (entry.is_regular_file() && entry.path().extension() == ".json" &&
+        name.find("passive") != std::string::npos)
       files.push_back(entry.path().string());
   }
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw std::invalid_argument("no *passive*.json scenario in '" + s.scenarios_dir + "'");
+  if (files.empty())
+    throw std::invalid_argument("no *passive*.json scenario in '" + s.scenarios_dir + "'");
   auto say = [&](const std::string& m) {
     if (progress) progress(m);
   };
@@ -53,7 +57,8 @@ Result run_lyapunov_check(const Settings& s, const Progress& progress) {
   std::vector<Experiment> experiments;
   for (const std::string& f : files) {
     try {
-      experiments.push_back(make_experiment(load_scenario_file(f), fs::path(f).parent_path().string()));
+      experiments.push_back(
+          make_experiment(load_scenario_file(f), fs::path(f).parent_path().string()));
     } catch (const std::exception& e) {
       throw std::invalid_argument(f + ": " + e.what());
     }

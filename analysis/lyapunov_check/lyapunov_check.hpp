@@ -14,16 +14,16 @@
 namespace puma::lyapunov {
 
 struct Settings {
-  long samples = 100000;            // skew-symmetry states
-  long bound_samples = 20000;       // random configurations against the certified bounds
+  long samples = 100000;       // skew-symmetry states
+  long bound_samples = 20000;  // random configurations against the certified bounds
   std::uint64_t seed = 1;
   int threads = 2;
-  double max_rate_rad_s = 3.0;      // |qd_k| of the random states
-  std::string scenarios_dir;        // every *passive*.json in it
-  double end_time_s = -1;           // < 0: each scenario's own
+  double max_rate_rad_s = 3.0;  // |qd_k| of the random states
+  std::string scenarios_dir;    // every *passive*.json in it
+  double end_time_s = -1;       // < 0: each scenario's own
   int identity_samples = 200;
   CertificationSettings certification;
-  std::string model_file;           // for the skew check and the bounds; empty: embedded
+  std::string model_file;  // for the skew check and the bounds; empty: embedded
 };
 
 struct Result {

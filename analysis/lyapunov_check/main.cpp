@@ -36,20 +36,25 @@ const char* kHelp =
     "\n"
     "Checks the passivity argument of the Passive/PID law numerically:\n"
     " - skew-symmetry of A_dot - 2C at N random states (default 100000);\n"
-    " - along every *passive*.json run of DIR (default the source tree's scenarios/): V = 1/2 r^T A r,\n"
+    " - along every *passive*.json run of DIR (default the source tree's scenarios/): V = 1/2 r^T "
+    "A r,\n"
     "   its numerical derivative against -r^T K_D r + the force-loop, environment and model-error\n"
-    "   powers, the closed-loop identity at K perturbed states (default 200), the envelope and the\n"
+    "   powers, the closed-loop identity at K perturbed states (default 200), the envelope and "
+    "the\n"
     "   ultimate bound of |r| under model error; every violation with time and state. --end-time\n"
     "   shortens every run (smoke tests);\n"
     " - lambda_min/max of A(q), k_C (||C|| <= k_C ||qd||) and max ||g|| over the joint-limit box,\n"
-    "   certified by interval arithmetic (branch and bound from a D^4 grid, default D 4, at most B\n"
-    "   boxes per quantity, default 4000, until the relative gap G, default 0.01), against M random\n"
+    "   certified by interval arithmetic (branch and bound from a D^4 grid, default D 4, at most "
+    "B\n"
+    "   boxes per quantity, default 4000, until the relative gap G, default 0.01), against M "
+    "random\n"
     "   configurations (default 20000).\n"
     "Writes OUT/lyapunov_check.json, lyapunov_check.md, lyapunov_bounds_table.md, timing.json\n"
     "(default OUT: reports/lyapunov_check); --proofs FILE rewrites the generated table of FILE\n"
     "(proofs/lyapunov_bounds.md). --seed S (default 1), --threads T (default 2): results are\n"
     "byte-identical for any T.\n"
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an internal error.\n";
+    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an internal "
+    "error.\n";
 
 double parse_number(const std::string& option, const std::string& v, double min_exclusive) {
   std::size_t used = 0;
@@ -60,7 +65,8 @@ double parse_number(const std::string& option, const std::string& v, double min_
     used = 0;
   }
   if (v.empty() || used != v.size() || !std::isfinite(x) || !(x > min_exclusive))
-    throw InputError(option + " expects a number greater than " + std::to_string(min_exclusive) + ", got '" + v + "'");
+    throw InputError(option + " expects a number greater than " + std::to_string(min_exclusive) +
+                     ", got '" + v + "'");
   return x;
 }
 
@@ -72,24 +78,40 @@ int run(int argc, char** argv) {
   fs::path out = "reports/lyapunov_check";
   std::string proofs;
   bool quiet = false;
-  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-    if (a == "--samples") s.samples = parse_integer_at_least(a, value(), 1);
-    else if (a == "--bound-samples") s.bound_samples = parse_integer_at_least(a, value(), 0);
-    else if (a == "--seed") s.seed = puma::analysis::parse_seed(value());
-    else if (a == "--threads") s.threads = static_cast<int>(parse_integer_in(a, value(), 1, 1024));
-    else if (a == "--scenarios") s.scenarios_dir = value();
-    else if (a == "--end-time") s.end_time_s = parse_number(a, value(), 0);
-    else if (a == "--identity-samples") s.identity_samples = static_cast<int>(parse_integer_in(a, value(), 0, 1000000));
-    else if (a == "--certify-divisions") s.certification.initial_divisions = static_cast<int>(parse_integer_in(a, value(), 1, 64));
-    else if (a == "--certify-max-boxes") s.certification.max_boxes = parse_integer_at_least(a, value(), 1);
-    else if (a == "--certify-gap") s.certification.relative_gap = parse_number(a, value(), 0);
-    else if (a == "--model") s.model_file = value();
-    else if (a == "--out") out = value();
-    else if (a == "--proofs") proofs = value();
-    else if (a == "--quiet") quiet = true;
-    else return false;
-    return true;
-  });
+  puma::analysis::parse_arguments(
+      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+        if (a == "--samples")
+          s.samples = parse_integer_at_least(a, value(), 1);
+        else if (a == "--bound-samples")
+          s.bound_samples = parse_integer_at_least(a, value(), 0);
+        else if (a == "--seed")
+          s.seed = puma::analysis::parse_seed(value());
+        else if (a == "--threads")
+          s.threads = static_cast<int>(parse_integer_in(a, value(), 1, 1024));
+        else if (a == "--scenarios")
+          s.scenarios_dir = value();
+        else if (a == "--end-time")
+          s.end_time_s = parse_number(a, value(), 0);
+        else if (a == "--identity-samples")
+          s.identity_samples = static_cast<int>(parse_integer_in(a, value(), 0, 1000000));
+        else if (a == "--certify-divisions")
+          s.certification.initial_divisions = static_cast<int>(parse_integer_in(a, value(), 1, 64));
+        else if (a == "--certify-max-boxes")
+          s.certification.max_boxes = parse_integer_at_least(a, value(), 1);
+        else if (a == "--certify-gap")
+          s.certification.relative_gap = parse_number(a, value(), 0);
+        else if (a == "--model")
+          s.model_file = value();
+        else if (a == "--out")
+          out = value();
+        else if (a == "--proofs")
+          proofs = value();
+        else if (a == "--quiet")
+          quiet = true;
+        else
+          return false;
+        return true;
+      });
   (void)puma::analysis::load_model(s.model_file);  // a bad model file is an InputError
   std::string proofs_text;
   if (!proofs.empty()) {
@@ -110,29 +132,35 @@ int run(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   puma::lyapunov::Result r;
   try {
-    r = puma::lyapunov::run_lyapunov_check(s, quiet ? puma::lyapunov::Progress{} : [](const std::string& m) {
-      std::fprintf(stderr, "lyapunov_check: %s\n", m.c_str());
-    });
+    r = puma::lyapunov::run_lyapunov_check(
+        s, quiet ? puma::lyapunov::Progress{} : [](const std::string& m) {
+          std::fprintf(stderr, "lyapunov_check: %s\n", m.c_str());
+        });
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   puma::analysis::write_file(out / "lyapunov_check.json", puma::lyapunov::result_json(r));
   puma::analysis::write_file(out / "lyapunov_check.md", puma::lyapunov::result_markdown(r));
   const std::string table = puma::lyapunov::bounds_table_markdown(r);
   puma::analysis::write_file(out / "lyapunov_bounds_table.md", table);
   char timing[400];
   std::snprintf(timing, sizeof timing,
-                "{\n  \"threads\": %d,\n  \"seconds_total\": %.3f,\n  \"seconds_skew\": %.3f,\n  \"seconds_runs\": %.3f,\n"
+                "{\n  \"threads\": %d,\n  \"seconds_total\": %.3f,\n  \"seconds_skew\": %.3f,\n  "
+                "\"seconds_runs\": %.3f,\n"
                 "  \"seconds_bounds\": %.3f\n}\n",
                 s.threads, seconds, r.seconds_skew, r.seconds_runs, r.seconds_bounds);
   puma::analysis::write_file(out / "timing.json", timing);
-  if (!proofs.empty()) puma::analysis::write_file(proofs, puma::lyapunov::replace_generated_section(proofs_text, table));
+  if (!proofs.empty())
+    puma::analysis::write_file(proofs,
+                               puma::lyapunov::replace_generated_section(proofs_text, table));
   if (!quiet) {
     std::cout << puma::lyapunov::summary_text(r);
-    std::printf("  time %.1f s (skew %.1f, runs %.1f, bounds %.1f) with %d threads\n", seconds, r.seconds_skew,
-                r.seconds_runs, r.seconds_bounds, s.threads);
-    std::cout << "wrote " << (out / "lyapunov_check.json").string() << ", lyapunov_check.md, lyapunov_bounds_table.md, timing.json\n";
+    std::printf("  time %.1f s (skew %.1f, runs %.1f, bounds %.1f) with %d threads\n", seconds,
+                r.seconds_skew, r.seconds_runs, r.seconds_bounds, s.threads);
+    std::cout << "wrote " << (out / "lyapunov_check.json").string()
+              << ", lyapunov_check.md, lyapunov_bounds_table.md, timing.json\n";
   }
   return 0;
 }

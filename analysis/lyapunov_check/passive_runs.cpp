@@ -19,14 +19,17 @@ namespace {
 // The law with a torque added (a defect injected by a test); the controller state is the law's.
 class PerturbedController final : public Controller {
  public:
-  PerturbedController(const HybridController& law, TorquePerturbation p) : law_(law), p_(std::move(p)) {}
+  PerturbedController(const HybridController& law, TorquePerturbation p)
+      : law_(law), p_(std::move(p)) {}
   int state_size() const override { return law_.state_size(); }
   std::vector<double> initial_state() const override { return law_.initial_state(); }
   JointVector torque(const ControllerInput& in) const override {
     const HybridEvaluation ev = law_.evaluate(in);
     return ev.tau_N_m + p_(in, ev);
   }
-  void state_rate(const ControllerInput& in, std::span<double> rate) const override { law_.state_rate(in, rate); }
+  void state_rate(const ControllerInput& in, std::span<double> rate) const override {
+    law_.state_rate(in, rate);
+  }
 
  private:
   const HybridController& law_;
@@ -61,8 +64,8 @@ struct Residual {
   double contact_force_N = 0;
 };
 
-Residual residual(const Experiment& e, const ControllerInput& in, const HybridEvaluation& ev, double env_x_m,
-                  const JointVector& tau_applied, double epsilon) {
+Residual residual(const Experiment& e, const ControllerInput& in, const HybridEvaluation& ev,
+                  double env_x_m, const JointVector& tau_applied, double epsilon) {
   const std::vector<int>& fj = e.plant.free_joints;
   Residual out;
   JointVector qd_r = JointVector::Zero(), qdd_r = JointVector::Zero();
@@ -81,10 +84,12 @@ Residual residual(const Experiment& e, const ControllerInput& in, const HybridEv
   out.w_env = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(fj.size()));
   if (in.in_contact && e.plant.environment) {
     const ContactGeometry g = contact_geometry(e.plant, in.q_rad, in.qd_rad_s);
-    const PlantRates pr = plant_rates(e.plant, in.t_s, in.q_rad, in.qd_rad_s, g, env_x_m, 0.0, true, tau_applied);
+    const PlantRates pr =
+        plant_rates(e.plant, in.t_s, in.q_rad, in.qd_rad_s, g, env_x_m, 0.0, true, tau_applied);
     out.contact_force_N = pr.contact_force_N;
     const Eigen::VectorXd compensation = ev.coordinates.J_0E.transpose() * in.measured_wrench_0E;
-    const Eigen::VectorXd environment = g.J_v(Eigen::all, fj).transpose() * g.pen.outward_normal_0 * pr.contact_force_N;
+    const Eigen::VectorXd environment =
+        g.J_v(Eigen::all, fj).transpose() * g.pen.outward_normal_0 * pr.contact_force_N;
     out.w_env = compensation + environment;
   }
   return out;
@@ -113,10 +118,12 @@ void add_violation(RunCheck& rc, const RunCheckSettings& s, Violation v) {
 }  // namespace
 
 RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings) {
-  if (!e.controller->is_passive()) throw std::invalid_argument(e.scenario.name + ": not a passive_pid experiment");
+  if (!e.controller->is_passive())
+    throw std::invalid_argument(e.scenario.name + ": not a passive_pid experiment");
   const std::vector<int>& fj = e.plant.free_joints;
   const Eigen::VectorXd K_D = Eigen::Map<const Eigen::VectorXd>(
-      e.scenario.controller.gains.K_D.data(), static_cast<Eigen::Index>(e.scenario.controller.gains.K_D.size()));
+      e.scenario.controller.gains.K_D.data(),
+      static_cast<Eigen::Index>(e.scenario.controller.gains.K_D.size()));
   RunCheck rc;
   rc.name = e.scenario.name;
   rc.k_D_min = K_D.minCoeff();
@@ -126,8 +133,10 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
   SimulationOptions so = e.scenario.simulation;
   if (settings.end_time_s > 0) so.end_time_s = settings.end_time_s;
   const SimulationResult sim =
-      settings.perturbation ? simulate(e.plant, PerturbedController(*e.controller, settings.perturbation), e.initial_state, so)
-                            : simulate(e.plant, *e.controller, e.initial_state, so);
+      settings.perturbation
+          ? simulate(e.plant, PerturbedController(*e.controller, settings.perturbation),
+                     e.initial_state, so)
+          : simulate(e.plant, *e.controller, e.initial_state, so);
   rc.status = to_string(sim.summary.status);
   rc.end_time_s = sim.summary.end_time_s;
 
@@ -179,7 +188,9 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
   // Where r may jump: a contact event, a mode switch (S changes), a change of the contact flag.
   auto break_between = [&](std::size_t a, std::size_t b) {  // any discontinuity in (t_a, t_b]
     for (std::size_t j = a + 1; j <= b; ++j) {
-      if (!S[j].ok || !S[j - 1].ok || S[j].mode != S[j - 1].mode || S[j].contact != S[j - 1].contact) return true;
+      if (!S[j].ok || !S[j - 1].ok || S[j].mode != S[j - 1].mode ||
+          S[j].contact != S[j - 1].contact)
+        return true;
     }
     for (const ContactEvent& ev : sim.summary.contact_events)
       if (ev.t_s > S[a].t - 1e-12 && ev.t_s <= S[b].t + 1e-12) return true;
@@ -192,7 +203,8 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
   std::vector<char> kink(S.size(), 0);
   for (std::size_t k = 1; k + 1 < S.size(); ++k) {
     if (!S[k - 1].ok || !S[k].ok || !S[k + 1].ok) continue;
-    const double d1 = (S[k + 1].qdd_r - S[k].qdd_r).norm(), d0 = (S[k].qdd_r - S[k - 1].qdd_r).norm();
+    const double d1 = (S[k + 1].qdd_r - S[k].qdd_r).norm(),
+                 d0 = (S[k].qdd_r - S[k - 1].qdd_r).norm();
     const double d2 = (S[k + 1].qdd_r - 2 * S[k].qdd_r + S[k - 1].qdd_r).norm();
     if (d2 > 0.2 * std::max(d0, d1) && d2 > 1e-9) kink[k] = kink[k + 1] = 1;
   }
@@ -201,7 +213,8 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
   for (std::size_t k = 2; k + 2 < S.size(); ++k) {
     const double h = S[k + 1].t - S[k].t;
     bool uniform = true;
-    for (std::size_t j = k - 2; j < k + 2; ++j) uniform = uniform && std::abs((S[j + 1].t - S[j].t) - h) <= 1e-9 * h;
+    for (std::size_t j = k - 2; j < k + 2; ++j)
+      uniform = uniform && std::abs((S[j + 1].t - S[j].t) - h) <= 1e-9 * h;
     if (!uniform || break_between(k - 2, k + 2)) {
       ++rc.vdot_excluded;
       continue;
@@ -212,10 +225,11 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
     const double D = (4 * Dh - D2h) / 3;  // Richardson, O(h^4)
     double kink = 0;
     for (std::size_t j = k - 1; j <= k + 1; ++j)
-      kink = std::max(kink, std::abs(S[j + 1].predicted() - 2 * S[j].predicted() + S[j - 1].predicted()));
+      kink = std::max(kink,
+                      std::abs(S[j + 1].predicted() - 2 * S[j].predicted() + S[j - 1].predicted()));
     const double P = S[k].predicted();
-    const double tol = settings.vdot_relative_tolerance * S[k].scale() + 10 * std::abs(Dh - D2h) + 10 * kink +
-                       settings.vdot_absolute_tolerance;
+    const double tol = settings.vdot_relative_tolerance * S[k].scale() + 10 * std::abs(Dh - D2h) +
+                       10 * kink + settings.vdot_absolute_tolerance;
     const double relv = std::abs(D - P) / (S[k].scale() + settings.vdot_absolute_tolerance);
     if (relv > rc.vdot_worst_relative) {
       rc.vdot_worst_relative = relv;
@@ -223,7 +237,8 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
     }
     if (std::abs(D - P) > tol) {
       ++rc.vdot_violations;
-      add_violation(rc, settings, {"vdot", S[k].t, S[k].mode ? "contact" : "free", S[k].q, S[k].qd, D, P, tol});
+      add_violation(rc, settings,
+                    {"vdot", S[k].t, S[k].mode ? "contact" : "free", S[k].q, S[k].qd, D, P, tol});
     }
   }
 
@@ -242,15 +257,19 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
       wmax = 0;
     }
     wmax = std::max(wmax, x.w);
-    if (k + 1 < S.size() && S[k + 1].ok && !break_between(k, k + 1)) wmax = std::max(wmax, S[k + 1].w);
+    if (k + 1 < S.size() && S[k + 1].ok && !break_between(k, k + 1))
+      wmax = std::max(wmax, S[k + 1].w);
     const double envelope = std::max(start_rA, std::sqrt(L) * wmax / kD);
     ++rc.envelope_checked;
     const double ratio = x.rA / std::max(envelope, 1e-300);
     if (x.rA > 1e-12) rc.envelope_worst_ratio = std::max(rc.envelope_worst_ratio, ratio);
-    if (x.rA > envelope * (1 + settings.envelope_relative_tolerance) + settings.envelope_absolute_tolerance) {
+    if (x.rA > envelope * (1 + settings.envelope_relative_tolerance) +
+                   settings.envelope_absolute_tolerance) {
       ++rc.envelope_violations;
-      add_violation(rc, settings, {"envelope", x.t, x.mode ? "contact" : "free", x.q, x.qd, x.rA, envelope,
-                                   envelope * settings.envelope_relative_tolerance + settings.envelope_absolute_tolerance});
+      add_violation(
+          rc, settings,
+          {"envelope", x.t, x.mode ? "contact" : "free", x.q, x.qd, x.rA, envelope,
+           envelope * settings.envelope_relative_tolerance + settings.envelope_absolute_tolerance});
     }
     PhaseCheck& p = x.mode ? rc.contact : rc.free;
     if (phase_start_t[x.mode] < 0) phase_start_t[x.mode] = x.t;
@@ -279,7 +298,9 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
   // 1. The closed-loop identity at trace states with perturbed joint rates.
   for (int i = 0; i < settings.identity_samples && !sim.trace.empty(); ++i) {
     SplitMix rs(settings.seed, 3, static_cast<std::uint64_t>(i));
-    const std::size_t k = std::min(sim.trace.size() - 1, static_cast<std::size_t>(rs.uniform() * static_cast<double>(sim.trace.size())));
+    const std::size_t k =
+        std::min(sim.trace.size() - 1,
+                 static_cast<std::size_t>(rs.uniform() * static_cast<double>(sim.trace.size())));
     const TraceSample& ts = sim.trace[k];
     JointVector qd = ts.qd_rad_s;
     for (int j : fj) qd[j] += 0.2 * (2 * rs.uniform() - 1);
@@ -288,7 +309,8 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
       const HybridEvaluation ev = e.controller->evaluate(in);
       const ContactGeometry g = contact_geometry(e.plant, ts.q_rad, qd);
       const PlantRates pr =
-          plant_rates(e.plant, ts.t_s, ts.q_rad, qd, g, ts.environment_displacement_m, 0.0, ts.in_contact, ev.tau_N_m);
+          plant_rates(e.plant, ts.t_s, ts.q_rad, qd, g, ts.environment_displacement_m, 0.0,
+                      ts.in_contact, ev.tau_N_m);
       const Eigen::MatrixXd A = joint_space_inertia(e.truth, ts.q_rad)(fj, fj);
       const Eigen::MatrixXd C = coriolis_matrix(e.truth, ts.q_rad, qd)(fj, fj);
       const Eigen::VectorXd& r = ev.r_rad_s;
@@ -302,8 +324,11 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
       rc.identity_worst_relative = std::max(rc.identity_worst_relative, relv);
       if (relv > 1e-8) {
         ++rc.identity_violations;
-        add_violation(rc, settings, {"identity", ts.t_s, e.reference->sample(ts.t_s).mode == ControlMode::contact ? "contact" : "free",
-                                     ts.q_rad, qd, (lhs - rhs).norm(), 0.0, 1e-8 * scale});
+        add_violation(
+            rc, settings,
+            {"identity", ts.t_s,
+             e.reference->sample(ts.t_s).mode == ControlMode::contact ? "contact" : "free",
+             ts.q_rad, qd, (lhs - rhs).norm(), 0.0, 1e-8 * scale});
       }
     } catch (const std::exception&) {
       // law undefined at this state: not counted

@@ -16,7 +16,8 @@
 //     lambda_max(A_ff) along the run, restarted at contact events and mode switches,
 //  4. the ultimate bound |r| <= sqrt(L / l) W / k (l = smallest lambda_min(A_ff) along the run)
 //     with W the sup of |w| per phase, from the actual residual and from the worst case over the
-//     relative parameter box |delta_k| <= epsilon (per component exact: sum_k |Y_ik chi_k| epsilon).
+//     relative parameter box |delta_k| <= epsilon (per component exact: sum_k |Y_ik chi_k|
+//     epsilon).
 #pragma once
 
 #include <functional>
@@ -29,26 +30,27 @@ namespace puma::lyapunov {
 
 // Added to the law's torque in the simulation (tests inject a defect: e.g. +2 K_D r flips
 // the damping's sign). Returns all six joints.
-using TorquePerturbation = std::function<JointVector(const ControllerInput&, const HybridEvaluation&)>;
+using TorquePerturbation =
+    std::function<JointVector(const ControllerInput&, const HybridEvaluation&)>;
 
 struct RunCheckSettings {
-  double end_time_s = -1;          // < 0: the scenario's
-  double vdot_relative_tolerance = 1e-3;  // of the scale sum |terms| of V_dot
+  double end_time_s = -1;                  // < 0: the scenario's
+  double vdot_relative_tolerance = 1e-3;   // of the scale sum |terms| of V_dot
   double vdot_absolute_tolerance = 1e-12;  // W
   double envelope_relative_tolerance = 1e-6;
   // |r|_A growth below this is the integrator's (RK4 with 1e-4 s steps: ~1e-9 over the runs'
   // first milliseconds with r = 0 in continuous time) [sqrt(kg m^2) rad/s]
   double envelope_absolute_tolerance = 1e-8;
-  int identity_samples = 200;      // states for the closed-loop identity
+  int identity_samples = 200;  // states for the closed-loop identity
   std::uint64_t seed = 1;
   TorquePerturbation perturbation;  // none by default
   std::size_t max_violations_listed = 50;
 };
 
 struct Violation {
-  std::string check;   // "vdot", "envelope", "identity"
+  std::string check;  // "vdot", "envelope", "identity"
   double t_s = 0;
-  std::string phase;   // "free", "contact"
+  std::string phase;  // "free", "contact"
   JointVector q_rad = JointVector::Zero(), qd_rad_s = JointVector::Zero();
   double measured = 0, predicted = 0, tolerance = 0;
 };
@@ -56,29 +58,29 @@ struct Violation {
 struct PhaseCheck {
   bool present = false;
   long samples = 0;
-  double max_r = 0;                 // |r|_2 [rad/s]
-  double max_r_settled = 0;         // after the first 0.5 s of the phase
+  double max_r = 0;          // |r|_2 [rad/s]
+  double max_r_settled = 0;  // after the first 0.5 s of the phase
   double max_V = 0;
-  double max_w_model = 0;           // |w_model| actual [N m]
-  double max_w_model_box = 0;       // worst case over the parameter box
-  double max_w_force_env = 0;       // |Gamma_F + w_env|
-  double max_w = 0;                 // |w| actual
-  double ultimate_bound_actual = 0;     // sqrt(L/l) max_w / k
-  double ultimate_bound_box = 0;        // sqrt(L/l) (max_w_model_box + max_w_force_env) / k
-  double max_abs_dissipation = 0;   // |r^T K_D r| [W]
+  double max_w_model = 0;            // |w_model| actual [N m]
+  double max_w_model_box = 0;        // worst case over the parameter box
+  double max_w_force_env = 0;        // |Gamma_F + w_env|
+  double max_w = 0;                  // |w| actual
+  double ultimate_bound_actual = 0;  // sqrt(L/l) max_w / k
+  double ultimate_bound_box = 0;     // sqrt(L/l) (max_w_model_box + max_w_force_env) / k
+  double max_abs_dissipation = 0;    // |r^T K_D r| [W]
   double max_abs_force_power = 0, max_abs_env_power = 0, max_abs_model_power = 0;
 };
 
 struct RunCheck {
   std::string name;
-  std::string status;               // simulation status
+  std::string status;  // simulation status
   double end_time_s = 0;
   double model_error_fraction = 0;  // epsilon of the parameter box
   double k_D_min = 0;
   double lambda_min_A = 0, lambda_max_A = 0;  // of A_ff along the run
   PhaseCheck free, contact;
   long vdot_checked = 0, vdot_excluded = 0, vdot_violations = 0;
-  double vdot_worst_relative = 0;   // max |D - Vdot_pred| / (scale + abs tol)
+  double vdot_worst_relative = 0;  // max |D - Vdot_pred| / (scale + abs tol)
   double vdot_worst_t_s = 0;
   long envelope_checked = 0, envelope_violations = 0;
   long kink_restarts = 0;           // envelope restarts after a q_dd_r jump (bang-bang switch)
@@ -87,12 +89,14 @@ struct RunCheck {
   long identity_samples = 0;
   double identity_worst_relative = 0;
   long identity_violations = 0;
-  double max_V_increase_free_exact = 0;  // free phase, exact model: max of V(t_k+1) - V(t_k) (>0 breaks V_dot <= 0)
+  double max_V_increase_free_exact =
+      0;  // free phase, exact model: max of V(t_k+1) - V(t_k) (>0 breaks V_dot <= 0)
   std::vector<Violation> violations;
   long violations_total = 0;
 };
 
-// Simulates the experiment (the passive law; throws std::invalid_argument for a DNL one) and checks it.
+// Simulates the experiment (the passive law; throws std::invalid_argument for a DNL one) and checks
+// it.
 RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings);
 
 }  // namespace puma::lyapunov

@@ -59,8 +59,13 @@ json phase_json(const PhaseCheck& p) {
 json run_json(const RunCheck& r) {
   json v = json::array();
   for (const Violation& x : r.violations)
-    v.push_back(json{{"check", x.check}, {"t_s", x.t_s}, {"phase", x.phase}, {"q_rad", vec(x.q_rad)},
-                     {"qd_rad_s", vec(x.qd_rad_s)}, {"measured", x.measured}, {"predicted", x.predicted},
+    v.push_back(json{{"check", x.check},
+                     {"t_s", x.t_s},
+                     {"phase", x.phase},
+                     {"q_rad", vec(x.q_rad)},
+                     {"qd_rad_s", vec(x.qd_rad_s)},
+                     {"measured", x.measured},
+                     {"predicted", x.predicted},
                      {"tolerance", x.tolerance}});
   return json{{"name", r.name},
               {"simulation_status", r.status},
@@ -111,38 +116,40 @@ std::string result_json(const Result& r) {
                        {"certify_max_boxes", s.certification.max_boxes},
                        {"certify_gap", s.certification.relative_gap}};
   const SkewCheckResult& k = r.skew;
-  j["skew_symmetry"] = json{{"samples", k.samples},
-                            {"tolerance", k.tolerance},
-                            {"violations", k.violations},
-                            {"worst_relative", k.worst_relative},
-                            {"worst_q_rad", vec(k.worst_q_rad)},
-                            {"worst_qd_rad_s", vec(k.worst_qd_rad_s)},
-                            {"worst_symmetric_part_relative", k.worst_symmetric_part_relative},
-                            {"templated_vs_lib", json{{"A", k.templated_vs_lib_A},
-                                                      {"g", k.templated_vs_lib_g},
-                                                      {"christoffel", k.templated_vs_lib_christoffel},
-                                                      {"lib_A_dot", k.lib_adot_vs_templated}}},
-                            {"A_dependence_on_q1_q6", k.max_dependence_on_q1_q6}};
+  j["skew_symmetry"] =
+      json{{"samples", k.samples},
+           {"tolerance", k.tolerance},
+           {"violations", k.violations},
+           {"worst_relative", k.worst_relative},
+           {"worst_q_rad", vec(k.worst_q_rad)},
+           {"worst_qd_rad_s", vec(k.worst_qd_rad_s)},
+           {"worst_symmetric_part_relative", k.worst_symmetric_part_relative},
+           {"templated_vs_lib", json{{"A", k.templated_vs_lib_A},
+                                     {"g", k.templated_vs_lib_g},
+                                     {"christoffel", k.templated_vs_lib_christoffel},
+                                     {"lib_A_dot", k.lib_adot_vs_templated}}},
+           {"A_dependence_on_q1_q6", k.max_dependence_on_q1_q6}};
   json runs = json::array();
   for (const RunCheck& x : r.runs) runs.push_back(run_json(x));
   j["passive_runs"] = runs;
   const CertificationResult& b = r.bounds;
   json sub = json::array();
   for (int d : b.subdivided_joints) sub.push_back(d + 1);
-  j["certified_bounds"] = json{{"joint_lower_rad", vec(b.lower_rad)},
-                               {"joint_upper_rad", vec(b.upper_rad)},
-                               {"subdivided_joints", sub},
-                               {"q6_fixed", b.q6_fixed},
-                               {"q6_reason", b.q6_reason},
-                               {"quantities", json::array({quantity_json(b.lambda_min), quantity_json(b.lambda_max),
-                                                           quantity_json(b.coriolis), quantity_json(b.gravity)})},
-                               {"samples", b.samples},
-                               {"samples_outside", b.samples_outside},
-                               {"sampled", json{{"lambda_min_A", b.sampled_lambda_min},
-                                                {"lambda_max_A", b.sampled_lambda_max},
-                                                {"k_C", b.sampled_k_C},
-                                                {"k_g", b.sampled_k_g},
-                                                {"max_C_norm_over_qd_norm", b.sampled_coriolis_ratio}}}};
+  j["certified_bounds"] =
+      json{{"joint_lower_rad", vec(b.lower_rad)},
+           {"joint_upper_rad", vec(b.upper_rad)},
+           {"subdivided_joints", sub},
+           {"q6_fixed", b.q6_fixed},
+           {"q6_reason", b.q6_reason},
+           {"quantities", json::array({quantity_json(b.lambda_min), quantity_json(b.lambda_max),
+                                       quantity_json(b.coriolis), quantity_json(b.gravity)})},
+           {"samples", b.samples},
+           {"samples_outside", b.samples_outside},
+           {"sampled", json{{"lambda_min_A", b.sampled_lambda_min},
+                            {"lambda_max_A", b.sampled_lambda_max},
+                            {"k_C", b.sampled_k_C},
+                            {"k_g", b.sampled_k_g},
+                            {"max_C_norm_over_qd_norm", b.sampled_coriolis_ratio}}}};
   j["violations_total"] = total_violations(r);
   return j.dump(2) + "\n";
 }
@@ -150,65 +157,78 @@ std::string result_json(const Result& r) {
 std::string bounds_table_markdown(const Result& r) {
   const CertificationResult& b = r.bounds;
   std::string s;
-  s += "| quantity | certified lower | certified upper | best sampled (lib/dynamics) | boxes | gap reached |\n";
+  s += "| quantity | certified lower | certified upper | best sampled (lib/dynamics) | boxes | gap "
+       "reached |\n";
   s += "|---|---|---|---|---|---|\n";
   auto row = [&](const CertifiedQuantity& q, const std::string& label, double sampled) {
-    s += "| " + label + " [" + q.unit + "] | " + num(q.certified_lower, "%.9g") + " | " + num(q.certified_upper, "%.9g") +
-         " | " + num(sampled, "%.9g") + " | " + std::to_string(q.boxes_evaluated) + " | " +
-         (q.gap_reached ? "yes" : "no") + " (" + num(100 * q.relative_gap, "%.3g") + " %) |\n";
+    s += "| " + label + " [" + q.unit + "] | " + num(q.certified_lower, "%.9g") + " | " +
+         num(q.certified_upper, "%.9g") + " | " + num(sampled, "%.9g") + " | " +
+         std::to_string(q.boxes_evaluated) + " | " + (q.gap_reached ? "yes" : "no") + " (" +
+         num(100 * q.relative_gap, "%.3g") + " %) |\n";
   };
   row(b.lambda_min, "λ_min(A)", b.sampled_lambda_min);
   row(b.lambda_max, "λ_max(A)", b.sampled_lambda_max);
   row(b.coriolis, "k_C = max √(Σ_k ‖Γ_k‖₂²)", b.sampled_k_C);
   row(b.gravity, "k_g = max ‖g‖₂", b.sampled_k_g);
-  s += "\nSampled max ‖C(q, q̇)‖₂/‖q̇‖₂ over " + std::to_string(b.samples) + " random (q, q̇): " +
-       num(b.sampled_coriolis_ratio, "%.6g") + " kg m² (≤ k_C). Sampled values outside the certified bounds: " +
+  s += "\nSampled max ‖C(q, q̇)‖₂/‖q̇‖₂ over " + std::to_string(b.samples) +
+       " random (q, q̇): " + num(b.sampled_coriolis_ratio, "%.6g") +
+       " kg m² (≤ k_C). Sampled values outside the certified bounds: " +
        std::to_string(b.samples_outside) + ".\n";
   s += "Subdivided joints:";
   for (int d : b.subdivided_joints) s += " q" + std::to_string(d + 1);
   s += "; q1 does not enter (frame-1 formulation); " + b.q6_reason + ".\n";
-  s += "Settings: initial grid " + std::to_string(b.settings.initial_divisions) + " per joint, at most " +
-       std::to_string(b.settings.max_boxes) + " boxes per quantity, relative gap " + num(b.settings.relative_gap) +
-       ", seed " + std::to_string(r.settings.seed) + ", " + std::to_string(b.samples) + " samples.\n";
+  s += "Settings: initial grid " + std::to_string(b.settings.initial_divisions) +
+       " per joint, at most " + std::to_string(b.settings.max_boxes) +
+       " boxes per quantity, relative gap " + num(b.settings.relative_gap) + ", seed " +
+       std::to_string(r.settings.seed) + ", " + std::to_string(b.samples) + " samples.\n";
   return s;
 }
 
 std::string result_markdown(const Result& r) {
   std::string s = "# lyapunov_check\n\n## Skew-symmetry of Ȧ − 2C\n\n";
   const SkewCheckResult& k = r.skew;
-  s += "States: " + std::to_string(k.samples) + "; worst |xᵀ(Ȧ − 2C)x| / (‖x‖²‖Ȧ‖₂) = " + num(k.worst_relative) +
-       " (tolerance " + num(k.tolerance) + ", violations " + std::to_string(k.violations) +
+  s += "States: " + std::to_string(k.samples) +
+       "; worst |xᵀ(Ȧ − 2C)x| / (‖x‖²‖Ȧ‖₂) = " + num(k.worst_relative) + " (tolerance " +
+       num(k.tolerance) + ", violations " + std::to_string(k.violations) +
        "); worst ‖N + Nᵀ‖_F / (2‖Ȧ‖₂) = " + num(k.worst_symmetric_part_relative) +
-       ". Ȧ from the templated dynamics (dA/dq by forward differentiation), C from lib/dynamics.\n\n";
-  s += "Templated dynamics (double) against lib/dynamics, max relative difference: A " + num(k.templated_vs_lib_A) +
-       ", g " + num(k.templated_vs_lib_g) + ", Christoffel symbols " + num(k.templated_vs_lib_christoffel) +
-       ", lib Ȧ " + num(k.lib_adot_vs_templated) + "; A(q) change when q1, q6 are redrawn: " +
-       num(k.max_dependence_on_q1_q6) + ".\n\n";
+       ". Ȧ from the templated dynamics (dA/dq by forward differentiation), C from "
+       "lib/dynamics.\n\n";
+  s += "Templated dynamics (double) against lib/dynamics, max relative difference: A " +
+       num(k.templated_vs_lib_A) + ", g " + num(k.templated_vs_lib_g) + ", Christoffel symbols " +
+       num(k.templated_vs_lib_christoffel) + ", lib Ȧ " + num(k.lib_adot_vs_templated) +
+       "; A(q) change when q1, q6 are redrawn: " + num(k.max_dependence_on_q1_q6) + ".\n\n";
   s += "## Passive runs\n\n";
-  s += "| run | status | ε | V̇ checked / excluded / violations | worst V̇ mismatch (rel.) | envelope violations | identity worst (rel.) | max V̇ increase, free exact [J] |\n";
+  s += "| run | status | ε | V̇ checked / excluded / violations | worst V̇ mismatch (rel.) | "
+       "envelope violations | identity worst (rel.) | max V̇ increase, free exact [J] |\n";
   s += "|---|---|---|---|---|---|---|---|\n";
   for (const RunCheck& x : r.runs)
-    s += "| " + x.name + " | " + x.status + " | " + num(x.model_error_fraction) + " | " + std::to_string(x.vdot_checked) +
-         " / " + std::to_string(x.vdot_excluded) + " / " + std::to_string(x.vdot_violations) + " | " +
-         num(x.vdot_worst_relative) + " | " + std::to_string(x.envelope_violations) + " | " +
-         num(x.identity_worst_relative) + " | " + num(x.max_V_increase_free_exact) + " |\n";
-  s += "\n| run | phase | max ‖r‖ [rad/s] | after 0.5 s | max ‖w_model‖ | box bound | ‖Γ_F + w_env‖ | ultimate bound (actual w) | ultimate bound (box) |\n";
+    s += "| " + x.name + " | " + x.status + " | " + num(x.model_error_fraction) + " | " +
+         std::to_string(x.vdot_checked) + " / " + std::to_string(x.vdot_excluded) + " / " +
+         std::to_string(x.vdot_violations) + " | " + num(x.vdot_worst_relative) + " | " +
+         std::to_string(x.envelope_violations) + " | " + num(x.identity_worst_relative) + " | " +
+         num(x.max_V_increase_free_exact) + " |\n";
+  s += "\n| run | phase | max ‖r‖ [rad/s] | after 0.5 s | max ‖w_model‖ | box bound | ‖Γ_F + "
+       "w_env‖ | ultimate bound (actual w) | ultimate bound (box) |\n";
   s += "|---|---|---|---|---|---|---|---|---|\n";
   for (const RunCheck& x : r.runs)
-    for (const auto& [name, p] : {std::pair<const char*, const PhaseCheck*>{"free", &x.free}, {"contact", &x.contact}}) {
+    for (const auto& [name, p] :
+         {std::pair<const char*, const PhaseCheck*>{"free", &x.free}, {"contact", &x.contact}}) {
       if (!p->present) continue;
-      s += "| " + x.name + " | " + name + " | " + num(p->max_r) + " | " + num(p->max_r_settled) + " | " +
-           num(p->max_w_model) + " | " + num(p->max_w_model_box) + " | " + num(p->max_w_force_env) + " | " +
-           num(p->ultimate_bound_actual) + " | " + num(p->ultimate_bound_box) + " |\n";
+      s += "| " + x.name + " | " + name + " | " + num(p->max_r) + " | " + num(p->max_r_settled) +
+           " | " + num(p->max_w_model) + " | " + num(p->max_w_model_box) + " | " +
+           num(p->max_w_force_env) + " | " + num(p->ultimate_bound_actual) + " | " +
+           num(p->ultimate_bound_box) + " |\n";
     }
-  s += "\nUltimate bound: √(λ_max/λ_min of A_ff along the run) · sup‖w‖ / λ_min(K_D) per phase.\n\n";
+  s +=
+      "\nUltimate bound: √(λ_max/λ_min of A_ff along the run) · sup‖w‖ / λ_min(K_D) per phase.\n\n";
   s += "### Violations\n\n";
   bool any = false;
   for (const RunCheck& x : r.runs)
     for (const Violation& v : x.violations) {
       any = true;
-      s += "- " + x.name + " " + v.check + " t = " + num(v.t_s, "%.4f") + " s (" + v.phase + "): measured " +
-           num(v.measured) + ", predicted " + num(v.predicted) + ", tolerance " + num(v.tolerance) + "\n";
+      s += "- " + x.name + " " + v.check + " t = " + num(v.t_s, "%.4f") + " s (" + v.phase +
+           "): measured " + num(v.measured) + ", predicted " + num(v.predicted) + ", tolerance " +
+           num(v.tolerance) + "\n";
     }
   if (!any) s += "None.\n";
   s += "\n## Certified bounds over the joint-limit box\n\n" + bounds_table_markdown(r);
@@ -220,21 +240,26 @@ std::string summary_text(const Result& r) {
   const SkewCheckResult& k = r.skew;
   s += "  skew-symmetry of A_dot - 2C: " + std::to_string(k.samples) + " states, worst relative " +
        num(k.worst_relative, "%.2e") + ", violations " + std::to_string(k.violations) + "\n";
-  s += "  templated dynamics vs lib: A " + num(k.templated_vs_lib_A, "%.1e") + ", g " + num(k.templated_vs_lib_g, "%.1e") +
-       ", Gamma " + num(k.templated_vs_lib_christoffel, "%.1e") + "\n";
-  s += "  passive runs (V_dot checked/violations, envelope violations, identity worst, max |r| free/contact, ultimate bound free/contact):\n";
+  s += "  templated dynamics vs lib: A " + num(k.templated_vs_lib_A, "%.1e") + ", g " +
+       num(k.templated_vs_lib_g, "%.1e") + ", Gamma " +
+       num(k.templated_vs_lib_christoffel, "%.1e") + "\n";
+  s += "  passive runs (V_dot checked/violations, envelope violations, identity worst, max |r| "
+       "free/contact, ultimate bound free/contact):\n";
   for (const RunCheck& x : r.runs) {
     char b[400];
-    std::snprintf(b, sizeof b, "    %-22s %-9s %6ld/%-4ld %4ld  %.1e  %.2e/%.2e  %.2e/%.2e\n", x.name.c_str(), x.status.c_str(),
-                  x.vdot_checked, x.vdot_violations, x.envelope_violations, x.identity_worst_relative, x.free.max_r,
-                  x.contact.max_r, x.free.ultimate_bound_actual, x.contact.ultimate_bound_actual);
+    std::snprintf(b, sizeof b, "    %-22s %-9s %6ld/%-4ld %4ld  %.1e  %.2e/%.2e  %.2e/%.2e\n",
+                  x.name.c_str(), x.status.c_str(), x.vdot_checked, x.vdot_violations,
+                  x.envelope_violations, x.identity_worst_relative, x.free.max_r, x.contact.max_r,
+                  x.free.ultimate_bound_actual, x.contact.ultimate_bound_actual);
     s += b;
   }
   const CertificationResult& b = r.bounds;
   auto line = [&](const CertifiedQuantity& q, double sampled) {
     char t[300];
-    std::snprintf(t, sizeof t, "    %-13s [%.9g, %.9g] %s  sampled %.9g  (%ld boxes, gap %.2g %%)\n", q.name.c_str(),
-                  q.certified_lower, q.certified_upper, q.unit.c_str(), sampled, q.boxes_evaluated, 100 * q.relative_gap);
+    std::snprintf(t, sizeof t,
+                  "    %-13s [%.9g, %.9g] %s  sampled %.9g  (%ld boxes, gap %.2g %%)\n",
+                  q.name.c_str(), q.certified_lower, q.certified_upper, q.unit.c_str(), sampled,
+                  q.boxes_evaluated, 100 * q.relative_gap);
     s += t;
   };
   s += "  certified over the joint-limit box (interval arithmetic):\n";
@@ -242,7 +267,8 @@ std::string summary_text(const Result& r) {
   line(b.lambda_max, b.sampled_lambda_max);
   line(b.coriolis, b.sampled_k_C);
   line(b.gravity, b.sampled_k_g);
-  s += "    sampled values outside the certified bounds: " + std::to_string(b.samples_outside) + "\n";
+  s += "    sampled values outside the certified bounds: " + std::to_string(b.samples_outside) +
+       "\n";
   s += "  violations total: " + std::to_string(total_violations(r)) + "\n";
   return s;
 }

@@ -18,9 +18,9 @@ double rel(double diff, double scale) { return diff / std::max(scale, 1e-300); }
 
 }  // namespace
 
-SkewCheckResult skew_check(const DynamicModel& dm, const JointVector& lower, const JointVector& upper,
-                           double max_rate, long samples, std::uint64_t seed, int threads,
-                           const CoriolisFunction& coriolis) {
+SkewCheckResult skew_check(const DynamicModel& dm, const JointVector& lower,
+                           const JointVector& upper, double max_rate, long samples,
+                           std::uint64_t seed, int threads, const CoriolisFunction& coriolis) {
   const CoriolisFunction C_of = coriolis ? coriolis : CoriolisFunction(&coriolis_matrix);
   struct Partial {
     SkewCheckResult r;
@@ -58,7 +58,8 @@ SkewCheckResult skew_check(const DynamicModel& dm, const JointVector& lower, con
           std::max(p.worst_symmetric_part_relative, rel((N + N.transpose()).norm(), 2 * adot_norm));
       // The templated dynamics against the library.
       const Matrix6 A = joint_space_inertia(dm, q);
-      p.templated_vs_lib_A = std::max(p.templated_vs_lib_A, rel((A_t - A).cwiseAbs().maxCoeff(), A.cwiseAbs().maxCoeff()));
+      p.templated_vs_lib_A = std::max(
+          p.templated_vs_lib_A, rel((A_t - A).cwiseAbs().maxCoeff(), A.cwiseAbs().maxCoeff()));
       const Vec6<double> gt = gravity_vector(dm, qa);
       const JointVector g = gravity_torque(dm, q);
       double gd = 0;
@@ -76,12 +77,15 @@ SkewCheckResult skew_check(const DynamicModel& dm, const JointVector& lower, con
             }
         p.templated_vs_lib_christoffel = std::max(p.templated_vs_lib_christoffel, rel(d, sc));
         const Matrix6 Adot_lib = inertia_time_derivative(dm, q, qd);
-        p.lib_adot_vs_templated = std::max(p.lib_adot_vs_templated, rel((Adot_lib - Adot).cwiseAbs().maxCoeff(), Adot.cwiseAbs().maxCoeff()));
+        p.lib_adot_vs_templated =
+            std::max(p.lib_adot_vs_templated,
+                     rel((Adot_lib - Adot).cwiseAbs().maxCoeff(), Adot.cwiseAbs().maxCoeff()));
         JointVector q2 = q;
         q2[0] = lower[0] + (upper[0] - lower[0]) * s.uniform();
         q2[5] = lower[5] + (upper[5] - lower[5]) * s.uniform();
         p.max_dependence_on_q1_q6 = std::max(
-            p.max_dependence_on_q1_q6, rel((joint_space_inertia(dm, q2) - A).cwiseAbs().maxCoeff(), A.cwiseAbs().maxCoeff()));
+            p.max_dependence_on_q1_q6,
+            rel((joint_space_inertia(dm, q2) - A).cwiseAbs().maxCoeff(), A.cwiseAbs().maxCoeff()));
       }
     }
   };
@@ -101,10 +105,12 @@ SkewCheckResult skew_check(const DynamicModel& dm, const JointVector& lower, con
       out.worst_q_rad = p.worst_q_rad;
       out.worst_qd_rad_s = p.worst_qd_rad_s;
     }
-    out.worst_symmetric_part_relative = std::max(out.worst_symmetric_part_relative, p.worst_symmetric_part_relative);
+    out.worst_symmetric_part_relative =
+        std::max(out.worst_symmetric_part_relative, p.worst_symmetric_part_relative);
     out.templated_vs_lib_A = std::max(out.templated_vs_lib_A, p.templated_vs_lib_A);
     out.templated_vs_lib_g = std::max(out.templated_vs_lib_g, p.templated_vs_lib_g);
-    out.templated_vs_lib_christoffel = std::max(out.templated_vs_lib_christoffel, p.templated_vs_lib_christoffel);
+    out.templated_vs_lib_christoffel =
+        std::max(out.templated_vs_lib_christoffel, p.templated_vs_lib_christoffel);
     out.lib_adot_vs_templated = std::max(out.lib_adot_vs_templated, p.lib_adot_vs_templated);
     out.max_dependence_on_q1_q6 = std::max(out.max_dependence_on_q1_q6, p.max_dependence_on_q1_q6);
   }

@@ -9,7 +9,8 @@ namespace puma::lyapunov {
 class SplitMix {
  public:
   SplitMix(std::uint64_t seed, std::uint64_t stream, std::uint64_t index)
-      : s_(seed * 0x9E3779B97F4A7C15ULL ^ (stream + 1) * 0xBF58476D1CE4E5B9ULL ^ (index + 1) * 0x94D049BB133111EBULL) {
+      : s_(seed * 0x9E3779B97F4A7C15ULL ^ (stream + 1) * 0xBF58476D1CE4E5B9ULL ^
+           (index + 1) * 0x94D049BB133111EBULL) {
     next();
     next();
   }

@@ -9,7 +9,8 @@
 //   T_i = 1/2 m |v|^2 + v . (omega x h) + 1/2 omega^T I_O omega,
 // with v = sum_j v_j qd_j, omega = sum_j w_j qd_j the geometric-Jacobian columns
 // (w_j = z_j, v_j = z_j x (p_i - p_j), j <= i), gives Thesis (1.79)'s
-//   A_jk = sum_i [m v_j.v_k + v_j.(w_k x h) + v_k.(w_j x h) + w_j^T I_O w_k] (+ Jm G^2 on the diagonal),
+//   A_jk = sum_i [m v_j.v_k + v_j.(w_k x h) + v_k.(w_j x h) + w_j^T I_O w_k] (+ Jm G^2 on the
+//   diagonal),
 // and the potential U = g0 sum_i (m p_i + R_i h)_z gives
 //   g_j = dU/dq_j = g0 e_z0 . [z_j x sum_{i >= j} (m_i (p_i - p_j) + R_i h_i)].
 // Frames: link i's terms are dot and cross products, so they are evaluated in frame i itself
@@ -97,12 +98,14 @@ Mat3<T> matmul_transposed(const Mat3<T>& A, const Mat3<T>& B) {  // A B^T
 }
 template <class T>
 Vec3<T> mat_vec(const Mat3<T>& R, const Vec3<T>& v) {
-  return {R[0][0] * v[0] + R[0][1] * v[1] + R[0][2] * v[2], R[1][0] * v[0] + R[1][1] * v[1] + R[1][2] * v[2],
+  return {R[0][0] * v[0] + R[0][1] * v[1] + R[0][2] * v[2],
+          R[1][0] * v[0] + R[1][1] * v[1] + R[1][2] * v[2],
           R[2][0] * v[0] + R[2][1] * v[1] + R[2][2] * v[2]};
 }
 template <class T>
 Vec3<T> mat_t_vec(const Mat3<T>& R, const Vec3<T>& v) {  // R^T v
-  return {R[0][0] * v[0] + R[1][0] * v[1] + R[2][0] * v[2], R[0][1] * v[0] + R[1][1] * v[1] + R[2][1] * v[2],
+  return {R[0][0] * v[0] + R[1][0] * v[1] + R[2][0] * v[2],
+          R[0][1] * v[0] + R[1][1] * v[1] + R[2][1] * v[2],
           R[0][2] * v[0] + R[1][2] * v[1] + R[2][2] * v[2]};
 }
 
@@ -132,7 +135,8 @@ SeenFrom<T> seen_from(const std::array<JointTransform<T>, 6>& t, int i) {
   s.p[i] = p;
   for (int j = i - 1; j >= 0; --j) {
     // Frame j+1 in frame j: R_{j,j+1} = t[j+1].R, O_{j+1} = t[j+1].p. Hence
-    // O_j in frame i = O_{j+1} in frame i + R_{i,j+1} (-R_{j,j+1}^T t[j+1].p), R_{i,j} = R_{i,j+1} R_{j,j+1}^T.
+    // O_j in frame i = O_{j+1} in frame i + R_{i,j+1} (-R_{j,j+1}^T t[j+1].p), R_{i,j} = R_{i,j+1}
+    // R_{j,j+1}^T.
     const Vec3<T> back = mat_t_vec(t[j + 1].R, t[j + 1].p);
     const Vec3<T> step = mat_vec(R, back);
     for (int a = 0; a < 3; ++a) p[a] = p[a] - step[a];
@@ -170,7 +174,8 @@ Chain<T> chain_in_frame1(const DynamicModel& dm, const Vec6<T>& q) {
     const Vec3<T> pp = {T(k.a_prev_m[i]), T(-sa * k.d_m[i]), T(ca * k.d_m[i])};
     const Mat3<T>& R = c.R[i - 1];
     for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) c.R[i][a][b] = R[a][0] * Rp[0][b] + R[a][1] * Rp[1][b] + R[a][2] * Rp[2][b];
+      for (int b = 0; b < 3; ++b)
+        c.R[i][a][b] = R[a][0] * Rp[0][b] + R[a][1] * Rp[1][b] + R[a][2] * Rp[2][b];
       c.p[i][a] = c.p[i - 1][a] + (R[a][0] * pp[0] + R[a][1] * pp[1] + R[a][2] * pp[2]);
     }
   }
@@ -194,18 +199,21 @@ Mat6<T> inertia_matrix(const DynamicModel& dm, const Vec6<T>& q) {
   for (int i = 0; i < 6; ++i) {
     const LinkInertialParameters& L = dm.links[i];
     const SeenFrom<T> f = seen_from(t, i);  // everything in frame i
-    const Vec3<T> h = {T(L.first_moment_kg_m[0]), T(L.first_moment_kg_m[1]), T(L.first_moment_kg_m[2])};
+    const Vec3<T> h = {T(L.first_moment_kg_m[0]), T(L.first_moment_kg_m[1]),
+                       T(L.first_moment_kg_m[2])};
     std::array<Vec3<T>, 6> v, Iw, wxh;
     for (int j = 0; j <= i; ++j) {
       v[j] = cross(f.z[j], sub(f.p[i], f.p[j]));  // z_j x (p_i - p_j)
       for (int a = 0; a < 3; ++a)
-        Iw[j][a] = f.z[j][0] * L.inertia_origin_kg_m2(a, 0) + f.z[j][1] * L.inertia_origin_kg_m2(a, 1) +
+        Iw[j][a] = f.z[j][0] * L.inertia_origin_kg_m2(a, 0) +
+                   f.z[j][1] * L.inertia_origin_kg_m2(a, 1) +
                    f.z[j][2] * L.inertia_origin_kg_m2(a, 2);
       wxh[j] = cross(f.z[j], h);
     }
     for (int j = 0; j <= i; ++j)
       for (int k = j; k <= i; ++k) {
-        const T a = L.mass_kg * dot(v[j], v[k]) + dot(v[j], wxh[k]) + dot(v[k], wxh[j]) + dot(f.z[j], Iw[k]);
+        const T a = L.mass_kg * dot(v[j], v[k]) + dot(v[j], wxh[k]) + dot(v[k], wxh[j]) +
+                    dot(f.z[j], Iw[k]);
         A[j][k] = A[j][k] + a;
       }
   }
@@ -268,14 +276,16 @@ Mat6<T> inertia_matrix_frame1(const DynamicModel& dm, const Vec6<T>& q) {
       for (int a = 0; a < 3; ++a)
         w_local[j][a] = c.R[i][0][a] * z[j][0] + c.R[i][1][a] * z[j][1] + c.R[i][2][a] * z[j][2];
       for (int a = 0; a < 3; ++a)
-        Iw_local[j][a] = w_local[j][0] * L.inertia_origin_kg_m2(a, 0) + w_local[j][1] * L.inertia_origin_kg_m2(a, 1) +
+        Iw_local[j][a] = w_local[j][0] * L.inertia_origin_kg_m2(a, 0) +
+                         w_local[j][1] * L.inertia_origin_kg_m2(a, 1) +
                          w_local[j][2] * L.inertia_origin_kg_m2(a, 2);
     }
     for (int j = 0; j <= i; ++j) {
       const Vec3<T> wj_x_h = cross(z[j], h);
       for (int k = j; k <= i; ++k) {
         const Vec3<T> wk_x_h = cross(z[k], h);
-        const T a = L.mass_kg * dot(v[j], v[k]) + dot(v[j], wk_x_h) + dot(v[k], wj_x_h) + dot(w_local[j], Iw_local[k]);
+        const T a = L.mass_kg * dot(v[j], v[k]) + dot(v[j], wk_x_h) + dot(v[k], wj_x_h) +
+                    dot(w_local[j], Iw_local[k]);
         A[j][k] = A[j][k] + a;
       }
     }
@@ -332,7 +342,8 @@ InertiaWithGradient<T> inertia_with_gradient(const DynamicModel& dm, const Vec6<
   return out;
 }
 
-// Gamma[k][i][j] = Gamma_ijk, the convention of lib/dynamics/coriolis.hpp: C_ij = sum_k Gamma_ijk qd_k.
+// Gamma[k][i][j] = Gamma_ijk, the convention of lib/dynamics/coriolis.hpp: C_ij = sum_k Gamma_ijk
+// qd_k.
 template <class T>
 std::array<Mat6<T>, 6> christoffel_from_gradient(const std::array<Mat6<T>, 6>& dA) {
   std::array<Mat6<T>, 6> G;

@@ -23,7 +23,9 @@ using Arr = CGAL::Arrangement_2<Traits>;
 using FT = Kernel::FT;
 
 Point to_point(const Eigen::Vector2d& x) { return Point(x.x(), x.y()); }
-Eigen::Vector2d to_vector(const Point& x) { return {CGAL::to_double(x.x()), CGAL::to_double(x.y())}; }
+Eigen::Vector2d to_vector(const Point& x) {
+  return {CGAL::to_double(x.x()), CGAL::to_double(x.y())};
+}
 
 // The boundary of a connected component of a face, with its exact (twice signed) area.
 template <typename Circulator>
@@ -72,7 +74,8 @@ std::vector<Eigen::Vector2d> candidate_interior_points(const ArrangementFace& f)
       for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
         const Eigen::Vector2d& a = poly[i];
         const Eigen::Vector2d& b = poly[j];
-        if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+        if ((a.y() > y) != (b.y() > y))
+          xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
       }
     };
     cut(f.outer);
@@ -85,7 +88,8 @@ std::vector<Eigen::Vector2d> candidate_interior_points(const ArrangementFace& f)
       cands.push_back({depth, x});
     }
   }
-  std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.depth > b.depth; });
+  std::stable_sort(cands.begin(), cands.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.depth > b.depth; });
   std::vector<Eigen::Vector2d> out;
   for (const Candidate& c : cands) out.push_back(c.x);
   return out;
@@ -104,7 +108,8 @@ Arrangement build_arrangement(const JointBox& box, const std::vector<CurvePiece>
   for (const CurvePiece& piece : pieces)
     for (std::size_t i = 0; i + 1 < piece.points.size(); ++i) {
       if (!box.contains(piece.points[i]) || !box.contains(piece.points[i + 1]))
-        throw std::runtime_error(std::string("a ") + to_string(piece.kind) + " curve piece leaves the joint box");
+        throw std::runtime_error(std::string("a ") + to_string(piece.kind) +
+                                 " curve piece leaves the joint box");
       if (piece.points[i] == piece.points[i + 1]) continue;
       segments.emplace_back(to_point(piece.points[i]), to_point(piece.points[i + 1]));
     }
@@ -157,7 +162,8 @@ Arrangement build_arrangement(const JointBox& box, const std::vector<CurvePiece>
         break;
       }
     }
-    if (!found) throw std::runtime_error("arrangement face " + std::to_string(i) + " has no interior point");
+    if (!found)
+      throw std::runtime_error("arrangement face " + std::to_string(i) + " has no interior point");
   }
 
   std::vector<std::size_t> order(out.faces.size());

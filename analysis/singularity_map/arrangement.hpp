@@ -17,7 +17,7 @@ namespace puma::singularity_map {
 struct ArrangementFace {
   std::vector<Eigen::Vector2d> outer;               // counter-clockwise, (theta2, theta3) rad
   std::vector<std::vector<Eigen::Vector2d>> holes;  // clockwise
-  double area_rad2 = 0;       // computed exactly on the arrangement's coordinates, then rounded
+  double area_rad2 = 0;  // computed exactly on the arrangement's coordinates, then rounded
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   // A point deep inside (the chord midpoint farthest from the boundary, over a few heights),
   // confirmed to lie in this face by CGAL's point location.
@@ -26,8 +26,8 @@ struct ArrangementFace {
 
 struct Arrangement {
   std::size_t vertices = 0, edges = 0;
-  std::size_t input_segments = 0;     // box sides + curve segments inserted
-  std::vector<ArrangementFace> faces; // bounded faces, sorted by centroid (theta2, then theta3)
+  std::size_t input_segments = 0;      // box sides + curve segments inserted
+  std::vector<ArrangementFace> faces;  // bounded faces, sorted by centroid (theta2, then theta3)
 };
 
 // Inserts the four sides of the box and every piece's segments, and returns the bounded

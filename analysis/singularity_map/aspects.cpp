@@ -13,8 +13,8 @@ namespace puma::singularity_map {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kNearSingular_m = 1e-9;    // label check: skip closer configurations
-constexpr double kGenericMargin = 1e-6;     // cuspidality check: |factor| below this is not generic
+constexpr double kNearSingular_m = 1e-9;  // label check: skip closer configurations
+constexpr double kGenericMargin = 1e-6;   // cuspidality check: |factor| below this is not generic
 
 bool same_configuration(const JointVector& a, const JointVector& b, double tol) noexcept {
   for (int j = 0; j < kDof; ++j)
@@ -50,7 +50,8 @@ double singular_margin(const KinematicParameters& p, const JointVector& q) noexc
 }  // namespace
 
 std::string to_string(const ArmLabel& l) {
-  return std::string(l.shoulder == Shoulder::left ? "left" : "right") + (l.elbow == Elbow::up ? "/up" : "/down");
+  return std::string(l.shoulder == Shoulder::left ? "left" : "right") +
+         (l.elbow == Elbow::up ? "/up" : "/down");
 }
 
 ArmLabel label_from_factors(double shoulder_factor_m, double elbow_factor_m) noexcept {
@@ -113,7 +114,8 @@ int wrist_interval_of(const std::vector<WristInterval>& w, double theta5) noexce
   return -1;
 }
 
-std::vector<FaceLabel> label_faces(const KinematicParameters& p, const std::vector<ArrangementFace>& faces) {
+std::vector<FaceLabel> label_faces(const KinematicParameters& p,
+                                   const std::vector<ArrangementFace>& faces) {
   std::vector<FaceLabel> out;
   for (const ArrangementFace& f : faces) {
     const double t2 = f.interior_point.x(), t3 = f.interior_point.y();
@@ -131,35 +133,39 @@ std::vector<FaceLabel> label_faces(const KinematicParameters& p, const std::vect
   return out;
 }
 
-LabelConstancy check_label_constancy(const KinematicParameters& p, const std::vector<ArrangementFace>& faces,
-                                     const std::vector<FaceLabel>& labels, int samples, std::uint64_t seed,
-                                     int threads) {
+LabelConstancy check_label_constancy(const KinematicParameters& p,
+                                     const std::vector<ArrangementFace>& faces,
+                                     const std::vector<FaceLabel>& labels, int samples,
+                                     std::uint64_t seed, int threads) {
   const FaceLocator locator(faces);
   struct One {
     int face = -1;
     int outcome = 0;  // 0 match, 1 mismatch, 2 unlocated, 3 near singular, 4 IK failure
   };
   std::vector<One> results(static_cast<std::size_t>(std::max(0, samples)));
-  parallel_for(results.size(), threads, [&](std::size_t i) {
-    SplitMix64 rng = sample_rng(seed, Stream::label_constancy, i);
-    const JointVector q = random_configuration(p, rng);
-    One& r = results[i];
-    if (singular_margin(p, q) < kNearSingular_m) {
-      r.outcome = 3;
-      return;
-    }
-    r.face = locator.locate({q[1], q[2]});
-    if (r.face < 0) {
-      r.outcome = 2;
-      return;
-    }
-    const auto b = ik_branch_of(p, q);
-    if (!b) {
-      r.outcome = 4;
-      return;
-    }
-    r.outcome = ArmLabel{b->shoulder, b->elbow} == labels[r.face].ik ? 0 : 1;
-  }, "label constancy");
+  parallel_for(
+      results.size(), threads,
+      [&](std::size_t i) {
+        SplitMix64 rng = sample_rng(seed, Stream::label_constancy, i);
+        const JointVector q = random_configuration(p, rng);
+        One& r = results[i];
+        if (singular_margin(p, q) < kNearSingular_m) {
+          r.outcome = 3;
+          return;
+        }
+        r.face = locator.locate({q[1], q[2]});
+        if (r.face < 0) {
+          r.outcome = 2;
+          return;
+        }
+        const auto b = ik_branch_of(p, q);
+        if (!b) {
+          r.outcome = 4;
+          return;
+        }
+        r.outcome = ArmLabel{b->shoulder, b->elbow} == labels[r.face].ik ? 0 : 1;
+      },
+      "label constancy");
   LabelConstancy out;
   out.samples.assign(faces.size(), 0);
   out.mismatches.assign(faces.size(), 0);
@@ -175,9 +181,10 @@ LabelConstancy check_label_constancy(const KinematicParameters& p, const std::ve
   return out;
 }
 
-CuspidalityCheck check_non_cuspidality(const KinematicParameters& p, const std::vector<ArrangementFace>& faces,
-                                       const std::vector<FaceLabel>& labels, int samples, std::uint64_t seed,
-                                       int threads) {
+CuspidalityCheck check_non_cuspidality(const KinematicParameters& p,
+                                       const std::vector<ArrangementFace>& faces,
+                                       const std::vector<FaceLabel>& labels, int samples,
+                                       std::uint64_t seed, int threads) {
   const FaceLocator locator(faces);
   const std::vector<WristInterval> wrist = wrist_intervals(p);
   const std::size_t n_aspects = faces.size() * wrist.size();
@@ -192,58 +199,63 @@ CuspidalityCheck check_non_cuspidality(const KinematicParameters& p, const std::
     JointVector q = JointVector::Zero();
   };
   std::vector<One> results(static_cast<std::size_t>(std::max(0, samples)));
-  parallel_for(results.size(), threads, [&](std::size_t i) {
-    SplitMix64 rng = sample_rng(seed, Stream::cuspidality, i);
-    const JointVector q = random_configuration(p, rng);
-    const Pose X = forward_kinematics(p, q);
-    One& r = results[i];
-    r.q = q;
+  parallel_for(
+      results.size(), threads,
+      [&](std::size_t i) {
+        SplitMix64 rng = sample_rng(seed, Stream::cuspidality, i);
+        const JointVector q = random_configuration(p, rng);
+        const Pose X = forward_kinematics(p, q);
+        One& r = results[i];
+        r.q = q;
 
-    // On the torus: every solution, no limits.
-    const IkResult all = inverse_kinematics(p, X);
-    bool torus_generic = all.status == IkStatus::regular;
-    for (int s = 0; s < all.count && torus_generic; ++s)
-      torus_generic = singular_margin(p, all.solutions[s].q_rad) >= kGenericMargin;
-    if (torus_generic) {
-      r.torus_generic = true;
-      r.torus_eight = all.count == 8;
-      std::array<int, 8> per_pattern{};
-      for (int s = 0; s < all.count; ++s) {
-        const SingularFactors f = singular_factors(p, all.solutions[s].q_rad);
-        ++per_pattern[(f.shoulder_m > 0) | ((f.elbow_m > 0) << 1) | ((f.wrist > 0) << 2)];
-      }
-      r.torus_violation = *std::max_element(per_pattern.begin(), per_pattern.end()) > 1;
-    }
+        // On the torus: every solution, no limits.
+        const IkResult all = inverse_kinematics(p, X);
+        bool torus_generic = all.status == IkStatus::regular;
+        for (int s = 0; s < all.count && torus_generic; ++s)
+          torus_generic = singular_margin(p, all.solutions[s].q_rad) >= kGenericMargin;
+        if (torus_generic) {
+          r.torus_generic = true;
+          r.torus_eight = all.count == 8;
+          std::array<int, 8> per_pattern{};
+          for (int s = 0; s < all.count; ++s) {
+            const SingularFactors f = singular_factors(p, all.solutions[s].q_rad);
+            ++per_pattern[(f.shoulder_m > 0) | ((f.elbow_m > 0) << 1) | ((f.wrist > 0) << 2)];
+          }
+          r.torus_violation = *std::max_element(per_pattern.begin(), per_pattern.end()) > 1;
+        }
 
-    // Inside the limits: the aspects of the box.
-    IkOptions opt;
-    opt.apply_joint_limits = true;
-    const IkResult in = inverse_kinematics(p, X, opt);
-    bool generic = in.status == IkStatus::regular && torus_generic;
-    for (int s = 0; s < in.count && generic; ++s)
-      generic = singular_margin(p, in.solutions[s].q_rad) >= kGenericMargin;
-    if (!generic) return;
-    r.generic = true;
-    r.in_limit = in.count;
-    std::vector<int> count(n_aspects, 0);
-    for (int s = 0; s < in.count; ++s) {
-      const IkSolution& sol = in.solutions[s];
-      if (same_configuration(sol.q_rad, q, 1e-7)) r.recovered = true;
-      const double t6 = sol.q_rad[5];
-      if (t6 + 2 * kPi <= p.upper_limit_rad[5] || t6 - 2 * kPi >= p.lower_limit_rad[5]) ++r.theta6_double;
-      const int face = locator.locate({sol.q_rad[1], sol.q_rad[2]});
-      const int w = wrist_interval_of(wrist, sol.q_rad[4]);
-      if (face < 0 || w < 0) {
-        ++r.unlocated;
-        continue;
-      }
-      if (!(ArmLabel{sol.branch.shoulder, sol.branch.elbow} == labels[face].ik) || sol.branch.wrist != wrist[w].wrist)
-        ++r.label_mismatches;
-      const int a = face * static_cast<int>(wrist.size()) + w;
-      if (++count[a] == 1) r.aspects.push_back(a);
-      r.max_in_one = std::max(r.max_in_one, count[a]);
-    }
-  }, "non-cuspidality");
+        // Inside the limits: the aspects of the box.
+        IkOptions opt;
+        opt.apply_joint_limits = true;
+        const IkResult in = inverse_kinematics(p, X, opt);
+        bool generic = in.status == IkStatus::regular && torus_generic;
+        for (int s = 0; s < in.count && generic; ++s)
+          generic = singular_margin(p, in.solutions[s].q_rad) >= kGenericMargin;
+        if (!generic) return;
+        r.generic = true;
+        r.in_limit = in.count;
+        std::vector<int> count(n_aspects, 0);
+        for (int s = 0; s < in.count; ++s) {
+          const IkSolution& sol = in.solutions[s];
+          if (same_configuration(sol.q_rad, q, 1e-7)) r.recovered = true;
+          const double t6 = sol.q_rad[5];
+          if (t6 + 2 * kPi <= p.upper_limit_rad[5] || t6 - 2 * kPi >= p.lower_limit_rad[5])
+            ++r.theta6_double;
+          const int face = locator.locate({sol.q_rad[1], sol.q_rad[2]});
+          const int w = wrist_interval_of(wrist, sol.q_rad[4]);
+          if (face < 0 || w < 0) {
+            ++r.unlocated;
+            continue;
+          }
+          if (!(ArmLabel{sol.branch.shoulder, sol.branch.elbow} == labels[face].ik) ||
+              sol.branch.wrist != wrist[w].wrist)
+            ++r.label_mismatches;
+          const int a = face * static_cast<int>(wrist.size()) + w;
+          if (++count[a] == 1) r.aspects.push_back(a);
+          r.max_in_one = std::max(r.max_in_one, count[a]);
+        }
+      },
+      "non-cuspidality");
 
   CuspidalityCheck out;
   out.poses = static_cast<std::int64_t>(results.size());

@@ -45,7 +45,8 @@ std::vector<Eigen::Vector2d> thin(const std::vector<Eigen::Vector2d>& pts, int n
   if (static_cast<int>(pts.size()) <= n) return pts;
   std::vector<Eigen::Vector2d> out;
   for (int i = 0; i < n; ++i)
-    out.push_back(pts[static_cast<std::size_t>(std::llround(double(i) * (pts.size() - 1) / (n - 1)))]);
+    out.push_back(
+        pts[static_cast<std::size_t>(std::llround(double(i) * (pts.size() - 1) / (n - 1)))]);
   return out;
 }
 
@@ -78,11 +79,14 @@ std::string to_off(const Mesh& m, const std::vector<std::string>& comments) {
   return s;
 }
 
-std::vector<SingularSurface> cartesian_images(const KinematicParameters& p, const SingularCurves& curves,
-                                              int theta1_steps, int curve_points) {
-  if (theta1_steps < 2 || curve_points < 2) throw std::invalid_argument("mesh resolution must be at least 2");
+std::vector<SingularSurface> cartesian_images(const KinematicParameters& p,
+                                              const SingularCurves& curves, int theta1_steps,
+                                              int curve_points) {
+  if (theta1_steps < 2 || curve_points < 2)
+    throw std::invalid_argument("mesh resolution must be at least 2");
   const double d23 = p.shoulder_offset_m();
-  const std::vector<double> t1_lim = linspace(p.lower_limit_rad[0], p.upper_limit_rad[0], theta1_steps);
+  const std::vector<double> t1_lim =
+      linspace(p.lower_limit_rad[0], p.upper_limit_rad[0], theta1_steps);
   std::vector<SingularSurface> out;
 
   SingularSurface cyl;
@@ -126,8 +130,9 @@ std::vector<SingularSurface> cartesian_images(const KinematicParameters& p, cons
       }
     }
     const std::vector<double> t1 = sph.within_limits ? t1_lim : linspace(-kPi, kPi, theta1_steps);
-    const std::vector<double> t2 = sph.within_limits ? linspace(p.lower_limit_rad[1], p.upper_limit_rad[1], curve_points)
-                                                     : linspace(-kPi, kPi, curve_points);
+    const std::vector<double> t2 =
+        sph.within_limits ? linspace(p.lower_limit_rad[1], p.upper_limit_rad[1], curve_points)
+                          : linspace(-kPi, kPi, curve_points);
     std::vector<Eigen::Vector3d> v;
     for (double a : t1)
       for (double b : t2) v.push_back(wrist_at(p, a, b, t3_in));

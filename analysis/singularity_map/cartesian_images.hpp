@@ -40,7 +40,8 @@ struct SingularSurface {
 };
 
 // theta1_steps and curve_points (>= 2) set the mesh resolution.
-std::vector<SingularSurface> cartesian_images(const KinematicParameters& p, const SingularCurves& curves,
-                                              int theta1_steps = 64, int curve_points = 120);
+std::vector<SingularSurface> cartesian_images(const KinematicParameters& p,
+                                              const SingularCurves& curves, int theta1_steps = 64,
+                                              int curve_points = 120);
 
 }  // namespace puma::singularity_map

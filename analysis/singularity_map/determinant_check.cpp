@@ -49,19 +49,22 @@ DeterminantCheck check_determinant(const Model& model, const std::vector<double>
   const JointVector lo = model.lower_limits_rad(), hi = model.upper_limits_rad();
 
   std::vector<StateResult> results(static_cast<std::size_t>(states));
-  parallel_for(results.size(), threads, [&](std::size_t i) {
-    SplitMix64 rng = sample_rng(seed, Stream::determinant, i);
-    StateResult& r = results[i];
-    for (int j = 0; j < kDof; ++j) r.q[j] = rng.uniform(lo[j], hi[j]);
-    for (const KinematicParameters& p : params)
-      for (JacobianPoint point : {JacobianPoint::tool, JacobianPoint::wrist})
-        for (JacobianFrame frame : {JacobianFrame::base, JacobianFrame::tool}) {
-          const DeterminantComparison c = compare_determinant(p, r.q, point, frame);
-          r.relative = std::max(r.relative, c.relative_mismatch());
-          r.scaled = std::max(r.scaled, c.scaled_mismatch());
-          r.closed = c.closed_form;
-        }
-  }, "det J check");
+  parallel_for(
+      results.size(), threads,
+      [&](std::size_t i) {
+        SplitMix64 rng = sample_rng(seed, Stream::determinant, i);
+        StateResult& r = results[i];
+        for (int j = 0; j < kDof; ++j) r.q[j] = rng.uniform(lo[j], hi[j]);
+        for (const KinematicParameters& p : params)
+          for (JacobianPoint point : {JacobianPoint::tool, JacobianPoint::wrist})
+            for (JacobianFrame frame : {JacobianFrame::base, JacobianFrame::tool}) {
+              const DeterminantComparison c = compare_determinant(p, r.q, point, frame);
+              r.relative = std::max(r.relative, c.relative_mismatch());
+              r.scaled = std::max(r.scaled, c.scaled_mismatch());
+              r.closed = c.closed_form;
+            }
+      },
+      "det J check");
 
   DeterminantCheck out;
   out.states = states;

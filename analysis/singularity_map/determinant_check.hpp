@@ -29,15 +29,15 @@ DeterminantComparison compare_determinant(const KinematicParameters& p, const Jo
                                           JacobianPoint point, JacobianFrame frame) noexcept;
 
 struct DeterminantCheck {
-  int states = 0;                     // random joint states (each at every tool length,
-  std::vector<double> tool_lengths_m; // point and frame: 4 comparisons per length)
+  int states = 0;                      // random joint states (each at every tool length,
+  std::vector<double> tool_lengths_m;  // point and frame: 4 comparisons per length)
   int comparisons = 0;
-  double worst_relative = 0;          // max relative_mismatch()
+  double worst_relative = 0;  // max relative_mismatch()
   JointVector worst_relative_q = JointVector::Zero();
-  double worst_relative_closed = 0;   // the closed form there
-  double worst_scaled = 0;            // max scaled_mismatch()
+  double worst_relative_closed = 0;  // the closed form there
+  double worst_scaled = 0;           // max scaled_mismatch()
   JointVector worst_scaled_q = JointVector::Zero();
-  double smallest_abs_closed = 0;     // the sample nearest to a singularity, |det| (m^3)
+  double smallest_abs_closed = 0;  // the sample nearest to a singularity, |det| (m^3)
 };
 
 // `states` states uniform inside the model's joint limits, sample i drawn from

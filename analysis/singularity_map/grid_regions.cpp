@@ -17,7 +17,7 @@ GridRegions flood_fill_regions(const KinematicParameters& p, const JointBox& box
   const std::size_t N = static_cast<std::size_t>(n2) * static_cast<std::size_t>(n3);
   auto index = [&](int i, int j) { return static_cast<std::size_t>(j) * n2 + i; };
   // The 4-neighbours of cell (i, j) that exist (wrapped when periodic).
-  auto neighbours = [&](int i, int j, std::size_t (&out)[4]) {
+  auto neighbours = [&](int i, int j, std::size_t(&out)[4]) {
     int n = 0;
     const int ni[4] = {i - 1, i + 1, i, i}, nj[4] = {j, j, j - 1, j + 1};
     for (int m = 0; m < 4; ++m) {
@@ -58,7 +58,8 @@ GridRegions flood_fill_regions(const KinematicParameters& p, const JointBox& box
       const int c = pattern[index(i, j)];
       for (int dj = 0; dj <= 1; ++dj)
         for (int di = 0; di <= 1; ++di)
-          if (corner[static_cast<std::size_t>(j + dj) * (n2 + 1) + i + di] != c) crossed[index(i, j)] = 1;
+          if (corner[static_cast<std::size_t>(j + dj) * (n2 + 1) + i + di] != c)
+            crossed[index(i, j)] = 1;
       out.crossed_cells += crossed[index(i, j)];
     }
 
@@ -94,7 +95,8 @@ GridRegions flood_fill_regions(const KinematicParameters& p, const JointBox& box
     r.cells = members[id].size();
     r.area_rad2 = static_cast<double>(r.cells) * out.cell_area_rad2;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (std::size_t k : members[id]) mean += centre(static_cast<int>(k % n2), static_cast<int>(k / n2));
+    for (std::size_t k : members[id])
+      mean += centre(static_cast<int>(k % n2), static_cast<int>(k / n2));
     mean /= static_cast<double>(r.cells);
     double best = std::numeric_limits<double>::infinity();
     std::size_t uncertain = 0;

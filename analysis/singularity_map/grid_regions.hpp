@@ -25,7 +25,7 @@ struct GridRegion {
   // (the cells a curve crosses).
   double area_tolerance_rad2 = 0;
   Eigen::Vector2d representative = Eigen::Vector2d::Zero();  // a cell centre of the region,
-                                                              // the one nearest its centroid
+                                                             // the one nearest its centroid
 };
 
 struct GridRegions {

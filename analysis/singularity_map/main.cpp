@@ -54,36 +54,38 @@ const char* kHelp =
 Options parse_options(int argc, char** argv) {
   using puma::analysis::parse_integer_in;
   Options o;
-  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-    if (a == "--out") {
-      o.out = value();
-    } else if (a == "--samples") {
-      o.map.samples = static_cast<int>(parse_integer_in(a, value(), 1, 100000000));
-    } else if (a == "--seed") {
-      o.map.seed = puma::analysis::parse_seed(value());
-    } else if (a == "--threads") {
-      o.map.threads = static_cast<int>(parse_integer_in(a, value(), 1, 256));
-    } else if (a == "--grid") {
-      o.map.grid = static_cast<int>(parse_integer_in(a, value(), 8, 20000));
-    } else if (a == "--tolerance") {
-      const std::string v = value();
-      std::size_t used = 0;
-      double t = 0;
-      try {
-        t = std::stod(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != v.size() || !(t >= 1e-12 && t < 0.1))
-        throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" + v + "'");
-      o.map.tolerance_rad = t;
-    } else if (a == "--model") {
-      o.model_file = value();
-    } else {
-      return false;
-    }
-    return true;
-  });
+  puma::analysis::parse_arguments(
+      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+        if (a == "--out") {
+          o.out = value();
+        } else if (a == "--samples") {
+          o.map.samples = static_cast<int>(parse_integer_in(a, value(), 1, 100000000));
+        } else if (a == "--seed") {
+          o.map.seed = puma::analysis::parse_seed(value());
+        } else if (a == "--threads") {
+          o.map.threads = static_cast<int>(parse_integer_in(a, value(), 1, 256));
+        } else if (a == "--grid") {
+          o.map.grid = static_cast<int>(parse_integer_in(a, value(), 8, 20000));
+        } else if (a == "--tolerance") {
+          const std::string v = value();
+          std::size_t used = 0;
+          double t = 0;
+          try {
+            t = std::stod(v, &used);
+          } catch (const std::exception&) {
+            used = 0;
+          }
+          if (used == 0 || used != v.size() || !(t >= 1e-12 && t < 0.1))
+            throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" + v +
+                             "'");
+          o.map.tolerance_rad = t;
+        } else if (a == "--model") {
+          o.model_file = value();
+        } else {
+          return false;
+        }
+        return true;
+      });
   return o;
 }
 
@@ -99,7 +101,8 @@ int run(int argc, char** argv) {
   }
   const auto files = puma::singularity_map::write_outputs(r, o.out);
   std::cout << puma::singularity_map::summary_text(r);
-  std::fprintf(stderr, "singularity_map: wrote %zu files into %s\n", files.size(), o.out.string().c_str());
+  std::fprintf(stderr, "singularity_map: wrote %zu files into %s\n", files.size(),
+               o.out.string().c_str());
   return 0;
 }
 

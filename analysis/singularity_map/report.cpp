@@ -40,12 +40,14 @@ Verdicts verdicts(const MapResults& r) {
   v.determinant_matches = r.determinant.worst_scaled < 1e-13;
   v.refinement_stable = true;
   for (const RefinementLevel& l : r.refinement)
-    v.refinement_stable = v.refinement_stable && l.faces == r.arrangement.faces.size() &&
-                          l.max_area_change_rad2 <= l.area_error_bound_rad2 + r.curves.area_error_bound_rad2 + 1e-12;
+    v.refinement_stable =
+        v.refinement_stable && l.faces == r.arrangement.faces.size() &&
+        l.max_area_change_rad2 <= l.area_error_bound_rad2 + r.curves.area_error_bound_rad2 + 1e-12;
   v.grid_agrees = r.grid_agrees;
   v.labels_constant = r.label_constancy.ik_failures == 0;
   for (std::size_t i = 0; i < r.labels.size(); ++i)
-    v.labels_constant = v.labels_constant && r.labels[i].ik_found && r.labels[i].ik == r.labels[i].from_factors &&
+    v.labels_constant = v.labels_constant && r.labels[i].ik_found &&
+                        r.labels[i].ik == r.labels[i].from_factors &&
                         r.label_constancy.mismatches[i] == 0;
   v.non_cuspidal = r.cuspidality.non_cuspidal() && r.cuspidality.generic > 0;
   return v;
@@ -58,7 +60,9 @@ std::string results_json(const MapResults& r) {
   j["commit"] = PUMA_GIT_COMMIT;
   j["model"] = r.model_origin;
   j["tool_length_m"] = r.tool_length_m;
-  j["options"] = {{"samples", r.options.samples}, {"seed", r.options.seed}, {"grid", r.options.grid},
+  j["options"] = {{"samples", r.options.samples},
+                  {"seed", r.options.seed},
+                  {"grid", r.options.grid},
                   {"tolerance_rad", r.options.tolerance_rad}};
   j["units"] = "angles rad (areas rad^2; *_deg fields in degrees), lengths m, det J m^3";
 
@@ -106,9 +110,10 @@ std::string results_json(const MapResults& r) {
     for (std::size_t w = 0; w < r.wrist.size(); ++w)
       wrist.push_back({{"aspect", i * r.wrist.size() + w},
                        {"label", to_string(IkBranch{l.ik.shoulder, l.ik.elbow, r.wrist[w].wrist})},
-                       {"poses_with_a_solution_here", r.cuspidality.aspect_reached.empty()
-                                                          ? 0
-                                                          : r.cuspidality.aspect_reached[i * r.wrist.size() + w]}});
+                       {"poses_with_a_solution_here",
+                        r.cuspidality.aspect_reached.empty()
+                            ? 0
+                            : r.cuspidality.aspect_reached[i * r.wrist.size() + w]}});
     std::string id = "A";
     id += std::to_string(i + 1);
     faces.push_back({{"id", id},
@@ -183,7 +188,8 @@ std::string results_json(const MapResults& r) {
   const CuspidalityCheck& c = r.cuspidality;
   j["non_cuspidality"] = {
       {"statement",
-       "no generic pose has two inverse-kinematics solutions in one aspect (configurations counted modulo 2 pi)"},
+       "no generic pose has two inverse-kinematics solutions in one aspect (configurations counted "
+       "modulo 2 pi)"},
       {"poses", c.poses},
       {"generic_poses", c.generic},
       {"in_limit_solutions_histogram", c.in_limit_solutions},
@@ -224,8 +230,8 @@ std::string curves_csv(const MapResults& r) {
   for (std::size_t i = 0; i < r.curves.pieces.size(); ++i) {
     const CurvePiece& c = r.curves.pieces[i];
     for (const Eigen::Vector2d& x : c.points)
-      s += std::to_string(i) + "," + to_string(c.kind) + "," + std::to_string(c.branch) + "," + fmt("%.17g", x.x()) +
-           "," + fmt("%.17g", x.y()) + "\n";
+      s += std::to_string(i) + "," + to_string(c.kind) + "," + std::to_string(c.branch) + "," +
+           fmt("%.17g", x.x()) + "," + fmt("%.17g", x.y()) + "\n";
   }
   return s;
 }
@@ -235,18 +241,22 @@ std::string summary_text(const MapResults& r) {
   const auto ok = [](bool b) { return b ? "yes" : "NO"; };
   std::string s;
   s += "singularity_map (" + std::string(kFormat) + ")  model " + r.model_origin + "\n";
-  s += "(1) det J closed form vs numeric LU, " + std::to_string(r.determinant.comparisons) + " comparisons: worst relative " +
-       fmt("%.3g", r.determinant.worst_relative) + ", worst / Hadamard bound " + fmt("%.3g", r.determinant.worst_scaled) +
-       "  [" + ok(v.determinant_matches) + "]\n";
-  s += "(2) box theta2 [" + fmt("%.0f", r.box.theta2_min * kDeg) + ", " + fmt("%.0f", r.box.theta2_max * kDeg) +
-       "] deg x theta3 [" + fmt("%.0f", r.box.theta3_min * kDeg) + ", " + fmt("%.0f", r.box.theta3_max * kDeg) +
-       "] deg, area " + fmt("%.4f", r.box.area()) + " rad^2; " + std::to_string(r.curves.pieces.size()) +
+  s += "(1) det J closed form vs numeric LU, " + std::to_string(r.determinant.comparisons) +
+       " comparisons: worst relative " + fmt("%.3g", r.determinant.worst_relative) +
+       ", worst / Hadamard bound " + fmt("%.3g", r.determinant.worst_scaled) + "  [" +
+       ok(v.determinant_matches) + "]\n";
+  s += "(2) box theta2 [" + fmt("%.0f", r.box.theta2_min * kDeg) + ", " +
+       fmt("%.0f", r.box.theta2_max * kDeg) + "] deg x theta3 [" +
+       fmt("%.0f", r.box.theta3_min * kDeg) + ", " + fmt("%.0f", r.box.theta3_max * kDeg) +
+       "] deg, area " + fmt("%.4f", r.box.area()) + " rad^2; " +
+       std::to_string(r.curves.pieces.size()) +
        " curve pieces, deviation <= " + fmt("%.2g", r.curves.deviation_bound_rad) + " rad\n";
   s += "    arrangement: " + std::to_string(r.arrangement.faces.size()) + " faces (" +
-       std::to_string(r.arrangement.vertices) + " vertices, " + std::to_string(r.arrangement.edges) +
-       " edges); refinement stable [" + ok(v.refinement_stable) + "]; grid " + std::to_string(r.grid.n2) + "^2: " +
-       std::to_string(r.grid.regions.size()) + " regions [" + ok(v.grid_agrees) + "]; torus grid: " +
-       std::to_string(r.torus_grid.regions.size()) + " regions\n";
+       std::to_string(r.arrangement.vertices) + " vertices, " +
+       std::to_string(r.arrangement.edges) + " edges); refinement stable [" +
+       ok(v.refinement_stable) + "]; grid " + std::to_string(r.grid.n2) +
+       "^2: " + std::to_string(r.grid.regions.size()) + " regions [" + ok(v.grid_agrees) +
+       "]; torus grid: " + std::to_string(r.torus_grid.regions.size()) + " regions\n";
   s += "    aspect  label       area rad^2   deg^2     grid rad^2   label samples/mismatches\n";
   double sum = 0;
   for (std::size_t i = 0; i < r.arrangement.faces.size(); ++i) {
@@ -261,26 +271,30 @@ std::string summary_text(const MapResults& r) {
                   static_cast<long long>(r.label_constancy.mismatches[i]));
     s += line;
   }
-  s += "    sum " + fmt("%.9f", sum) + " rad^2 (box " + fmt("%.9f", r.box.area()) + "); labels constant [" +
-       ok(v.labels_constant) + "]\n";
-  s += "    wrist factor s5 splits theta5 into " + std::to_string(r.wrist.size()) + " intervals: " +
-       std::to_string(r.aspects_6d()) + " aspects in joint space\n";
+  s += "    sum " + fmt("%.9f", sum) + " rad^2 (box " + fmt("%.9f", r.box.area()) +
+       "); labels constant [" + ok(v.labels_constant) + "]\n";
+  s += "    wrist factor s5 splits theta5 into " + std::to_string(r.wrist.size()) +
+       " intervals: " + std::to_string(r.aspects_6d()) + " aspects in joint space\n";
   const CuspidalityCheck& c = r.cuspidality;
-  s += "(3) non-cuspidal: " + std::to_string(c.generic) + " generic poses, max " + std::to_string(c.max_in_one_aspect) +
-       " solution(s) per aspect, " + std::to_string(c.violations) + " violations; torus: " +
-       std::to_string(c.torus_eight) + "/" + std::to_string(c.torus_generic) + " poses with 8 solutions, " +
+  s += "(3) non-cuspidal: " + std::to_string(c.generic) + " generic poses, max " +
+       std::to_string(c.max_in_one_aspect) + " solution(s) per aspect, " +
+       std::to_string(c.violations) + " violations; torus: " + std::to_string(c.torus_eight) + "/" +
+       std::to_string(c.torus_generic) + " poses with 8 solutions, " +
        std::to_string(c.torus_violations) + " violations  [" + ok(v.non_cuspidal) + "]\n";
   s += "(4)";
   for (const SingularSurface& sf : r.surfaces)
-    s += " " + sf.name + " R = " + fmt("%.4f", sf.radius_m) + " m" + (sf.within_limits ? "" : " (outside limits)") + ";";
+    s += " " + sf.name + " R = " + fmt("%.4f", sf.radius_m) + " m" +
+         (sf.within_limits ? "" : " (outside limits)") + ";";
   s += "\n";
   return s;
 }
 
-std::vector<std::filesystem::path> write_outputs(const MapResults& r, const std::filesystem::path& dir) {
+std::vector<std::filesystem::path> write_outputs(const MapResults& r,
+                                                 const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir)) throw std::runtime_error("cannot create the output folder " + dir.string());
+  if (!std::filesystem::is_directory(dir))
+    throw std::runtime_error("cannot create the output folder " + dir.string());
   std::vector<std::filesystem::path> out;
   auto put = [&](const std::string& name, const std::string& text) {
     write_file(dir / name, text);
@@ -291,9 +305,12 @@ std::vector<std::filesystem::path> write_outputs(const MapResults& r, const std:
   put("aspect_map.svg", aspect_map_svg(r.box, r.curves, r.arrangement.faces, r.labels));
   put("cartesian_section.svg", cartesian_section_svg(r.surfaces));
   for (const SingularSurface& s : r.surfaces)
-    put(s.name + ".off", to_off(s.mesh, {"puma560 singularity_map: " + s.name + ", wrist-centre positions (m), frame 0",
-                                        s.shape + " radius " + fmt("%.9g", s.radius_m) + " m" +
-                                            (s.within_limits ? ", image of the joint limits" : ", whole torus (outside the joint limits)")}));
+    put(s.name + ".off",
+        to_off(s.mesh,
+               {"puma560 singularity_map: " + s.name + ", wrist-centre positions (m), frame 0",
+                s.shape + " radius " + fmt("%.9g", s.radius_m) + " m" +
+                    (s.within_limits ? ", image of the joint limits"
+                                     : ", whole torus (outside the joint limits)")}));
   return out;
 }
 

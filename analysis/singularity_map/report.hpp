@@ -22,9 +22,9 @@ struct Verdicts {
   // grows as 1/|det J| near the singular set, where a numeric determinant is only good to a
   // few eps of that bound, so it is reported but not judged.
   bool determinant_matches = false;
-  bool refinement_stable = false;      // same face count at every tolerance, areas within bounds
+  bool refinement_stable = false;  // same face count at every tolerance, areas within bounds
   bool grid_agrees = false;
-  bool labels_constant = false;        // no mismatch, and IK and factor labels agree per face
+  bool labels_constant = false;  // no mismatch, and IK and factor labels agree per face
   bool non_cuspidal = false;
 };
 Verdicts verdicts(const MapResults& r);
@@ -35,6 +35,7 @@ std::string summary_text(const MapResults& r);
 
 // Writes every file into `dir` (created if missing); returns the paths written.
 // Throws std::runtime_error when a file cannot be written.
-std::vector<std::filesystem::path> write_outputs(const MapResults& r, const std::filesystem::path& dir);
+std::vector<std::filesystem::path> write_outputs(const MapResults& r,
+                                                 const std::filesystem::path& dir);
 
 }  // namespace puma::singularity_map

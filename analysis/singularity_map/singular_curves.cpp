@@ -142,7 +142,8 @@ SingularCurves singular_curves(const KinematicParameters& p, const JointBox& box
   const double span = box.theta3_max - box.theta3_min;
   for (int i = 0; i < min_intervals; ++i) {
     const double t0 = box.theta3_min + span * i / min_intervals;
-    const double t1 = i + 1 == min_intervals ? box.theta3_max : box.theta3_min + span * (i + 1) / min_intervals;
+    const double t1 =
+        i + 1 == min_intervals ? box.theta3_max : box.theta3_min + span * (i + 1) / min_intervals;
     subdivide(p, t0, t1, tolerance_rad, t, out.deviation_bound_rad);
   }
   // phi, unwrapped along theta3 (continuous: R > 0 everywhere).
@@ -154,7 +155,8 @@ SingularCurves singular_curves(const KinematicParameters& p, const JointBox& box
   for (std::size_t i = 1; i < t.size(); ++i) {
     double mid = shoulder_phase(p, 0.5 * (t[i - 1] + t[i]));
     mid = phi[i - 1] + std::remainder(mid - phi[i - 1], 2 * kPi);
-    out.measured_deviation_rad = std::max(out.measured_deviation_rad, std::abs(mid - 0.5 * (phi[i - 1] + phi[i])));
+    out.measured_deviation_rad =
+        std::max(out.measured_deviation_rad, std::abs(mid - 0.5 * (phi[i - 1] + phi[i])));
   }
   const auto [phi_min, phi_max] = std::minmax_element(phi.begin(), phi.end());
   const int k_lo = static_cast<int>(std::ceil((box.theta2_min - *phi_max - kPi / 2) / kPi));
@@ -163,7 +165,8 @@ SingularCurves singular_curves(const KinematicParameters& p, const JointBox& box
     std::vector<Eigen::Vector2d> line(t.size());
     for (std::size_t i = 0; i < t.size(); ++i) line[i] = {phi[i] + kPi / 2 + k * kPi, t[i]};
     for (auto& pts : clip_theta2(line, box.theta2_min, box.theta2_max)) {
-      out.area_error_bound_rad2 += out.deviation_bound_rad * std::abs(pts.back().y() - pts.front().y());
+      out.area_error_bound_rad2 +=
+          out.deviation_bound_rad * std::abs(pts.back().y() - pts.front().y());
       out.segments += static_cast<int>(pts.size()) - 1;
       out.pieces.push_back({CurveKind::shoulder, k, std::move(pts)});
     }
@@ -175,8 +178,10 @@ SingularCurves singular_curves(const KinematicParameters& p, const JointBox& box
        beta + k * kPi < box.theta3_max; ++k) {
     const double theta3 = beta + k * kPi;
     if (theta3 <= box.theta3_min) continue;
-    out.pieces.push_back({CurveKind::elbow, k,
-                          {Eigen::Vector2d(box.theta2_min, theta3), Eigen::Vector2d(box.theta2_max, theta3)}});
+    out.pieces.push_back(
+        {CurveKind::elbow,
+         k,
+         {Eigen::Vector2d(box.theta2_min, theta3), Eigen::Vector2d(box.theta2_max, theta3)}});
     out.segments += 1;
   }
   return out;

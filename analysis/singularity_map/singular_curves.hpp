@@ -35,7 +35,7 @@ struct JointBox {
 JointBox joint_box(const KinematicParameters& p) noexcept;
 
 // The two arm factors of det J (the third, s5, does not involve theta2, theta3).
-double elbow_factor(const KinematicParameters& p, double theta3) noexcept;                  // m
+double elbow_factor(const KinematicParameters& p, double theta3) noexcept;                    // m
 double shoulder_factor(const KinematicParameters& p, double theta2, double theta3) noexcept;  // m
 
 // phi(theta3) = atan2(E, P) in (-pi, pi], and its second derivative (closed form above).
@@ -58,13 +58,13 @@ struct CurvePiece {
 
 struct SingularCurves {
   std::vector<CurvePiece> pieces;
-  double tolerance_rad = 0;        // requested deviation bound
-  double deviation_bound_rad = 0;  // proven max distance (in theta2) polyline - curve
+  double tolerance_rad = 0;           // requested deviation bound
+  double deviation_bound_rad = 0;     // proven max distance (in theta2) polyline - curve
   double measured_deviation_rad = 0;  // largest deviation met at the segments' midpoints
   // Bound on how much any face area can change from the true one: the sum over shoulder
   // pieces of deviation_bound times the piece's theta3 extent (rad^2).
   double area_error_bound_rad2 = 0;
-  int segments = 0;                // segments of all pieces
+  int segments = 0;  // segments of all pieces
 };
 
 // Traces every branch that meets the box. The shoulder branches share one subdivision of

@@ -13,9 +13,8 @@ namespace {
 
 void progress(const char* what) { std::fprintf(stderr, "singularity_map: %s\n", what); }
 
-std::vector<GridMatch> match_grid(const Arrangement& arr,
-                                  const std::vector<FaceLabel>& labels, const GridRegions& grid,
-                                  double curve_area_bound, bool& agrees) {
+std::vector<GridMatch> match_grid(const Arrangement& arr, const std::vector<FaceLabel>& labels,
+                                  const GridRegions& grid, double curve_area_bound, bool& agrees) {
   const FaceLocator locator(arr.faces);
   std::vector<GridMatch> m(arr.faces.size());
   agrees = grid.regions.size() == arr.faces.size();
@@ -29,7 +28,8 @@ std::vector<GridMatch> match_grid(const Arrangement& arr,
     g.region = static_cast<int>(r);
     g.area_difference_rad2 = grid.regions[r].area_rad2 - arr.faces[f].area_rad2;
     g.allowed_rad2 = grid.regions[r].area_tolerance_rad2 + curve_area_bound;
-    g.ok = grid.regions[r].pattern == labels[f].pattern && std::abs(g.area_difference_rad2) <= g.allowed_rad2;
+    g.ok = grid.regions[r].pattern == labels[f].pattern &&
+           std::abs(g.area_difference_rad2) <= g.allowed_rad2;
   }
   for (const GridMatch& g : m) agrees = agrees && g.ok;
   return m;
@@ -41,7 +41,8 @@ MapResults run_singularity_map(const Model& model, const MapOptions& o) {
   if (o.samples < 1) throw std::invalid_argument("--samples must be at least 1");
   if (o.threads < 1) throw std::invalid_argument("--threads must be at least 1");
   if (o.grid < 8) throw std::invalid_argument("--grid must be at least 8");
-  if (!(o.tolerance_rad > 0 && o.tolerance_rad < 0.1)) throw std::invalid_argument("--tolerance must be in (0, 0.1) rad");
+  if (!(o.tolerance_rad > 0 && o.tolerance_rad < 0.1))
+    throw std::invalid_argument("--tolerance must be in (0, 0.1) rad");
   MapResults r;
   r.model_origin = model.origin;
   r.tool_length_m = model.tool_length_m;
@@ -49,7 +50,8 @@ MapResults run_singularity_map(const Model& model, const MapOptions& o) {
   const KinematicParameters p = kinematic_parameters(model);
 
   progress("(1) det J: closed form against the numeric determinant");
-  r.determinant = check_determinant(model, {model.tool_length_m, model.tool_length_m + 0.2}, o.samples, o.seed, o.threads);
+  r.determinant = check_determinant(model, {model.tool_length_m, model.tool_length_m + 0.2},
+                                    o.samples, o.seed, o.threads);
 
   progress("(2) singular curves and their CGAL arrangement in the joint-limit box");
   r.box = joint_box(p);
@@ -83,15 +85,18 @@ MapResults run_singularity_map(const Model& model, const MapOptions& o) {
 
   progress("(2) grid flood fill of the factors' sign pattern (box and torus)");
   r.grid = flood_fill_regions(p, r.box, o.grid, o.grid);
-  r.grid_match = match_grid(r.arrangement, r.labels, r.grid, r.curves.area_error_bound_rad2, r.grid_agrees);
+  r.grid_match =
+      match_grid(r.arrangement, r.labels, r.grid, r.curves.area_error_bound_rad2, r.grid_agrees);
   const double pi = std::numbers::pi;
   r.torus_grid = flood_fill_regions(p, JointBox{-pi, pi, -pi, pi}, o.grid, o.grid, true);
 
   progress("(2) branch labels inside each aspect");
-  r.label_constancy = check_label_constancy(p, r.arrangement.faces, r.labels, o.samples, o.seed, o.threads);
+  r.label_constancy =
+      check_label_constancy(p, r.arrangement.faces, r.labels, o.samples, o.seed, o.threads);
 
   progress("(3) non-cuspidality: IK solutions of random poses, assigned to aspects");
-  r.cuspidality = check_non_cuspidality(p, r.arrangement.faces, r.labels, o.samples, o.seed, o.threads);
+  r.cuspidality =
+      check_non_cuspidality(p, r.arrangement.faces, r.labels, o.samples, o.seed, o.threads);
 
   progress("(4) Cartesian images of the singular curves");
   r.surfaces = cartesian_images(p, r.curves);

@@ -19,11 +19,11 @@
 namespace puma::singularity_map {
 
 struct MapOptions {
-  int samples = 100000;        // det J states, label-constancy points and IK poses, each
+  int samples = 100000;  // det J states, label-constancy points and IK poses, each
   std::uint64_t seed = 1;
-  int threads = 2;             // does not change any result
-  int grid = 1000;             // flood-fill cells per side
-  double tolerance_rad = 1e-7; // polyline deviation bound of the default arrangement
+  int threads = 2;              // does not change any result
+  int grid = 1000;              // flood-fill cells per side
+  double tolerance_rad = 1e-7;  // polyline deviation bound of the default arrangement
 };
 
 // The arrangement rebuilt with another curve tolerance: the face count must not change
@@ -41,10 +41,10 @@ struct RefinementLevel {
 
 // One arrangement face matched with its grid region.
 struct GridMatch {
-  int region = -1;             // index into grid.regions, -1 if none
+  int region = -1;  // index into grid.regions, -1 if none
   double area_difference_rad2 = 0;
-  double allowed_rad2 = 0;     // grid tolerance + the polyline area bound
-  bool ok = false;             // bijective match, same sign pattern, area within allowed
+  double allowed_rad2 = 0;  // grid tolerance + the polyline area bound
+  bool ok = false;          // bijective match, same sign pattern, area within allowed
 };
 
 struct MapResults {

@@ -14,7 +14,8 @@
 namespace puma::singularity_map {
 
 std::string aspect_map_svg(const JointBox& box, const SingularCurves& curves,
-                           const std::vector<ArrangementFace>& faces, const std::vector<FaceLabel>& labels);
+                           const std::vector<ArrangementFace>& faces,
+                           const std::vector<FaceLabel>& labels);
 
 std::string cartesian_section_svg(const std::vector<SingularSurface>& surfaces);
 

@@ -33,31 +33,33 @@ const char* to_string(Verdict v) noexcept;
 
 // The thresholds that turn the thesis' words into tests (written into claims.json).
 struct Criteria {
-  double order_factor = 10;          // "of order v": within [v / 10, 10 v]
-  double settle_window_s = 0.5;      // "settled": from contact onset + this
+  double order_factor = 10;                // "of order v": within [v / 10, 10 v]
+  double settle_window_s = 0.5;            // "settled": from contact onset + this
   double force_tolerance_fraction = 0.05;  // force tracked: |F - F^d| within 5 % of F^d
-  double recovery_limit_s = 0.5;     // "rapidly" / "handled": back in the band within this
-  double event_window_s = 1.0;       // response to an environment event looked at for this long
-  double onset_speed_fraction = 0.05;  // "almost zero" normal speed: 5 % of the free-phase peak speed
+  double recovery_limit_s = 0.5;           // "rapidly" / "handled": back in the band within this
+  double event_window_s = 1.0;  // response to an environment event looked at for this long
+  double onset_speed_fraction =
+      0.05;                          // "almost zero" normal speed: 5 % of the free-phase peak speed
   double tangential_bound_m = 1e-3;  // hybrid phase: x_c, y_c errors below 1 mm
-  double orientation_bound_deg = 0.1;  // and orientation below 0.1 degree
+  double orientation_bound_deg = 0.1;     // and orientation below 0.1 degree
   double large_model_error_percent = 50;  // "de l'ordre de 50 % et plus"
-  double marginal_ratio = 1.2;       // an ordering by less than this factor is called marginal
-  double resolution_m = 1e-6;        // errors both below this are flagged: the thesis' figures read 1e-5 m
+  double marginal_ratio = 1.2;            // an ordering by less than this factor is called marginal
+  double resolution_m =
+      1e-6;  // errors both below this are flagged: the thesis' figures read 1e-5 m
 };
 
 // The force response to one change of the environment: a disturbance edge or a stiffness step.
 struct EventResponse {
-  std::string kind;          // "disturbance on", "disturbance off", "stiffness step"
-  std::string description;   // e.g. "f^p 0 -> 5 N", "k_e 2000 -> 3000 N/m"
+  std::string kind;         // "disturbance on", "disturbance off", "stiffness step"
+  std::string description;  // e.g. "f^p 0 -> 5 N", "k_e 2000 -> 3000 N/m"
   double t_s = 0;
   double before = 0, after = 0;  // f^p (N) or k_e (N/m) before and after the event
-  double window_end_s = 0;   // next event or t + event_window_s (capped at the run's end)
+  double window_end_s = 0;       // next event or t + event_window_s (capped at the run's end)
   double baseline_max_force_error_N = 0;  // max |F - F^d| over [t - 0.5 s, t)
   double peak_force_error_N = 0;          // max |F - F^d| over [t, window_end)
-  double recovery_s = 0;     // last sample of the window with |F - F^d| above the tolerance,
-                             // minus t (0: never left the band)
-  int samples = 0;           // samples in the window
+  double recovery_s = 0;  // last sample of the window with |F - F^d| above the tolerance,
+                          // minus t (0: never left the band)
+  int samples = 0;        // samples in the window
 };
 
 // What the claims need from one experiment. Errors are as in ExperimentRow: position |p^d - p|
@@ -66,27 +68,28 @@ struct EventResponse {
 struct ExperimentFacts {
   // Identity (from the scenario; `file` is set by the caller, the scenario file's name).
   std::string file;
-  std::string name, task, controller;     // task "planar" | "sphere"; controller "dnl_pid" | "passive_pid"
-  std::string model_error_kind;           // "none" | "scaled" | "random_box"
+  std::string name, task,
+      controller;                // task "planar" | "sphere"; controller "dnl_pid" | "passive_pid"
+  std::string model_error_kind;  // "none" | "scaled" | "random_box"
   double model_error_percent = 0;
   bool has_disturbance = false, has_stiffness_steps = false;
   double F_desired_N = 10;
-  double planned_end_s = 0;               // simulation.end_time_s
-  double contact_mode_start_s = 0;        // the reference switches to the hybrid law here
+  double planned_end_s = 0;         // simulation.end_time_s
+  double contact_mode_start_s = 0;  // the reference switches to the hybrid law here
   // Outcome.
-  std::string status = "completed";      // "completed" | "diverged" | "failed"
-  double reached_s = 0;                   // time the simulation reached
-  std::string message;                    // diverged / failed: what and when
+  std::string status = "completed";  // "completed" | "diverged" | "failed"
+  double reached_s = 0;              // time the simulation reached
+  std::string message;               // diverged / failed: what and when
   // Free phase [0, contact_mode_start_s).
   bool free_present = false;
   double free_max_position_error_m = 0, free_rms_position_error_m = 0;
   double free_max_rotation_deg = 0, free_rms_rotation_deg = 0;
-  double free_peak_desired_speed_m_s = 0; // max |d p^d / dt| of the free phase
+  double free_peak_desired_speed_m_s = 0;  // max |d p^d / dt| of the free phase
   double free_max_torque_ratio = 0;
   // Contact onset.
-  double onset_time_s = -1;               // -1: never
+  double onset_time_s = -1;  // -1: never
   double onset_normal_speed_m_s = 0;
-  double gap_at_contact_mode_start_m = 0; // distance tool -> surface at the first hybrid sample
+  double gap_at_contact_mode_start_m = 0;  // distance tool -> surface at the first hybrid sample
   int contact_releases = 0;
   // Hybrid phase [contact_mode_start_s, end]: whole, and settled from onset + settle window.
   bool contact_present = false;
@@ -100,13 +103,13 @@ struct ExperimentFacts {
   double quiet_max_tangential_error_m = 0, quiet_max_rotation_deg = 0;
   Eigen::Vector3d settled_max_abs_orientation_control_deg = Eigen::Vector3d::Zero();
   // Limits over the whole run.
-  double max_torque_ratio = 0;            // max_j |tau_j| / limit_j
-  int max_torque_joint = 0;               // 1..6
+  double max_torque_ratio = 0;  // max_j |tau_j| / limit_j
+  int max_torque_joint = 0;     // 1..6
   double max_torque_time_s = 0;
-  double time_over_torque_limit_s = 0;    // total time with some |tau_j| > limit_j
-  double last_over_torque_limit_s = -1;   // last such sample (-1: none)
+  double time_over_torque_limit_s = 0;          // total time with some |tau_j| > limit_j
+  double last_over_torque_limit_s = -1;         // last such sample (-1: none)
   double settled_time_over_torque_limit_s = 0;  // of it, from onset + settle window on
-  double settled_max_torque_ratio = 0;    // from onset + settle window on
+  double settled_max_torque_ratio = 0;          // from onset + settle window on
   double min_joint_limit_margin_rad = 0;
   int min_joint_limit_margin_joint = 0;
   bool joint_limits_respected = true;
@@ -115,7 +118,8 @@ struct ExperimentFacts {
 
 // Extracts the facts of one run: `torque_limits_N_m` from the model the run used.
 ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torque_limits_N_m,
-                              const ExperimentSummary& summary, const std::vector<ExperimentRow>& rows,
+                              const ExperimentSummary& summary,
+                              const std::vector<ExperimentRow>& rows,
                               const Criteria& criteria = {});
 
 // True when the run reached time t (completed runs reach their planned end).
@@ -126,14 +130,14 @@ struct Evaluation {
   std::string subject;
   Verdict verdict = Verdict::not_measured;
   std::vector<std::pair<std::string, double>> values;  // measured numbers, key with unit
-  std::string measured;     // one-line human-readable measured value
-  std::string note;         // why it does not hold / why not evaluable / the reading used
+  std::string measured;                                // one-line human-readable measured value
+  std::string note;  // why it does not hold / why not evaluable / the reading used
 };
 
 struct Claim {
-  std::string id;           // "1a", "1b", ..., "11"
-  std::string text;         // the claim, in English
-  std::string source;       // thesis section and wording
+  std::string id;      // "1a", "1b", ..., "11"
+  std::string text;    // the claim, in English
+  std::string source;  // thesis section and wording
   std::string thesis_value;
   std::string measurement;  // what is measured, precisely
   std::string criterion;    // when it holds
@@ -144,7 +148,8 @@ struct Claim {
 };
 
 // Every claim, in a fixed order, over the given experiments (any order; sorted by name inside).
-std::vector<Claim> evaluate_claims(std::vector<ExperimentFacts> experiments, const Criteria& criteria = {});
+std::vector<Claim> evaluate_claims(std::vector<ExperimentFacts> experiments,
+                                   const Criteria& criteria = {});
 
 // Overall verdict of a list of evaluations: any "does not hold" -> does not hold; else any
 // "not evaluable" -> not evaluable; else all hold (at least one) -> holds; none -> not measured.

@@ -30,7 +30,8 @@ ojson criteria_json(const Criteria& c) {
       "measured within [v/f, f v] holds (of the thesis' order); below v/f holds as an upper bound "
       "(better than the thesis); above f v does not hold";
   j["not_evaluable"] =
-      "a measurement is not evaluable when the run diverged or failed before the end of the interval it covers "
+      "a measurement is not evaluable when the run diverged or failed before the end of the "
+      "interval it covers "
       "(free-phase numbers of a run that diverged in contact are evaluated)";
   return j;
 }
@@ -67,15 +68,18 @@ ojson experiment_json(const ExperimentFacts& f) {
   c["releases"] = f.contact_releases;
   c["settled_from_s"] = f.onset_time_s >= 0 ? ojson(f.settled_from_s) : ojson(nullptr);
   c["settled_samples"] = f.settled_samples;
-  c["force_error_N"] = {{"settled_rms", f.settled_rms_force_error_N}, {"settled_max", f.settled_max_force_error_N},
-                        {"whole_rms", f.whole_rms_force_error_N}, {"whole_max", f.whole_max_force_error_N}};
+  c["force_error_N"] = {{"settled_rms", f.settled_rms_force_error_N},
+                        {"settled_max", f.settled_max_force_error_N},
+                        {"whole_rms", f.whole_rms_force_error_N},
+                        {"whole_max", f.whole_max_force_error_N}};
   c["tangential_error_m"] = {{"settled_max", f.settled_max_tangential_error_m},
                              {"whole_max", f.whole_max_tangential_error_m},
                              {"settled_max_outside_event_windows", f.quiet_max_tangential_error_m}};
   c["rotation_error_deg"] = {{"settled_max", f.settled_max_rotation_deg},
                              {"whole_max", f.whole_max_rotation_deg},
                              {"settled_max_outside_event_windows", f.quiet_max_rotation_deg}};
-  c["settled_max_abs_control_orientation_error_deg"] = to_vec(f.settled_max_abs_orientation_control_deg);
+  c["settled_max_abs_control_orientation_error_deg"] =
+      to_vec(f.settled_max_abs_orientation_control_deg);
   j["contact_phase"] = c;
   j["torques"] = {{"max_ratio", f.max_torque_ratio},
                   {"max_ratio_joint", f.max_torque_joint},
@@ -135,9 +139,12 @@ ojson claim_json(const Claim& c) {
 std::string md_cell(const std::string& s) {
   std::string out;
   for (char ch : s) {
-    if (ch == '|') out += "\\|";
-    else if (ch == '\n') out += ' ';
-    else out += ch;
+    if (ch == '|')
+      out += "\\|";
+    else if (ch == '\n')
+      out += ' ';
+    else
+      out += ch;
   }
   return out.empty() ? "" : out;
 }
@@ -158,18 +165,22 @@ std::string num(double v) {
 
 }  // namespace
 
-std::string claims_json(const std::vector<ExperimentFacts>& experiments, const std::vector<Claim>& claims,
-                        const Criteria& criteria, const Provenance& provenance) {
+std::string claims_json(const std::vector<ExperimentFacts>& experiments,
+                        const std::vector<Claim>& claims, const Criteria& criteria,
+                        const Provenance& provenance) {
   ojson j;
   j["format"] = std::string(kClaimsFormat);
-  j["generator"] = {{"program", "analysis/thesis_claims"}, {"version", provenance.version}, {"commit", provenance.commit}};
+  j["generator"] = {{"program", "analysis/thesis_claims"},
+                    {"version", provenance.version},
+                    {"commit", provenance.commit}};
   j["criteria"] = criteria_json(criteria);
   ojson xs = ojson::array();
   for (const ExperimentFacts& f : experiments) xs.push_back(experiment_json(f));
   j["experiments"] = xs;
   ojson cs = ojson::array();
   std::map<std::string, int> counts;
-  for (const Verdict v : {Verdict::holds, Verdict::does_not_hold, Verdict::not_evaluable, Verdict::not_measured})
+  for (const Verdict v :
+       {Verdict::holds, Verdict::does_not_hold, Verdict::not_evaluable, Verdict::not_measured})
     counts[to_string(v)] = 0;
   for (const Claim& c : claims) {
     cs.push_back(claim_json(c));
@@ -177,40 +188,51 @@ std::string claims_json(const std::vector<ExperimentFacts>& experiments, const s
   }
   j["claims"] = cs;
   ojson cj;
-  for (const Verdict v : {Verdict::holds, Verdict::does_not_hold, Verdict::not_evaluable, Verdict::not_measured})
+  for (const Verdict v :
+       {Verdict::holds, Verdict::does_not_hold, Verdict::not_evaluable, Verdict::not_measured})
     cj[to_string(v)] = counts[to_string(v)];
   j["verdict_counts"] = cj;
   return j.dump(2) + "\n";
 }
 
-std::string claims_markdown(const std::vector<ExperimentFacts>& experiments, const std::vector<Claim>& claims,
-                            const Criteria& criteria, const Provenance& provenance) {
+std::string claims_markdown(const std::vector<ExperimentFacts>& experiments,
+                            const std::vector<Claim>& claims, const Criteria& criteria,
+                            const Provenance& provenance) {
   std::string s;
   s += "# The thesis' claims (Ch. 3), measured\n\n";
-  s += "Generated by `analysis/thesis_claims` (puma560 " + provenance.version + ", commit " + provenance.commit + ") from " +
-       std::to_string(experiments.size()) + " scenario files; numbers in `claims.json`, traces in `<scenario>/trace.csv`.\n\n";
+  s += "Generated by `analysis/thesis_claims` (puma560 " + provenance.version + ", commit " +
+       provenance.commit + ") from " + std::to_string(experiments.size()) +
+       " scenario files; numbers in `claims.json`, traces in `<scenario>/trace.csv`.\n\n";
   s += "Readings. *Of order v*: within a factor " + num(criteria.order_factor) +
-       " of v holds; much smaller also holds, read as an upper bound (better than the thesis). *Settled*: from contact onset + " +
-       num(criteria.settle_window_s) + " s. *Force tracked*: |F - F^d| within " + num(100 * criteria.force_tolerance_fraction) +
-       " % of F^d. A claim is *not evaluable* on a run that stopped (diverged or failed) before the end of what it measures; "
+       " of v holds; much smaller also holds, read as an upper bound (better than the thesis). "
+       "*Settled*: from contact onset + " +
+       num(criteria.settle_window_s) + " s. *Force tracked*: |F - F^d| within " +
+       num(100 * criteria.force_tolerance_fraction) +
+       " % of F^d. A claim is *not evaluable* on a run that stopped (diverged or failed) before "
+       "the end of what it measures; "
        "a claim that does not hold is a finding, explained in the last column.\n\n";
   s += "## Experiments\n\n";
-  s += "| scenario | controller | task | model error | environment events | status | reached (s) | message |\n";
+  s += "| scenario | controller | task | model error | environment events | status | reached (s) | "
+       "message |\n";
   s += "|---|---|---|---|---|---|---|---|\n";
   for (const ExperimentFacts& f : experiments) {
     std::string events;
-    for (const EventResponse& e : f.events) events += (events.empty() ? "" : ", ") + e.description + " at " + num(e.t_s) + " s";
+    for (const EventResponse& e : f.events)
+      events += (events.empty() ? "" : ", ") + e.description + " at " + num(e.t_s) + " s";
     s += "| " + md_cell(f.name) + " | " + f.controller + " | " + f.task + " | " +
-         (f.model_error_kind == "none" ? std::string("none") : num(f.model_error_percent) + " % (" + f.model_error_kind + ")") +
-         " | " + md_cell(events.empty() ? "none" : events) + " | " + f.status + " | " + num(f.reached_s) + " | " +
-         md_cell(f.message) + " |\n";
+         (f.model_error_kind == "none"
+              ? std::string("none")
+              : num(f.model_error_percent) + " % (" + f.model_error_kind + ")") +
+         " | " + md_cell(events.empty() ? "none" : events) + " | " + f.status + " | " +
+         num(f.reached_s) + " | " + md_cell(f.message) + " |\n";
   }
   s += "\n## Claims\n\n";
   s += "| claim | thesis value | measured | verdict | explanation |\n";
   s += "|---|---|---|---|---|\n";
   for (const Claim& c : claims) {
-    s += "| **" + c.id + "** " + md_cell(c.text) + " | " + md_cell(c.thesis_value) + " | " + md_cell(c.measured) + " | " +
-         verdict_md(c.verdict) + " | " + md_cell(c.explanation) + " |\n";
+    s += "| **" + c.id + "** " + md_cell(c.text) + " | " + md_cell(c.thesis_value) + " | " +
+         md_cell(c.measured) + " | " + verdict_md(c.verdict) + " | " + md_cell(c.explanation) +
+         " |\n";
   }
   s += "\n## Details\n";
   for (const Claim& c : claims) {
@@ -224,7 +246,8 @@ std::string claims_markdown(const std::vector<ExperimentFacts>& experiments, con
     }
     s += "| subject | measured | verdict | note |\n|---|---|---|---|\n";
     for (const Evaluation& e : c.evaluations)
-      s += "| " + md_cell(e.subject) + " | " + md_cell(e.measured) + " | " + verdict_md(e.verdict) + " | " + md_cell(e.note) + " |\n";
+      s += "| " + md_cell(e.subject) + " | " + md_cell(e.measured) + " | " + verdict_md(e.verdict) +
+           " | " + md_cell(e.note) + " |\n";
   }
   return s;
 }

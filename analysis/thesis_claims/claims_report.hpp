@@ -19,10 +19,12 @@ struct Provenance {
 };
 
 // `experiments` and `claims` as evaluate_claims returns them (experiments sorted by name).
-std::string claims_json(const std::vector<ExperimentFacts>& experiments, const std::vector<Claim>& claims,
-                        const Criteria& criteria, const Provenance& provenance = {});
-std::string claims_markdown(const std::vector<ExperimentFacts>& experiments, const std::vector<Claim>& claims,
-                            const Criteria& criteria, const Provenance& provenance = {});
+std::string claims_json(const std::vector<ExperimentFacts>& experiments,
+                        const std::vector<Claim>& claims, const Criteria& criteria,
+                        const Provenance& provenance = {});
+std::string claims_markdown(const std::vector<ExperimentFacts>& experiments,
+                            const std::vector<Claim>& claims, const Criteria& criteria,
+                            const Provenance& provenance = {});
 // id, verdict and measured value per claim, each line cut to `width` characters.
 std::string claims_terminal_table(const std::vector<Claim>& claims, std::size_t width = 118);
 

@@ -58,27 +58,29 @@ const char* kHelp =
 
 Options parse_options(int argc, char** argv) {
   Options o;
-  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-    if (a == "--scenarios") {
-      o.scenarios = value();
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--threads") {
-      const std::string v = value();
-      std::size_t used = 0;
-      int n = 0;
-      try {
-        n = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || n < 1) throw InputError("--threads expects a positive integer, got '" + v + "'");
-      o.threads = n;
-    } else {
-      return false;
-    }
-    return true;
-  });
+  puma::analysis::parse_arguments(
+      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+        if (a == "--scenarios") {
+          o.scenarios = value();
+        } else if (a == "--out") {
+          o.out = value();
+        } else if (a == "--threads") {
+          const std::string v = value();
+          std::size_t used = 0;
+          int n = 0;
+          try {
+            n = std::stoi(v, &used);
+          } catch (const std::exception&) {
+            used = 0;
+          }
+          if (used != v.size() || n < 1)
+            throw InputError("--threads expects a positive integer, got '" + v + "'");
+          o.threads = n;
+        } else {
+          return false;
+        }
+        return true;
+      });
   return o;
 }
 
@@ -92,11 +94,13 @@ struct Job {
 // Loads and builds every experiment of the folder, sorted by scenario name.
 std::vector<Job> load_jobs(const fs::path& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError("scenario folder '" + dir.string() + "' does not exist or is not a folder");
+  if (!fs::is_directory(dir, ec))
+    throw InputError("scenario folder '" + dir.string() + "' does not exist or is not a folder");
   std::vector<fs::path> files;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
     if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
-  if (ec) throw InputError("cannot list the scenario folder '" + dir.string() + "': " + ec.message());
+  if (ec)
+    throw InputError("cannot list the scenario folder '" + dir.string() + "': " + ec.message());
   if (files.empty()) throw InputError("no scenario file (*.json) in '" + dir.string() + "'");
   std::sort(files.begin(), files.end());
   std::vector<Job> jobs;
@@ -113,12 +117,13 @@ std::vector<Job> load_jobs(const fs::path& dir) {
     }
     jobs.push_back(std::move(j));
   }
-  std::sort(jobs.begin(), jobs.end(),
-            [](const Job& a, const Job& b) { return a.experiment.scenario.name < b.experiment.scenario.name; });
+  std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
+    return a.experiment.scenario.name < b.experiment.scenario.name;
+  });
   for (std::size_t i = 1; i < jobs.size(); ++i)
     if (jobs[i].experiment.scenario.name == jobs[i - 1].experiment.scenario.name)
-      throw InputError("files " + jobs[i - 1].file + " and " + jobs[i].file + " have the same scenario name '" +
-                       jobs[i].experiment.scenario.name + "'");
+      throw InputError("files " + jobs[i - 1].file + " and " + jobs[i].file +
+                       " have the same scenario name '" + jobs[i].experiment.scenario.name + "'");
   return jobs;
 }
 
@@ -131,12 +136,14 @@ void run_job(Job& job, const fs::path& out, const puma::claims::Criteria& criter
   fs::create_directories(dir);
   write_file(dir / "summary.json", puma::summary_json(job.experiment, r));
   write_file(dir / "trace.csv", puma::trace_csv(r.rows));
-  job.facts = puma::claims::extract_facts(job.experiment.scenario, job.experiment.model.torque_limits_N_m(), r.summary,
-                                          r.rows, criteria);
+  job.facts =
+      puma::claims::extract_facts(job.experiment.scenario, job.experiment.model.torque_limits_N_m(),
+                                  r.summary, r.rows, criteria);
   job.facts.file = job.file;
 }
 
-void run_all(std::vector<Job>& jobs, const fs::path& out, int threads, const puma::claims::Criteria& criteria) {
+void run_all(std::vector<Job>& jobs, const fs::path& out, int threads,
+             const puma::claims::Criteria& criteria) {
   std::atomic<std::size_t> next{0};
   std::mutex progress;
   std::size_t done = 0;
@@ -157,8 +164,9 @@ void run_all(std::vector<Job>& jobs, const fs::path& out, int threads, const pum
         std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: internal error (%.1f s)\n", done, jobs.size(),
                       jobs[i].experiment.scenario.name.c_str(), s);
       } else {
-        std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: %s at t = %.4g s (%.1f s)%s%s\n", done, jobs.size(), f.name.c_str(),
-                      f.status.c_str(), f.reached_s, s, f.message.empty() ? "" : ": ", f.message.c_str());
+        std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: %s at t = %.4g s (%.1f s)%s%s\n", done,
+                      jobs.size(), f.name.c_str(), f.status.c_str(), f.reached_s, s,
+                      f.message.empty() ? "" : ": ", f.message.c_str());
       }
       std::cerr << buf << std::flush;
     }
@@ -183,11 +191,13 @@ int run(int argc, char** argv) {
   const std::vector<puma::claims::Claim> claims = puma::claims::evaluate_claims(facts, criteria);
   const puma::claims::Provenance provenance{PUMA_VERSION, PUMA_GIT_COMMIT};
   write_file(o.out / "claims.json", puma::claims::claims_json(facts, claims, criteria, provenance));
-  write_file(o.out / "claims.md", puma::claims::claims_markdown(facts, claims, criteria, provenance));
+  write_file(o.out / "claims.md",
+             puma::claims::claims_markdown(facts, claims, criteria, provenance));
   std::cout << puma::claims::claims_terminal_table(claims);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "thesis_claims: %zu experiments in %.1f s (%d threads); wrote %s and %s\n", jobs.size(), s, o.threads,
-               (o.out / "claims.json").string().c_str(), (o.out / "claims.md").string().c_str());
+  std::fprintf(stderr, "thesis_claims: %zu experiments in %.1f s (%d threads); wrote %s and %s\n",
+               jobs.size(), s, o.threads, (o.out / "claims.json").string().c_str(),
+               (o.out / "claims.md").string().c_str());
   return 0;
 }
 

@@ -1,10 +1,10 @@
 #include "alpha_shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
-#include <algorithm>
-#include <map>
 
 #include <Eigen/Geometry>
 
@@ -39,7 +39,8 @@ using Alpha3 = CGAL::Fixed_alpha_shape_3<Delaunay3>;
 
 void require_alpha(double alpha_m) {
   if (!(alpha_m > 0) || !std::isfinite(alpha_m))
-    throw std::invalid_argument("alpha must be a positive finite radius, got " + std::to_string(alpha_m));
+    throw std::invalid_argument("alpha must be a positive finite radius, got " +
+                                std::to_string(alpha_m));
 }
 
 Eigen::Vector2d to_eigen(const K::Point_2& p) { return {p.x(), p.y()}; }
@@ -52,7 +53,8 @@ double triangle_area(const K::Point_2& a, const K::Point_2& b, const K::Point_2&
 double tetrahedron_volume(const Delaunay3::Cell_handle& c) {
   const Eigen::Vector3d a = to_eigen(c->vertex(0)->point());
   return std::abs((to_eigen(c->vertex(1)->point()) - a)
-                      .dot((to_eigen(c->vertex(2)->point()) - a).cross(to_eigen(c->vertex(3)->point()) - a))) /
+                      .dot((to_eigen(c->vertex(2)->point()) - a)
+                               .cross(to_eigen(c->vertex(3)->point()) - a))) /
          6;
 }
 
@@ -69,9 +71,10 @@ Triangle outward_facet(const Delaunay3::Cell_handle& inside, int i) {
   Triangle t;
   for (int k = 0, n = 0; k < 4; ++k)
     if (k != i) t[n++] = to_eigen(inside->vertex(k)->point());
-  if ((t[1] - t[0]).cross(t[2] - t[0]).dot(t[0] - to_eigen(inside->vertex(i)->point())) < 0) std::swap(t[1], t[2]);
+  if ((t[1] - t[0]).cross(t[2] - t[0]).dot(t[0] - to_eigen(inside->vertex(i)->point())) < 0)
+    std::swap(t[1], t[2]);
   const int first = lexicographic_less(t[1], t[0]) ? (lexicographic_less(t[2], t[1]) ? 2 : 1)
-                                                    : (lexicographic_less(t[2], t[0]) ? 2 : 0);
+                                                   : (lexicographic_less(t[2], t[0]) ? 2 : 0);
   std::rotate(t.begin(), t.begin() + first, t.end());
   return t;
 }
@@ -118,7 +121,8 @@ AlphaShape2 alpha_shape_2(const std::vector<Eigen::Vector2d>& points, double alp
   r.alpha_m = alpha_m;
   r.points = points.size();
   for (auto f = shape.finite_faces_begin(); f != shape.finite_faces_end(); ++f) {
-    const double a = triangle_area(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    const double a =
+        triangle_area(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
     r.hull_area_m2 += a;
     if (shape.classify(f) == Alpha2::INTERIOR) {
       r.area_m2 += a;
@@ -135,7 +139,8 @@ AlphaShape2 alpha_shape_2(const std::vector<Eigen::Vector2d>& points, double alp
       f = g;
     }
     // In a counter-clockwise face the edge ccw(i) -> cw(i) has the face on its left.
-    r.boundary.push_back({to_eigen(f->vertex(Alpha2::ccw(i))->point()), to_eigen(f->vertex(Alpha2::cw(i))->point())});
+    r.boundary.push_back({to_eigen(f->vertex(Alpha2::ccw(i))->point()),
+                          to_eigen(f->vertex(Alpha2::cw(i))->point())});
   }
   // Canonical order (the edge iterator's order may depend on heap addresses).
   std::sort(r.boundary.begin(), r.boundary.end(), [](const auto& a, const auto& b) {
@@ -146,14 +151,16 @@ AlphaShape2 alpha_shape_2(const std::vector<Eigen::Vector2d>& points, double alp
   return r;
 }
 
-AlphaShape3 alpha_shape_3(const std::vector<Eigen::Vector3d>& points, double alpha_m, bool with_meshes) {
+AlphaShape3 alpha_shape_3(const std::vector<Eigen::Vector3d>& points, double alpha_m,
+                          bool with_meshes) {
   require_alpha(alpha_m);
   if (points.size() < 4) throw std::invalid_argument("a 3-D alpha shape needs at least 4 points");
   std::vector<K::Point_3> pts;
   pts.reserve(points.size());
   for (const Eigen::Vector3d& p : points) pts.emplace_back(p.x(), p.y(), p.z());
   Delaunay3 dt(pts.begin(), pts.end());
-  if (dt.dimension() < 3) throw std::invalid_argument("the points are coplanar: no 3-D alpha shape");
+  if (dt.dimension() < 3)
+    throw std::invalid_argument("the points are coplanar: no 3-D alpha shape");
   const Alpha3 shape(dt, alpha_m * alpha_m);  // takes the triangulation over (swap)
 
   AlphaShape3 r;

@@ -49,6 +49,7 @@ struct AlphaShape3 {
 
 // Throws std::invalid_argument when alpha_m is not positive and finite or fewer than 4
 // points are given.
-AlphaShape3 alpha_shape_3(const std::vector<Eigen::Vector3d>& points, double alpha_m, bool with_meshes);
+AlphaShape3 alpha_shape_3(const std::vector<Eigen::Vector3d>& points, double alpha_m,
+                          bool with_meshes);
 
 }  // namespace puma::workspace

@@ -55,7 +55,8 @@ void require_intervals(int n, const char* what) {
 
 }  // namespace
 
-Eigen::Vector2d arm_plane_wrist(const KinematicParameters& p, double theta2, double theta3) noexcept {
+Eigen::Vector2d arm_plane_wrist(const KinematicParameters& p, double theta2,
+                                double theta3) noexcept {
   const double c2 = std::cos(theta2), s2 = std::sin(theta2);
   const double c23 = std::cos(theta2 + theta3), s23 = std::sin(theta2 + theta3);
   return {p.a2_m * c2 + p.a3_m * c23 + p.d4_m * s23, -p.a2_m * s2 - p.a3_m * s23 + p.d4_m * c23};
@@ -84,13 +85,15 @@ bool has_alias_in(double x, double lower, double upper) noexcept {
   return lower + wrap_positive(x - lower) <= upper;
 }
 
-bool arm_plane_reachable(const KinematicParameters& p, const JointBox& box, double x1, double z) noexcept {
+bool arm_plane_reachable(const KinematicParameters& p, const JointBox& box, double x1,
+                         double z) noexcept {
   double theta3[2];
   const int n = elbow_angles(p, std::hypot(x1, z), theta3);
   const double phi = std::atan2(z, x1);
   for (int k = 0; k < n; ++k) {
     if (!has_alias_in(theta3[k], box.lower[2], box.upper[2])) continue;
-    if (has_alias_in(elbow_polar_angle(p, theta3[k]) - phi, box.lower[1], box.upper[1])) return true;
+    if (has_alias_in(elbow_polar_angle(p, theta3[k]) - phi, box.lower[1], box.upper[1]))
+      return true;
   }
   return false;
 }
@@ -108,13 +111,15 @@ double arm_plane_area_reference(const KinematicParameters& p, const JointBox& bo
     int arcs = 0;
     for (int k = 0; k < n; ++k)
       if (has_alias_in(theta3[k], box.lower[2], box.upper[2]))
-        start[arcs++] = elbow_polar_angle(p, theta3[k]) - box.upper[1];  // psi - theta2, theta2 at its maximum
+        start[arcs++] =
+            elbow_polar_angle(p, theta3[k]) - box.upper[1];  // psi - theta2, theta2 at its maximum
     area += r * union_of_arcs(start, arcs, span2);
   }
   return area * h;
 }
 
-double wrist_horizontal_area_reference(const KinematicParameters& p, const JointBox& box, double z, int intervals) {
+double wrist_horizontal_area_reference(const KinematicParameters& p, const JointBox& box, double z,
+                                       int intervals) {
   require_intervals(intervals, "quadrature intervals");
   const Annulus a = planar_wrist_annulus(p);
   const double o = p.shoulder_offset_m();
@@ -127,20 +132,22 @@ double wrist_horizontal_area_reference(const KinematicParameters& p, const Joint
     int arcs = 0;
     for (const double x1 : {X, -X})
       if (arm_plane_reachable(p, box, x1, z))
-        start[arcs++] = box.lower[0] + std::atan2(o, x1);  // azimuth of (x1, o) turned by theta1_min
+        start[arcs++] =
+            box.lower[0] + std::atan2(o, x1);  // azimuth of (x1, o) turned by theta1_min
     area += X * union_of_arcs(start, arcs, span1);
   }
   return area * h;
 }
 
-double wrist_volume_reference(const KinematicParameters& p, const JointBox& box, int z_intervals, int x_intervals,
-                              int threads) {
+double wrist_volume_reference(const KinematicParameters& p, const JointBox& box, int z_intervals,
+                              int x_intervals, int threads) {
   require_intervals(z_intervals, "quadrature intervals");
   const double R = planar_wrist_annulus(p).outer_m;
   const double h = 2 * R / z_intervals;
   std::vector<double> slice(static_cast<std::size_t>(z_intervals));
   parallel_for(0, slice.size(), threads, [&](std::size_t i) {
-    slice[i] = wrist_horizontal_area_reference(p, box, -R + (static_cast<double>(i) + 0.5) * h, x_intervals);
+    slice[i] = wrist_horizontal_area_reference(p, box, -R + (static_cast<double>(i) + 0.5) * h,
+                                               x_intervals);
   });
   double volume = 0;
   for (const double s : slice) volume += s;  // in index order: independent of the threads

@@ -23,8 +23,8 @@
 
 #include "model/model.hpp"
 #include "output.hpp"
-#include "program_options.hpp"
 #include "plots.hpp"
+#include "program_options.hpp"
 #include "report.hpp"
 #include "workspace.hpp"
 
@@ -76,45 +76,46 @@ struct Cli {
 Cli parse(int argc, char** argv) {
   Cli c;
   puma::workspace::Options& o = c.options;
-  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-    if (a == "--samples") {
-      o.samples = parse_number<std::size_t>(a, value());
-    } else if (a == "--levels") {
-      o.levels = parse_number<int>(a, value());
-    } else if (a == "--seed") {
-      o.seed = parse_number<std::uint64_t>(a, value());
-    } else if (a == "--threads") {
-      o.threads = parse_number<int>(a, value());
-    } else if (a == "--out") {
-      c.out = value();
-    } else if (a == "--tool") {
-      o.tool_length_m = parse_number<double>(a, value());
-    } else if (a == "--alpha3") {
-      o.alpha_3d_m = parse_number<double>(a, value());
-    } else if (a == "--alpha2") {
-      o.alpha_2d_m = parse_number<double>(a, value());
-    } else if (a == "--heights") {
-      o.heights_m.clear();
-      std::string list = value(), item;
-      std::istringstream in(list);
-      while (std::getline(in, item, ',')) o.heights_m.push_back(parse_number<double>(a, item));
-    } else if (a == "--orientations") {
-      o.orientations = parse_number<int>(a, value());
-    } else if (a == "--dexterity-positions") {
-      o.dexterity_positions = parse_number<std::size_t>(a, value());
-    } else if (a == "--map-cell") {
-      o.map_cell_m = parse_number<double>(a, value());
-    } else if (a == "--reference-intervals") {
-      o.reference_intervals = parse_number<int>(a, value());
-    } else if (a == "--no-meshes") {
-      o.meshes = false;
-    } else if (a == "--model") {
-      c.model_file = value();
-    } else {
-      return false;
-    }
-    return true;
-  });
+  puma::analysis::parse_arguments(
+      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+        if (a == "--samples") {
+          o.samples = parse_number<std::size_t>(a, value());
+        } else if (a == "--levels") {
+          o.levels = parse_number<int>(a, value());
+        } else if (a == "--seed") {
+          o.seed = parse_number<std::uint64_t>(a, value());
+        } else if (a == "--threads") {
+          o.threads = parse_number<int>(a, value());
+        } else if (a == "--out") {
+          c.out = value();
+        } else if (a == "--tool") {
+          o.tool_length_m = parse_number<double>(a, value());
+        } else if (a == "--alpha3") {
+          o.alpha_3d_m = parse_number<double>(a, value());
+        } else if (a == "--alpha2") {
+          o.alpha_2d_m = parse_number<double>(a, value());
+        } else if (a == "--heights") {
+          o.heights_m.clear();
+          std::string list = value(), item;
+          std::istringstream in(list);
+          while (std::getline(in, item, ',')) o.heights_m.push_back(parse_number<double>(a, item));
+        } else if (a == "--orientations") {
+          o.orientations = parse_number<int>(a, value());
+        } else if (a == "--dexterity-positions") {
+          o.dexterity_positions = parse_number<std::size_t>(a, value());
+        } else if (a == "--map-cell") {
+          o.map_cell_m = parse_number<double>(a, value());
+        } else if (a == "--reference-intervals") {
+          o.reference_intervals = parse_number<int>(a, value());
+        } else if (a == "--no-meshes") {
+          o.meshes = false;
+        } else if (a == "--model") {
+          c.model_file = value();
+        } else {
+          return false;
+        }
+        return true;
+      });
   try {
     puma::workspace::validate(o);
   } catch (const std::invalid_argument& e) {
@@ -163,7 +164,8 @@ int run(int argc, char** argv) {
 
   ProgressPrinter printer;
   const puma::workspace::Result r = puma::workspace::run_workspace(
-      p, cli.options, [&](const std::string& s, std::size_t d, std::size_t t) { printer(s, d, t); });
+      p, cli.options,
+      [&](const std::string& s, std::size_t d, std::size_t t) { printer(s, d, t); });
 
   using namespace puma::workspace;
   std::vector<std::string> files = {"convergence.csv", "convergence.svg"};
@@ -178,15 +180,16 @@ int run(int argc, char** argv) {
       write_file(cli.out / (s.study.name + "_alpha.ply"), mesh_ply(s.finest.boundary));
       write_file(cli.out / (s.study.name + "_hull.off"), mesh_off(s.finest.hull));
       write_file(cli.out / (s.study.name + "_hull.ply"), mesh_ply(s.finest.hull));
-      files.insert(files.end(), {s.study.name + "_alpha.ply", s.study.name + "_hull.off", s.study.name + "_hull.ply"});
+      files.insert(files.end(), {s.study.name + "_alpha.ply", s.study.name + "_hull.off",
+                                 s.study.name + "_hull.ply"});
     }
   }
   for (const Section& s : r.sections) {
     write_file(cli.out / ("section_" + s.study.name + ".svg"), section_svg(s));
     files.push_back("section_" + s.study.name + ".svg");
   }
-  auto write_map = [&](const Map& m, const std::string& stem, const std::string& title, const std::string& label,
-                       double lo, double hi) {
+  auto write_map = [&](const Map& m, const std::string& stem, const std::string& title,
+                       const std::string& label, double lo, double hi) {
     write_file(cli.out / (stem + ".svg"), map_svg(m, title, label, lo, hi));
     const std::vector<std::uint8_t> png = map_png(m, lo, hi, 4);
     write_file(cli.out / (stem + ".png"), std::string(png.begin(), png.end()));
@@ -195,10 +198,12 @@ int run(int argc, char** argv) {
   double sigma_hi = 0;
   for (const double v : r.singularity.map.value)
     if (v > sigma_hi) sigma_hi = v;
-  write_map(r.singularity.map, "sigma_min_arm_plane", "sigma_min(J_0W), best configuration, theta5 = pi/2",
-            "sigma_min", 0, sigma_hi > 0 ? sigma_hi : 1);
+  write_map(r.singularity.map, "sigma_min_arm_plane",
+            "sigma_min(J_0W), best configuration, theta5 = pi/2", "sigma_min", 0,
+            sigma_hi > 0 ? sigma_hi : 1);
   write_map(r.dexterity.map, "dexterity_arm_plane",
-            "fraction of " + std::to_string(r.dexterity.orientations) + " orientations reachable (tool point)",
+            "fraction of " + std::to_string(r.dexterity.orientations) +
+                " orientations reachable (tool point)",
             "fraction", 0, 1);
   if (r.dexterity.exact_fraction_wrist) {
     double lo = 0, hi = 0;
@@ -208,12 +213,14 @@ int run(int argc, char** argv) {
         hi = std::max(hi, v);
       }
     write_map(r.dexterity.margin_map, "dexterity_margin_arm_plane",
-              "exact dexterity margin of the wrist centre (>= 0: dexterous)", "margin", lo, hi > lo ? hi : lo + 1);
+              "exact dexterity margin of the wrist centre (>= 0: dexterous)", "margin", lo,
+              hi > lo ? hi : lo + 1);
   }
   write_file(cli.out / "workspace.json", result_json(r, p, files));
   std::cout << summary_text(r);
-  std::fprintf(stderr, "workspace: done in %.1f s (%d threads); wrote %s and %zu other files\n", printer.elapsed(),
-               cli.options.threads, (cli.out / "workspace.json").string().c_str(), files.size());
+  std::fprintf(stderr, "workspace: done in %.1f s (%d threads); wrote %s and %zu other files\n",
+               printer.elapsed(), cli.options.threads,
+               (cli.out / "workspace.json").string().c_str(), files.size());
   return 0;
 }
 

@@ -25,22 +25,29 @@ std::string g(double x) {
 std::string escape(const std::string& s) {
   std::string o;
   for (const char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
 
 // A perceptually ordered colour scale (dark blue -> yellow), t in [0, 1].
 std::array<std::uint8_t, 3> colour(double t) {
-  static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  static const double stops[5][3] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
   t = std::clamp(t, 0.0, 1.0) * 4;
   const int i = std::min(3, static_cast<int>(t));
   const double u = t - i;
   std::array<std::uint8_t, 3> c{};
-  for (int k = 0; k < 3; ++k) c[k] = static_cast<std::uint8_t>(std::lround(stops[i][k] + u * (stops[i + 1][k] - stops[i][k])));
+  for (int k = 0; k < 3; ++k)
+    c[k] =
+        static_cast<std::uint8_t>(std::lround(stops[i][k] + u * (stops[i + 1][k] - stops[i][k])));
   return c;
 }
 
@@ -58,24 +65,29 @@ struct Frame {
   double py(double y) const { return top + (y_hi - y) / (y_hi - y_lo) * height; }
 };
 
-void axes(std::ostringstream& o, const Frame& f, const std::string& xlabel, const std::string& ylabel) {
-  o << "<rect x='" << f.left << "' y='" << f.top << "' width='" << f.width << "' height='" << f.height
-    << "' fill='none' stroke='black'/>\n";
+void axes(std::ostringstream& o, const Frame& f, const std::string& xlabel,
+          const std::string& ylabel) {
+  o << "<rect x='" << f.left << "' y='" << f.top << "' width='" << f.width << "' height='"
+    << f.height << "' fill='none' stroke='black'/>\n";
   for (int k = 0; k <= 4; ++k) {
     const double x = f.x_lo + k * (f.x_hi - f.x_lo) / 4, y = f.y_lo + k * (f.y_hi - f.y_lo) / 4;
-    o << "<text x='" << f3(f.px(x)) << "' y='" << f3(f.top + f.height + 16) << "' text-anchor='middle'>" << g(x)
-      << "</text>\n";
-    o << "<text x='" << f3(f.left - 6) << "' y='" << f3(f.py(y) + 4) << "' text-anchor='end'>" << g(y) << "</text>\n";
+    o << "<text x='" << f3(f.px(x)) << "' y='" << f3(f.top + f.height + 16)
+      << "' text-anchor='middle'>" << g(x) << "</text>\n";
+    o << "<text x='" << f3(f.left - 6) << "' y='" << f3(f.py(y) + 4) << "' text-anchor='end'>"
+      << g(y) << "</text>\n";
   }
-  o << "<text x='" << f3(f.left + f.width / 2) << "' y='" << f3(f.top + f.height + 34) << "' text-anchor='middle'>"
-    << escape(xlabel) << "</text>\n";
-  o << "<text x='16' y='" << f3(f.top + f.height / 2) << "' text-anchor='middle' transform='rotate(-90 16 "
-    << f3(f.top + f.height / 2) << ")'>" << escape(ylabel) << "</text>\n";
+  o << "<text x='" << f3(f.left + f.width / 2) << "' y='" << f3(f.top + f.height + 34)
+    << "' text-anchor='middle'>" << escape(xlabel) << "</text>\n";
+  o << "<text x='16' y='" << f3(f.top + f.height / 2)
+    << "' text-anchor='middle' transform='rotate(-90 16 " << f3(f.top + f.height / 2) << ")'>"
+    << escape(ylabel) << "</text>\n";
 }
 
 std::string header(int w, int h) {
-  return "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" + std::to_string(w) +
-         "' height='" + std::to_string(h) + "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  return "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" +
+         std::to_string(w) + "' height='" + std::to_string(h) +
+         "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
+         "fill='white'/>\n";
 }
 
 // CRC-32 (PNG chunks) and Adler-32 (zlib stream).
@@ -98,7 +110,8 @@ void put32(std::vector<std::uint8_t>& v, std::uint32_t x) {
   for (int s = 24; s >= 0; s -= 8) v.push_back(static_cast<std::uint8_t>(x >> s));
 }
 
-void chunk(std::vector<std::uint8_t>& png, const char* type, const std::vector<std::uint8_t>& data) {
+void chunk(std::vector<std::uint8_t>& png, const char* type,
+           const std::vector<std::uint8_t>& data) {
   put32(png, static_cast<std::uint32_t>(data.size()));
   std::vector<std::uint8_t> body(type, type + 4);
   body.insert(body.end(), data.begin(), data.end());
@@ -110,38 +123,43 @@ void chunk(std::vector<std::uint8_t>& png, const char* type, const std::vector<s
 
 std::string section_svg(const Section& s) {
   double extent = 0;
-  for (const Eigen::Vector2d& p : s.points) extent = std::max({extent, std::abs(p.x()), std::abs(p.y())});
+  for (const Eigen::Vector2d& p : s.points)
+    extent = std::max({extent, std::abs(p.x()), std::abs(p.y())});
   if (s.annulus) extent = std::max(extent, s.annulus->outer_m);
   extent = extent > 0 ? extent * 1.05 : 1;
   const Frame f{-extent, extent, -extent, extent};
   std::ostringstream o;
   o << header(620, 600);
-  o << "<text x='310' y='22' text-anchor='middle' font-size='14'>" << escape(s.study.name + ": " + s.plane)
-    << "</text>\n";
+  o << "<text x='310' y='22' text-anchor='middle' font-size='14'>"
+    << escape(s.study.name + ": " + s.plane) << "</text>\n";
   axes(o, f, s.axes[0], s.axes[1]);
   // At most 4000 points, evenly spread over the sample order (every k-th).
   const std::size_t step = std::max<std::size_t>(1, s.points.size() / 4000);
   o << "<g fill='#9ab'>\n";
   for (std::size_t i = 0; i < s.points.size(); i += step)
-    o << "<circle cx='" << f3(f.px(s.points[i].x())) << "' cy='" << f3(f.py(s.points[i].y())) << "' r='0.8'/>\n";
+    o << "<circle cx='" << f3(f.px(s.points[i].x())) << "' cy='" << f3(f.py(s.points[i].y()))
+      << "' r='0.8'/>\n";
   o << "</g>\n<g stroke='#c00' stroke-width='1.2'>\n";
   for (const auto& e : s.boundary)
-    o << "<line x1='" << f3(f.px(e[0].x())) << "' y1='" << f3(f.py(e[0].y())) << "' x2='" << f3(f.px(e[1].x()))
-      << "' y2='" << f3(f.py(e[1].y())) << "'/>\n";
+    o << "<line x1='" << f3(f.px(e[0].x())) << "' y1='" << f3(f.py(e[0].y())) << "' x2='"
+      << f3(f.px(e[1].x())) << "' y2='" << f3(f.py(e[1].y())) << "'/>\n";
   o << "</g>\n";
   if (s.annulus) {
     for (const double r : {s.annulus->inner_m, s.annulus->outer_m})
-      o << "<circle cx='" << f3(f.px(0)) << "' cy='" << f3(f.py(0)) << "' r='" << f3(r / (f.x_hi - f.x_lo) * f.width)
+      o << "<circle cx='" << f3(f.px(0)) << "' cy='" << f3(f.py(0)) << "' r='"
+        << f3(r / (f.x_hi - f.x_lo) * f.width)
         << "' fill='none' stroke='black' stroke-dasharray='5,4'/>\n";
   }
-  o << "<text x='70' y='592'>grey: samples; red: alpha-shape boundary (alpha " << g(s.study.alpha_m) << " m)"
-    << (s.annulus ? "; dashed: analytic annulus" : "") << "</text>\n</svg>\n";
+  o << "<text x='70' y='592'>grey: samples; red: alpha-shape boundary (alpha " << g(s.study.alpha_m)
+    << " m)" << (s.annulus ? "; dashed: analytic annulus" : "") << "</text>\n</svg>\n";
   return o.str();
 }
 
-std::string map_svg(const Map& m, const std::string& title, const std::string& colour_label, double lo, double hi) {
+std::string map_svg(const Map& m, const std::string& title, const std::string& colour_label,
+                    double lo, double hi) {
   const double half = 0.5 * m.cell_m;
-  const Frame f{m.x0_m - half, m.x0_m + (m.nx - 0.5) * m.cell_m, m.z0_m - half, m.z0_m + (m.nz - 0.5) * m.cell_m};
+  const Frame f{m.x0_m - half, m.x0_m + (m.nx - 0.5) * m.cell_m, m.z0_m - half,
+                m.z0_m + (m.nz - 0.5) * m.cell_m};
   std::ostringstream o;
   o << header(680, 600);
   o << "<text x='310' y='22' text-anchor='middle' font-size='14'>" << escape(title) << "</text>\n";
@@ -151,17 +169,19 @@ std::string map_svg(const Map& m, const std::string& title, const std::string& c
     for (int ix = 0; ix < m.nx; ++ix) {
       const double v = m.at(ix, iz);
       if (std::isnan(v)) continue;
-      o << "<rect x='" << f3(f.left + ix * w) << "' y='" << f3(f.top + (m.nz - 1 - iz) * h) << "' width='" << f3(w + 0.05)
-        << "' height='" << f3(h + 0.05) << "' fill='" << hex(colour((v - lo) / (hi - lo))) << "'/>\n";
+      o << "<rect x='" << f3(f.left + ix * w) << "' y='" << f3(f.top + (m.nz - 1 - iz) * h)
+        << "' width='" << f3(w + 0.05) << "' height='" << f3(h + 0.05) << "' fill='"
+        << hex(colour((v - lo) / (hi - lo))) << "'/>\n";
     }
   o << "</g>\n";
   axes(o, f, "x0 (m), in the vertical plane y0 = d2 + d3", "z0 (m)");
   for (int k = 0; k < 50; ++k)
-    o << "<rect x='580' y='" << f3(f.top + f.height - (k + 1) * f.height / 50) << "' width='20' height='"
-      << f3(f.height / 50 + 0.05) << "' fill='" << hex(colour((k + 0.5) / 50)) << "'/>\n";
-  o << "<text x='606' y='" << f3(f.top + f.height) << "'>" << g(lo) << "</text>\n<text x='606' y='" << f3(f.top + 10)
-    << "'>" << g(hi) << "</text>\n<text x='590' y='" << f3(f.top - 8) << "' text-anchor='middle'>" << escape(colour_label)
-    << "</text>\n</svg>\n";
+    o << "<rect x='580' y='" << f3(f.top + f.height - (k + 1) * f.height / 50)
+      << "' width='20' height='" << f3(f.height / 50 + 0.05) << "' fill='"
+      << hex(colour((k + 0.5) / 50)) << "'/>\n";
+  o << "<text x='606' y='" << f3(f.top + f.height) << "'>" << g(lo) << "</text>\n<text x='606' y='"
+    << f3(f.top + 10) << "'>" << g(hi) << "</text>\n<text x='590' y='" << f3(f.top - 8)
+    << "' text-anchor='middle'>" << escape(colour_label) << "</text>\n</svg>\n";
   return o.str();
 }
 
@@ -173,8 +193,8 @@ std::vector<std::uint8_t> map_png(const Map& m, double lo, double hi, int k) {
     const int iz = m.nz - 1 - y / k;
     for (int x = 0; x < W; ++x) {
       const double v = m.at(x / k, iz);
-      const std::array<std::uint8_t, 3> c = std::isnan(v) ? std::array<std::uint8_t, 3>{255, 255, 255}
-                                                          : colour((v - lo) / (hi - lo));
+      const std::array<std::uint8_t, 3> c =
+          std::isnan(v) ? std::array<std::uint8_t, 3>{255, 255, 255} : colour((v - lo) / (hi - lo));
       raw.insert(raw.end(), c.begin(), c.end());
     }
   }
@@ -188,7 +208,8 @@ std::vector<std::uint8_t> map_png(const Map& m, double lo, double hi, int k) {
     z.push_back(static_cast<std::uint8_t>(n >> 8));
     z.push_back(static_cast<std::uint8_t>(~n & 0xff));
     z.push_back(static_cast<std::uint8_t>((~n >> 8) & 0xff));
-    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(i), raw.begin() + static_cast<std::ptrdiff_t>(i + n));
+    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(i),
+             raw.begin() + static_cast<std::ptrdiff_t>(i + n));
     i += n;
   } while (i < raw.size());
   std::uint32_t a = 1, b = 0;
@@ -224,17 +245,21 @@ std::string convergence_svg(const Result& r) {
     }
   std::ostringstream o;
   o << header(820, 600);
-  o << "<text x='310' y='22' text-anchor='middle' font-size='14'>|relative change| of the alpha-shape area/volume "
+  o << "<text x='310' y='22' text-anchor='middle' font-size='14'>|relative change| of the "
+       "alpha-shape area/volume "
        "from the previous level</text>\n";
   if (!(n_hi > 0)) {
-    o << "<text x='310' y='300' text-anchor='middle'>one level only: no change to plot</text>\n</svg>\n";
+    o << "<text x='310' y='300' text-anchor='middle'>one level only: no change to "
+         "plot</text>\n</svg>\n";
     return o.str();
   }
   if (n_hi <= n_lo) n_hi = n_lo * 4;
   if (c_hi <= c_lo) c_hi = c_lo * 10;
-  const Frame f{std::log10(n_lo) - 0.1, std::log10(n_hi) + 0.1, std::floor(std::log10(c_lo)), std::ceil(std::log10(c_hi))};
+  const Frame f{std::log10(n_lo) - 0.1, std::log10(n_hi) + 0.1, std::floor(std::log10(c_lo)),
+                std::ceil(std::log10(c_hi))};
   axes(o, f, "log10 samples", "log10 |relative change|");
-  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
+                                  "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
   int i = 0;
   for (const Study* s : studies) {
     const char* c = colours[i % 8];
@@ -242,12 +267,14 @@ std::string convergence_svg(const Result& r) {
     for (std::size_t k = 1; k < s->levels.size(); ++k) {
       const double ch = std::abs(s->levels[k].relative_change);
       if (ch <= 0) continue;
-      const double x = f.px(std::log10(static_cast<double>(s->levels[k].samples))), y = f.py(std::log10(ch));
+      const double x = f.px(std::log10(static_cast<double>(s->levels[k].samples))),
+                   y = f.py(std::log10(ch));
       path += (path.empty() ? "M" : " L") + f3(x) + "," + f3(y);
       o << "<circle cx='" << f3(x) << "' cy='" << f3(y) << "' r='3' fill='" << c << "'/>\n";
     }
     if (!path.empty()) o << "<path d='" << path << "' fill='none' stroke='" << c << "'/>\n";
-    o << "<text x='570' y='" << 60 + 18 * i << "' fill='" << c << "'>" << escape(s->name) << "</text>\n";
+    o << "<text x='570' y='" << 60 + 18 * i << "' fill='" << c << "'>" << escape(s->name)
+      << "</text>\n";
     ++i;
   }
   o << "</svg>\n";

@@ -16,7 +16,8 @@ namespace puma::workspace {
 std::string section_svg(const Section& s);
 
 // A map with a colour bar from lo to hi (NaN cells blank).
-std::string map_svg(const Map& m, const std::string& title, const std::string& colour_label, double lo, double hi);
+std::string map_svg(const Map& m, const std::string& title, const std::string& colour_label,
+                    double lo, double hi);
 std::vector<std::uint8_t> map_png(const Map& m, double lo, double hi, int pixels_per_cell);
 
 // |relative change| between levels against the sample count, log-log, one line per study.

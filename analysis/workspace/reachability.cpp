@@ -15,7 +15,8 @@ namespace puma::workspace {
 namespace {
 constexpr double kNoLimit_rad = 1e9;
 
-IkResult solve_within_limits(const KinematicParameters& p, const Eigen::Matrix3d& R, const Eigen::Vector3d& position) {
+IkResult solve_within_limits(const KinematicParameters& p, const Eigen::Matrix3d& R,
+                             const Eigen::Vector3d& position) {
   Pose X = Pose::Identity();
   X.linear() = R;
   X.translation() = position;
@@ -39,7 +40,8 @@ bool wrist_centre_reachable(const KinematicParameters& wrist, const Eigen::Vecto
   return solve_within_limits(wrist, Eigen::Matrix3d::Identity(), p_0W).count > 0;
 }
 
-std::vector<JointVector> wrist_centre_solutions(const KinematicParameters& wrist, const Eigen::Vector3d& p_0W) {
+std::vector<JointVector> wrist_centre_solutions(const KinematicParameters& wrist,
+                                                const Eigen::Vector3d& p_0W) {
   const IkResult r = solve_within_limits(wrist, Eigen::Matrix3d::Identity(), p_0W);
   std::vector<JointVector> q;
   for (int i = 0; i < r.count; ++i) q.push_back(r.solutions[i].q_rad);
@@ -55,7 +57,8 @@ std::vector<Eigen::Matrix3d> test_orientations(std::uint64_t seed, int count) {
   return R;
 }
 
-bool pose_reachable(const KinematicParameters& p, const Eigen::Matrix3d& R_0E, const Eigen::Vector3d& p_0E) {
+bool pose_reachable(const KinematicParameters& p, const Eigen::Matrix3d& R_0E,
+                    const Eigen::Vector3d& p_0E) {
   return solve_within_limits(p, R_0E, p_0E).count > 0;
 }
 
@@ -99,7 +102,8 @@ Eigen::Vector3d nearest_point_of_hull(const std::vector<Eigen::Vector3d>& points
       Eigen::FullPivLU<Eigen::MatrixXd> lu(AtA);
       if (lu.rank() < m) continue;  // degenerate: a smaller subset covers it
       const Eigen::VectorXd mu = lu.solve(-A.transpose() * p0);
-      if (mu.minCoeff() < -1e-12 || mu.sum() > 1 + 1e-12) continue;  // projection outside the simplex
+      if (mu.minCoeff() < -1e-12 || mu.sum() > 1 + 1e-12)
+        continue;  // projection outside the simplex
       x = p0 + A * mu;
     }
     if (x.norm() < best.norm()) best = x;
@@ -111,11 +115,12 @@ Eigen::Vector3d nearest_point_of_hull(const std::vector<Eigen::Vector3d>& points
 
 WristDexterity wrist_dexterity_exact(const KinematicParameters& p, const Eigen::Vector3d& p_0W) {
   const double b = p.upper_limit_rad[4];
-  if (std::abs(p.lower_limit_rad[4] + b) > 1e-12 || b < std::numbers::pi / 2 || b >= std::numbers::pi ||
-      p.upper_limit_rad[3] - p.lower_limit_rad[3] < std::numbers::pi ||
+  if (std::abs(p.lower_limit_rad[4] + b) > 1e-12 || b < std::numbers::pi / 2 ||
+      b >= std::numbers::pi || p.upper_limit_rad[3] - p.lower_limit_rad[3] < std::numbers::pi ||
       p.upper_limit_rad[5] - p.lower_limit_rad[5] < 2 * std::numbers::pi)
-    throw std::invalid_argument("wrist_dexterity_exact needs theta5 in [-b, b] with b in [pi/2, pi), a theta4 range of "
-                                "at least pi and a theta6 range of at least 2 pi");
+    throw std::invalid_argument(
+        "wrist_dexterity_exact needs theta5 in [-b, b] with b in [pi/2, pi), a theta4 range of "
+        "at least pi and a theta6 range of at least 2 pi");
   const KinematicParameters wrist = wrist_centre_parameters(p, joint_limit_box(p));
   std::vector<Eigen::Vector3d> axes;
   for (const JointVector& q : wrist_centre_solutions(wrist, p_0W)) {
@@ -141,7 +146,9 @@ WristDexterity wrist_dexterity_exact(const KinematicParameters& p, const Eigen::
 }
 
 double sigma_min_wrist(const KinematicParameters& p, const JointVector& q) {
-  return singular_value_measures(geometric_jacobian(p, q, JacobianPoint::wrist, JacobianFrame::base)).sigma_min;
+  return singular_value_measures(
+             geometric_jacobian(p, q, JacobianPoint::wrist, JacobianFrame::base))
+      .sigma_min;
 }
 
 }  // namespace puma::workspace

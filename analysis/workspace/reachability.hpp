@@ -24,14 +24,16 @@ bool wrist_centre_reachable(const KinematicParameters& wrist, const Eigen::Vecto
 
 // The joint vectors within the box of `wrist` that put the wrist centre at p_0W (joints 4-6
 // left as the inverse kinematics of the identity orientation gives them).
-std::vector<JointVector> wrist_centre_solutions(const KinematicParameters& wrist, const Eigen::Vector3d& p_0W);
+std::vector<JointVector> wrist_centre_solutions(const KinematicParameters& wrist,
+                                                const Eigen::Vector3d& p_0W);
 
 // `count` rotations uniform on SO(3), the same for a given seed on every platform.
 std::vector<Eigen::Matrix3d> test_orientations(std::uint64_t seed, int count);
 
 // Whether the pose (R_0E, p_0E) has an inverse-kinematics solution inside the limits of p
 // (all six joints, tool length of p).
-bool pose_reachable(const KinematicParameters& p, const Eigen::Matrix3d& R_0E, const Eigen::Vector3d& p_0E);
+bool pose_reachable(const KinematicParameters& p, const Eigen::Matrix3d& R_0E,
+                    const Eigen::Vector3d& p_0E);
 
 // How many of the leading orientations are reachable at p_0E: the index of the first
 // unreachable one, or orientations.size() when all are (a dexterous position). Stops at the
@@ -52,9 +54,9 @@ int reachable_orientation_count(const KinematicParameters& p, const Eigen::Vecto
 // the sphere, iff dist(0, conv{u_k}) <= -cos b (minimax: max over unit d of min_k (-u_k).d is
 // that distance). The u_k come from the inverse kinematics with joints 1-3 in the limits.
 struct WristDexterity {
-  int arm_solutions = 0;    // distinct z4 axes among the solutions within the limits
-  double hull_distance = 1; // dist(0, conv{u_k}) (1 with fewer than two solutions)
-  double margin = 0;        // -cos b - hull_distance: dexterous iff >= 0
+  int arm_solutions = 0;     // distinct z4 axes among the solutions within the limits
+  double hull_distance = 1;  // dist(0, conv{u_k}) (1 with fewer than two solutions)
+  double margin = 0;         // -cos b - hull_distance: dexterous iff >= 0
   bool dexterous = false;
   // When not dexterous: an approach direction z6 that no solution reaches (unit, base frame).
   Eigen::Vector3d unreachable_approach = Eigen::Vector3d::Zero();

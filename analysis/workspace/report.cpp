@@ -43,7 +43,8 @@ json study_json(const Study& s) {
             {"reference_method", s.reference_method},
             {"levels", levels_json(s.levels, unit)}};
   if (s.monte_carlo)
-    j["monte_carlo"] = {{unit, *s.monte_carlo}, {"standard_error", s.monte_carlo_stderr},
+    j["monte_carlo"] = {{unit, *s.monte_carlo},
+                        {"standard_error", s.monte_carlo_stderr},
                         {"candidates", s.levels.empty() ? 0 : s.levels.back().samples}};
   return j;
 }
@@ -57,8 +58,13 @@ json map_json(const Map& m) {
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  return {{"x0_m", m.x0_m}, {"z0_m", m.z0_m}, {"cell_m", m.cell_m}, {"nx", m.nx}, {"nz", m.nz},
-          {"reachable_cells", reachable}, {"min", reachable ? json(lo) : json(nullptr)},
+  return {{"x0_m", m.x0_m},
+          {"z0_m", m.z0_m},
+          {"cell_m", m.cell_m},
+          {"nx", m.nx},
+          {"nz", m.nz},
+          {"reachable_cells", reachable},
+          {"min", reachable ? json(lo) : json(nullptr)},
           {"max", reachable ? json(hi) : json(nullptr)}};
 }
 
@@ -70,26 +76,41 @@ std::string fmt(const char* f, double x) {
 
 }  // namespace
 
-std::string result_json(const Result& r, const KinematicParameters& p, const std::vector<std::string>& files) {
+std::string result_json(const Result& r, const KinematicParameters& p,
+                        const std::vector<std::string>& files) {
   const Options& o = r.options;
   const Annulus a = planar_wrist_annulus(p);
   json j;
   j["format"] = kFormat;
   j["program"] = {{"name", "workspace"}, {"version", PUMA_VERSION}, {"commit", PUMA_GIT_COMMIT}};
-  j["model"] = {{"a2_m", p.a2_m}, {"a3_m", p.a3_m}, {"d2_m", p.d2_m}, {"d3_m", p.d3_m}, {"d4_m", p.d4_m},
-                {"shoulder_offset_m", p.shoulder_offset_m()}, {"tool_length_m", o.tool_length_m},
+  j["model"] = {{"a2_m", p.a2_m},
+                {"a3_m", p.a3_m},
+                {"d2_m", p.d2_m},
+                {"d3_m", p.d3_m},
+                {"d4_m", p.d4_m},
+                {"shoulder_offset_m", p.shoulder_offset_m()},
+                {"tool_length_m", o.tool_length_m},
                 {"lower_limits_rad", vector_json(p.lower_limit_rad)},
                 {"upper_limits_rad", vector_json(p.upper_limit_rad)}};
-  j["options"] = {{"samples", o.samples}, {"levels", o.levels}, {"seed", o.seed},
-                  {"alpha_3d_m", o.alpha_3d_m}, {"alpha_2d_m", o.alpha_2d_m}, {"heights_m", o.heights_m},
-                  {"orientations", o.orientations}, {"dexterity_positions", o.dexterity_positions},
-                  {"map_cell_m", o.map_cell_m}, {"reference_intervals", o.reference_intervals}};
-  j["planar_wrist_annulus"] = {{"inner_radius_m", a.inner_m}, {"outer_radius_m", a.outer_m}, {"area_m2", a.area_m2()},
+  j["options"] = {{"samples", o.samples},
+                  {"levels", o.levels},
+                  {"seed", o.seed},
+                  {"alpha_3d_m", o.alpha_3d_m},
+                  {"alpha_2d_m", o.alpha_2d_m},
+                  {"heights_m", o.heights_m},
+                  {"orientations", o.orientations},
+                  {"dexterity_positions", o.dexterity_positions},
+                  {"map_cell_m", o.map_cell_m},
+                  {"reference_intervals", o.reference_intervals}};
+  j["planar_wrist_annulus"] = {{"inner_radius_m", a.inner_m},
+                               {"outer_radius_m", a.outer_m},
+                               {"area_m2", a.area_m2()},
                                {"free_arm_volume_m3", free_arm_wrist_volume(p)}};
   json solids = json::array();
   for (const Solid& s : r.solids) {
     json x = study_json(s.study);
-    x["finest"] = {{"boundary_area_m2", s.finest.boundary_area_m2}, {"interior_cells", s.finest.interior_cells},
+    x["finest"] = {{"boundary_area_m2", s.finest.boundary_area_m2},
+                   {"interior_cells", s.finest.interior_cells},
                    {"boundary_triangles", s.finest.boundary.triangles.size()},
                    {"hull_triangles", s.finest.hull.triangles.size()}};
     solids.push_back(x);
@@ -101,40 +122,51 @@ std::string result_json(const Result& r, const KinematicParameters& p, const std
     x["plane"] = s.plane;
     x["axes"] = {s.axes[0], s.axes[1]};
     x["boundary_edges"] = s.boundary.size();
-    if (s.annulus) x["analytic_boundary"] = {{"inner_radius_m", s.annulus->inner_m}, {"outer_radius_m", s.annulus->outer_m}};
+    if (s.annulus)
+      x["analytic_boundary"] = {{"inner_radius_m", s.annulus->inner_m},
+                                {"outer_radius_m", s.annulus->outer_m}};
     if (s.min_radius_m) x["sample_radius_m"] = {{"min", *s.min_radius_m}, {"max", *s.max_radius_m}};
     sections.push_back(x);
   }
   j["sections"] = sections;
   const Dexterity& d = r.dexterity;
-  json dex = {{"definition", "a position is dexterous when each of the first K test orientations (uniform random "
-                             "rotations) has an IK solution inside all six joint limits"},
-              {"orientations", d.orientations}, {"positions", d.positions},
-              {"positions_from", "tool points (and wrist centres) of q uniform in the joint limits"}};
+  json dex = {
+      {"definition",
+       "a position is dexterous when each of the first K test orientations (uniform random "
+       "rotations) has an IK solution inside all six joint limits"},
+      {"orientations", d.orientations},
+      {"positions", d.positions},
+      {"positions_from", "tool points (and wrist centres) of q uniform in the joint limits"}};
   json rows = json::array();
   for (std::size_t k = 0; k < d.tested.size(); ++k)
-    rows.push_back({{"orientations_tested", d.tested[k]}, {"dexterous_fraction_tool", d.fraction_tool[k]},
+    rows.push_back({{"orientations_tested", d.tested[k]},
+                    {"dexterous_fraction_tool", d.fraction_tool[k]},
                     {"dexterous_fraction_l6_0", d.fraction_wrist[k]}});
   dex["fractions"] = rows;
   dex["arm_plane_map"] = map_json(d.map);
-  dex["arm_plane_map"]["value"] = "fraction of the K orientations reachable at the tool point (x0, d2 + d3, z0)";
+  dex["arm_plane_map"]["value"] =
+      "fraction of the K orientations reachable at the tool point (x0, d2 + d3, z0)";
   dex["arm_plane_map"]["dexterous_cells"] = d.map_dexterous_cells;
   dex["arm_plane_map"]["reachable_cells"] = d.map_reachable_cells;
   if (d.exact_fraction_wrist) {
-    dex["exact_wrist_test"] = {
-        {"definition", "l6 = 0: every orientation is reachable iff dist(0, conv{z4 axes of the arm solutions}) <= "
-                       "-cos(theta5_max) (analysis/workspace/reachability.hpp)"},
-        {"dexterous_fraction_l6_0", *d.exact_fraction_wrist},
-        {"max_margin", d.exact_max_margin}};
+    dex["exact_wrist_test"] = {{"definition",
+                                "l6 = 0: every orientation is reachable iff dist(0, conv{z4 axes "
+                                "of the arm solutions}) <= "
+                                "-cos(theta5_max) (analysis/workspace/reachability.hpp)"},
+                               {"dexterous_fraction_l6_0", *d.exact_fraction_wrist},
+                               {"max_margin", d.exact_max_margin}};
     dex["exact_wrist_test"]["arm_plane_map"] = map_json(d.margin_map);
     dex["exact_wrist_test"]["arm_plane_map"]["value"] =
-        "margin -cos(theta5_max) - dist(0, conv{z4}) at the wrist centre (x0, d2 + d3, z0); dexterous iff >= 0";
+        "margin -cos(theta5_max) - dist(0, conv{z4}) at the wrist centre (x0, d2 + d3, z0); "
+        "dexterous iff >= 0";
     dex["exact_wrist_test"]["arm_plane_map"]["dexterous_cells"] = d.margin_map_dexterous_cells;
   }
   j["dexterity"] = dex;
   const Singularity& s = r.singularity;
-  json sing = {{"measure", "sigma_min of J_0W (wrist point, base frame), lib/kinematics singular_value_measures"},
-               {"samples", s.samples}};
+  json sing = {
+      {"measure",
+       "sigma_min of J_0W (wrist point, base frame), lib/kinematics singular_value_measures"},
+      {"samples", s.samples}};
   json qs = json::array(), below = json::array();
   for (const auto& [q, v] : s.quantiles) qs.push_back({{"quantile", q}, {"sigma_min", v}});
   for (const auto& [t, f] : s.below) below.push_back({{"threshold", t}, {"fraction_below", f}});
@@ -142,7 +174,8 @@ std::string result_json(const Result& r, const KinematicParameters& p, const std
   sing["fraction_below"] = below;
   sing["arm_plane_map"] = map_json(s.map);
   sing["arm_plane_map"]["value"] =
-      "max over the IK solutions (joints 1-3 in the limits) reaching the wrist centre (x0, d2 + d3, z0) of sigma_min "
+      "max over the IK solutions (joints 1-3 in the limits) reaching the wrist centre (x0, d2 + "
+      "d3, z0) of sigma_min "
       "at (q1, q2, q3, 0, pi/2, 0)";
   j["singularity"] = sing;
   j["files"] = files;
@@ -152,12 +185,13 @@ std::string result_json(const Result& r, const KinematicParameters& p, const std
 std::string convergence_csv(const Result& r) {
   std::ostringstream out;
   out.precision(17);
-  out << "study,unit,level,samples,points,alpha_shape,convex_hull,relative_change,relative_error,reference\n";
+  out << "study,unit,level,samples,points,alpha_shape,convex_hull,relative_change,relative_error,"
+         "reference\n";
   auto rows = [&](const Study& s) {
     for (std::size_t k = 0; k < s.levels.size(); ++k) {
       const Level& l = s.levels[k];
-      out << s.name << ',' << s.unit << ',' << k << ',' << l.samples << ',' << l.points << ',' << l.value << ','
-          << l.hull << ',' << l.relative_change << ',';
+      out << s.name << ',' << s.unit << ',' << k << ',' << l.samples << ',' << l.points << ','
+          << l.value << ',' << l.hull << ',' << l.relative_change << ',';
       if (l.relative_error) out << *l.relative_error;
       out << ',';
       if (s.reference) out << *s.reference;
@@ -182,8 +216,10 @@ std::string mesh_ply(const TriangleMesh& m) {
   std::ostringstream out;
   out.precision(17);
   out << "ply\nformat ascii 1.0\ncomment puma560 workspace boundary, metres, base frame 0\n"
-      << "element vertex " << m.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
-      << "element face " << m.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+      << "element vertex " << m.vertices.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\n"
+      << "element face " << m.triangles.size()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
   for (const Eigen::Vector3d& v : m.vertices) out << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
   for (const auto& t : m.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   return out.str();
@@ -195,11 +231,13 @@ std::string summary_text(const Result& r) {
     out << "  " << s.name << " (alpha " << fmt("%.3g", s.alpha_m) << " m)";
     if (s.reference) out << "  reference " << fmt("%.6g", *s.reference) << ' ' << s.unit;
     if (s.monte_carlo)
-      out << "  Monte Carlo " << fmt("%.5g", *s.monte_carlo) << " +- " << fmt("%.2g", s.monte_carlo_stderr);
+      out << "  Monte Carlo " << fmt("%.5g", *s.monte_carlo) << " +- "
+          << fmt("%.2g", s.monte_carlo_stderr);
     out << '\n';
     for (const Level& l : s.levels) {
-      out << "    N " << fmt("%9.0f", static_cast<double>(l.samples)) << "  alpha " << fmt("%.6g", l.value)
-          << "  hull " << fmt("%.6g", l.hull) << "  change " << fmt("%+.2e", l.relative_change);
+      out << "    N " << fmt("%9.0f", static_cast<double>(l.samples)) << "  alpha "
+          << fmt("%.6g", l.value) << "  hull " << fmt("%.6g", l.hull) << "  change "
+          << fmt("%+.2e", l.relative_change);
       if (l.relative_error) out << "  vs ref " << fmt("%+.2e", *l.relative_error);
       out << '\n';
     }
@@ -210,8 +248,9 @@ std::string summary_text(const Result& r) {
   for (const Section& s : r.sections) {
     level_line(s.study);
     if (s.min_radius_m && s.annulus)
-      out << "    sample radii [" << fmt("%.6g", *s.min_radius_m) << ", " << fmt("%.6g", *s.max_radius_m)
-          << "] m vs annulus [" << fmt("%.6g", s.annulus->inner_m) << ", " << fmt("%.6g", s.annulus->outer_m) << "] m\n";
+      out << "    sample radii [" << fmt("%.6g", *s.min_radius_m) << ", "
+          << fmt("%.6g", *s.max_radius_m) << "] m vs annulus [" << fmt("%.6g", s.annulus->inner_m)
+          << ", " << fmt("%.6g", s.annulus->outer_m) << "] m\n";
   }
   const Dexterity& d = r.dexterity;
   out << "dexterous fraction of " << d.positions << " sampled positions (K orientations tested):";
@@ -221,9 +260,9 @@ std::string summary_text(const Result& r) {
   out << "\n  arm-plane map (tool): " << d.map_dexterous_cells << " of " << d.map_reachable_cells
       << " reachable cells dexterous\n";
   if (d.exact_fraction_wrist)
-    out << "  exact test, l6 = 0: dexterous fraction " << fmt("%.4f", *d.exact_fraction_wrist) << ", largest margin "
-        << fmt("%+.3f", d.exact_max_margin) << " (>= 0 is dexterous), " << d.margin_map_dexterous_cells
-        << " dexterous arm-plane cells\n";
+    out << "  exact test, l6 = 0: dexterous fraction " << fmt("%.4f", *d.exact_fraction_wrist)
+        << ", largest margin " << fmt("%+.3f", d.exact_max_margin) << " (>= 0 is dexterous), "
+        << d.margin_map_dexterous_cells << " dexterous arm-plane cells\n";
   const Singularity& s = r.singularity;
   out << "sigma_min(J_0W) over " << s.samples << " random q:";
   for (const auto& [q, v] : s.quantiles) out << "  q" << fmt("%g", q) << " " << fmt("%.3g", v);

@@ -15,7 +15,8 @@ namespace puma::workspace {
 inline constexpr const char* kFormat = "puma560-workspace/1";
 
 // `files` lists the other files written beside it (names relative to the output folder).
-std::string result_json(const Result& r, const KinematicParameters& p, const std::vector<std::string>& files);
+std::string result_json(const Result& r, const KinematicParameters& p,
+                        const std::vector<std::string>& files);
 
 // study,level,samples,points,value,hull,relative_change,relative_error,reference
 std::string convergence_csv(const Result& r);

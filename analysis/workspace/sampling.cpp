@@ -17,7 +17,9 @@ SplitMix64 sample_generator(std::uint64_t seed, Stream stream, std::uint64_t ind
   return g;
 }
 
-JointBox joint_limit_box(const KinematicParameters& p) { return {p.lower_limit_rad, p.upper_limit_rad}; }
+JointBox joint_limit_box(const KinematicParameters& p) {
+  return {p.lower_limit_rad, p.upper_limit_rad};
+}
 
 JointBox free_arm_box(const KinematicParameters& p) {
   JointBox b = joint_limit_box(p);
@@ -39,11 +41,13 @@ Eigen::Matrix3d uniform_rotation(SplitMix64& g) noexcept {
   const double u1 = g.uniform(), u2 = g.uniform(), u3 = g.uniform();
   const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
   const double t2 = 2 * std::numbers::pi * u2, t3 = 2 * std::numbers::pi * u3;
-  const Eigen::Quaterniond quat(b * std::cos(t3), a * std::sin(t2), a * std::cos(t2), b * std::sin(t3));
+  const Eigen::Quaterniond quat(b * std::cos(t3), a * std::sin(t2), a * std::cos(t2),
+                                b * std::sin(t3));
   return quat.normalized().toRotationMatrix();
 }
 
-void parallel_for(std::size_t begin, std::size_t end, int threads, const std::function<void(std::size_t)>& body,
+void parallel_for(std::size_t begin, std::size_t end, int threads,
+                  const std::function<void(std::size_t)>& body,
                   const std::function<void(std::size_t, std::size_t)>& progress) {
   if (end <= begin) return;
   const std::size_t total = end - begin;

@@ -24,8 +24,17 @@ using SplitMix64 = puma::SplitMix64;
 
 // Independent sample streams of one run (one per use, so adding a use moves no other sample).
 enum class Stream : std::uint64_t {
-  wrist = 1, tool = 2, arm_plane = 3, arm_plane_free = 4, wrist_free = 5, horizontal = 6,
-  orientations = 7, dexterity = 8, sigma = 9, monte_carlo = 10, test = 100,
+  wrist = 1,
+  tool = 2,
+  arm_plane = 3,
+  arm_plane_free = 4,
+  wrist_free = 5,
+  horizontal = 6,
+  orientations = 7,
+  dexterity = 8,
+  sigma = 9,
+  monte_carlo = 10,
+  test = 100,
 };
 
 // The generator of sample `index` of `stream` in the run seeded by `seed`.

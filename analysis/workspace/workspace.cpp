@@ -33,7 +33,8 @@ void fill_changes(std::vector<Level>& levels, std::optional<double> reference) {
 }
 
 // The progress callback of one stage.
-std::function<void(std::size_t, std::size_t)> stage(const Progress& progress, const std::string& name) {
+std::function<void(std::size_t, std::size_t)> stage(const Progress& progress,
+                                                    const std::string& name) {
   if (!progress) return {};
   return [progress, name](std::size_t done, std::size_t total) { progress(name, done, total); };
 }
@@ -56,7 +57,8 @@ Map empty_map(double extent_m, double cell_m) {
 
 double quantile(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return kNaN;
-  const std::size_t i = static_cast<std::size_t>(std::llround(q * static_cast<double>(sorted.size() - 1)));
+  const std::size_t i =
+      static_cast<std::size_t>(std::llround(q * static_cast<double>(sorted.size() - 1)));
   return sorted[std::min(i, sorted.size() - 1)];
 }
 
@@ -68,10 +70,14 @@ void validate(const Options& o) {
   require(o.threads >= 1 && o.threads <= 256, "--threads must be between 1 and 256");
   require(std::isfinite(o.tool_length_m) && o.tool_length_m >= 0 && o.tool_length_m <= 1,
           "--tool must be a length in [0, 1] m");
-  require(std::isfinite(o.alpha_3d_m) && o.alpha_3d_m > 0 && o.alpha_3d_m <= 1, "--alpha3 must be in (0, 1] m");
-  require(std::isfinite(o.alpha_2d_m) && o.alpha_2d_m > 0 && o.alpha_2d_m <= 1, "--alpha2 must be in (0, 1] m");
-  for (const double h : o.heights_m) require(std::isfinite(h) && std::abs(h) <= 2, "--heights must be within [-2, 2] m");
-  require(o.orientations >= 1 && o.orientations <= 100000, "--orientations must be between 1 and 1e5");
+  require(std::isfinite(o.alpha_3d_m) && o.alpha_3d_m > 0 && o.alpha_3d_m <= 1,
+          "--alpha3 must be in (0, 1] m");
+  require(std::isfinite(o.alpha_2d_m) && o.alpha_2d_m > 0 && o.alpha_2d_m <= 1,
+          "--alpha2 must be in (0, 1] m");
+  for (const double h : o.heights_m)
+    require(std::isfinite(h) && std::abs(h) <= 2, "--heights must be within [-2, 2] m");
+  require(o.orientations >= 1 && o.orientations <= 100000,
+          "--orientations must be between 1 and 1e5");
   require(o.dexterity_positions >= 1 && o.dexterity_positions <= 10'000'000,
           "--dexterity-positions must be between 1 and 1e7");
   require(std::isfinite(o.map_cell_m) && o.map_cell_m >= 0.002 && o.map_cell_m <= 0.5,
@@ -86,8 +92,9 @@ std::vector<std::size_t> level_sizes(std::size_t base, int levels) {
   return n;
 }
 
-std::vector<Eigen::Vector3d> sample_wrist_centres(const KinematicParameters& p, const JointBox& box, std::uint64_t seed,
-                                                  Stream stream, std::size_t n, int threads) {
+std::vector<Eigen::Vector3d> sample_wrist_centres(const KinematicParameters& p, const JointBox& box,
+                                                  std::uint64_t seed, Stream stream, std::size_t n,
+                                                  int threads) {
   std::vector<Eigen::Vector3d> out(n);
   parallel_for(0, n, threads, [&](std::size_t i) {
     SplitMix64 g = sample_generator(seed, stream, i);
@@ -96,8 +103,9 @@ std::vector<Eigen::Vector3d> sample_wrist_centres(const KinematicParameters& p, 
   return out;
 }
 
-std::vector<Eigen::Vector3d> sample_tool_points(const KinematicParameters& p, const JointBox& box, std::uint64_t seed,
-                                                Stream stream, std::size_t n, int threads) {
+std::vector<Eigen::Vector3d> sample_tool_points(const KinematicParameters& p, const JointBox& box,
+                                                std::uint64_t seed, Stream stream, std::size_t n,
+                                                int threads) {
   std::vector<Eigen::Vector3d> out(n);
   parallel_for(0, n, threads, [&](std::size_t i) {
     SplitMix64 g = sample_generator(seed, stream, i);
@@ -106,8 +114,9 @@ std::vector<Eigen::Vector3d> sample_tool_points(const KinematicParameters& p, co
   return out;
 }
 
-std::vector<Eigen::Vector2d> sample_arm_plane(const KinematicParameters& p, const JointBox& box, std::uint64_t seed,
-                                              Stream stream, std::size_t n, int threads) {
+std::vector<Eigen::Vector2d> sample_arm_plane(const KinematicParameters& p, const JointBox& box,
+                                              std::uint64_t seed, Stream stream, std::size_t n,
+                                              int threads) {
   std::vector<Eigen::Vector2d> out(n);
   parallel_for(0, n, threads, [&](std::size_t i) {
     SplitMix64 g = sample_generator(seed, stream, i);
@@ -118,7 +127,8 @@ std::vector<Eigen::Vector2d> sample_arm_plane(const KinematicParameters& p, cons
 }
 
 PlaneSample sample_horizontal_plane(const KinematicParameters& p, const JointBox& box, double z_m,
-                                    double half_width_m, std::uint64_t seed, std::size_t n, int threads) {
+                                    double half_width_m, std::uint64_t seed, std::size_t n,
+                                    int threads) {
   const KinematicParameters wrist = wrist_centre_parameters(p, box);
   // Each height its own stream of candidates (the height's bits mixed into the seed).
   std::uint64_t z_bits = 0;
@@ -136,13 +146,16 @@ PlaneSample sample_horizontal_plane(const KinematicParameters& p, const JointBox
   return s;
 }
 
-std::vector<Level> volume_levels(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& drawn,
+std::vector<Level> volume_levels(const std::vector<Eigen::Vector3d>& points,
+                                 const std::vector<std::size_t>& drawn,
                                  const std::vector<std::size_t>& used, double alpha_m,
-                                 std::optional<double> reference, AlphaShape3* finest, bool finest_meshes) {
+                                 std::optional<double> reference, AlphaShape3* finest,
+                                 bool finest_meshes) {
   std::vector<Level> levels;
   for (std::size_t k = 0; k < used.size(); ++k) {
     require(used[k] <= points.size(), "a level uses more points than were sampled");
-    const std::vector<Eigen::Vector3d> prefix(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(used[k]));
+    const std::vector<Eigen::Vector3d> prefix(
+        points.begin(), points.begin() + static_cast<std::ptrdiff_t>(used[k]));
     const bool last = k + 1 == used.size();
     AlphaShape3 a = alpha_shape_3(prefix, alpha_m, last && finest_meshes);
     levels.push_back({drawn[k], used[k], a.volume_m3, a.hull_volume_m3, 0, std::nullopt});
@@ -152,13 +165,15 @@ std::vector<Level> volume_levels(const std::vector<Eigen::Vector3d>& points, con
   return levels;
 }
 
-std::vector<Level> area_levels(const std::vector<Eigen::Vector2d>& points, const std::vector<std::size_t>& drawn,
-                               const std::vector<std::size_t>& used, double alpha_m, std::optional<double> reference,
-                               AlphaShape2* finest) {
+std::vector<Level> area_levels(const std::vector<Eigen::Vector2d>& points,
+                               const std::vector<std::size_t>& drawn,
+                               const std::vector<std::size_t>& used, double alpha_m,
+                               std::optional<double> reference, AlphaShape2* finest) {
   std::vector<Level> levels;
   for (std::size_t k = 0; k < used.size(); ++k) {
     require(used[k] <= points.size(), "a level uses more points than were sampled");
-    const std::vector<Eigen::Vector2d> prefix(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(used[k]));
+    const std::vector<Eigen::Vector2d> prefix(
+        points.begin(), points.begin() + static_cast<std::ptrdiff_t>(used[k]));
     AlphaShape2 a = alpha_shape_2(prefix, alpha_m);
     levels.push_back({drawn[k], used[k], a.area_m2, a.hull_area_m2, 0, std::nullopt});
     if (k + 1 == used.size() && finest) *finest = std::move(a);
@@ -167,7 +182,8 @@ std::vector<Level> area_levels(const std::vector<Eigen::Vector2d>& points, const
   return levels;
 }
 
-Result run_workspace(const KinematicParameters& p_model, const Options& o, const Progress& progress) {
+Result run_workspace(const KinematicParameters& p_model, const Options& o,
+                     const Progress& progress) {
   validate(o);
   KinematicParameters p = p_model;
   p.tool_length_m = o.tool_length_m;
@@ -193,19 +209,23 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
     s.study.alpha_m = o.alpha_3d_m;
     if (progress) progress("wrist-centre volume reference (quadrature)", 0, 1);
     s.study.reference = wrist_volume_reference(p, limits, std::max(16, nr / 4), nr, o.threads);
-    s.study.reference_method = "quadrature: horizontal slices int X M(X) dX (exact arcs of theta1, closed-form planar "
-                               "IK membership), " + std::to_string(std::max(16, nr / 4)) + " x " + std::to_string(nr) +
-                               " midpoint cells";
+    s.study.reference_method =
+        "quadrature: horizontal slices int X M(X) dX (exact arcs of theta1, closed-form planar "
+        "IK membership), " +
+        std::to_string(std::max(16, nr / 4)) + " x " + std::to_string(nr) + " midpoint cells";
     // Monte Carlo: candidates uniform in the box |x|, |y| <= rho_max, |z| <= R, kept when the
     // analytic inverse kinematics reaches them with joints 1-3 inside the limits.
     const KinematicParameters wrist = wrist_centre_parameters(p, limits);
     std::vector<char> hit(n_max);
-    parallel_for(0, n_max, o.threads, [&](std::size_t i) {
-      SplitMix64 g = sample_generator(o.seed, Stream::monte_carlo, i);
-      const Eigen::Vector3d c(rho_max * (2 * g.uniform() - 1), rho_max * (2 * g.uniform() - 1),
-                              annulus.outer_m * (2 * g.uniform() - 1));
-      hit[i] = wrist_centre_reachable(wrist, c) ? 1 : 0;
-    }, stage(progress, "wrist-centre Monte-Carlo volume (IK)"));
+    parallel_for(
+        0, n_max, o.threads,
+        [&](std::size_t i) {
+          SplitMix64 g = sample_generator(o.seed, Stream::monte_carlo, i);
+          const Eigen::Vector3d c(rho_max * (2 * g.uniform() - 1), rho_max * (2 * g.uniform() - 1),
+                                  annulus.outer_m * (2 * g.uniform() - 1));
+          hit[i] = wrist_centre_reachable(wrist, c) ? 1 : 0;
+        },
+        stage(progress, "wrist-centre Monte-Carlo volume (IK)"));
     std::size_t hits = 0;
     for (const char h : hit) hits += static_cast<std::size_t>(h);
     const double box_volume = 4 * rho_max * rho_max * 2 * annulus.outer_m;
@@ -213,7 +233,8 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
     s.study.monte_carlo = f * box_volume;
     s.study.monte_carlo_stderr = box_volume * std::sqrt(f * (1 - f) / static_cast<double>(n_max));
     if (progress) progress("wrist-centre alpha shapes", 0, 1);
-    s.study.levels = volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
+    s.study.levels =
+        volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
     result.solids.push_back(std::move(s));
   }
   {
@@ -225,36 +246,42 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
     s.study.unit = "m^3";
     s.study.alpha_m = o.alpha_3d_m;
     s.study.reference = free_arm_wrist_volume(p);
-    s.study.reference_method = "analytic: 4 pi/3 (R^3 - r^3), R = a2 + sqrt(a3^2 + d4^2), r = |a2 - sqrt(a3^2 + d4^2)|";
+    s.study.reference_method =
+        "analytic: 4 pi/3 (R^3 - r^3), R = a2 + sqrt(a3^2 + d4^2), r = |a2 - sqrt(a3^2 + d4^2)|";
     if (progress) progress("free-arm wrist-centre alpha shapes", 0, 1);
-    s.study.levels = volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
+    s.study.levels =
+        volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
     result.solids.push_back(std::move(s));
   }
   {
-    const std::vector<Eigen::Vector3d> pts = sample_tool_points(p, limits, o.seed, Stream::tool, n_max, o.threads);
+    const std::vector<Eigen::Vector3d> pts =
+        sample_tool_points(p, limits, o.seed, Stream::tool, n_max, o.threads);
     Solid s;
     s.study.name = "tool";
-    s.study.description = "tool point p_0E (l6 = " + number(o.tool_length_m) + " m), q uniform in the " + limits_text;
+    s.study.description =
+        "tool point p_0E (l6 = " + number(o.tool_length_m) + " m), q uniform in the " + limits_text;
     s.study.unit = "m^3";
     s.study.alpha_m = o.alpha_3d_m;
     s.study.reference_method = "none (no closed form with the wrist limits)";
     if (progress) progress("tool-point alpha shapes", 0, 1);
-    s.study.levels = volume_levels(pts, sizes, sizes, o.alpha_3d_m, std::nullopt, &s.finest, o.meshes);
+    s.study.levels =
+        volume_levels(pts, sizes, sizes, o.alpha_3d_m, std::nullopt, &s.finest, o.meshes);
     result.solids.push_back(std::move(s));
   }
 
   // ---- 2-D: the arm plane, free and under the limits ----
   for (const bool free : {true, false}) {
     const JointBox& box = free ? free_arm : limits;
-    const std::vector<Eigen::Vector2d> pts =
-        sample_arm_plane(p, box, o.seed, free ? Stream::arm_plane_free : Stream::arm_plane, n_max, o.threads);
+    const std::vector<Eigen::Vector2d> pts = sample_arm_plane(
+        p, box, o.seed, free ? Stream::arm_plane_free : Stream::arm_plane, n_max, o.threads);
     Section s;
     s.plane = "arm plane y0 = d2 + d3 (theta1 = 0)";
     s.axes[0] = "x1 = x0 (m)";
     s.axes[1] = "z0 (m)";
     s.study.name = free ? "arm_plane_free" : "arm_plane";
-    s.study.description = free ? "planar wrist centre, theta2 and theta3 uniform over the full circle"
-                               : "planar wrist centre, theta2 and theta3 uniform in the " + limits_text;
+    s.study.description =
+        free ? "planar wrist centre, theta2 and theta3 uniform over the full circle"
+             : "planar wrist centre, theta2 and theta3 uniform in the " + limits_text;
     s.study.unit = "m^2";
     s.study.alpha_m = o.alpha_2d_m;
     if (free) {
@@ -270,8 +297,9 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
       s.max_radius_m = hi;
     } else {
       s.study.reference = arm_plane_area_reference(p, box, 256 * nr);
-      s.study.reference_method = "quadrature: int r m(r) dr, m(r) exact (arcs of theta2 per elbow solution), " +
-                                 std::to_string(256 * nr) + " midpoint intervals";
+      s.study.reference_method =
+          "quadrature: int r m(r) dr, m(r) exact (arcs of theta2 per elbow solution), " +
+          std::to_string(256 * nr) + " midpoint intervals";
     }
     if (progress) progress("arm-plane alpha shapes", 0, 1);
     AlphaShape2 finest;
@@ -298,13 +326,15 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
     s.axes[0] = "x0 (m)";
     s.axes[1] = "y0 (m)";
     s.study.name = "horizontal_z" + number(h);
-    s.study.description = "wrist centre in the plane z0 = " + number(h) + " m, candidates uniform in |x0|, |y0| <= " +
-                          number(rho_max) + " m kept when the IK reaches them inside the " + limits_text;
+    s.study.description = "wrist centre in the plane z0 = " + number(h) +
+                          " m, candidates uniform in |x0|, |y0| <= " + number(rho_max) +
+                          " m kept when the IK reaches them inside the " + limits_text;
     s.study.unit = "m^2";
     s.study.alpha_m = o.alpha_2d_m;
     s.study.reference = wrist_horizontal_area_reference(p, limits, h, 64 * nr);
-    s.study.reference_method = "quadrature: int X M(X) dX (exact arcs of theta1, closed-form planar IK membership), " +
-                               std::to_string(64 * nr) + " midpoint intervals";
+    s.study.reference_method =
+        "quadrature: int X M(X) dX (exact arcs of theta1, closed-form planar IK membership), " +
+        std::to_string(64 * nr) + " midpoint intervals";
     const double square = 4 * rho_max * rho_max;
     const double f = static_cast<double>(pts.size()) / static_cast<double>(n_max);
     s.study.monte_carlo = f * square;
@@ -332,12 +362,16 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
     KinematicParameters at_wrist = p;
     at_wrist.tool_length_m = 0;
     std::vector<int> prefix_tool(d.positions), prefix_wrist(d.positions);
-    parallel_for(0, d.positions, o.threads, [&](std::size_t i) {
-      SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
-      const JointVector q = uniform_joint_vector(limits, g);
-      prefix_tool[i] = reachable_orientation_prefix(p, forward_kinematics(p, q).translation(), R);
-      prefix_wrist[i] = reachable_orientation_prefix(at_wrist, wrist_centre(p, q), R);
-    }, stage(progress, "dexterity of sampled positions"));
+    parallel_for(
+        0, d.positions, o.threads,
+        [&](std::size_t i) {
+          SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
+          const JointVector q = uniform_joint_vector(limits, g);
+          prefix_tool[i] =
+              reachable_orientation_prefix(p, forward_kinematics(p, q).translation(), R);
+          prefix_wrist[i] = reachable_orientation_prefix(at_wrist, wrist_centre(p, q), R);
+        },
+        stage(progress, "dexterity of sampled positions"));
     for (const int t : d.tested) {
       std::size_t nt = 0, nw = 0;
       for (std::size_t i = 0; i < d.positions; ++i) {
@@ -348,13 +382,17 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
       d.fraction_wrist.push_back(static_cast<double>(nw) / static_cast<double>(d.positions));
     }
     d.map = empty_map(annulus.outer_m + o.tool_length_m + o.map_cell_m, o.map_cell_m);
-    parallel_for(0, d.map.value.size(), o.threads, [&](std::size_t c) {
-      const int ix = static_cast<int>(c % static_cast<std::size_t>(d.map.nx));
-      const int iz = static_cast<int>(c / static_cast<std::size_t>(d.map.nx));
-      const Eigen::Vector3d x(d.map.x0_m + ix * d.map.cell_m, o_m, d.map.z0_m + iz * d.map.cell_m);
-      const int n = reachable_orientation_count(p, x, R);
-      d.map.value[c] = n == 0 ? kNaN : static_cast<double>(n) / o.orientations;
-    }, stage(progress, "dexterity map"));
+    parallel_for(
+        0, d.map.value.size(), o.threads,
+        [&](std::size_t c) {
+          const int ix = static_cast<int>(c % static_cast<std::size_t>(d.map.nx));
+          const int iz = static_cast<int>(c / static_cast<std::size_t>(d.map.nx));
+          const Eigen::Vector3d x(d.map.x0_m + ix * d.map.cell_m, o_m,
+                                  d.map.z0_m + iz * d.map.cell_m);
+          const int n = reachable_orientation_count(p, x, R);
+          d.map.value[c] = n == 0 ? kNaN : static_cast<double>(n) / o.orientations;
+        },
+        stage(progress, "dexterity map"));
     for (const double v : d.map.value) {
       if (std::isnan(v)) continue;
       ++d.map_reachable_cells;
@@ -368,10 +406,14 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
     }
     if (exact) {
       std::vector<double> margin(d.positions);
-      parallel_for(0, d.positions, o.threads, [&](std::size_t i) {
-        SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
-        margin[i] = wrist_dexterity_exact(p, wrist_centre(p, uniform_joint_vector(limits, g))).margin;
-      }, stage(progress, "exact wrist dexterity of sampled positions"));
+      parallel_for(
+          0, d.positions, o.threads,
+          [&](std::size_t i) {
+            SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
+            margin[i] =
+                wrist_dexterity_exact(p, wrist_centre(p, uniform_joint_vector(limits, g))).margin;
+          },
+          stage(progress, "exact wrist dexterity of sampled positions"));
       std::size_t n = 0;
       d.exact_max_margin = -INFINITY;
       for (const double m : margin) {
@@ -380,14 +422,17 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
       }
       d.exact_fraction_wrist = static_cast<double>(n) / static_cast<double>(d.positions);
       d.margin_map = empty_map(annulus.outer_m + o.map_cell_m, o.map_cell_m);
-      parallel_for(0, d.margin_map.value.size(), o.threads, [&](std::size_t c) {
-        const int ix = static_cast<int>(c % static_cast<std::size_t>(d.margin_map.nx));
-        const int iz = static_cast<int>(c / static_cast<std::size_t>(d.margin_map.nx));
-        const Eigen::Vector3d x(d.margin_map.x0_m + ix * d.margin_map.cell_m, o_m,
-                                d.margin_map.z0_m + iz * d.margin_map.cell_m);
-        const WristDexterity w = wrist_dexterity_exact(p, x);
-        d.margin_map.value[c] = w.arm_solutions == 0 ? kNaN : w.margin;
-      }, stage(progress, "exact wrist dexterity map"));
+      parallel_for(
+          0, d.margin_map.value.size(), o.threads,
+          [&](std::size_t c) {
+            const int ix = static_cast<int>(c % static_cast<std::size_t>(d.margin_map.nx));
+            const int iz = static_cast<int>(c / static_cast<std::size_t>(d.margin_map.nx));
+            const Eigen::Vector3d x(d.margin_map.x0_m + ix * d.margin_map.cell_m, o_m,
+                                    d.margin_map.z0_m + iz * d.margin_map.cell_m);
+            const WristDexterity w = wrist_dexterity_exact(p, x);
+            d.margin_map.value[c] = w.arm_solutions == 0 ? kNaN : w.margin;
+          },
+          stage(progress, "exact wrist dexterity map"));
       for (const double v : d.margin_map.value) d.margin_map_dexterous_cells += v >= 0 ? 1 : 0;
     }
   }
@@ -397,33 +442,42 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o, const
     Singularity& s = result.singularity;
     s.samples = o.samples;
     std::vector<double> sigma(s.samples);
-    parallel_for(0, s.samples, o.threads, [&](std::size_t i) {
-      SplitMix64 g = sample_generator(o.seed, Stream::sigma, i);
-      sigma[i] = sigma_min_wrist(p, uniform_joint_vector(limits, g));
-    }, stage(progress, "sigma_min of random configurations"));
+    parallel_for(
+        0, s.samples, o.threads,
+        [&](std::size_t i) {
+          SplitMix64 g = sample_generator(o.seed, Stream::sigma, i);
+          sigma[i] = sigma_min_wrist(p, uniform_joint_vector(limits, g));
+        },
+        stage(progress, "sigma_min of random configurations"));
     std::vector<double> sorted = sigma;
     std::sort(sorted.begin(), sorted.end());
-    for (const double q : {0.0, 0.01, 0.1, 0.5, 0.9, 0.99, 1.0}) s.quantiles.emplace_back(q, quantile(sorted, q));
+    for (const double q : {0.0, 0.01, 0.1, 0.5, 0.9, 0.99, 1.0})
+      s.quantiles.emplace_back(q, quantile(sorted, q));
     for (const double t : {1e-3, 1e-2, 5e-2}) {
       const auto it = std::lower_bound(sorted.begin(), sorted.end(), t);
-      s.below.emplace_back(t, static_cast<double>(it - sorted.begin()) / static_cast<double>(sorted.size()));
+      s.below.emplace_back(
+          t, static_cast<double>(it - sorted.begin()) / static_cast<double>(sorted.size()));
     }
     const KinematicParameters wrist = wrist_centre_parameters(p, limits);
     s.map = empty_map(annulus.outer_m + o.map_cell_m, o.map_cell_m);
-    parallel_for(0, s.map.value.size(), o.threads, [&](std::size_t c) {
-      const int ix = static_cast<int>(c % static_cast<std::size_t>(s.map.nx));
-      const int iz = static_cast<int>(c / static_cast<std::size_t>(s.map.nx));
-      const Eigen::Vector3d x(s.map.x0_m + ix * s.map.cell_m, o_m, s.map.z0_m + iz * s.map.cell_m);
-      double best = kNaN;
-      for (JointVector q : wrist_centre_solutions(wrist, x)) {
-        q[3] = 0;
-        q[4] = std::numbers::pi / 2;  // the wrist farthest from its own singularity (s5 = 1)
-        q[5] = 0;
-        const double v = sigma_min_wrist(p, q);
-        if (std::isnan(best) || v > best) best = v;
-      }
-      s.map.value[c] = best;
-    }, stage(progress, "sigma_min map"));
+    parallel_for(
+        0, s.map.value.size(), o.threads,
+        [&](std::size_t c) {
+          const int ix = static_cast<int>(c % static_cast<std::size_t>(s.map.nx));
+          const int iz = static_cast<int>(c / static_cast<std::size_t>(s.map.nx));
+          const Eigen::Vector3d x(s.map.x0_m + ix * s.map.cell_m, o_m,
+                                  s.map.z0_m + iz * s.map.cell_m);
+          double best = kNaN;
+          for (JointVector q : wrist_centre_solutions(wrist, x)) {
+            q[3] = 0;
+            q[4] = std::numbers::pi / 2;  // the wrist farthest from its own singularity (s5 = 1)
+            q[5] = 0;
+            const double v = sigma_min_wrist(p, q);
+            if (std::isnan(best) || v > best) best = v;
+          }
+          s.map.value[c] = best;
+        },
+        stage(progress, "sigma_min map"));
   }
   return result;
 }

@@ -36,26 +36,26 @@ struct Options {
   int levels = 3;
   std::uint64_t seed = 1;
   int threads = 2;
-  double tool_length_m = 0.1;   // l6 of the tool positions and the dexterity test
-  double alpha_3d_m = 0.1;      // alpha radius of the 3-D shapes
-  double alpha_2d_m = 0.05;     // alpha radius of the sections
+  double tool_length_m = 0.1;  // l6 of the tool positions and the dexterity test
+  double alpha_3d_m = 0.1;     // alpha radius of the 3-D shapes
+  double alpha_2d_m = 0.05;    // alpha radius of the sections
   std::vector<double> heights_m = {-0.4, 0.0, 0.4};  // horizontal sections, z0 (m)
-  int orientations = 64;        // K, the dexterity test
+  int orientations = 64;                             // K, the dexterity test
   std::size_t dexterity_positions = 2000;
-  double map_cell_m = 0.02;     // cell of the arm-plane maps
+  double map_cell_m = 0.02;        // cell of the arm-plane maps
   int reference_intervals = 4000;  // quadrature intervals in r or x (volume: a quarter in z)
-  bool meshes = true;           // keep the finest 3-D boundaries for export
+  bool meshes = true;              // keep the finest 3-D boundaries for export
 };
 
 // Throws std::invalid_argument naming the option that is out of range.
 void validate(const Options& o);
 
 struct Level {
-  std::size_t samples = 0;   // points drawn (for the horizontal sections: candidates in the plane)
-  std::size_t points = 0;    // points in the shape (sections: the reachable candidates)
-  double value = 0;          // alpha-shape area (m^2) or volume (m^3)
-  double hull = 0;           // convex hull area or volume
-  double relative_change = 0;  // (value - previous level's) / value; 0 at the first level
+  std::size_t samples = 0;  // points drawn (for the horizontal sections: candidates in the plane)
+  std::size_t points = 0;   // points in the shape (sections: the reachable candidates)
+  double value = 0;         // alpha-shape area (m^2) or volume (m^3)
+  double hull = 0;          // convex hull area or volume
+  double relative_change = 0;            // (value - previous level's) / value; 0 at the first level
   std::optional<double> relative_error;  // (value - reference) / reference
 };
 
@@ -78,8 +78,8 @@ struct Solid {
 
 struct Section {
   Study study;
-  std::string plane;         // "arm plane y0 = d2 + d3 (theta1 = 0)" or "z0 = h"
-  std::string axes[2];       // what the 2-D coordinates are
+  std::string plane;    // "arm plane y0 = d2 + d3 (theta1 = 0)" or "z0 = h"
+  std::string axes[2];  // what the 2-D coordinates are
   std::vector<std::array<Eigen::Vector2d, 2>> boundary;  // finest alpha-shape boundary
   std::vector<Eigen::Vector2d> points;                   // the finest level's points
   std::optional<Annulus> annulus;                        // the analytic boundary, if any
@@ -98,12 +98,12 @@ struct Map {
 struct Dexterity {
   int orientations = 0;
   std::size_t positions = 0;
-  std::vector<int> tested;               // K/4, K/2, K (distinct, increasing)
-  std::vector<double> fraction_tool;     // dexterous fraction of the sampled tool positions
-  std::vector<double> fraction_wrist;    // same with l6 = 0 (tool point at the wrist centre)
-  Map map;                               // reachable fraction of the K orientations (tool)
-  std::size_t map_reachable_cells = 0;   // some orientation reachable
-  std::size_t map_dexterous_cells = 0;   // all K reachable
+  std::vector<int> tested;              // K/4, K/2, K (distinct, increasing)
+  std::vector<double> fraction_tool;    // dexterous fraction of the sampled tool positions
+  std::vector<double> fraction_wrist;   // same with l6 = 0 (tool point at the wrist centre)
+  Map map;                              // reachable fraction of the K orientations (tool)
+  std::size_t map_reachable_cells = 0;  // some orientation reachable
+  std::size_t map_dexterous_cells = 0;  // all K reachable
   // The exact test of the wrist centre (l6 = 0, reachability.hpp), when the limits allow it:
   // the dexterous fraction of the same sampled wrist centres, the largest margin among them,
   // and a map of the margin on the arm plane (>= 0: dexterous).
@@ -139,12 +139,15 @@ Result run_workspace(const KinematicParameters& p, const Options& o, const Progr
 
 // Wrist centres (or tool points, l6 of p) of samples [0, n) of the stream, q uniform in box.
 std::vector<Eigen::Vector3d> sample_wrist_centres(const KinematicParameters& p, const JointBox& box,
-                                                  std::uint64_t seed, Stream stream, std::size_t n, int threads);
-std::vector<Eigen::Vector3d> sample_tool_points(const KinematicParameters& p, const JointBox& box, std::uint64_t seed,
-                                                Stream stream, std::size_t n, int threads);
+                                                  std::uint64_t seed, Stream stream, std::size_t n,
+                                                  int threads);
+std::vector<Eigen::Vector3d> sample_tool_points(const KinematicParameters& p, const JointBox& box,
+                                                std::uint64_t seed, Stream stream, std::size_t n,
+                                                int threads);
 // The planar wrist centre (arm_plane_wrist) of theta2, theta3 uniform in the box.
-std::vector<Eigen::Vector2d> sample_arm_plane(const KinematicParameters& p, const JointBox& box, std::uint64_t seed,
-                                              Stream stream, std::size_t n, int threads);
+std::vector<Eigen::Vector2d> sample_arm_plane(const KinematicParameters& p, const JointBox& box,
+                                              std::uint64_t seed, Stream stream, std::size_t n,
+                                              int threads);
 
 // Candidates uniform in the square |x|, |y| <= half_width_m of the plane z0 = z_m; `reachable`
 // (same length) tells which the wrist centre reaches with joints 1-3 in the box.
@@ -153,18 +156,21 @@ struct PlaneSample {
   std::vector<char> reachable;
 };
 PlaneSample sample_horizontal_plane(const KinematicParameters& p, const JointBox& box, double z_m,
-                                    double half_width_m, std::uint64_t seed, std::size_t n, int threads);
+                                    double half_width_m, std::uint64_t seed, std::size_t n,
+                                    int threads);
 
 // The alpha shapes of growing prefixes of `points`: level k uses the first used[k] points
 // (drawn[k] samples drawn for them), with the relative change to the previous level and the
 // error against `reference`.
-std::vector<Level> volume_levels(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& drawn,
+std::vector<Level> volume_levels(const std::vector<Eigen::Vector3d>& points,
+                                 const std::vector<std::size_t>& drawn,
                                  const std::vector<std::size_t>& used, double alpha_m,
                                  std::optional<double> reference, AlphaShape3* finest = nullptr,
                                  bool finest_meshes = false);
-std::vector<Level> area_levels(const std::vector<Eigen::Vector2d>& points, const std::vector<std::size_t>& drawn,
-                               const std::vector<std::size_t>& used, double alpha_m, std::optional<double> reference,
-                               AlphaShape2* finest = nullptr);
+std::vector<Level> area_levels(const std::vector<Eigen::Vector2d>& points,
+                               const std::vector<std::size_t>& drawn,
+                               const std::vector<std::size_t>& used, double alpha_m,
+                               std::optional<double> reference, AlphaShape2* finest = nullptr);
 
 // N, 4N, 16N, ... (`levels` terms).
 std::vector<std::size_t> level_sizes(std::size_t base, int levels);

@@ -53,7 +53,8 @@ double second_order_impulse_moment(double Kp, double Kv) {
   return sum * dt;
 }
 
-void second_order_homogeneous_peaks(double Kp, double Kv, double& from_position, double& from_rate) {
+void second_order_homogeneous_peaks(double Kp, double Kv, double& from_position,
+                                    double& from_rate) {
   // e_hom = e(0) (h_dot + Kv h) + e_d(0) h.
   const double sigma = 0.5 * Kv, d = Kp - sigma * sigma;
   if (d > 0) {  // e^{-sigma t}(cos wt + sigma/w sin wt), e^{-sigma t} sin(wt)/w
@@ -69,9 +70,10 @@ void second_order_homogeneous_peaks(double Kp, double Kv, double& from_position,
   }
 }
 
-CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, const ParameterVector& delta_full,
-                               const std::vector<ArmState>& free_samples, int direction, double end_time_s,
-                               const CrossCheckOptions& options) {
+CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup,
+                               const ParameterVector& delta_full,
+                               const std::vector<ArmState>& free_samples, int direction,
+                               double end_time_s, const CrossCheckOptions& options) {
   CrossCheck out;
   out.direction = direction;
   DynamicModel estimate = perturbed_model(e.truth, delta_full);
@@ -84,17 +86,21 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
   const std::vector<int>& fj = setup.free_joints;
   const auto n = static_cast<Eigen::Index>(fj.size());
   auto to_task = [](const std::vector<double>& v) {
-    return TaskVector(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+    return TaskVector(
+        Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
   };
   PositionLawGains law;
   if (passive) {
-    law = PassiveGains{to_task(g.Lambda), Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()))};
+    law = PassiveGains{
+        to_task(g.Lambda),
+        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()))};
   } else {
     law = DnlGains{to_task(g.Kp), to_task(g.Kv)};
   }
   HybridControllerOptions co;
   co.dnl_inverse = e.scenario.controller.pseudo_inverse;
-  const HybridController ctl(estimate, fj, e.reference, law, ForceLoopGains{g.K_f, g.K_fv, g.K_fi, g.F_desired_N}, co);
+  const HybridController ctl(estimate, fj, e.reference, law,
+                             ForceLoopGains{g.K_f, g.K_fv, g.K_fi, g.F_desired_N}, co);
   SimulationOptions so = e.scenario.simulation;
   so.end_time_s = end_time_s;
   so.log_interval_s = options.log_interval_s;
@@ -109,7 +115,8 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
   out.end_time_s = run.summary.end_time_s;
 
   Eigen::VectorXd delta(static_cast<Eigen::Index>(setup.active.size()));
-  for (std::size_t j = 0; j < setup.active.size(); ++j) delta(static_cast<Eigen::Index>(j)) = delta_full(setup.active[j]);
+  for (std::size_t j = 0; j < setup.active.size(); ++j)
+    delta(static_cast<Eigen::Index>(j)) = delta_full(setup.active[j]);
   const Eigen::VectorXd K_D = passive ? setup.K_D : Eigen::VectorXd();
 
   std::vector<int> position_rows;
@@ -141,13 +148,15 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
         ed0[i] = std::abs(ecd(static_cast<Eigen::Index>(i)));
       }
     for (Eigen::Index i = 0; i < m; ++i)
-      out.max_abs_error[static_cast<std::size_t>(i)] = std::max(out.max_abs_error[static_cast<std::size_t>(i)], std::abs(ec(i)));
+      out.max_abs_error[static_cast<std::size_t>(i)] =
+          std::max(out.max_abs_error[static_cast<std::size_t>(i)], std::abs(ec(i)));
     // The sample at the end of the free phase is evaluated by the contact-mode law (S != I);
     // the state there was reached under the free law, whose residual just before is the
     // previous samples' (f is continuous).
     if (c.mode != ControlMode::free_motion) continue;
     // The plant's own acceleration under the controller's torque (free space).
-    const JointVector qdd = plant_rates(plant, ts.t_s, ts.q_rad, ts.qd_rad_s, 0, 0, false, ev.tau_N_m).qdd_rad_s2;
+    const JointVector qdd =
+        plant_rates(plant, ts.t_s, ts.q_rad, ts.qd_rad_s, 0, 0, false, ev.tau_N_m).qdd_rad_s2;
     ArmState actual;
     actual.t_s = ts.t_s;
     actual.q_rad = ts.q_rad;
@@ -158,17 +167,22 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
     const Eigen::VectorXd f = r.residual(delta);  // DNL: (3.25); passive: quasi-static
     // ||R_c0_dot||_2 on the position block.
     const Eigen::MatrixXd Pd = c.P_dot(position_rows, position_rows);
-    out.frame_rate_max = std::max(out.frame_rate_max, Pd.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(Pd).singularValues()(0) : 0.0);
+    out.frame_rate_max =
+        std::max(out.frame_rate_max,
+                 Pd.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(Pd).singularValues()(0) : 0.0);
     if (!passive) {
       for (Eigen::Index i = 0; i < m; ++i)
-        out.sup_residual_actual[static_cast<std::size_t>(i)] = std::max(out.sup_residual_actual[static_cast<std::size_t>(i)], std::abs(f(i)));
+        out.sup_residual_actual[static_cast<std::size_t>(i)] =
+            std::max(out.sup_residual_actual[static_cast<std::size_t>(i)], std::abs(f(i)));
       sup_f_pos = std::max(sup_f_pos, f(position_rows).norm());
       // The exact identity P e_dd + K_v P e_d + K_p P e = f at this sample.
-      const TaskCoordinates cj = task_coordinates(estimate.kinematics, fj, space, ctl.reference().sample(ts.t_s), ts.q_rad,
-                                                  ts.qd_rad_s, true);
+      const TaskCoordinates cj =
+          task_coordinates(estimate.kinematics, fj, space, ctl.reference().sample(ts.t_s), ts.q_rad,
+                           ts.qd_rad_s, true);
       const Eigen::VectorXd qdd_f = qdd(fj);
       const TaskVector e_dd = cj.Xd_ddot - (cj.J * qdd_f + cj.J_dot_qdot);
-      const TaskVector lhs = cj.P * e_dd + to_task(g.Kv).cwiseProduct(cj.P * cj.e_X_dot) + to_task(g.Kp).cwiseProduct(cj.P * cj.e_X);
+      const TaskVector lhs = cj.P * e_dd + to_task(g.Kv).cwiseProduct(cj.P * cj.e_X_dot) +
+                             to_task(g.Kp).cwiseProduct(cj.P * cj.e_X);
       max_identity = std::max(max_identity, (lhs - f).cwiseAbs().maxCoeff());
       max_f = std::max(max_f, f.cwiseAbs().maxCoeff());
     } else {
@@ -177,10 +191,13 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
             std::max(out.sup_quasi_static_actual[static_cast<std::size_t>(i)], std::abs(f(i)));
       const Eigen::MatrixXd A_hat = joint_space_inertia(estimate, ts.q_rad)(fj, fj);
       const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A_hat);
-      const Eigen::MatrixXd A_mhalf = es.eigenvectors() * es.eigenvalues().cwiseInverse().cwiseSqrt().asDiagonal() *
+      const Eigen::MatrixXd A_mhalf = es.eigenvectors() *
+                                      es.eigenvalues().cwiseInverse().cwiseSqrt().asDiagonal() *
                                       es.eigenvectors().transpose();
       const Eigen::MatrixXd KD_in_A = A_mhalf * K_D.asDiagonal() * A_mhalf;
-      const double mu = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (KD_in_A + KD_in_A.transpose())).eigenvalues()(0);
+      const double mu =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (KD_in_A + KD_in_A.transpose()))
+              .eigenvalues()(0);
       const double s = (A_mhalf * (r.W() * delta)).norm();
       const double rho = std::sqrt(std::max(0.0, ev.r_rad_s.dot(A_hat * ev.r_rad_s)));
       if (k == 0) {
@@ -200,10 +217,11 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
       if (rho > rho_bar * (1 + kBoundMargin) + 1e-15) out.comparison_holds = false;
       const Eigen::MatrixXd G = actual.PJ * A_mhalf;  // |(P J r)_i| <= ||G_i|| rho
       for (Eigen::Index i = 0; i < m; ++i)
-        out.sup_residual_actual[static_cast<std::size_t>(i)] =
-            std::max(out.sup_residual_actual[static_cast<std::size_t>(i)], G.row(i).norm() * rho_bar);
+        out.sup_residual_actual[static_cast<std::size_t>(i)] = std::max(
+            out.sup_residual_actual[static_cast<std::size_t>(i)], G.row(i).norm() * rho_bar);
       const Eigen::MatrixXd Gp = G(position_rows, Eigen::all);
-      sup_u_pos = std::max(sup_u_pos, Eigen::JacobiSVD<Eigen::MatrixXd>(Gp).singularValues()(0) * rho_bar);
+      sup_u_pos =
+          std::max(sup_u_pos, Eigen::JacobiSVD<Eigen::MatrixXd>(Gp).singularValues()(0) * rho_bar);
     }
     (void)n;
   }
@@ -216,8 +234,11 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
   const bool rotating = out.frame_rate_max > 0;
   if (rotating)
     for (int i : position_rows) {
-      if (gain[static_cast<std::size_t>(i)] != gain[static_cast<std::size_t>(position_rows[0])]) out.rigorous = false;
-      if (!passive && g.Kv[static_cast<std::size_t>(i)] != g.Kv[static_cast<std::size_t>(position_rows[0])]) out.rigorous = false;
+      if (gain[static_cast<std::size_t>(i)] != gain[static_cast<std::size_t>(position_rows[0])])
+        out.rigorous = false;
+      if (!passive &&
+          g.Kv[static_cast<std::size_t>(i)] != g.Kv[static_cast<std::size_t>(position_rows[0])])
+        out.rigorous = false;
     }
   double e0_pos = 0, ed0_pos = 0;
   for (int i : position_rows) {
@@ -226,7 +247,8 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
   }
   out.rigorous_bound.assign(mz, 0.0);
   out.ratio_to_bound.assign(mz, 0.0);
-  out.within_rigorous_bound = run.summary.status == SimulationStatus::completed && out.rigorous && out.comparison_holds;
+  out.within_rigorous_bound =
+      run.summary.status == SimulationStatus::completed && out.rigorous && out.comparison_holds;
   for (std::size_t i = 0; i < mz; ++i) {
     const bool rot_row = rotating && !is_orientation(space, static_cast<int>(i));
     const double a0 = rot_row ? e0_pos : e0[i], a1 = rot_row ? ed0_pos : ed0[i];
@@ -234,13 +256,16 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
     if (passive) {
       const double L = g.Lambda[i];
       c0 = a0;  // e^{-Lambda t} |e(0)|
-      bound = c0 + out.sup_residual_actual[i] / L + (rot_row ? out.frame_rate_max * sup_u_pos / (L * L) : 0.0);
+      bound = c0 + out.sup_residual_actual[i] / L +
+              (rot_row ? out.frame_rate_max * sup_u_pos / (L * L) : 0.0);
     } else {
       double p0 = 0, p1 = 0;
       second_order_homogeneous_peaks(g.Kp[i], g.Kv[i], p0, p1);
       c0 = p0 * a0 + p1 * a1;
-      bound = c0 + second_order_impulse_l1(g.Kp[i], g.Kv[i]) * out.sup_residual_actual[i] +
-              (rot_row ? out.frame_rate_max * second_order_impulse_moment(g.Kp[i], g.Kv[i]) * sup_f_pos : 0.0);
+      bound =
+          c0 + second_order_impulse_l1(g.Kp[i], g.Kv[i]) * out.sup_residual_actual[i] +
+          (rot_row ? out.frame_rate_max * second_order_impulse_moment(g.Kp[i], g.Kv[i]) * sup_f_pos
+                   : 0.0);
     }
     out.initial_term = std::max(out.initial_term, c0);
     out.rigorous_bound[i] = bound;
@@ -254,7 +279,8 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
     if (s.t_s > end_time_s + 1e-12) continue;
     const Eigen::VectorXd f = ResidualAtState(setup, s).residual(delta);
     for (Eigen::Index i = 0; i < m; ++i)
-      out.sup_residual_desired[static_cast<std::size_t>(i)] = std::max(out.sup_residual_desired[static_cast<std::size_t>(i)], std::abs(f(i)));
+      out.sup_residual_desired[static_cast<std::size_t>(i)] =
+          std::max(out.sup_residual_desired[static_cast<std::size_t>(i)], std::abs(f(i)));
   }
   out.predicted_from_desired.assign(mz, 0.0);
   out.actual_over_desired.assign(mz, 0.0);
@@ -262,7 +288,8 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, 
     const double factor = passive ? 1.0 / g.Lambda[i] : second_order_impulse_l1(g.Kp[i], g.Kv[i]);
     out.predicted_from_desired[i] = factor * out.sup_residual_desired[i];
     const double actual = passive ? out.sup_quasi_static_actual[i] : out.sup_residual_actual[i];
-    out.actual_over_desired[i] = out.sup_residual_desired[i] > 0 ? actual / out.sup_residual_desired[i] : 0.0;
+    out.actual_over_desired[i] =
+        out.sup_residual_desired[i] > 0 ? actual / out.sup_residual_desired[i] : 0.0;
   }
   return out;
 }

@@ -15,10 +15,11 @@
 // planar task) and c_0 = sup|e_hom| <= sup|h_dot + K_v h| |e(0)| + sup|h| |e_d(0)| the
 // initial-condition term. The sups are taken at every logged sample of the run.
 //
-// Passive (the consistent Slotine-Li law): A_hat r_d + (C_hat + K_D) r = -w, w = Y(q, q_d, q_dd)(chi - chi_hat)
-// exactly. With rho = sqrt(r^T A_hat r) and A_hat_d - 2 C_hat skew (C_hat Christoffel-consistent
-// for any parameter vector), rho rho_d = -r^T K_D r - r^T w, so
-//   rho_d <= -mu(t) rho + s(t),  mu = lambda_min(A_hat^-1/2 K_D A_hat^-1/2),  s = ||A_hat^-1/2 w||_2,
+// Passive (the consistent Slotine-Li law): A_hat r_d + (C_hat + K_D) r = -w, w = Y(q, q_d,
+// q_dd)(chi - chi_hat) exactly. With rho = sqrt(r^T A_hat r) and A_hat_d - 2 C_hat skew (C_hat
+// Christoffel-consistent for any parameter vector), rho rho_d = -r^T K_D r - r^T w, so
+//   rho_d <= -mu(t) rho + s(t),  mu = lambda_min(A_hat^-1/2 K_D A_hat^-1/2),  s = ||A_hat^-1/2
+//   w||_2,
 // and the comparison lemma gives rho <= rho_bar (the linear comparison ODE integrated exactly
 // between samples with the worse endpoint values). The errors: e_d_X + Lambda e_X = -J r
 // (Lambda equal on the position rows), u_c = -P J r, |u_c,i| <= ||(P J)_i A_hat^-1/2|| rho_bar, and
@@ -46,22 +47,22 @@ inline constexpr double kBoundMargin = 1e-3;
 
 struct CrossCheck {
   bool ran = false;
-  std::string status;               // the simulation status
+  std::string status;  // the simulation status
   double end_time_s = 0;
   int direction = 0;
-  int samples = 0;                  // logged samples the sups are taken over
-  std::vector<double> max_abs_error;       // simulated, per control coordinate
+  int samples = 0;                    // logged samples the sups are taken over
+  std::vector<double> max_abs_error;  // simulated, per control coordinate
   // Along the simulated (actual) run. DNL: sup|f_i| at the actual state. Passive: sup of
   // the bound on |u_c,i| (rigorous) and, separately, sup of the quasi-static f_i.
   std::vector<double> sup_residual_actual;
   std::vector<double> sup_quasi_static_actual;  // passive only
-  std::vector<double> rigorous_bound;            // per control coordinate
-  std::vector<double> ratio_to_bound;            // max_abs_error / rigorous_bound
-  bool within_rigorous_bound = false;            // every row, with kBoundMargin
-  bool rigorous = true;   // false when the gains are not equal on the rotating block
-  double initial_term = 0;          // the c_0 / |e(0)| part of the bound (max over rows)
-  double frame_rate_max = 0;        // omega_max [rad/s]
-  double identity_residual = 0;     // DNL: max |lhs - f| / max|f| along the run (should be ~0)
+  std::vector<double> rigorous_bound;           // per control coordinate
+  std::vector<double> ratio_to_bound;           // max_abs_error / rigorous_bound
+  bool within_rigorous_bound = false;           // every row, with kBoundMargin
+  bool rigorous = true;          // false when the gains are not equal on the rotating block
+  double initial_term = 0;       // the c_0 / |e(0)| part of the bound (max over rows)
+  double frame_rate_max = 0;     // omega_max [rad/s]
+  double identity_residual = 0;  // DNL: max |lhs - f| / max|f| along the run (should be ~0)
   // Passive: the comparison lemma checked on the run (rho <= rho_bar at every sample).
   double rho_max = 0, rho_bar_max = 0, mu_min = 0;
   bool comparison_holds = true;
@@ -77,8 +78,9 @@ struct CrossCheckOptions {
 };
 
 // `delta_full`: 66 relative errors. The run ends at `end_time_s` (the end of the free phase).
-CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup, const ParameterVector& delta_full,
-                               const std::vector<ArmState>& free_samples, int direction, double end_time_s,
-                               const CrossCheckOptions& options = {});
+CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup,
+                               const ParameterVector& delta_full,
+                               const std::vector<ArmState>& free_samples, int direction,
+                               double end_time_s, const CrossCheckOptions& options = {});
 
 }  // namespace puma::worst_case

@@ -17,8 +17,8 @@
 
 namespace puma::worst_case {
 
-OriginalKkt original_kkt(const ResidualAtState& r, int i, double sign, double box_fraction, double min_inertia_ratio,
-                         const Eigen::VectorXd& delta) {
+OriginalKkt original_kkt(const ResidualAtState& r, int i, double sign, double box_fraction,
+                         double min_inertia_ratio, const Eigen::VectorXd& delta) {
   OriginalKkt k;
   Eigen::VectorXd grad_f;
   r.component(i, delta, &grad_f);
@@ -32,7 +32,8 @@ OriginalKkt original_kkt(const ResidualAtState& r, int i, double sign, double bo
   // d/d delta_k <Z, A_hat - alpha A> = sum_pq Xi_pq u_p^T B_k u_q (B_k the slope of A_hat).
   const AffineMatrixFamily Af = r.inertia_family();
   const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(Af.base).matrixL();
-  const Eigen::MatrixXd Li = L.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(L.rows(), L.cols()));
+  const Eigen::MatrixXd Li =
+      L.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(L.rows(), L.cols()));
   const Eigen::MatrixXd Sm = Li * Af.at(delta) * Li.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (Sm + Sm.transpose()));
   std::vector<int> near;
@@ -54,7 +55,8 @@ OriginalKkt original_kkt(const ResidualAtState& r, int i, double sign, double bo
   double best = std::numeric_limits<double>::infinity();
   for (int P = 0; P <= static_cast<int>(near.size()); ++P) {
     Eigen::MatrixXd U(Sm.rows(), P);
-    for (int p = 0; p < P; ++p) U.col(p) = Li.transpose() * es.eigenvectors().col(near[static_cast<std::size_t>(p)]);
+    for (int p = 0; p < P; ++p)
+      U.col(p) = Li.transpose() * es.eigenvectors().col(near[static_cast<std::size_t>(p)]);
     // Features h_k(pq) = (2 - [p == q]) u_p^T B_k u_q over the pairs p <= q.
     const int Q = P * (P + 1) / 2;
     Eigen::MatrixXd H(K, Q);
@@ -69,14 +71,16 @@ OriginalKkt original_kkt(const ResidualAtState& r, int i, double sign, double bo
     double xi_min_seen = 0;
     if (Q > 0) {
       const Eigen::MatrixXd WH = w.asDiagonal() * H;
-      const Eigen::VectorXd xi = WH.completeOrthogonalDecomposition().solve(Eigen::VectorXd(-w.cwiseProduct(a)));
+      const Eigen::VectorXd xi =
+          WH.completeOrthogonalDecomposition().solve(Eigen::VectorXd(-w.cwiseProduct(a)));
       int c = 0;
       for (int p = 0; p < P; ++p)
         for (int q = p; q < P; ++q) Xi(p, q) = Xi(q, p) = xi(c++);
       // Project on the PSD cone (a multiplier of a >= constraint).
       const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ex(Xi);
       xi_min_seen = ex.eigenvalues()(0);
-      Xi = ex.eigenvectors() * ex.eigenvalues().cwiseMax(0.0).asDiagonal() * ex.eigenvectors().transpose();
+      Xi = ex.eigenvectors() * ex.eigenvalues().cwiseMax(0.0).asDiagonal() *
+           ex.eigenvectors().transpose();
     }
     Eigen::VectorXd xi_psd(Q);
     {
@@ -90,7 +94,9 @@ OriginalKkt original_kkt(const ResidualAtState& r, int i, double sign, double bo
     // bound), plus the constraint's complementarity <Xi, U^T (A_hat - alpha A) U>.
     double res = 0;
     for (int p = 0; p < P; ++p)
-      res = std::max(res, std::abs(Xi(p, p)) * std::max(0.0, es.eigenvalues()(near[static_cast<std::size_t>(p)]) - min_inertia_ratio));
+      res = std::max(res, std::abs(Xi(p, p)) *
+                              std::max(0.0, es.eigenvalues()(near[static_cast<std::size_t>(p)]) -
+                                                min_inertia_ratio));
     for (Eigen::Index j = 0; j < K; ++j) {
       const double s = a(j) + (Q > 0 ? H.row(j).dot(xi_psd) : 0.0);
       const double d = s > 0 ? x - delta(j) : delta(j) + x;
@@ -116,10 +122,19 @@ int tri(int r) { return r * (r + 1) / 2; }
 
 class LiftedNlp final : public Ipopt::TNLP {
  public:
-  LiftedNlp(const ResidualAtState& r, int i, double sign, double x, double alpha, const Eigen::VectorXd& start)
-      : K_(r.dimension()), n_(static_cast<int>(r.state().PJ.cols())), sign_(sign), x_(x), alpha_(alpha),
-        M_(r.matrix_family()), A_hat_(r.inertia_family()), W_(r.W()), g_(r.state().PJ.row(i).transpose()),
-        A_(r.true_inertia()), delta0_(start) {
+  LiftedNlp(const ResidualAtState& r, int i, double sign, double x, double alpha,
+            const Eigen::VectorXd& start)
+      : K_(r.dimension()),
+        n_(static_cast<int>(r.state().PJ.cols())),
+        sign_(sign),
+        x_(x),
+        alpha_(alpha),
+        M_(r.matrix_family()),
+        A_hat_(r.inertia_family()),
+        W_(r.W()),
+        g_(r.state().PJ.row(i).transpose()),
+        A_(r.true_inertia()),
+        delta0_(start) {
     const Eigen::MatrixXd M0 = M_.at(start);
     v0_ = M0.partialPivLu().solve(W_ * start);
     // The objective divided by ||grad f(start)||_inf: the reduced gradient in delta is O(1), so
@@ -127,14 +142,17 @@ class LiftedNlp final : public Ipopt::TNLP {
     Eigen::VectorXd grad_f;
     r.component(i, start, &grad_f);
     f_scale_ = std::max(grad_f.cwiseAbs().maxCoeff(), 1e-12);
-    // |v| over the box with M frozen at the start: x ||row of M^-1 W||_1 (the start may be delta = 0).
+    // |v| over the box with M frozen at the start: x ||row of M^-1 W||_1 (the start may be delta =
+    // 0).
     const Eigen::MatrixXd MinvW = M0.partialPivLu().solve(W_);
-    v_scale_ = std::max({v0_.cwiseAbs().maxCoeff(), x * MinvW.rowwise().lpNorm<1>().maxCoeff(), 1e-12});
+    v_scale_ =
+        std::max({v0_.cwiseAbs().maxCoeff(), x * MinvW.rowwise().lpNorm<1>().maxCoeff(), 1e-12});
     if (r.setup().law == PositionLaw::dnl) {
-      // ||v||_A = ||A^1/2 A_hat^-1 W delta|| <= ||A^-1/2 W delta|| / alpha <= x sum_k ||A^-1/2 W_k|| / alpha,
-      // and |v_j| <= ||v||_A ||A^-1/2 e_j||.
+      // ||v||_A = ||A^1/2 A_hat^-1 W delta|| <= ||A^-1/2 W delta|| / alpha <= x sum_k ||A^-1/2
+      // W_k|| / alpha, and |v_j| <= ||v||_A ||A^-1/2 e_j||.
       const Eigen::LLT<Eigen::MatrixXd> llt(A_);
-      const Eigen::MatrixXd Lt_inv_W = Eigen::MatrixXd(llt.matrixL()).triangularView<Eigen::Lower>().solve(W_);
+      const Eigen::MatrixXd Lt_inv_W =
+          Eigen::MatrixXd(llt.matrixL()).triangularView<Eigen::Lower>().solve(W_);
       const double vA = x * Lt_inv_W.colwise().norm().sum() / alpha;
       const Eigen::MatrixXd Ainv = llt.solve(Eigen::MatrixXd::Identity(n_, n_));
       v_bound_ = (Ainv.diagonal().cwiseSqrt() * vA).cwiseMax(1e-300);
@@ -143,15 +161,19 @@ class LiftedNlp final : public Ipopt::TNLP {
     M_scale_ = std::max(M0.cwiseAbs().maxCoeff(), 1e-12);
     Eigen::MatrixXd S = A_hat_.at(start) - alpha * A_;
     S = 0.5 * (S + S.transpose());
-    const double eps = std::max(0.0, -Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues()(0)) + 1e-12 * A_scale_;
-    L0_ = Eigen::MatrixXd(Eigen::LLT<Eigen::MatrixXd>(S + eps * Eigen::MatrixXd::Identity(n_, n_)).matrixL());
+    const double eps =
+        std::max(0.0, -Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues()(0)) +
+        1e-12 * A_scale_;
+    L0_ = Eigen::MatrixXd(
+        Eigen::LLT<Eigen::MatrixXd>(S + eps * Eigen::MatrixXd::Identity(n_, n_)).matrixL());
   }
 
   int variables() const { return K_ + n_ + tri(n_); }
   int constraints() const { return n_ + tri(n_); }
   int iL(int r, int a) const { return K_ + n_ + tri(r) + a; }
 
-  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& style) override {
     n = variables();
     m = constraints();
     int nj = n_ * (K_ + n_);
@@ -165,7 +187,8 @@ class LiftedNlp final : public Ipopt::TNLP {
     style = C_STYLE;
     return true;
   }
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
     for (Index k = 0; k < n; ++k) {
       x_l[k] = -2e19;
       x_u[k] = 2e19;
@@ -184,15 +207,16 @@ class LiftedNlp final : public Ipopt::TNLP {
     for (Index c = 0; c < m; ++c) g_l[c] = g_u[c] = 0.0;
     return true;
   }
-  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
     for (int k = 0; k < K_; ++k) x[k] = delta0_(k);
     for (int j = 0; j < n_; ++j) x[K_ + j] = v0_(j);
     for (int r = 0; r < n_; ++r)
       for (int a = 0; a <= r; ++a) x[iL(r, a)] = L0_(r, a);
     return true;
   }
-  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling, bool& use_g_scaling,
-                              Index m, Number* g_scaling) override {
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                              bool& use_g_scaling, Index m, Number* g_scaling) override {
     obj_scaling = 1.0;  // the objective is already divided by ||grad f(start)||
     use_x_scaling = true;
     for (Index k = 0; k < n; ++k) x_scaling[k] = 1.0 / std::sqrt(A_scale_);
@@ -230,7 +254,8 @@ class LiftedNlp final : public Ipopt::TNLP {
       for (int s = 0; s <= r; ++s) g[n_ + tri(r) + s] = S(r, s);
     return true;
   }
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol, Number* values) override {
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
+                  Number* values) override {
     Eigen::VectorXd d, v;
     Eigen::MatrixXd L;
     Eigen::MatrixXd M;
@@ -256,7 +281,8 @@ class LiftedNlp final : public Ipopt::TNLP {
     for (int r = 0; r < n_; ++r)
       for (int s = 0; s <= r; ++s) {
         const Index row = n_ + tri(r) + s;
-        for (int k = 0; k < K_; ++k) put(row, k, values ? -A_hat_.slopes[static_cast<std::size_t>(k)](r, s) : 0.0);
+        for (int k = 0; k < K_; ++k)
+          put(row, k, values ? -A_hat_.slopes[static_cast<std::size_t>(k)](r, s) : 0.0);
         if (r == s) {
           for (int a = 0; a <= r; ++a) put(row, iL(r, a), values ? 2 * L(r, a) : 0.0);
         } else {
@@ -268,8 +294,8 @@ class LiftedNlp final : public Ipopt::TNLP {
       }
     return true;
   }
-  bool eval_h(Index, const Number*, bool, Number, Index, const Number* lambda, bool, Index, Index* iRow, Index* jCol,
-              Number* values) override {
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number* lambda, bool, Index,
+              Index* iRow, Index* jCol, Number* values) override {
     Index e = 0;
     for (int j = 0; j < n_; ++j)
       for (int k = 0; k < K_; ++k) {
@@ -278,7 +304,8 @@ class LiftedNlp final : public Ipopt::TNLP {
           jCol[e] = k;
         } else {  // d^2/dv_j d delta_k of sum_r lambda_r (M(delta) v)_r
           double h = 0;
-          for (int r = 0; r < n_; ++r) h += lambda[r] * M_.slopes[static_cast<std::size_t>(k)](r, j);
+          for (int r = 0; r < n_; ++r)
+            h += lambda[r] * M_.slopes[static_cast<std::size_t>(k)](r, j);
           values[e] = h;
         }
         ++e;
@@ -297,9 +324,9 @@ class LiftedNlp final : public Ipopt::TNLP {
         }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U, Index m,
-                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     x_sol = Eigen::Map<const Eigen::VectorXd>(x, n);
     zl = Eigen::Map<const Eigen::VectorXd>(z_L, n);
     zu = Eigen::Map<const Eigen::VectorXd>(z_U, n);
@@ -320,9 +347,12 @@ class LiftedNlp final : public Ipopt::TNLP {
     eval_jac_g(N, x_sol.data(), true, Mc, nnz, ir.data(), jc.data(), nullptr);
     eval_jac_g(N, x_sol.data(), true, Mc, nnz, nullptr, nullptr, val.data());
     Eigen::VectorXd s = grad - zl + zu;
-    for (Index e = 0; e < nnz; ++e) s(jc[static_cast<std::size_t>(e)]) += val[static_cast<std::size_t>(e)] * lam(ir[static_cast<std::size_t>(e)]);
+    for (Index e = 0; e < nnz; ++e)
+      s(jc[static_cast<std::size_t>(e)]) +=
+          val[static_cast<std::size_t>(e)] * lam(ir[static_cast<std::size_t>(e)]);
     stationarity = s.cwiseAbs().maxCoeff();
-    std::vector<Number> xl(static_cast<std::size_t>(N)), xu(static_cast<std::size_t>(N)), gl(static_cast<std::size_t>(Mc)), gu(static_cast<std::size_t>(Mc));
+    std::vector<Number> xl(static_cast<std::size_t>(N)), xu(static_cast<std::size_t>(N)),
+        gl(static_cast<std::size_t>(Mc)), gu(static_cast<std::size_t>(Mc));
     get_bounds_info(N, xl.data(), xu.data(), Mc, gl.data(), gu.data());
     double c = 0, p = 0;
     for (int k = 0; k < N; ++k) {
@@ -339,7 +369,8 @@ class LiftedNlp final : public Ipopt::TNLP {
     Eigen::VectorXd gv(Mc);
     eval_g(N, x_sol.data(), true, Mc, gv.data());
     // The equalities in the units of their scaling (c1 relative to |M| |v|, c2 to |A|).
-    for (int r = 0; r < Mc; ++r) p = std::max(p, std::abs(gv(r)) / (r < n_ ? M_scale_ * v_scale_ : A_scale_));
+    for (int r = 0; r < Mc; ++r)
+      p = std::max(p, std::abs(gv(r)) / (r < n_ ? M_scale_ * v_scale_ : A_scale_));
     complementarity = c;
     infeasibility = std::max(0.0, p);
   }
@@ -375,9 +406,11 @@ std::string status_name(Ipopt::ApplicationReturnStatus s) {
 
 namespace {
 
-IpoptConfirmation attempt(const ResidualAtState& r, int i, double sign, double box_fraction, double min_inertia_ratio,
-                          const Eigen::VectorXd& start, double tol, int max_iterations) {
-  Ipopt::SmartPtr<LiftedNlp> nlp = new LiftedNlp(r, i, sign, box_fraction, min_inertia_ratio, start);
+IpoptConfirmation attempt(const ResidualAtState& r, int i, double sign, double box_fraction,
+                          double min_inertia_ratio, const Eigen::VectorXd& start, double tol,
+                          int max_iterations) {
+  Ipopt::SmartPtr<LiftedNlp> nlp =
+      new LiftedNlp(r, i, sign, box_fraction, min_inertia_ratio, start);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
@@ -400,7 +433,8 @@ IpoptConfirmation attempt(const ResidualAtState& r, int i, double sign, double b
     out.failure_reason = out.status;
     return out;
   }
-  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  const Ipopt::ApplicationReturnStatus st =
+      app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   out.status = status_name(st);
   const bool converged = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
   if (nlp->x_sol.size() == 0) {
@@ -421,26 +455,33 @@ IpoptConfirmation attempt(const ResidualAtState& r, int i, double sign, double b
   out.original_infeasibility = std::max({0.0, min_inertia_ratio - out.inertia_ratio,
                                          (out.delta.cwiseAbs().array() - box_fraction).maxCoeff()});
   out.original = original_kkt(r, i, sign, box_fraction, min_inertia_ratio, out.delta);
-  if (!converged) out.failure_reason = "Ipopt: " + out.status;
-  else if (out.original_infeasibility > kFeasibleTolerance) out.failure_reason = "infeasible in the original problem";
-  else if (out.original.residual > kKktCertified) out.failure_reason = "original-space KKT residual above 1e-6";
+  if (!converged)
+    out.failure_reason = "Ipopt: " + out.status;
+  else if (out.original_infeasibility > kFeasibleTolerance)
+    out.failure_reason = "infeasible in the original problem";
+  else if (out.original.residual > kKktCertified)
+    out.failure_reason = "original-space KKT residual above 1e-6";
   out.solved = out.failure_reason.empty();
   return out;
 }
 
 }  // namespace
 
-IpoptConfirmation confirm_with_ipopt(const ResidualAtState& r, int i, double sign, double box_fraction,
-                                     double min_inertia_ratio, const Eigen::VectorXd& start, double tol,
-                                     int max_iterations) {
-  IpoptConfirmation first = attempt(r, i, sign, box_fraction, min_inertia_ratio, start, tol, max_iterations);
+IpoptConfirmation confirm_with_ipopt(const ResidualAtState& r, int i, double sign,
+                                     double box_fraction, double min_inertia_ratio,
+                                     const Eigen::VectorXd& start, double tol, int max_iterations) {
+  IpoptConfirmation first =
+      attempt(r, i, sign, box_fraction, min_inertia_ratio, start, tol, max_iterations);
   first.attempts = 1;
   if (first.solved) return first;
   // A lifted KKT point with a zero pivot of L_c need not be a KKT point of the original
   // problem (the multiplier of L_c L_c^T = A_hat - alpha A has no sign there), and a start on
-  // the constraint can stall: once more from the start pulled inside, rho = alpha + 0.1 (1 - alpha).
-  const double t = pull_back_to_constraint(r, start, min_inertia_ratio + 0.1 * (1 - min_inertia_ratio));
-  IpoptConfirmation second = attempt(r, i, sign, box_fraction, min_inertia_ratio, t * start, tol, max_iterations);
+  // the constraint can stall: once more from the start pulled inside, rho = alpha + 0.1 (1 -
+  // alpha).
+  const double t =
+      pull_back_to_constraint(r, start, min_inertia_ratio + 0.1 * (1 - min_inertia_ratio));
+  IpoptConfirmation second =
+      attempt(r, i, sign, box_fraction, min_inertia_ratio, t * start, tol, max_iterations);
   second.attempts = 2;
   if (second.solved) return second;
   first.attempts = 2;

@@ -31,15 +31,19 @@ const char* kHelp =
     "                  [--simulation-log-interval DT] [--no-simulation] [--no-ipopt] [--quiet]\n"
     "\n"
     "Worst case of the model-error residual f of (3.25) (DNL) and of its passive analogue over\n"
-    "relative errors |delta_k| <= x of every nonzero inertial parameter (default x = 10, 50, 100 %),\n"
+    "relative errors |delta_k| <= x of every nonzero inertial parameter (default x = 10, 50, 100 "
+    "%),\n"
     "subject to the estimate's inertia keeping at least A (default 0.1) of the true one in its\n"
     "weakest direction, on the thesis trajectories (scenarios/*_case1.json, sampled every DT s,\n"
     "default 0.01) and in the joint-limit box with |qd|, |qdd| <= F x the trajectories' maxima\n"
-    "(default F = 1; N DIRECT-L evaluations, default 150; 0 skips the box). Global stage NLopt ISRES,\n"
-    "local SLSQP, confirmation Ipopt with its KKT residual; the gain (3.27) needs for 1 mm / 0.1 deg;\n"
+    "(default F = 1; N DIRECT-L evaluations, default 150; 0 skips the box). Global stage NLopt "
+    "ISRES,\n"
+    "local SLSQP, confirmation Ipopt with its KKT residual; the gain (3.27) needs for 1 mm / 0.1 "
+    "deg;\n"
     "a simulation of each worst case (free phase) against the predicted bound.\n"
     "--quick: 50 % only, the planar task, tiny budgets (the smoke test).\n"
-    "Writes OUT/worst_case.json (format puma560-worst-case/1; byte-identical for any --threads) and\n"
+    "Writes OUT/worst_case.json (format puma560-worst-case/1; byte-identical for any --threads) "
+    "and\n"
     "OUT/worst_case.md; default OUT reports/worst_case. Summary on stdout, progress on stderr.\n"
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
@@ -52,7 +56,8 @@ double parse_number(const std::string& option, const std::string& v, double lo, 
     used = 0;
   }
   if (v.empty() || used != v.size() || !std::isfinite(x) || x < lo || x > hi)
-    throw InputError(option + " expects a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'");
+    throw InputError(option + " expects a number in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + v + "'");
   return x;
 }
 
@@ -69,35 +74,57 @@ int run(int argc, char** argv) {
   o.scenario_dir = std::string(PUMA_SOURCE_DIR) + "/scenarios";
   fs::path out = "reports/worst_case";
   bool quiet = false, quick = false;
-  puma::analysis::parse_arguments(argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-    using puma::analysis::parse_integer_at_least;
-    if (a == "--out") out = value();
-    else if (a == "--threads") o.threads = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 1024));
-    else if (a == "--seed") o.seed = puma::analysis::parse_seed(value());
-    else if (a == "--quick") quick = true;
-    else if (a == "--scenarios") o.scenario_dir = value();
-    else if (a == "--box-percents") {
-      o.box_percents.clear();
-      for (const std::string& p : split(value())) o.box_percents.push_back(parse_number(a, p, 1e-6, 1000));
-      if (o.box_percents.empty()) throw InputError("--box-percents needs at least one value");
-    } else if (a == "--min-inertia-ratio") o.min_inertia_ratio = parse_number(a, value(), 1e-6, 0.999);
-    else if (a == "--sample-period") o.sample_period_s = parse_number(a, value(), 1e-4, 10);
-    else if (a == "--rate-factor") o.rate_factor = parse_number(a, value(), 0, 100);
-    else if (a == "--box-evaluations") o.box_evaluations = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
-    else if (a == "--isres-evaluations") o.isres_evaluations = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
-    else if (a == "--polish-evaluations") o.polish_evaluations = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
-    else if (a == "--refine") o.refine = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 100000));
-    else if (a == "--tasks") {
-      o.tasks = split(value());
-      for (const std::string& t : o.tasks)
-        if (t != "planar" && t != "sphere") throw InputError("--tasks expects planar and/or sphere, got '" + t + "'");
-      if (o.tasks.empty()) throw InputError("--tasks needs at least one task");
-    } else if (a == "--no-simulation") o.simulate = false;
-    else if (a == "--no-ipopt") o.ipopt = false;
-    else if (a == "--quiet") quiet = true;
-    else return false;
-    return true;
-  });
+  puma::analysis::parse_arguments(
+      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
+        using puma::analysis::parse_integer_at_least;
+        if (a == "--out")
+          out = value();
+        else if (a == "--threads")
+          o.threads = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 1024));
+        else if (a == "--seed")
+          o.seed = puma::analysis::parse_seed(value());
+        else if (a == "--quick")
+          quick = true;
+        else if (a == "--scenarios")
+          o.scenario_dir = value();
+        else if (a == "--box-percents") {
+          o.box_percents.clear();
+          for (const std::string& p : split(value()))
+            o.box_percents.push_back(parse_number(a, p, 1e-6, 1000));
+          if (o.box_percents.empty()) throw InputError("--box-percents needs at least one value");
+        } else if (a == "--min-inertia-ratio")
+          o.min_inertia_ratio = parse_number(a, value(), 1e-6, 0.999);
+        else if (a == "--sample-period")
+          o.sample_period_s = parse_number(a, value(), 1e-4, 10);
+        else if (a == "--rate-factor")
+          o.rate_factor = parse_number(a, value(), 0, 100);
+        else if (a == "--box-evaluations")
+          o.box_evaluations =
+              static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
+        else if (a == "--isres-evaluations")
+          o.isres_evaluations =
+              static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
+        else if (a == "--polish-evaluations")
+          o.polish_evaluations =
+              static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
+        else if (a == "--refine")
+          o.refine = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 100000));
+        else if (a == "--tasks") {
+          o.tasks = split(value());
+          for (const std::string& t : o.tasks)
+            if (t != "planar" && t != "sphere")
+              throw InputError("--tasks expects planar and/or sphere, got '" + t + "'");
+          if (o.tasks.empty()) throw InputError("--tasks needs at least one task");
+        } else if (a == "--no-simulation")
+          o.simulate = false;
+        else if (a == "--no-ipopt")
+          o.ipopt = false;
+        else if (a == "--quiet")
+          quiet = true;
+        else
+          return false;
+        return true;
+      });
   if (quick) {
     o.box_percents = {50};
     o.tasks = {"planar"};
@@ -128,4 +155,6 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return puma::analysis::run_main("worst_case", [&] { return run(argc, argv); }); }
+int main(int argc, char** argv) {
+  return puma::analysis::run_main("worst_case", [&] { return run(argc, argv); });
+}

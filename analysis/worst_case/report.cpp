@@ -41,7 +41,8 @@ const TaskInfo& info_of(const StudyResult& r, const Problem& p) {
 std::string top_parameters(const Problem& p, int count) {
   const Eigen::VectorXd& d = p.optimum.delta.delta;
   std::vector<std::pair<double, int>> order;
-  for (Eigen::Index k = 0; k < d.size(); ++k) order.emplace_back(-std::abs(d(k)), static_cast<int>(k));
+  for (Eigen::Index k = 0; k < d.size(); ++k)
+    order.emplace_back(-std::abs(d(k)), static_cast<int>(k));
   std::stable_sort(order.begin(), order.end());
   std::string s;
   for (int k = 0; k < count && k < static_cast<int>(order.size()); ++k) {
@@ -79,7 +80,12 @@ std::string study_json(const StudyResult& r) {
     tasks.push_back({{"task", t.task},
                      {"law", t.law},
                      {"scenario", t.scenario},
-                     {"free_joints_1based", [&] { std::vector<int> v; for (int k : t.free_joints) v.push_back(k + 1); return v; }()},
+                     {"free_joints_1based",
+                      [&] {
+                        std::vector<int> v;
+                        for (int k : t.free_joints) v.push_back(k + 1);
+                        return v;
+                      }()},
                      {"trajectory_samples", t.samples},
                      {"active_parameters", t.active_parameters},
                      {"zero_parameters", t.zero_parameters},
@@ -97,81 +103,94 @@ std::string study_json(const StudyResult& r) {
     const TaskInfo& t = info_of(r, p);
     const DeltaOptimum& d = p.optimum.delta;
     ordered_json delta = ordered_json::object();
-    for (Eigen::Index k = 0; k < d.delta.size(); ++k) delta[p.parameter_names[static_cast<std::size_t>(k)]] = d.delta(k);
-    probs.push_back({{"task", p.task},
-                     {"law", p.law},
-                     {"box_percent", p.box_percent},
-                     {"state_set", p.state_set},
-                     {"direction", p.direction_name},
-                     {"residual_units", units(p)},
-                     {"worst_residual", d.f},
-                     {"linear_bound_frozen_matrix", d.linear_bound},
-                     {"after_alternation", d.after_alternation},
-                     {"after_isres", d.after_global},
-                     {"after_slsqp", d.after_polish},
-                     {"evaluations", d.evaluations},
-                     {"state_evaluations", p.optimum.state_evaluations},
-                     {"inertia_ratio", d.inertia_ratio},
-                     {"constraint_active", d.constraint_active},
-                     {"physically_consistent", p.physically_consistent},
-                     {"consistency_message", p.consistency_message},
-                     {"state", {{"t_s", p.optimum.state.t_s},
-                                {"q_rad", free_vec(p.optimum.state.q_rad, t.free_joints)},
-                                {"qd_rad_s", free_vec(p.optimum.state.qd_rad_s, t.free_joints)},
-                                {"qdd_rad_s2", free_vec(p.optimum.state.qdd_rad_s2, t.free_joints)}}},
-                     {"delta", delta},
-                     {"ipopt", {{"ran", p.ipopt.ran},
-                                {"certified", p.ipopt.solved},
-                                {"status", p.ipopt.status},
-                                {"failure_reason", p.ipopt.failure_reason},
-                                {"iterations", p.ipopt.iterations},
-                                {"attempts", p.ipopt.attempts},
-                                {"worst_residual", p.ipopt.f},
-                                {"relative_gap_to_nlopt", p.ipopt_relative_gap},
-                                {"improved_worst_case", p.improved_by_ipopt},
-                                {"nlopt_worst_residual", p.improved_by_ipopt ? p.nlopt_worst_residual : d.f},
-                                {"ipopt_kkt_error", p.ipopt.ipopt_kkt_error},
-                                {"lifted_kkt_residual", p.ipopt.kkt_residual()},
-                                {"lifted_stationarity", p.ipopt.stationarity},
-                                {"lifted_complementarity", p.ipopt.complementarity},
-                                {"lifted_primal_infeasibility", p.ipopt.primal_infeasibility},
-                                {"original_kkt_residual_relative", p.ipopt.original.residual},
-                                {"original_infeasibility", p.ipopt.original_infeasibility},
-                                {"original_constraint_multiplier", p.ipopt.original.constraint_multiplier},
-                                {"original_multiplier_min_eigenvalue_before_projection", p.ipopt.original.multiplier_min_eigenvalue},
-                                {"original_active_eigenvalues", p.ipopt.original.active_eigenvalues},
-                                {"original_multiplier_eigenvectors", p.ipopt.original.multiplier_eigenvectors},
-                                {"original_at_bounds", p.ipopt.original.at_bounds},
-                                {"original_free_components", p.ipopt.original.free_components}}},
-                     {"thesis_gain", p.gain},
-                     {"steady_state_error", p.steady_error},
-                     {"budget", p.budget},
-                     {"required_gain_3_27", p.required_gain},
-                     {"thesis_gain_sufficient", p.gain_sufficient}});
+    for (Eigen::Index k = 0; k < d.delta.size(); ++k)
+      delta[p.parameter_names[static_cast<std::size_t>(k)]] = d.delta(k);
+    probs.push_back(
+        {{"task", p.task},
+         {"law", p.law},
+         {"box_percent", p.box_percent},
+         {"state_set", p.state_set},
+         {"direction", p.direction_name},
+         {"residual_units", units(p)},
+         {"worst_residual", d.f},
+         {"linear_bound_frozen_matrix", d.linear_bound},
+         {"after_alternation", d.after_alternation},
+         {"after_isres", d.after_global},
+         {"after_slsqp", d.after_polish},
+         {"evaluations", d.evaluations},
+         {"state_evaluations", p.optimum.state_evaluations},
+         {"inertia_ratio", d.inertia_ratio},
+         {"constraint_active", d.constraint_active},
+         {"physically_consistent", p.physically_consistent},
+         {"consistency_message", p.consistency_message},
+         {"state",
+          {{"t_s", p.optimum.state.t_s},
+           {"q_rad", free_vec(p.optimum.state.q_rad, t.free_joints)},
+           {"qd_rad_s", free_vec(p.optimum.state.qd_rad_s, t.free_joints)},
+           {"qdd_rad_s2", free_vec(p.optimum.state.qdd_rad_s2, t.free_joints)}}},
+         {"delta", delta},
+         {"ipopt",
+          {{"ran", p.ipopt.ran},
+           {"certified", p.ipopt.solved},
+           {"status", p.ipopt.status},
+           {"failure_reason", p.ipopt.failure_reason},
+           {"iterations", p.ipopt.iterations},
+           {"attempts", p.ipopt.attempts},
+           {"worst_residual", p.ipopt.f},
+           {"relative_gap_to_nlopt", p.ipopt_relative_gap},
+           {"improved_worst_case", p.improved_by_ipopt},
+           {"nlopt_worst_residual", p.improved_by_ipopt ? p.nlopt_worst_residual : d.f},
+           {"ipopt_kkt_error", p.ipopt.ipopt_kkt_error},
+           {"lifted_kkt_residual", p.ipopt.kkt_residual()},
+           {"lifted_stationarity", p.ipopt.stationarity},
+           {"lifted_complementarity", p.ipopt.complementarity},
+           {"lifted_primal_infeasibility", p.ipopt.primal_infeasibility},
+           {"original_kkt_residual_relative", p.ipopt.original.residual},
+           {"original_infeasibility", p.ipopt.original_infeasibility},
+           {"original_constraint_multiplier", p.ipopt.original.constraint_multiplier},
+           {"original_multiplier_min_eigenvalue_before_projection",
+            p.ipopt.original.multiplier_min_eigenvalue},
+           {"original_active_eigenvalues", p.ipopt.original.active_eigenvalues},
+           {"original_multiplier_eigenvectors", p.ipopt.original.multiplier_eigenvectors},
+           {"original_at_bounds", p.ipopt.original.at_bounds},
+           {"original_free_components", p.ipopt.original.free_components}}},
+         {"thesis_gain", p.gain},
+         {"steady_state_error", p.steady_error},
+         {"budget", p.budget},
+         {"required_gain_3_27", p.required_gain},
+         {"thesis_gain_sufficient", p.gain_sufficient}});
   }
   j["problems"] = probs;
   ordered_json sims = ordered_json::array();
   for (const SimulationCheck& s : r.simulations) {
     const CrossCheck& c = s.result;
-    auto largest = [](const std::vector<double>& v) { double m = 0; for (double x : v) m = std::max(m, x); return m; };
-    ordered_json sim = {{"task", s.task},
-                        {"law", s.law},
-                        {"box_percent", s.box_percent},
-                        {"delta_of_direction", s.direction_name},
-                        {"status", c.status},
-                        {"end_time_s", c.end_time_s},
-                        {"samples", c.samples},
-                        {"max_abs_error", c.max_abs_error},
-                        {"rigorous_bound", c.rigorous_bound},
-                        {"ratio_simulated_to_rigorous_bound", c.ratio_to_bound},
-                        {"largest_ratio_simulated_to_rigorous_bound", largest(c.ratio_to_bound)},
-                        {"within_rigorous_bound", c.within_rigorous_bound},
-                        {"bound_kind", s.law == "dnl" ? "||h||_1 sup|f_i| along the simulated run (+ frame-rotation and initial terms)"
-                                                       : "comparison lemma on sqrt(r^T A_hat r) along the simulated run, then e_d + Lambda e = -P J r"},
-                        {"bound_is_rigorous", c.rigorous},
-                        {"initial_condition_term", c.initial_term},
-                        {"compliance_frame_rate_max_rad_s", c.frame_rate_max},
-                        {"sup_residual_actual", c.sup_residual_actual}};
+    auto largest = [](const std::vector<double>& v) {
+      double m = 0;
+      for (double x : v) m = std::max(m, x);
+      return m;
+    };
+    ordered_json sim = {
+        {"task", s.task},
+        {"law", s.law},
+        {"box_percent", s.box_percent},
+        {"delta_of_direction", s.direction_name},
+        {"status", c.status},
+        {"end_time_s", c.end_time_s},
+        {"samples", c.samples},
+        {"max_abs_error", c.max_abs_error},
+        {"rigorous_bound", c.rigorous_bound},
+        {"ratio_simulated_to_rigorous_bound", c.ratio_to_bound},
+        {"largest_ratio_simulated_to_rigorous_bound", largest(c.ratio_to_bound)},
+        {"within_rigorous_bound", c.within_rigorous_bound},
+        {"bound_kind",
+         s.law == "dnl"
+             ? "||h||_1 sup|f_i| along the simulated run (+ frame-rotation and initial terms)"
+             : "comparison lemma on sqrt(r^T A_hat r) along the simulated run, then e_d + Lambda e "
+               "= -P J r"},
+        {"bound_is_rigorous", c.rigorous},
+        {"initial_condition_term", c.initial_term},
+        {"compliance_frame_rate_max_rad_s", c.frame_rate_max},
+        {"sup_residual_actual", c.sup_residual_actual}};
     if (s.law == "dnl") {
       sim["error_dynamics_identity_residual_relative"] = c.identity_residual;
     } else {
@@ -188,7 +207,8 @@ std::string study_json(const StudyResult& r) {
     sim["largest_ratio_simulated_to_predicted_from_desired"] = [&] {
       double m = 0;
       for (std::size_t i = 0; i < c.max_abs_error.size(); ++i)
-        if (c.predicted_from_desired[i] > 0) m = std::max(m, c.max_abs_error[i] / c.predicted_from_desired[i]);
+        if (c.predicted_from_desired[i] > 0)
+          m = std::max(m, c.max_abs_error[i] / c.predicted_from_desired[i]);
       return m;
     }();
     sim["bound_from_worst_case"] = s.worst_case_bound;
@@ -211,7 +231,8 @@ std::string verdicts(const StudyResult& r) {
         std::string dir;
         double req = 0;
         for (const Problem& p : r.problems) {
-          if (p.task != t.task || p.law != t.law || p.state_set != set || p.box_percent != x) continue;
+          if (p.task != t.task || p.law != t.law || p.state_set != set || p.box_percent != x)
+            continue;
           any = true;
           if (p.required_gain / p.gain > worst_ratio) {
             worst_ratio = p.required_gain / p.gain;
@@ -220,12 +241,14 @@ std::string verdicts(const StudyResult& r) {
           }
         }
         if (!parts.empty()) parts += "; ";
-        parts += fmt(x, "%.0f") + " %: " + (worst_ratio <= 1 ? "enough" : "NOT enough") + " (needs " + fmt(req, "%.3g") +
-                 " on " + dir + ", " + fmt(worst_ratio, "%.2g") + "x)";
+        parts += fmt(x, "%.0f") + " %: " + (worst_ratio <= 1 ? "enough" : "NOT enough") +
+                 " (needs " + fmt(req, "%.3g") + " on " + dir + ", " + fmt(worst_ratio, "%.2g") +
+                 "x)";
       }
       if (!any) continue;
-      const std::string gain = t.law == "dnl" ? "K_p = " + fmt(t.gains[0], "%.0f") : "Lambda = " + fmt(t.gains[0], "%.0f") +
-                                                  " (K_D = " + fmt(t.damping[0], "%.0f") + ")";
+      const std::string gain = t.law == "dnl" ? "K_p = " + fmt(t.gains[0], "%.0f")
+                                              : "Lambda = " + fmt(t.gains[0], "%.0f") +
+                                                    " (K_D = " + fmt(t.damping[0], "%.0f") + ")";
       s << line << gain << ": " << parts << "\n";
     }
   }
@@ -235,27 +258,38 @@ std::string verdicts(const StudyResult& r) {
 std::string study_markdown(const StudyResult& r) {
   std::ostringstream s;
   s << "# worst_case: model error against the thesis' gains\n\n";
-  s << "Residual f of (3.25) (DNL, m/s² or rad/s²) and its passive analogue (m/s or rad/s), worst |f_i| over "
-       "|δ_k| ≤ x (nonzero parameters; Â ⪰ " << r.options.min_inertia_ratio << " A), steady error |f|/gain, "
+  s << "Residual f of (3.25) (DNL, m/s² or rad/s²) and its passive analogue (m/s or rad/s), worst "
+       "|f_i| over "
+       "|δ_k| ≤ x (nonzero parameters; Â ⪰ "
+    << r.options.min_inertia_ratio
+    << " A), steady error |f|/gain, "
        "the gain (3.27) needs for 1 mm / 0.1°, and Ipopt's confirmation.\n\n";
   s << "## Verdicts\n\n```\n" << verdicts(r) << "```\n\n";
   s << "## Worst cases\n\n";
-  s << "| task | law | x % | states | direction | worst f | linear bound | steady error | required gain | thesis gain | "
-       "enough | Ipopt f (gap) | KKT | ρ(Â) | consistent | t (s) | largest δ |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  s << "| task | law | x % | states | direction | worst f | linear bound | steady error | required "
+       "gain | thesis gain | "
+       "enough | Ipopt f (gap) | KKT | ρ(Â) | consistent | t (s) | largest δ "
+       "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Problem& p : r.problems) {
     const DeltaOptimum& d = p.optimum.delta;
-    s << "| " << p.task << " | " << p.law << " | " << fmt(p.box_percent, "%.0f") << " | " << p.state_set << " | "
-      << p.direction_name << " | " << fmt(d.f, "%.4g") << " " << units(p) << " | " << fmt(d.linear_bound) << " | "
-      << fmt(p.steady_error, "%.3g") << (p.orientation ? " rad" : " m") << " | " << fmt(p.required_gain, "%.3g") << " | "
-      << fmt(p.gain, "%.0f") << " | " << (p.gain_sufficient ? "yes" : "**no**") << " | " << fmt(p.ipopt.f, "%.4g") << " ("
-      << fmt(p.ipopt_relative_gap, "%.1e") << ") | " << (p.ipopt.solved ? fmt(p.ipopt.original.residual, "%.1e") : "**" + p.ipopt.failure_reason + "**") << " | "
-      << fmt(d.inertia_ratio, "%.3f") << " | " << (p.physically_consistent ? "yes" : "no") << " | "
-      << fmt(p.optimum.state.t_s, "%.2f") << " | " << top_parameters(p, 3) << " |\n";
+    s << "| " << p.task << " | " << p.law << " | " << fmt(p.box_percent, "%.0f") << " | "
+      << p.state_set << " | " << p.direction_name << " | " << fmt(d.f, "%.4g") << " " << units(p)
+      << " | " << fmt(d.linear_bound) << " | " << fmt(p.steady_error, "%.3g")
+      << (p.orientation ? " rad" : " m") << " | " << fmt(p.required_gain, "%.3g") << " | "
+      << fmt(p.gain, "%.0f") << " | " << (p.gain_sufficient ? "yes" : "**no**") << " | "
+      << fmt(p.ipopt.f, "%.4g") << " (" << fmt(p.ipopt_relative_gap, "%.1e") << ") | "
+      << (p.ipopt.solved ? fmt(p.ipopt.original.residual, "%.1e")
+                         : "**" + p.ipopt.failure_reason + "**")
+      << " | " << fmt(d.inertia_ratio, "%.3f") << " | " << (p.physically_consistent ? "yes" : "no")
+      << " | " << fmt(p.optimum.state.t_s, "%.2f") << " | " << top_parameters(p, 3) << " |\n";
   }
   s << "\n## Simulation cross-check (free phase, worst-case δ)\n\n";
-  s << "Rigorous: DNL |e_i| <= c_0 + ||h||_1 sup|f_i| (+ frame-rotation term), f at the simulated states; passive via the "
-       "comparison lemma on sqrt(rᵀÂr). Prediction: the same from the desired-trajectory samples (passive: quasi-static).\n\n";
-  s << "| task | law | x % | δ of | status | max simulated |e_i| | rigorous bound | ratio | within | predicted (desired) | "
+  s << "Rigorous: DNL |e_i| <= c_0 + ||h||_1 sup|f_i| (+ frame-rotation term), f at the simulated "
+       "states; passive via the "
+       "comparison lemma on sqrt(rᵀÂr). Prediction: the same from the desired-trajectory samples "
+       "(passive: quasi-static).\n\n";
+  s << "| task | law | x % | δ of | status | max simulated |e_i| | rigorous bound | ratio | within "
+       "| predicted (desired) | "
        "sup|f| actual / desired |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SimulationCheck& c : r.simulations) {
     std::string e, b, q;
@@ -267,16 +301,18 @@ std::string study_markdown(const StudyResult& r) {
       ratio = std::max(ratio, c.result.ratio_to_bound[i]);
       excess = std::max(excess, c.result.actual_over_desired[i]);
     }
-    s << "| " << c.task << " | " << c.law << " | " << fmt(c.box_percent, "%.0f") << " | " << c.direction_name << " | "
-      << c.result.status << " | " << e << " | " << b << " | " << fmt(ratio, "%.3f") << " | "
-      << (c.result.within_rigorous_bound ? "yes" : "**no**") << " | " << q << " | " << fmt(excess, "%.3f") << " |\n";
+    s << "| " << c.task << " | " << c.law << " | " << fmt(c.box_percent, "%.0f") << " | "
+      << c.direction_name << " | " << c.result.status << " | " << e << " | " << b << " | "
+      << fmt(ratio, "%.3f") << " | " << (c.result.within_rigorous_bound ? "yes" : "**no**") << " | "
+      << q << " | " << fmt(excess, "%.3f") << " |\n";
   }
   return s.str();
 }
 
 std::string study_summary(const StudyResult& r) {
   std::ostringstream s;
-  s << "worst_case: worst model-error residual of (3.25) / passive analogue, required gains (3.27) for 1 mm / 0.1 deg\n";
+  s << "worst_case: worst model-error residual of (3.25) / passive analogue, required gains (3.27) "
+       "for 1 mm / 0.1 deg\n";
   s << verdicts(r);
   int ipopt_ok = 0, count = 0, improved = 0;
   double worst_kkt = 0, worst_lifted = 0, worst_gap = 0, worst_drop = 0;
@@ -295,24 +331,28 @@ std::string study_summary(const StudyResult& r) {
     worst_gap = std::max(worst_gap, p.ipopt_relative_gap);
     worst_drop = std::min(worst_drop, p.ipopt_relative_gap);
   }
-  s << "Ipopt (lifted smooth problem): " << ipopt_ok << "/" << count << " KKT-certified; largest original-space KKT residual "
-    << fmt(worst_kkt, "%.1e") << " (lifted " << fmt(worst_lifted, "%.1e") << "); Ipopt/NLopt - 1 in [" << fmt(worst_drop, "%.1e")
-    << ", " << fmt(worst_gap, "%.1e") << "], " << improved << " worst cases raised to Ipopt's point\n";
+  s << "Ipopt (lifted smooth problem): " << ipopt_ok << "/" << count
+    << " KKT-certified; largest original-space KKT residual " << fmt(worst_kkt, "%.1e")
+    << " (lifted " << fmt(worst_lifted, "%.1e") << "); Ipopt/NLopt - 1 in ["
+    << fmt(worst_drop, "%.1e") << ", " << fmt(worst_gap, "%.1e") << "], " << improved
+    << " worst cases raised to Ipopt's point\n";
   for (const auto& [reason, k] : failures) s << "  not certified: " << k << " x " << reason << "\n";
   int within = 0;
   double lo = 1e300, hi = 0, excess = 0;
   for (const SimulationCheck& c : r.simulations) {
     within += c.result.within_rigorous_bound ? 1 : 0;
     for (std::size_t i = 0; i < c.result.ratio_to_bound.size(); ++i) {
-      if (c.result.max_abs_error[i] < 1e-3 * c.result.rigorous_bound[i]) continue;  // rows the delta does not excite
+      if (c.result.max_abs_error[i] < 1e-3 * c.result.rigorous_bound[i])
+        continue;  // rows the delta does not excite
       lo = std::min(lo, c.result.ratio_to_bound[i]);
       hi = std::max(hi, c.result.ratio_to_bound[i]);
       excess = std::max(excess, c.result.actual_over_desired[i]);
     }
   }
-  s << "Simulations: " << within << "/" << r.simulations.size() << " within the rigorous bound along the run (simulated/bound "
-    << fmt(r.simulations.empty() ? 0 : lo, "%.3f") << " .. " << fmt(hi, "%.3f") << "); sup|f| actual/desired up to "
-    << fmt(excess, "%.3f") << "\n";
+  s << "Simulations: " << within << "/" << r.simulations.size()
+    << " within the rigorous bound along the run (simulated/bound "
+    << fmt(r.simulations.empty() ? 0 : lo, "%.3f") << " .. " << fmt(hi, "%.3f")
+    << "); sup|f| actual/desired up to " << fmt(excess, "%.3f") << "\n";
   return s.str();
 }
 

@@ -5,11 +5,13 @@
 // DNL, thesis (3.25) as re-derived in proofs/worst_case.md (the printed J^-1 theta_dd is
 // theta_dd, proofs/hybrid_control.md section 3):
 //   e_dd + K_v e_d + K_p e = f,   f = P J A_hat^-1 [(A - A_hat) q_dd + H - H_hat]
-//                                   = P J A_hat^-1 Y(q, q_d, q_dd) (chi - chi_hat)        [m/s^2, rad/s^2]
+//                                   = P J A_hat^-1 Y(q, q_d, q_dd) (chi - chi_hat)        [m/s^2,
+//                                   rad/s^2]
 // Passive (the consistent Slotine-Li law of SPEC.md), analogue of (3.48)-(3.49):
 //   A_hat r_d + (C_hat + K_D) r = -Y(q, q_d, q_dd)(chi - chi_hat),  r = q_d - q_d_r,
 //   e_d + Lambda e = -P J r  ->  quasi-static (r_d = 0):
-//   e_d + Lambda e = f,  f = P J (C_hat(q, q_d) + K_D)^-1 Y(q, q_d, q_dd) (chi - chi_hat)  [m/s, rad/s]
+//   e_d + Lambda e = f,  f = P J (C_hat(q, q_d) + K_D)^-1 Y(q, q_d, q_dd) (chi - chi_hat)  [m/s,
+//   rad/s]
 // Friction is in both the plant and the controller's model (the scenarios'
 // friction_compensation), so it cancels: chi holds the inertial parameters only.
 //
@@ -39,11 +41,11 @@ const char* to_string(PositionLaw law) noexcept;
 
 // The state and the control-coordinate Jacobian at which a residual is evaluated.
 struct ArmState {
-  double t_s = 0;  // time along a trajectory (0 for box states)
-  JointVector q_rad = JointVector::Zero();        // all six (locked joints at their held value)
-  JointVector qd_rad_s = JointVector::Zero();     // zero on locked joints
-  JointVector qdd_rad_s2 = JointVector::Zero();   // zero on locked joints
-  Eigen::MatrixXd PJ;   // m x n: P J, the control-coordinate Jacobian on the free joints
+  double t_s = 0;                                // time along a trajectory (0 for box states)
+  JointVector q_rad = JointVector::Zero();       // all six (locked joints at their held value)
+  JointVector qd_rad_s = JointVector::Zero();    // zero on locked joints
+  JointVector qdd_rad_s2 = JointVector::Zero();  // zero on locked joints
+  Eigen::MatrixXd PJ;     // m x n: P J, the control-coordinate Jacobian on the free joints
   std::vector<int> rows;  // the directions (rows of PJ) that are position-controlled here
 };
 
@@ -52,8 +54,8 @@ struct ResidualSetup {
   DynamicModel truth;            // chi (rotor inertia must be on: Y includes Ia)
   std::vector<int> free_joints;  // 0-based
   PositionLaw law = PositionLaw::dnl;
-  Eigen::VectorXd K_D;           // passive: diagonal, per free joint [N m s/rad]
-  std::vector<int> active;       // parameters that are perturbed (chi_k != 0)
+  Eigen::VectorXd K_D;      // passive: diagonal, per free joint [N m s/rad]
+  std::vector<int> active;  // parameters that are perturbed (chi_k != 0)
 };
 
 // The indices k with chi_k != 0: a relative box on chi_k = 0 is the single point 0.
@@ -81,7 +83,8 @@ class ResidualAtState {
   const ArmState& state() const noexcept { return state_; }
   const ResidualSetup& setup() const noexcept { return *setup_; }
 
-  // W = -Y_free diag(chi) restricted to the active columns (n x dimension): Y (chi - chi_hat) = W delta.
+  // W = -Y_free diag(chi) restricted to the active columns (n x dimension): Y (chi - chi_hat) = W
+  // delta.
   const Eigen::MatrixXd& W() const noexcept { return W_; }
 
   // M(delta): A_hat (DNL) or C_hat(q, q_d) + K_D (passive), free joints.
@@ -114,8 +117,8 @@ class ResidualAtState {
   ArmState state_;
   ParameterVector chi_;
   Eigen::MatrixXd W_;
-  Eigen::MatrixXd L_;   // Cholesky factor of the true A (free joints)
-  Regressor Y_gravity_; // Y(q, 0, 0)
+  Eigen::MatrixXd L_;    // Cholesky factor of the true A (free joints)
+  Regressor Y_gravity_;  // Y(q, 0, 0)
   JointVector pad(const Eigen::VectorXd& v_free) const;
 };
 

@@ -74,7 +74,8 @@ std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data(
 
 }  // namespace
 
-double pull_back_to_constraint(const ResidualAtState& r, const Eigen::VectorXd& delta, double alpha) {
+double pull_back_to_constraint(const ResidualAtState& r, const Eigen::VectorXd& delta,
+                               double alpha) {
   if (r.inertia_ratio(delta, nullptr) >= alpha) return 1.0;
   double lo = 0, hi = 1;
   for (int k = 0; k < 40; ++k) {
@@ -84,14 +85,16 @@ double pull_back_to_constraint(const ResidualAtState& r, const Eigen::VectorXd& 
   return lo;
 }
 
-Eigen::VectorXd vertex_alternation(const ResidualAtState& r, int i, double sign, const DeltaSearchOptions& o) {
+Eigen::VectorXd vertex_alternation(const ResidualAtState& r, int i, double sign,
+                                   const DeltaSearchOptions& o) {
   const int n = r.dimension();
   Eigen::VectorXd frozen_at = Eigen::VectorXd::Zero(n), best = Eigen::VectorXd::Zero(n);
   double best_value = 0;
   for (int it = 0; it < o.alternation_iterations; ++it) {
     const Eigen::VectorXd a = r.frozen_gain(frozen_at).row(i).transpose();
     Eigen::VectorXd d(n);
-    for (int k = 0; k < n; ++k) d(k) = a(k) == 0.0 ? 0.0 : sign * o.box_fraction * (a(k) > 0 ? 1.0 : -1.0);
+    for (int k = 0; k < n; ++k)
+      d(k) = a(k) == 0.0 ? 0.0 : sign * o.box_fraction * (a(k) > 0 ? 1.0 : -1.0);
     d *= pull_back_to_constraint(r, d, o.min_inertia_ratio);
     const double value = sign * r.component(i, d, nullptr);
     if (value > best_value) {
@@ -104,7 +107,8 @@ Eigen::VectorXd vertex_alternation(const ResidualAtState& r, int i, double sign,
   return best;
 }
 
-DeltaOptimum maximise_signed(const ResidualAtState& r, int i, double sign, const DeltaSearchOptions& o) {
+DeltaOptimum maximise_signed(const ResidualAtState& r, int i, double sign,
+                             const DeltaSearchOptions& o) {
   const int n = r.dimension();
   Tracker t{&r, i, sign, o.min_inertia_ratio};
   DeltaOptimum out;
@@ -113,7 +117,8 @@ DeltaOptimum maximise_signed(const ResidualAtState& r, int i, double sign, const
   const Eigen::VectorXd start = vertex_alternation(r, i, sign, o);
   t.offer(start, sign * r.component(i, start, nullptr));
   out.after_alternation = t.best;
-  const std::vector<double> lb(static_cast<std::size_t>(n), -o.box_fraction), ub(static_cast<std::size_t>(n), o.box_fraction);
+  const std::vector<double> lb(static_cast<std::size_t>(n), -o.box_fraction),
+      ub(static_cast<std::size_t>(n), o.box_fraction);
   if (o.isres_evaluations > 0) {
     nlopt::opt g(nlopt::GN_ISRES, static_cast<unsigned>(n));
     g.set_lower_bounds(lb);
@@ -122,7 +127,8 @@ DeltaOptimum maximise_signed(const ResidualAtState& r, int i, double sign, const
     g.add_inequality_constraint(constraint, &t, 1e-10);
     g.set_maxeval(o.isres_evaluations);
     g.set_population(static_cast<unsigned>(std::max(20, 2 * n)));
-    nlopt::srand(static_cast<unsigned long>(o.seed * 1000003ULL + static_cast<unsigned long>(i) * 2 + (sign > 0 ? 1 : 0)));
+    nlopt::srand(static_cast<unsigned long>(
+        o.seed * 1000003ULL + static_cast<unsigned long>(i) * 2 + (sign > 0 ? 1 : 0)));
     std::vector<double> x = to_std(t.best_delta);
     run(g, x);
   }
@@ -156,7 +162,8 @@ DeltaOptimum maximise_abs(const ResidualAtState& r, int i, const DeltaSearchOpti
   return best;
 }
 
-double alternation_value(const ResidualAtState& r, int i, const DeltaSearchOptions& o, Eigen::VectorXd* delta) {
+double alternation_value(const ResidualAtState& r, int i, const DeltaSearchOptions& o,
+                         Eigen::VectorXd* delta) {
   double best = -1;
   for (double sign : {1.0, -1.0}) {
     const Eigen::VectorXd d = vertex_alternation(r, i, sign, o);
@@ -169,17 +176,19 @@ double alternation_value(const ResidualAtState& r, int i, const DeltaSearchOptio
   return best;
 }
 
-StateOptimum worst_over_samples(const ResidualSetup& setup, const std::vector<ArmState>& samples, int i,
-                                const DeltaSearchOptions& o, int refine) {
+StateOptimum worst_over_samples(const ResidualSetup& setup, const std::vector<ArmState>& samples,
+                                int i, const DeltaSearchOptions& o, int refine) {
   std::vector<std::pair<double, std::size_t>> ranked;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const ArmState& s = samples[k];
-    if (std::find(s.rows.begin(), s.rows.end(), i) == s.rows.end()) continue;  // force-controlled here
+    if (std::find(s.rows.begin(), s.rows.end(), i) == s.rows.end())
+      continue;  // force-controlled here
     const ResidualAtState r(setup, s);
     ranked.emplace_back(alternation_value(r, i, o, nullptr), k);
   }
   // Largest first; ties by sample index (deterministic).
-  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
   StateOptimum best;
   best.state_evaluations = static_cast<long>(ranked.size());
   double best_value = -1;
@@ -221,21 +230,25 @@ std::optional<ArmState> box_state(const BoxProblem& p, const double* z) {
     q(fj[static_cast<std::size_t>(j)]) = z[j];
     qd(fj[static_cast<std::size_t>(j)]) = z[n + j];
   }
-  const ReferenceSample ref = ConstantPoseReference(p.space, forward_kinematics(*p.kp, q)).sample(0);
+  const ReferenceSample ref =
+      ConstantPoseReference(p.space, forward_kinematics(*p.kp, q)).sample(0);
   TaskCoordinates c;
   try {
     c = task_coordinates(*p.kp, fj, p.space, ref, q, qd, false);
   } catch (const std::domain_error&) {
     return std::nullopt;
   }
-  if (p.space == ControlSpace::spatial && std::abs(c.sin_beta) < p.box->min_sin_beta) return std::nullopt;
+  if (p.space == ControlSpace::spatial && std::abs(c.sin_beta) < p.box->min_sin_beta)
+    return std::nullopt;
   const Eigen::MatrixXd PJ = c.P * c.J;
-  if (Eigen::JacobiSVD<Eigen::MatrixXd>(PJ).singularValues().minCoeff() < p.box->min_sigma) return std::nullopt;
+  if (Eigen::JacobiSVD<Eigen::MatrixXd>(PJ).singularValues().minCoeff() < p.box->min_sigma)
+    return std::nullopt;
   // Frozen M(0): the row g = (PJ M0^-1)_i, and a(q_dd) = g W(q_dd) with W linear in q_dd.
   ArmState s0 = arm_state(*p.kp, fj, p.space, ref, q, qd, JointVector::Zero());
   const ResidualAtState r0(*p.setup, s0);
   const Eigen::MatrixXd M0 = r0.matrix(Eigen::VectorXd::Zero(r0.dimension()));
-  const Eigen::RowVectorXd gi = M0.transpose().partialPivLu().solve(PJ.row(p.i).transpose()).transpose();
+  const Eigen::RowVectorXd gi =
+      M0.transpose().partialPivLu().solve(PJ.row(p.i).transpose()).transpose();
   // W(q_dd) = W(0) + sum_j q_dd_j dW_j, dW_j from Y(q, 0, e_j) - Y(q, 0, 0).
   const ParameterVector chi = parameter_vector(p.setup->truth);
   const Regressor Yg = regressor(p.setup->truth, q, JointVector::Zero(), JointVector::Zero());
@@ -258,7 +271,8 @@ std::optional<ArmState> box_state(const BoxProblem& p, const double* z) {
   long best_vertex = 0;
   for (long v = 0; v < (1L << n); ++v) {
     Eigen::RowVectorXd a = base;
-    for (Eigen::Index j = 0; j < n; ++j) a += ((v >> j) & 1 ? 1.0 : -1.0) * p.box->qdd_max(j) * dA[static_cast<std::size_t>(j)];
+    for (Eigen::Index j = 0; j < n; ++j)
+      a += ((v >> j) & 1 ? 1.0 : -1.0) * p.box->qdd_max(j) * dA[static_cast<std::size_t>(j)];
     const double l1 = a.lpNorm<1>();
     if (l1 > best) {
       best = l1;
@@ -267,7 +281,8 @@ std::optional<ArmState> box_state(const BoxProblem& p, const double* z) {
   }
   JointVector qdd = JointVector::Zero();
   for (Eigen::Index j = 0; j < n; ++j)
-    qdd(fj[static_cast<std::size_t>(j)]) = ((best_vertex >> j) & 1 ? 1.0 : -1.0) * p.box->qdd_max(j);
+    qdd(fj[static_cast<std::size_t>(j)]) =
+        ((best_vertex >> j) & 1 ? 1.0 : -1.0) * p.box->qdd_max(j);
   s0.qdd_rad_s2 = qdd;
   return s0;
 }
@@ -288,9 +303,10 @@ double box_objective(unsigned /*n*/, const double* z, double* /*grad*/, void* da
 
 }  // namespace
 
-StateOptimum worst_over_box(const ResidualSetup& setup, const KinematicParameters& kp, ControlSpace space,
-                            const JointVector& q_locked, const StateBox& box, int i, const DeltaSearchOptions& o,
-                            int maxeval, const std::vector<ArmState>& seeds) {
+StateOptimum worst_over_box(const ResidualSetup& setup, const KinematicParameters& kp,
+                            ControlSpace space, const JointVector& q_locked, const StateBox& box,
+                            int i, const DeltaSearchOptions& o, int maxeval,
+                            const std::vector<ArmState>& seeds) {
   const auto n = static_cast<Eigen::Index>(setup.free_joints.size());
   BoxProblem p{&setup, &kp, space, q_locked, &box, i, &o};
   std::vector<double> lb(static_cast<std::size_t>(2 * n)), ub(static_cast<std::size_t>(2 * n));
@@ -313,8 +329,11 @@ StateOptimum worst_over_box(const ResidualSetup& setup, const KinematicParameter
   for (std::size_t k = 0; k < seeds.size(); k += 10) {
     std::vector<double> zs(static_cast<std::size_t>(2 * n));
     for (Eigen::Index j = 0; j < n; ++j) {
-      zs[static_cast<std::size_t>(j)] = std::clamp(seeds[k].q_rad(setup.free_joints[static_cast<std::size_t>(j)]), lb[static_cast<std::size_t>(j)], ub[static_cast<std::size_t>(j)]);
-      zs[static_cast<std::size_t>(n + j)] = seeds[k].qd_rad_s(setup.free_joints[static_cast<std::size_t>(j)]);
+      zs[static_cast<std::size_t>(j)] =
+          std::clamp(seeds[k].q_rad(setup.free_joints[static_cast<std::size_t>(j)]),
+                     lb[static_cast<std::size_t>(j)], ub[static_cast<std::size_t>(j)]);
+      zs[static_cast<std::size_t>(n + j)] =
+          seeds[k].qd_rad_s(setup.free_joints[static_cast<std::size_t>(j)]);
     }
     box_objective(static_cast<unsigned>(2 * n), zs.data(), nullptr, &p);
   }
@@ -331,8 +350,10 @@ StateOptimum worst_over_box(const ResidualSetup& setup, const KinematicParameter
     l.set_maxeval(std::max(50, maxeval / 4));
     std::vector<double> z0(static_cast<std::size_t>(2 * n));
     for (Eigen::Index j = 0; j < n; ++j) {
-      z0[static_cast<std::size_t>(j)] = p.best_state.q_rad(setup.free_joints[static_cast<std::size_t>(j)]);
-      z0[static_cast<std::size_t>(n + j)] = p.best_state.qd_rad_s(setup.free_joints[static_cast<std::size_t>(j)]);
+      z0[static_cast<std::size_t>(j)] =
+          p.best_state.q_rad(setup.free_joints[static_cast<std::size_t>(j)]);
+      z0[static_cast<std::size_t>(n + j)] =
+          p.best_state.qd_rad_s(setup.free_joints[static_cast<std::size_t>(j)]);
     }
     for (std::size_t k = 0; k < z0.size(); ++k) z0[k] = std::clamp(z0[k], lb[k], ub[k]);
     run(l, z0);

@@ -62,7 +62,8 @@ TaskContext make_context(const StudyOptions& o, const std::string& task, const s
   c.setup.active = nonzero_parameters(e.truth);
   const ControllerGains& g = s.controller.gains;
   if (c.setup.law == PositionLaw::passive) {
-    c.setup.K_D = Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
+    c.setup.K_D =
+        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
     c.info.gains = g.Lambda;
     c.info.damping = g.K_D;
     c.info.impulse_l1_times_gain = 1.0;
@@ -74,10 +75,11 @@ TaskContext make_context(const StudyOptions& o, const std::string& task, const s
   c.info.free_joints = c.setup.free_joints;
   c.info.active_parameters = static_cast<int>(c.setup.active.size());
   c.info.zero_parameters = kParameterCount - c.info.active_parameters;
-  c.free_end_s = s.task_kind() == TaskKind::planar ? std::get<PlanarTaskParameters>(s.task).free_duration_s
-                                                   : std::get<SphereTaskParameters>(s.task).approach_duration_s;
-  c.samples = trajectory_states(e.truth.kinematics, c.setup.free_joints, *e.reference, e.initial_state.q_rad,
-                                s.simulation.end_time_s, o.sample_period_s);
+  c.free_end_s = s.task_kind() == TaskKind::planar
+                     ? std::get<PlanarTaskParameters>(s.task).free_duration_s
+                     : std::get<SphereTaskParameters>(s.task).approach_duration_s;
+  c.samples = trajectory_states(e.truth.kinematics, c.setup.free_joints, *e.reference,
+                                e.initial_state.q_rad, s.simulation.end_time_s, o.sample_period_s);
   for (const ArmState& a : c.samples)
     if (a.t_s <= c.free_end_s + 1e-12) c.free_samples.push_back(a);
   c.info.samples = static_cast<int>(c.samples.size());
@@ -99,7 +101,8 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
   out.options = o;
   std::vector<std::unique_ptr<TaskContext>> contexts;
   for (const std::string& task : o.tasks)
-    for (const std::string law : {"dnl", "passive"}) contexts.push_back(std::make_unique<TaskContext>(make_context(o, task, law)));
+    for (const std::string law : {"dnl", "passive"})
+      contexts.push_back(std::make_unique<TaskContext>(make_context(o, task, law)));
   for (const auto& c : contexts) out.tasks.push_back(c->info);
 
   // The problems, in a fixed order.
@@ -142,13 +145,14 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
     if (p.state_set == "trajectory") {
       p.optimum = worst_over_samples(c.setup, c.samples, p.direction, d, o.refine);
     } else {
-      p.optimum = worst_over_box(c.setup, c.experiment.truth.kinematics, c.space, c.experiment.initial_state.q_rad,
-                                 c.box, p.direction, d, o.box_evaluations, c.samples);
+      p.optimum = worst_over_box(c.setup, c.experiment.truth.kinematics, c.space,
+                                 c.experiment.initial_state.q_rad, c.box, p.direction, d,
+                                 o.box_evaluations, c.samples);
     }
     if (progress) {
       const std::lock_guard<std::mutex> lock(io);
-      std::cerr << "worst_case: " << ++done << "/" << jobs.size() << " " << p.task << " " << p.law << " " << p.box_percent
-                << " % " << p.state_set << " " << p.direction_name << "\n";
+      std::cerr << "worst_case: " << ++done << "/" << jobs.size() << " " << p.task << " " << p.law
+                << " " << p.box_percent << " % " << p.state_set << " " << p.direction_name << "\n";
     }
   });
 
@@ -160,7 +164,8 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
     for (int k : c.setup.active) p.parameter_names.push_back(parameter_name(k));
     if (o.ipopt && d.f != 0.0) {
       const ResidualAtState r(c.setup, p.optimum.state);
-      p.ipopt = confirm_with_ipopt(r, p.direction, d.f > 0 ? 1.0 : -1.0, p.box_percent / 100.0, o.min_inertia_ratio, d.delta);
+      p.ipopt = confirm_with_ipopt(r, p.direction, d.f > 0 ? 1.0 : -1.0, p.box_percent / 100.0,
+                                   o.min_inertia_ratio, d.delta);
       p.ipopt_relative_gap = (std::abs(p.ipopt.f) - std::abs(d.f)) / std::abs(d.f);
       // A certified (feasible, KKT) Ipopt point above NLopt's is the better worst case.
       if (p.ipopt.solved && p.ipopt_relative_gap > 0) {
@@ -181,8 +186,8 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
     }
     p.gain = c.info.gains[static_cast<std::size_t>(p.direction)];
     p.budget = p.orientation ? o.orientation_budget_rad : o.position_budget_m;
-    p.steady_error = std::abs(d.f) / p.gain;            // Thesis (3.26) / (3.49) analogue
-    p.required_gain = std::abs(d.f) / p.budget;         // Thesis (3.27)
+    p.steady_error = std::abs(d.f) / p.gain;     // Thesis (3.26) / (3.49) analogue
+    p.required_gain = std::abs(d.f) / p.budget;  // Thesis (3.27)
     p.gain_sufficient = p.gain >= p.required_gain;
   }
   for (Job& job : jobs) out.problems.push_back(job.p);
@@ -215,15 +220,17 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
       s.box_percent = p.box_percent;
       s.direction = p.direction;
       s.direction_name = p.direction_name;
-      s.result = simulate_worst_case(c.experiment, c.setup, full_delta(c.setup, p.optimum.delta.delta), c.free_samples,
-                                     p.direction, c.free_end_s,
-                                     CrossCheckOptions{o.simulation_log_interval_s});
-      const double factor = c.setup.law == PositionLaw::passive ? 1.0 / p.gain
-                                                                : c.info.impulse_l1_times_gain / p.gain;
+      s.result = simulate_worst_case(
+          c.experiment, c.setup, full_delta(c.setup, p.optimum.delta.delta), c.free_samples,
+          p.direction, c.free_end_s, CrossCheckOptions{o.simulation_log_interval_s});
+      const double factor = c.setup.law == PositionLaw::passive
+                                ? 1.0 / p.gain
+                                : c.info.impulse_l1_times_gain / p.gain;
       s.worst_case_bound = factor * std::abs(p.optimum.delta.f);
       if (progress) {
         const std::lock_guard<std::mutex> lock(io);
-        std::cerr << "worst_case: simulated " << s.task << " " << s.law << " " << s.box_percent << " %\n";
+        std::cerr << "worst_case: simulated " << s.task << " " << s.law << " " << s.box_percent
+                  << " %\n";
       }
     });
   }

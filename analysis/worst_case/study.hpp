@@ -18,17 +18,17 @@
 namespace puma::worst_case {
 
 struct StudyOptions {
-  std::string scenario_dir;                     // holds the four *_case1.json files
+  std::string scenario_dir;  // holds the four *_case1.json files
   std::vector<double> box_percents = {10, 50, 100};
-  double min_inertia_ratio = 0.1;               // alpha: A_hat >= alpha A in its weakest direction
-  double sample_period_s = 0.01;                // trajectory sampling
-  double rate_factor = 1.0;                     // box rate bounds = factor x trajectory maxima
-  int box_evaluations = 150;                    // DIRECT-L evaluations per box problem (0: no box set)
+  double min_inertia_ratio = 0.1;  // alpha: A_hat >= alpha A in its weakest direction
+  double sample_period_s = 0.01;   // trajectory sampling
+  double rate_factor = 1.0;        // box rate bounds = factor x trajectory maxima
+  int box_evaluations = 150;       // DIRECT-L evaluations per box problem (0: no box set)
   int isres_evaluations = 150;
   int polish_evaluations = 300;
-  int refine = 2;                               // trajectory samples given the full search
+  int refine = 2;  // trajectory samples given the full search
   bool simulate = true;
-  double simulation_log_interval_s = 1e-3;     // the samples the cross-check's sups are taken at
+  double simulation_log_interval_s = 1e-3;  // the samples the cross-check's sups are taken at
   bool ipopt = true;
   int threads = 2;
   std::uint64_t seed = 1;
@@ -49,13 +49,13 @@ struct Problem {  // one (task, law, x, state set, direction)
   bool physically_consistent = true;         // validate_physical_consistency of the estimate
   std::string consistency_message;
   IpoptConfirmation ipopt;
-  double ipopt_relative_gap = 0;             // (|f_ipopt| - |f_nlopt|) / |f_nlopt|
-  bool improved_by_ipopt = false;            // the certified Ipopt point replaced NLopt's
-  double nlopt_worst_residual = 0;           // NLopt's f then
-  double gain = 0;                           // the thesis' K_p,ii (DNL) or Lambda_ii (passive)
-  double steady_error = 0;                   // |f| / gain [m or rad]
-  double budget = 0;                         // e_imp,i
-  double required_gain = 0;                  // (3.27): |f| / e_imp
+  double ipopt_relative_gap = 0;    // (|f_ipopt| - |f_nlopt|) / |f_nlopt|
+  bool improved_by_ipopt = false;   // the certified Ipopt point replaced NLopt's
+  double nlopt_worst_residual = 0;  // NLopt's f then
+  double gain = 0;                  // the thesis' K_p,ii (DNL) or Lambda_ii (passive)
+  double steady_error = 0;          // |f| / gain [m or rad]
+  double budget = 0;                // e_imp,i
+  double required_gain = 0;         // (3.27): |f| / e_imp
   bool gain_sufficient = true;
 };
 
@@ -65,8 +65,8 @@ struct TaskInfo {
   int samples = 0;
   int active_parameters = 0, zero_parameters = 0;
   Eigen::VectorXd qd_max, qdd_max, q_lower, q_upper;
-  std::vector<double> gains;     // K_p (DNL) or Lambda (passive)
-  std::vector<double> damping;   // K_v (DNL) or K_D (passive)
+  std::vector<double> gains;         // K_p (DNL) or Lambda (passive)
+  std::vector<double> damping;       // K_v (DNL) or K_D (passive)
   double impulse_l1_times_gain = 1;  // Kp ||h||_1 (DNL, row 0), 1 (passive)
 };
 
@@ -76,7 +76,8 @@ struct SimulationCheck {
   int direction = 0;
   std::string direction_name;
   CrossCheck result;
-  double worst_case_bound = 0;  // ||h||_1 |f_max| (or |f_max| / Lambda): the bound from the worst case itself
+  double worst_case_bound =
+      0;  // ||h||_1 |f_max| (or |f_max| / Lambda): the bound from the worst case itself
 };
 
 struct StudyResult {

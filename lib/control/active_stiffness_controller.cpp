@@ -9,10 +9,10 @@
 
 namespace puma {
 
-ActiveStiffnessController::ActiveStiffnessController(DynamicModel estimate, std::vector<int> free_joints,
-                                                     ControlSpace space, const Eigen::Matrix3d& R_c0,
-                                                     std::shared_ptr<const JointReference> reference,
-                                                     Eigen::VectorXd K_c, Eigen::VectorXd K_v)
+ActiveStiffnessController::ActiveStiffnessController(
+    DynamicModel estimate, std::vector<int> free_joints, ControlSpace space,
+    const Eigen::Matrix3d& R_c0, std::shared_ptr<const JointReference> reference,
+    Eigen::VectorXd K_c, Eigen::VectorXd K_v)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       space_(space),
@@ -25,8 +25,10 @@ ActiveStiffnessController::ActiveStiffnessController(DynamicModel estimate, std:
   if (free_joints_ != (planar ? kPlanarFreeJoints : kAllJoints)) {
     throw std::invalid_argument("active stiffness: free joints do not fit the space");
   }
-  if (K_c_.size() != (planar ? 3 : 6) || K_v_.size() != static_cast<Eigen::Index>(free_joints_.size())) {
-    throw std::invalid_argument("active stiffness: K_c needs one entry per compliance coordinate, K_v per joint");
+  if (K_c_.size() != (planar ? 3 : 6) ||
+      K_v_.size() != static_cast<Eigen::Index>(free_joints_.size())) {
+    throw std::invalid_argument(
+        "active stiffness: K_c needs one entry per compliance coordinate, K_v per joint");
   }
   if (!K_c_.allFinite() || !K_v_.allFinite() || K_c_.minCoeff() < 0 || K_v_.minCoeff() < 0) {
     throw std::invalid_argument("active stiffness: K_c and K_v must be finite and >= 0");

@@ -25,8 +25,9 @@ class ActiveStiffnessController final : public Controller {
   // Throws std::invalid_argument: sizes, non-finite or negative entries, a singular J_c(q^d)
   // is not checked (K_q is then only semi-definite, as (2.12) allows).
   ActiveStiffnessController(DynamicModel estimate, std::vector<int> free_joints, ControlSpace space,
-                            const Eigen::Matrix3d& R_c0, std::shared_ptr<const JointReference> reference,
-                            Eigen::VectorXd K_c, Eigen::VectorXd K_v_N_m_s_rad);
+                            const Eigen::Matrix3d& R_c0,
+                            std::shared_ptr<const JointReference> reference, Eigen::VectorXd K_c,
+                            Eigen::VectorXd K_v_N_m_s_rad);
   JointVector torque(const ControllerInput& in) const override;
   // K_q of (2.12) at time t (n x n, free joints).
   Eigen::MatrixXd joint_stiffness(double t_s) const;

@@ -9,10 +9,9 @@
 
 namespace puma {
 
-AdaptiveComputedTorqueController::AdaptiveComputedTorqueController(DynamicModel initial_estimate,
-                                                                   std::vector<int> free_joints,
-                                                                   std::shared_ptr<const JointReference> reference,
-                                                                   AdaptiveComputedTorqueGains gains)
+AdaptiveComputedTorqueController::AdaptiveComputedTorqueController(
+    DynamicModel initial_estimate, std::vector<int> free_joints,
+    std::shared_ptr<const JointReference> reference, AdaptiveComputedTorqueGains gains)
     : estimate_(std::move(initial_estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
@@ -24,10 +23,12 @@ AdaptiveComputedTorqueController::AdaptiveComputedTorqueController(DynamicModel 
       !(g.Kv.minCoeff() > 0) || !(g.Psi.minCoeff() > 0) || !((g.Kv - g.Psi).minCoeff() > 0) ||
       !(g.Gamma_inverse.minCoeff() >= 0) || !g.Gamma_inverse.allFinite()) {
     throw std::invalid_argument(
-        "adaptive computed torque: Kp, Kv, Psi need n entries, Kp, Kv > 0, 0 < Psi < Kv, Gamma^-1 >= 0");
+        "adaptive computed torque: Kp, Kv, Psi need n entries, Kp, Kv > 0, 0 < Psi < Kv, Gamma^-1 "
+        ">= 0");
   }
   if (!g.acceleration_sensor && !(g.acceleration_filter_s > 0)) {
-    throw std::invalid_argument("adaptive computed torque: the acceleration filter time must be > 0");
+    throw std::invalid_argument(
+        "adaptive computed torque: the acceleration filter time must be > 0");
   }
 }
 
@@ -55,7 +56,8 @@ JointVector AdaptiveComputedTorqueController::torque(const ControllerInput& in) 
   for (std::size_t k = 0; k < free_joints_.size(); ++k) {
     const int j = free_joints_[k];
     const auto i = static_cast<Eigen::Index>(k);
-    u[j] = d.qdd_rad_s2[j] + gains_.Kv[i] * (d.qd_rad_s[j] - in.qd_rad_s[j]) + gains_.Kp[i] * (d.q_rad[j] - in.q_rad[j]);
+    u[j] = d.qdd_rad_s2[j] + gains_.Kv[i] * (d.qd_rad_s[j] - in.qd_rad_s[j]) +
+           gains_.Kp[i] * (d.q_rad[j] - in.q_rad[j]);
   }
   // Thesis (2.27): A_hat u + H_hat = Y(q, q_dot, u) chi_hat.
   JointVector tau = regressor(estimate_, in.q_rad, in.qd_rad_s, u) * chi_hat(in);
@@ -65,7 +67,8 @@ JointVector AdaptiveComputedTorqueController::torque(const ControllerInput& in) 
   return out;
 }
 
-void AdaptiveComputedTorqueController::state_rate(const ControllerInput& in, std::span<double> rate) const {
+void AdaptiveComputedTorqueController::state_rate(const ControllerInput& in,
+                                                  std::span<double> rate) const {
   const JointReferenceSample d = reference_->sample(in.t_s);
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
   JointVector qdd = JointVector::Zero();
@@ -74,7 +77,9 @@ void AdaptiveComputedTorqueController::state_rate(const ControllerInput& in, std
   } else {
     for (std::size_t k = 0; k < free_joints_.size(); ++k) {
       const int j = free_joints_[k];
-      const double w = in.state.size() == static_cast<std::size_t>(state_size()) ? in.state[kParameterCount + k] : 0.0;
+      const double w = in.state.size() == static_cast<std::size_t>(state_size())
+                           ? in.state[kParameterCount + k]
+                           : 0.0;
       qdd[j] = (in.qd_rad_s[j] - w) / gains_.acceleration_filter_s;
       rate[kParameterCount + k] = qdd[j];  // w_dot = (q_dot - w) / tau
     }
@@ -84,7 +89,8 @@ void AdaptiveComputedTorqueController::state_rate(const ControllerInput& in, std
   const Eigen::MatrixXd A_hat = A_hat_full(free_joints_, free_joints_);
   const Eigen::LLT<Eigen::MatrixXd> llt(A_hat);
   if (llt.info() != Eigen::Success) {
-    throw std::domain_error("adaptive computed torque: the estimated inertia is not positive definite");
+    throw std::domain_error(
+        "adaptive computed torque: the estimated inertia is not positive definite");
   }
   const Regressor Y = regressor(estimate_, in.q_rad, in.qd_rad_s, qdd);
   Eigen::VectorXd E1(n);
@@ -93,10 +99,12 @@ void AdaptiveComputedTorqueController::state_rate(const ControllerInput& in, std
     const auto i = static_cast<Eigen::Index>(k);
     E1[i] = (d.qd_rad_s[j] - in.qd_rad_s[j]) + gains_.Psi[i] * (d.q_rad[j] - in.q_rad[j]);
   }
-  // Thesis (2.28): chi_hat_dot = Gamma^-1 (A_hat^-1 Y)^T E_1 = Gamma^-1 Y^T (A_hat^-1 E_1) (A_hat symmetric).
+  // Thesis (2.28): chi_hat_dot = Gamma^-1 (A_hat^-1 Y)^T E_1 = Gamma^-1 Y^T (A_hat^-1 E_1) (A_hat
+  // symmetric).
   const Eigen::VectorXd w = llt.solve(E1);
   const Eigen::MatrixXd Y_f = Y(free_joints_, Eigen::all);
-  const ParameterVector chi_dot = gains_.Gamma_inverse.cwiseProduct(ParameterVector(Y_f.transpose() * w));
+  const ParameterVector chi_dot =
+      gains_.Gamma_inverse.cwiseProduct(ParameterVector(Y_f.transpose() * w));
   for (int k = 0; k < kParameterCount; ++k) rate[static_cast<std::size_t>(k)] = chi_dot[k];
 }
 

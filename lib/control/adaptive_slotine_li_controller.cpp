@@ -7,21 +7,24 @@ namespace puma {
 Regressor slotine_li_regressor(const DynamicModel& dm, const JointVector& q, const JointVector& qd,
                                const JointVector& qd_r, const JointVector& qdd_r) {
   const JointVector zero = JointVector::Zero();
-  return regressor(dm, q, zero, qdd_r) + 0.25 * (regressor(dm, q, qd + qd_r, zero) - regressor(dm, q, qd - qd_r, zero));
+  return regressor(dm, q, zero, qdd_r) +
+         0.25 * (regressor(dm, q, qd + qd_r, zero) - regressor(dm, q, qd - qd_r, zero));
 }
 
-SlotineLiAdaptiveController::SlotineLiAdaptiveController(DynamicModel initial_estimate, std::vector<int> free_joints,
-                                                         std::shared_ptr<const JointReference> reference,
-                                                         SlotineLiAdaptiveGains gains)
+SlotineLiAdaptiveController::SlotineLiAdaptiveController(
+    DynamicModel initial_estimate, std::vector<int> free_joints,
+    std::shared_ptr<const JointReference> reference, SlotineLiAdaptiveGains gains)
     : estimate_(std::move(initial_estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
       gains_(std::move(gains)) {
   if (!reference_) throw std::invalid_argument("adaptive Slotine-Li: no joint reference");
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
-  if (gains_.Lambda_1_s.size() != n || gains_.K_D_N_m_s_rad.size() != n || !(gains_.Lambda_1_s.minCoeff() > 0) ||
-      !(gains_.K_D_N_m_s_rad.minCoeff() > 0) || !(gains_.Gamma_inverse.minCoeff() >= 0)) {
-    throw std::invalid_argument("adaptive Slotine-Li: Lambda, K_D need n entries > 0, Gamma^-1 entries >= 0");
+  if (gains_.Lambda_1_s.size() != n || gains_.K_D_N_m_s_rad.size() != n ||
+      !(gains_.Lambda_1_s.minCoeff() > 0) || !(gains_.K_D_N_m_s_rad.minCoeff() > 0) ||
+      !(gains_.Gamma_inverse.minCoeff() >= 0)) {
+    throw std::invalid_argument(
+        "adaptive Slotine-Li: Lambda, K_D need n entries > 0, Gamma^-1 entries >= 0");
   }
 }
 
@@ -30,7 +33,8 @@ std::vector<double> SlotineLiAdaptiveController::initial_state() const {
   return std::vector<double>(chi.data(), chi.data() + kParameterCount);
 }
 
-SlotineLiAdaptiveController::Terms SlotineLiAdaptiveController::terms(const ControllerInput& in) const {
+SlotineLiAdaptiveController::Terms SlotineLiAdaptiveController::terms(
+    const ControllerInput& in) const {
   const JointReferenceSample d = reference_->sample(in.t_s);
   JointVector qd_r = JointVector::Zero(), qdd_r = JointVector::Zero(), r = JointVector::Zero();
   for (std::size_t k = 0; k < free_joints_.size(); ++k) {
@@ -43,13 +47,16 @@ SlotineLiAdaptiveController::Terms SlotineLiAdaptiveController::terms(const Cont
   return {slotine_li_regressor(estimate_, in.q_rad, in.qd_rad_s, qd_r, qdd_r), r};
 }
 
-JointVector SlotineLiAdaptiveController::sliding_variable(const ControllerInput& in) const { return terms(in).r; }
+JointVector SlotineLiAdaptiveController::sliding_variable(const ControllerInput& in) const {
+  return terms(in).r;
+}
 
 JointVector SlotineLiAdaptiveController::torque(const ControllerInput& in) const {
   const Terms t = terms(in);
-  const ParameterVector chi_hat = in.state.size() == static_cast<std::size_t>(kParameterCount)
-                                      ? ParameterVector(Eigen::Map<const ParameterVector>(in.state.data()))
-                                      : parameter_vector(estimate_);
+  const ParameterVector chi_hat =
+      in.state.size() == static_cast<std::size_t>(kParameterCount)
+          ? ParameterVector(Eigen::Map<const ParameterVector>(in.state.data()))
+          : parameter_vector(estimate_);
   const JointVector tau_full = t.Y_r * chi_hat;  // Thesis (2.29)-(2.30), the model part
   JointVector out = JointVector::Zero();
   for (std::size_t k = 0; k < free_joints_.size(); ++k) {
@@ -59,7 +66,8 @@ JointVector SlotineLiAdaptiveController::torque(const ControllerInput& in) const
   return out;
 }
 
-void SlotineLiAdaptiveController::state_rate(const ControllerInput& in, std::span<double> rate) const {
+void SlotineLiAdaptiveController::state_rate(const ControllerInput& in,
+                                             std::span<double> rate) const {
   const Terms t = terms(in);  // r is zero on locked joints, so their rows do not adapt
   const ParameterVector chi_dot = -gains_.Gamma_inverse.cwiseProduct(t.Y_r.transpose() * t.r);
   for (int k = 0; k < kParameterCount; ++k) rate[static_cast<std::size_t>(k)] = chi_dot[k];

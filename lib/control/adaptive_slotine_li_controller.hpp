@@ -1,6 +1,6 @@
 // Adaptive passive control of Slotine and Li, (2.29)-(2.30) (§2.3.1.6.2), in joint space:
-//   e = q^d - q,  q_dot_r = q_dot^d + Lambda e,  q_dd_r = q_dd^d + Lambda e_dot,  r = q_dot - q_dot_r
-//   Gamma = A(q, chi_hat) q_dd_r + C(q, q_dot, chi_hat) q_dot_r + g(q, chi_hat) - K_D r
+//   e = q^d - q,  q_dot_r = q_dot^d + Lambda e,  q_dd_r = q_dd^d + Lambda e_dot,  r = q_dot -
+//   q_dot_r Gamma = A(q, chi_hat) q_dd_r + C(q, q_dot, chi_hat) q_dot_r + g(q, chi_hat) - K_D r
 //         = Y_r(q, q_dot, q_dot_r, q_dd_r) chi_hat - K_D r                      (2.29)-(2.30)
 //   chi_hat_dot = -Gamma_a^-1 Y_r^T r                                          (update law)
 // ((2.30)'s "+ K_v e_dot_r" with e_r = q_r - q is -K_D r.) chi are the 66 standard parameters
@@ -23,8 +23,8 @@
 namespace puma {
 
 struct SlotineLiAdaptiveGains {
-  Eigen::VectorXd Lambda_1_s;      // per free joint
-  Eigen::VectorXd K_D_N_m_s_rad;   // per free joint
+  Eigen::VectorXd Lambda_1_s;                                      // per free joint
+  Eigen::VectorXd K_D_N_m_s_rad;                                   // per free joint
   ParameterVector Gamma_inverse = ParameterVector::Constant(1.0);  // diagonal of Gamma_a^-1
 };
 
@@ -35,7 +35,8 @@ Regressor slotine_li_regressor(const DynamicModel& dm, const JointVector& q, con
 class SlotineLiAdaptiveController final : public Controller {
  public:
   SlotineLiAdaptiveController(DynamicModel initial_estimate, std::vector<int> free_joints,
-                              std::shared_ptr<const JointReference> reference, SlotineLiAdaptiveGains gains);
+                              std::shared_ptr<const JointReference> reference,
+                              SlotineLiAdaptiveGains gains);
   int state_size() const override { return kParameterCount; }
   std::vector<double> initial_state() const override;
   JointVector torque(const ControllerInput& in) const override;

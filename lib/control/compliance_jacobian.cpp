@@ -7,8 +7,8 @@
 
 namespace puma {
 
-Eigen::MatrixXd compliance_jacobian(const KinematicParameters& kp, ControlSpace space, const Eigen::Matrix3d& R_c0,
-                                    const JointVector& q) {
+Eigen::MatrixXd compliance_jacobian(const KinematicParameters& kp, ControlSpace space,
+                                    const Eigen::Matrix3d& R_c0, const JointVector& q) {
   const Matrix6 J = geometric_jacobian(kp, q, JacobianPoint::tool, JacobianFrame::base);
   if (space == ControlSpace::planar) {
     const std::vector<int>& f = kPlanarFreeJoints;
@@ -27,8 +27,8 @@ Eigen::MatrixXd compliance_jacobian(const KinematicParameters& kp, ControlSpace 
   return Jc;
 }
 
-Eigen::VectorXd compliance_displacement(ControlSpace space, const Eigen::Matrix3d& R_c0, const Pose& X,
-                                        const Pose& Xd) {
+Eigen::VectorXd compliance_displacement(ControlSpace space, const Eigen::Matrix3d& R_c0,
+                                        const Pose& X, const Pose& Xd) {
   const Eigen::Vector3d dp = Xd.translation() - X.translation();
   const Eigen::AngleAxisd aa(Eigen::Matrix3d(Xd.linear() * X.linear().transpose()));
   const Eigen::Vector3d dth = aa.angle() * aa.axis();

@@ -22,7 +22,7 @@ Eigen::MatrixXd compliance_jacobian(const KinematicParameters& kp, ControlSpace 
 // The small displacement of E from pose X to pose X^d, in the same coordinates:
 // planar (x_c . (p^d - p), z_c . (p^d - p), phi^d - phi); spatial (R_c0 (p^d - p),
 // R_c0 rotvec(R^d R^T)).
-Eigen::VectorXd compliance_displacement(ControlSpace space, const Eigen::Matrix3d& R_c0, const Pose& X_0E,
-                                        const Pose& Xd_0E);
+Eigen::VectorXd compliance_displacement(ControlSpace space, const Eigen::Matrix3d& R_c0,
+                                        const Pose& X_0E, const Pose& Xd_0E);
 
 }  // namespace puma

@@ -13,12 +13,14 @@ namespace puma {
 void validate_joint_pid_gains(const JointPidGains& g, Eigen::Index n, const char* who) {
   auto check = [&](const Eigen::VectorXd& v, const char* name, bool strictly) {
     if (v.size() != n) {
-      throw std::invalid_argument(std::string(who) + ": " + name + " needs " + std::to_string(n) + " entries");
+      throw std::invalid_argument(std::string(who) + ": " + name + " needs " + std::to_string(n) +
+                                  " entries");
     }
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!std::isfinite(v[i]) || v[i] < 0 || (strictly && v[i] == 0)) {
-        throw std::invalid_argument(std::string(who) + ": " + name + "[" + std::to_string(i) +
-                                    (strictly ? "] must be finite and > 0" : "] must be finite and >= 0"));
+        throw std::invalid_argument(
+            std::string(who) + ": " + name + "[" + std::to_string(i) +
+            (strictly ? "] must be finite and > 0" : "] must be finite and >= 0"));
       }
     }
   };
@@ -27,7 +29,8 @@ void validate_joint_pid_gains(const JointPidGains& g, Eigen::Index n, const char
   check(g.Ki, "Ki", false);
 }
 
-ComputedTorqueController::ComputedTorqueController(DynamicModel estimate, std::vector<int> free_joints,
+ComputedTorqueController::ComputedTorqueController(DynamicModel estimate,
+                                                   std::vector<int> free_joints,
                                                    std::shared_ptr<const JointReference> reference,
                                                    JointPidGains gains, ModelPoint model_point)
     : estimate_(std::move(estimate)),
@@ -36,7 +39,8 @@ ComputedTorqueController::ComputedTorqueController(DynamicModel estimate, std::v
       gains_(std::move(gains)),
       model_point_(model_point) {
   if (!reference_) throw std::invalid_argument("computed torque: no joint reference");
-  validate_joint_pid_gains(gains_, static_cast<Eigen::Index>(free_joints_.size()), "computed torque");
+  validate_joint_pid_gains(gains_, static_cast<Eigen::Index>(free_joints_.size()),
+                           "computed torque");
 }
 
 JointVector ComputedTorqueController::torque(const ControllerInput& in) const {
@@ -44,12 +48,14 @@ JointVector ComputedTorqueController::torque(const ControllerInput& in) const {
   const Eigen::VectorXd e = (d.q_rad - in.q_rad)(free_joints_);
   const Eigen::VectorXd e_dot = (d.qd_rad_s - in.qd_rad_s)(free_joints_);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(e.size());
-  for (Eigen::Index k = 0; k < z.size() && k < static_cast<Eigen::Index>(in.state.size()); ++k) z[k] = in.state[k];
-  const Eigen::VectorXd pid = gains_.Kp.cwiseProduct(e) + gains_.Kv.cwiseProduct(e_dot) + gains_.Ki.cwiseProduct(z);
+  for (Eigen::Index k = 0; k < z.size() && k < static_cast<Eigen::Index>(in.state.size()); ++k)
+    z[k] = in.state[k];
+  const Eigen::VectorXd pid =
+      gains_.Kp.cwiseProduct(e) + gains_.Kv.cwiseProduct(e_dot) + gains_.Ki.cwiseProduct(z);
   JointVector tau = JointVector::Zero();
   if (model_point_ == ModelPoint::desired_state) {
     tau = inverse_dynamics(estimate_, d.q_rad, d.qd_rad_s, d.qdd_rad_s2);  // Gamma^d, Thesis (2.22)
-    tau(free_joints_) += pid;                                                // Thesis (2.21)
+    tau(free_joints_) += pid;                                              // Thesis (2.21)
   } else {
     JointVector u = d.qdd_rad_s2;  // Thesis (2.23)-(2.24): u = q_dd^d + PID
     u(free_joints_) += pid;

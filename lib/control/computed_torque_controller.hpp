@@ -37,7 +37,9 @@ class ComputedTorqueController final : public Controller {
   ComputedTorqueController(DynamicModel estimate, std::vector<int> free_joints,
                            std::shared_ptr<const JointReference> reference, JointPidGains gains,
                            ModelPoint model_point = ModelPoint::desired_state);
-  int state_size() const override { return static_cast<int>(free_joints_.size()); }  // int e dt [rad s]
+  int state_size() const override {
+    return static_cast<int>(free_joints_.size());
+  }  // int e dt [rad s]
   JointVector torque(const ControllerInput& in) const override;
   void state_rate(const ControllerInput& in, std::span<double> rate) const override;
 

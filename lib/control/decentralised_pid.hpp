@@ -24,7 +24,7 @@
 namespace puma {
 
 struct InertiaDiagonalMaximum {
-  JointVector a_kg_m2 = JointVector::Zero();  // a_j = max A_jj over the box
+  JointVector a_kg_m2 = JointVector::Zero();   // a_j = max A_jj over the box
   std::array<JointVector, kDof> argmax_rad{};  // a configuration where it is reached
 };
 
@@ -39,12 +39,13 @@ InertiaDiagonalMaximum max_inertia_diagonal(const DynamicModel& dm, const JointV
 // The gain rule above for joints `free_joints`: a_j, the link-side viscous friction F_vj of
 // `dm`, and omega_j [rad/s] (> 0). Throws std::invalid_argument when 3 a_j omega_j <= F_vj.
 JointPidGains decentralised_pid_gains(const DynamicModel& dm, const JointVector& a_kg_m2,
-                                      const std::vector<int>& free_joints, const Eigen::VectorXd& omega_rad_s);
+                                      const std::vector<int>& free_joints,
+                                      const Eigen::VectorXd& omega_rad_s);
 
 class DecentralisedPidController final : public Controller {
  public:
-  DecentralisedPidController(std::vector<int> free_joints, std::shared_ptr<const JointReference> reference,
-                             JointPidGains gains);
+  DecentralisedPidController(std::vector<int> free_joints,
+                             std::shared_ptr<const JointReference> reference, JointPidGains gains);
   int state_size() const override { return static_cast<int>(free_joints_.size()); }
   JointVector torque(const ControllerInput& in) const override;
   void state_rate(const ControllerInput& in, std::span<double> rate) const override;

@@ -8,16 +8,18 @@
 
 namespace puma {
 
-ExternalHybridController::ExternalHybridController(DynamicModel estimate, std::vector<int> free_joints,
-                                                   std::shared_ptr<const TaskReference> reference, DnlGains inner,
-                                                   ExternalForceLoopGains force)
+ExternalHybridController::ExternalHybridController(DynamicModel estimate,
+                                                   std::vector<int> free_joints,
+                                                   std::shared_ptr<const TaskReference> reference,
+                                                   DnlGains inner, ExternalForceLoopGains force)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
       inner_(std::move(inner)),
       force_(force) {
   if (!reference_) throw std::invalid_argument("external hybrid: no task reference");
-  if (free_joints_ != (reference_->space() == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints)) {
+  if (free_joints_ !=
+      (reference_->space() == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints)) {
     throw std::invalid_argument("external hybrid: free joints do not fit the task space");
   }
   if (!std::isfinite(force_.C_p_m_N) || !std::isfinite(force_.C_i_m_N_s) || force_.C_p_m_N < 0 ||
@@ -42,7 +44,9 @@ JointVector ExternalHybridController::torque(const ControllerInput& in) const {
 
 void ExternalHybridController::state_rate(const ControllerInput& in, std::span<double> rate) const {
   const ReferenceSample ref = reference_->sample(in.t_s);
-  rate[0] = ref.mode == ControlMode::contact && in.in_contact ? force_.F_desired_N - in.measured_force_N : 0.0;
+  rate[0] = ref.mode == ControlMode::contact && in.in_contact
+                ? force_.F_desired_N - in.measured_force_N
+                : 0.0;
 }
 
 }  // namespace puma

@@ -21,8 +21,8 @@
 namespace puma {
 
 struct ExternalForceLoopGains {
-  double C_p_m_N = 0;        // proportional compliance
-  double C_i_m_N_s = 2e-4;   // integral compliance
+  double C_p_m_N = 0;       // proportional compliance
+  double C_i_m_N_s = 2e-4;  // integral compliance
   double F_desired_N = 10;
 };
 

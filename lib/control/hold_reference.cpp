@@ -5,10 +5,11 @@
 
 namespace puma {
 
-ContactHoldReference::ContactHoldReference(ControlSpace space, const Pose& X_0E, const Eigen::Matrix3d& R_c0,
-                                           double contact_from_s)
+ContactHoldReference::ContactHoldReference(ControlSpace space, const Pose& X_0E,
+                                           const Eigen::Matrix3d& R_c0, double contact_from_s)
     : space_(space), R_c0_(R_c0), contact_from_s_(contact_from_s) {
-  if ((R_c0 * R_c0.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9 || R_c0.determinant() < 0) {
+  if ((R_c0 * R_c0.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9 ||
+      R_c0.determinant() < 0) {
     throw std::invalid_argument("ContactHoldReference: R_c0 is not a rotation");
   }
   const ConstantPoseReference check(space, X_0E);  // validates the pose for the space

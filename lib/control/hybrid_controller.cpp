@@ -32,7 +32,8 @@ void require_positive(const V& v, Eigen::Index size, const std::string& what) {
 
 void require_non_negative(double v, const char* what) {
   if (!std::isfinite(v) || v < 0) {
-    throw std::invalid_argument(std::string("hybrid controller: ") + what + " must be finite and >= 0");
+    throw std::invalid_argument(std::string("hybrid controller: ") + what +
+                                " must be finite and >= 0");
   }
 }
 
@@ -40,8 +41,8 @@ void require_non_negative(double v, const char* what) {
 // inverse G = (B B^T)^-1, so that the pseudo-inverse of the full-row-rank B is B^T G.
 struct SelectedRows {
   std::vector<int> rows;
-  TaskJacobian B;     // m_s x n
-  TaskMatrix G;       // m_s x m_s
+  TaskJacobian B;  // m_s x n
+  TaskMatrix G;    // m_s x m_s
   double sigma_min = 0;
 };
 
@@ -57,8 +58,8 @@ SelectedRows select_rows(const TaskCoordinates& c, double min_sigma) {
   const double lambda_min = eig.eigenvalues().minCoeff();
   s.sigma_min = std::sqrt(std::max(lambda_min, 0.0));
   if (!(s.sigma_min > min_sigma)) {
-    throw std::domain_error("hybrid controller: S J_c is singular (sigma_min = " +
-                            std::to_string(s.sigma_min) + ")");
+    throw std::domain_error(
+        "hybrid controller: S J_c is singular (sigma_min = " + std::to_string(s.sigma_min) + ")");
   }
   s.G = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
         eig.eigenvectors().transpose();
@@ -81,9 +82,10 @@ HybridController::HybridController(DynamicModel estimate, std::vector<int> free_
   const ControlSpace space = reference_->space();
   const std::vector<int>& expected = space == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints;
   if (free_joints_ != expected) {
-    throw std::invalid_argument(space == ControlSpace::planar
-                                    ? "hybrid controller: the planar task needs free joints 2, 3, 5"
-                                    : "hybrid controller: the spatial task needs all six joints free");
+    throw std::invalid_argument(
+        space == ControlSpace::planar
+            ? "hybrid controller: the planar task needs free joints 2, 3, 5"
+            : "hybrid controller: the spatial task needs all six joints free");
   }
   const int m = task_dimension(space);
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
@@ -107,9 +109,9 @@ HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
   HybridEvaluation ev;
   const ReferenceSample ref = reference_->sample(in.t_s);
   const bool passive = is_passive();
-  ev.coordinates = task_coordinates(estimate_.kinematics, free_joints_, reference_->space(), ref,
-                                    in.q_rad, in.qd_rad_s, /*with_J_dot=*/passive,
-                                    options_.min_sin_beta);
+  ev.coordinates =
+      task_coordinates(estimate_.kinematics, free_joints_, reference_->space(), ref, in.q_rad,
+                       in.qd_rad_s, /*with_J_dot=*/passive, options_.min_sin_beta);
   const TaskCoordinates& c = ev.coordinates;
   const SelectedRows sel = select_rows(c, options_.min_singular_value);
   ev.sigma_min = sel.sigma_min;
@@ -121,12 +123,14 @@ HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
   if (const auto* dnl = std::get_if<DnlGains>(&gains_)) {
     // (3.19)-(3.20): u = X_dd^d + K_v e_dot + K_p e, all in the control coordinates, and
     // q_dd* = (S J_c)^+ (u - J_c_dot q_dot), J_c_dot q_dot = P J_dot q_dot (3.37).
-    const TaskVector u = c.P * c.Xd_ddot + dnl->Kv.cwiseProduct(e_c_dot) + dnl->Kp.cwiseProduct(e_c);
+    const TaskVector u =
+        c.P * c.Xd_ddot + dnl->Kv.cwiseProduct(e_c_dot) + dnl->Kp.cwiseProduct(e_c);
     const TaskVector y = (u - c.P * c.J_dot_qdot)(sel.rows);
     if (options_.dnl_inverse == PseudoInverse::euclidean) {
       ev.qdd_command_rad_s2 = sel.B.transpose() * (sel.G * y);
     } else {
-      const Eigen::MatrixXd A_hat = joint_space_inertia(estimate_, in.q_rad)(free_joints_, free_joints_);
+      const Eigen::MatrixXd A_hat =
+          joint_space_inertia(estimate_, in.q_rad)(free_joints_, free_joints_);
       const Eigen::MatrixXd AinvBt = A_hat.ldlt().solve(sel.B.transpose());
       ev.qdd_command_rad_s2 = AinvBt * (sel.B * AinvBt).ldlt().solve(Eigen::VectorXd(y));
     }
@@ -186,7 +190,9 @@ HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
   return ev;
 }
 
-JointVector HybridController::torque(const ControllerInput& in) const { return evaluate(in).tau_N_m; }
+JointVector HybridController::torque(const ControllerInput& in) const {
+  return evaluate(in).tau_N_m;
+}
 
 void HybridController::state_rate(const ControllerInput& in, std::span<double> rate) const {
   const ReferenceSample ref = reference_->sample(in.t_s);

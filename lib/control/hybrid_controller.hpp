@@ -37,16 +37,16 @@ struct DnlGains {
 };
 
 struct PassiveGains {
-  TaskVector Lambda;  // diagonal, per control coordinate [1/s]
+  TaskVector Lambda;    // diagonal, per control coordinate [1/s]
   Eigen::VectorXd K_D;  // diagonal, per free joint [N m s/rad]
 };
 
 using PositionLawGains = std::variant<DnlGains, PassiveGains>;
 
 struct ForceLoopGains {
-  double K_f = 100;    // proportional [-]
-  double K_fv = 500;   // velocity damping along z_c [N s/m]
-  double K_fi = 100;   // integral [1/s]
+  double K_f = 100;         // proportional [-]
+  double K_fv = 500;        // velocity damping along z_c [N s/m]
+  double K_fi = 100;        // integral [1/s]
   double F_desired_N = 10;  // F^d along z_c (the tool pushes on the environment)
 };
 
@@ -75,15 +75,15 @@ struct HybridControllerOptions {
 // Everything one evaluation computes (for traces, tests and the Lyapunov check).
 struct HybridEvaluation {
   TaskCoordinates coordinates;
-  bool force_integrating = false;     // contact mode and the sensor in contact
-  double force_command_N = 0;         // the bracket of (3.28) (0 in free mode)
-  Eigen::VectorXd tau_position_N_m;   // Gamma_p, free joints
-  Eigen::VectorXd tau_force_N_m;      // Gamma_F, free joints
-  Eigen::VectorXd qdd_command_rad_s2; // DNL: q_dd*
-  Eigen::VectorXd qd_reference_rad_s; // Passive: q_dot_r
-  Eigen::VectorXd qdd_reference_rad_s2;  // Passive: q_dd_r
-  Eigen::VectorXd r_rad_s;            // Passive: r = q_dot - q_dot_r (3.42)
-  double sigma_min = 0;               // of S J_c (selected rows)
+  bool force_integrating = false;             // contact mode and the sensor in contact
+  double force_command_N = 0;                 // the bracket of (3.28) (0 in free mode)
+  Eigen::VectorXd tau_position_N_m;           // Gamma_p, free joints
+  Eigen::VectorXd tau_force_N_m;              // Gamma_F, free joints
+  Eigen::VectorXd qdd_command_rad_s2;         // DNL: q_dd*
+  Eigen::VectorXd qd_reference_rad_s;         // Passive: q_dot_r
+  Eigen::VectorXd qdd_reference_rad_s2;       // Passive: q_dd_r
+  Eigen::VectorXd r_rad_s;                    // Passive: r = q_dot - q_dot_r (3.42)
+  double sigma_min = 0;                       // of S J_c (selected rows)
   JointVector tau_N_m = JointVector::Zero();  // Gamma of (3.29), zero on locked joints
 };
 

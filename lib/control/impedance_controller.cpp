@@ -11,7 +11,8 @@
 namespace puma {
 
 namespace {
-void check_space(const std::shared_ptr<const TaskReference>& r, const std::vector<int>& f, const char* who) {
+void check_space(const std::shared_ptr<const TaskReference>& r, const std::vector<int>& f,
+                 const char* who) {
   if (!r) throw std::invalid_argument(std::string(who) + ": no task reference");
   if (f != (r->space() == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints)) {
     throw std::invalid_argument(std::string(who) + ": free joints do not fit the task space");
@@ -19,20 +20,23 @@ void check_space(const std::shared_ptr<const TaskReference>& r, const std::vecto
 }
 }  // namespace
 
-Eigen::VectorXd compliance_force(ControlSpace space, const Eigen::Matrix3d& R_c0, const ToolWrench& F) {
+Eigen::VectorXd compliance_force(ControlSpace space, const Eigen::Matrix3d& R_c0,
+                                 const ToolWrench& F) {
   const Eigen::Vector3d f_c = R_c0 * F.head<3>();
   if (space == ControlSpace::planar) return Eigen::Vector2d(f_c.x(), f_c.z());
   return f_c;
 }
 
 JointVector decoupled_position_torque(const DynamicModel& est, const std::vector<int>& free_joints,
-                                      ControlSpace space, const ReferenceSample& ref, const DnlGains& g,
-                                      const ControllerInput& in) {
+                                      ControlSpace space, const ReferenceSample& ref,
+                                      const DnlGains& g, const ControllerInput& in) {
   ReferenceSample r = ref;
   r.mode = ControlMode::free_motion;  // S = I
-  const TaskCoordinates c = task_coordinates(est.kinematics, free_joints, space, r, in.q_rad, in.qd_rad_s, false);
+  const TaskCoordinates c =
+      task_coordinates(est.kinematics, free_joints, space, r, in.q_rad, in.qd_rad_s, false);
   // Thesis (3.19)-(3.20) with S = I: q_dd* = J_c^-1 (u - J_c_dot q_dot).
-  const TaskVector u = c.P * c.Xd_ddot + g.Kv.cwiseProduct(c.e_c_dot()) + g.Kp.cwiseProduct(c.e_c());
+  const TaskVector u =
+      c.P * c.Xd_ddot + g.Kv.cwiseProduct(c.e_c_dot()) + g.Kp.cwiseProduct(c.e_c());
   const TaskJacobian Jc = c.P * c.J;
   const Eigen::VectorXd qdd_star = Jc.partialPivLu().solve(Eigen::VectorXd(u - c.P * c.J_dot_qdot));
   JointVector qdd = JointVector::Zero();
@@ -45,8 +49,8 @@ JointVector decoupled_position_torque(const DynamicModel& est, const std::vector
 }
 
 ImpedanceController::ImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
-                                         std::shared_ptr<const TaskReference> reference, Eigen::VectorXd K_c,
-                                         Eigen::VectorXd B_c)
+                                         std::shared_ptr<const TaskReference> reference,
+                                         Eigen::VectorXd K_c, Eigen::VectorXd B_c)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
@@ -54,9 +58,10 @@ ImpedanceController::ImpedanceController(DynamicModel estimate, std::vector<int>
       B_c_(std::move(B_c)) {
   check_space(reference_, free_joints_, "impedance");
   const Eigen::Index m = task_dimension(reference_->space());
-  if (K_c_.size() != m || B_c_.size() != m || K_c_.minCoeff() < 0 || B_c_.minCoeff() < 0 || !K_c_.allFinite() ||
-      !B_c_.allFinite()) {
-    throw std::invalid_argument("impedance: K and B need one finite entry >= 0 per compliance coordinate");
+  if (K_c_.size() != m || B_c_.size() != m || K_c_.minCoeff() < 0 || B_c_.minCoeff() < 0 ||
+      !K_c_.allFinite() || !B_c_.allFinite()) {
+    throw std::invalid_argument(
+        "impedance: K and B need one finite entry >= 0 per compliance coordinate");
   }
 }
 
@@ -64,12 +69,13 @@ JointVector ImpedanceController::torque(const ControllerInput& in) const {
   const ReferenceSample ref = reference_->sample(in.t_s);
   const ControlSpace space = reference_->space();
   const Eigen::MatrixXd Jc = compliance_jacobian(estimate_.kinematics, space, ref.R_c0, in.q_rad);
-  const Eigen::VectorXd dX = compliance_displacement(space, ref.R_c0, forward_kinematics(estimate_.kinematics, in.q_rad),
-                                                     ref.desired.X_0E());
+  const Eigen::VectorXd dX = compliance_displacement(
+      space, ref.R_c0, forward_kinematics(estimate_.kinematics, in.q_rad), ref.desired.X_0E());
   Eigen::VectorXd dX_dot = -Jc * in.qd_rad_s(free_joints_);
   const Vector6 tw = ref.desired.twist_0E();
   if (space == ControlSpace::planar) {
-    dX_dot += Eigen::Vector3d(ref.R_c0.row(0).dot(tw.head<3>()), ref.R_c0.row(2).dot(tw.head<3>()), tw[4]);
+    dX_dot += Eigen::Vector3d(ref.R_c0.row(0).dot(tw.head<3>()), ref.R_c0.row(2).dot(tw.head<3>()),
+                              tw[4]);
   } else {
     dX_dot.head(3) += ref.R_c0 * tw.head<3>();
     dX_dot.tail(3) += ref.R_c0 * tw.tail<3>();
@@ -82,9 +88,9 @@ JointVector ImpedanceController::torque(const ControllerInput& in) const {
   return out;
 }
 
-AdmittanceImpedanceController::AdmittanceImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
-                                                             std::shared_ptr<const TaskReference> reference,
-                                                             ImpedanceParameters Z, DnlGains inner)
+AdmittanceImpedanceController::AdmittanceImpedanceController(
+    DynamicModel estimate, std::vector<int> free_joints,
+    std::shared_ptr<const TaskReference> reference, ImpedanceParameters Z, DnlGains inner)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
@@ -94,14 +100,17 @@ AdmittanceImpedanceController::AdmittanceImpedanceController(DynamicModel estima
   const Eigen::Index mp = reference_->space() == ControlSpace::planar ? 2 : 3;
   for (const Eigen::VectorXd* v : {&Z_.Lambda_kg, &Z_.B_N_s_m, &Z_.K_N_m}) {
     if (v->size() != mp || !v->allFinite() || v->minCoeff() < 0) {
-      throw std::invalid_argument("impedance (force measured): Lambda, B, K need one finite entry >= 0 per position axis of c");
+      throw std::invalid_argument(
+          "impedance (force measured): Lambda, B, K need one finite entry >= 0 per position axis "
+          "of c");
     }
   }
-  if (Z_.Lambda_kg.minCoeff() <= 0) throw std::invalid_argument("impedance (force measured): Lambda must be > 0");
+  if (Z_.Lambda_kg.minCoeff() <= 0)
+    throw std::invalid_argument("impedance (force measured): Lambda must be > 0");
 }
 
-ReferenceSample AdmittanceImpedanceController::corrected_reference(const ControllerInput& in,
-                                                                   Eigen::VectorXd* d_dd_out) const {
+ReferenceSample AdmittanceImpedanceController::corrected_reference(
+    const ControllerInput& in, Eigen::VectorXd* d_dd_out) const {
   ReferenceSample ref = reference_->sample(in.t_s);
   const ControlSpace space = reference_->space();
   const Eigen::Index mp = Z_.K_N_m.size();
@@ -112,9 +121,11 @@ ReferenceSample AdmittanceImpedanceController::corrected_reference(const Control
   }
   const Eigen::VectorXd F = compliance_force(space, ref.R_c0, in.measured_wrench_0E);
   // Thesis (2.16): X(s) = F(s) / Z(s), i.e. Lambda d_dd + B d_d + K d = F.
-  const Eigen::VectorXd d_dd = (F - Z_.B_N_s_m.cwiseProduct(d_d) - Z_.K_N_m.cwiseProduct(d)).cwiseQuotient(Z_.Lambda_kg);
+  const Eigen::VectorXd d_dd =
+      (F - Z_.B_N_s_m.cwiseProduct(d_d) - Z_.K_N_m.cwiseProduct(d)).cwiseQuotient(Z_.Lambda_kg);
   auto to_base = [&](const Eigen::VectorXd& v) -> Eigen::Vector3d {
-    const Eigen::Vector3d v_c = space == ControlSpace::planar ? Eigen::Vector3d(v[0], 0, v[1]) : Eigen::Vector3d(v);
+    const Eigen::Vector3d v_c =
+        space == ControlSpace::planar ? Eigen::Vector3d(v[0], 0, v[1]) : Eigen::Vector3d(v);
     return ref.R_c0.transpose() * v_c;
   };
   ref.desired.p_0E_m -= to_base(d);
@@ -125,11 +136,12 @@ ReferenceSample AdmittanceImpedanceController::corrected_reference(const Control
 }
 
 JointVector AdmittanceImpedanceController::torque(const ControllerInput& in) const {
-  return decoupled_position_torque(estimate_, free_joints_, reference_->space(), corrected_reference(in, nullptr),
-                                   inner_, in);
+  return decoupled_position_torque(estimate_, free_joints_, reference_->space(),
+                                   corrected_reference(in, nullptr), inner_, in);
 }
 
-void AdmittanceImpedanceController::state_rate(const ControllerInput& in, std::span<double> rate) const {
+void AdmittanceImpedanceController::state_rate(const ControllerInput& in,
+                                               std::span<double> rate) const {
   Eigen::VectorXd d_dd;
   corrected_reference(in, &d_dd);
   const Eigen::Index mp = Z_.K_N_m.size();

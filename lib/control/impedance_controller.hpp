@@ -36,7 +36,8 @@ struct ImpedanceParameters {
 class ImpedanceController final : public Controller {
  public:
   ImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
-                      std::shared_ptr<const TaskReference> reference, Eigen::VectorXd K_c, Eigen::VectorXd B_c);
+                      std::shared_ptr<const TaskReference> reference, Eigen::VectorXd K_c,
+                      Eigen::VectorXd B_c);
   JointVector torque(const ControllerInput& in) const override;
 
  private:
@@ -50,8 +51,8 @@ class ImpedanceController final : public Controller {
 class AdmittanceImpedanceController final : public Controller {
  public:
   AdmittanceImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
-                                std::shared_ptr<const TaskReference> reference, ImpedanceParameters Z,
-                                DnlGains inner);
+                                std::shared_ptr<const TaskReference> reference,
+                                ImpedanceParameters Z, DnlGains inner);
   int state_size() const override { return 2 * static_cast<int>(Z_.K_N_m.size()); }
   JointVector torque(const ControllerInput& in) const override;
   void state_rate(const ControllerInput& in, std::span<double> rate) const override;
@@ -67,13 +68,15 @@ class AdmittanceImpedanceController final : public Controller {
 
 // The measured force the tool exerts, in the position axes of c (2 planar: x_c, z_c;
 // 3 spatial), from the sensor's wrench.
-Eigen::VectorXd compliance_force(ControlSpace space, const Eigen::Matrix3d& R_c0, const ToolWrench& F_e_0E);
+Eigen::VectorXd compliance_force(ControlSpace space, const Eigen::Matrix3d& R_c0,
+                                 const ToolWrench& F_e_0E);
 
 // The nonlinear-decoupling position loop with S = I, (3.19)-(3.20) in free-motion form, on
 // a reference sample: Gamma = A_hat J_c^-1 (u - J_c_dot q_dot) + H_hat + J^T F_e. Shared by
 // the Fig. 2.9 impedance and the external hybrid loop (Fig. 2.15).
-JointVector decoupled_position_torque(const DynamicModel& estimate, const std::vector<int>& free_joints,
-                                      ControlSpace space, const ReferenceSample& ref, const DnlGains& gains,
+JointVector decoupled_position_torque(const DynamicModel& estimate,
+                                      const std::vector<int>& free_joints, ControlSpace space,
+                                      const ReferenceSample& ref, const DnlGains& gains,
                                       const ControllerInput& in);
 
 }  // namespace puma

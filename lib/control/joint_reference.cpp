@@ -4,7 +4,8 @@
 
 namespace puma {
 
-CosineJointReference::CosineJointReference(const JointVector& q0, const JointVector& a, const JointVector& w)
+CosineJointReference::CosineJointReference(const JointVector& q0, const JointVector& a,
+                                           const JointVector& w)
     : q0_(q0), amplitude_(a), omega_(w) {}
 
 JointReferenceSample CosineJointReference::sample(double t) const {

@@ -25,7 +25,8 @@ class JointReference {
 // exact derivatives (tests: a fast motion where gravity, Coriolis and inertia all matter).
 class CosineJointReference final : public JointReference {
  public:
-  CosineJointReference(const JointVector& q0_rad, const JointVector& amplitude_rad, const JointVector& omega_rad_s);
+  CosineJointReference(const JointVector& q0_rad, const JointVector& amplitude_rad,
+                       const JointVector& omega_rad_s);
   JointReferenceSample sample(double t_s) const override;
 
  private:

@@ -5,13 +5,20 @@
 
 namespace puma {
 
-PushedTaskReference::PushedTaskReference(std::shared_ptr<const TaskReference> base, double contact_time_s,
-                                         double depth_m, double ramp_s, std::optional<SphereCentre> sphere)
-    : base_(std::move(base)), contact_time_s_(contact_time_s), depth_m_(depth_m), ramp_s_(ramp_s), sphere_(sphere) {
+PushedTaskReference::PushedTaskReference(std::shared_ptr<const TaskReference> base,
+                                         double contact_time_s, double depth_m, double ramp_s,
+                                         std::optional<SphereCentre> sphere)
+    : base_(std::move(base)),
+      contact_time_s_(contact_time_s),
+      depth_m_(depth_m),
+      ramp_s_(ramp_s),
+      sphere_(sphere) {
   if (!base_) throw std::invalid_argument("PushedTaskReference: no base reference");
-  if (!(depth_m_ >= 0) || !std::isfinite(depth_m_)) throw std::invalid_argument("PushedTaskReference: depth must be >= 0");
+  if (!(depth_m_ >= 0) || !std::isfinite(depth_m_))
+    throw std::invalid_argument("PushedTaskReference: depth must be >= 0");
   if (!(ramp_s_ > 0)) throw std::invalid_argument("PushedTaskReference: ramp must be > 0");
-  if (sphere_ && !(sphere_->radius_m > 0)) throw std::invalid_argument("PushedTaskReference: sphere radius must be > 0");
+  if (sphere_ && !(sphere_->radius_m > 0))
+    throw std::invalid_argument("PushedTaskReference: sphere radius must be > 0");
 }
 
 ReferenceSample PushedTaskReference::sample(double t_s) const {

@@ -30,8 +30,9 @@ class PushedTaskReference final : public TaskReference {
  public:
   // `sphere`: absent for a plane (the push along the constant z_c). Throws
   // std::invalid_argument for no base, a negative depth, a non-positive ramp or radius.
-  PushedTaskReference(std::shared_ptr<const TaskReference> base, double contact_time_s, double depth_m,
-                      double ramp_s, std::optional<SphereCentre> sphere = std::nullopt);
+  PushedTaskReference(std::shared_ptr<const TaskReference> base, double contact_time_s,
+                      double depth_m, double ramp_s,
+                      std::optional<SphereCentre> sphere = std::nullopt);
   ControlSpace space() const noexcept override { return base_->space(); }
   ReferenceSample sample(double t_s) const override;
   double depth_m() const noexcept { return depth_m_; }

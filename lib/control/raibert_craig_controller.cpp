@@ -16,8 +16,8 @@ namespace {
 
 void require_positive(const Eigen::VectorXd& v, Eigen::Index n, const std::string& what) {
   if (v.size() != n) {
-    throw std::invalid_argument("Raibert-Craig controller: " + what + " needs " + std::to_string(n) +
-                                " entries, got " + std::to_string(v.size()));
+    throw std::invalid_argument("Raibert-Craig controller: " + what + " needs " +
+                                std::to_string(n) + " entries, got " + std::to_string(v.size()));
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(v[i]) || v[i] <= 0) {
@@ -32,7 +32,8 @@ void require_positive(const Eigen::VectorXd& v, Eigen::Index n, const std::strin
 Eigen::MatrixXd selection_map(const Eigen::MatrixXd& J_c, const Eigen::VectorXd& selection,
                               SelectionInverse inverse, double min_sv) {
   const Eigen::MatrixXd S = selection.asDiagonal();
-  const Eigen::MatrixXd B = inverse == SelectionInverse::jacobian_inverse ? J_c : Eigen::MatrixXd(S * J_c);
+  const Eigen::MatrixXd B =
+      inverse == SelectionInverse::jacobian_inverse ? J_c : Eigen::MatrixXd(S * J_c);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::VectorXd sv = svd.singularValues();
   const Eigen::Index rank = static_cast<Eigen::Index>(selection.cwiseAbs().sum() + 0.5);
@@ -53,7 +54,8 @@ Eigen::MatrixXd selection_map(const Eigen::MatrixXd& J_c, const Eigen::VectorXd&
 RaibertCraigController::RaibertCraigController(DynamicModel estimate, std::vector<int> free_joints,
                                                std::shared_ptr<const TaskReference> reference,
                                                JointPdGains gains, ForceLoopGains force_gains,
-                                               SelectionInverse inverse, RaibertCraigOptions options)
+                                               SelectionInverse inverse,
+                                               RaibertCraigOptions options)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
@@ -73,28 +75,30 @@ RaibertCraigController::RaibertCraigController(DynamicModel estimate, std::vecto
 
 Eigen::MatrixXd RaibertCraigController::selection_map(const ControllerInput& in) const {
   const ReferenceSample ref = reference_->sample(in.t_s);
-  const TaskCoordinates c = task_coordinates(estimate_.kinematics, free_joints_, reference_->space(), ref,
-                                             in.q_rad, in.qd_rad_s, false);
+  const TaskCoordinates c = task_coordinates(
+      estimate_.kinematics, free_joints_, reference_->space(), ref, in.q_rad, in.qd_rad_s, false);
   return puma::selection_map(c.P * c.J, c.selection, inverse_, options_.min_singular_value);
 }
 
 JointVector RaibertCraigController::torque(const ControllerInput& in) const {
   const ReferenceSample ref = reference_->sample(in.t_s);
-  const TaskCoordinates c = task_coordinates(estimate_.kinematics, free_joints_, reference_->space(), ref,
-                                             in.q_rad, in.qd_rad_s, false);
-  const Eigen::MatrixXd M = puma::selection_map(c.P * c.J, c.selection, inverse_, options_.min_singular_value);
-  const Eigen::VectorXd dq = M * c.e_c();         // Fig. 2.11 / (2.20): joint-space error
+  const TaskCoordinates c = task_coordinates(
+      estimate_.kinematics, free_joints_, reference_->space(), ref, in.q_rad, in.qd_rad_s, false);
+  const Eigen::MatrixXd M =
+      puma::selection_map(c.P * c.J, c.selection, inverse_, options_.min_singular_value);
+  const Eigen::VectorXd dq = M * c.e_c();  // Fig. 2.11 / (2.20): joint-space error
   const Eigen::VectorXd dq_dot = M * c.e_c_dot();
   JointVector tau = gravity_torque(estimate_, in.q_rad);  // Q of (2.13): gravity compensation
-  tau(free_joints_) += gains_.Kp_N_m_rad.cwiseProduct(dq) + gains_.Kv_N_m_s_rad.cwiseProduct(dq_dot);
+  tau(free_joints_) +=
+      gains_.Kp_N_m_rad.cwiseProduct(dq) + gains_.Kv_N_m_s_rad.cwiseProduct(dq_dot);
   if (options_.compensate_measured_force) {
     tau(free_joints_) += c.J_0E.transpose() * in.measured_wrench_0E;
   }
   if (c.mode == ControlMode::contact) {
     const Eigen::VectorXd Jn = (c.P.row(c.normal_row) * c.J).transpose();
     const double integral = in.state.empty() ? 0.0 : in.state[0];
-    tau(free_joints_) += Jn * force_loop_command_N(force_, in.measured_force_N, Jn.dot(in.qd_rad_s(free_joints_)),
-                                                   integral);
+    tau(free_joints_) += Jn * force_loop_command_N(force_, in.measured_force_N,
+                                                   Jn.dot(in.qd_rad_s(free_joints_)), integral);
   }
   JointVector out = JointVector::Zero();
   out(free_joints_) = tau(free_joints_);
@@ -103,7 +107,8 @@ JointVector RaibertCraigController::torque(const ControllerInput& in) const {
 
 void RaibertCraigController::state_rate(const ControllerInput& in, std::span<double> rate) const {
   const ReferenceSample ref = reference_->sample(in.t_s);
-  rate[0] = force_integral_rate_N(force_, ref.mode == ControlMode::contact, in.in_contact, in.measured_force_N);
+  rate[0] = force_integral_rate_N(force_, ref.mode == ControlMode::contact, in.in_contact,
+                                  in.measured_force_N);
 }
 
 }  // namespace puma

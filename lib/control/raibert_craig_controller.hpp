@@ -52,7 +52,9 @@ class RaibertCraigController final : public Controller {
                          RaibertCraigOptions options = {});
 
   int state_size() const override { return 1; }  // int (F^d - F) dt [N s]
-  std::vector<double> initial_state() const override { return {options_.initial_force_integral_N_s}; }
+  std::vector<double> initial_state() const override {
+    return {options_.initial_force_integral_N_s};
+  }
   // Throws std::domain_error where J_c (or S J_c) is singular.
   JointVector torque(const ControllerInput& in) const override;
   void state_rate(const ControllerInput& in, std::span<double> rate) const override;

@@ -26,9 +26,10 @@ namespace {
 void check_free_joints(ControlSpace space, const std::vector<int>& free_joints) {
   const std::vector<int>& expected = space == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints;
   if (free_joints != expected) {
-    throw std::invalid_argument(space == ControlSpace::planar
-                                    ? "task coordinates: the planar space needs free joints 2, 3, 5"
-                                    : "task coordinates: the spatial space needs all six joints free");
+    throw std::invalid_argument(
+        space == ControlSpace::planar
+            ? "task coordinates: the planar space needs free joints 2, 3, 5"
+            : "task coordinates: the spatial space needs all six joints free");
   }
 }
 
@@ -103,11 +104,14 @@ TaskCoordinates task_coordinates(const KinematicParameters& kp, const std::vecto
     const EulerZyzResult eul = euler_zyz_from_rotation(R);
     c.sin_beta = std::sin(eul.angles.beta_rad);
     if (eul.euler_case != EulerCase::regular || std::abs(c.sin_beta) <= min_sin_beta) {
-      throw std::domain_error("task coordinates: the tool orientation is at the Z-Y-Z Euler "
-                              "singularity (sin beta = " + std::to_string(c.sin_beta) + ")");
+      throw std::domain_error(
+          "task coordinates: the tool orientation is at the Z-Y-Z Euler "
+          "singularity (sin beta = " +
+          std::to_string(c.sin_beta) + ")");
     }
     if (!d.euler_defined) {
-      throw std::domain_error("task coordinates: the desired orientation is at the Z-Y-Z Euler singularity");
+      throw std::domain_error(
+          "task coordinates: the desired orientation is at the Z-Y-Z Euler singularity");
     }
     // (1.67): J_a = diag(I, E^-1) J_0E; its derivative along q_dot:
     // d/dt E^-1 = -E^-1 E_dot E^-1, E_dot along e_dot = E^-1 w (1.63).
@@ -122,7 +126,8 @@ TaskCoordinates task_coordinates(const KinematicParameters& kp, const std::vecto
     Ja.bottomRows<3>() = E_inv * J6.bottomRows<3>();
     Eigen::Matrix<double, 6, 6> Ja_dot;
     Ja_dot.topRows<3>() = J6_dot.topRows<3>();
-    Ja_dot.bottomRows<3>() = E_inv * J6_dot.bottomRows<3>() - E_inv * E_dot * E_inv * J6.bottomRows<3>();
+    Ja_dot.bottomRows<3>() =
+        E_inv * J6_dot.bottomRows<3>() - E_inv * E_dot * E_inv * J6.bottomRows<3>();
     c.J = Ja;
     c.J_dot = Ja_dot;
     c.J_dot_qdot.head<3>() = jdqd.head<3>();

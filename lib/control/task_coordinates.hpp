@@ -36,22 +36,23 @@ int normal_coordinate(ControlSpace space) noexcept;
 struct TaskCoordinates {
   ControlSpace space = ControlSpace::spatial;
   ControlMode mode = ControlMode::free_motion;
-  int m = 0;           // control coordinates
-  int n = 0;           // free joints
-  int normal_row = 0;  // index of z_c
+  int m = 0;             // control coordinates
+  int n = 0;             // free joints
+  int normal_row = 0;    // index of z_c
   TaskVector selection;  // diagonal of S (2.17): 1 position-controlled, 0 force-controlled
   TaskMatrix P, P_dot;   // base-frame coordinates -> control coordinates, and its rate
 
-  TaskVector X, X_dot;               // actual, base-frame coordinates
-  TaskVector Xd, Xd_dot, Xd_ddot;    // desired
-  TaskVector e_X;                    // X^d - X (3.22); orientation differences in (-pi, pi]
-  TaskVector e_X_dot;                // X_dot^d - X_dot
-  TaskJacobian J;                    // m x n: X_dot = J q_dot (free joints)
-  TaskJacobian J_dot;                // m x n, d/dt J along q_dot (only when requested)
-  TaskVector J_dot_qdot;             // m
-  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> J_0E;  // geometric, tool point, frame 0, free joints
+  TaskVector X, X_dot;             // actual, base-frame coordinates
+  TaskVector Xd, Xd_dot, Xd_ddot;  // desired
+  TaskVector e_X;                  // X^d - X (3.22); orientation differences in (-pi, pi]
+  TaskVector e_X_dot;              // X_dot^d - X_dot
+  TaskJacobian J;                  // m x n: X_dot = J q_dot (free joints)
+  TaskJacobian J_dot;              // m x n, d/dt J along q_dot (only when requested)
+  TaskVector J_dot_qdot;           // m
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>
+      J_0E;  // geometric, tool point, frame 0, free joints
   Eigen::Vector3d inward_normal_0 = Eigen::Vector3d::UnitZ();  // z_c: the push direction
-  double sin_beta = 1;               // spatial: sin of the actual Euler beta
+  double sin_beta = 1;  // spatial: sin of the actual Euler beta
 
   // The errors in the control coordinates: P e_X and P e_X_dot (position rows in the
   // compliance frame, orientation in the base frame).

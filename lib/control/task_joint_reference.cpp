@@ -21,18 +21,24 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R) {
 }  // namespace
 
 TaskJointReference::TaskJointReference(KinematicParameters kinematics, std::vector<int> free_joints,
-                                       std::shared_ptr<const TaskReference> reference, const JointVector& q_start_rad,
-                                       double end_time_s, double grid_s)
-    : kp_(kinematics), free_(std::move(free_joints)), reference_(std::move(reference)), grid_s_(grid_s) {
+                                       std::shared_ptr<const TaskReference> reference,
+                                       const JointVector& q_start_rad, double end_time_s,
+                                       double grid_s)
+    : kp_(kinematics),
+      free_(std::move(free_joints)),
+      reference_(std::move(reference)),
+      grid_s_(grid_s) {
   if (!reference_) throw std::invalid_argument("TaskJointReference: no reference");
-  if (!(grid_s_ > 0) || !(end_time_s >= 0)) throw std::invalid_argument("TaskJointReference: bad grid or end time");
+  if (!(grid_s_ > 0) || !(end_time_s >= 0))
+    throw std::invalid_argument("TaskJointReference: bad grid or end time");
   if (reference_->space() == ControlSpace::planar) {
     rows_ = {0, 2, 4};  // v_x, v_z, w_y
   } else {
     rows_ = {0, 1, 2, 3, 4, 5};
   }
   if (free_.size() != rows_.size()) {
-    throw std::invalid_argument("TaskJointReference: the free joints do not fit the reference's space");
+    throw std::invalid_argument(
+        "TaskJointReference: the free joints do not fit the reference's space");
   }
   const auto n = static_cast<std::size_t>(std::ceil(end_time_s / grid_s_)) + 1;
   grid_.reserve(n);
@@ -63,7 +69,8 @@ JointVector TaskJointReference::solve(double t_s, const JointVector& q_guess) co
   }
   const Pose X = forward_kinematics(kp_, q);
   if ((d.p_0E_m - X.translation()).norm() < 1e-10) return q;
-  throw std::domain_error("TaskJointReference: inverse kinematics did not converge at t = " + std::to_string(t_s) + " s");
+  throw std::domain_error("TaskJointReference: inverse kinematics did not converge at t = " +
+                          std::to_string(t_s) + " s");
 }
 
 JointReferenceSample TaskJointReference::sample(double t_s) const {
@@ -77,11 +84,13 @@ JointReferenceSample TaskJointReference::sample(double t_s) const {
   const auto lu = J_f.partialPivLu();
   const Vector6 V = d.twist_0E();
   const Eigen::VectorXd qd = lu.solve(Eigen::VectorXd(V(rows_)));
-  for (std::size_t i = 0; i < free_.size(); ++i) out.qd_rad_s[free_[i]] = qd[static_cast<Eigen::Index>(i)];
+  for (std::size_t i = 0; i < free_.size(); ++i)
+    out.qd_rad_s[free_[i]] = qd[static_cast<Eigen::Index>(i)];
   const Vector6 b = jdot_qdot(kp_, out.q_rad, out.qd_rad_s);
   const Vector6 Vd = d.twist_rate_0E() - b;
   const Eigen::VectorXd qdd = lu.solve(Eigen::VectorXd(Vd(rows_)));
-  for (std::size_t i = 0; i < free_.size(); ++i) out.qdd_rad_s2[free_[i]] = qdd[static_cast<Eigen::Index>(i)];
+  for (std::size_t i = 0; i < free_.size(); ++i)
+    out.qdd_rad_s2[free_[i]] = qdd[static_cast<Eigen::Index>(i)];
   return out;
 }
 

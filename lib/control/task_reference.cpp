@@ -24,7 +24,8 @@ Eigen::Matrix3d planar_compliance_rotation(const ContactPlane& plane) noexcept {
 }
 
 PlanarTaskReference::PlanarTaskReference(PlanarTrajectory trajectory)
-    : traj_(std::move(trajectory)), R_c0_(planar_compliance_rotation(planar_contact_plane(traj_))) {}
+    : traj_(std::move(trajectory)),
+      R_c0_(planar_compliance_rotation(planar_contact_plane(traj_))) {}
 
 ReferenceSample PlanarTaskReference::sample(double t_s) const {
   ReferenceSample s;
@@ -35,7 +36,8 @@ ReferenceSample PlanarTaskReference::sample(double t_s) const {
   return s;
 }
 
-SphereTaskReference::SphereTaskReference(SphereTrajectory trajectory) : traj_(std::move(trajectory)) {}
+SphereTaskReference::SphereTaskReference(SphereTrajectory trajectory)
+    : traj_(std::move(trajectory)) {}
 
 ReferenceSample SphereTaskReference::sample(double t_s) const {
   ReferenceSample s;
@@ -55,7 +57,8 @@ ConstantPoseReference::ConstantPoseReference(ControlSpace space, const Pose& X_0
   if (space == ControlSpace::planar) {
     const Eigen::Matrix3d& R = sample_.R_0E;
     if (std::abs(R(1, 1) - 1.0) > 1e-9) {
-      throw std::invalid_argument("ConstantPoseReference: a planar pose must be a rotation about y0");
+      throw std::invalid_argument(
+          "ConstantPoseReference: a planar pose must be a rotation about y0");
     }
   } else if (!sample_.euler_defined) {
     throw std::invalid_argument(

@@ -36,10 +36,10 @@ enum class ControlMode : std::uint8_t {
 };
 
 struct ReferenceSample {
-  TaskSample desired;                                 // X^d, X_dot^d, X_ddot^d in frame 0
+  TaskSample desired;  // X^d, X_dot^d, X_ddot^d in frame 0
   ControlMode mode = ControlMode::free_motion;
-  Eigen::Matrix3d R_c0 = Eigen::Matrix3d::Identity();     // rows: x_c, y_c, z_c in frame 0
-  Eigen::Matrix3d R_c0_dot = Eigen::Matrix3d::Zero();     // its time derivative
+  Eigen::Matrix3d R_c0 = Eigen::Matrix3d::Identity();  // rows: x_c, y_c, z_c in frame 0
+  Eigen::Matrix3d R_c0_dot = Eigen::Matrix3d::Zero();  // its time derivative
 };
 
 class TaskReference {

@@ -14,11 +14,11 @@ using spatial::Motion;
 
 struct VelocityState {
   spatial::ChainState chain;
-  std::array<Motion, kDof> v;      // velocity of link i, frame 0
-  std::array<Motion, kDof> S_dot;  // dS_i/dt = v_i x S_i
-  std::array<Force, kDof> H;       // momentum of links i..6
-  std::array<Force, kDof> F;       // I^c_i S_i
-  std::array<Force, kDof> G;       // I^c_i S_dot_i
+  std::array<Motion, kDof> v;                         // velocity of link i, frame 0
+  std::array<Motion, kDof> S_dot;                     // dS_i/dt = v_i x S_i
+  std::array<Force, kDof> H;                          // momentum of links i..6
+  std::array<Force, kDof> F;                          // I^c_i S_i
+  std::array<Force, kDof> G;                          // I^c_i S_dot_i
   std::array<spatial::Inertia, kDof> composite_rate;  // d/dt I^c_i
 };
 
@@ -87,7 +87,8 @@ Matrix6 momentum_gradient(const VelocityState& s) {
 
 }  // namespace
 
-Matrix6 inertia_time_derivative(const DynamicModel& dm, const JointVector& q, const JointVector& qd) {
+Matrix6 inertia_time_derivative(const DynamicModel& dm, const JointVector& q,
+                                const JointVector& qd) {
   require_finite(q, "q");
   require_finite(qd, "qd");
   return inertia_derivative(velocity_state(dm, q, qd));

@@ -26,8 +26,8 @@ LinkInertialParameters standard_parameters(const LinkInertia& link) noexcept {
 LinkInertia com_parameters(const LinkInertialParameters& s) noexcept {
   LinkInertia link;
   link.mass_kg = s.mass_kg;
-  link.com_m = s.mass_kg > 0 ? Eigen::Vector3d(s.first_moment_kg_m / s.mass_kg)
-                             : Eigen::Vector3d::Zero();
+  link.com_m =
+      s.mass_kg > 0 ? Eigen::Vector3d(s.first_moment_kg_m / s.mass_kg) : Eigen::Vector3d::Zero();
   link.inertia_com_kg_m2 = s.inertia_origin_kg_m2 - parallel_axis(s.mass_kg, link.com_m);
   return link;
 }
@@ -66,12 +66,13 @@ void validate_physical_consistency(const DynamicModel& dm) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c.inertia_com_kg_m2);
     // The COM inertia is I_O minus the parallel-axis part m|r|^2: round-off scales with
     // the larger of the two, not with the (possibly tiny) result.
-    const double scale = std::max(1.0, s.inertia_origin_kg_m2.trace() +
-                                           s.mass_kg * c.com_m.squaredNorm());
+    const double scale =
+        std::max(1.0, s.inertia_origin_kg_m2.trace() + s.mass_kg * c.com_m.squaredNorm());
     if (eig.eigenvalues().minCoeff() < -1e-12 * scale)
       throw std::invalid_argument(link + ": inertia about the COM is not positive semi-definite");
     if (!(dm.rotor_inertia_kg_m2[i] >= 0))
-      throw std::invalid_argument("joint " + std::to_string(i + 1) + ": rotor inertia must be >= 0");
+      throw std::invalid_argument("joint " + std::to_string(i + 1) +
+                                  ": rotor inertia must be >= 0");
   }
 }
 

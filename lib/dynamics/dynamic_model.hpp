@@ -28,8 +28,8 @@ struct LinkInertialParameters {
 // the source gives it), viscous, and a Stribeck term
 //   tau_f = Fc(sgn) sgn(qd) + Fv qd + Fs exp(-(|qd| / vs)^delta) sgn(qd).
 struct JointFriction {
-  double coulomb_positive_N_m = 0;   // for qd > 0
-  double coulomb_negative_N_m = 0;   // magnitude, for qd < 0
+  double coulomb_positive_N_m = 0;  // for qd > 0
+  double coulomb_negative_N_m = 0;  // magnitude, for qd < 0
   double viscous_N_m_s_rad = 0;
   double stribeck_N_m = 0;
   double stribeck_velocity_rad_s = 0.01;

@@ -6,11 +6,12 @@ namespace puma {
 
 double joint_friction_torque(const JointFriction& f, double qd, FrictionSign sign,
                              double scale) noexcept {
-  const double s = sign == FrictionSign::exact ? (qd > 0 ? 1.0 : (qd < 0 ? -1.0 : 0.0))
-                                               : std::tanh(qd / scale);
+  const double s =
+      sign == FrictionSign::exact ? (qd > 0 ? 1.0 : (qd < 0 ? -1.0 : 0.0)) : std::tanh(qd / scale);
   // The Coulomb level depends on the sense of motion (the source's Tc+ and Tc-); blend the
   // two through the same sign function so the smooth form stays continuous.
-  const double coulomb = 0.5 * (1 + s) * f.coulomb_positive_N_m + 0.5 * (1 - s) * f.coulomb_negative_N_m;
+  const double coulomb =
+      0.5 * (1 + s) * f.coulomb_positive_N_m + 0.5 * (1 - s) * f.coulomb_negative_N_m;
   // Skipped when off (the data file's default): exp(-pow(...)) underflows through glibc's
   // slow path at ordinary speeds and would dominate the cost of friction.
   double stribeck = 0;

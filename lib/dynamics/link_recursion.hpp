@@ -16,11 +16,11 @@
 namespace puma::detail {
 
 struct LinkMotion {
-  Eigen::Matrix3d R_prev;            // R_{i-1,i}
-  Eigen::Vector3d p_prev;            // origin of frame i in frame i-1
-  Eigen::Vector3d w;                 // omega_i, frame i
-  Eigen::Vector3d wd;                // omega_dot_i, frame i
-  Eigen::Vector3d a;                 // acceleration of O_i (+ gravity), frame i
+  Eigen::Matrix3d R_prev;  // R_{i-1,i}
+  Eigen::Vector3d p_prev;  // origin of frame i in frame i-1
+  Eigen::Vector3d w;       // omega_i, frame i
+  Eigen::Vector3d wd;      // omega_dot_i, frame i
+  Eigen::Vector3d a;       // acceleration of O_i (+ gravity), frame i
 };
 
 using ChainMotion = std::array<LinkMotion, kDof>;

@@ -13,13 +13,15 @@ DynamicModel scaled_model(const DynamicModel& truth, double e) {
 }
 
 DynamicModel perturbed_model(const DynamicModel& truth, const ParameterVector& delta) {
-  if (!delta.allFinite()) throw std::invalid_argument("relative parameter error has a non-finite entry");
-  return with_parameters(truth, parameter_vector(truth).cwiseProduct(
-                                    ParameterVector::Ones() + delta));
+  if (!delta.allFinite())
+    throw std::invalid_argument("relative parameter error has a non-finite entry");
+  return with_parameters(truth,
+                         parameter_vector(truth).cwiseProduct(ParameterVector::Ones() + delta));
 }
 
 ParameterVector random_relative_error(double box, std::uint64_t seed) {
-  if (!std::isfinite(box) || box < 0) throw std::invalid_argument("box fraction must be finite and >= 0");
+  if (!std::isfinite(box) || box < 0)
+    throw std::invalid_argument("box fraction must be finite and >= 0");
   // std::mt19937_64's output is specified by the standard; the distributions are not, so
   // map its 53 high bits to [0, 1) by hand.
   std::mt19937_64 rng(seed);

@@ -33,7 +33,7 @@ Regressor regressor(const DynamicModel& dm, const JointVector& q, const JointVec
     // Wrench about O_i (frame i) per unit parameter: columns of 3 x 10 blocks.
     Eigen::Matrix<double, 3, 10> f = Eigen::Matrix<double, 3, 10>::Zero();
     Eigen::Matrix<double, 3, 10> n = Eigen::Matrix<double, 3, 10>::Zero();
-    f.col(0) = L.a;  // mass
+    f.col(0) = L.a;                // mass
     for (int c = 0; c < 3; ++c) {  // first moment h: f = wd x e + w x (w x e), n = e x a
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(c);
       f.col(1 + c) = L.wd.cross(e) + L.w.cross(L.w.cross(e));

@@ -28,7 +28,11 @@ struct Force {
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
   Force operator+(const Force& o) const { return {n + o.n, f + o.f}; }
   Force operator-(const Force& o) const { return {n - o.n, f - o.f}; }
-  Force& operator+=(const Force& o) { n += o.n; f += o.f; return *this; }
+  Force& operator+=(const Force& o) {
+    n += o.n;
+    f += o.f;
+    return *this;
+  }
 };
 
 inline double dot(const Motion& m, const Force& f) { return m.w.dot(f.n) + m.v.dot(f.f); }
@@ -48,8 +52,15 @@ struct Inertia {
   double m = 0;
   Eigen::Vector3d h = Eigen::Vector3d::Zero();
   Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-  Force operator*(const Motion& x) const { return {I * x.w + h.cross(x.v), m * x.v - h.cross(x.w)}; }
-  Inertia& operator+=(const Inertia& o) { m += o.m; h += o.h; I += o.I; return *this; }
+  Force operator*(const Motion& x) const {
+    return {I * x.w + h.cross(x.v), m * x.v - h.cross(x.w)};
+  }
+  Inertia& operator+=(const Inertia& o) {
+    m += o.m;
+    h += o.h;
+    I += o.I;
+    return *this;
+  }
 };
 
 // Link i's inertia in frame 0, from its standard parameters (frame i, about O_i) and X_0i.
@@ -69,7 +80,8 @@ inline Inertia to_base(const LinkInertialParameters& s, const Pose& X_0i) {
   const double diagonal_shift = o.dot(s.mass_kg * o + 2 * h_rot);
   for (int r = 0; r < 3; ++r)
     for (int k = r; k < 3; ++k) {
-      const double v = T.row(r).dot(R.row(k)) - o[r] * g[k] - g[r] * o[k] + (r == k ? diagonal_shift : 0.0);
+      const double v =
+          T.row(r).dot(R.row(k)) - o[r] * g[k] - g[r] * o[k] + (r == k ? diagonal_shift : 0.0);
       out.I(r, k) = out.I(k, r) = v;
     }
   return out;

@@ -27,8 +27,10 @@ void validate(const EnvironmentParameters& env) {
           "stiffness must be finite and > 0");
   double last = -INFINITY;
   for (const auto& s : env.stiffness.steps) {
-    require(std::isfinite(s.time_s) && s.time_s > last, "stiffness steps must be in increasing time");
-    require(std::isfinite(s.stiffness_N_m) && s.stiffness_N_m > 0, "stiffness must be finite and > 0");
+    require(std::isfinite(s.time_s) && s.time_s > last,
+            "stiffness steps must be in increasing time");
+    require(std::isfinite(s.stiffness_N_m) && s.stiffness_N_m > 0,
+            "stiffness must be finite and > 0");
     last = s.time_s;
   }
   require(std::isfinite(env.disturbance.start_s) && std::isfinite(env.disturbance.duration_s) &&
@@ -37,7 +39,8 @@ void validate(const EnvironmentParameters& env) {
   require(env.disturbance.duration_s >= 0, "disturbance duration_s must be >= 0");
 }
 
-double contact_force_N(const EnvironmentParameters& env, double t, const Penetration& pen) noexcept {
+double contact_force_N(const EnvironmentParameters& env, double t,
+                       const Penetration& pen) noexcept {
   // (1.84) solved for f.
   return env.mass_kg * pen.delta_ddot_m_s2 + env.damping_N_s_m * pen.delta_dot_m_s +
          env.stiffness.at(t) * pen.delta_m + env.disturbance.at(t);
@@ -45,7 +48,8 @@ double contact_force_N(const EnvironmentParameters& env, double t, const Penetra
 
 bool is_in_contact(double delta_m, double force_N) noexcept { return delta_m > 0 && force_N >= 0; }
 
-Eigen::Vector3d reaction_on_tool_0(double force_N, const Penetration& pen, bool in_contact) noexcept {
+Eigen::Vector3d reaction_on_tool_0(double force_N, const Penetration& pen,
+                                   bool in_contact) noexcept {
   return in_contact ? Eigen::Vector3d(force_N * pen.outward_normal_0) : Eigen::Vector3d::Zero();
 }
 

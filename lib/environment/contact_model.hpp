@@ -44,10 +44,10 @@ enum class ContactLaw { unilateral, bilateral };
 struct EnvironmentParameters {
   Surface surface = PlaneSurface{};
   ContactLaw contact = ContactLaw::unilateral;
-  double mass_kg = 0.3;            // M_e
-  double damping_N_s_m = 1.0;      // B_e
-  StiffnessSchedule stiffness;     // k_e(t)
-  SquarePulse disturbance;         // f^p(t)
+  double mass_kg = 0.3;         // M_e
+  double damping_N_s_m = 1.0;   // B_e
+  StiffnessSchedule stiffness;  // k_e(t)
+  SquarePulse disturbance;      // f^p(t)
 };
 
 // Throws std::invalid_argument naming the parameter: non-finite values, negative mass or
@@ -57,13 +57,15 @@ void validate(const EnvironmentParameters& env);
 // The contact force f (N, >= 0 pushes into the material) for a penetration state, from
 // (1.84): f = M_e delta_ddot + B_e delta_dot + k_e delta + f^p. Not clipped: a negative value
 // means the contact would pull, i.e. releases (see is_in_contact).
-double contact_force_N(const EnvironmentParameters& env, double t_s, const Penetration& pen) noexcept;
+double contact_force_N(const EnvironmentParameters& env, double t_s,
+                       const Penetration& pen) noexcept;
 
 // Unilateral contact: the tool is in contact when it penetrates (delta > 0) and the force
 // it would exert is not pulling (f >= 0).
 bool is_in_contact(double delta_m, double force_N) noexcept;
 
 // The force the surface applies on the tool, frame 0 (N): +f n_out in contact, else 0.
-Eigen::Vector3d reaction_on_tool_0(double force_N, const Penetration& pen, bool in_contact) noexcept;
+Eigen::Vector3d reaction_on_tool_0(double force_N, const Penetration& pen,
+                                   bool in_contact) noexcept;
 
 }  // namespace puma

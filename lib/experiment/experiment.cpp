@@ -33,7 +33,8 @@ DynamicModel estimate_of(const DynamicModel& truth, const Scenario& s) {
     case ModelErrorKind::none: est = truth; break;
     case ModelErrorKind::scaled: est = scaled_model(truth, s.model_error.percent / 100.0); break;
     case ModelErrorKind::random_box:
-      est = perturbed_model(truth, random_relative_error(s.model_error.percent / 100.0, s.model_error.seed));
+      est = perturbed_model(
+          truth, random_relative_error(s.model_error.percent / 100.0, s.model_error.seed));
       break;
   }
   est.options.include_friction = s.controller.friction_compensation;
@@ -56,7 +57,8 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
   if (scenario.task_kind() == TaskKind::planar) {
     PlanarTaskParameters p = std::get<PlanarTaskParameters>(scenario.task);
     p.tool_length_m = scenario.tool_length_m;
-    const PlanarTrajectory traj = make_planar_trajectory(p, e.truth.kinematics.d2_m + e.truth.kinematics.d3_m);
+    const PlanarTrajectory traj =
+        make_planar_trajectory(p, e.truth.kinematics.d2_m + e.truth.kinematics.d3_m);
     const ContactPlane plane = planar_contact_plane(traj);
     env.surface = PlaneSurface{plane.point_0_m, plane.normal_0};
     e.reference = std::make_shared<PlanarTaskReference>(traj);
@@ -87,17 +89,20 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
   } else if (scenario.controller.type == "passive_pid") {
     PassiveGains pg;
     pg.Lambda = to_task_vector(g.Lambda);
-    pg.K_D = Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
+    pg.K_D =
+        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
     law = pg;
   } else {
-    throw ScenarioError(scenario.name + ": key 'controller.type': '" + scenario.controller.type +
-                        "' is not a hybrid controller of this tool (expected dnl_pid or passive_pid)");
+    throw ScenarioError(
+        scenario.name + ": key 'controller.type': '" + scenario.controller.type +
+        "' is not a hybrid controller of this tool (expected dnl_pid or passive_pid)");
   }
   const ForceLoopGains fg{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
   try {
     HybridControllerOptions co;
     co.dnl_inverse = scenario.controller.pseudo_inverse;
-    e.controller = std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference, law, fg, co);
+    e.controller = std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference,
+                                                      law, fg, co);
   } catch (const std::invalid_argument& ex) {
     throw ScenarioError(scenario.name + ": " + ex.what());
   }
@@ -134,8 +139,8 @@ struct Accumulator {
   int settled_samples = 0;
 };
 
-void accumulate(Accumulator& a, const ExperimentRow& r, const JointVector& lower, const JointVector& upper,
-                const JointVector& tau_limit, bool settled) {
+void accumulate(Accumulator& a, const ExperimentRow& r, const JointVector& lower,
+                const JointVector& upper, const JointVector& tau_limit, bool settled) {
   PhaseSummary& s = a.s;
   if (!s.present) {
     s.present = true;
@@ -163,7 +168,8 @@ void accumulate(Accumulator& a, const ExperimentRow& r, const JointVector& lower
       ++a.settled_samples;
       s.settled_max_abs_compliance_error_m =
           s.settled_max_abs_compliance_error_m.cwiseMax(r.e_compliance_m.cwiseAbs());
-      s.settled_max_abs_orientation_error_deg = s.settled_max_abs_orientation_error_deg.cwiseMax(eo_c);
+      s.settled_max_abs_orientation_error_deg =
+          s.settled_max_abs_orientation_error_deg.cwiseMax(eo_c);
       s.settled_max_force_error_N = std::max(s.settled_max_force_error_N, ef);
       a.sum_f2_settled += ef * ef;
     }
@@ -187,7 +193,8 @@ void finish(Accumulator& a) {
   s.rms_position_error_m = std::sqrt(a.sum_pos2 / s.samples);
   s.rms_orientation_error_deg = std::sqrt(a.sum_rot2 / s.samples);
   s.rms_force_error_N = std::sqrt(a.sum_f2 / s.samples);
-  s.settled_rms_force_error_N = a.settled_samples > 0 ? std::sqrt(a.sum_f2_settled / a.settled_samples) : 0;
+  s.settled_rms_force_error_N =
+      a.settled_samples > 0 ? std::sqrt(a.sum_f2_settled / a.settled_samples) : 0;
 }
 
 }  // namespace
@@ -208,7 +215,8 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
   }
   const JointVector lower = e.model.lower_limits_rad(), upper = e.model.upper_limits_rad();
   const JointVector tau_limit = e.model.torque_limits_N_m();
-  const double settled_from = (sum.contact_onset_time_s >= 0 ? sum.contact_onset_time_s : 0) + options.settle_window_s;
+  const double settled_from =
+      (sum.contact_onset_time_s >= 0 ? sum.contact_onset_time_s : 0) + options.settle_window_s;
   Accumulator free_acc, contact_acc;
   out.rows.reserve(out.simulation.trace.size());
   for (const TraceSample& s : out.simulation.trace) {
@@ -224,14 +232,16 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
     r.force_integral_N_s = s.controller_state.empty() ? 0.0 : s.controller_state[0];
     const ReferenceSample ref = e.reference->sample(s.t_s);
     r.mode = ref.mode;
-    r.desired_force_N = ref.mode == ControlMode::contact ? e.scenario.controller.gains.F_desired_N : 0.0;
+    r.desired_force_N =
+        ref.mode == ControlMode::contact ? e.scenario.controller.gains.F_desired_N : 0.0;
     const Pose X = forward_kinematics(e.truth.kinematics, s.q_rad);
     r.p_m = X.translation();
     r.pd_m = ref.desired.p_0E_m;
     r.e_base_m = r.pd_m - r.p_m;
     r.e_base_rot_rad = rotation_vector(ref.desired.R_0E * X.linear().transpose());
     r.e_compliance_m = ref.R_c0 * r.e_base_m;
-    const Eigen::Vector3d f_on_env_0 = -s.measured_force_N * contact_geometry(e.plant, s.q_rad, s.qd_rad_s).pen.outward_normal_0;
+    const Eigen::Vector3d f_on_env_0 =
+        -s.measured_force_N * contact_geometry(e.plant, s.q_rad, s.qd_rad_s).pen.outward_normal_0;
     r.force_compliance_N = ref.R_c0 * f_on_env_0;
     r.moment_compliance_N_m.setZero();
     const Matrix6 J = geometric_jacobian(e.truth.kinematics, s.q_rad);
@@ -255,7 +265,8 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
       r.sigma_min = 0;  // the law is not defined here (singular S J_c or Euler angles)
     }
     const bool settled = ref.mode == ControlMode::contact && s.t_s >= settled_from;
-    accumulate(ref.mode == ControlMode::free_motion ? free_acc : contact_acc, r, lower, upper, tau_limit, settled);
+    accumulate(ref.mode == ControlMode::free_motion ? free_acc : contact_acc, r, lower, upper,
+               tau_limit, settled);
     out.rows.push_back(r);
   }
   finish(free_acc);
@@ -267,7 +278,8 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
   for (const PhaseSummary* p : {&sum.free_motion, &sum.contact}) {
     if (!p->present) continue;
     sum.joint_limits_respected = sum.joint_limits_respected && p->min_joint_limit_margin_rad >= 0;
-    sum.torque_limits_respected = sum.torque_limits_respected && p->peak_torque_ratio.maxCoeff() <= 1.0;
+    sum.torque_limits_respected =
+        sum.torque_limits_respected && p->peak_torque_ratio.maxCoeff() <= 1.0;
   }
   return out;
 }
@@ -317,7 +329,8 @@ std::string trace_csv(const std::vector<ExperimentRow>& rows) {
     }
     vec(r.force_compliance_N);
     vec(r.moment_compliance_N_m);
-    for (double v : {r.normal_velocity_m_s, r.penetration_m, r.sigma_min, r.force_integral_N_s, r.lyapunov_V_J}) {
+    for (double v : {r.normal_velocity_m_s, r.penetration_m, r.sigma_min, r.force_integral_N_s,
+                     r.lyapunov_V_J}) {
       s += ',';
       put(s, v);
     }

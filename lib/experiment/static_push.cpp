@@ -7,7 +7,9 @@
 
 namespace puma {
 
-Eigen::Vector3d planar_plane_normal(double b0) noexcept { return {-std::sin(b0), 0.0, std::cos(b0)}; }
+Eigen::Vector3d planar_plane_normal(double b0) noexcept {
+  return {-std::sin(b0), 0.0, std::cos(b0)};
+}
 
 StaticPush make_static_push(const DynamicModel& truth, ControlSpace space, const JointVector& q,
                             const Eigen::Vector3d& n_out, const StaticPushOptions& o) {
@@ -17,7 +19,8 @@ StaticPush make_static_push(const DynamicModel& truth, ControlSpace space, const
   p.plant.robot = truth;
   if (space == ControlSpace::planar) {
     if (q[0] != 0 || q[3] != 0 || q[5] != 0 || std::abs(n.y()) > 1e-12) {
-      throw std::invalid_argument("static push: a planar push needs q1 = q4 = q6 = 0 and a normal in x0-z0");
+      throw std::invalid_argument(
+          "static push: a planar push needs q1 = q4 = q6 = 0 and a normal in x0-z0");
     }
     p.plant.free_joints = kPlanarFreeJoints;
     const Eigen::Vector3d t(n.z(), 0.0, -n.x());  // (cos b0, 0, sin b0)
@@ -27,7 +30,8 @@ StaticPush make_static_push(const DynamicModel& truth, ControlSpace space, const
   } else {
     p.plant.free_joints = kAllJoints;
     const Eigen::Vector3d z = -n;
-    const Eigen::Vector3d seed = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d seed =
+        std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     const Eigen::Vector3d x = (seed - seed.dot(z) * z).normalized();
     p.R_c0.row(0) = x.transpose();
     p.R_c0.row(1) = z.cross(x).transpose();
@@ -42,7 +46,8 @@ StaticPush make_static_push(const DynamicModel& truth, ControlSpace space, const
   // The tool point is inside by `penetration_m`: the surface passes at p + delta n_out.
   env.surface = PlaneSurface{p.X_0E_desired.translation() + o.penetration_m * n, n};
   p.plant.environment = env;
-  p.reference = std::make_shared<ContactHoldReference>(space, p.X_0E_desired, p.R_c0, o.contact_from_s);
+  p.reference =
+      std::make_shared<ContactHoldReference>(space, p.X_0E_desired, p.R_c0, o.contact_from_s);
   p.initial.q_rad = q;
   p.initial.qd_rad_s.setZero();
   return p;

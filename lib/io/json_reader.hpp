@@ -52,7 +52,8 @@ class JsonReader {
   const json& child(const json& parent, const std::string& parent_key,
                     const std::string& name) const {
     const std::string key = join(parent_key, name);
-    if (!parent.is_object()) fail(parent_key.empty() ? "(top level)" : parent_key, "expected an object");
+    if (!parent.is_object())
+      fail(parent_key.empty() ? "(top level)" : parent_key, "expected an object");
     auto it = parent.find(name);
     if (it == parent.end()) fail(key, "missing");
     return *it;
@@ -64,8 +65,8 @@ class JsonReader {
   }
 
   double number_value(const json& v, const std::string& key, double lo, double hi) const {
-    if (!v.is_number()) fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) +
-                                      "], got " + type_name(v));
+    if (!v.is_number())
+      fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + type_name(v));
     const double x = v.get<double>();
     if (!std::isfinite(x)) fail(key, "expected a finite number, got " + fmt(x));
     if (x < lo || x > hi)
@@ -75,7 +76,8 @@ class JsonReader {
 
   bool boolean(const json& parent, const std::string& parent_key, const std::string& name) const {
     const json& v = child(parent, parent_key, name);
-    if (!v.is_boolean()) fail(join(parent_key, name), "expected true or false, got " + type_name(v));
+    if (!v.is_boolean())
+      fail(join(parent_key, name), "expected true or false, got " + type_name(v));
     return v.get<bool>();
   }
 
@@ -97,7 +99,8 @@ class JsonReader {
   std::uint64_t unsigned_integer(const json& parent, const std::string& parent_key,
                                  const std::string& name) const {
     const json& v = child(parent, parent_key, name);
-    if (!v.is_number_integer() || (v.is_number_integer() && !v.is_number_unsigned() && v.get<std::int64_t>() < 0))
+    if (!v.is_number_integer() ||
+        (v.is_number_integer() && !v.is_number_unsigned() && v.get<std::int64_t>() < 0))
       fail(join(parent_key, name), "expected a non-negative integer, got " + type_name(v));
     return v.get<std::uint64_t>();
   }
@@ -110,7 +113,8 @@ class JsonReader {
       fail(key, "expected an array of 3 numbers, got " + type_name(v));
     Eigen::Vector3d out;
     for (int i = 0; i < 3; ++i)
-      out[i] = number_value(v[static_cast<std::size_t>(i)], key + "[" + std::to_string(i) + "]", lo, hi);
+      out[i] =
+          number_value(v[static_cast<std::size_t>(i)], key + "[" + std::to_string(i) + "]", lo, hi);
     return out;
   }
 
@@ -121,7 +125,8 @@ class JsonReader {
     const json& v = child(parent, parent_key, name);
     if (!v.is_array() || static_cast<int>(v.size()) != n)
       fail(key, "expected an array of " + std::to_string(n) +
-                    " positive numbers (the diagonal, one per task coordinate), got " + type_name(v));
+                    " positive numbers (the diagonal, one per task coordinate), got " +
+                    type_name(v));
     std::vector<double> out;
     for (int i = 0; i < n; ++i) {
       const std::string k = key + "[" + std::to_string(i) + "]";

@@ -23,7 +23,7 @@ Eigen::MatrixXd damped_least_squares_inverse(const Eigen::MatrixXd& J, double da
 struct SingularValueMeasures {
   double sigma_min = 0;
   double sigma_max = 0;
-  double manipulability = 0;  // sqrt(det(J J^T)) = |det J| for a square J (Yoshikawa)
+  double manipulability = 0;    // sqrt(det(J J^T)) = |det J| for a square J (Yoshikawa)
   double condition_number = 0;  // sigma_max / sigma_min; +inf when sigma_min is a numerical
                                 // zero (below 16 eps sigma_max)
 };

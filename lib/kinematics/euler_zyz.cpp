@@ -11,9 +11,11 @@ Eigen::Matrix3d rotation_from_euler_zyz(const EulerZyz& e) noexcept {
   const double cg = std::cos(e.gamma_rad), sg = std::sin(e.gamma_rad);
   Eigen::Matrix3d R;
   // Thesis (1.14).
+  // clang-format off
   R << ca * cb * cg - sa * sg, -ca * cb * sg - sa * cg, ca * sb,
        sa * cb * cg + ca * sg, -sa * cb * sg + ca * cg, sa * sb,
        -sb * cg, sb * sg, cb;
+  // clang-format on
   return R;
 }
 
@@ -44,9 +46,11 @@ Eigen::Matrix3d euler_zyz_rate_matrix(const EulerZyz& e) noexcept {
   const double cb = std::cos(e.beta_rad), sb = std::sin(e.beta_rad);
   Eigen::Matrix3d E;
   // Thesis (1.63): columns are z0, y' and z'' in frame 0.
+  // clang-format off
   E << 0, -sa, ca * sb,
        0, ca, sa * sb,
        1, 0, cb;
+  // clang-format on
   return E;
 }
 
@@ -55,9 +59,11 @@ Eigen::Matrix3d euler_zyz_rate_matrix_derivative(const EulerZyz& e, double ad, d
   const double cb = std::cos(e.beta_rad), sb = std::sin(e.beta_rad);
   Eigen::Matrix3d Ed;
   // d/dt of (1.63): E = [0, -sa, ca sb; 0, ca, sa sb; 1, 0, cb].
+  // clang-format off
   Ed << 0, -ca * ad, -sa * sb * ad + ca * cb * bd,
         0, -sa * ad, ca * sb * ad + sa * cb * bd,
         0, 0, -sb * bd;
+  // clang-format on
   return Ed;
 }
 

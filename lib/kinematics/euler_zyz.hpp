@@ -14,9 +14,9 @@ struct EulerZyz {
 
 // Which branch of (1.15)-(1.17) produced the angles.
 enum class EulerCase {
-  regular,   // sin(beta) != 0, (1.15); beta in (0, pi)
-  beta_zero, // sin(beta) = 0 with beta = 0, (1.16): alpha set to 0, only alpha+gamma defined
-  beta_pi,   // sin(beta) = 0 with beta = pi, (1.17): alpha set to 0, only gamma-alpha defined
+  regular,    // sin(beta) != 0, (1.15); beta in (0, pi)
+  beta_zero,  // sin(beta) = 0 with beta = 0, (1.16): alpha set to 0, only alpha+gamma defined
+  beta_pi,    // sin(beta) = 0 with beta = pi, (1.17): alpha set to 0, only gamma-alpha defined
 };
 
 struct EulerZyzResult {

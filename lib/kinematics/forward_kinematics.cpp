@@ -10,10 +10,12 @@ Pose dh_link_transform(const KinematicParameters& p, int row, double theta_rad) 
   const double ca = p.cos_alpha_prev[row], sa = p.sin_alpha_prev[row];
   const double a = p.a_prev_m[row], d = p.d_m[row];
   Pose T;
+  // clang-format off
   T.matrix() << ct, -st, 0, a,
                 st * ca, ct * ca, -sa, -sa * d,
                 st * sa, ct * sa, ca, ca * d,
                 0, 0, 0, 1;
+  // clang-format on
   return T;
 }
 

@@ -66,8 +66,8 @@ WristSolution solve_wrist(const Eigen::Matrix3d& R, const ArmSolution& a, double
   const double c4 = w.c4, s4 = w.s4;
 
   // (1.49)-(1.51): z6 against x4 and z4.
-  const double s5 = r13 * (c1 * c23 * c4 - s1 * s4) + r23 * (s1 * c23 * c4 + c1 * s4) -
-                    r33 * s23 * c4;
+  const double s5 =
+      r13 * (c1 * c23 * c4 - s1 * s4) + r23 * (s1 * c23 * c4 + c1 * s4) - r33 * s23 * c4;
   const double c5 = r13 * c1 * s23 + r23 * s1 * s23 + r33 * c23;
   w.theta5 = std::atan2(s5, c5);
   const double n5 = std::sqrt(s5 * s5 + c5 * c5);
@@ -130,15 +130,14 @@ void validate_pose(const Pose& X, double tolerance) {
   const Eigen::Matrix3d R = X.linear();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (!(err <= tolerance))
-    throw std::invalid_argument("pose rotation is not orthonormal: max |R^T R - I| = " +
-                                std::to_string(err) + " exceeds the tolerance " +
-                                std::to_string(tolerance));
+    throw std::invalid_argument(
+        "pose rotation is not orthonormal: max |R^T R - I| = " + std::to_string(err) +
+        " exceeds the tolerance " + std::to_string(tolerance));
   if (R.determinant() < 0)
     throw std::invalid_argument("pose rotation has determinant -1 (a reflection, not a rotation)");
 }
 
-IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E,
-                            const IkOptions& opt) {
+IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, const IkOptions& opt) {
   validate_pose(X_0E, opt.orthonormal_tolerance);
   if (opt.seed_rad && !opt.seed_rad->allFinite())
     throw std::invalid_argument("IK seed has a non-finite joint angle");
@@ -298,10 +297,9 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E,
       bool inside = true;
       for (int jn = 0; jn < kDof && inside; ++jn) {
         const double x = s.q_rad[jn];
-        const std::optional<double> chosen =
-            alias_within_limits(x, p.lower_limit_rad[jn], p.upper_limit_rad[jn],
-                                opt.seed_rad ? std::optional<double>((*opt.seed_rad)[jn])
-                                             : std::nullopt);
+        const std::optional<double> chosen = alias_within_limits(
+            x, p.lower_limit_rad[jn], p.upper_limit_rad[jn],
+            opt.seed_rad ? std::optional<double>((*opt.seed_rad)[jn]) : std::nullopt);
         if (!chosen) {
           inside = false;
           break;
@@ -369,8 +367,8 @@ std::string singularities_to_string(std::uint32_t mask) {
 }
 
 std::array<const char*, 6> ik_flag_names() {
-  return {"shoulder_singular", "elbow_singular", "wrist_singular", "one_parameter_family",
-          "aliased", "within_limits"};
+  return {"shoulder_singular",    "elbow_singular", "wrist_singular",
+          "one_parameter_family", "aliased",        "within_limits"};
 }
 
 }  // namespace puma

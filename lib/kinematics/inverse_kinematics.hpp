@@ -37,13 +37,13 @@ inline constexpr double kJointLimitToleranceRad = 1e-12;
 
 // Per-solution flags (bit mask).
 enum IkFlag : std::uint32_t {
-  kIkShoulderSingular = 1u << 0,  // the two theta1 branches coincide (wrist on the cylinder
-                                  // of radius |d2 + d3| about z0)
-  kIkElbowSingular = 1u << 1,     // the two theta3 branches coincide (arm stretched/folded)
-  kIkWristSingular = 1u << 2,     // sin(theta5) = 0: joints 4 and 6 aligned
-  kIkOneParameterFamily = 1u << 3,// representative of a continuum (theta4 chosen, see below)
-  kIkAliased = 1u << 4,           // a joint was shifted by a multiple of 2 pi (limits or seed)
-  kIkWithinLimits = 1u << 5,      // checked against the joint limits and inside them
+  kIkShoulderSingular = 1u << 0,    // the two theta1 branches coincide (wrist on the cylinder
+                                    // of radius |d2 + d3| about z0)
+  kIkElbowSingular = 1u << 1,       // the two theta3 branches coincide (arm stretched/folded)
+  kIkWristSingular = 1u << 2,       // sin(theta5) = 0: joints 4 and 6 aligned
+  kIkOneParameterFamily = 1u << 3,  // representative of a continuum (theta4 chosen, see below)
+  kIkAliased = 1u << 4,             // a joint was shifted by a multiple of 2 pi (limits or seed)
+  kIkWithinLimits = 1u << 5,        // checked against the joint limits and inside them
 };
 
 struct IkSolution {
@@ -120,7 +120,7 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E_desir
 std::string to_string(const IkBranch& b);
 std::string to_string(IkStatus s);
 std::string singularities_to_string(std::uint32_t mask);  // "shoulder+wrist", "" if none
-std::array<const char*, 6> ik_flag_names();              // indexed by bit position
+std::array<const char*, 6> ik_flag_names();               // indexed by bit position
 
 // Throws std::invalid_argument unless every entry of the top 3x4 is finite and the
 // rotation is orthonormal with det +1 within `tolerance` (max-norm of R^T R - I).

@@ -28,8 +28,8 @@ AxesAndOrigins axes_and_origins(const KinematicParameters& p, const JointVector&
 
 }  // namespace
 
-Matrix6 geometric_jacobian(const KinematicParameters& p, const JointVector& q,
-                           JacobianPoint point, JacobianFrame frame) noexcept {
+Matrix6 geometric_jacobian(const KinematicParameters& p, const JointVector& q, JacobianPoint point,
+                           JacobianFrame frame) noexcept {
   const AxesAndOrigins a = axes_and_origins(p, q, point);
   Matrix6 J;
   for (int i = 0; i < kDof; ++i) {
@@ -90,9 +90,11 @@ AnalyticJacobian analytic_jacobian(const KinematicParameters& p, const JointVect
   const double ca = std::cos(e.angles.alpha_rad), sa = std::sin(e.angles.alpha_rad);
   const double cb = std::cos(e.angles.beta_rad), sb = std::sin(e.angles.beta_rad);
   Eigen::Matrix3d Einv;
+  // clang-format off
   Einv << -ca * cb / sb, -sa * cb / sb, 1,
           -sa, ca, 0,
           ca / sb, sa / sb, 0;
+  // clang-format on
   out.J.topRows<3>() = J0E.topRows<3>();
   out.J.bottomRows<3>() = Einv * J0E.bottomRows<3>();
   return out;

@@ -18,7 +18,7 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 // The point whose linear velocity the Jacobian gives.
 enum class JacobianPoint { wrist, tool };  // origin of frame 6 (= 4, 5), or of frame E
 // The frame both halves of the twist are expressed in.
-enum class JacobianFrame { base, tool };   // frame 0, or frame E
+enum class JacobianFrame { base, tool };  // frame 0, or frame E
 
 // J such that [v_P; omega] = J q_dot, with P the chosen point, expressed in the chosen
 // frame. J_0W is (wrist, base); J_0E (tool, base) is (1.68) applied to it.

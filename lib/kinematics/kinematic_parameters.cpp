@@ -25,15 +25,16 @@ KinematicParameters kinematic_parameters(const Model& model) {
   for (int i = 0; i < kDof; ++i) {
     const DhRow& row = model.joints[i].dh;
     require_structure(model, std::abs(row.alpha_prev_rad - kPumaTwist_rad[i]) < kStructureTolerance,
-                      i, "alpha_prev must be " + std::to_string(kPumaTwist_rad[i] * 180 / std::numbers::pi) + " deg");
+                      i,
+                      "alpha_prev must be " +
+                          std::to_string(kPumaTwist_rad[i] * 180 / std::numbers::pi) + " deg");
     // cos/sin of exact multiples of 90 degrees, rounded to exact 0, +-1.
     p.cos_alpha_prev[i] = std::round(std::cos(kPumaTwist_rad[i]));
     p.sin_alpha_prev[i] = std::round(std::sin(kPumaTwist_rad[i]));
     p.a_prev_m[i] = row.a_prev_m;
     p.d_m[i] = row.d_m;
   }
-  for (int i : {0, 1, 4, 5})
-    require_structure(model, p.a_prev_m[i] == 0, i, "a_prev must be 0");
+  for (int i : {0, 1, 4, 5}) require_structure(model, p.a_prev_m[i] == 0, i, "a_prev must be 0");
   for (int i : {0, 4, 5}) require_structure(model, p.d_m[i] == 0, i, "d must be 0");
   p.a2_m = p.a_prev_m[2];
   p.a3_m = p.a_prev_m[3];

@@ -22,9 +22,9 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr double kLambdaStart = 1e-3;
 constexpr double kLambdaMin = 1e-15;
 constexpr double kLambdaMax = 1e10;
-constexpr double kPolish = 1e-14;       // polish target (m, rad): a few ulps of the FK
-constexpr int kPolishRejections = 6;    // rejected steps in a row that end the polish
-constexpr int kStallWindow = 15;        // steps over which a descent must halve its error
+constexpr double kPolish = 1e-14;     // polish target (m, rad): a few ulps of the FK
+constexpr int kPolishRejections = 6;  // rejected steps in a row that end the polish
+constexpr int kStallWindow = 15;      // steps over which a descent must halve its error
 
 double wrap(double x) noexcept {
   const double r = std::remainder(x, kTwoPi);  // [-pi, pi]
@@ -70,17 +70,20 @@ double smallest_singular_value(const Matrix6& J, Vector6* v) {
 // nothing of the closed form).
 void validate_target(const Pose& X) {
   const auto& m = X.matrix();
-  if (!m.topRows<3>().allFinite()) throw std::invalid_argument("numeric IK: the pose has a non-finite entry");
+  if (!m.topRows<3>().allFinite())
+    throw std::invalid_argument("numeric IK: the pose has a non-finite entry");
   const Eigen::Matrix3d R = X.linear();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (!(err <= 1e-9) || R.determinant() < 0)
-    throw std::invalid_argument("numeric IK: the pose rotation is not a rotation (max |R^T R - I| = " +
-                                std::to_string(err) + ", det " + std::to_string(R.determinant()) + ")");
+    throw std::invalid_argument(
+        "numeric IK: the pose rotation is not a rotation (max |R^T R - I| = " +
+        std::to_string(err) + ", det " + std::to_string(R.determinant()) + ")");
 }
 
 void validate_options(const KinematicParameters& p, const NumericIkOptions& o) {
   if (o.starts < 1) throw std::invalid_argument("numeric IK: starts must be at least 1");
-  if (o.max_iterations < 1) throw std::invalid_argument("numeric IK: max_iterations must be at least 1");
+  if (o.max_iterations < 1)
+    throw std::invalid_argument("numeric IK: max_iterations must be at least 1");
   if (!(o.tolerance > 0) || !(o.cluster_tolerance_rad > 0) || !(o.family_tolerance > 0) ||
       !(o.family_probe_rad > 0) || !(o.family_sigma_threshold >= 0))
     throw std::invalid_argument("numeric IK: tolerances must be positive");
@@ -113,7 +116,8 @@ NumericIkDescent descend(const KinematicParameters& p, const Pose& X_d, const Jo
     const Vector6 g = J.transpose() * err.e;
     bool accepted = false;
     // Once within tolerance, a few rejections in a row mean rounding has taken over.
-    int rejections_left = err.residual() <= tolerance ? kPolishRejections : std::numeric_limits<int>::max();
+    int rejections_left =
+        err.residual() <= tolerance ? kPolishRejections : std::numeric_limits<int>::max();
     while (lambda <= kLambdaMax && rejections_left-- > 0) {
       Matrix6 A = JtJ;
       A.diagonal().array() += lambda;
@@ -185,7 +189,8 @@ NumericIkDescent numeric_ik_descent(const KinematicParameters& p, const Pose& X_
                                     const JointVector& q0, const NumericIkOptions& o) {
   validate_target(X_d);
   validate_options(p, o);
-  if (!q0.allFinite()) throw std::invalid_argument("numeric IK: the start has a non-finite joint angle");
+  if (!q0.allFinite())
+    throw std::invalid_argument("numeric IK: the start has a non-finite joint angle");
   return descend(p, X_d, q0, o, o.tolerance);
 }
 
@@ -200,15 +205,18 @@ NumericIkResult numeric_inverse_kinematics(const KinematicParameters& p, const P
   for (int k = 0; k < o.starts; ++k) {
     JointVector q0;
     for (int i = 0; i < kDof; ++i)
-      q0[i] = box ? std::min(rng.uniform(p.lower_limit_rad[i], p.upper_limit_rad[i]), p.upper_limit_rad[i])
+      q0[i] = box ? std::min(rng.uniform(p.lower_limit_rad[i], p.upper_limit_rad[i]),
+                             p.upper_limit_rad[i])
                   : rng.uniform(-kPi, kPi);
     const NumericIkDescent d = descend(p, X_d, q0, o, o.tolerance);
-    result.best_residual = std::min(result.best_residual, std::max(d.position_error_m, d.rotation_error_rad));
+    result.best_residual =
+        std::min(result.best_residual, std::max(d.position_error_m, d.rotation_error_rad));
     if (!d.converged) continue;
     ++result.converged_starts;
-    auto same = std::find_if(result.solutions.begin(), result.solutions.end(), [&](const NumericIkSolution& s) {
-      return joint_distance(s.q_rad, d.q_rad, box) <= o.cluster_tolerance_rad;
-    });
+    auto same = std::find_if(
+        result.solutions.begin(), result.solutions.end(), [&](const NumericIkSolution& s) {
+          return joint_distance(s.q_rad, d.q_rad, box) <= o.cluster_tolerance_rad;
+        });
     NumericIkSolution s;
     s.q_rad = d.q_rad;
     s.position_error_m = d.position_error_m;
@@ -218,18 +226,23 @@ NumericIkResult numeric_inverse_kinematics(const KinematicParameters& p, const P
       result.solutions.push_back(s);
     } else {
       s.hits = same->hits + 1;
-      if (s.residual() < same->residual()) *same = s;
-      else same->hits = s.hits;
+      if (s.residual() < same->residual())
+        *same = s;
+      else
+        same->hits = s.hits;
     }
   }
   for (NumericIkSolution& s : result.solutions) {
     Vector6 v;
-    s.sigma_min = smallest_singular_value(geometric_jacobian(p, s.q_rad, JacobianPoint::tool, JacobianFrame::base), &v);
+    s.sigma_min = smallest_singular_value(
+        geometric_jacobian(p, s.q_rad, JacobianPoint::tool, JacobianFrame::base), &v);
     s.on_family = s.sigma_min <= o.family_sigma_threshold && lies_on_family(p, X_d, s.q_rad, v, o);
   }
-  std::sort(result.solutions.begin(), result.solutions.end(), [](const NumericIkSolution& a, const NumericIkSolution& b) {
-    return std::lexicographical_compare(a.q_rad.begin(), a.q_rad.end(), b.q_rad.begin(), b.q_rad.end());
-  });
+  std::sort(result.solutions.begin(), result.solutions.end(),
+            [](const NumericIkSolution& a, const NumericIkSolution& b) {
+              return std::lexicographical_compare(a.q_rad.begin(), a.q_rad.end(), b.q_rad.begin(),
+                                                  b.q_rad.end());
+            });
   return result;
 }
 

@@ -87,7 +87,8 @@ struct NumericIkDescent {
   bool converged = false;
 };
 NumericIkDescent numeric_ik_descent(const KinematicParameters& p, const Pose& X_0E_desired,
-                                    const JointVector& q0_rad, const NumericIkOptions& options = {});
+                                    const JointVector& q0_rad,
+                                    const NumericIkOptions& options = {});
 
 // All solutions the multi-start search finds. Throws std::invalid_argument when the pose is
 // not finite or its rotation is not orthonormal within 1e-9 (as inverse_kinematics), or when

@@ -8,8 +8,8 @@
 namespace puma {
 
 struct SingularFactors {
-  double wrist = 0;     // s5: joints 4 and 6 aligned
-  double elbow_m = 0;   // d4 c3 - a3 s3: arm stretched or folded
+  double wrist = 0;       // s5: joints 4 and 6 aligned
+  double elbow_m = 0;     // d4 c3 - a3 s3: arm stretched or folded
   double shoulder_m = 0;  // d4 s23 + a2 c2 + a3 c23 (= 1Px): the wrist centre on the cylinder
                           // of radius |d2 + d3| about z0 (its x1 component is zero)
 };

@@ -112,8 +112,8 @@ Model parse_model(std::string_view json_text, std::string_view origin) {
 
   const json& sources = r.child(root, "", "sources");
   if (!sources.is_object()) r.fail("sources", "expected an object of strings");
-  for (const char* required : {"dh", "inertial", "motor", "friction", "stribeck",
-                               "joint_limits", "torque_limits"})
+  for (const char* required :
+       {"dh", "inertial", "motor", "friction", "stribeck", "joint_limits", "torque_limits"})
     m.sources[required] = r.text(sources, "sources", required);
 
   m.gravity_m_s2 = r.number(root, "", "gravity_m_s2", 0, 100);

@@ -28,17 +28,17 @@ struct DhRow {
 // Rigid-body parameters of link i, in the axes of modified-DH frame i.
 struct LinkInertia {
   double mass_kg = 0;
-  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();                  // r_i, frame i
-  Eigen::Matrix3d inertia_com_kg_m2 = Eigen::Matrix3d::Zero();      // about the COM, frame-i axes
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();              // r_i, frame i
+  Eigen::Matrix3d inertia_com_kg_m2 = Eigen::Matrix3d::Zero();  // about the COM, frame-i axes
 };
 
 // Motor and transmission of joint i. Friction is motor-referenced (see the data file's sources).
 struct Motor {
-  double inertia_kg_m2 = 0;                   // Jm (motor side)
-  double gear_ratio = 1;                      // G: q_motor = G q_link
-  double viscous_friction_N_m_s_rad = 0;      // B (motor side)
-  double coulomb_friction_positive_N_m = 0;   // |Tc| for positive velocity (motor side)
-  double coulomb_friction_negative_N_m = 0;   // |Tc| for negative velocity (motor side)
+  double inertia_kg_m2 = 0;                  // Jm (motor side)
+  double gear_ratio = 1;                     // G: q_motor = G q_link
+  double viscous_friction_N_m_s_rad = 0;     // B (motor side)
+  double coulomb_friction_positive_N_m = 0;  // |Tc| for positive velocity (motor side)
+  double coulomb_friction_negative_N_m = 0;  // |Tc| for negative velocity (motor side)
 };
 
 struct Joint {
@@ -60,8 +60,8 @@ struct Model {
   std::string origin;  // the file it was read from, or "<embedded puma560_akb.json>"
   std::map<std::string, std::string> sources;  // provenance of each group of numbers
   std::array<Joint, kDof> joints;
-  double tool_length_m = 0;   // l6 of (1.9): frame E is frame 6 translated by l6 along z6
-  double gravity_m_s2 = 9.81; // |g|, acting along -z0
+  double tool_length_m = 0;    // l6 of (1.9): frame E is frame 6 translated by l6 along z6
+  double gravity_m_s2 = 9.81;  // |g|, acting along -z0
 
   JointVector lower_limits_rad() const;
   JointVector upper_limits_rad() const;

@@ -160,20 +160,23 @@ DhCheckGroup check_named_poses(const Model& model, const ArmLengths& ref) {
       const Eigen::Vector3d p_hand = h.wrist_m + l6 * h.R_06.col(2);
       const std::string tag = std::string(h.name) + " l6=" + (l6 == 0 ? "0" : "0.1") + " ";
       const std::array<std::pair<const char*, Pose>, 2> computed = {
-          {{"DH product", forward_kinematics_dh(p, h.q)}, {"closed form", forward_kinematics(p, h.q)}}};
+          {{"DH product", forward_kinematics_dh(p, h.q)},
+           {"closed form", forward_kinematics(p, h.q)}}};
       for (const auto& [how, X] : computed) {
         for (int k = 0; k < 3; ++k)
           b.compare(tag + how + " p_0E." + kXyz[k] + " (m)", p_hand[k], X.translation()[k],
                     std::abs(X.translation()[k] - p_hand[k]));
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c)
-            b.compare(tag + how + " R_0E(" + std::to_string(r + 1) + "," + std::to_string(c + 1) + ")",
-                      h.R_06(r, c), X.linear()(r, c), std::abs(X.linear()(r, c) - h.R_06(r, c)));
+            b.compare(
+                tag + how + " R_0E(" + std::to_string(r + 1) + "," + std::to_string(c + 1) + ")",
+                h.R_06(r, c), X.linear()(r, c), std::abs(X.linear()(r, c) - h.R_06(r, c)));
       }
     }
   }
-  return b.finish("qz, qr, qstretch (DH product and closed form, l6 = 0 and 0.1 m) equal the "
-                  "hand values");
+  return b.finish(
+      "qz, qr, qstretch (DH product and closed form, l6 = 0 and 0.1 m) equal the "
+      "hand values");
 }
 
 // A fixed, platform-independent sequence of joint states (a Weyl sequence on the limits).
@@ -306,7 +309,8 @@ DhCheckReport check_dh(std::string_view file_json, std::string_view file_origin,
     report.groups.push_back(check_singular_factors(model, ref));
   } else {
     report.groups.push_back(not_run("named_poses", kPosesDescription, "the file is invalid"));
-    report.groups.push_back(not_run("singular_factors", kSingularDescription, "the file is invalid"));
+    report.groups.push_back(
+        not_run("singular_factors", kSingularDescription, "the file is invalid"));
   }
   return report;
 }

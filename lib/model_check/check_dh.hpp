@@ -32,9 +32,9 @@ struct DhCheckDifference {
 struct DhCheckGroup {
   std::string name;
   std::string description;
-  bool ran = false;   // false when a previous failure made the group impossible to run
+  bool ran = false;  // false when a previous failure made the group impossible to run
   bool pass = false;
-  int compared = 0;   // quantities compared
+  int compared = 0;            // quantities compared
   double worst_deviation = 0;  // max |actual - reference| over the compared quantities
   double tolerance = 0;
   std::string summary;  // one line

@@ -12,15 +12,15 @@ namespace {
 
 struct ReferenceJoint {
   const char* name;
-  double alpha_prev_deg, a_prev_m, d_m;        // Table 1.1
-  double limit_lower_deg, limit_upper_deg;     // Wang & Chen 1991, frames of Table 1.1
-  double torque_limit_N_m;                     // link side
-  double mass_kg;                              // AKB 1986
-  std::array<double, 3> com_m;                 // frame i
-  std::array<double, 6> inertia_com_kg_m2;     // xx, yy, zz, xy, xz, yz about the COM
-  double motor_inertia_kg_m2, gear_ratio;      // AKB 1986 (Corke)
+  double alpha_prev_deg, a_prev_m, d_m;     // Table 1.1
+  double limit_lower_deg, limit_upper_deg;  // Wang & Chen 1991, frames of Table 1.1
+  double torque_limit_N_m;                  // link side
+  double mass_kg;                           // AKB 1986
+  std::array<double, 3> com_m;              // frame i
+  std::array<double, 6> inertia_com_kg_m2;  // xx, yy, zz, xy, xz, yz about the COM
+  double motor_inertia_kg_m2, gear_ratio;   // AKB 1986 (Corke)
   double viscous_N_m_s_rad, coulomb_positive_N_m, coulomb_negative_N_m;  // motor side
-  double stribeck_amplitude_N_m, stribeck_velocity_rad_s;  // none published: 0, 0.01
+  double stribeck_amplitude_N_m, stribeck_velocity_rad_s;                // none published: 0, 0.01
 };
 
 // clang-format off

@@ -19,9 +19,11 @@ PlanarJacobianInverse planar_jacobian_inverse(const PlanarParameters& pp, const 
   }
   PlanarMatrix adj;
   // Thesis (D.17), entry (3,2) = +a2 s2 (printed -a2 s2).
+  // clang-format off
   adj << -(a3 * c23 + d4 * s23), a3 * s23 - d4 * c23, 0,
          a2 * c2 + a3 * c23 + d4 * s23, -(a2 * s2 + a3 * s23) + d4 * c23, 0,
          -a2 * c2, a2 * s2, det;
+  // clang-format on
   PlanarMatrix Jw_inv = adj / det;
   // Tool point: J_E = (I + u e3^T) J_w, so J_E^-1 = J_w^-1 (I - u e3^T).
   const double ux = l6 * std::cos(phi), uz = -l6 * std::sin(phi);
@@ -53,8 +55,8 @@ PlanarJointMotion planar_joint_motion(const PlanarParameters& pp, const PlanarJo
     out.singular = true;
     return out;
   }
-  out.qd_rad_s = inv.J_inv * Xd;                                                // (D.17)
-  out.qdd_rad_s2 = inv.J_inv * (Xdd - planar_jdot_qdot(pp, q, out.qd_rad_s));   // (D.19) corrected
+  out.qd_rad_s = inv.J_inv * Xd;                                               // (D.17)
+  out.qdd_rad_s2 = inv.J_inv * (Xdd - planar_jdot_qdot(pp, q, out.qd_rad_s));  // (D.19) corrected
   return out;
 }
 

@@ -18,8 +18,9 @@ struct PlanarJacobianInverse {
 
 // (D.17), with the sign of entry (3,2) corrected and the tool length included:
 // J_E^-1 = J_w^-1 (I - u e3^T), u = l6 (cos phi, -sin phi, 0).
-PlanarJacobianInverse planar_jacobian_inverse(const PlanarParameters& pp, const PlanarJoints& q_rad,
-                                              double singular_determinant_m2 = kPlanarSingularDeterminant_m2) noexcept;
+PlanarJacobianInverse planar_jacobian_inverse(
+    const PlanarParameters& pp, const PlanarJoints& q_rad,
+    double singular_determinant_m2 = kPlanarSingularDeterminant_m2) noexcept;
 
 struct PlanarJointMotion {
   bool singular = false;  // at the elbow singularity: rates left zero
@@ -28,14 +29,14 @@ struct PlanarJointMotion {
 };
 
 // (D.18) corrected: q_ddot = J^-1 (X_ddot - J_dot(q, q_dot) q_dot), given the joint rates.
-PlanarJointMotion planar_joint_acceleration(const PlanarParameters& pp, const PlanarJoints& q_rad,
-                                            const PlanarJoints& qd_rad_s, const PlanarTask& Xdd,
-                                            double singular_determinant_m2 = kPlanarSingularDeterminant_m2) noexcept;
+PlanarJointMotion planar_joint_acceleration(
+    const PlanarParameters& pp, const PlanarJoints& q_rad, const PlanarJoints& qd_rad_s,
+    const PlanarTask& Xdd, double singular_determinant_m2 = kPlanarSingularDeterminant_m2) noexcept;
 
 // (D.17) then (D.19) corrected: q_dot = J^-1 X_dot,
 // q_ddot = J^-1 (X_ddot - J_dot(q, J^-1 X_dot) J^-1 X_dot): joint motion from task motion only.
-PlanarJointMotion planar_joint_motion(const PlanarParameters& pp, const PlanarJoints& q_rad,
-                                      const PlanarTask& Xd, const PlanarTask& Xdd,
-                                      double singular_determinant_m2 = kPlanarSingularDeterminant_m2) noexcept;
+PlanarJointMotion planar_joint_motion(
+    const PlanarParameters& pp, const PlanarJoints& q_rad, const PlanarTask& Xd,
+    const PlanarTask& Xdd, double singular_determinant_m2 = kPlanarSingularDeterminant_m2) noexcept;
 
 }  // namespace puma

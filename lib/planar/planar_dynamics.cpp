@@ -65,8 +65,8 @@ PlanarDynamicParameters planar_dynamic_parameters(const DynamicModel& dm) {
                                     " has a non-finite inertial parameter");
       const Eigen::Matrix3d& R = frames.X_0i[i].linear();
       const Eigen::Vector3d o = frames.X_0i[i].translation() - P;  // O_i relative to the axis point
-      const Eigen::Vector3d h = R * s.first_moment_kg_m;          // m (c - O_i), frame-0 axes
-      const Eigen::Vector3d first = s.mass_kg * o + h;            // m (c - P)
+      const Eigen::Vector3d h = R * s.first_moment_kg_m;           // m (c - O_i), frame-0 axes
+      const Eigen::Vector3d first = s.mass_kg * o + h;             // m (c - P)
       seg.mass_kg += s.mass_kg;
       seg.first_moment_kg_m += Eigen::Vector2d(first.x(), first.z());
       // Inertia about the y0-parallel axis through P: (R I_O R^T)_yy moved from O_i to P.
@@ -126,7 +126,8 @@ PlanarDynamicTerms planar_dynamic_terms(const PlanarDynamicParameters& dp, const
   return out;
 }
 
-PlanarJoints planar_friction_torque(const PlanarDynamicParameters& dp, const PlanarJoints& qd) noexcept {
+PlanarJoints planar_friction_torque(const PlanarDynamicParameters& dp,
+                                    const PlanarJoints& qd) noexcept {
   PlanarJoints tau = PlanarJoints::Zero();
   if (!dp.options.include_friction) return tau;
   for (int k = 0; k < 3; ++k)

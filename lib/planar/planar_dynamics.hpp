@@ -23,16 +23,16 @@ namespace puma {
 struct PlanarSegment {
   double mass_kg = 0;
   Eigen::Vector2d first_moment_kg_m = Eigen::Vector2d::Zero();  // sum m c, c the COM
-  double inertia_kg_m2 = 0;                       // about the joint axis (parallel to y0)
+  double inertia_kg_m2 = 0;                                // about the joint axis (parallel to y0)
   Eigen::Vector2d next_joint_m = Eigen::Vector2d::Zero();  // origin of the next segment:
-                                                  // (a2, 0), (a3, d4), (0, 0)
+                                                           // (a2, 0), (a3, d4), (0, 0)
 };
 
 struct PlanarDynamicParameters {
   PlanarParameters kinematics;
   std::array<PlanarSegment, 3> segments{};
   PlanarJoints rotor_inertia_kg_m2 = PlanarJoints::Zero();  // Jm G^2 of joints 2, 3, 5
-  std::array<JointFriction, 3> friction{};                   // joints 2, 3, 5
+  std::array<JointFriction, 3> friction{};                  // joints 2, 3, 5
   double gravity_m_s2 = 9.81;
   DynamicsOptions options;  // rotor inertia and friction switches, as in the 6-DOF model
 };
@@ -50,11 +50,12 @@ struct PlanarDynamicTerms {
 };
 
 // Closed form of A(q), C(q, q_dot) and g(q). Throws std::invalid_argument on non-finite input.
-PlanarDynamicTerms planar_dynamic_terms(const PlanarDynamicParameters& dp, const PlanarJoints& q_rad,
-                                        const PlanarJoints& qd_rad_s);
+PlanarDynamicTerms planar_dynamic_terms(const PlanarDynamicParameters& dp,
+                                        const PlanarJoints& q_rad, const PlanarJoints& qd_rad_s);
 
 // Friction of joints 2, 3, 5 (1.80), zero when the option is off.
-PlanarJoints planar_friction_torque(const PlanarDynamicParameters& dp, const PlanarJoints& qd_rad_s) noexcept;
+PlanarJoints planar_friction_torque(const PlanarDynamicParameters& dp,
+                                    const PlanarJoints& qd_rad_s) noexcept;
 
 // The planar wrench the tool exerts on the environment at E, in frame 0:
 // (f_x [N], f_z [N], m_y [N m]); it enters as + J^T F_e (its power is F_e . X_dot).

@@ -14,7 +14,8 @@ Eigen::Vector2d planar_wrist_centre(const PlanarParameters& pp, const PlanarJoin
 
 // (D.3) moved to the tool point: X_E = (x_w + l6 sin phi, z_w + l6 cos phi, phi),
 // phi = theta2 + theta3 + theta5 (not wrapped).
-PlanarTask planar_forward_kinematics(const PlanarParameters& pp, const PlanarJoints& q_rad) noexcept;
+PlanarTask planar_forward_kinematics(const PlanarParameters& pp,
+                                     const PlanarJoints& q_rad) noexcept;
 
 // (D.1) with the tool: X_0E = [RotY(phi), (x_E, d2 + d3, z_E)] as a 3-D pose in frame 0.
 Pose planar_pose_0E(const PlanarParameters& pp, const PlanarJoints& q_rad) noexcept;

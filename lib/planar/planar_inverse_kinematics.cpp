@@ -14,7 +14,8 @@ namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
 std::string vec_str(const Eigen::Vector3d& v) {
-  return "(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + ")";
+  return "(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
+         ")";
 }
 
 // The 2 pi alias of x nearest `target`.

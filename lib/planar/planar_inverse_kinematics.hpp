@@ -31,7 +31,7 @@ struct PlanarIkSolution {
   PlanarJoints q_rad = PlanarJoints::Zero();
   PlanarElbow elbow = PlanarElbow::up;
   std::uint32_t flags = 0;
-  double position_error_m = 0;     // |p_FK(q) - p_desired| in the plane
+  double position_error_m = 0;       // |p_FK(q) - p_desired| in the plane
   double orientation_error_rad = 0;  // |phi_FK(q) - phi_desired| modulo 2 pi
 };
 

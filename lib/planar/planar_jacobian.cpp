@@ -13,9 +13,11 @@ PlanarMatrix planar_jacobian(const PlanarParameters& pp, const PlanarJoints& q) 
   const double tx = l6 * std::cos(phi), tz = -l6 * std::sin(phi);  // d/dphi of l6 (s, c)
   PlanarMatrix J;
   // Thesis (D.11)/(D.12), plus the tool column terms.
+  // clang-format off
   J << -a2 * s2 - a3 * s23 + d4 * c23 + tx, -a3 * s23 + d4 * c23 + tx, tx,
        -(a2 * c2 + a3 * c23 + d4 * s23) + tz, -(a3 * c23 + d4 * s23) + tz, tz,
        1, 1, 1;
+  // clang-format on
   return J;
 }
 
@@ -29,11 +31,13 @@ PlanarMatrix planar_jacobian_derivative(const PlanarParameters& pp, const Planar
   const double tdx = -l6 * std::sin(phi) * w235, tdz = -l6 * std::cos(phi) * w235;
   PlanarMatrix Jd;
   // Thesis (D.16) (printed with the label J_w), plus the tool terms.
+  // clang-format off
   Jd << -(a2 * c2 * w2 + a3 * c23 * w23 + d4 * s23 * w23) + tdx,
         -(a3 * c23 * w23 + d4 * s23 * w23) + tdx, tdx,
         a2 * s2 * w2 + a3 * s23 * w23 - d4 * c23 * w23 + tdz,
         a3 * s23 * w23 - d4 * c23 * w23 + tdz, tdz,
         0, 0, 0;
+  // clang-format on
   return Jd;
 }
 

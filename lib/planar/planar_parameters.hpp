@@ -30,9 +30,9 @@ inline constexpr std::array<int, 3> kPlanarJointIndex = {1, 2, 4};
 inline constexpr std::array<int, 3> kLockedJointIndex = {0, 3, 5};
 
 struct PlanarParameters {
-  double a2_m = 0, a3_m = 0, d4_m = 0;  // Table 1.1
-  double tool_length_m = 0;             // l6 of (1.9)
-  double plane_y_m = 0;                 // d2 + d3: the y0 of the arm plane
+  double a2_m = 0, a3_m = 0, d4_m = 0;                          // Table 1.1
+  double tool_length_m = 0;                                     // l6 of (1.9)
+  double plane_y_m = 0;                                         // d2 + d3: the y0 of the arm plane
   PlanarJoints lower_limit_rad = PlanarJoints::Constant(-1e9);  // joints 2, 3, 5
   PlanarJoints upper_limit_rad = PlanarJoints::Constant(1e9);
 };

@@ -70,7 +70,8 @@ ControllerSpec read_controller(const Reader& r, const json& root, int n) {
   } else if (pinv == "inertia_weighted") {
     c.pseudo_inverse = PseudoInverse::inertia_weighted;
   } else {
-    r.fail(key + ".pseudo_inverse", "expected \"euclidean\" or \"inertia_weighted\", got \"" + pinv + "\"");
+    r.fail(key + ".pseudo_inverse",
+           "expected \"euclidean\" or \"inertia_weighted\", got \"" + pinv + "\"");
   }
   const std::string gk = key + ".gains";
   const json& g = r.child(j, key, "gains");
@@ -103,9 +104,10 @@ double deg(const Reader& r, const json& j, const std::string& key, const std::st
 }
 
 PlanarTaskParameters read_planar(const Reader& r, const json& j, const std::string& key) {
-  r.only(j, key, {"kind", "centre_x_m", "centre_z_m", "radius_m", "plane_angle_deg",
-                  "free_duration_s", "free_acceleration_time_s", "contact_dwell_s",
-                  "sliding_duration_s", "sliding_acceleration_time_s", "sliding_end_r_m"});
+  r.only(j, key,
+         {"kind", "centre_x_m", "centre_z_m", "radius_m", "plane_angle_deg", "free_duration_s",
+          "free_acceleration_time_s", "contact_dwell_s", "sliding_duration_s",
+          "sliding_acceleration_time_s", "sliding_end_r_m"});
   PlanarTaskParameters p;
   p.centre_x_m = r.number(j, key, "centre_x_m", -kMaxLength_m, kMaxLength_m);
   p.centre_z_m = r.number(j, key, "centre_z_m", -kMaxLength_m, kMaxLength_m);
@@ -121,17 +123,19 @@ PlanarTaskParameters read_planar(const Reader& r, const json& j, const std::stri
 }
 
 SphereTaskParameters read_sphere(const Reader& r, const json& j, const std::string& key) {
-  r.only(j, key, {"kind", "sphere_centre_0_m", "sphere_radius_m", "approach_start_0_m",
-                  "approach_start_orientation_zyz_deg", "approach_duration_s",
-                  "approach_acceleration_time_s", "contact_dwell_s", "u_start_deg", "u_end_deg",
-                  "v_start_deg", "v_end_deg", "path_duration_s", "path_acceleration_time_s",
-                  "euler_margin_deg"});
+  r.only(
+      j, key,
+      {"kind", "sphere_centre_0_m", "sphere_radius_m", "approach_start_0_m",
+       "approach_start_orientation_zyz_deg", "approach_duration_s", "approach_acceleration_time_s",
+       "contact_dwell_s", "u_start_deg", "u_end_deg", "v_start_deg", "v_end_deg", "path_duration_s",
+       "path_acceleration_time_s", "euler_margin_deg"});
   SphereTaskParameters p;
   p.sphere_centre_0_m = r.vector3(j, key, "sphere_centre_0_m", -kMaxLength_m, kMaxLength_m);
   p.sphere_radius_m = r.positive(j, key, "sphere_radius_m", kMaxLength_m);
   p.approach_start_0_m = r.vector3(j, key, "approach_start_0_m", -kMaxLength_m, kMaxLength_m);
-  const Eigen::Vector3d e = r.vector3(j, key, "approach_start_orientation_zyz_deg",
-                                      -kMaxAngle_deg, kMaxAngle_deg) * kDegToRad;
+  const Eigen::Vector3d e =
+      r.vector3(j, key, "approach_start_orientation_zyz_deg", -kMaxAngle_deg, kMaxAngle_deg) *
+      kDegToRad;
   p.approach_start_orientation = EulerZyz{e[0], e[1], e[2]};
   p.approach_duration_s = r.positive(j, key, "approach_duration_s", kMaxTime_s);
   p.approach_acceleration_time_s = r.positive(j, key, "approach_acceleration_time_s", kMaxTime_s);
@@ -177,7 +181,8 @@ EnvironmentParameters read_environment(const Reader& r, const json& root) {
     s.time_s = r.number(steps[i], ik, "time_s", 0.0, kMaxTime_s);
     s.stiffness_N_m = r.positive(steps[i], ik, "stiffness_N_m", 1e9);
     if (!(s.time_s > previous))
-      r.fail(ik + ".time_s", "expected a time after the previous step's " + Reader::fmt(previous) + " s");
+      r.fail(ik + ".time_s",
+             "expected a time after the previous step's " + Reader::fmt(previous) + " s");
     previous = s.time_s;
     env.stiffness.steps.push_back(s);
   }
@@ -198,9 +203,10 @@ EnvironmentParameters read_environment(const Reader& r, const json& root) {
 SimulationOptions read_simulation(const Reader& r, const json& root) {
   const std::string key = "simulation";
   const json& j = r.child(root, "", key);
-  r.only(j, key, {"integrator", "step_s", "max_step_s", "absolute_tolerance", "relative_tolerance",
-                  "end_time_s", "controller_sample_period_s", "log_interval_s",
-                  "max_joint_speed_rad_s", "max_penetration_m", "event_time_tolerance_s"});
+  r.only(j, key,
+         {"integrator", "step_s", "max_step_s", "absolute_tolerance", "relative_tolerance",
+          "end_time_s", "controller_sample_period_s", "log_interval_s", "max_joint_speed_rad_s",
+          "max_penetration_m", "event_time_tolerance_s"});
   SimulationOptions o;
   const std::string integ = r.text(j, key, "integrator");
   if (integ == "rk4")
@@ -255,16 +261,20 @@ bool close(const std::vector<double>& a, const std::vector<double>& b) {
 bool same(const PlanarTaskParameters& a, const PlanarTaskParameters& b) {
   return close(a.tool_length_m, b.tool_length_m) && close(a.centre_x_m, b.centre_x_m) &&
          close(a.centre_z_m, b.centre_z_m) && close(a.radius_m, b.radius_m) &&
-         close(a.plane_angle_rad, b.plane_angle_rad) && close(a.free_duration_s, b.free_duration_s) &&
+         close(a.plane_angle_rad, b.plane_angle_rad) &&
+         close(a.free_duration_s, b.free_duration_s) &&
          close(a.free_acceleration_time_s, b.free_acceleration_time_s) &&
-         close(a.contact_dwell_s, b.contact_dwell_s) && close(a.sliding_duration_s, b.sliding_duration_s) &&
+         close(a.contact_dwell_s, b.contact_dwell_s) &&
+         close(a.sliding_duration_s, b.sliding_duration_s) &&
          close(a.sliding_acceleration_time_s, b.sliding_acceleration_time_s) &&
          close(a.sliding_end_r_m, b.sliding_end_r_m);
 }
 
 bool same(const SphereTaskParameters& a, const SphereTaskParameters& b) {
-  return close(a.tool_length_m, b.tool_length_m) && close(a.sphere_centre_0_m, b.sphere_centre_0_m) &&
-         close(a.sphere_radius_m, b.sphere_radius_m) && close(a.approach_start_0_m, b.approach_start_0_m) &&
+  return close(a.tool_length_m, b.tool_length_m) &&
+         close(a.sphere_centre_0_m, b.sphere_centre_0_m) &&
+         close(a.sphere_radius_m, b.sphere_radius_m) &&
+         close(a.approach_start_0_m, b.approach_start_0_m) &&
          close(a.approach_start_orientation.alpha_rad, b.approach_start_orientation.alpha_rad) &&
          close(a.approach_start_orientation.beta_rad, b.approach_start_orientation.beta_rad) &&
          close(a.approach_start_orientation.gamma_rad, b.approach_start_orientation.gamma_rad) &&
@@ -284,28 +294,34 @@ ojson array3(const Eigen::Vector3d& v, double scale = 1.0) {
 }  // namespace
 
 bool operator==(const Scenario& a, const Scenario& b) {
-  if (a.name != b.name || a.description != b.description || a.model_path != b.model_path) return false;
+  if (a.name != b.name || a.description != b.description || a.model_path != b.model_path)
+    return false;
   if (!close(a.tool_length_m, b.tool_length_m)) return false;
-  if (a.model_error.kind != b.model_error.kind || !close(a.model_error.percent, b.model_error.percent) ||
+  if (a.model_error.kind != b.model_error.kind ||
+      !close(a.model_error.percent, b.model_error.percent) ||
       a.model_error.seed != b.model_error.seed)
     return false;
   const auto& ga = a.controller.gains;
   const auto& gb = b.controller.gains;
   if (a.controller.type != b.controller.type ||
       a.controller.friction_compensation != b.controller.friction_compensation ||
-      a.controller.pseudo_inverse != b.controller.pseudo_inverse || !close(ga.Kp, gb.Kp) || !close(ga.Kv, gb.Kv) ||
-      !close(ga.Lambda, gb.Lambda) || !close(ga.K_D, gb.K_D) || !close(ga.K_f, gb.K_f) ||
-      !close(ga.K_fv, gb.K_fv) || !close(ga.K_fi, gb.K_fi) || !close(ga.F_desired_N, gb.F_desired_N))
+      a.controller.pseudo_inverse != b.controller.pseudo_inverse || !close(ga.Kp, gb.Kp) ||
+      !close(ga.Kv, gb.Kv) || !close(ga.Lambda, gb.Lambda) || !close(ga.K_D, gb.K_D) ||
+      !close(ga.K_f, gb.K_f) || !close(ga.K_fv, gb.K_fv) || !close(ga.K_fi, gb.K_fi) ||
+      !close(ga.F_desired_N, gb.F_desired_N))
     return false;
   if (a.task.index() != b.task.index()) return false;
   if (a.task_kind() == TaskKind::planar) {
-    if (!same(std::get<PlanarTaskParameters>(a.task), std::get<PlanarTaskParameters>(b.task))) return false;
-  } else if (!same(std::get<SphereTaskParameters>(a.task), std::get<SphereTaskParameters>(b.task))) {
+    if (!same(std::get<PlanarTaskParameters>(a.task), std::get<PlanarTaskParameters>(b.task)))
+      return false;
+  } else if (!same(std::get<SphereTaskParameters>(a.task),
+                   std::get<SphereTaskParameters>(b.task))) {
     return false;
   }
   const auto& ea = a.environment;
   const auto& eb = b.environment;
-  if (ea.contact != eb.contact || !close(ea.mass_kg, eb.mass_kg) || !close(ea.damping_N_s_m, eb.damping_N_s_m) ||
+  if (ea.contact != eb.contact || !close(ea.mass_kg, eb.mass_kg) ||
+      !close(ea.damping_N_s_m, eb.damping_N_s_m) ||
       !close(ea.stiffness.initial_N_m, eb.stiffness.initial_N_m) ||
       ea.stiffness.steps.size() != eb.stiffness.steps.size() ||
       !close(ea.disturbance.start_s, eb.disturbance.start_s) ||
@@ -320,9 +336,10 @@ bool operator==(const Scenario& a, const Scenario& b) {
   const auto& sb = b.simulation;
   const bool sampled = sa.controller_timing == ControllerTiming::sampled;
   return sa.integrator == sb.integrator && close(sa.step_s, sb.step_s) &&
-         close(sa.max_step_s, sb.max_step_s) && close(sa.absolute_tolerance, sb.absolute_tolerance) &&
-         close(sa.relative_tolerance, sb.relative_tolerance) && close(sa.end_time_s, sb.end_time_s) &&
-         sa.controller_timing == sb.controller_timing &&
+         close(sa.max_step_s, sb.max_step_s) &&
+         close(sa.absolute_tolerance, sb.absolute_tolerance) &&
+         close(sa.relative_tolerance, sb.relative_tolerance) &&
+         close(sa.end_time_s, sb.end_time_s) && sa.controller_timing == sb.controller_timing &&
          (!sampled || close(sa.sample_period_s, sb.sample_period_s)) &&
          close(sa.log_interval_s, sb.log_interval_s) &&
          close(sa.max_joint_speed_rad_s, sb.max_joint_speed_rad_s) &&
@@ -339,8 +356,9 @@ Scenario parse_scenario(std::string_view text, std::string_view origin) {
     throw ScenarioError(std::string(origin) + ": not valid JSON: " + e.what());
   }
   if (!root.is_object()) r.fail("(top level)", "expected a JSON object");
-  r.only(root, "", {"format", "name", "description", "model", "tool_length_m", "model_error",
-                    "controller", "task", "environment", "simulation"});
+  r.only(root, "",
+         {"format", "name", "description", "model", "tool_length_m", "model_error", "controller",
+          "task", "environment", "simulation"});
   const std::string format = r.text(root, "", "format");
   if (format != kScenarioFormat)
     r.fail("format", "expected \"" + std::string(kScenarioFormat) + "\", got \"" + format + "\"");
@@ -350,7 +368,8 @@ Scenario parse_scenario(std::string_view text, std::string_view origin) {
   s.description = r.text(root, "", "description");
   if (root.contains("model")) {
     s.model_path = r.text(root, "", "model");
-    if (s.model_path->empty()) r.fail("model", "expected a non-empty path (omit the key for the embedded model)");
+    if (s.model_path->empty())
+      r.fail("model", "expected a non-empty path (omit the key for the embedded model)");
   }
   s.tool_length_m = r.number(root, "", "tool_length_m", 0.0, kMaxLength_m);
   s.model_error = read_model_error(r, root);
@@ -417,7 +436,8 @@ std::string scenario_to_json(const Scenario& s) {
   ojson c;
   c["type"] = s.controller.type;
   c["friction_compensation"] = s.controller.friction_compensation;
-  c["pseudo_inverse"] = s.controller.pseudo_inverse == PseudoInverse::euclidean ? "euclidean" : "inertia_weighted";
+  c["pseudo_inverse"] =
+      s.controller.pseudo_inverse == PseudoInverse::euclidean ? "euclidean" : "inertia_weighted";
   ojson g = ojson::object();
   const auto& gs = s.controller.gains;
   if (!gs.Kp.empty()) g["Kp"] = gs.Kp;
@@ -452,7 +472,8 @@ std::string scenario_to_json(const Scenario& s) {
     t["sphere_radius_m"] = p.sphere_radius_m;
     t["approach_start_0_m"] = array3(p.approach_start_0_m);
     t["approach_start_orientation_zyz_deg"] =
-        array3(Eigen::Vector3d(p.approach_start_orientation.alpha_rad, p.approach_start_orientation.beta_rad,
+        array3(Eigen::Vector3d(p.approach_start_orientation.alpha_rad,
+                               p.approach_start_orientation.beta_rad,
                                p.approach_start_orientation.gamma_rad),
                kRadToDeg);
     t["approach_duration_s"] = p.approach_duration_s;

@@ -10,13 +10,14 @@
 //   model_error: {"kind": "none"} | {"kind": "scaled", "percent"}
 //              | {"kind": "random_box", "percent", "seed"};
 //   controller: {"type": string, "friction_compensation": bool,
-//     "pseudo_inverse": "euclidean" | "inertia_weighted", "gains": {Kp, Kv, Lambda, K_D (diagonals, 3 entries for the
-//     planar task, 6 for the sphere task), K_f, K_fv, K_fi, F_desired_N}}: dnl_pid needs Kp,
-//     Kv (and rejects Lambda, K_D); passive_pid needs Lambda, K_D (and rejects Kp, Kv); any
-//     other type accepts any of the four; every type needs the force gains;
+//     "pseudo_inverse": "euclidean" | "inertia_weighted", "gains": {Kp, Kv, Lambda, K_D (diagonals,
+//     3 entries for the planar task, 6 for the sphere task), K_f, K_fv, K_fi, F_desired_N}}:
+//     dnl_pid needs Kp, Kv (and rejects Lambda, K_D); passive_pid needs Lambda, K_D (and rejects
+//     Kp, Kv); any other type accepts any of the four; every type needs the force gains;
 //   task: {"kind": "planar", PlanarTaskParameters fields} | {"kind": "sphere",
 //     SphereTaskParameters fields}, without tool_length_m (top level), _rad fields as _deg;
-//   environment: {contact: "unilateral" | "bilateral", M_e_kg, B_e_N_s_m, k_e: {initial_N_m, steps: [{time_s, stiffness_N_m}]},
+//   environment: {contact: "unilateral" | "bilateral", M_e_kg, B_e_N_s_m, k_e: {initial_N_m, steps:
+//   [{time_s, stiffness_N_m}]},
 //     disturbance: {start_s, duration_s, amplitude_N}} (the surface follows from the task);
 //   simulation: {integrator: "rk4" | "dopri5", step_s, max_step_s, absolute_tolerance,
 //     relative_tolerance, end_time_s, controller_sample_period_s: number | "continuous",
@@ -54,9 +55,9 @@ enum class ModelErrorKind { none, scaled, random_box };
 
 struct ModelErrorSpec {
   ModelErrorKind kind = ModelErrorKind::none;
-  double percent = 0;       // scaled: every inertial parameter times (1 + percent/100);
-                            // random_box: each one uniform in +-percent %
-  std::uint64_t seed = 0;   // random_box only
+  double percent = 0;      // scaled: every inertial parameter times (1 + percent/100);
+                           // random_box: each one uniform in +-percent %
+  std::uint64_t seed = 0;  // random_box only
 };
 
 struct ControllerGains {
@@ -89,7 +90,7 @@ struct Scenario {
   ModelErrorSpec model_error;
   ControllerSpec controller;
   std::variant<PlanarTaskParameters, SphereTaskParameters> task = PlanarTaskParameters{};
-  EnvironmentParameters environment;      // surface left at its default (set from the task)
+  EnvironmentParameters environment;  // surface left at its default (set from the task)
   SimulationOptions simulation;
 
   TaskKind task_kind() const noexcept {

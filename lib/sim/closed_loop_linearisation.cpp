@@ -4,8 +4,8 @@
 
 namespace puma {
 
-Eigen::VectorXd closed_loop_rates(const SimulationModel& sm, const Controller& controller, double t_s,
-                                  const JointVector& q, const JointVector& qd,
+Eigen::VectorXd closed_loop_rates(const SimulationModel& sm, const Controller& controller,
+                                  double t_s, const JointVector& q, const JointVector& qd,
                                   const std::vector<double>& state, bool in_contact) {
   const ContactGeometry geo = contact_geometry(sm, q, qd);
   ControllerInput in;
@@ -21,7 +21,8 @@ Eigen::VectorXd closed_loop_rates(const SimulationModel& sm, const Controller& c
   in.penetration_rate_m_s = geo.pen.delta_dot_m_s;
   in.state = state;
   const JointVector tau = controller.torque(in);
-  const PlantRates pr = plant_rates(sm, t_s, q, qd, geo, geo.pen.delta_m, geo.pen.delta_dot_m_s, in_contact, tau);
+  const PlantRates pr =
+      plant_rates(sm, t_s, q, qd, geo, geo.pen.delta_m, geo.pen.delta_dot_m_s, in_contact, tau);
   const auto n = static_cast<Eigen::Index>(sm.free_joints.size());
   const auto ns = static_cast<Eigen::Index>(state.size());
   Eigen::VectorXd z_dot(2 * n + ns);
@@ -33,9 +34,11 @@ Eigen::VectorXd closed_loop_rates(const SimulationModel& sm, const Controller& c
   return z_dot;
 }
 
-ClosedLoopLinearisation linearise_closed_loop(const SimulationModel& sm, const Controller& controller,
-                                              double t_s, const JointVector& q, const JointVector& qd,
-                                              const std::vector<double>& state, bool in_contact, double step) {
+ClosedLoopLinearisation linearise_closed_loop(const SimulationModel& sm,
+                                              const Controller& controller, double t_s,
+                                              const JointVector& q, const JointVector& qd,
+                                              const std::vector<double>& state, bool in_contact,
+                                              double step) {
   const auto n = static_cast<Eigen::Index>(sm.free_joints.size());
   const auto ns = static_cast<Eigen::Index>(state.size());
   const Eigen::Index dim = 2 * n + ns;

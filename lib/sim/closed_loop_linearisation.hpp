@@ -17,22 +17,22 @@
 namespace puma {
 
 struct ClosedLoopLinearisation {
-  Eigen::MatrixXd A;          // d z_dot / d z, size 2 n_free + controller state
+  Eigen::MatrixXd A;  // d z_dot / d z, size 2 n_free + controller state
   Eigen::VectorXcd eigenvalues;
-  double max_real_part = 0;   // > 0: the equilibrium is unstable
-  Eigen::VectorXd rates;      // z_dot at the state itself (0 at an equilibrium)
+  double max_real_part = 0;  // > 0: the equilibrium is unstable
+  Eigen::VectorXd rates;     // z_dot at the state itself (0 at an equilibrium)
 };
 
 // The rates z_dot of the closed loop at (q, q_dot, controller state), contact mode fixed.
-Eigen::VectorXd closed_loop_rates(const SimulationModel& sm, const Controller& controller, double t_s,
-                                  const JointVector& q_rad, const JointVector& qd_rad_s,
+Eigen::VectorXd closed_loop_rates(const SimulationModel& sm, const Controller& controller,
+                                  double t_s, const JointVector& q_rad, const JointVector& qd_rad_s,
                                   const std::vector<double>& controller_state, bool in_contact);
 
 // Central differences with relative step `step` on every component of z.
-ClosedLoopLinearisation linearise_closed_loop(const SimulationModel& sm, const Controller& controller,
-                                              double t_s, const JointVector& q_rad,
-                                              const JointVector& qd_rad_s,
-                                              const std::vector<double>& controller_state, bool in_contact,
-                                              double step = 1e-6);
+ClosedLoopLinearisation linearise_closed_loop(const SimulationModel& sm,
+                                              const Controller& controller, double t_s,
+                                              const JointVector& q_rad, const JointVector& qd_rad_s,
+                                              const std::vector<double>& controller_state,
+                                              bool in_contact, double step = 1e-6);
 
 }  // namespace puma

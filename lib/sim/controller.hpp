@@ -18,7 +18,7 @@ namespace puma {
 
 struct ControllerInput {
   double t_s = 0;
-  JointVector q_rad = JointVector::Zero();      // all six joints (locked ones at their held value)
+  JointVector q_rad = JointVector::Zero();  // all six joints (locked ones at their held value)
   JointVector qd_rad_s = JointVector::Zero();
   bool in_contact = false;
   // The force sensor of (1.85): k_e(t) delta, the normal force the tool exerts on the
@@ -28,9 +28,11 @@ struct ControllerInput {
   // The same force as a wrench the tool exerts on the environment at E, frame 0:
   // (-measured_force_N n_out, 0), the F_e of inverse_dynamics.
   ToolWrench measured_wrench_0E = ToolWrench::Zero();
-  Eigen::Vector3d outward_normal_0 = Eigen::Vector3d::UnitZ();  // at the tool's closest surface point
-  double penetration_m = 0;   // delta of the tool point (negative: distance to the surface)
-  double penetration_rate_m_s = 0;  // delta_dot = -n . v_0E (k_e delta_dot is the measured force's rate)
+  Eigen::Vector3d outward_normal_0 =
+      Eigen::Vector3d::UnitZ();  // at the tool's closest surface point
+  double penetration_m = 0;      // delta of the tool point (negative: distance to the surface)
+  double penetration_rate_m_s =
+      0;  // delta_dot = -n . v_0E (k_e delta_dot is the measured force's rate)
   std::span<const double> state;  // the controller's internal state, size state_size()
 };
 

@@ -40,7 +40,8 @@ void validate(const SimulationModel& sm) {
   int last = -1;
   for (int j : sm.free_joints) {
     if (j <= last || j >= kDof)
-      throw std::invalid_argument("simulation model: free_joints must be strictly increasing in [0, 6)");
+      throw std::invalid_argument(
+          "simulation model: free_joints must be strictly increasing in [0, 6)");
     last = j;
   }
   if (sm.environment) validate(*sm.environment);
@@ -49,7 +50,8 @@ void validate(const SimulationModel& sm) {
 ContactGeometry contact_geometry(const SimulationModel& sm, const JointVector& q,
                                  const JointVector& qd) {
   ContactGeometry g;
-  const Matrix6 J = geometric_jacobian(sm.robot.kinematics, q, JacobianPoint::tool, JacobianFrame::base);
+  const Matrix6 J =
+      geometric_jacobian(sm.robot.kinematics, q, JacobianPoint::tool, JacobianFrame::base);
   g.p_0E_m = forward_kinematics(sm.robot.kinematics, q).translation();
   g.J_v = J.topRows<3>();
   g.v_0E_m_s = g.J_v * qd;
@@ -97,13 +99,15 @@ PlantRates plant_rates(const SimulationModel& sm, double t, const JointVector& q
     const Eigen::Vector3d& n = geo.pen.outward_normal_0;
     const VectorX Jd = penetration_jacobian(sm, geo);
     // b: delta_dd at zero joint acceleration.
-    const double b = -n.dot(jdot_qdot(dm.kinematics, q, qd).head<3>()) + geo.pen.curvature_term_m_s2;
+    const double b =
+        -n.dot(jdot_qdot(dm.kinematics, q, qd).head<3>()) + geo.pen.curvature_term_m_s2;
     const double k = env.stiffness.at(t);
     const double f_rest = env.mass_kg * b + env.damping_N_s_m * geo.pen.delta_dot_m_s +
                           k * geo.pen.delta_m + env.disturbance.at(t);
     const MatrixX A_c = A + env.mass_kg * Jd * Jd.transpose();
     const Eigen::LLT<MatrixX> llt(A_c);
-    if (llt.info() != Eigen::Success) throw std::domain_error("plant: inertia not positive definite");
+    if (llt.info() != Eigen::Success)
+      throw std::domain_error("plant: inertia not positive definite");
     qdd = llt.solve(G - H - Jd * f_rest);
     const double delta_dd = Jd.dot(qdd) + b;
     out.contact_force_N = env.mass_kg * delta_dd + f_rest - env.mass_kg * b;  // (1.84)
@@ -111,7 +115,8 @@ PlantRates plant_rates(const SimulationModel& sm, double t, const JointVector& q
     out.env_xdd_m_s2 = delta_dd;
   } else {
     const Eigen::LLT<MatrixX> llt(A);
-    if (llt.info() != Eigen::Success) throw std::domain_error("plant: inertia not positive definite");
+    if (llt.info() != Eigen::Success)
+      throw std::domain_error("plant: inertia not positive definite");
     qdd = llt.solve(G - H);
     if (sm.environment) {
       const EnvironmentParameters& env = *sm.environment;

@@ -43,7 +43,8 @@ struct ContactGeometry {
   bool has_environment = false;
   Eigen::Vector3d p_0E_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_0E_m_s = Eigen::Vector3d::Zero();
-  Eigen::Matrix<double, 3, kDof> J_v = Eigen::Matrix<double, 3, kDof>::Zero();  // linear rows of J_0E
+  Eigen::Matrix<double, 3, kDof> J_v =
+      Eigen::Matrix<double, 3, kDof>::Zero();  // linear rows of J_0E
   Penetration pen;  // of the tool point, with a = 0 (delta_ddot = curvature term)
 };
 ContactGeometry contact_geometry(const SimulationModel& sm, const JointVector& q_rad,
@@ -55,10 +56,10 @@ double measured_force_N(const SimulationModel& sm, double t_s, const ContactGeom
 
 struct PlantRates {
   JointVector qdd_rad_s2 = JointVector::Zero();  // zero on locked joints
-  double env_xd_m_s = 0;     // rate of the environment displacement x
-  double env_xdd_m_s2 = 0;   // and of its rate
-  double contact_force_N = 0;  // f of (1.84) (in contact; 0 out of contact)
-  double gap_m = 0;            // delta - x: > 0 means the tool is inside the surface's place
+  double env_xd_m_s = 0;                         // rate of the environment displacement x
+  double env_xdd_m_s2 = 0;                       // and of its rate
+  double contact_force_N = 0;                    // f of (1.84) (in contact; 0 out of contact)
+  double gap_m = 0;  // delta - x: > 0 means the tool is inside the surface's place
 };
 
 // The rates of the plant state (q, q_dot, x, x_dot) under the torque Gamma (all six joints).
@@ -69,8 +70,8 @@ PlantRates plant_rates(const SimulationModel& sm, double t_s, const JointVector&
                        bool in_contact, const JointVector& tau_N_m);
 // The same with the geometry of (q, q_dot) already computed by contact_geometry.
 PlantRates plant_rates(const SimulationModel& sm, double t_s, const JointVector& q_rad,
-                       const JointVector& qd_rad_s, const ContactGeometry& geometry,
-                       double env_x_m, double env_xd_m_s, bool in_contact, const JointVector& tau_N_m);
+                       const JointVector& qd_rad_s, const ContactGeometry& geometry, double env_x_m,
+                       double env_xd_m_s, bool in_contact, const JointVector& tau_N_m);
 
 // The joint rates just after a perfectly plastic impact of the tool with the environment
 // mass moving at env_xd_m_s along the inward normal:

@@ -42,8 +42,12 @@ class Run {
  public:
   Run(const SimulationModel& sm, const Controller& ctl, const InitialState& x0,
       const SimulationOptions& o)
-      : sm_(sm), ctl_(ctl), o_(o), q_held_(x0.q_rad),
-        n_(static_cast<int>(sm.free_joints.size())), m_(ctl.state_size()) {}
+      : sm_(sm),
+        ctl_(ctl),
+        o_(o),
+        q_held_(x0.q_rad),
+        n_(static_cast<int>(sm.free_joints.size())),
+        m_(ctl.state_size()) {}
 
   int size() const { return 2 * n_ + 2 + m_; }
   int env_index() const { return 2 * n_; }
@@ -99,7 +103,8 @@ class Run {
     e.in = sense(x, t, e.q, e.qd, e.geo);
     const double te = std::min(t, env_time_cap_);
     e.tau = sampled() ? held_tau_ : ctl_.torque(e.in);
-    e.plant = plant_rates(sm_, te, e.q, e.qd, e.geo, x[env_index()], x[env_index() + 1], in_contact_, e.tau);
+    e.plant = plant_rates(sm_, te, e.q, e.qd, e.geo, x[env_index()], x[env_index() + 1],
+                          in_contact_, e.tau);
     return e;
   }
 
@@ -134,7 +139,8 @@ class Run {
     // environment's place: a release located at f = 0 leaves gap = 0 with zero relative
     // velocity and acceleration, and without the hysteresis rounding noise would re-trigger
     // the onset at once, for ever (Zeno chattering at the event tolerance).
-    if (in_contact_ && sm_.environment->contact == ContactLaw::bilateral) return 1.0;  // never releases
+    if (in_contact_ && sm_.environment->contact == ContactLaw::bilateral)
+      return 1.0;  // never releases
     return in_contact_ ? e.plant.contact_force_N : e.plant.gap_m - o_.contact_hysteresis_m;
   }
   bool crossed(double g0, double g1) const {
@@ -203,20 +209,23 @@ class Run {
       s.end_time_s = t;
       s.quantity = quantity;
       s.value = value;
-      s.message = "diverged at t = " + format("%.9g s: ", t) + quantity + format(" = %.6g (bound %.6g)", value, bound);
+      s.message = "diverged at t = " + format("%.9g s: ", t) + quantity +
+                  format(" = %.6g (bound %.6g)", value, bound);
       return false;
     };
     for (std::size_t i = 0; i < x.size(); ++i)
-      if (!std::isfinite(x[i])) return stop("non-finite state component " + std::to_string(i), x[i], 0);
+      if (!std::isfinite(x[i]))
+        return stop("non-finite state component " + std::to_string(i), x[i], 0);
     for (int r = 0; r < n_; ++r)
       if (std::abs(x[n_ + r]) > o_.max_joint_speed_rad_s)
-        return stop("joint speed q_dot[" + std::to_string(sm_.free_joints[r] + 1) + "] (rad/s)", x[n_ + r],
-                    o_.max_joint_speed_rad_s);
+        return stop("joint speed q_dot[" + std::to_string(sm_.free_joints[r] + 1) + "] (rad/s)",
+                    x[n_ + r], o_.max_joint_speed_rad_s);
     if (sm_.environment) {
       JointVector q, qd;
       unpack(x, q, qd);
       const double delta = contact_geometry(sm_, q, qd).pen.delta_m;
-      if (delta > o_.max_penetration_m) return stop("penetration delta (m)", delta, o_.max_penetration_m);
+      if (delta > o_.max_penetration_m)
+        return stop("penetration delta (m)", delta, o_.max_penetration_m);
       if (std::abs(x[env_index()]) > o_.max_penetration_m)
         return stop("environment displacement x (m)", x[env_index()], o_.max_penetration_m);
     }
@@ -236,7 +245,8 @@ class Run {
     (in_contact_ ? ev.force_N : ev.gap_m) = event_value(x, t);
     s.contact_events.push_back(ev);
     if (static_cast<long>(s.contact_events.size()) > o_.max_contact_events) {
-      throw ContactChattering(format("contact chattering: more than %ld onset/release events", o_.max_contact_events));
+      throw ContactChattering(
+          format("contact chattering: more than %ld onset/release events", o_.max_contact_events));
     }
     if (!in_contact_) {
       qd = impact_rates(sm_, q, qd, x[env_index() + 1]);
@@ -273,7 +283,8 @@ class Run {
     State x = pack(x0.q_rad, x0.qd_rad_s, 0, 0, ctl_.initial_state());
     if (sm_.environment) {
       const ContactGeometry geo = contact_geometry(sm_, x0.q_rad, x0.qd_rad_s);
-      if (geo.pen.delta_m > 0) {  // starts inside: the environment is already displaced with the tool
+      if (geo.pen.delta_m >
+          0) {  // starts inside: the environment is already displaced with the tool
         in_contact_ = true;
         x[env_index()] = geo.pen.delta_m;
         x[env_index() + 1] = geo.pen.delta_dot_m_s;
@@ -356,7 +367,8 @@ class Run {
               s.end_time_s = t;
               s.quantity = "adaptive step size";
               s.value = dt;
-              s.message = "failed at t = " + format("%.9g s: the adaptive step fell below 1e-14 s", t);
+              s.message =
+                  "failed at t = " + format("%.9g s: the adaptive step fell below 1e-14 s", t);
               return finish(res, x);
             }
           }
@@ -374,11 +386,13 @@ class Run {
             if (!(c > a && c < b)) c = 0.5 * (a + b);
             const double gc = event_value(single_step(x, t, c), t + c);
             if (crossed(g0, gc)) {
-              b = c; gb = gc;
+              b = c;
+              gb = gc;
               if (side == -1) ga *= 0.5;
               side = -1;
             } else {
-              a = c; ga = gc;
+              a = c;
+              ga = gc;
               if (side == 1) gb *= 0.5;
               side = 1;
             }
@@ -464,7 +478,8 @@ class Run {
 void validate(const SimulationOptions& o) {
   auto positive = [](double v, const char* name) {
     if (!(std::isfinite(v) && v > 0))
-      throw std::invalid_argument(std::string("simulation options: ") + name + " must be finite and > 0");
+      throw std::invalid_argument(std::string("simulation options: ") + name +
+                                  " must be finite and > 0");
   };
   positive(o.end_time_s, "end_time_s");
   positive(o.step_s, "step_s");
@@ -478,7 +493,8 @@ void validate(const SimulationOptions& o) {
   positive(o.event_time_tolerance_s, "event_time_tolerance_s");
   if (!(std::isfinite(o.contact_hysteresis_m) && o.contact_hysteresis_m >= 0))
     throw std::invalid_argument("simulation option contact_hysteresis_m must be finite and >= 0");
-  if (o.max_contact_events < 1) throw std::invalid_argument("simulation option max_contact_events must be >= 1");
+  if (o.max_contact_events < 1)
+    throw std::invalid_argument("simulation option max_contact_events must be >= 1");
 }
 
 const char* to_string(SimulationStatus s) noexcept {
@@ -499,11 +515,12 @@ SimulationResult simulate(const SimulationModel& sm, const Controller& controlle
   for (int j = 0; j < kDof; ++j)
     if (std::find(sm.free_joints.begin(), sm.free_joints.end(), j) == sm.free_joints.end() &&
         x0.qd_rad_s(j) != 0)
-      throw std::invalid_argument("simulate: the initial rate of locked joint " + std::to_string(j + 1) +
-                                  " must be 0");
+      throw std::invalid_argument("simulate: the initial rate of locked joint " +
+                                  std::to_string(j + 1) + " must be 0");
   if (controller.state_size() < 0 ||
       controller.initial_state().size() != static_cast<std::size_t>(controller.state_size()))
-    throw std::invalid_argument("simulate: the controller's initial state does not have state_size() entries");
+    throw std::invalid_argument(
+        "simulate: the controller's initial state does not have state_size() entries");
   Run run(sm, controller, x0, options);
   return run.run(x0);
 }

@@ -26,19 +26,20 @@ enum class ControllerTiming { continuous, sampled };
 struct SimulationOptions {
   double end_time_s = 1.0;
   Integrator integrator = Integrator::rk4;
-  double step_s = 1e-4;           // RK4 step (an upper bound: steps land on breakpoints);
-                                  // the initial step of the adaptive integrator
-  double max_step_s = 1e-2;       // adaptive only
+  double step_s = 1e-4;              // RK4 step (an upper bound: steps land on breakpoints);
+                                     // the initial step of the adaptive integrator
+  double max_step_s = 1e-2;          // adaptive only
   double absolute_tolerance = 1e-8;  // adaptive only, per state component
   double relative_tolerance = 1e-8;
   ControllerTiming controller_timing = ControllerTiming::continuous;
-  double sample_period_s = 1e-3;  // T_s of the sampled controller
-  double log_interval_s = 1e-3;   // trace samples at multiples of this (and at t_end)
+  double sample_period_s = 1e-3;       // T_s of the sampled controller
+  double log_interval_s = 1e-3;        // trace samples at multiples of this (and at t_end)
   double max_joint_speed_rad_s = 100;  // divergence bounds
   double max_penetration_m = 0.05;
   double event_time_tolerance_s = 1e-10;  // width of the bracket that locates a contact event
-  double contact_hysteresis_m = 1e-9;  // onset when the tool is this far inside the environment's place
-  long max_contact_events = 20000;     // more onsets + releases: the run fails as "contact chattering"
+  double contact_hysteresis_m =
+      1e-9;  // onset when the tool is this far inside the environment's place
+  long max_contact_events = 20000;  // more onsets + releases: the run fails as "contact chattering"
 };
 
 // Throws std::invalid_argument naming the option that is not finite or not positive.
@@ -52,12 +53,12 @@ struct InitialState {
 struct TraceSample {
   double t_s = 0;
   JointVector q_rad, qd_rad_s;
-  JointVector tau_N_m;              // the controller's torque applied at t
-  Eigen::Vector3d p_0E_m;           // position of the tool point, frame 0
+  JointVector tau_N_m;     // the controller's torque applied at t
+  Eigen::Vector3d p_0E_m;  // position of the tool point, frame 0
   bool in_contact = false;
-  double contact_force_N = 0;       // f of (1.84), from the dynamics
-  double measured_force_N = 0;      // k_e delta of (1.85)
-  double penetration_m = 0;         // delta (negative: distance to the surface)
+  double contact_force_N = 0;             // f of (1.84), from the dynamics
+  double measured_force_N = 0;            // k_e delta of (1.85)
+  double penetration_m = 0;               // delta (negative: distance to the surface)
   double environment_displacement_m = 0;  // x of the environment
   std::vector<double> controller_state;
 };
@@ -69,20 +70,20 @@ const char* to_string(SimulationStatus s) noexcept;
 
 struct ContactEvent {
   double t_s = 0;
-  bool onset = true;             // false: release
-  double normal_speed_m_s = 0;   // delta_dot of the tool at the event (before an impact)
-  double gap_m = 0;              // delta - x at the located instant (onset; ~0)
-  double force_N = 0;            // f at the located instant (release; ~0)
+  bool onset = true;            // false: release
+  double normal_speed_m_s = 0;  // delta_dot of the tool at the event (before an impact)
+  double gap_m = 0;             // delta - x at the located instant (onset; ~0)
+  double force_N = 0;           // f at the located instant (release; ~0)
 };
 
 struct SimulationSummary {
   SimulationStatus status = SimulationStatus::completed;
-  double end_time_s = 0;      // time reached (the divergence time when diverged)
-  std::string quantity;       // diverged/failed: what went wrong ("joint speed q_dot[2]", ...)
-  double value = 0;           // its value at end_time_s
-  std::string message;        // human-readable: time, quantity, value, bound
+  double end_time_s = 0;  // time reached (the divergence time when diverged)
+  std::string quantity;   // diverged/failed: what went wrong ("joint speed q_dot[2]", ...)
+  double value = 0;       // its value at end_time_s
+  std::string message;    // human-readable: time, quantity, value, bound
   long accepted_steps = 0;
-  long rejected_steps = 0;    // adaptive error-control rejections
+  long rejected_steps = 0;  // adaptive error-control rejections
   std::vector<ContactEvent> contact_events;
   double max_contact_force_N = 0;
   double max_penetration_m = 0;

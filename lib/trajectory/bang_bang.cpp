@@ -10,7 +10,9 @@ namespace puma {
 namespace {
 
 void require(bool ok, const std::string& what, double value) {
-  if (!ok) throw std::invalid_argument("bang-bang profile: " + what + " (got " + std::to_string(value) + ")");
+  if (!ok)
+    throw std::invalid_argument("bang-bang profile: " + what + " (got " + std::to_string(value) +
+                                ")");
 }
 
 }  // namespace
@@ -20,7 +22,8 @@ BangBangProfile bang_bang_profile(double start, double end, double duration_s,
   require(std::isfinite(start), "start must be finite", start);
   require(std::isfinite(end), "end must be finite", end);
   require(std::isfinite(start_time_s), "start_time_s must be finite", start_time_s);
-  require(std::isfinite(duration_s) && duration_s > 0, "duration_s must be finite and > 0", duration_s);
+  require(std::isfinite(duration_s) && duration_s > 0, "duration_s must be finite and > 0",
+          duration_s);
   require(std::isfinite(acceleration_time_s) && acceleration_time_s > 0,
           "acceleration_time_s must be finite and > 0", acceleration_time_s);
   require(acceleration_time_s <= 0.5 * duration_s * (1 + 1e-12),
@@ -58,9 +61,8 @@ BangBangProfile bang_bang_time_optimal(double start, double end, double max_rate
   const double t1 = distance >= max_rate * max_rate / max_acceleration
                         ? max_rate / max_acceleration
                         : std::sqrt(distance / max_acceleration);
-  const double duration = distance >= max_rate * max_rate / max_acceleration
-                              ? distance / max_rate + t1
-                              : 2 * t1;
+  const double duration =
+      distance >= max_rate * max_rate / max_acceleration ? distance / max_rate + t1 : 2 * t1;
   return bang_bang_profile(start, end, duration, t1, start_time_s);
 }
 
@@ -69,10 +71,10 @@ ProfileSample evaluate(const BangBangProfile& p, double t_s) noexcept {
   const double a = p.acceleration, v = p.cruise_rate;
   if (tau < 0 || T <= 0) return {T <= 0 && tau >= 0 ? p.end : p.start, 0, 0};
   if (tau >= T) return {p.end, 0, 0};
-  if (tau < t1) return {p.start + 0.5 * a * tau * tau, a * tau, a};          // (3.3)/(3.10)
-  if (tau < T - t1) return {p.start + v * (tau - 0.5 * t1), v, 0};  // (3.4)/(3.11)
+  if (tau < t1) return {p.start + 0.5 * a * tau * tau, a * tau, a};  // (3.3)/(3.10)
+  if (tau < T - t1) return {p.start + v * (tau - 0.5 * t1), v, 0};   // (3.4)/(3.11)
   const double r = T - tau;
-  return {p.end - 0.5 * a * r * r, a * r, -a};                                 // (3.5)/(3.12)
+  return {p.end - 0.5 * a * r * r, a * r, -a};  // (3.5)/(3.12)
 }
 
 }  // namespace puma

@@ -14,12 +14,12 @@ namespace puma {
 // last two fields).
 struct BangBangProfile {
   double start_time_s = 0;
-  double start = 0;                 // s(t <= t0)
-  double end = 0;                   // s(t >= t0 + T)
-  double duration_s = 0;            // T
-  double acceleration_time_s = 0;   // t1, 0 < t1 <= T/2 (T/2: triangular rate profile)
-  double cruise_rate = 0;           // v = (end - start) / (T - t1), the peak rate (signed)
-  double acceleration = 0;          // a = v / t1 (signed)
+  double start = 0;                // s(t <= t0)
+  double end = 0;                  // s(t >= t0 + T)
+  double duration_s = 0;           // T
+  double acceleration_time_s = 0;  // t1, 0 < t1 <= T/2 (T/2: triangular rate profile)
+  double cruise_rate = 0;          // v = (end - start) / (T - t1), the peak rate (signed)
+  double acceleration = 0;         // a = v / t1 (signed)
   double end_time_s() const noexcept { return start_time_s + duration_s; }
 };
 

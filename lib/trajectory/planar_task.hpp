@@ -25,17 +25,17 @@ namespace puma {
 // default model and away from singularities, checked by
 // TrajectoryReachability.DefaultPlanarTaskIsReachableInsideLimitsAndAwayFromSingularities).
 struct PlanarTaskParameters {
-  double tool_length_m = 0.1;          // l6
-  double centre_x_m = 0.70;            // O''_x (3.1)
-  double centre_z_m = 0.15;            // O''_z (3.1)
-  double radius_m = 0.10;              // rho (3.1)
+  double tool_length_m = 0.1;                   // l6
+  double centre_x_m = 0.70;                     // O''_x (3.1)
+  double centre_z_m = 0.15;                     // O''_z (3.1)
+  double radius_m = 0.10;                       // rho (3.1)
   double plane_angle_rad = 0.3490658503988659;  // beta0: inclination of the plane (20 deg)
-  double free_duration_s = 3.0;        // T1 = t_f1 (3.6)
-  double free_acceleration_time_s = 0.75;  // t1 (3.6)
-  double contact_dwell_s = 0.0;        // Td: rest at A before sliding (0 in the thesis)
-  double sliding_duration_s = 7.0;     // t_f2 - t_f1 (3.13)
-  double sliding_acceleration_time_s = 1.5;  // t2 (3.13)
-  double sliding_end_r_m = -0.10;      // r_f (3.13), -rho in the thesis
+  double free_duration_s = 3.0;                 // T1 = t_f1 (3.6)
+  double free_acceleration_time_s = 0.75;       // t1 (3.6)
+  double contact_dwell_s = 0.0;                 // Td: rest at A before sliding (0 in the thesis)
+  double sliding_duration_s = 7.0;              // t_f2 - t_f1 (3.13)
+  double sliding_acceleration_time_s = 1.5;     // t2 (3.13)
+  double sliding_end_r_m = -0.10;               // r_f (3.13), -rho in the thesis
 };
 
 // Throws std::invalid_argument naming the first bad field: non-finite values, radius or
@@ -45,12 +45,12 @@ void validate(const PlanarTaskParameters& p);
 
 struct PlanarTrajectory {
   PlanarTaskParameters params;
-  double plane_y_m = 0;          // d2 + d3
-  BangBangProfile alpha;         // (3.3)-(3.6), from beta0 + pi down to beta0
-  BangBangProfile r;             // (3.10)-(3.13), from rho to r_end
-  double contact_time_s = 0;     // T1: arrival at A, at rest
-  double sliding_start_s = 0;    // T1 + Td
-  double end_time_s = 0;         // T1 + Td + T2
+  double plane_y_m = 0;        // d2 + d3
+  BangBangProfile alpha;       // (3.3)-(3.6), from beta0 + pi down to beta0
+  BangBangProfile r;           // (3.10)-(3.13), from rho to r_end
+  double contact_time_s = 0;   // T1: arrival at A, at rest
+  double sliding_start_s = 0;  // T1 + Td
+  double end_time_s = 0;       // T1 + Td + T2
 };
 
 // Validates the parameters and builds the profiles. `arm_plane_y_m` is d2 + d3 of the model
@@ -58,8 +58,8 @@ struct PlanarTrajectory {
 PlanarTrajectory make_planar_trajectory(const PlanarTaskParameters& p, double arm_plane_y_m);
 
 struct PlanarTaskSample {
-  TaskSample cartesian;   // 3-D X, X_dot, X_ddot in frame 0 (R_0E = RotY(phi), w = phi_dot y0)
-  PlanarTask X = PlanarTask::Zero();    // (x_E, z_E, phi)
+  TaskSample cartesian;  // 3-D X, X_dot, X_ddot in frame 0 (R_0E = RotY(phi), w = phi_dot y0)
+  PlanarTask X = PlanarTask::Zero();  // (x_E, z_E, phi)
   PlanarTask Xd = PlanarTask::Zero();
   PlanarTask Xdd = PlanarTask::Zero();
 };
@@ -70,9 +70,9 @@ PlanarTaskSample planar_task_sample(const PlanarTrajectory& traj, double t_s) no
 
 // The environment of phase 2: the inclined plane through AB.
 struct ContactPlane {
-  Eigen::Vector3d point_0_m;   // A, where contact begins
-  Eigen::Vector3d normal_0;    // outward unit normal (towards free space): (-sin b0, 0, cos b0)
-  Eigen::Vector3d tangent_0;   // unit direction of increasing r: (cos b0, 0, sin b0)
+  Eigen::Vector3d point_0_m;  // A, where contact begins
+  Eigen::Vector3d normal_0;   // outward unit normal (towards free space): (-sin b0, 0, cos b0)
+  Eigen::Vector3d tangent_0;  // unit direction of increasing r: (cos b0, 0, sin b0)
 };
 ContactPlane planar_contact_plane(const PlanarTrajectory& traj) noexcept;
 

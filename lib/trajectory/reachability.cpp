@@ -38,7 +38,8 @@ void fail(ReachabilityReport& r, double t, const std::string& why) {
 
 bool meets(const ReachabilityReport& r, const ReachabilityCriteria& c) noexcept {
   return r.reachable && r.min_sigma_min() >= c.min_sigma_min &&
-         r.min_limit_margin_rad >= c.min_limit_margin_rad && r.min_euler_sin_beta >= c.min_euler_sin_beta;
+         r.min_limit_margin_rad >= c.min_limit_margin_rad &&
+         r.min_euler_sin_beta >= c.min_euler_sin_beta;
 }
 
 ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSampler& sampler,
@@ -70,14 +71,16 @@ ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSa
     const IkSolution* chosen = nullptr;
     for (int i = 0; i < res.count && !chosen; ++i) {
       const IkSolution& cand = res.solutions[i];
-      if (opt.lock_planar_joints && !locked_at_zero(cand.q_rad, opt.locked_joint_tolerance_rad)) continue;
-      if (!previous && !same_branch(cand.branch, opt.initial_branch, opt.lock_planar_joints)) continue;
+      if (opt.lock_planar_joints && !locked_at_zero(cand.q_rad, opt.locked_joint_tolerance_rad))
+        continue;
+      if (!previous && !same_branch(cand.branch, opt.initial_branch, opt.lock_planar_joints))
+        continue;
       chosen = &cand;
     }
     if (!chosen) {
       ++r.unreachable_count;
-      std::string why = "t = " + std::to_string(t) + " s: IK status " + to_string(res.status) + ", " +
-                        std::to_string(res.count) + " solution(s) within limits";
+      std::string why = "t = " + std::to_string(t) + " s: IK status " + to_string(res.status) +
+                        ", " + std::to_string(res.count) + " solution(s) within limits";
       if (!previous) why += ", none on branch " + to_string(opt.initial_branch);
       if (opt.lock_planar_joints) why += " with theta1 = theta4 = theta6 = 0";
       fail(r, t, why);
@@ -90,8 +93,9 @@ ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSa
       r.max_joint_step_rad = std::max(r.max_joint_step_rad, step);
       if (step > opt.max_joint_step_rad) {
         ++r.discontinuity_count;
-        fail(r, t, "t = " + std::to_string(t) + " s: joint step " + std::to_string(step) +
-                       " rad exceeds max_joint_step_rad");
+        fail(r, t,
+             "t = " + std::to_string(t) + " s: joint step " + std::to_string(step) +
+                 " rad exceeds max_joint_step_rad");
       }
       if (!same_branch(chosen->branch, previous_branch, opt.lock_planar_joints)) ++r.branch_changes;
     } else {
@@ -107,7 +111,8 @@ ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSa
       r.min_sigma_min_J0E_time_s = t;
     }
     if (opt.lock_planar_joints) {
-      const double planar_sigma = singular_value_measures(planar_jacobian(pp, planar_joints_of(q))).sigma_min;
+      const double planar_sigma =
+          singular_value_measures(planar_jacobian(pp, planar_joints_of(q))).sigma_min;
       if (planar_sigma < r.min_sigma_min_planar) {
         r.min_sigma_min_planar = planar_sigma;
         r.min_sigma_min_planar_time_s = t;
@@ -132,15 +137,16 @@ ReachabilityReport check_planar_task(const Model& model, const PlanarTaskParamet
   const PlanarTrajectory traj = make_planar_trajectory(params, p.shoulder_offset_m());
   options.lock_planar_joints = true;
   return check_reachability(
-      p, [&](double t) { return planar_task_sample(traj, t).cartesian; }, 0.0, traj.end_time_s, options);
+      p, [&](double t) { return planar_task_sample(traj, t).cartesian; }, 0.0, traj.end_time_s,
+      options);
 }
 
 ReachabilityReport check_sphere_task(const Model& model, const SphereTaskParameters& params,
                                      const ReachabilityOptions& options) {
   const KinematicParameters p = kinematic_parameters(model, params.tool_length_m);
   const SphereTrajectory traj = make_sphere_trajectory(params);
-  return check_reachability(p, [&](double t) { return sphere_task_sample(traj, t); }, 0.0,
-                            traj.end_time_s, options);
+  return check_reachability(
+      p, [&](double t) { return sphere_task_sample(traj, t); }, 0.0, traj.end_time_s, options);
 }
 
 std::string to_string(const ReachabilityReport& r) {
@@ -150,14 +156,16 @@ std::string to_string(const ReachabilityReport& r) {
     << r.branch_changes << " branch changes)\n";
   if (!r.reachable) o << "first failure: " << r.first_failure << "\n";
   if (r.planar)
-    o << "min sigma_min(planar J): " << r.min_sigma_min_planar << " at t = " << r.min_sigma_min_planar_time_s << " s\n";
-  o << "min sigma_min(J_0E): " << r.min_sigma_min_J0E << " at t = " << r.min_sigma_min_J0E_time_s << " s"
-    << (r.planar ? " (6-DOF, for information: joints 4 and 6 are locked)" : "") << "\n";
-  o << "min joint-limit margin: " << r.min_limit_margin_rad << " rad (joint " << r.min_limit_margin_joint
-    << ", t = " << r.min_limit_margin_time_s << " s); per joint:";
+    o << "min sigma_min(planar J): " << r.min_sigma_min_planar
+      << " at t = " << r.min_sigma_min_planar_time_s << " s\n";
+  o << "min sigma_min(J_0E): " << r.min_sigma_min_J0E << " at t = " << r.min_sigma_min_J0E_time_s
+    << " s" << (r.planar ? " (6-DOF, for information: joints 4 and 6 are locked)" : "") << "\n";
+  o << "min joint-limit margin: " << r.min_limit_margin_rad << " rad (joint "
+    << r.min_limit_margin_joint << ", t = " << r.min_limit_margin_time_s << " s); per joint:";
   for (int j = 0; j < kDof; ++j) o << " " << r.min_limit_margin_per_joint_rad[j];
   o << "\nmin |sin beta| (Euler Z-Y-Z): " << r.min_euler_sin_beta << "\n";
-  o << "max joint step: " << r.max_joint_step_rad << " rad; max IK residual: " << r.max_ik_residual << "\n";
+  o << "max joint step: " << r.max_joint_step_rad << " rad; max IK residual: " << r.max_ik_residual
+    << "\n";
   return o.str();
 }
 

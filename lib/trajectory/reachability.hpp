@@ -36,11 +36,11 @@ struct ReachabilityOptions {
 struct ReachabilityReport {
   bool reachable = true;  // every sample solved, continuously, inside the limits
   int sample_count = 0;
-  int unreachable_count = 0;     // samples with no admissible solution
-  int discontinuity_count = 0;   // steps larger than max_joint_step_rad
-  int branch_changes = 0;        // label of the followed solution changed
+  int unreachable_count = 0;    // samples with no admissible solution
+  int discontinuity_count = 0;  // steps larger than max_joint_step_rad
+  int branch_changes = 0;       // label of the followed solution changed
   double first_failure_time_s = std::numeric_limits<double>::quiet_NaN();
-  std::string first_failure;     // why the first failing sample failed
+  std::string first_failure;  // why the first failing sample failed
 
   bool planar = false;  // checked with joints 1, 4, 6 locked
   double min_sigma_min_J0E = std::numeric_limits<double>::infinity();  // 6x6 J_0E (tool, base)
@@ -49,14 +49,17 @@ struct ReachabilityReport {
   double min_sigma_min_planar = std::numeric_limits<double>::quiet_NaN();
   double min_sigma_min_planar_time_s = 0;
   // The one of the arm the task runs on: planar when planar, else J_0E.
-  double min_sigma_min() const noexcept { return planar ? min_sigma_min_planar : min_sigma_min_J0E; }
+  double min_sigma_min() const noexcept {
+    return planar ? min_sigma_min_planar : min_sigma_min_J0E;
+  }
   double min_limit_margin_rad = std::numeric_limits<double>::infinity();
   int min_limit_margin_joint = 0;  // 1..6
   double min_limit_margin_time_s = 0;
-  JointVector min_limit_margin_per_joint_rad = JointVector::Constant(std::numeric_limits<double>::infinity());
+  JointVector min_limit_margin_per_joint_rad =
+      JointVector::Constant(std::numeric_limits<double>::infinity());
   double min_euler_sin_beta = std::numeric_limits<double>::infinity();
   double max_joint_step_rad = 0;
-  double max_ik_residual = 0;     // FK(q) against the sample, max(position m, rotation rad)
+  double max_ik_residual = 0;  // FK(q) against the sample, max(position m, rotation rad)
   JointVector q_start_rad = JointVector::Zero();  // the followed solution at the first sample
   JointVector q_end_rad = JointVector::Zero();
 };

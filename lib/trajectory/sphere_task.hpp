@@ -25,22 +25,22 @@ namespace puma {
 // default model and away from singularities, checked by
 // TrajectoryReachability.DefaultSphereTaskIsReachableInsideLimitsAndAwayFromSingularities).
 struct SphereTaskParameters {
-  double tool_length_m = 0.1;                                    // l6
+  double tool_length_m = 0.1;                                             // l6
   Eigen::Vector3d sphere_centre_0_m = Eigen::Vector3d(0.45, 0.60, 0.20);  // c
-  double sphere_radius_m = 0.15;                                 // rho
+  double sphere_radius_m = 0.15;                                          // rho
   Eigen::Vector3d approach_start_0_m = Eigen::Vector3d(0.31, 0.44, 0.41);
-  EulerZyz approach_start_orientation{1.24, 2.51, 1.15};          // R_start, (1.14)
-  double approach_duration_s = 2.0;                              // T1
+  EulerZyz approach_start_orientation{1.24, 2.51, 1.15};  // R_start, (1.14)
+  double approach_duration_s = 2.0;                       // T1
   double approach_acceleration_time_s = 0.5;
-  double contact_dwell_s = 0.0;                                  // Td
-  double u_start_rad = 0.8;   // (3.54): polar angle from z0
+  double contact_dwell_s = 0.0;  // Td
+  double u_start_rad = 0.8;      // (3.54): polar angle from z0
   double u_end_rad = 1.1;
-  double v_start_rad = 4.0;   // azimuth about z0
+  double v_start_rad = 4.0;  // azimuth about z0
   double v_end_rad = 4.8;
-  double path_duration_s = 6.0;                                  // T2
+  double path_duration_s = 6.0;  // T2
   double path_acceleration_time_s = 1.5;
   // u must stay in [margin, pi - margin]: |sin beta| >= sin(margin) for the Euler angles.
-  double euler_margin_rad = 0.17453292519943295;                 // 10 deg
+  double euler_margin_rad = 0.17453292519943295;  // 10 deg
 };
 
 // Throws std::invalid_argument naming the first bad field: non-finite values, radius,
@@ -53,11 +53,11 @@ void validate(const SphereTaskParameters& p);
 
 struct SphereTrajectory {
   SphereTaskParameters params;
-  BangBangProfile approach;     // s from 0 to 1
-  BangBangProfile u, v;         // (u0 -> u_end), (v0 -> v_end)
+  BangBangProfile approach;  // s from 0 to 1
+  BangBangProfile u, v;      // (u0 -> u_end), (v0 -> v_end)
   Eigen::Vector3d p_start_0_m, p_contact_0_m;
   Eigen::Matrix3d R_start_0, R_contact_0;
-  double approach_angle_rad = 0;                           // theta of R_start^T R_contact
+  double approach_angle_rad = 0;                                   // theta of R_start^T R_contact
   Eigen::Vector3d approach_axis_start = Eigen::Vector3d::UnitZ();  // k, in the start frame
   double contact_time_s = 0, path_start_s = 0, end_time_s = 0;
 };

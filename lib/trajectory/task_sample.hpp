@@ -43,8 +43,8 @@ struct TaskSample {
   Eigen::Vector3d euler_acceleration_rad_s2 = Eigen::Vector3d::Zero();
 
   Pose X_0E() const;
-  Vector6 twist_0E() const;        // (v, w), the row order of the Jacobians
-  Vector6 twist_rate_0E() const;   // (a, w_dot)
+  Vector6 twist_0E() const;       // (v, w), the row order of the Jacobians
+  Vector6 twist_rate_0E() const;  // (a, w_dot)
 };
 
 // sin(beta) at or below this leaves the Euler angles undefined in a sample.
@@ -52,6 +52,5 @@ inline constexpr double kTrajectoryEulerMinSinBeta = 1e-6;
 
 // Fills the Euler fields of `s` from R_0E, w_0E and wd_0E.
 void fill_euler_zyz(TaskSample& s, double min_sin_beta = kTrajectoryEulerMinSinBeta) noexcept;
-
 
 }  // namespace puma

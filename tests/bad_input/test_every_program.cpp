@@ -25,9 +25,10 @@ std::vector<std::string> invocation(const std::string& program, std::vector<std:
 void expect_usage_error(const std::string& program, const std::string& path,
                         const std::vector<std::string>& args, const std::string& named) {
   const Outcome r = run_program(path, invocation(program, args));
-  EXPECT_EQ(r.exit_code, 2) << program << " " << args[0] << "\nstdout: " << r.out << "\nstderr: " << r.err;
-  EXPECT_NE(r.err.find(named), std::string::npos) << program << ": stderr does not name '" << named
-                                                  << "'\nstderr: " << r.err;
+  EXPECT_EQ(r.exit_code, 2) << program << " " << args[0] << "\nstdout: " << r.out
+                            << "\nstderr: " << r.err;
+  EXPECT_NE(r.err.find(named), std::string::npos)
+      << program << ": stderr does not name '" << named << "'\nstderr: " << r.err;
   EXPECT_TRUE(r.out.empty()) << program << ": stdout: " << r.out;
 }
 
@@ -38,7 +39,8 @@ TEST(BadInput, TheProgramListHasPumaAndTheAnalysisPrograms) {
 
 TEST(BadInput, EveryProgramRejectsAnUnknownOptionWithExitTwoAndNamesIt) {
   for (const auto& [program, path] : kPrograms)
-    EXPECT_NO_FATAL_FAILURE(expect_usage_error(program, path, {"--no-such-option"}, "--no-such-option"));
+    EXPECT_NO_FATAL_FAILURE(
+        expect_usage_error(program, path, {"--no-such-option"}, "--no-such-option"));
 }
 
 TEST(BadInput, EveryProgramRejectsAStrayArgumentWithExitTwo) {

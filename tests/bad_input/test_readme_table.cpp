@@ -36,7 +36,8 @@ std::set<std::string> defined_tests() {
   for (const auto& f : fs::recursive_directory_iterator(fs::path(PUMA_SOURCE_DIR) / "tests")) {
     if (!f.is_regular_file() || f.path().extension() != ".cpp") continue;
     const std::string text = slurp(f.path());
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), test_macro); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), test_macro);
+         it != std::sregex_iterator(); ++it)
       names.insert((*it)[1].str() + "." + (*it)[2].str());
   }
   return names;
@@ -55,8 +56,8 @@ TEST(BadInput, EveryTestNamedInTheReadmeTableExists) {
     if (line.rfind("| ", 0) != 0 || line.rfind("| bad input", 0) == 0) continue;
     const std::string tests_cell = line.substr(line.rfind(" | ", line.size() - 3));
     int in_row = 0;
-    for (auto it = std::sregex_iterator(tests_cell.begin(), tests_cell.end(), cited); it != std::sregex_iterator();
-         ++it, ++in_row) {
+    for (auto it = std::sregex_iterator(tests_cell.begin(), tests_cell.end(), cited);
+         it != std::sregex_iterator(); ++it, ++in_row) {
       const std::string name = (*it)[1].str() + "." + (*it)[2].str();
       EXPECT_TRUE(defined.count(name)) << "README.md cites " << name << ", which is not a test";
     }

@@ -73,13 +73,15 @@ TEST(BadInput, NonFiniteNumbersInAScenarioFileAreBadInputNamingTheFile) {
   struct Case {
     std::string file, value, named;
   };
-  for (const Case& c : {Case{"overflow.json", "1e999", "overflow.json"}, Case{"nan_literal.json", "NaN", "nan_literal.json"},
+  for (const Case& c : {Case{"overflow.json", "1e999", "overflow.json"},
+                        Case{"nan_literal.json", "NaN", "nan_literal.json"},
                         Case{"nan_string.json", "\"nan\"", "task.radius_m"}}) {
     std::string bad = text;
     bad.replace(at + key.size(), end - at - key.size(), c.value);
     const std::string path = (dir.path() / c.file).string();
     write_text(path, bad);
-    const Outcome r = run_program(puma_path(), {"sim", path, "--out", (dir.path() / "out").string()});
+    const Outcome r =
+        run_program(puma_path(), {"sim", path, "--out", (dir.path() / "out").string()});
     EXPECT_EQ(r.exit_code, 2) << c.file << "\nstdout: " << r.out << "\nstderr: " << r.err;
     EXPECT_NE(r.err.find(c.named), std::string::npos) << c.file << ": " << r.err;
     EXPECT_NE(r.err.find("invalid scenario"), std::string::npos) << r.err;

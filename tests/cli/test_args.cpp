@@ -18,20 +18,26 @@ void expect_usage_error(const std::vector<std::string>& args, const std::string&
 
 TEST(Arguments, NanOrInfInAJointVectorIsRejected) {
   for (const char* bad : {"nan", "NaN", "inf", "-inf", "Infinity"}) {
-    EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", std::string("0,0,") + bad + ",0,0,0"}, "not a finite number"));
-    EXPECT_NO_FATAL_FAILURE(expect_usage_error({"jac", "--q", std::string("0 0 0 0 0 ") + bad}, "--q"));
+    EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", std::string("0,0,") + bad + ",0,0,0"},
+                                               "not a finite number"));
+    EXPECT_NO_FATAL_FAILURE(
+        expect_usage_error({"jac", "--q", std::string("0 0 0 0 0 ") + bad}, "--q"));
   }
 }
 
 TEST(Arguments, GarbageInAJointVectorIsRejected) {
   for (const char* bad : {"abc", "0x1", "1.2.3", "1e", "--", "0.5rad", "1e999"})
-    EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", std::string("0,0,0,0,0,") + bad}, "--q: entry 6"));
+    EXPECT_NO_FATAL_FAILURE(
+        expect_usage_error({"fk", "--q", std::string("0,0,0,0,0,") + bad}, "--q: entry 6"));
 }
 
 TEST(Arguments, WrongNumberOfJointAnglesIsRejected) {
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0"}, "expected 6 numbers, got 5"));
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0 0 0 0 0 0 0"}, "expected 6 numbers, got 7"));
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"jac", "--q", "0", "0", "0", "0", "0", "0", "0"}, "got 7"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0,0,0,0,0"}, "expected 6 numbers, got 5"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0 0 0 0 0 0 0"}, "expected 6 numbers, got 7"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"jac", "--q", "0", "0", "0", "0", "0", "0", "0"}, "got 7"));
 }
 
 TEST(Arguments, EmptyEntryIsRejected) {
@@ -40,15 +46,17 @@ TEST(Arguments, EmptyEntryIsRejected) {
 }
 
 TEST(Arguments, SeedOfIkIsValidatedLikeQ) {
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"ik", "--pose", "1 0 0 0.5 0 1 0 0.2 0 0 1 0.3", "--seed", "0 0 nan 0 0 0"},
-                     "--seed"));
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"ik", "--pose", "1 0 0 0.5 0 1 0 0.2 0 0 1 0.3", "--seed", "0 0 0"},
-                     "expected 6 numbers"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error(
+      {"ik", "--pose", "1 0 0 0.5 0 1 0 0.2 0 0 1 0.3", "--seed", "0 0 nan 0 0 0"}, "--seed"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error(
+      {"ik", "--pose", "1 0 0 0.5 0 1 0 0.2 0 0 1 0.3", "--seed", "0 0 0"}, "expected 6 numbers"));
 }
 
 TEST(Arguments, UnknownOptionIsRejected) {
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--frobnicate"}, "unknown option '--frobnicate'"));
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"jac", "--q", "0,0,0,0,0,0", "--limits"}, "unknown option '--limits'"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--frobnicate"},
+                                             "unknown option '--frobnicate'"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"jac", "--q", "0,0,0,0,0,0", "--limits"}, "unknown option '--limits'"));
   EXPECT_NO_FATAL_FAILURE(expect_usage_error({"--frobnicate"}, "unknown option '--frobnicate'"));
 }
 
@@ -70,25 +78,30 @@ TEST(Arguments, MissingRequiredOptionIsRejected) {
 TEST(Arguments, MissingValueIsRejected) {
   EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q"}, "needs a value"));
   EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "--json"}, "needs a value"));
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--tool"}, "needs a value"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--tool"}, "needs a value"));
 }
 
 TEST(Arguments, RepeatedOptionIsRejected) {
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--q", "1,1,1,1,1,1"}, "more than once"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--q", "1,1,1,1,1,1"}, "more than once"));
 }
 
 TEST(Arguments, BadToolLengthIsRejected) {
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--tool", "nan"}, "--tool"));
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--tool", "ten"}, "--tool"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--tool", "nan"}, "--tool"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--tool", "ten"}, "--tool"));
 }
 
 TEST(Arguments, StrayPositionalArgumentIsRejected) {
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"jac", "--frame", "base", "extra", "--q", "0,0,0,0,0,0"},
-                     "unexpected argument"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error(
+      {"jac", "--frame", "base", "extra", "--q", "0,0,0,0,0,0"}, "unexpected argument"));
 }
 
 TEST(Arguments, FlagWithAValueIsRejected) {
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--json=yes"}, "takes no value"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--json=yes"}, "takes no value"));
 }
 
 TEST(Arguments, NegativeNumbersAreValuesNotOptions) {

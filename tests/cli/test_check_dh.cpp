@@ -28,9 +28,8 @@ TEST(CheckDhCli, ShippedDataFilePasses) {
 
 TEST(CheckDhCli, OneDigitChangeInTheTableFailsWithADiffLine) {
   const TempDir dir;
-  const std::string file = mutated_copy(dir, "a2.json", [](nlohmann::json& j) {
-    j["joints"][2]["dh"]["a_prev_m"] = 0.4319;
-  });
+  const std::string file = mutated_copy(
+      dir, "a2.json", [](nlohmann::json& j) { j["joints"][2]["dh"]["a_prev_m"] = 0.4319; });
   const Outcome r = run_puma({"check-dh", "--model", file});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("joints[2].dh.a_prev_m (elbow): reference 0.4318, file 0.4319"),
@@ -45,9 +44,8 @@ TEST(CheckDhCli, OneDigitChangeInTheTableFailsWithADiffLine) {
 
 TEST(CheckDhCli, OneDigitChangeInAnInertialParameterFails) {
   const TempDir dir;
-  const std::string file = mutated_copy(dir, "m3.json", [](nlohmann::json& j) {
-    j["joints"][2]["link"]["mass_kg"] = 4.9;
-  });
+  const std::string file = mutated_copy(
+      dir, "m3.json", [](nlohmann::json& j) { j["joints"][2]["link"]["mass_kg"] = 4.9; });
   const Outcome r = run_puma({"check-dh", "--model", file, "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   const nlohmann::json out = r.json();
@@ -61,9 +59,8 @@ TEST(CheckDhCli, OneDigitChangeInAnInertialParameterFails) {
 
 TEST(CheckDhCli, StructurallyInvalidFileIsAFailedCheckWithTheLoaderMessage) {
   const TempDir dir;
-  const std::string file = mutated_copy(dir, "alpha.json", [](nlohmann::json& j) {
-    j["joints"][1]["dh"]["alpha_prev_deg"] = -91;
-  });
+  const std::string file = mutated_copy(
+      dir, "alpha.json", [](nlohmann::json& j) { j["joints"][1]["dh"]["alpha_prev_deg"] = -91; });
   const Outcome r = run_puma({"check-dh", "--model", file});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("alpha_prev must be -90"), std::string::npos) << r.out;
@@ -89,10 +86,13 @@ TEST(CheckDhCli, UnreadableOrNonJsonFileIsBadInput) {
 // are bad input (exit 2, naming the file), not an internal error or a stack overflow.
 TEST(CheckDhCli, NumberBeyondDoubleRangeAndDeepNestingAreBadInput) {
   const TempDir dir;
-  const Outcome big = run_puma({"check-dh", "--model", dir.write("big.json", "{\"gravity_m_s2\": 1e400}")});
+  const Outcome big =
+      run_puma({"check-dh", "--model", dir.write("big.json", "{\"gravity_m_s2\": 1e400}")});
   EXPECT_EQ(big.exit_code, 2) << big.out << big.err;
   EXPECT_NE(big.err.find("big.json"), std::string::npos) << big.err;
-  const Outcome deep = run_puma({"check-dh", "--model", dir.write("deep.json", std::string(100000, '[') + std::string(100000, ']'))});
+  const Outcome deep =
+      run_puma({"check-dh", "--model",
+                dir.write("deep.json", std::string(100000, '[') + std::string(100000, ']'))});
   EXPECT_EQ(deep.exit_code, 2) << deep.err;
 }
 

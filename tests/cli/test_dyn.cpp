@@ -317,19 +317,29 @@ TEST(DynCommand, BadInputIsBadUsage) {
     EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", v, "--qd", z, "--qdd", z}, "--q"));
     EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", v, "--qdd", z}, "--qd"));
     EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", v}, "--qdd"));
-    EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--wrench", v}, "--wrench"));
+    EXPECT_NO_FATAL_FAILURE(
+        expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--wrench", v}, "--wrench"));
   }
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", "0,0,0,0,0", "--qd", z, "--qdd", z}, "expected 6 numbers, got 5"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", "0 0 0 0 0 0 0", "--qdd", z}, "got 7"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", "0,,0,0,0,0,0"}, "empty entry"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--wrench", "1 2 3"}, "--wrench"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z}, "missing required option --qdd"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qdd", z}, "missing required option --qd"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--tool", "nan"}, "--tool"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--no-friction=1"}, "takes no value"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--frame", "base"},
-                   "unknown option '--frame'"));
-  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--deg", "--deg"}, "more than once"));
+  EXPECT_NO_FATAL_FAILURE(expect_bad_input({"dyn", "--q", "0,0,0,0,0", "--qd", z, "--qdd", z},
+                                           "expected 6 numbers, got 5"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_bad_input({"dyn", "--q", z, "--qd", "0 0 0 0 0 0 0", "--qdd", z}, "got 7"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", "0,,0,0,0,0,0"}, "empty entry"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--wrench", "1 2 3"}, "--wrench"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_bad_input({"dyn", "--q", z, "--qd", z}, "missing required option --qdd"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_bad_input({"dyn", "--q", z, "--qdd", z}, "missing required option --qd"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_bad_input({"dyn", "--q", z, "--qd", z, "--qdd", z, "--tool", "nan"}, "--tool"));
+  EXPECT_NO_FATAL_FAILURE(expect_bad_input(
+      {"dyn", "--q", z, "--qd", z, "--qdd", z, "--no-friction=1"}, "takes no value"));
+  EXPECT_NO_FATAL_FAILURE(expect_bad_input(
+      {"dyn", "--q", z, "--qd", z, "--qdd", z, "--frame", "base"}, "unknown option '--frame'"));
+  EXPECT_NO_FATAL_FAILURE(expect_bad_input(
+      {"dyn", "--q", z, "--qd", z, "--qdd", z, "--deg", "--deg"}, "more than once"));
 }
 
 TEST(DynCommand, ZeroAndNegativeVelocitiesAreValues) {

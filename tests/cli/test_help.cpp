@@ -13,7 +13,8 @@ namespace {
 // The options of each command, as the contract lists them.
 const std::map<std::string, std::vector<std::string>> kOptions = {
     {"fk", {"--q", "--deg", "--tool", "--model", "--json"}},
-    {"ik", {"--pose", "--tool", "--limits", "--seed", "--seed-metric", "--deg", "--model", "--json"}},
+    {"ik",
+     {"--pose", "--tool", "--limits", "--seed", "--seed-metric", "--deg", "--model", "--json"}},
     {"jac", {"--q", "--deg", "--tool", "--frame", "--point", "--model", "--json"}},
     {"dyn",
      {"--q", "--qd", "--qdd", "--deg", "--no-motor-inertia", "--no-friction", "--wrench", "--tool",

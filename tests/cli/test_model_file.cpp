@@ -31,8 +31,8 @@ void expect_model_error(const std::string& model, const std::vector<std::string>
 
 TEST(ModelFile, InvalidJsonIsBadInputNamingTheFile) {
   const TempDir dir;
-  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("broken.json", "{ \"format\": \"puma560-model/1\", "),
-                     {"not valid JSON"}));
+  EXPECT_NO_FATAL_FAILURE(expect_model_error(
+      dir.write("broken.json", "{ \"format\": \"puma560-model/1\", "), {"not valid JSON"}));
 }
 
 TEST(ModelFile, NanLiteralIsInvalidJson) {
@@ -56,28 +56,32 @@ TEST(ModelFile, MissingKeyIsNamed) {
   const TempDir dir;
   nlohmann::json m = model_file_json();
   m["joints"][2]["dh"].erase("d_m");
-  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("missing.json", m.dump(2)), {"joints[2].dh.d_m", "missing"}));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_model_error(dir.write("missing.json", m.dump(2)), {"joints[2].dh.d_m", "missing"}));
 }
 
 TEST(ModelFile, OutOfRangeValueIsNamed) {
   const TempDir dir;
   nlohmann::json m = model_file_json();
   m["joints"][1]["link"]["mass_kg"] = 1e6;
-  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("heavy.json", m.dump(2)), {"joints[1].link.mass_kg"}));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_model_error(dir.write("heavy.json", m.dump(2)), {"joints[1].link.mass_kg"}));
 }
 
 TEST(ModelFile, NegativeMassIsNamed) {
   const TempDir dir;
   nlohmann::json m = model_file_json();
   m["joints"][2]["link"]["mass_kg"] = -4.8;
-  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("negative_mass.json", m.dump(2)), {"joints[2].link.mass_kg"}));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_model_error(dir.write("negative_mass.json", m.dump(2)), {"joints[2].link.mass_kg"}));
 }
 
 TEST(ModelFile, InertiaThatIsNotPositiveSemiDefiniteIsNamed) {
   const TempDir dir;
   nlohmann::json m = model_file_json();
   m["joints"][1]["link"]["inertia_com_kg_m2"]["xy"] = 1.0;  // |Ixy| > sqrt(Ixx Iyy)
-  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("inertia.json", m.dump(2)), {"joints[1].link.inertia_com_kg_m2"}));
+  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("inertia.json", m.dump(2)),
+                                             {"joints[1].link.inertia_com_kg_m2"}));
 }
 
 TEST(ModelFile, NanStringForANumberIsNamed) {
@@ -85,14 +89,15 @@ TEST(ModelFile, NanStringForANumberIsNamed) {
   nlohmann::json m = model_file_json();
   m["joints"][3]["dh"]["a_prev_m"] = "nan";
   EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("nanstring.json", m.dump(2)),
-                     {"joints[3].dh.a_prev_m", "expected a number"}));
+                                             {"joints[3].dh.a_prev_m", "expected a number"}));
 }
 
 TEST(ModelFile, InvertedJointLimitsAreNamed) {
   const TempDir dir;
   nlohmann::json m = model_file_json();
   m["joints"][4]["limits_deg"] = {100, -100};
-  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("limits.json", m.dump(2)), {"joints[4].limits_deg"}));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_model_error(dir.write("limits.json", m.dump(2)), {"joints[4].limits_deg"}));
 }
 
 TEST(ModelFile, TableWithoutThePumaStructureIsNamed) {
@@ -104,7 +109,8 @@ TEST(ModelFile, TableWithoutThePumaStructureIsNamed) {
 
 TEST(ModelFile, MissingFileIsNamed) {
   const TempDir dir;
-  EXPECT_NO_FATAL_FAILURE(expect_model_error((dir.path() / "does_not_exist.json").string(), {"cannot open"}));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_model_error((dir.path() / "does_not_exist.json").string(), {"cannot open"}));
 }
 
 }  // namespace

@@ -40,9 +40,10 @@ TEST(CliSim, WritesTheTraceAndThePerPhaseSummary) {
   std::istringstream lines(csv);
   std::string header, line;
   std::getline(lines, header);
-  for (const char* col : {"t_s", "mode", "in_contact", "q1_rad", "qd6_rad_s", "tau3_N_m", "x_m", "xd_m", "e0_x_m",
-                          "e0_ry_deg", "ec_z_m", "eo_1_deg", "F_measured_N", "F_desired_N", "fc_z_N",
-                          "normal_velocity_m_s", "sigma_min", "force_integral_N_s"})
+  for (const char* col :
+       {"t_s", "mode", "in_contact", "q1_rad", "qd6_rad_s", "tau3_N_m", "x_m", "xd_m", "e0_x_m",
+        "e0_ry_deg", "ec_z_m", "eo_1_deg", "F_measured_N", "F_desired_N", "fc_z_N",
+        "normal_velocity_m_s", "sigma_min", "force_integral_N_s"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
   int rows = 0, contact_rows = 0;
   const auto columns = std::count(header.begin(), header.end(), ',');
@@ -116,10 +117,14 @@ TEST(CliSim, MalformedScenariosAreRejectedNamingFileAndKey) {
 }
 
 TEST(CliSim, CheckReportsTheMarginsOfEveryThesisScenario) {
-  for (const char* name : {"planar_dnl_case1", "planar_passive_case3", "sphere_dnl_case2", "sphere_passive_case1"}) {
-    const Outcome r = run_puma({"sim", std::string(PUMA_SCENARIO_DIR) + "/" + name + ".json", "--check"});
+  for (const char* name :
+       {"planar_dnl_case1", "planar_passive_case3", "sphere_dnl_case2", "sphere_passive_case1"}) {
+    const Outcome r =
+        run_puma({"sim", std::string(PUMA_SCENARIO_DIR) + "/" + name + ".json", "--check"});
     EXPECT_EQ(r.exit_code, 0) << name << r.out << r.err;
-    EXPECT_NE(r.out.find("reachable, inside the joint limits, away from singularities"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("reachable, inside the joint limits, away from singularities"),
+              std::string::npos)
+        << r.out;
     EXPECT_NE(r.out.find("sigma_min"), std::string::npos) << r.out;
   }
 }
@@ -132,7 +137,8 @@ TEST(CliSim, AnUnstableScenarioIsReportedAsDivergedWithItsTime) {
   j["controller"]["gains"]["Kp"] = {1e7, 1e7, 1e7};
   j["simulation"]["controller_sample_period_s"] = 0.01;
   j["simulation"]["end_time_s"] = 2.0;
-  const Outcome r = run_puma({"sim", dir.write("unstable.json", j.dump()), "--out", (dir.path() / "o").string()});
+  const Outcome r =
+      run_puma({"sim", dir.write("unstable.json", j.dump()), "--out", (dir.path() / "o").string()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("DIVERGED"), std::string::npos) << r.out;
   const auto s = nlohmann::json::parse(slurp(dir.path() / "o" / "summary.json"));
@@ -140,7 +146,8 @@ TEST(CliSim, AnUnstableScenarioIsReportedAsDivergedWithItsTime) {
   const double t = s.at("simulation").at("end_time_s").get<double>();
   EXPECT_GT(t, 0.0);
   EXPECT_LT(t, 1.0);
-  EXPECT_NE(s.at("simulation").at("message").get<std::string>().find("diverged at t ="), std::string::npos);
+  EXPECT_NE(s.at("simulation").at("message").get<std::string>().find("diverged at t ="),
+            std::string::npos);
   EXPECT_EQ(slurp(dir.path() / "o" / "trace.csv").find("nan"), std::string::npos);
 }
 

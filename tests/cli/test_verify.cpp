@@ -248,11 +248,13 @@ TEST(VerifyCommand, UnwritableOutDirectoryIsBadInput) {
 // HTML in Chromium is cli.report_html (tests/cli/report_html_test.sh).
 TEST(ReportCommand, WritesItsStepsAndDocumentsUnderReportsLatestOfTheCurrentDirectory) {
   const TempDir dir;
-  const Outcome r = run_puma({"report", "--only", "verify,check_dh", "--quick", "--quiet"}, dir.path());
+  const Outcome r =
+      run_puma({"report", "--only", "verify,check_dh", "--quick", "--quiet"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const fs::path latest = dir.path() / "reports" / "latest";
-  for (const char* f : {"summary.json", "timing.json", "report.md", "index.html", "verify/summary.json",
-                        "verify/report.md", "check_dh/check_dh.json", "check_dh/check_dh.md"})
+  for (const char* f :
+       {"summary.json", "timing.json", "report.md", "index.html", "verify/summary.json",
+        "verify/report.md", "check_dh/check_dh.json", "check_dh/check_dh.md"})
     EXPECT_TRUE(fs::exists(latest / f)) << f;
   const nlohmann::json s = nlohmann::json::parse(slurp(latest / "summary.json"));
   EXPECT_EQ(s["format"], "puma560-report/1");
@@ -273,8 +275,8 @@ TEST(ReportCommand, AFailingCheckFailsTheReportAndIsShownAsFailed) {
   const fs::path src = dir.path() / "src";
   fs::create_directories(src / "tests" / "golden");
   fs::copy(fs::path(PUMA_SCENARIO_DIR), src / "scenarios", fs::copy_options::recursive);
-  fs::copy(fs::path(PUMA_SCENARIO_DIR) / ".." / "tests" / "golden" / "traces", src / "tests" / "golden" / "traces",
-           fs::copy_options::recursive);
+  fs::copy(fs::path(PUMA_SCENARIO_DIR) / ".." / "tests" / "golden" / "traces",
+           src / "tests" / "golden" / "traces", fs::copy_options::recursive);
   const fs::path csv = src / "tests" / "golden" / "traces" / "dynamics_reference.csv";
   std::string text = slurp(csv);
   const std::size_t row = text.find('\n', text.find("q1,")) + 1;  // first data row
@@ -286,8 +288,8 @@ TEST(ReportCommand, AFailingCheckFailsTheReportAndIsShownAsFailed) {
   std::snprintf(changed, sizeof changed, "%.17g", tau1 * (1 + 1e-9));
   text.replace(field, end - field, changed);
   { std::ofstream(csv) << text; }
-  const Outcome r = run_puma({"report", "--only", "golden", "--quick", "--quiet", "--source", src.string(),
-                              "--out", (dir.path() / "out").string()});
+  const Outcome r = run_puma({"report", "--only", "golden", "--quick", "--quiet", "--source",
+                              src.string(), "--out", (dir.path() / "out").string()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   const nlohmann::json s = nlohmann::json::parse(slurp(dir.path() / "out" / "summary.json"));
   EXPECT_FALSE(s["pass"].get<bool>());

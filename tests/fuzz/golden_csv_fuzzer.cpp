@@ -39,7 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const std::string written = puma::golden::to_csv(s);
-  const puma::golden::GoldenSet again = puma::golden::parse_csv(written, "fuzz_set", "<round trip>");
+  const puma::golden::GoldenSet again =
+      puma::golden::parse_csv(written, "fuzz_set", "<round trip>");
   if (!same(s, again)) {
     std::cerr << "golden CSV round trip changed the set; written:\n" << written << "\n";
     std::abort();

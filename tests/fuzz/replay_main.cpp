@@ -59,8 +59,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  const double s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "replayed %zu inputs in %.3f s\n", files.size(), s);
   return 0;
 }

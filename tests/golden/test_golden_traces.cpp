@@ -6,8 +6,8 @@
 // of one gain fails the comparison. The comparisons of fresh runs with every set are the
 // ctest entries golden.trace.<set> (golden_traces compare --only <set>).
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -80,7 +80,8 @@ TEST(GoldenTraces, EverySetHasAFileWithItsProvenanceAndTolerances) {
 
 TEST(GoldenTraces, DynamicsReferenceSetAgreesWithKdl) {
   const puma::Model& model = puma::default_model();
-  KDL::Chain chain = puma::testing::make_oracle_chain(model, 0.0, puma::testing::RotorInertia::in_joints);
+  KDL::Chain chain =
+      puma::testing::make_oracle_chain(model, 0.0, puma::testing::RotorInertia::in_joints);
   const KDL::Vector gravity(0, 0, -model.gravity_m_s2);
   KDL::ChainDynParam dyn(chain, gravity);
   KDL::ChainIdSolver_RNE rne(chain, gravity);
@@ -94,17 +95,21 @@ TEST(GoldenTraces, DynamicsReferenceSetAgreesWithKdl) {
     KDL::JntArray tau(6), g(6);
     KDL::JntSpaceInertiaMatrix A(6);
     KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
-    ASSERT_GE(rne.CartToJnt(puma::testing::to_kdl(q), puma::testing::to_kdl(qd), puma::testing::to_kdl(qdd),
-                            f_ext, tau), 0);
+    ASSERT_GE(rne.CartToJnt(puma::testing::to_kdl(q), puma::testing::to_kdl(qd),
+                            puma::testing::to_kdl(qdd), f_ext, tau),
+              0);
     ASSERT_GE(dyn.JntToGravity(puma::testing::to_kdl(q), g), 0);
     ASSERT_GE(dyn.JntToMass(puma::testing::to_kdl(q), A), 0);
     for (int i = 0; i < 6; ++i) {
-      EXPECT_NEAR(s.rows[r][tau0 + i], tau(i), 1e-9 * (1 + std::abs(tau(i)))) << "row " << r << " tau" << i + 1;
-      EXPECT_NEAR(s.rows[r][g0 + i], g(i), 1e-9 * (1 + std::abs(g(i)))) << "row " << r << " g" << i + 1;
+      EXPECT_NEAR(s.rows[r][tau0 + i], tau(i), 1e-9 * (1 + std::abs(tau(i))))
+          << "row " << r << " tau" << i + 1;
+      EXPECT_NEAR(s.rows[r][g0 + i], g(i), 1e-9 * (1 + std::abs(g(i))))
+          << "row " << r << " g" << i + 1;
     }
     int k = a0;
     for (int i = 0; i < 6; ++i)
-      for (int j = i; j < 6; ++j, ++k) EXPECT_NEAR(s.rows[r][k], A.data(i, j), 1e-12) << "row " << r;
+      for (int j = i; j < 6; ++j, ++k)
+        EXPECT_NEAR(s.rows[r][k], A.data(i, j), 1e-12) << "row " << r;
   }
 }
 
@@ -118,11 +123,13 @@ TEST(GoldenTraces, IkReferenceSolutionsReproduceTheirPosesByKdl) {
     Eigen::Matrix<double, 3, 4> stored;
     for (int i = 0; i < 12; ++i) stored(i / 4, i % 4) = s.rows[r][pose0 + i];
     for (int k = -1; k < 8; ++k) {  // the generating state, then the eight solutions
-      const int first = k < 0 ? column(s, "q1_rad") : column(s, "sol" + std::to_string(k) + "_q1_rad");
+      const int first =
+          k < 0 ? column(s, "q1_rad") : column(s, "sol" + std::to_string(k) + "_q1_rad");
       KDL::Frame F;
       ASSERT_GE(fk.JntToCart(puma::testing::to_kdl(joints(s.rows[r], first)), F), 0);
       const Eigen::Matrix4d X = puma::testing::from_kdl(F).matrix();
-      EXPECT_LE((X.topRows<3>() - stored).cwiseAbs().maxCoeff(), 1e-9) << "row " << r << " solution " << k;
+      EXPECT_LE((X.topRows<3>() - stored).cwiseAbs().maxCoeff(), 1e-9)
+          << "row " << r << " solution " << k;
     }
   }
 }
@@ -132,7 +139,8 @@ TEST(GoldenTraces, EveryTraceRowsToolPositionIsKdlForwardKinematicsOfItsJointAng
     if (name == "ik_reference" || name == "dynamics_reference") continue;
     SCOPED_TRACE(name);
     const puma::Scenario sc = puma::load_scenario_file((kScenarioDir / (name + ".json")).string());
-    const KDL::Chain chain = puma::testing::make_oracle_chain(puma::default_model(), sc.tool_length_m);
+    const KDL::Chain chain =
+        puma::testing::make_oracle_chain(puma::default_model(), sc.tool_length_m);
     KDL::ChainFkSolverPos_recursive fk(chain);
     const GoldenSet s = load(name);
     const int x = column(s, "x_m");
@@ -175,10 +183,12 @@ TEST(GoldenTraces, APointOnePercentChangeOfThePositionGainIsCaught) {
 }
 
 TEST(GoldenTraces, APointOnePercentChangeOfTheForceIntegralGainIsCaught) {
-  const SetComparison c = compare_with_changed_gain([](puma::ControllerGains& g) { g.K_fi *= 1.001; });
+  const SetComparison c =
+      compare_with_changed_gain([](puma::ControllerGains& g) { g.K_fi *= 1.001; });
   EXPECT_FALSE(c.pass);
   bool force_signal = false;
-  for (const std::string& p : c.problems) force_signal = force_signal || p.rfind("force_integral_N_s", 0) == 0;
+  for (const std::string& p : c.problems)
+    force_signal = force_signal || p.rfind("force_integral_N_s", 0) == 0;
   EXPECT_TRUE(force_signal);
 }
 

@@ -75,10 +75,13 @@ void expect_pose(const puma::JointVector& q, const HandPose& hand) {
     ASSERT_GE(fk.JntToCart(puma::testing::to_kdl(q), F), 0);
 
     using puma::testing::max_abs_difference;
-    EXPECT_LE(max_abs_difference(puma::forward_kinematics(p, q).matrix(), expected.matrix()),
-              kHand) << "closed form\n" << puma::forward_kinematics(p, q).matrix();
+    EXPECT_LE(max_abs_difference(puma::forward_kinematics(p, q).matrix(), expected.matrix()), kHand)
+        << "closed form\n"
+        << puma::forward_kinematics(p, q).matrix();
     EXPECT_LE(max_abs_difference(puma::forward_kinematics_dh(p, q).matrix(), expected.matrix()),
-              kHand) << "DH product\n" << puma::forward_kinematics_dh(p, q).matrix();
+              kHand)
+        << "DH product\n"
+        << puma::forward_kinematics_dh(p, q).matrix();
     EXPECT_LE(max_abs_difference(puma::testing::from_kdl(F).matrix(), expected.matrix()), kHand)
         << "KDL oracle chain";
     EXPECT_LE(max_abs_difference(puma::wrist_centre(p, q), hand.wrist_m), kHand)
@@ -96,19 +99,24 @@ TEST(HandChecked, WristCentreAtQzIsA2PlusA3D2PlusD3D4) {
 }
 
 TEST(HandChecked, ToolFrameAtQzIsTheBaseOrientationAboveTheWristCentre) {
-  EXPECT_NO_FATAL_FAILURE(expect_pose(puma::qz(), {Eigen::Vector3d(0.4115, 0.1501, 0.4331), Eigen::Matrix3d::Identity()}));
+  EXPECT_NO_FATAL_FAILURE(expect_pose(
+      puma::qz(), {Eigen::Vector3d(0.4115, 0.1501, 0.4331), Eigen::Matrix3d::Identity()}));
 }
 
 TEST(HandChecked, ArmAtQrPointsStraightUp) {
-  EXPECT_NO_FATAL_FAILURE(expect_pose(puma::qr(), {Eigen::Vector3d(-0.0203, 0.1501, 0.8649), Eigen::Matrix3d::Identity()}));
+  EXPECT_NO_FATAL_FAILURE(expect_pose(
+      puma::qr(), {Eigen::Vector3d(-0.0203, 0.1501, 0.8649), Eigen::Matrix3d::Identity()}));
 }
 
 TEST(HandChecked, ArmAtQstretchReachesAlongX0WithTheToolAxisAlongX0) {
   Eigen::Matrix3d R;
+  // clang-format off
   R << 0, 0, 1,
        0, 1, 0,
        -1, 0, 0;
-  EXPECT_NO_FATAL_FAILURE(expect_pose(puma::qstretch(), {Eigen::Vector3d(0.8649, 0.1501, 0.0203), R}));
+  // clang-format on
+  EXPECT_NO_FATAL_FAILURE(
+      expect_pose(puma::qstretch(), {Eigen::Vector3d(0.8649, 0.1501, 0.0203), R}));
 }
 
 TEST(HandChecked, ToolPointJacobianAtQz) {
@@ -116,12 +124,14 @@ TEST(HandChecked, ToolPointJacobianAtQz) {
     SCOPED_TRACE("l6 = " + std::to_string(l6) + " m");
     const double h = 0.4331 + l6;
     puma::Matrix6 expected;
+    // clang-format off
     expected << -0.1501, h, h, 0, l6, 0,
                 0.4115, 0, 0, 0, 0, 0,
                 0, -0.4115, 0.0203, 0, 0, 0,
                 0, 0, 0, 0, 0, 0,
                 0, 1, 1, 0, 1, 0,
                 1, 0, 0, 1, 0, 1;
+    // clang-format on
     const puma::KinematicParameters p = puma::kinematic_parameters(puma::default_model(), l6);
     const puma::Matrix6 J = puma::geometric_jacobian(p, puma::qz(), puma::JacobianPoint::tool,
                                                      puma::JacobianFrame::base);

@@ -25,7 +25,8 @@ TEST(KdlChains, OracleChainHasAFixedAndAJointSegmentPerJointThenTheTool) {
   ASSERT_EQ(chain.getNrOfJoints(), 6u);
   for (unsigned i = 0; i < 12; ++i)
     EXPECT_EQ(chain.getSegment(i).getJoint().getType(),
-              i % 2 == 0 ? KDL::Joint::Fixed : KDL::Joint::RotZ) << "segment " << i;
+              i % 2 == 0 ? KDL::Joint::Fixed : KDL::Joint::RotZ)
+        << "segment " << i;
   EXPECT_EQ(chain.getSegment(12).getJoint().getType(), KDL::Joint::Fixed);
   const KDL::Frame tool = chain.getSegment(12).getFrameToTip();
   EXPECT_EQ(tool.p, KDL::Vector(0, 0, 0.1));
@@ -76,9 +77,9 @@ TEST(KdlChains, FastChainRejectsANonZeroFirstTwistOrLength) {
 
 TEST(KdlChains, ChainsRejectANonFiniteToolLength) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(puma::testing::make_oracle_chain(puma::default_model(), nan),
-               std::invalid_argument);
-  EXPECT_THROW(puma::testing::make_fast_chain(puma::default_model(), std::numeric_limits<double>::infinity()),
+  EXPECT_THROW(puma::testing::make_oracle_chain(puma::default_model(), nan), std::invalid_argument);
+  EXPECT_THROW(puma::testing::make_fast_chain(puma::default_model(),
+                                              std::numeric_limits<double>::infinity()),
                std::invalid_argument);
 }
 

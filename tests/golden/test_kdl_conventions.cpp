@@ -23,12 +23,14 @@ TEST(KdlConventions, RigidBodyInertiaTakesTheInertiaAboutTheCom) {
   const double m = 2.5;
   const Eigen::Vector3d c(0.1, -0.2, 0.3);
   Eigen::Matrix3d I_c;
+  // clang-format off
   I_c << 0.4, 0.01, 0.02,
          0.01, 0.5, 0.03,
          0.02, 0.03, 0.6;
-  const KDL::RigidBodyInertia I(m, KDL::Vector(c.x(), c.y(), c.z()),
-                                KDL::RotationalInertia(I_c(0, 0), I_c(1, 1), I_c(2, 2),
-                                                       I_c(0, 1), I_c(0, 2), I_c(1, 2)));
+  // clang-format on
+  const KDL::RigidBodyInertia I(
+      m, KDL::Vector(c.x(), c.y(), c.z()),
+      KDL::RotationalInertia(I_c(0, 0), I_c(1, 1), I_c(2, 2), I_c(0, 1), I_c(0, 2), I_c(1, 2)));
   const Eigen::Matrix3d expected =
       I_c + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   const KDL::RotationalInertia I_o = I.getRotationalInertia();
@@ -61,8 +63,9 @@ TEST(KdlConventions, JacobianRowsAreLinearThenAngularAtTheTipInTheBaseFrame) {
   // (0, -1, 0) x (1, 0, 0) = (0, 0, 1). So the column is (0, 0, 1, 0, -1, 0).
   // (At the joint origin the linear part would be 0; in tip axes it would differ.)
   KDL::Chain chain;
-  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed),
-                                KDL::Frame(KDL::Rotation::RotX(std::numbers::pi / 2), KDL::Vector(0, 0, 0.5))));
+  chain.addSegment(
+      KDL::Segment(KDL::Joint(KDL::Joint::Fixed),
+                   KDL::Frame(KDL::Rotation::RotX(std::numbers::pi / 2), KDL::Vector(0, 0, 0.5))));
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(1, 0, 0))));
   KDL::ChainJntToJacSolver solver(chain);
   KDL::JntArray q(1);

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -82,7 +82,8 @@ std::vector<DynamicState> all_states() {
   const puma::Model& model = puma::default_model();
   std::vector<puma::testing::NamedState> poses = puma::testing::named_poses();
   const std::size_t named = poses.size();
-  for (const auto& s : puma::testing::named_poses()) poses.push_back({s.name + " (moving)", s.q_rad});
+  for (const auto& s : puma::testing::named_poses())
+    poses.push_back({s.name + " (moving)", s.q_rad});
   for (auto& s : puma::testing::random_states(model)) poses.push_back(s);
   const int n = static_cast<int>(poses.size());
   const auto qd = puma::testing::random_vectors(n, kRateLimit_rad_s, 21);
@@ -218,8 +219,8 @@ Matrix6 rotor_diagonal(const puma::Model& model) {
 template <typename A, typename B>
 double max_relative_difference(const Eigen::MatrixBase<A>& ours_value,
                                const Eigen::MatrixBase<B>& reference) {
-  return ((ours_value - reference).cwiseAbs().array() /
-          reference.cwiseAbs().array().max(1.0)).maxCoeff();
+  return ((ours_value - reference).cwiseAbs().array() / reference.cwiseAbs().array().max(1.0))
+      .maxCoeff();
 }
 
 // Runs `compare(kdl, dm, state) -> relative deviation` over every state, chain and tool
@@ -227,7 +228,7 @@ double max_relative_difference(const Eigen::MatrixBase<A>& ours_value,
 // case (callers assert on it too, so each test states its claim).
 template <typename Compare>
 double expect_agreement(const std::string& quantity, Compare compare,
-                      RotorInertia rotor = RotorInertia::none, bool rotor_in_ours = true) {
+                        RotorInertia rotor = RotorInertia::none, bool rotor_in_ours = true) {
   const puma::Model& model = puma::default_model();
   WorstCase overall;
   for (ChainKind kind : kChains) {
@@ -243,8 +244,8 @@ double expect_agreement(const std::string& quantity, Compare compare,
       overall.update(worst.error, worst.where);
     }
   }
-  std::cout << "[ worst    ] " << quantity << ": relative deviation " << overall.error
-            << " at " << overall.where.substr(0, 120) << "\n";
+  std::cout << "[ worst    ] " << quantity << ": relative deviation " << overall.error << " at "
+            << overall.where.substr(0, 120) << "\n";
   return overall.error;
 }
 
@@ -257,9 +258,9 @@ TEST(KdlDynamicsConventions, ExternalWrenchIsAppliedOnTheSegmentInItsTipFrame) {
   // the environment pushes ON the segment, its moment about the joint is +0.5 N m and the
   // joint must supply -0.5 N m to hold still. A pure moment (0, 0, 1) on it needs -1 N m.
   KDL::Chain chain;
-  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
-                                KDL::Frame(KDL::Rotation::RotZ(std::numbers::pi / 2),
-                                           KDL::Vector(0.5, 0, 0))));
+  chain.addSegment(
+      KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
+                   KDL::Frame(KDL::Rotation::RotZ(std::numbers::pi / 2), KDL::Vector(0.5, 0, 0))));
   KDL::ChainIdSolver_RNE rne(chain, KDL::Vector(0, 0, -9.81));
   KDL::JntArray q(1), zero(1), tau(1);
   KDL::Wrenches f_ext{KDL::Wrench(KDL::Vector(1, 0, 0), KDL::Vector::Zero())};
@@ -330,10 +331,10 @@ TEST(KdlDynamicsConventions, RotorInertiaInKdlsJointsEqualsAddingItToTheDiagonal
     for (const DynamicState& s : states()) {
       mass.update(max_relative_difference(with_rotor.mass(s.q_rad), plain.mass(s.q_rad) + Ia),
                   describe(s));
-      rne.update(max_relative_difference(
-                     with_rotor.rne(s.q_rad, s.qd_rad_s, s.qdd_rad_s2),
-                     plain.rne(s.q_rad, s.qd_rad_s, s.qdd_rad_s2) + Ia * s.qdd_rad_s2),
-                 describe(s));
+      rne.update(
+          max_relative_difference(with_rotor.rne(s.q_rad, s.qd_rad_s, s.qdd_rad_s2),
+                                  plain.rne(s.q_rad, s.qd_rad_s, s.qdd_rad_s2) + Ia * s.qdd_rad_s2),
+          describe(s));
     }
     EXPECT_LE(mass.error, 1e-15) << "worst at " << mass.where;
     EXPECT_LE(rne.error, 1e-13) << "worst at " << rne.where;
@@ -346,42 +347,52 @@ TEST(KdlDynamicsConventions, RotorInertiaInKdlsJointsEqualsAddingItToTheDiagonal
 
 TEST(KdlOracleDynamics, InertiaMatrixWithRotorInertiaAgrees) {
   const Matrix6 Ia = rotor_diagonal(puma::default_model());
-  EXPECT_LE(expect_agreement("A(q) with Jm G^2", [&](Kdl& kdl, const puma::DynamicModel& dm,
-                                           const DynamicState& s) {
-    return max_relative_difference(puma::joint_space_inertia(dm, s.q_rad),
-                                   kdl.mass(s.q_rad) + Ia);
-  }), kRelativeTolerance);
+  EXPECT_LE(expect_agreement("A(q) with Jm G^2",
+                             [&](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                               return max_relative_difference(
+                                   puma::joint_space_inertia(dm, s.q_rad), kdl.mass(s.q_rad) + Ia);
+                             }),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, InertiaMatrixWithoutRotorInertiaAgrees) {
   EXPECT_LE(expect_agreement(
-      "A(q) links only",
-      [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
-        return max_relative_difference(puma::joint_space_inertia(dm, s.q_rad), kdl.mass(s.q_rad));
-      },
-      RotorInertia::none, /*rotor_in_ours=*/false), kRelativeTolerance);
+                "A(q) links only",
+                [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                  return max_relative_difference(puma::joint_space_inertia(dm, s.q_rad),
+                                                 kdl.mass(s.q_rad));
+                },
+                RotorInertia::none, /*rotor_in_ours=*/false),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, GravityTorqueAgrees) {
-  EXPECT_LE(expect_agreement("g(q)", [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
-    return max_relative_difference(puma::gravity_torque(dm, s.q_rad), kdl.gravity(s.q_rad));
-  }), kRelativeTolerance);
+  EXPECT_LE(expect_agreement("g(q)",
+                             [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                               return max_relative_difference(puma::gravity_torque(dm, s.q_rad),
+                                                              kdl.gravity(s.q_rad));
+                             }),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, CoriolisCentrifugalTorqueAgrees) {
-  EXPECT_LE(expect_agreement("C(q, qd) qd", [](Kdl& kdl, const puma::DynamicModel& dm,
-                                     const DynamicState& s) {
-    return max_relative_difference(puma::coriolis_centrifugal_torque(dm, s.q_rad, s.qd_rad_s),
+  EXPECT_LE(expect_agreement("C(q, qd) qd",
+                             [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                               return max_relative_difference(
+                                   puma::coriolis_centrifugal_torque(dm, s.q_rad, s.qd_rad_s),
                                    kdl.coriolis(s.q_rad, s.qd_rad_s));
-  }), kRelativeTolerance);
+                             }),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, ChristoffelMatrixTimesTheRatesAgreesWithKdlsCoriolisTorque) {
-  EXPECT_LE(expect_agreement("coriolis_matrix * qd", [](Kdl& kdl, const puma::DynamicModel& dm,
-                                              const DynamicState& s) {
-    return max_relative_difference(puma::coriolis_matrix(dm, s.q_rad, s.qd_rad_s) * s.qd_rad_s,
+  EXPECT_LE(expect_agreement("coriolis_matrix * qd",
+                             [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                               return max_relative_difference(
+                                   puma::coriolis_matrix(dm, s.q_rad, s.qd_rad_s) * s.qd_rad_s,
                                    kdl.coriolis(s.q_rad, s.qd_rad_s));
-  }), kRelativeTolerance);
+                             }),
+            kRelativeTolerance);
 }
 
 // dA/dq_k of KDL's mass matrix by the fourth-order central difference; h = 1e-3 rad keeps
@@ -391,8 +402,9 @@ std::array<Matrix6, puma::kDof> mass_matrix_derivatives(Kdl& kdl, const JointVec
   std::array<Matrix6, puma::kDof> dA;
   for (int k = 0; k < puma::kDof; ++k) {
     const JointVector e = JointVector::Unit(k) * h;
-    dA[k] = (8 * (kdl.mass(q + e) - kdl.mass(q - e)) - (kdl.mass(q + 2 * e) - kdl.mass(q - 2 * e))) /
-            (12 * h);
+    dA[k] =
+        (8 * (kdl.mass(q + e) - kdl.mass(q - e)) - (kdl.mass(q + 2 * e) - kdl.mass(q - 2 * e))) /
+        (12 * h);
   }
   return dA;
 }
@@ -401,70 +413,80 @@ TEST(KdlOracleDynamics, ChristoffelMatrixAgreesWithTheChristoffelSymbolsOfKdlsMa
   // C_ij = sum_k 1/2 (dA_ij/dq_k + dA_ik/dq_j - dA_jk/dq_i) qd_k, with KDL's A: the whole
   // matrix, not only C qd. The finite difference costs ~1e-12 of agreement, far inside 1e-9.
   EXPECT_LE(expect_agreement(
-      "C(q, qd) entries (Christoffel of KDL's A)",
-      [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
-        const auto dA = mass_matrix_derivatives(kdl, s.q_rad);
-        Matrix6 C = Matrix6::Zero();
-        for (int i = 0; i < puma::kDof; ++i)
-          for (int j = 0; j < puma::kDof; ++j)
-            for (int k = 0; k < puma::kDof; ++k)
-              C(i, j) += 0.5 * (dA[k](i, j) + dA[j](i, k) - dA[i](j, k)) * s.qd_rad_s[k];
-        return max_relative_difference(puma::coriolis_matrix(dm, s.q_rad, s.qd_rad_s), C);
-      },
-      RotorInertia::none, /*rotor_in_ours=*/true), kRelativeTolerance);
+                "C(q, qd) entries (Christoffel of KDL's A)",
+                [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                  const auto dA = mass_matrix_derivatives(kdl, s.q_rad);
+                  Matrix6 C = Matrix6::Zero();
+                  for (int i = 0; i < puma::kDof; ++i)
+                    for (int j = 0; j < puma::kDof; ++j)
+                      for (int k = 0; k < puma::kDof; ++k)
+                        C(i, j) += 0.5 * (dA[k](i, j) + dA[j](i, k) - dA[i](j, k)) * s.qd_rad_s[k];
+                  return max_relative_difference(puma::coriolis_matrix(dm, s.q_rad, s.qd_rad_s), C);
+                },
+                RotorInertia::none, /*rotor_in_ours=*/true),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, InverseDynamicsAgrees) {
   const Matrix6 Ia = rotor_diagonal(puma::default_model());
-  EXPECT_LE(expect_agreement("RNE", [&](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
-    return max_relative_difference(
-        puma::inverse_dynamics(dm, s.q_rad, s.qd_rad_s, s.qdd_rad_s2),
-        kdl.rne(s.q_rad, s.qd_rad_s, s.qdd_rad_s2) + Ia * s.qdd_rad_s2);
-  }), kRelativeTolerance);
+  EXPECT_LE(expect_agreement("RNE",
+                             [&](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                               return max_relative_difference(
+                                   puma::inverse_dynamics(dm, s.q_rad, s.qd_rad_s, s.qdd_rad_s2),
+                                   kdl.rne(s.q_rad, s.qd_rad_s, s.qdd_rad_s2) + Ia * s.qdd_rad_s2);
+                             }),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, InverseDynamicsWithAToolWrenchAgrees) {
   const Matrix6 Ia = rotor_diagonal(puma::default_model());
-  EXPECT_LE(expect_agreement("RNE with F_e", [&](Kdl& kdl, const puma::DynamicModel& dm,
-                                       const DynamicState& s) {
-    return max_relative_difference(
-        puma::inverse_dynamics(dm, s.q_rad, s.qd_rad_s, s.qdd_rad_s2, s.F_e_0E),
-        kdl.rne(s.q_rad, s.qd_rad_s, s.qdd_rad_s2, s.F_e_0E) + Ia * s.qdd_rad_s2);
-  }), kRelativeTolerance);
+  EXPECT_LE(expect_agreement(
+                "RNE with F_e",
+                [&](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                  return max_relative_difference(
+                      puma::inverse_dynamics(dm, s.q_rad, s.qd_rad_s, s.qdd_rad_s2, s.F_e_0E),
+                      kdl.rne(s.q_rad, s.qd_rad_s, s.qdd_rad_s2, s.F_e_0E) + Ia * s.qdd_rad_s2);
+                }),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, ForwardDynamicsAgreesWithChainFdSolverRne) {
   EXPECT_LE(expect_agreement(
-      "forward dynamics vs ChainFdSolver_RNE",
-      [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
-        return max_relative_difference(puma::forward_dynamics(dm, s.q_rad, s.qd_rad_s, s.tau_N_m),
-                                       kdl.fd(s.q_rad, s.qd_rad_s, s.tau_N_m));
-      },
-      RotorInertia::in_joints), kRelativeTolerance);
+                "forward dynamics vs ChainFdSolver_RNE",
+                [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                  return max_relative_difference(
+                      puma::forward_dynamics(dm, s.q_rad, s.qd_rad_s, s.tau_N_m),
+                      kdl.fd(s.q_rad, s.qd_rad_s, s.tau_N_m));
+                },
+                RotorInertia::in_joints),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, ForwardDynamicsWithAToolWrenchAgreesWithChainFdSolverRne) {
   EXPECT_LE(expect_agreement(
-      "forward dynamics with F_e vs ChainFdSolver_RNE",
-      [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
-        return max_relative_difference(
-            puma::forward_dynamics(dm, s.q_rad, s.qd_rad_s, s.tau_N_m, s.F_e_0E),
-            kdl.fd(s.q_rad, s.qd_rad_s, s.tau_N_m, s.F_e_0E));
-      },
-      RotorInertia::in_joints), kRelativeTolerance);
+                "forward dynamics with F_e vs ChainFdSolver_RNE",
+                [](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                  return max_relative_difference(
+                      puma::forward_dynamics(dm, s.q_rad, s.qd_rad_s, s.tau_N_m, s.F_e_0E),
+                      kdl.fd(s.q_rad, s.qd_rad_s, s.tau_N_m, s.F_e_0E));
+                },
+                RotorInertia::in_joints),
+            kRelativeTolerance);
 }
 
 TEST(KdlOracleDynamics, ForwardDynamicsAgreesWithKdlsMassMatrixAndRneSolvedByHand) {
   // qdd = (M + Ia)^-1 (tau - RNE(q, qd, 0, F_e)), every term from KDL, Jm G^2 by hand.
   const Matrix6 Ia = rotor_diagonal(puma::default_model());
-  EXPECT_LE(expect_agreement("forward dynamics with F_e vs KDL M and RNE", [&](Kdl& kdl,
-                                                                     const puma::DynamicModel& dm,
-                                                                     const DynamicState& s) {
-    const JointVector bias = kdl.rne(s.q_rad, s.qd_rad_s, JointVector::Zero(), s.F_e_0E);
-    const JointVector qdd = (kdl.mass(s.q_rad) + Ia).llt().solve(s.tau_N_m - bias);
-    return max_relative_difference(
-        puma::forward_dynamics(dm, s.q_rad, s.qd_rad_s, s.tau_N_m, s.F_e_0E), qdd);
-  }), kRelativeTolerance);
+  EXPECT_LE(expect_agreement(
+                "forward dynamics with F_e vs KDL M and RNE",
+                [&](Kdl& kdl, const puma::DynamicModel& dm, const DynamicState& s) {
+                  const JointVector bias =
+                      kdl.rne(s.q_rad, s.qd_rad_s, JointVector::Zero(), s.F_e_0E);
+                  const JointVector qdd = (kdl.mass(s.q_rad) + Ia).llt().solve(s.tau_N_m - bias);
+                  return max_relative_difference(
+                      puma::forward_dynamics(dm, s.q_rad, s.qd_rad_s, s.tau_N_m, s.F_e_0E), qdd);
+                }),
+            kRelativeTolerance);
 }
 
 // ---------------------------------------------------------------------------------------

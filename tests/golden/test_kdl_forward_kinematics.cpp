@@ -58,7 +58,8 @@ TEST(KdlOracle, ForwardKinematicsAgreesAtNamedPoses) {
 }
 
 TEST(KdlOracle, ForwardKinematicsAgreesAtRandomStatesInsideTheJointLimits) {
-  EXPECT_NO_FATAL_FAILURE(expect_forward_kinematics_agree(puma::testing::random_states(puma::default_model())));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_forward_kinematics_agree(puma::testing::random_states(puma::default_model())));
 }
 
 TEST(KdlOracle, EveryLinkFrameAgreesWithTheOracleSegmentFrames) {
@@ -78,15 +79,14 @@ TEST(KdlOracle, EveryLinkFrameAgreesWithTheOracleSegmentFrames) {
       const puma::LinkFrames f = puma::link_frames(p, s.q_rad);
       for (int i = 0; i <= puma::kDof; ++i) {
         const KDL::Frame& F = i < puma::kDof ? segment_frames[2 * i + 1] : segment_frames.back();
-        worst[i].update(
-            max_abs_difference(f.X_0i[i].matrix(), puma::testing::from_kdl(F).matrix()),
-            describe(s));
+        worst[i].update(max_abs_difference(f.X_0i[i].matrix(), puma::testing::from_kdl(F).matrix()),
+                        describe(s));
       }
     }
     for (int i = 0; i <= puma::kDof; ++i)
       EXPECT_LE(worst[i].error, kOracleTolerance)
-          << (i < puma::kDof ? "X_0" + std::to_string(i + 1) : std::string("X_0E"))
-          << ", worst at " << worst[i].where;
+          << (i < puma::kDof ? "X_0" + std::to_string(i + 1) : std::string("X_0E")) << ", worst at "
+          << worst[i].where;
   }
 }
 

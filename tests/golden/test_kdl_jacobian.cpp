@@ -51,8 +51,7 @@ void expect_tool_point_jacobian_agrees(const std::vector<NamedState>& states) {
       vs_oracle.update(max_abs_difference(J, puma::testing::from_kdl(J_oracle)), describe(s));
       vs_fast.update(max_abs_difference(J, puma::testing::from_kdl(J_fast)), describe(s));
     }
-    EXPECT_LE(vs_oracle.error, kOracleTolerance) << "vs oracle chain, worst at "
-                                                 << vs_oracle.where;
+    EXPECT_LE(vs_oracle.error, kOracleTolerance) << "vs oracle chain, worst at " << vs_oracle.where;
     EXPECT_LE(vs_fast.error, kOracleTolerance) << "vs fast chain, worst at " << vs_fast.where;
   }
 }
@@ -62,7 +61,8 @@ TEST(KdlOracle, ToolPointJacobianInTheBaseFrameAgreesAtNamedPoses) {
 }
 
 TEST(KdlOracle, ToolPointJacobianInTheBaseFrameAgreesAtRandomStatesInsideTheJointLimits) {
-  EXPECT_NO_FATAL_FAILURE(expect_tool_point_jacobian_agrees(puma::testing::random_states(puma::default_model())));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_tool_point_jacobian_agrees(puma::testing::random_states(puma::default_model())));
 }
 
 TEST(KdlOracle, WristPointJacobianAgreesWithTheOracleJacobianAtFrameSix) {
@@ -123,8 +123,8 @@ TEST(KdlOracle, JacobianDerivativeAndJdotQdotAgreeAtRandomStatesAndRates) {
       ASSERT_GE(solver.JntToJacDot(qv, jdot_qdot_kdl), 0);
       puma::Vector6 a_kdl;
       for (int r = 0; r < 6; ++r) a_kdl[r] = jdot_qdot_kdl[r];  // vel, then rot
-      const puma::Matrix6 Jdot = puma::geometric_jacobian_derivative(p, states[i].q_rad,
-                                                                     rates[i], JacobianPoint::tool);
+      const puma::Matrix6 Jdot =
+          puma::geometric_jacobian_derivative(p, states[i].q_rad, rates[i], JacobianPoint::tool);
       const puma::Vector6 a = puma::jdot_qdot(p, states[i].q_rad, rates[i], JacobianPoint::tool);
       worst_jdot.update(max_abs_difference(Jdot, puma::testing::from_kdl(Jdot_kdl)),
                         describe(states[i]));

@@ -1,7 +1,7 @@
 // Property-based checks of the dynamics (RapidCheck).
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "dynamics/coriolis.hpp"
 #include "dynamics/forward_dynamics.hpp"
@@ -38,11 +38,14 @@ RC_GTEST_PROP(DynamicsProperties, InertiaIsSymmetricPositiveDefinite, ()) {
 RC_GTEST_PROP(DynamicsProperties, NewtonEulerAtRestIsGravity, ()) {
   const JointVector q = *configuration_in_limits();
   RC_ASSERT((inverse_dynamics(truth(), q, JointVector::Zero(), JointVector::Zero()) -
-             gravity_torque(truth(), q)).cwiseAbs().maxCoeff() < 1e-12);
+             gravity_torque(truth(), q))
+                .cwiseAbs()
+                .maxCoeff() < 1e-12);
 }
 
 RC_GTEST_PROP(DynamicsProperties, NewtonEulerIsInertiaCoriolisGravityFriction, ()) {
-  const JointVector q = *configuration_in_limits(), qd = *joint_rates(3.0), qdd = *joint_rates(10.0);
+  const JointVector q = *configuration_in_limits(), qd = *joint_rates(3.0),
+                    qdd = *joint_rates(10.0);
   const DynamicModel& dm = truth();
   const JointVector rhs = joint_space_inertia(dm, q) * qdd + coriolis_matrix(dm, q, qd) * qd +
                           gravity_torque(dm, q) + friction_torque(dm, qd);
@@ -53,15 +56,18 @@ RC_GTEST_PROP(DynamicsProperties, InertiaColumnIsNewtonEulerOfAUnitAcceleration,
   const JointVector q = *configuration_in_limits();
   const int i = *rc::gen::inRange(0, kDof);
   const DynamicModel dm = rigid();
-  RC_ASSERT((inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Unit(i)) - gravity_torque(dm, q) -
-             joint_space_inertia(dm, q).col(i)).cwiseAbs().maxCoeff() < 1e-12);
+  RC_ASSERT((inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Unit(i)) -
+             gravity_torque(dm, q) - joint_space_inertia(dm, q).col(i))
+                .cwiseAbs()
+                .maxCoeff() < 1e-12);
 }
 
 RC_GTEST_PROP(DynamicsProperties, InertiaRateIsCPlusCTransposeAndAdotMinus2CIsSkew, ()) {
   const JointVector q = *configuration_in_limits(), qd = *joint_rates(3.0), x = *joint_rates(1.0);
   const DynamicModel dm = rigid();
   const double h = 1e-6;
-  const Matrix6 fd = (joint_space_inertia(dm, q + h * qd) - joint_space_inertia(dm, q - h * qd)) / (2 * h);
+  const Matrix6 fd =
+      (joint_space_inertia(dm, q + h * qd) - joint_space_inertia(dm, q - h * qd)) / (2 * h);
   const Matrix6 C = coriolis_matrix(dm, q, qd);
   RC_ASSERT((fd - C - C.transpose()).cwiseAbs().maxCoeff() < 1e-6);
   RC_ASSERT(std::abs(x.dot((inertia_time_derivative(dm, q, qd) - 2 * C) * x)) < 1e-12);
@@ -75,13 +81,17 @@ RC_GTEST_PROP(DynamicsProperties, FactorisedFormIsCTimesQdot, ()) {
 }
 
 RC_GTEST_PROP(DynamicsProperties, RegressorTimesParametersIsNewtonEuler, ()) {
-  const JointVector q = *configuration_in_limits(), qd = *joint_rates(3.0), qdd = *joint_rates(10.0);
-  const DynamicModel dm = perturbed_model(rigid(), random_relative_error(0.5, *rc::gen::arbitrary<std::uint32_t>()));
-  RC_ASSERT(rel(regressor(dm, q, qd, qdd) * parameter_vector(dm), inverse_dynamics(dm, q, qd, qdd)) < 1e-12);
+  const JointVector q = *configuration_in_limits(), qd = *joint_rates(3.0),
+                    qdd = *joint_rates(10.0);
+  const DynamicModel dm =
+      perturbed_model(rigid(), random_relative_error(0.5, *rc::gen::arbitrary<std::uint32_t>()));
+  RC_ASSERT(rel(regressor(dm, q, qd, qdd) * parameter_vector(dm),
+                inverse_dynamics(dm, q, qd, qdd)) < 1e-12);
 }
 
 RC_GTEST_PROP(DynamicsProperties, ForwardDynamicsInvertsInverseDynamics, ()) {
-  const JointVector q = *configuration_in_limits(), qd = *joint_rates(3.0), qdd = *joint_rates(10.0);
+  const JointVector q = *configuration_in_limits(), qd = *joint_rates(3.0),
+                    qdd = *joint_rates(10.0);
   const JointVector tau = inverse_dynamics(truth(), q, qd, qdd);
   RC_ASSERT((forward_dynamics(truth(), q, qd, tau) - qdd).cwiseAbs().maxCoeff() < 1e-8);
 }

@@ -40,7 +40,8 @@ RC_GTEST_PROP(KinematicsProperties, ClosedFormForwardKinematicsEqualsDhProduct, 
   const JointVector q = *joint_rates(10.0);  // any angles, not only inside the limits
   const auto p = kinematic_parameters(default_model(), *uniform_double(-0.3, 0.3));
   RC_ASSERT((forward_kinematics(p, q).matrix() - forward_kinematics_dh(p, q).matrix())
-                .cwiseAbs().maxCoeff() < 1e-13);
+                .cwiseAbs()
+                .maxCoeff() < 1e-13);
 }
 
 RC_GTEST_PROP(KinematicsProperties, JacobianEqualsCentralFiniteDifferences, ()) {
@@ -62,13 +63,15 @@ RC_GTEST_PROP(KinematicsProperties, JdotQdotEqualsFiniteDifferenceOfJqdot, ()) {
   const JointVector qdot = *joint_rates(2.0);
   const auto p = kinematic_parameters(default_model(), *uniform_double(0.0, 0.25));
   const double h = 1e-6;
-  const Vector6 fd = (geometric_jacobian(p, q + h * qdot) * qdot -
-                      geometric_jacobian(p, q - h * qdot) * qdot) / (2 * h);
+  const Vector6 fd =
+      (geometric_jacobian(p, q + h * qdot) * qdot - geometric_jacobian(p, q - h * qdot) * qdot) /
+      (2 * h);
   RC_ASSERT((jdot_qdot(p, q, qdot) - fd).cwiseAbs().maxCoeff() < 1e-7);
 }
 
 RC_GTEST_PROP(KinematicsProperties, EulerAnglesRoundTripAwayFromSinBetaZero, ()) {
-  const EulerZyz e{*uniform_double(-3.14, 3.14), *uniform_double(1e-3, 3.14), *uniform_double(-3.14, 3.14)};
+  const EulerZyz e{*uniform_double(-3.14, 3.14), *uniform_double(1e-3, 3.14),
+                   *uniform_double(-3.14, 3.14)};
   const Eigen::Matrix3d R = rotation_from_euler_zyz(e);
   const EulerZyzResult r = euler_zyz_from_rotation(R);
   RC_ASSERT(r.euler_case == EulerCase::regular);

@@ -59,12 +59,11 @@ KDL::Chain make_oracle_chain(const Model& model, double tool_length_m, RotorIner
     const std::string n = std::to_string(i + 1);
     chain.addSegment(KDL::Segment("fixed_" + n, KDL::Joint("fixed_" + n, KDL::Joint::None),
                                   twist_and_length(joint.dh) * trans_z(joint.dh.d_m)));
-    chain.addSegment(KDL::Segment("link_" + n, rot_z_joint(model, i, rotor),
-                                  KDL::Frame::Identity(),
+    chain.addSegment(KDL::Segment("link_" + n, rot_z_joint(model, i, rotor), KDL::Frame::Identity(),
                                   link_inertia_in_link_frame(joint.link)));
   }
-  chain.addSegment(KDL::Segment("tool", KDL::Joint("tool", KDL::Joint::None),
-                                trans_z(tool_length_m)));
+  chain.addSegment(
+      KDL::Segment("tool", KDL::Joint("tool", KDL::Joint::None), trans_z(tool_length_m)));
   return chain;
 }
 
@@ -74,14 +73,15 @@ KDL::Chain make_fast_chain(const Model& model, double tool_length_m, RotorInerti
   if (first.alpha_prev_rad != 0 || first.a_prev_m != 0)
     throw std::invalid_argument(
         "make_fast_chain: the chain base is frame 0 only when alpha_0 = a_0 = 0 (joint 1 has "
-        "alpha_prev = " + std::to_string(first.alpha_prev_rad) + " rad, a_prev = " +
-        std::to_string(first.a_prev_m) + " m)");
+        "alpha_prev = " +
+        std::to_string(first.alpha_prev_rad) + " rad, a_prev = " + std::to_string(first.a_prev_m) +
+        " m)");
   KDL::Chain chain;
   for (int i = 0; i < kDof; ++i) {
     const Joint& joint = model.joints[i];
     // X_iT: the segment tip T seen from modified-DH frame i.
-    const KDL::Frame X_iT = i + 1 < kDof ? twist_and_length(model.joints[i + 1].dh)
-                                         : trans_z(tool_length_m);
+    const KDL::Frame X_iT =
+        i + 1 < kDof ? twist_and_length(model.joints[i + 1].dh) : trans_z(tool_length_m);
     const KDL::Frame f_tip = trans_z(joint.dh.d_m) * X_iT;
     // The inertia expressed in the tip frame: I_T = X_Ti * I_i.
     const KDL::RigidBodyInertia I_T = X_iT.Inverse() * link_inertia_in_link_frame(joint.link);
@@ -99,16 +99,14 @@ KDL::JntArray to_kdl(const JointVector& q_rad) {
 
 KDL::Frame to_kdl(const Pose& X) {
   const auto& m = X.matrix();
-  return KDL::Frame(KDL::Rotation(m(0, 0), m(0, 1), m(0, 2),
-                                  m(1, 0), m(1, 1), m(1, 2),
-                                  m(2, 0), m(2, 1), m(2, 2)),
+  return KDL::Frame(KDL::Rotation(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0),
+                                  m(2, 1), m(2, 2)),
                     KDL::Vector(m(0, 3), m(1, 3), m(2, 3)));
 }
 
 JointVector from_kdl(const KDL::JntArray& q_rad) {
   if (q_rad.rows() != kDof)
-    throw std::invalid_argument("from_kdl: expected 6 joints, got " +
-                                std::to_string(q_rad.rows()));
+    throw std::invalid_argument("from_kdl: expected 6 joints, got " + std::to_string(q_rad.rows()));
   return q_rad.data;
 }
 

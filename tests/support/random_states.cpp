@@ -2,8 +2,7 @@
 
 namespace puma::testing {
 
-std::vector<JointVector> random_configurations(const Model& model, int count,
-                                               std::uint64_t seed) {
+std::vector<JointVector> random_configurations(const Model& model, int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<JointVector> out(count);
   for (auto& q : out)

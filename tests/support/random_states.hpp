@@ -10,8 +10,7 @@
 namespace puma::testing {
 
 // Uniform inside the model's joint limits.
-std::vector<JointVector> random_configurations(const Model& model, int count,
-                                               std::uint64_t seed);
+std::vector<JointVector> random_configurations(const Model& model, int count, std::uint64_t seed);
 
 // Uniform in [-limit, limit] per joint (joint rates, accelerations).
 std::vector<JointVector> random_vectors(int count, double limit, std::uint64_t seed);

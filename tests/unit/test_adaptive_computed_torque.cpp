@@ -65,8 +65,10 @@ AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {
     in.t_s = s.t_s;
     in.q_rad = s.q_rad;
     in.qd_rad_s = s.qd_rad_s;
-    const ParameterVector chi_err = Eigen::Map<const ParameterVector>(s.controller_state.data()) - chi;
-    out.V.push_back(c.tracking_lyapunov(in) + chi_err.dot(g.Gamma_inverse.cwiseInverse().cwiseProduct(chi_err)));
+    const ParameterVector chi_err =
+        Eigen::Map<const ParameterVector>(s.controller_state.data()) - chi;
+    out.V.push_back(c.tracking_lyapunov(in) +
+                    chi_err.dot(g.Gamma_inverse.cwiseInverse().cwiseProduct(chi_err)));
     out.chi_error.push_back(chi_err.norm());
     out.e_max.push_back((ref->sample(s.t_s).q_rad - s.q_rad).cwiseAbs().maxCoeff());
   }
@@ -77,7 +79,8 @@ TEST(AdaptiveComputedTorque, LyapunovFunctionNeverIncreasesWithAnExactRegressorA
   const AdaptiveRun r = run(2.0, true);
   ASSERT_EQ(r.result.summary.status, SimulationStatus::completed) << r.result.summary.message;
   double worst_increase = 0;
-  for (std::size_t k = 1; k < r.V.size(); ++k) worst_increase = std::max(worst_increase, r.V[k] - r.V[k - 1]);
+  for (std::size_t k = 1; k < r.V.size(); ++k)
+    worst_increase = std::max(worst_increase, r.V[k] - r.V[k - 1]);
   EXPECT_LE(worst_increase, 1e-9 * r.V.front());
   EXPECT_LT(r.V.back(), r.V.front());
   // Bounded parameter error: |chi~|^2 <= V(0) / min Gamma (Gamma = 1/20 here).
@@ -96,8 +99,9 @@ TEST(AdaptiveComputedTorque, TrackingErrorConvergesUnderTheHundredPercentModelEr
     }
     // The filter form (lagged q_dd, slower adaptation) only stays bounded and improves: its
     // last-second error is ~47 % of the first second's, not the 10 % of the exact form.
-    EXPECT_LT(last, (ideal ? 0.1 : 1.0) * first) << (ideal ? "accelerometer" : "filter") << ": first second " << first
-                                 << " rad, last second " << last << " rad";
+    EXPECT_LT(last, (ideal ? 0.1 : 1.0) * first)
+        << (ideal ? "accelerometer" : "filter") << ": first second " << first
+        << " rad, last second " << last << " rad";
   }
 }
 
@@ -106,9 +110,10 @@ TEST(AdaptiveComputedTorque, RejectsAFilterGainOutsideTheLyapunovRange) {
   g.Kp = Eigen::Vector3d::Constant(100.0);
   g.Kv = Eigen::Vector3d::Constant(20.0);
   g.Psi = Eigen::Vector3d::Constant(25.0);  // Psi >= K_v: P no longer gives V_dot <= 0
-  EXPECT_THROW(AdaptiveComputedTorqueController(robot(), kPlanarFreeJoints,
-                                                std::make_shared<HoldJointReference>(JointVector::Zero()), g),
-               std::invalid_argument);
+  EXPECT_THROW(
+      AdaptiveComputedTorqueController(
+          robot(), kPlanarFreeJoints, std::make_shared<HoldJointReference>(JointVector::Zero()), g),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -41,7 +41,8 @@ TEST(AdaptiveSlotineLi, RegressorIsAqddrPlusChristoffelCqdrPlusG) {
       qd_r[j] = U(rng);
       qdd_r[j] = U(rng);
     }
-    const JointVector expected = joint_space_inertia(dm, q) * qdd_r + coriolis_matrix(dm, q, qd) * qd_r + gravity_torque(dm, q);
+    const JointVector expected = joint_space_inertia(dm, q) * qdd_r +
+                                 coriolis_matrix(dm, q, qd) * qd_r + gravity_torque(dm, q);
     const JointVector got = slotine_li_regressor(dm, q, qd, qd_r, qdd_r) * parameter_vector(dm);
     EXPECT_LT((got - expected).norm(), 1e-9 * (1 + expected.norm()));
   }
@@ -49,8 +50,8 @@ TEST(AdaptiveSlotineLi, RegressorIsAqddrPlusChristoffelCqdrPlusG) {
 
 struct AdaptiveRun {
   SimulationResult result;
-  std::vector<double> V;     // along the trace
-  std::vector<double> e_max; // max |q^d - q| along the trace
+  std::vector<double> V;      // along the trace
+  std::vector<double> e_max;  // max |q^d - q| along the trace
 };
 
 AdaptiveRun run(double t_end) {
@@ -81,7 +82,8 @@ AdaptiveRun run(double t_end) {
     in.q_rad = s.q_rad;
     in.qd_rad_s = s.qd_rad_s;
     const JointVector r = c.sliding_variable(in);
-    const ParameterVector chi_err = Eigen::Map<const ParameterVector>(s.controller_state.data()) - chi;
+    const ParameterVector chi_err =
+        Eigen::Map<const ParameterVector>(s.controller_state.data()) - chi;
     out.V.push_back(0.5 * r.dot(joint_space_inertia(truth, s.q_rad) * r) +
                     0.5 * chi_err.dot(g.Gamma_inverse.cwiseInverse().cwiseProduct(chi_err)));
     out.e_max.push_back((ref->sample(s.t_s).q_rad - s.q_rad).cwiseAbs().maxCoeff());
@@ -93,7 +95,8 @@ TEST(AdaptiveSlotineLi, LyapunovFunctionNeverIncreasesWithAnExactRegressor) {
   const AdaptiveRun r = run(2.0);
   ASSERT_EQ(r.result.summary.status, SimulationStatus::completed) << r.result.summary.message;
   double worst_increase = 0;
-  for (std::size_t k = 1; k < r.V.size(); ++k) worst_increase = std::max(worst_increase, r.V[k] - r.V[k - 1]);
+  for (std::size_t k = 1; k < r.V.size(); ++k)
+    worst_increase = std::max(worst_increase, r.V[k] - r.V[k - 1]);
   EXPECT_LE(worst_increase, 1e-9 * r.V.front());
   EXPECT_LT(r.V.back(), r.V.front());  // and it does decrease (K_D r^T r > 0 along the run)
 }
@@ -107,7 +110,8 @@ TEST(AdaptiveSlotineLi, TrackingErrorConvergesUnderTheHundredPercentModelError) 
     if (t <= 1.0) first = std::max(first, r.e_max[k]);
     if (t >= 5.0) last = std::max(last, r.e_max[k]);
   }
-  EXPECT_LT(last, 0.1 * first) << "first second " << first << " rad, last second " << last << " rad";
+  EXPECT_LT(last, 0.1 * first) << "first second " << first << " rad, last second " << last
+                               << " rad";
 }
 
 }  // namespace

@@ -45,7 +45,8 @@ double one_digit_change(double x) {
 }
 
 // The embedded data file with the leaf at JSON pointer `pointer` given a one-digit change.
-std::string mutated(const std::string& pointer, double* old_value = nullptr, double* new_value = nullptr) {
+std::string mutated(const std::string& pointer, double* old_value = nullptr,
+                    double* new_value = nullptr) {
   nlohmann::json j = nlohmann::json::parse(puma::embedded_model_json());
   const nlohmann::json::json_pointer ptr(pointer);
   const double v = j.at(ptr).get<double>();
@@ -154,8 +155,7 @@ TEST(CheckDh, EveryOneDigitChangeOfADhEntryIsCaughtAndNamed) {
     EXPECT_EQ(values.differences[0].key.rfind(report_key(ptr), 0), 0u) << values.differences[0].key;
     EXPECT_EQ(values.differences[0].reference, before);
     EXPECT_EQ(values.differences[0].actual, after);
-    const bool kinematics_see_it = !group(r, "data_file").pass ||
-                                   !group(r, "named_poses").pass ||
+    const bool kinematics_see_it = !group(r, "data_file").pass || !group(r, "named_poses").pass ||
                                    !group(r, "singular_factors").pass;
     EXPECT_TRUE(kinematics_see_it);
   }
@@ -182,8 +182,8 @@ TEST(CheckDh, EveryOneDigitChangeOfAnInertialParameterIsCaughtAndNamed) {
 
 TEST(CheckDh, MutatedFileAgainstItselfAsReferencePasses) {
   const std::string text = mutated("/joints/2/dh/a_prev_m");
-  const DhCheckReport r = check_dh(text, "calibrated.json", puma::data_entries(text, "calibrated.json"),
-                                   "calibrated.json");
+  const DhCheckReport r = check_dh(text, "calibrated.json",
+                                   puma::data_entries(text, "calibrated.json"), "calibrated.json");
   // The values match the new reference, and the hand values follow the reference's lengths.
   EXPECT_TRUE(r.pass());
 }

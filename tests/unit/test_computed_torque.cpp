@@ -6,8 +6,8 @@
 #include <memory>
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "control/computed_torque_controller.hpp"
 #include "control/decentralised_pid.hpp"
@@ -47,9 +47,12 @@ Eigen::Vector3d linear_error(double kp, double kv, double ki, double e0, double 
   Eigen::Vector3d x(0, e0, ed0);  // (z, e, e_dot)
   const int steps = static_cast<int>(std::ceil(t / 1e-4));
   const double h = t / steps;
-  auto f = [&](const Eigen::Vector3d& s) { return Eigen::Vector3d(s[1], s[2], -ki * s[0] - kp * s[1] - kv * s[2]); };
+  auto f = [&](const Eigen::Vector3d& s) {
+    return Eigen::Vector3d(s[1], s[2], -ki * s[0] - kp * s[1] - kv * s[2]);
+  };
   for (int i = 0; i < steps; ++i) {
-    const Eigen::Vector3d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2), k4 = f(x + h * k3);
+    const Eigen::Vector3d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2),
+                          k4 = f(x + h * k3);
     x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   return x;
@@ -61,7 +64,8 @@ TEST(ComputedTorque, FeedbackFormReproducesTheLinearErrorDynamics) {
   sm.robot = dm;
   const auto ref = fast_motion();
   const double kp = 100, kv = 20, ki = 200;
-  const JointPidGains g{Eigen::VectorXd::Constant(6, kp), Eigen::VectorXd::Constant(6, kv), Eigen::VectorXd::Constant(6, ki)};
+  const JointPidGains g{Eigen::VectorXd::Constant(6, kp), Eigen::VectorXd::Constant(6, kv),
+                        Eigen::VectorXd::Constant(6, ki)};
   const ComputedTorqueController c(dm, kAllJoints, ref, g, ModelPoint::actual_state);
   InitialState x0;
   x0.q_rad = ref->sample(0).q_rad + JointVector::Constant(-0.01);  // e(0) = +0.01 rad, at rest
@@ -82,7 +86,8 @@ TEST(ComputedTorque, DesiredStateFeedForwardKeepsARobotStartedOnTheTrajectoryOnI
   SimulationModel sm;
   sm.robot = dm;
   const auto ref = fast_motion();
-  const JointPidGains g{Eigen::VectorXd::Constant(6, 400), Eigen::VectorXd::Constant(6, 40), Eigen::VectorXd::Constant(6, 200)};
+  const JointPidGains g{Eigen::VectorXd::Constant(6, 400), Eigen::VectorXd::Constant(6, 40),
+                        Eigen::VectorXd::Constant(6, 200)};
   InitialState x0;
   x0.q_rad = ref->sample(0).q_rad;
   auto max_error = [&](const DynamicModel& estimate) {
@@ -90,16 +95,18 @@ TEST(ComputedTorque, DesiredStateFeedForwardKeepsARobotStartedOnTheTrajectoryOnI
     const SimulationResult r = simulate(sm, c, x0, options(1.0));
     EXPECT_EQ(r.summary.status, SimulationStatus::completed) << r.summary.message;
     double worst = 0;
-    for (const TraceSample& s : r.trace) worst = std::max(worst, (ref->sample(s.t_s).q_rad - s.q_rad).cwiseAbs().maxCoeff());
+    for (const TraceSample& s : r.trace)
+      worst = std::max(worst, (ref->sample(s.t_s).q_rad - s.q_rad).cwiseAbs().maxCoeff());
     return worst;
   };
-  EXPECT_LT(max_error(dm), 1e-8);                    // exact model: Gamma^d is the torque needed
-  EXPECT_GT(max_error(scaled_model(dm, 0.5)), 1e-3); // 50 % error: only the PID corrects
+  EXPECT_LT(max_error(dm), 1e-8);                     // exact model: Gamma^d is the torque needed
+  EXPECT_GT(max_error(scaled_model(dm, 0.5)), 1e-3);  // 50 % error: only the PID corrects
 }
 
 TEST(DecentralisedPid, MaxInertiaDiagonalBoundsEverySampleAndIsReached) {
   const DynamicModel dm = robot();
-  const JointVector lo = default_model().lower_limits_rad(), hi = default_model().upper_limits_rad();
+  const JointVector lo = default_model().lower_limits_rad(),
+                    hi = default_model().upper_limits_rad();
   const InertiaDiagonalMaximum m = max_inertia_diagonal(dm, lo, hi);
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> U(0, 1);
@@ -112,7 +119,8 @@ TEST(DecentralisedPid, MaxInertiaDiagonalBoundsEverySampleAndIsReached) {
   }
   for (int j = 0; j < kDof; ++j) {
     const JointVector& qa = m.argmax_rad[static_cast<std::size_t>(j)];
-    EXPECT_NEAR(joint_space_inertia(dm, qa)(j, j), m.a_kg_m2[j], 1e-12 * m.a_kg_m2[j]) << "joint " << j + 1;
+    EXPECT_NEAR(joint_space_inertia(dm, qa)(j, j), m.a_kg_m2[j], 1e-12 * m.a_kg_m2[j])
+        << "joint " << j + 1;
     EXPECT_GE(m.a_kg_m2[j], sampled_max[j]) << "joint " << j + 1;
     EXPECT_TRUE(((qa - lo).array() >= 0).all() && ((hi - qa).array() >= 0).all());
   }
@@ -134,7 +142,8 @@ TEST(DecentralisedPid, GainsPlaceATriplePoleOfThePerJointModel) {
     C(1, 0) = 1;
     C(2, 1) = 1;
     const Eigen::VectorXcd roots = Eigen::EigenSolver<Eigen::Matrix3d>(C).eigenvalues();
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::abs(roots[k] + w[j]), 0.0, 1e-3 * w[j]) << "joint " << j + 1;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(std::abs(roots[k] + w[j]), 0.0, 1e-3 * w[j]) << "joint " << j + 1;
   }
 }
 
@@ -151,9 +160,10 @@ TEST(DecentralisedPid, IntegralActionRemovesTheGravityError) {
   qd[2] = 1.4;
   qd[4] = 0.3;
   const auto ref = std::make_shared<HoldJointReference>(qd);
-  const InertiaDiagonalMaximum m =
-      max_inertia_diagonal(dm, default_model().lower_limits_rad(), default_model().upper_limits_rad(), 500);
-  const JointPidGains g = decentralised_pid_gains(dm, m.a_kg_m2, kPlanarFreeJoints, Eigen::Vector3d(15, 15, 15));
+  const InertiaDiagonalMaximum m = max_inertia_diagonal(dm, default_model().lower_limits_rad(),
+                                                        default_model().upper_limits_rad(), 500);
+  const JointPidGains g =
+      decentralised_pid_gains(dm, m.a_kg_m2, kPlanarFreeJoints, Eigen::Vector3d(15, 15, 15));
   const DecentralisedPidController c(kPlanarFreeJoints, ref, g);
   InitialState x0;
   x0.q_rad = qd;

@@ -1,8 +1,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "dynamics/coriolis.hpp"
 #include "dynamics/forward_dynamics.hpp"
@@ -45,7 +45,9 @@ TEST(Dynamics, InertiaColumnsAreNewtonEulerWithUnitAcceleration) {
     const JointVector g = gravity_torque(dm, q);
     for (int i = 0; i < kDof; ++i)
       EXPECT_LT((inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Unit(i)) - g - A.col(i))
-                    .cwiseAbs().maxCoeff(), 1e-12);
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-12);
   }
 }
 
@@ -64,11 +66,12 @@ TEST(Dynamics, KineticEnergyEqualsSumOverLinksFromComVelocities) {
     for (int i = 0; i < kDof; ++i) {
       const LinkInertia c = com_parameters(dm.links[i]);
       const Eigen::Vector3d vc = (fp.X_0i[i] * c.com_m - fm.X_0i[i] * c.com_m) / (2 * h);
-      const Eigen::Matrix3d W = (fp.X_0i[i].linear() - fm.X_0i[i].linear()) / (2 * h) *
-                                f0.X_0i[i].linear().transpose();
+      const Eigen::Matrix3d W =
+          (fp.X_0i[i].linear() - fm.X_0i[i].linear()) / (2 * h) * f0.X_0i[i].linear().transpose();
       const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
       const Eigen::Matrix3d R = f0.X_0i[i].linear();
-      T += 0.5 * (c.mass_kg * vc.squaredNorm() + w.dot(R * c.inertia_com_kg_m2 * R.transpose() * w));
+      T +=
+          0.5 * (c.mass_kg * vc.squaredNorm() + w.dot(R * c.inertia_com_kg_m2 * R.transpose() * w));
     }
     EXPECT_NEAR(mechanical_energy(dm, qs[n], qds[n]).kinetic_J, T, 1e-8 * std::max(1.0, T));
   }
@@ -82,7 +85,8 @@ TEST(Dynamics, GravityTorqueIsTheGradientOfPotentialEnergy) {
     for (int i = 0; i < kDof; ++i) {
       const JointVector e = h * JointVector::Unit(i);
       grad[i] = (mechanical_energy(dm, q + e, JointVector::Zero()).potential_J -
-                 mechanical_energy(dm, q - e, JointVector::Zero()).potential_J) / (2 * h);
+                 mechanical_energy(dm, q - e, JointVector::Zero()).potential_J) /
+                (2 * h);
     }
     EXPECT_LT((gravity_torque(dm, q) - grad).cwiseAbs().maxCoeff(), 1e-6);
   }
@@ -91,8 +95,11 @@ TEST(Dynamics, GravityTorqueIsTheGradientOfPotentialEnergy) {
 TEST(Dynamics, NewtonEulerAtRestIsGravity) {
   const DynamicModel dm = dynamic_model(default_model());  // friction on: zero at rest
   for (const auto& q : random_configurations(default_model(), 100, 76))
-    EXPECT_LT((inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Zero()) - gravity_torque(dm, q))
-                  .cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(
+        (inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Zero()) - gravity_torque(dm, q))
+            .cwiseAbs()
+            .maxCoeff(),
+        1e-12);
 }
 
 TEST(Dynamics, NewtonEulerEqualsInertiaCoriolisGravityAndFriction) {
@@ -102,8 +109,8 @@ TEST(Dynamics, NewtonEulerEqualsInertiaCoriolisGravityAndFriction) {
   for (int n = 0; n < 300; ++n) {
     const JointVector lhs = inverse_dynamics(dm, qs[n], qds[n], qdds[n]);
     const JointVector rhs = joint_space_inertia(dm, qs[n]) * qdds[n] +
-                            coriolis_matrix(dm, qs[n], qds[n]) * qds[n] + gravity_torque(dm, qs[n]) +
-                            friction_torque(dm, qds[n]);
+                            coriolis_matrix(dm, qs[n], qds[n]) * qds[n] +
+                            gravity_torque(dm, qs[n]) + friction_torque(dm, qds[n]);
     EXPECT_LT(rel(lhs, rhs), 1e-12);
   }
 }
@@ -115,7 +122,8 @@ TEST(Dynamics, InertiaDerivativeEqualsFiniteDifferenceAndCPlusCTranspose) {
   const double h = 1e-6;
   for (int n = 0; n < 200; ++n) {
     const Matrix6 fd = (joint_space_inertia(dm, qs[n] + h * qds[n]) -
-                        joint_space_inertia(dm, qs[n] - h * qds[n])) / (2 * h);
+                        joint_space_inertia(dm, qs[n] - h * qds[n])) /
+                       (2 * h);
     const Matrix6 Ad = inertia_time_derivative(dm, qs[n], qds[n]);
     const Matrix6 C = coriolis_matrix(dm, qs[n], qds[n]);
     EXPECT_LT((Ad - fd).cwiseAbs().maxCoeff(), 1e-7);
@@ -135,7 +143,8 @@ TEST(Dynamics, CoriolisMatrixIsBuiltFromChristoffelSymbols) {
     std::array<Matrix6, kDof> dA;
     for (int k = 0; k < kDof; ++k)
       dA[k] = (joint_space_inertia(dm, q + h * JointVector::Unit(k)) -
-               joint_space_inertia(dm, q - h * JointVector::Unit(k))) / (2 * h);
+               joint_space_inertia(dm, q - h * JointVector::Unit(k))) /
+              (2 * h);
     const auto gamma = christoffel_symbols(dm, q);
     for (int i = 0; i < kDof; ++i)
       for (int j = 0; j < kDof; ++j)
@@ -152,7 +161,8 @@ TEST(Dynamics, FactorisedFormReproducesCoriolisTorque) {
   const auto qds = random_vectors(100, 2.0, 84);
   for (int n = 0; n < 100; ++n) {
     const FactorisedCoriolis f = factorised_coriolis(dm, qs[n]);
-    const JointVector lhs = f.B * velocity_products(qds[n]) + f.C_centrifugal * velocity_squares(qds[n]);
+    const JointVector lhs =
+        f.B * velocity_products(qds[n]) + f.C_centrifugal * velocity_squares(qds[n]);
     EXPECT_LT(rel(lhs, coriolis_centrifugal_torque(dm, qs[n], qds[n])), 1e-12);
     EXPECT_LT(rel(lhs, coriolis_matrix(dm, qs[n], qds[n]) * qds[n]), 1e-12);
   }
@@ -173,7 +183,8 @@ TEST(Dynamics, RegressorTimesParametersIsNewtonEuler) {
     const auto qds = random_vectors(200, 2.0, 88), qdds = random_vectors(200, 5.0, 89);
     for (int n = 0; n < 200; ++n)
       EXPECT_LT(rel(regressor(dm, qs[n], qds[n], qdds[n]) * parameter_vector(dm),
-                    inverse_dynamics(dm, qs[n], qds[n], qdds[n])), 1e-12);
+                    inverse_dynamics(dm, qs[n], qds[n], qdds[n])),
+                1e-12);
   }
 }
 
@@ -203,8 +214,11 @@ TEST(Dynamics, ToolWrenchEntersAsJacobianTranspose) {
   const auto F = random_vectors(100, 20.0, 94);
   for (int n = 0; n < 100; ++n) {
     const JointVector qd = JointVector::Constant(0.3), qdd = JointVector::Constant(-0.2);
-    const JointVector diff = inverse_dynamics(dm, qs[n], qd, qdd, F[n]) - inverse_dynamics(dm, qs[n], qd, qdd);
-    EXPECT_LT((diff - geometric_jacobian(dm.kinematics, qs[n]).transpose() * F[n]).cwiseAbs().maxCoeff(), 1e-12);
+    const JointVector diff =
+        inverse_dynamics(dm, qs[n], qd, qdd, F[n]) - inverse_dynamics(dm, qs[n], qd, qdd);
+    EXPECT_LT(
+        (diff - geometric_jacobian(dm.kinematics, qs[n]).transpose() * F[n]).cwiseAbs().maxCoeff(),
+        1e-12);
     // and forward dynamics subtracts it
     const JointVector tau = inverse_dynamics(dm, qs[n], qd, qdd, F[n]);
     EXPECT_LT((forward_dynamics(dm, qs[n], qd, tau, F[n]) - qdd).cwiseAbs().maxCoeff(), 1e-9);
@@ -241,7 +255,8 @@ TEST(Dynamics, ModelErrorScalesEveryInertialParameter) {
   const DynamicModel est = scaled_model(truth, 1.0);  // "100 % model error"
   EXPECT_LT((parameter_vector(est) - 2 * parameter_vector(truth)).cwiseAbs().maxCoeff(), 1e-15);
   const JointVector q = (JointVector() << 0.1, -0.5, 0.9, 0.3, -0.6, 1.2).finished();
-  EXPECT_LT((joint_space_inertia(est, q) - 2 * joint_space_inertia(truth, q)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((joint_space_inertia(est, q) - 2 * joint_space_inertia(truth, q)).cwiseAbs().maxCoeff(),
+            1e-12);
   EXPECT_LT((gravity_torque(est, q) - 2 * gravity_torque(truth, q)).cwiseAbs().maxCoeff(), 1e-12);
   // Friction is not part of the estimate's error.
   EXPECT_EQ(est.friction[1].viscous_N_m_s_rad, truth.friction[1].viscous_N_m_s_rad);
@@ -271,8 +286,10 @@ TEST(Dynamics, FrictionIsLinkSideCoulombViscousAndStribeck) {
   f.stribeck_N_m = 1;
   f.stribeck_velocity_rad_s = 0.1;
   f.stribeck_exponent = 2;
-  EXPECT_DOUBLE_EQ(joint_friction_torque(f, 0.2, FrictionSign::exact, 1e-3), 2 + 0.1 + std::exp(-4));
-  EXPECT_DOUBLE_EQ(joint_friction_torque(f, -0.2, FrictionSign::exact, 1e-3), -3 - 0.1 - std::exp(-4));
+  EXPECT_DOUBLE_EQ(joint_friction_torque(f, 0.2, FrictionSign::exact, 1e-3),
+                   2 + 0.1 + std::exp(-4));
+  EXPECT_DOUBLE_EQ(joint_friction_torque(f, -0.2, FrictionSign::exact, 1e-3),
+                   -3 - 0.1 - std::exp(-4));
   EXPECT_EQ(joint_friction_torque(f, 0.0, FrictionSign::exact, 1e-3), 0.0);
   // The smooth sign is continuous through zero and equals the exact one away from it.
   EXPECT_EQ(joint_friction_torque(f, 0.0, FrictionSign::smooth, 1e-3), 0.0);
@@ -292,7 +309,8 @@ TEST(Dynamics, RotorInertiaSwitchAddsJmG2OnTheDiagonal) {
   const Matrix6 d = joint_space_inertia(with, q) - joint_space_inertia(without, q);
   const Model& m = default_model();
   for (int i = 0; i < kDof; ++i)
-    EXPECT_DOUBLE_EQ(d(i, i), m.joints[i].motor.inertia_kg_m2 * std::pow(m.joints[i].motor.gear_ratio, 2));
+    EXPECT_DOUBLE_EQ(d(i, i),
+                     m.joints[i].motor.inertia_kg_m2 * std::pow(m.joints[i].motor.gear_ratio, 2));
   EXPECT_EQ((d - Matrix6(d.diagonal().asDiagonal())).cwiseAbs().maxCoeff(), 0.0);
 }
 

@@ -30,8 +30,9 @@ TEST(Environment, PlanePenetrationIsMinusSignedDistance) {
                                       Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   EXPECT_NEAR(pen.delta_m, 0.003, 1e-15);
   EXPECT_EQ(pen.outward_normal_0, n);
-  check_rates_by_finite_differences(plane, {Eigen::Vector3d(0.4, 0.1, 0.3), Eigen::Vector3d(0.2, -0.1, 0.3),
-                                            Eigen::Vector3d(-1.0, 0.5, 2.0)});
+  check_rates_by_finite_differences(
+      plane, {Eigen::Vector3d(0.4, 0.1, 0.3), Eigen::Vector3d(0.2, -0.1, 0.3),
+              Eigen::Vector3d(-1.0, 0.5, 2.0)});
 }
 
 TEST(Environment, SpherePenetrationAndItsRatesIncludeCurvature) {
@@ -44,8 +45,9 @@ TEST(Environment, SpherePenetrationAndItsRatesIncludeCurvature) {
   const Penetration slide = penetration(sphere, Eigen::Vector3d(0.45, 0.6, 0.35),
                                         Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d::Zero());
   EXPECT_NEAR(slide.curvature_term_m_s2, -0.09 / 0.15, 1e-12);
-  check_rates_by_finite_differences(sphere, {Eigen::Vector3d(0.5, 0.7, 0.35), Eigen::Vector3d(0.2, -0.1, 0.3),
-                                             Eigen::Vector3d(-1.0, 0.5, 2.0)});
+  check_rates_by_finite_differences(
+      sphere, {Eigen::Vector3d(0.5, 0.7, 0.35), Eigen::Vector3d(0.2, -0.1, 0.3),
+               Eigen::Vector3d(-1.0, 0.5, 2.0)});
 }
 
 TEST(Environment, ForceFollowsEq184) {
@@ -97,7 +99,8 @@ TEST(Environment, BadParametersAreRejected) {
   env.disturbance.amplitude_N = NAN;
   EXPECT_THROW(validate(env), std::invalid_argument);
   EXPECT_THROW(penetration(SphereSurface{Eigen::Vector3d::Zero(), 0.1}, Eigen::Vector3d::Zero(),
-                           Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), std::invalid_argument);
+                           Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "kinematics/euler_zyz.hpp"
 
@@ -55,8 +55,8 @@ TEST(EulerZyz, RateMatrixMapsAngleRatesToAngularVelocity) {
   const Eigen::Vector3d rate(0.3, -0.7, 1.1);
   const double h = 1e-6;
   auto at = [&](double t) {
-    return rotation_from_euler_zyz({e.alpha_rad + t * rate[0], e.beta_rad + t * rate[1],
-                                    e.gamma_rad + t * rate[2]});
+    return rotation_from_euler_zyz(
+        {e.alpha_rad + t * rate[0], e.beta_rad + t * rate[1], e.gamma_rad + t * rate[2]});
   };
   const Eigen::Matrix3d W = (at(h) - at(-h)) / (2 * h) * at(0).transpose();
   const Eigen::Vector3d omega(W(2, 1), W(0, 2), W(1, 0));

@@ -24,7 +24,9 @@ TEST(ForwardKinematics, OrientationAtQzIsTheHandValue) {
   // At q = 0 the rotations are RotX(-90) RotX(90) RotX(-90) RotX(90) = I: frame 6 is
   // parallel to frame 0.
   const auto p = kinematic_parameters(default_model());
-  EXPECT_LT((forward_kinematics(p, qz()).linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT(
+      (forward_kinematics(p, qz()).linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
+      1e-15);
 }
 
 TEST(ForwardKinematics, ReadyPosePointsStraightUp) {

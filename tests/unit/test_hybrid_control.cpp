@@ -15,8 +15,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include <Eigen/SVD>
 #include <gtest/gtest.h>
+#include <Eigen/SVD>
 
 #include "control/hybrid_controller.hpp"
 #include "dynamics/coriolis.hpp"
@@ -42,7 +42,9 @@ DynamicModel robot() {
 
 JointVector planar_pose() {
   JointVector q = JointVector::Zero();
-  q(1) = -0.9; q(2) = 2.4; q(4) = 0.5;  // elbow and wrist well away from singularities
+  q(1) = -0.9;
+  q(2) = 2.4;
+  q(4) = 0.5;  // elbow and wrist well away from singularities
   return q;
 }
 
@@ -95,8 +97,10 @@ TEST(HybridControl, DnlExactModelErrorFollowsTheSecondOrderEquation) {
   const double Kp = 25000, Kv = 158;  // the thesis' gains: xi = 0.4997, w = 158.1 rad/s
   for (const ArmCase& s : setups()) {
     const int m = task_dimension(s.space);
-    auto ref = std::make_shared<ConstantPoseReference>(s.space, forward_kinematics(dm.kinematics, s.q_desired));
-    const HybridController ctl(dm, s.free_joints, ref, DnlGains{constant(m, Kp), constant(m, Kv)}, {});
+    auto ref = std::make_shared<ConstantPoseReference>(
+        s.space, forward_kinematics(dm.kinematics, s.q_desired));
+    const HybridController ctl(dm, s.free_joints, ref, DnlGains{constant(m, Kp), constant(m, Kv)},
+                               {});
     JointVector q0 = s.q_desired;
     for (int j : s.free_joints) q0(j) += 0.003 * (j % 2 == 0 ? 1 : -1);
     const SimulationResult r = regulate(dm, ctl, s, q0, 0.1, 1e-3);
@@ -108,7 +112,8 @@ TEST(HybridControl, DnlExactModelErrorFollowsTheSecondOrderEquation) {
     double worst = 0;
     for (const TraceSample& ts : r.trace) {
       const double t = ts.t_s;
-      const double response = std::exp(-xi * w * t) * (std::cos(wd * t) + xi * w / wd * std::sin(wd * t));
+      const double response =
+          std::exp(-xi * w * t) * (std::cos(wd * t) + xi * w / wd * std::sin(wd * t));
       const TaskVector e = ctl.evaluate(input(t, ts.q_rad, ts.qd_rad_s)).coordinates.e_X;
       worst = std::max(worst, ((e - e0 * response).cwiseQuotient(e0)).cwiseAbs().maxCoeff());
     }
@@ -132,7 +137,8 @@ TEST(HybridControl, PassiveExactModelLyapunovDerivativeIsMinusRKr) {
   for (const ArmCase& s : setups()) {
     const int m = task_dimension(s.space);
     const auto n = static_cast<Eigen::Index>(s.free_joints.size());
-    auto ref = std::make_shared<ConstantPoseReference>(s.space, forward_kinematics(dm.kinematics, s.q_desired));
+    auto ref = std::make_shared<ConstantPoseReference>(
+        s.space, forward_kinematics(dm.kinematics, s.q_desired));
     PassiveGains g{constant(m, 100), Eigen::VectorXd::Constant(n, 500)};
     const HybridController ctl(dm, s.free_joints, ref, g, {});
     JointVector q0 = s.q_desired;
@@ -148,7 +154,8 @@ TEST(HybridControl, PassiveExactModelLyapunovDerivativeIsMinusRKr) {
       const HybridEvaluation ev = ctl.evaluate(input(ts.t_s, ts.q_rad, ts.qd_rad_s));
       const PlantRates pr = plant_rates(sm, ts.t_s, ts.q_rad, ts.qd_rad_s, 0, 0, false, ev.tau_N_m);
       const Eigen::VectorXd qdd = pr.qdd_rad_s2(s.free_joints);
-      const double Vd = lyapunov_rate(dm, s.free_joints, ts.q_rad, ts.qd_rad_s, ev.r_rad_s, qdd, ev.qdd_reference_rad_s2);
+      const double Vd = lyapunov_rate(dm, s.free_joints, ts.q_rad, ts.qd_rad_s, ev.r_rad_s, qdd,
+                                      ev.qdd_reference_rad_s2);
       const double expected = -ev.r_rad_s.dot(g.K_D.cwiseProduct(ev.r_rad_s));
       worst = std::max(worst, std::abs(Vd - expected) / std::max(std::abs(expected), 1e-12));
       const Eigen::MatrixXd A = joint_space_inertia(dm, ts.q_rad)(s.free_joints, s.free_joints);
@@ -170,7 +177,10 @@ TEST(HybridControl, PassiveReferenceAccelerationIsTheDerivativeOfTheReferenceVel
   const Experiment e = make_experiment(sc);
   const Scenario sp = load_scenario_file(scenario_path("planar_passive_case1"));
   const Experiment ep = make_experiment(sp);
-  struct Case { const Experiment* e; double t; };
+  struct Case {
+    const Experiment* e;
+    double t;
+  };
   for (const Case c : {Case{&e, 1.0}, Case{&e, 4.0}, Case{&ep, 2.0}, Case{&ep, 6.0}}) {
     const HybridController& ctl = *c.e->controller;
     const ReferenceSample ref = c.e->reference->sample(c.t);
@@ -189,7 +199,8 @@ TEST(HybridControl, PassiveReferenceAccelerationIsTheDerivativeOfTheReferenceVel
     const Eigen::VectorXd fd = (ep1.qd_reference_rad_s - em1.qd_reference_rad_s) / (2 * h);
     const double scale = std::max(1.0, ev.qdd_reference_rad_s2.cwiseAbs().maxCoeff());
     EXPECT_LT((fd - ev.qdd_reference_rad_s2).cwiseAbs().maxCoeff(), 1e-6 * scale)
-        << "t = " << c.t << "\nfd    " << fd.transpose() << "\nq_dd_r " << ev.qdd_reference_rad_s2.transpose();
+        << "t = " << c.t << "\nfd    " << fd.transpose() << "\nq_dd_r "
+        << ev.qdd_reference_rad_s2.transpose();
   }
 }
 
@@ -200,7 +211,8 @@ TEST(HybridControl, DnlSteadyStateErrorUnderModelErrorMatches326) {
   const DynamicModel est = scaled_model(dm, 1.0);
   for (const ArmCase& s : setups()) {
     const int m = task_dimension(s.space);
-    auto ref = std::make_shared<ConstantPoseReference>(s.space, forward_kinematics(dm.kinematics, s.q_desired));
+    auto ref = std::make_shared<ConstantPoseReference>(
+        s.space, forward_kinematics(dm.kinematics, s.q_desired));
     const TaskVector Kp = constant(m, 25000);
     const HybridController ctl(est, s.free_joints, ref, DnlGains{Kp, constant(m, 158)}, {});
     const SimulationResult r = regulate(dm, ctl, s, s.q_desired, 1.5, 0.05);
@@ -211,7 +223,8 @@ TEST(HybridControl, DnlSteadyStateErrorUnderModelErrorMatches326) {
     // (3.26) at rest: e_X = K_p^-1 J A_hat^-1 (H - H_hat), H = g.
     const Eigen::MatrixXd A_hat = joint_space_inertia(est, q)(s.free_joints, s.free_joints);
     const Eigen::VectorXd dg = (gravity_torque(dm, q) - gravity_torque(est, q))(s.free_joints);
-    const Eigen::VectorXd predicted = Kp.cwiseInverse().asDiagonal() * (c.J * A_hat.ldlt().solve(dg));
+    const Eigen::VectorXd predicted =
+        Kp.cwiseInverse().asDiagonal() * (c.J * A_hat.ldlt().solve(dg));
     ASSERT_GT(predicted.cwiseAbs().maxCoeff(), 1e-5);  // a visible error
     EXPECT_LT((c.e_X - predicted).cwiseAbs().maxCoeff(), 1e-3 * predicted.cwiseAbs().maxCoeff())
         << "simulated " << c.e_X.transpose() << "\npredicted " << predicted.transpose();
@@ -224,7 +237,8 @@ TEST(HybridControl, PassiveSteadyStateErrorUnderModelErrorMatches349) {
   for (const ArmCase& s : setups()) {
     const int m = task_dimension(s.space);
     const auto n = static_cast<Eigen::Index>(s.free_joints.size());
-    auto ref = std::make_shared<ConstantPoseReference>(s.space, forward_kinematics(dm.kinematics, s.q_desired));
+    auto ref = std::make_shared<ConstantPoseReference>(
+        s.space, forward_kinematics(dm.kinematics, s.q_desired));
     const PassiveGains g{constant(m, 100), Eigen::VectorXd::Constant(n, 500)};
     const HybridController ctl(est, s.free_joints, ref, g, {});
     const SimulationResult r = regulate(dm, ctl, s, s.q_desired, 2.0, 0.05);
@@ -232,7 +246,8 @@ TEST(HybridControl, PassiveSteadyStateErrorUnderModelErrorMatches349) {
     const JointVector q = r.trace.back().q_rad;
     ASSERT_LT(r.trace.back().qd_rad_s.norm(), 1e-9) << "not at rest";
     const TaskCoordinates c = ctl.evaluate(input(2.0, q, JointVector::Zero())).coordinates;
-    // At rest q_dot_r = K_D^-1 (g - g_hat), and q_dot_r = J^-1 Lambda e: e = Lambda^-1 J K_D^-1 (g - g_hat).
+    // At rest q_dot_r = K_D^-1 (g - g_hat), and q_dot_r = J^-1 Lambda e: e = Lambda^-1 J K_D^-1 (g
+    // - g_hat).
     const Eigen::VectorXd dg = (gravity_torque(dm, q) - gravity_torque(est, q))(s.free_joints);
     const Eigen::VectorXd predicted =
         g.Lambda.cwiseInverse().asDiagonal() * (c.J * g.K_D.cwiseInverse().asDiagonal() * dg);
@@ -255,12 +270,14 @@ void expect_force_converges(const std::string& name) {
   s.simulation.end_time_s = task.free_duration_s + task.contact_dwell_s;
   const Experiment e = make_experiment(s);
   const ExperimentResult r = run_experiment(e);
-  ASSERT_EQ(r.summary.simulation.status, SimulationStatus::completed) << r.summary.simulation.message;
+  ASSERT_EQ(r.summary.simulation.status, SimulationStatus::completed)
+      << r.summary.simulation.message;
   const ExperimentRow& end = r.rows.back();
   ASSERT_TRUE(end.in_contact);
   EXPECT_NEAR(end.measured_force_N, s.controller.gains.F_desired_N, 2e-3);
   EXPECT_NEAR(end.contact_force_N, s.controller.gains.F_desired_N, 2e-3);
-  EXPECT_NEAR(end.force_integral_N_s, -s.controller.gains.F_desired_N / s.controller.gains.K_fi, 2e-4);
+  EXPECT_NEAR(end.force_integral_N_s, -s.controller.gains.F_desired_N / s.controller.gains.K_fi,
+              2e-4);
   EXPECT_NEAR(end.penetration_m, s.controller.gains.F_desired_N / 2000.0, 1e-6);
 }
 
@@ -311,19 +328,24 @@ TEST(HybridControl, ForceIntegratorIsFrozenOutsideContact) {
 
 TEST(HybridControl, BadGainsAndSingularConfigurationsAreReported) {
   const DynamicModel dm = robot();
-  auto ref = std::make_shared<ConstantPoseReference>(ControlSpace::planar, forward_kinematics(dm.kinematics, planar_pose()));
-  EXPECT_THROW(HybridController(dm, kPlanarFreeJoints, ref, DnlGains{constant(2, 1), constant(3, 1)}, {}),
-               std::invalid_argument);
-  EXPECT_THROW(HybridController(dm, kPlanarFreeJoints, ref, DnlGains{constant(3, -1), constant(3, 1)}, {}),
-               std::invalid_argument);
+  auto ref = std::make_shared<ConstantPoseReference>(
+      ControlSpace::planar, forward_kinematics(dm.kinematics, planar_pose()));
+  EXPECT_THROW(
+      HybridController(dm, kPlanarFreeJoints, ref, DnlGains{constant(2, 1), constant(3, 1)}, {}),
+      std::invalid_argument);
+  EXPECT_THROW(
+      HybridController(dm, kPlanarFreeJoints, ref, DnlGains{constant(3, -1), constant(3, 1)}, {}),
+      std::invalid_argument);
   EXPECT_THROW(HybridController(dm, kAllJoints, ref, DnlGains{constant(3, 1), constant(3, 1)}, {}),
                std::invalid_argument);
   ForceLoopGains bad;
   bad.K_fi = NAN;
-  EXPECT_THROW(HybridController(dm, kPlanarFreeJoints, ref, DnlGains{constant(3, 1), constant(3, 1)}, bad),
-               std::invalid_argument);
+  EXPECT_THROW(
+      HybridController(dm, kPlanarFreeJoints, ref, DnlGains{constant(3, 1), constant(3, 1)}, bad),
+      std::invalid_argument);
   // The elbow singularity of the planar arm: d4 c3 - a3 s3 = 0 (D.19).
-  const HybridController ctl(dm, kPlanarFreeJoints, ref, DnlGains{constant(3, 25000), constant(3, 158)}, {});
+  const HybridController ctl(dm, kPlanarFreeJoints, ref,
+                             DnlGains{constant(3, 25000), constant(3, 158)}, {});
   JointVector q = planar_pose();
   q(2) = std::atan2(dm.kinematics.d4_m, dm.kinematics.a3_m);
   EXPECT_THROW(ctl.evaluate(input(0, q, JointVector::Zero())), std::domain_error);
@@ -348,10 +370,11 @@ TEST(HybridControl, UnilateralContactUnderTheThesisForceGainsChattersAndIsReport
   EXPECT_NE(r.summary.simulation.message.find("contact chattering"), std::string::npos);
   EXPECT_GE(r.summary.contact_releases, 1);
   EXPECT_GT(r.summary.simulation.contact_events.size(), 50u);  // touch-and-go impacts
-  EXPECT_LT(r.summary.simulation.end_time_s, 3.1);  // right after the touch at t = 3 s
-  s.environment.contact = ContactLaw::bilateral;   // the thesis' reading: no separation
+  EXPECT_LT(r.summary.simulation.end_time_s, 3.1);             // right after the touch at t = 3 s
+  s.environment.contact = ContactLaw::bilateral;               // the thesis' reading: no separation
   const ExperimentResult b = run_experiment(make_experiment(s));
-  EXPECT_EQ(b.summary.simulation.status, SimulationStatus::completed) << b.summary.simulation.message;
+  EXPECT_EQ(b.summary.simulation.status, SimulationStatus::completed)
+      << b.summary.simulation.message;
   EXPECT_EQ(b.summary.contact_releases, 0);
 }
 
@@ -365,8 +388,9 @@ TEST(HybridControl, UnilateralContactUnderTheThesisForceGainsChattersAndIsReport
 // = 2e-3 for the thesis' gains. The planar arrival pose is above that, the sphere's below.
 double force_mobility(const Experiment& e, const JointVector& q, double t) {
   const ReferenceSample ref = e.reference->sample(t);
-  const TaskCoordinates c = task_coordinates(e.truth.kinematics, e.plant.free_joints, e.reference->space(), ref, q,
-                                             JointVector::Zero(), false);
+  const TaskCoordinates c =
+      task_coordinates(e.truth.kinematics, e.plant.free_joints, e.reference->space(), ref, q,
+                       JointVector::Zero(), false);
   const Eigen::MatrixXd Jc = c.P * c.J;
   std::vector<int> rows;
   for (int i = 0; i < c.m; ++i)
@@ -375,7 +399,8 @@ double force_mobility(const Experiment& e, const JointVector& q, double t) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullV);
   const Eigen::VectorXd N = svd.matrixV().col(c.n - 1);
   const Eigen::RowVectorXd Jn = Jc.row(c.normal_row);
-  const Eigen::MatrixXd A = joint_space_inertia(e.truth, q)(e.plant.free_joints, e.plant.free_joints);
+  const Eigen::MatrixXd A =
+      joint_space_inertia(e.truth, q)(e.plant.free_joints, e.plant.free_joints);
   return Jn.dot(N) * N.dot(A.ldlt().solve(Jn.transpose()));
 }
 
@@ -413,14 +438,18 @@ TEST(HybridControl, InertiaWeightedInverseRestoresThe3dDnlForceLoop) {
   ASSERT_EQ(remedy.controller.pseudo_inverse, PseudoInverse::inertia_weighted);
   thesis.simulation.end_time_s = remedy.simulation.end_time_s = 4.5;
   const ExperimentResult a = run_experiment(make_experiment(thesis));
-  EXPECT_EQ(a.summary.simulation.status, SimulationStatus::diverged) << a.summary.simulation.message;
+  EXPECT_EQ(a.summary.simulation.status, SimulationStatus::diverged)
+      << a.summary.simulation.message;
   const ExperimentResult b = run_experiment(make_experiment(remedy));
-  ASSERT_EQ(b.summary.simulation.status, SimulationStatus::completed) << b.summary.simulation.message;
+  ASSERT_EQ(b.summary.simulation.status, SimulationStatus::completed)
+      << b.summary.simulation.message;
   EXPECT_LT(b.summary.contact.settled_max_force_error_N, 0.5);
-  EXPECT_LT(b.summary.contact.settled_max_abs_compliance_error_m.head<2>().maxCoeff(), 1e-4);  // x_c, y_c
+  EXPECT_LT(b.summary.contact.settled_max_abs_compliance_error_m.head<2>().maxCoeff(),
+            1e-4);  // x_c, y_c
   EXPECT_LT(b.summary.contact.settled_max_abs_orientation_error_deg.maxCoeff(), 0.05);
   // Free motion (S = I): both inverses are J_c^-1, the runs agree.
-  EXPECT_NEAR(a.summary.free_motion.max_position_error_m, b.summary.free_motion.max_position_error_m, 1e-12);
+  EXPECT_NEAR(a.summary.free_motion.max_position_error_m,
+              b.summary.free_motion.max_position_error_m, 1e-12);
 }
 
 }  // namespace

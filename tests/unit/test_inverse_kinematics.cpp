@@ -104,7 +104,8 @@ TEST(InverseKinematics, ShoulderBranchesAreMirrorSolutions) {
   const double d = p.shoulder_offset_m();
   const double root = std::sqrt(w.x() * w.x() + w.y() * w.y() - d * d);
   for (int i = 0; i < r.count; ++i) {
-    const double expected = std::atan2(w.y(), w.x()) -
+    const double expected =
+        std::atan2(w.y(), w.x()) -
         std::atan2(d, r.solutions[i].branch.shoulder == Shoulder::left ? root : -root);
     EXPECT_NEAR(std::remainder(r.solutions[i].q_rad[0] - expected, 2 * std::numbers::pi), 0, 1e-12);
   }
@@ -269,7 +270,8 @@ TEST(InverseKinematics, JointLimitFilterKeepsOnlySolutionsInsideTheLimits) {
     for (int i = 0; i < r.count; ++i) {
       const JointVector& s = r.solutions[i].q_rad;
       EXPECT_TRUE((s.array() >= p.lower_limit_rad.array()).all() &&
-                  (s.array() <= p.upper_limit_rad.array()).all()) << s.transpose();
+                  (s.array() <= p.upper_limit_rad.array()).all())
+          << s.transpose();
       EXPECT_TRUE(r.solutions[i].flags & kIkWithinLimits);
     }
     // q is inside the limits, so it is found; without a seed joints 4 and 6 (range over
@@ -294,7 +296,8 @@ TEST(InverseKinematics, AConfigurationExactlyOnAJointLimitIsKept) {
   for (int j = 0; j < 6; ++j) {
     for (const bool upper : {false, true}) {
       JointVector q;
-      q << -0.4, -0.16367936889702817, 0.6, -1.0936961617246987, 0.40830542866422559, 0.052251380962886174;
+      q << -0.4, -0.16367936889702817, 0.6, -1.0936961617246987, 0.40830542866422559,
+          0.052251380962886174;
       q[j] = upper ? p.upper_limit_rad[j] : p.lower_limit_rad[j];
       IkOptions seeded = opt;  // the seed picks the 2 pi alias of joints 4 and 6 (> 360 deg ranges)
       seeded.seed_rad = q;
@@ -302,10 +305,12 @@ TEST(InverseKinematics, AConfigurationExactlyOnAJointLimitIsKept) {
       bool found = false;
       for (int i = 0; i < r.count; ++i) {
         const JointVector& s = r.solutions[i].q_rad;
-        EXPECT_TRUE((s.array() >= p.lower_limit_rad.array()).all() && (s.array() <= p.upper_limit_rad.array()).all());
+        EXPECT_TRUE((s.array() >= p.lower_limit_rad.array()).all() &&
+                    (s.array() <= p.upper_limit_rad.array()).all());
         found = found || (s - q).cwiseAbs().maxCoeff() < 1e-9;
       }
-      EXPECT_TRUE(found) << "joint " << j + 1 << (upper ? " upper" : " lower") << ": " << q.transpose();
+      EXPECT_TRUE(found) << "joint " << j + 1 << (upper ? " upper" : " lower") << ": "
+                         << q.transpose();
     }
   }
 }

@@ -62,7 +62,8 @@ TEST(GeometricJacobian, ToolFrameIsTheBaseFrameJacobianRotated) {
     const Matrix6 J0 = geometric_jacobian(p, q, JacobianPoint::tool, JacobianFrame::base);
     const Matrix6 JE = geometric_jacobian(p, q, JacobianPoint::tool, JacobianFrame::tool);
     EXPECT_LT((JE.topRows<3>() - R.transpose() * J0.topRows<3>()).cwiseAbs().maxCoeff(), 1e-15);
-    EXPECT_LT((JE.bottomRows<3>() - R.transpose() * J0.bottomRows<3>()).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((JE.bottomRows<3>() - R.transpose() * J0.bottomRows<3>()).cwiseAbs().maxCoeff(),
+              1e-15);
     // The last joint turns about z6 = zE: its tool-frame angular column is (0, 0, 1).
     EXPECT_LT((JE.block<3, 1>(3, 5) - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
   }
@@ -76,8 +77,11 @@ TEST(GeometricJacobian, DerivativeEqualsFiniteDifferenceAlongThePath) {
   for (int i = 0; i < 200; ++i) {
     for (auto point : {JacobianPoint::tool, JacobianPoint::wrist}) {
       const Matrix6 fd = (geometric_jacobian(p, qs[i] + h * rates[i], point) -
-                          geometric_jacobian(p, qs[i] - h * rates[i], point)) / (2 * h);
-      EXPECT_LT((geometric_jacobian_derivative(p, qs[i], rates[i], point) - fd).cwiseAbs().maxCoeff(), 1e-7);
+                          geometric_jacobian(p, qs[i] - h * rates[i], point)) /
+                         (2 * h);
+      EXPECT_LT(
+          (geometric_jacobian_derivative(p, qs[i], rates[i], point) - fd).cwiseAbs().maxCoeff(),
+          1e-7);
     }
   }
 }
@@ -90,7 +94,8 @@ TEST(GeometricJacobian, JdotQdotIsTheAccelerationAtZeroJointAcceleration) {
   const double h = 1e-6;
   for (int i = 0; i < 100; ++i) {
     const Vector6 fd = (geometric_jacobian(p, qs[i] + h * rates[i]) * rates[i] -
-                        geometric_jacobian(p, qs[i] - h * rates[i]) * rates[i]) / (2 * h);
+                        geometric_jacobian(p, qs[i] - h * rates[i]) * rates[i]) /
+                       (2 * h);
     EXPECT_LT((jdot_qdot(p, qs[i], rates[i]) - fd).cwiseAbs().maxCoeff(), 1e-7);
   }
 }
@@ -115,7 +120,8 @@ TEST(AnalyticJacobian, EqualsFiniteDifferencesOfPositionAndEulerAngles) {
       col[3] = std::remainder(ep.alpha_rad - em.alpha_rad, 2 * M_PI) / (2 * h);
       col[4] = (ep.beta_rad - em.beta_rad) / (2 * h);
       col[5] = std::remainder(ep.gamma_rad - em.gamma_rad, 2 * M_PI) / (2 * h);
-      EXPECT_LT((Ja.J.col(j) - col).cwiseAbs().maxCoeff(), 1e-6 / std::pow(std::sin(Ja.angles.beta_rad), 2));
+      EXPECT_LT((Ja.J.col(j) - col).cwiseAbs().maxCoeff(),
+                1e-6 / std::pow(std::sin(Ja.angles.beta_rad), 2));
     }
   }
   EXPECT_GT(checked, 200);

@@ -81,7 +81,8 @@ TEST(ModelData, OutOfRangeValueIsNamedWithTheRange) {
   EXPECT_NE(err.find("-3"), std::string::npos) << err;
   // Millimetres typed for metres.
   EXPECT_NE(load_error(edited_model("\"a_prev_m\": 0.4318", "\"a_prev_m\": 431.8"))
-                .find("joints[2].dh.a_prev_m"), std::string::npos);
+                .find("joints[2].dh.a_prev_m"),
+            std::string::npos);
 }
 
 TEST(ModelData, NonFiniteValuesAreRejected) {
@@ -122,14 +123,16 @@ TEST(ModelData, MalformedJsonAndMissingFileAreErrors) {
 }
 
 TEST(ModelData, ZeroGearRatioIsRejected) {
-  EXPECT_NE(load_error(edited_model("\"gear_ratio\": 107.815", "\"gear_ratio\": 0")).find("non-zero"),
-            std::string::npos);
+  EXPECT_NE(
+      load_error(edited_model("\"gear_ratio\": 107.815", "\"gear_ratio\": 0")).find("non-zero"),
+      std::string::npos);
 }
 
 TEST(ModelData, StructureOtherThanThePumaIsRejectedByTheClosedForms) {
-  const Model m = parse_model(edited_model("\"alpha_prev_deg\": -90, \"a_prev_m\": 0, \"d_m\": 0.2435",
-                                           "\"alpha_prev_deg\": -80, \"a_prev_m\": 0, \"d_m\": 0.2435"),
-                              "bent.json");
+  const Model m =
+      parse_model(edited_model("\"alpha_prev_deg\": -90, \"a_prev_m\": 0, \"d_m\": 0.2435",
+                               "\"alpha_prev_deg\": -80, \"a_prev_m\": 0, \"d_m\": 0.2435"),
+                  "bent.json");
   try {
     kinematic_parameters(m);
     FAIL() << "expected ModelError";
@@ -198,7 +201,8 @@ TEST(ModelData, NamedPosesAreInsideTheLimits) {
   const Model& m = default_model();
   for (const JointVector& q : {qz(), qr(), qstretch()})
     EXPECT_TRUE((q.array() >= m.lower_limits_rad().array()).all() &&
-                (q.array() <= m.upper_limits_rad().array()).all()) << q.transpose();
+                (q.array() <= m.upper_limits_rad().array()).all())
+        << q.transpose();
 }
 
 }  // namespace

@@ -16,9 +16,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 #include "control/hybrid_controller.hpp"
 #include "control/task_reference.hpp"
@@ -162,7 +162,9 @@ TEST(IkEdgeCases, ConfigurationOnTheShoulderLocusIsRecovered) {
   // sign change, independent of the IK's formulas): the wrist centre is on the cylinder.
   const auto p = params(0.1);
   const double q3 = 0.6;
-  auto px = [&](double q2) { return p.d4_m * std::sin(q2 + q3) + p.a2_m * std::cos(q2) + p.a3_m * std::cos(q2 + q3); };
+  auto px = [&](double q2) {
+    return p.d4_m * std::sin(q2 + q3) + p.a2_m * std::cos(q2) + p.a3_m * std::cos(q2 + q3);
+  };
   double lo = -2.0, hi = 0.5;
   ASSERT_LT(px(lo) * px(hi), 0.0);
   for (int i = 0; i < 200; ++i) {
@@ -183,7 +185,8 @@ TEST(IkEdgeCases, ElbowReachBoundaryToleranceSeparatesSingularFromUnreachable) {
   // The wrist centre at distance |k| from the shoulder, pushed along the reach direction of
   // the stretched arm (theta3 = atan2(d4, a3) is the elbow locus, the arm's maximal reach).
   const auto p = params();
-  const JointVector q = (JointVector() << 0.2, -0.9, std::atan2(p.d4_m, p.a3_m), 0.4, 0.8, 0.1).finished();
+  const JointVector q =
+      (JointVector() << 0.2, -0.9, std::atan2(p.d4_m, p.a3_m), 0.4, 0.8, 0.1).finished();
   ASSERT_NEAR(singular_factors(p, q).elbow_m, 0, 1e-15);
   const Pose X = forward_kinematics(p, q);
   // The shoulder point (origin of frame 2 offset by d2 + d3 along y1 is where the wrist
@@ -230,7 +233,9 @@ TEST(IkEdgeCases, AllThreeSingularitiesAtOnceStayFiniteAndExact) {
   // Elbow stretched, theta2 from the shoulder locus at that theta3 (bisection), s5 = 0.
   const auto p = params();
   const double q3 = std::atan2(p.d4_m, p.a3_m);
-  auto px = [&](double q2) { return p.d4_m * std::sin(q2 + q3) + p.a2_m * std::cos(q2) + p.a3_m * std::cos(q2 + q3); };
+  auto px = [&](double q2) {
+    return p.d4_m * std::sin(q2 + q3) + p.a2_m * std::cos(q2) + p.a3_m * std::cos(q2 + q3);
+  };
   double lo = -3.0, hi = 0.0;
   ASSERT_LT(px(lo) * px(hi), 0.0);
   for (int i = 0; i < 200; ++i) {
@@ -262,7 +267,8 @@ TEST(EulerEdgeCases, SinBetaZeroAndBelowTheThresholdGiveFiniteAnglesThatRebuildR
       EXPECT_EQ(e.angles.beta_rad, e.euler_case == EulerCase::beta_zero ? 0.0 : kPi);
       // Only alpha +- gamma is defined; the rebuilt rotation differs from R by about the
       // neglected sin(beta).
-      EXPECT_LT((rotation_from_euler_zyz(e.angles) - R).cwiseAbs().maxCoeff(), 1e-12) << "beta = " << beta;
+      EXPECT_LT((rotation_from_euler_zyz(e.angles) - R).cwiseAbs().maxCoeff(), 1e-12)
+          << "beta = " << beta;
       EXPECT_TRUE(euler_zyz_rate_matrix(e.angles).allFinite());
       EXPECT_NEAR(euler_zyz_rate_matrix(e.angles).determinant(), 0, 1e-15);
     }
@@ -328,7 +334,8 @@ TEST(AnalyticJacobianEdgeCases, NearTheRepresentationSingularityItIsFiniteAndCon
 
 TEST(DynamicsEdgeCases, EveryCornerOfTheJointLimitBoxHasFiniteTermsAndSpdInertia) {
   DynamicModel dm = dynamic_model(default_model());
-  const JointVector lo = default_model().lower_limits_rad(), hi = default_model().upper_limits_rad();
+  const JointVector lo = default_model().lower_limits_rad(),
+                    hi = default_model().upper_limits_rad();
   const JointVector qd = (JointVector() << 2, -2, 3, -4, 4, -5).finished();
   for (bool rotors : {true, false}) {
     dm.options.include_rotor_inertia = rotors;
@@ -349,7 +356,8 @@ TEST(DynamicsEdgeCases, EveryCornerOfTheJointLimitBoxHasFiniteTermsAndSpdInertia
       for (int j = 0; j < kDof; ++j) {
         const JointVector col =
             inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Unit(j)) - h;
-        EXPECT_LT((col - A.col(j)).cwiseAbs().maxCoeff(), 1e-10 * std::max(1.0, A.cwiseAbs().maxCoeff()));
+        EXPECT_LT((col - A.col(j)).cwiseAbs().maxCoeff(),
+                  1e-10 * std::max(1.0, A.cwiseAbs().maxCoeff()));
       }
       // Forward dynamics inverts inverse dynamics at speed, with friction on.
       DynamicModel with_friction = dm;
@@ -367,7 +375,8 @@ TEST(DynamicsEdgeCases, EveryCornerOfTheJointLimitBoxHasFiniteTermsAndSpdInertia
 
 TEST(DynamicsEdgeCases, OperationalSpaceAtTheLimitsIsFiniteOrFlaggedSingular) {
   const DynamicModel dm = dynamic_model(default_model());
-  const JointVector lo = default_model().lower_limits_rad(), hi = default_model().upper_limits_rad();
+  const JointVector lo = default_model().lower_limits_rad(),
+                    hi = default_model().upper_limits_rad();
   int regular = 0;
   for (int corner = 0; corner < 64; ++corner) {
     JointVector q;
@@ -382,7 +391,8 @@ TEST(DynamicsEdgeCases, OperationalSpaceAtTheLimitsIsFiniteOrFlaggedSingular) {
     // Lambda is the inverse of the mobility J A^-1 J^T.
     const Matrix6 J = geometric_jacobian(dm.kinematics, q);
     const Matrix6 mobility = J * joint_space_inertia(dm, q).inverse() * J.transpose();
-    EXPECT_LT((os.Lambda * mobility - Matrix6::Identity()).cwiseAbs().maxCoeff(), 1e-6) << "corner " << corner;
+    EXPECT_LT((os.Lambda * mobility - Matrix6::Identity()).cwiseAbs().maxCoeff(), 1e-6)
+        << "corner " << corner;
   }
   EXPECT_GT(regular, 0);
 }
@@ -418,6 +428,7 @@ class LineReference final : public TaskReference {
     fill_euler_zyz(r.desired);
     return r;
   }
+
  private:
   Pose X0_;
   Eigen::Vector3d u_;
@@ -459,7 +470,8 @@ class TurnReference final : public TaskReference {
 // The spatial DNL law with the thesis gains (Kp = 25000, Kv = 158) and an exact model,
 // friction off in plant and model (it plays no part in a singularity, and without its stiff
 // smooth sign a 0.5 ms RK4 step is accurate: |h lambda| = 0.08 for the 158 rad/s loop).
-SimulationResult run_dnl(const std::shared_ptr<const TaskReference>& ref, const JointVector& q0, double end_s) {
+SimulationResult run_dnl(const std::shared_ptr<const TaskReference>& ref, const JointVector& q0,
+                         double end_s) {
   SimulationModel sm;
   sm.robot = dynamic_model(default_model());
   sm.robot.options.include_friction = false;
@@ -512,7 +524,8 @@ TEST(SimSingularity, StretchingTheArmBeyondReachIsReportedAtTheElbowSingularity)
   ASSERT_GT(gap, 0.05);
   const double speed = 0.2, ramp = 0.2;
   const auto ref = std::make_shared<LineReference>(X0, out, speed, ramp);
-  const double t_boundary = ramp + (gap - 0.5 * speed * ramp) / speed;  // desired point at the bound
+  const double t_boundary =
+      ramp + (gap - 0.5 * speed * ramp) / speed;  // desired point at the bound
   const double end = t_boundary + 1.0;
   const SimulationResult r = run_dnl(ref, q0, end);
   EXPECT_NO_FATAL_FAILURE(expect_reported_not_nan(r, end));
@@ -550,7 +563,8 @@ TEST(SimSingularity, TurningTheToolOntoTheEulerSingularityIsReportedNotNaN) {
   // t_trip: where the desired |sin beta| reaches the 1e-6 guard (bisection on the turned
   // angle, which is monotonic: sin(beta0 - a(t)) = 1e-6).
   double lo = 0, hi = D;
-  for (int i = 0; i < 100; ++i) ((tool.beta0 - ref->angle(0.5 * (lo + hi)) > 1e-6) ? lo : hi) = 0.5 * (lo + hi);
+  for (int i = 0; i < 100; ++i)
+    ((tool.beta0 - ref->angle(0.5 * (lo + hi)) > 1e-6) ? lo : hi) = 0.5 * (lo + hi);
   const double t_trip = 0.5 * (lo + hi);
   ASSERT_GT(t_trip, 0.9 * D);
   const double end = D + 0.5;
@@ -573,12 +587,14 @@ TEST(SimSingularity, TurningTheToolThroughTheEulerSingularityStaysFinite) {
   const auto ref = std::make_shared<TurnReference>(tool.X0, tool.axis, tool.beta0 + 0.2, D);
   const double end = D + 0.5;
   const SimulationResult r = run_dnl(ref, tool.q0, end);
-  for (const TraceSample& s : r.trace) ASSERT_TRUE(s.q_rad.allFinite() && s.qd_rad_s.allFinite()) << s.t_s;
+  for (const TraceSample& s : r.trace)
+    ASSERT_TRUE(s.q_rad.allFinite() && s.qd_rad_s.allFinite()) << s.t_s;
   if (r.summary.status == SimulationStatus::completed) {
     const Eigen::Matrix3d R = forward_kinematics(params(), r.q_rad).linear();
     const Eigen::Matrix3d Rd = ref->sample(end).desired.R_0E;
     EXPECT_LT(Eigen::AngleAxisd(Rd.transpose() * R).angle(), 1e-3);
-    EXPECT_LT((forward_kinematics(params(), r.q_rad).translation() - tool.X0.translation()).norm(), 1e-3);
+    EXPECT_LT((forward_kinematics(params(), r.q_rad).translation() - tool.X0.translation()).norm(),
+              1e-3);
   } else {
     EXPECT_NO_FATAL_FAILURE(expect_reported_not_nan(r, end));
   }
@@ -602,7 +618,8 @@ TEST(SimSingularity, DrivingTheWristIntoItsSingularityIsReportedNotNaN) {
     JointVector q = q0;
     q[4] = 0.6 + ref->angle(t);
     const ReferenceSample s = ref->sample(t);
-    ASSERT_LT((forward_kinematics(p, q).linear() - s.desired.R_0E).cwiseAbs().maxCoeff(), 1e-12) << t;
+    ASSERT_LT((forward_kinematics(p, q).linear() - s.desired.R_0E).cwiseAbs().maxCoeff(), 1e-12)
+        << t;
     ASSERT_TRUE(s.desired.euler_defined);
     ASSERT_GT(std::sin(s.desired.euler.beta_rad), 0.1);
   }

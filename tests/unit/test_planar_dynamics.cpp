@@ -48,7 +48,8 @@ TEST(PlanarDynamics, InertiaEqualsThe235SubmatrixOfTheSixDofInertia) {
     const PlanarDynamicParameters dp = planar_dynamic_parameters(dm);
     for (const auto& q : random_planar(testing::random_configurations(default_model(), 300, 301))) {
       const PlanarMatrix A = planar_dynamic_terms(dp, q, PlanarJoints::Zero()).A;
-      EXPECT_LT(rel(A, submatrix(joint_space_inertia(dm, embed_planar_joints(q)))), 1e-13) << q.transpose();
+      EXPECT_LT(rel(A, submatrix(joint_space_inertia(dm, embed_planar_joints(q)))), 1e-13)
+          << q.transpose();
       EXPECT_LT((A - A.transpose()).cwiseAbs().maxCoeff(), 1e-15);
     }
   }
@@ -64,7 +65,8 @@ TEST(PlanarDynamics, CoriolisMatrixEqualsThe235SubmatrixOfTheSixDofChristoffelMa
     const Matrix6 C6 = coriolis_matrix(dm, embed_planar_joints(qs[i]), embed_planar_joints(qds[i]));
     EXPECT_LT(rel(C, submatrix(C6)), 1e-13);
     // And C q_dot is the velocity term of the Newton-Euler model.
-    const JointVector h6 = coriolis_centrifugal_torque(dm, embed_planar_joints(qs[i]), embed_planar_joints(qds[i]));
+    const JointVector h6 =
+        coriolis_centrifugal_torque(dm, embed_planar_joints(qs[i]), embed_planar_joints(qds[i]));
     EXPECT_LT((C * qds[i] - planar_joints_of(h6)).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
@@ -74,7 +76,9 @@ TEST(PlanarDynamics, GravityEqualsRows235OfTheSixDofGravityTorque) {
   const PlanarDynamicParameters dp = planar_dynamic_parameters(dm);
   for (const auto& q : random_planar(testing::random_configurations(default_model(), 300, 304))) {
     const PlanarJoints g = planar_dynamic_terms(dp, q, PlanarJoints::Zero()).g;
-    EXPECT_LT((g - planar_joints_of(gravity_torque(dm, embed_planar_joints(q)))).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(
+        (g - planar_joints_of(gravity_torque(dm, embed_planar_joints(q)))).cwiseAbs().maxCoeff(),
+        1e-12);
   }
 }
 
@@ -82,7 +86,8 @@ TEST(PlanarDynamics, ExtractedReducedTermsEqualTheClosedForm) {
   const DynamicModel dm = model_with(true, true, 0.0);
   const PlanarDynamicParameters dp = planar_dynamic_parameters(dm);
   const PlanarJoints q(-1.1, 2.6, 0.7), qd(0.5, -1.2, 0.8);
-  const PlanarDynamicTerms a = planar_dynamic_terms(dp, q, qd), b = reduced_dynamic_terms(dm, q, qd);
+  const PlanarDynamicTerms a = planar_dynamic_terms(dp, q, qd),
+                           b = reduced_dynamic_terms(dm, q, qd);
   EXPECT_LT(rel(a.A, b.A), 1e-13);
   EXPECT_LT(rel(a.C, b.C), 1e-13);
   EXPECT_LT((a.g - b.g).cwiseAbs().maxCoeff(), 1e-12);
@@ -98,8 +103,9 @@ TEST(PlanarDynamics, InverseDynamicsEqualsRows235OfNewtonEulerWithFrictionAndToo
   ToolWrench F6;
   F6 << F[0], 0, F[1], 0, F[2], 0;
   for (int i = 0; i < 200; ++i) {
-    const JointVector tau6 = inverse_dynamics(dm, embed_planar_joints(qs[i]), embed_planar_joints(qds[i]),
-                                              embed_planar_joints(qdds[i]), F6);
+    const JointVector tau6 =
+        inverse_dynamics(dm, embed_planar_joints(qs[i]), embed_planar_joints(qds[i]),
+                         embed_planar_joints(qdds[i]), F6);
     const PlanarJoints tau = planar_inverse_dynamics(dp, qs[i], qds[i], qdds[i], F);
     EXPECT_LT((tau - planar_joints_of(tau6)).cwiseAbs().maxCoeff(), 1e-11);
   }
@@ -112,7 +118,8 @@ TEST(PlanarDynamics, InertiaDerivativeMinusTwiceCIsSkewSymmetric) {
   const double h = 1e-6;
   for (int i = 0; i < 200; ++i) {
     const PlanarMatrix Ad = (planar_dynamic_terms(dp, qs[i] + h * qds[i], qds[i]).A -
-                             planar_dynamic_terms(dp, qs[i] - h * qds[i], qds[i]).A) / (2 * h);
+                             planar_dynamic_terms(dp, qs[i] - h * qds[i], qds[i]).A) /
+                            (2 * h);
     const PlanarMatrix N = Ad - 2 * planar_dynamic_terms(dp, qs[i], qds[i]).C;
     EXPECT_LT((N + N.transpose()).cwiseAbs().maxCoeff(), 1e-8);
   }
@@ -126,7 +133,8 @@ TEST(PlanarDynamics, ForwardDynamicsInvertsInverseDynamics) {
   const PlanarWrench F(-2.0, 7.0, 0.1);
   for (int i = 0; i < 100; ++i) {
     const PlanarJoints tau = planar_inverse_dynamics(dp, qs[i], qds[i], qdds[i], F);
-    EXPECT_LT((planar_forward_dynamics(dp, qs[i], qds[i], tau, F) - qdds[i]).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((planar_forward_dynamics(dp, qs[i], qds[i], tau, F) - qdds[i]).cwiseAbs().maxCoeff(),
+              1e-9);
   }
 }
 
@@ -136,7 +144,8 @@ TEST(PlanarDynamics, Joint1NeedsAHoldingTorqueWhileTheArmMovesJoints4And6DoNot) 
   const DynamicModel dm = model_with(true, false, 0.1);
   const PlanarJoints q(-1.1, 2.6, 0.7), qd(0.5, -1.2, 0.8), qdd(0.3, 0.2, -0.4);
   const Eigen::Vector3d moving = locked_joint_torques(dm, q, qd, qdd);
-  const Eigen::Vector3d still = locked_joint_torques(dm, q, PlanarJoints::Zero(), PlanarJoints::Zero());
+  const Eigen::Vector3d still =
+      locked_joint_torques(dm, q, PlanarJoints::Zero(), PlanarJoints::Zero());
   EXPECT_GT(std::abs(moving[0]), 1e-3);  // joint 1: A_1j qdd_j and velocity coupling
   EXPECT_NEAR(moving[1], 0.0, 1e-12);
   EXPECT_NEAR(moving[2], 0.0, 1e-12);

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "kinematics/jacobian.hpp"
 #include "kinematics/singularities.hpp"
@@ -25,7 +25,8 @@ std::vector<PlanarJoints> random_planar_configurations(int count, std::uint64_t 
 
 std::vector<PlanarJoints> random_planar_vectors(int count, double limit, std::uint64_t seed) {
   std::vector<PlanarJoints> out;
-  for (const auto& v : testing::random_vectors(count, limit, seed)) out.push_back(planar_joints_of(v));
+  for (const auto& v : testing::random_vectors(count, limit, seed))
+    out.push_back(planar_joints_of(v));
   return out;
 }
 
@@ -74,10 +75,13 @@ TEST(PlanarJacobian, DerivativeEqualsFiniteDifferenceAlongThePathAndTheSixDofDer
   const auto rates = random_planar_vectors(300, 2.0, 204);
   const double h = 1e-6;
   for (int i = 0; i < 300; ++i) {
-    const PlanarMatrix fd = (planar_jacobian(pp, qs[i] + h * rates[i]) - planar_jacobian(pp, qs[i] - h * rates[i])) / (2 * h);
+    const PlanarMatrix fd =
+        (planar_jacobian(pp, qs[i] + h * rates[i]) - planar_jacobian(pp, qs[i] - h * rates[i])) /
+        (2 * h);
     const PlanarMatrix Jd = planar_jacobian_derivative(pp, qs[i], rates[i]);
     EXPECT_LT((Jd - fd).cwiseAbs().maxCoeff(), 1e-8);
-    const Matrix6 Jd6 = geometric_jacobian_derivative(p, embed_planar_joints(qs[i]), embed_planar_joints(rates[i]));
+    const Matrix6 Jd6 =
+        geometric_jacobian_derivative(p, embed_planar_joints(qs[i]), embed_planar_joints(rates[i]));
     EXPECT_LT((Jd - planar_block(Jd6)).cwiseAbs().maxCoeff(), 1e-13);
     EXPECT_LT((planar_jdot_qdot(pp, qs[i], rates[i]) - Jd * rates[i]).cwiseAbs().maxCoeff(), 1e-15);
   }
@@ -85,18 +89,21 @@ TEST(PlanarJacobian, DerivativeEqualsFiniteDifferenceAlongThePathAndTheSixDofDer
 
 // (3.37) as printed, before the compliance rotation: the tool terms are those of a tool
 // along (c235, s235), and J_dot_22 has a3 s3 for a3 s23.
-PlanarMatrix printed_jdot_eq337(const PlanarParameters& pp, const PlanarJoints& q, const PlanarJoints& qd) {
+PlanarMatrix printed_jdot_eq337(const PlanarParameters& pp, const PlanarJoints& q,
+                                const PlanarJoints& qd) {
   const double a2 = pp.a2_m, a3 = pp.a3_m, d4 = pp.d4_m, l6 = pp.tool_length_m;
   const double c2 = std::cos(q[0]), s2 = std::sin(q[0]), s3 = std::sin(q[1]);
   const double c23 = std::cos(q[0] + q[1]), s23 = std::sin(q[0] + q[1]);
   const double c235 = std::cos(q.sum()), s235 = std::sin(q.sum());
   const double w2 = qd[0], w23 = qd[0] + qd[1], w235 = qd.sum();
   PlanarMatrix J;
+  // clang-format off
   J << -(a2 * c2 * w2 + a3 * c23 * w23 + d4 * s23 * w23 + l6 * c235 * w235),
        -(a3 * c23 * w23 + d4 * s23 * w23 + l6 * c235 * w235), -l6 * c235 * w235,
        a2 * s2 * w2 + a3 * s23 * w23 - d4 * c23 * w23 - l6 * s235 * w235,
        a3 * s3 * w23 - d4 * c23 * w23 - l6 * s235 * w235, -l6 * s235 * w235,
        0, 0, 0;
+  // clang-format on
   return J;
 }
 
@@ -137,7 +144,9 @@ TEST(PlanarDifferentialInverse, ClosedFormInverseIsTheInverseOfTheJacobian) {
       const PlanarJacobianInverse inv = planar_jacobian_inverse(pp, q);
       if (std::abs(inv.determinant_m2) < 1e-3) continue;
       ASSERT_FALSE(inv.singular);
-      EXPECT_LT((inv.J_inv * planar_jacobian(pp, q) - PlanarMatrix::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT(
+          (inv.J_inv * planar_jacobian(pp, q) - PlanarMatrix::Identity()).cwiseAbs().maxCoeff(),
+          1e-12);
     }
   }
 }
@@ -147,7 +156,8 @@ TEST(PlanarDifferentialInverse, PrintedEqD17Entry32SignIsWrong) {
   const PlanarJoints q(-1.2, 2.9, 0.8);
   PlanarMatrix printed = planar_jacobian_inverse(pp, q).J_inv;
   printed(2, 1) = -pp.a2_m * std::sin(q[0]) / planar_jacobian_determinant(pp, q);  // as printed
-  EXPECT_GT((printed * planar_jacobian(pp, q) - PlanarMatrix::Identity()).cwiseAbs().maxCoeff(), 0.5);
+  EXPECT_GT((printed * planar_jacobian(pp, q) - PlanarMatrix::Identity()).cwiseAbs().maxCoeff(),
+            0.5);
 }
 
 TEST(PlanarDifferentialInverse, JointMotionFromTaskMotionReproducesTheJointMotion) {
@@ -176,7 +186,7 @@ TEST(PlanarDifferentialInverse, PrintedEqD18And19MissTheInverseOnTheVelocityTerm
   const PlanarMatrix J = planar_jacobian(pp, q), Jd = planar_jacobian_derivative(pp, q, qd);
   const PlanarTask Xdd = J * qdd + Jd * qd;
   const PlanarMatrix J_inv = J.inverse();
-  const PlanarJoints printed_d18 = J_inv * Xdd - Jd * qd;               // as printed
+  const PlanarJoints printed_d18 = J_inv * Xdd - Jd * qd;                // as printed
   const PlanarJoints printed_d19 = J_inv * Xdd - Jd * J_inv * (J * qd);  // as printed
   EXPECT_GT((printed_d18 - qdd).norm(), 0.1);
   EXPECT_GT((printed_d19 - qdd).norm(), 0.1);

@@ -28,7 +28,8 @@ std::vector<PlanarJoints> random_planar_configurations(int count, std::uint64_t 
 
 double planar_angle_difference(const PlanarJoints& a, const PlanarJoints& b) {
   double worst = 0;
-  for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * kPi)));
+  for (int i = 0; i < 3; ++i)
+    worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * kPi)));
   return worst;
 }
 
@@ -98,7 +99,8 @@ TEST(PlanarForwardKinematics, WristCentreAtQzIsTheSpecSanityValue) {
   EXPECT_NEAR(pp.plane_y_m, 0.1501, 1e-12);
 }
 
-TEST(PlanarInverseKinematics, BothElbowSolutionsReproduceThePoseAndOneIsTheGeneratingConfiguration) {
+TEST(PlanarInverseKinematics,
+     BothElbowSolutionsReproduceThePoseAndOneIsTheGeneratingConfiguration) {
   for (double l6 : {0.0, 0.1}) {
     const PlanarParameters pp = planar_parameters(kinematic_parameters(default_model(), l6));
     for (const auto& q : random_planar_configurations(2000, 104)) {
@@ -156,7 +158,8 @@ TEST(PlanarInverseKinematics, ElbowLabelMatchesTheGeometryAndTheSixDofLabel) {
       for (int k = 0; k < full.count; ++k) {
         if (testing::max_angle_difference(full.solutions[k].q_rad, q6) > 1e-8) continue;
         EXPECT_EQ(full.solutions[k].branch.shoulder, Shoulder::left);
-        EXPECT_EQ(full.solutions[k].branch.elbow == Elbow::up, r.solutions[i].elbow == PlanarElbow::up);
+        EXPECT_EQ(full.solutions[k].branch.elbow == Elbow::up,
+                  r.solutions[i].elbow == PlanarElbow::up);
         ++checked;
       }
     }
@@ -176,12 +179,14 @@ TEST(PlanarInverseKinematics, WristOutsideTheReachAnnulusIsUnreachable) {
   const double rho = std::hypot(pp.a3_m, pp.d4_m);
   for (double angle : {-2.0, 0.3, 1.2}) {
     for (double radius : {pp.a2_m + rho + 1e-6, std::abs(pp.a2_m - rho) - 1e-6, 2.0}) {
-      const PlanarIkResult r = planar_inverse_kinematics(pp, tool_point_with_wrist_at(pp, radius, angle, 0.4));
+      const PlanarIkResult r =
+          planar_inverse_kinematics(pp, tool_point_with_wrist_at(pp, radius, angle, 0.4));
       EXPECT_EQ(r.status, PlanarIkStatus::unreachable) << radius;
       EXPECT_EQ(r.count, 0);
     }
     for (double radius : {pp.a2_m + rho - 1e-6, std::abs(pp.a2_m - rho) + 1e-6}) {
-      const PlanarIkResult r = planar_inverse_kinematics(pp, tool_point_with_wrist_at(pp, radius, angle, 0.4));
+      const PlanarIkResult r =
+          planar_inverse_kinematics(pp, tool_point_with_wrist_at(pp, radius, angle, 0.4));
       EXPECT_EQ(r.status, PlanarIkStatus::regular) << radius;
       EXPECT_EQ(r.count, 2);
     }
@@ -206,8 +211,8 @@ TEST(PlanarInverseKinematics, JointLimitsKeepOnlyInLimitSolutionsAliasedIntoRang
   const PlanarParameters pp = planar_parameters(kinematic_parameters(default_model(), 0.1));
   // theta2 = -200 deg is inside [-225, 45] deg, but atan2 (D.8) returns +160 deg.
   const PlanarJoints q(-200 * kPi / 180, 200 * kPi / 180, -0.3);
-  const PlanarIkResult r = planar_inverse_kinematics(pp, planar_forward_kinematics(pp, q),
-                                                     with_limits());
+  const PlanarIkResult r =
+      planar_inverse_kinematics(pp, planar_forward_kinematics(pp, q), with_limits());
   bool found = false;
   for (int i = 0; i < r.count; ++i) {
     const PlanarIkSolution& s = r.solutions[i];
@@ -233,8 +238,11 @@ TEST(PlanarInverseKinematics, NoSolutionInsideTheLimitsIsReported) {
   pp.lower_limit_rad[0] = free.solutions[0].q_rad[0] + 0.5;
   pp.upper_limit_rad[0] = pp.lower_limit_rad[0] + 0.01;
   for (int i = 0; i < 2; ++i)
-    ASSERT_GT(std::abs(std::remainder(free.solutions[i].q_rad[0] - pp.lower_limit_rad[0] - 0.005, 2 * kPi)), 0.01);
-  const PlanarIkResult r = planar_inverse_kinematics(pp, planar_forward_kinematics(pp, q), with_limits());
+    ASSERT_GT(std::abs(std::remainder(free.solutions[i].q_rad[0] - pp.lower_limit_rad[0] - 0.005,
+                                      2 * kPi)),
+              0.01);
+  const PlanarIkResult r =
+      planar_inverse_kinematics(pp, planar_forward_kinematics(pp, q), with_limits());
   EXPECT_EQ(r.status, PlanarIkStatus::outside_joint_limits);
   EXPECT_EQ(r.count, 0);
   EXPECT_EQ(r.rejected_by_limits, 2);
@@ -244,7 +252,8 @@ TEST(PlanarInverseKinematics, SeedOrdersSolutionsAndPicksTheNearestAlias) {
   const PlanarParameters pp = planar_parameters(kinematic_parameters(default_model(), 0.1));
   for (const auto& q : random_planar_configurations(200, 107)) {
     const PlanarJoints seed = q + PlanarJoints(2 * kPi, -2 * kPi, 4 * kPi);
-    const PlanarIkResult r = planar_inverse_kinematics(pp, planar_forward_kinematics(pp, q), with_seed(seed));
+    const PlanarIkResult r =
+        planar_inverse_kinematics(pp, planar_forward_kinematics(pp, q), with_seed(seed));
     ASSERT_GE(r.count, 1);
     EXPECT_LT((r.solutions[0].q_rad - seed).cwiseAbs().maxCoeff(), 1e-8);
   }
@@ -254,8 +263,9 @@ TEST(PlanarInverseKinematics, RejectsNonFiniteInput) {
   const PlanarParameters pp = planar_parameters(kinematic_parameters(default_model()));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(planar_inverse_kinematics(pp, PlanarTask(0.5, nan, 0)), std::invalid_argument);
-  EXPECT_THROW(planar_inverse_kinematics(pp, PlanarTask(0.5, 0.2, 0), with_seed(PlanarJoints(0, nan, 0))),
-               std::invalid_argument);
+  EXPECT_THROW(
+      planar_inverse_kinematics(pp, PlanarTask(0.5, 0.2, 0), with_seed(PlanarJoints(0, nan, 0))),
+      std::invalid_argument);
   EXPECT_THROW(planar_inverse_kinematics(pp, PlanarTask(0.5, 0.2, 0), with_tolerance(-1)),
                std::invalid_argument);
 }

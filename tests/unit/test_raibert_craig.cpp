@@ -7,11 +7,11 @@
 #include <cmath>
 #include <memory>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
-#include "control/raibert_craig_controller.hpp"
 #include "control/compliance_jacobian.hpp"
+#include "control/raibert_craig_controller.hpp"
 #include "experiment/static_push.hpp"
 #include "model/model.hpp"
 #include "sim/closed_loop_linearisation.hpp"
@@ -23,7 +23,8 @@ namespace {
 DynamicModel exact_robot() {
   DynamicModel dm = dynamic_model(default_model());
   dm.kinematics = kinematic_parameters(default_model(), 0.1);
-  dm.options.include_friction = false;  // its smooth sign at rest is a stiff damper that would hide the loop
+  dm.options.include_friction =
+      false;  // its smooth sign at rest is a stiff damper that would hide the loop
   return dm;
 }
 
@@ -38,7 +39,8 @@ constexpr double kPlaneInclinationRad = -1.17;
 
 struct PushSetup {
   DynamicModel dm = exact_robot();
-  StaticPush push = make_static_push(dm, ControlSpace::planar, push_pose(), planar_plane_normal(kPlaneInclinationRad));
+  StaticPush push = make_static_push(dm, ControlSpace::planar, push_pose(),
+                                     planar_plane_normal(kPlaneInclinationRad));
   ForceLoopGains force;  // thesis: K_f 100, K_fv 500, K_fi 100, F^d 10 N
   JointPdGains gains{Eigen::Vector3d::Constant(1000.0), Eigen::Vector3d::Constant(50.0)};
 
@@ -50,13 +52,15 @@ struct PushSetup {
   }
   ClosedLoopLinearisation linearise(SelectionInverse inverse) const {
     const RaibertCraigController c = controller(inverse);
-    return linearise_closed_loop(push.plant, c, 0.0, push.initial.q_rad, push.initial.qd_rad_s, c.initial_state(), true);
+    return linearise_closed_loop(push.plant, c, 0.0, push.initial.q_rad, push.initial.qd_rad_s,
+                                 c.initial_state(), true);
   }
 };
 
 TEST(RaibertCraig, ThePushPoseIsAnEquilibriumOfBothForms) {
   const PushSetup s;
-  for (SelectionInverse inv : {SelectionInverse::jacobian_inverse, SelectionInverse::pseudo_inverse}) {
+  for (SelectionInverse inv :
+       {SelectionInverse::jacobian_inverse, SelectionInverse::pseudo_inverse}) {
     EXPECT_LT(s.linearise(inv).rates.norm(), 1e-9);
   }
 }
@@ -105,9 +109,11 @@ TEST(RaibertCraig, JacobianInverseRunDivergesWhileThePseudoInverseRunHoldsTheFor
 // (potential) stiffness; the J^-1 one has a skew part, a circulatory field.
 TEST(RaibertCraig, OnlyThePseudoInversePositionStiffnessIsSymmetric) {
   const PushSetup s;
-  const Eigen::MatrixXd Jc = compliance_jacobian(s.dm.kinematics, ControlSpace::planar, s.push.R_c0, push_pose());
+  const Eigen::MatrixXd Jc =
+      compliance_jacobian(s.dm.kinematics, ControlSpace::planar, s.push.R_c0, push_pose());
   const Eigen::Vector3d S(1, 0, 1);  // x_c and phi position-controlled, z_c force-controlled
-  for (SelectionInverse inv : {SelectionInverse::jacobian_inverse, SelectionInverse::pseudo_inverse}) {
+  for (SelectionInverse inv :
+       {SelectionInverse::jacobian_inverse, SelectionInverse::pseudo_inverse}) {
     const Eigen::MatrixXd P = selection_map(Jc, S, inv) * Jc;
     EXPECT_LT((P * P - P).norm(), 1e-10);  // a projector
     const Eigen::MatrixXd skew = 0.5 * (P - P.transpose());
@@ -121,7 +127,8 @@ TEST(RaibertCraig, OnlyThePseudoInversePositionStiffnessIsSymmetric) {
 
 TEST(RaibertCraig, BothFormsAreTheInverseJacobianInFreeMotion) {
   const PushSetup s;
-  const Eigen::MatrixXd Jc = compliance_jacobian(s.dm.kinematics, ControlSpace::planar, s.push.R_c0, push_pose());
+  const Eigen::MatrixXd Jc =
+      compliance_jacobian(s.dm.kinematics, ControlSpace::planar, s.push.R_c0, push_pose());
   const Eigen::Vector3d S = Eigen::Vector3d::Ones();
   const Eigen::MatrixXd a = selection_map(Jc, S, SelectionInverse::jacobian_inverse);
   const Eigen::MatrixXd b = selection_map(Jc, S, SelectionInverse::pseudo_inverse);
@@ -132,7 +139,8 @@ TEST(RaibertCraig, BothFormsAreTheInverseJacobianInFreeMotion) {
 TEST(RaibertCraig, SingularJacobianIsReported) {
   Eigen::MatrixXd Jc = Eigen::Matrix3d::Identity();
   Jc(2, 2) = 0;
-  EXPECT_THROW(selection_map(Jc, Eigen::Vector3d::Ones(), SelectionInverse::jacobian_inverse), std::domain_error);
+  EXPECT_THROW(selection_map(Jc, Eigen::Vector3d::Ones(), SelectionInverse::jacobian_inverse),
+               std::domain_error);
   // the force-controlled row may be singular for the pseudo-inverse: only S J_c is inverted
   Jc = Eigen::Matrix3d::Identity();
   Jc(1, 1) = 0;

@@ -26,7 +26,9 @@ std::vector<fs::path> scenario_files() {
   return out;
 }
 
-Scenario load(const std::string& stem) { return load_scenario_file((kScenarioDir / (stem + ".json")).string()); }
+Scenario load(const std::string& stem) {
+  return load_scenario_file((kScenarioDir / (stem + ".json")).string());
+}
 
 TEST(ScenarioFiles, EveryFileLoadsAndItsTaskIsReachable) {
   const auto files = scenario_files();
@@ -48,9 +50,10 @@ TEST(ScenarioFiles, EveryFileLoadsAndItsTaskIsReachable) {
     EXPECT_TRUE(r.reachable) << to_string(r);
     EXPECT_TRUE(meets(r)) << to_string(r);
     // The run covers the whole task.
-    const double task_end = s.task_kind() == TaskKind::planar
-                                ? make_planar_trajectory(std::get<PlanarTaskParameters>(s.task), 0).end_time_s
-                                : make_sphere_trajectory(std::get<SphereTaskParameters>(s.task)).end_time_s;
+    const double task_end =
+        s.task_kind() == TaskKind::planar
+            ? make_planar_trajectory(std::get<PlanarTaskParameters>(s.task), 0).end_time_s
+            : make_sphere_trajectory(std::get<SphereTaskParameters>(s.task)).end_time_s;
     EXPECT_GE(s.simulation.end_time_s, task_end - 1e-12);
     // Files are written in the canonical form, so a file and its re-serialisation agree.
     EXPECT_TRUE(parse_scenario(scenario_to_json(s), "re") == s);
@@ -59,19 +62,21 @@ TEST(ScenarioFiles, EveryFileLoadsAndItsTaskIsReachable) {
 
 TEST(ScenarioFiles, TheTenThesisExperimentsArePresent) {
   std::vector<std::string> expected = {
-      "planar_dnl_case1",     "planar_dnl_case2",     "planar_dnl_case3",   "planar_passive_case1",
-      "planar_passive_case2", "planar_passive_case3", "sphere_dnl_case1",   "sphere_dnl_case2",
+      "planar_dnl_case1",     "planar_dnl_case2",     "planar_dnl_case3", "planar_passive_case1",
+      "planar_passive_case2", "planar_passive_case3", "sphere_dnl_case1", "sphere_dnl_case2",
       "sphere_passive_case1", "sphere_passive_case2"};
   for (const auto& e : expected) EXPECT_TRUE(fs::exists(kScenarioDir / (e + ".json"))) << e;
 }
 
 TEST(ScenarioFiles, TaskGeometryIsTheTrajectoryLibrarysDefault) {
   // Compare only the task: a default scenario, once with the file's task put in.
-  for (const char* stem : {"planar_dnl_case1", "planar_dnl_case2", "planar_dnl_case3", "planar_passive_case1",
-                           "planar_passive_case2", "planar_passive_case3", "sphere_dnl_case1",
-                           "sphere_dnl_case2", "sphere_passive_case1", "sphere_passive_case2"}) {
+  for (const char* stem :
+       {"planar_dnl_case1", "planar_dnl_case2", "planar_dnl_case3", "planar_passive_case1",
+        "planar_passive_case2", "planar_passive_case3", "sphere_dnl_case1", "sphere_dnl_case2",
+        "sphere_passive_case1", "sphere_passive_case2"}) {
     const Scenario s = load(stem);
-    const TaskKind kind = std::string(stem).rfind("planar", 0) == 0 ? TaskKind::planar : TaskKind::sphere;
+    const TaskKind kind =
+        std::string(stem).rfind("planar", 0) == 0 ? TaskKind::planar : TaskKind::sphere;
     ASSERT_EQ(s.task_kind(), kind) << stem;
     const Scenario d = default_scenario(kind);
     Scenario with_file_task = d;
@@ -80,9 +85,11 @@ TEST(ScenarioFiles, TaskGeometryIsTheTrajectoryLibrarysDefault) {
   }
 }
 
-void expect_diag(const std::vector<double>& v, const std::vector<double>& expected, const char* what) {
+void expect_diag(const std::vector<double>& v, const std::vector<double>& expected,
+                 const char* what) {
   ASSERT_EQ(v.size(), expected.size()) << what;
-  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_DOUBLE_EQ(v[i], expected[i]) << what << "[" << i << "]";
+  for (std::size_t i = 0; i < v.size(); ++i)
+    EXPECT_DOUBLE_EQ(v[i], expected[i]) << what << "[" << i << "]";
 }
 
 TEST(ScenarioFiles, GainsAsPrinted) {
@@ -118,7 +125,8 @@ TEST(ScenarioFiles, GainsAsPrinted) {
         // controller's model knows the friction (the model error is inertial only).
         EXPECT_EQ(s->environment.contact, ContactLaw::bilateral) << s->name;
         EXPECT_TRUE(s->controller.friction_compensation) << s->name;
-        EXPECT_EQ(s->controller.pseudo_inverse, PseudoInverse::euclidean) << s->name;  // (3.18) as printed
+        EXPECT_EQ(s->controller.pseudo_inverse, PseudoInverse::euclidean)
+            << s->name;  // (3.18) as printed
       }
     }
   }
@@ -148,7 +156,8 @@ TEST(ScenarioFiles, CasesAsPrinted) {
       EXPECT_EQ(c2.environment.disturbance.at(t0 + 1.01), 0.0) << c2.name;
       EXPECT_TRUE(c2.environment.stiffness.steps.empty()) << c2.name;
       if (!planar) {
-        EXPECT_FALSE(fs::exists(kScenarioDir / (base + "_case3.json"))) << "no 3-D case 3 in the thesis";
+        EXPECT_FALSE(fs::exists(kScenarioDir / (base + "_case3.json")))
+            << "no 3-D case 3 in the thesis";
         continue;
       }
       // Case 3 (planar only): 50 % model error, k_e 2000 -> 3000 (t = 5 s) -> 2000 (t = 7 s).

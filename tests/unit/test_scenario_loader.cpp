@@ -41,7 +41,8 @@ TEST(ScenarioLoader, DefaultsRoundTrip) {
       const Scenario s = default_scenario(kind, type);
       const Scenario back = parse_scenario(scenario_to_json(s), "roundtrip");
       EXPECT_TRUE(back == s) << scenario_to_json(s);
-      EXPECT_EQ(scenario_to_json(back), scenario_to_json(parse_scenario(scenario_to_json(back), "again")));
+      EXPECT_EQ(scenario_to_json(back),
+                scenario_to_json(parse_scenario(scenario_to_json(back), "again")));
     }
 }
 
@@ -104,14 +105,15 @@ TEST(ScenarioLoader, NotJsonNamesTheFile) {
     parse_scenario("{ not json", "broken.json");
     FAIL();
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("broken.json: not valid JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("broken.json: not valid JSON"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(load_scenario_file("/nonexistent/nowhere.json"), ScenarioError);
 }
 
 TEST(ScenarioLoader, MissingKeys) {
-  for (const char* k : {"format", "name", "description", "tool_length_m", "model_error", "controller",
-                        "task", "environment", "simulation"}) {
+  for (const char* k : {"format", "name", "description", "tool_length_m", "model_error",
+                        "controller", "task", "environment", "simulation"}) {
     json j = default_json(TaskKind::planar);
     j.erase(k);
     EXPECT_NO_FATAL_FAILURE(expect_error(j, k, "missing"));
@@ -165,25 +167,30 @@ TEST(ScenarioLoader, ContactLawAndFrictionCompensation) {
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.contact", "missing"));
   j = default_json(TaskKind::planar);
   j["environment"]["contact"] = "sticky";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.contact", "expected \"unilateral\" or \"bilateral\""));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "environment.contact", "expected \"unilateral\" or \"bilateral\""));
   j = default_json(TaskKind::planar);
   j["controller"].erase("friction_compensation");
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.friction_compensation", "missing"));
   j = default_json(TaskKind::planar);
   j["controller"]["friction_compensation"] = 1;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.friction_compensation", "expected true or false"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "controller.friction_compensation", "expected true or false"));
   j = default_json(TaskKind::planar);
   j["controller"]["pseudo_inverse"] = "moore";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.pseudo_inverse", "expected \"euclidean\" or \"inertia_weighted\""));
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.pseudo_inverse",
+                                       "expected \"euclidean\" or \"inertia_weighted\""));
   j = default_json(TaskKind::planar);
   j["controller"]["pseudo_inverse"] = "inertia_weighted";
-  EXPECT_EQ(parse_scenario(j.dump(), "w.json").controller.pseudo_inverse, PseudoInverse::inertia_weighted);
+  EXPECT_EQ(parse_scenario(j.dump(), "w.json").controller.pseudo_inverse,
+            PseudoInverse::inertia_weighted);
   for (const char* law : {"unilateral", "bilateral"}) {
     j = default_json(TaskKind::sphere);
     j["environment"]["contact"] = law;
     j["controller"]["friction_compensation"] = false;
     const Scenario s = parse_scenario(j.dump(), "law.json");
-    EXPECT_EQ(s.environment.contact, std::string(law) == "unilateral" ? ContactLaw::unilateral : ContactLaw::bilateral);
+    EXPECT_EQ(s.environment.contact,
+              std::string(law) == "unilateral" ? ContactLaw::unilateral : ContactLaw::bilateral);
     EXPECT_FALSE(s.controller.friction_compensation);
     EXPECT_EQ(parse_scenario(scenario_to_json(s), "round trip"), s);
   }
@@ -259,7 +266,8 @@ TEST(ScenarioLoader, OutOfRange) {
   j = default_json(TaskKind::planar);
   j["environment"]["k_e"]["steps"] = {{{"time_s", 7.0}, {"stiffness_N_m", 3000}},
                                       {{"time_s", 5.0}, {"stiffness_N_m", 2000}}};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.k_e.steps[1].time_s", "after the previous step"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "environment.k_e.steps[1].time_s", "after the previous step"));
 }
 
 TEST(ScenarioLoader, TheStructsOwnValidateIsApplied) {
@@ -280,16 +288,19 @@ TEST(ScenarioLoader, UnknownEnumStrings) {
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "format", "expected \"puma560-scenario/1\""));
   j = default_json(TaskKind::planar);
   j["model_error"]["kind"] = "scale";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "model_error.kind", "expected \"none\", \"scaled\" or \"random_box\", got \"scale\""));
+  EXPECT_NO_FATAL_FAILURE(expect_error(
+      j, "model_error.kind", "expected \"none\", \"scaled\" or \"random_box\", got \"scale\""));
   j = default_json(TaskKind::planar);
   j["task"]["kind"] = "cylinder";
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.kind", "expected \"planar\" or \"sphere\""));
   j = default_json(TaskKind::planar);
   j["simulation"]["integrator"] = "euler";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.integrator", "expected \"rk4\" or \"dopri5\""));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "simulation.integrator", "expected \"rk4\" or \"dopri5\""));
   j = default_json(TaskKind::planar);
   j["simulation"]["controller_sample_period_s"] = "sampled";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.controller_sample_period_s", "\"continuous\""));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "simulation.controller_sample_period_s", "\"continuous\""));
 }
 
 TEST(ScenarioLoader, UnknownKeysAreRejected) {

@@ -111,7 +111,9 @@ TEST(SimContact, PlanarArmWithLockedJointsPushesOnAnInclinedPlane) {
   SimulationModel sm = scene();
   sm.free_joints = kPlanarFreeJoints;
   JointVector q0 = JointVector::Zero();
-  q0(1) = -0.6; q0(2) = 0.8; q0(4) = 0.7;
+  q0(1) = -0.6;
+  q0(2) = 0.8;
+  q0(4) = 0.7;
   const double tilt = 20.0 * M_PI / 180.0;
   const Eigen::Vector3d n(-std::sin(tilt), 0, std::cos(tilt));
   PlaneSurface plane;
@@ -121,7 +123,9 @@ TEST(SimContact, PlanarArmWithLockedJointsPushesOnAnInclinedPlane) {
   const DynamicModel& dm = sm.robot;
   const FunctionController ctl([&dm, n](const ControllerInput& in) {
     const Matrix6 J = geometric_jacobian(dm.kinematics, in.q_rad);
-    return (gravity_torque(dm, in.q_rad) + J.topRows<3>().transpose() * (-10.0 * n) - 10.0 * in.qd_rad_s).eval();
+    return (gravity_torque(dm, in.q_rad) + J.topRows<3>().transpose() * (-10.0 * n) -
+            10.0 * in.qd_rad_s)
+        .eval();
   });
   SimulationOptions o;
   o.end_time_s = 6;
@@ -207,7 +211,8 @@ TEST(SimContact, SphereContactForceIncludesTheCurvatureTerm) {
   const PlantRates pr = plant_rates(sm, 0.1, q, qd, 0, 0, true, tau);
   const Matrix6 J = geometric_jacobian(sm.robot.kinematics, q);
   const Eigen::Vector3d v = J.topRows<3>() * qd;
-  const Eigen::Vector3d a = J.topRows<3>() * pr.qdd_rad_s2 + jdot_qdot(sm.robot.kinematics, q, qd).head<3>();
+  const Eigen::Vector3d a =
+      J.topRows<3>() * pr.qdd_rad_s2 + jdot_qdot(sm.robot.kinematics, q, qd).head<3>();
   const Penetration pen = penetration(sm.environment->surface, p, v, a);
   EXPECT_NEAR(pen.delta_m, 2e-3, 1e-12);
   EXPECT_LT(pen.curvature_term_m_s2, -1e-3);  // the term is exercised
@@ -292,7 +297,8 @@ TEST(SimContact, ContactForceSatisfiesTheEnvironmentEquation) {
   tau << 5, 40, 10, 1, 0.5, -0.2;
   const PlantRates pr = plant_rates(sm, 0.1, q, qd, 0, 0, true, tau);
   const Matrix6 J = geometric_jacobian(sm.robot.kinematics, q);
-  const Eigen::Vector3d a = J.topRows<3>() * pr.qdd_rad_s2 + jdot_qdot(sm.robot.kinematics, q, qd).head<3>();
+  const Eigen::Vector3d a =
+      J.topRows<3>() * pr.qdd_rad_s2 + jdot_qdot(sm.robot.kinematics, q, qd).head<3>();
   const Eigen::Vector3d p = forward_kinematics(sm.robot.kinematics, q).translation();
   const Penetration pen = penetration(sm.environment->surface, p, J.topRows<3>() * qd, a);
   EXPECT_NEAR(pen.delta_m, 2e-3, 1e-12);

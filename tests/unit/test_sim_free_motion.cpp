@@ -29,7 +29,9 @@ JointVector falling_pose() {
   return q;
 }
 
-const FunctionController kZeroTorque([](const ControllerInput&) { return JointVector::Zero().eval(); });
+const FunctionController kZeroTorque([](const ControllerInput&) {
+  return JointVector::Zero().eval();
+});
 
 SimulationResult free_fall(Integrator integrator, double step, double end, double tol = 1e-8,
                            bool friction = false, double log_interval = 0) {
@@ -48,14 +50,16 @@ SimulationResult free_fall(Integrator integrator, double step, double end, doubl
 }
 
 double state_error(const SimulationResult& a, const SimulationResult& b) {
-  return std::max((a.q_rad - b.q_rad).cwiseAbs().maxCoeff(), (a.qd_rad_s - b.qd_rad_s).cwiseAbs().maxCoeff());
+  return std::max((a.q_rad - b.q_rad).cwiseAbs().maxCoeff(),
+                  (a.qd_rad_s - b.qd_rad_s).cwiseAbs().maxCoeff());
 }
 
 TEST(SimFreeMotion, FreeFallConservesEnergyWithoutFriction) {
   const SimulationResult r = free_fall(Integrator::rk4, 1e-4, 1.0);
   ASSERT_EQ(r.summary.status, SimulationStatus::completed) << r.summary.message;
   const DynamicModel dm = robot(false);
-  const double E0 = mechanical_energy(dm, r.trace.front().q_rad, r.trace.front().qd_rad_s).total_J();
+  const double E0 =
+      mechanical_energy(dm, r.trace.front().q_rad, r.trace.front().qd_rad_s).total_J();
   double max_kinetic = 0, max_drift = 0;
   for (const TraceSample& s : r.trace) {
     const MechanicalEnergy e = mechanical_energy(dm, s.q_rad, s.qd_rad_s);
@@ -71,7 +75,8 @@ TEST(SimFreeMotion, FrictionDissipatesEnergy) {
   const SimulationResult r = free_fall(Integrator::rk4, 2e-5, 0.2, 1e-8, true);
   ASSERT_EQ(r.summary.status, SimulationStatus::completed) << r.summary.message;
   const DynamicModel dm = robot(true);
-  const double E0 = mechanical_energy(dm, r.trace.front().q_rad, r.trace.front().qd_rad_s).total_J();
+  const double E0 =
+      mechanical_energy(dm, r.trace.front().q_rad, r.trace.front().qd_rad_s).total_J();
   const double E1 = mechanical_energy(dm, r.q_rad, r.qd_rad_s).total_J();
   EXPECT_LT(E1, E0 - 1e-3);
 }
@@ -95,7 +100,8 @@ TEST(SimFreeMotion, AdaptiveIntegratorMeetsItsTolerance) {
     ASSERT_EQ(r.summary.status, SimulationStatus::completed) << r.summary.message;
     const double scale = std::max(r.q_rad.cwiseAbs().maxCoeff(), r.qd_rad_s.cwiseAbs().maxCoeff());
     const double err = state_error(r, ref);
-    EXPECT_LT(err, 10 * tol * (1 + scale)) << "tol " << tol << " steps " << r.summary.accepted_steps;
+    EXPECT_LT(err, 10 * tol * (1 + scale))
+        << "tol " << tol << " steps " << r.summary.accepted_steps;
     if (tol == 1e-6) {
       EXPECT_GT(err, 1e-4 * tol);  // the step really is chosen by the error control
     }
@@ -107,13 +113,19 @@ TEST(SimFreeMotion, LockedJointsFollowTheReducedPlanarModel) {
   sm.robot = robot(false);
   sm.free_joints = kPlanarFreeJoints;
   JointVector q = JointVector::Zero(), qd = JointVector::Zero(), tau = JointVector::Zero();
-  q(1) = -0.7; q(2) = 0.9; q(4) = 0.3;
-  qd(1) = 0.5; qd(2) = -0.4; qd(4) = 1.1;
+  q(1) = -0.7;
+  q(2) = 0.9;
+  q(4) = 0.3;
+  qd(1) = 0.5;
+  qd(2) = -0.4;
+  qd(4) = 1.1;
   tau << 7.0, 20.0, -5.0, 3.0, 0.4, -2.0;  // torques on locked joints are ignored
   const PlantRates pr = plant_rates(sm, 0, q, qd, 0, 0, false, tau);
-  const PlanarJoints qdd = planar_forward_dynamics(planar_dynamic_parameters(sm.robot), planar_joints_of(q),
-                                                   planar_joints_of(qd), planar_joints_of(tau));
-  for (int r = 0; r < 3; ++r) EXPECT_NEAR(pr.qdd_rad_s2(kPlanarJointIndex[r]), qdd(r), 1e-9 * (1 + qdd.norm()));
+  const PlanarJoints qdd =
+      planar_forward_dynamics(planar_dynamic_parameters(sm.robot), planar_joints_of(q),
+                              planar_joints_of(qd), planar_joints_of(tau));
+  for (int r = 0; r < 3; ++r)
+    EXPECT_NEAR(pr.qdd_rad_s2(kPlanarJointIndex[r]), qdd(r), 1e-9 * (1 + qdd.norm()));
   for (int j : kLockedJointIndex) EXPECT_EQ(pr.qdd_rad_s2(j), 0.0);
 
   SimulationOptions o;
@@ -133,7 +145,8 @@ TEST(SimFreeMotion, SampledControllerHoldsItsTorqueBetweenSamples) {
   sm.robot = robot(false);
   const DynamicModel dm = sm.robot;
   const FunctionController pd([&dm](const ControllerInput& in) {
-    return (gravity_torque(dm, in.q_rad) - 20.0 * in.qd_rad_s - 50.0 * (in.q_rad - falling_pose())).eval();
+    return (gravity_torque(dm, in.q_rad) - 20.0 * in.qd_rad_s - 50.0 * (in.q_rad - falling_pose()))
+        .eval();
   });
   SimulationOptions o;
   o.end_time_s = 0.1;
@@ -164,7 +177,8 @@ TEST(SimFreeMotion, NegativeDampingIsReportedAsDivergedAtItsTime) {
   sm.robot = robot(false);
   sm.free_joints = {0};
   const double K = 20, qd0 = 0.01, bound = 10;
-  const FunctionController unstable([K](const ControllerInput& in) { return (K * in.qd_rad_s).eval(); });
+  const FunctionController unstable(
+      [K](const ControllerInput& in) { return (K * in.qd_rad_s).eval(); });
   InitialState x0;
   x0.q_rad = falling_pose();
   x0.qd_rad_s(0) = qd0;
@@ -197,7 +211,8 @@ TEST(SimFreeMotion, TooHighGainForTheSamplePeriodDivergesWhileContinuousIsStable
   x0.qd_rad_s(0) = 0.1;
   const double A11 = joint_space_inertia(sm.robot, x0.q_rad)(0, 0);
   const double Ts = 1e-2, Kd = 3.0 * A11 / Ts;
-  const FunctionController damping([Kd](const ControllerInput& in) { return (-Kd * in.qd_rad_s).eval(); });
+  const FunctionController damping(
+      [Kd](const ControllerInput& in) { return (-Kd * in.qd_rad_s).eval(); });
   SimulationOptions o;
   o.end_time_s = 2;
   o.step_s = 1e-5;
@@ -222,7 +237,9 @@ class ClockIntegrator final : public Controller {
   int state_size() const override { return 1; }
   std::vector<double> initial_state() const override { return {0.0}; }
   JointVector torque(const ControllerInput&) const override { return JointVector::Zero(); }
-  void state_rate(const ControllerInput& in, std::span<double> rate) const override { rate[0] = in.t_s; }
+  void state_rate(const ControllerInput& in, std::span<double> rate) const override {
+    rate[0] = in.t_s;
+  }
 };
 
 TEST(SimFreeMotion, ControllerStateIsIntegratedWithThePlant) {
@@ -261,7 +278,8 @@ TEST(SimFreeMotion, AnExceptionDuringTheRunIsReportedNotThrown) {
   EXPECT_NEAR(r.summary.end_time_s, 0.1, 1e-3);
   EXPECT_NE(r.summary.message.find("lost its sensor"), std::string::npos) << r.summary.message;
   EXPECT_TRUE(r.q_rad.allFinite());
-  const FunctionController at_once([](const ControllerInput&) -> JointVector { throw std::runtime_error("no"); });
+  const FunctionController at_once(
+      [](const ControllerInput&) -> JointVector { throw std::runtime_error("no"); });
   ASSERT_NO_THROW(r = simulate(sm, at_once, x0, o));
   EXPECT_EQ(r.summary.status, SimulationStatus::failed);
   EXPECT_EQ(r.summary.end_time_s, 0.0);

@@ -45,15 +45,18 @@ SimulationOptions options(double t_end) {
 
 // The tool's displacement from X^d along the inward normal z_c: z_c . (p^d - p) [m].
 double normal_yield(const StaticPush& p, const DynamicModel& dm, const JointVector& q) {
-  return p.R_c0.row(2).dot(p.X_0E_desired.translation() - forward_kinematics(dm.kinematics, q).translation());
+  return p.R_c0.row(2).dot(p.X_0E_desired.translation() -
+                           forward_kinematics(dm.kinematics, q).translation());
 }
 double tangential_yield(const StaticPush& p, const DynamicModel& dm, const JointVector& q) {
-  return p.R_c0.row(0).dot(p.X_0E_desired.translation() - forward_kinematics(dm.kinematics, q).translation());
+  return p.R_c0.row(0).dot(p.X_0E_desired.translation() -
+                           forward_kinematics(dm.kinematics, q).translation());
 }
 
 // X^d is 3 mm inside the plane; the spring environment pushes back; at rest the tool exerts
 // F = k_e delta and has yielded d along the normal: F / d is the robot's normal stiffness.
-double measured_normal_stiffness(const Controller& c, const StaticPush& p, const DynamicModel& dm, double* tangential) {
+double measured_normal_stiffness(const Controller& c, const StaticPush& p, const DynamicModel& dm,
+                                 double* tangential) {
   const SimulationResult r = simulate(p.plant, c, p.initial, options(5.0));
   EXPECT_EQ(r.summary.status, SimulationStatus::completed) << r.summary.message;
   EXPECT_LT(r.qd_rad_s.norm(), 1e-3);  // settled (the stiffness check below is the assertion)
@@ -69,7 +72,8 @@ StaticPushOptions push_options() {
 
 TEST(ActiveStiffness, StaticPushMeasuresTheProgrammedCartesianStiffness) {
   const DynamicModel dm = robot();
-  const StaticPush p = make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), push_options());
+  const StaticPush p =
+      make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), push_options());
   const auto hold = std::make_shared<HoldJointReference>(pose());
   for (double K_n : {1000.0, 4000.0}) {
     const ActiveStiffnessController c(dm, kPlanarFreeJoints, ControlSpace::planar, p.R_c0, hold,
@@ -97,19 +101,22 @@ TEST(ActiveStiffness, JointStiffnessIsJTransposeKcJ) {
     JointVector qp = pose(), qm = pose();
     qp[kPlanarFreeJoints[k]] += h;
     qm[kPlanarFreeJoints[k]] -= h;
-    const Pose Xp = forward_kinematics(dm.kinematics, qp), Xm = forward_kinematics(dm.kinematics, qm);
+    const Pose Xp = forward_kinematics(dm.kinematics, qp),
+               Xm = forward_kinematics(dm.kinematics, qm);
     const Eigen::Vector3d dp = (Xp.translation() - Xm.translation()) / (2 * h);
     Jfd(0, k) = p.R_c0.row(0).dot(dp);
     Jfd(1, k) = p.R_c0.row(2).dot(dp);
     Jfd(2, k) = 1.0;  // phi = theta2 + theta3 + theta5
   }
-  const Eigen::MatrixXd expected = Jfd.transpose() * Eigen::Vector3d(3000, 1000, 200).asDiagonal() * Jfd;
+  const Eigen::MatrixXd expected =
+      Jfd.transpose() * Eigen::Vector3d(3000, 1000, 200).asDiagonal() * Jfd;
   EXPECT_LT((Kq - expected).norm(), 1e-5 * expected.norm());
 }
 
 TEST(Impedance, WithoutForceMeasurementTheStaticPushMeasuresK) {
   const DynamicModel dm = robot();
-  const StaticPush p = make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), push_options());
+  const StaticPush p =
+      make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), push_options());
   for (double K_n : {800.0, 2500.0}) {
     const ImpedanceController c(dm, kPlanarFreeJoints, p.reference, Eigen::Vector3d(3000, K_n, 200),
                                 Eigen::Vector3d(200, 150, 5));
@@ -124,9 +131,11 @@ TEST(Impedance, WithoutForceMeasurementTheStaticPushMeasuresK) {
 TEST(Impedance, WithForceMeasurementTheToolFollowsTheProgrammedZStepResponse) {
   const DynamicModel dm = robot();
   const StaticPushOptions po = push_options();
-  const StaticPush p = make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), po);
+  const StaticPush p =
+      make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), po);
   const double Lambda = 2.0, B = 60.0, K = 1000.0, k_e = po.stiffness_N_m, d0 = po.penetration_m;
-  ImpedanceParameters Z{Eigen::Vector2d(Lambda, Lambda), Eigen::Vector2d(B, B), Eigen::Vector2d(K, K)};
+  ImpedanceParameters Z{Eigen::Vector2d(Lambda, Lambda), Eigen::Vector2d(B, B),
+                        Eigen::Vector2d(K, K)};
   const DnlGains inner{Eigen::Vector3d::Constant(25000), Eigen::Vector3d::Constant(158)};
   const AdmittanceImpedanceController c(dm, kPlanarFreeJoints, p.reference, Z, inner);
   const SimulationResult r = simulate(p.plant, c, p.initial, options(1.0));
@@ -137,7 +146,8 @@ TEST(Impedance, WithForceMeasurementTheToolFollowsTheProgrammedZStepResponse) {
   for (const TraceSample& s : r.trace) {
     const double t = s.t_s;
     const double predicted =
-        d_inf * (1 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t)));
+        d_inf *
+        (1 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t)));
     worst = std::max(worst, std::abs(normal_yield(p, dm, s.q_rad) - predicted));
   }
   EXPECT_LT(worst, 0.02 * d_inf);
@@ -153,7 +163,8 @@ TEST(ExternalHybrid, SteadyForceIsTheDesiredForceWhateverTheStiffness) {
     StaticPushOptions po;
     po.penetration_m = 0.001;
     po.stiffness_N_m = k_e;
-    const StaticPush p = make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), po);
+    const StaticPush p =
+        make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), po);
     const DnlGains inner{Eigen::Vector3d::Constant(25000), Eigen::Vector3d::Constant(158)};
     ExternalForceLoopGains fg;
     fg.C_p_m_N = 0;
@@ -163,8 +174,10 @@ TEST(ExternalHybrid, SteadyForceIsTheDesiredForceWhateverTheStiffness) {
     const SimulationResult r = simulate(p.plant, c, p.initial, options(4.0));
     ASSERT_EQ(r.summary.status, SimulationStatus::completed) << r.summary.message;
     EXPECT_NEAR(r.trace.back().measured_force_N, fg.F_desired_N, 0.01) << "k_e = " << k_e;
-    EXPECT_GT(std::abs(r.trace.front().measured_force_N - fg.F_desired_N), 1.0);  // it did have to move
-    EXPECT_LT(std::abs(tangential_yield(p, dm, r.q_rad)), 1e-5);  // position-controlled along the plane
+    EXPECT_GT(std::abs(r.trace.front().measured_force_N - fg.F_desired_N),
+              1.0);  // it did have to move
+    EXPECT_LT(std::abs(tangential_yield(p, dm, r.q_rad)),
+              1e-5);  // position-controlled along the plane
   }
 }
 

@@ -27,9 +27,9 @@ TEST(TrajectoryBangBang, MatchesThesisEq33To36ForTheDecreasingSemicircleAngle) {
   for (double t = 0; t <= tf; t += 0.01) {
     double s, sd, sdd;
     if (t <= t1) {
-      s = a0 - 0.5 * a * t * t, sd = -a * t, sdd = -a;               // (3.3)
+      s = a0 - 0.5 * a * t * t, sd = -a * t, sdd = -a;  // (3.3)
     } else if (t <= tf - t1) {
-      s = a0 - v * (t - t1 / 2), sd = -v, sdd = 0;                   // (3.4)
+      s = a0 - v * (t - t1 / 2), sd = -v, sdd = 0;  // (3.4)
     } else {
       s = af + 0.5 * a * (t - tf) * (t - tf), sd = a * (t - tf), sdd = a;  // (3.5)
     }
@@ -53,7 +53,7 @@ TEST(TrajectoryBangBang, MatchesThesisEq310To313ShiftedToThePhaseStart) {
     if (t <= tf1 + t2) {
       r = rho - 0.5 * a * (t - tf1) * (t - tf1), rd = -a * (t - tf1);  // (3.10)
     } else if (t <= tf2 - t2) {
-      r = rho - v * (t - tf1 - t2 / 2), rd = -v;                       // (3.11) corrected
+      r = rho - v * (t - tf1 - t2 / 2), rd = -v;  // (3.11) corrected
     } else {
       r = -rho + 0.5 * a * (t - tf2) * (t - tf2), rd = a * (t - tf2);  // (3.12)
     }
@@ -167,14 +167,20 @@ void expect_rejected(const std::function<void()>& f, const std::string& must_men
 TEST(TrajectoryBangBang, InfeasibleParametersAreRejectedNamingTheValue) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NO_FATAL_FAILURE(expect_rejected([] { bang_bang_profile(0, 1, 0.0, 0.1); }, "duration_s"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected([] { bang_bang_profile(0, 1, -1.0, 0.1); }, "duration_s"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected([] { bang_bang_profile(0, 1, 1.0, 0.0); }, "acceleration_time_s"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected([] { bang_bang_profile(0, 1, -1.0, 0.1); }, "duration_s"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected([] { bang_bang_profile(0, 1, 1.0, 0.0); }, "acceleration_time_s"));
   EXPECT_NO_FATAL_FAILURE(expect_rejected([] { bang_bang_profile(0, 1, 1.0, 0.6); }, "0.600000"));
   EXPECT_NO_FATAL_FAILURE(expect_rejected([=] { bang_bang_profile(nan, 1, 1.0, 0.2); }, "start"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected([=] { bang_bang_profile(0, 1, 1.0, 0.2, nan); }, "start_time_s"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected([] { bang_bang_time_optimal(0, 1, 0.0, 1.0); }, "max_rate"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected([] { bang_bang_time_optimal(0, 1, 1.0, -2.0); }, "max_acceleration"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected([=] { bang_bang_time_optimal(0, nan, 1.0, 1.0); }, "end"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected([=] { bang_bang_profile(0, 1, 1.0, 0.2, nan); }, "start_time_s"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected([] { bang_bang_time_optimal(0, 1, 0.0, 1.0); }, "max_rate"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected([] { bang_bang_time_optimal(0, 1, 1.0, -2.0); }, "max_acceleration"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected([=] { bang_bang_time_optimal(0, nan, 1.0, 1.0); }, "end"));
 }
 
 }  // namespace

@@ -31,9 +31,14 @@ PlanarTrajectory with_dwell(double dwell_s) {
 }
 
 std::vector<double> switching_times(const PlanarTrajectory& t) {
-  return {0.0, t.alpha.acceleration_time_s, t.contact_time_s - t.alpha.acceleration_time_s, t.contact_time_s,
-          t.sliding_start_s, t.sliding_start_s + t.r.acceleration_time_s,
-          t.end_time_s - t.r.acceleration_time_s, t.end_time_s};
+  return {0.0,
+          t.alpha.acceleration_time_s,
+          t.contact_time_s - t.alpha.acceleration_time_s,
+          t.contact_time_s,
+          t.sliding_start_s,
+          t.sliding_start_s + t.r.acceleration_time_s,
+          t.end_time_s - t.r.acceleration_time_s,
+          t.end_time_s};
 }
 
 TEST(TrajectoryPlanarTask, VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular) {
@@ -51,7 +56,8 @@ TEST(TrajectoryPlanarTask, VelocitiesAndAccelerationsAreFiniteDifferencesIncludi
       if (near) continue;
       ++checked;
       const PlanarTaskSample s = planar_task_sample(traj, t);
-      const PlanarTaskSample sp = planar_task_sample(traj, t + h), sm = planar_task_sample(traj, t - h);
+      const PlanarTaskSample sp = planar_task_sample(traj, t + h),
+                             sm = planar_task_sample(traj, t - h);
       EXPECT_LT(((sp.X - sm.X) / (2 * h) - s.Xd).cwiseAbs().maxCoeff(), 1e-8) << t;
       EXPECT_LT(((sp.Xd - sm.Xd) / (2 * h) - s.Xdd).cwiseAbs().maxCoeff(), 1e-7) << t;
       const TaskSample &c = s.cartesian, &cp = sp.cartesian, &cm = sm.cartesian;
@@ -59,7 +65,8 @@ TEST(TrajectoryPlanarTask, VelocitiesAndAccelerationsAreFiniteDifferencesIncludi
       EXPECT_LT(((cp.v_0E_m_s - cm.v_0E_m_s) / (2 * h) - c.a_0E_m_s2).cwiseAbs().maxCoeff(), 1e-7);
       const Eigen::Vector3d w_fd = vee((cp.R_0E - cm.R_0E) / (2 * h) * c.R_0E.transpose());
       EXPECT_LT((w_fd - c.w_0E_rad_s).cwiseAbs().maxCoeff(), 1e-8);
-      EXPECT_LT(((cp.w_0E_rad_s - cm.w_0E_rad_s) / (2 * h) - c.wd_0E_rad_s2).cwiseAbs().maxCoeff(), 1e-7);
+      EXPECT_LT(((cp.w_0E_rad_s - cm.w_0E_rad_s) / (2 * h) - c.wd_0E_rad_s2).cwiseAbs().maxCoeff(),
+                1e-7);
       ASSERT_TRUE(c.euler_defined);
       const Eigen::Vector3d ep(cp.euler.alpha_rad, cp.euler.beta_rad, cp.euler.gamma_rad);
       const Eigen::Vector3d em(cm.euler.alpha_rad, cm.euler.beta_rad, cm.euler.gamma_rad);
@@ -93,7 +100,8 @@ TEST(TrajectoryPlanarTask, FreeMotionStartsAndEndsAtRestAndContactBeginsWithZero
   }
   // Approaching A the normal velocity goes to zero linearly (bang-bang deceleration).
   const double dt = 1e-3;
-  const double vn = planar_task_sample(traj, traj.contact_time_s - dt).cartesian.v_0E_m_s.dot(plane.normal_0);
+  const double vn =
+      planar_task_sample(traj, traj.contact_time_s - dt).cartesian.v_0E_m_s.dot(plane.normal_0);
   EXPECT_LT(vn, 0.0);  // moving towards the plane
   EXPECT_LT(std::abs(vn), 1e-3);
 }
@@ -102,7 +110,8 @@ TEST(TrajectoryPlanarTask, PositionAndVelocityAreContinuousAtEveryPhaseBoundary)
   for (double dwell : {0.0, 0.7}) {
     const PlanarTrajectory traj = with_dwell(dwell);
     for (double ts : switching_times(traj)) {
-      const PlanarTaskSample l = planar_task_sample(traj, ts - 1e-9), r = planar_task_sample(traj, ts + 1e-9);
+      const PlanarTaskSample l = planar_task_sample(traj, ts - 1e-9),
+                             r = planar_task_sample(traj, ts + 1e-9);
       EXPECT_LT((l.X - r.X).cwiseAbs().maxCoeff(), 1e-8) << ts;
       EXPECT_LT((l.Xd - r.Xd).cwiseAbs().maxCoeff(), 1e-8) << ts;
     }
@@ -112,7 +121,8 @@ TEST(TrajectoryPlanarTask, PositionAndVelocityAreContinuousAtEveryPhaseBoundary)
 TEST(TrajectoryPlanarTask, AccelerationsStayWithinTheBangBangBounds) {
   const PlanarTrajectory traj = with_dwell(0.3);
   const PlanarTaskParameters& p = traj.params;
-  const double a_alpha = std::abs(traj.alpha.acceleration), v_alpha = std::abs(traj.alpha.cruise_rate);
+  const double a_alpha = std::abs(traj.alpha.acceleration),
+               v_alpha = std::abs(traj.alpha.cruise_rate);
   EXPECT_NEAR(v_alpha, kPi / (p.free_duration_s - p.free_acceleration_time_s), 1e-14);
   const double a_r = std::abs(traj.r.acceleration);
   for (double t = -0.1; t < traj.end_time_s + 0.1; t += 1e-3) {
@@ -172,10 +182,12 @@ TEST(TrajectoryPlanarTask, OrientationFollowsEq32AndTheToolIsAlongTheInwardNorma
     if (s.cartesian.phase == TaskPhase::free_motion) {
       double alpha = std::atan2(s.X[1] - p.centre_z_m, s.X[0] - p.centre_x_m);
       while (alpha < p.plane_angle_rad - 1e-9) alpha += 2 * kPi;  // alpha in [beta0, beta0 + pi]
-      EXPECT_NEAR(std::remainder(beta - 0.5 * (alpha + p.plane_angle_rad - kPi), 2 * kPi), 0.0, 1e-12);  // (3.2)
+      EXPECT_NEAR(std::remainder(beta - 0.5 * (alpha + p.plane_angle_rad - kPi), 2 * kPi), 0.0,
+                  1e-12);  // (3.2)
     } else {
       EXPECT_LT((zE + plane.normal_0).norm(), 1e-15);
-      EXPECT_NEAR(std::remainder(beta - (p.plane_angle_rad - kPi / 2), 2 * kPi), 0.0, 1e-14);  // (3.14)
+      EXPECT_NEAR(std::remainder(beta - (p.plane_angle_rad - kPi / 2), 2 * kPi), 0.0,
+                  1e-14);  // (3.14)
     }
     EXPECT_LT((s.cartesian.surface_normal_0 - plane.normal_0).norm(), 1e-15);
   }
@@ -212,8 +224,10 @@ TEST(TrajectoryPlanarTask, BadParametersAreRejectedNamingTheField) {
   expect_rejected(with([](auto& p) { p.tool_length_m = -0.1; }), "tool_length_m");
   expect_rejected(with([=](auto& p) { p.centre_x_m = nan; }), "centre_x_m");
   expect_rejected(with([](auto& p) { p.free_duration_s = 0; }), "free_duration_s");
-  expect_rejected(with([](auto& p) { p.free_acceleration_time_s = 2.0; }), "free_acceleration_time_s");
-  expect_rejected(with([](auto& p) { p.sliding_acceleration_time_s = 0; }), "sliding_acceleration_time_s");
+  expect_rejected(with([](auto& p) { p.free_acceleration_time_s = 2.0; }),
+                  "free_acceleration_time_s");
+  expect_rejected(with([](auto& p) { p.sliding_acceleration_time_s = 0; }),
+                  "sliding_acceleration_time_s");
   expect_rejected(with([](auto& p) { p.contact_dwell_s = -1; }), "contact_dwell_s");
   expect_rejected(with([](auto& p) { p.plane_angle_rad = 4.0; }), "plane_angle_rad");
   expect_rejected(with([=](auto& p) { p.sliding_end_r_m = nan; }), "sliding_end_r_m");

@@ -57,7 +57,8 @@ TEST(TrajectoryReachability, PlanarReportAgreesWithThePlanarInverseKinematics) {
       if (ik.solutions[i].elbow == PlanarElbow::up) up = &ik.solutions[i];
     ASSERT_NE(up, nullptr) << k * dt;
     for (int j = 0; j < 3; ++j)
-      min_margin = std::min({min_margin, up->q_rad[j] - pp.lower_limit_rad[j], pp.upper_limit_rad[j] - up->q_rad[j]});
+      min_margin = std::min(
+          {min_margin, up->q_rad[j] - pp.lower_limit_rad[j], pp.upper_limit_rad[j] - up->q_rad[j]});
     const Eigen::MatrixXd J = planar_jacobian(pp, up->q_rad);
     min_sigma = std::min(min_sigma, singular_value_measures(J).sigma_min);
   }

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "trajectory/sphere_task.hpp"
 
@@ -24,9 +24,14 @@ Eigen::Vector3d vee(const Eigen::Matrix3d& W) {
 }
 
 std::vector<double> switching_times(const SphereTrajectory& t) {
-  return {0.0, t.approach.acceleration_time_s, t.contact_time_s - t.approach.acceleration_time_s,
-          t.contact_time_s, t.path_start_s, t.path_start_s + t.u.acceleration_time_s,
-          t.end_time_s - t.u.acceleration_time_s, t.end_time_s};
+  return {0.0,
+          t.approach.acceleration_time_s,
+          t.contact_time_s - t.approach.acceleration_time_s,
+          t.contact_time_s,
+          t.path_start_s,
+          t.path_start_s + t.u.acceleration_time_s,
+          t.end_time_s - t.u.acceleration_time_s,
+          t.end_time_s};
 }
 
 SphereTrajectory default_with_dwell(double dwell) {
@@ -52,17 +57,26 @@ TEST(TrajectorySphereTask, VelocitiesAndAccelerationsAreFiniteDifferencesIncludi
       const TaskSample c = sphere_task_sample(traj, t), cp = sphere_task_sample(traj, t + h),
                        cm = sphere_task_sample(traj, t - h);
       EXPECT_LT(((cp.p_0E_m - cm.p_0E_m) / (2 * h) - c.v_0E_m_s).cwiseAbs().maxCoeff(), 1e-8) << t;
-      EXPECT_LT(((cp.v_0E_m_s - cm.v_0E_m_s) / (2 * h) - c.a_0E_m_s2).cwiseAbs().maxCoeff(), 1e-7) << t;
+      EXPECT_LT(((cp.v_0E_m_s - cm.v_0E_m_s) / (2 * h) - c.a_0E_m_s2).cwiseAbs().maxCoeff(), 1e-7)
+          << t;
       const Eigen::Vector3d w_fd = vee((cp.R_0E - cm.R_0E) / (2 * h) * c.R_0E.transpose());
       EXPECT_LT((w_fd - c.w_0E_rad_s).cwiseAbs().maxCoeff(), 1e-8) << t;
-      EXPECT_LT(((cp.w_0E_rad_s - cm.w_0E_rad_s) / (2 * h) - c.wd_0E_rad_s2).cwiseAbs().maxCoeff(), 1e-7) << t;
-      EXPECT_LT((c.R_0E.transpose() * c.R_0E - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-14);
+      EXPECT_LT(((cp.w_0E_rad_s - cm.w_0E_rad_s) / (2 * h) - c.wd_0E_rad_s2).cwiseAbs().maxCoeff(),
+                1e-7)
+          << t;
+      EXPECT_LT((c.R_0E.transpose() * c.R_0E - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
+                1e-14);
       // Euler angles (canonical, no wrap on the default path) and their derivatives.
       ASSERT_TRUE(c.euler_defined && cp.euler_defined && cm.euler_defined) << t;
       const Eigen::Vector3d ep(cp.euler.alpha_rad, cp.euler.beta_rad, cp.euler.gamma_rad);
       const Eigen::Vector3d em(cm.euler.alpha_rad, cm.euler.beta_rad, cm.euler.gamma_rad);
       EXPECT_LT(((ep - em) / (2 * h) - c.euler_rate_rad_s).cwiseAbs().maxCoeff(), 1e-7) << t;
-      EXPECT_LT(((cp.euler_rate_rad_s - cm.euler_rate_rad_s) / (2 * h) - c.euler_acceleration_rad_s2).cwiseAbs().maxCoeff(), 1e-6) << t;
+      EXPECT_LT(
+          ((cp.euler_rate_rad_s - cm.euler_rate_rad_s) / (2 * h) - c.euler_acceleration_rad_s2)
+              .cwiseAbs()
+              .maxCoeff(),
+          1e-6)
+          << t;
     }
   }
 }
@@ -88,7 +102,8 @@ TEST(TrajectorySphereTask, Eq355EulerAnglesAreTheCanonicalTriple) {
   for (double t = traj.path_start_s + 0.013; t < traj.end_time_s; t += 0.1) {
     const TaskSample s = sphere_task_sample(traj, t);
     const ProfileSample u = evaluate(traj.u, t), v = evaluate(traj.v, t);
-    EXPECT_LT((rotation_from_euler_zyz({v.s, u.s + kPi, v.s}) - s.R_0E).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LT((rotation_from_euler_zyz({v.s, u.s + kPi, v.s}) - s.R_0E).cwiseAbs().maxCoeff(),
+              1e-14);
     EXPECT_NEAR(std::remainder(s.euler.alpha_rad - (v.s + kPi), 2 * kPi), 0.0, 1e-12);
     EXPECT_NEAR(s.euler.beta_rad, kPi - u.s, 1e-12);
     EXPECT_NEAR(std::remainder(s.euler.gamma_rad - (v.s + kPi), 2 * kPi), 0.0, 1e-12);
@@ -110,7 +125,10 @@ TEST(TrajectorySphereTask, ApproachEndsAtRestAtThePoseWhereThePathStarts) {
   // And starts at rest at the given start pose.
   const TaskSample t0 = sphere_task_sample(traj, 0.0);
   EXPECT_LT((t0.p_0E_m - traj.params.approach_start_0_m).norm(), 1e-15);
-  EXPECT_LT((t0.R_0E - rotation_from_euler_zyz(traj.params.approach_start_orientation)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((t0.R_0E - rotation_from_euler_zyz(traj.params.approach_start_orientation))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-14);
   EXPECT_EQ(t0.twist_0E().cwiseAbs().maxCoeff(), 0.0);
 }
 
@@ -118,7 +136,8 @@ TEST(TrajectorySphereTask, PositionAndVelocityAreContinuousAtEveryPhaseBoundary)
   for (double dwell : {0.0, 0.4}) {
     const SphereTrajectory traj = default_with_dwell(dwell);
     for (double ts : switching_times(traj)) {
-      const TaskSample l = sphere_task_sample(traj, ts - 1e-9), r = sphere_task_sample(traj, ts + 1e-9);
+      const TaskSample l = sphere_task_sample(traj, ts - 1e-9),
+                       r = sphere_task_sample(traj, ts + 1e-9);
       EXPECT_LT((l.p_0E_m - r.p_0E_m).norm(), 1e-8) << ts;
       EXPECT_LT((l.R_0E - r.R_0E).cwiseAbs().maxCoeff(), 1e-8) << ts;
       EXPECT_LT((l.twist_0E() - r.twist_0E()).cwiseAbs().maxCoeff(), 1e-8) << ts;
@@ -157,16 +176,25 @@ TEST(TrajectorySphereTask, BadParametersAreRejectedNamingTheField) {
     change(p);
     return p;
   };
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.sphere_radius_m = -0.1; }), "sphere_radius_m"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([=](auto& p) { p.sphere_centre_0_m.y() = nan; }), "sphere_centre_0_m[1]"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.u_start_rad = 0.05; }), "u_start_rad"));    // near the pole
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.u_end_rad = kPi - 0.01; }), "u_end_rad"));  // near the other pole
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.path_acceleration_time_s = 4.0; }), "path_acceleration_time_s"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.approach_duration_s = 0; }), "approach_duration_s"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([=](auto& p) { p.approach_start_orientation.beta_rad = nan; }), "beta_rad"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected(with([](auto& p) { p.sphere_radius_m = -0.1; }), "sphere_radius_m"));
+  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([=](auto& p) { p.sphere_centre_0_m.y() = nan; }),
+                                          "sphere_centre_0_m[1]"));
+  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.u_start_rad = 0.05; }),
+                                          "u_start_rad"));  // near the pole
+  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.u_end_rad = kPi - 0.01; }),
+                                          "u_end_rad"));  // near the other pole
+  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.path_acceleration_time_s = 4.0; }),
+                                          "path_acceleration_time_s"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected(with([](auto& p) { p.approach_duration_s = 0; }), "approach_duration_s"));
+  EXPECT_NO_FATAL_FAILURE(expect_rejected(
+      with([=](auto& p) { p.approach_start_orientation.beta_rad = nan; }), "beta_rad"));
   // A start point behind the tangent plane: the straight approach would cross the sphere.
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.approach_start_0_m = p.sphere_centre_0_m; }), "approach_start_0_m"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.euler_margin_rad = 0; }), "euler_margin_rad"));
+  EXPECT_NO_FATAL_FAILURE(expect_rejected(
+      with([](auto& p) { p.approach_start_0_m = p.sphere_centre_0_m; }), "approach_start_0_m"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_rejected(with([](auto& p) { p.euler_margin_rad = 0; }), "euler_margin_rad"));
 }
 
 }  // namespace

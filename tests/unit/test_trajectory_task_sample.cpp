@@ -15,7 +15,9 @@ Eigen::Vector3d vee(const Eigen::Matrix3d& W) {
 }
 
 // A known smooth Euler path with beta in (0.4, 2.7) and no wrap of alpha, gamma.
-Eigen::Vector3d e_of(double t) { return {0.3 + 0.8 * t - 0.2 * t * t, 1.5 + 0.9 * std::sin(t), -0.4 + 0.5 * t * t}; }
+Eigen::Vector3d e_of(double t) {
+  return {0.3 + 0.8 * t - 0.2 * t * t, 1.5 + 0.9 * std::sin(t), -0.4 + 0.5 * t * t};
+}
 Eigen::Vector3d ed_of(double t) { return {0.8 - 0.4 * t, 0.9 * std::cos(t), t}; }
 Eigen::Vector3d edd_of(double t) { return {-0.4, -0.9 * std::sin(t), 1.0}; }
 Eigen::Matrix3d R_of(double t) {
@@ -30,7 +32,9 @@ TEST(TrajectoryEuler, AnglesRatesAndAccelerationsAreRecoveredFromRotationAndAngu
     s.R_0E = R_of(t);
     // w and w_dot by finite differences of R only (no use of E_zyz).
     s.w_0E_rad_s = vee((R_of(t + h) - R_of(t - h)) / (2 * h) * s.R_0E.transpose());
-    auto w_at = [&](double x) { return vee((R_of(x + h) - R_of(x - h)) / (2 * h) * R_of(x).transpose()); };
+    auto w_at = [&](double x) {
+      return vee((R_of(x + h) - R_of(x - h)) / (2 * h) * R_of(x).transpose());
+    };
     s.wd_0E_rad_s2 = (w_at(t + 1e-4) - w_at(t - 1e-4)) / 2e-4;
     fill_euler_zyz(s);
     ASSERT_TRUE(s.euler_defined);
@@ -48,8 +52,12 @@ TEST(TrajectoryEuler, RateMatrixDerivativeIsTheFiniteDifferenceOfEq163) {
   for (double t = -1.0; t <= 1.5; t += 0.1) {
     const Eigen::Vector3d e = e_of(t), ed = ed_of(t);
     const Eigen::Matrix3d fd = (euler_zyz_rate_matrix({e_of(t + h)[0], e_of(t + h)[1], 0}) -
-                                euler_zyz_rate_matrix({e_of(t - h)[0], e_of(t - h)[1], 0})) / (2 * h);
-    EXPECT_LT((euler_zyz_rate_matrix_derivative({e[0], e[1], e[2]}, ed[0], ed[1]) - fd).cwiseAbs().maxCoeff(), 1e-9);
+                                euler_zyz_rate_matrix({e_of(t - h)[0], e_of(t - h)[1], 0})) /
+                               (2 * h);
+    EXPECT_LT((euler_zyz_rate_matrix_derivative({e[0], e[1], e[2]}, ed[0], ed[1]) - fd)
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-9);
   }
 }
 

@@ -37,9 +37,9 @@ struct Inputs {
   KDL::Chain fast_chain, oracle_chain;  // KDL solvers keep references: these must outlive them
   std::vector<puma::JointVector> q;
   std::vector<KDL::JntArray> q_kdl;
-  std::vector<puma::Pose> X_0E;            // FK of q: the IK targets
+  std::vector<puma::Pose> X_0E;  // FK of q: the IK targets
   std::vector<KDL::Frame> X_0E_kdl;
-  std::vector<KDL::JntArray> q_lma_init;   // q perturbed: the LMA seeds
+  std::vector<KDL::JntArray> q_lma_init;  // q perturbed: the LMA seeds
 
   Inputs() {
     const puma::Model& model = puma::default_model();

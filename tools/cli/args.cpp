@@ -57,8 +57,9 @@ std::string help_text(const CommandSpec& spec) {
   out << "\n\n" << spec.description << "\n\noptions:\n";
   std::size_t width = std::string("-h, --help").size();
   auto label = [](const OptionSpec& o) {
-    return o.kind == OptionKind::flag || o.kind == OptionKind::positional ? o.name
-                                                                          : o.name + " " + o.metavar;
+    return o.kind == OptionKind::flag || o.kind == OptionKind::positional
+               ? o.name
+               : o.name + " " + o.metavar;
   };
   for (const OptionSpec& o : spec.options) width = std::max(width, label(o).size());
   auto row = [&](const std::string& l, const std::string& help) {
@@ -93,9 +94,10 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& token = args[i];
     if (!is_option_token(token)) {
-      const auto positional = std::find_if(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) {
-        return o.kind == OptionKind::positional && !out.has(o.name);
-      });
+      const auto positional =
+          std::find_if(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) {
+            return o.kind == OptionKind::positional && !out.has(o.name);
+          });
       if (positional != spec.options.end()) {
         out.set(positional->name, token);
         continue;
@@ -132,8 +134,9 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
   }
   for (const OptionSpec& o : spec.options)
     if (o.required && !out.has(o.name))
-      throw UsageError(o.kind == OptionKind::positional ? "missing " + o.name
-                                                        : "missing required option " + o.name + " " + o.metavar);
+      throw UsageError(o.kind == OptionKind::positional
+                           ? "missing " + o.name
+                           : "missing required option " + o.name + " " + o.metavar);
   return out;
 }
 

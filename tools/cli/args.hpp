@@ -21,9 +21,9 @@ class UsageError : public std::runtime_error {
 };
 
 enum class OptionKind {
-  flag,     // --json: no value
-  value,    // --tool 0.1: exactly one token (or --tool=0.1)
-  numbers,  // --q 0,0.1,... : one token, or several tokens up to the next --option
+  flag,        // --json: no value
+  value,       // --tool 0.1: exactly one token (or --tool=0.1)
+  numbers,     // --q 0,0.1,... : one token, or several tokens up to the next --option
   positional,  // FILE: a bare argument (name = metavar, stored under that name); at most one
 };
 

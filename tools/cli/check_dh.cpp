@@ -84,7 +84,10 @@ std::string report_text(const DhCheckReport& r) {
     for (const DhCheckDifference& d : g.differences) {
       s << "      " << d.key << ": ";
       if (!d.note.empty())
-        s << d.note << (std::isnan(d.actual) && d.key != "validation" ? " (reference " + number(d.reference) + ")" : "");
+        s << d.note
+          << (std::isnan(d.actual) && d.key != "validation"
+                  ? " (reference " + number(d.reference) + ")"
+                  : "");
       else
         s << "reference " << number(d.reference) << ", file " << number(d.actual) << " (diff "
           << (d.actual - d.reference >= 0 ? "+" : "") << number(d.actual - d.reference) << ")";
@@ -157,7 +160,8 @@ int run_check_dh(const ParsedArgs& args) {
 
 const Command& check_dh_command() {
   static const Command c{
-      {"check-dh", "guard: a model data file against the published DH table and parameters",
+      {"check-dh",
+       "guard: a model data file against the published DH table and parameters",
        "Checks a model data file (default: the embedded lib/model/puma560_akb.json) the\n"
        "way a CI guard would, and prints every difference:\n"
        "  data_file         the file parses and passes the loader's validation\n"

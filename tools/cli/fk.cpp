@@ -15,12 +15,9 @@ namespace {
 
 const char* to_string(EulerCase c) {
   switch (c) {
-    case EulerCase::regular:
-      return "regular";
-    case EulerCase::beta_zero:
-      return "beta_zero";
-    case EulerCase::beta_pi:
-      return "beta_pi";
+    case EulerCase::regular: return "regular";
+    case EulerCase::beta_zero: return "beta_zero";
+    case EulerCase::beta_pi: return "beta_pi";
   }
   return "unknown";
 }

@@ -13,9 +13,7 @@ void write(const Json& j, int depth, std::string& out) {
   const std::string pad(2 * (depth + 1), ' ');
   const std::string close_pad(2 * depth, ' ');
   switch (j.type()) {
-    case Json::value_t::number_float:
-      out += format_double(j.get<double>());
-      return;
+    case Json::value_t::number_float: out += format_double(j.get<double>()); return;
     case Json::value_t::object: {
       if (j.empty()) {
         out += "{}";

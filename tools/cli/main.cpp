@@ -21,8 +21,8 @@ constexpr int kExitUsage = 2;
 constexpr int kExitInternal = 3;
 
 std::array<const Command*, 8> commands() {
-  return {&puma::cli::fk_command(),     &puma::cli::ik_command(),     &puma::cli::jac_command(),
-          &puma::cli::dyn_command(),    &puma::cli::sim_command(),    &puma::cli::verify_command(),
+  return {&puma::cli::fk_command(),     &puma::cli::ik_command(),      &puma::cli::jac_command(),
+          &puma::cli::dyn_command(),    &puma::cli::sim_command(),     &puma::cli::verify_command(),
           &puma::cli::report_command(), &puma::cli::check_dh_command()};
 }
 

@@ -35,7 +35,9 @@ std::string trim(const std::string& s) {
 std::string inline_html(const std::string& text) {
   std::string out;
   std::size_t i = 0;
-  auto find_close = [&](const std::string& marker, std::size_t from) { return text.find(marker, from); };
+  auto find_close = [&](const std::string& marker, std::size_t from) {
+    return text.find(marker, from);
+  };
   while (i < text.size()) {
     const char c = text[i];
     if (c == '`') {
@@ -49,8 +51,7 @@ std::string inline_html(const std::string& text) {
     if (c == '[') {
       const std::size_t close = find_close("](", i + 1);
       const std::size_t end = close == std::string::npos ? close : find_close(")", close + 2);
-      if (close != std::string::npos && end != std::string::npos &&
-          text.find('\n', i) > end) {
+      if (close != std::string::npos && end != std::string::npos && text.find('\n', i) > end) {
         out += "<a href=\"" + html_escape(text.substr(close + 2, end - close - 2)) + "\">" +
                inline_html(text.substr(i + 1, close - i - 1)) + "</a>";
         i = end + 1;
@@ -115,8 +116,10 @@ bool is_separator_row(const std::string& line) {
 std::string slug(const std::string& text) {
   std::string s;
   for (char c : text) {
-    if (std::isalnum(static_cast<unsigned char>(c))) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    else if (!s.empty() && s.back() != '-') s += '-';
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!s.empty() && s.back() != '-')
+      s += '-';
   }
   while (!s.empty() && s.back() == '-') s.pop_back();
   return s;
@@ -124,7 +127,8 @@ std::string slug(const std::string& text) {
 
 }  // namespace
 
-std::string markdown_to_html(const std::string& markdown, int heading_shift, const std::string& id_prefix) {
+std::string markdown_to_html(const std::string& markdown, int heading_shift,
+                             const std::string& id_prefix) {
   std::vector<std::string> lines;
   {
     std::istringstream in(markdown);
@@ -151,7 +155,8 @@ std::string markdown_to_html(const std::string& markdown, int heading_shift, con
     if (starts_with(t, "```")) {
       flush_paragraph();
       out += "<pre><code>";
-      for (++i; i < lines.size() && !starts_with(trim(lines[i]), "```"); ++i) out += html_escape(lines[i]) + "\n";
+      for (++i; i < lines.size() && !starts_with(trim(lines[i]), "```"); ++i)
+        out += html_escape(lines[i]) + "\n";
       out += "</code></pre>\n";
       ++i;
       continue;
@@ -168,7 +173,8 @@ std::string markdown_to_html(const std::string& markdown, int heading_shift, con
         continue;
       }
     }
-    if (t.find('|') != std::string::npos && i + 1 < lines.size() && is_separator_row(lines[i + 1])) {
+    if (t.find('|') != std::string::npos && i + 1 < lines.size() &&
+        is_separator_row(lines[i + 1])) {
       flush_paragraph();
       out += "<table>\n<thead><tr>";
       for (const std::string& c : table_cells(line)) out += "<th>" + inline_html(c) + "</th>";
@@ -193,7 +199,8 @@ std::string markdown_to_html(const std::string& markdown, int heading_shift, con
         const std::string u = trim(lines[i]);
         const bool b = starts_with(u, "- ") || starts_with(u, "* ");
         const bool n = !b && !u.empty() && std::isdigit(static_cast<unsigned char>(u[0])) &&
-                       u.find(". ") != std::string::npos && u.find_first_not_of("0123456789") == u.find(". ");
+                       u.find(". ") != std::string::npos &&
+                       u.find_first_not_of("0123456789") == u.find(". ");
         if (!(bullet ? b : n)) break;
         std::string item = trim(u.substr(bullet ? 2 : u.find(". ") + 2));
         // Continuation lines (indented, not a new item) belong to the item.

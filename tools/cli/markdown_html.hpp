@@ -14,6 +14,7 @@ std::string html_escape(const std::string& text);
 // Renders `markdown`; headings are shifted down by `heading_shift` levels (a program's
 // "# Title" becomes <h3> inside a report section with heading_shift 2), at most <h6>.
 // `id_prefix` makes the heading ids unique in the page.
-std::string markdown_to_html(const std::string& markdown, int heading_shift, const std::string& id_prefix);
+std::string markdown_to_html(const std::string& markdown, int heading_shift,
+                             const std::string& id_prefix);
 
 }  // namespace puma::cli

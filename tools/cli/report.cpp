@@ -72,8 +72,8 @@ class Progress {
   }
   void tick(const std::string& detail) {
     if (quiet_ || !tty_) return;
-    std::string line = "[" + std::to_string(k_) + "/" + std::to_string(total_) + "] " + name_ + "  " +
-                       std::to_string(static_cast<int>(elapsed())) + " s  " + detail;
+    std::string line = "[" + std::to_string(k_) + "/" + std::to_string(total_) + "] " + name_ +
+                       "  " + std::to_string(static_cast<int>(elapsed())) + " s  " + detail;
     if (line.size() > 110) line.resize(110);
     std::cerr << "\r\033[K" << line << std::flush;
   }
@@ -81,7 +81,8 @@ class Progress {
     if (quiet_) return;
     std::ostringstream s;
     s.precision(3);
-    s << "[" << k_ << "/" << total_ << "] " << name_ << ": " << o.status << " (" << o.seconds << " s)";
+    s << "[" << k_ << "/" << total_ << "] " << name_ << ": " << o.status << " (" << o.seconds
+      << " s)";
     if (!o.message.empty()) s << " — " << o.message;
     std::cerr << (tty_ ? "\r\033[K" : "") << s.str() << "\n";
   }
@@ -134,7 +135,8 @@ std::string tail_of(const fs::path& p, std::size_t lines) {
   std::vector<std::string> all;
   for (std::string l; std::getline(in, l);) all.push_back(l);
   std::string s;
-  for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) s += all[i] + " ";
+  for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i)
+    s += all[i] + " ";
   return s;
 }
 
@@ -143,7 +145,8 @@ std::string tail_of(const fs::path& p, std::size_t lines) {
 void write_quick_scenarios(const fs::path& source, const fs::path& dir) {
   fs::create_directories(dir);
   for (const char* name : {"planar_dnl_case1", "sphere_passive_case1"}) {
-    Scenario s = load_scenario_file((source / "scenarios" / (std::string(name) + ".json")).string());
+    Scenario s =
+        load_scenario_file((source / "scenarios" / (std::string(name) + ".json")).string());
     s.simulation.end_time_s = name[0] == 'p' ? 4.0 : 4.0;
     write_text(dir / (std::string(name) + ".json"), scenario_to_json(s));
   }
@@ -163,8 +166,9 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
       write_text(dir / "stdout.txt", summary_table(summary));
       o.exit_code = all_checks_pass(summary) ? 0 : 1;
     } else if (step.runner == StepRunner::builtin_check_dh) {
-      const DhCheckReport r = check_dh(embedded_model_json(), "<embedded lib/model/puma560_akb.json>",
-                                       reference_entries(), reference_description());
+      const DhCheckReport r =
+          check_dh(embedded_model_json(), "<embedded lib/model/puma560_akb.json>",
+                   reference_entries(), reference_description());
       write_text(dir / "check_dh.json", dump_json(check_dh_json(r)));
       write_text(dir / "check_dh.md", check_dh_markdown(r));
       o.exit_code = r.pass() ? 0 : 1;
@@ -182,8 +186,11 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
         if (rc != 0) ++failures;
       }
       o.exit_code = failures == 0 && !runs.empty() ? 0 : 1;
-      if (runs.empty()) o.message = "no experiment traces to plot";
-      else if (failures) o.message = std::to_string(failures) + " of " + std::to_string(runs.size()) + " plots failed";
+      if (runs.empty())
+        o.message = "no experiment traces to plot";
+      else if (failures)
+        o.message =
+            std::to_string(failures) + " of " + std::to_string(runs.size()) + " plots failed";
     } else {
       const fs::path binary = bin_dir() / step.program;
       if (!fs::exists(binary)) {
@@ -204,27 +211,34 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
   }
   o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (o.status.empty()) {
-    if (o.exit_code == 0) o.status = step.kind == StepKind::check ? "pass" : "ran";
-    else if (o.exit_code == 1 && (step.kind == StepKind::check || step.runner == StepRunner::script)) o.status = "fail";
-    else o.status = "error";
+    if (o.exit_code == 0)
+      o.status = step.kind == StepKind::check ? "pass" : "ran";
+    else if (o.exit_code == 1 &&
+             (step.kind == StepKind::check || step.runner == StepRunner::script))
+      o.status = "fail";
+    else
+      o.status = "error";
   }
   if (o.message.empty() && o.status == "fail") o.message = "the check failed (exit 1)";
   if (o.message.empty() && o.status == "error")
-    o.message = "exit status " + std::to_string(o.exit_code) + ": " + tail_of(dir / "stderr.txt", 3);
+    o.message =
+        "exit status " + std::to_string(o.exit_code) + ": " + tail_of(dir / "stderr.txt", 3);
   return o;
 }
 
 int run_report(const ParsedArgs& args) {
   ReportSettings s;
   s.quick = args.has("--quick");
-  if (const std::string* t = args.value("--threads")) s.threads = static_cast<int>(parse_integer(*t, 1, 64, "--threads"));
+  if (const std::string* t = args.value("--threads"))
+    s.threads = static_cast<int>(parse_integer(*t, 1, 64, "--threads"));
   s.out_dir = args.value("--out") ? *args.value("--out") : kReportDir;
   s.source_dir = args.value("--source") ? *args.value("--source") : PUMA_SOURCE_DIR;
   if (!fs::exists(fs::path(s.source_dir) / "scenarios"))
     throw UsageError("--source: '" + s.source_dir + "' has no scenarios/ folder");
   std::error_code ec;
   fs::create_directories(s.out_dir, ec);
-  if (ec || !fs::is_directory(s.out_dir)) throw UsageError("--out: cannot create '" + s.out_dir + "'");
+  if (ec || !fs::is_directory(s.out_dir))
+    throw UsageError("--out: cannot create '" + s.out_dir + "'");
   if (s.quick) write_quick_scenarios(s.source_dir, fs::path(s.out_dir) / "quick_scenarios");
 
   std::vector<ReportStep> steps = report_steps(s);
@@ -232,7 +246,8 @@ int run_report(const ParsedArgs& args) {
     std::vector<ReportStep> kept;
     std::istringstream in(*only);
     for (std::string name; std::getline(in, name, ',');) {
-      const auto it = std::find_if(steps.begin(), steps.end(), [&](const ReportStep& x) { return x.name == name; });
+      const auto it = std::find_if(steps.begin(), steps.end(),
+                                   [&](const ReportStep& x) { return x.name == name; });
       if (it == steps.end()) throw UsageError("--only: no step '" + name + "'");
       kept.push_back(*it);
     }
@@ -251,15 +266,19 @@ int run_report(const ParsedArgs& args) {
   const Json summary = report_summary(steps, outcomes, s);
   const fs::path out(s.out_dir);
   write_text(out / "summary.json", dump_json(summary));
-  write_text(out / "timing.json",
-             dump_json(Json{{"total_seconds", std::chrono::duration<double>(Clock::now() - t0).count()}, {"steps", timing}}));
+  write_text(
+      out / "timing.json",
+      dump_json(Json{{"total_seconds", std::chrono::duration<double>(Clock::now() - t0).count()},
+                     {"steps", timing}}));
   write_text(out / "report.md", report_markdown_document(summary, steps, s.out_dir));
   write_text(out / "index.html", report_html_document(summary, steps, s.out_dir));
   const bool pass = summary.at("pass").get<bool>();
-  std::cout << "report: " << (pass ? "PASS" : "FAIL") << " (" << steps.size() << " steps) -> " << s.out_dir
-            << "/index.html, report.md, summary.json\n";
+  std::cout << "report: " << (pass ? "PASS" : "FAIL") << " (" << steps.size() << " steps) -> "
+            << s.out_dir << "/index.html, report.md, summary.json\n";
   for (std::size_t i = 0; i < steps.size(); ++i)
-    if (!outcome_ok(outcomes[i])) std::cout << "  " << steps[i].name << ": " << outcomes[i].status << " — " << outcomes[i].message << "\n";
+    if (!outcome_ok(outcomes[i]))
+      std::cout << "  " << steps[i].name << ": " << outcomes[i].status << " — "
+                << outcomes[i].message << "\n";
   return pass ? 0 : 1;
 }
 
@@ -267,12 +286,14 @@ int run_report(const ParsedArgs& args) {
 
 const Command& report_command() {
   static const Command c{
-      {"report", "the main job: every check and analysis, into one report folder",
+      {"report",
+       "the main job: every check and analysis, into one report folder",
        "Runs the whole verification and writes the report: the kinematics and dynamics\n"
        "verification, the check-dh guard, ik_verify, singularity_map, workspace, the ten\n"
        "thesis experiments with the claims table and their figures, worst_case,\n"
        "lyapunov_check, gain_margins, the equation audit (with the generated errata), the\n"
-       "comparison of the chapter-2 control structures and the golden comparisons (the analysis programs are found next to this binary).\n"
+       "comparison of the chapter-2 control structures and the golden comparisons (the analysis "
+       "programs are found next to this binary).\n"
        "Each step writes into DIR/<step>/ (its own JSON, Markdown, figures, stdout.txt and\n"
        "stderr.txt); then\n"
        "DIR/summary.json (every headline number and the status of every step), timing.json,\n"
@@ -282,9 +303,11 @@ const Command& report_command() {
        {{"--out", OptionKind::value, "DIR", "the report folder (created); default reports/latest"},
         {"--quick", OptionKind::flag, "", "tiny sample counts: seconds, for the test suite"},
         {"--threads", OptionKind::value, "N", "threads of each analysis program; default 2"},
-        {"--only", OptionKind::value, "STEPS", "comma-separated step names to run (the report covers only them)"},
+        {"--only", OptionKind::value, "STEPS",
+         "comma-separated step names to run (the report covers only them)"},
         {"--source", OptionKind::value, "DIR",
-         "the source tree (scenarios/, tools/, tests/golden/traces); default the\none this binary was built from"},
+         "the source tree (scenarios/, tools/, tests/golden/traces); default the\none this binary "
+         "was built from"},
         {"--quiet", OptionKind::flag, "", "no progress display"}},
        "Exit status: 0 when every step ran and every check passed (a thesis claim that does\n"
        "not hold is a finding, not a failure), 1 when a check failed or a step could not\n"

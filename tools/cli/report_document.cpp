@@ -55,7 +55,8 @@ std::string base64(const std::string& bytes) {
   out.reserve((bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
                        static_cast<unsigned char>(bytes[i + 2]);
     out += t[(v >> 18) & 63];
     out += t[(v >> 12) & 63];
@@ -128,7 +129,10 @@ Json report_summary(const std::vector<ReportStep>& steps, const std::vector<Step
         const Json::json_pointer ptr(hl.pointer);
         if (doc.contains(ptr)) v = doc.at(ptr);
       }
-      h.push_back({{"label", hl.label}, {"value", v}, {"unit", hl.unit}, {"source", s.json + "#" + hl.pointer}});
+      h.push_back({{"label", hl.label},
+                   {"value", v},
+                   {"unit", hl.unit},
+                   {"source", s.json + "#" + hl.pointer}});
     }
     js.push_back({{"name", s.name},
                   {"title", s.title},
@@ -148,29 +152,37 @@ std::string report_markdown_document(const Json& summary, const std::vector<Repo
   std::ostringstream s;
   s << "# PUMA 560 reference tool: verification report\n\n"
     << "Result: **" << (summary.at("pass").get<bool>() ? "PASS" : "FAIL") << "** — version "
-    << summary.at("version").get<std::string>() << ", commit `" << summary.at("commit").get<std::string>() << "`"
-    << (summary.at("settings").at("quick").get<bool>() ? ", quick settings" : ", default settings") << ".\n\n"
+    << summary.at("version").get<std::string>() << ", commit `"
+    << summary.at("commit").get<std::string>() << "`"
+    << (summary.at("settings").at("quick").get<bool>() ? ", quick settings" : ", default settings")
+    << ".\n\n"
     << "| step | kind | result | headline |\n|---|---|---|---|\n";
   for (const Json& st : summary.at("steps")) {
     std::string head;
     for (const Json& h : st.at("headlines"))
-      head += (head.empty() ? "" : "; ") + h.at("label").get<std::string>() + " " + value_text(h.at("value")) +
-              (h.at("unit").get<std::string>().empty() ? "" : " " + h.at("unit").get<std::string>());
-    s << "| [" << st.at("title").get<std::string>() << "](#" << st.at("name").get<std::string>() << ") | "
-      << st.at("kind").get<std::string>() << " | " << status_word(st.at("status")) << " | " << head << " |\n";
+      head +=
+          (head.empty() ? "" : "; ") + h.at("label").get<std::string>() + " " +
+          value_text(h.at("value")) +
+          (h.at("unit").get<std::string>().empty() ? "" : " " + h.at("unit").get<std::string>());
+    s << "| [" << st.at("title").get<std::string>() << "](#" << st.at("name").get<std::string>()
+      << ") | " << st.at("kind").get<std::string>() << " | " << status_word(st.at("status"))
+      << " | " << head << " |\n";
   }
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const ReportStep& step = steps[i];
     const Json& st = summary.at("steps").at(i);
-    s << "\n## " << step.title << "\n\n" << "Result: " << status_word(st.at("status"))
-      << (st.at("message").get<std::string>().empty() ? "" : " — " + st.at("message").get<std::string>())
+    s << "\n## " << step.title << "\n\n"
+      << "Result: " << status_word(st.at("status"))
+      << (st.at("message").get<std::string>().empty() ? ""
+                                                      : " — " + st.at("message").get<std::string>())
       << ". Files: `" << step.name << "/`.\n\n";
     for (const std::string& md : step.markdown) {
       std::string text = read_file(fs::path(dir) / step.name / md);
       // Shift the program's headings one level down.
       std::string shifted;
       std::istringstream in(text);
-      for (std::string line; std::getline(in, line);) shifted += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
+      for (std::string line; std::getline(in, line);)
+        shifted += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
       s << shifted << "\n";
     }
     for (const fs::path& f : figure_files(step, dir)) {
@@ -190,30 +202,37 @@ std::string report_html_document(const Json& summary, const std::vector<ReportSt
     << "body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222}\n"
     << "table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}td,th{border:1px solid #bbb;"
        "padding:2px 6px;text-align:left;vertical-align:top}th{background:#eee}\n"
-    << ".badge{display:inline-block;padding:2px 8px;border-radius:4px;font-weight:bold;color:#fff}\n"
+    << ".badge{display:inline-block;padding:2px "
+       "8px;border-radius:4px;font-weight:bold;color:#fff}\n"
     << ".pass,.ran{background:#2a7d2a}.fail,.error{background:#b22222}\n"
     << "#result{font-size:1.4em;padding:0.4em;border-radius:6px;color:#fff}\n"
     << "pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:0.85em}\n"
-    << "figure{display:inline-block;margin:0.3em}figure img,figure svg{max-width:560px;height:auto}\n"
+    << "figure{display:inline-block;margin:0.3em}figure img,figure "
+       "svg{max-width:560px;height:auto}\n"
     << "section{border-top:2px solid #ccc;margin-top:1.5em}\n</style>\n</head>\n<body>\n"
     << "<h1>PUMA 560 reference tool: verification report</h1>\n"
-    << "<div id=\"result\" class=\"" << (pass ? "pass" : "fail") << "\">" << (pass ? "PASS" : "FAIL")
-    << ": every step " << (pass ? "ran and every check passed" : "did not pass, see the table") << "</div>\n"
+    << "<div id=\"result\" class=\"" << (pass ? "pass" : "fail") << "\">"
+    << (pass ? "PASS" : "FAIL") << ": every step "
+    << (pass ? "ran and every check passed" : "did not pass, see the table") << "</div>\n"
     << "<p>Version " << html_escape(summary.at("version").get<std::string>()) << ", commit <code>"
     << html_escape(summary.at("commit").get<std::string>()) << "</code>, "
     << (summary.at("settings").at("quick").get<bool>() ? "quick settings" : "default settings")
     << ". Generated by <code>puma report</code> from the JSON and Markdown files of each step "
        "(machine-readable: <code>summary.json</code>).</p>\n"
-    << "<table id=\"steps\">\n<thead><tr><th>step</th><th>kind</th><th>result</th><th>headline</th></tr></thead>\n<tbody>\n";
+    << "<table "
+       "id=\"steps\">\n<thead><tr><th>step</th><th>kind</th><th>result</th><th>headline</th></tr></"
+       "thead>\n<tbody>\n";
   for (const Json& st : summary.at("steps")) {
     const std::string status = st.at("status");
     std::string head;
     for (const Json& x : st.at("headlines"))
-      head += (head.empty() ? "" : "<br>") + html_escape(x.at("label").get<std::string>()) + ": <b>" +
-              html_escape(value_text(x.at("value"))) + "</b> " + html_escape(x.at("unit").get<std::string>());
-    h << "<tr><td><a href=\"#" << html_escape(st.at("name")) << "\">" << html_escape(st.at("title")) << "</a></td><td>"
-      << html_escape(st.at("kind")) << "</td><td><span class=\"badge " << html_escape(status) << "\">"
-      << status_word(status) << "</span></td><td>" << head << "</td></tr>\n";
+      head += (head.empty() ? "" : "<br>") + html_escape(x.at("label").get<std::string>()) +
+              ": <b>" + html_escape(value_text(x.at("value"))) + "</b> " +
+              html_escape(x.at("unit").get<std::string>());
+    h << "<tr><td><a href=\"#" << html_escape(st.at("name")) << "\">" << html_escape(st.at("title"))
+      << "</a></td><td>" << html_escape(st.at("kind")) << "</td><td><span class=\"badge "
+      << html_escape(status) << "\">" << status_word(status) << "</span></td><td>" << head
+      << "</td></tr>\n";
   }
   h << "</tbody>\n</table>\n";
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -221,21 +240,22 @@ std::string report_html_document(const Json& summary, const std::vector<ReportSt
     const Json& st = summary.at("steps").at(i);
     const std::string status = st.at("status");
     h << "<section id=\"" << html_escape(step.name) << "\">\n<h2>" << html_escape(step.title)
-      << " <span class=\"badge " << html_escape(status) << "\">" << status_word(status) << "</span></h2>\n";
+      << " <span class=\"badge " << html_escape(status) << "\">" << status_word(status)
+      << "</span></h2>\n";
     if (!st.at("message").get<std::string>().empty())
       h << "<p>" << html_escape(st.at("message").get<std::string>()) << "</p>\n";
     const std::string stdout_text = read_file(fs::path(dir) / step.name / "stdout.txt");
     if (!stdout_text.empty())
-      h << "<details open><summary>Program summary (stdout)</summary><pre>" << html_escape(stdout_text)
-        << "</pre></details>\n";
+      h << "<details open><summary>Program summary (stdout)</summary><pre>"
+        << html_escape(stdout_text) << "</pre></details>\n";
     for (const std::string& md : step.markdown) {
       const std::string text = read_file(fs::path(dir) / step.name / md);
       if (!text.empty()) h << markdown_to_html(text, 2, step.name + "-");
     }
     const std::vector<fs::path> figs = figure_files(step, dir);
     if (!figs.empty()) {
-      h << "<details" << (step.name == "figures" ? "" : " open") << "><summary>Figures (" << figs.size()
-        << ")</summary>\n";
+      h << "<details" << (step.name == "figures" ? "" : " open") << "><summary>Figures ("
+        << figs.size() << ")</summary>\n";
       for (const fs::path& f : figs) {
         const std::string bytes = read_file(f);
         const std::string rel = fs::relative(f, dir).string();
@@ -243,7 +263,8 @@ std::string report_html_document(const Json& summary, const std::vector<ReportSt
         if (f.extension() == ".svg")
           h << inline_svg(bytes);
         else
-          h << "<img alt=\"" << html_escape(rel) << "\" src=\"data:image/png;base64," << base64(bytes) << "\">";
+          h << "<img alt=\"" << html_escape(rel) << "\" src=\"data:image/png;base64,"
+            << base64(bytes) << "\">";
         h << "<figcaption>" << html_escape(rel) << "</figcaption></figure>\n";
       }
       h << "</details>\n";

@@ -24,13 +24,13 @@ struct Headline {
 };
 
 struct ReportStep {
-  std::string name;   // folder under the report directory, and the HTML section id
+  std::string name;  // folder under the report directory, and the HTML section id
   std::string title;
   StepKind kind = StepKind::analysis;
   StepRunner runner = StepRunner::program;
-  std::string program;            // binary next to `puma` (program) or script path (script)
-  std::vector<std::string> args;  // --out DIR is added by the runner (program steps)
-  std::string json;               // main JSON output, relative to the step folder
+  std::string program;                // binary next to `puma` (program) or script path (script)
+  std::vector<std::string> args;      // --out DIR is added by the runner (program steps)
+  std::string json;                   // main JSON output, relative to the step folder
   std::vector<std::string> markdown;  // Markdown files embedded in the report
   std::vector<std::string> figures;   // SVG/PNG files (relative, may use <run>/ folders)
   std::vector<Headline> headlines;

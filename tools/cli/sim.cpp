@@ -24,8 +24,9 @@ std::string text_summary(const Experiment& e, const ExperimentResult& r) {
   char buf[512];
   std::string out = "puma sim: " + s.name + " (" + e.scenario.controller.type + ")\n";
   std::snprintf(buf, sizeof buf, "  status %s at t = %.6g s%s%s\n",
-                s.simulation.status == SimulationStatus::completed ? "completed"
-                : s.simulation.status == SimulationStatus::diverged ? "DIVERGED" : "FAILED",
+                s.simulation.status == SimulationStatus::completed  ? "completed"
+                : s.simulation.status == SimulationStatus::diverged ? "DIVERGED"
+                                                                    : "FAILED",
                 s.simulation.end_time_s, s.simulation.message.empty() ? "" : ": ",
                 s.simulation.message.c_str());
   out += buf;
@@ -36,13 +37,15 @@ std::string text_summary(const Experiment& e, const ExperimentResult& r) {
   }
   if (s.contact.present) {
     const PhaseSummary& c = s.contact;
-    std::snprintf(buf, sizeof buf,
-                  "  contact      onset t = %.4f s at normal speed %.3e m/s; settled (t >= %.3g s):\n"
-                  "               max |e_c| x %.3e y %.3e z %.3e m, max |e_o| %.3e deg, max |F - F^d| %.3e N\n",
-                  s.contact_onset_time_s, s.contact_onset_normal_speed_m_s, c.settled_from_s,
-                  c.settled_max_abs_compliance_error_m[0], c.settled_max_abs_compliance_error_m[1],
-                  c.settled_max_abs_compliance_error_m[2], c.settled_max_abs_orientation_error_deg.maxCoeff(),
-                  c.settled_max_force_error_N);
+    std::snprintf(
+        buf, sizeof buf,
+        "  contact      onset t = %.4f s at normal speed %.3e m/s; settled (t >= %.3g s):\n"
+        "               max |e_c| x %.3e y %.3e z %.3e m, max |e_o| %.3e deg, max |F - F^d| %.3e "
+        "N\n",
+        s.contact_onset_time_s, s.contact_onset_normal_speed_m_s, c.settled_from_s,
+        c.settled_max_abs_compliance_error_m[0], c.settled_max_abs_compliance_error_m[1],
+        c.settled_max_abs_compliance_error_m[2], c.settled_max_abs_orientation_error_deg.maxCoeff(),
+        c.settled_max_force_error_N);
     out += buf;
   }
   std::snprintf(buf, sizeof buf, "  joint limits %s, torque limits %s\n",
@@ -71,7 +74,8 @@ int run_sim(const ParsedArgs& args) {
   if (const std::string* out = args.value("--out")) {
     std::error_code ec;
     std::filesystem::create_directories(*out, ec);
-    if (ec) throw std::invalid_argument("cannot create the output folder " + *out + ": " + ec.message());
+    if (ec)
+      throw std::invalid_argument("cannot create the output folder " + *out + ": " + ec.message());
     write_file(std::filesystem::path(*out) / "trace.csv", trace_csv(result.rows));
     write_file(std::filesystem::path(*out) / "summary.json", summary);
     if (!args.has("--quiet")) std::cout << text_summary(experiment, result);
@@ -85,7 +89,8 @@ int run_sim(const ParsedArgs& args) {
 
 const Command& sim_command() {
   static const Command c{
-      {"sim", "run a scenario file (a thesis experiment) and write its trace and summary",
+      {"sim",
+       "run a scenario file (a thesis experiment) and write its trace and summary",
        "Runs the closed-loop simulation a scenario file describes (format\n"
        "puma560-scenario/1, see scenarios/): the PUMA 560 with friction, the environment of\n"
        "(1.84)-(1.85), the hybrid DNL/PID or Passive/PID controller with the scenario's\n"

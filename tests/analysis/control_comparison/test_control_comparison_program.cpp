@@ -11,7 +11,8 @@ using puma_analysis_test::TempDir;
 
 TEST(ControlComparisonProgram, QuickRunWritesBothFilesWithEveryStructure) {
   const TempDir d;
-  const auto r = run_program(CONTROL_COMPARISON_BINARY, {"--quick", "--tasks", "planar", "--out", d.path().string()});
+  const auto r = run_program(CONTROL_COMPARISON_BINARY,
+                             {"--quick", "--tasks", "planar", "--out", d.path().string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(d.path() / "control_comparison.json"));
   EXPECT_EQ(j["format"], "puma560-control-comparison/1");
@@ -29,9 +30,16 @@ TEST(ControlComparisonProgram, QuickRunWritesBothFilesWithEveryStructure) {
 
 TEST(ControlComparisonProgram, FilesAreByteIdenticalForOneAndTwoThreads) {
   const TempDir a, b;
-  ASSERT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--quick", "--tasks", "planar", "--threads", "1", "--out", a.path().string()}).exit_code, 0);
-  ASSERT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--quick", "--tasks", "planar", "--threads", "2", "--out", b.path().string()}).exit_code, 0);
-  EXPECT_EQ(slurp(a.path() / "control_comparison.json"), slurp(b.path() / "control_comparison.json"));
+  ASSERT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--quick", "--tasks", "planar", "--threads",
+                                                    "1", "--out", a.path().string()})
+                .exit_code,
+            0);
+  ASSERT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--quick", "--tasks", "planar", "--threads",
+                                                    "2", "--out", b.path().string()})
+                .exit_code,
+            0);
+  EXPECT_EQ(slurp(a.path() / "control_comparison.json"),
+            slurp(b.path() / "control_comparison.json"));
   EXPECT_EQ(slurp(a.path() / "control_comparison.md"), slurp(b.path() / "control_comparison.md"));
 }
 
@@ -39,6 +47,7 @@ TEST(ControlComparisonProgram, BadUsageExitsTwo) {
   EXPECT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--threads", "0"}).exit_code, 2);
   EXPECT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--tasks", "cube"}).exit_code, 2);
   EXPECT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--bogus"}).exit_code, 2);
-  EXPECT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--scenarios", "/nonexistent/folder"}).exit_code, 2);
+  EXPECT_EQ(
+      run_program(CONTROL_COMPARISON_BINARY, {"--scenarios", "/nonexistent/folder"}).exit_code, 2);
   EXPECT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--help"}).exit_code, 0);
 }

@@ -55,7 +55,8 @@ TEST(EquationAudit, PrintedEq156IsATypoAndItsCorrectedFormPasses) {
 }
 
 TEST(EquationAudit, KnownTyposAreClassifiedAsTyposWithAPassingCorrection) {
-  for (const char* id : {"(1.38)", "(1.48)", "(1.33)", "(D.17)", "(D.18)", "(D.19)", "(3.11)", "(3.16)", "(3.25)", "(3.54)"}) {
+  for (const char* id : {"(1.38)", "(1.48)", "(1.33)", "(D.17)", "(D.18)", "(D.19)", "(3.11)",
+                         "(3.16)", "(3.25)", "(3.54)"}) {
     const EntryResult r = audit(id);
     EXPECT_EQ(r.classification, Classification::typo) << id;
     EXPECT_GT(r.printed_failures, 0) << id;
@@ -64,7 +65,8 @@ TEST(EquationAudit, KnownTyposAreClassifiedAsTyposWithAPassingCorrection) {
 }
 
 TEST(EquationAudit, SubstantiveErrorsAreClassifiedAsSuch) {
-  for (const char* id : {"(1.70)", "(1.68)-(1.69)", "(1.76)", "(3.6)", "(3.21)", "(3.51)-(3.53)", "(3.61)", "(3.65)"}) {
+  for (const char* id : {"(1.70)", "(1.68)-(1.69)", "(1.76)", "(3.6)", "(3.21)", "(3.51)-(3.53)",
+                         "(3.61)", "(3.65)"}) {
     const EntryResult r = audit(id);
     EXPECT_EQ(r.classification, Classification::substantive) << id;
     EXPECT_EQ(r.corrected_failures, 0) << id;
@@ -76,8 +78,8 @@ TEST(EquationAudit, SubstantiveErrorsAreClassifiedAsSuch) {
 }
 
 TEST(EquationAudit, KnownCorrectEquationsHold) {
-  for (const char* id : {"(1.12)", "(1.13)", "(1.31)", "(1.36)", "(1.54)-(1.55)", "(1.66)-(1.67)", "(D.2)", "(D.7)", "(3.43)", "(3.45)",
-                         "(3.48)", "(3.18)"}) {
+  for (const char* id : {"(1.12)", "(1.13)", "(1.31)", "(1.36)", "(1.54)-(1.55)", "(1.66)-(1.67)",
+                         "(D.2)", "(D.7)", "(3.43)", "(3.45)", "(3.48)", "(3.18)"}) {
     const EntryResult r = audit(id);
     EXPECT_EQ(r.classification, Classification::holds) << id;
     EXPECT_EQ(r.printed_failures, 0) << id;
@@ -99,7 +101,9 @@ TEST(EquationAudit, ClassifierFlipsWhenThePrintedFormIsWrong) {
   AuditEntry e;
   e.id = "(test)";
   e.reference = [](const AuditContext&, const AuditState& s) { return Eigen::VectorXd(s.q); };
-  e.printed = [](const AuditContext&, const AuditState& s) { return Eigen::VectorXd(s.q.array() + 1e-6); };
+  e.printed = [](const AuditContext&, const AuditState& s) {
+    return Eigen::VectorXd(s.q.array() + 1e-6);
+  };
   AuditSettings st;
   st.samples = 10;
   EXPECT_EQ(audit_entry(context(), e, 0, st).classification, Classification::unresolved);
@@ -121,35 +125,42 @@ TEST(EquationAudit, EveryNumberOfTheThreeRangesHasAnEntryAndNoneIsUnresolved) {
     EXPECT_TRUE(c.missing.empty()) << c.name;
     EXPECT_EQ(c.numeric + c.definition + c.not_auditable, c.total) << c.name;
   }
-  for (const EntryResult& x : r.results) EXPECT_NE(x.classification, Classification::unresolved) << x.entry->id;
+  for (const EntryResult& x : r.results)
+    EXPECT_NE(x.classification, Classification::unresolved) << x.entry->id;
 }
 
 TEST(EquationAudit, ResultsAreIdenticalForAnyThreadCount) {
   AuditSettings one, three;
   one.samples = three.samples = 20;
   three.threads = 3;
-  EXPECT_EQ(audit_json(run_audit(context(), all_entries(), one)), audit_json(run_audit(context(), all_entries(), three)));
+  EXPECT_EQ(audit_json(run_audit(context(), all_entries(), one)),
+            audit_json(run_audit(context(), all_entries(), three)));
 }
 
 TEST(EquationAudit, CommittedErrataEqualsTheGeneratedFile) {
   AuditSettings s;  // the defaults of the command in the file's header: seed 1, 200 samples
   const std::string generated = errata_markdown(run_audit(context(), all_entries(), s));
-  const std::string committed = slurp(std::filesystem::path(PUMA_SOURCE_DIR) / "proofs" / "errata.md");
-  EXPECT_EQ(committed, generated) << "proofs/errata.md is out of date: run build/bin/equation_audit --errata proofs/errata.md";
+  const std::string committed =
+      slurp(std::filesystem::path(PUMA_SOURCE_DIR) / "proofs" / "errata.md");
+  EXPECT_EQ(committed, generated)
+      << "proofs/errata.md is out of date: run build/bin/equation_audit --errata proofs/errata.md";
 }
 
 TEST(EquationAudit, EveryCheckingTestNamedByAnEntryExists) {
   std::set<std::string> defined;
   const std::regex test_re(R"(TEST(?:_F)?\(\s*(\w+)\s*,\s*(\w+)\s*\))");
-  for (const auto& f : std::filesystem::recursive_directory_iterator(std::filesystem::path(PUMA_SOURCE_DIR) / "tests")) {
+  for (const auto& f : std::filesystem::recursive_directory_iterator(
+           std::filesystem::path(PUMA_SOURCE_DIR) / "tests")) {
     if (!f.is_regular_file() || f.path().extension() != ".cpp") continue;
     const std::string text = slurp(f.path());
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), test_re); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), test_re);
+         it != std::sregex_iterator(); ++it)
       defined.insert((*it)[1].str() + "." + (*it)[2].str());
   }
   ASSERT_GT(defined.size(), 100u);
   for (const AuditEntry& e : all_entries())
-    for (const std::string& t : e.tests) EXPECT_TRUE(defined.count(t)) << e.id << " names " << t << ", which is not a test";
+    for (const std::string& t : e.tests)
+      EXPECT_TRUE(defined.count(t)) << e.id << " names " << t << ", which is not a test";
 }
 
 }  // namespace

@@ -10,12 +10,15 @@ namespace {
 
 using namespace puma_analysis_test;
 
-Outcome equation_audit(const std::vector<std::string>& args) { return run_program(EQUATION_AUDIT_BINARY, args); }
+Outcome equation_audit(const std::vector<std::string>& args) {
+  return run_program(EQUATION_AUDIT_BINARY, args);
+}
 
 TEST(EquationAuditProgram, SmokeRunWritesItsFilesAndTheErrata) {
   const TempDir dir;
   const auto errata = (dir.path() / "errata.md").string();
-  const Outcome r = equation_audit({"--samples", "5", "--seed", "2", "--out", dir.path().string(), "--errata", errata});
+  const Outcome r = equation_audit(
+      {"--samples", "5", "--seed", "2", "--out", dir.path().string(), "--errata", errata});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("(1.2)-(1.76): 75/75"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("unresolved: 0"), std::string::npos) << r.out;
@@ -29,14 +32,21 @@ TEST(EquationAuditProgram, SmokeRunWritesItsFilesAndTheErrata) {
 
 TEST(EquationAuditProgram, OutputIsByteIdenticalForAnyThreadCount) {
   const TempDir one, two;
-  ASSERT_EQ(equation_audit({"--samples", "10", "--threads", "1", "--quiet", "--out", one.path().string()}).exit_code, 0);
-  ASSERT_EQ(equation_audit({"--samples", "10", "--threads", "4", "--quiet", "--out", two.path().string()}).exit_code, 0);
+  ASSERT_EQ(
+      equation_audit({"--samples", "10", "--threads", "1", "--quiet", "--out", one.path().string()})
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      equation_audit({"--samples", "10", "--threads", "4", "--quiet", "--out", two.path().string()})
+          .exit_code,
+      0);
   EXPECT_EQ(slurp(one.path() / "equation_audit.json"), slurp(two.path() / "equation_audit.json"));
   EXPECT_EQ(slurp(one.path() / "equation_audit.md"), slurp(two.path() / "equation_audit.md"));
 }
 
 TEST(EquationAuditProgram, RefusesBadInputWithExitStatusTwo) {
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"--samples", "0"}, {"--threads", "x"}, {"--bogus"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--samples", "0"}, {"--threads", "x"}, {"--bogus"}}) {
     const Outcome r = equation_audit(args);
     EXPECT_EQ(r.exit_code, 2) << args[0];
     EXPECT_NE(r.err.find("equation_audit:"), std::string::npos) << r.err;

@@ -11,13 +11,15 @@ using puma_analysis_test::TempDir;
 
 TEST(GainMarginsProgram, QuickRunWritesTheReportAndTheSummary) {
   TempDir d;
-  const auto r = run_program(GAIN_MARGINS_BINARY, {"--quick", "--no-sim", "--out", d.path().string()});
+  const auto r =
+      run_program(GAIN_MARGINS_BINARY, {"--quick", "--no-sim", "--out", d.path().string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("largest stable k_e"), std::string::npos);
   const auto j = nlohmann::json::parse(slurp(d.path() / "gain_margins.json"));
   EXPECT_EQ(j["format"], "puma560-gain-margins/1");
   ASSERT_EQ(j["cases"].size(), 2u);
-  // planar DNL stable at the thesis gains, the thesis' 3-D DNL not (proofs/hybrid_control.md section 7).
+  // planar DNL stable at the thesis gains, the thesis' 3-D DNL not (proofs/hybrid_control.md
+  // section 7).
   EXPECT_TRUE(j["cases"][0]["force_loop"][0]["stable"].get<bool>());
   EXPECT_FALSE(j["cases"][1]["force_loop"][0]["stable"].get<bool>());
   EXPECT_NE(slurp(d.path() / "gain_margins.md").find("| planar_dnl_case1 |"), std::string::npos);
@@ -25,8 +27,10 @@ TEST(GainMarginsProgram, QuickRunWritesTheReportAndTheSummary) {
 
 TEST(GainMarginsProgram, OutputIsIdenticalForAnyThreadCount) {
   TempDir a, b;
-  const auto r1 = run_program(GAIN_MARGINS_BINARY, {"--quick", "--no-sim", "--threads", "1", "--out", a.path().string()});
-  const auto r2 = run_program(GAIN_MARGINS_BINARY, {"--quick", "--no-sim", "--threads", "2", "--out", b.path().string()});
+  const auto r1 = run_program(
+      GAIN_MARGINS_BINARY, {"--quick", "--no-sim", "--threads", "1", "--out", a.path().string()});
+  const auto r2 = run_program(
+      GAIN_MARGINS_BINARY, {"--quick", "--no-sim", "--threads", "2", "--out", b.path().string()});
   ASSERT_EQ(r1.exit_code, 0);
   ASSERT_EQ(r2.exit_code, 0);
   EXPECT_EQ(slurp(a.path() / "gain_margins.json"), slurp(b.path() / "gain_margins.json"));
@@ -37,7 +41,10 @@ TEST(GainMarginsProgram, RefusesBadInput) {
   TempDir d;
   EXPECT_EQ(run_program(GAIN_MARGINS_BINARY, {"--threads", "0"}).exit_code, 2);
   EXPECT_EQ(run_program(GAIN_MARGINS_BINARY, {"--bogus"}).exit_code, 2);
-  EXPECT_EQ(run_program(GAIN_MARGINS_BINARY, {"--quick", "--scenarios", (d.path() / "none").string()}).exit_code, 2);
+  EXPECT_EQ(
+      run_program(GAIN_MARGINS_BINARY, {"--quick", "--scenarios", (d.path() / "none").string()})
+          .exit_code,
+      2);
   EXPECT_EQ(run_program(GAIN_MARGINS_BINARY, {"--confirm-duration", "x"}).exit_code, 2);
   EXPECT_EQ(run_program(GAIN_MARGINS_BINARY, {"--help"}).exit_code, 0);
 }

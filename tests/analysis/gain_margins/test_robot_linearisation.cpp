@@ -26,7 +26,10 @@ const Experiment& experiment(const std::string& name) {
   static std::map<std::string, Experiment> cache;
   auto it = cache.find(name);
   if (it == cache.end()) {
-    it = cache.emplace(name, make_experiment(load_scenario_file(std::string(PUMA_SOURCE_DIR) + "/scenarios/" + name))).first;
+    it = cache
+             .emplace(name, make_experiment(load_scenario_file(std::string(PUMA_SOURCE_DIR) +
+                                                               "/scenarios/" + name)))
+             .first;
   }
   return it->second;
 }
@@ -47,7 +50,8 @@ TEST(RobotLinearisation, DnlFreeMotionPolesAreTheRootsOfS2PlusKvSPlusKp) {
   const Stability st = stability_of_matrix(P.closed_loop(0), 0);
   const std::complex<double> root(-79, std::sqrt(25000 - 79.0 * 79.0));
   ASSERT_EQ(st.eigenvalues.size(), 6u);
-  for (const auto& l : st.eigenvalues) EXPECT_LT(std::min(std::abs(l - root), std::abs(l - std::conj(root))), 1e-3) << l;
+  for (const auto& l : st.eigenvalues)
+    EXPECT_LT(std::min(std::abs(l - root), std::abs(l - std::conj(root))), 1e-3) << l;
 }
 
 TEST(RobotLinearisation, PassiveFreeMotionRatesAreLambdaAndTheEigenvaluesOfAinvKD) {
@@ -57,10 +61,12 @@ TEST(RobotLinearisation, PassiveFreeMotionRatesAreLambdaAndTheEigenvaluesOfAinvK
   const PositionLoopLinearisation P = linearise_position_loop(e, t0, e.estimate, s.q_guess_rad);
   const Stability st = stability_of_matrix(P.closed_loop(0), 0);
   // A r' + K_D r = 0 and e' + Lambda e = r: rates -Lambda (= -100, three times) and eig(-A^-1 K_D).
-  const Eigen::VectorXd KD = Eigen::Map<const Eigen::VectorXd>(e.scenario.controller.gains.K_D.data(), 3);
+  const Eigen::VectorXd KD =
+      Eigen::Map<const Eigen::VectorXd>(e.scenario.controller.gains.K_D.data(), 3);
   const Eigen::MatrixXd M = P.A_free.llt().solve(Eigen::MatrixXd(KD.asDiagonal()));
   const Eigen::VectorXcd ev = M.eigenvalues();
-  for (int i = 0; i < 3; ++i) EXPECT_LT(nearest(st.eigenvalues, -ev[i]), 1e-4 * std::abs(ev[i])) << ev[i];
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(nearest(st.eigenvalues, -ev[i]), 1e-4 * std::abs(ev[i])) << ev[i];
   int at_lambda = 0;
   for (const auto& l : st.eigenvalues) at_lambda += std::abs(l + 100.0) < 1e-3 ? 1 : 0;
   EXPECT_EQ(at_lambda, 3);
@@ -68,12 +74,14 @@ TEST(RobotLinearisation, PassiveFreeMotionRatesAreLambdaAndTheEigenvaluesOfAinvK
 
 TEST(RobotLinearisation, ExactModelEquilibriumHasZeroBracketAndTheIntegralAtMinusFdOverKfi) {
   const Experiment& e = experiment("planar_dnl_case1.json");
-  const OperatingSetup s = make_operating_setup(e, task_point_time_s(e, 0), 2000, ForceLoopGains{}, e.estimate);
+  const OperatingSetup s =
+      make_operating_setup(e, task_point_time_s(e, 0), 2000, ForceLoopGains{}, e.estimate);
   const RobotLinearisation L = linearise(s);
   EXPECT_NEAR(L.equilibrium.force_N, 10, 1e-8);
   EXPECT_NEAR(L.equilibrium.z_N_s, -0.1, 1e-8);
   EXPECT_NEAR(L.equilibrium.bracket_N, 0, 1e-7);
-  // z' = F^d - k_e delta: C_z is -k_e J_n on the angles, 0 on the rates; the bracket's z gain is K_fi.
+  // z' = F^d - k_e delta: C_z is -k_e J_n on the angles, 0 on the rates; the bracket's z gain is
+  // K_fi.
   EXPECT_NEAR(L.loop.k_z, 100, 1e-6);
   for (int j = 0; j < 3; ++j) {
     EXPECT_NEAR(L.loop.C_z(j), -2000 * L.J_n(j), 1e-4 * 2000 * L.J_n.norm());
@@ -88,7 +96,8 @@ TEST(RobotLinearisation, ExactModelEquilibriumHasZeroBracketAndTheIntegralAtMinu
 TEST(RobotLinearisation, ForceGainSubstitutionEqualsANewLinearisation) {
   const Experiment& e = experiment("planar_dnl_case1.json");
   const double t0 = task_point_time_s(e, 1);
-  const RobotLinearisation L = linearise(make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate));
+  const RobotLinearisation L =
+      linearise(make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate));
   const ForceLoopGains other{40, 120, 300, 10};
   const RobotLinearisation M = linearise(make_operating_setup(e, t0, 2000, other, e.estimate));
   const ForceLoopModel sub = with_force_gains(L.loop, L.J_n, other);
@@ -100,12 +109,14 @@ TEST(RobotLinearisation, ForceGainSubstitutionEqualsANewLinearisation) {
 TEST(RobotLinearisation, SphereDnlWithTheEuclideanInverseIsUnstableAndTheWeightedOneStable) {
   const Experiment& e = experiment("sphere_dnl_case1.json");
   const double t0 = task_point_time_s(e, 0);
-  const RobotLinearisation L = linearise(make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate));
+  const RobotLinearisation L =
+      linearise(make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate));
   EXPECT_LT(L.mobility_per_kg, 0);  // the thesis' (S J_c)^+: negative mobility
   const Stability s = stability(continuous_open_loop(L.loop));
   EXPECT_FALSE(s.stable);
   const Experiment& w = experiment("variants/sphere_dnl_case1_inertia_weighted.json");
-  const RobotLinearisation W = linearise(make_operating_setup(w, t0, 2000, ForceLoopGains{}, w.estimate));
+  const RobotLinearisation W =
+      linearise(make_operating_setup(w, t0, 2000, ForceLoopGains{}, w.estimate));
   EXPECT_TRUE(stability(continuous_open_loop(W.loop)).stable);
 }
 
@@ -116,7 +127,10 @@ TEST(Confirmation, FullRobotRunsAgreeWithTheSampledBoundary) {
   const double t0 = task_point_time_s(e, 0);
   const double T = 2e-3;
   auto stable = [&](double k) {
-    return stability(sampled_open_loop(linearise(make_operating_setup(e, t0, k, ForceLoopGains{}, e.estimate)).loop, T)).stable;
+    return stability(
+               sampled_open_loop(
+                   linearise(make_operating_setup(e, t0, k, ForceLoopGains{}, e.estimate)).loop, T))
+        .stable;
   };
   double a = 2000, b = 1e6;
   ASSERT_TRUE(stable(a));
@@ -133,7 +147,8 @@ TEST(Confirmation, FullRobotRunsAgreeWithTheSampledBoundary) {
   EXPECT_TRUE(in.simulated_stable) << in.fitted_growth_rate_s << " " << in.status;
   EXPECT_FALSE(out.predicted_stable);
   EXPECT_FALSE(out.simulated_stable) << out.fitted_growth_rate_s << " " << out.status;
-  EXPECT_NEAR(out.fitted_growth_rate_s, out.predicted_growth_rate_s, 0.3 * out.predicted_growth_rate_s);
+  EXPECT_NEAR(out.fitted_growth_rate_s, out.predicted_growth_rate_s,
+              0.3 * out.predicted_growth_rate_s);
 }
 
 TEST(Confirmation, EnvelopeGrowthRateOfADampedSineIsItsDecay) {

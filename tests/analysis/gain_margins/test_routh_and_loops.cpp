@@ -117,13 +117,15 @@ TEST(PointMassLoop, StateSpaceModelMatchesADirectSimulationOfTheEquations) {
     const double F = p.k_e_N_m * s(0);
     const double bracket = Fd + p.K_f * (Fd - F) - p.K_fv * s(1) + p.K_fi * s(2);
     const double tau = bracket + F;  // + J^T F_e
-    const double env = p.M_e_kg * 0 + p.B_e_N_s_m * s(1) + p.k_e_N_m * s(0);  // M_e moves with the robot
+    const double env =
+        p.M_e_kg * 0 + p.B_e_N_s_m * s(1) + p.k_e_N_m * s(0);  // M_e moves with the robot
     return Eigen::Vector3d(s(1), (tau - env) / (p.mass_kg + p.M_e_kg), Fd - F);
   };
   Eigen::Vector3d s(Fd / p.k_e_N_m, 0.01, -Fd / p.K_fi);
   const double h = 1e-5, T = 0.3;
   for (long i = 0; i < std::lround(T / h); ++i) {
-    const Eigen::Vector3d k1 = rhs(s), k2 = rhs(s + h / 2 * k1), k3 = rhs(s + h / 2 * k2), k4 = rhs(s + h * k3);
+    const Eigen::Vector3d k1 = rhs(s), k2 = rhs(s + h / 2 * k1), k3 = rhs(s + h / 2 * k2),
+                          k4 = rhs(s + h * k3);
     s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   const OpenLoop l = continuous_open_loop(point_mass_model(p));
@@ -145,15 +147,17 @@ TEST(PointMassLoop, SampledModelMatchesAZeroOrderHoldSimulation) {
   for (int k = 0; k < 200; ++k) {
     const double F = p.k_e_N_m * s(0);
     const double tau = -p.K_f * F - p.K_fv * s(1) + p.K_fi * s(2) + F;  // held
-    const double zrate = -F;                                             // held
+    const double zrate = -F;                                            // held
     auto f = [&](const Eigen::Vector2d& x) {
-      return Eigen::Vector2d(x(1), (tau - p.B_e_N_s_m * x(1) - p.k_e_N_m * x(0)) / (p.mass_kg + p.M_e_kg));
+      return Eigen::Vector2d(
+          x(1), (tau - p.B_e_N_s_m * x(1) - p.k_e_N_m * x(0)) / (p.mass_kg + p.M_e_kg));
     };
     Eigen::Vector2d x(s(0), s(1));
     const int sub = 200;
     const double h = T / sub;
     for (int i = 0; i < sub; ++i) {
-      const Eigen::Vector2d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2), k4 = f(x + h * k3);
+      const Eigen::Vector2d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2),
+                            k4 = f(x + h * k3);
       x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
     }
     s = Eigen::Vector3d(x(0), x(1), s(2) + T * zrate);

@@ -14,7 +14,8 @@ namespace {
 
 using namespace puma::golden;
 
-GoldenSet trace(std::vector<std::vector<double>> rows, std::string status = "completed", double end = 2.5) {
+GoldenSet trace(std::vector<std::vector<double>> rows, std::string status = "completed",
+                double end = 2.5) {
   GoldenSet s;
   s.name = "toy";
   s.signals = {"t_s", "a", "b"};
@@ -62,7 +63,8 @@ TEST(GoldenSet, MalformedFilesAreRejectedNamingTheLine) {
   EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\n", "no header line"));
   EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\nt_s,a\n", "no data rows"));
   EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\nt_s,a\n0,1,2\n", "toy.csv:3: 3 fields"));
-  EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\nt_s,a\n0,nan\n", "'nan' is not a finite number"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error("# end_time_s: 1\nt_s,a\n0,nan\n", "'nan' is not a finite number"));
   EXPECT_NO_FATAL_FAILURE(expect_error("# end_time_s: 1\nt_s,a\n0,1x\n", "'1x'"));
   EXPECT_NO_FATAL_FAILURE(expect_error("t_s,a\n0,1\n", "no '# end_time_s:' line"));
   EXPECT_NO_FATAL_FAILURE(expect_error("#bad\n" + good, "expected '# key: value'"));
@@ -104,7 +106,8 @@ TEST(GoldenCompare, WithinTolerancePassesAboveFailsNamingSignalAndTime) {
   const SetComparison c = compare_set(ref, t, rule, fresh);
   EXPECT_FALSE(c.pass);
   ASSERT_EQ(c.problems.size(), 1u);
-  EXPECT_NE(c.problems[0].find("a: |fresh - golden| = 1.1e-05 > tolerance 1e-05 at t = 1"), std::string::npos)
+  EXPECT_NE(c.problems[0].find("a: |fresh - golden| = 1.1e-05 > tolerance 1e-05 at t = 1"),
+            std::string::npos)
       << c.problems[0];
   // The same deviation in a window without spread is far above its floor.
   GoldenSet late = ref;

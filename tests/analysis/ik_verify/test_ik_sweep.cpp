@@ -59,7 +59,8 @@ Case solved(const JointVector& q) {
 }
 
 PoseRecord classify(const Case& c, bool with_numeric = true) {
-  return classify_pose(model().params(true), settings(), c.pose, c.analytic, with_numeric ? &c.numeric : nullptr);
+  return classify_pose(model().params(true), settings(), c.pose, c.analytic,
+                       with_numeric ? &c.numeric : nullptr);
 }
 
 void remove_solution(IkResult& r, int i) {
@@ -144,7 +145,7 @@ TEST(IkSweepClassification, WristSingularPoseHasInfinitelyManySolutionsBothWays)
   EXPECT_EQ(r.category, Category::infinite);
   EXPECT_EQ(r.numeric_category, Category::infinite);
   EXPECT_EQ(r.missing + r.missing_near_singular, 0);  // every numeric member is in a family
-  EXPECT_LE(r.recovery_distance_rad, 1e-9);             // q is a member of its family
+  EXPECT_LE(r.recovery_distance_rad, 1e-9);           // q is a member of its family
   EXPECT_FALSE(r.problems & kGenericDefects) << problems_to_string(r.problems);
 }
 
@@ -205,7 +206,8 @@ TEST(IkSweepGenerators, EachSetPutsItsPosesWhereItSays) {
       case PoseSet::multi_singular: ASSERT_LE(std::abs(f.elbow_m), slack) << i; break;
       case PoseSet::joint_limit_edge: {
         bool at = false;
-        for (int j = 0; j < kDof; ++j) at = at || c.q_rad[j] == p.lower_limit_rad[j] || c.q_rad[j] == p.upper_limit_rad[j];
+        for (int j = 0; j < kDof; ++j)
+          at = at || c.q_rad[j] == p.lower_limit_rad[j] || c.q_rad[j] == p.upper_limit_rad[j];
         ASSERT_TRUE(at) << i;
         break;
       }
@@ -226,7 +228,8 @@ TEST(IkSweepGenerators, EachSetPutsItsPosesWhereItSays) {
     }
     ASSERT_TRUE(c.reachable);
     // The target is the DH-product pose of the generating configuration.
-    ASSERT_LE((c.X_0E.matrix() - forward_kinematics_dh(p, c.q_rad).matrix()).cwiseAbs().maxCoeff(), 0.0);
+    ASSERT_LE((c.X_0E.matrix() - forward_kinematics_dh(p, c.q_rad).matrix()).cwiseAbs().maxCoeff(),
+              0.0);
   }
   EXPECT_EQ(seen.size(), static_cast<std::size_t>(kPoseSetCount));
 }

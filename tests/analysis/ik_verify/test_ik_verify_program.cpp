@@ -20,13 +20,17 @@ namespace fs = std::filesystem;
 using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
 
 // Runs the binary without a shell, stdout and stderr captured.
-Outcome ik_verify(const std::vector<std::string>& args) { return run_program(IK_VERIFY_BINARY, args); }
+Outcome ik_verify(const std::vector<std::string>& args) {
+  return run_program(IK_VERIFY_BINARY, args);
+}
 
 TEST(IkVerifyProgram, SmokeRunWritesItsFilesAndFindsNoGenericDefect) {
   const TempDir dir;
-  const Outcome r = ik_verify({"--samples", "400", "--numeric-samples", "12", "--seed", "3", "--out", dir.path().string()});
+  const Outcome r = ik_verify(
+      {"--samples", "400", "--numeric-samples", "12", "--seed", "3", "--out", dir.path().string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("numeric cross-check on a subsample of 12 poses"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("numeric cross-check on a subsample of 12 poses"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("throughput"), std::string::npos);
 
   const nlohmann::json j = nlohmann::json::parse(slurp(dir.path() / "ik_verify.json"));
@@ -58,7 +62,8 @@ TEST(IkVerifyProgram, SmokeRunWritesItsFilesAndFindsNoGenericDefect) {
 
 TEST(IkVerifyProgram, ResultsAreByteIdenticalForAnyThreadCount) {
   const TempDir one, two;
-  const std::vector<std::string> common = {"--samples", "5000", "--numeric-samples", "8", "--seed", "11", "--quiet"};
+  const std::vector<std::string> common = {
+      "--samples", "5000", "--numeric-samples", "8", "--seed", "11", "--quiet"};
   auto with = [&](const TempDir& d, const char* threads) {
     std::vector<std::string> a = common;
     a.insert(a.end(), {"--threads", threads, "--out", d.path().string()});
@@ -66,7 +71,8 @@ TEST(IkVerifyProgram, ResultsAreByteIdenticalForAnyThreadCount) {
   };
   ASSERT_EQ(ik_verify(with(one, "1")).exit_code, 0);
   ASSERT_EQ(ik_verify(with(two, "2")).exit_code, 0);
-  const std::string a = slurp(one.path() / "ik_verify.json"), b = slurp(two.path() / "ik_verify.json");
+  const std::string a = slurp(one.path() / "ik_verify.json"),
+                    b = slurp(two.path() / "ik_verify.json");
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, b);
   EXPECT_EQ(slurp(one.path() / "worst_cases.csv"), slurp(two.path() / "worst_cases.csv"));
@@ -106,7 +112,8 @@ TEST(IkVerifyProgram, RefusesBadInputWithExitStatusTwo) {
 TEST(IkVerifyProgram, HelpDescribesTheOptionsAndExitsZero) {
   const Outcome r = ik_verify({"--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* option : {"--samples", "--seed", "--threads", "--numeric-samples", "--out", "puma560-ik-verify/1"})
+  for (const char* option :
+       {"--samples", "--seed", "--threads", "--numeric-samples", "--out", "puma560-ik-verify/1"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 

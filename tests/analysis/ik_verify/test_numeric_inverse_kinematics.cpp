@@ -44,10 +44,12 @@ TEST(NumericInverseKinematics, FindsTheSameEightSolutionsAsTheClosedFormOnAGener
   EXPECT_FALSE(n.infinitely_many());
   ASSERT_EQ(n.solutions.size(), 8u);
   // As sets: every analytic solution has a numeric partner and vice versa.
-  for (int i = 0; i < a.count; ++i) EXPECT_TRUE(has(n, a.solutions[i].q_rad, 1e-8)) << "analytic solution " << i;
+  for (int i = 0; i < a.count; ++i)
+    EXPECT_TRUE(has(n, a.solutions[i].q_rad, 1e-8)) << "analytic solution " << i;
   for (const NumericIkSolution& s : n.solutions) {
     bool found = false;
-    for (int i = 0; i < a.count; ++i) found = found || angle_distance(a.solutions[i].q_rad, s.q_rad) <= 1e-8;
+    for (int i = 0; i < a.count; ++i)
+      found = found || angle_distance(a.solutions[i].q_rad, s.q_rad) <= 1e-8;
     EXPECT_TRUE(found) << s.q_rad.transpose();
     EXPECT_LE(s.residual(), 1e-10);
   }
@@ -78,7 +80,8 @@ TEST(NumericInverseKinematics, WristSingularPoseIsAOneParameterFamily) {
   int members = 0;
   for (const NumericIkSolution& s : n.solutions) {
     bool same_arm = std::abs(std::remainder(s.q_rad[4], 2 * kPi)) <= 1e-6;
-    for (int j = 0; j < 3; ++j) same_arm = same_arm && std::abs(std::remainder(s.q_rad[j] - q[j], 2 * kPi)) <= 1e-6;
+    for (int j = 0; j < 3; ++j)
+      same_arm = same_arm && std::abs(std::remainder(s.q_rad[j] - q[j], 2 * kPi)) <= 1e-6;
     if (!same_arm) continue;
     ++members;
     EXPECT_TRUE(s.on_family);
@@ -132,7 +135,8 @@ TEST(NumericInverseKinematics, SameSeedSameSolutions) {
   const Pose X = forward_kinematics_dh(p, generic_q());
   const NumericIkResult a = numeric_inverse_kinematics(p, X), b = numeric_inverse_kinematics(p, X);
   ASSERT_EQ(a.solutions.size(), b.solutions.size());
-  for (std::size_t i = 0; i < a.solutions.size(); ++i) EXPECT_EQ(a.solutions[i].q_rad, b.solutions[i].q_rad);
+  for (std::size_t i = 0; i < a.solutions.size(); ++i)
+    EXPECT_EQ(a.solutions[i].q_rad, b.solutions[i].q_rad);
 }
 
 TEST(NumericInverseKinematics, RejectsBadOptionsAndPoses) {
@@ -155,8 +159,9 @@ TEST(RotationLog, InvertsTheExponentialUpToPi) {
     const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
     const Eigen::Vector3d w = rotation_log(R);
     EXPECT_NEAR(w.norm(), angle, 1e-9) << angle;
-    const Eigen::Matrix3d back = w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
-                                              : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d back =
+        w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
+                     : Eigen::Matrix3d::Identity();
     EXPECT_LE((back - R).cwiseAbs().maxCoeff(), 1e-9) << angle;
   }
 }

@@ -44,7 +44,8 @@ RandomBox random_box(const Model& m, std::mt19937_64& rng, double max_width) {
     b.c[k] = 0.5 * (b.lo[k] + b.hi[k]);
     b.box[k] = Interval(b.lo[k], b.hi[k]);
     b.centre[k] = Interval(b.c[k]);
-    b.delta[k] = Interval((Interval(b.lo[k]) - b.c[k]).lower(), (Interval(b.hi[k]) - b.c[k]).upper());
+    b.delta[k] =
+        Interval((Interval(b.lo[k]) - b.c[k]).lower(), (Interval(b.hi[k]) - b.c[k]).upper());
   }
   return b;
 }
@@ -214,8 +215,10 @@ TEST(CholeskyCertificate, BoundsEncloseRandomMembersAndAreTightInTheEigenbasis) 
     for (int m = 0; m < 20; ++m) {
       Eigen::MatrixXd Y(6, 6);
       for (int i = 0; i < 6; ++i)
-        for (int j = 0; j <= i; ++j) Y(i, j) = Y(j, i) = X(i, j).lower() + (X(i, j).upper() - X(i, j).lower()) * t(rng);
-      const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Y, Eigen::EigenvaluesOnly).eigenvalues();
+        for (int j = 0; j <= i; ++j)
+          Y(i, j) = Y(j, i) = X(i, j).lower() + (X(i, j).upper() - X(i, j).lower()) * t(rng);
+      const Eigen::VectorXd ev =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Y, Eigen::EigenvaluesOnly).eigenvalues();
       EXPECT_LE(lo, ev(0));
       EXPECT_GE(hi, ev(5));
     }

@@ -1,6 +1,7 @@
 // The checks must be able to fail: a Coriolis matrix with the right C qd but not
 // Christoffel-consistent breaks the skew-symmetry check; flipping the sign of the damping in
-// the applied torque (halving K_D) breaks the V_dot check and the envelope; the unmodified law passes both.
+// the applied torque (halving K_D) breaks the V_dot check and the envelope; the unmodified law
+// passes both.
 #include <gtest/gtest.h>
 
 #include "dynamics/coriolis.hpp"
@@ -30,13 +31,15 @@ Matrix6 wrong_coriolis(const DynamicModel& dm, const JointVector& q, const Joint
 TEST(Detectors, SkewCheckFlagsANonChristoffelCoriolisMatrix) {
   const Model model = default_model();
   const DynamicModel dm = dynamic_model(model);
-  const JointVector q = (model.lower_limits_rad() + model.upper_limits_rad()) / 2 + JointVector::Constant(0.3);
+  const JointVector q =
+      (model.lower_limits_rad() + model.upper_limits_rad()) / 2 + JointVector::Constant(0.3);
   const JointVector qd = JointVector::LinSpaced(6, -1, 1.5);
   // Same velocity term as the library's C (so only the skew test can tell them apart).
   EXPECT_LT((wrong_coriolis(dm, q, qd) * qd - coriolis_matrix(dm, q, qd) * qd).norm(), 1e-10);
-  const SkewCheckResult good = skew_check(dm, model.lower_limits_rad(), model.upper_limits_rad(), 3, 2000, 1, 2);
-  const SkewCheckResult bad =
-      skew_check(dm, model.lower_limits_rad(), model.upper_limits_rad(), 3, 2000, 1, 2, &wrong_coriolis);
+  const SkewCheckResult good =
+      skew_check(dm, model.lower_limits_rad(), model.upper_limits_rad(), 3, 2000, 1, 2);
+  const SkewCheckResult bad = skew_check(dm, model.lower_limits_rad(), model.upper_limits_rad(), 3,
+                                         2000, 1, 2, &wrong_coriolis);
   EXPECT_EQ(good.violations, 0);
   EXPECT_LT(good.worst_relative, 1e-12);
   EXPECT_GT(bad.violations, 1000);
@@ -65,12 +68,17 @@ TEST(Detectors, VdotCheckPassesTheLawAndFlagsAWrongDampingGain) {
   const std::vector<int> fj = e.plant.free_joints;
   s.perturbation = [kd, fj](const ControllerInput&, const HybridEvaluation& ev) {
     JointVector p = JointVector::Zero();
-    for (std::size_t i = 0; i < fj.size(); ++i) p[fj[i]] = 0.5 * kd[i] * ev.r_rad_s[static_cast<Eigen::Index>(i)];
-    return p;  // Gamma_p - K_D r + K_D r / 2: the law damps with K_D / 2, V_dot = -r^T K_D r / 2 + ...
+    for (std::size_t i = 0; i < fj.size(); ++i)
+      p[fj[i]] = 0.5 * kd[i] * ev.r_rad_s[static_cast<Eigen::Index>(i)];
+    return p;  // Gamma_p - K_D r + K_D r / 2: the law damps with K_D / 2, V_dot = -r^T K_D r / 2 +
+               // ...
     // (a flipped sign, + 2 K_D r, diverges within 5 ms: too few samples to differentiate)
   };
   const RunCheck bad = check_passive_run(e, s);
-  EXPECT_GT(bad.vdot_violations, 100) << bad.status << " " << bad.end_time_s << " checked " << bad.vdot_checked << " excl " << bad.vdot_excluded << " env " << bad.envelope_checked << " worst " << bad.vdot_worst_relative << " maxr " << bad.free.max_r;
+  EXPECT_GT(bad.vdot_violations, 100)
+      << bad.status << " " << bad.end_time_s << " checked " << bad.vdot_checked << " excl "
+      << bad.vdot_excluded << " env " << bad.envelope_checked << " worst "
+      << bad.vdot_worst_relative << " maxr " << bad.free.max_r;
   EXPECT_GT(bad.violations_total, 0);
   ASSERT_FALSE(bad.violations.empty());
   EXPECT_EQ(bad.violations.front().check, "vdot");

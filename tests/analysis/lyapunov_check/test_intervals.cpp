@@ -105,7 +105,8 @@ TEST(IntervalEnclosures, EigenvalueAndNormBoundsEncloseRandomMembers) {
     // Tight for a point matrix: within 1e-8 relative of the eigenvalues.
     const EigenEnclosure p = eigen_enclosure(M, M);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
-    EXPECT_NEAR(p.lambda_min_lower, es.eigenvalues().minCoeff(), 1e-8 * es.eigenvalues().maxCoeff());
+    EXPECT_NEAR(p.lambda_min_lower, es.eigenvalues().minCoeff(),
+                1e-8 * es.eigenvalues().maxCoeff());
     EXPECT_LE(p.lambda_min_lower, es.eigenvalues().minCoeff());
   }
 }
@@ -126,7 +127,8 @@ TEST(CertifiedBounds, EncloseEverySampledValueOnACoarseBudget) {
   s.initial_divisions = 2;
   s.max_boxes = 40;
   s.threads = 2;
-  const CertificationResult r = certify_bounds(dm, model.lower_limits_rad(), model.upper_limits_rad(), s, 3000, 5);
+  const CertificationResult r =
+      certify_bounds(dm, model.lower_limits_rad(), model.upper_limits_rad(), s, 3000, 5);
   EXPECT_TRUE(r.q6_fixed);
   EXPECT_EQ(r.samples_outside, 0);
   EXPECT_LE(r.lambda_min.certified_lower, r.sampled_lambda_min);
@@ -157,7 +159,8 @@ TEST(CertifiedBounds, LambdaMinIsCertifiedPositiveAndTightOnASubBox) {
   s.initial_divisions = 1;
   s.max_boxes = 40;
   s.threads = 1;
-  const puma::lyapunov::CertificationResult r = puma::lyapunov::certify_bounds(dm, lo, hi, s, 500, 3);
+  const puma::lyapunov::CertificationResult r =
+      puma::lyapunov::certify_bounds(dm, lo, hi, s, 500, 3);
   EXPECT_EQ(r.samples_outside, 0);
   EXPECT_GT(r.lambda_min.certified_lower, 0.95 * r.sampled_lambda_min);
   EXPECT_LE(r.lambda_min.certified_lower, r.sampled_lambda_min);

@@ -10,11 +10,13 @@ namespace {
 
 using namespace puma_analysis_test;
 
-const std::vector<std::string> kSmall = {"--samples", "300", "--bound-samples", "200", "--end-time", "0.05",
-                                         "--identity-samples", "5", "--certify-divisions", "2",
-                                         "--certify-max-boxes", "20"};
+const std::vector<std::string> kSmall = {
+    "--samples",          "300", "--bound-samples",     "200", "--end-time",          "0.05",
+    "--identity-samples", "5",   "--certify-divisions", "2",   "--certify-max-boxes", "20"};
 
-Outcome lyapunov_check(std::vector<std::string> args) { return run_program(LYAPUNOV_CHECK_BINARY, args); }
+Outcome lyapunov_check(std::vector<std::string> args) {
+  return run_program(LYAPUNOV_CHECK_BINARY, args);
+}
 
 TEST(LyapunovCheckProgram, SmokeRunWritesItsFilesAndFindsNoViolation) {
   const TempDir dir;
@@ -47,7 +49,8 @@ TEST(LyapunovCheckProgram, RefusesBadInputWithStatus2) {
   EXPECT_EQ(lyapunov_check({"--samples", "0"}).exit_code, 2);
   EXPECT_EQ(lyapunov_check({"--certify-gap", "-1"}).exit_code, 2);
   EXPECT_EQ(lyapunov_check({"--bogus"}).exit_code, 2);
-  const Outcome r = lyapunov_check({"--scenarios", (dir.path() / "missing").string(), "--out", dir.path().string()});
+  const Outcome r = lyapunov_check(
+      {"--scenarios", (dir.path() / "missing").string(), "--out", dir.path().string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
 }

@@ -24,7 +24,8 @@ struct Fixture {
 JointVector random_q(const Model& m, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0, 1);
   JointVector q;
-  for (int k = 0; k < 6; ++k) q[k] = m.lower_limits_rad()[k] + (m.upper_limits_rad()[k] - m.lower_limits_rad()[k]) * u(rng);
+  for (int k = 0; k < 6; ++k)
+    q[k] = m.lower_limits_rad()[k] + (m.upper_limits_rad()[k] - m.lower_limits_rad()[k]) * u(rng);
   return q;
 }
 
@@ -49,7 +50,8 @@ TEST(TemplatedDynamics, InertiaGravityAndChristoffelMatchTheLibraryTo1e12) {
       EXPECT_NEAR(gt[i], g[i], 1e-12 * g.cwiseAbs().maxCoeff());
       for (int j = 0; j < 6; ++j) {
         EXPECT_NEAR(ag.A[i][j], A(i, j), 1e-12 * A.cwiseAbs().maxCoeff());
-        for (int k = 0; k < 6; ++k) EXPECT_NEAR(G[k][i][j], Gl[k](i, j), 1e-12 * (1 + std::abs(Gl[k](i, j))));
+        for (int k = 0; k < 6; ++k)
+          EXPECT_NEAR(G[k][i][j], Gl[k](i, j), 1e-12 * (1 + std::abs(Gl[k](i, j))));
       }
     }
   }
@@ -78,7 +80,8 @@ TEST(TemplatedDynamics, InertiaAndGravityDoNotDependOnJoints1And6) {
     JointVector q = random_q(f.model, rng), q2 = q;
     q2[0] += 1.3;
     q2[5] -= 2.1;
-    EXPECT_LT((joint_space_inertia(f.dm, q) - joint_space_inertia(f.dm, q2)).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((joint_space_inertia(f.dm, q) - joint_space_inertia(f.dm, q2)).cwiseAbs().maxCoeff(),
+              1e-13);
     EXPECT_LT((gravity_torque(f.dm, q) - gravity_torque(f.dm, q2)).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
@@ -96,8 +99,8 @@ TEST(SlotineLiRegressor, ReproducesInertiaCoriolisAndGravityTerms) {
       v[k] = u(rng);
       a[k] = u(rng);
     }
-    const JointVector direct =
-        joint_space_inertia(f.dm, q) * a + coriolis_matrix(f.dm, q, qd) * v + gravity_torque(f.dm, q);
+    const JointVector direct = joint_space_inertia(f.dm, q) * a + coriolis_matrix(f.dm, q, qd) * v +
+                               gravity_torque(f.dm, q);
     const JointVector viaY = slotine_li_regressor(f.dm, q, qd, v, a) * chi;
     EXPECT_LT((direct - viaY).norm(), 1e-10 * (1 + direct.norm()));
   }

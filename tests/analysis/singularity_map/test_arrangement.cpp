@@ -69,7 +69,8 @@ TEST(SingularityMapCurves, PhaseSecondDerivativeMatchesFiniteDifferences) {
     auto phi = [&](double x) { return shoulder_phase(p, x); };
     const double fd = (phi(t + h) - 2 * phi(t) + phi(t - h)) / (h * h);
     EXPECT_NEAR(shoulder_phase_second_derivative(p, t), fd, 1e-6) << "theta3 = " << t;
-    EXPECT_LE(std::abs(shoulder_phase_second_derivative(p, t)), shoulder_phase_curvature_bound(p, t - 0.1, t + 0.1));
+    EXPECT_LE(std::abs(shoulder_phase_second_derivative(p, t)),
+              shoulder_phase_curvature_bound(p, t - 0.1, t + 0.1));
   }
 }
 
@@ -101,7 +102,8 @@ TEST(SingularityMapArrangement, FaceCountEqualsGridRegionsAndTheHandCount) {
     ASSERT_GE(f, 0);
     ++hits[f];
     EXPECT_NEAR(r.area_rad2, a.faces[f].area_rad2, r.area_tolerance_rad2);
-    EXPECT_EQ(r.pattern, sign_pattern(p, a.faces[f].interior_point.x(), a.faces[f].interior_point.y()));
+    EXPECT_EQ(r.pattern,
+              sign_pattern(p, a.faces[f].interior_point.x(), a.faces[f].interior_point.y()));
   }
   for (int h : hits) EXPECT_EQ(h, 1);
 }
@@ -133,7 +135,8 @@ TEST(SingularityMapArrangement, FaceCountAndAreasAreStableUnderRefinement) {
     for (const ArrangementFace& f : ref.faces) {
       const int k = locator.locate(f.interior_point);
       ASSERT_GE(k, 0);
-      EXPECT_LE(std::abs(a.faces[k].area_rad2 - f.area_rad2), c.area_error_bound_rad2 + fine.area_error_bound_rad2);
+      EXPECT_LE(std::abs(a.faces[k].area_rad2 - f.area_rad2),
+                c.area_error_bound_rad2 + fine.area_error_bound_rad2);
     }
   }
 }

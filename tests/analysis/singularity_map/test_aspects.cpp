@@ -104,8 +104,10 @@ TEST(SingularityMapCuspidality, CheckReportsTwoSolutionsInOneAspectWhenTheAspect
   // solutions in it: the check can fail.
   const Fixture& f = fixture();
   ArrangementFace whole;
-  whole.outer = {{f.box.theta2_min, f.box.theta3_min}, {f.box.theta2_max, f.box.theta3_min},
-                 {f.box.theta2_max, f.box.theta3_max}, {f.box.theta2_min, f.box.theta3_max}};
+  whole.outer = {{f.box.theta2_min, f.box.theta3_min},
+                 {f.box.theta2_max, f.box.theta3_min},
+                 {f.box.theta2_max, f.box.theta3_max},
+                 {f.box.theta2_min, f.box.theta3_max}};
   const std::vector<ArrangementFace> one = {whole};
   const std::vector<FaceLabel> label = {f.labels[0]};
   const CuspidalityCheck c = check_non_cuspidality(f.p, one, label, 200, 5, 2);

@@ -39,13 +39,16 @@ TEST(SingularityMapDeterminant, ClosedFormIsTheHandProductAtAKnownState) {
 // A state where exactly one factor vanishes: both determinants are zero there (to rounding
 // of J's entries), and a step of 1e-3 rad away makes them clearly non-zero again, so the
 // zero is the factor's and not a degenerate comparison.
-void expect_singular_state(const KinematicParameters& p, JointVector q, int joint, const char* what) {
+void expect_singular_state(const KinematicParameters& p, JointVector q, int joint,
+                           const char* what) {
   SCOPED_TRACE(what);
-  const DeterminantComparison at = compare_determinant(p, q, JacobianPoint::tool, JacobianFrame::base);
+  const DeterminantComparison at =
+      compare_determinant(p, q, JacobianPoint::tool, JacobianFrame::base);
   EXPECT_LT(std::abs(at.closed_form), 1e-15);
   EXPECT_LT(std::abs(at.numeric) / at.hadamard, 1e-14);
   q[joint] += 1e-3;
-  const DeterminantComparison off = compare_determinant(p, q, JacobianPoint::tool, JacobianFrame::base);
+  const DeterminantComparison off =
+      compare_determinant(p, q, JacobianPoint::tool, JacobianFrame::base);
   EXPECT_GT(std::abs(off.numeric) / off.hadamard, 1e-6);
   EXPECT_LT(off.relative_mismatch(), 1e-9);
 }
@@ -55,8 +58,9 @@ TEST(SingularityMapDeterminant, EachFactorMakesBothDeterminantsVanish) {
   // Wrist: theta5 = 0.
   expect_singular_state(p, (JointVector() << 0.2, -0.6, 1.0, 0.3, 0.0, 0.5).finished(), 4, "wrist");
   // Elbow: theta3 = atan2(d4, a3), the stretched arm.
-  expect_singular_state(p, (JointVector() << 0.2, -0.6, std::atan2(p.d4_m, p.a3_m), 0.3, 0.8, 0.5).finished(), 2,
-                        "elbow");
+  expect_singular_state(
+      p, (JointVector() << 0.2, -0.6, std::atan2(p.d4_m, p.a3_m), 0.3, 0.8, 0.5).finished(), 2,
+      "elbow");
   // Shoulder: theta2 = phi(theta3) - pi/2 on the curve of singular_curves.hpp.
   const double t3 = 0.7;
   const double t2 = shoulder_phase(p, t3) - kPi / 2;

@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 
 using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
 
-const std::vector<std::string> kSmall = {"--samples", "300", "--grid", "200", "--tolerance", "1e-5"};
+const std::vector<std::string> kSmall = {"--samples", "300",         "--grid",
+                                         "200",       "--tolerance", "1e-5"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -31,8 +32,9 @@ TEST(SingularityMapProgram, WritesItsFilesAndSummary) {
   const TempDir dir;
   const auto r = run_program(SINGULARITY_MAP_BINARY, with(kSmall, {"--out", dir.path().string()}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"singularity_map.json", "curves.csv", "aspect_map.svg", "cartesian_section.svg",
-                        "shoulder_cylinder.off", "elbow_sphere_stretched.off", "elbow_sphere_folded.off"})
+  for (const char* f :
+       {"singularity_map.json", "curves.csv", "aspect_map.svg", "cartesian_section.svg",
+        "shoulder_cylinder.off", "elbow_sphere_stretched.off", "elbow_sphere_folded.off"})
     EXPECT_TRUE(std::filesystem::is_regular_file(dir.path() / f)) << f;
   const auto j = nlohmann::json::parse(slurp(dir.path() / "singularity_map.json"));
   EXPECT_EQ(j["format"], "puma560-singularity-map/1");
@@ -40,7 +42,8 @@ TEST(SingularityMapProgram, WritesItsFilesAndSummary) {
   EXPECT_EQ(j["grid_check"]["regions"], 6);
   EXPECT_EQ(j["aspects_in_joint_space"], 12);
   EXPECT_EQ(j["aspects"].size(), 6u);
-  for (const char* v : {"determinant_matches", "refinement_stable", "grid_agrees", "labels_constant", "non_cuspidal"})
+  for (const char* v : {"determinant_matches", "refinement_stable", "grid_agrees",
+                        "labels_constant", "non_cuspidal"})
     EXPECT_TRUE(j["verdicts"][v].get<bool>()) << v;
   EXPECT_NE(r.out.find("6 faces"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("non-cuspidality"), std::string::npos);  // progress on stderr
@@ -49,8 +52,10 @@ TEST(SingularityMapProgram, WritesItsFilesAndSummary) {
 
 TEST(SingularityMapProgram, OutputDoesNotDependOnTheThreadCount) {
   const TempDir a, b;
-  const auto r1 = run_program(SINGULARITY_MAP_BINARY, with(kSmall, {"--threads", "1", "--out", a.path().string()}));
-  const auto r2 = run_program(SINGULARITY_MAP_BINARY, with(kSmall, {"--threads", "2", "--out", b.path().string()}));
+  const auto r1 = run_program(SINGULARITY_MAP_BINARY,
+                              with(kSmall, {"--threads", "1", "--out", a.path().string()}));
+  const auto r2 = run_program(SINGULARITY_MAP_BINARY,
+                              with(kSmall, {"--threads", "2", "--out", b.path().string()}));
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   for (const char* f : {"singularity_map.json", "aspect_map.svg", "shoulder_cylinder.off"})
@@ -61,8 +66,13 @@ TEST(SingularityMapProgram, OutputDoesNotDependOnTheThreadCount) {
 TEST(SingularityMapProgram, BadInputExitsWithStatus2) {
   const TempDir dir;
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"--samples", "0"}, {"--threads", "two"}, {"--grid", "3"}, {"--tolerance", "-1"},
-        {"--bogus"}, {"--seed"}, {"--model", (dir.path() / "missing.json").string()}}) {
+       {std::vector<std::string>{"--samples", "0"},
+        {"--threads", "two"},
+        {"--grid", "3"},
+        {"--tolerance", "-1"},
+        {"--bogus"},
+        {"--seed"},
+        {"--model", (dir.path() / "missing.json").string()}}) {
     const auto r = run_program(SINGULARITY_MAP_BINARY, with(args, {"--out", dir.path().string()}));
     EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
     EXPECT_NE(r.err.find("singularity_map: "), std::string::npos);

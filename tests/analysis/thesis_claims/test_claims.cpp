@@ -17,7 +17,8 @@ using puma::claims::ExperimentFacts;
 using puma::claims::Verdict;
 
 // A completed run that meets every claim on its own: small errors, force tracked, soft onset.
-ExperimentFacts good_run(const std::string& name, const std::string& task, const std::string& controller) {
+ExperimentFacts good_run(const std::string& name, const std::string& task,
+                         const std::string& controller) {
   ExperimentFacts f;
   f.name = name;
   f.task = task;
@@ -79,11 +80,12 @@ TEST(Combine, AFailureWinsThenAStoppedRunThenHolds) {
 }
 
 TEST(Claims, EveryClaimIsListedInTheThesisOrder) {
-  const std::vector<Claim> cs = puma::claims::evaluate_claims({good_run("planar_dnl_case1", "planar", "dnl_pid")});
+  const std::vector<Claim> cs =
+      puma::claims::evaluate_claims({good_run("planar_dnl_case1", "planar", "dnl_pid")});
   std::vector<std::string> ids;
   for (const Claim& c : cs) ids.push_back(c.id);
-  EXPECT_EQ(ids, (std::vector<std::string>{"1a", "1b", "2a", "2b", "3a", "3b", "3c", "4", "5", "6", "7a", "7b", "8", "9",
-                                           "10", "11"}));
+  EXPECT_EQ(ids, (std::vector<std::string>{"1a", "1b", "2a", "2b", "3a", "3b", "3c", "4", "5", "6",
+                                           "7a", "7b", "8", "9", "10", "11"}));
   // One DNL case-1 run: its own claims are measured, the comparisons and the Passive ones are not.
   EXPECT_EQ(claim(cs, "1a").verdict, Verdict::holds);
   EXPECT_EQ(claim(cs, "2a").verdict, Verdict::not_measured);
@@ -91,7 +93,8 @@ TEST(Claims, EveryClaimIsListedInTheThesisOrder) {
 }
 
 TEST(Claims, AGoodRunMeetsEveryPerRunClaim) {
-  const std::vector<Claim> cs = puma::claims::evaluate_claims({good_run("planar_dnl_case1", "planar", "dnl_pid")});
+  const std::vector<Claim> cs =
+      puma::claims::evaluate_claims({good_run("planar_dnl_case1", "planar", "dnl_pid")});
   for (const char* id : {"1a", "1b", "3a", "3b", "3c", "4", "5", "6", "11"}) {
     EXPECT_EQ(claim(cs, id).verdict, Verdict::holds) << id << ": " << claim(cs, id).explanation;
     ASSERT_EQ(claim(cs, id).evaluations.size(), 1u) << id;
@@ -125,8 +128,10 @@ TEST(Claims, ARunDivergedInContactIsNotEvaluableInContactButItsFreePhaseIs) {
   const std::vector<Claim> cs = puma::claims::evaluate_claims({f});
   for (const char* id : {"3a", "3b", "3c", "5", "6"}) {
     EXPECT_EQ(claim(cs, id).verdict, Verdict::not_evaluable) << id;
-    EXPECT_EQ(std::string(puma::claims::to_string(claim(cs, id).verdict)), "not evaluable (run diverged)");
-    EXPECT_NE(claim(cs, id).explanation.find("penetration"), std::string::npos) << id << ": " << claim(cs, id).explanation;
+    EXPECT_EQ(std::string(puma::claims::to_string(claim(cs, id).verdict)),
+              "not evaluable (run diverged)");
+    EXPECT_NE(claim(cs, id).explanation.find("penetration"), std::string::npos)
+        << id << ": " << claim(cs, id).explanation;
   }
   EXPECT_EQ(claim(cs, "4").verdict, Verdict::holds);  // the onset came before the divergence
   EXPECT_EQ(claim(cs, "11").verdict, Verdict::does_not_hold);
@@ -211,7 +216,8 @@ TEST(Claims, ThreeDLessPreciseThanPlanarComparesTheSameControllerAndCase) {
   ExperimentFacts sp = good_run("sphere_passive_case1", "sphere", "passive_pid");
   sp.free_max_position_error_m = 2 * pl.free_max_position_error_m;
   sp.settled_max_tangential_error_m = 2 * pl.settled_max_tangential_error_m;
-  ExperimentFacts other = good_run("sphere_dnl_case1", "sphere", "dnl_pid");  // no planar DNL: unpaired
+  ExperimentFacts other =
+      good_run("sphere_dnl_case1", "sphere", "dnl_pid");  // no planar DNL: unpaired
   const std::vector<Claim> cs = puma::claims::evaluate_claims({pl, sp, other});
   const Claim& c = claim(cs, "8");
   ASSERT_EQ(c.evaluations.size(), 1u);
@@ -221,7 +227,8 @@ TEST(Claims, ThreeDLessPreciseThanPlanarComparesTheSameControllerAndCase) {
 
 // Rows of a planar run in contact from t = 3 s, 1 ms apart, with |F - F^d| = `high` N over
 // [t_high_from, t_high_to) and 0.01 N elsewhere.
-std::vector<puma::ExperimentRow> contact_rows(double t_end, double high, double t_high_from, double t_high_to) {
+std::vector<puma::ExperimentRow> contact_rows(double t_end, double high, double t_high_from,
+                                              double t_high_to) {
   std::vector<puma::ExperimentRow> rows;
   for (int k = 0; k <= static_cast<int>(t_end * 1000 + 0.5); ++k) {
     puma::ExperimentRow r;
@@ -233,7 +240,7 @@ std::vector<puma::ExperimentRow> contact_rows(double t_end, double high, double 
     r.tau_N_m.setZero();
     r.tau_N_m(1) = (r.t_s >= 3.0 && r.t_s < 3.0095) ? 300.0 : 10.0;  // 10 ms over a 100 N m limit
     r.p_m.setZero();
-    r.pd_m = Eigen::Vector3d(std::min(r.t_s, 3.0) * 0.1, 0, 0);   // 0.1 m/s in the free phase
+    r.pd_m = Eigen::Vector3d(std::min(r.t_s, 3.0) * 0.1, 0, 0);  // 0.1 m/s in the free phase
     r.e_base_m.setZero();
     r.e_base_rot_rad.setZero();
     r.e_compliance_m = Eigen::Vector3d(2e-4, 0, 5e-3);
@@ -270,8 +277,8 @@ puma::Scenario disturbed_scenario(double t_end) {
 
 TEST(ExtractFacts, RecoveryIsTheTimeBackInsideTheForceBand) {
   const puma::JointVector limits = puma::JointVector::Constant(100);
-  const ExperimentFacts f = puma::claims::extract_facts(disturbed_scenario(8), limits, contact_summary(8),
-                                                        contact_rows(8, 2.0, 4.9995, 5.1995));
+  const ExperimentFacts f = puma::claims::extract_facts(
+      disturbed_scenario(8), limits, contact_summary(8), contact_rows(8, 2.0, 4.9995, 5.1995));
   ASSERT_EQ(f.events.size(), 2u);
   EXPECT_EQ(f.events[0].kind, "disturbance on");
   EXPECT_DOUBLE_EQ(f.events[0].t_s, 5.0);
@@ -285,8 +292,8 @@ TEST(ExtractFacts, RecoveryIsTheTimeBackInsideTheForceBand) {
 
 TEST(ExtractFacts, ASlowRecoveryFailsTheDisturbanceClaim) {
   const puma::JointVector limits = puma::JointVector::Constant(100);
-  const ExperimentFacts f = puma::claims::extract_facts(disturbed_scenario(8), limits, contact_summary(8),
-                                                        contact_rows(8, 2.0, 4.9995, 5.6995));
+  const ExperimentFacts f = puma::claims::extract_facts(
+      disturbed_scenario(8), limits, contact_summary(8), contact_rows(8, 2.0, 4.9995, 5.6995));
   EXPECT_NEAR(f.events[0].recovery_s, 0.7, 1e-9);
   const std::vector<Claim> cs = puma::claims::evaluate_claims({f});
   const Claim& c = claim(cs, "9");
@@ -296,13 +303,14 @@ TEST(ExtractFacts, ASlowRecoveryFailsTheDisturbanceClaim) {
 
 TEST(ExtractFacts, TorqueTimeOverTheLimitAndFreePhaseSpeed) {
   const puma::JointVector limits = puma::JointVector::Constant(100);
-  const ExperimentFacts f = puma::claims::extract_facts(disturbed_scenario(8), limits, contact_summary(8),
-                                                        contact_rows(8, 0.0, 0.0, 0.0));
+  const ExperimentFacts f = puma::claims::extract_facts(
+      disturbed_scenario(8), limits, contact_summary(8), contact_rows(8, 0.0, 0.0, 0.0));
   EXPECT_DOUBLE_EQ(f.max_torque_ratio, 3.0);
   EXPECT_EQ(f.max_torque_joint, 2);
   EXPECT_NEAR(f.time_over_torque_limit_s, 0.010, 1e-9);
   EXPECT_NEAR(f.free_peak_desired_speed_m_s, 0.1, 1e-9);
-  EXPECT_NEAR(f.settled_max_tangential_error_m, 2e-4, 1e-15);  // x_c only: z_c (5 mm) is the force direction
+  EXPECT_NEAR(f.settled_max_tangential_error_m, 2e-4,
+              1e-15);  // x_c only: z_c (5 mm) is the force direction
   EXPECT_NEAR(f.gap_at_contact_mode_start_m, -5e-3, 1e-15);
   EXPECT_NEAR(f.settled_from_s, 3.5, 1e-12);
 }
@@ -312,7 +320,8 @@ TEST(ExtractFacts, ADivergedRunMakesTheDisturbanceNotEvaluable) {
   puma::ExperimentSummary s = contact_summary(4.0);
   s.simulation.status = puma::SimulationStatus::diverged;
   s.simulation.message = "diverged at t = 4 s: penetration delta (m) = 0.05 (bound 0.05)";
-  const ExperimentFacts f = puma::claims::extract_facts(disturbed_scenario(8), limits, s, contact_rows(4.0, 0, 0, 0));
+  const ExperimentFacts f =
+      puma::claims::extract_facts(disturbed_scenario(8), limits, s, contact_rows(4.0, 0, 0, 0));
   EXPECT_EQ(f.status, "diverged");
   EXPECT_EQ(claim(puma::claims::evaluate_claims({f}), "9").verdict, Verdict::not_evaluable);
 }
@@ -328,8 +337,10 @@ TEST(Report, JsonNamesEveryClaimAndMarkdownEscapesPipes) {
   EXPECT_EQ(j["claims"][0]["verdict"], "holds");
   EXPECT_EQ(j["experiments"][0]["name"], "planar_dnl_case1");
   const std::string md = puma::claims::claims_markdown({f}, cs, c);
-  EXPECT_NE(md.find("| claim | thesis value | measured | verdict | explanation |"), std::string::npos);
-  EXPECT_NE(md.find("max \\|tau_j\\| / limit_j"), std::string::npos);  // a |x| inside a cell does not split it
+  EXPECT_NE(md.find("| claim | thesis value | measured | verdict | explanation |"),
+            std::string::npos);
+  EXPECT_NE(md.find("max \\|tau_j\\| / limit_j"),
+            std::string::npos);  // a |x| inside a cell does not split it
 }
 
 }  // namespace

@@ -18,13 +18,16 @@ using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, wr
 
 const fs::path kScenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
 
-Outcome thesis_claims(const std::vector<std::string>& args) { return run_program(THESIS_CLAIMS_BINARY, args); }
+Outcome thesis_claims(const std::vector<std::string>& args) {
+  return run_program(THESIS_CLAIMS_BINARY, args);
+}
 
 const std::set<std::string> kVerdicts = {"holds", "does not hold", "not evaluable (run diverged)"};
 
 TEST(ThesisClaimsProgram, RunsTheTenExperimentsAndJudgesEveryClaim) {
   const TempDir out;
-  const Outcome r = thesis_claims({"--scenarios", kScenarios.string(), "--out", out.path().string(), "--threads", "2"});
+  const Outcome r = thesis_claims(
+      {"--scenarios", kScenarios.string(), "--out", out.path().string(), "--threads", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   std::set<std::string> expected_names;
@@ -57,16 +60,18 @@ TEST(ThesisClaimsProgram, RunsTheTenExperimentsAndJudgesEveryClaim) {
   std::vector<std::string> ids;
   for (const nlohmann::json& c : j["claims"]) {
     ids.push_back(c["id"]);
-    EXPECT_EQ(kVerdicts.count(c["verdict"].get<std::string>()), 1u) << c["id"] << ": " << c["verdict"];
+    EXPECT_EQ(kVerdicts.count(c["verdict"].get<std::string>()), 1u)
+        << c["id"] << ": " << c["verdict"];
     EXPECT_FALSE(c["evaluations"].empty()) << c["id"];
     for (const nlohmann::json& e : c["evaluations"])
-      EXPECT_EQ(kVerdicts.count(e["verdict"].get<std::string>()), 1u) << c["id"] << " " << e["subject"];
+      EXPECT_EQ(kVerdicts.count(e["verdict"].get<std::string>()), 1u)
+          << c["id"] << " " << e["subject"];
     if (c["verdict"] != "holds") {
       EXPECT_FALSE(c["explanation"].get<std::string>().empty()) << c["id"];
     }
   }
-  EXPECT_EQ(ids, (std::vector<std::string>{"1a", "1b", "2a", "2b", "3a", "3b", "3c", "4", "5", "6", "7a", "7b", "8", "9",
-                                           "10", "11"}));
+  EXPECT_EQ(ids, (std::vector<std::string>{"1a", "1b", "2a", "2b", "3a", "3b", "3c", "4", "5", "6",
+                                           "7a", "7b", "8", "9", "10", "11"}));
   // Stability (claim 11) judges every run, and says "does not hold" exactly for the diverged ones.
   const nlohmann::json& stability = j["claims"].back();
   ASSERT_EQ(stability["evaluations"].size(), 10u);
@@ -76,8 +81,10 @@ TEST(ThesisClaimsProgram, RunsTheTenExperimentsAndJudgesEveryClaim) {
   }
 
   const std::string md = slurp(out.path() / "claims.md");
-  EXPECT_NE(md.find("| claim | thesis value | measured | verdict | explanation |"), std::string::npos);
-  for (const std::string& n : expected_names) EXPECT_NE(md.find("| " + n + " |"), std::string::npos) << n;
+  EXPECT_NE(md.find("| claim | thesis value | measured | verdict | explanation |"),
+            std::string::npos);
+  for (const std::string& n : expected_names)
+    EXPECT_NE(md.find("| " + n + " |"), std::string::npos) << n;
   // One progress line per experiment on stderr, the table on stdout.
   for (int k = 1; k <= 10; ++k) {
     std::string line = "[";  // (built in steps: GCC 12 warns falsely on "[" + to_string(k))
@@ -91,7 +98,8 @@ TEST(ThesisClaimsProgram, RunsTheTenExperimentsAndJudgesEveryClaim) {
 // Two scenario files, shortened to just past the settled part of the contact, in a folder.
 void write_short_scenarios(const fs::path& dir) {
   fs::create_directories(dir);
-  for (const auto& [file, end] : {std::pair{"planar_dnl_case1.json", 3.6}, std::pair{"sphere_passive_case1.json", 2.6}}) {
+  for (const auto& [file, end] :
+       {std::pair{"planar_dnl_case1.json", 3.6}, std::pair{"sphere_passive_case1.json", 2.6}}) {
     nlohmann::ordered_json s = nlohmann::ordered_json::parse(slurp(kScenarios / file));
     s["simulation"]["end_time_s"] = end;
     write_text(dir / file, s.dump(2));
@@ -102,8 +110,10 @@ TEST(ThesisClaimsProgram, OutputDoesNotDependOnTheThreadCount) {
   const TempDir tmp;
   write_short_scenarios(tmp.path() / "scenarios");
   const fs::path out1 = tmp.path() / "out1", out2 = tmp.path() / "out2";
-  const Outcome r1 = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--out", out1.string(), "--threads", "1"});
-  const Outcome r2 = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--out", out2.string(), "--threads", "2"});
+  const Outcome r1 = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--out",
+                                    out1.string(), "--threads", "1"});
+  const Outcome r2 = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--out",
+                                    out2.string(), "--threads", "2"});
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   const std::string j1 = slurp(out1 / "claims.json");
@@ -117,7 +127,8 @@ TEST(ThesisClaimsProgram, OutputDoesNotDependOnTheThreadCount) {
 
 TEST(ThesisClaimsProgram, AMissingScenarioFolderIsBadInput) {
   const TempDir tmp;
-  const Outcome r = thesis_claims({"--scenarios", (tmp.path() / "nowhere").string(), "--out", (tmp.path() / "out").string()});
+  const Outcome r = thesis_claims(
+      {"--scenarios", (tmp.path() / "nowhere").string(), "--out", (tmp.path() / "out").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
 }
@@ -126,7 +137,8 @@ TEST(ThesisClaimsProgram, AMalformedScenarioIsBadInputNamingTheFile) {
   const TempDir tmp;
   fs::create_directories(tmp.path() / "scenarios");
   write_text(tmp.path() / "scenarios" / "broken_case.json", "{\"format\": \"puma560-scenario/1\",");
-  const Outcome r = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--out", (tmp.path() / "out").string()});
+  const Outcome r = thesis_claims(
+      {"--scenarios", (tmp.path() / "scenarios").string(), "--out", (tmp.path() / "out").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("broken_case.json"), std::string::npos) << r.err;
 }

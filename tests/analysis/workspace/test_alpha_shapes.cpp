@@ -33,7 +33,8 @@ std::vector<Eigen::Vector3d> ball_points(double r, std::size_t n, std::uint64_t 
   std::vector<Eigen::Vector3d> pts;
   for (std::uint64_t i = 0; pts.size() < n; ++i) {
     SplitMix64 g = sample_generator(seed, Stream::test, i);
-    const Eigen::Vector3d p(r * (2 * g.uniform() - 1), r * (2 * g.uniform() - 1), r * (2 * g.uniform() - 1));
+    const Eigen::Vector3d p(r * (2 * g.uniform() - 1), r * (2 * g.uniform() - 1),
+                            r * (2 * g.uniform() - 1));
     if (p.norm() <= r) pts.push_back(p);
   }
   return pts;
@@ -49,7 +50,8 @@ TEST(AlphaShape2, AreaOfASampledAnnulusConvergesToTheAnnulusArea) {
   for (const std::size_t n : {2000u, 32000u}) {
     const AlphaShape2 a = alpha_shape_2(annulus_points(r, R, n, 7), alpha);
     const double error = std::abs(a.area_m2 - exact) / exact;
-    EXPECT_LT(error, 4 / std::sqrt(static_cast<double>(n))) << "N = " << n << ", area " << a.area_m2;
+    EXPECT_LT(error, 4 / std::sqrt(static_cast<double>(n)))
+        << "N = " << n << ", area " << a.area_m2;
     EXPECT_LT(a.area_m2, exact) << "N = " << n;  // inscribed: the shape lies inside the annulus
     EXPECT_LT(error, previous_error) << "N = " << n;
     previous_error = error;
@@ -85,7 +87,8 @@ TEST(ConvexHull3, VolumeOfASampledBallConvergesToFourThirdsPiRCubed) {
     const AlphaShape3 a = alpha_shape_3(ball_points(r, n, 11), 0.1, false);
     const double error = (exact - a.hull_volume_m3) / exact;
     EXPECT_GT(error, 0) << "N = " << n;
-    EXPECT_LT(error, 6 / std::sqrt(static_cast<double>(n))) << "N = " << n << ", hull " << a.hull_volume_m3;
+    EXPECT_LT(error, 6 / std::sqrt(static_cast<double>(n)))
+        << "N = " << n << ", hull " << a.hull_volume_m3;
     EXPECT_LT(error, previous_error);
     previous_error = error;
     EXPECT_LE(a.volume_m3, a.hull_volume_m3 * (1 + 1e-12));  // the alpha shape is part of the hull

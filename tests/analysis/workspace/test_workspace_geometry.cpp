@@ -44,7 +44,8 @@ TEST(WorkspaceGeometry, FreePlanarWristSamplesSpanTheAnalyticAnnulus) {
   const double L = std::hypot(p.a3_m, p.d4_m);
   EXPECT_DOUBLE_EQ(an.inner_m, std::abs(p.a2_m - L));
   EXPECT_DOUBLE_EQ(an.outer_m, p.a2_m + L);
-  const std::vector<Eigen::Vector2d> pts = sample_arm_plane(p, free_arm_box(p), 1, Stream::test, 20000, 2);
+  const std::vector<Eigen::Vector2d> pts =
+      sample_arm_plane(p, free_arm_box(p), 1, Stream::test, 20000, 2);
   double lo = 1e9, hi = 0;
   for (const Eigen::Vector2d& x : pts) {
     lo = std::min(lo, x.norm());
@@ -69,8 +70,8 @@ TEST(WorkspaceGeometry, QuadratureReferencesReproduceTheClosedFormsWithJointsFre
   const Annulus an = planar_wrist_annulus(p);
   EXPECT_NEAR(arm_plane_area_reference(p, free, 1000), an.area_m2(), 1e-12);
   for (const double z : {-0.8, -0.4, -0.001, 0.0, 0.3, 0.86})
-    EXPECT_NEAR(wrist_horizontal_area_reference(p, free, z, 20000), free_arm_wrist_horizontal_area(p, z),
-                2e-4 * an.area_m2())
+    EXPECT_NEAR(wrist_horizontal_area_reference(p, free, z, 20000),
+                free_arm_wrist_horizontal_area(p, z), 2e-4 * an.area_m2())
         << "z = " << z;
   const double v = free_arm_wrist_volume(p);
   EXPECT_NEAR(v, 4 * kPi / 3 * (std::pow(an.outer_m, 3) - std::pow(an.inner_m, 3)), 1e-15);
@@ -110,7 +111,8 @@ TEST(WorkspaceGeometry, HorizontalAreaByQuadratureMatchesTheIkMonteCarloEstimate
     const PlaneSample s = sample_horizontal_plane(p, box, z, half, 1, 20000, 2);
     double hits = 0;
     for (const char r : s.reachable) hits += r;
-    const double f = hits / 20000, mc = f * square, stderr_ = square * std::sqrt(f * (1 - f) / 20000);
+    const double f = hits / 20000, mc = f * square,
+                 stderr_ = square * std::sqrt(f * (1 - f) / 20000);
     const double ref = wrist_horizontal_area_reference(p, box, z, 100000);
     EXPECT_NEAR(mc, ref, 4 * stderr_) << "z = " << z;
     EXPECT_LT(ref, free_arm_wrist_horizontal_area(p, z));  // the limits remove part of the slice
@@ -142,7 +144,8 @@ TEST(WorkspaceGeometry, VolumeIsMonotoneInTheJointBox) {
   const AlphaShape3 a_in_sub = alpha_shape_3(in_sub, 0.1, false);
   EXPECT_LE(a_in_sub.hull_volume_m3, a_full.hull_volume_m3);
   // Alpha shapes with the same sample count in each box: the sub-box gives less.
-  const AlphaShape3 a_sub = alpha_shape_3(sample_wrist_centres(p, sub, 2, Stream::test, 20000, 2), 0.1, false);
+  const AlphaShape3 a_sub =
+      alpha_shape_3(sample_wrist_centres(p, sub, 2, Stream::test, 20000, 2), 0.1, false);
   EXPECT_LE(a_sub.volume_m3, a_full.volume_m3);
   EXPECT_LE(a_sub.volume_m3, v_sub * 1.01);
 }
@@ -151,7 +154,7 @@ TEST(WorkspaceGeometry, SigmaMinVanishesAtSingularConfigurationsOnly) {
   const KinematicParameters p = params();
   const double elbow = std::atan2(p.d4_m, p.a3_m);  // d4 c3 - a3 s3 = 0: arm stretched
   JointVector wrist_singular, elbow_singular, regular;
-  wrist_singular << 0.3, -0.7, 1.2, 0.4, 0.0, -0.5;       // theta5 = 0
+  wrist_singular << 0.3, -0.7, 1.2, 0.4, 0.0, -0.5;  // theta5 = 0
   elbow_singular << 0.3, -0.7, elbow, 0.4, kPi / 2, -0.5;
   regular << 0.3, -0.7, 1.2, 0.4, kPi / 2, -0.5;
   EXPECT_LT(sigma_min_wrist(p, wrist_singular), 1e-12);
@@ -174,7 +177,10 @@ TEST(WristDexterity, TheApproachMakesAngleThetaFiveWithTheFourthAxis) {
 // A rotation whose third column (the approach z6) is d.
 Eigen::Matrix3d with_approach(const Eigen::Vector3d& d, double spin) {
   const Eigen::Vector3d z = d.normalized();
-  const Eigen::Vector3d x0 = (std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(z).normalized();
+  const Eigen::Vector3d x0 =
+      (std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
+          .cross(z)
+          .normalized();
   Eigen::Matrix3d R;
   R.col(0) = std::cos(spin) * x0 + std::sin(spin) * z.cross(x0);
   R.col(2) = z;
@@ -194,7 +200,8 @@ TEST(WristDexterity, TheWitnessApproachIsUnreachableWhereTheTestSaysNotDexterous
     if (d.margin > -1e-6) continue;
     ++tested;
     for (const double spin : {0.0, 1.0, 2.5, 4.0})
-      EXPECT_FALSE(pose_reachable(p, with_approach(d.unreachable_approach, spin), w)) << "sample " << i;
+      EXPECT_FALSE(pose_reachable(p, with_approach(d.unreachable_approach, spin), w))
+          << "sample " << i;
   }
   EXPECT_GT(tested, 250);
 }
@@ -214,7 +221,8 @@ TEST(WristDexterity, WithTheElbowFreeFoldedArmsAreDexterousAndEveryOrientationIs
     const WristDexterity d = wrist_dexterity_exact(p, w);
     if (d.margin < 0.02) continue;  // well inside, away from the boundary of the region
     ++found;
-    EXPECT_EQ(reachable_orientation_count(p, w, R), 200) << "sample " << i << ", margin " << d.margin;
+    EXPECT_EQ(reachable_orientation_count(p, w, R), 200)
+        << "sample " << i << ", margin " << d.margin;
   }
   EXPECT_EQ(found, 5);
 }
@@ -228,14 +236,16 @@ TEST(WristDexterity, RefusesLimitsWithoutTheWristStructure) {
 TEST(WorkspaceSampling, SamplesDoNotDependOnTheThreadCount) {
   const KinematicParameters p = kinematic_parameters(default_model(), 0.1);
   const JointBox box = joint_limit_box(p);
-  EXPECT_EQ(sample_tool_points(p, box, 3, Stream::tool, 10000, 1), sample_tool_points(p, box, 3, Stream::tool, 10000, 3));
+  EXPECT_EQ(sample_tool_points(p, box, 3, Stream::tool, 10000, 1),
+            sample_tool_points(p, box, 3, Stream::tool, 10000, 3));
   const PlaneSample a = sample_horizontal_plane(p, box, 0.1, 0.9, 3, 3000, 1);
   const PlaneSample b = sample_horizontal_plane(p, box, 0.1, 0.9, 3, 3000, 2);
   EXPECT_EQ(a.candidates, b.candidates);
   EXPECT_EQ(a.reachable, b.reachable);
   EXPECT_EQ(wrist_volume_reference(p, box, 64, 200, 1), wrist_volume_reference(p, box, 64, 200, 2));
   // A different seed gives different samples.
-  EXPECT_NE(sample_tool_points(p, box, 4, Stream::tool, 10, 1), sample_tool_points(p, box, 3, Stream::tool, 10, 1));
+  EXPECT_NE(sample_tool_points(p, box, 4, Stream::tool, 10, 1),
+            sample_tool_points(p, box, 3, Stream::tool, 10, 1));
 }
 
 }  // namespace

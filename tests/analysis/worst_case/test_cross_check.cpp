@@ -33,9 +33,11 @@ Loaded load(const std::string& name, double t_end) {
   out.s.active = nonzero_parameters(out.e.truth);
   if (sc.controller.type == "passive_pid") {
     out.s.law = PositionLaw::passive;
-    out.s.K_D = Eigen::Map<const Eigen::VectorXd>(sc.controller.gains.K_D.data(), static_cast<Eigen::Index>(sc.controller.gains.K_D.size()));
+    out.s.K_D = Eigen::Map<const Eigen::VectorXd>(
+        sc.controller.gains.K_D.data(), static_cast<Eigen::Index>(sc.controller.gains.K_D.size()));
   }
-  out.samples = trajectory_states(out.e.truth.kinematics, out.s.free_joints, *out.e.reference, out.e.initial_state.q_rad, t_end, 0.05);
+  out.samples = trajectory_states(out.e.truth.kinematics, out.s.free_joints, *out.e.reference,
+                                  out.e.initial_state.q_rad, t_end, 0.05);
   return out;
 }
 
@@ -86,12 +88,14 @@ TEST(WorstCaseCrossCheck, SimulatedPassiveErrorNeverExceedsTheComparisonLemmaBou
 
 // ||t h||_1 by an independent trapezoid rule, and the homogeneous peaks by sampling.
 TEST(WorstCaseCrossCheck, ImpulseMomentAndHomogeneousPeaksMatchSampling) {
-  for (const auto& [Kp, Kv] : {std::pair{25000.0, 158.0}, std::pair{100.0, 30.0}, std::pair{100.0, 20.0}}) {
+  for (const auto& [Kp, Kv] :
+       {std::pair{25000.0, 158.0}, std::pair{100.0, 30.0}, std::pair{100.0, 20.0}}) {
     const double s = Kv / 2, d = Kp - s * s;
     auto h = [&](double t) {
       if (d > 0) return std::exp(-s * t) * std::sin(std::sqrt(d) * t) / std::sqrt(d);
       if (d == 0) return t * std::exp(-s * t);
-      return (std::exp(-(s - std::sqrt(-d)) * t) - std::exp(-(s + std::sqrt(-d)) * t)) / (2 * std::sqrt(-d));
+      return (std::exp(-(s - std::sqrt(-d)) * t) - std::exp(-(s + std::sqrt(-d)) * t)) /
+             (2 * std::sqrt(-d));
     };
     auto hd = [&](double t) {  // h_dot by a central difference
       return (h(t + 1e-8) - h(std::max(0.0, t - 1e-8))) / (t > 1e-8 ? 2e-8 : t + 1e-8);
@@ -124,9 +128,12 @@ TEST(WorstCaseResidual, AffineFamiliesEqualTheLibraryMatricesOfTheEstimate) {
     const DynamicModel est = estimate_for(s, d);
     const std::vector<int>& fj = s.free_joints;
     const Eigen::MatrixXd A_hat = joint_space_inertia(est, u.samples[10].q_rad)(fj, fj);
-    EXPECT_LT((r.inertia_family().at(d) - A_hat).cwiseAbs().maxCoeff(), 1e-10 * A_hat.cwiseAbs().maxCoeff());
-    Eigen::MatrixXd M = law == PositionLaw::dnl ? A_hat
-                                                : Eigen::MatrixXd(coriolis_matrix(est, u.samples[10].q_rad, u.samples[10].qd_rad_s)(fj, fj));
+    EXPECT_LT((r.inertia_family().at(d) - A_hat).cwiseAbs().maxCoeff(),
+              1e-10 * A_hat.cwiseAbs().maxCoeff());
+    Eigen::MatrixXd M = law == PositionLaw::dnl
+                            ? A_hat
+                            : Eigen::MatrixXd(coriolis_matrix(est, u.samples[10].q_rad,
+                                                              u.samples[10].qd_rad_s)(fj, fj));
     if (law == PositionLaw::passive) M.diagonal() += s.K_D;
     EXPECT_LT((r.matrix_family().at(d) - M).cwiseAbs().maxCoeff(), 1e-10 * M.cwiseAbs().maxCoeff());
     ASSERT_GT(u.samples[10].qd_rad_s.norm(), 0.01);  // C is exercised
@@ -148,7 +155,8 @@ TEST(WorstCaseSearch, IpoptLiftedProblemConfirmsNloptOnRealStates) {
       const DeltaOptimum opt = maximise_abs(r, i, o);
       const double sign = opt.f > 0 ? 1.0 : -1.0;
       const IpoptConfirmation c = confirm_with_ipopt(r, i, sign, x, 0.1, opt.delta);
-      EXPECT_TRUE(c.solved) << c.status << " " << c.failure_reason << " x " << x << " direction " << i;
+      EXPECT_TRUE(c.solved) << c.status << " " << c.failure_reason << " x " << x << " direction "
+                            << i;
       EXPECT_GE(sign * c.f, std::abs(opt.f) * (1 - 1e-9));
       EXPECT_LT(c.original.residual, kKktCertified);
       EXPECT_LE(c.original_infeasibility, kFeasibleTolerance);

@@ -32,11 +32,13 @@ struct Case {
 };
 
 std::vector<Case> cases() {
-  Case planar{ControlSpace::planar, kPlanarFreeJoints, JointVector::Zero(), JointVector::Zero(), JointVector::Zero()};
+  Case planar{ControlSpace::planar, kPlanarFreeJoints, JointVector::Zero(), JointVector::Zero(),
+              JointVector::Zero()};
   planar.q << 0, -0.9, 2.4, 0, 0.5, 0;
   planar.qd << 0, 0.7, -1.1, 0, 0.4, 0;
   planar.qdd << 0, 2.0, 3.0, 0, -1.5, 0;
-  Case spatial{ControlSpace::spatial, kAllJoints, JointVector::Zero(), JointVector::Zero(), JointVector::Zero()};
+  Case spatial{ControlSpace::spatial, kAllJoints, JointVector::Zero(), JointVector::Zero(),
+               JointVector::Zero()};
   spatial.q << 0.4, -0.8, 2.2, 0.5, 0.9, -0.3;
   spatial.qd << 0.3, -0.6, 0.8, 1.1, -0.7, 0.5;
   spatial.qdd << 1.0, -2.0, 1.5, 3.0, -2.5, 2.0;
@@ -50,7 +52,8 @@ Eigen::VectorXd some_delta(int n, double scale) {
 }
 
 ArmState state_of(const DynamicModel& dm, const Case& c) {
-  const ReferenceSample ref = ConstantPoseReference(c.space, forward_kinematics(dm.kinematics, c.q)).sample(0);
+  const ReferenceSample ref =
+      ConstantPoseReference(c.space, forward_kinematics(dm.kinematics, c.q)).sample(0);
   return arm_state(dm.kinematics, c.free_joints, c.space, ref, c.q, c.qd, c.qdd);
 }
 
@@ -62,8 +65,9 @@ TEST(WorstCaseResidual, RegressorLinearPartEqualsInverseDynamicsOfThePerturbedMo
     const ResidualAtState r(s, state_of(dm, c));
     const Eigen::VectorXd d = some_delta(r.dimension(), 0.7);
     // Y (chi - chi_hat) by Newton-Euler on the two models, no regressor involved.
-    const JointVector direct = inverse_dynamics(dm, c.q, c.qd, c.qdd) -
-                               inverse_dynamics(perturbed_model(dm, full_delta(s, d)), c.q, c.qd, c.qdd);
+    const JointVector direct =
+        inverse_dynamics(dm, c.q, c.qd, c.qdd) -
+        inverse_dynamics(perturbed_model(dm, full_delta(s, d)), c.q, c.qd, c.qdd);
     const Eigen::VectorXd expected = direct(c.free_joints);
     EXPECT_LT((r.W() * d - expected).cwiseAbs().maxCoeff(), 1e-10 * expected.cwiseAbs().maxCoeff());
     ASSERT_GT(expected.cwiseAbs().maxCoeff(), 1.0);
@@ -92,7 +96,8 @@ TEST(WorstCaseResidual, DnlResidualIsTheClosedLoopErrorDynamicsOfTheRealControll
     // A target a little away from q so that e != 0; P = I (constant-pose reference).
     JointVector q_target = c.q;
     for (int j : c.free_joints) q_target(j) += 0.01;
-    auto ref = std::make_shared<ConstantPoseReference>(c.space, forward_kinematics(dm.kinematics, q_target));
+    auto ref = std::make_shared<ConstantPoseReference>(c.space,
+                                                       forward_kinematics(dm.kinematics, q_target));
     const int m = task_dimension(c.space);
     const TaskVector Kp = TaskVector::Constant(m, 25000), Kv = TaskVector::Constant(m, 158);
     const HybridController ctl(est, c.free_joints, ref, DnlGains{Kp, Kv}, {});
@@ -111,9 +116,11 @@ TEST(WorstCaseResidual, DnlResidualIsTheClosedLoopErrorDynamicsOfTheRealControll
     const TaskVector e_dd = tc.Xd_ddot - (tc.J * qdd_f + tc.J_dot_qdot);
     const TaskVector lhs = e_dd + Kv.cwiseProduct(tc.e_X_dot) + Kp.cwiseProduct(tc.e_X);
     // f at the plant's own acceleration.
-    const ResidualAtState r(s, arm_state(dm.kinematics, c.free_joints, c.space, ref->sample(0), c.q, c.qd, qdd));
+    const ResidualAtState r(
+        s, arm_state(dm.kinematics, c.free_joints, c.space, ref->sample(0), c.q, c.qd, qdd));
     const Eigen::VectorXd f = r.residual(d);
-    EXPECT_LT((lhs - f).cwiseAbs().maxCoeff(), 1e-8 * f.cwiseAbs().maxCoeff()) << "lhs " << lhs.transpose() << "\nf   " << f.transpose();
+    EXPECT_LT((lhs - f).cwiseAbs().maxCoeff(), 1e-8 * f.cwiseAbs().maxCoeff())
+        << "lhs " << lhs.transpose() << "\nf   " << f.transpose();
     ASSERT_GT(f.cwiseAbs().maxCoeff(), 0.1);
   }
 }
@@ -130,9 +137,11 @@ TEST(WorstCaseResidual, PassiveResidualSatisfiesTheReferenceErrorDynamicsOfTheRe
     const DynamicModel est = estimate_for(s, d);
     JointVector q_target = c.q;
     for (int j : c.free_joints) q_target(j) += 0.01;
-    auto ref = std::make_shared<ConstantPoseReference>(c.space, forward_kinematics(dm.kinematics, q_target));
+    auto ref = std::make_shared<ConstantPoseReference>(c.space,
+                                                       forward_kinematics(dm.kinematics, q_target));
     const int m = task_dimension(c.space);
-    const HybridController ctl(est, c.free_joints, ref, PassiveGains{TaskVector::Constant(m, 100), K_D}, {});
+    const HybridController ctl(est, c.free_joints, ref,
+                               PassiveGains{TaskVector::Constant(m, 100), K_D}, {});
     std::vector<double> state(1, 0.0);
     ControllerInput in;
     in.q_rad = c.q;
@@ -145,7 +154,8 @@ TEST(WorstCaseResidual, PassiveResidualSatisfiesTheReferenceErrorDynamicsOfTheRe
     const JointVector qdd = plant_rates(sm, 0, c.q, c.qd, 0, 0, false, ctl.torque(in)).qdd_rad_s2;
     const Eigen::VectorXd rdot = Eigen::VectorXd(qdd(c.free_joints)) - ev.qdd_reference_rad_s2;
     const Eigen::MatrixXd A_hat = joint_space_inertia(est, c.q)(c.free_joints, c.free_joints);
-    const ResidualAtState r(s, arm_state(dm.kinematics, c.free_joints, c.space, ref->sample(0), c.q, c.qd, qdd));
+    const ResidualAtState r(
+        s, arm_state(dm.kinematics, c.free_joints, c.space, ref->sample(0), c.q, c.qd, qdd));
     const Eigen::VectorXd lhs = A_hat * rdot + r.matrix(d) * ev.r_rad_s;
     const Eigen::VectorXd rhs = -(r.W() * d);
     EXPECT_LT((lhs - rhs).cwiseAbs().maxCoeff(), 1e-8 * rhs.cwiseAbs().maxCoeff());
@@ -158,7 +168,8 @@ TEST(WorstCaseResidual, GradientsMatchCentralDifferences) {
   for (const Case& c : cases())
     for (PositionLaw law : {PositionLaw::dnl, PositionLaw::passive}) {
       const auto n = static_cast<Eigen::Index>(c.free_joints.size());
-      ResidualSetup s{dm, c.free_joints, law, Eigen::VectorXd::Constant(n, 300), nonzero_parameters(dm)};
+      ResidualSetup s{dm, c.free_joints, law, Eigen::VectorXd::Constant(n, 300),
+                      nonzero_parameters(dm)};
       const ResidualAtState r(s, state_of(dm, c));
       const Eigen::VectorXd d = some_delta(r.dimension(), 0.4);
       for (int i = 0; i < r.directions(); ++i) {
@@ -172,10 +183,17 @@ TEST(WorstCaseResidual, GradientsMatchCentralDifferences) {
           Eigen::VectorXd dp = d, dm_ = d;
           dp(k) += h;
           dm_(k) -= h;
-          worst = std::max(worst, std::abs((r.component(i, dp, nullptr) - r.component(i, dm_, nullptr)) / (2 * h) - g(k)));
-          worst_rho = std::max(worst_rho, std::abs((r.inertia_ratio(dp, nullptr) - r.inertia_ratio(dm_, nullptr)) / (2 * h) - gr(k)));
+          worst = std::max(
+              worst,
+              std::abs((r.component(i, dp, nullptr) - r.component(i, dm_, nullptr)) / (2 * h) -
+                       g(k)));
+          worst_rho = std::max(
+              worst_rho,
+              std::abs((r.inertia_ratio(dp, nullptr) - r.inertia_ratio(dm_, nullptr)) / (2 * h) -
+                       gr(k)));
         }
-        EXPECT_LT(worst, 1e-6 * std::max(1.0, g.cwiseAbs().maxCoeff())) << to_string(law) << " direction " << i;
+        EXPECT_LT(worst, 1e-6 * std::max(1.0, g.cwiseAbs().maxCoeff()))
+            << to_string(law) << " direction " << i;
         EXPECT_LT(worst_rho, 1e-6);
         ASSERT_GT(g.cwiseAbs().maxCoeff(), 1e-6);
       }

@@ -26,7 +26,8 @@ ArmState planar_state(const DynamicModel& dm) {
   q << 0, -0.9, 2.4, 0, 0.5, 0;
   qd << 0, 0.7, -1.1, 0, 0.4, 0;
   qdd << 0, 2.0, 3.0, 0, -1.5, 0;
-  const ReferenceSample ref = ConstantPoseReference(ControlSpace::planar, forward_kinematics(dm.kinematics, q)).sample(0);
+  const ReferenceSample ref =
+      ConstantPoseReference(ControlSpace::planar, forward_kinematics(dm.kinematics, q)).sample(0);
   return arm_state(dm.kinematics, kPlanarFreeJoints, ControlSpace::planar, ref, q, qd, qdd);
 }
 
@@ -75,22 +76,26 @@ void expect_search_matches_grid(PositionLaw law, std::vector<int> active, double
 }
 
 TEST(WorstCaseSearch, TwoParameterToyMatchesBruteForceGridDnl) {
-  EXPECT_NO_FATAL_FAILURE(expect_search_matches_grid(PositionLaw::dnl, {kLink2Hx, kLink3M}, 0.5, 0.1));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_search_matches_grid(PositionLaw::dnl, {kLink2Hx, kLink3M}, 0.5, 0.1));
 }
 
 TEST(WorstCaseSearch, TwoParameterToyMatchesBruteForceGridPassive) {
-  EXPECT_NO_FATAL_FAILURE(expect_search_matches_grid(PositionLaw::passive, {kLink2Hx, kLink3M}, 1.0, 0.1));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_search_matches_grid(PositionLaw::passive, {kLink2Hx, kLink3M}, 1.0, 0.1));
 }
 
 TEST(WorstCaseSearch, TwoParameterToyWithActiveInertiaConstraintMatchesGrid) {
   // Izz and Ia of link 2 carry most of A_22: at -100 % the estimate loses A's weakest direction.
-  EXPECT_NO_FATAL_FAILURE(expect_search_matches_grid(PositionLaw::dnl, {kLink2Izz, kLink2Ia}, 1.0, 0.6));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_search_matches_grid(PositionLaw::dnl, {kLink2Izz, kLink2Ia}, 1.0, 0.6));
 }
 
 // For a frozen matrix the maximiser is a vertex with ||a||_1: check against all 2^k vertices.
 TEST(WorstCaseSearch, FrozenLinearMaximumIsTheL1NormAtAVertex) {
   const DynamicModel dm = robot();
-  ResidualSetup s{dm, kPlanarFreeJoints, PositionLaw::passive, Eigen::VectorXd::Constant(3, 500), {}};
+  ResidualSetup s{
+      dm, kPlanarFreeJoints, PositionLaw::passive, Eigen::VectorXd::Constant(3, 500), {}};
   const std::vector<int> all = nonzero_parameters(dm);
   s.active.assign(all.begin() + 2, all.begin() + 12);  // 10 parameters: 1024 vertices
   const ResidualAtState r(s, planar_state(dm));
@@ -130,14 +135,17 @@ TEST(WorstCaseSearch, IpoptAgreesWithNloptOnTheConstrainedToyAndCertifiesKkt) {
 }
 
 TEST(WorstCaseCrossCheck, ImpulseResponseL1NormMatchesQuadrature) {
-  for (const auto& [Kp, Kv] : {std::pair{25000.0, 158.0}, std::pair{100.0, 5.0}, std::pair{100.0, 30.0}}) {
+  for (const auto& [Kp, Kv] :
+       {std::pair{25000.0, 158.0}, std::pair{100.0, 5.0}, std::pair{100.0, 30.0}}) {
     const double s = Kv / 2, wd2 = Kp - s * s;
     double integral = 0;
     const double dt = 1e-6;
     const double slowest = wd2 > 0 ? s : s - std::sqrt(-wd2);
     for (double t = 0.5 * dt; t < 40.0 / slowest; t += dt) {
-      const double h = wd2 > 0 ? std::exp(-s * t) * std::sin(std::sqrt(wd2) * t) / std::sqrt(wd2)
-                               : (std::exp(-(s - std::sqrt(-wd2)) * t) - std::exp(-(s + std::sqrt(-wd2)) * t)) / (2 * std::sqrt(-wd2));
+      const double h =
+          wd2 > 0 ? std::exp(-s * t) * std::sin(std::sqrt(wd2) * t) / std::sqrt(wd2)
+                  : (std::exp(-(s - std::sqrt(-wd2)) * t) - std::exp(-(s + std::sqrt(-wd2)) * t)) /
+                        (2 * std::sqrt(-wd2));
       integral += std::abs(h) * dt;
     }
     EXPECT_NEAR(second_order_impulse_l1(Kp, Kv), integral, 1e-5 * integral) << Kp << " " << Kv;

@@ -14,9 +14,11 @@ using puma_analysis_test::TempDir;
 
 TEST(WorstCaseProgram, QuickRunWritesResultsAndIsIdenticalForAnyThreadCount) {
   TempDir a, b;
-  const auto r1 = run_program(WORST_CASE_BINARY, {"--quick", "--threads", "1", "--quiet", "--out", a.path().string()});
+  const auto r1 = run_program(WORST_CASE_BINARY,
+                              {"--quick", "--threads", "1", "--quiet", "--out", a.path().string()});
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
-  const auto r2 = run_program(WORST_CASE_BINARY, {"--quick", "--threads", "2", "--quiet", "--out", b.path().string()});
+  const auto r2 = run_program(WORST_CASE_BINARY,
+                              {"--quick", "--threads", "2", "--quiet", "--out", b.path().string()});
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   const std::string j1 = slurp(a.path() / "worst_case.json");
   EXPECT_EQ(j1, slurp(b.path() / "worst_case.json"));
@@ -36,10 +38,17 @@ TEST(WorstCaseProgram, QuickRunWritesResultsAndIsIdenticalForAnyThreadCount) {
 
 TEST(WorstCaseProgram, RefusesBadInput) {
   TempDir d;
-  EXPECT_EQ(run_program(WORST_CASE_BINARY, {"--threads", "0", "--out", d.path().string()}).exit_code, 2);
-  EXPECT_EQ(run_program(WORST_CASE_BINARY, {"--box-percents", "ten", "--out", d.path().string()}).exit_code, 2);
-  EXPECT_EQ(run_program(WORST_CASE_BINARY, {"--tasks", "cube", "--out", d.path().string()}).exit_code, 2);
-  EXPECT_EQ(run_program(WORST_CASE_BINARY, {"--scenarios", "/nonexistent", "--out", d.path().string()}).exit_code, 2);
+  EXPECT_EQ(
+      run_program(WORST_CASE_BINARY, {"--threads", "0", "--out", d.path().string()}).exit_code, 2);
+  EXPECT_EQ(run_program(WORST_CASE_BINARY, {"--box-percents", "ten", "--out", d.path().string()})
+                .exit_code,
+            2);
+  EXPECT_EQ(
+      run_program(WORST_CASE_BINARY, {"--tasks", "cube", "--out", d.path().string()}).exit_code, 2);
+  EXPECT_EQ(
+      run_program(WORST_CASE_BINARY, {"--scenarios", "/nonexistent", "--out", d.path().string()})
+          .exit_code,
+      2);
   EXPECT_EQ(run_program(WORST_CASE_BINARY, {"--bogus"}).exit_code, 2);
   const auto h = run_program(WORST_CASE_BINARY, {"--help"});
   EXPECT_EQ(h.exit_code, 0);
