@@ -12,10 +12,10 @@
 #                                 scenarios/, tests/golden/traces/, tools/plot-experiment,
 #                                 lib/model/puma560_akb.json (a link, the plot script's default)
 #
-# The programs that read scenarios or golden sets default to the source tree they were built
-# from (compile-time PUMA_SOURCE_DIR); an installed copy used without that tree is pointed at
-# the installed data: `puma report --source <prefix>/share/puma560`, `thesis_claims
-# --scenarios <prefix>/share/puma560/scenarios` (README.md, "Install and use as a library").
+# The programs that read scenarios or golden sets default to their data folder
+# (lib/model/data_directory.hpp): an installed program in <prefix>/bin uses
+# <prefix>/share/puma560, a build-tree program the source tree it was built from; --source /
+# --scenarios override (README.md, "Install and use as a library").
 # Components: development (library, headers, package), data (share/puma560), runtime (bin/,
 # docs); `cmake --install build` installs all three.
 # Included from the top-level CMakeLists.txt after lib/, tools/cli and analysis/.

@@ -22,6 +22,9 @@ target_include_directories(puma560 PUBLIC
 target_link_libraries(puma560 PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 # The public headers use C++20 (std::span in lib/sim): consumers inherit the standard.
 target_compile_features(puma560 PUBLIC cxx_std_20)
+# The source tree, the build-tree programs' default data folder (lib/model/data_directory.cpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model/data_directory.cpp PROPERTIES
+                            COMPILE_DEFINITIONS PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_precompile_headers(puma560 PRIVATE <Eigen/Core> <Eigen/Geometry> <Eigen/Cholesky>
                           <Eigen/Eigenvalues> <Eigen/SVD>)
 # The version and commit are in the generated build_info.cpp (not compile definitions, which

@@ -9,4 +9,3 @@ target_link_libraries(control_comparison_lib PUBLIC puma560 PRIVATE nlohmann_jso
 
 add_executable(control_comparison main.cpp)
 target_link_libraries(control_comparison PRIVATE control_comparison_lib analysis_common puma560 Threads::Threads)
-target_compile_definitions(control_comparison PRIVATE PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,6 +14,7 @@
 
 #include "comparison.hpp"
 #include "comparison_report.hpp"
+#include "model/data_directory.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
 #include "scenario/scenario.hpp"
@@ -30,8 +31,9 @@ const char* kHelp =
     "Runs the chapter-2 control structures (thesis DNL/PID and Passive/PID, Raibert-Craig J^-1\n"
     "and (S J)^+, active stiffness, impedance without and with force sensing, external hybrid,\n"
     "computed torque, decentralised PID, adaptive Slotine-Li, adaptive computed torque) on the\n"
-    "planar and sphere tasks of the case-1 scenario files of DIR (default: the scenarios/ folder\n"
-    "of the source tree) and writes OUT/control_comparison.json (format\n"
+    "planar and sphere tasks of the case-1 scenario files of DIR (default: scenarios/ of the data\n"
+    "folder: the installed share/puma560 or the source tree) and writes "
+    "OUT/control_comparison.json (format\n"
     "puma560-control-comparison/1) and OUT/control_comparison.md (default OUT:\n"
     "reports/control_comparison). --threads N (default 2) runs at once, the files do not depend\n"
     "on N. --quick: every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke "
@@ -43,7 +45,7 @@ const char* kHelp =
 int main(int argc, char** argv) {
   return run_main("control_comparison", [&]() {
     ComparisonSettings s;
-    s.scenarios_dir = (fs::path(PUMA_SOURCE_DIR) / "scenarios").string();
+    s.scenarios_dir = (puma::data_directory() / "scenarios").string();
     fs::path out = "reports/control_comparison";
     int threads = 2;
     std::vector<std::string> tasks = {"planar", "sphere"};

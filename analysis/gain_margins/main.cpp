@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "model/data_directory.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
 #include "report.hpp"
@@ -27,7 +28,7 @@ namespace {
 
 struct Options {
   fs::path out = "reports/gain_margins";
-  fs::path scenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
+  fs::path scenarios = puma::data_directory() / "scenarios";
   int threads = 2;
   bool quick = false;
   bool simulate = true;
@@ -43,7 +44,7 @@ const char* kHelp =
     "points of\n"
     "the planar and 3-D tasks (planar_dnl/passive_case1, sphere_dnl/passive_case1 and the "
     "inertia-weighted\n"
-    "DNL variant of DIR, default the source tree's scenarios/), model errors 0/50/100 %, "
+    "DNL variant of DIR, default the data folder's scenarios/), model errors 0/50/100 %, "
     "continuous and\n"
     "ZOH-sampled controller (T_s 0.1, 0.5, 1, 2, 5 ms), k_e from 1e2 to 1e6 N/m. Reports gain and "
     "phase\n"

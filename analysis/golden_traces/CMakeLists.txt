@@ -12,5 +12,4 @@ add_executable(golden_traces main.cpp)
 target_link_libraries(golden_traces PRIVATE golden_traces_lib analysis_common puma560 Threads::Threads
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(golden_traces PRIVATE
-  PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PUMA_CXX_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_golden_config}}")

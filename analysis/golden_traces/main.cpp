@@ -20,13 +20,11 @@
 #include "golden_compare.hpp"
 #include "golden_runs.hpp"
 #include "golden_tolerance.hpp"
+#include "model/data_directory.hpp"
 #include "model/model.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
 
-#ifndef PUMA_SOURCE_DIR
-#define PUMA_SOURCE_DIR "."
-#endif
 #ifndef PUMA_CXX_FLAGS
 #define PUMA_CXX_FLAGS "unknown"
 #endif
@@ -54,17 +52,17 @@ const char* kHelp =
     "            per-signal, per-second tolerances max(10 x spread, 1e-12 x scale), the spread\n"
     "            being the largest |variant - reference| over the variants.\n"
     "  compare   runs every set and compares it with the golden folder (default\n"
-    "            tests/golden/traces of the source tree); prints the largest deviation per set\n"
+    "            tests/golden/traces of the data folder); prints the largest deviation per set\n"
     "            and writes OUT/golden_traces.json and OUT/golden_traces.md (largest deviation\n"
     "            per signal) when --out is given.\n"
-    "--scenarios DIR overrides the scenario folder (default scenarios/ of the source tree).\n"
+    "--scenarios DIR overrides the scenario folder (default scenarios/ of the data folder).\n"
     "Exit status: compare 0 when every set is within tolerance, 1 otherwise; 2 on bad usage or\n"
     "bad input; 3 on an internal error.\n";
 
 struct Options {
   std::string mode;
-  fs::path out, golden = fs::path(PUMA_SOURCE_DIR) / "tests/golden/traces", reference,
-                scenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
+  fs::path out, golden = puma::data_directory() / "tests/golden/traces", reference,
+                scenarios = puma::data_directory() / "scenarios";
   std::vector<std::pair<fs::path, std::string>> variants;
   std::string only, reason, date;
   double step_scale = 1;

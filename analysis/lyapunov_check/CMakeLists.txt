@@ -17,4 +17,3 @@ target_compile_options(lyapunov_check_lib PUBLIC -ffp-contract=off)
 
 add_executable(lyapunov_check main.cpp)
 target_link_libraries(lyapunov_check PRIVATE lyapunov_check_lib analysis_common puma560)
-target_compile_definitions(lyapunov_check PRIVATE PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

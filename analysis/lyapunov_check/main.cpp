@@ -14,13 +14,10 @@
 #include <string>
 
 #include "lyapunov_check.hpp"
+#include "model/data_directory.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
 #include "report.hpp"
-
-#ifndef PUMA_SOURCE_DIR
-#define PUMA_SOURCE_DIR "."
-#endif
 
 namespace fs = std::filesystem;
 
@@ -36,7 +33,7 @@ const char* kHelp =
     "\n"
     "Checks the passivity argument of the Passive/PID law numerically:\n"
     " - skew-symmetry of A_dot - 2C at N random states (default 100000);\n"
-    " - along every *passive*.json run of DIR (default the source tree's scenarios/): V = 1/2 r^T "
+    " - along every *passive*.json run of DIR (default the data folder's scenarios/): V = 1/2 r^T "
     "A r,\n"
     "   its numerical derivative against -r^T K_D r + the force-loop, environment and model-error\n"
     "   powers, the closed-loop identity at K perturbed states (default 200), the envelope and "
@@ -74,7 +71,7 @@ int run(int argc, char** argv) {
   using puma::analysis::parse_integer_at_least;
   using puma::analysis::parse_integer_in;
   puma::lyapunov::Settings s;
-  s.scenarios_dir = std::string(PUMA_SOURCE_DIR) + "/scenarios";
+  s.scenarios_dir = (puma::data_directory() / "scenarios").string();
   fs::path out = "reports/lyapunov_check";
   std::string proofs;
   bool quiet = false;

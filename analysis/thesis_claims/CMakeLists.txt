@@ -10,5 +10,3 @@ target_link_libraries(thesis_claims_lib PUBLIC puma560 PRIVATE nlohmann_json::nl
 
 add_executable(thesis_claims main.cpp)
 target_link_libraries(thesis_claims PRIVATE thesis_claims_lib analysis_common puma560 nlohmann_json::nlohmann_json Threads::Threads)
-# Default --scenarios: the scenarios/ folder of this source tree.
-target_compile_definitions(thesis_claims PRIVATE PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

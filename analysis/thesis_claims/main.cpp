@@ -27,6 +27,7 @@
 #include "scenario/scenario.hpp"
 #if __has_include("model/build_info.hpp")
 #include "model/build_info.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT (else: compile definitions of puma560)
+#include "model/data_directory.hpp"
 #endif
 
 namespace fs = std::filesystem;
@@ -38,7 +39,7 @@ using puma::analysis::InputError;
 using puma::analysis::write_file;
 
 struct Options {
-  fs::path scenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
+  fs::path scenarios = puma::data_directory() / "scenarios";
   fs::path out = "reports/thesis_claims";
   int threads = 2;
 };
@@ -46,8 +47,9 @@ struct Options {
 const char* kHelp =
     "usage: thesis_claims [--scenarios DIR] [--out DIR] [--threads N]\n"
     "\n"
-    "Runs every scenario file (*.json) of DIR (default: the scenarios/ folder of the source\n"
-    "tree this binary was built from) and evaluates the thesis' Ch. 3 claims on the runs.\n"
+    "Runs every scenario file (*.json) of DIR (default: scenarios/ of the data folder, the\n"
+    "installed share/puma560 or the source tree this binary was built from) and evaluates\n"
+    "the thesis' Ch. 3 claims on the runs.\n"
     "Writes OUT/claims.json (format puma560-thesis-claims/1), OUT/claims.md and\n"
     "OUT/<scenario>/summary.json + trace.csv (default OUT: reports/thesis_claims, relative to\n"
     "the current folder). --threads N (default 2) experiments run at once; the output does\n"

@@ -13,4 +13,3 @@ target_link_libraries(worst_case_lib PUBLIC puma560 Threads::Threads PRIVATE NLo
 
 add_executable(worst_case main.cpp)
 target_link_libraries(worst_case PRIVATE worst_case_lib analysis_common puma560)
-target_compile_definitions(worst_case PRIVATE PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "model/data_directory.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
 #include "report.hpp"
@@ -71,7 +72,7 @@ std::vector<std::string> split(const std::string& v) {
 
 int run(int argc, char** argv) {
   puma::worst_case::StudyOptions o;
-  o.scenario_dir = std::string(PUMA_SOURCE_DIR) + "/scenarios";
+  o.scenario_dir = (puma::data_directory() / "scenarios").string();
   fs::path out = "reports/worst_case";
   bool quiet = false, quick = false;
   puma::analysis::parse_arguments(

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The installed package as a user meets it: `cmake --install` of this build into a temporary
-# prefix, the installed files, the installed `puma --version`, and a downstream project
+# prefix, the installed files, the installed `puma --version`, an installed program reading
+# the installed data (not the source tree), and a downstream project
 # (tests/package/downstream) configured with find_package(puma560) against that prefix only,
 # built and run; its numbers are checked against hand-derived values at qz.
 #
@@ -54,6 +55,23 @@ grep -q "  check-dh " <<<"$help" || fail "installed puma --help lacks check-dh"
 "$prefix/bin/puma" fk --q "0 0 0 0 0 0" --model "$prefix/share/puma560/puma560_akb.json" --json \
   >"$work/fk.json" || fail "installed puma fk with the installed model file"
 "$prefix/bin/puma-plot-experiment" --help >/dev/null || fail "puma-plot-experiment --help"
+# An installed program reads the data installed with it (<prefix>/share/puma560), not the
+# source tree it was built from, whatever the current folder: the golden comparison of one
+# experiment passes from an empty folder and names the installed golden folder; with that
+# installed golden file removed it fails (the source tree's copy is not used).
+mkdir -p "$work/elsewhere"
+(cd "$work/elsewhere" && "$prefix/bin/golden_traces" compare --only planar_dnl_case1) \
+  >"$work/golden.txt" 2>&1 || { cat "$work/golden.txt" >&2; fail "installed golden_traces compare"; }
+grep -q "($prefix/share/puma560/tests/golden/traces," "$work/golden.txt" ||
+  { cat "$work/golden.txt" >&2; fail "installed golden_traces did not use $prefix/share/puma560"; }
+mv "$prefix/share/puma560/tests/golden/traces/planar_dnl_case1.csv" "$work/moved.csv"
+if (cd "$work/elsewhere" && "$prefix/bin/golden_traces" compare --only planar_dnl_case1) \
+     >"$work/golden_missing.txt" 2>&1; then
+  fail "installed golden_traces passed without its installed golden file (used the source tree?)"
+fi
+grep -q "cannot read $prefix/share/puma560/tests/golden/traces/planar_dnl_case1.csv" \
+  "$work/golden_missing.txt" || { cat "$work/golden_missing.txt" >&2; fail "missing golden file not named"; }
+mv "$work/moved.csv" "$prefix/share/puma560/tests/golden/traces/planar_dnl_case1.csv"
 
 # --- the downstream project -------------------------------------------------------------------
 # Same compiler and flags as this build (an instrumented library needs an instrumented link).

@@ -22,5 +22,3 @@ add_executable(puma
   report_steps.cpp
   report_document.cpp)
 target_link_libraries(puma PRIVATE puma560 nlohmann_json::nlohmann_json)
-# `puma report` finds the scenarios, the plot script and the golden sets in the source tree.
-set_source_files_properties(report.cpp PROPERTIES COMPILE_DEFINITIONS PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -19,6 +19,7 @@
 #include "command.hpp"
 #include "common_options.hpp"
 #include "json_output.hpp"
+#include "model/data_directory.hpp"
 #include "model/model.hpp"
 #include "model_check/check_dh.hpp"
 #include "report_document.hpp"
@@ -27,10 +28,6 @@
 #include "verification.hpp"
 
 extern char** environ;
-
-#ifndef PUMA_SOURCE_DIR
-#define PUMA_SOURCE_DIR "."
-#endif
 
 namespace puma::cli {
 
@@ -232,7 +229,7 @@ int run_report(const ParsedArgs& args) {
   if (const std::string* t = args.value("--threads"))
     s.threads = static_cast<int>(parse_integer(*t, 1, 64, "--threads"));
   s.out_dir = args.value("--out") ? *args.value("--out") : kReportDir;
-  s.source_dir = args.value("--source") ? *args.value("--source") : PUMA_SOURCE_DIR;
+  s.source_dir = args.value("--source") ? *args.value("--source") : puma::data_directory().string();
   if (!fs::exists(fs::path(s.source_dir) / "scenarios"))
     throw UsageError("--source: '" + s.source_dir + "' has no scenarios/ folder");
   std::error_code ec;
@@ -306,8 +303,8 @@ const Command& report_command() {
         {"--only", OptionKind::value, "STEPS",
          "comma-separated step names to run (the report covers only them)"},
         {"--source", OptionKind::value, "DIR",
-         "the source tree (scenarios/, tools/, tests/golden/traces); default the\none this binary "
-         "was built from"},
+         "the data tree (scenarios/, tools/, tests/golden/traces); default the\n"
+         "installed share/puma560 or the source tree this binary was built from"},
         {"--quiet", OptionKind::flag, "", "no progress display"}},
        "Exit status: 0 when every step ran and every check passed (a thesis claim that does\n"
        "not hold is a finding, not a failure), 1 when a check failed or a step could not\n"
