@@ -30,6 +30,14 @@ endfunction()
 # reformats.
 add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format)
 set_tests_properties(format.check PROPERTIES LABELS "lint" TIMEOUT 300)
+# Static analysis: every translation unit through clang-tidy (.clang-tidy). About 25 min on 2
+# cores, so not in the default suite: -DPUMA_CLANG_TIDY_TEST=ON adds it (label lint-slow), or
+# run tools/run-clang-tidy directly.
+option(PUMA_CLANG_TIDY_TEST "Add the ctest lint.clang_tidy (clang-tidy over every file)" OFF)
+if(PUMA_CLANG_TIDY_TEST)
+  add_test(NAME lint.clang_tidy COMMAND ${PROJECT_SOURCE_DIR}/tools/run-clang-tidy)
+  set_tests_properties(lint.clang_tidy PROPERTIES LABELS "lint-slow" TIMEOUT 7200)
+endif()
 
 add_subdirectory(unit)
 add_subdirectory(property)

@@ -163,17 +163,17 @@ std::shared_ptr<const JointReference> joint_reference(const TaskSetup& t,
 
 }  // namespace
 
-StructureRow run_structure(const TaskSetup& t, const std::string& id, const ComparisonSettings& s) {
+StructureRow run_structure(const TaskSetup& setup, const std::string& id,
+                           const ComparisonSettings& s) {
   StructureRow row;
-  row.task = t.task;
+  row.task = setup.task;
   row.id = id;
-  const Experiment& e = id == "passive_pid" ? t.passive : t.dnl;
+  const Experiment& e = id == "passive_pid" ? setup.passive : setup.dnl;
   const bool planar = e.reference->space() == ControlSpace::planar;
   const auto n = static_cast<Eigen::Index>(e.plant.free_joints.size());
   const Eigen::Index m = planar ? 3 : 6;
   const ControllerGains& g = e.scenario.controller.gains;
   const ForceLoopGains force{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
-  const double k_e = e.scenario.environment.stiffness.initial_N_m;
   const DnlGains thesis_dnl{constant(m, 25000), constant(m, 158)};
   std::unique_ptr<Controller> owned;
   const Controller* c = nullptr;
@@ -209,7 +209,7 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     }
     owned = std::make_unique<ActiveStiffnessController>(
         e.estimate, e.plant.free_joints, e.reference->space(), Eigen::Matrix3d::Identity(),
-        joint_reference(t, pushed(t, K)), K_c, constant(n, 50));
+        joint_reference(setup, pushed(setup, K)), K_c, constant(n, 50));
   } else if (id == "impedance") {
     row.label = "Impedance, no force sensor";
     row.equations = "(2.14)-(2.15), Fig. 2.8";
@@ -225,7 +225,7 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
       K_c << K, K, K, Kr, Kr, Kr;
       B_c << B, B, B, Br, Br, Br;
     }
-    owned = std::make_unique<ImpedanceController>(e.estimate, e.plant.free_joints, pushed(t, K),
+    owned = std::make_unique<ImpedanceController>(e.estimate, e.plant.free_joints, pushed(setup, K),
                                                   K_c, B_c);
   } else if (id == "impedance_force") {
     row.label = "Impedance, force sensor";
@@ -235,7 +235,7 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     row.gains = fmt("Lambda %g kg, B %g N s/m, K %g N/m; inner DNL K_p 25000, K_v 158", L, B, K);
     const Eigen::Index np = planar ? 2 : 3;
     owned = std::make_unique<AdmittanceImpedanceController>(
-        e.estimate, e.plant.free_joints, pushed(t, K),
+        e.estimate, e.plant.free_joints, pushed(setup, K),
         ImpedanceParameters{constant(np, L), constant(np, B), constant(np, K)}, thesis_dnl);
   } else if (id == "external_hybrid") {
     row.label = "External hybrid";
@@ -251,7 +251,7 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     row.force_handling = push_text + " (K_n = inf); q^d = IK of it";
     row.gains = "PID 400 N m/rad, 40 N m s/rad, 200 N m/(rad s)";
     owned = std::make_unique<ComputedTorqueController>(
-        e.estimate, e.plant.free_joints, joint_reference(t, pushed(t, 0)),
+        e.estimate, e.plant.free_joints, joint_reference(setup, pushed(setup, 0)),
         JointPidGains{constant(n, 400), constant(n, 40), constant(n, 200)},
         ModelPoint::desired_state);
   } else if (id == "decentralised_pid") {
@@ -262,7 +262,7 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     const InertiaDiagonalMaximum a = max_inertia_diagonal(e.estimate, e.model.lower_limits_rad(),
                                                           e.model.upper_limits_rad(), 2000);
     owned = std::make_unique<DecentralisedPidController>(
-        e.plant.free_joints, joint_reference(t, pushed(t, 0)),
+        e.plant.free_joints, joint_reference(setup, pushed(setup, 0)),
         decentralised_pid_gains(e.estimate, a.a_kg_m2, e.plant.free_joints, constant(n, 15)));
   } else if (id == "adaptive_slotine_li") {
     row.label = "Adaptive Slotine-Li";
@@ -273,8 +273,8 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     ag.Lambda_1_s = constant(n, 5);
     ag.K_D_N_m_s_rad = constant(n, 30);
     ag.Gamma_inverse = ParameterVector::Constant(20.0);
-    owned = std::make_unique<SlotineLiAdaptiveController>(e.estimate, e.plant.free_joints,
-                                                          joint_reference(t, pushed(t, 0)), ag);
+    owned = std::make_unique<SlotineLiAdaptiveController>(
+        e.estimate, e.plant.free_joints, joint_reference(setup, pushed(setup, 0)), ag);
   } else if (id == "adaptive_computed_torque") {
     row.label = "Adaptive computed torque";
     row.equations = "(2.27)-(2.28)";
@@ -288,7 +288,7 @@ StructureRow run_structure(const TaskSetup& t, const std::string& id, const Comp
     row.gains =
         "K_p 400 1/s^2, K_v 40 1/s, Psi 5 1/s, Gamma^-1 = 20 I; q_dd from a 5 ms filter of q_dot";
     owned = std::make_unique<AdaptiveComputedTorqueController>(
-        e.estimate, e.plant.free_joints, joint_reference(t, pushed(t, 0)), ag);
+        e.estimate, e.plant.free_joints, joint_reference(setup, pushed(setup, 0)), ag);
   } else {
     throw std::invalid_argument("unknown structure '" + id + "'");
   }

@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     std::atomic<std::size_t> next{0};
     std::mutex log;
     auto worker = [&]() {
-      for (std::size_t k; (k = next++) < jobs.size();) {
+      for (std::size_t k = next++; k < jobs.size(); k = next++) {
         try {
           rows[k] = run_structure(setups[jobs[k].setup], jobs[k].id, s);
         } catch (const std::exception& e) {
@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
       }
     };
     std::vector<std::thread> pool;
+    pool.reserve(static_cast<std::size_t>(threads));
     for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
     for (std::size_t k = 0; k < jobs.size(); ++k) {

@@ -34,7 +34,7 @@ std::string tests_text(const AuditEntry& e) {
 }
 
 // Markdown table cells may not contain a bare '|'.
-std::string cell(std::string s) {
+std::string cell(const std::string& s) {
   std::string out;
   for (char ch : s) {
     if (ch == '|')
@@ -92,8 +92,7 @@ Checked by `InverseKinematics.BranchLabelsMatchTheGeometryOfEachSolution`.
 
 std::vector<RangeCoverage> coverage(const AuditResult& r) {
   std::map<std::string, int> best;  // number -> 3 numeric, 2 definition, 1 not auditable
-  for (std::size_t i = 0; i < r.entries.size(); ++i) {
-    const AuditEntry& e = r.entries[i];
+  for (const AuditEntry& e : r.entries) {
     const int rank = e.kind == EntryKind::numeric         ? 3
                      : e.kind == EntryKind::definition    ? 2
                      : e.kind == EntryKind::not_auditable ? 1

@@ -19,8 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using puma::analysis::InputError;
-
 const char* kHelp =
     "usage: equation_audit [--samples N] [--seed S] [--threads T] [--model FILE] [--out DIR]\n"
     "                      [--errata FILE] [--quiet]\n"

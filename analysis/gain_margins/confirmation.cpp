@@ -63,17 +63,17 @@ double envelope_growth_rate(const std::vector<double>& t, const std::vector<doub
   return num / den;
 }
 
-ConfirmationRun confirm(const Experiment& e, double t0_s, double k_e, double T,
-                        const DynamicModel& est, const ConfirmationOptions& o) {
+ConfirmationRun confirm(const Experiment& e, double t0_s, double k_e_N_m, double sample_period_s,
+                        const DynamicModel& estimate, const ConfirmationOptions& o) {
   ConfirmationRun r;
-  r.k_e_N_m = k_e;
-  r.sample_period_s = T;
+  r.k_e_N_m = k_e_N_m;
+  r.sample_period_s = sample_period_s;
   const ControllerGains& g = e.scenario.controller.gains;
   const ForceLoopGains fg{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
-  const OperatingSetup s = make_operating_setup(e, t0_s, k_e, fg, est);
+  const OperatingSetup s = make_operating_setup(e, t0_s, k_e_N_m, fg, estimate);
   const RobotLinearisation L = linearise(s);
-  const Stability st =
-      stability(T > 0 ? sampled_open_loop(L.loop, T) : continuous_open_loop(L.loop));
+  const Stability st = stability(sample_period_s > 0 ? sampled_open_loop(L.loop, sample_period_s)
+                                                     : continuous_open_loop(L.loop));
   r.predicted_growth_rate_s = st.growth_rate_s;
   r.predicted_stable = st.stable;
 
@@ -83,9 +83,10 @@ ConfirmationRun confirm(const Experiment& e, double t0_s, double k_e, double T,
   SimulationOptions so;
   so.end_time_s = o.duration_s;
   so.step_s = o.step_s;
-  so.controller_timing = T > 0 ? ControllerTiming::sampled : ControllerTiming::continuous;
-  if (T > 0) so.sample_period_s = T;
-  so.log_interval_s = T > 0 ? std::min(T, 1e-3) : 1e-3;
+  so.controller_timing =
+      sample_period_s > 0 ? ControllerTiming::sampled : ControllerTiming::continuous;
+  if (sample_period_s > 0) so.sample_period_s = sample_period_s;
+  so.log_interval_s = sample_period_s > 0 ? std::min(sample_period_s, 1e-3) : 1e-3;
   so.max_penetration_m = 0.5;  // deep equilibria at small k_e; divergence is judged by growth
   so.max_joint_speed_rad_s = 50;
   const SimulationResult sim = simulate(s.plant, ctl, x0, so);

@@ -49,17 +49,17 @@ void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double 
   Gamma = E.topRightCorner(N, n);
 }
 
-OpenLoop sampled_open_loop(const ForceLoopModel& m, double T) {
-  if (!(T > 0) || !std::isfinite(T))
+OpenLoop sampled_open_loop(const ForceLoopModel& m, double sample_period_s) {
+  if (!(sample_period_s > 0) || !std::isfinite(sample_period_s))
     throw std::invalid_argument("sampled_open_loop: T_s must be > 0");
   const Eigen::Index N = m.A_p.rows();
   Eigen::MatrixXd Phi, Gamma;
-  zero_order_hold(m.A_p, m.B_p, T, Phi, Gamma);
+  zero_order_hold(m.A_p, m.B_p, sample_period_s, Phi, Gamma);
   OpenLoop l;
-  l.sample_period_s = T;
+  l.sample_period_s = sample_period_s;
   l.A = Eigen::MatrixXd::Zero(N + 1, N + 1);
   l.A.topLeftCorner(N, N) = Phi + Gamma * m.K_pos;
-  l.A.bottomLeftCorner(1, N) = T * m.C_z;  // forward Euler: z[k+1] = z[k] + T z'[k]
+  l.A.bottomLeftCorner(1, N) = sample_period_s * m.C_z;  // forward Euler: z[k+1] = z[k] + T_s z'[k]
   l.A(N, N) = 1;
   l.B = Eigen::VectorXd::Zero(N + 1);
   l.B.head(N) = Gamma * m.b_dir;
@@ -71,12 +71,12 @@ Eigen::MatrixXd closed_loop_matrix(const OpenLoop& l, double kappa) {
   return l.A + kappa * l.B * l.C;
 }
 
-Stability stability_of_matrix(const Eigen::MatrixXd& A_cl, double T) {
+Stability stability_of_matrix(const Eigen::MatrixXd& A_cl, double sample_period_s) {
   Stability s;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A_cl, /*computeEigenvectors=*/false);
-  const Eigen::VectorXcd ev = es.eigenvalues();
+  const Eigen::VectorXcd& ev = es.eigenvalues();
   auto growth = [&](std::complex<double> l) {
-    return T > 0 ? std::log(std::abs(l)) / T : l.real();
+    return sample_period_s > 0 ? std::log(std::abs(l)) / sample_period_s : l.real();
   };
   for (Eigen::Index i = 0; i < ev.size(); ++i) s.eigenvalues.push_back(ev[i]);
   std::sort(s.eigenvalues.begin(), s.eigenvalues.end(), [&](auto a, auto b) {
@@ -87,7 +87,8 @@ Stability stability_of_matrix(const Eigen::MatrixXd& A_cl, double T) {
   });
   const std::complex<double> d = s.eigenvalues.front();
   s.growth_rate_s = growth(d);
-  s.dominant_frequency_rad_s = T > 0 ? std::abs(std::arg(d)) / T : std::abs(d.imag());
+  s.dominant_frequency_rad_s =
+      sample_period_s > 0 ? std::abs(std::arg(d)) / sample_period_s : std::abs(d.imag());
   s.stable = s.growth_rate_s < 0;
   return s;
 }
@@ -96,27 +97,28 @@ Stability stability(const OpenLoop& l, double kappa) {
   return stability_of_matrix(closed_loop_matrix(l, kappa), l.sample_period_s);
 }
 
-std::complex<double> loop_gain(const OpenLoop& l, double w) {
+std::complex<double> loop_gain(const OpenLoop& l, double omega_rad_s) {
   using C = std::complex<double>;
-  const C s = l.sampled() ? std::exp(C(0, w * l.sample_period_s)) : C(0, w);
+  const C s = l.sampled() ? std::exp(C(0, omega_rad_s * l.sample_period_s)) : C(0, omega_rad_s);
   const Eigen::Index N = l.A.rows();
   const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(N, N) - l.A.cast<C>();
   const Eigen::VectorXcd x = M.partialPivLu().solve(l.B.cast<C>());
   return -(l.C.cast<C>() * x)(0);
 }
 
-Margins margins(const OpenLoop& l, double w_min, double w_max, int grid) {
+Margins margins(const OpenLoop& l, double omega_min_rad_s, double omega_max_rad_s, int grid) {
   Margins m;
   m.nominal_stable = stability(l).stable;
   m.gain_margin_upper = kInf;
   m.gain_margin_lower = 0;
   m.phase_margin_deg = kInf;
   const double w_nyquist = l.sampled() ? std::numbers::pi / l.sample_period_s : kInf;
-  const double w_hi = std::min(w_max, w_nyquist);
+  const double w_hi = std::min(omega_max_rad_s, w_nyquist);
   std::vector<double> w(static_cast<std::size_t>(grid));
   for (int i = 0; i < grid; ++i) {
     w[static_cast<std::size_t>(i)] =
-        w_min * std::pow(w_hi / w_min, static_cast<double>(i) / static_cast<double>(grid - 1));
+        omega_min_rad_s *
+        std::pow(w_hi / omega_min_rad_s, static_cast<double>(i) / static_cast<double>(grid - 1));
   }
   // Bisection on a scalar function of omega between two grid points with opposite signs.
   auto refine = [&](auto f, double a, double b) {
@@ -164,7 +166,7 @@ Margins margins(const OpenLoop& l, double w_min, double w_max, int grid) {
     }
   }
   // At the Nyquist frequency L of a sampled loop is real: a phase crossover when negative.
-  if (l.sampled() && w_max >= w_nyquist) phase_crossover(w_nyquist);
+  if (l.sampled() && omega_max_rad_s >= w_nyquist) phase_crossover(w_nyquist);
   return m;
 }
 

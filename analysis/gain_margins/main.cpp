@@ -98,7 +98,7 @@ void parallel_for(std::size_t count, int threads, const F& f) {
   std::atomic<std::size_t> next{0};
   std::vector<std::string> errors(count);
   auto worker = [&] {
-    for (std::size_t i; (i = next++) < count;) {
+    for (std::size_t i = next++; i < count; i = next++) {
       try {
         f(i);
       } catch (const std::exception& e) {
@@ -107,6 +107,7 @@ void parallel_for(std::size_t count, int threads, const F& f) {
     }
   };
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   for (const auto& e : errors)

@@ -308,10 +308,10 @@ RobotLinearisation linearise(const OperatingSetup& s) {
   return L;
 }
 
-Eigen::MatrixXd PositionLoopLinearisation::closed_loop(double T) const {
-  if (T <= 0) return A_p + B_p * K;
+Eigen::MatrixXd PositionLoopLinearisation::closed_loop(double sample_period_s) const {
+  if (sample_period_s <= 0) return A_p + B_p * K;
   Eigen::MatrixXd Phi, Gamma;
-  zero_order_hold(A_p, B_p, T, Phi, Gamma);
+  zero_order_hold(A_p, B_p, sample_period_s, Phi, Gamma);
   return Phi + Gamma * K;
 }
 

@@ -8,7 +8,8 @@
 
 namespace puma::gain_margins {
 
-RouthResult routh_hurwitz(const std::vector<double>& a) {
+RouthResult routh_hurwitz(const std::vector<double>& coefficients) {
+  const std::vector<double>& a = coefficients;  // a[0] s^n + ... + a[n]
   if (a.empty() || a.front() == 0)
     throw std::invalid_argument("routh_hurwitz: leading coefficient is zero");
   const std::size_t d = a.size() - 1;
@@ -37,7 +38,8 @@ RouthResult routh_hurwitz(const std::vector<double>& a) {
   return r;
 }
 
-std::vector<std::complex<double>> polynomial_roots(const std::vector<double>& a) {
+std::vector<std::complex<double>> polynomial_roots(const std::vector<double>& coefficients) {
+  const std::vector<double>& a = coefficients;
   if (a.empty() || a.front() == 0)
     throw std::invalid_argument("polynomial_roots: leading coefficient is zero");
   const int d = static_cast<int>(a.size()) - 1;

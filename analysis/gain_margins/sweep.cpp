@@ -41,6 +41,7 @@ std::optional<std::vector<bool>> stable_at(const Experiment& e, double t0, doubl
   try {
     const RobotLinearisation L = linearise(make_operating_setup(e, t0, k_e, fg, est));
     std::vector<bool> out;
+    out.reserve(timings.size());
     for (double T : timings) out.push_back(stability(open_loop(L.loop, T)).stable);
     return out;
   } catch (const std::exception&) {
@@ -212,6 +213,7 @@ CaseResult run_case(const Experiment& e, const SweepSettings& s, const std::vect
 
   // k_e scan and the stable interval around the thesis' k_e, per timing.
   std::vector<std::optional<std::vector<bool>>> at;
+  at.reserve(scan.size());
   for (double k : scan) at.push_back(stable_at(e, c.t0_s, k, fg, est, timings));
   for (std::size_t ti = 0; ti < timings.size(); ++ti) {
     KeInterval ki;
@@ -306,7 +308,7 @@ SweepResult run_sweep(const SweepSettings& s, int threads, const ProgressFn& pro
   std::mutex progress_mutex;
   std::vector<std::string> errors(jobs.size());
   auto worker = [&] {
-    for (std::size_t j; (j = next++) < jobs.size();) {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
       try {
         r.cases[j] = run_case(*experiments[jobs[j].experiment], s, r.k_e_scan_N_m, jobs[j].point,
                               jobs[j].err);

@@ -24,7 +24,7 @@ SetComparison compare_set(const GoldenSet& golden, const SetTolerances& tol,
   c.end_time_tolerance_s = tol.end_time_tolerance_s;
   c.end_time_deviation_s = std::abs(fresh.end_time_s - golden.end_time_s);
   if (fresh.signals != golden.signals) {
-    c.problems.push_back("the fresh run has other signals than the golden file");
+    c.problems.emplace_back("the fresh run has other signals than the golden file");
     return c;
   }
   if (fresh.status != golden.status)

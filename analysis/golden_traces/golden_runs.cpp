@@ -42,12 +42,13 @@ GoldenSet trace_set(const std::string& name, const std::string& scenario_dir, do
   GoldenSet s;
   s.name = name;
   s.signals = {"t_s"};
-  for (int i = 1; i <= kDof; ++i) s.signals.push_back("q" + std::to_string(i) + "_rad");
-  for (int i = 1; i <= kDof; ++i) s.signals.push_back("qd" + std::to_string(i) + "_rad_s");
-  for (int i = 1; i <= kDof; ++i) s.signals.push_back("tau" + std::to_string(i) + "_N_m");
-  for (const char* c : {"x_m", "y_m", "z_m", "ec_x_m", "ec_y_m", "ec_z_m"}) s.signals.push_back(c);
+  for (int i = 1; i <= kDof; ++i) s.signals.emplace_back("q" + std::to_string(i) + "_rad");
+  for (int i = 1; i <= kDof; ++i) s.signals.emplace_back("qd" + std::to_string(i) + "_rad_s");
+  for (int i = 1; i <= kDof; ++i) s.signals.emplace_back("tau" + std::to_string(i) + "_N_m");
+  for (const char* c : {"x_m", "y_m", "z_m", "ec_x_m", "ec_y_m", "ec_z_m"})
+    s.signals.emplace_back(c);
   for (const char* c : {"F_measured_N", "force_integral_N_s", "lyapunov_V_J"})
-    s.signals.push_back(c);
+    s.signals.emplace_back(c);
   // Rows at multiples of the period (the trace is logged at multiples of log_interval_s).
   int next = 0;
   for (const ExperimentRow& row : r.rows) {
@@ -82,13 +83,13 @@ GoldenSet ik_set() {
   const KinematicParameters p = kinematic_parameters(model, 0.1);
   GoldenSet s;
   s.name = "ik_reference";
-  for (int i = 1; i <= kDof; ++i) s.signals.push_back("q" + std::to_string(i) + "_rad");
+  for (int i = 1; i <= kDof; ++i) s.signals.emplace_back("q" + std::to_string(i) + "_rad");
   for (const char* c :
        {"r11", "r12", "r13", "px_m", "r21", "r22", "r23", "py_m", "r31", "r32", "r33", "pz_m"})
-    s.signals.push_back(c);
+    s.signals.emplace_back(c);
   for (int k = 0; k < 8; ++k)
     for (int i = 1; i <= kDof; ++i)
-      s.signals.push_back("sol" + std::to_string(k) + "_q" + std::to_string(i) + "_rad");
+      s.signals.emplace_back("sol" + std::to_string(k) + "_q" + std::to_string(i) + "_rad");
   IkOptions opt;
   opt.apply_joint_limits = false;
   // Regular poses only (eight distinct solutions): states near a singular surface are
@@ -129,10 +130,10 @@ GoldenSet dynamics_set() {
   GoldenSet s;
   s.name = "dynamics_reference";
   for (const char* v : {"q", "qd", "qdd", "tau", "g"})
-    for (int i = 1; i <= kDof; ++i) s.signals.push_back(std::string(v) + std::to_string(i));
+    for (int i = 1; i <= kDof; ++i) s.signals.emplace_back(std::string(v) + std::to_string(i));
   for (int r = 1; r <= kDof; ++r)
     for (int c = r; c <= kDof; ++c)
-      s.signals.push_back("A" + std::to_string(r) + std::to_string(c));
+      s.signals.emplace_back("A" + std::to_string(r) + std::to_string(c));
   for (int n = 0; n < kReferenceStates; ++n) {
     const JointVector q = weyl_state(model, n, 0.25);
     const JointVector qd = (weyl_state(model, n, 0.75) - q) * 0.5;
@@ -162,8 +163,8 @@ std::vector<std::string> set_names(const std::string& scenario_dir) {
       names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   if (names.empty()) throw std::invalid_argument("no scenario files in " + scenario_dir);
-  names.push_back("ik_reference");
-  names.push_back("dynamics_reference");
+  names.emplace_back("ik_reference");
+  names.emplace_back("dynamics_reference");
   return names;
 }
 

@@ -57,7 +57,13 @@ std::vector<std::string> split(const std::string& line) {
 
 std::string to_csv(const GoldenSet& s) {
   std::string out;
-  for (const auto& [k, v] : s.provenance) out += "# " + k + ": " + v + "\n";
+  for (const auto& [k, v] : s.provenance) {
+    out += "# ";
+    out += k;
+    out += ": ";
+    out += v;
+    out += "\n";
+  }
   out += "# status: " + s.status + "\n";
   out += "# end_time_s: " + g17(s.end_time_s) + "\n";
   for (std::size_t i = 0; i < s.signals.size(); ++i) out += (i ? "," : "") + s.signals[i];

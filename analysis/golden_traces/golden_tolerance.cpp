@@ -96,10 +96,15 @@ Manifest parse_manifest(const std::string& text, const std::string& origin) {
         SignalTolerance st;
         st.tolerance = v.at("tolerance").get<std::vector<double>>();
         st.spread = v.at("spread").get<std::vector<double>>();
-        if (st.tolerance.empty() || st.tolerance.size() != st.spread.size())
-          throw std::invalid_argument(
-              origin + ": set " + name + " signal " + sig +
-              ": tolerance and spread must be non-empty and of equal length");
+        if (st.tolerance.empty() || st.tolerance.size() != st.spread.size()) {
+          std::string what = origin;
+          what += ": set ";
+          what += name;
+          what += " signal ";
+          what += sig;
+          what += ": tolerance and spread must be non-empty and of equal length";
+          throw std::invalid_argument(what);
+        }
         s.signals[sig] = std::move(st);
       }
       m.sets.push_back(std::move(s));

@@ -79,7 +79,7 @@ std::string read_file(const fs::path& p) {
 }
 
 std::vector<std::string> selected(const Options& o) {
-  const std::vector<std::string> all = golden::set_names(o.scenarios.string());
+  std::vector<std::string> all = golden::set_names(o.scenarios.string());
   if (o.only.empty()) return all;
   for (const std::string& n : all)
     if (n == o.only) return {n};
@@ -94,7 +94,7 @@ std::vector<golden::GoldenSet> run_sets(const std::vector<std::string>& names, c
   std::size_t next = 0, done = 0;
   auto worker = [&] {
     for (;;) {
-      std::size_t i;
+      std::size_t i = 0;
       {
         std::lock_guard<std::mutex> lock(m);
         if (next >= names.size()) return;

@@ -549,7 +549,7 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
   return r;
 }
 
-void add_analytic(Counts& c, const PoseRecord& r, double thr) {
+void add_analytic(Counts& c, const PoseRecord& r, double near_singular_threshold) {
   ++c.poses;
   c.solutions += r.count;
   c.limited_solutions += r.limited_count;
@@ -575,7 +575,7 @@ void add_analytic(Counts& c, const PoseRecord& r, double thr) {
   update_worst(r.worst_residual(), i, c.worst_residual, c.worst_index);
   c.worst_position_m = std::max(c.worst_position_m, r.worst_position_m);
   c.worst_rotation_rad = std::max(c.worst_rotation_rad, r.worst_rotation_rad);
-  if (r.pose_proximity >= thr) {
+  if (r.pose_proximity >= near_singular_threshold) {
     update_worst(r.worst_residual(), i, c.worst_residual_generic, c.worst_generic_index);
     if (r.recovery_distance_rad <= std::numeric_limits<double>::max())
       c.worst_recovery_distance_generic_rad =

@@ -490,6 +490,7 @@ void parallel_for(long n, int threads, F f) {
     return;
   }
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
       for (long i = t; i < n; i += threads) f(i);

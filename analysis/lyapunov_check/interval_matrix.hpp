@@ -28,10 +28,16 @@ struct IntervalMatrix {
   std::vector<Interval> a;
   IntervalMatrix() = default;
   IntervalMatrix(int r, int c)
-      : rows(r), cols(c), a(static_cast<std::size_t>(r * c), Interval(0.0)) {}
-  Interval& operator()(int i, int j) { return a[static_cast<std::size_t>(i * cols + j)]; }
+      : rows(r),
+        cols(c),
+        a(static_cast<std::size_t>(r) * static_cast<std::size_t>(c), Interval(0.0)) {}
+  Interval& operator()(int i, int j) {
+    return a[static_cast<std::size_t>(i) * static_cast<std::size_t>(cols) +
+             static_cast<std::size_t>(j)];
+  }
   const Interval& operator()(int i, int j) const {
-    return a[static_cast<std::size_t>(i * cols + j)];
+    return a[static_cast<std::size_t>(i) * static_cast<std::size_t>(cols) +
+             static_cast<std::size_t>(j)];
   }
 };
 

@@ -68,7 +68,7 @@ Result run_lyapunov_check(const Settings& s, const Progress& progress) {
   std::size_t next = 0;
   auto worker = [&] {
     for (;;) {
-      std::size_t i;
+      std::size_t i = 0;
       {
         std::lock_guard<std::mutex> lock(m);
         if (next >= experiments.size()) return;
@@ -86,6 +86,7 @@ Result run_lyapunov_check(const Settings& s, const Progress& progress) {
   {
     std::vector<std::thread> pool;
     const int n = std::max(1, std::min<int>(s.threads, static_cast<int>(experiments.size())));
+    pool.reserve(static_cast<std::size_t>(n));
     for (int t = 0; t < n; ++t) pool.emplace_back(worker);
     for (auto& th : pool) th.join();
   }

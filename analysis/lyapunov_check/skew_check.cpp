@@ -91,6 +91,7 @@ SkewCheckResult skew_check(const DynamicModel& dm, const JointVector& lower,
   };
   threads = std::max(1, std::min(threads, chunks));
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
       for (int c = t; c < chunks; c += threads) work(c);

@@ -67,7 +67,7 @@ struct JointTransform {
 template <class T>
 std::array<JointTransform<T>, 6> joint_transforms(const DynamicModel& dm, const Vec6<T>& q) {
   const KinematicParameters& k = dm.kinematics;
-  std::array<JointTransform<T>, 6> t;
+  std::array<JointTransform<T>, 6> t{};
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) t[0].R[a][b] = T(a == b ? 1.0 : 0.0);
   t[0].p = {T(0.0), T(0.0), T(0.0)};
@@ -119,14 +119,14 @@ Vec3<T> rotate(const Mat3<T>& R, const Eigen::Vector3d& v) {
 // Frames j = 0..i seen from frame i: axes z_j (in frame i coordinates) and origins O_j.
 template <class T>
 struct SeenFrom {
-  std::array<Vec3<T>, 6> z;  // z_j in frame i
-  std::array<Vec3<T>, 6> p;  // O_j in frame i (p[i] = 0)
-  Vec3<T> z0;                // z_0 (vertical, up) in frame i
+  std::array<Vec3<T>, 6> z{};  // z_j in frame i
+  std::array<Vec3<T>, 6> p;    // O_j in frame i (p[i] = 0)
+  Vec3<T> z0;                  // z_0 (vertical, up) in frame i
 };
 
 template <class T>
 SeenFrom<T> seen_from(const std::array<JointTransform<T>, 6>& t, int i) {
-  SeenFrom<T> s;
+  SeenFrom<T> s{};
   Mat3<T> R;  // R_{i,j}: frame j axes in frame i
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) R[a][b] = T(a == b ? 1.0 : 0.0);
@@ -159,7 +159,7 @@ struct Chain {
 template <class T>
 Chain<T> chain_in_frame1(const DynamicModel& dm, const Vec6<T>& q) {
   const KinematicParameters& k = dm.kinematics;
-  Chain<T> c;
+  Chain<T> c{};
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) c.R[0][a][b] = T(a == b ? 1.0 : 0.0);
   c.p[0] = {T(0.0), T(0.0), T(0.0)};
@@ -201,7 +201,7 @@ Mat6<T> inertia_matrix(const DynamicModel& dm, const Vec6<T>& q) {
     const SeenFrom<T> f = seen_from(t, i);  // everything in frame i
     const Vec3<T> h = {T(L.first_moment_kg_m[0]), T(L.first_moment_kg_m[1]),
                        T(L.first_moment_kg_m[2])};
-    std::array<Vec3<T>, 6> v, Iw, wxh;
+    std::array<Vec3<T>, 6> v{}, Iw{}, wxh{};
     for (int j = 0; j <= i; ++j) {
       v[j] = cross(f.z[j], sub(f.p[i], f.p[j]));  // z_j x (p_i - p_j)
       for (int a = 0; a < 3; ++a)
@@ -269,7 +269,7 @@ Mat6<T> inertia_matrix_frame1(const DynamicModel& dm, const Vec6<T>& q) {
   for (int i = 0; i < 6; ++i) {
     const LinkInertialParameters& L = dm.links[i];
     const Vec3<T> h = rotate(c.R[i], L.first_moment_kg_m);  // R_i h
-    std::array<Vec3<T>, 6> v, Iw_local, w_local;
+    std::array<Vec3<T>, 6> v{}, Iw_local{}, w_local{};
     for (int j = 0; j <= i; ++j) {
       v[j] = cross(z[j], sub(c.p[i], c.p[j]));
       // w_j in link-i axes: R_i^T z_j; then I_O (R_i^T z_j).
@@ -333,7 +333,7 @@ InertiaWithGradient<T> inertia_with_gradient(const DynamicModel& dm, const Vec6<
   Vec6<Dual<T>> qd;
   for (int k = 0; k < 6; ++k) qd[k] = Dual<T>(q[k], k);
   const Mat6<Dual<T>> Ad = inertia_matrix(dm, qd);
-  InertiaWithGradient<T> out;
+  InertiaWithGradient<T> out{};
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
       out.A[i][j] = Ad[i][j].v;
@@ -346,7 +346,7 @@ InertiaWithGradient<T> inertia_with_gradient(const DynamicModel& dm, const Vec6<
 // qd_k.
 template <class T>
 std::array<Mat6<T>, 6> christoffel_from_gradient(const std::array<Mat6<T>, 6>& dA) {
-  std::array<Mat6<T>, 6> G;
+  std::array<Mat6<T>, 6> G{};
   for (int k = 0; k < 6; ++k)
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) G[k][i][j] = (dA[k][i][j] + dA[j][i][k] - dA[i][j][k]) * 0.5;

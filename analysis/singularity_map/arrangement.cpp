@@ -91,6 +91,7 @@ std::vector<Eigen::Vector2d> candidate_interior_points(const ArrangementFace& f)
   std::stable_sort(cands.begin(), cands.end(),
                    [](const Candidate& a, const Candidate& b) { return a.depth > b.depth; });
   std::vector<Eigen::Vector2d> out;
+  out.reserve(cands.size());
   for (const Candidate& c : cands) out.push_back(c.x);
   return out;
 }
@@ -146,7 +147,7 @@ Arrangement build_arrangement(const JointBox& box, const std::vector<CurvePiece>
     }
     face.area_rad2 = CGAL::to_double(twice_area / 2);
     out.faces.push_back(std::move(face));
-    handles.push_back(f);
+    handles.emplace_back(f);
   }
 
   // Interior points, confirmed by exact point location.
@@ -174,6 +175,7 @@ Arrangement build_arrangement(const JointBox& box, const std::vector<CurvePiece>
     return ca.x() != cb.x() ? ca.x() < cb.x() : ca.y() < cb.y();
   });
   std::vector<ArrangementFace> sorted;
+  sorted.reserve(order.size());
   for (std::size_t i : order) sorted.push_back(std::move(out.faces[i]));
   out.faces = std::move(sorted);
   return out;

@@ -44,6 +44,7 @@ std::vector<double> linspace(double lo, double hi, int n) {
 std::vector<Eigen::Vector2d> thin(const std::vector<Eigen::Vector2d>& pts, int n) {
   if (static_cast<int>(pts.size()) <= n) return pts;
   std::vector<Eigen::Vector2d> out;
+  out.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     out.push_back(
         pts[static_cast<std::size_t>(std::llround(double(i) * (pts.size() - 1) / (n - 1)))]);

@@ -45,6 +45,7 @@ DeterminantCheck check_determinant(const Model& model, const std::vector<double>
                                    int states, std::uint64_t seed, int threads) {
   if (states < 1) throw std::invalid_argument("the determinant check needs at least one state");
   std::vector<KinematicParameters> params;
+  params.reserve(tool_lengths_m.size());
   for (double l6 : tool_lengths_m) params.push_back(kinematic_parameters(model, l6));
   const JointVector lo = model.lower_limits_rad(), hi = model.upper_limits_rad();
 

@@ -1,5 +1,6 @@
 #include "grid_regions.hpp"
 
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -36,17 +37,17 @@ GridRegions flood_fill_regions(const KinematicParameters& p, const JointBox& box
     return Eigen::Vector2d(box.theta2_min + (i + 0.5) * h2, box.theta3_min + (j + 0.5) * h3);
   };
 
-  std::vector<signed char> pattern(N);
+  std::vector<std::uint8_t> pattern(N);  // sign_pattern(): 0..3
   for (int j = 0; j < n3; ++j)
     for (int i = 0; i < n2; ++i) {
       const Eigen::Vector2d c = centre(i, j);
-      pattern[index(i, j)] = static_cast<signed char>(sign_pattern(p, c.x(), c.y()));
+      pattern[index(i, j)] = static_cast<std::uint8_t>(sign_pattern(p, c.x(), c.y()));
     }
   // Corner patterns, (n2 + 1) x (n3 + 1); a cell is crossed when a corner differs.
-  std::vector<signed char> corner(static_cast<std::size_t>(n2 + 1) * (n3 + 1));
+  std::vector<std::uint8_t> corner(static_cast<std::size_t>(n2 + 1) * (n3 + 1));
   for (int j = 0; j <= n3; ++j)
     for (int i = 0; i <= n2; ++i)
-      corner[static_cast<std::size_t>(j) * (n2 + 1) + i] = static_cast<signed char>(
+      corner[static_cast<std::size_t>(j) * (n2 + 1) + i] = static_cast<std::uint8_t>(
           sign_pattern(p, box.theta2_min + i * h2, box.theta3_min + j * h3));
   std::vector<char> crossed(N, 0);
   GridRegions out;

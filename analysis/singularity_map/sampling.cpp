@@ -12,10 +12,10 @@ namespace puma::singularity_map {
 
 SplitMix64 sample_rng(std::uint64_t seed, Stream stream, std::uint64_t index) noexcept {
   // Two rounds of mixing separate neighbouring (seed, stream, index) triples.
-  SplitMix64 mix(seed);
+  SplitMix64 mix{seed};  // an aggregate: braces (clang 14 has no C++20 paren aggregate init)
   const std::uint64_t a = mix.next() ^ (static_cast<std::uint64_t>(stream) * 0xd1b54a32d192ed03ull);
-  SplitMix64 mix2(a + index * 0x9e3779b97f4a7c15ull);
-  return SplitMix64(mix2.next());
+  SplitMix64 mix2{a + index * 0x9e3779b97f4a7c15ull};
+  return SplitMix64{mix2.next()};
 }
 
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& body,

@@ -45,14 +45,18 @@ std::string axes(const Frame& f, double step, const std::string& xlabel,
   s += "<rect x=\"" + fmt("%.2f", f.left) + "\" y=\"" + fmt("%.2f", f.top) + "\" width=\"" +
        fmt("%.2f", f.width) + "\" height=\"" + fmt("%.2f", f.height) +
        "\" fill=\"none\" stroke=\"black\"/>\n";
-  for (double x = std::ceil(f.x0 / step) * step; x <= f.x1 + 1e-9; x += step) {
+  const double x_first = std::ceil(f.x0 / step) * step;  // ticks at whole multiples of step
+  for (int i_x = 0; x_first + i_x * step <= f.x1 + 1e-9; ++i_x) {
+    const double x = x_first + i_x * step;
     s += "<line x1=\"" + fmt("%.2f", f.px(x)) + "\" y1=\"" + fmt("%.2f", f.top + f.height) +
          "\" x2=\"" + fmt("%.2f", f.px(x)) + "\" y2=\"" + fmt("%.2f", f.top + f.height + 5) +
          "\" stroke=\"black\"/>\n";
     s += "<text x=\"" + fmt("%.2f", f.px(x)) + "\" y=\"" + fmt("%.2f", f.top + f.height + 18) +
          "\" text-anchor=\"middle\">" + fmt("%g", std::round(x * 1000) / 1000) + "</text>\n";
   }
-  for (double y = std::ceil(f.y0 / step) * step; y <= f.y1 + 1e-9; y += step) {
+  const double y_first = std::ceil(f.y0 / step) * step;  // ticks at whole multiples of step
+  for (int i_y = 0; y_first + i_y * step <= f.y1 + 1e-9; ++i_y) {
+    const double y = y_first + i_y * step;
     s += "<line x1=\"" + fmt("%.2f", f.left - 5) + "\" y1=\"" + fmt("%.2f", f.py(y)) + "\" x2=\"" +
          fmt("%.2f", f.left) + "\" y2=\"" + fmt("%.2f", f.py(y)) + "\" stroke=\"black\"/>\n";
     s += "<text x=\"" + fmt("%.2f", f.left - 8) + "\" y=\"" + fmt("%.2f", f.py(y) + 4) +

@@ -763,13 +763,15 @@ Evaluation compare_precision(const ExperimentFacts& better, const ExperimentFact
   std::string contradicts, agrees, marginal, missing, fine;
   for (const Metric& m : metrics) {
     if (!m.present) continue;
-    e.values.push_back({m.key + " (" + better_label + ")", m.b});
-    e.values.push_back({m.key + " (" + worse_label + ")", m.w});
+    e.values.emplace_back(m.key + " (" + better_label + ")", m.b);
+    e.values.emplace_back(m.key + " (" + worse_label + ")", m.w);
     const double ratio = m.b > 0 ? m.w / m.b : std::numeric_limits<double>::infinity();
-    e.values.push_back({m.key + " ratio", ratio});
+    e.values.emplace_back(m.key + " ratio", ratio);
     if (!e.measured.empty()) e.measured += "; ";
-    e.measured += m.label + ": " + better_label + " " + fmt(m.b, "m") + ", " + worse_label + " " +
-                  fmt(m.w, "m") + " (" + fmt_ratio(ratio) + ")";
+    e.measured += m.label;
+    e.measured += ": " + better_label + " " + fmt(m.b, "m");
+    e.measured += ", " + worse_label + " " + fmt(m.w, "m");
+    e.measured += " (" + fmt_ratio(ratio) + ")";
     if (!m.evaluable) {
       all_evaluable = false;
       missing += (missing.empty() ? "" : ", ") + m.label;
@@ -786,13 +788,13 @@ Evaluation compare_precision(const ExperimentFacts& better, const ExperimentFact
     if (m.b < c.resolution_m && m.w < c.resolution_m) fine += (fine.empty() ? "" : ", ") + m.label;
   }
   // Orientation, reported only.
-  e.values.push_back(
-      {"free_max_rotation_deg (" + better_label + ")", better.free_max_rotation_deg});
-  e.values.push_back({"free_max_rotation_deg (" + worse_label + ")", worse.free_max_rotation_deg});
-  e.values.push_back(
-      {"settled_max_rotation_deg (" + better_label + ")", better.settled_max_rotation_deg});
-  e.values.push_back(
-      {"settled_max_rotation_deg (" + worse_label + ")", worse.settled_max_rotation_deg});
+  e.values.emplace_back("free_max_rotation_deg (" + better_label + ")",
+                        better.free_max_rotation_deg);
+  e.values.emplace_back("free_max_rotation_deg (" + worse_label + ")", worse.free_max_rotation_deg);
+  e.values.emplace_back("settled_max_rotation_deg (" + better_label + ")",
+                        better.settled_max_rotation_deg);
+  e.values.emplace_back("settled_max_rotation_deg (" + worse_label + ")",
+                        worse.settled_max_rotation_deg);
   if (any_contradicts) {
     e.verdict = Verdict::does_not_hold;
     e.note = contradicts + (agrees.empty() ? "" : "; as claimed on " + agrees);
@@ -938,10 +940,10 @@ Claim event_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c, boo
       const std::string k = r->kind == "disturbance on"    ? "on"
                             : r->kind == "disturbance off" ? "off"
                                                            : "step@" + fmt(r->t_s, "s");
-      e.values.push_back({k + " t_s", r->t_s});
-      e.values.push_back({k + " peak_force_error_N", r->peak_force_error_N});
-      e.values.push_back({k + " baseline_max_force_error_N", r->baseline_max_force_error_N});
-      e.values.push_back({k + " recovery_s", r->recovery_s});
+      e.values.emplace_back(k + " t_s", r->t_s);
+      e.values.emplace_back(k + " peak_force_error_N", r->peak_force_error_N);
+      e.values.emplace_back(k + " baseline_max_force_error_N", r->baseline_max_force_error_N);
+      e.values.emplace_back(k + " recovery_s", r->recovery_s);
       if (!e.measured.empty()) e.measured += "; ";
       e.measured += r->description + " at " + fmt_t(r->t_s, "s") + ": " +
                     (r->samples == 0 ? std::string("not reached")
@@ -957,7 +959,7 @@ Claim event_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c, boo
       }
     }
     if (!disturbance) {
-      e.values.push_back({"contact_releases", static_cast<double>(f.contact_releases)});
+      e.values.emplace_back("contact_releases", static_cast<double>(f.contact_releases));
       if (f.contact_releases > 0) {
         ok = false;
         fail +=
@@ -1024,35 +1026,36 @@ Claim stability_claim(const std::vector<ExperimentFacts>& xs) {
 
 }  // namespace
 
-std::vector<Claim> evaluate_claims(std::vector<ExperimentFacts> xs, const Criteria& c) {
-  std::sort(xs.begin(), xs.end(),
+std::vector<Claim> evaluate_claims(std::vector<ExperimentFacts> experiments,
+                                   const Criteria& criteria) {
+  std::sort(experiments.begin(), experiments.end(),
             [](const ExperimentFacts& a, const ExperimentFacts& b) { return a.name < b.name; });
   std::vector<Claim> out;
   out.push_back(free_phase_order_claim(
-      xs, c, "1a", "dnl_pid", false, 1e-5,
+      experiments, criteria, "1a", "dnl_pid", false, 1e-5,
       "§3.3.4.1, 1st case: « de l'ordre du centième de millimètre pour la position »"));
   out.push_back(free_phase_order_claim(
-      xs, c, "1b", "dnl_pid", true, 1e-4,
+      experiments, criteria, "1b", "dnl_pid", true, 1e-4,
       "§3.3.4.1, 1st case: « de l'ordre de 10^-4 degrés pour l'orientation »"));
   out.push_back(free_phase_order_claim(
-      xs, c, "2a", "passive_pid", false, 1e-4,
+      experiments, criteria, "2a", "passive_pid", false, 1e-4,
       "§3.3.4.2, 1st case: « de l'ordre du dixième de millimètre pour la position »"));
   out.push_back(free_phase_order_claim(
-      xs, c, "2b", "passive_pid", true, 1e-3,
+      experiments, criteria, "2b", "passive_pid", true, 1e-3,
       "§3.3.4.2, 1st case: « de l'ordre de 10^-3 degrés pour l'orientation » (a repeated paragraph "
       "of the same section prints 10^-2)"));
-  out.push_back(force_tracked_claim(xs, c));
-  out.push_back(tangential_claim(xs, c));
-  out.push_back(orientation_claim(xs, c));
-  out.push_back(onset_claim(xs, c));
-  out.push_back(torque_claim(xs));
-  out.push_back(joint_limit_claim(xs));
-  out.push_back(dnl_vs_passive_claim(xs, c, false));
-  out.push_back(dnl_vs_passive_claim(xs, c, true));
-  out.push_back(planar_vs_sphere_claim(xs, c));
-  out.push_back(event_claim(xs, c, true));
-  out.push_back(event_claim(xs, c, false));
-  out.push_back(stability_claim(xs));
+  out.push_back(force_tracked_claim(experiments, criteria));
+  out.push_back(tangential_claim(experiments, criteria));
+  out.push_back(orientation_claim(experiments, criteria));
+  out.push_back(onset_claim(experiments, criteria));
+  out.push_back(torque_claim(experiments));
+  out.push_back(joint_limit_claim(experiments));
+  out.push_back(dnl_vs_passive_claim(experiments, criteria, false));
+  out.push_back(dnl_vs_passive_claim(experiments, criteria, true));
+  out.push_back(planar_vs_sphere_claim(experiments, criteria));
+  out.push_back(event_claim(experiments, criteria, true));
+  out.push_back(event_claim(experiments, criteria, false));
+  out.push_back(stability_claim(experiments));
   return out;
 }
 

@@ -175,6 +175,7 @@ void run_all(std::vector<Job>& jobs, const fs::path& out, int threads,
   };
   std::vector<std::thread> pool;
   const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
+  pool.reserve(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
   for (Job& j : jobs)
@@ -189,6 +190,7 @@ int run(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   run_all(jobs, o.out, o.threads, criteria);
   std::vector<puma::claims::ExperimentFacts> facts;
+  facts.reserve(jobs.size());
   for (const Job& j : jobs) facts.push_back(j.facts);
   const std::vector<puma::claims::Claim> claims = puma::claims::evaluate_claims(facts, criteria);
   const puma::claims::Provenance provenance{PUMA_VERSION, PUMA_GIT_COMMIT};

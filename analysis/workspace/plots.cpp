@@ -59,7 +59,7 @@ std::string hex(const std::array<std::uint8_t, 3>& c) {
 
 // Data-to-pixel mapping of a square plot area.
 struct Frame {
-  double x_lo, x_hi, y_lo, y_hi;
+  double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
   double left = 70, top = 40, width = 480, height = 480;
   double px(double x) const { return left + (x - x_lo) / (x_hi - x_lo) * width; }
   double py(double y) const { return top + (y_hi - y) / (y_hi - y_lo) * height; }
@@ -185,7 +185,8 @@ std::string map_svg(const Map& m, const std::string& title, const std::string& c
   return o.str();
 }
 
-std::vector<std::uint8_t> map_png(const Map& m, double lo, double hi, int k) {
+std::vector<std::uint8_t> map_png(const Map& m, double lo, double hi, int pixels_per_cell) {
+  const int k = pixels_per_cell;
   const int W = m.nx * k, H = m.nz * k;
   std::vector<std::uint8_t> raw;  // filter byte 0 then RGB, top row = highest z
   for (int y = 0; y < H; ++y) {

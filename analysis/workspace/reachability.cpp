@@ -44,6 +44,7 @@ std::vector<JointVector> wrist_centre_solutions(const KinematicParameters& wrist
                                                 const Eigen::Vector3d& p_0W) {
   const IkResult r = solve_within_limits(wrist, Eigen::Matrix3d::Identity(), p_0W);
   std::vector<JointVector> q;
+  q.reserve(static_cast<std::size_t>(r.count));
   for (int i = 0; i < r.count; ++i) q.push_back(r.solutions[i].q_rad);
   return q;
 }

@@ -88,6 +88,7 @@ void validate(const Options& o) {
 
 std::vector<std::size_t> level_sizes(std::size_t base, int levels) {
   std::vector<std::size_t> n;
+  n.reserve(static_cast<std::size_t>(std::max(levels, 0)));
   for (int k = 0; k < levels; ++k) n.push_back(base << (2 * k));
   return n;
 }

@@ -256,6 +256,8 @@ class LiftedNlp final : public Ipopt::TNLP {
   }
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
                   Number* values) override {
+    // Ipopt asks for the structure (values null: iRow and jCol given) or the values.
+    if (values == nullptr && (iRow == nullptr || jCol == nullptr)) return false;
     Eigen::VectorXd d, v;
     Eigen::MatrixXd L;
     Eigen::MatrixXd M;
@@ -339,8 +341,8 @@ class LiftedNlp final : public Ipopt::TNLP {
     Eigen::VectorXd grad(N);
     eval_grad_f(N, x_sol.data(), true, grad.data());
     Index nnz = 0, nh = 0;
-    IndexStyleEnum st;
-    Index nn, mm;
+    IndexStyleEnum st = C_STYLE;
+    Index nn = 0, mm = 0;
     get_nlp_info(nn, mm, nnz, nh, st);
     std::vector<Index> ir(static_cast<std::size_t>(nnz)), jc(static_cast<std::size_t>(nnz));
     std::vector<Number> val(static_cast<std::size_t>(nnz));

@@ -32,6 +32,7 @@ void parallel_for(std::size_t count, int threads, F&& body) {
   std::mutex error_mutex;
   std::exception_ptr error;
   const int t = std::max(1, threads);
+  pool.reserve(static_cast<std::size_t>(t));
   for (int k = 0; k < t; ++k)
     pool.emplace_back([&] {
       for (std::size_t j = next++; j < count; j = next++) {

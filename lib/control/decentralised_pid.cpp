@@ -9,11 +9,12 @@
 
 namespace puma {
 
-InertiaDiagonalMaximum max_inertia_diagonal(const DynamicModel& dm, const JointVector& lo,
-                                            const JointVector& hi, int samples,
+InertiaDiagonalMaximum max_inertia_diagonal(const DynamicModel& dm, const JointVector& lower_rad,
+                                            const JointVector& upper_rad, int samples,
                                             std::uint64_t seed) {
   for (int j = 0; j < kDof; ++j) {
-    if (!std::isfinite(lo[j]) || !std::isfinite(hi[j]) || lo[j] > hi[j]) {
+    if (!std::isfinite(lower_rad[j]) || !std::isfinite(upper_rad[j]) ||
+        lower_rad[j] > upper_rad[j]) {
       throw std::invalid_argument("max_inertia_diagonal: bad joint box at joint " +
                                   std::to_string(j + 1));
     }
@@ -33,7 +34,7 @@ InertiaDiagonalMaximum max_inertia_diagonal(const DynamicModel& dm, const JointV
   };
   for (int s = 0; s < samples; ++s) {
     JointVector q;
-    for (int j = 0; j < kDof; ++j) q[j] = lo[j] + (hi[j] - lo[j]) * U(rng);
+    for (int j = 0; j < kDof; ++j) q[j] = lower_rad[j] + (upper_rad[j] - lower_rad[j]) * U(rng);
     consider(q);
   }
   // Coordinate search per diagonal entry: a 1-D grid on each coordinate (bounds included),
@@ -41,11 +42,11 @@ InertiaDiagonalMaximum max_inertia_diagonal(const DynamicModel& dm, const JointV
   for (int j = 0; j < kDof; ++j) {
     JointVector q = out.argmax_rad[static_cast<std::size_t>(j)];
     double best = out.a_kg_m2[j];
-    JointVector width = hi - lo;
+    JointVector width = upper_rad - lower_rad;
     for (int round = 0; round < 30; ++round) {
       for (int k = 0; k < kDof; ++k) {
-        const double a = std::max(lo[k], q[k] - width[k] / 2),
-                     b = std::min(hi[k], q[k] + width[k] / 2);
+        const double a = std::max(lower_rad[k], q[k] - width[k] / 2),
+                     b = std::min(upper_rad[k], q[k] + width[k] / 2);
         for (int g = 0; g <= 16; ++g) {
           JointVector t = q;
           t[k] = a + (b - a) * g / 16.0;

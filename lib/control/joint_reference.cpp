@@ -4,9 +4,10 @@
 
 namespace puma {
 
-CosineJointReference::CosineJointReference(const JointVector& q0, const JointVector& a,
-                                           const JointVector& w)
-    : q0_(q0), amplitude_(a), omega_(w) {}
+CosineJointReference::CosineJointReference(const JointVector& q0_rad,
+                                           const JointVector& amplitude_rad,
+                                           const JointVector& omega_rad_s)
+    : q0_(q0_rad), amplitude_(amplitude_rad), omega_(omega_rad_s) {}
 
 JointReferenceSample CosineJointReference::sample(double t) const {
   JointReferenceSample s;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace puma {
 
@@ -12,7 +13,7 @@ PushedTaskReference::PushedTaskReference(std::shared_ptr<const TaskReference> ba
       contact_time_s_(contact_time_s),
       depth_m_(depth_m),
       ramp_s_(ramp_s),
-      sphere_(sphere) {
+      sphere_(std::move(sphere)) {
   if (!base_) throw std::invalid_argument("PushedTaskReference: no base reference");
   if (!(depth_m_ >= 0) || !std::isfinite(depth_m_))
     throw std::invalid_argument("PushedTaskReference: depth must be >= 0");

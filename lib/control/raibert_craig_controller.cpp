@@ -30,15 +30,15 @@ void require_positive(const Eigen::VectorXd& v, Eigen::Index n, const std::strin
 }  // namespace
 
 Eigen::MatrixXd selection_map(const Eigen::MatrixXd& J_c, const Eigen::VectorXd& selection,
-                              SelectionInverse inverse, double min_sv) {
+                              SelectionInverse inverse, double min_singular_value) {
   const Eigen::MatrixXd S = selection.asDiagonal();
   const Eigen::MatrixXd B =
       inverse == SelectionInverse::jacobian_inverse ? J_c : Eigen::MatrixXd(S * J_c);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::VectorXd sv = svd.singularValues();
-  const Eigen::Index rank = static_cast<Eigen::Index>(selection.cwiseAbs().sum() + 0.5);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  const Eigen::Index rank = std::lround(selection.cwiseAbs().sum());  // S is 0/1 diagonal
   const Eigen::Index needed = inverse == SelectionInverse::jacobian_inverse ? sv.size() : rank;
-  if (needed > 0 && !(sv[needed - 1] > min_sv)) {
+  if (needed > 0 && !(sv[needed - 1] > min_singular_value)) {
     throw std::domain_error(std::string("Raibert-Craig controller: ") +
                             (inverse == SelectionInverse::jacobian_inverse ? "J_c" : "S J_c") +
                             " is singular (sigma = " + std::to_string(sv[needed - 1]) + ")");

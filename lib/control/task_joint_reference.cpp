@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -24,7 +25,7 @@ TaskJointReference::TaskJointReference(KinematicParameters kinematics, std::vect
                                        std::shared_ptr<const TaskReference> reference,
                                        const JointVector& q_start_rad, double end_time_s,
                                        double grid_s)
-    : kp_(kinematics),
+    : kp_(std::move(kinematics)),
       free_(std::move(free_joints)),
       reference_(std::move(reference)),
       grid_s_(grid_s) {

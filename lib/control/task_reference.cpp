@@ -24,8 +24,7 @@ Eigen::Matrix3d planar_compliance_rotation(const ContactPlane& plane) noexcept {
 }
 
 PlanarTaskReference::PlanarTaskReference(PlanarTrajectory trajectory)
-    : traj_(std::move(trajectory)),
-      R_c0_(planar_compliance_rotation(planar_contact_plane(traj_))) {}
+    : traj_(trajectory), R_c0_(planar_compliance_rotation(planar_contact_plane(traj_))) {}
 
 ReferenceSample PlanarTaskReference::sample(double t_s) const {
   ReferenceSample s;

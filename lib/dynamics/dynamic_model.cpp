@@ -23,13 +23,13 @@ LinkInertialParameters standard_parameters(const LinkInertia& link) noexcept {
   return s;
 }
 
-LinkInertia com_parameters(const LinkInertialParameters& s) noexcept {
-  LinkInertia link;
-  link.mass_kg = s.mass_kg;
-  link.com_m =
-      s.mass_kg > 0 ? Eigen::Vector3d(s.first_moment_kg_m / s.mass_kg) : Eigen::Vector3d::Zero();
-  link.inertia_com_kg_m2 = s.inertia_origin_kg_m2 - parallel_axis(s.mass_kg, link.com_m);
-  return link;
+LinkInertia com_parameters(const LinkInertialParameters& link) noexcept {
+  LinkInertia com;
+  com.mass_kg = link.mass_kg;
+  com.com_m = link.mass_kg > 0 ? Eigen::Vector3d(link.first_moment_kg_m / link.mass_kg)
+                               : Eigen::Vector3d::Zero();
+  com.inertia_com_kg_m2 = link.inertia_origin_kg_m2 - parallel_axis(link.mass_kg, com.com_m);
+  return com;
 }
 
 DynamicModel dynamic_model(const Model& model) {

@@ -4,8 +4,9 @@
 
 namespace puma {
 
-double joint_friction_torque(const JointFriction& f, double qd, FrictionSign sign,
-                             double scale) noexcept {
+double joint_friction_torque(const JointFriction& f, double qd_rad_s, FrictionSign sign,
+                             double smooth_sign_velocity_rad_s) noexcept {
+  const double qd = qd_rad_s, scale = smooth_sign_velocity_rad_s;
   const double s =
       sign == FrictionSign::exact ? (qd > 0 ? 1.0 : (qd < 0 ? -1.0 : 0.0)) : std::tanh(qd / scale);
   // The Coulomb level depends on the sense of motion (the source's Tc+ and Tc-); blend the

@@ -12,11 +12,11 @@ DynamicModel scaled_model(const DynamicModel& truth, double e) {
   return with_parameters(truth, parameter_vector(truth) * (1 + e));
 }
 
-DynamicModel perturbed_model(const DynamicModel& truth, const ParameterVector& delta) {
-  if (!delta.allFinite())
+DynamicModel perturbed_model(const DynamicModel& truth, const ParameterVector& relative_error) {
+  if (!relative_error.allFinite())
     throw std::invalid_argument("relative parameter error has a non-finite entry");
-  return with_parameters(truth,
-                         parameter_vector(truth).cwiseProduct(ParameterVector::Ones() + delta));
+  return with_parameters(
+      truth, parameter_vector(truth).cwiseProduct(ParameterVector::Ones() + relative_error));
 }
 
 ParameterVector random_relative_error(double box, std::uint64_t seed) {

@@ -45,7 +45,7 @@ Regressor regressor(const DynamicModel& dm, const JointVector& q, const JointVec
     }
     // Carry the wrenches inward to each joint j <= i and project on z_j.
     for (int j = i; j >= 0; --j) {
-      Y.block<1, 10>(j, i * kParametersPerLink) = n.row(2);
+      Y.block<1, 10>(j, static_cast<Eigen::Index>(i) * kParametersPerLink) = n.row(2);
       if (j == 0) break;
       const detail::LinkMotion& Lj = motion[j];  // frame j in frame j-1
       const Eigen::Matrix<double, 3, 10> f_prev = Lj.R_prev * f;
@@ -63,8 +63,9 @@ ParameterVector parameter_vector(const DynamicModel& dm) {
   for (int i = 0; i < kDof; ++i) {
     const LinkInertialParameters& s = dm.links[i];
     const Eigen::Matrix3d& I = s.inertia_origin_kg_m2;
-    chi.segment<kParametersPerLink>(i * kParametersPerLink) << s.mass_kg, s.first_moment_kg_m,
-        I(0, 0), I(0, 1), I(0, 2), I(1, 1), I(1, 2), I(2, 2), dm.rotor_inertia_kg_m2[i];
+    chi.segment<kParametersPerLink>(static_cast<Eigen::Index>(i) * kParametersPerLink) << s.mass_kg,
+        s.first_moment_kg_m, I(0, 0), I(0, 1), I(0, 2), I(1, 1), I(1, 2), I(2, 2),
+        dm.rotor_inertia_kg_m2[i];
   }
   return chi;
 }
@@ -72,7 +73,8 @@ ParameterVector parameter_vector(const DynamicModel& dm) {
 DynamicModel with_parameters(const DynamicModel& dm, const ParameterVector& chi) {
   DynamicModel out = dm;
   for (int i = 0; i < kDof; ++i) {
-    const auto x = chi.segment<kParametersPerLink>(i * kParametersPerLink);
+    const auto x =
+        chi.segment<kParametersPerLink>(static_cast<Eigen::Index>(i) * kParametersPerLink);
     LinkInertialParameters& s = out.links[i];
     s.mass_kg = x[0];
     s.first_moment_kg_m = x.segment<3>(1);

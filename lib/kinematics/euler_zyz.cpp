@@ -54,7 +54,9 @@ Eigen::Matrix3d euler_zyz_rate_matrix(const EulerZyz& e) noexcept {
   return E;
 }
 
-Eigen::Matrix3d euler_zyz_rate_matrix_derivative(const EulerZyz& e, double ad, double bd) noexcept {
+Eigen::Matrix3d euler_zyz_rate_matrix_derivative(const EulerZyz& e, double alpha_dot_rad_s,
+                                                 double beta_dot_rad_s) noexcept {
+  const double ad = alpha_dot_rad_s, bd = beta_dot_rad_s;
   const double ca = std::cos(e.alpha_rad), sa = std::sin(e.alpha_rad);
   const double cb = std::cos(e.beta_rad), sb = std::sin(e.beta_rad);
   Eigen::Matrix3d Ed;

@@ -29,10 +29,11 @@ double alias_nearest(double x, double target) noexcept {
 }
 
 struct ArmSolution {
-  double theta1, theta2, theta3;
-  double c1, s1, c2, s2, c3, s3, c23, s23;  // reused by the wrist and the residual
+  double theta1 = 0, theta2 = 0, theta3 = 0;
+  // Reused by the wrist and the residual.
+  double c1 = 0, s1 = 0, c2 = 0, s2 = 0, c3 = 0, s3 = 0, c23 = 0, s23 = 0;
   IkBranch branch;
-  std::uint32_t flags;
+  std::uint32_t flags = 0;
 };
 
 // Joints 4, 5, 6 for a given arm solution, (1.44)-(1.58), with their cosines and sines;

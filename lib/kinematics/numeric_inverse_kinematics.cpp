@@ -185,37 +185,37 @@ Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) noexcept {
   return (angle / n) * u;
 }
 
-NumericIkDescent numeric_ik_descent(const KinematicParameters& p, const Pose& X_d,
-                                    const JointVector& q0, const NumericIkOptions& o) {
-  validate_target(X_d);
-  validate_options(p, o);
-  if (!q0.allFinite())
+NumericIkDescent numeric_ik_descent(const KinematicParameters& p, const Pose& X_0E_desired,
+                                    const JointVector& q0_rad, const NumericIkOptions& options) {
+  validate_target(X_0E_desired);
+  validate_options(p, options);
+  if (!q0_rad.allFinite())
     throw std::invalid_argument("numeric IK: the start has a non-finite joint angle");
-  return descend(p, X_d, q0, o, o.tolerance);
+  return descend(p, X_0E_desired, q0_rad, options, options.tolerance);
 }
 
-NumericIkResult numeric_inverse_kinematics(const KinematicParameters& p, const Pose& X_d,
-                                           const NumericIkOptions& o) {
-  validate_target(X_d);
-  validate_options(p, o);
-  const bool box = o.within_joint_limits;
-  SplitMix64 rng{o.seed};
+NumericIkResult numeric_inverse_kinematics(const KinematicParameters& p, const Pose& X_0E_desired,
+                                           const NumericIkOptions& options) {
+  validate_target(X_0E_desired);
+  validate_options(p, options);
+  const bool box = options.within_joint_limits;
+  SplitMix64 rng{options.seed};
   NumericIkResult result;
   result.best_residual = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < o.starts; ++k) {
+  for (int k = 0; k < options.starts; ++k) {
     JointVector q0;
     for (int i = 0; i < kDof; ++i)
       q0[i] = box ? std::min(rng.uniform(p.lower_limit_rad[i], p.upper_limit_rad[i]),
                              p.upper_limit_rad[i])
                   : rng.uniform(-kPi, kPi);
-    const NumericIkDescent d = descend(p, X_d, q0, o, o.tolerance);
+    const NumericIkDescent d = descend(p, X_0E_desired, q0, options, options.tolerance);
     result.best_residual =
         std::min(result.best_residual, std::max(d.position_error_m, d.rotation_error_rad));
     if (!d.converged) continue;
     ++result.converged_starts;
     auto same = std::find_if(
         result.solutions.begin(), result.solutions.end(), [&](const NumericIkSolution& s) {
-          return joint_distance(s.q_rad, d.q_rad, box) <= o.cluster_tolerance_rad;
+          return joint_distance(s.q_rad, d.q_rad, box) <= options.cluster_tolerance_rad;
         });
     NumericIkSolution s;
     s.q_rad = d.q_rad;
@@ -236,7 +236,8 @@ NumericIkResult numeric_inverse_kinematics(const KinematicParameters& p, const P
     Vector6 v;
     s.sigma_min = smallest_singular_value(
         geometric_jacobian(p, s.q_rad, JacobianPoint::tool, JacobianFrame::base), &v);
-    s.on_family = s.sigma_min <= o.family_sigma_threshold && lies_on_family(p, X_d, s.q_rad, v, o);
+    s.on_family = s.sigma_min <= options.family_sigma_threshold &&
+                  lies_on_family(p, X_0E_desired, s.q_rad, v, options);
   }
   std::sort(result.solutions.begin(), result.solutions.end(),
             [](const NumericIkSolution& a, const NumericIkSolution& b) {

@@ -4,16 +4,16 @@
 
 namespace puma {
 
-PlanarJacobianInverse planar_jacobian_inverse(const PlanarParameters& pp, const PlanarJoints& q,
-                                              double tol) noexcept {
+PlanarJacobianInverse planar_jacobian_inverse(const PlanarParameters& pp, const PlanarJoints& q_rad,
+                                              double singular_determinant_m2) noexcept {
   PlanarJacobianInverse out;
   const double a2 = pp.a2_m, a3 = pp.a3_m, d4 = pp.d4_m, l6 = pp.tool_length_m;
-  const double c2 = std::cos(q[0]), s2 = std::sin(q[0]);
-  const double c23 = std::cos(q[0] + q[1]), s23 = std::sin(q[0] + q[1]);
-  const double phi = q[0] + q[1] + q[2];
-  const double det = planar_jacobian_determinant(pp, q);  // (D.19)
+  const double c2 = std::cos(q_rad[0]), s2 = std::sin(q_rad[0]);
+  const double c23 = std::cos(q_rad[0] + q_rad[1]), s23 = std::sin(q_rad[0] + q_rad[1]);
+  const double phi = q_rad[0] + q_rad[1] + q_rad[2];
+  const double det = planar_jacobian_determinant(pp, q_rad);  // (D.19)
   out.determinant_m2 = det;
-  if (!(std::abs(det) > tol)) {
+  if (!(std::abs(det) > singular_determinant_m2)) {
     out.singular = true;
     return out;
   }
@@ -32,31 +32,32 @@ PlanarJacobianInverse planar_jacobian_inverse(const PlanarParameters& pp, const 
   return out;
 }
 
-PlanarJointMotion planar_joint_acceleration(const PlanarParameters& pp, const PlanarJoints& q,
-                                            const PlanarJoints& qd, const PlanarTask& Xdd,
-                                            double tol) noexcept {
+PlanarJointMotion planar_joint_acceleration(const PlanarParameters& pp, const PlanarJoints& q_rad,
+                                            const PlanarJoints& qd_rad_s, const PlanarTask& Xdd,
+                                            double singular_determinant_m2) noexcept {
   PlanarJointMotion out;
-  const PlanarJacobianInverse inv = planar_jacobian_inverse(pp, q, tol);
+  const PlanarJacobianInverse inv = planar_jacobian_inverse(pp, q_rad, singular_determinant_m2);
   if (inv.singular) {
     out.singular = true;
     return out;
   }
-  out.qd_rad_s = qd;
-  out.qdd_rad_s2 = inv.J_inv * (Xdd - planar_jdot_qdot(pp, q, qd));  // (D.18) corrected
+  out.qd_rad_s = qd_rad_s;
+  out.qdd_rad_s2 = inv.J_inv * (Xdd - planar_jdot_qdot(pp, q_rad, qd_rad_s));  // (D.18) corrected
   return out;
 }
 
-PlanarJointMotion planar_joint_motion(const PlanarParameters& pp, const PlanarJoints& q,
+PlanarJointMotion planar_joint_motion(const PlanarParameters& pp, const PlanarJoints& q_rad,
                                       const PlanarTask& Xd, const PlanarTask& Xdd,
-                                      double tol) noexcept {
+                                      double singular_determinant_m2) noexcept {
   PlanarJointMotion out;
-  const PlanarJacobianInverse inv = planar_jacobian_inverse(pp, q, tol);
+  const PlanarJacobianInverse inv = planar_jacobian_inverse(pp, q_rad, singular_determinant_m2);
   if (inv.singular) {
     out.singular = true;
     return out;
   }
-  out.qd_rad_s = inv.J_inv * Xd;                                               // (D.17)
-  out.qdd_rad_s2 = inv.J_inv * (Xdd - planar_jdot_qdot(pp, q, out.qd_rad_s));  // (D.19) corrected
+  out.qd_rad_s = inv.J_inv * Xd;  // (D.17)
+  out.qdd_rad_s2 =
+      inv.J_inv * (Xdd - planar_jdot_qdot(pp, q_rad, out.qd_rad_s));  // (D.19) corrected
   return out;
 }
 

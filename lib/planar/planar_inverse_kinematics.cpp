@@ -28,7 +28,8 @@ double alias_nearest(double x, double target) noexcept {
 std::optional<double> alias_within(double x, double lower, double upper, double target) noexcept {
   std::optional<double> best;
   const double k_lo = std::ceil((lower - x) / kTwoPi), k_hi = std::floor((upper - x) / kTwoPi);
-  for (double k = k_lo; k <= k_hi; k += 1) {
+  // k is integer-valued (exact in double; an integer type could overflow for huge x).
+  for (double k = k_lo; k <= k_hi; k += 1) {  // NOLINT(clang-analyzer-security.FloatLoopCounter)
     const double cand = x + kTwoPi * k;
     if (!best || std::abs(cand - target) < std::abs(*best - target)) best = cand;
   }
@@ -86,7 +87,7 @@ PlanarIkResult planar_inverse_kinematics(const PlanarParameters& pp, const Plana
     const double theta3 = std::remainder(std::atan2(A, k2_root) - psi, kTwoPi);  // (D.7)
     const double c3 = std::cos(theta3), s3 = std::sin(theta3);
     const double k1 = a2 + a3 * c3 + d4 * s3, k2 = d4 * c3 - a3 * s3;
-    double theta2;
+    double theta2 = 0;
     if (shoulder_singular) {
       theta2 = opt.seed_rad ? (*opt.seed_rad)[0] : 0.0;
       s.flags |= kPlanarIkShoulderSingular;

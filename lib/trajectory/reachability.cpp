@@ -43,22 +43,24 @@ bool meets(const ReachabilityReport& r, const ReachabilityCriteria& c) noexcept 
 }
 
 ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSampler& sampler,
-                                      double t0, double t1, const ReachabilityOptions& opt) {
-  if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0)
+                                      double t_begin_s, double t_end_s,
+                                      const ReachabilityOptions& options) {
+  if (!std::isfinite(t_begin_s) || !std::isfinite(t_end_s) || t_end_s < t_begin_s)
     throw std::invalid_argument("reachability: need finite t_begin_s <= t_end_s (got " +
-                                std::to_string(t0) + ", " + std::to_string(t1) + ")");
-  if (!(opt.sample_period_s > 0) || !std::isfinite(opt.sample_period_s))
+                                std::to_string(t_begin_s) + ", " + std::to_string(t_end_s) + ")");
+  if (!(options.sample_period_s > 0) || !std::isfinite(options.sample_period_s))
     throw std::invalid_argument("reachability: sample_period_s must be finite and > 0 (got " +
-                                std::to_string(opt.sample_period_s) + ")");
+                                std::to_string(options.sample_period_s) + ")");
   ReachabilityReport r;
-  r.planar = opt.lock_planar_joints;
+  r.planar = options.lock_planar_joints;
   if (r.planar) r.min_sigma_min_planar = std::numeric_limits<double>::infinity();
   const PlanarParameters pp = planar_parameters(p);
-  const int steps = static_cast<int>(std::ceil((t1 - t0) / opt.sample_period_s - 1e-9));
+  const int steps =
+      static_cast<int>(std::ceil((t_end_s - t_begin_s) / options.sample_period_s - 1e-9));
   std::optional<JointVector> previous;
   IkBranch previous_branch{};
   for (int k = 0; k <= steps; ++k) {
-    const double t = std::min(t1, t0 + k * opt.sample_period_s);
+    const double t = std::min(t_end_s, t_begin_s + k * options.sample_period_s);
     const TaskSample s = sampler(t);
     ++r.sample_count;
     // |sin beta| of the canonical Euler angles: sqrt(r31^2 + r32^2).
@@ -71,9 +73,11 @@ ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSa
     const IkSolution* chosen = nullptr;
     for (int i = 0; i < res.count && !chosen; ++i) {
       const IkSolution& cand = res.solutions[i];
-      if (opt.lock_planar_joints && !locked_at_zero(cand.q_rad, opt.locked_joint_tolerance_rad))
+      if (options.lock_planar_joints &&
+          !locked_at_zero(cand.q_rad, options.locked_joint_tolerance_rad))
         continue;
-      if (!previous && !same_branch(cand.branch, opt.initial_branch, opt.lock_planar_joints))
+      if (!previous &&
+          !same_branch(cand.branch, options.initial_branch, options.lock_planar_joints))
         continue;
       chosen = &cand;
     }
@@ -81,8 +85,8 @@ ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSa
       ++r.unreachable_count;
       std::string why = "t = " + std::to_string(t) + " s: IK status " + to_string(res.status) +
                         ", " + std::to_string(res.count) + " solution(s) within limits";
-      if (!previous) why += ", none on branch " + to_string(opt.initial_branch);
-      if (opt.lock_planar_joints) why += " with theta1 = theta4 = theta6 = 0";
+      if (!previous) why += ", none on branch " + to_string(options.initial_branch);
+      if (options.lock_planar_joints) why += " with theta1 = theta4 = theta6 = 0";
       fail(r, t, why);
       continue;
     }
@@ -91,13 +95,14 @@ ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSa
     if (previous) {
       const double step = (q - *previous).cwiseAbs().maxCoeff();
       r.max_joint_step_rad = std::max(r.max_joint_step_rad, step);
-      if (step > opt.max_joint_step_rad) {
+      if (step > options.max_joint_step_rad) {
         ++r.discontinuity_count;
         fail(r, t,
              "t = " + std::to_string(t) + " s: joint step " + std::to_string(step) +
                  " rad exceeds max_joint_step_rad");
       }
-      if (!same_branch(chosen->branch, previous_branch, opt.lock_planar_joints)) ++r.branch_changes;
+      if (!same_branch(chosen->branch, previous_branch, options.lock_planar_joints))
+        ++r.branch_changes;
     } else {
       r.q_start_rad = q;
     }
@@ -110,7 +115,7 @@ ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSa
       r.min_sigma_min_J0E = sigma;
       r.min_sigma_min_J0E_time_s = t;
     }
-    if (opt.lock_planar_joints) {
+    if (options.lock_planar_joints) {
       const double planar_sigma =
           singular_value_measures(planar_jacobian(pp, planar_joints_of(q))).sigma_min;
       if (planar_sigma < r.min_sigma_min_planar) {

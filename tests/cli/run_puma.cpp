@@ -43,6 +43,7 @@ Outcome run_puma(const std::vector<std::string>& args, const fs::path& cwd) {
   std::vector<std::string> argv_s = {PUMA_BINARY};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(argv_s.size() + 1);
   for (std::string& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
 

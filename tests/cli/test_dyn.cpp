@@ -59,7 +59,7 @@ Dyn dyn(const State& s, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args = {"dyn"};
   for (const std::string& a : state_args(s)) args.push_back(a);
   args.insert(args.end(), extra.begin(), extra.end());
-  args.push_back("--json");
+  args.emplace_back("--json");
   const Outcome r = run_puma(args);
   if (r.exit_code != 0) throw std::runtime_error("puma dyn failed: " + r.err);
   Dyn d;

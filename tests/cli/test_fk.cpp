@@ -74,6 +74,7 @@ TEST(FkCommand, ZyzCaseNamesTheEulerBranchAtSinBetaZero) {
 TEST(FkCommand, DegreesGiveTheSameResultAsRadians) {
   const std::vector<double> deg = {10, -20, 30, -40, 50, -60};
   std::vector<double> rad;
+  rad.reserve(deg.size());
   for (double d : deg) rad.push_back(d * kPi / 180);
   const Outcome a = fk({"--q", join17(deg), "--deg", "--json"});
   const Outcome b = fk({"--q", join17(rad), "--json"});

@@ -53,6 +53,7 @@ TEST(Help, MainHelpListsExactlyTheKnownCommands) {
     listed.push_back(name);
   }
   std::vector<std::string> known;
+  known.reserve(kOptions.size());
   for (const auto& [cmd, opts] : kOptions) known.push_back(cmd);
   std::vector<std::string> sorted = listed;
   std::sort(sorted.begin(), sorted.end());

@@ -63,13 +63,13 @@ TEST(IkCommand, EverySolutionReproducesThePoseThroughFk) {
   std::vector<double> P;
   {
     std::istringstream in(pose);
-    double x;
+    double x = 0;
     while (in >> x) P.push_back(x);
   }
   for (const auto& s : r.json()["solutions"]) {
     const std::string back = pose_of(numbers(s["q"]), "0.1");
     std::istringstream in(back);
-    double x;
+    double x = 0;
     for (int i = 0; in >> x; ++i) EXPECT_NEAR(x, P[i], 1e-9) << s["config"];
   }
 }
@@ -163,6 +163,7 @@ TEST(IkCommand, SeedInDegreesPutsTheNearestSolutionFirst) {
   const std::vector<double> q = {0.4, -1.9, 2.6, -0.8, 1.2, 0.7};  // not the first branch
   const std::string pose = pose_of(q);
   std::vector<double> seed_deg;
+  seed_deg.reserve(q.size());
   for (double x : q) seed_deg.push_back(x * 180 / kPi + 3.0);  // a few degrees off
   const Outcome r = ik({"--pose", pose, "--seed", join17(seed_deg), "--deg", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -39,7 +39,7 @@ TEST(JacCommand, SigmaMinAndManipulabilityAreThoseOfThePrintedJ) {
   const nlohmann::json j = r.json();
   const Matrix6 J = matrix6(j["J"]);
   const Eigen::JacobiSVD<Matrix6> svd(J);
-  const auto s = svd.singularValues();
+  const auto& s = svd.singularValues();
   EXPECT_NEAR(j["sigma_min"].get<double>(), s.minCoeff(), 1e-12);
   EXPECT_NEAR(j["manipulability"].get<double>(), std::abs(J.determinant()), 1e-12);
   EXPECT_NEAR(j["condition_number"].get<double>(), s.maxCoeff() / s.minCoeff(), 1e-9);
@@ -106,6 +106,7 @@ TEST(JacCommand, LinearRowsMatchFiniteDifferencesOfFkPositions) {
 
 TEST(JacCommand, DegreesGiveTheSameJacobian) {
   std::vector<double> deg;
+  deg.reserve(kQ.size());
   for (double x : kQ) deg.push_back(x * 180 / 3.141592653589793);
   const Matrix6 a = matrix6(jac({"--q", join17(kQ), "--json"}).json()["J"]);
   const Matrix6 b = matrix6(jac({"--q", join17(deg), "--deg", "--json"}).json()["J"]);

@@ -15,6 +15,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
@@ -404,8 +405,8 @@ TEST(DynamicsEdgeCases, OperationalSpaceAtTheLimitsIsFiniteOrFlaggedSingular) {
 // up over t_ramp as 3x^2 - 2x^3, x = t / t_ramp).
 class LineReference final : public TaskReference {
  public:
-  LineReference(Pose X0, Eigen::Vector3d direction, double speed_m_s, double t_ramp_s)
-      : X0_(X0), u_(direction.normalized()), v_(speed_m_s), T_(t_ramp_s) {}
+  LineReference(Pose X0, const Eigen::Vector3d& direction, double speed_m_s, double t_ramp_s)
+      : X0_(std::move(X0)), u_(direction.normalized()), v_(speed_m_s), T_(t_ramp_s) {}
   ControlSpace space() const noexcept override { return ControlSpace::spatial; }
   ReferenceSample sample(double t) const override {
     // s(t): distance travelled; speed ramps as v (3 (t/T)^2 - 2 (t/T)^3) up to T.
@@ -440,8 +441,8 @@ class LineReference final : public TaskReference {
 // x = t / D), then holds it.
 class TurnReference final : public TaskReference {
  public:
-  TurnReference(Pose X0, Eigen::Vector3d axis_0, double angle_rad, double duration_s)
-      : X0_(X0), k_(axis_0.normalized()), A_(angle_rad), D_(duration_s) {}
+  TurnReference(Pose X0, const Eigen::Vector3d& axis_0, double angle_rad, double duration_s)
+      : X0_(std::move(X0)), k_(axis_0.normalized()), A_(angle_rad), D_(duration_s) {}
   ControlSpace space() const noexcept override { return ControlSpace::spatial; }
   double angle(double t) const {
     const double x = std::min(t / D_, 1.0);
@@ -614,7 +615,8 @@ TEST(SimSingularity, DrivingTheWristIntoItsSingularityIsReportedNotNaN) {
   const auto ref = std::make_shared<TurnReference>(X0, z5, -0.6, D);
   // The desired path is the motion of joint 5 alone (an independent check of the reference)
   // and stays clear of the Euler singularity, so the wrist is what this test is about.
-  for (double t = 0; t <= D; t += 0.05) {
+  for (int i_t = 0; i_t * 0.05 <= D; ++i_t) {
+    const double t = i_t * 0.05;
     JointVector q = q0;
     q[4] = 0.6 + ref->angle(t);
     const ReferenceSample s = ref->sample(t);

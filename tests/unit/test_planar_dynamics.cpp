@@ -18,6 +18,7 @@ namespace {
 
 std::vector<PlanarJoints> random_planar(const std::vector<JointVector>& v) {
   std::vector<PlanarJoints> out;
+  out.reserve(v.size());
   for (const auto& x : v) out.push_back(planar_joints_of(x));
   return out;
 }

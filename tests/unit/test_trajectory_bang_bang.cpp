@@ -24,8 +24,9 @@ TEST(TrajectoryBangBang, MatchesThesisEq33To36ForTheDecreasingSemicircleAngle) {
   const double a0 = beta0 + kPi, af = beta0;
   const double v = (a0 - af) / (tf - t1), a = v / t1;
   const BangBangProfile p = bang_bang_profile(a0, af, tf, t1);
-  for (double t = 0; t <= tf; t += 0.01) {
-    double s, sd, sdd;
+  for (int i_t = 0; i_t * 0.01 <= tf; ++i_t) {
+    const double t = i_t * 0.01;
+    double s = 0, sd = 0, sdd = 0;
     if (t <= t1) {
       s = a0 - 0.5 * a * t * t, sd = -a * t, sdd = -a;  // (3.3)
     } else if (t <= tf - t1) {
@@ -36,7 +37,8 @@ TEST(TrajectoryBangBang, MatchesThesisEq33To36ForTheDecreasingSemicircleAngle) {
     const ProfileSample x = evaluate(p, t);
     EXPECT_NEAR(x.s, s, 1e-13) << t;
     EXPECT_NEAR(x.s_dot, sd, 1e-13) << t;
-    if (std::abs(t - t1) > 1e-9 && std::abs(t - (tf - t1)) > 1e-9) {
+    // The acceleration jumps at t1, tf - t1 and tf (to rest): either side is right there.
+    if (std::abs(t - t1) > 1e-9 && std::abs(t - (tf - t1)) > 1e-9 && std::abs(t - tf) > 1e-9) {
       EXPECT_NEAR(x.s_ddot, sdd, 1e-13) << t;
     }
   }
@@ -48,8 +50,9 @@ TEST(TrajectoryBangBang, MatchesThesisEq310To313ShiftedToThePhaseStart) {
   const double rho = 0.1, tf1 = 3.0, T2 = 7.0, t2 = 1.5, tf2 = tf1 + T2;
   const double v = (rho - (-rho)) / (T2 - t2), a = v / t2;
   const BangBangProfile p = bang_bang_profile(rho, -rho, T2, t2, tf1);
-  for (double t = tf1; t <= tf2; t += 0.01) {
-    double r, rd;
+  for (int i_t = 0; tf1 + i_t * 0.01 <= tf2; ++i_t) {
+    const double t = tf1 + i_t * 0.01;
+    double r = 0, rd = 0;
     if (t <= tf1 + t2) {
       r = rho - 0.5 * a * (t - tf1) * (t - tf1), rd = -a * (t - tf1);  // (3.10)
     } else if (t <= tf2 - t2) {
@@ -107,7 +110,8 @@ TEST(TrajectoryBangBang, StartsAndEndsAtRestAndHoldsOutsideTheInterval) {
 TEST(TrajectoryBangBang, RateAndAccelerationStayWithinThePeakValues) {
   const BangBangProfile p = bang_bang_profile(0, -2.0, 3.0, 0.6);
   const double v = 2.0 / (3.0 - 0.6), a = v / 0.6;  // magnitudes
-  for (double t = -0.1; t < 3.1; t += 1e-3) {
+  for (int i_t = 0; - 0.1 + i_t * 1e-3 < 3.1; ++i_t) {
+    const double t = -0.1 + i_t * 1e-3;
     const ProfileSample x = evaluate(p, t);
     EXPECT_LE(std::abs(x.s_dot), v * (1 + 1e-12));
     EXPECT_LE(std::abs(x.s_ddot), a * (1 + 1e-12));
@@ -119,7 +123,8 @@ TEST(TrajectoryBangBang, IntegratingTheAccelerationReproducesRateAndValue) {
   const BangBangProfile p = bang_bang_profile(0.3, 1.9, 2.5, 0.7);
   const double dt = 1e-5;
   double s = 0.3, sd = 0;
-  for (double t = 0; t < 2.5 - dt / 2; t += dt) {
+  for (int i_t = 0; i_t * dt < 2.5 - dt / 2; ++i_t) {
+    const double t = i_t * dt;
     const double acc = evaluate(p, t + dt / 2).s_ddot;  // midpoint rule
     s += sd * dt + 0.5 * acc * dt * dt;
     sd += acc * dt;

@@ -125,7 +125,8 @@ TEST(TrajectoryPlanarTask, AccelerationsStayWithinTheBangBangBounds) {
                v_alpha = std::abs(traj.alpha.cruise_rate);
   EXPECT_NEAR(v_alpha, kPi / (p.free_duration_s - p.free_acceleration_time_s), 1e-14);
   const double a_r = std::abs(traj.r.acceleration);
-  for (double t = -0.1; t < traj.end_time_s + 0.1; t += 1e-3) {
+  for (int i_t = 0; - 0.1 + i_t * 1e-3 < traj.end_time_s + 0.1; ++i_t) {
+    const double t = -0.1 + i_t * 1e-3;
     const PlanarTaskSample s = planar_task_sample(traj, t);
     if (s.cartesian.phase == TaskPhase::free_motion) {
       // |p_ddot| <= rho (alpha_dot^2 + |alpha_ddot|), |phi_ddot| = |alpha_ddot| / 2.
@@ -147,7 +148,8 @@ TEST(TrajectoryPlanarTask, PathRunsClockwiseOnTheSemicircleFromBToAThenOnThePlan
   const Eigen::Vector3d B = O - p.radius_m * plane.tangent_0;
   EXPECT_LT((planar_task_sample(traj, 0).cartesian.p_0E_m - B).norm(), 1e-14);
   double previous_angle = std::numeric_limits<double>::infinity();
-  for (double t = 0; t <= traj.end_time_s; t += 0.01) {
+  for (int i_t = 0; i_t * 0.01 <= traj.end_time_s; ++i_t) {
+    const double t = i_t * 0.01;
     const Eigen::Vector3d pE = planar_task_sample(traj, t).cartesian.p_0E_m;
     EXPECT_NEAR(pE.y(), kPlaneY, 1e-15);
     const double height = (pE - plane.point_0_m).dot(plane.normal_0);
@@ -172,7 +174,8 @@ TEST(TrajectoryPlanarTask, OrientationFollowsEq32AndTheToolIsAlongTheInwardNorma
   const PlanarTrajectory traj = with_dwell(0.2);
   const PlanarTaskParameters& p = traj.params;
   const ContactPlane plane = planar_contact_plane(traj);
-  for (double t = 0; t <= traj.end_time_s; t += 0.01) {
+  for (int i_t = 0; i_t * 0.01 <= traj.end_time_s; ++i_t) {
+    const double t = i_t * 0.01;
     const PlanarTaskSample s = planar_task_sample(traj, t);
     const Eigen::Vector3d zE = s.cartesian.R_0E.col(2);
     // The planar angle is the rotation about y0: R = RotY(phi), z_E = (sin phi, 0, cos phi).
@@ -196,7 +199,8 @@ TEST(TrajectoryPlanarTask, OrientationFollowsEq32AndTheToolIsAlongTheInwardNorma
 TEST(TrajectoryPlanarTask, DwellHoldsTheToolAtRestAtA) {
   const PlanarTrajectory traj = with_dwell(0.8);
   const ContactPlane plane = planar_contact_plane(traj);
-  for (double t = traj.contact_time_s; t <= traj.sliding_start_s; t += 0.05) {
+  for (int i_t = 0; traj.contact_time_s + i_t * 0.05 <= traj.sliding_start_s; ++i_t) {
+    const double t = traj.contact_time_s + i_t * 0.05;
     const PlanarTaskSample s = planar_task_sample(traj, t);
     EXPECT_EQ(s.cartesian.phase, TaskPhase::contact);
     EXPECT_LT((s.cartesian.p_0E_m - plane.point_0_m).norm(), 1e-15);

@@ -84,7 +84,8 @@ TEST(TrajectorySphereTask, VelocitiesAndAccelerationsAreFiniteDifferencesIncludi
 TEST(TrajectorySphereTask, ContactPathLiesOnTheSphereWithTheToolAlongTheInwardNormal) {
   const SphereTrajectory traj = default_with_dwell(0.0);
   const SphereTaskParameters& p = traj.params;
-  for (double t = traj.contact_time_s; t <= traj.end_time_s + 0.5; t += 0.01) {
+  for (int i_t = 0; traj.contact_time_s + i_t * 0.01 <= traj.end_time_s + 0.5; ++i_t) {
+    const double t = traj.contact_time_s + i_t * 0.01;
     const TaskSample s = sphere_task_sample(traj, t);
     EXPECT_EQ(s.phase, TaskPhase::contact);
     const Eigen::Vector3d d = s.p_0E_m - p.sphere_centre_0_m;
@@ -99,7 +100,8 @@ TEST(TrajectorySphereTask, Eq355EulerAnglesAreTheCanonicalTriple) {
   // (v, u + pi, v) and (v + pi, pi - u, v + pi) are the same rotation; the samples carry
   // the canonical one (beta in (0, pi)) with rates (v_dot, -u_dot, v_dot).
   const SphereTrajectory traj = default_with_dwell(0.0);
-  for (double t = traj.path_start_s + 0.013; t < traj.end_time_s; t += 0.1) {
+  for (int i_t = 0; traj.path_start_s + 0.013 + i_t * 0.1 < traj.end_time_s; ++i_t) {
+    const double t = traj.path_start_s + 0.013 + i_t * 0.1;
     const TaskSample s = sphere_task_sample(traj, t);
     const ProfileSample u = evaluate(traj.u, t), v = evaluate(traj.v, t);
     EXPECT_LT((rotation_from_euler_zyz({v.s, u.s + kPi, v.s}) - s.R_0E).cwiseAbs().maxCoeff(),
@@ -149,7 +151,8 @@ TEST(TrajectorySphereTask, ApproachStaysOutsideTheSphereAndTurnsAboutOneAxis) {
   const SphereTrajectory traj = default_with_dwell(0.0);
   const SphereTaskParameters& p = traj.params;
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-  for (double t = 0; t < traj.contact_time_s; t += 0.01) {
+  for (int i_t = 0; i_t * 0.01 < traj.contact_time_s; ++i_t) {
+    const double t = i_t * 0.01;
     const TaskSample s = sphere_task_sample(traj, t);
     EXPECT_GE((s.p_0E_m - p.sphere_centre_0_m).norm(), p.sphere_radius_m - 1e-12);
     if (s.w_0E_rad_s.norm() > 1e-6) {

@@ -27,7 +27,8 @@ Eigen::Matrix3d R_of(double t) {
 
 TEST(TrajectoryEuler, AnglesRatesAndAccelerationsAreRecoveredFromRotationAndAngularMotion) {
   const double h = 1e-5;
-  for (double t = -1.0; t <= 1.5; t += 0.05) {
+  for (int k = 0; k <= 50; ++k) {
+    const double t = -1.0 + 0.05 * k;  // -1 ... 1.5 s
     TaskSample s;
     s.R_0E = R_of(t);
     // w and w_dot by finite differences of R only (no use of E_zyz).
@@ -49,7 +50,8 @@ TEST(TrajectoryEuler, AnglesRatesAndAccelerationsAreRecoveredFromRotationAndAngu
 
 TEST(TrajectoryEuler, RateMatrixDerivativeIsTheFiniteDifferenceOfEq163) {
   const double h = 1e-6;
-  for (double t = -1.0; t <= 1.5; t += 0.1) {
+  for (int k = 0; k <= 25; ++k) {
+    const double t = -1.0 + 0.1 * k;  // -1 ... 1.5 s
     const Eigen::Vector3d e = e_of(t), ed = ed_of(t);
     const Eigen::Matrix3d fd = (euler_zyz_rate_matrix({e_of(t + h)[0], e_of(t + h)[1], 0}) -
                                 euler_zyz_rate_matrix({e_of(t - h)[0], e_of(t - h)[1], 0})) /

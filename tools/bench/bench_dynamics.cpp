@@ -80,7 +80,7 @@ inline int next(int i) { return (i + 1) & (kStates - 1); }
 void rne_ours(benchmark::State& state) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::JointVector tau = puma::inverse_dynamics(in.dm, in.q[i], in.qd[i], in.qdd[i]);
     benchmark::DoNotOptimize(tau);
     i = next(i);
@@ -92,7 +92,7 @@ void rne_kdl(benchmark::State& state) {
   KDL::ChainIdSolver_RNE solver(in.chain, in.gravity);
   KDL::JntArray tau(puma::kDof);
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     int rc = solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], in.qdd_kdl[i], in.no_wrenches, tau);
     benchmark::DoNotOptimize(rc);
     benchmark::DoNotOptimize(tau.data.data());
@@ -104,7 +104,7 @@ void rne_kdl(benchmark::State& state) {
 void mass_ours(benchmark::State& state) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::Matrix6 A = puma::joint_space_inertia(in.dm, in.q[i]);
     benchmark::DoNotOptimize(A);
     i = next(i);
@@ -116,7 +116,7 @@ void mass_kdl(benchmark::State& state) {
   KDL::ChainDynParam dyn(in.chain, in.gravity);
   KDL::JntSpaceInertiaMatrix A(puma::kDof);
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     int rc = dyn.JntToMass(in.q_kdl[i], A);
     benchmark::DoNotOptimize(rc);
     benchmark::DoNotOptimize(A.data.data());
@@ -128,7 +128,7 @@ void mass_kdl(benchmark::State& state) {
 void coriolis_matrix_ours(benchmark::State& state) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::Matrix6 C = puma::coriolis_matrix(in.dm, in.q[i], in.qd[i]);
     benchmark::DoNotOptimize(C);
     i = next(i);
@@ -138,7 +138,7 @@ void coriolis_matrix_ours(benchmark::State& state) {
 void coriolis_vector_ours(benchmark::State& state) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::JointVector c = puma::coriolis_centrifugal_torque(in.dm, in.q[i], in.qd[i]);
     benchmark::DoNotOptimize(c);
     i = next(i);
@@ -150,7 +150,7 @@ void coriolis_kdl(benchmark::State& state) {
   KDL::ChainDynParam dyn(in.chain, in.gravity);
   KDL::JntArray c(puma::kDof);
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     int rc = dyn.JntToCoriolis(in.q_kdl[i], in.qd_kdl[i], c);
     benchmark::DoNotOptimize(rc);
     benchmark::DoNotOptimize(c.data.data());
@@ -162,7 +162,7 @@ void coriolis_kdl(benchmark::State& state) {
 void fd_ours_on(benchmark::State& state, const puma::DynamicModel& dm) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::JointVector qdd = puma::forward_dynamics(dm, in.q[i], in.qd[i], in.tau[i]);
     benchmark::DoNotOptimize(qdd);
     i = next(i);
@@ -178,7 +178,7 @@ void fd_kdl(benchmark::State& state) {
   KDL::ChainFdSolver_RNE solver(in.chain, in.gravity);
   KDL::JntArray qdd(puma::kDof);
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     int rc = solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], in.tau_kdl[i], in.no_wrenches, qdd);
     benchmark::DoNotOptimize(rc);
     benchmark::DoNotOptimize(qdd.data.data());

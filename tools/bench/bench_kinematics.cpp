@@ -67,7 +67,7 @@ inline int next(int i) { return (i + 1) & (kStates - 1); }
 void fk_ours(benchmark::State& state) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::Pose X = puma::forward_kinematics(in.p, in.q[i]);
     benchmark::DoNotOptimize(X);
     i = next(i);
@@ -77,7 +77,7 @@ void fk_ours(benchmark::State& state) {
 void fk_ours_dh(benchmark::State& state) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::Pose X = puma::forward_kinematics_dh(in.p, in.q[i]);
     benchmark::DoNotOptimize(X);
     i = next(i);
@@ -89,7 +89,7 @@ void fk_kdl_on(benchmark::State& state, const KDL::Chain& chain) {
   KDL::ChainFkSolverPos_recursive solver(chain);
   KDL::Frame X;
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     int rc = solver.JntToCart(in.q_kdl[i], X);
     benchmark::DoNotOptimize(rc);
     benchmark::DoNotOptimize(X);
@@ -102,7 +102,7 @@ void fk_kdl_oracle_chain(benchmark::State& state) { fk_kdl_on(state, inputs().or
 void jacobian_ours(benchmark::State& state) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::Matrix6 J = puma::geometric_jacobian(in.p, in.q[i], puma::JacobianPoint::tool,
                                                puma::JacobianFrame::base);
     benchmark::DoNotOptimize(J);
@@ -115,7 +115,7 @@ void jacobian_kdl(benchmark::State& state) {
   KDL::ChainJntToJacSolver solver(in.fast_chain);
   KDL::Jacobian J(puma::kDof);
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     int rc = solver.JntToJac(in.q_kdl[i], J);
     benchmark::DoNotOptimize(rc);
     benchmark::DoNotOptimize(J.data.data());
@@ -127,7 +127,7 @@ void jacobian_kdl(benchmark::State& state) {
 void ik_ours_all_eight(benchmark::State& state) {
   const Inputs& in = inputs();
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     puma::IkResult r = puma::inverse_kinematics(in.p, in.X_0E[i]);
     benchmark::DoNotOptimize(r);
     i = next(i);
@@ -150,7 +150,7 @@ void ik_kdl_lma(benchmark::State& state) {
   KDL::ChainIkSolverPos_LMA solver(in.fast_chain, unit_weights, kLmaEps, kLmaMaxIterations);
   KDL::JntArray q_out(puma::kDof);
   int i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     int rc = solver.CartToJnt(in.q_lma_init[i], in.X_0E_kdl[i], q_out);
     benchmark::DoNotOptimize(rc);
     benchmark::DoNotOptimize(q_out.data.data());

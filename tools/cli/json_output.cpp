@@ -10,8 +10,8 @@ namespace {
 bool is_scalar(const Json& j) { return !j.is_array() && !j.is_object(); }
 
 void write(const Json& j, int depth, std::string& out) {
-  const std::string pad(2 * (depth + 1), ' ');
-  const std::string close_pad(2 * depth, ' ');
+  const std::string pad(2 * static_cast<std::size_t>(depth + 1), ' ');
+  const std::string close_pad(2 * static_cast<std::size_t>(depth), ' ');
   switch (j.type()) {
     case Json::value_t::number_float: out += format_double(j.get<double>()); return;
     case Json::value_t::object: {

@@ -81,7 +81,7 @@ int run(int argc, char** argv) {
   }
   const Command* command = find_command(first);
   if (!command) {
-    std::cerr << "puma: unknown " << (first.rfind("-", 0) == 0 ? "option '" : "command '") << first
+    std::cerr << "puma: unknown " << (first.rfind('-', 0) == 0 ? "option '" : "command '") << first
               << "'\nRun 'puma --help' for the list of commands.\n";
     return kExitUsage;
   }

@@ -163,7 +163,8 @@ std::string markdown_to_html(const std::string& markdown, int heading_shift,
     }
     if (starts_with(t, "#")) {
       std::size_t level = t.find_first_not_of('#');
-      if (level != std::string::npos && level <= 6 && t[level] == ' ') {
+      // level <= 6 < npos: t[level] is a character of t.
+      if (level <= 6 && t[level] == ' ') {
         flush_paragraph();
         const std::string text = trim(t.substr(level));
         const int h = std::min(6, static_cast<int>(level) + heading_shift);

@@ -102,6 +102,7 @@ int run_process(const std::vector<std::string>& argv, const fs::path& dir, Progr
   posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   std::vector<char*> args;
+  args.reserve(argv.size() + 1);
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = 0;
@@ -144,7 +145,7 @@ void write_quick_scenarios(const fs::path& source, const fs::path& dir) {
   for (const char* name : {"planar_dnl_case1", "sphere_passive_case1"}) {
     Scenario s =
         load_scenario_file((source / "scenarios" / (std::string(name) + ".json")).string());
-    s.simulation.end_time_s = name[0] == 'p' ? 4.0 : 4.0;
+    s.simulation.end_time_s = 4.0;  // both: through the contact onset and some sliding
     write_text(dir / (std::string(name) + ".json"), scenario_to_json(s));
   }
 }
@@ -197,7 +198,7 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
       } else {
         std::vector<std::string> argv = {binary.string()};
         argv.insert(argv.end(), step.args.begin(), step.args.end());
-        argv.push_back("--out");
+        argv.emplace_back("--out");
         argv.push_back(dir.string());
         o.exit_code = run_process(argv, dir, progress);
       }

@@ -182,7 +182,7 @@ std::string report_markdown_document(const Json& summary, const std::vector<Repo
       std::string shifted;
       std::istringstream in(text);
       for (std::string line; std::getline(in, line);)
-        shifted += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
+        shifted += (line.rfind('#', 0) == 0 ? "#" : "") + line + "\n";
       s << shifted << "\n";
     }
     for (const fs::path& f : figure_files(step, dir)) {

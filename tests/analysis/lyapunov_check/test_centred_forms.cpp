@@ -65,7 +65,7 @@ Interval centred_entry(const MatrixCentredForm& f, const RandomBox& b, int i, in
 }
 
 TEST(CentredForms, BothFormulationsMatchTheLibrary) {
-  const Model model = default_model();
+  const Model& model = default_model();
   const DynamicModel dm = dynamic_model(model);
   std::mt19937_64 rng(11);
   for (int n = 0; n < 100; ++n) {
@@ -89,7 +89,7 @@ TEST(CentredForms, BothFormulationsMatchTheLibrary) {
 }
 
 TEST(CentredForms, EncloseTheLibraryOnRandomSmallBoxes) {
-  const Model model = default_model();
+  const Model& model = default_model();
   const DynamicModel dm = dynamic_model(model);
   std::mt19937_64 rng(12);
   const double slack = 1e-12;  // lib/dynamics' own rounding
@@ -141,7 +141,7 @@ TEST(CentredForms, EncloseTheLibraryOnRandomSmallBoxes) {
 }
 
 TEST(CentredForms, AreMuchNarrowerThanTheNaturalExtensionOnSmallBoxes) {
-  const Model model = default_model();
+  const Model& model = default_model();
   const DynamicModel dm = dynamic_model(model);
   std::mt19937_64 rng(13);
   for (int n = 0; n < 10; ++n) {

@@ -29,7 +29,7 @@ Matrix6 wrong_coriolis(const DynamicModel& dm, const JointVector& q, const Joint
 }
 
 TEST(Detectors, SkewCheckFlagsANonChristoffelCoriolisMatrix) {
-  const Model model = default_model();
+  const Model& model = default_model();
   const DynamicModel dm = dynamic_model(model);
   const JointVector q =
       (model.lower_limits_rad() + model.upper_limits_rad()) / 2 + JointVector::Constant(0.3);

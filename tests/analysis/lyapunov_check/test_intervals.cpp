@@ -42,7 +42,7 @@ TEST(IntervalEnclosures, SinAndCosEncloseEveryPointOfTheArgumentInterval) {
 }
 
 TEST(IntervalEnclosures, BoxEvaluationsEncloseTheLibraryAtPointsInside) {
-  const Model model = default_model();
+  const Model& model = default_model();
   const DynamicModel dm = dynamic_model(model);
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> u(0, 1);
@@ -121,7 +121,7 @@ TEST(IntervalEnclosures, IntervalCholeskyRejectsAnIndefiniteMember) {
 }
 
 TEST(CertifiedBounds, EncloseEverySampledValueOnACoarseBudget) {
-  const Model model = default_model();
+  const Model& model = default_model();
   const DynamicModel dm = dynamic_model(model);
   CertificationSettings s;
   s.initial_divisions = 2;
@@ -150,7 +150,7 @@ namespace {
 // lambda_min: positive and within 5 % of the sampled minimum with a small budget (the previous
 // natural-extension + Weyl method gave a negative bound here).
 TEST(CertifiedBounds, LambdaMinIsCertifiedPositiveAndTightOnASubBox) {
-  const puma::Model model = puma::default_model();
+  const puma::Model& model = puma::default_model();
   const puma::DynamicModel dm = puma::dynamic_model(model);
   puma::JointVector c;
   c << 0, -3.3, 2.2, -0.1, -0.4, 0;

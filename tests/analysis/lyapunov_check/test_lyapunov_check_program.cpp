@@ -14,7 +14,7 @@ const std::vector<std::string> kSmall = {
     "--samples",          "300", "--bound-samples",     "200", "--end-time",          "0.05",
     "--identity-samples", "5",   "--certify-divisions", "2",   "--certify-max-boxes", "20"};
 
-Outcome lyapunov_check(std::vector<std::string> args) {
+Outcome lyapunov_check(const std::vector<std::string>& args) {
   return run_program(LYAPUNOV_CHECK_BINARY, args);
 }
 

@@ -16,8 +16,6 @@
 
 namespace {
 
-namespace fs = std::filesystem;
-
 using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
 
 const std::vector<std::string> kSmall = {"--samples", "300",         "--grid",

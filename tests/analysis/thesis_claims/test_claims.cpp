@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -83,6 +84,7 @@ TEST(Claims, EveryClaimIsListedInTheThesisOrder) {
   const std::vector<Claim> cs =
       puma::claims::evaluate_claims({good_run("planar_dnl_case1", "planar", "dnl_pid")});
   std::vector<std::string> ids;
+  ids.reserve(cs.size());
   for (const Claim& c : cs) ids.push_back(c.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"1a", "1b", "2a", "2b", "3a", "3b", "3c", "4", "5", "6",
                                            "7a", "7b", "8", "9", "10", "11"}));
@@ -230,7 +232,7 @@ TEST(Claims, ThreeDLessPreciseThanPlanarComparesTheSameControllerAndCase) {
 std::vector<puma::ExperimentRow> contact_rows(double t_end, double high, double t_high_from,
                                               double t_high_to) {
   std::vector<puma::ExperimentRow> rows;
-  for (int k = 0; k <= static_cast<int>(t_end * 1000 + 0.5); ++k) {
+  for (int k = 0; k <= static_cast<int>(std::lround(t_end * 1000)); ++k) {
     puma::ExperimentRow r;
     r.t_s = k * 1e-3;
     r.mode = r.t_s < 3.0 ? puma::ControlMode::free_motion : puma::ControlMode::contact;

@@ -102,7 +102,8 @@ TEST(WorstCaseCrossCheck, ImpulseMomentAndHomogeneousPeaksMatchSampling) {
     };
     const double slowest = d >= 0 ? s : s - std::sqrt(-d), dt = 1e-3 / std::sqrt(Kp);
     double moment = 0, peak_pos = 0, peak_rate = 0;
-    for (double t = 0; t < 50.0 / slowest; t += dt) {
+    for (int i_t = 0; i_t * dt < 50.0 / slowest; ++i_t) {
+      const double t = i_t * dt;
       moment += 0.5 * dt * (t * std::abs(h(t)) + (t + dt) * std::abs(h(t + dt)));
       peak_pos = std::max(peak_pos, std::abs(hd(t) + Kv * h(t)));
       peak_rate = std::max(peak_rate, std::abs(h(t)));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "cross_check.hpp"
 #include "ipopt_confirm.hpp"
@@ -55,7 +56,7 @@ Grid brute_force(const ResidualAtState& r, int i, double x, double alpha, int n)
 
 void expect_search_matches_grid(PositionLaw law, std::vector<int> active, double x, double alpha) {
   const DynamicModel dm = robot();
-  ResidualSetup s{dm, kPlanarFreeJoints, law, Eigen::VectorXd::Constant(3, 500), active};
+  ResidualSetup s{dm, kPlanarFreeJoints, law, Eigen::VectorXd::Constant(3, 500), std::move(active)};
   const ResidualAtState r(s, planar_state(dm));
   DeltaSearchOptions o;
   o.box_fraction = x;
@@ -141,7 +142,8 @@ TEST(WorstCaseCrossCheck, ImpulseResponseL1NormMatchesQuadrature) {
     double integral = 0;
     const double dt = 1e-6;
     const double slowest = wd2 > 0 ? s : s - std::sqrt(-wd2);
-    for (double t = 0.5 * dt; t < 40.0 / slowest; t += dt) {
+    for (int i_t = 0; 0.5 * dt + i_t * dt < 40.0 / slowest; ++i_t) {
+      const double t = 0.5 * dt + i_t * dt;
       const double h =
           wd2 > 0 ? std::exp(-s * t) * std::sin(std::sqrt(wd2) * t) / std::sqrt(wd2)
                   : (std::exp(-(s - std::sqrt(-wd2)) * t) - std::exp(-(s + std::sqrt(-wd2)) * t)) /
