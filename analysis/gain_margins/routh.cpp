@@ -46,7 +46,7 @@ std::vector<std::complex<double>> polynomial_roots(const std::vector<double>& co
   std::vector<std::complex<double>> out;
   if (d == 0) return out;
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(d, d);
-  for (int j = 0; j < d; ++j) C(0, j) = -a[static_cast<std::size_t>(j + 1)] / a[0];
+  for (int j = 0; j < d; ++j) C(0, j) = -a[static_cast<std::size_t>(j) + 1] / a[0];
   for (int i = 1; i < d; ++i) C(i, i - 1) = 1;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(C, false);
   for (int i = 0; i < d; ++i) out.push_back(es.eigenvalues()[i]);

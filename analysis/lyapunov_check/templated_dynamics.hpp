@@ -264,7 +264,7 @@ Mat6<T> inertia_matrix_frame1(const DynamicModel& dm, const Vec6<T>& q) {
   const Chain<T> c = chain_in_frame1(dm, q);
   Mat6<T> A;
   for (auto& row : A) row.fill(T(0.0));
-  std::array<Vec3<T>, 6> z;
+  std::array<Vec3<T>, 6> z{};
   for (int j = 0; j < 6; ++j) z[j] = column(c.R[j], 2);
   for (int i = 0; i < 6; ++i) {
     const LinkInertialParameters& L = dm.links[i];

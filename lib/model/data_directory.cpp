@@ -21,7 +21,7 @@ fs::path data_directory() {
   // Linux: the running program's own file, whatever the current folder or argv[0].
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const fs::path installed = installed_data_directory(exe);
+    fs::path installed = installed_data_directory(exe);
     if (fs::is_directory(installed / "scenarios", ec)) return installed;
   }
   return build_source_directory();
