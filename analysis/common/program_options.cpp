@@ -1,5 +1,6 @@
 #include "program_options.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -44,6 +45,18 @@ long long parse_integer_at_least(const std::string& option, const std::string& v
     throw InputError(option + " expects an integer of at least " + std::to_string(min) + ", got '" +
                      v + "'");
   return n;
+}
+
+std::optional<double> parse_finite_number(const std::string& v) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(v, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (v.empty() || used != v.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
 }
 
 long long parse_integer_in(const std::string& option, const std::string& v, long long lo,

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +41,10 @@ long long parse_integer_at_least(const std::string& option, const std::string& v
 // An integer in [lo, hi]; else InputError "<option> expects an integer in [<lo>, <hi>], got '<v>'".
 long long parse_integer_in(const std::string& option, const std::string& v, long long lo,
                            long long hi);
+
+// The number `v` spells when all of it is one finite decimal number (std::stod), else
+// nullopt; each program checks its own range and words its own message.
+std::optional<double> parse_finite_number(const std::string& v);
 
 // A non-negative 64-bit integer (the --seed); else InputError
 // "--seed expects a non-negative integer, got '<v>'".

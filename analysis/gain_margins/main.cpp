@@ -75,16 +75,10 @@ Options parse_options(int argc, char** argv) {
           o.simulate = false;
         } else if (a == "--confirm-duration") {
           const std::string v = value();
-          std::size_t used = 0;
-          double x = 0;
-          try {
-            x = std::stod(v, &used);
-          } catch (const std::exception&) {
-            used = 0;
-          }
-          if (used != v.size() || !(x >= 0.3 && x <= 20))
+          const std::optional<double> x = puma::analysis::parse_finite_number(v);
+          if (!x || !(*x >= 0.3 && *x <= 20))
             throw InputError("--confirm-duration expects seconds in [0.3, 20], got '" + v + "'");
-          o.confirm_duration_s = x;
+          o.confirm_duration_s = *x;
         } else {
           return false;
         }

@@ -62,16 +62,9 @@ const char* kHelp =
     "error.\n";
 
 double parse_number(const std::string& option, const std::string& v) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (v.empty() || used != v.size() || !std::isfinite(x) || x < 0)
-    throw InputError(option + " expects a non-negative number, got '" + v + "'");
-  return x;
+  const std::optional<double> x = puma::analysis::parse_finite_number(v);
+  if (!x || *x < 0) throw InputError(option + " expects a non-negative number, got '" + v + "'");
+  return *x;
 }
 
 Options parse_options(int argc, char** argv) {

@@ -54,17 +54,11 @@ const char* kHelp =
     "error.\n";
 
 double parse_number(const std::string& option, const std::string& v, double min_exclusive) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (v.empty() || used != v.size() || !std::isfinite(x) || !(x > min_exclusive))
+  const std::optional<double> x = puma::analysis::parse_finite_number(v);
+  if (!x || !(*x > min_exclusive))
     throw InputError(option + " expects a number greater than " + std::to_string(min_exclusive) +
                      ", got '" + v + "'");
-  return x;
+  return *x;
 }
 
 int run(int argc, char** argv) {

@@ -68,17 +68,11 @@ Options parse_options(int argc, char** argv) {
           o.map.grid = static_cast<int>(parse_integer_in(a, value(), 8, 20000));
         } else if (a == "--tolerance") {
           const std::string v = value();
-          std::size_t used = 0;
-          double t = 0;
-          try {
-            t = std::stod(v, &used);
-          } catch (const std::exception&) {
-            used = 0;
-          }
-          if (used == 0 || used != v.size() || !(t >= 1e-12 && t < 0.1))
+          const std::optional<double> t = puma::analysis::parse_finite_number(v);
+          if (!t || !(*t >= 1e-12 && *t < 0.1))
             throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" + v +
                              "'");
-          o.map.tolerance_rad = t;
+          o.map.tolerance_rad = *t;
         } else if (a == "--model") {
           o.model_file = value();
         } else {

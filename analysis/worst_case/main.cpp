@@ -49,17 +49,11 @@ const char* kHelp =
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
 double parse_number(const std::string& option, const std::string& v, double lo, double hi) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (v.empty() || used != v.size() || !std::isfinite(x) || x < lo || x > hi)
+  const std::optional<double> x = puma::analysis::parse_finite_number(v);
+  if (!x || *x < lo || *x > hi)
     throw InputError(option + " expects a number in [" + std::to_string(lo) + ", " +
                      std::to_string(hi) + "], got '" + v + "'");
-  return x;
+  return *x;
 }
 
 std::vector<std::string> split(const std::string& v) {
