@@ -8,6 +8,19 @@
 
 namespace puma::analysis {
 
+std::string markdown_table_cell(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '|')
+      out += "\\|";
+    else if (ch == '\n')
+      out += ' ';
+    else
+      out += ch;
+  }
+  return out;
+}
+
 namespace fs = std::filesystem;
 
 void create_output_folder(const fs::path& out) {

@@ -14,6 +14,9 @@ void create_output_folder(const std::filesystem::path& out);
 // InputError "the output folder '<out>' is not writable" otherwise.
 void check_output_writable(const std::filesystem::path& out, const std::string& probe_name);
 
+// `s` as the text of one Markdown table cell: '|' escaped, newlines as spaces.
+std::string markdown_table_cell(const std::string& s);
+
 // Writes `text` to `path` byte for byte; std::runtime_error "cannot write <path>" on failure.
 void write_file(const std::filesystem::path& path, const std::string& text);
 

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output.hpp"
+
 namespace puma::equation_audit {
 namespace {
 
@@ -33,17 +35,9 @@ std::string tests_text(const AuditEntry& e) {
   return s;
 }
 
-// Markdown table cells may not contain a bare '|'.
+// A Markdown table cell; an empty one shows a dash.
 std::string cell(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    if (ch == '|')
-      out += "\\|";
-    else if (ch == '\n')
-      out += ' ';
-    else
-      out += ch;
-  }
+  const std::string out = puma::analysis::markdown_table_cell(s);
   return out.empty() ? "—" : out;
 }
 

@@ -6,7 +6,7 @@ find_package(Threads REQUIRED)
 
 add_library(thesis_claims_lib STATIC claims.cpp claims_report.cpp)
 target_include_directories(thesis_claims_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(thesis_claims_lib PUBLIC puma560 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(thesis_claims_lib PUBLIC puma560 PRIVATE analysis_common nlohmann_json::nlohmann_json)
 
 add_executable(thesis_claims main.cpp)
 target_link_libraries(thesis_claims PRIVATE thesis_claims_lib analysis_common puma560 nlohmann_json::nlohmann_json Threads::Threads)

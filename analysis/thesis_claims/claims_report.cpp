@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output.hpp"
+
 namespace puma::claims {
 
 namespace {
@@ -136,18 +138,7 @@ ojson claim_json(const Claim& c) {
   return j;
 }
 
-std::string md_cell(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    if (ch == '|')
-      out += "\\|";
-    else if (ch == '\n')
-      out += ' ';
-    else
-      out += ch;
-  }
-  return out.empty() ? "" : out;
-}
+std::string md_cell(const std::string& s) { return puma::analysis::markdown_table_cell(s); }
 
 std::string verdict_md(Verdict v) {
   switch (v) {
