@@ -175,9 +175,10 @@ Equilibrium find_equilibrium(const OperatingSetup& s) {
   // tool F^d / k_e inside the surface (Newton on J_c), then z = -F^d / K_fi (exact with an exact
   // model: the bracket (3.28) vanishes). Starting near it keeps Newton on the b = 0 branch
   // (proofs/hybrid_control.md section 6: the other branch has N^T A^-1 J_n^T = 0).
+  const double z_zero_N_s = 0.0;  // named: the input's state points at it
   for (int it = 0; it < 30; ++it) {
     const JointVector q = with_free(s.q_guess_rad, free, v.head(n));
-    const ControllerInput in = sensed_input(s, q, JointVector::Zero(), 0.0);
+    const ControllerInput in = sensed_input(s, q, JointVector::Zero(), z_zero_N_s);
     const HybridEvaluation ev = s.controller->evaluate(in);
     const TaskCoordinates& c = ev.coordinates;
     Eigen::VectorXd err = c.P * c.e_X;

@@ -63,8 +63,12 @@ struct Equilibrium {
 Equilibrium find_equilibrium(const OperatingSetup& s);
 
 // What the controller sees at a state in contact (lib/sim's sensing, bilateral contact).
+// The returned input's `state` points at z (the force integral [N s]): z must outlive it, so
+// a temporary is refused at compile time (the deleted overload below).
 ControllerInput sensed_input(const OperatingSetup& s, const JointVector& q, const JointVector& qd,
                              const double& z);
+ControllerInput sensed_input(const OperatingSetup& s, const JointVector& q, const JointVector& qd,
+                             const double&& z) = delete;
 
 struct RobotLinearisation {
   ForceLoopModel loop;  // plant state (q_free, q_dot_free); controller as linear_loop.hpp

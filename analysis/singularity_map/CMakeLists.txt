@@ -10,6 +10,15 @@ find_package(CGAL REQUIRED)
 add_library(singularity_map_cgal STATIC arrangement.cpp)
 target_include_directories(singularity_map_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singularity_map_cgal PUBLIC puma560 PRIVATE CGAL::CGAL)
+# Under UndefinedBehaviorSanitizer (preset asan): CGAL's arrangement iterators static_cast the
+# DCEL's face records (Arr_face) to the arrangement's Face type, which derives from it without
+# adding members. UBSan's vptr check reports every such cast as a bad downcast (CGAL issue
+# #9140, open; the proposed fix annotates the same casts with no_sanitize). Only this file
+# instantiates the arrangement, so only its vptr check is switched off; every other UBSan
+# check and ASan stay on here too.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
+  set_source_files_properties(arrangement.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()
 
 add_library(singularity_map_lib STATIC
   sampling.cpp

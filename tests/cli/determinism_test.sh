@@ -45,8 +45,10 @@ same() {
 # run LABEL CMD...: runs CMD, fails the test (not the script) on a non-zero exit.
 run() {
   local label="$1"; shift
-  if ! "$@" > "$tmp/last.out" 2> "$tmp/last.err"; then
-    fail "$label exited with $?: $(head -c 600 "$tmp/last.err")"
+  local rc=0
+  "$@" > "$tmp/last.out" 2> "$tmp/last.err" || rc=$?
+  if [ "$rc" != 0 ]; then
+    fail "$label exited with $rc: $(head -c 600 "$tmp/last.err")"
     return 1
   fi
 }

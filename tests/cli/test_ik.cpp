@@ -66,7 +66,10 @@ TEST(IkCommand, EverySolutionReproducesThePoseThroughFk) {
     double x = 0;
     while (in >> x) P.push_back(x);
   }
-  for (const auto& s : r.json()["solutions"]) {
+  // A named copy: a range-for over a member of the temporary r.json() reads freed memory
+  // (the temporary dies before the loop body runs; C++23 extends it, C++20 does not).
+  const nlohmann::json answer = r.json();
+  for (const auto& s : answer["solutions"]) {
     const std::string back = pose_of(numbers(s["q"]), "0.1");
     std::istringstream in(back);
     double x = 0;
