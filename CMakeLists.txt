@@ -40,6 +40,8 @@ include(cmake/puma560Install.cmake)
 
 if(PUMA_BUILD_TESTS)
   enable_testing()
+  # puma_test_timeout(): explicit time limits, scaled under the sanitizers.
+  include(cmake/puma560TestTimeouts.cmake)
   add_subdirectory(tests)
   # The installed tree used by a downstream project (find_package(puma560)), and the bad-input
   # contract of every installed program (README.md, "Bad input").

@@ -24,7 +24,7 @@ struct Tracker {
   double sign;
   double alpha;
   double best = -std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_delta;
+  Eigen::VectorXd best_delta{};  // empty until the first offer()
   long evaluations = 0;
 
   void offer(const Eigen::VectorXd& d, double value) {
@@ -217,7 +217,7 @@ struct BoxProblem {
   const DeltaSearchOptions* o;
   long evaluations = 0;
   double best = -1;
-  ArmState best_state;
+  ArmState best_state{};  // meaningful once best >= 0
 };
 
 // The state of z = (q_free, qd_free) with q_dd at the vertex maximising the frozen (M(0))

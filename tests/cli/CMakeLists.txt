@@ -30,16 +30,19 @@ gtest_discover_tests(cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.plot_experiment
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_experiment_test.sh
                  $<TARGET_FILE:puma> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.plot_experiment PROPERTIES LABELS cli TIMEOUT 180)
+set_tests_properties(cli.plot_experiment PROPERTIES LABELS cli)
+puma_test_timeout(cli.plot_experiment 180)
 
 # The main job (`puma report --quick`, every step with tiny sample counts) and its HTML page
 # in headless Chromium.
 add_test(NAME cli.report_html COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.sh $<TARGET_FILE:puma>)
-set_tests_properties(cli.report_html PROPERTIES LABELS cli TIMEOUT 900)
+set_tests_properties(cli.report_html PROPERTIES LABELS cli)
+puma_test_timeout(cli.report_html 900)
 
 # Determinism (issue 9): verify, check-dh, sim, report --quick (--threads 1 vs 2) and
 # golden_traces record give byte-identical JSON/CSV/Markdown across runs and thread counts.
 add_test(NAME cli.determinism
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
                  $<TARGET_FILE:puma> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.determinism PROPERTIES LABELS "cli;determinism" TIMEOUT 300)
+set_tests_properties(cli.determinism PROPERTIES LABELS "cli;determinism")
+puma_test_timeout(cli.determinism 300)

@@ -19,5 +19,6 @@ endforeach()
 foreach(n ${PUMA_GOLDEN_SETS})
   add_test(NAME golden.trace.${n}
            COMMAND $<TARGET_FILE:golden_traces> compare --only ${n} --threads 1 --quiet)
-  set_tests_properties(golden.trace.${n} PROPERTIES LABELS golden TIMEOUT 300)
+  set_tests_properties(golden.trace.${n} PROPERTIES LABELS golden)
+  puma_test_timeout(golden.trace.${n} 300)
 endforeach()

@@ -7,4 +7,5 @@ add_test(NAME package.install_and_downstream
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${PUMA_GIT_COMMIT}
                  "${CMAKE_GENERATOR}" ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}"
                  "${CMAKE_EXE_LINKER_FLAGS}" ${PUMA_INSTALLED_PROGRAMS})
-set_tests_properties(package.install_and_downstream PROPERTIES LABELS package TIMEOUT 300)
+set_tests_properties(package.install_and_downstream PROPERTIES LABELS package)
+puma_test_timeout(package.install_and_downstream 300)
