@@ -66,7 +66,53 @@ SelectedRows select_rows(const TaskCoordinates& c, double min_sigma) {
   return s;
 }
 
+// The guarded move of ContactEntry::sensed_touch: after the planned arrival T1 and until
+// the touch, the desired point moves on along z_c (into the surface) at speed v:
+// p^d + s z_c with s = v (t - T1), its rate v z_c + s z_c_dot and acceleration
+// 2 v z_c_dot (the s z_c_ddot term is left out: z_c is constant on the planar task and
+// during a dwell; on a moving 3-D frame it is of order s |w|^2, micrometres per s^2).
+void add_guarded_move(ReferenceSample& ref, double t_s, double T1_s, double v_m_s) {
+  if (!(t_s > T1_s)) return;
+  const double s = v_m_s * (t_s - T1_s);
+  const Eigen::Vector3d z_c = ref.R_c0.row(2).transpose();
+  const Eigen::Vector3d z_c_dot = ref.R_c0_dot.row(2).transpose();
+  ref.desired.p_0E_m += s * z_c;
+  ref.desired.v_0E_m_s += v_m_s * z_c + s * z_c_dot;
+  ref.desired.a_0E_m_s2 += 2 * v_m_s * z_c_dot;
+}
+
 }  // namespace
+
+double force_ramp(double x) noexcept {
+  if (!(x > 0)) return 0;
+  if (x >= 1) return 1;
+  return x * x * x * (10 + x * (-15 + 6 * x));
+}
+
+HybridController::Phase HybridController::phase(const ControllerInput& in,
+                                                const ReferenceSample& ref) const {
+  const ContactTransition& ce = options_.contact_entry;
+  Phase p;
+  if (ce.rule == ContactEntry::clock) {
+    p.mode = ref.mode;
+    if (p.mode == ControlMode::contact)
+      p.since_s = std::max(0.0, in.t_s - reference_->planned_contact_time_s());
+    return p;
+  }
+  const double since = in.state.size() > 1 ? in.state[1] : 0.0;
+  const bool window = in.t_s >= reference_->planned_contact_time_s() - ce.touch_window_s;
+  if (since > 0 || (in.in_contact && window)) {
+    p.mode = ControlMode::contact;
+    p.since_s = since;
+  }
+  return p;
+}
+
+double HybridController::desired_force_N(const Phase& p) const noexcept {
+  if (p.mode != ControlMode::contact) return 0;
+  const double T_r = options_.contact_entry.force_ramp_s;
+  return T_r > 0 ? force_.F_desired_N * force_ramp(p.since_s / T_r) : force_.F_desired_N;
+}
 
 HybridController::HybridController(DynamicModel estimate, std::vector<int> free_joints,
                                    std::shared_ptr<const TaskReference> reference,
@@ -103,11 +149,23 @@ HybridController::HybridController(DynamicModel estimate, std::vector<int> free_
   if (!std::isfinite(force_.F_desired_N)) {
     throw std::invalid_argument("hybrid controller: F_desired_N must be finite");
   }
+  const ContactTransition& ce = options_.contact_entry;
+  require_non_negative(ce.approach_speed_m_s, "contact_entry.approach_speed_m_s");
+  require_non_negative(ce.touch_window_s, "contact_entry.touch_window_s");
+  require_non_negative(ce.force_ramp_s, "contact_entry.force_ramp_s");
 }
 
 HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
   HybridEvaluation ev;
-  const ReferenceSample ref = reference_->sample(in.t_s);
+  ReferenceSample ref = reference_->sample(in.t_s);
+  const Phase ph = phase(in, ref);
+  ref.mode = ph.mode;
+  if (options_.contact_entry.rule == ContactEntry::sensed_touch && ph.mode != ControlMode::contact)
+    add_guarded_move(ref, in.t_s, reference_->planned_contact_time_s(),
+                     options_.contact_entry.approach_speed_m_s);
+  ev.mode = ph.mode;
+  ev.time_since_switch_s = ph.since_s;
+  ev.force_desired_N = desired_force_N(ph);
   const bool passive = is_passive();
   ev.coordinates =
       task_coordinates(estimate_.kinematics, free_joints_, reference_->space(), ref, in.q_rad,
@@ -165,7 +223,12 @@ HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
     tau_p = A_hat * qdd_r + C_hat * qd_r + gravity_torque(estimate_, in.q_rad);
     if (estimate_.options.include_friction) tau_p += friction_torque(estimate_, in.qd_rad_s);
     JointVector damping = JointVector::Zero();
-    damping(free_joints_) = g.K_D.cwiseProduct(ev.r_rad_s);
+    if (options_.passive_damping == PassiveDamping::joint) {
+      damping(free_joints_) = g.K_D.cwiseProduct(ev.r_rad_s);
+    } else {  // (3.53): K_D [S J_c]^+ (S J_c q_dot - v_x) = K_D B^+ B r, B^+ = B^T G
+      const Eigen::VectorXd Br = sel.B * ev.r_rad_s;
+      damping(free_joints_) = g.K_D.cwiseProduct(sel.B.transpose() * (sel.G * Br));
+    }
     tau_p -= damping;
   }
   if (options_.compensate_measured_force) {
@@ -181,8 +244,8 @@ HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
     const double xn_dot = Jn.dot(qd);
     const double integral = in.state.empty() ? 0.0 : in.state[0];
     const double F = in.measured_force_N;
-    ev.force_command_N = force_.F_desired_N + force_.K_f * (force_.F_desired_N - F) -
-                         force_.K_fv * xn_dot + force_.K_fi * integral;
+    const double Fd = ev.force_desired_N;
+    ev.force_command_N = Fd + force_.K_f * (Fd - F) - force_.K_fv * xn_dot + force_.K_fi * integral;
     ev.tau_force_N_m = Jn * ev.force_command_N;
   }
   ev.tau_N_m.setZero();
@@ -195,9 +258,10 @@ JointVector HybridController::torque(const ControllerInput& in) const {
 }
 
 void HybridController::state_rate(const ControllerInput& in, std::span<double> rate) const {
-  const ReferenceSample ref = reference_->sample(in.t_s);
-  const bool integrating = ref.mode == ControlMode::contact && in.in_contact;
-  rate[0] = integrating ? force_.F_desired_N - in.measured_force_N : 0.0;
+  const Phase ph = phase(in, reference_->sample(in.t_s));
+  const bool integrating = ph.mode == ControlMode::contact && in.in_contact;
+  rate[0] = integrating ? desired_force_N(ph) - in.measured_force_N : 0.0;
+  if (rate.size() > 1) rate[1] = ph.mode == ControlMode::contact ? 1.0 : 0.0;  // since the touch
 }
 
 }  // namespace puma

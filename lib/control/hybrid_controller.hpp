@@ -15,9 +15,10 @@
 // Christoffel-consistent Coriolis matrix. F_e is the measured wrench (1.85) the tool exerts
 // on the environment; H_hat contains the friction when the estimate's friction is switched on.
 //
-// Mode switching is explicit: the reference's mode (free motion before the planned arrival
-// on the surface, contact after) sets S; the force integrator runs only in contact mode
-// while the sensor reports contact (no wind-up in free space or before the touch).
+// Mode switching is explicit (ContactEntry): the reference's clock (free motion before the
+// planned arrival on the surface, contact after) or the sensed touch sets S; the force
+// integrator runs only in contact mode while the sensor reports contact (no wind-up in free
+// space or before the touch).
 // Derivations: proofs/hybrid_control.md.
 #pragma once
 
@@ -62,8 +63,47 @@ enum class PseudoInverse {
   inertia_weighted,
 };
 
+// When the law switches from free motion (S = I) to contact mode (S drops z_c, the force loop
+// (3.28) on), and how F^d starts. The thesis gives neither a time profile for F^d nor a
+// switching rule (SPEC.md); proofs/hybrid_control.md §8 derives the choice.
+enum class ContactEntry {
+  // On the clock at the planned arrival T1, F^d at its full value at once: the bracket of
+  // (3.28) is (1 + K_f) F^d before the touch (the literal reading; large torques, impact).
+  clock,
+  // On the sensed touch: the law stays in free motion until the sensor reports contact
+  // (from touch_window_s before T1 on), then switches; after T1, until the touch, the desired
+  // point moves on along z_c at approach_speed_m_s (a guarded move), so the touch comes from
+  // outside at that speed. The switch is bumpless: F^d rises from 0 (ramp below), the force
+  // integral starts at 0.
+  sensed_touch,
+};
+
+struct ContactTransition {
+  ContactEntry rule = ContactEntry::clock;
+  double approach_speed_m_s = 0.005;  // sensed_touch: guarded-move speed along z_c after T1
+  double touch_window_s = 0.5;        // sensed_touch: a touch from T1 - this on switches mode
+  // F^d(tau) = F^d smoothstep(tau / force_ramp_s), tau the time since the switch (quintic
+  // 10x^3 - 15x^4 + 6x^5: zero rate and curvature at both ends); 0: a step.
+  double force_ramp_s = 0;
+};
+
+// Which joint damping the passive law applies (SPEC.md).
+enum class PassiveDamping {
+  // -K_D (q_dot - q_dot_r) on every free joint: the consistent Slotine-Li law (V_dot =
+  // -r^T K_D r); it also damps the force-controlled normal.
+  joint,
+  // -K_D [S J_c]^+ (S J_c q_dot - v_x) = -K_D B^+ B r: the thesis' (3.53), damping only the
+  // position-controlled directions.
+  position_directions,
+};
+
+// The quintic smoothstep of ContactTransition::force_ramp_s: 0 for x <= 0, 1 for x >= 1.
+double force_ramp(double x) noexcept;
+
 struct HybridControllerOptions {
   PseudoInverse dnl_inverse = PseudoInverse::euclidean;
+  ContactTransition contact_entry;
+  PassiveDamping passive_damping = PassiveDamping::joint;
   // The + J^T F_e term of (3.18) with the measured wrench (both laws).
   bool compensate_measured_force = true;
   // sigma_min of S J_c below this stops the law with std::domain_error (the simulator
@@ -75,16 +115,19 @@ struct HybridControllerOptions {
 // Everything one evaluation computes (for traces, tests and the Lyapunov check).
 struct HybridEvaluation {
   TaskCoordinates coordinates;
-  bool force_integrating = false;             // contact mode and the sensor in contact
-  double force_command_N = 0;                 // the bracket of (3.28) (0 in free mode)
-  Eigen::VectorXd tau_position_N_m;           // Gamma_p, free joints
-  Eigen::VectorXd tau_force_N_m;              // Gamma_F, free joints
-  Eigen::VectorXd qdd_command_rad_s2;         // DNL: q_dd*
-  Eigen::VectorXd qd_reference_rad_s;         // Passive: q_dot_r
-  Eigen::VectorXd qdd_reference_rad_s2;       // Passive: q_dd_r
-  Eigen::VectorXd r_rad_s;                    // Passive: r = q_dot - q_dot_r (3.42)
-  double sigma_min = 0;                       // of S J_c (selected rows)
-  JointVector tau_N_m = JointVector::Zero();  // Gamma of (3.29), zero on locked joints
+  ControlMode mode = ControlMode::free_motion;  // of the law (the reference's, or the touch's)
+  double force_desired_N = 0;                   // F^d(t) in contact mode (ramped), else 0
+  double time_since_switch_s = 0;               // in contact mode, else 0
+  bool force_integrating = false;               // contact mode and the sensor in contact
+  double force_command_N = 0;                   // the bracket of (3.28) (0 in free mode)
+  Eigen::VectorXd tau_position_N_m;             // Gamma_p, free joints
+  Eigen::VectorXd tau_force_N_m;                // Gamma_F, free joints
+  Eigen::VectorXd qdd_command_rad_s2;           // DNL: q_dd*
+  Eigen::VectorXd qd_reference_rad_s;           // Passive: q_dot_r
+  Eigen::VectorXd qdd_reference_rad_s2;         // Passive: q_dd_r
+  Eigen::VectorXd r_rad_s;                      // Passive: r = q_dot - q_dot_r (3.42)
+  double sigma_min = 0;                         // of S J_c (selected rows)
+  JointVector tau_N_m = JointVector::Zero();    // Gamma of (3.29), zero on locked joints
 };
 
 class HybridController final : public Controller {
@@ -95,18 +138,30 @@ class HybridController final : public Controller {
                    std::shared_ptr<const TaskReference> reference, PositionLawGains gains,
                    ForceLoopGains force_gains, HybridControllerOptions options = {});
 
-  int state_size() const override { return 1; }  // int (F^d - F) dt [N s]
+  // [0]: int (F^d - F) dt [N s]; [1] (sensed_touch only): time since the touch [s].
+  int state_size() const override {
+    return options_.contact_entry.rule == ContactEntry::sensed_touch ? 2 : 1;
+  }
   JointVector torque(const ControllerInput& in) const override;
   void state_rate(const ControllerInput& in, std::span<double> rate) const override;
+  std::vector<double> breakpoints() const override { return reference_->switching_times(); }
 
   HybridEvaluation evaluate(const ControllerInput& in) const;
 
   const TaskReference& reference() const noexcept { return *reference_; }
   const DynamicModel& estimate() const noexcept { return estimate_; }
   const std::vector<int>& free_joints() const noexcept { return free_joints_; }
-  bool is_passive() const noexcept { return gains_.index() == 1; }
+  bool is_passive() const noexcept { return std::holds_alternative<PassiveGains>(gains_); }
+  const HybridControllerOptions& options() const noexcept { return options_; }
 
  private:
+  struct Phase {
+    ControlMode mode = ControlMode::free_motion;
+    double since_s = 0;  // time since the switch to contact mode
+  };
+  Phase phase(const ControllerInput& in, const ReferenceSample& ref) const;
+  double desired_force_N(const Phase& p) const noexcept;
+
   DynamicModel estimate_;
   std::vector<int> free_joints_;
   std::shared_ptr<const TaskReference> reference_;

@@ -1,5 +1,6 @@
 #include "control/task_reference.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace puma {
@@ -11,6 +12,18 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w) noexcept {
   Eigen::Matrix3d S;
   S << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
   return S;
+}
+
+// The corners of a bang-bang profile: start, end of acceleration, start of deceleration, end.
+void append_corners(const BangBangProfile& p, std::vector<double>& out) {
+  const double t0 = p.start_time_s, t1 = p.acceleration_time_s, T = p.duration_s;
+  for (double t : {t0, t0 + t1, t0 + T - t1, t0 + T}) out.push_back(t);
+}
+
+std::vector<double> sorted_unique(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
 }
 
 }  // namespace
@@ -33,6 +46,23 @@ ReferenceSample PlanarTaskReference::sample(double t_s) const {
   s.R_c0 = R_c0_;
   s.R_c0_dot.setZero();
   return s;
+}
+
+std::vector<double> PlanarTaskReference::switching_times() const {
+  std::vector<double> t;
+  append_corners(traj_.alpha, t);
+  append_corners(traj_.r, t);
+  t.push_back(traj_.contact_time_s);
+  return sorted_unique(std::move(t));
+}
+
+std::vector<double> SphereTaskReference::switching_times() const {
+  std::vector<double> t;
+  append_corners(traj_.approach, t);
+  append_corners(traj_.u, t);
+  append_corners(traj_.v, t);
+  t.push_back(traj_.contact_time_s);
+  return sorted_unique(std::move(t));
 }
 
 SphereTaskReference::SphereTaskReference(SphereTrajectory trajectory)

@@ -14,7 +14,9 @@
 // Orientation is controlled in the base frame (the modified scheme of Fig. 3.20').
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -47,6 +49,12 @@ class TaskReference {
   virtual ~TaskReference() = default;
   virtual ControlSpace space() const noexcept = 0;
   virtual ReferenceSample sample(double t_s) const = 0;
+  // The instants [s] where X_ddot^d or the mode jumps (bang-bang corners, the planned
+  // arrival), in increasing order; the simulator ends its steps on them.
+  virtual std::vector<double> switching_times() const { return {}; }
+  // The planned arrival on the surface, where the clock switches to contact mode (+inf:
+  // never).
+  virtual double planned_contact_time_s() const noexcept { return INFINITY; }
 };
 
 // The planar task of §3.3 (lib/trajectory/planar_task.hpp): free motion until the arrival
@@ -56,6 +64,8 @@ class PlanarTaskReference final : public TaskReference {
   explicit PlanarTaskReference(PlanarTrajectory trajectory);
   ControlSpace space() const noexcept override { return ControlSpace::planar; }
   ReferenceSample sample(double t_s) const override;
+  std::vector<double> switching_times() const override;
+  double planned_contact_time_s() const noexcept override { return traj_.contact_time_s; }
   const PlanarTrajectory& trajectory() const noexcept { return traj_; }
 
  private:
@@ -70,6 +80,8 @@ class SphereTaskReference final : public TaskReference {
   explicit SphereTaskReference(SphereTrajectory trajectory);
   ControlSpace space() const noexcept override { return ControlSpace::spatial; }
   ReferenceSample sample(double t_s) const override;
+  std::vector<double> switching_times() const override;
+  double planned_contact_time_s() const noexcept override { return traj_.contact_time_s; }
   const SphereTrajectory& trajectory() const noexcept { return traj_; }
 
  private:

@@ -37,13 +37,32 @@ void validate(const EnvironmentParameters& env) {
               std::isfinite(env.disturbance.amplitude_N),
           "disturbance values must be finite");
   require(env.disturbance.duration_s >= 0, "disturbance duration_s must be >= 0");
+  require(std::isfinite(env.standoff_m) && env.standoff_m >= 0,
+          "standoff_m must be finite and >= 0");
+  require(!(env.dynamics == EnvironmentDynamics::rigid_surface &&
+            env.sensor == ForceSensor::interaction_force),
+          "a rigid surface has no environment dynamics: its sensor reads the penetration");
+}
+
+double environment_disturbance_N(const EnvironmentParameters& env, double t) noexcept {
+  return env.disturbance_input == DisturbanceInput::environment ? env.disturbance.at(t) : 0.0;
+}
+
+double sensor_disturbance_N(const EnvironmentParameters& env, double t) noexcept {
+  return env.disturbance_input == DisturbanceInput::measured_force ? env.disturbance.at(t) : 0.0;
+}
+
+bool sensor_reads_acceleration(const EnvironmentParameters& env) noexcept {
+  return env.dynamics == EnvironmentDynamics::mass_damper_spring &&
+         env.sensor == ForceSensor::interaction_force && env.mass_kg > 0;
 }
 
 double contact_force_N(const EnvironmentParameters& env, double t,
                        const Penetration& pen) noexcept {
+  const double spring = env.stiffness.at(t) * pen.delta_m + environment_disturbance_N(env, t);
+  if (env.dynamics == EnvironmentDynamics::rigid_surface) return spring;  // §1.4
   // (1.84) solved for f.
-  return env.mass_kg * pen.delta_ddot_m_s2 + env.damping_N_s_m * pen.delta_dot_m_s +
-         env.stiffness.at(t) * pen.delta_m + env.disturbance.at(t);
+  return env.mass_kg * pen.delta_ddot_m_s2 + env.damping_N_s_m * pen.delta_dot_m_s + spring;
 }
 
 bool is_in_contact(double delta_m, double force_N) noexcept { return delta_m > 0 && force_N >= 0; }

@@ -60,7 +60,8 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
     const PlanarTrajectory traj =
         make_planar_trajectory(p, e.truth.kinematics.d2_m + e.truth.kinematics.d3_m);
     const ContactPlane plane = planar_contact_plane(traj);
-    env.surface = PlaneSurface{plane.point_0_m, plane.normal_0};
+    // The plane through AB, moved by the standoff along the inward normal.
+    env.surface = PlaneSurface{plane.point_0_m - env.standoff_m * plane.normal_0, plane.normal_0};
     e.reference = std::make_shared<PlanarTaskReference>(traj);
     e.plant.free_joints = kPlanarFreeJoints;
     ro.lock_planar_joints = true;
@@ -69,7 +70,11 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
     SphereTaskParameters p = std::get<SphereTaskParameters>(scenario.task);
     p.tool_length_m = scenario.tool_length_m;
     const SphereTrajectory traj = make_sphere_trajectory(p);
-    env.surface = SphereSurface{p.sphere_centre_0_m, p.sphere_radius_m};
+    if (!(env.standoff_m < p.sphere_radius_m)) {
+      throw ScenarioError(scenario.name +
+                          ": key 'environment.standoff_m': expected less than the sphere radius");
+    }
+    env.surface = SphereSurface{p.sphere_centre_0_m, p.sphere_radius_m - env.standoff_m};
     e.reference = std::make_shared<SphereTaskReference>(traj);
     e.plant.free_joints = kAllJoints;
     e.reachability = check_sphere_task(e.model, p, ro);
@@ -101,6 +106,8 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
   try {
     HybridControllerOptions co;
     co.dnl_inverse = scenario.controller.pseudo_inverse;
+    co.contact_entry = scenario.controller.contact_entry;
+    co.passive_damping = scenario.controller.passive_damping;
     e.controller = std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference,
                                                       law, fg, co);
   } catch (const std::invalid_argument& ex) {
@@ -231,6 +238,8 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
     r.penetration_m = s.penetration_m;
     r.force_integral_N_s = s.controller_state.empty() ? 0.0 : s.controller_state[0];
     const ReferenceSample ref = e.reference->sample(s.t_s);
+    // The law's mode and F^d(t) (the clock's or the touch's, ramped); the reference's clock
+    // where the law cannot be evaluated.
     r.mode = ref.mode;
     r.desired_force_N =
         ref.mode == ControlMode::contact ? e.scenario.controller.gains.F_desired_N : 0.0;
@@ -256,6 +265,8 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
         r.e_orientation_rad = c.e_X.tail<3>();
       }
       r.sigma_min = ev.sigma_min;
+      r.mode = ev.mode;
+      r.desired_force_N = ev.force_desired_N;
       if (e.controller->is_passive()) {
         const Matrix6 A = joint_space_inertia(e.truth, s.q_rad);
         const Eigen::MatrixXd A_ff = A(e.plant.free_joints, e.plant.free_joints);
@@ -264,8 +275,8 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
     } catch (const std::exception&) {
       r.sigma_min = 0;  // the law is not defined here (singular S J_c or Euler angles)
     }
-    const bool settled = ref.mode == ControlMode::contact && s.t_s >= settled_from;
-    accumulate(ref.mode == ControlMode::free_motion ? free_acc : contact_acc, r, lower, upper,
+    const bool settled = r.mode == ControlMode::contact && s.t_s >= settled_from;
+    accumulate(r.mode == ControlMode::free_motion ? free_acc : contact_acc, r, lower, upper,
                tau_limit, settled);
     out.rows.push_back(r);
   }

@@ -1,5 +1,6 @@
 #include "scenario/scenario.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -56,10 +57,50 @@ ModelErrorSpec read_model_error(const Reader& r, const json& root) {
   return m;
 }
 
+// One of `names` (the enum values in order) at parent.name.
+template <class Enum, std::size_t N>
+Enum read_choice(const Reader& r, const json& parent, const std::string& parent_key,
+                 const std::string& name, const std::array<std::string_view, N>& names) {
+  const std::string v = r.text(parent, parent_key, name);
+  for (std::size_t i = 0; i < N; ++i)
+    if (v == names[i]) return static_cast<Enum>(i);
+  std::string list;
+  for (std::size_t i = 0; i < N; ++i)
+    list += (i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + ("\"" + std::string(names[i]) + "\"");
+  r.fail(parent_key + "." + name, "expected " + list + ", got \"" + v + "\"");
+  return static_cast<Enum>(0);
+}
+
+constexpr std::array<std::string_view, 2> kContactEntryNames{"clock", "sensed_touch"};
+constexpr std::array<std::string_view, 2> kPassiveDampingNames{"joint", "position_directions"};
+constexpr std::array<std::string_view, 2> kDynamicsNames{"mass_damper_spring", "rigid_surface"};
+constexpr std::array<std::string_view, 2> kSensorNames{"penetration", "interaction_force"};
+constexpr std::array<std::string_view, 2> kDisturbanceInputNames{"environment", "measured_force"};
+
+ContactTransition read_contact_entry(const Reader& r, const json& parent,
+                                     const std::string& parent_key) {
+  const std::string key = parent_key + ".contact_entry";
+  const json& j = r.child(parent, parent_key, "contact_entry");
+  r.object(j, key);
+  ContactTransition c;
+  c.rule = read_choice<ContactEntry>(r, j, key, "rule", kContactEntryNames);
+  if (c.rule == ContactEntry::clock) {
+    r.only(j, key, {"rule", "force_ramp_s"});
+  } else {
+    r.only(j, key, {"rule", "approach_speed_m_s", "touch_window_s", "force_ramp_s"});
+    c.approach_speed_m_s = r.positive(j, key, "approach_speed_m_s", 1.0);
+    c.touch_window_s = r.number(j, key, "touch_window_s", 0.0, kMaxTime_s);
+  }
+  c.force_ramp_s = r.number(j, key, "force_ramp_s", 0.0, kMaxTime_s);
+  return c;
+}
+
 ControllerSpec read_controller(const Reader& r, const json& root, int n) {
   const std::string key = "controller";
   const json& j = r.child(root, "", key);
-  r.only(j, key, {"type", "friction_compensation", "pseudo_inverse", "gains"});
+  r.only(j, key,
+         {"type", "friction_compensation", "pseudo_inverse", "contact_entry", "passive_damping",
+          "gains"});
   ControllerSpec c;
   c.type = r.text(j, key, "type");
   if (c.type.empty()) r.fail(key + ".type", "expected a controller name, got an empty string");
@@ -73,6 +114,10 @@ ControllerSpec read_controller(const Reader& r, const json& root, int n) {
     r.fail(key + ".pseudo_inverse",
            "expected \"euclidean\" or \"inertia_weighted\", got \"" + pinv + "\"");
   }
+  if (j.contains("contact_entry")) c.contact_entry = read_contact_entry(r, j, key);
+  if (j.contains("passive_damping"))
+    c.passive_damping =
+        read_choice<PassiveDamping>(r, j, key, "passive_damping", kPassiveDampingNames);
   const std::string gk = key + ".gains";
   const json& g = r.child(j, key, "gains");
   const bool dnl = c.type == "dnl_pid";
@@ -153,8 +198,15 @@ SphereTaskParameters read_sphere(const Reader& r, const json& j, const std::stri
 EnvironmentParameters read_environment(const Reader& r, const json& root) {
   const std::string key = "environment";
   const json& j = r.child(root, "", key);
-  r.only(j, key, {"contact", "M_e_kg", "B_e_N_s_m", "k_e", "disturbance"});
+  r.only(
+      j, key,
+      {"contact", "dynamics", "sensor", "M_e_kg", "B_e_N_s_m", "k_e", "disturbance", "standoff_m"});
   EnvironmentParameters env;
+  if (j.contains("dynamics"))
+    env.dynamics = read_choice<EnvironmentDynamics>(r, j, key, "dynamics", kDynamicsNames);
+  if (j.contains("sensor"))
+    env.sensor = read_choice<ForceSensor>(r, j, key, "sensor", kSensorNames);
+  if (j.contains("standoff_m")) env.standoff_m = r.number(j, key, "standoff_m", 0.0, 0.1);
   const std::string contact = r.text(j, key, "contact");
   if (contact == "unilateral") {
     env.contact = ContactLaw::unilateral;
@@ -188,7 +240,10 @@ EnvironmentParameters read_environment(const Reader& r, const json& root) {
   }
   const std::string dk = key + ".disturbance";
   const json& d = r.child(j, key, "disturbance");
-  r.only(d, dk, {"start_s", "duration_s", "amplitude_N"});
+  r.only(d, dk, {"start_s", "duration_s", "amplitude_N", "applied_to"});
+  if (d.contains("applied_to"))
+    env.disturbance_input =
+        read_choice<DisturbanceInput>(r, d, dk, "applied_to", kDisturbanceInputNames);
   env.disturbance.start_s = r.number(d, dk, "start_s", 0.0, kMaxTime_s);
   env.disturbance.duration_s = r.number(d, dk, "duration_s", 0.0, kMaxTime_s);
   env.disturbance.amplitude_N = r.number(d, dk, "amplitude_N", -kMaxForce_N, kMaxForce_N);
@@ -305,7 +360,14 @@ bool operator==(const Scenario& a, const Scenario& b) {
   const auto& gb = b.controller.gains;
   if (a.controller.type != b.controller.type ||
       a.controller.friction_compensation != b.controller.friction_compensation ||
-      a.controller.pseudo_inverse != b.controller.pseudo_inverse || !close(ga.Kp, gb.Kp) ||
+      a.controller.pseudo_inverse != b.controller.pseudo_inverse ||
+      a.controller.contact_entry.rule != b.controller.contact_entry.rule ||
+      !close(a.controller.contact_entry.approach_speed_m_s,
+             b.controller.contact_entry.approach_speed_m_s) ||
+      !close(a.controller.contact_entry.touch_window_s,
+             b.controller.contact_entry.touch_window_s) ||
+      !close(a.controller.contact_entry.force_ramp_s, b.controller.contact_entry.force_ramp_s) ||
+      a.controller.passive_damping != b.controller.passive_damping || !close(ga.Kp, gb.Kp) ||
       !close(ga.Kv, gb.Kv) || !close(ga.Lambda, gb.Lambda) || !close(ga.K_D, gb.K_D) ||
       !close(ga.K_f, gb.K_f) || !close(ga.K_fv, gb.K_fv) || !close(ga.K_fi, gb.K_fi) ||
       !close(ga.F_desired_N, gb.F_desired_N))
@@ -320,8 +382,9 @@ bool operator==(const Scenario& a, const Scenario& b) {
   }
   const auto& ea = a.environment;
   const auto& eb = b.environment;
-  if (ea.contact != eb.contact || !close(ea.mass_kg, eb.mass_kg) ||
-      !close(ea.damping_N_s_m, eb.damping_N_s_m) ||
+  if (ea.contact != eb.contact || ea.dynamics != eb.dynamics || ea.sensor != eb.sensor ||
+      ea.disturbance_input != eb.disturbance_input || !close(ea.standoff_m, eb.standoff_m) ||
+      !close(ea.mass_kg, eb.mass_kg) || !close(ea.damping_N_s_m, eb.damping_N_s_m) ||
       !close(ea.stiffness.initial_N_m, eb.stiffness.initial_N_m) ||
       ea.stiffness.steps.size() != eb.stiffness.steps.size() ||
       !close(ea.disturbance.start_s, eb.disturbance.start_s) ||
@@ -438,6 +501,17 @@ std::string scenario_to_json(const Scenario& s) {
   c["friction_compensation"] = s.controller.friction_compensation;
   c["pseudo_inverse"] =
       s.controller.pseudo_inverse == PseudoInverse::euclidean ? "euclidean" : "inertia_weighted";
+  const ContactTransition& ce = s.controller.contact_entry;
+  ojson entry;
+  entry["rule"] = std::string(kContactEntryNames[static_cast<std::size_t>(ce.rule)]);
+  if (ce.rule == ContactEntry::sensed_touch) {
+    entry["approach_speed_m_s"] = ce.approach_speed_m_s;
+    entry["touch_window_s"] = ce.touch_window_s;
+  }
+  entry["force_ramp_s"] = ce.force_ramp_s;
+  c["contact_entry"] = entry;
+  c["passive_damping"] =
+      std::string(kPassiveDampingNames[static_cast<std::size_t>(s.controller.passive_damping)]);
   ojson g = ojson::object();
   const auto& gs = s.controller.gains;
   if (!gs.Kp.empty()) g["Kp"] = gs.Kp;
@@ -491,15 +565,22 @@ std::string scenario_to_json(const Scenario& s) {
 
   ojson e;
   e["contact"] = s.environment.contact == ContactLaw::unilateral ? "unilateral" : "bilateral";
+  e["dynamics"] = std::string(kDynamicsNames[static_cast<std::size_t>(s.environment.dynamics)]);
+  e["sensor"] = std::string(kSensorNames[static_cast<std::size_t>(s.environment.sensor)]);
   e["M_e_kg"] = s.environment.mass_kg;
   e["B_e_N_s_m"] = s.environment.damping_N_s_m;
   ojson steps = ojson::array();
   for (const auto& st : s.environment.stiffness.steps)
     steps.push_back(ojson{{"time_s", st.time_s}, {"stiffness_N_m", st.stiffness_N_m}});
   e["k_e"] = ojson{{"initial_N_m", s.environment.stiffness.initial_N_m}, {"steps", steps}};
-  e["disturbance"] = ojson{{"start_s", s.environment.disturbance.start_s},
-                           {"duration_s", s.environment.disturbance.duration_s},
-                           {"amplitude_N", s.environment.disturbance.amplitude_N}};
+  e["disturbance"] = ojson{
+      {"start_s", s.environment.disturbance.start_s},
+      {"duration_s", s.environment.disturbance.duration_s},
+      {"amplitude_N", s.environment.disturbance.amplitude_N},
+      {"applied_to",
+       std::string(
+           kDisturbanceInputNames[static_cast<std::size_t>(s.environment.disturbance_input)])}};
+  e["standoff_m"] = s.environment.standoff_m;
   root["environment"] = e;
 
   const auto& o = s.simulation;

@@ -10,7 +10,12 @@
 //   model_error: {"kind": "none"} | {"kind": "scaled", "percent"}
 //              | {"kind": "random_box", "percent", "seed"};
 //   controller: {"type": string, "friction_compensation": bool,
-//     "pseudo_inverse": "euclidean" | "inertia_weighted", "gains": {Kp, Kv, Lambda, K_D (diagonals,
+//     "pseudo_inverse": "euclidean" | "inertia_weighted",
+//     "contact_entry" (optional; absent: {"rule": "clock", "force_ramp_s": 0}):
+//       {"rule": "clock", "force_ramp_s"} | {"rule": "sensed_touch", "approach_speed_m_s",
+//        "touch_window_s", "force_ramp_s"} (ContactTransition),
+//     "passive_damping" (optional; absent: "joint"): "joint" | "position_directions",
+//     "gains": {Kp, Kv, Lambda, K_D (diagonals,
 //     3 entries for the planar task, 6 for the sphere task), K_f, K_fv, K_fi, F_desired_N}}:
 //     dnl_pid needs Kp, Kv (and rejects Lambda, K_D); passive_pid needs Lambda, K_D (and rejects
 //     Kp, Kv); any other type accepts any of the four; every type needs the force gains;
@@ -18,7 +23,13 @@
 //     SphereTaskParameters fields}, without tool_length_m (top level), _rad fields as _deg;
 //   environment: {contact: "unilateral" | "bilateral", M_e_kg, B_e_N_s_m, k_e: {initial_N_m, steps:
 //   [{time_s, stiffness_N_m}]},
-//     disturbance: {start_s, duration_s, amplitude_N}} (the surface follows from the task);
+//     disturbance: {start_s, duration_s, amplitude_N, applied_to (optional; absent:
+//       "environment"): "environment" | "measured_force"},
+//     dynamics (optional; absent: "mass_damper_spring"): "mass_damper_spring" | "rigid_surface",
+//     sensor (optional; absent: "penetration"): "penetration" | "interaction_force",
+//     standoff_m (optional; absent: 0)} (the surface follows from the task, moved inward by
+//     standoff_m). The optional keys default to the behaviour of files written before them;
+//     scenario_to_json writes them all;
 //   simulation: {integrator: "rk4" | "dopri5", step_s, max_step_s, absolute_tolerance,
 //     relative_tolerance, end_time_s, controller_sample_period_s: number | "continuous",
 //     log_interval_s, max_joint_speed_rad_s, max_penetration_m, event_time_tolerance_s}.
@@ -77,6 +88,9 @@ struct ControllerSpec {
   bool friction_compensation = false;
   // dnl_pid: the generalised inverse of S J_c, "euclidean" (the thesis) or "inertia_weighted".
   PseudoInverse pseudo_inverse = PseudoInverse::euclidean;
+  // How contact mode starts and F^d rises (hybrid laws); the passive law's damping.
+  ContactTransition contact_entry;
+  PassiveDamping passive_damping = PassiveDamping::joint;
   ControllerGains gains;
 };
 

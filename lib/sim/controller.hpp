@@ -49,6 +49,10 @@ class Controller {
   virtual JointVector torque(const ControllerInput& in) const = 0;
   // d(state)/dt; `rate` has size state_size().
   virtual void state_rate(const ControllerInput& /*in*/, std::span<double> /*rate*/) const {}
+  // The instants [s] at which the torque jumps in time for a continuous state (a reference's
+  // acceleration switching, a planned mode change): the simulator ends a step on each, so
+  // that no fixed step straddles a jump. Default: none.
+  virtual std::vector<double> breakpoints() const { return {}; }
 };
 
 // A stateless controller from a function (tests, baselines).

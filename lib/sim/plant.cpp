@@ -66,8 +66,19 @@ ContactGeometry contact_geometry(const SimulationModel& sm, const JointVector& q
 
 double measured_force_N(const SimulationModel& sm, double t, const ContactGeometry& g,
                         bool in_contact) noexcept {
-  if (!in_contact || !sm.environment) return 0;
-  return sm.environment->stiffness.at(t) * g.pen.delta_m;  // Thesis (1.85)
+  if (!sm.environment) return 0;
+  const EnvironmentParameters& env = *sm.environment;
+  const double reading = in_contact ? env.stiffness.at(t) * g.pen.delta_m : 0.0;  // §1.4
+  return reading + sensor_disturbance_N(env, t);
+}
+
+double sensed_force_N(const SimulationModel& sm, double t, const ContactGeometry& g,
+                      bool in_contact, double contact_force_N) noexcept {
+  if (!sm.environment || !sensor_reads_acceleration(*sm.environment))
+    return measured_force_N(sm, t, g, in_contact);
+  const EnvironmentParameters& env = *sm.environment;
+  const double reading = in_contact ? contact_force_N - environment_disturbance_N(env, t) : 0.0;
+  return reading + sensor_disturbance_N(env, t);  // (1.85)
 }
 
 PlantRates plant_rates(const SimulationModel& sm, double t, const JointVector& q,
@@ -102,23 +113,28 @@ PlantRates plant_rates(const SimulationModel& sm, double t, const JointVector& q
     const double b =
         -n.dot(jdot_qdot(dm.kinematics, q, qd).head<3>()) + geo.pen.curvature_term_m_s2;
     const double k = env.stiffness.at(t);
-    const double f_rest = env.mass_kg * b + env.damping_N_s_m * geo.pen.delta_dot_m_s +
-                          k * geo.pen.delta_m + env.disturbance.at(t);
-    const MatrixX A_c = A + env.mass_kg * Jd * Jd.transpose();
+    const bool rigid = env.dynamics == EnvironmentDynamics::rigid_surface;
+    const double M_e = rigid ? 0.0 : env.mass_kg;
+    const double B_e = rigid ? 0.0 : env.damping_N_s_m;
+    const double f_rest = M_e * b + B_e * geo.pen.delta_dot_m_s + k * geo.pen.delta_m +
+                          environment_disturbance_N(env, t);
+    const MatrixX A_c = A + M_e * Jd * Jd.transpose();
     const Eigen::LLT<MatrixX> llt(A_c);
     if (llt.info() != Eigen::Success)
       throw std::domain_error("plant: inertia not positive definite");
     qdd = llt.solve(G - H - Jd * f_rest);
     const double delta_dd = Jd.dot(qdd) + b;
-    out.contact_force_N = env.mass_kg * delta_dd + f_rest - env.mass_kg * b;  // (1.84)
-    out.env_xd_m_s = geo.pen.delta_dot_m_s;
-    out.env_xdd_m_s2 = delta_dd;
+    out.contact_force_N = M_e * delta_dd + f_rest - M_e * b;  // (1.84)
+    if (!rigid) {  // the environment moves with the tool; a rigid surface stays put
+      out.env_xd_m_s = geo.pen.delta_dot_m_s;
+      out.env_xdd_m_s2 = delta_dd;
+    }
   } else {
     const Eigen::LLT<MatrixX> llt(A);
     if (llt.info() != Eigen::Success)
       throw std::domain_error("plant: inertia not positive definite");
     qdd = llt.solve(G - H);
-    if (sm.environment) {
+    if (sm.environment && sm.environment->dynamics == EnvironmentDynamics::mass_damper_spring) {
       const EnvironmentParameters& env = *sm.environment;
       const double k = env.stiffness.at(t);
       if (env.mass_kg > 0) {
@@ -135,7 +151,9 @@ PlantRates plant_rates(const SimulationModel& sm, double t, const JointVector& q
 
 JointVector impact_rates(const SimulationModel& sm, const JointVector& q, const JointVector& qd,
                          double env_xd) {
-  if (!sm.environment || sm.environment->mass_kg == 0) return qd;
+  if (!sm.environment || sm.environment->mass_kg == 0 ||
+      sm.environment->dynamics == EnvironmentDynamics::rigid_surface)
+    return qd;  // nothing to collide with: the rigid surface's force starts at 0 with delta
   const double M_e = sm.environment->mass_kg;
   const std::vector<int>& idx = sm.free_joints;
   const MatrixX A = rows_cols(joint_space_inertia(sm.robot, q), idx);

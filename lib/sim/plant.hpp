@@ -1,6 +1,7 @@
-// The plant of the simulator: the PUMA 560 rigid-body dynamics (1.78) with the unilateral
-// mass-damper-spring environment of (1.84) that moves with the tool while in contact, and
-// optional joint locking (the planar task: joints 1, 4, 6 held).
+// The plant of the simulator: the PUMA 560 rigid-body dynamics (1.78) with the environment of
+// (1.84) (a mass-damper-spring that moves with the tool while in contact, or §1.4's rigid
+// surface, f = k_e delta: then M_e = B_e = 0 below and nothing moves), and optional joint
+// locking (the planar task: joints 1, 4, 6 held).
 //
 // Out of contact:  A q_dd + H = Gamma, and the environment relaxes on its own:
 //                  M_e x_dd + B_e x_d + k_e x = 0 (x its displacement into the material).
@@ -50,9 +51,18 @@ struct ContactGeometry {
 ContactGeometry contact_geometry(const SimulationModel& sm, const JointVector& q_rad,
                                  const JointVector& qd_rad_s);
 
-// The force sensor of (1.85): k_e(t) delta in contact, 0 otherwise.
+// The force sensor's reading from the state only: k_e(t) delta in contact (0 otherwise), plus
+// the output disturbance d(t) when the pulse enters at the sensor (sensor_disturbance_N).
+// Exact for ForceSensor::penetration and for the rigid surface; for the (1.85) reading with a
+// moving environment mass (sensor_reads_acceleration) see sensed_force_N.
 double measured_force_N(const SimulationModel& sm, double t_s, const ContactGeometry& g,
                         bool in_contact) noexcept;
+
+// The force sensor's reading given the plant's contact force f of (1.84) at the same instant:
+// (1.85) f_m = M_e x_dd + B_e x_d + k_e x = f - f^p when the sensor reads the interaction
+// force of a moving environment, else measured_force_N; plus d(t) in both cases.
+double sensed_force_N(const SimulationModel& sm, double t_s, const ContactGeometry& g,
+                      bool in_contact, double contact_force_N) noexcept;
 
 struct PlantRates {
   JointVector qdd_rad_s2 = JointVector::Zero();  // zero on locked joints

@@ -83,17 +83,60 @@ class Run {
   ControllerInput sense(const State& x, double t, const JointVector& q, const JointVector& qd,
                         const ContactGeometry& geo) const {
     ControllerInput in;
-    in.t_s = t;
+    in.t_s = std::min(t, time_cap_);
     in.q_rad = q;
     in.qd_rad_s = qd;
     in.in_contact = in_contact_;
-    in.measured_force_N = measured_force_N(sm_, std::min(t, env_time_cap_), geo, in_contact_);
     in.outward_normal_0 = geo.pen.outward_normal_0;
-    in.measured_wrench_0E.head<3>() = -in.measured_force_N * geo.pen.outward_normal_0;
+    set_reading(in, measured_force_N(sm_, std::min(t, time_cap_), geo, in_contact_));
     in.penetration_m = geo.pen.delta_m;
     in.penetration_rate_m_s = geo.pen.delta_dot_m_s;
     in.state = std::span<const double>(x.data() + ctl_index(), static_cast<std::size_t>(m_));
     return in;
+  }
+
+  static void set_reading(ControllerInput& in, double force_N) {
+    in.measured_force_N = force_N;
+    in.measured_wrench_0E.setZero();
+    in.measured_wrench_0E.head<3>() = -force_N * in.outward_normal_0;
+  }
+
+  bool sensor_in_the_loop() const {
+    return in_contact_ && sm_.environment && sensor_reads_acceleration(*sm_.environment);
+  }
+
+  // The plant under the torque `e.tau`, and the sensor's reading at that acceleration.
+  void plant_and_reading(Evaluation& e, const State& x, double t) const {
+    const double te = std::min(t, time_cap_);
+    e.plant = plant_rates(sm_, te, e.q, e.qd, e.geo, x[env_index()], x[env_index() + 1],
+                          in_contact_, e.tau);
+    if (sensor_in_the_loop())
+      set_reading(e.in, sensed_force_N(sm_, te, e.geo, in_contact_, e.plant.contact_force_N));
+  }
+
+  // (1.85) with a moving environment mass: the reading f_m depends on the acceleration, the
+  // acceleration on the torque and the torque on the reading. The controller's torque is
+  // affine in the reading (the hybrid laws are: J^T F_e and the bracket of (3.28)), so two
+  // evaluations give the fixed point F = f_m(Gamma(F)) exactly; a third checks it.
+  void close_sensor_loop(Evaluation& e, const State& x, double t) const {
+    auto residual = [&](double F) {
+      set_reading(e.in, F);
+      e.tau = ctl_.torque(e.in);
+      plant_and_reading(e, x, t);
+      return e.in.measured_force_N - F;
+    };
+    const double F0 = e.in.measured_force_N;
+    const double h0 = residual(F0);
+    const double h1 = residual(F0 + 1.0);
+    const double slope = h1 - h0;  // d(f_m - F)/dF
+    if (!(std::abs(slope) > 1e-12))
+      throw std::domain_error("the (1.85) force-sensor loop is singular (d f_m / dF = 1)");
+    const double F = F0 - h0 / slope;
+    const double h = residual(F);
+    if (!(std::abs(h) <= 1e-9 * std::max(1.0, std::abs(F))))
+      throw std::domain_error(
+          "the (1.85) force-sensor loop has no fixed point: the controller's torque is not "
+          "affine in the measured force");
   }
 
   Evaluation evaluate(const State& x, double t) const {
@@ -101,10 +144,12 @@ class Run {
     unpack(x, e.q, e.qd);
     e.geo = contact_geometry(sm_, e.q, e.qd);
     e.in = sense(x, t, e.q, e.qd, e.geo);
-    const double te = std::min(t, env_time_cap_);
+    if (!sampled() && sensor_in_the_loop()) {
+      close_sensor_loop(e, x, t);
+      return e;
+    }
     e.tau = sampled() ? held_tau_ : ctl_.torque(e.in);
-    e.plant = plant_rates(sm_, te, e.q, e.qd, e.geo, x[env_index()], x[env_index() + 1],
-                          in_contact_, e.tau);
+    plant_and_reading(e, x, t);
     return e;
   }
 
@@ -176,13 +221,18 @@ class Run {
   // Zero-order hold: the torque and the controller-state rate at a sample instant.
   void sample(const State& x, double t) {
     if (!sampled()) return;
-    JointVector q, qd;
-    unpack(x, q, qd);
-    const ContactGeometry geo = contact_geometry(sm_, q, qd);
-    const ControllerInput in = sense(x, t, q, qd, geo);
-    held_tau_ = ctl_.torque(in);
+    Evaluation e;
+    unpack(x, e.q, e.qd);
+    e.geo = contact_geometry(sm_, e.q, e.qd);
+    e.in = sense(x, t, e.q, e.qd, e.geo);
+    if (sensor_in_the_loop()) {
+      close_sensor_loop(e, x, t);
+    } else {
+      e.tau = ctl_.torque(e.in);
+    }
+    held_tau_ = e.tau;
     held_rate_.assign(static_cast<std::size_t>(m_), 0.0);
-    ctl_.state_rate(in, held_rate_);
+    ctl_.state_rate(e.in, held_rate_);
   }
 
   TraceSample log_sample(const State& x, double t) const {
@@ -283,15 +333,20 @@ class Run {
     State x = pack(x0.q_rad, x0.qd_rad_s, 0, 0, ctl_.initial_state());
     if (sm_.environment) {
       const ContactGeometry geo = contact_geometry(sm_, x0.q_rad, x0.qd_rad_s);
-      if (geo.pen.delta_m >
-          0) {  // starts inside: the environment is already displaced with the tool
+      // Starts inside (beyond the onset hysteresis, as an onset during the run): the
+      // environment is already displaced with the tool. A start on the surface within
+      // rounding is not a touch.
+      if (geo.pen.delta_m > o_.contact_hysteresis_m) {
         in_contact_ = true;
         x[env_index()] = geo.pen.delta_m;
         x[env_index() + 1] = geo.pen.delta_dot_m_s;
         if (event_value(x, 0) < 0) in_contact_ = false;
       }
     }
-    std::vector<double> breaks;  // discontinuities of the environment, hit exactly
+    // Discontinuities of the environment and of the controller's law in time (the
+    // reference's switching instants: bang-bang corners, the planned arrival), hit exactly
+    // so that no RK4 step straddles a jump of q_dd_r or of k_e, f^p.
+    std::vector<double> breaks = ctl_.breakpoints();
     if (sm_.environment) {
       for (const auto& st : sm_.environment->stiffness.steps) breaks.push_back(st.time_s);
       const SquarePulse& p = sm_.environment->disturbance;
@@ -301,6 +356,7 @@ class Run {
       }
     }
     std::sort(breaks.begin(), breaks.end());
+    breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
 
     double t = 0;
     const double T = o_.end_time_s;
@@ -320,12 +376,12 @@ class Run {
       while (t < T - eps_t) {
         double tb = std::min(T, static_cast<double>(log_j) * o_.log_interval_s);
         if (sampled()) tb = std::min(tb, static_cast<double>(sample_k) * o_.sample_period_s);
-        env_time_cap_ = INFINITY;
+        time_cap_ = INFINITY;
         for (double b : breaks)
           if (b > t + eps_t) {
             if (b <= tb) {
               tb = b;
-              env_time_cap_ = std::nextafter(b, -INFINITY);
+              time_cap_ = std::nextafter(b, -INFINITY);
             }
             break;
           }
@@ -414,10 +470,10 @@ class Run {
           if (!within_bounds(x, t, s)) return finish(res, x);
           // g1 is the next step's g0 unless a sample or a breakpoint changes the rates.
           g_start = g1;
-          g_start_valid = env_time_cap_ == INFINITY;
+          g_start_valid = time_cap_ == INFINITY;
         }
 
-        env_time_cap_ = INFINITY;  // samples and logs at an edge see the new value
+        time_cap_ = INFINITY;  // samples and logs at an edge see the new value
         if (sampled() && t >= static_cast<double>(sample_k) * o_.sample_period_s - eps_t) {
           ++sample_k;
           sample(x, t);
@@ -466,9 +522,10 @@ class Run {
   JointVector q_held_;
   int n_, m_;
   bool in_contact_ = false;
-  // A step that ends on a discontinuity of k_e(t) or f^p(t) sees their values from the left
-  // (its last stage is evaluated at the breakpoint itself).
-  double env_time_cap_ = INFINITY;
+  // A step that ends on a breakpoint (a discontinuity of k_e(t), f^p(t) or of the
+  // controller's law) sees the environment and the controller from the left (its last stage
+  // is evaluated at the breakpoint itself).
+  double time_cap_ = INFINITY;
   JointVector held_tau_ = JointVector::Zero();
   std::vector<double> held_rate_;
 };
