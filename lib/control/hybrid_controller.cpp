@@ -109,9 +109,7 @@ HybridController::Phase HybridController::phase(const ControllerInput& in,
 }
 
 double HybridController::desired_force_N(const Phase& p) const noexcept {
-  if (p.mode != ControlMode::contact) return 0;
-  const double T_r = options_.contact_entry.force_ramp_s;
-  return T_r > 0 ? force_.F_desired_N * force_ramp(p.since_s / T_r) : force_.F_desired_N;
+  return force_.F_desired_N * transition_weight(p);
 }
 
 HybridController::HybridController(DynamicModel estimate, std::vector<int> free_joints,
@@ -155,10 +153,33 @@ HybridController::HybridController(DynamicModel estimate, std::vector<int> free_
   require_non_negative(ce.force_ramp_s, "contact_entry.force_ramp_s");
 }
 
+double HybridController::transition_weight(const Phase& p) const noexcept {
+  if (p.mode != ControlMode::contact) return 0;
+  const double T_r = options_.contact_entry.force_ramp_s;
+  return T_r > 0 ? force_ramp(p.since_s / T_r) : 1.0;
+}
+
 HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
-  HybridEvaluation ev;
-  ReferenceSample ref = reference_->sample(in.t_s);
+  const ReferenceSample ref = reference_->sample(in.t_s);
   const Phase ph = phase(in, ref);
+  HybridEvaluation ev = evaluate_law(in, ref, ph);
+  // The transition after the switch: Gamma = (1 - w) Gamma_free + w Gamma_contact, so the
+  // normal effort of the position loop is handed over to the force loop while F^d rises
+  // (proofs/hybrid_control.md §8.1); w = 1 from the end of the ramp on.
+  const double w = transition_weight(ph);
+  ev.transition_weight = ph.mode == ControlMode::contact ? w : 0.0;
+  if (ph.mode == ControlMode::contact && w < 1) {
+    const HybridEvaluation free = evaluate_law(in, ref, Phase{});
+    ev.tau_position_N_m = (1 - w) * free.tau_position_N_m + w * ev.tau_position_N_m;
+    ev.tau_force_N_m *= w;
+    ev.tau_N_m = (1 - w) * free.tau_N_m + w * ev.tau_N_m;
+  }
+  return ev;
+}
+
+HybridEvaluation HybridController::evaluate_law(const ControllerInput& in, ReferenceSample ref,
+                                                const Phase& ph) const {
+  HybridEvaluation ev;
   ref.mode = ph.mode;
   if (options_.contact_entry.rule == ContactEntry::sensed_touch && ph.mode != ControlMode::contact)
     add_guarded_move(ref, in.t_s, reference_->planned_contact_time_s(),
@@ -166,6 +187,7 @@ HybridEvaluation HybridController::evaluate(const ControllerInput& in) const {
   ev.mode = ph.mode;
   ev.time_since_switch_s = ph.since_s;
   ev.force_desired_N = desired_force_N(ph);
+  ev.desired = ref.desired;
   const bool passive = is_passive();
   ev.coordinates =
       task_coordinates(estimate_.kinematics, free_joints_, reference_->space(), ref, in.q_rad,

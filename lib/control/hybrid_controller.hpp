@@ -73,8 +73,9 @@ enum class ContactEntry {
   // On the sensed touch: the law stays in free motion until the sensor reports contact
   // (from touch_window_s before T1 on), then switches; after T1, until the touch, the desired
   // point moves on along z_c at approach_speed_m_s (a guarded move), so the touch comes from
-  // outside at that speed. The switch is bumpless: F^d rises from 0 (ramp below), the force
-  // integral starts at 0.
+  // outside at that speed. The switch is bumpless: over force_ramp_s the torque moves from
+  // the free-motion law to the contact law while F^d rises from 0 (ContactTransition), the
+  // force integral starts at 0.
   sensed_touch,
 };
 
@@ -82,8 +83,10 @@ struct ContactTransition {
   ContactEntry rule = ContactEntry::clock;
   double approach_speed_m_s = 0.005;  // sensed_touch: guarded-move speed along z_c after T1
   double touch_window_s = 0.5;        // sensed_touch: a touch from T1 - this on switches mode
-  // F^d(tau) = F^d smoothstep(tau / force_ramp_s), tau the time since the switch (quintic
-  // 10x^3 - 15x^4 + 6x^5: zero rate and curvature at both ends); 0: a step.
+  // The transition T_r after the switch: with w = smoothstep(tau / T_r) (tau the time since
+  // the switch, the quintic 10x^3 - 15x^4 + 6x^5: zero rate and curvature at both ends),
+  // Gamma = (1 - w) Gamma_free + w Gamma_contact and F^d(tau) = w F^d. 0: a plain switch
+  // with F^d at once.
   double force_ramp_s = 0;
 };
 
@@ -118,16 +121,20 @@ struct HybridEvaluation {
   ControlMode mode = ControlMode::free_motion;  // of the law (the reference's, or the touch's)
   double force_desired_N = 0;                   // F^d(t) in contact mode (ramped), else 0
   double time_since_switch_s = 0;               // in contact mode, else 0
-  bool force_integrating = false;               // contact mode and the sensor in contact
-  double force_command_N = 0;                   // the bracket of (3.28) (0 in free mode)
-  Eigen::VectorXd tau_position_N_m;             // Gamma_p, free joints
-  Eigen::VectorXd tau_force_N_m;                // Gamma_F, free joints
-  Eigen::VectorXd qdd_command_rad_s2;           // DNL: q_dd*
-  Eigen::VectorXd qd_reference_rad_s;           // Passive: q_dot_r
-  Eigen::VectorXd qdd_reference_rad_s2;         // Passive: q_dd_r
-  Eigen::VectorXd r_rad_s;                      // Passive: r = q_dot - q_dot_r (3.42)
-  double sigma_min = 0;                         // of S J_c (selected rows)
-  JointVector tau_N_m = JointVector::Zero();    // Gamma of (3.29), zero on locked joints
+  // The weight w of the contact law in Gamma = (1 - w) Gamma_free + w Gamma_contact (0 in free
+  // motion, rising from 0 to 1 over force_ramp_s after the switch, 1 after).
+  double transition_weight = 0;
+  TaskSample desired;                         // the X^d the law follows (the guarded move included)
+  bool force_integrating = false;             // contact mode and the sensor in contact
+  double force_command_N = 0;                 // the bracket of (3.28) (0 in free mode)
+  Eigen::VectorXd tau_position_N_m;           // Gamma_p, free joints
+  Eigen::VectorXd tau_force_N_m;              // Gamma_F, free joints
+  Eigen::VectorXd qdd_command_rad_s2;         // DNL: q_dd*
+  Eigen::VectorXd qd_reference_rad_s;         // Passive: q_dot_r
+  Eigen::VectorXd qdd_reference_rad_s2;       // Passive: q_dd_r
+  Eigen::VectorXd r_rad_s;                    // Passive: r = q_dot - q_dot_r (3.42)
+  double sigma_min = 0;                       // of S J_c (selected rows)
+  JointVector tau_N_m = JointVector::Zero();  // Gamma of (3.29), zero on locked joints
 };
 
 class HybridController final : public Controller {
@@ -161,6 +168,10 @@ class HybridController final : public Controller {
   };
   Phase phase(const ControllerInput& in, const ReferenceSample& ref) const;
   double desired_force_N(const Phase& p) const noexcept;
+  double transition_weight(const Phase& p) const noexcept;
+  // One law: the free-motion law or the contact law of the phase, without the transition.
+  HybridEvaluation evaluate_law(const ControllerInput& in, ReferenceSample ref,
+                                const Phase& ph) const;
 
   DynamicModel estimate_;
   std::vector<int> free_joints_;

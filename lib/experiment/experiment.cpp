@@ -267,6 +267,11 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
       r.sigma_min = ev.sigma_min;
       r.mode = ev.mode;
       r.desired_force_N = ev.force_desired_N;
+      if (ev.mode == ControlMode::free_motion) {  // the guarded move is part of the free path
+        r.pd_m = ev.desired.p_0E_m;
+        r.e_base_m = r.pd_m - r.p_m;
+        r.e_compliance_m = ref.R_c0 * r.e_base_m;
+      }
       if (e.controller->is_passive()) {
         const Matrix6 A = joint_space_inertia(e.truth, s.q_rad);
         const Eigen::MatrixXd A_ff = A(e.plant.free_joints, e.plant.free_joints);

@@ -121,6 +121,35 @@ TEST(ContactEntry, TheGuardedMoveAdvancesTheDesiredPointAlongTheInwardNormalOnly
   }
 }
 
+TEST(ContactEntry, AnUnderestimatedModelDoesNotLatchTheSurfaceBeforeTheGenuineTouch) {
+  // The configuration before issue 17 (variant planar_dnl_case2_minus50_latched): the free
+  // phase started on the plane, and with the model 20 % or 50 % too light the arm sagged into
+  // it at t = 0 and the bilateral environment stayed glued to the tool (divergence at 0.75 s,
+  // "onset" at 35-60 us). In the reference configuration the only onset is the touch after
+  // the guarded move, from outside, slowly.
+  for (double percent : {-20.0, -50.0}) {
+    Scenario s = load_scenario_file(std::string(PUMA_SOURCE_DIR) +
+                                    "/scenarios/planar_dnl_case2.json");
+    s.model_error = ModelErrorSpec{ModelErrorKind::scaled, percent, 0};
+    s.simulation.end_time_s = 4.0;
+    const Experiment e = make_experiment(s);
+    const ExperimentResult r = run_experiment(e);
+    ASSERT_EQ(r.summary.simulation.status, SimulationStatus::completed)
+        << percent << ": " << r.summary.simulation.message;
+    const double T1 = e.reference->planned_contact_time_s();
+    ASSERT_FALSE(r.summary.simulation.contact_events.empty()) << percent;
+    const ContactEvent& first = r.summary.simulation.contact_events.front();
+    EXPECT_TRUE(first.onset);
+    EXPECT_GT(first.t_s, T1) << percent;
+    EXPECT_LT(first.t_s, T1 + 0.5) << percent;
+    // From outside at about the guarded-move speed (4 mm/s): far below 5 % of the free
+    // phase's peak speed (0.14 m/s).
+    EXPECT_GT(first.normal_speed_m_s, 0.0) << percent;
+    EXPECT_LT(first.normal_speed_m_s, 0.05 * 0.1 * M_PI / 2.25) << percent;
+    EXPECT_EQ(r.summary.contact_releases, 0) << percent;
+  }
+}
+
 TEST(PassiveDamping, TheThesisReadingDampsOnlyThePositionControlledDirections) {
   // (3.53): -K_D [S J_c]^+ (S J_c q_dot - v_x) = -K_D B^+ B r. For r in ker B (the force
   // direction) it is zero, for r in the row space of B it equals the consistent -K_D r.
