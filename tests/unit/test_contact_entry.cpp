@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include <Eigen/SVD>
 #include <gtest/gtest.h>
+#include <Eigen/SVD>
 
 #include "control/hybrid_controller.hpp"
 #include "experiment/experiment.hpp"
@@ -15,8 +15,8 @@ namespace puma {
 namespace {
 
 Experiment reference_experiment(const std::string& name) {
-  return make_experiment(load_scenario_file(std::string(PUMA_SOURCE_DIR) + "/scenarios/" + name +
-                                            ".json"));
+  return make_experiment(
+      load_scenario_file(std::string(PUMA_SOURCE_DIR) + "/scenarios/" + name + ".json"));
 }
 
 // The law's input at time t with the tool on the desired path (q from the reachability
@@ -112,8 +112,8 @@ TEST(ContactEntry, TheGuardedMoveAdvancesTheDesiredPointAlongTheInwardNormalOnly
     const TaskCoordinates& c = ev.coordinates;
     // The unshifted reference: its desired position from the reference itself.
     const ReferenceSample ref = e.reference->sample(T1 + dt);
-    const Eigen::Vector3d p = forward_kinematics(e.truth.kinematics, e.initial_state.q_rad)
-                                  .translation();
+    const Eigen::Vector3d p =
+        forward_kinematics(e.truth.kinematics, e.initial_state.q_rad).translation();
     const Eigen::Vector3d e_unshifted_c = ref.R_c0 * (ref.desired.p_0E_m - p);
     const TaskVector e_c = c.P * c.e_X;  // planar: (x_c, z_c, phi)
     EXPECT_NEAR(e_c[c.normal_row] - e_unshifted_c[2], v * dt, 1e-12) << dt;
@@ -128,8 +128,8 @@ TEST(ContactEntry, AnUnderestimatedModelDoesNotLatchTheSurfaceBeforeTheGenuineTo
   // "onset" at 35-60 us). In the reference configuration the only onset is the touch after
   // the guarded move, from outside, slowly.
   for (double percent : {-20.0, -50.0}) {
-    Scenario s = load_scenario_file(std::string(PUMA_SOURCE_DIR) +
-                                    "/scenarios/planar_dnl_case2.json");
+    Scenario s =
+        load_scenario_file(std::string(PUMA_SOURCE_DIR) + "/scenarios/planar_dnl_case2.json");
     s.model_error = ModelErrorSpec{ModelErrorKind::scaled, percent, 0};
     s.simulation.end_time_s = 4.0;
     const Experiment e = make_experiment(s);
@@ -153,8 +153,8 @@ TEST(ContactEntry, AnUnderestimatedModelDoesNotLatchTheSurfaceBeforeTheGenuineTo
 TEST(PassiveDamping, TheThesisReadingDampsOnlyThePositionControlledDirections) {
   // (3.53): -K_D [S J_c]^+ (S J_c q_dot - v_x) = -K_D B^+ B r. For r in ker B (the force
   // direction) it is zero, for r in the row space of B it equals the consistent -K_D r.
-  Scenario s = load_scenario_file(std::string(PUMA_SOURCE_DIR) +
-                                  "/scenarios/planar_passive_case1.json");
+  Scenario s =
+      load_scenario_file(std::string(PUMA_SOURCE_DIR) + "/scenarios/planar_passive_case1.json");
   const Experiment joint = make_experiment(s);
   s.controller.passive_damping = PassiveDamping::position_directions;
   const Experiment thesis = make_experiment(s);
@@ -172,8 +172,7 @@ TEST(PassiveDamping, TheThesisReadingDampsOnlyThePositionControlledDirections) {
   const Eigen::VectorXd null = svd.matrixV().col(B.cols() - 1);  // ker B (B is 2 x 3)
   ASSERT_LT((B * null).norm(), 1e-12);
   const Eigen::VectorXd row_space = B.transpose() * Eigen::VectorXd::Ones(B.rows());
-  const Eigen::VectorXd K_D =
-      Eigen::Map<const Eigen::VectorXd>(s.controller.gains.K_D.data(), 3);
+  const Eigen::VectorXd K_D = Eigen::Map<const Eigen::VectorXd>(s.controller.gains.K_D.data(), 3);
   for (int k = 0; k < 2; ++k) {
     const bool force_direction = k == 0;
     const Eigen::VectorXd dir = force_direction ? null : row_space;

@@ -192,9 +192,18 @@ TEST(HybridControl, PassiveReferenceAccelerationIsTheDerivativeOfTheReferenceVel
     }
     (void)ref;
     const double h = 1e-6;
-    const HybridEvaluation ev = ctl.evaluate(input(c.t, q, qd));
-    const HybridEvaluation ep1 = ctl.evaluate(input(c.t + h, q + h * qd, qd));
-    const HybridEvaluation em1 = ctl.evaluate(input(c.t - h, q - h * qd, qd));
+    // After the planned arrival the sensor reports the touch: contact mode (at the switch,
+    // the contact law alone gives q_dot_r).
+    const bool touching = c.t > c.e->reference->planned_contact_time_s();
+    auto at = [&](double t, const JointVector& qq) {
+      ControllerInput in = input(t, qq, qd);
+      in.in_contact = touching;
+      return ctl.evaluate(in);
+    };
+    const HybridEvaluation ev = at(c.t, q);
+    const HybridEvaluation ep1 = at(c.t + h, q + h * qd);
+    const HybridEvaluation em1 = at(c.t - h, q - h * qd);
+    ASSERT_EQ(ev.mode, touching ? ControlMode::contact : ControlMode::free_motion);
     ASSERT_EQ(ep1.coordinates.mode, em1.coordinates.mode);
     const Eigen::VectorXd fd = (ep1.qd_reference_rad_s - em1.qd_reference_rad_s) / (2 * h);
     const double scale = std::max(1.0, ev.qdd_reference_rad_s2.cwiseAbs().maxCoeff());
@@ -261,11 +270,11 @@ TEST(HybridControl, PassiveSteadyStateErrorUnderModelErrorMatches349) {
 // rest the force is F^d, by the integral action alone (the bracket of (3.28) is zero at
 // equilibrium with the J^T F_e compensation, so the integral holds -F^d / K_fi). The
 // integral mode is the slow pole s = -K_fi / (1 + K_f) ~ -1 /s: after 7 s it is within
-// e^-7 ~ 1e-3 of its end value.
+// e^-8 ~ 3e-4 of its end value.
 void expect_force_converges(const std::string& name) {
   Scenario s = load_scenario_file(scenario_path(name));
   auto task = std::get<PlanarTaskParameters>(s.task);
-  task.contact_dwell_s = 7.0;
+  task.contact_dwell_s = 8.5;  // the touch comes ~0.25 s after T1 (the guarded move)
   s.task = task;
   s.simulation.end_time_s = task.free_duration_s + task.contact_dwell_s;
   const Experiment e = make_experiment(s);
@@ -289,7 +298,10 @@ TEST(HybridControl, ForceConvergesToTheDesiredForcePassive) {
 }
 
 TEST(HybridControl, ForceIntegratorIsFrozenOutsideContact) {
-  const Experiment e = make_experiment(load_scenario_file(scenario_path("planar_dnl_case1")));
+  // The clock rule (contact mode from the planned arrival T1 = 3 s on; the sensed-touch rule
+  // of the reference runs is tested in test_contact_entry.cpp).
+  const Experiment e =
+      make_experiment(load_scenario_file(scenario_path("variants/planar_dnl_case1_clock_entry")));
   const HybridController& ctl = *e.controller;
   const JointVector q = e.initial_state.q_rad;
   std::vector<double> rate(1);
@@ -360,8 +372,10 @@ TEST(HybridControl, BadGainsAndSingularConfigurationsAreReported) {
 // follow: the contact separates and re-impacts in a rapid sequence. The simulator stops
 // such a run as failed ("contact chattering") instead of integrating a Zeno sequence.
 TEST(HybridControl, UnilateralContactUnderTheThesisForceGainsChattersAndIsReported) {
-  Scenario s = load_scenario_file(scenario_path("planar_dnl_case1"));
-  s.environment.contact = ContactLaw::unilateral;
+  // The configuration before issue 17 (moving environment mass, contact on the clock with F^d
+  // at once); the reference runs' rigid surface and sensed touch do not chatter.
+  Scenario s = load_scenario_file(scenario_path("variants/planar_dnl_case1_unilateral"));
+  ASSERT_EQ(s.environment.contact, ContactLaw::unilateral);
   s.simulation.end_time_s = 3.5;
   s.simulation.max_contact_events = 100;
   const ExperimentResult r = run_experiment(make_experiment(s));

@@ -120,10 +120,19 @@ TEST(ScenarioFiles, GainsAsPrinted) {
         EXPECT_DOUBLE_EQ(s->environment.mass_kg, 0.3);
         EXPECT_DOUBLE_EQ(s->environment.damping_N_s_m, 1.0);
         EXPECT_DOUBLE_EQ(s->environment.stiffness.initial_N_m, 2000);
-        // (1.84) read literally: the environment mass stays with the tool (the unilateral
-        // law separates under the thesis' force gains, proofs/hybrid_control.md), and the
-        // controller's model knows the friction (the model error is inertial only).
-        EXPECT_EQ(s->environment.contact, ContactLaw::bilateral) << s->name;
+        // The reference configuration (README, "Decisions"; proofs/hybrid_control.md §8):
+        // §1.4's rigid surface, unilateral, 1 mm beyond the planned contact point, contact
+        // on the sensed touch with a 0.2 s transition, the pulse added to the measured
+        // force; the controller's model knows the friction (the model error is inertial only).
+        EXPECT_EQ(s->environment.contact, ContactLaw::unilateral) << s->name;
+        EXPECT_EQ(s->environment.dynamics, EnvironmentDynamics::rigid_surface) << s->name;
+        EXPECT_EQ(s->environment.sensor, ForceSensor::penetration) << s->name;
+        EXPECT_EQ(s->environment.disturbance_input, DisturbanceInput::measured_force) << s->name;
+        EXPECT_DOUBLE_EQ(s->environment.standoff_m, 1e-3) << s->name;
+        EXPECT_EQ(s->controller.contact_entry.rule, ContactEntry::sensed_touch) << s->name;
+        EXPECT_DOUBLE_EQ(s->controller.contact_entry.approach_speed_m_s, 0.004) << s->name;
+        EXPECT_DOUBLE_EQ(s->controller.contact_entry.force_ramp_s, 0.2) << s->name;
+        EXPECT_EQ(s->controller.passive_damping, PassiveDamping::joint) << s->name;
         EXPECT_TRUE(s->controller.friction_compensation) << s->name;
         EXPECT_EQ(s->controller.pseudo_inverse, PseudoInverse::euclidean)
             << s->name;  // (3.18) as printed
@@ -143,16 +152,18 @@ TEST(ScenarioFiles, CasesAsPrinted) {
       EXPECT_EQ(c1.environment.disturbance.at(5.5), 0.0) << c1.name;
       EXPECT_EQ(c1.environment.disturbance.at(4.5), 0.0) << c1.name;
       EXPECT_TRUE(c1.environment.stiffness.steps.empty()) << c1.name;
-      // Case 2: a 5 N square disturbance for 1 s from 5 s (planar) or 4 s (3-D); 100 % error.
+      // Case 2: a square disturbance for 1 s from 5 s (planar) or 4 s (3-D), 1.5 N (the
+      // thesis gives no amplitude; below the 2 N at which its edges reach the torque limits,
+      // proofs/hybrid_control.md §8.3); 100 % error.
       const Scenario c2 = load(base + "_case2");
       EXPECT_EQ(c2.model_error.kind, ModelErrorKind::scaled) << c2.name;
       EXPECT_DOUBLE_EQ(c2.model_error.percent, 100.0) << c2.name;
       const double t0 = planar ? 5.0 : 4.0;
       EXPECT_DOUBLE_EQ(c2.environment.disturbance.start_s, t0) << c2.name;
       EXPECT_DOUBLE_EQ(c2.environment.disturbance.duration_s, 1.0) << c2.name;
-      EXPECT_DOUBLE_EQ(c2.environment.disturbance.amplitude_N, 5.0) << c2.name;
+      EXPECT_DOUBLE_EQ(c2.environment.disturbance.amplitude_N, 1.5) << c2.name;
       EXPECT_EQ(c2.environment.disturbance.at(t0 - 0.01), 0.0) << c2.name;
-      EXPECT_EQ(c2.environment.disturbance.at(t0 + 0.5), 5.0) << c2.name;
+      EXPECT_EQ(c2.environment.disturbance.at(t0 + 0.5), 1.5) << c2.name;
       EXPECT_EQ(c2.environment.disturbance.at(t0 + 1.01), 0.0) << c2.name;
       EXPECT_TRUE(c2.environment.stiffness.steps.empty()) << c2.name;
       if (!planar) {

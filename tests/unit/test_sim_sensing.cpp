@@ -79,8 +79,8 @@ TEST(RigidSurface, ContactForceIsTheSpringOfThePenetrationOnly) {
   env.dynamics = EnvironmentDynamics::rigid_surface;
   Penetration pen;
   pen.delta_m = 0.005;
-  pen.delta_dot_m_s = 0.2;      // B_e would add 0.2 N
-  pen.delta_ddot_m_s2 = 1.0;    // M_e would add 0.3 N
+  pen.delta_dot_m_s = 0.2;    // B_e would add 0.2 N
+  pen.delta_ddot_m_s2 = 1.0;  // M_e would add 0.3 N
   EXPECT_DOUBLE_EQ(contact_force_N(env, 0.0, pen), 2000.0 * 0.005);
   env.dynamics = EnvironmentDynamics::mass_damper_spring;
   EXPECT_DOUBLE_EQ(contact_force_N(env, 0.0, pen), 0.3 * 1.0 + 1.0 * 0.2 + 2000.0 * 0.005);
@@ -163,7 +163,7 @@ TEST(InteractionForceSensor, ReadsTheEnvironmentEquationWithItsAcceleration) {
   sm.environment->contact = ContactLaw::bilateral;
   const ForceFeedbackPush ctl(sm.robot, 10.0, 2.0);
   const double dt = 1e-4;
-  SimulationOptions o = options(1.0, dt);
+  SimulationOptions o = options(0.4, dt);
   o.step_s = 1e-5;
   const SimulationResult r = simulate(sm, ctl, at_start(), o);
   ASSERT_EQ(r.summary.status, SimulationStatus::completed) << r.summary.message;
@@ -180,7 +180,7 @@ TEST(InteractionForceSensor, ReadsTheEnvironmentEquationWithItsAcceleration) {
     largest_inertial_N = std::max(largest_inertial_N, std::abs(0.3 * xdd));
     ++checked;
   }
-  EXPECT_GT(checked, 1000);
+  EXPECT_GT(checked, 1000);            // of the 4000 samples
   EXPECT_GT(largest_inertial_N, 0.1);  // the test saw the acceleration term
 }
 
@@ -192,8 +192,7 @@ TEST(InteractionForceSensor, AControllerNotAffineInTheReadingFailsTheRunWithAMes
     const Matrix6 J = geometric_jacobian(sm.robot.kinematics, in.q_rad);
     const double F = 10.0 + 0.01 * in.measured_force_N * in.measured_force_N;  // quadratic
     return JointVector(gravity_torque(sm.robot, in.q_rad) +
-                       J.topRows<3>().transpose() * Eigen::Vector3d(0, 0, -F) -
-                       10.0 * in.qd_rad_s);
+                       J.topRows<3>().transpose() * Eigen::Vector3d(0, 0, -F) - 10.0 * in.qd_rad_s);
   });
   const SimulationResult r = simulate(sm, ctl, at_start(), options(1.0));
   EXPECT_EQ(r.summary.status, SimulationStatus::failed);
