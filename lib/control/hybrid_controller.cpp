@@ -14,6 +14,12 @@
 
 namespace puma {
 
+double force_ramp(double x) noexcept {
+  if (!(x > 0)) return 0;
+  if (x >= 1) return 1;
+  return x * x * x * (10 + x * (-15 + 6 * x));
+}
+
 namespace {
 
 template <class V>
@@ -67,27 +73,33 @@ SelectedRows select_rows(const TaskCoordinates& c, double min_sigma) {
 }
 
 // The guarded move of ContactEntry::sensed_touch: after the planned arrival T1 and until
-// the touch, the desired point moves on along z_c (into the surface) at speed v:
-// p^d + s z_c with s = v (t - T1), its rate v z_c + s z_c_dot and acceleration
-// 2 v z_c_dot (the s z_c_ddot term is left out: z_c is constant on the planar task and
-// during a dwell; on a moving 3-D frame it is of order s |w|^2, micrometres per s^2).
+// the touch, the desired point moves on along z_c (into the surface): p^d + s z_c. Its speed
+// rises smoothly to v over kGuardedStart_s, s_dot = v smoothstep((t - T1) / kGuardedStart_s)
+// (so the position loop follows it without a transient: no jump in the desired velocity),
+// then stays at v. Rate s_dot z_c + s z_c_dot, acceleration s_ddot z_c + 2 s_dot z_c_dot (the
+// s z_c_ddot term is left out: z_c is constant on the planar task; on the moving 3-D frame it
+// is of order s |w|^2, micrometres per s^2).
+constexpr double kGuardedStart_s = 0.05;
+
 void add_guarded_move(ReferenceSample& ref, double t_s, double T1_s, double v_m_s) {
   if (!(t_s > T1_s)) return;
-  const double s = v_m_s * (t_s - T1_s);
+  const double T = kGuardedStart_s, x = (t_s - T1_s) / T;
+  double s = 0, s_dot = v_m_s, s_ddot = 0;
+  if (x < 1) {  // s = v T (2.5 x^4 - 3 x^5 + x^6), the integral of the quintic smoothstep
+    s = v_m_s * T * x * x * x * x * (2.5 + x * (-3 + x));
+    s_dot = v_m_s * force_ramp(x);
+    s_ddot = v_m_s / T * 30 * x * x * (1 - x) * (1 - x);
+  } else {
+    s = v_m_s * T * (0.5 + (x - 1));
+  }
   const Eigen::Vector3d z_c = ref.R_c0.row(2).transpose();
   const Eigen::Vector3d z_c_dot = ref.R_c0_dot.row(2).transpose();
   ref.desired.p_0E_m += s * z_c;
-  ref.desired.v_0E_m_s += v_m_s * z_c + s * z_c_dot;
-  ref.desired.a_0E_m_s2 += 2 * v_m_s * z_c_dot;
+  ref.desired.v_0E_m_s += s_dot * z_c + s * z_c_dot;
+  ref.desired.a_0E_m_s2 += s_ddot * z_c + 2 * s_dot * z_c_dot;
 }
 
 }  // namespace
-
-double force_ramp(double x) noexcept {
-  if (!(x > 0)) return 0;
-  if (x >= 1) return 1;
-  return x * x * x * (10 + x * (-15 + 6 * x));
-}
 
 HybridController::Phase HybridController::phase(const ControllerInput& in,
                                                 const ReferenceSample& ref) const {

@@ -22,8 +22,9 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-// The planar DNL experiment cut just after the contact onset (t = 3 s).
-std::string short_planar(const TempDir& dir, double end_s = 3.3) {
+// The planar DNL experiment cut shortly after the contact onset (t = 3.26 s: the planned
+// arrival at 3 s, then the 1 mm guarded move).
+std::string short_planar(const TempDir& dir, double end_s = 3.6) {
   nlohmann::json j = scenario("planar_dnl_case1");
   j["simulation"]["end_time_s"] = end_s;
   j["simulation"]["log_interval_s"] = 0.01;
@@ -53,7 +54,7 @@ TEST(CliSim, WritesTheTraceAndThePerPhaseSummary) {
     EXPECT_EQ(line.find("nan"), std::string::npos) << line;
     if (line.find(",1,1,") != std::string::npos) ++contact_rows;
   }
-  EXPECT_EQ(rows, 331);  // t = 0, 0.01, ..., 3.3
+  EXPECT_EQ(rows, 361);  // t = 0, 0.01, ..., 3.6
   EXPECT_GT(contact_rows, 20);
   const auto s = nlohmann::json::parse(slurp(dir.path() / "out" / "summary.json"));
   EXPECT_EQ(s.at("format"), "puma560-sim-summary/1");
@@ -62,7 +63,7 @@ TEST(CliSim, WritesTheTraceAndThePerPhaseSummary) {
   EXPECT_TRUE(s.at("phases").at("contact").at("present").get<bool>());
   EXPECT_LT(s.at("phases").at("free_motion").at("max_position_error_m").get<double>(), 1e-5);
   EXPECT_EQ(s.at("phases").at("contact").at("peak_torque_ratio").size(), 6u);
-  EXPECT_GT(s.at("contact").at("onset_time_s").get<double>(), 2.99);
+  EXPECT_GT(s.at("contact").at("onset_time_s").get<double>(), 3.0);
 }
 
 TEST(CliSim, TheSameFileGivesByteIdenticalOutput) {

@@ -116,7 +116,8 @@ TEST(ContactEntry, TheGuardedMoveAdvancesTheDesiredPointAlongTheInwardNormalOnly
         forward_kinematics(e.truth.kinematics, e.initial_state.q_rad).translation();
     const Eigen::Vector3d e_unshifted_c = ref.R_c0 * (ref.desired.p_0E_m - p);
     const TaskVector e_c = c.P * c.e_X;  // planar: (x_c, z_c, phi)
-    EXPECT_NEAR(e_c[c.normal_row] - e_unshifted_c[2], v * dt, 1e-12) << dt;
+    // s = v (dt - 0.025 s) once the 0.05 s smooth start is over.
+    EXPECT_NEAR(e_c[c.normal_row] - e_unshifted_c[2], v * (dt - 0.025), 1e-12) << dt;
     EXPECT_NEAR(e_c[0] - e_unshifted_c[0], 0.0, 1e-12) << dt;
   }
 }
