@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "control/force_mobility.hpp"
 #include "control/task_coordinates.hpp"
 #include "dynamics/joint_space_inertia.hpp"
 #include "trajectory/reachability.hpp"
@@ -49,12 +50,6 @@ Eigen::VectorXd plant_rate(const OperatingSetup& s, const JointVector& q, const 
 
 double stiffness(const OperatingSetup& s) {
   return s.plant.environment ? s.plant.environment->stiffness.initial_N_m : 0.0;
-}
-
-// The unit vector spanning ker B for a 1 x n... (n - 1) x n matrix B of full row rank.
-Eigen::VectorXd null_vector(const Eigen::MatrixXd& B) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullV);
-  return svd.matrixV().col(svd.matrixV().cols() - 1);
 }
 
 }  // namespace
@@ -296,16 +291,12 @@ RobotLinearisation linearise(const OperatingSetup& s) {
   m.K_pos = K_total - m.b_dir * m.C_u;
 
   L.A_free = joint_space_inertia(s.plant.robot, q0)(free, free);
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(L.A_free);
-  const Eigen::VectorXd AinvJt = ldlt.solve(L.J_n.transpose());
-  L.Lambda_nn_kg = 1.0 / L.J_n.dot(AinvJt);
-  std::vector<int> rows;
-  for (int i = 0; i < ev0.coordinates.m; ++i)
-    if (ev0.coordinates.selection[i] != 0) rows.push_back(i);
-  const Eigen::MatrixXd Jc = ev0.coordinates.P * ev0.coordinates.J;
-  const Eigen::VectorXd N = null_vector(Jc(rows, Eigen::all));
-  L.mobility_per_kg = L.J_n.dot(N) * N.dot(AinvJt);
-  L.mobility_weighted_per_kg = std::pow(L.J_n.dot(N), 2) / N.dot(L.A_free * N);
+  // proofs/hybrid_control.md section 7, with the true inertia (rotor inertias included).
+  const ForceMobility mob =
+      force_mobility(L.A_free, ev0.coordinates.P * ev0.coordinates.J, ev0.coordinates.normal_row);
+  L.Lambda_nn_kg = 1.0 / mob.unconstrained_per_kg;
+  L.mobility_per_kg = mob.euclidean_per_kg;
+  L.mobility_weighted_per_kg = mob.inertia_weighted_per_kg;
   return L;
 }
 

@@ -109,6 +109,7 @@ ReachabilityReport check_reachability(const KinematicParameters& p, const TaskSa
     r.q_end_rad = q;
     previous = q;
     previous_branch = chosen->branch;
+    if (options.on_sample) options.on_sample(t, s, q);
 
     const double sigma = singular_value_measures(geometric_jacobian(p, q)).sigma_min;
     if (sigma < r.min_sigma_min_J0E) {

@@ -31,6 +31,10 @@ struct ReachabilityOptions {
   // A larger change of any joint between consecutive samples counts as a discontinuity
   // (a branch jump, or a path through a singularity).
   double max_joint_step_rad = 0.1;
+  // Called at every solved sample, in time order, with the followed solution: a quantity
+  // evaluated along the path the check follows (e.g. the force-loop mobility of
+  // control/force_mobility.hpp) sees the configurations the simulation starts from and tracks.
+  std::function<void(double t_s, const TaskSample& sample, const JointVector& q_rad)> on_sample;
 };
 
 struct ReachabilityReport {

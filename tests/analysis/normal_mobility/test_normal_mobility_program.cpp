@@ -1,0 +1,71 @@
+// The normal_mobility binary end to end, with small sample counts: files, format, the same
+// output for any thread count, bad input refused with exit status 2.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "run_program.hpp"
+
+namespace {
+
+using namespace puma_analysis_test;  // run_program, TempDir, slurp
+
+const std::vector<std::string> kSmall = {"--samples", "500", "--grid", "16"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+TEST(NormalMobilityProgram, WritesItsFilesAndSummary) {
+  const TempDir dir;
+  const auto r = run_program(NORMAL_MOBILITY_BINARY, with(kSmall, {"--out", dir.path().string()}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"normal_mobility.json", "normal_mobility.md", "mobility_map.svg"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir.path() / f)) << f;
+  const auto j = nlohmann::json::parse(slurp(dir.path() / "normal_mobility.json"));
+  EXPECT_EQ(j["format"], "puma560-normal-mobility/1");
+  const auto& p = j["random_poses"];
+  EXPECT_EQ(p["drawn"], 500);
+  const double f = p["mu_nonpositive"]["fraction"];
+  EXPECT_GT(f, 0.0);
+  EXPECT_LT(f, 0.5);
+  EXPECT_LE(p["mu_nonpositive"]["wilson_95_lower"].get<double>(), f);
+  EXPECT_GE(p["mu_nonpositive"]["wilson_95_upper"].get<double>(), f);
+  EXPECT_GT(p["min_mu_inertia_weighted_per_kg"].get<double>(), 0);
+  EXPECT_EQ(j["slice"]["cells"].size(), 256u);
+  EXPECT_EQ(slurp(dir.path() / "mobility_map.svg").rfind("<svg", 0), 0u);
+  EXPECT_NE(r.out.find("mu <= 0"), std::string::npos) << r.out;
+}
+
+TEST(NormalMobilityProgram, OutputDoesNotDependOnTheThreadCount) {
+  const TempDir a, b;
+  const auto r1 = run_program(NORMAL_MOBILITY_BINARY,
+                              with(kSmall, {"--threads", "1", "--out", a.path().string()}));
+  const auto r2 = run_program(NORMAL_MOBILITY_BINARY,
+                              with(kSmall, {"--threads", "3", "--out", b.path().string()}));
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  for (const char* f : {"normal_mobility.json", "normal_mobility.md", "mobility_map.svg"})
+    EXPECT_EQ(slurp(a.path() / f), slurp(b.path() / f)) << f;
+}
+
+TEST(NormalMobilityProgram, RefusesBadInputWithStatusTwo) {
+  const TempDir dir;
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--samples", "0"},
+                                               {"--slice", "1,2,3"},
+                                               {"--slice", "a,b,c,d"},
+                                               {"--tool", "-1"},
+                                               {"--grid", "1"},
+                                               {"--bogus"}}) {
+    const auto r = run_program(NORMAL_MOBILITY_BINARY, with(args, {"--out", dir.path().string()}));
+    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("normal_mobility: "), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
