@@ -385,7 +385,9 @@ TEST(HybridControl, UnilateralContactUnderTheThesisForceGainsChattersAndIsReport
 // point mass 1/mu), against J_n A^-1 J_n^T without the position loop. The force loop on a
 // mass m with the bilateral environment, m s^3 + K_fv s^2 + K_f k_e s + K_fi k_e (with the
 // J^T F_e compensation), is stable (Routh) iff m < K_fv K_f / K_fi, i.e. mu > K_fi / (K_fv K_f)
-// = 2e-3 for the thesis' gains. The planar arrival pose is above that, the sphere's below.
+// = 2e-3 for the thesis' gains. The planar arrival pose is above that, the old sphere
+// placement's (scenarios/variants/*_old_placement.json) below; the reference sphere placement
+// was chosen to keep it above (tests/analysis/normal_mobility/test_reference_spheres.cpp).
 double force_mobility(const Experiment& e, const JointVector& q, double t) {
   const ReferenceSample ref = e.reference->sample(t);
   const TaskCoordinates c =
@@ -405,7 +407,8 @@ double force_mobility(const Experiment& e, const JointVector& q, double t) {
 }
 
 TEST(HybridControl, DnlSphereForceMobilityThroughThePseudoInverseIsBelowTheStabilityBound) {
-  const Experiment sphere = make_experiment(load_scenario_file(scenario_path("sphere_dnl_case1")));
+  const Experiment sphere =
+      make_experiment(load_scenario_file(scenario_path("variants/sphere_dnl_case1_old_placement")));
   const Experiment planar = make_experiment(load_scenario_file(scenario_path("planar_dnl_case1")));
   // The arrival poses (end of the free phase), by the simulated runs themselves.
   auto arrival = [](const Experiment& e, double t) {
@@ -430,9 +433,10 @@ TEST(HybridControl, DnlSphereForceMobilityThroughThePseudoInverseIsBelowTheStabi
 // The remedy (not in the thesis): the DNL loop through the inertia-weighted inverse
 // A^-1 B^T (B A^-1 B^T)^-1 puts the position torques in the range of B^T, so the force loop
 // keeps the positive operational-space mobility along the normal. The thesis' (S J_c)^+
-// diverges on the same run before t = 4.5 s.
+// diverges on the same run (the old sphere placement, where its mobility is negative) before
+// t = 4.5 s.
 TEST(HybridControl, InertiaWeightedInverseRestoresThe3dDnlForceLoop) {
-  Scenario thesis = load_scenario_file(scenario_path("sphere_dnl_case1"));
+  Scenario thesis = load_scenario_file(scenario_path("variants/sphere_dnl_case1_old_placement"));
   Scenario remedy = load_scenario_file(scenario_path("variants/sphere_dnl_case1_inertia_weighted"));
   ASSERT_EQ(thesis.controller.pseudo_inverse, PseudoInverse::euclidean);
   ASSERT_EQ(remedy.controller.pseudo_inverse, PseudoInverse::inertia_weighted);

@@ -136,6 +136,19 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
                    {},
                    {{"DNL position loop ZOH limit (closed form)",
                      "/dnl_position_loop_zoh_limit_closed_form_s", "s"}}});
+  steps.push_back(
+      {"normal_mobility",
+       "Normal mobility of the 3-D DNL force loop (Euclidean (S J_c)^+)",
+       StepKind::analysis,
+       StepRunner::program,
+       "normal_mobility",
+       q ? std::vector<std::string>{"--samples", "2000", "--grid", "40", "--threads", threads}
+         : std::vector<std::string>{"--threads", threads},
+       "normal_mobility.json",
+       {"normal_mobility.md"},
+       {"mobility_map.svg"},
+       {{"fraction of random in-limit poses with mu <= 0", "/random_poses/mu_nonpositive/fraction",
+         ""}}});
   steps.push_back({"equation_audit",
                    "Equation audit of chapters 1 and 3 and Annex D",
                    StepKind::analysis,

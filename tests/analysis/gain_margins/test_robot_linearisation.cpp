@@ -107,7 +107,8 @@ TEST(RobotLinearisation, ForceGainSubstitutionEqualsANewLinearisation) {
 }
 
 TEST(RobotLinearisation, SphereDnlWithTheEuclideanInverseIsUnstableAndTheWeightedOneStable) {
-  const Experiment& e = experiment("sphere_dnl_case1.json");
+  // The old sphere placement (issue 17), where the Euclidean mobility is negative.
+  const Experiment& e = experiment("variants/sphere_dnl_case1_old_placement.json");
   const double t0 = task_point_time_s(e, 0);
   const RobotLinearisation L =
       linearise(make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate));
@@ -118,6 +119,17 @@ TEST(RobotLinearisation, SphereDnlWithTheEuclideanInverseIsUnstableAndTheWeighte
   const RobotLinearisation W =
       linearise(make_operating_setup(w, t0, 2000, ForceLoopGains{}, w.estimate));
   EXPECT_TRUE(stability(continuous_open_loop(W.loop)).stable);
+}
+
+// The reference sphere placement keeps the Euclidean mobility positive (issue 17): the same
+// linearisation of the thesis' (S J_c)^+ law at its contact point is stable.
+TEST(RobotLinearisation, SphereDnlAtTheReferencePlacementIsStable) {
+  const Experiment& e = experiment("sphere_dnl_case1.json");
+  const double t0 = task_point_time_s(e, 0);
+  const RobotLinearisation L =
+      linearise(make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate));
+  EXPECT_GT(L.mobility_per_kg, 0.2 / L.Lambda_nn_kg);  // the placement's margin
+  EXPECT_TRUE(stability(continuous_open_loop(L.loop)).stable);
 }
 
 // The full robot simulation with a sampled controller on both sides of the sampled boundary of
