@@ -253,7 +253,9 @@ std::string placement_json(const PlacementSearch& s, const SpherePathMobility& o
                    {"min_euler_sin_beta", c.reachability.min_euler_sin_beta},
                    {"min_mu_over_unconstrained", c.min_ratio},
                    {"min_mu_euclidean_per_kg", c.min_mu_per_kg},
-                   {"objective", "largest min over the contact path of mu / (J_n A^-1 J_n^T)"}};
+                   {"objective",
+                    "largest min(min mu / min_mu_euclidean_per_kg, min ratio / "
+                    "min_mu_over_unconstrained) over the contact path"}};
   j["search"] = {{"candidates", s.options.candidates},
                  {"seed", s.options.seed},
                  {"screen_period_s", s.options.screen_period_s},
@@ -269,6 +271,7 @@ std::string placement_json(const PlacementSearch& s, const SpherePathMobility& o
                    {"radius_m", s.best.placement.radius_m},
                    {"u_start_deg", s.best.placement.u_start_rad * kDeg},
                    {"v_start_deg", s.best.placement.v_start_rad * kDeg},
+                   {"margin", placement_margin(s.best.path, s.options.criteria)},
                    {"path", path_json(s.best.path)},
                    {"task", json::parse(task_block_json(s.task))}};
   }
@@ -283,7 +286,8 @@ std::string placement_json(const PlacementSearch& s, const SpherePathMobility& o
          {"u_start_deg", f.placement.u_start_rad * kDeg},
          {"v_start_deg", f.placement.v_start_rad * kDeg},
          {"min_mu_over_unconstrained", f.path.min_ratio},
-         {"min_mu_euclidean_per_kg", f.path.min_mu_per_kg}});
+         {"min_mu_euclidean_per_kg", f.path.min_mu_per_kg},
+         {"margin", placement_margin(f.path, s.options.criteria)}});
   j["finalists"] = top;
   j["old_placement"] = {{"task", json::parse(task_block_json(old_task))},
                         {"path", path_json(old_placement)}};

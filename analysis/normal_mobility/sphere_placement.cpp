@@ -19,14 +19,24 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr std::uint64_t kPlacementStream = 2;
 
-// A whole number of steps of `step` in [lo, hi].
-double grid_value(SplitMix64& g, double lo, double hi, double step) {
-  const auto count = static_cast<std::uint64_t>(std::floor((hi - lo) / step + 1e-9)) + 1;
-  return lo + step * static_cast<double>(g.next() % count);
+}  // namespace
+
+double placement_margin(const SpherePathMobility& m, const PlacementCriteria& c) noexcept;
+
+namespace {
+
+// A whole number of units in [lo, hi] (in units), returned as that number / per_unit: the
+// decimal value a scenario file spells exactly (e.g. 0.45 m, not 0.45 + rounding).
+double grid_value(SplitMix64& g, double lo, double hi, double per_unit = 1) {
+  const auto first = static_cast<std::int64_t>(std::ceil(lo * per_unit - 1e-9));
+  const auto last = static_cast<std::int64_t>(std::floor(hi * per_unit + 1e-9));
+  const auto count = static_cast<std::uint64_t>(last - first + 1);
+  return static_cast<double>(first + static_cast<std::int64_t>(g.next() % count)) / per_unit;
 }
 
-bool better(const PlacementCandidate& a, const PlacementCandidate& b) {
-  if (a.path.min_ratio != b.path.min_ratio) return a.path.min_ratio > b.path.min_ratio;
+bool better(const PlacementCandidate& a, const PlacementCandidate& b, const PlacementCriteria& c) {
+  const double ma = placement_margin(a.path, c), mb = placement_margin(b.path, c);
+  if (ma != mb) return ma > mb;
   return a.index < b.index;
 }
 
@@ -79,6 +89,10 @@ SpherePathMobility sphere_path_mobility(const Model& model, const SphereTaskPara
   return out;
 }
 
+double placement_margin(const SpherePathMobility& m, const PlacementCriteria& c) noexcept {
+  return std::min(m.min_mu_per_kg / c.min_mu_per_kg, m.min_ratio / c.min_ratio);
+}
+
 bool meets(const SpherePathMobility& m, const PlacementCriteria& c) noexcept {
   return puma::meets(m.reachability, c.reachability) && m.contact_samples > 0 &&
          m.failed_samples == 0 && m.min_ratio >= c.min_ratio && m.min_mu_per_kg >= c.min_mu_per_kg;
@@ -121,10 +135,14 @@ PlacementSearch place_sphere(const Model& model, const SphereTaskParameters& bas
     c.index = i;
     SpherePlacement& s = c.placement;
     for (int k = 0; k < 3; ++k)
-      s.centre_0_m[k] = grid_value(g, o.centre_lower_0_m[k], o.centre_upper_0_m[k], 0.01);
-    s.radius_m = grid_value(g, 0.10, 0.20, 0.01);
-    s.u_start_rad = kDeg * grid_value(g, std::ceil(u_lo / kDeg), std::floor(u_hi / kDeg), 1);
-    s.v_start_rad = kDeg * grid_value(g, 0, 359, 1);
+      s.centre_0_m[k] = grid_value(g, o.centre_lower_0_m[k], o.centre_upper_0_m[k], 100);
+    s.radius_m = grid_value(g, 0.10, 0.20, 100);
+    s.u_start_rad = kDeg * grid_value(g, u_lo / kDeg, u_hi / kDeg);
+    s.v_start_rad = kDeg * grid_value(g, 0, 359);
+    if (std::hypot(s.centre_0_m.x(), s.centre_0_m.y()) < s.radius_m + o.base_axis_clearance_m) {
+      c.meets = false;
+      return;
+    }
     try {
       c.path = sphere_path_mobility(model, placed_sphere_task(base, s), o.screen_period_s);
       c.meets = meets(c.path, o.criteria);
@@ -138,16 +156,19 @@ PlacementSearch place_sphere(const Model& model, const SphereTaskParameters& bas
   for (const PlacementCandidate& c : all)
     if (c.meets) screened.push_back(c);
   r.screened_pass = static_cast<int>(screened.size());
-  std::sort(screened.begin(), screened.end(), better);
+  const auto by_margin = [&](const PlacementCandidate& a, const PlacementCandidate& b) {
+    return better(a, b, o.criteria);
+  };
+  std::sort(screened.begin(), screened.end(), by_margin);
   if (static_cast<int>(screened.size()) > o.finalists) screened.resize(o.finalists);
   analysis::parallel_for(screened.size(), o.threads, [&](std::size_t i) {
     PlacementCandidate& c = screened[i];
     c.path = sphere_path_mobility(model, placed_sphere_task(base, c.placement), 0.01);
     c.meets = meets(c.path, o.criteria);
   });
-  std::sort(screened.begin(), screened.end(), [](const auto& a, const auto& b) {
+  std::sort(screened.begin(), screened.end(), [&](const auto& a, const auto& b) {
     if (a.meets != b.meets) return a.meets;
-    return better(a, b);
+    return by_margin(a, b);
   });
   for (const PlacementCandidate& c : screened)
     if (c.meets) ++r.dense_pass;

@@ -57,6 +57,12 @@ struct PlacementCriteria {
   double min_mu_per_kg = 1.0e-2;
 };
 bool meets(const SpherePathMobility& m, const PlacementCriteria& c) noexcept;
+// The search's objective: the smaller of the two mobility margins along the path, each as a
+// multiple of its threshold, min(min mu / min_mu_per_kg, min ratio / min_ratio) (>= 1 when
+// both thresholds are met). Neither alone: the ratio alone favours poses where the tool is
+// heavy along the normal (small J_n A^-1 J_n^T, a slow and lightly damped force loop), mu alone
+// poses where the position loop takes most of the normal mobility away.
+double placement_margin(const SpherePathMobility& m, const PlacementCriteria& c) noexcept;
 
 // The placement's free parameters. Everything else (tool length, durations, the path's
 // extent in u and v) is the base task's; the approach is the base task's approach carried
@@ -81,6 +87,9 @@ struct PlacementSearchOptions {
   // on whole degrees (so the chosen numbers are exact in the scenario files).
   Eigen::Vector3d centre_lower_0_m = Eigen::Vector3d(-0.70, -0.70, -0.30);
   Eigen::Vector3d centre_upper_0_m = Eigen::Vector3d(0.70, 0.70, 0.60);
+  // The sphere keeps clear of the robot's pedestal and shoulder: its horizontal distance from
+  // the z0 axis is at least radius + this (the base column and link 1 lie within ~0.2 m of it).
+  double base_axis_clearance_m = 0.2;
 };
 
 struct PlacementCandidate {
@@ -95,8 +104,8 @@ struct PlacementSearch {
   int screened_pass = 0;  // candidates meeting the criteria at the screening period
   int dense_pass = 0;     // finalists meeting them at 0.01 s
   bool found = false;
-  PlacementCandidate best;              // the largest min_ratio among dense passes (lowest index
-                                        // on ties)
+  PlacementCandidate best;              // the largest placement_margin among dense passes
+                                        // (lowest index on ties)
   SphereTaskParameters task;            // placed_sphere_task(base, best.placement)
   std::vector<PlacementCandidate> top;  // the dense finalists, best first
 };
