@@ -5,6 +5,7 @@
 // parses options and writes the files (report.hpp).
 // Exit status: 0 when it ran (whatever it found), 2 on bad usage or input, 3 on an internal
 // error.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -50,8 +51,9 @@ const char* kHelp =
     "rotor inertias: the fraction of N random in-limit poses (default 100000) with mu <= 0 and "
     "its\n"
     "95 % Wilson interval, and a map over (theta2, theta3) inside their limits on an N x N grid\n"
-    "(default 120) with theta1, theta4, theta5, theta6 fixed by --slice (degrees, default\n"
-    "0,30,45,0). --tool L6 (default 0.1 m, the scenarios').\n"
+    "(default 120) with theta1, theta4, theta5, theta6 fixed by --slice (degrees; default\n"
+    "45,154,17,-103, the slice through the contact pose of the reference sphere task, marked on\n"
+    "the figure). --tool L6 (default 0.1 m, the scenarios').\n"
     "Writes into DIR (default reports/normal_mobility): normal_mobility.json (format\n"
     "puma560-normal-mobility/1), normal_mobility.md, mobility_map.svg.\n"
     "--place-sphere: instead, searches N candidate sphere placements (default 20000; centre on a\n"
@@ -89,8 +91,14 @@ void parse_slice(const std::string& v, puma::normal_mobility::SliceOptions& s) {
 Options parse_options(int argc, char** argv) {
   using puma::analysis::parse_integer_in;
   Options o;
-  o.slice.theta4_rad = 30 * kDegToRad;
-  o.slice.theta5_rad = 45 * kDegToRad;
+  // Default slice: through the contact pose of the reference sphere task
+  // (scenarios/sphere_*.json, the IK of the contact point at t = 2 s, rounded to degrees).
+  o.slice.theta1_rad = 45 * kDegToRad;
+  o.slice.theta4_rad = 154 * kDegToRad;
+  o.slice.theta5_rad = 17 * kDegToRad;
+  o.slice.theta6_rad = -103 * kDegToRad;
+  o.slice.mark = Eigen::Vector2d(-82 * kDegToRad, 182 * kDegToRad);
+  o.slice.mark_label = "reference sphere contact pose (-82, 182) deg";
   puma::analysis::parse_arguments(
       argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
         if (a == "--out") {
@@ -106,6 +114,7 @@ Options parse_options(int argc, char** argv) {
           o.slice.grid = static_cast<int>(parse_integer_in(a, value(), 2, 2000));
         } else if (a == "--slice") {
           parse_slice(value(), o.slice);
+          o.slice.mark.reset();  // the reference contact pose is not on another slice
         } else if (a == "--tool") {
           const std::string v = value();
           const std::optional<double> t = puma::analysis::parse_finite_number(v);

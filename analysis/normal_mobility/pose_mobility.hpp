@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,8 @@ struct SliceOptions {
   // theta1, theta4, theta5, theta6 [rad] of the slice (theta2, theta3 vary over their limits).
   double theta1_rad = 0, theta4_rad = 0, theta5_rad = 0, theta6_rad = 0;
   int threads = 2;
+  std::optional<Eigen::Vector2d> mark;  // (theta2, theta3) [rad] drawn on the figure
+  std::string mark_label;
 };
 
 struct SliceCell {

@@ -123,6 +123,11 @@ std::string results_json(const MapResults& r) {
       {"mu_nonpositive_fraction", m.nonpositive_fraction},
       {"cell_columns", {"theta2_rad", "theta3_rad", "mu_per_kg", "mu_over_unconstrained"}},
       {"cells", cells}};
+  if (m.options.mark) {
+    j["slice"]["mark"] = {{"label", m.options.mark_label},
+                          {"theta2_rad", m.options.mark->x()},
+                          {"theta3_rad", m.options.mark->y()}};
+  }
   return j.dump(1) + "\n";
 }
 
@@ -198,14 +203,22 @@ std::string slice_svg(const SliceMap& m) {
   s += "<text transform=\"translate(" + fmt("%.0f", left - 50) + "," + fmt("%.0f", top + size / 2) +
        ") rotate(-90)\" text-anchor=\"middle\">theta3 (deg)</text>\n";
   const char* colours[] = {"#c0392b", "#f5b041", "#aed6f1", "#2e86c1", "#bbbbbb"};
-  const char* labels[] = {"mu <= 0 (force direction lost)", "0 < mu < 2.0e-3 /kg (Routh)",
-                          "mu < 0.2 J_n A^-1 J_n^T", "mu >= 0.2 J_n A^-1 J_n^T",
+  const char* labels[] = {"mu &lt;= 0 (force direction lost)", "0 &lt; mu &lt; 2.0e-3 /kg (Routh)",
+                          "mu &lt; 0.2 J_n A^-1 J_n^T", "mu &gt;= 0.2 J_n A^-1 J_n^T",
                           "Euler- or S J_c-singular"};
   for (int i = 0; i < 5; ++i) {
     const double ly = 80 + 24 * i;
     s += "<rect x=\"720\" y=\"" + fmt("%.0f", ly - 10) + "\" width=\"24\" height=\"14\" fill=\"" +
          colours[i] + "\"/><text x=\"752\" y=\"" + fmt("%.0f", ly + 2) + "\">" + labels[i] +
          "</text>\n";
+  }
+  if (m.options.mark) {
+    const double mx = px(m.options.mark->x() * kDeg), my = py(m.options.mark->y() * kDeg);
+    s += "<path d=\"M" + fmt("%.1f", mx - 7) + "," + fmt("%.1f", my - 7) + "L" +
+         fmt("%.1f", mx + 7) + "," + fmt("%.1f", my + 7) + "M" + fmt("%.1f", mx - 7) + "," +
+         fmt("%.1f", my + 7) + "L" + fmt("%.1f", mx + 7) + "," + fmt("%.1f", my - 7) +
+         "\" stroke=\"black\" stroke-width=\"2.5\"/>\n";
+    s += "<text x=\"720\" y=\"244\">x: " + m.options.mark_label + "</text>\n";
   }
   s += "<text x=\"720\" y=\"220\">mu &lt;= 0 on " + fmt("%.1f", 100 * m.nonpositive_fraction) +
        " % of the evaluated cells</text>\n";
