@@ -42,9 +42,10 @@ const char* kHelp =
     "Stability of the thesis' PID force loop (3.28) with the DNL and Passive position loops: the\n"
     "implemented controller and the robot plant linearised about contact equilibria at three "
     "points of\n"
-    "the planar and 3-D tasks (planar_dnl/passive_case1, sphere_dnl/passive_case1 and the "
-    "inertia-weighted\n"
-    "DNL variant of DIR, default the data folder's scenarios/), model errors 0/50/100 %, "
+    "the planar and 3-D tasks (planar_dnl/passive_case1, sphere_dnl/passive_case1, the DNL at "
+    "the old\n"
+    "sphere placement and its inertia-weighted variant, of DIR, default the data folder's "
+    "scenarios/), model errors 0/50/100 %, "
     "continuous and\n"
     "ZOH-sampled controller (T_s 0.1, 0.5, 1, 2, 5 ms), k_e from 1e2 to 1e6 N/m. Reports gain and "
     "phase\n"
@@ -111,11 +112,16 @@ void parallel_for(std::size_t count, int threads, const F& f) {
 int run(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
   SweepSettings s;
-  std::vector<std::string> names = {"planar_dnl_case1.json", "planar_passive_case1.json",
-                                    "sphere_dnl_case1.json", "sphere_passive_case1.json",
+  // The old sphere placement (issue 17) is where the thesis' 3-D DNL loop is unstable; the
+  // reference placement keeps its mobility positive.
+  std::vector<std::string> names = {"planar_dnl_case1.json",
+                                    "planar_passive_case1.json",
+                                    "sphere_dnl_case1.json",
+                                    "sphere_passive_case1.json",
+                                    "variants/sphere_dnl_case1_old_placement.json",
                                     "variants/sphere_dnl_case1_inertia_weighted.json"};
   if (o.quick) {
-    names = {"planar_dnl_case1.json", "sphere_dnl_case1.json"};
+    names = {"planar_dnl_case1.json", "variants/sphere_dnl_case1_old_placement.json"};
     s.points_per_task = {0};
     s.model_error_percent = {0};
     s.sample_periods_s = {1e-3};

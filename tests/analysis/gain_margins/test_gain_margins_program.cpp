@@ -18,8 +18,8 @@ TEST(GainMarginsProgram, QuickRunWritesTheReportAndTheSummary) {
   const auto j = nlohmann::json::parse(slurp(d.path() / "gain_margins.json"));
   EXPECT_EQ(j["format"], "puma560-gain-margins/1");
   ASSERT_EQ(j["cases"].size(), 2u);
-  // planar DNL stable at the thesis gains, the thesis' 3-D DNL not (proofs/hybrid_control.md
-  // section 7).
+  // planar DNL stable at the thesis gains, the thesis' 3-D DNL at the old sphere placement not
+  // (proofs/hybrid_control.md section 7).
   EXPECT_TRUE(j["cases"][0]["force_loop"][0]["stable"].get<bool>());
   EXPECT_FALSE(j["cases"][1]["force_loop"][0]["stable"].get<bool>());
   EXPECT_NE(slurp(d.path() / "gain_margins.md").find("| planar_dnl_case1 |"), std::string::npos);
