@@ -32,8 +32,8 @@ const char* to_string(PoseStatus s) noexcept;
 
 struct PoseMobility {
   PoseStatus status = PoseStatus::evaluated;
-  ForceMobility mobility;  // when evaluated
-  double ratio = 0;        // mu_euclidean / (J_n A^-1 J_n^T), scale-free
+  ForceMobility mobility{};  // when evaluated
+  double ratio = 0;          // mu_euclidean / (J_n A^-1 J_n^T), scale-free
 };
 
 // dm: the true model (rotor inertias as in its options), with the tool length in its
@@ -75,8 +75,8 @@ struct SliceOptions {
   // theta1, theta4, theta5, theta6 [rad] of the slice (theta2, theta3 vary over their limits).
   double theta1_rad = 0, theta4_rad = 0, theta5_rad = 0, theta6_rad = 0;
   int threads = 2;
-  std::optional<Eigen::Vector2d> mark;  // (theta2, theta3) [rad] drawn on the figure
-  std::string mark_label;
+  std::optional<Eigen::Vector2d> mark{};  // (theta2, theta3) [rad] drawn on the figure
+  std::string mark_label{};
 };
 
 struct SliceCell {

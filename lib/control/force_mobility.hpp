@@ -31,7 +31,7 @@ struct ForceMobility {
   double inertia_weighted_per_kg = 0;  // (J_n N)^2 / (N^T A N)
   double unconstrained_per_kg = 0;     // J_n A^-1 J_n^T (1 / Lambda_nn)
   double J_n_N = 0;                    // J_n N [m/rad]; N's sign is arbitrary, mu is not
-  Eigen::VectorXd null_vector;         // N, unit, spanning ker B
+  Eigen::VectorXd null_vector{};       // N, unit, spanning ker B
   // sigma_min(B) / sigma_max(B): how well ker B is defined (0 at a singularity of B).
   double B_conditioning = 0;
 };

@@ -22,13 +22,14 @@ DynamicModel truth() {
 }
 
 // Wilson (1927) score interval; reference values from the closed form evaluated by hand:
-// k = 15, n = 100, z = 1.96: centre (0.15 + 0.019208) / 1.038416 = 0.162948, half-width
-// 1.96 / 1.038416 sqrt(0.001275 + 0.00009604) = 0.069895.
+// k = 15, n = 100, z = 1.96: centre (0.15 + 0.019208) / 1.038416 = 0.1629482, half-width
+// 1.96 / 1.038416 sqrt(0.001275 + 0.00009604) = 0.0698891: [0.0930591, 0.2328373] (the
+// textbook [0.093, 0.233]).
 TEST(NormalMobilityStudy, WilsonIntervalMatchesTheClosedForm) {
   const Proportion p = wilson_interval(15, 100, 1.96);
   EXPECT_DOUBLE_EQ(p.fraction, 0.15);
-  EXPECT_NEAR(p.lower, 0.162948 - 0.069895, 2e-6);
-  EXPECT_NEAR(p.upper, 0.162948 + 0.069895, 2e-6);
+  EXPECT_NEAR(p.lower, 0.0930591, 2e-7);
+  EXPECT_NEAR(p.upper, 0.2328373, 2e-7);
   const Proportion zero = wilson_interval(0, 50);
   EXPECT_EQ(zero.lower, 0);
   EXPECT_GT(zero.upper, 0.05);  // 0 of 50 does not prove a fraction below 5 %
@@ -46,10 +47,9 @@ TEST(NormalMobilityStudy, ToolFrameReferencePushesAlongTheToolAxis) {
   const PoseMobility p = pose_mobility(dm, q);
   ASSERT_EQ(p.status, PoseStatus::evaluated);
   EXPECT_NEAR(p.ratio, p.mobility.euclidean_per_kg / p.mobility.unconstrained_per_kg, 1e-15);
-  // theta5 = 0 is the wrist singularity: S J_c loses rank there.
-  JointVector qs = q;
-  qs[4] = 0;
-  EXPECT_EQ(pose_mobility(dm, qs).status, PoseStatus::rank_deficient);
+  // At qz the tool axis is z0 (R_0E = RotY(theta2 + theta3 + theta5) = I): the Z-Y-Z Euler
+  // angles of the 3-D control coordinates are singular there.
+  EXPECT_EQ(pose_mobility(dm, JointVector::Zero()).status, PoseStatus::euler_singular);
 }
 
 TEST(NormalMobilityStudy, SampleStudyDoesNotDependOnTheThreadCount) {

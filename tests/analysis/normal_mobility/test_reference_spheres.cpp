@@ -119,5 +119,54 @@ TEST(ReferenceSpheres, LibraryPathMobilityAgreesWithTheConstrainedSolve) {
   EXPECT_TRUE(meets(m, PlacementCriteria{}));
 }
 
+// Placing the base task at its own sphere and contact point gives the base task back: the
+// approach is carried rigidly with the contact frame.
+TEST(SpherePlacement, PlacingTheBaseAtItsOwnContactPointReproducesIt) {
+  const SphereTaskParameters base;  // the library default: the old placement
+  const SphereTaskParameters p =
+      placed_sphere_task(base, SpherePlacement{.centre_0_m = base.sphere_centre_0_m,
+                                               .radius_m = base.sphere_radius_m,
+                                               .u_start_rad = base.u_start_rad,
+                                               .v_start_rad = base.v_start_rad});
+  EXPECT_LT((p.approach_start_0_m - base.approach_start_0_m).norm(), 1e-14);
+  const Eigen::Matrix3d R = make_sphere_trajectory(p).R_start_0;
+  const Eigen::Matrix3d R0 = make_sphere_trajectory(base).R_start_0;
+  EXPECT_LT((R - R0).norm(), 1e-13);
+  EXPECT_NEAR(p.u_end_rad, base.u_end_rad, 1e-15);
+  EXPECT_NEAR(p.v_end_rad, base.v_end_rad, 1e-15);
+  // Moved elsewhere, the start keeps its offset and relative rotation in the contact frame.
+  const SphereTaskParameters q =
+      placed_sphere_task(base, SpherePlacement{.centre_0_m = Eigen::Vector3d(0.4, 0.6, 0.4),
+                                               .radius_m = 0.12,
+                                               .u_start_rad = 1.6,
+                                               .v_start_rad = 4.1});
+  const SphereTrajectory tb = make_sphere_trajectory(base), tq = make_sphere_trajectory(q);
+  EXPECT_LT((tq.R_contact_0.transpose() * (tq.p_start_0_m - tq.p_contact_0_m) -
+             tb.R_contact_0.transpose() * (tb.p_start_0_m - tb.p_contact_0_m))
+                .norm(),
+            1e-14);
+  EXPECT_NEAR(tq.approach_angle_rad, tb.approach_angle_rad, 1e-12);
+}
+
+TEST(SpherePlacement, SearchDoesNotDependOnTheThreadCountAndMeetsItsCriterion) {
+  PlacementSearchOptions o;
+  o.candidates = 300;
+  o.finalists = 3;
+  o.threads = 1;
+  const SphereTaskParameters base;
+  const PlacementSearch a = place_sphere(default_model(), base, o);
+  o.threads = 3;
+  const PlacementSearch b = place_sphere(default_model(), base, o);
+  ASSERT_EQ(a.found, b.found);
+  EXPECT_EQ(a.screened_pass, b.screened_pass);
+  ASSERT_TRUE(a.found);  // seed 1: 4 of the 300 pass the screening
+  EXPECT_EQ(a.best.index, b.best.index);
+  EXPECT_EQ(a.best.path.min_mu_per_kg, b.best.path.min_mu_per_kg);
+  EXPECT_TRUE(meets(a.best.path, o.criteria));
+  EXPECT_GE(placement_margin(a.best.path, o.criteria), 1.0);
+  // The old placement does not meet it.
+  EXPECT_FALSE(meets(sphere_path_mobility(default_model(), base), o.criteria));
+}
+
 }  // namespace
 }  // namespace puma::normal_mobility
