@@ -78,9 +78,11 @@ struct RobotLinearisation {
   Eigen::RowVectorXd J_n;      // z_c row of J_c (n_in^T J_v) [m/rad]
   double Lambda_nn_kg = 0;     // 1 / (J_n A^-1 J_n^T): the operational-space mass along z_c
   double mobility_per_kg = 0;  // mu = (J_n N)(N^T A^-1 J_n^T), N the unit null vector of S J_c
+                               // (control/force_mobility.hpp)
   double mobility_weighted_per_kg = 0;  // (J_n N)^2 / (N^T A N): with the inertia-weighted inverse
 };
-// Linearises about find_equilibrium(s). Throws std::runtime_error when it does not converge.
+// Linearises about find_equilibrium(s). Throws std::runtime_error when it does not converge,
+// std::domain_error (control/force_mobility.hpp) when S J_c is rank-deficient there.
 RobotLinearisation linearise(const OperatingSetup& s);
 
 // The position loop alone in free motion at the same pose (no environment, free-mode reference):
