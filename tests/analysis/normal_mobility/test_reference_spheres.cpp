@@ -16,6 +16,7 @@
 #include "control/task_coordinates.hpp"
 #include "control/task_reference.hpp"
 #include "dynamics/joint_space_inertia.hpp"
+#include "experiment/experiment.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/plant.hpp"
 #include "sphere_placement.hpp"
@@ -117,6 +118,21 @@ TEST(ReferenceSpheres, LibraryPathMobilityAgreesWithTheConstrainedSolve) {
   EXPECT_NEAR(m.at_contact_point.euclidean_per_kg, path.front().mu_per_kg,
               1e-9 * path.front().unconstrained_per_kg);
   EXPECT_TRUE(meets(m, PlacementCriteria{}));
+}
+
+// What the margin is for: the thesis' Euclidean DNL law on the reference placement runs through
+// the 2.5 s after the touch in which it diverges at the old placement (4.29 s, penetration
+// bound; HybridControl.InertiaWeightedInverseRestoresThe3dDnlForceLoop) and tracks the force.
+TEST(ReferenceSpheres, DnlCase1RunsPastWhereTheOldPlacementDiverged) {
+  Scenario s = load_scenario_file((kScenarios / "sphere_dnl_case1.json").string());
+  ASSERT_EQ(s.controller.pseudo_inverse, PseudoInverse::euclidean);
+  s.simulation.end_time_s = 4.5;
+  const ExperimentResult r = run_experiment(make_experiment(s, kScenarios.string()));
+  ASSERT_EQ(r.summary.simulation.status, SimulationStatus::completed)
+      << r.summary.simulation.message;
+  EXPECT_LT(r.summary.contact.settled_max_force_error_N, 0.5);
+  EXPECT_LT(r.summary.contact.settled_max_abs_compliance_error_m.head<2>().maxCoeff(), 1e-4);
+  EXPECT_EQ(r.summary.contact_releases, 0);
 }
 
 // Placing the base task at its own sphere and contact point gives the base task back: the
