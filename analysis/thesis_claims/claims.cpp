@@ -398,6 +398,7 @@ Claim free_phase_order_claim(const std::vector<ExperimentFacts>& xs, const Crite
     if (f.task != "planar" || f.controller != controller || !is_case1(f)) continue;
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     const double max = orientation ? f.free_max_rotation_deg : f.free_max_position_error_m;
     const double rms = orientation ? f.free_rms_rotation_deg : f.free_rms_position_error_m;
     const char* unit = orientation ? "deg" : "m";
@@ -465,6 +466,7 @@ Claim force_tracked_claim(const std::vector<ExperimentFacts>& xs, const Criteria
     if (!contact_in_scope(f, c)) continue;
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     const double tol = c.force_tolerance_fraction * f.F_desired_N;
     e.values = {{"settled_rms_force_error_N", f.settled_rms_force_error_N},
                 {"settled_max_force_error_N", f.settled_max_force_error_N},
@@ -509,6 +511,7 @@ Claim tangential_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c
     if (!contact_in_scope(f, c)) continue;
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     e.values = {{"settled_max_tangential_error_m", f.settled_max_tangential_error_m},
                 {"whole_max_tangential_error_m", f.whole_max_tangential_error_m},
                 {"quiet_max_tangential_error_m", f.quiet_max_tangential_error_m}};
@@ -548,6 +551,7 @@ Claim orientation_claim(const std::vector<ExperimentFacts>& xs, const Criteria& 
     if (!contact_in_scope(f, c)) continue;
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     e.values = {{"settled_max_rotation_deg", f.settled_max_rotation_deg},
                 {"whole_max_rotation_deg", f.whole_max_rotation_deg},
                 {"quiet_max_rotation_deg", f.quiet_max_rotation_deg},
@@ -590,6 +594,7 @@ Claim onset_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
     if (f.planned_end_s <= f.contact_mode_start_s) continue;
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     const double v = std::abs(f.onset_normal_speed_m_s), ref = f.free_peak_desired_speed_m_s;
     e.values = {{"onset_normal_speed_m_s", v},
                 {"free_peak_desired_speed_m_s", ref},
@@ -644,6 +649,7 @@ Claim torque_claim(const std::vector<ExperimentFacts>& xs) {
   for (const ExperimentFacts& f : xs) {
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     e.values = {{"max_torque_ratio", f.max_torque_ratio},
                 {"max_torque_joint", static_cast<double>(f.max_torque_joint)},
                 {"max_torque_time_s", f.max_torque_time_s},
@@ -712,6 +718,7 @@ Claim joint_limit_claim(const std::vector<ExperimentFacts>& xs) {
   for (const ExperimentFacts& f : xs) {
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     e.values = {
         {"min_joint_limit_margin_rad", f.min_joint_limit_margin_rad},
         {"min_joint_limit_margin_joint", static_cast<double>(f.min_joint_limit_margin_joint)}};
@@ -741,6 +748,7 @@ Evaluation compare_precision(const ExperimentFacts& better, const ExperimentFact
                              const Criteria& c) {
   Evaluation e;
   e.subject = better.name + " vs " + worse.name;
+  e.runs = {better.name, worse.name};
   struct Metric {
     std::string key, label;
     double b, w;
@@ -933,6 +941,7 @@ Claim event_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c, boo
     if (evs.empty()) continue;
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     bool ok = true;
     std::string fail;
     double last_end = 0;
@@ -1007,6 +1016,7 @@ Claim stability_claim(const std::vector<ExperimentFacts>& xs) {
   for (const ExperimentFacts& f : xs) {
     Evaluation e;
     e.subject = f.name;
+    e.runs = {f.name};
     e.values = {{"reached_s", f.reached_s}, {"planned_end_s", f.planned_end_s}};
     e.measured = f.status + (f.status == "completed" ? "" : " at t = " + fmt(f.reached_s, "s"));
     if (f.status == "completed")

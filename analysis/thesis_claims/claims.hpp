@@ -128,10 +128,24 @@ bool reached(const ExperimentFacts& f, double t_s) noexcept;
 // One claim on one subject (an experiment, or a pair "a vs b").
 struct Evaluation {
   std::string subject;
+  std::vector<std::string> runs;  // the experiments (names) it judges: one, or the pair
   Verdict verdict = Verdict::not_measured;
   std::vector<std::pair<std::string, double>> values;  // measured numbers, key with unit
   std::string measured;                                // one-line human-readable measured value
   std::string note;  // why it does not hold / why not evaluable / the reading used
+};
+
+// One claim under one stress variant V of a reference experiment E (variant_claims.hpp): the
+// claims evaluated on the reference set with V in place of E, restricted to what judges V.
+struct VariantVerdict {
+  std::string variant;                                // V's scenario name
+  std::string variant_of;                             // E's scenario name
+  Verdict verdict = Verdict::not_measured;            // combine() of `evaluations`
+  Verdict reference_verdict = Verdict::not_measured;  // combine() of the reference ones judging E
+  Verdict set_verdict = Verdict::not_measured;        // the whole claim, V substituted for E
+  std::string measured;                               // V's measured value(s)
+  std::string note;                                   // why it does not hold / the reading used
+  std::vector<Evaluation> evaluations;                // those of the substituted set that judge V
 };
 
 struct Claim {
@@ -145,6 +159,9 @@ struct Claim {
   Verdict verdict = Verdict::not_measured;
   std::string measured;     // the claim-level measured value (worst case, counts)
   std::string explanation;  // why it does not hold, or the reading used, or what is missing
+  // Filled by evaluate_variants (variant_claims.hpp): one per variant whose reference
+  // experiment this claim judges, in the variants' order. Empty from evaluate_claims.
+  std::vector<VariantVerdict> variants;
 };
 
 // Every claim, in a fixed order, over the given experiments (any order; sorted by name inside).

@@ -1,5 +1,6 @@
 #include "claims_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -111,21 +112,12 @@ ojson experiment_json(const ExperimentFacts& f) {
   return j;
 }
 
-ojson claim_json(const Claim& c) {
-  ojson j;
-  j["id"] = c.id;
-  j["text"] = c.text;
-  j["source"] = c.source;
-  j["thesis_value"] = c.thesis_value;
-  j["measurement"] = c.measurement;
-  j["criterion"] = c.criterion;
-  j["verdict"] = to_string(c.verdict);
-  j["measured"] = c.measured;
-  j["explanation"] = c.explanation;
+ojson evaluations_json(const std::vector<Evaluation>& evaluations) {
   ojson evs = ojson::array();
-  for (const Evaluation& e : c.evaluations) {
+  for (const Evaluation& e : evaluations) {
     ojson x;
     x["subject"] = e.subject;
+    x["runs"] = e.runs;
     x["verdict"] = to_string(e.verdict);
     x["measured"] = e.measured;
     ojson v = ojson::object();
@@ -134,7 +126,66 @@ ojson claim_json(const Claim& c) {
     x["note"] = e.note;
     evs.push_back(x);
   }
-  j["evaluations"] = evs;
+  return evs;
+}
+
+// The two columns of a claim: "reference" (the verdict block of the reference runs) and
+// "variants" (each variant whose reference run the claim judges). The variant's measured
+// value is always written, also when its verdict is the reference one: an unchanged verdict
+// with a changed value is what shows how far a choice moves a claim.
+ojson claim_json(const Claim& c) {
+  ojson j;
+  j["id"] = c.id;
+  j["text"] = c.text;
+  j["source"] = c.source;
+  j["thesis_value"] = c.thesis_value;
+  j["measurement"] = c.measurement;
+  j["criterion"] = c.criterion;
+  ojson ref;
+  ref["verdict"] = to_string(c.verdict);
+  ref["measured"] = c.measured;
+  ref["explanation"] = c.explanation;
+  ref["evaluations"] = evaluations_json(c.evaluations);
+  j["reference"] = ref;
+  ojson vs = ojson::array();
+  for (const VariantVerdict& v : c.variants) {
+    ojson x;
+    x["variant"] = v.variant;
+    x["variant_of"] = v.variant_of;
+    x["verdict"] = to_string(v.verdict);
+    x["reference_verdict"] = to_string(v.reference_verdict);
+    x["set_verdict"] = to_string(v.set_verdict);
+    x["measured"] = v.measured;
+    x["note"] = v.note;
+    x["evaluations"] = evaluations_json(v.evaluations);
+    vs.push_back(x);
+  }
+  j["variants"] = vs;
+  return j;
+}
+
+ojson variant_json(const VariantResult& r) {
+  ojson j;
+  j["name"] = r.facts.name;
+  j["file"] = r.entry.file;
+  j["variant_of"] = r.entry.variant_of;
+  j["choice"] = r.entry.choice;
+  j["finding"] = r.entry.finding;
+  ojson expect = ojson::object();
+  if (!r.entry.expect.status.empty()) expect["status"] = r.entry.expect.status;
+  if (!r.entry.expect.claims.empty()) {
+    ojson cs = ojson::object();
+    for (const auto& [id, v] : r.entry.expect.claims) cs[id] = to_string(v);
+    expect["claims"] = cs;
+  }
+  j["expect"] = expect;
+  ojson checks = ojson::array();
+  for (const ExpectationCheck& c : r.checks)
+    checks.push_back(
+        {{"what", c.what}, {"expected", c.expected}, {"measured", c.measured}, {"met", c.met}});
+  j["checks"] = checks;
+  j["demonstrates_finding"] = r.demonstrates_finding;
+  j["experiment"] = experiment_json(r.facts);
   return j;
 }
 
@@ -148,6 +199,9 @@ std::string verdict_md(Verdict v) {
   }
 }
 
+constexpr Verdict kVerdicts[] = {Verdict::holds, Verdict::does_not_hold, Verdict::not_evaluable,
+                                 Verdict::not_measured};
+
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v == 0 ? 0.0 : v);
@@ -156,8 +210,7 @@ std::string num(double v) {
 
 }  // namespace
 
-std::string claims_json(const std::vector<ExperimentFacts>& experiments,
-                        const std::vector<Claim>& claims, const Criteria& criteria,
+std::string claims_json(const ClaimsTable& table, const Criteria& criteria,
                         const Provenance& provenance) {
   ojson j;
   j["format"] = std::string(kClaimsFormat);
@@ -166,43 +219,40 @@ std::string claims_json(const std::vector<ExperimentFacts>& experiments,
                     {"commit", provenance.commit}};
   j["criteria"] = criteria_json(criteria);
   ojson xs = ojson::array();
-  for (const ExperimentFacts& f : experiments) xs.push_back(experiment_json(f));
+  for (const ExperimentFacts& f : table.experiments) xs.push_back(experiment_json(f));
   j["experiments"] = xs;
+  ojson vs = ojson::array();
+  for (const VariantResult& r : table.variants) vs.push_back(variant_json(r));
+  j["variants"] = vs;
   ojson cs = ojson::array();
   std::map<std::string, int> counts;
-  for (const Verdict v :
-       {Verdict::holds, Verdict::does_not_hold, Verdict::not_evaluable, Verdict::not_measured})
-    counts[to_string(v)] = 0;
-  for (const Claim& c : claims) {
+  for (const Verdict v : kVerdicts) counts[to_string(v)] = 0;
+  for (const Claim& c : table.claims) {
     cs.push_back(claim_json(c));
     ++counts[to_string(c.verdict)];
   }
   j["claims"] = cs;
+  // The headline numbers (puma report): the reference column's counts, then the variants.
+  j["claim_count"] = table.claims.size();
   ojson cj;
-  for (const Verdict v :
-       {Verdict::holds, Verdict::does_not_hold, Verdict::not_evaluable, Verdict::not_measured})
-    cj[to_string(v)] = counts[to_string(v)];
-  j["verdict_counts"] = cj;
+  for (const Verdict v : kVerdicts) cj[to_string(v)] = counts[to_string(v)];
+  j["reference_verdict_counts"] = cj;
+  j["variant_count"] = table.variants.size();
+  int demonstrating = 0;
+  ojson findings = ojson::object();
+  for (const VariantResult& r : table.variants) {
+    demonstrating += r.demonstrates_finding ? 1 : 0;
+    findings[r.facts.name] = r.demonstrates_finding;
+  }
+  j["variants_demonstrating_finding"] = demonstrating;
+  j["variant_findings"] = findings;
   return j.dump(2) + "\n";
 }
 
-std::string claims_markdown(const std::vector<ExperimentFacts>& experiments,
-                            const std::vector<Claim>& claims, const Criteria& criteria,
-                            const Provenance& provenance) {
+namespace {
+
+std::string experiments_table(const std::vector<ExperimentFacts>& experiments) {
   std::string s;
-  s += "# The thesis' claims (Ch. 3), measured\n\n";
-  s += "Generated by `analysis/thesis_claims` (puma560 " + provenance.version + ", commit " +
-       provenance.commit + ") from " + std::to_string(experiments.size()) +
-       " scenario files; numbers in `claims.json`, traces in `<scenario>/trace.csv`.\n\n";
-  s += "Readings. *Of order v*: within a factor " + num(criteria.order_factor) +
-       " of v holds; much smaller also holds, read as an upper bound (better than the thesis). "
-       "*Settled*: from contact onset + " +
-       num(criteria.settle_window_s) + " s. *Force tracked*: |F - F^d| within " +
-       num(100 * criteria.force_tolerance_fraction) +
-       " % of F^d. A claim is *not evaluable* on a run that stopped (diverged or failed) before "
-       "the end of what it measures; "
-       "a claim that does not hold is a finding, explained in the last column.\n\n";
-  s += "## Experiments\n\n";
   s += "| scenario | controller | task | model error | environment events | status | reached (s) | "
        "message |\n";
   s += "|---|---|---|---|---|---|---|---|\n";
@@ -217,42 +267,156 @@ std::string claims_markdown(const std::vector<ExperimentFacts>& experiments,
          " | " + md_cell(events.empty() ? "none" : events) + " | " + f.status + " | " +
          num(f.reached_s) + " | " + md_cell(f.message) + " |\n";
   }
-  s += "\n## Claims\n\n";
-  s += "| claim | thesis value | measured | verdict | explanation |\n";
-  s += "|---|---|---|---|---|\n";
-  for (const Claim& c : claims) {
-    s += "| **" + c.id + "** " + md_cell(c.text) + " | " + md_cell(c.thesis_value) + " | " +
-         md_cell(c.measured) + " | " + verdict_md(c.verdict) + " | " + md_cell(c.explanation) +
-         " |\n";
+  return s;
+}
+
+std::string variants_table(const std::vector<VariantResult>& variants) {
+  if (variants.empty())
+    return "No stress variant was run (`--no-variants`, or no variants folder).\n";
+  std::string s;
+  s += "| variant | variant of | choice it changes | finding | status | reached (s) | expected | "
+       "demonstrates its finding |\n";
+  s += "|---|---|---|---|---|---|---|---|\n";
+  for (const VariantResult& r : variants) {
+    std::string checks;
+    for (const ExpectationCheck& c : r.checks)
+      checks += (checks.empty() ? "" : "; ") + c.what + ": " + c.expected + " (measured " +
+                c.measured + (c.met ? "" : ", not met") + ")";
+    s += "| " + md_cell(r.facts.name) + " | " + md_cell(r.entry.variant_of) + " | " +
+         md_cell(r.entry.choice) + " | " + md_cell(r.entry.finding) + " | " + r.facts.status +
+         " | " + num(r.facts.reached_s) + " | " + md_cell(checks) + " | " +
+         (r.demonstrates_finding ? "yes" : "**no**") + " |\n";
   }
-  s += "\n## Details\n";
-  for (const Claim& c : claims) {
-    s += "\n### " + c.id + ". " + c.text + "\n\n";
-    s += "- Thesis: " + c.source + "\n";
-    s += "- Measured: " + c.measurement + "\n";
-    s += "- Holds when: " + c.criterion + "\n\n";
-    if (c.evaluations.empty()) {
-      s += "No experiment of the set measures it.\n";
-      continue;
-    }
+  return s;
+}
+
+std::string stress_variants_cell(const Claim& c) {
+  if (c.variants.empty()) return "—";
+  std::string s;
+  for (const VariantVerdict& v : c.variants)
+    s += (s.empty() ? "" : "; ") + v.variant + " → " + verdict_md(v.verdict);
+  return s;
+}
+
+std::string claim_details(const Claim& c) {
+  std::string s;
+  s += "\n### " + c.id + ". " + c.text + "\n\n";
+  s += "- Thesis: " + c.source + "\n";
+  s += "- Measured: " + c.measurement + "\n";
+  s += "- Holds when: " + c.criterion + "\n\n";
+  if (c.evaluations.empty()) {
+    s += "No reference experiment measures it.\n";
+  } else {
+    s += "Reference configuration:\n\n";
     s += "| subject | measured | verdict | note |\n|---|---|---|---|\n";
     for (const Evaluation& e : c.evaluations)
       s += "| " + md_cell(e.subject) + " | " + md_cell(e.measured) + " | " + verdict_md(e.verdict) +
            " | " + md_cell(e.note) + " |\n";
   }
+  if (c.variants.empty()) return s;
+  s += "\nStress variants (each in place of its reference run; *claim over the set*: the claim's "
+       "verdict on the reference set with that one substitution):\n\n";
+  s += "| variant | in place of | verdict on the reference run | verdict under the variant | claim "
+       "over the set | measured | note |\n|---|---|---|---|---|---|---|\n";
+  for (const VariantVerdict& v : c.variants)
+    s += "| " + md_cell(v.variant) + " | " + md_cell(v.variant_of) + " | " +
+         verdict_md(v.reference_verdict) + " | " + verdict_md(v.verdict) + " | " +
+         verdict_md(v.set_verdict) + " | " + md_cell(v.measured) + " | " + md_cell(v.note) + " |\n";
   return s;
 }
 
-std::string claims_terminal_table(const std::vector<Claim>& claims, std::size_t width) {
+}  // namespace
+
+std::string claims_markdown(const ClaimsTable& table, const Criteria& criteria,
+                            const Provenance& provenance) {
   std::string s;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%-4s %-29s %s\n", "id", "verdict", "measured");
-  s += buf;
-  for (const Claim& c : claims) {
-    std::snprintf(buf, sizeof buf, "%-4s %-29s ", c.id.c_str(), to_string(c.verdict));
-    std::string line = buf + c.measured;
+  s += "# The thesis' claims (Ch. 3), measured\n\n";
+  s += "Generated by `analysis/thesis_claims` (puma560 " + provenance.version + ", commit " +
+       provenance.commit + ") from " + std::to_string(table.experiments.size()) +
+       " reference scenario files and " + std::to_string(table.variants.size()) +
+       " stress variants; numbers in `claims.json`, traces in `<scenario>/trace.csv` and "
+       "`variants/<variant>/trace.csv`.\n\n";
+  s += "Two columns. The *reference configuration* is the set of reference runs, which make the "
+       "choices the thesis leaves open so that its laws and gains have a fair chance; a claim "
+       "that does not hold there is a finding, explained in the last column. A *stress variant* "
+       "makes one other choice for one reference run; its column gives the claim's verdict on "
+       "that run with the variant in its place (a comparison claim pairs it with the reference "
+       "partner).\n\n";
+  s += "Readings. *Of order v*: within a factor " + num(criteria.order_factor) +
+       " of v holds; much smaller also holds, read as an upper bound (better than the thesis). "
+       "*Settled*: from contact onset + " +
+       num(criteria.settle_window_s) + " s. *Force tracked*: |F - F^d| within " +
+       num(100 * criteria.force_tolerance_fraction) +
+       " % of F^d. A claim is *not evaluable* on a run that stopped (diverged or failed) before "
+       "the end of what it measures.\n\n";
+  s += "## Reference experiments\n\n" + experiments_table(table.experiments);
+  s += "\n## Stress variants\n\n" + variants_table(table.variants);
+  s += "\n## Claims\n\n";
+  s += "| claim | thesis value | reference configuration | stress variants | explanation "
+       "(reference) |\n";
+  s += "|---|---|---|---|---|\n";
+  for (const Claim& c : table.claims)
+    s += "| **" + c.id + "** " + md_cell(c.text) + " | " + md_cell(c.thesis_value) + " | " +
+         verdict_md(c.verdict) + ": " + md_cell(c.measured) + " | " +
+         md_cell(stress_variants_cell(c)) + " | " + md_cell(c.explanation) + " |\n";
+  s += "\n## Details\n";
+  for (const Claim& c : table.claims) s += claim_details(c);
+  return s;
+}
+
+namespace {
+
+const char* short_verdict(Verdict v) {
+  switch (v) {
+    case Verdict::holds: return "holds";
+    case Verdict::does_not_hold: return "fails";
+    case Verdict::not_evaluable: return "n/e";
+    case Verdict::not_measured: return "n/m";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string claims_terminal_table(const ClaimsTable& table, std::size_t width) {
+  auto index_of = [&](const std::string& name) {
+    for (std::size_t k = 0; k < table.variants.size(); ++k)
+      if (table.variants[k].facts.name == name) return k + 1;
+    return std::size_t{0};
+  };
+  std::vector<std::string> cells;
+  std::size_t cell_width = std::string("stress variants").size();
+  for (const Claim& c : table.claims) {
+    std::string cell;
+    for (const VariantVerdict& v : c.variants)
+      cell += (cell.empty() ? "" : ", ") + std::string("V") + std::to_string(index_of(v.variant)) +
+              " " + short_verdict(v.verdict);
+    if (cell.empty()) cell = "-";
+    cell_width = std::max(cell_width, cell.size());
+    cells.push_back(cell);
+  }
+  auto fit = [width](std::string line) {
     if (line.size() > width) line = line.substr(0, width - 3) + "...";
-    s += line + "\n";
+    return line + "\n";
+  };
+  auto pad = [](std::string t, std::size_t n) {
+    t.resize(std::max(t.size(), n), ' ');
+    return t;
+  };
+  std::string s = fit(pad("id", 5) + pad("reference", 30) + pad("stress variants", cell_width + 1) +
+                      "measured (reference)");
+  for (std::size_t k = 0; k < table.claims.size(); ++k) {
+    const Claim& c = table.claims[k];
+    s += fit(pad(c.id, 5) + pad(to_string(c.verdict), 30) + pad(cells[k], cell_width + 1) +
+             c.measured);
+  }
+  if (table.variants.empty()) return s + "no stress variants run\n";
+  s += "variants (fails = does not hold, n/e = not evaluable, run stopped):\n";
+  for (std::size_t k = 0; k < table.variants.size(); ++k) {
+    const VariantResult& r = table.variants[k];
+    s += fit("V" + std::to_string(k + 1) + " " + r.facts.name + " (for " + r.entry.variant_of +
+             ", " + r.entry.choice + "): " + r.facts.status +
+             "; demonstrates its finding: " + (r.demonstrates_finding ? "yes" : "NO"));
   }
   return s;
 }

@@ -1,9 +1,14 @@
-// thesis_claims: runs the thesis' Ch. 3 experiments (every scenario file of a folder) and
-// evaluates the claims of §3.3.4, §3.4.4 and §3.5 on them (claims.hpp), writing
-//   OUT/claims.json, OUT/claims.md, and OUT/<scenario>/summary.json + trace.csv per run.
-// Experiments run in parallel (--threads); results are sorted by scenario name, so the
-// output is byte-identical for any thread count. Exit status: 0 when it ran (whatever the
-// verdicts), 2 on bad usage or bad input (the message names the file), 3 on internal errors.
+// thesis_claims: runs the thesis' Ch. 3 experiments (every scenario file of a folder: the
+// reference runs) and the stress variants of a variants folder (its manifest variants.json,
+// variants_manifest.hpp), and evaluates the claims of §3.3.4, §3.4.4 and §3.5 on them
+// (claims.hpp, variant_claims.hpp), writing
+//   OUT/claims.json, OUT/claims.md, OUT/<scenario>/summary.json + trace.csv per reference run
+//   and OUT/variants/<variant>/summary.json + trace.csv per variant.
+// Reference runs and variants share one thread pool (--threads); results are sorted by
+// scenario name (variants: the manifest's order), so the output is byte-identical for any
+// thread count. Exit status: 0 when it ran (whatever the verdicts, and whether or not each
+// variant demonstrates its finding), 2 on bad usage or bad input (the message names the
+// file), 3 on internal errors.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -13,6 +18,8 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -25,6 +32,8 @@
 #include "output.hpp"
 #include "program_options.hpp"
 #include "scenario/scenario.hpp"
+#include "variant_claims.hpp"
+#include "variants_manifest.hpp"
 #if __has_include("model/build_info.hpp")
 #include "model/build_info.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT (else: compile definitions of puma560)
 #include "model/data_directory.hpp"
@@ -40,23 +49,32 @@ using puma::analysis::write_file;
 
 struct Options {
   fs::path scenarios = puma::data_directory() / "scenarios";
+  fs::path variants;  // empty: <scenarios>/variants when that folder exists
+  bool no_variants = false;
   fs::path out = "reports/thesis_claims";
   int threads = 2;
 };
 
 const char* kHelp =
-    "usage: thesis_claims [--scenarios DIR] [--out DIR] [--threads N]\n"
+    "usage: thesis_claims [--scenarios DIR] [--variants DIR | --no-variants] [--out DIR]\n"
+    "                     [--threads N]\n"
     "\n"
-    "Runs every scenario file (*.json) of DIR (default: scenarios/ of the data folder, the\n"
-    "installed share/puma560 or the source tree this binary was built from) and evaluates\n"
-    "the thesis' Ch. 3 claims on the runs.\n"
-    "Writes OUT/claims.json (format puma560-thesis-claims/1), OUT/claims.md and\n"
-    "OUT/<scenario>/summary.json + trace.csv (default OUT: reports/thesis_claims, relative to\n"
-    "the current folder). --threads N (default 2) experiments run at once; the output does\n"
-    "not depend on N. Prints the claims table on stdout and one progress line per finished\n"
-    "experiment on stderr.\n"
-    "Exit status: 0 when it ran (even when claims do not hold), 2 on bad usage or bad input,\n"
-    "3 on an internal error.\n";
+    "Runs every scenario file (*.json) of the scenarios folder (default: scenarios/ of the data\n"
+    "folder, the installed share/puma560 or the source tree this binary was built from): the\n"
+    "reference runs; and the stress variants listed by the manifest variants.json of the\n"
+    "variants folder (--variants DIR, default <scenarios>/variants when it exists; format\n"
+    "puma560-variants/1, every *.json of the folder listed, each the variant of one reference\n"
+    "run). Evaluates the thesis' Ch. 3 claims on the reference runs, then on the reference\n"
+    "set with each variant in place of its reference run, and checks that each variant\n"
+    "demonstrates the finding its manifest entry states. --no-variants runs no variant.\n"
+    "Writes OUT/claims.json (format puma560-thesis-claims/2), OUT/claims.md,\n"
+    "OUT/<scenario>/summary.json + trace.csv and OUT/variants/<variant>/summary.json +\n"
+    "trace.csv (default OUT: reports/thesis_claims, relative to the current folder).\n"
+    "--threads N (default 2) experiments run at once; the output does not depend on N.\n"
+    "Prints the claims table (reference and stress-variant columns) on stdout and one\n"
+    "progress line per finished experiment on stderr.\n"
+    "Exit status: 0 when it ran (even when claims do not hold or a variant does not\n"
+    "demonstrate its finding), 2 on bad usage or bad input, 3 on an internal error.\n";
 
 Options parse_options(int argc, char** argv) {
   Options o;
@@ -64,6 +82,11 @@ Options parse_options(int argc, char** argv) {
       argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
         if (a == "--scenarios") {
           o.scenarios = value();
+        } else if (a == "--variants") {
+          o.variants = value();
+          if (o.variants.empty()) throw InputError("--variants expects a folder");
+        } else if (a == "--no-variants") {
+          o.no_variants = true;
         } else if (a == "--out") {
           o.out = value();
         } else if (a == "--threads") {
@@ -83,42 +106,56 @@ Options parse_options(int argc, char** argv) {
         }
         return true;
       });
+  if (o.no_variants && !o.variants.empty())
+    throw InputError("--variants and --no-variants exclude each other");
   return o;
 }
 
 struct Job {
-  std::string file;  // file name inside the scenario folder
+  std::string file;  // file name inside its folder
+  fs::path dir;      // where its summary.json and trace.csv go, under OUT
   puma::Experiment experiment;
   puma::claims::ExperimentFacts facts;
   std::exception_ptr error;
 };
 
-// Loads and builds every experiment of the folder, sorted by scenario name.
-std::vector<Job> load_jobs(const fs::path& dir) {
+// The *.json files of `dir` (but `except`), sorted; InputError when it is not a folder.
+std::vector<fs::path> json_files(const fs::path& dir, const std::string& what,
+                                 const std::string& except = "") {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError("scenario folder '" + dir.string() + "' does not exist or is not a folder");
+    throw InputError(what + " folder '" + dir.string() + "' does not exist or is not a folder");
   std::vector<fs::path> files;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
-    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+    if (e.is_regular_file() && e.path().extension() == ".json" &&
+        e.path().filename().string() != except)
+      files.push_back(e.path());
   if (ec)
-    throw InputError("cannot list the scenario folder '" + dir.string() + "': " + ec.message());
-  if (files.empty()) throw InputError("no scenario file (*.json) in '" + dir.string() + "'");
+    throw InputError("cannot list the " + what + " folder '" + dir.string() + "': " + ec.message());
   std::sort(files.begin(), files.end());
-  std::vector<Job> jobs;
-  for (const fs::path& p : files) {
-    Job j;
-    j.file = p.filename().string();
-    try {
-      const puma::Scenario s = puma::load_scenario_file(p.string());
-      j.experiment = puma::make_experiment(s, p.parent_path().string());
-    } catch (const puma::ScenarioError& e) {
-      throw InputError(e.what());
-    } catch (const puma::ModelError& e) {
-      throw InputError(p.string() + ": " + e.what());
-    }
-    jobs.push_back(std::move(j));
+  return files;
+}
+
+Job load_job(const fs::path& p) {
+  Job j;
+  j.file = p.filename().string();
+  try {
+    const puma::Scenario s = puma::load_scenario_file(p.string());
+    j.experiment = puma::make_experiment(s, p.parent_path().string());
+  } catch (const puma::ScenarioError& e) {
+    throw InputError(e.what());
+  } catch (const puma::ModelError& e) {
+    throw InputError(p.string() + ": " + e.what());
   }
+  return j;
+}
+
+// Loads and builds every experiment of the folder, sorted by scenario name.
+std::vector<Job> load_jobs(const fs::path& dir, const fs::path& out) {
+  const std::vector<fs::path> files = json_files(dir, "scenario");
+  if (files.empty()) throw InputError("no scenario file (*.json) in '" + dir.string() + "'");
+  std::vector<Job> jobs;
+  for (const fs::path& p : files) jobs.push_back(load_job(p));
   std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
     return a.experiment.scenario.name < b.experiment.scenario.name;
   });
@@ -126,45 +163,96 @@ std::vector<Job> load_jobs(const fs::path& dir) {
     if (jobs[i].experiment.scenario.name == jobs[i - 1].experiment.scenario.name)
       throw InputError("files " + jobs[i - 1].file + " and " + jobs[i].file +
                        " have the same scenario name '" + jobs[i].experiment.scenario.name + "'");
+  for (Job& j : jobs) j.dir = out / j.experiment.scenario.name;
   return jobs;
 }
 
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError(p.string() + ": cannot open the variants manifest");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Variants {
+  std::vector<puma::claims::VariantEntry> entries;
+  std::vector<Job> jobs;  // in the manifest's order
+};
+
+// The variants of folder `dir` (its manifest and its scenario files), checked against the
+// reference runs `reference`.
+Variants load_variants(const fs::path& dir, const std::vector<Job>& reference,
+                       const fs::path& out) {
+  const std::string manifest_file(puma::claims::kVariantsManifestFile);
+  const std::vector<fs::path> files = json_files(dir, "variants", manifest_file);
+  const fs::path manifest = dir / manifest_file;
+  if (!fs::is_regular_file(manifest))
+    throw InputError(manifest.string() + ": no variants manifest (every variant folder has one)");
+  Variants v;
+  std::vector<std::string> names, reference_names;
+  for (const fs::path& p : files) names.push_back(p.filename().string());
+  for (const Job& j : reference) reference_names.push_back(j.experiment.scenario.name);
+  try {
+    v.entries = puma::claims::parse_variants_manifest(read_text(manifest), manifest.string(),
+                                                      puma::claims::claim_ids());
+    puma::claims::check_variants_folder(v.entries, manifest.string(), names, reference_names);
+  } catch (const puma::claims::ManifestError& e) {
+    throw InputError(e.what());
+  }
+  for (const puma::claims::VariantEntry& e : v.entries) {
+    Job j = load_job(dir / e.file);
+    const std::string& name = j.experiment.scenario.name;
+    for (const std::string& r : reference_names)
+      if (name == r)
+        throw InputError((dir / e.file).string() + ": its scenario name '" + name +
+                         "' is the name of a reference scenario");
+    for (const Job& other : v.jobs)
+      if (other.experiment.scenario.name == name)
+        throw InputError("variant files " + other.file + " and " + j.file +
+                         " have the same scenario name '" + name + "'");
+    j.dir = out / "variants" / name;
+    v.jobs.push_back(std::move(j));
+  }
+  return v;
+}
+
 // Runs one experiment, writes its summary and trace, keeps only its facts (the trace is big).
-void run_job(Job& job, const fs::path& out, const puma::claims::Criteria& criteria) {
+void run_job(Job& job, const puma::claims::Criteria& criteria) {
   puma::ExperimentOptions eo;
   eo.settle_window_s = criteria.settle_window_s;
   const puma::ExperimentResult r = puma::run_experiment(job.experiment, eo);
-  const fs::path dir = out / job.experiment.scenario.name;
-  fs::create_directories(dir);
-  write_file(dir / "summary.json", puma::summary_json(job.experiment, r));
-  write_file(dir / "trace.csv", puma::trace_csv(r.rows));
+  fs::create_directories(job.dir);
+  write_file(job.dir / "summary.json", puma::summary_json(job.experiment, r));
+  write_file(job.dir / "trace.csv", puma::trace_csv(r.rows));
   job.facts =
       puma::claims::extract_facts(job.experiment.scenario, job.experiment.model.torque_limits_N_m(),
                                   r.summary, r.rows, criteria);
   job.facts.file = job.file;
 }
 
-void run_all(std::vector<Job>& jobs, const fs::path& out, int threads,
-             const puma::claims::Criteria& criteria) {
+// Runs every job on `threads` threads (a job at a time each, in order of the list).
+void run_all(std::vector<Job*>& jobs, int threads, const puma::claims::Criteria& criteria) {
   std::atomic<std::size_t> next{0};
   std::mutex progress;
   std::size_t done = 0;
   auto worker = [&]() {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      Job& job = *jobs[i];
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        run_job(jobs[i], out, criteria);
+        run_job(job, criteria);
       } catch (...) {
-        jobs[i].error = std::current_exception();
+        job.error = std::current_exception();
       }
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const std::lock_guard<std::mutex> lock(progress);
       ++done;
-      const puma::claims::ExperimentFacts& f = jobs[i].facts;
+      const puma::claims::ExperimentFacts& f = job.facts;
       char buf[512];
-      if (jobs[i].error) {
+      if (job.error) {
         std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: internal error (%.1f s)\n", done, jobs.size(),
-                      jobs[i].experiment.scenario.name.c_str(), s);
+                      job.experiment.scenario.name.c_str(), s);
       } else {
         std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: %s at t = %.4g s (%.1f s)%s%s\n", done,
                       jobs.size(), f.name.c_str(), f.status.c_str(), f.reached_s, s,
@@ -178,30 +266,53 @@ void run_all(std::vector<Job>& jobs, const fs::path& out, int threads,
   pool.reserve(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
-  for (Job& j : jobs)
-    if (j.error) std::rethrow_exception(j.error);
+  for (const Job* j : jobs)
+    if (j->error) std::rethrow_exception(j->error);
+}
+
+// The variants folder to run: --variants, else <scenarios>/variants when it exists, else none.
+std::optional<fs::path> variants_folder(const Options& o) {
+  if (o.no_variants) return std::nullopt;
+  if (!o.variants.empty()) return o.variants;
+  std::error_code ec;
+  const fs::path d = o.scenarios / "variants";
+  if (fs::is_directory(d, ec)) return d;
+  return std::nullopt;
 }
 
 int run(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
-  std::vector<Job> jobs = load_jobs(o.scenarios);
+  std::vector<Job> reference = load_jobs(o.scenarios, o.out);
+  const std::optional<fs::path> variants_dir = variants_folder(o);
+  Variants variants;
+  if (variants_dir) variants = load_variants(*variants_dir, reference, o.out);
   puma::analysis::create_output_folder(o.out);
   const puma::claims::Criteria criteria;
   const auto t0 = std::chrono::steady_clock::now();
-  run_all(jobs, o.out, o.threads, criteria);
+  // One pool for both: the variants start while the last reference runs finish.
+  std::vector<Job*> all;
+  for (Job& j : reference) all.push_back(&j);
+  for (Job& j : variants.jobs) all.push_back(&j);
+  run_all(all, o.threads, criteria);
   std::vector<puma::claims::ExperimentFacts> facts;
-  facts.reserve(jobs.size());
-  for (const Job& j : jobs) facts.push_back(j.facts);
-  const std::vector<puma::claims::Claim> claims = puma::claims::evaluate_claims(facts, criteria);
+  facts.reserve(reference.size());
+  for (const Job& j : reference) facts.push_back(j.facts);
+  std::vector<puma::claims::VariantRun> runs;
+  for (std::size_t k = 0; k < variants.jobs.size(); ++k)
+    runs.push_back({.entry = variants.entries[k], .facts = variants.jobs[k].facts});
+  const puma::claims::ClaimsTable table =
+      puma::claims::evaluate_claims_table(facts, runs, criteria);
   const puma::claims::Provenance provenance{PUMA_VERSION, PUMA_GIT_COMMIT};
-  write_file(o.out / "claims.json", puma::claims::claims_json(facts, claims, criteria, provenance));
-  write_file(o.out / "claims.md",
-             puma::claims::claims_markdown(facts, claims, criteria, provenance));
-  std::cout << puma::claims::claims_terminal_table(claims);
+  write_file(o.out / "claims.json", puma::claims::claims_json(table, criteria, provenance));
+  write_file(o.out / "claims.md", puma::claims::claims_markdown(table, criteria, provenance));
+  std::cout << puma::claims::claims_terminal_table(table);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "thesis_claims: %zu experiments in %.1f s (%d threads); wrote %s and %s\n",
-               jobs.size(), s, o.threads, (o.out / "claims.json").string().c_str(),
-               (o.out / "claims.md").string().c_str());
+  std::fprintf(stderr,
+               "thesis_claims: %zu reference experiments and %zu variants (%s) in %.1f s (%d "
+               "threads); wrote %s and %s\n",
+               reference.size(), variants.jobs.size(),
+               variants_dir ? variants_dir->string().c_str() : "none", s, o.threads,
+               (o.out / "claims.json").string().c_str(), (o.out / "claims.md").string().c_str());
   return 0;
 }
 

@@ -21,7 +21,9 @@ const fs::path kScenarioDir = fs::path(PUMA_SOURCE_DIR) / "scenarios";
 std::vector<fs::path> scenario_files() {
   std::vector<fs::path> out;
   for (const auto& e : fs::recursive_directory_iterator(kScenarioDir))  // with variants/
-    if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
+    if (e.is_regular_file() && e.path().extension() == ".json" &&
+        e.path().filename() != "variants.json")  // the variants' manifest, not a scenario
+      out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
 }

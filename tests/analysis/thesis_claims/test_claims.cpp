@@ -331,15 +331,15 @@ TEST(ExtractFacts, ADivergedRunMakesTheDisturbanceNotEvaluable) {
 TEST(Report, JsonNamesEveryClaimAndMarkdownEscapesPipes) {
   const ExperimentFacts f = good_run("planar_dnl_case1", "planar", "dnl_pid");
   const puma::claims::Criteria c;
-  const std::vector<Claim> cs = puma::claims::evaluate_claims({f}, c);
-  const nlohmann::json j = nlohmann::json::parse(puma::claims::claims_json({f}, cs, c));
-  EXPECT_EQ(j["format"], "puma560-thesis-claims/1");
-  ASSERT_EQ(j["claims"].size(), cs.size());
+  const puma::claims::ClaimsTable t = puma::claims::evaluate_claims_table({f}, {}, c);
+  const nlohmann::json j = nlohmann::json::parse(puma::claims::claims_json(t, c));
+  EXPECT_EQ(j["format"], "puma560-thesis-claims/2");
+  ASSERT_EQ(j["claims"].size(), t.claims.size());
   EXPECT_EQ(j["claims"][0]["id"], "1a");
-  EXPECT_EQ(j["claims"][0]["verdict"], "holds");
+  EXPECT_EQ(j["claims"][0]["reference"]["verdict"], "holds");
   EXPECT_EQ(j["experiments"][0]["name"], "planar_dnl_case1");
-  const std::string md = puma::claims::claims_markdown({f}, cs, c);
-  EXPECT_NE(md.find("| claim | thesis value | measured | verdict | explanation |"),
+  const std::string md = puma::claims::claims_markdown(t, c);
+  EXPECT_NE(md.find("| claim | thesis value | reference configuration | stress variants |"),
             std::string::npos);
   EXPECT_NE(md.find("max \\|tau_j\\| / limit_j"),
             std::string::npos);  // a |x| inside a cell does not split it
