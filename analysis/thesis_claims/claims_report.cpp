@@ -403,11 +403,11 @@ std::string claims_terminal_table(const ClaimsTable& table, std::size_t width) {
     t.resize(std::max(t.size(), n), ' ');
     return t;
   };
-  std::string s = fit(pad("id", 5) + pad("reference", 30) + pad("stress variants", cell_width + 1) +
+  std::string s = fit(pad("id", 5) + pad("reference", 30) + pad("stress variants", cell_width + 2) +
                       "measured (reference)");
   for (std::size_t k = 0; k < table.claims.size(); ++k) {
     const Claim& c = table.claims[k];
-    s += fit(pad(c.id, 5) + pad(to_string(c.verdict), 30) + pad(cells[k], cell_width + 1) +
+    s += fit(pad(c.id, 5) + pad(to_string(c.verdict), 30) + pad(cells[k], cell_width + 2) +
              c.measured);
   }
   if (table.variants.empty()) return s + "no stress variants run\n";
@@ -415,8 +415,8 @@ std::string claims_terminal_table(const ClaimsTable& table, std::size_t width) {
   for (std::size_t k = 0; k < table.variants.size(); ++k) {
     const VariantResult& r = table.variants[k];
     s += fit("V" + std::to_string(k + 1) + " " + r.facts.name + " (for " + r.entry.variant_of +
-             ", " + r.entry.choice + "): " + r.facts.status +
-             "; demonstrates its finding: " + (r.demonstrates_finding ? "yes" : "NO"));
+             "): demonstrates its finding: " + (r.demonstrates_finding ? "yes" : "NO") + "; " +
+             r.facts.status + "; " + r.entry.choice);
   }
   return s;
 }
