@@ -1,9 +1,11 @@
-// The thesis_claims program as a user runs it: the ten scenario files of the source tree, its
+// The thesis_claims program as a user runs it: the ten reference scenario files of the source
+// tree and its stress variants (scenarios/variants/, each demonstrating its finding), its
 // output files, its independence from the thread count, and its exit codes on bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -24,7 +26,10 @@ Outcome thesis_claims(const std::vector<std::string>& args) {
 
 const std::set<std::string> kVerdicts = {"holds", "does not hold", "not evaluable (run diverged)"};
 
-TEST(ThesisClaimsProgram, RunsTheTenExperimentsAndJudgesEveryClaim) {
+// The real folders in one run, the ten reference runs and the variants in one pool: it is
+// the test that every variant still demonstrates its finding, and the variants cost only
+// their own runs (about 1.6 times the reference set's time in all, on 2 threads).
+TEST(ThesisClaimsProgram, RunsTheReferenceRunsAndTheVariantsAndJudgesEveryClaim) {
   const TempDir out;
   const Outcome r = thesis_claims(
       {"--scenarios", kScenarios.string(), "--out", out.path().string(), "--threads", "2"});
@@ -34,9 +39,12 @@ TEST(ThesisClaimsProgram, RunsTheTenExperimentsAndJudgesEveryClaim) {
   for (const fs::directory_entry& e : fs::directory_iterator(kScenarios))
     if (e.path().extension() == ".json") expected_names.insert(e.path().stem().string());
   ASSERT_EQ(expected_names.size(), 10u);
+  const nlohmann::json manifest =
+      nlohmann::json::parse(slurp(kScenarios / "variants" / "variants.json"));
+  ASSERT_GE(manifest["variants"].size(), 3u);
 
   const nlohmann::json j = nlohmann::json::parse(slurp(out.path() / "claims.json"));
-  EXPECT_EQ(j["format"], "puma560-thesis-claims/1");
+  EXPECT_EQ(j["format"], "puma560-thesis-claims/2");
   std::set<std::string> names;
   std::vector<std::string> order;
   for (const nlohmann::json& x : j["experiments"]) {
@@ -57,42 +65,86 @@ TEST(ThesisClaimsProgram, RunsTheTenExperimentsAndJudgesEveryClaim) {
   EXPECT_EQ(names, expected_names);
   EXPECT_TRUE(std::is_sorted(order.begin(), order.end()));
 
+  // Every variant of the manifest ran, in its order, into variants/<name>/, and demonstrates
+  // the finding its entry states.
+  ASSERT_EQ(j["variants"].size(), manifest["variants"].size());
+  std::set<std::string> variant_names;
+  for (std::size_t k = 0; k < j["variants"].size(); ++k) {
+    const nlohmann::json& v = j["variants"][k];
+    const std::string name = v["name"];
+    variant_names.insert(name);
+    EXPECT_EQ(v["file"], manifest["variants"][k]["file"]);
+    EXPECT_EQ(v["variant_of"], manifest["variants"][k]["variant_of"]);
+    EXPECT_EQ(expected_names.count(v["variant_of"].get<std::string>()), 1u) << name;
+    EXPECT_FALSE(v["checks"].empty()) << name;
+    EXPECT_EQ(v["demonstrates_finding"], true) << name << ": " << v["checks"].dump();
+    EXPECT_EQ(j["variant_findings"][name], true) << name;
+    const nlohmann::json summary =
+        nlohmann::json::parse(slurp(out.path() / "variants" / name / "summary.json"));
+    EXPECT_EQ(summary["scenario"], name);
+    EXPECT_EQ(summary["simulation"]["status"], v["experiment"]["simulation"]["status"]) << name;
+    EXPECT_EQ(slurp(out.path() / "variants" / name / "trace.csv").rfind("t_s,mode,in_contact", 0),
+              0u)
+        << name;
+  }
+  EXPECT_EQ(j["variants_demonstrating_finding"], j["variants"].size());
+
   std::vector<std::string> ids;
+  int holding = 0;
   for (const nlohmann::json& c : j["claims"]) {
     ids.push_back(c["id"]);
-    EXPECT_EQ(kVerdicts.count(c["verdict"].get<std::string>()), 1u)
-        << c["id"] << ": " << c["verdict"];
-    EXPECT_FALSE(c["evaluations"].empty()) << c["id"];
-    for (const nlohmann::json& e : c["evaluations"])
+    const nlohmann::json& ref = c["reference"];
+    holding += ref["verdict"] == "holds" ? 1 : 0;
+    EXPECT_EQ(kVerdicts.count(ref["verdict"].get<std::string>()), 1u)
+        << c["id"] << ": " << ref["verdict"];
+    EXPECT_FALSE(ref["evaluations"].empty()) << c["id"];
+    for (const nlohmann::json& e : ref["evaluations"])
       EXPECT_EQ(kVerdicts.count(e["verdict"].get<std::string>()), 1u)
           << c["id"] << " " << e["subject"];
-    if (c["verdict"] != "holds") {
-      EXPECT_FALSE(c["explanation"].get<std::string>().empty()) << c["id"];
+    if (ref["verdict"] != "holds") {
+      EXPECT_FALSE(ref["explanation"].get<std::string>().empty()) << c["id"];
+    }
+    // The variant column names only variants of the set, each judged on itself.
+    for (const nlohmann::json& v : c["variants"]) {
+      EXPECT_EQ(variant_names.count(v["variant"].get<std::string>()), 1u) << c["id"];
+      for (const nlohmann::json& e : v["evaluations"]) {
+        const std::vector<std::string> runs = e["runs"];
+        EXPECT_NE(std::find(runs.begin(), runs.end(), v["variant"].get<std::string>()), runs.end())
+            << c["id"] << " " << e["subject"];
+      }
     }
   }
   EXPECT_EQ(ids, (std::vector<std::string>{"1a", "1b", "2a", "2b", "3a", "3b", "3c", "4", "5", "6",
                                            "7a", "7b", "8", "9", "10", "11"}));
+  EXPECT_EQ(j["reference_verdict_counts"]["holds"], holding);
   // Stability (claim 11) judges every run, and says "does not hold" exactly for the diverged ones.
-  const nlohmann::json& stability = j["claims"].back();
+  const nlohmann::json& stability = j["claims"].back()["reference"];
   ASSERT_EQ(stability["evaluations"].size(), 10u);
   for (std::size_t k = 0; k < 10; ++k) {
     const bool diverged = j["experiments"][k]["simulation"]["status"] == "diverged";
     EXPECT_EQ(stability["evaluations"][k]["verdict"] == "does not hold", diverged) << order[k];
   }
+  EXPECT_EQ(j["claims"].back()["variants"].size(), j["variants"].size());
 
   const std::string md = slurp(out.path() / "claims.md");
-  EXPECT_NE(md.find("| claim | thesis value | measured | verdict | explanation |"),
+  EXPECT_NE(md.find("| claim | thesis value | reference configuration | stress variants |"),
             std::string::npos);
   for (const std::string& n : expected_names)
     EXPECT_NE(md.find("| " + n + " |"), std::string::npos) << n;
+  for (const std::string& n : variant_names)
+    EXPECT_NE(md.find("| " + n + " |"), std::string::npos) << n;
   // One progress line per experiment on stderr, the table on stdout.
-  for (int k = 1; k <= 10; ++k) {
+  const std::size_t total = 10 + variant_names.size();
+  for (std::size_t k = 1; k <= total; ++k) {
     std::string line = "[";  // (built in steps: GCC 12 warns falsely on "[" + to_string(k))
     line += std::to_string(k);
-    line += "/10]";
+    line += "/";
+    line += std::to_string(total);
+    line += "]";
     EXPECT_NE(r.err.find(line), std::string::npos) << r.err;
   }
-  EXPECT_EQ(r.out.rfind("id   verdict", 0), 0u) << r.out;
+  EXPECT_EQ(r.out.rfind("id   reference", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("demonstrates its finding: yes"), std::string::npos) << r.out;
 }
 
 // Two scenario files, shortened to just past the settled part of the contact, in a folder.
@@ -106,9 +158,28 @@ void write_short_scenarios(const fs::path& dir) {
   }
 }
 
+// A variant folder for the short set: a renamed copy of the short sphere run (the cheapest
+// run that reaches the contact), with the manifest entry `entry` (default: a valid one).
+const char* const kCopyEntry =
+    R"({"file": "sphere_passive_case1_copy.json", "variant_of": "sphere_passive_case1",
+        "choice": "none, a copy", "finding": "a copy completes like its reference run",
+        "expect": {"status": "completed"}})";
+
+void write_short_variants(const fs::path& dir, const std::string& entry = kCopyEntry) {
+  fs::create_directories(dir);
+  nlohmann::ordered_json s =
+      nlohmann::ordered_json::parse(slurp(kScenarios / "sphere_passive_case1.json"));
+  s["name"] = "sphere_passive_case1_copy";
+  s["simulation"]["end_time_s"] = 2.6;
+  write_text(dir / "sphere_passive_case1_copy.json", s.dump(2));
+  write_text(dir / "variants.json",
+             R"({"format": "puma560-variants/1", "variants": [)" + entry + "]}");
+}
+
 TEST(ThesisClaimsProgram, OutputDoesNotDependOnTheThreadCount) {
   const TempDir tmp;
   write_short_scenarios(tmp.path() / "scenarios");
+  write_short_variants(tmp.path() / "scenarios" / "variants");  // the default variants folder
   const fs::path out1 = tmp.path() / "out1", out2 = tmp.path() / "out2";
   const Outcome r1 = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--out",
                                     out1.string(), "--threads", "1"});
@@ -118,11 +189,102 @@ TEST(ThesisClaimsProgram, OutputDoesNotDependOnTheThreadCount) {
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   const std::string j1 = slurp(out1 / "claims.json");
   ASSERT_FALSE(j1.empty());
-  EXPECT_EQ(nlohmann::json::parse(j1)["experiments"].size(), 2u);
+  const nlohmann::json j = nlohmann::json::parse(j1);
+  EXPECT_EQ(j["experiments"].size(), 2u);
+  ASSERT_EQ(j["variants"].size(), 1u);
+  EXPECT_EQ(j["variants"][0]["demonstrates_finding"], true) << j["variants"][0]["checks"];
+  // A copy of its reference run gets the reference verdicts.
+  for (const nlohmann::json& c : j["claims"])
+    for (const nlohmann::json& v : c["variants"])
+      EXPECT_EQ(v["verdict"], v["reference_verdict"]) << c["id"];
   EXPECT_TRUE(j1 == slurp(out2 / "claims.json"));
   EXPECT_TRUE(slurp(out1 / "claims.md") == slurp(out2 / "claims.md"));
   for (const char* name : {"planar_dnl_case1", "sphere_passive_case1"})
     EXPECT_TRUE(slurp(out1 / name / "summary.json") == slurp(out2 / name / "summary.json")) << name;
+  const fs::path copy = fs::path("variants") / "sphere_passive_case1_copy" / "summary.json";
+  EXPECT_FALSE(slurp(out1 / copy).empty());
+  EXPECT_TRUE(slurp(out1 / copy) == slurp(out2 / copy));
+}
+
+TEST(ThesisClaimsProgram, NoVariantsSkipsTheVariantsFolder) {
+  const TempDir tmp;
+  const fs::path dir = tmp.path() / "scenarios";
+  fs::create_directories(dir / "variants");
+  nlohmann::ordered_json s =
+      nlohmann::ordered_json::parse(slurp(kScenarios / "planar_dnl_case1.json"));
+  s["simulation"]["end_time_s"] = 0.2;  // free motion only: a fraction of a second
+  write_text(dir / "planar_dnl_case1.json", s.dump(2));
+  write_text(dir / "variants" / "variants.json", "not a manifest");  // never read
+  const Outcome r = thesis_claims(
+      {"--scenarios", dir.string(), "--out", (tmp.path() / "out").string(), "--no-variants"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(tmp.path() / "out" / "claims.json"));
+  EXPECT_TRUE(j["variants"].empty());
+  EXPECT_EQ(j["variant_count"], 0);
+  EXPECT_NE(r.out.find("no stress variants run"), std::string::npos) << r.out;
+  // Without --no-variants the same folder is bad input.
+  const Outcome bad =
+      thesis_claims({"--scenarios", dir.string(), "--out", (tmp.path() / "out2").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("variants.json: not valid JSON"), std::string::npos) << bad.err;
+}
+
+// Runs on the short set with a variants folder made by `prepare`; expects exit 2 with every
+// one of `words` in the message. Nothing runs: the manifest is checked before any simulation.
+void expect_bad_variants(const std::function<void(const fs::path&)>& prepare,
+                         const std::vector<std::string>& words) {
+  const TempDir tmp;
+  write_short_scenarios(tmp.path() / "scenarios");
+  const fs::path variants = tmp.path() / "variants";
+  prepare(variants);
+  const Outcome r = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--variants",
+                                   variants.string(), "--out", (tmp.path() / "out").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  for (const std::string& w : words)
+    EXPECT_NE(r.err.find(w), std::string::npos) << w << ": " << r.err;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out" / "claims.json"));
+}
+
+TEST(ThesisClaimsProgram, AListedVariantFileThatDoesNotExistIsBadInput) {
+  expect_bad_variants(
+      [](const fs::path& d) {
+        write_short_variants(d);
+        fs::remove(d / "sphere_passive_case1_copy.json");
+      },
+      {"variants.json: key 'variants[0].file': 'sphere_passive_case1_copy.json' is not a file"});
+}
+
+TEST(ThesisClaimsProgram, AVariantFileTheManifestDoesNotListIsBadInput) {
+  expect_bad_variants(
+      [](const fs::path& d) {
+        write_short_variants(d);
+        write_text(d / "stray.json", "{}");
+      },
+      {"variants.json: the variants folder has 'stray.json', which the manifest does not list"});
+}
+
+TEST(ThesisClaimsProgram, AVariantOfNoReferenceScenarioIsBadInput) {
+  std::string entry = kCopyEntry;
+  entry.replace(entry.find("\"variant_of\": \"sphere_passive_case1\""),
+                std::string("\"variant_of\": \"sphere_passive_case1\"").size(),
+                "\"variant_of\": \"sphere_dnl_case1\"");
+  expect_bad_variants([&](const fs::path& d) { write_short_variants(d, entry); },
+                      {"key 'variants[0].variant_of': 'sphere_dnl_case1' names no reference "
+                       "scenario (they are: planar_dnl_case1, sphere_passive_case1)"});
+}
+
+TEST(ThesisClaimsProgram, AVariantsFolderWithoutManifestOrMissingIsBadInput) {
+  expect_bad_variants(
+      [](const fs::path& d) {
+        write_short_variants(d);
+        fs::remove(d / "variants.json");
+      },
+      {"variants.json: no variants manifest"});
+  expect_bad_variants([](const fs::path&) {}, {"variants folder", "does not exist"});
+  const Outcome both = thesis_claims({"--variants", "x", "--no-variants"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--variants and --no-variants exclude each other"), std::string::npos)
+      << both.err;
 }
 
 TEST(ThesisClaimsProgram, AMissingScenarioFolderIsBadInput) {
