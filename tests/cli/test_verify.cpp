@@ -269,6 +269,54 @@ TEST(ReportCommand, WritesItsStepsAndDocumentsUnderReportsLatestOfTheCurrentDire
   EXPECT_NE(r.out.find("report: PASS"), std::string::npos) << r.out;
 }
 
+// The thesis_claims step shows the claims table's two columns: in summary.json the count of
+// claims holding in the reference runs and, per stress variant, whether it demonstrates its
+// finding; in report.md the claims table. A source tree with one reference run cut to its
+// first 0.2 s and a renamed copy of it as the one variant keeps the runs to a second.
+TEST(ReportCommand, TheClaimsStepShowsTheReferenceAndStressVariantColumns) {
+  const TempDir dir;
+  const fs::path src = dir.path() / "src";
+  fs::create_directories(src / "scenarios" / "variants");
+  nlohmann::ordered_json s =
+      nlohmann::ordered_json::parse(slurp(fs::path(PUMA_SCENARIO_DIR) / "planar_dnl_case1.json"));
+  s["simulation"]["end_time_s"] = 0.2;
+  std::ofstream(src / "scenarios" / "planar_dnl_case1.json") << s.dump(2);
+  s["name"] = "planar_dnl_case1_copy";
+  std::ofstream(src / "scenarios" / "variants" / "planar_dnl_case1_copy.json") << s.dump(2);
+  std::ofstream(src / "scenarios" / "variants" / "variants.json")
+      << R"({"format": "puma560-variants/1", "variants": [{"file": "planar_dnl_case1_copy.json",
+             "variant_of": "planar_dnl_case1", "choice": "none, a copy",
+             "finding": "a copy completes", "expect": {"status": "completed",
+             "claims": {"1a": "holds"}}}]})";
+  const Outcome r = run_puma({"report", "--only", "thesis_claims", "--quiet", "--source",
+                              src.string(), "--out", (dir.path() / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir.path() / "out" / "summary.json"));
+  ASSERT_EQ(summary["steps"].size(), 1u);
+  std::map<std::string, nlohmann::json> h;
+  for (const nlohmann::json& x : summary["steps"][0]["headlines"]) h[x["label"]] = x["value"];
+  EXPECT_EQ(h["claims"], 16);
+  // The claims a 0.2 s free-motion run can judge (1a, 1b, 11, ...): counted from claims.json,
+  // not restated here.
+  const nlohmann::json claims =
+      nlohmann::json::parse(slurp(dir.path() / "out" / "thesis_claims" / "claims.json"));
+  int holding = 0;
+  for (const nlohmann::json& c : claims["claims"]) holding += c["reference"]["verdict"] == "holds";
+  EXPECT_GE(holding, 2);
+  EXPECT_EQ(h["holding in the reference runs"], holding);
+  EXPECT_EQ(h["stress variants"], 1);
+  EXPECT_EQ(h["variants demonstrating their finding"], 1);
+  EXPECT_EQ(h["finding demonstrated, per variant"],
+            nlohmann::json({{"planar_dnl_case1_copy", true}}));
+  const std::string md = slurp(dir.path() / "out" / "report.md");
+  EXPECT_NE(md.find("finding demonstrated, per variant planar_dnl_case1_copy: yes"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| claim | thesis value | reference configuration | stress variants |"),
+            std::string::npos);
+  EXPECT_NE(md.find("planar_dnl_case1_copy → holds"), std::string::npos);
+}
+
 TEST(ReportCommand, AFailingCheckFailsTheReportAndIsShownAsFailed) {
   const TempDir dir;
   // A source tree whose golden dynamics set has one torque changed in its 10th digit.

@@ -1,8 +1,8 @@
 // puma report: the main job. Runs every step of report_steps.hpp (the verification, the
-// check-dh guard, the analysis programs, the ten experiments with the claims table and their
-// figures, the golden comparisons, ...) into one report folder, with a progress display on
-// stderr, and writes summary.json, timing.json, report.md and the self-contained
-// index.html from the steps' own outputs (report_document.hpp).
+// check-dh guard, the analysis programs, the ten experiments and their stress variants with
+// the claims table and their figures, the golden comparisons, ...) into one report folder, with a
+// progress display on stderr, and writes summary.json, timing.json, report.md and the
+// self-contained index.html from the steps' own outputs (report_document.hpp).
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -171,12 +171,14 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
       write_text(dir / "check_dh.md", check_dh_markdown(r));
       o.exit_code = r.pass() ? 0 : 1;
     } else if (step.runner == StepRunner::script) {
-      // The figures: the plot script on every experiment folder of thesis_claims.
+      // The figures: the plot script on every experiment folder of thesis_claims, the
+      // reference runs and the stress variants (thesis_claims/variants/<run>).
       const fs::path claims = fs::path(settings.out_dir) / "thesis_claims";
       std::vector<fs::path> runs;
-      if (fs::is_directory(claims))
-        for (const auto& e : fs::directory_iterator(claims))
-          if (fs::exists(e.path() / "trace.csv")) runs.push_back(e.path());
+      for (const fs::path& folder : {claims, claims / "variants"})
+        if (fs::is_directory(folder))
+          for (const auto& e : fs::directory_iterator(folder))
+            if (fs::exists(e.path() / "trace.csv")) runs.push_back(e.path());
       std::sort(runs.begin(), runs.end());
       int failures = 0;
       for (const fs::path& run : runs) {
@@ -288,7 +290,8 @@ const Command& report_command() {
        "the main job: every check and analysis, into one report folder",
        "Runs the whole verification and writes the report: the kinematics and dynamics\n"
        "verification, the check-dh guard, ik_verify, singularity_map, workspace, the ten\n"
-       "thesis experiments with the claims table and their figures, worst_case,\n"
+       "thesis experiments and their stress variants with the claims table (reference and\n"
+       "stress-variant columns) and their figures, worst_case,\n"
        "lyapunov_check, gain_margins, the equation audit (with the generated errata), the\n"
        "comparison of the chapter-2 control structures and the golden comparisons (the analysis "
        "programs are found next to this binary).\n"

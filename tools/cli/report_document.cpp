@@ -24,12 +24,12 @@ std::string read_file(const fs::path& p) {
 }
 
 // The step's figure files, in order: the listed names, and for the figures step every PNG
-// under thesis_claims/<run>/figures/.
+// under thesis_claims/<run>/figures/, then thesis_claims/variants/<run>/figures/.
 std::vector<fs::path> figure_files(const ReportStep& step, const fs::path& dir) {
   std::vector<fs::path> files;
   if (step.name == "figures") {
-    const fs::path claims = dir / "thesis_claims";
-    if (fs::is_directory(claims)) {
+    for (const fs::path& claims : {dir / "thesis_claims", dir / "thesis_claims" / "variants"}) {
+      if (!fs::is_directory(claims)) continue;
       std::vector<fs::path> runs;
       for (const auto& e : fs::directory_iterator(claims))
         if (e.is_directory() && fs::is_directory(e.path() / "figures")) runs.push_back(e.path());
@@ -89,6 +89,17 @@ std::string value_text(const Json& v) {
     return b;
   }
   if (v.is_string()) return v.get<std::string>();
+  if (v.is_object()) {  // e.g. variant name -> finding demonstrated: "a: yes, b: no"
+    if (v.empty()) return "none";
+    std::string s;
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      if (!s.empty()) s += ", ";
+      s += it.key();
+      s += ": ";
+      s += value_text(it.value());
+    }
+    return s;
+  }
   return v.dump();
 }
 

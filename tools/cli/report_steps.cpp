@@ -75,18 +75,26 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
                    {},
                    {{"dexterous fraction (l6 = 0, exact test)",
                      "/dexterity/exact_wrist_test/dexterous_fraction_l6_0", ""}}});
-  steps.push_back({"thesis_claims",
-                   "The ten thesis experiments and the claims of Ch. 3",
-                   StepKind::analysis,
-                   StepRunner::program,
-                   "thesis_claims",
-                   q ? std::vector<std::string>{"--scenarios", s.out_dir + "/quick_scenarios",
-                                                "--threads", threads}
-                     : std::vector<std::string>{"--scenarios", scenarios, "--threads", threads},
-                   "claims.json",
-                   {"claims.md"},
-                   {},
-                   {}});
+  // The claims table's two columns: the reference runs (scenarios/) and the stress variants
+  // (scenarios/variants/, found by thesis_claims itself; --quick runs none).
+  steps.push_back(
+      {"thesis_claims",
+       "The ten thesis experiments, their stress variants and the claims of Ch. 3",
+       StepKind::analysis,
+       StepRunner::program,
+       "thesis_claims",
+       q ? std::vector<std::string>{"--scenarios", s.out_dir + "/quick_scenarios", "--no-variants",
+                                    "--threads", threads}
+         : std::vector<std::string>{"--scenarios", scenarios, "--threads", threads},
+       "claims.json",
+       {"claims.md"},
+       {},
+       {{"claims", "/claim_count", ""},
+        {"holding in the reference runs", "/reference_verdict_counts/holds", ""},
+        {"not holding in the reference runs", "/reference_verdict_counts/does not hold", ""},
+        {"stress variants", "/variant_count", ""},
+        {"variants demonstrating their finding", "/variants_demonstrating_finding", ""},
+        {"finding demonstrated, per variant", "/variant_findings", ""}}});
   steps.push_back({"figures",
                    "Figures of the experiments (Fig. 3.13.x-3.25.x)",
                    StepKind::analysis,
