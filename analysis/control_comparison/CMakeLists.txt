@@ -3,7 +3,7 @@
 # the tests (tests/analysis/control_comparison) can cross-check them against lib/experiment.
 find_package(Threads REQUIRED)
 
-add_library(control_comparison_lib STATIC comparison.cpp comparison_report.cpp)
+add_library(control_comparison_lib STATIC comparison.cpp comparison_report.cpp tuning.cpp)
 target_include_directories(control_comparison_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(control_comparison_lib PUBLIC puma560 PRIVATE nlohmann_json::nlohmann_json)
 

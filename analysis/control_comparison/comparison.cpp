@@ -127,20 +127,24 @@ TaskSetup make_task_setup(const ComparisonSettings& s, const std::string& task) 
     t.dnl = make_experiment(dnl);
   }
   t.passive = make_experiment(passive);
+  const Experiment& e = t.dnl;
+  const TaskJointReference jr(e.truth.kinematics, e.plant.free_joints, e.reference,
+                              e.initial_state.q_rad, t.contact_time_s + 0.01);
+  const JointVector q_c = jr.sample(t.contact_time_s).q_rad;
+  const ControlSpace space = e.reference->space();
+  t.pose = tuning_pose(e.estimate, e.plant.free_joints, space, q_c,
+                       e.reference->sample(t.contact_time_s).R_c0);
+  t.pose_base =
+      tuning_pose(e.estimate, e.plant.free_joints, space, q_c, Eigen::Matrix3d::Identity());
   return t;
 }
 
 namespace {
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
-  return buf;
-}
-
 Eigen::VectorXd constant(Eigen::Index n, double v) { return Eigen::VectorXd::Constant(n, v); }
 
-// The push of the structures without a force loop (pushed_reference.hpp).
+// The push of the structures without a force loop (pushed_reference.hpp); K_normal_N_m = 0:
+// no programmed stiffness (the integral laws), d0 = F^d / k_e.
 std::shared_ptr<const TaskReference> pushed(const TaskSetup& t, double K_normal_N_m) {
   const Experiment& e = t.dnl;
   const double d0 = push_depth_m(e.scenario.controller.gains.F_desired_N, K_normal_N_m,
@@ -161,7 +165,220 @@ std::shared_ptr<const JointReference> joint_reference(const TaskSetup& t,
                                               e.scenario.simulation.end_time_s + 0.01);
 }
 
+// What every builder below needs: the task, the target, the tuning pose.
+struct Context {
+  const TaskSetup& setup;
+  const Experiment& e;  // the DNL case-1 experiment (plant, estimate, reference)
+  TuningTarget target;
+  Eigen::Index n = 0;  // free joints
+  Eigen::Index m = 0;  // compliance coordinates
+  ForceLoopGains force;
+  // The normal stiffness w^2 m_n that the inertia-shaped PD laws program at q_c (the
+  // effective mass m_n along z_c: the normal compliance z_c^T K^-1 z_c of K = w^2 Lambda_c).
+  double K_normal_N_m = 0;
+};
+
+constexpr const char* kPushText =
+    "no force loop: reference pushed d0 = F^d (1/K_n + 1/k_e) into the surface";
+
+void add_gain(StructureRow& row, std::string name, std::string unit, Eigen::MatrixXd value) {
+  row.tuned_gains.push_back({std::move(name), std::move(unit), std::move(value)});
+}
+
+void add_dnl(StructureRow& row, const DnlGains& g) {
+  add_gain(row, "inner K_p", "1/s^2", Eigen::VectorXd(g.Kp));
+  add_gain(row, "inner K_v", "1/s", Eigen::VectorXd(g.Kv));
+}
+
+std::unique_ptr<Controller> raibert_craig(const Context& c, StructureRow& row, bool jinv) {
+  row.label = jinv ? "Raibert-Craig J^-1" : "Raibert-Craig (S J)^+";
+  row.equations = jinv ? "Fig. 2.11" : "(2.18)-(2.20)";
+  row.force_handling = "PID force loop (3.28) along z_c";
+  row.rule = kRuleJointPd;
+  const JointPdMatrixGains g = joint_pd_gains(c.target, c.setup.pose.A_kg_m2);
+  row.gains = std::string(rule_statement(row.rule)) + "; force loop of the scenario";
+  add_gain(row, "K_p", "N m/rad", g.Kp_N_m_rad);
+  add_gain(row, "K_v", "N m s/rad", g.Kv_N_m_s_rad);
+  return std::make_unique<RaibertCraigController>(
+      c.e.estimate, c.e.plant.free_joints, c.e.reference, g, c.force,
+      jinv ? SelectionInverse::jacobian_inverse : SelectionInverse::pseudo_inverse);
+}
+
+std::unique_ptr<Controller> active_stiffness(const Context& c, StructureRow& row) {
+  row.label = "Active stiffness";
+  row.equations = "(2.8)-(2.13)";
+  row.rule = kRuleCartesian;
+  row.force_handling = std::string(kPushText) + ", K_n = w^2 m_n";
+  const CartesianPdGains k = cartesian_pd_gains(c.target, c.setup.pose_base.Lambda_c);
+  const JointPdMatrixGains d = joint_pd_gains(c.target, c.setup.pose.A_kg_m2);
+  row.gains =
+      std::string(rule_statement(row.rule)) + " in the base frame (R_c0 = I); K_v = 2 z w A";
+  add_gain(row, "K_c", "N/m, N m/rad", k.K);
+  add_gain(row, "K_v", "N m s/rad", d.Kv_N_m_s_rad);
+  add_gain(row, "K_n", "N/m", Eigen::MatrixXd::Constant(1, 1, c.K_normal_N_m));
+  return std::make_unique<ActiveStiffnessController>(
+      c.e.estimate, c.e.plant.free_joints, c.e.reference->space(), Eigen::Matrix3d::Identity(),
+      joint_reference(c.setup, pushed(c.setup, c.K_normal_N_m)), k.K, d.Kv_N_m_s_rad);
+}
+
+std::unique_ptr<Controller> impedance(const Context& c, StructureRow& row) {
+  row.label = "Impedance, no force sensor";
+  row.equations = "(2.14)-(2.15), Fig. 2.8";
+  row.rule = kRuleCartesian;
+  row.force_handling = std::string(kPushText) + ", K_n = w^2 m_n";
+  const CartesianPdGains k = cartesian_pd_gains(c.target, c.setup.pose.Lambda_c);
+  row.gains = std::string(rule_statement(row.rule)) + ", c the compliance frame at contact";
+  add_gain(row, "K", "N/m, N m/rad", k.K);
+  add_gain(row, "B", "N s/m, N m s/rad", k.B);
+  add_gain(row, "K_n", "N/m", Eigen::MatrixXd::Constant(1, 1, c.K_normal_N_m));
+  return std::make_unique<ImpedanceController>(c.e.estimate, c.e.plant.free_joints,
+                                               pushed(c.setup, c.K_normal_N_m), k.K, k.B);
+}
+
+std::unique_ptr<Controller> impedance_force(const Context& c, StructureRow& row) {
+  row.label = "Impedance, force sensor";
+  row.equations = "(2.16), Fig. 2.9";
+  row.rule = kRuleFilter;
+  const ImpedanceParameters Z = impedance_filter(c.target, c.setup.pose.axis_mass_kg);
+  const DnlGains inner = decoupled_pd_gains(c.target, c.m);
+  const double K_n = Z.K_N_m[Z.K_N_m.size() - 1];
+  row.force_handling = std::string(kPushText) + ", K_n = filter K; measured force -> 1/Z(s)";
+  row.gains =
+      std::string(rule_statement(row.rule)) + "; inner loop " + rule_statement(kRuleDecoupled);
+  add_gain(row, "Lambda", "kg", Z.Lambda_kg);
+  add_gain(row, "B", "N s/m", Z.B_N_s_m);
+  add_gain(row, "K", "N/m", Z.K_N_m);
+  add_dnl(row, inner);
+  return std::make_unique<AdmittanceImpedanceController>(c.e.estimate, c.e.plant.free_joints,
+                                                         pushed(c.setup, K_n), Z, inner);
+}
+
+std::unique_ptr<Controller> external_hybrid(const Context& c, StructureRow& row) {
+  row.label = "External hybrid";
+  row.equations = "Fig. 2.15";
+  row.force_handling = "PI force -> position increment along z_c";
+  row.rule = kRuleExternal;
+  const ExternalForceLoopGains f = external_force_gains(
+      c.target, c.e.scenario.environment.stiffness.initial_N_m, c.force.F_desired_N);
+  const DnlGains inner = decoupled_pd_gains(c.target, c.m);
+  row.gains = std::string(rule_statement(row.rule)) + " (nominal k_e); inner loop " +
+              rule_statement(kRuleDecoupled);
+  add_gain(row, "C_p", "m/N", Eigen::MatrixXd::Constant(1, 1, f.C_p_m_N));
+  add_gain(row, "C_i", "m/(N s)", Eigen::MatrixXd::Constant(1, 1, f.C_i_m_N_s));
+  add_dnl(row, inner);
+  return std::make_unique<ExternalHybridController>(c.e.estimate, c.e.plant.free_joints,
+                                                    c.e.reference, inner, f);
+}
+
+void add_pid(StructureRow& row, const JointPidMatrixGains& g) {
+  add_gain(row, "K_p", "N m/rad", g.Kp);
+  add_gain(row, "K_v", "N m s/rad", g.Kv);
+  add_gain(row, "K_I", "N m/(rad s)", g.Ki);
+}
+
+std::unique_ptr<Controller> computed_torque(const Context& c, StructureRow& row) {
+  row.label = "Computed torque (desired state)";
+  row.equations = "(2.21)-(2.22)";
+  row.force_handling = std::string(kPushText) + " (K_n = inf: integral action); q^d = IK of it";
+  row.rule = kRuleJointPid;
+  const JointPidMatrixGains g = joint_pid_gains(c.target, c.setup.pose.A_kg_m2);
+  row.gains = rule_statement(row.rule);
+  add_pid(row, g);
+  return std::make_unique<ComputedTorqueController>(c.e.estimate, c.e.plant.free_joints,
+                                                    joint_reference(c.setup, pushed(c.setup, 0)), g,
+                                                    ModelPoint::desired_state);
+}
+
+std::unique_ptr<Controller> decentralised(const Context& c, StructureRow& row) {
+  row.label = "Decentralised PID";
+  row.equations = "(2.25)-(2.26)";
+  row.force_handling = std::string(kPushText) + " (K_n = inf: integral action); q^d = IK of it";
+  row.rule = kRuleDecentralised;
+  const Eigen::MatrixXd a = c.setup.pose.A_kg_m2.diagonal().asDiagonal();
+  const JointPidMatrixGains g = joint_pid_gains(c.target, a);
+  row.gains = rule_statement(row.rule);
+  add_pid(row, g);
+  return std::make_unique<DecentralisedPidController>(
+      c.e.plant.free_joints, joint_reference(c.setup, pushed(c.setup, 0)),
+      JointPidGains{g.Kp.diagonal(), g.Kv.diagonal(), g.Ki.diagonal()});
+}
+
+std::unique_ptr<Controller> slotine_li(const Context& c, StructureRow& row) {
+  row.label = "Adaptive Slotine-Li";
+  row.equations = "(2.29)-(2.30)";
+  row.force_handling = std::string(kPushText) + ", K_n = w^2 m_n; q^d = IK of it";
+  row.rule = kRulePassivity;
+  const PassivityGains p = passivity_gains(c.target, c.setup.pose.A_kg_m2);
+  SlotineLiAdaptiveGains ag;
+  ag.Lambda_1_s = p.Lambda_1_s;
+  ag.K_D_N_m_s_rad = p.K_D_N_m_s_rad;
+  ag.Gamma_inverse = ParameterVector::Constant(20.0);
+  row.gains = std::string(rule_statement(row.rule)) + "; Gamma^-1 = 20 I (not part of the rule)";
+  add_gain(row, "Lambda", "1/s", p.Lambda_1_s);
+  add_gain(row, "K_D", "N m s/rad", p.K_D_N_m_s_rad);
+  add_gain(row, "K_n", "N/m", Eigen::MatrixXd::Constant(1, 1, c.K_normal_N_m));
+  return std::make_unique<SlotineLiAdaptiveController>(
+      c.e.estimate, c.e.plant.free_joints,
+      joint_reference(c.setup, pushed(c.setup, c.K_normal_N_m)), ag);
+}
+
+std::unique_ptr<Controller> adaptive_computed_torque(const Context& c, StructureRow& row) {
+  row.label = "Adaptive computed torque";
+  row.equations = "(2.27)-(2.28)";
+  row.force_handling = std::string(kPushText) + ", K_n = w^2 m_n; q^d = IK of it";
+  row.rule = kRuleDecoupled;
+  const DnlGains d = decoupled_pd_gains(c.target, c.n);
+  AdaptiveComputedTorqueGains ag;
+  ag.Kp = Eigen::VectorXd(d.Kp);
+  ag.Kv = Eigen::VectorXd(d.Kv);
+  ag.Psi = constant(c.n, 5);
+  ag.Gamma_inverse = ParameterVector::Constant(20.0);
+  ag.acceleration_filter_s = 0.005;
+  row.gains = std::string(rule_statement(row.rule)) +
+              "; Psi 5 1/s, Gamma^-1 = 20 I, q_dd from a 5 ms filter of q_dot (not part of the "
+              "rule)";
+  add_gain(row, "K_p", "1/s^2", ag.Kp);
+  add_gain(row, "K_v", "1/s", ag.Kv);
+  add_gain(row, "K_n", "N/m", Eigen::MatrixXd::Constant(1, 1, c.K_normal_N_m));
+  return std::make_unique<AdaptiveComputedTorqueController>(
+      c.e.estimate, c.e.plant.free_joints,
+      joint_reference(c.setup, pushed(c.setup, c.K_normal_N_m)), ag);
+}
+
+// The structure's controller with the rule's gains (row: label, equations, gains, rule).
+std::unique_ptr<Controller> build_structure(const Context& c, const std::string& id,
+                                            StructureRow& row) {
+  if (id == "raibert_craig_jinv" || id == "raibert_craig_pinv") {
+    return raibert_craig(c, row, id == "raibert_craig_jinv");
+  }
+  if (id == "active_stiffness") return active_stiffness(c, row);
+  if (id == "impedance") return impedance(c, row);
+  if (id == "impedance_force") return impedance_force(c, row);
+  if (id == "external_hybrid") return external_hybrid(c, row);
+  if (id == "computed_torque") return computed_torque(c, row);
+  if (id == "decentralised_pid") return decentralised(c, row);
+  if (id == "adaptive_slotine_li") return slotine_li(c, row);
+  if (id == "adaptive_computed_torque") return adaptive_computed_torque(c, row);
+  throw std::invalid_argument("unknown structure '" + id + "'");
+}
+
 }  // namespace
+
+std::unique_ptr<Controller> make_structure_controller(const TaskSetup& setup, const std::string& id,
+                                                      StructureRow& row) {
+  const Experiment& e = setup.dnl;
+  const ControllerGains& g = e.scenario.controller.gains;
+  const TuningTarget target = thesis_dnl_target();
+  const Context c{
+      .setup = setup,
+      .e = e,
+      .target = target,
+      .n = static_cast<Eigen::Index>(e.plant.free_joints.size()),
+      .m = task_dimension(e.reference->space()),
+      .force = ForceLoopGains{g.K_f, g.K_fv, g.K_fi, g.F_desired_N},
+      .K_normal_N_m = target.omega_n_rad_s * target.omega_n_rad_s * setup.pose.normal_mass_kg()};
+  return build_structure(c, id, row);
+}
 
 StructureRow run_structure(const TaskSetup& setup, const std::string& id,
                            const ComparisonSettings& s) {
@@ -169,130 +386,20 @@ StructureRow run_structure(const TaskSetup& setup, const std::string& id,
   row.task = setup.task;
   row.id = id;
   const Experiment& e = id == "passive_pid" ? setup.passive : setup.dnl;
-  const bool planar = e.reference->space() == ControlSpace::planar;
-  const auto n = static_cast<Eigen::Index>(e.plant.free_joints.size());
-  const Eigen::Index m = planar ? 3 : 6;
-  const ControllerGains& g = e.scenario.controller.gains;
-  const ForceLoopGains force{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
-  const DnlGains thesis_dnl{constant(m, 25000), constant(m, 158)};
   std::unique_ptr<Controller> owned;
   const Controller* c = nullptr;
-  const std::string push_text =
-      "no force loop: reference pushed d0 = F^d (1/K_n + 1/k_e) into the surface";
   if (id == "dnl_pid" || id == "passive_pid") {
     row.label = id == "dnl_pid" ? "DNL/PID (thesis)" : "Passive/PID (thesis)";
     row.equations = id == "dnl_pid" ? "(3.17)-(3.29)" : "(3.38)-(3.53), SPEC form";
     row.force_handling = "PID force loop (3.28) along z_c";
     row.gains = "scenario file " + e.scenario.name;
+    row.rule = kRuleThesis;
     c = e.controller.get();
-  } else if (id == "raibert_craig_jinv" || id == "raibert_craig_pinv") {
-    const bool jinv = id == "raibert_craig_jinv";
-    row.label = jinv ? "Raibert-Craig J^-1" : "Raibert-Craig (S J)^+";
-    row.equations = jinv ? "Fig. 2.11" : "(2.18)-(2.20)";
-    row.force_handling = "PID force loop (3.28) along z_c";
-    row.gains = "joint PD K_p 1000 N m/rad, K_v 50 N m s/rad; force loop of the scenario";
-    owned = std::make_unique<RaibertCraigController>(
-        e.estimate, e.plant.free_joints, e.reference,
-        JointPdGains{constant(n, 1000), constant(n, 50)}, force,
-        jinv ? SelectionInverse::jacobian_inverse : SelectionInverse::pseudo_inverse);
-  } else if (id == "active_stiffness") {
-    row.label = "Active stiffness";
-    row.equations = "(2.8)-(2.13)";
-    const double K = 20000, Kr = 200;
-    row.force_handling = push_text + fmt(", K_n = %g N/m", K);
-    row.gains = fmt("K_c = %g N/m, %g N m/rad (isotropic, so R_c0 = I), K_v 50 N m s/rad", K, Kr);
-    Eigen::VectorXd K_c(m);
-    if (planar) {
-      K_c << K, K, Kr;
-    } else {
-      K_c << K, K, K, Kr, Kr, Kr;
-    }
-    owned = std::make_unique<ActiveStiffnessController>(
-        e.estimate, e.plant.free_joints, e.reference->space(), Eigen::Matrix3d::Identity(),
-        joint_reference(setup, pushed(setup, K)), K_c, constant(n, 50));
-  } else if (id == "impedance") {
-    row.label = "Impedance, no force sensor";
-    row.equations = "(2.14)-(2.15), Fig. 2.8";
-    const double K = 20000, B = 600, Kr = 200, Br = 10;
-    row.force_handling = push_text + fmt(", K_n = %g N/m", K);
-    row.gains =
-        fmt("K = %g N/m, B = %g N s/m; rotation %g N m/rad", K, B, Kr) + fmt(", %g N m s/rad", Br);
-    Eigen::VectorXd K_c(m), B_c(m);
-    if (planar) {
-      K_c << K, K, Kr;
-      B_c << B, B, Br;
-    } else {
-      K_c << K, K, K, Kr, Kr, Kr;
-      B_c << B, B, B, Br, Br, Br;
-    }
-    owned = std::make_unique<ImpedanceController>(e.estimate, e.plant.free_joints, pushed(setup, K),
-                                                  K_c, B_c);
-  } else if (id == "impedance_force") {
-    row.label = "Impedance, force sensor";
-    row.equations = "(2.16), Fig. 2.9";
-    const double L = 2, B = 60, K = 1000;
-    row.force_handling = push_text + fmt(", K_n = %g N/m; measured force -> 1/Z(s)", K);
-    row.gains = fmt("Lambda %g kg, B %g N s/m, K %g N/m; inner DNL K_p 25000, K_v 158", L, B, K);
-    const Eigen::Index np = planar ? 2 : 3;
-    owned = std::make_unique<AdmittanceImpedanceController>(
-        e.estimate, e.plant.free_joints, pushed(setup, K),
-        ImpedanceParameters{constant(np, L), constant(np, B), constant(np, K)}, thesis_dnl);
-  } else if (id == "external_hybrid") {
-    row.label = "External hybrid";
-    row.equations = "Fig. 2.15";
-    row.force_handling = "PI force -> position increment along z_c";
-    row.gains = "C_p 0, C_i 2e-4 m/(N s); inner DNL K_p 25000, K_v 158";
-    owned = std::make_unique<ExternalHybridController>(
-        e.estimate, e.plant.free_joints, e.reference, thesis_dnl,
-        ExternalForceLoopGains{0.0, 2e-4, g.F_desired_N});
-  } else if (id == "computed_torque") {
-    row.label = "Computed torque (desired state)";
-    row.equations = "(2.21)-(2.22)";
-    row.force_handling = push_text + " (K_n = inf); q^d = IK of it";
-    row.gains = "PID 400 N m/rad, 40 N m s/rad, 200 N m/(rad s)";
-    owned = std::make_unique<ComputedTorqueController>(
-        e.estimate, e.plant.free_joints, joint_reference(setup, pushed(setup, 0)),
-        JointPidGains{constant(n, 400), constant(n, 40), constant(n, 200)},
-        ModelPoint::desired_state);
-  } else if (id == "decentralised_pid") {
-    row.label = "Decentralised PID";
-    row.equations = "(2.25)-(2.26)";
-    row.force_handling = push_text + " (K_n = inf); q^d = IK of it";
-    row.gains = "triple pole at -15 rad/s on a_j = max A_jj";
-    const InertiaDiagonalMaximum a = max_inertia_diagonal(e.estimate, e.model.lower_limits_rad(),
-                                                          e.model.upper_limits_rad(), 2000);
-    owned = std::make_unique<DecentralisedPidController>(
-        e.plant.free_joints, joint_reference(setup, pushed(setup, 0)),
-        decentralised_pid_gains(e.estimate, a.a_kg_m2, e.plant.free_joints, constant(n, 15)));
-  } else if (id == "adaptive_slotine_li") {
-    row.label = "Adaptive Slotine-Li";
-    row.equations = "(2.29)-(2.30)";
-    row.force_handling = push_text + " (K_n = inf); q^d = IK of it";
-    row.gains = "Lambda 5 1/s, K_D 30 N m s/rad, Gamma^-1 = 20 I";
-    SlotineLiAdaptiveGains ag;
-    ag.Lambda_1_s = constant(n, 5);
-    ag.K_D_N_m_s_rad = constant(n, 30);
-    ag.Gamma_inverse = ParameterVector::Constant(20.0);
-    owned = std::make_unique<SlotineLiAdaptiveController>(
-        e.estimate, e.plant.free_joints, joint_reference(setup, pushed(setup, 0)), ag);
-  } else if (id == "adaptive_computed_torque") {
-    row.label = "Adaptive computed torque";
-    row.equations = "(2.27)-(2.28)";
-    row.force_handling = push_text + " (K_n = inf); q^d = IK of it";
-    AdaptiveComputedTorqueGains ag;
-    ag.Kp = constant(n, 400);
-    ag.Kv = constant(n, 40);
-    ag.Psi = constant(n, 5);
-    ag.Gamma_inverse = ParameterVector::Constant(20.0);
-    ag.acceleration_filter_s = 0.005;
-    row.gains =
-        "K_p 400 1/s^2, K_v 40 1/s, Psi 5 1/s, Gamma^-1 = 20 I; q_dd from a 5 ms filter of q_dot";
-    owned = std::make_unique<AdaptiveComputedTorqueController>(
-        e.estimate, e.plant.free_joints, joint_reference(setup, pushed(setup, 0)), ag);
   } else {
-    throw std::invalid_argument("unknown structure '" + id + "'");
+    owned = make_structure_controller(setup, id, row);
+    c = owned.get();
   }
-  if (!c) c = owned.get();
+  const ControllerGains& g = e.scenario.controller.gains;
   const SimulationResult sim = simulate(e.plant, *c, e.initial_state, e.scenario.simulation);
   row.metrics = trace_metrics(sim, *e.reference, e.truth.kinematics, e.model.torque_limits_N_m(),
                               g.F_desired_N, s.settle_window_s);

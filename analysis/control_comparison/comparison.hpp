@@ -13,6 +13,7 @@
 #include "control/task_reference.hpp"
 #include "experiment/experiment.hpp"
 #include "sim/simulate.hpp"
+#include "tuning.hpp"
 
 namespace puma::analysis {
 
@@ -53,6 +54,13 @@ RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& refer
                          const JointVector& torque_limits_N_m, double F_desired_N,
                          double settle_window_s = 0.5);
 
+// One gain as the tuning rule produced it (a scalar is 1 x 1, a diagonal n x 1).
+struct TunedGain {
+  std::string name;  // e.g. "K_p"
+  std::string unit;  // e.g. "N m/rad"
+  Eigen::MatrixXd value;
+};
+
 // One structure on one task.
 struct StructureRow {
   std::string task;            // "planar" / "sphere"
@@ -61,6 +69,8 @@ struct StructureRow {
   std::string equations;       // thesis equations / figure
   std::string force_handling;  // how the contact force is obtained
   std::string gains;           // the gains used (text)
+  std::string rule;            // the tuning rule that produced them (tuning.hpp kRule*)
+  std::vector<TunedGain> tuned_gains;
   bool applicable = true;
   std::string note;  // why not applicable, or a remark
   RunMetrics metrics;
@@ -82,8 +92,18 @@ struct TaskSetup {
   std::string task;  // "planar" / "sphere"
   Experiment dnl, passive;
   double contact_time_s = 0;
+  // The tuning pose (tuning.hpp): q_c = the joint reference at the planned contact, the
+  // estimate's inertias there in the task's compliance frame at contact (`pose`) and in the
+  // base frame (`pose_base`, R_c0 = I: the frame of the active-stiffness K_c).
+  TuningPose pose, pose_base;
 };
 TaskSetup make_task_setup(const ComparisonSettings& s, const std::string& task);
+
+// The controller of structure `id` (any but the thesis' dnl_pid, passive_pid) on the task,
+// with the tuning rule's gains (tuning.hpp); fills row's label, equations, force handling,
+// gains, rule and tuned gains. Throws std::invalid_argument for an unknown id.
+std::unique_ptr<Controller> make_structure_controller(const TaskSetup& setup, const std::string& id,
+                                                      StructureRow& row);
 
 // Builds and runs one structure on one task (deterministic; safe to call from several
 // threads on the same setup).

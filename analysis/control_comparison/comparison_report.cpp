@@ -39,10 +39,51 @@ json metrics_json(const RunMetrics& m) {
   return j;
 }
 
+// A gain: a number, a vector (its entries) or a matrix (its rows).
+json matrix_json(const Eigen::MatrixXd& M) {
+  if (M.size() == 1) return M(0, 0);
+  json rows = json::array();
+  if (M.cols() == 1) {
+    for (Eigen::Index i = 0; i < M.rows(); ++i) rows.push_back(M(i, 0));
+    return rows;
+  }
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    json r = json::array();
+    for (Eigen::Index k = 0; k < M.cols(); ++k) r.push_back(M(i, k));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+json tuning_json(const StructureRow& r) {
+  json j;
+  j["rule"] = r.rule;
+  j["statement"] = rule_statement(r.rule);
+  json gains = json::object();
+  for (const TunedGain& g : r.tuned_gains) {
+    gains[g.name] = {{"unit", g.unit}, {"value", matrix_json(g.value)}};
+  }
+  j["gains"] = gains;
+  return j;
+}
+
 std::string g3(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.3g", v == 0 ? 0.0 : v);
   return b;
+}
+
+// The diagonal of a gain (its entries when a vector), and "full" when it has off-diagonal
+// entries.
+std::string gain_text(const TunedGain& g) {
+  const Eigen::VectorXd d =
+      g.value.cols() == 1 ? Eigen::VectorXd(g.value.col(0)) : Eigen::VectorXd(g.value.diagonal());
+  std::string s = g.name + " ";
+  if (d.size() > 1) s += g.value.cols() > 1 ? "diag(" : "(";
+  for (Eigen::Index i = 0; i < d.size(); ++i) s += (i ? ", " : "") + g3(d[i]);
+  if (d.size() > 1) s += ")";
+  if (g.value.cols() > 1 && !g.value.isDiagonal(0.0)) s += " full";
+  return s + " " + g.unit;
 }
 
 std::string status_text(const StructureRow& r) {
@@ -51,11 +92,29 @@ std::string status_text(const StructureRow& r) {
   return r.metrics.status + " at " + g3(r.metrics.end_time_s) + " s";
 }
 
+std::string tuning_markdown(const std::vector<StructureRow>& rows) {
+  const TuningTarget t = thesis_dnl_target();
+  std::string md = "\n## Tuning\n\n" + std::string(kTuningStatement) +
+                   " Target: omega_n = " + g3(t.omega_n_rad_s) + " rad/s, zeta = " + g3(t.zeta) +
+                   " (" + kTargetSource +
+                   "); w = omega_n, z = zeta. Full matrices: `control_comparison.json` " +
+                   "(`tuning`).\n\n| task | structure | rule | gains |\n|---|---|---|---|\n";
+  for (const StructureRow& r : rows) {
+    std::string gains;
+    for (const TunedGain& g : r.tuned_gains) gains += (gains.empty() ? "" : "; ") + gain_text(g);
+    if (gains.empty()) gains = r.gains;
+    md += "| " + r.task + " | " + r.label + " | `" + r.rule + "`: " + rule_statement(r.rule) +
+          " | " + gains + " |\n";
+  }
+  return md;
+}
+
 }  // namespace
 
-std::string comparison_json(const ComparisonSettings& s, const std::vector<StructureRow>& rows) {
+std::string comparison_json(const ComparisonSettings& s, const std::vector<StructureRow>& rows,
+                            const std::vector<std::pair<std::string, TuningPose>>& tuning_poses) {
   json j;
-  j["format"] = "puma560-control-comparison/1";
+  j["format"] = "puma560-control-comparison/2";
   j["settings"] = {{"quick", s.quick},
                    {"settle_window_s", s.settle_window_s},
                    {"scenarios", "<task>_dnl_case1.json, <task>_passive_case1.json"}};
@@ -71,6 +130,27 @@ std::string comparison_json(const ComparisonSettings& s, const std::vector<Struc
        "- F^d)"},
       {"torque", "max over t and joints of |tau_j| / limit_j"},
       {"contact_transient", "normal speed delta_dot at the first contact onset"}};
+  const TuningTarget t = thesis_dnl_target();
+  json rules = json::object();
+  for (const char* id :
+       {kRuleThesis, kRuleDecoupled, kRuleJointPd, kRuleJointPid, kRuleDecentralised,
+        kRuleCartesian, kRulePassivity, kRuleExternal, kRuleFilter}) {
+    rules[id] = rule_statement(id);
+  }
+  j["tuning"] = {
+      {"statement", kTuningStatement},
+      {"target", {{"omega_n_rad_s", t.omega_n_rad_s}, {"zeta", t.zeta}, {"from", kTargetSource}}},
+      {"rules", rules}};
+  json poses = json::object();
+  for (const auto& [task, pose] : tuning_poses) {
+    json q = json::array();
+    for (int k = 0; k < kDof; ++k) q.push_back(pose.q_rad[k]);
+    poses[task] = {{"q_c_rad", q},
+                   {"A_kg_m2", matrix_json(pose.A_kg_m2)},
+                   {"Lambda_c", matrix_json(pose.Lambda_c)},
+                   {"axis_mass_kg", matrix_json(pose.axis_mass_kg)}};
+  }
+  j["tuning"]["poses"] = poses;
   json tasks = json::object();
   for (const StructureRow& r : rows) {
     json row;
@@ -79,6 +159,7 @@ std::string comparison_json(const ComparisonSettings& s, const std::vector<Struc
     row["equations"] = r.equations;
     row["force_handling"] = r.force_handling;
     row["gains"] = r.gains;
+    row["tuning"] = tuning_json(r);
     row["applicable"] = r.applicable;
     row["note"] = r.note;
     if (r.applicable) row["metrics"] = metrics_json(r.metrics);
@@ -130,7 +211,7 @@ std::string comparison_markdown(const ComparisonSettings& s,
             r.force_handling + " |\n";
     }
   }
-  md += "\nGains of each row: `control_comparison.json` (`gains`).\n";
+  md += tuning_markdown(rows);
   return md;
 }
 

@@ -34,9 +34,11 @@ const char* kHelp =
     "planar and sphere tasks of the case-1 scenario files of DIR (default: scenarios/ of the data\n"
     "folder: the installed share/puma560 or the source tree) and writes "
     "OUT/control_comparison.json (format\n"
-    "puma560-control-comparison/1) and OUT/control_comparison.md (default OUT:\n"
+    "puma560-control-comparison/2) and OUT/control_comparison.md (default OUT:\n"
     "reports/control_comparison). --threads N (default 2) runs at once, the files do not depend\n"
-    "on N. --quick: every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke "
+    "on N. Gains: one tuning rule, the thesis DNL's omega_n = 158.1 rad/s, zeta = 0.4997 at the\n"
+    "contact pose with each structure's own inertia (the files state each row's rule and gains).\n"
+    "--quick: every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke "
     "test).\n"
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
@@ -119,7 +121,9 @@ int main(int argc, char** argv) {
         throw std::runtime_error(setups[jobs[k].setup].task + " " + jobs[k].id + ": " + errors[k]);
       }
     }
-    write_file(out / "control_comparison.json", comparison_json(s, rows));
+    std::vector<std::pair<std::string, puma::analysis::TuningPose>> poses;
+    for (const TaskSetup& t : setups) poses.emplace_back(t.task, t.pose);
+    write_file(out / "control_comparison.json", comparison_json(s, rows, poses));
     write_file(out / "control_comparison.md", comparison_markdown(s, rows));
     std::cout << comparison_summary(rows);
     return kExitOk;

@@ -13,6 +13,13 @@ ActiveStiffnessController::ActiveStiffnessController(
     DynamicModel estimate, std::vector<int> free_joints, ControlSpace space,
     const Eigen::Matrix3d& R_c0, std::shared_ptr<const JointReference> reference,
     Eigen::VectorXd K_c, Eigen::VectorXd K_v)
+    : ActiveStiffnessController(std::move(estimate), std::move(free_joints), space, R_c0,
+                                std::move(reference), diagonal_gain(K_c), diagonal_gain(K_v)) {}
+
+ActiveStiffnessController::ActiveStiffnessController(
+    DynamicModel estimate, std::vector<int> free_joints, ControlSpace space,
+    const Eigen::Matrix3d& R_c0, std::shared_ptr<const JointReference> reference,
+    Eigen::MatrixXd K_c, Eigen::MatrixXd K_v)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       space_(space),
@@ -25,20 +32,15 @@ ActiveStiffnessController::ActiveStiffnessController(
   if (free_joints_ != (planar ? kPlanarFreeJoints : kAllJoints)) {
     throw std::invalid_argument("active stiffness: free joints do not fit the space");
   }
-  if (K_c_.size() != (planar ? 3 : 6) ||
-      K_v_.size() != static_cast<Eigen::Index>(free_joints_.size())) {
-    throw std::invalid_argument(
-        "active stiffness: K_c needs one entry per compliance coordinate, K_v per joint");
-  }
-  if (!K_c_.allFinite() || !K_v_.allFinite() || K_c_.minCoeff() < 0 || K_v_.minCoeff() < 0) {
-    throw std::invalid_argument("active stiffness: K_c and K_v must be finite and >= 0");
-  }
+  validate_gain_matrix(K_c_, planar ? 3 : 6, false, "active stiffness", "K_c");
+  validate_gain_matrix(K_v_, static_cast<Eigen::Index>(free_joints_.size()), false,
+                       "active stiffness", "K_v");
 }
 
 Eigen::MatrixXd ActiveStiffnessController::joint_stiffness(double t_s) const {
   const JointReferenceSample d = reference_->sample(t_s);
   const Eigen::MatrixXd J = compliance_jacobian(estimate_.kinematics, space_, R_c0_, d.q_rad);
-  return J.transpose() * K_c_.asDiagonal() * J;  // Thesis (2.12)
+  return J.transpose() * K_c_ * J;  // Thesis (2.12)
 }
 
 JointVector ActiveStiffnessController::torque(const ControllerInput& in) const {
@@ -48,7 +50,7 @@ JointVector ActiveStiffnessController::torque(const ControllerInput& in) const {
   const Eigen::VectorXd e_dot = (d.qd_rad_s - in.qd_rad_s)(free_joints_);
   const JointVector Q = gravity_torque(estimate_, in.q_rad);
   JointVector out = JointVector::Zero();
-  out(free_joints_) = K_q * e + K_v_.cwiseProduct(e_dot) + Q(free_joints_);  // Thesis (2.13)
+  out(free_joints_) = K_q * e + K_v_ * e_dot + Q(free_joints_);  // Thesis (2.13)
   return out;
 }
 

@@ -5,7 +5,8 @@
 //   Gamma = K_q (q^d - q) + K_v (q_dot^d - q_dot) + Q      (2.13), Q = g_hat(q)
 // J = J_c(q^d) is the compliance-frame Jacobian (compliance_jacobian.hpp) at the desired
 // configuration (K_q constant for a held pose, the law linear in q as (2.13) reads).
-// K_c [N/m, N m/rad] per compliance coordinate; K_v [N m s/rad] per free joint.
+// K_c [N/m, N m/rad] per compliance coordinate; K_v [N m s/rad] per free joint; or, as
+// symmetric positive semi-definite matrices (gain_matrix.hpp), K_c (m x m) in c and K_v (n x n).
 // At a static equilibrium with an exact gravity model the tool exerts F_e = J^-T K_q dq,
 // i.e. F_e,c = K_c J dq = K_c dX_c to first order in dX: the programmed Cartesian stiffness.
 #pragma once
@@ -13,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "control/gain_matrix.hpp"
 #include "control/joint_reference.hpp"
 #include "control/task_reference.hpp"
 #include "dynamics/dynamic_model.hpp"
@@ -28,6 +30,12 @@ class ActiveStiffnessController final : public Controller {
                             const Eigen::Matrix3d& R_c0,
                             std::shared_ptr<const JointReference> reference, Eigen::VectorXd K_c,
                             Eigen::VectorXd K_v_N_m_s_rad);
+  // The same with full matrices; throws std::invalid_argument unless K_c is m x m, K_v n x n,
+  // both symmetric positive semi-definite.
+  ActiveStiffnessController(DynamicModel estimate, std::vector<int> free_joints, ControlSpace space,
+                            const Eigen::Matrix3d& R_c0,
+                            std::shared_ptr<const JointReference> reference, Eigen::MatrixXd K_c,
+                            Eigen::MatrixXd K_v_N_m_s_rad);
   JointVector torque(const ControllerInput& in) const override;
   // K_q of (2.12) at time t (n x n, free joints).
   Eigen::MatrixXd joint_stiffness(double t_s) const;
@@ -38,7 +46,7 @@ class ActiveStiffnessController final : public Controller {
   ControlSpace space_;
   Eigen::Matrix3d R_c0_;
   std::shared_ptr<const JointReference> reference_;
-  Eigen::VectorXd K_c_, K_v_;
+  Eigen::MatrixXd K_c_, K_v_;
 };
 
 }  // namespace puma

@@ -1,5 +1,7 @@
 #include "control/adaptive_slotine_li_controller.hpp"
 
+#include "control/gain_matrix.hpp"
+
 #include <stdexcept>
 
 namespace puma {
@@ -20,12 +22,12 @@ SlotineLiAdaptiveController::SlotineLiAdaptiveController(
       gains_(std::move(gains)) {
   if (!reference_) throw std::invalid_argument("adaptive Slotine-Li: no joint reference");
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
-  if (gains_.Lambda_1_s.size() != n || gains_.K_D_N_m_s_rad.size() != n ||
-      !(gains_.Lambda_1_s.minCoeff() > 0) || !(gains_.K_D_N_m_s_rad.minCoeff() > 0) ||
+  if (gains_.Lambda_1_s.size() != n || !(gains_.Lambda_1_s.minCoeff() > 0) ||
       !(gains_.Gamma_inverse.minCoeff() >= 0)) {
     throw std::invalid_argument(
-        "adaptive Slotine-Li: Lambda, K_D need n entries > 0, Gamma^-1 entries >= 0");
+        "adaptive Slotine-Li: Lambda needs n entries > 0, Gamma^-1 entries >= 0");
   }
+  validate_gain_matrix(gains_.K_D_N_m_s_rad, n, true, "adaptive Slotine-Li", "K_D");
 }
 
 std::vector<double> SlotineLiAdaptiveController::initial_state() const {
@@ -59,10 +61,7 @@ JointVector SlotineLiAdaptiveController::torque(const ControllerInput& in) const
           : parameter_vector(estimate_);
   const JointVector tau_full = t.Y_r * chi_hat;  // Thesis (2.29)-(2.30), the model part
   JointVector out = JointVector::Zero();
-  for (std::size_t k = 0; k < free_joints_.size(); ++k) {
-    const int j = free_joints_[k];
-    out[j] = tau_full[j] - gains_.K_D_N_m_s_rad[static_cast<Eigen::Index>(k)] * t.r[j];
-  }
+  out(free_joints_) = tau_full(free_joints_) - gains_.K_D_N_m_s_rad * t.r(free_joints_);
   return out;
 }
 

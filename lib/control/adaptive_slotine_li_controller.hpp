@@ -23,8 +23,8 @@
 namespace puma {
 
 struct SlotineLiAdaptiveGains {
-  Eigen::VectorXd Lambda_1_s;                                      // per free joint
-  Eigen::VectorXd K_D_N_m_s_rad;                                   // per free joint
+  Eigen::VectorXd Lambda_1_s;     // per free joint
+  Eigen::MatrixXd K_D_N_m_s_rad;  // n x n, symmetric positive definite (diagonal: per joint)
   ParameterVector Gamma_inverse = ParameterVector::Constant(1.0);  // diagonal of Gamma_a^-1
 };
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/gain_matrix.hpp"
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_space_inertia.hpp"
 
@@ -33,14 +34,26 @@ ComputedTorqueController::ComputedTorqueController(DynamicModel estimate,
                                                    std::vector<int> free_joints,
                                                    std::shared_ptr<const JointReference> reference,
                                                    JointPidGains gains, ModelPoint model_point)
+    : ComputedTorqueController(std::move(estimate), free_joints, std::move(reference),
+                               JointPidMatrixGains{diagonal_gain(gains.Kp), diagonal_gain(gains.Kv),
+                                                   diagonal_gain(gains.Ki)},
+                               model_point) {}
+
+ComputedTorqueController::ComputedTorqueController(DynamicModel estimate,
+                                                   std::vector<int> free_joints,
+                                                   std::shared_ptr<const JointReference> reference,
+                                                   JointPidMatrixGains gains,
+                                                   ModelPoint model_point)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
       gains_(std::move(gains)),
       model_point_(model_point) {
   if (!reference_) throw std::invalid_argument("computed torque: no joint reference");
-  validate_joint_pid_gains(gains_, static_cast<Eigen::Index>(free_joints_.size()),
-                           "computed torque");
+  const auto n = static_cast<Eigen::Index>(free_joints_.size());
+  validate_gain_matrix(gains_.Kp, n, true, "computed torque", "Kp");
+  validate_gain_matrix(gains_.Kv, n, true, "computed torque", "Kv");
+  validate_gain_matrix(gains_.Ki, n, false, "computed torque", "Ki");
 }
 
 JointVector ComputedTorqueController::torque(const ControllerInput& in) const {
@@ -50,8 +63,7 @@ JointVector ComputedTorqueController::torque(const ControllerInput& in) const {
   Eigen::VectorXd z = Eigen::VectorXd::Zero(e.size());
   for (Eigen::Index k = 0; k < z.size() && k < static_cast<Eigen::Index>(in.state.size()); ++k)
     z[k] = in.state[k];
-  const Eigen::VectorXd pid =
-      gains_.Kp.cwiseProduct(e) + gains_.Kv.cwiseProduct(e_dot) + gains_.Ki.cwiseProduct(z);
+  const Eigen::VectorXd pid = gains_.Kp * e + gains_.Kv * e_dot + gains_.Ki * z;
   JointVector tau = JointVector::Zero();
   if (model_point_ == ModelPoint::desired_state) {
     tau = inverse_dynamics(estimate_, d.q_rad, d.qd_rad_s, d.qdd_rad_s2);  // Gamma^d, Thesis (2.22)

@@ -26,6 +26,12 @@ struct JointPidGains {
   Eigen::VectorXd Kp, Kv, Ki;  // diagonals, one per free joint
 };
 
+// The same as n x n matrices (gain_matrix.hpp): Kp, Kv symmetric positive definite, Ki
+// positive semi-definite.
+struct JointPidMatrixGains {
+  Eigen::MatrixXd Kp, Kv, Ki;
+};
+
 enum class ModelPoint {
   desired_state,  // (2.22): A_hat(q^d), H_hat(q^d, q_dot^d), PID gains in torque units
   actual_state,   // (2.23) with u = q_dd^d + PID: gains in acceleration units
@@ -37,6 +43,11 @@ class ComputedTorqueController final : public Controller {
   ComputedTorqueController(DynamicModel estimate, std::vector<int> free_joints,
                            std::shared_ptr<const JointReference> reference, JointPidGains gains,
                            ModelPoint model_point = ModelPoint::desired_state);
+  // The same with full gain matrices; throws std::invalid_argument as validate_gain_matrix.
+  ComputedTorqueController(DynamicModel estimate, std::vector<int> free_joints,
+                           std::shared_ptr<const JointReference> reference,
+                           JointPidMatrixGains gains,
+                           ModelPoint model_point = ModelPoint::desired_state);
   int state_size() const override {
     return static_cast<int>(free_joints_.size());
   }  // int e dt [rad s]
@@ -47,7 +58,7 @@ class ComputedTorqueController final : public Controller {
   DynamicModel estimate_;
   std::vector<int> free_joints_;
   std::shared_ptr<const JointReference> reference_;
-  JointPidGains gains_;
+  JointPidMatrixGains gains_;
   ModelPoint model_point_;
 };
 

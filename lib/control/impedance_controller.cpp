@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "control/compliance_jacobian.hpp"
+#include "control/gain_matrix.hpp"
 #include "control/task_coordinates.hpp"
 #include "dynamics/inverse_dynamics.hpp"
 #include "kinematics/forward_kinematics.hpp"
@@ -51,6 +52,12 @@ JointVector decoupled_position_torque(const DynamicModel& est, const std::vector
 ImpedanceController::ImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
                                          std::shared_ptr<const TaskReference> reference,
                                          Eigen::VectorXd K_c, Eigen::VectorXd B_c)
+    : ImpedanceController(std::move(estimate), std::move(free_joints), std::move(reference),
+                          diagonal_gain(K_c), diagonal_gain(B_c)) {}
+
+ImpedanceController::ImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
+                                         std::shared_ptr<const TaskReference> reference,
+                                         Eigen::MatrixXd K_c, Eigen::MatrixXd B_c)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
@@ -58,11 +65,8 @@ ImpedanceController::ImpedanceController(DynamicModel estimate, std::vector<int>
       B_c_(std::move(B_c)) {
   check_space(reference_, free_joints_, "impedance");
   const Eigen::Index m = task_dimension(reference_->space());
-  if (K_c_.size() != m || B_c_.size() != m || K_c_.minCoeff() < 0 || B_c_.minCoeff() < 0 ||
-      !K_c_.allFinite() || !B_c_.allFinite()) {
-    throw std::invalid_argument(
-        "impedance: K and B need one finite entry >= 0 per compliance coordinate");
-  }
+  validate_gain_matrix(K_c_, m, false, "impedance", "K");
+  validate_gain_matrix(B_c_, m, false, "impedance", "B");
 }
 
 JointVector ImpedanceController::torque(const ControllerInput& in) const {
@@ -81,7 +85,7 @@ JointVector ImpedanceController::torque(const ControllerInput& in) const {
     dX_dot.tail(3) += ref.R_c0 * tw.tail<3>();
   }
   // Fig. 2.8 with (2.14): the force to exert is K dX + B dX_dot, through J_c^T (2.9).
-  const Eigen::VectorXd F = K_c_.cwiseProduct(dX) + B_c_.cwiseProduct(dX_dot);
+  const Eigen::VectorXd F = K_c_ * dX + B_c_ * dX_dot;
   JointVector out = JointVector::Zero();
   const JointVector g = gravity_torque(estimate_, in.q_rad);
   out(free_joints_) = Jc.transpose() * F + g(free_joints_);

@@ -32,19 +32,24 @@ struct ImpedanceParameters {
 };
 
 // Fig. 2.8. K_c, B_c per compliance coordinate (3 planar, 6 spatial: translations then
-// rotations), the nominal pose from the reference (its compliance frame at time t).
+// rotations), or as symmetric positive semi-definite m x m matrices in c (gain_matrix.hpp);
+// the nominal pose from the reference (its compliance frame at time t).
 class ImpedanceController final : public Controller {
  public:
   ImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
                       std::shared_ptr<const TaskReference> reference, Eigen::VectorXd K_c,
                       Eigen::VectorXd B_c);
+  // Throws std::invalid_argument unless K_c, B_c are m x m symmetric positive semi-definite.
+  ImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
+                      std::shared_ptr<const TaskReference> reference, Eigen::MatrixXd K_c,
+                      Eigen::MatrixXd B_c);
   JointVector torque(const ControllerInput& in) const override;
 
  private:
   DynamicModel estimate_;
   std::vector<int> free_joints_;
   std::shared_ptr<const TaskReference> reference_;
-  Eigen::VectorXd K_c_, B_c_;
+  Eigen::MatrixXd K_c_, B_c_;
 };
 
 // Fig. 2.9. State: (d, d_dot) per position coordinate of c.

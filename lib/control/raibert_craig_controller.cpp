@@ -7,27 +7,11 @@
 #include <Eigen/SVD>
 
 #include "control/force_loop.hpp"
+#include "control/gain_matrix.hpp"
 #include "dynamics/inverse_dynamics.hpp"
 #include "sim/plant.hpp"
 
 namespace puma {
-
-namespace {
-
-void require_positive(const Eigen::VectorXd& v, Eigen::Index n, const std::string& what) {
-  if (v.size() != n) {
-    throw std::invalid_argument("Raibert-Craig controller: " + what + " needs " +
-                                std::to_string(n) + " entries, got " + std::to_string(v.size()));
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i]) || v[i] <= 0) {
-      throw std::invalid_argument("Raibert-Craig controller: " + what + "[" + std::to_string(i) +
-                                  "] must be finite and > 0");
-    }
-  }
-}
-
-}  // namespace
 
 Eigen::MatrixXd selection_map(const Eigen::MatrixXd& J_c, const Eigen::VectorXd& selection,
                               SelectionInverse inverse, double min_singular_value) {
@@ -56,6 +40,16 @@ RaibertCraigController::RaibertCraigController(DynamicModel estimate, std::vecto
                                                JointPdGains gains, ForceLoopGains force_gains,
                                                SelectionInverse inverse,
                                                RaibertCraigOptions options)
+    : RaibertCraigController(
+          std::move(estimate), free_joints, std::move(reference),
+          JointPdMatrixGains{diagonal_gain(gains.Kp_N_m_rad), diagonal_gain(gains.Kv_N_m_s_rad)},
+          force_gains, inverse, options) {}
+
+RaibertCraigController::RaibertCraigController(DynamicModel estimate, std::vector<int> free_joints,
+                                               std::shared_ptr<const TaskReference> reference,
+                                               JointPdMatrixGains gains, ForceLoopGains force_gains,
+                                               SelectionInverse inverse,
+                                               RaibertCraigOptions options)
     : estimate_(std::move(estimate)),
       free_joints_(std::move(free_joints)),
       reference_(std::move(reference)),
@@ -69,8 +63,8 @@ RaibertCraigController::RaibertCraigController(DynamicModel estimate, std::vecto
     throw std::invalid_argument("Raibert-Craig controller: free joints do not fit the task space");
   }
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
-  require_positive(gains_.Kp_N_m_rad, n, "Kp");
-  require_positive(gains_.Kv_N_m_s_rad, n, "Kv");
+  validate_gain_matrix(gains_.Kp_N_m_rad, n, true, "Raibert-Craig controller", "Kp");
+  validate_gain_matrix(gains_.Kv_N_m_s_rad, n, true, "Raibert-Craig controller", "Kv");
 }
 
 Eigen::MatrixXd RaibertCraigController::selection_map(const ControllerInput& in) const {
@@ -89,8 +83,7 @@ JointVector RaibertCraigController::torque(const ControllerInput& in) const {
   const Eigen::VectorXd dq = M * c.e_c();  // Fig. 2.11 / (2.20): joint-space error
   const Eigen::VectorXd dq_dot = M * c.e_c_dot();
   JointVector tau = gravity_torque(estimate_, in.q_rad);  // Q of (2.13): gravity compensation
-  tau(free_joints_) +=
-      gains_.Kp_N_m_rad.cwiseProduct(dq) + gains_.Kv_N_m_s_rad.cwiseProduct(dq_dot);
+  tau(free_joints_) += gains_.Kp_N_m_rad * dq + gains_.Kv_N_m_s_rad * dq_dot;
   if (options_.compensate_measured_force) {
     tau(free_joints_) += c.J_0E.transpose() * in.measured_wrench_0E;
   }

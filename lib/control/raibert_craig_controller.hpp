@@ -7,7 +7,8 @@
 // "L.C.P.A." plus gravity compensation on it:
 //   Gamma_p = K_p dq + K_v dq_dot + g_hat(q) [+ J^T F_e],  dq_dot = M S e_c_dot
 // Gamma_F = J_n^T b, the PID force loop (3.28) (force_loop.hpp), Gamma = Gamma_p + Gamma_F.
-// K_p [N m/rad], K_v [N m s/rad] are diagonal joint-space gains (one per free joint).
+// K_p [N m/rad], K_v [N m s/rad] are joint-space gains: diagonal (one per free joint, the
+// printed "L.C.P.A.") or full symmetric positive definite matrices (gain_matrix.hpp).
 //
 // Why the two differ (proofs/chapter2_structures.md §1): with the J^-1 form the position
 // stiffness K_p J_c^-1 S J_c is not symmetric (J_c^-1 S J_c is an oblique projector), a
@@ -36,6 +37,12 @@ struct JointPdGains {
   Eigen::VectorXd Kv_N_m_s_rad;  // diagonal, per free joint
 };
 
+// The same gains as n x n matrices (symmetric positive definite).
+struct JointPdMatrixGains {
+  Eigen::MatrixXd Kp_N_m_rad;
+  Eigen::MatrixXd Kv_N_m_s_rad;
+};
+
 struct RaibertCraigOptions {
   bool compensate_measured_force = true;  // + J^T F_e with the measured wrench
   double min_singular_value = 1e-6;       // of J_c (J^-1 form) or S J_c
@@ -48,6 +55,12 @@ class RaibertCraigController final : public Controller {
   // joints that do not fit the reference's space, no reference.
   RaibertCraigController(DynamicModel estimate, std::vector<int> free_joints,
                          std::shared_ptr<const TaskReference> reference, JointPdGains gains,
+                         ForceLoopGains force_gains, SelectionInverse inverse,
+                         RaibertCraigOptions options = {});
+  // The same with full gain matrices; throws as above (gains not n x n, not symmetric
+  // positive definite).
+  RaibertCraigController(DynamicModel estimate, std::vector<int> free_joints,
+                         std::shared_ptr<const TaskReference> reference, JointPdMatrixGains gains,
                          ForceLoopGains force_gains, SelectionInverse inverse,
                          RaibertCraigOptions options = {});
 
@@ -69,7 +82,7 @@ class RaibertCraigController final : public Controller {
   DynamicModel estimate_;
   std::vector<int> free_joints_;
   std::shared_ptr<const TaskReference> reference_;
-  JointPdGains gains_;
+  JointPdMatrixGains gains_;
   ForceLoopGains force_;
   SelectionInverse inverse_;
   RaibertCraigOptions options_;

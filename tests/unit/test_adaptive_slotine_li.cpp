@@ -62,7 +62,7 @@ AdaptiveRun run(double t_end) {
   const auto ref = puma::testing::planar_cosine_reference();
   SlotineLiAdaptiveGains g;
   g.Lambda_1_s = Eigen::Vector3d::Constant(5.0);
-  g.K_D_N_m_s_rad = Eigen::Vector3d::Constant(30.0);
+  g.K_D_N_m_s_rad = Eigen::Vector3d::Constant(30.0).asDiagonal();
   g.Gamma_inverse = ParameterVector::Constant(20.0);
   const DynamicModel estimate = scaled_model(truth, 1.0);  // the thesis' 100 % model error
   const SlotineLiAdaptiveController c(estimate, kPlanarFreeJoints, ref, g);
