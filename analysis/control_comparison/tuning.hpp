@@ -53,8 +53,7 @@ struct TuningPose {
 
 // Throws std::invalid_argument when J_c(q_c) is singular (sigma_min < 1e-6).
 TuningPose tuning_pose(const DynamicModel& estimate, const std::vector<int>& free_joints,
-                       ControlSpace space, const JointVector& q_c_rad,
-                       const Eigen::Matrix3d& R_c0);
+                       ControlSpace space, const JointVector& q_c_rad, const Eigen::Matrix3d& R_c0);
 
 // Model-based decoupling (inner loops of Fig. 2.9 and Fig. 2.15, adaptive computed torque,
 // the thesis' DNL): error dynamics s^2 + K_v s + K_p per coordinate, so

@@ -2,7 +2,7 @@
 # thesis controllers (test_metrics.cpp) and end-to-end runs of the built binary
 # (test_control_comparison_program.cpp: smoke run, --threads determinism, exit codes).
 puma_add_test(NAME control_comparison_tests LABELS analysis
-  SOURCES test_metrics.cpp test_control_comparison_program.cpp)
+  SOURCES test_metrics.cpp test_control_comparison_program.cpp test_tuning.cpp)
 target_link_libraries(control_comparison_tests PRIVATE control_comparison_lib analysis_test_common nlohmann_json::nlohmann_json)
 target_compile_definitions(control_comparison_tests PRIVATE
   CONTROL_COMPARISON_BINARY="$<TARGET_FILE:control_comparison>"
