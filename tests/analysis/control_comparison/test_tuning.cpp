@@ -55,7 +55,8 @@ struct Loop {
     plant.free_joints = t.dnl.plant.free_joints;
     space = t.dnl.reference->space();
     pose = tuning_pose(dm, plant.free_joints, space, t.pose.q_rad, t.pose.R_c0);
-    pose_base = tuning_pose(dm, plant.free_joints, space, t.pose.q_rad, Eigen::Matrix3d::Identity());
+    pose_base =
+        tuning_pose(dm, plant.free_joints, space, t.pose.q_rad, Eigen::Matrix3d::Identity());
     hold = std::make_shared<ContactHoldReference>(
         space, forward_kinematics(dm.kinematics, pose.q_rad), pose.R_c0, 1e9);
   }
@@ -147,10 +148,10 @@ TEST(TuningRule, CartesianPdGivesImpedanceAndActiveStiffnessTheTargetModes) {
     std::vector<Complex> want;
     add_pairs(want, static_cast<int>(l.n()));
     expect_eigenvalues(l.linearise(imp).eigenvalues, want);
-    const ActiveStiffnessController as(
-        l.dm, l.plant.free_joints, l.space, Eigen::Matrix3d::Identity(), l.joint_hold(),
-        cartesian_pd_gains(kTarget, l.pose_base.Lambda_c).K,
-        joint_pd_gains(kTarget, l.pose.A_kg_m2).Kv_N_m_s_rad);
+    const ActiveStiffnessController as(l.dm, l.plant.free_joints, l.space,
+                                       Eigen::Matrix3d::Identity(), l.joint_hold(),
+                                       cartesian_pd_gains(kTarget, l.pose_base.Lambda_c).K,
+                                       joint_pd_gains(kTarget, l.pose.A_kg_m2).Kv_N_m_s_rad);
     expect_eigenvalues(l.linearise(as).eigenvalues, want);
   }
 }
@@ -175,11 +176,10 @@ TEST(TuningRule, DecentralisedPidGivesEachJointAloneTheTargetModes) {
   for (Eigen::Index k = 0; k < l.n(); ++k) {
     SimulationModel one = l.plant;
     one.free_joints = {l.plant.free_joints[static_cast<std::size_t>(k)]};
-    const DecentralisedPidController c(
-        one.free_joints, l.joint_hold(),
-        JointPidGains{Eigen::VectorXd::Constant(1, g.Kp(k, k)),
-                      Eigen::VectorXd::Constant(1, g.Kv(k, k)),
-                      Eigen::VectorXd::Constant(1, g.Ki(k, k))});
+    const DecentralisedPidController c(one.free_joints, l.joint_hold(),
+                                       JointPidGains{Eigen::VectorXd::Constant(1, g.Kp(k, k)),
+                                                     Eigen::VectorXd::Constant(1, g.Kv(k, k)),
+                                                     Eigen::VectorXd::Constant(1, g.Ki(k, k))});
     std::vector<Complex> want;
     add_pairs(want, 1);
     want.push_back(-kTarget.zeta * kTarget.omega_n_rad_s);
