@@ -7,7 +7,7 @@
 find_package(Threads REQUIRED)
 
 add_library(gain_margins_lib STATIC
-  linear_loop.cpp routh.cpp point_mass_loop.cpp robot_linearisation.cpp force_gain_scaling.cpp
+  linear_loop.cpp routh.cpp sensor_reading.cpp point_mass_loop.cpp robot_linearisation.cpp force_gain_scaling.cpp
   sweep.cpp confirmation.cpp report.cpp)
 target_include_directories(gain_margins_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gain_margins_lib PUBLIC puma560 Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

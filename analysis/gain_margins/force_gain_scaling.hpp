@@ -1,8 +1,9 @@
 // The linearised force loop for other force gains without linearising again: the bracket (3.28)
-// depends on the state only through F = k_e delta, x_n' = J_n q' and z, so its linear part is
-//   C_u = K_f C_z - K_fv [0, J_n],   k_z = K_fi
-// (C_z = -dF/dx), and the position part of the controller does not involve the force gains. The
-// equilibrium q does not depend on them either (only z_eq = -F^d / K_fi does, with an exact model).
+// depends on the state only through the reading F, x_n' = J_n q' and z, so its linear part is
+//   C_u = K_f C_z - K_fv [0, J_n],   d_u = K_f d_z,   k_z = K_fi
+// (C_z = -dF/dx, d_z = -dF/du: the reading solved with the compensation, which does not involve
+// the force gains), and the position part of the controller does not involve them either. The
+// equilibrium q does not depend on them (only z_eq = -F^d / K_fi does, with an exact model).
 #pragma once
 
 #include "control/hybrid_controller.hpp"

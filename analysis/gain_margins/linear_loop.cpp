@@ -34,8 +34,29 @@ OpenLoop continuous_open_loop(const ForceLoopModel& m) {
   l.A.bottomLeftCorner(1, N) = m.C_z;
   l.B = Eigen::VectorXd::Zero(N + 1);
   l.B.head(N) = m.B_p * m.b_dir;
+  l.B(N) = m.d_z;
   l.C = output_row(m);
+  l.D = m.d_u;
   return l;
+}
+
+ForceLoopModel assemble_force_loop(const ForceLoopPieces& p) {
+  const double den = 1.0 - p.D_F.dot(p.c_F);
+  if (!(std::abs(den) > 1e-12))
+    throw std::domain_error("assemble_force_loop: the reading's algebraic loop is singular");
+  const Eigen::RowVectorXd G_x = (p.C_F + p.D_F * p.K_pos_x) / den;
+  const double g_u = p.D_F.dot(p.b_dir) / den;
+  ForceLoopModel m;
+  m.A_p = p.A_p;
+  m.B_p = p.B_p;
+  m.K_pos = p.K_pos_x + p.c_F * G_x;
+  m.b_dir = p.b_dir + g_u * p.c_F;
+  m.C_u = p.C_b + p.d_bF * G_x;
+  m.k_z = p.k_z;
+  m.C_z = -G_x;
+  m.d_u = p.d_bF * g_u;
+  m.d_z = -g_u;
+  return m;
 }
 
 void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double T,
@@ -63,12 +84,18 @@ OpenLoop sampled_open_loop(const ForceLoopModel& m, double sample_period_s) {
   l.A(N, N) = 1;
   l.B = Eigen::VectorXd::Zero(N + 1);
   l.B.head(N) = Gamma * m.b_dir;
+  l.B(N) = sample_period_s * m.d_z;
   l.C = output_row(m);
+  l.D = m.d_u;
   return l;
 }
 
 Eigen::MatrixXd closed_loop_matrix(const OpenLoop& l, double kappa) {
-  return l.A + kappa * l.B * l.C;
+  // u = kappa (C x + D u): the feedthrough of an acceleration-dependent reading solved for u.
+  const double den = 1.0 - kappa * l.D;
+  if (!(std::abs(den) > 1e-12))
+    throw std::domain_error("closed_loop_matrix: 1 - kappa D = 0, the loop has no solution");
+  return l.A + (kappa / den) * l.B * l.C;
 }
 
 Stability stability_of_matrix(const Eigen::MatrixXd& A_cl, double sample_period_s) {
@@ -103,7 +130,7 @@ std::complex<double> loop_gain(const OpenLoop& l, double omega_rad_s) {
   const Eigen::Index N = l.A.rows();
   const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(N, N) - l.A.cast<C>();
   const Eigen::VectorXcd x = M.partialPivLu().solve(l.B.cast<C>());
-  return -(l.C.cast<C>() * x)(0);
+  return -((l.C.cast<C>() * x)(0) + l.D);
 }
 
 Margins margins(const OpenLoop& l, double omega_min_rad_s, double omega_max_rad_s, int grid) {

@@ -6,16 +6,22 @@
 //   plant       x_p' = A_p x_p + B_p tau                (the robot with the environment attached)
 //   controller  tau  = K_pos x_p + b_dir u              (position law + J^T F_e compensation,
 //                                                         and the force torque J_n^T u)
-//               u    = C_u x_p + k_z z                   (the bracket of (3.28), linear part)
-//               z'   = C_z x_p                           (the integral of F^d - F)
-// x_p and z are deviations from an equilibrium; constant terms (F^d) are left out.
+//               u    = C_u x_p + k_z z + d_u u           (the bracket of (3.28), linear part)
+//               z'   = C_z x_p + d_z u                   (the integral of F^d - F)
+// x_p and z are deviations from an equilibrium; constant terms (F^d) are left out. d_u and d_z
+// are zero when the sensor reading is a function of the state (k_e delta); with the (1.85)
+// reading of a moving environment mass the reading depends on the acceleration, hence on the
+// torque, hence on u: the bracket and the integral's rate then have a direct feedthrough from u
+// (assemble_force_loop below solves the reading's algebraic loop, as lib/sim does).
 // Continuous: the controller acts at every instant. Sampled (period T_s), as lib/sim's
 // ControllerTiming::sampled does it: tau and the integrator's rate are computed from the state
-// at t_k and held until t_k+1 (zero-order hold, no computation delay), so
+// at t_k (the (1.85) reading at t_k with the new torque, the simulator's fixed point) and held
+// until t_k+1 (zero-order hold, no computation delay), so
 //   x_p[k+1] = Phi x_p[k] + Gamma tau[k],  Phi = exp(A_p T_s),  Gamma = int_0^T_s exp(A_p s) ds B_p
-//   z[k+1]   = z[k] + T_s C_z x_p[k]       (forward Euler).
-// The loop is broken at u: the open loop has input u, output y = C_u x_p + k_z z, and the closed
-// loop is u = kappa y (kappa = 1 nominal); L = -y/u, so the closed loop is 1 + kappa L = 0.
+//   z[k+1]   = z[k] + T_s (C_z x_p[k] + d_z u[k])   (forward Euler).
+// The loop is broken at u: the open loop has input u, output y = C_u x_p + k_z z + d_u u, and
+// the closed loop is u = kappa y (kappa = 1 nominal); L = -y/u, so the closed loop is
+// 1 + kappa L = 0.
 #pragma once
 
 #include <complex>
@@ -29,17 +35,39 @@ struct ForceLoopModel {
   Eigen::MatrixXd A_p;     // N x N
   Eigen::MatrixXd B_p;     // N x n
   Eigen::MatrixXd K_pos;   // n x N
-  Eigen::VectorXd b_dir;   // n: torque per newton of u (J_n^T)
+  Eigen::VectorXd b_dir;   // n: torque per newton of u (J_n^T, plus the compensation's share
+                           // through an acceleration-dependent reading)
   Eigen::RowVectorXd C_u;  // 1 x N
   double k_z = 0;          // K_fi [1/s]
   Eigen::RowVectorXd C_z;  // 1 x N  (-k_e J_n on the position block)
+  double d_u = 0;          // bracket per newton of u through the reading (-K_f dF/du)
+  double d_z = 0;          // integral rate per newton of u through the reading (-dF/du)
 };
+
+// The pieces of a linearised loop before the reading's algebraic loop is solved: the reading
+// F = C_F x_p + D_F tau (D_F = 0 for a reading of the state), the controller's torque
+// tau = K_pos_x x_p + c_F F + b_dir u (c_F: the J^T F_e compensation, outside the bracket), the
+// bracket u = C_b x_p + d_bF F + k_z z (d_bF = -K_f) and z' = -F.
+struct ForceLoopPieces {
+  Eigen::MatrixXd A_p, B_p;
+  Eigen::RowVectorXd C_F, D_F;  // 1 x N, 1 x n
+  Eigen::MatrixXd K_pos_x;      // n x N
+  Eigen::VectorXd c_F, b_dir;   // n
+  Eigen::RowVectorXd C_b;       // 1 x N
+  double d_bF = 0, k_z = 0;
+};
+// F = G_x x_p + g_u u with G_x = (C_F + D_F K_pos_x) / (1 - D_F c_F), g_u = D_F b_dir / (1 - D_F
+// c_F); then K_pos = K_pos_x + c_F G_x, b_dir' = b_dir + c_F g_u, C_u = C_b + d_bF G_x,
+// d_u = d_bF g_u, C_z = -G_x, d_z = -g_u. Throws std::domain_error when 1 - D_F c_F = 0 (the
+// reading's loop has no solution; lib/sim refuses it too).
+ForceLoopModel assemble_force_loop(const ForceLoopPieces& p);
 
 // The open loop of the state (x_p, z), broken at u. sample_period_s = 0: continuous.
 struct OpenLoop {
   Eigen::MatrixXd A;
   Eigen::VectorXd B;
   Eigen::RowVectorXd C;
+  double D = 0;  // direct feedthrough u -> y (d_u)
   double sample_period_s = 0;
   bool sampled() const noexcept { return sample_period_s > 0; }
 };
@@ -53,7 +81,7 @@ OpenLoop sampled_open_loop(const ForceLoopModel& m, double sample_period_s);
 void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double T,
                      Eigen::MatrixXd& Phi, Eigen::MatrixXd& Gamma);
 
-// A + kappa B C.
+// A + kappa B C / (1 - kappa D). Throws std::domain_error when 1 - kappa D = 0.
 Eigen::MatrixXd closed_loop_matrix(const OpenLoop& l, double kappa = 1);
 
 struct Stability {
@@ -67,7 +95,7 @@ struct Stability {
 Stability stability(const OpenLoop& l, double kappa = 1);
 Stability stability_of_matrix(const Eigen::MatrixXd& A_cl, double sample_period_s);
 
-// L(j w) = -C (jw I - A)^-1 B, or with z = exp(j w T_s) for a sampled loop.
+// L(j w) = -(C (jw I - A)^-1 B + D), or with z = exp(j w T_s) for a sampled loop.
 std::complex<double> loop_gain(const OpenLoop& l, double omega_rad_s);
 
 struct Margins {

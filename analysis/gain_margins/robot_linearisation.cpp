@@ -47,6 +47,24 @@ Eigen::VectorXd plant_rate(const OperatingSetup& s, const JointVector& q, const 
   return out;
 }
 
+// What the sensor reads at (q, q_dot) under the torque tau (lib/sim's sensed_force_N: k_e delta,
+// or the (1.85) interaction force of a moving environment mass at the acceleration tau gives).
+double sensor_reading(const OperatingSetup& s, const JointVector& q, const JointVector& qd,
+                      const JointVector& tau) {
+  const ContactGeometry geo = contact_geometry(s.plant, q, qd);
+  const bool contact = s.plant.environment.has_value();
+  const PlantRates pr = plant_rates(s.plant, s.t0_s, q, qd, geo, geo.pen.delta_m,
+                                    geo.pen.delta_dot_m_s, contact, tau);
+  return sensed_force_N(s.plant, s.t0_s, geo, contact, pr.contact_force_N);
+}
+
+// The controller's input with the force reading F (scalar and wrench, as lib/sim sets them).
+void with_reading(ControllerInput& in, double F) {
+  in.measured_force_N = F;
+  in.measured_wrench_0E.setZero();
+  in.measured_wrench_0E.head<3>() = -F * in.outward_normal_0;
+}
+
 double stiffness(const OperatingSetup& s) {
   return s.plant.environment ? s.plant.environment->stiffness.initial_N_m : 0.0;
 }
@@ -116,8 +134,11 @@ OperatingSetup make_operating_setup(const Experiment& e, double t0_s, double k_e
                      Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), m)};
     }
   }
+  // The scenario's law options, except the contact entry: the frozen reference holds contact
+  // mode with F^d at its full value (the settled contact the analysis is about).
   HybridControllerOptions co;
   co.dnl_inverse = e.scenario.controller.pseudo_inverse;
+  co.passive_damping = e.scenario.controller.passive_damping;
   DynamicModel est = estimate;
   est.options.include_friction = false;
   s.controller =
@@ -251,12 +272,23 @@ RobotLinearisation linearise(const OperatingSetup& s) {
   };
   Eigen::VectorXd x0(2 * n);
   x0 << free_part(q0, free), Eigen::VectorXd::Zero(n);
-  ForceLoopModel& m = L.loop;
-  m.A_p.resize(2 * n, 2 * n);
-  m.B_p.resize(2 * n, n);
-  Eigen::MatrixXd K_total(n, 2 * n);
-  m.C_u.resize(2 * n);
-  m.C_z.resize(2 * n);
+  // The pieces of assemble_force_loop: the plant and the sensor's reading as functions of the
+  // state and the torque, the controller's torque and bracket as functions of the state and of
+  // the reading (an input of the law: with the (1.85) reading of a moving mass it depends on the
+  // torque, and lib/sim solves that loop; for a reading of the state D_F is 0).
+  const double F0 = L.equilibrium.force_N;
+  auto law_at = [&](const JointVector& q, const JointVector& qd, double F) {
+    ControllerInput in = sensed_input(s, q, qd, z0);
+    with_reading(in, F);
+    return s.controller->evaluate(in);
+  };
+  ForceLoopPieces pc;
+  pc.A_p.resize(2 * n, 2 * n);
+  pc.B_p.resize(2 * n, n);
+  pc.C_F.resize(2 * n);
+  pc.D_F.resize(n);
+  Eigen::MatrixXd K_x(n, 2 * n);
+  pc.C_b.resize(2 * n);
   for (Eigen::Index j = 0; j < 2 * n; ++j) {
     const double h = j < n ? kStepQ : kStepQd;
     Eigen::VectorXd xp = x0, xm = x0;
@@ -265,35 +297,46 @@ RobotLinearisation linearise(const OperatingSetup& s) {
     JointVector qp, qdp, qm, qdm;
     unpack(xp, qp, qdp);
     unpack(xm, qm, qdm);
-    m.A_p.col(j) = (plant_rate(s, qp, qdp, tau0) - plant_rate(s, qm, qdm, tau0)) / (2 * h);
-    const ControllerInput ip = sensed_input(s, qp, qdp, z0), im = sensed_input(s, qm, qdm, z0);
-    const HybridEvaluation ep = s.controller->evaluate(ip), em = s.controller->evaluate(im);
-    K_total.col(j) = (free_part(ep.tau_N_m, free) - free_part(em.tau_N_m, free)) / (2 * h);
-    m.C_u(j) = (ep.force_command_N - em.force_command_N) / (2 * h);
-    // z' = F^d - F: its derivative is minus that of the measured force.
-    m.C_z(j) = -(ip.measured_force_N - im.measured_force_N) / (2 * h);
+    pc.A_p.col(j) = (plant_rate(s, qp, qdp, tau0) - plant_rate(s, qm, qdm, tau0)) / (2 * h);
+    pc.C_F(j) = (sensor_reading(s, qp, qdp, tau0) - sensor_reading(s, qm, qdm, tau0)) / (2 * h);
+    const HybridEvaluation ep = law_at(qp, qdp, F0), em = law_at(qm, qdm, F0);
+    K_x.col(j) = (free_part(ep.tau_N_m, free) - free_part(em.tau_N_m, free)) / (2 * h);
+    pc.C_b(j) = (ep.force_command_N - em.force_command_N) / (2 * h);
   }
-  // The plant is affine in tau: unit torques (exact up to rounding).
+  // The plant and the reading are affine in tau, the law in the reading: unit steps (exact up
+  // to rounding).
   for (Eigen::Index j = 0; j < n; ++j) {
     JointVector tp = tau0, tm = tau0;
     tp(free[static_cast<std::size_t>(j)]) += 1;
     tm(free[static_cast<std::size_t>(j)]) -= 1;
-    m.B_p.col(j) =
+    pc.B_p.col(j) =
         (plant_rate(s, q0, JointVector::Zero(), tp) - plant_rate(s, q0, JointVector::Zero(), tm)) /
         2;
+    pc.D_F(j) = (sensor_reading(s, q0, JointVector::Zero(), tp) -
+                 sensor_reading(s, q0, JointVector::Zero(), tm)) /
+                2;
   }
+  const HybridEvaluation fp = law_at(q0, JointVector::Zero(), F0 + 1),
+                         fm = law_at(q0, JointVector::Zero(), F0 - 1);
+  const Eigen::VectorXd K_F = (free_part(fp.tau_N_m, free) - free_part(fm.tau_N_m, free)) / 2;
+  pc.d_bF = (fp.force_command_N - fm.force_command_N) / 2;
   {
     const double h = kStepZ * std::max(1.0, std::abs(z0));
     const double zp = z0 + h, zm = z0 - h;
     const ControllerInput ip = sensed_input(s, q0, JointVector::Zero(), zp),
                           im = sensed_input(s, q0, JointVector::Zero(), zm);
-    m.k_z =
+    pc.k_z =
         (s.controller->evaluate(ip).force_command_N - s.controller->evaluate(im).force_command_N) /
         (2 * h);
   }
-  m.b_dir = L.J_n.transpose();
-  // tau = tau_position + J_n^T u: what is not the bracket's is the position loop's.
-  m.K_pos = K_total - m.b_dir * m.C_u;
+  pc.b_dir = L.J_n.transpose();
+  // tau = tau_position + J_n^T u: what is not the bracket's is the position loop's (and the
+  // J^T F_e compensation's, c_F).
+  pc.K_pos_x = K_x - pc.b_dir * pc.C_b;
+  pc.c_F = K_F - pc.b_dir * pc.d_bF;
+  L.reading = reading_of(*s.plant.environment);
+  L.reading_per_torque = pc.D_F;
+  L.loop = assemble_force_loop(pc);
 
   L.A_free = joint_space_inertia(s.plant.robot, q0)(free, free);
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(L.A_free);

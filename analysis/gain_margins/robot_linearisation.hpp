@@ -5,7 +5,10 @@
 //
 // The reference is frozen at a point of a thesis task (FrozenReference: the pose X^d(t0) and the
 // compliance frame of t0, zero desired rates), the contact is bilateral (the thesis scenarios),
-// and the equilibrium is solved for: q_dot = 0, q_dd = 0 and z' = F^d - k_e delta = 0.
+// and the equilibrium is solved for: q_dot = 0, q_dd = 0 and z' = F^d - k_e delta = 0. The
+// environment's dynamics and sensor are the scenario's (sensor_reading.hpp): the rigid surface,
+// the moving mass read as k_e delta, or the moving mass read by (1.85), whose acceleration-
+// dependent reading is an input of the law that the assembly solves for (assemble_force_loop).
 #pragma once
 
 #include <memory>
@@ -14,6 +17,7 @@
 #include "control/hybrid_controller.hpp"
 #include "experiment/experiment.hpp"
 #include "linear_loop.hpp"
+#include "sensor_reading.hpp"
 #include "sim/plant.hpp"
 
 namespace puma::gain_margins {
@@ -73,9 +77,11 @@ ControllerInput sensed_input(const OperatingSetup& s, const JointVector& q, cons
 struct RobotLinearisation {
   ForceLoopModel loop;  // plant state (q_free, q_dot_free); controller as linear_loop.hpp
   Equilibrium equilibrium;
-  int n = 0;                   // free joints
-  Eigen::MatrixXd A_free;      // true joint-space inertia on the free joints
-  Eigen::RowVectorXd J_n;      // z_c row of J_c (n_in^T J_v) [m/rad]
+  SensorReading reading = SensorReading::moving_mass_penetration;  // the plant's (scenario's)
+  Eigen::RowVectorXd reading_per_torque;  // D_F = dF_m/dtau [N/(N m)]: 0 unless (1.85) moving
+  int n = 0;                              // free joints
+  Eigen::MatrixXd A_free;                 // true joint-space inertia on the free joints
+  Eigen::RowVectorXd J_n;                 // z_c row of J_c (n_in^T J_v) [m/rad]
   double Lambda_nn_kg = 0;     // 1 / (J_n A^-1 J_n^T): the operational-space mass along z_c
   double mobility_per_kg = 0;  // mu = (J_n N)(N^T A^-1 J_n^T), N the unit null vector of S J_c
   double mobility_weighted_per_kg = 0;  // (J_n N)^2 / (N^T A N): with the inertia-weighted inverse

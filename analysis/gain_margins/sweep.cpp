@@ -134,10 +134,13 @@ double worst_mismatch(const std::vector<std::complex<double>>& roots,
   return worst;
 }
 
-CaseResult run_case(const Experiment& e, const SweepSettings& s, const std::vector<double>& scan,
-                    int point, double err) {
+}  // namespace
+
+CaseResult analyse_case(const Experiment& e, const SweepSettings& s,
+                        const std::vector<double>& scan, int point, double err) {
   CaseResult c;
   c.scenario = e.scenario.name;
+  c.reading = reading_of(*e.plant.environment);
   c.controller = e.scenario.controller.type;
   c.pseudo_inverse = e.scenario.controller.pseudo_inverse == PseudoInverse::euclidean
                          ? "euclidean"
@@ -187,10 +190,19 @@ CaseResult run_case(const Experiment& e, const SweepSettings& s, const std::vect
     ReducedModel rm;
     rm.name = name;
     rm.mass_kg = mass;
-    PointMassLoop p{mass,   env.mass_kg, env.damping_N_s_m, s.thesis_k_e_N_m,
-                    fg.K_f, fg.K_fv,     fg.K_fi,           true};
+    rm.reading = c.reading;
+    const PointMassLoop p{.mass_kg = mass,
+                          .M_e_kg = env.mass_kg,
+                          .B_e_N_s_m = env.damping_N_s_m,
+                          .k_e_N_m = s.thesis_k_e_N_m,
+                          .K_f = fg.K_f,
+                          .K_fv = fg.K_fv,
+                          .K_fi = fg.K_fi,
+                          .compensate_measured_force = true,
+                          .reading = c.reading};
     rm.routh = point_mass_routh(p);
-    if (mass + env.mass_kg != 0) rm.roots = polynomial_roots(point_mass_polynomial(p));
+    rm.polynomial = point_mass_polynomial(p);
+    if (rm.polynomial.front() != 0) rm.roots = polynomial_roots(rm.polynomial);
     rm.worst_root_mismatch = worst_mismatch(rm.roots, c.eigenvalues);
     c.reduced.push_back(rm);
   }
@@ -252,7 +264,11 @@ CaseResult run_case(const Experiment& e, const SweepSettings& s, const std::vect
   return c;
 }
 
-}  // namespace
+Experiment with_sensor_reading(const Experiment& e, SensorReading r) {
+  Scenario sc = e.scenario;
+  sc.environment = with_reading(sc.environment, r);
+  return make_experiment(sc);
+}
 
 double task_point_time_s(const Experiment& e, int index) {
   double onset = 0, start = 0, end = 0;
@@ -297,12 +313,35 @@ SweepResult run_sweep(const SweepSettings& s, int threads, const ProgressFn& pro
     std::size_t experiment;
     int point;
     double err;
+    std::optional<std::size_t> comparison;  // index in reading_comparison
   };
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < experiments.size(); ++i)
     for (int p : s.points_per_task)
-      for (double err : s.model_error_percent) jobs.push_back({i, p, err});
-  r.cases.resize(jobs.size());
+      for (double err : s.model_error_percent) jobs.push_back({i, p, err, std::nullopt});
+  const std::size_t main_jobs = jobs.size();
+  // The side-by-side readings: the scenario's own one is its main case (copied below when the
+  // sweep has it), the two others are new experiments.
+  const bool compare =
+      s.compare_readings && !s.points_per_task.empty() && !s.model_error_percent.empty();
+  if (compare) {
+    const std::size_t scenarios = experiments.size();
+    r.reading_comparison.resize(scenarios * kAllSensorReadings.size());
+    for (std::size_t i = 0; i < scenarios; ++i) {
+      const SensorReading own = reading_of(*experiments[i]->plant.environment);
+      for (std::size_t k = 0; k < kAllSensorReadings.size(); ++k) {
+        const std::size_t slot = i * kAllSensorReadings.size() + k;
+        std::size_t ex = i;
+        if (kAllSensorReadings[k] != own) {
+          ex = experiments.size();
+          experiments.push_back(std::make_shared<const Experiment>(
+              with_sensor_reading(*experiments[i], kAllSensorReadings[k])));
+        }
+        jobs.push_back({ex, s.points_per_task.front(), s.model_error_percent.front(), slot});
+      }
+    }
+  }
+  r.cases.resize(main_jobs);
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
@@ -310,8 +349,19 @@ SweepResult run_sweep(const SweepSettings& s, int threads, const ProgressFn& pro
   auto worker = [&] {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       try {
-        r.cases[j] = run_case(*experiments[jobs[j].experiment], s, r.k_e_scan_N_m, jobs[j].point,
-                              jobs[j].err);
+        const Job& jb = jobs[j];
+        // The scenario's own reading in the comparison is its first main case.
+        const bool copy = jb.comparison && jb.experiment < s.scenario_files.size();
+        if (!copy) {
+          CaseResult c =
+              analyse_case(*experiments[jb.experiment], s, r.k_e_scan_N_m, jb.point, jb.err);
+          if (jb.comparison) {
+            c.scenario_reading = false;
+            r.reading_comparison[*jb.comparison] = std::move(c);
+          } else {
+            r.cases[j] = std::move(c);
+          }
+        }
       } catch (const std::exception& ex) {
         errors[j] = ex.what();
       }
@@ -327,6 +377,13 @@ SweepResult run_sweep(const SweepSettings& s, int threads, const ProgressFn& pro
   for (auto& t : pool) t.join();
   for (const auto& m : errors)
     if (!m.empty()) throw std::runtime_error(m);
+  for (std::size_t j = main_jobs; j < jobs.size(); ++j) {
+    const Job& jb = jobs[j];
+    if (jb.experiment >= s.scenario_files.size()) continue;
+    // The first main case of scenario jb.experiment: point_per_task[0], model error [0].
+    const std::size_t per_scenario = s.points_per_task.size() * s.model_error_percent.size();
+    r.reading_comparison[*jb.comparison] = r.cases[jb.experiment * per_scenario];
+  }
   return r;
 }
 

@@ -5,6 +5,9 @@
 //    factor kappa that reaches the boundary from the eigenvalues (the cross-check);
 //  - the reduced point-mass loops (point_mass_loop.hpp) with m = Lambda_nn and m = 1/mu, their
 //    Routh region and roots against the full model's eigenvalues;
+//  all under the sensor reading the scenario simulates (sensor_reading.hpp); and, side by side,
+//  the same case (first task point, first model error) under each of the three readings with the
+//  scenario's other settings (reading_comparison);
 //  - the Routh region of the full model in (K_f, K_fv, K_fi): smallest stable K_fv and largest
 //    stable K_fi at the thesis' other gains;
 //  - a k_e scan over [k_min, k_max] (log grid) and, per T_s, the stable interval of k_e that
@@ -34,6 +37,8 @@ struct SweepSettings {
   int k_e_points_per_decade = 4;
   int bisection_steps = 12;
   double thesis_k_e_N_m = 2000;
+  // Also analyse the first point and model error of every scenario under all three readings.
+  bool compare_readings = true;
 };
 
 struct LoopResult {            // one timing (continuous or one T_s) at the thesis point
@@ -45,7 +50,9 @@ struct LoopResult {            // one timing (continuous or one T_s) at the thes
 
 struct ReducedModel {
   std::string name;    // "Lambda_nn" or "mobility"
-  double mass_kg = 0;  // robot-side m (M_e added by the model)
+  double mass_kg = 0;  // robot-side m (the reading's environment terms added by the model)
+  SensorReading reading = SensorReading::moving_mass_penetration;
+  std::vector<double> polynomial;  // a0 s^3 + a1 s^2 + a2 s + a3
   PointMassRouth routh;
   std::vector<std::complex<double>> roots;
   // The largest relative distance from a root to the nearest eigenvalue of the full model.
@@ -72,6 +79,8 @@ struct PositionLoopResult {
 
 struct CaseResult {
   std::string scenario, controller, pseudo_inverse;
+  SensorReading reading = SensorReading::moving_mass_penetration;  // the one analysed
+  bool scenario_reading = true;  // whether it is the one the scenario simulates
   int point = 0;
   double t0_s = 0;
   double model_error_percent = 0;
@@ -92,11 +101,24 @@ struct CaseResult {
 struct SweepResult {
   SweepSettings settings;
   std::vector<double> k_e_scan_N_m;
-  std::vector<CaseResult> cases;
+  std::vector<CaseResult> cases;  // the scenarios' own readings
+  // Per scenario, its first task point and model error under each reading of
+  // kAllSensorReadings, in that order (empty unless settings.compare_readings).
+  std::vector<CaseResult> reading_comparison;
 };
 
 using ProgressFn = std::function<void(int done, int total)>;
 SweepResult run_sweep(const SweepSettings& s, int threads, const ProgressFn& progress = {});
+
+// One case: the experiment's force loop at task point `point` with a model error of
+// `model_error_percent`, under the experiment's own reading, with the settings' T_s and the
+// k_e scan `k_e_scan_N_m` (may be empty: no k_e intervals).
+CaseResult analyse_case(const Experiment& e, const SweepSettings& s,
+                        const std::vector<double>& k_e_scan_N_m, int point,
+                        double model_error_percent);
+
+// The experiment made again from its scenario with the environment's dynamics and sensor of `r`.
+Experiment with_sensor_reading(const Experiment& e, SensorReading r);
 
 // Task point `index` (0 onset, 1 mid-path, 2 end) of an experiment's reference [s].
 double task_point_time_s(const Experiment& e, int index);
