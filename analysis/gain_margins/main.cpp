@@ -1,7 +1,8 @@
 // gain_margins: when does the thesis' force loop (3.28) go unstable? Linearises the implemented
 // hybrid controllers and the simulator's plant about contact equilibria of the thesis tasks
-// (sweep.hpp), reports margins, Routh regions and the stable k_e per controller sample time,
-// and confirms the boundaries by full-robot simulations (confirmation.hpp). Writes
+// (sweep.hpp), under the sensor reading each scenario simulates and, side by side, under all three
+// (sensor_reading.hpp), reports margins, Routh regions and the stable k_e per controller sample
+// time, and confirms the boundaries by full-robot simulations (confirmation.hpp). Writes
 //   OUT/gain_margins.json (puma560-gain-margins/1), OUT/gain_margins.md.
 // Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an
 // internal error.
@@ -46,8 +47,11 @@ const char* kHelp =
     "inertia-weighted\n"
     "DNL variant of DIR, default the data folder's scenarios/), model errors 0/50/100 %, "
     "continuous and\n"
-    "ZOH-sampled controller (T_s 0.1, 0.5, 1, 2, 5 ms), k_e from 1e2 to 1e6 N/m. Reports gain and "
-    "phase\n"
+    "ZOH-sampled controller (T_s 0.1, 0.5, 1, 2, 5 ms), k_e from 1e2 to 1e6 N/m, under the sensor\n"
+    "reading each file's environment sets (rigid surface, moving mass read as k_e delta, or read "
+    "by\n"
+    "(1.85)); the first case of each file also under all three readings side by side. Reports gain "
+    "and phase\n"
     "margins of the thesis gains, the stable interval of k_e per T_s, the Routh region in (K_f, "
     "K_fv, K_fi)\n"
     "of the point-mass and of the full model, the position loop's damping and T_s limit, and "
