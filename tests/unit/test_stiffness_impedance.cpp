@@ -77,7 +77,8 @@ TEST(ActiveStiffness, StaticPushMeasuresTheProgrammedCartesianStiffness) {
   const auto hold = std::make_shared<HoldJointReference>(pose());
   for (double K_n : {1000.0, 4000.0}) {
     const ActiveStiffnessController c(dm, kPlanarFreeJoints, ControlSpace::planar, p.R_c0, hold,
-                                      Eigen::Vector3d(3000, K_n, 200), Eigen::Vector3d(60, 60, 5));
+                                      Eigen::VectorXd(Eigen::Vector3d(3000, K_n, 200)),
+                                      Eigen::VectorXd(Eigen::Vector3d(60, 60, 5)));
     double tangential = 0;
     const double k = measured_normal_stiffness(c, p, dm, &tangential);
     EXPECT_NEAR(k, K_n, 0.01 * K_n);
@@ -91,7 +92,8 @@ TEST(ActiveStiffness, JointStiffnessIsJTransposeKcJ) {
   const StaticPush p = make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0));
   const auto hold = std::make_shared<HoldJointReference>(pose());
   const ActiveStiffnessController c(dm, kPlanarFreeJoints, ControlSpace::planar, p.R_c0, hold,
-                                    Eigen::Vector3d(3000, 1000, 200), Eigen::Vector3d(60, 60, 5));
+                                    Eigen::VectorXd(Eigen::Vector3d(3000, 1000, 200)),
+                                    Eigen::VectorXd(Eigen::Vector3d(60, 60, 5)));
   // Independent: K_q dq = J^T K_c J dq with J dq from finite differences of the pose.
   const Eigen::MatrixXd Kq = c.joint_stiffness(0);
   EXPECT_LT((Kq - Kq.transpose()).norm(), 1e-9 * Kq.norm());
@@ -118,8 +120,9 @@ TEST(Impedance, WithoutForceMeasurementTheStaticPushMeasuresK) {
   const StaticPush p =
       make_static_push(dm, ControlSpace::planar, pose(), planar_plane_normal(kB0), push_options());
   for (double K_n : {800.0, 2500.0}) {
-    const ImpedanceController c(dm, kPlanarFreeJoints, p.reference, Eigen::Vector3d(3000, K_n, 200),
-                                Eigen::Vector3d(200, 150, 5));
+    const ImpedanceController c(dm, kPlanarFreeJoints, p.reference,
+                                Eigen::VectorXd(Eigen::Vector3d(3000, K_n, 200)),
+                                Eigen::VectorXd(Eigen::Vector3d(200, 150, 5)));
     const double k = measured_normal_stiffness(c, p, dm, nullptr);
     EXPECT_NEAR(k, K_n, 0.01 * K_n);
   }
