@@ -68,7 +68,12 @@ double measured_force_N(const SimulationModel& sm, double t, const ContactGeomet
                         bool in_contact) noexcept {
   if (!sm.environment) return 0;
   const EnvironmentParameters& env = *sm.environment;
-  const double reading = in_contact ? env.stiffness.at(t) * g.pen.delta_m : 0.0;  // §1.4
+  double reading = in_contact ? env.stiffness.at(t) * g.pen.delta_m : 0.0;  // §1.4
+  // (1.85)'s state part B_e x_d + k_e x: exact without an environment mass, the first guess
+  // of the loop solved by the simulator with one.
+  if (in_contact && env.dynamics == EnvironmentDynamics::mass_damper_spring &&
+      env.sensor == ForceSensor::interaction_force)
+    reading += env.damping_N_s_m * g.pen.delta_dot_m_s;
   return reading + sensor_disturbance_N(env, t);
 }
 

@@ -51,10 +51,11 @@ struct ContactGeometry {
 ContactGeometry contact_geometry(const SimulationModel& sm, const JointVector& q_rad,
                                  const JointVector& qd_rad_s);
 
-// The force sensor's reading from the state only: k_e(t) delta in contact (0 otherwise), plus
-// the output disturbance d(t) when the pulse enters at the sensor (sensor_disturbance_N).
-// Exact for ForceSensor::penetration and for the rigid surface; for the (1.85) reading with a
-// moving environment mass (sensor_reads_acceleration) see sensed_force_N.
+// The force sensor's reading from the state only: k_e(t) delta in contact (0 otherwise; plus
+// B_e delta_dot for the (1.85) reading), plus the output disturbance d(t) when the pulse
+// enters at the sensor (sensor_disturbance_N). Exact for ForceSensor::penetration, the rigid
+// surface and (1.85) without an environment mass; with one (sensor_reads_acceleration) see
+// sensed_force_N.
 double measured_force_N(const SimulationModel& sm, double t_s, const ContactGeometry& g,
                         bool in_contact) noexcept;
 
