@@ -335,3 +335,84 @@ TEST(ScenarioLoader, ModelPathIsOptional) {
 
 }  // namespace
 }  // namespace puma
+
+namespace puma {
+namespace {
+
+// The keys of the choices the thesis leaves open (issue 17): optional, with the behaviour of
+// files written before them when absent, named in every error, and written back in full.
+TEST(ScenarioLoader, OpenChoiceKeysRoundTripAndDefaultToTheEarlierBehaviour) {
+  Scenario s = default_scenario(TaskKind::planar, "passive_pid");
+  s.controller.contact_entry = ContactTransition{ContactEntry::sensed_touch, 0.003, 0.4, 0.25};
+  s.controller.passive_damping = PassiveDamping::position_directions;
+  s.environment.dynamics = EnvironmentDynamics::rigid_surface;
+  s.environment.disturbance_input = DisturbanceInput::measured_force;
+  s.environment.standoff_m = 0.002;
+  const Scenario back = parse_scenario(scenario_to_json(s), "roundtrip");
+  EXPECT_TRUE(back == s);
+  EXPECT_EQ(back.controller.contact_entry.rule, ContactEntry::sensed_touch);
+  EXPECT_DOUBLE_EQ(back.controller.contact_entry.approach_speed_m_s, 0.003);
+  EXPECT_EQ(back.environment.dynamics, EnvironmentDynamics::rigid_surface);
+  Scenario changed = s;
+  changed.controller.contact_entry.force_ramp_s = 0.3;
+  EXPECT_FALSE(changed == s);
+  changed = s;
+  changed.environment.sensor = ForceSensor::interaction_force;
+  changed.environment.dynamics = EnvironmentDynamics::mass_damper_spring;
+  EXPECT_FALSE(changed == s);
+
+  json j = default_json(TaskKind::planar);
+  j["controller"].erase("contact_entry");
+  j["controller"].erase("passive_damping");
+  j["environment"].erase("dynamics");
+  j["environment"].erase("sensor");
+  j["environment"].erase("standoff_m");
+  j["environment"]["disturbance"].erase("applied_to");
+  const Scenario old = parse_scenario(j.dump(), "old.json");
+  EXPECT_EQ(old.controller.contact_entry.rule, ContactEntry::clock);
+  EXPECT_EQ(old.controller.contact_entry.force_ramp_s, 0.0);
+  EXPECT_EQ(old.controller.passive_damping, PassiveDamping::joint);
+  EXPECT_EQ(old.environment.dynamics, EnvironmentDynamics::mass_damper_spring);
+  EXPECT_EQ(old.environment.sensor, ForceSensor::penetration);
+  EXPECT_EQ(old.environment.disturbance_input, DisturbanceInput::environment);
+  EXPECT_EQ(old.environment.standoff_m, 0.0);
+}
+
+TEST(ScenarioLoader, OpenChoiceKeysRejectBadValuesNamingTheKey) {
+  json j = default_json(TaskKind::planar);
+  j["controller"]["contact_entry"] = {{"rule", "on_a_whim"}, {"force_ramp_s", 0.0}};
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "controller.contact_entry.rule", "expected \"clock\" or \"sensed_touch\""));
+  j["controller"]["contact_entry"] = {{"rule", "sensed_touch"}, {"force_ramp_s", 0.2}};
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "controller.contact_entry.approach_speed_m_s", "missing"));
+  j["controller"]["contact_entry"] = {
+      {"rule", "clock"}, {"force_ramp_s", 0.2}, {"approach_speed_m_s", 0.004}};
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "controller.contact_entry.approach_speed_m_s", "unknown key"));
+  j["controller"]["contact_entry"] = {{"rule", "clock"}, {"force_ramp_s", -1.0}};
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.contact_entry.force_ramp_s", "in [0"));
+  j = default_json(TaskKind::planar);
+  j["controller"]["passive_damping"] = "everywhere";
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.passive_damping",
+                                       "expected \"joint\" or \"position_directions\""));
+  j = default_json(TaskKind::planar);
+  j["environment"]["dynamics"] = "jelly";
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.dynamics", "rigid_surface"));
+  j = default_json(TaskKind::planar);
+  j["environment"]["sensor"] = "telepathy";
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.sensor", "interaction_force"));
+  j = default_json(TaskKind::planar);
+  j["environment"]["disturbance"]["applied_to"] = "robot";
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.disturbance.applied_to", "measured_force"));
+  j = default_json(TaskKind::planar);
+  j["environment"]["standoff_m"] = 0.5;
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.standoff_m", "in [0, 0.1]"));
+  j = default_json(TaskKind::planar);
+  j["environment"]["dynamics"] = "rigid_surface";
+  j["environment"]["sensor"] = "interaction_force";
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment", "a rigid surface has no environment"));
+}
+
+}  // namespace
+}  // namespace puma
