@@ -58,7 +58,7 @@ const char* kHelp =
     "puma560-normal-mobility/1), normal_mobility.md, mobility_map.svg.\n"
     "--place-sphere: instead, searches N candidate sphere placements (default 20000; centre on a\n"
     "1 cm grid, radius 0.10-0.20 m, u0 and v0 in whole degrees; the path extent, durations and\n"
-    "the approach relative to the contact frame are the library's default (old) sphere task) for\n"
+    "the approach relative to the contact frame are the old reference sphere task's) for\n"
     "the one whose contact path keeps mu >= 0.2 J_n A^-1 J_n^T and mu >= 1.0e-2 /kg at every\n"
     "sample with the largest margin (the smaller of the two as multiples of their thresholds),\n"
     "among those reachable inside the joint limits with sigma_min >= 0.04, limit margin >=\n"
@@ -137,7 +137,9 @@ Options parse_options(int argc, char** argv) {
 
 int run_placement(const Options& o, const puma::Model& model) {
   using namespace puma::normal_mobility;
-  puma::SphereTaskParameters base;  // the library default: the old reference placement
+  // The old placement: the base whose path extent, durations and approach (relative to the
+  // contact frame) every candidate keeps, and the comparison.
+  puma::SphereTaskParameters base = old_sphere_task();
   base.tool_length_m = o.tool_length_m;
   std::fprintf(stderr, "normal_mobility: searching %d sphere placements\n", o.placement.candidates);
   const PlacementSearch s = place_sphere(model, base, o.placement);

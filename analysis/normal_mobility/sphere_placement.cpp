@@ -118,6 +118,19 @@ SphereTaskParameters placed_sphere_task(const SphereTaskParameters& base,
   return p;
 }
 
+SphereTaskParameters old_sphere_task() {
+  SphereTaskParameters p;
+  p.sphere_centre_0_m = Eigen::Vector3d(0.45, 0.60, 0.20);
+  p.sphere_radius_m = 0.15;
+  p.approach_start_0_m = Eigen::Vector3d(0.31, 0.44, 0.41);
+  p.approach_start_orientation = EulerZyz{1.24, 2.51, 1.15};
+  p.u_start_rad = 0.8;
+  p.u_end_rad = 1.1;
+  p.v_start_rad = 4.0;
+  p.v_end_rad = 4.8;
+  return p;
+}
+
 PlacementSearch place_sphere(const Model& model, const SphereTaskParameters& base,
                              const PlacementSearchOptions& o) {
   if (o.candidates < 1) throw std::invalid_argument("place sphere: candidates must be >= 1");

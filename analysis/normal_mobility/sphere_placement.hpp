@@ -76,6 +76,11 @@ struct SpherePlacement {
 SphereTaskParameters placed_sphere_task(const SphereTaskParameters& base,
                                         const SpherePlacement& placement);
 
+// The earlier reference placement (scenarios/variants/*_old_placement.json): centre
+// (0.45, 0.60, 0.20) m, rho 0.15 m, u 0.8-1.1 rad, v 4.0-4.8 rad, the start (0.31, 0.44,
+// 0.41) m with Z-Y-Z angles (1.24, 2.51, 1.15) rad; the other fields the library defaults.
+SphereTaskParameters old_sphere_task();
+
 struct PlacementSearchOptions {
   int candidates = 20000;
   std::uint64_t seed = 1;

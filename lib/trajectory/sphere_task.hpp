@@ -23,21 +23,27 @@ namespace puma {
 
 // Scenario data of the 3-D task (defaults: reachable, inside the joint limits of the
 // default model and away from singularities, checked by
-// TrajectoryReachability.DefaultSphereTaskIsReachableInsideLimitsAndAwayFromSingularities).
+// TrajectoryReachability.DefaultSphereTaskIsReachableInsideLimitsAndAwayFromSingularities;
+// the placement of the reference scenarios, chosen by `normal_mobility --place-sphere` so that
+// the Euclidean DNL law keeps a positive force-loop mobility along the whole contact path,
+// proofs/hybrid_control.md section 7. The earlier placement, centre (0.45, 0.60, 0.20) m,
+// rho 0.15 m, u 0.8-1.1 rad, v 4.0-4.8 rad, is scenarios/variants/*_old_placement.json).
 struct SphereTaskParameters {
   double tool_length_m = 0.1;                                             // l6
-  Eigen::Vector3d sphere_centre_0_m = Eigen::Vector3d(0.45, 0.60, 0.20);  // c
-  double sphere_radius_m = 0.15;                                          // rho
-  Eigen::Vector3d approach_start_0_m = Eigen::Vector3d(0.31, 0.44, 0.41);
-  EulerZyz approach_start_orientation{1.24, 2.51, 1.15};  // R_start, (1.14)
-  double approach_duration_s = 2.0;                       // T1
+  Eigen::Vector3d sphere_centre_0_m = Eigen::Vector3d(0.39, 0.64, 0.39);  // c
+  double sphere_radius_m = 0.14;                                          // rho
+  Eigen::Vector3d approach_start_0_m =
+      Eigen::Vector3d(0.21174404464504445, 0.41386268835699486, 0.367408279884833);
+  EulerZyz approach_start_orientation{1.140170876944551, 1.6731553999241162,
+                                      0.9104737996895909};  // R_start, (1.14)
+  double approach_duration_s = 2.0;                         // T1
   double approach_acceleration_time_s = 0.5;
-  double contact_dwell_s = 0.0;  // Td
-  double u_start_rad = 0.8;      // (3.54): polar angle from z0
-  double u_end_rad = 1.1;
-  double v_start_rad = 4.0;  // azimuth about z0
-  double v_end_rad = 4.8;
-  double path_duration_s = 6.0;  // T2
+  double contact_dwell_s = 0.0;             // Td
+  double u_start_rad = 1.6580627893946132;  // (3.54): polar angle from z0, 95 deg
+  double u_end_rad = 1.9580627893946132;    // u_start + 0.3
+  double v_start_rad = 4.049163864626845;   // azimuth about z0, 232 deg
+  double v_end_rad = 4.849163864626845;     // v_start + 0.8
+  double path_duration_s = 6.0;             // T2
   double path_acceleration_time_s = 1.5;
   // u must stay in [margin, pi - margin]: |sin beta| >= sin(margin) for the Euler angles.
   double euler_margin_rad = 0.17453292519943295;  // 10 deg

@@ -138,7 +138,7 @@ TEST(ReferenceSpheres, DnlCase1RunsPastWhereTheOldPlacementDiverged) {
 // Placing the base task at its own sphere and contact point gives the base task back: the
 // approach is carried rigidly with the contact frame.
 TEST(SpherePlacement, PlacingTheBaseAtItsOwnContactPointReproducesIt) {
-  const SphereTaskParameters base;  // the library default: the old placement
+  const SphereTaskParameters base = old_sphere_task();
   const SphereTaskParameters p =
       placed_sphere_task(base, SpherePlacement{.centre_0_m = base.sphere_centre_0_m,
                                                .radius_m = base.sphere_radius_m,
@@ -164,12 +164,35 @@ TEST(SpherePlacement, PlacingTheBaseAtItsOwnContactPointReproducesIt) {
   EXPECT_NEAR(tq.approach_angle_rad, tb.approach_angle_rad, 1e-12);
 }
 
+// The library default (and so the reference scenarios, ScenarioFiles.TaskGeometryIs...) is the
+// old task placed at the chosen sphere: centre (0.39, 0.64, 0.39) m, rho 0.14 m, u0 95 deg,
+// v0 232 deg (normal_mobility --place-sphere, seed 1).
+TEST(SpherePlacement, LibraryDefaultIsTheOldTaskPlacedAtTheChosenSphere) {
+  constexpr double kDeg = 3.14159265358979323846 / 180;
+  const SphereTaskParameters p = placed_sphere_task(
+      old_sphere_task(), SpherePlacement{.centre_0_m = Eigen::Vector3d(0.39, 0.64, 0.39),
+                                         .radius_m = 0.14,
+                                         .u_start_rad = 95 * kDeg,
+                                         .v_start_rad = 232 * kDeg});
+  const SphereTaskParameters d;
+  EXPECT_LT((p.approach_start_0_m - d.approach_start_0_m).norm(), 1e-14);
+  EXPECT_NEAR(p.approach_start_orientation.alpha_rad, d.approach_start_orientation.alpha_rad,
+              1e-13);
+  EXPECT_NEAR(p.approach_start_orientation.beta_rad, d.approach_start_orientation.beta_rad, 1e-13);
+  EXPECT_NEAR(p.approach_start_orientation.gamma_rad, d.approach_start_orientation.gamma_rad,
+              1e-13);
+  EXPECT_NEAR(p.u_end_rad, d.u_end_rad, 1e-14);
+  EXPECT_NEAR(p.v_end_rad, d.v_end_rad, 1e-14);
+  EXPECT_EQ(p.sphere_centre_0_m, d.sphere_centre_0_m);
+  EXPECT_EQ(p.sphere_radius_m, d.sphere_radius_m);
+}
+
 TEST(SpherePlacement, SearchDoesNotDependOnTheThreadCountAndMeetsItsCriterion) {
   PlacementSearchOptions o;
   o.candidates = 300;
   o.finalists = 3;
   o.threads = 1;
-  const SphereTaskParameters base;
+  const SphereTaskParameters base = old_sphere_task();
   const PlacementSearch a = place_sphere(default_model(), base, o);
   o.threads = 3;
   const PlacementSearch b = place_sphere(default_model(), base, o);
