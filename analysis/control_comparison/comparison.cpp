@@ -35,10 +35,35 @@ double rotation_angle_deg(const Eigen::Matrix3d& R) {
 
 }  // namespace
 
+namespace {
+
+// The hybrid law's phase at a logged sample: its mode, F^d(t) and, in free motion, the point
+// it follows (lib/experiment's rows do the same). Where the law cannot be evaluated (a
+// singular S J_c) the reference's clock stays.
+void law_phase(const HybridController& law, const TraceSample& s, ReferenceSample& ref,
+               double& F_desired_N) {
+  ControllerInput in;
+  in.t_s = s.t_s;
+  in.q_rad = s.q_rad;
+  in.qd_rad_s = s.qd_rad_s;
+  in.in_contact = s.in_contact;
+  in.measured_force_N = s.measured_force_N;
+  in.state = s.controller_state;
+  try {
+    const HybridEvaluation ev = law.evaluate(in);
+    ref.mode = ev.mode;
+    F_desired_N = ev.force_desired_N;
+    if (ev.mode == ControlMode::free_motion) ref.desired.p_0E_m = ev.desired.p_0E_m;
+  } catch (const std::exception&) {
+  }
+}
+
+}  // namespace
+
 RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& reference,
                          const KinematicParameters& kinematics,
                          const JointVector& torque_limits_N_m, double F_desired_N,
-                         double settle_window_s) {
+                         double settle_window_s, const HybridController* law) {
   RunMetrics m;
   m.status = to_string(sim.summary.status);
   m.end_time_s = sim.summary.end_time_s;
@@ -54,7 +79,9 @@ RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& refer
   double sum_f2 = 0;
   int settled_n = 0;
   for (const TraceSample& s : sim.trace) {
-    const ReferenceSample ref = reference.sample(s.t_s);
+    ReferenceSample ref = reference.sample(s.t_s);
+    double F_d = F_desired_N;
+    if (law != nullptr) law_phase(*law, s, ref, F_d);
     const Pose X = forward_kinematics(kinematics, s.q_rad);
     const Eigen::Vector3d e0 = ref.desired.p_0E_m - X.translation();
     const double eo = rotation_angle_deg(ref.desired.R_0E * X.linear().transpose());
@@ -74,7 +101,7 @@ RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& refer
     m.contact_present = true;
     const Eigen::Vector3d ec = ref.R_c0 * e0;
     const double et = std::max(std::abs(ec.x()), std::abs(ec.y()));
-    const double ef = std::abs(s.measured_force_N - F_desired_N);
+    const double ef = std::abs(s.measured_force_N - F_d);
     m.hybrid_max_tangential_error_m = std::max(m.hybrid_max_tangential_error_m, et);
     m.hybrid_max_orientation_error_deg = std::max(m.hybrid_max_orientation_error_deg, eo);
     m.max_force_error_N = std::max(m.max_force_error_N, ef);
@@ -401,8 +428,10 @@ StructureRow run_structure(const TaskSetup& setup, const std::string& id,
   }
   const ControllerGains& g = e.scenario.controller.gains;
   const SimulationResult sim = simulate(e.plant, *c, e.initial_state, e.scenario.simulation);
-  row.metrics = trace_metrics(sim, *e.reference, e.truth.kinematics, e.model.torque_limits_N_m(),
-                              g.F_desired_N, s.settle_window_s);
+  const bool thesis_law = id == "dnl_pid" || id == "passive_pid";
+  row.metrics =
+      trace_metrics(sim, *e.reference, e.truth.kinematics, e.model.torque_limits_N_m(),
+                    g.F_desired_N, s.settle_window_s, thesis_law ? e.controller.get() : nullptr);
   return row;
 }
 

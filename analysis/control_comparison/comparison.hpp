@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "control/hybrid_controller.hpp"
 #include "control/task_reference.hpp"
 #include "experiment/experiment.hpp"
 #include "sim/simulate.hpp"
@@ -48,11 +49,14 @@ struct RunMetrics {
 };
 
 // The metrics above from a simulation of `reference` (the task's), with the tool's
-// kinematics, the torque limits and F^d.
+// kinematics, the torque limits and F^d. With `law` (the thesis' hybrid controllers) the
+// phase, F^d(t) and the free path (its guarded move) are the law's own, as in lib/experiment
+// (contact mode from the sensed touch, F^d ramped); the other structures are measured on the
+// reference's clock.
 RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& reference,
                          const KinematicParameters& kinematics,
                          const JointVector& torque_limits_N_m, double F_desired_N,
-                         double settle_window_s = 0.5);
+                         double settle_window_s = 0.5, const HybridController* law = nullptr);
 
 // One gain as the tuning rule produced it (a scalar is 1 x 1, a diagonal n x 1).
 struct TunedGain {

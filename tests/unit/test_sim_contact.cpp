@@ -10,30 +10,15 @@
 #include "kinematics/jacobian.hpp"
 #include "planar/planar_parameters.hpp"
 #include "sim/simulate.hpp"
+#include "support/contact_scene.hpp"
 
 namespace puma {
 namespace {
 
-JointVector start_pose() {
-  JointVector q;
-  q << 0.3, -1.0, 0.5, 0.2, 0.4, 0.1;
-  return q;
-}
+JointVector start_pose() { return test::contact_start_pose(); }
 
 // A horizontal plane 1 mm below the tool point at the start pose.
-SimulationModel scene(double gap_m = 1e-3) {
-  SimulationModel sm;
-  sm.robot = dynamic_model(default_model());
-  sm.robot.options.include_friction = false;
-  EnvironmentParameters env;
-  PlaneSurface plane;
-  plane.point_0_m = forward_kinematics(sm.robot.kinematics, start_pose()).translation() -
-                    Eigen::Vector3d(0, 0, gap_m);
-  plane.outward_normal_0 = Eigen::Vector3d::UnitZ();
-  env.surface = plane;
-  sm.environment = env;  // k_e = 2000 N/m, B_e = 1 kg/s, M_e = 0.3 kg (thesis §3.3.4)
-  return sm;
-}
+SimulationModel scene(double gap_m = 1e-3) { return test::plane_below_start(gap_m); }
 
 // Gravity compensation, joint damping and J^T F: the tool pushes with F_d(t) along the
 // inward normal. Without joint stiffness the only equilibrium in contact is f = F_d.

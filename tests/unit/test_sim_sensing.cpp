@@ -14,31 +14,15 @@
 #include "dynamics/inverse_dynamics.hpp"
 #include "kinematics/jacobian.hpp"
 #include "sim/simulate.hpp"
+#include "support/contact_scene.hpp"
 
 namespace puma {
 namespace {
 
-JointVector start_pose() {
-  JointVector q;
-  q << 0.3, -1.0, 0.5, 0.2, 0.4, 0.1;
-  return q;
-}
+JointVector start_pose() { return test::contact_start_pose(); }
 
-// A horizontal plane `gap_m` below the tool point at the start pose (k_e = 2000 N/m,
-// B_e = 1 kg/s, M_e = 0.3 kg, the thesis' values).
 SimulationModel scene(EnvironmentDynamics dynamics, double gap_m = 1e-3) {
-  SimulationModel sm;
-  sm.robot = dynamic_model(default_model());
-  sm.robot.options.include_friction = false;
-  EnvironmentParameters env;
-  PlaneSurface plane;
-  plane.point_0_m = forward_kinematics(sm.robot.kinematics, start_pose()).translation() -
-                    Eigen::Vector3d(0, 0, gap_m);
-  plane.outward_normal_0 = Eigen::Vector3d::UnitZ();
-  env.surface = plane;
-  env.dynamics = dynamics;
-  sm.environment = env;
-  return sm;
+  return test::plane_below_start(gap_m, dynamics);
 }
 
 // Gravity compensation, joint damping, a push F_d along the inward normal and a

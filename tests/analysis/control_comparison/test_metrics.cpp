@@ -27,7 +27,7 @@ void expect_metrics_match_the_experiment_summary(const Experiment& e) {
   const ExperimentSummary& x = r.summary;
   const RunMetrics m =
       trace_metrics(r.simulation, *e.reference, e.truth.kinematics, e.model.torque_limits_N_m(),
-                    e.scenario.controller.gains.F_desired_N, 0.5);
+                    e.scenario.controller.gains.F_desired_N, 0.5, e.controller.get());
   ASSERT_EQ(m.status, "completed");
   ASSERT_TRUE(x.free_motion.present && x.contact.present);
   const double tol = 1e-12;

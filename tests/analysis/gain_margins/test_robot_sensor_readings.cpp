@@ -242,7 +242,11 @@ TEST(RobotSensorReadings, ProgramFollowsTheEnvironmentOfTheScenarioFiles) {
   TempDir d;
   const std::filesystem::path in = d.path() / "scenarios", out = d.path() / "out";
   std::filesystem::create_directories(in);
-  for (const char* name : {"planar_dnl_case1.json", "sphere_dnl_case1.json"}) {
+  // The quick run's cases: two reference runs and the old-placement 3-D DNL variant (the
+  // unstable case it keeps).
+  std::filesystem::create_directories(in / "variants");
+  for (const char* name : {"planar_dnl_case1.json", "sphere_dnl_case1.json",
+                           "variants/sphere_dnl_case1_old_placement.json"}) {
     nlohmann::ordered_json j = nlohmann::ordered_json::parse(slurp(scenario_path(name)));
     j["environment"]["dynamics"] = "rigid_surface";
     j["environment"]["sensor"] = "penetration";
