@@ -101,5 +101,25 @@ if [ -f "$good/trace.csv" ]; then
   expect_refusal "a row with a bad number" "$tmp/badnumber" "not a number"
 fi
 
+# A chattering run's summary lists tens of thousands of contact events (the variant
+# planar_dnl_case1_unilateral: 17 830, 2 MB): the script used to parse them with bash regular
+# expressions and took over 10 min; it must plot such a run like any other (60 s guard).
+if [ -f "$good/trace.csv" ]; then
+  mkdir -p "$tmp/chatter"
+  cp "$good/trace.csv" "$tmp/chatter/"
+  awk 'BEGIN { for (i = 0; i < 20000; ++i) printf "%s{\"t_s\": %.6f, \"kind\": \"%s\", \"normal_speed_m_s\": 0.001}", (i ? ", " : ""), 3 + i * 1e-5, (i % 2 ? "release" : "onset") }' >"$tmp/events.txt"
+  tr -d '\n' <"$good/summary.json" | awk -v events="$tmp/events.txt" \
+    'BEGIN { getline ev < events } { sub(/"events": \[[^]]*\]/, "\"events\": [" ev "]"); print }' \
+    >"$tmp/chatter/summary.json"
+  if ! grep -q '"release"' "$tmp/chatter/summary.json"; then
+    fail "the chattering summary was not built"
+  elif timeout 60 "$plot" "$tmp/chatter" "$tmp/chatter/fig" >"$tmp/chatter.log" 2>&1 &&
+      [ "$(ls "$tmp/chatter/fig"/*.svg 2>/dev/null | wc -l)" -eq 9 ]; then
+    ok "a summary with 20 000 contact events plots its 9 panels"
+  else
+    fail "a summary with 20 000 contact events: $(tail -2 "$tmp/chatter.log")"
+  fi
+fi
+
 echo "plot_experiment_test: $((SECONDS - start)) s, $failures failure(s)"
 [ "$failures" -eq 0 ]
