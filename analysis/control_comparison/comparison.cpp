@@ -171,11 +171,13 @@ namespace {
 Eigen::VectorXd constant(Eigen::Index n, double v) { return Eigen::VectorXd::Constant(n, v); }
 
 // The push of the structures without a force loop (pushed_reference.hpp); K_normal_N_m = 0:
-// no programmed stiffness (the integral laws), d0 = F^d / k_e.
+// no programmed stiffness (the integral laws), d0 = F^d / k_e; plus the scenario's standoff
+// (the surface lies that far beyond the planned contact point).
 std::shared_ptr<const TaskReference> pushed(const TaskSetup& t, double K_normal_N_m) {
   const Experiment& e = t.dnl;
   const double d0 = push_depth_m(e.scenario.controller.gains.F_desired_N, K_normal_N_m,
-                                 e.scenario.environment.stiffness.initial_N_m);
+                                 e.scenario.environment.stiffness.initial_N_m) +
+                    e.scenario.environment.standoff_m;
   std::optional<SphereCentre> sphere;
   if (e.scenario.task_kind() == TaskKind::sphere) {
     const auto& p = std::get<SphereTaskParameters>(e.scenario.task);
