@@ -135,7 +135,7 @@ TEST(TuningRule, JointPdGivesTheRaibertCraigLoopTheTargetModesOnBothTasks) {
       std::vector<Complex> want;
       add_pairs(want, static_cast<int>(l.n()));
       want.push_back(0);  // the force integral, idle in free motion
-      expect_eigenvalues(l.linearise(c).eigenvalues, want);
+      EXPECT_NO_FATAL_FAILURE(expect_eigenvalues(l.linearise(c).eigenvalues, want));
     }
   }
 }
@@ -147,12 +147,12 @@ TEST(TuningRule, CartesianPdGivesImpedanceAndActiveStiffnessTheTargetModes) {
     const ImpedanceController imp(l.dm, l.plant.free_joints, l.hold, k.K, k.B);
     std::vector<Complex> want;
     add_pairs(want, static_cast<int>(l.n()));
-    expect_eigenvalues(l.linearise(imp).eigenvalues, want);
+    EXPECT_NO_FATAL_FAILURE(expect_eigenvalues(l.linearise(imp).eigenvalues, want));
     const ActiveStiffnessController as(l.dm, l.plant.free_joints, l.space,
                                        Eigen::Matrix3d::Identity(), l.joint_hold(),
                                        cartesian_pd_gains(kTarget, l.pose_base.Lambda_c).K,
                                        joint_pd_gains(kTarget, l.pose.A_kg_m2).Kv_N_m_s_rad);
-    expect_eigenvalues(l.linearise(as).eigenvalues, want);
+    EXPECT_NO_FATAL_FAILURE(expect_eigenvalues(l.linearise(as).eigenvalues, want));
   }
 }
 
@@ -164,7 +164,7 @@ TEST(TuningRule, JointPidPutsTheIntegralPoleOnThePairsRealPart) {
   std::vector<Complex> want;
   add_pairs(want, static_cast<int>(l.n()));
   for (Eigen::Index i = 0; i < l.n(); ++i) want.push_back(-kTarget.zeta * kTarget.omega_n_rad_s);
-  expect_eigenvalues(l.linearise(c).eigenvalues, want);
+  EXPECT_NO_FATAL_FAILURE(expect_eigenvalues(l.linearise(c).eigenvalues, want));
 }
 
 // Decentralised PID is diagonal by definition: the rule holds for each joint alone (the
@@ -217,13 +217,13 @@ TEST(TuningRule, DecoupledPdAndTheImpedanceFilterGiveTheInnerLoopAndTheFilterThe
   std::vector<Complex> want;
   add_pairs(want, static_cast<int>(l.n()));
   want.push_back(0);  // the force integral, idle in free motion
-  expect_eigenvalues(l.linearise(ext).eigenvalues, want);
+  EXPECT_NO_FATAL_FAILURE(expect_eigenvalues(l.linearise(ext).eigenvalues, want));
   // Fig. 2.9 without a force: the filter (Lambda s^2 + B s + K per axis) beside the inner loop.
   const AdmittanceImpedanceController adm(l.dm, l.plant.free_joints, l.hold,
                                           impedance_filter(kTarget, l.pose.axis_mass_kg), inner);
   want.pop_back();
   add_pairs(want, static_cast<int>(l.pose.axis_mass_kg.size()));
-  expect_eigenvalues(l.linearise(adm).eigenvalues, want);
+  EXPECT_NO_FATAL_FAILURE(expect_eigenvalues(l.linearise(adm).eigenvalues, want));
 }
 
 // The external loop's cubic s^3 + 2 z w s^2 + w^2 s + w^2 k_e C_i has its three roots on
