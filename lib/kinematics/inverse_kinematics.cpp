@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -14,13 +15,17 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-// Wraps an angle into (-pi, pi]. The solver's angles are sums of at most two atan2 values
-// and a pi, so a few compare-and-subtract steps are exact and much cheaper than
-// std::remainder.
+// Wraps an angle into (-pi, pi] in O(1). The solver's angles are sums of at most two atan2
+// values and a pi (|x| < 4 pi): one or two compare-and-subtract steps are much cheaper than
+// std::remainder, which takes anything larger (a loop there would run for ever on 1e16).
 double wrap_angle(double x) noexcept {
-  while (x > kPi) x -= kTwoPi;
-  while (x <= -kPi) x += kTwoPi;
-  return x;
+  if (std::abs(x) < 4 * kPi) {
+    while (x > kPi) x -= kTwoPi;
+    while (x <= -kPi) x += kTwoPi;
+    return x;
+  }
+  const double r = std::remainder(x, kTwoPi);  // [-pi, pi]
+  return r <= -kPi ? r + kTwoPi : r;
 }
 
 // The alias x + 2 pi k nearest to `target`.
@@ -108,6 +113,12 @@ std::optional<double> alias_within_limits(double x, double lower, double upper,
   return best;
 }
 
+std::string format_angle(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
 double seed_distance(const JointVector& q, const JointVector& seed, SeedDistance kind) {
   const JointVector d = q - seed;
   return kind == SeedDistance::l2 ? d.norm() : d.cwiseAbs().maxCoeff();
@@ -119,6 +130,18 @@ bool IkResult::infinitely_many() const noexcept {
   for (int i = 0; i < count; ++i)
     if (solutions[i].flags & kIkOneParameterFamily) return true;
   return false;
+}
+
+void validate_seed(const JointVector& seed_rad) {
+  for (int j = 0; j < kDof; ++j) {
+    if (!std::isfinite(seed_rad[j]))
+      throw std::invalid_argument("IK seed has a non-finite joint angle (joint " +
+                                  std::to_string(j + 1) + ")");
+    if (std::abs(seed_rad[j]) > kMaxSeedAngleRad)
+      throw std::invalid_argument("IK seed joint " + std::to_string(j + 1) + " is " +
+                                  format_angle(seed_rad[j]) + " rad; a seed must lie within +-" +
+                                  format_angle(kMaxSeedAngleRad) + " rad");
+  }
 }
 
 void validate_pose(const Pose& X, double tolerance) {
@@ -140,8 +163,7 @@ void validate_pose(const Pose& X, double tolerance) {
 
 IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, const IkOptions& opt) {
   validate_pose(X_0E, opt.orthonormal_tolerance);
-  if (opt.seed_rad && !opt.seed_rad->allFinite())
-    throw std::invalid_argument("IK seed has a non-finite joint angle");
+  if (opt.seed_rad) validate_seed(*opt.seed_rad);
   const double tol = opt.singular_length_tolerance_m;
 
   IkResult result;
@@ -241,7 +263,9 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, cons
   }
 
   // ---- wrist, (1.44)-(1.59) ----
-  const double theta4_seed = opt.seed_rad ? (*opt.seed_rad)[3] : 0.0;
+  // Wrapped before its cosine and sine are taken, so that the trigonometry reused by the
+  // residual is that of the canonical angle.
+  const double theta4_seed = opt.seed_rad ? wrap_angle((*opt.seed_rad)[3]) : 0.0;
   std::array<IkSolution, 8> all{};
   std::array<JointTrigonometry, 8> trig{};
   int n_all = 0;
@@ -314,8 +338,11 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, cons
       }
       s.flags |= kIkWithinLimits;
     }
-    // 2 pi aliases leave the cosines and sines unchanged.
-    const Pose X = forward_kinematics(p, trig[i]);
+    // The residual is that of the q returned. A 2 pi alias leaves the cosines and sines
+    // unchanged only up to the rounding of q + 2 pi k, so an aliased solution is evaluated
+    // again from its own angles (the others reuse the solver's trigonometry).
+    const Pose X = (s.flags & kIkAliased) ? forward_kinematics(p, s.q_rad)
+                                          : forward_kinematics(p, trig[i]);
     s.position_error_m = (X.translation() - X_0E.translation()).norm();
     s.rotation_error_rad = rotation_angle_between(X_0E.linear(), X.linear());
     result.solutions[result.count++] = s;

@@ -110,8 +110,8 @@ struct IkResult {
 // All solutions of X_0E(q) = X_0E_desired, (1.19)-(1.59), with the tool length and joint
 // limits of `p`.
 // Throws std::invalid_argument when the pose has a non-finite entry or its rotation is not
-// orthonormal with det +1 within options.orthonormal_tolerance, or when the seed is not
-// finite.
+// orthonormal with det +1 within options.orthonormal_tolerance, or when a seed angle is
+// not finite or beyond kMaxSeedAngleRad.
 IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E_desired,
                             const IkOptions& options = {});
 
@@ -125,5 +125,14 @@ std::array<const char*, 6> ik_flag_names();               // indexed by bit posi
 // Throws std::invalid_argument unless every entry of the top 3x4 is finite and the
 // rotation is orthonormal with det +1 within `tolerance` (max-norm of R^T R - I).
 void validate_pose(const Pose& X, double tolerance);
+
+// The largest seed angle accepted (rad, about 159 turns). A double near 1e16 cannot hold an
+// angle to better than a radian, so a seed must be bounded for its 2 pi alias to reproduce
+// the pose; within this bound the alias is exact to about 1e-13 rad.
+inline constexpr double kMaxSeedAngleRad = 1000.0;
+
+// Throws std::invalid_argument unless every seed angle is finite and within
+// +-kMaxSeedAngleRad; the message names the joint.
+void validate_seed(const JointVector& seed_rad);
 
 }  // namespace puma

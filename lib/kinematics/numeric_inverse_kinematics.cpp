@@ -25,6 +25,9 @@ constexpr double kLambdaMax = 1e10;
 constexpr double kPolish = 1e-14;     // polish target (m, rad): a few ulps of the FK
 constexpr int kPolishRejections = 6;  // rejected steps in a row that end the polish
 constexpr int kStallWindow = 15;      // steps over which a descent must halve its error
+// The closed form's bound on seeds (kMaxSeedAngleRad), restated to keep this file
+// independent of it: beyond, a double cannot hold the angle well enough to be wrapped.
+constexpr double kMaxStartAngleRad = 1000.0;
 
 double wrap(double x) noexcept {
   const double r = std::remainder(x, kTwoPi);  // [-pi, pi]
@@ -145,8 +148,11 @@ NumericIkDescent descend(const KinematicParameters& p, const Pose& X_d, const Jo
     }
   }
   out.q_rad = q;
-  if (!box)
+  if (!box) {
+    // The residual reported is that of the wrapped angles returned, not of q.
     for (int i = 0; i < kDof; ++i) out.q_rad[i] = wrap(q[i]);
+    if (out.q_rad != q) err = pose_error(p, X_d, out.q_rad);
+  }
   out.position_error_m = err.position_m;
   out.rotation_error_rad = err.rotation_rad;
   out.iterations = it;
@@ -191,6 +197,8 @@ NumericIkDescent numeric_ik_descent(const KinematicParameters& p, const Pose& X_
   validate_options(p, options);
   if (!q0_rad.allFinite())
     throw std::invalid_argument("numeric IK: the start has a non-finite joint angle");
+  if (q0_rad.cwiseAbs().maxCoeff() > kMaxStartAngleRad)
+    throw std::invalid_argument("numeric IK: a start angle is beyond +-1000 rad");
   return descend(p, X_0E_desired, q0_rad, options, options.tolerance);
 }
 

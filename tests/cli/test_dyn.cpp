@@ -310,6 +310,23 @@ void expect_bad_input(const std::vector<std::string>& extra_or_replacement,
   EXPECT_NE(r.err.find(message), std::string::npos) << cmd << "\nstderr: " << r.err;
 }
 
+// Finite inputs whose products overflow a double (q_dot^2 = 1e400) are bad input with a
+// message, in both output forms; once they printed nan and null with exit 0.
+TEST(DynCommand, InputsThatOverflowTheResultAreBadInputNotNan) {
+  const std::string z = "0,0,0,0,0,0";
+  for (const bool json : {false, true}) {
+    std::vector<std::string> args = {"dyn", "--q", z, "--qd", "0,1e200,0,0,0,0", "--qdd", z};
+    if (json) args.push_back("--json");
+    EXPECT_NO_FATAL_FAILURE(expect_bad_input(args, "is not finite"));
+    args = {"dyn", "--q", z, "--qd", z, "--qdd", "1e308,1e308,1e308,1e308,1e308,1e308"};
+    if (json) args.push_back("--json");
+    EXPECT_NO_FATAL_FAILURE(expect_bad_input(args, "is not finite"));
+  }
+  // The largest inputs that stay finite are computed as before.
+  const Outcome ok = run_puma({"dyn", "--q", z, "--qd", "0,1e100,0,0,0,0", "--qdd", z, "--json"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
 TEST(DynCommand, BadInputIsBadUsage) {
   const std::string z = "0,0,0,0,0,0";
   for (const char* bad : {"nan", "NaN", "inf", "-inf", "abc", "1e999", "0x1"}) {

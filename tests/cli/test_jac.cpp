@@ -123,6 +123,18 @@ TEST(JacCommand, UnknownFrameOrPointIsBadUsage) {
   EXPECT_NE(p.err.find("--point"), std::string::npos) << p.err;
 }
 
+// A tool of 1e308 m printed det J = -inf with exit 0: --tool takes the model file's range.
+TEST(JacCommand, AToolLengthBeyondTheModelRangeIsBadUsage) {
+  for (const char* l6 : {"1e308", "-5.000001", "6"}) {
+    const Outcome r = jac({"--q", join17(kQ), "--tool", l6});
+    EXPECT_EQ(r.exit_code, 2) << l6 << "\n" << r.out;
+    EXPECT_TRUE(r.out.empty()) << l6;
+    EXPECT_NE(r.err.find("--tool: expected a length in [-5, 5] m"), std::string::npos) << r.err;
+  }
+  const Outcome ok = jac({"--q", join17(kQ), "--tool", "-5", "--json"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
 TEST(JacCommand, WithoutJsonPrintsAReadableTable) {
   const Outcome r = jac({"--q", join17(kQ)});
   ASSERT_EQ(r.exit_code, 0) << r.err;

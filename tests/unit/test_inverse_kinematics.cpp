@@ -257,6 +257,56 @@ TEST(InverseKinematics, RejectsNonFiniteSeed) {
                std::invalid_argument);
 }
 
+TEST(InverseKinematics, RejectsASeedBeyondTheBoundNamingTheJoint) {
+  // At a wrist-singular pose theta4 comes from the seed: 1e16 rad once made the angle wrap
+  // loop for ever, and 1e10 returned angles whose pose was off by up to a radian.
+  for (double huge : {1e16, 1e10, 1000.5, -2e3}) {
+    IkOptions opt;
+    opt.seed_rad = JointVector::Zero();
+    (*opt.seed_rad)[3] = huge;
+    try {
+      (void)inverse_kinematics(params(), forward_kinematics(params(), qz()), opt);
+      ADD_FAILURE() << "a seed of " << huge << " rad was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("seed joint 4"), std::string::npos) << e.what();
+    }
+  }
+  IkOptions ok;
+  ok.seed_rad = JointVector::Constant(kMaxSeedAngleRad);
+  EXPECT_NO_THROW((void)inverse_kinematics(params(), forward_kinematics(params(), qz()), ok));
+}
+
+// Every residual reported is that of the angles returned, evaluated again by the DH product,
+// for seeds up to the bound, at wrist-singular and regular poses, with and without limits.
+TEST(InverseKinematics, EveryReportedResidualIsThatOfTheReturnedAngles) {
+  const auto& p = params();
+  std::vector<JointVector> poses = testing::random_configurations(default_model(), 200, 77);
+  for (int i = 0; i < 40; ++i) poses[i][4] = 0;  // wrist singular
+  const auto seeds = testing::random_configurations(default_model(), 200, 78);
+  int aliased = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const Pose X = forward_kinematics(p, poses[k]);
+    for (bool limits : {false, true}) {
+      IkOptions opt;
+      opt.apply_joint_limits = limits;
+      opt.seed_rad = seeds[k] * (kMaxSeedAngleRad / 4.0);  // |angle| up to about 1000 rad
+      opt.seed_rad = opt.seed_rad->cwiseMax(-kMaxSeedAngleRad).cwiseMin(kMaxSeedAngleRad);
+      const IkResult r = inverse_kinematics(p, X, opt);
+      for (int i = 0; i < r.count; ++i) {
+        const IkSolution& s = r.solutions[i];
+        aliased += (s.flags & kIkAliased) != 0;
+        const Pose Xs = forward_kinematics_dh(p, s.q_rad);
+        const double position_m = (Xs.translation() - X.translation()).norm();
+        // The reported residual is the honest one, and the honest one is small.
+        ASSERT_NEAR(s.position_error_m, position_m, 1e-13) << "pose " << k;
+        ASSERT_LT(position_m, 1e-9) << "pose " << k << " seed " << opt.seed_rad->transpose();
+        ASSERT_LT(s.rotation_error_rad, 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(aliased, 100);  // the seeds did move the angles far from (-pi, pi]
+}
+
 TEST(InverseKinematics, JointLimitFilterKeepsOnlySolutionsInsideTheLimits) {
   const auto& p = params();
   IkOptions opt;

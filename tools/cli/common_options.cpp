@@ -1,5 +1,6 @@
 #include "common_options.hpp"
 
+#include <cmath>
 #include <numbers>
 
 namespace puma::cli {
@@ -12,8 +13,8 @@ OptionSpec model_option() {
 
 OptionSpec tool_option() {
   return {"--tool", OptionKind::value, "L6",
-          "tool length l6 in metres along z6, (1.9); default: the model's\n"
-          "tool_length_m (0 in the embedded model)"};
+          "tool length l6 in metres along z6, (1.9), within [-5, 5] as in a\n"
+          "model file; default: the model's tool_length_m (0 in the embedded model)"};
 }
 
 OptionSpec json_option() {
@@ -37,9 +38,21 @@ Model model_from_args(const ParsedArgs& args) {
 }
 
 KinematicParameters kinematics_from_args(const Model& model, const ParsedArgs& args) {
-  if (const std::string* l6 = args.value("--tool"))
-    return kinematic_parameters(model, parse_finite(*l6, "--tool"));
+  if (const std::string* l6 = args.value("--tool")) {
+    const double l6_m = parse_finite(*l6, "--tool");
+    // The range a model file accepts for tool_length_m: a 1e308 m tool overflows det J.
+    if (std::abs(l6_m) > kMaxToolLength_m)
+      throw UsageError("--tool: expected a length in [-5, 5] m, got " + *l6);
+    return kinematic_parameters(model, l6_m);
+  }
   return kinematic_parameters(model);
+}
+
+void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value,
+                           const std::string& what) {
+  if (!value.allFinite())
+    throw UsageError("the result " + what +
+                     " is not finite: the inputs are beyond the range of double arithmetic");
 }
 
 JointVector joint_vector_from_args(const ParsedArgs& args, const std::string& name) {

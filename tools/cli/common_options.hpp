@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <Eigen/Core>
+
 #include "args.hpp"
 #include "kinematics/kinematic_parameters.hpp"
 #include "model/model.hpp"
@@ -24,6 +26,14 @@ Model model_from_args(const ParsedArgs& args);
 // kinematic_parameters(model[, --tool]); throws ModelError when the DH table lacks the
 // PUMA 560 structure, UsageError for a bad --tool.
 KinematicParameters kinematics_from_args(const Model& model, const ParsedArgs& args);
+
+// The largest |--tool| accepted, m: the range of tool_length_m in a model file.
+inline constexpr double kMaxToolLength_m = 5.0;
+
+// Throws UsageError (exit 2) naming `what` when an entry of a computed result is NaN or
+// infinite: finite inputs that overflow (q_dot = 1e200) must not print NaN with exit 0.
+void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value,
+                           const std::string& what);
 
 // Six joint angles from option `name`, in radians (converted from degrees when --deg).
 JointVector joint_vector_from_args(const ParsedArgs& args, const std::string& name);

@@ -61,6 +61,17 @@ int run_dyn(const ParsedArgs& args) {
       F_e;
   const FactorisedCoriolis bc = factorised_coriolis(dm, q);
   const MechanicalEnergy e = mechanical_energy(dm, q, qd);
+  // Finite inputs can overflow (q_dot = 1e200 squares to inf): an error, never NaN printed.
+  require_finite_result(A, "M(q)");
+  require_finite_result(g, "g(q)");
+  require_finite_result(C, "C(q, q_dot)");
+  require_finite_result(Cqd, "C q_dot");
+  require_finite_result(tau_f, "friction torque");
+  require_finite_result(tau_e, "J^T F_e");
+  require_finite_result(tau, "tau");
+  require_finite_result(bc.B, "B(q)");
+  require_finite_result(bc.C_centrifugal, "C_cent(q)");
+  require_finite_result(Eigen::Vector3d(e.kinetic_J, e.potential_J, e.total_J()), "energy");
 
   if (args.has("--json")) {
     Json out;

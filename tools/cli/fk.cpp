@@ -29,6 +29,7 @@ int run_fk(const ParsedArgs& args) {
 
   const Pose X_0E = forward_kinematics(p, q);
   const Eigen::Matrix4d& T = X_0E.matrix();
+  require_finite_result(T, "X_0E");
   const Eigen::Vector3d p_0E = X_0E.translation();
   const EulerZyzResult e = euler_zyz_from_rotation(X_0E.linear());
   const Eigen::Vector3d zyz(e.angles.alpha_rad, e.angles.beta_rad, e.angles.gamma_rad);

@@ -1,6 +1,7 @@
 // puma ik: every solution of X_0E(q) = P, (1.19)-(1.59), each with its branch label, FK
 // residual and flags, and the status of the pose (regular, singular, unreachable_*,
 // outside_joint_limits).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -50,7 +51,14 @@ int run_ik(const ParsedArgs& args) {
   const Pose X_0E = pose_from_args(args);
   IkOptions options;
   options.apply_joint_limits = args.has("--limits");
-  if (args.has("--seed")) options.seed_rad = joint_vector_from_args(args, "--seed");
+  if (args.has("--seed")) {
+    options.seed_rad = joint_vector_from_args(args, "--seed");
+    for (int j = 0; j < puma::kDof; ++j)
+      if (std::abs((*options.seed_rad)[j]) > puma::kMaxSeedAngleRad)
+        throw UsageError("--seed: entry " + std::to_string(j + 1) +
+                         " is beyond +-1000 rad (a double that large cannot hold an angle "
+                         "precisely enough for its 2 pi alias to reproduce the pose)");
+  }
   if (args.has("--seed-metric")) {
     if (!options.seed_rad) throw UsageError("--seed-metric needs --seed");
     options.seed_distance =
@@ -134,7 +142,7 @@ const Command& ik_command() {
         joint_vector_option("--seed", "Q",
                             "order solutions by distance to this configuration, shift\n"
                             "angles to the 2 pi alias nearest it, and take theta4 from it at a\n"
-                            "wrist singularity",
+                            "wrist singularity; each angle within +-1000 rad",
                             false),
         {"--seed-metric", OptionKind::value, "l2|linf",
          "distance used to order the solutions by the seed: l2 (Euclidean,\n"

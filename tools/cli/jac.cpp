@@ -32,6 +32,10 @@ int run_jac(const ParsedArgs& args) {
   const double det = J.determinant();
   const double det_closed = jacobian_determinant(p, q);
   const SingularValueMeasures m = singular_value_measures(J);
+  // The condition number is legitimately infinite at a singularity; the rest never is.
+  require_finite_result(J, "J");
+  require_finite_result(Eigen::Vector4d(det, det_closed, m.sigma_min, m.manipulability),
+                        "det J, sigma_min or manipulability");
 
   if (args.has("--json")) {
     Json out;
