@@ -341,8 +341,8 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, cons
     // The residual is that of the q returned. A 2 pi alias leaves the cosines and sines
     // unchanged only up to the rounding of q + 2 pi k, so an aliased solution is evaluated
     // again from its own angles (the others reuse the solver's trigonometry).
-    const Pose X = (s.flags & kIkAliased) ? forward_kinematics(p, s.q_rad)
-                                          : forward_kinematics(p, trig[i]);
+    const Pose X =
+        (s.flags & kIkAliased) ? forward_kinematics(p, s.q_rad) : forward_kinematics(p, trig[i]);
     s.position_error_m = (X.translation() - X_0E.translation()).norm();
     s.rotation_error_rad = rotation_angle_between(X_0E.linear(), X.linear());
     result.solutions[result.count++] = s;

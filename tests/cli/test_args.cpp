@@ -55,9 +55,9 @@ TEST(Arguments, SeedOfIkIsValidatedLikeQ) {
   for (const char* seed : {"0 0 0 1e16 0 0", "0 0 0 1000.001 0 0", "-1e10 0 0 0 0 0"})
     EXPECT_NO_FATAL_FAILURE(expect_usage_error(
         {"ik", "--pose", "1 0 0 0.5 0 1 0 0.2 0 0 1 0.3", "--seed", seed}, "beyond +-1000 rad"));
-  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"ik", "--pose", "1 0 0 0.5 0 1 0 0.2 0 0 1 0.3",
-                                              "--deg", "--seed", "0 0 0 60000 0 0"},
-                                             "--seed: entry 4 is beyond +-1000 rad"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error(
+      {"ik", "--pose", "1 0 0 0.5 0 1 0 0.2 0 0 1 0.3", "--deg", "--seed", "0 0 0 60000 0 0"},
+      "--seed: entry 4 is beyond +-1000 rad"));
 }
 
 TEST(Arguments, UnknownOptionIsRejected) {

@@ -32,8 +32,7 @@ inline constexpr double kMaxToolLength_m = 5.0;
 
 // Throws UsageError (exit 2) naming `what` when an entry of a computed result is NaN or
 // infinite: finite inputs that overflow (q_dot = 1e200) must not print NaN with exit 0.
-void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value,
-                           const std::string& what);
+void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value, const std::string& what);
 
 // Six joint angles from option `name`, in radians (converted from degrees when --deg).
 JointVector joint_vector_from_args(const ParsedArgs& args, const std::string& name);
