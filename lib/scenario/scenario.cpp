@@ -261,7 +261,7 @@ SimulationOptions read_simulation(const Reader& r, const json& root) {
   r.only(j, key,
          {"integrator", "step_s", "max_step_s", "absolute_tolerance", "relative_tolerance",
           "end_time_s", "controller_sample_period_s", "log_interval_s", "max_joint_speed_rad_s",
-          "max_penetration_m", "event_time_tolerance_s"});
+          "max_penetration_m", "event_time_tolerance_s", "max_steps", "max_trace_samples"});
   SimulationOptions o;
   const std::string integ = r.text(j, key, "integrator");
   if (integ == "rk4")
@@ -291,6 +291,18 @@ SimulationOptions read_simulation(const Reader& r, const json& root) {
   o.max_joint_speed_rad_s = r.positive(j, key, "max_joint_speed_rad_s", 1e6);
   o.max_penetration_m = r.positive(j, key, "max_penetration_m", kMaxLength_m);
   o.event_time_tolerance_s = r.positive(j, key, "event_time_tolerance_s", 1.0);
+  // The work and memory limits (optional; SimulationOptions has the defaults). They are
+  // themselves bounded: 1e12 steps is days of computing, 1e9 samples hundreds of GB.
+  const auto limit = [&](const char* name, long& out, std::uint64_t lo, std::uint64_t hi) {
+    if (!j.contains(name)) return;
+    const std::uint64_t v = r.unsigned_integer(j, key, name);
+    if (v < lo || v > hi)
+      r.fail(key + "." + name, "expected an integer in [" + std::to_string(lo) + ", " +
+                                   std::to_string(hi) + "], got " + std::to_string(v));
+    out = static_cast<long>(v);
+  };
+  limit("max_steps", o.max_steps, 1, 1'000'000'000'000);
+  limit("max_trace_samples", o.max_trace_samples, 2, 1'000'000'000);
   try {
     validate(o);
   } catch (const std::invalid_argument& e) {
@@ -407,7 +419,37 @@ bool operator==(const Scenario& a, const Scenario& b) {
          close(sa.log_interval_s, sb.log_interval_s) &&
          close(sa.max_joint_speed_rad_s, sb.max_joint_speed_rad_s) &&
          close(sa.max_penetration_m, sb.max_penetration_m) &&
-         close(sa.event_time_tolerance_s, sb.event_time_tolerance_s);
+         close(sa.event_time_tolerance_s, sb.event_time_tolerance_s) &&
+         sa.max_steps == sb.max_steps && sa.max_trace_samples == sb.max_trace_samples;
+}
+
+// Keys that are each in range but together make the thesis' contact phase never happen: a
+// guarded move too slow to cross the standoff, or a force ramp longer than the contact phase.
+// Such a run would complete with no contact (or no full F^d) and look like a result.
+void check_the_planned_contact_can_happen(const Reader& r, const Scenario& s) {
+  const double T1 = s.task_kind() == TaskKind::planar
+                        ? std::get<PlanarTaskParameters>(s.task).free_duration_s
+                        : std::get<SphereTaskParameters>(s.task).approach_duration_s;
+  const double contact_phase_s = s.simulation.end_time_s - T1;
+  if (!(contact_phase_s > 0)) return;  // a free-motion run: nothing to reach
+  const ContactTransition& ce = s.controller.contact_entry;
+  const double standoff_m = s.environment.standoff_m;
+  if (ce.rule == ContactEntry::sensed_touch && standoff_m > 0) {
+    // The guarded move starts smoothly over 0.05 s and then runs at approach_speed_m_s.
+    const double crossing_s = standoff_m / ce.approach_speed_m_s + 0.05;
+    if (!(crossing_s < contact_phase_s))
+      r.fail("controller.contact_entry.approach_speed_m_s",
+             "at " + Reader::fmt(ce.approach_speed_m_s) + " m/s the guarded move needs " +
+                 Reader::fmt(crossing_s) + " s to cross environment.standoff_m = " +
+                 Reader::fmt(standoff_m) + " m, longer than the " + Reader::fmt(contact_phase_s) +
+                 " s from the planned contact to simulation.end_time_s: the contact would "
+                 "never happen");
+  }
+  if (!(ce.force_ramp_s < contact_phase_s))
+    r.fail("controller.contact_entry.force_ramp_s",
+           "a ramp of " + Reader::fmt(ce.force_ramp_s) + " s does not end within the " +
+               Reader::fmt(contact_phase_s) +
+               " s from the planned contact to simulation.end_time_s: F^d would never be reached");
 }
 
 Scenario parse_scenario(std::string_view text, std::string_view origin) {
@@ -461,6 +503,7 @@ Scenario parse_scenario(std::string_view text, std::string_view origin) {
   s.controller = read_controller(r, root, s.task_dimension());
   s.environment = read_environment(r, root);
   s.simulation = read_simulation(r, root);
+  check_the_planned_contact_can_happen(r, s);
   return s;
 }
 
@@ -599,6 +642,10 @@ std::string scenario_to_json(const Scenario& s) {
   sim["max_joint_speed_rad_s"] = o.max_joint_speed_rad_s;
   sim["max_penetration_m"] = o.max_penetration_m;
   sim["event_time_tolerance_s"] = o.event_time_tolerance_s;
+  // Written only when raised or lowered, so that files without them stay as they were.
+  if (o.max_steps != SimulationOptions::kDefaultMaxSteps) sim["max_steps"] = o.max_steps;
+  if (o.max_trace_samples != SimulationOptions::kDefaultMaxTraceSamples)
+    sim["max_trace_samples"] = o.max_trace_samples;
   root["simulation"] = sim;
   return root.dump(2) + "\n";
 }

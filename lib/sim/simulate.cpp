@@ -374,6 +374,15 @@ class Run {
 
     try {
       while (t < T - eps_t) {
+        if (s.accepted_steps + s.rejected_steps >= o_.max_steps) {
+          s.status = SimulationStatus::failed;
+          s.end_time_s = t;
+          s.quantity = "integration steps";
+          s.value = static_cast<double>(s.accepted_steps + s.rejected_steps);
+          s.message = "failed at t = " + format("%.9g s: ", t) +
+                      "the step limit max_steps = " + std::to_string(o_.max_steps) + " was reached";
+          return finish(res, x);
+        }
         double tb = std::min(T, static_cast<double>(log_j) * o_.log_interval_s);
         if (sampled()) tb = std::min(tb, static_cast<double>(sample_k) * o_.sample_period_s);
         time_cap_ = INFINITY;
@@ -552,6 +561,36 @@ void validate(const SimulationOptions& o) {
     throw std::invalid_argument("simulation option contact_hysteresis_m must be finite and >= 0");
   if (o.max_contact_events < 1)
     throw std::invalid_argument("simulation option max_contact_events must be >= 1");
+  if (o.max_steps < 1) throw std::invalid_argument("simulation option max_steps must be >= 1");
+  if (o.max_trace_samples < 2)
+    throw std::invalid_argument("simulation option max_trace_samples must be >= 2");
+  const double steps = predicted_steps(o);
+  if (!(steps <= static_cast<double>(o.max_steps)))
+    throw std::invalid_argument(
+        format("simulation options: a run of end_time_s = %.9g s needs at least %.3g steps",
+               o.end_time_s, steps) +
+        " (step_s, max_step_s, controller_sample_period_s and log_interval_s set the steps), "
+        "more than max_steps = " +
+        std::to_string(o.max_steps) + "; raise max_steps on purpose for such a run");
+  const double samples = predicted_trace_samples(o);
+  if (!(samples <= static_cast<double>(o.max_trace_samples)))
+    throw std::invalid_argument(
+        format("simulation options: log_interval_s = %.9g s over end_time_s = %.9g s keeps ",
+               o.log_interval_s, o.end_time_s) +
+        format("%.3g trace samples", samples) + ", more than max_trace_samples = " +
+        std::to_string(o.max_trace_samples) + "; raise max_trace_samples on purpose");
+}
+
+double predicted_steps(const SimulationOptions& o) noexcept {
+  const double T = o.end_time_s;
+  const double h = o.integrator == Integrator::rk4 ? o.step_s : o.max_step_s;
+  double n = std::ceil(T / h) + std::floor(T / o.log_interval_s);
+  if (o.controller_timing == ControllerTiming::sampled) n += std::floor(T / o.sample_period_s);
+  return n;
+}
+
+double predicted_trace_samples(const SimulationOptions& o) noexcept {
+  return std::floor(o.end_time_s / o.log_interval_s) + 2;
 }
 
 const char* to_string(SimulationStatus s) noexcept {

@@ -40,9 +40,28 @@ struct SimulationOptions {
   double contact_hysteresis_m =
       1e-9;  // onset when the tool is this far inside the environment's place
   long max_contact_events = 20000;  // more onsets + releases: the run fails as "contact chattering"
+  // Work and memory limits. A run that would take more integration steps (predicted from
+  // end_time_s and the smallest of the step, sample and log periods) or keep more trace
+  // samples than these is refused before it starts, and a run whose adaptive step collapses
+  // stops as "failed" when it reaches max_steps. Ten times the default in both is about an
+  // hour and 3 GB of trace: raise them on purpose only.
+  long max_steps = kDefaultMaxSteps;
+  long max_trace_samples = kDefaultMaxTraceSamples;
+
+  static constexpr long kDefaultMaxSteps = 10'000'000;        // ~100x a 10 s run at 1e-4 s
+  static constexpr long kDefaultMaxTraceSamples = 1'000'000;  // ~300 MB of trace in memory
 };
 
-// Throws std::invalid_argument naming the option that is not finite or not positive.
+// The number of integration steps a run of these options takes at least: end_time_s over
+// the fixed step (rk4) or the largest step (dopri5), plus a step end at every log and
+// controller sample instant.
+double predicted_steps(const SimulationOptions& o) noexcept;
+
+// The number of trace samples a run keeps: one at t = 0, one per log_interval_s, one at the end.
+double predicted_trace_samples(const SimulationOptions& o) noexcept;
+
+// Throws std::invalid_argument naming the option that is not finite or not positive, and
+// when predicted_steps or predicted_trace_samples exceed max_steps or max_trace_samples.
 void validate(const SimulationOptions& o);
 
 struct InitialState {

@@ -89,5 +89,34 @@ TEST(BadInput, NonFiniteNumbersInAScenarioFileAreBadInputNamingTheFile) {
   }
 }
 
+// A scenario asking for unbounded work (a 1e-300 s step: once a run that never ended) or
+// memory (1e-5 s logging over 10 s) is refused by `puma sim` at load time, in well under a second,
+// naming the file and the limit, with nothing written.
+TEST(BadInput, AScenarioBeyondTheStepOrTraceLimitIsRefusedBeforeItRuns) {
+  std::ifstream f(std::string(PUMA_SCENARIO_DIR) + "/planar_dnl_case1.json");
+  const nlohmann::json scenario = nlohmann::json::parse(f);
+  const TempDir dir;
+  struct Case {
+    const char* key;
+    double value;
+    const char* limit;
+  };
+  for (const Case& c :
+       {Case{"step_s", 1e-300, "max_steps"},
+        Case{"controller_sample_period_s", 1e-300, "max_steps"},
+        Case{"end_time_s", 1e5, "max_steps"}, Case{"log_interval_s", 1e-5, "max_trace_samples"}}) {
+    nlohmann::json bad = scenario;
+    bad["simulation"][c.key] = c.value;
+    const std::string path = (dir.path() / (std::string(c.key) + ".json")).string();
+    write_text(path, bad.dump(2));
+    const std::filesystem::path out = dir.path() / (std::string("out_") + c.key);
+    const Outcome r = run_program(puma_path(), {"sim", path, "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 2) << c.key << "\nstdout: " << r.out << "\nstderr: " << r.err;
+    EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::string("more than ") + c.limit), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out / "trace.csv")) << c.key;
+  }
+}
+
 }  // namespace
 }  // namespace puma_bad_input_test

@@ -244,6 +244,54 @@ TEST(ScenarioLoader, NonFiniteNumbersAreRejected) {
   }
 }
 
+// A run asking for unbounded work or memory is refused at load time, naming the block and the
+// limit; the limits are scenario keys, raised on purpose, and themselves bounded.
+TEST(ScenarioLoader, RunsBeyondTheStepOrTraceLimitAreRefusedAtLoadTime) {
+  for (const char* k : {"step_s", "controller_sample_period_s", "log_interval_s"}) {
+    json j = default_json(TaskKind::planar);
+    j["simulation"][k] = 1e-300;
+    EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation", "more than max_steps")) << k;
+  }
+  json j = default_json(TaskKind::planar);
+  j["simulation"]["integrator"] = "dopri5";
+  j["simulation"]["max_step_s"] = 1e-300;
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation", "more than max_steps"));
+  j = default_json(TaskKind::planar);
+  j["simulation"]["end_time_s"] = 1e5;
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation", "more than max_steps"));
+  j = default_json(TaskKind::planar);
+  j["simulation"]["log_interval_s"] = 1e-7;
+  j["simulation"]["max_steps"] = 1'000'000'000'000;
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation", "more than max_trace_samples"));
+  j["simulation"]["max_trace_samples"] = 1'000'000'000;
+  EXPECT_EQ(error_of(j), "");
+  const Scenario raised = parse_scenario(j.dump(), "raised.json");
+  EXPECT_EQ(raised.simulation.max_trace_samples, 1'000'000'000);
+  // Written back only when not the default, so that the round trip keeps them.
+  EXPECT_EQ(parse_scenario(scenario_to_json(raised), "again.json"), raised);
+  j["simulation"]["max_steps"] = 0;
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.max_steps", "expected an integer in [1,"));
+  j["simulation"]["max_steps"] = 1e13;
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.max_steps", "integer"));
+}
+
+// Each key in range, together making the planned contact never happen: refused.
+TEST(ScenarioLoader, AGuardedMoveTooSlowOrARampTooLongForTheContactPhaseIsRefused) {
+  json j = default_json(TaskKind::planar);
+  j["environment"]["standoff_m"] = 0.001;
+  j["controller"]["contact_entry"] = {{"rule", "sensed_touch"},
+                                      {"approach_speed_m_s", 1e-300},
+                                      {"touch_window_s", 0.5},
+                                      {"force_ramp_s", 0.2}};
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.contact_entry.approach_speed_m_s",
+                                       "the contact would never happen"));
+  j["controller"]["contact_entry"]["approach_speed_m_s"] = 0.004;
+  EXPECT_EQ(error_of(j), "");
+  j["controller"]["contact_entry"]["force_ramp_s"] = 1e4;
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "controller.contact_entry.force_ramp_s", "F^d would never be reached"));
+}
+
 TEST(ScenarioLoader, OutOfRange) {
   json j = default_json(TaskKind::planar);
   j["task"]["radius_m"] = -0.1;

@@ -294,6 +294,68 @@ TEST(SimFreeMotion, IsDeterministic) {
   EXPECT_EQ(a.summary.accepted_steps, b.summary.accepted_steps);
 }
 
+// Every way of asking for unbounded work is refused before the run: a step, a sample period,
+// a largest adaptive step or a log interval of 1e-300 s once ran for ever, and 1e-7 s of
+// logging grew the trace without limit.
+TEST(SimFreeMotion, ARunBeyondTheStepOrTraceLimitIsRefusedBeforeItStarts) {
+  SimulationModel sm;
+  sm.robot = robot(false);
+  const auto refused = [&](const SimulationOptions& o, const std::string& what) {
+    try {
+      (void)simulate(sm, kZeroTorque, InitialState{}, o);
+      ADD_FAILURE() << "accepted; expected: " << what;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  SimulationOptions o;
+  o.end_time_s = 10;
+  o.step_s = 1e-300;
+  refused(o, "more than max_steps = 10000000");
+  o = SimulationOptions{};
+  o.controller_timing = ControllerTiming::sampled;
+  o.sample_period_s = 1e-300;
+  refused(o, "more than max_steps");
+  o = SimulationOptions{};
+  o.integrator = Integrator::dormand_prince;
+  o.max_step_s = 1e-300;
+  refused(o, "more than max_steps");
+  o = SimulationOptions{};
+  o.log_interval_s = 1e-300;
+  refused(o, "more than max_steps");
+  o = SimulationOptions{};
+  o.end_time_s = 1e5;  // at the default 1e-4 s step: 1e9 steps
+  refused(o, "more than max_steps");
+  o = SimulationOptions{};
+  o.end_time_s = 10;
+  o.log_interval_s = 1e-5;  // 1e6 + 2 samples (1e6 steps: within the step limit)
+  refused(o, "more than max_trace_samples = 1000000");
+  // Raised on purpose, the same run is accepted (checked here without running it).
+  o.max_trace_samples = 2'000'000;
+  EXPECT_NO_THROW(validate(o));
+  EXPECT_NEAR(predicted_trace_samples(o), 1e6 + 2, 1.0);  // 10 / 1e-5 rounds below 1e6
+}
+
+// An adaptive step that collapses (a tolerance no step can meet) stops at max_steps with a
+// failed status naming the limit, instead of running until the 1e-14 s floor.
+TEST(SimFreeMotion, ARunThatReachesTheStepLimitStopsAsFailed) {
+  SimulationModel sm;
+  sm.robot = robot(false);
+  SimulationOptions o;
+  o.integrator = Integrator::dormand_prince;
+  o.end_time_s = 1.0;
+  o.log_interval_s = 0.1;
+  o.absolute_tolerance = o.relative_tolerance = 1e-15;
+  o.max_steps = 200;
+  InitialState x0;
+  x0.q_rad = falling_pose();
+  const SimulationResult r = simulate(sm, kZeroTorque, x0, o);
+  ASSERT_EQ(r.summary.status, SimulationStatus::failed) << r.summary.message;
+  EXPECT_EQ(r.summary.accepted_steps + r.summary.rejected_steps, 200);
+  EXPECT_NE(r.summary.message.find("max_steps = 200"), std::string::npos) << r.summary.message;
+  EXPECT_LT(r.summary.end_time_s, 1.0);
+}
+
 TEST(SimFreeMotion, RejectsInvalidOptions) {
   SimulationModel sm;
   sm.robot = robot(false);
