@@ -3,6 +3,7 @@
 # writing, the seeded parallel sampling loop), so each main.cpp keeps only its own options
 # and its run.
 find_package(Threads REQUIRED)
-add_library(analysis_common STATIC program_options.cpp output.cpp parallel.cpp)
+add_library(analysis_common STATIC program_options.cpp output.cpp parallel.cpp
+            path_component.cpp)
 target_include_directories(analysis_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(analysis_common PUBLIC puma560 Threads::Threads)

@@ -30,6 +30,7 @@
 #include "experiment/experiment.hpp"
 #include "model/model.hpp"
 #include "output.hpp"
+#include "path_component.hpp"
 #include "program_options.hpp"
 #include "scenario/scenario.hpp"
 #include "variant_claims.hpp"
@@ -163,7 +164,11 @@ std::vector<Job> load_jobs(const fs::path& dir, const fs::path& out) {
     if (jobs[i].experiment.scenario.name == jobs[i - 1].experiment.scenario.name)
       throw InputError("files " + jobs[i - 1].file + " and " + jobs[i].file +
                        " have the same scenario name '" + jobs[i].experiment.scenario.name + "'");
-  for (Job& j : jobs) j.dir = out / j.experiment.scenario.name;
+  // A name from a file never leaves OUT nor lands on the program's own outputs.
+  for (Job& j : jobs)
+    j.dir = puma::analysis::output_path_for_name(out, j.experiment.scenario.name,
+                                                 (dir / j.file).string(), "name",
+                                                 {"claims.json", "claims.md", "variants"});
   return jobs;
 }
 
@@ -211,7 +216,8 @@ Variants load_variants(const fs::path& dir, const std::vector<Job>& reference,
       if (other.experiment.scenario.name == name)
         throw InputError("variant files " + other.file + " and " + j.file +
                          " have the same scenario name '" + name + "'");
-    j.dir = out / "variants" / name;
+    j.dir = puma::analysis::output_path_for_name(out / "variants", name, (dir / e.file).string(),
+                                                 "name");
     v.jobs.push_back(std::move(j));
   }
   return v;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -303,6 +304,36 @@ TEST(ThesisClaimsProgram, AMalformedScenarioIsBadInputNamingTheFile) {
       {"--scenarios", (tmp.path() / "scenarios").string(), "--out", (tmp.path() / "out").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("broken_case.json"), std::string::npos) << r.err;
+}
+
+// A scenario's "name" becomes the folder of its run under OUT: "../../x" or an absolute
+// name once wrote summary.json and trace.csv anywhere. Every name that is not one plain
+// path component, or that is one of the program's own outputs, is bad input naming the file
+// and the key, before anything runs or is written.
+TEST(ThesisClaimsProgram, AScenarioNameThatIsNotOnePlainPathComponentIsBadInput) {
+  const TempDir tmp;
+  std::ifstream in(kScenarios / "planar_dnl_case1.json");
+  nlohmann::json scenario = nlohmann::json::parse(in);
+  const std::string absolute = (tmp.path() / "absolute_target").string();
+  for (const std::string& name :
+       {std::string("../../escape"), absolute, std::string("a/b"), std::string(".."),
+        std::string("."), std::string(".hidden"), std::string("tab\tname"), std::string("a\\b"),
+        std::string("claims.json"), std::string("variants"), std::string(300, 'x')}) {
+    const fs::path dir = tmp.path() / "scenarios";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    scenario["name"] = name;
+    write_text(dir / "hostile.json", scenario.dump(2));
+    const fs::path out = tmp.path() / "out" / "deep";
+    const Outcome r =
+        thesis_claims({"--scenarios", dir.string(), "--no-variants", "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find("hostile.json: key 'name'"), std::string::npos) << name << ": " << r.err;
+    EXPECT_EQ(r.err.find('\t'), std::string::npos) << "a control character echoed raw";
+    EXPECT_FALSE(fs::exists(tmp.path() / "escape")) << name;
+    EXPECT_FALSE(fs::exists(absolute)) << name;
+    EXPECT_FALSE(fs::exists(out / "claims.json")) << name;
+  }
 }
 
 TEST(ThesisClaimsProgram, ABadThreadCountIsBadUsage) {
