@@ -161,6 +161,56 @@ TEST(CheckDh, EveryOneDigitChangeOfADhEntryIsCaughtAndNamed) {
   }
 }
 
+// Each kinematic group on its own, not "some group failed": the named-pose group failing on
+// every DH change once hid a singular-factor tolerance loosened from 1e-12 to 1e-4. Every arm
+// length (a2, a3, d2, d3, d4) moved by 1e-9 m, far below a typo but far above the groups'
+// 1e-12 tolerances, must fail the named poses AND the singular factors, each with its own
+// differences: a loosened tolerance in either group (to 1e-9 or more) is caught here.
+TEST(CheckDh, EachKinematicGroupAloneCatchesAnArmLengthOffByANanometre) {
+  for (const char* ptr : {"/joints/2/dh/a_prev_m", "/joints/3/dh/a_prev_m", "/joints/1/dh/d_m",
+                          "/joints/2/dh/d_m", "/joints/3/dh/d_m"}) {
+    SCOPED_TRACE(ptr);
+    nlohmann::json j = nlohmann::json::parse(puma::embedded_model_json());
+    const nlohmann::json::json_pointer at(ptr);
+    j[at] = j.at(at).get<double>() + 1e-9;
+    const DhCheckReport r = check(j.dump(2));
+    ASSERT_TRUE(group(r, "data_file").pass) << group(r, "data_file").summary;
+    for (const char* name : {"values", "named_poses", "singular_factors"}) {
+      const DhCheckGroup& g = group(r, name);
+      EXPECT_TRUE(g.ran) << name;
+      EXPECT_FALSE(g.pass) << name << " did not see a 1e-9 m change: " << g.summary;
+      EXPECT_FALSE(g.differences.empty()) << name;
+      EXPECT_LE(g.tolerance, 1e-12) << name;
+      // The deviation is of the size of the change, not of rounding: the group measures it.
+      EXPECT_GT(g.worst_deviation, 1e-11) << name;
+      EXPECT_LT(g.worst_deviation, 1e-6) << name;
+    }
+  }
+}
+
+// The singular-factor group's loci on their own: the elbow angle atan2(d4, a3) sees d4 and
+// a3, the shoulder cylinder |d2 + d3| sees d2 and d3, and the group names the locus.
+TEST(CheckDh, TheSingularFactorGroupNamesTheLocusAnArmLengthMoves) {
+  struct Case {
+    const char* ptr;
+    const char* locus;
+  };
+  for (const Case& c : {Case{"/joints/3/dh/d_m", "elbow"}, Case{"/joints/3/dh/a_prev_m", "elbow"},
+                        Case{"/joints/2/dh/d_m", "shoulder"}, Case{"/joints/1/dh/d_m", "shoulder"},
+                        Case{"/joints/2/dh/a_prev_m", "shoulder locus"}}) {
+    SCOPED_TRACE(c.ptr);
+    nlohmann::json j = nlohmann::json::parse(puma::embedded_model_json());
+    const nlohmann::json::json_pointer at(c.ptr);
+    j[at] = j.at(at).get<double>() + 1e-6;
+    const DhCheckReport r = check(j.dump(2));
+    const DhCheckGroup& g = group(r, "singular_factors");
+    ASSERT_FALSE(g.pass);
+    bool named = false;
+    for (const auto& d : g.differences) named = named || d.key.find(c.locus) != std::string::npos;
+    EXPECT_TRUE(named) << "no difference names the " << c.locus << " locus";
+  }
+}
+
 TEST(CheckDh, EveryOneDigitChangeOfAnInertialParameterIsCaughtAndNamed) {
   int rejected_by_loader = 0;
   const std::vector<std::string> pointers = inertial_pointers();
