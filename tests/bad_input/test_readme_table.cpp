@@ -29,10 +29,12 @@ std::string bad_input_section() {
   return readme.substr(start, end == std::string::npos ? std::string::npos : end - start);
 }
 
-// Every "TEST(Suite, Name)" / "TEST_F(Suite, Name)" under tests/, as "Suite.Name".
+// Every "TEST(Suite, Name)" / "TEST_F(Suite, Name)" / "RC_GTEST_PROP(Suite, Name, ...)"
+// under tests/, as "Suite.Name".
 std::set<std::string> defined_tests() {
   std::set<std::string> names;
-  const std::regex test_macro(R"(\bTEST(?:_F|_P)?\(\s*([A-Za-z0-9_]+)\s*,\s*([A-Za-z0-9_]+)\s*\))");
+  const std::regex test_macro(
+      R"(\b(?:TEST(?:_F|_P)?|RC_GTEST_PROP)\(\s*([A-Za-z0-9_]+)\s*,\s*([A-Za-z0-9_]+)\s*,?)");
   for (const auto& f : fs::recursive_directory_iterator(fs::path(PUMA_SOURCE_DIR) / "tests")) {
     if (!f.is_regular_file() || f.path().extension() != ".cpp") continue;
     const std::string text = slurp(f.path());
@@ -67,6 +69,35 @@ TEST(BadInput, EveryTestNamedInTheReadmeTableExists) {
   }
   EXPECT_GE(rows, 10) << section;
   EXPECT_GE(names, rows);
+}
+
+// tests/sanitizer_skip.txt lists the long runs tools/run-tests leaves out of its sanitizer
+// run: each line must name a real test (a renamed test would silently come back, or a
+// removed one linger) and name the shorter tests that keep its code under the sanitizers.
+TEST(SanitizerSkipList, EveryNameIsAUnitOrPropertyTestWithAReason) {
+  const std::set<std::string> defined = defined_tests();
+  std::istringstream lines(slurp(fs::path(PUMA_SOURCE_DIR) / "tests" / "sanitizer_skip.txt"));
+  const std::regex cited(R"(\b([A-Z][A-Za-z0-9]*)\.([A-Z][A-Za-z0-9_]*)\b)");
+  int listed = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    ++listed;
+    const std::string name = line.substr(0, line.find_first_of(" |"));
+    EXPECT_TRUE(defined.count(name))
+        << "tests/sanitizer_skip.txt lists " << name << ", which is not a test";
+    const auto last_bar = line.rfind('|');
+    ASSERT_NE(last_bar, std::string::npos) << "no reason on the line of " << name;
+    const std::string covered_by = line.substr(last_bar + 1);
+    int named = 0;
+    for (auto it = std::sregex_iterator(covered_by.begin(), covered_by.end(), cited);
+         it != std::sregex_iterator(); ++it, ++named) {
+      const std::string other = (*it)[1].str() + "." + (*it)[2].str();
+      EXPECT_TRUE(defined.count(other)) << name << ": " << other << " is not a test";
+      EXPECT_EQ(covered_by.find(name), std::string::npos) << name << " covers itself";
+    }
+    EXPECT_GT(named, 0) << name << ": no shorter test named that keeps its code covered";
+  }
+  EXPECT_GE(listed, 10);
 }
 
 }  // namespace
