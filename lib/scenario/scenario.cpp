@@ -435,8 +435,9 @@ void check_the_planned_contact_can_happen(const Reader& r, const Scenario& s) {
   const ContactTransition& ce = s.controller.contact_entry;
   const double standoff_m = s.environment.standoff_m;
   if (ce.rule == ContactEntry::sensed_touch && standoff_m > 0) {
-    // The guarded move starts smoothly over 0.05 s and then runs at approach_speed_m_s.
-    const double crossing_s = standoff_m / ce.approach_speed_m_s + 0.05;
+    // The guarded move's desired point: s = v (t - T1 - 0.025 s) once its 0.05 s smooth
+    // start is over (hybrid_controller.cpp, add_guarded_move).
+    const double crossing_s = standoff_m / ce.approach_speed_m_s + 0.025;
     if (!(crossing_s < contact_phase_s))
       r.fail("controller.contact_entry.approach_speed_m_s",
              "at " + Reader::fmt(ce.approach_speed_m_s) + " m/s the guarded move needs " +
