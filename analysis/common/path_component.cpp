@@ -7,29 +7,36 @@
 namespace puma::analysis {
 
 bool is_plain_path_component(std::string_view name) noexcept {
-  if (name.empty() || name.size() > 255 || name.front() == '.') return false;
-  return std::none_of(name.begin(), name.end(), [](char c) {
-    const auto b = static_cast<unsigned char>(c);
-    return c == '/' || c == '\\' || b < 0x20 || b == 0x7f;
+  if (name.empty() || name.size() > 255 || name.front() == '.' || name.front() == '-') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' ||
+           c == '_' || c == '-';
   });
+}
+
+bool same_file_name_ignoring_case(std::string_view a, std::string_view b) noexcept {
+  const auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c + 32) : c; };
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                            [&](char x, char y) { return lower(x) == lower(y); });
 }
 
 std::filesystem::path output_path_for_name(const std::filesystem::path& dir,
                                            const std::string& name, const std::string& origin,
                                            const std::string& key,
                                            std::initializer_list<std::string_view> reserved) {
-  const bool has_control = std::any_of(name.begin(), name.end(), [](char c) {
-    return static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7f;
+  const bool printable = std::all_of(name.begin(), name.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f;
   });
-  // The name is echoed only when it cannot move the terminal's cursor.
-  const std::string shown = has_control ? "(a name with control characters)" : "'" + name + "'";
+  // The name is echoed only when it is plain ASCII: nothing that moves the terminal's cursor.
+  const std::string shown = printable ? "'" + name + "'" : "(a name with non-ASCII bytes)";
   const std::string where = origin + ": key '" + key + "': ";
   if (!is_plain_path_component(name))
     throw InputError(where + shown +
-                     " cannot name an output folder: expected one path component of 1 to 255 "
-                     "bytes, without '/', '\\', control characters or a leading '.'");
-  if (std::find(reserved.begin(), reserved.end(), name) != reserved.end())
-    throw InputError(where + shown + " is the name of one of the program's own outputs");
+                     " cannot name an output folder: expected a portable file name, 1 to 255 "
+                     "characters A-Z a-z 0-9 . _ -, not starting with '.' or '-'");
+  for (std::string_view r : reserved)
+    if (same_file_name_ignoring_case(name, r))
+      throw InputError(where + shown + " is the name of another output in that folder");
   return dir / name;
 }
 

@@ -36,6 +36,9 @@ GoldenSet trace_set(const std::string& name, const std::string& scenario_dir, do
   const std::string file = (fs::path(scenario_dir) / (name + ".json")).string();
   Scenario sc = load_scenario_file(file);
   sc.simulation.step_s *= step_scale;
+  // A finer step for a convergence study is asked for on purpose: the step limit grows with it.
+  sc.simulation.max_steps =
+      static_cast<long>(std::ceil(static_cast<double>(sc.simulation.max_steps) / step_scale));
   const Experiment e = make_experiment(sc, scenario_dir);
   const ExperimentResult r = run_experiment(e);
 

@@ -46,7 +46,7 @@ const char* kHelp =
     "status and end time), the IK reference set (64 FK poses and their eight IK solutions) and\n"
     "the dynamics reference set (64 states: RNE torque, gravity torque, A(q)).\n"
     "  record    runs every set (or --only NAME) and writes DIR/<name>.csv at full precision,\n"
-    "            with the integration step of every scenario times S (default 1).\n"
+    "            with the integration step of every scenario times S in [0.01, 1] (default 1).\n"
     "  assemble  writes the golden folder: the reference CSVs with a provenance header (commit,\n"
     "            compiler, flags, integrator, step, date, reason) and manifest.json with the\n"
     "            per-signal, per-second tolerances max(10 x spread, 1e-12 x scale), the spread\n"
@@ -375,8 +375,9 @@ int run(int argc, char** argv) {
           } catch (const std::exception&) {
             o.step_scale = -1;
           }
-          if (!(o.step_scale > 0 && o.step_scale <= 1))
-            throw InputError("--step-scale expects a number in (0, 1], got '" + v + "'");
+          // Below 0.01 a run is over 100 times the work of the recorded one (minutes each).
+          if (!(o.step_scale >= 0.01 && o.step_scale <= 1))
+            throw InputError("--step-scale expects a number in [0.01, 1], got '" + v + "'");
         } else
           return false;
         return true;

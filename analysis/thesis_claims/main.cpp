@@ -16,12 +16,14 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -151,6 +153,11 @@ Job load_job(const fs::path& p) {
   return j;
 }
 
+// The outputs in OUT besides the run folders (stdout.txt and stderr.txt: what `puma report`
+// keeps of this program's streams in its step folder).
+const std::initializer_list<std::string_view> kOwnOutputs = {"claims.json", "claims.md", "variants",
+                                                             "stdout.txt", "stderr.txt"};
+
 // Loads and builds every experiment of the folder, sorted by scenario name.
 std::vector<Job> load_jobs(const fs::path& dir, const fs::path& out) {
   const std::vector<fs::path> files = json_files(dir, "scenario");
@@ -160,15 +167,18 @@ std::vector<Job> load_jobs(const fs::path& dir, const fs::path& out) {
   std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
     return a.experiment.scenario.name < b.experiment.scenario.name;
   });
-  for (std::size_t i = 1; i < jobs.size(); ++i)
-    if (jobs[i].experiment.scenario.name == jobs[i - 1].experiment.scenario.name)
-      throw InputError("files " + jobs[i - 1].file + " and " + jobs[i].file +
-                       " have the same scenario name '" + jobs[i].experiment.scenario.name + "'");
+  // Two names that differ only in case would share a folder on a case-insensitive file system.
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (puma::analysis::same_file_name_ignoring_case(jobs[i].experiment.scenario.name,
+                                                       jobs[k].experiment.scenario.name))
+        throw InputError("files " + jobs[k].file + " and " + jobs[i].file +
+                         " have the same scenario name '" + jobs[i].experiment.scenario.name +
+                         "' (names are compared ignoring case)");
   // A name from a file never leaves OUT nor lands on the program's own outputs.
   for (Job& j : jobs)
     j.dir = puma::analysis::output_path_for_name(out, j.experiment.scenario.name,
-                                                 (dir / j.file).string(), "name",
-                                                 {"claims.json", "claims.md", "variants"});
+                                                 (dir / j.file).string(), "name", kOwnOutputs);
   return jobs;
 }
 
@@ -209,11 +219,11 @@ Variants load_variants(const fs::path& dir, const std::vector<Job>& reference,
     Job j = load_job(dir / e.file);
     const std::string& name = j.experiment.scenario.name;
     for (const std::string& r : reference_names)
-      if (name == r)
+      if (puma::analysis::same_file_name_ignoring_case(name, r))
         throw InputError((dir / e.file).string() + ": its scenario name '" + name +
                          "' is the name of a reference scenario");
     for (const Job& other : v.jobs)
-      if (other.experiment.scenario.name == name)
+      if (puma::analysis::same_file_name_ignoring_case(other.experiment.scenario.name, name))
         throw InputError("variant files " + other.file + " and " + j.file +
                          " have the same scenario name '" + name + "'");
     j.dir = puma::analysis::output_path_for_name(out / "variants", name, (dir / e.file).string(),
@@ -293,6 +303,10 @@ int run(int argc, char** argv) {
   Variants variants;
   if (variants_dir) variants = load_variants(*variants_dir, reference, o.out);
   puma::analysis::create_output_folder(o.out);
+  // Every run folder before any run: a name that cannot be a folder there (a file of that
+  // name in OUT, a path too long) is bad input now, not an error after minutes of runs.
+  for (const std::vector<Job>* jobs : {&reference, &variants.jobs})
+    for (const Job& j : *jobs) puma::analysis::create_output_folder(j.dir);
   const puma::claims::Criteria criteria;
   const auto t0 = std::chrono::steady_clock::now();
   // One pool for both: the variants start while the last reference runs finish.

@@ -30,6 +30,13 @@ constexpr double kMaxTime_s = 1e5;
 constexpr double kMaxGain = 1e9;
 constexpr double kMaxForce_N = 1e5;
 constexpr double kMaxAngle_deg = 720.0;
+// A task phase lasts at most this long: the load-time reachability check samples the path
+// every 10 ms (about 1.3 s of checking per 1000 s of task), and the thesis' phases last
+// seconds.
+constexpr double kMaxTaskDuration_s = 1000.0;
+// At most this many stiffness steps: each is a breakpoint the integrator lands on and a term
+// the environment scans (the thesis has one or two).
+constexpr std::size_t kMaxStiffnessSteps = 1000;
 
 using Reader = io::JsonReader<ScenarioError>;
 
@@ -158,11 +165,12 @@ PlanarTaskParameters read_planar(const Reader& r, const json& j, const std::stri
   p.centre_z_m = r.number(j, key, "centre_z_m", -kMaxLength_m, kMaxLength_m);
   p.radius_m = r.positive(j, key, "radius_m", kMaxLength_m);
   p.plane_angle_rad = deg(r, j, key, "plane_angle_deg", -180.0, 180.0);
-  p.free_duration_s = r.positive(j, key, "free_duration_s", kMaxTime_s);
-  p.free_acceleration_time_s = r.positive(j, key, "free_acceleration_time_s", kMaxTime_s);
-  p.contact_dwell_s = r.number(j, key, "contact_dwell_s", 0.0, kMaxTime_s);
-  p.sliding_duration_s = r.positive(j, key, "sliding_duration_s", kMaxTime_s);
-  p.sliding_acceleration_time_s = r.positive(j, key, "sliding_acceleration_time_s", kMaxTime_s);
+  p.free_duration_s = r.positive(j, key, "free_duration_s", kMaxTaskDuration_s);
+  p.free_acceleration_time_s = r.positive(j, key, "free_acceleration_time_s", kMaxTaskDuration_s);
+  p.contact_dwell_s = r.number(j, key, "contact_dwell_s", 0.0, kMaxTaskDuration_s);
+  p.sliding_duration_s = r.positive(j, key, "sliding_duration_s", kMaxTaskDuration_s);
+  p.sliding_acceleration_time_s =
+      r.positive(j, key, "sliding_acceleration_time_s", kMaxTaskDuration_s);
   p.sliding_end_r_m = r.number(j, key, "sliding_end_r_m", -kMaxLength_m, kMaxLength_m);
   return p;
 }
@@ -182,15 +190,16 @@ SphereTaskParameters read_sphere(const Reader& r, const json& j, const std::stri
       r.vector3(j, key, "approach_start_orientation_zyz_deg", -kMaxAngle_deg, kMaxAngle_deg) *
       kDegToRad;
   p.approach_start_orientation = EulerZyz{e[0], e[1], e[2]};
-  p.approach_duration_s = r.positive(j, key, "approach_duration_s", kMaxTime_s);
-  p.approach_acceleration_time_s = r.positive(j, key, "approach_acceleration_time_s", kMaxTime_s);
-  p.contact_dwell_s = r.number(j, key, "contact_dwell_s", 0.0, kMaxTime_s);
+  p.approach_duration_s = r.positive(j, key, "approach_duration_s", kMaxTaskDuration_s);
+  p.approach_acceleration_time_s =
+      r.positive(j, key, "approach_acceleration_time_s", kMaxTaskDuration_s);
+  p.contact_dwell_s = r.number(j, key, "contact_dwell_s", 0.0, kMaxTaskDuration_s);
   p.u_start_rad = deg(r, j, key, "u_start_deg", 0.0, 180.0);
   p.u_end_rad = deg(r, j, key, "u_end_deg", 0.0, 180.0);
   p.v_start_rad = deg(r, j, key, "v_start_deg");
   p.v_end_rad = deg(r, j, key, "v_end_deg");
-  p.path_duration_s = r.positive(j, key, "path_duration_s", kMaxTime_s);
-  p.path_acceleration_time_s = r.positive(j, key, "path_acceleration_time_s", kMaxTime_s);
+  p.path_duration_s = r.positive(j, key, "path_duration_s", kMaxTaskDuration_s);
+  p.path_acceleration_time_s = r.positive(j, key, "path_acceleration_time_s", kMaxTaskDuration_s);
   p.euler_margin_rad = deg(r, j, key, "euler_margin_deg", 0.0, 90.0);
   return p;
 }
@@ -224,6 +233,9 @@ EnvironmentParameters read_environment(const Reader& r, const json& root) {
   const std::string sk = kk + ".steps";
   const json& steps = r.child(k, kk, "steps");
   if (!steps.is_array()) r.fail(sk, "expected an array of {\"time_s\", \"stiffness_N_m\"} objects");
+  if (steps.size() > kMaxStiffnessSteps)
+    r.fail(sk, "expected at most " + std::to_string(kMaxStiffnessSteps) + " steps, got " +
+                   std::to_string(steps.size()));
   env.stiffness.steps.clear();
   double previous = -kInf;
   for (std::size_t i = 0; i < steps.size(); ++i) {

@@ -33,7 +33,7 @@
 //   simulation: {integrator: "rk4" | "dopri5", step_s, max_step_s, absolute_tolerance,
 //     relative_tolerance, end_time_s, controller_sample_period_s: number | "continuous",
 //     log_interval_s, max_joint_speed_rad_s, max_penetration_m, event_time_tolerance_s,
-//     max_steps and max_trace_samples (optional integers; absent: 1e7 and 1e6, the limits a
+//     max_steps and max_trace_samples (optional integers; absent: 2e6 and 2e5, the limits a
 //     run is refused beyond at load time, SimulationOptions)}.
 //     Joint locking follows from the task: the planar task locks joints 1, 4, 6.
 //   Together, the keys must let the planned contact happen: with sensed_touch, the guarded

@@ -43,13 +43,13 @@ struct SimulationOptions {
   // Work and memory limits. A run that would take more integration steps (predicted from
   // end_time_s and the smallest of the step, sample and log periods) or keep more trace
   // samples than these is refused before it starts, and a run whose adaptive step collapses
-  // stops as "failed" when it reaches max_steps. Ten times the default in both is about an
-  // hour and 3 GB of trace: raise them on purpose only.
+  // stops as "failed" when it reaches max_steps. The defaults bound one run to about a
+  // minute and 250 MB (a thesis run is 1e5 steps and 1e4 samples): raise them on purpose.
   long max_steps = kDefaultMaxSteps;
   long max_trace_samples = kDefaultMaxTraceSamples;
 
-  static constexpr long kDefaultMaxSteps = 10'000'000;        // ~100x a 10 s run at 1e-4 s
-  static constexpr long kDefaultMaxTraceSamples = 1'000'000;  // ~300 MB of trace in memory
+  static constexpr long kDefaultMaxSteps = 2'000'000;       // 20x a 10 s run at 1e-4 s
+  static constexpr long kDefaultMaxTraceSamples = 200'000;  // ~250 MB of trace (and CSV)
 };
 
 // The number of integration steps a run of these options takes at least: end_time_s over

@@ -275,6 +275,32 @@ TEST(ScenarioLoader, RunsBeyondTheStepOrTraceLimitAreRefusedAtLoadTime) {
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.max_steps", "integer"));
 }
 
+// Work hidden outside the simulation block: every stiffness step is a breakpoint and a term
+// of the environment (200 000 of them made a 1 s run take 17 s), every second of task is 100
+// samples of the load-time reachability check (1e5 s took minutes before any run).
+TEST(ScenarioLoader, StiffnessStepsAndTaskPhasesAreBounded) {
+  json j = default_json(TaskKind::planar);
+  json steps = json::array();
+  for (int i = 0; i < 1001; ++i)
+    steps.push_back({{"time_s", 1.0 + 1e-3 * i}, {"stiffness_N_m", 3000}});
+  j["environment"]["k_e"]["steps"] = steps;
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "environment.k_e.steps", "expected at most 1000 steps, got 1001"));
+  steps.erase(steps.size() - 1);
+  j["environment"]["k_e"]["steps"] = steps;
+  EXPECT_EQ(error_of(j), "");
+  for (const char* k : {"free_duration_s", "sliding_duration_s", "contact_dwell_s"}) {
+    j = default_json(TaskKind::planar);
+    j["task"][k] = 1000.001;
+    EXPECT_NO_FATAL_FAILURE(expect_error(j, std::string("task.") + k, "expected a number in"));
+  }
+  for (const char* k : {"approach_duration_s", "path_duration_s"}) {
+    j = default_json(TaskKind::sphere);
+    j["task"][k] = 1e5;
+    EXPECT_NO_FATAL_FAILURE(expect_error(j, std::string("task.") + k, "expected a number in"));
+  }
+}
+
 // Each key in range, together making the planned contact never happen: refused.
 TEST(ScenarioLoader, AGuardedMoveTooSlowOrARampTooLongForTheContactPhaseIsRefused) {
   json j = default_json(TaskKind::planar);

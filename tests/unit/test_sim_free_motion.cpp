@@ -311,7 +311,7 @@ TEST(SimFreeMotion, ARunBeyondTheStepOrTraceLimitIsRefusedBeforeItStarts) {
   SimulationOptions o;
   o.end_time_s = 10;
   o.step_s = 1e-300;
-  refused(o, "more than max_steps = 10000000");
+  refused(o, "more than max_steps = 2000000");
   o = SimulationOptions{};
   o.controller_timing = ControllerTiming::sampled;
   o.sample_period_s = 1e-300;
@@ -328,12 +328,12 @@ TEST(SimFreeMotion, ARunBeyondTheStepOrTraceLimitIsRefusedBeforeItStarts) {
   refused(o, "more than max_steps");
   o = SimulationOptions{};
   o.end_time_s = 10;
-  o.log_interval_s = 1e-5;  // 1e6 + 2 samples (1e6 steps: within the step limit)
-  refused(o, "more than max_trace_samples = 1000000");
+  o.log_interval_s = 2.5e-5;  // 4e5 + 2 samples (5e5 steps: within the step limit)
+  refused(o, "more than max_trace_samples = 200000");
   // Raised on purpose, the same run is accepted (checked here without running it).
-  o.max_trace_samples = 2'000'000;
+  o.max_trace_samples = 500'000;
   EXPECT_NO_THROW(validate(o));
-  EXPECT_NEAR(predicted_trace_samples(o), 1e6 + 2, 1.0);  // 10 / 1e-5 rounds below 1e6
+  EXPECT_NEAR(predicted_trace_samples(o), 4e5 + 2, 1.0);
 }
 
 // An adaptive step that collapses (a tolerance no step can meet) stops at max_steps with a

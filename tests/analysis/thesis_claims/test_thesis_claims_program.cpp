@@ -318,7 +318,12 @@ TEST(ThesisClaimsProgram, AScenarioNameThatIsNotOnePlainPathComponentIsBadInput)
   for (const std::string& name :
        {std::string("../../escape"), absolute, std::string("a/b"), std::string(".."),
         std::string("."), std::string(".hidden"), std::string("tab\tname"), std::string("a\\b"),
-        std::string("claims.json"), std::string("variants"), std::string(300, 'x')}) {
+        std::string("claims.json"), std::string("variants"), std::string(300, 'x'),
+        std::string("CLAIMS.JSON"), std::string("stdout.txt"), std::string("-dash"),
+        std::string("a\u202eb"),
+        std::string("c\xc2\x9b"
+                    "2Jd"),
+        std::string("caf\u00e9")}) {
     const fs::path dir = tmp.path() / "scenarios";
     fs::remove_all(dir);
     fs::create_directories(dir);
@@ -334,6 +339,33 @@ TEST(ThesisClaimsProgram, AScenarioNameThatIsNotOnePlainPathComponentIsBadInput)
     EXPECT_FALSE(fs::exists(absolute)) << name;
     EXPECT_FALSE(fs::exists(out / "claims.json")) << name;
   }
+}
+
+// Names that pass the rule but cannot both be folders there: two that differ only in case
+// (one folder on a case-insensitive file system), or a file of that name already in OUT.
+// Both are bad input before any run (once exit 3 after all the runs).
+TEST(ThesisClaimsProgram, RunFoldersThatWouldCollideAreBadInputBeforeAnyRun) {
+  const TempDir tmp;
+  std::ifstream in(kScenarios / "planar_dnl_case1.json");
+  nlohmann::json scenario = nlohmann::json::parse(in);
+  const fs::path dir = tmp.path() / "scenarios";
+  fs::create_directories(dir);
+  scenario["name"] = "Run_a";
+  write_text(dir / "one.json", scenario.dump(2));
+  scenario["name"] = "run_A";
+  write_text(dir / "two.json", scenario.dump(2));
+  const fs::path out = tmp.path() / "out";
+  Outcome r = thesis_claims({"--scenarios", dir.string(), "--no-variants", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("ignoring case"), std::string::npos) << r.err;
+
+  fs::remove(dir / "two.json");
+  fs::create_directories(out);
+  write_text(out / "Run_a", "a file where the run folder would go");
+  r = thesis_claims({"--scenarios", dir.string(), "--no-variants", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot create the output folder"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "claims.json"));
 }
 
 TEST(ThesisClaimsProgram, ABadThreadCountIsBadUsage) {
