@@ -5,7 +5,16 @@
 #include <exception>
 #include <iostream>
 
+#include "io/data_file.hpp"
+
 namespace puma::analysis {
+
+std::string data_file_note() {
+  return "Every data file read (a --model file, scenario files, manifests, golden CSVs) must be\n"
+         "a regular file of at most " +
+         io::size_text(io::kMaxDataFileBytes) +
+         ", each key known and given once; else exit 2 naming the file.\n";
+}
 
 void parse_arguments(
     int argc, char** argv, const char* help,
@@ -17,7 +26,7 @@ void parse_arguments(
       return argv[++i];
     };
     if (a == "--help" || a == "-h") {
-      std::cout << help;
+      std::cout << help << data_file_note();
       std::exit(0);
     }
     if (!handle(a, value)) throw InputError("unknown argument '" + a + "' (see --help)");

@@ -28,9 +28,13 @@ struct InputError : std::runtime_error {
 // "option <name> needs a value" when there is none.
 using OptionValue = std::function<std::string()>;
 
-// Walks argv[1..]: --help or -h prints `help` on stdout and exits 0; every other argument is
-// passed to `handle`, which reads its value through `value` and returns false for an
-// argument it does not know (InputError "unknown argument '<a>' (see --help)").
+// The help texts' last lines: the limits every data file a program reads is held to
+// (lib/io/data_file.hpp, lib/io/strict_json.hpp).
+std::string data_file_note();
+
+// Walks argv[1..]: --help or -h prints `help` and data_file_note() on stdout and exits 0; every
+// other argument is passed to `handle`, which reads its value through `value` and returns false for
+// an argument it does not know (InputError "unknown argument '<a>' (see --help)").
 void parse_arguments(
     int argc, char** argv, const char* help,
     const std::function<bool(const std::string& option, const OptionValue& value)>& handle);

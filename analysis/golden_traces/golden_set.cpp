@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -76,12 +78,19 @@ std::string to_csv(const GoldenSet& s) {
 }
 
 GoldenSet parse_csv(const std::string& text, const std::string& name, const std::string& origin) {
+  // As for the JSON data files (lib/io/strict_json.hpp): a NUL byte, a repeated "# key:" and a
+  // repeated column name are errors (else the last "# status:" or the first of two equal
+  // columns would silently win).
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw std::invalid_argument(origin + ": a NUL byte at byte " + std::to_string(nul) +
+                                " (not a text file)");
   GoldenSet s;
   s.name = name;
   std::istringstream in(text);
   std::string line;
   int n = 0;
   bool have_end = false;
+  std::map<std::string, int> header_line;  // "# key:" -> the line it is on
   while (std::getline(in, line)) {
     ++n;
     const std::string where = origin + ":" + std::to_string(n);
@@ -91,6 +100,9 @@ GoldenSet parse_csv(const std::string& text, const std::string& name, const std:
       if (line.size() < 3 || line[1] != ' ' || colon == std::string::npos)
         throw std::invalid_argument(where + ": expected '# key: value'");
       const std::string key = line.substr(2, colon - 2), value = line.substr(colon + 2);
+      if (const auto [it, added] = header_line.emplace(key, n); !added)
+        throw std::invalid_argument(where + ": '# " + key + ":' given twice (first on line " +
+                                    std::to_string(it->second) + ")");
       if (key == "status") {
         s.status = value;
       } else if (key == "end_time_s") {
@@ -103,8 +115,12 @@ GoldenSet parse_csv(const std::string& text, const std::string& name, const std:
     }
     if (s.signals.empty()) {
       s.signals = split(line);
-      for (const std::string& sig : s.signals)
+      std::set<std::string> seen;
+      for (const std::string& sig : s.signals) {
         if (sig.empty()) throw std::invalid_argument(where + ": empty column name");
+        if (!seen.insert(sig).second)
+          throw std::invalid_argument(where + ": column '" + sig + "' given twice");
+      }
       continue;
     }
     const std::vector<std::string> f = split(line);

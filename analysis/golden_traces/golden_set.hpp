@@ -38,7 +38,8 @@ bool is_trace(const GoldenSet& s);
 std::string to_csv(const GoldenSet& s);
 
 // Parses to_csv() text. Throws std::invalid_argument naming `origin` and the line for a
-// malformed file (missing header, ragged row, a field that is not a finite number).
+// malformed file (missing header, ragged row, a field that is not a finite number, a "# key:"
+// line or a column name given twice, a NUL byte).
 GoldenSet parse_csv(const std::string& text, const std::string& name, const std::string& origin);
 
 }  // namespace puma::golden

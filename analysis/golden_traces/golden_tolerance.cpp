@@ -6,6 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/json_reader.hpp"
+#include "io/strict_json.hpp"
+
 namespace puma::golden {
 
 SetTolerances derive_tolerances(const GoldenSet& reference, const std::vector<GoldenSet>& variants,
@@ -76,42 +79,77 @@ std::string manifest_json(const Manifest& m) {
   return j.dump(1) + "\n";
 }
 
-Manifest parse_manifest(const std::string& text, const std::string& origin) {
-  Manifest m;
-  try {
-    const nlohmann::json j = nlohmann::json::parse(text);
-    if (j.at("format") != "puma560-golden/1")
-      throw std::invalid_argument(origin + ": format is not puma560-golden/1");
-    m.generated = j.at("generated").get<std::map<std::string, std::string>>();
-    m.rule.safety = j.at("rule").at("safety").get<double>();
-    m.rule.relative_floor = j.at("rule").at("relative_floor").get<double>();
-    m.rule.window_s = j.at("rule").at("window_s").get<double>();
-    m.variants = j.at("variants").get<std::vector<std::string>>();
-    for (const auto& [name, sj] : j.at("sets").items()) {
-      SetTolerances s;
-      s.name = name;
-      s.end_time_tolerance_s = sj.at("end_time_tolerance_s").get<double>();
-      s.status_agrees = sj.at("status_agrees").get<bool>();
-      for (const auto& [sig, v] : sj.at("signals").items()) {
-        SignalTolerance st;
-        st.tolerance = v.at("tolerance").get<std::vector<double>>();
-        st.spread = v.at("spread").get<std::vector<double>>();
-        if (st.tolerance.empty() || st.tolerance.size() != st.spread.size()) {
-          std::string what = origin;
-          what += ": set ";
-          what += name;
-          what += " signal ";
-          what += sig;
-          what += ": tolerance and spread must be non-empty and of equal length";
-          throw std::invalid_argument(what);
-        }
-        s.signals[sig] = std::move(st);
-      }
-      m.sets.push_back(std::move(s));
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(origin + ": malformed manifest: " + e.what());
+namespace {
+
+using Reader = io::JsonReader<std::invalid_argument>;
+
+// A non-empty array of finite numbers in [0, hi] at parent.name.
+std::vector<double> numbers(const Reader& r, const nlohmann::json& parent, const std::string& key,
+                            const std::string& name, double hi) {
+  const std::string k = Reader::join(key, name);
+  const nlohmann::json& v = r.child(parent, key, name);
+  if (!v.is_array() || v.empty()) r.fail(k, "expected a non-empty array of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out.push_back(r.number_value(v[i], k + "[" + std::to_string(i) + "]", 0.0, hi));
+  return out;
+}
+
+SetTolerances read_set(const Reader& r, const std::string& name, const nlohmann::json& sj) {
+  const std::string key = "sets." + name;
+  r.only(sj, key, {"file", "end_time_tolerance_s", "status_agrees", "signals"});
+  SetTolerances s;
+  s.name = name;
+  // The compare mode reads <name>.csv: a manifest naming another file would mislead.
+  if (r.text(sj, key, "file") != name + ".csv")
+    r.fail(key + ".file", "expected \"" + name + ".csv\" (the set's CSV file)");
+  s.end_time_tolerance_s = r.number(sj, key, "end_time_tolerance_s", 0.0, 1e5);
+  s.status_agrees = r.boolean(sj, key, "status_agrees");
+  const nlohmann::json& signals = r.child(sj, key, "signals");
+  r.object(signals, key + ".signals");
+  for (const auto& [sig, v] : signals.items()) {
+    const std::string sk = key + ".signals." + sig;
+    r.only(v, sk, {"tolerance", "spread"});
+    SignalTolerance st;
+    st.tolerance = numbers(r, v, sk, "tolerance", 1e300);
+    st.spread = numbers(r, v, sk, "spread", 1e300);
+    if (st.tolerance.size() != st.spread.size())
+      r.fail(sk, "expected tolerance and spread of equal length (one entry per window)");
+    s.signals[sig] = std::move(st);
   }
+  return s;
+}
+
+}  // namespace
+
+Manifest parse_manifest(const std::string& text, const std::string& origin) {
+  // Duplicate keys, NUL bytes and deep nesting are errors; every key is known.
+  const nlohmann::json j = io::parse_strict_json<std::invalid_argument>(text, origin);
+  const Reader r(origin);
+  if (!j.is_object()) r.fail("(top level)", "expected a JSON object");
+  r.only(j, "", {"format", "generated", "rule", "variants", "sets"});
+  const std::string format = r.text(j, "", "format");
+  if (format != "puma560-golden/1")
+    r.fail("format", "expected \"puma560-golden/1\", got \"" + format + "\"");
+  Manifest m;
+  const nlohmann::json& generated = r.child(j, "", "generated");
+  r.only(generated, "generated", {"commit", "compiler", "flags", "date", "reason"});
+  for (const auto& [k, v] : generated.items()) m.generated[k] = r.text(generated, "generated", k);
+  const nlohmann::json& rule = r.child(j, "", "rule");
+  r.only(rule, "rule", {"safety", "relative_floor", "window_s"});
+  m.rule.safety = r.positive(rule, "rule", "safety", 1e6);
+  m.rule.relative_floor = r.number(rule, "rule", "relative_floor", 0.0, 1.0);
+  m.rule.window_s = r.positive(rule, "rule", "window_s", 1e5);
+  const nlohmann::json& variants = r.child(j, "", "variants");
+  if (!variants.is_array()) r.fail("variants", "expected an array of strings");
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    if (!variants[i].is_string())
+      r.fail("variants[" + std::to_string(i) + "]", "expected a string");
+    m.variants.push_back(variants[i].get<std::string>());
+  }
+  const nlohmann::json& sets = r.child(j, "", "sets");
+  r.object(sets, "sets");
+  for (const auto& [name, sj] : sets.items()) m.sets.push_back(read_set(r, name, sj));
   return m;
 }
 

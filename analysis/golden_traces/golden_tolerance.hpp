@@ -45,13 +45,15 @@ double tolerance_at(const SetTolerances& t, const GoldenSet& golden, const std::
 
 struct Manifest {
   ToleranceRule rule;
-  std::map<std::string, std::string> generated;  // commit, compiler, flags, date, reason
+  std::map<std::string, std::string> generated;  // commit, compiler, flags, date, reason (each
+                                                 // optional)
   std::vector<std::string> variants;             // what each variant changed
   std::vector<SetTolerances> sets;
 };
 
 std::string manifest_json(const Manifest& m);
-// Throws std::invalid_argument naming `origin` for a malformed manifest.
+// Throws std::invalid_argument naming `origin` and the key for a malformed manifest: not
+// valid JSON, a key given twice or unknown, a missing key, a wrong type, a number out of range.
 Manifest parse_manifest(const std::string& text, const std::string& origin);
 const SetTolerances& find_set(const Manifest& m, const std::string& name);
 

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@
 #include "golden_compare.hpp"
 #include "golden_runs.hpp"
 #include "golden_tolerance.hpp"
+#include "io/data_file.hpp"
 #include "model/data_directory.hpp"
 #include "model/model.hpp"
 #include "output.hpp"
@@ -70,12 +72,9 @@ struct Options {
   bool quiet = false;
 };
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError("cannot read " + p.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// A golden CSV or the manifest: a regular file of at most 16 MiB (else InputError naming it).
+std::string read_file(const fs::path& p, std::string_view what) {
+  return puma::io::read_data_file<InputError>(p.string(), puma::io::kMaxDataFileBytes, what);
 }
 
 std::vector<std::string> selected(const Options& o) {
@@ -147,7 +146,7 @@ int record(const Options& o) {
 golden::GoldenSet load_set(const fs::path& dir, const std::string& name) {
   const fs::path p = dir / (name + ".csv");
   try {
-    return golden::parse_csv(read_file(p), name, p.string());
+    return golden::parse_csv(read_file(p, "golden set"), name, p.string());
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
@@ -231,14 +230,20 @@ std::string fmt(double x) {
   return b;
 }
 
+// A provenance entry of the manifest ("unknown" when it does not record it).
+std::string generated(const golden::Manifest& m, const std::string& key) {
+  const auto it = m.generated.find(key);
+  return it == m.generated.end() ? "unknown" : it->second;
+}
+
 std::string comparison_markdown(const std::vector<golden::SetComparison>& cs,
                                 const golden::Manifest& m) {
   std::ostringstream s;
   s << "# Golden comparisons\n\nGolden sets of tests/golden/traces, generated at commit `"
-    << m.generated.at("commit") << "` (" << m.generated.at("compiler") << ", "
-    << m.generated.at("date") << "; reason: " << m.generated.at("reason") << "). Tolerances: max("
-    << fmt(m.rule.safety) << " × spread, " << fmt(m.rule.relative_floor)
-    << " × scale) per signal and " << fmt(m.rule.window_s) << " s window; spread from: ";
+    << generated(m, "commit") << "` (" << generated(m, "compiler") << ", " << generated(m, "date")
+    << "; reason: " << generated(m, "reason") << "). Tolerances: max(" << fmt(m.rule.safety)
+    << " × spread, " << fmt(m.rule.relative_floor) << " × scale) per signal and "
+    << fmt(m.rule.window_s) << " s window; spread from: ";
   for (std::size_t i = 0; i < m.variants.size(); ++i) s << (i ? "; " : "") << m.variants[i];
   s << ".\n\n| set | result | status | rows | worst signal | max deviation | ratio to tolerance |\n"
        "|---|---|---|---|---|---|---|\n";
@@ -278,7 +283,7 @@ int compare(const Options& o) {
   const fs::path manifest_path = o.golden / "manifest.json";
   golden::Manifest m;
   try {
-    m = golden::parse_manifest(read_file(manifest_path), manifest_path.string());
+    m = golden::parse_manifest(read_file(manifest_path, "golden manifest"), manifest_path.string());
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
@@ -298,7 +303,7 @@ int compare(const Options& o) {
   }
   bool pass = true;
   std::cout << "golden comparisons (" << o.golden.string() << ", generated at "
-            << m.generated["commit"] << ")\n";
+            << generated(m, "commit") << ")\n";
   for (const golden::SetComparison& c : cs) {
     pass = pass && c.pass;
     double worst = 0;
@@ -329,7 +334,7 @@ int run(int argc, char** argv) {
   Options o;
   o.mode = argv[1];
   if (o.mode == "--help" || o.mode == "-h") {
-    std::cout << kHelp;
+    std::cout << kHelp << puma::analysis::data_file_note();
     return 0;
   }
   if (o.mode != "record" && o.mode != "assemble" && o.mode != "compare")

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/data_file.hpp"
 #include "lyapunov_check.hpp"
 #include "model/data_directory.hpp"
 #include "output.hpp"
@@ -106,11 +107,8 @@ int run(int argc, char** argv) {
   (void)puma::analysis::load_model(s.model_file);  // a bad model file is an InputError
   std::string proofs_text;
   if (!proofs.empty()) {
-    std::ifstream in(proofs);
-    if (!in) throw InputError("cannot read the proofs file '" + proofs + "'");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    proofs_text = ss.str();
+    proofs_text =
+        puma::io::read_data_file<InputError>(proofs, puma::io::kMaxDataFileBytes, "proofs file");
     try {
       (void)puma::lyapunov::replace_generated_section(proofs_text, "");
     } catch (const std::invalid_argument& e) {

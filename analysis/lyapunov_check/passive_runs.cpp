@@ -119,7 +119,7 @@ void add_violation(RunCheck& rc, const RunCheckSettings& s, Violation v) {
 
 RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings) {
   if (!e.controller->is_passive())
-    throw std::invalid_argument(e.scenario.name + ": not a passive_pid experiment");
+    throw std::invalid_argument(origin_of(e.scenario) + ": not a passive_pid experiment");
   const std::vector<int>& fj = e.plant.free_joints;
   const Eigen::VectorXd K_D = Eigen::Map<const Eigen::VectorXd>(
       e.scenario.controller.gains.K_D.data(),

@@ -28,6 +28,7 @@
 #include "claims.hpp"
 #include "claims_report.hpp"
 #include "experiment/experiment.hpp"
+#include "io/data_file.hpp"
 #include "model/model.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
@@ -144,8 +145,8 @@ Job load_job(const fs::path& p) {
     j.experiment = puma::make_experiment(s, p.parent_path().string());
   } catch (const puma::ScenarioError& e) {
     throw InputError(e.what());
-  } catch (const puma::ModelError& e) {
-    throw InputError(p.string() + ": " + e.what());
+  } catch (const puma::ModelError& e) {  // names the scenario file and its key 'model'
+    throw InputError(e.what());
   }
   return j;
 }
@@ -168,11 +169,8 @@ std::vector<Job> load_jobs(const fs::path& dir, const fs::path& out) {
 }
 
 std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string() + ": cannot open the variants manifest");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return puma::io::read_data_file<InputError>(p.string(), puma::io::kMaxDataFileBytes,
+                                              "variants manifest");
 }
 
 struct Variants {
@@ -187,7 +185,8 @@ Variants load_variants(const fs::path& dir, const std::vector<Job>& reference,
   const std::string manifest_file(puma::claims::kVariantsManifestFile);
   const std::vector<fs::path> files = json_files(dir, "variants", manifest_file);
   const fs::path manifest = dir / manifest_file;
-  if (!fs::is_regular_file(manifest))
+  std::error_code ec;
+  if (!fs::exists(manifest, ec))  // one that is not a regular file is refused by read_text
     throw InputError(manifest.string() + ": no variants manifest (every variant folder has one)");
   Variants v;
   std::vector<std::string> names, reference_names;

@@ -5,69 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/strict_json.hpp"
+
 namespace puma::claims {
 
 namespace {
 
 // Ordered: the verdicts of expect.claims keep the manifest's order.
 using json = nlohmann::ordered_json;
-
-// The key path of the parser's position, e.g. variants[1].expect.status.
-struct Frame {
-  bool array = false;
-  int index = -1;
-  std::string key{};
-  std::set<std::string> keys{};
-};
-
-std::string path_of(const std::vector<Frame>& frames) {
-  std::string p;
-  for (const Frame& f : frames) {
-    if (f.array)
-      p += "[" + std::to_string(f.index) + "]";
-    else
-      p += (p.empty() ? "" : ".") + f.key;
-  }
-  return p;
-}
-
-// Parses `text`, rejecting a key repeated in one object (nlohmann keeps the last silently).
-json parse_without_duplicates(const std::string& text, const std::string& origin) {
-  std::vector<Frame> frames;
-  auto next_element = [&frames] {
-    if (!frames.empty() && frames.back().array) ++frames.back().index;
-  };
-  const json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-        next_element();
-        frames.push_back({});
-        break;
-      case json::parse_event_t::array_start:
-        next_element();
-        frames.push_back({.array = true});
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!frames.empty()) frames.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        Frame& f = frames.back();
-        f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second)
-          throw ManifestError(origin + ": key '" + path_of(frames) + "': duplicate key");
-        break;
-      }
-      case json::parse_event_t::value: next_element(); break;
-    }
-    return true;
-  };
-  try {
-    return json::parse(text, cb);
-  } catch (const json::parse_error& e) {
-    throw ManifestError(origin + ": not valid JSON: " + e.what());
-  }
-}
 
 std::string type_name(const json& v) { return v.type_name(); }
 
@@ -179,7 +124,8 @@ std::vector<VariantEntry> parse_variants_manifest(const std::string& text,
                                                   const std::string& origin,
                                                   const std::vector<std::string>& claim_ids) {
   const Reader r(origin);
-  const json doc = parse_without_duplicates(text, origin);
+  // Duplicate keys, NUL bytes and deep nesting are errors (the shared strict parser).
+  const json doc = puma::io::parse_strict_json<ManifestError, json>(text, origin);
   if (!doc.is_object()) r.fail("(top level)", "expected an object, got " + type_name(doc));
   r.keys(doc, "", {"format", "variants"});
   if (r.text(doc.at("format"), "format") != kVariantsFormat)

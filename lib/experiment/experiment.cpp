@@ -71,7 +71,7 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
     p.tool_length_m = scenario.tool_length_m;
     const SphereTrajectory traj = make_sphere_trajectory(p);
     if (!(env.standoff_m < p.sphere_radius_m)) {
-      throw ScenarioError(scenario.name +
+      throw ScenarioError(origin_of(scenario) +
                           ": key 'environment.standoff_m': expected less than the sphere radius");
     }
     env.surface = SphereSurface{p.sphere_centre_0_m, p.sphere_radius_m - env.standoff_m};
@@ -81,8 +81,9 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
   }
   e.plant.environment = env;
   if (!e.reachability.reachable) {
-    throw ScenarioError(scenario.name + ": the task is not reachable inside the joint limits: " +
-                        to_string(e.reachability));
+    throw ScenarioError(
+        origin_of(scenario) +
+        ": the task is not reachable inside the joint limits: " + to_string(e.reachability));
   }
   e.initial_state.q_rad = e.reachability.q_start_rad;
   e.initial_state.qd_rad_s.setZero();
@@ -99,7 +100,7 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
     law = pg;
   } else {
     throw ScenarioError(
-        scenario.name + ": key 'controller.type': '" + scenario.controller.type +
+        origin_of(scenario) + ": key 'controller.type': '" + scenario.controller.type +
         "' is not a hybrid controller of this tool (expected dnl_pid or passive_pid)");
   }
   const ForceLoopGains fg{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
@@ -111,7 +112,7 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
     e.controller = std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference,
                                                       law, fg, co);
   } catch (const std::invalid_argument& ex) {
-    throw ScenarioError(scenario.name + ": " + ex.what());
+    throw ScenarioError(origin_of(scenario) + ": " + ex.what());
   }
   return e;
 }

@@ -32,7 +32,8 @@ struct Experiment {
 
 // Builds everything a scenario describes. Throws ScenarioError when the controller type is
 // not one of dnl_pid / passive_pid or the task is not reachable inside the joint limits
-// (the message carries the reachability report), ModelError for a bad model file.
+// (the message carries the reachability report), ModelError for a bad model file; each
+// message starts with the scenario's file (origin_of).
 Experiment make_experiment(const Scenario& scenario, const std::string& base_dir = "");
 
 // One row of the trace (one logged sample), everything derived from the state.

@@ -1,14 +1,16 @@
 #include "model/model.hpp"
 
+#include <array>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "io/data_file.hpp"
 #include "io/json_reader.hpp"
+#include "io/strict_json.hpp"
 
 namespace puma {
 
@@ -30,12 +32,39 @@ constexpr double kMaxGearRatio = 1000.0;
 constexpr double kMaxTorque_N_m = 10000.0;
 constexpr double kMaxLimit_deg = 360.0;
 
+// The units the loader reads the numbers in. The file may state them ("units"); a stated unit
+// must be this one (a file saying "length": "mm" would otherwise be read as metres).
+constexpr std::array<std::pair<std::string_view, std::string_view>, 7> kUnits = {{
+    {"length", "m"},
+    {"angle_in_file", "deg"},
+    {"mass", "kg"},
+    {"inertia", "kg m^2"},
+    {"torque", "N m"},
+    {"viscous_friction", "N m s/rad"},
+    {"gravity", "m/s^2"},
+}};
+
+void read_units(const Reader& r, const json& units) {
+  r.only(units, "units",
+         {"length", "angle_in_file", "mass", "inertia", "torque", "viscous_friction", "gravity"});
+  for (const auto& [name, unit] : kUnits) {
+    if (!units.contains(std::string(name))) continue;
+    const std::string stated = r.text(units, "units", std::string(name));
+    if (stated != unit)
+      r.fail("units." + std::string(name), "expected \"" + std::string(unit) +
+                                               "\" (the unit the loader reads), got \"" + stated +
+                                               "\"");
+  }
+}
+
 Joint read_joint(const Reader& r, const json& j, const std::string& key) {
+  r.only(j, key, {"name", "dh", "limits_deg", "torque_limit_N_m", "link", "motor", "stribeck"});
   Joint out;
   out.name = r.text(j, key, "name");
 
   const json& dh = r.child(j, key, "dh");
   const std::string dh_key = Reader::join(key, "dh");
+  r.only(dh, dh_key, {"alpha_prev_deg", "a_prev_m", "d_m"});
   out.dh.alpha_prev_rad = r.number(dh, dh_key, "alpha_prev_deg", -180, 180) * kDegToRad;
   out.dh.a_prev_m = r.number(dh, dh_key, "a_prev_m", -kMaxLength_m, kMaxLength_m);
   out.dh.d_m = r.number(dh, dh_key, "d_m", -kMaxLength_m, kMaxLength_m);
@@ -54,10 +83,12 @@ Joint read_joint(const Reader& r, const json& j, const std::string& key) {
 
   const json& link = r.child(j, key, "link");
   const std::string link_key = Reader::join(key, "link");
+  r.only(link, link_key, {"mass_kg", "com_m", "inertia_com_kg_m2"});
   out.link.mass_kg = r.number(link, link_key, "mass_kg", 0, kMaxMass_kg);
   out.link.com_m = r.vector3(link, link_key, "com_m", -kMaxLength_m, kMaxLength_m);
   const json& inertia = r.child(link, link_key, "inertia_com_kg_m2");
   const std::string in_key = Reader::join(link_key, "inertia_com_kg_m2");
+  r.only(inertia, in_key, {"xx", "yy", "zz", "xy", "xz", "yz"});
   const double ixx = r.number(inertia, in_key, "xx", 0, kMaxInertia_kg_m2);
   const double iyy = r.number(inertia, in_key, "yy", 0, kMaxInertia_kg_m2);
   const double izz = r.number(inertia, in_key, "zz", 0, kMaxInertia_kg_m2);
@@ -73,6 +104,9 @@ Joint read_joint(const Reader& r, const json& j, const std::string& key) {
 
   const json& motor = r.child(j, key, "motor");
   const std::string m_key = Reader::join(key, "motor");
+  r.only(motor, m_key,
+         {"inertia_kg_m2", "gear_ratio", "viscous_friction_N_m_s_rad",
+          "coulomb_friction_positive_N_m", "coulomb_friction_negative_N_m"});
   out.motor.inertia_kg_m2 = r.number(motor, m_key, "inertia_kg_m2", 0, kMaxMotorInertia_kg_m2);
   out.motor.gear_ratio = r.number(motor, m_key, "gear_ratio", -kMaxGearRatio, kMaxGearRatio);
   if (std::abs(out.motor.gear_ratio) < 1e-6)
@@ -86,6 +120,7 @@ Joint read_joint(const Reader& r, const json& j, const std::string& key) {
 
   const json& stribeck = r.child(j, key, "stribeck");
   const std::string s_key = Reader::join(key, "stribeck");
+  r.only(stribeck, s_key, {"amplitude_N_m", "velocity_rad_s"});
   out.friction_stribeck_N_m = r.number(stribeck, s_key, "amplitude_N_m", 0, kMaxTorque_N_m);
   out.friction_stribeck_velocity_rad_s = r.number(stribeck, s_key, "velocity_rad_s", 1e-6, 100);
   return out;
@@ -95,13 +130,12 @@ Joint read_joint(const Reader& r, const json& j, const std::string& key) {
 
 Model parse_model(std::string_view json_text, std::string_view origin) {
   const Reader r{std::string(origin)};
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::exception& e) {
-    throw ModelError(std::string(origin) + ": not valid JSON: " + e.what());
-  }
+  const json root = io::parse_strict_json<ModelError>(json_text, std::string(origin));
   if (!root.is_object()) r.fail("(top level)", "expected a JSON object");
+  // Every key is known at every level: a key the loader does not read ("theta_offset_deg",
+  // "payload_kg") would otherwise pass and change nothing.
+  r.only(root, "",
+         {"format", "name", "units", "sources", "gravity_m_s2", "tool_length_m", "joints"});
 
   Model m;
   m.origin = std::string(origin);
@@ -110,8 +144,12 @@ Model parse_model(std::string_view json_text, std::string_view origin) {
     r.fail("format", "expected \"puma560-model/1\", got \"" + format + "\"");
   m.name = r.text(root, "", "name");
 
+  if (root.contains("units")) read_units(r, r.child(root, "", "units"));
+
   const json& sources = r.child(root, "", "sources");
   if (!sources.is_object()) r.fail("sources", "expected an object of strings");
+  r.only(sources, "sources",
+         {"dh", "inertial", "motor", "friction", "stribeck", "joint_limits", "torque_limits"});
   for (const char* required :
        {"dh", "inertial", "motor", "friction", "stribeck", "joint_limits", "torque_limits"})
     m.sources[required] = r.text(sources, "sources", required);
@@ -128,12 +166,8 @@ Model parse_model(std::string_view json_text, std::string_view origin) {
 }
 
 Model load_model_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(path + ": cannot open the model data file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ModelError(path + ": read error");
-  return parse_model(text.str(), path);
+  return parse_model(io::read_data_file<ModelError>(path, io::kMaxDataFileBytes, "model data file"),
+                     path);
 }
 
 const Model& default_model() {

@@ -76,11 +76,15 @@ class ModelError : public std::runtime_error {
 };
 
 // Parses and validates model JSON text. `origin` names the source in error messages.
+// Every key at every level must be one the loader reads (an unknown key is an error, as is
+// a key given twice, a NUL byte or nesting deeper than 64 levels: lib/io/strict_json.hpp);
+// the optional "units" object, when present, must state the units the loader reads.
 // Throws ModelError.
 Model parse_model(std::string_view json_text, std::string_view origin);
 
 // Reads, parses and validates a model data file. Throws ModelError (also when the file
-// cannot be read).
+// cannot be read, is not a regular file, e.g. a directory, a FIFO or /dev/zero, or is larger
+// than 16 MiB: lib/io/data_file.hpp).
 Model load_model_file(const std::string& path);
 
 // The model embedded at build time from lib/model/puma560_akb.json (parsed once).

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/strict_json.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/jacobian.hpp"
 #include "kinematics/kinematic_parameters.hpp"
@@ -251,22 +252,10 @@ bool DhCheckReport::pass() const {
 }
 
 DataEntries data_entries(std::string_view json_text, std::string_view origin) {
-  // flatten() below recurses once per nesting level: a pathological file ("[[[[...") would
-  // overflow the stack. A model data file nests 4 levels; anything past kMaxDepth is refused
-  // while parsing (the callback sees the depth of every value).
-  constexpr int kMaxDepth = 64;
-  const auto limit_depth = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-    if (depth > kMaxDepth)
-      throw ModelError(std::string(origin) + ": not a model data file: nested deeper than " +
-                       std::to_string(kMaxDepth) + " levels");
-    return true;
-  };
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text, limit_depth);
-  } catch (const nlohmann::json::exception& e) {  // syntax errors, and numbers overflowing a double
-    throw ModelError(std::string(origin) + ": not a JSON document: " + e.what());
-  }
+  // The loader's strict parser: a repeated key would make the entry ambiguous (flatten keeps
+  // the last), a NUL byte would hide the rest of the file, and flatten() below recurses once
+  // per nesting level (the parser refuses more than 64).
+  const nlohmann::json j = io::parse_strict_json<ModelError>(json_text, std::string(origin));
   DataEntries out;
   const nlohmann::json flat = j.flatten();
   for (const auto& [pointer, value] : flat.items())

@@ -49,12 +49,13 @@ struct DhCheckReport {
 };
 
 // Every numeric leaf of a model data file's JSON text, keyed as in reference_values.hpp.
-// Throws ModelError (naming `origin`) when the text is not JSON.
+// Throws ModelError (naming `origin`) when the text is not JSON or has no one meaning: a key
+// given twice in an object, a NUL byte, nesting deeper than 64 levels (lib/io/strict_json.hpp).
 DataEntries data_entries(std::string_view json_text, std::string_view origin);
 
 // Runs the four groups on `file_json` (named `file_origin` in the report) against
-// `reference`. Throws ModelError only when the text is not JSON at all; every other problem
-// is a failed group.
+// `reference`. Throws ModelError only when data_entries does (the text is not JSON, or a key
+// is given twice); every other problem is a failed group.
 DhCheckReport check_dh(std::string_view file_json, std::string_view file_origin,
                        const DataEntries& reference, std::string_view reference_origin);
 

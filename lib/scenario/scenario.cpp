@@ -3,15 +3,15 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <numbers>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "io/data_file.hpp"
 #include "io/json_reader.hpp"
+#include "io/strict_json.hpp"
 
 namespace puma {
 
@@ -412,12 +412,7 @@ bool operator==(const Scenario& a, const Scenario& b) {
 
 Scenario parse_scenario(std::string_view text, std::string_view origin) {
   const Reader r{std::string(origin)};
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {  // syntax errors, and numbers overflowing a double
-    throw ScenarioError(std::string(origin) + ": not valid JSON: " + e.what());
-  }
+  const json root = io::parse_strict_json<ScenarioError>(text, std::string(origin));
   if (!root.is_object()) r.fail("(top level)", "expected a JSON object");
   r.only(root, "",
          {"format", "name", "description", "model", "tool_length_m", "model_error", "controller",
@@ -426,6 +421,7 @@ Scenario parse_scenario(std::string_view text, std::string_view origin) {
   if (format != kScenarioFormat)
     r.fail("format", "expected \"" + std::string(kScenarioFormat) + "\", got \"" + format + "\"");
   Scenario s;
+  s.origin = std::string(origin);
   s.name = r.text(root, "", "name");
   if (s.name.empty()) r.fail("name", "expected a non-empty string");
   s.description = r.text(root, "", "description");
@@ -465,12 +461,8 @@ Scenario parse_scenario(std::string_view text, std::string_view origin) {
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw ScenarioError(path + ": read error");
-  return parse_scenario(buf.str(), path);
+  return parse_scenario(
+      io::read_data_file<ScenarioError>(path, io::kMaxDataFileBytes, "scenario file"), path);
 }
 
 std::string scenario_to_json(const Scenario& s) {
@@ -646,11 +638,19 @@ Scenario default_scenario(TaskKind kind, const std::string& controller_type) {
   return s;
 }
 
+std::string origin_of(const Scenario& s) {
+  return s.origin.empty() ? "scenario '" + s.name + "'" : s.origin;
+}
+
 Model scenario_model(const Scenario& s, const std::string& base_dir) {
   if (!s.model_path) return default_model();
   std::filesystem::path p(*s.model_path);
   if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
-  return load_model_file(p.string());
+  try {
+    return load_model_file(p.string());
+  } catch (const ModelError& e) {  // the model file's message, prefixed with where it was named
+    throw ModelError(origin_of(s) + ": key 'model': " + e.what());
+  }
 }
 
 }  // namespace puma

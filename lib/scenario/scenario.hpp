@@ -1,8 +1,9 @@
 // Scenario files of the thesis experiments (SPEC.md, Ch. 3): one JSON schema,
 // "format": "puma560-scenario/1", and a validating loader. Every key is required (files are
 // explicit; scenario_to_json writes a complete file from the structs, so the library
-// defaults are easy to start from), unknown keys are rejected (typos are caught), and every
-// error names the file, the key path (e.g. controller.gains.Kp[2]) and what was expected.
+// defaults are easy to start from), unknown and repeated keys are rejected (typos and
+// ambiguities are caught), and every error names the file, the key path (e.g.
+// controller.gains.Kp[2]) and what was expected.
 //
 // Schema (units in the key names; angles in degrees in the file, radians in the structs):
 //   format, name, description: strings; model: optional path of a model data file (absent:
@@ -97,6 +98,10 @@ struct ControllerSpec {
 enum class TaskKind { planar, sphere };
 
 struct Scenario {
+  // Where it was read from (parse_scenario's origin: the file path for load_scenario_file),
+  // named in the errors about the scenario (origin_of); empty for a scenario built in code.
+  // Not part of the scenario: == ignores it and scenario_to_json does not write it.
+  std::string origin;
   std::string name;
   std::string description;
   std::optional<std::string> model_path;  // absent: the embedded model
@@ -114,16 +119,22 @@ struct Scenario {
   int task_dimension() const noexcept { return task_kind() == TaskKind::planar ? 3 : 6; }
 };
 
-// Field-by-field comparison; numbers compare equal within a relative 1e-13 (the degree
-// conversion of angles is not bit-exact), strings, kinds and seeds exactly.
+// The scenario's origin for messages: the file it was read from, or "scenario 'NAME'" for one
+// built in code.
+std::string origin_of(const Scenario& s);
+
+// Field-by-field comparison (all but `origin`); numbers compare equal within a relative 1e-13 (the
+// degree conversion of angles is not bit-exact), strings, kinds and seeds exactly.
 bool operator==(const Scenario& a, const Scenario& b);
 
-// Parses and validates scenario JSON text; `origin` names the source in error messages.
-// Throws ScenarioError.
+// Parses and validates scenario JSON text; `origin` names the source in error messages and
+// is kept in Scenario::origin. A key given twice, a NUL byte or nesting deeper than 64 levels
+// is an error like an unknown key (lib/io/strict_json.hpp). Throws ScenarioError.
 Scenario parse_scenario(std::string_view text, std::string_view origin);
 
 // Reads, parses and validates a scenario file. Throws ScenarioError (also when the file
-// cannot be read).
+// cannot be read, is not a regular file, e.g. a directory or a FIFO, or is larger than
+// 16 MiB: lib/io/data_file.hpp).
 Scenario load_scenario_file(const std::string& path);
 
 // A complete scenario file (every key), 2-space indented. parse_scenario(scenario_to_json(s))
@@ -135,7 +146,8 @@ std::string scenario_to_json(const Scenario& s);
 Scenario default_scenario(TaskKind kind, const std::string& controller_type = "dnl_pid");
 
 // The model a scenario runs on: the embedded model, or its model file (a relative path is
-// taken relative to `base_dir` when it is not empty). Throws ModelError.
+// taken relative to `base_dir` when it is not empty). Throws ModelError, naming the scenario
+// (origin_of), the key 'model' and the model file's own message.
 Model scenario_model(const Scenario& s, const std::string& base_dir = "");
 
 }  // namespace puma

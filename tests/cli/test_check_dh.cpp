@@ -74,10 +74,10 @@ TEST(CheckDhCli, UnreadableOrNonJsonFileIsBadInput) {
   const TempDir dir;
   const Outcome missing = run_puma({"check-dh", "--model", (dir.path() / "none.json").string()});
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find("cannot read"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("none.json: cannot open"), std::string::npos) << missing.err;
   const Outcome broken = run_puma({"check-dh", "--model", dir.write("b.json", "{ \"format\": ")});
   EXPECT_EQ(broken.exit_code, 2);
-  EXPECT_NE(broken.err.find("not a JSON document"), std::string::npos) << broken.err;
+  EXPECT_NE(broken.err.find("b.json: not valid JSON"), std::string::npos) << broken.err;
   const Outcome unknown = run_puma({"check-dh", "--frobnicate"});
   EXPECT_EQ(unknown.exit_code, 2);
 }
@@ -94,6 +94,60 @@ TEST(CheckDhCli, NumberBeyondDoubleRangeAndDeepNestingAreBadInput) {
       run_puma({"check-dh", "--model",
                 dir.write("deep.json", std::string(100000, '[') + std::string(100000, ']'))});
   EXPECT_EQ(deep.exit_code, 2) << deep.err;
+}
+
+// Issue 18: with a_prev_m given twice the last one was checked, so the file passed in one
+// order; "theta_offset_deg": 90 or "payload_kg": 25 passed and changed nothing; a directory
+// was "not a JSON document" and /dev/zero std::bad_alloc (exit 3).
+TEST(CheckDhCli, AKeyGivenTwiceIsBadInputInEitherOrder) {
+  const TempDir dir;
+  const std::string text = model_file_json().dump(2);
+  const auto at = text.find("\"a_prev_m\": 0.4318");
+  ASSERT_NE(at, std::string::npos);
+  for (const char* first : {"\"a_prev_m\": 0.5,\n", "\"a_prev_m\": 0.4318,\n"}) {
+    std::string twice = text;
+    twice.insert(at, first);
+    const std::string file = dir.write("twice.json", twice);
+    for (const char* option : {"--model", "--reference"}) {
+      const Outcome r = run_puma({"check-dh", option, file});
+      EXPECT_EQ(r.exit_code, 2) << option << " " << first << r.out << r.err;
+      EXPECT_NE(r.err.find("twice.json: key 'joints[2].dh.a_prev_m': duplicate key"),
+                std::string::npos)
+          << r.err;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+  }
+}
+
+TEST(CheckDhCli, AnUnknownKeyIsAFailedCheckWithTheLoaderMessage) {
+  const TempDir dir;
+  const std::string offset = mutated_copy(
+      dir, "offset.json", [](nlohmann::json& j) { j["joints"][1]["dh"]["theta_offset_deg"] = 90; });
+  Outcome r = run_puma({"check-dh", "--model", offset});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("key 'joints[1].dh.theta_offset_deg': unknown key"), std::string::npos)
+      << r.out;
+  const std::string payload =
+      mutated_copy(dir, "payload.json", [](nlohmann::json& j) { j["payload_kg"] = 25; });
+  r = run_puma({"check-dh", "--model", payload});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("key 'payload_kg': unknown key"), std::string::npos) << r.out;
+  // As a reference it is an invalid data file: bad input.
+  r = run_puma({"check-dh", "--reference", payload});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("payload.json: key 'payload_kg': unknown key"), std::string::npos) << r.err;
+}
+
+TEST(CheckDhCli, APathThatIsNotARegularFileIsBadInputNamingIt) {
+  const TempDir dir;
+  for (const std::string& path : {dir.path().string(), std::string("/dev/zero")}) {
+    for (const char* option : {"--model", "--reference"}) {
+      const Outcome r = run_puma({"check-dh", option, path});
+      EXPECT_EQ(r.exit_code, 2) << option << " " << path << r.out << r.err;
+      EXPECT_NE(r.err.find(path + ": is a"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+    }
+  }
 }
 
 TEST(CheckDhCli, ACalibratedFileCanBeItsOwnReference) {

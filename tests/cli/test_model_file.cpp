@@ -1,5 +1,10 @@
 // --model with a malformed or invalid data file: exit 2, and stderr names the file and the
 // offending key. Every command that takes --model is checked.
+#include <sys/stat.h>
+
+#include <cstdint>
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "run_puma.hpp"
@@ -111,6 +116,51 @@ TEST(ModelFile, MissingFileIsNamed) {
   const TempDir dir;
   EXPECT_NO_FATAL_FAILURE(
       expect_model_error((dir.path() / "does_not_exist.json").string(), {"cannot open"}));
+}
+
+// Issue 18: a key given twice was read as its last value; a key the loader does not read was
+// ignored; a directory read as "not valid JSON", /dev/zero as std::bad_alloc (exit 3), and a
+// FIFO blocked.
+TEST(ModelFile, AKeyGivenTwiceIsBadInputNamingIt) {
+  const TempDir dir;
+  std::string text = model_file_json().dump(2);
+  const auto at = text.find("\"a_prev_m\": 0.4318");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"a_prev_m\": 0.5,\n");
+  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("twice.json", text),
+                                             {"key 'joints[2].dh.a_prev_m': duplicate key"}));
+}
+
+TEST(ModelFile, AnUnknownKeyIsBadInputNamingIt) {
+  const TempDir dir;
+  nlohmann::json m = model_file_json();
+  m["joints"][1]["dh"]["theta_offset_deg"] = 90;
+  EXPECT_NO_FATAL_FAILURE(expect_model_error(dir.write("offset.json", m.dump(2)),
+                                             {"key 'joints[1].dh.theta_offset_deg': unknown key"}));
+  m = model_file_json();
+  m["payload_kg"] = 25;
+  EXPECT_NO_FATAL_FAILURE(
+      expect_model_error(dir.write("payload.json", m.dump(2)), {"key 'payload_kg': unknown key"}));
+}
+
+TEST(ModelFile, APathThatIsNotARegularFileIsBadInputNamingIt) {
+  const TempDir dir;
+  const std::filesystem::path folder = dir.path() / "folder.json";
+  std::filesystem::create_directories(folder);
+  EXPECT_NO_FATAL_FAILURE(
+      expect_model_error(folder.string(), {"is a directory, not a regular file"}));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_model_error("/dev/zero", {"is a character device, not a regular file"}));
+  const std::string fifo = (dir.path() / "fifo.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NO_FATAL_FAILURE(expect_model_error(fifo, {"is a FIFO (named pipe), not a regular file"}));
+}
+
+TEST(ModelFile, AFileLargerThan16MiBIsBadInput) {
+  const TempDir dir;
+  const std::string big = dir.write("big.json", "{");
+  std::filesystem::resize_file(big, (std::uintmax_t{16} << 20) + 1);  // sparse
+  EXPECT_NO_FATAL_FAILURE(expect_model_error(big, {"larger than the 16 MiB limit"}));
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 // Fuzz target: `puma check-dh` on an arbitrary data file: data_entries (every numeric leaf
 // of the JSON) and the whole check_dh report against the built-in reference
-// (lib/model_check). Documented errors: ModelError (only when the text is not JSON).
-// Anything else escaping, a crash or a sanitizer report is a bug.
+// (lib/model_check). Documented errors: ModelError (only when the text is not JSON, or is
+// ambiguous: a key given twice, a NUL byte). Anything else escaping, an accepted input with a
+// NUL byte, a crash or a sanitizer report is a bug.
+#include <cstdlib>
+
 #include "fuzz_input.hpp"
 #include "model/model.hpp"
 #include "model_check/check_dh.hpp"
@@ -12,6 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const puma::DataEntries& reference = puma::reference_entries();
   try {
     (void)puma::data_entries(text, "<fuzz>");
+    if (text.find('\0') != std::string::npos) std::abort();  // never valid: see model_fuzzer
     (void)puma::check_dh(text, "<fuzz>", reference, "<reference>");
   } catch (const puma::ModelError&) {
   }

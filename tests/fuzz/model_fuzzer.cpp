@@ -1,7 +1,9 @@
 // Fuzz target: the model data file loader, parse_model (lib/model), followed by the
 // structure check kinematic_parameters() that every consumer of a --model file runs.
 // Documented errors: ModelError. Anything else escaping (another exception, a crash, a
-// sanitizer report) is a bug.
+// sanitizer report) or an accepted input with a NUL byte is a bug.
+#include <cstdlib>
+
 #include "fuzz_input.hpp"
 #include "kinematics/kinematic_parameters.hpp"
 #include "model/model.hpp"
@@ -11,6 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text = puma::fuzz::as_text(data, size);
   try {
     const puma::Model model = puma::parse_model(text, "<fuzz>");
+    // A NUL byte is never part of a valid file (the strict parser refuses it rather than
+    // ignore the bytes after it).
+    if (text.find('\0') != std::string::npos) std::abort();
     (void)puma::kinematic_parameters(model);
   } catch (const puma::ModelError&) {
   }

@@ -1,7 +1,7 @@
 // Fuzz target: the scenario file loader, parse_scenario (lib/scenario). A scenario that
 // parses must also survive the documented round trip parse_scenario(scenario_to_json(s)) == s.
-// Documented errors: ScenarioError. Anything else escaping, a failed round trip, a crash or
-// a sanitizer report is a bug.
+// Documented errors: ScenarioError. Anything else escaping, a failed round trip, an accepted
+// input with a NUL byte, a crash or a sanitizer report is a bug.
 #include <cstdlib>
 #include <iostream>
 
@@ -16,6 +16,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     s = puma::parse_scenario(text, "<fuzz>");
   } catch (const puma::ScenarioError&) {
     return 0;
+  }
+  // A NUL byte is never part of a valid file (the strict parser refuses it rather than ignore
+  // the bytes after it).
+  if (text.find('\0') != std::string::npos) {
+    std::cerr << "a scenario with a NUL byte was accepted\n";
+    std::abort();
   }
   const std::string written = puma::scenario_to_json(s);
   // A valid scenario written back must parse (no ScenarioError is allowed here) and equal s.

@@ -69,7 +69,7 @@ if (cd "$work/elsewhere" && "$prefix/bin/golden_traces" compare --only planar_dn
      >"$work/golden_missing.txt" 2>&1; then
   fail "installed golden_traces passed without its installed golden file (used the source tree?)"
 fi
-grep -q "cannot read $prefix/share/puma560/tests/golden/traces/planar_dnl_case1.csv" \
+grep -q "$prefix/share/puma560/tests/golden/traces/planar_dnl_case1.csv: cannot open" \
   "$work/golden_missing.txt" || { cat "$work/golden_missing.txt" >&2; fail "missing golden file not named"; }
 mv "$work/moved.csv" "$prefix/share/puma560/tests/golden/traces/planar_dnl_case1.csv"
 

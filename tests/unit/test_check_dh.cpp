@@ -4,6 +4,7 @@
 // 0.000291 -> 0.000292, 0 -> 1, -90 -> -91), the smallest edit a typo makes.
 #include <charconv>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -197,6 +198,43 @@ TEST(CheckDh, MissingEntryIsReportedNotIgnored) {
   ASSERT_EQ(values.differences.size(), 1u);
   EXPECT_EQ(values.differences[0].note, "missing from the file");
   EXPECT_FALSE(group(r, "named_poses").ran);
+}
+
+// Issue 18: with a_prev_m given twice, the check read the last one, so the file passed in one
+// order; a key the loader does not read ("theta_offset_deg": 90) passed and changed nothing.
+TEST(CheckDh, AKeyGivenTwiceIsAnErrorNamingItInEitherOrder) {
+  const std::string text(puma::embedded_model_json());
+  const std::string elbow = "\"a_prev_m\": 0.4318, ";
+  const auto at = text.find(elbow);
+  ASSERT_NE(at, std::string::npos);
+  for (const char* first : {"\"a_prev_m\": 0.5, ", "\"a_prev_m\": 0.4318, "}) {
+    std::string twice = text;
+    twice.insert(at, first);
+    try {
+      (void)check(twice);
+      ADD_FAILURE() << "accepted a_prev_m twice, first " << first;
+    } catch (const puma::ModelError& e) {
+      EXPECT_EQ(std::string(e.what()), kFile + ": key 'joints[2].dh.a_prev_m': duplicate key");
+    }
+    EXPECT_THROW((void)puma::data_entries(twice, kFile), puma::ModelError);
+  }
+}
+
+TEST(CheckDh, AnUnknownKeyFailsTheDataFileGroupWithTheLoadersMessage) {
+  for (const auto& [pointer, key] :
+       {std::pair<std::string, std::string>{"/joints/1/dh/theta_offset_deg",
+                                            "joints[1].dh.theta_offset_deg"},
+        {"/payload_kg", "payload_kg"}}) {
+    nlohmann::json j = nlohmann::json::parse(puma::embedded_model_json());
+    j[nlohmann::json::json_pointer(pointer)] = 90;
+    const DhCheckReport r = check(j.dump(2));
+    EXPECT_FALSE(r.pass()) << key;
+    const DhCheckGroup& file = group(r, "data_file");
+    ASSERT_EQ(file.differences.size(), 1u) << key;
+    EXPECT_NE(file.differences[0].note.find("key '" + key + "': unknown key"), std::string::npos)
+        << file.differences[0].note;
+    EXPECT_TRUE(group(r, "values").pass) << key;  // every reference entry is still compared
+  }
 }
 
 TEST(CheckDh, TextThatIsNotJsonThrowsModelError) {

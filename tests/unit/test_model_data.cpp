@@ -128,6 +128,65 @@ TEST(ModelData, ZeroGearRatioIsRejected) {
       std::string::npos);
 }
 
+// Issue 18: a data file has one meaning. A key given twice was read as its last value (in one
+// order the file passed check-dh), a key the loader does not read was ignored, and the bytes
+// after a NUL were never looked at.
+TEST(ModelData, AKeyGivenTwiceIsRejectedInEitherOrderNamingItsPath) {
+  for (const char* twice :
+       {"\"a_prev_m\": 0.4318, \"a_prev_m\": 0.5, ", "\"a_prev_m\": 0.5, \"a_prev_m\": 0.4318, "}) {
+    const std::string err = load_error(edited_model("\"a_prev_m\": 0.4318, ", twice));
+    EXPECT_EQ(err, "test.json: key 'joints[2].dh.a_prev_m': duplicate key") << twice;
+  }
+  EXPECT_EQ(load_error(edited_model("\"gravity_m_s2\": 9.81,",
+                                    "\"gravity_m_s2\": 9.81, \"gravity_m_s2\": 9.81,")),
+            "test.json: key 'gravity_m_s2': duplicate key");
+}
+
+TEST(ModelData, AnUnknownKeyIsRejectedAtEveryLevel) {
+  struct Case {
+    std::string from, to, key;
+  };
+  const Case cases[] = {
+      {"\"gravity_m_s2\": 9.81,", "\"payload_kg\": 25, \"gravity_m_s2\": 9.81,", "payload_kg"},
+      {"\"alpha_prev_deg\": -90,", "\"theta_offset_deg\": 90, \"alpha_prev_deg\": -90,",
+       "joints[1].dh.theta_offset_deg"},
+      {"\"torque_limit_N_m\": 89.4,", "\"torque_limit_N_m\": 89.4, \"offset\": 1,",
+       "joints[2].offset"},
+      {"\"mass_kg\": 17.4,", "\"mass_kg\": 17.4, \"mass_g\": 17400,", "joints[1].link.mass_g"},
+      {"\"xx\": 0.13,", "\"xx\": 0.13, \"ixx\": 0.13,", "joints[1].link.inertia_com_kg_m2.ixx"},
+      {"\"gear_ratio\": 107.815,", "\"gear_ratio\": 107.815, \"gear\": 1,", "joints[1].motor.gear"},
+      {"\"stribeck\": {\"amplitude_N_m\": 0,", "\"stribeck\": {\"amplitude_N_m\": 0, \"v\": 1,",
+       "joints[0].stribeck.v"},
+      {"\"sources\": {", "\"sources\": {\"payload\": \"x\", ", "sources.payload"},
+      {"\"units\": {", "\"units\": {\"time\": \"s\", ", "units.time"},
+  };
+  for (const Case& c : cases) {
+    const std::string err = load_error(edited_model(c.from, c.to));
+    EXPECT_NE(err.find("test.json: key '" + c.key + "': unknown key"), std::string::npos)
+        << c.key << ": " << err;
+  }
+}
+
+TEST(ModelData, AStatedUnitMustBeTheOneTheLoaderReads) {
+  const std::string err = load_error(edited_model("\"length\": \"m\"", "\"length\": \"mm\""));
+  EXPECT_EQ(err,
+            "test.json: key 'units.length': expected \"m\" (the unit the loader reads), got "
+            "\"mm\"");
+  // The units are documentation: a file without them loads.
+  std::string text(embedded_model_json());
+  const auto from = text.find("  \"units\": {"), to = text.find("  \"sources\"");
+  ASSERT_NE(from, std::string::npos);
+  text.erase(from, to - from);
+  EXPECT_EQ(load_error(text), "");
+}
+
+TEST(ModelData, BytesAfterANulAreNotIgnored) {
+  const std::string text = std::string(embedded_model_json()) + std::string(1, '\0') + "garbage";
+  EXPECT_NE(load_error(text).find("test.json: not valid JSON: a NUL byte at byte"),
+            std::string::npos)
+      << load_error(text);
+}
+
 TEST(ModelData, StructureOtherThanThePumaIsRejectedByTheClosedForms) {
   const Model m =
       parse_model(edited_model("\"alpha_prev_deg\": -90, \"a_prev_m\": 0, \"d_m\": 0.2435",

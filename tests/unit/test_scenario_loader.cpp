@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiment/experiment.hpp"
 #include "scenario/scenario.hpp"
 
 namespace puma {
@@ -412,6 +413,101 @@ TEST(ScenarioLoader, OpenChoiceKeysRejectBadValuesNamingTheKey) {
   j["environment"]["dynamics"] = "rigid_surface";
   j["environment"]["sensor"] = "interaction_force";
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment", "a rigid surface has no environment"));
+}
+
+}  // namespace
+}  // namespace puma
+
+namespace puma {
+namespace {
+
+// `text` with `fragment` (a `"key": value` pair) inserted before the first occurrence of
+// `before`.
+std::string inserted(std::string text, const std::string& before, const std::string& fragment) {
+  const auto at = text.find(before);
+  EXPECT_NE(at, std::string::npos) << before;
+  text.insert(at, fragment);
+  return text;
+}
+
+std::string text_error(const std::string& text) {
+  try {
+    parse_scenario(text, "bad.json");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Issue 18: a key given twice was read as its last value (a scenario with two end_time_s ran
+// with the second); the bytes after a NUL were ignored.
+TEST(ScenarioLoader, AKeyGivenTwiceIsRejectedNamingItsPath) {
+  const std::string text = default_json(TaskKind::planar).dump();
+  EXPECT_EQ(text_error(inserted(text, "\"end_time_s\"", "\"end_time_s\":1,")),
+            "bad.json: key 'simulation.end_time_s': duplicate key");
+  EXPECT_EQ(text_error(inserted(text, "\"name\"", "\"name\":\"other\",")),
+            "bad.json: key 'name': duplicate key");
+  json j = default_json(TaskKind::planar);
+  j["environment"]["k_e"]["steps"] =
+      json::array({{{"time_s", 1}, {"stiffness_N_m", 10}}, {{"time_s", 2}, {"stiffness_N_m", 20}}});
+  const std::string steps = j.dump();
+  const auto second = steps.find("\"time_s\":2");
+  ASSERT_NE(second, std::string::npos);
+  std::string twice = steps;
+  twice.insert(second, "\"stiffness_N_m\":5,");
+  EXPECT_EQ(text_error(twice),
+            "bad.json: key 'environment.k_e.steps[1].stiffness_N_m': duplicate key");
+}
+
+TEST(ScenarioLoader, BytesAfterANulAreNotIgnored) {
+  const std::string text = default_json(TaskKind::planar).dump() + std::string(1, '\0') + "}}";
+  EXPECT_NE(text_error(text).find("bad.json: not valid JSON: a NUL byte at byte"),
+            std::string::npos)
+      << text_error(text);
+}
+
+// Issue 18: the errors about a scenario named its "name", which need not be its file's.
+TEST(ScenarioLoader, ErrorsAboutAScenarioNameItsFileNotItsName) {
+  json j = default_json(TaskKind::planar);
+  j["name"] = "some_name";
+  j["task"]["centre_x_m"] = 3.0;  // 3 m away: not reachable
+  Scenario s = parse_scenario(j.dump(), "dir/far.json");
+  EXPECT_EQ(s.origin, "dir/far.json");
+  EXPECT_EQ(origin_of(s), "dir/far.json");
+  try {
+    (void)make_experiment(s);
+    FAIL() << "an unreachable task was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("dir/far.json: the task is not reachable", 0), 0u)
+        << e.what();
+  }
+  j = default_json(TaskKind::planar);
+  j["model"] = "no_such_model.json";
+  s = parse_scenario(j.dump(), "dir/m.json");
+  try {
+    (void)make_experiment(s, "base");
+    FAIL() << "a missing model file was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "dir/m.json: key 'model': base/no_such_model.json: cannot open the model data "
+              "file: No such file or directory");
+  }
+  j = default_json(TaskKind::planar);
+  j["controller"]["type"] = "stiffness";
+  s = parse_scenario(j.dump(), "dir/other.json");
+  try {
+    (void)make_experiment(s);
+    FAIL() << "an unknown controller type was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("dir/other.json: key 'controller.type'", 0), 0u)
+        << e.what();
+  }
+  // One built in code has no file: its name, said to be one.
+  Scenario built = default_scenario(TaskKind::planar);
+  EXPECT_EQ(origin_of(built), "scenario 'planar_dnl_default'");
+  // The origin is not part of the scenario.
+  EXPECT_TRUE(parse_scenario(scenario_to_json(built), "a.json") ==
+              parse_scenario(scenario_to_json(built), "b.json"));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "check_dh_report.hpp"
 #include "command.hpp"
 #include "common_options.hpp"
+#include "io/data_file.hpp"
 #include "json_output.hpp"
 #include "model/model.hpp"
 #include "model_check/check_dh.hpp"
@@ -19,12 +20,9 @@ namespace puma::cli {
 
 namespace {
 
-std::string read_text(const std::string& path, const char* option) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError(std::string(option) + ": cannot read '" + path + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// The file of --model or --reference: a regular file of at most 16 MiB (ModelError: exit 2).
+std::string read_text(const std::string& path) {
+  return io::read_data_file<ModelError>(path, io::kMaxDataFileBytes, "model data file");
 }
 
 std::string number(double x) {
@@ -128,7 +126,7 @@ namespace {
 int run_check_dh(const ParsedArgs& args) {
   std::string file_text, file_origin;
   if (const std::string* m = args.value("--model")) {
-    file_text = read_text(*m, "--model");
+    file_text = read_text(*m);
     file_origin = *m;
   } else {
     file_text = std::string(embedded_model_json());
@@ -137,7 +135,7 @@ int run_check_dh(const ParsedArgs& args) {
   DataEntries reference = reference_entries();
   std::string reference_origin = reference_description();
   if (const std::string* ref = args.value("--reference")) {
-    const std::string text = read_text(*ref, "--reference");
+    const std::string text = read_text(*ref);
     parse_model(text, *ref);  // a reference must itself be a valid data file (ModelError: 2)
     reference = data_entries(text, *ref);
     reference_origin = "reference file " + *ref;
@@ -182,13 +180,15 @@ const Command& check_dh_command() {
        "--reference FILE (another valid data file, e.g. your calibrated model).",
        {model_option(),
         {"--reference", OptionKind::value, "FILE",
-         "compare against FILE (a valid model data file) instead of the\nbuilt-in reference"},
+         "compare against FILE (a valid model data file, at most 16 MiB)\ninstead of the built-in "
+         "reference"},
         json_option(),
         {"--out", OptionKind::value, "DIR",
          "also write DIR/check_dh.json and DIR/check_dh.md (DIR is created)"}},
        "Exit status: 0 when every group passes, 1 when any differs (an invalid --model\n"
        "file is a failed data_file group, with the loader's message), 2 on bad usage, an\n"
-       "unreadable or non-JSON file, or an invalid --reference file."},
+       "unreadable or non-JSON file, a key given twice in an object, a path that is not a\n"
+       "regular file or a file larger than 16 MiB, or an invalid --reference file."},
       run_check_dh};
   return c;
 }

@@ -101,7 +101,10 @@ const Command& sim_command() {
        "force integral, Lyapunov V) and DIR/summary.json (per phase: errors, force error,\n"
        "peak torques against the limits, joint-limit margin, sigma_min) and prints a short\n"
        "summary; without --out it prints summary.json.",
-       {{"FILE", OptionKind::positional, "FILE", "the scenario file (JSON)", true},
+       {{"FILE", OptionKind::positional, "FILE",
+         "the scenario file (JSON; a regular file of at most 16 MiB, each key\nknown and given "
+         "once)",
+         true},
         {"--out", OptionKind::value, "DIR", "write trace.csv and summary.json into DIR (created)"},
         {"--quiet", OptionKind::flag, "", "with --out: print nothing"},
         {"--check", OptionKind::flag, "",

@@ -70,6 +70,28 @@ TEST(GoldenSet, MalformedFilesAreRejectedNamingTheLine) {
   EXPECT_NO_FATAL_FAILURE(expect_error("#bad\n" + good, "expected '# key: value'"));
 }
 
+// Issue 18: a second "# status:" line won silently, and of two columns with one name the
+// first was compared; the bytes after a NUL were read as more data.
+TEST(GoldenSet, ARepeatedHeaderLineOrColumnOrANulByteIsRejected) {
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      parse_csv(text, "toy", "toy.csv");
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of("# status: completed\n# end_time_s: 1\n# status: diverged\nt_s,a\n0,1\n"),
+            "toy.csv:3: '# status:' given twice (first on line 1)");
+  EXPECT_EQ(error_of("# end_time_s: 1\n# end_time_s: 2\nt_s,a\n0,1\n"),
+            "toy.csv:2: '# end_time_s:' given twice (first on line 1)");
+  EXPECT_EQ(error_of("# commit: a\n# end_time_s: 1\n# commit: b\nt_s,a\n0,1\n"),
+            "toy.csv:3: '# commit:' given twice (first on line 1)");
+  EXPECT_EQ(error_of("# end_time_s: 1\nt_s,a,b,a\n0,1,2,3\n"), "toy.csv:2: column 'a' given twice");
+  EXPECT_EQ(error_of(std::string("# end_time_s: 1\nt_s,a\n0,1\n\0002,3\n", 31)),
+            "toy.csv: a NUL byte at byte 26 (not a text file)");
+}
+
 TEST(GoldenTolerance, IsSafetyTimesTheSpreadPerWindowWithAFloor) {
   const GoldenSet ref = reference();
   GoldenSet v1 = ref, v2 = ref;
@@ -146,6 +168,50 @@ TEST(GoldenManifest, RoundTripsAndRejectsMalformedText) {
   EXPECT_THROW(parse_manifest("{}", "m.json"), std::invalid_argument);
   EXPECT_THROW(parse_manifest("{\"format\": \"other\"}", "m.json"), std::invalid_argument);
   EXPECT_THROW(find_set(r, "none"), std::invalid_argument);
+}
+
+// Issue 18: the manifest reader kept the last of two equal keys and ignored unknown ones
+// (a "tolerances" typo for "tolerance" left the set without its numbers unnoticed).
+TEST(GoldenManifest, ADuplicateOrUnknownKeyIsRejectedNamingIt) {
+  Manifest m;
+  m.generated = {{"commit", "abc"}};
+  m.variants = {"step halved"};
+  m.sets.push_back(derive_tolerances(reference(), {reference()}, m.rule));
+  const std::string good = manifest_json(m);
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      parse_manifest(text, "manifest.json");
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  ASSERT_EQ(error_of(good), "");
+  auto edited = [&good](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+    return t;
+  };
+  EXPECT_EQ(error_of(edited("\"safety\":", "\"safety\": 1, \"safety\":")),
+            "manifest.json: key 'rule.safety': duplicate key");
+  EXPECT_EQ(error_of(edited("\"tolerance\":", "\"spread\": [1], \"tolerance\":")),
+            "manifest.json: key 'sets.toy.signals.a.spread': duplicate key");
+  EXPECT_NE(error_of(edited("\"tolerance\":", "\"tolerances\":"))
+                .find("manifest.json: key 'sets.toy.signals.a.tolerances': unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited("\"format\":", "\"comment\": \"x\", \"format\":"))
+                .find("manifest.json: key 'comment': unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited("\"safety\": 10", "\"safety\": 0"))
+                .find("manifest.json: key 'rule.safety': expected a positive number"),
+            std::string::npos);
+  EXPECT_EQ(error_of(edited("\"file\": \"toy.csv\"", "\"file\": \"other.csv\"")),
+            "manifest.json: key 'sets.toy.file': expected \"toy.csv\" (the set's CSV file)");
+  EXPECT_NE(
+      error_of(good + std::string(1, '\0') + "x").find("manifest.json: not valid JSON: a NUL"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -305,6 +305,34 @@ TEST(ThesisClaimsProgram, AMalformedScenarioIsBadInputNamingTheFile) {
   EXPECT_NE(r.err.find("broken_case.json"), std::string::npos) << r.err;
 }
 
+// Issue 18: a manifest path that is not a regular file was "no variants manifest"; a scenario
+// with a key given twice ran with the last value.
+TEST(ThesisClaimsProgram, AManifestThatIsNotARegularFileIsBadInputNamingIt) {
+  expect_bad_variants(
+      [](const fs::path& d) {
+        write_short_variants(d);
+        fs::remove(d / "variants.json");
+        fs::create_directories(d / "variants.json");
+      },
+      {"variants.json: is a directory, not a regular file"});
+}
+
+TEST(ThesisClaimsProgram, AScenarioWithAKeyGivenTwiceIsBadInputNamingFileAndKey) {
+  const TempDir tmp;
+  fs::create_directories(tmp.path() / "scenarios");
+  nlohmann::ordered_json s =
+      nlohmann::ordered_json::parse(slurp(kScenarios / "planar_dnl_case1.json"));
+  s["simulation"]["end_time_s"] = 0.2;
+  std::string text = s.dump(2);
+  text.insert(text.find("\"end_time_s\""), "\"end_time_s\": 0.1,\n");
+  write_text(tmp.path() / "scenarios" / "twice.json", text);
+  const Outcome r = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--out",
+                                   (tmp.path() / "out").string(), "--no-variants"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("twice.json: key 'simulation.end_time_s': duplicate key"), std::string::npos)
+      << r.err;
+}
+
 TEST(ThesisClaimsProgram, ABadThreadCountIsBadUsage) {
   const Outcome r = thesis_claims({"--threads", "0"});
   EXPECT_EQ(r.exit_code, 2);

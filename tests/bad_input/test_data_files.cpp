@@ -1,0 +1,180 @@
+// README.md "Bad input", the data-file rows, for every program that reads one: a path that is
+// not a regular file (a directory, /dev/zero, a FIFO) or a file larger than 16 MiB is refused
+// naming it; a key given twice, an unknown key in the model file and the bytes after a NUL
+// are bad input naming the file and the key; the errors about a scenario name its file.
+#include <sys/stat.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "programs.hpp"
+#include "run_program.hpp"
+
+namespace puma_bad_input_test {
+namespace {
+
+namespace fs = std::filesystem;
+using puma_analysis_test::Outcome;
+using puma_analysis_test::run_program;
+using puma_analysis_test::slurp;
+using puma_analysis_test::TempDir;
+using puma_analysis_test::write_text;
+
+const std::string& puma_path() { return kPrograms.front().second; }
+
+struct Invocation {
+  std::string program, path;
+  std::vector<std::string> args;
+};
+
+// Every invocation that reads the model file `model`: puma's commands and each analysis
+// program whose --help offers --model (all of them load it before anything else).
+std::vector<Invocation> model_invocations(const std::string& model) {
+  static const std::vector<std::pair<std::string, std::string>> with_model = [] {
+    std::vector<std::pair<std::string, std::string>> v;
+    for (const auto& [program, path] : kPrograms)
+      if (program != "puma" &&
+          run_program(path, {"--help"}).out.find("--model") != std::string::npos)
+        v.emplace_back(program, path);
+    return v;
+  }();
+  std::vector<Invocation> out = {
+      {"puma", puma_path(), {"fk", "--q", "0,0,0,0,0,0", "--model", model}},
+      {"puma", puma_path(), {"check-dh", "--model", model}},
+      {"puma", puma_path(), {"check-dh", "--reference", model}}};
+  for (const auto& [program, path] : with_model) out.push_back({program, path, {"--model", model}});
+  return out;
+}
+
+void expect_refused(const Invocation& c, const std::vector<std::string>& named) {
+  const Outcome r = run_program(c.path, c.args);
+  std::string line = c.program;
+  for (const std::string& a : c.args) line += " " + a;
+  EXPECT_EQ(r.exit_code, 2) << line << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  for (const std::string& n : named)
+    EXPECT_NE(r.err.find(n), std::string::npos) << line << ": stderr lacks '" << n << "'\n"
+                                                << r.err;
+  EXPECT_TRUE(r.out.empty()) << line << ": stdout: " << r.out;
+}
+
+nlohmann::json scenario_json(const std::string& name) {
+  return nlohmann::json::parse(slurp(fs::path(PUMA_SCENARIO_DIR) / (name + ".json")));
+}
+
+TEST(BadInput, EveryProgramRefusesAModelPathThatIsNotARegularFileNamingIt) {
+  const TempDir dir;
+  const fs::path folder = dir.path() / "folder.json";
+  fs::create_directories(folder);
+  const std::string fifo = (dir.path() / "fifo.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::vector<Invocation> cases = model_invocations(folder.string());
+  ASSERT_GE(cases.size(), 5u) << "puma and the analysis programs with --model";
+  for (const auto& [path, kind] :
+       {std::pair<std::string, std::string>{folder.string(), "a directory"},
+        {"/dev/zero", "a character device"},
+        {fifo, "a FIFO (named pipe)"}})
+    for (const Invocation& c : model_invocations(path))
+      EXPECT_NO_FATAL_FAILURE(expect_refused(c, {path + ": is " + kind + ", not a regular file"}));
+}
+
+TEST(BadInput, EveryProgramRefusesAModelFileLargerThan16MiB) {
+  const TempDir dir;
+  const fs::path big = dir.path() / "big.json";
+  write_text(big, "{");
+  fs::resize_file(big, (std::uintmax_t{16} << 20) + 1);  // sparse: nothing written
+  for (const Invocation& c : model_invocations(big.string()))
+    EXPECT_NO_FATAL_FAILURE(
+        expect_refused(c, {big.string() + ": is 16777217 bytes, larger than the 16 MiB limit"}));
+}
+
+TEST(BadInput, AKeyGivenTwiceOrUnknownInTheModelFileIsRefusedNamingFileAndKey) {
+  const TempDir dir;
+  std::string text = slurp(fs::path(PUMA_SOURCE_DIR) / "lib/model/puma560_akb.json");
+  const auto at = text.find("\"a_prev_m\": 0.4318");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"a_prev_m\": 0.5, ");
+  const std::string twice = (dir.path() / "twice.json").string();
+  write_text(twice, text);
+  for (const Invocation& c : model_invocations(twice))
+    EXPECT_NO_FATAL_FAILURE(
+        expect_refused(c, {twice + ": key 'joints[2].dh.a_prev_m': duplicate key"}));
+  nlohmann::json m =
+      nlohmann::json::parse(slurp(fs::path(PUMA_SOURCE_DIR) / "lib/model/puma560_akb.json"));
+  m["joints"][1]["dh"]["theta_offset_deg"] = 90;
+  const std::string offset = (dir.path() / "offset.json").string();
+  write_text(offset, m.dump(2));
+  for (const Invocation& c : model_invocations(offset)) {
+    if (c.args[0] == "check-dh" && c.args[1] == "--model") continue;  // a failed check, exit 1
+    EXPECT_NO_FATAL_FAILURE(
+        expect_refused(c, {offset + ": key 'joints[1].dh.theta_offset_deg': unknown key"}));
+  }
+}
+
+TEST(BadInput, AScenarioFileThatIsNotARegularFileOrHasAKeyTwiceIsRefusedNamingIt) {
+  const TempDir dir;
+  const fs::path folder = dir.path() / "folder.json";
+  fs::create_directories(folder);
+  const std::string fifo = (dir.path() / "fifo.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path : {folder.string(), fifo, std::string("/dev/zero")})
+    EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", path, "--check"}},
+                                           {path + ": is ", ", not a regular file"}));
+  std::string text = scenario_json("planar_dnl_case1").dump(2);
+  text.insert(text.find("\"end_time_s\""), "\"end_time_s\": 1,\n");
+  const std::string twice = (dir.path() / "twice.json").string();
+  write_text(twice, text);
+  EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", twice, "--check"}},
+                                         {twice + ": key 'simulation.end_time_s': duplicate key"}));
+  // Bytes after a NUL were ignored: this file ran.
+  const std::string nul = (dir.path() / "nul.json").string();
+  write_text(nul, scenario_json("planar_dnl_case1").dump(2) + std::string(1, '\0') + "}");
+  EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", nul, "--check"}},
+                                         {nul + ": not valid JSON: a NUL byte at byte"}));
+}
+
+TEST(BadInput, ErrorsAboutAScenarioNameItsFileNotItsName) {
+  const TempDir dir;
+  nlohmann::json j = scenario_json("planar_dnl_case1");  // "name": "planar_dnl_case1"
+  j["task"]["centre_x_m"] = 3.0;
+  const std::string far = (dir.path() / "far.json").string();
+  write_text(far, j.dump(2));
+  EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", far, "--check"}},
+                                         {far + ": the task is not reachable"}));
+  j = scenario_json("planar_dnl_case1");
+  j["model"] = "no_such_model.json";
+  const std::string model = (dir.path() / "model.json").string();
+  write_text(model, j.dump(2));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_refused({"puma", puma_path(), {"sim", model, "--check"}},
+                     {model + ": key 'model': " + (dir.path() / "no_such_model.json").string() +
+                      ": cannot open"}));
+}
+
+TEST(BadInput, AGoldenManifestThatIsNotARegularFileOrHasAKeyTwiceIsRefused) {
+  std::string golden_traces;
+  for (const auto& [program, path] : kPrograms)
+    if (program == "golden_traces") golden_traces = path;
+  ASSERT_FALSE(golden_traces.empty());
+  const TempDir dir;
+  const fs::path manifest = dir.path() / "manifest.json";
+  fs::create_directories(manifest);
+  EXPECT_NO_FATAL_FAILURE(
+      expect_refused({"golden_traces", golden_traces, {"compare", "--golden", dir.path().string()}},
+                     {manifest.string() + ": is a directory, not a regular file"}));
+  fs::remove(manifest);
+  std::string text = slurp(fs::path(PUMA_SOURCE_DIR) / "tests/golden/traces/manifest.json");
+  text.insert(text.find("\"safety\""), "\"safety\": 1,\n");
+  write_text(manifest, text);
+  EXPECT_NO_FATAL_FAILURE(
+      expect_refused({"golden_traces", golden_traces, {"compare", "--golden", dir.path().string()}},
+                     {manifest.string() + ": key 'rule.safety': duplicate key"}));
+}
+
+}  // namespace
+}  // namespace puma_bad_input_test
