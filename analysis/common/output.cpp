@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "output/atomic_file.hpp"
+#include "output/printable.hpp"
 #include "program_options.hpp"
 
 namespace puma::analysis {
@@ -27,7 +29,7 @@ void create_output_folder(const fs::path& out) {
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out))
-    throw InputError("cannot create the output folder '" + out.string() + "'" +
+    throw InputError("cannot create the output folder '" + puma::printable(out.string()) + "'" +
                      (ec ? ": " + ec.message() : ""));
 }
 
@@ -37,17 +39,15 @@ void check_output_writable(const fs::path& out, const std::string& probe_name) {
     std::ofstream f(probe, std::ios::binary);
     f << "x";
     f.close();
-    if (!f) throw InputError("the output folder '" + out.string() + "' is not writable");
+    if (!f)
+      throw InputError("the output folder '" + puma::printable(out.string()) + "' is not writable");
   }
   std::error_code ec;
   fs::remove(probe, ec);
 }
 
 void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw std::runtime_error("cannot write " + path.string());
+  puma::write_file_atomically(path, text);
 }
 
 }  // namespace puma::analysis

@@ -17,7 +17,9 @@ void check_output_writable(const std::filesystem::path& out, const std::string& 
 // `s` as the text of one Markdown table cell: '|' escaped, newlines as spaces.
 std::string markdown_table_cell(const std::string& s);
 
-// Writes `text` to `path` byte for byte; std::runtime_error "cannot write <path>" on failure.
+// Writes `text` to `path` byte for byte, atomically (puma::write_file_atomically: a reader
+// sees the previous file or the whole new one); puma::WriteError "cannot write '<path>':
+// <reason>" on failure, which run_main reports with exit status 2.
 void write_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace puma::analysis

@@ -5,6 +5,10 @@
 #include <exception>
 #include <iostream>
 
+#include "output/atomic_file.hpp"
+#include "output/printable.hpp"
+#include "output/standard_streams.hpp"
+
 namespace puma::analysis {
 
 void parse_arguments(
@@ -14,13 +18,16 @@ void parse_arguments(
     const std::string a = argv[i];
     const OptionValue value = [&]() -> std::string {
       if (i + 1 >= argc) throw InputError("option " + a + " needs a value");
-      return argv[++i];
+      std::string v = argv[++i];
+      if (v.empty()) throw InputError("option " + a + " needs a value, got an empty one");
+      return v;
     };
     if (a == "--help" || a == "-h") {
       std::cout << help;
-      std::exit(0);
+      throw HelpShown{};
     }
-    if (!handle(a, value)) throw InputError("unknown argument '" + a + "' (see --help)");
+    if (!handle(a, value))
+      throw InputError("unknown argument '" + puma::printable(a) + "' (see --help)");
   }
 }
 
@@ -64,7 +71,7 @@ long long parse_integer_in(const std::string& option, const std::string& v, long
   long long n = 0;
   if (!whole_integer(v, n) || n < lo || n > hi)
     throw InputError(option + " expects an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + v + "'");
+                     std::to_string(hi) + "], got '" + puma::printable(v) + "'");
   return n;
 }
 
@@ -77,7 +84,7 @@ std::uint64_t parse_seed(const std::string& v) {
     used = 0;
   }
   if (v.empty() || used != v.size())
-    throw InputError("--seed expects a non-negative integer, got '" + v + "'");
+    throw InputError("--seed expects a non-negative integer, got '" + puma::printable(v) + "'");
   return n;
 }
 
@@ -89,19 +96,39 @@ puma::Model load_model(const std::string& file) {
   }
 }
 
-int run_main(const char* program, const std::function<int()>& run) {
+namespace {
+
+int run_checked(const char* program, const std::function<int()>& run) {
+  auto message = [](const std::exception& e) { return puma::printable_message(e.what()); };
   try {
     return run();
+  } catch (const HelpShown&) {
+    return kExitOk;
   } catch (const InputError& e) {
-    std::cerr << program << ": " << e.what() << "\n";
+    std::cerr << program << ": " << message(e) << "\n";
+    return kExitUsage;
+  } catch (const puma::WriteError& e) {
+    std::cerr << program << ": " << message(e) << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
-    std::cerr << program << ": internal error: " << e.what() << "\n";
+    std::cerr << program << ": internal error: " << message(e) << "\n";
     return kExitInternal;
   } catch (...) {
     std::cerr << program << ": internal error\n";
     return kExitInternal;
   }
+}
+
+}  // namespace
+
+int run_main(const char* program, const std::function<int()>& run) {
+  puma::prepare_checked_output();
+  const int code = run_checked(program, run);
+  if (const std::optional<std::string> error = puma::standard_output_error()) {
+    std::cerr << program << ": cannot write to standard output: " << *error << "\n";
+    return kExitUsage;
+  }
+  return code;
 }
 
 }  // namespace puma::analysis

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "model/model.hpp"
+#include "output/printable.hpp"  // puma::printable, for the messages that echo an argument
 
 namespace puma::analysis {
 
@@ -28,9 +29,13 @@ struct InputError : std::runtime_error {
 // "option <name> needs a value" when there is none.
 using OptionValue = std::function<std::string()>;
 
-// Walks argv[1..]: --help or -h prints `help` on stdout and exits 0; every other argument is
-// passed to `handle`, which reads its value through `value` and returns false for an
-// argument it does not know (InputError "unknown argument '<a>' (see --help)").
+// Walks argv[1..]: --help or -h where an option may stand (not as the value of one) prints
+// `help` on stdout and ends the run with exit status 0 (by throwing HelpShown, which
+// run_main catches); every other argument is passed to `handle`, which reads its value
+// through `value` and returns false for an argument it does not know (InputError "unknown
+// argument '<a>' (see --help)"). A missing or empty value is an InputError naming the
+// option: no option means anything by `--out ""`.
+struct HelpShown {};
 void parse_arguments(
     int argc, char** argv, const char* help,
     const std::function<bool(const std::string& option, const OptionValue& value)>& handle);
@@ -54,9 +59,12 @@ std::uint64_t parse_seed(const std::string& v);
 // InputError with the loader's message.
 puma::Model load_model(const std::string& file);
 
-// Runs `run` and maps its outcome to the exit status: its return value; InputError: the
-// message on stderr as "<program>: <message>", 2; any other exception:
-// "<program>: internal error: <what>", 3.
+// Call first in main() (puma::prepare_checked_output). Runs `run` and maps its outcome to
+// the exit status: its return value (0 after HelpShown); InputError or puma::WriteError: the
+// message on stderr as "<program>: <message>", 2; any other exception: "<program>: internal
+// error: <what>", 3. Then 2 with "<program>: cannot write to standard output: <reason>" when
+// what the run printed did not all reach stdout (a full disk, a closed stdout). Messages
+// are printed with their control characters escaped (puma::printable_message).
 int run_main(const char* program, const std::function<int()>& run);
 
 }  // namespace puma::analysis

@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
         }
         if (tasks.empty() ||
             (v != "planar" && v != "sphere" && v != "planar,sphere" && v != "sphere,planar")) {
-          throw InputError("--tasks expects planar, sphere or planar,sphere, got '" + v + "'");
+          throw InputError("--tasks expects planar, sphere or planar,sphere, got '" +
+                           puma::printable(v) + "'");
         }
       } else {
         return false;
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
       return true;
     });
     if (!fs::is_directory(s.scenarios_dir))
-      throw InputError("no scenario folder '" + s.scenarios_dir + "'");
+      throw InputError("no scenario folder '" + puma::printable(s.scenarios_dir) + "'");
     create_output_folder(out);
     check_output_writable(out, ".control_comparison_probe");
     std::vector<TaskSetup> setups;

@@ -82,7 +82,8 @@ Options parse_options(int argc, char** argv) {
           const std::string v = value();
           const std::optional<double> x = puma::analysis::parse_finite_number(v);
           if (!x || !(*x >= 0.3 && *x <= 20))
-            throw InputError("--confirm-duration expects seconds in [0.3, 20], got '" + v + "'");
+            throw InputError("--confirm-duration expects seconds in [0.3, 20], got '" +
+                             puma::printable(v) + "'");
           o.confirm_duration_s = *x;
         } else {
           return false;

@@ -83,7 +83,7 @@ std::vector<std::string> selected(const Options& o) {
   if (o.only.empty()) return all;
   for (const std::string& n : all)
     if (n == o.only) return {n};
-  throw InputError("--only: no golden set '" + o.only + "'");
+  throw InputError("--only: no golden set '" + puma::printable(o.only) + "'");
 }
 
 // Runs `names` on `threads` threads; results in the order of `names` (deterministic).
@@ -333,7 +333,8 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (o.mode != "record" && o.mode != "assemble" && o.mode != "compare")
-    throw InputError("unknown mode '" + o.mode + "' (record, assemble or compare)");
+    throw InputError("unknown mode '" + puma::printable(o.mode) +
+                     "' (record, assemble or compare)");
   std::vector<char*> rest = {argv[0]};
   for (int i = 2; i < argc; ++i) rest.push_back(argv[i]);
   fs::path pending_variant;
@@ -376,7 +377,8 @@ int run(int argc, char** argv) {
             o.step_scale = -1;
           }
           if (!(o.step_scale > 0 && o.step_scale <= 1))
-            throw InputError("--step-scale expects a number in (0, 1], got '" + v + "'");
+            throw InputError("--step-scale expects a number in (0, 1], got '" + puma::printable(v) +
+                             "'");
         } else
           return false;
         return true;

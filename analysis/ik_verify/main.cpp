@@ -63,7 +63,8 @@ const char* kHelp =
 
 double parse_number(const std::string& option, const std::string& v) {
   const std::optional<double> x = puma::analysis::parse_finite_number(v);
-  if (!x || *x < 0) throw InputError(option + " expects a non-negative number, got '" + v + "'");
+  if (!x || *x < 0)
+    throw InputError(option + " expects a non-negative number, got '" + puma::printable(v) + "'");
   return *x;
 }
 

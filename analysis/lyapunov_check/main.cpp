@@ -57,7 +57,7 @@ double parse_number(const std::string& option, const std::string& v, double min_
   const std::optional<double> x = puma::analysis::parse_finite_number(v);
   if (!x || !(*x > min_exclusive))
     throw InputError(option + " expects a number greater than " + std::to_string(min_exclusive) +
-                     ", got '" + v + "'");
+                     ", got '" + puma::printable(v) + "'");
   return *x;
 }
 
@@ -107,7 +107,7 @@ int run(int argc, char** argv) {
   std::string proofs_text;
   if (!proofs.empty()) {
     std::ifstream in(proofs);
-    if (!in) throw InputError("cannot read the proofs file '" + proofs + "'");
+    if (!in) throw InputError("cannot read the proofs file '" + puma::printable(proofs) + "'");
     std::stringstream ss;
     ss << in.rdbuf();
     proofs_text = ss.str();

@@ -80,8 +80,8 @@ void parse_slice(const std::string& v, puma::normal_mobility::SliceOptions& s) {
     a[k++] = *x;
   }
   if (k != 4)
-    throw InputError("--slice expects four angles in degrees T1,T4,T5,T6 within +-360, got '" + v +
-                     "'");
+    throw InputError("--slice expects four angles in degrees T1,T4,T5,T6 within +-360, got '" +
+                     puma::printable(v) + "'");
   s.theta1_rad = a[0] * kDegToRad;
   s.theta4_rad = a[1] * kDegToRad;
   s.theta5_rad = a[2] * kDegToRad;
@@ -119,7 +119,8 @@ Options parse_options(int argc, char** argv) {
           const std::string v = value();
           const std::optional<double> t = puma::analysis::parse_finite_number(v);
           if (!t || *t < 0 || *t > 1)
-            throw InputError("--tool expects a length in [0, 1] m, got '" + v + "'");
+            throw InputError("--tool expects a length in [0, 1] m, got '" + puma::printable(v) +
+                             "'");
           o.tool_length_m = *t;
         } else if (a == "--model") {
           o.model_file = value();

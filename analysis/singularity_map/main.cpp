@@ -70,8 +70,8 @@ Options parse_options(int argc, char** argv) {
           const std::string v = value();
           const std::optional<double> t = puma::analysis::parse_finite_number(v);
           if (!t || !(*t >= 1e-12 && *t < 0.1))
-            throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" + v +
-                             "'");
+            throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" +
+                             puma::printable(v) + "'");
           o.map.tolerance_rad = *t;
         } else if (a == "--model") {
           o.model_file = value();

@@ -61,9 +61,10 @@ T parse_number(const std::string& option, const std::string& v) {
   T x{};
   in >> x;
   if (v.empty() || !in || !in.eof() || (std::is_unsigned_v<T> && v.find('-') != std::string::npos))
-    throw InputError(option + " expects a number, got '" + v + "'");
+    throw InputError(option + " expects a number, got '" + puma::printable(v) + "'");
   if constexpr (std::is_floating_point_v<T>)
-    if (!std::isfinite(x)) throw InputError(option + " expects a finite number, got '" + v + "'");
+    if (!std::isfinite(x))
+      throw InputError(option + " expects a finite number, got '" + puma::printable(v) + "'");
   return x;
 }
 

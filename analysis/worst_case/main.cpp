@@ -52,7 +52,7 @@ double parse_number(const std::string& option, const std::string& v, double lo, 
   const std::optional<double> x = puma::analysis::parse_finite_number(v);
   if (!x || *x < lo || *x > hi)
     throw InputError(option + " expects a number in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + v + "'");
+                     std::to_string(hi) + "], got '" + puma::printable(v) + "'");
   return *x;
 }
 
@@ -108,7 +108,8 @@ int run(int argc, char** argv) {
           o.tasks = split(value());
           for (const std::string& t : o.tasks)
             if (t != "planar" && t != "sphere")
-              throw InputError("--tasks expects planar and/or sphere, got '" + t + "'");
+              throw InputError("--tasks expects planar and/or sphere, got '" + puma::printable(t) +
+                               "'");
           if (o.tasks.empty()) throw InputError("--tasks needs at least one task");
         } else if (a == "--no-simulation")
           o.simulate = false;
@@ -132,7 +133,8 @@ int run(int argc, char** argv) {
   for (const std::string& t : o.tasks)
     for (const char* law : {"dnl", "passive"}) {
       const fs::path f = fs::path(o.scenario_dir) / (t + "_" + law + "_case1.json");
-      if (!fs::is_regular_file(f)) throw InputError("missing scenario file '" + f.string() + "'");
+      if (!fs::is_regular_file(f))
+        throw InputError("missing scenario file '" + puma::printable(f.string()) + "'");
     }
   puma::analysis::create_output_folder(out);
   puma::analysis::check_output_writable(out, ".worst_case_write_test");

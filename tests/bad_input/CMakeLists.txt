@@ -20,7 +20,8 @@ inline const std::vector<std::pair<std::string, std::string>> kPrograms = {
 ${program_entries}};
 ")
 
-add_executable(bad_input_tests test_every_program.cpp test_values_and_files.cpp test_readme_table.cpp)
+add_executable(bad_input_tests test_every_program.cpp test_values_and_files.cpp test_readme_table.cpp
+               test_failing_writes.cpp test_interrupted_runs.cpp run_hostile.cpp)
 target_include_directories(bad_input_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(bad_input_tests PRIVATE analysis_test_common GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json)

@@ -43,6 +43,17 @@ TEST(BadInput, EveryProgramRejectsAnUnknownOptionWithExitTwoAndNamesIt) {
         expect_usage_error(program, path, {"--no-such-option"}, "--no-such-option"));
 }
 
+TEST(BadInput, EveryProgramEscapesTheControlCharactersOfAnArgumentItEchoes) {
+  // ESC [ 2 J would clear the terminal, a newline forge a line of the log: shown as \xNN.
+  for (const auto& [program, path] : kPrograms) {
+    EXPECT_NO_FATAL_FAILURE(
+        expect_usage_error(program, path, {"--no\x1b[2J\nsuch"}, "--no\\x1b[2J\\x0asuch"));
+    const Outcome r = run_program(path, invocation(program, {"--no\x1b[2J\nsuch"}));
+    EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << program << ": a raw escape";
+    EXPECT_EQ(r.err.find("\nsuch"), std::string::npos) << program << ": a forged line";
+  }
+}
+
 TEST(BadInput, EveryProgramRejectsAStrayArgumentWithExitTwo) {
   for (const auto& [program, path] : kPrograms) {
     const Outcome r = run_program(path, invocation(program, {"stray-argument"}));
@@ -66,6 +77,17 @@ TEST(BadInput, EveryProgramRejectsANonFiniteOrMissingThreadCount) {
       EXPECT_NO_FATAL_FAILURE(expect_usage_error(program, path, {"--threads", bad}, "--threads"));
     const Outcome r = run_program(path, invocation(program, {"--threads"}));
     EXPECT_EQ(r.exit_code, 2) << program << " --threads (no value)\nstderr: " << r.err;
+  }
+}
+
+TEST(BadInput, EveryProgramTakesAnOptionValueAsAValueEvenHelpOrEmpty) {
+  // `--threads -h` is a thread count of "-h" (bad), not a request for help; `--threads ""`
+  // is no value. `puma`: Arguments.HelpGivenAsTheValueOfAnOptionIsAValueNotHelp,
+  // Arguments.AnEmptyOptionValueIsRejected.
+  for (const auto& [program, path] : kPrograms) {
+    if (program == "puma") continue;
+    for (const char* value : {"-h", ""})
+      EXPECT_NO_FATAL_FAILURE(expect_usage_error(program, path, {"--threads", value}, "--threads"));
   }
 }
 

@@ -12,6 +12,7 @@ add_executable(cli_tests
   test_jac.cpp
   test_model_file.cpp
   test_sim.cpp
+  test_text_output.cpp
   test_verify.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main

@@ -1,5 +1,7 @@
 // Bad usage and bad input: exit code 2, a message on stderr naming the problem, nothing
 // on stdout.
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "run_puma.hpp"
@@ -102,6 +104,56 @@ TEST(Arguments, StrayPositionalArgumentIsRejected) {
 TEST(Arguments, FlagWithAValueIsRejected) {
   EXPECT_NO_FATAL_FAILURE(
       expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--json=yes"}, "takes no value"));
+}
+
+TEST(Arguments, HelpGivenAsTheValueOfAnOptionIsAValueNotHelp) {
+  // `-h` where a value is expected is that value: a bad joint vector, a bad count...
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "-h"}, "--q: entry 1 '-h'"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"verify", "--samples", "-h"}, "--samples"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--tool", "-h"}, "--tool: '-h'"));
+  // ... or a folder named "-h".
+  const TempDir dir;
+  const Outcome r = run_puma({"check-dh", "--out", "-h"}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("usage:"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "-h" / "check_dh.json"));
+  // Where an option may stand it is still help.
+  for (const char* help : {"-h", "--help"})
+    EXPECT_NE(run_puma({"fk", "--q", "0", "0", "0", "0", "0", "0", help}).out.find("usage:"),
+              std::string::npos);
+}
+
+TEST(Arguments, AnEmptyOptionValueIsRejected) {
+  // No option means anything by an empty value: `verify --out ""` is not the current folder.
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"verify", "--samples", "5", "--out", ""}, "--out"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"check-dh", "--out="}, "--out"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--tool", ""}, "--tool"));
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"sim", "--check", "x.json", "--out", ""}, "--out"));
+}
+
+TEST(Arguments, ControlCharactersOfAnArgumentAreEscapedInMessages) {
+  // An argument or a file name echoed in a message cannot drive the terminal (ESC [ 2 J
+  // clears the screen) or forge a line of a log.
+  struct Case {
+    std::vector<std::string> args;
+    std::string shown;
+  };
+  for (const Case& c :
+       {Case{{"fk", "--q", "0 0 \x1b[2J 0 0 0"}, "'\\x1b[2J'"},
+        Case{{"fk", "--frob\nnicate"}, "'--frob\\x0anicate'"},
+        Case{{"dance\x1b[2J"}, "'dance\\x1b[2J'"},
+        Case{{"check-dh", "--model", "/nonexistent/m\x1b]0;title\x07.json"}, "m\\x1b]0;title\\x07"},
+        Case{{"sim", "/nonexistent/s\x1b[31m.json"}, "s\\x1b[31m.json"},
+        Case{{"report", "--only", "verify,\x1b[2J"}, "'\\x1b[2J'"}}) {
+    const Outcome r = run_puma(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args[0] << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.shown), std::string::npos) << c.args[0] << "\nstderr: " << r.err;
+    for (const char control : {'\x1b', '\x07'})
+      EXPECT_EQ(r.err.find(control), std::string::npos) << c.args[0] << ": a raw control character";
+    // The message itself stays one line per line: no forged line from the argument.
+    EXPECT_EQ(r.err.find("\nnicate"), std::string::npos) << r.err;
+  }
 }
 
 TEST(Arguments, NegativeNumbersAreValuesNotOptions) {

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <regex>
 
@@ -158,7 +159,11 @@ TEST(FkCommand, WithoutJsonPrintsAReadableTable) {
   const Outcome r = fk({"--q", "0,0,0,0,0,0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("position"), std::string::npos);
-  EXPECT_NE(r.out.find("0.411500000000"), std::string::npos) << r.out;
+  // x of the wrist centre at qz (0.4115 m), with the 17 digits of the JSON.
+  const double x = fk({"--q", "0,0,0,0,0,0", "--json"}).json()["position"][0].get<double>();
+  char x17[40];
+  std::snprintf(x17, sizeof x17, "%+.17g", x);
+  EXPECT_NE(r.out.find(std::string("position (m):      ") + x17), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("beta_zero"), std::string::npos);
   EXPECT_TRUE(r.err.empty()) << r.err;
 }

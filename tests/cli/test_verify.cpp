@@ -354,5 +354,21 @@ TEST(ReportCommand, RejectsUnknownOptionsAndSteps) {
   EXPECT_NE(r.err.find("no step 'nosuch'"), std::string::npos) << r.err;
 }
 
+TEST(ReportCommand, AnEmptyOrRepeatedStepSelectionIsBadUsage) {
+  // A selection of no step would be a report of nothing that passes; a step named twice
+  // would run twice. Both are refused before anything is written.
+  const TempDir dir;
+  for (const char* only : {"", ",", "verify,", ",verify", "verify,,check_dh"}) {
+    const Outcome r = run_puma({"report", "--only", only}, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << "'" << only << "'\n" << r.out;
+    EXPECT_NE(r.err.find("--only"), std::string::npos) << "'" << only << "': " << r.err;
+    EXPECT_EQ(r.out.find("PASS"), std::string::npos) << r.out;
+  }
+  const Outcome twice = run_puma({"report", "--only", "check_dh,verify,check_dh"}, dir.path());
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("--only: step 'check_dh' given twice"), std::string::npos) << twice.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "reports")) << "a refused selection wrote a report folder";
+}
+
 }  // namespace
 }  // namespace puma_cli_test

@@ -16,6 +16,7 @@ add_executable(puma
   verification_dynamics.cpp
   verification_report.cpp
   report.cpp
+  child_process.cpp
   sim.cpp
   check_dh.cpp
   markdown_html.cpp

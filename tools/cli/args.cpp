@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "output/printable.hpp"
+
 namespace puma::cli {
 
 namespace {
@@ -17,7 +19,8 @@ const OptionSpec* find_option(const CommandSpec& spec, const std::string& name) 
   return nullptr;
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+// An argument echoed in a message, its control characters escaped (output/printable.hpp).
+std::string quoted(const std::string& s) { return "'" + printable(s) + "'"; }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -85,24 +88,30 @@ const std::string* ParsedArgs::value(const std::string& name) const {
 }
 
 ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args) {
+  // One pass in order, so that a token is read as what its position makes it: "-h" after
+  // --out is the folder "-h", not a request for help. --help or -h where an option may stand
+  // wins over every problem of the other arguments (the first of which is thrown otherwise).
   ParsedArgs out;
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
+  std::optional<UsageError> problem;
+  auto note = [&](std::string message) {
+    if (!problem) problem.emplace(std::move(message));
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& token = args[i];
+    if (token == "--help" || token == "-h") {
       out.help = true;
       return out;
     }
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& token = args[i];
     if (!is_option_token(token)) {
       const auto positional =
           std::find_if(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) {
             return o.kind == OptionKind::positional && !out.has(o.name);
           });
-      if (positional != spec.options.end()) {
+      if (positional != spec.options.end())
         out.set(positional->name, token);
-        continue;
-      }
-      throw UsageError("unexpected argument " + quoted(token) + " (options start with --)");
+      else
+        note("unexpected argument " + quoted(token) + " (options start with --)");
+      continue;
     }
     std::string name = token;
     std::optional<std::string> inline_value;
@@ -111,27 +120,36 @@ ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args
       inline_value = token.substr(eq + 1);
     }
     const OptionSpec* o = find_option(spec, name);
-    if (!o || o->kind == OptionKind::positional) throw UsageError("unknown option " + quoted(name));
-    if (out.has(name)) throw UsageError("option " + name + " given more than once");
+    if (!o || o->kind == OptionKind::positional) {
+      note("unknown option " + quoted(name));
+      continue;
+    }
+    if (out.has(name)) note("option " + name + " given more than once");
     if (o->kind == OptionKind::flag) {
-      if (inline_value) throw UsageError("option " + name + " takes no value");
+      if (inline_value) note("option " + name + " takes no value");
       out.set(name, "");
       continue;
     }
     std::string v;
     if (inline_value) {
       v = *inline_value;
+    } else if (i + 1 >= args.size() || is_option_token(args[i + 1])) {
+      note("option " + name + " needs a value " + o->metavar);
+      continue;
     } else {
-      if (i + 1 >= args.size() || is_option_token(args[i + 1]))
-        throw UsageError("option " + name + " needs a value " + o->metavar);
       v = args[++i];
     }
     if (o->kind == OptionKind::numbers) {
-      // `--q 0 0.1 0.2 0 0 0`: the following tokens up to the next --option belong to it.
-      while (i + 1 < args.size() && !is_option_token(args[i + 1])) v += " " + args[++i];
+      // `--q 0 0.1 0.2 0 0 0`: the following tokens up to the next --option (or -h, which
+      // can only be help there) belong to it.
+      while (i + 1 < args.size() && !is_option_token(args[i + 1]) && args[i + 1] != "-h")
+        v += " " + args[++i];
     }
+    // No option means anything by an empty value: `--out ""` is not "the current folder".
+    if (v.empty()) note("option " + name + " needs a value " + o->metavar + ", got an empty one");
     out.set(name, std::move(v));
   }
+  if (problem) throw *problem;
   for (const OptionSpec& o : spec.options)
     if (o.required && !out.has(o.name))
       throw UsageError(o.kind == OptionKind::positional

@@ -49,7 +49,9 @@ std::string help_text(const CommandSpec& spec);
 // Raw option values of one invocation. Numbers options hold their tokens joined by spaces.
 class ParsedArgs {
  public:
-  bool help = false;  // --help or -h was given (other arguments are then ignored)
+  // --help or -h was given where an option may stand (not as the value of an option: `--out
+  // -h` is the folder "-h"); the other arguments are then ignored.
+  bool help = false;
   bool has(const std::string& name) const { return values_.count(name) != 0; }
   const std::string* value(const std::string& name) const;
   void set(const std::string& name, std::string v) { values_[name] = std::move(v); }
@@ -59,7 +61,8 @@ class ParsedArgs {
 };
 
 // Parses the arguments after the subcommand name. Throws UsageError for an unknown
-// option, a repeated option, a missing value, or a stray positional argument.
+// option, a repeated option, a missing or empty value, or a stray positional argument (the
+// argument quoted with its control characters escaped, output/printable.hpp).
 ParsedArgs parse_args(const CommandSpec& spec, std::span<const std::string> args);
 
 // Splits a list of numbers separated by commas and/or whitespace ("0,0.1, 0.2 0 0 0") and

@@ -14,6 +14,9 @@
 #include "json_output.hpp"
 #include "model/model.hpp"
 #include "model_check/check_dh.hpp"
+#include "output/atomic_file.hpp"
+#include "output/in_progress_marker.hpp"
+#include "output/printable.hpp"
 
 namespace puma::cli {
 
@@ -21,7 +24,7 @@ namespace {
 
 std::string read_text(const std::string& path, const char* option) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError(std::string(option) + ": cannot read '" + path + "'");
+  if (!in) throw UsageError(std::string(option) + ": cannot read '" + printable(path) + "'");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -73,7 +76,7 @@ namespace {
 // The one-screen diff: a line per group, then each difference indented under it.
 std::string report_text(const DhCheckReport& r) {
   std::ostringstream s;
-  s << "check-dh: " << r.file << "\n  against " << r.reference << "\n\n";
+  s << "check-dh: " << printable(r.file) << "\n  against " << printable(r.reference) << "\n\n";
   int failed = 0;
   for (const DhCheckGroup& g : r.groups) {
     const bool ok = g.ran && g.pass;
@@ -82,9 +85,10 @@ std::string report_text(const DhCheckReport& r) {
     name.resize(18, ' ');
     s << "  " << name << (ok ? "pass  " : g.ran ? "FAIL  " : "----  ") << g.summary << "\n";
     for (const DhCheckDifference& d : g.differences) {
-      s << "      " << d.key << ": ";
+      // Keys and notes can quote the file (a key it has, the loader's message with its path).
+      s << "      " << printable(d.key) << ": ";
       if (!d.note.empty())
-        s << d.note
+        s << printable_message(d.note)
           << (std::isnan(d.actual) && d.key != "validation"
                   ? " (reference " + number(d.reference) + ")"
                   : "");
@@ -145,12 +149,11 @@ int run_check_dh(const ParsedArgs& args) {
   const DhCheckReport report = check_dh(file_text, file_origin, reference, reference_origin);
   const Json j = check_dh_json(report);
   if (const std::string* out = args.value("--out")) {
-    std::error_code ec;
-    std::filesystem::create_directories(*out, ec);
-    std::ofstream js(*out + "/check_dh.json"), md(*out + "/check_dh.md");
-    if (ec || !js || !md) throw UsageError("--out: cannot write to '" + *out + "'");
-    js << dump_json(j);
-    md << check_dh_markdown(report);
+    create_out_directory(*out);
+    begin_output_run(*out, "puma check-dh", {"check_dh.json", "check_dh.md"});
+    write_file_atomically(std::filesystem::path(*out) / "check_dh.json", dump_json(j));
+    write_file_atomically(std::filesystem::path(*out) / "check_dh.md", check_dh_markdown(report));
+    finish_output_run(*out);
   }
   std::cout << (args.has("--json") ? dump_json(j) : report_text(report));
   return report.pass() ? 0 : 1;

@@ -1,6 +1,9 @@
 #include "common_options.hpp"
 
+#include <filesystem>
 #include <numbers>
+
+#include "output/printable.hpp"
 
 namespace puma::cli {
 
@@ -48,6 +51,14 @@ JointVector joint_vector_from_args(const ParsedArgs& args, const std::string& na
   JointVector q;
   for (int i = 0; i < kDof; ++i) q[i] = v[i] * scale;
   return q;
+}
+
+void create_out_directory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw UsageError("--out: cannot create the directory '" + printable(dir) + "'" +
+                     (ec ? ": " + ec.message() : ""));
 }
 
 std::string vector_syntax_note() {

@@ -28,6 +28,10 @@ KinematicParameters kinematics_from_args(const Model& model, const ParsedArgs& a
 // Six joint angles from option `name`, in radians (converted from degrees when --deg).
 JointVector joint_vector_from_args(const ParsedArgs& args, const std::string& name);
 
+// Creates the --out folder `dir` (and its parents); UsageError "--out: cannot create the
+// directory '<dir>': <why>" when that fails or `dir` is not a folder.
+void create_out_directory(const std::string& dir);
+
 // Text shared by the help of the commands: the vector syntax and the exit codes.
 std::string vector_syntax_note();
 std::string exit_code_note();

@@ -93,23 +93,23 @@ int run_dyn(const ParsedArgs& args) {
   std::cout << "dynamics (1.77)-(1.83): motor inertia " << on_off(dm.options.include_rotor_inertia)
             << ", friction " << on_off(dm.options.include_friction)
             << ", l6 = " << format_double(dm.kinematics.tool_length_m) << " m\n"
-            << "q (rad):              " << fixed_row(q) << "\n"
-            << "qd (rad/s):           " << fixed_row(qd) << "\n"
-            << "qdd (rad/s^2):        " << fixed_row(qdd) << "\n";
+            << "q (rad):              " << number_row(q) << "\n"
+            << "qd (rad/s):           " << number_row(qd) << "\n"
+            << "qdd (rad/s^2):        " << number_row(qdd) << "\n";
   if (args.has("--wrench"))
-    std::cout << "wrench F_e (N, N m):  " << fixed_row(F_e) << "   (fx fy fz mx my mz, frame 0)\n";
-  std::cout << "tau (N m), RNE:       " << fixed_row(tau) << "\n"
-            << "  = A qdd             " << fixed_row(A * qdd) << "\n"
-            << "  + C qd              " << fixed_row(Cqd) << "\n"
-            << "  + g                 " << fixed_row(g) << "\n"
-            << "  + friction          " << fixed_row(tau_f) << "\n";
-  if (args.has("--wrench")) std::cout << "  + J_0E^T F_e        " << fixed_row(tau_e) << "\n";
+    std::cout << "wrench F_e (N, N m):  " << number_row(F_e) << "   (fx fy fz mx my mz, frame 0)\n";
+  std::cout << "tau (N m), RNE:       " << number_row(tau) << "\n"
+            << "  = A qdd             " << number_row(A * qdd) << "\n"
+            << "  + C qd              " << number_row(Cqd) << "\n"
+            << "  + g                 " << number_row(g) << "\n"
+            << "  + friction          " << number_row(tau_f) << "\n";
+  if (args.has("--wrench")) std::cout << "  + J_0E^T F_e        " << number_row(tau_e) << "\n";
   std::cout << "A(q) (kg m^2):\n";
-  for (int r = 0; r < kDof; ++r) std::cout << "  " << fixed_row(A.row(r).transpose()) << "\n";
+  for (int r = 0; r < kDof; ++r) std::cout << "  " << number_row(A.row(r).transpose()) << "\n";
   std::cout << "C(q, qd) (kg m^2/s):\n";
-  for (int r = 0; r < kDof; ++r) std::cout << "  " << fixed_row(C.row(r).transpose()) << "\n";
-  std::cout << "energy (J):           kinetic " << fixed(e.kinetic_J) << "  potential "
-            << fixed(e.potential_J) << "  total " << fixed(e.total_J()) << "\n"
+  for (int r = 0; r < kDof; ++r) std::cout << "  " << number_row(C.row(r).transpose()) << "\n";
+  std::cout << "energy (J):           kinetic " << number(e.kinetic_J) << "  potential "
+            << number(e.potential_J) << "  total " << number(e.total_J()) << "\n"
             << "(B 6x15 and Ccent 6x6 of (1.79): use --json)\n";
   return 0;
 }

@@ -44,11 +44,11 @@ int run_fk(const ParsedArgs& args) {
   }
   std::cout << "tool pose X_0E, closed form (1.11)-(1.13), l6 = " << format_double(p.tool_length_m)
             << " m\n"
-            << "q (rad):           " << fixed_row(q) << "\n"
+            << "q (rad):           " << number_row(q) << "\n"
             << "T:\n";
-  for (int r = 0; r < 4; ++r) std::cout << "  " << fixed_row(T.row(r).transpose()) << "\n";
-  std::cout << "position (m):      " << fixed_row(p_0E) << "\n"
-            << "zyz (rad):         " << fixed_row(zyz) << "   (alpha, beta, gamma; "
+  for (int r = 0; r < 4; ++r) std::cout << "  " << number_row(T.row(r).transpose()) << "\n";
+  std::cout << "position (m):      " << number_row(p_0E) << "\n"
+            << "zyz (rad):         " << number_row(zyz) << "   (alpha, beta, gamma; "
             << to_string(e.euler_case) << ")\n";
   return 0;
 }

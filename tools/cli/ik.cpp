@@ -1,7 +1,7 @@
 // puma ik: every solution of X_0E(q) = P, (1.19)-(1.59), each with its branch label, FK
 // residual and flags, and the status of the pose (regular, singular, unreachable_*,
 // outside_joint_limits).
-#include <cstdio>
+#include <algorithm>
 #include <iostream>
 
 #include "command.hpp"
@@ -95,20 +95,25 @@ int run_ik(const ParsedArgs& args) {
             << "solutions:          " << r.count
             << (r.infinitely_many() ? " (representatives of a continuum)" : "") << "\n"
             << "rejected by limits: " << r.rejected_by_limits << "\n";
+  // Left-aligned in `width` characters: 18 for the branch label, kNumberWidth for a number.
+  auto column = [](std::string text, std::size_t width = kNumberWidth) {
+    text.resize(std::max(text.size(), width), ' ');
+    return text;
+  };
   if (r.count > 0) {
-    std::printf("\n  # %-18s %15s %15s %15s %15s %15s %15s  %-10s  flags\n", "config", "q1 (rad)",
-                "q2", "q3", "q4", "q5", "q6", "residual");
-    std::fflush(stdout);
+    std::cout << "\n  # " << column("config", 18) << " ";
+    for (const char* h : {"q1 (rad)", "q2", "q3", "q4", "q5", "q6", "residual"})
+      std::cout << column(h) << " ";
+    std::cout << "flags\n";
   }
   for (int i = 0; i < r.count; ++i) {
     const IkSolution& s = r.solutions[i];
     std::string flags;
     for (const std::string& f : flag_names(s.flags)) flags += (flags.empty() ? "" : ",") + f;
-    std::printf("  %d %-18s", i + 1, to_string(s.branch).c_str());
-    for (int j = 0; j < kDof; ++j) std::printf(" %15s", fixed(s.q_rad[j]).c_str());
-    std::printf("  %-10s  %s\n", sci(s.residual()).c_str(), flags.empty() ? "-" : flags.c_str());
+    std::cout << "  " << i + 1 << " " << column(to_string(s.branch), 18) << " ";
+    for (int j = 0; j < kDof; ++j) std::cout << column(number(s.q_rad[j])) << " ";
+    std::cout << column(number(s.residual())) << " " << (flags.empty() ? "-" : flags) << "\n";
   }
-  std::fflush(stdout);
   return 0;
 }
 

@@ -47,16 +47,16 @@ int run_jac(const ParsedArgs& args) {
   std::cout << "geometric Jacobian (1.70)"
             << (point == JacobianPoint::tool ? " moved to the tool point (1.68)" : "") << ", point "
             << point_name << ", frame " << frame_name << ", l6 = " << format_double(p.tool_length_m)
-            << " m\nq (rad): " << fixed_row(q) << "\n"
+            << " m\nq (rad): " << number_row(q) << "\n"
             << "J (rows vx vy vz wx wy wz, columns joints 1..6):\n";
   const char* rows[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
   for (int r = 0; r < 6; ++r)
-    std::cout << "  " << rows[r] << "  " << fixed_row(J.row(r).transpose()) << "\n";
-  std::cout << "det J:              " << fixed(det) << "\n"
-            << "det J, closed form: " << fixed(det_closed) << "\n"
-            << "sigma_min:          " << fixed(m.sigma_min) << "\n"
-            << "manipulability:     " << fixed(m.manipulability) << "\n"
-            << "condition number:   " << sci(m.condition_number) << "\n";
+    std::cout << "  " << rows[r] << "  " << number_row(J.row(r).transpose()) << "\n";
+  std::cout << "det J:              " << number(det) << "\n"
+            << "det J, closed form: " << number(det_closed) << "\n"
+            << "sigma_min:          " << number(m.sigma_min) << "\n"
+            << "manipulability:     " << number(m.manipulability) << "\n"
+            << "condition number:   " << number(m.condition_number) << "\n";
   return 0;
 }
 

@@ -1,7 +1,8 @@
 // puma: the command-line reference tool for the PUMA 560 model. Dispatches to one file per
 // subcommand and turns every error into a message on stderr and an exit code:
 // 0 the computation ran (verify: every check passed), 1 a verify check failed,
-// 2 bad usage or bad input, 3 an internal error.
+// 2 bad usage or bad input (and a write that failed: a full disk, a closed stdout), 3 an
+// internal error.
 #include <array>
 #include <exception>
 #include <iostream>
@@ -11,6 +12,9 @@
 
 #include "command.hpp"
 #include "model/model.hpp"
+#include "output/atomic_file.hpp"
+#include "output/printable.hpp"
+#include "output/standard_streams.hpp"
 #include "scenario/scenario.hpp"
 
 namespace {
@@ -56,7 +60,9 @@ std::string main_help() {
   return s;
 }
 
-int run(int argc, char** argv) {
+// `program` is set to "puma" or "puma CMD", for the messages of main().
+int run(int argc, char** argv, std::string& program) {
+  program = "puma";
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     std::cerr << main_help();
@@ -69,7 +75,7 @@ int run(int argc, char** argv) {
         std::cout << puma::cli::help_text(c->spec);
         return 0;
       }
-      std::cerr << "puma: unknown command '" << args[1] << "'\n";
+      std::cerr << "puma: unknown command '" << puma::printable(args[1]) << "'\n";
       return kExitUsage;
     }
     std::cout << main_help();
@@ -81,11 +87,15 @@ int run(int argc, char** argv) {
   }
   const Command* command = find_command(first);
   if (!command) {
-    std::cerr << "puma: unknown " << (first.rfind('-', 0) == 0 ? "option '" : "command '") << first
-              << "'\nRun 'puma --help' for the list of commands.\n";
+    std::cerr << "puma: unknown " << (first.rfind('-', 0) == 0 ? "option '" : "command '")
+              << puma::printable(first) << "'\nRun 'puma --help' for the list of commands.\n";
     return kExitUsage;
   }
-  const std::string prefix = "puma " + command->spec.name + ": ";
+  program = "puma " + command->spec.name;
+  const std::string prefix = program + ": ";
+  // Every message goes through printable_message: a path or an argument inside it cannot
+  // send control characters to the terminal.
+  auto message = [](const std::exception& e) { return puma::printable_message(e.what()); };
   try {
     const puma::cli::ParsedArgs parsed =
         puma::cli::parse_args(command->spec, std::span(args).subspan(1));
@@ -95,31 +105,46 @@ int run(int argc, char** argv) {
     }
     return command->run(parsed);
   } catch (const puma::cli::UsageError& e) {
-    std::cerr << prefix << "error: " << e.what() << "\nRun 'puma " << command->spec.name
+    std::cerr << prefix << "error: " << message(e) << "\nRun 'puma " << command->spec.name
               << " --help' for usage.\n";
     return kExitUsage;
   } catch (const puma::ScenarioError& e) {
-    std::cerr << prefix << "invalid scenario: " << e.what() << "\n";
+    std::cerr << prefix << "invalid scenario: " << message(e) << "\n";
     return kExitUsage;
   } catch (const puma::ModelError& e) {
-    std::cerr << prefix << "invalid model: " << e.what() << "\n";
+    std::cerr << prefix << "invalid model: " << message(e) << "\n";
+    return kExitUsage;
+  } catch (const puma::WriteError& e) {
+    std::cerr << prefix << message(e) << "\n";
     return kExitUsage;
   } catch (const std::invalid_argument& e) {
-    std::cerr << prefix << "invalid input: " << e.what() << "\n";
+    std::cerr << prefix << "invalid input: " << message(e) << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
-    std::cerr << prefix << "internal error: " << e.what() << "\n";
+    std::cerr << prefix << "internal error: " << message(e) << "\n";
     return kExitInternal;
   }
+}
+
+// The exit code of the run, unless what it printed on stdout did not all get there (exit 2):
+// a full disk or a closed stdout must not look like a delivered result.
+int checked_standard_output(const std::string& program, int code) {
+  if (const std::optional<std::string> error = puma::standard_output_error()) {
+    std::cerr << program << ": cannot write to standard output: " << *error << "\n";
+    return kExitUsage;
+  }
+  return code;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  puma::prepare_checked_output();
+  std::string program = "puma";
   try {
-    return run(argc, argv);
+    return checked_standard_output(program, run(argc, argv, program));
   } catch (...) {
-    std::cerr << "puma: internal error\n";
+    std::cerr << program << ": internal error\n";
     return kExitInternal;
   }
 }

@@ -3,31 +3,32 @@
 // the claims table and their figures, the golden comparisons, ...) into one report folder, with a
 // progress display on stderr, and writes summary.json, timing.json, report.md and the
 // self-contained index.html from the steps' own outputs (report_document.hpp).
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
-#include <thread>
 
 #include "check_dh_report.hpp"
+#include "child_process.hpp"
 #include "command.hpp"
 #include "common_options.hpp"
 #include "json_output.hpp"
 #include "model/data_directory.hpp"
 #include "model/model.hpp"
 #include "model_check/check_dh.hpp"
+#include "output/atomic_file.hpp"
+#include "output/in_progress_marker.hpp"
+#include "output/printable.hpp"
 #include "report_document.hpp"
 #include "report_steps.hpp"
 #include "scenario/scenario.hpp"
 #include "verification.hpp"
-
-extern char** environ;
 
 namespace puma::cli {
 
@@ -38,12 +39,9 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kReportDir = "reports/latest";
 
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary | std::ios::trunc);
-  f << text;
-  f.close();
-  if (!f) throw UsageError("cannot write '" + p.string() + "'");
-}
+// The documents that say a report is complete: removed when a run starts, written last.
+const std::vector<std::string> kDocuments = {"summary.json", "timing.json", "report.md",
+                                             "index.html"};
 
 std::string last_line(const fs::path& p) {
   std::ifstream in(p);
@@ -92,34 +90,12 @@ class Progress {
   Clock::time_point t0_;
 };
 
-// Runs argv with stdout and stderr in `dir`/stdout.txt and stderr.txt; returns the exit code
-// (-1 when it could not start, 128 + signal when killed).
+// Runs argv with stdout and stderr in `dir`/stdout.txt and stderr.txt, stopped with the
+// report (child_process.hpp); returns the exit code (-1 when it could not start, 128 + signal
+// when killed).
 int run_process(const std::vector<std::string>& argv, const fs::path& dir, Progress& progress) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<char*> args;
-  args.reserve(argv.size() + 1);
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status = 0;
-  for (;;) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    if (w == pid) break;
-    if (w < 0) return -1;
-    progress.tick(last_line(err));
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return -1;
+  const fs::path err = dir / "stderr.txt";
+  return run_child(argv, dir / "stdout.txt", err, [&] { progress.tick(last_line(err)); });
 }
 
 fs::path bin_dir() {
@@ -146,7 +122,7 @@ void write_quick_scenarios(const fs::path& source, const fs::path& dir) {
     Scenario s =
         load_scenario_file((source / "scenarios" / (std::string(name) + ".json")).string());
     s.simulation.end_time_s = 4.0;  // both: through the contact onset and some sliding
-    write_text(dir / (std::string(name) + ".json"), scenario_to_json(s));
+    write_file_atomically(dir / (std::string(name) + ".json"), scenario_to_json(s));
   }
 }
 
@@ -161,14 +137,14 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
       vs.samples = std::stoull(step.args.at(0));
       const Json summary = run_verification(default_model(), vs);
       write_verification_files(summary, dir.string());
-      write_text(dir / "stdout.txt", summary_table(summary));
+      write_file_atomically(dir / "stdout.txt", summary_table(summary));
       o.exit_code = all_checks_pass(summary) ? 0 : 1;
     } else if (step.runner == StepRunner::builtin_check_dh) {
       const DhCheckReport r =
           check_dh(embedded_model_json(), "<embedded lib/model/puma560_akb.json>",
                    reference_entries(), reference_description());
-      write_text(dir / "check_dh.json", dump_json(check_dh_json(r)));
-      write_text(dir / "check_dh.md", check_dh_markdown(r));
+      write_file_atomically(dir / "check_dh.json", dump_json(check_dh_json(r)));
+      write_file_atomically(dir / "check_dh.md", check_dh_markdown(r));
       o.exit_code = r.pass() ? 0 : 1;
     } else if (step.runner == StepRunner::script) {
       // The figures: the plot script on every experiment folder of thesis_claims, the
@@ -182,6 +158,7 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
       std::sort(runs.begin(), runs.end());
       int failures = 0;
       for (const fs::path& run : runs) {
+        if (InterruptForwarding::received()) break;
         const int rc = run_process({step.program, run.string()}, dir, progress);
         if (rc != 0) ++failures;
       }
@@ -205,6 +182,8 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
         o.exit_code = run_process(argv, dir, progress);
       }
     }
+  } catch (const WriteError&) {
+    throw;  // the report cannot be written: exit 2, not a failed step
   } catch (const std::exception& e) {
     o.exit_code = -1;
     o.message = e.what();
@@ -226,6 +205,44 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
   return o;
 }
 
+// The steps --only names, in its order: comma-separated, each a step of `all`, none twice,
+// at least one (an empty selection would be a report of nothing that passes).
+std::vector<ReportStep> selected_steps(const std::vector<ReportStep>& all,
+                                       const std::string& only) {
+  std::vector<ReportStep> kept;
+  std::set<std::string> seen;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = only.find(',', start);
+    const std::string name = only.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (name.empty())
+      throw UsageError("--only: empty step name in '" + printable(only) +
+                       "' (expected comma-separated step names, e.g. verify,check_dh)");
+    const auto it =
+        std::find_if(all.begin(), all.end(), [&](const ReportStep& x) { return x.name == name; });
+    if (it == all.end()) throw UsageError("--only: no step '" + printable(name) + "'");
+    if (!seen.insert(name).second) throw UsageError("--only: step '" + name + "' given twice");
+    kept.push_back(*it);
+    if (comma == std::string::npos) return kept;
+    start = comma + 1;
+  }
+}
+
+// Stops the report after a signal was forwarded to its running step: the folder keeps its
+// IN_PROGRESS mark (saying so) and no summary, and the report dies of the signal.
+[[noreturn]] void stop_interrupted(int signal, const fs::path& out, const std::string& step) {
+  const std::string note = "puma report was interrupted by signal " + std::to_string(signal) +
+                           " (" + strsignal(signal) + ") during the step '" + step +
+                           "': the files here are not a complete result.";
+  try {
+    note_output_run_interrupted(out, note);
+  } catch (const WriteError&) {
+    // The mark written at the start stays, which says the same.
+  }
+  std::cerr << "puma report: " << note << "\n";
+  die_of(signal);
+}
+
 int run_report(const ParsedArgs& args) {
   ReportSettings s;
   s.quick = args.has("--quick");
@@ -234,25 +251,21 @@ int run_report(const ParsedArgs& args) {
   s.out_dir = args.value("--out") ? *args.value("--out") : kReportDir;
   s.source_dir = args.value("--source") ? *args.value("--source") : puma::data_directory().string();
   if (!fs::exists(fs::path(s.source_dir) / "scenarios"))
-    throw UsageError("--source: '" + s.source_dir + "' has no scenarios/ folder");
+    throw UsageError("--source: '" + printable(s.source_dir) + "' has no scenarios/ folder");
+  std::vector<ReportStep> steps = report_steps(s);
+  if (const std::string* only = args.value("--only")) steps = selected_steps(steps, *only);
+
   std::error_code ec;
   fs::create_directories(s.out_dir, ec);
   if (ec || !fs::is_directory(s.out_dir))
-    throw UsageError("--out: cannot create '" + s.out_dir + "'");
-  if (s.quick) write_quick_scenarios(s.source_dir, fs::path(s.out_dir) / "quick_scenarios");
+    throw UsageError("--out: cannot create '" + printable(s.out_dir) + "'");
+  const fs::path out(s.out_dir);
+  // Until the documents are written, the folder says the report is in progress and holds no
+  // summary of an earlier run beside the new step folders.
+  begin_output_run(out, "puma report", kDocuments);
+  const InterruptForwarding forwarding;
+  if (s.quick) write_quick_scenarios(s.source_dir, out / "quick_scenarios");
 
-  std::vector<ReportStep> steps = report_steps(s);
-  if (const std::string* only = args.value("--only")) {
-    std::vector<ReportStep> kept;
-    std::istringstream in(*only);
-    for (std::string name; std::getline(in, name, ',');) {
-      const auto it = std::find_if(steps.begin(), steps.end(),
-                                   [&](const ReportStep& x) { return x.name == name; });
-      if (it == steps.end()) throw UsageError("--only: no step '" + name + "'");
-      kept.push_back(*it);
-    }
-    steps = kept;
-  }
   Progress progress(steps.size(), args.has("--quiet"));
   std::vector<StepOutcome> outcomes;
   Json timing = Json::array();
@@ -260,25 +273,27 @@ int run_report(const ParsedArgs& args) {
   for (std::size_t i = 0; i < steps.size(); ++i) {
     progress.start(i + 1, steps[i].name);
     outcomes.push_back(run_step(steps[i], s, progress));
+    if (const int signal = InterruptForwarding::received())
+      stop_interrupted(signal, out, steps[i].name);
     progress.finish(outcomes.back());
     timing.push_back({{"step", steps[i].name}, {"seconds", outcomes.back().seconds}});
   }
   const Json summary = report_summary(steps, outcomes, s);
-  const fs::path out(s.out_dir);
-  write_text(out / "summary.json", dump_json(summary));
-  write_text(
+  write_file_atomically(
       out / "timing.json",
       dump_json(Json{{"total_seconds", std::chrono::duration<double>(Clock::now() - t0).count()},
                      {"steps", timing}}));
-  write_text(out / "report.md", report_markdown_document(summary, steps, s.out_dir));
-  write_text(out / "index.html", report_html_document(summary, steps, s.out_dir));
+  write_file_atomically(out / "report.md", report_markdown_document(summary, steps, s.out_dir));
+  write_file_atomically(out / "index.html", report_html_document(summary, steps, s.out_dir));
+  write_file_atomically(out / "summary.json", dump_json(summary));  // the last: the verdict
+  finish_output_run(out);
   const bool pass = summary.at("pass").get<bool>();
   std::cout << "report: " << (pass ? "PASS" : "FAIL") << " (" << steps.size() << " steps) -> "
-            << s.out_dir << "/index.html, report.md, summary.json\n";
+            << printable(s.out_dir) << "/index.html, report.md, summary.json\n";
   for (std::size_t i = 0; i < steps.size(); ++i)
     if (!outcome_ok(outcomes[i]))
       std::cout << "  " << steps[i].name << ": " << outcomes[i].status << " — "
-                << outcomes[i].message << "\n";
+                << printable_message(outcomes[i].message) << "\n";
   return pass ? 0 : 1;
 }
 
@@ -300,19 +315,23 @@ const Command& report_command() {
        "DIR/summary.json (every headline number and the status of every step), timing.json,\n"
        "report.md and the self-contained index.html are generated from those files. A\n"
        "progress line on stderr shows the running step, its elapsed time and its own\n"
-       "progress. --quick uses tiny sample counts (two shortened experiments) for tests.",
+       "progress. --quick uses tiny sample counts (two shortened experiments) for tests.\n"
+       "While it runs, DIR/IN_PROGRESS says so and DIR holds no summary.json, report.md or\n"
+       "index.html (an earlier run's are removed at the start); SIGINT or SIGTERM stops the\n"
+       "running step's program too and leaves IN_PROGRESS saying where it stopped.",
        {{"--out", OptionKind::value, "DIR", "the report folder (created); default reports/latest"},
         {"--quick", OptionKind::flag, "", "tiny sample counts: seconds, for the test suite"},
         {"--threads", OptionKind::value, "N", "threads of each analysis program; default 2"},
         {"--only", OptionKind::value, "STEPS",
-         "comma-separated step names to run (the report covers only them)"},
+         "comma-separated step names to run, each once (the report covers only\n"
+         "them)"},
         {"--source", OptionKind::value, "DIR",
          "the data tree (scenarios/, tools/, tests/golden/traces); default the\n"
          "installed share/puma560 or the source tree this binary was built from"},
         {"--quiet", OptionKind::flag, "", "no progress display"}},
        "Exit status: 0 when every step ran and every check passed (a thesis claim that does\n"
        "not hold is a finding, not a failure), 1 when a check failed or a step could not\n"
-       "run, 2 on bad usage."},
+       "run, 2 on bad usage or a write that failed; killed by the signal when interrupted."},
       run_report};
   return c;
 }

@@ -2,22 +2,19 @@
 // simulator with its hybrid controller, and write the CSV trace and the summary JSON
 // (lib/experiment). Deterministic: the same file gives byte-identical output.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "command.hpp"
+#include "common_options.hpp"
 #include "experiment/experiment.hpp"
+#include "output/atomic_file.hpp"
+#include "output/in_progress_marker.hpp"
 
 namespace puma::cli {
 
 namespace {
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw std::invalid_argument("cannot write " + path.string());
-}
+namespace fs = std::filesystem;
 
 std::string text_summary(const Experiment& e, const ExperimentResult& r) {
   const ExperimentSummary& s = r.summary;
@@ -69,15 +66,19 @@ int run_sim(const ParsedArgs& args) {
               << "\n  " << to_string(experiment.reachability) << "\n";
     return ok ? 0 : 1;
   }
+  const std::string* out = args.value("--out");
+  if (out) {
+    // The folder says a run is in progress until both files are written, and keeps no
+    // summary of an earlier run beside a trace that is not its own.
+    create_out_directory(*out);
+    begin_output_run(*out, "puma sim", {"summary.json", "trace.csv"});
+  }
   const ExperimentResult result = run_experiment(experiment);
   const std::string summary = summary_json(experiment, result);
-  if (const std::string* out = args.value("--out")) {
-    std::error_code ec;
-    std::filesystem::create_directories(*out, ec);
-    if (ec)
-      throw std::invalid_argument("cannot create the output folder " + *out + ": " + ec.message());
-    write_file(std::filesystem::path(*out) / "trace.csv", trace_csv(result.rows));
-    write_file(std::filesystem::path(*out) / "summary.json", summary);
+  if (out) {
+    write_file_atomically(fs::path(*out) / "trace.csv", trace_csv(result.rows));
+    write_file_atomically(fs::path(*out) / "summary.json", summary);
+    finish_output_run(*out);
     if (!args.has("--quiet")) std::cout << text_summary(experiment, result);
   } else {
     std::cout << summary;
@@ -102,7 +103,9 @@ const Command& sim_command() {
        "peak torques against the limits, joint-limit margin, sigma_min) and prints a short\n"
        "summary; without --out it prints summary.json.",
        {{"FILE", OptionKind::positional, "FILE", "the scenario file (JSON)", true},
-        {"--out", OptionKind::value, "DIR", "write trace.csv and summary.json into DIR (created)"},
+        {"--out", OptionKind::value, "DIR",
+         "write trace.csv and summary.json into DIR (created); DIR/IN_PROGRESS\n"
+         "marks a run that has not finished (running, or killed)"},
         {"--quiet", OptionKind::flag, "", "with --out: print nothing"},
         {"--check", OptionKind::flag, "",
          "do not simulate: check that the desired trajectory is reachable by IK inside\n"

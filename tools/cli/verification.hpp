@@ -33,8 +33,8 @@ std::string summary_table(const Json& summary);
 // DIR/report.md.
 std::string report_markdown(const Json& summary);
 
-// Writes DIR/summary.json and DIR/report.md (creating DIR). Throws UsageError when DIR
-// cannot be created or written.
+// Writes DIR/summary.json and DIR/report.md (each atomically; DIR exists). Throws
+// puma::WriteError when a file cannot be written.
 void write_verification_files(const Json& summary, const std::string& dir);
 
 }  // namespace puma::cli

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "args.hpp"
+#include "output/atomic_file.hpp"
 #include "verification.hpp"
 
 namespace puma::cli {
@@ -149,21 +149,8 @@ std::string report_markdown(const Json& summary) {
 }
 
 void write_verification_files(const Json& summary, const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw UsageError("--out: cannot create the directory '" + dir + "'" +
-                     (ec ? ": " + ec.message() : ""));
-  auto write = [&](const std::string& name, const std::string& text) {
-    const fs::path path = fs::path(dir) / name;
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.close();
-    if (!f) throw UsageError("--out: cannot write '" + path.string() + "'");
-  };
-  write("summary.json", dump_json(summary));
-  write("report.md", report_markdown(summary));
+  write_file_atomically(std::filesystem::path(dir) / "summary.json", dump_json(summary));
+  write_file_atomically(std::filesystem::path(dir) / "report.md", report_markdown(summary));
 }
 
 }  // namespace puma::cli

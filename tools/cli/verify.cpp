@@ -4,6 +4,8 @@
 
 #include "command.hpp"
 #include "common_options.hpp"
+#include "output/in_progress_marker.hpp"
+#include "output/printable.hpp"
 #include "verification.hpp"
 
 namespace puma::cli {
@@ -66,14 +68,22 @@ int run_verification_command(const ParsedArgs& args, const std::string& default_
   const std::string out_dir = out_arg ? *out_arg : default_out_dir;
   const Model model = model_from_args(args);
 
+  if (!out_dir.empty()) {
+    create_out_directory(out_dir);
+    begin_output_run(out_dir, "puma verify", {"summary.json", "report.md"});
+  }
   const Json summary = run_verification(model, s);
-  if (!out_dir.empty()) write_verification_files(summary, out_dir);
+  if (!out_dir.empty()) {
+    write_verification_files(summary, out_dir);
+    finish_output_run(out_dir);
+  }
   if (args.has("--json")) {
     std::cout << dump_json(summary);
   } else {
     std::cout << summary_table(summary);
     if (!out_dir.empty())
-      std::cout << "wrote " << out_dir << "/summary.json and " << out_dir << "/report.md\n";
+      std::cout << "wrote " << printable(out_dir) << "/summary.json and " << printable(out_dir)
+                << "/report.md\n";
   }
   return all_checks_pass(summary) ? 0 : 1;
 }

@@ -1,0 +1,72 @@
+// Runs a built program under the conditions of a failing or interrupted write: stdout on
+// /dev/full or closed, a file-size limit (ulimit -f, which holds for root too, unlike
+// permissions), or started in the background to be killed mid-run.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "run_program.hpp"
+
+namespace puma_bad_input_test {
+
+enum class StandardOutput {
+  captured,     // a file, read back into Outcome::out
+  full_device,  // /dev/full: every write fails with ENOSPC
+  closed,       // `>&-`: every write fails with EBADF
+};
+
+struct Conditions {
+  StandardOutput out = StandardOutput::captured;
+  long file_size_limit_bytes = -1;  // RLIMIT_FSIZE of the program when >= 0
+};
+
+inline Conditions standard_output(StandardOutput out) {
+  Conditions c;
+  c.out = out;
+  return c;
+}
+
+inline Conditions file_size_limit(long bytes) {
+  Conditions c;
+  c.file_size_limit_bytes = bytes;
+  return c;
+}
+
+// Runs `binary` with `args` (no shell) under `conditions`; stderr is captured.
+puma_analysis_test::Outcome run_under(const std::string& binary,
+                                      const std::vector<std::string>& args,
+                                      const Conditions& conditions);
+
+// A program running in the background (stdout and stderr on /dev/null), killed with
+// SIGKILL and reaped at destruction if it is still running.
+class Background {
+ public:
+  Background(const std::string& binary, const std::vector<std::string>& args);
+  ~Background();
+  Background(const Background&) = delete;
+  Background& operator=(const Background&) = delete;
+  pid_t pid() const { return pid_; }
+  // Its wait status once it has ended, waiting at most `timeout`; nullopt if still running.
+  std::optional<int> wait_for(std::chrono::milliseconds timeout);
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> status_;
+};
+
+// Waits until `p` exists, at most `timeout`; true when it does.
+bool wait_for_file(const std::filesystem::path& p, std::chrono::milliseconds timeout);
+
+// The processes whose parent is `parent` (from /proc).
+std::vector<pid_t> children_of(pid_t parent);
+
+// True while `pid` is a live process (not a zombie, not gone).
+bool is_running(pid_t pid);
+
+}  // namespace puma_bad_input_test
