@@ -18,8 +18,9 @@ SplitMix64 sample_generator(std::uint64_t seed, std::uint64_t stream,
   return SplitMix64{mix2.next()};
 }
 
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& body) {
-  constexpr std::size_t kChunk = 16;
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& body,
+                  std::size_t chunk) {
+  const std::size_t kChunk = std::max<std::size_t>(chunk, 1);
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
   std::exception_ptr error;

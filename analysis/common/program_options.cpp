@@ -6,11 +6,14 @@
 #include <iostream>
 
 #include "io/data_file.hpp"
+#include "output/atomic_file.hpp"
+#include "output/printable.hpp"
+#include "output/standard_streams.hpp"
 
 namespace puma::analysis {
 
 std::string data_file_note() {
-  return "Every data file read (a --model file, scenario files, manifests, golden CSVs) must be\n"
+  return "Every data file read (the model file, scenario files, manifests, golden CSVs) must be\n"
          "a regular file of at most " +
          io::size_text(io::kMaxDataFileBytes) +
          ", each key known and given once; else exit 2 naming the file.\n";
@@ -23,13 +26,16 @@ void parse_arguments(
     const std::string a = argv[i];
     const OptionValue value = [&]() -> std::string {
       if (i + 1 >= argc) throw InputError("option " + a + " needs a value");
-      return argv[++i];
+      std::string v = argv[++i];
+      if (v.empty()) throw InputError("option " + a + " needs a value, got an empty one");
+      return v;
     };
     if (a == "--help" || a == "-h") {
       std::cout << help << data_file_note();
-      std::exit(0);
+      throw HelpShown{};
     }
-    if (!handle(a, value)) throw InputError("unknown argument '" + a + "' (see --help)");
+    if (!handle(a, value))
+      throw InputError("unknown argument '" + puma::printable(a) + "' (see --help)");
   }
 }
 
@@ -48,12 +54,28 @@ bool whole_integer(const std::string& v, long long& n) {
 
 }  // namespace
 
-long long parse_integer_at_least(const std::string& option, const std::string& v, long long min) {
-  long long n = 0;
-  if (!whole_integer(v, n) || n < min)
-    throw InputError(option + " expects an integer of at least " + std::to_string(min) + ", got '" +
-                     v + "'");
-  return n;
+std::vector<std::string> parse_list(const std::string& option, const std::string& v,
+                                    std::size_t max_items) {
+  std::vector<std::string> items;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = v.find(',', begin);
+    items.push_back(
+        v.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].empty())
+      throw InputError(option + ": an empty item in '" + puma::printable(v) + "'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (items[j] == items[i])
+        throw InputError(option + ": '" + puma::printable(items[i]) + "' given twice");
+  }
+  if (items.size() > max_items)
+    throw InputError(option + ": at most " + std::to_string(max_items) + " items, got " +
+                     std::to_string(items.size()));
+  return items;
 }
 
 std::optional<double> parse_finite_number(const std::string& v) {
@@ -73,7 +95,7 @@ long long parse_integer_in(const std::string& option, const std::string& v, long
   long long n = 0;
   if (!whole_integer(v, n) || n < lo || n > hi)
     throw InputError(option + " expects an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + v + "'");
+                     std::to_string(hi) + "], got '" + puma::printable(v) + "'");
   return n;
 }
 
@@ -86,7 +108,7 @@ std::uint64_t parse_seed(const std::string& v) {
     used = 0;
   }
   if (v.empty() || used != v.size())
-    throw InputError("--seed expects a non-negative integer, got '" + v + "'");
+    throw InputError("--seed expects a non-negative integer, got '" + puma::printable(v) + "'");
   return n;
 }
 
@@ -98,19 +120,39 @@ puma::Model load_model(const std::string& file) {
   }
 }
 
-int run_main(const char* program, const std::function<int()>& run) {
+namespace {
+
+int run_checked(const char* program, const std::function<int()>& run) {
+  auto message = [](const std::exception& e) { return puma::printable_message(e.what()); };
   try {
     return run();
+  } catch (const HelpShown&) {
+    return kExitOk;
   } catch (const InputError& e) {
-    std::cerr << program << ": " << e.what() << "\n";
+    std::cerr << program << ": " << message(e) << "\n";
+    return kExitUsage;
+  } catch (const puma::WriteError& e) {
+    std::cerr << program << ": " << message(e) << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
-    std::cerr << program << ": internal error: " << e.what() << "\n";
+    std::cerr << program << ": internal error: " << message(e) << "\n";
     return kExitInternal;
   } catch (...) {
     std::cerr << program << ": internal error\n";
     return kExitInternal;
   }
+}
+
+}  // namespace
+
+int run_main(const char* program, const std::function<int()>& run) {
+  puma::prepare_checked_output();
+  const int code = run_checked(program, run);
+  if (const std::optional<std::string> error = puma::standard_output_error()) {
+    std::cerr << program << ": cannot write to standard output: " << *error << "\n";
+    return kExitUsage;
+  }
+  return code;
 }
 
 }  // namespace puma::analysis

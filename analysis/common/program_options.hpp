@@ -8,8 +8,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "model/model.hpp"
+#include "output/printable.hpp"  // puma::printable, for the messages that echo an argument
 
 namespace puma::analysis {
 
@@ -32,19 +34,29 @@ using OptionValue = std::function<std::string()>;
 // (lib/io/data_file.hpp, lib/io/strict_json.hpp).
 std::string data_file_note();
 
-// Walks argv[1..]: --help or -h prints `help` and data_file_note() on stdout and exits 0; every
-// other argument is passed to `handle`, which reads its value through `value` and returns false for
-// an argument it does not know (InputError "unknown argument '<a>' (see --help)").
+// Walks argv[1..]: --help or -h where an option may stand (not as the value of one) prints
+// `help` and data_file_note() on stdout and ends the run with exit status 0 (by throwing
+// HelpShown, which run_main catches); every other argument is passed to `handle`, which reads
+// its value through `value` and returns false for an argument it does not know (InputError
+// "unknown argument '<a>' (see --help)"). A missing or empty value is an InputError naming the
+// option: no option means anything by `--out ""`.
+struct HelpShown {};
 void parse_arguments(
     int argc, char** argv, const char* help,
     const std::function<bool(const std::string& option, const OptionValue& value)>& handle);
 
-// An integer >= min; else InputError "<option> expects an integer of at least <min>, got '<v>'".
-long long parse_integer_at_least(const std::string& option, const std::string& v, long long min);
-
 // An integer in [lo, hi]; else InputError "<option> expects an integer in [<lo>, <hi>], got '<v>'".
+// Every count an option takes has an upper bound, stated in --help: a count of samples, boxes
+// or grid cells is work and memory, and 1e11 was std::bad_alloc (exit 3) or hours.
 long long parse_integer_in(const std::string& option, const std::string& v, long long lo,
                            long long hi);
+
+// The comma-separated items of `v` ("a,b,c"), at most `max_items`, each non-empty and none
+// repeated; else InputError naming the option ("--tasks: 'planar' given twice", "--heights:
+// an empty item in '0,,1'", "--heights: at most 100 items, got 101"). An empty selection
+// would run nothing and report success; a repeated one runs twice.
+std::vector<std::string> parse_list(const std::string& option, const std::string& v,
+                                    std::size_t max_items);
 
 // The number `v` spells when all of it is one finite decimal number (std::stod), else
 // nullopt; each program checks its own range and words its own message.
@@ -58,9 +70,12 @@ std::uint64_t parse_seed(const std::string& v);
 // InputError with the loader's message.
 puma::Model load_model(const std::string& file);
 
-// Runs `run` and maps its outcome to the exit status: its return value; InputError: the
-// message on stderr as "<program>: <message>", 2; any other exception:
-// "<program>: internal error: <what>", 3.
+// Call first in main() (puma::prepare_checked_output). Runs `run` and maps its outcome to
+// the exit status: its return value (0 after HelpShown); InputError or puma::WriteError: the
+// message on stderr as "<program>: <message>", 2; any other exception: "<program>: internal
+// error: <what>", 3. Then 2 with "<program>: cannot write to standard output: <reason>" when
+// what the run printed did not all reach stdout (a full disk, a closed stdout). Messages
+// are printed with their control characters escaped (puma::printable_message).
 int run_main(const char* program, const std::function<int()>& run);
 
 }  // namespace puma::analysis

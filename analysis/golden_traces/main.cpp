@@ -82,7 +82,7 @@ std::vector<std::string> selected(const Options& o) {
   if (o.only.empty()) return all;
   for (const std::string& n : all)
     if (n == o.only) return {n};
-  throw InputError("--only: no golden set '" + o.only + "'");
+  throw InputError("--only: no golden set '" + puma::printable(o.only) + "'");
 }
 
 // Runs `names` on `threads` threads; results in the order of `names` (deterministic).
@@ -338,7 +338,8 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (o.mode != "record" && o.mode != "assemble" && o.mode != "compare")
-    throw InputError("unknown mode '" + o.mode + "' (record, assemble or compare)");
+    throw InputError("unknown mode '" + puma::printable(o.mode) +
+                     "' (record, assemble or compare)");
   std::vector<char*> rest = {argv[0]};
   for (int i = 2; i < argc; ++i) rest.push_back(argv[i]);
   fs::path pending_variant;
@@ -382,7 +383,8 @@ int run(int argc, char** argv) {
           }
           // Below 0.01 a run is over 100 times the work of the recorded one (minutes each).
           if (!(o.step_scale >= 0.01 && o.step_scale <= 1))
-            throw InputError("--step-scale expects a number in [0.01, 1], got '" + v + "'");
+            throw InputError("--step-scale expects a number in [0.01, 1], got '" +
+                             puma::printable(v) + "'");
         } else
           return false;
         return true;

@@ -42,54 +42,50 @@ const char* kHelp =
     "usage: ik_verify [--samples N] [--seed S] [--threads T] [--numeric-samples M]\n"
     "                 [--numeric-starts K] [--tool L6] [--model FILE] [--out DIR] [--quiet]\n"
     "\n"
-    "Verifies the analytic inverse kinematics on N poses (default 1000000): random configurations\n"
-    "inside the joint limits and adversarial sets (near the wrist, elbow and shoulder singular\n"
-    "surfaces, at joint-limit edges, at multiples of pi/2), half of them with a tool of length L6\n"
-    "(default 0.1 m). For every pose: all analytic solutions, each one's residual by the DH "
-    "product,\n"
-    "whether the generating q is recovered, the joint-limit filter. On a subsample of M poses\n"
-    "(default 2000; 0 to skip) an independent multi-start Levenberg-Marquardt solver searches all\n"
-    "solutions (on the torus and in the limit box, K starts each, default 48) to find missing "
-    "ones;\n"
-    "it is far slower.\n"
+    "Verifies the analytic inverse kinematics on N poses (default 1000000, at most 1e8):\n"
+    "random configurations inside the joint limits and adversarial sets (near the wrist,\n"
+    "elbow and shoulder singular surfaces, at joint-limit edges, at multiples of pi/2), half\n"
+    "of them with a tool of length L6 (default 0.1 m, in [0, 5] m). For every pose: all\n"
+    "analytic solutions, each one's residual by the DH product, whether the generating q is\n"
+    "recovered, the joint-limit filter. On a subsample of M poses (default 2000, at most 1e6;\n"
+    "0 to skip) an independent multi-start Levenberg-Marquardt solver searches all solutions\n"
+    "(on the torus and in the limit box, K starts each, default 48, at most 1e5) to find\n"
+    "missing ones; it is far slower.\n"
     "Writes OUT/ik_verify.json (format puma560-ik-verify/1; byte-identical for any --threads),\n"
     "OUT/worst_cases.csv and OUT/timing.json (throughput); default OUT: reports/ik_verify.\n"
-    "Prints a summary on stdout and progress on stderr (--quiet: none). --seed S (default 1) "
-    "fixes\n"
-    "every pose; --threads T (default 2).\n"
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an "
-    "internal\n"
-    "error.\n";
+    "Prints a summary on stdout and progress on stderr (--quiet: none). --seed S (default 1)\n"
+    "fixes every pose; --threads T (default 2, at most 1024).\n"
+    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
+    "internal error.\n";
 
-double parse_number(const std::string& option, const std::string& v) {
+// The model file's range of a tool length, [0, 5] m here (a tool of 1e300 m made every
+// residual overflow to null with exit 0).
+double parse_tool_length(const std::string& option, const std::string& v) {
   const std::optional<double> x = puma::analysis::parse_finite_number(v);
-  if (!x || *x < 0) throw InputError(option + " expects a non-negative number, got '" + v + "'");
+  if (!x || !(*x >= 0 && *x <= 5))
+    throw InputError(option + " expects a tool length in [0, 5] m, got '" + puma::printable(v) +
+                     "'");
   return *x;
 }
 
 Options parse_options(int argc, char** argv) {
-  using puma::analysis::parse_integer_at_least;
+  using puma::analysis::parse_integer_in;
   Options o;
   puma::analysis::parse_arguments(
       argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
         if (a == "--samples") {
-          o.sweep.samples = parse_integer_at_least(a, value(), 1);
+          // 1e8: each 4096-pose chunk keeps its worst cases until the merge (about 50 B a pose).
+          o.sweep.samples = parse_integer_in(a, value(), 1, 100'000'000);
         } else if (a == "--seed") {
           o.sweep.seed = puma::analysis::parse_seed(value());
         } else if (a == "--threads") {
-          const long long t = parse_integer_at_least(a, value(), 1);
-          if (t > 1024)
-            throw InputError("--threads expects at most 1024, got " + std::to_string(t));
-          o.threads = static_cast<int>(t);
+          o.threads = static_cast<int>(parse_integer_in(a, value(), 1, 1024));
         } else if (a == "--numeric-samples") {
-          o.sweep.numeric_samples = parse_integer_at_least(a, value(), 0);
+          o.sweep.numeric_samples = parse_integer_in(a, value(), 0, 1'000'000);
         } else if (a == "--numeric-starts") {
-          const long long n = parse_integer_at_least(a, value(), 1);
-          if (n > 100000)
-            throw InputError("--numeric-starts expects at most 100000, got " + std::to_string(n));
-          o.sweep.numeric.starts = static_cast<int>(n);
+          o.sweep.numeric.starts = static_cast<int>(parse_integer_in(a, value(), 1, 100000));
         } else if (a == "--tool") {
-          o.sweep.tool_length_m = parse_number(a, value());
+          o.sweep.tool_length_m = parse_tool_length(a, value());
         } else if (a == "--model") {
           o.model_file = value();
         } else if (a == "--out") {

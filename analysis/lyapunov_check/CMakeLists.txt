@@ -10,7 +10,7 @@ add_library(lyapunov_check_lib STATIC
   certified_bounds.cpp interval_matrix.cpp skew_check.cpp slotine_li.cpp passive_runs.cpp lyapunov_check.cpp report.cpp)
 target_include_directories(lyapunov_check_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lyapunov_check_lib PUBLIC puma560 Boost::headers Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE analysis_common nlohmann_json::nlohmann_json)
 # The interval arithmetic rounds to nearest and widens each result by one ulp (interval.hpp):
 # no a*b+c may be contracted into an FMA before the widening.
 target_compile_options(lyapunov_check_lib PUBLIC -ffp-contract=off)

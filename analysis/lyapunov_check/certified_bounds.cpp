@@ -4,7 +4,6 @@
 #include <cmath>
 #include <queue>
 #include <stdexcept>
-#include <thread>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -15,6 +14,7 @@
 #include "dynamics/joint_space_inertia.hpp"
 #include "interval.hpp"
 #include "interval_matrix.hpp"
+#include "parallel.hpp"
 #include "splitmix.hpp"
 #include "templated_dynamics.hpp"
 
@@ -482,20 +482,12 @@ BoxValue evaluate(const DynamicModel& dm, Quantity qty, const Box& b, bool q6_fi
   return q6_fixed ? evaluate_n<4>(dm, qty, b) : evaluate_n<5>(dm, qty, b);
 }
 
+// The shared loop (analysis/common/parallel.hpp): an exception in a body is rethrown once
+// every thread has joined, not std::terminate.
 template <class F>
 void parallel_for(long n, int threads, F f) {
-  threads = static_cast<int>(std::max<long>(1, std::min<long>(threads, n)));
-  if (threads == 1) {
-    for (long i = 0; i < n; ++i) f(i);
-    return;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (long i = t; i < n; i += threads) f(i);
-    });
-  for (auto& th : pool) th.join();
+  puma::analysis::parallel_for(static_cast<std::size_t>(std::max<long>(n, 0)), threads,
+                               [&](std::size_t i) { f(static_cast<long>(i)); });
 }
 
 struct ByUpper {

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "model/model.hpp"
+#include "parallel.hpp"
 #include "scenario/scenario.hpp"
 
 namespace puma::lyapunov {
@@ -64,32 +64,21 @@ Result run_lyapunov_check(const Settings& s, const Progress& progress) {
     }
   }
   res.runs.resize(experiments.size());
-  std::mutex m;
-  std::size_t next = 0;
-  auto worker = [&] {
-    for (;;) {
-      std::size_t i = 0;
-      {
+  std::mutex m;  // the progress messages
+  // One run a work item, on the shared loop: a run that throws (a bad --end-time, say) is an
+  // exception of run_lyapunov_check, not std::terminate in a worker thread.
+  puma::analysis::parallel_for(
+      experiments.size(), s.threads,
+      [&](std::size_t i) {
+        RunCheckSettings rs;
+        rs.end_time_s = s.end_time_s;
+        rs.identity_samples = s.identity_samples;
+        rs.seed = s.seed;
+        res.runs[i] = check_passive_run(experiments[i], rs);
         std::lock_guard<std::mutex> lock(m);
-        if (next >= experiments.size()) return;
-        i = next++;
-      }
-      RunCheckSettings rs;
-      rs.end_time_s = s.end_time_s;
-      rs.identity_samples = s.identity_samples;
-      rs.seed = s.seed;
-      res.runs[i] = check_passive_run(experiments[i], rs);
-      std::lock_guard<std::mutex> lock(m);
-      say("run " + res.runs[i].name + " checked (" + res.runs[i].status + ")");
-    }
-  };
-  {
-    std::vector<std::thread> pool;
-    const int n = std::max(1, std::min<int>(s.threads, static_cast<int>(experiments.size())));
-    pool.reserve(static_cast<std::size_t>(n));
-    for (int t = 0; t < n; ++t) pool.emplace_back(worker);
-    for (auto& th : pool) th.join();
-  }
+        say("run " + res.runs[i].name + " checked (" + res.runs[i].status + ")");
+      },
+      1);
   res.seconds_runs = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();

@@ -33,37 +33,44 @@ const char* kHelp =
     "                      [--model FILE] [--out DIR] [--proofs FILE] [--quiet]\n"
     "\n"
     "Checks the passivity argument of the Passive/PID law numerically:\n"
-    " - skew-symmetry of A_dot - 2C at N random states (default 100000);\n"
-    " - along every *passive*.json run of DIR (default the data folder's scenarios/): V = 1/2 r^T "
-    "A r,\n"
-    "   its numerical derivative against -r^T K_D r + the force-loop, environment and model-error\n"
-    "   powers, the closed-loop identity at K perturbed states (default 200), the envelope and "
-    "the\n"
-    "   ultimate bound of |r| under model error; every violation with time and state. --end-time\n"
-    "   shortens every run (smoke tests);\n"
-    " - lambda_min/max of A(q), k_C (||C|| <= k_C ||qd||) and max ||g|| over the joint-limit box,\n"
-    "   certified by interval arithmetic (branch and bound from a D^4 grid, default D 4, at most "
-    "B\n"
-    "   boxes per quantity, default 4000, until the relative gap G, default 0.01), against M "
-    "random\n"
-    "   configurations (default 20000).\n"
+    " - skew-symmetry of A_dot - 2C at N random states (default 100000, at most 1e7);\n"
+    " - along every *passive*.json run of DIR (default the data folder's scenarios/):\n"
+    "   V = 1/2 r^T A r, its numerical derivative against -r^T K_D r + the force-loop,\n"
+    "   environment and model-error powers, the closed-loop identity at K perturbed states\n"
+    "   (default 200, at most 1e6), the envelope and the ultimate bound of |r| under model\n"
+    "   error; every violation with time and state. --end-time T_END (in [0.001, 1000] s)\n"
+    "   sets the length of every run (smoke tests);\n"
+    " - lambda_min/max of A(q), k_C (||C|| <= k_C ||qd||) and max ||g|| over the joint-limit\n"
+    "   box, certified by interval arithmetic (branch and bound from a grid of D divisions a\n"
+    "   joint, default 4, at most 12; at most B boxes per quantity, default 4000, at most 1e6;\n"
+    "   until the relative gap G, default 0.01), against M random configurations (default\n"
+    "   20000, at most 1e7).\n"
     "Writes OUT/lyapunov_check.json, lyapunov_check.md, lyapunov_bounds_table.md, timing.json\n"
     "(default OUT: reports/lyapunov_check); --proofs FILE rewrites the generated table of FILE\n"
-    "(proofs/lyapunov_bounds.md). --seed S (default 1), --threads T (default 2): results are\n"
-    "byte-identical for any T.\n"
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an internal "
-    "error.\n";
+    "(proofs/lyapunov_bounds.md). --seed S (default 1), --threads T (default 2, at most 1024):\n"
+    "results are byte-identical for any T.\n"
+    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
+    "internal error.\n";
 
 double parse_number(const std::string& option, const std::string& v, double min_exclusive) {
   const std::optional<double> x = puma::analysis::parse_finite_number(v);
   if (!x || !(*x > min_exclusive))
     throw InputError(option + " expects a number greater than " + std::to_string(min_exclusive) +
-                     ", got '" + v + "'");
+                     ", got '" + puma::printable(v) + "'");
+  return *x;
+}
+
+// A run length for every passive scenario: [1 ms, 1000 s]. 1e300 s was std::terminate in a
+// worker thread, 1e-300 s an internal error.
+double parse_end_time(const std::string& option, const std::string& v) {
+  const std::optional<double> x = puma::analysis::parse_finite_number(v);
+  if (!x || !(*x >= 1e-3 && *x <= 1000))
+    throw InputError(option + " expects a run length in [0.001, 1000] s, got '" +
+                     puma::printable(v) + "'");
   return *x;
 }
 
 int run(int argc, char** argv) {
-  using puma::analysis::parse_integer_at_least;
   using puma::analysis::parse_integer_in;
   puma::lyapunov::Settings s;
   s.scenarios_dir = (puma::data_directory() / "scenarios").string();
@@ -73,9 +80,9 @@ int run(int argc, char** argv) {
   puma::analysis::parse_arguments(
       argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
         if (a == "--samples")
-          s.samples = parse_integer_at_least(a, value(), 1);
+          s.samples = parse_integer_in(a, value(), 1, 10'000'000);
         else if (a == "--bound-samples")
-          s.bound_samples = parse_integer_at_least(a, value(), 0);
+          s.bound_samples = parse_integer_in(a, value(), 0, 10'000'000);
         else if (a == "--seed")
           s.seed = puma::analysis::parse_seed(value());
         else if (a == "--threads")
@@ -83,13 +90,14 @@ int run(int argc, char** argv) {
         else if (a == "--scenarios")
           s.scenarios_dir = value();
         else if (a == "--end-time")
-          s.end_time_s = parse_number(a, value(), 0);
+          s.end_time_s = parse_end_time(a, value());
         else if (a == "--identity-samples")
           s.identity_samples = static_cast<int>(parse_integer_in(a, value(), 0, 1000000));
         else if (a == "--certify-divisions")
-          s.certification.initial_divisions = static_cast<int>(parse_integer_in(a, value(), 1, 64));
+          // D^5 initial boxes when q6 is free: 12^5 = 248 832 (64 took 2 GB).
+          s.certification.initial_divisions = static_cast<int>(parse_integer_in(a, value(), 1, 12));
         else if (a == "--certify-max-boxes")
-          s.certification.max_boxes = parse_integer_at_least(a, value(), 1);
+          s.certification.max_boxes = parse_integer_in(a, value(), 1, 1'000'000);
         else if (a == "--certify-gap")
           s.certification.relative_gap = parse_number(a, value(), 0);
         else if (a == "--model")

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "dynamics/coriolis.hpp"
 #include "dynamics/inverse_dynamics.hpp"
+#include "parallel.hpp"
 #include "splitmix.hpp"
 #include "templated_dynamics.hpp"
 
@@ -89,14 +89,8 @@ SkewCheckResult skew_check(const DynamicModel& dm, const JointVector& lower,
       }
     }
   };
-  threads = std::max(1, std::min(threads, chunks));
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (int c = t; c < chunks; c += threads) work(c);
-    });
-  for (auto& th : pool) th.join();
+  // The shared loop: an exception in a chunk is rethrown here, not std::terminate.
+  puma::analysis::parallel_for(chunks, threads, [&](std::size_t c) { work(static_cast<int>(c)); });
   SkewCheckResult out;
   out.samples = samples;
   for (const SkewCheckResult& p : parts) {  // merged in chunk order: thread-independent

@@ -41,7 +41,8 @@ const char* kHelp =
     "(theta2, theta3) joint-limit box (polylines within RAD of the curves, default 1e-7, and\n"
     "a refinement study), counts its faces (the aspects), their areas and IK branch labels,\n"
     "and cross-checks them by a flood fill of the factors' signs on an N x N grid (default\n"
-    "1000); checks that no pose has two IK solutions in one aspect (N random poses); exports\n"
+    "1000, 8 to 4000); checks that no pose has two IK solutions in one aspect (N random poses); "
+    "exports\n"
     "the Cartesian images (shoulder cylinder, elbow spheres).\n"
     "Writes into DIR (default reports/singularity_map): singularity_map.json (format\n"
     "puma560-singularity-map/1), curves.csv, aspect_map.svg, cartesian_section.svg and\n"
@@ -65,13 +66,14 @@ Options parse_options(int argc, char** argv) {
         } else if (a == "--threads") {
           o.map.threads = static_cast<int>(parse_integer_in(a, value(), 1, 256));
         } else if (a == "--grid") {
-          o.map.grid = static_cast<int>(parse_integer_in(a, value(), 8, 20000));
+          // 4000^2 = 1.6e7 cells; 20000 took over 400 MB and minutes.
+          o.map.grid = static_cast<int>(parse_integer_in(a, value(), 8, 4000));
         } else if (a == "--tolerance") {
           const std::string v = value();
           const std::optional<double> t = puma::analysis::parse_finite_number(v);
           if (!t || !(*t >= 1e-12 && *t < 0.1))
-            throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" + v +
-                             "'");
+            throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" +
+                             puma::printable(v) + "'");
           o.map.tolerance_rad = *t;
         } else if (a == "--model") {
           o.model_file = value();

@@ -43,9 +43,10 @@ const char* kHelp =
     "\n"
     "Samples the reachable wrist-centre and tool positions of the PUMA 560 under its joint\n"
     "limits and reports: alpha-shape and convex-hull volumes (CGAL) at N, 4N, ..., N 4^(L-1)\n"
-    "samples with their relative change (default N 10000, L 3); areas of the arm-plane section\n"
-    "(theta1 = 0) with joints 2, 3 free (against the analytic annulus) and under the limits,\n"
-    "and of horizontal sections z0 = Z (default -0.4,0,0.4 m) against quadrature references;\n"
+    "samples with their relative change (default N 10000, L 3; N 4^(L-1) at most 1e7);\n"
+    "areas of the arm-plane section (theta1 = 0) with joints 2, 3 free (against the analytic\n"
+    "annulus) and under the limits, and of horizontal sections z0 = Z (default -0.4,0,0.4 m,\n"
+    "at most 100 heights) against quadrature references;\n"
     "the dexterous fraction (all of K random orientations reachable, default K 64, at M\n"
     "sampled positions, default 2000) and sigma_min of the Jacobian, with maps on the arm\n"
     "plane (cells of C m, default 0.02). --tool L6 (default 0.1 m) sets the tool of the tool\n"
@@ -61,9 +62,10 @@ T parse_number(const std::string& option, const std::string& v) {
   T x{};
   in >> x;
   if (v.empty() || !in || !in.eof() || (std::is_unsigned_v<T> && v.find('-') != std::string::npos))
-    throw InputError(option + " expects a number, got '" + v + "'");
+    throw InputError(option + " expects a number, got '" + puma::printable(v) + "'");
   if constexpr (std::is_floating_point_v<T>)
-    if (!std::isfinite(x)) throw InputError(option + " expects a finite number, got '" + v + "'");
+    if (!std::isfinite(x))
+      throw InputError(option + " expects a finite number, got '" + puma::printable(v) + "'");
   return x;
 }
 
@@ -96,9 +98,8 @@ Cli parse(int argc, char** argv) {
           o.alpha_2d_m = parse_number<double>(a, value());
         } else if (a == "--heights") {
           o.heights_m.clear();
-          std::string list = value(), item;
-          std::istringstream in(list);
-          while (std::getline(in, item, ',')) o.heights_m.push_back(parse_number<double>(a, item));
+          for (const std::string& item : puma::analysis::parse_list(a, value(), 100))
+            o.heights_m.push_back(parse_number<double>(a, item));
         } else if (a == "--orientations") {
           o.orientations = parse_number<int>(a, value());
         } else if (a == "--dexterity-positions") {

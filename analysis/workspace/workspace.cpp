@@ -67,6 +67,10 @@ double quantile(const std::vector<double>& sorted, double q) {
 void validate(const Options& o) {
   require(o.samples >= 100 && o.samples <= 100'000'000, "--samples must be between 100 and 1e8");
   require(o.levels >= 1 && o.levels <= 8, "--levels must be between 1 and 8");
+  // The largest level holds N 4^(L-1) points, each in the alpha shape's triangulation: the
+  // product is the memory (1e4 x 4^7 was std::bad_alloc), bounded on its own.
+  require(static_cast<double>(o.samples) * std::pow(4.0, o.levels - 1) <= 1e7,
+          "--samples N and --levels L: the largest level, N 4^(L-1), must be at most 1e7 samples");
   require(o.threads >= 1 && o.threads <= 256, "--threads must be between 1 and 256");
   require(std::isfinite(o.tool_length_m) && o.tool_length_m >= 0 && o.tool_length_m <= 1,
           "--tool must be a length in [0, 1] m");
@@ -74,6 +78,10 @@ void validate(const Options& o) {
           "--alpha3 must be in (0, 1] m");
   require(std::isfinite(o.alpha_2d_m) && o.alpha_2d_m > 0 && o.alpha_2d_m <= 1,
           "--alpha2 must be in (0, 1] m");
+  require(!o.heights_m.empty() && o.heights_m.size() <= 100, "--heights takes 1 to 100 heights");
+  for (std::size_t i = 0; i < o.heights_m.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      require(o.heights_m[i] != o.heights_m[j], "--heights: a height given twice");
   for (const double h : o.heights_m)
     require(std::isfinite(h) && std::abs(h) <= 2, "--heights must be within [-2, 2] m");
   require(o.orientations >= 1 && o.orientations <= 100000,

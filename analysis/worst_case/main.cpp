@@ -31,37 +31,29 @@ const char* kHelp =
     "                  [--polish-evaluations N] [--refine K] [--tasks planar,sphere]\n"
     "                  [--simulation-log-interval DT] [--no-simulation] [--no-ipopt] [--quiet]\n"
     "\n"
-    "Worst case of the model-error residual f of (3.25) (DNL) and of its passive analogue over\n"
-    "relative errors |delta_k| <= x of every nonzero inertial parameter (default x = 10, 50, 100 "
-    "%),\n"
-    "subject to the estimate's inertia keeping at least A (default 0.1) of the true one in its\n"
-    "weakest direction, on the thesis trajectories (scenarios/*_case1.json, sampled every DT s,\n"
-    "default 0.01) and in the joint-limit box with |qd|, |qdd| <= F x the trajectories' maxima\n"
-    "(default F = 1; N DIRECT-L evaluations, default 150; 0 skips the box). Global stage NLopt "
-    "ISRES,\n"
-    "local SLSQP, confirmation Ipopt with its KKT residual; the gain (3.27) needs for 1 mm / 0.1 "
-    "deg;\n"
-    "a simulation of each worst case (free phase) against the predicted bound.\n"
+    "Worst case of the model-error residual f of (3.25) (DNL) and of its passive analogue\n"
+    "over relative errors |delta_k| <= x of every nonzero inertial parameter (default x = 10,\n"
+    "50, 100 %; at most 20 values, none twice), subject to the estimate's inertia keeping at\n"
+    "least A (default 0.1) of the true one in its weakest direction, on the thesis\n"
+    "trajectories (scenarios/*_case1.json, sampled every DT s, default 0.01) and in the\n"
+    "joint-limit box with |qd|, |qdd| <= F x the trajectories' maxima (default F = 1; N\n"
+    "DIRECT-L evaluations, default 150; 0 skips the box). Global stage NLopt ISRES, local\n"
+    "SLSQP, confirmation Ipopt with its KKT residual; the gain (3.27) needs for 1 mm / 0.1 deg;\n"
+    "a simulation of each worst case (free phase) against the predicted bound, its sups taken\n"
+    "every --simulation-log-interval DT s (default 0.001, in [1e-4, 0.1]).\n"
+    "--tasks: planar and/or sphere, each at most once.\n"
     "--quick: 50 % only, the planar task, tiny budgets (the smoke test).\n"
-    "Writes OUT/worst_case.json (format puma560-worst-case/1; byte-identical for any --threads) "
-    "and\n"
-    "OUT/worst_case.md; default OUT reports/worst_case. Summary on stdout, progress on stderr.\n"
+    "Writes OUT/worst_case.json (format puma560-worst-case/1; byte-identical for any\n"
+    "--threads) and OUT/worst_case.md; default OUT reports/worst_case. Summary on stdout,\n"
+    "progress on stderr.\n"
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
 double parse_number(const std::string& option, const std::string& v, double lo, double hi) {
   const std::optional<double> x = puma::analysis::parse_finite_number(v);
   if (!x || *x < lo || *x > hi)
     throw InputError(option + " expects a number in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + v + "'");
+                     std::to_string(hi) + "], got '" + puma::printable(v) + "'");
   return *x;
-}
-
-std::vector<std::string> split(const std::string& v) {
-  std::vector<std::string> out;
-  std::stringstream s(v);
-  std::string item;
-  while (std::getline(s, item, ',')) out.push_back(item);
-  return out;
 }
 
 int run(int argc, char** argv) {
@@ -71,7 +63,6 @@ int run(int argc, char** argv) {
   bool quiet = false, quick = false;
   puma::analysis::parse_arguments(
       argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        using puma::analysis::parse_integer_at_least;
         if (a == "--out")
           out = value();
         else if (a == "--threads")
@@ -84,9 +75,12 @@ int run(int argc, char** argv) {
           o.scenario_dir = value();
         else if (a == "--box-percents") {
           o.box_percents.clear();
-          for (const std::string& p : split(value()))
-            o.box_percents.push_back(parse_number(a, p, 1e-6, 1000));
-          if (o.box_percents.empty()) throw InputError("--box-percents needs at least one value");
+          for (const std::string& p : puma::analysis::parse_list(a, value(), 20)) {
+            const double x = parse_number(a, p, 1e-6, 1000);
+            for (const double seen : o.box_percents)
+              if (seen == x) throw InputError("--box-percents: " + p + " given twice");
+            o.box_percents.push_back(x);
+          }
         } else if (a == "--min-inertia-ratio")
           o.min_inertia_ratio = parse_number(a, value(), 1e-6, 0.999);
         else if (a == "--sample-period")
@@ -105,12 +99,14 @@ int run(int argc, char** argv) {
         else if (a == "--refine")
           o.refine = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 100000));
         else if (a == "--tasks") {
-          o.tasks = split(value());
+          o.tasks = puma::analysis::parse_list(a, value(), 2);
           for (const std::string& t : o.tasks)
             if (t != "planar" && t != "sphere")
-              throw InputError("--tasks expects planar and/or sphere, got '" + t + "'");
-          if (o.tasks.empty()) throw InputError("--tasks needs at least one task");
-        } else if (a == "--no-simulation")
+              throw InputError("--tasks expects planar and/or sphere, got '" + puma::printable(t) +
+                               "'");
+        } else if (a == "--simulation-log-interval")
+          o.simulation_log_interval_s = parse_number(a, value(), 1e-4, 0.1);
+        else if (a == "--no-simulation")
           o.simulate = false;
         else if (a == "--no-ipopt")
           o.ipopt = false;
@@ -132,7 +128,8 @@ int run(int argc, char** argv) {
   for (const std::string& t : o.tasks)
     for (const char* law : {"dnl", "passive"}) {
       const fs::path f = fs::path(o.scenario_dir) / (t + "_" + law + "_case1.json");
-      if (!fs::is_regular_file(f)) throw InputError("missing scenario file '" + f.string() + "'");
+      if (!fs::is_regular_file(f))
+        throw InputError("missing scenario file '" + puma::printable(f.string()) + "'");
     }
   puma::analysis::create_output_folder(out);
   puma::analysis::check_output_writable(out, ".worst_case_write_test");

@@ -12,6 +12,10 @@ constexpr double kHalfPi = std::numbers::pi / 2;
 // The twists, and which offsets are structurally zero, in Table 1.1.
 constexpr std::array<double, kDof> kPumaTwist_rad = {0, -kHalfPi, 0, kHalfPi, -kHalfPi, kHalfPi};
 constexpr double kStructureTolerance = 1e-12;
+// The shortest upper arm a2 and forearm sqrt(a3^2 + d4^2) the closed forms accept: the elbow
+// equation (1.34) divides by 2 a2 and (1.36) by sqrt(a3^2 + d4^2); an arm of 1e-300 m loaded
+// and made every pose "unreachable". The PUMA 560's are 0.43 m and 0.43 m.
+constexpr double kMinArmLength_m = 1e-3;
 
 void require_structure(const Model& model, bool ok, int row, const std::string& what) {
   if (!ok)
@@ -41,8 +45,12 @@ KinematicParameters kinematic_parameters(const Model& model) {
   p.d2_m = p.d_m[1];
   p.d3_m = p.d_m[2];
   p.d4_m = p.d_m[3];
-  require_structure(model, p.a2_m > 0, 2, "a_prev (a2) must be positive");
+  require_structure(model, p.a2_m >= kMinArmLength_m, 2,
+                    "a_prev (a2) must be at least 1 mm, the upper arm (1.34)");
   p.elbow_radius_m = std::hypot(p.a3_m, p.d4_m);
+  require_structure(model, p.elbow_radius_m >= kMinArmLength_m, 3,
+                    "sqrt(a_prev^2 + d^2) (sqrt(a3^2 + d4^2)) must be at least 1 mm, the forearm "
+                    "(1.36)");
   p.elbow_offset_rad = std::atan2(p.a3_m, p.d4_m);
   p.tool_length_m = model.tool_length_m;
   p.lower_limit_rad = model.lower_limits_rad();

@@ -36,7 +36,8 @@ struct KinematicParameters {
 // Builds the parameters from a model, with the model's own tool length.
 // Throws ModelError when the DH table does not have the PUMA 560 structure the closed
 // forms assume (twists 0, -90, 0, 90, -90, 90 degrees; a0 = a1 = a4 = a5 = 0;
-// d1 = d5 = d6 = 0), naming the entry that differs.
+// d1 = d5 = d6 = 0; an upper arm a2 and a forearm sqrt(a3^2 + d4^2) of at least 1 mm), naming
+// the entry that differs.
 KinematicParameters kinematic_parameters(const Model& model);
 
 // Same, with the tool length l6 (m) overridden. Throws std::invalid_argument when l6 is

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -258,8 +259,16 @@ DataEntries data_entries(std::string_view json_text, std::string_view origin) {
   const nlohmann::json j = io::parse_strict_json<ModelError>(json_text, std::string(origin));
   DataEntries out;
   const nlohmann::json flat = j.flatten();
-  for (const auto& [pointer, value] : flat.items())
-    if (value.is_number()) out.push_back({dotted_key(pointer), value.get<double>()});
+  std::set<std::string> seen;
+  for (const auto& [pointer, value] : flat.items()) {
+    // Two entries, one spelled with '.' or '[' inside a key ("joints[1].link.mass_kg" at the
+    // top level), would compare as one: the decoy hid the real entry's value.
+    std::string key = dotted_key(pointer);
+    if (!seen.insert(key).second)
+      throw ModelError(std::string(origin) + ": key '" + key +
+                       "': given twice (a key holding '.', '[' or ']' spells another entry)");
+    if (value.is_number()) out.push_back({std::move(key), value.get<double>()});
+  }
   return out;
 }
 

@@ -287,6 +287,30 @@ TEST(CheckDh, AnUnknownKeyFailsTheDataFileGroupWithTheLoadersMessage) {
   }
 }
 
+// The adversarial pass's bypass: a top-level key spelled like a nested entry
+// ("joints[2].link.mass_kg": 17.4) made the values group compare the decoy instead of the
+// real, wrong, mass. Two entries that spell one key are an error naming it, in either order.
+TEST(CheckDh, AKeySpelledLikeAnotherEntryIsAnErrorNotADecoy) {
+  nlohmann::ordered_json wrong = nlohmann::ordered_json::parse(puma::embedded_model_json());
+  const double true_mass = wrong["joints"][2]["link"]["mass_kg"].get<double>();
+  wrong["joints"][2]["link"]["mass_kg"] = 4.9;
+  for (const bool decoy_first : {true, false}) {
+    nlohmann::ordered_json j;
+    if (decoy_first) j["joints[2].link.mass_kg"] = true_mass;
+    for (const auto& [k, v] : wrong.items()) j[k] = v;
+    if (!decoy_first) j["joints[2].link.mass_kg"] = true_mass;
+    try {
+      (void)puma::data_entries(j.dump(2), kFile);
+      ADD_FAILURE() << "the decoy was accepted, first: " << decoy_first;
+    } catch (const puma::ModelError& e) {
+      EXPECT_EQ(std::string(e.what()), kFile +
+                                           ": key 'joints[2].link.mass_kg': given twice (a key "
+                                           "holding '.', '[' or ']' spells another entry)");
+    }
+    EXPECT_THROW((void)check(j.dump(2)), puma::ModelError);
+  }
+}
+
 TEST(CheckDh, TextThatIsNotJsonThrowsModelError) {
   EXPECT_THROW(check("{ \"format\": "), puma::ModelError);
 }

@@ -1,3 +1,5 @@
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "kinematics/differential_inverse.hpp"
@@ -43,6 +45,22 @@ TEST(DifferentialInverse, ConditionNumberIsInfiniteAtAnExactSingularity) {
   EXPECT_TRUE(std::isinf(singular_value_measures(geometric_jacobian(p, qz())).condition_number));
   const JointVector q = (JointVector() << 0.2, -0.6, 1.0, 0.3, 0.9, 0.5).finished();
   EXPECT_TRUE(std::isfinite(singular_value_measures(geometric_jacobian(p, q)).condition_number));
+}
+
+// The documented rule: sigma_min below 16 eps sigma_max is a numerical zero, so the
+// condition number is infinite within rounding of the wrist singularity, not only at q5 = 0,
+// and finite as soon as sigma_min stands above the rounding level.
+TEST(DifferentialInverse, ConditionNumberIsInfiniteWithinRoundingOfASingularityOnly) {
+  const auto p = kinematic_parameters(default_model(), 0.1);
+  JointVector q = (JointVector() << 0.2, -0.6, 1.0, 0.3, 1e-17, 0.5).finished();
+  const SingularValueMeasures near = singular_value_measures(geometric_jacobian(p, q));
+  EXPECT_LT(near.sigma_min, 16 * std::numeric_limits<double>::epsilon() * near.sigma_max);
+  EXPECT_TRUE(std::isinf(near.condition_number));
+  q[4] = 1e-9;
+  const SingularValueMeasures off = singular_value_measures(geometric_jacobian(p, q));
+  EXPECT_GT(off.sigma_min, 1e-11);
+  ASSERT_TRUE(std::isfinite(off.condition_number));
+  EXPECT_NEAR(off.condition_number, off.sigma_max / off.sigma_min, 1e-6 * off.condition_number);
 }
 
 TEST(DifferentialInverse, ManipulabilityIsAbsoluteDeterminant) {

@@ -90,5 +90,30 @@ TEST(ForwardKinematics, LinkTransformMatchesElementaryProduct) {
   }
 }
 
+// A degenerate arm is refused by name instead of loading and making every pose unreachable
+// (issue 18: a2 = 1e-300 m loaded); the real arm's lengths, 0.43 m, pass with room.
+TEST(KinematicParameters, AnUpperArmOrForearmShorterThanAMillimetreIsRefusedNamingIt) {
+  const auto message = [](const Model& m) -> std::string {
+    try {
+      (void)kinematic_parameters(m);
+    } catch (const ModelError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  Model m = default_model();
+  EXPECT_EQ(message(m), "");
+  m.joints[2].dh.a_prev_m = 1e-300;
+  EXPECT_NE(message(m).find("joints[2].dh': a_prev (a2) must be at least 1 mm"), std::string::npos)
+      << message(m);
+  m.joints[2].dh.a_prev_m = 1.0001e-3;
+  EXPECT_EQ(message(m), "");
+  m = default_model();
+  m.joints[3].dh.a_prev_m = 0;
+  m.joints[3].dh.d_m = 9e-4;
+  EXPECT_NE(message(m).find("joints[3].dh': sqrt(a_prev^2 + d^2)"), std::string::npos)
+      << message(m);
+}
+
 }  // namespace
 }  // namespace puma

@@ -578,7 +578,8 @@ TEST(ScenarioLoader, ErrorsAboutAScenarioNameItsFileNotItsName) {
   }
   // One built in code has no file: its name, said to be one.
   Scenario built = default_scenario(TaskKind::planar);
-  EXPECT_EQ(origin_of(built), "scenario 'planar_dnl_default'");
+  EXPECT_EQ(origin_of(built), "scenario '" + built.name + "'");
+  EXPECT_EQ(built.name, "planar_dnl_pid_default");
   // The origin is not part of the scenario.
   EXPECT_TRUE(parse_scenario(scenario_to_json(built), "a.json") ==
               parse_scenario(scenario_to_json(built), "b.json"));

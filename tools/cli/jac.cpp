@@ -51,16 +51,16 @@ int run_jac(const ParsedArgs& args) {
   std::cout << "geometric Jacobian (1.70)"
             << (point == JacobianPoint::tool ? " moved to the tool point (1.68)" : "") << ", point "
             << point_name << ", frame " << frame_name << ", l6 = " << format_double(p.tool_length_m)
-            << " m\nq (rad): " << fixed_row(q) << "\n"
+            << " m\nq (rad): " << number_row(q) << "\n"
             << "J (rows vx vy vz wx wy wz, columns joints 1..6):\n";
   const char* rows[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
   for (int r = 0; r < 6; ++r)
-    std::cout << "  " << rows[r] << "  " << fixed_row(J.row(r).transpose()) << "\n";
-  std::cout << "det J:              " << fixed(det) << "\n"
-            << "det J, closed form: " << fixed(det_closed) << "\n"
-            << "sigma_min:          " << fixed(m.sigma_min) << "\n"
-            << "manipulability:     " << fixed(m.manipulability) << "\n"
-            << "condition number:   " << sci(m.condition_number) << "\n";
+    std::cout << "  " << rows[r] << "  " << number_row(J.row(r).transpose()) << "\n";
+  std::cout << "det J:              " << number(det) << "\n"
+            << "det J, closed form: " << number(det_closed) << "\n"
+            << "sigma_min:          " << number(m.sigma_min) << "\n"
+            << "manipulability:     " << number(m.manipulability) << "\n"
+            << "condition number:   " << number(m.condition_number) << "\n";
   return 0;
 }
 
@@ -87,8 +87,10 @@ const Command& jac_command() {
        "JSON output: {\"J\": 6 rows of 6 numbers, \"det\": det J computed from that matrix,\n"
        "\"det_closed_form\": -a2 (d4 c3 - a3 s3)(d4 s23 + a2 c2 + a3 c23) s5,\n"
        "\"sigma_min\": smallest singular value, \"manipulability\": sqrt(det(J J^T)),\n"
-       "\"condition_number\": sigma_max / sigma_min (null when infinite)}. det J does not\n"
-       "depend on l6, the point or the frame.\n\n" +
+       "\"condition_number\": sigma_max / sigma_min, null (infinite) when sigma_min is a\n"
+       "numerical zero, below 16 eps sigma_max: at a singularity and within rounding of one,\n"
+       "where the sign of det J is rounding noise too}. det J does not depend on l6, the point\n"
+       "or the frame.\n\n" +
            vector_syntax_note() + "\n\n" + exit_code_note()},
       run_jac};
   return c;

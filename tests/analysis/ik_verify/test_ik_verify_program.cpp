@@ -88,12 +88,14 @@ TEST(IkVerifyProgram, RefusesBadInputWithExitStatusTwo) {
   std::ofstream(file) << "x";
   const std::vector<Bad> cases = {
       {{"--samples", "many"}, "--samples expects an integer"},
-      {{"--samples", "0"}, "--samples expects an integer of at least 1"},
+      {{"--samples", "0"}, "--samples expects an integer in [1, 100000000]"},
+      {{"--samples", "100000001"}, "--samples expects an integer in [1, 100000000]"},
       {{"--samples", "12x"}, "--samples expects an integer"},
-      {{"--threads", "0"}, "--threads expects an integer of at least 1"},
+      {{"--threads", "0"}, "--threads expects an integer in [1, 1024]"},
       {{"--seed", "-4"}, "--seed expects a non-negative integer"},
-      {{"--numeric-samples", "-1"}, "--numeric-samples expects an integer of at least 0"},
-      {{"--tool", "nan"}, "--tool expects a non-negative number"},
+      {{"--numeric-samples", "-1"}, "--numeric-samples expects an integer in [0, 1000000]"},
+      {{"--tool", "nan"}, "--tool expects a tool length in [0, 5] m"},
+      {{"--tool", "-0.1"}, "--tool expects a tool length in [0, 5] m"},
       {{"--samples"}, "option --samples needs a value"},
       {{"--frobnicate"}, "unknown argument '--frobnicate'"},
       {{"--out", (file / "sub").string()}, "cannot create the output folder"},
