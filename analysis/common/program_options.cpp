@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <set>
 
 #include "io/data_file.hpp"
 #include "output/atomic_file.hpp"
@@ -21,7 +22,9 @@ std::string data_file_note() {
 
 void parse_arguments(
     int argc, char** argv, const char* help,
-    const std::function<bool(const std::string& option, const OptionValue& value)>& handle) {
+    const std::function<bool(const std::string& option, const OptionValue& value)>& handle,
+    const std::set<std::string>& repeatable) {
+  std::set<std::string> seen;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const OptionValue value = [&]() -> std::string {
@@ -36,6 +39,9 @@ void parse_arguments(
     }
     if (!handle(a, value))
       throw InputError("unknown argument '" + puma::printable(a) + "' (see --help)");
+    // The last of two values silently winning is two meanings for one run.
+    if (a.rfind("--", 0) == 0 && !repeatable.contains(a) && !seen.insert(a).second)
+      throw InputError("option " + a + " given more than once");
   }
 }
 

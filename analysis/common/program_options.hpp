@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,11 +40,13 @@ std::string data_file_note();
 // HelpShown, which run_main catches); every other argument is passed to `handle`, which reads
 // its value through `value` and returns false for an argument it does not know (InputError
 // "unknown argument '<a>' (see --help)"). A missing or empty value is an InputError naming the
-// option: no option means anything by `--out ""`.
+// option: no option means anything by `--out ""`. An option given twice is an InputError
+// ("option --samples given more than once"), unless it is one of `repeatable`.
 struct HelpShown {};
 void parse_arguments(
     int argc, char** argv, const char* help,
-    const std::function<bool(const std::string& option, const OptionValue& value)>& handle);
+    const std::function<bool(const std::string& option, const OptionValue& value)>& handle,
+    const std::set<std::string>& repeatable = {});
 
 // An integer in [lo, hi]; else InputError "<option> expects an integer in [<lo>, <hi>], got '<v>'".
 // Every count an option takes has an upper bound, stated in --help: a count of samples, boxes

@@ -153,6 +153,25 @@ Manifest parse_manifest(const std::string& text, const std::string& origin) {
   return m;
 }
 
+void check_tolerances_fit(const SetTolerances& t, const GoldenSet& golden,
+                          const ToleranceRule& rule, const std::string& origin) {
+  const std::string key = origin + ": key 'sets." + t.name + ".signals";
+  for (const std::string& signal : golden.signals)
+    if (!t.signals.contains(signal))
+      throw std::invalid_argument(key + "." + signal + "': missing (a column of the golden CSV)");
+  const std::size_t windows = static_cast<std::size_t>(window_count(golden, rule.window_s));
+  for (const auto& [signal, st] : t.signals) {
+    if (std::find(golden.signals.begin(), golden.signals.end(), signal) == golden.signals.end())
+      throw std::invalid_argument(key + "." + signal +
+                                  "': unknown signal (not a column of the golden CSV)");
+    if (st.tolerance.size() != windows)
+      throw std::invalid_argument(
+          key + "." + signal + ".tolerance': expected " + std::to_string(windows) +
+          " entries, one a " + std::to_string(rule.window_s) + " s window of the golden run, got " +
+          std::to_string(st.tolerance.size()));
+  }
+}
+
 const SetTolerances& find_set(const Manifest& m, const std::string& name) {
   for (const SetTolerances& s : m.sets)
     if (s.name == name) return s;

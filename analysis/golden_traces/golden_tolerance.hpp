@@ -57,4 +57,11 @@ std::string manifest_json(const Manifest& m);
 Manifest parse_manifest(const std::string& text, const std::string& origin);
 const SetTolerances& find_set(const Manifest& m, const std::string& name);
 
+// Throws std::invalid_argument naming `origin` and the key unless `t` gives exactly the
+// signals of `golden` (none missing, none unknown), each with one tolerance a window of
+// `rule` (a missing signal was an internal error, an unknown one passed unread, a single
+// window's tolerance was applied to a run of eleven).
+void check_tolerances_fit(const SetTolerances& t, const GoldenSet& golden,
+                          const ToleranceRule& rule, const std::string& origin);
+
 }  // namespace puma::golden

@@ -14,7 +14,6 @@
 #include <mutex>
 #include <sstream>
 #include <string_view>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +24,10 @@
 #include "model/data_directory.hpp"
 #include "model/model.hpp"
 #include "output.hpp"
+#include "parallel.hpp"
+#include "path_component.hpp"
 #include "program_options.hpp"
+#include "scenario/scenario.hpp"
 
 #ifndef PUMA_CXX_FLAGS
 #define PUMA_CXX_FLAGS "unknown"
@@ -77,45 +79,86 @@ std::string read_file(const fs::path& p, std::string_view what) {
   return puma::io::read_data_file<InputError>(p.string(), puma::io::kMaxDataFileBytes, what);
 }
 
+// Each set is written as OUT/<name>.csv: a scenario file's name must be a portable file name
+// and not that of another set, ignoring case (a scenarios/ik_reference.json once made record
+// run ik_reference twice and write one CSV for two sets).
+// A text written into a header line of every CSV (# reason:, # date:, # tolerances:): a line
+// break or another control character in it would forge a header line ("# status: diverged")
+// that compare then refuses.
+std::string header_text(const std::string& option, const std::string& v) {
+  for (const char c : v)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw InputError(option + ": a control character in '" + puma::printable(v) +
+                       "' (it is written into a header line of every CSV)");
+  return v;
+}
+
+void check_set_names(const std::vector<std::string>& all, const Options& o) {
+  const std::size_t scenarios = all.size() - 2;  // then ik_reference, dynamics_reference
+  for (std::size_t i = 0; i < scenarios; ++i) {
+    const std::string file = puma::printable((o.scenarios / (all[i] + ".json")).string());
+    if (!puma::analysis::is_plain_path_component(all[i] + ".csv"))
+      throw InputError(file +
+                       ": its name is not a portable file name (A-Za-z0-9._-), and each set is "
+                       "written as <name>.csv");
+    for (std::size_t j = 0; j < all.size(); ++j)
+      if (j != i && (j < i || j >= scenarios) &&
+          puma::analysis::same_file_name_ignoring_case(all[i], all[j]))
+        throw InputError(file + ": its set name is that of " +
+                         (j >= scenarios
+                              ? "the built-in set '" + all[j] + "'"
+                              : "the scenario file " + puma::printable(all[j]) + ".json") +
+                         " (ignoring case): one CSV for two sets");
+  }
+}
+
 std::vector<std::string> selected(const Options& o) {
   std::vector<std::string> all = golden::set_names(o.scenarios.string());
+  check_set_names(all, o);
   if (o.only.empty()) return all;
   for (const std::string& n : all)
     if (n == o.only) return {n};
   throw InputError("--only: no golden set '" + puma::printable(o.only) + "'");
 }
 
-// Runs `names` on `threads` threads; results in the order of `names` (deterministic).
+// Runs `names` on `threads` threads; results in the order of `names` (deterministic). A bad
+// scenario file (its loader's ScenarioError or ModelError, an unreachable task) is bad input,
+// exit 2 naming it; anything else is an internal error.
 std::vector<golden::GoldenSet> run_sets(const std::vector<std::string>& names, const Options& o) {
   std::vector<golden::GoldenSet> sets(names.size());
-  std::vector<std::string> errors(names.size());
-  std::mutex m;
-  std::size_t next = 0, done = 0;
-  auto worker = [&] {
-    for (;;) {
-      std::size_t i = 0;
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (next >= names.size()) return;
-        i = next++;
-      }
-      try {
-        sets[i] = golden::make_set(names[i], o.scenarios.string(), o.step_scale);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
-      std::lock_guard<std::mutex> lock(m);
-      ++done;
-      if (!o.quiet)
-        std::cerr << "golden_traces: [" << done << "/" << names.size() << "] " << names[i] << "\n";
+  std::vector<std::exception_ptr> errors(names.size());
+  std::mutex m;  // the progress lines
+  std::size_t done = 0;
+  puma::analysis::parallel_for(
+      names.size(), o.threads,
+      [&](std::size_t i) {
+        try {
+          sets[i] = golden::make_set(names[i], o.scenarios.string(), o.step_scale);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+        const std::lock_guard<std::mutex> lock(m);
+        ++done;
+        if (!o.quiet)
+          std::cerr << "golden_traces: [" << done << "/" << names.size() << "] "
+                    << puma::printable(names[i]) << "\n";
+      },
+      1);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!errors[i]) continue;
+    const std::string set = puma::printable(names[i]);
+    try {
+      std::rethrow_exception(errors[i]);
+    } catch (const puma::ScenarioError& e) {
+      throw InputError(set + ": " + e.what());
+    } catch (const puma::ModelError& e) {
+      throw InputError(set + ": " + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(set + ": " + e.what());
+    } catch (const std::exception& e) {
+      throw std::runtime_error(set + ": " + e.what());
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, std::min<int>(o.threads, static_cast<int>(names.size()))); ++t)
-    pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (!errors[i].empty()) throw std::runtime_error(names[i] + ": " + errors[i]);
+  }
   return sets;
 }
 
@@ -289,18 +332,23 @@ int compare(const Options& o) {
   }
   if (!o.out.empty()) puma::analysis::create_output_folder(o.out);
   const std::vector<std::string> names = selected(o);
-  const std::vector<golden::GoldenSet> fresh = run_sets(names, o);
-  std::vector<golden::SetComparison> cs;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const golden::GoldenSet g = load_set(o.golden, names[i]);
-    golden::SetTolerances t;
+  // The golden files are read and checked against the manifest before any run.
+  std::vector<golden::GoldenSet> goldens;
+  std::vector<golden::SetTolerances> tolerances;
+  for (const std::string& name : names) {
+    goldens.push_back(load_set(o.golden, name));
     try {
-      t = golden::find_set(m, names[i]);
+      tolerances.push_back(golden::find_set(m, name));
+      golden::check_tolerances_fit(tolerances.back(), goldens.back(), m.rule,
+                                   manifest_path.string());
     } catch (const std::invalid_argument& e) {
       throw InputError(e.what());
     }
-    cs.push_back(golden::compare_set(g, t, m.rule, fresh[i]));
   }
+  const std::vector<golden::GoldenSet> fresh = run_sets(names, o);
+  std::vector<golden::SetComparison> cs;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    cs.push_back(golden::compare_set(goldens[i], tolerances[i], m.rule, fresh[i]));
   bool pass = true;
   std::cout << "golden comparisons (" << o.golden.string() << ", generated at "
             << generated(m, "commit") << ")\n";
@@ -348,7 +396,7 @@ int run(int argc, char** argv) {
       static_cast<int>(rest.size()), rest.data(), kHelp,
       [&](const std::string& a, const puma::analysis::OptionValue& value) {
         if (expecting_label) {
-          o.variants.emplace_back(pending_variant, a);
+          o.variants.emplace_back(pending_variant, header_text("--variant LABEL", a));
           expecting_label = false;
           return true;
         }
@@ -366,9 +414,9 @@ int run(int argc, char** argv) {
         } else if (a == "--only")
           o.only = value();
         else if (a == "--reason")
-          o.reason = value();
+          o.reason = header_text(a, value());
         else if (a == "--date")
-          o.date = value();
+          o.date = header_text(a, value());
         else if (a == "--quiet")
           o.quiet = true;
         else if (a == "--threads")
@@ -388,7 +436,8 @@ int run(int argc, char** argv) {
         } else
           return false;
         return true;
-      });
+      },
+      {"--variant"});  // one --variant DIR LABEL per variant
   if (expecting_label) throw InputError("--variant DIR needs a LABEL after it");
   if (o.mode == "record") return record(o);
   if (o.mode == "assemble") return assemble(o);

@@ -140,6 +140,11 @@ bool has_alias_within_limits(const KinematicParameters& p, const JointVector& q)
 void validate_settings(const SweepSettings& s, int threads) {
   if (s.samples < 1) throw std::invalid_argument("samples must be at least 1");
   if (s.numeric_samples < 0) throw std::invalid_argument("numeric samples must not be negative");
+  // Each numeric sample is K Levenberg-Marquardt solves of 35-70 us: 1e7 is about ten minutes
+  // (1e6 x 1e5, each bounded alone, was 80 days).
+  if (static_cast<double>(s.numeric_samples) * s.numeric.starts > 1e7)
+    throw std::invalid_argument(
+        "--numeric-samples M and --numeric-starts K: M K must be at most 1e7 solves");
   if (threads < 1) throw std::invalid_argument("threads must be at least 1");
   if (!std::isfinite(s.tool_length_m))
     throw std::invalid_argument("the tool length must be finite");

@@ -42,7 +42,8 @@ const char* kHelp =
     "   sets the length of every run (smoke tests);\n"
     " - lambda_min/max of A(q), k_C (||C|| <= k_C ||qd||) and max ||g|| over the joint-limit\n"
     "   box, certified by interval arithmetic (branch and bound from a grid of D divisions a\n"
-    "   joint, default 4, at most 12; at most B boxes per quantity, default 4000, at most 1e6;\n"
+    "   joint, default 4, in [2, 8]; then at most B more boxes per quantity, default 4000, at\n"
+    "   most 1e6;\n"
     "   until the relative gap G, default 0.01), against M random configurations (default\n"
     "   20000, at most 1e7).\n"
     "Writes OUT/lyapunov_check.json, lyapunov_check.md, lyapunov_bounds_table.md, timing.json\n"
@@ -94,8 +95,10 @@ int run(int argc, char** argv) {
         else if (a == "--identity-samples")
           s.identity_samples = static_cast<int>(parse_integer_in(a, value(), 0, 1000000));
         else if (a == "--certify-divisions")
-          // D^5 initial boxes when q6 is free: 12^5 = 248 832 (64 took 2 GB).
-          s.certification.initial_divisions = static_cast<int>(parse_integer_in(a, value(), 1, 12));
+          // Up to D^6 initial boxes, all evaluated whatever B: 8 takes about 20 s, 12 over a
+          // minute, 64 took 2 GB. D = 1 (the whole box at once) cannot certify the spectral
+          // norm bound.
+          s.certification.initial_divisions = static_cast<int>(parse_integer_in(a, value(), 2, 8));
         else if (a == "--certify-max-boxes")
           s.certification.max_boxes = parse_integer_in(a, value(), 1, 1'000'000);
         else if (a == "--certify-gap")

@@ -156,8 +156,11 @@ Job load_job(const fs::path& p) {
 
 // The outputs in OUT besides the run folders (stdout.txt and stderr.txt: what `puma report`
 // keeps of this program's streams in its step folder).
-const std::initializer_list<std::string_view> kOwnOutputs = {"claims.json", "claims.md", "variants",
-                                                             "stdout.txt", "stderr.txt"};
+// With `puma report`'s files around them (its step folder and the report's own) and the
+// in-progress mark: a run named IN_PROGRESS left a mark on a completed run.
+const std::initializer_list<std::string_view> kOwnOutputs = {
+    "claims.json", "claims.md",   "variants",     "stdout.txt", "stderr.txt",
+    "IN_PROGRESS", "timing.json", "summary.json", "report.md",  "index.html"};
 
 // Loads and builds every experiment of the folder, sorted by scenario name.
 std::vector<Job> load_jobs(const fs::path& dir, const fs::path& out) {
@@ -226,7 +229,7 @@ Variants load_variants(const fs::path& dir, const std::vector<Job>& reference,
         throw InputError("variant files " + other.file + " and " + j.file +
                          " have the same scenario name '" + name + "'");
     j.dir = puma::analysis::output_path_for_name(out / "variants", name, (dir / e.file).string(),
-                                                 "name");
+                                                 "name", {"IN_PROGRESS"});
     v.jobs.push_back(std::move(j));
   }
   return v;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/strict_json.hpp"
+#include "output/printable.hpp"
 
 namespace puma::claims {
 
@@ -46,6 +47,9 @@ class Reader {
     if (!v.is_string()) fail(key, "expected a string, got " + type_name(v));
     const std::string s = v.get<std::string>();
     if (s.empty()) fail(key, "expected a non-empty string");
+    for (const char c : s)  // a line break echoed in a message forges a line; a NUL cuts it
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        fail(key, "expected a string without control characters, got '" + puma::printable(s) + "'");
     return s;
   }
 
@@ -130,7 +134,7 @@ std::vector<VariantEntry> parse_variants_manifest(const std::string& text,
   r.keys(doc, "", {"format", "variants"});
   if (r.text(doc.at("format"), "format") != kVariantsFormat)
     r.fail("format", "expected '" + std::string(kVariantsFormat) + "', got '" +
-                         doc.at("format").get<std::string>() + "'");
+                         puma::printable(doc.at("format").get<std::string>()) + "'");
   const json& list = doc.at("variants");
   if (!list.is_array()) r.fail("variants", "expected a list, got " + type_name(list));
   std::vector<VariantEntry> out;

@@ -88,6 +88,9 @@ void validate(const Options& o) {
           "--orientations must be between 1 and 1e5");
   require(o.dexterity_positions >= 1 && o.dexterity_positions <= 10'000'000,
           "--dexterity-positions must be between 1 and 1e7");
+  // About 9 s per 1e6 orientation tests: 1e8 is a quarter of an hour (1e12 was 100 days).
+  require(static_cast<double>(o.orientations) * static_cast<double>(o.dexterity_positions) <= 1e8,
+          "--orientations K and --dexterity-positions M: K M must be at most 1e8 tests");
   require(std::isfinite(o.map_cell_m) && o.map_cell_m >= 0.002 && o.map_cell_m <= 0.5,
           "--map-cell must be in [0.002, 0.5] m");
   require(o.reference_intervals >= 16 && o.reference_intervals <= 10'000'000,

@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "output/printable.hpp"
+
 namespace puma::io {
 
 // Reads typed, range-checked values out of a JSON tree, naming the file and the key (as a
@@ -93,7 +95,14 @@ class JsonReader {
                    const std::string& name) const {
     const json& v = child(parent, parent_key, name);
     if (!v.is_string()) fail(join(parent_key, name), "expected a string, got " + type_name(v));
-    return v.get<std::string>();
+    std::string s = v.get<std::string>();
+    // No data file needs one, and echoed in a message a line break forges a line and a NUL
+    // ("\u0000") cuts the message short.
+    for (const char c : s)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        fail(join(parent_key, name),
+             "expected a string without control characters, got \"" + puma::printable(s) + "\"");
+    return s;
   }
 
   std::uint64_t unsigned_integer(const json& parent, const std::string& parent_key,

@@ -291,7 +291,8 @@ SimulationOptions read_simulation(const Reader& r, const json& root) {
   if (sp.is_string()) {
     if (sp.get<std::string>() != "continuous")
       r.fail(key + ".controller_sample_period_s",
-             "expected a positive number or \"continuous\", got \"" + sp.get<std::string>() + "\"");
+             "expected a positive number or \"continuous\", got \"" +
+                 puma::printable(sp.get<std::string>()) + "\"");
     o.controller_timing = ControllerTiming::continuous;
   } else {
     o.controller_timing = ControllerTiming::sampled;

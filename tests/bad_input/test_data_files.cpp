@@ -176,5 +176,61 @@ TEST(BadInput, AGoldenManifestThatIsNotARegularFileOrHasAKeyTwiceIsRefused) {
                      {manifest.string() + ": key 'rule.safety': duplicate key"}));
 }
 
+// The adversarial pass on golden_traces: a bad scenario file was an internal error (exit 3),
+// a scenario file named like a built-in set made record run that set twice into one CSV, a
+// line break in --reason forged a '# status:' header line, and a manifest whose signals did
+// not fit the golden CSV was an internal error (missing) or passed unread (unknown).
+TEST(BadInput, GoldenTracesRefusesBadScenariosNamesHeaderTextsAndManifestsNamingThem) {
+  std::string golden_traces;
+  for (const auto& [program, path] : kPrograms)
+    if (program == "golden_traces") golden_traces = path;
+  ASSERT_FALSE(golden_traces.empty());
+  const TempDir dir;
+  const fs::path sc = dir.path() / "sc";
+  fs::create_directories(sc);
+  write_text(sc / "bad.json", R"({"format": "puma560-scenario/1", "format": "x"})");
+  // (compare refuses it earlier, for want of a golden bad.csv)
+  for (const char* mode : {"record"})
+    EXPECT_NO_FATAL_FAILURE(
+        expect_refused({"golden_traces",
+                        golden_traces,
+                        {mode, "--only", "bad", "--scenarios", sc.string(), "--out",
+                         (dir.path() / "out").string(), "--quiet"}},
+                       {"bad: " + (sc / "bad.json").string() + ": key 'format': duplicate key"}));
+  fs::remove(sc / "bad.json");
+  nlohmann::json s = scenario_json("planar_dnl_case1");
+  write_text(sc / "IK_Reference.json", s.dump(2));
+  EXPECT_NO_FATAL_FAILURE(expect_refused(
+      {"golden_traces",
+       golden_traces,
+       {"record", "--scenarios", sc.string(), "--out", (dir.path() / "out").string()}},
+      {(sc / "IK_Reference.json").string() +
+       ": its set name is that of the built-in set 'ik_reference'"}));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_refused({"golden_traces",
+                      golden_traces,
+                      {"assemble", "--reason", "x\n# status: diverged", "--date", "2026-01-01"}},
+                     {"--reason: a control character in 'x\\x0a# status: diverged'"}));
+
+  const fs::path gd = dir.path() / "gd";
+  fs::copy(fs::path(PUMA_SOURCE_DIR) / "tests/golden/traces", gd);
+  nlohmann::ordered_json m = nlohmann::ordered_json::parse(slurp(gd / "manifest.json"));
+  nlohmann::ordered_json& signals = m["sets"]["ik_reference"]["signals"];
+  const nlohmann::ordered_json q1 = signals["q1_rad"];
+  signals.erase("q1_rad");
+  write_text(gd / "manifest.json", m.dump(2));
+  const std::vector<std::string> compare = {"compare", "--golden",     gd.string(),
+                                            "--only",  "ik_reference", "--quiet"};
+  EXPECT_NO_FATAL_FAILURE(expect_refused(
+      {"golden_traces", golden_traces, compare},
+      {(gd / "manifest.json").string() + ": key 'sets.ik_reference.signals.q1_rad': missing"}));
+  signals["q1_rad"] = q1;
+  signals["nosuch"] = q1;
+  write_text(gd / "manifest.json", m.dump(2));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_refused({"golden_traces", golden_traces, compare},
+                     {"key 'sets.ik_reference.signals.nosuch': unknown signal"}));
+}
+
 }  // namespace
 }  // namespace puma_bad_input_test

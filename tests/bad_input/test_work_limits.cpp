@@ -58,13 +58,24 @@ TEST(BadInput, EveryCountAnAnalysisProgramTakesHasAStatedUpperBound) {
       {"ik_verify", {"--threads", "1025"}, "--threads expects an integer in [1, 1024]"},
       {"lyapunov_check", {"--samples", "10000001"}, "--samples expects an integer in"},
       {"lyapunov_check", {"--bound-samples", "10000001"}, "--bound-samples expects an integer in"},
-      {"lyapunov_check", {"--certify-divisions", "13"}, "--certify-divisions expects an integer in [1, 12]"},
+      {"lyapunov_check",
+       {"--certify-divisions", "9"},
+       "--certify-divisions expects an integer in [2, 8]"},
+      {"lyapunov_check",
+       {"--certify-divisions", "1"},
+       "--certify-divisions expects an integer in [2, 8]"},
       {"lyapunov_check",
        {"--certify-max-boxes", "1000001"},
        "--certify-max-boxes expects an integer in [1, 1000000]"},
       {"lyapunov_check", {"--identity-samples", "1000001"}, "--identity-samples expects"},
       {"workspace", {"--samples", "100000", "--levels", "5"}, "N 4^(L-1), must be at most 1e7"},
       {"workspace", {"--samples", "10000", "--levels", "8"}, "N 4^(L-1), must be at most 1e7"},
+      {"workspace",
+       {"--orientations", "100000", "--dexterity-positions", "10000000"},
+       "K M must be at most 1e8 tests"},
+      {"ik_verify",
+       {"--numeric-samples", "1000000", "--numeric-starts", "100000"},
+       "M K must be at most 1e7 solves"},
       {"singularity_map", {"--grid", "4001"}, "--grid expects an integer in [8, 4000]"},
       {"normal_mobility", {"--samples", "100000001"}, "--samples expects an integer in"},
       {"equation_audit", {"--samples", "1000001"}, "--samples expects an integer in"},
@@ -79,7 +90,9 @@ TEST(BadInput, LengthsOfTimeAndSpaceAnAnalysisProgramTakesHaveAStatedRange) {
   const std::vector<Refused> cases = {
       {"ik_verify", {"--tool", "1e300"}, "--tool expects a tool length in [0, 5] m"},
       {"ik_verify", {"--tool", "5.001"}, "--tool expects a tool length in [0, 5] m"},
-      {"lyapunov_check", {"--end-time", "1e300"}, "--end-time expects a run length in [0.001, 1000] s"},
+      {"lyapunov_check",
+       {"--end-time", "1e300"},
+       "--end-time expects a run length in [0.001, 1000] s"},
       {"lyapunov_check", {"--end-time", "1e-300"}, "--end-time expects a run length"},
       {"worst_case", {"--simulation-log-interval", "1e-9"}, "--simulation-log-interval expects"},
   };
@@ -135,6 +148,22 @@ TEST(BadInput, EveryOptionAnAnalysisProgramsHelpNamesIsOneItAccepts) {
     }
   }
   EXPECT_GT(checked, 50);
+}
+
+// The last of two values silently won ("--samples 10 --samples 20" ran 20): an option given
+// twice is bad usage in every analysis program, as in puma.
+TEST(BadInput, EveryAnalysisProgramRefusesAnOptionGivenTwice) {
+  const TempDir dir;
+  const std::string out = (dir.path() / "out").string();
+  for (const auto& [program, path] : kPrograms) {
+    if (program == "puma") continue;  // Arguments.RepeatedOptionIsRejected
+    std::vector<std::string> args = {"--out", out, "--out", out};
+    if (program == "golden_traces") args.insert(args.begin(), "compare");
+    const Outcome r = run_program(path, args);
+    EXPECT_EQ(r.exit_code, 2) << program << "\nstderr: " << r.err;
+    EXPECT_NE(r.err.find("option --out given more than once"), std::string::npos)
+        << program << "\nstderr: " << r.err;
+  }
 }
 
 }  // namespace

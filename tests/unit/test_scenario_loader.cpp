@@ -357,6 +357,21 @@ TEST(ScenarioLoader, TheStructsOwnValidateIsApplied) {
   EXPECT_NE(error_of(j).find("key 'task'"), std::string::npos) << error_of(j);
 }
 
+// A string value from the file is echoed in messages: a line break in it forged a line of
+// `puma sim --check`'s output and a NUL ("\u0000") cut the message before the closing quote,
+// so the two values read as equal. Control characters in a string are bad input.
+TEST(ScenarioLoader, AStringWithAControlCharacterIsRefusedAndEchoedEscaped) {
+  json j = default_json(TaskKind::planar);
+  j["controller"]["type"] = "dnl\nfake line";
+  EXPECT_NO_FATAL_FAILURE(
+      expect_error(j, "controller.type",
+                   "expected a string without control characters, got \"dnl\\x0afake line\""));
+  EXPECT_EQ(error_of(j).find('\n'), std::string::npos) << error_of(j);
+  j = default_json(TaskKind::planar);
+  j["format"] = std::string("puma560-scenario/1\0x", 20);
+  EXPECT_NO_FATAL_FAILURE(expect_error(j, "format", "got \"puma560-scenario/1\\x00x\""));
+}
+
 TEST(ScenarioLoader, UnknownEnumStrings) {
   json j = default_json(TaskKind::planar);
   j["format"] = "puma560-scenario/2";

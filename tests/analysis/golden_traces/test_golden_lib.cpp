@@ -3,6 +3,8 @@
 // flags a deviation above tolerance, a changed status and a shifted end time.
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -113,6 +115,40 @@ TEST(GoldenTolerance, IsSafetyTimesTheSpreadPerWindowWithAFloor) {
   EXPECT_NEAR(b.tolerance[2], 2e-3, 2e-12);
   EXPECT_TRUE(t.status_agrees);
   EXPECT_EQ(t.end_time_tolerance_s, 1e-9);
+}
+
+// The manifest must give exactly the golden CSV's signals, one tolerance a window: a missing
+// signal was an internal error at the comparison, an unknown one passed unread, and one
+// window's tolerance stood for every window of a longer run.
+TEST(GoldenTolerance, AManifestThatDoesNotFitItsGoldenSetIsRejectedNamingTheKey) {
+  const GoldenSet ref = reference();
+  ToleranceRule rule;
+  rule.window_s = 1.0;
+  const SetTolerances fit = derive_tolerances(ref, {ref}, rule);
+  EXPECT_NO_THROW(check_tolerances_fit(fit, ref, rule, "m.json"));
+  const auto message = [&](const SetTolerances& t) -> std::string {
+    try {
+      check_tolerances_fit(t, ref, rule, "m.json");
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  SetTolerances missing = fit;
+  missing.signals.erase("b");
+  EXPECT_EQ(message(missing),
+            "m.json: key 'sets.toy.signals.b': missing (a column of the golden CSV)");
+  SetTolerances unknown = fit;
+  unknown.signals["nosuch"] = fit.signals.at("a");
+  EXPECT_EQ(
+      message(unknown),
+      "m.json: key 'sets.toy.signals.nosuch': unknown signal (not a column of the golden CSV)");
+  SetTolerances short_of_windows = fit;
+  short_of_windows.signals.at("a").tolerance.resize(1);
+  EXPECT_NE(
+      message(short_of_windows).find("key 'sets.toy.signals.a.tolerance': expected 3 entries"),
+      std::string::npos)
+      << message(short_of_windows);
 }
 
 TEST(GoldenCompare, WithinTolerancePassesAboveFailsNamingSignalAndTime) {

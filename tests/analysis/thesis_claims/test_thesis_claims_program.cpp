@@ -315,15 +315,27 @@ TEST(ThesisClaimsProgram, AScenarioNameThatIsNotOnePlainPathComponentIsBadInput)
   std::ifstream in(kScenarios / "planar_dnl_case1.json");
   nlohmann::json scenario = nlohmann::json::parse(in);
   const std::string absolute = (tmp.path() / "absolute_target").string();
-  for (const std::string& name :
-       {std::string("../../escape"), absolute, std::string("a/b"), std::string(".."),
-        std::string("."), std::string(".hidden"), std::string("tab\tname"), std::string("a\\b"),
-        std::string("claims.json"), std::string("variants"), std::string(300, 'x'),
-        std::string("CLAIMS.JSON"), std::string("stdout.txt"), std::string("-dash"),
-        std::string("a\u202eb"),
-        std::string("c\xc2\x9b"
-                    "2Jd"),
-        std::string("caf\u00e9")}) {
+  for (const std::string& name : {std::string("../../escape"),
+                                  absolute,
+                                  std::string("a/b"),
+                                  std::string(".."),
+                                  std::string("."),
+                                  std::string(".hidden"),
+                                  std::string("tab\tname"),
+                                  std::string("a\\b"),
+                                  std::string("claims.json"),
+                                  std::string("variants"),
+                                  std::string(300, 'x'),
+                                  std::string("CLAIMS.JSON"),
+                                  std::string("stdout.txt"),
+                                  std::string("-dash"),
+                                  std::string("IN_PROGRESS"),
+                                  std::string("index.html"),
+                                  std::string("Summary.json"),
+                                  std::string("a\u202eb"),
+                                  std::string("c\xc2\x9b"
+                                              "2Jd"),
+                                  std::string("caf\u00e9")}) {
     const fs::path dir = tmp.path() / "scenarios";
     fs::remove_all(dir);
     fs::create_directories(dir);
