@@ -153,10 +153,15 @@ void validate_pose(const Pose& X, double tolerance) {
                                     std::to_string(c + 1) + ") is not a finite number");
   const Eigen::Matrix3d R = X.linear();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (!(err <= tolerance))
-    throw std::invalid_argument(
-        "pose rotation is not orthonormal: max |R^T R - I| = " + std::to_string(err) +
-        " exceeds the tolerance " + std::to_string(tolerance));
+  if (!(err <= tolerance)) {
+    // %.3g: std::to_string's %f printed 2e-8 against 1e-9 as "0.000000 exceeds 0.000000".
+    char text[120];
+    std::snprintf(text, sizeof text,
+                  "pose rotation is not orthonormal: max |R^T R - I| = %.3g exceeds the "
+                  "tolerance %.3g",
+                  err, tolerance);
+    throw std::invalid_argument(text);
+  }
   if (R.determinant() < 0)
     throw std::invalid_argument("pose rotation has determinant -1 (a reflection, not a rotation)");
 }

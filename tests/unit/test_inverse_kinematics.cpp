@@ -247,6 +247,10 @@ TEST(InverseKinematics, RejectsNonOrthonormalRotations) {
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("orthonormal"), std::string::npos) << e.what();
+    // The numbers themselves, not "0.000000 exceeds the tolerance 0.000000".
+    EXPECT_NE(std::string(e.what()).find("e-06 exceeds the tolerance 1e-09"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find("0.000000"), std::string::npos) << e.what();
   }
 }
 
