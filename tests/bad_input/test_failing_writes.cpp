@@ -44,11 +44,17 @@ std::string joined(const std::vector<std::string>& args) {
   return s;
 }
 
-void expect_failed_write(const Outcome& r, const std::string& what, const std::string& named,
-                         const std::string& reason) {
-  EXPECT_EQ(r.exit_code, 2) << what << "\nstderr: " << r.err;
-  EXPECT_NE(r.err.find(named), std::string::npos) << what << "\nstderr: " << r.err;
-  EXPECT_NE(r.err.find(reason), std::string::npos) << what << "\nstderr: " << r.err;
+// Exit 2 with a message holding `named` and `reason`; else the failure, naming `what`.
+::testing::AssertionResult failed_write(const Outcome& r, const std::string& what,
+                                        const std::string& named, const std::string& reason) {
+  if (r.exit_code != 2)
+    return ::testing::AssertionFailure()
+           << what << ": exit " << r.exit_code << "\nstderr: " << r.err;
+  for (const std::string& part : {named, reason})
+    if (r.err.find(part) == std::string::npos)
+      return ::testing::AssertionFailure()
+             << what << ": stderr lacks '" << part << "'\nstderr: " << r.err;
+  return ::testing::AssertionSuccess();
 }
 
 TEST(BadInput, EveryPumaCommandReportsAStandardOutputItCouldNotWrite) {
@@ -73,7 +79,8 @@ TEST(BadInput, EveryPumaCommandReportsAStandardOutputItCouldNotWrite) {
     for (const std::vector<std::string>& args : runs) {
       const Outcome r = run_under(puma_path(), args, standard_output(device));
       const std::string program = args[0].rfind("--", 0) == 0 ? "puma" : "puma " + args[0];
-      expect_failed_write(r, joined(args), program + ": cannot write to standard output", reason);
+      EXPECT_TRUE(
+          failed_write(r, joined(args), program + ": cannot write to standard output", reason));
     }
 }
 
@@ -81,8 +88,8 @@ TEST(BadInput, EveryProgramReportsAStandardOutputItCouldNotWrite) {
   for (const auto& [program, path] : kPrograms)
     for (const StandardOutput device : {StandardOutput::full_device, StandardOutput::closed}) {
       const Outcome r = run_under(path, {"--help"}, standard_output(device));
-      expect_failed_write(r, program + " --help", program + ": cannot write to standard output",
-                          "");
+      EXPECT_TRUE(
+          failed_write(r, program + " --help", program + ": cannot write to standard output", ""));
     }
 }
 
@@ -107,7 +114,7 @@ TEST(BadInput, AFileLargerThanTheFileSizeLimitIsAFailedWriteNamingIt) {
     std::vector<std::string> args = w.args;
     args.insert(args.end(), {"--out", out.string()});
     const Outcome r = run_under(puma_path(), args, file_size_limit(600));
-    expect_failed_write(r, joined(args), w.file + "': File too large", "cannot write");
+    EXPECT_TRUE(failed_write(r, joined(args), w.file + "': File too large", "cannot write"));
     EXPECT_EQ(r.out.find("PASS"), std::string::npos) << joined(args) << "\n" << r.out;
     EXPECT_TRUE(fs::exists(out / "IN_PROGRESS")) << joined(args);
     for (const auto& e : fs::recursive_directory_iterator(out))
@@ -125,7 +132,8 @@ TEST(BadInput, AnOutputFileWhoseNameIsAFolderIsAFailedWriteNamingIt) {
     std::vector<std::string> args = w.args;
     args.insert(args.end(), {"--out", out.string()});
     const Outcome r = run_program(puma_path(), args);
-    expect_failed_write(r, joined(args), "cannot write '" + taken.string() + "'", "directory");
+    EXPECT_TRUE(
+        failed_write(r, joined(args), "cannot write '" + taken.string() + "'", "directory"));
     EXPECT_EQ(r.out.find("PASS"), std::string::npos) << joined(args) << "\n" << r.out;
   }
 }
@@ -140,12 +148,13 @@ TEST(BadInput, AnAnalysisProgramReportsAFileItCouldNotWrite) {
   const fs::path out = dir.path() / "out";
   const std::vector<std::string> args = {"--samples", "2", "--quiet", "--out", out.string()};
   const Outcome limited = run_under(it->second, args, file_size_limit(600));
-  expect_failed_write(limited, "equation_audit under a 600-byte limit",
-                      "equation_audit: cannot write", "File too large");
+  EXPECT_TRUE(failed_write(limited, "equation_audit under a 600-byte limit",
+                           "equation_audit: cannot write", "File too large"));
   fs::create_directories(out / "equation_audit.md");
   const Outcome taken = run_program(it->second, args);
-  expect_failed_write(taken, "equation_audit, equation_audit.md a folder",
-                      "cannot write '" + (out / "equation_audit.md").string() + "'", "directory");
+  EXPECT_TRUE(failed_write(taken, "equation_audit, equation_audit.md a folder",
+                           "cannot write '" + (out / "equation_audit.md").string() + "'",
+                           "directory"));
 }
 
 }  // namespace

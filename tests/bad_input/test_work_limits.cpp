@@ -36,16 +36,22 @@ struct Refused {
   std::string message;  // a part of the error message
 };
 
-void expect_refused(const Refused& c, const TempDir& dir) {
+// Exit 2, the message, nothing on stdout; else the failure, naming the command line.
+::testing::AssertionResult refused(const Refused& c, const TempDir& dir) {
   std::vector<std::string> args = c.args;
   const std::string out = (dir.path() / (c.program + "_out")).string();
   args.insert(args.end(), {"--out", out});
   const Outcome r = run_program(path_of(c.program), args);
   std::string line = c.program;
   for (const std::string& a : c.args) line += " " + a;
-  EXPECT_EQ(r.exit_code, 2) << line << "\nstderr: " << r.err;
-  EXPECT_NE(r.err.find(c.message), std::string::npos) << line << "\nstderr: " << r.err;
-  EXPECT_TRUE(r.out.empty()) << line << ": printed a result\n" << r.out;
+  if (r.exit_code != 2)
+    return ::testing::AssertionFailure() << line << ": exit " << r.exit_code << "\n" << r.err;
+  if (r.err.find(c.message) == std::string::npos)
+    return ::testing::AssertionFailure() << line << ": stderr lacks '" << c.message << "'\n"
+                                         << r.err;
+  if (!r.out.empty())
+    return ::testing::AssertionFailure() << line << ": printed a result\n" << r.out;
+  return ::testing::AssertionSuccess();
 }
 
 TEST(BadInput, EveryCountAnAnalysisProgramTakesHasAStatedUpperBound) {
@@ -82,7 +88,7 @@ TEST(BadInput, EveryCountAnAnalysisProgramTakesHasAStatedUpperBound) {
       {"worst_case", {"--box-evaluations", "10000001"}, "--box-evaluations expects an integer in"},
       {"worst_case", {"--refine", "100001"}, "--refine expects an integer in"},
   };
-  for (const Refused& c : cases) expect_refused(c, dir);
+  for (const Refused& c : cases) EXPECT_TRUE(refused(c, dir));
 }
 
 TEST(BadInput, LengthsOfTimeAndSpaceAnAnalysisProgramTakesHaveAStatedRange) {
@@ -96,7 +102,7 @@ TEST(BadInput, LengthsOfTimeAndSpaceAnAnalysisProgramTakesHaveAStatedRange) {
       {"lyapunov_check", {"--end-time", "1e-300"}, "--end-time expects a run length"},
       {"worst_case", {"--simulation-log-interval", "1e-9"}, "--simulation-log-interval expects"},
   };
-  for (const Refused& c : cases) expect_refused(c, dir);
+  for (const Refused& c : cases) EXPECT_TRUE(refused(c, dir));
 }
 
 // An empty selection runs nothing and reports success; a repeated one runs twice; a list
@@ -116,7 +122,7 @@ TEST(BadInput, AnEmptyRepeatedOrOverlongListIsBadUsageNamingTheOption) {
       {"workspace", {"--heights", "0,,0.1"}, "--heights: an empty item in '0,,0.1'"},
       {"workspace", {"--heights", many_heights}, "--heights: at most 100 items, got 101"},
   };
-  for (const Refused& c : cases) expect_refused(c, dir);
+  for (const Refused& c : cases) EXPECT_TRUE(refused(c, dir));
 }
 
 // Each option of a program's --help is given with a placeholder value and followed by an

@@ -549,7 +549,9 @@ TEST(ScenarioLoader, AKeyGivenTwiceIsRejectedNamingItsPath) {
 }
 
 TEST(ScenarioLoader, BytesAfterANulAreNotIgnored) {
-  const std::string text = default_json(TaskKind::planar).dump() + std::string(1, '\0') + "}}";
+  // The object, a NUL, then two closing braces that a reader stopping at the NUL never sees.
+  const std::string text =
+      default_json(TaskKind::planar).dump() + std::string(1, '\0') + std::string(2, '}');
   EXPECT_NE(text_error(text).find("bad.json: not valid JSON: a NUL byte at byte"),
             std::string::npos)
       << text_error(text);
