@@ -5,15 +5,15 @@
 #   <prefix>/lib/cmake/puma560/   puma560Config.cmake, puma560ConfigVersion.cmake,
 #                                 puma560Targets*.cmake (imported target puma560::puma560)
 #   <prefix>/include/puma560/<topic>/*.hpp   the layout the code includes:
-#                                 #include "kinematics/forward_kinematics.hpp"
+#                                 #include "puma560/kinematics/forward_kinematics.hpp"
 #   <prefix>/bin/                 puma, the analysis programs, puma-plot-experiment
 #   <prefix>/share/puma560/       puma560_akb.json (the model data file) and a data tree laid
 #                                 out like the source tree, so that it is a valid --source:
 #                                 scenarios/, tests/golden/traces/, tools/plot-experiment,
-#                                 lib/model/puma560_akb.json (a link, the plot script's default)
+#                                 lib/puma560/model/puma560_akb.json (a link, the plot script's default)
 #
 # The programs that read scenarios or golden sets default to their data folder
-# (lib/model/data_directory.hpp): an installed program in <prefix>/bin uses
+# (lib/puma560/model/data_directory.hpp): an installed program in <prefix>/bin uses
 # <prefix>/share/puma560, a build-tree program the source tree it was built from; --source /
 # --scenarios override (README.md, "Install and use as a library").
 # Components: development (library, headers, package), data (share/puma560), runtime (bin/,
@@ -29,9 +29,9 @@ set(PUMA_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/puma560)
 install(TARGETS puma560 EXPORT puma560Targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
-# lib/io is internal (the JSON reader of model.cpp and scenario.cpp; it includes nlohmann/json,
+# lib/puma560/io is internal (the JSON reader of model.cpp and scenario.cpp; it includes nlohmann/json,
 # a private dependency): no installed header includes it.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/ DESTINATION ${PUMA_INSTALL_INCLUDEDIR}
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/puma560/ DESTINATION ${PUMA_INSTALL_INCLUDEDIR}
         COMPONENT development FILES_MATCHING PATTERN "*.hpp"
         PATTERN "io" EXCLUDE)
 
@@ -66,25 +66,25 @@ endforeach()
 install(TARGETS ${PUMA_INSTALLED_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # --- the data --------------------------------------------------------------------------------
-install(FILES ${PROJECT_SOURCE_DIR}/lib/model/puma560_akb.json DESTINATION ${PUMA_INSTALL_DATADIR}
+install(FILES ${PROJECT_SOURCE_DIR}/lib/puma560/model/puma560_akb.json DESTINATION ${PUMA_INSTALL_DATADIR}
         COMPONENT data)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${PUMA_INSTALL_DATADIR}/scenarios
         COMPONENT data)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tests/golden/traces/
         DESTINATION ${PUMA_INSTALL_DATADIR}/tests/golden/traces COMPONENT data)
-# The plot script finds its default model file at ../lib/model/puma560_akb.json of its own
+# The plot script finds its default model file at ../lib/puma560/model/puma560_akb.json of its own
 # folder; a relative link there keeps one copy of the data file.
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot-experiment DESTINATION ${PUMA_INSTALL_DATADIR}/tools
         COMPONENT data)
 install(FILES ${PROJECT_SOURCE_DIR}/tools/README-plot.md DESTINATION ${PUMA_INSTALL_DATADIR}/tools
         COMPONENT data)
 install(CODE "
-  set(puma_link \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${PUMA_INSTALL_DATADIR}/lib/model/puma560_akb.json\")
-  message(STATUS \"Installing: \${puma_link} -> ../../puma560_akb.json\")
+  set(puma_link \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${PUMA_INSTALL_DATADIR}/lib/puma560/model/puma560_akb.json\")
+  message(STATUS \"Installing: \${puma_link} -> ../../../puma560_akb.json\")
   get_filename_component(puma_link_dir \"\${puma_link}\" DIRECTORY)
   file(MAKE_DIRECTORY \"\${puma_link_dir}\")
   file(REMOVE \"\${puma_link}\")
-  file(CREATE_LINK ../../puma560_akb.json \"\${puma_link}\" SYMBOLIC)" COMPONENT data)
+  file(CREATE_LINK ../../../puma560_akb.json \"\${puma_link}\" SYMBOLIC)" COMPONENT data)
 # On the PATH: a two-line wrapper that runs the script from its data tree.
 file(WRITE ${PROJECT_BINARY_DIR}/cmake/puma-plot-experiment
      "#!/bin/sh\n# Installed by puma560: the experiment figures (tools/README-plot.md).\n"

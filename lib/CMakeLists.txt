@@ -1,29 +1,30 @@
-# The puma560 library: model data, kinematics (later: dynamics, environment, trajectory,
-# control, sim), one algorithm a file.
+# The puma560 library: model data, kinematics, dynamics, environment, trajectory, control,
+# simulation, one algorithm a file. Its headers live under lib/puma560/<topic>/ and are included
+# with the project prefix, #include "puma560/<topic>/<file>.hpp", in the tree and once installed.
 
 # Embed the model data file at build time so every binary runs anywhere.
-set(PUMA_MODEL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/model/puma560_akb.json)
+set(PUMA_MODEL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/puma560/model/puma560_akb.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PUMA_MODEL_FILE})
 file(READ ${PUMA_MODEL_FILE} PUMA_MODEL_JSON)
-configure_file(model/embedded_model.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp @ONLY)
-configure_file(model/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
+configure_file(puma560/model/embedded_model.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp @ONLY)
+configure_file(puma560/model/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
 
-# One algorithm a file, one folder a topic: every lib/<topic>/*.cpp is part of the library.
-file(GLOB PUMA_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+# One algorithm a file, one folder a topic: every lib/puma560/<topic>/*.cpp is part of the library.
+file(GLOB PUMA_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/puma560/*/*.cpp)
 add_library(puma560 ${PUMA_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_library(puma560::puma560 ALIAS puma560)
 target_include_directories(puma560 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${PUMA_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # nlohmann_json is header-only and used by .cpp files only: BUILD_INTERFACE keeps it out of the
 # exported link interface (a static library's private deps are otherwise exported as
 # $<LINK_ONLY:...>, which would make every downstream project find nlohmann_json for nothing).
 target_link_libraries(puma560 PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-# The public headers use C++20 (std::span in lib/sim): consumers inherit the standard.
+# The public headers use C++20 (std::span in lib/puma560/sim): consumers inherit the standard.
 target_compile_features(puma560 PUBLIC cxx_std_20)
-# The source tree, the build-tree programs' default data folder (lib/model/data_directory.cpp).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model/data_directory.cpp PROPERTIES
+# The source tree, the build-tree programs' default data folder (lib/puma560/model/data_directory.cpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/puma560/model/data_directory.cpp PROPERTIES
                             COMPILE_DEFINITIONS PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_precompile_headers(puma560 PRIVATE <Eigen/Core> <Eigen/Geometry> <Eigen/Cholesky>
                           <Eigen/Eigenvalues> <Eigen/SVD>)

@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "output/atomic_file.hpp"
-#include "output/printable.hpp"
 #include "program_options.hpp"
+#include "puma560/output/atomic_file.hpp"
+#include "puma560/output/printable.hpp"
 
 namespace puma::analysis {
 

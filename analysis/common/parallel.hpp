@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "kinematics/numeric_inverse_kinematics.hpp"
+#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
 
 namespace puma::analysis {
 

@@ -6,10 +6,10 @@
 #include <iostream>
 #include <set>
 
-#include "io/data_file.hpp"
-#include "output/atomic_file.hpp"
-#include "output/printable.hpp"
-#include "output/standard_streams.hpp"
+#include "puma560/io/data_file.hpp"
+#include "puma560/output/atomic_file.hpp"
+#include "puma560/output/printable.hpp"
+#include "puma560/output/standard_streams.hpp"
 
 namespace puma::analysis {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "model/model.hpp"
-#include "output/printable.hpp"  // puma::printable, for the messages that echo an argument
+#include "puma560/model/model.hpp"
+#include "puma560/output/printable.hpp"  // puma::printable, for the messages that echo an argument
 
 namespace puma::analysis {
 
@@ -32,7 +32,7 @@ struct InputError : std::runtime_error {
 using OptionValue = std::function<std::string()>;
 
 // The help texts' last lines: the limits every data file a program reads is held to
-// (lib/io/data_file.hpp, lib/io/strict_json.hpp).
+// (lib/puma560/io/data_file.hpp, lib/puma560/io/strict_json.hpp).
 std::string data_file_note();
 
 // Walks argv[1..]: --help or -h where an option may stand (not as the value of one) prints

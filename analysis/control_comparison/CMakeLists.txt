@@ -1,6 +1,6 @@
-# control_comparison: every chapter-2 structure of lib/control on the thesis' planar and 3-D
+# control_comparison: every chapter-2 structure of lib/puma560/control on the thesis' planar and 3-D
 # contact tasks, with the same trace metrics. The runs and metrics are a small library so
-# the tests (tests/analysis/control_comparison) can cross-check them against lib/experiment.
+# the tests (tests/analysis/control_comparison) can cross-check them against lib/puma560/experiment.
 find_package(Threads REQUIRED)
 
 add_library(control_comparison_lib STATIC comparison.cpp comparison_report.cpp tuning.cpp)

@@ -10,18 +10,18 @@
 
 #include <Eigen/Geometry>
 
-#include "control/active_stiffness_controller.hpp"
-#include "control/adaptive_computed_torque_controller.hpp"
-#include "control/adaptive_slotine_li_controller.hpp"
-#include "control/computed_torque_controller.hpp"
-#include "control/decentralised_pid.hpp"
-#include "control/external_hybrid_controller.hpp"
-#include "control/impedance_controller.hpp"
-#include "control/pushed_reference.hpp"
-#include "control/raibert_craig_controller.hpp"
-#include "control/task_joint_reference.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/control/active_stiffness_controller.hpp"
+#include "puma560/control/adaptive_computed_torque_controller.hpp"
+#include "puma560/control/adaptive_slotine_li_controller.hpp"
+#include "puma560/control/computed_torque_controller.hpp"
+#include "puma560/control/decentralised_pid.hpp"
+#include "puma560/control/external_hybrid_controller.hpp"
+#include "puma560/control/impedance_controller.hpp"
+#include "puma560/control/pushed_reference.hpp"
+#include "puma560/control/raibert_craig_controller.hpp"
+#include "puma560/control/task_joint_reference.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace puma::analysis {
 
@@ -38,7 +38,7 @@ double rotation_angle_deg(const Eigen::Matrix3d& R) {
 namespace {
 
 // The hybrid law's phase at a logged sample: its mode, F^d(t) and, in free motion, the point
-// it follows (lib/experiment's rows do the same). Where the law cannot be evaluated (a
+// it follows (lib/puma560/experiment's rows do the same). Where the law cannot be evaluated (a
 // singular S J_c) the reference's clock stays.
 void law_phase(const HybridController& law, const TraceSample& s, ReferenceSample& ref,
                double& F_desired_N) {

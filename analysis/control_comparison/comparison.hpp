@@ -1,8 +1,8 @@
-// control_comparison: every chapter-2 structure of lib/control run on the thesis' planar and
-// 3-D contact tasks (the case-1 scenario files as they are: exact model, no disturbance,
+// control_comparison: every chapter-2 structure of lib/puma560/control run on the thesis' planar
+// and 3-D contact tasks (the case-1 scenario files as they are: exact model, no disturbance,
 // bilateral environment) with the same
 // metrics, computed from the simulator's trace by the small functions below (not by
-// lib/experiment, so that every structure is measured the same way; for the thesis
+// lib/puma560/experiment, so that every structure is measured the same way; for the thesis
 // controllers the two agree: tests/analysis/control_comparison).
 #pragma once
 
@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "control/hybrid_controller.hpp"
-#include "control/task_reference.hpp"
-#include "experiment/experiment.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/control/hybrid_controller.hpp"
+#include "puma560/control/task_reference.hpp"
+#include "puma560/experiment/experiment.hpp"
+#include "puma560/sim/simulate.hpp"
 #include "tuning.hpp"
 
 namespace puma::analysis {
 
 // The metrics of one run. "Free phase": reference mode free motion; "hybrid phase": contact
 // mode; "settled": contact mode from (first contact onset, or 0 when none) + settle window,
-// as lib/experiment's ExperimentSummary. Errors against the *task* reference (not a pushed
+// as lib/puma560/experiment's ExperimentSummary. Errors against the *task* reference (not a pushed
 // one): position |p^d - p| (m), orientation = angle of R^d R^T (deg); in the hybrid phase the
 // position-controlled directions of the compliance frame x_c, y_c (max of |.|, m); force
 // error |F - F^d| with F = k_e delta the measured force (1.85), N.
@@ -50,9 +50,9 @@ struct RunMetrics {
 
 // The metrics above from a simulation of `reference` (the task's), with the tool's
 // kinematics, the torque limits and F^d. With `law` (the thesis' hybrid controllers) the
-// phase, F^d(t) and the free path (its guarded move) are the law's own, as in lib/experiment
-// (contact mode from the sensed touch, F^d ramped); the other structures are measured on the
-// reference's clock.
+// phase, F^d(t) and the free path (its guarded move) are the law's own, as in
+// lib/puma560/experiment (contact mode from the sensed touch, F^d ramped); the other structures are
+// measured on the reference's clock.
 RunMetrics trace_metrics(const SimulationResult& sim, const TaskReference& reference,
                          const KinematicParameters& kinematics,
                          const JointVector& torque_limits_N_m, double F_desired_N,

@@ -1,8 +1,8 @@
-// control_comparison: runs every chapter-2 structure of lib/control on the thesis' planar and
-// 3-D contact tasks (case 1) and writes OUT/control_comparison.json and .md
-// (comparison.hpp, comparison_report.hpp). Runs go in parallel (--threads); rows are kept in
-// (task, structure) order, so the files are byte-identical for any thread count.
-// Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.
+// control_comparison: runs every chapter-2 structure of lib/puma560/control on the thesis' planar
+// and 3-D contact tasks (case 1) and writes OUT/control_comparison.json and .md (comparison.hpp,
+// comparison_report.hpp). Runs go in parallel (--threads); rows are kept in (task, structure)
+// order, so the files are byte-identical for any thread count. Exit status: 0 when it ran, 2 on bad
+// usage or bad input, 3 on an internal error.
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -14,10 +14,10 @@
 
 #include "comparison.hpp"
 #include "comparison_report.hpp"
-#include "model/data_directory.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/model/data_directory.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
 using namespace puma::analysis;

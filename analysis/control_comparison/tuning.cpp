@@ -6,8 +6,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
-#include "control/compliance_jacobian.hpp"
-#include "dynamics/joint_space_inertia.hpp"
+#include "puma560/control/compliance_jacobian.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
 
 namespace puma::analysis {
 

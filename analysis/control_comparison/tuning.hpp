@@ -17,12 +17,12 @@
 
 #include <Eigen/Core>
 
-#include "control/computed_torque_controller.hpp"
-#include "control/external_hybrid_controller.hpp"
-#include "control/hybrid_controller.hpp"
-#include "control/impedance_controller.hpp"
-#include "control/raibert_craig_controller.hpp"
-#include "dynamics/dynamic_model.hpp"
+#include "puma560/control/computed_torque_controller.hpp"
+#include "puma560/control/external_hybrid_controller.hpp"
+#include "puma560/control/hybrid_controller.hpp"
+#include "puma560/control/impedance_controller.hpp"
+#include "puma560/control/raibert_craig_controller.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
 
 namespace puma::analysis {
 

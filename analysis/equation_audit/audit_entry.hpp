@@ -14,10 +14,10 @@
 
 #include <Eigen/Core>
 
-#include "dynamics/dynamic_model.hpp"
-#include "kinematics/kinematic_parameters.hpp"
-#include "model/model.hpp"
-#include "planar/planar_dynamics.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/planar/planar_dynamics.hpp"
 
 namespace puma::equation_audit {
 

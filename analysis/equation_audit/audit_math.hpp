@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::equation_audit {
 

@@ -77,7 +77,7 @@ text of §3.3 ("the torques of joints 1, 4, 6 are zero": joint 1 needs a holding
 in `proofs/hybrid_control.md` (including the classification of the printed (3.51)-(3.53)).
 
 Branch labels of the inverse kinematics (not specified by the thesis): the library labels the
-eight solutions by geometry (`lib/kinematics/inverse_kinematics.hpp`): shoulder `left` ⇔ the + root
+eight solutions by geometry (`lib/puma560/kinematics/inverse_kinematics.hpp`): shoulder `left` ⇔ the + root
 of (1.31) ⇔ 1Px > 0; elbow `up` ⇔ `sign(1Px)·sign(d4 c3 − a3 s3) < 0`; wrist `no_flip` ⇔ s5 ≥ 0.
 Checked by `InverseKinematics.BranchLabelsMatchTheGeometryOfEachSolution`.
 )";

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "kinematics/kinematic_parameters.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
 
 namespace puma::equation_audit {
 

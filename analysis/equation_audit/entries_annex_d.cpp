@@ -1,6 +1,6 @@
 // Audit entries of thesis Annex D (D.1)-(D.19): the PUMA 560 reduced to joints 2, 3, 5
 // (θ1 = θ4 = θ6 = 0), printed for the wrist centre. Each printed formula is compared with the
-// 6-DOF library at θ1 = θ4 = θ6 = 0, with lib/planar (checked against it) or with finite
+// 6-DOF library at θ1 = θ4 = θ6 = 0, with lib/puma560/planar (checked against it) or with finite
 // differences of the planar forward kinematics.
 #include <cmath>
 
@@ -8,10 +8,10 @@
 
 #include "audit_entry.hpp"
 #include "audit_math.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "planar/planar_forward_kinematics.hpp"
-#include "planar/planar_jacobian.hpp"
-#include "planar/planar_parameters.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/planar/planar_forward_kinematics.hpp"
+#include "puma560/planar/planar_jacobian.hpp"
+#include "puma560/planar/planar_parameters.hpp"
 
 namespace puma::equation_audit {
 namespace {

@@ -1,7 +1,7 @@
 // Audit entries of thesis chapter 1, kinematics (1.2)-(1.76): forward kinematics, Euler
 // angles, the analytic inverse kinematics, the Jacobians and the inverse kinematic model.
 // Each printed formula is typed in as printed (r_ij, c_i, s_i as in the thesis) and compared
-// with the verified library (lib/kinematics, itself checked against KDL and finite
+// with the verified library (lib/puma560/kinematics, itself checked against KDL and finite
 // differences) or with finite differences of the forward kinematics.
 #include <cmath>
 
@@ -9,9 +9,9 @@
 
 #include "audit_entry.hpp"
 #include "audit_math.hpp"
-#include "kinematics/differential_inverse.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
+#include "puma560/kinematics/differential_inverse.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 
 namespace puma::equation_audit {
 namespace {

@@ -1,26 +1,26 @@
 // Audit entries of thesis chapter 3 (3.1)-(3.65): the planar task's trajectory (3.1)-(3.16),
 // the DNL/PID law (3.17)-(3.29), the planar compliance frame (3.30)-(3.37), the passive law
 // (3.38)-(3.53), the sphere task (3.54)-(3.55) and the 3-D compliance frame (3.56)-(3.65).
-// The laws are audited on the planar reduced model (lib/planar, checked against the 6-DOF
+// The laws are audited on the planar reduced model (lib/puma560/planar, checked against the 6-DOF
 // dynamics): the printed law is applied to the model, and the closed-loop property the thesis
-// states is compared with what the model does. Trajectories are compared with lib/trajectory
-// and finite differences.
+// states is compared with what the model does. Trajectories are compared with
+// lib/puma560/trajectory and finite differences.
 #include <cmath>
 
 #include <Eigen/Dense>
 
 #include "audit_entry.hpp"
 #include "audit_math.hpp"
-#include "kinematics/differential_inverse.hpp"
-#include "kinematics/euler_zyz.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
-#include "planar/planar_dynamics.hpp"
-#include "planar/planar_forward_kinematics.hpp"
-#include "planar/planar_jacobian.hpp"
-#include "planar/planar_parameters.hpp"
-#include "trajectory/bang_bang.hpp"
-#include "trajectory/planar_task.hpp"
+#include "puma560/kinematics/differential_inverse.hpp"
+#include "puma560/kinematics/euler_zyz.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/planar/planar_dynamics.hpp"
+#include "puma560/planar/planar_forward_kinematics.hpp"
+#include "puma560/planar/planar_jacobian.hpp"
+#include "puma560/planar/planar_parameters.hpp"
+#include "puma560/trajectory/bang_bang.hpp"
+#include "puma560/trajectory/planar_task.hpp"
 
 namespace puma::equation_audit {
 namespace {
@@ -268,7 +268,7 @@ std::vector<AuditEntry> chapter3_entries() {
     e.consequence =
         "as printed the path jumps by 2ρ (the other end of the diameter) and the orientation by "
         "π/2 at the start of the "
-        "slide; lib/trajectory runs α from β0 + π down to β0 (proofs/trajectories.md)";
+        "slide; lib/puma560/trajectory runs α from β0 + π down to β0 (proofs/trajectories.md)";
     e.failure_class = FailureClass::substantive;
     auto mismatch = [](const AuditState& s, bool fixed) {
       const PlanarTaskParameters p = random_task(s);
@@ -372,7 +372,8 @@ std::vector<AuditEntry> chapter3_entries() {
         "a0 read as r0 and tf as tf1 (the only symbols that exist); t1 is the acceleration time of "
         "phase 1";
     e.consequence =
-        "as printed r jumps by vr (t1 - t2)/2 at t = tf1 + t2 unless t1 = t2; lib/trajectory uses "
+        "as printed r jumps by vr (t1 - t2)/2 at t = tf1 + t2 unless t1 = t2; "
+        "lib/puma560/trajectory uses "
         "the continuous form";
     e.failure_class = FailureClass::typo;
     auto r = [slide](const AuditState& s, bool fixed) {
@@ -415,7 +416,8 @@ std::vector<AuditEntry> chapter3_entries() {
     e.corrected_text = "vr = -(rf - r0)/((tf2 - tf1) - t2): the phase lasts tf2 - tf1";
     e.reading_note = "tf read as the end time tf2 of phase 2 (phase 1 uses tf for its own end)";
     e.consequence =
-        "with tf the absolute end time the profile does not reach rf; lib/trajectory uses the "
+        "with tf the absolute end time the profile does not reach rf; lib/puma560/trajectory uses "
+        "the "
         "phase duration";
     e.failure_class = FailureClass::typo;
     auto v = [slide](const AuditState& s, bool fixed) {
@@ -468,7 +470,7 @@ std::vector<AuditEntry> chapter3_entries() {
                             : "ẋE = ṙ cos β0, ẏE = 0, żE = ṙ sin β0, β̇ = 0";
     if (second) {
       e.corrected_text = "ẍE = r̈ cos β0, z̈E = r̈ sin β0, β̈ = 0 (a dot missing, φ for β)";
-      e.consequence = "none in the library (lib/trajectory differentiates (3.14) twice)";
+      e.consequence = "none in the library (lib/puma560/trajectory differentiates (3.14) twice)";
       e.reading_note = "the extraction labels the system both (11.8) and (3.16)";
       e.failure_class = FailureClass::typo;
     }
@@ -1102,7 +1104,7 @@ std::vector<AuditEntry> chapter3_entries() {
         "(3.52) is not the derivative of (3.51); (3.53) applies [S J_c]^+ to joint quantities and "
         "subtracts a joint "
         "quantity from cẊ. The closed loop is not A ṙ + C r + K_D r = 0, so (3.45) does not apply. "
-        "lib/control "
+        "lib/puma560/control "
         "implements the corrected law";
     e.reading_note =
         "audited in free motion (S = I, compliance frame = frame 0) with a diagonal, non-isotropic "
@@ -1174,7 +1176,7 @@ std::vector<AuditEntry> chapter3_entries() {
         "p = c + ρ (sin u cos v, sin u sin v, cos u), c the sphere's centre (given in §3.4.1)";
     e.consequence =
         "as printed the path is on a sphere centred at the base origin, not on the environment; "
-        "lib/trajectory adds the centre";
+        "lib/puma560/trajectory adds the centre";
     e.failure_class = FailureClass::typo;
     auto point = [](const AuditState& s, bool fixed) {
       const Vector3d centre(in(s.x(0), 0.3, 0.6), in(s.x(1), 0.3, 0.7), in(s.x(2), 0.0, 0.4));
@@ -1264,7 +1266,8 @@ std::vector<AuditEntry> chapter3_entries() {
       e.consequence =
           "for the sphere task (c = E^d, turning) the printed rates are not the derivative of "
           "(3.56), and ċR0 0p depends "
-          "on where frame 0 is; lib/control rotates each base-frame error instead (Pe, Pė), which "
+          "on where frame 0 is; lib/puma560/control rotates each base-frame error instead (Pe, "
+          "Pė), which "
           "is origin-free "
           "(proofs/hybrid_control.md §2)";
       e.failure_class = FailureClass::substantive;
@@ -1368,7 +1371,7 @@ std::vector<AuditEntry> chapter3_entries() {
         "and the rates of the Euler matrices cE^-1, 0E (the planar (3.37) has the P J̇ term)";
     e.consequence =
         "for a constant frame the printed J̇_c is zero, so the J̇_c θ̇ compensation of the DNL law "
-        "disappears; lib/control "
+        "disappears; lib/puma560/control "
         "uses P J̇ q̇ with P the rotation of base-frame quantities (proofs/hybrid_control.md §2)";
     e.failure_class = FailureClass::substantive;
     e.accept = compliance_regular;

@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "linear_loop.hpp"
+#include "puma560/sim/simulate.hpp"
 #include "robot_linearisation.hpp"
-#include "sim/simulate.hpp"
 
 namespace puma::gain_margins {
 

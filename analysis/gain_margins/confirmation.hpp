@@ -1,7 +1,7 @@
-// Confirmation of a stability boundary by the full nonlinear robot simulation (lib/sim): the
-// implemented controller on the frozen reference (robot_linearisation.hpp), the robot started at
-// the contact equilibrium with the force integral kicked by dz (a force-command step of
-// K_fi dz), the controller continuous or sampled with zero-order hold (lib/sim's
+// Confirmation of a stability boundary by the full nonlinear robot simulation (lib/puma560/sim):
+// the implemented controller on the frozen reference (robot_linearisation.hpp), the robot started
+// at the contact equilibrium with the force integral kicked by dz (a force-command step of K_fi
+// dz), the controller continuous or sampled with zero-order hold (lib/puma560/sim's
 // ControllerTiming::sampled: the same assumption as sampled_open_loop), and the run classified
 // from its force trace: the growth rate of the envelope of |F - F^d| (windowed maxima, a
 // least-squares line through their logarithms over the last two thirds of the run), stable
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/experiment.hpp"
+#include "puma560/experiment/experiment.hpp"
 
 namespace puma::gain_margins {
 
@@ -22,7 +22,7 @@ struct ConfirmationRun {
   bool predicted_stable = false;
   double fitted_growth_rate_s = 0;  // from the trace (NaN when too short)
   bool simulated_stable = false;
-  std::string status;  // lib/sim status ("completed", "diverged", ...)
+  std::string status;  // lib/puma560/sim status ("completed", "diverged", ...)
   double end_time_s = 0;
   double max_force_error_N = 0;
   double final_force_error_N = 0;  // max |F - F^d| over the last window

@@ -6,8 +6,8 @@
 // equilibrium q does not depend on them (only z_eq = -F^d / K_fi does, with an exact model).
 #pragma once
 
-#include "control/hybrid_controller.hpp"
 #include "linear_loop.hpp"
+#include "puma560/control/hybrid_controller.hpp"
 
 namespace puma::gain_margins {
 

@@ -2,7 +2,8 @@
 // asks of it: closed-loop eigenvalues, stability, the loop transfer function and its gain and
 // phase margins. Derivation: proofs/gain_margins.md.
 //
-// A loop is split the way the implemented controller is (lib/control/hybrid_controller.cpp):
+// A loop is split the way the implemented controller is
+// (lib/puma560/control/hybrid_controller.cpp):
 //   plant       x_p' = A_p x_p + B_p tau                (the robot with the environment attached)
 //   controller  tau  = K_pos x_p + b_dir u              (position law + J^T F_e compensation,
 //                                                         and the force torque J_n^T u)
@@ -12,8 +13,8 @@
 // are zero when the sensor reading is a function of the state (k_e delta); with the (1.85)
 // reading of a moving environment mass the reading depends on the acceleration, hence on the
 // torque, hence on u: the bracket and the integral's rate then have a direct feedthrough from u
-// (assemble_force_loop below solves the reading's algebraic loop, as lib/sim does).
-// Continuous: the controller acts at every instant. Sampled (period T_s), as lib/sim's
+// (assemble_force_loop below solves the reading's algebraic loop, as lib/puma560/sim does).
+// Continuous: the controller acts at every instant. Sampled (period T_s), as lib/puma560/sim's
 // ControllerTiming::sampled does it: tau and the integrator's rate are computed from the state
 // at t_k (the (1.85) reading at t_k with the new torque, the simulator's fixed point) and held
 // until t_k+1 (zero-order hold, no computation delay), so
@@ -59,7 +60,7 @@ struct ForceLoopPieces {
 // F = G_x x_p + g_u u with G_x = (C_F + D_F K_pos_x) / (1 - D_F c_F), g_u = D_F b_dir / (1 - D_F
 // c_F); then K_pos = K_pos_x + c_F G_x, b_dir' = b_dir + c_F g_u, C_u = C_b + d_bF G_x,
 // d_u = d_bF g_u, C_z = -G_x, d_z = -g_u. Throws std::domain_error when 1 - D_F c_F = 0 (the
-// reading's loop has no solution; lib/sim refuses it too).
+// reading's loop has no solution; lib/puma560/sim refuses it too).
 ForceLoopModel assemble_force_loop(const ForceLoopPieces& p);
 
 // The open loop of the state (x_p, z), broken at u. sample_period_s = 0: continuous.

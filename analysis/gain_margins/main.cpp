@@ -15,11 +15,11 @@
 #include <string>
 #include <thread>
 
-#include "model/data_directory.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
+#include "puma560/model/data_directory.hpp"
+#include "puma560/scenario/scenario.hpp"
 #include "report.hpp"
-#include "scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
 using namespace puma::gain_margins;

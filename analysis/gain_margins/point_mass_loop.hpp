@@ -1,5 +1,5 @@
 // The reduced force loop: one mass m along the contact normal (x = delta), pushed by the PID law
-// (3.28) against the environment, under each of the three sensor readings lib/sim simulates
+// (3.28) against the environment, under each of the three sensor readings lib/puma560/sim simulates
 // (sensor_reading.hpp; proofs/gain_margins.md section 1):
 //   m x'' = tau_n - f,          f   = M_e' x'' + B_e' x' + k_e x   (reaction of the environment)
 //   tau_n = c F_m + b,          b   = F^d + K_f (F^d - F_m) - K_fv x' + K_fi z,   z' = F^d - F_m

@@ -172,7 +172,8 @@ void reading_comparison_markdown(std::ostringstream& o, const SweepResult& s) {
   o << "\n## Sensor readings side by side (thesis gains, task point "
     << s.reading_comparison.front().point << ", model error "
     << s.reading_comparison.front().model_error_percent << " %)\n\n"
-    << "Each scenario under the three readings lib/sim simulates, its other settings unchanged; "
+    << "Each scenario under the three readings lib/puma560/sim simulates, its other settings "
+       "unchanged; "
        "`*` marks the reading the scenario file uses. Full model: continuous stability, "
        "gain-reduction margin, phase margin and the stable k_e interval, then the same at "
     << t1_name << "; point mass: m = 1/mu (DNL) or Lambda_nn (Passive).\n\n"
@@ -225,11 +226,13 @@ std::string report_json(const Report& r) {
   st["thesis_k_e_N_m"] = s.settings.thesis_k_e_N_m;
   st["bisection_steps"] = s.settings.bisection_steps;
   st["assumptions"] =
-      "linearisation of lib/control/hybrid_controller and lib/sim/plant about the contact "
+      "linearisation of lib/puma560/control/hybrid_controller and lib/puma560/sim/plant about the "
+      "contact "
       "equilibrium "
       "(frozen reference, bilateral contact, q_dot = 0), under the sensor reading the scenario "
       "simulates (rigid surface, moving mass read as k_e delta, or moving mass read by (1.85), "
-      "whose acceleration-dependent reading is solved with the law as lib/sim does); sampled: "
+      "whose acceleration-dependent reading is solved with the law as lib/puma560/sim does); "
+      "sampled: "
       "controller torque and integrator "
       "rate "
       "from the state at t_k, held (ZOH, no delay), forward-Euler integral, measured force and "

@@ -7,10 +7,10 @@
 
 #include <Eigen/Dense>
 
-#include "control/force_mobility.hpp"
-#include "control/task_coordinates.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "trajectory/reachability.hpp"
+#include "puma560/control/force_mobility.hpp"
+#include "puma560/control/task_coordinates.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/trajectory/reachability.hpp"
 
 namespace puma::gain_margins {
 
@@ -48,8 +48,9 @@ Eigen::VectorXd plant_rate(const OperatingSetup& s, const JointVector& q, const 
   return out;
 }
 
-// What the sensor reads at (q, q_dot) under the torque tau (lib/sim's sensed_force_N: k_e delta,
-// or the (1.85) interaction force of a moving environment mass at the acceleration tau gives).
+// What the sensor reads at (q, q_dot) under the torque tau (lib/puma560/sim's sensed_force_N: k_e
+// delta, or the (1.85) interaction force of a moving environment mass at the acceleration tau
+// gives).
 double sensor_reading(const OperatingSetup& s, const JointVector& q, const JointVector& qd,
                       const JointVector& tau) {
   const ContactGeometry geo = contact_geometry(s.plant, q, qd);
@@ -59,7 +60,8 @@ double sensor_reading(const OperatingSetup& s, const JointVector& q, const Joint
   return sensed_force_N(s.plant, s.t0_s, geo, contact, pr.contact_force_N);
 }
 
-// The controller's input with the force reading F (scalar and wrench, as lib/sim sets them).
+// The controller's input with the force reading F (scalar and wrench, as lib/puma560/sim sets
+// them).
 void with_reading(ControllerInput& in, double F) {
   in.measured_force_N = F;
   in.measured_wrench_0E.setZero();
@@ -270,7 +272,7 @@ RobotLinearisation linearise(const OperatingSetup& s) {
   // The pieces of assemble_force_loop: the plant and the sensor's reading as functions of the
   // state and the torque, the controller's torque and bracket as functions of the state and of
   // the reading (an input of the law: with the (1.85) reading of a moving mass it depends on the
-  // torque, and lib/sim solves that loop; for a reading of the state D_F is 0).
+  // torque, and lib/puma560/sim solves that loop; for a reading of the state D_F is 0).
   const double F0 = L.equilibrium.force_N;
   auto law_at = [&](const JointVector& q, const JointVector& qd, double F) {
     ControllerInput in = sensed_input(s, q, qd, z0);

@@ -1,7 +1,7 @@
 // The force loop of the full robot, linearised about a contact equilibrium: the implemented
-// controller (lib/control/hybrid_controller) and the simulator's plant (lib/sim/plant) are
-// differentiated by central differences, so the model analysed is the code, not a re-derivation
-// of it (proofs/gain_margins.md section 3).
+// controller (lib/puma560/control/hybrid_controller) and the simulator's plant
+// (lib/puma560/sim/plant) are differentiated by central differences, so the model analysed is the
+// code, not a re-derivation of it (proofs/gain_margins.md section 3).
 //
 // The reference is frozen at a point of a thesis task (FrozenReference: the pose X^d(t0) and the
 // compliance frame of t0, zero desired rates), the contact is bilateral (the thesis scenarios),
@@ -14,11 +14,11 @@
 #include <memory>
 #include <optional>
 
-#include "control/hybrid_controller.hpp"
-#include "experiment/experiment.hpp"
 #include "linear_loop.hpp"
+#include "puma560/control/hybrid_controller.hpp"
+#include "puma560/experiment/experiment.hpp"
+#include "puma560/sim/plant.hpp"
 #include "sensor_reading.hpp"
-#include "sim/plant.hpp"
 
 namespace puma::gain_margins {
 
@@ -66,7 +66,7 @@ struct Equilibrium {
 // Newton on (q_free, z) from the guess (q_dot = 0), central-difference Jacobian.
 Equilibrium find_equilibrium(const OperatingSetup& s);
 
-// What the controller sees at a state in contact (lib/sim's sensing, bilateral contact).
+// What the controller sees at a state in contact (lib/puma560/sim's sensing, bilateral contact).
 // The returned input's `state` points at z (the force integral [N s]): z must outlive it, so
 // a temporary is refused at compile time (the deleted overload below).
 ControllerInput sensed_input(const OperatingSetup& s, const JointVector& q, const JointVector& qd,

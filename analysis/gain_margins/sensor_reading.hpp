@@ -1,6 +1,7 @@
 // What the force loop reads, as gain_margins analyses it: the three configurations of the
-// environment and its sensor that lib/sim simulates (lib/environment/contact_model.hpp, SPEC.md
-// "Force sensing", proofs/hybrid_control.md section 8.2, proofs/gain_margins.md section 1).
+// environment and its sensor that lib/puma560/sim simulates
+// (lib/puma560/environment/contact_model.hpp, SPEC.md "Force sensing", proofs/hybrid_control.md
+// section 8.2, proofs/gain_margins.md section 1).
 //  rigid_surface:            "dynamics": "rigid_surface": nothing moves, f = F_m = k_e delta (§1.4)
 //  moving_mass_penetration:  "mass_damper_spring" + "penetration": the environment mass moves with
 //                            the tool, the sensor reads k_e delta (the configuration before issue
@@ -12,7 +13,7 @@
 #include <array>
 #include <string>
 
-#include "environment/contact_model.hpp"
+#include "puma560/environment/contact_model.hpp"
 
 namespace puma::gain_margins {
 
@@ -22,8 +23,8 @@ inline constexpr std::array<SensorReading, 3> kAllSensorReadings = {
     SensorReading::rigid_surface, SensorReading::moving_mass_penetration,
     SensorReading::moving_mass_interaction};
 
-// The reading lib/sim simulates for these parameters. (1.85) with M_e = 0 is simulated as the
-// state-only reading k_e delta (lib's sensor_reads_acceleration is false, sensed_force_N falls
+// The reading lib/puma560/sim simulates for these parameters. (1.85) with M_e = 0 is simulated as
+// the state-only reading k_e delta (lib's sensor_reads_acceleration is false, sensed_force_N falls
 // back to measured_force_N), so it is classified as moving_mass_penetration: the analysis follows
 // the simulator.
 SensorReading reading_of(const EnvironmentParameters& env) noexcept;

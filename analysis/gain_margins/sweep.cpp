@@ -11,11 +11,11 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "dynamics/model_error.hpp"
 #include "force_gain_scaling.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/scenario/scenario.hpp"
 #include "robot_linearisation.hpp"
 #include "routh.hpp"
-#include "scenario/scenario.hpp"
 
 namespace puma::gain_margins {
 

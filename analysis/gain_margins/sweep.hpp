@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
-#include "experiment/experiment.hpp"
 #include "linear_loop.hpp"
 #include "point_mass_loop.hpp"
+#include "puma560/experiment/experiment.hpp"
 
 namespace puma::gain_margins {
 

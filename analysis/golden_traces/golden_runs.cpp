@@ -5,13 +5,13 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "experiment/experiment.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/kinematic_parameters.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/experiment/experiment.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace puma::golden {
 

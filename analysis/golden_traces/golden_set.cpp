@@ -78,8 +78,8 @@ std::string to_csv(const GoldenSet& s) {
 }
 
 GoldenSet parse_csv(const std::string& text, const std::string& name, const std::string& origin) {
-  // As for the JSON data files (lib/io/strict_json.hpp): a NUL byte, a repeated "# key:" and a
-  // repeated column name are errors (else the last "# status:" or the first of two equal
+  // As for the JSON data files (lib/puma560/io/strict_json.hpp): a NUL byte, a repeated "# key:"
+  // and a repeated column name are errors (else the last "# status:" or the first of two equal
   // columns would silently win).
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
     throw std::invalid_argument(origin + ": a NUL byte at byte " + std::to_string(nul) +

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/json_reader.hpp"
-#include "io/strict_json.hpp"
+#include "puma560/io/json_reader.hpp"
+#include "puma560/io/strict_json.hpp"
 
 namespace puma::golden {
 

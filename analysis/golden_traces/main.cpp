@@ -20,14 +20,14 @@
 #include "golden_compare.hpp"
 #include "golden_runs.hpp"
 #include "golden_tolerance.hpp"
-#include "io/data_file.hpp"
-#include "model/data_directory.hpp"
-#include "model/model.hpp"
 #include "output.hpp"
 #include "parallel.hpp"
 #include "path_component.hpp"
 #include "program_options.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/io/data_file.hpp"
+#include "puma560/model/data_directory.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 #ifndef PUMA_CXX_FLAGS
 #define PUMA_CXX_FLAGS "unknown"

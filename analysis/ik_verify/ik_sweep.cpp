@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "kinematics/rotation_error.hpp"
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/rotation_error.hpp"
+#include "puma560/kinematics/singularities.hpp"
 
 namespace puma::ik_verify {
 

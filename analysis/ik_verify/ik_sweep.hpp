@@ -1,9 +1,9 @@
 // The ik_verify sweep: pose generators (random configurations inside the joint limits and
 // adversarial sets at the singular surfaces, the joint-limit edges and round angles, with
 // and without a tool), the per-pose classification of the analytic inverse kinematics
-// (lib/kinematics/inverse_kinematics.hpp) against the generating configuration, an
+// (lib/puma560/kinematics/inverse_kinematics.hpp) against the generating configuration, an
 // independent forward kinematics and, on a subsample, the numeric multi-start solver
-// (lib/kinematics/numeric_inverse_kinematics.hpp), and the aggregation into counts and
+// (lib/puma560/kinematics/numeric_inverse_kinematics.hpp), and the aggregation into counts and
 // rates. Everything is a function of (settings, pose index), so the result does not depend on
 // the number of threads.
 #pragma once
@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/numeric_inverse_kinematics.hpp"
-#include "model/model.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::ik_verify {
 

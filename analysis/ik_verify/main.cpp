@@ -1,7 +1,7 @@
-// ik_verify: checks the analytic inverse kinematics (lib/kinematics/inverse_kinematics.hpp)
+// ik_verify: checks the analytic inverse kinematics (lib/puma560/kinematics/inverse_kinematics.hpp)
 // on random and adversarial poses, against the generating configuration, the DH-product
 // forward kinematics and, on a subsample, the independent numeric solver
-// (lib/kinematics/numeric_inverse_kinematics.hpp). The sweep itself is ik_sweep.hpp; this
+// (lib/puma560/kinematics/numeric_inverse_kinematics.hpp). The sweep itself is ik_sweep.hpp; this
 // file parses the options, runs it, prints the summary and writes
 //   OUT/ik_verify.json (puma560-ik-verify/1), OUT/worst_cases.csv, OUT/timing.json.
 // Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an
@@ -20,9 +20,9 @@
 
 #include "ik_report.hpp"
 #include "ik_sweep.hpp"
-#include "model/model.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
+#include "puma560/model/model.hpp"
 
 namespace fs = std::filesystem;
 

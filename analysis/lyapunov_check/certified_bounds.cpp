@@ -9,12 +9,12 @@
 #include <Eigen/SVD>
 
 #include "centred_forms.hpp"
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
 #include "interval.hpp"
 #include "interval_matrix.hpp"
 #include "parallel.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
 #include "splitmix.hpp"
 #include "templated_dynamics.hpp"
 
@@ -643,7 +643,7 @@ CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lo
   res.gravity.unit = "N m";
   res.gravity.definition = "max over the box of ||g(q)||_2";
 
-  // Sampled values with lib/dynamics (an independent algorithm) against the enclosures.
+  // Sampled values with lib/puma560/dynamics (an independent algorithm) against the enclosures.
   res.samples = samples;
   res.sampled_lambda_min = INFINITY;
   res.sampled_lambda_max = -INFINITY;
@@ -678,7 +678,7 @@ CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lo
       p.kc = std::max(p.kc, kc);
       p.kg = std::max(p.kg, kg);
       p.ratio = std::max(p.ratio, ratio);
-      // lib/dynamics rounds too: allow 1e-12 relative.
+      // lib/puma560/dynamics rounds too: allow 1e-12 relative.
       const double t = 1e-12;
       if (es.eigenvalues()(0) < res.lambda_min.certified_lower * (1 - t) ||
           es.eigenvalues()(5) > res.lambda_max.certified_upper * (1 + t) ||

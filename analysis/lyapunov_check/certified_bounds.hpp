@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/dynamic_model.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
 
 namespace puma::lyapunov {
 
@@ -46,7 +46,7 @@ struct CertifiedQuantity {
   std::string definition;
   double certified_lower = 0;  // the extremal value over the box lies in [lower, upper]
   double certified_upper = 0;
-  double best_sampled = 0;  // double evaluation (lib/dynamics) at the best point found
+  double best_sampled = 0;  // double evaluation (lib/puma560/dynamics) at the best point found
   JointVector best_q_rad = JointVector::Zero();
   long boxes_evaluated = 0;
   long boxes_open = 0;  // boxes still in the queue at the end
@@ -62,7 +62,8 @@ struct CertificationResult {
   std::string q6_reason;
   CertificationSettings settings;
   CertifiedQuantity lambda_min, lambda_max, coriolis, gravity;
-  // Random configurations in the box (lib/dynamics, double) against the certified enclosures.
+  // Random configurations in the box (lib/puma560/dynamics, double) against the certified
+  // enclosures.
   long samples = 0;
   long samples_outside = 0;  // any sampled value beyond a certified bound (must be 0)
   double sampled_lambda_min = 0, sampled_lambda_max = 0, sampled_k_C = 0, sampled_k_g = 0;

@@ -6,9 +6,9 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "model/model.hpp"
 #include "parallel.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace puma::lyapunov {
 

@@ -13,11 +13,11 @@
 #include <sstream>
 #include <string>
 
-#include "io/data_file.hpp"
 #include "lyapunov_check.hpp"
-#include "model/data_directory.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
+#include "puma560/io/data_file.hpp"
+#include "puma560/model/data_directory.hpp"
 #include "report.hpp"
 
 namespace fs = std::filesystem;

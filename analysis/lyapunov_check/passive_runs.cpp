@@ -6,9 +6,9 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/friction.hpp"
-#include "dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/friction.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
 #include "slotine_li.hpp"
 #include "splitmix.hpp"
 
@@ -36,7 +36,7 @@ class PerturbedController final : public Controller {
   TorquePerturbation p_;
 };
 
-// What the controller sees at a logged sample (as lib/experiment builds it).
+// What the controller sees at a logged sample (as lib/puma560/experiment builds it).
 ControllerInput input_of(const Experiment& e, const TraceSample& s, const JointVector& qd) {
   ControllerInput in;
   in.t_s = s.t_s;

@@ -1,6 +1,6 @@
 // The Lyapunov function of the passive law along simulated runs (proofs/lyapunov_bounds.md).
 // With r = qd - qd_r (free joints) and V = 1/2 r^T A_ff r (true A), the closed loop of the
-// plant and the Passive/PID law (lib/control/hybrid_controller.hpp) is
+// plant and the Passive/PID law (lib/puma560/control/hybrid_controller.hpp) is
 //   A r_dot + C r + K_D r = w,   w = w_model + Gamma_F + w_env,
 //   w_model = Y(q, qd, qd_r, qdd_r) (chi_hat - chi) + (friction_hat - friction)   (slotine_li.hpp)
 //   w_env   = J_0E^T F_e(measured) + J_v^T n f   (f the true contact force of (1.84): the part of
@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/experiment.hpp"
+#include "puma560/experiment/experiment.hpp"
 
 namespace puma::lyapunov {
 

@@ -157,7 +157,8 @@ std::string result_json(const Result& r) {
 std::string bounds_table_markdown(const Result& r) {
   const CertificationResult& b = r.bounds;
   std::string s;
-  s += "| quantity | certified lower | certified upper | best sampled (lib/dynamics) | boxes | gap "
+  s += "| quantity | certified lower | certified upper | best sampled (lib/puma560/dynamics) | "
+       "boxes | gap "
        "reached |\n";
   s += "|---|---|---|---|---|---|\n";
   auto row = [&](const CertifiedQuantity& q, const std::string& label, double sampled) {
@@ -192,8 +193,8 @@ std::string result_markdown(const Result& r) {
        num(k.tolerance) + ", violations " + std::to_string(k.violations) +
        "); worst ‖N + Nᵀ‖_F / (2‖Ȧ‖₂) = " + num(k.worst_symmetric_part_relative) +
        ". Ȧ from the templated dynamics (dA/dq by forward differentiation), C from "
-       "lib/dynamics.\n\n";
-  s += "Templated dynamics (double) against lib/dynamics, max relative difference: A " +
+       "lib/puma560/dynamics.\n\n";
+  s += "Templated dynamics (double) against lib/puma560/dynamics, max relative difference: A " +
        num(k.templated_vs_lib_A) + ", g " + num(k.templated_vs_lib_g) + ", Christoffel symbols " +
        num(k.templated_vs_lib_christoffel) + ", lib Ȧ " + num(k.lib_adot_vs_templated) +
        "; A(q) change when q1, q6 are redrawn: " + num(k.max_dependence_on_q1_q6) + ".\n\n";

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
 #include "parallel.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
 #include "splitmix.hpp"
 #include "templated_dynamics.hpp"
 

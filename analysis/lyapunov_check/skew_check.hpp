@@ -3,13 +3,13 @@
 // with C the library's Christoffel matrix (or any injected one) and A_dot from the
 // independent templated dynamics (dA/dq by forward differentiation, times qd) -- not the
 // library's A_dot, which is assembled as C + C^T and would make the check vacuous.
-// Also the templated double instantiation against lib/dynamics (A, g, Christoffel symbols).
+// Also the templated double instantiation against lib/puma560/dynamics (A, g, Christoffel symbols).
 #pragma once
 
 #include <cstdint>
 #include <functional>
 
-#include "dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
 
 namespace puma::lyapunov {
 
@@ -23,7 +23,7 @@ struct SkewCheckResult {
   double worst_relative = 0;  // max |x^T N x| / (|x|^2 ||A_dot||_2), N = A_dot - 2C
   JointVector worst_q_rad = JointVector::Zero(), worst_qd_rad_s = JointVector::Zero();
   double worst_symmetric_part_relative = 0;  // max ||N + N^T||_F / (2 ||A_dot||_2)
-  // Templated dynamics (double) against lib/dynamics, max relative difference.
+  // Templated dynamics (double) against lib/puma560/dynamics, max relative difference.
   double templated_vs_lib_A = 0, templated_vs_lib_g = 0, templated_vs_lib_christoffel = 0;
   double lib_adot_vs_templated = 0;    // lib's A_dot against dA/dq qd
   double max_dependence_on_q1_q6 = 0;  // max |A(q) - A(q with q1, q6 changed)| / ||A||, lib

@@ -8,7 +8,7 @@
 // w = Y(q, qd, qd_r, qdd_r) (chi_hat - chi) (proofs/lyapunov_bounds.md).
 #pragma once
 
-#include "dynamics/regressor.hpp"
+#include "puma560/dynamics/regressor.hpp"
 
 namespace puma::lyapunov {
 

@@ -1,9 +1,9 @@
 // A(q), g(q) and the Christoffel symbols of the PUMA 560 for any scalar type (double for the
-// check against lib/dynamics, Interval for the certified bounds over boxes of the joint
-// space), from the same model parameters lib/dynamics uses (DynamicModel: modified-DH rows,
+// check against lib/puma560/dynamics, Interval for the certified bounds over boxes of the joint
+// space), from the same model parameters lib/puma560/dynamics uses (DynamicModel: modified-DH rows,
 // standard inertial parameters about the link-frame origins, rotor inertias, gravity).
 //
-// Algorithm (a second one, independent of the CRBA and Newton-Euler of lib/dynamics): the
+// Algorithm (a second one, independent of the CRBA and Newton-Euler of lib/puma560/dynamics): the
 // kinetic energy of link i, with v the velocity of the origin O_i, omega its angular velocity,
 // h = m r its first moment and I_O its inertia about O_i,
 //   T_i = 1/2 m |v|^2 + v . (omega x h) + 1/2 omega^T I_O omega,
@@ -28,7 +28,7 @@
 #include <array>
 
 #include "dual.hpp"
-#include "dynamics/dynamic_model.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
 
 namespace puma::lyapunov {
 
@@ -342,8 +342,8 @@ InertiaWithGradient<T> inertia_with_gradient(const DynamicModel& dm, const Vec6<
   return out;
 }
 
-// Gamma[k][i][j] = Gamma_ijk, the convention of lib/dynamics/coriolis.hpp: C_ij = sum_k Gamma_ijk
-// qd_k.
+// Gamma[k][i][j] = Gamma_ijk, the convention of lib/puma560/dynamics/coriolis.hpp: C_ij = sum_k
+// Gamma_ijk qd_k.
 template <class T>
 std::array<Mat6<T>, 6> christoffel_from_gradient(const std::array<Mat6<T>, 6>& dA) {
   std::array<Mat6<T>, 6> G{};

@@ -15,11 +15,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "dynamics/dynamic_model.hpp"
-#include "model/model.hpp"
 #include "output.hpp"
 #include "pose_mobility.hpp"
 #include "program_options.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/model/model.hpp"
 #include "report.hpp"
 #include "sphere_placement.hpp"
 

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "control/task_coordinates.hpp"
-#include "kinematics/euler_zyz.hpp"
-#include "kinematics/forward_kinematics.hpp"
 #include "parallel.hpp"
-#include "sim/plant.hpp"
+#include "puma560/control/task_coordinates.hpp"
+#include "puma560/kinematics/euler_zyz.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/sim/plant.hpp"
 
 namespace puma::normal_mobility {
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "control/force_mobility.hpp"
-#include "control/task_reference.hpp"
-#include "dynamics/dynamic_model.hpp"
+#include "puma560/control/force_mobility.hpp"
+#include "puma560/control/task_reference.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
 
 namespace puma::normal_mobility {
 

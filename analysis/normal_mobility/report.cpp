@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/build_info.hpp"
 #include "output.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/model/build_info.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace puma::normal_mobility {
 

@@ -30,7 +30,7 @@ std::string summary_text(const MapResults& r);
 std::vector<std::filesystem::path> write_outputs(const MapResults& r,
                                                  const std::filesystem::path& out);
 
-// The sphere task as the `task` block of a scenario file (lib/scenario's canonical form).
+// The sphere task as the `task` block of a scenario file (lib/puma560/scenario's canonical form).
 std::string task_block_json(const SphereTaskParameters& p);
 std::string placement_json(const PlacementSearch& s, const SpherePathMobility& old_placement,
                            const SphereTaskParameters& old_task);

@@ -5,12 +5,12 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "control/task_coordinates.hpp"
-#include "control/task_reference.hpp"
-#include "dynamics/dynamic_model.hpp"
-#include "kinematics/euler_zyz.hpp"
 #include "parallel.hpp"
-#include "sim/plant.hpp"
+#include "puma560/control/task_coordinates.hpp"
+#include "puma560/control/task_reference.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/kinematics/euler_zyz.hpp"
+#include "puma560/sim/plant.hpp"
 
 namespace puma::normal_mobility {
 

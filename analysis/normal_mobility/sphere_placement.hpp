@@ -15,10 +15,10 @@
 #include <limits>
 #include <vector>
 
-#include "control/force_mobility.hpp"
-#include "model/model.hpp"
-#include "trajectory/reachability.hpp"
-#include "trajectory/sphere_task.hpp"
+#include "puma560/control/force_mobility.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/trajectory/reachability.hpp"
+#include "puma560/trajectory/sphere_task.hpp"
 
 namespace puma::normal_mobility {
 

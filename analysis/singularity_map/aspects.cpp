@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "grid_regions.hpp"
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/singularities.hpp"
 #include "sampling.hpp"
 
 namespace puma::singularity_map {

@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 
 #include "arrangement.hpp"
-#include "kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
 
 namespace puma::singularity_map {
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 
 namespace puma::singularity_map {
 

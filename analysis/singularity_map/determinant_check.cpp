@@ -6,7 +6,7 @@
 
 #include <Eigen/LU>
 
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/singularities.hpp"
 #include "sampling.hpp"
 
 namespace puma::singularity_map {

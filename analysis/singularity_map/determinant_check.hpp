@@ -1,4 +1,4 @@
-// Check (1) of issue 6: the closed form of det J (lib/kinematics/singularities.hpp,
+// Check (1) of issue 6: the closed form of det J (lib/puma560/kinematics/singularities.hpp,
 //   det J = a2 (d4 c3 - a3 s3)(d4 s23 + a2 c2 + a3 c23) s5,
 // thesis §1.3.3.1 with the third factor corrected in proofs/errata.md) against the
 // determinant of the geometric Jacobian (1.70) computed numerically (LU), at random states
@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "kinematics/jacobian.hpp"
-#include "model/model.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::singularity_map {
 

@@ -13,9 +13,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/model.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
+#include "puma560/model/model.hpp"
 #include "report.hpp"
 #include "singularity_map.hpp"
 

@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "kinematics/numeric_inverse_kinematics.hpp"
+#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
 
 namespace puma::singularity_map {
 

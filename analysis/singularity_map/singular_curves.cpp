@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/singularities.hpp"
 
 namespace puma::singularity_map {
 

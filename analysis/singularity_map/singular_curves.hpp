@@ -20,7 +20,7 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/kinematic_parameters.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
 
 namespace puma::singularity_map {
 

@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "experiment/experiment.hpp"
+#include "puma560/experiment/experiment.hpp"
 
 namespace puma::claims {
 

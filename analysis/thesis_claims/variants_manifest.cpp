@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/strict_json.hpp"
-#include "output/printable.hpp"
+#include "puma560/io/strict_json.hpp"
+#include "puma560/output/printable.hpp"
 
 namespace puma::claims {
 

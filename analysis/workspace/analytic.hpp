@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/kinematic_parameters.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
 #include "sampling.hpp"
 
 namespace puma::workspace {

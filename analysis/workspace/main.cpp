@@ -21,10 +21,10 @@
 #include <type_traits>
 #include <vector>
 
-#include "model/model.hpp"
 #include "output.hpp"
 #include "plots.hpp"
 #include "program_options.hpp"
+#include "puma560/model/model.hpp"
 #include "report.hpp"
 #include "workspace.hpp"
 

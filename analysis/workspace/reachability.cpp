@@ -6,9 +6,9 @@
 
 #include <Eigen/Dense>
 
-#include "kinematics/differential_inverse.hpp"
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
+#include "puma560/kinematics/differential_inverse.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 
 namespace puma::workspace {
 

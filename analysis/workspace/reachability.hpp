@@ -1,6 +1,6 @@
-// Reachability by the analytic inverse kinematics (lib/kinematics/inverse_kinematics) within
-// joint limits, the test orientations of the dexterous region, and the distance to
-// singularity (sigma_min of the Jacobian, lib/kinematics/differential_inverse).
+// Reachability by the analytic inverse kinematics (lib/puma560/kinematics/inverse_kinematics)
+// within joint limits, the test orientations of the dexterous region, and the distance to
+// singularity (sigma_min of the Jacobian, lib/puma560/kinematics/differential_inverse).
 #pragma once
 
 #include <cstdint>
@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 #include "sampling.hpp"
 
 namespace puma::workspace {

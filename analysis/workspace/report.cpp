@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/model.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT
+#include "puma560/model/model.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT
 
 namespace puma::workspace {
 
@@ -163,10 +163,10 @@ std::string result_json(const Result& r, const KinematicParameters& p,
   }
   j["dexterity"] = dex;
   const Singularity& s = r.singularity;
-  json sing = {
-      {"measure",
-       "sigma_min of J_0W (wrist point, base frame), lib/kinematics singular_value_measures"},
-      {"samples", s.samples}};
+  json sing = {{"measure",
+                "sigma_min of J_0W (wrist point, base frame), lib/puma560/kinematics "
+                "singular_value_measures"},
+               {"samples", s.samples}};
   json qs = json::array(), below = json::array();
   for (const auto& [q, v] : s.quantiles) qs.push_back({{"quantile", q}, {"sigma_min", v}});
   for (const auto& [t, f] : s.below) below.push_back({{"threshold", t}, {"fraction_below", f}});

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/kinematic_parameters.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
 #include "workspace.hpp"
 
 namespace puma::workspace {

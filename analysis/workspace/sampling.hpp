@@ -13,8 +13,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "kinematics/kinematic_parameters.hpp"
-#include "kinematics/numeric_inverse_kinematics.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
+#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
 
 namespace puma::workspace {
 

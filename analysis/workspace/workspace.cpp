@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 #include "reachability.hpp"
 
 namespace puma::workspace {

@@ -26,7 +26,7 @@
 
 #include "alpha_shapes.hpp"
 #include "analytic.hpp"
-#include "kinematics/kinematic_parameters.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
 #include "sampling.hpp"
 
 namespace puma::workspace {

@@ -8,10 +8,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
-#include "control/task_coordinates.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "dynamics/model_error.hpp"
-#include "sim/plant.hpp"
+#include "puma560/control/task_coordinates.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/sim/plant.hpp"
 #include "states.hpp"
 
 namespace puma::worst_case {

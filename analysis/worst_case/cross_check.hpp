@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/experiment.hpp"
+#include "puma560/experiment/experiment.hpp"
 #include "residual.hpp"
 
 namespace puma::worst_case {

@@ -11,11 +11,11 @@
 #include <sstream>
 #include <string>
 
-#include "model/data_directory.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
+#include "puma560/model/data_directory.hpp"
+#include "puma560/scenario/scenario.hpp"
 #include "report.hpp"
-#include "scenario/scenario.hpp"
 #include "study.hpp"
 
 namespace fs = std::filesystem;

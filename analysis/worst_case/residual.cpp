@@ -7,8 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
 
 namespace puma::worst_case {
 

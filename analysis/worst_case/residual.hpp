@@ -31,7 +31,7 @@
 
 #include <Eigen/Core>
 
-#include "dynamics/regressor.hpp"
+#include "puma560/dynamics/regressor.hpp"
 
 namespace puma::worst_case {
 

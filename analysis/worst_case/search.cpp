@@ -10,9 +10,9 @@
 #include <Eigen/SVD>
 #include <nlopt.hpp>
 
-#include "control/task_coordinates.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/control/task_coordinates.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 
 namespace puma::worst_case {
 namespace {

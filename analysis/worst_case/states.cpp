@@ -6,7 +6,7 @@
 
 #include <Eigen/LU>
 
-#include "control/task_coordinates.hpp"
+#include "puma560/control/task_coordinates.hpp"
 
 namespace puma::worst_case {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "control/task_reference.hpp"
+#include "puma560/control/task_reference.hpp"
 #include "residual.hpp"
 
 namespace puma::worst_case {

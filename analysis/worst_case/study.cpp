@@ -8,8 +8,8 @@
 #include <mutex>
 #include <thread>
 
-#include "dynamics/model_error.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace puma::worst_case {
 namespace {

@@ -95,7 +95,7 @@ TEST(BadInput, EveryProgramRefusesAModelFileLargerThan16MiB) {
 
 TEST(BadInput, AKeyGivenTwiceOrUnknownInTheModelFileIsRefusedNamingFileAndKey) {
   const TempDir dir;
-  std::string text = slurp(fs::path(PUMA_SOURCE_DIR) / "lib/model/puma560_akb.json");
+  std::string text = slurp(fs::path(PUMA_SOURCE_DIR) / "lib/puma560/model/puma560_akb.json");
   const auto at = text.find("\"a_prev_m\": 0.4318");
   ASSERT_NE(at, std::string::npos);
   text.insert(at, "\"a_prev_m\": 0.5, ");
@@ -104,8 +104,8 @@ TEST(BadInput, AKeyGivenTwiceOrUnknownInTheModelFileIsRefusedNamingFileAndKey) {
   for (const Invocation& c : model_invocations(twice))
     EXPECT_NO_FATAL_FAILURE(
         expect_refused(c, {twice + ": key 'joints[2].dh.a_prev_m': duplicate key"}));
-  nlohmann::json m =
-      nlohmann::json::parse(slurp(fs::path(PUMA_SOURCE_DIR) / "lib/model/puma560_akb.json"));
+  nlohmann::json m = nlohmann::json::parse(
+      slurp(fs::path(PUMA_SOURCE_DIR) / "lib/puma560/model/puma560_akb.json"));
   m["joints"][1]["dh"]["theta_offset_deg"] = 90;
   const std::string offset = (dir.path() / "offset.json").string();
   write_text(offset, m.dump(2));

@@ -19,7 +19,7 @@ target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(cli_tests PRIVATE
   PUMA_BINARY="$<TARGET_FILE:puma>"
-  PUMA_MODEL_FILE="${CMAKE_CURRENT_SOURCE_DIR}/../../lib/model/puma560_akb.json"
+  PUMA_MODEL_FILE="${CMAKE_CURRENT_SOURCE_DIR}/../../lib/puma560/model/puma560_akb.json"
   PUMA_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenarios"
   PUMA_EXPECTED_VERSION="${PROJECT_VERSION}"
   PUMA_EXPECTED_COMMIT="${PUMA_GIT_COMMIT}")

@@ -1,11 +1,11 @@
 # Fuzz targets for every parser of outside input (tests/fuzz/README.md):
-#   model            lib/model parse_model (+ kinematic_parameters)
-#   scenario         lib/scenario parse_scenario (+ the scenario_to_json round trip)
+#   model            lib/puma560/model parse_model (+ kinematic_parameters)
+#   scenario         lib/puma560/scenario parse_scenario (+ the scenario_to_json round trip)
 #   cli_args         tools/cli parse_numbers / parse_finite / parse_integer and whole fk, ik,
 #                    jac, dyn invocations (joint vectors, --pose, --tool)
 #   golden_csv       analysis/golden_traces parse_csv (+ the to_csv round trip)
 #   golden_manifest  analysis/golden_traces parse_manifest
-#   check_dh         lib/model_check data_entries and check_dh
+#   check_dh         lib/puma560/model_check data_entries and check_dh
 # Every build (any compiler) replays each corpus tests/fuzz/corpus/<target> in the default
 # suite: ctest fuzz_replay.<target>, labels unit and fuzz-replay. With
 # -DPUMA_BUILD_FUZZERS=ON and clang, the libFuzzer binaries <target>_fuzzer are built too,

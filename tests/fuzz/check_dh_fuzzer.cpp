@@ -1,13 +1,13 @@
 // Fuzz target: `puma check-dh` on an arbitrary data file: data_entries (every numeric leaf
 // of the JSON) and the whole check_dh report against the built-in reference
-// (lib/model_check). Documented errors: ModelError (only when the text is not JSON, or is
+// (lib/puma560/model_check). Documented errors: ModelError (only when the text is not JSON, or is
 // ambiguous: a key given twice, a NUL byte). Anything else escaping, an accepted input with a
 // NUL byte, a crash or a sanitizer report is a bug.
 #include <cstdlib>
 
 #include "fuzz_input.hpp"
-#include "model/model.hpp"
-#include "model_check/check_dh.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/model_check/check_dh.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > puma::fuzz::kMaxInputBytes) return 0;

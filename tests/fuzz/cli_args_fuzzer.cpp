@@ -17,7 +17,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "fuzz_input.hpp"
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 
 namespace {
 

@@ -1,12 +1,12 @@
-// Fuzz target: the model data file loader, parse_model (lib/model), followed by the
+// Fuzz target: the model data file loader, parse_model (lib/puma560/model), followed by the
 // structure check kinematic_parameters() that every consumer of a --model file runs.
 // Documented errors: ModelError. Anything else escaping (another exception, a crash, a
 // sanitizer report) or an accepted input with a NUL byte is a bug.
 #include <cstdlib>
 
 #include "fuzz_input.hpp"
-#include "kinematics/kinematic_parameters.hpp"
-#include "model/model.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
+#include "puma560/model/model.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > puma::fuzz::kMaxInputBytes) return 0;

@@ -1,4 +1,4 @@
-// Fuzz target: the scenario file loader, parse_scenario (lib/scenario). A scenario that
+// Fuzz target: the scenario file loader, parse_scenario (lib/puma560/scenario). A scenario that
 // parses must also survive the documented round trip parse_scenario(scenario_to_json(s)) == s.
 // Documented errors: ScenarioError. Anything else escaping, a failed round trip, an accepted
 // input with a NUL byte, a crash or a sanitizer report is a bug.
@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "fuzz_input.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > puma::fuzz::kMaxInputBytes) return 0;

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 #include "support/random_states.hpp"
 
 namespace puma::testing {

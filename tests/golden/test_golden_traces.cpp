@@ -19,8 +19,8 @@
 #include "golden_runs.hpp"
 #include "golden_set.hpp"
 #include "golden_tolerance.hpp"
-#include "model/model.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/scenario/scenario.hpp"
 #include "support/kdl_chain.hpp"
 
 namespace {

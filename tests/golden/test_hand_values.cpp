@@ -44,8 +44,8 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include "golden/oracle_states.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 #include "support/kdl_chain.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// Our dynamics (lib/dynamics) against Orocos KDL on both KDL chains of
+// Our dynamics (lib/puma560/dynamics) against Orocos KDL on both KDL chains of
 // tests/support/kdl_chain.hpp (the literal 13-segment one and the fast 6-segment one), with
 // l6 = 0 and 0.1 m, at the named poses and 1024 seeded states:
 //   A(q) (CRBA)                    vs ChainDynParam::JntToMass + diag(Jm G^2)
@@ -31,12 +31,12 @@
 #include <kdl/jntspaceinertiamatrix.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/dynamic_model.hpp"
-#include "dynamics/forward_dynamics.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
 #include "golden/oracle_states.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
 #include "support/kdl_chain.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include "golden/oracle_states.hpp"
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 #include "support/kdl_chain.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <kdl/jntarrayvel.hpp>
 
 #include "golden/oracle_states.hpp"
-#include "kinematics/jacobian.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 #include "support/kdl_chain.hpp"
 
 namespace {

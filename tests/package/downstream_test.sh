@@ -31,7 +31,7 @@ for f in lib/libpuma560.a \
          share/puma560/puma560_akb.json share/puma560/scenarios/planar_dnl_case1.json \
          share/puma560/scenarios/variants/planar_dnl_case1_unilateral.json \
          share/puma560/tests/golden/traces \
-         share/puma560/tools/plot-experiment share/puma560/lib/model/puma560_akb.json; do
+         share/puma560/tools/plot-experiment share/puma560/lib/puma560/model/puma560_akb.json; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done
 for p in "${programs[@]}" puma-plot-experiment; do
@@ -39,8 +39,8 @@ for p in "${programs[@]}" puma-plot-experiment; do
 done
 # Internal headers stay internal; every installed header compiles without the source tree.
 [ ! -e "$prefix/include/puma560/io" ] || fail "internal header folder include/puma560/io installed"
-cmp -s "$source_dir/lib/model/puma560_akb.json" "$prefix/share/puma560/puma560_akb.json" ||
-  fail "share/puma560/puma560_akb.json differs from lib/model/puma560_akb.json"
+cmp -s "$source_dir/lib/puma560/model/puma560_akb.json" "$prefix/share/puma560/puma560_akb.json" ||
+  fail "share/puma560/puma560_akb.json differs from lib/puma560/model/puma560_akb.json"
 # The exported package must not point back into the source or build tree.
 if grep -l -e "$source_dir" -e "$build_dir" "$prefix"/lib/cmake/puma560/*.cmake >/dev/null; then
   fail "the exported package refers to the source or build tree:"

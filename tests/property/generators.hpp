@@ -3,7 +3,7 @@
 
 #include <rapidcheck.h>
 
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::testing {
 

@@ -3,12 +3,12 @@
 #include <rapidcheck/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/forward_dynamics.hpp"
-#include "dynamics/friction.hpp"
-#include "dynamics/model_error.hpp"
-#include "dynamics/regressor.hpp"
 #include "property/generators.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/friction.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/dynamics/regressor.hpp"
 
 namespace puma {
 namespace {

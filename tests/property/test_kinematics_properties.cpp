@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
 #include "property/generators.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 #include "support/angles.hpp"
 
 namespace puma {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::testing {
 

@@ -3,8 +3,8 @@
 // (k_e = 2000 N/m, B_e = 1 kg/s, M_e = 0.3 kg, §3.3.4).
 #pragma once
 
-#include "kinematics/forward_kinematics.hpp"
-#include "sim/plant.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/sim/plant.hpp"
 
 namespace puma::test {
 

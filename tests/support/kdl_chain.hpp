@@ -27,9 +27,9 @@
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
 
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
-#include "model/model.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::testing {
 

@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "control/joint_reference.hpp"
+#include "puma560/control/joint_reference.hpp"
 
 namespace puma::testing {
 

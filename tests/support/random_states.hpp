@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::testing {
 

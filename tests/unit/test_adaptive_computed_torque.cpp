@@ -1,5 +1,5 @@
 // The adaptive nonlinear-decoupling law (2.27)-(2.28) of Craig, Hsu and Sastry
-// (lib/control/adaptive_computed_torque_controller, proofs/adaptive_control.md §2): with an
+// (lib/puma560/control/adaptive_computed_torque_controller, proofs/adaptive_control.md §2): with an
 // exact regressor (no friction in the plant) and the ideal accelerometer,
 // V = sum x^T P x + chi~^T Gamma chi~ never increases and the parameter error stays bounded;
 // on the thesis' 100 % model error the tracking error converges (also with the q_dd filter,
@@ -11,11 +11,11 @@
 
 #include "support/planar_cosine_reference.hpp"
 
-#include "control/adaptive_computed_torque_controller.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "dynamics/model_error.hpp"
-#include "model/model.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/control/adaptive_computed_torque_controller.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {

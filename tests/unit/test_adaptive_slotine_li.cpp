@@ -1,6 +1,6 @@
 // The adaptive Slotine-Li law (2.29)-(2.30) with chi_hat_dot = -Gamma^-1 Y_r^T r
-// (lib/control/adaptive_slotine_li_controller, proofs/adaptive_control.md): the regressor
-// Y_r reproduces A q_dd_r + C q_dot_r + g with the Christoffel C of lib/dynamics/coriolis;
+// (lib/puma560/control/adaptive_slotine_li_controller, proofs/adaptive_control.md): the regressor
+// Y_r reproduces A q_dd_r + C q_dot_r + g with the Christoffel C of lib/puma560/dynamics/coriolis;
 // with an exact regressor (no friction in the plant) V = 1/2 r^T A r + 1/2 chi~^T Gamma chi~
 // never increases; on the thesis' 100 % model error the tracking error converges.
 #include <cmath>
@@ -11,13 +11,13 @@
 
 #include "support/planar_cosine_reference.hpp"
 
-#include "control/adaptive_slotine_li_controller.hpp"
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "dynamics/model_error.hpp"
-#include "model/model.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/control/adaptive_slotine_li_controller.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {

@@ -1,4 +1,4 @@
-// puma check-dh's guard (lib/model_check): the shipped data file passes; a one-digit change
+// puma check-dh's guard (lib/puma560/model_check): the shipped data file passes; a one-digit change
 // in any DH entry and in any inertial parameter is caught and named. Each mutation changes
 // the last significant digit of the entry's shortest decimal form (0.4318 -> 0.4319,
 // 0.000291 -> 0.000292, 0 -> 1, -90 -> -91), the smallest edit a typo makes.
@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "model/model.hpp"
-#include "model_check/check_dh.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/model_check/check_dh.hpp"
 
 namespace {
 
@@ -19,7 +19,7 @@ using puma::check_dh;
 using puma::DhCheckGroup;
 using puma::DhCheckReport;
 
-const std::string kFile = "lib/model/puma560_akb.json";
+const std::string kFile = "lib/puma560/model/puma560_akb.json";
 
 DhCheckReport check(const std::string& text) {
   return check_dh(text, kFile, puma::reference_entries(), "reference");

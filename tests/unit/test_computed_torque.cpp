@@ -1,5 +1,5 @@
 // Joint-space computed torque (2.21)-(2.22) and the decentralised PID (2.25)-(2.26)
-// (lib/control/computed_torque_controller, decentralised_pid), checked by their defining
+// (lib/puma560/control/computed_torque_controller, decentralised_pid), checked by their defining
 // properties: the feedback form's exact linear error dynamics, the feed-forward form keeping
 // a robot started on the trajectory on it (exact model), the a_j = max A_jj gain rule.
 #include <cmath>
@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "control/computed_torque_controller.hpp"
-#include "control/decentralised_pid.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "dynamics/model_error.hpp"
-#include "model/model.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/control/computed_torque_controller.hpp"
+#include "puma560/control/decentralised_pid.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <Eigen/SVD>
 
-#include "control/hybrid_controller.hpp"
-#include "experiment/experiment.hpp"
+#include "puma560/control/hybrid_controller.hpp"
+#include "puma560/experiment/experiment.hpp"
 
 namespace puma {
 namespace {

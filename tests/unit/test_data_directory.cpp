@@ -1,11 +1,11 @@
-// lib/model/data_directory: where the programs find scenarios and golden sets. The installed
-// case (a program in <prefix>/bin reading <prefix>/share/puma560) is exercised end to end by
-// package.install_and_downstream.
+// lib/puma560/model/data_directory: where the programs find scenarios and golden sets. The
+// installed case (a program in <prefix>/bin reading <prefix>/share/puma560) is exercised end to end
+// by package.install_and_downstream.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "model/data_directory.hpp"
+#include "puma560/model/data_directory.hpp"
 
 namespace fs = std::filesystem;
 

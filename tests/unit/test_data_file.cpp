@@ -1,6 +1,6 @@
-// Reading a data file from disk (lib/io/data_file.hpp), through the two loaders that use it:
-// a path that is not a regular file, or a file larger than the limit, is refused before it
-// is opened, naming the file; a symbolic link to a regular file is followed.
+// Reading a data file from disk (lib/puma560/io/data_file.hpp), through the two loaders that use
+// it: a path that is not a regular file, or a file larger than the limit, is refused before it is
+// opened, naming the file; a symbolic link to a regular file is followed.
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "io/data_file.hpp"
-#include "model/model.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/io/data_file.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace puma {
 namespace {
@@ -115,7 +115,7 @@ TEST(DataFile, AMissingFileIsNamedWithTheReason) {
 TEST(DataFile, ASymbolicLinkToARegularFileIsFollowed) {
   const TempFolder dir;
   const fs::path link = dir.path() / "link.json";
-  fs::create_symlink(PUMA_SOURCE_DIR "/lib/model/puma560_akb.json", link);
+  fs::create_symlink(PUMA_SOURCE_DIR "/lib/puma560/model/puma560_akb.json", link);
   EXPECT_EQ(model_error(link.string()), "");
   const fs::path to_dir = dir.path() / "to_dir.json";
   fs::create_directory_symlink(dir.path(), to_dir);

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/differential_inverse.hpp"
+#include "puma560/kinematics/differential_inverse.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/forward_dynamics.hpp"
-#include "dynamics/friction.hpp"
-#include "dynamics/model_error.hpp"
-#include "dynamics/operational_space.hpp"
-#include "dynamics/regressor.hpp"
-#include "kinematics/jacobian.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/friction.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/dynamics/operational_space.hpp"
+#include "puma560/dynamics/regressor.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {

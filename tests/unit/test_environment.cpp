@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "environment/contact_model.hpp"
+#include "puma560/environment/contact_model.hpp"
 
 namespace puma {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
-#include "kinematics/euler_zyz.hpp"
+#include "puma560/kinematics/euler_zyz.hpp"
 
 namespace puma {
 namespace {

@@ -10,13 +10,13 @@
 
 #include <Eigen/Dense>
 
-#include "control/force_mobility.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "kinematics/euler_zyz.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/numeric_inverse_kinematics.hpp"
-#include "model/model.hpp"
-#include "sim/plant.hpp"
+#include "puma560/control/force_mobility.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/kinematics/euler_zyz.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/sim/plant.hpp"
 
 namespace puma {
 namespace {

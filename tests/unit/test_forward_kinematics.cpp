@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {

@@ -1,4 +1,4 @@
-// The hybrid force/position controllers of chapter 3 (lib/control), checked against their
+// The hybrid force/position controllers of chapter 3 (lib/puma560/control), checked against their
 // defining properties (derivations in proofs/hybrid_control.md):
 //  - DNL with an exact model: the error obeys e_dd + K_v e_d + K_p e = 0 (3.21), compared
 //    with the closed-form second-order response;
@@ -18,14 +18,14 @@
 #include <gtest/gtest.h>
 #include <Eigen/SVD>
 
-#include "control/hybrid_controller.hpp"
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "dynamics/model_error.hpp"
-#include "experiment/experiment.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/control/hybrid_controller.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/experiment/experiment.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {

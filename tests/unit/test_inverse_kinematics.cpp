@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/singularities.hpp"
 #include "support/angles.hpp"
 #include "support/random_states.hpp"
 

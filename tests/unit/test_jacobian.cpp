@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/jacobian.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/forward_kinematics.hpp"
-#include "model/model.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/model/model.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {
@@ -54,7 +54,7 @@ TEST(ModelData, EmbeddedFileLoadsWithTheSpecValues) {
 }
 
 TEST(ModelData, FileOnDiskEqualsTheEmbeddedCopy) {
-  const Model m = load_model_file(PUMA_SOURCE_DIR "/lib/model/puma560_akb.json");
+  const Model m = load_model_file(PUMA_SOURCE_DIR "/lib/puma560/model/puma560_akb.json");
   for (int i = 0; i < kDof; ++i) {
     EXPECT_EQ(m.joints[i].dh.d_m, default_model().joints[i].dh.d_m);
     EXPECT_EQ(m.joints[i].upper_limit_rad, default_model().joints[i].upper_limit_rad);

@@ -21,17 +21,17 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "control/hybrid_controller.hpp"
-#include "control/task_reference.hpp"
-#include "dynamics/forward_dynamics.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "dynamics/operational_space.hpp"
-#include "kinematics/euler_zyz.hpp"
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
-#include "kinematics/singularities.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/control/hybrid_controller.hpp"
+#include "puma560/control/task_reference.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/operational_space.hpp"
+#include "puma560/kinematics/euler_zyz.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/kinematics/singularities.hpp"
+#include "puma560/sim/simulate.hpp"
 #include "support/angles.hpp"
 
 namespace puma {

@@ -1,4 +1,4 @@
-// The closed-form reduced dynamics (lib/planar/planar_dynamics) against the 6-DOF library
+// The closed-form reduced dynamics (lib/puma560/planar/planar_dynamics) against the 6-DOF library
 // (CRBA inertia, Christoffel Coriolis matrix, RNEA) at theta1 = theta4 = theta6 = 0.
 #include <cmath>
 #include <stdexcept>
@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "planar/planar_dynamics.hpp"
-#include "planar/reduced_dynamics.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/planar/planar_dynamics.hpp"
+#include "puma560/planar/reduced_dynamics.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {

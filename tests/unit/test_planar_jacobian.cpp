@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 #include <Eigen/LU>
 
-#include "kinematics/jacobian.hpp"
-#include "kinematics/singularities.hpp"
-#include "planar/planar_differential_inverse.hpp"
-#include "planar/planar_forward_kinematics.hpp"
-#include "planar/planar_jacobian.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/kinematics/singularities.hpp"
+#include "puma560/planar/planar_differential_inverse.hpp"
+#include "puma560/planar/planar_forward_kinematics.hpp"
+#include "puma560/planar/planar_jacobian.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {

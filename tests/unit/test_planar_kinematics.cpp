@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/inverse_kinematics.hpp"
-#include "planar/planar_forward_kinematics.hpp"
-#include "planar/planar_inverse_kinematics.hpp"
-#include "planar/planar_jacobian.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/planar/planar_forward_kinematics.hpp"
+#include "puma560/planar/planar_inverse_kinematics.hpp"
+#include "puma560/planar/planar_jacobian.hpp"
 #include "support/angles.hpp"
 #include "support/random_states.hpp"
 

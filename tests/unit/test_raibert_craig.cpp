@@ -10,12 +10,12 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "control/compliance_jacobian.hpp"
-#include "control/raibert_craig_controller.hpp"
-#include "experiment/static_push.hpp"
-#include "model/model.hpp"
-#include "sim/closed_loop_linearisation.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/control/compliance_jacobian.hpp"
+#include "puma560/control/raibert_craig_controller.hpp"
+#include "puma560/experiment/static_push.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/sim/closed_loop_linearisation.hpp"
+#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario.hpp"
-#include "trajectory/reachability.hpp"
+#include "puma560/scenario/scenario.hpp"
+#include "puma560/trajectory/reachability.hpp"
 
 namespace puma {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiment/experiment.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/experiment/experiment.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace puma {
 namespace {
@@ -49,7 +49,7 @@ TEST(ScenarioLoader, DefaultsRoundTrip) {
 
 TEST(ScenarioLoader, NonDefaultValuesRoundTrip) {
   Scenario s = default_scenario(TaskKind::sphere, "impedance");
-  s.model_path = "lib/model/puma560_akb.json";
+  s.model_path = "lib/puma560/model/puma560_akb.json";
   s.description = "every optional branch";
   s.model_error = {ModelErrorKind::random_box, 30.0, 1234567890123ULL};
   s.controller.gains.Kp = {1, 2, 3, 4, 5, 6};

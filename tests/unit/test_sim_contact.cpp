@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "kinematics/jacobian.hpp"
-#include "planar/planar_parameters.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/planar/planar_parameters.hpp"
+#include "puma560/sim/simulate.hpp"
 #include "support/contact_scene.hpp"
 
 namespace puma {

@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include "dynamics/forward_dynamics.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "planar/planar_dynamics.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/planar/planar_dynamics.hpp"
+#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {

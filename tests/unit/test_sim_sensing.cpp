@@ -11,9 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "dynamics/inverse_dynamics.hpp"
-#include "kinematics/jacobian.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/sim/simulate.hpp"
 #include "support/contact_scene.hpp"
 
 namespace puma {

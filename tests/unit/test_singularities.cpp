@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/differential_inverse.hpp"
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/differential_inverse.hpp"
+#include "puma560/kinematics/singularities.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {

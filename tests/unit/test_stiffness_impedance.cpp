@@ -1,20 +1,20 @@
 // Active stiffness (2.8)-(2.13), impedance without force measurement (Fig. 2.8, (2.14)-(2.15)),
 // impedance with force measurement through 1/Z(s) (Fig. 2.9, (2.16)) and the external
 // hybrid loop (Fig. 2.15), each checked by its defining property on a static push of the
-// planar PUMA on an inclined plane (lib/experiment/static_push): the Cartesian stiffness
+// planar PUMA on an inclined plane (lib/puma560/experiment/static_push): the Cartesian stiffness
 // measured as force / displacement, the Z(s) step response, the steady force F^d.
 #include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
 
-#include "control/active_stiffness_controller.hpp"
-#include "control/external_hybrid_controller.hpp"
-#include "control/impedance_controller.hpp"
-#include "experiment/static_push.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "model/model.hpp"
-#include "sim/simulate.hpp"
+#include "puma560/control/active_stiffness_controller.hpp"
+#include "puma560/control/external_hybrid_controller.hpp"
+#include "puma560/control/impedance_controller.hpp"
+#include "puma560/experiment/static_push.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {

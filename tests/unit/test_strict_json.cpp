@@ -1,13 +1,14 @@
-// The one JSON parser of the data files (lib/io/strict_json.hpp): what nlohmann::json::parse
-// accepts silently (a repeated key, bytes after a NUL) and what would cost memory or stack
-// (deep nesting) is an error naming the origin, and the key path for a repeated key.
+// The one JSON parser of the data files (lib/puma560/io/strict_json.hpp): what
+// nlohmann::json::parse accepts silently (a repeated key, bytes after a NUL) and what would cost
+// memory or stack (deep nesting) is an error naming the origin, and the key path for a repeated
+// key.
 #include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/strict_json.hpp"
+#include "puma560/io/strict_json.hpp"
 
 namespace puma {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "trajectory/bang_bang.hpp"
+#include "puma560/trajectory/bang_bang.hpp"
 
 namespace puma {
 namespace {

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/euler_zyz.hpp"
-#include "trajectory/planar_task.hpp"
+#include "puma560/kinematics/euler_zyz.hpp"
+#include "puma560/trajectory/planar_task.hpp"
 
 namespace puma {
 namespace {

@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/differential_inverse.hpp"
-#include "kinematics/jacobian.hpp"
-#include "planar/planar_forward_kinematics.hpp"
-#include "planar/planar_inverse_kinematics.hpp"
-#include "planar/planar_jacobian.hpp"
-#include "trajectory/reachability.hpp"
+#include "puma560/kinematics/differential_inverse.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/planar/planar_forward_kinematics.hpp"
+#include "puma560/planar/planar_inverse_kinematics.hpp"
+#include "puma560/planar/planar_jacobian.hpp"
+#include "puma560/trajectory/reachability.hpp"
 
 namespace puma {
 namespace {
@@ -38,7 +38,7 @@ TEST(TrajectoryReachability, DefaultPlanarTaskIsReachableInsideLimitsAndAwayFrom
 }
 
 TEST(TrajectoryReachability, PlanarReportAgreesWithThePlanarInverseKinematics) {
-  // Recompute the margins and sigma_min with lib/planar's IK (D.4)-(D.9), an algorithm
+  // Recompute the margins and sigma_min with lib/puma560/planar's IK (D.4)-(D.9), an algorithm
   // independent of the 6-DOF IK the checker uses.
   const PlanarTaskParameters params;
   const double dt = 0.01;

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
-#include "trajectory/sphere_task.hpp"
+#include "puma560/trajectory/sphere_task.hpp"
 
 namespace puma {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "trajectory/task_sample.hpp"
+#include "puma560/trajectory/task_sample.hpp"
 
 namespace puma {
 namespace {

@@ -21,11 +21,11 @@
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/dynamic_model.hpp"
-#include "dynamics/forward_dynamics.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/random_states.hpp"
 

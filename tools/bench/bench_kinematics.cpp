@@ -16,9 +16,9 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/random_states.hpp"
 

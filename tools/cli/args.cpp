@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "output/printable.hpp"
+#include "puma560/output/printable.hpp"
 
 namespace puma::cli {
 

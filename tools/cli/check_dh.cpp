@@ -1,7 +1,7 @@
 // puma check-dh: the guard users run in their own CI. Compares a model data file (default:
-// the embedded one) against the published reference (lib/model_check/reference_values.cpp,
+// the embedded one) against the published reference (lib/puma560/model_check/reference_values.cpp,
 // or --reference FILE) and prints every difference as a diff line; see
-// lib/model_check/check_dh.hpp for the four groups of checks.
+// lib/puma560/model_check/check_dh.hpp for the four groups of checks.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,13 +11,13 @@
 #include "check_dh_report.hpp"
 #include "command.hpp"
 #include "common_options.hpp"
-#include "io/data_file.hpp"
 #include "json_output.hpp"
-#include "model/model.hpp"
-#include "model_check/check_dh.hpp"
-#include "output/atomic_file.hpp"
-#include "output/in_progress_marker.hpp"
-#include "output/printable.hpp"
+#include "puma560/io/data_file.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/model_check/check_dh.hpp"
+#include "puma560/output/atomic_file.hpp"
+#include "puma560/output/in_progress_marker.hpp"
+#include "puma560/output/printable.hpp"
 
 namespace puma::cli {
 
@@ -134,7 +134,7 @@ int run_check_dh(const ParsedArgs& args) {
     file_origin = *m;
   } else {
     file_text = std::string(embedded_model_json());
-    file_origin = "<embedded lib/model/puma560_akb.json>";
+    file_origin = "<embedded lib/puma560/model/puma560_akb.json>";
   }
   DataEntries reference = reference_entries();
   std::string reference_origin = reference_description();
@@ -163,7 +163,7 @@ const Command& check_dh_command() {
   static const Command c{
       {"check-dh",
        "guard: a model data file against the published DH table and parameters",
-       "Checks a model data file (default: the embedded lib/model/puma560_akb.json) the\n"
+       "Checks a model data file (default: the embedded lib/puma560/model/puma560_akb.json) the\n"
        "way a CI guard would, and prints every difference:\n"
        "  data_file         the file parses and passes the loader's validation\n"
        "  values            every numeric entry (DH table, joint and torque limits, masses,\n"
@@ -179,7 +179,7 @@ const Command& check_dh_command() {
        "                    and wrist loci of the reference table, and the elbow angle\n"
        "                    atan2(d4, a3) and shoulder radius |d2 + d3| match (1e-12)\n"
        "The reference is thesis Table 1.1 with the Armstrong-Khatib-Burdick 1986 parameters\n"
-       "as tabulated by Corke, typed by hand in lib/model_check/reference_values.cpp, or\n"
+       "as tabulated by Corke, typed by hand in lib/puma560/model_check/reference_values.cpp, or\n"
        "--reference FILE (another valid data file, e.g. your calibrated model).",
        {model_option(),
         {"--reference", OptionKind::value, "FILE",

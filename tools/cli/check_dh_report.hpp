@@ -5,7 +5,7 @@
 #include <string>
 
 #include "json_output.hpp"
-#include "model_check/check_dh.hpp"
+#include "puma560/model_check/check_dh.hpp"
 
 namespace puma::cli {
 

@@ -4,14 +4,14 @@
 #include <filesystem>
 #include <numbers>
 
-#include "output/printable.hpp"
+#include "puma560/output/printable.hpp"
 
 namespace puma::cli {
 
 OptionSpec model_option() {
   return {"--model", OptionKind::value, "FILE",
           "read the model data from FILE (format puma560-model/1, like\n"
-          "lib/model/puma560_akb.json; a regular file of at most 16 MiB, each\n"
+          "lib/puma560/model/puma560_akb.json; a regular file of at most 16 MiB, each\n"
           "key known and given once) instead of the embedded model"};
 }
 

@@ -7,8 +7,8 @@
 #include <Eigen/Core>
 
 #include "args.hpp"
-#include "kinematics/kinematic_parameters.hpp"
-#include "model/model.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::cli {
 

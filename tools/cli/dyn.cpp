@@ -6,14 +6,14 @@
 
 #include "command.hpp"
 #include "common_options.hpp"
-#include "dynamics/coriolis.hpp"
-#include "dynamics/dynamic_model.hpp"
-#include "dynamics/forward_dynamics.hpp"
-#include "dynamics/friction.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
 #include "json_output.hpp"
-#include "kinematics/jacobian.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/friction.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 #include "text_output.hpp"
 
 namespace puma::cli {

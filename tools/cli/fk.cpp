@@ -5,8 +5,8 @@
 #include "command.hpp"
 #include "common_options.hpp"
 #include "json_output.hpp"
-#include "kinematics/euler_zyz.hpp"
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/euler_zyz.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 #include "text_output.hpp"
 
 namespace puma::cli {

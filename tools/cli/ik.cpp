@@ -9,7 +9,7 @@
 #include "command.hpp"
 #include "common_options.hpp"
 #include "json_output.hpp"
-#include "kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
 #include "text_output.hpp"
 
 namespace puma::cli {

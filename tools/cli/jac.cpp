@@ -6,9 +6,9 @@
 #include "command.hpp"
 #include "common_options.hpp"
 #include "json_output.hpp"
-#include "kinematics/differential_inverse.hpp"
-#include "kinematics/jacobian.hpp"
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/differential_inverse.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/kinematics/singularities.hpp"
 #include "text_output.hpp"
 
 namespace puma::cli {

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "command.hpp"
-#include "model/model.hpp"
-#include "output/atomic_file.hpp"
-#include "output/printable.hpp"
-#include "output/standard_streams.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/output/atomic_file.hpp"
+#include "puma560/output/printable.hpp"
+#include "puma560/output/standard_streams.hpp"
+#include "puma560/scenario/scenario.hpp"
 
 namespace {
 

@@ -19,15 +19,15 @@
 #include "command.hpp"
 #include "common_options.hpp"
 #include "json_output.hpp"
-#include "model/data_directory.hpp"
-#include "model/model.hpp"
-#include "model_check/check_dh.hpp"
-#include "output/atomic_file.hpp"
-#include "output/in_progress_marker.hpp"
-#include "output/printable.hpp"
+#include "puma560/model/data_directory.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/model_check/check_dh.hpp"
+#include "puma560/output/atomic_file.hpp"
+#include "puma560/output/in_progress_marker.hpp"
+#include "puma560/output/printable.hpp"
+#include "puma560/scenario/scenario.hpp"
 #include "report_document.hpp"
 #include "report_steps.hpp"
-#include "scenario/scenario.hpp"
 #include "verification.hpp"
 
 namespace puma::cli {
@@ -141,7 +141,7 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
       o.exit_code = all_checks_pass(summary) ? 0 : 1;
     } else if (step.runner == StepRunner::builtin_check_dh) {
       const DhCheckReport r =
-          check_dh(embedded_model_json(), "<embedded lib/model/puma560_akb.json>",
+          check_dh(embedded_model_json(), "<embedded lib/puma560/model/puma560_akb.json>",
                    reference_entries(), reference_description());
       write_file_atomically(dir / "check_dh.json", dump_json(check_dh_json(r)));
       write_file_atomically(dir / "check_dh.md", check_dh_markdown(r));

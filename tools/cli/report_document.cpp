@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "markdown_html.hpp"
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::cli {
 

@@ -1,14 +1,14 @@
-// puma sim: run one scenario file (a thesis experiment, lib/scenario) through the closed-loop
-// simulator with its hybrid controller, and write the CSV trace and the summary JSON
-// (lib/experiment). Deterministic: the same file gives byte-identical output.
+// puma sim: run one scenario file (a thesis experiment, lib/puma560/scenario) through the
+// closed-loop simulator with its hybrid controller, and write the CSV trace and the summary JSON
+// (lib/puma560/experiment). Deterministic: the same file gives byte-identical output.
 #include <filesystem>
 #include <iostream>
 
 #include "command.hpp"
 #include "common_options.hpp"
-#include "experiment/experiment.hpp"
-#include "output/atomic_file.hpp"
-#include "output/in_progress_marker.hpp"
+#include "puma560/experiment/experiment.hpp"
+#include "puma560/output/atomic_file.hpp"
+#include "puma560/output/in_progress_marker.hpp"
 
 namespace puma::cli {
 

@@ -11,12 +11,12 @@
 #include <random>
 #include <vector>
 
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/jacobian.hpp"
-#include "kinematics/kinematic_parameters.hpp"
-#include "kinematics/rotation_error.hpp"
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
+#include "puma560/kinematics/rotation_error.hpp"
+#include "puma560/kinematics/singularities.hpp"
 #include "verification_support.hpp"
 
 namespace puma::cli {

@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "json_output.hpp"
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::cli {
 

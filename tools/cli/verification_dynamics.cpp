@@ -1,4 +1,4 @@
-// The dynamics checks of `puma verify`: each algorithm of lib/dynamics against another one
+// The dynamics checks of `puma verify`: each algorithm of lib/puma560/dynamics against another one
 // or against finite differences, at seeded random states (q inside the joint limits, qd
 // and qdd in a box), and a free-motion integration that must conserve energy.
 #include <Eigen/Cholesky>
@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/dynamic_model.hpp"
-#include "dynamics/forward_dynamics.hpp"
-#include "dynamics/friction.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "dynamics/regressor.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/friction.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/regressor.hpp"
 #include "verification_support.hpp"
 
 namespace puma::cli {
@@ -316,7 +316,7 @@ Json check_regressor(const DynamicModel& base, const std::vector<DynamicState>& 
   d["worst_state"] = state_json(states[rel.state]);
   return check(
       "dyn_regressor", "Regressor: Y(q, qd, qdd) chi = RNE (friction off)",
-      "linearity in the inertial parameters (lib/dynamics/regressor.hpp)",
+      "linearity in the inertial parameters (lib/puma560/dynamics/regressor.hpp)",
       "max |Y chi - RNE| / max |Y||chi|", rel.value, kIdentityTolerance,
       rel.value <= kIdentityTolerance,
       std::to_string(states.size()) + " states, " + std::to_string(kParameterCount) + " parameters",

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "args.hpp"
-#include "output/atomic_file.hpp"
+#include "puma560/output/atomic_file.hpp"
 #include "verification.hpp"
 
 namespace puma::cli {

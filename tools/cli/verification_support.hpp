@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "json_output.hpp"
-#include "model/model.hpp"
+#include "puma560/model/model.hpp"
 #include "verification.hpp"
 
 namespace puma::cli {

@@ -4,8 +4,8 @@
 
 #include "command.hpp"
 #include "common_options.hpp"
-#include "output/in_progress_marker.hpp"
-#include "output/printable.hpp"
+#include "puma560/output/in_progress_marker.hpp"
+#include "puma560/output/printable.hpp"
 #include "verification.hpp"
 
 namespace puma::cli {

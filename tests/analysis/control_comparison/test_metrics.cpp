@@ -1,14 +1,14 @@
-// The comparison's trace metrics (comparison.hpp) against lib/experiment's ExperimentSummary
-// on the same run of a thesis controller: the two are computed independently (from the raw
-// simulator trace here, from the experiment rows there) and must agree.
+// The comparison's trace metrics (comparison.hpp) against lib/puma560/experiment's
+// ExperimentSummary on the same run of a thesis controller: the two are computed independently
+// (from the raw simulator trace here, from the experiment rows there) and must agree.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "comparison.hpp"
-#include "control/pushed_reference.hpp"
-#include "control/task_joint_reference.hpp"
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/control/pushed_reference.hpp"
+#include "puma560/control/task_joint_reference.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 
 using namespace puma;
 using namespace puma::analysis;

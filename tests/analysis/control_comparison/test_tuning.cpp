@@ -1,10 +1,10 @@
 // The tuning rule of control_comparison (analysis/control_comparison/tuning.hpp) against the
 // closed loop itself: each structure built with the rule's gains, at rest at the task's contact
 // pose q_c on the exact model (friction off: its smooth sign at rest is a stiff damper), the
-// loop plant + controller linearised by central differences (lib/sim/closed_loop_linearisation),
-// and its eigenvalues compared with the roots the rule states (proofs/chapter2_structures.md
-// §6). The oracle is independent of the rule's algebra: the linearisation knows only the
-// controllers' torque laws and the plant's forward dynamics.
+// loop plant + controller linearised by central differences
+// (lib/puma560/sim/closed_loop_linearisation), and its eigenvalues compared with the roots the rule
+// states (proofs/chapter2_structures.md §6). The oracle is independent of the rule's algebra: the
+// linearisation knows only the controllers' torque laws and the plant's forward dynamics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,17 +14,17 @@
 #include <Eigen/Eigenvalues>
 
 #include "comparison.hpp"
-#include "control/active_stiffness_controller.hpp"
-#include "control/adaptive_slotine_li_controller.hpp"
-#include "control/computed_torque_controller.hpp"
-#include "control/decentralised_pid.hpp"
-#include "control/external_hybrid_controller.hpp"
-#include "control/hold_reference.hpp"
-#include "control/impedance_controller.hpp"
-#include "control/joint_reference.hpp"
-#include "control/raibert_craig_controller.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "sim/closed_loop_linearisation.hpp"
+#include "puma560/control/active_stiffness_controller.hpp"
+#include "puma560/control/adaptive_slotine_li_controller.hpp"
+#include "puma560/control/computed_torque_controller.hpp"
+#include "puma560/control/decentralised_pid.hpp"
+#include "puma560/control/external_hybrid_controller.hpp"
+#include "puma560/control/hold_reference.hpp"
+#include "puma560/control/impedance_controller.hpp"
+#include "puma560/control/joint_reference.hpp"
+#include "puma560/control/raibert_craig_controller.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/sim/closed_loop_linearisation.hpp"
 #include "tuning.hpp"
 
 using namespace puma;

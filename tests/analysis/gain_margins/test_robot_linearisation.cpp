@@ -13,8 +13,8 @@
 #include "confirmation.hpp"
 #include "force_gain_scaling.hpp"
 #include "linear_loop.hpp"
+#include "puma560/scenario/scenario.hpp"
 #include "robot_linearisation.hpp"
-#include "scenario/scenario.hpp"
 #include "sweep.hpp"
 
 using namespace puma;

@@ -1,10 +1,10 @@
 // The robot linearisation and the sweep under the three sensor readings, against the simulator:
-// the closed loop of the assembled model (assemble_force_loop) equals lib/sim's own closed-loop
-// linearisation (lib/sim/closed_loop_linearisation.hpp) for the readings of the state, and, for
-// the (1.85) reading of a moving mass, the central-difference Jacobian of the closed loop with
-// the sensor's algebraic loop solved the way lib/sim solves it, and a full simulator run from the
-// equilibrium. The reading analysed is the one the scenario sets (Scenario structs and a
-// temporary scenario folder).
+// the closed loop of the assembled model (assemble_force_loop) equals lib/puma560/sim's own
+// closed-loop linearisation (lib/puma560/sim/closed_loop_linearisation.hpp) for the readings of the
+// state, and, for the (1.85) reading of a moving mass, the central-difference Jacobian of the
+// closed loop with the sensor's algebraic loop solved the way lib/puma560/sim solves it, and a full
+// simulator run from the equilibrium. The reading analysed is the one the scenario sets (Scenario
+// structs and a temporary scenario folder).
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -19,12 +19,12 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "linear_loop.hpp"
+#include "puma560/scenario/scenario.hpp"
+#include "puma560/sim/closed_loop_linearisation.hpp"
+#include "puma560/sim/simulate.hpp"
 #include "robot_linearisation.hpp"
 #include "run_program.hpp"
-#include "scenario/scenario.hpp"
 #include "sensor_reading.hpp"
-#include "sim/closed_loop_linearisation.hpp"
-#include "sim/simulate.hpp"
 #include "sweep.hpp"
 
 using namespace puma;
@@ -46,7 +46,7 @@ Experiment planar_dnl(SensorReading r) {
 }
 
 // The closed-loop rates (q_dot, q_dd, z') on the free joints with the (1.85) reading solved as
-// lib/sim's close_sensor_loop does: the law is affine in the reading, so two evaluations of
+// lib/puma560/sim's close_sensor_loop does: the law is affine in the reading, so two evaluations of
 // F -> f_m(Gamma(F)) - F give the fixed point.
 Eigen::VectorXd rates_with_sensor_loop(const OperatingSetup& s, const Eigen::VectorXd& x) {
   const auto& free = s.plant.free_joints;
@@ -137,9 +137,9 @@ class StartedController final : public Controller {
 }  // namespace
 
 // For the readings of the state (rigid surface, moving mass read as k_e delta) the assembled
-// model's closed loop is lib/sim's linearisation of the closed loop; for (1.85) it is the
-// closed loop with the sensor loop solved (lib/sim's closed_loop_linearisation reads k_e delta
-// and does not apply). The readings give three different loops, and only (1.85) has a reading
+// model's closed loop is lib/puma560/sim's linearisation of the closed loop; for (1.85) it is the
+// closed loop with the sensor loop solved (lib/puma560/sim's closed_loop_linearisation reads k_e
+// delta and does not apply). The readings give three different loops, and only (1.85) has a reading
 // that depends on the torque.
 TEST(RobotSensorReadings, ClosedLoopIsTheSimulatorsUnderEachReading) {
   std::vector<Eigen::MatrixXd> closed;
@@ -172,8 +172,8 @@ TEST(RobotSensorReadings, ClosedLoopIsTheSimulatorsUnderEachReading) {
   EXPECT_GT(relative_difference(closed[2], closed[1]), 1e-4);
 }
 
-// The (1.85) model against lib/sim itself: the robot started at the equilibrium with the force
-// integral kicked, simulated (the sensor's loop solved exactly at every evaluation), follows
+// The (1.85) model against lib/puma560/sim itself: the robot started at the equilibrium with the
+// force integral kicked, simulated (the sensor's loop solved exactly at every evaluation), follows
 // the linear model's prediction of the reading.
 TEST(RobotSensorReadings, InteractionReadingModelPredictsTheSimulatedForce) {
   const Experiment e = planar_dnl(SensorReading::moving_mass_interaction);

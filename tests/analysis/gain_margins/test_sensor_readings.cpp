@@ -1,9 +1,9 @@
-// The point-mass force loop under the three sensor readings lib/sim simulates (rigid surface,
-// moving mass read as k_e delta, moving mass read by (1.85)), against oracles that do not come
-// from the code under test: the polynomials typed out from proofs/gain_margins.md, a state-space
-// model built here from the physical equations (the reading's algebraic loop solved as a 2 x 2
-// linear system), the Routh closed forms typed out, and a hand-rolled sampled-data simulation
-// that solves the (1.85) loop at every sample as lib/sim does.
+// The point-mass force loop under the three sensor readings lib/puma560/sim simulates (rigid
+// surface, moving mass read as k_e delta, moving mass read by (1.85)), against oracles that do not
+// come from the code under test: the polynomials typed out from proofs/gain_margins.md, a
+// state-space model built here from the physical equations (the reading's algebraic loop solved as
+// a 2 x 2 linear system), the Routh closed forms typed out, and a hand-rolled sampled-data
+// simulation that solves the (1.85) loop at every sample as lib/puma560/sim does.
 #include <array>
 #include <cmath>
 #include <complex>
@@ -267,8 +267,8 @@ TEST(SensorReadings, GainReductionMarginIsTheRouthKappaUnderEachReading) {
 }
 
 // The sampled (1.85) loop against a hand-rolled sampled-data simulation: at each sample the
-// reading and the torque are solved together (the 2 x 2 system, as lib/sim's fixed point), held,
-// and the plant (robot + environment mass) is integrated finely by RK4 to the next sample.
+// reading and the torque are solved together (the 2 x 2 system, as lib/puma560/sim's fixed point),
+// held, and the plant (robot + environment mass) is integrated finely by RK4 to the next sample.
 TEST(SensorReadings, SampledInteractionLoopMatchesAZeroOrderHoldSimulation) {
   PointMassLoop p = thesis(12, SensorReading::moving_mass_interaction);
   p.k_e_N_m = 2e4;

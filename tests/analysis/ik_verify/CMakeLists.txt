@@ -1,4 +1,4 @@
-# ik_verify: the numeric inverse kinematics (lib/kinematics/numeric_inverse_kinematics), the
+# ik_verify: the numeric inverse kinematics (lib/puma560/kinematics/numeric_inverse_kinematics), the
 # sweep's generators and per-pose classification on hand-made cases, and the program end to
 # end (a smoke run, byte-identical output across thread counts, bad input).
 puma_add_test(NAME ik_verify_tests LABELS analysis

@@ -10,7 +10,7 @@
 
 #include "ik_report.hpp"
 #include "ik_sweep.hpp"
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/singularities.hpp"
 
 namespace puma::ik_verify {
 namespace {

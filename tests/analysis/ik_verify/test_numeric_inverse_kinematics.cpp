@@ -1,14 +1,14 @@
-// The numeric inverse kinematics (lib/kinematics/numeric_inverse_kinematics.hpp), the oracle
-// of ik_verify: it must find every solution the closed form has, and only those, on its own.
+// The numeric inverse kinematics (lib/puma560/kinematics/numeric_inverse_kinematics.hpp), the
+// oracle of ik_verify: it must find every solution the closed form has, and only those, on its own.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include "kinematics/inverse_kinematics.hpp"
-#include "kinematics/numeric_inverse_kinematics.hpp"
-#include "model/model.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma {
 namespace {

@@ -1,4 +1,4 @@
-# lyapunov_check: the templated dynamics against lib/dynamics, the interval enclosures (sin/cos,
+# lyapunov_check: the templated dynamics against lib/puma560/dynamics, the interval enclosures (sin/cos,
 # A, g, Christoffel symbols over boxes, eigenvalue and norm bounds), the Slotine-Li regressor,
 # the detectors (a wrong C, a flipped K_D sign), and the program end to end (smoke run,
 # byte-identical JSON across thread counts, bad input).

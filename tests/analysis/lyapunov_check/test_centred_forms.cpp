@@ -1,7 +1,8 @@
 // The centred forms and the Cholesky eigenvalue certificate behind the certified bounds:
-//  - both formulations of the templated dynamics (link frames, frame 0) agree with lib/dynamics;
+//  - both formulations of the templated dynamics (link frames, frame 0) agree with
+//  lib/puma560/dynamics;
 //  - on random small boxes the centred forms f(c) + sum_k [df/dq_k](box) [q_k - c_k] of A, g and
-//    the Christoffel matrices enclose lib/dynamics' values at random points of the box (an
+//    the Christoffel matrices enclose lib/puma560/dynamics' values at random points of the box (an
 //    independent algorithm), and [dGamma_k/dq_l](box) encloses central differences of lib's
 //    Gamma_k at interior points (to the difference's own error);
 //  - on small boxes the centred form is much narrower than the natural interval extension;
@@ -14,11 +15,11 @@
 #include <Eigen/Eigenvalues>
 
 #include "centred_forms.hpp"
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
 #include "interval_matrix.hpp"
-#include "model/model.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/model/model.hpp"
 
 namespace {
 
@@ -92,7 +93,7 @@ TEST(CentredForms, EncloseTheLibraryOnRandomSmallBoxes) {
   const Model& model = default_model();
   const DynamicModel dm = dynamic_model(model);
   std::mt19937_64 rng(12);
-  const double slack = 1e-12;  // lib/dynamics' own rounding
+  const double slack = 1e-12;  // lib/puma560/dynamics' own rounding
   for (int n = 0; n < 12; ++n) {
     const RandomBox b = random_box(model, rng, n < 6 ? 0.05 : 0.3);
     const MatrixCentredForm A = inertia_centred_form<4>(dm, b.box, b.centre);

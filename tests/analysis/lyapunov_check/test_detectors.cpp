@@ -4,10 +4,10 @@
 // passes both.
 #include <gtest/gtest.h>
 
-#include "dynamics/coriolis.hpp"
-#include "model/model.hpp"
 #include "passive_runs.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/model/model.hpp"
+#include "puma560/scenario/scenario.hpp"
 #include "skew_check.hpp"
 #include "templated_dynamics.hpp"
 

@@ -9,9 +9,9 @@
 #include <Eigen/SVD>
 
 #include "certified_bounds.hpp"
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "model/model.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/model/model.hpp"
 #include "templated_dynamics.hpp"
 
 namespace {
@@ -65,7 +65,7 @@ TEST(IntervalEnclosures, BoxEvaluationsEncloseTheLibraryAtPointsInside) {
       const Matrix6 Al = joint_space_inertia(dm, q);
       const JointVector gl = gravity_torque(dm, q);
       const auto Gl = christoffel_symbols(dm, q);
-      const double slack = 1e-12;  // lib/dynamics' own rounding
+      const double slack = 1e-12;  // lib/puma560/dynamics' own rounding
       for (int i = 0; i < 6; ++i) {
         EXPECT_LE(g[i].lower() - slack * 100, gl[i]);
         EXPECT_GE(g[i].upper() + slack * 100, gl[i]);

@@ -1,13 +1,13 @@
-// The templated dynamics (double) against lib/dynamics at random states: A(q) (CRBA), g(q)
+// The templated dynamics (double) against lib/puma560/dynamics at random states: A(q) (CRBA), g(q)
 // (Newton-Euler), the Christoffel symbols (lib's momentum-gradient construction), and the
 // Slotine-Li regressor against A a + C v + g.
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "model/model.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/model/model.hpp"
 #include "slotine_li.hpp"
 #include "templated_dynamics.hpp"
 

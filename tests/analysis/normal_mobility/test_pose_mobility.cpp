@@ -7,10 +7,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "dynamics/dynamic_model.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "model/model.hpp"
 #include "pose_mobility.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/model/model.hpp"
 
 namespace puma::normal_mobility {
 namespace {

@@ -13,14 +13,14 @@
 
 #include <Eigen/Dense>
 
-#include "control/task_coordinates.hpp"
-#include "control/task_reference.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "experiment/experiment.hpp"
-#include "scenario/scenario.hpp"
-#include "sim/plant.hpp"
+#include "puma560/control/task_coordinates.hpp"
+#include "puma560/control/task_reference.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/experiment/experiment.hpp"
+#include "puma560/scenario/scenario.hpp"
+#include "puma560/sim/plant.hpp"
+#include "puma560/trajectory/reachability.hpp"
 #include "sphere_placement.hpp"
-#include "trajectory/reachability.hpp"
 
 namespace puma::normal_mobility {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "determinant_check.hpp"
-#include "kinematics/singularities.hpp"
+#include "puma560/kinematics/singularities.hpp"
 #include "singular_curves.hpp"
 
 namespace puma::singularity_map {

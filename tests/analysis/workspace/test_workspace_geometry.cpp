@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "analytic.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/inverse_kinematics.hpp"
-#include "model/model.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/model/model.hpp"
 #include "reachability.hpp"
 #include "sampling.hpp"
 #include "workspace.hpp"

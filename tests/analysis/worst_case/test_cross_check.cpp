@@ -7,11 +7,11 @@
 #include <cmath>
 
 #include "cross_check.hpp"
-#include "dynamics/coriolis.hpp"
-#include "dynamics/joint_space_inertia.hpp"
 #include "ipopt_confirm.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "scenario/scenario.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/scenario/scenario.hpp"
 #include "search.hpp"
 #include "states.hpp"
 

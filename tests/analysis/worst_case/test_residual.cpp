@@ -6,14 +6,14 @@
 
 #include <memory>
 
-#include "control/hybrid_controller.hpp"
-#include "dynamics/coriolis.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "dynamics/joint_space_inertia.hpp"
-#include "dynamics/model_error.hpp"
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/control/hybrid_controller.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/model_error.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/sim/plant.hpp"
 #include "residual.hpp"
-#include "sim/plant.hpp"
 #include "states.hpp"
 
 namespace puma::worst_case {

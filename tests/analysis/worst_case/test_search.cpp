@@ -9,9 +9,9 @@
 
 #include "cross_check.hpp"
 #include "ipopt_confirm.hpp"
-#include "kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/sim/plant.hpp"
 #include "search.hpp"
-#include "sim/plant.hpp"
 
 namespace puma::worst_case {
 namespace {

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <exception>
 
-#include "dynamics/dynamic_model.hpp"
-#include "dynamics/inverse_dynamics.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "kinematics/kinematic_parameters.hpp"
-#include "model/build_info.hpp"
-#include "model/model.hpp"
+#include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/kinematics/kinematic_parameters.hpp"
+#include "puma560/model/build_info.hpp"
+#include "puma560/model/model.hpp"
 
 namespace {
 

@@ -1,0 +1,57 @@
+#include "puma560/control/active_stiffness_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "puma560/control/compliance_jacobian.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/sim/plant.hpp"
+
+namespace puma {
+
+ActiveStiffnessController::ActiveStiffnessController(
+    DynamicModel estimate, std::vector<int> free_joints, ControlSpace space,
+    const Eigen::Matrix3d& R_c0, std::shared_ptr<const JointReference> reference,
+    Eigen::VectorXd K_c, Eigen::VectorXd K_v)
+    : ActiveStiffnessController(std::move(estimate), std::move(free_joints), space, R_c0,
+                                std::move(reference), diagonal_gain(K_c), diagonal_gain(K_v)) {}
+
+ActiveStiffnessController::ActiveStiffnessController(
+    DynamicModel estimate, std::vector<int> free_joints, ControlSpace space,
+    const Eigen::Matrix3d& R_c0, std::shared_ptr<const JointReference> reference,
+    Eigen::MatrixXd K_c, Eigen::MatrixXd K_v)
+    : estimate_(std::move(estimate)),
+      free_joints_(std::move(free_joints)),
+      space_(space),
+      R_c0_(R_c0),
+      reference_(std::move(reference)),
+      K_c_(std::move(K_c)),
+      K_v_(std::move(K_v)) {
+  if (!reference_) throw std::invalid_argument("active stiffness: no joint reference");
+  const bool planar = space_ == ControlSpace::planar;
+  if (free_joints_ != (planar ? kPlanarFreeJoints : kAllJoints)) {
+    throw std::invalid_argument("active stiffness: free joints do not fit the space");
+  }
+  validate_gain_matrix(K_c_, planar ? 3 : 6, false, "active stiffness", "K_c");
+  validate_gain_matrix(K_v_, static_cast<Eigen::Index>(free_joints_.size()), false,
+                       "active stiffness", "K_v");
+}
+
+Eigen::MatrixXd ActiveStiffnessController::joint_stiffness(double t_s) const {
+  const JointReferenceSample d = reference_->sample(t_s);
+  const Eigen::MatrixXd J = compliance_jacobian(estimate_.kinematics, space_, R_c0_, d.q_rad);
+  return J.transpose() * K_c_ * J;  // Thesis (2.12)
+}
+
+JointVector ActiveStiffnessController::torque(const ControllerInput& in) const {
+  const JointReferenceSample d = reference_->sample(in.t_s);
+  const Eigen::MatrixXd K_q = joint_stiffness(in.t_s);
+  const Eigen::VectorXd e = (d.q_rad - in.q_rad)(free_joints_);
+  const Eigen::VectorXd e_dot = (d.qd_rad_s - in.qd_rad_s)(free_joints_);
+  const JointVector Q = gravity_torque(estimate_, in.q_rad);
+  JointVector out = JointVector::Zero();
+  out(free_joints_) = K_q * e + K_v_ * e_dot + Q(free_joints_);  // Thesis (2.13)
+  return out;
+}
+
+}  // namespace puma

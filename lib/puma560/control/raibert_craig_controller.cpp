@@ -1,0 +1,107 @@
+#include "puma560/control/raibert_craig_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/SVD>
+
+#include "puma560/control/force_loop.hpp"
+#include "puma560/control/gain_matrix.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/sim/plant.hpp"
+
+namespace puma {
+
+Eigen::MatrixXd selection_map(const Eigen::MatrixXd& J_c, const Eigen::VectorXd& selection,
+                              SelectionInverse inverse, double min_singular_value) {
+  const Eigen::MatrixXd S = selection.asDiagonal();
+  const Eigen::MatrixXd B =
+      inverse == SelectionInverse::jacobian_inverse ? J_c : Eigen::MatrixXd(S * J_c);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  const Eigen::Index rank = std::lround(selection.cwiseAbs().sum());  // S is 0/1 diagonal
+  const Eigen::Index needed = inverse == SelectionInverse::jacobian_inverse ? sv.size() : rank;
+  if (needed > 0 && !(sv[needed - 1] > min_singular_value)) {
+    throw std::domain_error(std::string("Raibert-Craig controller: ") +
+                            (inverse == SelectionInverse::jacobian_inverse ? "J_c" : "S J_c") +
+                            " is singular (sigma = " + std::to_string(sv[needed - 1]) + ")");
+  }
+  Eigen::MatrixXd Binv = Eigen::MatrixXd::Zero(B.cols(), B.rows());
+  for (Eigen::Index k = 0; k < needed; ++k) {
+    Binv += svd.matrixV().col(k) * (svd.matrixU().col(k).transpose() / sv[k]);
+  }
+  // Fig. 2.11: J_c^-1 S.  (2.20): (S J_c)^+ S = (S J_c)^+ (S^2 = S, and (S J_c)^+ = (S J_c)^+ S).
+  return Binv * S;
+}
+
+RaibertCraigController::RaibertCraigController(DynamicModel estimate, std::vector<int> free_joints,
+                                               std::shared_ptr<const TaskReference> reference,
+                                               JointPdGains gains, ForceLoopGains force_gains,
+                                               SelectionInverse inverse,
+                                               RaibertCraigOptions options)
+    : RaibertCraigController(
+          std::move(estimate), free_joints, std::move(reference),
+          JointPdMatrixGains{diagonal_gain(gains.Kp_N_m_rad), diagonal_gain(gains.Kv_N_m_s_rad)},
+          force_gains, inverse, options) {}
+
+RaibertCraigController::RaibertCraigController(DynamicModel estimate, std::vector<int> free_joints,
+                                               std::shared_ptr<const TaskReference> reference,
+                                               JointPdMatrixGains gains, ForceLoopGains force_gains,
+                                               SelectionInverse inverse,
+                                               RaibertCraigOptions options)
+    : estimate_(std::move(estimate)),
+      free_joints_(std::move(free_joints)),
+      reference_(std::move(reference)),
+      gains_(std::move(gains)),
+      force_(force_gains),
+      inverse_(inverse),
+      options_(options) {
+  if (!reference_) throw std::invalid_argument("Raibert-Craig controller: no task reference");
+  const bool planar = reference_->space() == ControlSpace::planar;
+  if (free_joints_ != (planar ? kPlanarFreeJoints : kAllJoints)) {
+    throw std::invalid_argument("Raibert-Craig controller: free joints do not fit the task space");
+  }
+  const auto n = static_cast<Eigen::Index>(free_joints_.size());
+  validate_gain_matrix(gains_.Kp_N_m_rad, n, true, "Raibert-Craig controller", "Kp");
+  validate_gain_matrix(gains_.Kv_N_m_s_rad, n, true, "Raibert-Craig controller", "Kv");
+}
+
+Eigen::MatrixXd RaibertCraigController::selection_map(const ControllerInput& in) const {
+  const ReferenceSample ref = reference_->sample(in.t_s);
+  const TaskCoordinates c = task_coordinates(
+      estimate_.kinematics, free_joints_, reference_->space(), ref, in.q_rad, in.qd_rad_s, false);
+  return puma::selection_map(c.P * c.J, c.selection, inverse_, options_.min_singular_value);
+}
+
+JointVector RaibertCraigController::torque(const ControllerInput& in) const {
+  const ReferenceSample ref = reference_->sample(in.t_s);
+  const TaskCoordinates c = task_coordinates(
+      estimate_.kinematics, free_joints_, reference_->space(), ref, in.q_rad, in.qd_rad_s, false);
+  const Eigen::MatrixXd M =
+      puma::selection_map(c.P * c.J, c.selection, inverse_, options_.min_singular_value);
+  const Eigen::VectorXd dq = M * c.e_c();  // Fig. 2.11 / (2.20): joint-space error
+  const Eigen::VectorXd dq_dot = M * c.e_c_dot();
+  JointVector tau = gravity_torque(estimate_, in.q_rad);  // Q of (2.13): gravity compensation
+  tau(free_joints_) += gains_.Kp_N_m_rad * dq + gains_.Kv_N_m_s_rad * dq_dot;
+  if (options_.compensate_measured_force) {
+    tau(free_joints_) += c.J_0E.transpose() * in.measured_wrench_0E;
+  }
+  if (c.mode == ControlMode::contact) {
+    const Eigen::VectorXd Jn = (c.P.row(c.normal_row) * c.J).transpose();
+    const double integral = in.state.empty() ? 0.0 : in.state[0];
+    tau(free_joints_) += Jn * force_loop_command_N(force_, in.measured_force_N,
+                                                   Jn.dot(in.qd_rad_s(free_joints_)), integral);
+  }
+  JointVector out = JointVector::Zero();
+  out(free_joints_) = tau(free_joints_);
+  return out;
+}
+
+void RaibertCraigController::state_rate(const ControllerInput& in, std::span<double> rate) const {
+  const ReferenceSample ref = reference_->sample(in.t_s);
+  rate[0] = force_integral_rate_N(force_, ref.mode == ControlMode::contact, in.in_contact,
+                                  in.measured_force_N);
+}
+
+}  // namespace puma

@@ -1,0 +1,105 @@
+#include "puma560/control/task_reference.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace puma {
+
+namespace {
+
+// [w]x, so that d/dt R_0E = [w]x R_0E for w in frame 0.
+Eigen::Matrix3d skew(const Eigen::Vector3d& w) noexcept {
+  Eigen::Matrix3d S;
+  S << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+  return S;
+}
+
+// The corners of a bang-bang profile: start, end of acceleration, start of deceleration, end.
+void append_corners(const BangBangProfile& p, std::vector<double>& out) {
+  const double t0 = p.start_time_s, t1 = p.acceleration_time_s, T = p.duration_s;
+  for (double t : {t0, t0 + t1, t0 + T - t1, t0 + T}) out.push_back(t);
+}
+
+std::vector<double> sorted_unique(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+}  // namespace
+
+Eigen::Matrix3d planar_compliance_rotation(const ContactPlane& plane) noexcept {
+  Eigen::Matrix3d R;
+  R.row(0) = plane.tangent_0.transpose();
+  R.row(1) = -Eigen::Vector3d::UnitY().transpose();
+  R.row(2) = -plane.normal_0.transpose();
+  return R;
+}
+
+PlanarTaskReference::PlanarTaskReference(PlanarTrajectory trajectory)
+    : traj_(trajectory), R_c0_(planar_compliance_rotation(planar_contact_plane(traj_))) {}
+
+ReferenceSample PlanarTaskReference::sample(double t_s) const {
+  ReferenceSample s;
+  s.desired = planar_task_sample(traj_, t_s).cartesian;
+  s.mode = t_s < traj_.contact_time_s ? ControlMode::free_motion : ControlMode::contact;
+  s.R_c0 = R_c0_;
+  s.R_c0_dot.setZero();
+  return s;
+}
+
+std::vector<double> PlanarTaskReference::switching_times() const {
+  std::vector<double> t;
+  append_corners(traj_.alpha, t);
+  append_corners(traj_.r, t);
+  t.push_back(traj_.contact_time_s);
+  return sorted_unique(std::move(t));
+}
+
+std::vector<double> SphereTaskReference::switching_times() const {
+  std::vector<double> t;
+  append_corners(traj_.approach, t);
+  append_corners(traj_.u, t);
+  append_corners(traj_.v, t);
+  t.push_back(traj_.contact_time_s);
+  return sorted_unique(std::move(t));
+}
+
+SphereTaskReference::SphereTaskReference(SphereTrajectory trajectory)
+    : traj_(std::move(trajectory)) {}
+
+ReferenceSample SphereTaskReference::sample(double t_s) const {
+  ReferenceSample s;
+  s.desired = sphere_task_sample(traj_, t_s);
+  s.mode = t_s < traj_.contact_time_s ? ControlMode::free_motion : ControlMode::contact;
+  // c = E^d: R_c0 = R_0E^d^T, d/dt R_0E^d^T = ([w]x R_0E^d)^T = -R_c0 [w]x.
+  s.R_c0 = s.desired.R_0E.transpose();
+  s.R_c0_dot = -s.R_c0 * skew(s.desired.w_0E_rad_s);
+  return s;
+}
+
+ConstantPoseReference::ConstantPoseReference(ControlSpace space, const Pose& X_0E) : space_(space) {
+  sample_.phase = TaskPhase::free_motion;
+  sample_.p_0E_m = X_0E.translation();
+  sample_.R_0E = X_0E.linear();
+  fill_euler_zyz(sample_);
+  if (space == ControlSpace::planar) {
+    const Eigen::Matrix3d& R = sample_.R_0E;
+    if (std::abs(R(1, 1) - 1.0) > 1e-9) {
+      throw std::invalid_argument(
+          "ConstantPoseReference: a planar pose must be a rotation about y0");
+    }
+  } else if (!sample_.euler_defined) {
+    throw std::invalid_argument(
+        "ConstantPoseReference: the pose is at the Z-Y-Z Euler singularity (sin beta = 0)");
+  }
+}
+
+ReferenceSample ConstantPoseReference::sample(double t_s) const {
+  ReferenceSample s;
+  s.desired = sample_;
+  s.desired.t_s = t_s;
+  return s;
+}
+
+}  // namespace puma

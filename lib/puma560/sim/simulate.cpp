@@ -1,0 +1,624 @@
+#include "puma560/sim/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+namespace puma {
+namespace {
+
+struct ContactChattering : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+namespace odeint = boost::numeric::odeint;
+using State = std::vector<double>;
+using Dopri5 = odeint::runge_kutta_dopri5<State>;
+using ControlledDopri5 = odeint::controlled_runge_kutta<Dopri5>;
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+bool all_finite(const State& x) {
+  return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+}
+
+// Everything the right-hand side computes at one (t, x), for the rates, the events and the log.
+struct Evaluation {
+  JointVector q, qd, tau;
+  ContactGeometry geo;
+  ControllerInput in;
+  PlantRates plant;
+};
+
+class Run {
+ public:
+  Run(const SimulationModel& sm, const Controller& ctl, const InitialState& x0,
+      const SimulationOptions& o)
+      : sm_(sm),
+        ctl_(ctl),
+        o_(o),
+        q_held_(x0.q_rad),
+        n_(static_cast<int>(sm.free_joints.size())),
+        m_(ctl.state_size()) {}
+
+  int size() const { return 2 * n_ + 2 + m_; }
+  int env_index() const { return 2 * n_; }
+  int ctl_index() const { return 2 * n_ + 2; }
+
+  State pack(const JointVector& q, const JointVector& qd, double xe, double xde,
+             const std::vector<double>& xc) const {
+    State x(static_cast<std::size_t>(size()));
+    for (int r = 0; r < n_; ++r) {
+      x[r] = q(sm_.free_joints[r]);
+      x[n_ + r] = qd(sm_.free_joints[r]);
+    }
+    x[env_index()] = xe;
+    x[env_index() + 1] = xde;
+    std::copy(xc.begin(), xc.end(), x.begin() + ctl_index());
+    return x;
+  }
+
+  void unpack(const State& x, JointVector& q, JointVector& qd) const {
+    q = q_held_;
+    qd.setZero();
+    for (int r = 0; r < n_; ++r) {
+      q(sm_.free_joints[r]) = x[r];
+      qd(sm_.free_joints[r]) = x[n_ + r];
+    }
+  }
+
+  std::vector<double> controller_state(const State& x) const {
+    return {x.begin() + ctl_index(), x.end()};
+  }
+
+  // What the controller sees at (t, x).
+  ControllerInput sense(const State& x, double t, const JointVector& q, const JointVector& qd,
+                        const ContactGeometry& geo) const {
+    ControllerInput in;
+    in.t_s = std::min(t, time_cap_);
+    in.q_rad = q;
+    in.qd_rad_s = qd;
+    in.in_contact = in_contact_;
+    in.outward_normal_0 = geo.pen.outward_normal_0;
+    set_reading(in, measured_force_N(sm_, std::min(t, time_cap_), geo, in_contact_));
+    in.penetration_m = geo.pen.delta_m;
+    in.penetration_rate_m_s = geo.pen.delta_dot_m_s;
+    in.state = std::span<const double>(x.data() + ctl_index(), static_cast<std::size_t>(m_));
+    return in;
+  }
+
+  static void set_reading(ControllerInput& in, double force_N) {
+    in.measured_force_N = force_N;
+    in.measured_wrench_0E.setZero();
+    in.measured_wrench_0E.head<3>() = -force_N * in.outward_normal_0;
+  }
+
+  bool sensor_in_the_loop() const {
+    return in_contact_ && sm_.environment && sensor_reads_acceleration(*sm_.environment);
+  }
+
+  // The plant under the torque `e.tau`, and the sensor's reading at that acceleration.
+  void plant_and_reading(Evaluation& e, const State& x, double t) const {
+    const double te = std::min(t, time_cap_);
+    e.plant = plant_rates(sm_, te, e.q, e.qd, e.geo, x[env_index()], x[env_index() + 1],
+                          in_contact_, e.tau);
+    if (sensor_in_the_loop())
+      set_reading(e.in, sensed_force_N(sm_, te, e.geo, in_contact_, e.plant.contact_force_N));
+  }
+
+  // (1.85) with a moving environment mass: the reading f_m depends on the acceleration, the
+  // acceleration on the torque and the torque on the reading. The controller's torque is
+  // affine in the reading (the hybrid laws are: J^T F_e and the bracket of (3.28)), so two
+  // evaluations give the fixed point F = f_m(Gamma(F)) exactly; a third checks it.
+  void close_sensor_loop(Evaluation& e, const State& x, double t) const {
+    auto residual = [&](double F) {
+      set_reading(e.in, F);
+      e.tau = ctl_.torque(e.in);
+      plant_and_reading(e, x, t);
+      return e.in.measured_force_N - F;
+    };
+    const double F0 = e.in.measured_force_N;
+    const double h0 = residual(F0);
+    const double h1 = residual(F0 + 1.0);
+    const double slope = h1 - h0;  // d(f_m - F)/dF
+    if (!(std::abs(slope) > 1e-12))
+      throw std::domain_error("the (1.85) force-sensor loop is singular (d f_m / dF = 1)");
+    const double F = F0 - h0 / slope;
+    const double h = residual(F);
+    if (!(std::abs(h) <= 1e-9 * std::max(1.0, std::abs(F))))
+      throw std::domain_error(
+          "the (1.85) force-sensor loop has no fixed point: the controller's torque is not "
+          "affine in the measured force");
+  }
+
+  Evaluation evaluate(const State& x, double t) const {
+    Evaluation e;
+    unpack(x, e.q, e.qd);
+    e.geo = contact_geometry(sm_, e.q, e.qd);
+    e.in = sense(x, t, e.q, e.qd, e.geo);
+    if (!sampled() && sensor_in_the_loop()) {
+      close_sensor_loop(e, x, t);
+      return e;
+    }
+    e.tau = sampled() ? held_tau_ : ctl_.torque(e.in);
+    plant_and_reading(e, x, t);
+    return e;
+  }
+
+  void rates(const State& x, State& dx, double t) const {
+    dx.resize(x.size());
+    if (!all_finite(x)) {
+      std::fill(dx.begin(), dx.end(), NAN);  // reported as divergence after the step
+      return;
+    }
+    const Evaluation e = evaluate(x, t);
+    for (int r = 0; r < n_; ++r) {
+      dx[r] = x[n_ + r];
+      dx[n_ + r] = e.plant.qdd_rad_s2(sm_.free_joints[r]);
+    }
+    dx[env_index()] = e.plant.env_xd_m_s;
+    dx[env_index() + 1] = e.plant.env_xdd_m_s2;
+    std::span<double> rate(dx.data() + ctl_index(), static_cast<std::size_t>(m_));
+    if (sampled()) {
+      std::copy(held_rate_.begin(), held_rate_.end(), rate.begin());
+    } else {
+      std::fill(rate.begin(), rate.end(), 0.0);
+      ctl_.state_rate(e.in, rate);
+    }
+  }
+
+  // Out of contact the gap delta - x (onset when it becomes > 0); in contact the force f
+  // (release when it becomes < 0).
+  double event_value(const State& x, double t) const {
+    if (!all_finite(x)) return NAN;
+    const Evaluation e = evaluate(x, t);
+    // Out of contact the onset needs the tool a hair (contact_hysteresis_m) inside the
+    // environment's place: a release located at f = 0 leaves gap = 0 with zero relative
+    // velocity and acceleration, and without the hysteresis rounding noise would re-trigger
+    // the onset at once, for ever (Zeno chattering at the event tolerance).
+    if (in_contact_ && sm_.environment->contact == ContactLaw::bilateral)
+      return 1.0;  // never releases
+    return in_contact_ ? e.plant.contact_force_N : e.plant.gap_m - o_.contact_hysteresis_m;
+  }
+  bool crossed(double g0, double g1) const {
+    return in_contact_ ? (g0 >= 0 && g1 < 0) : (g0 <= 0 && g1 > 0);
+  }
+
+  // One step of the base method from (t, x) over h (no error control).
+  State single_step(const State& x, double t, double h) const {
+    auto sys = [this](const State& s, State& d, double tt) { rates(s, d, tt); };
+    State out(x.size());
+    if (o_.integrator == Integrator::rk4) {
+      State k1, k2, k3, k4, tmp(x.size());
+      sys(x, k1, t);
+      for (std::size_t i = 0; i < x.size(); ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
+      sys(tmp, k2, t + 0.5 * h);
+      for (std::size_t i = 0; i < x.size(); ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
+      sys(tmp, k3, t + 0.5 * h);
+      for (std::size_t i = 0; i < x.size(); ++i) tmp[i] = x[i] + h * k3[i];
+      sys(tmp, k4, t + h);
+      for (std::size_t i = 0; i < x.size(); ++i)
+        out[i] = x[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    } else {
+      Dopri5 stepper;
+      State dxdt, dxdt_out(x.size());
+      sys(x, dxdt, t);
+      stepper.do_step(sys, x, dxdt, t, out, dxdt_out, h);
+    }
+    return out;
+  }
+
+  bool sampled() const { return o_.controller_timing == ControllerTiming::sampled; }
+
+  // Zero-order hold: the torque and the controller-state rate at a sample instant.
+  void sample(const State& x, double t) {
+    if (!sampled()) return;
+    Evaluation e;
+    unpack(x, e.q, e.qd);
+    e.geo = contact_geometry(sm_, e.q, e.qd);
+    e.in = sense(x, t, e.q, e.qd, e.geo);
+    if (sensor_in_the_loop()) {
+      close_sensor_loop(e, x, t);
+    } else {
+      e.tau = ctl_.torque(e.in);
+    }
+    held_tau_ = e.tau;
+    held_rate_.assign(static_cast<std::size_t>(m_), 0.0);
+    ctl_.state_rate(e.in, held_rate_);
+  }
+
+  TraceSample log_sample(const State& x, double t) const {
+    const Evaluation e = evaluate(x, t);
+    TraceSample s;
+    s.t_s = t;
+    s.q_rad = e.q;
+    s.qd_rad_s = e.qd;
+    s.tau_N_m = e.tau;
+    s.p_0E_m = e.geo.p_0E_m;
+    s.in_contact = in_contact_;
+    s.contact_force_N = in_contact_ ? e.plant.contact_force_N : 0.0;
+    s.measured_force_N = e.in.measured_force_N;
+    s.penetration_m = e.geo.pen.delta_m;
+    s.environment_displacement_m = in_contact_ ? e.geo.pen.delta_m : x[env_index()];
+    s.controller_state = controller_state(x);
+    return s;
+  }
+
+  // Divergence: returns false and fills the summary when a bound is exceeded.
+  bool within_bounds(const State& x, double t, SimulationSummary& s) const {
+    auto stop = [&](const std::string& quantity, double value, double bound) {
+      s.status = SimulationStatus::diverged;
+      s.end_time_s = t;
+      s.quantity = quantity;
+      s.value = value;
+      s.message = "diverged at t = " + format("%.9g s: ", t) + quantity +
+                  format(" = %.6g (bound %.6g)", value, bound);
+      return false;
+    };
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (!std::isfinite(x[i]))
+        return stop("non-finite state component " + std::to_string(i), x[i], 0);
+    for (int r = 0; r < n_; ++r)
+      if (std::abs(x[n_ + r]) > o_.max_joint_speed_rad_s)
+        return stop("joint speed q_dot[" + std::to_string(sm_.free_joints[r] + 1) + "] (rad/s)",
+                    x[n_ + r], o_.max_joint_speed_rad_s);
+    if (sm_.environment) {
+      JointVector q, qd;
+      unpack(x, q, qd);
+      const double delta = contact_geometry(sm_, q, qd).pen.delta_m;
+      if (delta > o_.max_penetration_m)
+        return stop("penetration delta (m)", delta, o_.max_penetration_m);
+      if (std::abs(x[env_index()]) > o_.max_penetration_m)
+        return stop("environment displacement x (m)", x[env_index()], o_.max_penetration_m);
+    }
+    return true;
+  }
+
+  // Contact onset: plastic impact, then the environment moves with the tool. Touch-and-go
+  // when the force would pull straight away.
+  void switch_mode(State& x, double t, SimulationSummary& s) {
+    JointVector q, qd;
+    unpack(x, q, qd);
+    ContactGeometry geo = contact_geometry(sm_, q, qd);
+    ContactEvent ev;
+    ev.t_s = t;
+    ev.onset = !in_contact_;
+    ev.normal_speed_m_s = geo.pen.delta_dot_m_s;
+    (in_contact_ ? ev.force_N : ev.gap_m) = event_value(x, t);
+    s.contact_events.push_back(ev);
+    if (static_cast<long>(s.contact_events.size()) > o_.max_contact_events) {
+      throw ContactChattering(
+          format("contact chattering: more than %ld onset/release events", o_.max_contact_events));
+    }
+    if (!in_contact_) {
+      qd = impact_rates(sm_, q, qd, x[env_index() + 1]);
+      geo = contact_geometry(sm_, q, qd);
+      x = pack(q, qd, geo.pen.delta_m, geo.pen.delta_dot_m_s, controller_state(x));
+      in_contact_ = true;
+      if (event_value(x, t) < 0) in_contact_ = false;  // touch and go: the impact already happened
+    } else {
+      in_contact_ = false;
+      x[env_index()] = geo.pen.delta_m;
+      x[env_index() + 1] = geo.pen.delta_dot_m_s;
+    }
+  }
+
+  // Exceptions while setting up (the controller or the model failing at t = 0) are reported
+  // like those during the integration.
+  SimulationResult run(const InitialState& x0) {
+    try {
+      return run_unguarded(x0);
+    } catch (const std::exception& e) {
+      SimulationResult res;
+      res.q_rad = x0.q_rad;
+      res.qd_rad_s = x0.qd_rad_s;
+      res.summary.status = SimulationStatus::failed;
+      res.summary.quantity = "exception";
+      res.summary.message = std::string("failed at t = 0 s: ") + e.what();
+      return res;
+    }
+  }
+
+  SimulationResult run_unguarded(const InitialState& x0) {
+    SimulationResult res;
+    SimulationSummary& s = res.summary;
+    State x = pack(x0.q_rad, x0.qd_rad_s, 0, 0, ctl_.initial_state());
+    if (sm_.environment) {
+      const ContactGeometry geo = contact_geometry(sm_, x0.q_rad, x0.qd_rad_s);
+      // Starts inside (beyond the onset hysteresis, as an onset during the run): the
+      // environment is already displaced with the tool. A start on the surface within
+      // rounding is not a touch.
+      if (geo.pen.delta_m > o_.contact_hysteresis_m) {
+        in_contact_ = true;
+        x[env_index()] = geo.pen.delta_m;
+        x[env_index() + 1] = geo.pen.delta_dot_m_s;
+        if (event_value(x, 0) < 0) in_contact_ = false;
+      }
+    }
+    // Discontinuities of the environment and of the controller's law in time (the
+    // reference's switching instants: bang-bang corners, the planned arrival), hit exactly
+    // so that no RK4 step straddles a jump of q_dd_r or of k_e, f^p.
+    std::vector<double> breaks = ctl_.breakpoints();
+    if (sm_.environment) {
+      for (const auto& st : sm_.environment->stiffness.steps) breaks.push_back(st.time_s);
+      const SquarePulse& p = sm_.environment->disturbance;
+      if (p.duration_s > 0 && p.amplitude_N != 0) {
+        breaks.push_back(p.start_s);
+        breaks.push_back(p.start_s + p.duration_s);
+      }
+    }
+    std::sort(breaks.begin(), breaks.end());
+    breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+
+    double t = 0;
+    const double T = o_.end_time_s;
+    const double eps_t = 1e-12 * std::max(1.0, T);
+    long sample_k = 1, log_j = 1;
+    sample(x, t);
+    res.trace.push_back(log_sample(x, t));
+    ControlledDopri5 controlled(
+        ControlledDopri5::error_checker_type(o_.absolute_tolerance, o_.relative_tolerance),
+        ControlledDopri5::step_adjuster_type(o_.max_step_s));
+    auto sys = [this](const State& st, State& d, double tt) { rates(st, d, tt); };
+    double dt_adaptive = std::min(o_.step_s, o_.max_step_s);
+    double g_start = 0;
+    bool g_start_valid = false;
+
+    try {
+      while (t < T - eps_t) {
+        if (s.accepted_steps + s.rejected_steps >= o_.max_steps) {
+          s.status = SimulationStatus::failed;
+          s.end_time_s = t;
+          s.quantity = "integration steps";
+          s.value = static_cast<double>(s.accepted_steps + s.rejected_steps);
+          s.message = "failed at t = " + format("%.9g s: ", t) +
+                      "the step limit max_steps = " + std::to_string(o_.max_steps) + " was reached";
+          return finish(res, x);
+        }
+        double tb = std::min(T, static_cast<double>(log_j) * o_.log_interval_s);
+        if (sampled()) tb = std::min(tb, static_cast<double>(sample_k) * o_.sample_period_s);
+        time_cap_ = INFINITY;
+        for (double b : breaks)
+          if (b > t + eps_t) {
+            if (b <= tb) {
+              tb = b;
+              time_cap_ = std::nextafter(b, -INFINITY);
+            }
+            break;
+          }
+
+        // The rates may jump at a sample instant or an environment edge: a force that became
+        // negative there releases the contact at once.
+        if (in_contact_) {
+          const double f_now = g_start_valid ? g_start : event_value(x, t);
+          if (f_now < 0) {
+            switch_mode(x, t, s);
+            g_start_valid = false;
+          }
+        }
+
+        double h = 0;
+        State x1;
+        if (o_.integrator == Integrator::rk4) {
+          const double steps = std::ceil((tb - t) / o_.step_s - 1e-9);
+          h = (tb - t) / std::max(1.0, steps);
+          x1 = single_step(x, t, h);
+        } else {
+          const double h_try = std::min(dt_adaptive, tb - t);
+          double dt = h_try;
+          State dxdt, dxdt1(x.size());
+          x1.assign(x.size(), 0.0);  // odeint's out-of-place try_step does not resize
+          rates(x, dxdt, t);
+          for (;;) {
+            double tt = t;
+            if (controlled.try_step(sys, x, dxdt, tt, x1, dxdt1, dt) == odeint::success) {
+              h = tt - t;
+              if (h >= dt_adaptive * (1 - 1e-12) || dt < dt_adaptive) dt_adaptive = dt;
+              break;
+            }
+            ++s.rejected_steps;
+            dt_adaptive = dt;
+            if (!(dt > 1e-14)) {
+              if (!within_bounds(x1, t, s)) return finish(res, x);
+              s.status = SimulationStatus::failed;
+              s.end_time_s = t;
+              s.quantity = "adaptive step size";
+              s.value = dt;
+              s.message =
+                  "failed at t = " + format("%.9g s: the adaptive step fell below 1e-14 s", t);
+              return finish(res, x);
+            }
+          }
+        }
+        double t1 = (tb - (t + h) <= eps_t) ? tb : t + h;
+
+        const double g0 = g_start_valid ? g_start : event_value(x, t);
+        const double g1 = all_finite(x1) ? event_value(x1, t1) : NAN;
+        if (sm_.environment && std::isfinite(g1) && crossed(g0, g1)) {
+          // Illinois regula falsi on the step length; b always on the far side of the event.
+          double a = 0, ga = g0, b = h, gb = g1;
+          int side = 0;
+          for (int it = 0; it < 200 && b - a > o_.event_time_tolerance_s; ++it) {
+            double c = (ga != gb) ? a - ga * (b - a) / (gb - ga) : 0.5 * (a + b);
+            if (!(c > a && c < b)) c = 0.5 * (a + b);
+            const double gc = event_value(single_step(x, t, c), t + c);
+            if (crossed(g0, gc)) {
+              b = c;
+              gb = gc;
+              if (side == -1) ga *= 0.5;
+              side = -1;
+            } else {
+              a = c;
+              ga = gc;
+              if (side == 1) gb *= 0.5;
+              side = 1;
+            }
+          }
+          if (b < h) {
+            x1 = single_step(x, t, b);
+            t1 = (tb - (t + b) <= eps_t) ? tb : t + b;
+          }
+          x = x1;
+          t = t1;
+          ++s.accepted_steps;
+          if (!within_bounds(x, t, s)) return finish(res, x);
+          switch_mode(x, t, s);
+          g_start_valid = false;
+        } else {
+          x = x1;
+          t = t1;
+          ++s.accepted_steps;
+          if (!within_bounds(x, t, s)) return finish(res, x);
+          // g1 is the next step's g0 unless a sample or a breakpoint changes the rates.
+          g_start = g1;
+          g_start_valid = time_cap_ == INFINITY;
+        }
+
+        time_cap_ = INFINITY;  // samples and logs at an edge see the new value
+        if (sampled() && t >= static_cast<double>(sample_k) * o_.sample_period_s - eps_t) {
+          ++sample_k;
+          sample(x, t);
+          g_start_valid = false;
+        }
+        if (t >= static_cast<double>(log_j) * o_.log_interval_s - eps_t || t >= T - eps_t) {
+          while (static_cast<double>(log_j) * o_.log_interval_s <= t + eps_t) ++log_j;
+          res.trace.push_back(log_sample(x, t));
+          const TraceSample& ls = res.trace.back();
+          s.max_contact_force_N = std::max(s.max_contact_force_N, ls.contact_force_N);
+          if (ls.in_contact) s.max_penetration_m = std::max(s.max_penetration_m, ls.penetration_m);
+        }
+      }
+      s.end_time_s = t;
+    } catch (const ContactChattering& e) {
+      s.status = SimulationStatus::failed;
+      s.end_time_s = t;
+      s.quantity = "contact events";
+      s.value = static_cast<double>(s.contact_events.size());
+      s.message = "failed at t = " + format("%.9g s: ", t) + e.what();
+    } catch (const std::exception& e) {
+      s.status = SimulationStatus::failed;
+      s.end_time_s = t;
+      s.quantity = "exception";
+      s.message = "failed at t = " + format("%.9g s: ", t) + e.what();
+    }
+    return finish(res, x);
+  }
+
+  SimulationResult& finish(SimulationResult& res, const State& x) const {
+    if (all_finite(x)) {
+      unpack(x, res.q_rad, res.qd_rad_s);
+      res.controller_state = controller_state(x);
+    } else if (!res.trace.empty()) {
+      res.q_rad = res.trace.back().q_rad;
+      res.qd_rad_s = res.trace.back().qd_rad_s;
+      res.controller_state = res.trace.back().controller_state;
+    }
+    return res;
+  }
+
+ private:
+  const SimulationModel& sm_;
+  const Controller& ctl_;
+  const SimulationOptions& o_;
+  JointVector q_held_;
+  int n_, m_;
+  bool in_contact_ = false;
+  // A step that ends on a breakpoint (a discontinuity of k_e(t), f^p(t) or of the
+  // controller's law) sees the environment and the controller from the left (its last stage
+  // is evaluated at the breakpoint itself).
+  double time_cap_ = INFINITY;
+  JointVector held_tau_ = JointVector::Zero();
+  std::vector<double> held_rate_;
+};
+
+}  // namespace
+
+void validate(const SimulationOptions& o) {
+  auto positive = [](double v, const char* name) {
+    if (!(std::isfinite(v) && v > 0))
+      throw std::invalid_argument(std::string("simulation options: ") + name +
+                                  " must be finite and > 0");
+  };
+  positive(o.end_time_s, "end_time_s");
+  positive(o.step_s, "step_s");
+  positive(o.max_step_s, "max_step_s");
+  positive(o.absolute_tolerance, "absolute_tolerance");
+  positive(o.relative_tolerance, "relative_tolerance");
+  positive(o.sample_period_s, "sample_period_s");
+  positive(o.log_interval_s, "log_interval_s");
+  positive(o.max_joint_speed_rad_s, "max_joint_speed_rad_s");
+  positive(o.max_penetration_m, "max_penetration_m");
+  positive(o.event_time_tolerance_s, "event_time_tolerance_s");
+  if (!(std::isfinite(o.contact_hysteresis_m) && o.contact_hysteresis_m >= 0))
+    throw std::invalid_argument("simulation option contact_hysteresis_m must be finite and >= 0");
+  if (o.max_contact_events < 1)
+    throw std::invalid_argument("simulation option max_contact_events must be >= 1");
+  if (o.max_steps < 1) throw std::invalid_argument("simulation option max_steps must be >= 1");
+  if (o.max_trace_samples < 2)
+    throw std::invalid_argument("simulation option max_trace_samples must be >= 2");
+  const double steps = predicted_steps(o);
+  if (!(steps <= static_cast<double>(o.max_steps)))
+    throw std::invalid_argument(
+        format("simulation options: a run of end_time_s = %.9g s needs at least %.3g steps",
+               o.end_time_s, steps) +
+        " (step_s, max_step_s, controller_sample_period_s and log_interval_s set the steps), "
+        "more than max_steps = " +
+        std::to_string(o.max_steps) + "; raise max_steps on purpose for such a run");
+  const double samples = predicted_trace_samples(o);
+  if (!(samples <= static_cast<double>(o.max_trace_samples)))
+    throw std::invalid_argument(
+        format("simulation options: log_interval_s = %.9g s over end_time_s = %.9g s keeps ",
+               o.log_interval_s, o.end_time_s) +
+        format("%.3g trace samples", samples) + ", more than max_trace_samples = " +
+        std::to_string(o.max_trace_samples) + "; raise max_trace_samples on purpose");
+}
+
+double predicted_steps(const SimulationOptions& o) noexcept {
+  const double T = o.end_time_s;
+  const double h = o.integrator == Integrator::rk4 ? o.step_s : o.max_step_s;
+  double n = std::ceil(T / h) + std::floor(T / o.log_interval_s);
+  if (o.controller_timing == ControllerTiming::sampled) n += std::floor(T / o.sample_period_s);
+  return n;
+}
+
+double predicted_trace_samples(const SimulationOptions& o) noexcept {
+  return std::floor(o.end_time_s / o.log_interval_s) + 2;
+}
+
+const char* to_string(SimulationStatus s) noexcept {
+  switch (s) {
+    case SimulationStatus::completed: return "completed";
+    case SimulationStatus::diverged: return "diverged";
+    case SimulationStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
+SimulationResult simulate(const SimulationModel& sm, const Controller& controller,
+                          const InitialState& x0, const SimulationOptions& options) {
+  validate(sm);
+  validate(options);
+  require_finite(x0.q_rad, "initial q");
+  require_finite(x0.qd_rad_s, "initial q_dot");
+  for (int j = 0; j < kDof; ++j)
+    if (std::find(sm.free_joints.begin(), sm.free_joints.end(), j) == sm.free_joints.end() &&
+        x0.qd_rad_s(j) != 0)
+      throw std::invalid_argument("simulate: the initial rate of locked joint " +
+                                  std::to_string(j + 1) + " must be 0");
+  if (controller.state_size() < 0 ||
+      controller.initial_state().size() != static_cast<std::size_t>(controller.state_size()))
+    throw std::invalid_argument(
+        "simulate: the controller's initial state does not have state_size() entries");
+  Run run(sm, controller, x0, options);
+  return run.run(x0);
+}
+
+}  // namespace puma
