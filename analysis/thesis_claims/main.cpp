@@ -34,14 +34,12 @@
 #include "program_options.hpp"
 #include "puma560/experiment/experiment.hpp"
 #include "puma560/io/data_file.hpp"
+#include "puma560/model/build_info.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT
+#include "puma560/model/data_directory.hpp"
 #include "puma560/model/model.hpp"
 #include "puma560/scenario/scenario.hpp"
 #include "variant_claims.hpp"
 #include "variants_manifest.hpp"
-#if __has_include("model/build_info.hpp")
-#include "puma560/model/build_info.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT (else: compile definitions of puma560)
-#include "puma560/model/data_directory.hpp"
-#endif
 
 namespace fs = std::filesystem;
 
