@@ -1,5 +1,34 @@
 # The `puma` command-line tool: one file per subcommand over the puma560 library, plus the
 # shared argument parsing and output formatting.
+
+# The report page (`puma report`): its documents, the Markdown -> HTML of cmark-gfm and the
+# page template reports/page_template.html embedded at build time, as a static library the
+# `puma` binary and the page's unit tests (tests/cli/report_page_tests) link. Debian's
+# cmark-gfm ships no CMake config and a pkg-config file for the core library only.
+find_path(CMARK_GFM_INCLUDE_DIR cmark-gfm-core-extensions.h REQUIRED)
+find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
+find_library(CMARK_GFM_EXTENSIONS_LIBRARY cmark-gfm-extensions REQUIRED)
+set(PUMA_REPORT_PAGE_TEMPLATE_FILE ${PROJECT_SOURCE_DIR}/reports/page_template.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PUMA_REPORT_PAGE_TEMPLATE_FILE})
+file(READ ${PUMA_REPORT_PAGE_TEMPLATE_FILE} PUMA_REPORT_PAGE_TEMPLATE)
+configure_file(report_page_template_text.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/report_page_template_text.cpp @ONLY)
+add_library(puma_report_page STATIC
+  markdown_html.cpp
+  report_page_template.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/report_page_template_text.cpp
+  report_findings.cpp
+  report_page_parts.cpp
+  report_page_steps.cpp
+  report_page.cpp
+  report_steps.cpp
+  report_document.cpp)
+target_include_directories(puma_report_page PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${CMARK_GFM_INCLUDE_DIR})
+target_link_libraries(puma_report_page
+  PUBLIC puma560 nlohmann_json::nlohmann_json
+  PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})
+
 add_executable(puma
   main.cpp
   args.cpp
@@ -18,8 +47,5 @@ add_executable(puma
   report.cpp
   child_process.cpp
   sim.cpp
-  check_dh.cpp
-  markdown_html.cpp
-  report_steps.cpp
-  report_document.cpp)
-target_link_libraries(puma PRIVATE puma560 nlohmann_json::nlohmann_json)
+  check_dh.cpp)
+target_link_libraries(puma PRIVATE puma_report_page puma560 nlohmann_json::nlohmann_json)

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "markdown_html.hpp"
 #include "puma560/model/model.hpp"
 
 namespace puma::cli {
@@ -23,9 +22,9 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-// The step's figure files, in order: the listed names, and for the figures step every PNG
-// under thesis_claims/<run>/figures/, then thesis_claims/variants/<run>/figures/.
-std::vector<fs::path> figure_files(const ReportStep& step, const fs::path& dir) {
+}  // namespace
+
+std::vector<fs::path> step_figure_files(const ReportStep& step, const fs::path& dir) {
   std::vector<fs::path> files;
   if (step.name == "figures") {
     for (const fs::path& claims : {dir / "thesis_claims", dir / "thesis_claims" / "variants"}) {
@@ -49,38 +48,7 @@ std::vector<fs::path> figure_files(const ReportStep& step, const fs::path& dir) 
   return files;
 }
 
-std::string base64(const std::string& bytes) {
-  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
-                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    out += t[(v >> 18) & 63];
-    out += t[(v >> 12) & 63];
-    out += t[(v >> 6) & 63];
-    out += t[v & 63];
-  }
-  if (i < bytes.size()) {
-    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    out += t[(v >> 18) & 63];
-    out += t[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? t[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
-
-// An SVG file as inline markup (its XML declaration and DOCTYPE dropped).
-std::string inline_svg(const std::string& svg) {
-  const std::size_t start = svg.find("<svg");
-  return start == std::string::npos ? "" : svg.substr(start);
-}
-
-std::string value_text(const Json& v) {
+std::string headline_value_text(const Json& v) {
   if (v.is_null()) return "n/a";
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
   if (v.is_number_float()) {  // 4 significant digits for display; summary.json keeps all 17
@@ -96,12 +64,14 @@ std::string value_text(const Json& v) {
       if (!s.empty()) s += ", ";
       s += it.key();
       s += ": ";
-      s += value_text(it.value());
+      s += headline_value_text(it.value());
     }
     return s;
   }
   return v.dump();
 }
+
+namespace {
 
 std::string status_word(const std::string& s) {
   if (s == "pass") return "PASS";
@@ -173,7 +143,7 @@ std::string report_markdown_document(const Json& summary, const std::vector<Repo
     for (const Json& h : st.at("headlines"))
       head +=
           (head.empty() ? "" : "; ") + h.at("label").get<std::string>() + " " +
-          value_text(h.at("value")) +
+          headline_value_text(h.at("value")) +
           (h.at("unit").get<std::string>().empty() ? "" : " " + h.at("unit").get<std::string>());
     s << "| [" << st.at("title").get<std::string>() << "](#" << st.at("name").get<std::string>()
       << ") | " << st.at("kind").get<std::string>() << " | " << status_word(st.at("status"))
@@ -196,7 +166,7 @@ std::string report_markdown_document(const Json& summary, const std::vector<Repo
         shifted += (line.rfind('#', 0) == 0 ? "#" : "") + line + "\n";
       s << shifted << "\n";
     }
-    for (const fs::path& f : figure_files(step, dir)) {
+    for (const fs::path& f : step_figure_files(step, dir)) {
       const std::string rel = fs::relative(f, dir).string();
       s << "![" << rel << "](" << rel << ")\n";
     }
@@ -204,86 +174,5 @@ std::string report_markdown_document(const Json& summary, const std::vector<Repo
   return s.str();
 }
 
-std::string report_html_document(const Json& summary, const std::vector<ReportStep>& steps,
-                                 const std::string& dir) {
-  const bool pass = summary.at("pass").get<bool>();
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-    << "<title>PUMA 560 verification report</title>\n<style>\n"
-    << "body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222}\n"
-    << "table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}td,th{border:1px solid #bbb;"
-       "padding:2px 6px;text-align:left;vertical-align:top}th{background:#eee}\n"
-    << ".badge{display:inline-block;padding:2px "
-       "8px;border-radius:4px;font-weight:bold;color:#fff}\n"
-    << ".pass,.ran{background:#2a7d2a}.fail,.error{background:#b22222}\n"
-    << "#result{font-size:1.4em;padding:0.4em;border-radius:6px;color:#fff}\n"
-    << "pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:0.85em}\n"
-    << "figure{display:inline-block;margin:0.3em}figure img,figure "
-       "svg{max-width:560px;height:auto}\n"
-    << "section{border-top:2px solid #ccc;margin-top:1.5em}\n</style>\n</head>\n<body>\n"
-    << "<h1>PUMA 560 reference tool: verification report</h1>\n"
-    << "<div id=\"result\" class=\"" << (pass ? "pass" : "fail") << "\">"
-    << (pass ? "PASS" : "FAIL") << ": every step "
-    << (pass ? "ran and every check passed" : "did not pass, see the table") << "</div>\n"
-    << "<p>Version " << html_escape(summary.at("version").get<std::string>()) << ", commit <code>"
-    << html_escape(summary.at("commit").get<std::string>()) << "</code>, "
-    << (summary.at("settings").at("quick").get<bool>() ? "quick settings" : "default settings")
-    << ". Generated by <code>puma report</code> from the JSON and Markdown files of each step "
-       "(machine-readable: <code>summary.json</code>).</p>\n"
-    << "<table "
-       "id=\"steps\">\n<thead><tr><th>step</th><th>kind</th><th>result</th><th>headline</th></tr></"
-       "thead>\n<tbody>\n";
-  for (const Json& st : summary.at("steps")) {
-    const std::string status = st.at("status");
-    std::string head;
-    for (const Json& x : st.at("headlines"))
-      head += (head.empty() ? "" : "<br>") + html_escape(x.at("label").get<std::string>()) +
-              ": <b>" + html_escape(value_text(x.at("value"))) + "</b> " +
-              html_escape(x.at("unit").get<std::string>());
-    h << "<tr><td><a href=\"#" << html_escape(st.at("name")) << "\">" << html_escape(st.at("title"))
-      << "</a></td><td>" << html_escape(st.at("kind")) << "</td><td><span class=\"badge "
-      << html_escape(status) << "\">" << status_word(status) << "</span></td><td>" << head
-      << "</td></tr>\n";
-  }
-  h << "</tbody>\n</table>\n";
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const ReportStep& step = steps[i];
-    const Json& st = summary.at("steps").at(i);
-    const std::string status = st.at("status");
-    h << "<section id=\"" << html_escape(step.name) << "\">\n<h2>" << html_escape(step.title)
-      << " <span class=\"badge " << html_escape(status) << "\">" << status_word(status)
-      << "</span></h2>\n";
-    if (!st.at("message").get<std::string>().empty())
-      h << "<p>" << html_escape(st.at("message").get<std::string>()) << "</p>\n";
-    const std::string stdout_text = read_file(fs::path(dir) / step.name / "stdout.txt");
-    if (!stdout_text.empty())
-      h << "<details open><summary>Program summary (stdout)</summary><pre>"
-        << html_escape(stdout_text) << "</pre></details>\n";
-    for (const std::string& md : step.markdown) {
-      const std::string text = read_file(fs::path(dir) / step.name / md);
-      if (!text.empty()) h << markdown_to_html(text, 2, step.name + "-");
-    }
-    const std::vector<fs::path> figs = figure_files(step, dir);
-    if (!figs.empty()) {
-      h << "<details" << (step.name == "figures" ? "" : " open") << "><summary>Figures ("
-        << figs.size() << ")</summary>\n";
-      for (const fs::path& f : figs) {
-        const std::string bytes = read_file(f);
-        const std::string rel = fs::relative(f, dir).string();
-        h << "<figure>";
-        if (f.extension() == ".svg")
-          h << inline_svg(bytes);
-        else
-          h << "<img alt=\"" << html_escape(rel) << "\" src=\"data:image/png;base64,"
-            << base64(bytes) << "\">";
-        h << "<figcaption>" << html_escape(rel) << "</figcaption></figure>\n";
-      }
-      h << "</details>\n";
-    }
-    h << "</section>\n";
-  }
-  h << "</body>\n</html>\n";
-  return h.str();
-}
 
 }  // namespace puma::cli

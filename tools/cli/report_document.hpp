@@ -1,10 +1,11 @@
 // The report documents of the main job, generated from the steps' own output files and
 // nothing else: summary.json (every headline number, the status of every step;
 // deterministic: no dates or timings, which go to timing.json), report.md, and the
-// self-contained index.html (tables, inline SVG, PNG as data URIs, the claims table, the
-// equation audit, pass/fail at the top).
+// self-contained index.html (the findings first, then the steps table, the key figures and
+// one section per step: tables, inline SVG, PNG as data URIs).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,17 @@ bool outcome_ok(const StepOutcome& o);
 Json report_summary(const std::vector<ReportStep>& steps, const std::vector<StepOutcome>& outcomes,
                     const ReportSettings& settings);
 
-// report.md and index.html from the summary and the files in `dir`.
+// A headline value as the report shows it: 4 significant digits, yes/no, "n/a" for null, an
+// object as "key: value, ...".
+std::string headline_value_text(const Json& v);
+
+// The step's figure files in the report folder `dir`, in order: the listed names, and for the
+// figures step every PNG under thesis_claims/<run>/figures/, then
+// thesis_claims/variants/<run>/figures/.
+std::vector<std::filesystem::path> step_figure_files(const ReportStep& step,
+                                                     const std::filesystem::path& dir);
+
+// report.md (report_document.cpp) and index.html (report_page.cpp) from the summary and the files in `dir`.
 std::string report_markdown_document(const Json& summary, const std::vector<ReportStep>& steps,
                                      const std::string& dir);
 std::string report_html_document(const Json& summary, const std::vector<ReportStep>& steps,

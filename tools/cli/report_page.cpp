@@ -1,0 +1,139 @@
+// index.html of the report (report_document.hpp): reports/page_template.html filled with the
+// findings panel (this file), the steps table, the key figures and one section per step
+// (report_page_steps.cpp). Every number comes from summary.json or the steps' own JSON files.
+#include <algorithm>
+
+#include "report_document.hpp"
+#include "report_page_parts.hpp"
+
+namespace puma::cli {
+
+namespace page {
+
+namespace {
+
+std::string tile(const std::string& css_class, const std::string& number,
+                 const std::string& words) {
+  return fill("tile", {{"class", css_class}, {"number", number}, {"text", words}});
+}
+
+std::string verdict_badge(const std::string& verdict) {
+  if (verdict == "holds") return badge("holds", verdict);
+  if (verdict == "does not hold") return badge("not-holding", verdict);
+  return badge("other", verdict);
+}
+
+std::string titled(const std::string& title, const std::string& table) {
+  return fill("titled_table", {{"title", title}, {"table", table}});
+}
+
+std::string claims_table(const ClaimsFindings& f, bool holding) {
+  std::vector<std::vector<std::string>> rows;
+  for (const ClaimFinding& c : f.claims)
+    if ((c.verdict == "holds") == holding)
+      rows.push_back({text(c.id), text(c.text), verdict_badge(c.verdict), text(c.measured)});
+  return table_html({"claim", "the thesis says", "reference runs", "measured"}, rows);
+}
+
+std::string stopped_runs_table(const ClaimsFindings& f) {
+  std::vector<std::vector<std::string>> rows;
+  for (const StoppedRun& r : f.stopped_runs) {
+    const std::string expected =
+        !r.variant ? "reference run"
+        : r.expected_status == r.status
+            ? "stress variant, expected to " + r.status.substr(0, r.status.size() - 1)
+            : "stress variant";
+    rows.push_back({text(r.name), text(expected), badge("fail", r.status),
+                    text(number_text(r.reached_s) + " of " + number_text(r.planned_end_s)),
+                    text(r.message)});
+  }
+  return table_html({"run", "kind", "status", "stopped at (s)", "why"}, rows);
+}
+
+std::string variants_table(const ClaimsFindings& f) {
+  std::vector<std::vector<std::string>> rows;
+  for (const VariantFinding& v : f.variants)
+    rows.push_back({text(v.name), text(v.choice), text(v.finding), text(v.status),
+                    v.demonstrates_finding ? badge("yes", "yes") : badge("no", "no")});
+  return table_html({"variant", "the choice it changes", "what it shows", "run", "shown"}, rows);
+}
+
+}  // namespace
+
+std::string findings_tiles(const Json& summary, const std::optional<ClaimsFindings>& claims) {
+  (void)summary;
+  if (!claims) return "";
+  const auto holding = std::count_if(claims->claims.begin(), claims->claims.end(),
+                                     [](const ClaimFinding& c) { return c.verdict == "holds"; });
+  const auto not_holding =
+      std::count_if(claims->claims.begin(), claims->claims.end(),
+                    [](const ClaimFinding& c) { return c.verdict == "does not hold"; });
+  const auto other = static_cast<long>(claims->claims.size()) - holding - not_holding;
+  const auto reference_stopped =
+      std::count_if(claims->stopped_runs.begin(), claims->stopped_runs.end(),
+                    [](const StoppedRun& r) { return !r.variant; });
+  const auto shown =
+      std::count_if(claims->variants.begin(), claims->variants.end(),
+                    [](const VariantFinding& v) { return v.demonstrates_finding; });
+  const std::string of_claims = " of " + std::to_string(claims->claims.size()) + " thesis claims ";
+  std::string s = tile("good", std::to_string(holding), of_claims + "hold") + "\n" +
+                  tile(not_holding ? "bad" : "good", std::to_string(not_holding),
+                       of_claims + "do not hold") +
+                  "\n";
+  if (other) s += tile("neutral", std::to_string(other), of_claims + "not evaluable") + "\n";
+  s += tile(reference_stopped ? "bad" : "good", std::to_string(reference_stopped),
+            " of " + std::to_string(claims->reference_runs) + " reference runs diverged or failed");
+  if (!claims->variants.empty())
+    s += "\n" + tile(shown == static_cast<long>(claims->variants.size()) ? "good" : "bad",
+                     std::to_string(shown) + " / " + std::to_string(claims->variants.size()),
+                     "stress variants show their finding");
+  return s;
+}
+
+std::string findings_tables(const std::optional<ClaimsFindings>& claims) {
+  if (!claims)
+    return fill("paragraph", {{"text", "The thesis claims step did not run: no claims table."}});
+  std::string s = fill("columns", {{"content", titled("Claims that do not hold (reference runs)",
+                                                      claims_table(*claims, false)) +
+                                                   titled("Claims that hold (reference runs)",
+                                                          claims_table(*claims, true))}});
+  if (!claims->stopped_runs.empty())
+    s += titled("Runs that diverged or failed", stopped_runs_table(*claims));
+  if (!claims->variants.empty())
+    s += titled("What each stress variant shows", variants_table(*claims));
+  return s;
+}
+
+}  // namespace page
+
+std::string report_html_document(const Json& summary, const std::vector<ReportStep>& steps,
+                                 const std::string& dir) {
+  int checks = 0, checks_passed = 0, not_ok = 0;
+  for (const Json& st : summary.at("steps")) {
+    const std::string status = st.at("status");
+    if (st.at("kind") == "check") {
+      ++checks;
+      checks_passed += status == "pass";
+    }
+    not_ok += status != "pass" && status != "ran";
+  }
+  const bool pass = summary.at("pass").get<bool>();
+  const std::optional<ClaimsFindings> claims = read_claims_findings(dir);
+  const bool quick = summary.at("settings").at("quick").get<bool>();
+  return page::fill(
+      "", {{"version", summary.at("version").get<std::string>()},
+           {"commit", summary.at("commit").get<std::string>()},
+           {"settings", quick ? "quick settings" : "default settings"},
+           {"result_class", pass ? "good" : "bad"},
+           {"result_word", pass ? "PASS" : "FAIL"},
+           {"checks_passed", std::to_string(checks_passed) + " / " + std::to_string(checks)},
+           {"checks_text", pass ? "checks passed; every analysis ran"
+                                : std::to_string(not_ok) + " step(s) failed or did not run"},
+           {"finding_tiles", page::findings_tiles(summary, claims)},
+           {"finding_tables", page::findings_tables(claims)},
+           {"step_rows", page::step_rows(summary, steps, dir)},
+           {"key_figures", page::key_figures(steps, dir)},
+           {"step_sections", page::step_sections(summary, steps, dir)}});
+}
+
+}  // namespace puma::cli
