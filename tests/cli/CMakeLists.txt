@@ -47,3 +47,9 @@ add_test(NAME cli.determinism
                  $<TARGET_FILE:puma> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.determinism PROPERTIES LABELS "cli;determinism")
 puma_test_timeout(cli.determinism 300)
+
+# The report page's pieces (tools/cli: the cmark-gfm Markdown conversion, the page template,
+# the findings panel from claims.json), unit-tested on their own.
+add_executable(report_page_tests test_report_markdown.cpp test_report_page.cpp)
+target_link_libraries(report_page_tests PRIVATE puma_report_page GTest::gtest GTest::gtest_main)
+gtest_discover_tests(report_page_tests PROPERTIES LABELS "cli;unit" DISCOVERY_TIMEOUT 60)

@@ -41,7 +41,8 @@ std::string stopped_runs_table(const ClaimsFindings& f) {
     const std::string expected =
         !r.variant ? "reference run"
         : r.expected_status == r.status
-            ? "stress variant, expected to " + r.status.substr(0, r.status.size() - 1)
+            ? std::string("stress variant, expected to ") +
+                  (r.status == "diverged" ? "diverge" : "fail")
             : "stress variant";
     rows.push_back({text(r.name), text(expected), badge("fail", r.status),
                     text(number_text(r.reached_s) + " of " + number_text(r.planned_end_s)),
@@ -60,8 +61,7 @@ std::string variants_table(const ClaimsFindings& f) {
 
 }  // namespace
 
-std::string findings_tiles(const Json& summary, const std::optional<ClaimsFindings>& claims) {
-  (void)summary;
+std::string findings_tiles(const std::optional<ClaimsFindings>& claims) {
   if (!claims) return "";
   const auto holding = std::count_if(claims->claims.begin(), claims->claims.end(),
                                      [](const ClaimFinding& c) { return c.verdict == "holds"; });
@@ -129,10 +129,10 @@ std::string report_html_document(const Json& summary, const std::vector<ReportSt
            {"checks_passed", std::to_string(checks_passed) + " / " + std::to_string(checks)},
            {"checks_text", pass ? "checks passed; every analysis ran"
                                 : std::to_string(not_ok) + " step(s) failed or did not run"},
-           {"finding_tiles", page::findings_tiles(summary, claims)},
+           {"finding_tiles", page::findings_tiles(claims)},
            {"finding_tables", page::findings_tables(claims)},
-           {"step_rows", page::step_rows(summary, steps, dir)},
-           {"key_figures", page::key_figures(steps, dir)},
+           {"step_rows", page::step_rows(summary, dir)},
+           {"key_figures", page::key_figures(dir)},
            {"step_sections", page::step_sections(summary, steps, dir)}});
 }
 

@@ -34,11 +34,10 @@ std::string number_text(double v);                   // 4 significant digits
 std::string text(const std::string& s);              // HTML-escaped
 
 // The parts, in page order.
-std::string findings_tiles(const Json& summary, const std::optional<ClaimsFindings>& claims);
+std::string findings_tiles(const std::optional<ClaimsFindings>& claims);
 std::string findings_tables(const std::optional<ClaimsFindings>& claims);
-std::string step_rows(const Json& summary, const std::vector<ReportStep>& steps,
-                      const std::string& dir);
-std::string key_figures(const std::vector<ReportStep>& steps, const std::string& dir);
+std::string step_rows(const Json& summary, const std::string& dir);
+std::string key_figures(const std::string& dir);
 std::string step_sections(const Json& summary, const std::vector<ReportStep>& steps,
                           const std::string& dir);
 

@@ -116,9 +116,7 @@ std::string single_figure(const fs::path& file, const fs::path& dir, const std::
 
 }  // namespace
 
-std::string step_rows(const Json& summary, const std::vector<ReportStep>& steps,
-                      const std::string& dir) {
-  (void)steps;
+std::string step_rows(const Json& summary, const std::string& dir) {
   std::string s;
   for (const Json& st : summary.at("steps")) {
     const std::string status = st.at("status");
@@ -132,8 +130,7 @@ std::string step_rows(const Json& summary, const std::vector<ReportStep>& steps,
   return s;
 }
 
-std::string key_figures(const std::vector<ReportStep>& steps, const std::string& dir) {
-  (void)steps;
+std::string key_figures(const std::string& dir) {
   const fs::path d(dir);
   std::string s = single_figure(d / "singularity_map" / "aspect_map.svg", d,
                                 "Aspects and singular curves in the (θ2, θ3) joint-limit box");

@@ -2,6 +2,12 @@
 
 namespace puma::cli {
 
+namespace {
+
+using Args = std::vector<std::string>;
+
+}  // namespace
+
 std::vector<ReportStep> report_steps(const ReportSettings& s) {
   const bool q = s.quick;
   const std::string threads = std::to_string(s.threads);
@@ -9,195 +15,165 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
   const std::string golden_dir = s.source_dir + "/tests/golden/traces";
   std::vector<ReportStep> steps;
 
-  steps.push_back({"verify",
-                   "Kinematics and dynamics verification",
-                   StepKind::check,
-                   StepRunner::builtin_verify,
-                   "",
-                   {q ? "200" : "10000"},
-                   "summary.json",
-                   {"report.md"},
-                   {},
-                   {{"checks passed", "/passed", ""}, {"checks failed", "/failed", ""}}});
-  steps.push_back({"check_dh",
-                   "DH table and model data against the published values (puma check-dh)",
-                   StepKind::check,
-                   StepRunner::builtin_check_dh,
-                   "",
-                   {},
-                   "check_dh.json",
-                   {"check_dh.md"},
-                   {},
-                   {{"all groups pass", "/pass", ""}}});
+  steps.push_back({.name = "verify",
+                   .title = "Kinematics and dynamics verification",
+                   .kind = StepKind::check,
+                   .runner = StepRunner::builtin_verify,
+                   .args = {q ? "200" : "10000"},
+                   .json = "summary.json",
+                   .markdown = {"report.md"},
+                   .headlines = {{.label = "checks passed", .pointer = "/passed"},
+                                 {.label = "checks failed", .pointer = "/failed"}}});
+  steps.push_back({.name = "check_dh",
+                   .title = "DH table and model data against the published values (puma check-dh)",
+                   .kind = StepKind::check,
+                   .runner = StepRunner::builtin_check_dh,
+                   .json = "check_dh.json",
+                   .markdown = {"check_dh.md"},
+                   .headlines = {{.label = "all groups pass", .pointer = "/pass"}}});
   steps.push_back(
-      {"ik_verify",
-       "Inverse kinematics verification",
-       StepKind::analysis,
-       StepRunner::program,
-       "ik_verify",
-       q ? std::vector<std::string>{"--samples", "2000", "--numeric-samples", "10", "--threads",
-                                    threads, "--quiet"}
-         : std::vector<std::string>{"--threads", threads, "--quiet"},
-       "ik_verify.json",
-       {},
-       {},
-       {{"poses", "/analytic/poses", ""},
-        {"solutions", "/analytic/solutions", ""},
-        {"poses with 8 solutions", "/analytic/solution_counts/8", ""},
-        {"wrong solutions away from singularities", "/analytic/wrong_solutions/generic", ""},
-        {"worst residual away from singularities", "/analytic/worst_residual/generic_pose", "m"}}});
+      {.name = "ik_verify",
+       .title = "Inverse kinematics verification",
+       .program = "ik_verify",
+       .args = q ? Args{"--samples", "2000", "--numeric-samples", "10", "--threads", threads,
+                        "--quiet"}
+                 : Args{"--threads", threads, "--quiet"},
+       .json = "ik_verify.json",
+       .headlines = {{.label = "poses", .pointer = "/analytic/poses"},
+                     {.label = "solutions", .pointer = "/analytic/solutions"},
+                     {.label = "poses with 8 solutions", .pointer = "/analytic/solution_counts/8"},
+                     {.label = "wrong solutions away from singularities",
+                      .pointer = "/analytic/wrong_solutions/generic"},
+                     {.label = "worst residual away from singularities",
+                      .pointer = "/analytic/worst_residual/generic_pose",
+                      .unit = "m"}}});
   steps.push_back(
-      {"singularity_map",
-       "Singularity map and aspects",
-       StepKind::analysis,
-       StepRunner::program,
-       "singularity_map",
-       q ? std::vector<std::string>{"--samples", "2000", "--grid", "200", "--threads", threads}
-         : std::vector<std::string>{"--threads", threads},
-       "singularity_map.json",
-       {},
-       {"aspect_map.svg", "cartesian_section.svg"},
-       {{"det J comparisons", "/determinant/comparisons", ""},
-        {"worst det J mismatch / Hadamard bound", "/determinant/worst_mismatch_over_hadamard_bound",
-         ""},
-        {"aspects (faces of the arrangement)", "/arrangement/faces", ""}}});
-  steps.push_back({"workspace",
-                   "Workspace",
-                   StepKind::analysis,
-                   StepRunner::program,
-                   "workspace",
-                   q ? std::vector<std::string>{"--samples", "2000", "--levels", "1",
-                                                "--dexterity-positions", "40", "--orientations",
-                                                "8", "--no-meshes", "--threads", threads}
-                     : std::vector<std::string>{"--threads", threads},
-                   "workspace.json",
-                   {},
-                   {},
-                   {{"dexterous fraction (l6 = 0, exact test)",
-                     "/dexterity/exact_wrist_test/dexterous_fraction_l6_0", ""}}});
+      {.name = "singularity_map",
+       .title = "Singularity map and aspects",
+       .program = "singularity_map",
+       .args = q ? Args{"--samples", "2000", "--grid", "200", "--threads", threads}
+                 : Args{"--threads", threads},
+       .json = "singularity_map.json",
+       .figures = {"aspect_map.svg", "cartesian_section.svg"},
+       .headlines = {{.label = "det J comparisons", .pointer = "/determinant/comparisons"},
+                     {.label = "worst det J mismatch / Hadamard bound",
+                      .pointer = "/determinant/worst_mismatch_over_hadamard_bound"},
+                     {.label = "aspects (faces of the arrangement)",
+                      .pointer = "/arrangement/faces"}}});
+  steps.push_back({.name = "workspace",
+                   .title = "Workspace",
+                   .program = "workspace",
+                   .args = q ? Args{"--samples", "2000", "--levels", "1", "--dexterity-positions",
+                                    "40", "--orientations", "8", "--no-meshes", "--threads",
+                                    threads}
+                             : Args{"--threads", threads},
+                   .json = "workspace.json",
+                   .headlines = {{.label = "dexterous fraction (l6 = 0, exact test)",
+                                  .pointer = "/dexterity/exact_wrist_test/dexterous_fraction_l6_0"}}});
   // The claims table's two columns: the reference runs (scenarios/) and the stress variants
   // (scenarios/variants/, found by thesis_claims itself; --quick runs none).
   steps.push_back(
-      {"thesis_claims",
-       "The ten thesis experiments, their stress variants and the claims of Ch. 3",
-       StepKind::analysis,
-       StepRunner::program,
-       "thesis_claims",
-       q ? std::vector<std::string>{"--scenarios", s.out_dir + "/quick_scenarios", "--no-variants",
+      {.name = "thesis_claims",
+       .title = "The ten thesis experiments, their stress variants and the claims of Ch. 3",
+       .program = "thesis_claims",
+       .args = q ? Args{"--scenarios", s.out_dir + "/quick_scenarios", "--no-variants",
+                        "--threads", threads}
+                 : Args{"--scenarios", scenarios, "--threads", threads},
+       .json = "claims.json",
+       .markdown = {"claims.md"},
+       .headlines = {{.label = "claims", .pointer = "/claim_count"},
+                     {.label = "holding in the reference runs",
+                      .pointer = "/reference_verdict_counts/holds"},
+                     {.label = "not holding in the reference runs",
+                      .pointer = "/reference_verdict_counts/does not hold"},
+                     {.label = "stress variants", .pointer = "/variant_count"},
+                     {.label = "variants demonstrating their finding",
+                      .pointer = "/variants_demonstrating_finding"},
+                     {.label = "finding demonstrated, per variant",
+                      .pointer = "/variant_findings"}}});
+  steps.push_back({.name = "figures",
+                   .title = "Figures of the experiments (Fig. 3.13.x-3.25.x)",
+                   .runner = StepRunner::script,
+                   .program = s.source_dir + "/tools/plot-experiment"});
+  steps.push_back({.name = "worst_case",
+                   .title = "Worst-case model error (NLopt, Ipopt)",
+                   .program = "worst_case",
+                   .args = q ? Args{"--quick", "--threads", threads, "--quiet"}
+                             : Args{"--threads", threads, "--quiet"},
+                   .json = "worst_case.json",
+                   .markdown = {"worst_case.md"},
+                   .headlines = {{.label = "verdicts", .pointer = "/verdicts"}}});
+  steps.push_back(
+      {.name = "lyapunov_check",
+       .title = "Lyapunov check of the passive law",
+       .program = "lyapunov_check",
+       .args = q ? Args{"--samples", "300", "--bound-samples", "200", "--end-time", "0.05",
+                        "--identity-samples", "5", "--certify-divisions", "2",
+                        "--certify-max-boxes", "20", "--threads", threads, "--quiet"}
+                 : Args{"--threads", threads, "--quiet"},
+       .json = "lyapunov_check.json",
+       .markdown = {"lyapunov_check.md", "lyapunov_bounds_table.md"},
+       .headlines = {{.label = "worst relative skew-symmetry defect",
+                      .pointer = "/skew_symmetry/worst_relative"},
+                     {.label = "violations (all runs)", .pointer = "/violations_total"},
+                     {.label = "samples outside the certified bounds",
+                      .pointer = "/certified_bounds/samples_outside"}}});
+  steps.push_back({.name = "gain_margins",
+                   .title = "Gain margins of the force and position loops",
+                   .program = "gain_margins",
+                   .args = q ? Args{"--quick", "--no-sim", "--threads", threads}
+                             : Args{"--threads", threads},
+                   .json = "gain_margins.json",
+                   .markdown = {"gain_margins.md"},
+                   .headlines = {{.label = "DNL position loop ZOH limit (closed form)",
+                                  .pointer = "/dnl_position_loop_zoh_limit_closed_form_s",
+                                  .unit = "s"}}});
+  steps.push_back(
+      {.name = "normal_mobility",
+       .title = "Normal mobility of the 3-D DNL force loop (Euclidean (S J_c)^+)",
+       .program = "normal_mobility",
+       .args = q ? Args{"--samples", "2000", "--grid", "40", "--threads", threads}
+                 : Args{"--threads", threads},
+       .json = "normal_mobility.json",
+       .markdown = {"normal_mobility.md"},
+       .figures = {"mobility_map.svg"},
+       .headlines = {{.label = "fraction of random in-limit poses with mu <= 0",
+                      .pointer = "/random_poses/mu_nonpositive/fraction"}}});
+  steps.push_back({.name = "equation_audit",
+                   .title = "Equation audit of chapters 1 and 3 and Annex D",
+                   .program = "equation_audit",
+                   .args = {"--samples", q ? "20" : "2000", "--threads", threads, "--quiet",
+                            "--errata", s.out_dir + "/equation_audit/errata.md"},
+                   .json = "equation_audit.json",
+                   .markdown = {"equation_audit.md", "errata.md"},
+                   .headlines = {{.label = "holds", .pointer = "/counts/holds"},
+                                 {.label = "holds up to notation",
+                                  .pointer = "/counts/holds up to notation"},
+                                 {.label = "typographical errors",
+                                  .pointer = "/counts/typographical error"},
+                                 {.label = "substantive errors",
+                                  .pointer = "/counts/substantive error"},
+                                 {.label = "unresolved", .pointer = "/counts/unresolved"}}});
+  steps.push_back({.name = "control_comparison",
+                   .title = "The control structures of chapter 2 on the same tasks",
+                   .program = "control_comparison",
+                   .args = q ? Args{"--quick", "--tasks", "planar", "--scenarios", scenarios,
                                     "--threads", threads}
-         : std::vector<std::string>{"--scenarios", scenarios, "--threads", threads},
-       "claims.json",
-       {"claims.md"},
-       {},
-       {{"claims", "/claim_count", ""},
-        {"holding in the reference runs", "/reference_verdict_counts/holds", ""},
-        {"not holding in the reference runs", "/reference_verdict_counts/does not hold", ""},
-        {"stress variants", "/variant_count", ""},
-        {"variants demonstrating their finding", "/variants_demonstrating_finding", ""},
-        {"finding demonstrated, per variant", "/variant_findings", ""}}});
-  steps.push_back({"figures",
-                   "Figures of the experiments (Fig. 3.13.x-3.25.x)",
-                   StepKind::analysis,
-                   StepRunner::script,
-                   s.source_dir + "/tools/plot-experiment",
-                   {},
-                   "",
-                   {},
-                   {},
-                   {}});
-  steps.push_back({"worst_case",
-                   "Worst-case model error (NLopt, Ipopt)",
-                   StepKind::analysis,
-                   StepRunner::program,
-                   "worst_case",
-                   q ? std::vector<std::string>{"--quick", "--threads", threads, "--quiet"}
-                     : std::vector<std::string>{"--threads", threads, "--quiet"},
-                   "worst_case.json",
-                   {"worst_case.md"},
-                   {},
-                   {{"verdicts", "/verdicts", ""}}});
+                             : Args{"--scenarios", scenarios, "--threads", threads},
+                   .json = "control_comparison.json",
+                   .markdown = {"control_comparison.md"}});
   steps.push_back(
-      {"lyapunov_check",
-       "Lyapunov check of the passive law",
-       StepKind::analysis,
-       StepRunner::program,
-       "lyapunov_check",
-       q ? std::vector<std::string>{"--samples", "300", "--bound-samples", "200", "--end-time",
-                                    "0.05", "--identity-samples", "5", "--certify-divisions", "2",
-                                    "--certify-max-boxes", "20", "--threads", threads, "--quiet"}
-         : std::vector<std::string>{"--threads", threads, "--quiet"},
-       "lyapunov_check.json",
-       {"lyapunov_check.md", "lyapunov_bounds_table.md"},
-       {},
-       {{"worst relative skew-symmetry defect", "/skew_symmetry/worst_relative", ""},
-        {"violations (all runs)", "/violations_total", ""},
-        {"samples outside the certified bounds", "/certified_bounds/samples_outside", ""}}});
-  steps.push_back({"gain_margins",
-                   "Gain margins of the force and position loops",
-                   StepKind::analysis,
-                   StepRunner::program,
-                   "gain_margins",
-                   q ? std::vector<std::string>{"--quick", "--no-sim", "--threads", threads}
-                     : std::vector<std::string>{"--threads", threads},
-                   "gain_margins.json",
-                   {"gain_margins.md"},
-                   {},
-                   {{"DNL position loop ZOH limit (closed form)",
-                     "/dnl_position_loop_zoh_limit_closed_form_s", "s"}}});
-  steps.push_back(
-      {"normal_mobility",
-       "Normal mobility of the 3-D DNL force loop (Euclidean (S J_c)^+)",
-       StepKind::analysis,
-       StepRunner::program,
-       "normal_mobility",
-       q ? std::vector<std::string>{"--samples", "2000", "--grid", "40", "--threads", threads}
-         : std::vector<std::string>{"--threads", threads},
-       "normal_mobility.json",
-       {"normal_mobility.md"},
-       {"mobility_map.svg"},
-       {{"fraction of random in-limit poses with mu <= 0", "/random_poses/mu_nonpositive/fraction",
-         ""}}});
-  steps.push_back({"equation_audit",
-                   "Equation audit of chapters 1 and 3 and Annex D",
-                   StepKind::analysis,
-                   StepRunner::program,
-                   "equation_audit",
-                   {"--samples", q ? "20" : "2000", "--threads", threads, "--quiet", "--errata",
-                    s.out_dir + "/equation_audit/errata.md"},
-                   "equation_audit.json",
-                   {"equation_audit.md", "errata.md"},
-                   {},
-                   {{"holds", "/counts/holds", ""},
-                    {"holds up to notation", "/counts/holds up to notation", ""},
-                    {"typographical errors", "/counts/typographical error", ""},
-                    {"substantive errors", "/counts/substantive error", ""},
-                    {"unresolved", "/counts/unresolved", ""}}});
-  steps.push_back({"control_comparison",
-                   "The control structures of chapter 2 on the same tasks",
-                   StepKind::analysis,
-                   StepRunner::program,
-                   "control_comparison",
-                   q ? std::vector<std::string>{"--quick", "--tasks", "planar", "--scenarios",
-                                                scenarios, "--threads", threads}
-                     : std::vector<std::string>{"--scenarios", scenarios, "--threads", threads},
-                   "control_comparison.json",
-                   {"control_comparison.md"},
-                   {},
-                   {}});
-  steps.push_back({"golden",
-                   "Golden comparisons",
-                   StepKind::check,
-                   StepRunner::program,
-                   "golden_traces",
-                   q ? std::vector<std::string>{"compare", "--only", "dynamics_reference",
-                                                "--golden", golden_dir, "--scenarios", scenarios,
-                                                "--threads", threads, "--quiet"}
-                     : std::vector<std::string>{"compare", "--golden", golden_dir, "--scenarios",
-                                                scenarios, "--threads", threads, "--quiet"},
-                   "golden_traces.json",
-                   {"golden_traces.md"},
-                   {},
-                   {{"every set within tolerance", "/pass", ""}}});
+      {.name = "golden",
+       .title = "Golden comparisons",
+       .kind = StepKind::check,
+       .program = "golden_traces",
+       .args = q ? Args{"compare", "--only", "dynamics_reference", "--golden", golden_dir,
+                        "--scenarios", scenarios, "--threads", threads, "--quiet"}
+                 : Args{"compare", "--golden", golden_dir, "--scenarios", scenarios, "--threads",
+                        threads, "--quiet"},
+       .json = "golden_traces.json",
+       .markdown = {"golden_traces.md"},
+       .headlines = {{.label = "every set within tolerance", .pointer = "/pass"}}});
   return steps;
 }
 
