@@ -154,10 +154,11 @@ std::string cartesian_section_svg(const std::vector<SingularSurface>& surfaces) 
   rmax = std::ceil(rmax * 10 + 0.5) / 10;
   zmin = std::floor(zmin * 10 - 0.5) / 10;
   zmax = std::ceil(zmax * 10 + 0.5) / 10;
+  // The legend right of the plot needs ~490 px for its longest line (the note under it).
   const double h = 600, w = h * rmax / (zmax - zmin);
   const Frame f{0, rmax, zmin, zmax, 80, 50, w, h};
   std::string s =
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", w + 420) + "\" height=\"" +
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", w + 600) + "\" height=\"" +
       fmt("%.0f", h + 110) +
       "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
       "fill=\"white\"/>\n<text x=\"80\" y=\"25\" font-size=\"15\">Wrist-centre images of the arm "

@@ -8,6 +8,7 @@
 
 #include "report_document.hpp"
 #include "report_findings.hpp"
+#include "report_page_parts.hpp"
 #include "report_page_template.hpp"
 
 namespace {
@@ -136,6 +137,23 @@ TEST_F(ReportFindings, ThePageLeadsWithTheFindingsPanel) {
   EXPECT_TRUE(contains(html, "the &lt;b&gt;errors&lt;/b&gt; are of order 1e-5 m")) << html;
   EXPECT_TRUE(contains(html, "sphere_passive_case2")) << html;
   EXPECT_TRUE(contains(html, "stress variant, expected to diverge")) << html;
+}
+
+}  // namespace
+
+namespace {
+
+// An SVG without a viewBox is given one from its width and height (single or double quotes),
+// so the page's CSS scales it instead of clipping its right part (the aspect map's legend).
+TEST(ReportPageFigures, InlineSvgGetsAViewBoxFromItsSize) {
+  const fs::path file = fs::temp_directory_path() / "report_page_test_figure.svg";
+  std::ofstream(file) << "<?xml version='1.0'?>\n<svg xmlns='http://www.w3.org/2000/svg' "
+                         "width='680' height='600'><text x='600'>legend</text></svg>\n";
+  const std::string html = puma::cli::page::figure_html(file, "a <caption>");
+  fs::remove(file);
+  EXPECT_TRUE(contains(html, "<svg viewBox=\"0 0 680 600\" xmlns=")) << html;
+  EXPECT_FALSE(contains(html, "<?xml")) << html;
+  EXPECT_TRUE(contains(html, "<figcaption>a &lt;caption&gt;</figcaption>")) << html;
 }
 
 }  // namespace

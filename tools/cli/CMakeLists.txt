@@ -20,11 +20,16 @@ add_library(puma_report_page STATIC
   report_findings.cpp
   report_page_parts.cpp
   report_page_steps.cpp
+  report_page_worst_case.cpp
+  report_page_stability.cpp
   report_page.cpp
   report_steps.cpp
   report_document.cpp)
 target_include_directories(puma_report_page PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMARK_GFM_INCLUDE_DIR})
+# The report steps are designated initializers that name the fields they set and leave the
+# others to their default member initializers; GCC's -Wextra would flag every omitted field.
+target_compile_options(puma_report_page PRIVATE -Wno-missing-field-initializers)
 target_link_libraries(puma_report_page
   PUBLIC puma560 nlohmann_json::nlohmann_json
   PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})

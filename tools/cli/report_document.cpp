@@ -73,6 +73,23 @@ std::string headline_value_text(const Json& v) {
 
 namespace {
 
+// A headline as one Markdown table cell: a value of several lines (worst_case's verdicts)
+// joined with "; " (a newline would end the table row), a pipe escaped.
+std::string markdown_cell(const std::string& text) {
+  std::string cell;
+  std::size_t end = text.size();
+  while (end > 0 && text[end - 1] == '\n') --end;
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n')
+      cell += "; ";
+    else if (text[i] == '|')
+      cell += "\\|";
+    else
+      cell += text[i];
+  }
+  return cell;
+}
+
 std::string status_word(const std::string& s) {
   if (s == "pass") return "PASS";
   if (s == "fail") return "FAIL";
@@ -147,7 +164,7 @@ std::string report_markdown_document(const Json& summary, const std::vector<Repo
           (h.at("unit").get<std::string>().empty() ? "" : " " + h.at("unit").get<std::string>());
     s << "| [" << st.at("title").get<std::string>() << "](#" << st.at("name").get<std::string>()
       << ") | " << st.at("kind").get<std::string>() << " | " << status_word(st.at("status"))
-      << " | " << head << " |\n";
+      << " | " << markdown_cell(head) << " |\n";
   }
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const ReportStep& step = steps[i];

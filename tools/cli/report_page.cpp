@@ -27,12 +27,24 @@ std::string titled(const std::string& title, const std::string& table) {
   return fill("titled_table", {{"title", title}, {"table", table}});
 }
 
-std::string claims_table(const ClaimsFindings& f, bool holding) {
+// 0 for "does not hold", 1 for "not evaluable ...", 2 for "holds": the order of the table.
+int verdict_rank(const std::string& verdict) {
+  if (verdict == "does not hold") return 0;
+  return verdict == "holds" ? 2 : 1;
+}
+
+// Every claim, those that do not hold first, then those not evaluable, then those that hold.
+std::string claims_table(const ClaimsFindings& f) {
+  std::vector<ClaimFinding> claims = f.claims;
+  std::stable_sort(claims.begin(), claims.end(), [](const ClaimFinding& a, const ClaimFinding& b) {
+    return verdict_rank(a.verdict) < verdict_rank(b.verdict);
+  });
   std::vector<std::vector<std::string>> rows;
-  for (const ClaimFinding& c : f.claims)
-    if ((c.verdict == "holds") == holding)
-      rows.push_back({text(c.id), text(c.text), verdict_badge(c.verdict), text(c.measured)});
-  return table_html({"claim", "the thesis says", "reference runs", "measured"}, rows);
+  for (const ClaimFinding& c : claims)
+    rows.push_back({text(c.id), text(c.text), text(c.thesis_value), verdict_badge(c.verdict),
+                    text(c.measured)});
+  return table_html({"claim", "the thesis says", "thesis value", "reference runs", "measured"},
+                    rows);
 }
 
 std::string stopped_runs_table(const ClaimsFindings& f) {
@@ -93,10 +105,7 @@ std::string findings_tiles(const std::optional<ClaimsFindings>& claims) {
 std::string findings_tables(const std::optional<ClaimsFindings>& claims) {
   if (!claims)
     return fill("paragraph", {{"text", "The thesis claims step did not run: no claims table."}});
-  std::string s = fill("columns", {{"content", titled("Claims that do not hold (reference runs)",
-                                                      claims_table(*claims, false)) +
-                                                   titled("Claims that hold (reference runs)",
-                                                          claims_table(*claims, true))}});
+  std::string s = titled("The claims of Ch. 3 in the reference runs", claims_table(*claims));
   if (!claims->stopped_runs.empty())
     s += titled("Runs that diverged or failed", stopped_runs_table(*claims));
   if (!claims->variants.empty())

@@ -36,12 +36,14 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-// The numeric value of the attribute `name` of an <svg ...> tag, or "".
+// The numeric value of the attribute `name` of an <svg ...> tag (quoted either way), or "".
 std::string numeric_attribute(const std::string& tag, const std::string& name) {
-  const std::size_t a = tag.find(" " + name + "=\"");
-  if (a == std::string::npos) return "";
-  const std::size_t v = a + name.size() + 3;
-  const std::string value = tag.substr(v, tag.find('"', v) - v);
+  const std::size_t a = tag.find(" " + name + "=");
+  const std::size_t q = a == std::string::npos ? a : a + name.size() + 2;
+  if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) return "";
+  const std::size_t end = tag.find(tag[q], q + 1);
+  if (end == std::string::npos) return "";
+  const std::string value = tag.substr(q + 1, end - q - 1);
   return !value.empty() && value.find_first_not_of("0123456789.") == std::string::npos ? value
                                                                                         : "";
 }

@@ -38,6 +38,11 @@ std::string findings_tiles(const std::optional<ClaimsFindings>& claims);
 std::string findings_tables(const std::optional<ClaimsFindings>& claims);
 std::string step_rows(const Json& summary, const std::string& dir);
 std::string key_figures(const std::string& dir);
+// The stable k_e interval of the force loop per experiment (report_page_stability.cpp).
+std::string stability_boundary(const std::filesystem::path& dir);
+// The worst-case step's verdicts (report_page_worst_case.cpp).
+std::string worst_case_headline(const std::filesystem::path& dir);
+std::string worst_case_table(const std::filesystem::path& dir);
 std::string step_sections(const Json& summary, const std::vector<ReportStep>& steps,
                           const std::string& dir);
 

@@ -84,6 +84,7 @@ std::string headline(const Json& st, const fs::path& dir) {
   const std::string name = st.at("name");
   if (name == "figures") return figures_headline(dir);
   if (name == "control_comparison") return control_comparison_headline(dir);
+  if (name == "worst_case") return worst_case_headline(dir);
   return summary_headline(st.at("headlines"));
 }
 
@@ -109,9 +110,10 @@ std::string experiment_figures(const fs::path& dir) {
   return s;
 }
 
-std::string single_figure(const fs::path& file, const fs::path& dir, const std::string& title) {
+std::string single_figure(const fs::path& file, const fs::path& dir, const std::string& title,
+                          bool wide = true) {
   if (!fs::exists(file)) return "";
-  return group("", title, figure_html(file, fs::relative(file, dir).string(), true));
+  return group("", title, figure_html(file, fs::relative(file, dir).string(), wide));
 }
 
 }  // namespace
@@ -134,8 +136,13 @@ std::string key_figures(const std::string& dir) {
   const fs::path d(dir);
   std::string s = single_figure(d / "singularity_map" / "aspect_map.svg", d,
                                 "Aspects and singular curves in the (θ2, θ3) joint-limit box");
-  s += single_figure(d / "workspace" / "dexterity_arm_plane.svg", d,
-                     "Workspace: dexterity in the arm plane");
+  const std::string workspace =
+      single_figure(d / "workspace" / "section_arm_plane.svg", d,
+                    "Workspace: section in the arm plane", false) +
+      single_figure(d / "workspace" / "dexterity_arm_plane.svg", d,
+                    "Workspace: dexterity in the arm plane", false);
+  if (!workspace.empty()) s += fill("columns", {{"content", workspace}});
+  s += stability_boundary(d);
   s += experiment_figures(d);
   if (s.empty())
     s = fill("paragraph", {{"text", "No key figure: the steps that draw them did not run."}});
@@ -150,7 +157,7 @@ std::string step_sections(const Json& summary, const std::vector<ReportStep>& st
     const Json& st = summary.at("steps").at(i);
     const std::string status = st.at("status");
     const std::string message = st.at("message");
-    std::string body;
+    std::string body = step.name == "worst_case" ? worst_case_table(dir) : "";
     const std::string stdout_text = read_file(fs::path(dir) / step.name / "stdout.txt");
     if (!stdout_text.empty()) {
       const std::string pre = fill("preformatted", {{"text", stdout_text}});
