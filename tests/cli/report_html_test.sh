@@ -89,10 +89,14 @@ sed "s#</body>#<script src=\"file://$tmp/fold_check.js\"></script></body>#" "$ou
 chromium --headless --no-sandbox --disable-gpu --window-size=1280,800 --virtual-time-budget=5000 \
   --dump-dom "file://$tmp/fold_check.html" > "$tmp/fold.html" 2> /dev/null || fail "chromium (fold check) exited with status $?"
 fold=$(grep -o '<p id="fold-check">[^<]*' "$tmp/fold.html" | sed 's/.*>//')
-case "$fold" in
-  "fold 1280x800 "*" above") ok "findings panel above the fold ($fold)" ;;
-  *) fail "findings panel not above the fold of a 1280x800 window: '${fold:-no measurement}'" ;;
-esac
+# (Headless Chromium's viewport in a 1280x800 window is 1280 wide and at most 800 high: the
+# measured innerHeight is the fold.)
+viewport_height=$(sed -n 's/^fold 1280x\([0-9]*\) .*/\1/p' <<< "$fold")
+if [[ "$fold" == *" above" ]] && [ -n "$viewport_height" ] && [ "$viewport_height" -le 800 ]; then
+  ok "findings panel above the fold ($fold)"
+else
+  fail "findings panel not above the fold of a 1280x800 window: '${fold:-no measurement}'"
+fi
 chromium --headless --no-sandbox --disable-gpu --window-size=1280,800 \
   --screenshot="$tmp/shot.png" "file://$out/index.html" > /dev/null 2>&1 || true
 # PNG header: 8-byte signature, IHDR length and type, then width and height (big-endian).

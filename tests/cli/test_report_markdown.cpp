@@ -15,9 +15,8 @@ bool contains(const std::string& s, const std::string& part) {
 }
 
 TEST(ReportMarkdown, PipeTableBecomesATableWithHeaderAndBodyCells) {
-  const std::string html =
-      markdown_to_html("| step | result |\n|---|---:|\n| verify | **PASS** |\n| a \\| b | 2 |\n",
-                       0, "");
+  const std::string html = markdown_to_html(
+      "| step | result |\n|---|---:|\n| verify | **PASS** |\n| a \\| b | 2 |\n", 0, "");
   EXPECT_TRUE(contains(html, "<table>")) << html;
   EXPECT_TRUE(contains(html, "<th>step</th>")) << html;
   EXPECT_TRUE(contains(html, "<th align=\"right\">result</th>")) << html;
@@ -30,7 +29,8 @@ TEST(ReportMarkdown, FencedAndInlineCodeAreLiteral) {
   const std::string html = markdown_to_html(
       "Run `puma fk --json <q>` first.\n\n```\nq = [0, *1*, <b>2</b>]\n```\n", 0, "");
   EXPECT_TRUE(contains(html, "<code>puma fk --json &lt;q&gt;</code>")) << html;
-  EXPECT_TRUE(contains(html, "<pre><code>q = [0, *1*, &lt;b&gt;2&lt;/b&gt;]\n</code></pre>")) << html;
+  EXPECT_TRUE(contains(html, "<pre><code>q = [0, *1*, &lt;b&gt;2&lt;/b&gt;]\n</code></pre>"))
+      << html;
 }
 
 TEST(ReportMarkdown, RawHtmlIsShownAsTextNeverAsMarkup) {
@@ -75,7 +75,8 @@ TEST(ReportMarkdown, HeadingsAreShiftedCappedAtSixAndNamed) {
 TEST(ReportMarkdown, ListsEmphasisAndParagraphs) {
   const std::string html =
       markdown_to_html("- one *a*\n- two **b**\n\n1. first\n2. second\n\nplain\n", 0, "");
-  EXPECT_TRUE(contains(html, "<ul>\n<li>one <em>a</em></li>\n<li>two <strong>b</strong></li>\n</ul>"))
+  EXPECT_TRUE(
+      contains(html, "<ul>\n<li>one <em>a</em></li>\n<li>two <strong>b</strong></li>\n</ul>"))
       << html;
   EXPECT_TRUE(contains(html, "<ol>\n<li>first</li>\n<li>second</li>\n</ol>")) << html;
   EXPECT_TRUE(contains(html, "<p>plain</p>")) << html;

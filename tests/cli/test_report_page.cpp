@@ -23,7 +23,8 @@ bool contains(const std::string& s, const std::string& part) {
 TEST(ReportPageTemplate, TextSlotsAreEscapedHtmlSlotsAreNot) {
   const puma::cli::PageTemplate t(
       "<p>{{a}} {{{b}}}</p>\n<!-- fragment row -->\n<tr>{{{cells}}}</tr>\n<!-- end row -->\n");
-  EXPECT_EQ(t.fill("", {{"a", "<x> & y"}, {"b", "<i>z</i>"}}), "<p>&lt;x&gt; &amp; y <i>z</i></p>\n");
+  EXPECT_EQ(t.fill("", {{"a", "<x> & y"}, {"b", "<i>z</i>"}}),
+            "<p>&lt;x&gt; &amp; y <i>z</i></p>\n");
   EXPECT_EQ(t.fill("row", {{"cells", "<td>1</td>"}}), "<tr><td>1</td></tr>\n");
 }
 
@@ -36,9 +37,11 @@ TEST(ReportPageTemplate, AMissingOrUnknownSlotIsAnError) {
 }
 
 TEST(ReportPageTemplate, TheEmbeddedTemplateHasThePageAndItsFragments) {
-  const std::string row = puma::cli::page_template().fill("badge", {{"class", "pass"}, {"text", "PASS"}});
+  const std::string row =
+      puma::cli::page_template().fill("badge", {{"class", "pass"}, {"text", "PASS"}});
   EXPECT_EQ(row, "<span class=\"badge pass\">PASS</span>\n");
-  EXPECT_TRUE(contains(std::string(puma::cli::embedded_page_template()), "<section id=\"findings\">"));
+  EXPECT_TRUE(
+      contains(std::string(puma::cli::embedded_page_template()), "<section id=\"findings\">"));
 }
 
 // A report folder with a claims.json of two claims, one reference run that diverged and one
@@ -46,9 +49,10 @@ TEST(ReportPageTemplate, TheEmbeddedTemplateHasThePageAndItsFragments) {
 class ReportFindings : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("report_page_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("report_page_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_ / "thesis_claims");
     const Json claims = {
         {"claims",
@@ -77,7 +81,8 @@ class ReportFindings : public ::testing::Test {
            {"demonstrates_finding", true},
            {"experiment",
             {{"name", "planar_passive_case1_thesis_damping"},
-             {"simulation", {{"status", "diverged"}, {"reached_s", 1.25}, {"planned_end_s", 10.0}}}}}}}}};
+             {"simulation",
+              {{"status", "diverged"}, {"reached_s", 1.25}, {"planned_end_s", 10.0}}}}}}}}};
     std::ofstream(dir_ / "thesis_claims" / "claims.json") << claims.dump(2);
   }
   void TearDown() override { fs::remove_all(dir_); }

@@ -63,7 +63,8 @@ std::string slug(const std::string& text) {
   return s;
 }
 
-std::vector<cmark_node*> nodes_of_types(cmark_node* root, std::initializer_list<cmark_node_type> ts) {
+std::vector<cmark_node*> nodes_of_types(cmark_node* root,
+                                        std::initializer_list<cmark_node_type> ts) {
   std::vector<cmark_node*> found;
   cmark_iter* it = cmark_iter_new(root);
   for (cmark_event_type ev; (ev = cmark_iter_next(it)) != CMARK_EVENT_DONE;) {

@@ -191,5 +191,4 @@ std::string report_markdown_document(const Json& summary, const std::vector<Repo
   return s.str();
 }
 
-
 }  // namespace puma::cli

@@ -37,7 +37,8 @@ std::string headline_value_text(const Json& v);
 std::vector<std::filesystem::path> step_figure_files(const ReportStep& step,
                                                      const std::filesystem::path& dir);
 
-// report.md (report_document.cpp) and index.html (report_page.cpp) from the summary and the files in `dir`.
+// report.md (report_document.cpp) and index.html (report_page.cpp) from the summary and the files
+// in `dir`.
 std::string report_markdown_document(const Json& summary, const std::vector<ReportStep>& steps,
                                      const std::string& dir);
 std::string report_html_document(const Json& summary, const std::vector<ReportStep>& steps,

@@ -50,12 +50,11 @@ std::string claims_table(const ClaimsFindings& f) {
 std::string stopped_runs_table(const ClaimsFindings& f) {
   std::vector<std::vector<std::string>> rows;
   for (const StoppedRun& r : f.stopped_runs) {
-    const std::string expected =
-        !r.variant ? "reference run"
-        : r.expected_status == r.status
-            ? std::string("stress variant, expected to ") +
-                  (r.status == "diverged" ? "diverge" : "fail")
-            : "stress variant";
+    const std::string expected = !r.variant ? "reference run"
+                                 : r.expected_status == r.status
+                                     ? std::string("stress variant, expected to ") +
+                                           (r.status == "diverged" ? "diverge" : "fail")
+                                     : "stress variant";
     rows.push_back({text(r.name), text(expected), badge("fail", r.status),
                     text(number_text(r.reached_s) + " of " + number_text(r.planned_end_s)),
                     text(r.message)});
@@ -84,14 +83,13 @@ std::string findings_tiles(const std::optional<ClaimsFindings>& claims) {
   const auto reference_stopped =
       std::count_if(claims->stopped_runs.begin(), claims->stopped_runs.end(),
                     [](const StoppedRun& r) { return !r.variant; });
-  const auto shown =
-      std::count_if(claims->variants.begin(), claims->variants.end(),
-                    [](const VariantFinding& v) { return v.demonstrates_finding; });
+  const auto shown = std::count_if(claims->variants.begin(), claims->variants.end(),
+                                   [](const VariantFinding& v) { return v.demonstrates_finding; });
   const std::string of_claims = " of " + std::to_string(claims->claims.size()) + " thesis claims ";
-  std::string s = tile("good", std::to_string(holding), of_claims + "hold") + "\n" +
-                  tile(not_holding ? "bad" : "good", std::to_string(not_holding),
-                       of_claims + "do not hold") +
-                  "\n";
+  std::string s =
+      tile("good", std::to_string(holding), of_claims + "hold") + "\n" +
+      tile(not_holding ? "bad" : "good", std::to_string(not_holding), of_claims + "do not hold") +
+      "\n";
   if (other) s += tile("neutral", std::to_string(other), of_claims + "not evaluable") + "\n";
   s += tile(reference_stopped ? "bad" : "good", std::to_string(reference_stopped),
             " of " + std::to_string(claims->reference_runs) + " reference runs diverged or failed");

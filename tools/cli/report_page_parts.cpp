@@ -44,8 +44,7 @@ std::string numeric_attribute(const std::string& tag, const std::string& name) {
   const std::size_t end = tag.find(tag[q], q + 1);
   if (end == std::string::npos) return "";
   const std::string value = tag.substr(q + 1, end - q - 1);
-  return !value.empty() && value.find_first_not_of("0123456789.") == std::string::npos ? value
-                                                                                        : "";
+  return !value.empty() && value.find_first_not_of("0123456789.") == std::string::npos ? value : "";
 }
 
 // An SVG file as inline markup: its XML declaration and DOCTYPE dropped, and a viewBox from

@@ -28,14 +28,13 @@ std::vector<Interval> intervals(const Json& j) {
       continue;
     for (const Json& k : c.value("k_e_stable_interval", Json::array())) {
       const double ts = k.value("sample_period_s", 0.0);
-      out.push_back(
-          {.label = c.value("scenario", "") + ", " +
-                    (ts == 0 ? std::string("continuous") : number_text(ts * 1e3) + " ms"),
-           .stable_at_thesis = k.value("thesis_k_e_stable", false),
-           .lower_N_m = k.value("lower_N_m", 0.0),
-           .upper_N_m = k.value("upper_N_m", 0.0),
-           .lower_bounded = k.value("lower_bounded", false),
-           .upper_bounded = k.value("upper_bounded", false)});
+      out.push_back({.label = c.value("scenario", "") + ", " +
+                              (ts == 0 ? std::string("continuous") : number_text(ts * 1e3) + " ms"),
+                     .stable_at_thesis = k.value("thesis_k_e_stable", false),
+                     .lower_N_m = k.value("lower_N_m", 0.0),
+                     .upper_N_m = k.value("upper_N_m", 0.0),
+                     .lower_bounded = k.value("lower_bounded", false),
+                     .upper_bounded = k.value("upper_bounded", false)});
     }
   }
   return out;
@@ -62,9 +61,9 @@ std::string boundary_svg(const std::vector<Interval>& rows, double thesis_k_e_N_
   const double bottom = kTop + kRow * static_cast<double>(rows.size());
   for (double d = kDecadeLo; d <= kDecadeHi; ++d) {
     const double xd = x(std::pow(10.0, d));
-    s += "<line x1=\"" + num(xd) + "\" y1=\"" + num(kTop - 6) + "\" x2=\"" + num(xd) +
-         "\" y2=\"" + num(bottom) + "\" stroke=\"#ddd\"/>\n<text x=\"" + num(xd) + "\" y=\"" +
-         num(bottom + 16) + "\" text-anchor=\"middle\">1e" + std::to_string(int(d)) + "</text>\n";
+    s += "<line x1=\"" + num(xd) + "\" y1=\"" + num(kTop - 6) + "\" x2=\"" + num(xd) + "\" y2=\"" +
+         num(bottom) + "\" stroke=\"#ddd\"/>\n<text x=\"" + num(xd) + "\" y=\"" + num(bottom + 16) +
+         "\" text-anchor=\"middle\">1e" + std::to_string(int(d)) + "</text>\n";
   }
   s += "<text x=\"" + num(kLeft + kWidth / 2) + "\" y=\"" + num(bottom + 36) +
        "\" text-anchor=\"middle\">environment stiffness k_e (N/m), log scale</text>\n";
@@ -89,8 +88,9 @@ std::string boundary_svg(const std::vector<Interval>& rows, double thesis_k_e_N_
   const double xt = x(thesis_k_e_N_m);
   s += "<line x1=\"" + num(xt) + "\" y1=\"" + num(kTop - 10) + "\" x2=\"" + num(xt) + "\" y2=\"" +
        num(bottom) + "\" stroke=\"#b22222\" stroke-dasharray=\"5 3\"/>\n<text x=\"" + num(xt) +
-       "\" y=\"" + num(kTop - 14) + "\" text-anchor=\"middle\" fill=\"#b22222\">thesis k_e = " +
-       number_text(thesis_k_e_N_m) + " N/m</text>\n</svg>";
+       "\" y=\"" + num(kTop - 14) +
+       "\" text-anchor=\"middle\" fill=\"#b22222\">thesis k_e = " + number_text(thesis_k_e_N_m) +
+       " N/m</text>\n</svg>";
   return s;
 }
 
@@ -106,12 +106,12 @@ std::string stability_boundary(const fs::path& dir) {
               {{"class", ""},
                {"title", "Force-loop stability boundary: the stable k_e at the thesis gains"},
                {"figures",
-                fill("figure_svg",
-                     {{"class", "wide"},
-                      {"svg", boundary_svg(rows, thesis_k_e)},
-                      {"caption", "gain_margins/gain_margins.json, cases[].k_e_stable_interval: "
-                                  "the scenario's sensor reading, task point 0, exact model; "
-                                  "green: stable at the thesis k_e"}})}});
+                fill("figure_svg", {{"class", "wide"},
+                                    {"svg", boundary_svg(rows, thesis_k_e)},
+                                    {"caption",
+                                     "gain_margins/gain_margins.json, cases[].k_e_stable_interval: "
+                                     "the scenario's sensor reading, task point 0, exact model; "
+                                     "green: stable at the thesis k_e"}})}});
 }
 
 }  // namespace puma::cli::page

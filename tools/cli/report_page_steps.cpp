@@ -23,9 +23,9 @@ std::string summary_headline(const Json& headlines) {
     std::string value = headline_value_text(x.at("value"));
     if (value.size() > kHeadlineValueMax || value.find('\n') != std::string::npos)
       value = "see the section";
-    s += (s.empty() ? "" : "<br>") + fill("headline_item", {{"label", x.at("label")},
-                                                            {"value", value},
-                                                            {"unit", x.at("unit")}});
+    s +=
+        (s.empty() ? "" : "<br>") +
+        fill("headline_item", {{"label", x.at("label")}, {"value", value}, {"unit", x.at("unit")}});
   }
   return s;
 }
@@ -49,10 +49,11 @@ std::string figures_headline(const fs::path& dir) {
     for (const fs::path& run : figure_runs(dir, v))
       for (const auto& f : fs::directory_iterator(run / "figures"))
         panels += f.path().extension() == ".png";
-  return fill("headline_item", {{"label", "panels"},
-                                {"value", std::to_string(panels)},
-                                {"unit", "for " + std::to_string(reference) + " reference runs and " +
-                                             std::to_string(variants) + " stress variants"}});
+  return fill("headline_item",
+              {{"label", "panels"},
+               {"value", std::to_string(panels)},
+               {"unit", "for " + std::to_string(reference) + " reference runs and " +
+                            std::to_string(variants) + " stress variants"}});
 }
 
 // control_comparison.json: per task, the structures run and how their runs ended.
@@ -73,9 +74,8 @@ std::string control_comparison_headline(const fs::path& dir) {
     for (const auto& [status, n] : statuses)
       counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
     if (not_applicable) counts += ", " + std::to_string(not_applicable) + " not applicable";
-    s += (s.empty() ? "" : "<br>") + fill("headline_item", {{"label", task.key()},
-                                                            {"value", counts},
-                                                            {"unit", "structures"}});
+    s += (s.empty() ? "" : "<br>") +
+         fill("headline_item", {{"label", task.key()}, {"value", counts}, {"unit", "structures"}});
   }
   return s;
 }
@@ -136,11 +136,10 @@ std::string key_figures(const std::string& dir) {
   const fs::path d(dir);
   std::string s = single_figure(d / "singularity_map" / "aspect_map.svg", d,
                                 "Aspects and singular curves in the (θ2, θ3) joint-limit box");
-  const std::string workspace =
-      single_figure(d / "workspace" / "section_arm_plane.svg", d,
-                    "Workspace: section in the arm plane", false) +
-      single_figure(d / "workspace" / "dexterity_arm_plane.svg", d,
-                    "Workspace: dexterity in the arm plane", false);
+  const std::string workspace = single_figure(d / "workspace" / "section_arm_plane.svg", d,
+                                              "Workspace: section in the arm plane", false) +
+                                single_figure(d / "workspace" / "dexterity_arm_plane.svg", d,
+                                              "Workspace: dexterity in the arm plane", false);
   if (!workspace.empty()) s += fill("columns", {{"content", workspace}});
   s += stability_boundary(d);
   s += experiment_figures(d);
@@ -176,12 +175,13 @@ std::string step_sections(const Json& summary, const std::vector<ReportStep>& st
       body += step.name == "figures"
                   ? fill("collapsed", {{"summary", "Every panel of every run"}, {"content", figs}})
                   : group("", "Figures", figs);
-    s += fill("step_section", {{"name", step.name},
-                               {"title", step.title},
-                               {"status", status},
-                               {"status_word", status_word(status)},
-                               {"message", message.empty() ? "" : fill("paragraph", {{"text", message}})},
-                               {"body", body}});
+    s += fill("step_section",
+              {{"name", step.name},
+               {"title", step.title},
+               {"status", status},
+               {"status_word", status_word(status)},
+               {"message", message.empty() ? "" : fill("paragraph", {{"text", message}})},
+               {"body", body}});
   }
   return s;
 }

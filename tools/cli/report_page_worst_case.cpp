@@ -57,10 +57,11 @@ std::vector<Verdict> verdicts(const fs::path& dir) {
 std::string worst_case_headline(const fs::path& dir) {
   const std::vector<Verdict> vs = verdicts(dir);
   if (vs.empty()) return "";
-  const auto enough = std::count_if(vs.begin(), vs.end(),
-                                    [](const Verdict& v) { return v.worst_ratio <= 1; });
-  const auto worst = std::max_element(
-      vs.begin(), vs.end(), [](const Verdict& a, const Verdict& b) { return a.worst_ratio < b.worst_ratio; });
+  const auto enough =
+      std::count_if(vs.begin(), vs.end(), [](const Verdict& v) { return v.worst_ratio <= 1; });
+  const auto worst = std::max_element(vs.begin(), vs.end(), [](const Verdict& a, const Verdict& b) {
+    return a.worst_ratio < b.worst_ratio;
+  });
   return fill("headline_item",
               {{"label", "thesis gain enough"},
                {"value", std::to_string(enough) + " of " + std::to_string(vs.size())},
@@ -77,12 +78,12 @@ std::string worst_case_table(const fs::path& dir) {
                     text(v.direction), text(number_text(v.worst_ratio) + "×"),
                     v.worst_ratio <= 1 ? badge("yes", "enough") : badge("no", "NOT enough")});
   if (rows.empty()) return "";
-  return fill("titled_table",
-              {{"title", "Verdicts: the gain (3.27) the worst model error needs"},
-               {"table", table_html({"task", "law", "states", "model error ± %", "thesis gain",
-                                     "needed gain", "worst direction", "needed / thesis",
-                                     "verdict"},
-                                    rows)}});
+  return fill(
+      "titled_table",
+      {{"title", "Verdicts: the gain (3.27) the worst model error needs"},
+       {"table", table_html({"task", "law", "states", "model error ± %", "thesis gain",
+                             "needed gain", "worst direction", "needed / thesis", "verdict"},
+                            rows)}});
 }
 
 }  // namespace puma::cli::page

@@ -35,9 +35,9 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
       {.name = "ik_verify",
        .title = "Inverse kinematics verification",
        .program = "ik_verify",
-       .args = q ? Args{"--samples", "2000", "--numeric-samples", "10", "--threads", threads,
-                        "--quiet"}
-                 : Args{"--threads", threads, "--quiet"},
+       .args =
+           q ? Args{"--samples", "2000", "--numeric-samples", "10", "--threads", threads, "--quiet"}
+             : Args{"--threads", threads, "--quiet"},
        .json = "ik_verify.json",
        .headlines = {{.label = "poses", .pointer = "/analytic/poses"},
                      {.label = "solutions", .pointer = "/analytic/solutions"},
@@ -55,42 +55,41 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
                  : Args{"--threads", threads},
        .json = "singularity_map.json",
        .figures = {"aspect_map.svg", "cartesian_section.svg"},
-       .headlines = {{.label = "det J comparisons", .pointer = "/determinant/comparisons"},
-                     {.label = "worst det J mismatch / Hadamard bound",
-                      .pointer = "/determinant/worst_mismatch_over_hadamard_bound"},
-                     {.label = "aspects (faces of the arrangement)",
-                      .pointer = "/arrangement/faces"}}});
-  steps.push_back({.name = "workspace",
-                   .title = "Workspace",
-                   .program = "workspace",
-                   .args = q ? Args{"--samples", "2000", "--levels", "1", "--dexterity-positions",
-                                    "40", "--orientations", "8", "--no-meshes", "--threads",
-                                    threads}
-                             : Args{"--threads", threads},
-                   .json = "workspace.json",
-                   .headlines = {{.label = "dexterous fraction (l6 = 0, exact test)",
-                                  .pointer = "/dexterity/exact_wrist_test/dexterous_fraction_l6_0"}}});
+       .headlines = {
+           {.label = "det J comparisons", .pointer = "/determinant/comparisons"},
+           {.label = "worst det J mismatch / Hadamard bound",
+            .pointer = "/determinant/worst_mismatch_over_hadamard_bound"},
+           {.label = "aspects (faces of the arrangement)", .pointer = "/arrangement/faces"}}});
+  steps.push_back(
+      {.name = "workspace",
+       .title = "Workspace",
+       .program = "workspace",
+       .args = q ? Args{"--samples", "2000", "--levels", "1", "--dexterity-positions", "40",
+                        "--orientations", "8", "--no-meshes", "--threads", threads}
+                 : Args{"--threads", threads},
+       .json = "workspace.json",
+       .headlines = {{.label = "dexterous fraction (l6 = 0, exact test)",
+                      .pointer = "/dexterity/exact_wrist_test/dexterous_fraction_l6_0"}}});
   // The claims table's two columns: the reference runs (scenarios/) and the stress variants
   // (scenarios/variants/, found by thesis_claims itself; --quick runs none).
   steps.push_back(
       {.name = "thesis_claims",
        .title = "The ten thesis experiments, their stress variants and the claims of Ch. 3",
        .program = "thesis_claims",
-       .args = q ? Args{"--scenarios", s.out_dir + "/quick_scenarios", "--no-variants",
-                        "--threads", threads}
+       .args = q ? Args{"--scenarios", s.out_dir + "/quick_scenarios", "--no-variants", "--threads",
+                        threads}
                  : Args{"--scenarios", scenarios, "--threads", threads},
        .json = "claims.json",
        .markdown = {"claims.md"},
-       .headlines = {{.label = "claims", .pointer = "/claim_count"},
-                     {.label = "holding in the reference runs",
-                      .pointer = "/reference_verdict_counts/holds"},
-                     {.label = "not holding in the reference runs",
-                      .pointer = "/reference_verdict_counts/does not hold"},
-                     {.label = "stress variants", .pointer = "/variant_count"},
-                     {.label = "variants demonstrating their finding",
-                      .pointer = "/variants_demonstrating_finding"},
-                     {.label = "finding demonstrated, per variant",
-                      .pointer = "/variant_findings"}}});
+       .headlines = {
+           {.label = "claims", .pointer = "/claim_count"},
+           {.label = "holding in the reference runs", .pointer = "/reference_verdict_counts/holds"},
+           {.label = "not holding in the reference runs",
+            .pointer = "/reference_verdict_counts/does not hold"},
+           {.label = "stress variants", .pointer = "/variant_count"},
+           {.label = "variants demonstrating their finding",
+            .pointer = "/variants_demonstrating_finding"},
+           {.label = "finding demonstrated, per variant", .pointer = "/variant_findings"}}});
   steps.push_back({.name = "figures",
                    .title = "Figures of the experiments (Fig. 3.13.x-3.25.x)",
                    .runner = StepRunner::script,
@@ -103,57 +102,53 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
                    .json = "worst_case.json",
                    .markdown = {"worst_case.md"},
                    .headlines = {{.label = "verdicts", .pointer = "/verdicts"}}});
+  steps.push_back({.name = "lyapunov_check",
+                   .title = "Lyapunov check of the passive law",
+                   .program = "lyapunov_check",
+                   .args = q ? Args{"--samples", "300", "--bound-samples", "200", "--end-time",
+                                    "0.05", "--identity-samples", "5", "--certify-divisions", "2",
+                                    "--certify-max-boxes", "20", "--threads", threads, "--quiet"}
+                             : Args{"--threads", threads, "--quiet"},
+                   .json = "lyapunov_check.json",
+                   .markdown = {"lyapunov_check.md", "lyapunov_bounds_table.md"},
+                   .headlines = {{.label = "worst relative skew-symmetry defect",
+                                  .pointer = "/skew_symmetry/worst_relative"},
+                                 {.label = "violations (all runs)", .pointer = "/violations_total"},
+                                 {.label = "samples outside the certified bounds",
+                                  .pointer = "/certified_bounds/samples_outside"}}});
   steps.push_back(
-      {.name = "lyapunov_check",
-       .title = "Lyapunov check of the passive law",
-       .program = "lyapunov_check",
-       .args = q ? Args{"--samples", "300", "--bound-samples", "200", "--end-time", "0.05",
-                        "--identity-samples", "5", "--certify-divisions", "2",
-                        "--certify-max-boxes", "20", "--threads", threads, "--quiet"}
-                 : Args{"--threads", threads, "--quiet"},
-       .json = "lyapunov_check.json",
-       .markdown = {"lyapunov_check.md", "lyapunov_bounds_table.md"},
-       .headlines = {{.label = "worst relative skew-symmetry defect",
-                      .pointer = "/skew_symmetry/worst_relative"},
-                     {.label = "violations (all runs)", .pointer = "/violations_total"},
-                     {.label = "samples outside the certified bounds",
-                      .pointer = "/certified_bounds/samples_outside"}}});
-  steps.push_back({.name = "gain_margins",
-                   .title = "Gain margins of the force and position loops",
-                   .program = "gain_margins",
-                   .args = q ? Args{"--quick", "--no-sim", "--threads", threads}
+      {.name = "gain_margins",
+       .title = "Gain margins of the force and position loops",
+       .program = "gain_margins",
+       .args = q ? Args{"--quick", "--no-sim", "--threads", threads} : Args{"--threads", threads},
+       .json = "gain_margins.json",
+       .markdown = {"gain_margins.md"},
+       .headlines = {{.label = "DNL position loop ZOH limit (closed form)",
+                      .pointer = "/dnl_position_loop_zoh_limit_closed_form_s",
+                      .unit = "s"}}});
+  steps.push_back({.name = "normal_mobility",
+                   .title = "Normal mobility of the 3-D DNL force loop (Euclidean (S J_c)^+)",
+                   .program = "normal_mobility",
+                   .args = q ? Args{"--samples", "2000", "--grid", "40", "--threads", threads}
                              : Args{"--threads", threads},
-                   .json = "gain_margins.json",
-                   .markdown = {"gain_margins.md"},
-                   .headlines = {{.label = "DNL position loop ZOH limit (closed form)",
-                                  .pointer = "/dnl_position_loop_zoh_limit_closed_form_s",
-                                  .unit = "s"}}});
+                   .json = "normal_mobility.json",
+                   .markdown = {"normal_mobility.md"},
+                   .figures = {"mobility_map.svg"},
+                   .headlines = {{.label = "fraction of random in-limit poses with mu <= 0",
+                                  .pointer = "/random_poses/mu_nonpositive/fraction"}}});
   steps.push_back(
-      {.name = "normal_mobility",
-       .title = "Normal mobility of the 3-D DNL force loop (Euclidean (S J_c)^+)",
-       .program = "normal_mobility",
-       .args = q ? Args{"--samples", "2000", "--grid", "40", "--threads", threads}
-                 : Args{"--threads", threads},
-       .json = "normal_mobility.json",
-       .markdown = {"normal_mobility.md"},
-       .figures = {"mobility_map.svg"},
-       .headlines = {{.label = "fraction of random in-limit poses with mu <= 0",
-                      .pointer = "/random_poses/mu_nonpositive/fraction"}}});
-  steps.push_back({.name = "equation_audit",
-                   .title = "Equation audit of chapters 1 and 3 and Annex D",
-                   .program = "equation_audit",
-                   .args = {"--samples", q ? "20" : "2000", "--threads", threads, "--quiet",
-                            "--errata", s.out_dir + "/equation_audit/errata.md"},
-                   .json = "equation_audit.json",
-                   .markdown = {"equation_audit.md", "errata.md"},
-                   .headlines = {{.label = "holds", .pointer = "/counts/holds"},
-                                 {.label = "holds up to notation",
-                                  .pointer = "/counts/holds up to notation"},
-                                 {.label = "typographical errors",
-                                  .pointer = "/counts/typographical error"},
-                                 {.label = "substantive errors",
-                                  .pointer = "/counts/substantive error"},
-                                 {.label = "unresolved", .pointer = "/counts/unresolved"}}});
+      {.name = "equation_audit",
+       .title = "Equation audit of chapters 1 and 3 and Annex D",
+       .program = "equation_audit",
+       .args = {"--samples", q ? "20" : "2000", "--threads", threads, "--quiet", "--errata",
+                s.out_dir + "/equation_audit/errata.md"},
+       .json = "equation_audit.json",
+       .markdown = {"equation_audit.md", "errata.md"},
+       .headlines = {{.label = "holds", .pointer = "/counts/holds"},
+                     {.label = "holds up to notation", .pointer = "/counts/holds up to notation"},
+                     {.label = "typographical errors", .pointer = "/counts/typographical error"},
+                     {.label = "substantive errors", .pointer = "/counts/substantive error"},
+                     {.label = "unresolved", .pointer = "/counts/unresolved"}}});
   steps.push_back({.name = "control_comparison",
                    .title = "The control structures of chapter 2 on the same tasks",
                    .program = "control_comparison",
