@@ -13,16 +13,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A headline value too long for a table cell (an object of many entries, a text of lines)
-// is left to the step's section.
+// A headline value too long for a table cell (thesis_claims' finding per variant, a text of
+// lines) is left out: the findings panel or the step's section shows it as a table.
 constexpr std::size_t kHeadlineValueMax = 60;
 
 std::string summary_headline(const Json& headlines) {
   std::string s;
   for (const Json& x : headlines) {
-    std::string value = headline_value_text(x.at("value"));
-    if (value.size() > kHeadlineValueMax || value.find('\n') != std::string::npos)
-      value = "see the section";
+    const std::string value = headline_value_text(x.at("value"));
+    if (value.size() > kHeadlineValueMax || value.find('\n') != std::string::npos) continue;
     s +=
         (s.empty() ? "" : "<br>") +
         fill("headline_item", {{"label", x.at("label")}, {"value", value}, {"unit", x.at("unit")}});
@@ -116,6 +115,39 @@ std::string single_figure(const fs::path& file, const fs::path& dir, const std::
   return group("", title, figure_html(file, fs::relative(file, dir).string(), wide));
 }
 
+// The figures of a step, shown.
+std::string step_figures(const ReportStep& step, const std::string& dir) {
+  std::string figs;
+  for (const fs::path& f : step_figure_files(step, dir))
+    figs += figure_html(f, fs::relative(f, dir).string()) + "\n";
+  return figs.empty() ? "" : group("", "Figures", figs);
+}
+
+// The figures step: every panel of every run, one collapsed group per run (the key figures
+// above show the force and error panels of the reference runs).
+std::string panels_per_run(const ReportStep& step, const std::string& dir) {
+  std::string s, figs;
+  fs::path run;
+  std::size_t panels = 0;
+  auto flush = [&] {
+    if (figs.empty()) return;
+    s += fill("collapsed", {{"summary", fs::relative(run, dir).string() + ": " +
+                                            std::to_string(panels) + " panels"},
+                            {"content", fill("figure_row", {{"figures", figs}})}});
+    figs.clear();
+    panels = 0;
+  };
+  for (const fs::path& f : step_figure_files(step, dir)) {
+    const fs::path folder = f.parent_path().parent_path();  // <run>/figures/<panel>.png
+    if (folder != run) flush();
+    run = folder;
+    figs += figure_html(f, fs::relative(f, dir).string()) + "\n";
+    ++panels;
+  }
+  flush();
+  return s;
+}
+
 }  // namespace
 
 std::string step_rows(const Json& summary, const std::string& dir) {
@@ -168,13 +200,7 @@ std::string step_sections(const Json& summary, const std::vector<ReportStep>& st
       const std::string text = read_file(fs::path(dir) / step.name / md);
       if (!text.empty()) body += markdown_to_html(text, 2, step.name + "-");
     }
-    std::string figs;
-    for (const fs::path& f : step_figure_files(step, dir))
-      figs += figure_html(f, fs::relative(f, dir).string()) + "\n";
-    if (!figs.empty())
-      body += step.name == "figures"
-                  ? fill("collapsed", {{"summary", "Every panel of every run"}, {"content", figs}})
-                  : group("", "Figures", figs);
+    body += step.name == "figures" ? panels_per_run(step, dir) : step_figures(step, dir);
     s += fill("step_section",
               {{"name", step.name},
                {"title", step.title},
