@@ -48,7 +48,7 @@ if grep -E "CONSOLE|Uncaught|Failed to load resource|net::ERR" "$tmp/chromium.lo
 else
   ok "loads in Chromium without console or resource errors"
 fi
-grep -q '<div id="result" class="tile good">PASS<b>' "$tmp/dom.html" && ok "pass tile" || fail "no PASS tile in the rendered DOM"
+grep -q '<div id="result" class="pass">PASS' "$tmp/dom.html" && ok "pass banner" || fail "no PASS banner in the rendered DOM"
 grep -q '<table id="steps">' "$tmp/dom.html" && ok "steps table" || fail "no steps table"
 # The findings panel comes first: before the steps table and every step section.
 findings_line=$(grep -n '<section id="findings">' "$tmp/dom.html" | head -1 | cut -d: -f1)

@@ -133,6 +133,7 @@ TEST_F(ReportFindings, ThePageLeadsWithTheFindingsPanel) {
   const std::size_t findings = html.find("<section id=\"findings\">");
   ASSERT_NE(findings, std::string::npos);
   EXPECT_LT(findings, html.find("<table id=\"steps\">"));
+  EXPECT_GT(html.find("<div id=\"result\" class=\"pass\">PASS"), findings);
   EXPECT_LT(findings, html.find("<section id=\"thesis_claims\""));
   // 1 of 2 claims holds, 1 does not; 1 of 2 reference runs diverged; the variant shows its finding.
   EXPECT_TRUE(contains(html, "<b>1</b> of 2 thesis claims hold")) << html;

@@ -131,7 +131,7 @@ std::string report_html_document(const Json& summary, const std::vector<ReportSt
       "", {{"version", summary.at("version").get<std::string>()},
            {"commit", summary.at("commit").get<std::string>()},
            {"settings", quick ? "quick settings" : "default settings"},
-           {"result_class", pass ? "good" : "bad"},
+           {"result_class", pass ? "pass" : "fail"},
            {"result_word", pass ? "PASS" : "FAIL"},
            {"checks_passed", std::to_string(checks_passed) + " / " + std::to_string(checks)},
            {"checks_text", pass ? "checks passed; every analysis ran"
