@@ -77,7 +77,7 @@ class ReportFindings : public ::testing::Test {
            {"variant_of", "planar_passive_case1"},
            {"choice", "the thesis' damping"},
            {"finding", "the run diverges"},
-           {"expect", {{"status", "diverged"}}},
+           {"expect", {{"status", {"diverged", "failed"}}}},
            {"demonstrates_finding", true},
            {"experiment",
             {{"name", "planar_passive_case1_thesis_damping"},
@@ -101,7 +101,7 @@ TEST_F(ReportFindings, ClaimsRunsAndVariantsAreReadFromClaimsJson) {
   EXPECT_FALSE(f->stopped_runs[0].variant);
   EXPECT_DOUBLE_EQ(f->stopped_runs[0].reached_s, 3.5);
   EXPECT_TRUE(f->stopped_runs[1].variant);
-  EXPECT_EQ(f->stopped_runs[1].expected_status, "diverged");
+  EXPECT_EQ(f->stopped_runs[1].expected_statuses, (std::vector<std::string>{"diverged", "failed"}));
   ASSERT_EQ(f->variants.size(), 1u);
   EXPECT_TRUE(f->variants[0].demonstrates_finding);
 }
@@ -135,14 +135,16 @@ TEST_F(ReportFindings, ThePageLeadsWithTheFindingsPanel) {
   EXPECT_LT(findings, html.find("<table id=\"steps\">"));
   EXPECT_GT(html.find("<div id=\"result\" class=\"pass\">PASS"), findings);
   EXPECT_LT(findings, html.find("<section id=\"thesis_claims\""));
-  // 1 of 2 claims holds, 1 does not; 1 of 2 reference runs diverged; the variant shows its finding.
+  // 1 of 2 claims holds, 1 does not; 1 of 2 reference runs and the variant diverged; the variant
+  // shows its finding.
   EXPECT_TRUE(contains(html, "<b>1</b> of 2 thesis claims hold")) << html;
   EXPECT_TRUE(contains(html, "<b>1</b> of 2 thesis claims do not hold")) << html;
-  EXPECT_TRUE(contains(html, "<b>1</b> of 2 reference runs diverged or failed")) << html;
+  EXPECT_TRUE(contains(html, "<b>2</b> runs diverged or failed: 1 of 2 reference, 1 of 1 stress"))
+      << html;
   EXPECT_TRUE(contains(html, "<b>1 / 1</b>stress variants show their finding")) << html;
   EXPECT_TRUE(contains(html, "the &lt;b&gt;errors&lt;/b&gt; are of order 1e-5 m")) << html;
   EXPECT_TRUE(contains(html, "sphere_passive_case2")) << html;
-  EXPECT_TRUE(contains(html, "stress variant, expected to diverge")) << html;
+  EXPECT_TRUE(contains(html, "stress variant, diverged as its finding expects")) << html;
 }
 
 }  // namespace

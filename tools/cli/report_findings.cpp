@@ -28,8 +28,7 @@ std::optional<StoppedRun> stopped_run(const Json& experiment, bool variant) {
                     .status = status,
                     .reached_s = number_at(sim, "reached_s"),
                     .planned_end_s = number_at(sim, "planned_end_s"),
-                    .message = string_at(sim, "message"),
-                    .expected_status = ""};
+                    .message = string_at(sim, "message")};
 }
 
 ClaimFinding claim_finding(const Json& c) {
@@ -74,8 +73,9 @@ std::optional<ClaimsFindings> read_claims_findings(const fs::path& dir) {
     for (const Json& v : j.value("variants", Json::array())) {
       f.variants.push_back(variant_finding(v));
       if (auto run = stopped_run(v.at("experiment"), true)) {
-        const Json expect = v.value("expect", Json::object());
-        run->expected_status = string_at(expect, "status");
+        const Json status = v.value("expect", Json::object()).value("status", Json::array());
+        for (const Json& x : status.is_array() ? status : Json::array({status}))
+          if (x.is_string()) run->expected_statuses.push_back(x.get<std::string>());
         f.stopped_runs.push_back(*run);
       }
     }

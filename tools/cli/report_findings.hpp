@@ -28,7 +28,7 @@ struct StoppedRun {
   std::string status;  // "diverged", "failed"
   double reached_s = 0, planned_end_s = 0;
   std::string message;
-  std::string expected_status;  // a variant's expected status ("" when none is expected)
+  std::vector<std::string> expected_statuses;  // a variant's expected ones (expect.status)
 };
 
 struct VariantFinding {

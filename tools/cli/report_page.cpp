@@ -50,12 +50,12 @@ std::string claims_table(const ClaimsFindings& f) {
 std::string stopped_runs_table(const ClaimsFindings& f) {
   std::vector<std::vector<std::string>> rows;
   for (const StoppedRun& r : f.stopped_runs) {
-    const std::string expected = !r.variant ? "reference run"
-                                 : r.expected_status == r.status
-                                     ? std::string("stress variant, expected to ") +
-                                           (r.status == "diverged" ? "diverge" : "fail")
-                                     : "stress variant";
-    rows.push_back({text(r.name), text(expected), badge("fail", r.status),
+    const bool expected = std::find(r.expected_statuses.begin(), r.expected_statuses.end(),
+                                    r.status) != r.expected_statuses.end();
+    const std::string kind = !r.variant ? "reference run"
+                             : expected ? "stress variant, " + r.status + " as its finding expects"
+                                        : "stress variant, not expected to stop";
+    rows.push_back({text(r.name), text(kind), badge("fail", r.status),
                     text(number_text(r.reached_s) + " of " + number_text(r.planned_end_s)),
                     text(r.message)});
   }
@@ -65,9 +65,10 @@ std::string stopped_runs_table(const ClaimsFindings& f) {
 std::string variants_table(const ClaimsFindings& f) {
   std::vector<std::vector<std::string>> rows;
   for (const VariantFinding& v : f.variants)
-    rows.push_back({text(v.name), text(v.choice), text(v.finding), text(v.status),
-                    v.demonstrates_finding ? badge("yes", "yes") : badge("no", "no")});
-  return table_html({"variant", "the choice it changes", "what it shows", "run", "shown"}, rows);
+    rows.push_back({text(v.name), v.demonstrates_finding ? badge("yes", "yes") : badge("no", "no"),
+                    text(v.status), text(v.choice), text(v.finding)});
+  return table_html({"variant", "shows its finding", "run", "the choice it changes", "the finding"},
+                    rows);
 }
 
 }  // namespace
@@ -91,8 +92,15 @@ std::string findings_tiles(const std::optional<ClaimsFindings>& claims) {
       tile(not_holding ? "bad" : "good", std::to_string(not_holding), of_claims + "do not hold") +
       "\n";
   if (other) s += tile("neutral", std::to_string(other), of_claims + "not evaluable") + "\n";
-  s += tile(reference_stopped ? "bad" : "good", std::to_string(reference_stopped),
-            " of " + std::to_string(claims->reference_runs) + " reference runs diverged or failed");
+  const auto variants_stopped = static_cast<long>(claims->stopped_runs.size()) - reference_stopped;
+  s += tile(reference_stopped  ? "bad"
+            : variants_stopped ? "neutral"
+                               : "good",
+            std::to_string(claims->stopped_runs.size()),
+            " runs diverged or failed: " + std::to_string(reference_stopped) + " of " +
+                std::to_string(claims->reference_runs) + " reference, " +
+                std::to_string(variants_stopped) + " of " +
+                std::to_string(claims->variants.size()) + " stress variants");
   if (!claims->variants.empty())
     s += "\n" + tile(shown == static_cast<long>(claims->variants.size()) ? "good" : "bad",
                      std::to_string(shown) + " / " + std::to_string(claims->variants.size()),
