@@ -68,7 +68,7 @@ Dynamics, §1.3.5 (the issue's ranges stop at (1.76)):
 |---|---|---|---|
 | (1.79), size of B | `n × (n−1)/2` | `n × n(n−1)/2` (one column per product `q̇_j q̇_k`, j < k: 15 for the PUMA) | `Dynamics.FactorisedFormReproducesCoriolisTorque` |
 | (1.79), names | `C(q)` is used for the centrifugal matrix acting on `[q̇²]` | the library calls that matrix `C_centrifugal` and keeps `C(q, q̇)` for the full Coriolis/centrifugal matrix (`C q̇ = B[q̇q̇] + C_cent[q̇²]`) that the passive law needs (`proofs/coriolis_matrix.md`) | `Dynamics.FactorisedFormReproducesCoriolisTorque` |
-| (1.80) | `F_e,i e^{−|q̇_i|^{B_i}} Sign(q̇_i)`: the exponent of a velocity | `F_s,i exp(−(|q̇_i|/q̇_s,i)^{δ_i}) sgn(q̇_i)` with a velocity scale `q̇_s,i`, dimensionless; the Coulomb level differs with the sense of motion in the source data | `Dynamics.FrictionIsLinkSideCoulombViscousAndStribeck` |
+| (1.80) | `F_e,i e^{−\|q̇_i\|^{B_i}} Sign(q̇_i)`: the exponent of a velocity | `F_s,i exp(−(\|q̇_i\|/q̇_s,i)^{δ_i}) sgn(q̇_i)` with a velocity scale `q̇_s,i`, dimensionless; the Coulomb level differs with the sense of motion in the source data | `Dynamics.FrictionIsLinkSideCoulombViscousAndStribeck` |
 | (1.81) | the matrix form omits the Stribeck term of (1.80) | the library implements (1.80) in full; (1.81) is its special case with `F_e = 0` | same |
 
 The planar reduced model (§3.3, Annex D): its closed-form dynamics (not given by the thesis) and the

@@ -288,9 +288,10 @@ std::string study_markdown(const StudyResult& r) {
        "states; passive via the "
        "comparison lemma on sqrt(rᵀÂr). Prediction: the same from the desired-trajectory samples "
        "(passive: quasi-static).\n\n";
-  s << "| task | law | x % | δ of | status | max simulated |e_i| | rigorous bound | ratio | within "
-       "| predicted (desired) | "
-       "sup|f| actual / desired |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  // The |.| of a header cell escaped: an unescaped pipe would split the cell (GFM).
+  s << "| task | law | x % | δ of | status | max simulated \\|e_i\\| | rigorous bound | ratio | "
+       "within | predicted (desired) | "
+       "sup\\|f\\| actual / desired |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SimulationCheck& c : r.simulations) {
     std::string e, b, q;
     double ratio = 0, excess = 0;

@@ -25,6 +25,13 @@ TEST(ReportMarkdown, PipeTableBecomesATableWithHeaderAndBodyCells) {
   EXPECT_TRUE(contains(html, "<td>a | b</td>")) << html;  // an escaped pipe stays in its cell
 }
 
+TEST(ReportMarkdown, AnEscapedPipeInCodeInATableCellStaysInTheCell) {
+  // GFM splits the row at every unescaped pipe, code spans included: the programs escape it.
+  const std::string html =
+      markdown_to_html("| eq. | as printed |\n|---|---|\n| (1.80) | `e^{-\\|q\\|}` |\n", 0, "");
+  EXPECT_TRUE(contains(html, "<td><code>e^{-|q|}</code></td>")) << html;
+}
+
 TEST(ReportMarkdown, FencedAndInlineCodeAreLiteral) {
   const std::string html = markdown_to_html(
       "Run `puma fk --json <q>` first.\n\n```\nq = [0, *1*, <b>2</b>]\n```\n", 0, "");
