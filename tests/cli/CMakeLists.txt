@@ -26,6 +26,12 @@ target_compile_definitions(cli_tests PRIVATE
 add_dependencies(cli_tests puma)
 gtest_discover_tests(cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
+# The option layer of `puma` over CLI11 (tools/cli/options.hpp, typed_options.hpp,
+# help_format.hpp), linked directly: the rules no command line of the binary isolates.
+add_executable(cli_option_tests test_command_options.cpp)
+target_link_libraries(cli_option_tests PRIVATE puma_cli GTest::gtest GTest::gtest_main)
+gtest_discover_tests(cli_option_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
 # tools/plot-experiment (the thesis' experiment figures, gnuplot): short planar and 3-D runs
 # of the built `puma sim`, every panel as SVG and PNG, and the refusals of a bad trace.
 add_test(NAME cli.plot_experiment

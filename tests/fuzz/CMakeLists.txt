@@ -14,16 +14,9 @@ option(PUMA_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only
 
 set(PUMA_FUZZ_TARGETS model scenario cli_args golden_csv golden_manifest check_dh)
 
-# The CLI files the cli_args target runs (the `puma` executable is not a library).
-set(_cli ${PROJECT_SOURCE_DIR}/tools/cli)
-add_library(puma_fuzz_cli STATIC ${_cli}/args.cpp ${_cli}/common_options.cpp ${_cli}/json_output.cpp
-            ${_cli}/text_output.cpp ${_cli}/fk.cpp ${_cli}/ik.cpp ${_cli}/jac.cpp ${_cli}/dyn.cpp)
-target_include_directories(puma_fuzz_cli PUBLIC ${_cli})
-target_link_libraries(puma_fuzz_cli PUBLIC puma560 PRIVATE nlohmann_json::nlohmann_json)
-
 set(_fuzz_libs_model puma560)
 set(_fuzz_libs_scenario puma560)
-set(_fuzz_libs_cli_args puma_fuzz_cli)
+set(_fuzz_libs_cli_args puma_cli)  # tools/cli: everything of `puma` but main()
 set(_fuzz_libs_golden_csv golden_traces_lib)
 set(_fuzz_libs_golden_manifest golden_traces_lib)
 set(_fuzz_libs_check_dh puma560)
@@ -35,7 +28,7 @@ if(PUMA_BUILD_FUZZERS)
   set(_sanitizers address,undefined)
   set(_sanitize_flags -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
   # Coverage instrumentation and sanitizers in the code under test, not only in the targets.
-  foreach(lib puma560 golden_traces_lib puma_fuzz_cli)
+  foreach(lib puma560 golden_traces_lib puma_cli)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,${_sanitizers} ${_sanitize_flags})
     target_link_options(${lib} INTERFACE -fsanitize=${_sanitizers})
   endforeach()

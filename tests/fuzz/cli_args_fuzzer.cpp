@@ -1,23 +1,27 @@
 // Fuzz target: the `puma` command line (tools/cli): the vector, number and integer readers
 // (parse_numbers, parse_finite, parse_integer) and whole invocations of the fk, ik, jac and
-// dyn subcommands — parse_args over their real option tables, then the command body, which
-// reads joint vectors (joint_vector_from_args), the 12-number --pose (ik) and --tool, and
-// hands them to the library (inverse_kinematics validates the pose).
+// dyn subcommands — the command line as `puma` reads it (run_command_line: CLI11 over their
+// real option declarations), then the command body, which reads joint vectors, the 12-number
+// --pose (ik) and --tool, and hands them to the library (inverse_kinematics validates the
+// pose).
 //
 // Input: the first byte chooses the reader or the subcommand, the rest is the text; for a
 // subcommand it is split into argv tokens at '\n'. --model is dropped (it names a file; the
 // model file parser has its own target). Output of the commands goes to /dev/null.
-// Documented errors, as main() handles them (exit 2): UsageError, ModelError,
-// std::invalid_argument. Anything else escaping, a crash or a sanitizer report is a bug.
+// Documented errors are exit 2 (UsageError, ModelError, std::invalid_argument: the parse_*
+// readers throw UsageError); an internal error (exit 3: another exception), a crash or a
+// sanitizer report is a bug.
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "args.hpp"
-#include "command.hpp"
+#include "command_line.hpp"
 #include "fuzz_input.hpp"
 #include "puma560/model/model.hpp"
+#include "typed_options.hpp"
 
 namespace {
 
@@ -35,11 +39,15 @@ std::vector<std::string> split_lines(const std::string& text) {
   return tokens;
 }
 
-void run(const puma::cli::Command& command, const std::string& text) {
-  const std::vector<std::string> tokens = split_lines(text);
-  const puma::cli::ParsedArgs args = puma::cli::parse_args(command.spec, tokens);
-  if (args.help) return;  // prints the help only
-  command.run(args);
+void run(const std::string& command, const std::string& text) {
+  std::vector<std::string> args = {command};
+  for (std::string& t : split_lines(text)) args.push_back(std::move(t));
+  std::ostringstream err;
+  std::string program;
+  if (puma::cli::run_command_line(args, err, program) == puma::cli::kExitInternal) {
+    std::fprintf(stderr, "%s", err.str().c_str());
+    std::abort();
+  }
 }
 
 }  // namespace
@@ -56,10 +64,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 1: (void)puma::cli::parse_numbers(text, 12, "--pose"); break;
       case 2: (void)puma::cli::parse_finite(text, "--tool"); break;
       case 3: (void)puma::cli::parse_integer(text, 1, 1000000, "--samples"); break;
-      case 4: run(puma::cli::fk_command(), text); break;
-      case 5: run(puma::cli::ik_command(), text); break;
-      case 6: run(puma::cli::jac_command(), text); break;
-      case 7: run(puma::cli::dyn_command(), text); break;
+      case 4: run("fk", text); break;
+      case 5: run("ik", text); break;
+      case 6: run("jac", text); break;
+      case 7: run("dyn", text); break;
     }
   } catch (const puma::cli::UsageError&) {
   } catch (const puma::ModelError&) {

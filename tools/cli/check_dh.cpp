@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "check_dh_report.hpp"
@@ -127,9 +129,16 @@ std::string check_dh_markdown(const DhCheckReport& r) {
 
 namespace {
 
-int run_check_dh(const ParsedArgs& args) {
+struct CheckDhSettings {
+  std::optional<std::string> model_file;
+  std::optional<std::string> reference_file;
+  bool json = false;
+  std::optional<std::string> out;
+};
+
+int run_check_dh(const CheckDhSettings& s) {
   std::string file_text, file_origin;
-  if (const std::string* m = args.value("--model")) {
+  if (const std::optional<std::string>& m = s.model_file) {
     file_text = read_text(*m);
     file_origin = *m;
   } else {
@@ -138,7 +147,7 @@ int run_check_dh(const ParsedArgs& args) {
   }
   DataEntries reference = reference_entries();
   std::string reference_origin = reference_description();
-  if (const std::string* ref = args.value("--reference")) {
+  if (const std::optional<std::string>& ref = s.reference_file) {
     const std::string text = read_text(*ref);
     parse_model(text, *ref);  // a reference must itself be a valid data file (ModelError: 2)
     reference = data_entries(text, *ref);
@@ -146,54 +155,61 @@ int run_check_dh(const ParsedArgs& args) {
   }
   const DhCheckReport report = check_dh(file_text, file_origin, reference, reference_origin);
   const Json j = check_dh_json(report);
-  if (const std::string* out = args.value("--out")) {
+  if (const std::optional<std::string>& out = s.out) {
     create_out_directory(*out);
     begin_output_run(*out, "puma check-dh", {"check_dh.json", "check_dh.md"});
     write_file_atomically(std::filesystem::path(*out) / "check_dh.json", dump_json(j));
     write_file_atomically(std::filesystem::path(*out) / "check_dh.md", check_dh_markdown(report));
     finish_output_run(*out);
   }
-  std::cout << (args.has("--json") ? dump_json(j) : report_text(report));
+  std::cout << (s.json ? dump_json(j) : report_text(report));
   return report.pass() ? 0 : 1;
 }
 
 }  // namespace
 
-const Command& check_dh_command() {
-  static const Command c{
-      {"check-dh",
-       "guard: a model data file against the published DH table and parameters",
-       "Checks a model data file (default: the embedded lib/puma560/model/puma560_akb.json) the\n"
-       "way a CI guard would, and prints every difference:\n"
-       "  data_file         the file parses and passes the loader's validation\n"
-       "  values            every numeric entry (DH table, joint and torque limits, masses,\n"
-       "                    centres of mass, inertias, motor inertias, gear ratios,\n"
-       "                    friction, gravity, tool length) equals the reference\n"
-       "                    (relative 1e-12)\n"
-       "  named_poses       FK of the file's table at qz, qr, qstretch (DH product and\n"
-       "                    closed form, l6 = 0 and 0.1 m) equals the values derived by\n"
-       "                    hand from the reference table (1e-12 m)\n"
-       "  singular_factors  the stored closed form det J = a2 (d4 c3 - a3 s3)(d4 s23 +\n"
-       "                    a2 c2 + a3 c23) s5 equals the file's numeric det J at 200\n"
-       "                    states, the file's Jacobian is singular on the elbow, shoulder\n"
-       "                    and wrist loci of the reference table, and the elbow angle\n"
-       "                    atan2(d4, a3) and shoulder radius |d2 + d3| match (1e-12)\n"
-       "The reference is thesis Table 1.1 with the Armstrong-Khatib-Burdick 1986 parameters\n"
-       "as tabulated by Corke, typed by hand in lib/puma560/model_check/reference_values.cpp, or\n"
-       "--reference FILE (another valid data file, e.g. your calibrated model).",
-       {model_option(),
-        {"--reference", OptionKind::value, "FILE",
-         "compare against FILE (a valid model data file, at most 16 MiB)\ninstead of the built-in "
-         "reference"},
-        json_option(),
-        {"--out", OptionKind::value, "DIR",
-         "also write DIR/check_dh.json and DIR/check_dh.md (DIR is created)"}},
-       "Exit status: 0 when every group passes, 1 when any differs (an invalid --model\n"
-       "file is a failed data_file group, with the loader's message), 2 on bad usage, an\n"
-       "unreadable or non-JSON file, a key given twice in an object, a path that is not a\n"
-       "regular file or a file larger than 16 MiB, or an invalid --reference file."},
-      run_check_dh};
-  return c;
+Command check_dh_command() {
+  return {
+      .name = "check-dh",
+      .summary = "guard: a model data file against the published DH table and parameters",
+      .description =
+          "Checks a model data file (default: the embedded lib/puma560/model/puma560_akb.json) "
+          "the\n"
+          "way a CI guard would, and prints every difference:\n"
+          "  data_file         the file parses and passes the loader's validation\n"
+          "  values            every numeric entry (DH table, joint and torque limits, masses,\n"
+          "                    centres of mass, inertias, motor inertias, gear ratios,\n"
+          "                    friction, gravity, tool length) equals the reference\n"
+          "                    (relative 1e-12)\n"
+          "  named_poses       FK of the file's table at qz, qr, qstretch (DH product and\n"
+          "                    closed form, l6 = 0 and 0.1 m) equals the values derived by\n"
+          "                    hand from the reference table (1e-12 m)\n"
+          "  singular_factors  the stored closed form det J = a2 (d4 c3 - a3 s3)(d4 s23 +\n"
+          "                    a2 c2 + a3 c23) s5 equals the file's numeric det J at 200\n"
+          "                    states, the file's Jacobian is singular on the elbow, shoulder\n"
+          "                    and wrist loci of the reference table, and the elbow angle\n"
+          "                    atan2(d4, a3) and shoulder radius |d2 + d3| match (1e-12)\n"
+          "The reference is thesis Table 1.1 with the Armstrong-Khatib-Burdick 1986 parameters\n"
+          "as tabulated by Corke, typed by hand in lib/puma560/model_check/reference_values.cpp, "
+          "or\n"
+          "--reference FILE (another valid data file, e.g. your calibrated model).",
+      .notes =
+          "Exit status: 0 when every group passes, 1 when any differs (an invalid --model\n"
+          "file is a failed data_file group, with the loader's message), 2 on bad usage, an\n"
+          "unreadable or non-JSON file, a key given twice in an object, a path that is not a\n"
+          "regular file or a file larger than 16 MiB, or an invalid --reference file.",
+      .declare = [](CommandOptions& o) -> CommandBody {
+        auto s = std::make_shared<CheckDhSettings>();
+        add_model_option(o, s->model_file);
+        add_text_option(o, "--reference", "FILE",
+                        "compare against FILE (a valid model data file, at most 16 MiB)\ninstead "
+                        "of the built-in reference",
+                        s->reference_file);
+        add_json_option(o, s->json);
+        add_out_option(o, "also write DIR/check_dh.json and DIR/check_dh.md (DIR is created)",
+                       s->out);
+        return [s] { return run_check_dh(*s); };
+      }};
 }
 
 }  // namespace puma::cli

@@ -1,31 +1,36 @@
-// A `puma` subcommand: its option table (which is also its --help) and its body. Each
-// subcommand lives in its own file and exposes one function returning its Command.
+// A `puma` subcommand: its name, its help texts and the declaration of its options, which
+// binds each option to a setting of the command and returns the body that runs on those
+// settings after the parse. Each subcommand lives in its own file and exposes one function
+// returning its Command; main() makes a CLI11 subcommand of each.
 #pragma once
 
-#include "args.hpp"
+#include <functional>
+#include <string>
+
+#include "options.hpp"
 
 namespace puma::cli {
 
+// Runs the command on its settings and returns the exit code. May throw UsageError,
+// puma::ModelError or std::invalid_argument (bad input: main() exits with 2).
+using CommandBody = std::function<int()>;
+
 struct Command {
-  CommandSpec spec;
-  // Runs the command on parsed arguments and returns the exit code. May throw UsageError,
-  // puma::ModelError or std::invalid_argument (bad input: main() exits with 2).
-  int (*run)(const ParsedArgs& args) = nullptr;
+  std::string name;         // "fk"
+  std::string summary;      // one line, for `puma --help`
+  std::string description;  // paragraph(s) for `puma fk --help`
+  std::string notes;        // printed after the option list (output format, exit codes)
+  // Declares the options on `options`, each bound to a setting the returned body owns.
+  std::function<CommandBody(CommandOptions& options)> declare;
 };
 
-const Command& fk_command();
-const Command& ik_command();
-const Command& jac_command();
-const Command& dyn_command();
-const Command& verify_command();
-const Command& report_command();
-const Command& sim_command();
-const Command& check_dh_command();
-
-// Shared by `verify` and `report`: the options of the verification, and its body, which
-// writes DIR/summary.json and DIR/report.md to --out or, without it, to `default_out_dir`
-// (none when empty).
-std::vector<OptionSpec> verification_options(const std::string& out_default);
-int run_verification_command(const ParsedArgs& args, const std::string& default_out_dir);
+Command fk_command();
+Command ik_command();
+Command jac_command();
+Command dyn_command();
+Command verify_command();
+Command report_command();
+Command sim_command();
+Command check_dh_command();
 
 }  // namespace puma::cli

@@ -1,41 +1,56 @@
-// Options several subcommands share (--model, --tool, --deg, --json) and the readers that
-// turn them into library inputs.
+// Options several subcommands share, each defined once here (name, metavar, help, range) and
+// added to a command by one call: --model, --tool, --json, --deg, a joint vector (--q,
+// --seed) and --out; and the readers that turn their settings into library inputs.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
-#include "args.hpp"
+#include "options.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
 #include "puma560/model/model.hpp"
+#include "typed_options.hpp"
 
 namespace puma::cli {
-
-OptionSpec model_option();
-OptionSpec tool_option();
-OptionSpec json_option();
-OptionSpec deg_option(const std::string& applies_to);
-OptionSpec joint_vector_option(const std::string& name, const std::string& metavar,
-                               const std::string& what, bool required);
-
-// The --model file (load_model_file: throws ModelError naming the file and key), or the
-// embedded model.
-Model model_from_args(const ParsedArgs& args);
-
-// kinematic_parameters(model[, --tool]); throws ModelError when the DH table lacks the
-// PUMA 560 structure, UsageError for a bad --tool.
-KinematicParameters kinematics_from_args(const Model& model, const ParsedArgs& args);
 
 // The largest |--tool| accepted, m: the range of tool_length_m in a model file.
 inline constexpr double kMaxToolLength_m = 5.0;
 
+// --model FILE: the model data file (default: the embedded model).
+CLI::Option* add_model_option(CommandOptions& options, std::optional<std::string>& file);
+// --tool L6: the tool length l6 in m, within [-5, 5] (default: the model's).
+CLI::Option* add_tool_option(CommandOptions& options, std::optional<double>& tool_length_m);
+// --json: print JSON instead of a table.
+CLI::Option* add_json_option(CommandOptions& options, bool& json);
+// --deg: `applies_to` ("Q", "the --seed") is in degrees.
+CLI::Option* add_deg_option(CommandOptions& options, const std::string& applies_to, bool& deg);
+// --name METAVAR: 6 joint angles, "<what>: 6 joint angles q1..q6, radians (degrees with
+// --deg)"; joint_vector() converts them.
+CLI::Option* add_joint_vector_option(CommandOptions& options, const std::string& name,
+                                     const std::string& metavar, const std::string& what,
+                                     std::vector<double>& angles);
+// --out DIR: a folder the command writes into (create_out_directory).
+CLI::Option* add_out_option(CommandOptions& options, const std::string& help,
+                            std::optional<std::string>& dir);
+
+// The --model file (load_model_file: throws ModelError naming the file and key), or the
+// embedded model.
+Model model_from_file(const std::optional<std::string>& file);
+
+// kinematic_parameters(model[, --tool]); throws ModelError when the DH table lacks the
+// PUMA 560 structure.
+KinematicParameters kinematics_with_tool(const Model& model,
+                                         const std::optional<double>& tool_length_m);
+
+// Six numbers of a joint-vector option, in radians (converted from degrees when `deg`).
+JointVector joint_vector(const std::vector<double>& given, bool deg);
+
 // Throws UsageError (exit 2) naming `what` when an entry of a computed result is NaN or
 // infinite: finite inputs that overflow (q_dot = 1e200) must not print NaN with exit 0.
 void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value, const std::string& what);
-
-// Six joint angles from option `name`, in radians (converted from degrees when --deg).
-JointVector joint_vector_from_args(const ParsedArgs& args, const std::string& name);
 
 // Creates the --out folder `dir` (and its parents); UsageError "--out: cannot create the
 // directory '<dir>': <why>" when that fails or `dir` is not a folder.

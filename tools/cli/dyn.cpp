@@ -3,6 +3,10 @@
 // centrifugal matrices B(q) and Ccent(q) of (1.79), the RNE joint torques Gamma (with an
 // optional tool wrench, + J^T F_e of (1.82)) and the mechanical energy.
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "common_options.hpp"
@@ -20,31 +24,37 @@ namespace puma::cli {
 
 namespace {
 
+struct DynSettings {
+  std::vector<double> q, qd, qdd;  // as given: rad, rad/s, rad/s^2, or degrees with --deg
+  bool deg = false;
+  bool no_motor_inertia = false;
+  bool no_friction = false;
+  std::vector<double> wrench;  // fx fy fz (N) mx my mz (N m); empty without --wrench
+  std::optional<double> tool_length_m;
+  std::optional<std::string> model_file;
+  bool json = false;
+};
+
 // The dynamic model of --model with --tool and the two switches. (The model loader has
 // already checked masses >= 0 and positive semi-definite inertias, naming the key.)
-DynamicModel dynamic_model_from_args(const Model& model, const ParsedArgs& args) {
+DynamicModel dynamic_model_from_settings(const Model& model, const DynSettings& s) {
   DynamicModel dm = dynamic_model(model);
-  dm.kinematics = kinematics_from_args(model, args);
-  dm.options.include_rotor_inertia = !args.has("--no-motor-inertia");
-  dm.options.include_friction = !args.has("--no-friction");
+  dm.kinematics = kinematics_with_tool(model, s.tool_length_m);
+  dm.options.include_rotor_inertia = !s.no_motor_inertia;
+  dm.options.include_friction = !s.no_friction;
   return dm;
-}
-
-ToolWrench wrench_from_args(const ParsedArgs& args) {
-  if (!args.has("--wrench")) return ToolWrench::Zero();
-  const std::vector<double> v = parse_numbers(*args.value("--wrench"), 6, "--wrench");
-  return ToolWrench(v.data());
 }
 
 const char* on_off(bool b) { return b ? "on" : "off"; }
 
-int run_dyn(const ParsedArgs& args) {
-  const JointVector q = joint_vector_from_args(args, "--q");
-  const JointVector qd = joint_vector_from_args(args, "--qd");
-  const JointVector qdd = joint_vector_from_args(args, "--qdd");
-  const ToolWrench F_e = wrench_from_args(args);
-  const Model model = model_from_args(args);
-  const DynamicModel dm = dynamic_model_from_args(model, args);
+int run_dyn(const DynSettings& s) {
+  const JointVector q = joint_vector(s.q, s.deg);
+  const JointVector qd = joint_vector(s.qd, s.deg);
+  const JointVector qdd = joint_vector(s.qdd, s.deg);
+  const bool has_wrench = !s.wrench.empty();
+  const ToolWrench F_e = has_wrench ? ToolWrench(s.wrench.data()) : ToolWrench::Zero();
+  const Model model = model_from_file(s.model_file);
+  const DynamicModel dm = dynamic_model_from_settings(model, s);
 
   const Matrix6 A = joint_space_inertia(dm, q);
   const JointVector g = gravity_torque(dm, q);
@@ -53,8 +63,8 @@ int run_dyn(const ParsedArgs& args) {
   // independent, so the output itself shows that they agree.
   const JointVector Cqd = coriolis_centrifugal_torque(dm, q, qd);
   const JointVector tau_f = friction_torque(dm, qd);
-  const JointVector tau = args.has("--wrench") ? inverse_dynamics(dm, q, qd, qdd, F_e)
-                                               : inverse_dynamics(dm, q, qd, qdd);
+  const JointVector tau =
+      has_wrench ? inverse_dynamics(dm, q, qd, qdd, F_e) : inverse_dynamics(dm, q, qd, qdd);
   // J_0E^T F_e of (1.82) from the kinematics library, for the breakdown of tau.
   const JointVector tau_e =
       geometric_jacobian(dm.kinematics, q, JacobianPoint::tool, JacobianFrame::base).transpose() *
@@ -73,7 +83,7 @@ int run_dyn(const ParsedArgs& args) {
   require_finite_result(bc.C_centrifugal, "C_cent(q)");
   require_finite_result(Eigen::Vector3d(e.kinetic_J, e.potential_J, e.total_J()), "energy");
 
-  if (args.has("--json")) {
+  if (s.json) {
     Json out;
     Json options;
     options["motor_inertia"] = dm.options.include_rotor_inertia;
@@ -107,14 +117,14 @@ int run_dyn(const ParsedArgs& args) {
             << "q (rad):              " << number_row(q) << "\n"
             << "qd (rad/s):           " << number_row(qd) << "\n"
             << "qdd (rad/s^2):        " << number_row(qdd) << "\n";
-  if (args.has("--wrench"))
+  if (has_wrench)
     std::cout << "wrench F_e (N, N m):  " << number_row(F_e) << "   (fx fy fz mx my mz, frame 0)\n";
   std::cout << "tau (N m), RNE:       " << number_row(tau) << "\n"
             << "  = A qdd             " << number_row(A * qdd) << "\n"
             << "  + C qd              " << number_row(Cqd) << "\n"
             << "  + g                 " << number_row(g) << "\n"
             << "  + friction          " << number_row(tau_f) << "\n";
-  if (args.has("--wrench")) std::cout << "  + J_0E^T F_e        " << number_row(tau_e) << "\n";
+  if (has_wrench) std::cout << "  + J_0E^T F_e        " << number_row(tau_e) << "\n";
   std::cout << "A(q) (kg m^2):\n";
   for (int r = 0; r < kDof; ++r) std::cout << "  " << number_row(A.row(r).transpose()) << "\n";
   std::cout << "C(q, qd) (kg m^2/s):\n";
@@ -127,52 +137,65 @@ int run_dyn(const ParsedArgs& args) {
 
 }  // namespace
 
-const Command& dyn_command() {
-  static const Command c{
-      {"dyn",
-       "dynamics at (q, qd, qdd): A, g, C, friction, B, Ccent, RNE torques, energy",
-       "The dynamic model of the PUMA 560, (1.77)-(1.83), at one state:\n"
-       "  Gamma = A(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) [+ J_0E^T F_e]\n"
-       "with A the joint-space inertia (composite rigid bodies; the reflected motor\n"
-       "inertias Jm G^2 on its diagonal unless --no-motor-inertia), C the\n"
-       "Christoffel-consistent Coriolis matrix (A_dot - 2C skew-symmetric), g the\n"
-       "gravity torques (|g| of the model, along -z0), tau_f the link-side friction\n"
-       "(1.80) with a smooth sign (zero with --no-friction), and Gamma by recursive\n"
-       "Newton-Euler.",
-       {{"--q", OptionKind::numbers, "Q",
-         "joint configuration: 6 angles q1..q6, radians (degrees\nwith --deg)", true},
-        {"--qd", OptionKind::numbers, "QD", "joint velocities: 6 numbers, rad/s (deg/s with --deg)",
-         true},
-        {"--qdd", OptionKind::numbers, "QDD",
-         "joint accelerations: 6 numbers, rad/s^2 (deg/s^2 with\n--deg)", true},
-        {"--deg", OptionKind::flag, "",
-         "Q is in degrees, QD in deg/s, QDD in deg/s^2; the output\n"
-         "stays in SI units (radians)"},
-        {"--no-motor-inertia", OptionKind::flag, "",
-         "leave the reflected motor inertias Jm G^2 out of A and\nof tau"},
-        {"--no-friction", OptionKind::flag, "",
-         "leave the joint friction (1.80) out: friction = 0, and\ntau without it"},
-        {"--wrench", OptionKind::numbers, "F",
-         "wrench the tool exerts on the environment, at the origin\n"
-         "of frame E, in frame 0: fx fy fz (N) mx my mz (N m); tau\n"
-         "then includes J_0E^T F (1.82). Not affected by --deg"},
-        tool_option(),
-        model_option(),
-        json_option()},
-       "JSON output (SI units): {\"options\": {\"motor_inertia\": bool, \"friction\": bool},\n"
-       "\"tool_length_m\", \"q\", \"qd\", \"qdd\" (converted to rad, rad/s, rad/s^2),\n"
-       "\"wrench\" (zeros without --wrench), \"M\": A(q) as 6 rows, \"g\": g(q),\n"
-       "\"C\": C(q, qd) as 6 rows, \"Cqd\": C(q, qd) qd computed by Newton-Euler (it\n"
-       "equals C times qd), \"friction\": tau_f(qd), \"wrench_torque\": J_0E^T F_e from the\n"
-       "Jacobian (zeros without --wrench), \"tau\": the RNE torques Gamma, \"B\": 6 rows of\n"
-       "15, the Coriolis matrix acting on [qd qd] = (qd1 qd2, qd1 qd3, ..., qd5 qd6),\n"
-       "\"Ccent\": 6 rows of 6, the centrifugal matrix acting on\n"
-       "[qd^2] = (qd1^2, ..., qd6^2), so that B [qd qd] + Ccent [qd^2] = C qd,\n"
-       "\"energy\": {\"kinetic\": 1/2 qd^T A qd, \"potential\": sum m g z_COM (zero at\n"
-       "z = 0), \"total\"} in J}. tau = M qdd + Cqd + g + friction + wrench_torque.\n\n" +
-           vector_syntax_note() + "\n\n" + exit_code_note()},
-      run_dyn};
-  return c;
+Command dyn_command() {
+  return {
+      .name = "dyn",
+      .summary = "dynamics at (q, qd, qdd): A, g, C, friction, B, Ccent, RNE torques, energy",
+      .description =
+          "The dynamic model of the PUMA 560, (1.77)-(1.83), at one state:\n"
+          "  Gamma = A(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) [+ J_0E^T F_e]\n"
+          "with A the joint-space inertia (composite rigid bodies; the reflected motor\n"
+          "inertias Jm G^2 on its diagonal unless --no-motor-inertia), C the\n"
+          "Christoffel-consistent Coriolis matrix (A_dot - 2C skew-symmetric), g the\n"
+          "gravity torques (|g| of the model, along -z0), tau_f the link-side friction\n"
+          "(1.80) with a smooth sign (zero with --no-friction), and Gamma by recursive\n"
+          "Newton-Euler.",
+      .notes =
+          "JSON output (SI units): {\"options\": {\"motor_inertia\": bool, \"friction\": bool},\n"
+          "\"tool_length_m\", \"q\", \"qd\", \"qdd\" (converted to rad, rad/s, rad/s^2),\n"
+          "\"wrench\" (zeros without --wrench), \"M\": A(q) as 6 rows, \"g\": g(q),\n"
+          "\"C\": C(q, qd) as 6 rows, \"Cqd\": C(q, qd) qd computed by Newton-Euler (it\n"
+          "equals C times qd), \"friction\": tau_f(qd), \"wrench_torque\": J_0E^T F_e from the\n"
+          "Jacobian (zeros without --wrench), \"tau\": the RNE torques Gamma, \"B\": 6 rows of\n"
+          "15, the Coriolis matrix acting on [qd qd] = (qd1 qd2, qd1 qd3, ..., qd5 qd6),\n"
+          "\"Ccent\": 6 rows of 6, the centrifugal matrix acting on\n"
+          "[qd^2] = (qd1^2, ..., qd6^2), so that B [qd qd] + Ccent [qd^2] = C qd,\n"
+          "\"energy\": {\"kinetic\": 1/2 qd^T A qd, \"potential\": sum m g z_COM (zero at\n"
+          "z = 0), \"total\"} in J}. tau = M qdd + Cqd + g + friction + wrench_torque.\n\n" +
+          vector_syntax_note() + "\n\n" + exit_code_note(),
+      .declare = [](CommandOptions& o) -> CommandBody {
+        auto s = std::make_shared<DynSettings>();
+        add_numbers_option(o, "--q", "Q",
+                           "joint configuration: 6 angles q1..q6, radians (degrees\nwith --deg)",
+                           kDof, s->q)
+            ->required();
+        add_numbers_option(o, "--qd", "QD", "joint velocities: 6 numbers, rad/s (deg/s with --deg)",
+                           kDof, s->qd)
+            ->required();
+        add_numbers_option(o, "--qdd", "QDD",
+                           "joint accelerations: 6 numbers, rad/s^2 (deg/s^2 with\n--deg)", kDof,
+                           s->qdd)
+            ->required();
+        o.flag("--deg",
+               "Q is in degrees, QD in deg/s, QDD in deg/s^2; the output\n"
+               "stays in SI units (radians)",
+               s->deg);
+        o.flag("--no-motor-inertia",
+               "leave the reflected motor inertias Jm G^2 out of A and\nof tau",
+               s->no_motor_inertia);
+        o.flag("--no-friction",
+               "leave the joint friction (1.80) out: friction = 0, and\ntau without it",
+               s->no_friction);
+        add_numbers_option(o, "--wrench", "F",
+                           "wrench the tool exerts on the environment, at the origin\n"
+                           "of frame E, in frame 0: fx fy fz (N) mx my mz (N m); tau\n"
+                           "then includes J_0E^T F (1.82). Not affected by --deg",
+                           6, s->wrench);
+        add_tool_option(o, s->tool_length_m);
+        add_model_option(o, s->model_file);
+        add_json_option(o, s->json);
+        return [s] { return run_dyn(*s); };
+      }};
 }
 
 }  // namespace puma::cli

@@ -1,6 +1,10 @@
 // puma fk: the tool pose X_0E(q) by the closed form (1.11)-(1.13), its position and its
 // Z-Y-Z Euler angles (1.15)-(1.17).
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "common_options.hpp"
@@ -22,10 +26,18 @@ const char* to_string(EulerCase c) {
   return "unknown";
 }
 
-int run_fk(const ParsedArgs& args) {
-  const JointVector q = joint_vector_from_args(args, "--q");
-  const Model model = model_from_args(args);
-  const KinematicParameters p = kinematics_from_args(model, args);
+struct FkSettings {
+  std::vector<double> q;  // as given: radians, or degrees with --deg
+  bool deg = false;
+  std::optional<double> tool_length_m;
+  std::optional<std::string> model_file;
+  bool json = false;
+};
+
+int run_fk(const FkSettings& s) {
+  const JointVector q = joint_vector(s.q, s.deg);
+  const Model model = model_from_file(s.model_file);
+  const KinematicParameters p = kinematics_with_tool(model, s.tool_length_m);
 
   const Pose X_0E = forward_kinematics(p, q);
   const Eigen::Matrix4d& T = X_0E.matrix();
@@ -34,7 +46,7 @@ int run_fk(const ParsedArgs& args) {
   const EulerZyzResult e = euler_zyz_from_rotation(X_0E.linear());
   const Eigen::Vector3d zyz(e.angles.alpha_rad, e.angles.beta_rad, e.angles.gamma_rad);
 
-  if (args.has("--json")) {
+  if (s.json) {
     Json out;
     out["T"] = json_row_major(T);
     out["position"] = json_array(p_0E);
@@ -56,22 +68,28 @@ int run_fk(const ParsedArgs& args) {
 
 }  // namespace
 
-const Command& fk_command() {
-  static const Command c{
-      {"fk",
-       "forward kinematics: tool pose, position and Z-Y-Z Euler angles at q",
-       "Forward kinematics of the PUMA 560: the tool pose X_0E (frame E = frame 6\n"
-       "translated by l6 along z6) by the closed form (1.11)-(1.13), its position and its\n"
-       "Z-Y-Z Euler angles (1.15)-(1.17).",
-       {joint_vector_option("--q", "Q", "joint configuration", true), deg_option("Q"),
-        tool_option(), model_option(), json_option()},
-       "JSON output: {\"T\": the 4x4 homogeneous transform, 16 numbers row-major,\n"
-       "\"position\": [x, y, z] (m), \"zyz\": [alpha, beta, gamma] (rad),\n"
-       "\"zyz_case\": \"regular\" | \"beta_zero\" | \"beta_pi\"} (at sin(beta) = 0 only\n"
-       "alpha + gamma, or gamma - alpha, is defined and alpha is set to 0).\n\n" +
-           vector_syntax_note() + "\n\n" + exit_code_note()},
-      run_fk};
-  return c;
+Command fk_command() {
+  return {.name = "fk",
+          .summary = "forward kinematics: tool pose, position and Z-Y-Z Euler angles at q",
+          .description =
+              "Forward kinematics of the PUMA 560: the tool pose X_0E (frame E = frame 6\n"
+              "translated by l6 along z6) by the closed form (1.11)-(1.13), its position and its\n"
+              "Z-Y-Z Euler angles (1.15)-(1.17).",
+          .notes =
+              "JSON output: {\"T\": the 4x4 homogeneous transform, 16 numbers row-major,\n"
+              "\"position\": [x, y, z] (m), \"zyz\": [alpha, beta, gamma] (rad),\n"
+              "\"zyz_case\": \"regular\" | \"beta_zero\" | \"beta_pi\"} (at sin(beta) = 0 only\n"
+              "alpha + gamma, or gamma - alpha, is defined and alpha is set to 0).\n\n" +
+              vector_syntax_note() + "\n\n" + exit_code_note(),
+          .declare = [](CommandOptions& o) -> CommandBody {
+            auto s = std::make_shared<FkSettings>();
+            add_joint_vector_option(o, "--q", "Q", "joint configuration", s->q)->required();
+            add_deg_option(o, "Q", s->deg);
+            add_tool_option(o, s->tool_length_m);
+            add_model_option(o, s->model_file);
+            add_json_option(o, s->json);
+            return [s] { return run_fk(*s); };
+          }};
 }
 
 }  // namespace puma::cli

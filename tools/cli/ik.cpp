@@ -5,6 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "common_options.hpp"
@@ -16,9 +20,19 @@ namespace puma::cli {
 
 namespace {
 
+struct IkSettings {
+  std::vector<double> pose;  // the top 3x4 of T, row-major
+  std::optional<double> tool_length_m;
+  bool limits = false;
+  std::vector<double> seed;  // as given: radians, or degrees with --deg; empty without --seed
+  std::string seed_metric;   // "l2" or "linf"; empty without --seed-metric
+  bool deg = false;
+  std::optional<std::string> model_file;
+  bool json = false;
+};
+
 // The top 3x4 of T, row-major.
-Pose pose_from_args(const ParsedArgs& args) {
-  const std::vector<double> v = parse_numbers(required(args, "--pose"), 12, "--pose");
+Pose pose_from_rows(const std::vector<double>& v) {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c) T(r, c) = v[4 * r + c];
@@ -48,31 +62,28 @@ std::vector<std::string> singularity_names(std::uint32_t mask) {
   return names;
 }
 
-int run_ik(const ParsedArgs& args) {
-  const Pose X_0E = pose_from_args(args);
+int run_ik(const IkSettings& s) {
+  const Pose X_0E = pose_from_rows(s.pose);
   IkOptions options;
-  options.apply_joint_limits = args.has("--limits");
-  if (args.has("--seed")) {
-    options.seed_rad = joint_vector_from_args(args, "--seed");
+  options.apply_joint_limits = s.limits;
+  if (!s.seed.empty()) {
+    options.seed_rad = joint_vector(s.seed, s.deg);
     for (int j = 0; j < puma::kDof; ++j)
       if (std::abs((*options.seed_rad)[j]) > puma::kMaxSeedAngleRad)
         throw UsageError("--seed: entry " + std::to_string(j + 1) +
                          " is beyond +-1000 rad (a double that large cannot hold an angle "
                          "precisely enough for its 2 pi alias to reproduce the pose)");
   }
-  if (args.has("--seed-metric")) {
+  if (!s.seed_metric.empty()) {
     if (!options.seed_rad) throw UsageError("--seed-metric needs --seed");
-    options.seed_distance =
-        parse_choice(*args.value("--seed-metric"), {"l2", "linf"}, "--seed-metric") == "linf"
-            ? SeedDistance::linf
-            : SeedDistance::l2;
+    options.seed_distance = s.seed_metric == "linf" ? SeedDistance::linf : SeedDistance::l2;
   }
-  const Model model = model_from_args(args);
-  const KinematicParameters p = kinematics_from_args(model, args);
+  const Model model = model_from_file(s.model_file);
+  const KinematicParameters p = kinematics_with_tool(model, s.tool_length_m);
 
   const IkResult r = inverse_kinematics(p, X_0E, options);  // invalid pose: invalid_argument
 
-  if (args.has("--json")) {
+  if (s.json) {
     Json out;
     out["status"] = to_string(r.status);
     out["singularities"] = singularity_names(r.singularities);
@@ -128,45 +139,54 @@ int run_ik(const ParsedArgs& args) {
 
 }  // namespace
 
-const Command& ik_command() {
-  static const Command c{
-      {"ik",
-       "inverse kinematics: all (up to eight) solutions for a tool pose",
-       "Analytic inverse kinematics of the PUMA 560, (1.19)-(1.59): up to eight solutions\n"
-       "(two shoulder x two elbow x wrist flip (1.59)), each labelled and checked by\n"
-       "forward kinematics. Unreachable or singular poses are reported in \"status\", not\n"
-       "as errors.",
-       {{"--pose", OptionKind::numbers, "P",
-         "the desired tool pose X_0E: the top 3x4 of the homogeneous\n"
-         "transform T, row-major (12 numbers: r11 r12 r13 px r21 ... pz), metres;\n"
-         "the rotation must be orthonormal with det +1 (within 1e-9)",
-         true},
-        tool_option(),
-        {"--limits", OptionKind::flag, "",
-         "keep only solutions inside the model's joint limits (each joint\n"
-         "shifted by the multiple of 2 pi that puts it inside)"},
-        joint_vector_option("--seed", "Q",
-                            "order solutions by distance to this configuration, shift\n"
-                            "angles to the 2 pi alias nearest it, and take theta4 from it at a\n"
-                            "wrist singularity; each angle within +-1000 rad",
-                            false),
-        {"--seed-metric", OptionKind::value, "l2|linf",
-         "distance used to order the solutions by the seed: l2 (Euclidean,\n"
-         "default) or linf (largest single-joint difference)"},
-        deg_option("the --seed"),
-        model_option(),
-        json_option()},
-       "JSON output: {\"status\": \"regular\" | \"singular\" | \"unreachable_shoulder\" |\n"
-       "\"unreachable_elbow\" | \"outside_joint_limits\", \"singularities\": [\"shoulder\",\n"
-       "\"elbow\", \"wrist\" (those present)], \"solutions\": [{\"q\": [6 angles, rad],\n"
-       "\"config\": \"left|right/up|down/no_flip|flip\", \"residual\": max(position_error,\n"
-       "rotation_error), \"position_error\": m, \"rotation_error\": rad, \"flags\": [...]}],\n"
-       "\"rejected_by_limits\": n}.\n\n" +
-           vector_syntax_note() + "\n\n" +
-           "Exit status: 0 when the computation ran, whatever the IK status; 2 on bad usage\n"
-           "or bad input (non-orthonormal pose, NaN, wrong count, invalid --model file)."},
-      run_ik};
-  return c;
+Command ik_command() {
+  return {
+      .name = "ik",
+      .summary = "inverse kinematics: all (up to eight) solutions for a tool pose",
+      .description =
+          "Analytic inverse kinematics of the PUMA 560, (1.19)-(1.59): up to eight solutions\n"
+          "(two shoulder x two elbow x wrist flip (1.59)), each labelled and checked by\n"
+          "forward kinematics. Unreachable or singular poses are reported in \"status\", not\n"
+          "as errors.",
+      .notes =
+          "JSON output: {\"status\": \"regular\" | \"singular\" | \"unreachable_shoulder\" |\n"
+          "\"unreachable_elbow\" | \"outside_joint_limits\", \"singularities\": [\"shoulder\",\n"
+          "\"elbow\", \"wrist\" (those present)], \"solutions\": [{\"q\": [6 angles, rad],\n"
+          "\"config\": \"left|right/up|down/no_flip|flip\", \"residual\": max(position_error,\n"
+          "rotation_error), \"position_error\": m, \"rotation_error\": rad, \"flags\": [...]}],\n"
+          "\"rejected_by_limits\": n}.\n\n" +
+          vector_syntax_note() + "\n\n" +
+          "Exit status: 0 when the computation ran, whatever the IK status; 2 on bad usage\n"
+          "or bad input (non-orthonormal pose, NaN, wrong count, invalid --model file).",
+      .declare = [](CommandOptions& o) -> CommandBody {
+        auto s = std::make_shared<IkSettings>();
+        add_numbers_option(o, "--pose", "P",
+                           "the desired tool pose X_0E: the top 3x4 of the homogeneous\n"
+                           "transform T, row-major (12 numbers: r11 r12 r13 px r21 ... pz), "
+                           "metres;\n"
+                           "the rotation must be orthonormal with det +1 (within 1e-9)",
+                           12, s->pose)
+            ->required();
+        add_tool_option(o, s->tool_length_m);
+        o.flag("--limits",
+               "keep only solutions inside the model's joint limits (each joint\n"
+               "shifted by the multiple of 2 pi that puts it inside)",
+               s->limits);
+        add_joint_vector_option(o, "--seed", "Q",
+                                "order solutions by distance to this configuration, shift\n"
+                                "angles to the 2 pi alias nearest it, and take theta4 from it at "
+                                "a\n"
+                                "wrist singularity; each angle within +-1000 rad",
+                                s->seed);
+        add_choice_option(o, "--seed-metric", {"l2", "linf"},
+                          "distance used to order the solutions by the seed: l2 (Euclidean,\n"
+                          "default) or linf (largest single-joint difference)",
+                          s->seed_metric);
+        add_deg_option(o, "the --seed", s->deg);
+        add_model_option(o, s->model_file);
+        add_json_option(o, s->json);
+        return [s] { return run_ik(*s); };
+      }};
 }
 
 }  // namespace puma::cli

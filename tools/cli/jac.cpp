@@ -2,6 +2,10 @@
 // determinant and singular-value measures.
 #include <Eigen/LU>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "common_options.hpp"
@@ -15,16 +19,22 @@ namespace puma::cli {
 
 namespace {
 
-int run_jac(const ParsedArgs& args) {
-  const JointVector q = joint_vector_from_args(args, "--q");
-  const std::string frame_name =
-      args.has("--frame") ? parse_choice(*args.value("--frame"), {"base", "tool"}, "--frame")
-                          : "base";
-  const std::string point_name =
-      args.has("--point") ? parse_choice(*args.value("--point"), {"tool", "wrist"}, "--point")
-                          : "tool";
-  const Model model = model_from_args(args);
-  const KinematicParameters p = kinematics_from_args(model, args);
+struct JacSettings {
+  std::vector<double> q;  // as given: radians, or degrees with --deg
+  bool deg = false;
+  std::optional<double> tool_length_m;
+  std::string frame_name = "base";
+  std::string point_name = "tool";
+  std::optional<std::string> model_file;
+  bool json = false;
+};
+
+int run_jac(const JacSettings& s) {
+  const JointVector q = joint_vector(s.q, s.deg);
+  const std::string& frame_name = s.frame_name;
+  const std::string& point_name = s.point_name;
+  const Model model = model_from_file(s.model_file);
+  const KinematicParameters p = kinematics_with_tool(model, s.tool_length_m);
 
   const JacobianFrame frame = frame_name == "tool" ? JacobianFrame::tool : JacobianFrame::base;
   const JacobianPoint point = point_name == "wrist" ? JacobianPoint::wrist : JacobianPoint::tool;
@@ -37,7 +47,7 @@ int run_jac(const ParsedArgs& args) {
   require_finite_result(Eigen::Vector4d(det, det_closed, m.sigma_min, m.manipulability),
                         "det J, sigma_min or manipulability");
 
-  if (args.has("--json")) {
+  if (s.json) {
     Json out;
     out["J"] = json_rows(J);
     out["det"] = det;
@@ -66,34 +76,41 @@ int run_jac(const ParsedArgs& args) {
 
 }  // namespace
 
-const Command& jac_command() {
-  static const Command c{
-      {"jac",
-       "geometric Jacobian at q, its determinant and singular values",
-       "The geometric Jacobian of the PUMA 560 by the column formula (1.70), moved to the\n"
-       "tool point by (1.68): [v_P; omega] = J q_dot, rows (vx vy vz wx wy wz), columns\n"
-       "joints 1..6, both halves expressed in the chosen frame.",
-       {joint_vector_option("--q", "Q", "joint configuration", true),
-        deg_option("Q"),
-        tool_option(),
-        {"--frame", OptionKind::value, "base|tool",
-         "frame both halves of the twist are expressed in: base (frame 0,\n"
-         "default) or tool (frame E)"},
-        {"--point", OptionKind::value, "tool|wrist",
-         "point whose linear velocity J gives: tool (origin of frame E,\n"
-         "default) or wrist (the wrist centre, origin of frames 4, 5, 6)"},
-        model_option(),
-        json_option()},
-       "JSON output: {\"J\": 6 rows of 6 numbers, \"det\": det J computed from that matrix,\n"
-       "\"det_closed_form\": -a2 (d4 c3 - a3 s3)(d4 s23 + a2 c2 + a3 c23) s5,\n"
-       "\"sigma_min\": smallest singular value, \"manipulability\": sqrt(det(J J^T)),\n"
-       "\"condition_number\": sigma_max / sigma_min, null (infinite) when sigma_min is a\n"
-       "numerical zero, below 16 eps sigma_max: at a singularity and within rounding of one,\n"
-       "where the sign of det J is rounding noise too}. det J does not depend on l6, the point\n"
-       "or the frame.\n\n" +
-           vector_syntax_note() + "\n\n" + exit_code_note()},
-      run_jac};
-  return c;
+Command jac_command() {
+  return {
+      .name = "jac",
+      .summary = "geometric Jacobian at q, its determinant and singular values",
+      .description =
+          "The geometric Jacobian of the PUMA 560 by the column formula (1.70), moved to the\n"
+          "tool point by (1.68): [v_P; omega] = J q_dot, rows (vx vy vz wx wy wz), columns\n"
+          "joints 1..6, both halves expressed in the chosen frame.",
+      .notes =
+          "JSON output: {\"J\": 6 rows of 6 numbers, \"det\": det J computed from that matrix,\n"
+          "\"det_closed_form\": -a2 (d4 c3 - a3 s3)(d4 s23 + a2 c2 + a3 c23) s5,\n"
+          "\"sigma_min\": smallest singular value, \"manipulability\": sqrt(det(J J^T)),\n"
+          "\"condition_number\": sigma_max / sigma_min, null (infinite) when sigma_min is a\n"
+          "numerical zero, below 16 eps sigma_max: at a singularity and within rounding of one,\n"
+          "where the sign of det J is rounding noise too}. det J does not depend on l6, the "
+          "point\n"
+          "or the frame.\n\n" +
+          vector_syntax_note() + "\n\n" + exit_code_note(),
+      .declare = [](CommandOptions& o) -> CommandBody {
+        auto s = std::make_shared<JacSettings>();
+        add_joint_vector_option(o, "--q", "Q", "joint configuration", s->q)->required();
+        add_deg_option(o, "Q", s->deg);
+        add_tool_option(o, s->tool_length_m);
+        add_choice_option(o, "--frame", {"base", "tool"},
+                          "frame both halves of the twist are expressed in: base (frame 0,\n"
+                          "default) or tool (frame E)",
+                          s->frame_name);
+        add_choice_option(o, "--point", {"tool", "wrist"},
+                          "point whose linear velocity J gives: tool (origin of frame E,\n"
+                          "default) or wrist (the wrist centre, origin of frames 4, 5, 6)",
+                          s->point_name);
+        add_model_option(o, s->model_file);
+        add_json_option(o, s->json);
+        return [s] { return run_jac(*s); };
+      }};
 }
 
 }  // namespace puma::cli

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -243,17 +245,26 @@ std::vector<ReportStep> selected_steps(const std::vector<ReportStep>& all,
   die_of(signal);
 }
 
-int run_report(const ParsedArgs& args) {
+// The options of `puma report` as given.
+struct ReportOptions {
+  std::optional<std::string> out;
+  bool quick = false;
+  std::uint64_t threads = 0;  // 0: not given
+  std::optional<std::string> only;
+  std::optional<std::string> source;
+  bool quiet = false;
+};
+
+int run_report(const ReportOptions& given) {
   ReportSettings s;
-  s.quick = args.has("--quick");
-  if (const std::string* t = args.value("--threads"))
-    s.threads = static_cast<int>(parse_integer(*t, 1, 64, "--threads"));
-  s.out_dir = args.value("--out") ? *args.value("--out") : kReportDir;
-  s.source_dir = args.value("--source") ? *args.value("--source") : puma::data_directory().string();
+  s.quick = given.quick;
+  if (given.threads != 0) s.threads = static_cast<int>(given.threads);
+  s.out_dir = given.out.value_or(kReportDir);
+  s.source_dir = given.source.value_or(puma::data_directory().string());
   if (!fs::exists(fs::path(s.source_dir) / "scenarios"))
     throw UsageError("--source: '" + printable(s.source_dir) + "' has no scenarios/ folder");
   std::vector<ReportStep> steps = report_steps(s);
-  if (const std::string* only = args.value("--only")) steps = selected_steps(steps, *only);
+  if (given.only) steps = selected_steps(steps, *given.only);
 
   std::error_code ec;
   fs::create_directories(s.out_dir, ec);
@@ -266,7 +277,7 @@ int run_report(const ParsedArgs& args) {
   const InterruptForwarding forwarding;
   if (s.quick) write_quick_scenarios(s.source_dir, out / "quick_scenarios");
 
-  Progress progress(steps.size(), args.has("--quiet"));
+  Progress progress(steps.size(), given.quiet);
   std::vector<StepOutcome> outcomes;
   Json timing = Json::array();
   const auto t0 = Clock::now();
@@ -299,41 +310,48 @@ int run_report(const ParsedArgs& args) {
 
 }  // namespace
 
-const Command& report_command() {
-  static const Command c{
-      {"report",
-       "the main job: every check and analysis, into one report folder",
-       "Runs the whole verification and writes the report: the kinematics and dynamics\n"
-       "verification, the check-dh guard, ik_verify, singularity_map, workspace, the ten\n"
-       "thesis experiments and their stress variants with the claims table (reference and\n"
-       "stress-variant columns) and their figures, worst_case,\n"
-       "lyapunov_check, gain_margins, the equation audit (with the generated errata), the\n"
-       "comparison of the chapter-2 control structures and the golden comparisons (the analysis "
-       "programs are found next to this binary).\n"
-       "Each step writes into DIR/<step>/ (its own JSON, Markdown, figures, stdout.txt and\n"
-       "stderr.txt); then\n"
-       "DIR/summary.json (every headline number and the status of every step), timing.json,\n"
-       "report.md and the self-contained index.html are generated from those files. A\n"
-       "progress line on stderr shows the running step, its elapsed time and its own\n"
-       "progress. --quick uses tiny sample counts (two shortened experiments) for tests.\n"
-       "While it runs, DIR/IN_PROGRESS says so and DIR holds no summary.json, report.md or\n"
-       "index.html (an earlier run's are removed at the start); SIGINT or SIGTERM stops the\n"
-       "running step's program too and leaves IN_PROGRESS saying where it stopped.",
-       {{"--out", OptionKind::value, "DIR", "the report folder (created); default reports/latest"},
-        {"--quick", OptionKind::flag, "", "tiny sample counts: seconds, for the test suite"},
-        {"--threads", OptionKind::value, "N", "threads of each analysis program; default 2"},
-        {"--only", OptionKind::value, "STEPS",
-         "comma-separated step names to run, each once (the report covers only\n"
-         "them)"},
-        {"--source", OptionKind::value, "DIR",
-         "the data tree (scenarios/, tools/, tests/golden/traces); default the\n"
-         "installed share/puma560 or the source tree this binary was built from"},
-        {"--quiet", OptionKind::flag, "", "no progress display"}},
-       "Exit status: 0 when every step ran and every check passed (a thesis claim that does\n"
-       "not hold is a finding, not a failure), 1 when a check failed or a step could not\n"
-       "run, 2 on bad usage or a write that failed; killed by the signal when interrupted."},
-      run_report};
-  return c;
+Command report_command() {
+  return {
+      .name = "report",
+      .summary = "the main job: every check and analysis, into one report folder",
+      .description =
+          "Runs the whole verification and writes the report: the kinematics and dynamics\n"
+          "verification, the check-dh guard, ik_verify, singularity_map, workspace, the ten\n"
+          "thesis experiments and their stress variants with the claims table (reference and\n"
+          "stress-variant columns) and their figures, worst_case,\n"
+          "lyapunov_check, gain_margins, the equation audit (with the generated errata), the\n"
+          "comparison of the chapter-2 control structures and the golden comparisons (the analysis "
+          "programs are found next to this binary).\n"
+          "Each step writes into DIR/<step>/ (its own JSON, Markdown, figures, stdout.txt and\n"
+          "stderr.txt); then\n"
+          "DIR/summary.json (every headline number and the status of every step), timing.json,\n"
+          "report.md and the self-contained index.html are generated from those files. A\n"
+          "progress line on stderr shows the running step, its elapsed time and its own\n"
+          "progress. --quick uses tiny sample counts (two shortened experiments) for tests.\n"
+          "While it runs, DIR/IN_PROGRESS says so and DIR holds no summary.json, report.md or\n"
+          "index.html (an earlier run's are removed at the start); SIGINT or SIGTERM stops the\n"
+          "running step's program too and leaves IN_PROGRESS saying where it stopped.",
+      .notes =
+          "Exit status: 0 when every step ran and every check passed (a thesis claim that does\n"
+          "not hold is a finding, not a failure), 1 when a check failed or a step could not\n"
+          "run, 2 on bad usage or a write that failed; killed by the signal when interrupted.",
+      .declare = [](CommandOptions& o) -> CommandBody {
+        auto s = std::make_shared<ReportOptions>();
+        add_out_option(o, "the report folder (created); default reports/latest", s->out);
+        o.flag("--quick", "tiny sample counts: seconds, for the test suite", s->quick);
+        add_integer_option(o, "--threads", "N", "threads of each analysis program; default 2", 1,
+                           64, s->threads);
+        add_text_option(o, "--only", "STEPS",
+                        "comma-separated step names to run, each once (the report covers only\n"
+                        "them)",
+                        s->only);
+        add_text_option(o, "--source", "DIR",
+                        "the data tree (scenarios/, tools/, tests/golden/traces); default the\n"
+                        "installed share/puma560 or the source tree this binary was built from",
+                        s->source);
+        o.flag("--quiet", "no progress display", s->quiet);
+        return [s] { return run_report(*s); };
+      }};
 }
 
 }  // namespace puma::cli

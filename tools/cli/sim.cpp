@@ -3,6 +3,9 @@
 // (lib/puma560/experiment). Deterministic: the same file gives byte-identical output.
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "command.hpp"
 #include "common_options.hpp"
@@ -52,12 +55,19 @@ std::string text_summary(const Experiment& e, const ExperimentResult& r) {
   return out;
 }
 
-int run_sim(const ParsedArgs& args) {
-  const std::string file = *args.value("FILE");
+struct SimSettings {
+  std::string file;
+  std::optional<std::string> out;
+  bool quiet = false;
+  bool check = false;
+};
+
+int run_sim(const SimSettings& s) {
+  const std::string& file = s.file;
   const Scenario scenario = load_scenario_file(file);
   const Experiment experiment =
       make_experiment(scenario, std::filesystem::path(file).parent_path().string());
-  if (args.has("--check")) {
+  if (s.check) {
     // make_experiment already refused an unreachable task; report the margins.
     const bool ok = meets(experiment.reachability);
     std::cout << "puma sim --check: " << scenario.name << ": "
@@ -66,7 +76,7 @@ int run_sim(const ParsedArgs& args) {
               << "\n  " << to_string(experiment.reachability) << "\n";
     return ok ? 0 : 1;
   }
-  const std::string* out = args.value("--out");
+  const std::optional<std::string>& out = s.out;
   if (out) {
     // The folder says a run is in progress until both files are written, and keeps no
     // summary of an earlier run beside a trace that is not its own.
@@ -79,7 +89,7 @@ int run_sim(const ParsedArgs& args) {
     write_file_atomically(fs::path(*out) / "trace.csv", trace_csv(result.rows));
     write_file_atomically(fs::path(*out) / "summary.json", summary);
     finish_output_run(*out);
-    if (!args.has("--quiet")) std::cout << text_summary(experiment, result);
+    if (!s.quiet) std::cout << text_summary(experiment, result);
   } else {
     std::cout << summary;
   }
@@ -88,36 +98,45 @@ int run_sim(const ParsedArgs& args) {
 
 }  // namespace
 
-const Command& sim_command() {
-  static const Command c{
-      {"sim",
-       "run a scenario file (a thesis experiment) and write its trace and summary",
-       "Runs the closed-loop simulation a scenario file describes (format\n"
-       "puma560-scenario/1, see scenarios/): the PUMA 560 with friction, the environment of\n"
-       "(1.84)-(1.85), the hybrid DNL/PID or Passive/PID controller with the scenario's\n"
-       "model error, from the inverse kinematics of the first trajectory sample at rest.\n"
-       "With --out DIR it writes DIR/trace.csv (one row per logged sample: time, mode,\n"
-       "contact flag, q, q_dot, torques, tool position and its desired value, errors in the\n"
-       "base and the compliance frames, forces, normal velocity, penetration, sigma_min,\n"
-       "force integral, Lyapunov V) and DIR/summary.json (per phase: errors, force error,\n"
-       "peak torques against the limits, joint-limit margin, sigma_min) and prints a short\n"
-       "summary; without --out it prints summary.json.",
-       {{"FILE", OptionKind::positional, "FILE",
-         "the scenario file (JSON; a regular file of at most 16 MiB, each key\nknown and given "
-         "once)",
-         true},
-        {"--out", OptionKind::value, "DIR",
-         "write trace.csv and summary.json into DIR (created); DIR/IN_PROGRESS\n"
-         "marks a run that has not finished (running, or killed)"},
-        {"--quiet", OptionKind::flag, "", "with --out: print nothing"},
-        {"--check", OptionKind::flag, "",
-         "do not simulate: check that the desired trajectory is reachable by IK inside\n"
-         "the joint limits, sigma_min >= 0.02, joint margin >= 5 deg, |sin beta| >= sin 10 deg\n"
-         "(exit 1 when a margin is not met)"}},
-       "Exit status: 0 when the simulation completed, 1 when it diverged or failed (the\n"
-       "summary says when and why), 2 on bad usage or a bad scenario file."},
-      run_sim};
-  return c;
+Command sim_command() {
+  return {
+      .name = "sim",
+      .summary = "run a scenario file (a thesis experiment) and write its trace and summary",
+      .description =
+          "Runs the closed-loop simulation a scenario file describes (format\n"
+          "puma560-scenario/1, see scenarios/): the PUMA 560 with friction, the environment "
+          "of\n"
+          "(1.84)-(1.85), the hybrid DNL/PID or Passive/PID controller with the scenario's\n"
+          "model error, from the inverse kinematics of the first trajectory sample at rest.\n"
+          "With --out DIR it writes DIR/trace.csv (one row per logged sample: time, mode,\n"
+          "contact flag, q, q_dot, torques, tool position and its desired value, errors in the\n"
+          "base and the compliance frames, forces, normal velocity, penetration, sigma_min,\n"
+          "force integral, Lyapunov V) and DIR/summary.json (per phase: errors, force error,\n"
+          "peak torques against the limits, joint-limit margin, sigma_min) and prints a short\n"
+          "summary; without --out it prints summary.json.",
+      .notes =
+          "Exit status: 0 when the simulation completed, 1 when it diverged or failed (the\n"
+          "summary says when and why), 2 on bad usage or a bad scenario file.",
+      .declare = [](CommandOptions& o) -> CommandBody {
+        auto s = std::make_shared<SimSettings>();
+        o.positional("FILE",
+                     "the scenario file (JSON; a regular file of at most 16 MiB, each key\nknown "
+                     "and given once)",
+                     [s](const std::string& text) { s->file = text; })
+            ->required();
+        add_out_option(o,
+                       "write trace.csv and summary.json into DIR (created); DIR/IN_PROGRESS\n"
+                       "marks a run that has not finished (running, or killed)",
+                       s->out);
+        o.flag("--quiet", "with --out: print nothing", s->quiet);
+        o.flag("--check",
+               "do not simulate: check that the desired trajectory is reachable by IK inside\n"
+               "the joint limits, sigma_min >= 0.02, joint margin >= 5 deg, |sin beta| >= sin 10 "
+               "deg\n"
+               "(exit 1 when a margin is not met)",
+               s->check);
+        return [s] { return run_sim(*s); };
+      }};
 }
 
 }  // namespace puma::cli

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "args.hpp"
 #include "puma560/output/atomic_file.hpp"
 #include "verification.hpp"
 

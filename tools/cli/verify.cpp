@@ -1,6 +1,9 @@
 // puma verify: the kinematics and dynamics verification summary (see verification.hpp).
 #include <cstdint>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "command.hpp"
 #include "common_options.hpp"
@@ -12,7 +15,37 @@ namespace puma::cli {
 
 namespace {
 
-int run_verify(const ParsedArgs& args) { return run_verification_command(args, ""); }
+struct VerifyCommandSettings {
+  VerifySettings verification;
+  std::optional<std::string> model_file;
+  bool json = false;
+  std::optional<std::string> out;
+};
+
+int run_verify(const VerifyCommandSettings& given) {
+  const VerifySettings& s = given.verification;
+  const std::string out_dir = given.out.value_or("");
+  const Model model = model_from_file(given.model_file);
+
+  if (!out_dir.empty()) {
+    create_out_directory(out_dir);
+    begin_output_run(out_dir, "puma verify", {"summary.json", "report.md"});
+  }
+  const Json summary = run_verification(model, s);
+  if (!out_dir.empty()) {
+    write_verification_files(summary, out_dir);
+    finish_output_run(out_dir);
+  }
+  if (given.json) {
+    std::cout << dump_json(summary);
+  } else {
+    std::cout << summary_table(summary);
+    if (!out_dir.empty())
+      std::cout << "wrote " << printable(out_dir) << "/summary.json and " << printable(out_dir)
+                << "/report.md\n";
+  }
+  return all_checks_pass(summary) ? 0 : 1;
+}
 
 std::string verify_notes() {
   return "Checks (each with a pass/fail threshold):\n"
@@ -58,64 +91,40 @@ std::string verify_notes() {
 
 }  // namespace
 
-int run_verification_command(const ParsedArgs& args, const std::string& default_out_dir) {
-  VerifySettings s;
-  if (const std::string* n = args.value("--samples"))
-    s.samples = parse_integer(*n, 1, 10'000'000, "--samples");
-  if (const std::string* seed = args.value("--seed"))
-    s.seed = parse_integer(*seed, 0, UINT64_MAX, "--seed");
-  const std::string* out_arg = args.value("--out");
-  const std::string out_dir = out_arg ? *out_arg : default_out_dir;
-  const Model model = model_from_args(args);
-
-  if (!out_dir.empty()) {
-    create_out_directory(out_dir);
-    begin_output_run(out_dir, "puma verify", {"summary.json", "report.md"});
-  }
-  const Json summary = run_verification(model, s);
-  if (!out_dir.empty()) {
-    write_verification_files(summary, out_dir);
-    finish_output_run(out_dir);
-  }
-  if (args.has("--json")) {
-    std::cout << dump_json(summary);
-  } else {
-    std::cout << summary_table(summary);
-    if (!out_dir.empty())
-      std::cout << "wrote " << printable(out_dir) << "/summary.json and " << printable(out_dir)
-                << "/report.md\n";
-  }
-  return all_checks_pass(summary) ? 0 : 1;
-}
-
-std::vector<OptionSpec> verification_options(const std::string& out_default) {
-  return {{"--samples", OptionKind::value, "N",
-           "number of random joint states (and IK poses), 1..10000000;\ndefault 10000"},
-          {"--seed", OptionKind::value, "S",
-           "seed of the random states (unsigned 64-bit integer); default 1"},
-          model_option(),
-          {"--json", OptionKind::flag, "",
-           "print the machine-readable summary (the content of summary.json)\ninstead of the "
-           "table"},
-          {"--out", OptionKind::value, "DIR",
-           "also write DIR/summary.json (every number, 17 significant digits)\n"
-           "and DIR/report.md (generated from it); DIR is created" +
-               (out_default.empty() ? std::string() : ";\ndefault " + out_default + "/")}};
-}
-
-const Command& verify_command() {
-  static const Command c{
-      {"verify", "kinematics and dynamics verification summary",
-       "Verifies the kinematics of the PUMA 560 model: the model data, FK closed form vs\n"
-       "DH product, IK round trips, the Jacobian vs finite differences, det J closed form vs\n"
-       "the determinant of J, and the hand values at qz; and its dynamics: A(q) positive\n"
-       "definite, RNE against A qdd + C qd + g + friction, A_dot against finite differences\n"
-       "and C + C^T, skew-symmetry of A_dot - 2C, the factorised form B/Ccent, the\n"
-       "regressor, forward against inverse dynamics, and energy conservation in free\n"
-       "motion. Prints a one-screen summary.",
-       verification_options(""), verify_notes()},
-      run_verify};
-  return c;
+Command verify_command() {
+  return {
+      .name = "verify",
+      .summary = "kinematics and dynamics verification summary",
+      .description =
+          "Verifies the kinematics of the PUMA 560 model: the model data, FK closed form vs\n"
+          "DH product, IK round trips, the Jacobian vs finite differences, det J closed form "
+          "vs\n"
+          "the determinant of J, and the hand values at qz; and its dynamics: A(q) positive\n"
+          "definite, RNE against A qdd + C qd + g + friction, A_dot against finite differences\n"
+          "and C + C^T, skew-symmetry of A_dot - 2C, the factorised form B/Ccent, the\n"
+          "regressor, forward against inverse dynamics, and energy conservation in free\n"
+          "motion. Prints a one-screen summary.",
+      .notes = verify_notes(),
+      .declare = [](CommandOptions& o) -> CommandBody {
+        auto s = std::make_shared<VerifyCommandSettings>();
+        add_integer_option(o, "--samples", "N",
+                           "number of random joint states (and IK poses), 1..10000000;\ndefault "
+                           "10000",
+                           1, 10'000'000, s->verification.samples);
+        add_integer_option(o, "--seed", "S",
+                           "seed of the random states (unsigned 64-bit integer); default 1", 0,
+                           UINT64_MAX, s->verification.seed);
+        add_model_option(o, s->model_file);
+        o.flag("--json",
+               "print the machine-readable summary (the content of summary.json)\ninstead of "
+               "the table",
+               s->json);
+        add_out_option(o,
+                       "also write DIR/summary.json (every number, 17 significant digits)\n"
+                       "and DIR/report.md (generated from it); DIR is created",
+                       s->out);
+        return [s] { return run_verify(*s); };
+      }};
 }
 
 }  // namespace puma::cli
