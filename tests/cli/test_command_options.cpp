@@ -77,7 +77,8 @@ TEST(CommandOptions, AnOptionGivenTwiceIsRefusedNamingIt) {
   TryCommand list;
   EXPECT_EQ(list.parse({"--q", "0", "0", "--q", "1", "1"}), "option --q given more than once");
   TryCommand flag;
-  EXPECT_EQ(flag.parse({"--q", "0", "0", "--json", "--json"}), "option --json given more than once");
+  EXPECT_EQ(flag.parse({"--q", "0", "0", "--json", "--json"}),
+            "option --json given more than once");
 }
 
 TEST(CommandOptions, AnEmptyValueOrAnOptionInPlaceOfTheValueIsRefused) {

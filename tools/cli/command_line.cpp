@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -121,8 +122,8 @@ std::string unplaced_argument_message(const std::string& argument, bool root) {
 // The message of a command line CLI11 refused (`error`), or that a command's options refuse
 // (given twice, empty): an argument it could not place comes first, as in the order of the
 // command line; the command's own UsageError otherwise.
-std::string refusal_message(const Subcommand& command,
-                            const std::exception& error, const std::vector<std::string>& args) {
+std::string refusal_message(const Subcommand& command, const std::exception& error,
+                            const std::vector<std::string>& args) {
   if (const std::vector<std::string> extra = command.app->remaining(); !extra.empty())
     return unplaced_argument_message(extra.front(), false);
   command.options->check_given();
@@ -131,6 +132,64 @@ std::string refusal_message(const Subcommand& command,
   if (dynamic_cast<const CLI::RequiredError*>(&error))
     if (std::string m = command.options->missing_required_message(); !m.empty()) return m;
   return error.what();
+}
+
+// A refusal of the command line before a command is known: "puma: unknown command 'x'".
+int refuse(std::ostream& err, const std::string& message) {
+  err << "puma: " << printable_message(message)
+      << "\nRun 'puma --help' for the list of commands.\n";
+  return kExitUsage;
+}
+
+// `puma help [COMMAND]`: the help of COMMAND, or of puma.
+int print_help_of(const CommandLine& cl, std::ostream& err) {
+  if (cl.help_topic.empty()) {
+    std::cout << root_help(cl.app);
+    return 0;
+  }
+  for (const Subcommand& s : cl.subcommands)
+    if (s.app->get_name() == cl.help_topic) {
+      std::cout << s.app->help();
+      return 0;
+    }
+  err << "puma: unknown command '" << printable(cl.help_topic) << "'\n";
+  return kExitUsage;
+}
+
+// Parses `args` into `cl`. Returns the exit code when the command line is served by the
+// parse (--help, --version, `puma help`, a refusal before a command is known); nullopt when
+// cl.selected() is to run. Throws UsageError for the bad usage of a command, with `program`
+// set to "puma CMD".
+std::optional<int> parse(CommandLine& cl, const std::vector<std::string>& args, std::ostream& err,
+                         std::string& program) {
+  try {
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    cl.app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    const Subcommand* s = cl.selected();
+    if (s) program = "puma " + s->app->get_name();
+    std::cout << (s ? s->app->help() : root_help(cl.app));
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << version_text();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    const Subcommand* command = cl.selected();
+    if (const std::vector<std::string> extra = cl.help->remaining(); !extra.empty())
+      return refuse(err, unplaced_argument_message(extra.front(), true));  // `help fk x`
+    if (const std::vector<std::string> extra = cl.app.remaining(); !extra.empty())
+      return refuse(err, unplaced_argument_message(extra.front(), true));
+    if (!command) return refuse(err, e.what());
+    program = "puma " + command->app->get_name();
+    throw UsageError(refusal_message(*command, e, args));
+  }
+  if (cl.help->parsed()) return print_help_of(cl, err);
+  if (!cl.selected()) {
+    err << root_help(cl.app);
+    return kExitUsage;
+  }
+  program = "puma " + cl.selected()->app->get_name();
+  return std::nullopt;
 }
 
 }  // namespace
@@ -146,61 +205,13 @@ int run_command_line(const std::vector<std::string>& args, std::ostream& err,
   // Every message goes through printable_message: a path or an argument inside it cannot
   // send control characters to the terminal.
   auto message = [](const std::exception& e) { return printable_message(e.what()); };
-  const Subcommand* command = nullptr;
   try {
-    try {
-      std::vector<std::string> reversed(args.rbegin(), args.rend());
-      cl.app.parse(reversed);
-      command = cl.selected();
-    } catch (const CLI::CallForHelp&) {
-      const Subcommand* s = cl.selected();
-      if (s) program = "puma " + s->app->get_name();
-      std::cout << (s ? s->app->help() : root_help(cl.app));
-      return 0;
-    } catch (const CLI::CallForVersion&) {
-      std::cout << version_text();
-      return 0;
-    } catch (const CLI::ParseError& e) {
-      const std::vector<std::string> extra = cl.app.remaining();
-      const std::vector<std::string> help_extra = cl.help->remaining();
-      command = cl.selected();
-      if (!help_extra.empty()) {  // `puma help fk extra`
-        err << "puma: " << unplaced_argument_message(help_extra.front(), true)
-            << "\nRun 'puma --help' for the list of commands.\n";
-        return kExitUsage;
-      }
-      if (!extra.empty() || !command) {
-        err << "puma: "
-                  << (extra.empty() ? message(e) : unplaced_argument_message(extra.front(), true))
-                  << "\nRun 'puma --help' for the list of commands.\n";
-        return kExitUsage;
-      }
-      program = "puma " + command->app->get_name();
-      throw UsageError(refusal_message(*command, e, args));
-    }
-    if (cl.help->parsed()) {
-      if (cl.help_topic.empty()) {
-        std::cout << root_help(cl.app);
-        return 0;
-      }
-      for (const Subcommand& s : cl.subcommands)
-        if (s.app->get_name() == cl.help_topic) {
-          std::cout << s.app->help();
-          return 0;
-        }
-      err << "puma: unknown command '" << printable(cl.help_topic) << "'\n";
-      return kExitUsage;
-    }
-    if (!command) {
-      err << root_help(cl.app);
-      return kExitUsage;
-    }
-    program = "puma " + command->app->get_name();
-    command->options->read();
-    return command->body();
+    if (const std::optional<int> served = parse(cl, args, err, program)) return *served;
+    const Subcommand& command = *cl.selected();
+    command.options->read();
+    return command.body();
   } catch (const UsageError& e) {
-    err << program << ": error: " << message(e) << "\nRun '" << program
-              << " --help' for usage.\n";
+    err << program << ": error: " << message(e) << "\nRun '" << program << " --help' for usage.\n";
     return kExitUsage;
   } catch (const ScenarioError& e) {
     err << program << ": invalid scenario: " << message(e) << "\n";

@@ -20,7 +20,6 @@ constexpr int kExitInternal = 3;
 // std::invalid_argument); any other exception is an internal error, exit 3. Every message has
 // its control characters escaped (puma::printable_message). `program` is set to "puma" or
 // "puma CMD", the prefix of the messages.
-int run_command_line(const std::vector<std::string>& args, std::ostream& err,
-                     std::string& program);
+int run_command_line(const std::vector<std::string>& args, std::ostream& err, std::string& program);
 
 }  // namespace puma::cli

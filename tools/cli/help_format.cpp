@@ -63,8 +63,8 @@ std::string command_list(const CLI::App* app) {
 std::string HelpFormatter::make_help(const CLI::App* app, std::string /*name*/,
                                      CLI::AppFormatMode /*mode*/) const {
   const bool root = app->get_parent() == nullptr;
-  std::string s = root ? "usage: puma <command> [options]\n       puma --help | --version"
-                       : usage_line(app);
+  std::string s =
+      root ? "usage: puma <command> [options]\n       puma --help | --version" : usage_line(app);
   s += "\n\n" + description_ + "\n\n";
   if (root) s += "commands:\n" + command_list(app) + "\n";
   s += "options:\n" + option_rows(app);

@@ -13,8 +13,8 @@ bool is_option_token(const std::string& t) { return t.size() >= 2 && t.rfind("--
 }  // namespace
 
 CommandOptions::Declared& CommandOptions::declare(const std::string& name,
-                                                 const std::string& metavar, ValueReader read,
-                                                 bool* flag) {
+                                                  const std::string& metavar, ValueReader read,
+                                                  bool* flag) {
   Declared& d = declared_.emplace_back();
   d.name = name;
   d.metavar = metavar;
