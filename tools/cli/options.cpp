@@ -23,32 +23,38 @@ CommandOptions::Declared& CommandOptions::declare(const std::string& name,
   return d;
 }
 
-// Each occurrence of the option is handed to the callback on its own (trigger_on_parse), so
-// that a repeated option is seen; the callback only records, it never throws: a problem is
-// reported after the parse, when --help has had its chance.
+// One occurrence of the option `d`, as CLI11 gathered it: its arguments are recorded, and
+// its problems noted for check_given(), not thrown, so that --help later on the command line
+// still wins. Only --help in the place of a value stops the parse here (it is help).
+void CommandOptions::record(Declared& d, const CLI::results_t& values) {
+  ++d.times_given;
+  if (d.times_given == 2) d.problems.push_back("option " + d.name + " given more than once");
+  std::string text;
+  for (const std::string& v : values) text += (text.empty() ? "" : " ") + v;
+  if (d.flag) {
+    if (text != "true") d.problems.push_back("option " + d.name + " takes no value");
+    *d.flag = true;
+    return;
+  }
+  d.text = text;
+  if (d.positional) return;  // a file name: its reader says what is wrong with it
+  if (!values.empty() && values.front() == "--help") throw CLI::CallForHelp();  // `--q --help`
+  if (!values.empty() && is_option_token(values.front()))
+    d.problems.push_back("option " + d.name + " needs a value " + d.metavar);
+  else if (text.empty())
+    // No option means anything by an empty value: `--out ""` is not the current folder.
+    d.problems.push_back("option " + d.name + " needs a value " + d.metavar +
+                         ", got an empty one");
+}
+
+// Each occurrence of the option is handed to record() on its own (trigger_on_parse): CLI11
+// would merge the values of a repeated option.
 CLI::Option* CommandOptions::add(Declared& d, const std::string& cli_name,
                                  const std::string& help) {
   CLI::Option* o = command_.add_option(
       cli_name,
       [&d](const CLI::results_t& values) {
-        ++d.times_given;
-        if (d.times_given == 2) d.problems.push_back("option " + d.name + " given more than once");
-        std::string text;
-        for (const std::string& v : values) text += (text.empty() ? "" : " ") + v;
-        if (d.flag) {
-          if (text != "true") d.problems.push_back("option " + d.name + " takes no value");
-          *d.flag = true;
-          return true;
-        }
-        // `--q --help`: the value was left out, and --help stands where an option may.
-        if (!values.empty() && values.front() == "--help") throw CLI::CallForHelp();
-        if (!values.empty() && is_option_token(values.front()))
-          d.problems.push_back("option " + d.name + " needs a value " + d.metavar);
-        else if (text.empty())
-          // No option means anything by an empty value: `--out ""` is not the current folder.
-          d.problems.push_back("option " + d.name + " needs a value " + d.metavar +
-                               ", got an empty one");
-        d.text = std::move(text);
+        record(d, values);
         return true;
       },
       help);
@@ -78,6 +84,7 @@ CLI::Option* CommandOptions::flag(const std::string& name, const std::string& he
 CLI::Option* CommandOptions::positional(const std::string& metavar, const std::string& help,
                                         ValueReader read) {
   Declared& d = declare(metavar, metavar, std::move(read), nullptr);
+  d.positional = true;
   return add(d, metavar, help)->expected(1);
 }
 
@@ -95,7 +102,7 @@ void CommandOptions::read() const {
 std::string CommandOptions::missing_required_message() const {
   for (const Declared& d : declared_)
     if (d.option->get_required() && d.times_given == 0)
-      return d.name == d.metavar ? "missing " + d.name
+      return d.positional ? "missing " + d.name
                                  : "missing required option " + d.name + " " + d.metavar;
   return {};
 }
@@ -103,7 +110,7 @@ std::string CommandOptions::missing_required_message() const {
 std::string CommandOptions::missing_value_message(const std::string& last_argument) const {
   const std::string name = last_argument.substr(0, last_argument.find('='));
   for (const Declared& d : declared_)
-    if (d.name == name && !d.flag && d.name != d.metavar)
+    if (d.name == name && !d.flag && !d.positional)
       return "option " + d.name + " needs a value " + d.metavar +
              (name.size() < last_argument.size() ? ", got an empty one" : "");  // "--out="
   return {};

@@ -1,4 +1,4 @@
-// The options of a `puma` subcommand, declared once on its CLI11 app (tools/cli/main.cpp makes
+// The options of a `puma` subcommand, declared once on its CLI11 app (command_line.cpp makes
 // one per command): name, metavar, help (which --help shows) and the reader that turns the
 // value into the command's typed setting. CLI11 splits the arguments (--x=v, negative numbers
 // as values, unknown options); this layer keeps the rules the README promises, which CLI11
@@ -71,6 +71,7 @@ class CommandOptions {
     std::string metavar;  // "Q"; empty for a flag
     ValueReader read;     // none for a flag
     bool* flag = nullptr;
+    bool positional = false;
     CLI::Option* option = nullptr;
     int times_given = 0;
     std::string text;  // the value's arguments, joined by spaces
@@ -79,6 +80,7 @@ class CommandOptions {
   Declared& declare(const std::string& name, const std::string& metavar, ValueReader read,
                     bool* flag);
   CLI::Option* add(Declared& d, const std::string& cli_name, const std::string& help);
+  static void record(Declared& d, const CLI::results_t& values);
 
   CLI::App& command_;
   std::deque<Declared> declared_;  // a deque: CLI11's callbacks keep a reference to each
