@@ -164,6 +164,21 @@ TEST(Arguments, ControlCharactersOfAnArgumentAreEscapedInMessages) {
   }
 }
 
+TEST(Arguments, HelpInThePlaceOfAValueIsHelp) {
+  // `--help` cannot be a value (it starts with --): the value is missing and help is asked.
+  const Outcome r = run_puma({"fk", "--q", "--help"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("usage: puma fk", 0), 0u) << r.out;
+}
+
+TEST(Arguments, ANumberThatLooksLikeAnOptionInsideAListIsRefusedWithTheWayToWriteIt) {
+  // After the first entry of a list, "-.5" reads as the short option "-." (CLI11).
+  EXPECT_NO_FATAL_FAILURE(expect_usage_error({"fk", "--q", "0", "0", "0", "0", "0", "-.5"},
+                                             "unexpected argument '-.5' (in a list"));
+  EXPECT_EQ(run_puma({"fk", "--q", "0 0 0 0 0 -.5"}).exit_code, 0);
+  EXPECT_EQ(run_puma({"fk", "--q", "-.5", "0", "0", "0", "0", "-0.5"}).exit_code, 0);
+}
+
 TEST(Arguments, NegativeNumbersAreValuesNotOptions) {
   const Outcome r = run_puma(
       {"fk", "--q", "-0.1", "-0.2", "-0.3", "-0.4", "-0.5", "-0.6", "--tool", "-0.05", "--json"});

@@ -3,6 +3,7 @@
 #include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <memory>
@@ -116,6 +117,13 @@ std::string unplaced_argument_message(const std::string& argument, bool root) {
   if (argument.rfind("--", 0) == 0)
     return "unknown option '" + printable(argument.substr(0, argument.find('='))) + "'";
   if (root) return (argument.rfind('-', 0) == 0 ? "unknown option " : "unknown command ") + shown;
+  // CLI11 ends a list at an argument like an option: "-.5" or "-inf" after its first entry.
+  char* end = nullptr;
+  std::strtod(argument.c_str(), &end);
+  if (argument.rfind('-', 0) == 0 && end != argument.c_str() && *end == '\0')
+    return "unexpected argument " + shown +
+           " (in a list, a negative number after the first starts with a digit, -0.5, or the "
+           "list is one argument: --q \"0 -.5 0 0 0 0\")";
   return "unexpected argument " + shown + " (options start with --)";
 }
 

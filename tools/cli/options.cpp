@@ -43,8 +43,7 @@ void CommandOptions::record(Declared& d, const CLI::results_t& values) {
     d.problems.push_back("option " + d.name + " needs a value " + d.metavar);
   else if (text.empty())
     // No option means anything by an empty value: `--out ""` is not the current folder.
-    d.problems.push_back("option " + d.name + " needs a value " + d.metavar +
-                         ", got an empty one");
+    d.problems.push_back("option " + d.name + " needs a value " + d.metavar + ", got an empty one");
 }
 
 // Each occurrence of the option is handed to record() on its own (trigger_on_parse): CLI11
@@ -103,7 +102,7 @@ std::string CommandOptions::missing_required_message() const {
   for (const Declared& d : declared_)
     if (d.option->get_required() && d.times_given == 0)
       return d.positional ? "missing " + d.name
-                                 : "missing required option " + d.name + " " + d.metavar;
+                          : "missing required option " + d.name + " " + d.metavar;
   return {};
 }
 
