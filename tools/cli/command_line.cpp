@@ -25,7 +25,6 @@ namespace puma::cli {
 namespace {
 
 std::vector<Command> commands() {
-  using namespace puma::cli;
   return {fk_command(),  ik_command(),     jac_command(),    dyn_command(),
           sim_command(), verify_command(), report_command(), check_dh_command()};
 }
