@@ -1,10 +1,14 @@
-# The `puma` command-line tool: one file per subcommand over the puma560 library, plus the
-# shared argument parsing and output formatting.
+# The `puma` command-line tool: one file per subcommand over the puma560 library, the option
+# layer over CLI11 they declare their options with (options, typed_options, common_options),
+# the --help formatter, the command line that dispatches to them, and the output formatting.
+# Everything but main() is the library puma_cli, which the CLI unit tests and the cli_args
+# fuzz target link.
+find_package(CLI11 CONFIG REQUIRED)
 
 # The report page (`puma report`): its documents, the Markdown -> HTML of cmark-gfm and the
-# page template reports/page_template.html embedded at build time, as a static library the
-# `puma` binary and the page's unit tests (tests/cli/report_page_tests) link. Debian's
-# cmark-gfm ships no CMake config and a pkg-config file for the core library only.
+# page template reports/page_template.html embedded at build time, as a static library that
+# puma_cli and the page's unit tests (tests/cli/report_page_tests) link. Debian's cmark-gfm
+# ships no CMake config and a pkg-config file for the core library only.
 find_path(CMARK_GFM_INCLUDE_DIR cmark-gfm-core-extensions.h REQUIRED)
 find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
 find_library(CMARK_GFM_EXTENSIONS_LIBRARY cmark-gfm-extensions REQUIRED)
@@ -34,9 +38,11 @@ target_link_libraries(puma_report_page
   PUBLIC puma560 nlohmann_json::nlohmann_json
   PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})
 
-add_executable(puma
-  main.cpp
-  args.cpp
+add_library(puma_cli STATIC
+  command_line.cpp
+  options.cpp
+  typed_options.cpp
+  help_format.cpp
   common_options.cpp
   json_output.cpp
   text_output.cpp
@@ -53,4 +59,9 @@ add_executable(puma
   child_process.cpp
   sim.cpp
   check_dh.cpp)
-target_link_libraries(puma PRIVATE puma_report_page puma560 nlohmann_json::nlohmann_json)
+target_include_directories(puma_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(puma_cli PUBLIC puma560 CLI11::CLI11
+                      PRIVATE puma_report_page nlohmann_json::nlohmann_json)
+
+add_executable(puma main.cpp)
+target_link_libraries(puma PRIVATE puma_cli)
