@@ -12,6 +12,13 @@ target_include_directories(puma_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(puma_test_support PUBLIC puma560 ${orocos_kdl_LIBRARIES})
 target_include_directories(puma_test_support SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 
+# The child-process runner (support/run_program.hpp): runs a built program like a user and
+# captures its exit status, stdout and stderr; temporary folders. It links nothing of the
+# library, so the CLI, analysis and bad-input tests see the programs from the outside.
+add_library(puma_test_process STATIC support/run_program.cpp)
+target_include_directories(puma_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(puma_test_process PUBLIC GTest::gtest)
+
 # puma_add_test(NAME name SOURCES ... LABELS ... [RC_PARAMS "..."]): one gtest binary,
 # every TEST a ctest; RC_PARAMS is passed to RapidCheck properties.
 function(puma_add_test)

@@ -1,6 +1,6 @@
 # The bad-input contract across every program (README.md, "Bad input"): the rows of the table
 # that the per-program tests (tests/cli, tests/analysis/*) do not already cover for all of
-# them. Runs the built binaries like a user, through tests/analysis/common's run_program.
+# them. Runs the built binaries like a user, through tests/support/run_program.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -24,7 +24,7 @@ add_executable(bad_input_tests test_every_program.cpp test_values_and_files.cpp 
                test_failing_writes.cpp test_interrupted_runs.cpp run_hostile.cpp test_data_files.cpp
                test_work_limits.cpp)
 target_include_directories(bad_input_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(bad_input_tests PRIVATE analysis_test_common GTest::gtest GTest::gtest_main
+target_link_libraries(bad_input_tests PRIVATE puma_test_process GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(bad_input_tests PRIVATE
   PUMA_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios" PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,9 +13,6 @@
 namespace puma_bad_input_test {
 
 namespace fs = std::filesystem;
-using puma_analysis_test::Outcome;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
 
 namespace {
 
@@ -35,42 +31,6 @@ int wait_status(pid_t pid) {
 }
 
 }  // namespace
-
-Outcome run_under(const std::string& binary, const std::vector<std::string>& args,
-                  const Conditions& conditions) {
-  const TempDir io;
-  const fs::path out_path = io.path() / "stdout", err_path = io.path() / "stderr";
-  std::vector<std::string> argv_s = {binary};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv = argv_of(argv_s);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    const int fe = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    if (fe < 0 || dup2(fe, 2) < 0) _exit(126);
-    if (conditions.out == StandardOutput::closed) {
-      close(1);
-    } else {
-      const int fo = conditions.out == StandardOutput::full_device
-                         ? open("/dev/full", O_WRONLY)
-                         : open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-      if (fo < 0 || dup2(fo, 1) < 0) _exit(126);
-    }
-    if (conditions.file_size_limit_bytes >= 0) {
-      const rlimit limit{static_cast<rlim_t>(conditions.file_size_limit_bytes),
-                         static_cast<rlim_t>(conditions.file_size_limit_bytes)};
-      if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
-    }
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  const int status = wait_status(pid);
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = fs::exists(out_path) ? slurp(out_path) : "";
-  r.err = slurp(err_path);
-  return r;
-}
 
 Background::Background(const std::string& binary, const std::vector<std::string>& args) {
   std::vector<std::string> argv_s = {binary};

@@ -1,6 +1,7 @@
 // Runs a built program under the conditions of a failing or interrupted write: stdout on
 // /dev/full or closed, a file-size limit (ulimit -f, which holds for root too, unlike
-// permissions), or started in the background to be killed mid-run.
+// permissions), both through run_program's options, or started in the background to be
+// killed mid-run.
 #pragma once
 
 #include <sys/types.h>
@@ -11,37 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace puma_bad_input_test {
 
-enum class StandardOutput {
-  captured,     // a file, read back into Outcome::out
-  full_device,  // /dev/full: every write fails with ENOSPC
-  closed,       // `>&-`: every write fails with EBADF
-};
+using puma::testing::RunOptions;
+using puma::testing::StandardOutput;
 
-struct Conditions {
-  StandardOutput out = StandardOutput::captured;
-  long file_size_limit_bytes = -1;  // RLIMIT_FSIZE of the program when >= 0
-};
-
-inline Conditions standard_output(StandardOutput out) {
-  Conditions c;
-  c.out = out;
-  return c;
-}
-
-inline Conditions file_size_limit(long bytes) {
-  Conditions c;
-  c.file_size_limit_bytes = bytes;
-  return c;
-}
-
-// Runs `binary` with `args` (no shell) under `conditions`; stderr is captured.
-puma_analysis_test::Outcome run_under(const std::string& binary,
-                                      const std::vector<std::string>& args,
-                                      const Conditions& conditions);
+// The options of run_program for each hostile condition.
+inline RunOptions standard_output(StandardOutput out) { return {.out = out}; }
+inline RunOptions file_size_limit(long bytes) { return {.file_size_limit_bytes = bytes}; }
 
 // A program running in the background (stdout and stderr on /dev/null), killed with
 // SIGKILL and reaped at destruction if it is still running.

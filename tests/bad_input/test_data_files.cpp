@@ -13,20 +13,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "programs.hpp"
-#include "run_program.hpp"
+#include "programs_under_test.hpp"
 
 namespace puma_bad_input_test {
 namespace {
 
 namespace fs = std::filesystem;
-using puma_analysis_test::Outcome;
-using puma_analysis_test::run_program;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
-using puma_analysis_test::write_text;
-
-const std::string& puma_path() { return kPrograms.front().second; }
 
 struct Invocation {
   std::string program, path;
@@ -157,9 +149,7 @@ TEST(BadInput, ErrorsAboutAScenarioNameItsFileNotItsName) {
 }
 
 TEST(BadInput, AGoldenManifestThatIsNotARegularFileOrHasAKeyTwiceIsRefused) {
-  std::string golden_traces;
-  for (const auto& [program, path] : kPrograms)
-    if (program == "golden_traces") golden_traces = path;
+  const std::string golden_traces = path_of("golden_traces");
   ASSERT_FALSE(golden_traces.empty());
   const TempDir dir;
   const fs::path manifest = dir.path() / "manifest.json";
@@ -181,9 +171,7 @@ TEST(BadInput, AGoldenManifestThatIsNotARegularFileOrHasAKeyTwiceIsRefused) {
 // line break in --reason forged a '# status:' header line, and a manifest whose signals did
 // not fit the golden CSV was an internal error (missing) or passed unread (unknown).
 TEST(BadInput, GoldenTracesRefusesBadScenariosNamesHeaderTextsAndManifestsNamingThem) {
-  std::string golden_traces;
-  for (const auto& [program, path] : kPrograms)
-    if (program == "golden_traces") golden_traces = path;
+  const std::string golden_traces = path_of("golden_traces");
   ASSERT_FALSE(golden_traces.empty());
   const TempDir dir;
   const fs::path sc = dir.path() / "sc";

@@ -5,14 +5,10 @@
 // the table rows of README.md ("Bad input") hold for all programs, including new ones.
 #include <gtest/gtest.h>
 
-#include "programs.hpp"
-#include "run_program.hpp"
+#include "programs_under_test.hpp"
 
 namespace puma_bad_input_test {
 namespace {
-
-using puma_analysis_test::Outcome;
-using puma_analysis_test::run_program;
 
 // `puma` takes its options after a command; the analysis programs take them directly
 // (golden_traces after its mode).

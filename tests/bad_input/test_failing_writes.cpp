@@ -4,28 +4,19 @@
 // output file whose name is taken by a folder: exit status 2 and a message naming what could
 // not be written, never exit 0 with a result that did not arrive (check-dh saying PASS beside
 // a 0-byte check_dh.md).
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "programs.hpp"
+#include "programs_under_test.hpp"
 #include "run_hostile.hpp"
-#include "run_program.hpp"
 
 namespace puma_bad_input_test {
 namespace {
 
 namespace fs = std::filesystem;
-using puma_analysis_test::Outcome;
-using puma_analysis_test::run_program;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
-using puma_analysis_test::write_text;
-
-const std::string& puma_path() { return kPrograms.front().second; }
 
 // planar_dnl_case1 cut to its first `end_s` seconds, logged every 10 ms.
 std::string short_scenario(const TempDir& dir, double end_s = 0.05) {
@@ -77,7 +68,7 @@ TEST(BadInput, EveryPumaCommandReportsAStandardOutputItCouldNotWrite) {
        {std::pair{StandardOutput::full_device, "No space left on device"},
         std::pair{StandardOutput::closed, "Bad file descriptor"}})
     for (const std::vector<std::string>& args : runs) {
-      const Outcome r = run_under(puma_path(), args, standard_output(device));
+      const Outcome r = run_program(puma_path(), args, standard_output(device));
       const std::string program = args[0].rfind("--", 0) == 0 ? "puma" : "puma " + args[0];
       EXPECT_TRUE(
           failed_write(r, joined(args), program + ": cannot write to standard output", reason));
@@ -87,7 +78,7 @@ TEST(BadInput, EveryPumaCommandReportsAStandardOutputItCouldNotWrite) {
 TEST(BadInput, EveryProgramReportsAStandardOutputItCouldNotWrite) {
   for (const auto& [program, path] : kPrograms)
     for (const StandardOutput device : {StandardOutput::full_device, StandardOutput::closed}) {
-      const Outcome r = run_under(path, {"--help"}, standard_output(device));
+      const Outcome r = run_program(path, {"--help"}, standard_output(device));
       EXPECT_TRUE(
           failed_write(r, program + " --help", program + ": cannot write to standard output", ""));
     }
@@ -113,7 +104,7 @@ TEST(BadInput, AFileLargerThanTheFileSizeLimitIsAFailedWriteNamingIt) {
     const fs::path out = dir.path() / ("out_" + w.args[0]);
     std::vector<std::string> args = w.args;
     args.insert(args.end(), {"--out", out.string()});
-    const Outcome r = run_under(puma_path(), args, file_size_limit(600));
+    const Outcome r = run_program(puma_path(), args, file_size_limit(600));
     EXPECT_TRUE(failed_write(r, joined(args), w.file + "': File too large", "cannot write"));
     EXPECT_EQ(r.out.find("PASS"), std::string::npos) << joined(args) << "\n" << r.out;
     EXPECT_TRUE(fs::exists(out / "IN_PROGRESS")) << joined(args);
@@ -141,17 +132,16 @@ TEST(BadInput, AnOutputFileWhoseNameIsAFolderIsAFailedWriteNamingIt) {
 TEST(BadInput, AnAnalysisProgramReportsAFileItCouldNotWrite) {
   // equation_audit: the quickest of the analysis programs; they share the file writer
   // (analysis/common/output.hpp) and its exit status (run_main).
-  const auto it = std::find_if(kPrograms.begin(), kPrograms.end(),
-                               [](const auto& p) { return p.first == "equation_audit"; });
-  ASSERT_NE(it, kPrograms.end());
+  const std::string equation_audit = path_of("equation_audit");
+  ASSERT_FALSE(equation_audit.empty());
   const TempDir dir;
   const fs::path out = dir.path() / "out";
   const std::vector<std::string> args = {"--samples", "2", "--quiet", "--out", out.string()};
-  const Outcome limited = run_under(it->second, args, file_size_limit(600));
+  const Outcome limited = run_program(equation_audit, args, file_size_limit(600));
   EXPECT_TRUE(failed_write(limited, "equation_audit under a 600-byte limit",
                            "equation_audit: cannot write", "File too large"));
   fs::create_directories(out / "equation_audit.md");
-  const Outcome taken = run_program(it->second, args);
+  const Outcome taken = run_program(equation_audit, args);
   EXPECT_TRUE(failed_write(taken, "equation_audit, equation_audit.md a folder",
                            "cannot write '" + (out / "equation_audit.md").string() + "'",
                            "directory"));

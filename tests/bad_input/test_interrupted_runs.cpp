@@ -13,22 +13,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "programs.hpp"
+#include "programs_under_test.hpp"
 #include "run_hostile.hpp"
-#include "run_program.hpp"
 
 namespace puma_bad_input_test {
 namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-using puma_analysis_test::Outcome;
-using puma_analysis_test::run_program;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
-using puma_analysis_test::write_text;
-
-const std::string& puma_path() { return kPrograms.front().second; }
 
 // planar_dnl_case1 ending at `end_s`.
 std::string scenario(const TempDir& dir, const std::string& name, double end_s) {

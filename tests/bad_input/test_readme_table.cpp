@@ -8,17 +8,14 @@
 
 #include <gtest/gtest.h>
 
+#include "support/run_program.hpp"
+
 namespace puma_bad_input_test {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using puma::testing::slurp;
 
 // The section from "## Bad input" to the next "## ".
 std::string bad_input_section() {

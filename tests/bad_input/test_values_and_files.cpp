@@ -10,18 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "programs.hpp"
-#include "run_program.hpp"
+#include "programs_under_test.hpp"
 
 namespace puma_bad_input_test {
 namespace {
-
-using puma_analysis_test::Outcome;
-using puma_analysis_test::run_program;
-using puma_analysis_test::TempDir;
-using puma_analysis_test::write_text;
-
-const std::string& puma_path() { return kPrograms.front().second; }
 
 std::vector<double> numbers(const nlohmann::json& a) {
   std::vector<double> v;

@@ -5,7 +5,6 @@
 // `lyapunov_check --end-time 1e300` std::terminate in a worker thread (SIGABRT),
 // `ik_verify --tool 1e300` a report of nulls with exit 0. Every option a program's --help
 // names is one it accepts (worst_case listed --simulation-log-interval and refused it).
-#include <algorithm>
 #include <regex>
 #include <set>
 #include <string>
@@ -13,22 +12,10 @@
 
 #include <gtest/gtest.h>
 
-#include "programs.hpp"
-#include "run_program.hpp"
+#include "programs_under_test.hpp"
 
 namespace puma_bad_input_test {
 namespace {
-
-using puma_analysis_test::Outcome;
-using puma_analysis_test::run_program;
-using puma_analysis_test::TempDir;
-
-const std::string& path_of(const std::string& program) {
-  const auto it = std::find_if(kPrograms.begin(), kPrograms.end(),
-                               [&](const auto& p) { return p.first == program; });
-  if (it == kPrograms.end()) throw std::runtime_error("no program " + program);
-  return it->second;
-}
 
 struct Refused {
   std::string program;
@@ -41,7 +28,9 @@ struct Refused {
   std::vector<std::string> args = c.args;
   const std::string out = (dir.path() / (c.program + "_out")).string();
   args.insert(args.end(), {"--out", out});
-  const Outcome r = run_program(path_of(c.program), args);
+  const std::string program = path_of(c.program);
+  if (program.empty()) return ::testing::AssertionFailure() << "no program " << c.program;
+  const Outcome r = run_program(program, args);
   std::string line = c.program;
   for (const std::string& a : c.args) line += " " + a;
   if (r.exit_code != 2)

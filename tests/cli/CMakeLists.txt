@@ -1,6 +1,7 @@
 # CLI contract tests: a gtest program that runs the built `puma` binary with arguments and
 # checks its exit code, its stdout (parsed as JSON where JSON is promised) and its stderr.
-# It deliberately does not link the library: the binary is tested as a user sees it.
+# It deliberately does not link the library: the binary is tested as a user sees it, through
+# tests/support/run_program.
 add_executable(cli_tests
   run_puma.cpp
   test_args.cpp
@@ -15,7 +16,7 @@ add_executable(cli_tests
   test_text_output.cpp
   test_verify.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main
+target_link_libraries(cli_tests PRIVATE puma_test_process GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(cli_tests PRIVATE
   PUMA_BINARY="$<TARGET_FILE:puma>"

@@ -1,38 +1,35 @@
 // Runs the `puma` binary under test and captures what a user would see.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "support/run_program.hpp"
+
 namespace puma_cli_test {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;              // stdout
-  std::string err;              // stderr
+using puma::testing::slurp;
+using puma::testing::TempDir;
+
+// What `puma` did (tests/support/run_program.hpp), with its stdout read as JSON.
+struct Outcome : puma::testing::Outcome {
   nlohmann::json json() const;  // stdout parsed; fails the test (throws) when it is not JSON
 };
 
 // Runs PUMA_BINARY with `args` (no shell), in `cwd` when given.
 Outcome run_puma(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
 
-// A fresh directory for one test, removed at destruction.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  // Writes `text` to path()/name and returns the full path.
-  std::string write(const std::string& name, const std::string& text) const;
+// Runs `puma command args...`.
+Outcome run_puma_command(const std::string& command, const std::vector<std::string>& args);
 
- private:
-  std::filesystem::path path_;
-};
+// Success when `text` (a program's stdout or stderr) contains `part`; else the failure
+// shows the whole text.
+::testing::AssertionResult contains(const std::string& text, const std::string& part);
 
 // "%.17g" of each entry, separated by commas: a vector argument that reads back exactly.
 std::string join17(const std::vector<double>& v, const std::string& sep = ",");

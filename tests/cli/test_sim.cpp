@@ -15,13 +15,6 @@ nlohmann::json scenario(const std::string& name) {
   return nlohmann::json::parse(f);
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 // The planar DNL experiment cut shortly after the contact onset (t = 3.26 s: the planned
 // arrival at 3 s, then the 1 mm guarded move).
 std::string short_planar(const TempDir& dir, double end_s = 3.6) {
@@ -36,7 +29,7 @@ TEST(CliSim, WritesTheTraceAndThePerPhaseSummary) {
   const std::string file = short_planar(dir);
   const Outcome r = run_puma({"sim", file, "--out", (dir.path() / "out").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("status completed"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "status completed"));
   const std::string csv = slurp(dir.path() / "out" / "trace.csv");
   std::istringstream lines(csv);
   std::string header, line;
@@ -91,17 +84,17 @@ TEST(CliSim, MalformedScenariosAreRejectedNamingFileAndKey) {
   const std::string typo = dir.write("typo.json", j.dump());
   Outcome r = run_puma({"sim", typo});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("typo.json"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("controller.gains.Kq"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "typo.json"));
+  EXPECT_TRUE(contains(r.err, "controller.gains.Kq"));
   r = run_puma({"sim", dir.write("broken.json", "{ \"format\": ")});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "broken.json"));
   r = run_puma({"sim", (dir.path() / "missing.json").string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "missing.json"));
   r = run_puma({"sim"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("missing FILE"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "missing FILE"));
   r = run_puma({"sim", typo, "extra.json"});
   EXPECT_EQ(r.exit_code, 2);
   // An unreachable task: the semicircle centre 3 m away.
@@ -109,12 +102,12 @@ TEST(CliSim, MalformedScenariosAreRejectedNamingFileAndKey) {
   j["task"]["centre_x_m"] = 3.0;
   r = run_puma({"sim", dir.write("far.json", j.dump())});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("not reachable"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "not reachable"));
   j = scenario("planar_dnl_case1");
   j["controller"]["type"] = "stiffness";
   r = run_puma({"sim", dir.write("other.json", j.dump())});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("controller.type"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "controller.type"));
 }
 
 TEST(CliSim, CheckReportsTheMarginsOfEveryThesisScenario) {
@@ -123,10 +116,8 @@ TEST(CliSim, CheckReportsTheMarginsOfEveryThesisScenario) {
     const Outcome r =
         run_puma({"sim", std::string(PUMA_SCENARIO_DIR) + "/" + name + ".json", "--check"});
     EXPECT_EQ(r.exit_code, 0) << name << r.out << r.err;
-    EXPECT_NE(r.out.find("reachable, inside the joint limits, away from singularities"),
-              std::string::npos)
-        << r.out;
-    EXPECT_NE(r.out.find("sigma_min"), std::string::npos) << r.out;
+    EXPECT_TRUE(contains(r.out, "reachable, inside the joint limits, away from singularities"));
+    EXPECT_TRUE(contains(r.out, "sigma_min"));
   }
 }
 
@@ -141,7 +132,7 @@ TEST(CliSim, AnUnstableScenarioIsReportedAsDivergedWithItsTime) {
   const Outcome r =
       run_puma({"sim", dir.write("unstable.json", j.dump()), "--out", (dir.path() / "o").string()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("DIVERGED"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "DIVERGED"));
   const auto s = nlohmann::json::parse(slurp(dir.path() / "o" / "summary.json"));
   EXPECT_EQ(s.at("simulation").at("status"), "diverged");
   const double t = s.at("simulation").at("end_time_s").get<double>();

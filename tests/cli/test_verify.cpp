@@ -4,7 +4,6 @@
 
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "run_puma.hpp"
 
@@ -30,13 +29,6 @@ const std::vector<std::string> kCheckIds = [] {
 bool within_threshold(const nlohmann::json& c) {
   const double v = c["value"].get<double>(), t = c["threshold"].get<double>();
   return c["comparison"] == ">=" ? v >= t : v <= t;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 const nlohmann::json& check(const nlohmann::json& summary, const std::string& id) {
@@ -68,7 +60,7 @@ TEST(VerifyCommand, PassesOnTheEmbeddedModelAndWritesSummaryAndReport) {
   const std::string md = slurp(out / "report.md");
   for (const std::string& id : kCheckIds)
     EXPECT_NE(md.find("`" + id + "`"), std::string::npos) << id;
-  EXPECT_NE(md.find("all 14 checks passed"), std::string::npos) << md;
+  EXPECT_TRUE(contains(md, "all 14 checks passed"));
 }
 
 TEST(VerifyCommand, SummaryCarriesTheNumbersOfEachCheck) {
@@ -186,7 +178,7 @@ TEST(VerifyCommand, SingularInertiaFailsTheDynamicsChecksWithExitOne) {
     EXPECT_TRUE(check(s, id)["pass"].get<bool>()) << id;
   const Outcome table = run_puma({"verify", "--samples", "40", "--model", model});
   EXPECT_EQ(table.exit_code, 1);
-  EXPECT_NE(table.out.find("3 of 14 checks FAILED"), std::string::npos) << table.out;
+  EXPECT_TRUE(contains(table.out, "3 of 14 checks FAILED"));
 }
 
 TEST(VerifyCommand, SameSeedGivesIdenticalOutputAndAnotherSeedDoesNot) {
@@ -213,7 +205,7 @@ TEST(VerifyCommand, WrongGeometryFailsTheChecksWithExitOne) {
   EXPECT_TRUE(check(s, "ik_round_trip")["pass"].get<bool>());  // the algorithms still agree
   const Outcome table = run_puma({"verify", "--samples", "20", "--model", model});
   EXPECT_EQ(table.exit_code, 1);
-  EXPECT_NE(table.out.find("FAIL"), std::string::npos) << table.out;
+  EXPECT_TRUE(contains(table.out, "FAIL"));
 }
 
 TEST(VerifyCommand, TableFitsOneScreen) {
@@ -223,15 +215,15 @@ TEST(VerifyCommand, TableFitsOneScreen) {
   for (char ch : r.out) lines += ch == '\n';
   EXPECT_LE(lines, 40) << r.out;
   for (const std::string& id : kCheckIds) EXPECT_NE(r.out.find(id), std::string::npos) << id;
-  EXPECT_NE(r.out.find("all 14 checks passed"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find(">= 1.000e-06"), std::string::npos) << r.out;  // the SPD margin
+  EXPECT_TRUE(contains(r.out, "all 14 checks passed"));
+  EXPECT_TRUE(contains(r.out, ">= 1.000e-06"));  // the SPD margin
 }
 
 TEST(VerifyCommand, BadSampleCountOrSeedIsBadUsage) {
   for (const char* n : {"0", "-5", "abc", "1.5", "", "99999999999"}) {
     const Outcome r = run_puma({"verify", "--samples", n});
     EXPECT_EQ(r.exit_code, 2) << n;
-    EXPECT_NE(r.err.find("--samples"), std::string::npos) << r.err;
+    EXPECT_TRUE(contains(r.err, "--samples"));
   }
   EXPECT_EQ(run_puma({"verify", "--seed", "-1"}).exit_code, 2);
 }
@@ -241,7 +233,7 @@ TEST(VerifyCommand, UnwritableOutDirectoryIsBadInput) {
   const std::string file = dir.write("a_file", "x");
   const Outcome r = run_puma({"verify", "--samples", "5", "--out", file + "/sub"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "--out"));
 }
 
 // `puma report` (the main job) on a subset of its steps; the whole job with --quick and its
@@ -266,7 +258,7 @@ TEST(ReportCommand, WritesItsStepsAndDocumentsUnderReportsLatestOfTheCurrentDire
   // The verify step is `puma verify` with the quick sample count.
   const Outcome v = run_puma({"verify", "--samples", "200", "--json"});
   EXPECT_EQ(v.out, slurp(latest / "verify" / "summary.json"));
-  EXPECT_NE(r.out.find("report: PASS"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "report: PASS"));
 }
 
 // The thesis_claims step shows the claims table's two columns: in summary.json the count of
@@ -309,9 +301,7 @@ TEST(ReportCommand, TheClaimsStepShowsTheReferenceAndStressVariantColumns) {
   EXPECT_EQ(h["finding demonstrated, per variant"],
             nlohmann::json({{"planar_dnl_case1_copy", true}}));
   const std::string md = slurp(dir.path() / "out" / "report.md");
-  EXPECT_NE(md.find("finding demonstrated, per variant planar_dnl_case1_copy: yes"),
-            std::string::npos)
-      << md;
+  EXPECT_TRUE(contains(md, "finding demonstrated, per variant planar_dnl_case1_copy: yes"));
   EXPECT_NE(md.find("| claim | thesis value | reference configuration | stress variants |"),
             std::string::npos);
   EXPECT_NE(md.find("planar_dnl_case1_copy → holds"), std::string::npos);
@@ -351,7 +341,7 @@ TEST(ReportCommand, RejectsUnknownOptionsAndSteps) {
   EXPECT_EQ(run_puma({"report", "--samples", "7"}, dir.path()).exit_code, 2);
   const Outcome r = run_puma({"report", "--only", "nosuch"}, dir.path());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("no step 'nosuch'"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "no step 'nosuch'"));
 }
 
 TEST(ReportCommand, AnEmptyOrRepeatedStepSelectionIsBadUsage) {
@@ -366,7 +356,7 @@ TEST(ReportCommand, AnEmptyOrRepeatedStepSelectionIsBadUsage) {
   }
   const Outcome twice = run_puma({"report", "--only", "check_dh,verify,check_dh"}, dir.path());
   EXPECT_EQ(twice.exit_code, 2);
-  EXPECT_NE(twice.err.find("--only: step 'check_dh' given twice"), std::string::npos) << twice.err;
+  EXPECT_TRUE(contains(twice.err, "--only: step 'check_dh' given twice"));
   EXPECT_FALSE(fs::exists(dir.path() / "reports")) << "a refused selection wrote a report folder";
 }
 

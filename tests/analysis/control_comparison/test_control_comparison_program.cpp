@@ -5,11 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
-using puma_analysis_test::run_program;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
+using puma::testing::run_program;
+using puma::testing::same_files_for_any_thread_count;
+using puma::testing::slurp;
+using puma::testing::TempDir;
 
 namespace {
 
@@ -69,18 +70,9 @@ TEST(ControlComparisonProgram, QuickRunWritesBothFilesWithEveryStructure) {
 }
 
 TEST(ControlComparisonProgram, FilesAreByteIdenticalForOneAndTwoThreads) {
-  const TempDir a, b;
-  ASSERT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--quick", "--tasks", "planar", "--threads",
-                                                    "1", "--out", a.path().string()})
-                .exit_code,
-            0);
-  ASSERT_EQ(run_program(CONTROL_COMPARISON_BINARY, {"--quick", "--tasks", "planar", "--threads",
-                                                    "2", "--out", b.path().string()})
-                .exit_code,
-            0);
-  EXPECT_EQ(slurp(a.path() / "control_comparison.json"),
-            slurp(b.path() / "control_comparison.json"));
-  EXPECT_EQ(slurp(a.path() / "control_comparison.md"), slurp(b.path() / "control_comparison.md"));
+  EXPECT_TRUE(
+      same_files_for_any_thread_count(CONTROL_COMPARISON_BINARY, {"--quick", "--tasks", "planar"},
+                                      {"control_comparison.json", "control_comparison.md"}));
 }
 
 TEST(ControlComparisonProgram, BadUsageExitsTwo) {

@@ -4,11 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
-using namespace puma_analysis_test;
+using namespace puma::testing;
 
 Outcome equation_audit(const std::vector<std::string>& args) {
   return run_program(EQUATION_AUDIT_BINARY, args);
@@ -31,17 +31,9 @@ TEST(EquationAuditProgram, SmokeRunWritesItsFilesAndTheErrata) {
 }
 
 TEST(EquationAuditProgram, OutputIsByteIdenticalForAnyThreadCount) {
-  const TempDir one, two;
-  ASSERT_EQ(
-      equation_audit({"--samples", "10", "--threads", "1", "--quiet", "--out", one.path().string()})
-          .exit_code,
-      0);
-  ASSERT_EQ(
-      equation_audit({"--samples", "10", "--threads", "4", "--quiet", "--out", two.path().string()})
-          .exit_code,
-      0);
-  EXPECT_EQ(slurp(one.path() / "equation_audit.json"), slurp(two.path() / "equation_audit.json"));
-  EXPECT_EQ(slurp(one.path() / "equation_audit.md"), slurp(two.path() / "equation_audit.md"));
+  EXPECT_TRUE(same_files_for_any_thread_count(EQUATION_AUDIT_BINARY, {"--samples", "10", "--quiet"},
+                                              {"equation_audit.json", "equation_audit.md"},
+                                              {"1", "4"}));
 }
 
 TEST(EquationAuditProgram, RefusesBadInputWithExitStatusTwo) {

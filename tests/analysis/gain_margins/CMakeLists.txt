@@ -4,9 +4,6 @@
 # (smoke run, byte-identical output across thread counts, bad input); the three sensor readings
 # (point mass against the physical state space and the Routh closed forms, the robot model against
 # the simulator's linearisation and a simulator run, the reading taken from the scenario).
-puma_add_test(NAME gain_margins_tests LABELS analysis
+puma_add_analysis_test(PROGRAM gain_margins
   SOURCES test_routh_and_loops.cpp test_robot_linearisation.cpp test_gain_margins_program.cpp
           test_sensor_readings.cpp test_robot_sensor_readings.cpp)
-target_link_libraries(gain_margins_tests PRIVATE gain_margins_lib analysis_test_common nlohmann_json::nlohmann_json)
-target_compile_definitions(gain_margins_tests PRIVATE GAIN_MARGINS_BINARY="$<TARGET_FILE:gain_margins>")
-add_dependencies(gain_margins_tests gain_margins)

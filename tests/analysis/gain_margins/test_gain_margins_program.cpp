@@ -3,11 +3,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
-using puma_analysis_test::run_program;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
+using puma::testing::run_program;
+using puma::testing::same_files_for_any_thread_count;
+using puma::testing::slurp;
+using puma::testing::TempDir;
 
 TEST(GainMarginsProgram, QuickRunWritesTheReportAndTheSummary) {
   TempDir d;
@@ -26,15 +27,8 @@ TEST(GainMarginsProgram, QuickRunWritesTheReportAndTheSummary) {
 }
 
 TEST(GainMarginsProgram, OutputIsIdenticalForAnyThreadCount) {
-  TempDir a, b;
-  const auto r1 = run_program(
-      GAIN_MARGINS_BINARY, {"--quick", "--no-sim", "--threads", "1", "--out", a.path().string()});
-  const auto r2 = run_program(
-      GAIN_MARGINS_BINARY, {"--quick", "--no-sim", "--threads", "2", "--out", b.path().string()});
-  ASSERT_EQ(r1.exit_code, 0);
-  ASSERT_EQ(r2.exit_code, 0);
-  EXPECT_EQ(slurp(a.path() / "gain_margins.json"), slurp(b.path() / "gain_margins.json"));
-  EXPECT_EQ(slurp(a.path() / "gain_margins.md"), slurp(b.path() / "gain_margins.md"));
+  EXPECT_TRUE(same_files_for_any_thread_count(GAIN_MARGINS_BINARY, {"--quick", "--no-sim"},
+                                              {"gain_margins.json", "gain_margins.md"}));
 }
 
 TEST(GainMarginsProgram, RefusesBadInput) {

@@ -23,15 +23,15 @@
 #include "puma560/sim/closed_loop_linearisation.hpp"
 #include "puma560/sim/simulate.hpp"
 #include "robot_linearisation.hpp"
-#include "run_program.hpp"
 #include "sensor_reading.hpp"
+#include "support/run_program.hpp"
 #include "sweep.hpp"
 
 using namespace puma;
 using namespace puma::gain_margins;
-using puma_analysis_test::run_program;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
+using puma::testing::run_program;
+using puma::testing::slurp;
+using puma::testing::TempDir;
 
 namespace {
 

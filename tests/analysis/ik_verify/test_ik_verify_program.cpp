@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
+using namespace puma::testing;  // run_program, Outcome, TempDir, slurp, write_text
 
 // Runs the binary without a shell, stdout and stderr captured.
 Outcome ik_verify(const std::vector<std::string>& args) {
@@ -61,21 +61,9 @@ TEST(IkVerifyProgram, SmokeRunWritesItsFilesAndFindsNoGenericDefect) {
 }
 
 TEST(IkVerifyProgram, ResultsAreByteIdenticalForAnyThreadCount) {
-  const TempDir one, two;
-  const std::vector<std::string> common = {
-      "--samples", "5000", "--numeric-samples", "8", "--seed", "11", "--quiet"};
-  auto with = [&](const TempDir& d, const char* threads) {
-    std::vector<std::string> a = common;
-    a.insert(a.end(), {"--threads", threads, "--out", d.path().string()});
-    return a;
-  };
-  ASSERT_EQ(ik_verify(with(one, "1")).exit_code, 0);
-  ASSERT_EQ(ik_verify(with(two, "2")).exit_code, 0);
-  const std::string a = slurp(one.path() / "ik_verify.json"),
-                    b = slurp(two.path() / "ik_verify.json");
-  ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a, b);
-  EXPECT_EQ(slurp(one.path() / "worst_cases.csv"), slurp(two.path() / "worst_cases.csv"));
+  EXPECT_TRUE(same_files_for_any_thread_count(
+      IK_VERIFY_BINARY, {"--samples", "5000", "--numeric-samples", "8", "--seed", "11", "--quiet"},
+      {"ik_verify.json", "worst_cases.csv"}));
 }
 
 TEST(IkVerifyProgram, RefusesBadInputWithExitStatusTwo) {

@@ -4,11 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
-using namespace puma_analysis_test;
+using namespace puma::testing;
 
 const std::vector<std::string> kSmall = {
     "--samples",          "300", "--bound-samples",     "200", "--end-time",          "0.05",
@@ -35,13 +35,10 @@ TEST(LyapunovCheckProgram, SmokeRunWritesItsFilesAndFindsNoViolation) {
 }
 
 TEST(LyapunovCheckProgram, JsonIsByteIdenticalForOneAndTwoThreads) {
-  const TempDir d1, d2;
-  std::vector<std::string> a = kSmall, b = kSmall;
-  a.insert(a.end(), {"--threads", "1", "--out", d1.path().string(), "--quiet"});
-  b.insert(b.end(), {"--threads", "2", "--out", d2.path().string(), "--quiet"});
-  ASSERT_EQ(lyapunov_check(a).exit_code, 0);
-  ASSERT_EQ(lyapunov_check(b).exit_code, 0);
-  EXPECT_EQ(slurp(d1.path() / "lyapunov_check.json"), slurp(d2.path() / "lyapunov_check.json"));
+  std::vector<std::string> args = kSmall;
+  args.emplace_back("--quiet");
+  EXPECT_TRUE(
+      same_files_for_any_thread_count(LYAPUNOV_CHECK_BINARY, args, {"lyapunov_check.json"}));
 }
 
 TEST(LyapunovCheckProgram, RefusesBadInputWithStatus2) {

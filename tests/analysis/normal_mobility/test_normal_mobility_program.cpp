@@ -8,11 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
-using namespace puma_analysis_test;  // run_program, TempDir, slurp
+using namespace puma::testing;  // run_program, TempDir, slurp
 
 const std::vector<std::string> kSmall = {"--samples", "500", "--grid", "16"};
 
@@ -43,15 +43,9 @@ TEST(NormalMobilityProgram, WritesItsFilesAndSummary) {
 }
 
 TEST(NormalMobilityProgram, OutputDoesNotDependOnTheThreadCount) {
-  const TempDir a, b;
-  const auto r1 = run_program(NORMAL_MOBILITY_BINARY,
-                              with(kSmall, {"--threads", "1", "--out", a.path().string()}));
-  const auto r2 = run_program(NORMAL_MOBILITY_BINARY,
-                              with(kSmall, {"--threads", "3", "--out", b.path().string()}));
-  ASSERT_EQ(r1.exit_code, 0) << r1.err;
-  ASSERT_EQ(r2.exit_code, 0) << r2.err;
-  for (const char* f : {"normal_mobility.json", "normal_mobility.md", "mobility_map.svg"})
-    EXPECT_EQ(slurp(a.path() / f), slurp(b.path() / f)) << f;
+  EXPECT_TRUE(same_files_for_any_thread_count(
+      NORMAL_MOBILITY_BINARY, kSmall,
+      {"normal_mobility.json", "normal_mobility.md", "mobility_map.svg"}, {"1", "3"}));
 }
 
 TEST(NormalMobilityProgram, RefusesBadInputWithStatusTwo) {

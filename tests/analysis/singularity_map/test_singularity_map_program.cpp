@@ -12,11 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
-using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
+using namespace puma::testing;  // run_program, Outcome, TempDir, slurp, write_text
 
 const std::vector<std::string> kSmall = {"--samples", "300",         "--grid",
                                          "200",       "--tolerance", "1e-5"};
@@ -49,16 +49,10 @@ TEST(SingularityMapProgram, WritesItsFilesAndSummary) {
 }
 
 TEST(SingularityMapProgram, OutputDoesNotDependOnTheThreadCount) {
-  const TempDir a, b;
-  const auto r1 = run_program(SINGULARITY_MAP_BINARY,
-                              with(kSmall, {"--threads", "1", "--out", a.path().string()}));
-  const auto r2 = run_program(SINGULARITY_MAP_BINARY,
-                              with(kSmall, {"--threads", "2", "--out", b.path().string()}));
-  ASSERT_EQ(r1.exit_code, 0) << r1.err;
-  ASSERT_EQ(r2.exit_code, 0) << r2.err;
-  for (const char* f : {"singularity_map.json", "aspect_map.svg", "shoulder_cylinder.off"})
-    EXPECT_EQ(slurp(a.path() / f), slurp(b.path() / f)) << f;
-  EXPECT_EQ(r1.out, r2.out);
+  EXPECT_TRUE(same_files_for_any_thread_count(
+      SINGULARITY_MAP_BINARY, kSmall,
+      {"singularity_map.json", "aspect_map.svg", "shoulder_cylinder.off"}, {"1", "2"},
+      /*same_stdout=*/true));
 }
 
 TEST(SingularityMapProgram, BadInputExitsWithStatus2) {

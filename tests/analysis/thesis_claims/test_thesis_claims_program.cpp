@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
+using namespace puma::testing;  // run_program, Outcome, TempDir, slurp, write_text
 
 const fs::path kScenarios = fs::path(PUMA_SOURCE_DIR) / "scenarios";
 

@@ -12,13 +12,13 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-using namespace puma_analysis_test;  // run_program, Outcome, TempDir, slurp, write_text
+using namespace puma::testing;  // run_program, Outcome, TempDir, slurp, write_text
 
 Outcome workspace(const std::vector<std::string>& args) {
   return run_program(WORKSPACE_BINARY, args);

@@ -4,13 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
-using puma_analysis_test::run_program;
-using puma_analysis_test::slurp;
-using puma_analysis_test::TempDir;
+using puma::testing::run_program;
+using puma::testing::slurp;
+using puma::testing::TempDir;
 
 TEST(WorstCaseProgram, QuickRunWritesResultsAndIsIdenticalForAnyThreadCount) {
   TempDir a, b;

@@ -1,5 +1,0 @@
-# analysis_test_common: runs a built analysis program (no shell) and captures its exit
-# status, stdout and stderr; temporary folders; reading and writing files. Shared by the
-# program tests of tests/analysis/*.
-add_library(analysis_test_common STATIC run_program.cpp)
-target_include_directories(analysis_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
