@@ -27,12 +27,8 @@ puma="${1:?usage: determinism_test.sh PUMA_BINARY SOURCE_DIR}"
 src="${2:?usage: determinism_test.sh PUMA_BINARY SOURCE_DIR}"
 bin="$(dirname "$puma")"
 
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
-
-tmp="$(mktemp -d "${TMPDIR:-/tmp}/determinism_test.XXXXXX")"
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/shell_checks.sh"
+make_temp_dir determinism_test
 
 # same A B LABEL: A and B exist, are non-empty and byte-identical.
 same() {

@@ -11,17 +11,13 @@ puma="${1:?usage: plot_experiment_test.sh PUMA_BINARY SOURCE_DIR}"
 src="${2:?usage: plot_experiment_test.sh PUMA_BINARY SOURCE_DIR}"
 plot="$src/tools/plot-experiment"
 
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
+source "$(dirname "${BASH_SOURCE[0]}")/shell_checks.sh"
 
-command -v gnuplot >/dev/null 2>&1 ||
-  { echo "FAIL: gnuplot is not installed (tools/setup installs gnuplot-nox)" >&2; exit 1; }
+require_command gnuplot "tools/setup installs gnuplot-nox"
 [ -x "$puma" ] || { echo "FAIL: no puma binary at $puma" >&2; exit 1; }
 [ -x "$plot" ] || { echo "FAIL: $plot is missing or not executable" >&2; exit 1; }
 
-tmp="$(mktemp -d "${TMPDIR:-/tmp}/plot_experiment_test.XXXXXX")"
-trap 'rm -rf "$tmp"' EXIT
+make_temp_dir plot_experiment_test
 
 # panel file name -> the title its SVG must carry
 declare -A title=(

@@ -9,14 +9,10 @@
 set -euo pipefail
 
 puma="${1:?usage: report_html_test.sh PUMA_BINARY}"
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-ok() { echo "ok: $*"; }
+source "$(dirname "${BASH_SOURCE[0]}")/shell_checks.sh"
 
-command -v chromium >/dev/null 2>&1 ||
-  { echo "FAIL: chromium is not installed (tools/setup installs it)" >&2; exit 1; }
-tmp="$(mktemp -d "${TMPDIR:-/tmp}/report_html_test.XXXXXX")"
-trap 'rm -rf "$tmp"' EXIT
+require_command chromium "tools/setup installs it"
+make_temp_dir report_html_test
 out="$tmp/report"
 
 if "$puma" report --quick --out "$out" --threads 2 --quiet > "$tmp/stdout.txt" 2> "$tmp/stderr.txt"; then

@@ -77,7 +77,7 @@ TEST(Arguments, UnknownSubcommandIsRejected) {
 TEST(Arguments, NoArgumentsIsBadUsage) {
   const Outcome r = run_puma({});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("usage"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "usage"));
 }
 
 TEST(Arguments, MissingRequiredOptionIsRejected) {

@@ -21,7 +21,7 @@ std::string mutated_copy(const TempDir& dir, const std::string& name,
 TEST(CheckDhCli, ShippedDataFilePasses) {
   const Outcome r = run_puma({"check-dh", "--model", PUMA_MODEL_FILE});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("check-dh: PASS"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "check-dh: PASS"));
   const Outcome e = run_puma({"check-dh"});
   EXPECT_EQ(e.exit_code, 0) << e.out << e.err;
 }
@@ -32,13 +32,9 @@ TEST(CheckDhCli, OneDigitChangeInTheTableFailsWithADiffLine) {
       dir, "a2.json", [](nlohmann::json& j) { j["joints"][2]["dh"]["a_prev_m"] = 0.4319; });
   const Outcome r = run_puma({"check-dh", "--model", file});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("joints[2].dh.a_prev_m (elbow): reference 0.4318, file 0.4319"),
-            std::string::npos)
-      << r.out;
+  EXPECT_TRUE(contains(r.out, "joints[2].dh.a_prev_m (elbow): reference 0.4318, file 0.4319"));
   // The consequence is shown too: the wrist centre at qz moves by the same 0.1 mm.
-  EXPECT_NE(r.out.find("qz l6=0 DH product p_0E.x (m): reference 0.4115, file 0.4116"),
-            std::string::npos)
-      << r.out;
+  EXPECT_TRUE(contains(r.out, "qz l6=0 DH product p_0E.x (m): reference 0.4115, file 0.4116"));
   EXPECT_NE(r.out.find("check-dh: FAIL"), std::string::npos);
 }
 
@@ -63,21 +59,19 @@ TEST(CheckDhCli, StructurallyInvalidFileIsAFailedCheckWithTheLoaderMessage) {
       dir, "alpha.json", [](nlohmann::json& j) { j["joints"][1]["dh"]["alpha_prev_deg"] = -91; });
   const Outcome r = run_puma({"check-dh", "--model", file});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("alpha_prev must be -90"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("joints[1].dh.alpha_prev_deg (shoulder): reference -90, file -91"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("not run: the file is invalid"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "alpha_prev must be -90"));
+  EXPECT_TRUE(contains(r.out, "joints[1].dh.alpha_prev_deg (shoulder): reference -90, file -91"));
+  EXPECT_TRUE(contains(r.out, "not run: the file is invalid"));
 }
 
 TEST(CheckDhCli, UnreadableOrNonJsonFileIsBadInput) {
   const TempDir dir;
   const Outcome missing = run_puma({"check-dh", "--model", (dir.path() / "none.json").string()});
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find("none.json: cannot open"), std::string::npos) << missing.err;
+  EXPECT_TRUE(contains(missing.err, "none.json: cannot open"));
   const Outcome broken = run_puma({"check-dh", "--model", dir.write("b.json", "{ \"format\": ")});
   EXPECT_EQ(broken.exit_code, 2);
-  EXPECT_NE(broken.err.find("b.json: not valid JSON"), std::string::npos) << broken.err;
+  EXPECT_TRUE(contains(broken.err, "b.json: not valid JSON"));
   const Outcome unknown = run_puma({"check-dh", "--frobnicate"});
   EXPECT_EQ(unknown.exit_code, 2);
 }
@@ -89,7 +83,7 @@ TEST(CheckDhCli, NumberBeyondDoubleRangeAndDeepNestingAreBadInput) {
   const Outcome big =
       run_puma({"check-dh", "--model", dir.write("big.json", "{\"gravity_m_s2\": 1e400}")});
   EXPECT_EQ(big.exit_code, 2) << big.out << big.err;
-  EXPECT_NE(big.err.find("big.json"), std::string::npos) << big.err;
+  EXPECT_TRUE(contains(big.err, "big.json"));
   const Outcome deep =
       run_puma({"check-dh", "--model",
                 dir.write("deep.json", std::string(100000, '[') + std::string(100000, ']'))});
@@ -111,9 +105,7 @@ TEST(CheckDhCli, AKeyGivenTwiceIsBadInputInEitherOrder) {
     for (const char* option : {"--model", "--reference"}) {
       const Outcome r = run_puma({"check-dh", option, file});
       EXPECT_EQ(r.exit_code, 2) << option << " " << first << r.out << r.err;
-      EXPECT_NE(r.err.find("twice.json: key 'joints[2].dh.a_prev_m': duplicate key"),
-                std::string::npos)
-          << r.err;
+      EXPECT_TRUE(contains(r.err, "twice.json: key 'joints[2].dh.a_prev_m': duplicate key"));
       EXPECT_TRUE(r.out.empty()) << r.out;
     }
   }
@@ -125,17 +117,16 @@ TEST(CheckDhCli, AnUnknownKeyIsAFailedCheckWithTheLoaderMessage) {
       dir, "offset.json", [](nlohmann::json& j) { j["joints"][1]["dh"]["theta_offset_deg"] = 90; });
   Outcome r = run_puma({"check-dh", "--model", offset});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("key 'joints[1].dh.theta_offset_deg': unknown key"), std::string::npos)
-      << r.out;
+  EXPECT_TRUE(contains(r.out, "key 'joints[1].dh.theta_offset_deg': unknown key"));
   const std::string payload =
       mutated_copy(dir, "payload.json", [](nlohmann::json& j) { j["payload_kg"] = 25; });
   r = run_puma({"check-dh", "--model", payload});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("key 'payload_kg': unknown key"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "key 'payload_kg': unknown key"));
   // As a reference it is an invalid data file: bad input.
   r = run_puma({"check-dh", "--reference", payload});
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-  EXPECT_NE(r.err.find("payload.json: key 'payload_kg': unknown key"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "payload.json: key 'payload_kg': unknown key"));
 }
 
 TEST(CheckDhCli, APathThatIsNotARegularFileIsBadInputNamingIt) {
@@ -144,8 +135,8 @@ TEST(CheckDhCli, APathThatIsNotARegularFileIsBadInputNamingIt) {
     for (const char* option : {"--model", "--reference"}) {
       const Outcome r = run_puma({"check-dh", option, path});
       EXPECT_EQ(r.exit_code, 2) << option << " " << path << r.out << r.err;
-      EXPECT_NE(r.err.find(path + ": is a"), std::string::npos) << r.err;
-      EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+      EXPECT_TRUE(contains(r.err, path + ": is a"));
+      EXPECT_TRUE(contains(r.err, "not a regular file"));
     }
   }
 }
@@ -160,10 +151,8 @@ TEST(CheckDhCli, ACalibratedFileCanBeItsOwnReference) {
   // ... and the shipped file against it shows both entries.
   const Outcome r = run_puma({"check-dh", "--reference", file});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("joints[3].dh.d_m (wrist_roll): reference 0.4333, file 0.4331"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("joints[4].link.mass_kg (wrist_bend)"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "joints[3].dh.d_m (wrist_roll): reference 0.4333, file 0.4331"));
+  EXPECT_TRUE(contains(r.out, "joints[4].link.mass_kg (wrist_bend)"));
 }
 
 TEST(CheckDhCli, OutWritesJsonAndMarkdown) {

@@ -62,22 +62,23 @@ Dyn dyn(const State& s, const std::vector<std::string>& extra = {}) {
   args.emplace_back("--json");
   const Outcome r = run_puma(args);
   if (r.exit_code != 0) throw std::runtime_error("puma dyn failed: " + r.err);
-  Dyn d;
-  d.json = r.json();
-  d.M = matrix6(d.json.at("M"));
-  d.C = matrix6(d.json.at("C"));
-  d.Ccent = matrix6(d.json.at("Ccent"));
-  d.B = matrix6x15(d.json.at("B"));
-  d.q = vector6(d.json.at("q"));
-  d.qd = vector6(d.json.at("qd"));
-  d.qdd = vector6(d.json.at("qdd"));
-  d.g = vector6(d.json.at("g"));
-  d.Cqd = vector6(d.json.at("Cqd"));
-  d.tau = vector6(d.json.at("tau"));
-  d.friction = vector6(d.json.at("friction"));
-  d.wrench = vector6(d.json.at("wrench"));
-  d.wrench_torque = vector6(d.json.at("wrench_torque"));
-  return d;
+  const nlohmann::json j = r.json();
+  const auto m = [&j](const char* key) { return matrix6(j.at(key)); };
+  const auto v = [&j](const char* key) { return vector6(j.at(key)); };
+  return {.json = j,
+          .M = m("M"),
+          .C = m("C"),
+          .Ccent = m("Ccent"),
+          .B = matrix6x15(j.at("B")),
+          .q = v("q"),
+          .qd = v("qd"),
+          .qdd = v("qdd"),
+          .g = v("g"),
+          .Cqd = v("Cqd"),
+          .tau = v("tau"),
+          .friction = v("friction"),
+          .wrench = v("wrench"),
+          .wrench_torque = v("wrench_torque")};
 }
 
 // A few states: random configurations inside the limits, velocities and accelerations in

@@ -14,10 +14,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Outcome fk(std::vector<std::string> args) {
-  args.insert(args.begin(), "fk");
-  return run_puma(args);
-}
+Outcome fk(const std::vector<std::string>& args) { return run_puma_command("fk", args); }
 
 TEST(FkCommand, AtQzThePositionIsTheSpecWristCentre) {
   const Outcome r = fk({"--q", "0,0,0,0,0,0", "--json"});
@@ -130,7 +127,7 @@ TEST(FkCommand, PrintsEveryNumberWithSeventeenSignificantDigits) {
   }
   EXPECT_EQ(tokens, 16 + 3 + 3);
   EXPECT_GE(full, 10);  // e.g. the position 0.59496949550722589, not 0.594969
-  EXPECT_NE(r.out.find("0.59496949550722589"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "0.59496949550722589"));
 }
 
 TEST(FkCommand, OutputIsDeterministic) {
@@ -163,7 +160,7 @@ TEST(FkCommand, WithoutJsonPrintsAReadableTable) {
   const double x = fk({"--q", "0,0,0,0,0,0", "--json"}).json()["position"][0].get<double>();
   char x17[40];
   std::snprintf(x17, sizeof x17, "%+.17g", x);
-  EXPECT_NE(r.out.find(std::string("position (m):      ") + x17), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, std::string("position (m):      ") + x17));
   EXPECT_NE(r.out.find("beta_zero"), std::string::npos);
   EXPECT_TRUE(r.err.empty()) << r.err;
 }

@@ -13,10 +13,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Outcome ik(std::vector<std::string> args) {
-  args.insert(args.begin(), "ik");
-  return run_puma(args);
-}
+Outcome ik(const std::vector<std::string>& args) { return run_puma_command("ik", args); }
 
 // The top 3x4 of T from `puma fk`, row-major, as one argument.
 std::string pose_of(const std::vector<double>& q, const std::string& tool = "0") {
@@ -121,14 +118,14 @@ TEST(IkCommand, WristSingularPoseReportsStatusSingular) {
 TEST(IkCommand, NonOrthonormalRotationIsRejectedWithExitTwo) {
   const Outcome r = ik({"--pose", "1.01 0 0 0.5  0 1 0 0.2  0 0 1 0.3", "--json"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("orthonormal"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "orthonormal"));
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST(IkCommand, ReflectionIsRejectedWithExitTwo) {
   const Outcome r = ik({"--pose", "-1 0 0 0.5  0 1 0 0.2  0 0 1 0.3", "--json"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("determinant"), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(r.err, "determinant"));
 }
 
 TEST(IkCommand, NanOrWrongCountInThePoseIsRejectedWithExitTwo) {
@@ -137,7 +134,7 @@ TEST(IkCommand, NanOrWrongCountInThePoseIsRejectedWithExitTwo) {
         std::string("1 0 0 0.5  0 1 0 0.2  0 0 1 0.3  0 0 0 1")}) {
     const Outcome r = ik({"--pose", pose, "--json"});
     EXPECT_EQ(r.exit_code, 2) << pose;
-    EXPECT_NE(r.err.find("--pose"), std::string::npos) << r.err;
+    EXPECT_TRUE(contains(r.err, "--pose"));
   }
 }
 
@@ -180,9 +177,9 @@ TEST(IkCommand, SeedInDegreesPutsTheNearestSolutionFirst) {
 TEST(IkCommand, WithoutJsonPrintsAReadableTable) {
   const Outcome r = ik({"--pose", pose_of({0.1, 0.2, 0.3, 0.4, 0.5, 0.6})});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("status:"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "status:"));
   EXPECT_NE(r.out.find("regular"), std::string::npos);
-  EXPECT_NE(r.out.find("left/down/no_flip"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "left/down/no_flip"));
 }
 
 TEST(IkCommand, SeedMetricOrdersByTheChosenDistance) {

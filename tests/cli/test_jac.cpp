@@ -11,10 +11,7 @@ namespace {
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
-Outcome jac(std::vector<std::string> args) {
-  args.insert(args.begin(), "jac");
-  return run_puma(args);
-}
+Outcome jac(const std::vector<std::string>& args) { return run_puma_command("jac", args); }
 
 const std::vector<double> kQ = {0.3, -0.7, 1.1, 0.4, -0.9, 2.0};
 
@@ -116,11 +113,11 @@ TEST(JacCommand, DegreesGiveTheSameJacobian) {
 TEST(JacCommand, UnknownFrameOrPointIsBadUsage) {
   const Outcome f = jac({"--q", join17(kQ), "--frame", "world"});
   EXPECT_EQ(f.exit_code, 2);
-  EXPECT_NE(f.err.find("--frame"), std::string::npos) << f.err;
-  EXPECT_NE(f.err.find("base, tool"), std::string::npos) << f.err;
+  EXPECT_TRUE(contains(f.err, "--frame"));
+  EXPECT_TRUE(contains(f.err, "base, tool"));
   const Outcome p = jac({"--q", join17(kQ), "--point", "elbow"});
   EXPECT_EQ(p.exit_code, 2);
-  EXPECT_NE(p.err.find("--point"), std::string::npos) << p.err;
+  EXPECT_TRUE(contains(p.err, "--point"));
 }
 
 // A tool of 1e308 m printed det J = -inf with exit 0: --tool takes the model file's range.
@@ -129,7 +126,7 @@ TEST(JacCommand, AToolLengthBeyondTheModelRangeIsBadUsage) {
     const Outcome r = jac({"--q", join17(kQ), "--tool", l6});
     EXPECT_EQ(r.exit_code, 2) << l6 << "\n" << r.out;
     EXPECT_TRUE(r.out.empty()) << l6;
-    EXPECT_NE(r.err.find("--tool: expected a length in [-5, 5] m"), std::string::npos) << r.err;
+    EXPECT_TRUE(contains(r.err, "--tool: expected a length in [-5, 5] m"));
   }
   const Outcome ok = jac({"--q", join17(kQ), "--tool", "-5", "--json"});
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
@@ -138,8 +135,8 @@ TEST(JacCommand, AToolLengthBeyondTheModelRangeIsBadUsage) {
 TEST(JacCommand, WithoutJsonPrintsAReadableTable) {
   const Outcome r = jac({"--q", join17(kQ)});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("det J"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("sigma_min"), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "det J"));
+  EXPECT_TRUE(contains(r.out, "sigma_min"));
 }
 
 }  // namespace

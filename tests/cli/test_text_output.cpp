@@ -70,7 +70,7 @@ TEST(CliText, HugeAndTinyValuesReadBackAsTheValuesOfTheJson) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   ASSERT_EQ(json.exit_code, 0) << json.err;
   EXPECT_EQ(line_numbers(text.out, "tau (N m), RNE:"), numbers(json.json()["tau"])) << text.out;
-  EXPECT_NE(text.out.find("e+199"), std::string::npos) << text.out;
+  EXPECT_TRUE(contains(text.out, "e+199"));
 
   const Outcome dyn = run_puma(
       {"dyn", "--q", "0 0 0 0 0 0", "--qd", "5e-13 -1e-300 0 0 0 0", "--qdd", "0 0 0 0 0 0"});
