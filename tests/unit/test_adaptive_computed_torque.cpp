@@ -9,23 +9,16 @@
 
 #include <gtest/gtest.h>
 
-#include "support/planar_cosine_reference.hpp"
+#include "support/adaptive_run.hpp"
 
 #include "puma560/control/adaptive_computed_torque_controller.hpp"
 #include "puma560/dynamics/joint_space_inertia.hpp"
 #include "puma560/dynamics/model_error.hpp"
-#include "puma560/model/model.hpp"
-#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {
 
-DynamicModel robot() {
-  DynamicModel dm = dynamic_model(default_model());
-  dm.kinematics = kinematic_parameters(default_model(), 0.1);
-  dm.options.include_friction = false;  // the plant is exactly Y chi
-  return dm;
-}
+using puma::testing::frictionless_robot;
 
 struct AdaptiveRun {
   SimulationResult result;
@@ -33,10 +26,8 @@ struct AdaptiveRun {
 };
 
 AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {
-  const DynamicModel truth = robot();
-  SimulationModel sm;
-  sm.robot = truth;
-  sm.free_joints = kPlanarFreeJoints;
+  const DynamicModel truth = frictionless_robot();
+  const SimulationModel sm = puma::testing::planar_plant(truth);
   const auto ref = puma::testing::planar_cosine_reference();
   AdaptiveComputedTorqueGains g;
   g.Kp = Eigen::Vector3d::Constant(100.0);
@@ -50,27 +41,13 @@ AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {
   }
   const DynamicModel estimate = scaled_model(truth, 1.0);  // the thesis' 100 % model error
   const AdaptiveComputedTorqueController c(estimate, kPlanarFreeJoints, ref, g);
-  InitialState x0;
-  x0.q_rad = puma::testing::planar_cosine_centre();
-  x0.q_rad[1] += 0.05;
-  SimulationOptions o;
-  o.end_time_s = t_end;
-  o.step_s = 5e-4;
-  o.log_interval_s = 0.01;
-  AdaptiveRun out;
-  out.result = simulate(sm, c, x0, o);
-  const ParameterVector chi = parameter_vector(truth);
-  for (const TraceSample& s : out.result.trace) {
-    ControllerInput in;
-    in.t_s = s.t_s;
-    in.q_rad = s.q_rad;
-    in.qd_rad_s = s.qd_rad_s;
-    const ParameterVector chi_err =
-        Eigen::Map<const ParameterVector>(s.controller_state.data()) - chi;
-    out.V.push_back(c.tracking_lyapunov(in) +
+  const puma::testing::AdaptiveTrace trace = puma::testing::run_adaptive(sm, c, *ref, t_end);
+  AdaptiveRun out{.result = trace.result, .e_max = trace.e_max};
+  for (std::size_t k = 0; k < trace.inputs.size(); ++k) {
+    const ParameterVector& chi_err = trace.chi_error[k];
+    out.V.push_back(c.tracking_lyapunov(trace.inputs[k]) +
                     chi_err.dot(g.Gamma_inverse.cwiseInverse().cwiseProduct(chi_err)));
     out.chi_error.push_back(chi_err.norm());
-    out.e_max.push_back((ref->sample(s.t_s).q_rad - s.q_rad).cwiseAbs().maxCoeff());
   }
   return out;
 }
@@ -110,10 +87,10 @@ TEST(AdaptiveComputedTorque, RejectsAFilterGainOutsideTheLyapunovRange) {
   g.Kp = Eigen::Vector3d::Constant(100.0);
   g.Kv = Eigen::Vector3d::Constant(20.0);
   g.Psi = Eigen::Vector3d::Constant(25.0);  // Psi >= K_v: P no longer gives V_dot <= 0
-  EXPECT_THROW(
-      AdaptiveComputedTorqueController(
-          robot(), kPlanarFreeJoints, std::make_shared<HoldJointReference>(JointVector::Zero()), g),
-      std::invalid_argument);
+  EXPECT_THROW(AdaptiveComputedTorqueController(
+                   frictionless_robot(), kPlanarFreeJoints,
+                   std::make_shared<HoldJointReference>(JointVector::Zero()), g),
+               std::invalid_argument);
 }
 
 }  // namespace

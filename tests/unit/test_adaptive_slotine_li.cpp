@@ -9,28 +9,21 @@
 
 #include <gtest/gtest.h>
 
-#include "support/planar_cosine_reference.hpp"
+#include "support/adaptive_run.hpp"
 
 #include "puma560/control/adaptive_slotine_li_controller.hpp"
 #include "puma560/dynamics/coriolis.hpp"
 #include "puma560/dynamics/inverse_dynamics.hpp"
 #include "puma560/dynamics/joint_space_inertia.hpp"
 #include "puma560/dynamics/model_error.hpp"
-#include "puma560/model/model.hpp"
-#include "puma560/sim/simulate.hpp"
 
 namespace puma {
 namespace {
 
-DynamicModel robot() {
-  DynamicModel dm = dynamic_model(default_model());
-  dm.kinematics = kinematic_parameters(default_model(), 0.1);
-  dm.options.include_friction = false;  // the plant is exactly Y chi
-  return dm;
-}
+using puma::testing::frictionless_robot;
 
 TEST(AdaptiveSlotineLi, RegressorIsAqddrPlusChristoffelCqdrPlusG) {
-  const DynamicModel dm = robot();
+  const DynamicModel dm = frictionless_robot();
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> U(-1.5, 1.5);
   for (int s = 0; s < 20; ++s) {
@@ -55,10 +48,7 @@ struct AdaptiveRun {
 };
 
 AdaptiveRun run(double t_end) {
-  const DynamicModel truth = robot();
-  SimulationModel sm;
-  sm.robot = truth;
-  sm.free_joints = kPlanarFreeJoints;
+  const DynamicModel truth = frictionless_robot();
   const auto ref = puma::testing::planar_cosine_reference();
   SlotineLiAdaptiveGains g;
   g.Lambda_1_s = Eigen::Vector3d::Constant(5.0);
@@ -66,27 +56,14 @@ AdaptiveRun run(double t_end) {
   g.Gamma_inverse = ParameterVector::Constant(20.0);
   const DynamicModel estimate = scaled_model(truth, 1.0);  // the thesis' 100 % model error
   const SlotineLiAdaptiveController c(estimate, kPlanarFreeJoints, ref, g);
-  InitialState x0;
-  x0.q_rad = puma::testing::planar_cosine_centre();
-  x0.q_rad[1] += 0.05;
-  SimulationOptions o;
-  o.end_time_s = t_end;
-  o.step_s = 5e-4;
-  o.log_interval_s = 0.01;
-  AdaptiveRun out;
-  out.result = simulate(sm, c, x0, o);
-  const ParameterVector chi = parameter_vector(truth);
-  for (const TraceSample& s : out.result.trace) {
-    ControllerInput in;
-    in.t_s = s.t_s;
-    in.q_rad = s.q_rad;
-    in.qd_rad_s = s.qd_rad_s;
-    const JointVector r = c.sliding_variable(in);
-    const ParameterVector chi_err =
-        Eigen::Map<const ParameterVector>(s.controller_state.data()) - chi;
-    out.V.push_back(0.5 * r.dot(joint_space_inertia(truth, s.q_rad) * r) +
+  const puma::testing::AdaptiveTrace trace =
+      puma::testing::run_adaptive(puma::testing::planar_plant(truth), c, *ref, t_end);
+  AdaptiveRun out{.result = trace.result, .e_max = trace.e_max};
+  for (std::size_t k = 0; k < trace.inputs.size(); ++k) {
+    const JointVector r = c.sliding_variable(trace.inputs[k]);
+    const ParameterVector& chi_err = trace.chi_error[k];
+    out.V.push_back(0.5 * r.dot(joint_space_inertia(truth, trace.inputs[k].q_rad) * r) +
                     0.5 * chi_err.dot(g.Gamma_inverse.cwiseInverse().cwiseProduct(chi_err)));
-    out.e_max.push_back((ref->sample(s.t_s).q_rad - s.q_rad).cwiseAbs().maxCoeff());
   }
   return out;
 }

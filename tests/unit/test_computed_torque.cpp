@@ -15,6 +15,7 @@
 #include "puma560/dynamics/model_error.hpp"
 #include "puma560/model/model.hpp"
 #include "puma560/sim/simulate.hpp"
+#include "support/rk4.hpp"
 
 namespace puma {
 namespace {
@@ -34,28 +35,18 @@ std::shared_ptr<const JointReference> fast_motion() {
 }
 
 SimulationOptions options(double t_end) {
-  SimulationOptions o;
-  o.end_time_s = t_end;
-  o.step_s = 5e-4;
-  o.log_interval_s = 0.01;
-  return o;
+  return {.end_time_s = t_end, .step_s = 5e-4, .log_interval_s = 0.01};
 }
 
 // e_dd + Kv e_d + Kp e + Ki z = 0, z_d = e, integrated with RK4 on a fine step (its own
 // integration, independent of the simulator).
 Eigen::Vector3d linear_error(double kp, double kv, double ki, double e0, double ed0, double t) {
-  Eigen::Vector3d x(0, e0, ed0);  // (z, e, e_dot)
+  const Eigen::Vector3d x0(0, e0, ed0);  // (z, e, e_dot)
   const int steps = static_cast<int>(std::ceil(t / 1e-4));
-  const double h = t / steps;
   auto f = [&](const Eigen::Vector3d& s) {
     return Eigen::Vector3d(s[1], s[2], -ki * s[0] - kp * s[1] - kv * s[2]);
   };
-  for (int i = 0; i < steps; ++i) {
-    const Eigen::Vector3d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2),
-                          k4 = f(x + h * k3);
-    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return x;
+  return puma::testing::rk4(f, x0, t / steps, steps);
 }
 
 TEST(ComputedTorque, FeedbackFormReproducesTheLinearErrorDynamics) {

@@ -56,6 +56,24 @@ void expect_finite_solutions_reproducing(const KinematicParameters& p, const Pos
   }
 }
 
+// theta2 in [lo, hi] that puts the wrist centre on the shoulder locus at this theta3: the root
+// of 1Px = d4 s23 + a2 c2 + a3 c23, by bisection on its sign change (independent of the IK's
+// formulas). A failure when [lo, hi] does not bracket a root.
+::testing::AssertionResult shoulder_locus_theta2(const KinematicParameters& p, double q3, double lo,
+                                                 double hi, double* q2) {
+  auto px = [&](double x) {
+    return p.d4_m * std::sin(x + q3) + p.a2_m * std::cos(x) + p.a3_m * std::cos(x + q3);
+  };
+  if (!(px(lo) * px(hi) < 0.0))
+    return ::testing::AssertionFailure() << "no sign change of 1Px on [" << lo << ", " << hi << "]";
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (px(lo) * px(mid) <= 0 ? hi : lo) = mid;
+  }
+  *q2 = 0.5 * (lo + hi);
+  return ::testing::AssertionSuccess();
+}
+
 bool contains(const IkResult& r, const JointVector& q, double tol) {
   for (int i = 0; i < r.count; ++i)
     if (testing::max_angle_difference(r.solutions[i].q_rad, q) < tol) return true;
@@ -163,16 +181,9 @@ TEST(IkEdgeCases, ConfigurationOnTheShoulderLocusIsRecovered) {
   // sign change, independent of the IK's formulas): the wrist centre is on the cylinder.
   const auto p = params(0.1);
   const double q3 = 0.6;
-  auto px = [&](double q2) {
-    return p.d4_m * std::sin(q2 + q3) + p.a2_m * std::cos(q2) + p.a3_m * std::cos(q2 + q3);
-  };
-  double lo = -2.0, hi = 0.5;
-  ASSERT_LT(px(lo) * px(hi), 0.0);
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (px(lo) * px(mid) <= 0 ? hi : lo) = mid;
-  }
-  const JointVector q = (JointVector() << 0.7, 0.5 * (lo + hi), q3, 0.3, 0.9, -0.4).finished();
+  double q2 = 0;
+  ASSERT_TRUE(shoulder_locus_theta2(p, q3, -2.0, 0.5, &q2));
+  const JointVector q = (JointVector() << 0.7, q2, q3, 0.3, 0.9, -0.4).finished();
   ASSERT_NEAR(singular_factors(p, q).shoulder_m, 0, 1e-15);
   const Pose X = forward_kinematics(p, q);
   const IkResult r = inverse_kinematics(p, X);
@@ -234,16 +245,9 @@ TEST(IkEdgeCases, AllThreeSingularitiesAtOnceStayFiniteAndExact) {
   // Elbow stretched, theta2 from the shoulder locus at that theta3 (bisection), s5 = 0.
   const auto p = params();
   const double q3 = std::atan2(p.d4_m, p.a3_m);
-  auto px = [&](double q2) {
-    return p.d4_m * std::sin(q2 + q3) + p.a2_m * std::cos(q2) + p.a3_m * std::cos(q2 + q3);
-  };
-  double lo = -3.0, hi = 0.0;
-  ASSERT_LT(px(lo) * px(hi), 0.0);
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (px(lo) * px(mid) <= 0 ? hi : lo) = mid;
-  }
-  const JointVector q = (JointVector() << -0.5, 0.5 * (lo + hi), q3, 0.6, 0.0, 0.2).finished();
+  double q2 = 0;
+  ASSERT_TRUE(shoulder_locus_theta2(p, q3, -3.0, 0.0, &q2));
+  const JointVector q = (JointVector() << -0.5, q2, q3, 0.6, 0.0, 0.2).finished();
   const Pose X = forward_kinematics(p, q);
   const IkResult r = inverse_kinematics(p, X);
   EXPECT_EQ(r.status, IkStatus::singular);

@@ -214,16 +214,13 @@ TEST(SimContact, ASampledTorqueJumpThatPullsReleasesAtTheSampleInstant) {
   SimulationModel sm = scene();
   sm.environment->mass_kg = 50;  // comparable to the arm's reflected mass along the normal
   const PushController ctl(sm.robot, 10.0, 3.0, -400.0);
-  SimulationOptions o;
-  o.end_time_s = 3.05;
-  o.step_s = 2e-4;
-  o.log_interval_s = 1e-2;
-  o.controller_timing = ControllerTiming::sampled;
-  o.sample_period_s = 1e-3;
-  o.max_joint_speed_rad_s = 1e3;
-  InitialState x0;
-  x0.q_rad = start_pose();
-  const SimulationResult r = simulate(sm, ctl, x0, o);
+  const SimulationOptions o{.end_time_s = 3.05,
+                            .step_s = 2e-4,
+                            .controller_timing = ControllerTiming::sampled,
+                            .sample_period_s = 1e-3,
+                            .log_interval_s = 1e-2,
+                            .max_joint_speed_rad_s = 1e3};
+  const SimulationResult r = simulate(sm, ctl, {.q_rad = start_pose()}, o);
   ASSERT_EQ(r.summary.status, SimulationStatus::completed) << r.summary.message;
   ASSERT_GE(r.summary.contact_events.size(), 2u);
   const ContactEvent& release = r.summary.contact_events.back();
@@ -237,13 +234,8 @@ TEST(SimContact, PenetrationBeyondItsBoundIsReportedAsDiverged) {
   // 1000 N against k_e = 2000 N/m would settle 0.5 m deep: past the 0.05 m bound.
   const SimulationModel sm = scene();
   const PushController ctl(sm.robot, 1000.0, 1e9, 0);
-  SimulationOptions o;
-  o.end_time_s = 2;
-  o.step_s = 2e-4;
-  o.max_joint_speed_rad_s = 1e3;
-  InitialState x0;
-  x0.q_rad = start_pose();
-  const SimulationResult r = simulate(sm, ctl, x0, o);
+  const SimulationOptions o{.end_time_s = 2, .step_s = 2e-4, .max_joint_speed_rad_s = 1e3};
+  const SimulationResult r = simulate(sm, ctl, {.q_rad = start_pose()}, o);
   ASSERT_EQ(r.summary.status, SimulationStatus::diverged) << r.summary.message;
   EXPECT_NE(r.summary.quantity.find("penetration"), std::string::npos) << r.summary.quantity;
   EXPECT_GT(r.summary.value, 0.05);

@@ -36,11 +36,7 @@ JointVector pose() {
 constexpr double kB0 = 0.3;  // plane inclination [rad]
 
 SimulationOptions options(double t_end) {
-  SimulationOptions o;
-  o.end_time_s = t_end;
-  o.step_s = 2e-4;
-  o.log_interval_s = 0.005;
-  return o;
+  return {.end_time_s = t_end, .step_s = 2e-4, .log_interval_s = 0.005};
 }
 
 // The tool's displacement from X^d along the inward normal z_c: z_c . (p^d - p) [m].

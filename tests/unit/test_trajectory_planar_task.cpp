@@ -3,12 +3,13 @@
 #include <functional>
 #include <limits>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "support/task_sample_checks.hpp"
 
 #include "puma560/kinematics/euler_zyz.hpp"
 #include "puma560/trajectory/planar_task.hpp"
@@ -19,10 +20,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kPlaneY = 0.1501;  // d2 + d3 of the default model (SPEC.md)
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& W) {
-  const Eigen::Matrix3d S = 0.5 * (W - W.transpose());
-  return {S(2, 1), S(0, 2), S(1, 0)};
-}
+using puma::testing::euler_rate_is_central_difference;
+using puma::testing::rates_are_central_differences;
+using puma::testing::times_away_from_switches;
 
 PlanarTrajectory with_dwell(double dwell_s) {
   PlanarTaskParameters p;
@@ -44,33 +44,17 @@ std::vector<double> switching_times(const PlanarTrajectory& t) {
 TEST(TrajectoryPlanarTask, VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular) {
   for (double dwell : {0.0, 0.5}) {
     const PlanarTrajectory traj = with_dwell(dwell);
-    const auto sw = switching_times(traj);
-    std::mt19937_64 rng(501);
-    std::uniform_real_distribution<double> u(-0.2, traj.end_time_s + 0.2);
     const double h = 1e-5;
-    int checked = 0;
-    while (checked < 400) {
-      const double t = u(rng);
-      bool near = false;
-      for (double ts : sw) near |= std::abs(t - ts) < 3 * h;
-      if (near) continue;
-      ++checked;
+    for (double t : times_away_from_switches(switching_times(traj), traj.end_time_s, h, 400, 501)) {
       const PlanarTaskSample s = planar_task_sample(traj, t);
       const PlanarTaskSample sp = planar_task_sample(traj, t + h),
                              sm = planar_task_sample(traj, t - h);
       EXPECT_LT(((sp.X - sm.X) / (2 * h) - s.Xd).cwiseAbs().maxCoeff(), 1e-8) << t;
       EXPECT_LT(((sp.Xd - sm.Xd) / (2 * h) - s.Xdd).cwiseAbs().maxCoeff(), 1e-7) << t;
       const TaskSample &c = s.cartesian, &cp = sp.cartesian, &cm = sm.cartesian;
-      EXPECT_LT(((cp.p_0E_m - cm.p_0E_m) / (2 * h) - c.v_0E_m_s).cwiseAbs().maxCoeff(), 1e-8);
-      EXPECT_LT(((cp.v_0E_m_s - cm.v_0E_m_s) / (2 * h) - c.a_0E_m_s2).cwiseAbs().maxCoeff(), 1e-7);
-      const Eigen::Vector3d w_fd = vee((cp.R_0E - cm.R_0E) / (2 * h) * c.R_0E.transpose());
-      EXPECT_LT((w_fd - c.w_0E_rad_s).cwiseAbs().maxCoeff(), 1e-8);
-      EXPECT_LT(((cp.w_0E_rad_s - cm.w_0E_rad_s) / (2 * h) - c.wd_0E_rad_s2).cwiseAbs().maxCoeff(),
-                1e-7);
+      EXPECT_TRUE(rates_are_central_differences(c, cp, cm, h)) << t;
       ASSERT_TRUE(c.euler_defined);
-      const Eigen::Vector3d ep(cp.euler.alpha_rad, cp.euler.beta_rad, cp.euler.gamma_rad);
-      const Eigen::Vector3d em(cm.euler.alpha_rad, cm.euler.beta_rad, cm.euler.gamma_rad);
-      EXPECT_LT(((ep - em) / (2 * h) - c.euler_rate_rad_s).cwiseAbs().maxCoeff(), 1e-8);
+      EXPECT_TRUE(euler_rate_is_central_difference(c, cp, cm, h, 1e-8)) << t;
       EXPECT_LT((rotation_from_euler_zyz(c.euler) - c.R_0E).cwiseAbs().maxCoeff(), 1e-14);
     }
   }

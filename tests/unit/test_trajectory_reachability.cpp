@@ -24,17 +24,22 @@ ReachabilityOptions every(double dt_s) {
   return o;
 }
 
+// A default task's report: reachable, meeting its margins on one IK branch: more than 10 deg
+// from every joint limit, sigma_min (of the task's Jacobian, `sigma_min`) above 0.05, the
+// Euler angles more than 15 deg from their singularity, IK residuals below 1e-9.
+::testing::AssertionResult well_inside(const ReachabilityReport& r, double sigma_min) {
+  const bool ok = r.reachable && meets(r) && r.branch_changes == 0 &&
+                  r.min_limit_margin_rad > 10 * kDeg && sigma_min > 0.05 &&
+                  r.min_euler_sin_beta > std::sin(15 * kDeg) && r.max_ik_residual < 1e-9;
+  if (ok) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "sigma_min " << sigma_min << ", " << to_string(r);
+}
+
 TEST(TrajectoryReachability, DefaultPlanarTaskIsReachableInsideLimitsAndAwayFromSingularities) {
   const ReachabilityReport r = check_planar_task(default_model(), {}, every(0.002));
-  EXPECT_TRUE(r.reachable) << to_string(r);
-  EXPECT_TRUE(meets(r)) << to_string(r);
+  EXPECT_TRUE(well_inside(r, r.min_sigma_min_planar));
   EXPECT_EQ(r.unreachable_count, 0);
   EXPECT_EQ(r.discontinuity_count, 0);
-  EXPECT_EQ(r.branch_changes, 0);
-  EXPECT_GT(r.min_limit_margin_rad, 10 * kDeg) << to_string(r);
-  EXPECT_GT(r.min_sigma_min_planar, 0.05) << to_string(r);
-  EXPECT_GT(r.min_euler_sin_beta, std::sin(15 * kDeg));
-  EXPECT_LT(r.max_ik_residual, 1e-9);
 }
 
 TEST(TrajectoryReachability, PlanarReportAgreesWithThePlanarInverseKinematics) {
@@ -69,13 +74,7 @@ TEST(TrajectoryReachability, PlanarReportAgreesWithThePlanarInverseKinematics) {
 
 TEST(TrajectoryReachability, DefaultSphereTaskIsReachableInsideLimitsAndAwayFromSingularities) {
   const ReachabilityReport r = check_sphere_task(default_model(), {}, every(0.002));
-  EXPECT_TRUE(r.reachable) << to_string(r);
-  EXPECT_TRUE(meets(r)) << to_string(r);
-  EXPECT_EQ(r.branch_changes, 0);
-  EXPECT_GT(r.min_limit_margin_rad, 10 * kDeg) << to_string(r);
-  EXPECT_GT(r.min_sigma_min_J0E, 0.05) << to_string(r);
-  EXPECT_GT(r.min_euler_sin_beta, std::sin(15 * kDeg));
-  EXPECT_LT(r.max_ik_residual, 1e-9);
+  EXPECT_TRUE(well_inside(r, r.min_sigma_min_J0E));
 }
 
 TEST(TrajectoryReachability, TaskOutOfReachIsReported) {

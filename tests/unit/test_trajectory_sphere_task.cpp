@@ -3,13 +3,14 @@
 #include <functional>
 #include <limits>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
+
+#include "support/task_sample_checks.hpp"
 
 #include "puma560/trajectory/sphere_task.hpp"
 
@@ -18,10 +19,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& W) {
-  const Eigen::Matrix3d S = 0.5 * (W - W.transpose());
-  return {S(2, 1), S(0, 2), S(1, 0)};
-}
+using puma::testing::euler_rate_is_central_difference;
+using puma::testing::rates_are_central_differences;
+using puma::testing::times_away_from_switches;
 
 std::vector<double> switching_times(const SphereTrajectory& t) {
   return {0.0,
@@ -43,34 +43,16 @@ SphereTrajectory default_with_dwell(double dwell) {
 TEST(TrajectorySphereTask, VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular) {
   for (double dwell : {0.0, 0.4}) {
     const SphereTrajectory traj = default_with_dwell(dwell);
-    const auto sw = switching_times(traj);
-    std::mt19937_64 rng(601);
-    std::uniform_real_distribution<double> u(-0.2, traj.end_time_s + 0.2);
     const double h = 1e-5;
-    int checked = 0;
-    while (checked < 400) {
-      const double t = u(rng);
-      bool near = false;
-      for (double ts : sw) near |= std::abs(t - ts) < 3 * h;
-      if (near) continue;
-      ++checked;
+    for (double t : times_away_from_switches(switching_times(traj), traj.end_time_s, h, 400, 601)) {
       const TaskSample c = sphere_task_sample(traj, t), cp = sphere_task_sample(traj, t + h),
                        cm = sphere_task_sample(traj, t - h);
-      EXPECT_LT(((cp.p_0E_m - cm.p_0E_m) / (2 * h) - c.v_0E_m_s).cwiseAbs().maxCoeff(), 1e-8) << t;
-      EXPECT_LT(((cp.v_0E_m_s - cm.v_0E_m_s) / (2 * h) - c.a_0E_m_s2).cwiseAbs().maxCoeff(), 1e-7)
-          << t;
-      const Eigen::Vector3d w_fd = vee((cp.R_0E - cm.R_0E) / (2 * h) * c.R_0E.transpose());
-      EXPECT_LT((w_fd - c.w_0E_rad_s).cwiseAbs().maxCoeff(), 1e-8) << t;
-      EXPECT_LT(((cp.w_0E_rad_s - cm.w_0E_rad_s) / (2 * h) - c.wd_0E_rad_s2).cwiseAbs().maxCoeff(),
-                1e-7)
-          << t;
+      EXPECT_TRUE(rates_are_central_differences(c, cp, cm, h)) << t;
       EXPECT_LT((c.R_0E.transpose() * c.R_0E - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
                 1e-14);
       // Euler angles (canonical, no wrap on the default path) and their derivatives.
       ASSERT_TRUE(c.euler_defined && cp.euler_defined && cm.euler_defined) << t;
-      const Eigen::Vector3d ep(cp.euler.alpha_rad, cp.euler.beta_rad, cp.euler.gamma_rad);
-      const Eigen::Vector3d em(cm.euler.alpha_rad, cm.euler.beta_rad, cm.euler.gamma_rad);
-      EXPECT_LT(((ep - em) / (2 * h) - c.euler_rate_rad_s).cwiseAbs().maxCoeff(), 1e-7) << t;
+      EXPECT_TRUE(euler_rate_is_central_difference(c, cp, cm, h, 1e-7)) << t;
       EXPECT_LT(
           ((cp.euler_rate_rad_s - cm.euler_rate_rad_s) / (2 * h) - c.euler_acceleration_rad_s2)
               .cwiseAbs()

@@ -4,15 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "support/task_sample_checks.hpp"
+
 #include "puma560/trajectory/task_sample.hpp"
 
 namespace puma {
 namespace {
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& W) {
-  const Eigen::Matrix3d S = 0.5 * (W - W.transpose());
-  return {S(2, 1), S(0, 2), S(1, 0)};
-}
+using puma::testing::vee;
 
 // A known smooth Euler path with beta in (0.4, 2.7) and no wrap of alpha, gamma.
 Eigen::Vector3d e_of(double t) {

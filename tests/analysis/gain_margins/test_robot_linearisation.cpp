@@ -40,14 +40,24 @@ double nearest(const std::vector<std::complex<double>>& v, std::complex<double> 
   return best;
 }
 
+// The linearised free-motion position loop of the exact-model experiment `e` at its task
+// point `point` (k_e = 2000 N/m), and the poles of its closed loop.
+struct FreeMotionPoles {
+  PositionLoopLinearisation P;
+  Stability poles;
+};
+
+FreeMotionPoles free_motion_poles(const Experiment& e, int point) {
+  const double t0 = task_point_time_s(e, point);
+  const OperatingSetup s = make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate);
+  const PositionLoopLinearisation P = linearise_position_loop(e, t0, e.estimate, s.q_guess_rad);
+  return {P, stability_of_matrix(P.closed_loop(0), 0)};
+}
+
 }  // namespace
 
 TEST(RobotLinearisation, DnlFreeMotionPolesAreTheRootsOfS2PlusKvSPlusKp) {
-  const Experiment& e = experiment("planar_dnl_case1.json");
-  const double t0 = task_point_time_s(e, 1);
-  const OperatingSetup s = make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate);
-  const PositionLoopLinearisation P = linearise_position_loop(e, t0, e.estimate, s.q_guess_rad);
-  const Stability st = stability_of_matrix(P.closed_loop(0), 0);
+  const Stability st = free_motion_poles(experiment("planar_dnl_case1.json"), 1).poles;
   const std::complex<double> root(-79, std::sqrt(25000 - 79.0 * 79.0));
   ASSERT_EQ(st.eigenvalues.size(), 6u);
   for (const auto& l : st.eigenvalues)
@@ -56,10 +66,7 @@ TEST(RobotLinearisation, DnlFreeMotionPolesAreTheRootsOfS2PlusKvSPlusKp) {
 
 TEST(RobotLinearisation, PassiveFreeMotionRatesAreLambdaAndTheEigenvaluesOfAinvKD) {
   const Experiment& e = experiment("planar_passive_case1.json");
-  const double t0 = task_point_time_s(e, 0);
-  const OperatingSetup s = make_operating_setup(e, t0, 2000, ForceLoopGains{}, e.estimate);
-  const PositionLoopLinearisation P = linearise_position_loop(e, t0, e.estimate, s.q_guess_rad);
-  const Stability st = stability_of_matrix(P.closed_loop(0), 0);
+  const auto [P, st] = free_motion_poles(e, 0);
   // A r' + K_D r = 0 and e' + Lambda e = r: rates -Lambda (= -100, three times) and eig(-A^-1 K_D).
   const Eigen::VectorXd KD =
       Eigen::Map<const Eigen::VectorXd>(e.scenario.controller.gains.K_D.data(), 3);

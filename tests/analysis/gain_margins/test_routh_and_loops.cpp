@@ -10,6 +10,7 @@
 #include "linear_loop.hpp"
 #include "point_mass_loop.hpp"
 #include "routh.hpp"
+#include "support/rk4.hpp"
 
 using namespace puma::gain_margins;
 
@@ -121,13 +122,9 @@ TEST(PointMassLoop, StateSpaceModelMatchesADirectSimulationOfTheEquations) {
         p.M_e_kg * 0 + p.B_e_N_s_m * s(1) + p.k_e_N_m * s(0);  // M_e moves with the robot
     return Eigen::Vector3d(s(1), (tau - env) / (p.mass_kg + p.M_e_kg), Fd - F);
   };
-  Eigen::Vector3d s(Fd / p.k_e_N_m, 0.01, -Fd / p.K_fi);
   const double h = 1e-5, T = 0.3;
-  for (long i = 0; i < std::lround(T / h); ++i) {
-    const Eigen::Vector3d k1 = rhs(s), k2 = rhs(s + h / 2 * k1), k3 = rhs(s + h / 2 * k2),
-                          k4 = rhs(s + h * k3);
-    s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
+  const Eigen::Vector3d s = puma::testing::rk4(
+      rhs, Eigen::Vector3d(Fd / p.k_e_N_m, 0.01, -Fd / p.K_fi), h, std::lround(T / h));
   const OpenLoop l = continuous_open_loop(point_mass_model(p));
   const Eigen::MatrixXd Acl = closed_loop_matrix(l);
   Eigen::MatrixXd Phi, G;
@@ -152,14 +149,8 @@ TEST(PointMassLoop, SampledModelMatchesAZeroOrderHoldSimulation) {
       return Eigen::Vector2d(
           x(1), (tau - p.B_e_N_s_m * x(1) - p.k_e_N_m * x(0)) / (p.mass_kg + p.M_e_kg));
     };
-    Eigen::Vector2d x(s(0), s(1));
     const int sub = 200;
-    const double h = T / sub;
-    for (int i = 0; i < sub; ++i) {
-      const Eigen::Vector2d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2),
-                            k4 = f(x + h * k3);
-      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-    }
+    const Eigen::Vector2d x = puma::testing::rk4(f, Eigen::Vector2d(s(0), s(1)), T / sub, sub);
     s = Eigen::Vector3d(x(0), x(1), s(2) + T * zrate);
   }
   const OpenLoop l = sampled_open_loop(point_mass_model(p), T);

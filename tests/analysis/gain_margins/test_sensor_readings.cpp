@@ -16,6 +16,7 @@
 #include "linear_loop.hpp"
 #include "point_mass_loop.hpp"
 #include "routh.hpp"
+#include "support/rk4.hpp"
 
 using namespace puma::gain_margins;
 
@@ -281,14 +282,8 @@ TEST(SensorReadings, SampledInteractionLoopMatchesAZeroOrderHoldSimulation) {
     auto f = [&](const Eigen::Vector2d& x) {
       return Eigen::Vector2d(x(1), (tau - Be * x(1) - p.k_e_N_m * x(0)) / (p.mass_kg + Me));
     };
-    Eigen::Vector2d x(s(0), s(1));
     const int sub = 200;
-    const double h = T / sub;
-    for (int i = 0; i < sub; ++i) {
-      const Eigen::Vector2d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2),
-                            k4 = f(x + h * k3);
-      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-    }
+    const Eigen::Vector2d x = puma::testing::rk4(f, Eigen::Vector2d(s(0), s(1)), T / sub, sub);
     s = Eigen::Vector3d(x(0), x(1), s(2) - T * F);
   }
   const Eigen::MatrixXd Acl = closed_loop_matrix(sampled_open_loop(point_mass_model(p), T));

@@ -11,15 +11,12 @@
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/model/model.hpp"
+#include "support/robot_with_tool.hpp"
 
 namespace puma::normal_mobility {
 namespace {
 
-DynamicModel truth() {
-  DynamicModel dm = dynamic_model(default_model());
-  dm.kinematics = kinematic_parameters(default_model(), 0.1);
-  return dm;
-}
+using puma::testing::robot_with_tool;
 
 // Wilson (1927) score interval; reference values from the closed form evaluated by hand:
 // k = 15, n = 100, z = 1.96: centre (0.15 + 0.019208) / 1.038416 = 0.1629482, half-width
@@ -37,7 +34,7 @@ TEST(NormalMobilityStudy, WilsonIntervalMatchesTheClosedForm) {
 }
 
 TEST(NormalMobilityStudy, ToolFrameReferencePushesAlongTheToolAxis) {
-  const DynamicModel dm = truth();
+  const DynamicModel dm = robot_with_tool();
   const JointVector q = (JointVector() << 0.2, -0.5, 0.8, 0.3, 0.9, -0.4).finished();
   const ReferenceSample ref = tool_frame_contact_reference(dm.kinematics, q);
   const Pose X = forward_kinematics(dm.kinematics, q);
@@ -53,7 +50,7 @@ TEST(NormalMobilityStudy, ToolFrameReferencePushesAlongTheToolAxis) {
 }
 
 TEST(NormalMobilityStudy, SampleStudyDoesNotDependOnTheThreadCount) {
-  const DynamicModel dm = truth();
+  const DynamicModel dm = robot_with_tool();
   SampleStudyOptions a{.samples = 400, .seed = 3, .threads = 1};
   SampleStudyOptions b = a;
   b.threads = 3;
@@ -73,7 +70,7 @@ TEST(NormalMobilityStudy, SampleStudyDoesNotDependOnTheThreadCount) {
 }
 
 TEST(NormalMobilityStudy, SliceCoversTheJointLimitBoxAndAgreesWithPointEvaluations) {
-  const DynamicModel dm = truth();
+  const DynamicModel dm = robot_with_tool();
   SliceOptions o;
   o.grid = 12;
   o.theta4_rad = 0.5;

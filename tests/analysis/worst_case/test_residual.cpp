@@ -15,15 +15,12 @@
 #include "puma560/sim/plant.hpp"
 #include "residual.hpp"
 #include "states.hpp"
+#include "support/robot_with_tool.hpp"
 
 namespace puma::worst_case {
 namespace {
 
-DynamicModel robot() {
-  DynamicModel dm = dynamic_model(default_model());
-  dm.kinematics = kinematic_parameters(default_model(), 0.1);
-  return dm;
-}
+using puma::testing::robot_with_tool;
 
 struct Case {
   ControlSpace space;
@@ -57,8 +54,34 @@ ArmState state_of(const DynamicModel& dm, const Case& c) {
   return arm_state(dm.kinematics, c.free_joints, c.space, ref, c.q, c.qd, c.qdd);
 }
 
+// A constant-pose reference 0.01 rad per free joint away from the case's q, so that e != 0
+// (P = I).
+std::shared_ptr<ConstantPoseReference> reference_near(const DynamicModel& dm, const Case& c) {
+  JointVector q_target = c.q;
+  for (int j : c.free_joints) q_target(j) += 0.01;
+  return std::make_shared<ConstantPoseReference>(c.space,
+                                                 forward_kinematics(dm.kinematics, q_target));
+}
+
+// The real controller on the real plant `dm` at the case's q, q_dot (controller state 0):
+// what the controller computes and the joint acceleration its torque gives the plant.
+struct ClosedLoop {
+  HybridEvaluation evaluation;
+  JointVector qdd_rad_s2;
+};
+
+ClosedLoop closed_loop(const HybridController& ctl, const DynamicModel& dm, const Case& c) {
+  const std::vector<double> state(1, 0.0);
+  ControllerInput in;
+  in.q_rad = c.q;
+  in.qd_rad_s = c.qd;
+  in.state = state;
+  const SimulationModel sm{.robot = dm, .free_joints = c.free_joints};
+  return {ctl.evaluate(in), plant_rates(sm, 0, c.q, c.qd, 0, 0, false, ctl.torque(in)).qdd_rad_s2};
+}
+
 TEST(WorstCaseResidual, RegressorLinearPartEqualsInverseDynamicsOfThePerturbedModel) {
-  DynamicModel dm = robot();
+  DynamicModel dm = robot_with_tool();
   dm.options.include_friction = false;
   for (const Case& c : cases()) {
     ResidualSetup s{dm, c.free_joints, PositionLaw::dnl, {}, nonzero_parameters(dm)};
@@ -75,7 +98,7 @@ TEST(WorstCaseResidual, RegressorLinearPartEqualsInverseDynamicsOfThePerturbedMo
 }
 
 TEST(WorstCaseResidual, ZeroParametersAreExcludedAndTheRestCount) {
-  const DynamicModel dm = robot();
+  const DynamicModel dm = robot_with_tool();
   const std::vector<int> k = nonzero_parameters(dm);
   const ParameterVector chi = parameter_vector(dm);
   int zeros = 0;
@@ -88,29 +111,17 @@ TEST(WorstCaseResidual, ZeroParametersAreExcludedAndTheRestCount) {
 // (3.25) re-derived: with the real DNL controller (perturbed estimate) and the real plant at
 // a random state, the closed-loop P e_dd + K_v P e_d + K_p P e equals f.
 TEST(WorstCaseResidual, DnlResidualIsTheClosedLoopErrorDynamicsOfTheRealController) {
-  const DynamicModel dm = robot();  // friction on, compensated by the estimate (scenarios)
+  const DynamicModel dm =
+      robot_with_tool();  // friction on, compensated by the estimate (scenarios)
   for (const Case& c : cases()) {
     ResidualSetup s{dm, c.free_joints, PositionLaw::dnl, {}, nonzero_parameters(dm)};
     const Eigen::VectorXd d = some_delta(static_cast<int>(s.active.size()), 0.5);
     const DynamicModel est = estimate_for(s, d);
-    // A target a little away from q so that e != 0; P = I (constant-pose reference).
-    JointVector q_target = c.q;
-    for (int j : c.free_joints) q_target(j) += 0.01;
-    auto ref = std::make_shared<ConstantPoseReference>(c.space,
-                                                       forward_kinematics(dm.kinematics, q_target));
+    const auto ref = reference_near(dm, c);
     const int m = task_dimension(c.space);
     const TaskVector Kp = TaskVector::Constant(m, 25000), Kv = TaskVector::Constant(m, 158);
     const HybridController ctl(est, c.free_joints, ref, DnlGains{Kp, Kv}, {});
-    std::vector<double> state(1, 0.0);
-    ControllerInput in;
-    in.q_rad = c.q;
-    in.qd_rad_s = c.qd;
-    in.state = state;
-    const HybridEvaluation ev = ctl.evaluate(in);
-    SimulationModel sm;
-    sm.robot = dm;
-    sm.free_joints = c.free_joints;
-    const JointVector qdd = plant_rates(sm, 0, c.q, c.qd, 0, 0, false, ctl.torque(in)).qdd_rad_s2;
+    const auto [ev, qdd] = closed_loop(ctl, dm, c);
     const TaskCoordinates& tc = ev.coordinates;
     const Eigen::VectorXd qdd_f = qdd(c.free_joints);
     const TaskVector e_dd = tc.Xd_ddot - (tc.J * qdd_f + tc.J_dot_qdot);
@@ -128,30 +139,18 @@ TEST(WorstCaseResidual, DnlResidualIsTheClosedLoopErrorDynamicsOfTheRealControll
 // The passive law: A_hat r_d + (C_hat + K_D) r = -W delta exactly, with r_d = q_dd - q_dd_r
 // from the real controller and plant; so the quasi-static f = P J (C_hat + K_D)^-1 W delta.
 TEST(WorstCaseResidual, PassiveResidualSatisfiesTheReferenceErrorDynamicsOfTheRealController) {
-  const DynamicModel dm = robot();
+  const DynamicModel dm = robot_with_tool();
   for (const Case& c : cases()) {
     const auto n = static_cast<Eigen::Index>(c.free_joints.size());
     const Eigen::VectorXd K_D = Eigen::VectorXd::Constant(n, 500);
     ResidualSetup s{dm, c.free_joints, PositionLaw::passive, K_D, nonzero_parameters(dm)};
     const Eigen::VectorXd d = some_delta(static_cast<int>(s.active.size()), 0.5);
     const DynamicModel est = estimate_for(s, d);
-    JointVector q_target = c.q;
-    for (int j : c.free_joints) q_target(j) += 0.01;
-    auto ref = std::make_shared<ConstantPoseReference>(c.space,
-                                                       forward_kinematics(dm.kinematics, q_target));
+    const auto ref = reference_near(dm, c);
     const int m = task_dimension(c.space);
     const HybridController ctl(est, c.free_joints, ref,
                                PassiveGains{TaskVector::Constant(m, 100), K_D}, {});
-    std::vector<double> state(1, 0.0);
-    ControllerInput in;
-    in.q_rad = c.q;
-    in.qd_rad_s = c.qd;
-    in.state = state;
-    const HybridEvaluation ev = ctl.evaluate(in);
-    SimulationModel sm;
-    sm.robot = dm;
-    sm.free_joints = c.free_joints;
-    const JointVector qdd = plant_rates(sm, 0, c.q, c.qd, 0, 0, false, ctl.torque(in)).qdd_rad_s2;
+    const auto [ev, qdd] = closed_loop(ctl, dm, c);
     const Eigen::VectorXd rdot = Eigen::VectorXd(qdd(c.free_joints)) - ev.qdd_reference_rad_s2;
     const Eigen::MatrixXd A_hat = joint_space_inertia(est, c.q)(c.free_joints, c.free_joints);
     const ResidualAtState r(
@@ -164,7 +163,7 @@ TEST(WorstCaseResidual, PassiveResidualSatisfiesTheReferenceErrorDynamicsOfTheRe
 }
 
 TEST(WorstCaseResidual, GradientsMatchCentralDifferences) {
-  const DynamicModel dm = robot();
+  const DynamicModel dm = robot_with_tool();
   for (const Case& c : cases())
     for (PositionLaw law : {PositionLaw::dnl, PositionLaw::passive}) {
       const auto n = static_cast<Eigen::Index>(c.free_joints.size());

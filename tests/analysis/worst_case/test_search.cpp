@@ -12,15 +12,12 @@
 #include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/sim/plant.hpp"
 #include "search.hpp"
+#include "support/robot_with_tool.hpp"
 
 namespace puma::worst_case {
 namespace {
 
-DynamicModel robot() {
-  DynamicModel dm = dynamic_model(default_model());
-  dm.kinematics = kinematic_parameters(default_model(), 0.1);
-  return dm;
-}
+using puma::testing::robot_with_tool;
 
 ArmState planar_state(const DynamicModel& dm) {
   JointVector q, qd, qdd;
@@ -55,7 +52,7 @@ Grid brute_force(const ResidualAtState& r, int i, double x, double alpha, int n)
 }
 
 void expect_search_matches_grid(PositionLaw law, std::vector<int> active, double x, double alpha) {
-  const DynamicModel dm = robot();
+  const DynamicModel dm = robot_with_tool();
   ResidualSetup s{dm, kPlanarFreeJoints, law, Eigen::VectorXd::Constant(3, 500), std::move(active)};
   const ResidualAtState r(s, planar_state(dm));
   DeltaSearchOptions o;
@@ -94,7 +91,7 @@ TEST(WorstCaseSearch, TwoParameterToyWithActiveInertiaConstraintMatchesGrid) {
 
 // For a frozen matrix the maximiser is a vertex with ||a||_1: check against all 2^k vertices.
 TEST(WorstCaseSearch, FrozenLinearMaximumIsTheL1NormAtAVertex) {
-  const DynamicModel dm = robot();
+  const DynamicModel dm = robot_with_tool();
   ResidualSetup s{
       dm, kPlanarFreeJoints, PositionLaw::passive, Eigen::VectorXd::Constant(3, 500), {}};
   const std::vector<int> all = nonzero_parameters(dm);
@@ -115,7 +112,7 @@ TEST(WorstCaseSearch, FrozenLinearMaximumIsTheL1NormAtAVertex) {
 }
 
 TEST(WorstCaseSearch, IpoptAgreesWithNloptOnTheConstrainedToyAndCertifiesKkt) {
-  const DynamicModel dm = robot();
+  const DynamicModel dm = robot_with_tool();
   ResidualSetup s{dm, kPlanarFreeJoints, PositionLaw::dnl, {}, {kLink2Izz, kLink2Ia}};
   const ResidualAtState r(s, planar_state(dm));
   DeltaSearchOptions o;
