@@ -2,7 +2,9 @@
 // in any DH entry and in any inertial parameter is caught and named. Each mutation changes
 // the last significant digit of the entry's shortest decimal form (0.4318 -> 0.4319,
 // 0.000291 -> 0.000292, 0 -> 1, -90 -> -91), the smallest edit a typo makes.
+#include <algorithm>
 #include <charconv>
+#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +18,7 @@
 namespace {
 
 using puma::check_dh;
+using puma::DhCheckDifference;
 using puma::DhCheckGroup;
 using puma::DhCheckReport;
 
@@ -80,21 +83,28 @@ std::vector<std::string> inertial_pointers() {
   return p;
 }
 
-// "/joints/2/dh/a_prev_m" -> "joints[2].dh.a_prev_m", the key spelling of the report.
+// "/joints/2/dh/a_prev_m" -> "joints[2].dh.a_prev_m", the key spelling of the report: an
+// index segment in brackets, the others joined by dots.
 std::string report_key(const std::string& pointer) {
-  std::string out;
-  std::size_t start = 1;
-  while (start <= pointer.size()) {
-    std::size_t end = pointer.find('/', start);
-    if (end == std::string::npos) end = pointer.size();
-    const std::string seg = pointer.substr(start, end - start);
-    if (!seg.empty() && std::isdigit(static_cast<unsigned char>(seg[0])))
-      out += "[" + seg + "]";
-    else
-      out += (out.empty() ? "" : ".") + seg;
-    start = end + 1;
-  }
-  return out;
+  std::string key = std::regex_replace(pointer.substr(1), std::regex("/([0-9]+)"), "[$1]");
+  std::replace(key.begin(), key.end(), '/', '.');
+  return key;
+}
+
+// After a one-digit change of `ptr` to `after`: the report fails, and its values group holds
+// exactly one difference, named after `ptr`, whose actual value is `after`.
+::testing::AssertionResult values_name_the_change(const DhCheckReport& r, const std::string& ptr,
+                                                  double after) {
+  if (r.pass()) return ::testing::AssertionFailure() << "the report passes";
+  const DhCheckGroup& values = group(r, "values");
+  if (values.differences.size() != 1)
+    return ::testing::AssertionFailure() << values.differences.size() << " differences, not 1";
+  const DhCheckDifference& d = values.differences[0];
+  if (d.key.rfind(report_key(ptr), 0) != 0)
+    return ::testing::AssertionFailure() << "the difference is named " << d.key;
+  if (d.actual != after)
+    return ::testing::AssertionFailure() << "actual " << d.actual << ", not " << after;
+  return ::testing::AssertionSuccess();
 }
 
 TEST(CheckDh, OneDigitChangeHelperChangesExactlyTheLastSignificantDigit) {
@@ -150,12 +160,8 @@ TEST(CheckDh, EveryOneDigitChangeOfADhEntryIsCaughtAndNamed) {
     SCOPED_TRACE(ptr);
     double before = 0, after = 0;
     const DhCheckReport r = check(mutated(ptr, &before, &after));
-    EXPECT_FALSE(r.pass());
-    const DhCheckGroup& values = group(r, "values");
-    ASSERT_EQ(values.differences.size(), 1u);
-    EXPECT_EQ(values.differences[0].key.rfind(report_key(ptr), 0), 0u) << values.differences[0].key;
-    EXPECT_EQ(values.differences[0].reference, before);
-    EXPECT_EQ(values.differences[0].actual, after);
+    ASSERT_TRUE(values_name_the_change(r, ptr, after));
+    EXPECT_EQ(group(r, "values").differences[0].reference, before);
     const bool kinematics_see_it = !group(r, "data_file").pass || !group(r, "named_poses").pass ||
                                    !group(r, "singular_factors").pass;
     EXPECT_TRUE(kinematics_see_it);
@@ -219,11 +225,7 @@ TEST(CheckDh, EveryOneDigitChangeOfAnInertialParameterIsCaughtAndNamed) {
     SCOPED_TRACE(ptr);
     double before = 0, after = 0;
     const DhCheckReport r = check(mutated(ptr, &before, &after));
-    EXPECT_FALSE(r.pass());
-    const DhCheckGroup& values = group(r, "values");
-    ASSERT_EQ(values.differences.size(), 1u);
-    EXPECT_EQ(values.differences[0].key.rfind(report_key(ptr), 0), 0u) << values.differences[0].key;
-    EXPECT_EQ(values.differences[0].actual, after);
+    EXPECT_TRUE(values_name_the_change(r, ptr, after));
     EXPECT_NE(before, after);
     rejected_by_loader += group(r, "data_file").pass ? 0 : 1;
   }

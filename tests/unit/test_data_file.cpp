@@ -12,6 +12,7 @@
 #include "puma560/io/data_file.hpp"
 #include "puma560/model/model.hpp"
 #include "puma560/scenario/scenario.hpp"
+#include "support/error_message.hpp"
 
 namespace puma {
 namespace {
@@ -38,21 +39,11 @@ class TempFolder {
 };
 
 std::string model_error(const std::string& path) {
-  try {
-    (void)load_model_file(path);
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
+  return puma::testing::error_message<ModelError>([&] { (void)load_model_file(path); });
 }
 
 std::string scenario_error(const std::string& path) {
-  try {
-    (void)load_scenario_file(path);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
+  return puma::testing::error_message<ScenarioError>([&] { (void)load_scenario_file(path); });
 }
 
 TEST(DataFile, ADirectoryIsRefusedNamingIt) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "puma560/kinematics/forward_kinematics.hpp"
+#include "support/error_message.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {
@@ -94,12 +95,7 @@ TEST(ForwardKinematics, LinkTransformMatchesElementaryProduct) {
 // (issue 18: a2 = 1e-300 m loaded); the real arm's lengths, 0.43 m, pass with room.
 TEST(KinematicParameters, AnUpperArmOrForearmShorterThanAMillimetreIsRefusedNamingIt) {
   const auto message = [](const Model& m) -> std::string {
-    try {
-      (void)kinematic_parameters(m);
-    } catch (const ModelError& e) {
-      return e.what();
-    }
-    return "";
+    return puma::testing::error_message<ModelError>([&] { (void)kinematic_parameters(m); });
   };
   Model m = default_model();
   EXPECT_EQ(message(m), "");

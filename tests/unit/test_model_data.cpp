@@ -8,6 +8,7 @@
 
 #include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/model/model.hpp"
+#include "support/error_message.hpp"
 #include "support/random_states.hpp"
 
 namespace puma {
@@ -26,12 +27,7 @@ std::string edited_model(const std::string& from, const std::string& to) {
 
 // The ModelError message for a model text, or "" if it loads.
 std::string load_error(const std::string& text) {
-  try {
-    parse_model(text, "test.json");
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
+  return puma::testing::error_message<ModelError>([&] { (void)parse_model(text, "test.json"); });
 }
 
 TEST(ModelData, EmbeddedFileLoadsWithTheSpecValues) {

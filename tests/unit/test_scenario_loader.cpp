@@ -2,12 +2,16 @@
 // key path and what was expected in the message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "puma560/experiment/experiment.hpp"
 #include "puma560/scenario/scenario.hpp"
+#include "support/error_message.hpp"
 
 namespace puma {
 namespace {
@@ -20,12 +24,8 @@ json default_json(TaskKind kind, const std::string& type = "dnl_pid") {
 
 // Parses `j` and returns the ScenarioError message ("" when it did not throw).
 std::string error_of(const json& j) {
-  try {
-    parse_scenario(j.dump(), "bad.json");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
+  return puma::testing::error_message<ScenarioError>(
+      [&] { (void)parse_scenario(j.dump(), "bad.json"); });
 }
 
 void expect_error(const json& j, const std::string& key, const std::string& what) {
@@ -119,22 +119,22 @@ TEST(ScenarioLoader, MissingKeys) {
     j.erase(k);
     EXPECT_NO_FATAL_FAILURE(expect_error(j, k, "missing"));
   }
+  // A member of a section, by its JSON pointer in the default scenario of that kind.
+  const std::vector<std::pair<TaskKind, std::string>> members = {
+      {TaskKind::planar, "/task/radius_m"},
+      {TaskKind::sphere, "/task/v_end_deg"},
+      {TaskKind::planar, "/environment/disturbance/amplitude_N"},
+      {TaskKind::planar, "/simulation/controller_sample_period_s"},
+      {TaskKind::planar, "/controller/gains/K_fi"}};
+  for (const auto& [kind, pointer] : members) {
+    json member = default_json(kind);
+    const json::json_pointer at(pointer);
+    member[at.parent_pointer()].erase(at.back());
+    std::string key = pointer.substr(1);  // "task/radius_m" -> "task.radius_m"
+    std::replace(key.begin(), key.end(), '/', '.');
+    EXPECT_NO_FATAL_FAILURE(expect_error(member, key, "missing"));
+  }
   json j = default_json(TaskKind::planar);
-  j["task"].erase("radius_m");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.radius_m", "missing"));
-  j = default_json(TaskKind::sphere);
-  j["task"].erase("v_end_deg");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.v_end_deg", "missing"));
-  j = default_json(TaskKind::planar);
-  j["environment"]["disturbance"].erase("amplitude_N");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.disturbance.amplitude_N", "missing"));
-  j = default_json(TaskKind::planar);
-  j["simulation"].erase("controller_sample_period_s");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.controller_sample_period_s", "missing"));
-  j = default_json(TaskKind::planar);
-  j["controller"]["gains"].erase("K_fi");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.K_fi", "missing"));
-  j = default_json(TaskKind::planar);
   j["model_error"] = {{"kind", "scaled"}};
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "model_error.percent", "missing"));
   j = default_json(TaskKind::planar);
@@ -520,12 +520,8 @@ std::string inserted(std::string text, const std::string& before, const std::str
 }
 
 std::string text_error(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.json");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
+  return puma::testing::error_message<ScenarioError>(
+      [&] { (void)parse_scenario(text, "bad.json"); });
 }
 
 // Issue 18: a key given twice was read as its last value (a scenario with two end_time_s ran

@@ -9,18 +9,15 @@
 #include <nlohmann/json.hpp>
 
 #include "puma560/io/strict_json.hpp"
+#include "support/error_message.hpp"
 
 namespace puma {
 namespace {
 
 // The error message for `text` ("" when it parses).
 std::string error_of(const std::string& text) {
-  try {
-    (void)io::parse_strict_json<std::invalid_argument>(text, "f.json");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return puma::testing::error_message<std::invalid_argument>(
+      [&] { (void)io::parse_strict_json<std::invalid_argument>(text, "f.json"); });
 }
 
 TEST(StrictJson, ARepeatedKeyIsAnErrorNamingItsPath) {

@@ -11,6 +11,7 @@
 #include "golden_compare.hpp"
 #include "golden_set.hpp"
 #include "golden_tolerance.hpp"
+#include "support/error_message.hpp"
 
 namespace {
 
@@ -76,12 +77,8 @@ TEST(GoldenSet, MalformedFilesAreRejectedNamingTheLine) {
 // first was compared; the bytes after a NUL were read as more data.
 TEST(GoldenSet, ARepeatedHeaderLineOrColumnOrANulByteIsRejected) {
   auto error_of = [](const std::string& text) -> std::string {
-    try {
-      parse_csv(text, "toy", "toy.csv");
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "";
+    return puma::testing::error_message<std::invalid_argument>(
+        [&] { (void)parse_csv(text, "toy", "toy.csv"); });
   };
   EXPECT_EQ(error_of("# status: completed\n# end_time_s: 1\n# status: diverged\nt_s,a\n0,1\n"),
             "toy.csv:3: '# status:' given twice (first on line 1)");
@@ -127,12 +124,8 @@ TEST(GoldenTolerance, AManifestThatDoesNotFitItsGoldenSetIsRejectedNamingTheKey)
   const SetTolerances fit = derive_tolerances(ref, {ref}, rule);
   EXPECT_NO_THROW(check_tolerances_fit(fit, ref, rule, "m.json"));
   const auto message = [&](const SetTolerances& t) -> std::string {
-    try {
-      check_tolerances_fit(t, ref, rule, "m.json");
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "";
+    return puma::testing::error_message<std::invalid_argument>(
+        [&] { (void)check_tolerances_fit(t, ref, rule, "m.json"); });
   };
   SetTolerances missing = fit;
   missing.signals.erase("b");
@@ -215,12 +208,8 @@ TEST(GoldenManifest, ADuplicateOrUnknownKeyIsRejectedNamingIt) {
   m.sets.push_back(derive_tolerances(reference(), {reference()}, m.rule));
   const std::string good = manifest_json(m);
   auto error_of = [](const std::string& text) -> std::string {
-    try {
-      parse_manifest(text, "manifest.json");
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "";
+    return puma::testing::error_message<std::invalid_argument>(
+        [&] { (void)parse_manifest(text, "manifest.json"); });
   };
   ASSERT_EQ(error_of(good), "");
   auto edited = [&good](const std::string& from, const std::string& to) {

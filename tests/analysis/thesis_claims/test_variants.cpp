@@ -15,6 +15,7 @@
 #include "claim_fixtures.hpp"
 #include "claims.hpp"
 #include "claims_report.hpp"
+#include "support/error_message.hpp"
 #include "variant_claims.hpp"
 #include "variants_manifest.hpp"
 
@@ -37,12 +38,7 @@ std::vector<VariantEntry> parse(const std::string& text) {
 
 // The message of the ManifestError `text` raises ("" when it parses).
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const ManifestError& e) {
-    return e.what();
-  }
-  return "";
+  return puma::testing::error_message<ManifestError>([&] { (void)parse(text); });
 }
 
 // A manifest with one entry whose body (inside the entry's braces) is `entry`.
@@ -147,12 +143,9 @@ TEST(VariantsManifest, WrongValuesAreNamed) {
 // The message of check_variants_folder ("" when the folder matches).
 std::string folder_error(const std::vector<VariantEntry>& v, const std::vector<std::string>& files,
                          const std::vector<std::string>& references) {
-  try {
-    puma::claims::check_variants_folder(v, "dir/variants.json", files, references);
-  } catch (const ManifestError& e) {
-    return e.what();
-  }
-  return "";
+  return puma::testing::error_message<ManifestError>([&] {
+    (void)puma::claims::check_variants_folder(v, "dir/variants.json", files, references);
+  });
 }
 
 TEST(VariantsManifest, TheFolderMustMatchTheManifest) {
