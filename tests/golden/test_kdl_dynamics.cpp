@@ -158,19 +158,11 @@ class Kdl {
   }
   JointVector rne(const JointVector& q, const JointVector& qd, const JointVector& qdd,
                   const ToolWrench& F_e_0E = ToolWrench::Zero()) {
-    KDL::JntArray tau(puma::kDof);
-    check(rne_.CartToJnt(puma::testing::to_kdl(q), puma::testing::to_kdl(qd),
-                         puma::testing::to_kdl(qdd), external_wrenches(q, F_e_0E), tau),
-          "ChainIdSolver_RNE");
-    return tau.data;
+    return newton_euler(rne_, q, qd, qdd, F_e_0E, "ChainIdSolver_RNE");
   }
   JointVector fd(const JointVector& q, const JointVector& qd, const JointVector& tau,
                  const ToolWrench& F_e_0E = ToolWrench::Zero()) {
-    KDL::JntArray qdd(puma::kDof);
-    check(fd_.CartToJnt(puma::testing::to_kdl(q), puma::testing::to_kdl(qd),
-                        puma::testing::to_kdl(tau), external_wrenches(q, F_e_0E), qdd),
-          "ChainFdSolver_RNE");
-    return qdd.data;
+    return newton_euler(fd_, q, qd, tau, F_e_0E, "ChainFdSolver_RNE");
   }
   // J_0E: tool point, frame 0, rows (v, w).
   Matrix6 jacobian(const JointVector& q) {
@@ -190,6 +182,18 @@ class Kdl {
                                 KDL::Vector(-F_e_0E[3], -F_e_0E[4], -F_e_0E[5]));
     f_ext_.back() = X_0E.M.Inverse(on_tool_0);
     return f_ext_;
+  }
+
+  // Either Newton-Euler solver: (q, q_dot, x, f_ext) -> y, where (x, y) is (q_dd, tau) for
+  // the inverse dynamics and (tau, q_dd) for the forward dynamics.
+  template <class Solver>
+  JointVector newton_euler(Solver& solver, const JointVector& q, const JointVector& qd,
+                           const JointVector& x, const ToolWrench& F_e_0E, const char* what) {
+    KDL::JntArray y(puma::kDof);
+    check(solver.CartToJnt(puma::testing::to_kdl(q), puma::testing::to_kdl(qd),
+                           puma::testing::to_kdl(x), external_wrenches(q, F_e_0E), y),
+          what);
+    return y.data;
   }
 
   KDL::Chain chain_;

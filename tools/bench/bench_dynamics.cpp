@@ -28,12 +28,12 @@
 #include "puma560/dynamics/joint_space_inertia.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/random_states.hpp"
+#include "timed_loop.hpp"
 
 namespace {
 
-constexpr int kStates = 1024;  // a power of two: the index wraps with a mask
-constexpr std::uint64_t kSeed = 560;
-constexpr double kToolLength_m = 0.1;
+using namespace puma_bench;  // kStates, kSeed, kToolLength_m, the timed loops
+
 constexpr double kRateLimit_rad_s = 2.0;
 constexpr double kAccelerationLimit_rad_s2 = 10.0;
 
@@ -75,98 +75,56 @@ const Inputs& inputs() {
   return in;
 }
 
-inline int next(int i) { return (i + 1) & (kStates - 1); }
-
 void rne_ours(benchmark::State& state) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::JointVector tau = puma::inverse_dynamics(in.dm, in.q[i], in.qd[i], in.qdd[i]);
-    benchmark::DoNotOptimize(tau);
-    i = next(i);
-  }
+  time_cycled(state,
+              [&](int i) { return puma::inverse_dynamics(in.dm, in.q[i], in.qd[i], in.qdd[i]); });
 }
 
 void rne_kdl(benchmark::State& state) {
   const Inputs& in = inputs();
   KDL::ChainIdSolver_RNE solver(in.chain, in.gravity);
   KDL::JntArray tau(puma::kDof);
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    int rc = solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], in.qdd_kdl[i], in.no_wrenches, tau);
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(tau.data.data());
-    benchmark::ClobberMemory();
-    i = next(i);
-  }
+  time_cycled_kdl(state, tau.data.data(), [&](int i) {
+    return solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], in.qdd_kdl[i], in.no_wrenches, tau);
+  });
 }
 
 void mass_ours(benchmark::State& state) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::Matrix6 A = puma::joint_space_inertia(in.dm, in.q[i]);
-    benchmark::DoNotOptimize(A);
-    i = next(i);
-  }
+  time_cycled(state, [&](int i) { return puma::joint_space_inertia(in.dm, in.q[i]); });
 }
 
 void mass_kdl(benchmark::State& state) {
   const Inputs& in = inputs();
   KDL::ChainDynParam dyn(in.chain, in.gravity);
   KDL::JntSpaceInertiaMatrix A(puma::kDof);
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    int rc = dyn.JntToMass(in.q_kdl[i], A);
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(A.data.data());
-    benchmark::ClobberMemory();
-    i = next(i);
-  }
+  time_cycled_kdl(state, A.data.data(), [&](int i) { return dyn.JntToMass(in.q_kdl[i], A); });
 }
 
 void coriolis_matrix_ours(benchmark::State& state) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::Matrix6 C = puma::coriolis_matrix(in.dm, in.q[i], in.qd[i]);
-    benchmark::DoNotOptimize(C);
-    i = next(i);
-  }
+  time_cycled(state, [&](int i) { return puma::coriolis_matrix(in.dm, in.q[i], in.qd[i]); });
 }
 
 void coriolis_vector_ours(benchmark::State& state) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::JointVector c = puma::coriolis_centrifugal_torque(in.dm, in.q[i], in.qd[i]);
-    benchmark::DoNotOptimize(c);
-    i = next(i);
-  }
+  time_cycled(state,
+              [&](int i) { return puma::coriolis_centrifugal_torque(in.dm, in.q[i], in.qd[i]); });
 }
 
 void coriolis_kdl(benchmark::State& state) {
   const Inputs& in = inputs();
   KDL::ChainDynParam dyn(in.chain, in.gravity);
   KDL::JntArray c(puma::kDof);
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    int rc = dyn.JntToCoriolis(in.q_kdl[i], in.qd_kdl[i], c);
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(c.data.data());
-    benchmark::ClobberMemory();
-    i = next(i);
-  }
+  time_cycled_kdl(state, c.data.data(),
+                  [&](int i) { return dyn.JntToCoriolis(in.q_kdl[i], in.qd_kdl[i], c); });
 }
 
 void fd_ours_on(benchmark::State& state, const puma::DynamicModel& dm) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::JointVector qdd = puma::forward_dynamics(dm, in.q[i], in.qd[i], in.tau[i]);
-    benchmark::DoNotOptimize(qdd);
-    i = next(i);
-  }
+  time_cycled(state,
+              [&](int i) { return puma::forward_dynamics(dm, in.q[i], in.qd[i], in.tau[i]); });
 }
 void fd_ours(benchmark::State& state) { fd_ours_on(state, inputs().dm); }
 void fd_ours_with_friction(benchmark::State& state) {
@@ -177,14 +135,9 @@ void fd_kdl(benchmark::State& state) {
   const Inputs& in = inputs();
   KDL::ChainFdSolver_RNE solver(in.chain, in.gravity);
   KDL::JntArray qdd(puma::kDof);
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    int rc = solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], in.tau_kdl[i], in.no_wrenches, qdd);
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(qdd.data.data());
-    benchmark::ClobberMemory();
-    i = next(i);
-  }
+  time_cycled_kdl(state, qdd.data.data(), [&](int i) {
+    return solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], in.tau_kdl[i], in.no_wrenches, qdd);
+  });
 }
 
 }  // namespace

@@ -21,12 +21,12 @@
 #include "puma560/kinematics/jacobian.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/random_states.hpp"
+#include "timed_loop.hpp"
 
 namespace {
 
-constexpr int kStates = 1024;  // a power of two: the index wraps with a mask
-constexpr std::uint64_t kSeed = 560;
-constexpr double kToolLength_m = 0.1;
+using namespace puma_bench;  // kStates, kSeed, kToolLength_m, the timed loops
+
 constexpr double kLmaSeedPerturbation_rad = 0.1;
 constexpr double kLmaEps = 1e-10;
 constexpr int kLmaMaxIterations = 500;
@@ -62,76 +62,43 @@ const Inputs& inputs() {
   return in;
 }
 
-inline int next(int i) { return (i + 1) & (kStates - 1); }
-
 void fk_ours(benchmark::State& state) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::Pose X = puma::forward_kinematics(in.p, in.q[i]);
-    benchmark::DoNotOptimize(X);
-    i = next(i);
-  }
+  time_cycled(state, [&](int i) { return puma::forward_kinematics(in.p, in.q[i]); });
 }
 
 void fk_ours_dh(benchmark::State& state) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::Pose X = puma::forward_kinematics_dh(in.p, in.q[i]);
-    benchmark::DoNotOptimize(X);
-    i = next(i);
-  }
+  time_cycled(state, [&](int i) { return puma::forward_kinematics_dh(in.p, in.q[i]); });
 }
 
 void fk_kdl_on(benchmark::State& state, const KDL::Chain& chain) {
   const Inputs& in = inputs();
   KDL::ChainFkSolverPos_recursive solver(chain);
   KDL::Frame X;
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    int rc = solver.JntToCart(in.q_kdl[i], X);
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(X);
-    i = next(i);
-  }
+  time_cycled_kdl(state, &X, [&](int i) { return solver.JntToCart(in.q_kdl[i], X); });
 }
 void fk_kdl(benchmark::State& state) { fk_kdl_on(state, inputs().fast_chain); }
 void fk_kdl_oracle_chain(benchmark::State& state) { fk_kdl_on(state, inputs().oracle_chain); }
 
 void jacobian_ours(benchmark::State& state) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::Matrix6 J = puma::geometric_jacobian(in.p, in.q[i], puma::JacobianPoint::tool,
-                                               puma::JacobianFrame::base);
-    benchmark::DoNotOptimize(J);
-    i = next(i);
-  }
+  time_cycled(state, [&](int i) {
+    return puma::geometric_jacobian(in.p, in.q[i], puma::JacobianPoint::tool,
+                                    puma::JacobianFrame::base);
+  });
 }
 
 void jacobian_kdl(benchmark::State& state) {
   const Inputs& in = inputs();
   KDL::ChainJntToJacSolver solver(in.fast_chain);
   KDL::Jacobian J(puma::kDof);
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    int rc = solver.JntToJac(in.q_kdl[i], J);
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(J.data.data());
-    benchmark::ClobberMemory();
-    i = next(i);
-  }
+  time_cycled_kdl(state, J.data.data(), [&](int i) { return solver.JntToJac(in.q_kdl[i], J); });
 }
 
 void ik_ours_all_eight(benchmark::State& state) {
   const Inputs& in = inputs();
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    puma::IkResult r = puma::inverse_kinematics(in.p, in.X_0E[i]);
-    benchmark::DoNotOptimize(r);
-    i = next(i);
-  }
+  time_cycled(state, [&](int i) { return puma::inverse_kinematics(in.p, in.X_0E[i]); });
   // Untimed: what the timed calls returned, over every state once.
   double solutions = 0, worst_residual = 0;
   for (const puma::Pose& X : in.X_0E) {
@@ -149,14 +116,8 @@ void ik_kdl_lma(benchmark::State& state) {
   const Eigen::Matrix<double, 6, 1> unit_weights = Eigen::Matrix<double, 6, 1>::Ones();
   KDL::ChainIkSolverPos_LMA solver(in.fast_chain, unit_weights, kLmaEps, kLmaMaxIterations);
   KDL::JntArray q_out(puma::kDof);
-  int i = 0;
-  for ([[maybe_unused]] auto _ : state) {
-    int rc = solver.CartToJnt(in.q_lma_init[i], in.X_0E_kdl[i], q_out);
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(q_out.data.data());
-    benchmark::ClobberMemory();
-    i = next(i);
-  }
+  time_cycled_kdl(state, q_out.data.data(),
+                  [&](int i) { return solver.CartToJnt(in.q_lma_init[i], in.X_0E_kdl[i], q_out); });
   double converged = 0, iterations = 0, worst_residual = 0;
   for (int k = 0; k < kStates; ++k) {
     const int rc = solver.CartToJnt(in.q_lma_init[k], in.X_0E_kdl[k], q_out);
