@@ -59,18 +59,31 @@ nlohmann::json scenario_json(const std::string& name) {
   return nlohmann::json::parse(slurp(fs::path(PUMA_SCENARIO_DIR) / (name + ".json")));
 }
 
+// Paths named like data files that are not regular files: a folder and a FIFO.
+struct NotRegularFiles {
+  std::string folder, fifo;
+};
+
+::testing::AssertionResult make_not_regular_files(const TempDir& dir, NotRegularFiles* made) {
+  made->folder = (dir.path() / "folder.json").string();
+  made->fifo = (dir.path() / "fifo.json").string();
+  if (!fs::create_directories(made->folder))
+    return ::testing::AssertionFailure() << "cannot make the folder " << made->folder;
+  if (::mkfifo(made->fifo.c_str(), 0600) != 0)
+    return ::testing::AssertionFailure() << "cannot make the FIFO " << made->fifo;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(BadInput, EveryProgramRefusesAModelPathThatIsNotARegularFileNamingIt) {
   const TempDir dir;
-  const fs::path folder = dir.path() / "folder.json";
-  fs::create_directories(folder);
-  const std::string fifo = (dir.path() / "fifo.json").string();
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const std::vector<Invocation> cases = model_invocations(folder.string());
+  NotRegularFiles not_regular;
+  ASSERT_TRUE(make_not_regular_files(dir, &not_regular));
+  const auto& [folder, fifo] = not_regular;
+  const std::vector<Invocation> cases = model_invocations(folder);
   ASSERT_GE(cases.size(), 5u) << "puma and the analysis programs with --model";
-  for (const auto& [path, kind] :
-       {std::pair<std::string, std::string>{folder.string(), "a directory"},
-        {"/dev/zero", "a character device"},
-        {fifo, "a FIFO (named pipe)"}})
+  for (const auto& [path, kind] : {std::pair<std::string, std::string>{folder, "a directory"},
+                                   {"/dev/zero", "a character device"},
+                                   {fifo, "a FIFO (named pipe)"}})
     for (const Invocation& c : model_invocations(path))
       EXPECT_NO_FATAL_FAILURE(expect_refused(c, {path + ": is " + kind + ", not a regular file"}));
 }
@@ -110,11 +123,10 @@ TEST(BadInput, AKeyGivenTwiceOrUnknownInTheModelFileIsRefusedNamingFileAndKey) {
 
 TEST(BadInput, AScenarioFileThatIsNotARegularFileOrHasAKeyTwiceIsRefusedNamingIt) {
   const TempDir dir;
-  const fs::path folder = dir.path() / "folder.json";
-  fs::create_directories(folder);
-  const std::string fifo = (dir.path() / "fifo.json").string();
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  for (const std::string& path : {folder.string(), fifo, std::string("/dev/zero")})
+  NotRegularFiles not_regular;
+  ASSERT_TRUE(make_not_regular_files(dir, &not_regular));
+  const auto& [folder, fifo] = not_regular;
+  for (const std::string& path : {folder, fifo, std::string("/dev/zero")})
     EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", path, "--check"}},
                                            {path + ": is ", ", not a regular file"}));
   std::string text = scenario_json("planar_dnl_case1").dump(2);

@@ -24,9 +24,7 @@ Outcome run_puma(const std::vector<std::string>& args, const fs::path& cwd) {
 }
 
 Outcome run_puma_command(const std::string& command, const std::vector<std::string>& args) {
-  std::vector<std::string> all = {command};
-  all.insert(all.end(), args.begin(), args.end());
-  return run_puma(all);
+  return run_puma(puma::testing::with({command}, args));
 }
 
 ::testing::AssertionResult contains(const std::string& text, const std::string& part) {

@@ -5,6 +5,7 @@
 // test forms its own Lyapunov function.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "support/planar_cosine_reference.hpp"
@@ -55,6 +56,29 @@ inline AdaptiveTrace run_adaptive(const SimulationModel& plant, const Controller
     out.e_max.push_back((reference.sample(s.t_s).q_rad - s.q_rad).cwiseAbs().maxCoeff());
   }
   return out;
+}
+
+// The largest tracking error max_i |q^d_i - q_i| (rad) in the first second of a run and in its
+// last second (t >= 5 s of a 6 s run): convergence means the second is a fraction of the first.
+struct TrackingErrorSpan {
+  double first_second_rad = 0, last_second_rad = 0;
+};
+
+inline TrackingErrorSpan first_and_last_second(const AdaptiveTrace& run) {
+  TrackingErrorSpan e;
+  for (std::size_t k = 0; k < run.e_max.size(); ++k) {
+    const double t = run.result.trace[k].t_s;
+    if (t <= 1.0) e.first_second_rad = std::max(e.first_second_rad, run.e_max[k]);
+    if (t >= 5.0) e.last_second_rad = std::max(e.last_second_rad, run.e_max[k]);
+  }
+  return e;
+}
+
+// The largest increase of V between consecutive trace samples (0 when it never increases).
+inline double worst_increase(const std::vector<double>& V) {
+  double worst = 0;
+  for (std::size_t k = 1; k < V.size(); ++k) worst = std::max(worst, V[k] - V[k - 1]);
+  return worst;
 }
 
 }  // namespace puma::testing

@@ -88,9 +88,8 @@ Outcome run_program(const std::string& binary, const std::vector<std::string>& a
   for (std::size_t run = 0; run < thread_counts.size(); ++run) {
     const std::string& threads = thread_counts[run];
     const TempDir out;
-    std::vector<std::string> run_args = args;
-    run_args.insert(run_args.end(), {"--threads", threads, "--out", out.path().string()});
-    const Outcome r = run_program(binary, run_args);
+    const Outcome r =
+        run_program(binary, with(args, {"--threads", threads, "--out", out.path().string()}));
     if (r.exit_code != 0)
       return ::testing::AssertionFailure()
              << "--threads " << threads << ": exit " << r.exit_code << "\n"

@@ -32,6 +32,13 @@ struct RunOptions {
   long file_size_limit_bytes = -1;                // its RLIMIT_FSIZE (ulimit -f) when >= 0
 };
 
+// The arguments `args` followed by `more`.
+inline std::vector<std::string> with(std::vector<std::string> args,
+                                     const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
 // Runs `binary` with `args` (no shell) under `options` and waits for it.
 Outcome run_program(const std::string& binary, const std::vector<std::string>& args,
                     const RunOptions& options = {});

@@ -21,8 +21,8 @@ namespace {
 using puma::testing::frictionless_robot;
 
 struct AdaptiveRun {
-  SimulationResult result;
-  std::vector<double> V, e_max, chi_error;
+  puma::testing::AdaptiveTrace trace;
+  std::vector<double> V, chi_error;  // V and |chi~| along the trace
 };
 
 AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {
@@ -41,11 +41,10 @@ AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {
   }
   const DynamicModel estimate = scaled_model(truth, 1.0);  // the thesis' 100 % model error
   const AdaptiveComputedTorqueController c(estimate, kPlanarFreeJoints, ref, g);
-  const puma::testing::AdaptiveTrace trace = puma::testing::run_adaptive(sm, c, *ref, t_end);
-  AdaptiveRun out{.result = trace.result, .e_max = trace.e_max};
-  for (std::size_t k = 0; k < trace.inputs.size(); ++k) {
-    const ParameterVector& chi_err = trace.chi_error[k];
-    out.V.push_back(c.tracking_lyapunov(trace.inputs[k]) +
+  AdaptiveRun out{.trace = puma::testing::run_adaptive(sm, c, *ref, t_end)};
+  for (std::size_t k = 0; k < out.trace.inputs.size(); ++k) {
+    const ParameterVector& chi_err = out.trace.chi_error[k];
+    out.V.push_back(c.tracking_lyapunov(out.trace.inputs[k]) +
                     chi_err.dot(g.Gamma_inverse.cwiseInverse().cwiseProduct(chi_err)));
     out.chi_error.push_back(chi_err.norm());
   }
@@ -54,11 +53,9 @@ AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {
 
 TEST(AdaptiveComputedTorque, LyapunovFunctionNeverIncreasesWithAnExactRegressorAndAccelerometer) {
   const AdaptiveRun r = run(2.0, true);
-  ASSERT_EQ(r.result.summary.status, SimulationStatus::completed) << r.result.summary.message;
-  double worst_increase = 0;
-  for (std::size_t k = 1; k < r.V.size(); ++k)
-    worst_increase = std::max(worst_increase, r.V[k] - r.V[k - 1]);
-  EXPECT_LE(worst_increase, 1e-9 * r.V.front());
+  ASSERT_EQ(r.trace.result.summary.status, SimulationStatus::completed)
+      << r.trace.result.summary.message;
+  EXPECT_LE(puma::testing::worst_increase(r.V), 1e-9 * r.V.front());
   EXPECT_LT(r.V.back(), r.V.front());
   // Bounded parameter error: |chi~|^2 <= V(0) / min Gamma (Gamma = 1/20 here).
   for (double e : r.chi_error) EXPECT_LE(e * e / 20.0, r.V.front() * (1 + 1e-9));
@@ -67,13 +64,9 @@ TEST(AdaptiveComputedTorque, LyapunovFunctionNeverIncreasesWithAnExactRegressorA
 TEST(AdaptiveComputedTorque, TrackingErrorConvergesUnderTheHundredPercentModelError) {
   for (bool ideal : {true, false}) {
     const AdaptiveRun r = run(6.0, ideal, ideal ? 20.0 : 2.0);
-    ASSERT_EQ(r.result.summary.status, SimulationStatus::completed) << r.result.summary.message;
-    double first = 0, last = 0;
-    for (std::size_t k = 0; k < r.e_max.size(); ++k) {
-      const double t = r.result.trace[k].t_s;
-      if (t <= 1.0) first = std::max(first, r.e_max[k]);
-      if (t >= 5.0) last = std::max(last, r.e_max[k]);
-    }
+    ASSERT_EQ(r.trace.result.summary.status, SimulationStatus::completed)
+        << r.trace.result.summary.message;
+    const auto [first, last] = puma::testing::first_and_last_second(r.trace);
     // The filter form (lagged q_dd, slower adaptation) only stays bounded and improves: its
     // last-second error is ~47 % of the first second's, not the 10 % of the exact form.
     EXPECT_LT(last, (ideal ? 0.1 : 1.0) * first)

@@ -42,9 +42,8 @@ TEST(AdaptiveSlotineLi, RegressorIsAqddrPlusChristoffelCqdrPlusG) {
 }
 
 struct AdaptiveRun {
-  SimulationResult result;
-  std::vector<double> V;      // along the trace
-  std::vector<double> e_max;  // max |q^d - q| along the trace
+  puma::testing::AdaptiveTrace trace;
+  std::vector<double> V;  // along the trace
 };
 
 AdaptiveRun run(double t_end) {
@@ -58,7 +57,7 @@ AdaptiveRun run(double t_end) {
   const SlotineLiAdaptiveController c(estimate, kPlanarFreeJoints, ref, g);
   const puma::testing::AdaptiveTrace trace =
       puma::testing::run_adaptive(puma::testing::planar_plant(truth), c, *ref, t_end);
-  AdaptiveRun out{.result = trace.result, .e_max = trace.e_max};
+  AdaptiveRun out{.trace = trace};
   for (std::size_t k = 0; k < trace.inputs.size(); ++k) {
     const JointVector r = c.sliding_variable(trace.inputs[k]);
     const ParameterVector& chi_err = trace.chi_error[k];
@@ -70,23 +69,17 @@ AdaptiveRun run(double t_end) {
 
 TEST(AdaptiveSlotineLi, LyapunovFunctionNeverIncreasesWithAnExactRegressor) {
   const AdaptiveRun r = run(2.0);
-  ASSERT_EQ(r.result.summary.status, SimulationStatus::completed) << r.result.summary.message;
-  double worst_increase = 0;
-  for (std::size_t k = 1; k < r.V.size(); ++k)
-    worst_increase = std::max(worst_increase, r.V[k] - r.V[k - 1]);
-  EXPECT_LE(worst_increase, 1e-9 * r.V.front());
+  ASSERT_EQ(r.trace.result.summary.status, SimulationStatus::completed)
+      << r.trace.result.summary.message;
+  EXPECT_LE(puma::testing::worst_increase(r.V), 1e-9 * r.V.front());
   EXPECT_LT(r.V.back(), r.V.front());  // and it does decrease (K_D r^T r > 0 along the run)
 }
 
 TEST(AdaptiveSlotineLi, TrackingErrorConvergesUnderTheHundredPercentModelError) {
   const AdaptiveRun r = run(6.0);
-  ASSERT_EQ(r.result.summary.status, SimulationStatus::completed) << r.result.summary.message;
-  double first = 0, last = 0;
-  for (std::size_t k = 0; k < r.e_max.size(); ++k) {
-    const double t = r.result.trace[k].t_s;
-    if (t <= 1.0) first = std::max(first, r.e_max[k]);
-    if (t >= 5.0) last = std::max(last, r.e_max[k]);
-  }
+  ASSERT_EQ(r.trace.result.summary.status, SimulationStatus::completed)
+      << r.trace.result.summary.message;
+  const auto [first, last] = puma::testing::first_and_last_second(r.trace);
   EXPECT_LT(last, 0.1 * first) << "first second " << first << " rad, last second " << last
                                << " rad";
 }

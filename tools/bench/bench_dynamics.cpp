@@ -81,13 +81,19 @@ void rne_ours(benchmark::State& state) {
               [&](int i) { return puma::inverse_dynamics(in.dm, in.q[i], in.qd[i], in.qdd[i]); });
 }
 
-void rne_kdl(benchmark::State& state) {
+// KDL's two Newton-Euler solvers map (q, q_dot, x) to y: ChainIdSolver_RNE x = q_dd to
+// y = tau, ChainFdSolver_RNE x = tau to y = q_dd.
+template <class Solver>
+void newton_euler_kdl(benchmark::State& state, const std::vector<KDL::JntArray>& x) {
   const Inputs& in = inputs();
-  KDL::ChainIdSolver_RNE solver(in.chain, in.gravity);
-  KDL::JntArray tau(puma::kDof);
-  time_cycled_kdl(state, tau.data.data(), [&](int i) {
-    return solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], in.qdd_kdl[i], in.no_wrenches, tau);
+  Solver solver(in.chain, in.gravity);
+  KDL::JntArray y(puma::kDof);
+  time_cycled_kdl(state, y.data.data(), [&](int i) {
+    return solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], x[i], in.no_wrenches, y);
   });
+}
+void rne_kdl(benchmark::State& state) {
+  newton_euler_kdl<KDL::ChainIdSolver_RNE>(state, inputs().qdd_kdl);
 }
 
 void mass_ours(benchmark::State& state) {
@@ -132,12 +138,7 @@ void fd_ours_with_friction(benchmark::State& state) {
 }
 
 void fd_kdl(benchmark::State& state) {
-  const Inputs& in = inputs();
-  KDL::ChainFdSolver_RNE solver(in.chain, in.gravity);
-  KDL::JntArray qdd(puma::kDof);
-  time_cycled_kdl(state, qdd.data.data(), [&](int i) {
-    return solver.CartToJnt(in.q_kdl[i], in.qd_kdl[i], in.tau_kdl[i], in.no_wrenches, qdd);
-  });
+  newton_euler_kdl<KDL::ChainFdSolver_RNE>(state, inputs().tau_kdl);
 }
 
 }  // namespace

@@ -79,6 +79,14 @@ TEST(IkSweepClassification, TheAnalyticSolverPassesAGenericPose) {
   EXPECT_LE(r.recovery_distance_rad, 1e-12);
 }
 
+// The first analytic solution that is (generating) or is not the configuration the pose was
+// made from, within 1e-6 rad; -1 when there is none.
+int solution_index(const Case& c, bool generating) {
+  for (int i = 0; i < c.analytic.unlimited.count; ++i)
+    if (matches(c.analytic.unlimited.solutions[i], c.pose.q_rad, 1e-6) == generating) return i;
+  return -1;
+}
+
 TEST(IkSweepClassification, AWrongSolutionIsCountedAsWrong) {
   Case c = solved(generic_q());
   c.analytic.unlimited.solutions[3].q_rad[1] += 0.1;  // its stored residual still says 0
@@ -96,9 +104,7 @@ TEST(IkSweepClassification, AWrongSolutionIsCountedAsWrong) {
 TEST(IkSweepClassification, ARemovedSolutionIsCountedAsMissing) {
   Case c = solved(generic_q());
   // Remove one that is not the generating configuration.
-  int victim = -1;
-  for (int i = 0; i < c.analytic.unlimited.count && victim < 0; ++i)
-    if (!matches(c.analytic.unlimited.solutions[i], c.pose.q_rad, 1e-6)) victim = i;
+  const int victim = solution_index(c, /*generating=*/false);
   ASSERT_GE(victim, 0);
   remove_solution(c.analytic.unlimited, victim);
   const PoseRecord r = classify(c);
@@ -115,9 +121,7 @@ TEST(IkSweepClassification, ARemovedSolutionIsCountedAsMissing) {
 
 TEST(IkSweepClassification, RemovingTheGeneratingSolutionIsNotRecovered) {
   Case c = solved(generic_q());
-  int own = -1;
-  for (int i = 0; i < c.analytic.unlimited.count && own < 0; ++i)
-    if (matches(c.analytic.unlimited.solutions[i], c.pose.q_rad, 1e-6)) own = i;
+  const int own = solution_index(c, /*generating=*/true);
   ASSERT_GE(own, 0);
   remove_solution(c.analytic.unlimited, own);
   const PoseRecord r = classify(c, false);

@@ -35,10 +35,8 @@ TEST(LyapunovCheckProgram, SmokeRunWritesItsFilesAndFindsNoViolation) {
 }
 
 TEST(LyapunovCheckProgram, JsonIsByteIdenticalForOneAndTwoThreads) {
-  std::vector<std::string> args = kSmall;
-  args.emplace_back("--quiet");
-  EXPECT_TRUE(
-      same_files_for_any_thread_count(LYAPUNOV_CHECK_BINARY, args, {"lyapunov_check.json"}));
+  EXPECT_TRUE(same_files_for_any_thread_count(LYAPUNOV_CHECK_BINARY, with(kSmall, {"--quiet"}),
+                                              {"lyapunov_check.json"}));
 }
 
 TEST(LyapunovCheckProgram, RefusesBadInputWithStatus2) {

@@ -12,14 +12,9 @@
 
 namespace {
 
-using namespace puma::testing;  // run_program, TempDir, slurp
+using namespace puma::testing;  // run_program, with, TempDir, slurp
 
 const std::vector<std::string> kSmall = {"--samples", "500", "--grid", "16"};
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
 
 TEST(NormalMobilityProgram, WritesItsFilesAndSummary) {
   const TempDir dir;

@@ -21,11 +21,6 @@ using namespace puma::testing;  // run_program, Outcome, TempDir, slurp, write_t
 const std::vector<std::string> kSmall = {"--samples", "300",         "--grid",
                                          "200",       "--tolerance", "1e-5"};
 
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 TEST(SingularityMapProgram, WritesItsFilesAndSummary) {
   const TempDir dir;
   const auto r = run_program(SINGULARITY_MAP_BINARY, with(kSmall, {"--out", dir.path().string()}));

@@ -288,22 +288,29 @@ TEST(ThesisClaimsProgram, AVariantsFolderWithoutManifestOrMissingIsBadInput) {
       << both.err;
 }
 
+// thesis_claims on the scenarios folder `scenarios`, writing under tmp/out: exit 2 and a message
+// naming `named`.
+::testing::AssertionResult refused_naming(const TempDir& tmp, const fs::path& scenarios,
+                                          const std::string& named) {
+  const Outcome r =
+      thesis_claims({"--scenarios", scenarios.string(), "--out", (tmp.path() / "out").string()});
+  if (r.exit_code != 2)
+    return ::testing::AssertionFailure() << "exit " << r.exit_code << "\n" << r.err;
+  if (r.err.find(named) == std::string::npos)
+    return ::testing::AssertionFailure() << "the message does not name " << named << ":\n" << r.err;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(ThesisClaimsProgram, AMissingScenarioFolderIsBadInput) {
   const TempDir tmp;
-  const Outcome r = thesis_claims(
-      {"--scenarios", (tmp.path() / "nowhere").string(), "--out", (tmp.path() / "out").string()});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
+  EXPECT_TRUE(refused_naming(tmp, tmp.path() / "nowhere", "nowhere"));
 }
 
 TEST(ThesisClaimsProgram, AMalformedScenarioIsBadInputNamingTheFile) {
   const TempDir tmp;
   fs::create_directories(tmp.path() / "scenarios");
   write_text(tmp.path() / "scenarios" / "broken_case.json", "{\"format\": \"puma560-scenario/1\",");
-  const Outcome r = thesis_claims(
-      {"--scenarios", (tmp.path() / "scenarios").string(), "--out", (tmp.path() / "out").string()});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("broken_case.json"), std::string::npos) << r.err;
+  EXPECT_TRUE(refused_naming(tmp, tmp.path() / "scenarios", "broken_case.json"));
 }
 
 // A scenario's "name" becomes the folder of its run under OUT: "../../x" or an absolute
