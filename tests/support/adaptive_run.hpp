@@ -25,7 +25,10 @@ inline DynamicModel frictionless_robot() {
 
 // `robot` in free space with joints 2, 3, 5 moving (thesis §3.3).
 inline SimulationModel planar_plant(const DynamicModel& robot) {
-  return {.robot = robot, .free_joints = kPlanarFreeJoints};
+  SimulationModel sm;
+  sm.robot = robot;
+  sm.free_joints = kPlanarFreeJoints;
+  return sm;
 }
 
 struct AdaptiveTrace {

@@ -27,7 +27,7 @@ enum class StandardOutput {
 };
 
 struct RunOptions {
-  std::filesystem::path cwd;                      // its working directory; empty: ours
+  std::filesystem::path cwd = {};                 // its working directory; empty: ours
   StandardOutput out = StandardOutput::captured;  // stderr is always captured
   long file_size_limit_bytes = -1;                // its RLIMIT_FSIZE (ulimit -f) when >= 0
 };

@@ -22,7 +22,7 @@ using puma::testing::frictionless_robot;
 
 struct AdaptiveRun {
   puma::testing::AdaptiveTrace trace;
-  std::vector<double> V, chi_error;  // V and |chi~| along the trace
+  std::vector<double> V = {}, chi_error = {};  // V and |chi~| along the trace
 };
 
 AdaptiveRun run(double t_end, bool ideal_sensor, double gamma_inverse = 20.0) {

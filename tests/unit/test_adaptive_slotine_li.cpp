@@ -43,7 +43,7 @@ TEST(AdaptiveSlotineLi, RegressorIsAqddrPlusChristoffelCqdrPlusG) {
 
 struct AdaptiveRun {
   puma::testing::AdaptiveTrace trace;
-  std::vector<double> V;  // along the trace
+  std::vector<double> V = {};  // along the trace
 };
 
 AdaptiveRun run(double t_end) {

@@ -76,7 +76,9 @@ ClosedLoop closed_loop(const HybridController& ctl, const DynamicModel& dm, cons
   in.q_rad = c.q;
   in.qd_rad_s = c.qd;
   in.state = state;
-  const SimulationModel sm{.robot = dm, .free_joints = c.free_joints};
+  SimulationModel sm;
+  sm.robot = dm;
+  sm.free_joints = c.free_joints;
   return {ctl.evaluate(in), plant_rates(sm, 0, c.q, c.qd, 0, 0, false, ctl.torque(in)).qdd_rad_s2};
 }
 
