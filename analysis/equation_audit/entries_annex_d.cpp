@@ -78,13 +78,14 @@ VectorXd wrist_task(const PlanarParameters& p, const PlanarJoints& q) {
   return VectorXd(planar_forward_kinematics(p, q));
 }
 
-}  // namespace
+// The tests of the planar forward kinematics against the 6-DOF model.
+std::vector<std::string> fk_tests() {
+  return {"PlanarForwardKinematics.PoseEqualsSixDofDhProductWithLockedJoints",
+          "PlanarForwardKinematics.WristCentreIsEqD2OfTheSixDofWristCentre"};
+}
 
-std::vector<AuditEntry> annex_d_entries() {
-  std::vector<AuditEntry> out;
-  const std::vector<std::string> fk_tests = {
-      "PlanarForwardKinematics.PoseEqualsSixDofDhProductWithLockedJoints",
-      "PlanarForwardKinematics.WristCentreIsEqD2OfTheSixDofWristCentre"};
+// Thesis Annex D.1, the forward geometric model of the planar arm, (D.1)-(D.3).
+void add_section_d_1_forward_geometric_model(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(D.1)", {"D.1"}, "0T6 at θ1 = θ4 = θ6 = 0");
     e.printed_text =
@@ -108,7 +109,7 @@ std::vector<AuditEntry> annex_d_entries() {
       const Pose X = link_frames(c.kinematics(0), embed_planar_joints(planar_q(s))).X_06();
       return flat(Eigen::Matrix<double, 3, 4>(X.matrix().topRows<3>()));
     };
-    e.tests = fk_tests;
+    e.tests = fk_tests();
     out.push_back(e);
   }
   {
@@ -125,7 +126,7 @@ std::vector<AuditEntry> annex_d_entries() {
     e.reference = [](const AuditContext& c, const AuditState& s) {
       return VectorXd(wrist_centre(c.kinematics(0), embed_planar_joints(planar_q(s))));
     };
-    e.tests = fk_tests;
+    e.tests = fk_tests();
     out.push_back(e);
   }
   {
@@ -152,6 +153,10 @@ std::vector<AuditEntry> annex_d_entries() {
     e.tests = {"PlanarForwardKinematics.TaskCoordinatesAreTheSixDofPoseProjectedOnTheArmPlane"};
     out.push_back(e);
   }
+}
+
+// Thesis Annex D.2, the inverse geometric model of the planar arm, (D.4)-(D.12).
+void add_section_d_2_inverse_geometric_model(std::vector<AuditEntry>& out) {
   {
     AuditEntry e =
         entry("(D.4)-(D.6)", {"D.4", "D.5", "D.6"}, "elbow equation of the planar model");
@@ -269,6 +274,11 @@ std::vector<AuditEntry> annex_d_entries() {
                "PlanarJacobian.EqualsRowsVxVzWyOfTheSixDofToolJacobian"};
     out.push_back(e);
   }
+}
+
+// Thesis Annex D.3, the forward kinematic model of the planar arm (the wrist Jacobian and its
+// derivative), (D.13)-(D.16).
+void add_section_d_3_forward_kinematic_model(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(D.13)-(D.15)", {"D.13", "D.14", "D.15"},
                          "second-order kinematics Ẍ = J_w θ̈ + J̇_w θ̇ (J̇_w = dJ_w/dt)");
@@ -309,6 +319,11 @@ std::vector<AuditEntry> annex_d_entries() {
     e.tests = {"PlanarJacobian.DerivativeEqualsFiniteDifferenceAlongThePathAndTheSixDofDerivative"};
     out.push_back(e);
   }
+}
+
+// Thesis Annex D.4, the inverse kinematic model of the planar arm (J_w^-1 and its singularity),
+// (D.17)-(D.19).
+void add_section_d_4_inverse_kinematic_model(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(D.17)", {"D.17"}, "closed-form inverse of J_w and det J_w");
     e.printed_text =
@@ -411,6 +426,16 @@ std::vector<AuditEntry> annex_d_entries() {
         "PlanarJacobian.DeterminantIsEqD19IndependentOfToolLengthAndEqualsTheSixDofElbowFactor"};
     out.push_back(e);
   }
+}
+
+}  // namespace
+
+std::vector<AuditEntry> annex_d_entries() {
+  std::vector<AuditEntry> out;
+  add_section_d_1_forward_geometric_model(out);
+  add_section_d_2_inverse_geometric_model(out);
+  add_section_d_3_forward_kinematic_model(out);
+  add_section_d_4_inverse_kinematic_model(out);
   return out;
 }
 

@@ -150,13 +150,14 @@ Eigen::Matrix<double, 6, 1> twist_fd(const KinematicParameters& k, const JointVe
   return V;
 }
 
-}  // namespace
+// The test of the library's closed form against the DH product.
+std::vector<std::string> dh_tests() {
+  return {"ForwardKinematics.ClosedFormEqualsDhProductAtRandomStates"};
+}
 
-std::vector<AuditEntry> chapter1_entries() {
-  std::vector<AuditEntry> out;
-  const std::vector<std::string> dh_tests = {
-      "ForwardKinematics.ClosedFormEqualsDhProductAtRandomStates"};
-
+// Thesis §1.3.1, the forward geometric model: the modified-DH link transforms, the tool
+// transform and the closed forms of 0T3, 3T6 and 0TE, (1.1)-(1.13).
+void add_section_1_3_1_forward_kinematics(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(1.2)", {"1.2"}, "modified-DH link transform T(i-1,i)");
     e.printed_text = "[[cθ, -sθ, 0, a], [sθ cα, cθ cα, -sα, -sα d], [sθ sα, cθ sα, cα, cα d]]";
@@ -186,7 +187,7 @@ std::vector<AuditEntry> chapter1_entries() {
       }
       return all;
     };
-    e.tests = dh_tests;
+    e.tests = dh_tests();
     out.push_back(e);
   }
   for (int i = 1; i <= 6; ++i) {
@@ -201,7 +202,7 @@ std::vector<AuditEntry> chapter1_entries() {
     e.reference = [i](const AuditContext& c, const AuditState& s) {
       return top3x4(dh_link_transform(c.kinematics(s.l6), i - 1, s.q(i - 1)).matrix());
     };
-    e.tests = dh_tests;
+    e.tests = dh_tests();
     out.push_back(e);
   }
   {
@@ -212,7 +213,7 @@ std::vector<AuditEntry> chapter1_entries() {
       const LinkFrames f = frames(c, s);
       return top3x4((f.X_06().inverse() * f.X_0E()).matrix());
     };
-    e.tests = dh_tests;
+    e.tests = dh_tests();
     out.push_back(e);
   }
   {
@@ -226,7 +227,7 @@ std::vector<AuditEntry> chapter1_entries() {
     e.reference = [](const AuditContext& c, const AuditState& s) {
       return top3x4(forward_kinematics_dh(c.kinematics(s.l6), s.q).matrix());
     };
-    e.tests = dh_tests;
+    e.tests = dh_tests();
     out.push_back(e);
   }
   {
@@ -240,7 +241,7 @@ std::vector<AuditEntry> chapter1_entries() {
     e.reference = [](const AuditContext& c, const AuditState& s) {
       return top3x4(X0(frames(c, s), 3));
     };
-    e.tests = dh_tests;
+    e.tests = dh_tests();
     out.push_back(e);
   }
   {
@@ -255,7 +256,7 @@ std::vector<AuditEntry> chapter1_entries() {
       const LinkFrames f = frames(c, s);
       return top3x4(X0(f, 3).inverse() * X0(f, 6));
     };
-    e.tests = dh_tests;
+    e.tests = dh_tests();
     out.push_back(e);
   }
   {
@@ -291,9 +292,13 @@ std::vector<AuditEntry> chapter1_entries() {
     e.reference = [](const AuditContext& c, const AuditState& s) {
       return top3x4(forward_kinematics_dh(c.kinematics(s.l6), s.q).matrix());
     };
-    e.tests = dh_tests;
+    e.tests = dh_tests();
     out.push_back(e);
   }
+}
+
+// Thesis §1.3.1, the Z-Y-Z Euler angles and the operational coordinates, (1.14)-(1.18).
+void add_section_1_3_1_euler_angles(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(1.14)", {"1.14"}, "rotation matrix of the Z-Y-Z Euler angles");
     e.printed_text =
@@ -351,6 +356,11 @@ std::vector<AuditEntry> chapter1_entries() {
   }
   out.push_back(definition("(1.18)", {"1.18"}, "operational coordinates X = (P, α, β, γ)",
                            "definition of X; used by (1.62)-(1.67)"));
+}
+
+// Thesis §1.3.2, the inverse geometric model: the wrist centre, 0T6 and 1T6, and the shoulder
+// equation, (1.19)-(1.27).
+void add_section_1_3_2_wrist_centre_and_shoulder_equation(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(1.19)-(1.21)", {"1.19", "1.20", "1.21"},
                          "tool point from the wrist centre and back");
@@ -383,7 +393,7 @@ std::vector<AuditEntry> chapter1_entries() {
     e.reference = [](const AuditContext& c, const AuditState& s) {
       return top3x4(forward_kinematics(c.kinematics(0), s.q).matrix());
     };
-    e.tests = dh_tests;
+    e.tests = dh_tests();
     out.push_back(e);
   }
   out.push_back(definition(
@@ -463,6 +473,11 @@ std::vector<AuditEntry> chapter1_entries() {
     e.tests = {"InverseKinematics.EverySolutionReproducesThePose"};
     out.push_back(e);
   }
+}
+
+// Thesis §1.3.2, the inverse geometric model: θ1 (two shoulder solutions) and θ3 (two elbow
+// solutions), (1.28)-(1.36).
+void add_section_1_3_2_theta1_and_theta3(std::vector<AuditEntry>& out) {
   out.push_back(definition("(1.28)", {"1.28"}, "polar coordinates of the wrist centre",
                            "definition: wx = ρ cos φ, wy = ρ sin φ"));
   {
@@ -583,6 +598,10 @@ std::vector<AuditEntry> chapter1_entries() {
                "InverseKinematics.BranchLabelsMatchTheGeometryOfEachSolution"};
     out.push_back(e);
   }
+}
+
+// Thesis §1.3.2, the inverse geometric model: θ2 and θ4 from [0T3]^-1 0T6 = 3T6, (1.37)-(1.46).
+void add_section_1_3_2_theta2_and_theta4(std::vector<AuditEntry>& out) {
   out.push_back(definition("(1.37)", {"1.37"}, "[0T3]^-1 0T6 = 3T6",
                            "identity; its content is checked in (1.38)"));
   {
@@ -686,6 +705,10 @@ std::vector<AuditEntry> chapter1_entries() {
     e.tests = {"InverseKinematics.EverySolutionReproducesThePose"};
     out.push_back(e);
   }
+}
+
+// Thesis §1.3.2, the inverse geometric model: θ5 from [0T4]^-1 0T6 = 4T6, (1.47)-(1.53).
+void add_section_1_3_2_theta5(std::vector<AuditEntry>& out) {
   out.push_back(definition("(1.47)", {"1.47"}, "[0T4]^-1 0T6 = 4T6",
                            "identity; its content is checked in (1.48)"));
   {
@@ -749,6 +772,11 @@ std::vector<AuditEntry> chapter1_entries() {
   out.push_back(definition("(1.52)-(1.53)", {"1.52", "1.53"},
                            "[0T5]^-1 0T6 = 5T6 and the block form of [0T5]^-1",
                            "identity and notation; the blocks are checked in (1.54)-(1.55)"));
+}
+
+// Thesis §1.3.2, the inverse geometric model: θ6 from [0T5]^-1 0T6 = 5T6 and the wrist-flip
+// partner, (1.54)-(1.59).
+void add_section_1_3_2_theta6_and_wrist_flip(std::vector<AuditEntry>& out) {
   {
     AuditEntry e =
         entry("(1.54)-(1.55)", {"1.54", "1.55"}, "rotation and position blocks of [0T5]^-1");
@@ -847,6 +875,11 @@ std::vector<AuditEntry> chapter1_entries() {
     e.tests = {"InverseKinematics.BranchLabelsMatchTheGeometryOfEachSolution"};
     out.push_back(e);
   }
+}
+
+// Thesis §1.3.3.1, the first-order kinematic model: the Jacobian, the shoulder singularity and the
+// Euler-angle rates, (1.60)-(1.63).
+void add_section_1_3_3_1_jacobian_singularities_and_euler_rates(std::vector<AuditEntry>& out) {
   out.push_back(definition("(1.60)-(1.61)", {"1.60", "1.61"}, "Ẋ = J(q) q̇, dX = J(q) dq",
                            "definitions of the Jacobian; its forms are checked in (1.62)-(1.72)"));
   {
@@ -927,6 +960,11 @@ std::vector<AuditEntry> chapter1_entries() {
     e.tests = {"EulerZyz.RateMatrixMapsAngleRatesToAngularVelocity"};
     out.push_back(e);
   }
+}
+
+// Thesis §1.3.3.1, the first-order kinematic model: the analytic, tool and wrist Jacobians,
+// (1.64)-(1.71).
+void add_section_1_3_3_1_analytic_and_wrist_jacobians(std::vector<AuditEntry>& out) {
   out.push_back(definition("(1.64)-(1.65)", {"1.64", "1.65"}, "Ẋ = J(θ) θ̇ and 0V_E = 0J_E θ̇",
                            "definitions of J and 0J_E"));
   {
@@ -1027,6 +1065,10 @@ std::vector<AuditEntry> chapter1_entries() {
   }
   out.push_back(definition("(1.71)", {"1.71"}, "0J_6 = [0J_6,1 ... 0J_6,6]",
                            "notation: the columns of (1.70) side by side"));
+}
+
+// Thesis §1.3.3.2, the second-order kinematic model, (1.72)-(1.73), and its remark.
+void add_section_1_3_3_2_second_order_kinematics(std::vector<AuditEntry>& out) {
   {
     AuditEntry e =
         entry("(1.72)", {"1.72"}, "second-order kinematics Ẍ = J q̈ + J̇ q̇ (J̇ = dJ/dt, (1.73))");
@@ -1061,6 +1103,10 @@ std::vector<AuditEntry> chapter1_entries() {
     e.failure_class = FailureClass::typo;
     out.push_back(e);
   }
+}
+
+// Thesis §1.3.4, the inverse kinematic model, (1.74)-(1.76).
+void add_section_1_3_4_inverse_kinematic_model(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(1.74)-(1.75)", {"1.74", "1.75"},
                          "inverse kinematic model q̇ = J^-1 Ẋ = J^+ Ẋ (regular square J)");
@@ -1132,6 +1178,23 @@ std::vector<AuditEntry> chapter1_entries() {
                "DifferentialInverse.PseudoInverseSatisfiesPenroseConditionsAtASingularity"};
     out.push_back(e);
   }
+}
+
+}  // namespace
+
+std::vector<AuditEntry> chapter1_entries() {
+  std::vector<AuditEntry> out;
+  add_section_1_3_1_forward_kinematics(out);
+  add_section_1_3_1_euler_angles(out);
+  add_section_1_3_2_wrist_centre_and_shoulder_equation(out);
+  add_section_1_3_2_theta1_and_theta3(out);
+  add_section_1_3_2_theta2_and_theta4(out);
+  add_section_1_3_2_theta5(out);
+  add_section_1_3_2_theta6_and_wrist_flip(out);
+  add_section_1_3_3_1_jacobian_singularities_and_euler_rates(out);
+  add_section_1_3_3_1_analytic_and_wrist_jacobians(out);
+  add_section_1_3_3_2_second_order_kinematics(out);
+  add_section_1_3_4_inverse_kinematic_model(out);
   return out;
 }
 

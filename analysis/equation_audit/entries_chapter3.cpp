@@ -184,13 +184,14 @@ Mat6 analytic_J(const KinematicParameters& k, const JointVector& q) {
   return analytic_jacobian(k, q).J;
 }
 
-}  // namespace
+// The tests of the library's planar task (lib/puma560/trajectory/planar_task.hpp).
+std::vector<std::string> planar_task_tests() {
+  return {"TrajectoryPlanarTask.OrientationFollowsEq32AndTheToolIsAlongTheInwardNormalInContact",
+          "TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
+}
 
-std::vector<AuditEntry> chapter3_entries() {
-  std::vector<AuditEntry> out;
-  const std::vector<std::string> planar_task_tests = {
-      "TrajectoryPlanarTask.OrientationFollowsEq32AndTheToolIsAlongTheInwardNormalInContact",
-      "TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
+// Thesis §3.3.2.1, the trajectory of the first phase (the free semicircle): (3.1)-(3.9).
+void add_section_3_3_2_1_semicircle_trajectory(std::vector<AuditEntry>& out) {
   // (3.1)-(3.2): against the library's planar task in phase 1.
   {
     AuditEntry e =
@@ -219,7 +220,7 @@ std::vector<AuditEntry> chapter3_entries() {
                                       x.cartesian.p_0E_m.z(),
                                       b + wrap(polar_angle_of_tool_axis(x.cartesian.R_0E) - b)));
     };
-    e.tests = planar_task_tests;
+    e.tests = planar_task_tests();
     out.push_back(e);
   }
   for (int k = 0; k < 3; ++k) {
@@ -332,32 +333,39 @@ std::vector<AuditEntry> chapter3_entries() {
         "TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
     out.push_back(e);
   }
-  // (3.10)-(3.13): the r profile of phase 2, starting at t_f1.
-  struct Slide {
-    double tf1, T2, t1, t2, r0, rf;
-  };
-  auto slide = [](const AuditState& s) {
-    return Slide{in(s.x(0), 1, 4),     in(s.x(1), 3, 8),       in(s.x(2), 0.2, 0.9),
-                 in(s.x(3), 0.3, 1.5), in(s.x(4), 0.05, 0.15), -in(s.x(4), 0.05, 0.15)};
-  };
-  auto lib_r = [slide](const AuditState& s, double t) {
-    const Slide d = slide(s);
-    const ProfileSample v = evaluate(bang_bang_profile(d.r0, d.rf, d.T2, d.t2, d.tf1), t);
-    return VectorXd(Vector3d(v.s, v.s_dot, v.s_ddot));
-  };
+}
+
+// (3.10)-(3.13): the r profile of phase 2, starting at t_f1.
+struct Slide {
+  double tf1, T2, t1, t2, r0, rf;
+};
+Slide slide(const AuditState& s) {
+  return Slide{in(s.x(0), 1, 4),     in(s.x(1), 3, 8),       in(s.x(2), 0.2, 0.9),
+               in(s.x(3), 0.3, 1.5), in(s.x(4), 0.05, 0.15), -in(s.x(4), 0.05, 0.15)};
+}
+// The library's r profile at t: (r, ṙ, r̈).
+VectorXd lib_r(const AuditState& s, double t) {
+  const Slide d = slide(s);
+  const ProfileSample v = evaluate(bang_bang_profile(d.r0, d.rf, d.T2, d.t2, d.tf1), t);
+  return VectorXd(Vector3d(v.s, v.s_dot, v.s_ddot));
+}
+
+// Thesis §3.3.2.2, the trajectory of the second phase: the bang-bang profile of r along the
+// diameter AB, (3.10)-(3.13).
+void add_section_3_3_2_2_slide_profile(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(3.10)", {"3.10"}, "bang-bang of r, acceleration phase");
     e.printed_text = "r = r0 - ½ ar (t - tf1)², ṙ = -ar (t - tf1), r̈ = -ar, for tf1 ≤ t ≤ t2";
     e.notation_note =
         "the interval must read tf1 ≤ t ≤ tf1 + t2 (t2 is a duration in (3.13), ar = vr/t2)";
-    e.printed = [slide](const AuditContext&, const AuditState& s) {
+    e.printed = [](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
       const double vr = -(d.rf - d.r0) / (d.T2 - d.t2), ar = vr / d.t2,
                    t = in(s.x(5), d.tf1, d.tf1 + d.t2);
       return VectorXd(
           Vector3d(d.r0 - 0.5 * ar * (t - d.tf1) * (t - d.tf1), -ar * (t - d.tf1), -ar));
     };
-    e.reference = [slide, lib_r](const AuditContext&, const AuditState& s) {
+    e.reference = [](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
       return lib_r(s, in(s.x(5), d.tf1, d.tf1 + d.t2));
     };
@@ -376,18 +384,18 @@ std::vector<AuditEntry> chapter3_entries() {
         "lib/puma560/trajectory uses "
         "the continuous form";
     e.failure_class = FailureClass::typo;
-    auto r = [slide](const AuditState& s, bool fixed) {
+    auto r = [](const AuditState& s, bool fixed) {
       const Slide d = slide(s);
       const double vr = -(d.rf - d.r0) / (d.T2 - d.t2),
                    t = in(s.x(5), d.tf1 + d.t2, d.tf1 + d.T2 - d.t2);
       return VectorXd(Vector3d(d.r0 - vr * (t - d.tf1 - (fixed ? d.t2 : d.t1) / 2), -vr, 0));
     };
-    e.accept = [slide](const AuditContext&, const AuditState& s) {
+    e.accept = [](const AuditContext&, const AuditState& s) {
       return std::abs(slide(s).t1 - slide(s).t2) > 0.05;
     };
     e.printed = [r](const AuditContext&, const AuditState& s) { return r(s, false); };
     e.corrected = [r](const AuditContext&, const AuditState& s) { return r(s, true); };
-    e.reference = [slide, lib_r](const AuditContext&, const AuditState& s) {
+    e.reference = [](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
       return lib_r(s, in(s.x(5), d.tf1 + d.t2, d.tf1 + d.T2 - d.t2));
     };
@@ -397,13 +405,13 @@ std::vector<AuditEntry> chapter3_entries() {
   {
     AuditEntry e = entry("(3.12)", {"3.12"}, "bang-bang of r, deceleration phase");
     e.printed_text = "r = rf + ½ ar (t - tf2)², ṙ = ar (t - tf2), r̈ = ar";
-    e.printed = [slide](const AuditContext&, const AuditState& s) {
+    e.printed = [](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
       const double tf2 = d.tf1 + d.T2, vr = -(d.rf - d.r0) / (d.T2 - d.t2), ar = vr / d.t2,
                    t = in(s.x(5), tf2 - d.t2, tf2);
       return VectorXd(Vector3d(d.rf + 0.5 * ar * (t - tf2) * (t - tf2), ar * (t - tf2), ar));
     };
-    e.reference = [slide, lib_r](const AuditContext&, const AuditState& s) {
+    e.reference = [](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
       return lib_r(s, in(s.x(5), d.tf1 + d.T2 - d.t2, d.tf1 + d.T2));
     };
@@ -420,14 +428,14 @@ std::vector<AuditEntry> chapter3_entries() {
         "the "
         "phase duration";
     e.failure_class = FailureClass::typo;
-    auto v = [slide](const AuditState& s, bool fixed) {
+    auto v = [](const AuditState& s, bool fixed) {
       const Slide d = slide(s);
       const double T = fixed ? d.T2 : d.tf1 + d.T2, vr = -(d.rf - d.r0) / (T - d.t2);
       return VectorXd(Eigen::Vector2d(vr, vr / d.t2));
     };
     e.printed = [v](const AuditContext&, const AuditState& s) { return v(s, false); };
     e.corrected = [v](const AuditContext&, const AuditState& s) { return v(s, true); };
-    e.reference = [slide](const AuditContext&, const AuditState& s) {
+    e.reference = [](const AuditContext&, const AuditState& s) {
       const Slide d = slide(s);
       const BangBangProfile b = bang_bang_profile(d.r0, d.rf, d.T2, d.t2, d.tf1);
       return VectorXd(Eigen::Vector2d(-b.cruise_rate, -b.acceleration));
@@ -435,6 +443,11 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"TrajectoryBangBang.MatchesThesisEq310To313ShiftedToThePhaseStart"};
     out.push_back(e);
   }
+}
+
+// Thesis §3.3.2.2, the trajectory of the second phase: the pose on AB and its rates,
+// (3.14)-(3.16).
+void add_section_3_3_2_2_slide_pose(std::vector<AuditEntry>& out) {
   {
     AuditEntry e =
         entry("(3.14)", {"3.14"}, "position and orientation on the diameter AB (phase 2)");
@@ -460,7 +473,7 @@ std::vector<AuditEntry> chapter3_entries() {
                                       x.cartesian.p_0E_m.z(),
                                       b + wrap(polar_angle_of_tool_axis(x.cartesian.R_0E) - b)));
     };
-    e.tests = planar_task_tests;
+    e.tests = planar_task_tests();
     out.push_back(e);
   }
   for (int second = 0; second < 2; ++second) {
@@ -474,14 +487,14 @@ std::vector<AuditEntry> chapter3_entries() {
       e.reading_note = "the extraction labels the system both (11.8) and (3.16)";
       e.failure_class = FailureClass::typo;
     }
-    auto time = [slide](const AuditState& s) {
+    auto time = [](const AuditState& s) {
       const Slide d = slide(s);
       const int k = s.x(9) < -0.33 ? 0 : s.x(9) < 0.33 ? 1 : 2;
       return k == 0   ? in(s.x(10), d.tf1 + 0.01, d.tf1 + d.t2 - 0.01)
              : k == 1 ? in(s.x(10), d.tf1 + d.t2 + 0.01, d.tf1 + d.T2 - d.t2 - 0.01)
                       : in(s.x(10), d.tf1 + d.T2 - d.t2 + 0.01, d.tf1 + d.T2 - 0.01);
     };
-    auto rates = [slide, time, lib_r, second](const AuditState& s, bool fixed) {
+    auto rates = [time, second](const AuditState& s, bool fixed) {
       const VectorXd r = lib_r(s, time(s));
       const double b0 = in(s.x(11), -0.6, 0.6), d = second && fixed ? r(2) : r(1);
       return VectorXd(Eigen::Vector4d(d * std::cos(b0), 0, d * std::sin(b0), 0));
@@ -489,7 +502,7 @@ std::vector<AuditEntry> chapter3_entries() {
     e.printed = [rates](const AuditContext&, const AuditState& s) { return rates(s, false); };
     if (second)
       e.corrected = [rates](const AuditContext&, const AuditState& s) { return rates(s, true); };
-    e.reference = [time, lib_r, second](const AuditContext&, const AuditState& s) {
+    e.reference = [time, second](const AuditContext&, const AuditState& s) {
       const double b0 = in(s.x(11), -0.6, 0.6), t0 = time(s);
       auto f = [&](double t) {
         const double r = lib_r(s, t0 + t)(0);
@@ -503,7 +516,11 @@ std::vector<AuditEntry> chapter3_entries() {
         "TrajectoryPlanarTask.VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular"};
     out.push_back(e);
   }
-  // ---- DNL/PID ----
+}
+
+// Thesis §3.3.3.1, the DNL/PID hybrid law on the planar model: the task-space dynamics, the DNL
+// position law, its error equation and gains, (3.17)-(3.24).
+void add_section_3_3_3_1_dnl_position_law(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(3.17)", {"3.17"}, "the robot's dynamics in task space (planar model)");
     e.printed_text = "Γ = A J^-1 (Ẍ - J̇ q̇) + H + J^T F_e";
@@ -630,8 +647,14 @@ std::vector<AuditEntry> chapter3_entries() {
         "definition (printed with the label (2.24)); its effect is audited in (3.25)-(3.26)");
     out.push_back(e);
   }
-  // Model error: Â = (1 + x) A, Ĥ = (1 + x) H (every inertial parameter scaled, SPEC.md).
-  auto model_error = [](const AuditState& s) { return in(s.x(23), 0.2, 1.0); };
+}
+
+// Model error: Â = (1 + x) A, Ĥ = (1 + x) H (every inertial parameter scaled, SPEC.md).
+double model_error(const AuditState& s) { return in(s.x(23), 0.2, 1.0); }
+
+// Thesis §3.3.3.1, the DNL/PID hybrid law: its error under model error, the gain rule and the PID
+// force law, (3.25)-(3.29).
+void add_section_3_3_3_1_dnl_model_error_and_force_law(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(3.25)", {"3.25"},
                          "closed-loop error of the DNL law with model error (free motion)");
@@ -644,7 +667,7 @@ std::vector<AuditEntry> chapter3_entries() {
         "uses the corrected form";
     e.failure_class = FailureClass::typo;
     e.accept = planar_regular;
-    auto run = [model_error](const AuditContext& c, const AuditState& s, int which) {
+    auto run = [](const AuditContext& c, const AuditState& s, int which) {
       const Planar m = planar(c, s);
       const Reference r = reference_of(m, s);
       const double x = model_error(s);
@@ -678,7 +701,7 @@ std::vector<AuditEntry> chapter3_entries() {
       s.qd.setZero();
       return planar(c, s);
     };
-    e.printed = [state, model_error](const AuditContext& c, const AuditState& s) {
+    e.printed = [state](const AuditContext& c, const AuditState& s) {
       const Planar m = state(c, s);
       const Reference r = reference_of(m, s);
       const double x = model_error(s);
@@ -686,7 +709,7 @@ std::vector<AuditEntry> chapter3_entries() {
       return VectorXd(r.Kp.inverse() * m.J * ((1 + x) * m.A).inverse() *
                       ((m.A - (1 + x) * m.A) * m.J.inverse() * qdd + m.g - (1 + x) * m.g));
     };
-    e.reference = [state, model_error](const AuditContext& c, const AuditState& s) {
+    e.reference = [state](const AuditContext& c, const AuditState& s) {
       // The error e for which the DNL law holds the model at rest: Â J^-1 Kp e + ĝ = g.
       const Planar m = state(c, s);
       const Reference r = reference_of(m, s);
@@ -733,7 +756,10 @@ std::vector<AuditEntry> chapter3_entries() {
   }
   out.push_back(
       definition("(3.29)", {"3.29"}, "Γ = Γ_p + Γ_F", "definition of the applied torque"));
-  // ---- planar compliance frame ----
+}
+
+// Thesis §3.3.3.1, the planar compliance frame: coordinates, rates and Jacobian, (3.30)-(3.36).
+void add_section_3_3_3_1_planar_compliance_frame(std::vector<AuditEntry>& out) {
   auto Rc = [](double b) {
     Matrix3d R;
     R << -std::sin(b), -std::cos(b), 0, std::cos(b), -std::sin(b), 0, 0, 0, 1;
@@ -824,6 +850,10 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"PlanarJacobian.DerivativeEqualsFiniteDifferenceAlongThePathAndTheSixDofDerivative"};
     out.push_back(e);
   }
+}
+
+// Thesis §3.3.3.1, the entries of J̇ printed after (3.37).
+void add_section_3_3_3_1_printed_jacobian_derivative(std::vector<AuditEntry>& out) {
   // The printed J̇ entries after (3.37).
   auto printed_Jdot = [](const PlanarParameters& p, const PlanarJoints& q, const PlanarJoints& qd,
                          bool fix22, bool fix_tool) {
@@ -896,13 +926,20 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"PlanarJacobian.PrintedEq337DerivativeIsWrongWithATool"};
     out.push_back(e);
   }
-  // ---- passive (Slotine-Li) law in joint space, (3.38)-(3.50) ----
-  struct JointRef {
-    Vector3d qd_des, qd_dot, qd_ddot;
-  };
-  auto joint_ref = [](const Planar& m, const AuditState& s) {
-    return JointRef{m.q + 0.1 * s.x.segment<3>(0), 0.5 * s.x.segment<3>(3), 2 * s.x.segment<3>(6)};
-  };
+}
+
+// The passive (Slotine-Li) law in joint space, (3.38)-(3.50): the desired joint motion read
+// from x.
+struct JointRef {
+  Vector3d qd_des, qd_dot, qd_ddot;
+};
+JointRef joint_ref(const Planar& m, const AuditState& s) {
+  return JointRef{m.q + 0.1 * s.x.segment<3>(0), 0.5 * s.x.segment<3>(3), 2 * s.x.segment<3>(6)};
+}
+
+// Thesis §3.3.3.2, the passive (Slotine-Li) law in joint space on the planar model: the law, its
+// reference velocity, closed loop and Lyapunov function, (3.38)-(3.46).
+void add_section_3_3_3_2_passive_law(std::vector<AuditEntry>& out) {
   out.push_back(definition("(3.38)", {"3.38"}, "passive law Γ = A v̇ + C v + g - K_D (θ̇ - v)",
                            "definition of the law; its closed loop is audited in (3.43)-(3.45)"));
   {
@@ -924,14 +961,14 @@ std::vector<AuditEntry> chapter3_entries() {
   {
     AuditEntry e = entry("(3.41)-(3.42)", {"3.41", "3.42"}, "v̇ and the sliding variable r");
     e.printed_text = "v̇ = θ̈^d - Λ (θ̇ - θ̇^d);  r = θ̇ - v = ė + Λ e";
-    e.printed = [joint_ref](const AuditContext& c, const AuditState& s) {
+    e.printed = [](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
       const Reference g = reference_of(m, s);
       const JointRef r = joint_ref(m, s);
       const Vector3d e_ = m.q - r.qd_des, e_dot = m.qd - r.qd_dot;
       return join({VectorXd(r.qd_ddot - g.Lambda * e_dot), VectorXd(e_dot + g.Lambda * e_)});
     };
-    e.reference = [joint_ref](const AuditContext& c, const AuditState& s) {
+    e.reference = [](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
       const Reference g = reference_of(m, s);
       const JointRef r = joint_ref(m, s);
@@ -950,7 +987,7 @@ std::vector<AuditEntry> chapter3_entries() {
   struct PassiveLoop {
     Vector3d qdd, v, v_dot, r;
   };
-  auto passive_loop = [joint_ref](const Planar& m, const Reference& g, const AuditState& s) {
+  auto passive_loop = [](const Planar& m, const Reference& g, const AuditState& s) {
     const JointRef rf = joint_ref(m, s);
     PassiveLoop L;
     L.v = rf.qd_dot - g.Lambda * (m.q - rf.qd_des);
@@ -1017,12 +1054,17 @@ std::vector<AuditEntry> chapter3_entries() {
   }
   out.push_back(definition("(3.46)", {"3.46"}, "ė + Λ e = 0 once r = 0",
                            "consequence of (3.42) with r = 0; no further numeric content"));
+}
+
+// Thesis §3.3.3.2, the passive law with the estimates Â, Ĉ, ĝ: its closed loop and steady-state
+// error, (3.47)-(3.49).
+void add_section_3_3_3_2_passive_law_with_model_error(std::vector<AuditEntry>& out) {
   out.push_back(definition("(3.47)", {"3.47"}, "passive law with the estimates Â, Ĉ, ĝ",
                            "definition; its closed loop is audited in (3.48)-(3.49)"));
   {
     AuditEntry e = entry("(3.48)", {"3.48"}, "closed loop of the passive law with model error");
     e.printed_text = "-Â ë - (Â Λ + Ĉ + K_D) ė - (Ĉ + K_D) Λ e = (A - Â) θ̈ + (C - Ĉ) θ̇ + (g - ĝ)";
-    e.printed = [joint_ref, model_error](const AuditContext& c, const AuditState& s) {
+    e.printed = [](const AuditContext& c, const AuditState& s) {
       const Planar m = planar(c, s);
       const Reference g = reference_of(m, s);
       const JointRef rf = joint_ref(m, s);
@@ -1047,7 +1089,7 @@ std::vector<AuditEntry> chapter3_entries() {
         entry("(3.49)", {"3.49"},
               "steady-state passive error under model error (at rest, constant reference)");
     e.printed_text = "e_p = -[(Ĉ + K_D) Λ]^-1 [(A - Â) θ̈ + (C - Ĉ) θ̇ + (g - ĝ)]";
-    e.printed = [model_error](const AuditContext& c, const AuditState& s) {
+    e.printed = [](const AuditContext& c, const AuditState& s) {
       AuditState r = s;
       r.qd.setZero();
       const Planar m = planar(c, r);
@@ -1056,7 +1098,7 @@ std::vector<AuditEntry> chapter3_entries() {
       return VectorXd(-((1 + x) * m.C + g.KD).operator*(g.Lambda).inverse() *
                       (m.g - (1 + x) * m.g));
     };
-    e.reference = [model_error](const AuditContext& c, const AuditState& s) {
+    e.reference = [](const AuditContext& c, const AuditState& s) {
       // e = θ - θ^d holding the model at rest under (3.47) with a constant reference: ĝ + K_D Λ
       // e... solved directly.
       AuditState r = s;
@@ -1071,6 +1113,10 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"HybridControl.PassiveSteadyStateErrorUnderModelErrorMatches349"};
     out.push_back(e);
   }
+}
+
+// Thesis §3.3.3.2, the passive/PID hybrid law in contact, (3.50)-(3.53).
+void add_section_3_3_3_2_passive_law_in_contact(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(3.50)", {"3.50"}, "the robot's dynamics in contact (planar model)");
     e.printed_text = "Γ = A θ̈ + C θ̇ + g + J^T F";
@@ -1167,7 +1213,10 @@ std::vector<AuditEntry> chapter3_entries() {
                "HybridControl.PassiveReferenceAccelerationIsTheDerivativeOfTheReferenceVelocity"};
     out.push_back(e);
   }
-  // ---- sphere task ----
+}
+
+// Thesis §3.4.2.1, the path of the 3-D task on the sphere, (3.54)-(3.55).
+void add_section_3_4_2_1_sphere_path(std::vector<AuditEntry>& out) {
   {
     AuditEntry e =
         entry("(3.54)", {"3.54"}, "tool position on the sphere in spherical coordinates");
@@ -1214,6 +1263,10 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"TrajectorySphereTask.Eq355EulerAnglesAreTheCanonicalTriple"};
     out.push_back(e);
   }
+}
+
+// Thesis §3.4.3.1, the 3-D compliance frame: pose, twist and Euler rates, (3.56)-(3.61).
+void add_section_3_4_3_1_compliance_frame_pose_and_rates(std::vector<AuditEntry>& out) {
   out.push_back(
       definition("(3.56)-(3.57)", {"3.56", "3.57"},
                  "compliance-frame pose (R_c0 p, Euler(R_c0 R_0E)) and twist diag(R_c0, R_c0) V",
@@ -1311,6 +1364,10 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"HybridControl.DnlExactModelErrorFollowsTheSecondOrderEquation"};
     out.push_back(e);
   }
+}
+
+// Thesis §3.4.3.1, the 3-D compliance frame: its Jacobian J_c and J̇_c, (3.62)-(3.65).
+void add_section_3_4_3_1_compliance_frame_jacobian(std::vector<AuditEntry>& out) {
   {
     AuditEntry e = entry("(3.62)-(3.63)", {"3.62", "3.63"},
                          "compliance-frame Jacobian J_c = diag(cR0, cE^-1 cR0 0E) J");
@@ -1423,6 +1480,25 @@ std::vector<AuditEntry> chapter3_entries() {
     e.tests = {"HybridControl.DnlExactModelErrorFollowsTheSecondOrderEquation"};
     out.push_back(e);
   }
+}
+
+}  // namespace
+
+std::vector<AuditEntry> chapter3_entries() {
+  std::vector<AuditEntry> out;
+  add_section_3_3_2_1_semicircle_trajectory(out);
+  add_section_3_3_2_2_slide_profile(out);
+  add_section_3_3_2_2_slide_pose(out);
+  add_section_3_3_3_1_dnl_position_law(out);
+  add_section_3_3_3_1_dnl_model_error_and_force_law(out);
+  add_section_3_3_3_1_planar_compliance_frame(out);
+  add_section_3_3_3_1_printed_jacobian_derivative(out);
+  add_section_3_3_3_2_passive_law(out);
+  add_section_3_3_3_2_passive_law_with_model_error(out);
+  add_section_3_3_3_2_passive_law_in_contact(out);
+  add_section_3_4_2_1_sphere_path(out);
+  add_section_3_4_3_1_compliance_frame_pose_and_rates(out);
+  add_section_3_4_3_1_compliance_frame_jacobian(out);
   return out;
 }
 
