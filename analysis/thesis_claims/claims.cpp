@@ -91,10 +91,11 @@ bool reached(const ExperimentFacts& f, double t_s) noexcept {
   return f.status == "completed" || f.reached_s >= t_s;
 }
 
-ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torque_limits_N_m,
-                              const ExperimentSummary& summary,
-                              const std::vector<ExperimentRow>& rows, const Criteria& criteria) {
-  ExperimentFacts f;
+namespace {
+
+// What was run: the scenario's task, controller, model error, planned times and events.
+void describe_scenario(ExperimentFacts& f, const Scenario& scenario,
+                       const std::vector<EventSpec>& events) {
   f.name = scenario.name;
   f.task = scenario.task_kind() == TaskKind::planar ? "planar" : "sphere";
   f.controller = scenario.controller.type;
@@ -110,14 +111,17 @@ ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torqu
   f.contact_mode_start_s = scenario.task_kind() == TaskKind::planar
                                ? std::get<PlanarTaskParameters>(scenario.task).free_duration_s
                                : std::get<SphereTaskParameters>(scenario.task).approach_duration_s;
-  const std::vector<EventSpec> events = environment_events(scenario);
   for (const EventSpec& e : events) {
     if (e.kind == "stiffness step")
       f.has_stiffness_steps = true;
     else
       f.has_disturbance = true;
   }
+}
 
+// How the run ended, and the library's per-phase summary: the free phase's errors, the contact
+// onset and the joint-limit margins.
+void copy_summary(ExperimentFacts& f, const ExperimentSummary& summary) {
   f.status = to_string(summary.simulation.status);
   f.reached_s = summary.simulation.end_time_s;
   f.message = summary.simulation.message;
@@ -143,7 +147,14 @@ ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torqu
     }
   }
   if (!std::isfinite(f.min_joint_limit_margin_rad)) f.min_joint_limit_margin_rad = 0;
+}
 
+// One pass over the rows: the desired speed of the free phase, the torques against their limits,
+// and the force, tangential and rotation errors of the hybrid phase (whole, settled, and away
+// from the environment events).
+void scan_rows(ExperimentFacts& f, const JointVector& torque_limits_N_m,
+               const std::vector<ExperimentRow>& rows, const std::vector<EventSpec>& events,
+               const Criteria& criteria) {
   const bool onset = f.onset_time_s >= 0;
   f.settled_from_s =
       onset ? f.onset_time_s + criteria.settle_window_s : std::numeric_limits<double>::infinity();
@@ -218,8 +229,12 @@ ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torqu
   if (contact_samples > 0) f.whole_rms_force_error_N = std::sqrt(sum_f2 / contact_samples);
   if (f.settled_samples > 0)
     f.settled_rms_force_error_N = std::sqrt(sum_f2_settled / f.settled_samples);
+}
 
-  // Responses to the environment events that fall in the hybrid phase.
+// The force responses to the environment events that fall in the hybrid phase: the peak error
+// in the event's window and the time to recover within the tolerance.
+void add_event_responses(ExperimentFacts& f, const std::vector<ExperimentRow>& rows,
+                         const std::vector<EventSpec>& events, const Criteria& criteria) {
   const double tolerance = criteria.force_tolerance_fraction * f.F_desired_N;
   for (std::size_t i = 0; i < events.size(); ++i) {
     const EventSpec& e = events[i];
@@ -254,6 +269,19 @@ ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torqu
     if (!exceeded) er.recovery_s = 0;
     f.events.push_back(er);
   }
+}
+
+}  // namespace
+
+ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torque_limits_N_m,
+                              const ExperimentSummary& summary,
+                              const std::vector<ExperimentRow>& rows, const Criteria& criteria) {
+  ExperimentFacts f;
+  const std::vector<EventSpec> events = environment_events(scenario);
+  describe_scenario(f, scenario, events);
+  copy_summary(f, summary);
+  scan_rows(f, torque_limits_N_m, rows, events, criteria);
+  add_event_responses(f, rows, events, criteria);
   return f;
 }
 

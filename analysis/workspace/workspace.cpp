@@ -194,303 +194,386 @@ std::vector<Level> area_levels(const std::vector<Eigen::Vector2d>& points,
   return levels;
 }
 
-Result run_workspace(const KinematicParameters& p_model, const Options& o,
-                     const Progress& progress) {
-  validate(o);
-  KinematicParameters p = p_model;
-  p.tool_length_m = o.tool_length_m;
-  Result result;
-  result.options = o;
-  const std::vector<std::size_t> sizes = level_sizes(o.samples, o.levels);
-  const std::size_t n_max = sizes.back();
-  const JointBox limits = joint_limit_box(p), free_arm = free_arm_box(p);
-  const Annulus annulus = planar_wrist_annulus(p);
-  const double o_m = p.shoulder_offset_m();
-  const double rho_max = std::hypot(annulus.outer_m, o_m);  // farthest wrist centre from z0
-  const int nr = o.reference_intervals;
-  const std::string limits_text = "joint limits of the model";
+namespace {
 
-  // ---- 3-D: wrist centre under the limits, with joints 1-3 free, and the tool point ----
-  {
-    const std::vector<Eigen::Vector3d> pts =
-        sample_wrist_centres(p, limits, o.seed, Stream::wrist, n_max, o.threads);
-    Solid s;
-    s.study.name = "wrist_centre";
-    s.study.description = "wrist centre p_0W, q uniform in the " + limits_text;
-    s.study.unit = "m^3";
-    s.study.alpha_m = o.alpha_3d_m;
-    if (progress) progress("wrist-centre volume reference (quadrature)", 0, 1);
-    s.study.reference = wrist_volume_reference(p, limits, std::max(16, nr / 4), nr, o.threads);
-    s.study.reference_method =
-        "quadrature: horizontal slices int X M(X) dX (exact arcs of theta1, closed-form planar "
-        "IK membership), " +
-        std::to_string(std::max(16, nr / 4)) + " x " + std::to_string(nr) + " midpoint cells";
-    // Monte Carlo: candidates uniform in the box |x|, |y| <= rho_max, |z| <= R, kept when the
-    // analytic inverse kinematics reaches them with joints 1-3 inside the limits.
-    const KinematicParameters wrist = wrist_centre_parameters(p, limits);
-    std::vector<char> hit(n_max);
-    parallel_for(
-        0, n_max, o.threads,
-        [&](std::size_t i) {
-          SplitMix64 g = sample_generator(o.seed, Stream::monte_carlo, i);
-          const Eigen::Vector3d c(rho_max * (2 * g.uniform() - 1), rho_max * (2 * g.uniform() - 1),
-                                  annulus.outer_m * (2 * g.uniform() - 1));
-          hit[i] = wrist_centre_reachable(wrist, c) ? 1 : 0;
-        },
-        stage(progress, "wrist-centre Monte-Carlo volume (IK)"));
-    std::size_t hits = 0;
-    for (const char h : hit) hits += static_cast<std::size_t>(h);
-    const double box_volume = 4 * rho_max * rho_max * 2 * annulus.outer_m;
-    const double f = static_cast<double>(hits) / static_cast<double>(n_max);
-    s.study.monte_carlo = f * box_volume;
-    s.study.monte_carlo_stderr = box_volume * std::sqrt(f * (1 - f) / static_cast<double>(n_max));
-    if (progress) progress("wrist-centre alpha shapes", 0, 1);
-    s.study.levels =
-        volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
-    result.solids.push_back(std::move(s));
-  }
-  {
-    const std::vector<Eigen::Vector3d> pts =
-        sample_wrist_centres(p, free_arm, o.seed, Stream::wrist_free, n_max, o.threads);
-    Solid s;
-    s.study.name = "wrist_centre_free_arm";
-    s.study.description = "wrist centre p_0W, joints 1-3 uniform over the full circle (no limits)";
-    s.study.unit = "m^3";
-    s.study.alpha_m = o.alpha_3d_m;
-    s.study.reference = free_arm_wrist_volume(p);
-    s.study.reference_method =
-        "analytic: 4 pi/3 (R^3 - r^3), R = a2 + sqrt(a3^2 + d4^2), r = |a2 - sqrt(a3^2 + d4^2)|";
-    if (progress) progress("free-arm wrist-centre alpha shapes", 0, 1);
-    s.study.levels =
-        volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
-    result.solids.push_back(std::move(s));
-  }
-  {
-    const std::vector<Eigen::Vector3d> pts =
-        sample_tool_points(p, limits, o.seed, Stream::tool, n_max, o.threads);
-    Solid s;
-    s.study.name = "tool";
-    s.study.description =
-        "tool point p_0E (l6 = " + number(o.tool_length_m) + " m), q uniform in the " + limits_text;
-    s.study.unit = "m^3";
-    s.study.alpha_m = o.alpha_3d_m;
-    s.study.reference_method = "none (no closed form with the wrist limits)";
-    if (progress) progress("tool-point alpha shapes", 0, 1);
-    s.study.levels =
-        volume_levels(pts, sizes, sizes, o.alpha_3d_m, std::nullopt, &s.finest, o.meshes);
-    result.solids.push_back(std::move(s));
-  }
+// What the studies of one run share: the model with the tool of the options, the level sizes
+// (N, 4N, ...), the joint boxes, and the extent of the wrist-centre workspace.
+struct Setup {
+  KinematicParameters p;
+  std::vector<std::size_t> sizes;
+  std::size_t n_max = 0;  // the finest level's sample count
+  JointBox limits, free_arm;
+  Annulus annulus;     // the planar wrist centre of the free arm (about the shoulder point)
+  double o_m = 0;      // shoulder offset d2 + d3 [m]
+  double rho_max = 0;  // farthest wrist centre from z0 [m]
+  int nr = 0;          // reference quadrature intervals
+  std::string limits_text = "joint limits of the model";
+};
 
-  // ---- 2-D: the arm plane, free and under the limits ----
-  for (const bool free : {true, false}) {
-    const JointBox& box = free ? free_arm : limits;
-    const std::vector<Eigen::Vector2d> pts = sample_arm_plane(
-        p, box, o.seed, free ? Stream::arm_plane_free : Stream::arm_plane, n_max, o.threads);
-    Section s;
-    s.plane = "arm plane y0 = d2 + d3 (theta1 = 0)";
-    s.axes[0] = "x1 = x0 (m)";
-    s.axes[1] = "z0 (m)";
-    s.study.name = free ? "arm_plane_free" : "arm_plane";
-    s.study.description =
-        free ? "planar wrist centre, theta2 and theta3 uniform over the full circle"
-             : "planar wrist centre, theta2 and theta3 uniform in the " + limits_text;
-    s.study.unit = "m^2";
-    s.study.alpha_m = o.alpha_2d_m;
-    if (free) {
-      s.annulus = annulus;
-      s.study.reference = annulus.area_m2();
-      s.study.reference_method = "analytic: annulus pi (R^2 - r^2) about the shoulder point";
-      double lo = std::numeric_limits<double>::infinity(), hi = 0;
-      for (const Eigen::Vector2d& x : pts) {
-        lo = std::min(lo, x.norm());
-        hi = std::max(hi, x.norm());
-      }
-      s.min_radius_m = lo;
-      s.max_radius_m = hi;
-    } else {
-      s.study.reference = arm_plane_area_reference(p, box, 256 * nr);
-      s.study.reference_method =
-          "quadrature: int r m(r) dr, m(r) exact (arcs of theta2 per elbow solution), " +
-          std::to_string(256 * nr) + " midpoint intervals";
+Setup make_setup(const KinematicParameters& p_model, const Options& o) {
+  Setup w;
+  w.p = p_model;
+  w.p.tool_length_m = o.tool_length_m;
+  w.sizes = level_sizes(o.samples, o.levels);
+  w.n_max = w.sizes.back();
+  w.limits = joint_limit_box(w.p);
+  w.free_arm = free_arm_box(w.p);
+  w.annulus = planar_wrist_annulus(w.p);
+  w.o_m = w.p.shoulder_offset_m();
+  w.rho_max = std::hypot(w.annulus.outer_m, w.o_m);
+  w.nr = o.reference_intervals;
+  return w;
+}
+
+// 3-D: the wrist centre under the joint limits (joints 1-3 inside them): alpha shapes, the
+// quadrature reference and a Monte-Carlo estimate by the analytic inverse kinematics.
+Solid wrist_centre_solid(const Setup& w, const Options& o, const Progress& progress) {
+  const KinematicParameters& p = w.p;
+  const JointBox& limits = w.limits;
+  const Annulus& annulus = w.annulus;
+  const double rho_max = w.rho_max;
+  const int nr = w.nr;
+  const std::size_t n_max = w.n_max;
+  const std::vector<std::size_t>& sizes = w.sizes;
+  const std::string& limits_text = w.limits_text;
+  const std::vector<Eigen::Vector3d> pts =
+      sample_wrist_centres(p, limits, o.seed, Stream::wrist, n_max, o.threads);
+  Solid s;
+  s.study.name = "wrist_centre";
+  s.study.description = "wrist centre p_0W, q uniform in the " + limits_text;
+  s.study.unit = "m^3";
+  s.study.alpha_m = o.alpha_3d_m;
+  if (progress) progress("wrist-centre volume reference (quadrature)", 0, 1);
+  s.study.reference = wrist_volume_reference(p, limits, std::max(16, nr / 4), nr, o.threads);
+  s.study.reference_method =
+      "quadrature: horizontal slices int X M(X) dX (exact arcs of theta1, closed-form planar "
+      "IK membership), " +
+      std::to_string(std::max(16, nr / 4)) + " x " + std::to_string(nr) + " midpoint cells";
+  // Monte Carlo: candidates uniform in the box |x|, |y| <= rho_max, |z| <= R, kept when the
+  // analytic inverse kinematics reaches them with joints 1-3 inside the limits.
+  const KinematicParameters wrist = wrist_centre_parameters(p, limits);
+  std::vector<char> hit(n_max);
+  parallel_for(
+      0, n_max, o.threads,
+      [&](std::size_t i) {
+        SplitMix64 g = sample_generator(o.seed, Stream::monte_carlo, i);
+        const Eigen::Vector3d c(rho_max * (2 * g.uniform() - 1), rho_max * (2 * g.uniform() - 1),
+                                annulus.outer_m * (2 * g.uniform() - 1));
+        hit[i] = wrist_centre_reachable(wrist, c) ? 1 : 0;
+      },
+      stage(progress, "wrist-centre Monte-Carlo volume (IK)"));
+  std::size_t hits = 0;
+  for (const char h : hit) hits += static_cast<std::size_t>(h);
+  const double box_volume = 4 * rho_max * rho_max * 2 * annulus.outer_m;
+  const double f = static_cast<double>(hits) / static_cast<double>(n_max);
+  s.study.monte_carlo = f * box_volume;
+  s.study.monte_carlo_stderr = box_volume * std::sqrt(f * (1 - f) / static_cast<double>(n_max));
+  if (progress) progress("wrist-centre alpha shapes", 0, 1);
+  s.study.levels =
+      volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
+  return s;
+}
+
+// 3-D: the wrist centre with joints 1-3 free over the full circle, against the analytic shell.
+Solid free_arm_wrist_centre_solid(const Setup& w, const Options& o, const Progress& progress) {
+  const KinematicParameters& p = w.p;
+  const JointBox& free_arm = w.free_arm;
+  const std::size_t n_max = w.n_max;
+  const std::vector<std::size_t>& sizes = w.sizes;
+  const std::vector<Eigen::Vector3d> pts =
+      sample_wrist_centres(p, free_arm, o.seed, Stream::wrist_free, n_max, o.threads);
+  Solid s;
+  s.study.name = "wrist_centre_free_arm";
+  s.study.description = "wrist centre p_0W, joints 1-3 uniform over the full circle (no limits)";
+  s.study.unit = "m^3";
+  s.study.alpha_m = o.alpha_3d_m;
+  s.study.reference = free_arm_wrist_volume(p);
+  s.study.reference_method =
+      "analytic: 4 pi/3 (R^3 - r^3), R = a2 + sqrt(a3^2 + d4^2), r = |a2 - sqrt(a3^2 + d4^2)|";
+  if (progress) progress("free-arm wrist-centre alpha shapes", 0, 1);
+  s.study.levels =
+      volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
+  return s;
+}
+
+// 3-D: the tool point under the joint limits (no closed-form reference).
+Solid tool_point_solid(const Setup& w, const Options& o, const Progress& progress) {
+  const KinematicParameters& p = w.p;
+  const JointBox& limits = w.limits;
+  const std::size_t n_max = w.n_max;
+  const std::vector<std::size_t>& sizes = w.sizes;
+  const std::string& limits_text = w.limits_text;
+  const std::vector<Eigen::Vector3d> pts =
+      sample_tool_points(p, limits, o.seed, Stream::tool, n_max, o.threads);
+  Solid s;
+  s.study.name = "tool";
+  s.study.description =
+      "tool point p_0E (l6 = " + number(o.tool_length_m) + " m), q uniform in the " + limits_text;
+  s.study.unit = "m^3";
+  s.study.alpha_m = o.alpha_3d_m;
+  s.study.reference_method = "none (no closed form with the wrist limits)";
+  if (progress) progress("tool-point alpha shapes", 0, 1);
+  s.study.levels =
+      volume_levels(pts, sizes, sizes, o.alpha_3d_m, std::nullopt, &s.finest, o.meshes);
+  return s;
+}
+
+// 2-D: the arm plane, joints 2-3 free (against the annulus) or under the limits (against
+// the quadrature).
+Section arm_plane_section(const Setup& w, const Options& o, const Progress& progress, bool free) {
+  const KinematicParameters& p = w.p;
+  const JointBox& limits = w.limits;
+  const JointBox& free_arm = w.free_arm;
+  const Annulus& annulus = w.annulus;
+  const int nr = w.nr;
+  const std::size_t n_max = w.n_max;
+  const std::vector<std::size_t>& sizes = w.sizes;
+  const std::string& limits_text = w.limits_text;
+  const JointBox& box = free ? free_arm : limits;
+  const std::vector<Eigen::Vector2d> pts = sample_arm_plane(
+      p, box, o.seed, free ? Stream::arm_plane_free : Stream::arm_plane, n_max, o.threads);
+  Section s;
+  s.plane = "arm plane y0 = d2 + d3 (theta1 = 0)";
+  s.axes[0] = "x1 = x0 (m)";
+  s.axes[1] = "z0 (m)";
+  s.study.name = free ? "arm_plane_free" : "arm_plane";
+  s.study.description =
+      free ? "planar wrist centre, theta2 and theta3 uniform over the full circle"
+           : "planar wrist centre, theta2 and theta3 uniform in the " + limits_text;
+  s.study.unit = "m^2";
+  s.study.alpha_m = o.alpha_2d_m;
+  if (free) {
+    s.annulus = annulus;
+    s.study.reference = annulus.area_m2();
+    s.study.reference_method = "analytic: annulus pi (R^2 - r^2) about the shoulder point";
+    double lo = std::numeric_limits<double>::infinity(), hi = 0;
+    for (const Eigen::Vector2d& x : pts) {
+      lo = std::min(lo, x.norm());
+      hi = std::max(hi, x.norm());
     }
-    if (progress) progress("arm-plane alpha shapes", 0, 1);
+    s.min_radius_m = lo;
+    s.max_radius_m = hi;
+  } else {
+    s.study.reference = arm_plane_area_reference(p, box, 256 * nr);
+    s.study.reference_method =
+        "quadrature: int r m(r) dr, m(r) exact (arcs of theta2 per elbow solution), " +
+        std::to_string(256 * nr) + " midpoint intervals";
+  }
+  if (progress) progress("arm-plane alpha shapes", 0, 1);
+  AlphaShape2 finest;
+  s.study.levels = area_levels(pts, sizes, sizes, o.alpha_2d_m, s.study.reference, &finest);
+  s.boundary = std::move(finest.boundary);
+  s.points = pts;
+  return s;
+}
+
+// 2-D: the horizontal section z0 = h of the wrist-centre workspace under the limits.
+Section horizontal_section(const Setup& w, const Options& o, const Progress& progress, double h) {
+  const KinematicParameters& p = w.p;
+  const JointBox& limits = w.limits;
+  const double rho_max = w.rho_max;
+  const int nr = w.nr;
+  const std::size_t n_max = w.n_max;
+  const std::vector<std::size_t>& sizes = w.sizes;
+  const std::string& limits_text = w.limits_text;
+  const PlaneSample ps = sample_horizontal_plane(p, limits, h, rho_max, o.seed, n_max, o.threads);
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<std::size_t> used;
+  for (std::size_t i = 0, k = 0; i < n_max; ++i) {
+    if (ps.reachable[i]) pts.push_back(ps.candidates[i]);
+    if (i + 1 == sizes[k]) {
+      used.push_back(pts.size());
+      ++k;
+    }
+  }
+  Section s;
+  s.plane = "z0 = " + number(h) + " m";
+  s.axes[0] = "x0 (m)";
+  s.axes[1] = "y0 (m)";
+  s.study.name = "horizontal_z" + number(h);
+  s.study.description = "wrist centre in the plane z0 = " + number(h) +
+                        " m, candidates uniform in |x0|, |y0| <= " + number(rho_max) +
+                        " m kept when the IK reaches them inside the " + limits_text;
+  s.study.unit = "m^2";
+  s.study.alpha_m = o.alpha_2d_m;
+  s.study.reference = wrist_horizontal_area_reference(p, limits, h, 64 * nr);
+  s.study.reference_method =
+      "quadrature: int X M(X) dX (exact arcs of theta1, closed-form planar IK membership), " +
+      std::to_string(64 * nr) + " midpoint intervals";
+  const double square = 4 * rho_max * rho_max;
+  const double f = static_cast<double>(pts.size()) / static_cast<double>(n_max);
+  s.study.monte_carlo = f * square;
+  s.study.monte_carlo_stderr = square * std::sqrt(f * (1 - f) / static_cast<double>(n_max));
+  if (progress) progress("horizontal section " + s.plane, 0, 1);
+  bool enough = true;
+  for (const std::size_t u : used) enough = enough && u >= 3;
+  if (enough) {
     AlphaShape2 finest;
-    s.study.levels = area_levels(pts, sizes, sizes, o.alpha_2d_m, s.study.reference, &finest);
+    s.study.levels = area_levels(pts, sizes, used, o.alpha_2d_m, s.study.reference, &finest);
     s.boundary = std::move(finest.boundary);
-    s.points = pts;
-    result.sections.push_back(std::move(s));
   }
+  s.points = std::move(pts);
+  return s;
+}
 
-  // ---- 2-D: horizontal sections of the wrist-centre workspace under the limits ----
-  for (const double h : o.heights_m) {
-    const PlaneSample ps = sample_horizontal_plane(p, limits, h, rho_max, o.seed, n_max, o.threads);
-    std::vector<Eigen::Vector2d> pts;
-    std::vector<std::size_t> used;
-    for (std::size_t i = 0, k = 0; i < n_max; ++i) {
-      if (ps.reachable[i]) pts.push_back(ps.candidates[i]);
-      if (i + 1 == sizes[k]) {
-        used.push_back(pts.size());
-        ++k;
-      }
+// Dexterity: the fraction of sampled positions (tool point and wrist centre) reachable in every
+// test orientation, its map on the arm plane, and the exact wrist-centre test when the limits
+// allow it.
+Dexterity dexterity(const Setup& w, const Options& o, const Progress& progress) {
+  const KinematicParameters& p = w.p;
+  const JointBox& limits = w.limits;
+  const Annulus& annulus = w.annulus;
+  const double o_m = w.o_m;
+  Dexterity d;
+  const std::vector<Eigen::Matrix3d> R = test_orientations(o.seed, o.orientations);
+  d.orientations = o.orientations;
+  d.positions = o.dexterity_positions;
+  for (const int t : {o.orientations / 4, o.orientations / 2, o.orientations})
+    if (t >= 1 && (d.tested.empty() || t > d.tested.back())) d.tested.push_back(t);
+  KinematicParameters at_wrist = p;
+  at_wrist.tool_length_m = 0;
+  std::vector<int> prefix_tool(d.positions), prefix_wrist(d.positions);
+  parallel_for(
+      0, d.positions, o.threads,
+      [&](std::size_t i) {
+        SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
+        const JointVector q = uniform_joint_vector(limits, g);
+        prefix_tool[i] = reachable_orientation_prefix(p, forward_kinematics(p, q).translation(), R);
+        prefix_wrist[i] = reachable_orientation_prefix(at_wrist, wrist_centre(p, q), R);
+      },
+      stage(progress, "dexterity of sampled positions"));
+  for (const int t : d.tested) {
+    std::size_t nt = 0, nw = 0;
+    for (std::size_t i = 0; i < d.positions; ++i) {
+      nt += prefix_tool[i] >= t ? 1 : 0;
+      nw += prefix_wrist[i] >= t ? 1 : 0;
     }
-    Section s;
-    s.plane = "z0 = " + number(h) + " m";
-    s.axes[0] = "x0 (m)";
-    s.axes[1] = "y0 (m)";
-    s.study.name = "horizontal_z" + number(h);
-    s.study.description = "wrist centre in the plane z0 = " + number(h) +
-                          " m, candidates uniform in |x0|, |y0| <= " + number(rho_max) +
-                          " m kept when the IK reaches them inside the " + limits_text;
-    s.study.unit = "m^2";
-    s.study.alpha_m = o.alpha_2d_m;
-    s.study.reference = wrist_horizontal_area_reference(p, limits, h, 64 * nr);
-    s.study.reference_method =
-        "quadrature: int X M(X) dX (exact arcs of theta1, closed-form planar IK membership), " +
-        std::to_string(64 * nr) + " midpoint intervals";
-    const double square = 4 * rho_max * rho_max;
-    const double f = static_cast<double>(pts.size()) / static_cast<double>(n_max);
-    s.study.monte_carlo = f * square;
-    s.study.monte_carlo_stderr = square * std::sqrt(f * (1 - f) / static_cast<double>(n_max));
-    if (progress) progress("horizontal section " + s.plane, 0, 1);
-    bool enough = true;
-    for (const std::size_t u : used) enough = enough && u >= 3;
-    if (enough) {
-      AlphaShape2 finest;
-      s.study.levels = area_levels(pts, sizes, used, o.alpha_2d_m, s.study.reference, &finest);
-      s.boundary = std::move(finest.boundary);
-    }
-    s.points = std::move(pts);
-    result.sections.push_back(std::move(s));
+    d.fraction_tool.push_back(static_cast<double>(nt) / static_cast<double>(d.positions));
+    d.fraction_wrist.push_back(static_cast<double>(nw) / static_cast<double>(d.positions));
   }
-
-  // ---- dexterity ----
-  {
-    Dexterity& d = result.dexterity;
-    const std::vector<Eigen::Matrix3d> R = test_orientations(o.seed, o.orientations);
-    d.orientations = o.orientations;
-    d.positions = o.dexterity_positions;
-    for (const int t : {o.orientations / 4, o.orientations / 2, o.orientations})
-      if (t >= 1 && (d.tested.empty() || t > d.tested.back())) d.tested.push_back(t);
-    KinematicParameters at_wrist = p;
-    at_wrist.tool_length_m = 0;
-    std::vector<int> prefix_tool(d.positions), prefix_wrist(d.positions);
+  d.map = empty_map(annulus.outer_m + o.tool_length_m + o.map_cell_m, o.map_cell_m);
+  parallel_for(
+      0, d.map.value.size(), o.threads,
+      [&](std::size_t c) {
+        const int ix = static_cast<int>(c % static_cast<std::size_t>(d.map.nx));
+        const int iz = static_cast<int>(c / static_cast<std::size_t>(d.map.nx));
+        const Eigen::Vector3d x(d.map.x0_m + ix * d.map.cell_m, o_m,
+                                d.map.z0_m + iz * d.map.cell_m);
+        const int n = reachable_orientation_count(p, x, R);
+        d.map.value[c] = n == 0 ? kNaN : static_cast<double>(n) / o.orientations;
+      },
+      stage(progress, "dexterity map"));
+  for (const double v : d.map.value) {
+    if (std::isnan(v)) continue;
+    ++d.map_reachable_cells;
+    if (v == 1) ++d.map_dexterous_cells;
+  }
+  bool exact = true;
+  try {
+    wrist_dexterity_exact(p, wrist_centre(p, JointVector::Zero()));
+  } catch (const std::invalid_argument&) {
+    exact = false;  // limits without the structure the exact test needs
+  }
+  if (exact) {
+    std::vector<double> margin(d.positions);
     parallel_for(
         0, d.positions, o.threads,
         [&](std::size_t i) {
           SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
-          const JointVector q = uniform_joint_vector(limits, g);
-          prefix_tool[i] =
-              reachable_orientation_prefix(p, forward_kinematics(p, q).translation(), R);
-          prefix_wrist[i] = reachable_orientation_prefix(at_wrist, wrist_centre(p, q), R);
+          margin[i] =
+              wrist_dexterity_exact(p, wrist_centre(p, uniform_joint_vector(limits, g))).margin;
         },
-        stage(progress, "dexterity of sampled positions"));
-    for (const int t : d.tested) {
-      std::size_t nt = 0, nw = 0;
-      for (std::size_t i = 0; i < d.positions; ++i) {
-        nt += prefix_tool[i] >= t ? 1 : 0;
-        nw += prefix_wrist[i] >= t ? 1 : 0;
-      }
-      d.fraction_tool.push_back(static_cast<double>(nt) / static_cast<double>(d.positions));
-      d.fraction_wrist.push_back(static_cast<double>(nw) / static_cast<double>(d.positions));
+        stage(progress, "exact wrist dexterity of sampled positions"));
+    std::size_t n = 0;
+    d.exact_max_margin = -INFINITY;
+    for (const double m : margin) {
+      n += m >= 0 ? 1 : 0;
+      d.exact_max_margin = std::max(d.exact_max_margin, m);
     }
-    d.map = empty_map(annulus.outer_m + o.tool_length_m + o.map_cell_m, o.map_cell_m);
+    d.exact_fraction_wrist = static_cast<double>(n) / static_cast<double>(d.positions);
+    d.margin_map = empty_map(annulus.outer_m + o.map_cell_m, o.map_cell_m);
     parallel_for(
-        0, d.map.value.size(), o.threads,
+        0, d.margin_map.value.size(), o.threads,
         [&](std::size_t c) {
-          const int ix = static_cast<int>(c % static_cast<std::size_t>(d.map.nx));
-          const int iz = static_cast<int>(c / static_cast<std::size_t>(d.map.nx));
-          const Eigen::Vector3d x(d.map.x0_m + ix * d.map.cell_m, o_m,
-                                  d.map.z0_m + iz * d.map.cell_m);
-          const int n = reachable_orientation_count(p, x, R);
-          d.map.value[c] = n == 0 ? kNaN : static_cast<double>(n) / o.orientations;
+          const int ix = static_cast<int>(c % static_cast<std::size_t>(d.margin_map.nx));
+          const int iz = static_cast<int>(c / static_cast<std::size_t>(d.margin_map.nx));
+          const Eigen::Vector3d x(d.margin_map.x0_m + ix * d.margin_map.cell_m, o_m,
+                                  d.margin_map.z0_m + iz * d.margin_map.cell_m);
+          const WristDexterity w = wrist_dexterity_exact(p, x);
+          d.margin_map.value[c] = w.arm_solutions == 0 ? kNaN : w.margin;
         },
-        stage(progress, "dexterity map"));
-    for (const double v : d.map.value) {
-      if (std::isnan(v)) continue;
-      ++d.map_reachable_cells;
-      if (v == 1) ++d.map_dexterous_cells;
-    }
-    bool exact = true;
-    try {
-      wrist_dexterity_exact(p, wrist_centre(p, JointVector::Zero()));
-    } catch (const std::invalid_argument&) {
-      exact = false;  // limits without the structure the exact test needs
-    }
-    if (exact) {
-      std::vector<double> margin(d.positions);
-      parallel_for(
-          0, d.positions, o.threads,
-          [&](std::size_t i) {
-            SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
-            margin[i] =
-                wrist_dexterity_exact(p, wrist_centre(p, uniform_joint_vector(limits, g))).margin;
-          },
-          stage(progress, "exact wrist dexterity of sampled positions"));
-      std::size_t n = 0;
-      d.exact_max_margin = -INFINITY;
-      for (const double m : margin) {
-        n += m >= 0 ? 1 : 0;
-        d.exact_max_margin = std::max(d.exact_max_margin, m);
-      }
-      d.exact_fraction_wrist = static_cast<double>(n) / static_cast<double>(d.positions);
-      d.margin_map = empty_map(annulus.outer_m + o.map_cell_m, o.map_cell_m);
-      parallel_for(
-          0, d.margin_map.value.size(), o.threads,
-          [&](std::size_t c) {
-            const int ix = static_cast<int>(c % static_cast<std::size_t>(d.margin_map.nx));
-            const int iz = static_cast<int>(c / static_cast<std::size_t>(d.margin_map.nx));
-            const Eigen::Vector3d x(d.margin_map.x0_m + ix * d.margin_map.cell_m, o_m,
-                                    d.margin_map.z0_m + iz * d.margin_map.cell_m);
-            const WristDexterity w = wrist_dexterity_exact(p, x);
-            d.margin_map.value[c] = w.arm_solutions == 0 ? kNaN : w.margin;
-          },
-          stage(progress, "exact wrist dexterity map"));
-      for (const double v : d.margin_map.value) d.margin_map_dexterous_cells += v >= 0 ? 1 : 0;
-    }
+        stage(progress, "exact wrist dexterity map"));
+    for (const double v : d.margin_map.value) d.margin_map_dexterous_cells += v >= 0 ? 1 : 0;
   }
+  return d;
+}
 
-  // ---- distance to singularity ----
-  {
-    Singularity& s = result.singularity;
-    s.samples = o.samples;
-    std::vector<double> sigma(s.samples);
-    parallel_for(
-        0, s.samples, o.threads,
-        [&](std::size_t i) {
-          SplitMix64 g = sample_generator(o.seed, Stream::sigma, i);
-          sigma[i] = sigma_min_wrist(p, uniform_joint_vector(limits, g));
-        },
-        stage(progress, "sigma_min of random configurations"));
-    std::vector<double> sorted = sigma;
-    std::sort(sorted.begin(), sorted.end());
-    for (const double q : {0.0, 0.01, 0.1, 0.5, 0.9, 0.99, 1.0})
-      s.quantiles.emplace_back(q, quantile(sorted, q));
-    for (const double t : {1e-3, 1e-2, 5e-2}) {
-      const auto it = std::lower_bound(sorted.begin(), sorted.end(), t);
-      s.below.emplace_back(
-          t, static_cast<double>(it - sorted.begin()) / static_cast<double>(sorted.size()));
-    }
-    const KinematicParameters wrist = wrist_centre_parameters(p, limits);
-    s.map = empty_map(annulus.outer_m + o.map_cell_m, o.map_cell_m);
-    parallel_for(
-        0, s.map.value.size(), o.threads,
-        [&](std::size_t c) {
-          const int ix = static_cast<int>(c % static_cast<std::size_t>(s.map.nx));
-          const int iz = static_cast<int>(c / static_cast<std::size_t>(s.map.nx));
-          const Eigen::Vector3d x(s.map.x0_m + ix * s.map.cell_m, o_m,
-                                  s.map.z0_m + iz * s.map.cell_m);
-          double best = kNaN;
-          for (JointVector q : wrist_centre_solutions(wrist, x)) {
-            q[3] = 0;
-            q[4] = std::numbers::pi / 2;  // the wrist farthest from its own singularity (s5 = 1)
-            q[5] = 0;
-            const double v = sigma_min_wrist(p, q);
-            if (std::isnan(best) || v > best) best = v;
-          }
-          s.map.value[c] = best;
-        },
-        stage(progress, "sigma_min map"));
+// Distance to singularity: quantiles of the smallest singular value of the wrist Jacobian at
+// random configurations and its best value over the arm plane.
+Singularity distance_to_singularity(const Setup& w, const Options& o, const Progress& progress) {
+  const KinematicParameters& p = w.p;
+  const JointBox& limits = w.limits;
+  const Annulus& annulus = w.annulus;
+  const double o_m = w.o_m;
+  Singularity s;
+  s.samples = o.samples;
+  std::vector<double> sigma(s.samples);
+  parallel_for(
+      0, s.samples, o.threads,
+      [&](std::size_t i) {
+        SplitMix64 g = sample_generator(o.seed, Stream::sigma, i);
+        sigma[i] = sigma_min_wrist(p, uniform_joint_vector(limits, g));
+      },
+      stage(progress, "sigma_min of random configurations"));
+  std::vector<double> sorted = sigma;
+  std::sort(sorted.begin(), sorted.end());
+  for (const double q : {0.0, 0.01, 0.1, 0.5, 0.9, 0.99, 1.0})
+    s.quantiles.emplace_back(q, quantile(sorted, q));
+  for (const double t : {1e-3, 1e-2, 5e-2}) {
+    const auto it = std::lower_bound(sorted.begin(), sorted.end(), t);
+    s.below.emplace_back(
+        t, static_cast<double>(it - sorted.begin()) / static_cast<double>(sorted.size()));
   }
+  const KinematicParameters wrist = wrist_centre_parameters(p, limits);
+  s.map = empty_map(annulus.outer_m + o.map_cell_m, o.map_cell_m);
+  parallel_for(
+      0, s.map.value.size(), o.threads,
+      [&](std::size_t c) {
+        const int ix = static_cast<int>(c % static_cast<std::size_t>(s.map.nx));
+        const int iz = static_cast<int>(c / static_cast<std::size_t>(s.map.nx));
+        const Eigen::Vector3d x(s.map.x0_m + ix * s.map.cell_m, o_m,
+                                s.map.z0_m + iz * s.map.cell_m);
+        double best = kNaN;
+        for (JointVector q : wrist_centre_solutions(wrist, x)) {
+          q[3] = 0;
+          q[4] = std::numbers::pi / 2;  // the wrist farthest from its own singularity (s5 = 1)
+          q[5] = 0;
+          const double v = sigma_min_wrist(p, q);
+          if (std::isnan(best) || v > best) best = v;
+        }
+        s.map.value[c] = best;
+      },
+      stage(progress, "sigma_min map"));
+  return s;
+}
+
+}  // namespace
+
+Result run_workspace(const KinematicParameters& p_model, const Options& o,
+                     const Progress& progress) {
+  validate(o);
+  const Setup w = make_setup(p_model, o);
+  Result result;
+  result.options = o;
+  result.solids.push_back(wrist_centre_solid(w, o, progress));
+  result.solids.push_back(free_arm_wrist_centre_solid(w, o, progress));
+  result.solids.push_back(tool_point_solid(w, o, progress));
+  for (const bool free : {true, false})
+    result.sections.push_back(arm_plane_section(w, o, progress, free));
+  for (const double h : o.heights_m)
+    result.sections.push_back(horizontal_section(w, o, progress, h));
+  result.dexterity = dexterity(w, o, progress);
+  result.singularity = distance_to_singularity(w, o, progress);
   return result;
 }
 
