@@ -10,6 +10,7 @@
 
 #include "puma560/scenario/scenario.hpp"
 #include "puma560/trajectory/reachability.hpp"
+#include "support/scenario_document.hpp"
 
 namespace puma {
 namespace {
@@ -58,7 +59,7 @@ TEST(ScenarioFiles, EveryFileLoadsAndItsTaskIsReachable) {
             : make_sphere_trajectory(std::get<SphereTaskParameters>(s.task)).end_time_s;
     EXPECT_GE(s.simulation.end_time_s, task_end - 1e-12);
     // Files are written in the canonical form, so a file and its re-serialisation agree.
-    EXPECT_TRUE(parse_scenario(scenario_to_json(s), "re") == s);
+    EXPECT_EQ(testing::scenario_difference(parse_scenario(scenario_to_json(s), "re"), s), "");
   }
 }
 
@@ -83,7 +84,7 @@ TEST(ScenarioFiles, TaskGeometryIsTheTrajectoryLibrarysDefault) {
     const Scenario d = default_scenario(kind);
     Scenario with_file_task = d;
     with_file_task.task = s.task;
-    EXPECT_TRUE(with_file_task == d) << stem;
+    EXPECT_EQ(testing::scenario_difference(with_file_task, d), "") << stem;
   }
 }
 

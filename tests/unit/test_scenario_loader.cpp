@@ -8,11 +8,13 @@
 
 #include "puma560/experiment/experiment.hpp"
 #include "puma560/scenario/scenario.hpp"
+#include "support/scenario_document.hpp"
 
 namespace puma {
 namespace {
 
 using nlohmann::json;
+using testing::scenario_difference;
 
 json default_json(TaskKind kind, const std::string& type = "dnl_pid") {
   return json::parse(scenario_to_json(default_scenario(kind, type)));
@@ -41,7 +43,7 @@ TEST(ScenarioLoader, DefaultsRoundTrip) {
     for (const char* type : {"dnl_pid", "passive_pid"}) {
       const Scenario s = default_scenario(kind, type);
       const Scenario back = parse_scenario(scenario_to_json(s), "roundtrip");
-      EXPECT_TRUE(back == s) << scenario_to_json(s);
+      EXPECT_EQ(scenario_difference(back, s), "") << scenario_to_json(s);
       EXPECT_EQ(scenario_to_json(back),
                 scenario_to_json(parse_scenario(scenario_to_json(back), "again")));
     }
@@ -64,7 +66,7 @@ TEST(ScenarioLoader, NonDefaultValuesRoundTrip) {
   p.u_start_rad = 0.7123456789;
   p.approach_start_orientation.gamma_rad = -2.9;
   const Scenario back = parse_scenario(scenario_to_json(s), "roundtrip");
-  EXPECT_TRUE(back == s) << scenario_to_json(s);
+  EXPECT_EQ(scenario_difference(back, s), "") << scenario_to_json(s);
   EXPECT_EQ(back.model_error.seed, 1234567890123ULL);
   EXPECT_EQ(back.simulation.integrator, Integrator::dormand_prince);
   EXPECT_EQ(back.simulation.controller_timing, ControllerTiming::sampled);
@@ -73,18 +75,37 @@ TEST(ScenarioLoader, NonDefaultValuesRoundTrip) {
   EXPECT_NEAR(std::get<SphereTaskParameters>(back.task).u_start_rad, 0.7123456789, 1e-15);
 }
 
-TEST(ScenarioLoader, EqualityDetectsAChange) {
+TEST(ScenarioLoader, EveryChangedFieldChangesTheDocument) {
   const Scenario a = default_scenario(TaskKind::planar);
   Scenario b = a;
-  EXPECT_TRUE(a == b);
+  EXPECT_EQ(scenario_difference(a, b), "");
+  b.origin = "another file";  // not part of the scenario
+  EXPECT_EQ(scenario_difference(a, b), "");
+  // Within the comparison's relative 1e-13 (the degree conversion is not bit-exact), a number
+  // is the same; beyond it, not.
+  b = a;
+  std::get<PlanarTaskParameters>(b.task).plane_angle_rad *= 1 + 1e-15;
+  EXPECT_EQ(scenario_difference(a, b), "");
+  std::get<PlanarTaskParameters>(b.task).plane_angle_rad += 1e-9;
+  EXPECT_NE(scenario_difference(a, b), "");
+  b = a;
   std::get<PlanarTaskParameters>(b.task).radius_m += 1e-6;
-  EXPECT_FALSE(a == b);
+  EXPECT_NE(scenario_difference(a, b), "");
   b = a;
   b.controller.gains.Kp[2] = 1;
-  EXPECT_FALSE(a == b);
+  EXPECT_NE(scenario_difference(a, b), "");
   b = a;
   b.environment.stiffness.steps.push_back({5, 3000});
-  EXPECT_FALSE(a == b);
+  EXPECT_NE(scenario_difference(a, b), "");
+  b = a;
+  b.description += ".";
+  EXPECT_NE(scenario_difference(a, b), "");
+  b = a;
+  b.model_error.seed += 1;
+  EXPECT_NE(scenario_difference(a, b), "");
+  b = a;
+  b.simulation.integrator = Integrator::dormand_prince;
+  EXPECT_NE(scenario_difference(a, b), "");
 }
 
 TEST(ScenarioLoader, ToolLengthGoesIntoTheTask) {
@@ -193,7 +214,7 @@ TEST(ScenarioLoader, ContactLawAndFrictionCompensation) {
     EXPECT_EQ(s.environment.contact,
               std::string(law) == "unilateral" ? ContactLaw::unilateral : ContactLaw::bilateral);
     EXPECT_FALSE(s.controller.friction_compensation);
-    EXPECT_EQ(parse_scenario(scenario_to_json(s), "round trip"), s);
+    EXPECT_EQ(scenario_difference(parse_scenario(scenario_to_json(s), "round trip"), s), "");
   }
 }
 
@@ -269,7 +290,8 @@ TEST(ScenarioLoader, RunsBeyondTheStepOrTraceLimitAreRefusedAtLoadTime) {
   const Scenario raised = parse_scenario(j.dump(), "raised.json");
   EXPECT_EQ(raised.simulation.max_trace_samples, 1'000'000'000);
   // Written back only when not the default, so that the round trip keeps them.
-  EXPECT_EQ(parse_scenario(scenario_to_json(raised), "again.json"), raised);
+  EXPECT_EQ(scenario_difference(parse_scenario(scenario_to_json(raised), "again.json"), raised),
+            "");
   j["simulation"]["max_steps"] = 0;
   EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.max_steps", "expected an integer in [1,"));
   j["simulation"]["max_steps"] = 1e13;
@@ -439,17 +461,17 @@ TEST(ScenarioLoader, OpenChoiceKeysRoundTripAndDefaultToTheEarlierBehaviour) {
   s.environment.disturbance_input = DisturbanceInput::measured_force;
   s.environment.standoff_m = 0.002;
   const Scenario back = parse_scenario(scenario_to_json(s), "roundtrip");
-  EXPECT_TRUE(back == s);
+  EXPECT_EQ(scenario_difference(back, s), "");
   EXPECT_EQ(back.controller.contact_entry.rule, ContactEntry::sensed_touch);
   EXPECT_DOUBLE_EQ(back.controller.contact_entry.approach_speed_m_s, 0.003);
   EXPECT_EQ(back.environment.dynamics, EnvironmentDynamics::rigid_surface);
   Scenario changed = s;
   changed.controller.contact_entry.force_ramp_s = 0.3;
-  EXPECT_FALSE(changed == s);
+  EXPECT_NE(scenario_difference(changed, s), "");
   changed = s;
   changed.environment.sensor = ForceSensor::interaction_force;
   changed.environment.dynamics = EnvironmentDynamics::mass_damper_spring;
-  EXPECT_FALSE(changed == s);
+  EXPECT_NE(scenario_difference(changed, s), "");
 
   json j = default_json(TaskKind::planar);
   j["controller"].erase("contact_entry");
@@ -598,8 +620,9 @@ TEST(ScenarioLoader, ErrorsAboutAScenarioNameItsFileNotItsName) {
   EXPECT_EQ(origin_of(built), "scenario '" + built.name + "'");
   EXPECT_EQ(built.name, "planar_dnl_pid_default");
   // The origin is not part of the scenario.
-  EXPECT_TRUE(parse_scenario(scenario_to_json(built), "a.json") ==
-              parse_scenario(scenario_to_json(built), "b.json"));
+  EXPECT_EQ(scenario_difference(parse_scenario(scenario_to_json(built), "a.json"),
+                                parse_scenario(scenario_to_json(built), "b.json")),
+            "");
 }
 
 }  // namespace

@@ -324,117 +324,11 @@ SimulationOptions read_simulation(const Reader& r, const json& root) {
   return o;
 }
 
-bool close(double a, double b) {
-  if (a == b) return true;
-  return std::abs(a - b) <= 1e-13 * std::max({std::abs(a), std::abs(b), 1e-300});
-}
-bool close(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return close(a[0], b[0]) && close(a[1], b[1]) && close(a[2], b[2]);
-}
-bool close(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!close(a[i], b[i])) return false;
-  return true;
-}
-
-bool same(const PlanarTaskParameters& a, const PlanarTaskParameters& b) {
-  return close(a.tool_length_m, b.tool_length_m) && close(a.centre_x_m, b.centre_x_m) &&
-         close(a.centre_z_m, b.centre_z_m) && close(a.radius_m, b.radius_m) &&
-         close(a.plane_angle_rad, b.plane_angle_rad) &&
-         close(a.free_duration_s, b.free_duration_s) &&
-         close(a.free_acceleration_time_s, b.free_acceleration_time_s) &&
-         close(a.contact_dwell_s, b.contact_dwell_s) &&
-         close(a.sliding_duration_s, b.sliding_duration_s) &&
-         close(a.sliding_acceleration_time_s, b.sliding_acceleration_time_s) &&
-         close(a.sliding_end_r_m, b.sliding_end_r_m);
-}
-
-bool same(const SphereTaskParameters& a, const SphereTaskParameters& b) {
-  return close(a.tool_length_m, b.tool_length_m) &&
-         close(a.sphere_centre_0_m, b.sphere_centre_0_m) &&
-         close(a.sphere_radius_m, b.sphere_radius_m) &&
-         close(a.approach_start_0_m, b.approach_start_0_m) &&
-         close(a.approach_start_orientation.alpha_rad, b.approach_start_orientation.alpha_rad) &&
-         close(a.approach_start_orientation.beta_rad, b.approach_start_orientation.beta_rad) &&
-         close(a.approach_start_orientation.gamma_rad, b.approach_start_orientation.gamma_rad) &&
-         close(a.approach_duration_s, b.approach_duration_s) &&
-         close(a.approach_acceleration_time_s, b.approach_acceleration_time_s) &&
-         close(a.contact_dwell_s, b.contact_dwell_s) && close(a.u_start_rad, b.u_start_rad) &&
-         close(a.u_end_rad, b.u_end_rad) && close(a.v_start_rad, b.v_start_rad) &&
-         close(a.v_end_rad, b.v_end_rad) && close(a.path_duration_s, b.path_duration_s) &&
-         close(a.path_acceleration_time_s, b.path_acceleration_time_s) &&
-         close(a.euler_margin_rad, b.euler_margin_rad);
-}
-
 ojson array3(const Eigen::Vector3d& v, double scale = 1.0) {
   return ojson::array({v[0] * scale, v[1] * scale, v[2] * scale});
 }
 
 }  // namespace
-
-bool operator==(const Scenario& a, const Scenario& b) {
-  if (a.name != b.name || a.description != b.description || a.model_path != b.model_path)
-    return false;
-  if (!close(a.tool_length_m, b.tool_length_m)) return false;
-  if (a.model_error.kind != b.model_error.kind ||
-      !close(a.model_error.percent, b.model_error.percent) ||
-      a.model_error.seed != b.model_error.seed)
-    return false;
-  const auto& ga = a.controller.gains;
-  const auto& gb = b.controller.gains;
-  if (a.controller.type != b.controller.type ||
-      a.controller.friction_compensation != b.controller.friction_compensation ||
-      a.controller.pseudo_inverse != b.controller.pseudo_inverse ||
-      a.controller.contact_entry.rule != b.controller.contact_entry.rule ||
-      !close(a.controller.contact_entry.approach_speed_m_s,
-             b.controller.contact_entry.approach_speed_m_s) ||
-      !close(a.controller.contact_entry.touch_window_s,
-             b.controller.contact_entry.touch_window_s) ||
-      !close(a.controller.contact_entry.force_ramp_s, b.controller.contact_entry.force_ramp_s) ||
-      a.controller.passive_damping != b.controller.passive_damping || !close(ga.Kp, gb.Kp) ||
-      !close(ga.Kv, gb.Kv) || !close(ga.Lambda, gb.Lambda) || !close(ga.K_D, gb.K_D) ||
-      !close(ga.K_f, gb.K_f) || !close(ga.K_fv, gb.K_fv) || !close(ga.K_fi, gb.K_fi) ||
-      !close(ga.F_desired_N, gb.F_desired_N))
-    return false;
-  if (a.task.index() != b.task.index()) return false;
-  if (a.task_kind() == TaskKind::planar) {
-    if (!same(std::get<PlanarTaskParameters>(a.task), std::get<PlanarTaskParameters>(b.task)))
-      return false;
-  } else if (!same(std::get<SphereTaskParameters>(a.task),
-                   std::get<SphereTaskParameters>(b.task))) {
-    return false;
-  }
-  const auto& ea = a.environment;
-  const auto& eb = b.environment;
-  if (ea.contact != eb.contact || ea.dynamics != eb.dynamics || ea.sensor != eb.sensor ||
-      ea.disturbance_input != eb.disturbance_input || !close(ea.standoff_m, eb.standoff_m) ||
-      !close(ea.mass_kg, eb.mass_kg) || !close(ea.damping_N_s_m, eb.damping_N_s_m) ||
-      !close(ea.stiffness.initial_N_m, eb.stiffness.initial_N_m) ||
-      ea.stiffness.steps.size() != eb.stiffness.steps.size() ||
-      !close(ea.disturbance.start_s, eb.disturbance.start_s) ||
-      !close(ea.disturbance.duration_s, eb.disturbance.duration_s) ||
-      !close(ea.disturbance.amplitude_N, eb.disturbance.amplitude_N))
-    return false;
-  for (std::size_t i = 0; i < ea.stiffness.steps.size(); ++i)
-    if (!close(ea.stiffness.steps[i].time_s, eb.stiffness.steps[i].time_s) ||
-        !close(ea.stiffness.steps[i].stiffness_N_m, eb.stiffness.steps[i].stiffness_N_m))
-      return false;
-  const auto& sa = a.simulation;
-  const auto& sb = b.simulation;
-  const bool sampled = sa.controller_timing == ControllerTiming::sampled;
-  return sa.integrator == sb.integrator && close(sa.step_s, sb.step_s) &&
-         close(sa.max_step_s, sb.max_step_s) &&
-         close(sa.absolute_tolerance, sb.absolute_tolerance) &&
-         close(sa.relative_tolerance, sb.relative_tolerance) &&
-         close(sa.end_time_s, sb.end_time_s) && sa.controller_timing == sb.controller_timing &&
-         (!sampled || close(sa.sample_period_s, sb.sample_period_s)) &&
-         close(sa.log_interval_s, sb.log_interval_s) &&
-         close(sa.max_joint_speed_rad_s, sb.max_joint_speed_rad_s) &&
-         close(sa.max_penetration_m, sb.max_penetration_m) &&
-         close(sa.event_time_tolerance_s, sb.event_time_tolerance_s) &&
-         sa.max_steps == sb.max_steps && sa.max_trace_samples == sb.max_trace_samples;
-}
 
 // Keys that are each in range but together make the thesis' contact phase never happen: a
 // guarded move too slow to cross the standoff, or a force ramp longer than the contact phase.

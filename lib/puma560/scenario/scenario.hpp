@@ -104,7 +104,7 @@ enum class TaskKind { planar, sphere };
 struct Scenario {
   // Where it was read from (parse_scenario's origin: the file path for load_scenario_file),
   // named in the errors about the scenario (origin_of); empty for a scenario built in code.
-  // Not part of the scenario: == ignores it and scenario_to_json does not write it.
+  // Not part of the scenario: scenario_to_json does not write it.
   std::string origin;
   std::string name;
   std::string description;
@@ -127,10 +127,6 @@ struct Scenario {
 // built in code.
 std::string origin_of(const Scenario& s);
 
-// Field-by-field comparison (all but `origin`); numbers compare equal within a relative 1e-13 (the
-// degree conversion of angles is not bit-exact), strings, kinds and seeds exactly.
-bool operator==(const Scenario& a, const Scenario& b);
-
 // Parses and validates scenario JSON text; `origin` names the source in error messages and
 // is kept in Scenario::origin. A key given twice, a NUL byte or nesting deeper than 64 levels
 // is an error like an unknown key (lib/puma560/io/strict_json.hpp). Throws ScenarioError.
@@ -141,8 +137,9 @@ Scenario parse_scenario(std::string_view text, std::string_view origin);
 // 16 MiB: lib/puma560/io/data_file.hpp).
 Scenario load_scenario_file(const std::string& path);
 
-// A complete scenario file (every key), 2-space indented. parse_scenario(scenario_to_json(s))
-// == s for any valid s.
+// A complete scenario file (every key), 2-space indented: two scenarios are the same when their
+// documents are (numbers within a relative 1e-13: the degree conversion of angles is not
+// bit-exact). parse_scenario(scenario_to_json(s)) is s for any valid s.
 std::string scenario_to_json(const Scenario& s);
 
 // A complete scenario with the library defaults: the task struct's defaults, the SPEC.md
