@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,6 +8,8 @@
 #include "puma560/dynamics/coriolis.hpp"
 #include "puma560/dynamics/forward_dynamics.hpp"
 #include "puma560/dynamics/friction.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
 #include "puma560/dynamics/model_error.hpp"
 #include "puma560/dynamics/operational_space.hpp"
 #include "puma560/dynamics/regressor.hpp"
@@ -368,6 +371,74 @@ TEST(Dynamics, PhysicallyImpossibleParametersAreRejected) {
   delta.setZero();
   delta[11 + 4] = -1.5;  // link 2 Ixx about O negative beyond the parallel-axis part
   EXPECT_THROW(validate_physical_consistency(perturbed_model(truth, delta)), std::invalid_argument);
+}
+
+// --- Numerical edge cases (issue 9): every corner of the joint-limit box. Oracles: Newton-Euler
+// with unit accelerations and Eigen's eigen-solver for A(q).
+
+TEST(DynamicsEdgeCases, EveryCornerOfTheJointLimitBoxHasFiniteTermsAndSpdInertia) {
+  DynamicModel dm = dynamic_model(default_model());
+  const JointVector lo = default_model().lower_limits_rad(),
+                    hi = default_model().upper_limits_rad();
+  const JointVector qd = (JointVector() << 2, -2, 3, -4, 4, -5).finished();
+  for (bool rotors : {true, false}) {
+    dm.options.include_rotor_inertia = rotors;
+    dm.options.include_friction = false;
+    for (int corner = 0; corner < 64; ++corner) {
+      JointVector q;
+      for (int j = 0; j < kDof; ++j) q[j] = (corner >> j & 1) ? hi[j] : lo[j];
+      const Matrix6 A = joint_space_inertia(dm, q);
+      ASSERT_TRUE(A.allFinite()) << "corner " << corner;
+      EXPECT_LT((A - A.transpose()).cwiseAbs().maxCoeff(), 1e-14);
+      const double lambda_min = Eigen::SelfAdjointEigenSolver<Matrix6>(A).eigenvalues().minCoeff();
+      // With the rotors, lyapunov_check certifies lambda_min(A) >= 0.1799 over the whole
+      // joint-limit box (proofs/lyapunov_bounds.md); without them the wrist link inertias
+      // alone are ~1e-5 kg m^2.
+      EXPECT_GT(lambda_min, rotors ? 0.17 : 1e-6) << "corner " << corner << " rotors " << rotors;
+      // A column by column from Newton-Euler with unit accelerations (independent algorithm).
+      const JointVector h = inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Zero());
+      for (int j = 0; j < kDof; ++j) {
+        const JointVector col =
+            inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Unit(j)) - h;
+        EXPECT_LT((col - A.col(j)).cwiseAbs().maxCoeff(),
+                  1e-10 * std::max(1.0, A.cwiseAbs().maxCoeff()));
+      }
+      // Forward dynamics inverts inverse dynamics at speed, with friction on.
+      DynamicModel with_friction = dm;
+      with_friction.options.include_friction = true;
+      const JointVector qdd = (JointVector() << 1, -3, 2, 5, -6, 7).finished();
+      const JointVector tau = inverse_dynamics(with_friction, q, qd, qdd);
+      ASSERT_TRUE(tau.allFinite());
+      const JointVector back = forward_dynamics(with_friction, q, qd, tau);
+      ASSERT_TRUE(back.allFinite());
+      EXPECT_LT((back - qdd).cwiseAbs().maxCoeff(), 1e-8) << "corner " << corner;
+      EXPECT_TRUE(gravity_torque(dm, q).allFinite());
+    }
+  }
+}
+
+TEST(DynamicsEdgeCases, OperationalSpaceAtTheLimitsIsFiniteOrFlaggedSingular) {
+  const DynamicModel dm = dynamic_model(default_model());
+  const JointVector lo = default_model().lower_limits_rad(),
+                    hi = default_model().upper_limits_rad();
+  int regular = 0;
+  for (int corner = 0; corner < 64; ++corner) {
+    JointVector q;
+    for (int j = 0; j < kDof; ++j) q[j] = (corner >> j & 1) ? hi[j] : lo[j];
+    const OperationalSpace os = operational_space(dm, q);
+    EXPECT_TRUE(os.Lambda.allFinite() && os.J_bar.allFinite() && std::isfinite(os.sigma_min));
+    if (os.singular) {
+      EXPECT_EQ(os.Lambda.cwiseAbs().maxCoeff(), 0.0);
+      continue;
+    }
+    ++regular;
+    // Lambda is the inverse of the mobility J A^-1 J^T.
+    const Matrix6 J = geometric_jacobian(dm.kinematics, q);
+    const Matrix6 mobility = J * joint_space_inertia(dm, q).inverse() * J.transpose();
+    EXPECT_LT((os.Lambda * mobility - Matrix6::Identity()).cwiseAbs().maxCoeff(), 1e-6)
+        << "corner " << corner;
+  }
+  EXPECT_GT(regular, 0);
 }
 
 }  // namespace

@@ -68,5 +68,49 @@ TEST(EulerZyz, RateMatrixDeterminantIsMinusSinBeta) {
     EXPECT_NEAR(euler_zyz_rate_matrix({0.2, beta, 0.9}).determinant(), -std::sin(beta), 1e-15);
 }
 
+// --- Numerical edge cases (issue 9) at sin(beta) = 0: finite angles that rebuild R.
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(EulerEdgeCases, SinBetaZeroAndBelowTheThresholdGiveFiniteAnglesThatRebuildR) {
+  for (double beta : {0.0, 1e-13, -1e-13, kPi, kPi - 1e-13, 5e-13}) {
+    for (double alpha : {0.0, 0.7, -2.9}) {
+      const Eigen::Matrix3d R = rotation_from_euler_zyz({alpha, beta, 0.4});
+      const EulerZyzResult e = euler_zyz_from_rotation(R);
+      EXPECT_NE(e.euler_case, EulerCase::regular) << "beta = " << beta;
+      EXPECT_TRUE(std::isfinite(e.angles.alpha_rad) && std::isfinite(e.angles.beta_rad) &&
+                  std::isfinite(e.angles.gamma_rad));
+      EXPECT_EQ(e.angles.alpha_rad, 0.0);
+      EXPECT_EQ(e.angles.beta_rad, e.euler_case == EulerCase::beta_zero ? 0.0 : kPi);
+      // Only alpha +- gamma is defined; the rebuilt rotation differs from R by about the
+      // neglected sin(beta).
+      EXPECT_LT((rotation_from_euler_zyz(e.angles) - R).cwiseAbs().maxCoeff(), 1e-12)
+          << "beta = " << beta;
+      EXPECT_TRUE(euler_zyz_rate_matrix(e.angles).allFinite());
+      EXPECT_NEAR(euler_zyz_rate_matrix(e.angles).determinant(), 0, 1e-15);
+    }
+  }
+}
+
+TEST(EulerEdgeCases, JustAboveTheThresholdTheRegularCaseIsExact) {
+  for (double beta : {1e-11, kPi - 1e-11, 1e-8}) {
+    const Eigen::Matrix3d R = rotation_from_euler_zyz({0.3, beta, -1.2});
+    const EulerZyzResult e = euler_zyz_from_rotation(R);
+    EXPECT_EQ(e.euler_case, EulerCase::regular) << "beta = " << beta;
+    EXPECT_LT((rotation_from_euler_zyz(e.angles) - R).cwiseAbs().maxCoeff(), 1e-15);
+  }
+}
+
+TEST(EulerEdgeCases, SlightlyNonOrthonormalRotationAtBetaZeroStaysFinite) {
+  // |r33| a few ulps above 1 (accumulated rounding): atan2-based formulas must not NaN.
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  R(2, 2) = 1 + 4e-16;
+  R(0, 0) = R(1, 1) = 1 + 2e-16;
+  const EulerZyzResult e = euler_zyz_from_rotation(R);
+  EXPECT_EQ(e.euler_case, EulerCase::beta_zero);
+  EXPECT_TRUE(std::isfinite(e.angles.gamma_rad));
+  EXPECT_NEAR(e.angles.gamma_rad, 0, 1e-15);
+}
+
 }  // namespace
 }  // namespace puma

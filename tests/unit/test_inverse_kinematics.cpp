@@ -1,3 +1,4 @@
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -5,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/kinematics/inverse_kinematics.hpp"
+#include "puma560/kinematics/jacobian.hpp"
 #include "puma560/kinematics/singularities.hpp"
 #include "support/angles.hpp"
 #include "support/random_states.hpp"
@@ -425,6 +428,219 @@ TEST(InverseKinematics, StatusAndFlagNamesAreStable) {
   EXPECT_EQ(singularities_to_string(kSingularShoulder | kSingularWrist), "shoulder+wrist");
   EXPECT_EQ(to_string(IkBranch{Shoulder::right, Elbow::up, Wrist::flip}), "right/up/flip");
   EXPECT_STREQ(ik_flag_names()[2], "wrist_singular");
+}
+
+// --- Numerical edge cases (issue 9): exactly on, just inside and just outside the singular
+// loci (s5 = +-1e-12, the shoulder cylinder, the elbow reach boundary, the three at once).
+// Oracle: forward kinematics by the DH product, independent of the closed forms the IK inverts.
+
+constexpr double kPi = std::numbers::pi;
+
+KinematicParameters params(double l6) { return kinematic_parameters(default_model(), l6); }
+
+// Every number of every solution is finite, and every solution reproduces the pose by the
+// DH product (not the closed form the solver inverts) within `tol`.
+void expect_finite_solutions_reproducing(const KinematicParameters& p, const Pose& X,
+                                         const IkResult& r, double tol) {
+  for (int i = 0; i < r.count; ++i) {
+    const IkSolution& s = r.solutions[i];
+    ASSERT_TRUE(s.q_rad.allFinite()) << "solution " << i;
+    ASSERT_TRUE(std::isfinite(s.position_error_m) && std::isfinite(s.rotation_error_rad));
+    const Pose Xs = forward_kinematics_dh(p, s.q_rad);
+    EXPECT_LT((Xs.matrix() - X.matrix()).cwiseAbs().maxCoeff(), tol)
+        << "solution " << i << " (" << to_string(s.branch) << ") q = " << s.q_rad.transpose();
+    EXPECT_LT(s.residual(), tol);
+  }
+}
+
+TEST(IkEdgeCases, Sin5OfPlusMinusOneEMinus12IsWristSingularFiniteAndExact) {
+  for (double l6 : {0.0, 0.1}) {
+    const auto p = params(l6);
+    for (double s5 : {1e-12, -1e-12, 0.0, -0.0}) {
+      const JointVector q = (JointVector() << 0.4, -0.7, 1.1, -0.6, s5, 0.9).finished();
+      const Pose X = forward_kinematics(p, q);
+      const IkResult r = inverse_kinematics(p, X);
+      EXPECT_EQ(r.status, IkStatus::singular) << "s5 = " << s5;
+      EXPECT_TRUE(r.singularities & kSingularWrist);
+      EXPECT_TRUE(r.infinitely_many());
+      // The generating arm branch is one one-parameter family (one representative, the
+      // flip partner is the same family); the three other arm branches are regular wrists
+      // with their flip partners: 1 + 3 x 2 = 7.
+      ASSERT_EQ(r.count, 7) << "s5 = " << s5;
+      EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, X, r, 1e-11));
+      int wrist_flagged = 0;
+      for (int i = 0; i < r.count; ++i) {
+        if (!(r.solutions[i].flags & kIkWristSingular)) continue;
+        ++wrist_flagged;
+        EXPECT_TRUE(r.solutions[i].flags & kIkOneParameterFamily);
+      }
+      EXPECT_EQ(wrist_flagged, 1);
+      // Seeded with the generating configuration, the first solution is it (theta4 from the
+      // seed on the continuum theta4 + theta6 = const).
+      IkOptions o;
+      o.seed_rad = q;
+      const IkResult rs = inverse_kinematics(p, X, o);
+      ASSERT_GT(rs.count, 0);
+      EXPECT_LT(testing::max_angle_difference(rs.solutions[0].q_rad, q), 1e-9);
+    }
+  }
+}
+
+TEST(IkEdgeCases, Sin5JustOutsideTheSingularToleranceIsRegularAndExact) {
+  // |s5| = 1e-9 > singular_sin5_tolerance = 1e-10: the regular formulas (1.46)-(1.58) with a
+  // tiny divisor. theta4 and theta6 are then ill-conditioned but their combination is not:
+  // the pose must still be reproduced.
+  const auto p = params(0.1);
+  for (double s5 : {1e-9, -1e-9}) {
+    const JointVector q = (JointVector() << -0.3, -1.2, 0.4, 0.7, s5, -0.5).finished();
+    const Pose X = forward_kinematics(p, q);
+    const IkResult r = inverse_kinematics(p, X);
+    EXPECT_EQ(r.singularities & kSingularWrist, 0u) << "s5 = " << s5;
+    ASSERT_EQ(r.count, 8);
+    EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, X, r, 1e-9));
+  }
+}
+
+// A pose whose wrist centre is at horizontal distance rho from z0, azimuth phi, height z
+// (l6 = 0: the wrist centre is the tool point).
+Pose pose_with_wrist_at(double rho, double phi, double z) {
+  Pose X = Pose::Identity();
+  X.linear() = Eigen::AngleAxisd(1.1, Eigen::Vector3d(-1, 2, 0.5).normalized()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(rho * std::cos(phi), rho * std::sin(phi), z);
+  return X;
+}
+
+TEST(IkEdgeCases, ExactlyOnTheShoulderCylinderAtAnyAzimuthIsSingularAndExact) {
+  const auto p = params();
+  const double r0 = std::abs(p.shoulder_offset_m());
+  for (double phi : {0.0, 0.3, 1.9, -2.6, kPi}) {
+    const Pose X = pose_with_wrist_at(r0, phi, 0.45);
+    const IkResult r = inverse_kinematics(p, X);
+    EXPECT_EQ(r.status, IkStatus::singular) << "phi = " << phi;
+    EXPECT_TRUE(r.singularities & kSingularShoulder);
+    ASSERT_EQ(r.count, 4) << "the two shoulder branches merge";
+    EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, X, r, 1e-9));
+    for (int i = 0; i < r.count; ++i)
+      EXPECT_NEAR(singular_factors(p, r.solutions[i].q_rad).shoulder_m, 0, 1e-9);
+  }
+}
+
+TEST(IkEdgeCases, ShoulderCylinderToleranceSeparatesSingularFromUnreachable) {
+  const auto p = params();
+  const double r0 = std::abs(p.shoulder_offset_m());
+  // 1e-11 m inside (within singular_length_tolerance_m = 1e-10): merged, residual bounded by
+  // about the distance to the cylinder.
+  const Pose inside_a_little = pose_with_wrist_at(r0 - 1e-11, 0.8, 0.3);
+  const IkResult a = inverse_kinematics(p, inside_a_little);
+  EXPECT_EQ(a.status, IkStatus::singular);
+  EXPECT_TRUE(a.singularities & kSingularShoulder);
+  EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, inside_a_little, a, 1e-9));
+  // 1e-8 m inside: no real root of (1.31), no solution, no NaN anywhere.
+  const IkResult b = inverse_kinematics(p, pose_with_wrist_at(r0 - 1e-8, 0.8, 0.3));
+  EXPECT_EQ(b.status, IkStatus::unreachable_shoulder);
+  EXPECT_EQ(b.count, 0);
+  // 1e-8 m outside: two distinct, regular shoulder branches.
+  const Pose outside = pose_with_wrist_at(r0 + 1e-8, 0.8, 0.3);
+  const IkResult c = inverse_kinematics(p, outside);
+  EXPECT_EQ(c.singularities & kSingularShoulder, 0u);
+  EXPECT_EQ(c.count, 8);
+  EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, outside, c, 1e-9));
+}
+
+TEST(IkEdgeCases, ConfigurationOnTheShoulderLocusIsRecovered) {
+  // 1Px = d4 s23 + a2 c2 + a3 c23 = 0 solved for theta2 at a given theta3 (bisection on the
+  // sign change, independent of the IK's formulas): the wrist centre is on the cylinder.
+  const auto p = params(0.1);
+  const double q3 = 0.6;
+  auto px = [&](double q2) {
+    return p.d4_m * std::sin(q2 + q3) + p.a2_m * std::cos(q2) + p.a3_m * std::cos(q2 + q3);
+  };
+  double lo = -2.0, hi = 0.5;
+  ASSERT_LT(px(lo) * px(hi), 0.0);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (px(lo) * px(mid) <= 0 ? hi : lo) = mid;
+  }
+  const JointVector q = (JointVector() << 0.7, 0.5 * (lo + hi), q3, 0.3, 0.9, -0.4).finished();
+  ASSERT_NEAR(singular_factors(p, q).shoulder_m, 0, 1e-15);
+  const Pose X = forward_kinematics(p, q);
+  const IkResult r = inverse_kinematics(p, X);
+  EXPECT_EQ(r.status, IkStatus::singular);
+  EXPECT_TRUE(r.singularities & kSingularShoulder);
+  EXPECT_TRUE(contains(r, q, 1e-6));
+  EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, X, r, 1e-9));
+}
+
+TEST(IkEdgeCases, ElbowReachBoundaryToleranceSeparatesSingularFromUnreachable) {
+  // The wrist centre at distance |k| from the shoulder, pushed along the reach direction of
+  // the stretched arm (theta3 = atan2(d4, a3) is the elbow locus, the arm's maximal reach).
+  const auto p = params();
+  const JointVector q =
+      (JointVector() << 0.2, -0.9, std::atan2(p.d4_m, p.a3_m), 0.4, 0.8, 0.1).finished();
+  ASSERT_NEAR(singular_factors(p, q).elbow_m, 0, 1e-15);
+  const Pose X = forward_kinematics(p, q);
+  // The shoulder point (origin of frame 2 offset by d2 + d3 along y1 is where the wrist
+  // circle is centred); moving the wrist away from frame 2's origin along the line to it
+  // leaves the reach sphere.
+  const LinkFrames f = link_frames(p, q);
+  const Eigen::Vector3d shoulder = f.X_0i[1].translation() + p.d3_m * f.X_0i[1].linear().col(2);
+  const Eigen::Vector3d out = (X.translation() - shoulder).normalized();
+  for (double d : {0.0, 1e-11, -1e-11}) {
+    Pose Xd = X;
+    Xd.translation() += d * out;
+    const IkResult r = inverse_kinematics(p, Xd);
+    EXPECT_EQ(r.status, IkStatus::singular) << "d = " << d;
+    EXPECT_TRUE(r.singularities & kSingularElbow) << "d = " << d;
+    EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, Xd, r, 1e-9));
+  }
+  Pose beyond = X;
+  beyond.translation() += 1e-8 * out;
+  const IkResult r = inverse_kinematics(p, beyond);
+  EXPECT_EQ(r.status, IkStatus::unreachable_elbow);
+  EXPECT_EQ(r.count, 0);
+}
+
+TEST(IkEdgeCases, ElbowJointExactlyOnItsLimitsIsKeptByTheLimitFilter) {
+  const auto p = params(0.1);
+  IkOptions o;
+  o.apply_joint_limits = true;
+  for (double q3 : {p.lower_limit_rad[2], p.upper_limit_rad[2]}) {
+    const JointVector q = (JointVector() << 0.3, -0.8, q3, 0.2, 0.7, 0.5).finished();
+    const Pose X = forward_kinematics(p, q);
+    const IkResult r = inverse_kinematics(p, X, o);
+    ASSERT_GT(r.count, 0) << "q3 = " << q3;
+    EXPECT_TRUE(contains(r, q, 1e-7)) << "q3 = " << q3;
+    for (int i = 0; i < r.count; ++i) {
+      EXPECT_TRUE(r.solutions[i].flags & kIkWithinLimits);
+      EXPECT_GE(r.solutions[i].q_rad[2], p.lower_limit_rad[2]);
+      EXPECT_LE(r.solutions[i].q_rad[2], p.upper_limit_rad[2]);
+    }
+    EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, X, r, 1e-9));
+  }
+}
+
+TEST(IkEdgeCases, AllThreeSingularitiesAtOnceStayFiniteAndExact) {
+  // Elbow stretched, theta2 from the shoulder locus at that theta3 (bisection), s5 = 0.
+  const auto p = params();
+  const double q3 = std::atan2(p.d4_m, p.a3_m);
+  auto px = [&](double q2) {
+    return p.d4_m * std::sin(q2 + q3) + p.a2_m * std::cos(q2) + p.a3_m * std::cos(q2 + q3);
+  };
+  double lo = -3.0, hi = 0.0;
+  ASSERT_LT(px(lo) * px(hi), 0.0);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (px(lo) * px(mid) <= 0 ? hi : lo) = mid;
+  }
+  const JointVector q = (JointVector() << -0.5, 0.5 * (lo + hi), q3, 0.6, 0.0, 0.2).finished();
+  const Pose X = forward_kinematics(p, q);
+  const IkResult r = inverse_kinematics(p, X);
+  EXPECT_EQ(r.status, IkStatus::singular);
+  EXPECT_EQ(r.singularities, kSingularShoulder | kSingularElbow | kSingularWrist)
+      << singularities_to_string(r.singularities);
+  ASSERT_GT(r.count, 0);
+  EXPECT_NO_FATAL_FAILURE(expect_finite_solutions_reproducing(p, X, r, 1e-9));
+  EXPECT_NEAR(jacobian_determinant(p, q), 0, 1e-12);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "puma560/kinematics/euler_zyz.hpp"
 #include "puma560/kinematics/jacobian.hpp"
 #include "support/random_states.hpp"
 
@@ -132,6 +134,45 @@ TEST(AnalyticJacobian, IsSingularWhenSinBetaIsZero) {
   const AnalyticJacobian Ja = analytic_jacobian(kinematic_parameters(default_model()), qz());
   EXPECT_TRUE(Ja.singular);
   EXPECT_EQ(Ja.J.cwiseAbs().maxCoeff(), 0.0);
+}
+
+// --- Numerical edge cases (issue 9): the analytic Jacobian (1.67) at and near sin(beta) = 0.
+
+constexpr double kPi = std::numbers::pi;
+
+// Arm in the x0-z0 plane (theta1 = theta4 = theta6 = 0): the tool z axis turns with
+// theta2 + theta3 + theta5 and is z0 at sum 0 and -z0 at sum pi.
+JointVector planar_pitch(double q2, double q3, double sum) {
+  return (JointVector() << 0, q2, q3, 0, sum - q2 - q3, 0).finished();
+}
+
+TEST(AnalyticJacobianEdgeCases, SinBetaZeroIsReportedAsSingularWithAZeroMatrixNotNaN) {
+  const auto p = params(0.1);
+  for (const JointVector& q : {planar_pitch(-0.3, 0.9, 0.0), planar_pitch(-0.3, 0.9, kPi),
+                               planar_pitch(-0.8, 1.2, -kPi)}) {
+    const AnalyticJacobian Ja = analytic_jacobian(p, q);
+    EXPECT_TRUE(Ja.singular) << q.transpose();
+    EXPECT_TRUE(Ja.J.allFinite());
+    EXPECT_EQ(Ja.J.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_TRUE(std::isfinite(Ja.angles.alpha_rad) && std::isfinite(Ja.angles.beta_rad) &&
+                std::isfinite(Ja.angles.gamma_rad));
+    // The robot itself is not singular there: the geometric Jacobian is regular.
+    EXPECT_GT(std::abs(geometric_jacobian(p, q).determinant()), 1e-4);
+  }
+}
+
+TEST(AnalyticJacobianEdgeCases, NearTheRepresentationSingularityItIsFiniteAndConsistent) {
+  // sin(beta) = 1e-9: large but finite rows, still satisfying E_zyz J_a(orientation rows) =
+  // J_0E(angular rows), (1.67) read backwards.
+  const auto p = params(0.1);
+  const JointVector q = planar_pitch(-0.3, 0.9, 1e-9);
+  const AnalyticJacobian Ja = analytic_jacobian(p, q);
+  ASSERT_FALSE(Ja.singular);
+  EXPECT_TRUE(Ja.J.allFinite());
+  const Matrix6 J0E = geometric_jacobian(p, q);
+  const Eigen::Matrix3d E = euler_zyz_rate_matrix(Ja.angles);
+  EXPECT_LT((E * Ja.J.bottomRows<3>() - J0E.bottomRows<3>()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(Ja.J.topRows<3>(), J0E.topRows<3>());
 }
 
 }  // namespace
