@@ -115,32 +115,10 @@ void add_violation(RunCheck& rc, const RunCheckSettings& s, Violation v) {
   if (rc.violations.size() < s.max_violations_listed) rc.violations.push_back(std::move(v));
 }
 
-}  // namespace
-
-RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings) {
-  if (!e.controller->is_passive())
-    throw std::invalid_argument(origin_of(e.scenario) + ": not a passive_pid experiment");
+// Per logged sample: V, r, the predicted V_dot's terms, |w|.
+std::vector<Sample> sample_trace(const Experiment& e, const SimulationResult& sim,
+                                 const Eigen::VectorXd& K_D, double eps) {
   const std::vector<int>& fj = e.plant.free_joints;
-  const Eigen::VectorXd K_D = Eigen::Map<const Eigen::VectorXd>(
-      e.scenario.controller.gains.K_D.data(),
-      static_cast<Eigen::Index>(e.scenario.controller.gains.K_D.size()));
-  RunCheck rc;
-  rc.name = e.scenario.name;
-  rc.k_D_min = K_D.minCoeff();
-  rc.model_error_fraction = model_error_fraction(e.scenario);
-  const double eps = rc.model_error_fraction;
-
-  SimulationOptions so = e.scenario.simulation;
-  if (settings.end_time_s > 0) so.end_time_s = settings.end_time_s;
-  const SimulationResult sim =
-      settings.perturbation
-          ? simulate(e.plant, PerturbedController(*e.controller, settings.perturbation),
-                     e.initial_state, so)
-          : simulate(e.plant, *e.controller, e.initial_state, so);
-  rc.status = to_string(sim.summary.status);
-  rc.end_time_s = sim.summary.end_time_s;
-
-  // Per logged sample: V, r, the predicted V_dot's terms, |w|.
   std::vector<Sample> S(sim.trace.size());
   for (std::size_t k = 0; k < sim.trace.size(); ++k) {
     const TraceSample& ts = sim.trace[k];
@@ -176,30 +154,26 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
       x.ok = false;  // the law is undefined here (singular S J_c): excluded
     }
   }
-  rc.lambda_min_A = INFINITY;
-  rc.lambda_max_A = 0;
-  for (const Sample& x : S)
-    if (x.ok) {
-      rc.lambda_min_A = std::min(rc.lambda_min_A, x.lmin);
-      rc.lambda_max_A = std::max(rc.lambda_max_A, x.lmax);
-    }
-  const double L = rc.lambda_max_A, l = rc.lambda_min_A, kD = rc.k_D_min;
+  return S;
+}
 
-  // Where r may jump: a contact event, a mode switch (S changes), a change of the contact flag.
-  auto break_between = [&](std::size_t a, std::size_t b) {  // any discontinuity in (t_a, t_b]
-    for (std::size_t j = a + 1; j <= b; ++j) {
-      if (!S[j].ok || !S[j - 1].ok || S[j].mode != S[j - 1].mode ||
-          S[j].contact != S[j - 1].contact)
-        return true;
-    }
-    for (const ContactEvent& ev : sim.summary.contact_events)
-      if (ev.t_s > S[a].t - 1e-12 && ev.t_s <= S[b].t + 1e-12) return true;
-    return false;
-  };
+// Whether r may jump in (t_a, t_b]: a contact event, a mode switch (S changes), a change of the
+// contact flag, or a sample where the law is undefined.
+bool discontinuity_between(const std::vector<Sample>& S, const SimulationResult& sim, std::size_t a,
+                           std::size_t b) {
+  for (std::size_t j = a + 1; j <= b; ++j) {
+    if (!S[j].ok || !S[j - 1].ok || S[j].mode != S[j - 1].mode || S[j].contact != S[j - 1].contact)
+      return true;
+  }
+  for (const ContactEvent& ev : sim.summary.contact_events)
+    if (ev.t_s > S[a].t - 1e-12 && ev.t_s <= S[b].t + 1e-12) return true;
+  return false;
+}
 
-  // Kinks of the reference: q_dd_r jumps (bang-bang switches). An RK4 step that straddles one
-  // is only first-order accurate there, so r may jump by the integrator's error: the envelope
-  // restarts after a kink and the jump is reported (it is the simulator's, not the law's).
+// Kinks of the reference: q_dd_r jumps (bang-bang switches). An RK4 step that straddles one
+// is only first-order accurate there, so r may jump by the integrator's error: the envelope
+// restarts after a kink and the jump is reported (it is the simulator's, not the law's).
+std::vector<char> reference_kinks(const std::vector<Sample>& S) {
   std::vector<char> kink(S.size(), 0);
   for (std::size_t k = 1; k + 1 < S.size(); ++k) {
     if (!S[k - 1].ok || !S[k].ok || !S[k + 1].ok) continue;
@@ -208,8 +182,15 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
     const double d2 = (S[k + 1].qdd_r - 2 * S[k].qdd_r + S[k - 1].qdd_r).norm();
     if (d2 > 0.2 * std::max(d0, d1) && d2 > 1e-9) kink[k] = kink[k + 1] = 1;
   }
+  return kink;
+}
 
-  // 2. Numerical V_dot against the prediction.
+// 2. Numerical V_dot against the prediction.
+void check_vdot(RunCheck& rc, const std::vector<Sample>& S, const SimulationResult& sim,
+                const RunCheckSettings& settings) {
+  const auto break_between = [&](std::size_t a, std::size_t b) {
+    return discontinuity_between(S, sim, a, b);
+  };
   for (std::size_t k = 2; k + 2 < S.size(); ++k) {
     const double h = S[k + 1].t - S[k].t;
     bool uniform = true;
@@ -241,8 +222,17 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
                     {"vdot", S[k].t, S[k].mode ? "contact" : "free", S[k].q, S[k].qd, D, P, tol});
     }
   }
+}
 
-  // 3. Envelope of |r|_A, restarted at every discontinuity; 4. phase statistics.
+// 3. Envelope of |r|_A, restarted at every discontinuity; 4. phase statistics.
+void check_envelope_and_phases(RunCheck& rc, const std::vector<Sample>& S,
+                               const std::vector<char>& kink, const SimulationResult& sim,
+                               const RunCheckSettings& settings) {
+  const double L = rc.lambda_max_A, l = rc.lambda_min_A, kD = rc.k_D_min;
+  const double eps = rc.model_error_fraction;
+  const auto break_between = [&](std::size_t a, std::size_t b) {
+    return discontinuity_between(S, sim, a, b);
+  };
   double start_rA = 0, wmax = 0;
   double phase_start_t[2] = {-1, -1};
   for (std::size_t k = 0; k < S.size(); ++k) {
@@ -294,8 +284,13 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
     p->ultimate_bound_actual = std::sqrt(L / l) * p->max_w / kD;
     p->ultimate_bound_box = std::sqrt(L / l) * (p->max_w_model_box + p->max_w_force_env) / kD;
   }
+}
 
-  // 1. The closed-loop identity at trace states with perturbed joint rates.
+// 1. The closed-loop identity at trace states with perturbed joint rates.
+void check_identity(RunCheck& rc, const Experiment& e, const SimulationResult& sim,
+                    const Eigen::VectorXd& K_D, const RunCheckSettings& settings) {
+  const std::vector<int>& fj = e.plant.free_joints;
+  const double eps = rc.model_error_fraction;
   for (int i = 0; i < settings.identity_samples && !sim.trace.empty(); ++i) {
     SplitMix rs(settings.seed, 3, static_cast<std::uint64_t>(i));
     const std::size_t k =
@@ -334,6 +329,45 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
       // law undefined at this state: not counted
     }
   }
+}
+
+}  // namespace
+
+RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings) {
+  if (!e.controller->is_passive())
+    throw std::invalid_argument(origin_of(e.scenario) + ": not a passive_pid experiment");
+  const Eigen::VectorXd K_D = Eigen::Map<const Eigen::VectorXd>(
+      e.scenario.controller.gains.K_D.data(),
+      static_cast<Eigen::Index>(e.scenario.controller.gains.K_D.size()));
+  RunCheck rc;
+  rc.name = e.scenario.name;
+  rc.k_D_min = K_D.minCoeff();
+  rc.model_error_fraction = model_error_fraction(e.scenario);
+  const double eps = rc.model_error_fraction;
+
+  SimulationOptions so = e.scenario.simulation;
+  if (settings.end_time_s > 0) so.end_time_s = settings.end_time_s;
+  const SimulationResult sim =
+      settings.perturbation
+          ? simulate(e.plant, PerturbedController(*e.controller, settings.perturbation),
+                     e.initial_state, so)
+          : simulate(e.plant, *e.controller, e.initial_state, so);
+  rc.status = to_string(sim.summary.status);
+  rc.end_time_s = sim.summary.end_time_s;
+
+  const std::vector<Sample> S = sample_trace(e, sim, K_D, eps);
+  rc.lambda_min_A = INFINITY;
+  rc.lambda_max_A = 0;
+  for (const Sample& x : S)
+    if (x.ok) {
+      rc.lambda_min_A = std::min(rc.lambda_min_A, x.lmin);
+      rc.lambda_max_A = std::max(rc.lambda_max_A, x.lmax);
+    }
+
+  const std::vector<char> kink = reference_kinks(S);
+  check_vdot(rc, S, sim, settings);
+  check_envelope_and_phases(rc, S, kink, sim, settings);
+  check_identity(rc, e, sim, K_D, settings);
   return rc;
 }
 

@@ -53,6 +53,75 @@ Verdicts verdicts(const MapResults& r) {
   return v;
 }
 
+namespace {
+
+// One entry per face of the arrangement (an aspect of the arm in the joint box): its area, its
+// labels (from the inverse kinematics and from the factor signs), the grid's cross-check and the
+// aspects it makes with the wrist intervals.
+json aspect_faces(const MapResults& r) {
+  const Arrangement& a = r.arrangement;
+  json faces = json::array();
+  for (std::size_t i = 0; i < a.faces.size(); ++i) {
+    const ArrangementFace& f = a.faces[i];
+    const FaceLabel& l = r.labels[i];
+    const GridMatch& g = r.grid_match[i];
+    json wrist = json::array();
+    for (std::size_t w = 0; w < r.wrist.size(); ++w)
+      wrist.push_back({{"aspect", i * r.wrist.size() + w},
+                       {"label", to_string(IkBranch{l.ik.shoulder, l.ik.elbow, r.wrist[w].wrist})},
+                       {"poses_with_a_solution_here",
+                        r.cuspidality.aspect_reached.empty()
+                            ? 0
+                            : r.cuspidality.aspect_reached[i * r.wrist.size() + w]}});
+    std::string id = "A";
+    id += std::to_string(i + 1);
+    faces.push_back({{"id", id},
+                     {"area_rad2", f.area_rad2},
+                     {"area_deg2", f.area_rad2 * kDeg * kDeg},
+                     {"fraction_of_box", f.area_rad2 / r.box.area()},
+                     {"label", to_string(l.ik)},
+                     {"label_from_factor_signs", to_string(l.from_factors)},
+                     {"shoulder_factor_positive", (l.pattern & 1) != 0},
+                     {"elbow_factor_positive", (l.pattern & 2) != 0},
+                     {"interior_point_rad", pt(f.interior_point)},
+                     {"centroid_rad", pt(f.centroid)},
+                     {"boundary_vertices", f.outer.size()},
+                     {"holes", f.holes.size()},
+                     {"label_samples", r.label_constancy.samples[i]},
+                     {"label_mismatches", r.label_constancy.mismatches[i]},
+                     {"grid_area_rad2", g.region >= 0 ? r.grid.regions[g.region].area_rad2 : 0.0},
+                     {"grid_area_difference_rad2", g.area_difference_rad2},
+                     {"grid_area_allowed_rad2", g.allowed_rad2},
+                     {"grid_match", g.ok},
+                     {"aspects_with_wrist", wrist}});
+  }
+  return faces;
+}
+
+// The check that no generic pose has two solutions in one aspect.
+json non_cuspidality(const CuspidalityCheck& c) {
+  return {
+      {"statement",
+       "no generic pose has two inverse-kinematics solutions in one aspect (configurations counted "
+       "modulo 2 pi)"},
+      {"poses", c.poses},
+      {"generic_poses", c.generic},
+      {"in_limit_solutions_histogram", c.in_limit_solutions},
+      {"poses_with_two_solutions_in_one_aspect", c.violations},
+      {"max_solutions_in_one_aspect", c.max_in_one_aspect},
+      {"first_violation_state_rad", vec(c.first_violation_q)},
+      {"generating_configuration_recovered", c.generating_recovered},
+      {"solution_label_mismatches", c.label_mismatches},
+      {"solutions_not_located", c.unlocated},
+      {"solutions_with_second_theta6_alias_in_limits", c.theta6_double_cover},
+      {"torus_generic_poses", c.torus_generic},
+      {"torus_poses_with_8_solutions", c.torus_eight},
+      {"torus_poses_with_two_solutions_in_one_sign_pattern", c.torus_violations},
+      {"non_cuspidal", c.non_cuspidal()}};
+}
+
+}  // namespace
+
 std::string results_json(const MapResults& r) {
   const Verdicts v = verdicts(r);
   json j;
@@ -101,41 +170,7 @@ std::string results_json(const MapResults& r) {
                  {"pieces", pieces}};
 
   const Arrangement& a = r.arrangement;
-  json faces = json::array();
-  for (std::size_t i = 0; i < a.faces.size(); ++i) {
-    const ArrangementFace& f = a.faces[i];
-    const FaceLabel& l = r.labels[i];
-    const GridMatch& g = r.grid_match[i];
-    json wrist = json::array();
-    for (std::size_t w = 0; w < r.wrist.size(); ++w)
-      wrist.push_back({{"aspect", i * r.wrist.size() + w},
-                       {"label", to_string(IkBranch{l.ik.shoulder, l.ik.elbow, r.wrist[w].wrist})},
-                       {"poses_with_a_solution_here",
-                        r.cuspidality.aspect_reached.empty()
-                            ? 0
-                            : r.cuspidality.aspect_reached[i * r.wrist.size() + w]}});
-    std::string id = "A";
-    id += std::to_string(i + 1);
-    faces.push_back({{"id", id},
-                     {"area_rad2", f.area_rad2},
-                     {"area_deg2", f.area_rad2 * kDeg * kDeg},
-                     {"fraction_of_box", f.area_rad2 / r.box.area()},
-                     {"label", to_string(l.ik)},
-                     {"label_from_factor_signs", to_string(l.from_factors)},
-                     {"shoulder_factor_positive", (l.pattern & 1) != 0},
-                     {"elbow_factor_positive", (l.pattern & 2) != 0},
-                     {"interior_point_rad", pt(f.interior_point)},
-                     {"centroid_rad", pt(f.centroid)},
-                     {"boundary_vertices", f.outer.size()},
-                     {"holes", f.holes.size()},
-                     {"label_samples", r.label_constancy.samples[i]},
-                     {"label_mismatches", r.label_constancy.mismatches[i]},
-                     {"grid_area_rad2", g.region >= 0 ? r.grid.regions[g.region].area_rad2 : 0.0},
-                     {"grid_area_difference_rad2", g.area_difference_rad2},
-                     {"grid_area_allowed_rad2", g.allowed_rad2},
-                     {"grid_match", g.ok},
-                     {"aspects_with_wrist", wrist}});
-  }
+  const json faces = aspect_faces(r);
   double area_sum = 0;
   for (const ArrangementFace& f : a.faces) area_sum += f.area_rad2;
   json refinement = json::array();
@@ -185,25 +220,7 @@ std::string results_json(const MapResults& r) {
                           {"near_singular_skipped", lc.near_singular},
                           {"ik_failures", lc.ik_failures}};
 
-  const CuspidalityCheck& c = r.cuspidality;
-  j["non_cuspidality"] = {
-      {"statement",
-       "no generic pose has two inverse-kinematics solutions in one aspect (configurations counted "
-       "modulo 2 pi)"},
-      {"poses", c.poses},
-      {"generic_poses", c.generic},
-      {"in_limit_solutions_histogram", c.in_limit_solutions},
-      {"poses_with_two_solutions_in_one_aspect", c.violations},
-      {"max_solutions_in_one_aspect", c.max_in_one_aspect},
-      {"first_violation_state_rad", vec(c.first_violation_q)},
-      {"generating_configuration_recovered", c.generating_recovered},
-      {"solution_label_mismatches", c.label_mismatches},
-      {"solutions_not_located", c.unlocated},
-      {"solutions_with_second_theta6_alias_in_limits", c.theta6_double_cover},
-      {"torus_generic_poses", c.torus_generic},
-      {"torus_poses_with_8_solutions", c.torus_eight},
-      {"torus_poses_with_two_solutions_in_one_sign_pattern", c.torus_violations},
-      {"non_cuspidal", c.non_cuspidal()}};
+  j["non_cuspidality"] = non_cuspidality(r.cuspidality);
 
   json surfaces = json::array();
   for (const SingularSurface& s : r.surfaces)

@@ -70,6 +70,111 @@ void second_order_homogeneous_peaks(double Kp, double Kv, double& from_position,
   }
 }
 
+namespace {
+
+TaskVector to_task(const std::vector<double>& v) {
+  return TaskVector(
+      Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+}
+
+// The scenario's hybrid law (its gains, its force loop) on the perturbed model `estimate`.
+HybridController worst_case_controller(const Experiment& e, const DynamicModel& estimate,
+                                       const std::vector<int>& fj, bool passive) {
+  const ControllerGains& g = e.scenario.controller.gains;
+  PositionLawGains law;
+  if (passive) {
+    law = PassiveGains{
+        to_task(g.Lambda),
+        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()))};
+  } else {
+    law = DnlGains{to_task(g.Kp), to_task(g.Kv)};
+  }
+  HybridControllerOptions co;
+  co.dnl_inverse = e.scenario.controller.pseudo_inverse;
+  return HybridController(estimate, fj, e.reference, law,
+                          ForceLoopGains{g.K_f, g.K_fv, g.K_fi, g.F_desired_N}, co);
+}
+
+// The rigorous bound on each task row's error along the run: the homogeneous response to the
+// initial error |e(0)|, |e_d(0)| plus the residual's (sup f) contribution, and on the position
+// rows of a turning compliance frame the frame-rate term (sup_f_pos: DNL, sup_u_pos: passive).
+void add_rigorous_bounds(CrossCheck& out, const ControllerGains& g, bool passive,
+                         ControlSpace space, const std::vector<int>& position_rows,
+                         const std::vector<double>& e0, const std::vector<double>& ed0,
+                         double sup_f_pos, double sup_u_pos, bool completed) {
+  const std::size_t mz = e0.size();
+  // The gains must be equal on the rotating block for the base-frame argument.
+  const std::vector<double>& gain = passive ? g.Lambda : g.Kp;
+  const bool rotating = out.frame_rate_max > 0;
+  if (rotating)
+    for (int i : position_rows) {
+      if (gain[static_cast<std::size_t>(i)] != gain[static_cast<std::size_t>(position_rows[0])])
+        out.rigorous = false;
+      if (!passive &&
+          g.Kv[static_cast<std::size_t>(i)] != g.Kv[static_cast<std::size_t>(position_rows[0])])
+        out.rigorous = false;
+    }
+  double e0_pos = 0, ed0_pos = 0;
+  for (int i : position_rows) {
+    e0_pos = std::hypot(e0_pos, e0[static_cast<std::size_t>(i)]);
+    ed0_pos = std::hypot(ed0_pos, ed0[static_cast<std::size_t>(i)]);
+  }
+  out.rigorous_bound.assign(mz, 0.0);
+  out.ratio_to_bound.assign(mz, 0.0);
+  out.within_rigorous_bound = completed && out.rigorous && out.comparison_holds;
+  for (std::size_t i = 0; i < mz; ++i) {
+    const bool rot_row = rotating && !is_orientation(space, static_cast<int>(i));
+    const double a0 = rot_row ? e0_pos : e0[i], a1 = rot_row ? ed0_pos : ed0[i];
+    double bound = 0, c0 = 0;
+    if (passive) {
+      const double L = g.Lambda[i];
+      c0 = a0;  // e^{-Lambda t} |e(0)|
+      bound = c0 + out.sup_residual_actual[i] / L +
+              (rot_row ? out.frame_rate_max * sup_u_pos / (L * L) : 0.0);
+    } else {
+      double p0 = 0, p1 = 0;
+      second_order_homogeneous_peaks(g.Kp[i], g.Kv[i], p0, p1);
+      c0 = p0 * a0 + p1 * a1;
+      bound =
+          c0 + second_order_impulse_l1(g.Kp[i], g.Kv[i]) * out.sup_residual_actual[i] +
+          (rot_row ? out.frame_rate_max * second_order_impulse_moment(g.Kp[i], g.Kv[i]) * sup_f_pos
+                   : 0.0);
+    }
+    out.initial_term = std::max(out.initial_term, c0);
+    out.rigorous_bound[i] = bound;
+    out.ratio_to_bound[i] = bound > 0 ? out.max_abs_error[i] / bound : 0.0;
+    if (out.max_abs_error[i] > bound * (1 + kBoundMargin)) out.within_rigorous_bound = false;
+  }
+}
+
+// The prediction from the desired trajectory (free_samples up to end_time_s), with this delta.
+void add_prediction_from_desired(CrossCheck& out, const ResidualSetup& setup,
+                                 const Eigen::VectorXd& delta,
+                                 const std::vector<ArmState>& free_samples, double end_time_s,
+                                 const ControllerGains& g, bool passive) {
+  const std::size_t mz = out.max_abs_error.size();
+  const auto m = static_cast<Eigen::Index>(mz);
+  out.sup_residual_desired.assign(mz, 0.0);
+  for (const ArmState& s : free_samples) {
+    if (s.t_s > end_time_s + 1e-12) continue;
+    const Eigen::VectorXd f = ResidualAtState(setup, s).residual(delta);
+    for (Eigen::Index i = 0; i < m; ++i)
+      out.sup_residual_desired[static_cast<std::size_t>(i)] =
+          std::max(out.sup_residual_desired[static_cast<std::size_t>(i)], std::abs(f(i)));
+  }
+  out.predicted_from_desired.assign(mz, 0.0);
+  out.actual_over_desired.assign(mz, 0.0);
+  for (std::size_t i = 0; i < mz; ++i) {
+    const double factor = passive ? 1.0 / g.Lambda[i] : second_order_impulse_l1(g.Kp[i], g.Kv[i]);
+    out.predicted_from_desired[i] = factor * out.sup_residual_desired[i];
+    const double actual = passive ? out.sup_quasi_static_actual[i] : out.sup_residual_actual[i];
+    out.actual_over_desired[i] =
+        out.sup_residual_desired[i] > 0 ? actual / out.sup_residual_desired[i] : 0.0;
+  }
+}
+
+}  // namespace
+
 CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup,
                                const ParameterVector& delta_full,
                                const std::vector<ArmState>& free_samples, int direction,
@@ -85,22 +190,7 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup,
   const auto mz = static_cast<std::size_t>(m);
   const std::vector<int>& fj = setup.free_joints;
   const auto n = static_cast<Eigen::Index>(fj.size());
-  auto to_task = [](const std::vector<double>& v) {
-    return TaskVector(
-        Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
-  };
-  PositionLawGains law;
-  if (passive) {
-    law = PassiveGains{
-        to_task(g.Lambda),
-        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()))};
-  } else {
-    law = DnlGains{to_task(g.Kp), to_task(g.Kv)};
-  }
-  HybridControllerOptions co;
-  co.dnl_inverse = e.scenario.controller.pseudo_inverse;
-  const HybridController ctl(estimate, fj, e.reference, law,
-                             ForceLoopGains{g.K_f, g.K_fv, g.K_fi, g.F_desired_N}, co);
+  const HybridController ctl = worst_case_controller(e, estimate, fj, passive);
   SimulationOptions so = e.scenario.simulation;
   so.end_time_s = end_time_s;
   so.log_interval_s = options.log_interval_s;
@@ -229,68 +319,10 @@ CrossCheck simulate_worst_case(const Experiment& e, const ResidualSetup& setup,
   out.identity_residual = max_f > 0 ? max_identity / max_f : 0.0;
   if (!passive) out.mu_min = 0;
 
-  // The gains must be equal on the rotating block for the base-frame argument.
-  const std::vector<double>& gain = passive ? g.Lambda : g.Kp;
-  const bool rotating = out.frame_rate_max > 0;
-  if (rotating)
-    for (int i : position_rows) {
-      if (gain[static_cast<std::size_t>(i)] != gain[static_cast<std::size_t>(position_rows[0])])
-        out.rigorous = false;
-      if (!passive &&
-          g.Kv[static_cast<std::size_t>(i)] != g.Kv[static_cast<std::size_t>(position_rows[0])])
-        out.rigorous = false;
-    }
-  double e0_pos = 0, ed0_pos = 0;
-  for (int i : position_rows) {
-    e0_pos = std::hypot(e0_pos, e0[static_cast<std::size_t>(i)]);
-    ed0_pos = std::hypot(ed0_pos, ed0[static_cast<std::size_t>(i)]);
-  }
-  out.rigorous_bound.assign(mz, 0.0);
-  out.ratio_to_bound.assign(mz, 0.0);
-  out.within_rigorous_bound =
-      run.summary.status == SimulationStatus::completed && out.rigorous && out.comparison_holds;
-  for (std::size_t i = 0; i < mz; ++i) {
-    const bool rot_row = rotating && !is_orientation(space, static_cast<int>(i));
-    const double a0 = rot_row ? e0_pos : e0[i], a1 = rot_row ? ed0_pos : ed0[i];
-    double bound = 0, c0 = 0;
-    if (passive) {
-      const double L = g.Lambda[i];
-      c0 = a0;  // e^{-Lambda t} |e(0)|
-      bound = c0 + out.sup_residual_actual[i] / L +
-              (rot_row ? out.frame_rate_max * sup_u_pos / (L * L) : 0.0);
-    } else {
-      double p0 = 0, p1 = 0;
-      second_order_homogeneous_peaks(g.Kp[i], g.Kv[i], p0, p1);
-      c0 = p0 * a0 + p1 * a1;
-      bound =
-          c0 + second_order_impulse_l1(g.Kp[i], g.Kv[i]) * out.sup_residual_actual[i] +
-          (rot_row ? out.frame_rate_max * second_order_impulse_moment(g.Kp[i], g.Kv[i]) * sup_f_pos
-                   : 0.0);
-    }
-    out.initial_term = std::max(out.initial_term, c0);
-    out.rigorous_bound[i] = bound;
-    out.ratio_to_bound[i] = bound > 0 ? out.max_abs_error[i] / bound : 0.0;
-    if (out.max_abs_error[i] > bound * (1 + kBoundMargin)) out.within_rigorous_bound = false;
-  }
+  add_rigorous_bounds(out, g, passive, space, position_rows, e0, ed0, sup_f_pos, sup_u_pos,
+                      run.summary.status == SimulationStatus::completed);
 
-  // The prediction from the desired trajectory, with this delta.
-  out.sup_residual_desired.assign(mz, 0.0);
-  for (const ArmState& s : free_samples) {
-    if (s.t_s > end_time_s + 1e-12) continue;
-    const Eigen::VectorXd f = ResidualAtState(setup, s).residual(delta);
-    for (Eigen::Index i = 0; i < m; ++i)
-      out.sup_residual_desired[static_cast<std::size_t>(i)] =
-          std::max(out.sup_residual_desired[static_cast<std::size_t>(i)], std::abs(f(i)));
-  }
-  out.predicted_from_desired.assign(mz, 0.0);
-  out.actual_over_desired.assign(mz, 0.0);
-  for (std::size_t i = 0; i < mz; ++i) {
-    const double factor = passive ? 1.0 / g.Lambda[i] : second_order_impulse_l1(g.Kp[i], g.Kv[i]);
-    out.predicted_from_desired[i] = factor * out.sup_residual_desired[i];
-    const double actual = passive ? out.sup_quasi_static_actual[i] : out.sup_residual_actual[i];
-    out.actual_over_desired[i] =
-        out.sup_residual_desired[i] > 0 ? actual / out.sup_residual_desired[i] : 0.0;
-  }
+  add_prediction_from_desired(out, setup, delta, free_samples, end_time_s, g, passive);
   return out;
 }
 

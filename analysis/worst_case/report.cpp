@@ -58,46 +58,9 @@ std::string units(const Problem& p) {
   return p.orientation ? "rad/s" : "m/s";
 }
 
-}  // namespace
-
-std::string study_json(const StudyResult& r) {
-  const StudyOptions& o = r.options;
-  ordered_json j;
-  j["format"] = "puma560-worst-case/1";
-  j["settings"] = {{"box_percents", o.box_percents},
-                   {"min_inertia_ratio", o.min_inertia_ratio},
-                   {"sample_period_s", o.sample_period_s},
-                   {"rate_factor", o.rate_factor},
-                   {"box_evaluations", o.box_evaluations},
-                   {"isres_evaluations", o.isres_evaluations},
-                   {"polish_evaluations", o.polish_evaluations},
-                   {"refine", o.refine},
-                   {"seed", o.seed},
-                   {"position_budget_m", o.position_budget_m},
-                   {"orientation_budget_rad", o.orientation_budget_rad}};
-  ordered_json tasks = ordered_json::array();
-  for (const TaskInfo& t : r.tasks) {
-    tasks.push_back({{"task", t.task},
-                     {"law", t.law},
-                     {"scenario", t.scenario},
-                     {"free_joints_1based",
-                      [&] {
-                        std::vector<int> v;
-                        for (int k : t.free_joints) v.push_back(k + 1);
-                        return v;
-                      }()},
-                     {"trajectory_samples", t.samples},
-                     {"active_parameters", t.active_parameters},
-                     {"zero_parameters", t.zero_parameters},
-                     {"gains", t.gains},
-                     {"damping", t.damping},
-                     {"kp_times_impulse_l1", t.impulse_l1_times_gain},
-                     {"box_q_lower_rad", vec(t.q_lower)},
-                     {"box_q_upper_rad", vec(t.q_upper)},
-                     {"box_qd_max_rad_s", vec(t.qd_max)},
-                     {"box_qdd_max_rad_s2", vec(t.qdd_max)}});
-  }
-  j["tasks"] = tasks;
+// One entry per optimisation problem (task, law, box, state set, direction): the worst residual
+// found by each stage, its state and parameter error, Ipopt's certificate and the gain check.
+ordered_json problems_json(const StudyResult& r) {
   ordered_json probs = ordered_json::array();
   for (const Problem& p : r.problems) {
     const TaskInfo& t = info_of(r, p);
@@ -160,7 +123,12 @@ std::string study_json(const StudyResult& r) {
          {"required_gain_3_27", p.required_gain},
          {"thesis_gain_sufficient", p.gain_sufficient}});
   }
-  j["problems"] = probs;
+  return probs;
+}
+
+// One entry per closed-loop cross-check: the simulated error against the rigorous bound and the
+// prediction from the desired trajectory.
+ordered_json simulations_json(const StudyResult& r) {
   ordered_json sims = ordered_json::array();
   for (const SimulationCheck& s : r.simulations) {
     const CrossCheck& c = s.result;
@@ -214,7 +182,51 @@ std::string study_json(const StudyResult& r) {
     sim["bound_from_worst_case"] = s.worst_case_bound;
     sims.push_back(sim);
   }
-  j["simulations"] = sims;
+  return sims;
+}
+
+}  // namespace
+
+std::string study_json(const StudyResult& r) {
+  const StudyOptions& o = r.options;
+  ordered_json j;
+  j["format"] = "puma560-worst-case/1";
+  j["settings"] = {{"box_percents", o.box_percents},
+                   {"min_inertia_ratio", o.min_inertia_ratio},
+                   {"sample_period_s", o.sample_period_s},
+                   {"rate_factor", o.rate_factor},
+                   {"box_evaluations", o.box_evaluations},
+                   {"isres_evaluations", o.isres_evaluations},
+                   {"polish_evaluations", o.polish_evaluations},
+                   {"refine", o.refine},
+                   {"seed", o.seed},
+                   {"position_budget_m", o.position_budget_m},
+                   {"orientation_budget_rad", o.orientation_budget_rad}};
+  ordered_json tasks = ordered_json::array();
+  for (const TaskInfo& t : r.tasks) {
+    tasks.push_back({{"task", t.task},
+                     {"law", t.law},
+                     {"scenario", t.scenario},
+                     {"free_joints_1based",
+                      [&] {
+                        std::vector<int> v;
+                        for (int k : t.free_joints) v.push_back(k + 1);
+                        return v;
+                      }()},
+                     {"trajectory_samples", t.samples},
+                     {"active_parameters", t.active_parameters},
+                     {"zero_parameters", t.zero_parameters},
+                     {"gains", t.gains},
+                     {"damping", t.damping},
+                     {"kp_times_impulse_l1", t.impulse_l1_times_gain},
+                     {"box_q_lower_rad", vec(t.q_lower)},
+                     {"box_q_upper_rad", vec(t.q_upper)},
+                     {"box_qd_max_rad_s", vec(t.qd_max)},
+                     {"box_qdd_max_rad_s2", vec(t.qdd_max)}});
+  }
+  j["tasks"] = tasks;
+  j["problems"] = problems_json(r);
+  j["simulations"] = simulations_json(r);
   j["verdicts"] = verdicts(r);
   return j.dump(2) + "\n";
 }

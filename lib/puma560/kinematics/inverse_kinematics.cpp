@@ -124,6 +124,81 @@ double seed_distance(const JointVector& q, const JointVector& seed, SeedDistance
   return kind == SeedDistance::l2 ? d.norm() : d.cwiseAbs().maxCoeff();
 }
 
+// (1.44)-(1.59): the wrist of each arm solution and, unless the wrist is singular, its (1.59)
+// flip partner, into all[0, n) with the trigonometry each reuses for its residual; returns n.
+int add_wrist_solutions(const Eigen::Matrix3d& R, const std::array<ArmSolution, 4>& arms,
+                        int n_arms, const IkOptions& opt, std::array<IkSolution, 8>& all,
+                        std::array<JointTrigonometry, 8>& trig, IkResult& result) {
+  // Wrapped before its cosine and sine are taken, so that the trigonometry reused by the
+  // residual is that of the canonical angle.
+  const double theta4_seed = opt.seed_rad ? wrap_angle((*opt.seed_rad)[3]) : 0.0;
+  int n_all = 0;
+  for (int i = 0; i < n_arms; ++i) {
+    const ArmSolution& a = arms[i];
+    const WristSolution wr = solve_wrist(R, a, opt.singular_sin5_tolerance, theta4_seed);
+    IkSolution s;
+    s.q_rad << a.theta1, a.theta2, a.theta3, wr.theta4, wr.theta5, wr.theta6;
+    s.branch = a.branch;
+    s.branch.wrist = Wrist::no_flip;
+    s.flags = a.flags;
+    JointTrigonometry t;
+    t.c = {a.c1, a.c2, a.c3, wr.c4, wr.c5, wr.c6};
+    t.s = {a.s1, a.s2, a.s3, wr.s4, wr.s5, wr.s6};
+    t.c23 = a.c23;
+    t.s23 = a.s23;
+    if (wr.singular) {
+      s.flags |= kIkWristSingular | kIkOneParameterFamily;
+      result.singularities |= kSingularWrist;
+      // The (1.59) partner belongs to the same continuum: one representative is enough.
+      trig[n_all] = t;
+      all[n_all++] = s;
+      continue;
+    }
+    trig[n_all] = t;
+    all[n_all++] = s;
+    IkSolution f = s;  // (1.59): theta4 + pi, -theta5, theta6 + pi
+    f.q_rad[3] = wr.theta4 + kPi;
+    f.q_rad[4] = -wr.theta5;
+    f.q_rad[5] = wr.theta6 + kPi;
+    f.branch.wrist = Wrist::flip;
+    JointTrigonometry tf = t;
+    tf.c[3] = -t.c[3];
+    tf.s[3] = -t.s[3];
+    tf.s[4] = -t.s[4];
+    tf.c[5] = -t.c[5];
+    tf.s[5] = -t.s[5];
+    trig[n_all] = tf;
+    all[n_all++] = f;
+  }
+  return n_all;
+}
+
+// The angles of s to (-pi, pi], then aliased by 2 pi toward the seed or, with the joint limits
+// applied, into them (false: no alias of some joint is within its limits).
+bool to_canonical_angles(const KinematicParameters& p, const IkOptions& opt, IkSolution& s) {
+  for (int jn = 0; jn < kDof; ++jn) s.q_rad[jn] = wrap_angle(s.q_rad[jn]);
+  if (opt.seed_rad && !opt.apply_joint_limits) {
+    for (int jn = 0; jn < kDof; ++jn) {
+      const double shifted = alias_nearest(s.q_rad[jn], (*opt.seed_rad)[jn]);
+      if (shifted != s.q_rad[jn]) s.flags |= kIkAliased;
+      s.q_rad[jn] = shifted;
+    }
+  }
+  if (opt.apply_joint_limits) {
+    for (int jn = 0; jn < kDof; ++jn) {
+      const double x = s.q_rad[jn];
+      const std::optional<double> chosen = alias_within_limits(
+          x, p.lower_limit_rad[jn], p.upper_limit_rad[jn],
+          opt.seed_rad ? std::optional<double>((*opt.seed_rad)[jn]) : std::nullopt);
+      if (!chosen) return false;
+      if (*chosen != x) s.flags |= kIkAliased;
+      s.q_rad[jn] = *chosen;
+    }
+    s.flags |= kIkWithinLimits;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool IkResult::infinitely_many() const noexcept {
@@ -268,80 +343,16 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, cons
   }
 
   // ---- wrist, (1.44)-(1.59) ----
-  // Wrapped before its cosine and sine are taken, so that the trigonometry reused by the
-  // residual is that of the canonical angle.
-  const double theta4_seed = opt.seed_rad ? wrap_angle((*opt.seed_rad)[3]) : 0.0;
   std::array<IkSolution, 8> all{};
   std::array<JointTrigonometry, 8> trig{};
-  int n_all = 0;
-  for (int i = 0; i < n_arms; ++i) {
-    const ArmSolution& a = arms[i];
-    const WristSolution wr = solve_wrist(R, a, opt.singular_sin5_tolerance, theta4_seed);
-    IkSolution s;
-    s.q_rad << a.theta1, a.theta2, a.theta3, wr.theta4, wr.theta5, wr.theta6;
-    s.branch = a.branch;
-    s.branch.wrist = Wrist::no_flip;
-    s.flags = a.flags;
-    JointTrigonometry t;
-    t.c = {a.c1, a.c2, a.c3, wr.c4, wr.c5, wr.c6};
-    t.s = {a.s1, a.s2, a.s3, wr.s4, wr.s5, wr.s6};
-    t.c23 = a.c23;
-    t.s23 = a.s23;
-    if (wr.singular) {
-      s.flags |= kIkWristSingular | kIkOneParameterFamily;
-      result.singularities |= kSingularWrist;
-      // The (1.59) partner belongs to the same continuum: one representative is enough.
-      trig[n_all] = t;
-      all[n_all++] = s;
-      continue;
-    }
-    trig[n_all] = t;
-    all[n_all++] = s;
-    IkSolution f = s;  // (1.59): theta4 + pi, -theta5, theta6 + pi
-    f.q_rad[3] = wr.theta4 + kPi;
-    f.q_rad[4] = -wr.theta5;
-    f.q_rad[5] = wr.theta6 + kPi;
-    f.branch.wrist = Wrist::flip;
-    JointTrigonometry tf = t;
-    tf.c[3] = -t.c[3];
-    tf.s[3] = -t.s[3];
-    tf.s[4] = -t.s[4];
-    tf.c[5] = -t.c[5];
-    tf.s[5] = -t.s[5];
-    trig[n_all] = tf;
-    all[n_all++] = f;
-  }
+  const int n_all = add_wrist_solutions(R, arms, n_arms, opt, all, trig, result);
 
   // ---- angles to a canonical range, aliases, limits, residuals ----
   for (int i = 0; i < n_all; ++i) {
     IkSolution s = all[i];
-    for (int jn = 0; jn < kDof; ++jn) s.q_rad[jn] = wrap_angle(s.q_rad[jn]);
-    if (opt.seed_rad && !opt.apply_joint_limits) {
-      for (int jn = 0; jn < kDof; ++jn) {
-        const double shifted = alias_nearest(s.q_rad[jn], (*opt.seed_rad)[jn]);
-        if (shifted != s.q_rad[jn]) s.flags |= kIkAliased;
-        s.q_rad[jn] = shifted;
-      }
-    }
-    if (opt.apply_joint_limits) {
-      bool inside = true;
-      for (int jn = 0; jn < kDof && inside; ++jn) {
-        const double x = s.q_rad[jn];
-        const std::optional<double> chosen = alias_within_limits(
-            x, p.lower_limit_rad[jn], p.upper_limit_rad[jn],
-            opt.seed_rad ? std::optional<double>((*opt.seed_rad)[jn]) : std::nullopt);
-        if (!chosen) {
-          inside = false;
-          break;
-        }
-        if (*chosen != x) s.flags |= kIkAliased;
-        s.q_rad[jn] = *chosen;
-      }
-      if (!inside) {
-        ++result.rejected_by_limits;
-        continue;
-      }
-      s.flags |= kIkWithinLimits;
+    if (!to_canonical_angles(p, opt, s)) {
+      ++result.rejected_by_limits;
+      continue;
     }
     // The residual is that of the q returned. A 2 pi alias leaves the cosines and sines
     // unchanged only up to the rounding of q + 2 pi k, so an aliased solution is evaluated

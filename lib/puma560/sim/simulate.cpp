@@ -327,15 +327,14 @@ class Run {
     }
   }
 
-  SimulationResult run_unguarded(const InitialState& x0) {
-    SimulationResult res;
-    SimulationSummary& s = res.summary;
+  // The state at t = 0: x0 with the controller's initial state and, when the tool starts
+  // inside the environment (beyond the onset hysteresis, as an onset during the run), the
+  // environment already displaced with it. A start on the surface within rounding is not a
+  // touch.
+  State initial_state(const InitialState& x0) {
     State x = pack(x0.q_rad, x0.qd_rad_s, 0, 0, ctl_.initial_state());
     if (sm_.environment) {
       const ContactGeometry geo = contact_geometry(sm_, x0.q_rad, x0.qd_rad_s);
-      // Starts inside (beyond the onset hysteresis, as an onset during the run): the
-      // environment is already displaced with the tool. A start on the surface within
-      // rounding is not a touch.
       if (geo.pen.delta_m > o_.contact_hysteresis_m) {
         in_contact_ = true;
         x[env_index()] = geo.pen.delta_m;
@@ -343,9 +342,13 @@ class Run {
         if (event_value(x, 0) < 0) in_contact_ = false;
       }
     }
-    // Discontinuities of the environment and of the controller's law in time (the
-    // reference's switching instants: bang-bang corners, the planned arrival), hit exactly
-    // so that no RK4 step straddles a jump of q_dd_r or of k_e, f^p.
+    return x;
+  }
+
+  // Discontinuities of the environment and of the controller's law in time (the reference's
+  // switching instants: bang-bang corners, the planned arrival), sorted, each once: the run
+  // hits them exactly so that no RK4 step straddles a jump of q_dd_r or of k_e, f^p.
+  std::vector<double> breakpoints() const {
     std::vector<double> breaks = ctl_.breakpoints();
     if (sm_.environment) {
       for (const auto& st : sm_.environment->stiffness.steps) breaks.push_back(st.time_s);
@@ -357,6 +360,39 @@ class Run {
     }
     std::sort(breaks.begin(), breaks.end());
     breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+    return breaks;
+  }
+
+  // The step length in (0, h] from (x, t) at which the contact function crosses zero (g0 at
+  // the start, g1 after h, crossed(g0, g1)): Illinois regula falsi on the step length, the
+  // returned end always on the far side of the event.
+  double event_step(const State& x, double t, double h, double g0, double g1) {
+    double a = 0, ga = g0, b = h, gb = g1;
+    int side = 0;
+    for (int it = 0; it < 200 && b - a > o_.event_time_tolerance_s; ++it) {
+      double c = (ga != gb) ? a - ga * (b - a) / (gb - ga) : 0.5 * (a + b);
+      if (!(c > a && c < b)) c = 0.5 * (a + b);
+      const double gc = event_value(single_step(x, t, c), t + c);
+      if (crossed(g0, gc)) {
+        b = c;
+        gb = gc;
+        if (side == -1) ga *= 0.5;
+        side = -1;
+      } else {
+        a = c;
+        ga = gc;
+        if (side == 1) gb *= 0.5;
+        side = 1;
+      }
+    }
+    return b;
+  }
+
+  SimulationResult run_unguarded(const InitialState& x0) {
+    SimulationResult res;
+    SimulationSummary& s = res.summary;
+    State x = initial_state(x0);
+    const std::vector<double> breaks = breakpoints();
 
     double t = 0;
     const double T = o_.end_time_s;
@@ -443,25 +479,7 @@ class Run {
         const double g0 = g_start_valid ? g_start : event_value(x, t);
         const double g1 = all_finite(x1) ? event_value(x1, t1) : NAN;
         if (sm_.environment && std::isfinite(g1) && crossed(g0, g1)) {
-          // Illinois regula falsi on the step length; b always on the far side of the event.
-          double a = 0, ga = g0, b = h, gb = g1;
-          int side = 0;
-          for (int it = 0; it < 200 && b - a > o_.event_time_tolerance_s; ++it) {
-            double c = (ga != gb) ? a - ga * (b - a) / (gb - ga) : 0.5 * (a + b);
-            if (!(c > a && c < b)) c = 0.5 * (a + b);
-            const double gc = event_value(single_step(x, t, c), t + c);
-            if (crossed(g0, gc)) {
-              b = c;
-              gb = gc;
-              if (side == -1) ga *= 0.5;
-              side = -1;
-            } else {
-              a = c;
-              ga = gc;
-              if (side == 1) gb *= 0.5;
-              side = 1;
-            }
-          }
+          const double b = event_step(x, t, h, g0, g1);
           if (b < h) {
             x1 = single_step(x, t, b);
             t1 = (tb - (t + b) <= eps_t) ? tb : t + b;
