@@ -30,6 +30,12 @@ endfunction()
 # reformats.
 add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format)
 set_tests_properties(format.check PROPERTIES LABELS "lint" TIMEOUT 300)
+# No function over 150 lines (issue 20): .clang-tidy's readability-function-size must flag a
+# 151-line function and not a 150-line one (well under a second). The whole tree is checked by
+# tools/check-function-size (about 10 min, not in the default suite) and tools/run-clang-tidy.
+add_test(NAME lint.function_size_self_test
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/check-function-size --self-test)
+set_tests_properties(lint.function_size_self_test PROPERTIES LABELS "lint" TIMEOUT 60)
 # Static analysis: every translation unit through clang-tidy (.clang-tidy). About 25 min on 2
 # cores, so not in the default suite: -DPUMA_CLANG_TIDY_TEST=ON adds it (label lint-slow), or
 # run tools/run-clang-tidy directly.
