@@ -140,6 +140,8 @@ TEST(AnalyticJacobian, IsSingularWhenSinBetaIsZero) {
 
 constexpr double kPi = std::numbers::pi;
 
+KinematicParameters params(double l6) { return kinematic_parameters(default_model(), l6); }
+
 // Arm in the x0-z0 plane (theta1 = theta4 = theta6 = 0): the tool z axis turns with
 // theta2 + theta3 + theta5 and is z0 at sum 0 and -z0 at sum pi.
 JointVector planar_pitch(double q2, double q3, double sum) {
