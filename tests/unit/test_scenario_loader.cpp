@@ -100,9 +100,12 @@ TEST(ScenarioLoader, EveryChangedFieldChangesTheDocument) {
   b = a;
   b.description += ".";
   EXPECT_NE(scenario_difference(a, b), "");
-  b = a;
+  // The seed is part of the scenario when it draws the model error (and only then written).
+  Scenario drawn = a;
+  drawn.model_error = {ModelErrorKind::random_box, 30.0, 7};
+  b = drawn;
   b.model_error.seed += 1;
-  EXPECT_NE(scenario_difference(a, b), "");
+  EXPECT_NE(scenario_difference(drawn, b), "");
   b = a;
   b.simulation.integrator = Integrator::dormand_prince;
   EXPECT_NE(scenario_difference(a, b), "");
