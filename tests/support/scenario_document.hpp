@@ -17,8 +17,8 @@ namespace puma::testing {
 // values.
 inline std::string document_difference(const nlohmann::json& a, const nlohmann::json& b,
                                        const std::string& path = "") {
-  const std::string differ = (path.empty() ? "(top level)" : path) + ": " + a.dump() +
-                             " != " + b.dump();
+  const std::string differ =
+      (path.empty() ? "(top level)" : path) + ": " + a.dump() + " != " + b.dump();
   if (a.is_number() && b.is_number() && (a.is_number_float() || b.is_number_float())) {
     const double x = a.get<double>(), y = b.get<double>();
     const double scale = std::max({std::abs(x), std::abs(y), 1e-300});
@@ -28,15 +28,16 @@ inline std::string document_difference(const nlohmann::json& a, const nlohmann::
   if (a.is_object()) {
     for (auto it = a.begin(); it != a.end(); ++it) {
       if (!b.contains(it.key())) return differ;
-      const std::string d = document_difference(
-          it.value(), b.at(it.key()), path.empty() ? it.key() : path + "." + it.key());
+      const std::string d = document_difference(it.value(), b.at(it.key()),
+                                                path.empty() ? it.key() : path + "." + it.key());
       if (!d.empty()) return d;
     }
     return "";
   }
   if (a.is_array()) {
     for (std::size_t i = 0; i < a.size(); ++i) {
-      const std::string d = document_difference(a.at(i), b.at(i), path + "[" + std::to_string(i) + "]");
+      const std::string d =
+          document_difference(a.at(i), b.at(i), path + "[" + std::to_string(i) + "]");
       if (!d.empty()) return d;
     }
     return "";
