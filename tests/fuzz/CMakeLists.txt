@@ -15,7 +15,8 @@ option(PUMA_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only
 set(PUMA_FUZZ_TARGETS model scenario cli_args golden_csv golden_manifest check_dh)
 
 set(_fuzz_libs_model puma560)
-set(_fuzz_libs_scenario puma560)
+# The scenario round trip compares the documents (tests/support/scenario_document.hpp).
+set(_fuzz_libs_scenario puma560 nlohmann_json::nlohmann_json)
 set(_fuzz_libs_cli_args puma_cli)  # tools/cli: everything of `puma` but main()
 set(_fuzz_libs_golden_csv golden_traces_lib)
 set(_fuzz_libs_golden_manifest golden_traces_lib)
@@ -37,7 +38,7 @@ endif()
 foreach(t ${PUMA_FUZZ_TARGETS})
   # Corpus replay (no libFuzzer): replay_main.cpp calls the target on every corpus file.
   add_executable(fuzz_replay_${t} ${t}_fuzzer.cpp replay_main.cpp)
-  target_include_directories(fuzz_replay_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(fuzz_replay_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(fuzz_replay_${t} PRIVATE ${_fuzz_libs_${t}})
   add_test(NAME fuzz_replay.${t} COMMAND fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
   set_tests_properties(fuzz_replay.${t} PROPERTIES LABELS "unit;fuzz-replay")
@@ -45,7 +46,7 @@ foreach(t ${PUMA_FUZZ_TARGETS})
 
   if(PUMA_BUILD_FUZZERS)
     add_executable(${t}_fuzzer ${t}_fuzzer.cpp)
-    target_include_directories(${t}_fuzzer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(${t}_fuzzer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
     target_link_libraries(${t}_fuzzer PRIVATE ${_fuzz_libs_${t}})
     target_compile_options(${t}_fuzzer PRIVATE -fsanitize=fuzzer,${_sanitizers} ${_sanitize_flags})
     target_link_options(${t}_fuzzer PRIVATE -fsanitize=fuzzer,${_sanitizers})
