@@ -21,6 +21,7 @@ set(PUMA_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/puma560)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt 9.1 REQUIRED)
 
 # The commit the binaries were built from, for `puma --version` and report provenance.
 execute_process(COMMAND git rev-parse --short=12 HEAD

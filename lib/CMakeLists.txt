@@ -20,7 +20,11 @@ target_include_directories(puma560 PUBLIC
 # nlohmann_json is header-only and used by .cpp files only: BUILD_INTERFACE keeps it out of the
 # exported link interface (a static library's private deps are otherwise exported as
 # $<LINK_ONLY:...>, which would make every downstream project find nlohmann_json for nothing).
-target_link_libraries(puma560 PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# {fmt} (the number formats of lib/puma560/output/number_format.cpp) likewise, header-only so
+# that nothing of it is left to link downstream.
+target_link_libraries(puma560 PUBLIC Eigen3::Eigen
+                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                              $<BUILD_INTERFACE:fmt::fmt-header-only>)
 # The public headers use C++20 (std::span in lib/puma560/sim): consumers inherit the standard.
 target_compile_features(puma560 PUBLIC cxx_std_20)
 # The source tree, the build-tree programs' default data folder (lib/puma560/model/data_directory.cpp).

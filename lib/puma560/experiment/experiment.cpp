@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -14,6 +13,7 @@
 #include "puma560/dynamics/model_error.hpp"
 #include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/kinematics/jacobian.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma {
 
@@ -303,11 +303,7 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
 
 namespace {
 
-void put(std::string& s, double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v == 0 ? 0.0 : v);  // no "-0"
-  s += buf;
-}
+void put(std::string& s, double v) { s += significant(without_negative_zero(v), 9); }
 
 }  // namespace
 

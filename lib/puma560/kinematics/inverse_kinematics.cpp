@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
 #include "puma560/kinematics/rotation_error.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma {
 
@@ -113,12 +113,6 @@ std::optional<double> alias_within_limits(double x, double lower, double upper,
   return best;
 }
 
-std::string format_angle(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 double seed_distance(const JointVector& q, const JointVector& seed, SeedDistance kind) {
   const JointVector d = q - seed;
   return kind == SeedDistance::l2 ? d.norm() : d.cwiseAbs().maxCoeff();
@@ -139,8 +133,8 @@ void validate_seed(const JointVector& seed_rad) {
                                   std::to_string(j + 1) + ")");
     if (std::abs(seed_rad[j]) > kMaxSeedAngleRad)
       throw std::invalid_argument("IK seed joint " + std::to_string(j + 1) + " is " +
-                                  format_angle(seed_rad[j]) + " rad; a seed must lie within +-" +
-                                  format_angle(kMaxSeedAngleRad) + " rad");
+                                  round_trip(seed_rad[j]) + " rad; a seed must lie within +-" +
+                                  round_trip(kMaxSeedAngleRad) + " rad");
   }
 }
 
@@ -154,13 +148,11 @@ void validate_pose(const Pose& X, double tolerance) {
   const Eigen::Matrix3d R = X.linear();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (!(err <= tolerance)) {
-    // %.3g: std::to_string's %f printed 2e-8 against 1e-9 as "0.000000 exceeds 0.000000".
-    char text[120];
-    std::snprintf(text, sizeof text,
-                  "pose rotation is not orthonormal: max |R^T R - I| = %.3g exceeds the "
-                  "tolerance %.3g",
-                  err, tolerance);
-    throw std::invalid_argument(text);
+    // 3 significant digits: std::to_string's %f printed 2e-8 against 1e-9 as "0.000000 exceeds
+    // 0.000000".
+    throw std::invalid_argument(
+        "pose rotation is not orthonormal: max |R^T R - I| = " + significant(err, 3) +
+        " exceeds the tolerance " + significant(tolerance, 3));
   }
   if (R.determinant() < 0)
     throw std::invalid_argument("pose rotation has determinant -1 (a reflection, not a rotation)");

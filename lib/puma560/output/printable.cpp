@@ -1,6 +1,8 @@
 #include "puma560/output/printable.hpp"
 
-#include <cstdio>
+#include <iterator>
+
+#include <fmt/format.h>
 
 namespace puma {
 
@@ -12,9 +14,7 @@ std::string escape(std::string_view s, bool keep_newlines) {
   for (const char c : s) {
     const auto byte = static_cast<unsigned char>(c);
     if ((byte < 0x20 || byte == 0x7f) && !(keep_newlines && c == '\n')) {
-      char buf[5];
-      std::snprintf(buf, sizeof buf, "\\x%02x", byte);
-      out += buf;
+      fmt::format_to(std::back_inserter(out), "\\x{:02x}", byte);
     } else {
       out += c;
     }

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma {
 namespace {
@@ -19,12 +20,6 @@ namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
 using Dopri5 = odeint::runge_kutta_dopri5<State>;
 using ControlledDopri5 = odeint::controlled_runge_kutta<Dopri5>;
-
-std::string format(const char* fmt, double a, double b = 0, double c = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
 
 bool all_finite(const State& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
@@ -259,8 +254,8 @@ class Run {
       s.end_time_s = t;
       s.quantity = quantity;
       s.value = value;
-      s.message = "diverged at t = " + format("%.9g s: ", t) + quantity +
-                  format(" = %.6g (bound %.6g)", value, bound);
+      s.message = "diverged at t = " + significant(t, 9) + " s: " + quantity + " = " +
+                  significant(value, 6) + " (bound " + significant(bound, 6) + ")";
       return false;
     };
     for (std::size_t i = 0; i < x.size(); ++i)
@@ -295,8 +290,8 @@ class Run {
     (in_contact_ ? ev.force_N : ev.gap_m) = event_value(x, t);
     s.contact_events.push_back(ev);
     if (static_cast<long>(s.contact_events.size()) > o_.max_contact_events) {
-      throw ContactChattering(
-          format("contact chattering: more than %ld onset/release events", o_.max_contact_events));
+      throw ContactChattering("contact chattering: more than " +
+                              std::to_string(o_.max_contact_events) + " onset/release events");
     }
     if (!in_contact_) {
       qd = impact_rates(sm_, q, qd, x[env_index() + 1]);
@@ -379,8 +374,9 @@ class Run {
           s.end_time_s = t;
           s.quantity = "integration steps";
           s.value = static_cast<double>(s.accepted_steps + s.rejected_steps);
-          s.message = "failed at t = " + format("%.9g s: ", t) +
-                      "the step limit max_steps = " + std::to_string(o_.max_steps) + " was reached";
+          s.message = "failed at t = " + significant(t, 9) +
+                      " s: " + "the step limit max_steps = " + std::to_string(o_.max_steps) +
+                      " was reached";
           return finish(res, x);
         }
         double tb = std::min(T, static_cast<double>(log_j) * o_.log_interval_s);
@@ -433,7 +429,7 @@ class Run {
               s.quantity = "adaptive step size";
               s.value = dt;
               s.message =
-                  "failed at t = " + format("%.9g s: the adaptive step fell below 1e-14 s", t);
+                  "failed at t = " + significant(t, 9) + " s: the adaptive step fell below 1e-14 s";
               return finish(res, x);
             }
           }
@@ -502,12 +498,12 @@ class Run {
       s.end_time_s = t;
       s.quantity = "contact events";
       s.value = static_cast<double>(s.contact_events.size());
-      s.message = "failed at t = " + format("%.9g s: ", t) + e.what();
+      s.message = "failed at t = " + significant(t, 9) + " s: " + e.what();
     } catch (const std::exception& e) {
       s.status = SimulationStatus::failed;
       s.end_time_s = t;
       s.quantity = "exception";
-      s.message = "failed at t = " + format("%.9g s: ", t) + e.what();
+      s.message = "failed at t = " + significant(t, 9) + " s: " + e.what();
     }
     return finish(res, x);
   }
@@ -567,17 +563,17 @@ void validate(const SimulationOptions& o) {
   const double steps = predicted_steps(o);
   if (!(steps <= static_cast<double>(o.max_steps)))
     throw std::invalid_argument(
-        format("simulation options: a run of end_time_s = %.9g s needs at least %.3g steps",
-               o.end_time_s, steps) +
+        "simulation options: a run of end_time_s = " + significant(o.end_time_s, 9) +
+        " s needs at least " + significant(steps, 3) + " steps" +
         " (step_s, max_step_s, controller_sample_period_s and log_interval_s set the steps), "
         "more than max_steps = " +
         std::to_string(o.max_steps) + "; raise max_steps on purpose for such a run");
   const double samples = predicted_trace_samples(o);
   if (!(samples <= static_cast<double>(o.max_trace_samples)))
     throw std::invalid_argument(
-        format("simulation options: log_interval_s = %.9g s over end_time_s = %.9g s keeps ",
-               o.log_interval_s, o.end_time_s) +
-        format("%.3g trace samples", samples) + ", more than max_trace_samples = " +
+        "simulation options: log_interval_s = " + significant(o.log_interval_s, 9) +
+        " s over end_time_s = " + significant(o.end_time_s, 9) + " s keeps " +
+        significant(samples, 3) + " trace samples, more than max_trace_samples = " +
         std::to_string(o.max_trace_samples) + "; raise max_trace_samples on purpose");
 }
 
