@@ -1,9 +1,11 @@
 # analysis_common: the plumbing the analysis programs share (option loop and number parsing
 # with their error messages, the 0/2/3 exit-status convention, the output folder and file
-# writing, the seeded parallel sampling loop), so each main.cpp keeps only its own options
-# and its run.
+# writing, the seeded parallel sampling loop, the Markdown table of the .md outputs), so each
+# main.cpp keeps only its own options and its run.
 find_package(Threads REQUIRED)
 add_library(analysis_common STATIC program_options.cpp output.cpp parallel.cpp
-            path_component.cpp)
+            path_component.cpp markdown_table.cpp)
 target_include_directories(analysis_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(analysis_common PUBLIC puma560 Threads::Threads)
+# {fmt} for the programs' text layouts (aligned columns); the shared number formats are
+# lib/puma560/output/number_format.hpp.
+target_link_libraries(analysis_common PUBLIC puma560 Threads::Threads fmt::fmt)

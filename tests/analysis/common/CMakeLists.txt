@@ -3,3 +3,7 @@
 # program tests of tests/analysis/*.
 add_library(analysis_test_common STATIC run_program.cpp)
 target_include_directories(analysis_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The plumbing of analysis/common itself (label analysis).
+puma_add_test(NAME analysis_common_tests LABELS analysis SOURCES test_markdown_table.cpp)
+target_link_libraries(analysis_common_tests PRIVATE analysis_common)
