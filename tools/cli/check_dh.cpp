@@ -17,6 +17,7 @@
 #include "puma560/model_check/check_dh.hpp"
 #include "puma560/output/atomic_file.hpp"
 #include "puma560/output/in_progress_marker.hpp"
+#include "puma560/output/number_format.hpp"
 #include "puma560/output/printable.hpp"
 
 namespace puma::cli {
@@ -28,13 +29,7 @@ std::string read_text(const std::string& path) {
   return io::read_data_file<ModelError>(path, io::kMaxDataFileBytes, "model data file");
 }
 
-std::string number(double x) {
-  if (std::isnan(x)) return "-";
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
+std::string number(double x) { return std::isnan(x) ? "-" : significant(x, 10); }
 
 }  // namespace
 

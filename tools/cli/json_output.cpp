@@ -1,7 +1,8 @@
 #include "json_output.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma::cli {
 
@@ -65,10 +66,7 @@ void write(const Json& j, int depth, std::string& out) {
 
 std::string format_double(double x) {
   if (!std::isfinite(x)) return "null";
-  if (x == 0) x = 0;  // "-0" would only confuse readers
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
+  return round_trip(without_negative_zero(x));  // "-0" would only confuse readers
 }
 
 std::string dump_json(const Json& j) {

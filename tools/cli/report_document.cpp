@@ -1,13 +1,13 @@
 #include "report_document.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "markdown_html.hpp"
 #include "puma560/model/model.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma::cli {
 
@@ -83,11 +83,7 @@ std::string inline_svg(const std::string& svg) {
 std::string value_text(const Json& v) {
   if (v.is_null()) return "n/a";
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
-  if (v.is_number_float()) {  // 4 significant digits for display; summary.json keeps all 17
-    char b[32];
-    std::snprintf(b, sizeof b, "%.4g", v.get<double>());
-    return b;
-  }
+  if (v.is_number_float()) return significant(v.get<double>(), 4);  // summary.json keeps 17
   if (v.is_string()) return v.get<std::string>();
   if (v.is_object()) {  // e.g. variant name -> finding demonstrated: "a: yes, b: no"
     if (v.empty()) return "none";

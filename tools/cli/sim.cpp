@@ -9,6 +9,7 @@
 #include "puma560/experiment/experiment.hpp"
 #include "puma560/output/atomic_file.hpp"
 #include "puma560/output/in_progress_marker.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma::cli {
 
@@ -18,37 +19,30 @@ namespace fs = std::filesystem;
 
 std::string text_summary(const Experiment& e, const ExperimentResult& r) {
   const ExperimentSummary& s = r.summary;
-  char buf[512];
+  const SimulationStatus status = s.simulation.status;
   std::string out = "puma sim: " + s.name + " (" + e.scenario.controller.type + ")\n";
-  std::snprintf(buf, sizeof buf, "  status %s at t = %.6g s%s%s\n",
-                s.simulation.status == SimulationStatus::completed  ? "completed"
-                : s.simulation.status == SimulationStatus::diverged ? "DIVERGED"
-                                                                    : "FAILED",
-                s.simulation.end_time_s, s.simulation.message.empty() ? "" : ": ",
-                s.simulation.message.c_str());
-  out += buf;
-  if (s.free_motion.present) {
-    std::snprintf(buf, sizeof buf, "  free motion  max |e_p| %.3e m, max |e_o| %.3e deg\n",
-                  s.free_motion.max_position_error_m, s.free_motion.max_orientation_error_deg);
-    out += buf;
-  }
+  out += std::string("  status ") +
+         (status == SimulationStatus::completed  ? "completed"
+          : status == SimulationStatus::diverged ? "DIVERGED"
+                                                 : "FAILED") +
+         " at t = " + significant(s.simulation.end_time_s, 6) + " s" +
+         (s.simulation.message.empty() ? "" : ": " + s.simulation.message) + "\n";
+  if (s.free_motion.present)
+    out += "  free motion  max |e_p| " + scientific(s.free_motion.max_position_error_m, 3) +
+           " m, max |e_o| " + scientific(s.free_motion.max_orientation_error_deg, 3) + " deg\n";
   if (s.contact.present) {
     const PhaseSummary& c = s.contact;
-    std::snprintf(
-        buf, sizeof buf,
-        "  contact      onset t = %.4f s at normal speed %.3e m/s; settled (t >= %.3g s):\n"
-        "               max |e_c| x %.3e y %.3e z %.3e m, max |e_o| %.3e deg, max |F - F^d| %.3e "
-        "N\n",
-        s.contact_onset_time_s, s.contact_onset_normal_speed_m_s, c.settled_from_s,
-        c.settled_max_abs_compliance_error_m[0], c.settled_max_abs_compliance_error_m[1],
-        c.settled_max_abs_compliance_error_m[2], c.settled_max_abs_orientation_error_deg.maxCoeff(),
-        c.settled_max_force_error_N);
-    out += buf;
+    const auto& e_c = c.settled_max_abs_compliance_error_m;
+    out += "  contact      onset t = " + fixed(s.contact_onset_time_s, 4) + " s at normal speed " +
+           scientific(s.contact_onset_normal_speed_m_s, 3) +
+           " m/s; settled (t >= " + significant(c.settled_from_s, 3) +
+           " s):\n               max |e_c| x " + scientific(e_c[0], 3) + " y " +
+           scientific(e_c[1], 3) + " z " + scientific(e_c[2], 3) + " m, max |e_o| " +
+           scientific(c.settled_max_abs_orientation_error_deg.maxCoeff(), 3) +
+           " deg, max |F - F^d| " + scientific(c.settled_max_force_error_N, 3) + " N\n";
   }
-  std::snprintf(buf, sizeof buf, "  joint limits %s, torque limits %s\n",
-                s.joint_limits_respected ? "respected" : "VIOLATED",
-                s.torque_limits_respected ? "respected" : "EXCEEDED");
-  out += buf;
+  out += std::string("  joint limits ") + (s.joint_limits_respected ? "respected" : "VIOLATED") +
+         ", torque limits " + (s.torque_limits_respected ? "respected" : "EXCEEDED") + "\n";
   return out;
 }
 

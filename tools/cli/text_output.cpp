@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma::cli {
 
 std::string number(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "+inf" : "-inf";
-  if (x == 0) x = 0;  // no "-0"
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%+.17g", x);
-  return buf;
+  x = without_negative_zero(x);
+  return (std::signbit(x) ? "" : "+") + round_trip(x);  // printf's "%+.17g"
 }
 
 std::string number_row(const Eigen::Ref<const Eigen::VectorXd>& v) {

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -17,6 +16,7 @@
 #include "puma560/kinematics/kinematic_parameters.hpp"
 #include "puma560/kinematics/rotation_error.hpp"
 #include "puma560/kinematics/singularities.hpp"
+#include "puma560/output/number_format.hpp"
 #include "verification_support.hpp"
 
 namespace puma::cli {
@@ -280,7 +280,7 @@ Json check_jacobian(const ToolVariants& P, const std::vector<JointVector>& state
                "thesis (1.68), (1.70)", "max |J - J_fd| over entries", worst, kFdTolerance,
                worst <= kFdTolerance,
                std::to_string(states.size()) + " states x {tool, wrist} x {base, tool}, step " +
-                   human(kFdStep) + " rad",
+                   significant(kFdStep, 4) + " rad",
                d);
 }
 
@@ -333,7 +333,7 @@ Json check_determinant(const ToolVariants& P, const std::vector<JointVector>& st
       "max |det_closed - det J| / |det J| where |det J| >= 1e-4 a2 r (a2 + r)", worst_rel,
       kDetTolerance, pass,
       std::to_string(states.size()) + " states, every point and frame; max abs deviation " +
-          human(worst_abs) + " (limit " + human(kDetAbsTolerance) + ")",
+          significant(worst_abs, 4) + " (limit " + significant(kDetAbsTolerance, 4) + ")",
       d);
 }
 

@@ -18,6 +18,7 @@
 #include "puma560/dynamics/inverse_dynamics.hpp"
 #include "puma560/dynamics/joint_space_inertia.hpp"
 #include "puma560/dynamics/regressor.hpp"
+#include "puma560/output/number_format.hpp"
 #include "verification_support.hpp"
 
 namespace puma::cli {
@@ -161,7 +162,7 @@ Json check_inertia_spd(const DynamicModel& dm, const std::vector<DynamicState>& 
                "thesis (1.79); CRBA (Featherstone RBDA ch. 6)",
                "min eigenvalue of A(q) over the states (kg m^2)", value, kMinEigenvalue_kg_m2, pass,
                std::to_string(states.size()) + " states x motor inertia on/off; max cond " +
-                   human(max_condition) + ", max asymmetry " + human(asym.value),
+                   significant(max_condition, 4) + ", max asymmetry " + significant(asym.value, 4),
                d, Comparison::at_least);
 }
 
@@ -194,7 +195,7 @@ Json check_rne_decomposition(const ModelVariants& V, const std::vector<DynamicSt
                "max |RNE - (A qdd + C qd + g + tau_f)| / max (|A||qdd| + |C||qd| + |g| + |tau_f|)",
                rel.value, kIdentityTolerance, rel.value <= kIdentityTolerance,
                std::to_string(states.size()) + " states, each switch combination; max abs " +
-                   human(worst_abs) + " N m",
+                   significant(worst_abs, 4) + " N m",
                d);
 }
 
@@ -225,8 +226,8 @@ Json check_inertia_derivative(const DynamicModel& dm, const std::vector<DynamicS
                "proofs/coriolis_matrix.md; A_dot = C + C^T",
                "max |(A(q + h qd) - A(q - h qd)) / 2h - (C + C^T)| (kg m^2/s)", value, kFdTolerance,
                pass,
-               std::to_string(states.size()) + " states, h = " + human(kFdStep_s) +
-                   " s; inertia_time_derivative vs C + C^T " + human(lib_vs_c.value),
+               std::to_string(states.size()) + " states, h = " + significant(kFdStep_s, 4) +
+                   " s; inertia_time_derivative vs C + C^T " + significant(lib_vs_c.value, 4),
                d);
 }
 
@@ -263,7 +264,8 @@ Json check_skew_symmetry(const DynamicModel& dm, const std::vector<DynamicState>
                "max |x^T (A_dot - 2C) x| / |x|^2, A_dot = inertia_time_derivative (kg m^2/s)",
                quad.value, kSkewTolerance, pass,
                std::to_string(states.size()) + " states x 2 vectors; with A_dot by finite " +
-                   "differences " + human(quad_fd.value) + " (limit " + human(kFdTolerance) + ")",
+                   "differences " + significant(quad_fd.value, 4) + " (limit " +
+                   significant(kFdTolerance, 4) + ")",
                d);
 }
 
@@ -291,7 +293,7 @@ Json check_factorised_coriolis(const DynamicModel& dm, const std::vector<Dynamic
                "max |B [qd qd] + Ccent [qd^2] - C qd| / max |C||qd| (and RNE without gravity)",
                value, kIdentityTolerance, value <= kIdentityTolerance,
                std::to_string(states.size()) + " states; Newton-Euler C qd vs C times qd " +
-                   human(rne.value),
+                   significant(rne.value, 4),
                d);
 }
 
@@ -433,8 +435,8 @@ Json check_energy_conservation(const DynamicModel& base) {
       (aborted ? "ABORTED after " + std::to_string(done) + " steps (A(q) not positive definite); "
                : std::string()) +
           std::to_string(steps) + " steps from a fixed state; kinetic energy " +
-          human(min_kinetic) + " to " + human(max_kinetic) + " J, max drift " + human(max_drift) +
-          " J",
+          significant(min_kinetic, 4) + " to " + significant(max_kinetic, 4) + " J, max drift " +
+          significant(max_drift, 4) + " J",
       d);
 }
 

@@ -1,32 +1,20 @@
 // Renders a run_verification() document as the terminal table and as report.md, and
 // writes summary.json. Nothing here recomputes a result: every number comes from the JSON.
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
 #include "args.hpp"
 #include "puma560/output/atomic_file.hpp"
+#include "puma560/output/number_format.hpp"
 #include "verification.hpp"
 
 namespace puma::cli {
 
 namespace {
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
-
-std::string human(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
-
 std::string short_number(const Json& v) {
-  if (v.is_number_float()) return sci(v.get<double>());
+  if (v.is_number_float()) return scientific(v.get<double>(), 3);
   return v.dump();
 }
 
@@ -62,14 +50,14 @@ std::string comparison(const Json& c) {
 std::string dynamics_states(const Json& settings) {
   const Json& d = settings.at("dynamics");
   return d.at("states").dump() + " states (the first configurations; qd uniform in +-" +
-         human(d.at("velocity_box_rad_s").get<double>()) + " rad/s, qdd in +-" +
-         human(d.at("acceleration_box_rad_s2").get<double>()) + " rad/s^2)";
+         significant(d.at("velocity_box_rad_s").get<double>(), 6) + " rad/s, qdd in +-" +
+         significant(d.at("acceleration_box_rad_s2").get<double>(), 6) + " rad/s^2)";
 }
 
 std::string tool_lengths(const Json& summary) {
   std::string s;
   for (const Json& l : summary.at("settings").at("tool_lengths_m"))
-    s += (s.empty() ? "" : " and ") + human(l.get<double>());
+    s += (s.empty() ? "" : " and ") + significant(l.get<double>(), 6);
   return s + " m";
 }
 
@@ -132,8 +120,8 @@ std::string report_markdown(const Json& summary) {
   for (const Json& c : summary.at("checks"))
     out << "| `" << c.at("id").get<std::string>() << "` | " << c.at("title").get<std::string>()
         << " | " << c.at("reference").get<std::string>() << " | "
-        << human(c.at("value").get<double>()) << " | " << comparison(c) << " "
-        << human(c.at("threshold").get<double>()) << " | "
+        << significant(c.at("value").get<double>(), 6) << " | " << comparison(c) << " "
+        << significant(c.at("threshold").get<double>(), 6) << " | "
         << (c.at("pass").get<bool>() ? "pass" : "**FAIL**") << " |\n";
   for (const Json& c : summary.at("checks")) {
     out << "\n## `" << c.at("id").get<std::string>() << "`: " << c.at("title").get<std::string>()

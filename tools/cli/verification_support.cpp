@@ -1,7 +1,5 @@
 #include "verification_support.hpp"
 
-#include <cstdio>
-
 namespace puma::cli {
 
 std::vector<JointVector> random_states(const Model& model, std::uint64_t n, std::uint64_t seed) {
@@ -11,12 +9,6 @@ std::vector<JointVector> random_states(const Model& model, std::uint64_t n, std:
   for (JointVector& q : out)
     for (int j = 0; j < kDof; ++j) q[j] = u(lo[j], hi[j]);
   return out;
-}
-
-std::string human(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
 }
 
 Json check(const std::string& id, const std::string& title, const std::string& reference,

@@ -31,9 +31,6 @@ class Uniform {
 // n joint configurations uniform inside the model's joint limits, from Uniform(seed).
 std::vector<JointVector> random_states(const Model& model, std::uint64_t n, std::uint64_t seed);
 
-// Short numbers for the one-line summaries (the JSON fields carry all 17 digits).
-std::string human(double x);
-
 // How a check's value is compared with its threshold: a deviation must stay at most the
 // threshold, a margin (e.g. the smallest eigenvalue of A) at least.
 enum class Comparison { at_most, at_least };
