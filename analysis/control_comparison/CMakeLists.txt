@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 
 add_library(control_comparison_lib STATIC comparison.cpp comparison_report.cpp tuning.cpp)
 target_include_directories(control_comparison_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(control_comparison_lib PUBLIC puma560 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(control_comparison_lib PUBLIC puma560 PRIVATE analysis_common nlohmann_json::nlohmann_json)
 
 add_executable(control_comparison main.cpp)
 target_link_libraries(control_comparison PRIVATE control_comparison_lib analysis_common puma560 Threads::Threads)

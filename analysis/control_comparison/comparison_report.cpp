@@ -1,8 +1,10 @@
 #include "comparison_report.hpp"
 
-#include <cstdio>
-
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "markdown_table.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma::analysis {
 
@@ -67,12 +69,6 @@ json tuning_json(const StructureRow& r) {
   return j;
 }
 
-std::string g3(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.3g", v == 0 ? 0.0 : v);
-  return b;
-}
-
 // The diagonal of a gain (its entries when a vector), and "full" when it has off-diagonal
 // entries.
 std::string gain_text(const TunedGain& g) {
@@ -80,7 +76,8 @@ std::string gain_text(const TunedGain& g) {
       g.value.cols() == 1 ? Eigen::VectorXd(g.value.col(0)) : Eigen::VectorXd(g.value.diagonal());
   std::string s = g.name + " ";
   if (d.size() > 1) s += g.value.cols() > 1 ? "diag(" : "(";
-  for (Eigen::Index i = 0; i < d.size(); ++i) s += (i ? ", " : "") + g3(d[i]);
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+    s += (i ? ", " : "") + significant(without_negative_zero(d[i]), 3);
   if (d.size() > 1) s += ")";
   if (g.value.cols() > 1 && !g.value.isDiagonal(0.0)) s += " full";
   return s + " " + g.unit;
@@ -89,24 +86,25 @@ std::string gain_text(const TunedGain& g) {
 std::string status_text(const StructureRow& r) {
   if (!r.applicable) return "not applicable";
   if (r.metrics.status == "completed") return "completed";
-  return r.metrics.status + " at " + g3(r.metrics.end_time_s) + " s";
+  return r.metrics.status + " at " + significant(without_negative_zero(r.metrics.end_time_s), 3) +
+         " s";
 }
 
 std::string tuning_markdown(const std::vector<StructureRow>& rows) {
   const TuningTarget t = thesis_dnl_target();
-  std::string md = "\n## Tuning\n\n" + std::string(kTuningStatement) +
-                   " Target: omega_n = " + g3(t.omega_n_rad_s) + " rad/s, zeta = " + g3(t.zeta) +
-                   " (" + kTargetSource +
-                   "); w = omega_n, z = zeta. Full matrices: `control_comparison.json` " +
-                   "(`tuning`).\n\n| task | structure | rule | gains |\n|---|---|---|---|\n";
+  std::string md =
+      "\n## Tuning\n\n" + std::string(kTuningStatement) +
+      " Target: omega_n = " + significant(without_negative_zero(t.omega_n_rad_s), 3) +
+      " rad/s, zeta = " + significant(without_negative_zero(t.zeta), 3) + " (" + kTargetSource +
+      "); w = omega_n, z = zeta. Full matrices: `control_comparison.json` " + "(`tuning`).\n\n";
+  MarkdownTable table({"task", "structure", "rule", "gains"});
   for (const StructureRow& r : rows) {
     std::string gains;
     for (const TunedGain& g : r.tuned_gains) gains += (gains.empty() ? "" : "; ") + gain_text(g);
     if (gains.empty()) gains = r.gains;
-    md += "| " + r.task + " | " + r.label + " | `" + r.rule + "`: " + rule_statement(r.rule) +
-          " | " + gains + " |\n";
+    table.add_row({r.task, r.label, "`" + r.rule + "`: " + rule_statement(r.rule), gains});
   }
-  return md;
+  return md + table.str();
 }
 
 }  // namespace
@@ -177,7 +175,7 @@ std::string comparison_markdown(const ComparisonSettings& s,
           "Case 1 of the thesis (exact model, no disturbance, k_e = 2000 N/m, F^d = 10 N)") +
       (s.quick ? ", **quick run** (ends 0.6 s after the planned contact (RK4 step 0.2 ms))" : "") +
       ". Free: max |p^d - p| and orientation angle; hybrid (settled, from onset + " +
-      g3(s.settle_window_s) +
+      significant(without_negative_zero(s.settle_window_s), 3) +
       " s): max(|x_c|, |y_c|) and orientation angle; force |F - F^d| with the measured force; "
       "torque: peak |tau| / limit.\n";
   for (const std::string task : {"planar", "sphere"}) {
@@ -185,49 +183,51 @@ std::string comparison_markdown(const ComparisonSettings& s,
           std::string(task == "planar" ? "Planar task (joints 2, 3, 5)"
                                        : "3-D sphere task (six joints)") +
           "\n\n";
-    md +=
-        "| structure | eq. | status | free pos (m) | free ori (deg) | hybrid x_c,y_c (m) | hybrid "
-        "ori (deg) | "
-        "F err max (N) | F err settled (N) | F overshoot (N) | onset speed (m/s) | torque/limit | "
-        "force |\n";
-    md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    MarkdownTable table({"structure", "eq.", "status", "free pos (m)", "free ori (deg)",
+                         "hybrid x_c,y_c (m)", "hybrid ori (deg)", "F err max (N)",
+                         "F err settled (N)", "F overshoot (N)", "onset speed (m/s)",
+                         "torque/limit", "force"});
     for (const StructureRow& r : rows) {
       if (r.task != task) continue;
       const RunMetrics& m = r.metrics;
-      md += "| " + r.label + " | " + r.equations + " | " + status_text(r) + " | ";
       if (!r.applicable) {
-        md += r.note + " | | | | | | | | | |\n";
+        table.add_row({r.label, r.equations, status_text(r), r.note});  // the rest empty
         continue;
       }
-      md += (m.free_present ? g3(m.free_max_position_error_m) : "-") + " | " +
-            (m.free_present ? g3(m.free_max_orientation_error_deg) : "-") + " | " +
-            (m.settled_present ? g3(m.hybrid_settled_max_tangential_error_m) : "-") + " | " +
-            (m.settled_present ? g3(m.hybrid_settled_max_orientation_error_deg) : "-") + " | " +
-            (m.contact_present ? g3(m.max_force_error_N) : "-") + " | " +
-            (m.settled_present ? g3(m.settled_max_force_error_N) : "-") + " | " +
-            (m.contact_present ? g3(m.force_overshoot_N) : "-") + " | " +
-            (m.onset_time_s >= 0 ? g3(m.onset_normal_speed_m_s) : "no contact") + " | " +
-            g3(m.peak_torque_ratio) + " (j" + std::to_string(m.peak_torque_joint) + ") | " +
-            r.force_handling + " |\n";
+      const auto value = [](bool present, double x) {
+        return present ? significant(without_negative_zero(x), 3) : std::string("-");
+      };
+      table.add_row(
+          {r.label, r.equations, status_text(r), value(m.free_present, m.free_max_position_error_m),
+           value(m.free_present, m.free_max_orientation_error_deg),
+           value(m.settled_present, m.hybrid_settled_max_tangential_error_m),
+           value(m.settled_present, m.hybrid_settled_max_orientation_error_deg),
+           value(m.contact_present, m.max_force_error_N),
+           value(m.settled_present, m.settled_max_force_error_N),
+           value(m.contact_present, m.force_overshoot_N),
+           m.onset_time_s >= 0 ? significant(without_negative_zero(m.onset_normal_speed_m_s), 3)
+                               : "no contact",
+           significant(without_negative_zero(m.peak_torque_ratio), 3) + " (j" +
+               std::to_string(m.peak_torque_joint) + ")",
+           r.force_handling});
     }
+    md += table.str();
   }
   md += tuning_markdown(rows);
   return md;
 }
 
 std::string comparison_summary(const std::vector<StructureRow>& rows) {
-  std::string s;
-  char b[300];
-  std::snprintf(b, sizeof b, "%-7s %-32s %-20s %9s %9s %9s %9s %7s\n", "task", "structure",
-                "status", "free_pos", "hyb_xcyc", "F_max", "F_settl", "tau/lim");
-  s += b;
+  // The widths are fmt's: numbers right-aligned, as printf's %9.2e (">" also for inf and nan).
+  std::string s =
+      fmt::format("{:<7} {:<32} {:<20} {:>9} {:>9} {:>9} {:>9} {:>7}\n", "task", "structure",
+                  "status", "free_pos", "hyb_xcyc", "F_max", "F_settl", "tau/lim");
   for (const StructureRow& r : rows) {
     const RunMetrics& m = r.metrics;
-    std::snprintf(b, sizeof b, "%-7s %-32s %-20s %9.2e %9.2e %9.3g %9.3g %7.2f\n", r.task.c_str(),
-                  r.label.c_str(), status_text(r).c_str(), m.free_max_position_error_m,
-                  m.hybrid_settled_max_tangential_error_m, m.max_force_error_N,
-                  m.settled_max_force_error_N, m.peak_torque_ratio);
-    s += b;
+    s += fmt::format("{:<7} {:<32} {:<20} {:>9.2e} {:>9.2e} {:>9.3g} {:>9.3g} {:>7.2f}\n", r.task,
+                     r.label, status_text(r), m.free_max_position_error_m,
+                     m.hybrid_settled_max_tangential_error_m, m.max_force_error_N,
+                     m.settled_max_force_error_N, m.peak_torque_ratio);
   }
   return s;
 }

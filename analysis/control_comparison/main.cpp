@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "comparison.hpp"
 #include "comparison_report.hpp"
 #include "output.hpp"
@@ -108,9 +110,8 @@ int main(int argc, char** argv) {
           errors[k] = e.what();
         }
         const std::lock_guard<std::mutex> lock(log);
-        std::fprintf(stderr, "control_comparison: %s %s: %s\n", setups[jobs[k].setup].task.c_str(),
-                     jobs[k].id.c_str(),
-                     errors[k].empty() ? rows[k].metrics.status.c_str() : errors[k].c_str());
+        fmt::print(stderr, "control_comparison: {} {}: {}\n", setups[jobs[k].setup].task,
+                   jobs[k].id, errors[k].empty() ? rows[k].metrics.status : errors[k]);
       }
     };
     std::vector<std::thread> pool;
