@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "markdown_table.hpp"
 #include "output.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma::equation_audit {
 namespace {
@@ -20,13 +22,7 @@ struct Range {
 constexpr Range kRanges[] = {
     {"(1.2)-(1.76)", "1.", 2, 76}, {"(3.1)-(3.65)", "3.", 1, 65}, {"(D.1)-(D.19)", "D.", 1, 19}};
 
-std::string number_text(double v) {
-  if (!std::isfinite(v)) return "inf";
-  std::ostringstream o;
-  o.precision(3);
-  o << std::scientific << v;
-  return o.str();
-}
+std::string number_text(double v) { return std::isfinite(v) ? scientific(v, 3) : "inf"; }
 
 std::string tests_text(const AuditEntry& e) {
   if (e.tests.empty()) return "—";
@@ -174,31 +170,34 @@ std::string audit_markdown(const AuditResult& r) {
   std::ostringstream o;
   o << "# Equation audit (seed " << r.settings.seed << ", " << r.settings.samples
     << " states per equation)\n\n";
-  o << "| eq. | computes | class | samples | printed max dev. (fails) | corrected max dev. (fails) "
-       "| tol. |\n|---|---|---|---|---|---|---|\n";
+  analysis::MarkdownTable entries({"eq.", "computes", "class", "samples",
+                                   "printed max dev. (fails)", "corrected max dev. (fails)",
+                                   "tol."});
   for (const auto& x : r.results) {
     const AuditEntry& e = *x.entry;
-    o << "| " << e.id << " | " << cell(e.computes) << " | " << to_string(x.classification) << " | ";
-    if (e.kind == EntryKind::numeric) {
-      o << x.samples << " | " << number_text(x.printed_max_deviation) << " (" << x.printed_failures
-        << ") | ";
-      if (e.corrected)
-        o << number_text(x.corrected_max_deviation) << " (" << x.corrected_failures << ")";
-      else
-        o << "—";
-      o << " | " << number_text(e.tolerance) << " |\n";
-    } else {
-      o << "— | — | — | — |\n";
+    if (e.kind != EntryKind::numeric) {
+      entries.add_row({e.id, cell(e.computes), to_string(x.classification), "—", "—", "—", "—"});
+      continue;
     }
+    entries.add_row(
+        {e.id, cell(e.computes), to_string(x.classification), std::to_string(x.samples),
+         number_text(x.printed_max_deviation) + " (" + std::to_string(x.printed_failures) + ")",
+         e.corrected ? number_text(x.corrected_max_deviation) + " (" +
+                           std::to_string(x.corrected_failures) + ")"
+                     : "—",
+         number_text(e.tolerance)});
   }
-  o << "\n## Coverage\n\n| range | numbers | numeric | definition | not auditable | missing "
-       "|\n|---|---|---|---|---|---|\n";
+  o << entries.str();
+  analysis::MarkdownTable ranges(
+      {"range", "numbers", "numeric", "definition", "not auditable", "missing"});
   for (const auto& c : coverage(r)) {
     std::string missing;
     for (const auto& m : c.missing) missing += (missing.empty() ? "" : ", ") + m;
-    o << "| " << c.name << " | " << c.total << " | " << c.numeric << " | " << c.definition << " | "
-      << c.not_auditable << " | " << (missing.empty() ? "none" : missing) << " |\n";
+    ranges.add_row({c.name, std::to_string(c.total), std::to_string(c.numeric),
+                    std::to_string(c.definition), std::to_string(c.not_auditable),
+                    missing.empty() ? "none" : missing});
   }
+  o << "\n## Coverage\n\n" << ranges.str();
   return o.str();
 }
 
@@ -251,42 +250,45 @@ std::string errata_markdown(const AuditResult& r) {
        "`equation_audit.json` / `equation_audit.md` of a run (`build/bin/equation_audit --out "
        "DIR`).\n\n";
   const auto n = counts(r);
-  o << "| class | entries |\n|---|---|\n";
+  analysis::MarkdownTable classes({"class", "entries"});
   for (Classification c : kOrder)
-    o << "| " << to_string(c) << " | " << (n.count(c) ? n.at(c) : 0) << " |\n";
-  o << "\n| range | numbers | audited numerically | definitions / identities | not auditable | "
-       "without entry |\n|---|---|---|---|---|---|\n";
+    classes.add_row({to_string(c), std::to_string(n.count(c) ? n.at(c) : 0)});
+  o << classes.str();
+  analysis::MarkdownTable ranges({"range", "numbers", "audited numerically",
+                                  "definitions / identities", "not auditable", "without entry"});
   for (const auto& c : coverage(r))
-    o << "| " << c.name << " | " << c.total << " | " << c.numeric << " | " << c.definition << " | "
-      << c.not_auditable << " | " << c.missing.size() << " |\n";
+    ranges.add_row({c.name, std::to_string(c.total), std::to_string(c.numeric),
+                    std::to_string(c.definition), std::to_string(c.not_auditable),
+                    std::to_string(c.missing.size())});
+  o << "\n" << ranges.str();
 
-  o << "\n## Equations that do not hold as printed\n\n"
-       "| eq. | class | as printed | corrected | consequence | checked by "
-       "|\n|---|---|---|---|---|---|\n";
+  analysis::MarkdownTable errors(
+      {"eq.", "class", "as printed", "corrected", "consequence", "checked by"});
   for (const auto& x : r.results) {
     if (!failing(x.classification)) continue;
     const AuditEntry& e = *x.entry;
     std::string printed = e.printed_text;
     if (!e.reading_note.empty()) printed += " (reading: " + e.reading_note + ")";
-    o << "| " << e.id << " | " << to_string(x.classification) << " | " << cell(printed) << " | "
-      << cell(e.corrected_text) << " | " << cell(e.consequence) << " | " << cell(tests_text(e))
-      << " |\n";
+    errors.add_row({e.id, to_string(x.classification), cell(printed), cell(e.corrected_text),
+                    cell(e.consequence), cell(tests_text(e))});
   }
-  o << "\n## Errata in the text (found by reading, no numeric content)\n\n| where | as printed | "
-       "corrected |\n|---|---|---|\n";
+  o << "\n## Equations that do not hold as printed\n\n" << errors.str();
+  analysis::MarkdownTable text_errata({"where", "as printed", "corrected"});
   for (const auto& x : r.results)
     if (x.classification == Classification::text_erratum)
-      o << "| " << x.entry->id << " | " << cell(x.entry->printed_text) << " | "
-        << cell(x.entry->corrected_text) << " |\n";
+      text_errata.add_row(
+          {x.entry->id, cell(x.entry->printed_text), cell(x.entry->corrected_text)});
+  o << "\n## Errata in the text (found by reading, no numeric content)\n\n" << text_errata.str();
 
-  o << "\n## Holds up to notation\n\n| eq. | computes | note | checked by |\n|---|---|---|---|\n";
+  analysis::MarkdownTable notation({"eq.", "computes", "note", "checked by"});
   for (const auto& x : r.results)
     if (x.classification == Classification::holds_up_to_notation) {
       std::string note = x.entry->notation_note;
       if (!x.entry->reading_note.empty()) note += " (reading: " + x.entry->reading_note + ")";
-      o << "| " << x.entry->id << " | " << cell(x.entry->computes) << " | " << cell(note) << " | "
-        << cell(tests_text(*x.entry)) << " |\n";
+      notation.add_row(
+          {x.entry->id, cell(x.entry->computes), cell(note), cell(tests_text(*x.entry))});
     }
+  o << "\n## Holds up to notation\n\n" << notation.str();
 
   o << "\n## Holds as printed\n\n";
   for (const char* ch : {"1", "3", "D"}) {
@@ -302,12 +304,11 @@ std::string errata_markdown(const AuditResult& r) {
     if (x.classification == Classification::holds && !x.entry->reading_note.empty())
       o << "- " << x.entry->id << ": " << x.entry->reading_note << "\n";
 
-  o << "\n## Definitions, notation and identities (no numeric content)\n\n| eq. | what | why not "
-       "compared |\n|---|---|---|\n";
+  analysis::MarkdownTable definitions({"eq.", "what", "why not compared"});
   for (const auto& x : r.results)
     if (x.classification == Classification::definition)
-      o << "| " << x.entry->id << " | " << cell(x.entry->computes) << " | " << cell(x.entry->reason)
-        << " |\n";
+      definitions.add_row({x.entry->id, cell(x.entry->computes), cell(x.entry->reason)});
+  o << "\n## Definitions, notation and identities (no numeric content)\n\n" << definitions.str();
 
   o << "\n## Not audited\n\n";
   bool any = false;
