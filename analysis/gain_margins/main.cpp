@@ -15,6 +15,8 @@
 #include <string>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "output.hpp"
 #include "program_options.hpp"
 #include "puma560/model/data_directory.hpp"
@@ -145,7 +147,7 @@ int run(int argc, char** argv) {
   Report r;
   try {
     r.sweep = run_sweep(s, o.threads, [](int d, int t) {
-      std::fprintf(stderr, "\rgain_margins: linearised cases %d/%d%s", d, t, d == t ? "\n" : "");
+      fmt::print(stderr, "\rgain_margins: linearised cases {}/{}{}", d, t, d == t ? "\n" : "");
       std::fflush(stderr);
     });
   } catch (const puma::ScenarioError& e) {
@@ -226,8 +228,8 @@ int run(int argc, char** argv) {
       }
       std::lock_guard<std::mutex> lock(m);
       const int d = ++done;
-      std::fprintf(stderr, "\rgain_margins: simulations %d/%zu%s", d, runs,
-                   static_cast<std::size_t>(d) == runs ? "\n" : "");
+      fmt::print(stderr, "\rgain_margins: simulations {}/{}{}", d, runs,
+                 static_cast<std::size_t>(d) == runs ? "\n" : "");
       std::fflush(stderr);
     });
     for (auto& b : r.confirmations)

@@ -3,10 +3,13 @@
 #include "sensor_reading.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "markdown_table.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma::gain_margins {
 
@@ -27,15 +30,14 @@ Json complex_list(const std::vector<std::complex<double>>& v) {
   return a;
 }
 
-std::string fmt(const char* f, double x) {
+// A value of the tables: `x` in the format `f`, or "inf", "-inf" or "n/a" (no result) alone.
+std::string shown(fmt::format_string<double> f, double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   if (std::isnan(x)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
+  return fmt::format(f, x);
 }
 
-std::string timing_name(double T) { return T > 0 ? fmt("%g ms", T * 1e3) : "continuous"; }
+std::string timing_name(double T) { return T > 0 ? shown("{:g} ms", T * 1e3) : "continuous"; }
 
 double db(double factor) { return 20 * std::log10(factor); }
 
@@ -150,10 +152,11 @@ const char* const kReadingPolynomials =
 
 std::string interval_text(const KeInterval& k) {
   if (!k.thesis_stable) return "unstable at thesis k_e";
-  return (k.lower_bounded ? fmt("%.4g", k.lower_N_m)
-                          : std::string("<") + fmt("%.0e", k.lower_N_m)) +
+  return (k.lower_bounded ? shown("{:.4g}", k.lower_N_m)
+                          : std::string("<") + shown("{:.0e}", k.lower_N_m)) +
          " … " +
-         (k.upper_bounded ? fmt("%.4g", k.upper_N_m) : std::string(">") + fmt("%.0e", k.upper_N_m));
+         (k.upper_bounded ? shown("{:.4g}", k.upper_N_m)
+                          : std::string(">") + shown("{:.0e}", k.upper_N_m));
 }
 
 // The first case of every scenario under each reading: the full model (continuous, and the first
@@ -171,7 +174,7 @@ void reading_comparison_markdown(std::ostringstream& o, const SweepResult& s) {
       t1 > 0 ? timing_name(s.settings.sample_periods_s[t1 - 1]) : std::string("sampled");
   o << "\n## Sensor readings side by side (thesis gains, task point "
     << s.reading_comparison.front().point << ", model error "
-    << s.reading_comparison.front().model_error_percent << " %)\n\n"
+    << significant(s.reading_comparison.front().model_error_percent, 6) << " %)\n\n"
     << "Each scenario under the three readings lib/puma560/sim simulates, its other settings "
        "unchanged; "
        "`*` marks the reading the scenario file uses. Full model: continuous stability, "
@@ -189,10 +192,10 @@ void reading_comparison_markdown(std::ostringstream& o, const SweepResult& s) {
     }
     const LoopResult& l = c.loops.front();
     o << "| " << c.scenario << " | " << reading << " | " << (l.stability.stable ? "yes" : "**no**")
-      << " | " << fmt("%.3g", l.stability.growth_rate_s) << " | "
-      << (l.margins.gain_margin_lower > 0 ? fmt("%.1f", db(l.margins.gain_margin_lower))
+      << " | " << shown("{:.3g}", l.stability.growth_rate_s) << " | "
+      << (l.margins.gain_margin_lower > 0 ? shown("{:.1f}", db(l.margins.gain_margin_lower))
                                           : std::string("none"))
-      << " | " << fmt("%.1f", l.margins.phase_margin_deg) << " | "
+      << " | " << shown("{:.1f}", l.margins.phase_margin_deg) << " | "
       << (c.k_e.empty() ? std::string("n/a") : interval_text(c.k_e.front())) << " | "
       << (t1 > 0 && t1 < c.k_e.size() ? interval_text(c.k_e[t1]) : std::string("n/a")) << " | ";
     const ReducedModel* m = nullptr;
@@ -204,10 +207,10 @@ void reading_comparison_markdown(std::ostringstream& o, const SweepResult& s) {
     }
     std::string poly;
     for (std::size_t i = 0; i < m->polynomial.size(); ++i)
-      poly += (i ? ", " : "") + fmt("%.4g", m->polynomial[i]);
-    o << fmt("%.4g", m->mass_kg) << " | " << poly << " | "
-      << fmt("%.4g", m->routh.max_stable_mass_kg) << " | " << fmt("%.4g", m->routh.kappa_lower)
-      << " |\n";
+      poly += (i ? ", " : "") + shown("{:.4g}", m->polynomial[i]);
+    o << shown("{:.4g}", m->mass_kg) << " | " << poly << " | "
+      << shown("{:.4g}", m->routh.max_stable_mass_kg) << " | "
+      << shown("{:.4g}", m->routh.kappa_lower) << " |\n";
   }
 }
 
@@ -276,7 +279,8 @@ std::string report_markdown(const Report& r) {
   const SweepResult& s = r.sweep;
   std::ostringstream o;
   o << "# gain_margins: the force loop's stability boundary\n\n"
-    << "Thesis gains K_f = 100, K_fv = 500, K_fi = 100, k_e = " << s.settings.thesis_k_e_N_m
+    << "Thesis gains K_f = 100, K_fv = 500, K_fi = 100, k_e = "
+    << significant(s.settings.thesis_k_e_N_m, 6)
     << " N/m. Gain margins multiply the whole bracket (3.28); `upper` = factor that can be added, "
        "`lower` = factor the gain "
        "can be reduced to (dB). Sampled = ZOH, controller sampled every T_s. Derivation: "
@@ -288,7 +292,8 @@ std::string report_markdown(const Report& r) {
   for (const CaseResult& c : s.cases) {
     if (!c.equilibrium_found) {
       o << "| " << c.scenario << " | " << to_string(c.reading) << " | " << c.point << " | "
-        << c.model_error_percent << " | no equilibrium: " << c.failure << " |||||||||\n";
+        << significant(c.model_error_percent, 6) << " | no equilibrium: " << c.failure
+        << " |||||||||\n";
       continue;
     }
     for (std::size_t i = 0; i < c.loops.size(); ++i) {
@@ -296,72 +301,75 @@ std::string report_markdown(const Report& r) {
       const KeInterval& k = c.k_e[i];
       const std::string interval = interval_text(k);
       o << "| " << c.scenario << " | " << to_string(c.reading) << " | " << c.point << " | "
-        << c.model_error_percent << " | " << fmt("%.3g", c.Lambda_nn_kg) << " | "
-        << fmt("%.3g",
-               c.pseudo_inverse == "euclidean" ? c.mobility_per_kg : c.mobility_weighted_per_kg)
+        << significant(c.model_error_percent, 6) << " | " << shown("{:.3g}", c.Lambda_nn_kg)
+        << " | "
+        << shown("{:.3g}",
+                 c.pseudo_inverse == "euclidean" ? c.mobility_per_kg : c.mobility_weighted_per_kg)
         << " | " << timing_name(l.sample_period_s) << " | "
         << (l.stability.stable ? "yes" : "**no**") << " | "
-        << fmt("%.3g", l.stability.growth_rate_s) << " | "
-        << fmt("%.1f", db(l.margins.gain_margin_upper)) << " | "
-        << (l.margins.gain_margin_lower > 0 ? fmt("%.1f", db(l.margins.gain_margin_lower))
+        << shown("{:.3g}", l.stability.growth_rate_s) << " | "
+        << shown("{:.1f}", db(l.margins.gain_margin_upper)) << " | "
+        << (l.margins.gain_margin_lower > 0 ? shown("{:.1f}", db(l.margins.gain_margin_lower))
                                             : std::string("none"))
-        << " | " << fmt("%.1f", l.margins.phase_margin_deg) << " | " << fmt("%.4g", l.kappa.upper)
-        << " / " << fmt("%.4g", l.kappa.lower) << " | " << interval << " |\n";
+        << " | " << shown("{:.1f}", l.margins.phase_margin_deg) << " | "
+        << shown("{:.4g}", l.kappa.upper) << " / " << shown("{:.4g}", l.kappa.lower) << " | "
+        << interval << " |\n";
     }
   }
   o << "\n## Reduced point-mass loops against the full linearisation (model error 0)\n\n"
-    << kReadingPolynomials
-    << "| scenario | point | model | reading | m kg | Routh stable | max m kg | max K_fi | min "
-       "K_fv "
-       "| kappa low | full: min K_fv | full: max K_fi | worst root mismatch |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    << kReadingPolynomials;
+  analysis::MarkdownTable reduced({"scenario", "point", "model", "reading", "m kg", "Routh stable",
+                                   "max m kg", "max K_fi", "min K_fv", "kappa low",
+                                   "full: min K_fv", "full: max K_fi", "worst root mismatch"});
   for (const CaseResult& c : s.cases) {
     if (!c.equilibrium_found || c.model_error_percent != 0) continue;
-    for (const ReducedModel& m : c.reduced) {
-      o << "| " << c.scenario << " | " << c.point << " | " << m.name << " | "
-        << to_string(m.reading) << " | " << fmt("%.4g", m.mass_kg) << " | "
-        << (m.routh.stable ? "yes" : "no") << " | " << fmt("%.4g", m.routh.max_stable_mass_kg)
-        << " | " << fmt("%.4g", m.routh.max_stable_K_fi) << " | "
-        << fmt("%.4g", m.routh.min_stable_K_fv) << " | " << fmt("%.4g", m.routh.kappa_lower)
-        << " | " << fmt("%.4g", c.min_stable_K_fv) << " | " << fmt("%.4g", c.max_stable_K_fi)
-        << " | " << fmt("%.2g", m.worst_root_mismatch) << " |\n";
-    }
+    for (const ReducedModel& m : c.reduced)
+      reduced.add_row({c.scenario, std::to_string(c.point), m.name, to_string(m.reading),
+                       shown("{:.4g}", m.mass_kg), m.routh.stable ? "yes" : "no",
+                       shown("{:.4g}", m.routh.max_stable_mass_kg),
+                       shown("{:.4g}", m.routh.max_stable_K_fi),
+                       shown("{:.4g}", m.routh.min_stable_K_fv),
+                       shown("{:.4g}", m.routh.kappa_lower), shown("{:.4g}", c.min_stable_K_fv),
+                       shown("{:.4g}", c.max_stable_K_fi), shown("{:.2g}", m.worst_root_mismatch)});
   }
+  o << reduced.str();
   reading_comparison_markdown(o, s);
-  o << "\n## Position loop in free motion at the task points (model error 0)\n\n"
-    << "| scenario | point | slowest rate 1/s | min damping | its omega_n rad/s | max stable T_s "
-       "|\n|---|---|---|---|---|---|\n";
+  o << "\n## Position loop in free motion at the task points (model error 0)\n\n";
+  analysis::MarkdownTable position({"scenario", "point", "slowest rate 1/s", "min damping",
+                                    "its omega_n rad/s", "max stable T_s"});
   for (const CaseResult& c : s.cases) {
     if (!c.equilibrium_found || c.model_error_percent != 0) continue;
-    o << "| " << c.scenario << " | " << c.point << " | " << fmt("%.4g", c.position.slowest_rate_s)
-      << " | " << fmt("%.4f", c.position.min_damping) << " | "
-      << fmt("%.4g", c.position.natural_frequency_rad_s) << " | "
-      << fmt("%.4g ms", c.position.max_stable_sample_period_s * 1e3) << " |\n";
+    position.add_row({c.scenario, std::to_string(c.point),
+                      shown("{:.4g}", c.position.slowest_rate_s),
+                      shown("{:.4f}", c.position.min_damping),
+                      shown("{:.4g}", c.position.natural_frequency_rad_s),
+                      shown("{:.4g} ms", c.position.max_stable_sample_period_s * 1e3)});
   }
+  o << position.str();
   o << "\nDNL closed form: T_s < 2 K_v / K_p = "
-    << fmt("%.4g ms", r.dnl_zoh_limit_closed_form_s * 1e3) << ".\n";
-  o << "\n## Boundary confirmations by the full robot simulation\n\n"
-    << "| scenario | point | timing | end | k_e* N/m | inside k_e: predicted / fitted growth 1/s, "
-       "verdict | outside k_e: predicted / fitted, verdict | confirmed |\n"
-    << "|---|---|---|---|---|---|---|---|\n";
+    << shown("{:.4g} ms", r.dnl_zoh_limit_closed_form_s * 1e3) << ".\n";
+  o << "\n## Boundary confirmations by the full robot simulation\n\n";
+  analysis::MarkdownTable confirmations({"scenario", "point", "timing", "end", "k_e* N/m",
+                                         "inside k_e: predicted / fitted growth 1/s, verdict",
+                                         "outside k_e: predicted / fitted, verdict", "confirmed"});
   auto run_cell = [](const ConfirmationRun& x) {
-    return fmt("%.4g", x.k_e_N_m) + ": " + fmt("%.3g", x.predicted_growth_rate_s) + " / " +
-           fmt("%.3g", x.fitted_growth_rate_s) + ", " +
+    return shown("{:.4g}", x.k_e_N_m) + ": " + shown("{:.3g}", x.predicted_growth_rate_s) + " / " +
+           shown("{:.3g}", x.fitted_growth_rate_s) + ", " +
            (x.simulated_stable ? "stable" : "unstable") + " (" + x.status + ")";
   };
-  for (const BoundaryConfirmation& b : r.confirmations) {
-    o << "| " << b.scenario << " | " << b.point << " | " << timing_name(b.sample_period_s) << " | "
-      << b.end << " | " << fmt("%.4g", b.boundary_k_e_N_m) << " | " << run_cell(b.inside) << " | "
-      << run_cell(b.outside) << " | " << (b.confirmed ? "yes" : "**no**") << " |\n";
-  }
+  for (const BoundaryConfirmation& b : r.confirmations)
+    confirmations.add_row({b.scenario, std::to_string(b.point), timing_name(b.sample_period_s),
+                           b.end, shown("{:.4g}", b.boundary_k_e_N_m), run_cell(b.inside),
+                           run_cell(b.outside), b.confirmed ? "yes" : "**no**"});
+  o << confirmations.str();
+  analysis::MarkdownTable checks(
+      {"scenario", "point", "timing", "predicted growth 1/s", "fitted growth 1/s", "status"});
+  for (const ModelCheck& m : r.model_checks)
+    checks.add_row({m.scenario, std::to_string(m.point), timing_name(m.run.sample_period_s),
+                    shown("{:.3g}", m.run.predicted_growth_rate_s),
+                    shown("{:.3g}", m.run.fitted_growth_rate_s), m.run.status});
   o << "\n## Model checks (thesis gains and k_e, full robot simulation vs linearisation)\n\n"
-    << "| scenario | point | timing | predicted growth 1/s | fitted growth 1/s | status "
-       "|\n|---|---|---|---|---|---|\n";
-  for (const ModelCheck& m : r.model_checks) {
-    o << "| " << m.scenario << " | " << m.point << " | " << timing_name(m.run.sample_period_s)
-      << " | " << fmt("%.3g", m.run.predicted_growth_rate_s) << " | "
-      << fmt("%.3g", m.run.fitted_growth_rate_s) << " | " << m.run.status << " |\n";
-  }
+    << checks.str();
   return o.str();
 }
 
@@ -369,33 +377,30 @@ std::string summary_text(const Report& r) {
   const SweepResult& s = r.sweep;
   std::ostringstream o;
   o << "gain_margins: force loop (3.28), K_f 100, K_fv 500, K_fi 100, k_e "
-    << s.settings.thesis_k_e_N_m << " N/m, task point 0 (contact onset), exact model\n";
+    << significant(s.settings.thesis_k_e_N_m, 6)
+    << " N/m, task point 0 (contact onset), exact model\n";
   o << "  scenario                          cont: GM low  PM    | largest stable k_e [N/m] per "
        "T_s:";
-  for (double T : s.settings.sample_periods_s) o << " " << fmt("%g", T * 1e3) << "ms";
+  for (double T : s.settings.sample_periods_s) o << " " << shown("{:g}", T * 1e3) << "ms";
   o << "\n";
   for (const CaseResult& c : s.cases) {
     if (c.point != 0 || c.model_error_percent != 0) continue;
-    char line[160];
     if (!c.equilibrium_found) {
-      std::snprintf(line, sizeof line, "  %-33s no equilibrium\n", c.scenario.c_str());
-      o << line;
+      o << fmt::format("  {:<33} no equilibrium\n", c.scenario);
       continue;
     }
     const LoopResult& l = c.loops.front();
-    std::snprintf(line, sizeof line, "  %-33s %s %7s %6s |", c.scenario.c_str(),
-                  l.stability.stable ? "    " : "UNST",
-                  l.margins.gain_margin_lower > 0
-                      ? fmt("%.1fdB", db(l.margins.gain_margin_lower)).c_str()
-                      : "none",
-                  fmt("%.0f", l.margins.phase_margin_deg).c_str());
-    o << line;
+    o << fmt::format("  {:<33} {} {:>7} {:>6} |", c.scenario, l.stability.stable ? "    " : "UNST",
+                     l.margins.gain_margin_lower > 0
+                         ? shown("{:.1f}dB", db(l.margins.gain_margin_lower))
+                         : "none",
+                     shown("{:.0f}", l.margins.phase_margin_deg));
     for (std::size_t i = 1; i < c.k_e.size(); ++i) {
       const KeInterval& k = c.k_e[i];
       o << " "
-        << (k.thesis_stable
-                ? (k.upper_bounded ? fmt("%.3g", k.upper_N_m) : ">" + fmt("%.0e", k.upper_N_m))
-                : "unst");
+        << (k.thesis_stable ? (k.upper_bounded ? shown("{:.3g}", k.upper_N_m)
+                                               : ">" + shown("{:.0e}", k.upper_N_m))
+                            : "unst");
     }
     o << "\n";
   }
@@ -403,10 +408,12 @@ std::string summary_text(const Report& r) {
     if (c.point != 0 || c.model_error_percent != 0 || !c.equilibrium_found) continue;
     for (const ReducedModel& m : c.reduced) {
       if (m.name != (c.controller == "passive_pid" ? "Lambda_nn" : "mobility")) continue;
-      o << "  Routh (point mass m = " << fmt("%.3g", m.mass_kg) << " kg, " << c.scenario << ", "
-        << to_string(m.reading) << "): stable iff m < " << fmt("%.4g", m.routh.max_stable_mass_kg)
-        << " kg, K_fi < " << fmt("%.4g", m.routh.max_stable_K_fi) << "; full model: K_fv > "
-        << fmt("%.3g", c.min_stable_K_fv) << ", K_fi < " << fmt("%.4g", c.max_stable_K_fi) << "\n";
+      o << "  Routh (point mass m = " << shown("{:.3g}", m.mass_kg) << " kg, " << c.scenario << ", "
+        << to_string(m.reading) << "): stable iff m < "
+        << shown("{:.4g}", m.routh.max_stable_mass_kg) << " kg, K_fi < "
+        << shown("{:.4g}", m.routh.max_stable_K_fi) << "; full model: K_fv > "
+        << shown("{:.3g}", c.min_stable_K_fv) << ", K_fi < " << shown("{:.4g}", c.max_stable_K_fi)
+        << "\n";
     }
   }
   for (std::size_t i = 0; i < s.reading_comparison.size(); ++i) {
@@ -419,7 +426,7 @@ std::string summary_text(const Report& r) {
     } else {
       const LoopResult& l = c.loops.front();
       o << (l.stability.stable ? "" : "UNST ")
-        << (l.margins.gain_margin_lower > 0 ? fmt("%.1fdB", db(l.margins.gain_margin_lower))
+        << (l.margins.gain_margin_lower > 0 ? shown("{:.1f}dB", db(l.margins.gain_margin_lower))
                                             : std::string("none"));
     }
     const bool last =
@@ -431,7 +438,7 @@ std::string summary_text(const Report& r) {
   o << "  boundary confirmations by full-robot simulation: " << confirmed << " of "
     << r.confirmations.size() << "\n";
   o << "  position loop: DNL ZOH limit 2 K_v / K_p = "
-    << fmt("%.4g", r.dnl_zoh_limit_closed_form_s * 1e3) << " ms\n";
+    << shown("{:.4g}", r.dnl_zoh_limit_closed_form_s * 1e3) << " ms\n";
   (void)nominal_case;
   return o.str();
 }
