@@ -1,17 +1,10 @@
 #include "golden_compare.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma::golden {
-
-namespace {
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
-}  // namespace
 
 SetComparison compare_set(const GoldenSet& golden, const SetTolerances& tol,
                           const ToleranceRule& rule, const GoldenSet& fresh) {
@@ -30,9 +23,9 @@ SetComparison compare_set(const GoldenSet& golden, const SetTolerances& tol,
   if (fresh.status != golden.status)
     c.problems.push_back("status " + fresh.status + ", golden " + golden.status);
   if (!(c.end_time_deviation_s <= c.end_time_tolerance_s))
-    c.problems.push_back("end time " + num(fresh.end_time_s) + " s, golden " +
-                         num(golden.end_time_s) + " s (tolerance " + num(c.end_time_tolerance_s) +
-                         " s)");
+    c.problems.push_back("end time " + significant(fresh.end_time_s, 6) + " s, golden " +
+                         significant(golden.end_time_s, 6) + " s (tolerance " +
+                         significant(c.end_time_tolerance_s, 6) + " s)");
   // A trace that ends within the end-time tolerance may have a row more or less.
   const double period =
       is_trace(golden) && golden.rows.size() > 1 ? golden.rows[1][0] - golden.rows[0][0] : 0;
@@ -62,9 +55,10 @@ SetComparison compare_set(const GoldenSet& golden, const SetTolerances& tol,
       }
     }
     if (d.worst_ratio > 1)
-      c.problems.push_back(d.signal + ": |fresh - golden| = " + num(d.deviation_at_worst) +
-                           " > tolerance " + num(d.tolerance) +
-                           (is_trace(golden) ? " at t = " : " at row ") + num(d.at));
+      c.problems.push_back(d.signal +
+                           ": |fresh - golden| = " + significant(d.deviation_at_worst, 6) +
+                           " > tolerance " + significant(d.tolerance, 6) +
+                           (is_trace(golden) ? " at t = " : " at row ") + significant(d.at, 6));
     c.signals.push_back(d);
   }
   c.pass = c.problems.empty();

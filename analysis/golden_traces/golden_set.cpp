@@ -2,11 +2,12 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma::golden {
 
@@ -30,12 +31,6 @@ int window_count(const GoldenSet& s, double window_s) {
 }
 
 namespace {
-
-std::string g17(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x == 0 ? 0.0 : x);
-  return buf;
-}
 
 double parse_field(const std::string& f, const std::string& where) {
   double v = 0;
@@ -67,11 +62,12 @@ std::string to_csv(const GoldenSet& s) {
     out += "\n";
   }
   out += "# status: " + s.status + "\n";
-  out += "# end_time_s: " + g17(s.end_time_s) + "\n";
+  out += "# end_time_s: " + round_trip(without_negative_zero(s.end_time_s)) + "\n";
   for (std::size_t i = 0; i < s.signals.size(); ++i) out += (i ? "," : "") + s.signals[i];
   out += "\n";
   for (const std::vector<double>& row : s.rows) {
-    for (std::size_t i = 0; i < row.size(); ++i) out += (i ? "," : "") + g17(row[i]);
+    for (std::size_t i = 0; i < row.size(); ++i)
+      out += (i ? "," : "") + round_trip(without_negative_zero(row[i]));
     out += "\n";
   }
   return out;

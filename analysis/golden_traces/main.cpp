@@ -20,6 +20,7 @@
 #include "golden_compare.hpp"
 #include "golden_runs.hpp"
 #include "golden_tolerance.hpp"
+#include "markdown_table.hpp"
 #include "output.hpp"
 #include "parallel.hpp"
 #include "path_component.hpp"
@@ -27,6 +28,7 @@
 #include "puma560/io/data_file.hpp"
 #include "puma560/model/data_directory.hpp"
 #include "puma560/model/model.hpp"
+#include "puma560/output/number_format.hpp"
 #include "puma560/scenario/scenario.hpp"
 
 #ifndef PUMA_CXX_FLAGS
@@ -267,12 +269,6 @@ nlohmann::ordered_json comparison_json(const std::vector<golden::SetComparison>&
   return j;
 }
 
-std::string fmt(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", x);
-  return b;
-}
-
 // A provenance entry of the manifest ("unknown" when it does not record it).
 std::string generated(const golden::Manifest& m, const std::string& key) {
   const auto it = m.generated.find(key);
@@ -284,21 +280,23 @@ std::string comparison_markdown(const std::vector<golden::SetComparison>& cs,
   std::ostringstream s;
   s << "# Golden comparisons\n\nGolden sets of tests/golden/traces, generated at commit `"
     << generated(m, "commit") << "` (" << generated(m, "compiler") << ", " << generated(m, "date")
-    << "; reason: " << generated(m, "reason") << "). Tolerances: max(" << fmt(m.rule.safety)
-    << " × spread, " << fmt(m.rule.relative_floor) << " × scale) per signal and "
-    << fmt(m.rule.window_s) << " s window; spread from: ";
+    << "; reason: " << generated(m, "reason") << "). Tolerances: max("
+    << puma::significant(m.rule.safety, 3) << " × spread, "
+    << puma::significant(m.rule.relative_floor, 3) << " × scale) per signal and "
+    << puma::significant(m.rule.window_s, 3) << " s window; spread from: ";
   for (std::size_t i = 0; i < m.variants.size(); ++i) s << (i ? "; " : "") << m.variants[i];
-  s << ".\n\n| set | result | status | rows | worst signal | max deviation | ratio to tolerance |\n"
-       "|---|---|---|---|---|---|---|\n";
+  puma::analysis::MarkdownTable sets(
+      {"set", "result", "status", "rows", "worst signal", "max deviation", "ratio to tolerance"});
   for (const golden::SetComparison& c : cs) {
     const golden::SignalDeviation* worst = nullptr;
     for (const auto& d : c.signals)
       if (!worst || d.worst_ratio > worst->worst_ratio) worst = &d;
-    s << "| " << c.name << " | " << (c.pass ? "pass" : "**FAIL**") << " | " << c.fresh_status
-      << " | " << c.compared_rows << " | " << (worst ? worst->signal : "-") << " | "
-      << (worst ? fmt(worst->max_abs_deviation) : "-") << " | "
-      << (worst ? fmt(worst->worst_ratio) : "-") << " |\n";
+    sets.add_row({c.name, c.pass ? "pass" : "**FAIL**", c.fresh_status,
+                  std::to_string(c.compared_rows), worst ? worst->signal : "-",
+                  worst ? puma::significant(worst->max_abs_deviation, 3) : "-",
+                  worst ? puma::significant(worst->worst_ratio, 3) : "-"});
   }
+  s << ".\n\n" << sets.str();
   // Largest deviation per signal over all sets.
   std::map<std::string, golden::SignalDeviation> by_signal;
   std::map<std::string, std::string> where;
@@ -310,12 +308,12 @@ std::string comparison_markdown(const std::vector<golden::SetComparison>& cs,
         where[d.signal] = c.name;
       }
     }
-  s << "\n## Largest deviation per signal\n\n| signal | set | max deviation | tolerance there | "
-       "ratio |\n"
-       "|---|---|---|---|---|\n";
+  puma::analysis::MarkdownTable signals(
+      {"signal", "set", "max deviation", "tolerance there", "ratio"});
   for (const auto& [sig, d] : by_signal)
-    s << "| " << sig << " | " << where[sig] << " | " << fmt(d.max_abs_deviation) << " | "
-      << fmt(d.tolerance) << " | " << fmt(d.worst_ratio) << " |\n";
+    signals.add_row({sig, where[sig], puma::significant(d.max_abs_deviation, 3),
+                     puma::significant(d.tolerance, 3), puma::significant(d.worst_ratio, 3)});
+  s << "\n## Largest deviation per signal\n\n" << signals.str();
   for (const golden::SetComparison& c : cs)
     for (const std::string& p : c.problems) s << "\n- " << c.name << ": " << p;
   s << "\n";
@@ -365,7 +363,8 @@ int compare(const Options& o) {
     name.resize(22, ' ');
     std::cout << "  " << name << (c.pass ? "pass  " : "FAIL  ") << c.fresh_status << ", "
               << (worst == 0 ? std::string("bit-identical to the golden file")
-                             : "worst " + worst_sig + " at " + fmt(worst) + " of its tolerance")
+                             : "worst " + worst_sig + " at " + puma::significant(worst, 3) +
+                                   " of its tolerance")
               << "\n";
     for (const std::string& p : c.problems) std::cout << "      " << p << "\n";
   }
