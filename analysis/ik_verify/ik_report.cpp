@@ -1,8 +1,11 @@
 #include "ik_report.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma::ik_verify {
 
@@ -16,17 +19,6 @@ constexpr std::array<IkStatus, 5> kStatuses = {
 
 double ratio(std::int64_t a, std::int64_t b) {
   return b > 0 ? static_cast<double>(a) / static_cast<double>(b) : 0.0;
-}
-
-std::string fmt(const char* f, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
-
-std::string g17(double x) {
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  return fmt("%.17g", x);
 }
 
 Json categories(const std::array<std::int64_t, kCategoryCount>& c) {
@@ -118,9 +110,9 @@ std::string record_row(const char* group, const PoseRecord& r, double tool_lengt
   field(s, std::to_string(r.pose.index));
   field(s, to_string(r.pose.set));
   field(s, r.pose.with_tool ? "1" : "0");
-  field(s, g17(r.pose.with_tool ? tool_length_m : 0.0));
-  field(s, g17(r.pose.offset));
-  for (int j = 0; j < kDof; ++j) field(s, g17(r.pose.q_rad[j]));
+  field(s, round_trip(r.pose.with_tool ? tool_length_m : 0.0));
+  field(s, round_trip(r.pose.offset));
+  for (int j = 0; j < kDof; ++j) field(s, round_trip(r.pose.q_rad[j]));
   field(s, to_string(r.status));
   field(s, singularities_to_string(r.singularities));
   field(s, to_string(r.category));
@@ -129,11 +121,11 @@ std::string record_row(const char* group, const PoseRecord& r, double tool_lengt
   field(s, r.numeric_checked ? to_string(r.numeric_category) : "");
   field(s, r.numeric_checked ? std::to_string(r.numeric_count) : "");
   field(s, r.numeric_checked ? std::to_string(r.numeric_limited_count) : "");
-  field(s, g17(r.worst_position_m));
-  field(s, g17(r.worst_rotation_rad));
-  field(s, g17(r.recovery_distance_rad));
-  field(s, g17(r.proximity));
-  field(s, g17(r.pose_proximity));
+  field(s, round_trip(r.worst_position_m));
+  field(s, round_trip(r.worst_rotation_rad));
+  field(s, round_trip(r.recovery_distance_rad));
+  field(s, round_trip(r.proximity));
+  field(s, round_trip(r.pose_proximity));
   field(s, problems_to_string(r.problems));
   s += '\n';
   return s;
@@ -243,92 +235,56 @@ std::string summary_text(const SweepResult& r, int threads) {
   const Counts& c = r.all;
   const SweepSettings& s = r.settings;
   std::string o;
-  char b[512];
-  std::snprintf(b, sizeof b, "ik_verify: %lld poses (seed %llu), l6 = 0 and %g m; model %s\n",
-                static_cast<long long>(c.poses), static_cast<unsigned long long>(s.seed),
-                s.tool_length_m, r.model_origin.c_str());
-  o += b;
+  o += fmt::format("ik_verify: {} poses (seed {}), l6 = 0 and {:g} m; model {}\n", c.poses, s.seed,
+                   s.tool_length_m, r.model_origin);
   o += "analytic solutions per pose (no limits):";
   for (int k = 0; k < kCategoryCount; ++k) {
-    std::snprintf(b, sizeof b, "  %s: %lld", to_string(static_cast<Category>(k)),
-                  static_cast<long long>(c.category[k]));
-    o += b;
+    o += fmt::format("  {}: {}", to_string(static_cast<Category>(k)), c.category[k]);
   }
   o += "\n  inside the joint limits:";
   for (int k = 0; k <= 8; ++k) {
-    std::snprintf(b, sizeof b, " %d:%lld", k, static_cast<long long>(c.limited_count[k]));
-    o += b;
+    o += fmt::format(" {}:{}", k, c.limited_count[k]);
   }
-  std::snprintf(b, sizeof b, " inf:%lld\n", static_cast<long long>(c.limited_count[9]));
-  o += b;
-  std::snprintf(b, sizeof b,
-                "wrong solutions: %lld generic of %lld (rate %.3g), %lld near-singular\n",
-                static_cast<long long>(c.wrong), static_cast<long long>(c.solutions),
-                ratio(c.wrong, c.solutions), static_cast<long long>(c.wrong_near_singular));
-  o += b;
-  std::snprintf(
-      b, sizeof b,
-      "worst residual: %.3g (m or rad, pose %lld); away from singularities %.3g (pose %lld)\n",
-      c.worst_residual, static_cast<long long>(c.worst_index), c.worst_residual_generic,
-      static_cast<long long>(c.worst_generic_index));
-  o += b;
-  std::snprintf(b, sizeof b,
-                "generating q not recovered: %lld generic, %lld near-singular; within limits: %lld "
-                "generic, %lld at a "
-                "limit edge, %lld near-singular\n",
-                static_cast<long long>(c.not_recovered),
-                static_cast<long long>(c.not_recovered_near_singular),
-                static_cast<long long>(c.not_recovered_within_limits),
-                static_cast<long long>(c.not_recovered_at_limit_edge),
-                static_cast<long long>(c.not_recovered_within_limits_near_singular));
-  o += b;
-  std::snprintf(b, sizeof b,
-                "duplicates %lld, impossible counts %lld, limit-filter mismatches %lld, "
-                "misreported residuals %lld\n",
-                static_cast<long long>(c.duplicate), static_cast<long long>(c.impossible_count),
-                static_cast<long long>(c.limit_filter_mismatch),
-                static_cast<long long>(c.reported_residual_mismatch));
-  o += b;
-  std::snprintf(b, sizeof b,
-                "numeric cross-check on a subsample of %lld poses (--numeric-samples; ~1000x "
-                "slower than the closed form):\n",
-                static_cast<long long>(c.numeric_poses));
-  o += b;
-  std::snprintf(
-      b, sizeof b,
-      "  missing solutions: %lld generic in %lld poses (rate %.3g per pose), %lld near-singular\n"
-      "  missing inside the limits: %lld generic, %lld at a limit edge, %lld near-singular\n"
-      "  category disagreements: %lld generic, %lld near-singular; analytic solutions the search "
-      "missed: %lld\n",
-      static_cast<long long>(c.missing), static_cast<long long>(c.poses_with_missing),
-      ratio(c.poses_with_missing, c.numeric_poses), static_cast<long long>(c.missing_near_singular),
-      static_cast<long long>(c.missing_within_limits),
-      static_cast<long long>(c.missing_within_limits_at_edge),
-      static_cast<long long>(c.missing_within_limits_near_singular),
-      static_cast<long long>(c.category_mismatch),
-      static_cast<long long>(c.category_mismatch_near_singular),
-      static_cast<long long>(c.not_found));
-  o += b;
+  o += fmt::format(" inf:{}\n", c.limited_count[9]);
+  o += fmt::format("wrong solutions: {} generic of {} (rate {:.3g}), {} near-singular\n", c.wrong,
+                   c.solutions, ratio(c.wrong, c.solutions), c.wrong_near_singular);
+  o += fmt::format(
+      "worst residual: {:.3g} (m or rad, pose {}); away from singularities {:.3g} (pose {})\n",
+      c.worst_residual, c.worst_index, c.worst_residual_generic, c.worst_generic_index);
+  o += fmt::format(
+      "generating q not recovered: {} generic, {} near-singular; within limits: {} generic, {} at "
+      "a limit edge, {} near-singular\n",
+      c.not_recovered, c.not_recovered_near_singular, c.not_recovered_within_limits,
+      c.not_recovered_at_limit_edge, c.not_recovered_within_limits_near_singular);
+  o += fmt::format(
+      "duplicates {}, impossible counts {}, limit-filter mismatches {}, misreported residuals {}\n",
+      c.duplicate, c.impossible_count, c.limit_filter_mismatch, c.reported_residual_mismatch);
+  o += fmt::format(
+      "numeric cross-check on a subsample of {} poses (--numeric-samples; ~1000x slower than the "
+      "closed form):\n",
+      c.numeric_poses);
+  o += fmt::format(
+      "  missing solutions: {} generic in {} poses (rate {:.3g} per pose), {} near-singular\n  "
+      "missing inside the limits: {} generic, {} at a limit edge, {} near-singular\n  category "
+      "disagreements: {} generic, {} near-singular; analytic solutions the search missed: {}\n",
+      c.missing, c.poses_with_missing, ratio(c.poses_with_missing, c.numeric_poses),
+      c.missing_near_singular, c.missing_within_limits, c.missing_within_limits_at_edge,
+      c.missing_within_limits_near_singular, c.category_mismatch, c.category_mismatch_near_singular,
+      c.not_found);
   o +=
       "per set           poses      8      4      2      0    inf  wrong notrec  numeric missing\n";
   for (int k = 0; k < kPoseSetCount; ++k) {
     const Counts& x = r.by_set[k];
-    std::snprintf(b, sizeof b,
-                  "  %-17s %8lld %6lld %6lld %6lld %6lld %6lld %6lld %6lld %8lld %7lld\n",
-                  to_string(static_cast<PoseSet>(k)), static_cast<long long>(x.poses),
-                  static_cast<long long>(x.category[3]), static_cast<long long>(x.category[2]),
-                  static_cast<long long>(x.category[1]), static_cast<long long>(x.category[0]),
-                  static_cast<long long>(x.category[4]), static_cast<long long>(x.wrong),
-                  static_cast<long long>(x.not_recovered), static_cast<long long>(x.numeric_poses),
-                  static_cast<long long>(x.missing));
-    o += b;
+    o += fmt::format("  {:<17} {:>8} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>8} {:>7}\n",
+                     to_string(static_cast<PoseSet>(k)), x.poses, x.category[3], x.category[2],
+                     x.category[1], x.category[0], x.category[4], x.wrong, x.not_recovered,
+                     x.numeric_poses, x.missing);
   }
-  std::snprintf(
-      b, sizeof b,
-      "throughput (%d threads): analytic %.3g poses/s (%.2f s), numeric %.3g poses/s (%.2f s)\n",
+  o += fmt::format(
+      "throughput ({} threads): analytic {:.3g} poses/s ({:.2f} s), numeric {:.3g} poses/s ({:.2f} "
+      "s)\n",
       threads, r.analytic_seconds > 0 ? c.poses / r.analytic_seconds : 0.0, r.analytic_seconds,
       r.numeric_seconds > 0 ? c.numeric_poses / r.numeric_seconds : 0.0, r.numeric_seconds);
-  o += b;
   return o;
 }
 

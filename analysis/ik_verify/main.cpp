@@ -18,6 +18,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "ik_report.hpp"
 #include "ik_sweep.hpp"
 #include "output.hpp"
@@ -119,8 +121,8 @@ int run(int argc, char** argv) {
     const auto now = std::chrono::steady_clock::now();
     if (done < total && now - last < std::chrono::milliseconds(500)) return;
     last = now;
-    std::fprintf(stderr, "\rik_verify: %s %lld/%lld poses%s", phase, static_cast<long long>(done),
-                 static_cast<long long>(total), done == total ? "\n" : "");
+    fmt::print(stderr, "\rik_verify: {} {}/{} poses{}", phase, done, total,
+               done == total ? "\n" : "");
     std::fflush(stderr);
   };
   const puma::ik_verify::SweepResult r = puma::ik_verify::run_sweep(
