@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "lyapunov_check.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
@@ -133,9 +135,8 @@ int run(int argc, char** argv) {
   puma::lyapunov::Result r;
   try {
     r = puma::lyapunov::run_lyapunov_check(
-        s, quiet ? puma::lyapunov::Progress{} : [](const std::string& m) {
-          std::fprintf(stderr, "lyapunov_check: %s\n", m.c_str());
-        });
+        s, quiet ? puma::lyapunov::Progress{}
+                 : [](const std::string& m) { fmt::print(stderr, "lyapunov_check: {}\n", m); });
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
@@ -145,20 +146,18 @@ int run(int argc, char** argv) {
   puma::analysis::write_file(out / "lyapunov_check.md", puma::lyapunov::result_markdown(r));
   const std::string table = puma::lyapunov::bounds_table_markdown(r);
   puma::analysis::write_file(out / "lyapunov_bounds_table.md", table);
-  char timing[400];
-  std::snprintf(timing, sizeof timing,
-                "{\n  \"threads\": %d,\n  \"seconds_total\": %.3f,\n  \"seconds_skew\": %.3f,\n  "
-                "\"seconds_runs\": %.3f,\n"
-                "  \"seconds_bounds\": %.3f\n}\n",
-                s.threads, seconds, r.seconds_skew, r.seconds_runs, r.seconds_bounds);
-  puma::analysis::write_file(out / "timing.json", timing);
+  puma::analysis::write_file(
+      out / "timing.json",
+      fmt::format("{{\n  \"threads\": {},\n  \"seconds_total\": {:.3f},\n  \"seconds_skew\": "
+                  "{:.3f},\n  \"seconds_runs\": {:.3f},\n  \"seconds_bounds\": {:.3f}\n}}\n",
+                  s.threads, seconds, r.seconds_skew, r.seconds_runs, r.seconds_bounds));
   if (!proofs.empty())
     puma::analysis::write_file(proofs,
                                puma::lyapunov::replace_generated_section(proofs_text, table));
   if (!quiet) {
     std::cout << puma::lyapunov::summary_text(r);
-    std::printf("  time %.1f s (skew %.1f, runs %.1f, bounds %.1f) with %d threads\n", seconds,
-                r.seconds_skew, r.seconds_runs, r.seconds_bounds, s.threads);
+    fmt::print("  time {:.1f} s (skew {:.1f}, runs {:.1f}, bounds {:.1f}) with {} threads\n",
+               seconds, r.seconds_skew, r.seconds_runs, r.seconds_bounds, s.threads);
     std::cout << "wrote " << (out / "lyapunov_check.json").string()
               << ", lyapunov_check.md, lyapunov_bounds_table.md, timing.json\n";
   }

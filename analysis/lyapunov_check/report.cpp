@@ -1,21 +1,18 @@
 #include "report.hpp"
 
-#include <cstdio>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "markdown_table.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma::lyapunov {
 
 namespace {
 
 using json = nlohmann::ordered_json;
-
-std::string num(double v, const char* fmt = "%.6g") {
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v == 0 ? 0.0 : v);
-  return b;
-}
 
 json vec(const JointVector& v) {
   json a = json::array();
@@ -157,22 +154,22 @@ std::string result_json(const Result& r) {
 std::string bounds_table_markdown(const Result& r) {
   const CertificationResult& b = r.bounds;
   std::string s;
-  s += "| quantity | certified lower | certified upper | best sampled (lib/puma560/dynamics) | "
-       "boxes | gap "
-       "reached |\n";
-  s += "|---|---|---|---|---|---|\n";
+  analysis::MarkdownTable table({"quantity", "certified lower", "certified upper",
+                                 "best sampled (lib/puma560/dynamics)", "boxes", "gap reached"});
   auto row = [&](const CertifiedQuantity& q, const std::string& label, double sampled) {
-    s += "| " + label + " [" + q.unit + "] | " + num(q.certified_lower, "%.9g") + " | " +
-         num(q.certified_upper, "%.9g") + " | " + num(sampled, "%.9g") + " | " +
-         std::to_string(q.boxes_evaluated) + " | " + (q.gap_reached ? "yes" : "no") + " (" +
-         num(100 * q.relative_gap, "%.3g") + " %) |\n";
+    const auto digits9 = [](double x) { return significant(without_negative_zero(x), 9); };
+    table.add_row({label + " [" + q.unit + "]", digits9(q.certified_lower),
+                   digits9(q.certified_upper), digits9(sampled), std::to_string(q.boxes_evaluated),
+                   std::string(q.gap_reached ? "yes" : "no") + " (" +
+                       significant(without_negative_zero(100 * q.relative_gap), 3) + " %)"});
   };
   row(b.lambda_min, "λ_min(A)", b.sampled_lambda_min);
   row(b.lambda_max, "λ_max(A)", b.sampled_lambda_max);
   row(b.coriolis, "k_C = max √(Σ_k ‖Γ_k‖₂²)", b.sampled_k_C);
   row(b.gravity, "k_g = max ‖g‖₂", b.sampled_k_g);
+  s += table.str();
   s += "\nSampled max ‖C(q, q̇)‖₂/‖q̇‖₂ over " + std::to_string(b.samples) +
-       " random (q, q̇): " + num(b.sampled_coriolis_ratio, "%.6g") +
+       " random (q, q̇): " + significant(without_negative_zero(b.sampled_coriolis_ratio), 6) +
        " kg m² (≤ k_C). Sampled values outside the certified bounds: " +
        std::to_string(b.samples_outside) + ".\n";
   s += "Subdivided joints:";
@@ -180,7 +177,8 @@ std::string bounds_table_markdown(const Result& r) {
   s += "; q1 does not enter (frame-1 formulation); " + b.q6_reason + ".\n";
   s += "Settings: initial grid " + std::to_string(b.settings.initial_divisions) +
        " per joint, at most " + std::to_string(b.settings.max_boxes) +
-       " boxes per quantity, relative gap " + num(b.settings.relative_gap) + ", seed " +
+       " boxes per quantity, relative gap " +
+       significant(without_negative_zero(b.settings.relative_gap), 6) + ", seed " +
        std::to_string(r.settings.seed) + ", " + std::to_string(b.samples) + " samples.\n";
   return s;
 }
@@ -188,38 +186,44 @@ std::string bounds_table_markdown(const Result& r) {
 std::string result_markdown(const Result& r) {
   std::string s = "# lyapunov_check\n\n## Skew-symmetry of Ȧ − 2C\n\n";
   const SkewCheckResult& k = r.skew;
-  s += "States: " + std::to_string(k.samples) +
-       "; worst |xᵀ(Ȧ − 2C)x| / (‖x‖²‖Ȧ‖₂) = " + num(k.worst_relative) + " (tolerance " +
-       num(k.tolerance) + ", violations " + std::to_string(k.violations) +
-       "); worst ‖N + Nᵀ‖_F / (2‖Ȧ‖₂) = " + num(k.worst_symmetric_part_relative) +
+  s += "States: " + std::to_string(k.samples) + "; worst |xᵀ(Ȧ − 2C)x| / (‖x‖²‖Ȧ‖₂) = " +
+       significant(without_negative_zero(k.worst_relative), 6) + " (tolerance " +
+       significant(without_negative_zero(k.tolerance), 6) + ", violations " +
+       std::to_string(k.violations) + "); worst ‖N + Nᵀ‖_F / (2‖Ȧ‖₂) = " +
+       significant(without_negative_zero(k.worst_symmetric_part_relative), 6) +
        ". Ȧ from the templated dynamics (dA/dq by forward differentiation), C from "
        "lib/puma560/dynamics.\n\n";
   s += "Templated dynamics (double) against lib/puma560/dynamics, max relative difference: A " +
-       num(k.templated_vs_lib_A) + ", g " + num(k.templated_vs_lib_g) + ", Christoffel symbols " +
-       num(k.templated_vs_lib_christoffel) + ", lib Ȧ " + num(k.lib_adot_vs_templated) +
-       "; A(q) change when q1, q6 are redrawn: " + num(k.max_dependence_on_q1_q6) + ".\n\n";
+       significant(without_negative_zero(k.templated_vs_lib_A), 6) + ", g " +
+       significant(without_negative_zero(k.templated_vs_lib_g), 6) + ", Christoffel symbols " +
+       significant(without_negative_zero(k.templated_vs_lib_christoffel), 6) + ", lib Ȧ " +
+       significant(without_negative_zero(k.lib_adot_vs_templated), 6) +
+       "; A(q) change when q1, q6 are redrawn: " +
+       significant(without_negative_zero(k.max_dependence_on_q1_q6), 6) + ".\n\n";
   s += "## Passive runs\n\n";
-  s += "| run | status | ε | V̇ checked / excluded / violations | worst V̇ mismatch (rel.) | "
-       "envelope violations | identity worst (rel.) | max V̇ increase, free exact [J] |\n";
-  s += "|---|---|---|---|---|---|---|---|\n";
+  const auto value = [](double x) { return significant(without_negative_zero(x), 6); };
+  analysis::MarkdownTable runs({"run", "status", "ε", "V̇ checked / excluded / violations",
+                                "worst V̇ mismatch (rel.)", "envelope violations",
+                                "identity worst (rel.)", "max V̇ increase, free exact [J]"});
   for (const RunCheck& x : r.runs)
-    s += "| " + x.name + " | " + x.status + " | " + num(x.model_error_fraction) + " | " +
-         std::to_string(x.vdot_checked) + " / " + std::to_string(x.vdot_excluded) + " / " +
-         std::to_string(x.vdot_violations) + " | " + num(x.vdot_worst_relative) + " | " +
-         std::to_string(x.envelope_violations) + " | " + num(x.identity_worst_relative) + " | " +
-         num(x.max_V_increase_free_exact) + " |\n";
-  s += "\n| run | phase | max ‖r‖ [rad/s] | after 0.5 s | max ‖w_model‖ | box bound | ‖Γ_F + "
-       "w_env‖ | ultimate bound (actual w) | ultimate bound (box) |\n";
-  s += "|---|---|---|---|---|---|---|---|---|\n";
+    runs.add_row({x.name, x.status, value(x.model_error_fraction),
+                  std::to_string(x.vdot_checked) + " / " + std::to_string(x.vdot_excluded) + " / " +
+                      std::to_string(x.vdot_violations),
+                  value(x.vdot_worst_relative), std::to_string(x.envelope_violations),
+                  value(x.identity_worst_relative), value(x.max_V_increase_free_exact)});
+  s += runs.str();
+  analysis::MarkdownTable phases({"run", "phase", "max ‖r‖ [rad/s]", "after 0.5 s", "max ‖w_model‖",
+                                  "box bound", "‖Γ_F + w_env‖", "ultimate bound (actual w)",
+                                  "ultimate bound (box)"});
   for (const RunCheck& x : r.runs)
     for (const auto& [name, p] :
          {std::pair<const char*, const PhaseCheck*>{"free", &x.free}, {"contact", &x.contact}}) {
       if (!p->present) continue;
-      s += "| " + x.name + " | " + name + " | " + num(p->max_r) + " | " + num(p->max_r_settled) +
-           " | " + num(p->max_w_model) + " | " + num(p->max_w_model_box) + " | " +
-           num(p->max_w_force_env) + " | " + num(p->ultimate_bound_actual) + " | " +
-           num(p->ultimate_bound_box) + " |\n";
+      phases.add_row({x.name, name, value(p->max_r), value(p->max_r_settled), value(p->max_w_model),
+                      value(p->max_w_model_box), value(p->max_w_force_env),
+                      value(p->ultimate_bound_actual), value(p->ultimate_bound_box)});
     }
+  s += "\n" + phases.str();
   s +=
       "\nUltimate bound: √(λ_max/λ_min of A_ff along the run) · sup‖w‖ / λ_min(K_D) per phase.\n\n";
   s += "### Violations\n\n";
@@ -227,9 +231,10 @@ std::string result_markdown(const Result& r) {
   for (const RunCheck& x : r.runs)
     for (const Violation& v : x.violations) {
       any = true;
-      s += "- " + x.name + " " + v.check + " t = " + num(v.t_s, "%.4f") + " s (" + v.phase +
-           "): measured " + num(v.measured) + ", predicted " + num(v.predicted) + ", tolerance " +
-           num(v.tolerance) + "\n";
+      s += "- " + x.name + " " + v.check + " t = " + fixed(without_negative_zero(v.t_s), 4) +
+           " s (" + v.phase + "): measured " + significant(without_negative_zero(v.measured), 6) +
+           ", predicted " + significant(without_negative_zero(v.predicted), 6) + ", tolerance " +
+           significant(without_negative_zero(v.tolerance), 6) + "\n";
     }
   if (!any) s += "None.\n";
   s += "\n## Certified bounds over the joint-limit box\n\n" + bounds_table_markdown(r);
@@ -240,28 +245,25 @@ std::string summary_text(const Result& r) {
   std::string s = "lyapunov_check\n";
   const SkewCheckResult& k = r.skew;
   s += "  skew-symmetry of A_dot - 2C: " + std::to_string(k.samples) + " states, worst relative " +
-       num(k.worst_relative, "%.2e") + ", violations " + std::to_string(k.violations) + "\n";
-  s += "  templated dynamics vs lib: A " + num(k.templated_vs_lib_A, "%.1e") + ", g " +
-       num(k.templated_vs_lib_g, "%.1e") + ", Gamma " +
-       num(k.templated_vs_lib_christoffel, "%.1e") + "\n";
+       scientific(without_negative_zero(k.worst_relative), 2) + ", violations " +
+       std::to_string(k.violations) + "\n";
+  s += "  templated dynamics vs lib: A " +
+       scientific(without_negative_zero(k.templated_vs_lib_A), 1) + ", g " +
+       scientific(without_negative_zero(k.templated_vs_lib_g), 1) + ", Gamma " +
+       scientific(without_negative_zero(k.templated_vs_lib_christoffel), 1) + "\n";
   s += "  passive runs (V_dot checked/violations, envelope violations, identity worst, max |r| "
        "free/contact, ultimate bound free/contact):\n";
   for (const RunCheck& x : r.runs) {
-    char b[400];
-    std::snprintf(b, sizeof b, "    %-22s %-9s %6ld/%-4ld %4ld  %.1e  %.2e/%.2e  %.2e/%.2e\n",
-                  x.name.c_str(), x.status.c_str(), x.vdot_checked, x.vdot_violations,
-                  x.envelope_violations, x.identity_worst_relative, x.free.max_r, x.contact.max_r,
-                  x.free.ultimate_bound_actual, x.contact.ultimate_bound_actual);
-    s += b;
+    s += fmt::format("    {:<22} {:<9} {:>6}/{:<4} {:>4}  {:.1e}  {:.2e}/{:.2e}  {:.2e}/{:.2e}\n",
+                     x.name, x.status, x.vdot_checked, x.vdot_violations, x.envelope_violations,
+                     x.identity_worst_relative, x.free.max_r, x.contact.max_r,
+                     x.free.ultimate_bound_actual, x.contact.ultimate_bound_actual);
   }
   const CertificationResult& b = r.bounds;
   auto line = [&](const CertifiedQuantity& q, double sampled) {
-    char t[300];
-    std::snprintf(t, sizeof t,
-                  "    %-13s [%.9g, %.9g] %s  sampled %.9g  (%ld boxes, gap %.2g %%)\n",
-                  q.name.c_str(), q.certified_lower, q.certified_upper, q.unit.c_str(), sampled,
-                  q.boxes_evaluated, 100 * q.relative_gap);
-    s += t;
+    s += fmt::format("    {:<13} [{:.9g}, {:.9g}] {}  sampled {:.9g}  ({} boxes, gap {:.2g} %)\n",
+                     q.name, q.certified_lower, q.certified_upper, q.unit, sampled,
+                     q.boxes_evaluated, 100 * q.relative_gap);
   };
   s += "  certified over the joint-limit box (interval arithmetic):\n";
   line(b.lambda_min, b.sampled_lambda_min);
