@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "output.hpp"
 #include "pose_mobility.hpp"
 #include "program_options.hpp"
@@ -142,7 +144,7 @@ int run_placement(const Options& o, const puma::Model& model) {
   // contact frame) every candidate keeps, and the comparison.
   puma::SphereTaskParameters base = old_sphere_task();
   base.tool_length_m = o.tool_length_m;
-  std::fprintf(stderr, "normal_mobility: searching %d sphere placements\n", o.placement.candidates);
+  fmt::print(stderr, "normal_mobility: searching {} sphere placements\n", o.placement.candidates);
   const PlacementSearch s = place_sphere(model, base, o.placement);
   const SpherePathMobility old_path = sphere_path_mobility(model, base, 0.01);
   puma::analysis::write_file(o.out / "placement.json", placement_json(s, old_path, base));
@@ -164,8 +166,7 @@ int run(int argc, char** argv) {
   r.slice = puma::normal_mobility::run_slice_map(dm, o.slice);
   const auto files = puma::normal_mobility::write_outputs(r, o.out);
   std::cout << puma::normal_mobility::summary_text(r);
-  std::fprintf(stderr, "normal_mobility: wrote %zu files into %s\n", files.size(),
-               o.out.string().c_str());
+  fmt::print(stderr, "normal_mobility: wrote {} files into {}\n", files.size(), o.out.string());
   return 0;
 }
 

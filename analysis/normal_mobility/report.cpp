@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include <nlohmann/json.hpp>
 
+#include "markdown_table.hpp"
 #include "output.hpp"
 #include "puma560/model/build_info.hpp"
+#include "puma560/output/number_format.hpp"
 #include "puma560/scenario/scenario.hpp"
 
 namespace puma::normal_mobility {
@@ -19,12 +20,6 @@ using json = nlohmann::ordered_json;
 constexpr double kDeg = 180 / std::numbers::pi;
 constexpr const char* kFormat = "puma560-normal-mobility/1";
 constexpr const char* kPlacementFormat = "puma560-sphere-placement/1";
-
-std::string fmt(const char* f, double a) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
 
 json proportion(const Proportion& p) {
   return {{"count", p.k},
@@ -139,26 +134,30 @@ std::string results_markdown(const MapResults& r) {
       "mu = (J_n N)(N^T A^-1 J_n^T) (proofs/hybrid_control.md section 7) for a surface normal "
       "along the tool axis z_E (compliance frame c = E, 3-D control coordinates), true inertia "
       "with rotor inertias, tool length " +
-      fmt("%.3g", r.tool_length_m) +
+      significant(r.tool_length_m, 3) +
       " m. mu <= 0: the position loop cancels the force loop's push.\n\n";
-  md += "| quantity | value |\n|---|---|\n";
-  md += "| random in-limit poses (seed " + std::to_string(s.options.seed) + ") | " +
-        std::to_string(s.drawn) + " drawn, " + std::to_string(s.evaluated) + " evaluated |\n";
-  md += "| fraction with mu <= 0 | " + fmt("%.4f", s.nonpositive.fraction) + " (95 % Wilson [" +
-        fmt("%.4f", s.nonpositive.lower) + ", " + fmt("%.4f", s.nonpositive.upper) + "]) |\n";
-  md += "| fraction with mu < 2.0e-3 /kg (Routh bound) | " + fmt("%.4f", s.below_routh.fraction) +
-        " (95 % Wilson [" + fmt("%.4f", s.below_routh.lower) + ", " +
-        fmt("%.4f", s.below_routh.upper) + "]) |\n";
-  md += "| mu range | [" + fmt("%.3g", s.min_mu_per_kg) + ", " + fmt("%.3g", s.max_mu_per_kg) +
-        "] /kg |\n";
-  md += "| median mu / (J_n A^-1 J_n^T) | " + fmt("%.3f", s.ratio_quantiles[4]) + " |\n";
-  md += "| min inertia-weighted mobility | " + fmt("%.3g", s.min_weighted_per_kg) +
-        " /kg (always > 0) |\n";
-  md += "| slice (theta1, theta4, theta5, theta6) = (" + fmt("%.1f", m.options.theta1_rad * kDeg) +
-        ", " + fmt("%.1f", m.options.theta4_rad * kDeg) + ", " +
-        fmt("%.1f", m.options.theta5_rad * kDeg) + ", " + fmt("%.1f", m.options.theta6_rad * kDeg) +
-        ") deg, " + std::to_string(m.options.grid) + "^2 cells | " +
-        fmt("%.4f", m.nonpositive_fraction) + " of the (theta2, theta3) box has mu <= 0 |\n";
+  const auto wilson = [](const Proportion& p) {
+    return fixed(p.fraction, 4) + " (95 % Wilson [" + fixed(p.lower, 4) + ", " + fixed(p.upper, 4) +
+           "])";
+  };
+  analysis::MarkdownTable table({"quantity", "value"});
+  table.add_row(
+      {"random in-limit poses (seed " + std::to_string(s.options.seed) + ")",
+       std::to_string(s.drawn) + " drawn, " + std::to_string(s.evaluated) + " evaluated"});
+  table.add_row({"fraction with mu <= 0", wilson(s.nonpositive)});
+  table.add_row({"fraction with mu < 2.0e-3 /kg (Routh bound)", wilson(s.below_routh)});
+  table.add_row({"mu range", "[" + significant(s.min_mu_per_kg, 3) + ", " +
+                                 significant(s.max_mu_per_kg, 3) + "] /kg"});
+  table.add_row({"median mu / (J_n A^-1 J_n^T)", fixed(s.ratio_quantiles[4], 3)});
+  table.add_row({"min inertia-weighted mobility",
+                 significant(s.min_weighted_per_kg, 3) + " /kg (always > 0)"});
+  table.add_row(
+      {"slice (theta1, theta4, theta5, theta6) = (" + fixed(m.options.theta1_rad * kDeg, 1) + ", " +
+           fixed(m.options.theta4_rad * kDeg, 1) + ", " + fixed(m.options.theta5_rad * kDeg, 1) +
+           ", " + fixed(m.options.theta6_rad * kDeg, 1) + ") deg, " +
+           std::to_string(m.options.grid) + "^2 cells",
+       fixed(m.nonpositive_fraction, 4) + " of the (theta2, theta3) box has mu <= 0"});
+  md += table.str();
   md +=
       "\nFigure: `mobility_map.svg` (red: mu <= 0; orange: 0 < mu < 2.0e-3 /kg; light blue: "
       "mu below 0.2 J_n A^-1 J_n^T; blue: above; grey: Euler-singular or S J_c singular).\n";
@@ -178,29 +177,28 @@ std::string slice_svg(const SliceMap& m) {
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
       "fill=\"white\"/>\n<text x=\"80\" y=\"25\" font-size=\"15\">Normal mobility mu of the "
       "(S J_c)^+ DNL law, normal along z_E, slice (theta1, theta4, theta5, theta6) = (" +
-      fmt("%.0f", m.options.theta1_rad * kDeg) + ", " + fmt("%.0f", m.options.theta4_rad * kDeg) +
-      ", " + fmt("%.0f", m.options.theta5_rad * kDeg) + ", " +
-      fmt("%.0f", m.options.theta6_rad * kDeg) + ") deg</text>\n";
+      fixed(m.options.theta1_rad * kDeg, 0) + ", " + fixed(m.options.theta4_rad * kDeg, 0) + ", " +
+      fixed(m.options.theta5_rad * kDeg, 0) + ", " + fixed(m.options.theta6_rad * kDeg, 0) +
+      ") deg</text>\n";
   for (std::size_t k = 0; k < m.cells.size(); ++k) {
     const SliceCell& c = m.cells[k];
     const double x = left + static_cast<double>(k % static_cast<std::size_t>(g)) * cw;
     const double y = top + size - static_cast<double>(k / static_cast<std::size_t>(g) + 1) * cw;
-    s += "<rect x=\"" + fmt("%.2f", x) + "\" y=\"" + fmt("%.2f", y) + "\" width=\"" +
-         fmt("%.2f", cw + 0.05) + "\" height=\"" + fmt("%.2f", cw + 0.05) + "\" fill=\"" +
+    s += "<rect x=\"" + fixed(x, 2) + "\" y=\"" + fixed(y, 2) + "\" width=\"" +
+         fixed(cw + 0.05, 2) + "\" height=\"" + fixed(cw + 0.05, 2) + "\" fill=\"" +
          cell_colour(c) + "\"/>\n";
   }
-  s += "<rect x=\"" + fmt("%.0f", left) + "\" y=\"" + fmt("%.0f", top) + "\" width=\"" +
-       fmt("%.0f", size) + "\" height=\"" + fmt("%.0f", size) +
-       "\" fill=\"none\" stroke=\"black\"/>\n";
+  s += "<rect x=\"" + fixed(left, 0) + "\" y=\"" + fixed(top, 0) + "\" width=\"" + fixed(size, 0) +
+       "\" height=\"" + fixed(size, 0) + "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double x = std::ceil(x0 / 45) * 45; x <= x1 + 1e-9; x += 45)
-    s += "<text x=\"" + fmt("%.1f", px(x)) + "\" y=\"" + fmt("%.1f", top + size + 18) +
-         "\" text-anchor=\"middle\">" + fmt("%g", x) + "</text>\n";
+    s += "<text x=\"" + fixed(px(x), 1) + "\" y=\"" + fixed(top + size + 18, 1) +
+         "\" text-anchor=\"middle\">" + significant(x, 6) + "</text>\n";
   for (double y = std::ceil(y0 / 45) * 45; y <= y1 + 1e-9; y += 45)
-    s += "<text x=\"" + fmt("%.1f", left - 8) + "\" y=\"" + fmt("%.1f", py(y) + 4) +
-         "\" text-anchor=\"end\">" + fmt("%g", y) + "</text>\n";
-  s += "<text x=\"" + fmt("%.0f", left + size / 2) + "\" y=\"" + fmt("%.0f", top + size + 40) +
+    s += "<text x=\"" + fixed(left - 8, 1) + "\" y=\"" + fixed(py(y) + 4, 1) +
+         "\" text-anchor=\"end\">" + significant(y, 6) + "</text>\n";
+  s += "<text x=\"" + fixed(left + size / 2, 0) + "\" y=\"" + fixed(top + size + 40, 0) +
        "\" text-anchor=\"middle\">theta2 (deg)</text>\n";
-  s += "<text transform=\"translate(" + fmt("%.0f", left - 50) + "," + fmt("%.0f", top + size / 2) +
+  s += "<text transform=\"translate(" + fixed(left - 50, 0) + "," + fixed(top + size / 2, 0) +
        ") rotate(-90)\" text-anchor=\"middle\">theta3 (deg)</text>\n";
   const char* colours[] = {"#c0392b", "#f5b041", "#aed6f1", "#2e86c1", "#bbbbbb"};
   const char* labels[] = {"mu &lt;= 0 (force direction lost)", "0 &lt; mu &lt; 2.0e-3 /kg (Routh)",
@@ -208,19 +206,18 @@ std::string slice_svg(const SliceMap& m) {
                           "Euler- or S J_c-singular"};
   for (int i = 0; i < 5; ++i) {
     const double ly = 80 + 24 * i;
-    s += "<rect x=\"720\" y=\"" + fmt("%.0f", ly - 10) + "\" width=\"24\" height=\"14\" fill=\"" +
-         colours[i] + "\"/><text x=\"752\" y=\"" + fmt("%.0f", ly + 2) + "\">" + labels[i] +
+    s += "<rect x=\"720\" y=\"" + fixed(ly - 10, 0) + "\" width=\"24\" height=\"14\" fill=\"" +
+         colours[i] + "\"/><text x=\"752\" y=\"" + fixed(ly + 2, 0) + "\">" + labels[i] +
          "</text>\n";
   }
   if (m.options.mark) {
     const double mx = px(m.options.mark->x() * kDeg), my = py(m.options.mark->y() * kDeg);
-    s += "<path d=\"M" + fmt("%.1f", mx - 7) + "," + fmt("%.1f", my - 7) + "L" +
-         fmt("%.1f", mx + 7) + "," + fmt("%.1f", my + 7) + "M" + fmt("%.1f", mx - 7) + "," +
-         fmt("%.1f", my + 7) + "L" + fmt("%.1f", mx + 7) + "," + fmt("%.1f", my - 7) +
-         "\" stroke=\"black\" stroke-width=\"2.5\"/>\n";
+    s += "<path d=\"M" + fixed(mx - 7, 1) + "," + fixed(my - 7, 1) + "L" + fixed(mx + 7, 1) + "," +
+         fixed(my + 7, 1) + "M" + fixed(mx - 7, 1) + "," + fixed(my + 7, 1) + "L" +
+         fixed(mx + 7, 1) + "," + fixed(my - 7, 1) + "\" stroke=\"black\" stroke-width=\"2.5\"/>\n";
     s += "<text x=\"720\" y=\"244\">x: " + m.options.mark_label + "</text>\n";
   }
-  s += "<text x=\"720\" y=\"220\">mu &lt;= 0 on " + fmt("%.1f", 100 * m.nonpositive_fraction) +
+  s += "<text x=\"720\" y=\"220\">mu &lt;= 0 on " + fixed(100 * m.nonpositive_fraction, 1) +
        " % of the evaluated cells</text>\n";
   s += "</svg>\n";
   return s;
@@ -229,11 +226,11 @@ std::string slice_svg(const SliceMap& m) {
 std::string summary_text(const MapResults& r) {
   const SampleStudy& s = r.study;
   std::string t = "normal_mobility: " + std::to_string(s.evaluated) +
-                  " random in-limit poses: mu <= 0 on " + fmt("%.4f", s.nonpositive.fraction) +
-                  " (95 % [" + fmt("%.4f", s.nonpositive.lower) + ", " +
-                  fmt("%.4f", s.nonpositive.upper) + "]), mu < 2.0e-3 /kg on " +
-                  fmt("%.4f", s.below_routh.fraction) + "\n";
-  t += "normal_mobility: slice: mu <= 0 on " + fmt("%.4f", r.slice.nonpositive_fraction) + " of " +
+                  " random in-limit poses: mu <= 0 on " + fixed(s.nonpositive.fraction, 4) +
+                  " (95 % [" + fixed(s.nonpositive.lower, 4) + ", " +
+                  fixed(s.nonpositive.upper, 4) + "]), mu < 2.0e-3 /kg on " +
+                  fixed(s.below_routh.fraction, 4) + "\n";
+  t += "normal_mobility: slice: mu <= 0 on " + fixed(r.slice.nonpositive_fraction, 4) + " of " +
        std::to_string(r.slice.evaluated) + " cells\n";
   return t;
 }
@@ -311,18 +308,18 @@ std::string placement_text(const PlacementSearch& s, const SpherePathMobility& o
   auto line = [](const char* name, const SpherePathMobility& m) {
     const ReachabilityReport& r = m.reachability;
     return std::string(name) + ": reachable " + (r.reachable ? "yes" : "no") + ", sigma_min " +
-           fmt("%.4f", r.min_sigma_min_J0E) + ", limit margin " +
-           fmt("%.2f", r.min_limit_margin_rad * kDeg) + " deg (joint " +
+           fixed(r.min_sigma_min_J0E, 4) + ", limit margin " +
+           fixed(r.min_limit_margin_rad * kDeg, 2) + " deg (joint " +
            std::to_string(r.min_limit_margin_joint) + "), |sin beta| " +
-           fmt("%.3f", r.min_euler_sin_beta) + "\n  contact path (" +
-           std::to_string(m.contact_samples) + " samples): min mu " + fmt("%.4e", m.min_mu_per_kg) +
-           " /kg at t = " + fmt("%.2f", m.min_mu_time_s) + " s, min mu / J_n A^-1 J_n^T " +
-           fmt("%.4f", m.min_ratio) + " at t = " + fmt("%.2f", m.min_ratio_time_s) +
-           " s, J_n A^-1 J_n^T in [" + fmt("%.4f", m.min_unconstrained_per_kg) + ", " +
-           fmt("%.4f", m.max_unconstrained_per_kg) + "] /kg\n  contact point: mu " +
-           fmt("%.4e", m.at_contact_point.euclidean_per_kg) + " /kg, weighted " +
-           fmt("%.4e", m.at_contact_point.inertia_weighted_per_kg) + " /kg, J_n A^-1 J_n^T " +
-           fmt("%.4f", m.at_contact_point.unconstrained_per_kg) + " /kg\n";
+           fixed(r.min_euler_sin_beta, 3) + "\n  contact path (" +
+           std::to_string(m.contact_samples) + " samples): min mu " +
+           scientific(m.min_mu_per_kg, 4) + " /kg at t = " + fixed(m.min_mu_time_s, 2) +
+           " s, min mu / J_n A^-1 J_n^T " + fixed(m.min_ratio, 4) +
+           " at t = " + fixed(m.min_ratio_time_s, 2) + " s, J_n A^-1 J_n^T in [" +
+           fixed(m.min_unconstrained_per_kg, 4) + ", " + fixed(m.max_unconstrained_per_kg, 4) +
+           "] /kg\n  contact point: mu " + scientific(m.at_contact_point.euclidean_per_kg, 4) +
+           " /kg, weighted " + scientific(m.at_contact_point.inertia_weighted_per_kg, 4) +
+           " /kg, J_n A^-1 J_n^T " + fixed(m.at_contact_point.unconstrained_per_kg, 4) + " /kg\n";
   };
   std::string t = line("old placement", old_placement);
   t += "search: " + std::to_string(s.options.candidates) + " candidates (seed " +
@@ -332,10 +329,9 @@ std::string placement_text(const PlacementSearch& s, const SpherePathMobility& o
   if (!s.found) return t + "no placement meets the criteria\n";
   const SpherePlacement& p = s.best.placement;
   t += "chosen (candidate " + std::to_string(s.best.index) + "): centre (" +
-       fmt("%.2f", p.centre_0_m.x()) + ", " + fmt("%.2f", p.centre_0_m.y()) + ", " +
-       fmt("%.2f", p.centre_0_m.z()) + ") m, radius " + fmt("%.2f", p.radius_m) + " m, u0 " +
-       fmt("%.0f", p.u_start_rad * kDeg) + " deg, v0 " + fmt("%.0f", p.v_start_rad * kDeg) +
-       " deg\n";
+       fixed(p.centre_0_m.x(), 2) + ", " + fixed(p.centre_0_m.y(), 2) + ", " +
+       fixed(p.centre_0_m.z(), 2) + ") m, radius " + fixed(p.radius_m, 2) + " m, u0 " +
+       fixed(p.u_start_rad * kDeg, 0) + " deg, v0 " + fixed(p.v_start_rad * kDeg, 0) + " deg\n";
   t += line("chosen", s.best.path);
   t += "task block:\n" + task_block_json(s.task) + "\n";
   return t;
