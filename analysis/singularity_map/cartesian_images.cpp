@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "puma560/kinematics/forward_kinematics.hpp"
 
@@ -66,16 +67,12 @@ void finish(SingularSurface& s) {
 std::string to_off(const Mesh& m, const std::vector<std::string>& comments) {
   std::string s = "OFF\n";
   for (const std::string& c : comments) s += "# " + c + "\n";
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "%zu %zu 0\n", m.vertices.size(), m.triangles.size());
-  s += buf;
+  s += fmt::format("{} {} 0\n", m.vertices.size(), m.triangles.size());
   for (const Eigen::Vector3d& v : m.vertices) {
-    std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g\n", v.x(), v.y(), v.z());
-    s += buf;
+    s += fmt::format("{:.9g} {:.9g} {:.9g}\n", v.x(), v.y(), v.z());
   }
   for (const auto& t : m.triangles) {
-    std::snprintf(buf, sizeof buf, "3 %d %d %d\n", t[0], t[1], t[2]);
-    s += buf;
+    s += fmt::format("3 {} {} {}\n", t[0], t[1], t[2]);
   }
   return s;
 }

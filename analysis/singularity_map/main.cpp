@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "output.hpp"
 #include "program_options.hpp"
 #include "puma560/model/model.hpp"
@@ -97,8 +99,7 @@ int run(int argc, char** argv) {
   }
   const auto files = puma::singularity_map::write_outputs(r, o.out);
   std::cout << puma::singularity_map::summary_text(r);
-  std::fprintf(stderr, "singularity_map: wrote %zu files into %s\n", files.size(),
-               o.out.string().c_str());
+  fmt::print(stderr, "singularity_map: wrote {} files into {}\n", files.size(), o.out.string());
   return 0;
 }
 

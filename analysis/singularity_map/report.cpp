@@ -1,14 +1,15 @@
 #include "report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "output.hpp"
+#include "puma560/output/number_format.hpp"
 #include "svg_plots.hpp"
 
 namespace puma::singularity_map {
@@ -24,12 +25,6 @@ json vec(const JointVector& q) {
   return a;
 }
 json pt(const Eigen::Vector2d& x) { return json::array({x.x(), x.y()}); }
-
-std::string fmt(const char* f, double a) {
-  char b[96];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
 
 using puma::analysis::write_file;
 
@@ -231,7 +226,7 @@ std::string curves_csv(const MapResults& r) {
     const CurvePiece& c = r.curves.pieces[i];
     for (const Eigen::Vector2d& x : c.points)
       s += std::to_string(i) + "," + to_string(c.kind) + "," + std::to_string(c.branch) + "," +
-           fmt("%.17g", x.x()) + "," + fmt("%.17g", x.y()) + "\n";
+           significant(x.x(), 17) + "," + significant(x.y(), 17) + "\n";
   }
   return s;
 }
@@ -242,15 +237,14 @@ std::string summary_text(const MapResults& r) {
   std::string s;
   s += "singularity_map (" + std::string(kFormat) + ")  model " + r.model_origin + "\n";
   s += "(1) det J closed form vs numeric LU, " + std::to_string(r.determinant.comparisons) +
-       " comparisons: worst relative " + fmt("%.3g", r.determinant.worst_relative) +
-       ", worst / Hadamard bound " + fmt("%.3g", r.determinant.worst_scaled) + "  [" +
+       " comparisons: worst relative " + significant(r.determinant.worst_relative, 3) +
+       ", worst / Hadamard bound " + significant(r.determinant.worst_scaled, 3) + "  [" +
        ok(v.determinant_matches) + "]\n";
-  s += "(2) box theta2 [" + fmt("%.0f", r.box.theta2_min * kDeg) + ", " +
-       fmt("%.0f", r.box.theta2_max * kDeg) + "] deg x theta3 [" +
-       fmt("%.0f", r.box.theta3_min * kDeg) + ", " + fmt("%.0f", r.box.theta3_max * kDeg) +
-       "] deg, area " + fmt("%.4f", r.box.area()) + " rad^2; " +
-       std::to_string(r.curves.pieces.size()) +
-       " curve pieces, deviation <= " + fmt("%.2g", r.curves.deviation_bound_rad) + " rad\n";
+  s += "(2) box theta2 [" + fixed(r.box.theta2_min * kDeg, 0) + ", " +
+       fixed(r.box.theta2_max * kDeg, 0) + "] deg x theta3 [" + fixed(r.box.theta3_min * kDeg, 0) +
+       ", " + fixed(r.box.theta3_max * kDeg, 0) + "] deg, area " + fixed(r.box.area(), 4) +
+       " rad^2; " + std::to_string(r.curves.pieces.size()) +
+       " curve pieces, deviation <= " + significant(r.curves.deviation_bound_rad, 2) + " rad\n";
   s += "    arrangement: " + std::to_string(r.arrangement.faces.size()) + " faces (" +
        std::to_string(r.arrangement.vertices) + " vertices, " +
        std::to_string(r.arrangement.edges) + " edges); refinement stable [" +
@@ -263,15 +257,12 @@ std::string summary_text(const MapResults& r) {
     const ArrangementFace& f = r.arrangement.faces[i];
     const GridMatch& g = r.grid_match[i];
     sum += f.area_rad2;
-    char line[200];
-    std::snprintf(line, sizeof line, "    A%-5zu %-11s %-12.6f %-9.1f %-12.6f %lld/%lld\n", i + 1,
-                  to_string(r.labels[i].ik).c_str(), f.area_rad2, f.area_rad2 * kDeg * kDeg,
-                  g.region >= 0 ? r.grid.regions[g.region].area_rad2 : 0.0,
-                  static_cast<long long>(r.label_constancy.samples[i]),
-                  static_cast<long long>(r.label_constancy.mismatches[i]));
-    s += line;
+    s += fmt::format("    A{:<5} {:<11} {:<12.6f} {:<9.1f} {:<12.6f} {}/{}\n", i + 1,
+                     to_string(r.labels[i].ik), f.area_rad2, f.area_rad2 * kDeg * kDeg,
+                     g.region >= 0 ? r.grid.regions[g.region].area_rad2 : 0.0,
+                     r.label_constancy.samples[i], r.label_constancy.mismatches[i]);
   }
-  s += "    sum " + fmt("%.9f", sum) + " rad^2 (box " + fmt("%.9f", r.box.area()) +
+  s += "    sum " + fixed(sum, 9) + " rad^2 (box " + fixed(r.box.area(), 9) +
        "); labels constant [" + ok(v.labels_constant) + "]\n";
   s += "    wrist factor s5 splits theta5 into " + std::to_string(r.wrist.size()) +
        " intervals: " + std::to_string(r.aspects_6d()) + " aspects in joint space\n";
@@ -283,7 +274,7 @@ std::string summary_text(const MapResults& r) {
        std::to_string(c.torus_violations) + " violations  [" + ok(v.non_cuspidal) + "]\n";
   s += "(4)";
   for (const SingularSurface& sf : r.surfaces)
-    s += " " + sf.name + " R = " + fmt("%.4f", sf.radius_m) + " m" +
+    s += " " + sf.name + " R = " + fixed(sf.radius_m, 4) + " m" +
          (sf.within_limits ? "" : " (outside limits)") + ";";
   s += "\n";
   return s;
@@ -308,7 +299,7 @@ std::vector<std::filesystem::path> write_outputs(const MapResults& r,
     put(s.name + ".off",
         to_off(s.mesh,
                {"puma560 singularity_map: " + s.name + ", wrist-centre positions (m), frame 0",
-                s.shape + " radius " + fmt("%.9g", s.radius_m) + " m" +
+                s.shape + " radius " + significant(s.radius_m, 9) + " m" +
                     (s.within_limits ? ", image of the joint limits"
                                      : ", whole torus (outside the joint limits)")}));
   return out;

@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
 namespace puma::singularity_map {
 
 SplitMix64 sample_rng(std::uint64_t seed, Stream stream, std::uint64_t index) noexcept {
@@ -45,8 +47,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
       int seen = reported_tenth.load();
       while (tenth > seen && !reported_tenth.compare_exchange_weak(seen, tenth)) {
       }
-      if (tenth > seen)
-        std::fprintf(stderr, "%s: %d%% (%zu/%zu)\n", progress_label.c_str(), 10 * tenth, d, n);
+      if (tenth > seen) fmt::print(stderr, "{}: {}% ({}/{})\n", progress_label, 10 * tenth, d, n);
     }
   };
   const int k = std::max(1, std::min<int>(threads, static_cast<int>((n + kChunk - 1) / kChunk)));

@@ -7,11 +7,13 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace puma::singularity_map {
 
 namespace {
 
-void progress(const char* what) { std::fprintf(stderr, "singularity_map: %s\n", what); }
+void progress(const char* what) { fmt::print(stderr, "singularity_map: {}\n", what); }
 
 std::vector<GridMatch> match_grid(const Arrangement& arr, const std::vector<FaceLabel>& labels,
                                   const GridRegions& grid, double curve_area_bound, bool& agrees) {
