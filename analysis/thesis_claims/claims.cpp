@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <tuple>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma::claims {
 
@@ -14,28 +15,17 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
+// A measured value with its unit: 3 significant digits, never "-0".
 std::string fmt(double v, const char* unit = "") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", v == 0 ? 0.0 : v);
-  std::string s = buf;
-  if (*unit) s += std::string(" ") + unit;
-  return s;
+  return significant(without_negative_zero(v), 3) + (*unit ? std::string(" ") + unit : "");
 }
 
 // Times and parameter values: enough digits to tell 3 s from 3.0012 s, 2000 from 2e+03.
 std::string fmt_t(double v, const char* unit = "") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v == 0 ? 0.0 : v);
-  std::string s = buf;
-  if (*unit) s += std::string(" ") + unit;
-  return s;
+  return significant(without_negative_zero(v), 6) + (*unit ? std::string(" ") + unit : "");
 }
 
-std::string fmt_ratio(double r) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "x%.3g", r);
-  return buf;
-}
+std::string fmt_ratio(double r) { return "x" + significant(r, 3); }
 
 double force_error(const ExperimentRow& r) {
   return std::abs(r.measured_force_N - r.desired_force_N);
@@ -826,10 +816,8 @@ Evaluation compare_precision(const ExperimentFacts& better, const ExperimentFact
 }
 
 std::string case_key(const ExperimentFacts& f) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "%s/%.9g/%d/%d", f.model_error_kind.c_str(), f.model_error_percent,
-                f.has_disturbance ? 1 : 0, f.has_stiffness_steps ? 1 : 0);
-  return buf;
+  return f.model_error_kind + "/" + significant(f.model_error_percent, 9) + "/" +
+         (f.has_disturbance ? "1" : "0") + "/" + (f.has_stiffness_steps ? "1" : "0");
 }
 
 Claim dnl_vs_passive_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c,

@@ -1,12 +1,13 @@
 #include "claims_report.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 
 #include <nlohmann/json.hpp>
 
+#include "markdown_table.hpp"
 #include "output.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma::claims {
 
@@ -202,12 +203,6 @@ std::string verdict_md(Verdict v) {
 constexpr Verdict kVerdicts[] = {Verdict::holds, Verdict::does_not_hold, Verdict::not_evaluable,
                                  Verdict::not_measured};
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v == 0 ? 0.0 : v);
-  return buf;
-}
-
 }  // namespace
 
 std::string claims_json(const ClaimsTable& table, const Criteria& criteria,
@@ -252,42 +247,39 @@ std::string claims_json(const ClaimsTable& table, const Criteria& criteria,
 namespace {
 
 std::string experiments_table(const std::vector<ExperimentFacts>& experiments) {
-  std::string s;
-  s += "| scenario | controller | task | model error | environment events | status | reached (s) | "
-       "message |\n";
-  s += "|---|---|---|---|---|---|---|---|\n";
+  const auto value = [](double x) { return significant(without_negative_zero(x), 3); };
+  analysis::MarkdownTable table({"scenario", "controller", "task", "model error",
+                                 "environment events", "status", "reached (s)", "message"});
   for (const ExperimentFacts& f : experiments) {
     std::string events;
     for (const EventResponse& e : f.events)
-      events += (events.empty() ? "" : ", ") + e.description + " at " + num(e.t_s) + " s";
-    s += "| " + md_cell(f.name) + " | " + f.controller + " | " + f.task + " | " +
-         (f.model_error_kind == "none"
-              ? std::string("none")
-              : num(f.model_error_percent) + " % (" + f.model_error_kind + ")") +
-         " | " + md_cell(events.empty() ? "none" : events) + " | " + f.status + " | " +
-         num(f.reached_s) + " | " + md_cell(f.message) + " |\n";
+      events += (events.empty() ? "" : ", ") + e.description + " at " + value(e.t_s) + " s";
+    table.add_row({md_cell(f.name), f.controller, f.task,
+                   f.model_error_kind == "none"
+                       ? std::string("none")
+                       : value(f.model_error_percent) + " % (" + f.model_error_kind + ")",
+                   md_cell(events.empty() ? "none" : events), f.status, value(f.reached_s),
+                   md_cell(f.message)});
   }
-  return s;
+  return table.str();
 }
 
 std::string variants_table(const std::vector<VariantResult>& variants) {
   if (variants.empty())
     return "No stress variant was run (`--no-variants`, or no variants folder).\n";
-  std::string s;
-  s += "| variant | variant of | choice it changes | finding | status | reached (s) | expected | "
-       "demonstrates its finding |\n";
-  s += "|---|---|---|---|---|---|---|---|\n";
+  analysis::MarkdownTable table({"variant", "variant of", "choice it changes", "finding", "status",
+                                 "reached (s)", "expected", "demonstrates its finding"});
   for (const VariantResult& r : variants) {
     std::string checks;
     for (const ExpectationCheck& c : r.checks)
       checks += (checks.empty() ? "" : "; ") + c.what + ": " + c.expected + " (measured " +
                 c.measured + (c.met ? "" : ", not met") + ")";
-    s += "| " + md_cell(r.facts.name) + " | " + md_cell(r.entry.variant_of) + " | " +
-         md_cell(r.entry.choice) + " | " + md_cell(r.entry.finding) + " | " + r.facts.status +
-         " | " + num(r.facts.reached_s) + " | " + md_cell(checks) + " | " +
-         (r.demonstrates_finding ? "yes" : "**no**") + " |\n";
+    table.add_row({md_cell(r.facts.name), md_cell(r.entry.variant_of), md_cell(r.entry.choice),
+                   md_cell(r.entry.finding), r.facts.status,
+                   significant(without_negative_zero(r.facts.reached_s), 3), md_cell(checks),
+                   r.demonstrates_finding ? "yes" : "**no**"});
   }
-  return s;
+  return table.str();
 }
 
 std::string stress_variants_cell(const Claim& c) {
@@ -308,21 +300,23 @@ std::string claim_details(const Claim& c) {
     s += "No reference experiment measures it.\n";
   } else {
     s += "Reference configuration:\n\n";
-    s += "| subject | measured | verdict | note |\n|---|---|---|---|\n";
+    analysis::MarkdownTable table({"subject", "measured", "verdict", "note"});
     for (const Evaluation& e : c.evaluations)
-      s += "| " + md_cell(e.subject) + " | " + md_cell(e.measured) + " | " + verdict_md(e.verdict) +
-           " | " + md_cell(e.note) + " |\n";
+      table.add_row(
+          {md_cell(e.subject), md_cell(e.measured), verdict_md(e.verdict), md_cell(e.note)});
+    s += table.str();
   }
   if (c.variants.empty()) return s;
   s += "\nStress variants (each in place of its reference run; *claim over the set*: the claim's "
        "verdict on the reference set with that one substitution):\n\n";
-  s += "| variant | in place of | verdict on the reference run | verdict under the variant | claim "
-       "over the set | measured | note |\n|---|---|---|---|---|---|---|\n";
+  analysis::MarkdownTable table({"variant", "in place of", "verdict on the reference run",
+                                 "verdict under the variant", "claim over the set", "measured",
+                                 "note"});
   for (const VariantVerdict& v : c.variants)
-    s += "| " + md_cell(v.variant) + " | " + md_cell(v.variant_of) + " | " +
-         verdict_md(v.reference_verdict) + " | " + verdict_md(v.verdict) + " | " +
-         verdict_md(v.set_verdict) + " | " + md_cell(v.measured) + " | " + md_cell(v.note) + " |\n";
-  return s;
+    table.add_row({md_cell(v.variant), md_cell(v.variant_of), verdict_md(v.reference_verdict),
+                   verdict_md(v.verdict), verdict_md(v.set_verdict), md_cell(v.measured),
+                   md_cell(v.note)});
+  return s + table.str();
 }
 
 }  // namespace
@@ -342,23 +336,25 @@ std::string claims_markdown(const ClaimsTable& table, const Criteria& criteria,
        "makes one other choice for one reference run; its column gives the claim's verdict on "
        "that run with the variant in its place (a comparison claim pairs it with the reference "
        "partner).\n\n";
-  s += "Readings. *Of order v*: within a factor " + num(criteria.order_factor) +
+  s += "Readings. *Of order v*: within a factor " +
+       significant(without_negative_zero(criteria.order_factor), 3) +
        " of v holds; much smaller also holds, read as an upper bound (better than the thesis). "
        "*Settled*: from contact onset + " +
-       num(criteria.settle_window_s) + " s. *Force tracked*: |F - F^d| within " +
-       num(100 * criteria.force_tolerance_fraction) +
+       significant(without_negative_zero(criteria.settle_window_s), 3) +
+       " s. *Force tracked*: |F - F^d| within " +
+       significant(without_negative_zero(100 * criteria.force_tolerance_fraction), 3) +
        " % of F^d. A claim is *not evaluable* on a run that stopped (diverged or failed) before "
        "the end of what it measures.\n\n";
   s += "## Reference experiments\n\n" + experiments_table(table.experiments);
   s += "\n## Stress variants\n\n" + variants_table(table.variants);
   s += "\n## Claims\n\n";
-  s += "| claim | thesis value | reference configuration | stress variants | explanation "
-       "(reference) |\n";
-  s += "|---|---|---|---|---|\n";
+  analysis::MarkdownTable claims({"claim", "thesis value", "reference configuration",
+                                  "stress variants", "explanation (reference)"});
   for (const Claim& c : table.claims)
-    s += "| **" + c.id + "** " + md_cell(c.text) + " | " + md_cell(c.thesis_value) + " | " +
-         verdict_md(c.verdict) + ": " + md_cell(c.measured) + " | " +
-         md_cell(stress_variants_cell(c)) + " | " + md_cell(c.explanation) + " |\n";
+    claims.add_row({"**" + c.id + "** " + md_cell(c.text), md_cell(c.thesis_value),
+                    verdict_md(c.verdict) + ": " + md_cell(c.measured),
+                    md_cell(stress_variants_cell(c)), md_cell(c.explanation)});
+  s += claims.str();
   s += "\n## Details\n";
   for (const Claim& c : table.claims) s += claim_details(c);
   return s;

@@ -27,6 +27,8 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "claims.hpp"
 #include "claims_report.hpp"
 #include "output.hpp"
@@ -265,16 +267,14 @@ void run_all(std::vector<Job*>& jobs, int threads, const puma::claims::Criteria&
       const std::lock_guard<std::mutex> lock(progress);
       ++done;
       const puma::claims::ExperimentFacts& f = job.facts;
-      char buf[512];
-      if (job.error) {
-        std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: internal error (%.1f s)\n", done, jobs.size(),
-                      job.experiment.scenario.name.c_str(), s);
-      } else {
-        std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: %s at t = %.4g s (%.1f s)%s%s\n", done,
-                      jobs.size(), f.name.c_str(), f.status.c_str(), f.reached_s, s,
-                      f.message.empty() ? "" : ": ", f.message.c_str());
-      }
-      std::cerr << buf << std::flush;
+      if (job.error)
+        std::cerr << fmt::format("[{}/{}] {}: internal error ({:.1f} s)\n", done, jobs.size(),
+                                 job.experiment.scenario.name, s);
+      else
+        std::cerr << fmt::format("[{}/{}] {}: {} at t = {:.4g} s ({:.1f} s){}{}\n", done,
+                                 jobs.size(), f.name, f.status, f.reached_s, s,
+                                 f.message.empty() ? "" : ": ", f.message);
+      std::cerr << std::flush;
     }
   };
   std::vector<std::thread> pool;
@@ -327,12 +327,11 @@ int run(int argc, char** argv) {
   write_file(o.out / "claims.md", puma::claims::claims_markdown(table, criteria, provenance));
   std::cout << puma::claims::claims_terminal_table(table);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr,
-               "thesis_claims: %zu reference experiments and %zu variants (%s) in %.1f s (%d "
-               "threads); wrote %s and %s\n",
-               reference.size(), variants.jobs.size(),
-               variants_dir ? variants_dir->string().c_str() : "none", s, o.threads,
-               (o.out / "claims.json").string().c_str(), (o.out / "claims.md").string().c_str());
+  fmt::print(stderr,
+             "thesis_claims: {} reference experiments and {} variants ({}) in {:.1f} s ({} "
+             "threads); wrote {} and {}\n",
+             reference.size(), variants.jobs.size(), variants_dir ? variants_dir->string() : "none",
+             s, o.threads, (o.out / "claims.json").string(), (o.out / "claims.md").string());
   return 0;
 }
 

@@ -1,8 +1,9 @@
 #include "variant_claims.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma::claims {
 
@@ -34,12 +35,6 @@ void describe(VariantVerdict& v) {
   }
 }
 
-std::string time_text(double t_s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", t_s);
-  return buf;
-}
-
 std::vector<ExpectationCheck> check_expectation(const VariantRun& run,
                                                 const std::vector<Claim>& claims) {
   std::vector<ExpectationCheck> out;
@@ -50,7 +45,7 @@ std::vector<ExpectationCheck> check_expectation(const VariantRun& run,
     for (const std::string& s : x.status) c.expected += (c.expected.empty() ? "" : " or ") + s;
     c.measured = run.facts.status;
     if (run.facts.status != "completed")
-      c.measured += " at t = " + time_text(run.facts.reached_s) + " s";
+      c.measured += " at t = " + significant(run.facts.reached_s, 4) + " s";
     c.met = std::find(x.status.begin(), x.status.end(), run.facts.status) != x.status.end();
     out.push_back(c);
   }
