@@ -21,6 +21,8 @@
 #include <type_traits>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "output.hpp"
 #include "plots.hpp"
 #include "program_options.hpp"
@@ -135,11 +137,11 @@ class ProgressPrinter {
     if (stage != stage_) {
       stage_ = stage;
       last_ = -100;
-      std::fprintf(stderr, "workspace: %s (%.1f s)\n", stage.c_str(), elapsed());
+      fmt::print(stderr, "workspace: {} ({:.1f} s)\n", stage, elapsed());
     }
     if (total > 1 && percent >= last_ + 10) {
       last_ = percent;
-      std::fprintf(stderr, "  %3d %%\n", percent);
+      fmt::print(stderr, "  {:>3} %\n", percent);
     }
   }
   double elapsed() const {
@@ -220,9 +222,9 @@ int run(int argc, char** argv) {
   }
   write_file(cli.out / "workspace.json", result_json(r, p, files));
   std::cout << summary_text(r);
-  std::fprintf(stderr, "workspace: done in %.1f s (%d threads); wrote %s and %zu other files\n",
-               printer.elapsed(), cli.options.threads,
-               (cli.out / "workspace.json").string().c_str(), files.size());
+  fmt::print(stderr, "workspace: done in {:.1f} s ({} threads); wrote {} and {} other files\n",
+             printer.elapsed(), cli.options.threads, (cli.out / "workspace.json").string(),
+             files.size());
   return 0;
 }
 

@@ -3,24 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
+
+#include <fmt/format.h>
+
+#include "puma560/output/number_format.hpp"
 
 namespace puma::workspace {
 
 namespace {
-
-std::string f3(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
-
-std::string g(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", x);
-  return b;
-}
 
 std::string escape(const std::string& s) {
   std::string o;
@@ -52,9 +43,7 @@ std::array<std::uint8_t, 3> colour(double t) {
 }
 
 std::string hex(const std::array<std::uint8_t, 3>& c) {
-  char b[8];
-  std::snprintf(b, sizeof b, "#%02x%02x%02x", c[0], c[1], c[2]);
-  return b;
+  return fmt::format("#{:02x}{:02x}{:02x}", c[0], c[1], c[2]);
 }
 
 // Data-to-pixel mapping of a square plot area.
@@ -67,19 +56,20 @@ struct Frame {
 
 void axes(std::ostringstream& o, const Frame& f, const std::string& xlabel,
           const std::string& ylabel) {
-  o << "<rect x='" << f.left << "' y='" << f.top << "' width='" << f.width << "' height='"
-    << f.height << "' fill='none' stroke='black'/>\n";
+  o << "<rect x='" << significant(f.left, 6) << "' y='" << significant(f.top, 6) << "' width='"
+    << significant(f.width, 6) << "' height='" << significant(f.height, 6)
+    << "' fill='none' stroke='black'/>\n";
   for (int k = 0; k <= 4; ++k) {
     const double x = f.x_lo + k * (f.x_hi - f.x_lo) / 4, y = f.y_lo + k * (f.y_hi - f.y_lo) / 4;
-    o << "<text x='" << f3(f.px(x)) << "' y='" << f3(f.top + f.height + 16)
-      << "' text-anchor='middle'>" << g(x) << "</text>\n";
-    o << "<text x='" << f3(f.left - 6) << "' y='" << f3(f.py(y) + 4) << "' text-anchor='end'>"
-      << g(y) << "</text>\n";
+    o << "<text x='" << fixed(f.px(x), 2) << "' y='" << fixed(f.top + f.height + 16, 2)
+      << "' text-anchor='middle'>" << significant(x, 4) << "</text>\n";
+    o << "<text x='" << fixed(f.left - 6, 2) << "' y='" << fixed(f.py(y) + 4, 2)
+      << "' text-anchor='end'>" << significant(y, 4) << "</text>\n";
   }
-  o << "<text x='" << f3(f.left + f.width / 2) << "' y='" << f3(f.top + f.height + 34)
+  o << "<text x='" << fixed(f.left + f.width / 2, 2) << "' y='" << fixed(f.top + f.height + 34, 2)
     << "' text-anchor='middle'>" << escape(xlabel) << "</text>\n";
-  o << "<text x='16' y='" << f3(f.top + f.height / 2)
-    << "' text-anchor='middle' transform='rotate(-90 16 " << f3(f.top + f.height / 2) << ")'>"
+  o << "<text x='16' y='" << fixed(f.top + f.height / 2, 2)
+    << "' text-anchor='middle' transform='rotate(-90 16 " << fixed(f.top + f.height / 2, 2) << ")'>"
     << escape(ylabel) << "</text>\n";
 }
 
@@ -137,21 +127,22 @@ std::string section_svg(const Section& s) {
   const std::size_t step = std::max<std::size_t>(1, s.points.size() / 4000);
   o << "<g fill='#9ab'>\n";
   for (std::size_t i = 0; i < s.points.size(); i += step)
-    o << "<circle cx='" << f3(f.px(s.points[i].x())) << "' cy='" << f3(f.py(s.points[i].y()))
-      << "' r='0.8'/>\n";
+    o << "<circle cx='" << fixed(f.px(s.points[i].x()), 2) << "' cy='"
+      << fixed(f.py(s.points[i].y()), 2) << "' r='0.8'/>\n";
   o << "</g>\n<g stroke='#c00' stroke-width='1.2'>\n";
   for (const auto& e : s.boundary)
-    o << "<line x1='" << f3(f.px(e[0].x())) << "' y1='" << f3(f.py(e[0].y())) << "' x2='"
-      << f3(f.px(e[1].x())) << "' y2='" << f3(f.py(e[1].y())) << "'/>\n";
+    o << "<line x1='" << fixed(f.px(e[0].x()), 2) << "' y1='" << fixed(f.py(e[0].y()), 2)
+      << "' x2='" << fixed(f.px(e[1].x()), 2) << "' y2='" << fixed(f.py(e[1].y()), 2) << "'/>\n";
   o << "</g>\n";
   if (s.annulus) {
     for (const double r : {s.annulus->inner_m, s.annulus->outer_m})
-      o << "<circle cx='" << f3(f.px(0)) << "' cy='" << f3(f.py(0)) << "' r='"
-        << f3(r / (f.x_hi - f.x_lo) * f.width)
+      o << "<circle cx='" << fixed(f.px(0), 2) << "' cy='" << fixed(f.py(0), 2) << "' r='"
+        << fixed(r / (f.x_hi - f.x_lo) * f.width, 2)
         << "' fill='none' stroke='black' stroke-dasharray='5,4'/>\n";
   }
-  o << "<text x='70' y='592'>grey: samples; red: alpha-shape boundary (alpha " << g(s.study.alpha_m)
-    << " m)" << (s.annulus ? "; dashed: analytic annulus" : "") << "</text>\n</svg>\n";
+  o << "<text x='70' y='592'>grey: samples; red: alpha-shape boundary (alpha "
+    << significant(s.study.alpha_m, 4) << " m)" << (s.annulus ? "; dashed: analytic annulus" : "")
+    << "</text>\n</svg>\n";
   return o.str();
 }
 
@@ -169,19 +160,21 @@ std::string map_svg(const Map& m, const std::string& title, const std::string& c
     for (int ix = 0; ix < m.nx; ++ix) {
       const double v = m.at(ix, iz);
       if (std::isnan(v)) continue;
-      o << "<rect x='" << f3(f.left + ix * w) << "' y='" << f3(f.top + (m.nz - 1 - iz) * h)
-        << "' width='" << f3(w + 0.05) << "' height='" << f3(h + 0.05) << "' fill='"
-        << hex(colour((v - lo) / (hi - lo))) << "'/>\n";
+      o << "<rect x='" << fixed(f.left + ix * w, 2) << "' y='"
+        << fixed(f.top + (m.nz - 1 - iz) * h, 2) << "' width='" << fixed(w + 0.05, 2)
+        << "' height='" << fixed(h + 0.05, 2) << "' fill='" << hex(colour((v - lo) / (hi - lo)))
+        << "'/>\n";
     }
   o << "</g>\n";
   axes(o, f, "x0 (m), in the vertical plane y0 = d2 + d3", "z0 (m)");
   for (int k = 0; k < 50; ++k)
-    o << "<rect x='580' y='" << f3(f.top + f.height - (k + 1) * f.height / 50)
-      << "' width='20' height='" << f3(f.height / 50 + 0.05) << "' fill='"
+    o << "<rect x='580' y='" << fixed(f.top + f.height - (k + 1) * f.height / 50, 2)
+      << "' width='20' height='" << fixed(f.height / 50 + 0.05, 2) << "' fill='"
       << hex(colour((k + 0.5) / 50)) << "'/>\n";
-  o << "<text x='606' y='" << f3(f.top + f.height) << "'>" << g(lo) << "</text>\n<text x='606' y='"
-    << f3(f.top + 10) << "'>" << g(hi) << "</text>\n<text x='590' y='" << f3(f.top - 8)
-    << "' text-anchor='middle'>" << escape(colour_label) << "</text>\n</svg>\n";
+  o << "<text x='606' y='" << fixed(f.top + f.height, 2) << "'>" << significant(lo, 4)
+    << "</text>\n<text x='606' y='" << fixed(f.top + 10, 2) << "'>" << significant(hi, 4)
+    << "</text>\n<text x='590' y='" << fixed(f.top - 8, 2) << "' text-anchor='middle'>"
+    << escape(colour_label) << "</text>\n</svg>\n";
   return o.str();
 }
 
@@ -270,8 +263,9 @@ std::string convergence_svg(const Result& r) {
       if (ch <= 0) continue;
       const double x = f.px(std::log10(static_cast<double>(s->levels[k].samples))),
                    y = f.py(std::log10(ch));
-      path += (path.empty() ? "M" : " L") + f3(x) + "," + f3(y);
-      o << "<circle cx='" << f3(x) << "' cy='" << f3(y) << "' r='3' fill='" << c << "'/>\n";
+      path += (path.empty() ? "M" : " L") + fixed(x, 2) + "," + fixed(y, 2);
+      o << "<circle cx='" << fixed(x, 2) << "' cy='" << fixed(y, 2) << "' r='3' fill='" << c
+        << "'/>\n";
     }
     if (!path.empty()) o << "<path d='" << path << "' fill='none' stroke='" << c << "'/>\n";
     o << "<text x='570' y='" << 60 + 18 * i << "' fill='" << c << "'>" << escape(s->name)

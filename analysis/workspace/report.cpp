@@ -1,12 +1,13 @@
 #include "report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "puma560/model/model.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT
+#include "puma560/output/number_format.hpp"
 
 namespace puma::workspace {
 
@@ -66,12 +67,6 @@ json map_json(const Map& m) {
           {"reachable_cells", reachable},
           {"min", reachable ? json(lo) : json(nullptr)},
           {"max", reachable ? json(hi) : json(nullptr)}};
-}
-
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
 }
 
 }  // namespace
@@ -184,17 +179,17 @@ std::string result_json(const Result& r, const KinematicParameters& p,
 
 std::string convergence_csv(const Result& r) {
   std::ostringstream out;
-  out.precision(17);
   out << "study,unit,level,samples,points,alpha_shape,convex_hull,relative_change,relative_error,"
          "reference\n";
   auto rows = [&](const Study& s) {
     for (std::size_t k = 0; k < s.levels.size(); ++k) {
       const Level& l = s.levels[k];
       out << s.name << ',' << s.unit << ',' << k << ',' << l.samples << ',' << l.points << ','
-          << l.value << ',' << l.hull << ',' << l.relative_change << ',';
-      if (l.relative_error) out << *l.relative_error;
+          << round_trip(l.value) << ',' << round_trip(l.hull) << ','
+          << round_trip(l.relative_change) << ',';
+      if (l.relative_error) out << round_trip(*l.relative_error);
       out << ',';
-      if (s.reference) out << *s.reference;
+      if (s.reference) out << round_trip(*s.reference);
       out << '\n';
     }
   };
@@ -205,22 +200,22 @@ std::string convergence_csv(const Result& r) {
 
 std::string mesh_off(const TriangleMesh& m) {
   std::ostringstream out;
-  out.precision(17);
   out << "OFF\n" << m.vertices.size() << ' ' << m.triangles.size() << " 0\n";
-  for (const Eigen::Vector3d& v : m.vertices) out << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+  for (const Eigen::Vector3d& v : m.vertices)
+    out << round_trip(v.x()) << ' ' << round_trip(v.y()) << ' ' << round_trip(v.z()) << '\n';
   for (const auto& t : m.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   return out.str();
 }
 
 std::string mesh_ply(const TriangleMesh& m) {
   std::ostringstream out;
-  out.precision(17);
   out << "ply\nformat ascii 1.0\ncomment puma560 workspace boundary, metres, base frame 0\n"
       << "element vertex " << m.vertices.size()
       << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "element face " << m.triangles.size()
       << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Eigen::Vector3d& v : m.vertices) out << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+  for (const Eigen::Vector3d& v : m.vertices)
+    out << round_trip(v.x()) << ' ' << round_trip(v.y()) << ' ' << round_trip(v.z()) << '\n';
   for (const auto& t : m.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   return out.str();
 }
@@ -228,17 +223,17 @@ std::string mesh_ply(const TriangleMesh& m) {
 std::string summary_text(const Result& r) {
   std::ostringstream out;
   auto level_line = [&](const Study& s) {
-    out << "  " << s.name << " (alpha " << fmt("%.3g", s.alpha_m) << " m)";
-    if (s.reference) out << "  reference " << fmt("%.6g", *s.reference) << ' ' << s.unit;
+    out << "  " << s.name << " (alpha " << significant(s.alpha_m, 3) << " m)";
+    if (s.reference) out << "  reference " << significant(*s.reference, 6) << ' ' << s.unit;
     if (s.monte_carlo)
-      out << "  Monte Carlo " << fmt("%.5g", *s.monte_carlo) << " +- "
-          << fmt("%.2g", s.monte_carlo_stderr);
+      out << "  Monte Carlo " << significant(*s.monte_carlo, 5) << " +- "
+          << significant(s.monte_carlo_stderr, 2);
     out << '\n';
     for (const Level& l : s.levels) {
-      out << "    N " << fmt("%9.0f", static_cast<double>(l.samples)) << "  alpha "
-          << fmt("%.6g", l.value) << "  hull " << fmt("%.6g", l.hull) << "  change "
-          << fmt("%+.2e", l.relative_change);
-      if (l.relative_error) out << "  vs ref " << fmt("%+.2e", *l.relative_error);
+      out << "    N " << fmt::format("{:>9.0f}", static_cast<double>(l.samples)) << "  alpha "
+          << significant(l.value, 6) << "  hull " << significant(l.hull, 6) << "  change "
+          << fmt::format("{:+.2e}", l.relative_change);
+      if (l.relative_error) out << "  vs ref " << fmt::format("{:+.2e}", *l.relative_error);
       out << '\n';
     }
   };
@@ -248,26 +243,29 @@ std::string summary_text(const Result& r) {
   for (const Section& s : r.sections) {
     level_line(s.study);
     if (s.min_radius_m && s.annulus)
-      out << "    sample radii [" << fmt("%.6g", *s.min_radius_m) << ", "
-          << fmt("%.6g", *s.max_radius_m) << "] m vs annulus [" << fmt("%.6g", s.annulus->inner_m)
-          << ", " << fmt("%.6g", s.annulus->outer_m) << "] m\n";
+      out << "    sample radii [" << significant(*s.min_radius_m, 6) << ", "
+          << significant(*s.max_radius_m, 6) << "] m vs annulus ["
+          << significant(s.annulus->inner_m, 6) << ", " << significant(s.annulus->outer_m, 6)
+          << "] m\n";
   }
   const Dexterity& d = r.dexterity;
   out << "dexterous fraction of " << d.positions << " sampled positions (K orientations tested):";
   for (std::size_t k = 0; k < d.tested.size(); ++k)
-    out << "  K=" << d.tested[k] << ": tool " << fmt("%.4f", d.fraction_tool[k]) << ", l6=0 "
-        << fmt("%.4f", d.fraction_wrist[k]);
+    out << "  K=" << d.tested[k] << ": tool " << fixed(d.fraction_tool[k], 4) << ", l6=0 "
+        << fixed(d.fraction_wrist[k], 4);
   out << "\n  arm-plane map (tool): " << d.map_dexterous_cells << " of " << d.map_reachable_cells
       << " reachable cells dexterous\n";
   if (d.exact_fraction_wrist)
-    out << "  exact test, l6 = 0: dexterous fraction " << fmt("%.4f", *d.exact_fraction_wrist)
-        << ", largest margin " << fmt("%+.3f", d.exact_max_margin) << " (>= 0 is dexterous), "
-        << d.margin_map_dexterous_cells << " dexterous arm-plane cells\n";
+    out << "  exact test, l6 = 0: dexterous fraction " << fixed(*d.exact_fraction_wrist, 4)
+        << ", largest margin " << fmt::format("{:+.3f}", d.exact_max_margin)
+        << " (>= 0 is dexterous), " << d.margin_map_dexterous_cells
+        << " dexterous arm-plane cells\n";
   const Singularity& s = r.singularity;
   out << "sigma_min(J_0W) over " << s.samples << " random q:";
-  for (const auto& [q, v] : s.quantiles) out << "  q" << fmt("%g", q) << " " << fmt("%.3g", v);
+  for (const auto& [q, v] : s.quantiles)
+    out << "  q" << significant(q, 6) << " " << significant(v, 3);
   out << "\n ";
-  for (const auto& [t, f] : s.below) out << "  below " << fmt("%g", t) << ": " << fmt("%.4f", f);
+  for (const auto& [t, f] : s.below) out << "  below " << significant(t, 6) << ": " << fixed(f, 4);
   out << '\n';
   return out.str();
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <numbers>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/output/number_format.hpp"
 #include "reachability.hpp"
 
 namespace puma::workspace {
@@ -37,12 +37,6 @@ std::function<void(std::size_t, std::size_t)> stage(const Progress& progress,
                                                     const std::string& name) {
   if (!progress) return {};
   return [progress, name](std::size_t done, std::size_t total) { progress(name, done, total); };
-}
-
-std::string number(double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
 }
 
 // The grid of the arm-plane maps: square cells covering |x1|, |z| <= extent.
@@ -270,8 +264,8 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o,
         sample_tool_points(p, limits, o.seed, Stream::tool, n_max, o.threads);
     Solid s;
     s.study.name = "tool";
-    s.study.description =
-        "tool point p_0E (l6 = " + number(o.tool_length_m) + " m), q uniform in the " + limits_text;
+    s.study.description = "tool point p_0E (l6 = " + significant(o.tool_length_m, 6) +
+                          " m), q uniform in the " + limits_text;
     s.study.unit = "m^3";
     s.study.alpha_m = o.alpha_3d_m;
     s.study.reference_method = "none (no closed form with the wrist limits)";
@@ -334,12 +328,12 @@ Result run_workspace(const KinematicParameters& p_model, const Options& o,
       }
     }
     Section s;
-    s.plane = "z0 = " + number(h) + " m";
+    s.plane = "z0 = " + significant(h, 6) + " m";
     s.axes[0] = "x0 (m)";
     s.axes[1] = "y0 (m)";
-    s.study.name = "horizontal_z" + number(h);
-    s.study.description = "wrist centre in the plane z0 = " + number(h) +
-                          " m, candidates uniform in |x0|, |y0| <= " + number(rho_max) +
+    s.study.name = "horizontal_z" + significant(h, 6);
+    s.study.description = "wrist centre in the plane z0 = " + significant(h, 6) +
+                          " m, candidates uniform in |x0|, |y0| <= " + significant(rho_max, 6) +
                           " m kept when the IK reaches them inside the " + limits_text;
     s.study.unit = "m^2";
     s.study.alpha_m = o.alpha_2d_m;
