@@ -2,22 +2,19 @@
 #include "report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "markdown_table.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma::worst_case {
 namespace {
 
 using nlohmann::ordered_json;
-
-std::string fmt(double v, const char* f = "%.4g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 ordered_json vec(const Eigen::VectorXd& v) {
   ordered_json a = ordered_json::array();
@@ -48,7 +45,8 @@ std::string top_parameters(const Problem& p, int count) {
   for (int k = 0; k < count && k < static_cast<int>(order.size()); ++k) {
     const int j = order[static_cast<std::size_t>(k)].second;
     if (!s.empty()) s += ", ";
-    s += p.parameter_names[static_cast<std::size_t>(j)] + " " + fmt(100 * d(j), "%+.0f") + "%";
+    s += p.parameter_names[static_cast<std::size_t>(j)] + " " + fmt::format("{:+.0f}", 100 * d(j)) +
+         "%";
   }
   return s;
 }
@@ -241,14 +239,13 @@ std::string verdicts(const StudyResult& r) {
           }
         }
         if (!parts.empty()) parts += "; ";
-        parts += fmt(x, "%.0f") + " %: " + (worst_ratio <= 1 ? "enough" : "NOT enough") +
-                 " (needs " + fmt(req, "%.3g") + " on " + dir + ", " + fmt(worst_ratio, "%.2g") +
-                 "x)";
+        parts += fixed(x, 0) + " %: " + (worst_ratio <= 1 ? "enough" : "NOT enough") + " (needs " +
+                 significant(req, 3) + " on " + dir + ", " + significant(worst_ratio, 2) + "x)";
       }
       if (!any) continue;
-      const std::string gain = t.law == "dnl" ? "K_p = " + fmt(t.gains[0], "%.0f")
-                                              : "Lambda = " + fmt(t.gains[0], "%.0f") +
-                                                    " (K_D = " + fmt(t.damping[0], "%.0f") + ")";
+      const std::string gain = t.law == "dnl" ? "K_p = " + fixed(t.gains[0], 0)
+                                              : "Lambda = " + fixed(t.gains[0], 0) +
+                                                    " (K_D = " + fixed(t.damping[0], 0) + ")";
       s << line << gain << ": " << parts << "\n";
     }
   }
@@ -261,51 +258,52 @@ std::string study_markdown(const StudyResult& r) {
   s << "Residual f of (3.25) (DNL, m/s² or rad/s²) and its passive analogue (m/s or rad/s), worst "
        "|f_i| over "
        "|δ_k| ≤ x (nonzero parameters; Â ⪰ "
-    << r.options.min_inertia_ratio
+    << significant(r.options.min_inertia_ratio, 6)
     << " A), steady error |f|/gain, "
        "the gain (3.27) needs for 1 mm / 0.1°, and Ipopt's confirmation.\n\n";
   s << "## Verdicts\n\n```\n" << verdicts(r) << "```\n\n";
   s << "## Worst cases\n\n";
-  s << "| task | law | x % | states | direction | worst f | linear bound | steady error | required "
-       "gain | thesis gain | "
-       "enough | Ipopt f (gap) | KKT | ρ(Â) | consistent | t (s) | largest δ "
-       "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  analysis::MarkdownTable worst({"task", "law", "x %", "states", "direction", "worst f",
+                                 "linear bound", "steady error", "required gain", "thesis gain",
+                                 "enough", "Ipopt f (gap)", "KKT", "ρ(Â)", "consistent", "t (s)",
+                                 "largest δ"});
   for (const Problem& p : r.problems) {
     const DeltaOptimum& d = p.optimum.delta;
-    s << "| " << p.task << " | " << p.law << " | " << fmt(p.box_percent, "%.0f") << " | "
-      << p.state_set << " | " << p.direction_name << " | " << fmt(d.f, "%.4g") << " " << units(p)
-      << " | " << fmt(d.linear_bound) << " | " << fmt(p.steady_error, "%.3g")
-      << (p.orientation ? " rad" : " m") << " | " << fmt(p.required_gain, "%.3g") << " | "
-      << fmt(p.gain, "%.0f") << " | " << (p.gain_sufficient ? "yes" : "**no**") << " | "
-      << fmt(p.ipopt.f, "%.4g") << " (" << fmt(p.ipopt_relative_gap, "%.1e") << ") | "
-      << (p.ipopt.solved ? fmt(p.ipopt.original.residual, "%.1e")
-                         : "**" + p.ipopt.failure_reason + "**")
-      << " | " << fmt(d.inertia_ratio, "%.3f") << " | " << (p.physically_consistent ? "yes" : "no")
-      << " | " << fmt(p.optimum.state.t_s, "%.2f") << " | " << top_parameters(p, 3) << " |\n";
+    worst.add_row({p.task, p.law, fixed(p.box_percent, 0), p.state_set, p.direction_name,
+                   significant(d.f, 4) + " " + units(p), significant(d.linear_bound, 4),
+                   significant(p.steady_error, 3) + (p.orientation ? " rad" : " m"),
+                   significant(p.required_gain, 3), fixed(p.gain, 0),
+                   p.gain_sufficient ? "yes" : "**no**",
+                   significant(p.ipopt.f, 4) + " (" + scientific(p.ipopt_relative_gap, 1) + ")",
+                   p.ipopt.solved ? scientific(p.ipopt.original.residual, 1)
+                                  : "**" + p.ipopt.failure_reason + "**",
+                   fixed(d.inertia_ratio, 3), p.physically_consistent ? "yes" : "no",
+                   fixed(p.optimum.state.t_s, 2), top_parameters(p, 3)});
   }
+  s << worst.str();
   s << "\n## Simulation cross-check (free phase, worst-case δ)\n\n";
   s << "Rigorous: DNL |e_i| <= c_0 + ||h||_1 sup|f_i| (+ frame-rotation term), f at the simulated "
        "states; passive via the "
        "comparison lemma on sqrt(rᵀÂr). Prediction: the same from the desired-trajectory samples "
        "(passive: quasi-static).\n\n";
-  s << "| task | law | x % | δ of | status | max simulated |e_i| | rigorous bound | ratio | within "
-       "| predicted (desired) | "
-       "sup|f| actual / desired |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  analysis::MarkdownTable simulations({"task", "law", "x %", "δ of", "status",
+                                       "max simulated |e_i|", "rigorous bound", "ratio", "within",
+                                       "predicted (desired)", "sup|f| actual / desired"});
   for (const SimulationCheck& c : r.simulations) {
     std::string e, b, q;
     double ratio = 0, excess = 0;
     for (std::size_t i = 0; i < c.result.max_abs_error.size(); ++i) {
-      e += (i ? ", " : "") + fmt(c.result.max_abs_error[i], "%.3g");
-      b += (i ? ", " : "") + fmt(c.result.rigorous_bound[i], "%.3g");
-      q += (i ? ", " : "") + fmt(c.result.predicted_from_desired[i], "%.3g");
+      e += (i ? ", " : "") + significant(c.result.max_abs_error[i], 3);
+      b += (i ? ", " : "") + significant(c.result.rigorous_bound[i], 3);
+      q += (i ? ", " : "") + significant(c.result.predicted_from_desired[i], 3);
       ratio = std::max(ratio, c.result.ratio_to_bound[i]);
       excess = std::max(excess, c.result.actual_over_desired[i]);
     }
-    s << "| " << c.task << " | " << c.law << " | " << fmt(c.box_percent, "%.0f") << " | "
-      << c.direction_name << " | " << c.result.status << " | " << e << " | " << b << " | "
-      << fmt(ratio, "%.3f") << " | " << (c.result.within_rigorous_bound ? "yes" : "**no**") << " | "
-      << q << " | " << fmt(excess, "%.3f") << " |\n";
+    simulations.add_row({c.task, c.law, fixed(c.box_percent, 0), c.direction_name, c.result.status,
+                         e, b, fixed(ratio, 3), c.result.within_rigorous_bound ? "yes" : "**no**",
+                         q, fixed(excess, 3)});
   }
+  s << simulations.str();
   return s.str();
 }
 
@@ -332,9 +330,9 @@ std::string study_summary(const StudyResult& r) {
     worst_drop = std::min(worst_drop, p.ipopt_relative_gap);
   }
   s << "Ipopt (lifted smooth problem): " << ipopt_ok << "/" << count
-    << " KKT-certified; largest original-space KKT residual " << fmt(worst_kkt, "%.1e")
-    << " (lifted " << fmt(worst_lifted, "%.1e") << "); Ipopt/NLopt - 1 in ["
-    << fmt(worst_drop, "%.1e") << ", " << fmt(worst_gap, "%.1e") << "], " << improved
+    << " KKT-certified; largest original-space KKT residual " << scientific(worst_kkt, 1)
+    << " (lifted " << scientific(worst_lifted, 1) << "); Ipopt/NLopt - 1 in ["
+    << scientific(worst_drop, 1) << ", " << scientific(worst_gap, 1) << "], " << improved
     << " worst cases raised to Ipopt's point\n";
   for (const auto& [reason, k] : failures) s << "  not certified: " << k << " x " << reason << "\n";
   int within = 0;
@@ -351,8 +349,8 @@ std::string study_summary(const StudyResult& r) {
   }
   s << "Simulations: " << within << "/" << r.simulations.size()
     << " within the rigorous bound along the run (simulated/bound "
-    << fmt(r.simulations.empty() ? 0 : lo, "%.3f") << " .. " << fmt(hi, "%.3f")
-    << "); sup|f| actual/desired up to " << fmt(excess, "%.3f") << "\n";
+    << fixed(r.simulations.empty() ? 0 : lo, 3) << " .. " << fixed(hi, 3)
+    << "); sup|f| actual/desired up to " << fixed(excess, 3) << "\n";
   return s.str();
 }
 
