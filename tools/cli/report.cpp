@@ -24,6 +24,7 @@
 #include "puma560/model_check/check_dh.hpp"
 #include "puma560/output/atomic_file.hpp"
 #include "puma560/output/in_progress_marker.hpp"
+#include "puma560/output/number_format.hpp"
 #include "puma560/output/printable.hpp"
 #include "puma560/scenario/scenario.hpp"
 #include "report_document.hpp"
@@ -75,9 +76,8 @@ class Progress {
   void finish(const StepOutcome& o) {
     if (quiet_) return;
     std::ostringstream s;
-    s.precision(3);
-    s << "[" << k_ << "/" << total_ << "] " << name_ << ": " << o.status << " (" << o.seconds
-      << " s)";
+    s << "[" << k_ << "/" << total_ << "] " << name_ << ": " << o.status << " ("
+      << significant(o.seconds, 3) << " s)";
     if (!o.message.empty()) s << " — " << o.message;
     std::cerr << (tty_ ? "\r\033[K" : "") << s.str() << "\n";
   }

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +13,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "puma560/output/number_format.hpp"
 #include "puma560/output/printable.hpp"
 
 namespace puma::io {
@@ -68,11 +68,13 @@ class JsonReader {
 
   double number_value(const json& v, const std::string& key, double lo, double hi) const {
     if (!v.is_number())
-      fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + type_name(v));
+      fail(key, "expected a number in [" + significant(lo, 10) + ", " + significant(hi, 10) +
+                    "], got " + type_name(v));
     const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(key, "expected a finite number, got " + fmt(x));
+    if (!std::isfinite(x)) fail(key, "expected a finite number, got " + significant(x, 10));
     if (x < lo || x > hi)
-      fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(x));
+      fail(key, "expected a number in [" + significant(lo, 10) + ", " + significant(hi, 10) +
+                    "], got " + significant(x, 10));
     return x;
   }
 
@@ -87,7 +89,8 @@ class JsonReader {
   double positive(const json& parent, const std::string& parent_key, const std::string& name,
                   double hi) const {
     const double x = number(parent, parent_key, name, 0.0, hi);
-    if (!(x > 0)) fail(join(parent_key, name), "expected a positive number, got " + fmt(x));
+    if (!(x > 0))
+      fail(join(parent_key, name), "expected a positive number, got " + significant(x, 10));
     return x;
   }
 
@@ -140,7 +143,7 @@ class JsonReader {
     for (int i = 0; i < n; ++i) {
       const std::string k = key + "[" + std::to_string(i) + "]";
       const double x = number_value(v[static_cast<std::size_t>(i)], k, 0.0, hi);
-      if (!(x > 0)) fail(k, "expected a positive number, got " + fmt(x));
+      if (!(x > 0)) fail(k, "expected a positive number, got " + significant(x, 10));
       out.push_back(x);
     }
     return out;
@@ -150,17 +153,10 @@ class JsonReader {
     return parent.empty() ? name : parent + "." + name;
   }
 
-  static std::string fmt(double x) {
-    std::ostringstream s;
-    s.precision(10);
-    s << x;
-    return s.str();
-  }
-
  private:
   static std::string type_name(const json& v) {
     if (v.is_array()) return "an array of " + std::to_string(v.size());
-    if (v.is_number()) return "the number " + fmt(v.get<double>());
+    if (v.is_number()) return "the number " + significant(v.get<double>(), 10);
     if (v.is_string()) return "the string \"" + v.get<std::string>() + "\"";
     return std::string("a ") + v.type_name();
   }
