@@ -12,6 +12,7 @@
 #include "puma560/io/data_file.hpp"
 #include "puma560/io/json_reader.hpp"
 #include "puma560/io/strict_json.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace puma {
 
@@ -246,7 +247,7 @@ EnvironmentParameters read_environment(const Reader& r, const json& root) {
     s.stiffness_N_m = r.positive(steps[i], ik, "stiffness_N_m", 1e9);
     if (!(s.time_s > previous))
       r.fail(ik + ".time_s",
-             "expected a time after the previous step's " + Reader::fmt(previous) + " s");
+             "expected a time after the previous step's " + significant(previous, 10) + " s");
     previous = s.time_s;
     env.stiffness.steps.push_back(s);
   }
@@ -453,16 +454,17 @@ void check_the_planned_contact_can_happen(const Reader& r, const Scenario& s) {
     const double crossing_s = standoff_m / ce.approach_speed_m_s + 0.025;
     if (!(crossing_s < contact_phase_s))
       r.fail("controller.contact_entry.approach_speed_m_s",
-             "at " + Reader::fmt(ce.approach_speed_m_s) + " m/s the guarded move needs " +
-                 Reader::fmt(crossing_s) + " s to cross environment.standoff_m = " +
-                 Reader::fmt(standoff_m) + " m, longer than the " + Reader::fmt(contact_phase_s) +
+             "at " + significant(ce.approach_speed_m_s, 10) + " m/s the guarded move needs " +
+                 significant(crossing_s, 10) +
+                 " s to cross environment.standoff_m = " + significant(standoff_m, 10) +
+                 " m, longer than the " + significant(contact_phase_s, 10) +
                  " s from the planned contact to simulation.end_time_s: the contact would "
                  "never happen");
   }
   if (!(ce.force_ramp_s < contact_phase_s))
     r.fail("controller.contact_entry.force_ramp_s",
-           "a ramp of " + Reader::fmt(ce.force_ramp_s) + " s does not end within the " +
-               Reader::fmt(contact_phase_s) +
+           "a ramp of " + significant(ce.force_ramp_s, 10) + " s does not end within the " +
+               significant(contact_phase_s, 10) +
                " s from the planned contact to simulation.end_time_s: F^d would never be reached");
 }
 
