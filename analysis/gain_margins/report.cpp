@@ -34,7 +34,7 @@ Json complex_list(const std::vector<std::complex<double>>& v) {
 std::string shown(fmt::format_string<double> f, double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   if (std::isnan(x)) return "n/a";
-  return fmt::format(f, x);
+  return fmt::format(f, double{x});  // an rvalue, as format_string<double> expects
 }
 
 std::string timing_name(double T) { return T > 0 ? shown("{:g} ms", T * 1e3) : "continuous"; }
