@@ -97,7 +97,8 @@ TEST(NumberFormat, ScientificIsPrintfPercentE) {
 
 TEST(NumberFormat, WithoutNegativeZeroTurnsOnlyMinusZeroIntoZero) {
   EXPECT_EQ(round_trip(without_negative_zero(-0.0)), "0");
-  EXPECT_EQ(round_trip(without_negative_zero(-1e-300)), "-1.0000000000000001e-300");
+  EXPECT_EQ(round_trip(without_negative_zero(-1e-300)), "-1e-300");
+  EXPECT_EQ(round_trip(without_negative_zero(-0.1)), "-0.10000000000000001");
   EXPECT_EQ(round_trip(without_negative_zero(2.5)), "2.5");
 }
 
