@@ -1,5 +1,6 @@
 // The worst-case study (study.hpp).
 #include "study.hpp"
+#include "puma560/output/number_format.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -153,7 +154,8 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
     if (progress) {
       const std::lock_guard<std::mutex> lock(io);
       std::cerr << "worst_case: " << ++done << "/" << jobs.size() << " " << p.task << " " << p.law
-                << " " << p.box_percent << " % " << p.state_set << " " << p.direction_name << "\n";
+                << " " << significant(p.box_percent, 6) << " % " << p.state_set << " "
+                << p.direction_name << "\n";
     }
   });
 
@@ -230,8 +232,8 @@ StudyResult run_study(const StudyOptions& o, bool progress) {
       s.worst_case_bound = factor * std::abs(p.optimum.delta.f);
       if (progress) {
         const std::lock_guard<std::mutex> lock(io);
-        std::cerr << "worst_case: simulated " << s.task << " " << s.law << " " << s.box_percent
-                  << " %\n";
+        std::cerr << "worst_case: simulated " << s.task << " " << s.law << " "
+                  << significant(s.box_percent, 6) << " %\n";
       }
     });
   }
