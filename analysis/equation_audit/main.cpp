@@ -14,6 +14,7 @@
 #include "audit_run.hpp"
 #include "output.hpp"
 #include "program_options.hpp"
+#include "puma560/output/number_format.hpp"
 
 namespace fs = std::filesystem;
 
@@ -86,7 +87,8 @@ int run(int argc, char** argv) {
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "wrote " << (out / "equation_audit.json").string() << ", equation_audit.md"
-              << (errata.empty() ? "" : ", " + errata) << " in " << s << " s\n";
+              << (errata.empty() ? "" : ", " + errata) << " in " << puma::significant(s, 6)
+              << " s\n";
   }
   return 0;
 }
