@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "args.hpp"
 #include "puma560/output/atomic_file.hpp"
 #include "puma560/output/number_format.hpp"
 #include "verification.hpp"
