@@ -1,0 +1,3 @@
+# The plumbing of analysis/common itself (label analysis): the Markdown table builder.
+puma_add_test(NAME analysis_common_tests LABELS analysis SOURCES test_markdown_table.cpp)
+target_link_libraries(analysis_common_tests PRIVATE analysis_common)
