@@ -19,12 +19,19 @@ SplitMix64 sample_generator(std::uint64_t seed, std::uint64_t stream,
 }
 
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& body,
-                  std::size_t chunk) {
+                  std::size_t chunk, const ParallelProgress& progress) {
   const std::size_t kChunk = std::max<std::size_t>(chunk, 1);
   std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
+  std::mutex mutex;  // guards error, error_index, done and the progress calls
   std::exception_ptr error;
   std::size_t error_index = n;
+  std::size_t done = 0;
+  auto keep_error = [&](std::size_t i) {  // under the lock
+    if (i < error_index) {
+      error_index = i;
+      error = std::current_exception();
+    }
+  };
   auto worker = [&]() {
     for (;;) {
       const std::size_t begin = next.fetch_add(kChunk);
@@ -34,18 +41,26 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
         try {
           body(i);
         } catch (...) {
-          const std::lock_guard<std::mutex> lock(error_mutex);
-          if (i < error_index) {
-            error_index = i;
-            error = std::current_exception();
-          }
+          const std::lock_guard<std::mutex> lock(mutex);
+          keep_error(i);
           break;
         }
       }
+      if (!progress) continue;
+      const std::lock_guard<std::mutex> lock(mutex);
+      done += end - begin;
+      try {
+        progress(done, n);
+      } catch (...) {
+        keep_error(end - 1);
+      }
     }
   };
-  const int k = std::max(1, std::min<int>(threads, static_cast<int>((n + kChunk - 1) / kChunk)));
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  const int k = static_cast<int>(
+      std::clamp<std::size_t>(chunks, 1, static_cast<std::size_t>(std::max(1, threads))));
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(k - 1));
   for (int t = 1; t < k; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();

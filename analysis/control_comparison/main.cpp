@@ -3,18 +3,17 @@
 // comparison_report.hpp). Runs go in parallel (--threads); rows are kept in (task, structure)
 // order, so the files are byte-identical for any thread count. Exit status: 0 when it ran, 2 on bad
 // usage or bad input, 3 on an internal error.
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "comparison.hpp"
 #include "comparison_report.hpp"
 #include "output.hpp"
+#include "parallel.hpp"
 #include "program_options.hpp"
 #include "puma560/model/data_directory.hpp"
 #include "puma560/scenario/scenario.hpp"
@@ -97,31 +96,29 @@ int main(int argc, char** argv) {
       for (const std::string& id : structure_ids()) jobs.push_back({i, id});
     }
     std::vector<StructureRow> rows(jobs.size());
-    std::vector<std::string> errors(jobs.size());
-    std::atomic<std::size_t> next{0};
     std::mutex log;
-    auto worker = [&]() {
-      for (std::size_t k = next++; k < jobs.size(); k = next++) {
-        try {
-          rows[k] = run_structure(setups[jobs[k].setup], jobs[k].id, s);
-        } catch (const std::exception& e) {
-          errors[k] = e.what();
-        }
-        const std::lock_guard<std::mutex> lock(log);
-        std::fprintf(stderr, "control_comparison: %s %s: %s\n", setups[jobs[k].setup].task.c_str(),
-                     jobs[k].id.c_str(),
-                     errors[k].empty() ? rows[k].metrics.status.c_str() : errors[k].c_str());
-      }
-    };
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(threads));
-    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-    for (std::size_t k = 0; k < jobs.size(); ++k) {
-      if (!errors[k].empty()) {
-        throw std::runtime_error(setups[jobs[k].setup].task + " " + jobs[k].id + ": " + errors[k]);
-      }
-    }
+    // One structure a thread at a time; a failure is logged, and the one of the first job (in
+    // list order) is rethrown with its task and structure once every job has run.
+    puma::analysis::parallel_for(
+        jobs.size(), threads,
+        [&](std::size_t k) {
+          const TaskSetup& setup = setups[jobs[k].setup];
+          std::string error;
+          try {
+            rows[k] = run_structure(setup, jobs[k].id, s);
+          } catch (const std::exception& e) {
+            error = e.what();
+          }
+          {
+            const std::lock_guard<std::mutex> lock(log);
+            std::fprintf(stderr, "control_comparison: %s %s: %s\n", setup.task.c_str(),
+                         jobs[k].id.c_str(),
+                         error.empty() ? rows[k].metrics.status.c_str() : error.c_str());
+          }
+          if (!error.empty())
+            throw std::runtime_error(setup.task + " " + jobs[k].id + ": " + error);
+        },
+        1);
     std::vector<std::pair<std::string, puma::analysis::TuningPose>> poses;
     for (const TaskSetup& t : setups) poses.emplace_back(t.task, t.pose);
     write_file(out / "control_comparison.json", comparison_json(s, rows, poses));

@@ -1,12 +1,11 @@
 #include "audit_run.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
+#include "parallel.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
 
 namespace puma::equation_audit {
@@ -132,23 +131,11 @@ AuditResult run_audit(const AuditContext& context, std::vector<AuditEntry> entri
   out.settings = settings;
   out.entries = std::move(entries);
   out.results.resize(out.entries.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::atomic<bool> failed{false};
-  auto work = [&] {
-    for (std::size_t i = next++; i < out.entries.size(); i = next++) {
-      try {
-        out.results[i] = audit_entry(context, out.entries[i], i, settings);
-      } catch (...) {
-        if (!failed.exchange(true)) failure = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < settings.threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  // An entry a thread at a time; the exception of the first failed entry is rethrown.
+  analysis::parallel_for(
+      out.entries.size(), settings.threads,
+      [&](std::size_t i) { out.results[i] = audit_entry(context, out.entries[i], i, settings); },
+      1);
   for (std::size_t i = 0; i < out.entries.size(); ++i) out.results[i].entry = &out.entries[i];
   return out;
 }

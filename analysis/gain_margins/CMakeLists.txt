@@ -10,7 +10,7 @@ add_library(gain_margins_lib STATIC
   linear_loop.cpp routh.cpp sensor_reading.cpp point_mass_loop.cpp robot_linearisation.cpp force_gain_scaling.cpp
   sweep.cpp confirmation.cpp report.cpp)
 target_include_directories(gain_margins_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gain_margins_lib PUBLIC puma560 Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(gain_margins_lib PUBLIC puma560 Threads::Threads PRIVATE analysis_common nlohmann_json::nlohmann_json)
 target_compile_definitions(gain_margins_lib PUBLIC PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(gain_margins main.cpp)

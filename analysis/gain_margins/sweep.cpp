@@ -1,17 +1,15 @@
 #include "sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
-#include <mutex>
-#include <thread>
 
 #include <Eigen/Eigenvalues>
 
 #include "force_gain_scaling.hpp"
+#include "parallel.hpp"
 #include "puma560/dynamics/model_error.hpp"
 #include "puma560/scenario/scenario.hpp"
 #include "robot_linearisation.hpp"
@@ -342,41 +340,29 @@ SweepResult run_sweep(const SweepSettings& s, int threads, const ProgressFn& pro
     }
   }
   r.cases.resize(main_jobs);
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> done{0};
-  std::mutex progress_mutex;
-  std::vector<std::string> errors(jobs.size());
-  auto worker = [&] {
-    for (std::size_t j = next++; j < jobs.size(); j = next++) {
-      try {
+  // One case a thread at a time; the progress calls are serialised by analysis::parallel_for.
+  analysis::ParallelProgress on_done;
+  if (progress)
+    on_done = [&](std::size_t d, std::size_t n) {
+      progress(static_cast<int>(d), static_cast<int>(n));
+    };
+  analysis::parallel_for(
+      jobs.size(), threads,
+      [&](std::size_t j) {
         const Job& jb = jobs[j];
         // The scenario's own reading in the comparison is its first main case.
         const bool copy = jb.comparison && jb.experiment < s.scenario_files.size();
-        if (!copy) {
-          CaseResult c =
-              analyse_case(*experiments[jb.experiment], s, r.k_e_scan_N_m, jb.point, jb.err);
-          if (jb.comparison) {
-            c.scenario_reading = false;
-            r.reading_comparison[*jb.comparison] = std::move(c);
-          } else {
-            r.cases[j] = std::move(c);
-          }
+        if (copy) return;
+        CaseResult c =
+            analyse_case(*experiments[jb.experiment], s, r.k_e_scan_N_m, jb.point, jb.err);
+        if (jb.comparison) {
+          c.scenario_reading = false;
+          r.reading_comparison[*jb.comparison] = std::move(c);
+        } else {
+          r.cases[j] = std::move(c);
         }
-      } catch (const std::exception& ex) {
-        errors[j] = ex.what();
-      }
-      const int d = ++done;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(d, static_cast<int>(jobs.size()));
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  for (const auto& m : errors)
-    if (!m.empty()) throw std::runtime_error(m);
+      },
+      1, on_done);
   for (std::size_t j = main_jobs; j < jobs.size(); ++j) {
     const Job& jb = jobs[j];
     if (jb.experiment >= s.scenario_files.size()) continue;

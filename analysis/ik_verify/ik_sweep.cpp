@@ -1,16 +1,15 @@
 #include "ik_sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
+#include "parallel.hpp"
 #include "puma560/kinematics/rotation_error.hpp"
 #include "puma560/kinematics/singularities.hpp"
 
@@ -682,29 +681,13 @@ void keep_problem(std::vector<PoseRecord>& defects, std::vector<PoseRecord>& fin
   if (v.size() < cap) v.push_back(r);
 }
 
-// Runs work(i) for i in [0, n) on `threads` threads; rethrows the first error.
-template <class Work>
-void parallel_for(std::int64_t n, int threads, Work work) {
-  std::atomic<std::int64_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&]() {
-    for (std::int64_t i = next++; i < n; i = next++) {
-      try {
-        work(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = n;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  const int t = static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(threads, n)));
-  for (int k = 1; k < t; ++k) pool.emplace_back(worker);
-  worker();
-  for (std::thread& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+// work(i) for i in [0, n) on `threads` threads, one index at a time (a chunk of poses or a
+// numeric solve each): analysis::parallel_for; the exception of the smallest index is rethrown
+// once every thread has joined.
+void parallel_for(std::int64_t n, int threads, const std::function<void(std::int64_t)>& work) {
+  analysis::parallel_for(
+      static_cast<std::size_t>(std::max<std::int64_t>(n, 0)), threads,
+      [&](std::size_t i) { work(static_cast<std::int64_t>(i)); }, 1);
 }
 
 }  // namespace

@@ -23,9 +23,10 @@ enum class Stream : std::uint64_t { determinant = 1, label_constancy = 2, cuspid
 // The generator of sample `index` of `stream`: depends on nothing else.
 SplitMix64 sample_rng(std::uint64_t seed, Stream stream, std::uint64_t index) noexcept;
 
-// Runs body(i) for every i in [0, n) on `threads` threads (at least 1). The body must
-// write its result to slot i only. Prints "label: 40% (i/n)" lines on stderr at every
-// tenth when `progress_label` is not empty. Rethrows the first exception of a body.
+// analysis::parallel_for (analysis/common/parallel.hpp) in chunks of 64: body(i) for every i
+// in [0, n) on `threads` threads (at least 1). The body must write its result to slot i only.
+// Prints "label: 40% (i/n)" lines on stderr at every tenth when `progress_label` is not empty.
+// Rethrows the exception of the smallest index once every thread has joined.
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& body,
                   const std::string& progress_label = "");
 

@@ -10,7 +10,6 @@
 // variant demonstrates its finding), 2 on bad usage or bad input (the message names the
 // file), 3 on internal errors.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -24,12 +23,12 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <vector>
 
 #include "claims.hpp"
 #include "claims_report.hpp"
 #include "output.hpp"
+#include "parallel.hpp"
 #include "path_component.hpp"
 #include "program_options.hpp"
 #include "puma560/experiment/experiment.hpp"
@@ -247,43 +246,39 @@ void run_job(Job& job, const puma::claims::Criteria& criteria) {
   job.facts.file = job.file;
 }
 
-// Runs every job on `threads` threads (a job at a time each, in order of the list).
+// Runs every job on `threads` threads (a job at a time each, in order of the list); the error of
+// the first failed job (in list order) is rethrown once every job has run.
 void run_all(std::vector<Job*>& jobs, int threads, const puma::claims::Criteria& criteria) {
-  std::atomic<std::size_t> next{0};
   std::mutex progress;
   std::size_t done = 0;
-  auto worker = [&]() {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      Job& job = *jobs[i];
-      const auto t0 = std::chrono::steady_clock::now();
-      try {
-        run_job(job, criteria);
-      } catch (...) {
-        job.error = std::current_exception();
-      }
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const std::lock_guard<std::mutex> lock(progress);
-      ++done;
-      const puma::claims::ExperimentFacts& f = job.facts;
-      char buf[512];
-      if (job.error) {
-        std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: internal error (%.1f s)\n", done, jobs.size(),
-                      job.experiment.scenario.name.c_str(), s);
-      } else {
-        std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: %s at t = %.4g s (%.1f s)%s%s\n", done,
-                      jobs.size(), f.name.c_str(), f.status.c_str(), f.reached_s, s,
-                      f.message.empty() ? "" : ": ", f.message.c_str());
-      }
-      std::cerr << buf << std::flush;
-    }
-  };
-  std::vector<std::thread> pool;
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
-  pool.reserve(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  for (const Job* j : jobs)
-    if (j->error) std::rethrow_exception(j->error);
+  puma::analysis::parallel_for(
+      jobs.size(), threads,
+      [&](std::size_t i) {
+        Job& job = *jobs[i];
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+          run_job(job, criteria);
+        } catch (...) {
+          job.error = std::current_exception();
+        }
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::lock_guard<std::mutex> lock(progress);
+        ++done;
+        const puma::claims::ExperimentFacts& f = job.facts;
+        char buf[512];
+        if (job.error) {
+          std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: internal error (%.1f s)\n", done,
+                        jobs.size(), job.experiment.scenario.name.c_str(), s);
+        } else {
+          std::snprintf(buf, sizeof buf, "[%zu/%zu] %s: %s at t = %.4g s (%.1f s)%s%s\n", done,
+                        jobs.size(), f.name.c_str(), f.status.c_str(), f.reached_s, s,
+                        f.message.empty() ? "" : ": ", f.message.c_str());
+        }
+        std::cerr << buf << std::flush;
+        if (job.error) std::rethrow_exception(job.error);
+      },
+      1);
 }
 
 // The variants folder to run: --variants, else <scenarios>/variants when it exists, else none.

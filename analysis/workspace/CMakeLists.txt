@@ -18,7 +18,7 @@ add_library(workspace_lib STATIC
 )
 target_include_directories(workspace_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(workspace_lib PUBLIC puma560 Threads::Threads
-                      PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
+                      PRIVATE analysis_common CGAL::CGAL nlohmann_json::nlohmann_json)
 
 add_executable(workspace main.cpp)
 target_link_libraries(workspace PRIVATE workspace_lib analysis_common puma560)

@@ -1,11 +1,10 @@
 #include "sampling.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <numbers>
-#include <thread>
+
+#include "parallel.hpp"
 
 namespace puma::workspace {
 
@@ -52,29 +51,8 @@ void parallel_for(std::size_t begin, std::size_t end, int threads,
   if (end <= begin) return;
   const std::size_t total = end - begin;
   const std::size_t chunk = std::max<std::size_t>(1, std::min<std::size_t>(4096, total / 64 + 1));
-  const std::size_t chunks = (total + chunk - 1) / chunk;
-  std::atomic<std::size_t> next{0}, done{0};
-  std::vector<std::exception_ptr> errors(chunks);
-  auto worker = [&](bool reports) {
-    for (std::size_t c = next++; c < chunks; c = next++) {
-      const std::size_t lo = begin + c * chunk, hi = std::min(end, lo + chunk);
-      try {
-        for (std::size_t i = lo; i < hi; ++i) body(i);
-      } catch (...) {
-        errors[c] = std::current_exception();
-      }
-      const std::size_t d = done += hi - lo;
-      if (reports && progress) progress(d, total);
-    }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(chunks)));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < n; ++k) pool.emplace_back(worker, false);
-  worker(true);
-  for (std::thread& t : pool) t.join();
-  if (progress) progress(total, total);
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  analysis::parallel_for(
+      total, threads, [&](std::size_t i) { body(begin + i); }, chunk, progress);
 }
 
 }  // namespace puma::workspace

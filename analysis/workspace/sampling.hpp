@@ -52,9 +52,10 @@ JointBox free_arm_box(const KinematicParameters& p);
 // q uniform in the box (each joint independently), from one generator.
 JointVector uniform_joint_vector(const JointBox& box, SplitMix64& g) noexcept;
 
-// body(i) for i in [begin, end) on `threads` threads, in contiguous chunks; body must write
-// only to slot i of its outputs. Progress (done, total) is reported from the calling thread.
-// Exceptions thrown by body are rethrown (the first one, by index) after all threads join.
+// analysis::parallel_for (analysis/common/parallel.hpp) over [begin, end): body(i) on `threads`
+// threads, in contiguous chunks; body must write only to slot i of its outputs. Progress
+// (done, total) is reported after each chunk, under a lock, from any thread. The exception of
+// the smallest index is rethrown after all threads join.
 void parallel_for(std::size_t begin, std::size_t end, int threads,
                   const std::function<void(std::size_t)>& body,
                   const std::function<void(std::size_t, std::size_t)>& progress = {});

@@ -3,10 +3,12 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
-#include <thread>
+
+#include "parallel.hpp"
 
 #include "puma560/dynamics/model_error.hpp"
 #include "puma560/scenario/scenario.hpp"
@@ -25,27 +27,10 @@ struct TaskContext {
   StateBox box;
 };
 
-template <class F>
-void parallel_for(std::size_t count, int threads, F&& body) {
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  const int t = std::max(1, threads);
-  pool.reserve(static_cast<std::size_t>(t));
-  for (int k = 0; k < t; ++k)
-    pool.emplace_back([&] {
-      for (std::size_t j = next++; j < count; j = next++) {
-        try {
-          body(j);
-        } catch (...) {
-          const std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-        }
-      }
-    });
-  for (std::thread& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+// One work item a thread at a time (a search or a simulation each): analysis::parallel_for in
+// chunks of 1; the exception of the smallest index is rethrown once every thread has joined.
+void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& body) {
+  analysis::parallel_for(count, threads, body, 1);
 }
 
 TaskContext make_context(const StudyOptions& o, const std::string& task, const std::string& law) {
