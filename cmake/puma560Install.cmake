@@ -30,10 +30,12 @@ install(TARGETS puma560 EXPORT puma560Targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 # lib/puma560/io is internal (the JSON reader of model.cpp and scenario.cpp; it includes nlohmann/json,
-# a private dependency): no installed header includes it.
+# a private dependency), and so is lib/puma560/internal (the plumbing the library's .cpp files, the
+# programs and the tests share: the splitmix64 generator, the require() precondition check): no
+# installed header includes them.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/puma560/ DESTINATION ${PUMA_INSTALL_INCLUDEDIR}
         COMPONENT development FILES_MATCHING PATTERN "*.hpp"
-        PATTERN "io" EXCLUDE)
+        PATTERN "io" EXCLUDE PATTERN "internal" EXCLUDE)
 
 # --- the CMake package -----------------------------------------------------------------------
 install(EXPORT puma560Targets NAMESPACE puma560:: DESTINATION ${PUMA_INSTALL_CMAKEDIR}

@@ -14,7 +14,7 @@ SplitMix64 sample_generator(std::uint64_t seed, std::uint64_t stream,
   // Two rounds of mixing separate neighbouring (seed, stream, index) triples.
   SplitMix64 mix{seed};
   const std::uint64_t a = mix.next() ^ (stream * 0xd1b54a32d192ed03ull);
-  SplitMix64 mix2{a + index * 0x9e3779b97f4a7c15ull};
+  SplitMix64 mix2{a + index * kSplitMix64Increment};
   return SplitMix64{mix2.next()};
 }
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
+#include "puma560/internal/splitmix64.hpp"
 
 namespace puma::analysis {
 

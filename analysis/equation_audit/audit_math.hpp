@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "puma560/model/angles.hpp"
 #include "puma560/model/model.hpp"
 
 namespace puma::equation_audit {
@@ -28,7 +29,8 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
   return S;
 }
-inline double wrap(double a) { return std::remainder(a, 2 * kPi); }
+// Into [-pi, pi] (the entries' short name for puma::remainder_2pi, puma560/model/angles.hpp).
+inline double wrap(double a) { return remainder_2pi(a); }
 
 template <class M>
 Eigen::VectorXd flat(const Eigen::MatrixBase<M>& m) {

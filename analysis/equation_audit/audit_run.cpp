@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "parallel.hpp"
+#include "puma560/internal/splitmix64.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
 
 namespace puma::equation_audit {
@@ -44,24 +45,11 @@ PlanarDynamicParameters AuditContext::planar_with_tool(double tool_length_m) con
   return p;
 }
 
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
 AuditState random_state(std::uint64_t seed, std::size_t entry_index, std::uint64_t draw) {
-  std::uint64_t x =
-      seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(entry_index) << 32) ^ draw;
-  splitmix64(x);
-  auto uniform = [&](double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(splitmix64(x) >> 11) * 0x1.0p-53);
-  };
+  SplitMix64 g{seed * kSplitMix64Increment ^ (static_cast<std::uint64_t>(entry_index) << 32) ^
+               draw};
+  g.next();
+  auto uniform = [&](double lo, double hi) { return g.uniform(lo, hi); };
   constexpr double pi = 3.14159265358979323846;
   AuditState s;
   for (int i = 0; i < 6; ++i) s.q(i) = uniform(-pi, pi);

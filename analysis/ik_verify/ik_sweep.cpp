@@ -10,8 +10,10 @@
 #include <stdexcept>
 
 #include "parallel.hpp"
+#include "puma560/internal/splitmix64.hpp"
 #include "puma560/kinematics/rotation_error.hpp"
 #include "puma560/kinematics/singularities.hpp"
+#include "puma560/model/angles.hpp"
 
 namespace puma::ik_verify {
 
@@ -27,21 +29,11 @@ constexpr std::array<double, 9> kOffsets = {0.0, 1e-15, 1e-12, 1e-10, 1e-9, 1e-8
 constexpr std::array<double, kPoseSetCount> kWeights = {0.35, 0.10, 0.10, 0.10,
                                                         0.10, 0.10, 0.10, 0.05};
 
-std::uint64_t mix64(std::uint64_t z) noexcept {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 // Independent stream `stream` of pose `index`: a function of (seed, stream, index) only.
 SplitMix64 stream_rng(std::uint64_t seed, std::uint64_t stream, std::int64_t index) noexcept {
-  return SplitMix64{mix64(mix64(seed + 0x9e3779b97f4a7c15ULL * (stream + 1)) ^
-                          static_cast<std::uint64_t>(index))};
+  return SplitMix64{splitmix64_mix(splitmix64_mix(seed + kSplitMix64Increment * (stream + 1)) ^
+                                   static_cast<std::uint64_t>(index))};
 }
-
-// Into [-pi, pi] up to an ulp of 2 pi k: accurate enough for comparisons at 1e-12 and far
-// cheaper than std::remainder, which dominated the sweep's time.
-double wrap(double x) noexcept { return x - kTwoPi * std::floor(x / kTwoPi + 0.5); }
 
 double signed_offset(SplitMix64& rng) noexcept {
   const double d = kOffsets[rng.next() % kOffsets.size()];
@@ -72,14 +64,14 @@ double shoulder_singular_theta2(const KinematicParameters& p, double theta3,
 // three times in four, the other (folded, outside the PUMA 560's limits) once.
 double elbow_singular_theta3(const KinematicParameters& p, SplitMix64& rng) noexcept {
   const double stretched = std::atan2(p.d4_m, p.a3_m);
-  return (rng.next() % 4 != 0) ? stretched : wrap(stretched + kPi);
+  return (rng.next() % 4 != 0) ? stretched : wrap_to_pi_floor(stretched + kPi);
 }
 
 double wrist_singular_theta5(SplitMix64& rng) noexcept { return (rng.next() % 4 != 0) ? 0.0 : kPi; }
 
 double distance_point(const JointVector& a, const JointVector& b) noexcept {
   double d = 0;
-  for (int i = 0; i < kDof; ++i) d = std::max(d, std::abs(wrap(a[i] - b[i])));
+  for (int i = 0; i < kDof; ++i) d = std::max(d, std::abs(wrap_to_pi_floor(a[i] - b[i])));
   return d;
 }
 
@@ -91,11 +83,11 @@ bool is_family(const IkSolution& s) noexcept {
 double distance_to(const IkSolution& s, const JointVector& q) noexcept {
   if (!is_family(s)) return distance_point(s.q_rad, q);
   double d = 0;
-  for (int i : {0, 1, 2, 4}) d = std::max(d, std::abs(wrap(s.q_rad[i] - q[i])));
+  for (int i : {0, 1, 2, 4}) d = std::max(d, std::abs(wrap_to_pi_floor(s.q_rad[i] - q[i])));
   const double sign = std::cos(s.q_rad[4]) >= 0 ? 1.0 : -1.0;
   const double inv_s = s.q_rad[3] + sign * s.q_rad[5];
   const double inv_q = q[3] + sign * q[5];
-  return std::max(d, std::abs(wrap(inv_s - inv_q)));
+  return std::max(d, std::abs(wrap_to_pi_floor(inv_s - inv_q)));
 }
 
 double min_distance(const IkResult& r, const JointVector& q) noexcept {
@@ -328,7 +320,7 @@ PoseCase generate_pose(const SweepModel& m, const SweepSettings& s, std::int64_t
             delta * (c.X_0E.translation() - p.tool_length_m * c.X_0E.linear().col(2)).normalized();
         break;
       case 1:  // folded: |w| at its minimum, pulled inward
-        q[2] = wrap(std::atan2(p.d4_m, p.a3_m) + kPi);
+        q[2] = wrap_to_pi_floor(std::atan2(p.d4_m, p.a3_m) + kPi);
         c.X_0E = forward_kinematics_dh(p, q);
         shift =
             -delta * (c.X_0E.translation() - p.tool_length_m * c.X_0E.linear().col(2)).normalized();
@@ -412,7 +404,7 @@ NumericSolutions solve_numeric(const KinematicParameters& p, const SweepSettings
   // coverage of the torus.
   for (const NumericIkSolution& b : n.limited.solutions) {
     NumericIkSolution w = b;
-    for (int j = 0; j < kDof; ++j) w.q_rad[j] = wrap(w.q_rad[j]);
+    for (int j = 0; j < kDof; ++j) w.q_rad[j] = wrap_to_pi_floor(w.q_rad[j]);
     const bool known =
         std::any_of(n.unlimited.solutions.begin(), n.unlimited.solutions.end(),
                     [&](const NumericIkSolution& u) {

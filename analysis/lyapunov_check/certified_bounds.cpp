@@ -656,7 +656,7 @@ CertificationResult certify_bounds(const DynamicModel& dm, const JointVector& lo
   parallel_for(chunks, settings.threads, [&](long c) {
     Partial& p = parts[static_cast<std::size_t>(c)];
     for (long i = c; i < samples; i += chunks) {
-      SplitMix stream(seed, 7, static_cast<std::uint64_t>(i));
+      SplitMix64 stream = stream_generator(seed, 7, static_cast<std::uint64_t>(i));
       JointVector q;
       for (int k = 0; k < 6; ++k) q[k] = lower[k] + (upper[k] - lower[k]) * stream.uniform();
       const Matrix6 A = joint_space_inertia(dm, q);

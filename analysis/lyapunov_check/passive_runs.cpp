@@ -297,7 +297,7 @@ RunCheck check_passive_run(const Experiment& e, const RunCheckSettings& settings
 
   // 1. The closed-loop identity at trace states with perturbed joint rates.
   for (int i = 0; i < settings.identity_samples && !sim.trace.empty(); ++i) {
-    SplitMix rs(settings.seed, 3, static_cast<std::uint64_t>(i));
+    SplitMix64 rs = stream_generator(settings.seed, 3, static_cast<std::uint64_t>(i));
     const std::size_t k =
         std::min(sim.trace.size() - 1,
                  static_cast<std::size_t>(rs.uniform() * static_cast<double>(sim.trace.size())));

@@ -30,7 +30,7 @@ SkewCheckResult skew_check(const DynamicModel& dm, const JointVector& lower,
   auto work = [&](int c) {
     SkewCheckResult& p = parts[static_cast<std::size_t>(c)];
     for (long i = c; i < samples; i += chunks) {
-      SplitMix s(seed, 1, static_cast<std::uint64_t>(i));
+      SplitMix64 s = stream_generator(seed, 1, static_cast<std::uint64_t>(i));
       JointVector q, qd, x;
       for (int k = 0; k < 6; ++k) q[k] = lower[k] + (upper[k] - lower[k]) * s.uniform();
       for (int k = 0; k < 6; ++k) qd[k] = max_rate * (2 * s.uniform() - 1);

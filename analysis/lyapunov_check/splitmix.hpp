@@ -1,30 +1,23 @@
-// Portable random streams: splitmix64 seeded by (seed, stream, index), so every random state
-// is a function of those three numbers alone and results do not depend on --threads.
+// Portable random streams: the library's splitmix64 (puma560/internal/splitmix64.hpp) seeded by
+// (seed, stream, index), so every random state is a function of those three numbers alone and
+// results do not depend on --threads.
 #pragma once
 
 #include <cstdint>
 
+#include "puma560/internal/splitmix64.hpp"
+
 namespace puma::lyapunov {
 
-class SplitMix {
- public:
-  SplitMix(std::uint64_t seed, std::uint64_t stream, std::uint64_t index)
-      : s_(seed * 0x9E3779B97F4A7C15ULL ^ (stream + 1) * 0xBF58476D1CE4E5B9ULL ^
-           (index + 1) * 0x94D049BB133111EBULL) {
-    next();
-    next();
-  }
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  std::uint64_t s_;
-};
+// The generator of sample `index` of `stream`: the three numbers mixed by splitmix64's
+// multipliers, then two draws discarded.
+inline SplitMix64 stream_generator(std::uint64_t seed, std::uint64_t stream,
+                                   std::uint64_t index) noexcept {
+  SplitMix64 g{seed * kSplitMix64Increment ^ (stream + 1) * 0xBF58476D1CE4E5B9ULL ^
+               (index + 1) * 0x94D049BB133111EBULL};
+  g.next();
+  g.next();
+  return g;
+}
 
 }  // namespace puma::lyapunov

@@ -6,6 +6,7 @@
 
 #include "grid_regions.hpp"
 #include "puma560/kinematics/singularities.hpp"
+#include "puma560/model/angles.hpp"
 #include "sampling.hpp"
 
 namespace puma::singularity_map {
@@ -18,7 +19,7 @@ constexpr double kGenericMargin = 1e-6;   // cuspidality check: |factor| below t
 
 bool same_configuration(const JointVector& a, const JointVector& b, double tol) noexcept {
   for (int j = 0; j < kDof; ++j)
-    if (std::abs(std::remainder(a[j] - b[j], 2 * kPi)) > tol) return false;
+    if (angle_distance(a[j], b[j]) > tol) return false;
   return true;
 }
 

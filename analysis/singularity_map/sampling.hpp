@@ -8,13 +8,14 @@
 #include <functional>
 #include <string>
 
-#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
+#include "puma560/internal/splitmix64.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 
 namespace puma::singularity_map {
 
 // splitmix64 (Steele, Lea & Flood, OOPSLA 2014), the generator of the library
-// (kinematics/numeric_inverse_kinematics.hpp): portable and exactly specified, unlike the
-// standard distributions. uniform() is in [0, 1), uniform(lo, hi) in [lo, hi).
+// (puma560/internal/splitmix64.hpp): portable and exactly specified, unlike the standard
+// distributions. uniform() is in [0, 1), uniform(lo, hi) in [lo, hi).
 using SplitMix64 = puma::SplitMix64;
 
 // Named streams, so the checks draw independent numbers from one --seed.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "puma560/kinematics/singularities.hpp"
+#include "puma560/model/angles.hpp"
 
 namespace puma::singularity_map {
 
@@ -150,11 +151,11 @@ SingularCurves singular_curves(const KinematicParameters& p, const JointBox& box
   std::vector<double> phi(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     phi[i] = shoulder_phase(p, t[i]);
-    if (i > 0) phi[i] = phi[i - 1] + std::remainder(phi[i] - phi[i - 1], 2 * kPi);
+    if (i > 0) phi[i] = phi[i - 1] + remainder_2pi(phi[i] - phi[i - 1]);
   }
   for (std::size_t i = 1; i < t.size(); ++i) {
     double mid = shoulder_phase(p, 0.5 * (t[i - 1] + t[i]));
-    mid = phi[i - 1] + std::remainder(mid - phi[i - 1], 2 * kPi);
+    mid = phi[i - 1] + remainder_2pi(mid - phi[i - 1]);
     out.measured_deviation_rad =
         std::max(out.measured_deviation_rad, std::abs(mid - 0.5 * (phi[i - 1] + phi[i])));
   }

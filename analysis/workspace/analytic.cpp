@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "puma560/model/angles.hpp"
+
 namespace puma::workspace {
 
 namespace {
@@ -13,17 +15,12 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-double wrap_positive(double x) noexcept {
-  const double r = std::fmod(x, kTwoPi);
-  return r < 0 ? r + kTwoPi : r;
-}
-
 // Measure of the union of arcs [start_k, start_k + length) on the circle (k < count <= 2).
 double union_of_arcs(const double* start, int count, double length) noexcept {
   if (count == 0) return 0;
   if (length >= kTwoPi) return kTwoPi;
   if (count == 1) return length;
-  const double d = wrap_positive(start[1] - start[0]);
+  const double d = wrap_to_two_pi(start[1] - start[0]);
   const double overlap = std::max(0.0, length - d) + std::max(0.0, length - (kTwoPi - d));
   return std::min(kTwoPi, 2 * length - overlap);
 }
@@ -82,7 +79,7 @@ double free_arm_wrist_horizontal_area(const KinematicParameters& p, double z) no
 
 bool has_alias_in(double x, double lower, double upper) noexcept {
   if (upper - lower >= kTwoPi) return true;
-  return lower + wrap_positive(x - lower) <= upper;
+  return lower + wrap_to_two_pi(x - lower) <= upper;
 }
 
 bool arm_plane_reachable(const KinematicParameters& p, const JointBox& box, double x1,

@@ -12,7 +12,7 @@ SplitMix64 sample_generator(std::uint64_t seed, Stream stream, std::uint64_t ind
   // Sample i reads draws 64 i, 64 i + 1, ... of the splitmix64 sequence keyed by
   // (seed, stream): independent of the thread count, at most 64 draws a sample.
   SplitMix64 key{seed ^ (static_cast<std::uint64_t>(stream) * 0xd1b54a32d192ed03ULL)};
-  SplitMix64 g{key.next() + index * 64 * 0x9e3779b97f4a7c15ULL};
+  SplitMix64 g{key.next() + index * 64 * kSplitMix64Increment};
   return g;
 }
 

@@ -13,13 +13,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "puma560/internal/splitmix64.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
-#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
 
 namespace puma::workspace {
 
 // splitmix64 (Steele, Lea & Flood 2014): portable, unlike std::uniform_real_distribution;
-// the generator of the library (kinematics/numeric_inverse_kinematics.hpp).
+// the generator of the library (puma560/internal/splitmix64.hpp).
 using SplitMix64 = puma::SplitMix64;
 
 // Independent sample streams of one run (one per use, so adding a use moves no other sample).

@@ -14,6 +14,7 @@
 namespace puma_cli_test {
 namespace {
 
+// Not puma::Matrix6 (puma560/model/types.hpp): these tests do not use the library.
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6x15 = Eigen::Matrix<double, 6, 15>;

@@ -9,6 +9,7 @@
 namespace puma_cli_test {
 namespace {
 
+// Not puma::Matrix6 (puma560/model/types.hpp): these tests do not use the library.
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 Outcome jac(std::vector<std::string> args) {

@@ -39,6 +39,8 @@ for p in "${programs[@]}" puma-plot-experiment; do
 done
 # Internal headers stay internal; every installed header compiles without the source tree.
 [ ! -e "$prefix/include/puma560/io" ] || fail "internal header folder include/puma560/io installed"
+[ ! -e "$prefix/include/puma560/internal" ] ||
+  fail "internal header folder include/puma560/internal installed"
 cmp -s "$source_dir/lib/puma560/model/puma560_akb.json" "$prefix/share/puma560/puma560_akb.json" ||
   fail "share/puma560/puma560_akb.json differs from lib/puma560/model/puma560_akb.json"
 # The exported package must not point back into the source or build tree.

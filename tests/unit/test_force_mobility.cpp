@@ -12,9 +12,9 @@
 
 #include "puma560/control/force_mobility.hpp"
 #include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/internal/splitmix64.hpp"
 #include "puma560/kinematics/euler_zyz.hpp"
 #include "puma560/kinematics/forward_kinematics.hpp"
-#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
 #include "puma560/model/model.hpp"
 #include "puma560/sim/plant.hpp"
 

@@ -17,6 +17,7 @@
 #include "puma560/kinematics/kinematic_parameters.hpp"
 #include "puma560/kinematics/rotation_error.hpp"
 #include "puma560/kinematics/singularities.hpp"
+#include "puma560/model/angles.hpp"
 #include "verification_support.hpp"
 
 namespace puma::cli {
@@ -139,7 +140,7 @@ Json check_fk(const ToolVariants& P, const std::vector<JointVector>& states) {
 // Joint-space distance modulo 2 pi.
 double distance_mod_2pi(const JointVector& a, const JointVector& b) {
   double m = 0;
-  for (int j = 0; j < kDof; ++j) m = std::max(m, std::abs(std::remainder(a[j] - b[j], 2 * kPi)));
+  for (int j = 0; j < kDof; ++j) m = std::max(m, angle_distance(a[j], b[j]));
   return m;
 }
 

@@ -10,6 +10,7 @@
 #include "puma560/dynamics/friction.hpp"
 #include "puma560/dynamics/inverse_dynamics.hpp"
 #include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/internal/require.hpp"
 #include "puma560/sim/plant.hpp"
 
 namespace puma {
@@ -22,25 +23,15 @@ double force_ramp(double x) noexcept {
 
 namespace {
 
+// `size` gains, each finite and > 0 (checked once, at construction).
 template <class V>
 void require_positive(const V& v, Eigen::Index size, const std::string& what) {
   if (v.size() != size) {
     throw std::invalid_argument("hybrid controller: " + what + " needs " + std::to_string(size) +
                                 " entries, got " + std::to_string(v.size()));
   }
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (!std::isfinite(v[i]) || v[i] <= 0) {
-      throw std::invalid_argument("hybrid controller: " + what + "[" + std::to_string(i) +
-                                  "] must be finite and > 0");
-    }
-  }
-}
-
-void require_non_negative(double v, const char* what) {
-  if (!std::isfinite(v) || v < 0) {
-    throw std::invalid_argument(std::string("hybrid controller: ") + what +
-                                " must be finite and >= 0");
-  }
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    require_finite_positive(v[i], "hybrid controller: " + what + "[" + std::to_string(i) + "]");
 }
 
 // The rows of S J_c that S keeps (the position-controlled directions) and the Gram matrix
@@ -153,16 +144,15 @@ HybridController::HybridController(DynamicModel estimate, std::vector<int> free_
     require_positive(p.Lambda, m, "Lambda");
     require_positive(p.K_D, n, "K_D");
   }
-  require_non_negative(force_.K_f, "K_f");
-  require_non_negative(force_.K_fv, "K_fv");
-  require_non_negative(force_.K_fi, "K_fi");
-  if (!std::isfinite(force_.F_desired_N)) {
-    throw std::invalid_argument("hybrid controller: F_desired_N must be finite");
-  }
+  require_finite_non_negative(force_.K_f, "hybrid controller: K_f");
+  require_finite_non_negative(force_.K_fv, "hybrid controller: K_fv");
+  require_finite_non_negative(force_.K_fi, "hybrid controller: K_fi");
+  require(std::isfinite(force_.F_desired_N), "hybrid controller: F_desired_N must be finite");
   const ContactTransition& ce = options_.contact_entry;
-  require_non_negative(ce.approach_speed_m_s, "contact_entry.approach_speed_m_s");
-  require_non_negative(ce.touch_window_s, "contact_entry.touch_window_s");
-  require_non_negative(ce.force_ramp_s, "contact_entry.force_ramp_s");
+  require_finite_non_negative(ce.approach_speed_m_s,
+                              "hybrid controller: contact_entry.approach_speed_m_s");
+  require_finite_non_negative(ce.touch_window_s, "hybrid controller: contact_entry.touch_window_s");
+  require_finite_non_negative(ce.force_ramp_s, "hybrid controller: contact_entry.force_ramp_s");
 }
 
 double HybridController::transition_weight(const Phase& p) const noexcept {

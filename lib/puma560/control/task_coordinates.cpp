@@ -8,18 +8,13 @@
 #include <Eigen/LU>
 
 #include "puma560/kinematics/jacobian.hpp"
+#include "puma560/model/angles.hpp"
 #include "puma560/sim/plant.hpp"
 
 namespace puma {
 
 int task_dimension(ControlSpace space) noexcept { return space == ControlSpace::planar ? 3 : 6; }
 int normal_coordinate(ControlSpace space) noexcept { return space == ControlSpace::planar ? 1 : 2; }
-
-double wrap_angle_rad(double a) noexcept {
-  constexpr double two_pi = 2 * std::numbers::pi;
-  a = std::remainder(a, two_pi);  // [-pi, pi]
-  return a <= -std::numbers::pi ? a + two_pi : a;
-}
 
 namespace {
 
@@ -143,7 +138,7 @@ TaskCoordinates task_coordinates(const KinematicParameters& kp, const std::vecto
   c.X_dot = c.J * qd_rad_s(free_joints);
   c.e_X = c.Xd - c.X;
   const int first_angle = space == ControlSpace::planar ? 2 : 3;
-  for (int i = first_angle; i < c.m; ++i) c.e_X[i] = wrap_angle_rad(c.e_X[i]);
+  for (int i = first_angle; i < c.m; ++i) c.e_X[i] = wrap_to_pi(c.e_X[i]);
   c.e_X_dot = c.Xd_dot - c.X_dot;
   return c;
 }

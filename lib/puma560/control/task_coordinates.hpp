@@ -69,7 +69,4 @@ TaskCoordinates task_coordinates(const KinematicParameters& kp, const std::vecto
                                  const JointVector& q_rad, const JointVector& qd_rad_s,
                                  bool with_J_dot, double min_sin_beta = 1e-6);
 
-// An angle difference wrapped into (-pi, pi].
-double wrap_angle_rad(double a) noexcept;
-
 }  // namespace puma

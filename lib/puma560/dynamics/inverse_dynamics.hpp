@@ -5,10 +5,9 @@
 #pragma once
 
 #include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/model/types.hpp"
 
 namespace puma {
-
-using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // The wrench the tool exerts on the environment, at the origin of frame E, in frame 0:
 // (fx, fy, fz [N], mx, my, mz [N m]). It enters (1.82) as + J_0E^T F_e.

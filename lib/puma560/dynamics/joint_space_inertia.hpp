@@ -4,10 +4,9 @@
 #pragma once
 
 #include "puma560/dynamics/dynamic_model.hpp"
+#include "puma560/model/types.hpp"
 
 namespace puma {
-
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 // A(q) [kg m^2], symmetric positive definite for physical parameters.
 // Throws std::invalid_argument when q has a non-finite entry.

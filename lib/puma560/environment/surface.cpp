@@ -3,19 +3,21 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "puma560/internal/require.hpp"
+
 namespace puma {
 
 void validate(const Surface& surface) {
   if (const auto* p = std::get_if<PlaneSurface>(&surface)) {
-    if (!p->point_0_m.allFinite() || !p->outward_normal_0.allFinite())
-      throw std::invalid_argument("plane surface: non-finite point or normal");
-    if (std::abs(p->outward_normal_0.norm() - 1) > 1e-9)
-      throw std::invalid_argument("plane surface: the normal must have unit length");
+    require(p->point_0_m.allFinite() && p->outward_normal_0.allFinite(),
+            "plane surface: non-finite point or normal");
+    require(std::abs(p->outward_normal_0.norm() - 1) <= 1e-9,
+            "plane surface: the normal must have unit length");
   } else {
     const auto& s = std::get<SphereSurface>(surface);
-    if (!s.centre_0_m.allFinite() || !std::isfinite(s.radius_m))
-      throw std::invalid_argument("sphere surface: non-finite centre or radius");
-    if (!(s.radius_m > 0)) throw std::invalid_argument("sphere surface: the radius must be > 0");
+    require(s.centre_0_m.allFinite() && std::isfinite(s.radius_m),
+            "sphere surface: non-finite centre or radius");
+    require(s.radius_m > 0, "sphere surface: the radius must be > 0");
   }
 }
 

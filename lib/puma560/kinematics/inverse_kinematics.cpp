@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "puma560/kinematics/rotation_error.hpp"
+#include "puma560/model/angles.hpp"
 
 namespace puma {
 
@@ -15,22 +16,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-// Wraps an angle into (-pi, pi] in O(1). The solver's angles are sums of at most two atan2
-// values and a pi (|x| < 4 pi): one or two compare-and-subtract steps are much cheaper than
-// std::remainder, which takes anything larger (a loop there would run for ever on 1e16).
-double wrap_angle(double x) noexcept {
-  if (std::abs(x) < 4 * kPi) {
-    while (x > kPi) x -= kTwoPi;
-    while (x <= -kPi) x += kTwoPi;
-    return x;
-  }
-  const double r = std::remainder(x, kTwoPi);  // [-pi, pi]
-  return r <= -kPi ? r + kTwoPi : r;
-}
-
 // The alias x + 2 pi k nearest to `target`.
 double alias_nearest(double x, double target) noexcept {
-  return target + std::remainder(x - target, kTwoPi);
+  return target + remainder_2pi(x - target);
 }
 
 struct ArmSolution {
@@ -270,7 +258,7 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, cons
   // ---- wrist, (1.44)-(1.59) ----
   // Wrapped before its cosine and sine are taken, so that the trigonometry reused by the
   // residual is that of the canonical angle.
-  const double theta4_seed = opt.seed_rad ? wrap_angle((*opt.seed_rad)[3]) : 0.0;
+  const double theta4_seed = opt.seed_rad ? wrap_to_pi((*opt.seed_rad)[3]) : 0.0;
   std::array<IkSolution, 8> all{};
   std::array<JointTrigonometry, 8> trig{};
   int n_all = 0;
@@ -315,7 +303,7 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, cons
   // ---- angles to a canonical range, aliases, limits, residuals ----
   for (int i = 0; i < n_all; ++i) {
     IkSolution s = all[i];
-    for (int jn = 0; jn < kDof; ++jn) s.q_rad[jn] = wrap_angle(s.q_rad[jn]);
+    for (int jn = 0; jn < kDof; ++jn) s.q_rad[jn] = wrap_to_pi(s.q_rad[jn]);
     if (opt.seed_rad && !opt.apply_joint_limits) {
       for (int jn = 0; jn < kDof; ++jn) {
         const double shifted = alias_nearest(s.q_rad[jn], (*opt.seed_rad)[jn]);

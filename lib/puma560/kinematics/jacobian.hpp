@@ -9,11 +9,9 @@
 
 #include "puma560/kinematics/euler_zyz.hpp"
 #include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/model/types.hpp"
 
 namespace puma {
-
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // The point whose linear velocity the Jacobian gives.
 enum class JacobianPoint { wrist, tool };  // origin of frame 6 (= 4, 5), or of frame E

@@ -10,15 +10,17 @@
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
+#include "puma560/internal/require.hpp"
+#include "puma560/internal/splitmix64.hpp"
 #include "puma560/kinematics/jacobian.hpp"
 #include "puma560/kinematics/rotation_error.hpp"
+#include "puma560/model/angles.hpp"
 
 namespace puma {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr double kLambdaStart = 1e-3;
 constexpr double kLambdaMin = 1e-15;
 constexpr double kLambdaMax = 1e10;
@@ -28,11 +30,6 @@ constexpr int kStallWindow = 15;      // steps over which a descent must halve i
 // The closed form's bound on seeds (kMaxSeedAngleRad), restated to keep this file
 // independent of it: beyond, a double cannot hold the angle well enough to be wrapped.
 constexpr double kMaxStartAngleRad = 1000.0;
-
-double wrap(double x) noexcept {
-  const double r = std::remainder(x, kTwoPi);  // [-pi, pi]
-  return r <= -kPi ? r + kTwoPi : r;
-}
 
 struct PoseError {
   Vector6 e;  // (dp, dtheta) in frame 0
@@ -59,7 +56,8 @@ JointVector project(const JointVector& q, const KinematicParameters& p, bool box
 // Max over joints of |a - b|, modulo 2 pi on the torus.
 double joint_distance(const JointVector& a, const JointVector& b, bool box) noexcept {
   double d = 0;
-  for (int i = 0; i < kDof; ++i) d = std::max(d, std::abs(box ? a[i] - b[i] : wrap(a[i] - b[i])));
+  for (int i = 0; i < kDof; ++i)
+    d = std::max(d, std::abs(box ? a[i] - b[i] : wrap_to_pi(a[i] - b[i])));
   return d;
 }
 
@@ -73,8 +71,7 @@ double smallest_singular_value(const Matrix6& J, Vector6* v) {
 // nothing of the closed form).
 void validate_target(const Pose& X) {
   const auto& m = X.matrix();
-  if (!m.topRows<3>().allFinite())
-    throw std::invalid_argument("numeric IK: the pose has a non-finite entry");
+  require(m.topRows<3>().allFinite(), "numeric IK: the pose has a non-finite entry");
   const Eigen::Matrix3d R = X.linear();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (!(err <= 1e-9) || R.determinant() < 0)
@@ -84,12 +81,11 @@ void validate_target(const Pose& X) {
 }
 
 void validate_options(const KinematicParameters& p, const NumericIkOptions& o) {
-  if (o.starts < 1) throw std::invalid_argument("numeric IK: starts must be at least 1");
-  if (o.max_iterations < 1)
-    throw std::invalid_argument("numeric IK: max_iterations must be at least 1");
-  if (!(o.tolerance > 0) || !(o.cluster_tolerance_rad > 0) || !(o.family_tolerance > 0) ||
-      !(o.family_probe_rad > 0) || !(o.family_sigma_threshold >= 0))
-    throw std::invalid_argument("numeric IK: tolerances must be positive");
+  require(o.starts >= 1, "numeric IK: starts must be at least 1");
+  require(o.max_iterations >= 1, "numeric IK: max_iterations must be at least 1");
+  require(o.tolerance > 0 && o.cluster_tolerance_rad > 0 && o.family_tolerance > 0 &&
+              o.family_probe_rad > 0 && o.family_sigma_threshold >= 0,
+          "numeric IK: tolerances must be positive");
   if (o.within_joint_limits)
     for (int i = 0; i < kDof; ++i)
       if (!(p.lower_limit_rad[i] <= p.upper_limit_rad[i]) || !std::isfinite(p.lower_limit_rad[i]) ||
@@ -150,7 +146,7 @@ NumericIkDescent descend(const KinematicParameters& p, const Pose& X_d, const Jo
   out.q_rad = q;
   if (!box) {
     // The residual reported is that of the wrapped angles returned, not of q.
-    for (int i = 0; i < kDof; ++i) out.q_rad[i] = wrap(q[i]);
+    for (int i = 0; i < kDof; ++i) out.q_rad[i] = wrap_to_pi(q[i]);
     if (out.q_rad != q) err = pose_error(p, X_d, out.q_rad);
   }
   out.position_error_m = err.position_m;

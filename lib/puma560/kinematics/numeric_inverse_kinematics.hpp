@@ -100,19 +100,4 @@ NumericIkResult numeric_inverse_kinematics(const KinematicParameters& p, const P
 // The rotation vector (axis times angle, angle in [0, pi]) of R, accurate near 0 and pi.
 Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) noexcept;
 
-// splitmix64 (Steele, Lea & Flood 2014): a tiny portable generator; the same sequence on
-// every platform, unlike the standard distributions.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() noexcept {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1) with 53 random bits.
-  double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
-};
-
 }  // namespace puma

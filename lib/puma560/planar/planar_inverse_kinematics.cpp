@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "puma560/model/angles.hpp"
 #include "puma560/planar/planar_forward_kinematics.hpp"
 
 namespace puma {
@@ -39,7 +40,7 @@ std::optional<double> alias_within(double x, double lower, double upper, double 
 void set_residuals(const PlanarParameters& pp, const PlanarTask& X, PlanarIkSolution& s) {
   const PlanarTask fk = planar_forward_kinematics(pp, s.q_rad);
   s.position_error_m = std::hypot(fk[0] - X[0], fk[1] - X[1]);
-  s.orientation_error_rad = std::abs(std::remainder(fk[2] - X[2], kTwoPi));
+  s.orientation_error_rad = angle_distance(fk[2], X[2]);
 }
 
 }  // namespace
@@ -84,7 +85,7 @@ PlanarIkResult planar_inverse_kinematics(const PlanarParameters& pp, const Plana
     // b = 0: the - root (k2 < 0, elbow up); b = 1: the + root.
     const double k2_root = b == 0 ? -root : root;
     PlanarIkSolution& s = raw[b];
-    const double theta3 = std::remainder(std::atan2(A, k2_root) - psi, kTwoPi);  // (D.7)
+    const double theta3 = remainder_2pi(std::atan2(A, k2_root) - psi);  // (D.7)
     const double c3 = std::cos(theta3), s3 = std::sin(theta3);
     const double k1 = a2 + a3 * c3 + d4 * s3, k2 = d4 * c3 - a3 * s3;
     double theta2 = 0;
@@ -94,7 +95,7 @@ PlanarIkResult planar_inverse_kinematics(const PlanarParameters& pp, const Plana
     } else {
       theta2 = std::atan2(k2 * xw - k1 * zw, k1 * xw + k2 * zw);  // (D.8)
     }
-    const double theta5 = std::remainder(phi - theta2 - theta3, kTwoPi);  // (D.9)
+    const double theta5 = remainder_2pi(phi - theta2 - theta3);  // (D.9)
     s.q_rad = {theta2, theta3, theta5};
     s.elbow = b == 0 ? PlanarElbow::up : PlanarElbow::down;
     if (elbow_singular) {

@@ -397,7 +397,7 @@ bool operator==(const Scenario& a, const Scenario& b) {
       !close(ga.K_f, gb.K_f) || !close(ga.K_fv, gb.K_fv) || !close(ga.K_fi, gb.K_fi) ||
       !close(ga.F_desired_N, gb.F_desired_N))
     return false;
-  if (a.task.index() != b.task.index()) return false;
+  if (a.task_kind() != b.task_kind()) return false;
   if (a.task_kind() == TaskKind::planar) {
     if (!same(std::get<PlanarTaskParameters>(a.task), std::get<PlanarTaskParameters>(b.task)))
       return false;

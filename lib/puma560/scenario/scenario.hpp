@@ -117,7 +117,7 @@ struct Scenario {
   SimulationOptions simulation;
 
   TaskKind task_kind() const noexcept {
-    return task.index() == 0 ? TaskKind::planar : TaskKind::sphere;
+    return std::holds_alternative<PlanarTaskParameters>(task) ? TaskKind::planar : TaskKind::sphere;
   }
   // Dimension of the gain diagonals: 3 for the planar task (x, z, phi), 6 for the sphere.
   int task_dimension() const noexcept { return task_kind() == TaskKind::planar ? 3 : 6; }

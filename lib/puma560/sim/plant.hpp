@@ -29,7 +29,7 @@ struct SimulationModel {
   std::optional<EnvironmentParameters> environment;  // none: free space
   // The joints that move (0-based). The others are held at their initial angle with zero
   // rate (a lock: its reaction torque is whatever it takes, the controller's torque on a
-  // locked joint is ignored). kAllJoints or kPlanarJoints.
+  // locked joint is ignored). kAllJoints or kPlanarFreeJoints.
   std::vector<int> free_joints = {0, 1, 2, 3, 4, 5};
 };
 inline const std::vector<int> kAllJoints = {0, 1, 2, 3, 4, 5};

@@ -8,6 +8,8 @@
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include "puma560/internal/require.hpp"
+
 namespace puma {
 namespace {
 
@@ -542,28 +544,20 @@ class Run {
 }  // namespace
 
 void validate(const SimulationOptions& o) {
-  auto positive = [](double v, const char* name) {
-    if (!(std::isfinite(v) && v > 0))
-      throw std::invalid_argument(std::string("simulation options: ") + name +
-                                  " must be finite and > 0");
-  };
-  positive(o.end_time_s, "end_time_s");
-  positive(o.step_s, "step_s");
-  positive(o.max_step_s, "max_step_s");
-  positive(o.absolute_tolerance, "absolute_tolerance");
-  positive(o.relative_tolerance, "relative_tolerance");
-  positive(o.sample_period_s, "sample_period_s");
-  positive(o.log_interval_s, "log_interval_s");
-  positive(o.max_joint_speed_rad_s, "max_joint_speed_rad_s");
-  positive(o.max_penetration_m, "max_penetration_m");
-  positive(o.event_time_tolerance_s, "event_time_tolerance_s");
-  if (!(std::isfinite(o.contact_hysteresis_m) && o.contact_hysteresis_m >= 0))
-    throw std::invalid_argument("simulation option contact_hysteresis_m must be finite and >= 0");
-  if (o.max_contact_events < 1)
-    throw std::invalid_argument("simulation option max_contact_events must be >= 1");
-  if (o.max_steps < 1) throw std::invalid_argument("simulation option max_steps must be >= 1");
-  if (o.max_trace_samples < 2)
-    throw std::invalid_argument("simulation option max_trace_samples must be >= 2");
+  require_finite_positive(o.end_time_s, "simulation options: end_time_s");
+  require_finite_positive(o.step_s, "simulation options: step_s");
+  require_finite_positive(o.max_step_s, "simulation options: max_step_s");
+  require_finite_positive(o.absolute_tolerance, "simulation options: absolute_tolerance");
+  require_finite_positive(o.relative_tolerance, "simulation options: relative_tolerance");
+  require_finite_positive(o.sample_period_s, "simulation options: sample_period_s");
+  require_finite_positive(o.log_interval_s, "simulation options: log_interval_s");
+  require_finite_positive(o.max_joint_speed_rad_s, "simulation options: max_joint_speed_rad_s");
+  require_finite_positive(o.max_penetration_m, "simulation options: max_penetration_m");
+  require_finite_positive(o.event_time_tolerance_s, "simulation options: event_time_tolerance_s");
+  require_finite_non_negative(o.contact_hysteresis_m, "simulation option contact_hysteresis_m");
+  require(o.max_contact_events >= 1, "simulation option max_contact_events must be >= 1");
+  require(o.max_steps >= 1, "simulation option max_steps must be >= 1");
+  require(o.max_trace_samples >= 2, "simulation option max_trace_samples must be >= 2");
   const double steps = predicted_steps(o);
   if (!(steps <= static_cast<double>(o.max_steps)))
     throw std::invalid_argument(

@@ -8,17 +8,16 @@
 
 #include "puma560/kinematics/differential_inverse.hpp"
 #include "puma560/kinematics/jacobian.hpp"
+#include "puma560/model/angles.hpp"
 #include "puma560/planar/planar_jacobian.hpp"
 
 namespace puma {
 
 namespace {
 
-constexpr double kTwoPi = 2 * std::numbers::pi;
-
 bool locked_at_zero(const JointVector& q, double tol) {
   for (int j : kLockedJointIndex)
-    if (std::abs(std::remainder(q[j], kTwoPi)) > tol) return false;
+    if (std::abs(remainder_2pi(q[j])) > tol) return false;
   return true;
 }
 

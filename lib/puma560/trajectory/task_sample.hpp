@@ -11,10 +11,9 @@
 
 #include "puma560/kinematics/euler_zyz.hpp"
 #include "puma560/kinematics/forward_kinematics.hpp"
+#include "puma560/model/types.hpp"
 
 namespace puma {
-
-using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 enum class TaskPhase : std::uint8_t {
   free_motion,  // phase 1: no contact intended

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "parallel.hpp"
@@ -32,10 +33,11 @@ TEST(ParallelFor, RunsEveryIndexExactlyOnceForOneToFourThreads) {
   for (int threads = 1; threads <= 4; ++threads) {
     for (std::size_t chunk : {1, 7, 16, 1000}) {
       std::vector<std::atomic<int>> runs(503);
-      parallel_for(runs.size(), threads, [&](std::size_t i) { ++runs[i]; }, chunk);
+      parallel_for(
+          runs.size(), threads, [&](std::size_t i) { ++runs[i]; }, chunk);
       for (std::size_t i = 0; i < runs.size(); ++i)
-        ASSERT_EQ(runs[i].load(), 1) << "index " << i << ", threads " << threads << ", chunk "
-                                     << chunk;
+        ASSERT_EQ(runs[i].load(), 1)
+            << "index " << i << ", threads " << threads << ", chunk " << chunk;
     }
   }
 }
@@ -58,28 +60,41 @@ TEST(ParallelFor, NoIndexNoCall) {
 
 TEST(ParallelFor, ANonPositiveThreadCountRunsOnTheCallingThread) {
   std::vector<int> runs(40, 0);  // not atomic: one thread only
-  parallel_for(runs.size(), 0, [&](std::size_t i) { ++runs[i]; }, 3);
-  parallel_for(runs.size(), -2, [&](std::size_t i) { ++runs[i]; }, 3);
+  parallel_for(
+      runs.size(), 0, [&](std::size_t i) { ++runs[i]; }, 3);
+  parallel_for(
+      runs.size(), -2, [&](std::size_t i) { ++runs[i]; }, 3);
   for (int r : runs) EXPECT_EQ(r, 2);
 }
 
 TEST(ParallelFor, RethrowsTheExceptionOfTheSmallestIndexForOneToFourThreads) {
   for (int threads = 1; threads <= 4; ++threads) {
-    // Indices 901, 300 and 5 throw; 5 is in the first chunk, so with several threads the
-    // others may well throw first in time.
+    // Indices 5, 300 and 901 throw. With several threads index 5 waits until the other two
+    // have thrown, so the exception of the smallest index is the last one in time: a "first
+    // in time" policy fails here, and so does one that stops the other chunks (the wait then
+    // gives up after its bound and the runs below are missing).
     std::vector<std::atomic<int>> runs(1000);
+    std::atomic<int> thrown{0};
     try {
       parallel_for(
           runs.size(), threads,
           [&](std::size_t i) {
             ++runs[i];
-            if (i == 901 || i == 300 || i == 5) throw std::domain_error(std::to_string(i));
+            if (i == 5 && threads > 1) {
+              for (long spin = 0; thrown.load() < 2 && spin < 100000000; ++spin)
+                std::this_thread::yield();
+            }
+            if (i == 901 || i == 300 || i == 5) {
+              ++thrown;
+              throw std::domain_error(std::to_string(i));
+            }
           },
           10);
       ADD_FAILURE() << "no exception, threads " << threads;
     } catch (const std::domain_error& e) {
       EXPECT_EQ(std::string(e.what()), "5") << "threads " << threads;
     }
+    EXPECT_EQ(thrown.load(), 3) << "threads " << threads;
     // The rest of each failing chunk is skipped; every other index has run once.
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const bool skipped = (i > 5 && i < 10) || (i > 300 && i < 310) || (i > 901 && i < 910);

@@ -137,6 +137,19 @@ TEST(EquationAudit, ResultsAreIdenticalForAnyThreadCount) {
             audit_json(run_audit(context(), all_entries(), three)));
 }
 
+TEST(EquationAudit, RandomStatesKeepTheFormerSplitmixSequence) {
+  // The first two draws of the audit's former hand-written splitmix64 for (seed 5, entry 2,
+  // draw 9), mapped to q_1, q_2 in [-pi, pi).
+  constexpr double pi = 3.14159265358979323846;
+  auto q = [&](std::uint64_t bits) {
+    return -pi + 2 * pi * (static_cast<double>(bits >> 11) * 0x1.0p-53);
+  };
+  const AuditState s = random_state(5, 2, 9);
+  EXPECT_EQ(s.q(0), q(0x065eaf12633f32d8ULL));
+  EXPECT_EQ(s.q(1), q(0xed46865502f433f7ULL));
+  EXPECT_NE(random_state(5, 2, 10).q(0), s.q(0));
+}
+
 TEST(EquationAudit, CommittedErrataEqualsTheGeneratedFile) {
   AuditSettings s;  // the defaults of the command in the file's header: seed 1, 200 samples
   const std::string generated = errata_markdown(run_audit(context(), all_entries(), s));

@@ -166,19 +166,5 @@ TEST(RotationLog, InvertsTheExponentialUpToPi) {
   }
 }
 
-TEST(SplitMix64, IsThePublishedSequence) {
-  // Reference values of splitmix64 seeded with 0 (Vigna's splitmix64.c).
-  SplitMix64 g{0};
-  EXPECT_EQ(g.next(), 0xe220a8397b1dcdafULL);
-  EXPECT_EQ(g.next(), 0x6e789e6aa1b965f4ULL);
-  EXPECT_EQ(g.next(), 0x06c45d188009454fULL);
-  SplitMix64 u{7};
-  for (int i = 0; i < 1000; ++i) {
-    const double x = u.uniform();
-    ASSERT_GE(x, 0.0);
-    ASSERT_LT(x, 1.0);
-  }
-}
-
 }  // namespace
 }  // namespace puma
