@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <string>
@@ -93,6 +94,12 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
+// One simulation a thread at a time: analysis::parallel_for in chunks of 1 (the exception of
+// the first failed run, by index, is rethrown once every run has ended).
+void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& f) {
+  puma::analysis::parallel_for(count, threads, f, 1);
+}
+
 int run(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
   SweepSettings s;
@@ -172,46 +179,43 @@ int run(int argc, char** argv) {
     std::mutex m;
     const std::size_t runs = 2 * jobs.size() + exps.size();
     r.model_checks.resize(exps.size());
-    puma::analysis::parallel_for(
-        runs, o.threads,
-        [&](std::size_t k) {
-          if (k < 2 * jobs.size()) {
-            const Job& j = jobs[k / 2];
-            const CaseResult& c = *j.c;
-            const KeInterval& ki = c.k_e[j.timing];
-            const double boundary = j.upper ? ki.upper_N_m : ki.lower_N_m;
-            const bool inside = k % 2 == 0;
-            const double factor = (j.upper == inside) ? 0.8 : 1.25;
-            const puma::Experiment& e = *exps[j.scenario];
-            const ConfirmationRun run = confirm(e, c.t0_s, boundary * factor, ki.sample_period_s,
-                                                estimate_with_error(e, 0), co);
-            BoundaryConfirmation& b = r.confirmations[k / 2];
-            (inside ? b.inside : b.outside) = run;
-            if (inside) {
-              b.scenario = c.scenario;
-              b.point = c.point;
-              b.t0_s = c.t0_s;
-              b.sample_period_s = ki.sample_period_s;
-              b.end = j.upper ? "upper" : "lower";
-              b.boundary_k_e_N_m = boundary;
-            }
-          } else {
-            const std::size_t i = k - 2 * jobs.size();
-            const puma::Experiment& e = *exps[i];
-            ModelCheck& mc = r.model_checks[i];
-            mc.scenario = e.scenario.name;
-            mc.point = 0;
-            mc.t0_s = task_point_time_s(e, 0);
-            mc.run = confirm(e, mc.t0_s, e.scenario.environment.stiffness.initial_N_m, 0,
-                             estimate_with_error(e, 0), co);
-          }
-          std::lock_guard<std::mutex> lock(m);
-          const int d = ++done;
-          std::fprintf(stderr, "\rgain_margins: simulations %d/%zu%s", d, runs,
-                       static_cast<std::size_t>(d) == runs ? "\n" : "");
-          std::fflush(stderr);
-        },
-        1);
+    parallel_for(runs, o.threads, [&](std::size_t k) {
+      if (k < 2 * jobs.size()) {
+        const Job& j = jobs[k / 2];
+        const CaseResult& c = *j.c;
+        const KeInterval& ki = c.k_e[j.timing];
+        const double boundary = j.upper ? ki.upper_N_m : ki.lower_N_m;
+        const bool inside = k % 2 == 0;
+        const double factor = (j.upper == inside) ? 0.8 : 1.25;
+        const puma::Experiment& e = *exps[j.scenario];
+        const ConfirmationRun run = confirm(e, c.t0_s, boundary * factor, ki.sample_period_s,
+                                            estimate_with_error(e, 0), co);
+        BoundaryConfirmation& b = r.confirmations[k / 2];
+        (inside ? b.inside : b.outside) = run;
+        if (inside) {
+          b.scenario = c.scenario;
+          b.point = c.point;
+          b.t0_s = c.t0_s;
+          b.sample_period_s = ki.sample_period_s;
+          b.end = j.upper ? "upper" : "lower";
+          b.boundary_k_e_N_m = boundary;
+        }
+      } else {
+        const std::size_t i = k - 2 * jobs.size();
+        const puma::Experiment& e = *exps[i];
+        ModelCheck& mc = r.model_checks[i];
+        mc.scenario = e.scenario.name;
+        mc.point = 0;
+        mc.t0_s = task_point_time_s(e, 0);
+        mc.run = confirm(e, mc.t0_s, e.scenario.environment.stiffness.initial_N_m, 0,
+                         estimate_with_error(e, 0), co);
+      }
+      std::lock_guard<std::mutex> lock(m);
+      const int d = ++done;
+      std::fprintf(stderr, "\rgain_margins: simulations %d/%zu%s", d, runs,
+                   static_cast<std::size_t>(d) == runs ? "\n" : "");
+      std::fflush(stderr);
+    });
     for (auto& b : r.confirmations)
       b.confirmed = b.inside.simulated_stable && !b.outside.simulated_stable;
   }
