@@ -19,7 +19,8 @@ TEST(SplitMix64, IsThePublishedSequence) {
 TEST(SplitMix64, NextIsTheMixOfTheAdvancedState) {
   SplitMix64 g{12345};
   for (int i = 1; i <= 5; ++i)
-    EXPECT_EQ(g.next(), splitmix64_mix(12345 + static_cast<std::uint64_t>(i) * kSplitMix64Increment));
+    EXPECT_EQ(g.next(),
+              splitmix64_mix(12345 + static_cast<std::uint64_t>(i) * kSplitMix64Increment));
   EXPECT_EQ(splitmix64_mix(0), 0u);
 }
 
