@@ -1,5 +1,6 @@
 // The angle wraps of lib/puma560/model/angles.hpp: each interval's ends (+-pi, 0 and 2 pi),
-// large angles, and the equality of wrap_to_pi's fast path with its exact remainder path.
+// large angles, the equality of wrap_to_pi's fast path with its exact remainder path, and the
+// one zero where wrap_to_pi_stepwise differs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,7 +55,22 @@ TEST(Angles, WrapToPiFastPathGivesTheRemainderPathsDouble) {
   for (int i = 0; i < 100000; ++i) {
     const double x = g.uniform(-4 * kPi, 4 * kPi);
     ASSERT_EQ(wrap_to_pi(x), wrap_by_remainder(x)) << std::hexfloat << x;
+    ASSERT_EQ(wrap_to_pi_stepwise(x), wrap_to_pi(x)) << std::hexfloat << x;
   }
+  // The zeros: the sign of x, as std::remainder's.
+  EXPECT_FALSE(std::signbit(wrap_to_pi(kTwoPi)));
+  EXPECT_TRUE(std::signbit(wrap_to_pi(-kTwoPi)));
+  EXPECT_TRUE(std::signbit(wrap_by_remainder(-kTwoPi)));
+}
+
+TEST(Angles, WrapToPiStepwiseDiffersOnlyInTheZeroOfMinusTwoPi) {
+  EXPECT_FALSE(std::signbit(wrap_to_pi_stepwise(-kTwoPi)));  // -2 pi + 2 pi = +0
+  EXPECT_FALSE(std::signbit(wrap_to_pi_stepwise(kTwoPi)));
+  EXPECT_TRUE(std::signbit(wrap_to_pi_stepwise(-0.0)));
+  EXPECT_EQ(wrap_to_pi_stepwise(kPi), kPi);
+  EXPECT_EQ(wrap_to_pi_stepwise(-kPi), kPi);
+  EXPECT_EQ(wrap_to_pi_stepwise(-3 * kPi), kPi);
+  EXPECT_EQ(wrap_to_pi_stepwise(1e16), 0x1.519128f76be5p+1);
 }
 
 TEST(Angles, Remainder2PiReachesBothEndsByTiesToEven) {

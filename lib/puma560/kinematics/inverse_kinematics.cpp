@@ -258,7 +258,7 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, cons
   // ---- wrist, (1.44)-(1.59) ----
   // Wrapped before its cosine and sine are taken, so that the trigonometry reused by the
   // residual is that of the canonical angle.
-  const double theta4_seed = opt.seed_rad ? wrap_to_pi((*opt.seed_rad)[3]) : 0.0;
+  const double theta4_seed = opt.seed_rad ? wrap_to_pi_stepwise((*opt.seed_rad)[3]) : 0.0;
   std::array<IkSolution, 8> all{};
   std::array<JointTrigonometry, 8> trig{};
   int n_all = 0;
@@ -303,7 +303,7 @@ IkResult inverse_kinematics(const KinematicParameters& p, const Pose& X_0E, cons
   // ---- angles to a canonical range, aliases, limits, residuals ----
   for (int i = 0; i < n_all; ++i) {
     IkSolution s = all[i];
-    for (int jn = 0; jn < kDof; ++jn) s.q_rad[jn] = wrap_to_pi(s.q_rad[jn]);
+    for (int jn = 0; jn < kDof; ++jn) s.q_rad[jn] = wrap_to_pi_stepwise(s.q_rad[jn]);
     if (opt.seed_rad && !opt.apply_joint_limits) {
       for (int jn = 0; jn < kDof; ++jn) {
         const double shifted = alias_nearest(s.q_rad[jn], (*opt.seed_rad)[jn]);

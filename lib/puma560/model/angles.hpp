@@ -9,10 +9,27 @@
 namespace puma {
 
 // Into (-pi, pi] (pi and -pi give pi), exactly: x - 2 pi k with k the integer that lands there,
-// for any finite x (1e16 included). For |x| < 4 pi it subtracts or adds 2 pi once or twice;
-// those differences are exact (Sterbenz), so the fast path gives the same double as the
-// std::remainder path, at a fraction of its cost. NaN and infinities give NaN.
+// for any finite x (1e16 included), as std::remainder(x, 2 pi) with its -pi moved to pi; a zero
+// result keeps the sign of x, as std::remainder's does (-2 pi gives -0). For |x| < 4 pi it
+// subtracts or adds 2 pi once or twice instead: those differences are exact (Sterbenz), so the
+// fast path gives the remainder path's double at a fraction of its cost. NaN and infinities
+// give NaN.
 inline double wrap_to_pi(double x) noexcept {
+  constexpr double kPi = std::numbers::pi;
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  if (std::abs(x) < 4 * kPi) {
+    double w = x;
+    while (w > kPi) w -= kTwoPi;
+    while (w <= -kPi) w += kTwoPi;
+    return w == 0 ? std::copysign(0.0, x) : w;
+  }
+  const double r = std::remainder(x, kTwoPi);  // [-pi, pi]
+  return r <= -kPi ? r + kTwoPi : r;
+}
+
+// wrap_to_pi but for the sign of one zero: -2 pi gives +0 (the sum -2 pi + 2 pi). The closed-form
+// inverse kinematics' wrap, whose solutions keep the zero they always had.
+inline double wrap_to_pi_stepwise(double x) noexcept {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTwoPi = 2 * std::numbers::pi;
   if (std::abs(x) < 4 * kPi) {
