@@ -1,12 +1,12 @@
 #include "audit_run.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
+#include "parallel.hpp"
+#include "puma560/internal/splitmix64.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
 
 namespace puma::equation_audit {
@@ -45,24 +45,11 @@ PlanarDynamicParameters AuditContext::planar_with_tool(double tool_length_m) con
   return p;
 }
 
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
 AuditState random_state(std::uint64_t seed, std::size_t entry_index, std::uint64_t draw) {
-  std::uint64_t x =
-      seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(entry_index) << 32) ^ draw;
-  splitmix64(x);
-  auto uniform = [&](double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(splitmix64(x) >> 11) * 0x1.0p-53);
-  };
+  SplitMix64 g{seed * kSplitMix64Increment ^ (static_cast<std::uint64_t>(entry_index) << 32) ^
+               draw};
+  g.next();
+  auto uniform = [&](double lo, double hi) { return g.uniform(lo, hi); };
   constexpr double pi = 3.14159265358979323846;
   AuditState s;
   for (int i = 0; i < 6; ++i) s.q(i) = uniform(-pi, pi);
@@ -132,23 +119,11 @@ AuditResult run_audit(const AuditContext& context, std::vector<AuditEntry> entri
   out.settings = settings;
   out.entries = std::move(entries);
   out.results.resize(out.entries.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::atomic<bool> failed{false};
-  auto work = [&] {
-    for (std::size_t i = next++; i < out.entries.size(); i = next++) {
-      try {
-        out.results[i] = audit_entry(context, out.entries[i], i, settings);
-      } catch (...) {
-        if (!failed.exchange(true)) failure = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < settings.threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  // An entry a thread at a time; the exception of the first failed entry is rethrown.
+  analysis::parallel_for(
+      out.entries.size(), settings.threads,
+      [&](std::size_t i) { out.results[i] = audit_entry(context, out.entries[i], i, settings); },
+      1);
   for (std::size_t i = 0; i < out.entries.size(); ++i) out.results[i].entry = &out.entries[i];
   return out;
 }

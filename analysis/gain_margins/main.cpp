@@ -10,14 +10,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <string>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "output.hpp"
+#include "parallel.hpp"
 #include "program_options.hpp"
 #include "puma560/model/data_directory.hpp"
 #include "puma560/scenario/scenario.hpp"
@@ -95,25 +96,10 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
-template <class F>
-void parallel_for(std::size_t count, int threads, const F& f) {
-  std::atomic<std::size_t> next{0};
-  std::vector<std::string> errors(count);
-  auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
-      try {
-        f(i);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors)
-    if (!e.empty()) throw std::runtime_error(e);
+// One simulation a thread at a time: analysis::parallel_for in chunks of 1 (the exception of
+// the first failed run, by index, is rethrown once every run has ended).
+void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& f) {
+  puma::analysis::parallel_for(count, threads, f, 1);
 }
 
 int run(int argc, char** argv) {

@@ -292,7 +292,7 @@ void check_identity(RunCheck& rc, const Experiment& e, const SimulationResult& s
   const std::vector<int>& fj = e.plant.free_joints;
   const double eps = rc.model_error_fraction;
   for (int i = 0; i < settings.identity_samples && !sim.trace.empty(); ++i) {
-    SplitMix rs(settings.seed, 3, static_cast<std::uint64_t>(i));
+    SplitMix64 rs = stream_generator(settings.seed, 3, static_cast<std::uint64_t>(i));
     const std::size_t k =
         std::min(sim.trace.size() - 1,
                  static_cast<std::size_t>(rs.uniform() * static_cast<double>(sim.trace.size())));

@@ -13,13 +13,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "puma560/internal/splitmix64.hpp"
+#include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
-#include "puma560/kinematics/numeric_inverse_kinematics.hpp"
 
 namespace puma::workspace {
 
 // splitmix64 (Steele, Lea & Flood 2014): portable, unlike std::uniform_real_distribution;
-// the generator of the library (kinematics/numeric_inverse_kinematics.hpp).
+// the generator of the library (puma560/internal/splitmix64.hpp).
 using SplitMix64 = puma::SplitMix64;
 
 // Independent sample streams of one run (one per use, so adding a use moves no other sample).
@@ -52,9 +53,10 @@ JointBox free_arm_box(const KinematicParameters& p);
 // q uniform in the box (each joint independently), from one generator.
 JointVector uniform_joint_vector(const JointBox& box, SplitMix64& g) noexcept;
 
-// body(i) for i in [begin, end) on `threads` threads, in contiguous chunks; body must write
-// only to slot i of its outputs. Progress (done, total) is reported from the calling thread.
-// Exceptions thrown by body are rethrown (the first one, by index) after all threads join.
+// analysis::parallel_for (analysis/common/parallel.hpp) over [begin, end): body(i) on `threads`
+// threads, in contiguous chunks; body must write only to slot i of its outputs. Progress
+// (done, total) is reported after each chunk, under a lock, from any thread. The exception of
+// the smallest index is rethrown after all threads join.
 void parallel_for(std::size_t begin, std::size_t end, int threads,
                   const std::function<void(std::size_t)>& body,
                   const std::function<void(std::size_t, std::size_t)>& progress = {});

@@ -3,5 +3,5 @@
 # the detectors (a wrong C, a flipped K_D sign), and the program end to end (smoke run,
 # byte-identical JSON across thread counts, bad input).
 puma_add_analysis_test(PROGRAM lyapunov_check
-  SOURCES test_templated_dynamics.cpp test_intervals.cpp test_centred_forms.cpp test_detectors.cpp
+  SOURCES test_templated_dynamics.cpp test_intervals.cpp test_centred_forms.cpp test_detectors.cpp test_streams.cpp
           test_lyapunov_check_program.cpp)
