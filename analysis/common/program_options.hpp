@@ -1,12 +1,24 @@
-// Shared command-line plumbing of the analysis programs (analysis/*/main.cpp): the exit
-// status convention, the error that means "bad usage or bad input", the option loop and the
-// parsers of the common numeric options (--samples, --seed, --threads, ...).
+// Shared command-line plumbing of the analysis programs (analysis/*/main.cpp), on CLI11: the
+// exit status convention, the error that means "bad usage or bad input", the options every
+// program shares (--out, --samples, --seed, --threads, --model, --scenarios, --quiet), the
+// validators that word a refused value, and the parse that holds every option to the
+// conventions of README.md ("Bad input") and words CLI11's errors as that table promises.
+//
+// A program declares each option once, with its placeholder, help, range and default; the
+// --help text is generated from those declarations:
+//   CLI::App app(kDescription, "singularity_map");
+//   puma::analysis::set_help(app, kFooter);
+//   puma::analysis::add_samples_option(app, o.samples, 1, 100'000'000, "random states");
+//   puma::analysis::add_integer_option(app, "--grid", o.grid, 8, 4000, "N", "cells a side");
+//   puma::analysis::parse(app, argc, argv);
 #pragma once
 
+#include <CLI/CLI.hpp>
+#include <concepts>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
-#include <optional>
-#include <set>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,47 +39,172 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Returns the value of the option being handled (the next argument); throws InputError
-// "option <name> needs a value" when there is none.
-using OptionValue = std::function<std::string()>;
+// Thrown by parse() once --help is printed; run_main ends the run with exit status 0.
+struct HelpShown {};
 
 // The help texts' last lines: the limits every data file a program reads is held to
 // (lib/puma560/io/data_file.hpp, lib/puma560/io/strict_json.hpp).
 std::string data_file_note();
 
-// Walks argv[1..]: --help or -h where an option may stand (not as the value of one) prints
-// `help` and data_file_note() on stdout and ends the run with exit status 0 (by throwing
-// HelpShown, which run_main catches); every other argument is passed to `handle`, which reads
-// its value through `value` and returns false for an argument it does not know (InputError
-// "unknown argument '<a>' (see --help)"). A missing or empty value is an InputError naming the
-// option: no option means anything by `--out ""`. An option given twice is an InputError
-// ("option --samples given more than once"), unless it is one of `repeatable`.
-struct HelpShown {};
-void parse_arguments(
-    int argc, char** argv, const char* help,
-    const std::function<bool(const std::string& option, const OptionValue& value)>& handle,
-    const std::set<std::string>& repeatable = {});
+// ---------------------------------------------------------------------------------------
+// The command line
 
-// An integer in [lo, hi]; else InputError "<option> expects an integer in [<lo>, <hi>], got '<v>'".
+// Call on a fresh app, before adding its options or subcommands (they inherit it): --help
+// prints the app's description, "usage: <program> [OPTIONS]", every option with its
+// placeholder, help, range and default (word-wrapped in 100 columns), then `footer` and
+// data_file_note().
+void set_help(CLI::App& app, const std::string& footer);
+
+// Parses argv[1..] into the options of `app` and of its subcommands, held to the conventions
+// of every analysis program:
+// - -h or --help where an option may stand prints the help on stdout and throws HelpShown;
+//   as the value of an option it is that value (`--out -h` is a folder named -h);
+// - an option given twice is refused ("option --out given more than once"); one that takes
+//   a list of values (CLI::MultiOptionPolicy::TakeAll) may be repeated;
+// - a missing or empty value is refused naming the option ("option --out needs a value
+//   DIR", "..., got an empty one"): no option means anything by `--out ""`; a flag given a
+//   value ("--quiet=yes") is refused ("option --quiet takes no value");
+// - an unknown option or a stray argument is refused naming it ("unknown argument
+//   '--frobnicate' (see --help)");
+// - a value a validator refuses is refused with the validator's message after the option's
+//   name ("--samples expects an integer in [1, 100000000], got 'x'");
+// - CLI::ExcludesError is worded "--a and --b exclude each other".
+// Every refusal is an InputError (exit 2).
+void parse(CLI::App& app, int argc, char** argv);
+
+// The InputError that words `e`, a parse error of `app` (parse() throws it). Exposed for
+// tests/analysis/common.
+InputError usage_error(const CLI::App& app, const CLI::ParseError& e);
+
+// ---------------------------------------------------------------------------------------
+// Validators. A validator's message is the rest of the sentence after the option's name:
+// "expects an integer in [1, 8], got '9'" is joined with a space ("--grid expects ..."), a
+// message that starts with ':' as it is ("--heights: an empty item in '0,,1'"). Each echoes
+// the value with its control characters escaped (puma::printable).
+
+// An integer (decimal, the whole value) in [lo, hi].
 // Every count an option takes has an upper bound, stated in --help: a count of samples, boxes
 // or grid cells is work and memory, and 1e11 was std::bad_alloc (exit 3) or hours.
-long long parse_integer_in(const std::string& option, const std::string& v, long long lo,
-                           long long hi);
+CLI::Validator integer_in(long long lo, long long hi);
 
-// The comma-separated items of `v` ("a,b,c"), at most `max_items`, each non-empty and none
-// repeated; else InputError naming the option ("--tasks: 'planar' given twice", "--heights:
-// an empty item in '0,,1'", "--heights: at most 100 items, got 101"). An empty selection
-// would run nothing and report success; a repeated one runs twice.
-std::vector<std::string> parse_list(const std::string& option, const std::string& v,
-                                    std::size_t max_items);
+// A non-negative 64-bit integer (the --seed): "expects a non-negative integer, got '-4'".
+CLI::Validator non_negative_integer();
 
-// The number `v` spells when all of it is one finite decimal number (std::stod), else
-// nullopt; each program checks its own range and words its own message.
-std::optional<double> parse_finite_number(const std::string& v);
+// A finite decimal number in [lo, hi] (or with an open end), worded with what it is and its
+// unit: "expects a tool length in [0, 5] m, got '1e300'".
+struct NumberRange {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;  // (lo, ... and ..., hi)
+  std::string what = "a number";          // "a tool length", "a run length", "seconds"
+  std::string unit = "";                  // "m", "s", "rad"; empty: none
+};
+CLI::Validator number_in(const NumberRange& range);
+// "[0, 5] m", "(0, 1] m", "greater than 0": how --help and the messages state `range`.
+std::string range_text(const NumberRange& range);
 
-// A non-negative 64-bit integer (the --seed); else InputError
-// "--seed expects a non-negative integer, got '<v>'".
-std::uint64_t parse_seed(const std::string& v);
+// One of `words`: "expects planar or sphere, got 'circle'".
+CLI::Validator one_of(const std::vector<std::string>& words);
+
+// A comma-separated list ("a,b,c") of at most `max_items` items, each non-empty, none
+// repeated and each accepted by `item` (its message then names the item): "--tasks:
+// 'planar' given twice", "--heights: an empty item in '0,,1'", "--heights: at most 100
+// items, got 101". An empty selection would run nothing and report success; a repeated one
+// runs twice.
+CLI::Validator list_of(std::size_t max_items, const CLI::Validator& item = CLI::Validator());
+// The items of a list list_of accepted.
+std::vector<std::string> split_list(const std::string& v);
+
+// The number std::stod reads from all of `v` (which number_in accepted).
+double to_number(const std::string& v);
+
+// ---------------------------------------------------------------------------------------
+// Options. Each adds `name PLACEHOLDER` described by `help`, the range and the default (the
+// value of the variable when the option is added); the value, once accepted, is converted and
+// stored into the variable. The options are listed in --help in the order they are added.
+
+// The general form: `name PLACEHOLDER`, described in --help by `help` followed by "(range,
+// default default_text)"; `store` receives the value once `check` accepted it.
+struct ValueOption {
+  std::string name;                         // "--grid"
+  std::string placeholder;                  // "N"
+  std::string help;                         // "cells a side of the grid"
+  std::string range = "";                   // "in [8, 4000]"; empty: none stated
+  std::string default_text = "";            // "1000"; empty: none stated
+  CLI::Validator check = CLI::Validator();  // every value passes
+};
+CLI::Option* add_value_option(CLI::App& app, const ValueOption& spec,
+                              const std::function<void(const std::string&)>& store);
+
+template <std::integral T>
+CLI::Option* add_integer_option(CLI::App& app, const std::string& name, T& value, long long lo,
+                                long long hi, const std::string& placeholder,
+                                const std::string& help) {
+  return add_value_option(
+      app,
+      {.name = name,
+       .placeholder = placeholder,
+       .help = help,
+       .range = "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
+       .default_text = std::to_string(value),
+       .check = integer_in(lo, hi)},
+      [&value](const std::string& v) { value = static_cast<T>(std::stoll(v)); });
+}
+
+CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& value,
+                               const NumberRange& range, const std::string& placeholder,
+                               const std::string& help);
+
+// A file or folder name (any non-empty text).
+CLI::Option* add_path_option(CLI::App& app, const std::string& name, std::filesystem::path& value,
+                             const std::string& placeholder, const std::string& help);
+CLI::Option* add_path_option(CLI::App& app, const std::string& name, std::string& value,
+                             const std::string& placeholder, const std::string& help);
+
+// --name A,B,...: a list (list_of) of `words`, each at most once.
+CLI::Option* add_word_list_option(CLI::App& app, const std::string& name,
+                                  std::vector<std::string>& items,
+                                  const std::vector<std::string>& words,
+                                  const std::string& placeholder, const std::string& help);
+// --name X1,X2,...: a list (list_of) of at most `max_items` numbers, each in `range`.
+CLI::Option* add_number_list_option(CLI::App& app, const std::string& name,
+                                    std::vector<double>& items, std::size_t max_items,
+                                    const NumberRange& range, const std::string& placeholder,
+                                    const std::string& help);
+
+// --out DIR: the output folder.
+template <class Path>
+CLI::Option* add_out_option(CLI::App& app, Path& out) {
+  return add_path_option(app, "--out", out, "DIR", "the output folder");
+}
+
+// --samples N in [lo, hi]: how many random draws `what` are.
+template <std::integral T>
+CLI::Option* add_samples_option(CLI::App& app, T& samples, long long lo, long long hi,
+                                const std::string& what) {
+  return add_integer_option(app, "--samples", samples, lo, hi, "N", what);
+}
+
+// --seed S: the seed of every random draw (a non-negative 64-bit integer).
+CLI::Option* add_seed_option(CLI::App& app, std::uint64_t& seed);
+
+// --threads T in [1, max]: worker threads; the results do not depend on T.
+CLI::Option* add_threads_option(CLI::App& app, int& threads, int max);
+
+// --model FILE: a model data file in place of the embedded model (file stays empty without).
+CLI::Option* add_model_option(CLI::App& app, std::string& file);
+
+// --scenarios DIR: the scenario folder (default scenarios/ of the data folder: the installed
+// share/puma560 or the source tree this binary was built from).
+template <class Path>
+CLI::Option* add_scenarios_option(CLI::App& app, Path& dir) {
+  return add_path_option(app, "--scenarios", dir, "DIR", "the scenario folder");
+}
+
+// --quiet: no summary or progress.
+CLI::Option* add_quiet_option(CLI::App& app, bool& quiet, const std::string& help = "");
+
+// ---------------------------------------------------------------------------------------
 
 // The model of --model FILE, or the embedded model when `file` is empty; a bad file is an
 // InputError with the loader's message.

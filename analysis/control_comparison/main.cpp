@@ -3,6 +3,7 @@
 // comparison_report.hpp). Runs go in parallel (--threads); rows are kept in (task, structure)
 // order, so the files are byte-identical for any thread count. Exit status: 0 when it ran, 2 on bad
 // usage or bad input, 3 on an internal error.
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -24,22 +25,17 @@ using namespace puma::analysis;
 
 namespace {
 
-const char* kHelp =
-    "usage: control_comparison [--scenarios DIR] [--out DIR] [--threads N] [--quick] [--tasks "
-    "planar,sphere]\n"
-    "\n"
+const char* kDescription =
     "Runs the chapter-2 control structures (thesis DNL/PID and Passive/PID, Raibert-Craig J^-1\n"
     "and (S J)^+, active stiffness, impedance without and with force sensing, external hybrid,\n"
     "computed torque, decentralised PID, adaptive Slotine-Li, adaptive computed torque) on the\n"
-    "planar and sphere tasks of the case-1 scenario files of DIR (default: scenarios/ of the data\n"
-    "folder: the installed share/puma560 or the source tree) and writes "
-    "OUT/control_comparison.json (format\n"
-    "puma560-control-comparison/2) and OUT/control_comparison.md (default OUT:\n"
-    "reports/control_comparison). --threads N (default 2) runs at once, the files do not depend\n"
-    "on N. Gains: one tuning rule, the thesis DNL's omega_n = 158.1 rad/s, zeta = 0.4997 at the\n"
-    "contact pose with each structure's own inertia (the files state each row's rule and gains).\n"
-    "--quick: every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke "
-    "test).\n"
+    "planar and sphere tasks of the case-1 scenario files of the scenario folder and writes\n"
+    "OUT/control_comparison.json (format puma560-control-comparison/2) and\n"
+    "OUT/control_comparison.md; the files do not depend on --threads. Gains: one tuning rule,\n"
+    "the thesis DNL's omega_n = 158.1 rad/s, zeta = 0.4997 at the contact pose with each\n"
+    "structure's own inertia (the files state each row's rule and gains).\n";
+
+const char* kFooter =
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
 }  // namespace
@@ -51,31 +47,28 @@ int main(int argc, char** argv) {
     fs::path out = "reports/control_comparison";
     int threads = 2;
     std::vector<std::string> tasks = {"planar", "sphere"};
-    parse_arguments(argc, argv, kHelp, [&](const std::string& a, const OptionValue& value) {
-      if (a == "--scenarios") {
-        s.scenarios_dir = value();
-      } else if (a == "--out") {
-        out = value();
-      } else if (a == "--threads") {
-        threads = static_cast<int>(parse_integer_in("--threads", value(), 1, 256));
-      } else if (a == "--quick") {
-        s.quick = true;
-      } else if (a == "--tasks") {
-        const std::string v = value();
-        tasks.clear();
-        for (const std::string t : {"planar", "sphere"}) {
-          if (v.find(t) != std::string::npos) tasks.push_back(t);
-        }
-        if (tasks.empty() ||
-            (v != "planar" && v != "sphere" && v != "planar,sphere" && v != "sphere,planar")) {
-          throw InputError("--tasks expects planar, sphere or planar,sphere, got '" +
-                           puma::printable(v) + "'");
-        }
-      } else {
-        return false;
-      }
-      return true;
-    });
+    CLI::App app(kDescription, "control_comparison");
+    set_help(app, kFooter);
+    add_scenarios_option(app, s.scenarios_dir);
+    add_out_option(app, out);
+    add_threads_option(app, threads, 256);
+    app.add_flag("--quick", s.quick,
+                 "every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke test)");
+    add_value_option(app,
+                     {.name = "--tasks",
+                      .placeholder = "planar,sphere",
+                      .help = "the tasks (planar runs first)",
+                      .range = "each of planar, sphere at most once",
+                      .default_text = "planar,sphere",
+                      .check = list_of(2, one_of({"planar", "sphere"}))},
+                     [&tasks](const std::string& v) {
+                       const std::vector<std::string> given = split_list(v);
+                       tasks.clear();
+                       for (const std::string t : {"planar", "sphere"})
+                         if (std::find(given.begin(), given.end(), t) != given.end())
+                           tasks.push_back(t);
+                     });
+    parse(app, argc, argv);
     if (!fs::is_directory(s.scenarios_dir))
       throw InputError("no scenario folder '" + puma::printable(s.scenarios_dir) + "'");
     create_output_folder(out);

@@ -19,54 +19,37 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kHelp =
-    "usage: equation_audit [--samples N] [--seed S] [--threads T] [--model FILE] [--out DIR]\n"
-    "                      [--errata FILE] [--quiet]\n"
-    "\n"
-    "Audits the numbered equations (1.2)-(1.76), (3.1)-(3.65) and (D.1)-(D.19) of the thesis: "
-    "each\n"
-    "formula as printed is compared at N random states (default 200) with the verified library, "
-    "finite\n"
-    "differences or a closed property, and classified: holds, holds up to notation, typographical "
-    "error\n"
-    "or substantive error (the corrected form must then pass), definition, not auditable.\n"
-    "Writes OUT/equation_audit.json (format puma560-equation-audit/1; byte-identical for any "
-    "--threads)\n"
-    "and OUT/equation_audit.md (default OUT: reports/equation_audit); --errata FILE also writes "
-    "the\n"
-    "generated errata (proofs/errata.md). --seed S (default 1), --threads T (default 2).\n"
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an "
-    "internal\n"
-    "error.\n";
+const char* kDescription =
+    "Audits the numbered equations (1.2)-(1.76), (3.1)-(3.65) and (D.1)-(D.19) of the thesis:\n"
+    "each formula as printed is compared at random states with the verified library, finite\n"
+    "differences or a closed property, and classified: holds, holds up to notation,\n"
+    "typographical error or substantive error (the corrected form must then pass), definition,\n"
+    "not auditable.\n"
+    "Writes OUT/equation_audit.json (format puma560-equation-audit/1; byte-identical for any\n"
+    "--threads) and OUT/equation_audit.md; --errata FILE also writes the generated errata\n"
+    "(proofs/errata.md).\n";
+
+const char* kFooter =
+    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
+    "internal error.\n";
 
 int run(int argc, char** argv) {
+  namespace pa = puma::analysis;
   puma::equation_audit::AuditSettings settings;
   settings.threads = 2;
   fs::path out = "reports/equation_audit";
   std::string model_file, errata;
   bool quiet = false;
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--samples")
-          settings.samples =
-              static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 1000000));
-        else if (a == "--seed")
-          settings.seed = puma::analysis::parse_seed(value());
-        else if (a == "--threads")
-          settings.threads =
-              static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 1024));
-        else if (a == "--model")
-          model_file = value();
-        else if (a == "--out")
-          out = value();
-        else if (a == "--errata")
-          errata = value();
-        else if (a == "--quiet")
-          quiet = true;
-        else
-          return false;
-        return true;
-      });
+  CLI::App app(kDescription, "equation_audit");
+  pa::set_help(app, kFooter);
+  pa::add_samples_option(app, settings.samples, 1, 1'000'000, "random states per equation");
+  pa::add_seed_option(app, settings.seed);
+  pa::add_threads_option(app, settings.threads, 1024);
+  pa::add_model_option(app, model_file);
+  pa::add_out_option(app, out);
+  pa::add_path_option(app, "--errata", errata, "FILE", "where to write the generated errata");
+  pa::add_quiet_option(app, quiet);
+  pa::parse(app, argc, argv);
   const puma::Model model = puma::analysis::load_model(model_file);
   puma::analysis::create_output_folder(out);
   puma::analysis::check_output_writable(out, ".equation_audit_write_test");

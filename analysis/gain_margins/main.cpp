@@ -36,60 +36,41 @@ struct Options {
   double confirm_duration_s = 1.5;
 };
 
-const char* kHelp =
-    "usage: gain_margins [--out DIR] [--threads T] [--scenarios DIR] [--quick] [--no-sim]\n"
-    "                    [--confirm-duration S]\n"
-    "\n"
+const char* kDescription =
     "Stability of the thesis' PID force loop (3.28) with the DNL and Passive position loops: the\n"
-    "implemented controller and the robot plant linearised about contact equilibria at three "
-    "points of\n"
-    "the planar and 3-D tasks (planar_dnl/passive_case1, sphere_dnl/passive_case1, the DNL at "
-    "the old\n"
-    "sphere placement and its inertia-weighted variant, of DIR, default the data folder's "
-    "scenarios/), model errors 0/50/100 %, "
-    "continuous and\n"
-    "ZOH-sampled controller (T_s 0.1, 0.5, 1, 2, 5 ms), k_e from 1e2 to 1e6 N/m, under the sensor\n"
-    "reading each file's environment sets (rigid surface, moving mass read as k_e delta, or read "
-    "by\n"
-    "(1.85)); the first case of each file also under all three readings side by side. Reports gain "
-    "and phase\n"
-    "margins of the thesis gains, the stable interval of k_e per T_s, the Routh region in (K_f, "
-    "K_fv, K_fi)\n"
-    "of the point-mass and of the full model, the position loop's damping and T_s limit, and "
-    "confirms\n"
-    "boundaries with full-robot simulations of S seconds (default 1.5; --no-sim skips them).\n"
-    "--quick: one scenario pair, one point, no model error, T_s 1 ms, coarse scan (the smoke "
-    "test).\n"
-    "Writes OUT/gain_margins.json and OUT/gain_margins.md (default OUT reports/gain_margins),\n"
-    "byte-identical for any --threads (default 2). Summary on stdout, progress on stderr.\n"
+    "implemented controller and the robot plant linearised about contact equilibria at three\n"
+    "points of the planar and 3-D tasks (planar_dnl/passive_case1, sphere_dnl/passive_case1, the\n"
+    "DNL at the old sphere placement and its inertia-weighted variant, of the scenario folder),\n"
+    "model errors 0/50/100 %, continuous and ZOH-sampled controller (T_s 0.1, 0.5, 1, 2, 5 ms),\n"
+    "k_e from 1e2 to 1e6 N/m, under the sensor reading each file's environment sets (rigid\n"
+    "surface, moving mass read as k_e delta, or read by (1.85)); the first case of each file\n"
+    "also under all three readings side by side. Reports gain and phase margins of the thesis\n"
+    "gains, the stable interval of k_e per T_s, the Routh region in (K_f, K_fv, K_fi) of the\n"
+    "point-mass and of the full model, the position loop's damping and T_s limit, and confirms\n"
+    "boundaries with full-robot simulations.\n"
+    "Writes OUT/gain_margins.json and OUT/gain_margins.md, byte-identical for any --threads.\n";
+
+const char* kFooter =
+    "Summary on stdout, progress on stderr.\n"
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
 Options parse_options(int argc, char** argv) {
+  namespace pa = puma::analysis;
   Options o;
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--out") {
-          o.out = value();
-        } else if (a == "--scenarios") {
-          o.scenarios = value();
-        } else if (a == "--threads") {
-          o.threads = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 256));
-        } else if (a == "--quick") {
-          o.quick = true;
-        } else if (a == "--no-sim") {
-          o.simulate = false;
-        } else if (a == "--confirm-duration") {
-          const std::string v = value();
-          const std::optional<double> x = puma::analysis::parse_finite_number(v);
-          if (!x || !(*x >= 0.3 && *x <= 20))
-            throw InputError("--confirm-duration expects seconds in [0.3, 20], got '" +
-                             puma::printable(v) + "'");
-          o.confirm_duration_s = *x;
-        } else {
-          return false;
-        }
-        return true;
-      });
+  CLI::App app(kDescription, "gain_margins");
+  pa::set_help(app, kFooter);
+  pa::add_out_option(app, o.out);
+  pa::add_threads_option(app, o.threads, 256);
+  pa::add_scenarios_option(app, o.scenarios);
+  app.add_flag("--quick", o.quick,
+               "one scenario pair, one point, no model error, T_s 1 ms, coarse scan (the smoke "
+               "test)");
+  app.add_flag_callback(
+      "--no-sim", [&o] { o.simulate = false; }, "no confirming simulations");
+  pa::add_number_option(app, "--confirm-duration", o.confirm_duration_s,
+                        {.lo = 0.3, .hi = 20, .what = "seconds"}, "S",
+                        "the length of each confirming simulation (s)");
+  pa::parse(app, argc, argv);
   return o;
 }
 

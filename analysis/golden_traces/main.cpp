@@ -39,32 +39,31 @@ namespace golden = puma::golden;
 
 namespace {
 
-const char* kHelp =
-    "usage: golden_traces record   --out DIR [--step-scale S] [--only NAME] [--threads T]\n"
-    "       golden_traces assemble --reference DIR --variant DIR LABEL [--variant DIR LABEL ...]\n"
-    "                              --reason TEXT --date DATE --out DIR\n"
-    "       golden_traces compare  [--golden DIR] [--only NAME] [--out DIR] [--threads T]\n"
-    "\n"
-    "Golden reference sets: the ten thesis experiments of scenarios/ (every 50 ms: q, qd, tau,\n"
-    "tool position, compliance-frame errors, measured force, force integral, V; with the run's\n"
-    "status and end time), the IK reference set (64 FK poses and their eight IK solutions) and\n"
-    "the dynamics reference set (64 states: RNE torque, gravity torque, A(q)).\n"
-    "  record    runs every set (or --only NAME) and writes DIR/<name>.csv at full precision,\n"
-    "            with the integration step of every scenario times S in [0.01, 1] (default 1).\n"
-    "  assemble  writes the golden folder: the reference CSVs with a provenance header (commit,\n"
-    "            compiler, flags, integrator, step, date, reason) and manifest.json with the\n"
-    "            per-signal, per-second tolerances max(10 x spread, 1e-12 x scale), the spread\n"
-    "            being the largest |variant - reference| over the variants.\n"
-    "  compare   runs every set and compares it with the golden folder (default\n"
-    "            tests/golden/traces of the data folder); prints the largest deviation per set\n"
-    "            and writes OUT/golden_traces.json and OUT/golden_traces.md (largest deviation\n"
-    "            per signal) when --out is given.\n"
-    "--scenarios DIR overrides the scenario folder (default scenarios/ of the data folder).\n"
+const char* kDescription =
+    "Golden reference sets: the ten thesis experiments of the scenario folder (every 50 ms: q,\n"
+    "qd, tau, tool position, compliance-frame errors, measured force, force integral, V; with\n"
+    "the run's status and end time), the IK reference set (64 FK poses and their eight IK\n"
+    "solutions) and the dynamics reference set (64 states: RNE torque, gravity torque, A(q)).\n"
+    "The options below go before or after the mode; `golden_traces MODE --help` lists the\n"
+    "mode's own.\n";
+
+// The modes' descriptions are word-wrapped in --help.
+const char* kRecord = "runs every set (or one) and writes DIR/<name>.csv at full precision";
+const char* kAssemble =
+    "writes the golden folder: the reference CSVs with a provenance header (commit, compiler, "
+    "flags, integrator, step, date, reason) and manifest.json with the per-signal, per-second "
+    "tolerances max(10 x spread, 1e-12 x scale), the spread being the largest |variant - "
+    "reference| over the variants";
+const char* kCompare =
+    "runs every set (or one) and compares it with the golden folder; prints the largest "
+    "deviation per set and, with an output folder, writes golden_traces.json and "
+    "golden_traces.md (largest deviation per signal) into it";
+
+const char* kFooter =
     "Exit status: compare 0 when every set is within tolerance, 1 otherwise; 2 on bad usage or\n"
     "bad input; 3 on an internal error.\n";
 
 struct Options {
-  std::string mode;
   fs::path out, golden = puma::data_directory() / "tests/golden/traces", reference,
                 scenarios = puma::data_directory() / "scenarios";
   std::vector<std::pair<fs::path, std::string>> variants;
@@ -85,12 +84,15 @@ std::string read_file(const fs::path& p, std::string_view what) {
 // A text written into a header line of every CSV (# reason:, # date:, # tolerances:): a line
 // break or another control character in it would forge a header line ("# status: diverged")
 // that compare then refuses.
-std::string header_text(const std::string& option, const std::string& v) {
-  for (const char c : v)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      throw InputError(option + ": a control character in '" + puma::printable(v) +
-                       "' (it is written into a header line of every CSV)");
-  return v;
+CLI::Validator header_text() {
+  return {[](std::string& v) -> std::string {
+            for (const char c : v)
+              if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+                return ": a control character in '" + puma::printable(v) +
+                       "' (it is written into a header line of every CSV)";
+            return "";
+          },
+          ""};
 }
 
 void check_set_names(const std::vector<std::string>& all, const Options& o) {
@@ -173,7 +175,6 @@ std::string compiler() {
 }
 
 int record(const Options& o) {
-  if (o.out.empty()) throw InputError("record needs --out DIR");
   puma::analysis::create_output_folder(o.out);
   const std::vector<std::string> names = selected(o);
   for (golden::GoldenSet& s : run_sets(names, o)) {
@@ -202,10 +203,6 @@ std::string provenance_value(const golden::GoldenSet& s, const std::string& key)
 }
 
 int assemble(const Options& o) {
-  if (o.reference.empty() || o.variants.empty() || o.out.empty() || o.reason.empty() ||
-      o.date.empty())
-    throw InputError(
-        "assemble needs --reference, at least one --variant, --reason, --date and --out");
   puma::analysis::create_output_folder(o.out);
   golden::Manifest m;
   m.rule.window_s = golden::kToleranceWindow_s;
@@ -378,69 +375,65 @@ int compare(const Options& o) {
 }
 
 int run(int argc, char** argv) {
-  if (argc < 2) throw InputError("expected a mode: record, assemble or compare (see --help)");
+  namespace pa = puma::analysis;
   Options o;
-  o.mode = argv[1];
-  if (o.mode == "--help" || o.mode == "-h") {
-    std::cout << kHelp << puma::analysis::data_file_note();
-    return 0;
-  }
-  if (o.mode != "record" && o.mode != "assemble" && o.mode != "compare")
-    throw InputError("unknown mode '" + puma::printable(o.mode) +
-                     "' (record, assemble or compare)");
-  std::vector<char*> rest = {argv[0]};
-  for (int i = 2; i < argc; ++i) rest.push_back(argv[i]);
-  fs::path pending_variant;
-  bool expecting_label = false;
-  puma::analysis::parse_arguments(
-      static_cast<int>(rest.size()), rest.data(), kHelp,
-      [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (expecting_label) {
-          o.variants.emplace_back(pending_variant, header_text("--variant LABEL", a));
-          expecting_label = false;
-          return true;
-        }
-        if (a == "--out")
-          o.out = value();
-        else if (a == "--golden")
-          o.golden = value();
-        else if (a == "--reference")
-          o.reference = value();
-        else if (a == "--scenarios")
-          o.scenarios = value();
-        else if (a == "--variant") {
-          pending_variant = value();
-          expecting_label = true;
-        } else if (a == "--only")
-          o.only = value();
-        else if (a == "--reason")
-          o.reason = header_text(a, value());
-        else if (a == "--date")
-          o.date = header_text(a, value());
-        else if (a == "--quiet")
-          o.quiet = true;
-        else if (a == "--threads")
-          o.threads =
-              static_cast<int>(puma::analysis::parse_integer_in("--threads", value(), 1, 64));
-        else if (a == "--step-scale") {
-          const std::string v = value();
-          try {
-            o.step_scale = std::stod(v);
-          } catch (const std::exception&) {
-            o.step_scale = -1;
-          }
-          // Below 0.01 a run is over 100 times the work of the recorded one (minutes each).
-          if (!(o.step_scale >= 0.01 && o.step_scale <= 1))
-            throw InputError("--step-scale expects a number in [0.01, 1], got '" +
-                             puma::printable(v) + "'");
-        } else
-          return false;
-        return true;
-      },
-      {"--variant"});  // one --variant DIR LABEL per variant
-  if (expecting_label) throw InputError("--variant DIR needs a LABEL after it");
-  if (o.mode == "record") return record(o);
-  if (o.mode == "assemble") return assemble(o);
+  CLI::App app(kDescription, "golden_traces");
+  pa::set_help(app, kFooter);
+  app.require_subcommand(1);
+  app.fallthrough();  // the options of every mode are accepted after the mode
+  app.get_formatter()->label("SUBCOMMAND", "MODE");
+  pa::add_scenarios_option(app, o.scenarios);
+  pa::add_threads_option(app, o.threads, 64);
+  pa::add_quiet_option(app, o.quiet, "no progress on stderr");
+
+  CLI::App* record_mode = app.add_subcommand("record", kRecord);
+  pa::set_help(*record_mode, kFooter);
+  record_mode->group("Modes");
+  pa::add_out_option(*record_mode, o.out)->required();
+  // Below 0.01 a run is over 100 times the work of the recorded one (minutes each).
+  pa::add_number_option(*record_mode, "--step-scale", o.step_scale, {.lo = 0.01, .hi = 1}, "S",
+                        "the integration step of every scenario times S");
+  pa::add_path_option(*record_mode, "--only", o.only, "NAME", "only the set NAME");
+
+  CLI::App* assemble_mode = app.add_subcommand("assemble", kAssemble);
+  pa::set_help(*assemble_mode, kFooter);
+  assemble_mode->group("Modes");
+  pa::add_path_option(*assemble_mode, "--reference", o.reference, "DIR",
+                      "the recorded reference sets")
+      ->required();
+  assemble_mode
+      ->add_option("--variant", o.variants, "a recorded variant and its label (repeatable)")
+      ->type_name("DIR LABEL")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)  // one --variant per variant
+      ->check(header_text().application_index(1))
+      ->required();
+  pa::add_value_option(*assemble_mode,
+                       {.name = "--reason",
+                        .placeholder = "TEXT",
+                        .help = "why the golden sets are regenerated",
+                        .check = header_text()},
+                       [&o](const std::string& v) { o.reason = v; })
+      ->required();
+  pa::add_value_option(*assemble_mode,
+                       {.name = "--date",
+                        .placeholder = "DATE",
+                        .help = "the date of the regeneration",
+                        .check = header_text()},
+                       [&o](const std::string& v) { o.date = v; })
+      ->required();
+  pa::add_out_option(*assemble_mode, o.out)->required();
+
+  CLI::App* compare_mode = app.add_subcommand("compare", kCompare);
+  pa::set_help(*compare_mode, kFooter);
+  compare_mode->group("Modes");
+  pa::add_path_option(*compare_mode, "--golden", o.golden, "DIR", "the golden folder");
+  pa::add_path_option(*compare_mode, "--only", o.only, "NAME", "only the set NAME");
+  pa::add_out_option(*compare_mode, o.out);
+
+  pa::parse(app, argc, argv);
+  if (record_mode->parsed()) return record(o);
+  if (assemble_mode->parsed()) return assemble(o);
   return compare(o);
 }
 

@@ -2,7 +2,7 @@
 // on random and adversarial poses, against the generating configuration, the DH-product
 // forward kinematics and, on a subsample, the independent numeric solver
 // (lib/puma560/kinematics/numeric_inverse_kinematics.hpp). The sweep itself is ik_sweep.hpp; this
-// file parses the options, runs it, prints the summary and writes
+// file declares the options, runs it, prints the summary and writes
 //   OUT/ik_verify.json (puma560-ik-verify/1), OUT/worst_cases.csv, OUT/timing.json.
 // Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an
 // internal error.
@@ -38,65 +38,45 @@ struct Options {
   bool quiet = false;
 };
 
-const char* kHelp =
-    "usage: ik_verify [--samples N] [--seed S] [--threads T] [--numeric-samples M]\n"
-    "                 [--numeric-starts K] [--tool L6] [--model FILE] [--out DIR] [--quiet]\n"
-    "\n"
-    "Verifies the analytic inverse kinematics on N poses (default 1000000, at most 1e8):\n"
-    "random configurations inside the joint limits and adversarial sets (near the wrist,\n"
-    "elbow and shoulder singular surfaces, at joint-limit edges, at multiples of pi/2), half\n"
-    "of them with a tool of length L6 (default 0.1 m, in [0, 5] m). For every pose: all\n"
-    "analytic solutions, each one's residual by the DH product, whether the generating q is\n"
-    "recovered, the joint-limit filter. On a subsample of M poses (default 2000, at most 1e6;\n"
-    "0 to skip) an independent multi-start Levenberg-Marquardt solver searches all solutions\n"
-    "(on the torus and in the limit box, K starts each, default 48, at most 1e5; M K at most\n"
-    "1e7) to find missing ones; it is far slower.\n"
+const char* kDescription =
+    "Verifies the analytic inverse kinematics on random and adversarial poses: random\n"
+    "configurations inside the joint limits and adversarial sets (near the wrist, elbow and\n"
+    "shoulder singular surfaces, at joint-limit edges, at multiples of pi/2), half of them with\n"
+    "the tool of --tool. For every pose: all analytic solutions, each one's residual by the DH\n"
+    "product, whether the generating q is recovered, the joint-limit filter. On a subsample an\n"
+    "independent multi-start Levenberg-Marquardt solver searches all solutions (on the torus\n"
+    "and in the limit box, --numeric-starts each; M K at most 1e7) to find missing ones; it is\n"
+    "far slower.\n"
     "Writes OUT/ik_verify.json (format puma560-ik-verify/1; byte-identical for any --threads),\n"
-    "OUT/worst_cases.csv and OUT/timing.json (throughput); default OUT: reports/ik_verify.\n"
-    "Prints a summary on stdout and progress on stderr (--quiet: none). --seed S (default 1)\n"
-    "fixes every pose; --threads T (default 2, at most 1024).\n"
+    "OUT/worst_cases.csv and OUT/timing.json (throughput).\n";
+
+const char* kFooter =
+    "Prints a summary on stdout and progress on stderr (--quiet: none).\n"
     "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
     "internal error.\n";
 
-// The model file's range of a tool length, [0, 5] m here (a tool of 1e300 m made every
-// residual overflow to null with exit 0).
-double parse_tool_length(const std::string& option, const std::string& v) {
-  const std::optional<double> x = puma::analysis::parse_finite_number(v);
-  if (!x || !(*x >= 0 && *x <= 5))
-    throw InputError(option + " expects a tool length in [0, 5] m, got '" + puma::printable(v) +
-                     "'");
-  return *x;
-}
-
 Options parse_options(int argc, char** argv) {
-  using puma::analysis::parse_integer_in;
+  namespace pa = puma::analysis;
   Options o;
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--samples") {
-          // 1e8: each 4096-pose chunk keeps its worst cases until the merge (about 50 B a pose).
-          o.sweep.samples = parse_integer_in(a, value(), 1, 100'000'000);
-        } else if (a == "--seed") {
-          o.sweep.seed = puma::analysis::parse_seed(value());
-        } else if (a == "--threads") {
-          o.threads = static_cast<int>(parse_integer_in(a, value(), 1, 1024));
-        } else if (a == "--numeric-samples") {
-          o.sweep.numeric_samples = parse_integer_in(a, value(), 0, 1'000'000);
-        } else if (a == "--numeric-starts") {
-          o.sweep.numeric.starts = static_cast<int>(parse_integer_in(a, value(), 1, 100000));
-        } else if (a == "--tool") {
-          o.sweep.tool_length_m = parse_tool_length(a, value());
-        } else if (a == "--model") {
-          o.model_file = value();
-        } else if (a == "--out") {
-          o.out = value();
-        } else if (a == "--quiet") {
-          o.quiet = true;
-        } else {
-          return false;
-        }
-        return true;
-      });
+  CLI::App app(kDescription, "ik_verify");
+  pa::set_help(app, kFooter);
+  // 1e8: each 4096-pose chunk keeps its worst cases until the merge (about 50 B a pose).
+  pa::add_samples_option(app, o.sweep.samples, 1, 100'000'000, "poses to verify");
+  pa::add_seed_option(app, o.sweep.seed);
+  pa::add_threads_option(app, o.threads, 1024);
+  pa::add_integer_option(app, "--numeric-samples", o.sweep.numeric_samples, 0, 1'000'000, "M",
+                         "poses the numeric solver also solves (0: none)");
+  pa::add_integer_option(app, "--numeric-starts", o.sweep.numeric.starts, 1, 100000, "K",
+                         "starts of the numeric solver a pose");
+  // The model file's range of a tool length (a tool of 1e300 m made every residual overflow
+  // to null with exit 0).
+  pa::add_number_option(app, "--tool", o.sweep.tool_length_m,
+                        {.lo = 0, .hi = 5, .what = "a tool length", .unit = "m"}, "L6",
+                        "the tool length l6 of half the poses");
+  pa::add_model_option(app, o.model_file);
+  pa::add_out_option(app, o.out);
+  pa::add_quiet_option(app, o.quiet);
+  pa::parse(app, argc, argv);
   return o;
 }
 

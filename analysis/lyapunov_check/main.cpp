@@ -26,95 +26,69 @@ namespace {
 
 using puma::analysis::InputError;
 
-const char* kHelp =
-    "usage: lyapunov_check [--samples N] [--bound-samples M] [--seed S] [--threads T]\n"
-    "                      [--scenarios DIR] [--end-time T_END] [--identity-samples K]\n"
-    "                      [--certify-divisions D] [--certify-max-boxes B] [--certify-gap G]\n"
-    "                      [--model FILE] [--out DIR] [--proofs FILE] [--quiet]\n"
-    "\n"
+const char* kDescription =
     "Checks the passivity argument of the Passive/PID law numerically:\n"
-    " - skew-symmetry of A_dot - 2C at N random states (default 100000, at most 1e7);\n"
-    " - along every *passive*.json run of DIR (default the data folder's scenarios/):\n"
+    " - skew-symmetry of A_dot - 2C at random states (--samples);\n"
+    " - along every *passive*.json run of the scenario folder:\n"
     "   V = 1/2 r^T A r, its numerical derivative against -r^T K_D r + the force-loop,\n"
-    "   environment and model-error powers, the closed-loop identity at K perturbed states\n"
-    "   (default 200, at most 1e6), the envelope and the ultimate bound of |r| under model\n"
-    "   error; every violation with time and state. --end-time T_END (in [0.001, 1000] s)\n"
-    "   sets the length of every run (smoke tests);\n"
+    "   environment and model-error powers, the closed-loop identity at perturbed states\n"
+    "   (--identity-samples), the envelope and the ultimate bound of |r| under model error;\n"
+    "   every violation with time and state;\n"
     " - lambda_min/max of A(q), k_C (||C|| <= k_C ||qd||) and max ||g|| over the joint-limit\n"
-    "   box, certified by interval arithmetic (branch and bound from a grid of D divisions a\n"
-    "   joint, default 4, in [2, 8]; then at most B more boxes per quantity, default 4000, at\n"
-    "   most 1e6;\n"
-    "   until the relative gap G, default 0.01), against M random configurations (default\n"
-    "   20000, at most 1e7).\n"
-    "Writes OUT/lyapunov_check.json, lyapunov_check.md, lyapunov_bounds_table.md, timing.json\n"
-    "(default OUT: reports/lyapunov_check); --proofs FILE rewrites the generated table of FILE\n"
-    "(proofs/lyapunov_bounds.md). --seed S (default 1), --threads T (default 2, at most 1024):\n"
-    "results are byte-identical for any T.\n"
+    "   box, certified by interval arithmetic (branch and bound from a grid of\n"
+    "   --certify-divisions a joint, then at most --certify-max-boxes more boxes per quantity,\n"
+    "   until the relative gap --certify-gap), against random configurations\n"
+    "   (--bound-samples).\n"
+    "Writes OUT/lyapunov_check.json, lyapunov_check.md, lyapunov_bounds_table.md, timing.json;\n"
+    "--proofs FILE rewrites the generated table of FILE (proofs/lyapunov_bounds.md). Results\n"
+    "are byte-identical for any --threads.\n";
+
+const char* kFooter =
     "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
     "internal error.\n";
 
-double parse_number(const std::string& option, const std::string& v, double min_exclusive) {
-  const std::optional<double> x = puma::analysis::parse_finite_number(v);
-  if (!x || !(*x > min_exclusive))
-    throw InputError(option + " expects a number greater than " + std::to_string(min_exclusive) +
-                     ", got '" + puma::printable(v) + "'");
-  return *x;
-}
-
-// A run length for every passive scenario: [1 ms, 1000 s]. 1e300 s was std::terminate in a
-// worker thread, 1e-300 s an internal error.
-double parse_end_time(const std::string& option, const std::string& v) {
-  const std::optional<double> x = puma::analysis::parse_finite_number(v);
-  if (!x || !(*x >= 1e-3 && *x <= 1000))
-    throw InputError(option + " expects a run length in [0.001, 1000] s, got '" +
-                     puma::printable(v) + "'");
-  return *x;
-}
-
 int run(int argc, char** argv) {
-  using puma::analysis::parse_integer_in;
+  namespace pa = puma::analysis;
   puma::lyapunov::Settings s;
   s.scenarios_dir = (puma::data_directory() / "scenarios").string();
   fs::path out = "reports/lyapunov_check";
   std::string proofs;
   bool quiet = false;
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--samples")
-          s.samples = parse_integer_in(a, value(), 1, 10'000'000);
-        else if (a == "--bound-samples")
-          s.bound_samples = parse_integer_in(a, value(), 0, 10'000'000);
-        else if (a == "--seed")
-          s.seed = puma::analysis::parse_seed(value());
-        else if (a == "--threads")
-          s.threads = static_cast<int>(parse_integer_in(a, value(), 1, 1024));
-        else if (a == "--scenarios")
-          s.scenarios_dir = value();
-        else if (a == "--end-time")
-          s.end_time_s = parse_end_time(a, value());
-        else if (a == "--identity-samples")
-          s.identity_samples = static_cast<int>(parse_integer_in(a, value(), 0, 1000000));
-        else if (a == "--certify-divisions")
-          // Up to D^6 initial boxes, all evaluated whatever B: 8 takes about 20 s, 12 over a
-          // minute, 64 took 2 GB. D = 1 (the whole box at once) cannot certify the spectral
-          // norm bound.
-          s.certification.initial_divisions = static_cast<int>(parse_integer_in(a, value(), 2, 8));
-        else if (a == "--certify-max-boxes")
-          s.certification.max_boxes = parse_integer_in(a, value(), 1, 1'000'000);
-        else if (a == "--certify-gap")
-          s.certification.relative_gap = parse_number(a, value(), 0);
-        else if (a == "--model")
-          s.model_file = value();
-        else if (a == "--out")
-          out = value();
-        else if (a == "--proofs")
-          proofs = value();
-        else if (a == "--quiet")
-          quiet = true;
-        else
-          return false;
-        return true;
-      });
+  CLI::App app(kDescription, "lyapunov_check");
+  pa::set_help(app, kFooter);
+  pa::add_samples_option(app, s.samples, 1, 10'000'000, "random states of the skew-symmetry check");
+  pa::add_integer_option(app, "--bound-samples", s.bound_samples, 0, 10'000'000, "M",
+                         "random configurations against the certified bounds");
+  pa::add_seed_option(app, s.seed);
+  pa::add_threads_option(app, s.threads, 1024);
+  pa::add_scenarios_option(app, s.scenarios_dir);
+  // 1e300 s was std::terminate in a worker thread, 1e-300 s an internal error.
+  const pa::NumberRange run_length{.lo = 1e-3, .hi = 1000, .what = "a run length", .unit = "s"};
+  pa::add_value_option(app,
+                       {.name = "--end-time",
+                        .placeholder = "T_END",
+                        .help = "the length of every run, for smoke tests",
+                        .range = "in " + pa::range_text(run_length),
+                        .default_text = "each scenario's own",
+                        .check = pa::number_in(run_length)},
+                       [&s](const std::string& v) { s.end_time_s = pa::to_number(v); });
+  pa::add_integer_option(app, "--identity-samples", s.identity_samples, 0, 1'000'000, "K",
+                         "perturbed states of the closed-loop identity a run");
+  // Up to D^6 initial boxes, all evaluated whatever B: 8 takes about 20 s, 12 over a minute,
+  // 64 took 2 GB. D = 1 (the whole box at once) cannot certify the spectral norm bound.
+  pa::add_integer_option(app, "--certify-divisions", s.certification.initial_divisions, 2, 8, "D",
+                         "divisions a joint of the initial grid of boxes");
+  pa::add_integer_option(app, "--certify-max-boxes", s.certification.max_boxes, 1, 1'000'000, "B",
+                         "more boxes a quantity after the initial grid");
+  pa::add_number_option(app, "--certify-gap", s.certification.relative_gap,
+                        {.lo = 0, .lo_open = true}, "G",
+                        "the relative gap between the bounds that ends the refinement");
+  pa::add_model_option(app, s.model_file);
+  pa::add_out_option(app, out);
+  pa::add_path_option(app, "--proofs", proofs, "FILE",
+                      "a file whose generated table to rewrite (proofs/lyapunov_bounds.md)");
+  pa::add_quiet_option(app, quiet);
+  pa::parse(app, argc, argv);
   (void)puma::analysis::load_model(s.model_file);  // a bad model file is an InputError
   std::string proofs_text;
   if (!proofs.empty()) {

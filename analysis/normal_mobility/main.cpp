@@ -2,7 +2,7 @@
 // force direction (mu <= 0, proofs/hybrid_control.md section 7), for a surface normal along the
 // tool axis; and (--place-sphere) the deterministic search for the sphere placement of the
 // reference 3-D runs. The computations are pose_mobility.hpp and sphere_placement.hpp; this file
-// parses options and writes the files (report.hpp).
+// declares the options and writes the files (report.hpp).
 // Exit status: 0 when it ran (whatever it found), 2 on bad usage or input, 3 on an internal
 // error.
 #include <cmath>
@@ -40,56 +40,48 @@ struct Options {
   std::string model_file;
 };
 
-const char* kHelp =
-    "usage: normal_mobility [--out DIR] [--samples N] [--seed S] [--threads T] [--grid N]\n"
-    "                       [--slice T1,T4,T5,T6] [--tool L6] [--model FILE]\n"
-    "       normal_mobility --place-sphere [--candidates N] [--seed S] [--threads T] [--out DIR]\n"
-    "\n"
+const char* kDescription =
     "The force-loop mobility mu = (J_n N)(N^T A^-1 J_n^T) of the thesis' Euclidean (S J_c)^+\n"
     "DNL law (proofs/hybrid_control.md section 7) for a surface normal along the tool axis z_E\n"
     "(compliance frame c = E, the 3-D control coordinates), with the true inertia including the\n"
-    "rotor inertias: the fraction of N random in-limit poses (default 100000) with mu <= 0 and "
-    "its\n"
-    "95 % Wilson interval, and a map over (theta2, theta3) inside their limits on an N x N grid\n"
-    "(default 120) with theta1, theta4, theta5, theta6 fixed by --slice (degrees; default\n"
-    "45,154,17,-103, the slice through the contact pose of the reference sphere task, marked on\n"
-    "the figure). --tool L6 (default 0.1 m, the scenarios').\n"
-    "Writes into DIR (default reports/normal_mobility): normal_mobility.json (format\n"
-    "puma560-normal-mobility/1), normal_mobility.md, mobility_map.svg.\n"
-    "--place-sphere: instead, searches N candidate sphere placements (default 20000; centre on a\n"
-    "1 cm grid, radius 0.10-0.20 m, u0 and v0 in whole degrees; the path extent, durations and\n"
-    "the approach relative to the contact frame are the old reference sphere task's) for\n"
-    "the one whose contact path keeps mu >= 0.2 J_n A^-1 J_n^T and mu >= 1.0e-2 /kg at every\n"
-    "sample with the largest margin (the smaller of the two as multiples of their thresholds),\n"
-    "among those reachable inside the joint limits with sigma_min >= 0.04, limit margin >=\n"
-    "10 deg, |sin beta| >= sin 20 deg, the sphere clear of the base axis by 0.2 m; prints it with\n"
-    "its scenario task block and writes DIR/placement.json (puma560-sphere-placement/1).\n"
-    "--seed S (default 1), --threads T (default 2; the results do not depend on T).\n"
+    "rotor inertias: the fraction of random in-limit poses with mu <= 0 and its 95 % Wilson\n"
+    "interval, and a map over (theta2, theta3) inside their limits on a grid with theta1,\n"
+    "theta4, theta5, theta6 fixed by --slice (the default slice passes through the contact pose\n"
+    "of the reference sphere task, marked on the figure).\n"
+    "Writes into the output folder: normal_mobility.json (format puma560-normal-mobility/1),\n"
+    "normal_mobility.md, mobility_map.svg.\n"
+    "--place-sphere: instead, searches --candidates sphere placements (centre on a 1 cm grid,\n"
+    "radius 0.10-0.20 m, u0 and v0 in whole degrees; the path extent, durations and the\n"
+    "approach relative to the contact frame are the old reference sphere task's) for the one\n"
+    "whose contact path keeps mu >= 0.2 J_n A^-1 J_n^T and mu >= 1.0e-2 /kg at every sample\n"
+    "with the largest margin (the smaller of the two as multiples of their thresholds), among\n"
+    "those reachable inside the joint limits with sigma_min >= 0.04, limit margin >= 10 deg,\n"
+    "|sin beta| >= sin 20 deg, the sphere clear of the base axis by 0.2 m; prints it with its\n"
+    "scenario task block and writes placement.json (puma560-sphere-placement/1) into the\n"
+    "output folder.\n";
+
+const char* kFooter =
     "Exit status: 0 when it ran (whatever it found), 2 on bad usage or input, 3 on an internal\n"
     "error.\n";
 
-void parse_slice(const std::string& v, puma::normal_mobility::SliceOptions& s) {
-  std::stringstream in(v);
-  std::string item;
-  double a[4];
-  int k = 0;
-  while (std::getline(in, item, ',')) {
-    const std::optional<double> x = puma::analysis::parse_finite_number(item);
-    if (!x || k >= 4 || std::abs(*x) > 360) k = 5;
-    if (k >= 4) break;
-    a[k++] = *x;
-  }
-  if (k != 4)
-    throw InputError("--slice expects four angles in degrees T1,T4,T5,T6 within +-360, got '" +
-                     puma::printable(v) + "'");
-  s.theta1_rad = a[0] * kDegToRad;
-  s.theta4_rad = a[1] * kDegToRad;
-  s.theta5_rad = a[2] * kDegToRad;
-  s.theta6_rad = a[3] * kDegToRad;
+// Four angles in degrees, each within +-360.
+CLI::Validator four_angles_deg() {
+  return {[](std::string& v) -> std::string {
+            const std::vector<std::string> items = puma::analysis::split_list(v);
+            bool ok = items.size() == 4;
+            for (std::size_t k = 0; ok && k < 4; ++k) {
+              std::string item = items[k];
+              ok = puma::analysis::number_in({.lo = -360, .hi = 360})(item).empty();
+            }
+            if (ok) return "";
+            return "expects four angles in degrees T1,T4,T5,T6 within +-360, got '" +
+                   puma::printable(v) + "'";
+          },
+          ""};
 }
 
 Options parse_options(int argc, char** argv) {
-  using puma::analysis::parse_integer_in;
+  namespace pa = puma::analysis;
   Options o;
   // Default slice: through the contact pose of the reference sphere task
   // (scenarios/sphere_*.json, the IK of the contact point at t = 2 s, rounded to degrees).
@@ -99,40 +91,41 @@ Options parse_options(int argc, char** argv) {
   o.slice.theta6_rad = -103 * kDegToRad;
   o.slice.mark = Eigen::Vector2d(-82 * kDegToRad, 182 * kDegToRad);
   o.slice.mark_label = "reference sphere contact pose (-82, 182) deg";
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--out") {
-          o.out = value();
-        } else if (a == "--samples") {
-          o.study.samples = static_cast<int>(parse_integer_in(a, value(), 1, 100000000));
-        } else if (a == "--seed") {
-          o.study.seed = o.placement.seed = puma::analysis::parse_seed(value());
-        } else if (a == "--threads") {
-          o.study.threads = o.slice.threads = o.placement.threads =
-              static_cast<int>(parse_integer_in(a, value(), 1, 256));
-        } else if (a == "--grid") {
-          o.slice.grid = static_cast<int>(parse_integer_in(a, value(), 2, 2000));
-        } else if (a == "--slice") {
-          parse_slice(value(), o.slice);
-          o.slice.mark.reset();  // the reference contact pose is not on another slice
-        } else if (a == "--tool") {
-          const std::string v = value();
-          const std::optional<double> t = puma::analysis::parse_finite_number(v);
-          if (!t || *t < 0 || *t > 1)
-            throw InputError("--tool expects a length in [0, 1] m, got '" + puma::printable(v) +
-                             "'");
-          o.tool_length_m = *t;
-        } else if (a == "--model") {
-          o.model_file = value();
-        } else if (a == "--place-sphere") {
-          o.place_sphere = true;
-        } else if (a == "--candidates") {
-          o.placement.candidates = static_cast<int>(parse_integer_in(a, value(), 1, 10000000));
-        } else {
-          return false;
-        }
-        return true;
+  std::uint64_t seed = o.study.seed;
+  int threads = o.study.threads;
+  CLI::App app(kDescription, "normal_mobility");
+  pa::set_help(app, kFooter);
+  pa::add_out_option(app, o.out);
+  pa::add_samples_option(app, o.study.samples, 1, 100'000'000, "random in-limit poses");
+  pa::add_seed_option(app, seed);
+  pa::add_threads_option(app, threads, 256);
+  pa::add_integer_option(app, "--grid", o.slice.grid, 2, 2000, "N", "cells a side of the map");
+  pa::add_value_option(
+      app,
+      {.name = "--slice",
+       .placeholder = "T1,T4,T5,T6",
+       .help = "theta1, theta4, theta5, theta6 of the map",
+       .range = "degrees, each within +-360",
+       .default_text = "45,154,17,-103",
+       .check = four_angles_deg()},
+      [&o](const std::string& v) {
+        const std::vector<std::string> a = pa::split_list(v);
+        o.slice.theta1_rad = pa::to_number(a[0]) * kDegToRad;
+        o.slice.theta4_rad = pa::to_number(a[1]) * kDegToRad;
+        o.slice.theta5_rad = pa::to_number(a[2]) * kDegToRad;
+        o.slice.theta6_rad = pa::to_number(a[3]) * kDegToRad;
+        o.slice.mark.reset();  // the reference contact pose is not on another slice
       });
+  pa::add_number_option(app, "--tool", o.tool_length_m,
+                        {.lo = 0, .hi = 1, .what = "a length", .unit = "m"}, "L6",
+                        "the tool length l6 (the scenarios')");
+  pa::add_model_option(app, o.model_file);
+  app.add_flag("--place-sphere", o.place_sphere, "searches the sphere placement instead");
+  pa::add_integer_option(app, "--candidates", o.placement.candidates, 1, 10'000'000, "N",
+                         "sphere placements --place-sphere searches");
+  pa::parse(app, argc, argv);
+  o.study.seed = o.placement.seed = seed;
+  o.study.threads = o.slice.threads = o.placement.threads = threads;
   return o;
 }
 

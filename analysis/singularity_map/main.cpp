@@ -2,7 +2,7 @@
 // det J, builds the arrangement of the singular curves in the (theta2, theta3) joint-limit
 // box with CGAL, counts and labels the aspects, cross-checks them on a grid, checks
 // non-cuspidality, and exports the Cartesian images. Everything is in singularity_map.hpp;
-// this file parses options and writes the files (report.hpp).
+// this file declares the options and writes the files (report.hpp).
 // Exit status: 0 when it ran (whatever the verdicts), 2 on bad usage or input, 3 on an
 // internal error.
 #include <cstdint>
@@ -31,57 +31,42 @@ struct Options {
   std::string model_file;
 };
 
-const char* kHelp =
-    "usage: singularity_map [--out DIR] [--samples N] [--seed S] [--threads T] [--grid N]\n"
-    "                       [--tolerance RAD] [--model FILE]\n"
-    "\n"
+const char* kDescription =
     "Singular loci of the PUMA 560 in joint space (det J = a2 (d4 c3 - a3 s3)\n"
     "(d4 s23 + a2 c2 + a3 c23) s5): checks the closed form against the numeric determinant\n"
-    "at N random states; builds the CGAL arrangement of the shoulder and elbow curves in the\n"
-    "(theta2, theta3) joint-limit box (polylines within RAD of the curves, default 1e-7, and\n"
-    "a refinement study), counts its faces (the aspects), their areas and IK branch labels,\n"
-    "and cross-checks them by a flood fill of the factors' signs on an N x N grid (default\n"
-    "1000, 8 to 4000); checks that no pose has two IK solutions in one aspect (N random poses); "
-    "exports\n"
-    "the Cartesian images (shoulder cylinder, elbow spheres).\n"
-    "Writes into DIR (default reports/singularity_map): singularity_map.json (format\n"
-    "puma560-singularity-map/1), curves.csv, aspect_map.svg, cartesian_section.svg and\n"
-    "*.off meshes. --samples N (default 100000), --seed S (default 1), --threads T (default\n"
-    "2; the results do not depend on T). --model FILE replaces the embedded model data.\n"
+    "at random states; builds the CGAL arrangement of the shoulder and elbow curves in the\n"
+    "(theta2, theta3) joint-limit box (polylines within --tolerance of the curves, and a\n"
+    "refinement study), counts its faces (the aspects), their areas and IK branch labels, and\n"
+    "cross-checks them by a flood fill of the factors' signs on a grid; checks that no pose\n"
+    "has two IK solutions in one aspect (random poses); exports the Cartesian images\n"
+    "(shoulder cylinder, elbow spheres).\n"
+    "Writes into the output folder: singularity_map.json (format puma560-singularity-map/1),\n"
+    "curves.csv, aspect_map.svg, cartesian_section.svg and *.off meshes.\n";
+
+const char* kFooter =
     "Prints a summary on stdout and progress on stderr.\n"
     "Exit status: 0 when it ran (even when a check fails), 2 on bad usage or input, 3 on an\n"
     "internal error.\n";
 
 Options parse_options(int argc, char** argv) {
-  using puma::analysis::parse_integer_in;
+  namespace pa = puma::analysis;
   Options o;
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--out") {
-          o.out = value();
-        } else if (a == "--samples") {
-          o.map.samples = static_cast<int>(parse_integer_in(a, value(), 1, 100000000));
-        } else if (a == "--seed") {
-          o.map.seed = puma::analysis::parse_seed(value());
-        } else if (a == "--threads") {
-          o.map.threads = static_cast<int>(parse_integer_in(a, value(), 1, 256));
-        } else if (a == "--grid") {
-          // 4000^2 = 1.6e7 cells; 20000 took over 400 MB and minutes.
-          o.map.grid = static_cast<int>(parse_integer_in(a, value(), 8, 4000));
-        } else if (a == "--tolerance") {
-          const std::string v = value();
-          const std::optional<double> t = puma::analysis::parse_finite_number(v);
-          if (!t || !(*t >= 1e-12 && *t < 0.1))
-            throw InputError("--tolerance expects a number of radians in [1e-12, 0.1), got '" +
-                             puma::printable(v) + "'");
-          o.map.tolerance_rad = *t;
-        } else if (a == "--model") {
-          o.model_file = value();
-        } else {
-          return false;
-        }
-        return true;
-      });
+  CLI::App app(kDescription, "singularity_map");
+  pa::set_help(app, kFooter);
+  pa::add_out_option(app, o.out);
+  pa::add_samples_option(app, o.map.samples, 1, 100'000'000,
+                         "random states of the det J check and random poses of the "
+                         "non-cuspidality check");
+  pa::add_seed_option(app, o.map.seed);
+  pa::add_threads_option(app, o.map.threads, 256);
+  // 4000^2 = 1.6e7 cells; 20000 took over 400 MB and minutes.
+  pa::add_integer_option(app, "--grid", o.map.grid, 8, 4000, "N",
+                         "cells a side of the flood-fill grid that cross-checks the aspects");
+  pa::add_number_option(app, "--tolerance", o.map.tolerance_rad,
+                        {.lo = 1e-12, .hi = 0.1, .hi_open = true, .what = "a number of radians"},
+                        "RAD", "how far the arrangement's polylines may lie from the curves");
+  pa::add_model_option(app, o.model_file);
+  pa::parse(app, argc, argv);
   return o;
 }
 

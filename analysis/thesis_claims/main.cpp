@@ -57,59 +57,36 @@ struct Options {
   int threads = 2;
 };
 
-const char* kHelp =
-    "usage: thesis_claims [--scenarios DIR] [--variants DIR | --no-variants] [--out DIR]\n"
-    "                     [--threads N]\n"
-    "\n"
-    "Runs every scenario file (*.json) of the scenarios folder (default: scenarios/ of the data\n"
-    "folder, the installed share/puma560 or the source tree this binary was built from): the\n"
-    "reference runs; and the stress variants listed by the manifest variants.json of the\n"
-    "variants folder (--variants DIR, default <scenarios>/variants when it exists; format\n"
+const char* kDescription =
+    "Runs every scenario file (*.json) of the scenario folder: the reference runs; and the\n"
+    "stress variants listed by the manifest variants.json of the variants folder (format\n"
     "puma560-variants/1, every *.json of the folder listed, each the variant of one reference\n"
-    "run). Evaluates the thesis' Ch. 3 claims on the reference runs, then on the reference\n"
-    "set with each variant in place of its reference run, and checks that each variant\n"
-    "demonstrates the finding its manifest entry states. --no-variants runs no variant.\n"
+    "run). Evaluates the thesis' Ch. 3 claims on the reference runs, then on the reference set\n"
+    "with each variant in place of its reference run, and checks that each variant\n"
+    "demonstrates the finding its manifest entry states.\n"
     "Writes OUT/claims.json (format puma560-thesis-claims/2), OUT/claims.md,\n"
     "OUT/<scenario>/summary.json + trace.csv and OUT/variants/<variant>/summary.json +\n"
-    "trace.csv (default OUT: reports/thesis_claims, relative to the current folder).\n"
-    "--threads N (default 2) experiments run at once; the output does not depend on N.\n"
+    "trace.csv (OUT relative to the current folder); the output does not depend on --threads.\n";
+
+const char* kFooter =
     "Prints the claims table (reference and stress-variant columns) on stdout and one\n"
     "progress line per finished experiment on stderr.\n"
     "Exit status: 0 when it ran (even when claims do not hold or a variant does not\n"
     "demonstrate its finding), 2 on bad usage or bad input, 3 on an internal error.\n";
 
 Options parse_options(int argc, char** argv) {
+  namespace pa = puma::analysis;
   Options o;
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--scenarios") {
-          o.scenarios = value();
-        } else if (a == "--variants") {
-          o.variants = value();
-          if (o.variants.empty()) throw InputError("--variants expects a folder");
-        } else if (a == "--no-variants") {
-          o.no_variants = true;
-        } else if (a == "--out") {
-          o.out = value();
-        } else if (a == "--threads") {
-          const std::string v = value();
-          std::size_t used = 0;
-          int n = 0;
-          try {
-            n = std::stoi(v, &used);
-          } catch (const std::exception&) {
-            used = 0;
-          }
-          if (used != v.size() || n < 1)
-            throw InputError("--threads expects a positive integer, got '" + v + "'");
-          o.threads = n;
-        } else {
-          return false;
-        }
-        return true;
-      });
-  if (o.no_variants && !o.variants.empty())
-    throw InputError("--variants and --no-variants exclude each other");
+  CLI::App app(kDescription, "thesis_claims");
+  pa::set_help(app, kFooter);
+  pa::add_scenarios_option(app, o.scenarios);
+  CLI::Option* variants =
+      pa::add_path_option(app, "--variants", o.variants, "DIR",
+                          "the variants folder (default <scenarios>/variants when it exists)");
+  app.add_flag("--no-variants", o.no_variants, "runs no variant")->excludes(variants);
+  pa::add_out_option(app, o.out);
+  pa::add_threads_option(app, o.threads, 256);
+  pa::parse(app, argc, argv);
   return o;
 }
 

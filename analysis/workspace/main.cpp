@@ -1,5 +1,5 @@
 // workspace: the reachable workspace of the PUMA 560 under its joint limits (issue 6).
-// A thin main over workspace.hpp: parses options, runs the analysis, writes into --out
+// A thin main over workspace.hpp: declares the options, runs the analysis, writes into --out
 //   workspace.json (format puma560-workspace/1), convergence.csv,
 //   wrist_centre_{alpha,hull}.{off,ply}, tool_{alpha,hull}.{off,ply},
 //   wrist_centre_free_arm_alpha.off, section_<name>.svg, sigma_min_arm_plane.{svg,png},
@@ -35,40 +35,21 @@ namespace {
 using puma::analysis::InputError;
 using puma::analysis::write_file;
 
-const char* kHelp =
-    "usage: workspace [--samples N] [--levels L] [--seed S] [--threads T] [--out DIR]\n"
-    "                 [--tool L6] [--alpha3 R] [--alpha2 R] [--heights Z1,Z2,...]\n"
-    "                 [--orientations K] [--dexterity-positions M] [--map-cell C]\n"
-    "                 [--reference-intervals I] [--no-meshes] [--model FILE]\n"
-    "\n"
+const char* kDescription =
     "Samples the reachable wrist-centre and tool positions of the PUMA 560 under its joint\n"
     "limits and reports: alpha-shape and convex-hull volumes (CGAL) at N, 4N, ..., N 4^(L-1)\n"
-    "samples with their relative change (default N 10000, L 3; N 4^(L-1) at most 1e7);\n"
+    "samples (N --samples, L --levels; N 4^(L-1) at most 1e7) with their relative change;\n"
     "areas of the arm-plane section (theta1 = 0) with joints 2, 3 free (against the analytic\n"
-    "annulus) and under the limits, and of horizontal sections z0 = Z (default -0.4,0,0.4 m,\n"
-    "at most 100 heights) against quadrature references;\n"
-    "the dexterous fraction (all of K random orientations reachable, default K 64, at M\n"
-    "sampled positions, default 2000; K M at most 1e8) and sigma_min of the Jacobian, with\n"
-    "maps on the arm plane (cells of C m, default 0.02). --tool L6 (default 0.1 m) sets the tool "
-    "of the tool\n"
-    "positions and the dexterity test; --alpha3 / --alpha2 the alpha radii (defaults 0.1 and\n"
-    "0.05 m). Writes workspace.json (format puma560-workspace/1), convergence.csv, OFF/PLY\n"
-    "meshes and SVG/PNG plots into DIR (default reports/workspace); the files do not depend on\n"
-    "--threads (default 2). Deterministic for a given --seed (default 1).\n"
-    "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
+    "annulus) and under the limits, and of horizontal sections z0 = Z (--heights) against\n"
+    "quadrature references; the dexterous fraction (all of K random orientations reachable, K\n"
+    "--orientations, at M sampled positions, M --dexterity-positions; K M at most 1e8) and\n"
+    "sigma_min of the Jacobian, with maps on the arm plane (cells of --map-cell).\n"
+    "Writes workspace.json (format puma560-workspace/1), convergence.csv, OFF/PLY meshes and\n"
+    "SVG/PNG plots into the output folder; the files do not depend on --threads and are\n"
+    "deterministic for a given --seed.\n";
 
-template <class T>
-T parse_number(const std::string& option, const std::string& v) {
-  std::istringstream in(v);
-  T x{};
-  in >> x;
-  if (v.empty() || !in || !in.eof() || (std::is_unsigned_v<T> && v.find('-') != std::string::npos))
-    throw InputError(option + " expects a number, got '" + puma::printable(v) + "'");
-  if constexpr (std::is_floating_point_v<T>)
-    if (!std::isfinite(x))
-      throw InputError(option + " expects a finite number, got '" + puma::printable(v) + "'");
-  return x;
-}
+const char* kFooter =
+    "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
 struct Cli {
   puma::workspace::Options options;
@@ -76,48 +57,41 @@ struct Cli {
   std::string model_file;
 };
 
+// The ranges are puma::workspace::validate's, which checks the products of counts after.
 Cli parse(int argc, char** argv) {
+  namespace pa = puma::analysis;
   Cli c;
   puma::workspace::Options& o = c.options;
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--samples") {
-          o.samples = parse_number<std::size_t>(a, value());
-        } else if (a == "--levels") {
-          o.levels = parse_number<int>(a, value());
-        } else if (a == "--seed") {
-          o.seed = parse_number<std::uint64_t>(a, value());
-        } else if (a == "--threads") {
-          o.threads = parse_number<int>(a, value());
-        } else if (a == "--out") {
-          c.out = value();
-        } else if (a == "--tool") {
-          o.tool_length_m = parse_number<double>(a, value());
-        } else if (a == "--alpha3") {
-          o.alpha_3d_m = parse_number<double>(a, value());
-        } else if (a == "--alpha2") {
-          o.alpha_2d_m = parse_number<double>(a, value());
-        } else if (a == "--heights") {
-          o.heights_m.clear();
-          for (const std::string& item : puma::analysis::parse_list(a, value(), 100))
-            o.heights_m.push_back(parse_number<double>(a, item));
-        } else if (a == "--orientations") {
-          o.orientations = parse_number<int>(a, value());
-        } else if (a == "--dexterity-positions") {
-          o.dexterity_positions = parse_number<std::size_t>(a, value());
-        } else if (a == "--map-cell") {
-          o.map_cell_m = parse_number<double>(a, value());
-        } else if (a == "--reference-intervals") {
-          o.reference_intervals = parse_number<int>(a, value());
-        } else if (a == "--no-meshes") {
-          o.meshes = false;
-        } else if (a == "--model") {
-          c.model_file = value();
-        } else {
-          return false;
-        }
-        return true;
-      });
+  CLI::App app(kDescription, "workspace");
+  pa::set_help(app, kFooter);
+  pa::add_samples_option(app, o.samples, 100, 100'000'000, "samples of the first level, N");
+  pa::add_integer_option(app, "--levels", o.levels, 1, 8, "L", "levels of the convergence study");
+  pa::add_seed_option(app, o.seed);
+  pa::add_threads_option(app, o.threads, 256);
+  pa::add_out_option(app, c.out);
+  pa::add_number_option(app, "--tool", o.tool_length_m,
+                        {.lo = 0, .hi = 1, .what = "a length", .unit = "m"}, "L6",
+                        "the tool of the tool positions and the dexterity test");
+  pa::add_number_option(app, "--alpha3", o.alpha_3d_m,
+                        {.lo = 0, .hi = 1, .lo_open = true, .unit = "m"}, "R",
+                        "the alpha radius of the 3-D shapes");
+  pa::add_number_option(app, "--alpha2", o.alpha_2d_m,
+                        {.lo = 0, .hi = 1, .lo_open = true, .unit = "m"}, "R",
+                        "the alpha radius of the sections");
+  pa::add_number_list_option(app, "--heights", o.heights_m, 100, {.lo = -2, .hi = 2, .unit = "m"},
+                             "Z1,Z2,...", "the heights z0 of the horizontal sections");
+  pa::add_integer_option(app, "--orientations", o.orientations, 1, 100000, "K",
+                         "random orientations of the dexterity test");
+  pa::add_integer_option(app, "--dexterity-positions", o.dexterity_positions, 1, 10'000'000, "M",
+                         "sampled positions of the dexterity test");
+  pa::add_number_option(app, "--map-cell", o.map_cell_m, {.lo = 0.002, .hi = 0.5, .unit = "m"}, "C",
+                        "the cell of the arm-plane maps");
+  pa::add_integer_option(app, "--reference-intervals", o.reference_intervals, 16, 10'000'000, "I",
+                         "intervals of the reference quadratures");
+  app.add_flag_callback(
+      "--no-meshes", [&o] { o.meshes = false; }, "writes no OFF/PLY mesh");
+  pa::add_model_option(app, c.model_file);
+  pa::parse(app, argc, argv);
   try {
     puma::workspace::validate(o);
   } catch (const std::invalid_argument& e) {

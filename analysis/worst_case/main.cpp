@@ -1,7 +1,7 @@
 // worst_case: how wrong can the controller's model be before the thesis' gains stop being
 // enough? The worst model-error residual of (3.25) (DNL) and of its passive analogue
 // (3.48)-(3.49) over parameter boxes and states, the gains (3.27) then requires, Ipopt's
-// confirmation and a simulation cross-check (study.hpp). This file parses the options, runs
+// confirmation and a simulation cross-check (study.hpp). This file declares the options, runs
 // the study, prints the summary and writes OUT/worst_case.json and OUT/worst_case.md.
 // Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an
 // internal error.
@@ -24,98 +24,79 @@ namespace {
 
 using puma::analysis::InputError;
 
-const char* kHelp =
-    "usage: worst_case [--out DIR] [--threads T] [--seed S] [--quick] [--scenarios DIR]\n"
-    "                  [--box-percents P1,P2,...] [--min-inertia-ratio A] [--sample-period DT]\n"
-    "                  [--rate-factor F] [--box-evaluations N] [--isres-evaluations N]\n"
-    "                  [--polish-evaluations N] [--refine K] [--tasks planar,sphere]\n"
-    "                  [--simulation-log-interval DT] [--no-simulation] [--no-ipopt] [--quiet]\n"
-    "\n"
+const char* kDescription =
     "Worst case of the model-error residual f of (3.25) (DNL) and of its passive analogue\n"
-    "over relative errors |delta_k| <= x of every nonzero inertial parameter (default x = 10,\n"
-    "50, 100 %; at most 20 values, none twice), subject to the estimate's inertia keeping at\n"
-    "least A (default 0.1) of the true one in its weakest direction, on the thesis\n"
-    "trajectories (scenarios/*_case1.json, sampled every DT s, default 0.01) and in the\n"
-    "joint-limit box with |qd|, |qdd| <= F x the trajectories' maxima (default F = 1; N\n"
-    "DIRECT-L evaluations, default 150; 0 skips the box). Global stage NLopt ISRES, local\n"
-    "SLSQP, confirmation Ipopt with its KKT residual; the gain (3.27) needs for 1 mm / 0.1 deg;\n"
-    "a simulation of each worst case (free phase) against the predicted bound, its sups taken\n"
-    "every --simulation-log-interval DT s (default 0.001, in [1e-4, 0.1]).\n"
-    "--tasks: planar and/or sphere, each at most once.\n"
-    "--quick: 50 % only, the planar task, tiny budgets (the smoke test).\n"
+    "over relative errors |delta_k| <= x of every nonzero inertial parameter (x: each of\n"
+    "--box-percents), subject to the estimate's inertia keeping at least --min-inertia-ratio of\n"
+    "the true one in its weakest direction, on the thesis trajectories\n"
+    "(scenarios/*_case1.json, sampled every --sample-period) and in the joint-limit box with\n"
+    "|qd|, |qdd| <= --rate-factor x the trajectories' maxima (--box-evaluations DIRECT-L\n"
+    "evaluations; 0 skips the box). Global stage NLopt ISRES, local SLSQP, confirmation Ipopt\n"
+    "with its KKT residual; the gain (3.27) needs for 1 mm / 0.1 deg; a simulation of each\n"
+    "worst case (free phase) against the predicted bound.\n"
     "Writes OUT/worst_case.json (format puma560-worst-case/1; byte-identical for any\n"
-    "--threads) and OUT/worst_case.md; default OUT reports/worst_case. Summary on stdout,\n"
-    "progress on stderr.\n"
+    "--threads) and OUT/worst_case.md.\n";
+
+const char* kFooter =
+    "Summary on stdout, progress on stderr.\n"
     "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
 
-double parse_number(const std::string& option, const std::string& v, double lo, double hi) {
-  const std::optional<double> x = puma::analysis::parse_finite_number(v);
-  if (!x || *x < lo || *x > hi)
-    throw InputError(option + " expects a number in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + puma::printable(v) + "'");
-  return *x;
+// 50 and 5e1 are one box: a list of percents whose numbers differ ("--box-percents: 5e1
+// given twice").
+CLI::Validator distinct_numbers() {
+  return {[](std::string& v) -> std::string {
+            const std::vector<std::string> items = puma::analysis::split_list(v);
+            for (std::size_t i = 0; i < items.size(); ++i)
+              for (std::size_t j = 0; j < i; ++j)
+                if (puma::analysis::to_number(items[j]) == puma::analysis::to_number(items[i]))
+                  return ": " + puma::printable(items[i]) + " given twice";
+            return "";
+          },
+          ""};
 }
 
 int run(int argc, char** argv) {
+  namespace pa = puma::analysis;
   puma::worst_case::StudyOptions o;
   o.scenario_dir = (puma::data_directory() / "scenarios").string();
   fs::path out = "reports/worst_case";
   bool quiet = false, quick = false;
-  puma::analysis::parse_arguments(
-      argc, argv, kHelp, [&](const std::string& a, const puma::analysis::OptionValue& value) {
-        if (a == "--out")
-          out = value();
-        else if (a == "--threads")
-          o.threads = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 1024));
-        else if (a == "--seed")
-          o.seed = puma::analysis::parse_seed(value());
-        else if (a == "--quick")
-          quick = true;
-        else if (a == "--scenarios")
-          o.scenario_dir = value();
-        else if (a == "--box-percents") {
-          o.box_percents.clear();
-          for (const std::string& p : puma::analysis::parse_list(a, value(), 20)) {
-            const double x = parse_number(a, p, 1e-6, 1000);
-            for (const double seen : o.box_percents)
-              if (seen == x) throw InputError("--box-percents: " + p + " given twice");
-            o.box_percents.push_back(x);
-          }
-        } else if (a == "--min-inertia-ratio")
-          o.min_inertia_ratio = parse_number(a, value(), 1e-6, 0.999);
-        else if (a == "--sample-period")
-          o.sample_period_s = parse_number(a, value(), 1e-4, 10);
-        else if (a == "--rate-factor")
-          o.rate_factor = parse_number(a, value(), 0, 100);
-        else if (a == "--box-evaluations")
-          o.box_evaluations =
-              static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
-        else if (a == "--isres-evaluations")
-          o.isres_evaluations =
-              static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
-        else if (a == "--polish-evaluations")
-          o.polish_evaluations =
-              static_cast<int>(puma::analysis::parse_integer_in(a, value(), 0, 10000000));
-        else if (a == "--refine")
-          o.refine = static_cast<int>(puma::analysis::parse_integer_in(a, value(), 1, 100000));
-        else if (a == "--tasks") {
-          o.tasks = puma::analysis::parse_list(a, value(), 2);
-          for (const std::string& t : o.tasks)
-            if (t != "planar" && t != "sphere")
-              throw InputError("--tasks expects planar and/or sphere, got '" + puma::printable(t) +
-                               "'");
-        } else if (a == "--simulation-log-interval")
-          o.simulation_log_interval_s = parse_number(a, value(), 1e-4, 0.1);
-        else if (a == "--no-simulation")
-          o.simulate = false;
-        else if (a == "--no-ipopt")
-          o.ipopt = false;
-        else if (a == "--quiet")
-          quiet = true;
-        else
-          return false;
-        return true;
-      });
+  CLI::App app(kDescription, "worst_case");
+  pa::set_help(app, kFooter);
+  pa::add_out_option(app, out);
+  pa::add_threads_option(app, o.threads, 1024);
+  pa::add_seed_option(app, o.seed);
+  app.add_flag("--quick", quick, "50 % only, the planar task, tiny budgets (the smoke test)");
+  pa::add_scenarios_option(app, o.scenario_dir);
+  pa::add_number_list_option(app, "--box-percents", o.box_percents, 20, {.lo = 1e-6, .hi = 1000},
+                             "P1,P2,...", "the error bounds x (%)")
+      ->check(distinct_numbers());
+  pa::add_number_option(app, "--min-inertia-ratio", o.min_inertia_ratio, {.lo = 1e-6, .hi = 0.999},
+                        "A", "the least fraction of the true inertia the estimate keeps");
+  pa::add_number_option(app, "--sample-period", o.sample_period_s,
+                        {.lo = 1e-4, .hi = 10, .unit = "s"}, "DT",
+                        "the sampling period of the trajectories");
+  pa::add_number_option(app, "--rate-factor", o.rate_factor, {.lo = 0, .hi = 100}, "F",
+                        "the box's rate bounds over the trajectories' maxima");
+  pa::add_integer_option(app, "--box-evaluations", o.box_evaluations, 0, 10'000'000, "N",
+                         "DIRECT-L evaluations a box problem (0: no box)");
+  pa::add_integer_option(app, "--isres-evaluations", o.isres_evaluations, 0, 10'000'000, "N",
+                         "ISRES evaluations a problem");
+  pa::add_integer_option(app, "--polish-evaluations", o.polish_evaluations, 0, 10'000'000, "N",
+                         "SLSQP evaluations a problem");
+  pa::add_integer_option(app, "--refine", o.refine, 1, 100000, "K",
+                         "trajectory samples given the full search");
+  pa::add_word_list_option(app, "--tasks", o.tasks, {"planar", "sphere"}, "planar,sphere",
+                           "the tasks");
+  pa::add_number_option(app, "--simulation-log-interval", o.simulation_log_interval_s,
+                        {.lo = 1e-4, .hi = 0.1, .unit = "s"}, "DT",
+                        "the samples the cross-check's sups are taken at");
+  app.add_flag_callback(
+      "--no-simulation", [&o] { o.simulate = false; }, "no simulation cross-check");
+  app.add_flag_callback(
+      "--no-ipopt", [&o] { o.ipopt = false; }, "no Ipopt confirmation");
+  pa::add_quiet_option(app, quiet);
+  pa::parse(app, argc, argv);
   if (quick) {
     o.box_percents = {50};
     o.tasks = {"planar"};

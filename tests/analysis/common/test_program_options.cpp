@@ -1,0 +1,218 @@
+// analysis/common/program_options.hpp: the shared options of the analysis programs on CLI11.
+// Each refusal is checked word for word, as README.md ("Bad input") and the programs' tests
+// quote them; a CLI11 upgrade that rewords its errors fails here first.
+#include "program_options.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace pa = puma::analysis;
+
+// The message parse() refuses `args` with; "" when it accepts them, "HELP" after --help.
+std::string refusal(CLI::App& app, std::vector<std::string> args) {
+  args.insert(args.begin(), "prog");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  try {
+    pa::parse(app, static_cast<int>(argv.size()), argv.data());
+  } catch (const pa::InputError& e) {
+    return e.what();
+  } catch (const pa::HelpShown&) {
+    return "HELP";
+  }
+  return "";
+}
+
+// A program with one option of each kind.
+struct Program {
+  CLI::App app{"Does things.", "prog"};
+  std::filesystem::path out = "reports/prog";
+  int samples = 5;
+  std::uint64_t seed = 1;
+  double tool_m = 0.1;
+  std::string model;
+  std::string tasks = "planar,sphere";
+  bool quiet = false;
+  Program() {
+    pa::set_help(app, "Exit status: 0 when it ran.\n");
+    pa::add_out_option(app, out);
+    pa::add_samples_option(app, samples, 1, 100, "random states");
+    pa::add_seed_option(app, seed);
+    pa::add_number_option(app, "--tool", tool_m,
+                          {.lo = 0, .hi = 5, .what = "a tool length", .unit = "m"}, "L6",
+                          "the tool length");
+    pa::add_model_option(app, model);
+    pa::add_value_option(app,
+                         {.name = "--tasks",
+                          .placeholder = "LIST",
+                          .help = "the tasks",
+                          .check = pa::list_of(2, pa::one_of({"planar", "sphere"}))},
+                         [this](const std::string& v) { tasks = v; });
+    pa::add_quiet_option(app, quiet);
+  }
+};
+
+TEST(ProgramOptions, AcceptedValuesAreStoredAsDecimalNumbers) {
+  Program p;
+  EXPECT_EQ(refusal(p.app, {"--samples", "010", "--seed", "18446744073709551615", "--tool", "0.3",
+                            "--out", "x", "--quiet"}),
+            "");
+  EXPECT_EQ(p.samples, 10);  // not octal 8 (CLI11's own conversion reads base 0)
+  EXPECT_EQ(p.seed, UINT64_MAX);
+  EXPECT_EQ(p.tool_m, std::stod("0.3"));  // exactly std::stod's double, not a long double's
+  EXPECT_EQ(p.out, "x");
+  EXPECT_TRUE(p.quiet);
+}
+
+TEST(ProgramOptions, DefaultsStayWhenAnOptionIsNotGiven) {
+  Program p;
+  EXPECT_EQ(refusal(p.app, {}), "");
+  EXPECT_EQ(p.samples, 5);
+  EXPECT_EQ(p.out, "reports/prog");
+  EXPECT_FALSE(p.quiet);
+}
+
+TEST(ProgramOptions, AValueOutOfRangeIsRefusedNamingTheOptionAndTheRange) {
+  for (const char* bad : {"0", "101", "many", "12x", "0x10", "1e2", " "}) {
+    Program p;
+    EXPECT_EQ(refusal(p.app, {"--samples", bad}),
+              std::string("--samples expects an integer in [1, 100], got '") + bad + "'");
+  }
+  for (const char* bad : {"1e300", "-0.1", "5.001", "nan", "inf", "x"}) {
+    Program p;
+    EXPECT_EQ(refusal(p.app, {"--tool", bad}),
+              std::string("--tool expects a tool length in [0, 5] m, got '") + bad + "'");
+  }
+  Program p;
+  EXPECT_EQ(refusal(p.app, {"--seed", "-4"}), "--seed expects a non-negative integer, got '-4'");
+}
+
+TEST(ProgramOptions, AnOptionGivenTwiceIsRefused) {
+  Program a;
+  EXPECT_EQ(refusal(a.app, {"--out", "x", "--out", "x"}), "option --out given more than once");
+  Program b;
+  EXPECT_EQ(refusal(b.app, {"--quiet", "--quiet"}), "option --quiet given more than once");
+  Program c;
+  EXPECT_EQ(refusal(c.app, {"--samples", "3", "--samples", "4"}),
+            "option --samples given more than once");
+}
+
+TEST(ProgramOptions, AnOptionDeclaredRepeatableMayBeGivenTwice) {
+  CLI::App app{"", "prog"};
+  pa::set_help(app, "");
+  std::vector<std::string> labels;
+  app.add_option("--label", labels, "a label")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  EXPECT_EQ(refusal(app, {"--label", "a", "--label", "b"}), "");
+  EXPECT_EQ(labels, (std::vector<std::string>{"a", "b"}));
+}
+
+TEST(ProgramOptions, AMissingOrEmptyValueIsRefusedNamingTheOption) {
+  Program a;
+  EXPECT_EQ(refusal(a.app, {"--samples"}), "option --samples needs a value N");
+  Program b;
+  EXPECT_EQ(refusal(b.app, {"--out", ""}), "option --out needs a value DIR, got an empty one");
+  Program c;
+  EXPECT_EQ(refusal(c.app, {"--samples", ""}),
+            "option --samples needs a value N, got an empty one");
+  Program d;
+  EXPECT_EQ(refusal(d.app, {"--quiet=yes"}), "option --quiet takes no value");
+}
+
+TEST(ProgramOptions, AnUnknownOrStrayArgumentIsRefusedNamingIt) {
+  Program a;
+  EXPECT_EQ(refusal(a.app, {"--frobnicate"}), "unknown argument '--frobnicate' (see --help)");
+  Program b;
+  EXPECT_EQ(refusal(b.app, {"--out", "x", "stray", "--frobnicate"}),
+            "unknown argument 'stray' (see --help)");
+  Program c;
+  EXPECT_EQ(refusal(c.app, {"--no\x1b[2J\nsuch"}),
+            "unknown argument '--no\\x1b[2J\\x0asuch' (see --help)");
+  Program d;
+  EXPECT_EQ(refusal(d.app, {"-x"}), "unknown argument '-x' (see --help)");
+  Program e;
+  EXPECT_EQ(refusal(e.app, {"--"}), "unknown argument '--' (see --help)");
+  Program f;
+  EXPECT_EQ(refusal(f.app, {"--out", "x", "--", "--samples", "3"}),
+            "unknown argument '--' (see --help)");
+}
+
+TEST(ProgramOptions, HelpAsTheValueOfAnOptionIsThatValue) {
+  Program a;
+  EXPECT_EQ(refusal(a.app, {"--out", "-h"}), "");
+  EXPECT_EQ(a.out, "-h");
+  Program b;
+  EXPECT_EQ(refusal(b.app, {"--samples", "--help"}),
+            "--samples expects an integer in [1, 100], got '--help'");
+}
+
+TEST(ProgramOptions, AListRefusesEmptyRepeatedSurplusAndUnknownItems) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"planar,", "--tasks: an empty item in 'planar,'"},
+      {",planar", "--tasks: an empty item in ',planar'"},
+      {"planar,planar", "--tasks: 'planar' given twice"},
+      {"planar,sphere,circle", "--tasks: at most 2 items, got 3"},
+      {"circle", "--tasks expects planar or sphere, got 'circle'"},
+  };
+  for (const auto& [value, message] : cases) {
+    Program p;
+    EXPECT_EQ(refusal(p.app, {"--tasks", value}), message) << value;
+  }
+  Program p;
+  EXPECT_EQ(refusal(p.app, {"--tasks", "sphere"}), "");
+  EXPECT_EQ(pa::split_list(p.tasks), (std::vector<std::string>{"sphere"}));
+  EXPECT_EQ(pa::split_list("a,b,c"), (std::vector<std::string>{"a", "b", "c"}));
+}
+
+TEST(ProgramOptions, ExcludedOptionsAreRefusedTogether) {
+  CLI::App app{"", "prog"};
+  pa::set_help(app, "");
+  std::string variants;
+  bool none = false;
+  CLI::Option* v = pa::add_path_option(app, "--variants", variants, "DIR", "variants");
+  app.add_flag("--no-variants", none, "none")->excludes(v);
+  EXPECT_EQ(refusal(app, {"--variants", "x", "--no-variants"}),
+            "--variants and --no-variants exclude each other");
+}
+
+TEST(ProgramOptions, HelpNamesEveryOptionWithItsPlaceholderRangeAndDefault) {
+  Program p;
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(refusal(p.app, {"--help"}), "HELP");
+  const std::string help = testing::internal::GetCapturedStdout();
+  for (const char* part :
+       {"Does things.\n", "usage: prog [OPTIONS]", "--out DIR", "(default reports/prog)",
+        "--samples N", "random states (in [1, 100], default 5)", "--seed S", "--tool L6",
+        "the tool length (in [0, 5] m, default 0.1)", "--model FILE", "--quiet", "-h,--help",
+        "Exit status: 0 when it ran.\n", "Every data file read"})
+    EXPECT_NE(help.find(part), std::string::npos) << part << "\n" << help;
+  EXPECT_EQ(help.find("--model FILE="), std::string::npos) << help;  // no empty default
+  std::size_t begin = 0;
+  for (std::size_t end; (end = help.find('\n', begin)) != std::string::npos; begin = end + 1)
+    EXPECT_LE(end - begin, 100u) << help.substr(begin, end - begin);
+}
+
+TEST(ProgramOptions, RangesAreStatedWithTheirOpenEndsAndTheFewestDigits) {
+  EXPECT_EQ(pa::range_text({.lo = 1e-3, .hi = 1000, .unit = "s"}), "[0.001, 1000] s");
+  EXPECT_EQ(pa::range_text({.lo = -0.4, .hi = 1e-4}), "[-0.4, 0.0001]");
+  EXPECT_EQ(pa::range_text({.lo = 1e-7, .hi = 123456789}), "[1e-07, 123456789]");
+  EXPECT_EQ(pa::range_text({.lo = 0.1 + 0.2, .hi = 1}), "[0.30000000000000004, 1]");
+  EXPECT_EQ(pa::range_text({.lo = 1e-12, .hi = 0.1, .hi_open = true, .unit = "rad"}),
+            "[1e-12, 0.1) rad");
+  EXPECT_EQ(pa::range_text({.lo = 0, .lo_open = true}), "greater than 0");
+  std::string v = "0.1";
+  EXPECT_NE(pa::number_in({.lo = 1e-12, .hi = 0.1, .hi_open = true})(v), "");
+  v = "0";
+  EXPECT_EQ(pa::number_in({.lo = 0, .lo_open = true})(v),
+            "expects a number greater than 0, got '0'");
+  v = "1e-300";
+  EXPECT_EQ(pa::number_in({.lo = 0, .lo_open = true})(v), "");
+}
+
+}  // namespace
