@@ -224,7 +224,8 @@ InputError usage_error(const CLI::App& app, const CLI::ParseError& e) {
                         " takes no value");
     const std::vector<const CLI::Option*> named = options_named_in(app, what, ": ");
     for (const CLI::Option* opt : named)
-      if (static_cast<int>(opt->count()) > std::max(1, opt->get_items_expected_max()))
+      if (opt->get_multi_option_policy() == CLI::MultiOptionPolicy::Throw &&
+          static_cast<int>(opt->count()) > std::max(1, opt->get_items_expected_max()))
         return InputError("option " + opt->get_name() + " given more than once");
     if (!named.empty()) return InputError(needs_value(*named.front()));
   }

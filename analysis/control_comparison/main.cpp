@@ -52,12 +52,13 @@ int main(int argc, char** argv) {
     add_scenarios_option(app, s.scenarios_dir);
     add_out_option(app, out);
     add_threads_option(app, threads, 256);
-    app.add_flag("--quick", s.quick,
-                 "every run ends 0.6 s after the planned contact (RK4 step 0.2 ms) (smoke test)");
+    app.add_flag(
+        "--quick", s.quick,
+        "every run ends 0.6 s after the planned contact, RK4 step 0.2 ms (the smoke test)");
     add_value_option(app,
                      {.name = "--tasks",
                       .placeholder = "planar,sphere",
-                      .help = "the tasks (planar runs first)",
+                      .help = "the tasks, planar run first",
                       .range = "each of planar, sphere at most once",
                       .default_text = "planar,sphere",
                       .check = list_of(2, one_of({"planar", "sphere"}))},

@@ -65,7 +65,7 @@ Options parse_options(int argc, char** argv) {
   pa::add_seed_option(app, o.sweep.seed);
   pa::add_threads_option(app, o.threads, 1024);
   pa::add_integer_option(app, "--numeric-samples", o.sweep.numeric_samples, 0, 1'000'000, "M",
-                         "poses the numeric solver also solves (0: none)");
+                         "poses the numeric solver also solves, 0 for none");
   pa::add_integer_option(app, "--numeric-starts", o.sweep.numeric.starts, 1, 100000, "K",
                          "starts of the numeric solver a pose");
   // The model file's range of a tool length (a tool of 1e300 m made every residual overflow

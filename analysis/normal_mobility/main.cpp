@@ -118,7 +118,7 @@ Options parse_options(int argc, char** argv) {
       });
   pa::add_number_option(app, "--tool", o.tool_length_m,
                         {.lo = 0, .hi = 1, .what = "a length", .unit = "m"}, "L6",
-                        "the tool length l6 (the scenarios')");
+                        "the tool length l6, the scenarios'");
   pa::add_model_option(app, o.model_file);
   app.add_flag("--place-sphere", o.place_sphere, "searches the sphere placement instead");
   pa::add_integer_option(app, "--candidates", o.placement.candidates, 1, 10'000'000, "N",

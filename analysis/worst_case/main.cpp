@@ -79,7 +79,7 @@ int run(int argc, char** argv) {
   pa::add_number_option(app, "--rate-factor", o.rate_factor, {.lo = 0, .hi = 100}, "F",
                         "the box's rate bounds over the trajectories' maxima");
   pa::add_integer_option(app, "--box-evaluations", o.box_evaluations, 0, 10'000'000, "N",
-                         "DIRECT-L evaluations a box problem (0: no box)");
+                         "DIRECT-L evaluations a box problem, 0 for no box");
   pa::add_integer_option(app, "--isres-evaluations", o.isres_evaluations, 0, 10'000'000, "N",
                          "ISRES evaluations a problem");
   pa::add_integer_option(app, "--polish-evaluations", o.polish_evaluations, 0, 10'000'000, "N",

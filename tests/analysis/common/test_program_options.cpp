@@ -113,6 +113,22 @@ TEST(ProgramOptions, AnOptionDeclaredRepeatableMayBeGivenTwice) {
   EXPECT_EQ(labels, (std::vector<std::string>{"a", "b"}));
 }
 
+TEST(ProgramOptions, ARepeatableOptionOfTwoValuesNeedsBothEachTime) {
+  CLI::App app{"", "prog"};
+  pa::set_help(app, "");
+  std::vector<std::pair<std::string, std::string>> variants;
+  app.add_option("--variant", variants, "a folder and its label")
+      ->type_name("DIR LABEL")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  EXPECT_EQ(refusal(app, {"--variant", "a", "label a", "--variant", "b"}),
+            "option --variant needs 2 values DIR LABEL");
+  variants.clear();
+  EXPECT_EQ(refusal(app, {"--variant", "a", "-h", "--variant", "b", "label b"}), "");
+  EXPECT_EQ(variants,
+            (std::vector<std::pair<std::string, std::string>>{{"a", "-h"}, {"b", "label b"}}));
+}
+
 TEST(ProgramOptions, AMissingOrEmptyValueIsRefusedNamingTheOption) {
   Program a;
   EXPECT_EQ(refusal(a.app, {"--samples"}), "option --samples needs a value N");
