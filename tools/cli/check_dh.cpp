@@ -26,6 +26,34 @@ namespace puma::cli {
 
 namespace {
 
+// What `puma --help` and `puma check-dh --help` say of the command besides its options.
+constexpr CommandHelp kHelp{
+    .summary = "guard: a model data file against the published DH table and parameters",
+    .description =
+        R"(Checks a model data file (default: the embedded lib/puma560/model/puma560_akb.json) the
+way a CI guard would, and prints every difference:
+  data_file         the file parses and passes the loader's validation
+  values            every numeric entry (DH table, joint and torque limits, masses,
+                    centres of mass, inertias, motor inertias, gear ratios,
+                    friction, gravity, tool length) equals the reference
+                    (relative 1e-12)
+  named_poses       FK of the file's table at qz, qr, qstretch (DH product and
+                    closed form, l6 = 0 and 0.1 m) equals the values derived by
+                    hand from the reference table (1e-12 m)
+  singular_factors  the stored closed form det J = a2 (d4 c3 - a3 s3)(d4 s23 +
+                    a2 c2 + a3 c23) s5 equals the file's numeric det J at 200
+                    states, the file's Jacobian is singular on the elbow, shoulder
+                    and wrist loci of the reference table, and the elbow angle
+                    atan2(d4, a3) and shoulder radius |d2 + d3| match (1e-12)
+The reference is thesis Table 1.1 with the Armstrong-Khatib-Burdick 1986 parameters
+as tabulated by Corke, typed by hand in lib/puma560/model_check/reference_values.cpp, or
+--reference FILE (another valid data file, e.g. your calibrated model).)",
+    .notes = {R"(Exit status: 0 when every group passes, 1 when any differs (an invalid --model
+file is a failed data_file group, with the loader's message), 2 on bad usage, an
+unreadable or non-JSON file, a key given twice in an object, a path that is not a
+regular file or a file larger than 16 MiB, or an invalid --reference file.)"},
+};
+
 // The file of --model or --reference: a regular file of at most 16 MiB (ModelError: exit 2).
 std::string read_text(const std::string& path) {
   return io::read_data_file<ModelError>(path, io::kMaxDataFileBytes, "model data file");
@@ -131,6 +159,16 @@ struct CheckDhSettings {
   std::optional<std::string> out;
 };
 
+void declare_check_dh_options(CommandOptions& o, CheckDhSettings& s) {
+  add_model_option(o, s.model_file);
+  add_text_option(o, "--reference", "FILE",
+                  "compare against FILE (a valid model data file, at most 16 MiB)\n"
+                  "instead of the built-in reference",
+                  s.reference_file);
+  add_json_option(o, s.json);
+  add_out_option(o, "also write DIR/check_dh.json and DIR/check_dh.md (DIR is created)", s.out);
+}
+
 int run_check_dh(const CheckDhSettings& s) {
   std::string file_text, file_origin;
   if (const std::optional<std::string>& m = s.model_file) {
@@ -164,47 +202,7 @@ int run_check_dh(const CheckDhSettings& s) {
 }  // namespace
 
 Command check_dh_command() {
-  return {
-      .name = "check-dh",
-      .summary = "guard: a model data file against the published DH table and parameters",
-      .description =
-          "Checks a model data file (default: the embedded lib/puma560/model/puma560_akb.json) "
-          "the\n"
-          "way a CI guard would, and prints every difference:\n"
-          "  data_file         the file parses and passes the loader's validation\n"
-          "  values            every numeric entry (DH table, joint and torque limits, masses,\n"
-          "                    centres of mass, inertias, motor inertias, gear ratios,\n"
-          "                    friction, gravity, tool length) equals the reference\n"
-          "                    (relative 1e-12)\n"
-          "  named_poses       FK of the file's table at qz, qr, qstretch (DH product and\n"
-          "                    closed form, l6 = 0 and 0.1 m) equals the values derived by\n"
-          "                    hand from the reference table (1e-12 m)\n"
-          "  singular_factors  the stored closed form det J = a2 (d4 c3 - a3 s3)(d4 s23 +\n"
-          "                    a2 c2 + a3 c23) s5 equals the file's numeric det J at 200\n"
-          "                    states, the file's Jacobian is singular on the elbow, shoulder\n"
-          "                    and wrist loci of the reference table, and the elbow angle\n"
-          "                    atan2(d4, a3) and shoulder radius |d2 + d3| match (1e-12)\n"
-          "The reference is thesis Table 1.1 with the Armstrong-Khatib-Burdick 1986 parameters\n"
-          "as tabulated by Corke, typed by hand in lib/puma560/model_check/reference_values.cpp, "
-          "or\n"
-          "--reference FILE (another valid data file, e.g. your calibrated model).",
-      .notes =
-          "Exit status: 0 when every group passes, 1 when any differs (an invalid --model\n"
-          "file is a failed data_file group, with the loader's message), 2 on bad usage, an\n"
-          "unreadable or non-JSON file, a key given twice in an object, a path that is not a\n"
-          "regular file or a file larger than 16 MiB, or an invalid --reference file.",
-      .declare = [](CommandOptions& o) -> CommandBody {
-        auto s = std::make_shared<CheckDhSettings>();
-        add_model_option(o, s->model_file);
-        add_text_option(o, "--reference", "FILE",
-                        "compare against FILE (a valid model data file, at most 16 MiB)\ninstead "
-                        "of the built-in reference",
-                        s->reference_file);
-        add_json_option(o, s->json);
-        add_out_option(o, "also write DIR/check_dh.json and DIR/check_dh.md (DIR is created)",
-                       s->out);
-        return [s] { return run_check_dh(*s); };
-      }};
+  return make_command("check-dh", kHelp, declare_check_dh_options, run_check_dh);
 }
 
 }  // namespace puma::cli

@@ -3,6 +3,7 @@
 #include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "command.hpp"
@@ -73,6 +75,14 @@ void add_help_flag(CLI::App& app, const std::string& help) {
   add_signal_flag<CLI::CallForHelp>(app, "-h,--help", help);
 }
 
+// The paragraphs that are not empty, with a blank line between them.
+std::string paragraphs(const std::array<std::string_view, 3>& texts) {
+  std::string s;
+  for (const std::string_view t : texts)
+    if (!t.empty()) s.append(s.empty() ? "" : "\n\n").append(t);
+  return s;
+}
+
 // The help of the root app itself (CLI::App::help() shows the selected subcommand's).
 std::string root_help(const CLI::App& app) {
   return app.get_formatter()->make_help(&app, "puma", CLI::AppFormatMode::Normal);
@@ -91,9 +101,9 @@ CommandLine::CommandLine() {
   add_signal_flag<CLI::CallForVersion>(app, "--version",
                                        "print the version and the git commit it was built from");
   for (Command& c : commands()) {
-    CLI::App* sub = app.add_subcommand(c.name, c.summary);
-    sub->formatter(std::make_shared<HelpFormatter>(c.description));
-    sub->footer(c.notes);
+    CLI::App* sub = app.add_subcommand(std::string(c.name), std::string(c.help.summary));
+    sub->formatter(std::make_shared<HelpFormatter>(std::string(c.help.description)));
+    sub->footer(paragraphs(c.help.notes));
     auto options = std::make_unique<CommandOptions>(*sub);
     CommandBody body = c.declare(*options);
     add_help_flag(*sub, "print this help and exit");  // listed after the command's options

@@ -85,15 +85,4 @@ void create_out_directory(const std::string& dir) {
                      (ec ? ": " + ec.message() : ""));
 }
 
-std::string vector_syntax_note() {
-  return "Vectors are numbers separated by commas and/or spaces: --q 0,0.1,0.2,0,0,0 or\n"
-         "--q \"0 0.1 0.2 0 0 0\" or --q 0 0.1 0.2 0 0 0. NaN, Inf, garbage or a wrong count\n"
-         "is an error.";
-}
-
-std::string exit_code_note() {
-  return "Exit status: 0 when the computation ran; 2 on bad usage or bad input (message on\n"
-         "stderr), including an unreadable or invalid --model file.";
-}
-
 }  // namespace puma::cli

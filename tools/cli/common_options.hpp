@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -56,8 +57,13 @@ void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value, const
 // directory '<dir>': <why>" when that fails or `dir` is not a folder.
 void create_out_directory(const std::string& dir);
 
-// Text shared by the help of the commands: the vector syntax and the exit codes.
-std::string vector_syntax_note();
-std::string exit_code_note();
+// Paragraphs shared by the help of the commands: the vector syntax and the exit codes.
+inline constexpr std::string_view kVectorSyntaxNote =
+    R"(Vectors are numbers separated by commas and/or spaces: --q 0,0.1,0.2,0,0,0 or
+--q "0 0.1 0.2 0 0 0" or --q 0 0.1 0.2 0 0 0. NaN, Inf, garbage or a wrong count
+is an error.)";
+inline constexpr std::string_view kExitCodeNote =
+    R"(Exit status: 0 when the computation ran; 2 on bad usage or bad input (message on
+stderr), including an unreadable or invalid --model file.)";
 
 }  // namespace puma::cli

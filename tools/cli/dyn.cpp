@@ -24,6 +24,31 @@ namespace puma::cli {
 
 namespace {
 
+// What `puma --help` and `puma dyn --help` say of the command besides its options.
+constexpr CommandHelp kHelp{
+    .summary = "dynamics at (q, qd, qdd): A, g, C, friction, B, Ccent, RNE torques, energy",
+    .description = R"(The dynamic model of the PUMA 560, (1.77)-(1.83), at one state:
+  Gamma = A(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) [+ J_0E^T F_e]
+with A the joint-space inertia (composite rigid bodies; the reflected motor
+inertias Jm G^2 on its diagonal unless --no-motor-inertia), C the
+Christoffel-consistent Coriolis matrix (A_dot - 2C skew-symmetric), g the
+gravity torques (|g| of the model, along -z0), tau_f the link-side friction
+(1.80) with a smooth sign (zero with --no-friction), and Gamma by recursive
+Newton-Euler.)",
+    .notes = {R"(JSON output (SI units): {"options": {"motor_inertia": bool, "friction": bool},
+"tool_length_m", "q", "qd", "qdd" (converted to rad, rad/s, rad/s^2),
+"wrench" (zeros without --wrench), "M": A(q) as 6 rows, "g": g(q),
+"C": C(q, qd) as 6 rows, "Cqd": C(q, qd) qd computed by Newton-Euler (it
+equals C times qd), "friction": tau_f(qd), "wrench_torque": J_0E^T F_e from the
+Jacobian (zeros without --wrench), "tau": the RNE torques Gamma, "B": 6 rows of
+15, the Coriolis matrix acting on [qd qd] = (qd1 qd2, qd1 qd3, ..., qd5 qd6),
+"Ccent": 6 rows of 6, the centrifugal matrix acting on
+[qd^2] = (qd1^2, ..., qd6^2), so that B [qd qd] + Ccent [qd^2] = C qd,
+"energy": {"kinetic": 1/2 qd^T A qd, "potential": sum m g z_COM (zero at
+z = 0), "total"} in J}. tau = M qdd + Cqd + g + friction + wrench_torque.)",
+              kVectorSyntaxNote, kExitCodeNote},
+};
+
 struct DynSettings {
   std::vector<double> q, qd, qdd;  // as given: rad, rad/s, rad/s^2, or degrees with --deg
   bool deg = false;
@@ -34,6 +59,35 @@ struct DynSettings {
   std::optional<std::string> model_file;
   bool json = false;
 };
+
+void declare_dyn_options(CommandOptions& o, DynSettings& s) {
+  add_numbers_option(o, "--q", "Q",
+                     "joint configuration: 6 angles q1..q6, radians (degrees\nwith --deg)", kDof,
+                     s.q)
+      ->required();
+  add_numbers_option(o, "--qd", "QD", "joint velocities: 6 numbers, rad/s (deg/s with --deg)", kDof,
+                     s.qd)
+      ->required();
+  add_numbers_option(o, "--qdd", "QDD",
+                     "joint accelerations: 6 numbers, rad/s^2 (deg/s^2 with\n--deg)", kDof, s.qdd)
+      ->required();
+  o.flag("--deg",
+         "Q is in degrees, QD in deg/s, QDD in deg/s^2; the output\n"
+         "stays in SI units (radians)",
+         s.deg);
+  o.flag("--no-motor-inertia", "leave the reflected motor inertias Jm G^2 out of A and\nof tau",
+         s.no_motor_inertia);
+  o.flag("--no-friction", "leave the joint friction (1.80) out: friction = 0, and\ntau without it",
+         s.no_friction);
+  add_numbers_option(o, "--wrench", "F",
+                     "wrench the tool exerts on the environment, at the origin\n"
+                     "of frame E, in frame 0: fx fy fz (N) mx my mz (N m); tau\n"
+                     "then includes J_0E^T F (1.82). Not affected by --deg",
+                     6, s.wrench);
+  add_tool_option(o, s.tool_length_m);
+  add_model_option(o, s.model_file);
+  add_json_option(o, s.json);
+}
 
 // The dynamic model of --model with --tool and the two switches. (The model loader has
 // already checked masses >= 0 and positive semi-definite inertias, naming the key.)
@@ -137,65 +191,6 @@ int run_dyn(const DynSettings& s) {
 
 }  // namespace
 
-Command dyn_command() {
-  return {
-      .name = "dyn",
-      .summary = "dynamics at (q, qd, qdd): A, g, C, friction, B, Ccent, RNE torques, energy",
-      .description =
-          "The dynamic model of the PUMA 560, (1.77)-(1.83), at one state:\n"
-          "  Gamma = A(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) [+ J_0E^T F_e]\n"
-          "with A the joint-space inertia (composite rigid bodies; the reflected motor\n"
-          "inertias Jm G^2 on its diagonal unless --no-motor-inertia), C the\n"
-          "Christoffel-consistent Coriolis matrix (A_dot - 2C skew-symmetric), g the\n"
-          "gravity torques (|g| of the model, along -z0), tau_f the link-side friction\n"
-          "(1.80) with a smooth sign (zero with --no-friction), and Gamma by recursive\n"
-          "Newton-Euler.",
-      .notes =
-          "JSON output (SI units): {\"options\": {\"motor_inertia\": bool, \"friction\": bool},\n"
-          "\"tool_length_m\", \"q\", \"qd\", \"qdd\" (converted to rad, rad/s, rad/s^2),\n"
-          "\"wrench\" (zeros without --wrench), \"M\": A(q) as 6 rows, \"g\": g(q),\n"
-          "\"C\": C(q, qd) as 6 rows, \"Cqd\": C(q, qd) qd computed by Newton-Euler (it\n"
-          "equals C times qd), \"friction\": tau_f(qd), \"wrench_torque\": J_0E^T F_e from the\n"
-          "Jacobian (zeros without --wrench), \"tau\": the RNE torques Gamma, \"B\": 6 rows of\n"
-          "15, the Coriolis matrix acting on [qd qd] = (qd1 qd2, qd1 qd3, ..., qd5 qd6),\n"
-          "\"Ccent\": 6 rows of 6, the centrifugal matrix acting on\n"
-          "[qd^2] = (qd1^2, ..., qd6^2), so that B [qd qd] + Ccent [qd^2] = C qd,\n"
-          "\"energy\": {\"kinetic\": 1/2 qd^T A qd, \"potential\": sum m g z_COM (zero at\n"
-          "z = 0), \"total\"} in J}. tau = M qdd + Cqd + g + friction + wrench_torque.\n\n" +
-          vector_syntax_note() + "\n\n" + exit_code_note(),
-      .declare = [](CommandOptions& o) -> CommandBody {
-        auto s = std::make_shared<DynSettings>();
-        add_numbers_option(o, "--q", "Q",
-                           "joint configuration: 6 angles q1..q6, radians (degrees\nwith --deg)",
-                           kDof, s->q)
-            ->required();
-        add_numbers_option(o, "--qd", "QD", "joint velocities: 6 numbers, rad/s (deg/s with --deg)",
-                           kDof, s->qd)
-            ->required();
-        add_numbers_option(o, "--qdd", "QDD",
-                           "joint accelerations: 6 numbers, rad/s^2 (deg/s^2 with\n--deg)", kDof,
-                           s->qdd)
-            ->required();
-        o.flag("--deg",
-               "Q is in degrees, QD in deg/s, QDD in deg/s^2; the output\n"
-               "stays in SI units (radians)",
-               s->deg);
-        o.flag("--no-motor-inertia",
-               "leave the reflected motor inertias Jm G^2 out of A and\nof tau",
-               s->no_motor_inertia);
-        o.flag("--no-friction",
-               "leave the joint friction (1.80) out: friction = 0, and\ntau without it",
-               s->no_friction);
-        add_numbers_option(o, "--wrench", "F",
-                           "wrench the tool exerts on the environment, at the origin\n"
-                           "of frame E, in frame 0: fx fy fz (N) mx my mz (N m); tau\n"
-                           "then includes J_0E^T F (1.82). Not affected by --deg",
-                           6, s->wrench);
-        add_tool_option(o, s->tool_length_m);
-        add_model_option(o, s->model_file);
-        add_json_option(o, s->json);
-        return [s] { return run_dyn(*s); };
-      }};
-}
+Command dyn_command() { return make_command("dyn", kHelp, declare_dyn_options, run_dyn); }
 
 }  // namespace puma::cli

@@ -17,6 +17,19 @@ namespace puma::cli {
 
 namespace {
 
+// What `puma --help` and `puma fk --help` say of the command besides its options.
+constexpr CommandHelp kHelp{
+    .summary = "forward kinematics: tool pose, position and Z-Y-Z Euler angles at q",
+    .description = R"(Forward kinematics of the PUMA 560: the tool pose X_0E (frame E = frame 6
+translated by l6 along z6) by the closed form (1.11)-(1.13), its position and its
+Z-Y-Z Euler angles (1.15)-(1.17).)",
+    .notes = {R"(JSON output: {"T": the 4x4 homogeneous transform, 16 numbers row-major,
+"position": [x, y, z] (m), "zyz": [alpha, beta, gamma] (rad),
+"zyz_case": "regular" | "beta_zero" | "beta_pi"} (at sin(beta) = 0 only
+alpha + gamma, or gamma - alpha, is defined and alpha is set to 0).)",
+              kVectorSyntaxNote, kExitCodeNote},
+};
+
 const char* to_string(EulerCase c) {
   switch (c) {
     case EulerCase::regular: return "regular";
@@ -33,6 +46,14 @@ struct FkSettings {
   std::optional<std::string> model_file;
   bool json = false;
 };
+
+void declare_fk_options(CommandOptions& o, FkSettings& s) {
+  add_joint_vector_option(o, "--q", "Q", "joint configuration", s.q)->required();
+  add_deg_option(o, "Q", s.deg);
+  add_tool_option(o, s.tool_length_m);
+  add_model_option(o, s.model_file);
+  add_json_option(o, s.json);
+}
 
 int run_fk(const FkSettings& s) {
   const JointVector q = joint_vector(s.q, s.deg);
@@ -68,28 +89,6 @@ int run_fk(const FkSettings& s) {
 
 }  // namespace
 
-Command fk_command() {
-  return {.name = "fk",
-          .summary = "forward kinematics: tool pose, position and Z-Y-Z Euler angles at q",
-          .description =
-              "Forward kinematics of the PUMA 560: the tool pose X_0E (frame E = frame 6\n"
-              "translated by l6 along z6) by the closed form (1.11)-(1.13), its position and its\n"
-              "Z-Y-Z Euler angles (1.15)-(1.17).",
-          .notes =
-              "JSON output: {\"T\": the 4x4 homogeneous transform, 16 numbers row-major,\n"
-              "\"position\": [x, y, z] (m), \"zyz\": [alpha, beta, gamma] (rad),\n"
-              "\"zyz_case\": \"regular\" | \"beta_zero\" | \"beta_pi\"} (at sin(beta) = 0 only\n"
-              "alpha + gamma, or gamma - alpha, is defined and alpha is set to 0).\n\n" +
-              vector_syntax_note() + "\n\n" + exit_code_note(),
-          .declare = [](CommandOptions& o) -> CommandBody {
-            auto s = std::make_shared<FkSettings>();
-            add_joint_vector_option(o, "--q", "Q", "joint configuration", s->q)->required();
-            add_deg_option(o, "Q", s->deg);
-            add_tool_option(o, s->tool_length_m);
-            add_model_option(o, s->model_file);
-            add_json_option(o, s->json);
-            return [s] { return run_fk(*s); };
-          }};
-}
+Command fk_command() { return make_command("fk", kHelp, declare_fk_options, run_fk); }
 
 }  // namespace puma::cli

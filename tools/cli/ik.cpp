@@ -20,6 +20,25 @@ namespace puma::cli {
 
 namespace {
 
+// What `puma --help` and `puma ik --help` say of the command besides its options.
+constexpr CommandHelp kHelp{
+    .summary = "inverse kinematics: all (up to eight) solutions for a tool pose",
+    .description =
+        R"(Analytic inverse kinematics of the PUMA 560, (1.19)-(1.59): up to eight solutions
+(two shoulder x two elbow x wrist flip (1.59)), each labelled and checked by
+forward kinematics. Unreachable or singular poses are reported in "status", not
+as errors.)",
+    .notes = {R"(JSON output: {"status": "regular" | "singular" | "unreachable_shoulder" |
+"unreachable_elbow" | "outside_joint_limits", "singularities": ["shoulder",
+"elbow", "wrist" (those present)], "solutions": [{"q": [6 angles, rad],
+"config": "left|right/up|down/no_flip|flip", "residual": max(position_error,
+rotation_error), "position_error": m, "rotation_error": rad, "flags": [...]}],
+"rejected_by_limits": n}.)",
+              kVectorSyntaxNote,
+              R"(Exit status: 0 when the computation ran, whatever the IK status; 2 on bad usage
+or bad input (non-orthonormal pose, NaN, wrong count, invalid --model file).)"},
+};
+
 struct IkSettings {
   std::vector<double> pose;  // the top 3x4 of T, row-major
   std::optional<double> tool_length_m;
@@ -30,6 +49,32 @@ struct IkSettings {
   std::optional<std::string> model_file;
   bool json = false;
 };
+
+void declare_ik_options(CommandOptions& o, IkSettings& s) {
+  add_numbers_option(o, "--pose", "P",
+                     "the desired tool pose X_0E: the top 3x4 of the homogeneous\n"
+                     "transform T, row-major (12 numbers: r11 r12 r13 px r21 ... pz), metres;\n"
+                     "the rotation must be orthonormal with det +1 (within 1e-9)",
+                     12, s.pose)
+      ->required();
+  add_tool_option(o, s.tool_length_m);
+  o.flag("--limits",
+         "keep only solutions inside the model's joint limits (each joint\n"
+         "shifted by the multiple of 2 pi that puts it inside)",
+         s.limits);
+  add_joint_vector_option(o, "--seed", "Q",
+                          "order solutions by distance to this configuration, shift\n"
+                          "angles to the 2 pi alias nearest it, and take theta4 from it at a\n"
+                          "wrist singularity; each angle within +-1000 rad",
+                          s.seed);
+  add_choice_option(o, "--seed-metric", {"l2", "linf"},
+                    "distance used to order the solutions by the seed: l2 (Euclidean,\n"
+                    "default) or linf (largest single-joint difference)",
+                    s.seed_metric);
+  add_deg_option(o, "the --seed", s.deg);
+  add_model_option(o, s.model_file);
+  add_json_option(o, s.json);
+}
 
 // The top 3x4 of T, row-major.
 Pose pose_from_rows(const std::vector<double>& v) {
@@ -139,54 +184,6 @@ int run_ik(const IkSettings& s) {
 
 }  // namespace
 
-Command ik_command() {
-  return {
-      .name = "ik",
-      .summary = "inverse kinematics: all (up to eight) solutions for a tool pose",
-      .description =
-          "Analytic inverse kinematics of the PUMA 560, (1.19)-(1.59): up to eight solutions\n"
-          "(two shoulder x two elbow x wrist flip (1.59)), each labelled and checked by\n"
-          "forward kinematics. Unreachable or singular poses are reported in \"status\", not\n"
-          "as errors.",
-      .notes =
-          "JSON output: {\"status\": \"regular\" | \"singular\" | \"unreachable_shoulder\" |\n"
-          "\"unreachable_elbow\" | \"outside_joint_limits\", \"singularities\": [\"shoulder\",\n"
-          "\"elbow\", \"wrist\" (those present)], \"solutions\": [{\"q\": [6 angles, rad],\n"
-          "\"config\": \"left|right/up|down/no_flip|flip\", \"residual\": max(position_error,\n"
-          "rotation_error), \"position_error\": m, \"rotation_error\": rad, \"flags\": [...]}],\n"
-          "\"rejected_by_limits\": n}.\n\n" +
-          vector_syntax_note() + "\n\n" +
-          "Exit status: 0 when the computation ran, whatever the IK status; 2 on bad usage\n"
-          "or bad input (non-orthonormal pose, NaN, wrong count, invalid --model file).",
-      .declare = [](CommandOptions& o) -> CommandBody {
-        auto s = std::make_shared<IkSettings>();
-        add_numbers_option(o, "--pose", "P",
-                           "the desired tool pose X_0E: the top 3x4 of the homogeneous\n"
-                           "transform T, row-major (12 numbers: r11 r12 r13 px r21 ... pz), "
-                           "metres;\n"
-                           "the rotation must be orthonormal with det +1 (within 1e-9)",
-                           12, s->pose)
-            ->required();
-        add_tool_option(o, s->tool_length_m);
-        o.flag("--limits",
-               "keep only solutions inside the model's joint limits (each joint\n"
-               "shifted by the multiple of 2 pi that puts it inside)",
-               s->limits);
-        add_joint_vector_option(o, "--seed", "Q",
-                                "order solutions by distance to this configuration, shift\n"
-                                "angles to the 2 pi alias nearest it, and take theta4 from it at "
-                                "a\n"
-                                "wrist singularity; each angle within +-1000 rad",
-                                s->seed);
-        add_choice_option(o, "--seed-metric", {"l2", "linf"},
-                          "distance used to order the solutions by the seed: l2 (Euclidean,\n"
-                          "default) or linf (largest single-joint difference)",
-                          s->seed_metric);
-        add_deg_option(o, "the --seed", s->deg);
-        add_model_option(o, s->model_file);
-        add_json_option(o, s->json);
-        return [s] { return run_ik(*s); };
-      }};
-}
+Command ik_command() { return make_command("ik", kHelp, declare_ik_options, run_ik); }
 
 }  // namespace puma::cli

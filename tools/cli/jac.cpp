@@ -19,6 +19,23 @@ namespace puma::cli {
 
 namespace {
 
+// What `puma --help` and `puma jac --help` say of the command besides its options.
+constexpr CommandHelp kHelp{
+    .summary = "geometric Jacobian at q, its determinant and singular values",
+    .description =
+        R"(The geometric Jacobian of the PUMA 560 by the column formula (1.70), moved to the
+tool point by (1.68): [v_P; omega] = J q_dot, rows (vx vy vz wx wy wz), columns
+joints 1..6, both halves expressed in the chosen frame.)",
+    .notes = {R"(JSON output: {"J": 6 rows of 6 numbers, "det": det J computed from that matrix,
+"det_closed_form": -a2 (d4 c3 - a3 s3)(d4 s23 + a2 c2 + a3 c23) s5,
+"sigma_min": smallest singular value, "manipulability": sqrt(det(J J^T)),
+"condition_number": sigma_max / sigma_min, null (infinite) when sigma_min is a
+numerical zero, below 16 eps sigma_max: at a singularity and within rounding of one,
+where the sign of det J is rounding noise too}. det J does not depend on l6, the point
+or the frame.)",
+              kVectorSyntaxNote, kExitCodeNote},
+};
+
 struct JacSettings {
   std::vector<double> q;  // as given: radians, or degrees with --deg
   bool deg = false;
@@ -28,6 +45,22 @@ struct JacSettings {
   std::optional<std::string> model_file;
   bool json = false;
 };
+
+void declare_jac_options(CommandOptions& o, JacSettings& s) {
+  add_joint_vector_option(o, "--q", "Q", "joint configuration", s.q)->required();
+  add_deg_option(o, "Q", s.deg);
+  add_tool_option(o, s.tool_length_m);
+  add_choice_option(o, "--frame", {"base", "tool"},
+                    "frame both halves of the twist are expressed in: base (frame 0,\n"
+                    "default) or tool (frame E)",
+                    s.frame_name);
+  add_choice_option(o, "--point", {"tool", "wrist"},
+                    "point whose linear velocity J gives: tool (origin of frame E,\n"
+                    "default) or wrist (the wrist centre, origin of frames 4, 5, 6)",
+                    s.point_name);
+  add_model_option(o, s.model_file);
+  add_json_option(o, s.json);
+}
 
 int run_jac(const JacSettings& s) {
   const JointVector q = joint_vector(s.q, s.deg);
@@ -76,41 +109,6 @@ int run_jac(const JacSettings& s) {
 
 }  // namespace
 
-Command jac_command() {
-  return {
-      .name = "jac",
-      .summary = "geometric Jacobian at q, its determinant and singular values",
-      .description =
-          "The geometric Jacobian of the PUMA 560 by the column formula (1.70), moved to the\n"
-          "tool point by (1.68): [v_P; omega] = J q_dot, rows (vx vy vz wx wy wz), columns\n"
-          "joints 1..6, both halves expressed in the chosen frame.",
-      .notes =
-          "JSON output: {\"J\": 6 rows of 6 numbers, \"det\": det J computed from that matrix,\n"
-          "\"det_closed_form\": -a2 (d4 c3 - a3 s3)(d4 s23 + a2 c2 + a3 c23) s5,\n"
-          "\"sigma_min\": smallest singular value, \"manipulability\": sqrt(det(J J^T)),\n"
-          "\"condition_number\": sigma_max / sigma_min, null (infinite) when sigma_min is a\n"
-          "numerical zero, below 16 eps sigma_max: at a singularity and within rounding of one,\n"
-          "where the sign of det J is rounding noise too}. det J does not depend on l6, the "
-          "point\n"
-          "or the frame.\n\n" +
-          vector_syntax_note() + "\n\n" + exit_code_note(),
-      .declare = [](CommandOptions& o) -> CommandBody {
-        auto s = std::make_shared<JacSettings>();
-        add_joint_vector_option(o, "--q", "Q", "joint configuration", s->q)->required();
-        add_deg_option(o, "Q", s->deg);
-        add_tool_option(o, s->tool_length_m);
-        add_choice_option(o, "--frame", {"base", "tool"},
-                          "frame both halves of the twist are expressed in: base (frame 0,\n"
-                          "default) or tool (frame E)",
-                          s->frame_name);
-        add_choice_option(o, "--point", {"tool", "wrist"},
-                          "point whose linear velocity J gives: tool (origin of frame E,\n"
-                          "default) or wrist (the wrist centre, origin of frames 4, 5, 6)",
-                          s->point_name);
-        add_model_option(o, s->model_file);
-        add_json_option(o, s->json);
-        return [s] { return run_jac(*s); };
-      }};
-}
+Command jac_command() { return make_command("jac", kHelp, declare_jac_options, run_jac); }
 
 }  // namespace puma::cli

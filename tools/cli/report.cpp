@@ -37,6 +37,29 @@ namespace puma::cli {
 
 namespace {
 
+// What `puma --help` and `puma report --help` say of the command besides its options.
+constexpr CommandHelp kHelp{
+    .summary = "the main job: every check and analysis, into one report folder",
+    .description = R"(Runs the whole verification and writes the report: the kinematics and dynamics
+verification, the check-dh guard, ik_verify, singularity_map, workspace, the ten
+thesis experiments and their stress variants with the claims table (reference and
+stress-variant columns) and their figures, worst_case,
+lyapunov_check, gain_margins, the equation audit (with the generated errata), the
+comparison of the chapter-2 control structures and the golden comparisons (the analysis programs are found next to this binary).
+Each step writes into DIR/<step>/ (its own JSON, Markdown, figures, stdout.txt and
+stderr.txt); then
+DIR/summary.json (every headline number and the status of every step), timing.json,
+report.md and the self-contained index.html are generated from those files. A
+progress line on stderr shows the running step, its elapsed time and its own
+progress. --quick uses tiny sample counts (two shortened experiments) for tests.
+While it runs, DIR/IN_PROGRESS says so and DIR holds no summary.json, report.md or
+index.html (an earlier run's are removed at the start); SIGINT or SIGTERM stops the
+running step's program too and leaves IN_PROGRESS saying where it stopped.)",
+    .notes = {R"(Exit status: 0 when every step ran and every check passed (a thesis claim that does
+not hold is a finding, not a failure), 1 when a check failed or a step could not
+run, 2 on bad usage or a write that failed; killed by the signal when interrupted.)"},
+};
+
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -255,6 +278,22 @@ struct ReportOptions {
   bool quiet = false;
 };
 
+void declare_report_options(CommandOptions& o, ReportOptions& s) {
+  add_out_option(o, "the report folder (created); default reports/latest", s.out);
+  o.flag("--quick", "tiny sample counts: seconds, for the test suite", s.quick);
+  add_integer_option(o, "--threads", "N", "threads of each analysis program; default 2", 1, 64,
+                     s.threads);
+  add_text_option(o, "--only", "STEPS",
+                  "comma-separated step names to run, each once (the report covers only\n"
+                  "them)",
+                  s.only);
+  add_text_option(o, "--source", "DIR",
+                  "the data tree (scenarios/, tools/, tests/golden/traces); default the\n"
+                  "installed share/puma560 or the source tree this binary was built from",
+                  s.source);
+  o.flag("--quiet", "no progress display", s.quiet);
+}
+
 int run_report(const ReportOptions& given) {
   ReportSettings s;
   s.quick = given.quick;
@@ -311,47 +350,7 @@ int run_report(const ReportOptions& given) {
 }  // namespace
 
 Command report_command() {
-  return {
-      .name = "report",
-      .summary = "the main job: every check and analysis, into one report folder",
-      .description =
-          "Runs the whole verification and writes the report: the kinematics and dynamics\n"
-          "verification, the check-dh guard, ik_verify, singularity_map, workspace, the ten\n"
-          "thesis experiments and their stress variants with the claims table (reference and\n"
-          "stress-variant columns) and their figures, worst_case,\n"
-          "lyapunov_check, gain_margins, the equation audit (with the generated errata), the\n"
-          "comparison of the chapter-2 control structures and the golden comparisons (the analysis "
-          "programs are found next to this binary).\n"
-          "Each step writes into DIR/<step>/ (its own JSON, Markdown, figures, stdout.txt and\n"
-          "stderr.txt); then\n"
-          "DIR/summary.json (every headline number and the status of every step), timing.json,\n"
-          "report.md and the self-contained index.html are generated from those files. A\n"
-          "progress line on stderr shows the running step, its elapsed time and its own\n"
-          "progress. --quick uses tiny sample counts (two shortened experiments) for tests.\n"
-          "While it runs, DIR/IN_PROGRESS says so and DIR holds no summary.json, report.md or\n"
-          "index.html (an earlier run's are removed at the start); SIGINT or SIGTERM stops the\n"
-          "running step's program too and leaves IN_PROGRESS saying where it stopped.",
-      .notes =
-          "Exit status: 0 when every step ran and every check passed (a thesis claim that does\n"
-          "not hold is a finding, not a failure), 1 when a check failed or a step could not\n"
-          "run, 2 on bad usage or a write that failed; killed by the signal when interrupted.",
-      .declare = [](CommandOptions& o) -> CommandBody {
-        auto s = std::make_shared<ReportOptions>();
-        add_out_option(o, "the report folder (created); default reports/latest", s->out);
-        o.flag("--quick", "tiny sample counts: seconds, for the test suite", s->quick);
-        add_integer_option(o, "--threads", "N", "threads of each analysis program; default 2", 1,
-                           64, s->threads);
-        add_text_option(o, "--only", "STEPS",
-                        "comma-separated step names to run, each once (the report covers only\n"
-                        "them)",
-                        s->only);
-        add_text_option(o, "--source", "DIR",
-                        "the data tree (scenarios/, tools/, tests/golden/traces); default the\n"
-                        "installed share/puma560 or the source tree this binary was built from",
-                        s->source);
-        o.flag("--quiet", "no progress display", s->quiet);
-        return [s] { return run_report(*s); };
-      }};
+  return make_command("report", kHelp, declare_report_options, run_report);
 }
 
 }  // namespace puma::cli

@@ -18,6 +18,23 @@ namespace puma::cli {
 
 namespace {
 
+// What `puma --help` and `puma sim --help` say of the command besides its options.
+constexpr CommandHelp kHelp{
+    .summary = "run a scenario file (a thesis experiment) and write its trace and summary",
+    .description = R"(Runs the closed-loop simulation a scenario file describes (format
+puma560-scenario/1, see scenarios/): the PUMA 560 with friction, the environment of
+(1.84)-(1.85), the hybrid DNL/PID or Passive/PID controller with the scenario's
+model error, from the inverse kinematics of the first trajectory sample at rest.
+With --out DIR it writes DIR/trace.csv (one row per logged sample: time, mode,
+contact flag, q, q_dot, torques, tool position and its desired value, errors in the
+base and the compliance frames, forces, normal velocity, penetration, sigma_min,
+force integral, Lyapunov V) and DIR/summary.json (per phase: errors, force error,
+peak torques against the limits, joint-limit margin, sigma_min) and prints a short
+summary; without --out it prints summary.json.)",
+    .notes = {R"(Exit status: 0 when the simulation completed, 1 when it diverged or failed (the
+summary says when and why), 2 on bad usage or a bad scenario file.)"},
+};
+
 namespace fs = std::filesystem;
 
 std::string text_summary(const Experiment& e, const ExperimentResult& r) {
@@ -56,6 +73,24 @@ struct SimSettings {
   bool check = false;
 };
 
+void declare_sim_options(CommandOptions& o, SimSettings& s) {
+  o.positional(
+       "FILE",
+       "the scenario file (JSON; a regular file of at most 16 MiB, each key\nknown and given once)",
+       [&s](const std::string& text) { s.file = text; })
+      ->required();
+  add_out_option(o,
+                 "write trace.csv and summary.json into DIR (created); DIR/IN_PROGRESS\n"
+                 "marks a run that has not finished (running, or killed)",
+                 s.out);
+  o.flag("--quiet", "with --out: print nothing", s.quiet);
+  o.flag("--check",
+         "do not simulate: check that the desired trajectory is reachable by IK inside\n"
+         "the joint limits, sigma_min >= 0.02, joint margin >= 5 deg, |sin beta| >= sin 10 deg\n"
+         "(exit 1 when a margin is not met)",
+         s.check);
+}
+
 int run_sim(const SimSettings& s) {
   const std::string& file = s.file;
   const Scenario scenario = load_scenario_file(file);
@@ -92,45 +127,6 @@ int run_sim(const SimSettings& s) {
 
 }  // namespace
 
-Command sim_command() {
-  return {
-      .name = "sim",
-      .summary = "run a scenario file (a thesis experiment) and write its trace and summary",
-      .description =
-          "Runs the closed-loop simulation a scenario file describes (format\n"
-          "puma560-scenario/1, see scenarios/): the PUMA 560 with friction, the environment "
-          "of\n"
-          "(1.84)-(1.85), the hybrid DNL/PID or Passive/PID controller with the scenario's\n"
-          "model error, from the inverse kinematics of the first trajectory sample at rest.\n"
-          "With --out DIR it writes DIR/trace.csv (one row per logged sample: time, mode,\n"
-          "contact flag, q, q_dot, torques, tool position and its desired value, errors in the\n"
-          "base and the compliance frames, forces, normal velocity, penetration, sigma_min,\n"
-          "force integral, Lyapunov V) and DIR/summary.json (per phase: errors, force error,\n"
-          "peak torques against the limits, joint-limit margin, sigma_min) and prints a short\n"
-          "summary; without --out it prints summary.json.",
-      .notes =
-          "Exit status: 0 when the simulation completed, 1 when it diverged or failed (the\n"
-          "summary says when and why), 2 on bad usage or a bad scenario file.",
-      .declare = [](CommandOptions& o) -> CommandBody {
-        auto s = std::make_shared<SimSettings>();
-        o.positional("FILE",
-                     "the scenario file (JSON; a regular file of at most 16 MiB, each key\nknown "
-                     "and given once)",
-                     [s](const std::string& text) { s->file = text; })
-            ->required();
-        add_out_option(o,
-                       "write trace.csv and summary.json into DIR (created); DIR/IN_PROGRESS\n"
-                       "marks a run that has not finished (running, or killed)",
-                       s->out);
-        o.flag("--quiet", "with --out: print nothing", s->quiet);
-        o.flag("--check",
-               "do not simulate: check that the desired trajectory is reachable by IK inside\n"
-               "the joint limits, sigma_min >= 0.02, joint margin >= 5 deg, |sin beta| >= sin 10 "
-               "deg\n"
-               "(exit 1 when a margin is not met)",
-               s->check);
-        return [s] { return run_sim(*s); };
-      }};
-}
+Command sim_command() { return make_command("sim", kHelp, declare_sim_options, run_sim); }
 
 }  // namespace puma::cli
