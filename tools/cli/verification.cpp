@@ -94,15 +94,14 @@ Json check_model_data(const Model& model) {
   Json limits = Json::array();
   for (const Joint& j : model.joints) limits.push_back({j.lower_limit_rad, j.upper_limit_rad});
 
-  Json d;
-  d["name"] = model.name;
-  d["origin"] = model.origin;
-  d["max_dh_deviation"] = worst;
-  d["worst_dh_entry"] = worst_key;
-  d["named_poses_within_limits"] = named;
-  d["joint_limits_rad"] = limits;
-  d["tool_length_m"] = model.tool_length_m;
-  d["gravity_m_s2"] = model.gravity_m_s2;
+  Json d = {{"name", model.name},
+            {"origin", model.origin},
+            {"max_dh_deviation", worst},
+            {"worst_dh_entry", worst_key},
+            {"named_poses_within_limits", named},
+            {"joint_limits_rad", limits},
+            {"tool_length_m", model.tool_length_m},
+            {"gravity_m_s2", model.gravity_m_s2}};
   const bool pass = worst <= kModelDataTolerance && named_ok;
   const std::string summary =
       std::string("model loaded and validated; DH table ") +
@@ -126,11 +125,10 @@ Json check_fk(const ToolVariants& P, const std::vector<JointVector>& states) {
       worst_i = i;
     }
   }
-  Json d;
-  d["states"] = states.size();
-  d["tool_lengths_m"] = P.lengths();
-  d["max_abs_deviation"] = worst;
-  d["worst_state"] = json_array(states[worst_i]);
+  Json d = {{"states", states.size()},
+            {"tool_lengths_m", P.lengths()},
+            {"max_abs_deviation", worst},
+            {"worst_state", json_array(states[worst_i])}};
   return check("fk_closed_vs_dh", "FK closed form vs product of DH transforms",
                "thesis (1.2)-(1.13)", "max |T_closed - T_dh| over entries", worst, kFkTolerance,
                worst <= kFkTolerance,
@@ -187,21 +185,20 @@ Json check_ik(const ToolVariants& P, const std::vector<JointVector>& states) {
   Json counts, statuses;
   for (const auto& [n, k] : by_count) counts[std::to_string(n)] = k;
   for (const auto& [s, k] : by_status) statuses[s] = k;
-  Json d;
-  d["poses"] = states.size();
-  d["tool_lengths_m"] = P.lengths();
-  d["generating_q_found"] = found;
-  d["regular_poses"] = regular;
-  d["generating_q_found_regular"] = found_regular;
-  d["match_tolerance_rad"] = kIkMatchTolerance;
-  d["worst_match_distance_rad"] = worst_match;
-  d["worst_match_distance_regular_rad"] = worst_match_regular;
-  d["worst_match_state"] = json_array(states[worst_match_i]);
-  d["worst_match_regular_state"] = json_array(states[worst_match_regular_i]);
-  d["worst_residual"] = worst_residual;
-  d["worst_residual_reported_by_ik"] = worst_lib_residual;
-  d["poses_by_solution_count"] = counts;
-  d["poses_by_status"] = statuses;
+  Json d = {{"poses", states.size()},
+            {"tool_lengths_m", P.lengths()},
+            {"generating_q_found", found},
+            {"regular_poses", regular},
+            {"generating_q_found_regular", found_regular},
+            {"match_tolerance_rad", kIkMatchTolerance},
+            {"worst_match_distance_rad", worst_match},
+            {"worst_match_distance_regular_rad", worst_match_regular},
+            {"worst_match_state", json_array(states[worst_match_i])},
+            {"worst_match_regular_state", json_array(states[worst_match_regular_i])},
+            {"worst_residual", worst_residual},
+            {"worst_residual_reported_by_ik", worst_lib_residual},
+            {"poses_by_solution_count", counts},
+            {"poses_by_status", statuses}};
   const double value = std::max(worst_residual, worst_lib_residual);
   const bool pass = found_regular == regular && value <= kIkResidualTolerance;
   std::string per_count;
@@ -268,15 +265,14 @@ Json check_jacobian(const ToolVariants& P, const std::vector<JointVector>& state
       }
     }
   }
-  Json d;
-  d["states"] = states.size();
-  d["tool_lengths_m"] = P.lengths();
-  d["step_rad"] = kFdStep;
-  d["combinations"] = Json::array({"point tool, frame base", "point tool, frame tool",
-                                   "point wrist, frame base", "point wrist, frame tool"});
-  d["max_abs_deviation"] = worst;
-  d["worst_combination"] = worst_combo;
-  d["worst_state"] = json_array(states[worst_i]);
+  Json d = {{"states", states.size()},
+            {"tool_lengths_m", P.lengths()},
+            {"step_rad", kFdStep},
+            {"combinations", Json::array({"point tool, frame base", "point tool, frame tool",
+                                          "point wrist, frame base", "point wrist, frame tool"})},
+            {"max_abs_deviation", worst},
+            {"worst_combination", worst_combo},
+            {"worst_state", json_array(states[worst_i])}};
   return check("jacobian_vs_fd", "Geometric Jacobian vs central finite differences of FK",
                "thesis (1.68), (1.70)", "max |J - J_fd| over entries", worst, kFdTolerance,
                worst <= kFdTolerance,
@@ -316,17 +312,16 @@ Json check_determinant(const ToolVariants& P, const std::vector<JointVector>& st
       }
     if (counted) ++relative_states;
   }
-  Json d;
-  d["states"] = states.size();
-  d["tool_lengths_m"] = P.lengths();
-  d["det_bound"] = det_bound;
-  d["relative_floor"] = kDetRelativeFloor;
-  d["states_in_relative_metric"] = relative_states;
-  d["max_relative_deviation"] = worst_rel;
-  d["max_abs_deviation"] = worst_abs;
-  d["abs_threshold"] = kDetAbsTolerance;
-  d["min_abs_det"] = min_abs_det;
-  d["worst_state"] = json_array(states[worst_i]);
+  Json d = {{"states", states.size()},
+            {"tool_lengths_m", P.lengths()},
+            {"det_bound", det_bound},
+            {"relative_floor", kDetRelativeFloor},
+            {"states_in_relative_metric", relative_states},
+            {"max_relative_deviation", worst_rel},
+            {"max_abs_deviation", worst_abs},
+            {"abs_threshold", kDetAbsTolerance},
+            {"min_abs_det", min_abs_det},
+            {"worst_state", json_array(states[worst_i])}};
   const bool pass = worst_rel <= kDetTolerance && worst_abs <= kDetAbsTolerance;
   return check(
       "det_closed_vs_numeric", "det J closed form vs determinant of the geometric Jacobian",
@@ -346,12 +341,11 @@ Json check_hand_values(const Model& model) {
   const double dev = std::max({(w - kSpecWristAtQz).cwiseAbs().maxCoeff(),
                                (fk - kSpecWristAtQz).cwiseAbs().maxCoeff(),
                                (dh - kSpecWristAtQz).cwiseAbs().maxCoeff()});
-  Json d;
-  d["expected"] = json_array(kSpecWristAtQz);
-  d["wrist_centre"] = json_array(w);
-  d["fk_closed_form_l6_0"] = json_array(fk);
-  d["fk_dh_product_l6_0"] = json_array(dh);
-  d["max_abs_deviation"] = dev;
+  Json d = {{"expected", json_array(kSpecWristAtQz)},
+            {"wrist_centre", json_array(w)},
+            {"fk_closed_form_l6_0", json_array(fk)},
+            {"fk_dh_product_l6_0", json_array(dh)},
+            {"max_abs_deviation", dev}};
   return check("hand_values_qz", "Wrist centre at qz equals (a2 + a3, d2 + d3, d4)",
                "SPEC.md sanity value", "max |p - (0.4115, 0.1501, 0.4331)| (m)", dev,
                kHandTolerance, dev <= kHandTolerance,

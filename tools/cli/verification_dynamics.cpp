@@ -145,17 +145,16 @@ Json check_inertia_spd(const DynamicModel& dm, const std::vector<DynamicState>& 
     }
   }
   const double value = std::min(lambda_with.value, lambda_without.value);
-  Json d;
-  d["states"] = states.size();
-  d["min_eigenvalue_with_motor_inertia"] = lambda_with.value;
-  d["worst_state_with_motor_inertia"] = json_array(states[lambda_with.state].q);
-  d["min_eigenvalue_without_motor_inertia"] = lambda_without.value;
-  d["worst_state_without_motor_inertia"] = json_array(states[lambda_without.state].q);
-  d["max_eigenvalue"] = max_eigenvalue;
-  d["max_condition_number"] = max_condition;
-  d["max_relative_asymmetry"] = asym.value;
-  d["asymmetry_threshold"] = kAsymmetryTolerance;
-  d["cholesky_failures"] = not_cholesky;
+  Json d = {{"states", states.size()},
+            {"min_eigenvalue_with_motor_inertia", lambda_with.value},
+            {"worst_state_with_motor_inertia", json_array(states[lambda_with.state].q)},
+            {"min_eigenvalue_without_motor_inertia", lambda_without.value},
+            {"worst_state_without_motor_inertia", json_array(states[lambda_without.state].q)},
+            {"max_eigenvalue", max_eigenvalue},
+            {"max_condition_number", max_condition},
+            {"max_relative_asymmetry", asym.value},
+            {"asymmetry_threshold", kAsymmetryTolerance},
+            {"cholesky_failures", not_cholesky}};
   const bool pass =
       value >= kMinEigenvalue_kg_m2 && asym.value <= kAsymmetryTolerance && not_cholesky == 0;
   return check("dyn_inertia_spd", "A(q) symmetric positive definite, with and without Jm G^2",
@@ -183,13 +182,12 @@ Json check_rne_decomposition(const ModelVariants& V, const std::vector<DynamicSt
     rel.update(dev / scale, i);
     worst_abs = std::max(worst_abs, dev);
   }
-  Json d;
-  d["states"] = states.size();
-  d["options_of_sample_i"] = options_cycle();
-  d["options_cycle"] = "sample i uses options_of_sample_i[i % 4]";
-  d["max_relative_deviation"] = rel.value;
-  d["max_abs_deviation_N_m"] = worst_abs;
-  d["worst_state"] = state_json(states[rel.state]);
+  Json d = {{"states", states.size()},
+            {"options_of_sample_i", options_cycle()},
+            {"options_cycle", "sample i uses options_of_sample_i[i % 4]"},
+            {"max_relative_deviation", rel.value},
+            {"max_abs_deviation_N_m", worst_abs},
+            {"worst_state", state_json(states[rel.state])}};
   return check("dyn_rne_decomposition", "RNE(q, qd, qdd) = A qdd + C qd + g + friction",
                "thesis (1.79)-(1.83)",
                "max |RNE - (A qdd + C qd + g + tau_f)| / max (|A||qdd| + |C||qd| + |g| + |tau_f|)",
@@ -213,13 +211,12 @@ Json check_inertia_derivative(const DynamicModel& dm, const std::vector<DynamicS
     lib_vs_c.update(max_abs(A_dot - (C + C.transpose())), i);
   }
   const double value = std::max(fd_vs_c.value, fd_vs_lib.value);
-  Json d;
-  d["states"] = states.size();
-  d["step_s"] = kFdStep_s;
-  d["max_abs_fd_minus_C_plus_Ct"] = fd_vs_c.value;
-  d["max_abs_fd_minus_inertia_time_derivative"] = fd_vs_lib.value;
-  d["max_abs_inertia_time_derivative_minus_C_plus_Ct"] = lib_vs_c.value;
-  d["worst_state"] = state_json(states[fd_vs_c.state], false);
+  Json d = {{"states", states.size()},
+            {"step_s", kFdStep_s},
+            {"max_abs_fd_minus_C_plus_Ct", fd_vs_c.value},
+            {"max_abs_fd_minus_inertia_time_derivative", fd_vs_lib.value},
+            {"max_abs_inertia_time_derivative_minus_C_plus_Ct", lib_vs_c.value},
+            {"worst_state", state_json(states[fd_vs_c.state], false)}};
   const bool pass = value <= kFdTolerance && lib_vs_c.value <= kFdTolerance;
   return check("dyn_inertia_derivative",
                "A_dot by central differences along qd vs C + C^T and inertia_time_derivative",
@@ -248,14 +245,13 @@ Json check_skew_symmetry(const DynamicModel& dm, const std::vector<DynamicState>
     }
     full.update(max_abs(N + N.transpose()), i);
   }
-  Json d;
-  d["states"] = states.size();
-  d["vectors"] = "x uniform in [-1, 1]^6, and x = qd";
-  d["max_quadratic_form_inertia_time_derivative"] = quad.value;
-  d["max_abs_N_plus_Nt"] = full.value;
-  d["max_quadratic_form_finite_difference_A_dot"] = quad_fd.value;
-  d["finite_difference_threshold"] = kFdTolerance;
-  d["worst_state"] = state_json(states[quad.state], false);
+  Json d = {{"states", states.size()},
+            {"vectors", "x uniform in [-1, 1]^6, and x = qd"},
+            {"max_quadratic_form_inertia_time_derivative", quad.value},
+            {"max_abs_N_plus_Nt", full.value},
+            {"max_quadratic_form_finite_difference_A_dot", quad_fd.value},
+            {"finite_difference_threshold", kFdTolerance},
+            {"worst_state", state_json(states[quad.state], false)}};
   d["worst_state"]["x"] = json_array(states[quad.state].x);
   const bool pass =
       quad.value <= kSkewTolerance && full.value <= kSkewTolerance && quad_fd.value <= kFdTolerance;
@@ -283,11 +279,10 @@ Json check_factorised_coriolis(const DynamicModel& dm, const std::vector<Dynamic
     rne.update(max_abs(coriolis_centrifugal_torque(dm, s.q, s.qd) - Cqd) / scale, i);
   }
   const double value = std::max(factorised.value, rne.value);
-  Json d;
-  d["states"] = states.size();
-  d["max_relative_deviation_factorised"] = factorised.value;
-  d["max_relative_deviation_newton_euler"] = rne.value;
-  d["worst_state"] = state_json(states[factorised.state], false);
+  Json d = {{"states", states.size()},
+            {"max_relative_deviation_factorised", factorised.value},
+            {"max_relative_deviation_newton_euler", rne.value},
+            {"worst_state", state_json(states[factorised.state], false)}};
   return check("dyn_factorised_coriolis",
                "B(q)[qd qd] + Ccent(q)[qd^2] = C(q, qd) qd = RNE(q, qd, 0)", "thesis (1.79)",
                "max |B [qd qd] + Ccent [qd^2] - C qd| / max |C||qd| (and RNE without gravity)",
@@ -310,12 +305,11 @@ Json check_regressor(const DynamicModel& base, const std::vector<DynamicState>& 
     const double scale = max_abs(Y.cwiseAbs() * chi.cwiseAbs());
     rel.update(max_abs(Y * chi - tau) / scale, i);
   }
-  Json d;
-  d["states"] = states.size();
-  d["parameters"] = kParameterCount;
-  d["options"] = "friction off, motor inertia on (Ia is a parameter)";
-  d["max_relative_deviation"] = rel.value;
-  d["worst_state"] = state_json(states[rel.state]);
+  Json d = {{"states", states.size()},
+            {"parameters", kParameterCount},
+            {"options", "friction off, motor inertia on (Ia is a parameter)"},
+            {"max_relative_deviation", rel.value},
+            {"worst_state", state_json(states[rel.state])}};
   return check(
       "dyn_regressor", "Regressor: Y(q, qd, qdd) chi = RNE (friction off)",
       "linearity in the inertial parameters (lib/puma560/dynamics/regressor.hpp)",
@@ -339,11 +333,10 @@ Json check_forward_inverse(const ModelVariants& V, const std::vector<DynamicStat
       ++singular;
     }
   }
-  Json d;
-  d["states"] = states.size();
-  d["states_where_A_is_not_positive_definite"] = singular;
-  d["options_of_sample_i"] = options_cycle();
-  d["options_cycle"] = "sample i uses options_of_sample_i[i % 4]";
+  Json d = {{"states", states.size()},
+            {"states_where_A_is_not_positive_definite", singular},
+            {"options_of_sample_i", options_cycle()},
+            {"options_cycle", "sample i uses options_of_sample_i[i % 4]"}};
   d["tool_wrench"] =
       "zero for even i; odd i: forces uniform in [-50, 50] N, moments in [-5, 5] N m";
   d["max_relative_deviation"] = rel.value;
@@ -407,25 +400,24 @@ Json check_energy_conservation(const DynamicModel& base) {
   // Relative to the largest kinetic energy of the run: the energy actually exchanged
   // between the two forms, independent of where the potential is zero.
   const double value = max_kinetic > 0 ? max_drift / max_kinetic : 0.0;
-  Json d;
-  d["integrator"] = "classical Runge-Kutta 4";
-  d["step_s"] = h;
-  d["duration_s"] = kEnergyDuration_s;
-  d["steps"] = steps;
-  d["steps_done"] = done;
-  d["aborted"] = aborted;
-  d["options"] = std::string("friction off, zero torque, motor inertia ") +
-                 (dm.options.include_rotor_inertia ? "on" : "off");
-  d["q0_rad"] = json_array(kEnergyQ0);
-  d["qd0_rad_s"] = json_array(kEnergyQd0);
-  d["initial_energy_J"] = e0.total_J();
-  d["final_energy_J"] = e.total_J();
-  d["max_abs_energy_drift_J"] = max_drift;
-  d["time_of_max_drift_s"] = time_of_max;
-  d["min_kinetic_energy_J"] = min_kinetic;
-  d["max_kinetic_energy_J"] = max_kinetic;
-  d["final_q_rad"] = json_array(x.q);
-  d["final_qd_rad_s"] = json_array(x.qd);
+  Json d = {{"integrator", "classical Runge-Kutta 4"},
+            {"step_s", h},
+            {"duration_s", kEnergyDuration_s},
+            {"steps", steps},
+            {"steps_done", done},
+            {"aborted", aborted},
+            {"options", std::string("friction off, zero torque, motor inertia ") +
+                            (dm.options.include_rotor_inertia ? "on" : "off")},
+            {"q0_rad", json_array(kEnergyQ0)},
+            {"qd0_rad_s", json_array(kEnergyQd0)},
+            {"initial_energy_J", e0.total_J()},
+            {"final_energy_J", e.total_J()},
+            {"max_abs_energy_drift_J", max_drift},
+            {"time_of_max_drift_s", time_of_max},
+            {"min_kinetic_energy_J", min_kinetic},
+            {"max_kinetic_energy_J", max_kinetic},
+            {"final_q_rad", json_array(x.q)},
+            {"final_qd_rad_s", json_array(x.qd)}};
   return check(
       "dyn_energy_conservation",
       "Energy conserved in free motion under gravity (RK4, 1e-4 s, 0.5 s)",
@@ -443,11 +435,10 @@ Json check_energy_conservation(const DynamicModel& base) {
 }  // namespace
 
 Json dynamics_settings(const VerifySettings& s) {
-  Json d;
-  d["states"] = std::min(s.samples, kMaxDynamicsStates);
-  d["configurations"] = "the first min(samples, 2000) random states";
-  d["velocity_box_rad_s"] = kVelocityBox_rad_s;
-  d["acceleration_box_rad_s2"] = kAccelerationBox_rad_s2;
+  Json d = {{"states", std::min(s.samples, kMaxDynamicsStates)},
+            {"configurations", "the first min(samples, 2000) random states"},
+            {"velocity_box_rad_s", kVelocityBox_rad_s},
+            {"acceleration_box_rad_s2", kAccelerationBox_rad_s2}};
   d["random_stream"] =
       "qd, qdd, test vectors x and tool wrenches from std::mt19937_64(seed ^ 0x9e3779b97f4a7c15)";
   return d;

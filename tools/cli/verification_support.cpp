@@ -14,17 +14,16 @@ std::vector<JointVector> random_states(const Model& model, std::uint64_t n, std:
 Json check(const std::string& id, const std::string& title, const std::string& reference,
            const std::string& metric, double value, double threshold, bool pass,
            const std::string& summary, Json details, Comparison comparison) {
-  Json c;
-  c["id"] = id;
-  c["title"] = title;
-  c["reference"] = reference;
-  c["metric"] = metric;
-  c["value"] = value;
-  c["threshold"] = threshold;
-  c["comparison"] = comparison == Comparison::at_most ? "<=" : ">=";
-  c["pass"] = pass;
-  c["summary"] = summary;
-  c["details"] = std::move(details);
+  Json c = {{"id", id},
+            {"title", title},
+            {"reference", reference},
+            {"metric", metric},
+            {"value", value},
+            {"threshold", threshold},
+            {"comparison", comparison == Comparison::at_most ? "<=" : ">="},
+            {"pass", pass},
+            {"summary", summary},
+            {"details", std::move(details)}};
   return c;
 }
 
