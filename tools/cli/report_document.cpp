@@ -12,8 +12,6 @@ namespace puma::cli {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) return "";
@@ -21,8 +19,6 @@ std::string read_file(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
 
 std::vector<fs::path> step_figure_files(const ReportStep& step, const fs::path& dir) {
   std::vector<fs::path> files;
@@ -86,14 +82,14 @@ std::string markdown_cell(const std::string& text) {
   return cell;
 }
 
+}  // namespace
+
 std::string status_word(const std::string& s) {
   if (s == "pass") return "PASS";
   if (s == "fail") return "FAIL";
   if (s == "ran") return "ran";
   return "ERROR";
 }
-
-}  // namespace
 
 bool outcome_ok(const StepOutcome& o) { return o.status == "pass" || o.status == "ran"; }
 

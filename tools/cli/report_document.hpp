@@ -23,6 +23,12 @@ struct StepOutcome {
 
 bool outcome_ok(const StepOutcome& o);
 
+// A step's status as the report documents print it: "PASS", "FAIL", "ran", "ERROR".
+std::string status_word(const std::string& status);
+
+// The bytes of the file `p`; "" when it is missing or unreadable (a step that did not write it).
+std::string read_file(const std::filesystem::path& p);
+
 // summary.json of the report folder `dir`, from the steps and their outcomes.
 Json report_summary(const std::vector<ReportStep>& steps, const std::vector<StepOutcome>& outcomes,
                     const ReportSettings& settings);

@@ -1,6 +1,5 @@
 #include "report_page_parts.hpp"
 
-#include <fstream>
 #include <sstream>
 
 #include "markdown_html.hpp"
@@ -67,14 +66,6 @@ std::string fill(const std::string& name, const Slots& slots) {
   return page_template().fill(name, slots);
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return "";
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string figure_html(const fs::path& file, const std::string& caption, bool wide) {
   const std::string bytes = read_file(file);
   const std::string cls = wide ? "wide" : "";
@@ -98,13 +89,6 @@ std::string table_html(const std::vector<std::string>& head,
 
 std::string badge(const std::string& css_class, const std::string& text) {
   return fill("badge", {{"class", css_class}, {"text", text}});
-}
-
-std::string status_word(const std::string& s) {
-  if (s == "pass") return "PASS";
-  if (s == "fail") return "FAIL";
-  if (s == "ran") return "ran";
-  return "ERROR";
 }
 
 std::string number_text(double v) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "json_output.hpp"
+#include "report_document.hpp"
 #include "report_findings.hpp"
 #include "report_page_template.hpp"
 #include "report_steps.hpp"
@@ -17,8 +18,6 @@ namespace puma::cli::page {
 
 // The fragment `name` of the page template with `slots` filled.
 std::string fill(const std::string& name, const Slots& slots);
-
-std::string read_file(const std::filesystem::path& p);  // "" when missing
 
 // An SVG inlined (viewBox added when missing, so CSS scales it) or a PNG as a data URI.
 std::string figure_html(const std::filesystem::path& file, const std::string& caption,
@@ -29,9 +28,8 @@ std::string table_html(const std::vector<std::string>& head,
                        const std::vector<std::vector<std::string>>& rows);
 
 std::string badge(const std::string& css_class, const std::string& text);
-std::string status_word(const std::string& status);  // "PASS", "FAIL", "ran", "ERROR"
-std::string number_text(double v);                   // 4 significant digits
-std::string text(const std::string& s);              // HTML-escaped
+std::string number_text(double v);       // 4 significant digits
+std::string text(const std::string& s);  // HTML-escaped
 
 // The parts, in page order.
 std::string findings_tiles(const std::optional<ClaimsFindings>& claims);
