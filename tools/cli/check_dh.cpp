@@ -64,19 +64,15 @@ std::string number(double x) { return std::isnan(x) ? "-" : significant(x, 10); 
 }  // namespace
 
 Json check_dh_json(const DhCheckReport& r) {
-  Json j;
-  j["format"] = "puma560-check-dh/1";
-  j["file"] = r.file;
-  j["reference"] = r.reference;
-  j["pass"] = r.pass();
+  Json j = {{"format", "puma560-check-dh/1"},
+            {"file", r.file},
+            {"reference", r.reference},
+            {"pass", r.pass()}};
   Json groups = Json::array();
   for (const DhCheckGroup& g : r.groups) {
     Json d = Json::array();
     for (const DhCheckDifference& x : g.differences) {
-      Json e;
-      e["key"] = x.key;
-      e["reference"] = x.reference;
-      e["actual"] = x.actual;
+      Json e = {{"key", x.key}, {"reference", x.reference}, {"actual", x.actual}};
       if (!x.note.empty()) e["note"] = x.note;
       d.push_back(e);
     }

@@ -359,22 +359,17 @@ Json run_verification(const Model& model, const VerifySettings& s) {
                   kinematic_parameters(model, model.tool_length_m + kExtraToolLength_m)}};
   const std::vector<JointVector> states = random_states(model, s.samples, s.seed);
 
-  Json out;
-  out["program"] = "puma verify";
-  out["version"] = PUMA_VERSION;
-  out["commit"] = PUMA_GIT_COMMIT;
-  Json m;
-  m["name"] = model.name;
-  m["origin"] = model.origin;
-  out["model"] = m;
-  Json settings;
-  settings["samples"] = s.samples;
-  settings["seed"] = s.seed;
-  settings["random_states"] = "uniform inside the joint limits, std::mt19937_64(seed)";
-  settings["tool_lengths_m"] = P.lengths();
-  settings["tool_length_of_sample_i"] = "tool_lengths_m[i % 2]";
-  settings["dynamics"] = dynamics_settings(s);
-  out["settings"] = settings;
+  Json out = {{"program", "puma verify"},
+              {"version", PUMA_VERSION},
+              {"commit", PUMA_GIT_COMMIT},
+              {"model", {{"name", model.name}, {"origin", model.origin}}},
+              {"settings",
+               {{"samples", s.samples},
+                {"seed", s.seed},
+                {"random_states", "uniform inside the joint limits, std::mt19937_64(seed)"},
+                {"tool_lengths_m", P.lengths()},
+                {"tool_length_of_sample_i", "tool_lengths_m[i % 2]"},
+                {"dynamics", dynamics_settings(s)}}}};
   out["checks"] = Json::array({check_model_data(model), check_fk(P, states), check_ik(P, states),
                                check_jacobian(P, states), check_determinant(P, states),
                                check_hand_values(model)});
