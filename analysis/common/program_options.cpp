@@ -10,6 +10,7 @@
 
 #include "puma560/io/data_file.hpp"
 #include "puma560/output/atomic_file.hpp"
+#include "puma560/output/number_format.hpp"
 #include "puma560/output/printable.hpp"
 #include "puma560/output/standard_streams.hpp"
 
@@ -99,16 +100,12 @@ class HelpFormatter : public CLI::Formatter {
 // The fewest significant digits that read back as x, in fixed notation from 1e-4 to 1e17
 // (0.1, 0.0001, 1000) and in scientific notation below (1e-07).
 std::string shortest(double x) {
-  char b[32];
   int digits = 1;
-  for (; digits < 17; ++digits) {
-    std::snprintf(b, sizeof b, "%.*g", digits, x);
-    if (std::strtod(b, nullptr) == x) break;
-  }
+  for (; digits < 17; ++digits)
+    if (std::strtod(puma::significant(x, digits).c_str(), nullptr) == x) break;
   const int exponent = x == 0 ? 0 : static_cast<int>(std::floor(std::log10(std::abs(x))));
   if (exponent >= digits && exponent < 17) digits = exponent + 1;  // 1000, not 1e+03
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
+  return puma::significant(x, digits);
 }
 
 // std::stoll of the whole of v; false when v is not exactly one integer.

@@ -5,6 +5,7 @@
 // scenario's own sensor reading, task point 0, exact model); the step's section has the rest.
 #include <cmath>
 
+#include "puma560/output/number_format.hpp"
 #include "report_page_parts.hpp"
 
 namespace puma::cli::page {
@@ -40,11 +41,7 @@ std::vector<Interval> intervals(const Json& j) {
   return out;
 }
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
+std::string num(double v) { return puma::fixed(v, 1); }
 
 // The SVG: one row per interval, a bar from the lower to the upper stable k_e (open-ended
 // bars run to the axis' end), the thesis' k_e as a dashed line.
