@@ -147,6 +147,61 @@ TEST_F(ReportFindings, ThePageLeadsWithTheFindingsPanel) {
   EXPECT_TRUE(contains(html, "stress variant, diverged as its finding expects")) << html;
 }
 
+// A summary of one step with `status` (the rest of the page's inputs fixed).
+Json one_step_summary(const std::string& name, const std::string& status) {
+  return {{"version", "1.0"},
+          {"commit", "abc"},
+          {"settings", {{"quick", false}, {"threads", 2}}},
+          {"pass", status == "pass" || status == "ran"},
+          {"steps",
+           {{{"name", name},
+             {"title", name},
+             {"kind", "analysis"},
+             {"status", status},
+             {"exit_code", status == "ran" ? 0 : 2},
+             {"message", ""},
+             {"headlines", Json::array()}}}}};
+}
+
+// A claims.json that this report's thesis_claims step did not write (it failed, or the report
+// ran other steps into an old folder) is not shown as this run's findings.
+TEST_F(ReportFindings, ClaimsOfAStepThatDidNotPassInThisReportAreNotShown) {
+  puma::cli::ReportStep step;
+  step.name = "thesis_claims";
+  step.title = "Claims";
+  const std::string failed = puma::cli::report_html_document(
+      one_step_summary("thesis_claims", "error"), {step}, dir_.string());
+  EXPECT_FALSE(contains(failed, "thesis claims hold")) << failed;
+  EXPECT_TRUE(contains(failed, "The thesis claims step did not run")) << failed;
+  puma::cli::ReportStep verify;
+  verify.name = "verify";
+  verify.title = "verify";
+  const std::string other =
+      puma::cli::report_html_document(one_step_summary("verify", "pass"), {verify}, dir_.string());
+  EXPECT_FALSE(contains(other, "thesis claims hold")) << other;
+  // The same folder with the step passing: the findings are shown (the test can fail).
+  const std::string ran = puma::cli::report_html_document(one_step_summary("thesis_claims", "ran"),
+                                                          {step}, dir_.string());
+  EXPECT_TRUE(contains(ran, "<b>1</b> of 2 thesis claims hold")) << ran;
+}
+
+// A step file of a format the page does not expect (here an interval end spelled "inf") leaves
+// its figure out; the page is still written.
+TEST_F(ReportFindings, AMalformedStepFileLeavesItsFigureOutNotThePage) {
+  fs::create_directories(dir_ / "gain_margins");
+  std::ofstream(dir_ / "gain_margins" / "gain_margins.json")
+      << R"({"cases": [{"scenario": "x", "scenario_reading": true, "task_point": 0,
+           "model_error_percent": 0.0, "k_e_stable_interval": [{"sample_period_s": 0.001,
+           "lower_N_m": 0, "upper_N_m": "inf", "upper_bounded": true}]}]})";
+  std::string figures;
+  EXPECT_NO_THROW(figures = puma::cli::page::key_figures(dir_.string(), {"gain_margins"}));
+  EXPECT_TRUE(contains(figures, "No key figure")) << figures;
+  EXPECT_EQ(puma::cli::page::unless_malformed([]() -> std::string {
+              return Json::parse("{\"a\": 1}").at("a").get<std::string>();
+            }),
+            "");
+}
+
 }  // namespace
 
 namespace {

@@ -153,6 +153,9 @@ void write_quick_scenarios(const fs::path& source, const fs::path& dir) {
 
 StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Progress& progress) {
   const fs::path dir = fs::path(settings.out_dir) / step.name;
+  // A step's folder holds this run's files only: what an earlier report left there (a
+  // claims.json, a figure) must not stand beside this run's outcome as if it were its own.
+  fs::remove_all(dir);
   fs::create_directories(dir);
   StepOutcome o;
   const auto t0 = Clock::now();

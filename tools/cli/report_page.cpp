@@ -2,6 +2,7 @@
 // findings panel (this file), the steps table, the key figures and one section per step
 // (report_page_steps.cpp). Every number comes from summary.json or the steps' own JSON files.
 #include <algorithm>
+#include <set>
 
 #include "report_document.hpp"
 #include "report_page_parts.hpp"
@@ -124,16 +125,24 @@ std::string findings_tables(const std::optional<ClaimsFindings>& claims) {
 std::string report_html_document(const Json& summary, const std::vector<ReportStep>& steps,
                                  const std::string& dir) {
   int checks = 0, checks_passed = 0, not_ok = 0;
+  std::set<std::string> ran;  // the steps that ran and passed in this report
   for (const Json& st : summary.at("steps")) {
     const std::string status = st.at("status");
     if (st.at("kind") == "check") {
       ++checks;
       checks_passed += status == "pass";
     }
-    not_ok += status != "pass" && status != "ran";
+    if (status == "pass" || status == "ran")
+      ran.insert(st.at("name").get<std::string>());
+    else
+      ++not_ok;
   }
   const bool pass = summary.at("pass").get<bool>();
-  const std::optional<ClaimsFindings> claims = read_claims_findings(dir);
+  // The findings come from this report's thesis_claims step only: a claims.json left in DIR
+  // by an earlier report (`--only verify` into an old folder, a step that failed this time)
+  // is not shown as this run's.
+  const std::optional<ClaimsFindings> claims =
+      ran.count("thesis_claims") ? read_claims_findings(dir) : std::nullopt;
   const bool quick = summary.at("settings").at("quick").get<bool>();
   return page::fill(
       "", {{"version", summary.at("version").get<std::string>()},
@@ -147,7 +156,7 @@ std::string report_html_document(const Json& summary, const std::vector<ReportSt
            {"finding_tiles", page::findings_tiles(claims)},
            {"finding_tables", page::findings_tables(claims)},
            {"step_rows", page::step_rows(summary, dir)},
-           {"key_figures", page::key_figures(dir)},
+           {"key_figures", page::key_figures(dir, ran)},
            {"step_sections", page::step_sections(summary, steps, dir)}});
 }
 

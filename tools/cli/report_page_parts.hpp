@@ -3,6 +3,9 @@
 // report folder. Internal to report_page*.cpp.
 #pragma once
 
+#include <functional>
+#include <set>
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -35,7 +38,12 @@ std::string text(const std::string& s);  // HTML-escaped
 std::string findings_tiles(const std::optional<ClaimsFindings>& claims);
 std::string findings_tables(const std::optional<ClaimsFindings>& claims);
 std::string step_rows(const Json& summary, const std::string& dir);
-std::string key_figures(const std::string& dir);
+// The key figures of the steps in `ran` (the steps that ran and passed in this report: a
+// figure left in DIR by an earlier report is not shown as this run's).
+std::string key_figures(const std::string& dir, const std::set<std::string>& ran);
+// `part()`, or "" when the step file it reads is not of the format it expects (a file of
+// another version left in DIR): a figure or table left out, never the page.
+std::string unless_malformed(const std::function<std::string()>& part);
 // The stable k_e interval of the force loop per experiment (report_page_stability.cpp).
 std::string stability_boundary(const std::filesystem::path& dir);
 // The worst-case step's verdicts (report_page_worst_case.cpp).

@@ -81,9 +81,10 @@ std::string control_comparison_headline(const fs::path& dir) {
 
 std::string headline(const Json& st, const fs::path& dir) {
   const std::string name = st.at("name");
-  if (name == "figures") return figures_headline(dir);
-  if (name == "control_comparison") return control_comparison_headline(dir);
-  if (name == "worst_case") return worst_case_headline(dir);
+  if (name == "figures") return unless_malformed([&] { return figures_headline(dir); });
+  if (name == "control_comparison")
+    return unless_malformed([&] { return control_comparison_headline(dir); });
+  if (name == "worst_case") return unless_malformed([&] { return worst_case_headline(dir); });
   return summary_headline(st.at("headlines"));
 }
 
@@ -164,17 +165,30 @@ std::string step_rows(const Json& summary, const std::string& dir) {
   return s;
 }
 
-std::string key_figures(const std::string& dir) {
+std::string unless_malformed(const std::function<std::string()>& part) {
+  try {
+    return part();
+  } catch (const Json::exception&) {
+    return "";
+  }
+}
+
+std::string key_figures(const std::string& dir, const std::set<std::string>& ran) {
   const fs::path d(dir);
-  std::string s = single_figure(d / "singularity_map" / "aspect_map.svg", d,
-                                "Aspects and singular curves in the (θ2, θ3) joint-limit box");
-  const std::string workspace = single_figure(d / "workspace" / "section_arm_plane.svg", d,
-                                              "Workspace: section in the arm plane", false) +
-                                single_figure(d / "workspace" / "dexterity_arm_plane.svg", d,
-                                              "Workspace: dexterity in the arm plane", false);
-  if (!workspace.empty()) s += fill("columns", {{"content", workspace}});
-  s += stability_boundary(d);
-  s += experiment_figures(d);
+  std::string s;
+  if (ran.count("singularity_map"))
+    s += single_figure(d / "singularity_map" / "aspect_map.svg", d,
+                       "Aspects and singular curves in the (θ2, θ3) joint-limit box");
+  if (ran.count("workspace")) {
+    const std::string workspace = single_figure(d / "workspace" / "section_arm_plane.svg", d,
+                                                "Workspace: section in the arm plane", false) +
+                                  single_figure(d / "workspace" / "dexterity_arm_plane.svg", d,
+                                                "Workspace: dexterity in the arm plane", false);
+    if (!workspace.empty()) s += fill("columns", {{"content", workspace}});
+  }
+  if (ran.count("gain_margins")) s += unless_malformed([&] { return stability_boundary(d); });
+  if (ran.count("thesis_claims") && ran.count("figures"))
+    s += unless_malformed([&] { return experiment_figures(d); });
   if (s.empty())
     s = fill("paragraph", {{"text", "No key figure: the steps that draw them did not run."}});
   return s;
@@ -188,7 +202,9 @@ std::string step_sections(const Json& summary, const std::vector<ReportStep>& st
     const Json& st = summary.at("steps").at(i);
     const std::string status = st.at("status");
     const std::string message = st.at("message");
-    std::string body = step.name == "worst_case" ? worst_case_table(dir) : "";
+    std::string body = step.name == "worst_case" && (status == "pass" || status == "ran")
+                           ? unless_malformed([&] { return worst_case_table(dir); })
+                           : "";
     const std::string stdout_text = read_file(fs::path(dir) / step.name / "stdout.txt");
     if (!stdout_text.empty()) {
       const std::string pre = fill("preformatted", {{"text", stdout_text}});
