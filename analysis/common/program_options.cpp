@@ -440,7 +440,7 @@ CLI::Option* add_seed_option(CLI::App& app, std::uint64_t& seed) {
                           {.name = "--seed",
                            .placeholder = "S",
                            .help = "the seed of every random draw",
-                           .range = "a 64-bit integer",
+                           .range = "a non-negative 64-bit integer",
                            .default_text = std::to_string(seed),
                            .check = non_negative_integer()},
                           [&seed](const std::string& v) { seed = std::stoull(v); });

@@ -30,8 +30,8 @@ namespace {
 constexpr CommandHelp kHelp{
     .summary = "guard: a model data file against the published DH table and parameters",
     .description =
-        R"(Checks a model data file (default: the embedded lib/puma560/model/puma560_akb.json) the
-way a CI guard would, and prints every difference:
+        R"(Checks a model data file (default: the embedded lib/puma560/model/puma560_akb.json)
+the way a CI guard would, and prints every difference:
   data_file         the file parses and passes the loader's validation
   values            every numeric entry (DH table, joint and torque limits, masses,
                     centres of mass, inertias, motor inertias, gear ratios,

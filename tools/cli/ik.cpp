@@ -65,7 +65,8 @@ void declare_ik_options(CommandOptions& o, IkSettings& s) {
   add_joint_vector_option(o, "--seed", "Q",
                           "order solutions by distance to this configuration, shift\n"
                           "angles to the 2 pi alias nearest it, and take theta4 from it at a\n"
-                          "wrist singularity; each angle within +-1000 rad",
+                          "wrist singularity; each angle within\n"
+                          "+-1000 rad",
                           s.seed);
   add_choice_option(o, "--seed-metric", {"l2", "linf"},
                     "distance used to order the solutions by the seed: l2 (Euclidean,\n"

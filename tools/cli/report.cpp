@@ -43,13 +43,13 @@ constexpr CommandHelp kHelp{
     .description = R"(Runs the whole verification and writes the report: the kinematics and dynamics
 verification, the check-dh guard, ik_verify, singularity_map, workspace, the ten
 thesis experiments and their stress variants with the claims table (reference and
-stress-variant columns) and their figures, worst_case,
-lyapunov_check, gain_margins, the equation audit (with the generated errata), the
-comparison of the chapter-2 control structures and the golden comparisons (the analysis programs are found next to this binary).
-Each step writes into DIR/<step>/ (its own JSON, Markdown, figures, stdout.txt and
-stderr.txt); then
-DIR/summary.json (every headline number and the status of every step), timing.json,
-report.md and the self-contained index.html are generated from those files. A
+stress-variant columns) and their figures, worst_case, lyapunov_check, gain_margins,
+the equation audit (with the generated errata), the comparison of the chapter-2
+control structures and the golden comparisons (the analysis programs are found next
+to this binary). Each step writes into DIR/<step>/, emptied first (its own JSON,
+Markdown, figures, stdout.txt and stderr.txt); then DIR/summary.json (every headline
+number and the status of every step), timing.json, report.md and the self-contained
+index.html are generated from those files. A
 progress line on stderr shows the running step, its elapsed time and its own
 progress. --quick uses tiny sample counts (two shortened experiments) for tests.
 While it runs, DIR/IN_PROGRESS says so and DIR holds no summary.json, report.md or
