@@ -44,6 +44,14 @@ Dual<T, N> seeded(const T& value, int joint) {
   return c;
 }
 
+// The six joint values, each seeded with its own slot (see seeded).
+template <class T, int N>
+Vec6<Dual<T, N>> seeded_joints(const Vec6<T>& q) {
+  Vec6<Dual<T, N>> r;
+  for (int k = 0; k < 6; ++k) r[k] = seeded<T, N>(q[k], k);
+  return r;
+}
+
 struct MatrixCentredForm {
   Mat6<Interval> centre;            // f(c), enclosed
   std::array<Mat6<Interval>, 6> d;  // [df/dq_k](box), k = 0..5 (zero for inactive joints)
@@ -93,8 +101,7 @@ inline Mat6<Interval> zero_mat() {
 template <int N>
 MatrixCentredForm inertia_centred_form(const DynamicModel& dm, const Vec6<Interval>& box,
                                        const Vec6<Interval>& centre) {
-  Vec6<Dual<Interval, N>> qb;
-  for (int k = 0; k < 6; ++k) qb[k] = seeded<Interval, N>(box[k], k);
+  const Vec6<Dual<Interval, N>> qb = seeded_joints<Interval, N>(box);
   const Mat6<Dual<Interval, N>> Ab = detail::inertia_both_frames(dm, qb);
   MatrixCentredForm f;
   f.centre = detail::inertia_both_frames(dm, centre);
@@ -111,8 +118,7 @@ MatrixCentredForm inertia_centred_form(const DynamicModel& dm, const Vec6<Interv
 template <int N>
 VectorCentredForm gravity_centred_form(const DynamicModel& dm, const Vec6<Interval>& box,
                                        const Vec6<Interval>& centre) {
-  Vec6<Dual<Interval, N>> qb;
-  for (int k = 0; k < 6; ++k) qb[k] = seeded<Interval, N>(box[k], k);
+  const Vec6<Dual<Interval, N>> qb = seeded_joints<Interval, N>(box);
   const Vec6<Dual<Interval, N>> gb = detail::gravity_both_frames(dm, qb);
   VectorCentredForm f;
   f.centre = detail::gravity_both_frames(dm, centre);
@@ -134,15 +140,10 @@ std::array<MatrixCentredForm, 6> christoffel_centred_form(const DynamicModel& dm
   using D1 = Dual<Interval, N>;
   using D2 = Dual<D1, N>;
   // First derivatives at the centre.
-  Vec6<D1> qc;
-  for (int k = 0; k < 6; ++k) qc[k] = seeded<Interval, N>(centre[k], k);
+  const Vec6<D1> qc = seeded_joints<Interval, N>(centre);
   const Mat6<D1> Ac = detail::inertia_both_frames(dm, qc);
   // First and second derivatives over the box: inner dual = d/dq (value part), outer = d/dq again.
-  Vec6<D2> qb;
-  for (int k = 0; k < 6; ++k) {
-    const D1 inner = seeded<Interval, N>(box[k], k);
-    qb[k] = seeded<D1, N>(inner, k);
-  }
+  const Vec6<D2> qb = seeded_joints<D1, N>(seeded_joints<Interval, N>(box));
   const Mat6<D2> Ab = detail::inertia_both_frames(dm, qb);
   // dA[k] at the centre, dA[k] over the box, ddA[k][l] over the box (zero for inactive joints).
   std::array<Mat6<Interval>, 6> dAc, dAb;

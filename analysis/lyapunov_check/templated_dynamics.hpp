@@ -187,6 +187,16 @@ Vec3<T> column(const Mat3<T>& R, int j) {
   return {R[0][j], R[1][j], R[2][j]};
 }
 
+// Completes A(q) built on and above the diagonal: adds the rotor inertias to the diagonal (when
+// the model includes them) and mirrors the upper triangle into the lower one.
+template <class T>
+void add_rotors_and_mirror(const DynamicModel& dm, Mat6<T>& A) {
+  for (int j = 0; j < 6; ++j) {
+    if (dm.options.include_rotor_inertia) A[j][j] = A[j][j] + T(dm.rotor_inertia_kg_m2[j]);
+    for (int k = 0; k < j; ++k) A[j][k] = A[k][j];
+  }
+}
+
 }  // namespace detail
 
 // A(q) [kg m^2]. q[0] (joint 1) is not used.
@@ -217,10 +227,7 @@ Mat6<T> inertia_matrix(const DynamicModel& dm, const Vec6<T>& q) {
         A[j][k] = A[j][k] + a;
       }
   }
-  for (int j = 0; j < 6; ++j) {
-    if (dm.options.include_rotor_inertia) A[j][j] = A[j][j] + T(dm.rotor_inertia_kg_m2[j]);
-    for (int k = 0; k < j; ++k) A[j][k] = A[k][j];
-  }
+  add_rotors_and_mirror(dm, A);
   return A;
 }
 
@@ -290,10 +297,7 @@ Mat6<T> inertia_matrix_frame1(const DynamicModel& dm, const Vec6<T>& q) {
       }
     }
   }
-  for (int j = 0; j < 6; ++j) {
-    if (dm.options.include_rotor_inertia) A[j][j] = A[j][j] + T(dm.rotor_inertia_kg_m2[j]);
-    for (int k = 0; k < j; ++k) A[j][k] = A[k][j];
-  }
+  add_rotors_and_mirror(dm, A);
   return A;
 }
 

@@ -72,6 +72,15 @@ void run(nlopt::opt& opt, std::vector<double>& x) {
 
 std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
+// Sets what every search here shares: the box lb..ub, the objective to maximise and the budget.
+void set_box_search(nlopt::opt& opt, const std::vector<double>& lb, const std::vector<double>& ub,
+                    nlopt::func f, void* data, int maxeval) {
+  opt.set_lower_bounds(lb);
+  opt.set_upper_bounds(ub);
+  opt.set_max_objective(f, data);
+  opt.set_maxeval(maxeval);
+}
+
 }  // namespace
 
 double pull_back_to_constraint(const ResidualAtState& r, const Eigen::VectorXd& delta,
@@ -121,11 +130,8 @@ DeltaOptimum maximise_signed(const ResidualAtState& r, int i, double sign,
       ub(static_cast<std::size_t>(n), o.box_fraction);
   if (o.isres_evaluations > 0) {
     nlopt::opt g(nlopt::GN_ISRES, static_cast<unsigned>(n));
-    g.set_lower_bounds(lb);
-    g.set_upper_bounds(ub);
-    g.set_max_objective(objective, &t);
+    set_box_search(g, lb, ub, objective, &t, o.isres_evaluations);
     g.add_inequality_constraint(constraint, &t, 1e-10);
-    g.set_maxeval(o.isres_evaluations);
     g.set_population(static_cast<unsigned>(std::max(20, 2 * n)));
     nlopt::srand(static_cast<unsigned long>(
         o.seed * 1000003ULL + static_cast<unsigned long>(i) * 2 + (sign > 0 ? 1 : 0)));
@@ -135,11 +141,8 @@ DeltaOptimum maximise_signed(const ResidualAtState& r, int i, double sign,
   out.after_global = t.best;
   if (o.polish_evaluations > 0) {
     nlopt::opt l(nlopt::LD_SLSQP, static_cast<unsigned>(n));
-    l.set_lower_bounds(lb);
-    l.set_upper_bounds(ub);
-    l.set_max_objective(objective, &t);
+    set_box_search(l, lb, ub, objective, &t, o.polish_evaluations);
     l.add_inequality_constraint(constraint, &t, 1e-12);
-    l.set_maxeval(o.polish_evaluations);
     l.set_xtol_rel(1e-12);
     l.set_ftol_rel(1e-14);
     std::vector<double> x = to_std(t.best_delta);
@@ -301,6 +304,17 @@ double box_objective(unsigned /*n*/, const double* z, double* /*grad*/, void* da
   return v;
 }
 
+// The search variable z of a state: the free joints' angles [rad], then their rates [rad/s].
+std::vector<double> free_joint_state(const ArmState& s, const std::vector<int>& free_joints) {
+  const std::size_t n = free_joints.size();
+  std::vector<double> z(2 * n);
+  for (std::size_t j = 0; j < n; ++j) {
+    z[j] = s.q_rad(free_joints[j]);
+    z[n + j] = s.qd_rad_s(free_joints[j]);
+  }
+  return z;
+}
+
 }  // namespace
 
 StateOptimum worst_over_box(const ResidualSetup& setup, const KinematicParameters& kp,
@@ -317,24 +331,16 @@ StateOptimum worst_over_box(const ResidualSetup& setup, const KinematicParameter
     ub[static_cast<std::size_t>(n + j)] = box.qd_max(j);
   }
   nlopt::opt d(nlopt::GN_DIRECT_L, static_cast<unsigned>(2 * n));
-  d.set_lower_bounds(lb);
-  d.set_upper_bounds(ub);
-  d.set_max_objective(box_objective, &p);
-  d.set_maxeval(maxeval);
+  set_box_search(d, lb, ub, box_objective, &p, maxeval);
   std::vector<double> z(static_cast<std::size_t>(2 * n));
   for (std::size_t k = 0; k < z.size(); ++k) z[k] = 0.5 * (lb[k] + ub[k]);
   run(d, z);
   // The trajectory states are inside the box too (its rate bounds are their maxima): every
   // 10th is a candidate, so the box result is never below the trajectory's ranking.
   for (std::size_t k = 0; k < seeds.size(); k += 10) {
-    std::vector<double> zs(static_cast<std::size_t>(2 * n));
-    for (Eigen::Index j = 0; j < n; ++j) {
-      zs[static_cast<std::size_t>(j)] =
-          std::clamp(seeds[k].q_rad(setup.free_joints[static_cast<std::size_t>(j)]),
-                     lb[static_cast<std::size_t>(j)], ub[static_cast<std::size_t>(j)]);
-      zs[static_cast<std::size_t>(n + j)] =
-          seeds[k].qd_rad_s(setup.free_joints[static_cast<std::size_t>(j)]);
-    }
+    std::vector<double> zs = free_joint_state(seeds[k], setup.free_joints);
+    for (std::size_t j = 0; j < setup.free_joints.size(); ++j)
+      zs[j] = std::clamp(zs[j], lb[j], ub[j]);
     box_objective(static_cast<unsigned>(2 * n), zs.data(), nullptr, &p);
   }
   StateOptimum out;
@@ -344,17 +350,8 @@ StateOptimum worst_over_box(const ResidualSetup& setup, const KinematicParameter
   // DIRECT-L optimum (BOBYQA), then the full parameter search at the best state.
   {
     nlopt::opt l(nlopt::LN_BOBYQA, static_cast<unsigned>(2 * n));
-    l.set_lower_bounds(lb);
-    l.set_upper_bounds(ub);
-    l.set_max_objective(box_objective, &p);
-    l.set_maxeval(std::max(50, maxeval / 4));
-    std::vector<double> z0(static_cast<std::size_t>(2 * n));
-    for (Eigen::Index j = 0; j < n; ++j) {
-      z0[static_cast<std::size_t>(j)] =
-          p.best_state.q_rad(setup.free_joints[static_cast<std::size_t>(j)]);
-      z0[static_cast<std::size_t>(n + j)] =
-          p.best_state.qd_rad_s(setup.free_joints[static_cast<std::size_t>(j)]);
-    }
+    set_box_search(l, lb, ub, box_objective, &p, std::max(50, maxeval / 4));
+    std::vector<double> z0 = free_joint_state(p.best_state, setup.free_joints);
     for (std::size_t k = 0; k < z0.size(); ++k) z0[k] = std::clamp(z0[k], lb[k], ub[k]);
     run(l, z0);
   }
