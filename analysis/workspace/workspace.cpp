@@ -219,6 +219,24 @@ Setup make_setup(const KinematicParameters& p_model, const Options& o) {
   return w;
 }
 
+// A 3-D study named `name`, in m^3 at the alpha of the options (levels still to add).
+Solid solid_study(const std::string& name, const std::string& description, const Options& o) {
+  Solid s;
+  s.study.name = name;
+  s.study.description = description;
+  s.study.unit = "m^3";
+  s.study.alpha_m = o.alpha_3d_m;
+  return s;
+}
+
+// The alpha-shape volumes of pts at every sample size, against s.study.reference where set.
+void add_volume_levels(Solid& s, const std::vector<Eigen::Vector3d>& pts, const Setup& w,
+                       const Options& o, const Progress& progress, const std::string& stage) {
+  if (progress) progress(stage, 0, 1);
+  s.study.levels =
+      volume_levels(pts, w.sizes, w.sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
+}
+
 // 3-D: the wrist centre under the joint limits (joints 1-3 inside them): alpha shapes, the
 // quadrature reference and a Monte-Carlo estimate by the analytic inverse kinematics.
 Solid wrist_centre_solid(const Setup& w, const Options& o, const Progress& progress) {
@@ -228,15 +246,9 @@ Solid wrist_centre_solid(const Setup& w, const Options& o, const Progress& progr
   const double rho_max = w.rho_max;
   const int nr = w.nr;
   const std::size_t n_max = w.n_max;
-  const std::vector<std::size_t>& sizes = w.sizes;
-  const std::string& limits_text = w.limits_text;
   const std::vector<Eigen::Vector3d> pts =
       sample_wrist_centres(p, limits, o.seed, Stream::wrist, n_max, o.threads);
-  Solid s;
-  s.study.name = "wrist_centre";
-  s.study.description = "wrist centre p_0W, q uniform in the " + limits_text;
-  s.study.unit = "m^3";
-  s.study.alpha_m = o.alpha_3d_m;
+  Solid s = solid_study("wrist_centre", "wrist centre p_0W, q uniform in the " + w.limits_text, o);
   if (progress) progress("wrist-centre volume reference (quadrature)", 0, 1);
   s.study.reference = wrist_volume_reference(p, limits, std::max(16, nr / 4), nr, o.threads);
   s.study.reference_method =
@@ -262,53 +274,34 @@ Solid wrist_centre_solid(const Setup& w, const Options& o, const Progress& progr
   const double f = static_cast<double>(hits) / static_cast<double>(n_max);
   s.study.monte_carlo = f * box_volume;
   s.study.monte_carlo_stderr = box_volume * std::sqrt(f * (1 - f) / static_cast<double>(n_max));
-  if (progress) progress("wrist-centre alpha shapes", 0, 1);
-  s.study.levels =
-      volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
+  add_volume_levels(s, pts, w, o, progress, "wrist-centre alpha shapes");
   return s;
 }
 
 // 3-D: the wrist centre with joints 1-3 free over the full circle, against the analytic shell.
 Solid free_arm_wrist_centre_solid(const Setup& w, const Options& o, const Progress& progress) {
-  const KinematicParameters& p = w.p;
-  const JointBox& free_arm = w.free_arm;
-  const std::size_t n_max = w.n_max;
-  const std::vector<std::size_t>& sizes = w.sizes;
   const std::vector<Eigen::Vector3d> pts =
-      sample_wrist_centres(p, free_arm, o.seed, Stream::wrist_free, n_max, o.threads);
-  Solid s;
-  s.study.name = "wrist_centre_free_arm";
-  s.study.description = "wrist centre p_0W, joints 1-3 uniform over the full circle (no limits)";
-  s.study.unit = "m^3";
-  s.study.alpha_m = o.alpha_3d_m;
-  s.study.reference = free_arm_wrist_volume(p);
+      sample_wrist_centres(w.p, w.free_arm, o.seed, Stream::wrist_free, w.n_max, o.threads);
+  Solid s =
+      solid_study("wrist_centre_free_arm",
+                  "wrist centre p_0W, joints 1-3 uniform over the full circle (no limits)", o);
+  s.study.reference = free_arm_wrist_volume(w.p);
   s.study.reference_method =
       "analytic: 4 pi/3 (R^3 - r^3), R = a2 + sqrt(a3^2 + d4^2), r = |a2 - sqrt(a3^2 + d4^2)|";
-  if (progress) progress("free-arm wrist-centre alpha shapes", 0, 1);
-  s.study.levels =
-      volume_levels(pts, sizes, sizes, o.alpha_3d_m, s.study.reference, &s.finest, o.meshes);
+  add_volume_levels(s, pts, w, o, progress, "free-arm wrist-centre alpha shapes");
   return s;
 }
 
 // 3-D: the tool point under the joint limits (no closed-form reference).
 Solid tool_point_solid(const Setup& w, const Options& o, const Progress& progress) {
-  const KinematicParameters& p = w.p;
-  const JointBox& limits = w.limits;
-  const std::size_t n_max = w.n_max;
-  const std::vector<std::size_t>& sizes = w.sizes;
-  const std::string& limits_text = w.limits_text;
   const std::vector<Eigen::Vector3d> pts =
-      sample_tool_points(p, limits, o.seed, Stream::tool, n_max, o.threads);
-  Solid s;
-  s.study.name = "tool";
-  s.study.description = "tool point p_0E (l6 = " + significant(o.tool_length_m, 6) +
-                        " m), q uniform in the " + limits_text;
-  s.study.unit = "m^3";
-  s.study.alpha_m = o.alpha_3d_m;
+      sample_tool_points(w.p, w.limits, o.seed, Stream::tool, w.n_max, o.threads);
+  Solid s = solid_study("tool",
+                        "tool point p_0E (l6 = " + significant(o.tool_length_m, 6) +
+                            " m), q uniform in the " + w.limits_text,
+                        o);
   s.study.reference_method = "none (no closed form with the wrist limits)";
-  if (progress) progress("tool-point alpha shapes", 0, 1);
-  s.study.levels =
-      volume_levels(pts, sizes, sizes, o.alpha_3d_m, std::nullopt, &s.finest, o.meshes);
+  add_volume_levels(s, pts, w, o, progress, "tool-point alpha shapes");
   return s;
 }
 
