@@ -211,29 +211,20 @@ KappaBoundaries kappa_boundaries(const OpenLoop& l, double kappa_min, double kap
     }
     return std::sqrt(a * c);
   };
-  // Upward from 1.
-  double prev = 1;
-  bool s_prev = stable(1);
-  const double up = std::pow(kappa_max, 1.0 / grid), down = std::pow(kappa_min, 1.0 / grid);
-  for (int i = 1; i <= grid; ++i) {
-    const double k = std::pow(up, i);
-    const bool s = stable(k);
-    if (s != s_prev) {
-      b.upper = bisect(prev, k);
-      break;
+  // From kappa = 1 outwards by the factor step: the first change of stability on the grid,
+  // bisected, or `none` when there is none.
+  const bool stable_at_1 = stable(1);
+  auto first_change = [&](double step, double none) {
+    double prev = 1;
+    for (int i = 1; i <= grid; ++i) {
+      const double k = std::pow(step, i);
+      if (stable(k) != stable_at_1) return bisect(prev, k);
+      prev = k;
     }
-    prev = k;
-  }
-  prev = 1;
-  for (int i = 1; i <= grid; ++i) {
-    const double k = std::pow(down, i);
-    const bool s = stable(k);
-    if (s != s_prev) {
-      b.lower = bisect(k, prev);
-      break;
-    }
-    prev = k;
-  }
+    return none;
+  };
+  b.upper = first_change(std::pow(kappa_max, 1.0 / grid), b.upper);
+  b.lower = first_change(std::pow(kappa_min, 1.0 / grid), b.lower);
   return b;
 }
 
