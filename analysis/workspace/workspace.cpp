@@ -219,6 +219,14 @@ Setup make_setup(const KinematicParameters& p_model, const Options& o) {
   return w;
 }
 
+// The Monte-Carlo estimate of a study: `hits` of `draws` uniform draws in a box of measure
+// `box` (m^3 or m^2) were inside; the estimate and its standard error (binomial).
+void set_monte_carlo(Study& study, std::size_t hits, std::size_t draws, double box) {
+  const double f = static_cast<double>(hits) / static_cast<double>(draws);
+  study.monte_carlo = f * box;
+  study.monte_carlo_stderr = box * std::sqrt(f * (1 - f) / static_cast<double>(draws));
+}
+
 // A 3-D study named `name`, in m^3 at the alpha of the options (levels still to add).
 Solid solid_study(const std::string& name, const std::string& description, const Options& o) {
   Solid s;
@@ -271,9 +279,7 @@ Solid wrist_centre_solid(const Setup& w, const Options& o, const Progress& progr
   std::size_t hits = 0;
   for (const char h : hit) hits += static_cast<std::size_t>(h);
   const double box_volume = 4 * rho_max * rho_max * 2 * annulus.outer_m;
-  const double f = static_cast<double>(hits) / static_cast<double>(n_max);
-  s.study.monte_carlo = f * box_volume;
-  s.study.monte_carlo_stderr = box_volume * std::sqrt(f * (1 - f) / static_cast<double>(n_max));
+  set_monte_carlo(s.study, hits, n_max, box_volume);
   add_volume_levels(s, pts, w, o, progress, "wrist-centre alpha shapes");
   return s;
 }
@@ -388,9 +394,7 @@ Section horizontal_section(const Setup& w, const Options& o, const Progress& pro
       "quadrature: int X M(X) dX (exact arcs of theta1, closed-form planar IK membership), " +
       std::to_string(64 * nr) + " midpoint intervals";
   const double square = 4 * rho_max * rho_max;
-  const double f = static_cast<double>(pts.size()) / static_cast<double>(n_max);
-  s.study.monte_carlo = f * square;
-  s.study.monte_carlo_stderr = square * std::sqrt(f * (1 - f) / static_cast<double>(n_max));
+  set_monte_carlo(s.study, pts.size(), n_max, square);
   if (progress) progress("horizontal section " + s.plane, 0, 1);
   bool enough = true;
   for (const std::size_t u : used) enough = enough && u >= 3;
