@@ -248,6 +248,21 @@ InputError usage_error(const CLI::App& app, const CLI::ParseError& e) {
   return InputError(puma::printable(what) + " (see --help)");
 }
 
+// CLI11 reads `--quiet=true` and `--quiet=` as the bare flag: a flag given a value, whatever
+// the value, is refused like `--quiet=yes`.
+void refuse_flag_values(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") return;
+    const std::size_t eq = a.find('=');
+    if (a.rfind("--", 0) != 0 || eq == std::string::npos) continue;
+    const std::string name = a.substr(0, eq);
+    for (const CLI::Option* opt : all_options(app))
+      if (is_flag(*opt) && opt->check_name(name))
+        throw InputError("option " + name + " takes no value");
+  }
+}
+
 void parse(CLI::App& app, int argc, char** argv) {
   hold_to_conventions(app);
   try {
@@ -260,6 +275,7 @@ void parse(CLI::App& app, int argc, char** argv) {
     throw usage_error(app, e);
   }
   refuse_empty_values(app);
+  refuse_flag_values(app, argc, argv);
   // CLI11 keeps a "--" (its end of the options) among the extras but does not count it as one.
   if (const std::vector<std::string> extra = app.remaining(true); !extra.empty())
     throw InputError("unknown argument '" + puma::printable(extra.front()) + "' (see --help)");

@@ -118,7 +118,9 @@ TEST(BadInput, AnOutputFileWhoseNameIsAFolderIsAFailedWriteNamingIt) {
   const TempDir dir;
   for (const FileWriter& w : file_writers(dir)) {
     const fs::path out = dir.path() / ("out_" + w.args[0]);
-    const fs::path taken = w.args[0] == "report" ? out / "check_dh" / w.file : out / w.file;
+    // `puma report` empties a step's folder before the step runs: the folder in the way is
+    // one of the report's own documents.
+    const fs::path taken = w.args[0] == "report" ? out / "index.html" : out / w.file;
     fs::create_directories(taken);
     std::vector<std::string> args = w.args;
     args.insert(args.end(), {"--out", out.string()});

@@ -112,6 +112,11 @@ TEST(Arguments, StrayPositionalArgumentIsRejected) {
 TEST(Arguments, FlagWithAValueIsRejected) {
   EXPECT_NO_FATAL_FAILURE(
       expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--json=yes"}, "takes no value"));
+  // CLI11 reads these two as the bare flag; they are a value all the same.
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--q", "0,0,0,0,0,0", "--json=true"}, "takes no value"));
+  EXPECT_NO_FATAL_FAILURE(
+      expect_usage_error({"fk", "--deg=", "--q", "0,0,0,0,0,0"}, "option --deg takes no value"));
 }
 
 TEST(Arguments, HelpGivenAsTheValueOfAnOptionIsAValueNotHelp) {

@@ -139,6 +139,11 @@ TEST(ProgramOptions, AMissingOrEmptyValueIsRefusedNamingTheOption) {
             "option --samples needs a value N, got an empty one");
   Program d;
   EXPECT_EQ(refusal(d.app, {"--quiet=yes"}), "option --quiet takes no value");
+  // CLI11 reads these two as the bare flag; they are a value all the same.
+  Program e;
+  EXPECT_EQ(refusal(e.app, {"--quiet=true"}), "option --quiet takes no value");
+  Program f;
+  EXPECT_EQ(refusal(f.app, {"--quiet="}), "option --quiet takes no value");
 }
 
 TEST(ProgramOptions, AnUnknownOrStrayArgumentIsRefusedNamingIt) {
