@@ -183,10 +183,11 @@ TEST(TuningRule, DecentralisedPidGivesEachJointAloneTheTargetModes) {
     std::vector<Complex> want;
     add_pairs(want, 1);
     want.push_back(-kTarget.zeta * kTarget.omega_n_rad_s);
-    expect_eigenvalues(linearise_closed_loop(one, c, 0.0, l.pose.q_rad, JointVector::Zero(),
-                                             c.initial_state(), false)
-                           .eigenvalues,
-                       want);
+    const Eigen::VectorXcd eigenvalues =
+        linearise_closed_loop(one, c, 0.0, l.pose.q_rad, JointVector::Zero(), c.initial_state(),
+                              false)
+            .eigenvalues;
+    EXPECT_NO_FATAL_FAILURE(expect_eigenvalues(eigenvalues, want)) << "joint " << k;
   }
 }
 

@@ -232,36 +232,40 @@ TEST(ThesisClaimsProgram, NoVariantsSkipsTheVariantsFolder) {
 
 // Runs on the short set with a variants folder made by `prepare`; expects exit 2 with every
 // one of `words` in the message. Nothing runs: the manifest is checked before any simulation.
-void expect_bad_variants(const std::function<void(const fs::path&)>& prepare,
-                         const std::vector<std::string>& words) {
+::testing::AssertionResult refuses_variants(const std::function<void(const fs::path&)>& prepare,
+                                            const std::vector<std::string>& words) {
   const TempDir tmp;
   write_short_scenarios(tmp.path() / "scenarios");
   const fs::path variants = tmp.path() / "variants";
   prepare(variants);
   const Outcome r = thesis_claims({"--scenarios", (tmp.path() / "scenarios").string(), "--variants",
                                    variants.string(), "--out", (tmp.path() / "out").string()});
-  EXPECT_EQ(r.exit_code, 2) << r.err;
+  if (r.exit_code != 2)
+    return ::testing::AssertionFailure() << "exit " << r.exit_code << ", not 2: " << r.err;
   for (const std::string& w : words)
-    EXPECT_NE(r.err.find(w), std::string::npos) << w << ": " << r.err;
-  EXPECT_FALSE(fs::exists(tmp.path() / "out" / "claims.json"));
+    if (r.err.find(w) == std::string::npos)
+      return ::testing::AssertionFailure() << "no '" << w << "' in: " << r.err;
+  if (fs::exists(tmp.path() / "out" / "claims.json"))
+    return ::testing::AssertionFailure() << "claims.json written";
+  return ::testing::AssertionSuccess();
 }
 
 TEST(ThesisClaimsProgram, AListedVariantFileThatDoesNotExistIsBadInput) {
-  expect_bad_variants(
+  EXPECT_TRUE(refuses_variants(
       [](const fs::path& d) {
         write_short_variants(d);
         fs::remove(d / "sphere_passive_case1_copy.json");
       },
-      {"variants.json: key 'variants[0].file': 'sphere_passive_case1_copy.json' is not a file"});
+      {"variants.json: key 'variants[0].file': 'sphere_passive_case1_copy.json' is not a file"}));
 }
 
 TEST(ThesisClaimsProgram, AVariantFileTheManifestDoesNotListIsBadInput) {
-  expect_bad_variants(
+  EXPECT_TRUE(refuses_variants(
       [](const fs::path& d) {
         write_short_variants(d);
         write_text(d / "stray.json", "{}");
       },
-      {"variants.json: the variants folder has 'stray.json', which the manifest does not list"});
+      {"variants.json: the variants folder has 'stray.json', which the manifest does not list"}));
 }
 
 TEST(ThesisClaimsProgram, AVariantOfNoReferenceScenarioIsBadInput) {
@@ -269,19 +273,20 @@ TEST(ThesisClaimsProgram, AVariantOfNoReferenceScenarioIsBadInput) {
   entry.replace(entry.find("\"variant_of\": \"sphere_passive_case1\""),
                 std::string("\"variant_of\": \"sphere_passive_case1\"").size(),
                 "\"variant_of\": \"sphere_dnl_case1\"");
-  expect_bad_variants([&](const fs::path& d) { write_short_variants(d, entry); },
-                      {"key 'variants[0].variant_of': 'sphere_dnl_case1' names no reference "
-                       "scenario (they are: planar_dnl_case1, sphere_passive_case1)"});
+  EXPECT_TRUE(
+      refuses_variants([&](const fs::path& d) { write_short_variants(d, entry); },
+                       {"key 'variants[0].variant_of': 'sphere_dnl_case1' names no reference "
+                        "scenario (they are: planar_dnl_case1, sphere_passive_case1)"}));
 }
 
 TEST(ThesisClaimsProgram, AVariantsFolderWithoutManifestOrMissingIsBadInput) {
-  expect_bad_variants(
+  EXPECT_TRUE(refuses_variants(
       [](const fs::path& d) {
         write_short_variants(d);
         fs::remove(d / "variants.json");
       },
-      {"variants.json: no variants manifest"});
-  expect_bad_variants([](const fs::path&) {}, {"variants folder", "does not exist"});
+      {"variants.json: no variants manifest"}));
+  EXPECT_TRUE(refuses_variants([](const fs::path&) {}, {"variants folder", "does not exist"}));
   const Outcome both = thesis_claims({"--variants", "x", "--no-variants"});
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.err.find("--variants and --no-variants exclude each other"), std::string::npos)
@@ -390,13 +395,13 @@ TEST(ThesisClaimsProgram, RunFoldersThatWouldCollideAreBadInputBeforeAnyRun) {
 // Issue 18: a manifest path that is not a regular file was "no variants manifest"; a scenario
 // with a key given twice ran with the last value.
 TEST(ThesisClaimsProgram, AManifestThatIsNotARegularFileIsBadInputNamingIt) {
-  expect_bad_variants(
+  EXPECT_TRUE(refuses_variants(
       [](const fs::path& d) {
         write_short_variants(d);
         fs::remove(d / "variants.json");
         fs::create_directories(d / "variants.json");
       },
-      {"variants.json: is a directory, not a regular file"});
+      {"variants.json: is a directory, not a regular file"}));
 }
 
 TEST(ThesisClaimsProgram, AScenarioWithAKeyGivenTwiceIsBadInputNamingFileAndKey) {
