@@ -53,6 +53,7 @@ if(PUMA_CLANG_TIDY_TEST)
 endif()
 
 add_subdirectory(unit)
+add_subdirectory(allocation)
 add_subdirectory(property)
 add_subdirectory(golden)
 add_subdirectory(cli)
