@@ -32,33 +32,36 @@ PlanarJacobianInverse planar_jacobian_inverse(const PlanarParameters& pp, const 
   return out;
 }
 
+namespace {
+
+// q_dd = J^-1 (X_dd - J_dot q_dot) at the rates q_dot, (D.18)/(D.19) corrected; the motion
+// is marked singular when the inverse is.
+PlanarJointMotion joint_motion(const PlanarJacobianInverse& inv, const PlanarParameters& pp,
+                               const PlanarJoints& q_rad, const PlanarJoints& qd_rad_s,
+                               const PlanarTask& Xdd) noexcept {
+  PlanarJointMotion out;
+  out.singular = inv.singular;
+  if (inv.singular) return out;
+  out.qd_rad_s = qd_rad_s;
+  out.qdd_rad_s2 = inv.J_inv * (Xdd - planar_jdot_qdot(pp, q_rad, qd_rad_s));
+  return out;
+}
+
+}  // namespace
+
 PlanarJointMotion planar_joint_acceleration(const PlanarParameters& pp, const PlanarJoints& q_rad,
                                             const PlanarJoints& qd_rad_s, const PlanarTask& Xdd,
                                             double singular_determinant_m2) noexcept {
-  PlanarJointMotion out;
   const PlanarJacobianInverse inv = planar_jacobian_inverse(pp, q_rad, singular_determinant_m2);
-  if (inv.singular) {
-    out.singular = true;
-    return out;
-  }
-  out.qd_rad_s = qd_rad_s;
-  out.qdd_rad_s2 = inv.J_inv * (Xdd - planar_jdot_qdot(pp, q_rad, qd_rad_s));  // (D.18) corrected
-  return out;
+  return joint_motion(inv, pp, q_rad, qd_rad_s, Xdd);  // (D.18) corrected
 }
 
 PlanarJointMotion planar_joint_motion(const PlanarParameters& pp, const PlanarJoints& q_rad,
                                       const PlanarTask& Xd, const PlanarTask& Xdd,
                                       double singular_determinant_m2) noexcept {
-  PlanarJointMotion out;
   const PlanarJacobianInverse inv = planar_jacobian_inverse(pp, q_rad, singular_determinant_m2);
-  if (inv.singular) {
-    out.singular = true;
-    return out;
-  }
-  out.qd_rad_s = inv.J_inv * Xd;  // (D.17)
-  out.qdd_rad_s2 =
-      inv.J_inv * (Xdd - planar_jdot_qdot(pp, q_rad, out.qd_rad_s));  // (D.19) corrected
-  return out;
+  if (inv.singular) return joint_motion(inv, pp, q_rad, PlanarJoints::Zero(), Xdd);
+  return joint_motion(inv, pp, q_rad, inv.J_inv * Xd, Xdd);  // (D.17), then (D.19) corrected
 }
 
 }  // namespace puma

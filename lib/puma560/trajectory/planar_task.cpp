@@ -4,50 +4,34 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "puma560/internal/field_check.hpp"
+
 namespace puma {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-void require(bool ok, const char* field, const char* expected, double value) {
-  if (!ok)
-    throw std::invalid_argument(std::string("planar task parameters: ") + field + " must be " +
-                                expected + " (got " + std::to_string(value) + ")");
-}
-
-void require_acceleration_time(const char* field, double t1, const char* duration_field, double T) {
-  if (!(t1 > 0 && t1 <= 0.5 * T))
-    throw std::invalid_argument(std::string("planar task parameters: ") + field +
-                                " must be in (0, " + duration_field + " / 2] = (0, " +
-                                std::to_string(0.5 * T) + "] (got " + std::to_string(t1) + ")");
-}
-
 }  // namespace
 
 void validate(const PlanarTaskParameters& p) {
-  require(std::isfinite(p.tool_length_m) && p.tool_length_m >= 0, "tool_length_m",
-          "finite and >= 0", p.tool_length_m);
-  require(std::isfinite(p.centre_x_m), "centre_x_m", "finite", p.centre_x_m);
-  require(std::isfinite(p.centre_z_m), "centre_z_m", "finite", p.centre_z_m);
-  require(std::isfinite(p.radius_m) && p.radius_m > 0, "radius_m", "finite and > 0", p.radius_m);
-  require(std::isfinite(p.plane_angle_rad) && std::abs(p.plane_angle_rad) < kPi, "plane_angle_rad",
-          "finite and in (-pi, pi)", p.plane_angle_rad);
-  require(std::isfinite(p.free_duration_s) && p.free_duration_s > 0, "free_duration_s",
-          "finite and > 0", p.free_duration_s);
-  require(std::isfinite(p.free_acceleration_time_s), "free_acceleration_time_s", "finite",
-          p.free_acceleration_time_s);
-  require_acceleration_time("free_acceleration_time_s", p.free_acceleration_time_s,
-                            "free_duration_s", p.free_duration_s);
-  require(std::isfinite(p.contact_dwell_s) && p.contact_dwell_s >= 0, "contact_dwell_s",
-          "finite and >= 0", p.contact_dwell_s);
-  require(std::isfinite(p.sliding_duration_s) && p.sliding_duration_s > 0, "sliding_duration_s",
-          "finite and > 0", p.sliding_duration_s);
-  require(std::isfinite(p.sliding_acceleration_time_s), "sliding_acceleration_time_s", "finite",
-          p.sliding_acceleration_time_s);
-  require_acceleration_time("sliding_acceleration_time_s", p.sliding_acceleration_time_s,
-                            "sliding_duration_s", p.sliding_duration_s);
-  require(std::isfinite(p.sliding_end_r_m), "sliding_end_r_m", "finite", p.sliding_end_r_m);
+  const FieldCheck check("planar task parameters");
+  check.non_negative("tool_length_m", p.tool_length_m);
+  check.finite("centre_x_m", p.centre_x_m);
+  check.finite("centre_z_m", p.centre_z_m);
+  check.positive("radius_m", p.radius_m);
+  check.that(std::isfinite(p.plane_angle_rad) && std::abs(p.plane_angle_rad) < kPi,
+             "plane_angle_rad", "finite and in (-pi, pi)", p.plane_angle_rad);
+  check.positive("free_duration_s", p.free_duration_s);
+  check.finite("free_acceleration_time_s", p.free_acceleration_time_s);
+  check.acceleration_time("free_acceleration_time_s", p.free_acceleration_time_s, "free_duration_s",
+                          p.free_duration_s);
+  check.non_negative("contact_dwell_s", p.contact_dwell_s);
+  check.positive("sliding_duration_s", p.sliding_duration_s);
+  check.finite("sliding_acceleration_time_s", p.sliding_acceleration_time_s);
+  check.acceleration_time("sliding_acceleration_time_s", p.sliding_acceleration_time_s,
+                          "sliding_duration_s", p.sliding_duration_s);
+  check.finite("sliding_end_r_m", p.sliding_end_r_m);
 }
 
 PlanarTrajectory make_planar_trajectory(const PlanarTaskParameters& p, double arm_plane_y_m) {

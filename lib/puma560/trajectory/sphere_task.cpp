@@ -7,23 +7,13 @@
 
 #include <Eigen/Geometry>
 
+#include "puma560/internal/field_check.hpp"
+
 namespace puma {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-void require(bool ok, const std::string& field, const std::string& expected, double value) {
-  if (!ok)
-    throw std::invalid_argument("sphere task parameters: " + field + " must be " + expected +
-                                " (got " + std::to_string(value) + ")");
-}
-
-void require_acceleration_time(const char* field, double t1, const char* duration_field, double T) {
-  require(std::isfinite(t1) && t1 > 0 && t1 <= 0.5 * T, field,
-          std::string("in (0, ") + duration_field + " / 2] = (0, " + std::to_string(0.5 * T) + "]",
-          t1);
-}
 
 }  // namespace
 
@@ -37,53 +27,44 @@ Eigen::Matrix3d sphere_contact_rotation(double u, double v) noexcept {
 }
 
 void validate(const SphereTaskParameters& p) {
-  require(std::isfinite(p.tool_length_m) && p.tool_length_m >= 0, "tool_length_m",
-          "finite and >= 0", p.tool_length_m);
+  const FieldCheck check("sphere task parameters");
+  check.non_negative("tool_length_m", p.tool_length_m);
   for (int i = 0; i < 3; ++i) {
-    require(std::isfinite(p.sphere_centre_0_m[i]), "sphere_centre_0_m[" + std::to_string(i) + "]",
-            "finite", p.sphere_centre_0_m[i]);
-    require(std::isfinite(p.approach_start_0_m[i]), "approach_start_0_m[" + std::to_string(i) + "]",
-            "finite", p.approach_start_0_m[i]);
+    check.finite("sphere_centre_0_m[" + std::to_string(i) + "]", p.sphere_centre_0_m[i]);
+    check.finite("approach_start_0_m[" + std::to_string(i) + "]", p.approach_start_0_m[i]);
   }
-  require(std::isfinite(p.sphere_radius_m) && p.sphere_radius_m > 0, "sphere_radius_m",
-          "finite and > 0", p.sphere_radius_m);
+  check.positive("sphere_radius_m", p.sphere_radius_m);
   const EulerZyz& e = p.approach_start_orientation;
-  require(std::isfinite(e.alpha_rad), "approach_start_orientation.alpha_rad", "finite",
-          e.alpha_rad);
-  require(std::isfinite(e.beta_rad), "approach_start_orientation.beta_rad", "finite", e.beta_rad);
-  require(std::isfinite(e.gamma_rad), "approach_start_orientation.gamma_rad", "finite",
-          e.gamma_rad);
-  require(std::isfinite(p.approach_duration_s) && p.approach_duration_s > 0, "approach_duration_s",
-          "finite and > 0", p.approach_duration_s);
-  require_acceleration_time("approach_acceleration_time_s", p.approach_acceleration_time_s,
-                            "approach_duration_s", p.approach_duration_s);
-  require(std::isfinite(p.contact_dwell_s) && p.contact_dwell_s >= 0, "contact_dwell_s",
-          "finite and >= 0", p.contact_dwell_s);
-  require(std::isfinite(p.path_duration_s) && p.path_duration_s > 0, "path_duration_s",
-          "finite and > 0", p.path_duration_s);
-  require_acceleration_time("path_acceleration_time_s", p.path_acceleration_time_s,
-                            "path_duration_s", p.path_duration_s);
-  require(
+  check.finite("approach_start_orientation.alpha_rad", e.alpha_rad);
+  check.finite("approach_start_orientation.beta_rad", e.beta_rad);
+  check.finite("approach_start_orientation.gamma_rad", e.gamma_rad);
+  check.positive("approach_duration_s", p.approach_duration_s);
+  check.acceleration_time("approach_acceleration_time_s", p.approach_acceleration_time_s,
+                          "approach_duration_s", p.approach_duration_s);
+  check.non_negative("contact_dwell_s", p.contact_dwell_s);
+  check.positive("path_duration_s", p.path_duration_s);
+  check.acceleration_time("path_acceleration_time_s", p.path_acceleration_time_s, "path_duration_s",
+                          p.path_duration_s);
+  check.that(
       std::isfinite(p.euler_margin_rad) && p.euler_margin_rad > 0 && p.euler_margin_rad < 0.5 * kPi,
       "euler_margin_rad", "finite and in (0, pi/2)", p.euler_margin_rad);
   const std::string u_range =
       "in [euler_margin_rad, pi - euler_margin_rad] = [" + std::to_string(p.euler_margin_rad) +
       ", " + std::to_string(kPi - p.euler_margin_rad) + "] (Euler singularity at sin u = 0)";
   // u is monotone between its ends, so both ends inside the band keep the whole path inside.
-  require(std::isfinite(p.u_start_rad) && p.u_start_rad >= p.euler_margin_rad &&
-              p.u_start_rad <= kPi - p.euler_margin_rad,
-          "u_start_rad", u_range, p.u_start_rad);
-  require(std::isfinite(p.u_end_rad) && p.u_end_rad >= p.euler_margin_rad &&
-              p.u_end_rad <= kPi - p.euler_margin_rad,
-          "u_end_rad", u_range, p.u_end_rad);
-  require(std::isfinite(p.v_start_rad), "v_start_rad", "finite", p.v_start_rad);
-  require(std::isfinite(p.v_end_rad), "v_end_rad", "finite", p.v_end_rad);
+  const auto u_inside = [&](double u) {
+    return std::isfinite(u) && u >= p.euler_margin_rad && u <= kPi - p.euler_margin_rad;
+  };
+  check.that(u_inside(p.u_start_rad), "u_start_rad", u_range, p.u_start_rad);
+  check.that(u_inside(p.u_end_rad), "u_end_rad", u_range, p.u_end_rad);
+  check.finite("v_start_rad", p.v_start_rad);
+  check.finite("v_end_rad", p.v_end_rad);
   const Eigen::Vector3d n = sphere_normal(p.u_start_rad, p.v_start_rad);
   const Eigen::Vector3d p_contact = p.sphere_centre_0_m + p.sphere_radius_m * n;
-  require((p.approach_start_0_m - p_contact).dot(n) > 0, "approach_start_0_m",
-          "strictly outside the tangent plane at the contact point, (p_start - p_contact) . n > 0, "
-          "so that the straight approach stays outside the sphere",
-          (p.approach_start_0_m - p_contact).dot(n));
+  check.that((p.approach_start_0_m - p_contact).dot(n) > 0, "approach_start_0_m",
+             "strictly outside the tangent plane at the contact point, (p_start - p_contact) . n "
+             "> 0, so that the straight approach stays outside the sphere",
+             (p.approach_start_0_m - p_contact).dot(n));
 }
 
 SphereTrajectory make_sphere_trajectory(const SphereTaskParameters& p) {
