@@ -13,6 +13,7 @@
 
 #include "puma560/kinematics/euler_zyz.hpp"
 #include "puma560/trajectory/planar_task.hpp"
+#include "support/error_message.hpp"
 
 namespace puma {
 namespace {
@@ -193,12 +194,9 @@ TEST(TrajectoryPlanarTask, DwellHoldsTheToolAtRestAtA) {
 }
 
 void expect_rejected(const PlanarTaskParameters& p, const std::string& field) {
-  try {
-    make_planar_trajectory(p, kPlaneY);
-    ADD_FAILURE() << "accepted bad " << field;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
+  const std::string message =
+      testing::error_message<std::invalid_argument>([&] { make_planar_trajectory(p, kPlaneY); });
+  EXPECT_NE(message.find(field), std::string::npos) << "bad " << field << ": '" << message << "'";
 }
 
 TEST(TrajectoryPlanarTask, BadParametersAreRejectedNamingTheField) {
@@ -220,6 +218,19 @@ TEST(TrajectoryPlanarTask, BadParametersAreRejectedNamingTheField) {
   expect_rejected(with([](auto& p) { p.plane_angle_rad = 4.0; }), "plane_angle_rad");
   expect_rejected(with([=](auto& p) { p.sliding_end_r_m = nan; }), "sliding_end_r_m");
   EXPECT_THROW(make_planar_trajectory({}, nan), std::invalid_argument);
+  // The whole message: the struct, the field, what it must be, the value it got.
+  EXPECT_EQ(testing::error_message<std::invalid_argument>(
+                [&] { make_planar_trajectory(with([](auto& p) { p.radius_m = -0.1; }), kPlaneY); }),
+            "planar task parameters: radius_m must be finite and > 0 (got -0.100000)");
+  EXPECT_EQ(testing::error_message<std::invalid_argument>([&] {
+              make_planar_trajectory(with([](auto& p) {
+                                       p.free_duration_s = 3;
+                                       p.free_acceleration_time_s = 2;
+                                     }),
+                                     kPlaneY);
+            }),
+            "planar task parameters: free_acceleration_time_s must be in (0, free_duration_s / 2] "
+            "= (0, 1.500000] (got 2.000000)");
 }
 
 }  // namespace

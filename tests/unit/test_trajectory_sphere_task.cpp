@@ -13,6 +13,7 @@
 #include "support/task_sample_checks.hpp"
 
 #include "puma560/trajectory/sphere_task.hpp"
+#include "support/error_message.hpp"
 
 namespace puma {
 namespace {
@@ -146,12 +147,9 @@ TEST(TrajectorySphereTask, ApproachStaysOutsideTheSphereAndTurnsAboutOneAxis) {
 }
 
 void expect_rejected(const SphereTaskParameters& p, const std::string& field) {
-  try {
-    make_sphere_trajectory(p);
-    ADD_FAILURE() << "accepted bad " << field;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
+  const std::string message =
+      testing::error_message<std::invalid_argument>([&] { make_sphere_trajectory(p); });
+  EXPECT_NE(message.find(field), std::string::npos) << "bad " << field << ": '" << message << "'";
 }
 
 TEST(TrajectorySphereTask, BadParametersAreRejectedNamingTheField) {
@@ -180,6 +178,9 @@ TEST(TrajectorySphereTask, BadParametersAreRejectedNamingTheField) {
       with([](auto& p) { p.approach_start_0_m = p.sphere_centre_0_m; }), "approach_start_0_m"));
   EXPECT_NO_FATAL_FAILURE(
       expect_rejected(with([](auto& p) { p.euler_margin_rad = 0; }), "euler_margin_rad"));
+  EXPECT_EQ(testing::error_message<std::invalid_argument>(
+                [&] { make_sphere_trajectory(with([](auto& p) { p.sphere_radius_m = -0.1; })); }),
+            "sphere task parameters: sphere_radius_m must be finite and > 0 (got -0.100000)");
 }
 
 }  // namespace
