@@ -3,6 +3,7 @@
 // the claims table and their figures, the golden comparisons, ...) into one report folder, with a
 // progress display on stderr, and writes summary.json, timing.json, report.md and the
 // self-contained index.html from the steps' own outputs (report_document.hpp).
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -151,6 +152,20 @@ void write_quick_scenarios(const fs::path& source, const fs::path& dir) {
   }
 }
 
+// The processor time [s] used so far by this process and by the child processes it has waited
+// for (user + system): a step's share of it does not depend on what else the machine runs,
+// unlike its wall-clock time.
+double cpu_seconds_used() {
+  double total = 0;
+  for (const int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    if (getrusage(who, &u) != 0) continue;
+    for (const timeval& tv : {u.ru_utime, u.ru_stime})
+      total += static_cast<double>(tv.tv_sec) + 1e-6 * static_cast<double>(tv.tv_usec);
+  }
+  return total;
+}
+
 StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Progress& progress) {
   const fs::path dir = fs::path(settings.out_dir) / step.name;
   // A step's folder holds this run's files only: what an earlier report left there (a
@@ -159,6 +174,7 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
   fs::create_directories(dir);
   StepOutcome o;
   const auto t0 = Clock::now();
+  const double cpu0 = cpu_seconds_used();
   try {
     if (step.runner == StepRunner::builtin_verify) {
       VerifySettings vs;
@@ -217,6 +233,7 @@ StepOutcome run_step(const ReportStep& step, const ReportSettings& settings, Pro
     o.message = e.what();
   }
   o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  o.cpu_seconds = cpu_seconds_used() - cpu0;
   if (o.status.empty()) {
     if (o.exit_code == 0)
       o.status = step.kind == StepKind::check ? "pass" : "ran";
@@ -323,18 +340,22 @@ int run_report(const ReportOptions& given) {
   std::vector<StepOutcome> outcomes;
   Json timing = Json::array();
   const auto t0 = Clock::now();
+  const double cpu_start = cpu_seconds_used();
   for (std::size_t i = 0; i < steps.size(); ++i) {
     progress.start(i + 1, steps[i].name);
     outcomes.push_back(run_step(steps[i], s, progress));
     if (const int signal = InterruptForwarding::received())
       stop_interrupted(signal, out, steps[i].name);
     progress.finish(outcomes.back());
-    timing.push_back({{"step", steps[i].name}, {"seconds", outcomes.back().seconds}});
+    timing.push_back({{"step", steps[i].name},
+                      {"seconds", outcomes.back().seconds},
+                      {"cpu_seconds", outcomes.back().cpu_seconds}});
   }
   const Json summary = report_summary(steps, outcomes, s);
   write_file_atomically(
       out / "timing.json",
       dump_json(Json{{"total_seconds", std::chrono::duration<double>(Clock::now() - t0).count()},
+                     {"total_cpu_seconds", cpu_seconds_used() - cpu_start},
                      {"steps", timing}}));
   write_file_atomically(out / "report.md", report_markdown_document(summary, steps, s.out_dir));
   write_file_atomically(out / "index.html", report_html_document(summary, steps, s.out_dir));

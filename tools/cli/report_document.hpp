@@ -17,8 +17,9 @@ namespace puma::cli {
 struct StepOutcome {
   std::string status;  // "pass", "fail" (a check failed), "ran" (analysis ran), "error"
   int exit_code = 0;
-  double seconds = 0;
-  std::string message;  // why, for "fail" and "error"
+  double seconds = 0;      // wall clock
+  double cpu_seconds = 0;  // user + system time of the report and its child processes
+  std::string message;     // why, for "fail" and "error"
 };
 
 bool outcome_ok(const StepOutcome& o);
