@@ -41,6 +41,37 @@ DynamicModel estimate_of(const DynamicModel& truth, const Scenario& s) {
   return est;
 }
 
+// The scenario's hybrid controller on the experiment's estimate, reference and free joints.
+std::shared_ptr<const HybridController> hybrid_controller_of(const Experiment& e) {
+  const Scenario& scenario = e.scenario;
+  const ControllerGains& g = scenario.controller.gains;
+  PositionLawGains law;
+  if (scenario.controller.type == "dnl_pid") {
+    law = DnlGains{to_task_vector(g.Kp), to_task_vector(g.Kv)};
+  } else if (scenario.controller.type == "passive_pid") {
+    PassiveGains pg;
+    pg.Lambda = to_task_vector(g.Lambda);
+    pg.K_D =
+        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
+    law = pg;
+  } else {
+    throw ScenarioError(
+        origin_of(scenario) + ": key 'controller.type': '" + scenario.controller.type +
+        "' is not a hybrid controller of this tool (expected dnl_pid or passive_pid)");
+  }
+  const ForceLoopGains fg{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
+  try {
+    HybridControllerOptions co;
+    co.dnl_inverse = scenario.controller.pseudo_inverse;
+    co.contact_entry = scenario.controller.contact_entry;
+    co.passive_damping = scenario.controller.passive_damping;
+    return std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference, law,
+                                              fg, co);
+  } catch (const std::invalid_argument& ex) {
+    throw ScenarioError(origin_of(scenario) + ": " + ex.what());
+  }
+}
+
 }  // namespace
 
 Experiment make_experiment(const Scenario& scenario, const std::string& base_dir) {
@@ -88,32 +119,15 @@ Experiment make_experiment(const Scenario& scenario, const std::string& base_dir
   e.initial_state.q_rad = e.reachability.q_start_rad;
   e.initial_state.qd_rad_s.setZero();
 
-  const ControllerGains& g = scenario.controller.gains;
-  PositionLawGains law;
-  if (scenario.controller.type == "dnl_pid") {
-    law = DnlGains{to_task_vector(g.Kp), to_task_vector(g.Kv)};
-  } else if (scenario.controller.type == "passive_pid") {
-    PassiveGains pg;
-    pg.Lambda = to_task_vector(g.Lambda);
-    pg.K_D =
-        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
-    law = pg;
-  } else {
-    throw ScenarioError(
-        origin_of(scenario) + ": key 'controller.type': '" + scenario.controller.type +
-        "' is not a hybrid controller of this tool (expected dnl_pid or passive_pid)");
-  }
-  const ForceLoopGains fg{g.K_f, g.K_fv, g.K_fi, g.F_desired_N};
-  try {
-    HybridControllerOptions co;
-    co.dnl_inverse = scenario.controller.pseudo_inverse;
-    co.contact_entry = scenario.controller.contact_entry;
-    co.passive_damping = scenario.controller.passive_damping;
-    e.controller = std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference,
-                                                      law, fg, co);
-  } catch (const std::invalid_argument& ex) {
-    throw ScenarioError(origin_of(scenario) + ": " + ex.what());
-  }
+  e.controller = hybrid_controller_of(e);
+  return e;
+}
+
+Experiment with_model_error(const Experiment& reference, const ModelErrorSpec& model_error) {
+  Experiment e = reference;
+  e.scenario.model_error = model_error;
+  e.estimate = estimate_of(e.truth, e.scenario);
+  e.controller = hybrid_controller_of(e);
   return e;
 }
 

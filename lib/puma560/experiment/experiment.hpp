@@ -36,6 +36,14 @@ struct Experiment {
 // message starts with the scenario's file (origin_of).
 Experiment make_experiment(const Scenario& scenario, const std::string& base_dir = "");
 
+// `reference` with the controller's model replaced by the estimate `model_error` describes:
+// the experiment make_experiment builds for the scenario with that model_error (the plant,
+// the task reference, the reachability report and the initial state do not depend on the
+// estimate, so they are kept, not recomputed). For studies over many estimates of one
+// scenario (analysis/monte_carlo). Throws ScenarioError like make_experiment,
+// std::invalid_argument for a model error the estimate cannot take.
+Experiment with_model_error(const Experiment& reference, const ModelErrorSpec& model_error);
+
 // One row of the trace (one logged sample), everything derived from the state.
 struct ExperimentRow {
   double t_s = 0;

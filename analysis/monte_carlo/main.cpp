@@ -1,0 +1,309 @@
+// monte_carlo: the Monte Carlo robustness study (issue 19, item 4; draws.hpp, shards.hpp,
+// certified_check.hpp, report.hpp). `monte_carlo [options]` runs every draw (or, with
+// --shard K/N, the draws i with i mod N == K); `monte_carlo merge DIR... --out DIR` combines
+// the shards into the files of a one-machine run, byte for byte. Exit status: 0 when it ran,
+// 1 when a worst draw exceeds a bound worst_case certifies, 2 on bad usage or bad input
+// (also: shards that do not form one study), 3 on an internal error.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "output.hpp"
+#include "parallel.hpp"
+#include "program_options.hpp"
+#include "puma560/model/build_info.hpp"
+#include "puma560/model/data_directory.hpp"
+#include "puma560/output/number_format.hpp"
+#include "report.hpp"
+
+namespace fs = std::filesystem;
+using namespace puma::analysis;
+using namespace puma::monte_carlo;
+
+namespace {
+
+const char* kDescription =
+    "The Monte Carlo robustness study: for each reference experiment (every scenario file of\n"
+    "the scenario folder) and each model-error level x, N random estimates (each inertial\n"
+    "parameter scaled independently by 1 + delta, delta uniform within +-x %, seeded from\n"
+    "(--seed, experiment, x, draw index)); the distributions of the settled RMS force error, the\n"
+    "settled tangential and free-phase position errors and the peak torque / limit, and the\n"
+    "divergence rate. Writes OUT/monte_carlo.json, OUT/monte_carlo.md,\n"
+    "OUT/histograms/<experiment>_x<x>.svg, and the raw results OUT/draws.csv and OUT/shard.json;\n"
+    "with --shard K/N only the raw results of the draws i with i mod N == K, which\n"
+    "`monte_carlo merge` combines into the files of a one-machine run. No file depends on\n"
+    "--threads. OUT/timing.json: the wall times (machine-dependent).\n";
+
+const char* kMerge =
+    "combine shard folders (each written by --shard K/N of one study) into the files of a\n"
+    "one-machine run";
+
+const char* kFooter =
+    "Exit status: 0 when it ran, 1 when a worst draw exceeds a bound worst_case certifies, 2 on\n"
+    "bad usage or bad input (also shards of different studies, overlapping or missing shards),\n"
+    "3 on an internal error.\n";
+
+struct Options {
+  std::string scenarios = (puma::data_directory() / "scenarios").string();
+  fs::path out = "reports/monte_carlo";
+  std::uint64_t samples = 1000;
+  std::uint64_t seed = 1;
+  int threads = 2;
+  std::vector<int> percents = {50, 100};
+  std::vector<std::string> experiments;  // empty: every scenario file
+  double end_time_s = 0;
+  std::string shard = "0/1";
+  std::string worst_case;  // empty: no cross-check
+  bool quiet = false;
+  std::vector<std::string> shard_folders;  // merge
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The experiments (sorted) and their fingerprints.
+std::vector<ExperimentFile> experiment_files(const Options& o) {
+  if (!fs::is_directory(o.scenarios))
+    throw InputError("--scenarios: no scenario folder '" + puma::printable(o.scenarios) + "'");
+  std::vector<std::string> names = o.experiments;
+  if (names.empty())
+    for (const auto& entry : fs::directory_iterator(o.scenarios))
+      if (entry.is_regular_file() && entry.path().extension() == ".json")
+        names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  if (names.empty())
+    throw InputError("--scenarios: no scenario file in '" + puma::printable(o.scenarios) + "'");
+  std::vector<ExperimentFile> files;
+  for (const std::string& n : names) {
+    const fs::path p = fs::path(o.scenarios) / (n + ".json");
+    if (!fs::is_regular_file(p))
+      throw InputError("--experiments: no scenario '" + puma::printable(n) + "' in '" +
+                       puma::printable(o.scenarios) + "'");
+    files.push_back({n, fmt::format("{:016x}", fnv1a64(slurp(p)))});
+  }
+  return files;
+}
+
+// The reference experiments (exact model), built once: each draw replaces the estimate.
+std::vector<puma::Experiment> load_experiments(const Options& o, const StudySettings& s) {
+  std::vector<puma::Experiment> out;
+  for (const ExperimentFile& e : s.experiments) {
+    try {
+      out.push_back(reference_experiment(
+          puma::load_scenario_file((fs::path(o.scenarios) / (e.name + ".json")).string()),
+          s.end_time_s));
+    } catch (const puma::ScenarioError& err) {
+      throw InputError(err.what());
+    }
+  }
+  return out;
+}
+
+std::string program_id() {
+  return fmt::format("monte_carlo {} {}", puma::build_version(), puma::build_commit());
+}
+
+// Runs the draws of the shard on the pool; fills `timing`.
+std::vector<Draw> run_draws(const Options& o, const StudySettings& s,
+                            const std::vector<puma::Experiment>& scenarios, std::string& timing) {
+  std::vector<Draw> draws;
+  for (std::size_t e = 0; e < scenarios.size(); ++e)
+    for (const int x : s.percents)
+      for (std::uint64_t i = s.shard.index; i < s.samples; i += s.shard.count)
+        draws.push_back({.experiment = s.experiments[e].name, .percent = x, .index = i,
+                         .seed = draw_seed(s.seed, s.experiments[e].name, x, i)});
+  std::vector<std::size_t> scenario_of(draws.size());
+  for (std::size_t k = 0; k < draws.size(); ++k)
+    for (std::size_t e = 0; e < scenarios.size(); ++e)
+      if (s.experiments[e].name == draws[k].experiment) scenario_of[k] = e;
+  std::vector<DrawTiming> times(draws.size());
+  const auto start = std::chrono::steady_clock::now();
+  std::mutex log;
+  parallel_for(
+      draws.size(), o.threads,
+      [&](std::size_t k) {
+        Draw& d = draws[k];
+        d.metrics = run_draw(scenarios[scenario_of[k]], d.percent, d.seed, &times[k]);
+      },
+      1,
+      [&](std::size_t done, std::size_t n) {
+        if (!o.quiet && (done % 50 == 0 || done == n))
+          fmt::print(stderr, "monte_carlo: {}/{} draws\n", done, n);
+      });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  DrawTiming sum;
+  for (const DrawTiming& t : times) {
+    sum.build_s += t.build_s;
+    sum.simulate_s += t.simulate_s;
+    sum.metrics_s += t.metrics_s;
+  }
+  const double n = draws.empty() ? 1.0 : double(draws.size());
+  timing = fmt::format(
+      "{{\n  \"draws\": {},\n  \"threads\": {},\n  \"wall_s\": {},\n  \"per_draw_build_s\": {},\n"
+      "  \"per_draw_simulate_s\": {},\n  \"per_draw_metrics_s\": {},\n"
+      "  \"per_draw_overhead_s\": {}\n}}\n",
+      draws.size(), o.threads, puma::round_trip(wall), puma::round_trip(sum.build_s / n),
+      puma::round_trip(sum.simulate_s / n), puma::round_trip(sum.metrics_s / n),
+      puma::round_trip((sum.build_s + sum.metrics_s) / n));
+  if (!o.quiet)
+    fmt::print(stderr,
+               "monte_carlo: {} draws in {:.1f} s wall on {} threads; per draw {:.3f} s build, "
+               "{:.3f} s simulate, {:.4f} s metrics\n",
+               draws.size(), wall, o.threads, sum.build_s / n, sum.simulate_s / n,
+               sum.metrics_s / n);
+  return draws;
+}
+
+// Writes the files of a complete study (one run, or merged shards). Returns the exit status.
+int write_study(const Options& o, const StudySettings& s, const std::vector<Draw>& draws) {
+  WorstCaseBounds bounds;
+  if (!o.worst_case.empty()) bounds = read_worst_case(o.worst_case);
+  std::vector<std::string> names;
+  for (const ExperimentFile& e : s.experiments) names.push_back(e.name);
+  std::vector<DrawCheck> checks;
+  try {
+    checks = check_worst_draws(draws, names, s.percents, bounds, o.scenarios);
+  } catch (const puma::ScenarioError& e) {
+    throw InputError(e.what());
+  }
+  const std::vector<LevelSummary> levels = summarise(s, draws);
+  create_output_folder(o.out / "histograms");
+  write_file(o.out / "shard.json", manifest_json(s));
+  write_file(o.out / "draws.csv", draws_csv(draws));
+  write_file(o.out / "monte_carlo.json", study_json(s, levels, checks, bounds.loaded));
+  write_file(o.out / "monte_carlo.md", study_markdown(s, levels, checks));
+  for (const LevelSummary& l : levels) write_file(o.out / histogram_file(l), histogram_svg(l));
+  int violations = 0;
+  for (const DrawCheck& c : checks) {
+    if (!c.violates()) continue;
+    ++violations;
+    fmt::print(stderr, "monte_carlo: {} at {} %, draw {} (worst {}): violates a certified bound\n",
+               c.experiment, c.percent, c.index, c.worst_by);
+  }
+  if (!o.quiet) {
+    for (const LevelSummary& l : levels)
+      fmt::print("{:<24} x = {:>3} %: {} draws, {:.1f} % diverged or failed, settled RMS force "
+                 "error median {}\n",
+                 l.experiment, l.percent, l.draws, 100 * l.divergence_rate,
+                 l.metrics[0].count ? puma::significant(l.metrics[0].quantiles[3], 3) : "n/a");
+    fmt::print("worst draws checked against worst_case: {}; violations of a certified bound: {}\n",
+               checks.size(), violations);
+  }
+  return violations > 0 ? 1 : kExitOk;
+}
+
+int run_study(const Options& o) {
+  StudySettings s{.program = program_id(), .seed = o.seed, .samples = o.samples,
+                  .percents = o.percents, .end_time_s = o.end_time_s};
+  s.shard = parse_shard(o.shard);
+  s.experiments = experiment_files(o);
+  const std::vector<puma::Experiment> scenarios = load_experiments(o, s);
+  if (!o.worst_case.empty()) read_worst_case(o.worst_case);  // bad file: before the long run
+  create_output_folder(o.out);
+  check_output_writable(o.out, ".monte_carlo_probe");
+  std::string timing;
+  std::vector<Draw> draws = run_draws(o, s, scenarios, timing);
+  std::sort(draws.begin(), draws.end(), draw_before);
+  write_file(o.out / "timing.json", timing);
+  if (s.shard.count == 1) return write_study(o, s, draws);
+  write_file(o.out / "shard.json", manifest_json(s));
+  write_file(o.out / "draws.csv", draws_csv(draws));
+  if (!o.quiet)
+    fmt::print("shard {}/{}: {} draws written to {}; combine with `monte_carlo merge`\n",
+               s.shard.index, s.shard.count, draws.size(), puma::printable(o.out.string()));
+  return kExitOk;
+}
+
+int run_merge(const Options& o) {
+  std::vector<ShardContents> shards;
+  for (const std::string& f : o.shard_folders) shards.push_back(read_shard(f));
+  auto [settings, draws] = merge_shards(shards);
+  if (settings.program != program_id())
+    throw InputError("the shards were written by '" + settings.program + "', this is '" +
+                     program_id() + "'");
+  Options current = o;
+  current.experiments.clear();
+  for (const ExperimentFile& e : settings.experiments) current.experiments.push_back(e.name);
+  const std::vector<ExperimentFile> here = experiment_files(current);
+  for (std::size_t i = 0; i < here.size(); ++i)
+    if (here[i].fingerprint != settings.experiments[i].fingerprint)
+      throw InputError("--scenarios: scenario '" + here[i].name +
+                       "' differs from the one the shards ran");
+  create_output_folder(o.out);
+  return write_study(o, settings, draws);
+}
+
+void add_study_options(CLI::App& app, Options& o) {
+  add_scenarios_option(app, o.scenarios);
+  add_out_option(app, o.out);
+  add_samples_option(app, o.samples, 1, 1'000'000, "random model errors per experiment and x");
+  add_seed_option(app, o.seed);
+  add_threads_option(app, o.threads, 256);
+  add_value_option(app,
+                   {.name = "--percents",
+                    .placeholder = "X1,X2",
+                    .help = "the model-error levels x (each parameter within +-x %)",
+                    .range = "integers in [1, 100], at most 8",
+                    .default_text = "50,100",
+                    .check = list_of(8, integer_in(1, 100))},
+                   [&o](const std::string& v) {
+                     o.percents.clear();
+                     for (const std::string& x : split_list(v)) o.percents.push_back(std::stoi(x));
+                     std::sort(o.percents.begin(), o.percents.end());
+                   });
+  add_value_option(app,
+                   {.name = "--experiments",
+                    .placeholder = "NAME,...",
+                    .help = "only these scenarios of the folder (names without .json)",
+                    .range = "at most 100 names",
+                    .default_text = "every scenario file",
+                    .check = list_of(100)},
+                   [&o](const std::string& v) { o.experiments = split_list(v); });
+  add_number_option(app, "--end-time", o.end_time_s, {.lo = 0, .hi = 1000, .lo_open = true,
+                    .what = "a run length", .unit = "s"}, "T",
+                    "every run ends at T (short runs for tests; default: each scenario's)");
+  add_value_option(app,
+                   {.name = "--shard",
+                    .placeholder = "K/N",
+                    .help = "run only the draws i with i mod N == K (raw results only; see merge)",
+                    .range = "0 <= K < N <= 1000000",
+                    .default_text = "0/1"},
+                   [&o](const std::string& v) {
+                     parse_shard(v);
+                     o.shard = v;
+                   });
+}
+
+int run(int argc, char** argv) {
+  Options o;
+  CLI::App app(kDescription, "monte_carlo");
+  set_help(app, kFooter);
+  app.fallthrough();  // merge DIR... --out DIR: the options are accepted after the mode
+  add_study_options(app, o);
+  add_path_option(app, "--worst-case", o.worst_case, "FILE",
+                  "worst_case.json whose certified bounds the worst draws are checked against");
+  add_quiet_option(app, o.quiet, "no summary or progress");
+  CLI::App* merge = app.add_subcommand("merge", kMerge);
+  set_help(*merge, kFooter);
+  merge->add_option("shards", o.shard_folders, "the shard folders")->type_name("DIR...")->required();
+  parse(app, argc, argv);
+  if (merge->parsed()) return run_merge(o);
+  return run_study(o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_main("monte_carlo", [&] { return run(argc, argv); });
+}
