@@ -53,9 +53,9 @@ std::unique_ptr<TaskStates> make_task_states(const std::string& task, const std:
     t->setup.K_D = Eigen::Map<const Eigen::VectorXd>(K_D.data(), Eigen::Index(K_D.size()));
   }
   t->direction_names = worst_case::direction_names(e.reference->space());
-  t->states = worst_case::trajectory_states(e.truth.kinematics, t->setup.free_joints,
-                                            *e.reference, e.initial_state.q_rad,
-                                            s.simulation.end_time_s, sample_period_s);
+  t->states = worst_case::trajectory_states(e.truth.kinematics, t->setup.free_joints, *e.reference,
+                                            e.initial_state.q_rad, s.simulation.end_time_s,
+                                            sample_period_s);
   for (const ArmState& a : t->states)
     t->residuals.push_back(std::make_unique<ResidualAtState>(t->setup, a));
   return t;
@@ -143,8 +143,11 @@ WorstCaseBounds read_worst_case(const std::filesystem::path& file) {
       if (p.at("state_set") != "trajectory") continue;
       const double x = p.at("box_percent").get<double>();
       if (x != std::round(x)) continue;  // the study's levels are whole percents
-      CertifiedBound cb{.task = p.at("task"), .law = p.at("law"), .direction = p.at("direction"),
-                        .percent = int(x), .worst_residual = std::abs(p.at("worst_residual").get<double>()),
+      CertifiedBound cb{.task = p.at("task"),
+                        .law = p.at("law"),
+                        .direction = p.at("direction"),
+                        .percent = int(x),
+                        .worst_residual = std::abs(p.at("worst_residual").get<double>()),
                         .certified = p.at("ipopt").at("certified").get<bool>()};
       b.bounds.push_back(cb);
     }
@@ -170,19 +173,22 @@ std::vector<DrawCheck> check_worst_draws(const std::vector<Draw>& draws,
           {"settled_rms_force_error_N", &DrawMetrics::settled_rms_force_error_N},
           {"peak_torque_ratio", &DrawMetrics::peak_torque_ratio}};
       for (const auto& [metric_name, metric] : metrics) {
-        const Draw* d = worst_draw(draws, name, x, metric,
-                                   metric == &DrawMetrics::settled_rms_force_error_N);
+        const Draw* d =
+            worst_draw(draws, name, x, metric, metric == &DrawMetrics::settled_rms_force_error_N);
         if (d == nullptr) continue;
-        DrawCheck c{.experiment = name, .percent = x, .worst_by = metric_name,
-                    .metric = d->metrics.*metric, .index = d->index, .seed = d->seed};
+        DrawCheck c{.experiment = name,
+                    .percent = x,
+                    .worst_by = metric_name,
+                    .metric = d->metrics.*metric,
+                    .index = d->index,
+                    .seed = d->seed};
         if (!bounds.loaded) {
-          c.verdict = "not checked: no --worst-case file";
+          c.verdict = "not checked: no worst_case.json (run worst_case, or give --worst-case)";
         } else if (law.empty()) {
           c.verdict = "not checked: worst_case covers the dnl_pid and passive_pid laws only";
         } else {
-          auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& t) {
-            return t->task == task && t->law == law;
-          });
+          auto it = std::find_if(cache.begin(), cache.end(),
+                                 [&](const auto& t) { return t->task == task && t->law == law; });
           if (it == cache.end()) {
             cache.push_back(make_task_states(task, law, scenario_dir, bounds.sample_period_s));
             it = cache.end() - 1;

@@ -45,7 +45,7 @@ struct DirectionCheck {
   double sup_residual = 0;  // the draw's sup_t |f_i| over the trajectory states
   double bound = 0;         // worst_case's worst |f_i| at this level
   bool certified = false;
-  bool within = true;       // sup_residual <= bound (1 + 1e-9)
+  bool within = true;  // sup_residual <= bound (1 + 1e-9)
 };
 
 struct DrawCheck {

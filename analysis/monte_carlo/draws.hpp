@@ -34,15 +34,15 @@ struct DrawMetrics {
   std::string status = "completed";  // completed / diverged / failed (SimulationStatus)
   double end_time_s = 0;
   bool free_present = false, settled_present = false;
-  double free_max_position_error_m = 0;               // free phase, max |p^d - p|
-  double settled_max_tangential_error_m = 0;          // settled contact, max(|x_c|, |y_c|)
-  double settled_rms_force_error_N = 0;               // settled contact, RMS |F - F^d|
-  double peak_torque_ratio = 0;                       // max_j max_t |tau_j| / limit_j
+  double free_max_position_error_m = 0;       // free phase, max |p^d - p|
+  double settled_max_tangential_error_m = 0;  // settled contact, max(|x_c|, |y_c|)
+  double settled_rms_force_error_N = 0;       // settled contact, RMS |F - F^d|
+  double peak_torque_ratio = 0;               // max_j max_t |tau_j| / limit_j
 };
 
 struct Draw {
-  std::string experiment;  // scenario name
-  int percent = 0;         // x
+  std::string experiment;   // scenario name
+  int percent = 0;          // x
   std::uint64_t index = 0;  // draw index in [0, samples)
   std::uint64_t seed = 0;   // draw_seed(...)
   DrawMetrics metrics;

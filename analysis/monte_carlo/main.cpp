@@ -50,6 +50,8 @@ const char* kFooter =
     "bad usage or bad input (also shards of different studies, overlapping or missing shards),\n"
     "3 on an internal error.\n";
 
+const char* kDefaultWorstCase = "reports/worst_case/worst_case.json";
+
 struct Options {
   std::string scenarios = (puma::data_directory() / "scenarios").string();
   fs::path out = "reports/monte_carlo";
@@ -60,7 +62,9 @@ struct Options {
   std::vector<std::string> experiments;  // empty: every scenario file
   double end_time_s = 0;
   std::string shard = "0/1";
-  std::string worst_case;  // empty: no cross-check
+  // worst_case's output: given, it must be readable; by default it is used when it exists.
+  std::string worst_case = kDefaultWorstCase;
+  bool worst_case_given = false;
   bool quiet = false;
   std::vector<std::string> shard_folders;  // merge
 };
@@ -121,7 +125,9 @@ std::vector<Draw> run_draws(const Options& o, const StudySettings& s,
   for (std::size_t e = 0; e < scenarios.size(); ++e)
     for (const int x : s.percents)
       for (std::uint64_t i = s.shard.index; i < s.samples; i += s.shard.count)
-        draws.push_back({.experiment = s.experiments[e].name, .percent = x, .index = i,
+        draws.push_back({.experiment = s.experiments[e].name,
+                         .percent = x,
+                         .index = i,
                          .seed = draw_seed(s.seed, s.experiments[e].name, x, i)});
   std::vector<std::size_t> scenario_of(draws.size());
   for (std::size_t k = 0; k < draws.size(); ++k)
@@ -141,7 +147,8 @@ std::vector<Draw> run_draws(const Options& o, const StudySettings& s,
         if (!o.quiet && (done % 50 == 0 || done == n))
           fmt::print(stderr, "monte_carlo: {}/{} draws\n", done, n);
       });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   DrawTiming sum;
   for (const DrawTiming& t : times) {
     sum.build_s += t.build_s;
@@ -168,7 +175,7 @@ std::vector<Draw> run_draws(const Options& o, const StudySettings& s,
 // Writes the files of a complete study (one run, or merged shards). Returns the exit status.
 int write_study(const Options& o, const StudySettings& s, const std::vector<Draw>& draws) {
   WorstCaseBounds bounds;
-  if (!o.worst_case.empty()) bounds = read_worst_case(o.worst_case);
+  if (o.worst_case_given || fs::exists(o.worst_case)) bounds = read_worst_case(o.worst_case);
   std::vector<std::string> names;
   for (const ExperimentFile& e : s.experiments) names.push_back(e.name);
   std::vector<DrawCheck> checks;
@@ -193,10 +200,11 @@ int write_study(const Options& o, const StudySettings& s, const std::vector<Draw
   }
   if (!o.quiet) {
     for (const LevelSummary& l : levels)
-      fmt::print("{:<24} x = {:>3} %: {} draws, {:.1f} % diverged or failed, settled RMS force "
-                 "error median {}\n",
-                 l.experiment, l.percent, l.draws, 100 * l.divergence_rate,
-                 l.metrics[0].count ? puma::significant(l.metrics[0].quantiles[3], 3) : "n/a");
+      fmt::print(
+          "{:<24} x = {:>3} %: {} draws, {:.1f} % diverged or failed, settled RMS force "
+          "error median {}\n",
+          l.experiment, l.percent, l.draws, 100 * l.divergence_rate,
+          l.metrics[0].count ? puma::significant(l.metrics[0].quantiles[3], 3) : "n/a");
     fmt::print("worst draws checked against worst_case: {}; violations of a certified bound: {}\n",
                checks.size(), violations);
   }
@@ -204,12 +212,15 @@ int write_study(const Options& o, const StudySettings& s, const std::vector<Draw
 }
 
 int run_study(const Options& o) {
-  StudySettings s{.program = program_id(), .seed = o.seed, .samples = o.samples,
-                  .percents = o.percents, .end_time_s = o.end_time_s};
+  StudySettings s{.program = program_id(),
+                  .seed = o.seed,
+                  .samples = o.samples,
+                  .percents = o.percents,
+                  .end_time_s = o.end_time_s};
   s.shard = parse_shard(o.shard);
   s.experiments = experiment_files(o);
   const std::vector<puma::Experiment> scenarios = load_experiments(o, s);
-  if (!o.worst_case.empty()) read_worst_case(o.worst_case);  // bad file: before the long run
+  if (o.worst_case_given) read_worst_case(o.worst_case);  // a bad file: before the long run
   create_output_folder(o.out);
   check_output_writable(o.out, ".monte_carlo_probe");
   std::string timing;
@@ -270,9 +281,9 @@ void add_study_options(CLI::App& app, Options& o) {
                     .default_text = "every scenario file",
                     .check = list_of(100)},
                    [&o](const std::string& v) { o.experiments = split_list(v); });
-  add_number_option(app, "--end-time", o.end_time_s, {.lo = 0, .hi = 1000, .lo_open = true,
-                    .what = "a run length", .unit = "s"}, "T",
-                    "every run ends at T (short runs for tests; default: each scenario's)");
+  add_number_option(app, "--end-time", o.end_time_s,
+                    {.lo = 0, .hi = 1000, .lo_open = true, .what = "a run length", .unit = "s"},
+                    "T", "every run ends at T (short runs for tests; default: each scenario's)");
   add_value_option(app,
                    {.name = "--shard",
                     .placeholder = "K/N",
@@ -291,13 +302,18 @@ int run(int argc, char** argv) {
   set_help(app, kFooter);
   app.fallthrough();  // merge DIR... --out DIR: the options are accepted after the mode
   add_study_options(app, o);
-  add_path_option(app, "--worst-case", o.worst_case, "FILE",
-                  "worst_case.json whose certified bounds the worst draws are checked against");
+  CLI::Option* worst_case = add_path_option(
+      app, "--worst-case", o.worst_case, "FILE",
+      "worst_case.json whose certified bounds the worst draws are checked against (by default "
+      "used when it exists; without it the check says 'not checked')");
   add_quiet_option(app, o.quiet, "no summary or progress");
   CLI::App* merge = app.add_subcommand("merge", kMerge);
   set_help(*merge, kFooter);
-  merge->add_option("shards", o.shard_folders, "the shard folders")->type_name("DIR...")->required();
+  merge->add_option("shards", o.shard_folders, "the shard folders")
+      ->type_name("DIR...")
+      ->required();
   parse(app, argc, argv);
+  o.worst_case_given = worst_case->count() > 0;
   if (merge->parsed()) return run_merge(o);
   return run_study(o);
 }

@@ -20,7 +20,8 @@ double quantile(const std::vector<double>& sorted, double p) {
 std::array<double, 7> quantiles(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   std::array<double, 7> q{};
-  for (std::size_t k = 0; k < kQuantileLevels.size(); ++k) q[k] = quantile(values, kQuantileLevels[k]);
+  for (std::size_t k = 0; k < kQuantileLevels.size(); ++k)
+    q[k] = quantile(values, kQuantileLevels[k]);
   return q;
 }
 

@@ -40,9 +40,14 @@ ordered_json check_json(const DrawCheck& c) {
                     {"certified_worst_residual", d.bound},
                     {"certified", d.certified},
                     {"within", d.within}});
-  return {{"experiment", c.experiment}, {"percent", c.percent},   {"worst_by", c.worst_by},
-          {"value", c.metric},          {"draw", c.index},        {"seed", c.seed},
-          {"verdict", c.verdict},       {"min_inertia_ratio", c.min_inertia_ratio},
+  return {{"experiment", c.experiment},
+          {"percent", c.percent},
+          {"worst_by", c.worst_by},
+          {"value", c.metric},
+          {"draw", c.index},
+          {"seed", c.seed},
+          {"verdict", c.verdict},
+          {"min_inertia_ratio", c.min_inertia_ratio},
           {"directions", dirs}};
 }
 
@@ -60,12 +65,15 @@ std::string panel_svg(const MetricInfo& info, const MetricSummary& m, double x0,
       "</text>\n",
       x0, y0, info.label, info.unit);
   const double top = 22, plot_h = h - top - 34;
-  s += fmt::format("<rect x=\"0\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
-                   "stroke=\"#888\"/>\n",
-                   top, w, plot_h);
+  s += fmt::format(
+      "<rect x=\"0\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
+      "stroke=\"#888\"/>\n",
+      top, w, plot_h);
   if (m.count == 0) {
-    s += fmt::format("<text x=\"8\" y=\"{}\" font-size=\"12\">no completed run measured it</text>"
-                     "\n</g>\n", top + 20);
+    s += fmt::format(
+        "<text x=\"8\" y=\"{}\" font-size=\"12\">no completed run measured it</text>"
+        "\n</g>\n",
+        top + 20);
     return s;
   }
   const double lo = m.values.front(), hi = m.values.back();
@@ -76,18 +84,20 @@ std::string panel_svg(const MetricInfo& info, const MetricSummary& m, double x0,
   const int peak = *std::max_element(bins.begin(), bins.end());
   for (int b = 0; b < kBins; ++b) {
     const double bh = plot_h * bins[std::size_t(b)] / peak;
-    s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
-                     "fill=\"#4477aa\"/>\n",
-                     w * b / kBins, top + plot_h - bh, w / kBins, bh);
+    s += fmt::format(
+        "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
+        "fill=\"#4477aa\"/>\n",
+        w * b / kBins, top + plot_h - bh, w / kBins, bh);
   }
   const double y_axis = top + plot_h + 14;
   s += fmt::format("<text x=\"0\" y=\"{}\" font-size=\"11\">{}</text>\n", y_axis,
                    significant(lo, 3));
   s += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"end\">{}</text>\n", w,
                    y_axis, significant(hi, 3));
-  s += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"middle\">n = {}, "
-                   "median {}, highest bin {}</text>\n</g>\n",
-                   w / 2, y_axis + 14, m.count, significant(m.quantiles[3], 3), peak);
+  s += fmt::format(
+      "<text x=\"{}\" y=\"{}\" font-size=\"11\" text-anchor=\"middle\">n = {}, "
+      "median {}, highest bin {}</text>\n</g>\n",
+      w / 2, y_axis + 14, m.count, significant(m.quantiles[3], 3), peak);
   return s;
 }
 
@@ -143,10 +153,7 @@ std::vector<LevelSummary> summarise(const StudySettings& s, const std::vector<Dr
   return out;
 }
 
-std::string full_study_command() {
-  return "build/bin/monte_carlo --samples 1000 --threads 2 --worst-case "
-         "reports/worst_case/worst_case.json --out reports/monte_carlo";
-}
+std::string full_study_command() { return "build/bin/monte_carlo --samples 1000 --threads 2"; }
 
 std::string study_json(const StudySettings& s, const std::vector<LevelSummary>& levels,
                        const std::vector<DrawCheck>& checks, bool bounds_loaded) {
@@ -170,30 +177,41 @@ std::string study_json(const StudySettings& s, const std::vector<LevelSummary>& 
   ordered_json cj = ordered_json::array();
   for (const DrawCheck& c : checks) cj.push_back(check_json(c));
   const std::size_t violations = count_verdict(checks, "violates");
-  ordered_json j = {
-      {"format", "puma560-monte-carlo/1"},
-      {"settings",
-       {{"seed", s.seed},
-        {"samples", s.samples},
-        {"percents", s.percents},
-        {"end_time_s", s.end_time_s},
-        {"experiments", experiments},
-        {"model_error", "each inertial parameter of the estimate times (1 + delta_k), delta_k "
-                        "uniform in [-x/100, x/100) (scenario model_error random_box)"},
-        {"quantile_definition", "Hyndman-Fan 7: linear between order statistics"},
-        {"metrics_over", "the completed draws that reached the metric's phase"}}},
-      {"full_study_command", full_study_command()},
-      {"levels", lv},
-      {"worst_draws", cj},
-      {"cross_check",
-       {{"bounds_loaded", bounds_loaded},
-        {"checked", checks.size()},
-        {"within", count_verdict(checks, "within")},
-        {"violations", violations},
-        {"outside_certified_set", count_verdict(checks, "outside")},
-        {"no_certified_bound", count_verdict(checks, "no certified")},
-        {"not_checked", count_verdict(checks, "not checked")}}},
-      {"pass", violations == 0}};
+  std::size_t runs = 0, not_completed = 0;
+  double max_rate = 0;
+  for (const LevelSummary& l : levels) {
+    runs += l.draws;
+    not_completed += l.diverged + l.failed;
+    max_rate = std::max(max_rate, l.divergence_rate);
+  }
+  ordered_json j = {{"format", "puma560-monte-carlo/1"},
+                    {"settings",
+                     {{"seed", s.seed},
+                      {"samples", s.samples},
+                      {"percents", s.percents},
+                      {"end_time_s", s.end_time_s},
+                      {"experiments", experiments},
+                      {"model_error",
+                       "each inertial parameter of the estimate times (1 + delta_k), delta_k "
+                       "uniform in [-x/100, x/100) (scenario model_error random_box)"},
+                      {"quantile_definition", "Hyndman-Fan 7: linear between order statistics"},
+                      {"metrics_over", "the completed draws that reached the metric's phase"}}},
+                    {"full_study_command", full_study_command()},
+                    {"runs", runs},
+                    {"runs_diverged_or_failed", not_completed},
+                    {"largest_divergence_rate", max_rate},
+                    {"worst_draws_within_certified_bounds", count_verdict(checks, "within")},
+                    {"levels", lv},
+                    {"worst_draws", cj},
+                    {"cross_check",
+                     {{"bounds_loaded", bounds_loaded},
+                      {"checked", checks.size()},
+                      {"within", count_verdict(checks, "within")},
+                      {"violations", violations},
+                      {"outside_certified_set", count_verdict(checks, "outside")},
+                      {"no_certified_bound", count_verdict(checks, "no certified")},
+                      {"not_checked", count_verdict(checks, "not checked")}}},
+                    {"pass", violations == 0}};
   return j.dump(2) + "\n";
 }
 
@@ -204,7 +222,11 @@ std::string study_markdown(const StudySettings& s, const std::vector<LevelSummar
       "{} random model errors per experiment and level x (each inertial parameter of the "
       "controller's model scaled independently by 1 + delta, delta uniform within +-x %), seed "
       "{}{}. Cells: median [5 %, 95 %] (max) over the completed draws. The full study (N = 1000 "
-      "per experiment, about 15 min on 2 cores once a run takes 100 ms):\n\n```sh\n{}\n```\n\n",
+      "per experiment and x: 20 000 runs of the ten experiments, 17 min on 2 cores at 100 ms a "
+      "run, about 8 h at 3 s), from the source tree after "
+      "`build/bin/worst_case` (whose reports/worst_case/worst_case.json it checks the worst draws "
+      "against; `--worst-case FILE` names another), into reports/monte_carlo:\n\n```sh\n{}\n```"
+      "\n\nShards (`--shard K/N`, then `monte_carlo merge`): analysis/README.md.\n\n",
       s.samples, s.seed,
       s.end_time_s > 0 ? ", runs shortened to " + round_trip(s.end_time_s) + " s" : "",
       full_study_command());
@@ -216,10 +238,11 @@ std::string study_markdown(const StudySettings& s, const std::vector<LevelSummar
                fixed(100 * l.divergence_rate, 1) + " %", cell(l.metrics[0]), cell(l.metrics[1]),
                cell(l.metrics[2]), cell(l.metrics[3])});
   md += t.str();
-  md += "\n## Worst draws against worst_case's certified residual bounds\n\n"
-        "A draw's delta lies in worst_case's box at its level: where its estimate also keeps "
-        "worst_case's inertia constraint, its sup |f_i| over the case-1 trajectory states may "
-        "not exceed a certified worst |f_i| (else exit status 1).\n\n";
+  md +=
+      "\n## Worst draws against worst_case's certified residual bounds\n\n"
+      "A draw's delta lies in worst_case's box at its level: where its estimate also keeps "
+      "worst_case's inertia constraint, its sup |f_i| over the case-1 trajectory states may "
+      "not exceed a certified worst |f_i| (else exit status 1).\n\n";
   analysis::MarkdownTable w({"experiment", "x %", "worst by", "value", "draw", "verdict",
                              "largest sup|f_i| / certified |f_i|"});
   for (const DrawCheck& c : checks) {

@@ -27,7 +27,7 @@ struct MetricInfo {
 const std::vector<MetricInfo>& metric_infos();
 
 struct MetricSummary {
-  std::size_t count = 0;  // completed draws with the metric measured
+  std::size_t count = 0;              // completed draws with the metric measured
   std::array<double, 7> quantiles{};  // kQuantileLevels; zero when count == 0
   std::vector<double> values;         // sorted, for the histogram
 };
@@ -36,7 +36,7 @@ struct LevelSummary {  // one experiment at one x
   std::string experiment;
   int percent = 0;
   std::size_t draws = 0, completed = 0, diverged = 0, failed = 0;
-  double divergence_rate = 0;  // (diverged + failed) / draws
+  double divergence_rate = 0;          // (diverged + failed) / draws
   std::vector<MetricSummary> metrics;  // metric_infos() order
 };
 

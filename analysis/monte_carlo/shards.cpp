@@ -17,8 +17,8 @@
 namespace puma::monte_carlo {
 namespace {
 
-using nlohmann::ordered_json;
 using analysis::InputError;
+using nlohmann::ordered_json;
 
 constexpr const char* kManifestFormat = "puma560-monte-carlo-shard/1";
 constexpr const char* kCsvHeader =
@@ -29,7 +29,7 @@ constexpr std::uint64_t kMaxShards = 1'000'000;
 
 // The unsigned decimal integer that is all of `text`, or false.
 bool read_unsigned(const std::string& text, std::uint64_t& value) {
-  if (text.empty() || text.size() > 19) return false;
+  if (text.empty() || text.size() > 20) return false;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   return ec == std::errc() && end == text.data() + text.size();
 }
@@ -93,7 +93,8 @@ StudySettings settings_from(const ordered_json& j, const std::string& where) {
     s.percents = j.at("percents").get<std::vector<int>>();
     s.end_time_s = j.at("end_time_s").get<double>();
     for (const auto& e : j.at("experiments"))
-      s.experiments.push_back({e.at("name").get<std::string>(), e.at("fingerprint").get<std::string>()});
+      s.experiments.push_back(
+          {e.at("name").get<std::string>(), e.at("fingerprint").get<std::string>()});
     s.shard.index = j.at("shard").at("index").get<std::uint64_t>();
     s.shard.count = j.at("shard").at("count").get<std::uint64_t>();
     if (s.shard.count == 0 || s.shard.index >= s.shard.count)
@@ -151,18 +152,19 @@ std::string manifest_json(const StudySettings& s) {
   ordered_json experiments = ordered_json::array();
   for (const ExperimentFile& e : s.experiments)
     experiments.push_back({{"name", e.name}, {"fingerprint", e.fingerprint}});
-  ordered_json j = {{"format", kManifestFormat},
-                    {"program", s.program},
-                    {"seed", s.seed},
-                    {"samples", s.samples},
-                    {"percents", s.percents},
-                    {"end_time_s", s.end_time_s},
-                    {"experiments", experiments},
-                    {"shard",
-                     {{"index", s.shard.index},
-                      {"count", s.shard.count},
-                      {"assignment", "draw i of every (experiment, x) belongs to shard i mod count"}}},
-                    {"draws", s.draws_in_shard()}};
+  ordered_json j = {
+      {"format", kManifestFormat},
+      {"program", s.program},
+      {"seed", s.seed},
+      {"samples", s.samples},
+      {"percents", s.percents},
+      {"end_time_s", s.end_time_s},
+      {"experiments", experiments},
+      {"shard",
+       {{"index", s.shard.index},
+        {"count", s.shard.count},
+        {"assignment", "draw i of every (experiment, x) belongs to shard i mod count"}}},
+      {"draws", s.draws_in_shard()}};
   return j.dump(2) + "\n";
 }
 
@@ -203,10 +205,12 @@ ShardContents read_shard(const std::filesystem::path& folder) {
     Draw d = parse_row(line, where);
     const auto& ex = c.settings.experiments;
     const auto& xs = c.settings.percents;
-    if (std::none_of(ex.begin(), ex.end(), [&](const ExperimentFile& f) { return f.name == d.experiment; }) ||
+    if (std::none_of(ex.begin(), ex.end(),
+                     [&](const ExperimentFile& f) { return f.name == d.experiment; }) ||
         std::find(xs.begin(), xs.end(), d.percent) == xs.end() ||
         d.seed != draw_seed(c.settings.seed, d.experiment, d.percent, d.index))
-      throw InputError(where + ": the draw is not one of the study of its shard.json (experiment, "
+      throw InputError(where +
+                       ": the draw is not one of the study of its shard.json (experiment, "
                        "percent or seed)");
     if (!c.settings.shard.owns(d.index) || d.index >= c.settings.samples)
       throw InputError(where + ": draw " + std::to_string(d.index) + " is not one of shard " +

@@ -32,9 +32,9 @@ struct ExperimentFile {
 struct StudySettings {
   std::string program;  // "monte_carlo <version> <commit>": shards of another build do not merge
   std::uint64_t seed = 1;
-  std::uint64_t samples = 1000;        // draws per experiment and x
+  std::uint64_t samples = 1000;  // draws per experiment and x
   std::vector<int> percents = {50, 100};
-  double end_time_s = 0;               // 0: each scenario's own end time
+  double end_time_s = 0;                    // 0: each scenario's own end time
   std::vector<ExperimentFile> experiments;  // sorted by name
   ShardSpec shard;
   // The number of draws this shard runs.

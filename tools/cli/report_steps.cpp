@@ -6,6 +6,38 @@ namespace {
 
 using Args = std::vector<std::string>;
 
+// The Monte Carlo robustness study (it reads the worst_case step's bounds, so runs after it).
+ReportStep monte_carlo_step(const ReportSettings& s) {
+  // A small N per experiment and x (16; --quick: 2 draws of one shortened run) keeps the main
+  // job in its budget; the page prints the standalone command of the full study (N = 1000).
+  const bool q = s.quick;
+  const std::string threads = std::to_string(s.threads);
+  const std::string scenarios = s.source_dir + "/scenarios";
+  const std::string worst_case_json = s.out_dir + "/worst_case/worst_case.json";
+  return {
+      .name = "monte_carlo",
+      .title = q ? "Monte Carlo robustness study (quick: N = 2, one shortened run)"
+                 : "Monte Carlo robustness study (N = 16 per experiment and model error here)",
+      .kind = StepKind::check,
+      .program = "monte_carlo",
+      .args = q ? Args{"--samples", "2", "--experiments", "planar_dnl_case1", "--end-time", "5",
+                       "--scenarios", scenarios, "--worst-case", worst_case_json, "--threads",
+                       threads, "--quiet"}
+                : Args{"--samples", "16", "--scenarios", scenarios, "--worst-case", worst_case_json,
+                       "--threads", threads, "--quiet"},
+      .json = "monte_carlo.json",
+      .markdown = {"monte_carlo.md"},
+      .figures = {"histograms/planar_dnl_case2_x100.svg", "histograms/sphere_dnl_case2_x100.svg",
+                  "histograms/planar_dnl_case1_x100.svg"},
+      .headlines = {
+          {.label = "runs", .pointer = "/runs"},
+          {.label = "diverged or failed", .pointer = "/runs_diverged_or_failed"},
+          {.label = "worst draws within the certified bounds",
+           .pointer = "/worst_draws_within_certified_bounds"},
+          {.label = "violations of a certified bound", .pointer = "/cross_check/violations"},
+          {.label = "the full study (standalone)", .pointer = "/full_study_command"}}};
+}
+
 }  // namespace
 
 std::vector<ReportStep> report_steps(const ReportSettings& s) {
@@ -102,6 +134,7 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
                    .json = "worst_case.json",
                    .markdown = {"worst_case.md"},
                    .headlines = {{.label = "verdicts", .pointer = "/verdicts"}}});
+  steps.push_back(monte_carlo_step(s));
   steps.push_back({.name = "lyapunov_check",
                    .title = "Lyapunov check of the passive law",
                    .program = "lyapunov_check",

@@ -65,8 +65,8 @@ std::shared_ptr<const HybridController> hybrid_controller_of(const Experiment& e
     co.dnl_inverse = scenario.controller.pseudo_inverse;
     co.contact_entry = scenario.controller.contact_entry;
     co.passive_damping = scenario.controller.passive_damping;
-    return std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference, law,
-                                              fg, co);
+    return std::make_shared<HybridController>(e.estimate, e.plant.free_joints, e.reference, law, fg,
+                                              co);
   } catch (const std::invalid_argument& ex) {
     throw ScenarioError(origin_of(scenario) + ": " + ex.what());
   }
