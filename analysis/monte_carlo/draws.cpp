@@ -1,7 +1,7 @@
 // One draw of the Monte Carlo study (draws.hpp).
 #include "draws.hpp"
 
-#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <tuple>
 
@@ -39,10 +39,11 @@ Scenario draw_scenario(const Scenario& reference, int percent, std::uint64_t see
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
+// CPU time of the calling thread [s]: on a shared machine, wall time measures the load.
+double thread_cpu_s() noexcept {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 }  // namespace
@@ -56,16 +57,16 @@ Experiment reference_experiment(const Scenario& scenario, double end_time_s) {
 }
 
 DrawMetrics measure(const Experiment& e, DrawTiming* timing) {
-  const auto t1 = Clock::now();
+  const double t1 = thread_cpu_s();
   const SimulationResult sim =
       simulate(e.plant, *e.controller, e.initial_state, e.scenario.simulation);
-  const auto t2 = Clock::now();
+  const double t2 = thread_cpu_s();
   const analysis::RunMetrics m =
       analysis::trace_metrics(sim, *e.reference, e.truth.kinematics, e.model.torque_limits_N_m(),
                               e.scenario.controller.gains.F_desired_N, 0.5, e.controller.get());
   if (timing != nullptr) {
-    timing->simulate_s = seconds(t1, t2);
-    timing->metrics_s = seconds(t2, Clock::now());
+    timing->simulate_s = t2 - t1;
+    timing->metrics_s = thread_cpu_s() - t2;
   }
   return {.status = m.status,
           .end_time_s = m.end_time_s,
@@ -79,10 +80,10 @@ DrawMetrics measure(const Experiment& e, DrawTiming* timing) {
 
 DrawMetrics run_draw(const Experiment& reference, int percent, std::uint64_t seed,
                      DrawTiming* timing) {
-  const auto t0 = Clock::now();
+  const double t0 = thread_cpu_s();
   const Experiment e = with_model_error(
       reference, {.kind = ModelErrorKind::random_box, .percent = double(percent), .seed = seed});
-  if (timing != nullptr) timing->build_s = seconds(t0, Clock::now());
+  if (timing != nullptr) timing->build_s = thread_cpu_s() - t0;
   return measure(e, timing);
 }
 

@@ -58,7 +58,8 @@ Scenario draw_scenario(const Scenario& reference, int percent, std::uint64_t see
 // experiment, each draw replaces its estimate only (with_model_error). Throws ScenarioError.
 Experiment reference_experiment(const Scenario& scenario, double end_time_s);
 
-// Where a draw's wall time goes (the per-run overhead around the simulation).
+// Where a draw's CPU time goes (the per-run overhead around the simulation), thread CPU
+// seconds: independent of the machine's load.
 struct DrawTiming {
   double build_s = 0;     // with_model_error: the estimate and its controller
   double simulate_s = 0;  // simulate

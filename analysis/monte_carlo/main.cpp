@@ -39,11 +39,9 @@ const char* kDescription =
     "OUT/histograms/<experiment>_x<x>.svg, and the raw results OUT/draws.csv and OUT/shard.json;\n"
     "with --shard K/N only the raw results of the draws i with i mod N == K, which\n"
     "`monte_carlo merge` combines into the files of a one-machine run. No file depends on\n"
-    "--threads. OUT/timing.json: the wall times (machine-dependent).\n";
+    "--threads. OUT/timing.json: the CPU time a draw spends (machine-dependent).\n";
 
-const char* kMerge =
-    "combine shard folders (each written by --shard K/N of one study) into the files of a\n"
-    "one-machine run";
+const char* kMerge = "combine shard folders (of one study) into the files of a one-machine run";
 
 const char* kFooter =
     "Exit status: 0 when it ran, 1 when a worst draw exceeds a bound worst_case certifies, 2 on\n"
@@ -159,16 +157,16 @@ std::vector<Draw> run_draws(const Options& o, const StudySettings& s,
   timing = fmt::format(
       "{{\n  \"draws\": {},\n  \"threads\": {},\n  \"wall_s\": {},\n  \"per_draw_build_s\": {},\n"
       "  \"per_draw_simulate_s\": {},\n  \"per_draw_metrics_s\": {},\n"
-      "  \"per_draw_overhead_s\": {}\n}}\n",
+      "  \"per_draw_overhead_s\": {},\n  \"per_draw_times\": \"thread CPU seconds\"\n}}\n",
       draws.size(), o.threads, puma::round_trip(wall), puma::round_trip(sum.build_s / n),
       puma::round_trip(sum.simulate_s / n), puma::round_trip(sum.metrics_s / n),
       puma::round_trip((sum.build_s + sum.metrics_s) / n));
   if (!o.quiet)
-    fmt::print(stderr,
-               "monte_carlo: {} draws in {:.1f} s wall on {} threads; per draw {:.3f} s build, "
-               "{:.3f} s simulate, {:.4f} s metrics\n",
-               draws.size(), wall, o.threads, sum.build_s / n, sum.simulate_s / n,
-               sum.metrics_s / n);
+    fmt::print(
+        stderr,
+        "monte_carlo: {} draws in {:.1f} s wall on {} threads; per draw (CPU) {:.5f} s build, "
+        "{:.3f} s simulate, {:.4f} s metrics\n",
+        draws.size(), wall, o.threads, sum.build_s / n, sum.simulate_s / n, sum.metrics_s / n);
   return draws;
 }
 
@@ -237,6 +235,7 @@ int run_study(const Options& o) {
 }
 
 int run_merge(const Options& o) {
+  if (o.shard_folders.empty()) throw InputError("merge needs the shard folders (merge DIR...)");
   std::vector<ShardContents> shards;
   for (const std::string& f : o.shard_folders) shards.push_back(read_shard(f));
   auto [settings, draws] = merge_shards(shards);
@@ -281,9 +280,16 @@ void add_study_options(CLI::App& app, Options& o) {
                     .default_text = "every scenario file",
                     .check = list_of(100)},
                    [&o](const std::string& v) { o.experiments = split_list(v); });
-  add_number_option(app, "--end-time", o.end_time_s,
-                    {.lo = 0, .hi = 1000, .lo_open = true, .what = "a run length", .unit = "s"},
-                    "T", "every run ends at T (short runs for tests; default: each scenario's)");
+  const NumberRange run_length{
+      .lo = 0, .hi = 1000, .lo_open = true, .what = "a run length", .unit = "s"};
+  add_value_option(app,
+                   {.name = "--end-time",
+                    .placeholder = "T",
+                    .help = "every run ends at T (short studies for the tests)",
+                    .range = "in " + range_text(run_length),
+                    .default_text = "each scenario's end time",
+                    .check = number_in(run_length)},
+                   [&o](const std::string& v) { o.end_time_s = to_number(v); });
   add_value_option(app,
                    {.name = "--shard",
                     .placeholder = "K/N",
@@ -309,9 +315,7 @@ int run(int argc, char** argv) {
   add_quiet_option(app, o.quiet, "no summary or progress");
   CLI::App* merge = app.add_subcommand("merge", kMerge);
   set_help(*merge, kFooter);
-  merge->add_option("shards", o.shard_folders, "the shard folders")
-      ->type_name("DIR...")
-      ->required();
+  merge->add_option("shards", o.shard_folders, "the shard folders")->type_name("DIR...");
   parse(app, argc, argv);
   o.worst_case_given = worst_case->count() > 0;
   if (merge->parsed()) return run_merge(o);
