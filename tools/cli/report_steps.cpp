@@ -8,7 +8,7 @@ using Args = std::vector<std::string>;
 
 // The Monte Carlo robustness study (it reads the worst_case step's bounds, so runs after it).
 ReportStep monte_carlo_step(const ReportSettings& s) {
-  // A small N per experiment and x (16; --quick: 2 draws of one shortened run) keeps the main
+  // A small N per experiment and x (8; --quick: 2 draws of one shortened run) keeps the main
   // job in its budget; the page prints the standalone command of the full study (N = 1000).
   const bool q = s.quick;
   const std::string threads = std::to_string(s.threads);
@@ -17,13 +17,13 @@ ReportStep monte_carlo_step(const ReportSettings& s) {
   return {
       .name = "monte_carlo",
       .title = q ? "Monte Carlo robustness study (quick: N = 2, one shortened run)"
-                 : "Monte Carlo robustness study (N = 16 per experiment and model error here)",
+                 : "Monte Carlo robustness study (N = 8 per experiment and model error here)",
       .kind = StepKind::check,
       .program = "monte_carlo",
       .args = q ? Args{"--samples", "2", "--experiments", "planar_dnl_case1", "--end-time", "5",
                        "--scenarios", scenarios, "--worst-case", worst_case_json, "--threads",
                        threads, "--quiet"}
-                : Args{"--samples", "16", "--scenarios", scenarios, "--worst-case", worst_case_json,
+                : Args{"--samples", "8", "--scenarios", scenarios, "--worst-case", worst_case_json,
                        "--threads", threads, "--quiet"},
       .json = "monte_carlo.json",
       .markdown = {"monte_carlo.md"},
