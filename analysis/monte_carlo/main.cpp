@@ -318,7 +318,14 @@ int run(int argc, char** argv) {
   merge->add_option("shards", o.shard_folders, "the shard folders")->type_name("DIR...");
   parse(app, argc, argv);
   o.worst_case_given = worst_case->count() > 0;
-  if (merge->parsed()) return run_merge(o);
+  if (merge->parsed()) {
+    // The study's settings come from the shards: an option that would change them is refused.
+    for (const char* name :
+         {"--samples", "--seed", "--percents", "--experiments", "--end-time", "--shard"})
+      if (app.get_option(name)->count() > 0)
+        throw InputError(std::string(name) + " does not apply to merge (the shards' settings do)");
+    return run_merge(o);
+  }
   return run_study(o);
 }
 

@@ -16,22 +16,23 @@ using puma::testing::with;
 
 namespace {
 
-const std::vector<std::string> kShort = {"--experiments", "planar_dnl_case1", "--end-time",
-                                         "0.05", "--samples", "6", "--quiet"};
-const std::vector<std::string> kStudyFiles = {
-    "monte_carlo.json", "monte_carlo.md", "draws.csv", "shard.json",
-    "histograms/planar_dnl_case1_x50.svg", "histograms/planar_dnl_case1_x100.svg"};
+const std::vector<std::string> kShort = {
+    "--experiments", "planar_dnl_case1", "--end-time", "0.05", "--samples", "6", "--quiet"};
+const std::vector<std::string> kStudyFiles = {"monte_carlo.json",
+                                              "monte_carlo.md",
+                                              "draws.csv",
+                                              "shard.json",
+                                              "histograms/planar_dnl_case1_x50.svg",
+                                              "histograms/planar_dnl_case1_x100.svg"};
 
-std::string folder(const TempDir& d, const std::string& name) {
-  return (d.path() / name).string();
-}
+std::string folder(const TempDir& d, const std::string& name) { return (d.path() / name).string(); }
 
 // Runs shard K/N of the short study into d/shardK.
 void run_shard(const TempDir& d, int k, int n, const std::vector<std::string>& more = {}) {
-  const auto r = run_program(
-      MONTE_CARLO_BINARY,
-      with(with(kShort, more), {"--shard", std::to_string(k) + "/" + std::to_string(n), "--out",
-                                folder(d, "shard" + std::to_string(k))}));
+  const auto r =
+      run_program(MONTE_CARLO_BINARY,
+                  with(with(kShort, more), {"--shard", std::to_string(k) + "/" + std::to_string(n),
+                                            "--out", folder(d, "shard" + std::to_string(k))}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
 }
 
@@ -47,9 +48,9 @@ TEST(MonteCarloProgram, ThreeShardsMergedAreByteIdenticalToOneRun) {
   EXPECT_EQ(j["draws"], 4);
   EXPECT_FALSE(std::filesystem::exists(d.path() / "shard1" / "monte_carlo.json"));
   // Given in any order.
-  const auto merged = run_program(MONTE_CARLO_BINARY,
-                                  {"merge", folder(d, "shard2"), folder(d, "shard0"),
-                                   folder(d, "shard1"), "--out", folder(d, "merged"), "--quiet"});
+  const auto merged = run_program(
+      MONTE_CARLO_BINARY, {"merge", folder(d, "shard2"), folder(d, "shard0"), folder(d, "shard1"),
+                           "--out", folder(d, "merged"), "--quiet"});
   ASSERT_EQ(merged.exit_code, 0) << merged.err;
   for (const std::string& f : kStudyFiles) {
     const std::string a = slurp(d.path() / "one" / f), b = slurp(d.path() / "merged" / f);
@@ -81,6 +82,9 @@ TEST(MonteCarloProgram, BadShardOptionsExitTwoNamingTheOption) {
   EXPECT_NE(e.err.find("--experiments"), std::string::npos) << e.err;
   EXPECT_EQ(run_program(MONTE_CARLO_BINARY, {"--percents", "0"}).exit_code, 2);
   EXPECT_EQ(run_program(MONTE_CARLO_BINARY, {"merge"}).exit_code, 2);
+  const auto m = run_program(MONTE_CARLO_BINARY, {"merge", "a", "--seed", "3"});
+  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_NE(m.err.find("--seed does not apply to merge"), std::string::npos) << m.err;
 }
 
 TEST(MonteCarloProgram, MergeRefusesMismatchedOverlappingMissingAndTamperedShards) {
@@ -122,18 +126,24 @@ TEST(MonteCarloProgram, AWorstDrawAboveACertifiedBoundExitsOne) {
   const auto bounds = [&](double residual, const std::string& name) {
     nlohmann::json problems = nlohmann::json::array();
     for (const char* direction : {"x_c", "z_c", "phi"})
-      problems.push_back({{"task", "planar"}, {"law", "dnl"}, {"box_percent", 50.0},
-                          {"state_set", "trajectory"}, {"direction", direction},
-                          {"worst_residual", residual}, {"ipopt", {{"certified", true}}}});
-    const nlohmann::json j = {
-        {"format", "puma560-worst-case/1"},
-        {"settings", {{"min_inertia_ratio", 0.1}, {"sample_period_s", 0.05}}},
-        {"problems", problems}};
+      problems.push_back({{"task", "planar"},
+                          {"law", "dnl"},
+                          {"box_percent", 50.0},
+                          {"state_set", "trajectory"},
+                          {"direction", direction},
+                          {"worst_residual", residual},
+                          {"ipopt", {{"certified", true}}}});
+    const nlohmann::json j = {{"format", "puma560-worst-case/1"},
+                              {"settings", {{"min_inertia_ratio", 0.1}, {"sample_period_s", 0.05}}},
+                              {"problems", problems}};
     std::ofstream(d.path() / name) << j.dump();
     return folder(d, name);
   };
-  const std::vector<std::string> args = {"--experiments", "planar_dnl_case1", "--end-time",
-                                         "0.05", "--samples", "2", "--percents", "50", "--quiet"};
+  const std::vector<std::string> args = {"--experiments", "planar_dnl_case1",
+                                         "--end-time",    "0.05",
+                                         "--samples",     "2",
+                                         "--percents",    "50",
+                                         "--quiet"};
   const auto low = run_program(
       MONTE_CARLO_BINARY,
       with(args, {"--worst-case", bounds(1e-9, "low.json"), "--out", folder(d, "low")}));
@@ -149,8 +159,8 @@ TEST(MonteCarloProgram, AWorstDrawAboveACertifiedBoundExitsOne) {
   ASSERT_EQ(j["worst_draws"].size(), 1u);  // peak torque only: a 0.05 s run has no contact
   EXPECT_EQ(j["worst_draws"][0]["verdict"], "within the certified bounds");
   EXPECT_GT(j["worst_draws"][0]["directions"][0]["sup_residual"].get<double>(), 1e-9);
-  const auto bad = run_program(MONTE_CARLO_BINARY,
-                               with(args, {"--worst-case", folder(d, "none.json")}));
+  const auto bad =
+      run_program(MONTE_CARLO_BINARY, with(args, {"--worst-case", folder(d, "none.json")}));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--worst-case"), std::string::npos) << bad.err;
 }

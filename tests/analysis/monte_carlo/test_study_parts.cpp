@@ -63,11 +63,10 @@ TEST(MonteCarloShards, EveryDrawBelongsToExactlyOneShardAndCountsAddUp) {
 TEST(MonteCarloSeeds, DependOnSeedExperimentLevelAndIndexAndNothingElse) {
   const std::uint64_t a = draw_seed(1, "planar_dnl_case1", 50, 0);
   EXPECT_EQ(a, draw_seed(1, "planar_dnl_case1", 50, 0));
-  std::set<std::uint64_t> seen = {a, draw_seed(2, "planar_dnl_case1", 50, 0),
-                                  draw_seed(1, "planar_dnl_case2", 50, 0),
-                                  draw_seed(1, "planar_dnl_case1", 100, 0),
-                                  draw_seed(1, "planar_dnl_case1", 50, 1)};
+  std::set<std::uint64_t> seen = {
+      a, draw_seed(2, "planar_dnl_case1", 50, 0), draw_seed(1, "planar_dnl_case2", 50, 0),
+      draw_seed(1, "planar_dnl_case1", 100, 0), draw_seed(1, "planar_dnl_case1", 50, 1)};
   EXPECT_EQ(seen.size(), 5u);
-  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);  // the FNV-1a offset basis
+  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);   // the FNV-1a offset basis
   EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);  // published test vector
 }
