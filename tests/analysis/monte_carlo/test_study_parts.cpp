@@ -7,6 +7,7 @@
 
 #include "program_options.hpp"
 #include "quantiles.hpp"
+#include "report.hpp"
 #include "shards.hpp"
 
 using namespace puma::monte_carlo;
@@ -69,4 +70,47 @@ TEST(MonteCarloSeeds, DependOnSeedExperimentLevelAndIndexAndNothingElse) {
   EXPECT_EQ(seen.size(), 5u);
   EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);   // the FNV-1a offset basis
   EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);  // published test vector
+}
+
+// Counts and quantiles per level: a diverged and a failed draw count in the divergence rate and
+// in no quantile; a completed draw without a settled contact phase counts in the free-phase and
+// torque metrics only.
+TEST(MonteCarloSummary, DivergenceRateAndQuantilesCountTheRightDraws) {
+  StudySettings s;
+  s.samples = 5;
+  s.percents = {50};
+  s.experiments = {{"e", "0"}};
+  const auto draw = [](std::uint64_t i, const std::string& status, bool settled, double force,
+                       double torque) {
+    return Draw{.experiment = "e",
+                .percent = 50,
+                .index = i,
+                .metrics = {.status = status,
+                            .free_present = true,
+                            .settled_present = settled,
+                            .free_max_position_error_m = 1e-4 * double(i + 1),
+                            .settled_rms_force_error_N = force,
+                            .peak_torque_ratio = torque}};
+  };
+  const std::vector<Draw> draws = {
+      draw(0, "completed", true, 0.1, 0.5), draw(1, "diverged", false, 0, 60.0),
+      draw(2, "completed", true, 0.3, 0.7), draw(3, "failed", false, 0, 9.0),
+      draw(4, "completed", false, 0, 0.6)};
+  const std::vector<LevelSummary> levels = summarise(s, draws);
+  ASSERT_EQ(levels.size(), 1u);
+  const LevelSummary& l = levels[0];
+  EXPECT_EQ(l.draws, 5u);
+  EXPECT_EQ(l.completed, 3u);
+  EXPECT_EQ(l.diverged, 1u);
+  EXPECT_EQ(l.failed, 1u);
+  EXPECT_DOUBLE_EQ(l.divergence_rate, 0.4);
+  ASSERT_EQ(l.metrics.size(), metric_infos().size());
+  const MetricSummary& force = l.metrics[0];  // settled RMS force error: draws 0 and 2
+  EXPECT_EQ(force.count, 2u);
+  EXPECT_DOUBLE_EQ(force.quantiles[3], 0.2);  // the median of {0.1, 0.3}
+  EXPECT_DOUBLE_EQ(force.quantiles[6], 0.3);
+  const MetricSummary& torque = l.metrics[3];  // peak torque: the three completed draws
+  EXPECT_EQ(torque.count, 3u);
+  EXPECT_DOUBLE_EQ(torque.quantiles[6], 0.7);  // not the diverged draw's 60
+  EXPECT_DOUBLE_EQ(torque.quantiles[0], 0.5);
 }
