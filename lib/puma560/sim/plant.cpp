@@ -10,8 +10,9 @@
 namespace puma {
 namespace {
 
-using MatrixX = Eigen::MatrixXd;
-using VectorX = Eigen::VectorXd;
+// The free-joint blocks: at most six rows, on the stack (a plant evaluation allocates nothing).
+using MatrixX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kDof, kDof>;
+using VectorX = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kDof, 1>;
 
 MatrixX rows_cols(const Matrix6& M, const std::vector<int>& idx) {
   const int n = static_cast<int>(idx.size());
