@@ -34,6 +34,13 @@ struct Evaluation {
   PlantRates plant;
 };
 
+// An evaluation and the contact function there.
+struct Point {
+  Evaluation e;
+  double g = 0;
+  bool valid = false;
+};
+
 class Run {
  public:
   Run(const SimulationModel& sm, const Controller& ctl, const InitialState& x0,
@@ -149,13 +156,9 @@ class Run {
     return e;
   }
 
-  void rates(const State& x, State& dx, double t) const {
-    dx.resize(x.size());
-    if (!all_finite(x)) {
-      std::fill(dx.begin(), dx.end(), NAN);  // reported as divergence after the step
-      return;
-    }
-    const Evaluation e = evaluate(x, t);
+  // The state rate at x from its evaluation e.
+  void rates_from(const State& x, const Evaluation& e, State& dx) const {
+    dx.resize(x.size());  // sized once: no allocation in steady state
     for (int r = 0; r < n_; ++r) {
       dx[r] = x[n_ + r];
       dx[n_ + r] = e.plant.qdd_rad_s2(sm_.free_joints[r]);
@@ -171,11 +174,31 @@ class Run {
     }
   }
 
+  // The state rate at (t, x); returns false (and NaN rates, reported as divergence after the
+  // step) for a non-finite state. `e` receives the evaluation behind the rates.
+  bool rates_and_evaluation(const State& x, State& dx, double t, Evaluation& e) const {
+    if (!all_finite(x)) {
+      dx.resize(x.size());
+      std::fill(dx.begin(), dx.end(), NAN);
+      return false;
+    }
+    e = evaluate(x, t);
+    rates_from(x, e, dx);
+    return true;
+  }
+
+  void rates(const State& x, State& dx, double t) const {
+    Evaluation e;
+    rates_and_evaluation(x, dx, t, e);
+  }
+
   // Out of contact the gap delta - x (onset when it becomes > 0); in contact the force f
   // (release when it becomes < 0).
   double event_value(const State& x, double t) const {
     if (!all_finite(x)) return NAN;
-    const Evaluation e = evaluate(x, t);
+    return event_value(evaluate(x, t));
+  }
+  double event_value(const Evaluation& e) const {
     // Out of contact the onset needs the tool a hair (contact_hysteresis_m) inside the
     // environment's place: a release located at f = 0 leaves gap = 0 with zero relative
     // velocity and acceleration, and without the hysteresis rounding noise would re-trigger
@@ -188,27 +211,36 @@ class Run {
     return in_contact_ ? (g0 >= 0 && g1 < 0) : (g0 <= 0 && g1 > 0);
   }
 
-  // One step of the base method from (t, x) over h (no error control).
-  State single_step(const State& x, double t, double h) const {
+  // One step of the base method from (t, x) over h (no error control) into `out`; `k1` the
+  // rate at (t, x) when known (the evaluation at the previous step's end), else null.
+  void single_step(const State& x, double t, double h, const State* k1, State& out) {
     auto sys = [this](const State& s, State& d, double tt) { rates(s, d, tt); };
-    State out(x.size());
+    out.resize(x.size());
     if (o_.integrator == Integrator::rk4) {
-      State k1, k2, k3, k4, tmp(x.size());
-      sys(x, k1, t);
-      for (std::size_t i = 0; i < x.size(); ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
-      sys(tmp, k2, t + 0.5 * h);
-      for (std::size_t i = 0; i < x.size(); ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
-      sys(tmp, k3, t + 0.5 * h);
-      for (std::size_t i = 0; i < x.size(); ++i) tmp[i] = x[i] + h * k3[i];
-      sys(tmp, k4, t + h);
+      if (k1 == nullptr) {
+        sys(x, k1_, t);
+        k1 = &k1_;
+      }
+      const State& a = *k1;
+      tmp_.resize(x.size());
+      for (std::size_t i = 0; i < x.size(); ++i) tmp_[i] = x[i] + 0.5 * h * a[i];
+      sys(tmp_, k2_, t + 0.5 * h);
+      for (std::size_t i = 0; i < x.size(); ++i) tmp_[i] = x[i] + 0.5 * h * k2_[i];
+      sys(tmp_, k3_, t + 0.5 * h);
+      for (std::size_t i = 0; i < x.size(); ++i) tmp_[i] = x[i] + h * k3_[i];
+      sys(tmp_, k4_, t + h);
       for (std::size_t i = 0; i < x.size(); ++i)
-        out[i] = x[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+        out[i] = x[i] + h / 6.0 * (a[i] + 2 * k2_[i] + 2 * k3_[i] + k4_[i]);
     } else {
       Dopri5 stepper;
       State dxdt, dxdt_out(x.size());
       sys(x, dxdt, t);
       stepper.do_step(sys, x, dxdt, t, out, dxdt_out, h);
     }
+  }
+  State single_step(const State& x, double t, double h) {
+    State out;
+    single_step(x, t, h, nullptr, out);
     return out;
   }
 
@@ -231,8 +263,8 @@ class Run {
     ctl_.state_rate(e.in, held_rate_);
   }
 
-  TraceSample log_sample(const State& x, double t) const {
-    const Evaluation e = evaluate(x, t);
+  // The trace row at (t, x) from its evaluation e.
+  TraceSample log_sample(const State& x, double t, const Evaluation& e) const {
     TraceSample s;
     s.t_s = t;
     s.q_rad = e.q;
@@ -248,8 +280,10 @@ class Run {
     return s;
   }
 
-  // Divergence: returns false and fills the summary when a bound is exceeded.
-  bool within_bounds(const State& x, double t, SimulationSummary& s) const {
+  // Divergence: returns false and fills the summary when a bound is exceeded. `geo`: the
+  // contact geometry of x when already computed, else null.
+  bool within_bounds(const State& x, double t, SimulationSummary& s,
+                     const ContactGeometry* geo = nullptr) const {
     auto stop = [&](const std::string& quantity, double value, double bound) {
       s.status = SimulationStatus::diverged;
       s.end_time_s = t;
@@ -267,9 +301,14 @@ class Run {
         return stop("joint speed q_dot[" + std::to_string(sm_.free_joints[r] + 1) + "] (rad/s)",
                     x[n_ + r], o_.max_joint_speed_rad_s);
     if (sm_.environment) {
-      JointVector q, qd;
-      unpack(x, q, qd);
-      const double delta = contact_geometry(sm_, q, qd).pen.delta_m;
+      double delta = 0;
+      if (geo != nullptr) {
+        delta = geo->pen.delta_m;
+      } else {
+        JointVector q, qd;
+        unpack(x, q, qd);
+        delta = contact_geometry(sm_, q, qd).pen.delta_m;
+      }
       if (delta > o_.max_penetration_m)
         return stop("penetration delta (m)", delta, o_.max_penetration_m);
       if (std::abs(x[env_index()]) > o_.max_penetration_m)
@@ -384,128 +423,173 @@ class Run {
     return b;
   }
 
+  // The evaluation at the current (t, x) under the current contact mode and held torque: the
+  // next step's first stage, the event function's start value and the log row. Kept from the
+  // end of the last step when nothing changed the rates since (a sample, a mode switch, a
+  // breakpoint at that end), else computed here.
+  const Point& here(const State& x, double t) {
+    if (!here_.valid) {
+      here_.e = evaluate(x, t);
+      here_.g = event_value(here_.e);
+      here_.valid = true;
+    }
+    return here_;
+  }
+
+  bool step_limit_reached(SimulationSummary& s, double t) const {
+    if (s.accepted_steps + s.rejected_steps < o_.max_steps) return false;
+    s.status = SimulationStatus::failed;
+    s.end_time_s = t;
+    s.quantity = "integration steps";
+    s.value = static_cast<double>(s.accepted_steps + s.rejected_steps);
+    s.message = "failed at t = " + significant(t, 9) + " s: " + "the step limit max_steps = " +
+                std::to_string(o_.max_steps) + " was reached";
+    return true;
+  }
+
+  // The end of the next step: the next log instant, sample instant or breakpoint, whichever
+  // comes first (time_cap_ set when it is a breakpoint).
+  double next_stop(double t, long log_j, long sample_k, const std::vector<double>& breaks) {
+    double tb = std::min(o_.end_time_s, static_cast<double>(log_j) * o_.log_interval_s);
+    if (sampled()) tb = std::min(tb, static_cast<double>(sample_k) * o_.sample_period_s);
+    time_cap_ = INFINITY;
+    for (double b : breaks)
+      if (b > t + eps_t_) {
+        if (b <= tb) {
+          tb = b;
+          time_cap_ = std::nextafter(b, -INFINITY);
+        }
+        break;
+      }
+    return tb;
+  }
+
+  // One step from (t, x) towards tb into x1_; returns its length h, or a negative value when the
+  // adaptive step collapsed (the summary filled).
+  double advance(const State& x, double t, double tb, SimulationSummary& s) {
+    rates_from(x, here(x, t).e, k1_);
+    end_.valid = false;
+    if (o_.integrator == Integrator::rk4) {
+      const double steps = std::ceil((tb - t) / o_.step_s - 1e-9);
+      const double h = (tb - t) / std::max(1.0, steps);
+      single_step(x, t, h, &k1_, x1_);
+      return h;
+    }
+    // The last stage of Dormand-Prince is the rate at the step's end (first same as last):
+    // its evaluation is kept for the event test and the next step.
+    auto sys = [this](const State& st, State& d, double tt) {
+      last_valid_ = rates_and_evaluation(st, d, tt, last_.e);
+      last_t_ = tt;
+    };
+    double dt = std::min(dt_adaptive_, tb - t);
+    x1_.assign(x.size(), 0.0);  // odeint's out-of-place try_step does not resize
+    dxdt1_.resize(x.size());
+    for (;;) {
+      double tt = t;
+      if (controlled_.try_step(sys, x, k1_, tt, x1_, dxdt1_, dt) == odeint::success) {
+        const double h = tt - t;
+        if (h >= dt_adaptive_ * (1 - 1e-12) || dt < dt_adaptive_) dt_adaptive_ = dt;
+        end_.valid = last_valid_;
+        end_t_ = last_t_;
+        if (end_.valid) end_.e = last_.e;
+        return h;
+      }
+      ++s.rejected_steps;
+      dt_adaptive_ = dt;
+      if (!(dt > 1e-14)) {
+        if (!within_bounds(x1_, t, s)) return -1;
+        s.status = SimulationStatus::failed;
+        s.end_time_s = t;
+        s.quantity = "adaptive step size";
+        s.value = dt;
+        s.message =
+            "failed at t = " + significant(t, 9) + " s: the adaptive step fell below 1e-14 s";
+        return -1;
+      }
+    }
+  }
+
+  // The contact function at the step's end (t1, x1_), from the evaluation there (kept in end_).
+  double end_event_value(double t1) {
+    if (!all_finite(x1_)) {
+      end_.valid = false;
+      return NAN;
+    }
+    if (!end_.valid || end_t_ != t1) end_.e = evaluate(x1_, t1);
+    end_.g = event_value(end_.e);
+    end_.valid = true;
+    return end_.g;
+  }
+
+  // One accepted step from (t, x) to (t1, x1_) of length h, with the contact event located
+  // inside it; returns false when the run stops (the summary filled).
+  bool take_step(State& x, double& t, double tb, double h, SimulationSummary& s) {
+    double t1 = (tb - (t + h) <= eps_t_) ? tb : t + h;
+    const double g0 = here(x, t).g;
+    const double g1 = end_event_value(t1);
+    if (sm_.environment && std::isfinite(g1) && crossed(g0, g1)) {
+      const double b = event_step(x, t, h, g0, g1);
+      if (b < h) {
+        single_step(x, t, b, nullptr, x1_);
+        t1 = (tb - (t + b) <= eps_t_) ? tb : t + b;
+      }
+      x = x1_;
+      t = t1;
+      ++s.accepted_steps;
+      here_.valid = false;
+      if (!within_bounds(x, t, s)) return false;
+      switch_mode(x, t, s);
+      return true;
+    }
+    x = x1_;
+    t = t1;
+    ++s.accepted_steps;
+    if (!within_bounds(x, t, s, end_.valid ? &end_.e.geo : nullptr)) return false;
+    // The end's evaluation is the next step's start unless a breakpoint changes the rates.
+    std::swap(here_, end_);
+    here_.valid = here_.valid && time_cap_ == INFINITY;
+    return true;
+  }
+
   SimulationResult run_unguarded(const InitialState& x0) {
     SimulationResult res;
     SimulationSummary& s = res.summary;
     State x = initial_state(x0);
+    for (State* v : {&x1_, &k1_, &k2_, &k3_, &k4_, &tmp_, &dxdt1_}) v->resize(x.size());
     const std::vector<double> breaks = breakpoints();
+    res.trace.reserve(static_cast<std::size_t>(predicted_trace_samples(o_)));
 
     double t = 0;
     const double T = o_.end_time_s;
-    const double eps_t = 1e-12 * std::max(1.0, T);
     long sample_k = 1, log_j = 1;
     sample(x, t);
-    res.trace.push_back(log_sample(x, t));
-    ControlledDopri5 controlled(
-        ControlledDopri5::error_checker_type(o_.absolute_tolerance, o_.relative_tolerance),
-        ControlledDopri5::step_adjuster_type(o_.max_step_s));
-    auto sys = [this](const State& st, State& d, double tt) { rates(st, d, tt); };
-    double dt_adaptive = std::min(o_.step_s, o_.max_step_s);
-    double g_start = 0;
-    bool g_start_valid = false;
+    here_.valid = false;
+    res.trace.push_back(log_sample(x, t, here(x, t).e));
+    dt_adaptive_ = std::min(o_.step_s, o_.max_step_s);
 
     try {
-      while (t < T - eps_t) {
-        if (s.accepted_steps + s.rejected_steps >= o_.max_steps) {
-          s.status = SimulationStatus::failed;
-          s.end_time_s = t;
-          s.quantity = "integration steps";
-          s.value = static_cast<double>(s.accepted_steps + s.rejected_steps);
-          s.message = "failed at t = " + significant(t, 9) +
-                      " s: " + "the step limit max_steps = " + std::to_string(o_.max_steps) +
-                      " was reached";
-          return finish(res, x);
-        }
-        double tb = std::min(T, static_cast<double>(log_j) * o_.log_interval_s);
-        if (sampled()) tb = std::min(tb, static_cast<double>(sample_k) * o_.sample_period_s);
-        time_cap_ = INFINITY;
-        for (double b : breaks)
-          if (b > t + eps_t) {
-            if (b <= tb) {
-              tb = b;
-              time_cap_ = std::nextafter(b, -INFINITY);
-            }
-            break;
-          }
-
+      while (t < T - eps_t_) {
+        if (step_limit_reached(s, t)) return finish(res, x);
+        const double tb = next_stop(t, log_j, sample_k, breaks);
         // The rates may jump at a sample instant or an environment edge: a force that became
         // negative there releases the contact at once.
-        if (in_contact_) {
-          const double f_now = g_start_valid ? g_start : event_value(x, t);
-          if (f_now < 0) {
-            switch_mode(x, t, s);
-            g_start_valid = false;
-          }
-        }
-
-        double h = 0;
-        State x1;
-        if (o_.integrator == Integrator::rk4) {
-          const double steps = std::ceil((tb - t) / o_.step_s - 1e-9);
-          h = (tb - t) / std::max(1.0, steps);
-          x1 = single_step(x, t, h);
-        } else {
-          const double h_try = std::min(dt_adaptive, tb - t);
-          double dt = h_try;
-          State dxdt, dxdt1(x.size());
-          x1.assign(x.size(), 0.0);  // odeint's out-of-place try_step does not resize
-          rates(x, dxdt, t);
-          for (;;) {
-            double tt = t;
-            if (controlled.try_step(sys, x, dxdt, tt, x1, dxdt1, dt) == odeint::success) {
-              h = tt - t;
-              if (h >= dt_adaptive * (1 - 1e-12) || dt < dt_adaptive) dt_adaptive = dt;
-              break;
-            }
-            ++s.rejected_steps;
-            dt_adaptive = dt;
-            if (!(dt > 1e-14)) {
-              if (!within_bounds(x1, t, s)) return finish(res, x);
-              s.status = SimulationStatus::failed;
-              s.end_time_s = t;
-              s.quantity = "adaptive step size";
-              s.value = dt;
-              s.message =
-                  "failed at t = " + significant(t, 9) + " s: the adaptive step fell below 1e-14 s";
-              return finish(res, x);
-            }
-          }
-        }
-        double t1 = (tb - (t + h) <= eps_t) ? tb : t + h;
-
-        const double g0 = g_start_valid ? g_start : event_value(x, t);
-        const double g1 = all_finite(x1) ? event_value(x1, t1) : NAN;
-        if (sm_.environment && std::isfinite(g1) && crossed(g0, g1)) {
-          const double b = event_step(x, t, h, g0, g1);
-          if (b < h) {
-            x1 = single_step(x, t, b);
-            t1 = (tb - (t + b) <= eps_t) ? tb : t + b;
-          }
-          x = x1;
-          t = t1;
-          ++s.accepted_steps;
-          if (!within_bounds(x, t, s)) return finish(res, x);
+        if (in_contact_ && here(x, t).g < 0) {
           switch_mode(x, t, s);
-          g_start_valid = false;
-        } else {
-          x = x1;
-          t = t1;
-          ++s.accepted_steps;
-          if (!within_bounds(x, t, s)) return finish(res, x);
-          // g1 is the next step's g0 unless a sample or a breakpoint changes the rates.
-          g_start = g1;
-          g_start_valid = time_cap_ == INFINITY;
+          here_.valid = false;
         }
+        const double h = advance(x, t, tb, s);
+        if (h < 0) return finish(res, x);
+        if (!take_step(x, t, tb, h, s)) return finish(res, x);
 
         time_cap_ = INFINITY;  // samples and logs at an edge see the new value
-        if (sampled() && t >= static_cast<double>(sample_k) * o_.sample_period_s - eps_t) {
+        if (sampled() && t >= static_cast<double>(sample_k) * o_.sample_period_s - eps_t_) {
           ++sample_k;
           sample(x, t);
-          g_start_valid = false;
+          here_.valid = false;
         }
-        if (t >= static_cast<double>(log_j) * o_.log_interval_s - eps_t || t >= T - eps_t) {
-          while (static_cast<double>(log_j) * o_.log_interval_s <= t + eps_t) ++log_j;
-          res.trace.push_back(log_sample(x, t));
+        if (t >= static_cast<double>(log_j) * o_.log_interval_s - eps_t_ || t >= T - eps_t_) {
+          while (static_cast<double>(log_j) * o_.log_interval_s <= t + eps_t_) ++log_j;
+          res.trace.push_back(log_sample(x, t, here(x, t).e));
           const TraceSample& ls = res.trace.back();
           s.max_contact_force_N = std::max(s.max_contact_force_N, ls.contact_force_N);
           if (ls.in_contact) s.max_penetration_m = std::max(s.max_penetration_m, ls.penetration_m);
@@ -552,6 +636,18 @@ class Run {
   double time_cap_ = INFINITY;
   JointVector held_tau_ = JointVector::Zero();
   std::vector<double> held_rate_;
+  const double eps_t_ = 1e-12 * std::max(1.0, o_.end_time_s);
+
+  // The integration's working storage, sized once per run: a step allocates nothing.
+  State x1_, k1_, k2_, k3_, k4_, tmp_, dxdt1_;
+  Point here_, end_, last_;  // at the current (t, x), at the step's end (time end_t_), odeint's
+                            // last stage (time last_t_)
+  bool last_valid_ = false;
+  double last_t_ = 0, end_t_ = 0;
+  ControlledDopri5 controlled_{
+      ControlledDopri5::error_checker_type(o_.absolute_tolerance, o_.relative_tolerance),
+      ControlledDopri5::step_adjuster_type(o_.max_step_s)};
+  double dt_adaptive_ = 0;
 };
 
 }  // namespace
