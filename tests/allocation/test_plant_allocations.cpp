@@ -66,8 +66,7 @@ TEST(PlantAllocations, RatesGeometryAndSensorReadingsAllocateNothing) {
     SCOPED_TRACE(c.name);
     JointVector qd_c = qd;
     for (int j = 0; j < kDof; ++j)
-      if (std::find(c.sm.free_joints.begin(), c.sm.free_joints.end(), j) ==
-          c.sm.free_joints.end())
+      if (std::find(c.sm.free_joints.begin(), c.sm.free_joints.end(), j) == c.sm.free_joints.end())
         qd_c(j) = 0;
     const double t = 0.3;  // inside the pulse, before the stiffness steps
     ContactGeometry g;
@@ -79,21 +78,17 @@ TEST(PlantAllocations, RatesGeometryAndSensorReadingsAllocateNothing) {
     }
     for (const bool in_contact : {false, true}) {
       SCOPED_TRACE(in_contact ? "in contact" : "out of contact");
-      EXPECT_EQ(allocations_during([&] {
-                  r = plant_rates(c.sm, t, q, qd_c, g, 1e-3, 0.01, in_contact, tau);
-                }),
+      EXPECT_EQ(allocations_during(
+                    [&] { r = plant_rates(c.sm, t, q, qd_c, g, 1e-3, 0.01, in_contact, tau); }),
                 0);
       EXPECT_TRUE(r.qdd_rad_s2.allFinite());
       EXPECT_NE(r.qdd_rad_s2.norm(), 0);
-      EXPECT_EQ(allocations_during([&] {
-                  r = plant_rates(c.sm, t, q, qd_c, 1e-3, 0.01, in_contact, tau);
-                }),
+      EXPECT_EQ(allocations_during(
+                    [&] { r = plant_rates(c.sm, t, q, qd_c, 1e-3, 0.01, in_contact, tau); }),
                 0);
-      EXPECT_EQ(allocations_during([&] { reading = measured_force_N(c.sm, t, g, in_contact); }),
-                0);
-      EXPECT_EQ(allocations_during([&] {
-                  reading += sensed_force_N(c.sm, t, g, in_contact, r.contact_force_N);
-                }),
+      EXPECT_EQ(allocations_during([&] { reading = measured_force_N(c.sm, t, g, in_contact); }), 0);
+      EXPECT_EQ(allocations_during(
+                    [&] { reading += sensed_force_N(c.sm, t, g, in_contact, r.contact_force_N); }),
                 0);
       EXPECT_TRUE(std::isfinite(reading));
       // The locked joints stay put.

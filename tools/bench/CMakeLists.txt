@@ -8,6 +8,7 @@ find_package(orocos_kdl REQUIRED)
 add_executable(puma_bench
   bench_kinematics.cpp
   bench_dynamics.cpp
+  bench_simulation.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/kdl_chain.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/random_states.cpp)
 target_include_directories(puma_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
@@ -442,8 +443,9 @@ class Run {
     s.end_time_s = t;
     s.quantity = "integration steps";
     s.value = static_cast<double>(s.accepted_steps + s.rejected_steps);
-    s.message = "failed at t = " + significant(t, 9) + " s: " + "the step limit max_steps = " +
-                std::to_string(o_.max_steps) + " was reached";
+    s.message = "failed at t = " + significant(t, 9) +
+                " s: " + "the step limit max_steps = " + std::to_string(o_.max_steps) +
+                " was reached";
     return true;
   }
 
@@ -611,7 +613,8 @@ class Run {
     return finish(res, x);
   }
 
-  SimulationResult& finish(SimulationResult& res, const State& x) const {
+  // The result with the final state (moved out: the trace is not copied).
+  SimulationResult finish(SimulationResult& res, const State& x) const {
     if (all_finite(x)) {
       unpack(x, res.q_rad, res.qd_rad_s);
       res.controller_state = controller_state(x);
@@ -620,7 +623,7 @@ class Run {
       res.qd_rad_s = res.trace.back().qd_rad_s;
       res.controller_state = res.trace.back().controller_state;
     }
-    return res;
+    return std::move(res);
   }
 
  private:
@@ -641,7 +644,7 @@ class Run {
   // The integration's working storage, sized once per run: a step allocates nothing.
   State x1_, k1_, k2_, k3_, k4_, tmp_, dxdt1_;
   Point here_, end_, last_;  // at the current (t, x), at the step's end (time end_t_), odeint's
-                            // last stage (time last_t_)
+                             // last stage (time last_t_)
   bool last_valid_ = false;
   double last_t_ = 0, end_t_ = 0;
   ControlledDopri5 controlled_{
