@@ -48,8 +48,8 @@ fs::path scenario_dir() { return puma::data_directory() / "scenarios"; }
 
 std::shared_ptr<const puma::Experiment> load(const std::string& name) {
   const fs::path file = scenario_dir() / (name + ".json");
-  return std::make_shared<const puma::Experiment>(puma::make_experiment(
-      puma::load_scenario_file(file.string()), file.parent_path().string()));
+  return std::make_shared<const puma::Experiment>(
+      puma::make_experiment(puma::load_scenario_file(file.string()), file.parent_path().string()));
 }
 
 void whole_run(benchmark::State& state, const std::string& name) {
@@ -68,8 +68,9 @@ void whole_run(benchmark::State& state, const std::string& name) {
   const double runs = static_cast<double>(state.iterations());
   state.counters["steps"] = static_cast<double>(steps) / runs;
   state.counters["evaluations"] = static_cast<double>(ctl.torques()) / runs;
-  state.counters["ns_per_evaluation"] = benchmark::Counter(
-      static_cast<double>(ctl.torques()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_evaluation"] =
+      benchmark::Counter(static_cast<double>(ctl.torques()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // One plant evaluation (geometry and rates) and one controller torque at the start state.
