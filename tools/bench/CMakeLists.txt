@@ -14,3 +14,8 @@ add_executable(puma_bench
 target_include_directories(puma_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_include_directories(puma_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(puma_bench PRIVATE puma560 ${orocos_kdl_LIBRARIES} benchmark::benchmark)
+
+# The simulator's integrators, accuracy against cost on the thesis scenarios (issue 19;
+# tools/bench/README.md, "Whole simulator runs"): a study program, not a benchmark.
+add_executable(puma_integrator_study integrator_study.cpp)
+target_link_libraries(puma_integrator_study PRIVATE puma560)
