@@ -550,6 +550,9 @@ class Run {
     // The end's evaluation is the next step's start unless a breakpoint changes the rates.
     std::swap(here_, end_);
     here_.valid = here_.valid && time_cap_ == INFINITY;
+    // Its controller state was read from x1_: point it at x, which holds the same values.
+    here_.e.in.state =
+        std::span<const double>(x.data() + ctl_index(), static_cast<std::size_t>(m_));
     return true;
   }
 
