@@ -8,8 +8,11 @@ find_package(orocos_kdl REQUIRED)
 add_executable(puma_bench
   bench_kinematics.cpp
   bench_dynamics.cpp
+  bench_control.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/control_laws.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/kdl_chain.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/random_states.cpp)
 target_include_directories(puma_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_include_directories(puma_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(puma_bench PRIVATE puma560 ${orocos_kdl_LIBRARIES} benchmark::benchmark)
+target_compile_definitions(puma_bench PRIVATE PUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -141,4 +141,17 @@ BENCHMARK(jacobian_kdl)->Name("jacobian/kdl");
 BENCHMARK(ik_ours_all_eight)->Name("ik/ours");
 BENCHMARK(ik_kdl_lma)->Name("ik/kdl");
 
-BENCHMARK_MAIN();
+namespace puma_bench {
+void register_control_benchmarks();  // bench_control.cpp: one row per control law
+}
+
+// BENCHMARK_MAIN, with the control laws registered first (they are built from the scenario
+// files, which must not happen during static initialisation).
+int main(int argc, char** argv) {
+  puma_bench::register_control_benchmarks();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
