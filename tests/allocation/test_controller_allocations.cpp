@@ -56,8 +56,10 @@ TEST(ControllerAllocations, TheFixtureCoversEveryPhaseOfEveryLaw) {
 
 TEST(ControllerAllocations, TorqueAllocatesNothing) {
   JointVector tau = JointVector::Zero();
-  const std::string failures = allocating_steps(
-      [&](const testing::ControlLaw& law, const ControllerInput& in) { tau = law.controller->torque(in); });
+  const std::string failures =
+      allocating_steps([&](const testing::ControlLaw& law, const ControllerInput& in) {
+        tau = law.controller->torque(in);
+      });
   EXPECT_TRUE(failures.empty()) << "torque() allocated:\n" << failures;
 }
 

@@ -74,12 +74,13 @@ void add_chapter2_laws(const Task& t, const std::string& suffix, std::vector<Con
   auto add = [&](const std::string& name, std::shared_ptr<const Controller> c) {
     out.push_back({name + suffix, t.spatial, std::move(c)});
   };
-  add("external_hybrid", std::make_shared<ExternalHybridController>(
-                             t.estimate, t.free_joints, t.reference, dnl, ExternalForceLoopGains{}));
-  add("active_stiffness", std::make_shared<ActiveStiffnessController>(
-                              t.estimate, t.free_joints,
-                              t.spatial ? ControlSpace::spatial : ControlSpace::planar, R_c0,
-                              t.joint_reference, constant(m, 2000.0), constant(n, 20.0)));
+  add("external_hybrid",
+      std::make_shared<ExternalHybridController>(t.estimate, t.free_joints, t.reference, dnl,
+                                                 ExternalForceLoopGains{}));
+  add("active_stiffness",
+      std::make_shared<ActiveStiffnessController>(
+          t.estimate, t.free_joints, t.spatial ? ControlSpace::spatial : ControlSpace::planar, R_c0,
+          t.joint_reference, constant(m, 2000.0), constant(n, 20.0)));
   const JointPdGains pd{constant(n, 500.0), constant(n, 30.0)};
   add("raibert_craig_jinv",
       std::make_shared<RaibertCraigController>(t.estimate, t.free_joints, t.reference, pd, force,
@@ -190,7 +191,7 @@ std::vector<ControlProbe> control_probes(const ControlLaw& law, int count, unsig
     }
     p.controller_state = law.controller->initial_state();
     if (!p.controller_state.empty() && touching && hybrid != nullptr)
-      p.controller_state[0] = U(-0.05, 0.05);  // int (F^d - F) dt
+      p.controller_state[0] = U(-0.05, 0.05);                      // int (F^d - F) dt
     if (sensed && touching) p.controller_state[1] = t_s - t.T1_s;  // the time since the touch
   }
   return probes;

@@ -49,8 +49,9 @@ void register_control_benchmarks() {
     LawInputs& li = all.emplace_back();
     li.probes = puma::testing::control_probes(law, kStates, static_cast<unsigned>(kSeed));
     for (const auto& p : li.probes) li.inputs.push_back(p.input());
-    benchmark::RegisterBenchmark(("control/" + law.name).c_str(),
-                                 [&law, &li](benchmark::State& s) { time_control_step(s, law, li); });
+    benchmark::RegisterBenchmark(("control/" + law.name).c_str(), [&law, &li](benchmark::State& s) {
+      time_control_step(s, law, li);
+    });
   }
 }
 

@@ -5,7 +5,6 @@
 
 #include "puma560/control/compliance_jacobian.hpp"
 #include "puma560/dynamics/inverse_dynamics.hpp"
-#include "puma560/sim/plant.hpp"
 
 namespace puma {
 
@@ -29,28 +28,34 @@ ActiveStiffnessController::ActiveStiffnessController(
       K_v_(std::move(K_v)) {
   if (!reference_) throw std::invalid_argument("active stiffness: no joint reference");
   const bool planar = space_ == ControlSpace::planar;
-  if (free_joints_ != (planar ? kPlanarFreeJoints : kAllJoints)) {
+  if (!fits_space(free_joints_, space_)) {
     throw std::invalid_argument("active stiffness: free joints do not fit the space");
   }
   validate_gain_matrix(K_c_, planar ? 3 : 6, false, "active stiffness", "K_c");
   validate_gain_matrix(K_v_, static_cast<Eigen::Index>(free_joints_.size()), false,
                        "active stiffness", "K_v");
+  free_ = free_joints_of(space_);
+  Kc_ = K_c_;
+  Kv_ = K_v_;
 }
 
 Eigen::MatrixXd ActiveStiffnessController::joint_stiffness(double t_s) const {
-  const JointReferenceSample d = reference_->sample(t_s);
-  const Eigen::MatrixXd J = compliance_jacobian(estimate_.kinematics, space_, R_c0_, d.q_rad);
-  return J.transpose() * K_c_ * J;  // Thesis (2.12)
+  return joint_stiffness(reference_->sample(t_s));
+}
+
+TaskMatrix ActiveStiffnessController::joint_stiffness(const JointReferenceSample& d) const {
+  const TaskJacobian J = compliance_jacobian(estimate_.kinematics, space_, R_c0_, d.q_rad);
+  return J.transpose() * Kc_ * J;  // Thesis (2.12)
 }
 
 JointVector ActiveStiffnessController::torque(const ControllerInput& in) const {
   const JointReferenceSample d = reference_->sample(in.t_s);
-  const Eigen::MatrixXd K_q = joint_stiffness(in.t_s);
-  const Eigen::VectorXd e = (d.q_rad - in.q_rad)(free_joints_);
-  const Eigen::VectorXd e_dot = (d.qd_rad_s - in.qd_rad_s)(free_joints_);
+  const TaskMatrix K_q = joint_stiffness(d);
+  const JointVector e_all = d.q_rad - in.q_rad, e_dot_all = d.qd_rad_s - in.qd_rad_s;
+  const TaskVector e = e_all(free_), e_dot = e_dot_all(free_);
   const JointVector Q = gravity_torque(estimate_, in.q_rad);
   JointVector out = JointVector::Zero();
-  out(free_joints_) = K_q * e + K_v_ * e_dot + Q(free_joints_);  // Thesis (2.13)
+  out(free_) = K_q * e + Kv_ * e_dot + Q(free_);  // Thesis (2.13)
   return out;
 }
 

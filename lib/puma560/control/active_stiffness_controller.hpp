@@ -14,8 +14,10 @@
 #include <memory>
 #include <vector>
 
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/gain_matrix.hpp"
 #include "puma560/control/joint_reference.hpp"
+#include "puma560/control/task_coordinates.hpp"
 #include "puma560/control/task_reference.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
@@ -41,12 +43,15 @@ class ActiveStiffnessController final : public Controller {
   Eigen::MatrixXd joint_stiffness(double t_s) const;
 
  private:
+  TaskMatrix joint_stiffness(const JointReferenceSample& d) const;  // no heap
   DynamicModel estimate_;
   std::vector<int> free_joints_;
   ControlSpace space_;
   Eigen::Matrix3d R_c0_;
   std::shared_ptr<const JointReference> reference_;
   Eigen::MatrixXd K_c_, K_v_;
+  JointIndices free_;   // free_joints_ for the step
+  TaskMatrix Kc_, Kv_;  // K_c_, K_v_ in fixed-capacity storage
 };
 
 }  // namespace puma

@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/friction.hpp"
 #include "puma560/dynamics/joint_space_inertia.hpp"
 
@@ -26,6 +27,7 @@ AdaptiveComputedTorqueController::AdaptiveComputedTorqueController(
         "adaptive computed torque: Kp, Kv, Psi need n entries, Kp, Kv > 0, 0 < Psi < Kv, Gamma^-1 "
         ">= 0");
   }
+  free_ = joint_indices(free_joints_);
   if (!g.acceleration_sensor && !(g.acceleration_filter_s > 0)) {
     throw std::invalid_argument(
         "adaptive computed torque: the acceleration filter time must be > 0");
@@ -86,14 +88,14 @@ void AdaptiveComputedTorqueController::state_rate(const ControllerInput& in,
   }
   const ParameterVector chi = chi_hat(in);
   const Matrix6 A_hat_full = joint_space_inertia(with_parameters(estimate_, chi), in.q_rad);
-  const Eigen::MatrixXd A_hat = A_hat_full(free_joints_, free_joints_);
-  const Eigen::LLT<Eigen::MatrixXd> llt(A_hat);
+  const TaskMatrix A_hat = A_hat_full(free_, free_);
+  const Eigen::LLT<TaskMatrix> llt(A_hat);
   if (llt.info() != Eigen::Success) {
     throw std::domain_error(
         "adaptive computed torque: the estimated inertia is not positive definite");
   }
   const Regressor Y = regressor(estimate_, in.q_rad, in.qd_rad_s, qdd);
-  Eigen::VectorXd E1(n);
+  TaskVector E1(n);
   for (std::size_t k = 0; k < free_joints_.size(); ++k) {
     const int j = free_joints_[k];
     const auto i = static_cast<Eigen::Index>(k);
@@ -101,8 +103,9 @@ void AdaptiveComputedTorqueController::state_rate(const ControllerInput& in,
   }
   // Thesis (2.28): chi_hat_dot = Gamma^-1 (A_hat^-1 Y)^T E_1 = Gamma^-1 Y^T (A_hat^-1 E_1) (A_hat
   // symmetric).
-  const Eigen::VectorXd w = llt.solve(E1);
-  const Eigen::MatrixXd Y_f = Y(free_joints_, Eigen::all);
+  const TaskVector w = llt.solve(E1);
+  const Eigen::Matrix<double, Eigen::Dynamic, kParameterCount, 0, kDof, kParameterCount> Y_f =
+      Y(free_, Eigen::all);
   const ParameterVector chi_dot =
       gains_.Gamma_inverse.cwiseProduct(ParameterVector(Y_f.transpose() * w));
   for (int k = 0; k < kParameterCount; ++k) rate[static_cast<std::size_t>(k)] = chi_dot[k];

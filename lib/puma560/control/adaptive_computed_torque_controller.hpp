@@ -30,6 +30,7 @@
 #include <memory>
 #include <vector>
 
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/joint_reference.hpp"
 #include "puma560/dynamics/regressor.hpp"
 #include "puma560/sim/controller.hpp"
@@ -63,6 +64,7 @@ class AdaptiveComputedTorqueController final : public Controller {
   ParameterVector chi_hat(const ControllerInput& in) const;
   DynamicModel estimate_;
   std::vector<int> free_joints_;
+  JointIndices free_;  // free_joints_ for the step
   std::shared_ptr<const JointReference> reference_;
   AdaptiveComputedTorqueGains gains_;
 };

@@ -28,6 +28,8 @@ SlotineLiAdaptiveController::SlotineLiAdaptiveController(
         "adaptive Slotine-Li: Lambda needs n entries > 0, Gamma^-1 entries >= 0");
   }
   validate_gain_matrix(gains_.K_D_N_m_s_rad, n, true, "adaptive Slotine-Li", "K_D");
+  free_ = joint_indices(free_joints_);
+  K_D_ = gains_.K_D_N_m_s_rad;
 }
 
 std::vector<double> SlotineLiAdaptiveController::initial_state() const {
@@ -61,7 +63,9 @@ JointVector SlotineLiAdaptiveController::torque(const ControllerInput& in) const
           : parameter_vector(estimate_);
   const JointVector tau_full = t.Y_r * chi_hat;  // Thesis (2.29)-(2.30), the model part
   JointVector out = JointVector::Zero();
-  out(free_joints_) = tau_full(free_joints_) - gains_.K_D_N_m_s_rad * t.r(free_joints_);
+  // Fixed-capacity operands: an expression led by x(free_) would be evaluated into a VectorXd.
+  const TaskVector r = t.r(free_), model = tau_full(free_);
+  out(free_) = model - K_D_ * r;
   return out;
 }
 

@@ -16,7 +16,9 @@
 #include <memory>
 #include <vector>
 
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/joint_reference.hpp"
+#include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/regressor.hpp"
 #include "puma560/sim/controller.hpp"
 
@@ -53,8 +55,10 @@ class SlotineLiAdaptiveController final : public Controller {
   Terms terms(const ControllerInput& in) const;
   DynamicModel estimate_;
   std::vector<int> free_joints_;
+  JointIndices free_;  // free_joints_ for the step
   std::shared_ptr<const JointReference> reference_;
   SlotineLiAdaptiveGains gains_;
+  TaskMatrix K_D_;  // gains_.K_D_N_m_s_rad in fixed-capacity storage
 };
 
 }  // namespace puma

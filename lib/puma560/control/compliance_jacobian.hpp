@@ -10,19 +10,20 @@
 
 #include <Eigen/Core>
 
+#include "puma560/control/task_coordinates.hpp"
 #include "puma560/control/task_reference.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
 
 namespace puma {
 
-// m x n (m = 3 planar, 6 spatial).
-Eigen::MatrixXd compliance_jacobian(const KinematicParameters& kp, ControlSpace space,
-                                    const Eigen::Matrix3d& R_c0, const JointVector& q_rad);
+// m x n (m = 3 planar, 6 spatial). Fixed capacity: allocates nothing.
+TaskJacobian compliance_jacobian(const KinematicParameters& kp, ControlSpace space,
+                                 const Eigen::Matrix3d& R_c0, const JointVector& q_rad);
 
 // The small displacement of E from pose X to pose X^d, in the same coordinates:
 // planar (x_c . (p^d - p), z_c . (p^d - p), phi^d - phi); spatial (R_c0 (p^d - p),
 // R_c0 rotvec(R^d R^T)).
-Eigen::VectorXd compliance_displacement(ControlSpace space, const Eigen::Matrix3d& R_c0,
-                                        const Pose& X_0E, const Pose& Xd_0E);
+TaskVector compliance_displacement(ControlSpace space, const Eigen::Matrix3d& R_c0,
+                                   const Pose& X_0E, const Pose& Xd_0E);
 
 }  // namespace puma

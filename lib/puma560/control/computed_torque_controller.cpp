@@ -54,30 +54,34 @@ ComputedTorqueController::ComputedTorqueController(DynamicModel estimate,
   validate_gain_matrix(gains_.Kp, n, true, "computed torque", "Kp");
   validate_gain_matrix(gains_.Kv, n, true, "computed torque", "Kv");
   validate_gain_matrix(gains_.Ki, n, false, "computed torque", "Ki");
+  free_ = joint_indices(free_joints_);
+  Kp_ = gains_.Kp;
+  Kv_ = gains_.Kv;
+  Ki_ = gains_.Ki;
 }
 
 JointVector ComputedTorqueController::torque(const ControllerInput& in) const {
   const JointReferenceSample d = reference_->sample(in.t_s);
-  const Eigen::VectorXd e = (d.q_rad - in.q_rad)(free_joints_);
-  const Eigen::VectorXd e_dot = (d.qd_rad_s - in.qd_rad_s)(free_joints_);
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(e.size());
+  const JointVector e_all = d.q_rad - in.q_rad, e_dot_all = d.qd_rad_s - in.qd_rad_s;
+  const TaskVector e = e_all(free_), e_dot = e_dot_all(free_);
+  TaskVector z = TaskVector::Zero(e.size());
   for (Eigen::Index k = 0; k < z.size() && k < static_cast<Eigen::Index>(in.state.size()); ++k)
-    z[k] = in.state[k];
-  const Eigen::VectorXd pid = gains_.Kp * e + gains_.Kv * e_dot + gains_.Ki * z;
+    z[k] = in.state[static_cast<std::size_t>(k)];
+  const TaskVector pid = Kp_ * e + Kv_ * e_dot + Ki_ * z;
   JointVector tau = JointVector::Zero();
   if (model_point_ == ModelPoint::desired_state) {
     tau = inverse_dynamics(estimate_, d.q_rad, d.qd_rad_s, d.qdd_rad_s2);  // Gamma^d, Thesis (2.22)
-    tau(free_joints_) += pid;                                              // Thesis (2.21)
+    tau(free_) += pid;                                                     // Thesis (2.21)
   } else {
     JointVector u = d.qdd_rad_s2;  // Thesis (2.23)-(2.24): u = q_dd^d + PID
-    u(free_joints_) += pid;
+    u(free_) += pid;
     for (int j = 0; j < kDof; ++j) {
       if (std::find(free_joints_.begin(), free_joints_.end(), j) == free_joints_.end()) u[j] = 0;
     }
     tau = inverse_dynamics(estimate_, in.q_rad, in.qd_rad_s, u);  // A_hat(q) u + H_hat(q, q_dot)
   }
   JointVector out = JointVector::Zero();
-  out(free_joints_) = tau(free_joints_);
+  out(free_) = tau(free_);
   return out;
 }
 

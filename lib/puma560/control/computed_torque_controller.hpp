@@ -16,7 +16,9 @@
 #include <memory>
 #include <vector>
 
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/joint_reference.hpp"
+#include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
 
@@ -59,6 +61,8 @@ class ComputedTorqueController final : public Controller {
   std::vector<int> free_joints_;
   std::shared_ptr<const JointReference> reference_;
   JointPidMatrixGains gains_;
+  JointIndices free_;        // free_joints_ for the step
+  TaskMatrix Kp_, Kv_, Ki_;  // gains_ in fixed-capacity storage
   ModelPoint model_point_;
 };
 

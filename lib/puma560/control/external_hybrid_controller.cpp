@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "puma560/control/force_loop.hpp"
 #include "puma560/control/impedance_controller.hpp"
-#include "puma560/sim/plant.hpp"
 
 namespace puma {
 
@@ -18,8 +18,8 @@ ExternalHybridController::ExternalHybridController(DynamicModel estimate,
       inner_(std::move(inner)),
       force_(force) {
   if (!reference_) throw std::invalid_argument("external hybrid: no task reference");
-  if (free_joints_ !=
-      (reference_->space() == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints)) {
+  free_ = free_joints_of(reference_->space());
+  if (!fits_space(free_joints_, reference_->space())) {
     throw std::invalid_argument("external hybrid: free joints do not fit the task space");
   }
   if (!std::isfinite(force_.C_p_m_N) || !std::isfinite(force_.C_i_m_N_s) || force_.C_p_m_N < 0 ||
@@ -39,14 +39,13 @@ JointVector ExternalHybridController::torque(const ControllerInput& in) const {
     ref.desired.p_0E_m += (force_.C_p_m_N * ef + force_.C_i_m_N_s * z) * z_c;
     if (integrating) ref.desired.v_0E_m_s += force_.C_i_m_N_s * ef * z_c;
   }
-  return decoupled_position_torque(estimate_, free_joints_, reference_->space(), ref, inner_, in);
+  return decoupled_position_torque(estimate_, free_, reference_->space(), ref, inner_, in);
 }
 
 void ExternalHybridController::state_rate(const ControllerInput& in, std::span<double> rate) const {
   const ReferenceSample ref = reference_->sample(in.t_s);
-  rate[0] = ref.mode == ControlMode::contact && in.in_contact
-                ? force_.F_desired_N - in.measured_force_N
-                : 0.0;
+  rate[0] = force_integral_rate_N(force_.F_desired_N, ref.mode == ControlMode::contact,
+                                  in.in_contact, in.measured_force_N);
 }
 
 }  // namespace puma

@@ -38,6 +38,7 @@ class ExternalHybridController final : public Controller {
  private:
   DynamicModel estimate_;
   std::vector<int> free_joints_;
+  JointIndices free_;  // free_joints_ for the step
   std::shared_ptr<const TaskReference> reference_;
   DnlGains inner_;
   ExternalForceLoopGains force_;

@@ -11,7 +11,6 @@
 #include "puma560/dynamics/inverse_dynamics.hpp"
 #include "puma560/dynamics/joint_space_inertia.hpp"
 #include "puma560/internal/require.hpp"
-#include "puma560/sim/plant.hpp"
 
 namespace puma {
 
@@ -37,17 +36,20 @@ void require_positive(const V& v, Eigen::Index size, const std::string& what) {
 // The rows of S J_c that S keeps (the position-controlled directions) and the Gram matrix
 // inverse G = (B B^T)^-1, so that the pseudo-inverse of the full-row-rank B is B^T G.
 struct SelectedRows {
-  std::vector<int> rows;
-  TaskJacobian B;  // m_s x n
-  TaskMatrix G;    // m_s x m_s
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, 6, 1> rows;  // indices of the kept rows
+  TaskJacobian B;                                       // m_s x n
+  TaskMatrix G;                                         // m_s x m_s
   double sigma_min = 0;
 };
 
 SelectedRows select_rows(const TaskCoordinates& c, double min_sigma) {
   SelectedRows s;
+  s.rows.resize(c.m);
+  Eigen::Index kept = 0;
   for (int i = 0; i < c.m; ++i) {
-    if (c.selection[i] != 0) s.rows.push_back(i);
+    if (c.selection[i] != 0) s.rows[kept++] = i;
   }
+  s.rows.conservativeResize(kept);
   const TaskJacobian Jc = c.P * c.J;  // J_c of (3.35)/(3.63)
   s.B = Jc(s.rows, Eigen::all);
   const TaskMatrix BBt = s.B * s.B.transpose();
@@ -127,13 +129,13 @@ HybridController::HybridController(DynamicModel estimate, std::vector<int> free_
       options_(options) {
   if (!reference_) throw std::invalid_argument("hybrid controller: no task reference");
   const ControlSpace space = reference_->space();
-  const std::vector<int>& expected = space == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints;
-  if (free_joints_ != expected) {
+  if (!fits_space(free_joints_, space)) {
     throw std::invalid_argument(
         space == ControlSpace::planar
             ? "hybrid controller: the planar task needs free joints 2, 3, 5"
             : "hybrid controller: the spatial task needs all six joints free");
   }
+  free_ = free_joints_of(space);
   const int m = task_dimension(space);
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
   if (const auto* d = std::get_if<DnlGains>(&gains_)) {
@@ -191,13 +193,12 @@ HybridEvaluation HybridController::evaluate_law(const ControllerInput& in, Refer
   ev.force_desired_N = desired_force_N(ph);
   ev.desired = ref.desired;
   const bool passive = is_passive();
-  ev.coordinates =
-      task_coordinates(estimate_.kinematics, free_joints_, reference_->space(), ref, in.q_rad,
-                       in.qd_rad_s, /*with_J_dot=*/passive, options_.min_sin_beta);
+  ev.coordinates = task_coordinates(estimate_.kinematics, free_, reference_->space(), ref, in.q_rad,
+                                    in.qd_rad_s, /*with_J_dot=*/passive, options_.min_sin_beta);
   const TaskCoordinates& c = ev.coordinates;
   const SelectedRows sel = select_rows(c, options_.min_singular_value);
   ev.sigma_min = sel.sigma_min;
-  const Eigen::VectorXd qd = in.qd_rad_s(free_joints_);
+  const TaskVector qd = in.qd_rad_s(free_);
   const TaskVector e_c = c.P * c.e_X;          // X^d - X, control coordinates
   const TaskVector e_c_dot = c.P * c.e_X_dot;  // rotated rate error
 
@@ -211,13 +212,13 @@ HybridEvaluation HybridController::evaluate_law(const ControllerInput& in, Refer
     if (options_.dnl_inverse == PseudoInverse::euclidean) {
       ev.qdd_command_rad_s2 = sel.B.transpose() * (sel.G * y);
     } else {
-      const Eigen::MatrixXd A_hat =
-          joint_space_inertia(estimate_, in.q_rad)(free_joints_, free_joints_);
-      const Eigen::MatrixXd AinvBt = A_hat.ldlt().solve(sel.B.transpose());
-      ev.qdd_command_rad_s2 = AinvBt * (sel.B * AinvBt).ldlt().solve(Eigen::VectorXd(y));
+      const TaskMatrix A_hat = joint_space_inertia(estimate_, in.q_rad)(free_, free_);
+      const TaskMatrix AinvBt = A_hat.ldlt().solve(sel.B.transpose());
+      const TaskMatrix BAinvBt = sel.B * AinvBt;
+      ev.qdd_command_rad_s2 = AinvBt * BAinvBt.ldlt().solve(y);
     }
     JointVector qdd = JointVector::Zero();
-    qdd(free_joints_) = ev.qdd_command_rad_s2;
+    qdd(free_) = ev.qdd_command_rad_s2;
     tau_p = inverse_dynamics(estimate_, in.q_rad, in.qd_rad_s, qdd);  // A_hat q_dd* + H_hat
   } else {
     const auto& g = std::get<PassiveGains>(gains_);
@@ -233,47 +234,45 @@ HybridEvaluation HybridController::evaluate_law(const ControllerInput& in, Refer
     const TaskJacobian Jc_dot = c.P_dot * c.J + c.P * c.J_dot;
     const TaskJacobian B_dot = Jc_dot(sel.rows, Eigen::all);
     const TaskMatrix Gram_dot = B_dot * sel.B.transpose() + sel.B * B_dot.transpose();
-    const Eigen::VectorXd Gv = sel.G * v;
+    const TaskVector Gv = sel.G * v;
     ev.qd_reference_rad_s = sel.B.transpose() * Gv;
     ev.qdd_reference_rad_s2 = sel.B.transpose() * (sel.G * vdot) + B_dot.transpose() * Gv -
                               sel.B.transpose() * (sel.G * (Gram_dot * Gv));
     ev.r_rad_s = qd - ev.qd_reference_rad_s;  // (3.42)
 
     JointVector qd_r = JointVector::Zero(), qdd_r = JointVector::Zero();
-    qd_r(free_joints_) = ev.qd_reference_rad_s;
-    qdd_r(free_joints_) = ev.qdd_reference_rad_s2;
+    qd_r(free_) = ev.qd_reference_rad_s;
+    qdd_r(free_) = ev.qdd_reference_rad_s2;
     const Matrix6 A_hat = joint_space_inertia(estimate_, in.q_rad);
     const Matrix6 C_hat = coriolis_matrix(estimate_, in.q_rad, in.qd_rad_s);
     tau_p = A_hat * qdd_r + C_hat * qd_r + gravity_torque(estimate_, in.q_rad);
     if (estimate_.options.include_friction) tau_p += friction_torque(estimate_, in.qd_rad_s);
     JointVector damping = JointVector::Zero();
     if (options_.passive_damping == PassiveDamping::joint) {
-      damping(free_joints_) = g.K_D.cwiseProduct(ev.r_rad_s);
+      damping(free_) = g.K_D.cwiseProduct(ev.r_rad_s);
     } else {  // (3.53): K_D [S J_c]^+ (S J_c q_dot - v_x) = K_D B^+ B r, B^+ = B^T G
-      const Eigen::VectorXd Br = sel.B * ev.r_rad_s;
-      damping(free_joints_) = g.K_D.cwiseProduct(sel.B.transpose() * (sel.G * Br));
+      const TaskVector Br = sel.B * ev.r_rad_s;
+      damping(free_) = g.K_D.cwiseProduct(sel.B.transpose() * (sel.G * Br));
     }
     tau_p -= damping;
   }
   if (options_.compensate_measured_force) {
-    tau_p(free_joints_) += c.J_0E.transpose() * in.measured_wrench_0E;  // + J^T F_e (3.18)
+    tau_p(free_) += c.J_0E.transpose() * in.measured_wrench_0E;  // + J^T F_e (3.18)
   }
-  ev.tau_position_N_m = tau_p(free_joints_);
+  ev.tau_position_N_m = tau_p(free_);
 
   // (3.28) along z_c: the bracket times the z_c row of J_c.
-  ev.tau_force_N_m = Eigen::VectorXd::Zero(c.n);
+  ev.tau_force_N_m = TaskVector::Zero(c.n);
   ev.force_integrating = c.mode == ControlMode::contact && in.in_contact;
   if (c.mode == ControlMode::contact) {
-    const Eigen::VectorXd Jn = (c.P.row(c.normal_row) * c.J).transpose();  // n_in^T J_v
-    const double xn_dot = Jn.dot(qd);
+    const TaskVector Jn = normal_jacobian_transpose(c);  // n_in^T J_v
     const double integral = in.state.empty() ? 0.0 : in.state[0];
-    const double F = in.measured_force_N;
-    const double Fd = ev.force_desired_N;
-    ev.force_command_N = Fd + force_.K_f * (Fd - F) - force_.K_fv * xn_dot + force_.K_fi * integral;
+    ev.force_command_N =
+        force_loop_command_N(force_, ev.force_desired_N, in.measured_force_N, Jn.dot(qd), integral);
     ev.tau_force_N_m = Jn * ev.force_command_N;
   }
   ev.tau_N_m.setZero();
-  ev.tau_N_m(free_joints_) = ev.tau_position_N_m + ev.tau_force_N_m;  // (3.29)
+  ev.tau_N_m(free_) = ev.tau_position_N_m + ev.tau_force_N_m;  // (3.29)
   return ev;
 }
 
@@ -283,8 +282,8 @@ JointVector HybridController::torque(const ControllerInput& in) const {
 
 void HybridController::state_rate(const ControllerInput& in, std::span<double> rate) const {
   const Phase ph = phase(in, reference_->sample(in.t_s));
-  const bool integrating = ph.mode == ControlMode::contact && in.in_contact;
-  rate[0] = integrating ? desired_force_N(ph) - in.measured_force_N : 0.0;
+  rate[0] = force_integral_rate_N(desired_force_N(ph), ph.mode == ControlMode::contact,
+                                  in.in_contact, in.measured_force_N);
   if (rate.size() > 1) rate[1] = ph.mode == ControlMode::contact ? 1.0 : 0.0;  // since the touch
 }
 

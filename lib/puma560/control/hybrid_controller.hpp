@@ -26,6 +26,8 @@
 #include <variant>
 #include <vector>
 
+#include "puma560/control/force_loop.hpp"
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
@@ -43,13 +45,6 @@ struct PassiveGains {
 };
 
 using PositionLawGains = std::variant<DnlGains, PassiveGains>;
-
-struct ForceLoopGains {
-  double K_f = 100;         // proportional [-]
-  double K_fv = 500;        // velocity damping along z_c [N s/m]
-  double K_fi = 100;        // integral [1/s]
-  double F_desired_N = 10;  // F^d along z_c (the tool pushes on the environment)
-};
 
 // Which generalised inverse of S J_c the DNL position loop uses.
 enum class PseudoInverse {
@@ -115,7 +110,8 @@ struct HybridControllerOptions {
   double min_sin_beta = 1e-6;  // spatial: Euler representation singularity guard
 };
 
-// Everything one evaluation computes (for traces, tests and the Lyapunov check).
+// Everything one evaluation computes (for traces, tests and the Lyapunov check). Fixed
+// capacity (at most six free joints): an evaluation allocates nothing.
 struct HybridEvaluation {
   TaskCoordinates coordinates;
   ControlMode mode = ControlMode::free_motion;  // of the law (the reference's, or the touch's)
@@ -127,12 +123,12 @@ struct HybridEvaluation {
   TaskSample desired;                         // the X^d the law follows (the guarded move included)
   bool force_integrating = false;             // contact mode and the sensor in contact
   double force_command_N = 0;                 // the bracket of (3.28) (0 in free mode)
-  Eigen::VectorXd tau_position_N_m;           // Gamma_p, free joints
-  Eigen::VectorXd tau_force_N_m;              // Gamma_F, free joints
-  Eigen::VectorXd qdd_command_rad_s2;         // DNL: q_dd*
-  Eigen::VectorXd qd_reference_rad_s;         // Passive: q_dot_r
-  Eigen::VectorXd qdd_reference_rad_s2;       // Passive: q_dd_r
-  Eigen::VectorXd r_rad_s;                    // Passive: r = q_dot - q_dot_r (3.42)
+  TaskVector tau_position_N_m;                // Gamma_p, free joints
+  TaskVector tau_force_N_m;                   // Gamma_F, free joints
+  TaskVector qdd_command_rad_s2;              // DNL: q_dd*
+  TaskVector qd_reference_rad_s;              // Passive: q_dot_r
+  TaskVector qdd_reference_rad_s2;            // Passive: q_dd_r
+  TaskVector r_rad_s;                         // Passive: r = q_dot - q_dot_r (3.42)
   double sigma_min = 0;                       // of S J_c (selected rows)
   JointVector tau_N_m = JointVector::Zero();  // Gamma of (3.29), zero on locked joints
 };
@@ -175,6 +171,7 @@ class HybridController final : public Controller {
 
   DynamicModel estimate_;
   std::vector<int> free_joints_;
+  JointIndices free_;  // the same joints, for the step (no heap)
   std::shared_ptr<const TaskReference> reference_;
   PositionLawGains gains_;
   ForceLoopGains force_;

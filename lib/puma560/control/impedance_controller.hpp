@@ -20,12 +20,16 @@
 #include <memory>
 #include <vector>
 
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/hybrid_controller.hpp"
 #include "puma560/control/task_reference.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
 
 namespace puma {
+
+// A vector on the position axes of c: 2 entries (planar: x_c, z_c) or 3 (spatial).
+using CompliancePositionVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
 
 struct ImpedanceParameters {
   Eigen::VectorXd Lambda_kg, B_N_s_m, K_N_m;  // per position coordinate of c
@@ -50,6 +54,8 @@ class ImpedanceController final : public Controller {
   std::vector<int> free_joints_;
   std::shared_ptr<const TaskReference> reference_;
   Eigen::MatrixXd K_c_, B_c_;
+  JointIndices free_;  // free_joints_ for the step
+  TaskMatrix K_, B_;   // K_c_, B_c_ in fixed-capacity storage
 };
 
 // Fig. 2.9. State: (d, d_dot) per position coordinate of c.
@@ -63,9 +69,11 @@ class AdmittanceImpedanceController final : public Controller {
   void state_rate(const ControllerInput& in, std::span<double> rate) const override;
 
  private:
-  ReferenceSample corrected_reference(const ControllerInput& in, Eigen::VectorXd* d_dd) const;
+  ReferenceSample corrected_reference(const ControllerInput& in,
+                                      CompliancePositionVector* d_dd) const;
   DynamicModel estimate_;
   std::vector<int> free_joints_;
+  JointIndices free_;  // free_joints_ for the step
   std::shared_ptr<const TaskReference> reference_;
   ImpedanceParameters Z_;
   DnlGains inner_;
@@ -73,15 +81,15 @@ class AdmittanceImpedanceController final : public Controller {
 
 // The measured force the tool exerts, in the position axes of c (2 planar: x_c, z_c;
 // 3 spatial), from the sensor's wrench.
-Eigen::VectorXd compliance_force(ControlSpace space, const Eigen::Matrix3d& R_c0,
-                                 const ToolWrench& F_e_0E);
+CompliancePositionVector compliance_force(ControlSpace space, const Eigen::Matrix3d& R_c0,
+                                          const ToolWrench& F_e_0E);
 
 // The nonlinear-decoupling position loop with S = I, (3.19)-(3.20) in free-motion form, on
 // a reference sample: Gamma = A_hat J_c^-1 (u - J_c_dot q_dot) + H_hat + J^T F_e. Shared by
 // the Fig. 2.9 impedance and the external hybrid loop (Fig. 2.15).
-JointVector decoupled_position_torque(const DynamicModel& estimate,
-                                      const std::vector<int>& free_joints, ControlSpace space,
-                                      const ReferenceSample& ref, const DnlGains& gains,
-                                      const ControllerInput& in);
+// free_joints: those of the space (free_joints_of(space)).
+JointVector decoupled_position_torque(const DynamicModel& estimate, const JointIndices& free_joints,
+                                      ControlSpace space, const ReferenceSample& ref,
+                                      const DnlGains& gains, const ControllerInput& in);
 
 }  // namespace puma

@@ -20,7 +20,8 @@
 #include <memory>
 #include <vector>
 
-#include "puma560/control/hybrid_controller.hpp"
+#include "puma560/control/force_loop.hpp"
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
@@ -83,6 +84,8 @@ class RaibertCraigController final : public Controller {
   std::vector<int> free_joints_;
   std::shared_ptr<const TaskReference> reference_;
   JointPdMatrixGains gains_;
+  JointIndices free_;   // free_joints_ for the step
+  TaskMatrix Kp_, Kv_;  // gains_ in fixed-capacity storage
   ForceLoopGains force_;
   SelectionInverse inverse_;
   RaibertCraigOptions options_;

@@ -9,7 +9,6 @@
 
 #include "puma560/kinematics/jacobian.hpp"
 #include "puma560/model/angles.hpp"
-#include "puma560/sim/plant.hpp"
 
 namespace puma {
 
@@ -18,9 +17,8 @@ int normal_coordinate(ControlSpace space) noexcept { return space == ControlSpac
 
 namespace {
 
-void check_free_joints(ControlSpace space, const std::vector<int>& free_joints) {
-  const std::vector<int>& expected = space == ControlSpace::planar ? kPlanarFreeJoints : kAllJoints;
-  if (free_joints != expected) {
+void check_free_joints(ControlSpace space, bool fits) {
+  if (!fits) {
     throw std::invalid_argument(
         space == ControlSpace::planar
             ? "task coordinates: the planar space needs free joints 2, 3, 5"
@@ -40,7 +38,20 @@ TaskCoordinates task_coordinates(const KinematicParameters& kp, const std::vecto
   if (!q_rad.allFinite() || !qd_rad_s.allFinite()) {
     throw std::invalid_argument("task coordinates: non-finite joint state");
   }
-  check_free_joints(space, free_joints);
+  check_free_joints(space, fits_space(free_joints, space));
+  return task_coordinates(kp, free_joints_of(space), space, ref, q_rad, qd_rad_s, with_J_dot,
+                          min_sin_beta);
+}
+
+TaskCoordinates task_coordinates(const KinematicParameters& kp, const JointIndices& free_joints,
+                                 ControlSpace space, const ReferenceSample& ref,
+                                 const JointVector& q_rad, const JointVector& qd_rad_s,
+                                 bool with_J_dot, double min_sin_beta) {
+  if (!q_rad.allFinite() || !qd_rad_s.allFinite()) {
+    throw std::invalid_argument("task coordinates: non-finite joint state");
+  }
+  const JointIndices expected = free_joints_of(space);
+  check_free_joints(space, free_joints.size() == expected.size() && free_joints == expected);
   TaskCoordinates c;
   c.space = space;
   c.mode = ref.mode;
@@ -58,7 +69,7 @@ TaskCoordinates task_coordinates(const KinematicParameters& kp, const std::vecto
   const Vector6 jdqd = jdot_qdot(kp, q_rad, qd_rad_s, JacobianPoint::tool);
 
   c.J_0E.resize(6, c.n);
-  for (int j = 0; j < c.n; ++j) c.J_0E.col(j) = J6.col(free_joints[static_cast<std::size_t>(j)]);
+  for (int j = 0; j < c.n; ++j) c.J_0E.col(j) = J6.col(free_joints[j]);
   const TaskSample& d = ref.desired;
   const Eigen::Vector3d p = X_0E.translation();
   const Eigen::Matrix3d R = X_0E.linear();
@@ -78,7 +89,7 @@ TaskCoordinates task_coordinates(const KinematicParameters& kp, const std::vecto
     constexpr int rows[3] = {0, 2, 4};
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < c.n; ++j) {
-        const int col = free_joints[static_cast<std::size_t>(j)];
+        const int col = free_joints[j];
         c.J(i, j) = J6(rows[i], col);
         c.J_dot(i, j) = J6_dot(rows[i], col);
       }

@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/task_reference.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
 
@@ -65,6 +66,11 @@ struct TaskCoordinates {
 // std::invalid_argument on non-finite input or free joints that do not fit the space
 // (planar: joints 2, 3, 5; spatial: all six).
 TaskCoordinates task_coordinates(const KinematicParameters& kp, const std::vector<int>& free_joints,
+                                 ControlSpace space, const ReferenceSample& ref,
+                                 const JointVector& q_rad, const JointVector& qd_rad_s,
+                                 bool with_J_dot, double min_sin_beta = 1e-6);
+// The same with the fixed-capacity joint list (free_joints.hpp): allocates nothing.
+TaskCoordinates task_coordinates(const KinematicParameters& kp, const JointIndices& free_joints,
                                  ControlSpace space, const ReferenceSample& ref,
                                  const JointVector& q_rad, const JointVector& qd_rad_s,
                                  bool with_J_dot, double min_sin_beta = 1e-6);

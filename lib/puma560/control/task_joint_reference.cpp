@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include "puma560/control/task_coordinates.hpp"
 #include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/kinematics/jacobian.hpp"
 
@@ -26,16 +27,16 @@ TaskJointReference::TaskJointReference(KinematicParameters kinematics, std::vect
                                        const JointVector& q_start_rad, double end_time_s,
                                        double grid_s)
     : kp_(std::move(kinematics)),
-      free_(std::move(free_joints)),
+      free_(joint_indices(free_joints)),
       reference_(std::move(reference)),
       grid_s_(grid_s) {
   if (!reference_) throw std::invalid_argument("TaskJointReference: no reference");
   if (!(grid_s_ > 0) || !(end_time_s >= 0))
     throw std::invalid_argument("TaskJointReference: bad grid or end time");
   if (reference_->space() == ControlSpace::planar) {
-    rows_ = {0, 2, 4};  // v_x, v_z, w_y
+    rows_ = decltype(rows_){{0, 2, 4}};  // v_x, v_z, w_y
   } else {
-    rows_ = {0, 1, 2, 3, 4, 5};
+    rows_ = decltype(rows_){{0, 1, 2, 3, 4, 5}};
   }
   if (free_.size() != rows_.size()) {
     throw std::invalid_argument(
@@ -54,18 +55,18 @@ TaskJointReference::TaskJointReference(KinematicParameters kinematics, std::vect
 JointVector TaskJointReference::solve(double t_s, const JointVector& q_guess) const {
   const TaskSample d = reference_->sample(t_s).desired;
   JointVector q = q_guess;
-  const auto m = static_cast<Eigen::Index>(rows_.size());
+  const Eigen::Index m = rows_.size();
   for (int it = 0; it < 50; ++it) {
     const Pose X = forward_kinematics(kp_, q);
     Vector6 e;
     e << d.p_0E_m - X.translation(), rotation_vector(d.R_0E * X.linear().transpose());
-    const Eigen::VectorXd e_sel = e(rows_);
+    const TaskVector e_sel = e(rows_);
     if (e_sel.cwiseAbs().maxCoeff() < 1e-13) return q;
     const Matrix6 J = geometric_jacobian(kp_, q);
-    const Eigen::MatrixXd J_f = J(rows_, free_);
-    const Eigen::VectorXd dq = J_f.partialPivLu().solve(e_sel);
+    const TaskMatrix J_f = J(rows_, free_);
+    const TaskVector dq = J_f.partialPivLu().solve(e_sel);
     if (!dq.allFinite()) break;
-    for (Eigen::Index i = 0; i < m; ++i) q[free_[static_cast<std::size_t>(i)]] += dq[i];
+    for (Eigen::Index i = 0; i < m; ++i) q[free_[i]] += dq[i];
     if (dq.cwiseAbs().maxCoeff() < 1e-15) return q;
   }
   const Pose X = forward_kinematics(kp_, q);
@@ -81,17 +82,17 @@ JointReferenceSample TaskJointReference::sample(double t_s) const {
   out.q_rad = solve(t_s, grid_[k]);
   const TaskSample d = reference_->sample(t_s).desired;
   const Matrix6 J = geometric_jacobian(kp_, out.q_rad);
-  const Eigen::MatrixXd J_f = J(rows_, free_);
+  const TaskMatrix J_f = J(rows_, free_);
   const auto lu = J_f.partialPivLu();
   const Vector6 V = d.twist_0E();
-  const Eigen::VectorXd qd = lu.solve(Eigen::VectorXd(V(rows_)));
-  for (std::size_t i = 0; i < free_.size(); ++i)
-    out.qd_rad_s[free_[i]] = qd[static_cast<Eigen::Index>(i)];
+  const TaskVector V_sel = V(rows_);
+  const TaskVector qd = lu.solve(V_sel);
+  for (Eigen::Index i = 0; i < free_.size(); ++i) out.qd_rad_s[free_[i]] = qd[i];
   const Vector6 b = jdot_qdot(kp_, out.q_rad, out.qd_rad_s);
   const Vector6 Vd = d.twist_rate_0E() - b;
-  const Eigen::VectorXd qdd = lu.solve(Eigen::VectorXd(Vd(rows_)));
-  for (std::size_t i = 0; i < free_.size(); ++i)
-    out.qdd_rad_s2[free_[i]] = qdd[static_cast<Eigen::Index>(i)];
+  const TaskVector Vd_sel = Vd(rows_);
+  const TaskVector qdd = lu.solve(Vd_sel);
+  for (Eigen::Index i = 0; i < free_.size(); ++i) out.qdd_rad_s2[free_[i]] = qdd[i];
   return out;
 }
 

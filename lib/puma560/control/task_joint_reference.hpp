@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "puma560/control/free_joints.hpp"
 #include "puma560/control/joint_reference.hpp"
 #include "puma560/control/task_reference.hpp"
 #include "puma560/kinematics/kinematic_parameters.hpp"
@@ -31,8 +32,8 @@ class TaskJointReference final : public JointReference {
  private:
   JointVector solve(double t_s, const JointVector& q_guess) const;
   KinematicParameters kp_;
-  std::vector<int> free_;
-  std::vector<int> rows_;
+  JointIndices free_;                                    // the free joints
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, 6, 1> rows_;  // the twist rows they control
   std::shared_ptr<const TaskReference> reference_;
   double grid_s_;
   std::vector<JointVector> grid_;
