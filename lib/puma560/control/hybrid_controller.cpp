@@ -281,7 +281,9 @@ JointVector HybridController::torque(const ControllerInput& in) const {
 }
 
 void HybridController::state_rate(const ControllerInput& in, std::span<double> rate) const {
-  const Phase ph = phase(in, reference_->sample(in.t_s));
+  // The sensed-touch phase is a function of the input alone: no reference sample needed.
+  const bool clock = options_.contact_entry.rule == ContactEntry::clock;
+  const Phase ph = phase(in, clock ? reference_->sample(in.t_s) : ReferenceSample{});
   rate[0] = force_integral_rate_N(desired_force_N(ph), ph.mode == ControlMode::contact,
                                   in.in_contact, in.measured_force_N);
   if (rate.size() > 1) rate[1] = ph.mode == ControlMode::contact ? 1.0 : 0.0;  // since the touch
