@@ -12,6 +12,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(PUMA_BUILD_TESTS "Build the unit, property and golden tests" ON)
 option(PUMA_BUILD_BENCHMARKS "Build the Google Benchmark comparisons against KDL" ON)
+option(PUMA_BUILD_PYTHON "Build the Python module puma560 (pybind11, python/)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -35,6 +36,9 @@ endif()
 add_subdirectory(lib)
 add_subdirectory(tools/cli)
 add_subdirectory(analysis)
+if(PUMA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # cmake --install: library, headers, CMake package, data file, programs (cmake/puma560Install.cmake).
 include(cmake/puma560Install.cmake)
@@ -48,6 +52,10 @@ if(PUMA_BUILD_TESTS)
   # contract of every installed program (README.md, "Bad input").
   add_subdirectory(tests/package)
   add_subdirectory(tests/bad_input)
+  if(PUMA_BUILD_PYTHON)
+    add_subdirectory(python/tests)  # the pytest suite (label python)
+    add_subdirectory(examples)      # the Python examples and notebook, run as tests
+  endif()
 endif()
 
 if(PUMA_BUILD_BENCHMARKS)

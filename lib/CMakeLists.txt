@@ -34,3 +34,12 @@ target_precompile_headers(puma560 PRIVATE <Eigen/Core> <Eigen/Geometry> <Eigen/C
                           <Eigen/Eigenvalues> <Eigen/SVD>)
 # The version and commit are in the generated build_info.cpp (not compile definitions, which
 # would recompile every file of every target at each new commit).
+# The Python module (python/) links this static library into a shared object: its code must be
+# position-independent. -fno-semantic-interposition keeps the inlining of a non-PIC build (the
+# library's own calls cannot be interposed by another shared object).
+if(PUMA_BUILD_PYTHON)
+  set_target_properties(puma560 PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(puma560 PRIVATE -fno-semantic-interposition)
+  endif()
+endif()

@@ -8,4 +8,8 @@ add_test(NAME package.install_and_downstream
                  "${CMAKE_GENERATOR}" ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}"
                  "${CMAKE_EXE_LINKER_FLAGS}" ${PUMA_INSTALLED_PROGRAMS})
 set_tests_properties(package.install_and_downstream PROPERTIES LABELS package)
+if(PUMA_BUILD_PYTHON)  # and the installed Python package (python/)
+  set_tests_properties(package.install_and_downstream PROPERTIES
+                       ENVIRONMENT "PUMA_PYTHON=${PUMA_PYTHON_EXECUTABLE}")
+endif()
 puma_test_timeout(package.install_and_downstream 300)

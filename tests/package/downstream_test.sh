@@ -5,6 +5,9 @@
 # (tests/package/downstream) configured with find_package(puma560) against that prefix only,
 # built and run; its numbers are checked against hand-derived values at qz.
 #
+# With PUMA_PYTHON set (the module was built), the installed Python package is imported from an
+# empty folder with only <prefix>/lib/python3/dist-packages on PYTHONPATH.
+#
 # usage: downstream_test.sh BUILD_DIR SOURCE_DIR VERSION COMMIT GENERATOR CXX "CXXFLAGS" \
 #                           "LDFLAGS" PROGRAM...
 set -euo pipefail
@@ -74,6 +77,24 @@ fi
 grep -q "$prefix/share/puma560/tests/golden/traces/planar_dnl_case1.csv: cannot open" \
   "$work/golden_missing.txt" || { cat "$work/golden_missing.txt" >&2; fail "missing golden file not named"; }
 mv "$work/moved.csv" "$prefix/share/puma560/tests/golden/traces/planar_dnl_case1.csv"
+
+# --- the Python package (PUMA_PYTHON: the interpreter it was built for, when it was built) ------
+# From an empty folder, with only the installed package on the path: it imports from the prefix,
+# and its model (embedded in the extension) gives the hand-derived tool position at qz.
+if [ -n "${PUMA_PYTHON:-}" ]; then
+  site="$prefix/lib/python3/dist-packages"
+  [ -f "$site/puma560/__init__.py" ] || fail "not installed: lib/python3/dist-packages/puma560"
+  [ -f "$site/puma560/_puma560.pyi" ] || fail "not installed: the type stub puma560/_puma560.pyi"
+  if ! (cd "$work/elsewhere" && PYTHONPATH="$site" "$PUMA_PYTHON" -c '
+import sys, numpy as np, puma560
+assert puma560.__file__.startswith(sys.argv[1]), puma560.__file__
+T = puma560.Model.default().fk([0] * 6)
+np.testing.assert_allclose(T[:3, 3], [0.4115, 0.1501, 0.4331], atol=1e-12)
+print(T)' "$site") >"$work/python.txt" 2>&1; then
+    cat "$work/python.txt" >&2
+    fail "the installed Python package does not import or compute from an empty folder"
+  fi
+fi
 
 # --- the downstream project -------------------------------------------------------------------
 # Same compiler and flags as this build (an instrumented library needs an instrumented link).

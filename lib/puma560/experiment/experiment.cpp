@@ -1,6 +1,7 @@
 #include "puma560/experiment/experiment.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -301,51 +302,103 @@ ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& op
   return out;
 }
 
-namespace {
+const std::array<std::string_view, kTraceColumnCount>& trace_column_names() {
+  static const std::array<std::string_view, kTraceColumnCount> names = {"t_s",
+                                                                        "mode",
+                                                                        "in_contact",
+                                                                        "q1_rad",
+                                                                        "q2_rad",
+                                                                        "q3_rad",
+                                                                        "q4_rad",
+                                                                        "q5_rad",
+                                                                        "q6_rad",
+                                                                        "qd1_rad_s",
+                                                                        "qd2_rad_s",
+                                                                        "qd3_rad_s",
+                                                                        "qd4_rad_s",
+                                                                        "qd5_rad_s",
+                                                                        "qd6_rad_s",
+                                                                        "tau1_N_m",
+                                                                        "tau2_N_m",
+                                                                        "tau3_N_m",
+                                                                        "tau4_N_m",
+                                                                        "tau5_N_m",
+                                                                        "tau6_N_m",
+                                                                        "x_m",
+                                                                        "y_m",
+                                                                        "z_m",
+                                                                        "xd_m",
+                                                                        "yd_m",
+                                                                        "zd_m",
+                                                                        "e0_x_m",
+                                                                        "e0_y_m",
+                                                                        "e0_z_m",
+                                                                        "e0_rx_deg",
+                                                                        "e0_ry_deg",
+                                                                        "e0_rz_deg",
+                                                                        "ec_x_m",
+                                                                        "ec_y_m",
+                                                                        "ec_z_m",
+                                                                        "eo_1_deg",
+                                                                        "eo_2_deg",
+                                                                        "eo_3_deg",
+                                                                        "F_measured_N",
+                                                                        "F_contact_N",
+                                                                        "F_desired_N",
+                                                                        "fc_x_N",
+                                                                        "fc_y_N",
+                                                                        "fc_z_N",
+                                                                        "mc_x_N_m",
+                                                                        "mc_y_N_m",
+                                                                        "mc_z_N_m",
+                                                                        "normal_velocity_m_s",
+                                                                        "penetration_m",
+                                                                        "sigma_min",
+                                                                        "force_integral_N_s",
+                                                                        "lyapunov_V_J"};
+  return names;
+}
 
-void put(std::string& s, double v) { s += significant(without_negative_zero(v), 9); }
-
-}  // namespace
+std::array<double, kTraceColumnCount> trace_column_values(const ExperimentRow& r) {
+  std::array<double, kTraceColumnCount> v{};
+  std::size_t k = 0;
+  auto put = [&v, &k](double x) { v[k++] = x; };
+  auto vec = [&put](const auto& x, double scale = 1.0) {
+    for (Eigen::Index i = 0; i < x.size(); ++i) put(x[i] * scale);
+  };
+  put(r.t_s);
+  put(r.mode == ControlMode::contact ? 1.0 : 0.0);
+  put(r.in_contact ? 1.0 : 0.0);
+  vec(r.q_rad);
+  vec(r.qd_rad_s);
+  vec(r.tau_N_m);
+  vec(r.p_m);
+  vec(r.pd_m);
+  vec(r.e_base_m);
+  vec(r.e_base_rot_rad, kRadToDeg);
+  vec(r.e_compliance_m);
+  vec(r.e_orientation_rad, kRadToDeg);
+  for (double x : {r.measured_force_N, r.contact_force_N, r.desired_force_N}) put(x);
+  vec(r.force_compliance_N);
+  vec(r.moment_compliance_N_m);
+  for (double x :
+       {r.normal_velocity_m_s, r.penetration_m, r.sigma_min, r.force_integral_N_s, r.lyapunov_V_J})
+    put(x);
+  return v;
+}
 
 std::string trace_csv(const std::vector<ExperimentRow>& rows) {
   std::string s;
-  s += "t_s,mode,in_contact";
-  for (int j = 1; j <= 6; ++j) s += ",q" + std::to_string(j) + "_rad";
-  for (int j = 1; j <= 6; ++j) s += ",qd" + std::to_string(j) + "_rad_s";
-  for (int j = 1; j <= 6; ++j) s += ",tau" + std::to_string(j) + "_N_m";
-  s += ",x_m,y_m,z_m,xd_m,yd_m,zd_m,e0_x_m,e0_y_m,e0_z_m,e0_rx_deg,e0_ry_deg,e0_rz_deg"
-       ",ec_x_m,ec_y_m,ec_z_m,eo_1_deg,eo_2_deg,eo_3_deg"
-       ",F_measured_N,F_contact_N,F_desired_N,fc_x_N,fc_y_N,fc_z_N,mc_x_N_m,mc_y_N_m,mc_z_N_m"
-       ",normal_velocity_m_s,penetration_m,sigma_min,force_integral_N_s,lyapunov_V_J\n";
+  for (std::string_view name : trace_column_names()) {
+    if (!s.empty()) s += ',';
+    s += name;
+  }
+  s += '\n';
   for (const ExperimentRow& r : rows) {
-    put(s, r.t_s);
-    s += r.mode == ControlMode::contact ? ",1" : ",0";
-    s += r.in_contact ? ",1" : ",0";
-    auto vec = [&s](const auto& v, double scale = 1.0) {
-      for (Eigen::Index i = 0; i < v.size(); ++i) {
-        s += ',';
-        put(s, v[i] * scale);
-      }
-    };
-    vec(r.q_rad);
-    vec(r.qd_rad_s);
-    vec(r.tau_N_m);
-    vec(r.p_m);
-    vec(r.pd_m);
-    vec(r.e_base_m);
-    vec(r.e_base_rot_rad, kRadToDeg);
-    vec(r.e_compliance_m);
-    vec(r.e_orientation_rad, kRadToDeg);
-    for (double v : {r.measured_force_N, r.contact_force_N, r.desired_force_N}) {
-      s += ',';
-      put(s, v);
-    }
-    vec(r.force_compliance_N);
-    vec(r.moment_compliance_N_m);
-    for (double v : {r.normal_velocity_m_s, r.penetration_m, r.sigma_min, r.force_integral_N_s,
-                     r.lyapunov_V_J}) {
-      s += ',';
-      put(s, v);
+    const auto values = trace_column_values(r);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (k) s += ',';
+      s += significant(without_negative_zero(values[k]), 9);
     }
     s += '\n';
   }

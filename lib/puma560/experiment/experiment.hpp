@@ -6,9 +6,11 @@
 // trace and the per-phase summary that `puma sim` writes.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "puma560/control/hybrid_controller.hpp"
@@ -105,6 +107,13 @@ struct ExperimentOptions {
 };
 
 ExperimentResult run_experiment(const Experiment& e, const ExperimentOptions& options = {});
+
+// The columns of the trace, in the order of trace.csv (rotation errors in degrees, mode and
+// in_contact as 0/1): one list for the CSV and for every other reader of a run (the Python
+// module's named columns).
+inline constexpr std::size_t kTraceColumnCount = 53;
+const std::array<std::string_view, kTraceColumnCount>& trace_column_names();
+std::array<double, kTraceColumnCount> trace_column_values(const ExperimentRow& r);
 
 // The CSV trace (header line, then one line per row, %.9g) and the summary as JSON text
 // (%.17g numbers, keys in a fixed order): byte-identical for identical inputs.

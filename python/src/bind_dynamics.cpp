@@ -1,0 +1,151 @@
+// puma560.Model's dynamics, (1.77)-(1.83): inverse dynamics by recursive Newton-Euler, the
+// joint-space inertia A(q), the Christoffel-consistent Coriolis matrix C(q, qd), the gravity
+// torques g(q), the forward dynamics and the regressor Y of the inertial parameters.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "puma560/dynamics/coriolis.hpp"
+#include "puma560/dynamics/forward_dynamics.hpp"
+#include "puma560/dynamics/inverse_dynamics.hpp"
+#include "puma560/dynamics/joint_space_inertia.hpp"
+#include "puma560/dynamics/regressor.hpp"
+
+namespace puma::python {
+
+namespace {
+
+std::optional<Stack> optional_joint_stack(const py::object& obj, const char* what) {
+  if (obj.is_none()) return std::nullopt;
+  return joint_stack(obj, what);
+}
+
+DoubleArray inverse_dynamics_py(const ModelHandle& h, const py::object& q_obj,
+                                const py::object& qd_obj, const py::object& qdd_obj,
+                                const py::object& wrench_obj) {
+  const Stack q = joint_stack(q_obj, "q"), qd = joint_stack(qd_obj, "qd"),
+              qdd = joint_stack(qdd_obj, "qdd");
+  const std::optional<Stack> F = optional_joint_stack(wrench_obj, "wrench");
+  const Stack& n = F ? common_batch({{&q, "q"}, {&qd, "qd"}, {&qdd, "qdd"}, {&*F, "wrench"}})
+                     : common_batch({{&q, "q"}, {&qd, "qd"}, {&qdd, "qdd"}});
+  return evaluate(n, 1, kDof, "inverse_dynamics", [&](py::ssize_t i) {
+    const JointVector a = joint_vector_at(q, i), b = joint_vector_at(qd, i),
+                      c = joint_vector_at(qdd, i);
+    return F ? inverse_dynamics(h.dynamics, a, b, c, joint_vector_at(*F, i))
+             : inverse_dynamics(h.dynamics, a, b, c);
+  });
+}
+
+DoubleArray forward_dynamics_py(const ModelHandle& h, const py::object& q_obj,
+                                const py::object& qd_obj, const py::object& tau_obj,
+                                const py::object& wrench_obj) {
+  const Stack q = joint_stack(q_obj, "q"), qd = joint_stack(qd_obj, "qd"),
+              tau = joint_stack(tau_obj, "tau");
+  const std::optional<Stack> F = optional_joint_stack(wrench_obj, "wrench");
+  const Stack& n = F ? common_batch({{&q, "q"}, {&qd, "qd"}, {&tau, "tau"}, {&*F, "wrench"}})
+                     : common_batch({{&q, "q"}, {&qd, "qd"}, {&tau, "tau"}});
+  return evaluate(n, 1, kDof, "forward_dynamics", [&](py::ssize_t i) {
+    const JointVector a = joint_vector_at(q, i), b = joint_vector_at(qd, i),
+                      c = joint_vector_at(tau, i);
+    return F ? forward_dynamics(h.dynamics, a, b, c, joint_vector_at(*F, i))
+             : forward_dynamics(h.dynamics, a, b, c);
+  });
+}
+
+DoubleArray inertia_py(const ModelHandle& h, const py::object& q_obj) {
+  const Stack q = joint_stack(q_obj, "q");
+  return evaluate(q, kDof, kDof, "inertia", [&](py::ssize_t i) {
+    return joint_space_inertia(h.dynamics, joint_vector_at(q, i));
+  });
+}
+
+DoubleArray gravity_py(const ModelHandle& h, const py::object& q_obj) {
+  const Stack q = joint_stack(q_obj, "q");
+  return evaluate(q, 1, kDof, "gravity",
+                  [&](py::ssize_t i) { return gravity_torque(h.dynamics, joint_vector_at(q, i)); });
+}
+
+DoubleArray coriolis_py(const ModelHandle& h, const py::object& q_obj, const py::object& qd_obj) {
+  const Stack q = joint_stack(q_obj, "q"), qd = joint_stack(qd_obj, "qd");
+  const Stack& n = common_batch({{&q, "q"}, {&qd, "qd"}});
+  return evaluate(n, kDof, kDof, "coriolis_matrix", [&](py::ssize_t i) {
+    return coriolis_matrix(h.dynamics, joint_vector_at(q, i), joint_vector_at(qd, i));
+  });
+}
+
+DoubleArray regressor_py(const ModelHandle& h, const py::object& q_obj, const py::object& qd_obj,
+                         const py::object& qdd_obj) {
+  const Stack q = joint_stack(q_obj, "q"), qd = joint_stack(qd_obj, "qd"),
+              qdd = joint_stack(qdd_obj, "qdd");
+  const Stack& n = common_batch({{&q, "q"}, {&qd, "qd"}, {&qdd, "qdd"}});
+  return evaluate(n, kDof, kParameterCount, "regressor", [&](py::ssize_t i) {
+    return regressor(h.dynamics, joint_vector_at(q, i), joint_vector_at(qd, i),
+                     joint_vector_at(qdd, i));
+  });
+}
+
+constexpr const char* kBatchNote =
+    "\n\nEach argument is one vector (6,) or a batch (N, 6) (a single vector is used for every "
+    "item of a batch); a batch gives a leading N axis, computed in C++ with the GIL released. "
+    "NaN or infinite input: ValueError.";
+
+std::string doc(const char* text) { return std::string(text) + kBatchNote; }
+
+}  // namespace
+
+void bind_dynamics(py::module_& m, py::class_<ModelHandle>& model) {
+  model
+      .def("inverse_dynamics", &inverse_dynamics_py, py::arg("q"), py::arg("qd"), py::arg("qdd"),
+           py::arg("wrench") = py::none(),
+           doc("Joint torques Gamma [N m] = A(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) [+ J_0E^T "
+               "F_e] "
+               "by recursive Newton-Euler, (1.79)-(1.83). q [rad], qd [rad/s], qdd [rad/s^2]; "
+               "wrench: F_e, the wrench the tool exerts on the environment at the origin of frame "
+               "E, in frame 0, (fx, fy, fz [N], mx, my, mz [N m]). Rotor inertia and friction per "
+               "the model's options (with_options).")
+               .c_str())
+      .def("inertia", &inertia_py, py::arg("q"),
+           doc("The joint-space inertia A(q) [kg m^2] (composite rigid bodies), 6x6, with the "
+               "reflected rotor inertias Jm G^2 on the diagonal when the model's motor_inertia is "
+               "on.")
+               .c_str())
+      .def("coriolis_matrix", &coriolis_py, py::arg("q"), py::arg("qd"),
+           doc("C(q, qd) [kg m^2/s] from the Christoffel symbols of A(q): C qd is the velocity "
+               "term of (1.79) and A_dot - 2C is skew-symmetric.")
+               .c_str())
+      .def("gravity", &gravity_py, py::arg("q"),
+           doc("g(q) [N m]: the torques that hold the arm still against gravity (|g| of the "
+               "model along -z0).")
+               .c_str())
+      .def("forward_dynamics", &forward_dynamics_py, py::arg("q"), py::arg("qd"), py::arg("tau"),
+           py::arg("wrench") = py::none(),
+           doc("qdd [rad/s^2] = A^-1 (tau - H(q, qd) - J_0E^T F_e), (1.78). tau [N m]; wrench as "
+               "in inverse_dynamics.")
+               .c_str())
+      .def("regressor", &regressor_py, py::arg("q"), py::arg("qd"), py::arg("qdd"),
+           doc("Y(q, qd, qdd), 6x66: inverse_dynamics without friction = Y @ parameters() (rotor "
+               "inertia included). Parameter k is named parameter_names()[k].")
+               .c_str())
+      .def(
+          "parameters",
+          [](const ModelHandle& h) {
+            const ParameterVector chi = parameter_vector(h.dynamics);
+            return py::array_t<double>(kParameterCount, chi.data());
+          },
+          "chi (66,): per link (m [kg], hx, hy, hz [kg m], Ixx, Ixy, Ixz, Iyy, Iyz, Izz [kg m^2] "
+          "about the link-frame origin, Ia = Jm G^2 [kg m^2]).");
+  m.def(
+      "parameter_names",
+      [] {
+        std::vector<std::string> names;
+        for (int k = 0; k < kParameterCount; ++k) names.push_back(parameter_name(k));
+        return names;
+      },
+      "The names of the 66 inertial parameters, e.g. 'link 3 Iyy'.");
+}
+
+}  // namespace puma::python

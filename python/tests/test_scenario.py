@@ -1,0 +1,121 @@
+"""Scenarios and the simulation against `puma sim`: the same summary.json, the same trace.csv
+(our columns printed as it prints them, %.9g), the same error messages."""
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+import puma560
+
+
+def short(source_dir, name="planar_dnl_case1.json", end_time_s=0.25):
+    d = puma560.load_scenario(source_dir / "scenarios" / name).to_dict()
+    d["simulation"]["end_time_s"] = end_time_s
+    return d
+
+
+def csv_number(x):
+    # lib/puma560/output/number_format: 9 significant digits, -0 printed as 0.
+    return format(0.0 if x == 0 else x, ".9g")
+
+
+@pytest.mark.parametrize("name", ["planar_dnl_case1.json", "sphere_passive_case1.json"])
+def test_simulation_matches_puma_sim_to_the_last_bit(source_dir, puma_cli, tmp_path, name):
+    d = short(source_dir, name)
+    path = tmp_path / "scenario.json"
+    path.write_text(json.dumps(d))
+    puma_cli("sim", path, "--out", tmp_path / "out", "--quiet")
+    run = puma560.simulate(puma560.load_scenario(path))
+    assert run.status == "completed"
+    assert run.summary == json.loads((tmp_path / "out" / "summary.json").read_text())
+    with open(tmp_path / "out" / "trace.csv") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == puma560.TRACE_COLUMNS == list(run.trace)
+    assert len(rows) - 1 == len(run.trace["t_s"]) > 100
+    for k, name in enumerate(rows[0]):
+        column = run.trace[name]
+        assert column.dtype == np.float64
+        assert [csv_number(x) for x in column] == [r[k] for r in rows[1:]], name
+
+
+def test_a_scenario_from_a_dict_is_the_file(source_dir):
+    s = puma560.load_scenario(source_dir / "scenarios" / "planar_dnl_case1.json")
+    again = puma560.Scenario.from_dict(s.to_dict())
+    assert again.to_json() == s.to_json()
+    assert s.name == "planar_dnl_case1" and s.origin.endswith("planar_dnl_case1.json")
+
+
+def test_gains_edited_in_the_dict_change_the_run(source_dir):
+    d = short(source_dir, end_time_s=0.1)
+    base = puma560.simulate(puma560.Scenario.from_dict(d))
+    d["controller"]["gains"]["Kp"] = [2500.0] * 3
+    softer = puma560.simulate(puma560.Scenario.from_dict(d))
+    assert softer.summary["scenario"] == base.summary["scenario"]
+    e_base = np.abs(base.trace["e0_x_m"]).max()
+    e_soft = np.abs(softer.trace["e0_x_m"]).max()
+    assert e_soft > 2 * e_base  # ten times less stiffness: a larger tracking error
+
+
+def test_default_scenario_is_the_library_default(source_dir):
+    s = puma560.Scenario.default("sphere", "passive_pid")
+    d = s.to_dict()
+    assert d["task"]["kind"] == "sphere" and d["controller"]["type"] == "passive_pid"
+    with pytest.raises(ValueError, match="task must be 'planar' or 'sphere'"):
+        puma560.Scenario.default("cube")
+
+
+def cli_error(puma_cli, path):
+    r = puma_cli("sim", path, check=False)
+    assert r.returncode == 2
+    return r.stderr
+
+
+@pytest.mark.parametrize(
+    "edit, key",
+    [
+        (lambda d: d["controller"]["gains"]["Kp"].__setitem__(2, -1.0), "controller.gains.Kp[2]"),
+        (lambda d: d["simulation"].__setitem__("step_s", "fast"), "simulation.step_s"),
+        (lambda d: d["environment"].__setitem__("colour", "red"), "environment.colour"),
+        (lambda d: d.pop("task"), "task"),
+    ],
+)
+def test_errors_are_the_messages_of_puma_sim(source_dir, puma_cli, tmp_path, edit, key):
+    d = short(source_dir)
+    edit(d)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(d))
+    with pytest.raises(puma560.ScenarioError) as from_file:
+        puma560.load_scenario(path)
+    message = str(from_file.value)
+    assert key in message and str(path) in message
+    assert message in cli_error(puma_cli, path)
+    # The same message from a dict, with the dict's origin instead of the file.
+    with pytest.raises(puma560.ScenarioError) as from_dict:
+        puma560.Scenario.from_dict(d, origin=str(path))
+    assert str(from_dict.value) == message
+
+
+def test_missing_file_and_nan_in_a_dict(source_dir, tmp_path):
+    with pytest.raises(puma560.ScenarioError, match="no_such.json"):
+        puma560.load_scenario(tmp_path / "no_such.json")
+    d = short(source_dir)
+    d["simulation"]["step_s"] = float("nan")
+    with pytest.raises(puma560.ScenarioError, match="not valid JSON"):
+        puma560.Scenario.from_dict(d)
+    assert issubclass(puma560.ScenarioError, ValueError)
+
+
+def test_simulate_many_is_simulate_of_each(source_dir):
+    d = short(source_dir, end_time_s=0.05)
+    scenarios = []
+    for k_f in (50.0, 100.0, 200.0):
+        d["controller"]["gains"]["K_f"] = k_f
+        scenarios.append(puma560.Scenario.from_dict(d))
+    many = puma560.simulate_many(scenarios, threads=2)
+    for s, r in zip(scenarios, many):
+        one = puma560.simulate(s)
+        assert r.summary == one.summary
+        for name in puma560.TRACE_COLUMNS:
+            np.testing.assert_array_equal(r.trace[name], one.trace[name])
