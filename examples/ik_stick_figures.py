@@ -3,7 +3,8 @@
 
 Every solution of (1.19)-(1.59) reaches the same pose X_0E: the figure shows, for each branch
 (shoulder left/right, elbow up/down, wrist no_flip/flip), the joint origins of the modified-DH
-frames (Model.frames) joined by links, in the x0-z0 and x0-y0 views.
+frames (Model.frames) joined by links, in 3-D, with the x axis of frame 5 (5 cm, orange) to show the
+wrist flip (the origins of frames 4, 5, 6 coincide at the wrist centre).
 
     PYTHONPATH=build/python python3 examples/ik_stick_figures.py [--out FIG.png]
 """
@@ -35,15 +36,17 @@ def main():
     frames = robot.frames(Q)  # (8, 7, 4, 4): X_01 .. X_06, X_0E
     points = np.concatenate([np.zeros((len(Q), 1, 3)), frames[:, :, :3, 3]], axis=1)
 
-    fig, axes = plt.subplots(2, 4, figsize=(12, 6), sharex=True, sharey=True)
-    for ax, s, p in zip(axes.ravel(), result.solutions, points):
-        ax.plot(p[:, 0], p[:, 2], "-o", color="tab:blue", markersize=3, label="x0-z0")
-        ax.plot(p[:, 0], p[:, 1], "-", color="tab:gray", alpha=0.5, label="x0-y0")
-        ax.plot(T[0, 3], T[2, 3], "r*", markersize=10)
+    fig, axes = plt.subplots(2, 4, figsize=(13, 7), subplot_kw={"projection": "3d"})
+    for ax, s, p, X in zip(axes.ravel(), result.solutions, points, frames):
+        ax.plot(p[:, 0], p[:, 1], p[:, 2], "-o", color="tab:blue", markersize=3)
+        wrist, x5 = X[4, :3, 3], X[4, :3, 0]  # frame 5: origin at the wrist centre, its x axis
+        ax.plot(*np.transpose([wrist, wrist + 0.05 * x5]), color="tab:orange", linewidth=2)
+        ax.scatter(*T[:3, 3], color="red", marker="*", s=60)
         ax.set_title(f"{s.branch}\nresidual {s.residual:.1e}", fontsize=9)
-        ax.set_aspect("equal")
+        ax.set_xlim(-0.5, 0.5), ax.set_ylim(-0.5, 0.5), ax.set_zlim(-0.3, 0.7)
+        ax.set_box_aspect((1, 1, 1))
+        ax.tick_params(labelsize=6)
         np.testing.assert_allclose(robot.fk(s.q), T, atol=1e-9)  # every figure reaches the pose
-    axes[0, 0].legend(fontsize=7)
     fig.suptitle("PUMA 560: the eight IK solutions of one pose (m; red star: the tool point)")
     fig.tight_layout()
     fig.savefig(args.out, dpi=90)

@@ -1,5 +1,6 @@
 # Type stub of the compiled extension puma560._puma560 (python/src/*.cpp), so that editors and
 # type checkers complete it. Arrays are numpy float64, C order; SI units (m, rad, s, kg, N).
+import os
 from typing import List, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
@@ -66,7 +67,7 @@ class Model:
     @staticmethod
     def default() -> Model: ...
     @staticmethod
-    def load(path: str) -> Model: ...
+    def load(path: Union[str, "os.PathLike[str]"]) -> Model: ...
     def with_options(
         self,
         *,

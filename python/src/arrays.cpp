@@ -76,9 +76,10 @@ Stack as_stack(const py::handle& obj, const std::string& what, py::ssize_t rows,
     s.batched = true;
     s.count = a.shape(0);
   } else {
-    const std::string item = item_shape_text(rows, cols);
-    throw py::value_error(what + " must have shape " + item + " or (N, " + item.substr(1) +
-                          ", got " + shape_text(a));
+    const std::string batch = rows == 1 ? "(N, " + std::to_string(cols) + ")"
+                                        : "(N, " + item_shape_text(rows, cols).substr(1);
+    throw py::value_error(what + " must have shape " + item_shape_text(rows, cols) + " or " +
+                          batch + ", got " + shape_text(a));
   }
   s.item_size = rows * cols;
   require_finite(s.array, what);

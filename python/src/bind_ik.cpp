@@ -112,7 +112,9 @@ IkBatchResult ik_batch(const KinematicParameters& p, const Stack& T, const IkOpt
   const py::ssize_t n = T.count;
   std::vector<Pose> poses(static_cast<std::size_t>(n));
   for (py::ssize_t i = 0; i < n; ++i) poses[i] = pose_at(T, i, "T");
-  IkBatchResult out{.status_code = py::array_t<std::uint8_t>(n),
+  IkBatchResult out{.status = py::array(),
+                    .branch = py::array(),
+                    .status_code = py::array_t<std::uint8_t>(n),
                     .singularities = py::array_t<std::uint32_t>(n),
                     .flags = py::array_t<std::uint32_t>({n, py::ssize_t{kMaxSolutions}}),
                     .count = py::array_t<std::int32_t>(n),

@@ -1,8 +1,10 @@
 // puma560.Model: construction, the data it carries, forward kinematics and the Jacobian.
+#include <filesystem>
 #include <optional>
 #include <string>
 
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
@@ -102,7 +104,10 @@ void bind_model(py::module_& m, py::class_<ModelHandle>& model) {
           "The model embedded at build time (lib/puma560/model/puma560_akb.json: AKB 1986 "
           "inertial parameters), tool length l6 = 0 m.")
       .def_static(
-          "load", [](const std::string& path) { return ModelHandle(load_model_file(path)); },
+          "load",
+          [](const std::filesystem::path& path) {
+            return ModelHandle(load_model_file(path.string()));
+          },
           py::arg("path"),
           "Reads and validates a model data file (format puma560-model/1). Raises ModelError "
           "naming the file, the key and the expected range, as `puma --model` does.")

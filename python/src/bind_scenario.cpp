@@ -2,10 +2,13 @@
 // (file, or JSON text built from a Python dict), so every error is the message `puma sim`
 // prints (file, key, range); simulate() runs the experiment layer `puma sim` runs
 // (lib/puma560/experiment) and gives its summary.json text and its trace.csv columns.
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
@@ -45,7 +48,7 @@ struct Run {
 Run run(const ScenarioHandle& s) {
   const Experiment e = make_experiment(s.scenario, s.base_dir);
   const ExperimentResult r = run_experiment(e);
-  Run out{.summary_json = summary_json(e, r), .samples = r.rows.size()};
+  Run out{.summary_json = summary_json(e, r), .trace = {}, .samples = r.rows.size()};
   out.trace.resize(kTraceColumnCount * out.samples);
   for (std::size_t i = 0; i < out.samples; ++i) {
     const auto values = trace_column_values(r.rows[i]);
@@ -103,7 +106,8 @@ void bind_scenario(py::module_& m) {
       .def_static(
           "default",
           [](const std::string& task, const std::string& controller) {
-            return ScenarioHandle{.scenario = default_scenario(task_from(task), controller)};
+            return ScenarioHandle{.scenario = default_scenario(task_from(task), controller),
+                                  .base_dir = ""};
           },
           py::arg("task"), py::arg("controller"))
       .def("to_json", [](const ScenarioHandle& s) { return scenario_to_json(s.scenario); })

@@ -47,15 +47,23 @@ def test_a_scenario_from_a_dict_is_the_file(source_dir):
     assert s.name == "planar_dnl_case1" and s.origin.endswith("planar_dnl_case1.json")
 
 
-def test_gains_edited_in_the_dict_change_the_run(source_dir):
-    d = short(source_dir, end_time_s=0.1)
+def test_force_gain_edited_in_the_dict_changes_the_contact_phase_only(source_dir):
+    # The planar DNL case 1 with contact from t = 0.4 s (a 2 cm semicircle, clock entry).
+    d = short(source_dir, end_time_s=0.6)
+    d["task"].update(radius_m=0.02, free_duration_s=0.4, free_acceleration_time_s=0.1,
+                     sliding_duration_s=1.0, sliding_acceleration_time_s=0.25, sliding_end_r_m=-0.02)
+    d["controller"]["contact_entry"] = {"rule": "clock", "force_ramp_s": 0.05}
+    d["environment"]["standoff_m"] = 0.0
     base = puma560.simulate(puma560.Scenario.from_dict(d))
-    d["controller"]["gains"]["Kp"] = [2500.0] * 3
-    softer = puma560.simulate(puma560.Scenario.from_dict(d))
-    assert softer.summary["scenario"] == base.summary["scenario"]
-    e_base = np.abs(base.trace["e0_x_m"]).max()
-    e_soft = np.abs(softer.trace["e0_x_m"]).max()
-    assert e_soft > 2 * e_base  # ten times less stiffness: a larger tracking error
+    d["controller"]["gains"]["K_f"] = 4 * d["controller"]["gains"]["K_f"]
+    stiffer = puma560.simulate(puma560.Scenario.from_dict(d))
+    assert base.status == stiffer.status == "completed"
+    t = base.trace["t_s"]
+    free = base.trace["mode"] == 0
+    assert free.any() and (~free).any()
+    np.testing.assert_array_equal(base.trace["q2_rad"][free], stiffer.trace["q2_rad"][free])
+    assert not np.array_equal(base.trace["F_measured_N"][~free], stiffer.trace["F_measured_N"][~free])
+    assert t[-1] == 0.6
 
 
 def test_default_scenario_is_the_library_default(source_dir):
