@@ -5,9 +5,10 @@ as ratios (target: >= 100x for FK and IK). Not part of the tests (speed is measu
 
     PYTHONPATH=build/python /usr/bin/python3 tools/bench/python_bench.py [--n 100000]
 
-KDL has no analytic inverse kinematics: its peer is ChainIkSolverPos_LMA (one solution per pose,
-from a seed 0.1 rad off the answer), run on the first --kdl-ik-n poses and counted per pose;
-ours returns all eight solutions with their labels and residuals. The KDL chain is the 6-segment
+KDL has no analytic inverse kinematics: its peer is ChainIkSolverPos_LMA, run on the first
+--kdl-ik-n poses and counted per pose, (a) once per pose from a seed 0.1 rad off the answer (one
+solution), and (b) eight times per pose, seeded 0.1 rad off each of our eight solutions, the
+work KDL needs to return what ours returns (all eight, with labels and residuals). The KDL chain is the 6-segment
 one of tests/support/kdl_chain.cpp (make_fast_chain), the fastest KDL form of the PUMA."""
 
 import argparse
@@ -98,6 +99,15 @@ def main():
         for X, seed in goals:
             ik_solver.CartToJnt(seed, X, out)
 
+    ours_ik = model.ik(T[:m])
+    goals_8 = [(X, jnt([x + 0.1 for x in ours_ik.q[i, k]])) for i, (X, _) in enumerate(goals)
+               for k in range(int(ours_ik.count[i]))]
+
+    def kdl_ik_8():
+        out = kdl.JntArray(6)
+        for X, seed in goals_8:
+            ik_solver.CartToJnt(seed, X, out)
+
     def ours_fk_loop():
         for q in Q[: args.n // 10]:
             model.fk(q)
@@ -110,8 +120,11 @@ def main():
          None, None),
         ("Jacobian (tool point, base frame), batched", best_of(args.repeats, lambda: model.jacobian(Q)) / n,
          best_of(1, kdl_jac) / n, None),
-        ("IK, all 8 solutions, batched (KDL: LMA, 1 solution)", best_of(args.repeats, lambda: model.ik(T)) / n,
-         best_of(1, kdl_ik) / m, 100),
+    ]
+    ik_ours = best_of(args.repeats, lambda: model.ik(T)) / n
+    rows += [
+        ("IK, all 8 solutions, batched; KDL LMA x 8 seeds", ik_ours, best_of(1, kdl_ik_8) / m, 100),
+        ("IK, all 8 solutions, batched; KDL LMA x 1 (info)", ik_ours, best_of(1, kdl_ik) / m, None),
     ]
     print(f"puma560 {puma560.__version__}, N = {n} poses, Python {sys.version.split()[0]}, "
           f"{os.cpu_count()} cores")
