@@ -48,12 +48,7 @@ def test_a_scenario_from_a_dict_is_the_file(source_dir):
 
 
 def test_force_gain_edited_in_the_dict_changes_the_contact_phase_only(source_dir):
-    # The planar DNL case 1 with contact from t = 0.4 s (a 2 cm semicircle, clock entry).
-    d = short(source_dir, end_time_s=0.6)
-    d["task"].update(radius_m=0.02, free_duration_s=0.4, free_acceleration_time_s=0.1,
-                     sliding_duration_s=1.0, sliding_acceleration_time_s=0.25, sliding_end_r_m=-0.02)
-    d["controller"]["contact_entry"] = {"rule": "clock", "force_ramp_s": 0.05}
-    d["environment"]["standoff_m"] = 0.0
+    d = short_contact(source_dir, K_f=100.0, k_e_N_m=2000.0)
     base = puma560.simulate(puma560.Scenario.from_dict(d))
     d["controller"]["gains"]["K_f"] = 4 * d["controller"]["gains"]["K_f"]
     stiffer = puma560.simulate(puma560.Scenario.from_dict(d))
@@ -127,3 +122,41 @@ def test_simulate_many_is_simulate_of_each(source_dir):
         assert r.summary == one.summary
         for name in puma560.TRACE_COLUMNS:
             np.testing.assert_array_equal(r.trace[name], one.trace[name])
+
+
+def short_contact(source_dir, K_f, k_e_N_m, contact="unilateral", end_time_s=0.6):
+    """The planar DNL case 1 with contact from t = 0.4 s (a 2 cm semicircle, clock entry)."""
+    d = short(source_dir, end_time_s=end_time_s)
+    d["task"].update(radius_m=0.02, free_duration_s=0.4, free_acceleration_time_s=0.1,
+                     sliding_duration_s=1.0, sliding_acceleration_time_s=0.25, sliding_end_r_m=-0.02)
+    d["controller"]["contact_entry"] = {"rule": "clock", "force_ramp_s": 0.05}
+    d["controller"]["gains"]["K_f"] = K_f
+    d["simulation"]["controller_sample_period_s"] = 1e-3
+    d["environment"].update(standoff_m=0.0, contact=contact)
+    d["environment"]["k_e"]["initial_N_m"] = k_e_N_m
+    return d
+
+
+def test_a_diverging_run_is_a_result_with_the_summary_of_puma_sim(source_dir, puma_cli, tmp_path):
+    d = short_contact(source_dir, K_f=400.0, k_e_N_m=2e5, contact="bilateral")
+    path = tmp_path / "diverging.json"
+    path.write_text(json.dumps(d))
+    r = puma_cli("sim", path, "--out", tmp_path / "out", "--quiet", check=False)
+    assert r.returncode == 1  # diverged
+    run = puma560.simulate(puma560.load_scenario(path))
+    assert run.status == "diverged" and run.summary["simulation"]["message"]
+    assert run.summary == json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert np.all(np.isfinite(np.array(list(run.trace.values()))))  # never a NaN trace
+
+
+def test_an_unreachable_task_raises_the_message_of_puma_sim(source_dir, puma_cli, tmp_path):
+    d = short(source_dir)
+    d["task"]["centre_x_m"] = 1.5
+    path = tmp_path / "far.json"
+    path.write_text(json.dumps(d))
+    s = puma560.load_scenario(path)
+    with pytest.raises(puma560.ScenarioError, match="not reachable") as e:
+        puma560.simulate(s)
+    assert str(e.value) in cli_error(puma_cli, path)
+    with pytest.raises(puma560.ScenarioError, match="not reachable"):
+        puma560.simulate_many([s, s], threads=2)
