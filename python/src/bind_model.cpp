@@ -117,6 +117,14 @@ void bind_model(py::module_& m, py::class_<ModelHandle>& model) {
 Jm G^2 in A(q) and the inverse dynamics (motor_inertia; `puma dyn --no-motor-inertia` is
 False) or the joint friction (1.80) in the inverse dynamics (friction; `--no-friction` is
 False) changed; None keeps the current setting.)")
+      .def("__repr__",
+           [](const ModelHandle& h) {
+             auto py_bool = [](bool b) { return std::string(b ? "True" : "False"); };
+             return "Model(origin='" + h.data.origin + "', tool_length_m=" +
+                    py::repr(py::float_(h.kinematics.tool_length_m)).cast<std::string>() +
+                    ", motor_inertia=" + py_bool(h.dynamics.options.include_rotor_inertia) +
+                    ", friction=" + py_bool(h.dynamics.options.include_friction) + ")";
+           })
       .def_property_readonly("name", [](const ModelHandle& h) { return h.data.name; })
       .def_property_readonly(
           "origin", [](const ModelHandle& h) { return h.data.origin; },
