@@ -1,4 +1,4 @@
-// The worst draws against worst_case's certified bounds (certified_check.hpp).
+// Every draw's residual against worst_case's KKT-verified local maxima (certified_check.hpp).
 #include "certified_check.hpp"
 
 #include <algorithm>
@@ -11,23 +11,21 @@
 #include "program_options.hpp"
 #include "puma560/dynamics/model_error.hpp"
 #include "puma560/experiment/experiment.hpp"
+#include "puma560/io/data_file.hpp"
 #include "puma560/output/printable.hpp"
 #include "residual.hpp"
 #include "states.hpp"
 
 namespace puma::monte_carlo {
-namespace {
 
 using analysis::InputError;
 using worst_case::ArmState;
 using worst_case::ResidualAtState;
 using worst_case::ResidualSetup;
 
-constexpr double kRelativeSlack = 1e-9;  // rounding between two evaluations of one residual
-
 // The states worst_case searched for one (task, law): its case-1 trajectory, each state's
 // residual ready (the regressor matrix W computed once).
-struct TaskStates {
+struct ResidualChecker::TaskStates {
   std::string task, law;
   ResidualSetup setup;
   std::vector<std::string> direction_names;
@@ -35,14 +33,24 @@ struct TaskStates {
   std::vector<std::unique_ptr<ResidualAtState>> residuals;
 };
 
-std::unique_ptr<TaskStates> make_task_states(const std::string& task, const std::string& law,
-                                             const std::filesystem::path& scenario_dir,
-                                             double sample_period_s) {
-  auto t = std::make_unique<TaskStates>();
+namespace {
+
+constexpr double kRelativeSlack = 1e-9;  // rounding between two evaluations of one residual
+
+std::unique_ptr<ResidualChecker::TaskStates> make_task_states(
+    const std::string& task, const std::string& law, const std::filesystem::path& scenario_dir,
+    const WorstCaseBounds& b) {
+  auto t = std::make_unique<ResidualChecker::TaskStates>();
   t->task = task;
   t->law = law;
-  const Scenario s =
-      load_scenario_file((scenario_dir / (task + "_" + law + "_case1.json")).string());
+  const std::string file = (scenario_dir / (task + "_" + law + "_case1.json")).string();
+  Scenario s;
+  try {
+    s = load_scenario_file(file);
+  } catch (const ScenarioError& e) {
+    throw InputError(std::string("the check against --worst-case needs the case-1 scenario of ") +
+                     task + "/" + law + " (the states worst_case searched): " + e.what());
+  }
   const Experiment e = make_experiment(s);
   t->setup.truth = e.truth;
   t->setup.free_joints = e.plant.free_joints;
@@ -55,7 +63,10 @@ std::unique_ptr<TaskStates> make_task_states(const std::string& task, const std:
   t->direction_names = worst_case::direction_names(e.reference->space());
   t->states = worst_case::trajectory_states(e.truth.kinematics, t->setup.free_joints, *e.reference,
                                             e.initial_state.q_rad, s.simulation.end_time_s,
-                                            sample_period_s);
+                                            b.sample_period_s);
+  if (t->states.empty())
+    throw InputError("--worst-case '" + printable(b.file) +
+                     "': key 'settings.sample_period_s' gives no trajectory state of " + file);
   for (const ArmState& a : t->states)
     t->residuals.push_back(std::make_unique<ResidualAtState>(t->setup, a));
   return t;
@@ -68,7 +79,7 @@ std::string law_of(const Scenario& s) {
 }
 
 // The draw's delta on worst_case's active parameters.
-Eigen::VectorXd active_delta(const TaskStates& t, const Draw& d) {
+Eigen::VectorXd active_delta(const ResidualChecker::TaskStates& t, const Draw& d) {
   const ParameterVector full = random_relative_error(d.percent / 100.0, d.seed);
   Eigen::VectorXd delta(Eigen::Index(t.setup.active.size()));
   for (std::size_t j = 0; j < t.setup.active.size(); ++j)
@@ -76,79 +87,69 @@ Eigen::VectorXd active_delta(const TaskStates& t, const Draw& d) {
   return delta;
 }
 
-// Fills the residual sups, the inertia ratio and the verdict of `c` for draw `d`.
-void check_draw(const TaskStates& t, const Draw& d, const WorstCaseBounds& b, DrawCheck& c) {
+struct DrawResidual {
+  double min_inertia_ratio = 1e300;  // over the trajectory states
+  std::vector<double> sup;           // sup_t |f_i| per direction
+};
+
+DrawResidual draw_residual(const ResidualChecker::TaskStates& t, const Draw& d) {
   const Eigen::VectorXd delta = active_delta(t, d);
-  const std::size_t m = t.direction_names.size();
-  std::vector<double> sup(m, 0.0);
-  c.min_inertia_ratio = 1e300;
-  for (const auto& r : t.residuals) {
-    c.min_inertia_ratio = std::min(c.min_inertia_ratio, r->inertia_ratio(delta, nullptr));
-    const Eigen::VectorXd f = r->residual(delta);
-    for (const int i : r->state().rows)
-      sup[std::size_t(i)] = std::max(sup[std::size_t(i)], std::abs(f(i)));
+  DrawResidual r{.sup = std::vector<double>(t.direction_names.size(), 0.0)};
+  for (const auto& state : t.residuals) {
+    r.min_inertia_ratio = std::min(r.min_inertia_ratio, state->inertia_ratio(delta, nullptr));
+    const Eigen::VectorXd f = state->residual(delta);
+    for (const int i : state->state().rows)
+      r.sup[std::size_t(i)] = std::max(r.sup[std::size_t(i)], std::abs(f(i)));
   }
-  bool any_certified = false, violation = false;
-  for (std::size_t i = 0; i < m; ++i) {
-    DirectionCheck dc{.direction = t.direction_names[i], .sup_residual = sup[i]};
-    for (const CertifiedBound& cb : b.bounds)
-      if (cb.task == t.task && cb.law == t.law && cb.percent == d.percent &&
-          cb.direction_index == int(i)) {
-        dc.bound = cb.worst_residual;
-        dc.certified = cb.certified;
-      }
-    dc.within = sup[i] <= dc.bound * (1 + kRelativeSlack);
-    any_certified = any_certified || dc.certified;
-    violation = violation || (dc.certified && !dc.within);
-    c.directions.push_back(dc);
-  }
-  if (!any_certified)
-    c.verdict = "no certified bound at this level";
-  else if (c.min_inertia_ratio < b.min_inertia_ratio)
-    c.verdict = "outside the certified set (inertia ratio below alpha)";
-  else
-    c.verdict = violation ? "violates a certified bound" : "within the certified bounds";
+  return r;
 }
 
-// The completed draw of (experiment, x) with the largest `metric`, or nullptr.
-const Draw* worst_draw(const std::vector<Draw>& draws, const std::string& experiment, int percent,
-                       double DrawMetrics::*metric, bool needs_settled) {
-  const Draw* worst = nullptr;
-  for (const Draw& d : draws) {
-    if (d.experiment != experiment || d.percent != percent) continue;
-    if (d.metrics.status != "completed" || (needs_settled && !d.metrics.settled_present)) continue;
-    if (worst == nullptr || d.metrics.*metric > worst->metrics.*metric) worst = &d;
-  }
-  return worst;
+const WorstCaseBound* find_bound(const WorstCaseBounds& b, const std::string& task,
+                                 const std::string& law, int percent,
+                                 const std::string& direction) {
+  for (const WorstCaseBound& cb : b.bounds)
+    if (cb.task == task && cb.law == law && cb.percent == percent && cb.direction == direction)
+      return &cb;
+  return nullptr;
+}
+
+double positive_setting(const nlohmann::json& j, const char* key, const std::string& name) {
+  const double v = j.at("settings").at(key).get<double>();
+  if (!(v > 0) || !std::isfinite(v))
+    throw InputError("--worst-case " + name + ": key 'settings." + key + "' must be > 0");
+  return v;
 }
 
 }  // namespace
 
 WorstCaseBounds read_worst_case(const std::filesystem::path& file) {
   const std::string name = "'" + printable(file.string()) + "'";
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("--worst-case: cannot read " + name);
-  std::ostringstream text;
-  text << in.rdbuf();
+  const io::DataFileText text =
+      io::try_read_data_file(file.string(), io::kMaxDataFileBytes, "worst_case.json");
+  if (!text.error.empty()) throw InputError("--worst-case: " + text.error);
   WorstCaseBounds b;
   b.loaded = true;
   b.file = file.string();
   try {
-    const nlohmann::json j = nlohmann::json::parse(text.str());
+    const nlohmann::json j = nlohmann::json::parse(text.text);
     if (j.at("format") != "puma560-worst-case/1")
       throw InputError("--worst-case " + name + ": key 'format': expected puma560-worst-case/1");
-    b.min_inertia_ratio = j.at("settings").at("min_inertia_ratio").get<double>();
-    b.sample_period_s = j.at("settings").at("sample_period_s").get<double>();
+    b.min_inertia_ratio = positive_setting(j, "min_inertia_ratio", name);
+    b.sample_period_s = positive_setting(j, "sample_period_s", name);
     for (const auto& p : j.at("problems")) {
       if (p.at("state_set") != "trajectory") continue;
       const double x = p.at("box_percent").get<double>();
       if (x != std::round(x)) continue;  // the study's levels are whole percents
-      CertifiedBound cb{.task = p.at("task"),
+      WorstCaseBound cb{.task = p.at("task"),
                         .law = p.at("law"),
                         .direction = p.at("direction"),
                         .percent = int(x),
                         .worst_residual = std::abs(p.at("worst_residual").get<double>()),
-                        .certified = p.at("ipopt").at("certified").get<bool>()};
+                        .kkt_verified = p.at("ipopt").at("certified").get<bool>()};
+      if (find_bound(b, cb.task, cb.law, cb.percent, cb.direction) != nullptr)
+        throw InputError("--worst-case " + name + ": two trajectory problems for " + cb.task + "/" +
+                         cb.law + " at " + std::to_string(cb.percent) + " %, direction " +
+                         cb.direction);
       b.bounds.push_back(cb);
     }
   } catch (const nlohmann::json::exception& e) {
@@ -157,46 +158,115 @@ WorstCaseBounds read_worst_case(const std::filesystem::path& file) {
   return b;
 }
 
-std::vector<DrawCheck> check_worst_draws(const std::vector<Draw>& draws,
-                                         const std::vector<std::string>& experiments,
-                                         const std::vector<int>& percents,
-                                         const WorstCaseBounds& bounds,
-                                         const std::filesystem::path& scenario_dir) {
-  std::vector<std::unique_ptr<TaskStates>> cache;
-  std::vector<DrawCheck> out;
+ResidualChecker::ResidualChecker(WorstCaseBounds bounds,
+                                 const std::vector<std::string>& experiments,
+                                 const std::filesystem::path& scenario_dir)
+    : bounds_(std::move(bounds)) {
   for (const std::string& name : experiments) {
-    const Scenario s = load_scenario_file((scenario_dir / (name + ".json")).string());
+    Experiment e{.name = name, .why_not = "", .states = nullptr};
+    if (!bounds_.loaded) {
+      e.why_not = "not checked: no worst_case.json (run worst_case, or give --worst-case)";
+      experiments_.push_back(e);
+      continue;
+    }
+    Scenario s;
+    try {
+      s = load_scenario_file((scenario_dir / (name + ".json")).string());
+    } catch (const ScenarioError& err) {
+      throw InputError(err.what());
+    }
     const std::string task = s.task_kind() == TaskKind::planar ? "planar" : "sphere";
     const std::string law = law_of(s);
-    for (const int x : percents) {
-      const std::pair<const char*, double DrawMetrics::*> metrics[] = {
-          {"settled_rms_force_error_N", &DrawMetrics::settled_rms_force_error_N},
-          {"peak_torque_ratio", &DrawMetrics::peak_torque_ratio}};
-      for (const auto& [metric_name, metric] : metrics) {
-        const Draw* d =
-            worst_draw(draws, name, x, metric, metric == &DrawMetrics::settled_rms_force_error_N);
-        if (d == nullptr) continue;
-        DrawCheck c{.experiment = name,
-                    .percent = x,
-                    .worst_by = metric_name,
-                    .metric = d->metrics.*metric,
-                    .index = d->index,
-                    .seed = d->seed};
-        if (!bounds.loaded) {
-          c.verdict = "not checked: no worst_case.json (run worst_case, or give --worst-case)";
-        } else if (law.empty()) {
-          c.verdict = "not checked: worst_case covers the dnl_pid and passive_pid laws only";
-        } else {
-          auto it = std::find_if(cache.begin(), cache.end(),
-                                 [&](const auto& t) { return t->task == task && t->law == law; });
-          if (it == cache.end()) {
-            cache.push_back(make_task_states(task, law, scenario_dir, bounds.sample_period_s));
-            it = cache.end() - 1;
-          }
-          check_draw(**it, *d, bounds, c);
-        }
-        out.push_back(std::move(c));
+    if (law.empty()) {
+      e.why_not = "not checked: worst_case covers the dnl_pid and passive_pid laws only";
+    } else {
+      auto it = std::find_if(tasks_.begin(), tasks_.end(),
+                             [&](const auto& t) { return t->task == task && t->law == law; });
+      if (it == tasks_.end()) {
+        tasks_.push_back(make_task_states(task, law, scenario_dir, bounds_));
+        it = tasks_.end() - 1;
       }
+      e.states = it->get();
+    }
+    experiments_.push_back(e);
+  }
+}
+
+ResidualChecker::~ResidualChecker() = default;
+
+namespace {
+
+// The checks of one level (experiment at x), one per direction.
+std::vector<ResidualCheck> check_level(const ResidualChecker::TaskStates& t,
+                                       const WorstCaseBounds& b, const std::string& experiment,
+                                       int x, const std::vector<const Draw*>& level) {
+  std::vector<ResidualCheck> out;
+  for (const std::string& direction : t.direction_names) {
+    ResidualCheck c;
+    c.experiment = experiment;
+    c.percent = x;
+    c.direction = direction;
+    if (const WorstCaseBound* cb = find_bound(b, t.task, t.law, x, direction)) {
+      c.bound = cb->worst_residual;
+      c.kkt_verified = cb->kkt_verified;
+    }
+    out.push_back(c);
+  }
+  for (const Draw* d : level) {  // in draw order: ties keep the first draw
+    const DrawResidual r = draw_residual(t, *d);
+    for (ResidualCheck& c : out) {
+      ++c.draws_checked;
+      if (r.min_inertia_ratio < b.min_inertia_ratio) {
+        ++c.outside_set;
+        continue;
+      }
+      const std::size_t i = std::size_t(&c - out.data());
+      const double ratio = c.bound > 0 ? r.sup[i] / c.bound : 0.0;
+      const bool first = c.draws_checked - c.outside_set == 1;
+      if (first || (c.bound > 0 ? ratio > c.largest_ratio : r.sup[i] > c.largest_sup_residual)) {
+        c.largest_ratio = ratio;
+        c.largest_sup_residual = r.sup[i];
+        c.index = d->index;
+        c.seed = d->seed;
+      }
+    }
+  }
+  for (ResidualCheck& c : out) {
+    if (!c.kkt_verified)
+      c.verdict = "no KKT-verified bound at this level";
+    else if (c.draws_checked == c.outside_set)
+      c.verdict = "no draw inside the inertia constraint";
+    else
+      c.verdict = c.largest_sup_residual <= c.bound * (1 + kRelativeSlack)
+                      ? "within worst_case's local maximum"
+                      : kExceeds;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ResidualCheck> ResidualChecker::check(const std::vector<Draw>& draws,
+                                                  const std::vector<int>& percents) const {
+  std::vector<ResidualCheck> out;
+  for (const Experiment& e : experiments_) {
+    for (const int x : percents) {
+      std::vector<const Draw*> level;
+      for (const Draw& d : draws)
+        if (d.experiment == e.name && d.percent == x) level.push_back(&d);
+      std::sort(level.begin(), level.end(),
+                [](const Draw* a, const Draw* b) { return a->index < b->index; });
+      if (e.states == nullptr) {
+        ResidualCheck c;
+        c.experiment = e.name;
+        c.percent = x;
+        c.direction = "all";
+        c.verdict = e.why_not;
+        out.push_back(std::move(c));
+        continue;
+      }
+      for (ResidualCheck& c : check_level(*e.states, bounds_, e.name, x, level))
+        out.push_back(std::move(c));
     }
   }
   return out;

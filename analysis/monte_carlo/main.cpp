@@ -2,7 +2,8 @@
 // certified_check.hpp, report.hpp). `monte_carlo [options]` runs every draw (or, with
 // --shard K/N, the draws i with i mod N == K); `monte_carlo merge DIR... --out DIR` combines
 // the shards into the files of a one-machine run, byte for byte. Exit status: 0 when it ran,
-// 1 when a worst draw exceeds a bound worst_case certifies, 2 on bad usage or bad input
+// 1 when a draw's residual exceeds worst_case's KKT-verified local maximum, 2 on bad usage or
+// bad input
 // (also: shards that do not form one study), 3 on an internal error.
 #include <chrono>
 #include <filesystem>
@@ -20,7 +21,9 @@
 #include "program_options.hpp"
 #include "puma560/model/build_info.hpp"
 #include "puma560/model/data_directory.hpp"
+#include "puma560/output/in_progress_marker.hpp"
 #include "puma560/output/number_format.hpp"
+#include "puma560/sim/simulate.hpp"
 #include "report.hpp"
 
 namespace fs = std::filesystem;
@@ -33,22 +36,31 @@ const char* kDescription =
     "The Monte Carlo robustness study: for each reference experiment (every scenario file of\n"
     "the scenario folder) and each model-error level x, N random estimates (each inertial\n"
     "parameter scaled independently by 1 + delta, delta uniform within +-x %, seeded from\n"
-    "(--seed, experiment, x, draw index)); the distributions of the settled RMS force error, the\n"
+    "(--seed, experiment, x, draw index): the per-parameter box of SPEC.md's worst-case\n"
+    "studies, not SPEC's uniform 'model error of x %'); the distributions of the settled RMS force "
+    "error, the\n"
     "settled tangential and free-phase position errors and the peak torque / limit, and the\n"
     "divergence rate. Writes OUT/monte_carlo.json, OUT/monte_carlo.md,\n"
     "OUT/histograms/<experiment>_x<x>.svg, and the raw results OUT/draws.csv and OUT/shard.json;\n"
     "with --shard K/N only the raw results of the draws i with i mod N == K, which\n"
     "`monte_carlo merge` combines into the files of a one-machine run. No file depends on\n"
-    "--threads. OUT/timing.json: the CPU time a draw spends (machine-dependent).\n";
+    "--threads. OUT/timing.json: the CPU time a draw spends (machine-dependent). A run first\n"
+    "removes these files of an earlier study from OUT and marks OUT with IN_PROGRESS until its\n"
+    "last file is written.\n";
 
 const char* kMerge = "combine shard folders (of one study) into the files of a one-machine run";
 
 const char* kFooter =
-    "Exit status: 0 when it ran, 1 when a worst draw exceeds a bound worst_case certifies, 2 on\n"
-    "bad usage or bad input (also shards of different studies, overlapping or missing shards),\n"
-    "3 on an internal error.\n";
+    "Exit status: 0 when it ran, 1 when a draw's residual exceeds worst_case's KKT-verified\n"
+    "local maximum, 2 on bad usage or bad input (also shards of different studies, overlapping\n"
+    "or missing shards), 3 on an internal error.\n";
 
 const char* kDefaultWorstCase = "reports/worst_case/worst_case.json";
+
+// The files this program writes in OUT (and every OUT/histograms/*.svg): removed before a run
+// writes new ones, so that no file of an earlier study stays next to them.
+const std::vector<std::string> kOwnFiles = {"monte_carlo.json", "monte_carlo.md", "draws.csv",
+                                            "shard.json", "timing.json"};
 
 struct Options {
   std::string scenarios = (puma::data_directory() / "scenarios").string();
@@ -63,6 +75,7 @@ struct Options {
   // worst_case's output: given, it must be readable; by default it is used when it exists.
   std::string worst_case = kDefaultWorstCase;
   bool worst_case_given = false;
+  bool no_worst_case = false;  // --no-worst-case: no check, even if the default file exists
   bool quiet = false;
   std::vector<std::string> shard_folders;  // merge
 };
@@ -72,6 +85,16 @@ std::string slurp(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A scenario name as the files name it: letters, digits, '_', '-', '.' (not first), so that
+// it is a plain file name and a CSV field, SVG text and a Markdown cell as it stands.
+bool plain_name(const std::string& n) {
+  if (n.empty() || n.size() > 100 || n[0] == '.') return false;
+  return std::all_of(n.begin(), n.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  });
 }
 
 // The experiments (sorted) and their fingerprints.
@@ -88,6 +111,11 @@ std::vector<ExperimentFile> experiment_files(const Options& o) {
     throw InputError("--scenarios: no scenario file in '" + puma::printable(o.scenarios) + "'");
   std::vector<ExperimentFile> files;
   for (const std::string& n : names) {
+    if (!plain_name(n))
+      throw InputError(
+          (o.experiments.empty() ? "--scenarios: scenario file '" : "--experiments: '") +
+          puma::printable(n) + (o.experiments.empty() ? ".json'" : "'") +
+          ": a name is letters, digits, '_', '-' and '.' (not first), at most 100");
     const fs::path p = fs::path(o.scenarios) / (n + ".json");
     if (!fs::is_regular_file(p))
       throw InputError("--experiments: no scenario '" + puma::printable(n) + "' in '" +
@@ -107,6 +135,12 @@ std::vector<puma::Experiment> load_experiments(const Options& o, const StudySett
           s.end_time_s));
     } catch (const puma::ScenarioError& err) {
       throw InputError(err.what());
+    }
+    try {  // a run longer than the scenario's step and trace limits: refused before any draw
+      puma::validate(out.back().scenario.simulation);
+    } catch (const std::invalid_argument& err) {
+      throw InputError(std::string(s.end_time_s > 0 ? "--end-time: " : "") + "scenario '" + e.name +
+                       "': " + err.what());
     }
   }
   return out;
@@ -170,31 +204,45 @@ std::vector<Draw> run_draws(const Options& o, const StudySettings& s,
   return draws;
 }
 
-// Writes the files of a complete study (one run, or merged shards). Returns the exit status.
-int write_study(const Options& o, const StudySettings& s, const std::vector<Draw>& draws) {
-  WorstCaseBounds bounds;
-  if (o.worst_case_given || fs::exists(o.worst_case)) bounds = read_worst_case(o.worst_case);
-  std::vector<std::string> names;
-  for (const ExperimentFile& e : s.experiments) names.push_back(e.name);
-  std::vector<DrawCheck> checks;
-  try {
-    checks = check_worst_draws(draws, names, s.percents, bounds, o.scenarios);
-  } catch (const puma::ScenarioError& e) {
-    throw InputError(e.what());
-  }
+// worst_case's bounds: --worst-case FILE must be readable; by default the file is used
+// when it exists; --no-worst-case: none.
+WorstCaseBounds load_bounds(const Options& o) {
+  if (o.no_worst_case) return {};
+  if (o.worst_case_given || fs::exists(o.worst_case)) return read_worst_case(o.worst_case);
+  return {};
+}
+
+// Removes the files of an earlier study from OUT and marks OUT as being written.
+void begin_output(const Options& o) {
+  create_output_folder(o.out);
+  check_output_writable(o.out, ".monte_carlo_probe");
+  std::error_code ec;
+  if (fs::is_directory(o.out / "histograms", ec))
+    for (const auto& entry : fs::directory_iterator(o.out / "histograms"))
+      if (entry.is_regular_file() && entry.path().extension() == ".svg") fs::remove(entry.path());
+  puma::begin_output_run(o.out, "monte_carlo", kOwnFiles);
+}
+
+// Writes the files of a complete study (one run, or merged shards): the raw results first,
+// so a failure of the check leaves them for `merge`. Returns the exit status.
+int write_study(const Options& o, const StudySettings& s, const std::vector<Draw>& draws,
+                const ResidualChecker& checker) {
+  const std::string csv = draws_csv(draws);
+  write_file(o.out / "draws.csv", csv);
+  write_file(o.out / "shard.json", manifest_json(s, csv));
+  const std::vector<ResidualCheck> checks = checker.check(draws, s.percents);
   const std::vector<LevelSummary> levels = summarise(s, draws);
   create_output_folder(o.out / "histograms");
-  write_file(o.out / "shard.json", manifest_json(s));
-  write_file(o.out / "draws.csv", draws_csv(draws));
-  write_file(o.out / "monte_carlo.json", study_json(s, levels, checks, bounds.loaded));
-  write_file(o.out / "monte_carlo.md", study_markdown(s, levels, checks));
   for (const LevelSummary& l : levels) write_file(o.out / histogram_file(l), histogram_svg(l));
-  int violations = 0;
-  for (const DrawCheck& c : checks) {
-    if (!c.violates()) continue;
-    ++violations;
-    fmt::print(stderr, "monte_carlo: {} at {} %, draw {} (worst {}): violates a certified bound\n",
-               c.experiment, c.percent, c.index, c.worst_by);
+  write_file(o.out / "monte_carlo.md", study_markdown(s, levels, checks));
+  write_file(o.out / "monte_carlo.json", study_json(s, levels, checks, checker.loaded()));
+  int exceeded = 0;
+  for (const ResidualCheck& c : checks) {
+    if (!c.exceeds()) continue;
+    ++exceeded;
+    fmt::print(stderr, "monte_carlo: {} at {} %, direction {}, draw {}: sup |f| / bound = {}: {}\n",
+               c.experiment, c.percent, c.direction, c.index, puma::significant(c.largest_ratio, 4),
+               kExceeds);
   }
   if (!o.quiet) {
     for (const LevelSummary& l : levels)
@@ -203,10 +251,19 @@ int write_study(const Options& o, const StudySettings& s, const std::vector<Draw
           "error median {}\n",
           l.experiment, l.percent, l.draws, 100 * l.divergence_rate,
           l.metrics[0].count ? puma::significant(l.metrics[0].quantiles[3], 3) : "n/a");
-    fmt::print("worst draws checked against worst_case: {}; violations of a certified bound: {}\n",
-               checks.size(), violations);
+    fmt::print(
+        "residual checks (experiment, x, direction) against worst_case: {}; above its "
+        "KKT-verified local maximum: {}\n",
+        checks.size(), exceeded);
   }
-  return violations > 0 ? 1 : kExitOk;
+  puma::finish_output_run(o.out);
+  return exceeded > 0 ? 1 : kExitOk;
+}
+
+std::vector<std::string> names_of(const StudySettings& s) {
+  std::vector<std::string> names;
+  for (const ExperimentFile& e : s.experiments) names.push_back(e.name);
+  return names;
 }
 
 int run_study(const Options& o) {
@@ -218,16 +275,21 @@ int run_study(const Options& o) {
   s.shard = parse_shard(o.shard);
   s.experiments = experiment_files(o);
   const std::vector<puma::Experiment> scenarios = load_experiments(o, s);
-  if (o.worst_case_given) read_worst_case(o.worst_case);  // a bad file: before the long run
-  create_output_folder(o.out);
-  check_output_writable(o.out, ".monte_carlo_probe");
+  // Everything the check after the run needs, read and built before it.
+  const ResidualChecker checker(s.shard.count == 1 ? load_bounds(o) : WorstCaseBounds{},
+                                names_of(s), o.scenarios);
+  if (s.shard.count > 1 && !o.no_worst_case && (o.worst_case_given || fs::exists(o.worst_case)))
+    read_worst_case(o.worst_case);  // a shard does not check, but a bad file is said now
+  begin_output(o);
   std::string timing;
   std::vector<Draw> draws = run_draws(o, s, scenarios, timing);
   std::sort(draws.begin(), draws.end(), draw_before);
   write_file(o.out / "timing.json", timing);
-  if (s.shard.count == 1) return write_study(o, s, draws);
-  write_file(o.out / "shard.json", manifest_json(s));
-  write_file(o.out / "draws.csv", draws_csv(draws));
+  if (s.shard.count == 1) return write_study(o, s, draws, checker);
+  const std::string csv = draws_csv(draws);
+  write_file(o.out / "draws.csv", csv);
+  write_file(o.out / "shard.json", manifest_json(s, csv));
+  puma::finish_output_run(o.out);
   if (!o.quiet)
     fmt::print("shard {}/{}: {} draws written to {}; combine with `monte_carlo merge`\n",
                s.shard.index, s.shard.count, draws.size(), puma::printable(o.out.string()));
@@ -237,7 +299,13 @@ int run_study(const Options& o) {
 int run_merge(const Options& o) {
   if (o.shard_folders.empty()) throw InputError("merge needs the shard folders (merge DIR...)");
   std::vector<ShardContents> shards;
-  for (const std::string& f : o.shard_folders) shards.push_back(read_shard(f));
+  std::error_code ec;
+  for (const std::string& f : o.shard_folders) {
+    if (fs::exists(o.out, ec) && fs::equivalent(o.out, f, ec))
+      throw InputError("--out: '" + puma::printable(o.out.string()) + "' is the shard folder '" +
+                       puma::printable(f) + "' (merge would overwrite its draws)");
+    shards.push_back(read_shard(f));
+  }
   auto [settings, draws] = merge_shards(shards);
   if (settings.program != program_id())
     throw InputError("the shards were written by '" + settings.program + "', this is '" +
@@ -250,8 +318,9 @@ int run_merge(const Options& o) {
     if (here[i].fingerprint != settings.experiments[i].fingerprint)
       throw InputError("--scenarios: scenario '" + here[i].name +
                        "' differs from the one the shards ran");
-  create_output_folder(o.out);
-  return write_study(o, settings, draws);
+  const ResidualChecker checker(load_bounds(o), names_of(settings), o.scenarios);
+  begin_output(o);
+  return write_study(o, settings, draws, checker);
 }
 
 void add_study_options(CLI::App& app, Options& o) {
@@ -271,6 +340,10 @@ void add_study_options(CLI::App& app, Options& o) {
                      o.percents.clear();
                      for (const std::string& x : split_list(v)) o.percents.push_back(std::stoi(x));
                      std::sort(o.percents.begin(), o.percents.end());
+                     // By value: 50, 050 and +50 are one level.
+                     const auto twice = std::adjacent_find(o.percents.begin(), o.percents.end());
+                     if (twice != o.percents.end())
+                       throw InputError("--percents: " + std::to_string(*twice) + " given twice");
                    });
   add_value_option(app,
                    {.name = "--experiments",
@@ -285,7 +358,9 @@ void add_study_options(CLI::App& app, Options& o) {
   add_value_option(app,
                    {.name = "--end-time",
                     .placeholder = "T",
-                    .help = "every run ends at T (short studies for the tests)",
+                    .help = "every run ends at T (short studies for the tests); a T beyond a "
+                            "scenario's max_steps or max_trace_samples (about 180 s at the "
+                            "shipped 1e-4 s step) is refused before any draw",
                     .range = "in " + range_text(run_length),
                     .default_text = "each scenario's end time",
                     .check = number_in(run_length)},
@@ -310,8 +385,12 @@ int run(int argc, char** argv) {
   add_study_options(app, o);
   CLI::Option* worst_case = add_path_option(
       app, "--worst-case", o.worst_case, "FILE",
-      "worst_case.json whose certified bounds the worst draws are checked against (by default "
-      "used when it exists; without it the check says 'not checked')");
+      "worst_case.json whose KKT-verified local maxima every draw's residual is checked against "
+      "(by default used when it exists; without it the check says 'not checked')");
+  CLI::Option* no_worst_case =
+      app.add_flag("--no-worst-case", o.no_worst_case,
+                   "no residual check (it says 'not checked'), even if the default file exists");
+  no_worst_case->excludes(worst_case);
   add_quiet_option(app, o.quiet, "no summary or progress");
   CLI::App* merge = app.add_subcommand("merge", kMerge);
   set_help(*merge, kFooter);

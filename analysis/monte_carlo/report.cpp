@@ -32,26 +32,22 @@ ordered_json metric_json(const MetricSummary& m) {
   return {{"count", m.count}, {"quantiles", q}};
 }
 
-ordered_json check_json(const DrawCheck& c) {
-  ordered_json dirs = ordered_json::array();
-  for (const DirectionCheck& d : c.directions)
-    dirs.push_back({{"direction", d.direction},
-                    {"sup_residual", d.sup_residual},
-                    {"certified_worst_residual", d.bound},
-                    {"certified", d.certified},
-                    {"within", d.within}});
+ordered_json check_json(const ResidualCheck& c) {
   return {{"experiment", c.experiment},
           {"percent", c.percent},
-          {"worst_by", c.worst_by},
-          {"value", c.metric},
+          {"direction", c.direction},
+          {"draws_checked", c.draws_checked},
+          {"outside_inertia_constraint", c.outside_set},
+          {"worst_case_local_max", c.bound},
+          {"kkt_verified", c.kkt_verified},
+          {"largest_sup_residual", c.largest_sup_residual},
+          {"largest_ratio", c.largest_ratio},
           {"draw", c.index},
           {"seed", c.seed},
-          {"verdict", c.verdict},
-          {"min_inertia_ratio", c.min_inertia_ratio},
-          {"directions", dirs}};
+          {"verdict", c.verdict}};
 }
 
-std::size_t count_verdict(const std::vector<DrawCheck>& checks, const std::string& prefix) {
+std::size_t count_verdict(const std::vector<ResidualCheck>& checks, const std::string& prefix) {
   return static_cast<std::size_t>(std::count_if(checks.begin(), checks.end(), [&](const auto& c) {
     return c.verdict.rfind(prefix, 0) == 0;
   }));
@@ -156,7 +152,7 @@ std::vector<LevelSummary> summarise(const StudySettings& s, const std::vector<Dr
 std::string full_study_command() { return "build/bin/monte_carlo --samples 1000 --threads 2"; }
 
 std::string study_json(const StudySettings& s, const std::vector<LevelSummary>& levels,
-                       const std::vector<DrawCheck>& checks, bool bounds_loaded) {
+                       const std::vector<ResidualCheck>& checks, bool bounds_loaded) {
   ordered_json experiments = ordered_json::array();
   for (const ExperimentFile& e : s.experiments) experiments.push_back(e.name);
   ordered_json lv = ordered_json::array();
@@ -175,8 +171,8 @@ std::string study_json(const StudySettings& s, const std::vector<LevelSummary>& 
                   {"histogram", histogram_file(l)}});
   }
   ordered_json cj = ordered_json::array();
-  for (const DrawCheck& c : checks) cj.push_back(check_json(c));
-  const std::size_t violations = count_verdict(checks, "violates");
+  for (const ResidualCheck& c : checks) cj.push_back(check_json(c));
+  const std::size_t violations = count_verdict(checks, kExceeds);
   std::size_t runs = 0, not_completed = 0;
   double max_rate = 0;
   for (const LevelSummary& l : levels) {
@@ -200,23 +196,23 @@ std::string study_json(const StudySettings& s, const std::vector<LevelSummary>& 
                     {"runs", runs},
                     {"runs_diverged_or_failed", not_completed},
                     {"largest_divergence_rate", max_rate},
-                    {"worst_draws_within_certified_bounds", count_verdict(checks, "within")},
+                    {"residual_checks_within", count_verdict(checks, "within")},
                     {"levels", lv},
-                    {"worst_draws", cj},
+                    {"residual_checks", cj},
                     {"cross_check",
                      {{"bounds_loaded", bounds_loaded},
                       {"checked", checks.size()},
                       {"within", count_verdict(checks, "within")},
                       {"violations", violations},
-                      {"outside_certified_set", count_verdict(checks, "outside")},
-                      {"no_certified_bound", count_verdict(checks, "no certified")},
+                      {"no_draw_inside_inertia_constraint", count_verdict(checks, "no draw")},
+                      {"no_kkt_verified_bound", count_verdict(checks, "no KKT")},
                       {"not_checked", count_verdict(checks, "not checked")}}},
                     {"pass", violations == 0}};
   return j.dump(2) + "\n";
 }
 
 std::string study_markdown(const StudySettings& s, const std::vector<LevelSummary>& levels,
-                           const std::vector<DrawCheck>& checks) {
+                           const std::vector<ResidualCheck>& checks) {
   std::string md = "# Monte Carlo robustness study\n\n";
   md += fmt::format(
       "{} random model errors per experiment and level x (each inertial parameter of the "
@@ -239,19 +235,21 @@ std::string study_markdown(const StudySettings& s, const std::vector<LevelSummar
                cell(l.metrics[2]), cell(l.metrics[3])});
   md += t.str();
   md +=
-      "\n## Worst draws against worst_case's certified residual bounds\n\n"
-      "A draw's delta lies in worst_case's box at its level: where its estimate also keeps "
-      "worst_case's inertia constraint, its sup |f_i| over the case-1 trajectory states may "
-      "not exceed a certified worst |f_i| (else exit status 1).\n\n";
-  analysis::MarkdownTable w({"experiment", "x %", "worst by", "value", "draw", "verdict",
-                             "largest sup|f_i| / certified |f_i|"});
-  for (const DrawCheck& c : checks) {
-    double ratio = 0;
-    for (const DirectionCheck& d : c.directions)
-      if (d.certified && d.bound > 0) ratio = std::max(ratio, d.sup_residual / d.bound);
-    w.add_row({c.experiment, std::to_string(c.percent), c.worst_by, significant(c.metric, 4),
-               std::to_string(c.index), c.verdict, ratio > 0 ? significant(ratio, 3) : "n/a"});
-  }
+      "\n## Every draw's residual against worst_case's local maxima\n\n"
+      "Every draw's delta lies in worst_case's box at its level. Where its estimate also keeps "
+      "worst_case's inertia constraint (λ_min ≥ α on the case-1 trajectory states), its sup_t "
+      "abs(f_i) over those states is compared with worst_case's largest abs(f_i) at that level, "
+      "a KKT-verified *local* maximum: a draw above it (exit status 1) shows that the local "
+      "maximum is not the global one. Per experiment, x and direction: the largest ratio over "
+      "the draws and the draw that reaches it.\n\n";
+  analysis::MarkdownTable w({"experiment", "x %", "direction", "draws (outside α)",
+                             "largest sup abs(f_i) / local max", "draw", "verdict"});
+  for (const ResidualCheck& c : checks)
+    w.add_row(
+        {c.experiment, std::to_string(c.percent), c.direction,
+         std::to_string(c.draws_checked) + " (" + std::to_string(c.outside_set) + ")",
+         c.bound > 0 && c.draws_checked > c.outside_set ? significant(c.largest_ratio, 3) : "n/a",
+         c.draws_checked > c.outside_set ? std::to_string(c.index) : "n/a", c.verdict});
   md += w.str();
   return md;
 }

@@ -1,8 +1,8 @@
 // The study's outputs from the complete per-draw set (one run, or merged shards):
 // monte_carlo.json (format puma560-monte-carlo/1: per experiment and x the run counts, the
-// divergence rate and the quantiles of every metric; the worst draws and their check against
-// worst_case's certified bounds), monte_carlo.md and one histogram figure (four panels, one a
-// metric) per experiment and x, histograms/<experiment>_x<percent>.svg. Every file depends on
+// divergence rate and the quantiles of every metric; every draw's residual against
+// worst_case's KKT-verified local maxima), monte_carlo.md and one histogram figure (four panels,
+// one a metric) per experiment and x, histograms/<experiment>_x<percent>.svg. Every file depends on
 // the draws and the settings only (no timing, no paths), so a merge writes the same bytes.
 #pragma once
 
@@ -46,9 +46,9 @@ std::vector<LevelSummary> summarise(const StudySettings& s, const std::vector<Dr
 std::string full_study_command();
 
 std::string study_json(const StudySettings& s, const std::vector<LevelSummary>& levels,
-                       const std::vector<DrawCheck>& checks, bool bounds_loaded);
+                       const std::vector<ResidualCheck>& checks, bool bounds_loaded);
 std::string study_markdown(const StudySettings& s, const std::vector<LevelSummary>& levels,
-                           const std::vector<DrawCheck>& checks);
+                           const std::vector<ResidualCheck>& checks);
 // The four-panel histogram of one level.
 std::string histogram_svg(const LevelSummary& level);
 // The file name of that figure, relative to the output folder.

@@ -8,9 +8,11 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "program_options.hpp"
+#include "puma560/io/data_file.hpp"
 #include "puma560/output/number_format.hpp"
 #include "puma560/output/printable.hpp"
 
@@ -40,12 +42,13 @@ bool read_double(const std::string& text, double& value) {
   return ec == std::errc() && end == text.data() + text.size() && std::isfinite(value);
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + printable(p.string()) + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::string draws_csv_hash(const std::string& csv) { return fmt::format("{:016x}", fnv1a64(csv)); }
+
+// A data file of at most 16 MiB (the --help footer's promise). InputError naming it otherwise.
+std::string read_limited(const std::string& path) {
+  io::DataFileText t = io::try_read_data_file(path, io::kMaxDataFileBytes, "shard file");
+  if (!t.error.empty()) throw InputError(t.error);
+  return std::move(t.text);
 }
 
 std::vector<std::string> split(const std::string& line, char sep) {
@@ -82,8 +85,23 @@ Draw parse_row(const std::string& line, const std::string& where) {
   return d;
 }
 
+// InputError naming a key of `j` that is not in `known`.
+void refuse_unknown_keys(const ordered_json& j, std::initializer_list<const char*> known,
+                         const std::string& where) {
+  for (const auto& [key, value] : j.items())
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; }))
+      throw InputError(where + ": unknown key '" + printable(key) + "'");
+}
+
 StudySettings settings_from(const ordered_json& j, const std::string& where) {
   try {
+    refuse_unknown_keys(j,
+                        {"format", "program", "seed", "samples", "percents", "end_time_s",
+                         "experiments", "shard", "draws", "draws_csv_fnv1a64"},
+                        where);
+    refuse_unknown_keys(j.at("shard"), {"index", "count", "assignment"}, where + ": key 'shard'");
+    for (const auto& e : j.at("experiments"))
+      refuse_unknown_keys(e, {"name", "fingerprint"}, where + ": key 'experiments'");
     if (j.at("format") != kManifestFormat)
       throw InputError(where + ": key 'format': expected \"" + kManifestFormat + "\"");
     StudySettings s;
@@ -148,7 +166,7 @@ std::uint64_t StudySettings::draws_in_shard() const noexcept {
   return per_level * percents.size() * experiments.size();
 }
 
-std::string manifest_json(const StudySettings& s) {
+std::string manifest_json(const StudySettings& s, const std::string& csv) {
   ordered_json experiments = ordered_json::array();
   for (const ExperimentFile& e : s.experiments)
     experiments.push_back({{"name", e.name}, {"fingerprint", e.fingerprint}});
@@ -164,7 +182,8 @@ std::string manifest_json(const StudySettings& s) {
        {{"index", s.shard.index},
         {"count", s.shard.count},
         {"assignment", "draw i of every (experiment, x) belongs to shard i mod count"}}},
-      {"draws", s.draws_in_shard()}};
+      {"draws", s.draws_in_shard()},
+      {"draws_csv_fnv1a64", draws_csv_hash(csv)}};
   return j.dump(2) + "\n";
 }
 
@@ -190,13 +209,24 @@ ShardContents read_shard(const std::filesystem::path& folder) {
     throw InputError("shard folder '" + printable(folder.string()) + "' has no shard.json");
   ordered_json j;
   try {
-    j = ordered_json::parse(slurp(folder / "shard.json"));
+    j = ordered_json::parse(read_limited(manifest));
   } catch (const nlohmann::json::exception& e) {
     throw InputError("'" + printable(manifest) + "': not JSON: " + e.what());
   }
   c.settings = settings_from(j, "'" + printable(manifest) + "'");
   const std::string csv_name = (folder / "draws.csv").string();
-  std::istringstream csv(slurp(folder / "draws.csv"));
+  const std::string csv_text = read_limited(csv_name);
+  try {
+    if (j.at("draws").get<std::uint64_t>() != c.settings.draws_in_shard())
+      throw InputError("'" + printable(manifest) + "': key 'draws': not the shard's draw count");
+    if (j.at("draws_csv_fnv1a64").get<std::string>() != draws_csv_hash(csv_text))
+      throw InputError("'" + printable(csv_name) +
+                       "': not the file the shard wrote (its FNV-1a 64 differs from "
+                       "shard.json's draws_csv_fnv1a64)");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("'" + printable(manifest) + "': " + e.what());
+  }
+  std::istringstream csv(csv_text);
   std::string line;
   if (!std::getline(csv, line) || line != kCsvHeader)
     throw InputError("'" + printable(csv_name) + "': line 1: not the draws.csv header");

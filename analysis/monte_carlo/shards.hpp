@@ -41,8 +41,9 @@ struct StudySettings {
   std::uint64_t draws_in_shard() const noexcept;
 };
 
-// shard.json text (2-space indented, keys in a fixed order).
-std::string manifest_json(const StudySettings& s);
+// shard.json text (2-space indented, keys in a fixed order), with the FNV-1a 64 of `draws_csv`
+// (the shard's draws.csv text) that merge checks.
+std::string manifest_json(const StudySettings& s, const std::string& draws_csv);
 // draws.csv text: header, then one row per draw in draw_before order.
 std::string draws_csv(const std::vector<Draw>& draws);
 
