@@ -307,6 +307,43 @@ TEST(ReportCommand, TheClaimsStepShowsTheReferenceAndStressVariantColumns) {
   EXPECT_NE(md.find("planar_dnl_case1_copy → holds"), std::string::npos);
 }
 
+// The monte_carlo step without the worst_case step before it (--only): it must not read an
+// earlier report's worst_case.json (here one whose bounds every draw exceeds) nor fail for the
+// lack of one; its check says "not checked". One 0.2 s reference run keeps it to a second.
+TEST(ReportCommand, MonteCarloAloneChecksAgainstNoEarlierReportsWorstCase) {
+  const TempDir dir;
+  const fs::path src = dir.path() / "src", out = dir.path() / "out";
+  fs::create_directories(src / "scenarios");
+  nlohmann::ordered_json s =
+      nlohmann::ordered_json::parse(slurp(fs::path(PUMA_SCENARIO_DIR) / "planar_dnl_case1.json"));
+  s["simulation"]["end_time_s"] = 0.2;
+  std::ofstream(src / "scenarios" / "planar_dnl_case1.json") << s.dump(2);
+  fs::create_directories(out / "worst_case");
+  nlohmann::json problems = nlohmann::json::array();
+  for (const char* direction : {"x_c", "z_c", "phi"})
+    for (const double x : {50.0, 100.0})
+      problems.push_back({{"task", "planar"},
+                          {"law", "dnl"},
+                          {"box_percent", x},
+                          {"state_set", "trajectory"},
+                          {"direction", direction},
+                          {"worst_residual", 1e-12},
+                          {"ipopt", {{"certified", true}}}});
+  std::ofstream(out / "worst_case" / "worst_case.json")
+      << nlohmann::json({{"format", "puma560-worst-case/1"},
+                         {"settings", {{"min_inertia_ratio", 0.1}, {"sample_period_s", 0.05}}},
+                         {"problems", problems}})
+             .dump();
+  const Outcome r = run_puma({"report", "--only", "monte_carlo", "--quiet", "--source",
+                              src.string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json study =
+      nlohmann::json::parse(slurp(out / "monte_carlo" / "monte_carlo.json"));
+  EXPECT_FALSE(study["cross_check"]["bounds_loaded"].get<bool>());
+  EXPECT_EQ(study["cross_check"]["violations"], 0);
+  EXPECT_EQ(study["cross_check"]["not_checked"], 2);  // one experiment at two levels
+}
+
 TEST(ReportCommand, AFailingCheckFailsTheReportAndIsShownAsFailed) {
   const TempDir dir;
   // A source tree whose golden dynamics set has one torque changed in its 10th digit.

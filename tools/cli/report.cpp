@@ -324,6 +324,7 @@ int run_report(const ReportOptions& given) {
     throw UsageError("--source: '" + printable(s.source_dir) + "' has no scenarios/ folder");
   std::vector<ReportStep> steps = report_steps(s);
   if (given.only) steps = selected_steps(steps, *given.only);
+  check_only_this_reports_inputs(steps);
 
   std::error_code ec;
   fs::create_directories(s.out_dir, ec);

@@ -1,5 +1,7 @@
 #include "report_steps.hpp"
 
+#include <algorithm>
+
 namespace puma::cli {
 
 namespace {
@@ -27,18 +29,32 @@ ReportStep monte_carlo_step(const ReportSettings& s) {
                        "--threads", threads, "--quiet"},
       .json = "monte_carlo.json",
       .markdown = {"monte_carlo.md"},
-      .figures = {"histograms/planar_dnl_case2_x100.svg", "histograms/sphere_dnl_case2_x100.svg",
-                  "histograms/planar_dnl_case1_x100.svg"},
-      .headlines = {
-          {.label = "runs", .pointer = "/runs"},
-          {.label = "diverged or failed", .pointer = "/runs_diverged_or_failed"},
-          {.label = "worst draws within the certified bounds",
-           .pointer = "/worst_draws_within_certified_bounds"},
-          {.label = "violations of a certified bound", .pointer = "/cross_check/violations"},
-          {.label = "the full study (standalone)", .pointer = "/full_study_command"}}};
+      .figures = q ? std::vector<std::string>{"histograms/planar_dnl_case1_x100.svg"}
+                   : std::vector<std::string>{"histograms/planar_dnl_case2_x100.svg",
+                                              "histograms/sphere_dnl_case2_x100.svg",
+                                              "histograms/planar_dnl_case1_x100.svg"},
+      .headlines = {{.label = "runs", .pointer = "/runs"},
+                    {.label = "diverged or failed", .pointer = "/runs_diverged_or_failed"},
+                    {.label = "residual checks within worst_case's local maxima",
+                     .pointer = "/residual_checks_within"},
+                    {.label = "above worst_case's KKT-verified local maximum",
+                     .pointer = "/cross_check/violations"},
+                    {.label = "the full study (standalone)", .pointer = "/full_study_command"}}};
 }
 
 }  // namespace
+
+void check_only_this_reports_inputs(std::vector<ReportStep>& steps) {
+  bool worst_case_before = false;
+  for (ReportStep& step : steps) {
+    if (step.name == "worst_case") worst_case_before = true;
+    if (step.name != "monte_carlo" || worst_case_before) continue;
+    auto it = std::find(step.args.begin(), step.args.end(), "--worst-case");
+    if (it == step.args.end() || it + 1 == step.args.end()) continue;
+    *it = "--no-worst-case";
+    step.args.erase(it + 1);
+  }
+}
 
 std::vector<ReportStep> report_steps(const ReportSettings& s) {
   const bool q = s.quick;

@@ -45,4 +45,9 @@ struct ReportSettings {
 
 std::vector<ReportStep> report_steps(const ReportSettings& s);
 
+// After --only: a step reads another step's output only when that step runs before it in this
+// report (else a file of an earlier report would be taken for this one's). Today: monte_carlo
+// without worst_case before it runs with --no-worst-case (its check says "not checked").
+void check_only_this_reports_inputs(std::vector<ReportStep>& steps);
+
 }  // namespace puma::cli
