@@ -216,12 +216,15 @@ std::string study_markdown(const StudySettings& s, const std::vector<LevelSummar
   std::string md = "# Monte Carlo robustness study\n\n";
   md += fmt::format(
       "{} random model errors per experiment and level x (each inertial parameter of the "
-      "controller's model scaled independently by 1 + delta, delta uniform within +-x %), seed "
+      "controller's model scaled independently by 1 + delta, delta uniform within +-x %: the "
+      "per-parameter box of SPEC.md's worst-case studies, not its uniform scaling by 1 + x/100), "
+      "seed "
       "{}{}. Cells: median [5 %, 95 %] (max) over the completed draws. The full study (N = 1000 "
       "per experiment and x: 20 000 runs of the ten experiments, 17 min on 2 cores at 100 ms a "
       "run, about 8 h at 3 s), from the source tree after "
-      "`build/bin/worst_case` (whose reports/worst_case/worst_case.json it checks the worst draws "
-      "against; `--worst-case FILE` names another), into reports/monte_carlo:\n\n```sh\n{}\n```"
+      "`build/bin/worst_case` (every draw's residual is checked against its "
+      "reports/worst_case/worst_case.json; `--worst-case FILE` names another), into "
+      "reports/monte_carlo:\n\n```sh\n{}\n```"
       "\n\nShards (`--shard K/N`, then `monte_carlo merge`): analysis/README.md.\n\n",
       s.samples, s.seed,
       s.end_time_s > 0 ? ", runs shortened to " + round_trip(s.end_time_s) + " s" : "",
