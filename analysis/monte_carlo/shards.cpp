@@ -106,8 +106,13 @@ StudySettings settings_from(const ordered_json& j, const std::string& where) {
       throw InputError(where + ": key 'format': expected \"" + kManifestFormat + "\"");
     StudySettings s;
     s.program = j.at("program").get<std::string>();
+    for (const char* key : {"seed", "samples"})
+      if (!j.at(key).is_number_unsigned())
+        throw InputError(where + ": key '" + key + "': not an unsigned integer");
     s.seed = j.at("seed").get<std::uint64_t>();
     s.samples = j.at("samples").get<std::uint64_t>();
+    if (s.samples < 1 || s.samples > 1'000'000)  // --samples' range
+      throw InputError(where + ": key 'samples': not in [1, 1000000]");
     s.percents = j.at("percents").get<std::vector<int>>();
     s.end_time_s = j.at("end_time_s").get<double>();
     for (const auto& e : j.at("experiments"))

@@ -381,9 +381,21 @@ TEST(MonteCarloProgram, MergeRefusesAnEditedDrawsCsvAndUnknownShardKeys) {
   write_text(csv, original);
   const std::filesystem::path manifest = d.path() / "shard0" / "shard.json";
   auto j = nlohmann::ordered_json::parse(slurp(manifest));
+  const auto original_manifest = j;
   j["extra"] = 1;
   write_text(manifest, j.dump(2));
   const auto u = merge();
   EXPECT_EQ(u.exit_code, 2);
   EXPECT_NE(u.err.find("unknown key 'extra'"), std::string::npos) << u.err;
+  // A seed that is not an integer, a sample count beyond --samples' range.
+  for (const auto& [key, value] :
+       {std::pair{"seed", nlohmann::ordered_json(1.5)},
+        std::pair{"samples", nlohmann::ordered_json(18446744073709551615ull)}}) {
+    j = original_manifest;
+    j[key] = value;
+    write_text(manifest, j.dump(2));
+    const auto b = merge();
+    EXPECT_EQ(b.exit_code, 2) << key;
+    EXPECT_NE(b.err.find(std::string("key '") + key + "'"), std::string::npos) << b.err;
+  }
 }
