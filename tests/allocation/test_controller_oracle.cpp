@@ -23,14 +23,14 @@ JointVector dnl_oracle(const Experiment& e, const ControllerInput& in) {
   const ControllerGains& g = e.scenario.controller.gains;
   const std::vector<int>& free = e.plant.free_joints;
   const ReferenceSample ref = e.reference->sample(in.t_s);
-  const TaskCoordinates c = task_coordinates(e.estimate.kinematics, free, e.reference->space(),
-                                             ref, in.q_rad, in.qd_rad_s, false);
+  const TaskCoordinates c = task_coordinates(e.estimate.kinematics, free, e.reference->space(), ref,
+                                             in.q_rad, in.qd_rad_s, false);
   const Eigen::MatrixXd P = c.P, J = c.J;
   const Eigen::VectorXd Kp = Eigen::Map<const Eigen::VectorXd>(g.Kp.data(), c.m);
   const Eigen::VectorXd Kv = Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), c.m);
   const Eigen::VectorXd e_c = P * Eigen::VectorXd(c.e_X), e_c_dot = P * Eigen::VectorXd(c.e_X_dot);
-  const Eigen::VectorXd u = P * Eigen::VectorXd(c.Xd_ddot) + Kv.cwiseProduct(e_c_dot) +
-                            Kp.cwiseProduct(e_c);  // (3.19)
+  const Eigen::VectorXd u =
+      P * Eigen::VectorXd(c.Xd_ddot) + Kv.cwiseProduct(e_c_dot) + Kp.cwiseProduct(e_c);  // (3.19)
   const Eigen::VectorXd rhs = u - P * Eigen::VectorXd(c.J_dot_qdot);
   std::vector<int> rows;
   for (int i = 0; i < c.m; ++i)
@@ -42,7 +42,7 @@ JointVector dnl_oracle(const Experiment& e, const ControllerInput& in) {
   qdd(free) = qdd_star;
   JointVector tau = inverse_dynamics(e.estimate, in.q_rad, in.qd_rad_s, qdd);
   tau(free) += Eigen::MatrixXd(c.J_0E).transpose() * in.measured_wrench_0E;  // + J^T F_e
-  if (ref.mode == ControlMode::contact) {  // (3.28) along z_c
+  if (ref.mode == ControlMode::contact) {                                    // (3.28) along z_c
     const Eigen::VectorXd Jn = (P.row(c.normal_row) * J).transpose();
     const Eigen::VectorXd qd = in.qd_rad_s(free);
     const double Fd = g.F_desired_N, F = in.measured_force_N;

@@ -10,8 +10,9 @@ using Args = std::vector<std::string>;
 
 // The Monte Carlo robustness study (it reads the worst_case step's bounds, so runs after it).
 ReportStep monte_carlo_step(const ReportSettings& s) {
-  // A small N per experiment and x (8; --quick: 2 draws of one shortened run) keeps the main
-  // job in its budget; the page prints the standalone command of the full study (N = 1000).
+  // A small N per experiment and x (2: 40 runs of 10 s, about a minute of the two cores at
+  // today's 1.4-3.4 s a run; --quick: 2 draws of one shortened run) keeps the main job near
+  // its budget; the page prints the standalone command of the full study (N = 1000).
   const bool q = s.quick;
   const std::string threads = std::to_string(s.threads);
   const std::string scenarios = s.source_dir + "/scenarios";
@@ -19,13 +20,13 @@ ReportStep monte_carlo_step(const ReportSettings& s) {
   return {
       .name = "monte_carlo",
       .title = q ? "Monte Carlo robustness study (quick: N = 2, one shortened run)"
-                 : "Monte Carlo robustness study (N = 8 per experiment and model error here)",
+                 : "Monte Carlo robustness study (N = 2 per experiment and model error here)",
       .kind = StepKind::check,
       .program = "monte_carlo",
       .args = q ? Args{"--samples", "2", "--experiments", "planar_dnl_case1", "--end-time", "5",
                        "--scenarios", scenarios, "--worst-case", worst_case_json, "--threads",
                        threads, "--quiet"}
-                : Args{"--samples", "8", "--scenarios", scenarios, "--worst-case", worst_case_json,
+                : Args{"--samples", "2", "--scenarios", scenarios, "--worst-case", worst_case_json,
                        "--threads", threads, "--quiet"},
       .json = "monte_carlo.json",
       .markdown = {"monte_carlo.md"},
