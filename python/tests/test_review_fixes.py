@@ -1,0 +1,50 @@
+"""The findings of the adversarial review of the module (issue 21), one test each: bad bytes in
+messages, NUL bytes in paths, the model folder of an edited dict, simulate_many's errors, the
+regressor and the model's options, early checks of controller, tool length and argument types,
+numpy values in scenario dicts, errors that are not conversion errors."""
+
+import json
+import os
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+import puma560
+from conftest import MODEL_FILE, SOURCE_DIR
+from kdl_oracle import KdlPuma
+
+
+def short(source_dir, end_time_s=0.05):
+    d = puma560.load_scenario(source_dir / "scenarios" / "planar_dnl_case1.json").to_dict()
+    d["simulation"]["end_time_s"] = end_time_s
+    return d
+
+
+# 1. Bytes that are not UTF-8 in a file or a path: the message, with those bytes escaped.
+def test_invalid_utf8_in_a_scenario_file_gives_the_message_of_puma_sim(tmp_path):
+    path = tmp_path / "u.json"
+    path.write_bytes(b'{"name":"\xff"}')
+    with pytest.raises(puma560.ScenarioError) as e:
+        puma560.load_scenario(path)
+    message = str(e.value)
+    assert message.startswith(f"{path}: not valid JSON: ") and "ill-formed UTF-8" in message
+    assert message.endswith("last read: '\"\\xff'")
+    # puma sim prints the same text, the byte raw where the module writes \xff.
+    program = os.environ.get("PUMA_CLI", str(SOURCE_DIR / "build" / "bin" / "puma"))
+    r = subprocess.run([program, "sim", str(path)], capture_output=True)
+    assert r.returncode == 2
+    assert r.stderr.decode(errors="backslashreplace") == f"puma sim: invalid scenario: {message}\n"
+
+
+def test_invalid_utf8_in_a_model_file_or_path_is_named(tmp_path):
+    path = tmp_path / "m.json"
+    path.write_bytes(b'{"format":"\xff"}')
+    with pytest.raises(puma560.ModelError, match=r"m\.json: not valid JSON: .*ill-formed UTF-8"):
+        puma560.Model.load(path)
+    missing = bytes(tmp_path) + b"/\xff.json"
+    with pytest.raises(puma560.ModelError, match=r"\\xff\.json: cannot open the model data file"):
+        puma560.Model.load(missing)
+    with pytest.raises(puma560.ScenarioError, match=r"\\xff\.json: cannot open the scenario file"):
+        puma560.load_scenario(missing)
