@@ -48,18 +48,17 @@ DoubleArray as_double_array(const py::handle& obj, const std::string& what) {
           what + " must be an array of real numbers, got dtype " +
           py::str(py::reinterpret_borrow<py::array>(obj).dtype()).cast<std::string>());
   }
-  DoubleArray a;
   try {
-    a = DoubleArray::ensure(obj);
-  } catch (const py::error_already_set&) {
-    a = DoubleArray();
-  }
-  if (!a) {
-    PyErr_Clear();
+    // The converting constructor keeps numpy's error (DoubleArray::ensure would clear it).
+    return DoubleArray(py::reinterpret_borrow<py::object>(obj));
+  } catch (py::error_already_set& e) {
+    // Only "these are not real numbers" (a ragged list, a string entry) becomes this TypeError;
+    // MemoryError, KeyboardInterrupt or an error raised by the object's __array__ propagate
+    // unchanged.
+    if (!e.matches(PyExc_TypeError) && !e.matches(PyExc_ValueError)) throw;
     throw py::type_error(what + " must be an array of real numbers (float64), and " +
                          py::repr(obj).cast<std::string>().substr(0, 80) + " cannot be converted");
   }
-  return a;
 }
 
 Stack as_stack(const py::handle& obj, const std::string& what, py::ssize_t rows, py::ssize_t cols) {

@@ -48,3 +48,17 @@ def test_invalid_utf8_in_a_model_file_or_path_is_named(tmp_path):
         puma560.Model.load(missing)
     with pytest.raises(puma560.ScenarioError, match=r"\\xff\.json: cannot open the scenario file"):
         puma560.load_scenario(missing)
+
+
+# 10. Only conversion errors are "not an array of real numbers".
+def test_errors_other_than_conversion_pass_unchanged(model):
+    class Boom:
+        def __array__(self, *args, **kwargs):
+            raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        model.fk(Boom())
+    with pytest.raises(MemoryError):
+        model.fk(np.broadcast_to(np.zeros(6), (10**10, 6)))  # a float64 copy of 447 GiB
+    with pytest.raises(TypeError, match="cannot be converted"):
+        model.fk([[0] * 6, [0] * 5])
