@@ -67,11 +67,11 @@ class Model:
     @staticmethod
     def default() -> Model: ...
     @staticmethod
-    def load(path: Union[str, "os.PathLike[str]"]) -> Model: ...
+    def load(path: Union[str, bytes, "os.PathLike[str]"]) -> Model: ...  # ValueError: NUL byte
     def with_options(
         self,
         *,
-        tool_length_m: Optional[float] = None,
+        tool_length_m: Optional[float] = None,  # finite, in [-5, 5] m (as puma --tool)
         motor_inertia: Optional[bool] = None,
         friction: Optional[bool] = None,
     ) -> Model: ...
@@ -124,6 +124,8 @@ class Model:
     def forward_dynamics(
         self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, wrench: Optional[ArrayLike] = None
     ) -> FloatArray: ...
+    # Y @ parameters() == inverse_dynamics for the model's motor_inertia (off: Ia = 0 and the Ia
+    # columns zero); a model with friction on raises ValueError (friction is not in chi).
     def regressor(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> FloatArray: ...
     def parameters(self) -> FloatArray: ...  # (66,)
 

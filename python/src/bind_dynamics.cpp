@@ -77,15 +77,41 @@ DoubleArray coriolis_py(const ModelHandle& h, const py::object& q_obj, const py:
   });
 }
 
+// Friction (1.80) is not linear in the 66 inertial parameters: with it on, Y chi could not be
+// the model's inverse dynamics, so the regressor is refused rather than silently partial.
+void require_no_friction(const ModelHandle& h, const char* what) {
+  if (h.dynamics.options.include_friction)
+    throw py::value_error(std::string(what) +
+                          ": the model's friction is on, and friction is not among the 66 "
+                          "inertial parameters: use model.with_options(friction=False)");
+}
+
+// Parameter k is link k / 11's reflected rotor inertia Ia (the last of each link's 11).
+bool is_rotor_inertia(int k) { return k % kParametersPerLink == kParametersPerLink - 1; }
+
 DoubleArray regressor_py(const ModelHandle& h, const py::object& q_obj, const py::object& qd_obj,
                          const py::object& qdd_obj) {
+  require_no_friction(h, "regressor");
   const Stack q = joint_stack(q_obj, "q"), qd = joint_stack(qd_obj, "qd"),
               qdd = joint_stack(qdd_obj, "qdd");
   const Stack& n = common_batch({{&q, "q"}, {&qd, "qd"}, {&qdd, "qdd"}});
+  const bool rotor = h.dynamics.options.include_rotor_inertia;
   return evaluate(n, kDof, kParameterCount, "regressor", [&](py::ssize_t i) {
-    return regressor(h.dynamics, joint_vector_at(q, i), joint_vector_at(qd, i),
-                     joint_vector_at(qdd, i));
+    Regressor Y = regressor(h.dynamics, joint_vector_at(q, i), joint_vector_at(qd, i),
+                            joint_vector_at(qdd, i));
+    if (!rotor)  // the model has no rotor inertia: the Ia do not enter its dynamics
+      for (int k = 0; k < kParameterCount; ++k)
+        if (is_rotor_inertia(k)) Y.col(k).setZero();
+    return Y;
   });
+}
+
+py::array_t<double> parameters_py(const ModelHandle& h) {
+  ParameterVector chi = parameter_vector(h.dynamics);
+  if (!h.dynamics.options.include_rotor_inertia)
+    for (int k = 0; k < kParameterCount; ++k)
+      if (is_rotor_inertia(k)) chi[k] = 0;
+  return py::array_t<double>(kParameterCount, chi.data());
 }
 
 constexpr const char* kBatchNote =
@@ -127,17 +153,15 @@ void bind_dynamics(py::module_& m, py::class_<ModelHandle>& model) {
                "in inverse_dynamics.")
                .c_str())
       .def("regressor", &regressor_py, py::arg("q"), py::arg("qd"), py::arg("qdd"),
-           doc("Y(q, qd, qdd), 6x66: inverse_dynamics without friction = Y @ parameters() (rotor "
-               "inertia included). Parameter k is named parameter_names()[k].")
+           doc("Y(q, qd, qdd), 6x66: inverse_dynamics = Y @ parameters(), for the model's "
+               "motor_inertia either way (off: the Ia columns are zero). Friction is not linear "
+               "in these parameters: a model with friction on raises ValueError (use "
+               "with_options(friction=False)). Parameter k is named parameter_names()[k].")
                .c_str())
-      .def(
-          "parameters",
-          [](const ModelHandle& h) {
-            const ParameterVector chi = parameter_vector(h.dynamics);
-            return py::array_t<double>(kParameterCount, chi.data());
-          },
-          "chi (66,): per link (m [kg], hx, hy, hz [kg m], Ixx, Ixy, Ixz, Iyy, Iyz, Izz [kg m^2] "
-          "about the link-frame origin, Ia = Jm G^2 [kg m^2]).");
+      .def("parameters", &parameters_py,
+           "chi (66,): per link (m [kg], hx, hy, hz [kg m], Ixx, Ixy, Ixz, Iyy, Iyz, Izz [kg m^2] "
+           "about the link-frame origin, Ia = Jm G^2 [kg m^2]; Ia = 0 when the model's "
+           "motor_inertia is off).");
   m.def(
       "parameter_names",
       [] {

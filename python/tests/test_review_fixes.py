@@ -50,6 +50,30 @@ def test_invalid_utf8_in_a_model_file_or_path_is_named(tmp_path):
         puma560.load_scenario(missing)
 
 
+# 5. Y @ parameters() is the model's inverse dynamics, for its motor_inertia either way.
+@pytest.mark.parametrize("motor_inertia", [True, False])
+def test_regressor_follows_the_motor_inertia_option(model, rng, motor_inertia):
+    m = model.with_options(tool_length_m=0.1, friction=False, motor_inertia=motor_inertia)
+    kdl = KdlPuma(MODEL_FILE, 0.1, rotor_inertia=motor_inertia)
+    q = rng.uniform(-2, 2, (5, 6))
+    qd, qdd = rng.uniform(-2, 2, (5, 6)), rng.uniform(-5, 5, (5, 6))
+    Y, chi = m.regressor(q, qd, qdd), m.parameters()
+    ia = chi[10::11]
+    assert np.all(ia > 0) if motor_inertia else np.all(ia == 0)
+    for i in range(5):
+        np.testing.assert_allclose(Y[i] @ chi, kdl.inverse_dynamics(q[i], qd[i], qdd[i]),
+                                   rtol=0, atol=1e-10)
+        np.testing.assert_allclose(Y[i] @ chi, m.inverse_dynamics(q[i], qd[i], qdd[i]),
+                                   rtol=0, atol=1e-10)
+
+
+@pytest.mark.parametrize("motor_inertia", [True, False])
+def test_regressor_refuses_a_model_with_friction(model, motor_inertia):
+    m = model.with_options(friction=True, motor_inertia=motor_inertia)
+    with pytest.raises(ValueError, match=r"regressor: the model's friction is on.*friction=False"):
+        m.regressor([0.1] * 6, [1.0] * 6, [0.0] * 6)
+
+
 # 10. Only conversion errors are "not an array of real numbers".
 def test_errors_other_than_conversion_pass_unchanged(model):
     class Boom:
