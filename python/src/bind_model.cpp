@@ -1,4 +1,5 @@
 // puma560.Model: construction, the data it carries, forward kinematics and the Jacobian.
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -33,12 +34,31 @@ ModelHandle with_options(const ModelHandle& h, std::optional<double> tool_length
                          std::optional<bool> motor_inertia, std::optional<bool> friction) {
   ModelHandle out = h;
   if (tool_length_m) {
+    // The range of `puma --tool` and of the model file's tool_length_m.
+    constexpr double kMaxToolLength_m = 5.0;
+    if (!std::isfinite(*tool_length_m))
+      throw py::value_error(
+          "tool_length_m: " + py::repr(py::float_(*tool_length_m)).cast<std::string>() +
+          " is not a finite number");
+    if (std::abs(*tool_length_m) > kMaxToolLength_m)
+      throw py::value_error("tool_length_m: expected a length in [-5, 5] m, got " +
+                            py::repr(py::float_(*tool_length_m)).cast<std::string>());
     out.kinematics = kinematic_parameters(h.data, *tool_length_m);  // ValueError when not finite
     out.dynamics.kinematics = out.kinematics;
   }
   if (motor_inertia) out.dynamics.options.include_rotor_inertia = *motor_inertia;
   if (friction) out.dynamics.options.include_friction = *friction;
   return out;
+}
+
+// A path argument (str, bytes or os.PathLike) as the file system's path; ValueError for an
+// embedded NUL byte, which the C library would silently cut the name at.
+std::filesystem::path path_argument(const py::object& path, const char* what) {
+  const py::str text = py::module_::import("os").attr("fsdecode")(path);  // TypeError if not a path
+  if (text.attr("__contains__")(py::str("\0", 1)).cast<bool>())
+    throw py::value_error(std::string(what) + ": embedded null byte in " +
+                          py::repr(text).cast<std::string>());
+  return text.cast<std::filesystem::path>();
 }
 
 py::array_t<double> joint_array(const JointVector& v) {
@@ -105,15 +125,16 @@ void bind_model(py::module_& m, py::class_<ModelHandle>& model) {
           "inertial parameters), tool length l6 = 0 m.")
       .def_static(
           "load",
-          [](const std::filesystem::path& path) {
-            return ModelHandle(load_model_file(path.string()));
+          [](const py::object& path) {
+            return ModelHandle(load_model_file(path_argument(path, "path").string()));
           },
           py::arg("path"),
           "Reads and validates a model data file (format puma560-model/1). Raises ModelError "
           "naming the file, the key and the expected range, as `puma --model` does.")
-      .def("with_options", &with_options, py::kw_only(), py::arg("tool_length_m") = py::none(),
-           py::arg("motor_inertia") = py::none(), py::arg("friction") = py::none(),
-           R"(A copy with the tool length l6 [m] (as `puma --tool`), the reflected rotor inertias
+      .def(
+          "with_options", &with_options, py::kw_only(), py::arg("tool_length_m") = py::none(),
+          py::arg("motor_inertia") = py::none(), py::arg("friction") = py::none(),
+          R"(A copy with the tool length l6 [m] (as `puma --tool`: finite, in [-5, 5] m), the reflected rotor inertias
 Jm G^2 in A(q) and the inverse dynamics (motor_inertia; `puma dyn --no-motor-inertia` is
 False) or the joint friction (1.80) in the inverse dynamics (friction; `--no-friction` is
 False) changed; None keeps the current setting.)")

@@ -74,6 +74,19 @@ def test_regressor_refuses_a_model_with_friction(model, motor_inertia):
         m.regressor([0.1] * 6, [1.0] * 6, [0.0] * 6)
 
 
+# 7. The tool length has the range of `puma --tool`.
+def test_tool_length_has_the_range_of_puma_tool(model, puma_cli):
+    for bad, message in [(5.5, r"expected a length in \[-5, 5\] m, got 5.5"),
+                         (-100.0, r"got -100.0"), (1e300, r"got 1e\+300"),
+                         (float("nan"), "nan is not a finite number"),
+                         (float("inf"), "inf is not a finite number")]:
+        with pytest.raises(ValueError, match=r"^tool_length_m: .*" + message):
+            model.with_options(tool_length_m=bad)
+    assert "[-5, 5] m" in puma_cli("fk", "--q", "0,0,0,0,0,0", "--tool", "5.5", check=False).stderr
+    for ok in (-5.0, 5.0, 0.25):
+        assert model.with_options(tool_length_m=ok).tool_length_m == ok
+
+
 # 10. Only conversion errors are "not an array of real numbers".
 def test_errors_other_than_conversion_pass_unchanged(model):
     class Boom:
