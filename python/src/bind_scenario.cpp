@@ -3,7 +3,9 @@
 // prints (file, key, range); simulate() runs the experiment layer `puma sim` runs
 // (lib/puma560/experiment) and gives its summary.json text and its trace.csv columns.
 #include <algorithm>
+#include <exception>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,6 +40,13 @@ TaskKind task_from(const std::string& name) {
   throw py::value_error("task must be 'planar' or 'sphere', got '" + name + "'");
 }
 
+// The controllers the experiment layer builds (experiment.cpp), checked when the scenario is
+// made rather than only when it is simulated.
+const std::string& controller_from(const std::string& name) {
+  if (name == "dnl_pid" || name == "passive_pid") return name;
+  throw py::value_error("controller must be 'dnl_pid' or 'passive_pid', got '" + name + "'");
+}
+
 // One run: summary.json's text and the trace, column k of trace.csv in row k.
 struct Run {
   std::string summary_json;
@@ -45,8 +54,7 @@ struct Run {
   std::size_t samples = 0;
 };
 
-Run run(const ScenarioHandle& s) {
-  const Experiment e = make_experiment(s.scenario, s.base_dir);
+Run run(const Experiment& e) {
   const ExperimentResult r = run_experiment(e);
   Run out{.summary_json = summary_json(e, r), .trace = {}, .samples = r.rows.size()};
   out.trace.resize(kTraceColumnCount * out.samples);
@@ -56,6 +64,8 @@ Run run(const ScenarioHandle& s) {
   }
   return out;
 }
+
+Run run(const ScenarioHandle& s) { return run(make_experiment(s.scenario, s.base_dir)); }
 
 py::tuple to_python(const Run& r) {
   const auto n = static_cast<py::ssize_t>(r.samples);
@@ -72,16 +82,56 @@ py::tuple simulate(const ScenarioHandle& s) {
   return to_python(r);
 }
 
-std::vector<py::tuple> simulate_many(const std::vector<ScenarioHandle>& scenarios, int threads) {
-  if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
-  std::vector<Run> runs(scenarios.size());
+// The message of item i's error, prefixed with its index and name: in a sweep of scenarios
+// built from dicts (all of origin "<dict>"), the library's message alone would not say which
+// one cannot run. Other exceptions (std::bad_alloc, ...) pass unchanged.
+[[noreturn]] void rethrow_naming(std::size_t i, const ScenarioHandle& s,
+                                 const std::exception_ptr& error) {
+  const std::string where = "scenarios[" + std::to_string(i) + "] ('" + s.scenario.name + "'): ";
+  try {
+    std::rethrow_exception(error);
+  } catch (const ModelError& e) {
+    throw ModelError(where + e.what());
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(where + e.what());
+  }
+}
+
+// f(i) for every item on `threads` threads; then the error of the smallest index that failed,
+// if any, is raised with its index and name.
+template <typename F>
+void for_each_naming_errors(const std::vector<ScenarioHandle>& scenarios, int threads, F&& f) {
+  std::vector<std::exception_ptr> errors(scenarios.size());
   {
     py::gil_scoped_release release;
-    const int n =
-        threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     analysis::parallel_for(
-        scenarios.size(), n, [&](std::size_t i) { runs[i] = run(scenarios[i]); }, 1);
+        scenarios.size(), threads,
+        [&](std::size_t i) {
+          try {
+            f(i);
+          } catch (...) {
+            errors[i] = std::current_exception();
+          }
+        },
+        1);
   }
+  for (std::size_t i = 0; i < errors.size(); ++i)
+    if (errors[i]) rethrow_naming(i, scenarios[i], errors[i]);
+}
+
+// Every scenario is first made into its experiment (model file, controller, reachability: the
+// checks `puma sim` makes before it runs), so that a sweep with one bad item fails before any
+// simulation time is spent; then all run (see __init__.py's simulate_many).
+std::vector<py::tuple> simulate_many(const std::vector<ScenarioHandle>& scenarios, int threads) {
+  if (threads < 0) throw py::value_error("threads must be >= 0 (0: one per core)");
+  const int n =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::optional<Experiment>> experiments(scenarios.size());
+  for_each_naming_errors(scenarios, n, [&](std::size_t i) {
+    experiments[i].emplace(make_experiment(scenarios[i].scenario, scenarios[i].base_dir));
+  });
+  std::vector<Run> runs(scenarios.size());
+  for_each_naming_errors(scenarios, n, [&](std::size_t i) { runs[i] = run(*experiments[i]); });
   std::vector<py::tuple> out;
   for (const Run& r : runs) out.push_back(to_python(r));
   return out;
@@ -106,8 +156,9 @@ void bind_scenario(py::module_& m) {
       .def_static(
           "default",
           [](const std::string& task, const std::string& controller) {
-            return ScenarioHandle{.scenario = default_scenario(task_from(task), controller),
-                                  .base_dir = ""};
+            return ScenarioHandle{
+                .scenario = default_scenario(task_from(task), controller_from(controller)),
+                .base_dir = ""};
           },
           py::arg("task"), py::arg("controller"))
       .def("to_json", [](const ScenarioHandle& s) { return scenario_to_json(s.scenario); })

@@ -50,6 +50,18 @@ def test_invalid_utf8_in_a_model_file_or_path_is_named(tmp_path):
         puma560.load_scenario(missing)
 
 
+# 4. simulate_many names the scenario that cannot run.
+def test_simulate_many_names_the_index_and_name_of_a_scenario_that_cannot_run(source_dir):
+    d = short(source_dir)
+    good = puma560.Scenario.from_dict(d)
+    d["task"]["centre_x_m"] = 5.0
+    d["name"] = "far_away"
+    bad = puma560.Scenario.from_dict(d)
+    with pytest.raises(puma560.ScenarioError,
+                       match=r"^scenarios\[1\] \('far_away'\): <dict>: .*not reachable"):
+        puma560.simulate_many([good, bad, good], threads=2)
+
+
 # 5. Y @ parameters() is the model's inverse dynamics, for its motor_inertia either way.
 @pytest.mark.parametrize("motor_inertia", [True, False])
 def test_regressor_follows_the_motor_inertia_option(model, rng, motor_inertia):
@@ -72,6 +84,13 @@ def test_regressor_refuses_a_model_with_friction(model, motor_inertia):
     m = model.with_options(friction=True, motor_inertia=motor_inertia)
     with pytest.raises(ValueError, match=r"regressor: the model's friction is on.*friction=False"):
         m.regressor([0.1] * 6, [1.0] * 6, [0.0] * 6)
+
+
+# 6. An unknown controller is refused when the scenario is made, like an unknown task.
+def test_default_scenario_refuses_an_unknown_controller():
+    with pytest.raises(ValueError, match="controller must be 'dnl_pid' or 'passive_pid', got 'foo'"):
+        puma560.Scenario.default("planar", "foo")
+    assert puma560.Scenario.default("sphere", "passive_pid").name == "sphere_passive_pid_default"
 
 
 # 7. The tool length has the range of `puma --tool`.
