@@ -56,28 +56,49 @@ class Scenario:
     (the origin, the key path such as controller.gains.Kp[2], the expected range).
     """
 
-    __slots__ = ("_handle",)
+    __slots__ = ("_handle", "_model_dir")
 
-    def __init__(self, handle: "_puma560._Scenario") -> None:
+    def __init__(self, handle: "_puma560._Scenario", model_dir: str = "") -> None:
+        if not isinstance(handle, _puma560._Scenario):
+            raise TypeError(
+                "Scenario() is built by load_scenario(path), Scenario.from_dict(d) or "
+                f"Scenario.default(), got {type(handle).__name__}"
+            )
         self._handle = handle
+        # The absolute folder a relative "model" path is taken from ("" when there is none):
+        # to_dict() writes the model path resolved against it.
+        self._model_dir = model_dir
 
     @staticmethod
     def load(path: "os.PathLike[str] | str") -> "Scenario":
         """Reads and validates a scenario file; a relative model path in it is taken relative to
-        the file's folder, as `puma sim` does."""
-        return Scenario(_puma560._Scenario.load(os.fspath(path)))
+        the file's folder, as `puma sim` does. ValueError for a path with a NUL byte."""
+        p = os.fspath(path)
+        if (b"\0" if isinstance(p, bytes) else "\0") in p:
+            raise ValueError(f"path: embedded null byte in {p!r}")
+        handle = _puma560._Scenario.load(p)
+        return Scenario(handle, os.fsdecode(os.path.dirname(os.path.abspath(p))))
 
     @staticmethod
-    def from_dict(d: Mapping[str, Any], origin: str = "<dict>", base_dir: str = "") -> "Scenario":
+    def from_dict(
+        d: Mapping[str, Any], origin: str = "<dict>", base_dir: "os.PathLike[str] | str" = ""
+    ) -> "Scenario":
         """A scenario from a dict of the file's schema (every key required, as in a file).
-        `origin` names it in error messages; a relative model path is taken from `base_dir`."""
+        `origin` names it in error messages. A relative "model" path is taken from `base_dir`
+        ("" : the current directory when simulated); a dict from to_dict() already holds the
+        model path made absolute, so ``Scenario.from_dict(s.to_dict())`` uses the same model
+        file as `s`. numpy scalars and arrays are taken as the numbers and lists they hold; NaN
+        or an infinity raises ScenarioError naming the key."""
+        _reject_non_finite(d, origin, "")
         try:
-            text = json.dumps(d, allow_nan=False)
-        except ValueError as e:  # NaN or infinity: JSON has no such numbers
+            text = json.dumps(d, allow_nan=False, default=_json_value)
+        except ValueError as e:  # NaN or infinity inside a numpy array
             raise ScenarioError(f"{origin}: not valid JSON: {e}") from None
         except TypeError as e:
             raise TypeError(f"{origin}: a scenario dict holds only JSON values: {e}") from None
-        return Scenario(_puma560._Scenario.from_json(text, origin, base_dir))
+        base = os.fsdecode(os.fspath(base_dir))
+        handle = _puma560._Scenario.from_json(text, origin, base)
+        return Scenario(handle, os.path.abspath(base) if base else "")
 
     @staticmethod
     def default(task: str = "planar", controller: str = "dnl_pid") -> "Scenario":
@@ -90,8 +111,15 @@ class Scenario:
         return self._handle.to_json()
 
     def to_dict(self) -> Dict[str, Any]:
-        """The scenario as a dict of the file's schema (a new dict: edit it freely)."""
-        return json.loads(self.to_json())
+        """The scenario as a dict of the file's schema (a new dict: edit it freely). A relative
+        "model" path is written resolved against the scenario file's folder (an absolute path),
+        so that from_dict() of the dict reads the same model file from any current directory;
+        to_json() keeps the path as the file has it."""
+        d = json.loads(self.to_json())
+        model = d.get("model")
+        if isinstance(model, str) and self._model_dir and not os.path.isabs(model):
+            d["model"] = os.path.join(self._model_dir, model)
+        return d
 
     @property
     def name(self) -> str:
@@ -109,6 +137,36 @@ class Scenario:
 def load_scenario(path: "os.PathLike[str] | str") -> Scenario:
     """Scenario.load(path)."""
     return Scenario.load(path)
+
+
+def _json_value(x: Any) -> Any:
+    """json.dumps' fallback: numpy scalars and arrays as the Python numbers and lists they hold
+    (sweeps build gains with np.arange / np.linspace)."""
+    if isinstance(x, (np.generic, np.ndarray)):
+        return x.tolist()
+    raise TypeError(f"Object of type {type(x).__name__} is not JSON serializable")
+
+
+def _reject_non_finite(x: Any, origin: str, key: str) -> None:
+    """ScenarioError naming the key path (controller.gains.Kp[2]) of a NaN or an infinity:
+    JSON has no such numbers, so the file loader could never see them."""
+    if isinstance(x, Mapping):
+        for k, v in x.items():
+            _reject_non_finite(v, origin, f"{key}.{k}" if key else str(k))
+    elif isinstance(x, (list, tuple)) or (isinstance(x, np.ndarray) and x.ndim > 0):
+        for i, v in enumerate(x):
+            _reject_non_finite(v, origin, f"{key}[{i}]")
+    elif isinstance(x, (float, np.floating)) and not np.isfinite(x):
+        raise ScenarioError(f"{origin}: key '{key}': {x!r} is not a finite number")
+
+
+def _handle_of(scenario: Any, what: str) -> "_puma560._Scenario":
+    if not isinstance(scenario, Scenario):
+        raise TypeError(
+            f"{what} takes a Scenario (load_scenario(path), Scenario.from_dict(d) or "
+            f"Scenario.default()), got {type(scenario).__name__}"
+        )
+    return scenario._handle
 
 
 class SimulationResult:
@@ -135,14 +193,20 @@ def simulate(scenario: Scenario) -> SimulationResult:
     """Runs the closed-loop simulation of a scenario, as `puma sim` does (the same numbers, to
     the last bit), in C++ with the GIL released. A run that diverges is a result (its status),
     not an exception; a scenario that cannot run (unreachable task, bad model file) raises
-    ScenarioError or ModelError."""
-    return SimulationResult(*_puma560._simulate(scenario._handle))
+    ScenarioError or ModelError. TypeError for anything but a Scenario."""
+    return SimulationResult(*_puma560._simulate(_handle_of(scenario, "simulate()")))
 
 
 def simulate_many(scenarios: Iterable[Scenario], threads: int = 0) -> List[SimulationResult]:
     """simulate() of each scenario, on `threads` C++ threads (0: one per core), the GIL released;
-    results in the order given, the same for any thread count."""
-    handles = [s._handle for s in scenarios]
+    results in the order given, the same for any thread count.
+
+    Every scenario is checked before any runs (the model file, the controller, the task's
+    reachability: what `puma sim` checks before it simulates). When one cannot run, none is
+    simulated and the error of the first such scenario is raised (ScenarioError or ModelError)
+    with its index and name, e.g. "scenarios[1] ('far_away'): <dict>: the task is not reachable
+    ...". A run that diverges is a result (its status), as in simulate()."""
+    handles = [_handle_of(s, f"simulate_many(): scenarios[{i}]") for i, s in enumerate(scenarios)]
     return [SimulationResult(*r) for r in _puma560._simulate_many(handles, threads)]
 
 

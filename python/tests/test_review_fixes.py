@@ -50,6 +50,44 @@ def test_invalid_utf8_in_a_model_file_or_path_is_named(tmp_path):
         puma560.load_scenario(missing)
 
 
+# 2. A NUL byte would cut the name: another file would be read.
+def test_a_nul_byte_in_a_path_is_refused(source_dir):
+    real = str(source_dir / "scenarios" / "planar_dnl_case1.json")
+    for load in (puma560.load_scenario, puma560.Model.load):
+        with pytest.raises(ValueError, match="path: embedded null byte"):
+            load(real + "\0.txt")
+        with pytest.raises(ValueError, match="path: embedded null byte"):
+            load(real.encode() + b"\0.txt")
+
+
+# 3. to_dict() -> from_dict() keeps the model file the scenario names.
+def test_a_dict_of_a_scenario_keeps_its_relative_model_file(source_dir, tmp_path, monkeypatch):
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    model = json.loads(MODEL_FILE.read_text())
+    model["gravity_m_s2"] = 9.0  # a model distinguishable from the embedded one
+    (sub / "mymodel.json").write_text(json.dumps(model))
+    d = short(source_dir)
+    d["model"] = "mymodel.json"
+    (sub / "s.json").write_text(json.dumps(d))
+    other = tmp_path / "elsewhere"
+    other.mkdir()
+    monkeypatch.chdir(other)  # a relative path would now be looked for here
+    s = puma560.load_scenario(sub / "s.json")
+    assert json.loads(s.to_json())["model"] == "mymodel.json"  # the file's text is kept
+    d2 = s.to_dict()
+    assert d2["model"] == str(sub / "mymodel.json")
+    again = puma560.simulate(puma560.Scenario.from_dict(d2))
+    first = puma560.simulate(s)
+    assert again.status == "completed"
+    assert again.summary == first.summary
+    # base_dir= takes a relative model path of a hand-written dict from that folder.
+    from_base = puma560.simulate(puma560.Scenario.from_dict(d, base_dir=sub))
+    assert from_base.summary == first.summary
+    with pytest.raises(puma560.ModelError, match="key 'model': mymodel.json: cannot open"):
+        puma560.simulate(puma560.Scenario.from_dict(d))
+
+
 # 4. simulate_many names the scenario that cannot run.
 def test_simulate_many_names_the_index_and_name_of_a_scenario_that_cannot_run(source_dir):
     d = short(source_dir)
@@ -104,6 +142,39 @@ def test_tool_length_has_the_range_of_puma_tool(model, puma_cli):
     assert "[-5, 5] m" in puma_cli("fk", "--q", "0,0,0,0,0,0", "--tool", "5.5", check=False).stderr
     for ok in (-5.0, 5.0, 0.25):
         assert model.with_options(tool_length_m=ok).tool_length_m == ok
+
+
+# 8. simulate() of something that is not a Scenario.
+@pytest.mark.parametrize("arg", ["scenarios/planar_dnl_case1.json", {"name": "x"}, None])
+def test_simulate_takes_a_scenario_only(arg):
+    with pytest.raises(TypeError, match=r"simulate\(\) takes a Scenario .*got "):
+        puma560.simulate(arg)
+    with pytest.raises(TypeError, match=r"simulate_many\(\): scenarios\[1\] takes a Scenario"):
+        puma560.simulate_many([puma560.Scenario.default(), arg])
+    with pytest.raises(TypeError, match="Scenario.from_dict"):
+        puma560.Scenario(arg)
+
+
+# 9. numpy values in a dict, and a NaN named by its key.
+def test_numpy_values_in_a_scenario_dict_are_their_numbers(source_dir):
+    d = short(source_dir)
+    gains = d["controller"]["gains"]
+    plain = puma560.Scenario.from_dict(d).to_dict()
+    gains["K_f"] = np.arange(0, 300, 100)[1]  # np.int64
+    gains["K_fv"] = np.float32(gains["K_fv"])
+    gains["Kp"] = np.array(gains["Kp"])
+    d["controller"]["friction_compensation"] = np.bool_(d["controller"]["friction_compensation"])
+    assert puma560.Scenario.from_dict(d).to_dict() == plain | {
+        "controller": plain["controller"] | {"gains": plain["controller"]["gains"] | {"K_f": 100}}}
+
+
+@pytest.mark.parametrize("value", [float("nan"), np.float32("inf"), np.array([1.0, np.nan, 2.0])])
+def test_a_non_finite_number_in_a_dict_names_its_key(source_dir, value):
+    d = short(source_dir)
+    d["controller"]["gains"]["Kp"] = value
+    key = re.escape("controller.gains.Kp[1]" if np.ndim(value) else "controller.gains.Kp")
+    with pytest.raises(puma560.ScenarioError, match=rf"^<dict>: key '{key}': .* is not a finite"):
+        puma560.Scenario.from_dict(d)
 
 
 # 10. Only conversion errors are "not an array of real numbers".

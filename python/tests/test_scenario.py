@@ -105,7 +105,8 @@ def test_missing_file_and_nan_in_a_dict(source_dir, tmp_path):
         puma560.load_scenario(tmp_path / "no_such.json")
     d = short(source_dir)
     d["simulation"]["step_s"] = float("nan")
-    with pytest.raises(puma560.ScenarioError, match="not valid JSON"):
+    with pytest.raises(puma560.ScenarioError,
+                       match="<dict>: key 'simulation.step_s': nan is not a finite number"):
         puma560.Scenario.from_dict(d)
     assert issubclass(puma560.ScenarioError, ValueError)
 
