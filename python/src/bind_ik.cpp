@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -142,12 +143,19 @@ IkBatchResult ik_batch(const KinematicParameters& p, const Stack& T, const IkOpt
   auto sing = out.singularities.mutable_unchecked<1>();
   auto count = out.count.mutable_unchecked<1>();
   auto rejected = out.rejected_by_limits.mutable_unchecked<1>();
+  std::string bad_pose;  // the first pose the solver refuses (rotation), with its index
   {
     py::gil_scoped_release release;
     IkOptions o = base;
     for (py::ssize_t i = 0; i < n; ++i) {
       if (seed) o.seed_rad = joint_vector_at(*seed, seed->batched ? i : 0);
-      const IkResult r = inverse_kinematics(p, poses[i], o);
+      IkResult r;
+      try {
+        r = inverse_kinematics(p, poses[i], o);
+      } catch (const std::invalid_argument& e) {
+        bad_pose = "T[" + std::to_string(i) + "]: " + e.what();
+        break;
+      }
       status(i) = static_cast<std::uint8_t>(r.status);
       sing(i) = r.singularities;
       count(i) = r.count;
@@ -155,6 +163,7 @@ IkBatchResult ik_batch(const KinematicParameters& p, const Stack& T, const IkOpt
       slots.store(r, i);
     }
   }
+  if (!bad_pose.empty()) throw py::value_error(bad_pose);
   out.status = names_of(status_names(), out.status_code);
   out.branch = names_of(branch_names(), branch);
   return out;

@@ -189,3 +189,14 @@ def test_errors_other_than_conversion_pass_unchanged(model):
         model.fk(np.broadcast_to(np.zeros(6), (10**10, 6)))  # a float64 copy of 447 GiB
     with pytest.raises(TypeError, match="cannot be converted"):
         model.fk([[0] * 6, [0] * 5])
+
+
+# Review item 8: a pose of a batch that the solver refuses is named by its index.
+def test_a_non_orthonormal_pose_of_a_batch_is_named(model):
+    T = model.fk([0.1, -0.5, 1.0, 0.2, 0.4, 0.3])
+    bad = T.copy()
+    bad[0, 0] += 1e-6
+    with pytest.raises(ValueError, match=r"^T\[2\]: pose rotation is not orthonormal"):
+        model.ik(np.stack([T, T, bad, T]))
+    with pytest.raises(ValueError, match=r"^pose rotation is not orthonormal"):
+        model.ik(bad)  # one pose: no index
