@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string_view>
 
 #include "puma560/io/data_file.hpp"
 #include "puma560/output/atomic_file.hpp"
@@ -24,6 +25,9 @@ std::string data_file_note() {
 }
 
 namespace {
+
+// The token that ends the options (POSIX): what follows it are positional values.
+constexpr std::string_view kEndOfOptions = "--";
 
 // An option that takes no value (--quiet).
 bool is_flag(const CLI::Option& opt) { return opt.get_items_expected_max() == 0; }
@@ -253,7 +257,7 @@ InputError usage_error(const CLI::App& app, const CLI::ParseError& e) {
 void refuse_flag_values(const CLI::App& app, int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--") return;
+    if (a == kEndOfOptions) return;  // the rest are values, whatever they look like
     const std::size_t eq = a.find('=');
     if (a.rfind("--", 0) != 0 || eq == std::string::npos) continue;
     const std::string name = a.substr(0, eq);

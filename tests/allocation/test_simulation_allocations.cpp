@@ -4,6 +4,7 @@
 // controller, in contact. The controller here allocates nothing itself.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <string>
 
 #include "allocation/allocation_counter.hpp"
@@ -60,18 +61,21 @@ Run run(const SimulationModel& sm, SimulationOptions o, double end_s) {
   return out;
 }
 
-void expect_no_allocation_per_step(const SimulationOptions& o, const std::string& what) {
-  SCOPED_TRACE(what);
+// A run twice as long makes exactly one allocation more per extra trace row, in contact.
+::testing::AssertionResult no_allocation_per_step(const SimulationOptions& o) {
   const SimulationModel sm = test::plane_below_start(1e-3);
   const Run a = run(sm, o, 0.6), b = run(sm, o, 1.2);
-  ASSERT_GE(a.events, 1);  // the tool is on the plane from the first run on
-  EXPECT_EQ(a.events, b.events);
-  EXPECT_GT(b.steps, a.steps + 1000);
-  EXPECT_EQ(b.allocations - a.allocations, b.rows - a.rows)
-      << a.allocations << " allocations in " << a.steps << " steps, " << b.allocations << " in "
-      << b.steps;
-  std::printf("%s: %ld allocations in a run of %ld steps and %ld trace rows\n", what.c_str(),
-              b.allocations, b.steps, b.rows);
+  if (a.events < 1) return ::testing::AssertionFailure() << "the tool never touched the plane";
+  if (a.events != b.events)
+    return ::testing::AssertionFailure() << a.events << " contact events, then " << b.events;
+  if (!(b.steps > a.steps + 1000))
+    return ::testing::AssertionFailure() << "steps " << a.steps << " then " << b.steps;
+  if (b.allocations - a.allocations != b.rows - a.rows)
+    return ::testing::AssertionFailure()
+           << a.allocations << " allocations in " << a.steps << " steps (" << a.rows << " rows), "
+           << b.allocations << " in " << b.steps << " (" << b.rows << " rows)";
+  return ::testing::AssertionSuccess() << b.allocations << " allocations in a run of " << b.steps
+                                       << " steps and " << b.rows << " trace rows";
 }
 
 TEST(SimulationAllocations, AStepAllocatesNothingInSteadyState) {
@@ -79,15 +83,15 @@ TEST(SimulationAllocations, AStepAllocatesNothingInSteadyState) {
   o.step_s = 2e-4;
   o.log_interval_s = 1e-2;
   o.absolute_tolerance = o.relative_tolerance = 1e-9;
-  expect_no_allocation_per_step(o, "rk4");
+  EXPECT_TRUE(no_allocation_per_step(o)) << "rk4";
   SimulationOptions sampled = o;
   sampled.controller_timing = ControllerTiming::sampled;
   sampled.sample_period_s = 1e-3;
-  expect_no_allocation_per_step(sampled, "rk4, sampled controller");
+  EXPECT_TRUE(no_allocation_per_step(sampled)) << "rk4, sampled controller";
   SimulationOptions dopri5 = o;
   dopri5.integrator = Integrator::dormand_prince;
   dopri5.max_step_s = 2e-4;
-  expect_no_allocation_per_step(dopri5, "dopri5");
+  EXPECT_TRUE(no_allocation_per_step(dopri5)) << "dopri5";
 }
 
 // For the record (tools/bench/README.md), not run by default: the allocations of a whole thesis
@@ -101,8 +105,9 @@ TEST(SimulationAllocations, DISABLED_ThesisRunForTheRecord) {
     const long n = allocations_during(
         [&] { r = simulate(e.plant, *e.controller, e.initial_state, e.scenario.simulation); });
     EXPECT_EQ(r.summary.status, SimulationStatus::completed);
-    std::printf("%s: %ld allocations, %ld steps, %zu trace rows\n", name, n,
-                r.summary.accepted_steps, r.trace.size());
+    RecordProperty(std::string(name) + "_allocations", std::to_string(n));
+    std::cout << name << ": " << n << " allocations, " << r.summary.accepted_steps << " steps, "
+              << r.trace.size() << " trace rows\n";
   }
 }
 

@@ -570,12 +570,13 @@ TEST(ScenarioLoader, AKeyGivenTwiceIsRejectedNamingItsPath) {
 }
 
 TEST(ScenarioLoader, BytesAfterANulAreNotIgnored) {
-  // The object, a NUL, then two closing braces that a reader stopping at the NUL never sees.
-  const std::string text =
-      default_json(TaskKind::planar).dump() + std::string(1, '\0') + std::string(2, '}');
-  EXPECT_NE(text_error(text).find("bad.json: not valid JSON: a NUL byte at byte"),
-            std::string::npos)
-      << text_error(text);
+  // The object, a NUL, then two closing braces (0x7d) that a reader stopping at the NUL never
+  // sees.
+  const std::string text = default_json(TaskKind::planar).dump() + std::string(1, '\0') +
+                           std::string(2, static_cast<char>(0x7d));
+  const std::string message = text_error(text);
+  EXPECT_NE(message.find("bad.json: not valid JSON: a NUL byte at byte"), std::string::npos)
+      << message;
 }
 
 // Issue 18: the errors about a scenario named its "name", which need not be its file's.

@@ -21,4 +21,4 @@ target_compile_definitions(puma_bench PRIVATE PUMA_SOURCE_DIR="${PROJECT_SOURCE_
 # The simulator's integrators, accuracy against cost on the thesis scenarios (issue 19;
 # tools/bench/README.md, "Whole simulator runs"): a study program, not a benchmark.
 add_executable(puma_integrator_study integrator_study.cpp)
-target_link_libraries(puma_integrator_study PRIVATE puma560)
+target_link_libraries(puma_integrator_study PRIVATE puma560 fmt::fmt-header-only)

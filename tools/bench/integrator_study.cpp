@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/core.h>
+
 #include "puma560/experiment/experiment.hpp"
 #include "puma560/model/data_directory.hpp"
 #include "puma560/scenario/scenario.hpp"
@@ -111,21 +113,21 @@ void study(const std::string& name) {
       {"dopri5 1e-12", Integrator::dormand_prince, 1e-4, 1e-12},
   };
   const Outcome ref = run(e, reference);
-  std::printf("\n### %s\n\nreference: %s, %ld steps, %ld evaluations, %.1f s CPU, status %s\n\n",
-              name.c_str(), reference.label.c_str(), ref.result.summary.accepted_steps,
-              ref.evaluations, ref.cpu_s, to_string(ref.result.summary.status));
-  std::printf(
+  fmt::print("\n### {}\n\nreference: {}, {} steps, {} evaluations, {:.1f} s CPU, status {}\n\n",
+             name, reference.label, ref.result.summary.accepted_steps, ref.evaluations, ref.cpu_s,
+             to_string(ref.result.summary.status));
+  fmt::print(
       "| integrator | steps | evaluations | CPU (ms) | q (rad) | q_dot (rad/s) | Gamma (N m) "
       "| p_0E (m) | F_m (N) | controller state |\n"
       "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Setting& s : settings) {
     const Outcome o = run(e, s);
     const Deviation d = deviation(o.result.trace, ref.result.trace);
-    std::printf("| %s%s | %ld | %ld | %.0f | %.1e | %.1e | %.1e | %.1e | %.1e | %.1e |\n",
-                s.label.c_str(),
-                o.result.summary.status == SimulationStatus::completed ? "" : " (not completed)",
-                o.result.summary.accepted_steps, o.evaluations, 1e3 * o.cpu_s, d.q, d.qd, d.tau,
-                d.p, d.force, d.state);
+    fmt::print(
+        "| {}{} | {} | {} | {:.0f} | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {:.1e} |\n",
+        s.label, o.result.summary.status == SimulationStatus::completed ? "" : " (not completed)",
+        o.result.summary.accepted_steps, o.evaluations, 1e3 * o.cpu_s, d.q, d.qd, d.tau, d.p,
+        d.force, d.state);
     std::fflush(stdout);
   }
 }
@@ -138,7 +140,7 @@ int main(int argc, char** argv) {
   try {
     for (const std::string& n : names) study(n);
   } catch (const std::exception& ex) {
-    std::fprintf(stderr, "puma_integrator_study: %s\n", ex.what());
+    fmt::print(stderr, "puma_integrator_study: {}\n", ex.what());
     return 2;
   }
   return 0;

@@ -26,6 +26,9 @@ namespace puma::cli {
 
 namespace {
 
+// The token that ends the options (POSIX): what follows it are positional values.
+constexpr std::string_view kEndOfOptions = "--";
+
 std::vector<Command> commands() {
   return {fk_command(),  ik_command(),     jac_command(),    dyn_command(),
           sim_command(), verify_command(), report_command(), check_dh_command()};
@@ -177,7 +180,7 @@ int print_help_of(const CommandLine& cl, std::ostream& err) {
 // the value, is refused like `--json=yes` (README: a flag takes no value). Throws UsageError.
 void refuse_flag_values(const CLI::App& command, const std::vector<std::string>& args) {
   for (const std::string& a : args) {
-    if (a == "--") return;
+    if (a == kEndOfOptions) return;  // the rest are values, whatever they look like
     const std::size_t eq = a.find('=');
     if (a.rfind("--", 0) != 0 || eq == std::string::npos) continue;
     const std::string name = a.substr(0, eq);

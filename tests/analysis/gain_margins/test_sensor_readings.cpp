@@ -63,16 +63,21 @@ std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& A) {
 
 // Every root has an eigenvalue within rel |root| + 1e-12 max |root| (the eigensolvers' rounding
 // on a spectrum spread over four decades), and the counts agree.
-void expect_same_spectrum(const std::vector<std::complex<double>>& roots,
-                          const std::vector<std::complex<double>>& eig, double rel) {
-  ASSERT_EQ(roots.size(), eig.size());
+::testing::AssertionResult same_spectrum(const std::vector<std::complex<double>>& roots,
+                                         const std::vector<std::complex<double>>& eig, double rel) {
+  if (roots.size() != eig.size())
+    return ::testing::AssertionFailure()
+           << roots.size() << " roots against " << eig.size() << " eigenvalues";
   double largest = 0;
   for (const auto& x : roots) largest = std::max(largest, std::abs(x));
   for (const auto& x : roots) {
     double best = 1e300;
     for (const auto& l : eig) best = std::min(best, std::abs(x - l));
-    EXPECT_LT(best, rel * std::abs(x) + 1e-12 * largest) << x;
+    if (!(best < rel * std::abs(x) + 1e-12 * largest))
+      return ::testing::AssertionFailure()
+             << "root " << x << ": nearest eigenvalue " << best << " away";
   }
+  return ::testing::AssertionSuccess();
 }
 
 double max_real(const Eigen::MatrixXd& A) { return A.eigenvalues().real().maxCoeff(); }
@@ -121,10 +126,10 @@ TEST(SensorReadings, PolynomialRootsAreTheStateSpaceEigenvaluesUnderEachReading)
           SCOPED_TRACE(to_string(r) + " m " + std::to_string(m) + " k_e " + std::to_string(ke) +
                        (c ? " compensated" : " uncompensated"));
           const auto roots = polynomial_roots(point_mass_polynomial(p));
-          expect_same_spectrum(roots, eigenvalues(physical_closed_loop(p)), 1e-9);
-          expect_same_spectrum(
+          EXPECT_TRUE(same_spectrum(roots, eigenvalues(physical_closed_loop(p)), 1e-9));
+          EXPECT_TRUE(same_spectrum(
               roots, eigenvalues(closed_loop_matrix(continuous_open_loop(point_mass_model(p)))),
-              1e-9);
+              1e-9));
         }
       }
     }
