@@ -76,6 +76,29 @@ start=$SECONDS
 run planar_dnl_case1 3.3 "x-z plane"
 run sphere_passive_case1 2.3 "x-y view"
 
+# A run that never touches the surface (summary.json: onset_time_s = -1) plots its 9 panels,
+# and a scenario name with backquotes stays text: gnuplot runs `...` inside double-quoted
+# strings as a shell command.
+hostile="$tmp/hostile"
+mkdir -p "$hostile"
+# (the command is relative: gptext's escapes of a path's underscores would spoil it)
+sed -E "s/(\"end_time_s\"[[:space:]]*:[[:space:]]*)[-+0-9.eE]+/\10.5/; s/\"name\": \"[^\"]*\"/\"name\": \"x\`touch PWNED\`\"/" \
+  "$src/scenarios/planar_dnl_case1.json" >"$hostile/scenario.json"
+if ! grep -q 'PWNED`' "$hostile/scenario.json"; then
+  fail "could not write the hostile scenario"
+elif ! "$puma" sim "$hostile/scenario.json" --out "$hostile/run" --quiet; then
+  fail "puma sim refused the hostile scenario"
+elif ! (cd "$hostile" && "$plot" run fig >plot.log 2>&1); then
+  cat "$hostile/plot.log" >&2
+  fail "a run without contact did not plot"
+elif [ -e "$hostile/PWNED" ]; then
+  fail "a backquoted scenario name ran as a shell command"
+elif [ "$(ls "$hostile/fig"/*.svg | wc -l)" -ne 9 ] || [ ! -s "$hostile/fig/index.md" ]; then
+  fail "a run without contact: not 9 panels and index.md"
+else
+  ok "a run without contact, named with backquotes, plots its 9 panels as text"
+fi
+
 # Refusals: a missing trace, a trace with a column missing, a row with a bad number.
 expect_refusal() {  # expect_refusal WHAT DIR MESSAGE_PART
   local out rc=0
