@@ -24,36 +24,32 @@ std::optional<Stack> optional_joint_stack(const py::object& obj, const char* wha
   return joint_stack(obj, what);
 }
 
-DoubleArray inverse_dynamics_py(const ModelHandle& h, const py::object& q_obj,
-                                const py::object& qd_obj, const py::object& qdd_obj,
-                                const py::object& wrench_obj) {
-  const Stack q = joint_stack(q_obj, "q"), qd = joint_stack(qd_obj, "qd"),
-              qdd = joint_stack(qdd_obj, "qdd");
-  const std::optional<Stack> F = optional_joint_stack(wrench_obj, "wrench");
-  const Stack& n = F ? common_batch({{&q, "q"}, {&qd, "qd"}, {&qdd, "qdd"}, {&*F, "wrench"}})
-                     : common_batch({{&q, "q"}, {&qd, "qd"}, {&qdd, "qdd"}});
-  return evaluate(n, 1, kDof, "inverse_dynamics", [&](py::ssize_t i) {
-    const JointVector a = joint_vector_at(q, i), b = joint_vector_at(qd, i),
-                      c = joint_vector_at(qdd, i);
-    return F ? inverse_dynamics(h.dynamics, a, b, c, joint_vector_at(*F, i))
-             : inverse_dynamics(h.dynamics, a, b, c);
-  });
-}
-
-DoubleArray forward_dynamics_py(const ModelHandle& h, const py::object& q_obj,
-                                const py::object& qd_obj, const py::object& tau_obj,
-                                const py::object& wrench_obj) {
-  const Stack q = joint_stack(q_obj, "q"), qd = joint_stack(qd_obj, "qd"),
-              tau = joint_stack(tau_obj, "tau");
-  const std::optional<Stack> F = optional_joint_stack(wrench_obj, "wrench");
-  const Stack& n = F ? common_batch({{&q, "q"}, {&qd, "qd"}, {&tau, "tau"}, {&*F, "wrench"}})
-                     : common_batch({{&q, "q"}, {&qd, "qd"}, {&tau, "tau"}});
-  return evaluate(n, 1, kDof, "forward_dynamics", [&](py::ssize_t i) {
-    const JointVector a = joint_vector_at(q, i), b = joint_vector_at(qd, i),
-                      c = joint_vector_at(tau, i);
-    return F ? forward_dynamics(h.dynamics, a, b, c, joint_vector_at(*F, i))
-             : forward_dynamics(h.dynamics, a, b, c);
-  });
+// The Python method of a dynamics function f(q, qd, third [, F_e]) of the library, overloaded
+// without and with the tool wrench: the inverse dynamics (third = qdd) or the forward dynamics
+// (third = tau). Each argument is one vector or a batch; `third_name` names the third in the
+// errors, `what` the function.
+using StateFunction = JointVector (*)(const DynamicModel&, const JointVector&, const JointVector&,
+                                      const JointVector&);
+using StateAndWrenchFunction = JointVector (*)(const DynamicModel&, const JointVector&,
+                                               const JointVector&, const JointVector&,
+                                               const ToolWrench&);
+auto state_and_wrench_method(const char* what, const char* third_name, StateFunction f,
+                             StateAndWrenchFunction f_with_wrench) {
+  return [=](const ModelHandle& h, const py::object& q_obj, const py::object& qd_obj,
+             const py::object& third_obj, const py::object& wrench_obj) {
+    const Stack q = joint_stack(q_obj, "q"), qd = joint_stack(qd_obj, "qd"),
+                third = joint_stack(third_obj, third_name);
+    const std::optional<Stack> F = optional_joint_stack(wrench_obj, "wrench");
+    const Stack& n =
+        F ? common_batch({{&q, "q"}, {&qd, "qd"}, {&third, third_name}, {&*F, "wrench"}})
+          : common_batch({{&q, "q"}, {&qd, "qd"}, {&third, third_name}});
+    return evaluate(n, 1, kDof, what, [&](py::ssize_t i) {
+      const JointVector a = joint_vector_at(q, i), b = joint_vector_at(qd, i),
+                        c = joint_vector_at(third, i);
+      return F ? f_with_wrench(h.dynamics, a, b, c, joint_vector_at(*F, i))
+               : f(h.dynamics, a, b, c);
+    });
+  };
 }
 
 DoubleArray inertia_py(const ModelHandle& h, const py::object& q_obj) {
@@ -125,8 +121,9 @@ std::string doc(const char* text) { return std::string(text) + kBatchNote; }
 
 void bind_dynamics(py::module_& m, py::class_<ModelHandle>& model) {
   model
-      .def("inverse_dynamics", &inverse_dynamics_py, py::arg("q"), py::arg("qd"), py::arg("qdd"),
-           py::arg("wrench") = py::none(),
+      .def("inverse_dynamics",
+           state_and_wrench_method("inverse_dynamics", "qdd", &inverse_dynamics, &inverse_dynamics),
+           py::arg("q"), py::arg("qd"), py::arg("qdd"), py::arg("wrench") = py::none(),
            doc("Joint torques Gamma [N m] = A(q) qdd + C(q, qd) qd + g(q) + tau_f(qd) [+ J_0E^T "
                "F_e] "
                "by recursive Newton-Euler, (1.79)-(1.83). q [rad], qd [rad/s], qdd [rad/s^2]; "
@@ -147,8 +144,9 @@ void bind_dynamics(py::module_& m, py::class_<ModelHandle>& model) {
            doc("g(q) [N m]: the torques that hold the arm still against gravity (|g| of the "
                "model along -z0).")
                .c_str())
-      .def("forward_dynamics", &forward_dynamics_py, py::arg("q"), py::arg("qd"), py::arg("tau"),
-           py::arg("wrench") = py::none(),
+      .def("forward_dynamics",
+           state_and_wrench_method("forward_dynamics", "tau", &forward_dynamics, &forward_dynamics),
+           py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("wrench") = py::none(),
            doc("qdd [rad/s^2] = A^-1 (tau - H(q, qd) - J_0E^T F_e), (1.78). tau [N m]; wrench as "
                "in inverse_dynamics.")
                .c_str())
