@@ -9,13 +9,14 @@ from kdl_oracle import KdlPuma
 
 
 @pytest.mark.parametrize("tool_length_m", [0.0, 0.1])
-def test_fk_matches_kdl_at_random_configurations(model, rng, tool_length_m):
+@pytest.mark.parametrize("function, shape", [("fk", (4, 4)), ("jacobian", (6, 6))])
+def test_fk_and_jacobian_match_kdl_at_random_configurations(model, rng, tool_length_m, function, shape):
     robot = model.with_options(tool_length_m=tool_length_m)
     kdl = KdlPuma(MODEL_FILE, tool_length_m)
     for q in random_configurations(rng, 50, model):
-        T = robot.fk(q)
-        assert T.shape == (4, 4) and T.dtype == np.float64
-        np.testing.assert_allclose(T, kdl.fk(q), rtol=0, atol=1e-12)
+        value = getattr(robot, function)(q)
+        assert value.shape == shape and value.dtype == np.float64
+        np.testing.assert_allclose(value, getattr(kdl, function)(q), rtol=0, atol=1e-12)
 
 
 def test_fk_at_qz_is_the_spec_pose(model):
@@ -39,16 +40,6 @@ def test_fk_accepts_lists_and_integer_arrays(model):
     Q = np.zeros((6, 4))
     Q[:, 2] = [0.1, -0.2, 0.3, 0.4, -0.5, 0.6]
     np.testing.assert_array_equal(model.fk(Q[:, 2]), model.fk([0.1, -0.2, 0.3, 0.4, -0.5, 0.6]))
-
-
-@pytest.mark.parametrize("tool_length_m", [0.0, 0.1])
-def test_jacobian_matches_kdl_at_random_configurations(model, rng, tool_length_m):
-    robot = model.with_options(tool_length_m=tool_length_m)
-    kdl = KdlPuma(MODEL_FILE, tool_length_m)
-    for q in random_configurations(rng, 50, model):
-        J = robot.jacobian(q)
-        assert J.shape == (6, 6)
-        np.testing.assert_allclose(J, kdl.jacobian(q), rtol=0, atol=1e-12)
 
 
 def test_jacobian_in_the_tool_frame_is_the_base_jacobian_rotated(model, rng):
