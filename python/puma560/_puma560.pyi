@@ -1,7 +1,7 @@
 # Type stub of the compiled extension puma560._puma560 (python/src/*.cpp), so that editors and
 # type checkers complete it. Arrays are numpy float64, C order; SI units (m, rad, s, kg, N).
 import os
-from typing import List, Optional, Sequence, Tuple, Union, overload
+from typing import Final, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -20,32 +20,20 @@ class ModelError(ValueError): ...
 class ScenarioError(ValueError): ...
 
 class IkSolution:
-    @property
-    def q(self) -> FloatArray: ...  # (6,) rad
-    @property
-    def branch(self) -> str: ...  # 'left|right/up|down/no_flip|flip'
-    @property
-    def flags(self) -> List[str]: ...
-    @property
-    def flags_mask(self) -> int: ...
-    @property
-    def residual(self) -> float: ...
-    @property
-    def position_error_m(self) -> float: ...
-    @property
-    def rotation_error_rad(self) -> float: ...
+    q: Final[FloatArray]  # (6,) rad
+    branch: Final[str]  # 'left|right/up|down/no_flip|flip'
+    flags: Final[List[str]]
+    flags_mask: Final[int]
+    residual: Final[float]
+    position_error_m: Final[float]
+    rotation_error_rad: Final[float]
 
 class IkResult:
-    @property
-    def status(self) -> str: ...
-    @property
-    def singularities(self) -> List[str]: ...
-    @property
-    def solutions(self) -> List[IkSolution]: ...
-    @property
-    def rejected_by_limits(self) -> int: ...
-    @property
-    def infinitely_many(self) -> bool: ...
+    status: Final[str]
+    singularities: Final[List[str]]
+    solutions: Final[List[IkSolution]]
+    rejected_by_limits: Final[int]
+    infinitely_many: Final[bool]
     def __len__(self) -> int: ...
 
 class IkBatchResult:
@@ -75,29 +63,21 @@ class Model:
         motor_inertia: Optional[bool] = None,
         friction: Optional[bool] = None,
     ) -> Model: ...
-    @property
-    def name(self) -> str: ...
-    @property
-    def origin(self) -> str: ...
-    @property
-    def tool_length_m(self) -> float: ...
-    @property
-    def motor_inertia(self) -> bool: ...
-    @property
-    def friction(self) -> bool: ...
-    @property
-    def gravity_m_s2(self) -> float: ...
-    @property
-    def lower_limits_rad(self) -> FloatArray: ...
-    @property
-    def upper_limits_rad(self) -> FloatArray: ...
-    @property
-    def torque_limits_N_m(self) -> FloatArray: ...
+    name: Final[str]
+    origin: Final[str]
+    tool_length_m: Final[float]
+    motor_inertia: Final[bool]
+    friction: Final[bool]
+    gravity_m_s2: Final[float]
+    lower_limits_rad: Final[FloatArray]
+    upper_limits_rad: Final[FloatArray]
+    torque_limits_N_m: Final[FloatArray]
     # Each joint-vector argument: (6,) or a batch (N, 6); a batch adds a leading N axis.
     def fk(self, q: ArrayLike) -> FloatArray: ...  # (4, 4) | (N, 4, 4)
     def frames(self, q: ArrayLike) -> FloatArray: ...  # (7, 4, 4) | (N, 7, 4, 4)
     def jacobian(self, q: ArrayLike, *, frame: str = "base", point: str = "tool") -> FloatArray: ...
-    @overload
+    # One pose T (4, 4) gives an IkResult, a batch T (N, 4, 4) an IkBatchResult: the shape of an
+    # ArrayLike is not in its type, so the return type is the union.
     def ik(
         self,
         T: ArrayLike,
@@ -105,16 +85,7 @@ class Model:
         limits: bool = False,
         seed: Optional[ArrayLike] = None,
         seed_metric: str = "l2",
-    ) -> IkResult: ...  # T (4, 4)
-    @overload
-    def ik(
-        self,
-        T: ArrayLike,
-        *,
-        limits: bool = False,
-        seed: Optional[ArrayLike] = None,
-        seed_metric: str = "l2",
-    ) -> IkBatchResult: ...  # T (N, 4, 4)
+    ) -> Union[IkResult, IkBatchResult]: ...
     def inverse_dynamics(
         self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, wrench: Optional[ArrayLike] = None
     ) -> FloatArray: ...
@@ -142,12 +113,9 @@ class _Scenario:
     @staticmethod
     def default(task: str, controller: str) -> _Scenario: ...
     def to_json(self) -> str: ...
-    @property
-    def name(self) -> str: ...
-    @property
-    def origin(self) -> str: ...
-    @property
-    def base_dir(self) -> str: ...
+    name: Final[str]
+    origin: Final[str]
+    base_dir: Final[str]
 
 def _simulate(scenario: _Scenario) -> Tuple[str, FloatArray]: ...
 def _simulate_many(scenarios: Sequence[_Scenario], threads: int) -> List[Tuple[str, FloatArray]]: ...
