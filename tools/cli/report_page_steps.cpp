@@ -134,7 +134,7 @@ std::string panels_per_run(const ReportStep& step, const std::string& dir) {
     if (figs.empty()) return;
     s += fill("collapsed", {{"summary", fs::relative(run, dir).string() + ": " +
                                             std::to_string(panels) + " panels"},
-                            {"content", fill("figure_row", {{"figures", figs}})}});
+                            {"content", fill("block", {{"class", "figures"}, {"content", figs}})}});
     figs.clear();
     panels = 0;
   };
@@ -184,7 +184,7 @@ std::string key_figures(const std::string& dir, const std::set<std::string>& ran
                                                 "Workspace: section in the arm plane", false) +
                                   single_figure(d / "workspace" / "dexterity_arm_plane.svg", d,
                                                 "Workspace: dexterity in the arm plane", false);
-    if (!workspace.empty()) s += fill("columns", {{"content", workspace}});
+    if (!workspace.empty()) s += fill("block", {{"class", "columns"}, {"content", workspace}});
   }
   if (ran.count("gain_margins")) s += unless_malformed([&] { return stability_boundary(d); });
   if (ran.count("thesis_claims") && ran.count("figures"))
