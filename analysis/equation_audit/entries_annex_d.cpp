@@ -84,6 +84,13 @@ std::vector<std::string> fk_tests() {
           "PlanarForwardKinematics.WristCentreIsEqD2OfTheSixDofWristCentre"};
 }
 
+// The test of the planar inverse kinematics' two elbow solutions, (D.4)-(D.8).
+std::vector<std::string> elbow_tests() {
+  return {
+      "PlanarInverseKinematics."
+      "BothElbowSolutionsReproduceThePoseAndOneIsTheGeneratingConfiguration"};
+}
+
 // Thesis Annex D.1, the forward geometric model of the planar arm, (D.1)-(D.3).
 void add_section_d_1_forward_geometric_model(std::vector<AuditEntry>& out) {
   {
@@ -180,9 +187,7 @@ void add_section_d_2_inverse_geometric_model(std::vector<AuditEntry>& out) {
           r2, (r2 - (p.a2_m * p.a2_m + p.a3_m * p.a3_m + p.d4_m * p.d4_m)) / (2 * p.a2_m), p.d4_m,
           p.a3_m));
     };
-    e.tests = {
-        "PlanarInverseKinematics."
-        "BothElbowSolutionsReproduceThePoseAndOneIsTheGeneratingConfiguration"};
+    e.tests = elbow_tests();
     out.push_back(e);
   }
   {
@@ -199,9 +204,7 @@ void add_section_d_2_inverse_geometric_model(std::vector<AuditEntry>& out) {
                              std::abs(wrap(std::atan2(A, -root) - psi - s.q(2)))));
     };
     e.reference = [](const AuditContext&, const AuditState&) { return scalar(0); };
-    e.tests = {
-        "PlanarInverseKinematics."
-        "BothElbowSolutionsReproduceThePoseAndOneIsTheGeneratingConfiguration"};
+    e.tests = elbow_tests();
     out.push_back(e);
   }
   {
@@ -229,9 +232,7 @@ void add_section_d_2_inverse_geometric_model(std::vector<AuditEntry>& out) {
       v << w.x(), w.y(), std::cos(s.q(1)), std::sin(s.q(1)), 0;
       return VectorXd(v);
     };
-    e.tests = {
-        "PlanarInverseKinematics."
-        "BothElbowSolutionsReproduceThePoseAndOneIsTheGeneratingConfiguration"};
+    e.tests = elbow_tests();
     out.push_back(e);
   }
   {
