@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "puma560/trajectory/bang_bang.hpp"
 #include "puma560/trajectory/task_sample.hpp"
 
 namespace puma::testing {
@@ -18,6 +19,23 @@ namespace puma::testing {
 inline Eigen::Vector3d vee(const Eigen::Matrix3d& W) {
   const Eigen::Matrix3d S = 0.5 * (W - W.transpose());
   return {S(2, 1), S(0, 2), S(1, 0)};
+}
+
+// The instants where the reference acceleration of a two-phase task jumps: the free phase's
+// bang-bang profile `free` over [0, contact_time_s], then (after the dwell) the contact path's
+// profile `path` over [path_start_s, end_time_s].
+inline std::vector<double> two_phase_switching_times(const BangBangProfile& free,
+                                                     double contact_time_s,
+                                                     const BangBangProfile& path,
+                                                     double path_start_s, double end_time_s) {
+  return {0.0,
+          free.acceleration_time_s,
+          contact_time_s - free.acceleration_time_s,
+          contact_time_s,
+          path_start_s,
+          path_start_s + path.acceleration_time_s,
+          end_time_s - path.acceleration_time_s,
+          end_time_s};
 }
 
 // `count` times drawn uniformly from [-0.2, end_time_s + 0.2] s (mt19937_64 seeded `seed`),

@@ -31,15 +31,10 @@ PlanarTrajectory with_dwell(double dwell_s) {
   return make_planar_trajectory(p, kPlaneY);
 }
 
+// The semicircle's alpha profile, then the sliding r profile.
 std::vector<double> switching_times(const PlanarTrajectory& t) {
-  return {0.0,
-          t.alpha.acceleration_time_s,
-          t.contact_time_s - t.alpha.acceleration_time_s,
-          t.contact_time_s,
-          t.sliding_start_s,
-          t.sliding_start_s + t.r.acceleration_time_s,
-          t.end_time_s - t.r.acceleration_time_s,
-          t.end_time_s};
+  return puma::testing::two_phase_switching_times(t.alpha, t.contact_time_s, t.r, t.sliding_start_s,
+                                                  t.end_time_s);
 }
 
 TEST(TrajectoryPlanarTask, VelocitiesAndAccelerationsAreFiniteDifferencesIncludingAngular) {
@@ -193,10 +188,10 @@ TEST(TrajectoryPlanarTask, DwellHoldsTheToolAtRestAtA) {
   }
 }
 
-void expect_rejected(const PlanarTaskParameters& p, const std::string& field) {
-  const std::string message =
-      testing::error_message<std::invalid_argument>([&] { make_planar_trajectory(p, kPlaneY); });
-  EXPECT_NE(message.find(field), std::string::npos) << "bad " << field << ": '" << message << "'";
+::testing::AssertionResult rejected_naming(const PlanarTaskParameters& p,
+                                           const std::string& field) {
+  return testing::throws_naming<std::invalid_argument>([&] { make_planar_trajectory(p, kPlaneY); },
+                                                       field);
 }
 
 TEST(TrajectoryPlanarTask, BadParametersAreRejectedNamingTheField) {
@@ -206,17 +201,17 @@ TEST(TrajectoryPlanarTask, BadParametersAreRejectedNamingTheField) {
     change(p);
     return p;
   };
-  expect_rejected(with([](auto& p) { p.radius_m = 0; }), "radius_m");
-  expect_rejected(with([](auto& p) { p.tool_length_m = -0.1; }), "tool_length_m");
-  expect_rejected(with([=](auto& p) { p.centre_x_m = nan; }), "centre_x_m");
-  expect_rejected(with([](auto& p) { p.free_duration_s = 0; }), "free_duration_s");
-  expect_rejected(with([](auto& p) { p.free_acceleration_time_s = 2.0; }),
-                  "free_acceleration_time_s");
-  expect_rejected(with([](auto& p) { p.sliding_acceleration_time_s = 0; }),
-                  "sliding_acceleration_time_s");
-  expect_rejected(with([](auto& p) { p.contact_dwell_s = -1; }), "contact_dwell_s");
-  expect_rejected(with([](auto& p) { p.plane_angle_rad = 4.0; }), "plane_angle_rad");
-  expect_rejected(with([=](auto& p) { p.sliding_end_r_m = nan; }), "sliding_end_r_m");
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.radius_m = 0; }), "radius_m"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.tool_length_m = -0.1; }), "tool_length_m"));
+  EXPECT_TRUE(rejected_naming(with([=](auto& p) { p.centre_x_m = nan; }), "centre_x_m"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.free_duration_s = 0; }), "free_duration_s"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.free_acceleration_time_s = 2.0; }),
+                              "free_acceleration_time_s"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.sliding_acceleration_time_s = 0; }),
+                              "sliding_acceleration_time_s"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.contact_dwell_s = -1; }), "contact_dwell_s"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.plane_angle_rad = 4.0; }), "plane_angle_rad"));
+  EXPECT_TRUE(rejected_naming(with([=](auto& p) { p.sliding_end_r_m = nan; }), "sliding_end_r_m"));
   EXPECT_THROW(make_planar_trajectory({}, nan), std::invalid_argument);
   // The whole message: the struct, the field, what it must be, the value it got.
   EXPECT_EQ(testing::error_message<std::invalid_argument>(

@@ -24,15 +24,10 @@ using puma::testing::euler_rate_is_central_difference;
 using puma::testing::rates_are_central_differences;
 using puma::testing::times_away_from_switches;
 
+// The straight approach's profile, then the (u, v) path's (both share one time law).
 std::vector<double> switching_times(const SphereTrajectory& t) {
-  return {0.0,
-          t.approach.acceleration_time_s,
-          t.contact_time_s - t.approach.acceleration_time_s,
-          t.contact_time_s,
-          t.path_start_s,
-          t.path_start_s + t.u.acceleration_time_s,
-          t.end_time_s - t.u.acceleration_time_s,
-          t.end_time_s};
+  return puma::testing::two_phase_switching_times(t.approach, t.contact_time_s, t.u, t.path_start_s,
+                                                  t.end_time_s);
 }
 
 SphereTrajectory default_with_dwell(double dwell) {
@@ -146,10 +141,9 @@ TEST(TrajectorySphereTask, ApproachStaysOutsideTheSphereAndTurnsAboutOneAxis) {
   EXPECT_GT(traj.approach_angle_rad, 0.1);  // the default exercises the rotation
 }
 
-void expect_rejected(const SphereTaskParameters& p, const std::string& field) {
-  const std::string message =
-      testing::error_message<std::invalid_argument>([&] { make_sphere_trajectory(p); });
-  EXPECT_NE(message.find(field), std::string::npos) << "bad " << field << ": '" << message << "'";
+::testing::AssertionResult rejected_naming(const SphereTaskParameters& p,
+                                           const std::string& field) {
+  return testing::throws_naming<std::invalid_argument>([&] { make_sphere_trajectory(p); }, field);
 }
 
 TEST(TrajectorySphereTask, BadParametersAreRejectedNamingTheField) {
@@ -159,25 +153,23 @@ TEST(TrajectorySphereTask, BadParametersAreRejectedNamingTheField) {
     change(p);
     return p;
   };
-  EXPECT_NO_FATAL_FAILURE(
-      expect_rejected(with([](auto& p) { p.sphere_radius_m = -0.1; }), "sphere_radius_m"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([=](auto& p) { p.sphere_centre_0_m.y() = nan; }),
-                                          "sphere_centre_0_m[1]"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.u_start_rad = 0.05; }),
-                                          "u_start_rad"));  // near the pole
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.u_end_rad = kPi - 0.01; }),
-                                          "u_end_rad"));  // near the other pole
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(with([](auto& p) { p.path_acceleration_time_s = 4.0; }),
-                                          "path_acceleration_time_s"));
-  EXPECT_NO_FATAL_FAILURE(
-      expect_rejected(with([](auto& p) { p.approach_duration_s = 0; }), "approach_duration_s"));
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(
-      with([=](auto& p) { p.approach_start_orientation.beta_rad = nan; }), "beta_rad"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.sphere_radius_m = -0.1; }), "sphere_radius_m"));
+  EXPECT_TRUE(rejected_naming(with([=](auto& p) { p.sphere_centre_0_m.y() = nan; }),
+                              "sphere_centre_0_m[1]"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.u_start_rad = 0.05; }),
+                              "u_start_rad"));  // near the pole
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.u_end_rad = kPi - 0.01; }),
+                              "u_end_rad"));  // near the other pole
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.path_acceleration_time_s = 4.0; }),
+                              "path_acceleration_time_s"));
+  EXPECT_TRUE(
+      rejected_naming(with([](auto& p) { p.approach_duration_s = 0; }), "approach_duration_s"));
+  EXPECT_TRUE(rejected_naming(with([=](auto& p) { p.approach_start_orientation.beta_rad = nan; }),
+                              "beta_rad"));
   // A start point behind the tangent plane: the straight approach would cross the sphere.
-  EXPECT_NO_FATAL_FAILURE(expect_rejected(
-      with([](auto& p) { p.approach_start_0_m = p.sphere_centre_0_m; }), "approach_start_0_m"));
-  EXPECT_NO_FATAL_FAILURE(
-      expect_rejected(with([](auto& p) { p.euler_margin_rad = 0; }), "euler_margin_rad"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.approach_start_0_m = p.sphere_centre_0_m; }),
+                              "approach_start_0_m"));
+  EXPECT_TRUE(rejected_naming(with([](auto& p) { p.euler_margin_rad = 0; }), "euler_margin_rad"));
   EXPECT_EQ(testing::error_message<std::invalid_argument>(
                 [&] { make_sphere_trajectory(with([](auto& p) { p.sphere_radius_m = -0.1; })); }),
             "sphere task parameters: sphere_radius_m must be finite and > 0 (got -0.100000)");
