@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,6 +42,13 @@ inline std::vector<NamedState> random_states(const Model& model) {
   for (const JointVector& q : random_configurations(model, kRandomStateCount, kRandomStateSeed))
     out.push_back({"random #" + std::to_string(i++), q});
   return out;
+}
+
+// The named poses, then the random states: the states a comparison runs over.
+inline std::vector<NamedState> named_and_random_states(const Model& model) {
+  std::vector<NamedState> states = named_poses();
+  for (NamedState& s : random_states(model)) states.push_back(std::move(s));
+  return states;
 }
 
 inline std::string describe(const NamedState& s) {

@@ -10,12 +10,12 @@
 #include <kdl/jntspaceinertiamatrix.hpp>
 
 #include "golden/oracle_states.hpp"
+#include "golden/tool_chains.hpp"
 #include "support/kdl_chain.hpp"
 
 namespace {
 
 using puma::testing::kOracleTolerance;
-using puma::testing::kToolLengths_m;
 using puma::testing::max_abs_difference;
 using puma::testing::WorstCase;
 
@@ -85,11 +85,9 @@ TEST(KdlChains, ChainsRejectANonFiniteToolLength) {
 
 TEST(KdlChains, FastAndOracleChainsEndAtTheSameFrame) {
   const puma::Model& model = puma::default_model();
-  for (double l6 : kToolLengths_m) {
-    SCOPED_TRACE("l6 = " + std::to_string(l6));
-    const KDL::Chain oracle = puma::testing::make_oracle_chain(model, l6);
-    const KDL::Chain fast = puma::testing::make_fast_chain(model, l6);
-    KDL::ChainFkSolverPos_recursive fk_oracle(oracle), fk_fast(fast);
+  for (const puma::testing::ToolChains& tool : puma::testing::tool_chains(model)) {
+    SCOPED_TRACE(tool.trace());
+    KDL::ChainFkSolverPos_recursive fk_oracle(tool.oracle), fk_fast(tool.fast);
     WorstCase worst;
     for (const auto& s : puma::testing::random_states(model)) {
       KDL::Frame a, b;
@@ -110,11 +108,9 @@ TEST(KdlChains, FastAndOracleChainsHaveTheSameJointSpaceDynamics) {
   const KDL::Vector gravity(0, 0, -model.gravity_m_s2);
   const auto states = puma::testing::random_states(model);
   const auto rates = puma::testing::random_vectors(static_cast<int>(states.size()), 2.0, 7);
-  for (double l6 : kToolLengths_m) {
-    SCOPED_TRACE("l6 = " + std::to_string(l6));
-    const KDL::Chain oracle = puma::testing::make_oracle_chain(model, l6);
-    const KDL::Chain fast = puma::testing::make_fast_chain(model, l6);
-    KDL::ChainDynParam dyn_oracle(oracle, gravity), dyn_fast(fast, gravity);
+  for (const puma::testing::ToolChains& tool : puma::testing::tool_chains(model)) {
+    SCOPED_TRACE(tool.trace());
+    KDL::ChainDynParam dyn_oracle(tool.oracle, gravity), dyn_fast(tool.fast, gravity);
     WorstCase mass, coriolis, grav;
     KDL::JntSpaceInertiaMatrix M_a(6), M_b(6);
     KDL::JntArray c_a(6), c_b(6), g_a(6), g_b(6);

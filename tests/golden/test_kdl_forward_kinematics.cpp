@@ -7,26 +7,25 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include "golden/oracle_states.hpp"
+#include "golden/tool_chains.hpp"
 #include "puma560/kinematics/forward_kinematics.hpp"
 #include "support/kdl_chain.hpp"
 
 namespace {
 
 using puma::testing::kOracleTolerance;
-using puma::testing::kToolLengths_m;
 using puma::testing::max_abs_difference;
 using puma::testing::NamedState;
+using puma::testing::ToolChains;
 using puma::testing::WorstCase;
 
 // X_0E from both of our forward kinematics against KDL on both chains, at every state.
-void expect_forward_kinematics_agree(const std::vector<NamedState>& states) {
+TEST(KdlOracle, ForwardKinematicsAgreesAtNamedPosesAndRandomStatesInsideTheJointLimits) {
   const puma::Model& model = puma::default_model();
-  for (double l6 : kToolLengths_m) {
-    SCOPED_TRACE("l6 = " + std::to_string(l6) + " m");
-    const puma::KinematicParameters p = puma::kinematic_parameters(model, l6);
-    const KDL::Chain oracle = puma::testing::make_oracle_chain(model, l6);
-    const KDL::Chain fast = puma::testing::make_fast_chain(model, l6);
-    KDL::ChainFkSolverPos_recursive fk_oracle(oracle), fk_fast(fast);
+  const std::vector<NamedState> states = puma::testing::named_and_random_states(model);
+  for (const ToolChains& tool : puma::testing::tool_chains(model)) {
+    SCOPED_TRACE(tool.trace());
+    KDL::ChainFkSolverPos_recursive fk_oracle(tool.oracle), fk_fast(tool.fast);
     WorstCase closed_vs_oracle, closed_vs_fast, dh_vs_oracle, dh_vs_fast;
     for (const NamedState& s : states) {
       KDL::Frame F_oracle, F_fast;
@@ -34,8 +33,8 @@ void expect_forward_kinematics_agree(const std::vector<NamedState>& states) {
       ASSERT_GE(fk_fast.JntToCart(puma::testing::to_kdl(s.q_rad), F_fast), 0);
       const Eigen::Matrix4d X_oracle = puma::testing::from_kdl(F_oracle).matrix();
       const Eigen::Matrix4d X_fast = puma::testing::from_kdl(F_fast).matrix();
-      const Eigen::Matrix4d X_closed = puma::forward_kinematics(p, s.q_rad).matrix();
-      const Eigen::Matrix4d X_dh = puma::forward_kinematics_dh(p, s.q_rad).matrix();
+      const Eigen::Matrix4d X_closed = puma::forward_kinematics(tool.p, s.q_rad).matrix();
+      const Eigen::Matrix4d X_dh = puma::forward_kinematics_dh(tool.p, s.q_rad).matrix();
       const std::string where = describe(s);
       closed_vs_oracle.update(max_abs_difference(X_closed, X_oracle), where);
       closed_vs_fast.update(max_abs_difference(X_closed, X_fast), where);
@@ -53,30 +52,18 @@ void expect_forward_kinematics_agree(const std::vector<NamedState>& states) {
   }
 }
 
-TEST(KdlOracle, ForwardKinematicsAgreesAtNamedPoses) {
-  EXPECT_NO_FATAL_FAILURE(expect_forward_kinematics_agree(puma::testing::named_poses()));
-}
-
-TEST(KdlOracle, ForwardKinematicsAgreesAtRandomStatesInsideTheJointLimits) {
-  EXPECT_NO_FATAL_FAILURE(
-      expect_forward_kinematics_agree(puma::testing::random_states(puma::default_model())));
-}
-
 TEST(KdlOracle, EveryLinkFrameAgreesWithTheOracleSegmentFrames) {
   // Segment 2i+1 of the oracle chain ends at modified-DH frame i+1; the last at frame E.
   const puma::Model& model = puma::default_model();
-  auto states = puma::testing::named_poses();
-  for (auto& s : puma::testing::random_states(model)) states.push_back(s);
-  for (double l6 : kToolLengths_m) {
-    SCOPED_TRACE("l6 = " + std::to_string(l6) + " m");
-    const puma::KinematicParameters p = puma::kinematic_parameters(model, l6);
-    const KDL::Chain oracle = puma::testing::make_oracle_chain(model, l6);
-    KDL::ChainFkSolverPos_recursive fk(oracle);
-    std::vector<KDL::Frame> segment_frames(oracle.getNrOfSegments());
+  const std::vector<NamedState> states = puma::testing::named_and_random_states(model);
+  for (const ToolChains& tool : puma::testing::tool_chains(model)) {
+    SCOPED_TRACE(tool.trace());
+    KDL::ChainFkSolverPos_recursive fk(tool.oracle);
+    std::vector<KDL::Frame> segment_frames(tool.oracle.getNrOfSegments());
     std::vector<WorstCase> worst(puma::kDof + 1);
     for (const NamedState& s : states) {
       ASSERT_GE(fk.JntToCart(puma::testing::to_kdl(s.q_rad), segment_frames), 0);
-      const puma::LinkFrames f = puma::link_frames(p, s.q_rad);
+      const puma::LinkFrames f = puma::link_frames(tool.p, s.q_rad);
       for (int i = 0; i <= puma::kDof; ++i) {
         const KDL::Frame& F = i < puma::kDof ? segment_frames[2 * i + 1] : segment_frames.back();
         worst[i].update(max_abs_difference(f.X_0i[i].matrix(), puma::testing::from_kdl(F).matrix()),
@@ -92,16 +79,14 @@ TEST(KdlOracle, EveryLinkFrameAgreesWithTheOracleSegmentFrames) {
 
 TEST(KdlOracle, WristCentreIsTheOriginOfOracleFrameSix) {
   const puma::Model& model = puma::default_model();
-  auto states = puma::testing::named_poses();
-  for (auto& s : puma::testing::random_states(model)) states.push_back(s);
-  const puma::KinematicParameters p = puma::kinematic_parameters(model, 0.1);
-  const KDL::Chain oracle = puma::testing::make_oracle_chain(model, 0.1);
-  KDL::ChainFkSolverPos_recursive fk(oracle);
+  const std::vector<NamedState> states = puma::testing::named_and_random_states(model);
+  const ToolChains tool = puma::testing::tool_chains_at(model, 0.1);
+  KDL::ChainFkSolverPos_recursive fk(tool.oracle);
   WorstCase worst;
   for (const NamedState& s : states) {
     KDL::Frame F_06;
     ASSERT_GE(fk.JntToCart(puma::testing::to_kdl(s.q_rad), F_06, 12), 0);  // segments 0..11
-    worst.update(max_abs_difference(puma::wrist_centre(p, s.q_rad),
+    worst.update(max_abs_difference(puma::wrist_centre(tool.p, s.q_rad),
                                     puma::testing::from_kdl(F_06).translation()),
                  describe(s));
   }

@@ -10,6 +10,7 @@
 #include <kdl/jntarrayvel.hpp>
 
 #include "golden/oracle_states.hpp"
+#include "golden/tool_chains.hpp"
 #include "puma560/kinematics/jacobian.hpp"
 #include "support/kdl_chain.hpp"
 
@@ -18,28 +19,25 @@ namespace {
 using puma::JacobianFrame;
 using puma::JacobianPoint;
 using puma::testing::kOracleTolerance;
-using puma::testing::kToolLengths_m;
 using puma::testing::max_abs_difference;
 using puma::testing::NamedState;
+using puma::testing::ToolChains;
 using puma::testing::WorstCase;
 
 constexpr int kOracleSegmentsToFrameSix = 12;  // segments 0..11 end at frame 6
 
 std::vector<NamedState> all_states() {
-  auto states = puma::testing::named_poses();
-  for (auto& s : puma::testing::random_states(puma::default_model())) states.push_back(s);
-  return states;
+  return puma::testing::named_and_random_states(puma::default_model());
 }
 
 // J_0E (tool point, base frame) against KDL's Jacobian of both chains.
-void expect_tool_point_jacobian_agrees(const std::vector<NamedState>& states) {
+TEST(KdlOracle,
+     ToolPointJacobianInTheBaseFrameAgreesAtNamedPosesAndRandomStatesInsideTheJointLimits) {
   const puma::Model& model = puma::default_model();
-  for (double l6 : kToolLengths_m) {
-    SCOPED_TRACE("l6 = " + std::to_string(l6) + " m");
-    const puma::KinematicParameters p = puma::kinematic_parameters(model, l6);
-    const KDL::Chain oracle = puma::testing::make_oracle_chain(model, l6);
-    const KDL::Chain fast = puma::testing::make_fast_chain(model, l6);
-    KDL::ChainJntToJacSolver jac_oracle(oracle), jac_fast(fast);
+  const std::vector<NamedState> states = all_states();
+  for (const ToolChains& tool : puma::testing::tool_chains(model)) {
+    SCOPED_TRACE(tool.trace());
+    KDL::ChainJntToJacSolver jac_oracle(tool.oracle), jac_fast(tool.fast);
     KDL::Jacobian J_oracle(puma::kDof), J_fast(puma::kDof);
     WorstCase vs_oracle, vs_fast;
     for (const NamedState& s : states) {
@@ -47,7 +45,7 @@ void expect_tool_point_jacobian_agrees(const std::vector<NamedState>& states) {
       ASSERT_GE(jac_oracle.JntToJac(q, J_oracle), 0);
       ASSERT_GE(jac_fast.JntToJac(q, J_fast), 0);
       const puma::Matrix6 J =
-          puma::geometric_jacobian(p, s.q_rad, JacobianPoint::tool, JacobianFrame::base);
+          puma::geometric_jacobian(tool.p, s.q_rad, JacobianPoint::tool, JacobianFrame::base);
       vs_oracle.update(max_abs_difference(J, puma::testing::from_kdl(J_oracle)), describe(s));
       vs_fast.update(max_abs_difference(J, puma::testing::from_kdl(J_fast)), describe(s));
     }
@@ -56,37 +54,24 @@ void expect_tool_point_jacobian_agrees(const std::vector<NamedState>& states) {
   }
 }
 
-TEST(KdlOracle, ToolPointJacobianInTheBaseFrameAgreesAtNamedPoses) {
-  EXPECT_NO_FATAL_FAILURE(expect_tool_point_jacobian_agrees(puma::testing::named_poses()));
-}
-
-TEST(KdlOracle, ToolPointJacobianInTheBaseFrameAgreesAtRandomStatesInsideTheJointLimits) {
-  EXPECT_NO_FATAL_FAILURE(
-      expect_tool_point_jacobian_agrees(puma::testing::random_states(puma::default_model())));
-}
-
 TEST(KdlOracle, WristPointJacobianAgreesWithTheOracleJacobianAtFrameSix) {
-  const puma::Model& model = puma::default_model();
-  const puma::KinematicParameters p = puma::kinematic_parameters(model, 0.1);
-  const KDL::Chain oracle = puma::testing::make_oracle_chain(model, 0.1);
-  KDL::ChainJntToJacSolver solver(oracle);
+  const ToolChains tool = puma::testing::tool_chains_at(puma::default_model(), 0.1);
+  KDL::ChainJntToJacSolver solver(tool.oracle);
   KDL::Jacobian J_kdl(puma::kDof);
   WorstCase worst;
   for (const NamedState& s : all_states()) {
     ASSERT_GE(solver.JntToJac(puma::testing::to_kdl(s.q_rad), J_kdl, kOracleSegmentsToFrameSix), 0);
     const puma::Matrix6 J =
-        puma::geometric_jacobian(p, s.q_rad, JacobianPoint::wrist, JacobianFrame::base);
+        puma::geometric_jacobian(tool.p, s.q_rad, JacobianPoint::wrist, JacobianFrame::base);
     worst.update(max_abs_difference(J, puma::testing::from_kdl(J_kdl)), describe(s));
   }
   EXPECT_LE(worst.error, kOracleTolerance) << "worst at " << worst.where;
 }
 
 TEST(KdlOracle, ToolPointJacobianInTheToolFrameAgreesWithTheOracleRotatedIntoFrameE) {
-  const puma::Model& model = puma::default_model();
-  const puma::KinematicParameters p = puma::kinematic_parameters(model, 0.1);
-  const KDL::Chain oracle = puma::testing::make_oracle_chain(model, 0.1);
-  KDL::ChainJntToJacSolver solver(oracle);
-  KDL::ChainFkSolverPos_recursive fk(oracle);
+  const ToolChains tool = puma::testing::tool_chains_at(puma::default_model(), 0.1);
+  KDL::ChainJntToJacSolver solver(tool.oracle);
+  KDL::ChainFkSolverPos_recursive fk(tool.oracle);
   KDL::Jacobian J_kdl(puma::kDof);
   WorstCase worst;
   for (const NamedState& s : all_states()) {
@@ -96,7 +81,7 @@ TEST(KdlOracle, ToolPointJacobianInTheToolFrameAgreesWithTheOracleRotatedIntoFra
     ASSERT_GE(solver.JntToJac(q, J_kdl), 0);
     J_kdl.changeBase(X_0E.M.Inverse());  // both halves expressed in frame E
     const puma::Matrix6 J =
-        puma::geometric_jacobian(p, s.q_rad, JacobianPoint::tool, JacobianFrame::tool);
+        puma::geometric_jacobian(tool.p, s.q_rad, JacobianPoint::tool, JacobianFrame::tool);
     worst.update(max_abs_difference(J, puma::testing::from_kdl(J_kdl)), describe(s));
   }
   EXPECT_LE(worst.error, kOracleTolerance) << "worst at " << worst.where;
@@ -107,11 +92,9 @@ TEST(KdlOracle, JacobianDerivativeAndJdotQdotAgreeAtRandomStatesAndRates) {
   const puma::Model& model = puma::default_model();
   const auto states = puma::testing::random_states(model);
   const auto rates = puma::testing::random_vectors(static_cast<int>(states.size()), 2.0, 11);
-  for (double l6 : kToolLengths_m) {
-    SCOPED_TRACE("l6 = " + std::to_string(l6) + " m");
-    const puma::KinematicParameters p = puma::kinematic_parameters(model, l6);
-    const KDL::Chain oracle = puma::testing::make_oracle_chain(model, l6);
-    KDL::ChainJntToJacDotSolver solver(oracle);
+  for (const ToolChains& tool : puma::testing::tool_chains(model)) {
+    SCOPED_TRACE(tool.trace());
+    KDL::ChainJntToJacDotSolver solver(tool.oracle);
     solver.setHybridRepresentation();
     KDL::Jacobian Jdot_kdl(puma::kDof);
     WorstCase worst_jdot, worst_jdot_qdot;
@@ -123,9 +106,10 @@ TEST(KdlOracle, JacobianDerivativeAndJdotQdotAgreeAtRandomStatesAndRates) {
       ASSERT_GE(solver.JntToJacDot(qv, jdot_qdot_kdl), 0);
       puma::Vector6 a_kdl;
       for (int r = 0; r < 6; ++r) a_kdl[r] = jdot_qdot_kdl[r];  // vel, then rot
-      const puma::Matrix6 Jdot =
-          puma::geometric_jacobian_derivative(p, states[i].q_rad, rates[i], JacobianPoint::tool);
-      const puma::Vector6 a = puma::jdot_qdot(p, states[i].q_rad, rates[i], JacobianPoint::tool);
+      const puma::Matrix6 Jdot = puma::geometric_jacobian_derivative(tool.p, states[i].q_rad,
+                                                                     rates[i], JacobianPoint::tool);
+      const puma::Vector6 a =
+          puma::jdot_qdot(tool.p, states[i].q_rad, rates[i], JacobianPoint::tool);
       worst_jdot.update(max_abs_difference(Jdot, puma::testing::from_kdl(Jdot_kdl)),
                         describe(states[i]));
       worst_jdot_qdot.update(max_abs_difference(a, a_kdl), describe(states[i]));
