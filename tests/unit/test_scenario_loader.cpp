@@ -30,12 +30,44 @@ std::string error_of(const json& j) {
       [&] { (void)parse_scenario(j.dump(), "bad.json"); });
 }
 
-void expect_error(const json& j, const std::string& key, const std::string& what) {
+// Success when `j` is refused with a message naming the file, the key and `what`.
+::testing::AssertionResult refused_naming(const json& j, const std::string& key,
+                                          const std::string& what) {
   const std::string msg = error_of(j);
-  ASSERT_FALSE(msg.empty()) << "accepted: " << j.dump();
-  EXPECT_NE(msg.find("bad.json"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("key '" + key + "'"), std::string::npos) << msg;
-  EXPECT_NE(msg.find(what), std::string::npos) << msg;
+  if (msg.empty()) return ::testing::AssertionFailure() << "accepted: " << j.dump();
+  for (const std::string& part : {std::string("bad.json"), "key '" + key + "'", what})
+    if (msg.find(part) == std::string::npos)
+      return ::testing::AssertionFailure() << "no '" << part << "' in: " << msg;
+  return ::testing::AssertionSuccess();
+}
+
+// The JSON pointer of a dotted key path: "task.radius_m" -> "/task/radius_m".
+json::json_pointer pointer_of(std::string key) {
+  std::replace(key.begin(), key.end(), '.', '/');
+  return json::json_pointer("/" + key);
+}
+
+json with_value(json j, const std::string& key, json value) {
+  j[pointer_of(key)] = std::move(value);
+  return j;
+}
+
+json without(json j, const std::string& key) {
+  const json::json_pointer at = pointer_of(key);
+  j[at.parent_pointer()].erase(at.back());
+  return j;
+}
+
+// A value written at `key` of the default scenario of `kind`, and what its refusal says.
+struct BadValue {
+  std::string key;
+  json value;
+  std::string what;
+  TaskKind kind = TaskKind::planar;
+};
+
+::testing::AssertionResult refused(const BadValue& b) {
+  return refused_naming(with_value(default_json(b.kind), b.key, b.value), b.key, b.what);
 }
 
 TEST(ScenarioLoader, DefaultsRoundTrip) {
@@ -139,73 +171,59 @@ TEST(ScenarioLoader, NotJsonNamesTheFile) {
 TEST(ScenarioLoader, MissingKeys) {
   for (const char* k : {"format", "name", "description", "tool_length_m", "model_error",
                         "controller", "task", "environment", "simulation"}) {
-    json j = default_json(TaskKind::planar);
-    j.erase(k);
-    EXPECT_NO_FATAL_FAILURE(expect_error(j, k, "missing"));
+    EXPECT_TRUE(refused_naming(without(default_json(TaskKind::planar), k), k, "missing"));
   }
-  // A member of a section, by its JSON pointer in the default scenario of that kind.
+  // A member of a section, in the default scenario of that kind.
   const std::vector<std::pair<TaskKind, std::string>> members = {
-      {TaskKind::planar, "/task/radius_m"},
-      {TaskKind::sphere, "/task/v_end_deg"},
-      {TaskKind::planar, "/environment/disturbance/amplitude_N"},
-      {TaskKind::planar, "/simulation/controller_sample_period_s"},
-      {TaskKind::planar, "/controller/gains/K_fi"}};
-  for (const auto& [kind, pointer] : members) {
-    json member = default_json(kind);
-    const json::json_pointer at(pointer);
-    member[at.parent_pointer()].erase(at.back());
-    std::string key = pointer.substr(1);  // "task/radius_m" -> "task.radius_m"
-    std::replace(key.begin(), key.end(), '/', '.');
-    EXPECT_NO_FATAL_FAILURE(expect_error(member, key, "missing"));
-  }
+      {TaskKind::planar, "task.radius_m"},
+      {TaskKind::sphere, "task.v_end_deg"},
+      {TaskKind::planar, "environment.disturbance.amplitude_N"},
+      {TaskKind::planar, "simulation.controller_sample_period_s"},
+      {TaskKind::planar, "controller.gains.K_fi"}};
+  for (const auto& [kind, key] : members)
+    EXPECT_TRUE(refused_naming(without(default_json(kind), key), key, "missing"));
   json j = default_json(TaskKind::planar);
   j["model_error"] = {{"kind", "scaled"}};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "model_error.percent", "missing"));
+  EXPECT_TRUE(refused_naming(j, "model_error.percent", "missing"));
   j = default_json(TaskKind::planar);
   j["model_error"] = {{"kind", "random_box"}, {"percent", 10}};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "model_error.seed", "missing"));
+  EXPECT_TRUE(refused_naming(j, "model_error.seed", "missing"));
 }
 
 TEST(ScenarioLoader, GainsRequiredByTheControllerType) {
   json j = default_json(TaskKind::planar, "dnl_pid");
   j["controller"]["gains"].erase("Kv");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.Kv", "missing"));
+  EXPECT_TRUE(refused_naming(j, "controller.gains.Kv", "missing"));
   j = default_json(TaskKind::sphere, "passive_pid");
   j["controller"]["gains"].erase("Lambda");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.Lambda", "missing"));
+  EXPECT_TRUE(refused_naming(j, "controller.gains.Lambda", "missing"));
   // A gain of the other law is a mistake, not silently ignored.
   j = default_json(TaskKind::planar, "dnl_pid");
   j["controller"]["gains"]["K_D"] = {1, 2, 3};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.K_D", "unknown key"));
+  EXPECT_TRUE(refused_naming(j, "controller.gains.K_D", "unknown key"));
   // Other controller types: any of the four diagonals, force gains still required.
   j = default_json(TaskKind::planar, "dnl_pid");
   j["controller"]["type"] = "stiffness";
   j["controller"]["gains"]["K_D"] = {1, 2, 3};
   EXPECT_EQ(error_of(j), "");
   j["controller"]["gains"].erase("F_desired_N");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.F_desired_N", "missing"));
+  EXPECT_TRUE(refused_naming(j, "controller.gains.F_desired_N", "missing"));
 }
 
 TEST(ScenarioLoader, ContactLawAndFrictionCompensation) {
+  for (const char* key : {"environment.contact", "controller.friction_compensation"})
+    EXPECT_TRUE(refused_naming(without(default_json(TaskKind::planar), key), key, "missing"));
+  const std::vector<BadValue> bad_values = {
+      {.key = "environment.contact",
+       .value = "sticky",
+       .what = "expected \"unilateral\" or \"bilateral\""},
+      {.key = "controller.friction_compensation", .value = 1, .what = "expected true or false"},
+      {.key = "controller.pseudo_inverse",
+       .value = "moore",
+       .what = "expected \"euclidean\" or \"inertia_weighted\""},
+  };
+  for (const BadValue& b : bad_values) EXPECT_TRUE(refused(b)) << b.key;
   json j = default_json(TaskKind::planar);
-  j["environment"].erase("contact");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.contact", "missing"));
-  j = default_json(TaskKind::planar);
-  j["environment"]["contact"] = "sticky";
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "environment.contact", "expected \"unilateral\" or \"bilateral\""));
-  j = default_json(TaskKind::planar);
-  j["controller"].erase("friction_compensation");
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.friction_compensation", "missing"));
-  j = default_json(TaskKind::planar);
-  j["controller"]["friction_compensation"] = 1;
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "controller.friction_compensation", "expected true or false"));
-  j = default_json(TaskKind::planar);
-  j["controller"]["pseudo_inverse"] = "moore";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.pseudo_inverse",
-                                       "expected \"euclidean\" or \"inertia_weighted\""));
-  j = default_json(TaskKind::planar);
   j["controller"]["pseudo_inverse"] = "inertia_weighted";
   EXPECT_EQ(parse_scenario(j.dump(), "w.json").controller.pseudo_inverse,
             PseudoInverse::inertia_weighted);
@@ -222,32 +240,28 @@ TEST(ScenarioLoader, ContactLawAndFrictionCompensation) {
 }
 
 TEST(ScenarioLoader, WrongTypes) {
+  const std::vector<BadValue> bad_values = {
+      {.key = "name", .value = 3, .what = "expected a string"},
+      {.key = "task.centre_x_m", .value = "0.7", .what = "expected a number"},
+      {.key = "controller.gains.Kp", .value = 25000, .what = "expected an array of 3"},
+      // The sphere task has 6 coordinates.
+      {.key = "controller.gains.Kp",
+       .value = {1, 2, 3},
+       .what = "expected an array of 6",
+       .kind = TaskKind::sphere},
+      {.key = "task.sphere_centre_0_m",
+       .value = {0.4, 0.6},
+       .what = "expected an array of 3",
+       .kind = TaskKind::sphere},
+      {.key = "environment.k_e.steps", .value = 3000, .what = "expected an array"},
+      {.key = "environment", .value = json::array(), .what = "expected an object"},
+  };
+  for (const BadValue& b : bad_values) EXPECT_TRUE(refused(b)) << b.key;
   json j = default_json(TaskKind::planar);
-  j["name"] = 3;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "name", "expected a string"));
-  j = default_json(TaskKind::planar);
-  j["task"]["centre_x_m"] = "0.7";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.centre_x_m", "expected a number"));
-  j = default_json(TaskKind::planar);
-  j["controller"]["gains"]["Kp"] = 25000;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.Kp", "expected an array of 3"));
-  j = default_json(TaskKind::sphere);
-  j["controller"]["gains"]["Kp"] = {1, 2, 3};  // the sphere task has 6 coordinates
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.Kp", "expected an array of 6"));
-  j = default_json(TaskKind::sphere);
-  j["task"]["sphere_centre_0_m"] = {0.4, 0.6};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.sphere_centre_0_m", "expected an array of 3"));
-  j = default_json(TaskKind::planar);
-  j["environment"]["k_e"]["steps"] = 3000;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.k_e.steps", "expected an array"));
-  j = default_json(TaskKind::planar);
   j["model_error"] = {{"kind", "random_box"}, {"percent", 10}, {"seed", -1}};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "model_error.seed", "non-negative integer"));
+  EXPECT_TRUE(refused_naming(j, "model_error.seed", "non-negative integer"));
   j["model_error"]["seed"] = 1.5;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "model_error.seed", "non-negative integer"));
-  j = default_json(TaskKind::planar);
-  j["environment"] = json::array();
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment", "expected an object"));
+  EXPECT_TRUE(refused_naming(j, "model_error.seed", "non-negative integer"));
 }
 
 TEST(ScenarioLoader, NonFiniteNumbersAreRejected) {
@@ -275,19 +289,19 @@ TEST(ScenarioLoader, RunsBeyondTheStepOrTraceLimitAreRefusedAtLoadTime) {
   for (const char* k : {"step_s", "controller_sample_period_s", "log_interval_s"}) {
     json j = default_json(TaskKind::planar);
     j["simulation"][k] = 1e-300;
-    EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation", "more than max_steps")) << k;
+    EXPECT_TRUE(refused_naming(j, "simulation", "more than max_steps")) << k;
   }
   json j = default_json(TaskKind::planar);
   j["simulation"]["integrator"] = "dopri5";
   j["simulation"]["max_step_s"] = 1e-300;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation", "more than max_steps"));
+  EXPECT_TRUE(refused_naming(j, "simulation", "more than max_steps"));
   j = default_json(TaskKind::planar);
   j["simulation"]["end_time_s"] = 1e5;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation", "more than max_steps"));
+  EXPECT_TRUE(refused_naming(j, "simulation", "more than max_steps"));
   j = default_json(TaskKind::planar);
   j["simulation"]["log_interval_s"] = 1e-7;
   j["simulation"]["max_steps"] = 1'000'000'000'000;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation", "more than max_trace_samples"));
+  EXPECT_TRUE(refused_naming(j, "simulation", "more than max_trace_samples"));
   j["simulation"]["max_trace_samples"] = 1'000'000'000;
   EXPECT_EQ(error_of(j), "");
   const Scenario raised = parse_scenario(j.dump(), "raised.json");
@@ -296,9 +310,9 @@ TEST(ScenarioLoader, RunsBeyondTheStepOrTraceLimitAreRefusedAtLoadTime) {
   EXPECT_EQ(scenario_difference(parse_scenario(scenario_to_json(raised), "again.json"), raised),
             "");
   j["simulation"]["max_steps"] = 0;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.max_steps", "expected an integer in [1,"));
+  EXPECT_TRUE(refused_naming(j, "simulation.max_steps", "expected an integer in [1,"));
   j["simulation"]["max_steps"] = 1e13;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.max_steps", "integer"));
+  EXPECT_TRUE(refused_naming(j, "simulation.max_steps", "integer"));
 }
 
 // Work hidden outside the simulation block: every stiffness step is a breakpoint and a term
@@ -310,20 +324,19 @@ TEST(ScenarioLoader, StiffnessStepsAndTaskPhasesAreBounded) {
   for (int i = 0; i < 1001; ++i)
     steps.push_back({{"time_s", 1.0 + 1e-3 * i}, {"stiffness_N_m", 3000}});
   j["environment"]["k_e"]["steps"] = steps;
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "environment.k_e.steps", "expected at most 1000 steps, got 1001"));
+  EXPECT_TRUE(refused_naming(j, "environment.k_e.steps", "expected at most 1000 steps, got 1001"));
   steps.erase(steps.size() - 1);
   j["environment"]["k_e"]["steps"] = steps;
   EXPECT_EQ(error_of(j), "");
   for (const char* k : {"free_duration_s", "sliding_duration_s", "contact_dwell_s"}) {
     j = default_json(TaskKind::planar);
     j["task"][k] = 1000.001;
-    EXPECT_NO_FATAL_FAILURE(expect_error(j, std::string("task.") + k, "expected a number in"));
+    EXPECT_TRUE(refused_naming(j, std::string("task.") + k, "expected a number in"));
   }
   for (const char* k : {"approach_duration_s", "path_duration_s"}) {
     j = default_json(TaskKind::sphere);
     j["task"][k] = 1e5;
-    EXPECT_NO_FATAL_FAILURE(expect_error(j, std::string("task.") + k, "expected a number in"));
+    EXPECT_TRUE(refused_naming(j, std::string("task.") + k, "expected a number in"));
   }
 }
 
@@ -335,39 +348,36 @@ TEST(ScenarioLoader, AGuardedMoveTooSlowOrARampTooLongForTheContactPhaseIsRefuse
                                       {"approach_speed_m_s", 1e-300},
                                       {"touch_window_s", 0.5},
                                       {"force_ramp_s", 0.2}};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.contact_entry.approach_speed_m_s",
-                                       "the contact would never happen"));
+  EXPECT_TRUE(refused_naming(j, "controller.contact_entry.approach_speed_m_s",
+                             "the contact would never happen"));
   j["controller"]["contact_entry"]["approach_speed_m_s"] = 0.004;
   EXPECT_EQ(error_of(j), "");
   j["controller"]["contact_entry"]["force_ramp_s"] = 1e4;
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "controller.contact_entry.force_ramp_s", "F^d would never be reached"));
+  EXPECT_TRUE(
+      refused_naming(j, "controller.contact_entry.force_ramp_s", "F^d would never be reached"));
 }
 
 TEST(ScenarioLoader, OutOfRange) {
+  const std::vector<BadValue> bad_values = {
+      {.key = "task.radius_m", .value = -0.1, .what = "expected a number in [0, 5]"},
+      {.key = "task.radius_m", .value = 100, .what = "expected a number in [0, 5]"},  // mm
+      {.key = "simulation.step_s", .value = 0, .what = "positive"},
+      {.key = "task.u_start_deg",
+       .value = 200,
+       .what = "expected a number in [0, 180]",
+       .kind = TaskKind::sphere},
+  };
+  for (const BadValue& b : bad_values) EXPECT_TRUE(refused(b)) << b.key;
   json j = default_json(TaskKind::planar);
-  j["task"]["radius_m"] = -0.1;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.radius_m", "expected a number in [0, 5]"));
-  j = default_json(TaskKind::planar);
-  j["task"]["radius_m"] = 100;  // mm for m
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.radius_m", "expected a number in [0, 5]"));
-  j = default_json(TaskKind::planar);
   j["controller"]["gains"]["Kp"][1] = 0;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.gains.Kp[1]", "positive"));
-  j = default_json(TaskKind::planar);
-  j["simulation"]["step_s"] = 0;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.step_s", "positive"));
+  EXPECT_TRUE(refused_naming(j, "controller.gains.Kp[1]", "positive"));
   j = default_json(TaskKind::planar);
   j["model_error"] = {{"kind", "scaled"}, {"percent", -100}};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "model_error.percent", "expected a number in [-99"));
-  j = default_json(TaskKind::sphere);
-  j["task"]["u_start_deg"] = 200;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.u_start_deg", "expected a number in [0, 180]"));
+  EXPECT_TRUE(refused_naming(j, "model_error.percent", "expected a number in [-99"));
   j = default_json(TaskKind::planar);
   j["environment"]["k_e"]["steps"] = {{{"time_s", 7.0}, {"stiffness_N_m", 3000}},
                                       {{"time_s", 5.0}, {"stiffness_N_m", 2000}}};
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "environment.k_e.steps[1].time_s", "after the previous step"));
+  EXPECT_TRUE(refused_naming(j, "environment.k_e.steps[1].time_s", "after the previous step"));
 }
 
 TEST(ScenarioLoader, TheStructsOwnValidateIsApplied) {
@@ -388,62 +398,48 @@ TEST(ScenarioLoader, TheStructsOwnValidateIsApplied) {
 TEST(ScenarioLoader, AStringWithAControlCharacterIsRefusedAndEchoedEscaped) {
   json j = default_json(TaskKind::planar);
   j["controller"]["type"] = "dnl\nfake line";
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "controller.type",
-                   "expected a string without control characters, got \"dnl\\x0afake line\""));
+  EXPECT_TRUE(
+      refused_naming(j, "controller.type",
+                     "expected a string without control characters, got \"dnl\\x0afake line\""));
   EXPECT_EQ(error_of(j).find('\n'), std::string::npos) << error_of(j);
   j = default_json(TaskKind::planar);
   j["format"] = std::string("puma560-scenario/1\0x", 20);
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "format", "got \"puma560-scenario/1\\x00x\""));
+  EXPECT_TRUE(refused_naming(j, "format", "got \"puma560-scenario/1\\x00x\""));
 }
 
 TEST(ScenarioLoader, UnknownEnumStrings) {
-  json j = default_json(TaskKind::planar);
-  j["format"] = "puma560-scenario/2";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "format", "expected \"puma560-scenario/1\""));
-  j = default_json(TaskKind::planar);
-  j["model_error"]["kind"] = "scale";
-  EXPECT_NO_FATAL_FAILURE(expect_error(
-      j, "model_error.kind", "expected \"none\", \"scaled\" or \"random_box\", got \"scale\""));
-  j = default_json(TaskKind::planar);
-  j["task"]["kind"] = "cylinder";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.kind", "expected \"planar\" or \"sphere\""));
-  j = default_json(TaskKind::planar);
-  j["simulation"]["integrator"] = "euler";
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "simulation.integrator", "expected \"rk4\" or \"dopri5\""));
-  j = default_json(TaskKind::planar);
-  j["simulation"]["controller_sample_period_s"] = "sampled";
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "simulation.controller_sample_period_s", "\"continuous\""));
+  const std::vector<BadValue> bad_values = {
+      {.key = "format", .value = "puma560-scenario/2", .what = "expected \"puma560-scenario/1\""},
+      {.key = "model_error.kind",
+       .value = "scale",
+       .what = "expected \"none\", \"scaled\" or \"random_box\", got \"scale\""},
+      {.key = "task.kind", .value = "cylinder", .what = "expected \"planar\" or \"sphere\""},
+      {.key = "simulation.integrator", .value = "euler", .what = "expected \"rk4\" or \"dopri5\""},
+      {.key = "simulation.controller_sample_period_s",
+       .value = "sampled",
+       .what = "\"continuous\""},
+  };
+  for (const BadValue& b : bad_values) EXPECT_TRUE(refused(b)) << b.key;
 }
 
 TEST(ScenarioLoader, UnknownKeysAreRejected) {
-  json j = default_json(TaskKind::planar);
-  j["tool_lenght_m"] = 0.1;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "tool_lenght_m", "unknown key"));
-  j = default_json(TaskKind::planar);
-  j["task"]["plane_angle_rad"] = 0.3;  // the file takes degrees
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.plane_angle_rad", "unknown key"));
-  j = default_json(TaskKind::planar);
-  j["task"]["tool_length_m"] = 0.1;  // top level only
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "task.tool_length_m", "unknown key"));
-  j = default_json(TaskKind::planar);
-  j["environment"]["disturbance"]["amplitude"] = 5;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.disturbance.amplitude", "unknown key"));
-  j = default_json(TaskKind::planar);
-  j["model_error"]["percent"] = 10;  // kind none takes no percent
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "model_error.percent", "unknown key"));
-  j = default_json(TaskKind::planar);
-  j["simulation"]["t_end"] = 3;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "simulation.t_end", "unknown key"));
+  const std::vector<BadValue> bad_values = {
+      {.key = "tool_lenght_m", .value = 0.1, .what = "unknown key"},
+      {.key = "task.plane_angle_rad", .value = 0.3, .what = "unknown key"},  // takes degrees
+      {.key = "task.tool_length_m", .value = 0.1, .what = "unknown key"},    // top level only
+      {.key = "environment.disturbance.amplitude", .value = 5, .what = "unknown key"},
+      // Model error of kind none takes no percent.
+      {.key = "model_error.percent", .value = 10, .what = "unknown key"},
+      {.key = "simulation.t_end", .value = 3, .what = "unknown key"},
+  };
+  for (const BadValue& b : bad_values) EXPECT_TRUE(refused(b)) << b.key;
 }
 
 TEST(ScenarioLoader, ModelPathIsOptional) {
   json j = default_json(TaskKind::planar);
   EXPECT_FALSE(parse_scenario(j.dump(), "x").model_path.has_value());
   j["model"] = "";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "model", "non-empty"));
+  EXPECT_TRUE(refused_naming(j, "model", "non-empty"));
   j["model"] = "m.json";
   EXPECT_EQ(*parse_scenario(j.dump(), "x").model_path, "m.json");
 }
@@ -496,37 +492,35 @@ TEST(ScenarioLoader, OpenChoiceKeysRoundTripAndDefaultToTheEarlierBehaviour) {
 TEST(ScenarioLoader, OpenChoiceKeysRejectBadValuesNamingTheKey) {
   json j = default_json(TaskKind::planar);
   j["controller"]["contact_entry"] = {{"rule", "on_a_whim"}, {"force_ramp_s", 0.0}};
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "controller.contact_entry.rule", "expected \"clock\" or \"sensed_touch\""));
+  EXPECT_TRUE(
+      refused_naming(j, "controller.contact_entry.rule", "expected \"clock\" or \"sensed_touch\""));
   j["controller"]["contact_entry"] = {{"rule", "sensed_touch"}, {"force_ramp_s", 0.2}};
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "controller.contact_entry.approach_speed_m_s", "missing"));
+  EXPECT_TRUE(refused_naming(j, "controller.contact_entry.approach_speed_m_s", "missing"));
   j["controller"]["contact_entry"] = {
       {"rule", "clock"}, {"force_ramp_s", 0.2}, {"approach_speed_m_s", 0.004}};
-  EXPECT_NO_FATAL_FAILURE(
-      expect_error(j, "controller.contact_entry.approach_speed_m_s", "unknown key"));
+  EXPECT_TRUE(refused_naming(j, "controller.contact_entry.approach_speed_m_s", "unknown key"));
   j["controller"]["contact_entry"] = {{"rule", "clock"}, {"force_ramp_s", -1.0}};
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.contact_entry.force_ramp_s", "in [0"));
+  EXPECT_TRUE(refused_naming(j, "controller.contact_entry.force_ramp_s", "in [0"));
   j = default_json(TaskKind::planar);
   j["controller"]["passive_damping"] = "everywhere";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "controller.passive_damping",
-                                       "expected \"joint\" or \"position_directions\""));
+  EXPECT_TRUE(refused_naming(j, "controller.passive_damping",
+                             "expected \"joint\" or \"position_directions\""));
   j = default_json(TaskKind::planar);
   j["environment"]["dynamics"] = "jelly";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.dynamics", "rigid_surface"));
+  EXPECT_TRUE(refused_naming(j, "environment.dynamics", "rigid_surface"));
   j = default_json(TaskKind::planar);
   j["environment"]["sensor"] = "telepathy";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.sensor", "interaction_force"));
+  EXPECT_TRUE(refused_naming(j, "environment.sensor", "interaction_force"));
   j = default_json(TaskKind::planar);
   j["environment"]["disturbance"]["applied_to"] = "robot";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.disturbance.applied_to", "measured_force"));
+  EXPECT_TRUE(refused_naming(j, "environment.disturbance.applied_to", "measured_force"));
   j = default_json(TaskKind::planar);
   j["environment"]["standoff_m"] = 0.5;
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment.standoff_m", "in [0, 0.1]"));
+  EXPECT_TRUE(refused_naming(j, "environment.standoff_m", "in [0, 0.1]"));
   j = default_json(TaskKind::planar);
   j["environment"]["dynamics"] = "rigid_surface";
   j["environment"]["sensor"] = "interaction_force";
-  EXPECT_NO_FATAL_FAILURE(expect_error(j, "environment", "a rigid surface has no environment"));
+  EXPECT_TRUE(refused_naming(j, "environment", "a rigid surface has no environment"));
 }
 
 }  // namespace
@@ -587,34 +581,22 @@ TEST(ScenarioLoader, ErrorsAboutAScenarioNameItsFileNotItsName) {
   Scenario s = parse_scenario(j.dump(), "dir/far.json");
   EXPECT_EQ(s.origin, "dir/far.json");
   EXPECT_EQ(origin_of(s), "dir/far.json");
-  try {
-    (void)make_experiment(s);
-    FAIL() << "an unreachable task was accepted";
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("dir/far.json: the task is not reachable", 0), 0u)
-        << e.what();
-  }
+  // (error_message: "" when make_experiment accepts it)
+  const std::string unreachable =
+      testing::error_message<ScenarioError>([&] { (void)make_experiment(s); });
+  EXPECT_EQ(unreachable.rfind("dir/far.json: the task is not reachable", 0), 0u) << unreachable;
   j = default_json(TaskKind::planar);
   j["model"] = "no_such_model.json";
   s = parse_scenario(j.dump(), "dir/m.json");
-  try {
-    (void)make_experiment(s, "base");
-    FAIL() << "a missing model file was accepted";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "dir/m.json: key 'model': base/no_such_model.json: cannot open the model data "
-              "file: No such file or directory");
-  }
+  EXPECT_EQ(testing::error_message<ModelError>([&] { (void)make_experiment(s, "base"); }),
+            "dir/m.json: key 'model': base/no_such_model.json: cannot open the model data "
+            "file: No such file or directory");
   j = default_json(TaskKind::planar);
   j["controller"]["type"] = "stiffness";
   s = parse_scenario(j.dump(), "dir/other.json");
-  try {
-    (void)make_experiment(s);
-    FAIL() << "an unknown controller type was accepted";
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("dir/other.json: key 'controller.type'", 0), 0u)
-        << e.what();
-  }
+  const std::string unknown_type =
+      testing::error_message<ScenarioError>([&] { (void)make_experiment(s); });
+  EXPECT_EQ(unknown_type.rfind("dir/other.json: key 'controller.type'", 0), 0u) << unknown_type;
   // One built in code has no file: its name, said to be one.
   Scenario built = default_scenario(TaskKind::planar);
   EXPECT_EQ(origin_of(built), "scenario '" + built.name + "'");
