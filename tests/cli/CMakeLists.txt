@@ -59,4 +59,7 @@ puma_test_timeout(cli.determinism 300)
 # the findings panel from claims.json), unit-tested on their own.
 add_executable(report_page_tests test_report_markdown.cpp test_report_page.cpp)
 target_link_libraries(report_page_tests PRIVATE puma_report_page GTest::gtest GTest::gtest_main)
-gtest_discover_tests(report_page_tests PROPERTIES LABELS "cli;unit" DISCOVERY_TIMEOUT 60)
+# NO_PRETTY_VALUES: the parameterised Markdown cases are named by their claim (a name
+# generator), which the default pretty-value rewrite would follow with their bytes.
+gtest_discover_tests(report_page_tests NO_PRETTY_VALUES PROPERTIES LABELS "cli;unit"
+                     DISCOVERY_TIMEOUT 60)
