@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
@@ -28,6 +30,26 @@ DynamicModel rigid_model() {  // no friction: the rigid-body terms alone
   return dm;
 }
 
+struct MotionState {
+  JointVector q_rad, qd_rad_s, qdd_rad_s2;
+};
+
+// `count` seeded states of motion: configurations inside the joint limits (seed `seed`), rates
+// in [-2, 2] rad/s (seed + 1) and accelerations in [-5, 5] rad/s^2 (seed + 2).
+std::vector<MotionState> random_motion(int count, std::uint64_t seed) {
+  const auto qs = random_configurations(default_model(), count, seed);
+  const auto qds = random_vectors(count, 2.0, seed + 1),
+             qdds = random_vectors(count, 5.0, seed + 2);
+  std::vector<MotionState> out;
+  for (int n = 0; n < count; ++n) out.push_back({qs[n], qds[n], qdds[n]});
+  return out;
+}
+
+// Largest |a - b| entry.
+double max_abs_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
+
 double rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
 }
@@ -47,10 +69,10 @@ TEST(Dynamics, InertiaColumnsAreNewtonEulerWithUnitAcceleration) {
     const Matrix6 A = joint_space_inertia(dm, q);
     const JointVector g = gravity_torque(dm, q);
     for (int i = 0; i < kDof; ++i)
-      EXPECT_LT((inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Unit(i)) - g - A.col(i))
-                    .cwiseAbs()
-                    .maxCoeff(),
-                1e-12);
+      EXPECT_LT(
+          max_abs_difference(inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Unit(i)) - g,
+                             A.col(i)),
+          1e-12);
   }
 }
 
@@ -98,22 +120,18 @@ TEST(Dynamics, GravityTorqueIsTheGradientOfPotentialEnergy) {
 TEST(Dynamics, NewtonEulerAtRestIsGravity) {
   const DynamicModel dm = dynamic_model(default_model());  // friction on: zero at rest
   for (const auto& q : random_configurations(default_model(), 100, 76))
-    EXPECT_LT(
-        (inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Zero()) - gravity_torque(dm, q))
-            .cwiseAbs()
-            .maxCoeff(),
-        1e-12);
+    EXPECT_LT(max_abs_difference(inverse_dynamics(dm, q, JointVector::Zero(), JointVector::Zero()),
+                                 gravity_torque(dm, q)),
+              1e-12);
 }
 
 TEST(Dynamics, NewtonEulerEqualsInertiaCoriolisGravityAndFriction) {
   const DynamicModel dm = dynamic_model(default_model());
-  const auto qs = random_configurations(default_model(), 300, 77);
-  const auto qds = random_vectors(300, 2.0, 78), qdds = random_vectors(300, 5.0, 79);
-  for (int n = 0; n < 300; ++n) {
-    const JointVector lhs = inverse_dynamics(dm, qs[n], qds[n], qdds[n]);
-    const JointVector rhs = joint_space_inertia(dm, qs[n]) * qdds[n] +
-                            coriolis_matrix(dm, qs[n], qds[n]) * qds[n] +
-                            gravity_torque(dm, qs[n]) + friction_torque(dm, qds[n]);
+  for (const MotionState& s : random_motion(300, 77)) {
+    const JointVector lhs = inverse_dynamics(dm, s.q_rad, s.qd_rad_s, s.qdd_rad_s2);
+    const JointVector rhs = joint_space_inertia(dm, s.q_rad) * s.qdd_rad_s2 +
+                            coriolis_matrix(dm, s.q_rad, s.qd_rad_s) * s.qd_rad_s +
+                            gravity_torque(dm, s.q_rad) + friction_torque(dm, s.qd_rad_s);
     EXPECT_LT(rel(lhs, rhs), 1e-12);
   }
 }
@@ -182,11 +200,9 @@ TEST(Dynamics, CentrifugalMatrixHasZeroDiagonal) {
 TEST(Dynamics, RegressorTimesParametersIsNewtonEuler) {
   for (double box : {0.0, 0.5}) {
     const DynamicModel dm = perturbed_model(rigid_model(), random_relative_error(box, 86));
-    const auto qs = random_configurations(default_model(), 200, 87);
-    const auto qds = random_vectors(200, 2.0, 88), qdds = random_vectors(200, 5.0, 89);
-    for (int n = 0; n < 200; ++n)
-      EXPECT_LT(rel(regressor(dm, qs[n], qds[n], qdds[n]) * parameter_vector(dm),
-                    inverse_dynamics(dm, qs[n], qds[n], qdds[n])),
+    for (const MotionState& s : random_motion(200, 87))
+      EXPECT_LT(rel(regressor(dm, s.q_rad, s.qd_rad_s, s.qdd_rad_s2) * parameter_vector(dm),
+                    inverse_dynamics(dm, s.q_rad, s.qd_rad_s, s.qdd_rad_s2)),
                 1e-12);
   }
 }
@@ -202,11 +218,10 @@ TEST(Dynamics, ParameterVectorRoundTrips) {
 
 TEST(Dynamics, ForwardDynamicsInvertsInverseDynamics) {
   const DynamicModel dm = dynamic_model(default_model());
-  const auto qs = random_configurations(default_model(), 300, 90);
-  const auto qds = random_vectors(300, 2.0, 91), qdds = random_vectors(300, 5.0, 92);
-  for (int n = 0; n < 300; ++n) {
-    const JointVector tau = inverse_dynamics(dm, qs[n], qds[n], qdds[n]);
-    EXPECT_LT((forward_dynamics(dm, qs[n], qds[n], tau) - qdds[n]).cwiseAbs().maxCoeff(), 1e-9);
+  for (const MotionState& s : random_motion(300, 90)) {
+    const JointVector tau = inverse_dynamics(dm, s.q_rad, s.qd_rad_s, s.qdd_rad_s2);
+    EXPECT_LT(max_abs_difference(forward_dynamics(dm, s.q_rad, s.qd_rad_s, tau), s.qdd_rad_s2),
+              1e-9);
   }
 }
 
