@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "claims.hpp"
 
 namespace puma::claims::fixtures {
@@ -43,6 +45,19 @@ inline const Claim& claim(const std::vector<Claim>& cs, const std::string& id) {
   const auto it = std::find_if(cs.begin(), cs.end(), [&](const Claim& c) { return c.id == id; });
   if (it == cs.end()) throw std::runtime_error("no claim " + id);
   return *it;
+}
+
+// Success when `c` does not hold and its explanation says each of `words` (why it fails).
+inline ::testing::AssertionResult does_not_hold_saying(const Claim& c,
+                                                       const std::vector<std::string>& words) {
+  if (c.verdict != Verdict::does_not_hold)
+    return ::testing::AssertionFailure() << "claim " << c.id << " is '" << to_string(c.verdict)
+                                         << "', not 'does not hold': " << c.explanation;
+  for (const std::string& w : words)
+    if (c.explanation.find(w) == std::string::npos)
+      return ::testing::AssertionFailure()
+             << "claim " << c.id << " does not say '" << w << "': " << c.explanation;
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace puma::claims::fixtures

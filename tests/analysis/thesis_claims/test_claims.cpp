@@ -19,6 +19,7 @@ using puma::claims::ExperimentFacts;
 using puma::claims::Verdict;
 
 using puma::claims::fixtures::claim;
+using puma::claims::fixtures::does_not_hold_saying;
 using puma::claims::fixtures::good_run;
 
 TEST(OfOrder, WithinAFactorTenHoldsAsTheThesisOrder) {
@@ -78,9 +79,7 @@ TEST(Claims, ALargeFreePhaseErrorDoesNotHoldAndSaysWhy) {
   ExperimentFacts f = good_run("planar_dnl_case1", "planar", "dnl_pid");
   f.free_max_position_error_m = 5e-4;  // 50 times the thesis' 1e-5 m
   const std::vector<Claim> cs = puma::claims::evaluate_claims({f});
-  const Claim& c = claim(cs, "1a");
-  EXPECT_EQ(c.verdict, Verdict::does_not_hold);
-  EXPECT_NE(c.explanation.find("worse than the thesis' order"), std::string::npos) << c.explanation;
+  EXPECT_TRUE(does_not_hold_saying(claim(cs, "1a"), {"worse than the thesis' order"}));
 }
 
 TEST(Claims, FreePhaseClaimsApplyToTheExactModelPlanarRunOnly) {
@@ -106,8 +105,7 @@ TEST(Claims, ARunDivergedInContactIsNotEvaluableInContactButItsFreePhaseIs) {
         << id << ": " << claim(cs, id).explanation;
   }
   EXPECT_EQ(claim(cs, "4").verdict, Verdict::holds);  // the onset came before the divergence
-  EXPECT_EQ(claim(cs, "11").verdict, Verdict::does_not_hold);
-  EXPECT_NE(claim(cs, "11").explanation.find("diverged at t = 4.3 s"), std::string::npos);
+  EXPECT_TRUE(does_not_hold_saying(claim(cs, "11"), {"diverged at t = 4.3 s"}));
 }
 
 TEST(Claims, ARunDivergedInTheFreePhaseIsNotEvaluableThere) {
@@ -136,8 +134,7 @@ TEST(Claims, ACompletedRunThatNeverTouchesFailsTheContactClaims) {
   f.settled_samples = 0;
   const std::vector<Claim> cs = puma::claims::evaluate_claims({f});
   EXPECT_EQ(claim(cs, "3a").verdict, Verdict::does_not_hold);
-  EXPECT_EQ(claim(cs, "4").verdict, Verdict::does_not_hold);
-  EXPECT_NE(claim(cs, "4").explanation.find("never reached"), std::string::npos);
+  EXPECT_TRUE(does_not_hold_saying(claim(cs, "4"), {"never reached"}));
 }
 
 TEST(Claims, AFastOnsetDoesNotHoldAndReportsTheGap) {
@@ -145,9 +142,7 @@ TEST(Claims, AFastOnsetDoesNotHoldAndReportsTheGap) {
   f.onset_normal_speed_m_s = 0.2;  // faster than the 5 % of 0.14 m/s
   f.gap_at_contact_mode_start_m = 1.2e-4;
   const std::vector<Claim> cs = puma::claims::evaluate_claims({f});
-  const Claim& c = claim(cs, "4");
-  EXPECT_EQ(c.verdict, Verdict::does_not_hold);
-  EXPECT_NE(c.explanation.find("0.12 mm"), std::string::npos) << c.explanation;
+  EXPECT_TRUE(does_not_hold_saying(claim(cs, "4"), {"0.12 mm"}));
 }
 
 TEST(Claims, TorqueAboveItsLimitDoesNotHold) {
@@ -156,10 +151,7 @@ TEST(Claims, TorqueAboveItsLimitDoesNotHold) {
   f.max_torque_joint = 3;
   f.max_torque_time_s = 3.0;  // at the switch, before the onset at 3.0
   const std::vector<Claim> cs = puma::claims::evaluate_claims({f});
-  const Claim& c = claim(cs, "5");
-  EXPECT_EQ(c.verdict, Verdict::does_not_hold);
-  EXPECT_NE(c.explanation.find("tau_3"), std::string::npos) << c.explanation;
-  EXPECT_NE(c.explanation.find("switch to the hybrid law"), std::string::npos) << c.explanation;
+  EXPECT_TRUE(does_not_hold_saying(claim(cs, "5"), {"tau_3", "switch to the hybrid law"}));
 }
 
 TEST(Claims, DnlMorePreciseWithAnExactModelNeedsBothPhases) {
@@ -172,9 +164,7 @@ TEST(Claims, DnlMorePreciseWithAnExactModelNeedsBothPhases) {
   EXPECT_EQ(claim(puma::claims::evaluate_claims({d, p}), "7a").verdict, Verdict::holds);
   p.settled_max_tangential_error_m = 0.5e-4;  // Passive better in contact
   const std::vector<Claim> cs = puma::claims::evaluate_claims({d, p});
-  const Claim& c = claim(cs, "7a");
-  EXPECT_EQ(c.verdict, Verdict::does_not_hold);
-  EXPECT_NE(c.explanation.find("Passive is the more precise"), std::string::npos) << c.explanation;
+  EXPECT_TRUE(does_not_hold_saying(claim(cs, "7a"), {"Passive is the more precise"}));
   // The runs pair by case: a 100 % model-error pair belongs to 7b, not 7a.
   d.model_error_kind = p.model_error_kind = "scaled";
   d.model_error_percent = p.model_error_percent = 100;
@@ -268,9 +258,7 @@ TEST(ExtractFacts, ASlowRecoveryFailsTheDisturbanceClaim) {
       disturbed_scenario(8), limits, contact_summary(8), contact_rows(8, 2.0, 4.9995, 5.6995));
   EXPECT_NEAR(f.events[0].recovery_s, 0.7, 1e-9);
   const std::vector<Claim> cs = puma::claims::evaluate_claims({f});
-  const Claim& c = claim(cs, "9");
-  EXPECT_EQ(c.verdict, Verdict::does_not_hold);
-  EXPECT_NE(c.explanation.find("0.7 s"), std::string::npos) << c.explanation;
+  EXPECT_TRUE(does_not_hold_saying(claim(cs, "9"), {"0.7 s"}));
 }
 
 TEST(ExtractFacts, TorqueTimeOverTheLimitAndFreePhaseSpeed) {

@@ -250,12 +250,17 @@ TEST(ThesisClaimsProgram, NoVariantsSkipsTheVariantsFolder) {
   return ::testing::AssertionSuccess();
 }
 
+// The preparation of a short variants folder from which `file` is then removed.
+std::function<void(const fs::path&)> short_variants_without(const std::string& file) {
+  return [file](const fs::path& d) {
+    write_short_variants(d);
+    fs::remove(d / file);
+  };
+}
+
 TEST(ThesisClaimsProgram, AListedVariantFileThatDoesNotExistIsBadInput) {
   EXPECT_TRUE(refuses_variants(
-      [](const fs::path& d) {
-        write_short_variants(d);
-        fs::remove(d / "sphere_passive_case1_copy.json");
-      },
+      short_variants_without("sphere_passive_case1_copy.json"),
       {"variants.json: key 'variants[0].file': 'sphere_passive_case1_copy.json' is not a file"}));
 }
 
@@ -280,12 +285,8 @@ TEST(ThesisClaimsProgram, AVariantOfNoReferenceScenarioIsBadInput) {
 }
 
 TEST(ThesisClaimsProgram, AVariantsFolderWithoutManifestOrMissingIsBadInput) {
-  EXPECT_TRUE(refuses_variants(
-      [](const fs::path& d) {
-        write_short_variants(d);
-        fs::remove(d / "variants.json");
-      },
-      {"variants.json: no variants manifest"}));
+  EXPECT_TRUE(refuses_variants(short_variants_without("variants.json"),
+                               {"variants.json: no variants manifest"}));
   EXPECT_TRUE(refuses_variants([](const fs::path&) {}, {"variants folder", "does not exist"}));
   const Outcome both = thesis_claims({"--variants", "x", "--no-variants"});
   EXPECT_EQ(both.exit_code, 2);
@@ -327,27 +328,28 @@ TEST(ThesisClaimsProgram, AScenarioNameThatIsNotOnePlainPathComponentIsBadInput)
   std::ifstream in(kScenarios / "planar_dnl_case1.json");
   nlohmann::json scenario = nlohmann::json::parse(in);
   const std::string absolute = (tmp.path() / "absolute_target").string();
-  for (const std::string& name : {std::string("../../escape"),
-                                  absolute,
-                                  std::string("a/b"),
-                                  std::string(".."),
-                                  std::string("."),
-                                  std::string(".hidden"),
-                                  std::string("tab\tname"),
-                                  std::string("a\\b"),
-                                  std::string("claims.json"),
-                                  std::string("variants"),
-                                  std::string(300, 'x'),
-                                  std::string("CLAIMS.JSON"),
-                                  std::string("stdout.txt"),
-                                  std::string("-dash"),
-                                  std::string("IN_PROGRESS"),
-                                  std::string("index.html"),
-                                  std::string("Summary.json"),
-                                  std::string("a\u202eb"),
-                                  std::string("c\xc2\x9b"
-                                              "2Jd"),
-                                  std::string("caf\u00e9")}) {
+  const std::vector<std::string> names = {"../../escape",
+                                          absolute,
+                                          "a/b",
+                                          "..",
+                                          ".",
+                                          ".hidden",
+                                          "tab\tname",
+                                          "a\\b",
+                                          "claims.json",
+                                          "variants",
+                                          std::string(300, 'x'),
+                                          "CLAIMS.JSON",
+                                          "stdout.txt",
+                                          "-dash",
+                                          "IN_PROGRESS",
+                                          "index.html",
+                                          "Summary.json",
+                                          "a\u202eb",
+                                          "c\xc2\x9b"
+                                          "2Jd",
+                                          "caf\u00e9"};
+  for (const std::string& name : names) {
     const fs::path dir = tmp.path() / "scenarios";
     fs::remove_all(dir);
     fs::create_directories(dir);
