@@ -44,15 +44,24 @@ std::vector<Invocation> model_invocations(const std::string& model) {
   return out;
 }
 
-void expect_refused(const Invocation& c, const std::vector<std::string>& named) {
+// Success when `c` exits 2 with every one of `named` in its stderr and nothing on stdout.
+::testing::AssertionResult refused(const Invocation& c, const std::vector<std::string>& named) {
   const Outcome r = run_program(c.path, c.args);
   std::string line = c.program;
   for (const std::string& a : c.args) line += " " + a;
-  EXPECT_EQ(r.exit_code, 2) << line << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  if (r.exit_code != 2)
+    return ::testing::AssertionFailure() << line << ": exit " << r.exit_code
+                                         << ", not 2\nstdout: " << r.out << "\nstderr: " << r.err;
   for (const std::string& n : named)
-    EXPECT_NE(r.err.find(n), std::string::npos) << line << ": stderr lacks '" << n << "'\n"
-                                                << r.err;
-  EXPECT_TRUE(r.out.empty()) << line << ": stdout: " << r.out;
+    if (r.err.find(n) == std::string::npos)
+      return ::testing::AssertionFailure() << line << ": stderr lacks '" << n << "'\n" << r.err;
+  if (!r.out.empty()) return ::testing::AssertionFailure() << line << ": stdout: " << r.out;
+  return ::testing::AssertionSuccess();
+}
+
+// golden_traces with `args`, at its built path.
+Invocation golden_traces(std::vector<std::string> args) {
+  return {"golden_traces", path_of("golden_traces"), std::move(args)};
 }
 
 nlohmann::json scenario_json(const std::string& name) {
@@ -85,7 +94,7 @@ TEST(BadInput, EveryProgramRefusesAModelPathThatIsNotARegularFileNamingIt) {
                                    {"/dev/zero", "a character device"},
                                    {fifo, "a FIFO (named pipe)"}})
     for (const Invocation& c : model_invocations(path))
-      EXPECT_NO_FATAL_FAILURE(expect_refused(c, {path + ": is " + kind + ", not a regular file"}));
+      EXPECT_TRUE(refused(c, {path + ": is " + kind + ", not a regular file"}));
 }
 
 TEST(BadInput, EveryProgramRefusesAModelFileLargerThan16MiB) {
@@ -94,8 +103,7 @@ TEST(BadInput, EveryProgramRefusesAModelFileLargerThan16MiB) {
   write_text(big, "{");
   fs::resize_file(big, (std::uintmax_t{16} << 20) + 1);  // sparse: nothing written
   for (const Invocation& c : model_invocations(big.string()))
-    EXPECT_NO_FATAL_FAILURE(
-        expect_refused(c, {big.string() + ": is 16777217 bytes, larger than the 16 MiB limit"}));
+    EXPECT_TRUE(refused(c, {big.string() + ": is 16777217 bytes, larger than the 16 MiB limit"}));
 }
 
 TEST(BadInput, AKeyGivenTwiceOrUnknownInTheModelFileIsRefusedNamingFileAndKey) {
@@ -107,8 +115,7 @@ TEST(BadInput, AKeyGivenTwiceOrUnknownInTheModelFileIsRefusedNamingFileAndKey) {
   const std::string twice = (dir.path() / "twice.json").string();
   write_text(twice, text);
   for (const Invocation& c : model_invocations(twice))
-    EXPECT_NO_FATAL_FAILURE(
-        expect_refused(c, {twice + ": key 'joints[2].dh.a_prev_m': duplicate key"}));
+    EXPECT_TRUE(refused(c, {twice + ": key 'joints[2].dh.a_prev_m': duplicate key"}));
   nlohmann::json m = nlohmann::json::parse(
       slurp(fs::path(PUMA_SOURCE_DIR) / "lib/puma560/model/puma560_akb.json"));
   m["joints"][1]["dh"]["theta_offset_deg"] = 90;
@@ -116,8 +123,7 @@ TEST(BadInput, AKeyGivenTwiceOrUnknownInTheModelFileIsRefusedNamingFileAndKey) {
   write_text(offset, m.dump(2));
   for (const Invocation& c : model_invocations(offset)) {
     if (c.args[0] == "check-dh" && c.args[1] == "--model") continue;  // a failed check, exit 1
-    EXPECT_NO_FATAL_FAILURE(
-        expect_refused(c, {offset + ": key 'joints[1].dh.theta_offset_deg': unknown key"}));
+    EXPECT_TRUE(refused(c, {offset + ": key 'joints[1].dh.theta_offset_deg': unknown key"}));
   }
 }
 
@@ -127,19 +133,19 @@ TEST(BadInput, AScenarioFileThatIsNotARegularFileOrHasAKeyTwiceIsRefusedNamingIt
   ASSERT_TRUE(make_not_regular_files(dir, &not_regular));
   const auto& [folder, fifo] = not_regular;
   for (const std::string& path : {folder, fifo, std::string("/dev/zero")})
-    EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", path, "--check"}},
-                                           {path + ": is ", ", not a regular file"}));
+    EXPECT_TRUE(refused({"puma", puma_path(), {"sim", path, "--check"}},
+                        {path + ": is ", ", not a regular file"}));
   std::string text = scenario_json("planar_dnl_case1").dump(2);
   text.insert(text.find("\"end_time_s\""), "\"end_time_s\": 1,\n");
   const std::string twice = (dir.path() / "twice.json").string();
   write_text(twice, text);
-  EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", twice, "--check"}},
-                                         {twice + ": key 'simulation.end_time_s': duplicate key"}));
+  EXPECT_TRUE(refused({"puma", puma_path(), {"sim", twice, "--check"}},
+                      {twice + ": key 'simulation.end_time_s': duplicate key"}));
   // Bytes after a NUL were ignored: this file ran.
   const std::string nul = (dir.path() / "nul.json").string();
   write_text(nul, scenario_json("planar_dnl_case1").dump(2) + std::string(1, '\0') + "}");
-  EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", nul, "--check"}},
-                                         {nul + ": not valid JSON: a NUL byte at byte"}));
+  EXPECT_TRUE(refused({"puma", puma_path(), {"sim", nul, "--check"}},
+                      {nul + ": not valid JSON: a NUL byte at byte"}));
 }
 
 TEST(BadInput, ErrorsAboutAScenarioNameItsFileNotItsName) {
@@ -148,34 +154,30 @@ TEST(BadInput, ErrorsAboutAScenarioNameItsFileNotItsName) {
   j["task"]["centre_x_m"] = 3.0;
   const std::string far = (dir.path() / "far.json").string();
   write_text(far, j.dump(2));
-  EXPECT_NO_FATAL_FAILURE(expect_refused({"puma", puma_path(), {"sim", far, "--check"}},
-                                         {far + ": the task is not reachable"}));
+  EXPECT_TRUE(refused({"puma", puma_path(), {"sim", far, "--check"}},
+                      {far + ": the task is not reachable"}));
   j = scenario_json("planar_dnl_case1");
   j["model"] = "no_such_model.json";
   const std::string model = (dir.path() / "model.json").string();
   write_text(model, j.dump(2));
-  EXPECT_NO_FATAL_FAILURE(
-      expect_refused({"puma", puma_path(), {"sim", model, "--check"}},
-                     {model + ": key 'model': " + (dir.path() / "no_such_model.json").string() +
-                      ": cannot open"}));
+  EXPECT_TRUE(refused({"puma", puma_path(), {"sim", model, "--check"}},
+                      {model + ": key 'model': " + (dir.path() / "no_such_model.json").string() +
+                       ": cannot open"}));
 }
 
 TEST(BadInput, AGoldenManifestThatIsNotARegularFileOrHasAKeyTwiceIsRefused) {
-  const std::string golden_traces = path_of("golden_traces");
-  ASSERT_FALSE(golden_traces.empty());
+  ASSERT_FALSE(path_of("golden_traces").empty());
   const TempDir dir;
   const fs::path manifest = dir.path() / "manifest.json";
   fs::create_directories(manifest);
-  EXPECT_NO_FATAL_FAILURE(
-      expect_refused({"golden_traces", golden_traces, {"compare", "--golden", dir.path().string()}},
-                     {manifest.string() + ": is a directory, not a regular file"}));
+  EXPECT_TRUE(refused(golden_traces({"compare", "--golden", dir.path().string()}),
+                      {manifest.string() + ": is a directory, not a regular file"}));
   fs::remove(manifest);
   std::string text = slurp(fs::path(PUMA_SOURCE_DIR) / "tests/golden/traces/manifest.json");
   text.insert(text.find("\"safety\""), "\"safety\": 1,\n");
   write_text(manifest, text);
-  EXPECT_NO_FATAL_FAILURE(
-      expect_refused({"golden_traces", golden_traces, {"compare", "--golden", dir.path().string()}},
-                     {manifest.string() + ": key 'rule.safety': duplicate key"}));
+  EXPECT_TRUE(refused(golden_traces({"compare", "--golden", dir.path().string()}),
+                      {manifest.string() + ": key 'rule.safety': duplicate key"}));
 }
 
 // The adversarial pass on golden_traces: a bad scenario file was an internal error (exit 3),
@@ -183,34 +185,26 @@ TEST(BadInput, AGoldenManifestThatIsNotARegularFileOrHasAKeyTwiceIsRefused) {
 // line break in --reason forged a '# status:' header line, and a manifest whose signals did
 // not fit the golden CSV was an internal error (missing) or passed unread (unknown).
 TEST(BadInput, GoldenTracesRefusesBadScenariosNamesHeaderTextsAndManifestsNamingThem) {
-  const std::string golden_traces = path_of("golden_traces");
-  ASSERT_FALSE(golden_traces.empty());
+  ASSERT_FALSE(path_of("golden_traces").empty());
   const TempDir dir;
   const fs::path sc = dir.path() / "sc";
   fs::create_directories(sc);
   write_text(sc / "bad.json", R"({"format": "puma560-scenario/1", "format": "x"})");
   // (compare refuses it earlier, for want of a golden bad.csv)
   for (const char* mode : {"record"})
-    EXPECT_NO_FATAL_FAILURE(
-        expect_refused({"golden_traces",
-                        golden_traces,
-                        {mode, "--only", "bad", "--scenarios", sc.string(), "--out",
-                         (dir.path() / "out").string(), "--quiet"}},
-                       {"bad: " + (sc / "bad.json").string() + ": key 'format': duplicate key"}));
+    EXPECT_TRUE(refused(golden_traces({mode, "--only", "bad", "--scenarios", sc.string(), "--out",
+                                       (dir.path() / "out").string(), "--quiet"}),
+                        {"bad: " + (sc / "bad.json").string() + ": key 'format': duplicate key"}));
   fs::remove(sc / "bad.json");
   nlohmann::json s = scenario_json("planar_dnl_case1");
   write_text(sc / "IK_Reference.json", s.dump(2));
-  EXPECT_NO_FATAL_FAILURE(expect_refused(
-      {"golden_traces",
-       golden_traces,
-       {"record", "--scenarios", sc.string(), "--out", (dir.path() / "out").string()}},
+  EXPECT_TRUE(refused(
+      golden_traces({"record", "--scenarios", sc.string(), "--out", (dir.path() / "out").string()}),
       {(sc / "IK_Reference.json").string() +
        ": its set name is that of the built-in set 'ik_reference'"}));
-  EXPECT_NO_FATAL_FAILURE(
-      expect_refused({"golden_traces",
-                      golden_traces,
-                      {"assemble", "--reason", "x\n# status: diverged", "--date", "2026-01-01"}},
-                     {"--reason: a control character in 'x\\x0a# status: diverged'"}));
+  EXPECT_TRUE(refused(
+      golden_traces({"assemble", "--reason", "x\n# status: diverged", "--date", "2026-01-01"}),
+      {"--reason: a control character in 'x\\x0a# status: diverged'"}));
 
   const fs::path gd = dir.path() / "gd";
   fs::copy(fs::path(PUMA_SOURCE_DIR) / "tests/golden/traces", gd);
@@ -221,15 +215,14 @@ TEST(BadInput, GoldenTracesRefusesBadScenariosNamesHeaderTextsAndManifestsNaming
   write_text(gd / "manifest.json", m.dump(2));
   const std::vector<std::string> compare = {"compare", "--golden",     gd.string(),
                                             "--only",  "ik_reference", "--quiet"};
-  EXPECT_NO_FATAL_FAILURE(expect_refused(
-      {"golden_traces", golden_traces, compare},
+  EXPECT_TRUE(refused(
+      golden_traces(compare),
       {(gd / "manifest.json").string() + ": key 'sets.ik_reference.signals.q1_rad': missing"}));
   signals["q1_rad"] = q1;
   signals["nosuch"] = q1;
   write_text(gd / "manifest.json", m.dump(2));
-  EXPECT_NO_FATAL_FAILURE(
-      expect_refused({"golden_traces", golden_traces, compare},
-                     {"key 'sets.ik_reference.signals.nosuch': unknown signal"}));
+  EXPECT_TRUE(
+      refused(golden_traces(compare), {"key 'sets.ik_reference.signals.nosuch': unknown signal"}));
 }
 
 }  // namespace
