@@ -79,12 +79,17 @@ TEST(IkSweepClassification, TheAnalyticSolverPassesAGenericPose) {
   EXPECT_LE(r.recovery_distance_rad, 1e-12);
 }
 
-// The first analytic solution that is (generating) or is not the configuration the pose was
-// made from, within 1e-6 rad; -1 when there is none.
-int solution_index(const Case& c, bool generating) {
-  for (int i = 0; i < c.analytic.unlimited.count; ++i)
-    if (matches(c.analytic.unlimited.solutions[i], c.pose.q_rad, 1e-6) == generating) return i;
-  return -1;
+// Removes the first analytic solution that is (generating) or is not the configuration the
+// pose was made from, within 1e-6 rad; false when there is none.
+bool remove_analytic_solution(Case& c, bool generating) {
+  IkResult& r = c.analytic.unlimited;
+  for (int i = 0; i < r.count; ++i) {
+    if (matches(r.solutions[i], c.pose.q_rad, 1e-6) == generating) {
+      remove_solution(r, i);
+      return true;
+    }
+  }
+  return false;
 }
 
 TEST(IkSweepClassification, AWrongSolutionIsCountedAsWrong) {
@@ -104,9 +109,7 @@ TEST(IkSweepClassification, AWrongSolutionIsCountedAsWrong) {
 TEST(IkSweepClassification, ARemovedSolutionIsCountedAsMissing) {
   Case c = solved(generic_q());
   // Remove one that is not the generating configuration.
-  const int victim = solution_index(c, /*generating=*/false);
-  ASSERT_GE(victim, 0);
-  remove_solution(c.analytic.unlimited, victim);
+  ASSERT_TRUE(remove_analytic_solution(c, /*generating=*/false));
   const PoseRecord r = classify(c);
   EXPECT_EQ(r.missing, 1);
   EXPECT_TRUE(r.problems & kMissingSolution);
@@ -121,9 +124,7 @@ TEST(IkSweepClassification, ARemovedSolutionIsCountedAsMissing) {
 
 TEST(IkSweepClassification, RemovingTheGeneratingSolutionIsNotRecovered) {
   Case c = solved(generic_q());
-  const int own = solution_index(c, /*generating=*/true);
-  ASSERT_GE(own, 0);
-  remove_solution(c.analytic.unlimited, own);
+  ASSERT_TRUE(remove_analytic_solution(c, /*generating=*/true));
   const PoseRecord r = classify(c, false);
   EXPECT_TRUE(r.problems & kNotRecovered);
   EXPECT_GT(r.recovery_distance_rad, 1e-2);
