@@ -65,9 +65,14 @@ Interval centred_entry(const MatrixCentredForm& f, const RandomBox& b, int i, in
   return v;
 }
 
-TEST(CentredForms, BothFormulationsMatchTheLibrary) {
+// The default robot and its rigid-body model, which every centred-form test evaluates.
+class CentredForms : public ::testing::Test {
+ protected:
   const Model& model = default_model();
   const DynamicModel dm = dynamic_model(model);
+};
+
+TEST_F(CentredForms, BothFormulationsMatchTheLibrary) {
   std::mt19937_64 rng(11);
   for (int n = 0; n < 100; ++n) {
     const RandomBox b = random_box(model, rng, 0.0);
@@ -89,9 +94,7 @@ TEST(CentredForms, BothFormulationsMatchTheLibrary) {
   }
 }
 
-TEST(CentredForms, EncloseTheLibraryOnRandomSmallBoxes) {
-  const Model& model = default_model();
-  const DynamicModel dm = dynamic_model(model);
+TEST_F(CentredForms, EncloseTheLibraryOnRandomSmallBoxes) {
   std::mt19937_64 rng(12);
   const double slack = 1e-12;  // lib/puma560/dynamics' own rounding
   for (int n = 0; n < 12; ++n) {
@@ -141,9 +144,7 @@ TEST(CentredForms, EncloseTheLibraryOnRandomSmallBoxes) {
   }
 }
 
-TEST(CentredForms, AreMuchNarrowerThanTheNaturalExtensionOnSmallBoxes) {
-  const Model& model = default_model();
-  const DynamicModel dm = dynamic_model(model);
+TEST_F(CentredForms, AreMuchNarrowerThanTheNaturalExtensionOnSmallBoxes) {
   std::mt19937_64 rng(13);
   for (int n = 0; n < 10; ++n) {
     const RandomBox b = random_box(model, rng, 0.02);
