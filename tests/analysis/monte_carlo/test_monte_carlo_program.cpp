@@ -98,18 +98,22 @@ TEST(MonteCarloProgram, MergeRefusesMismatchedOverlappingMissingAndTamperedShard
     return run_program(MONTE_CARLO_BINARY,
                        with(with({"merge"}, shards), {"--out", folder(d, "m"), "--quiet"}));
   };
-  const auto mismatched = merge({folder(d, "shard0"), folder(d, "shard1")});
-  EXPECT_EQ(mismatched.exit_code, 2);
-  EXPECT_NE(mismatched.err.find("differ in seed"), std::string::npos) << mismatched.err;
-  const auto missing = merge({folder(d, "shard0")});
-  EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find("shard 1/2 is missing"), std::string::npos) << missing.err;
-  const auto twice = merge({folder(d, "shard0"), folder(d, "shard0")});
-  EXPECT_EQ(twice.exit_code, 2);
-  EXPECT_NE(twice.err.find("given twice"), std::string::npos) << twice.err;
-  const auto absent = merge({folder(d, "nothing_here")});
-  EXPECT_EQ(absent.exit_code, 2);
-  EXPECT_NE(absent.err.find("no shard.json"), std::string::npos) << absent.err;
+  // The shards given to merge, and what its refusal says.
+  struct Refusal {
+    std::vector<std::string> shards;
+    std::string message;
+  };
+  const std::vector<Refusal> refusals = {
+      {.shards = {folder(d, "shard0"), folder(d, "shard1")}, .message = "differ in seed"},
+      {.shards = {folder(d, "shard0")}, .message = "shard 1/2 is missing"},
+      {.shards = {folder(d, "shard0"), folder(d, "shard0")}, .message = "given twice"},
+      {.shards = {folder(d, "nothing_here")}, .message = "no shard.json"},
+  };
+  for (const Refusal& refusal : refusals) {
+    const auto r = merge(refusal.shards);
+    EXPECT_EQ(r.exit_code, 2) << refusal.message;
+    EXPECT_NE(r.err.find(refusal.message), std::string::npos) << r.err;
+  }
   // A row edited by hand (its metric changed) still parses, but a changed seed does not match.
   std::string csv = slurp(d.path() / "shard0" / "draws.csv");
   const std::size_t comma = csv.find(",completed,");
