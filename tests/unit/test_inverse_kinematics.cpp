@@ -47,6 +47,18 @@ bool contains(const IkResult& r, const JointVector& q, double tol) {
   return false;
 }
 
+// Options that keep only the solutions inside the joint limits.
+IkOptions limited_to_the_joint_ranges() {
+  IkOptions opt;
+  opt.apply_joint_limits = true;
+  return opt;
+}
+
+bool inside_the_joint_ranges(const KinematicParameters& p, const JointVector& q) {
+  return (q.array() >= p.lower_limit_rad.array()).all() &&
+         (q.array() <= p.upper_limit_rad.array()).all();
+}
+
 TEST(InverseKinematics, EverySolutionReproducesThePose) {
   for (double l6 : {0.0, 0.1}) {
     const auto p = kinematic_parameters(default_model(), l6);
@@ -334,8 +346,7 @@ TEST(InverseKinematics, EveryReportedResidualIsThatOfTheReturnedAngles) {
 
 TEST(InverseKinematics, JointLimitFilterKeepsOnlySolutionsInsideTheLimits) {
   const auto& p = params();
-  IkOptions opt;
-  opt.apply_joint_limits = true;
+  const IkOptions opt = limited_to_the_joint_ranges();
   int total_rejected = 0;
   for (const auto& q : testing::random_configurations(default_model(), 1000, 25)) {
     const IkResult r = inverse_kinematics(p, forward_kinematics(p, q), opt);
@@ -344,9 +355,7 @@ TEST(InverseKinematics, JointLimitFilterKeepsOnlySolutionsInsideTheLimits) {
     total_rejected += r.rejected_by_limits;
     for (int i = 0; i < r.count; ++i) {
       const JointVector& s = r.solutions[i].q_rad;
-      EXPECT_TRUE((s.array() >= p.lower_limit_rad.array()).all() &&
-                  (s.array() <= p.upper_limit_rad.array()).all())
-          << s.transpose();
+      EXPECT_TRUE(inside_the_joint_ranges(p, s)) << s.transpose();
       EXPECT_TRUE(r.solutions[i].flags & kIkWithinLimits);
     }
     // q is inside the limits, so it is found; without a seed joints 4 and 6 (range over
@@ -366,8 +375,7 @@ TEST(InverseKinematics, AConfigurationExactlyOnAJointLimitIsKept) {
   // Found by analysis/ik_verify: theta1 exactly at -160 deg came back one ulp below the
   // limit and the solution (with its wrist-flip partner) was rejected.
   const auto& p = params();
-  IkOptions opt;
-  opt.apply_joint_limits = true;
+  const IkOptions opt = limited_to_the_joint_ranges();
   for (int j = 0; j < 6; ++j) {
     for (const bool upper : {false, true}) {
       JointVector q;
@@ -380,8 +388,7 @@ TEST(InverseKinematics, AConfigurationExactlyOnAJointLimitIsKept) {
       bool found = false;
       for (int i = 0; i < r.count; ++i) {
         const JointVector& s = r.solutions[i].q_rad;
-        EXPECT_TRUE((s.array() >= p.lower_limit_rad.array()).all() &&
-                    (s.array() <= p.upper_limit_rad.array()).all());
+        EXPECT_TRUE(inside_the_joint_ranges(p, s)) << s.transpose();
         found = found || (s - q).cwiseAbs().maxCoeff() < 1e-9;
       }
       EXPECT_TRUE(found) << "joint " << j + 1 << (upper ? " upper" : " lower") << ": "
@@ -393,8 +400,7 @@ TEST(InverseKinematics, AConfigurationExactlyOnAJointLimitIsKept) {
 TEST(InverseKinematics, PoseOnlyReachableOutsideTheLimitsSaysSo) {
   // |theta5| > 100 deg in every solution happens for some poses; find one and check.
   const auto& p = params();
-  IkOptions opt;
-  opt.apply_joint_limits = true;
+  const IkOptions opt = limited_to_the_joint_ranges();
   int found = 0;
   for (const auto& q0 : testing::random_configurations(default_model(), 400, 26)) {
     JointVector q = q0;

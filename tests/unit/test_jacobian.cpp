@@ -31,6 +31,14 @@ Matrix6 finite_difference_jacobian(const KinematicParameters& p, const JointVect
   return J;
 }
 
+// d/dt f(q + t qd) at t = 0 by a central difference (h = 1e-6 s): the rate of f along the path
+// through q with joint rates qd.
+template <class F>
+auto rate_along_the_path(const F& f, const JointVector& q, const JointVector& qd) {
+  const double h = 1e-6;
+  return ((f(q + h * qd) - f(q - h * qd)) / (2 * h)).eval();
+}
+
 TEST(GeometricJacobian, EqualsFiniteDifferencesOfForwardKinematics) {
   for (double l6 : {0.0, 0.15}) {
     const auto p = kinematic_parameters(default_model(), l6);
@@ -75,12 +83,10 @@ TEST(GeometricJacobian, DerivativeEqualsFiniteDifferenceAlongThePath) {
   const auto p = kinematic_parameters(default_model(), 0.1);
   const auto rates = testing::random_vectors(200, 2.0, 34);
   const auto qs = testing::random_configurations(default_model(), 200, 35);
-  const double h = 1e-6;
   for (int i = 0; i < 200; ++i) {
     for (auto point : {JacobianPoint::tool, JacobianPoint::wrist}) {
-      const Matrix6 fd = (geometric_jacobian(p, qs[i] + h * rates[i], point) -
-                          geometric_jacobian(p, qs[i] - h * rates[i], point)) /
-                         (2 * h);
+      const Matrix6 fd = rate_along_the_path(
+          [&](const JointVector& q) { return geometric_jacobian(p, q, point); }, qs[i], rates[i]);
       EXPECT_LT(
           (geometric_jacobian_derivative(p, qs[i], rates[i], point) - fd).cwiseAbs().maxCoeff(),
           1e-7);
@@ -93,11 +99,10 @@ TEST(GeometricJacobian, JdotQdotIsTheAccelerationAtZeroJointAcceleration) {
   const auto p = kinematic_parameters(default_model(), 0.05);
   const auto rates = testing::random_vectors(100, 1.5, 36);
   const auto qs = testing::random_configurations(default_model(), 100, 37);
-  const double h = 1e-6;
   for (int i = 0; i < 100; ++i) {
-    const Vector6 fd = (geometric_jacobian(p, qs[i] + h * rates[i]) * rates[i] -
-                        geometric_jacobian(p, qs[i] - h * rates[i]) * rates[i]) /
-                       (2 * h);
+    const Vector6 fd = rate_along_the_path(
+        [&](const JointVector& q) { return (geometric_jacobian(p, q) * rates[i]).eval(); }, qs[i],
+        rates[i]);
     EXPECT_LT((jdot_qdot(p, qs[i], rates[i]) - fd).cwiseAbs().maxCoeff(), 1e-7);
   }
 }
