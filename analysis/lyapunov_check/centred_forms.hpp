@@ -91,44 +91,54 @@ Vec6<S> gravity_both_frames(const DynamicModel& dm, const Vec6<S>& q) {
   for (int i = 0; i < 6; ++i) r[i] = meet(a[i], b[i]);
   return r;
 }
-inline Mat6<Interval> zero_mat() {
-  Mat6<Interval> z;
-  for (auto& row : z) row.fill(Interval(0.0));
-  return z;
+// Entry by entry: f applied to each leaf of nested std::arrays (Vec6, Mat6).
+template <class Leaf, class F>
+auto entrywise(const Leaf& x, const F& f) {
+  return f(x);
+}
+template <class X, std::size_t M, class F>
+auto entrywise(const std::array<X, M>& a, const F& f) {
+  std::array<decltype(entrywise(a[0], f)), M> r;
+  for (std::size_t i = 0; i < M; ++i) r[i] = entrywise(a[i], f);
+  return r;
+}
+
+// d x / d q_joint of a seeded dual: its slot's entry, exactly zero for a joint that is no
+// differentiation variable.
+template <class T, int N>
+T derivative_along(const Dual<T, N>& x, int joint) {
+  const int s = slot_of<N>(joint);
+  return s >= 0 ? x.d[s] : T(0.0);
+}
+
+// The centred form of f = both_frames(q) (inertia_both_frames or gravity_both_frames): f at
+// the centre, and the value and the six derivative parts of f over the seeded box.
+template <int N, class Form, class BothFrames>
+Form centred_form(const Vec6<Interval>& box, const Vec6<Interval>& centre,
+                  const BothFrames& both_frames) {
+  const auto over_box = both_frames(seeded_joints<Interval, N>(box));
+  Form f;
+  f.centre = both_frames(centre);
+  f.natural = entrywise(over_box, [](const Dual<Interval, N>& x) { return x.v; });
+  for (int k = 0; k < 6; ++k)
+    f.d[k] =
+        entrywise(over_box, [k](const Dual<Interval, N>& x) { return derivative_along(x, k); });
+  return f;
 }
 }  // namespace detail
 
 template <int N>
 MatrixCentredForm inertia_centred_form(const DynamicModel& dm, const Vec6<Interval>& box,
                                        const Vec6<Interval>& centre) {
-  const Vec6<Dual<Interval, N>> qb = seeded_joints<Interval, N>(box);
-  const Mat6<Dual<Interval, N>> Ab = detail::inertia_both_frames(dm, qb);
-  MatrixCentredForm f;
-  f.centre = detail::inertia_both_frames(dm, centre);
-  for (int k = 0; k < 6; ++k) f.d[k] = detail::zero_mat();
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      f.natural[i][j] = Ab[i][j].v;
-      for (int k = 0; k < 6; ++k)
-        if (slot_of<N>(k) >= 0) f.d[k][i][j] = Ab[i][j].d[slot_of<N>(k)];
-    }
-  return f;
+  return detail::centred_form<N, MatrixCentredForm>(
+      box, centre, [&dm](const auto& q) { return detail::inertia_both_frames(dm, q); });
 }
 
 template <int N>
 VectorCentredForm gravity_centred_form(const DynamicModel& dm, const Vec6<Interval>& box,
                                        const Vec6<Interval>& centre) {
-  const Vec6<Dual<Interval, N>> qb = seeded_joints<Interval, N>(box);
-  const Vec6<Dual<Interval, N>> gb = detail::gravity_both_frames(dm, qb);
-  VectorCentredForm f;
-  f.centre = detail::gravity_both_frames(dm, centre);
-  for (int k = 0; k < 6; ++k) f.d[k].fill(Interval(0.0));
-  for (int i = 0; i < 6; ++i) {
-    f.natural[i] = gb[i].v;
-    for (int k = 0; k < 6; ++k)
-      if (slot_of<N>(k) >= 0) f.d[k][i] = gb[i].d[slot_of<N>(k)];
-  }
-  return f;
+  return detail::centred_form<N, VectorCentredForm>(
+      box, centre, [&dm](const auto& q) { return detail::gravity_both_frames(dm, q); });
 }
 
 // The six Christoffel matrices: out[k].centre = Gamma_k(c), out[k].d[l] = [dGamma_k/dq_l](box),
@@ -149,22 +159,13 @@ std::array<MatrixCentredForm, 6> christoffel_centred_form(const DynamicModel& dm
   std::array<Mat6<Interval>, 6> dAc, dAb;
   std::array<std::array<Mat6<Interval>, 6>, 6> ddAb;
   for (int k = 0; k < 6; ++k) {
-    dAc[k] = detail::zero_mat();
-    dAb[k] = detail::zero_mat();
-    for (int l = 0; l < 6; ++l) ddAb[k][l] = detail::zero_mat();
+    dAc[k] = detail::entrywise(Ac, [k](const D1& x) { return detail::derivative_along(x, k); });
+    dAb[k] = detail::entrywise(Ab, [k](const D2& x) { return detail::derivative_along(x.v, k); });
+    for (int l = 0; l < 6; ++l)
+      ddAb[k][l] = detail::entrywise(Ab, [k, l](const D2& x) {
+        return detail::derivative_along(detail::derivative_along(x, l), k);
+      });
   }
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      for (int k = 0; k < 6; ++k) {
-        const int sk = slot_of<N>(k);
-        if (sk < 0) continue;
-        dAc[k][i][j] = Ac[i][j].d[sk];
-        dAb[k][i][j] = Ab[i][j].v.d[sk];
-        for (int l = 0; l < 6; ++l) {
-          const int sl = slot_of<N>(l);
-          if (sl >= 0) ddAb[k][l][i][j] = Ab[i][j].d[sl].d[sk];
-        }
-      }
   std::array<MatrixCentredForm, 6> out;
   const auto Gc = christoffel_from_gradient(dAc);
   const auto Gb = christoffel_from_gradient(dAb);

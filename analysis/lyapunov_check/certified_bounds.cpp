@@ -303,12 +303,8 @@ EigenEnclosure inertia_eigen_bounds(const DynamicModel& dm, const Vec6<Interval>
   EigenEnclosure e;
   e.lambda_min_lower = certified_lambda_min_lower(B, G);
   e.lambda_max_upper = certified_lambda_max_upper(B, G);
-  IMat lo(6, 6), hi(6, 6);
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      lo(i, j) = joint(i, j).lower();
-      hi(i, j) = joint(i, j).upper();
-    }
+  IMat lo, hi;
+  to_lo_hi_matrix(joint, lo, hi);
   const EigenEnclosure w = eigen_enclosure(lo, hi);
   e.lambda_min_lower = std::max(e.lambda_min_lower, w.lambda_min_lower);
   e.lambda_max_upper = std::min(e.lambda_max_upper, w.lambda_max_upper);
@@ -398,12 +394,8 @@ std::array<double, 6> christoffel_norm2_upper(const DynamicModel& dm, const Vec6
     IntervalMatrix cm = Gc;
     for (std::size_t e = 0; e < cm.a.size(); ++e) cm.a[e] += E.a[e];
     intersect_with(cm, nat);
-    IMat lo(6, 6), hi(6, 6);
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        lo(i, j) = cm(i, j).lower();
-        hi(i, j) = cm(i, j).upper();
-      }
+    IMat lo, hi;
+    to_lo_hi_matrix(cm, lo, hi);
     const double s = spectral_norm_upper(lo, hi);
     out[k] = std::min(nu, up(Interval(s) * Interval(s)));
   }

@@ -68,21 +68,22 @@ Dual<T, N>& operator+=(Dual<T, N>& a, const Dual<T, N>& b) {
   return a;
 }
 
-template <class T, int N>
-Dual<T, N> scalar_sin(const Dual<T, N>& a) {
+// The chain rule of an elementary function f at a: value f(a.v), each gradient entry
+// f'(a.v) a.d[k] as `times_slope` forms it.
+template <class T, int N, class TimesSlope>
+Dual<T, N> chain_rule(const T& value, const Dual<T, N>& a, TimesSlope times_slope) {
   Dual<T, N> r;
-  r.v = scalar_sin(a.v);
-  const T c = scalar_cos(a.v);
-  for (int k = 0; k < N; ++k) r.d[k] = c * a.d[k];
+  r.v = value;
+  for (int k = 0; k < N; ++k) r.d[k] = times_slope(a.d[k]);
   return r;
 }
 template <class T, int N>
+Dual<T, N> scalar_sin(const Dual<T, N>& a) {
+  return chain_rule(scalar_sin(a.v), a, [c = scalar_cos(a.v)](const T& dk) { return c * dk; });
+}
+template <class T, int N>
 Dual<T, N> scalar_cos(const Dual<T, N>& a) {
-  Dual<T, N> r;
-  r.v = scalar_cos(a.v);
-  const T s = scalar_sin(a.v);
-  for (int k = 0; k < N; ++k) r.d[k] = -(s * a.d[k]);
-  return r;
+  return chain_rule(scalar_cos(a.v), a, [s = scalar_sin(a.v)](const T& dk) { return -(s * dk); });
 }
 
 }  // namespace puma::lyapunov

@@ -56,6 +56,14 @@ Vec3<T> sub(const Vec3<T>& a, const Vec3<T>& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
 
+template <class T>
+Mat3<T> identity3() {
+  Mat3<T> I;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) I[a][b] = T(a == b ? 1.0 : 0.0);
+  return I;
+}
+
 // Rotation R_{i-1,i} and origin of frame i in frame i-1 (Thesis (1.2), as link_recursion.hpp),
 // i = 1..5 (frame 0 is joint 1's frame, q[0] unused).
 template <class T>
@@ -68,8 +76,7 @@ template <class T>
 std::array<JointTransform<T>, 6> joint_transforms(const DynamicModel& dm, const Vec6<T>& q) {
   const KinematicParameters& k = dm.kinematics;
   std::array<JointTransform<T>, 6> t{};
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) t[0].R[a][b] = T(a == b ? 1.0 : 0.0);
+  t[0].R = identity3<T>();
   t[0].p = {T(0.0), T(0.0), T(0.0)};
   for (int i = 1; i < 6; ++i) {
     const T ct = scalar_cos(q[i]), st = scalar_sin(q[i]);
@@ -127,9 +134,7 @@ struct SeenFrom {
 template <class T>
 SeenFrom<T> seen_from(const std::array<JointTransform<T>, 6>& t, int i) {
   SeenFrom<T> s{};
-  Mat3<T> R;  // R_{i,j}: frame j axes in frame i
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) R[a][b] = T(a == b ? 1.0 : 0.0);
+  Mat3<T> R = identity3<T>();  // R_{i,j}: frame j axes in frame i
   Vec3<T> p = {T(0.0), T(0.0), T(0.0)};
   s.z[i] = {T(0.0), T(0.0), T(1.0)};
   s.p[i] = p;
@@ -158,26 +163,15 @@ struct Chain {
 
 template <class T>
 Chain<T> chain_in_frame1(const DynamicModel& dm, const Vec6<T>& q) {
-  const KinematicParameters& k = dm.kinematics;
+  const auto t = joint_transforms(dm, q);
   Chain<T> c{};
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) c.R[0][a][b] = T(a == b ? 1.0 : 0.0);
-  c.p[0] = {T(0.0), T(0.0), T(0.0)};
+  c.R[0] = t[0].R;
+  c.p[0] = t[0].p;
   for (int i = 1; i < 6; ++i) {
-    // Thesis (1.2): R_{i-1,i} and the origin of frame i in frame i-1 (as link_recursion.hpp).
-    const T ct = scalar_cos(q[i]), st = scalar_sin(q[i]);
-    const double ca = k.cos_alpha_prev[i], sa = k.sin_alpha_prev[i];
-    Mat3<T> Rp;
-    Rp[0] = {ct, -st, T(0.0)};
-    Rp[1] = {st * ca, ct * ca, T(-sa)};
-    Rp[2] = {st * sa, ct * sa, T(ca)};
-    const Vec3<T> pp = {T(k.a_prev_m[i]), T(-sa * k.d_m[i]), T(ca * k.d_m[i])};
-    const Mat3<T>& R = c.R[i - 1];
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b)
-        c.R[i][a][b] = R[a][0] * Rp[0][b] + R[a][1] * Rp[1][b] + R[a][2] * Rp[2][b];
-      c.p[i][a] = c.p[i - 1][a] + (R[a][0] * pp[0] + R[a][1] * pp[1] + R[a][2] * pp[2]);
-    }
+    // R_i = R_{i-1} R_{i-1,i}, p_i = p_{i-1} + R_{i-1} (origin of frame i in frame i-1).
+    const Vec3<T> step = mat_vec(c.R[i - 1], t[i].p);
+    for (int a = 0; a < 3; ++a) c.p[i][a] = c.p[i - 1][a] + step[a];
+    c.R[i] = matmul(c.R[i - 1], t[i].R);
   }
   return c;
 }
@@ -197,6 +191,31 @@ void add_rotors_and_mirror(const DynamicModel& dm, Mat6<T>& A) {
   }
 }
 
+// Link i's part of Thesis (1.79), added to A on and above the diagonal (j <= k <= i):
+//   A_jk += m v_j.v_k + v_j.(w_k x h) + v_k.(w_j x h) + w_j^T I_O w_k,  v_j = z_j x (p_i - p_j),
+// with the axes z_j, origins p_j and first moment h in one frame (any: dot and cross products
+// do not depend on it) and the axes again in link i's axes (w_link), where I_O is constant.
+template <class T>
+void add_link_inertia(const LinkInertialParameters& L, int i, const std::array<Vec3<T>, 6>& z,
+                      const std::array<Vec3<T>, 6>& p, const Vec3<T>& h,
+                      const std::array<Vec3<T>, 6>& w_link, Mat6<T>& A) {
+  std::array<Vec3<T>, 6> v{}, Iw{}, wxh{};
+  for (int j = 0; j <= i; ++j) {
+    v[j] = cross(z[j], sub(p[i], p[j]));
+    for (int a = 0; a < 3; ++a)
+      Iw[j][a] = w_link[j][0] * L.inertia_origin_kg_m2(a, 0) +
+                 w_link[j][1] * L.inertia_origin_kg_m2(a, 1) +
+                 w_link[j][2] * L.inertia_origin_kg_m2(a, 2);
+    wxh[j] = cross(z[j], h);
+  }
+  for (int j = 0; j <= i; ++j)
+    for (int k = j; k <= i; ++k) {
+      const T a = L.mass_kg * dot(v[j], v[k]) + dot(v[j], wxh[k]) + dot(v[k], wxh[j]) +
+                  dot(w_link[j], Iw[k]);
+      A[j][k] = A[j][k] + a;
+    }
+}
+
 }  // namespace detail
 
 // A(q) [kg m^2]. q[0] (joint 1) is not used.
@@ -211,21 +230,7 @@ Mat6<T> inertia_matrix(const DynamicModel& dm, const Vec6<T>& q) {
     const SeenFrom<T> f = seen_from(t, i);  // everything in frame i
     const Vec3<T> h = {T(L.first_moment_kg_m[0]), T(L.first_moment_kg_m[1]),
                        T(L.first_moment_kg_m[2])};
-    std::array<Vec3<T>, 6> v{}, Iw{}, wxh{};
-    for (int j = 0; j <= i; ++j) {
-      v[j] = cross(f.z[j], sub(f.p[i], f.p[j]));  // z_j x (p_i - p_j)
-      for (int a = 0; a < 3; ++a)
-        Iw[j][a] = f.z[j][0] * L.inertia_origin_kg_m2(a, 0) +
-                   f.z[j][1] * L.inertia_origin_kg_m2(a, 1) +
-                   f.z[j][2] * L.inertia_origin_kg_m2(a, 2);
-      wxh[j] = cross(f.z[j], h);
-    }
-    for (int j = 0; j <= i; ++j)
-      for (int k = j; k <= i; ++k) {
-        const T a = L.mass_kg * dot(v[j], v[k]) + dot(v[j], wxh[k]) + dot(v[k], wxh[j]) +
-                    dot(f.z[j], Iw[k]);
-        A[j][k] = A[j][k] + a;
-      }
+    add_link_inertia(L, i, f.z, f.p, h, f.z, A);
   }
   add_rotors_and_mirror(dm, A);
   return A;
@@ -239,9 +244,7 @@ Vec6<T> gravity_vector(const DynamicModel& dm, const Vec6<T>& q) {
   Vec6<T> g;
   for (int j = 0; j < 6; ++j) {
     // s_j = sum_{i >= j} (m_i (p_i - p_j) + R_i h_i) in frame j, links outward from j.
-    Mat3<T> R;  // R_{j,i}
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) R[a][b] = T(a == b ? 1.0 : 0.0);
+    Mat3<T> R = identity3<T>();            // R_{j,i}
     Vec3<T> p = {T(0.0), T(0.0), T(0.0)};  // O_i in frame j
     Vec3<T> s = {T(0.0), T(0.0), T(0.0)};
     for (int i = j; i < 6; ++i) {
@@ -276,26 +279,9 @@ Mat6<T> inertia_matrix_frame1(const DynamicModel& dm, const Vec6<T>& q) {
   for (int i = 0; i < 6; ++i) {
     const LinkInertialParameters& L = dm.links[i];
     const Vec3<T> h = rotate(c.R[i], L.first_moment_kg_m);  // R_i h
-    std::array<Vec3<T>, 6> v{}, Iw_local{}, w_local{};
-    for (int j = 0; j <= i; ++j) {
-      v[j] = cross(z[j], sub(c.p[i], c.p[j]));
-      // w_j in link-i axes: R_i^T z_j; then I_O (R_i^T z_j).
-      for (int a = 0; a < 3; ++a)
-        w_local[j][a] = c.R[i][0][a] * z[j][0] + c.R[i][1][a] * z[j][1] + c.R[i][2][a] * z[j][2];
-      for (int a = 0; a < 3; ++a)
-        Iw_local[j][a] = w_local[j][0] * L.inertia_origin_kg_m2(a, 0) +
-                         w_local[j][1] * L.inertia_origin_kg_m2(a, 1) +
-                         w_local[j][2] * L.inertia_origin_kg_m2(a, 2);
-    }
-    for (int j = 0; j <= i; ++j) {
-      const Vec3<T> wj_x_h = cross(z[j], h);
-      for (int k = j; k <= i; ++k) {
-        const Vec3<T> wk_x_h = cross(z[k], h);
-        const T a = L.mass_kg * dot(v[j], v[k]) + dot(v[j], wk_x_h) + dot(v[k], wj_x_h) +
-                    dot(w_local[j], Iw_local[k]);
-        A[j][k] = A[j][k] + a;
-      }
-    }
+    std::array<Vec3<T>, 6> w_link{};                        // R_i^T z_j
+    for (int j = 0; j <= i; ++j) w_link[j] = mat_t_vec(c.R[i], z[j]);
+    add_link_inertia(L, i, z, c.p, h, w_link, A);
   }
   add_rotors_and_mirror(dm, A);
   return A;
