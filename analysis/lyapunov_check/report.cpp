@@ -1,5 +1,6 @@
 #include "report.hpp"
 
+#include <array>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -91,6 +92,22 @@ json run_json(const RunCheck& r) {
               {"violations_listed", v}};
 }
 
+// The four certified constants of the proof, in the order of every output, each with its label
+// in the Markdown table, its key under "sampled" in the JSON and its extreme sampled value.
+struct CertifiedRow {
+  const CertifiedQuantity& quantity;
+  const char* label;
+  const char* sampled_key;
+  double sampled;
+};
+
+std::array<CertifiedRow, 4> certified_rows(const CertificationResult& b) {
+  return {{{b.lambda_min, "λ_min(A)", "lambda_min_A", b.sampled_lambda_min},
+           {b.lambda_max, "λ_max(A)", "lambda_max_A", b.sampled_lambda_max},
+           {b.coriolis, "k_C = max √(Σ_k ‖Γ_k‖₂²)", "k_C", b.sampled_k_C},
+           {b.gravity, "k_g = max ‖g‖₂", "k_g", b.sampled_k_g}}};
+}
+
 long total_violations(const Result& r) {
   long n = r.skew.violations + r.bounds.samples_outside;
   for (const RunCheck& x : r.runs) n += x.violations_total;
@@ -132,21 +149,21 @@ std::string result_json(const Result& r) {
   const CertificationResult& b = r.bounds;
   json sub = json::array();
   for (int d : b.subdivided_joints) sub.push_back(d + 1);
-  j["certified_bounds"] =
-      json{{"joint_lower_rad", vec(b.lower_rad)},
-           {"joint_upper_rad", vec(b.upper_rad)},
-           {"subdivided_joints", sub},
-           {"q6_fixed", b.q6_fixed},
-           {"q6_reason", b.q6_reason},
-           {"quantities", json::array({quantity_json(b.lambda_min), quantity_json(b.lambda_max),
-                                       quantity_json(b.coriolis), quantity_json(b.gravity)})},
-           {"samples", b.samples},
-           {"samples_outside", b.samples_outside},
-           {"sampled", json{{"lambda_min_A", b.sampled_lambda_min},
-                            {"lambda_max_A", b.sampled_lambda_max},
-                            {"k_C", b.sampled_k_C},
-                            {"k_g", b.sampled_k_g},
-                            {"max_C_norm_over_qd_norm", b.sampled_coriolis_ratio}}}};
+  json quantities = json::array(), sampled = json::object();
+  for (const CertifiedRow& row : certified_rows(b)) {
+    quantities.push_back(quantity_json(row.quantity));
+    sampled[row.sampled_key] = row.sampled;
+  }
+  sampled["max_C_norm_over_qd_norm"] = b.sampled_coriolis_ratio;
+  j["certified_bounds"] = json{{"joint_lower_rad", vec(b.lower_rad)},
+                               {"joint_upper_rad", vec(b.upper_rad)},
+                               {"subdivided_joints", sub},
+                               {"q6_fixed", b.q6_fixed},
+                               {"q6_reason", b.q6_reason},
+                               {"quantities", quantities},
+                               {"samples", b.samples},
+                               {"samples_outside", b.samples_outside},
+                               {"sampled", sampled}};
   j["violations_total"] = total_violations(r);
   return j.dump(2) + "\n";
 }
@@ -156,17 +173,15 @@ std::string bounds_table_markdown(const Result& r) {
   std::string s;
   analysis::MarkdownTable table({"quantity", "certified lower", "certified upper",
                                  "best sampled (lib/puma560/dynamics)", "boxes", "gap reached"});
-  auto row = [&](const CertifiedQuantity& q, const std::string& label, double sampled) {
-    const auto digits9 = [](double x) { return significant(without_negative_zero(x), 9); };
-    table.add_row({label + " [" + q.unit + "]", digits9(q.certified_lower),
-                   digits9(q.certified_upper), digits9(sampled), std::to_string(q.boxes_evaluated),
+  const auto digits9 = [](double x) { return significant(without_negative_zero(x), 9); };
+  for (const CertifiedRow& row : certified_rows(b)) {
+    const CertifiedQuantity& q = row.quantity;
+    table.add_row({std::string(row.label) + " [" + q.unit + "]", digits9(q.certified_lower),
+                   digits9(q.certified_upper), digits9(row.sampled),
+                   std::to_string(q.boxes_evaluated),
                    std::string(q.gap_reached ? "yes" : "no") + " (" +
                        significant(without_negative_zero(100 * q.relative_gap), 3) + " %)"});
-  };
-  row(b.lambda_min, "λ_min(A)", b.sampled_lambda_min);
-  row(b.lambda_max, "λ_max(A)", b.sampled_lambda_max);
-  row(b.coriolis, "k_C = max √(Σ_k ‖Γ_k‖₂²)", b.sampled_k_C);
-  row(b.gravity, "k_g = max ‖g‖₂", b.sampled_k_g);
+  }
   s += table.str();
   s += "\nSampled max ‖C(q, q̇)‖₂/‖q̇‖₂ over " + std::to_string(b.samples) +
        " random (q, q̇): " + significant(without_negative_zero(b.sampled_coriolis_ratio), 6) +
@@ -260,16 +275,13 @@ std::string summary_text(const Result& r) {
                      x.free.ultimate_bound_actual, x.contact.ultimate_bound_actual);
   }
   const CertificationResult& b = r.bounds;
-  auto line = [&](const CertifiedQuantity& q, double sampled) {
-    s += fmt::format("    {:<13} [{:.9g}, {:.9g}] {}  sampled {:.9g}  ({} boxes, gap {:.2g} %)\n",
-                     q.name, q.certified_lower, q.certified_upper, q.unit, sampled,
-                     q.boxes_evaluated, 100 * q.relative_gap);
-  };
   s += "  certified over the joint-limit box (interval arithmetic):\n";
-  line(b.lambda_min, b.sampled_lambda_min);
-  line(b.lambda_max, b.sampled_lambda_max);
-  line(b.coriolis, b.sampled_k_C);
-  line(b.gravity, b.sampled_k_g);
+  for (const CertifiedRow& row : certified_rows(b)) {
+    const CertifiedQuantity& q = row.quantity;
+    s += fmt::format("    {:<13} [{:.9g}, {:.9g}] {}  sampled {:.9g}  ({} boxes, gap {:.2g} %)\n",
+                     q.name, q.certified_lower, q.certified_upper, q.unit, row.sampled,
+                     q.boxes_evaluated, 100 * q.relative_gap);
+  }
   s += "    sampled values outside the certified bounds: " + std::to_string(b.samples_outside) +
        "\n";
   s += "  violations total: " + std::to_string(total_violations(r)) + "\n";

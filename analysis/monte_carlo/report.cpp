@@ -180,18 +180,14 @@ std::string study_json(const StudySettings& s, const std::vector<LevelSummary>& 
     not_completed += l.diverged + l.failed;
     max_rate = std::max(max_rate, l.divergence_rate);
   }
+  ordered_json settings = sampling_settings_json(s, std::move(experiments));
+  settings["model_error"] =
+      "each inertial parameter of the estimate times (1 + delta_k), delta_k uniform in [-x/100, "
+      "x/100) (scenario model_error random_box)";
+  settings["quantile_definition"] = "Hyndman-Fan 7: linear between order statistics";
+  settings["metrics_over"] = "the completed draws that reached the metric's phase";
   ordered_json j = {{"format", "puma560-monte-carlo/1"},
-                    {"settings",
-                     {{"seed", s.seed},
-                      {"samples", s.samples},
-                      {"percents", s.percents},
-                      {"end_time_s", s.end_time_s},
-                      {"experiments", experiments},
-                      {"model_error",
-                       "each inertial parameter of the estimate times (1 + delta_k), delta_k "
-                       "uniform in [-x/100, x/100) (scenario model_error random_box)"},
-                      {"quantile_definition", "Hyndman-Fan 7: linear between order statistics"},
-                      {"metrics_over", "the completed draws that reached the metric's phase"}}},
+                    {"settings", settings},
                     {"full_study_command", full_study_command()},
                     {"runs", runs},
                     {"runs_diverged_or_failed", not_completed},

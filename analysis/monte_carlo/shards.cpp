@@ -171,24 +171,25 @@ std::uint64_t StudySettings::draws_in_shard() const noexcept {
   return per_level * percents.size() * experiments.size();
 }
 
+ordered_json sampling_settings_json(const StudySettings& s, ordered_json experiments) {
+  return {{"seed", s.seed},
+          {"samples", s.samples},
+          {"percents", s.percents},
+          {"end_time_s", s.end_time_s},
+          {"experiments", std::move(experiments)}};
+}
+
 std::string manifest_json(const StudySettings& s, const std::string& csv) {
   ordered_json experiments = ordered_json::array();
   for (const ExperimentFile& e : s.experiments)
     experiments.push_back({{"name", e.name}, {"fingerprint", e.fingerprint}});
-  ordered_json j = {
-      {"format", kManifestFormat},
-      {"program", s.program},
-      {"seed", s.seed},
-      {"samples", s.samples},
-      {"percents", s.percents},
-      {"end_time_s", s.end_time_s},
-      {"experiments", experiments},
-      {"shard",
-       {{"index", s.shard.index},
-        {"count", s.shard.count},
-        {"assignment", "draw i of every (experiment, x) belongs to shard i mod count"}}},
-      {"draws", s.draws_in_shard()},
-      {"draws_csv_fnv1a64", draws_csv_hash(csv)}};
+  ordered_json j = {{"format", kManifestFormat}, {"program", s.program}};
+  j.update(sampling_settings_json(s, std::move(experiments)));
+  j["shard"] = {{"index", s.shard.index},
+                {"count", s.shard.count},
+                {"assignment", "draw i of every (experiment, x) belongs to shard i mod count"}};
+  j["draws"] = s.draws_in_shard();
+  j["draws_csv_fnv1a64"] = draws_csv_hash(csv);
   return j.dump(2) + "\n";
 }
 

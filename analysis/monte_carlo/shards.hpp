@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "draws.hpp"
 
 namespace puma::monte_carlo {
@@ -40,6 +42,12 @@ struct StudySettings {
   // The number of draws this shard runs.
   std::uint64_t draws_in_shard() const noexcept;
 };
+
+// The sampling settings as shard.json and monte_carlo.json both record them, in this order:
+// seed, samples, percents, end_time_s, then `experiments` (their names, or names and
+// fingerprints).
+nlohmann::ordered_json sampling_settings_json(const StudySettings& s,
+                                              nlohmann::ordered_json experiments);
 
 // shard.json text (2-space indented, keys in a fixed order), with the FNV-1a 64 of `draws_csv`
 // (the shard's draws.csv text) that merge checks.
