@@ -1,11 +1,11 @@
-// The quantiles of the study's distributions: linear interpolation between order statistics
-// (Hyndman & Fan 1996, definition 7, R's and NumPy's default): with v sorted ascending and
-// h = (n - 1) p, Q(p) = v[floor h] + (h - floor h)(v[floor h + 1] - v[floor h]).
-// Q(0) is the minimum and Q(1) the maximum.
+// The quantiles of the study's distributions: definition 7 of Hyndman & Fan
+// (analysis/common/sample_quantile.hpp) at the levels every summary reports.
 #pragma once
 
 #include <array>
 #include <vector>
+
+#include "sample_quantile.hpp"
 
 namespace puma::monte_carlo {
 
@@ -13,7 +13,7 @@ namespace puma::monte_carlo {
 inline constexpr std::array<double, 7> kQuantileLevels = {0, 0.05, 0.25, 0.5, 0.75, 0.95, 1};
 
 // Q(p) of `sorted` (ascending, not empty; p in [0, 1]). Throws std::invalid_argument otherwise.
-double quantile(const std::vector<double>& sorted, double p);
+using analysis::quantile;
 
 // Q at each of kQuantileLevels of `values` (any order, not empty).
 std::array<double, 7> quantiles(std::vector<double> values);

@@ -9,21 +9,13 @@
 #include "puma560/kinematics/euler_zyz.hpp"
 #include "puma560/kinematics/forward_kinematics.hpp"
 #include "puma560/sim/plant.hpp"
+#include "sample_quantile.hpp"
 
 namespace puma::normal_mobility {
 
 namespace {
 
 constexpr std::uint64_t kSampleStream = 1;
-
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = p * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t j = std::min(v.size() - 1, i + 1);
-  return v[i] + (pos - static_cast<double>(i)) * (v[j] - v[i]);
-}
 
 }  // namespace
 
@@ -130,7 +122,9 @@ SampleStudy run_sample_study(const DynamicModel& dm, const SampleStudyOptions& o
   }
   s.nonpositive = wilson_interval(nonpositive, s.evaluated);
   s.below_routh = wilson_interval(below, s.evaluated);
-  for (double p : kQuantiles) s.ratio_quantiles.push_back(quantile(ratios, p));
+  std::sort(ratios.begin(), ratios.end());
+  for (double p : kQuantiles)
+    s.ratio_quantiles.push_back(ratios.empty() ? 0.0 : analysis::quantile(ratios, p));
   return s;
 }
 
