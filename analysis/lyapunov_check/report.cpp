@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "json_arrays.hpp"
 #include "markdown_table.hpp"
 #include "puma560/output/number_format.hpp"
 
@@ -14,12 +15,7 @@ namespace puma::lyapunov {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-json vec(const JointVector& v) {
-  json a = json::array();
-  for (int k = 0; k < 6; ++k) a.push_back(v[k]);
-  return a;
-}
+using analysis::json_array;
 
 json quantity_json(const CertifiedQuantity& q) {
   return json{{"name", q.name},
@@ -28,7 +24,7 @@ json quantity_json(const CertifiedQuantity& q) {
               {"certified_lower", q.certified_lower},
               {"certified_upper", q.certified_upper},
               {"best_sampled", q.best_sampled},
-              {"best_q_rad", vec(q.best_q_rad)},
+              {"best_q_rad", json_array(q.best_q_rad)},
               {"boxes_evaluated", q.boxes_evaluated},
               {"boxes_open", q.boxes_open},
               {"gap_reached", q.gap_reached},
@@ -60,8 +56,8 @@ json run_json(const RunCheck& r) {
     v.push_back(json{{"check", x.check},
                      {"t_s", x.t_s},
                      {"phase", x.phase},
-                     {"q_rad", vec(x.q_rad)},
-                     {"qd_rad_s", vec(x.qd_rad_s)},
+                     {"q_rad", json_array(x.q_rad)},
+                     {"qd_rad_s", json_array(x.qd_rad_s)},
                      {"measured", x.measured},
                      {"predicted", x.predicted},
                      {"tolerance", x.tolerance}});
@@ -135,8 +131,8 @@ std::string result_json(const Result& r) {
            {"tolerance", k.tolerance},
            {"violations", k.violations},
            {"worst_relative", k.worst_relative},
-           {"worst_q_rad", vec(k.worst_q_rad)},
-           {"worst_qd_rad_s", vec(k.worst_qd_rad_s)},
+           {"worst_q_rad", json_array(k.worst_q_rad)},
+           {"worst_qd_rad_s", json_array(k.worst_qd_rad_s)},
            {"worst_symmetric_part_relative", k.worst_symmetric_part_relative},
            {"templated_vs_lib", json{{"A", k.templated_vs_lib_A},
                                      {"g", k.templated_vs_lib_g},
@@ -155,8 +151,8 @@ std::string result_json(const Result& r) {
     sampled[row.sampled_key] = row.sampled;
   }
   sampled["max_C_norm_over_qd_norm"] = b.sampled_coriolis_ratio;
-  j["certified_bounds"] = json{{"joint_lower_rad", vec(b.lower_rad)},
-                               {"joint_upper_rad", vec(b.upper_rad)},
+  j["certified_bounds"] = json{{"joint_lower_rad", json_array(b.lower_rad)},
+                               {"joint_upper_rad", json_array(b.upper_rad)},
                                {"subdivided_joints", sub},
                                {"q6_fixed", b.q6_fixed},
                                {"q6_reason", b.q6_reason},

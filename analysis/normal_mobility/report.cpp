@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_arrays.hpp"
 #include "markdown_table.hpp"
 #include "output.hpp"
 #include "puma560/model/build_info.hpp"
@@ -17,6 +18,7 @@ namespace puma::normal_mobility {
 namespace {
 
 using json = nlohmann::ordered_json;
+using analysis::json_array;
 constexpr double kDeg = 180 / std::numbers::pi;
 constexpr const char* kFormat = "puma560-normal-mobility/1";
 constexpr const char* kPlacementFormat = "puma560-sphere-placement/1";
@@ -27,12 +29,6 @@ json proportion(const Proportion& p) {
           {"fraction", p.fraction},
           {"wilson_95_lower", p.lower},
           {"wilson_95_upper", p.upper}};
-}
-
-json vec(const JointVector& q) {
-  json a = json::array();
-  for (int i = 0; i < kDof; ++i) a.push_back(q[i]);
-  return a;
 }
 
 json path_json(const SpherePathMobility& m) {
@@ -52,7 +48,7 @@ json path_json(const SpherePathMobility& m) {
           {"min_mu_inertia_weighted_per_kg", m.min_weighted_per_kg},
           {"unconstrained_range_per_kg", {m.min_unconstrained_per_kg, m.max_unconstrained_per_kg}},
           {"contact_point",
-           {{"q_rad", vec(m.q_contact_rad)},
+           {{"q_rad", json_array(m.q_contact_rad)},
             {"mu_euclidean_per_kg", m.at_contact_point.euclidean_per_kg},
             {"mu_inertia_weighted_per_kg", m.at_contact_point.inertia_weighted_per_kg},
             {"J_n_A_inv_J_n_T_per_kg", m.at_contact_point.unconstrained_per_kg}}}};

@@ -8,25 +8,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "json_arrays.hpp"
 #include "markdown_table.hpp"
 #include "puma560/output/number_format.hpp"
 
 namespace puma::worst_case {
 namespace {
 
+using analysis::json_array;
 using nlohmann::ordered_json;
-
-ordered_json vec(const Eigen::VectorXd& v) {
-  ordered_json a = ordered_json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
-
-ordered_json free_vec(const JointVector& v, const std::vector<int>& fj) {
-  ordered_json a = ordered_json::array();
-  for (int j : fj) a.push_back(v(j));
-  return a;
-}
 
 const TaskInfo& info_of(const StudyResult& r, const Problem& p) {
   for (const TaskInfo& t : r.tasks)
@@ -86,9 +76,9 @@ ordered_json problems_json(const StudyResult& r) {
          {"consistency_message", p.consistency_message},
          {"state",
           {{"t_s", p.optimum.state.t_s},
-           {"q_rad", free_vec(p.optimum.state.q_rad, t.free_joints)},
-           {"qd_rad_s", free_vec(p.optimum.state.qd_rad_s, t.free_joints)},
-           {"qdd_rad_s2", free_vec(p.optimum.state.qdd_rad_s2, t.free_joints)}}},
+           {"q_rad", json_array(p.optimum.state.q_rad(t.free_joints))},
+           {"qd_rad_s", json_array(p.optimum.state.qd_rad_s(t.free_joints))},
+           {"qdd_rad_s2", json_array(p.optimum.state.qdd_rad_s2(t.free_joints))}}},
          {"delta", delta},
          {"ipopt",
           {{"ran", p.ipopt.ran},
@@ -217,10 +207,10 @@ std::string study_json(const StudyResult& r) {
                      {"gains", t.gains},
                      {"damping", t.damping},
                      {"kp_times_impulse_l1", t.impulse_l1_times_gain},
-                     {"box_q_lower_rad", vec(t.q_lower)},
-                     {"box_q_upper_rad", vec(t.q_upper)},
-                     {"box_qd_max_rad_s", vec(t.qd_max)},
-                     {"box_qdd_max_rad_s2", vec(t.qdd_max)}});
+                     {"box_q_lower_rad", json_array(t.q_lower)},
+                     {"box_q_upper_rad", json_array(t.q_upper)},
+                     {"box_qd_max_rad_s", json_array(t.qd_max)},
+                     {"box_qdd_max_rad_s2", json_array(t.qdd_max)}});
   }
   j["tasks"] = tasks;
   j["problems"] = problems_json(r);
