@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <tuple>
 
 #include "puma560/output/number_format.hpp"
@@ -38,30 +39,32 @@ double tangential_error(const ExperimentRow& r) {
 double rotation_deg(const ExperimentRow& r) { return r.e_base_rot_rad.norm() * kRadToDeg; }
 
 // The environment events of a scenario, in time order: disturbance edges and stiffness steps.
-struct EventSpec {
-  double t_s;
-  std::string kind, description;
-  double before, after;  // f^p (N) or k_e (N/m) before and after the event
-};
-
-std::vector<EventSpec> environment_events(const Scenario& s) {
-  std::vector<EventSpec> out;
+// Only the event's own fields (kind, description, t_s, before, after) are filled: the response
+// to it is measured by add_event_responses.
+std::vector<EventResponse> environment_events(const Scenario& s) {
+  std::vector<EventResponse> out;
+  auto add = [&out](double t_s, std::string kind, std::string description, double before,
+                    double after) {
+    out.push_back({.kind = std::move(kind),
+                   .description = std::move(description),
+                   .t_s = t_s,
+                   .before = before,
+                   .after = after});
+  };
   const SquarePulse& p = s.environment.disturbance;
   if (p.amplitude_N != 0 && p.duration_s > 0) {
-    out.push_back(
-        {p.start_s, "disturbance on", "f^p 0 -> " + fmt_t(p.amplitude_N, "N"), 0.0, p.amplitude_N});
-    out.push_back({p.start_s + p.duration_s, "disturbance off",
-                   "f^p " + fmt_t(p.amplitude_N, "N") + " -> 0", p.amplitude_N, 0.0});
+    add(p.start_s, "disturbance on", "f^p 0 -> " + fmt_t(p.amplitude_N, "N"), 0.0, p.amplitude_N);
+    add(p.start_s + p.duration_s, "disturbance off", "f^p " + fmt_t(p.amplitude_N, "N") + " -> 0",
+        p.amplitude_N, 0.0);
   }
   double k = s.environment.stiffness.initial_N_m;
   for (const StiffnessSchedule::Step& st : s.environment.stiffness.steps) {
-    out.push_back({st.time_s, "stiffness step",
-                   "k_e " + fmt_t(k) + " -> " + fmt_t(st.stiffness_N_m, "N/m"), k,
-                   st.stiffness_N_m});
+    add(st.time_s, "stiffness step", "k_e " + fmt_t(k) + " -> " + fmt_t(st.stiffness_N_m, "N/m"), k,
+        st.stiffness_N_m);
     k = st.stiffness_N_m;
   }
   std::stable_sort(out.begin(), out.end(),
-                   [](const EventSpec& a, const EventSpec& b) { return a.t_s < b.t_s; });
+                   [](const EventResponse& a, const EventResponse& b) { return a.t_s < b.t_s; });
   return out;
 }
 
@@ -85,7 +88,7 @@ namespace {
 
 // What was run: the scenario's task, controller, model error, planned times and events.
 void describe_scenario(ExperimentFacts& f, const Scenario& scenario,
-                       const std::vector<EventSpec>& events) {
+                       const std::vector<EventResponse>& events) {
   f.name = scenario.name;
   f.task = scenario.task_kind() == TaskKind::planar ? "planar" : "sphere";
   f.controller = scenario.controller.type;
@@ -101,7 +104,7 @@ void describe_scenario(ExperimentFacts& f, const Scenario& scenario,
   f.contact_mode_start_s = scenario.task_kind() == TaskKind::planar
                                ? std::get<PlanarTaskParameters>(scenario.task).free_duration_s
                                : std::get<SphereTaskParameters>(scenario.task).approach_duration_s;
-  for (const EventSpec& e : events) {
+  for (const EventResponse& e : events) {
     if (e.kind == "stiffness step")
       f.has_stiffness_steps = true;
     else
@@ -143,13 +146,13 @@ void copy_summary(ExperimentFacts& f, const ExperimentSummary& summary) {
 // and the force, tangential and rotation errors of the hybrid phase (whole, settled, and away
 // from the environment events).
 void scan_rows(ExperimentFacts& f, const JointVector& torque_limits_N_m,
-               const std::vector<ExperimentRow>& rows, const std::vector<EventSpec>& events,
+               const std::vector<ExperimentRow>& rows, const std::vector<EventResponse>& events,
                const Criteria& criteria) {
   const bool onset = f.onset_time_s >= 0;
   f.settled_from_s =
       onset ? f.onset_time_s + criteria.settle_window_s : std::numeric_limits<double>::infinity();
   auto quiet = [&](double t) {
-    for (const EventSpec& e : events)
+    for (const EventResponse& e : events)
       if (t >= e.t_s && t < e.t_s + criteria.settle_window_s) return false;
     return true;
   };
@@ -224,17 +227,12 @@ void scan_rows(ExperimentFacts& f, const JointVector& torque_limits_N_m,
 // The force responses to the environment events that fall in the hybrid phase: the peak error
 // in the event's window and the time to recover within the tolerance.
 void add_event_responses(ExperimentFacts& f, const std::vector<ExperimentRow>& rows,
-                         const std::vector<EventSpec>& events, const Criteria& criteria) {
+                         const std::vector<EventResponse>& events, const Criteria& criteria) {
   const double tolerance = criteria.force_tolerance_fraction * f.F_desired_N;
   for (std::size_t i = 0; i < events.size(); ++i) {
-    const EventSpec& e = events[i];
+    const EventResponse& e = events[i];
     if (e.t_s < f.contact_mode_start_s || e.t_s >= f.planned_end_s) continue;
-    EventResponse er;
-    er.kind = e.kind;
-    er.description = e.description;
-    er.t_s = e.t_s;
-    er.before = e.before;
-    er.after = e.after;
+    EventResponse er = e;
     er.window_end_s = std::min(e.t_s + criteria.event_window_s, f.planned_end_s);
     for (std::size_t j = i + 1; j < events.size(); ++j)
       if (events[j].t_s > e.t_s) {
@@ -267,7 +265,7 @@ ExperimentFacts extract_facts(const Scenario& scenario, const JointVector& torqu
                               const ExperimentSummary& summary,
                               const std::vector<ExperimentRow>& rows, const Criteria& criteria) {
   ExperimentFacts f;
-  const std::vector<EventSpec> events = environment_events(scenario);
+  const std::vector<EventResponse> events = environment_events(scenario);
   describe_scenario(f, scenario, events);
   copy_summary(f, summary);
   scan_rows(f, torque_limits_N_m, rows, events, criteria);
@@ -391,50 +389,95 @@ bool is_case1(const ExperimentFacts& f) {
   return f.model_error_kind == "none" && !f.has_disturbance && !f.has_stiffness_steps;
 }
 
+// What a claim states and how it is checked, as written before any run is judged.
+struct Statement {
+  std::string id, text, source, thesis_value, measurement, criterion;
+};
+
+Claim stated(Statement s) {
+  Claim cl;
+  cl.id = std::move(s.id);
+  cl.text = std::move(s.text);
+  cl.source = std::move(s.source);
+  cl.thesis_value = std::move(s.thesis_value);
+  cl.measurement = std::move(s.measurement);
+  cl.criterion = std::move(s.criterion);
+  return cl;
+}
+
+// The evaluation of one run: named after it, with the values it measures.
+Evaluation run_evaluation(const ExperimentFacts& f,
+                          std::vector<std::pair<std::string, double>> values) {
+  Evaluation e;
+  e.subject = f.name;
+  e.runs = {f.name};
+  e.values = std::move(values);
+  return e;
+}
+
+// The note of an evaluation whose values run up to the stop rather than over the interval.
+constexpr const char* kValuesUpToThen = "; values up to then";
+
+// `e` is not evaluable: the run stopped before the end of the interval it measures.
+void mark_stopped(Evaluation& e, const ExperimentFacts& f, const char* note_suffix = "") {
+  e.verdict = Verdict::not_evaluable;
+  e.note = stopped_note(f) + note_suffix;
+}
+
+// A claim judged on each run alone: `evaluate_run` gives the evaluation of a run, or none for
+// a run outside the claim's scope; then the claim-level verdict, with the worst value of `key`.
+template <class EvaluateRun>
+Claim judged_per_run(Claim cl, const std::vector<ExperimentFacts>& xs, EvaluateRun evaluate_run,
+                     const std::string& key = "", const char* unit = "",
+                     bool larger_is_worse = true) {
+  for (const ExperimentFacts& f : xs)
+    if (std::optional<Evaluation> e = evaluate_run(f)) cl.evaluations.push_back(std::move(*e));
+  finish_claim(cl, key, unit, larger_is_worse);
+  return cl;
+}
+
 // Claims 1 and 2: a free-phase number of a given order, on the planar case-1 run of a controller.
 Claim free_phase_order_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c,
                              std::string id, const std::string& controller, bool orientation,
                              double thesis_value, std::string source) {
-  Claim cl;
-  cl.id = std::move(id);
   const std::string who = controller == "dnl_pid" ? "DNL/PID" : "Passive/PID";
-  cl.text = "Free motion, " + who + ", case 1 (exact model, no disturbance): " +
-            (orientation ? "orientation" : "position") + " errors of order " +
-            fmt(thesis_value, orientation ? "degree" : "m");
-  cl.source = std::move(source);
-  cl.thesis_value = fmt(thesis_value, orientation ? "deg" : "m");
-  cl.measurement =
-      orientation
-          ? "max over the free phase [0, T1) of the rotation angle of R^d R^T (deg), planar run"
-          : "max over the free phase [0, T1) of |p^d - p| in frame 0 (m), planar run";
-  cl.measurement += " (the thesis gives this number for the planar task only)";
-  cl.criterion = "of order: measured within [v/" + fmt(c.order_factor) + ", " +
-                 fmt(c.order_factor) + " v]; below v/" + fmt(c.order_factor) +
-                 " also holds (read as an upper bound); above " + fmt(c.order_factor) +
-                 " v does not hold";
-  for (const ExperimentFacts& f : xs) {
-    if (f.task != "planar" || f.controller != controller || !is_case1(f)) continue;
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
+  Claim cl = stated(
+      {.id = std::move(id),
+       .text = "Free motion, " + who + ", case 1 (exact model, no disturbance): " +
+               (orientation ? "orientation" : "position") + " errors of order " +
+               fmt(thesis_value, orientation ? "degree" : "m"),
+       .source = std::move(source),
+       .thesis_value = fmt(thesis_value, orientation ? "deg" : "m"),
+       .measurement =
+           std::string(
+               orientation
+                   ? "max over the free phase [0, T1) of the rotation angle of R^d R^T (deg), "
+                     "planar run"
+                   : "max over the free phase [0, T1) of |p^d - p| in frame 0 (m), planar run") +
+           " (the thesis gives this number for the planar task only)",
+       .criterion = "of order: measured within [v/" + fmt(c.order_factor) + ", " +
+                    fmt(c.order_factor) + " v]; below v/" + fmt(c.order_factor) +
+                    " also holds (read as an upper bound); above " + fmt(c.order_factor) +
+                    " v does not hold"});
+  auto evaluate = [&](const ExperimentFacts& f) -> std::optional<Evaluation> {
+    if (f.task != "planar" || f.controller != controller || !is_case1(f)) return std::nullopt;
     const double max = orientation ? f.free_max_rotation_deg : f.free_max_position_error_m;
     const double rms = orientation ? f.free_rms_rotation_deg : f.free_rms_position_error_m;
     const char* unit = orientation ? "deg" : "m";
-    e.values = {{orientation ? "free_max_rotation_deg" : "free_max_position_error_m", max},
-                {orientation ? "free_rms_rotation_deg" : "free_rms_position_error_m", rms}};
+    Evaluation e = run_evaluation(
+        f, {{orientation ? "free_max_rotation_deg" : "free_max_position_error_m", max},
+            {orientation ? "free_rms_rotation_deg" : "free_rms_position_error_m", rms}});
     e.measured = "max " + fmt(max, unit) + " (RMS " + fmt(rms, unit) + ")";
     if (!reached(f, std::min(f.contact_mode_start_s, f.planned_end_s)) || !f.free_present) {
-      e.verdict = Verdict::not_evaluable;
-      e.note = stopped_note(f);
+      mark_stopped(e, f);
     } else {
       const OrderReading r = of_order(max, thesis_value, c.order_factor);
       e.verdict = r.verdict;
       e.note = r.reading;
     }
-    cl.evaluations.push_back(e);
-  }
-  finish_claim(cl);
-  return cl;
+    return e;
+  };
+  return judged_per_run(std::move(cl), xs, evaluate);
 }
 
 // Per-run hybrid-phase claims (3a, 3b, 3c): in scope when the run is planned past onset +
@@ -448,8 +491,7 @@ bool contact_in_scope(const ExperimentFacts& f, const Criteria& c) {
 bool hybrid_verdict(Evaluation& e, const ExperimentFacts& f, bool ok,
                     const std::string& fail_note) {
   if (!reached(f, f.planned_end_s)) {
-    e.verdict = Verdict::not_evaluable;
-    e.note = stopped_note(f) + "; values up to then";
+    mark_stopped(e, f, kValuesUpToThen);
     return true;
   }
   if (f.onset_time_s < 0) {
@@ -464,33 +506,29 @@ bool hybrid_verdict(Evaluation& e, const ExperimentFacts& f, bool ok,
 }
 
 Claim force_tracked_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl;
-  cl.id = "3a";
-  cl.text = "Hybrid phase: the force is tracked";
-  cl.source =
-      "§3.3.4.1/2: « La poursuite en force est réalisée »; §3.4.4: results satisfactory; §3.5: "
-      "same force performance for both structures";
-  cl.thesis_value = "F -> F^d (no number printed)";
-  cl.measurement =
-      "RMS of |F - F^d| (F = k_e delta, the measured force) over the settled hybrid phase, from "
-      "contact onset + " +
-      fmt(c.settle_window_s, "s") +
-      " to the end; the whole-phase RMS and max (onset transient at F = 0 included) are reported";
-  cl.criterion = "settled RMS |F - F^d| <= " + fmt(100 * c.force_tolerance_fraction) +
-                 " % of F^d (tight enough to fail on a lost or drifting contact; the disturbance "
-                 "pulse and stiffness steps, "
-                 "which fall in the settled part, are judged separately by claims 9 and 10)";
-  for (const ExperimentFacts& f : xs) {
-    if (!contact_in_scope(f, c)) continue;
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
+  Claim cl = stated(
+      {.id = "3a",
+       .text = "Hybrid phase: the force is tracked",
+       .source = "§3.3.4.1/2: « La poursuite en force est réalisée »; §3.4.4: results "
+                 "satisfactory; §3.5: same force performance for both structures",
+       .thesis_value = "F -> F^d (no number printed)",
+       .measurement = "RMS of |F - F^d| (F = k_e delta, the measured force) over the settled "
+                      "hybrid phase, from contact onset + " +
+                      fmt(c.settle_window_s, "s") +
+                      " to the end; the whole-phase RMS and max (onset transient at F = 0 "
+                      "included) are reported",
+       .criterion = "settled RMS |F - F^d| <= " + fmt(100 * c.force_tolerance_fraction) +
+                    " % of F^d (tight enough to fail on a lost or drifting contact; the "
+                    "disturbance pulse and stiffness steps, which fall in the settled part, are "
+                    "judged separately by claims 9 and 10)"});
+  auto evaluate = [&c](const ExperimentFacts& f) -> std::optional<Evaluation> {
+    if (!contact_in_scope(f, c)) return std::nullopt;
     const double tol = c.force_tolerance_fraction * f.F_desired_N;
-    e.values = {{"settled_rms_force_error_N", f.settled_rms_force_error_N},
-                {"settled_max_force_error_N", f.settled_max_force_error_N},
-                {"whole_rms_force_error_N", f.whole_rms_force_error_N},
-                {"whole_max_force_error_N", f.whole_max_force_error_N},
-                {"tolerance_N", tol}};
+    Evaluation e = run_evaluation(f, {{"settled_rms_force_error_N", f.settled_rms_force_error_N},
+                                      {"settled_max_force_error_N", f.settled_max_force_error_N},
+                                      {"whole_rms_force_error_N", f.whole_rms_force_error_N},
+                                      {"whole_max_force_error_N", f.whole_max_force_error_N},
+                                      {"tolerance_N", tol}});
     e.measured = "settled RMS " + fmt(f.settled_rms_force_error_N, "N") + " (max " +
                  fmt(f.settled_max_force_error_N, "N") + "); whole phase RMS " +
                  fmt(f.whole_rms_force_error_N, "N") + " (max " +
@@ -499,82 +537,70 @@ Claim force_tracked_claim(const std::vector<ExperimentFacts>& xs, const Criteria
     if (!hybrid_verdict(
             e, f, ok,
             "settled RMS " + fmt(f.settled_rms_force_error_N, "N") + " > " + fmt(tol, "N")))
-      continue;
-    cl.evaluations.push_back(e);
-  }
-  finish_claim(cl, "settled_rms_force_error_N", "N");
-  return cl;
+      return std::nullopt;
+    return e;
+  };
+  return judged_per_run(std::move(cl), xs, evaluate, "settled_rms_force_error_N", "N");
 }
 
 Claim tangential_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl;
-  cl.id = "3b";
-  cl.text =
-      "Hybrid phase: position errors below 1 mm in the position-controlled directions of the "
-      "compliance frame";
-  cl.source =
-      "§3.3.4.1: « inférieures à 1 millimètre pour la position … sauf pour la direction z du "
-      "repère de compliance »";
-  cl.thesis_value = "< " + fmt(c.tangential_bound_m * 1e3, "mm");
-  cl.measurement =
-      "max of max(|x_c|, |y_c|) (compliance-frame components of p^d - p; z_c, the force-controlled "
-      "normal, excluded) "
-      "over the settled hybrid phase (from onset + " +
-      fmt(c.settle_window_s, "s") +
-      "); the whole-phase max and the settled max outside the settle window after each environment "
-      "event are reported. "
-      "Applied to the 3-D runs too (the thesis calls them satisfactory without a number)";
-  cl.criterion = "settled max < " + fmt(c.tangential_bound_m, "m");
-  for (const ExperimentFacts& f : xs) {
-    if (!contact_in_scope(f, c)) continue;
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
-    e.values = {{"settled_max_tangential_error_m", f.settled_max_tangential_error_m},
-                {"whole_max_tangential_error_m", f.whole_max_tangential_error_m},
-                {"quiet_max_tangential_error_m", f.quiet_max_tangential_error_m}};
+  Claim cl = stated(
+      {.id = "3b",
+       .text = "Hybrid phase: position errors below 1 mm in the position-controlled directions of "
+               "the compliance frame",
+       .source = "§3.3.4.1: « inférieures à 1 millimètre pour la position … sauf pour la "
+                 "direction z du repère de compliance »",
+       .thesis_value = "< " + fmt(c.tangential_bound_m * 1e3, "mm"),
+       .measurement = "max of max(|x_c|, |y_c|) (compliance-frame components of p^d - p; z_c, the "
+                      "force-controlled normal, excluded) over the settled hybrid phase (from "
+                      "onset + " +
+                      fmt(c.settle_window_s, "s") +
+                      "); the whole-phase max and the settled max outside the settle window "
+                      "after each environment event are reported. Applied to the 3-D runs too "
+                      "(the thesis calls them satisfactory without a number)",
+       .criterion = "settled max < " + fmt(c.tangential_bound_m, "m")});
+  auto evaluate = [&c](const ExperimentFacts& f) -> std::optional<Evaluation> {
+    if (!contact_in_scope(f, c)) return std::nullopt;
+    Evaluation e =
+        run_evaluation(f, {{"settled_max_tangential_error_m", f.settled_max_tangential_error_m},
+                           {"whole_max_tangential_error_m", f.whole_max_tangential_error_m},
+                           {"quiet_max_tangential_error_m", f.quiet_max_tangential_error_m}});
     e.measured = "settled " + fmt(f.settled_max_tangential_error_m * 1e3, "mm") + "; whole phase " +
                  fmt(f.whole_max_tangential_error_m * 1e3, "mm");
     const bool ok = f.settled_max_tangential_error_m < c.tangential_bound_m;
     if (!hybrid_verdict(
             e, f, ok,
             "settled max " + fmt(f.settled_max_tangential_error_m * 1e3, "mm") + " >= 1 mm"))
-      continue;
+      return std::nullopt;
     if (e.verdict == Verdict::holds && f.whole_max_tangential_error_m >= c.tangential_bound_m)
       e.note = "the whole phase, with the onset transient, reaches " +
                fmt(f.whole_max_tangential_error_m * 1e3, "mm");
-    cl.evaluations.push_back(e);
-  }
-  finish_claim(cl, "settled_max_tangential_error_m", "m");
-  return cl;
+    return e;
+  };
+  return judged_per_run(std::move(cl), xs, evaluate, "settled_max_tangential_error_m", "m");
 }
 
 Claim orientation_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl;
-  cl.id = "3c";
-  cl.text = "Hybrid phase: orientation errors below 0.1 degree";
-  cl.source = "§3.3.4.1: « … et à un dixième de degrés pour l'orientation »";
-  cl.thesis_value = "< " + fmt(c.orientation_bound_deg, "deg");
-  cl.measurement =
-      "max of the rotation angle of R^d R^T (deg; the orientation is position-controlled in every "
-      "direction) over the "
-      "settled hybrid phase (from onset + " +
-      fmt(c.settle_window_s, "s") +
-      "); the whole-phase max, the settled max outside the settle window after each environment "
-      "event and the "
-      "control-coordinate errors (planar phi; 3-D Euler alpha, beta, gamma) are reported. Applied "
-      "to the 3-D runs too";
-  cl.criterion = "settled max < " + fmt(c.orientation_bound_deg, "deg");
-  for (const ExperimentFacts& f : xs) {
-    if (!contact_in_scope(f, c)) continue;
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
-    e.values = {{"settled_max_rotation_deg", f.settled_max_rotation_deg},
-                {"whole_max_rotation_deg", f.whole_max_rotation_deg},
-                {"quiet_max_rotation_deg", f.quiet_max_rotation_deg},
-                {"settled_max_control_orientation_deg",
-                 f.settled_max_abs_orientation_control_deg.maxCoeff()}};
+  Claim cl = stated(
+      {.id = "3c",
+       .text = "Hybrid phase: orientation errors below 0.1 degree",
+       .source = "§3.3.4.1: « … et à un dixième de degrés pour l'orientation »",
+       .thesis_value = "< " + fmt(c.orientation_bound_deg, "deg"),
+       .measurement = "max of the rotation angle of R^d R^T (deg; the orientation is "
+                      "position-controlled in every direction) over the settled hybrid phase "
+                      "(from onset + " +
+                      fmt(c.settle_window_s, "s") +
+                      "); the whole-phase max, the settled max outside the settle window after "
+                      "each environment event and the control-coordinate errors (planar phi; 3-D "
+                      "Euler alpha, beta, gamma) are reported. Applied to the 3-D runs too",
+       .criterion = "settled max < " + fmt(c.orientation_bound_deg, "deg")});
+  auto evaluate = [&c](const ExperimentFacts& f) -> std::optional<Evaluation> {
+    if (!contact_in_scope(f, c)) return std::nullopt;
+    Evaluation e = run_evaluation(f, {{"settled_max_rotation_deg", f.settled_max_rotation_deg},
+                                      {"whole_max_rotation_deg", f.whole_max_rotation_deg},
+                                      {"quiet_max_rotation_deg", f.quiet_max_rotation_deg},
+                                      {"settled_max_control_orientation_deg",
+                                       f.settled_max_abs_orientation_control_deg.maxCoeff()}});
     e.measured = "settled " + fmt(f.settled_max_rotation_deg, "deg") + "; whole phase " +
                  fmt(f.whole_max_rotation_deg, "deg");
     const bool ok = f.settled_max_rotation_deg < c.orientation_bound_deg;
@@ -584,122 +610,103 @@ Claim orientation_claim(const std::vector<ExperimentFacts>& xs, const Criteria& 
       fail += ", only within " + fmt(c.settle_window_s, "s") +
               " after an environment event (elsewhere max " + fmt(f.quiet_max_rotation_deg, "deg") +
               ")";
-    if (!hybrid_verdict(e, f, ok, fail)) continue;
+    if (!hybrid_verdict(e, f, ok, fail)) return std::nullopt;
     if (e.verdict == Verdict::holds && f.whole_max_rotation_deg >= c.orientation_bound_deg)
       e.note = "the whole phase, with the onset transient, reaches " +
                fmt(f.whole_max_rotation_deg, "deg");
-    cl.evaluations.push_back(e);
+    return e;
+  };
+  return judged_per_run(std::move(cl), xs, evaluate, "settled_max_rotation_deg", "deg");
+}
+
+// Claim 4 on one run: the normal speed at the contact onset against the free phase's peak.
+std::optional<Evaluation> onset_on(const ExperimentFacts& f, const Criteria& c) {
+  if (f.planned_end_s <= f.contact_mode_start_s) return std::nullopt;
+  const double v = std::abs(f.onset_normal_speed_m_s), ref = f.free_peak_desired_speed_m_s;
+  Evaluation e =
+      run_evaluation(f, {{"onset_normal_speed_m_s", v},
+                         {"free_peak_desired_speed_m_s", ref},
+                         {"ratio", ref > 0 ? v / ref : 0.0},
+                         {"onset_time_s", f.onset_time_s},
+                         {"gap_at_contact_mode_start_m", f.gap_at_contact_mode_start_m}});
+  if (f.onset_time_s < 0) {
+    e.measured = "no contact";
+    if (reached(f, f.planned_end_s)) {
+      e.verdict = Verdict::does_not_hold;
+      e.note = "the contact was never reached";
+    } else {
+      mark_stopped(e, f);
+    }
+    return e;
   }
-  finish_claim(cl, "settled_max_rotation_deg", "deg");
-  return cl;
+  e.measured = fmt(v, "m/s") + " (" + fmt(100 * (ref > 0 ? v / ref : 0.0)) +
+               " % of the peak desired speed " + fmt(ref, "m/s") + ")";
+  const bool ok = v <= c.onset_speed_fraction * ref;
+  e.verdict = ok ? Verdict::holds : Verdict::does_not_hold;
+  if (!ok) {
+    e.note = fmt(v, "m/s") + " > " + fmt(c.onset_speed_fraction * ref, "m/s") +
+             ": the free phase ended with the tool " +
+             fmt(f.gap_at_contact_mode_start_m * 1e3, "mm") +
+             " from the surface, and the hybrid law's force loop (largest at F = 0) " +
+             "drove it across that gap, touching " +
+             fmt((f.onset_time_s - f.contact_mode_start_s) * 1e3, "ms") + " after the switch";
+  }
+  return e;
 }
 
 Claim onset_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl;
-  cl.id = "4";
-  cl.text = "Contact is reached with almost zero normal velocity";
-  cl.source =
-      "§3.3.4.1/2: « arrive sur la surface … avec une vitesse quasiment nulle selon la direction "
-      "normale »";
-  cl.thesis_value = "~0 m/s";
-  cl.measurement =
-      "|normal speed| of the tool (delta_dot) at the first contact onset, compared with the peak "
-      "speed of the "
-      "desired free-phase trajectory; the gap tool-surface when the hybrid law starts is reported";
-  cl.criterion = "onset speed <= " + fmt(100 * c.onset_speed_fraction) +
-                 " % of the free phase's peak desired speed";
-  for (const ExperimentFacts& f : xs) {
-    if (f.planned_end_s <= f.contact_mode_start_s) continue;
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
-    const double v = std::abs(f.onset_normal_speed_m_s), ref = f.free_peak_desired_speed_m_s;
-    e.values = {{"onset_normal_speed_m_s", v},
-                {"free_peak_desired_speed_m_s", ref},
-                {"ratio", ref > 0 ? v / ref : 0.0},
-                {"onset_time_s", f.onset_time_s},
-                {"gap_at_contact_mode_start_m", f.gap_at_contact_mode_start_m}};
-    if (f.onset_time_s < 0) {
-      e.measured = "no contact";
-      if (reached(f, f.planned_end_s)) {
-        e.verdict = Verdict::does_not_hold;
-        e.note = "the contact was never reached";
-      } else {
-        e.verdict = Verdict::not_evaluable;
-        e.note = stopped_note(f);
-      }
-      cl.evaluations.push_back(e);
-      continue;
-    }
-    e.measured = fmt(v, "m/s") + " (" + fmt(100 * (ref > 0 ? v / ref : 0.0)) +
-                 " % of the peak desired speed " + fmt(ref, "m/s") + ")";
-    const bool ok = v <= c.onset_speed_fraction * ref;
-    e.verdict = ok ? Verdict::holds : Verdict::does_not_hold;
-    if (!ok) {
-      e.note = fmt(v, "m/s") + " > " + fmt(c.onset_speed_fraction * ref, "m/s") +
-               ": the free phase ended with the tool " +
-               fmt(f.gap_at_contact_mode_start_m * 1e3, "mm") +
-               " from the surface, and the hybrid law's force loop (largest at F = 0) " +
-               "drove it across that gap, touching " +
-               fmt((f.onset_time_s - f.contact_mode_start_s) * 1e3, "ms") + " after the switch";
-    }
-    cl.evaluations.push_back(e);
-  }
-  finish_claim(cl, "onset_normal_speed_m_s", "m/s");
-  return cl;
+  Claim cl = stated(
+      {.id = "4",
+       .text = "Contact is reached with almost zero normal velocity",
+       .source = "§3.3.4.1/2: « arrive sur la surface … avec une vitesse quasiment nulle selon la "
+                 "direction normale »",
+       .thesis_value = "~0 m/s",
+       .measurement = "|normal speed| of the tool (delta_dot) at the first contact onset, compared "
+                      "with the peak speed of the desired free-phase trajectory; the gap "
+                      "tool-surface when the hybrid law starts is reported",
+       .criterion = "onset speed <= " + fmt(100 * c.onset_speed_fraction) +
+                    " % of the free phase's peak desired speed"});
+  return judged_per_run(
+      std::move(cl), xs, [&c](const ExperimentFacts& f) { return onset_on(f, c); },
+      "onset_normal_speed_m_s", "m/s");
 }
 
-Claim torque_claim(const std::vector<ExperimentFacts>& xs) {
-  Claim cl;
-  cl.id = "5";
-  cl.text = "Joint torques stay within their limits in both phases";
-  cl.source =
-      "§3.3.4.1/2: « La commande … reste dans la plage admissible pour les deux phases qui sont "
-      "loin des valeurs max » "
-      "(the same paragraphs add « des couples considérables juste après la mise en contact »)";
-  cl.thesis_value = "max |tau_j| / limit_j < 1";
-  cl.measurement =
-      "max over the run and the joints of |tau_j| / limit_j (limits from the model data file; the "
-      "thesis' Table 1.2 is "
-      "missing); the time spent over a limit, the free-phase max and the max from onset + settle "
-      "window on are reported";
-  cl.criterion = "max ratio <= 1";
-  for (const ExperimentFacts& f : xs) {
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
-    e.values = {{"max_torque_ratio", f.max_torque_ratio},
-                {"max_torque_joint", static_cast<double>(f.max_torque_joint)},
-                {"max_torque_time_s", f.max_torque_time_s},
-                {"time_over_limit_s", f.time_over_torque_limit_s},
-                {"last_over_limit_s", f.last_over_torque_limit_s},
-                {"free_max_torque_ratio", f.free_max_torque_ratio},
-                {"settled_max_torque_ratio", f.settled_max_torque_ratio}};
-    e.measured = "max ratio " + fmt(f.max_torque_ratio) + " (joint " +
-                 std::to_string(f.max_torque_joint) + ", t = " + fmt(f.max_torque_time_s, "s") +
-                 "); free phase " + fmt(f.free_max_torque_ratio) + ", settled " +
-                 fmt(f.settled_max_torque_ratio);
-    if (!reached(f, f.planned_end_s)) {
-      e.verdict = Verdict::not_evaluable;
-      e.note = stopped_note(f) + "; values up to then";
-    } else {
-      e.verdict = f.max_torque_ratio <= 1.0 ? Verdict::holds : Verdict::does_not_hold;
-      if (e.verdict == Verdict::does_not_hold) {
-        e.note =
-            "|tau_" + std::to_string(f.max_torque_joint) + "| reaches " + fmt(f.max_torque_ratio) +
-            " times its limit at t = " + fmt_t(f.max_torque_time_s, "s") + " (hybrid law from " +
-            fmt_t(f.contact_mode_start_s, "s") +
-            (f.onset_time_s >= 0 ? ", contact onset at " + fmt_t(f.onset_time_s, "s")
-                                 : std::string(", no contact")) +
-            "); over a limit for " + fmt(f.time_over_torque_limit_s * 1e3, "ms") +
-            " in total (1 ms log samples), " + fmt(f.settled_time_over_torque_limit_s * 1e3, "ms") +
-            " of it after onset + settle window, last at t = " +
-            fmt_t(f.last_over_torque_limit_s, "s") + "; free-phase max " +
-            fmt(f.free_max_torque_ratio) + ", settled max " + fmt(f.settled_max_torque_ratio);
-      }
-    }
-    cl.evaluations.push_back(e);
+// Claim 5 on one run: the largest |tau_j| / limit_j, and when and how long it was over 1.
+Evaluation torque_on(const ExperimentFacts& f) {
+  Evaluation e = run_evaluation(f, {{"max_torque_ratio", f.max_torque_ratio},
+                                    {"max_torque_joint", static_cast<double>(f.max_torque_joint)},
+                                    {"max_torque_time_s", f.max_torque_time_s},
+                                    {"time_over_limit_s", f.time_over_torque_limit_s},
+                                    {"last_over_limit_s", f.last_over_torque_limit_s},
+                                    {"free_max_torque_ratio", f.free_max_torque_ratio},
+                                    {"settled_max_torque_ratio", f.settled_max_torque_ratio}});
+  e.measured = "max ratio " + fmt(f.max_torque_ratio) + " (joint " +
+               std::to_string(f.max_torque_joint) + ", t = " + fmt(f.max_torque_time_s, "s") +
+               "); free phase " + fmt(f.free_max_torque_ratio) + ", settled " +
+               fmt(f.settled_max_torque_ratio);
+  if (!reached(f, f.planned_end_s)) {
+    mark_stopped(e, f, kValuesUpToThen);
+    return e;
   }
+  e.verdict = f.max_torque_ratio <= 1.0 ? Verdict::holds : Verdict::does_not_hold;
+  if (e.verdict == Verdict::does_not_hold) {
+    e.note = "|tau_" + std::to_string(f.max_torque_joint) + "| reaches " + fmt(f.max_torque_ratio) +
+             " times its limit at t = " + fmt_t(f.max_torque_time_s, "s") + " (hybrid law from " +
+             fmt_t(f.contact_mode_start_s, "s") +
+             (f.onset_time_s >= 0 ? ", contact onset at " + fmt_t(f.onset_time_s, "s")
+                                  : std::string(", no contact")) +
+             "); over a limit for " + fmt(f.time_over_torque_limit_s * 1e3, "ms") +
+             " in total (1 ms log samples), " +
+             fmt(f.settled_time_over_torque_limit_s * 1e3, "ms") +
+             " of it after onset + settle window, last at t = " +
+             fmt_t(f.last_over_torque_limit_s, "s") + "; free-phase max " +
+             fmt(f.free_max_torque_ratio) + ", settled max " + fmt(f.settled_max_torque_ratio);
+  }
+  return e;
+}
+
+// Claim 5's explanation when every excess peaks at the switch to the hybrid law (empty if not).
+std::string torque_peaks_explanation(const std::vector<ExperimentFacts>& xs) {
   bool peaks_at_switch = true, any_fail = false, settled_excess = false;
   for (const ExperimentFacts& f : xs) {
     if (!reached(f, f.planned_end_s) || f.max_torque_ratio <= 1.0) continue;
@@ -708,55 +715,65 @@ Claim torque_claim(const std::vector<ExperimentFacts>& xs) {
                       f.onset_time_s >= 0 && f.max_torque_time_s <= f.onset_time_s;
     settled_excess = settled_excess || f.settled_max_torque_ratio > 1.0;
   }
-  if (any_fail && peaks_at_switch) {
-    cl.explanation =
-        "Every peak comes at the switch to the hybrid law, before the contact onset: at F = 0 the "
-        "force loop "
-        "commands its largest force; the thesis itself reports « des couples considérables juste "
-        "après la mise en "
-        "contact » (fig. 3.13.13, 3.16.13) while calling the command admissible";
-    if (settled_excess)
-      cl.explanation +=
-          "; the runs with a settled max above 1 exceed again later (see their notes)";
-  }
-  finish_claim(cl, "max_torque_ratio");
-  return cl;
+  if (!any_fail || !peaks_at_switch) return "";
+  std::string s =
+      "Every peak comes at the switch to the hybrid law, before the contact onset: at F = 0 the "
+      "force loop commands its largest force; the thesis itself reports « des couples "
+      "considérables juste après la mise en contact » (fig. 3.13.13, 3.16.13) while calling the "
+      "command admissible";
+  if (settled_excess)
+    s += "; the runs with a settled max above 1 exceed again later (see their notes)";
+  return s;
+}
+
+Claim torque_claim(const std::vector<ExperimentFacts>& xs) {
+  Claim cl = stated(
+      {.id = "5",
+       .text = "Joint torques stay within their limits in both phases",
+       .source = "§3.3.4.1/2: « La commande … reste dans la plage admissible pour les deux phases "
+                 "qui sont loin des valeurs max » (the same paragraphs add « des couples "
+                 "considérables juste après la mise en contact »)",
+       .thesis_value = "max |tau_j| / limit_j < 1",
+       .measurement = "max over the run and the joints of |tau_j| / limit_j (limits from the "
+                      "model data file; the thesis' Table 1.2 is missing); the time spent over a "
+                      "limit, the free-phase max and the max from onset + settle window on are "
+                      "reported",
+       .criterion = "max ratio <= 1"});
+  cl.explanation = torque_peaks_explanation(xs);
+  return judged_per_run(
+      std::move(cl), xs, [](const ExperimentFacts& f) { return std::optional(torque_on(f)); },
+      "max_torque_ratio");
 }
 
 Claim joint_limit_claim(const std::vector<ExperimentFacts>& xs) {
-  Claim cl;
-  cl.id = "6";
-  cl.text = "Joint limits are respected";
-  cl.source = "§3.3.4.1: « la trajectoire choisie respecte les butées mécaniques » (fig. 3.13.2)";
-  cl.thesis_value = "every q_j inside its limits";
-  cl.measurement =
-      "minimum over the run and the joints of the distance of q_j to its nearer limit (rad; model "
-      "data file limits)";
-  cl.criterion = "min margin >= 0";
-  for (const ExperimentFacts& f : xs) {
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
-    e.values = {
-        {"min_joint_limit_margin_rad", f.min_joint_limit_margin_rad},
-        {"min_joint_limit_margin_joint", static_cast<double>(f.min_joint_limit_margin_joint)}};
+  Claim cl =
+      stated({.id = "6",
+              .text = "Joint limits are respected",
+              .source = "§3.3.4.1: « la trajectoire choisie respecte les butées mécaniques » (fig. "
+                        "3.13.2)",
+              .thesis_value = "every q_j inside its limits",
+              .measurement = "minimum over the run and the joints of the distance of q_j to its "
+                             "nearer limit (rad; model data file limits)",
+              .criterion = "min margin >= 0"});
+  auto evaluate = [](const ExperimentFacts& f) -> std::optional<Evaluation> {
+    Evaluation e = run_evaluation(
+        f, {{"min_joint_limit_margin_rad", f.min_joint_limit_margin_rad},
+            {"min_joint_limit_margin_joint", static_cast<double>(f.min_joint_limit_margin_joint)}});
     e.measured = "min margin " + fmt(f.min_joint_limit_margin_rad, "rad") + " (joint " +
                  std::to_string(f.min_joint_limit_margin_joint) + ")";
     if (!reached(f, f.planned_end_s)) {
-      e.verdict = Verdict::not_evaluable;
-      e.note = stopped_note(f) + "; values up to then";
-    } else {
-      e.verdict = f.joint_limits_respected && f.min_joint_limit_margin_rad >= 0
-                      ? Verdict::holds
-                      : Verdict::does_not_hold;
-      if (e.verdict == Verdict::does_not_hold)
-        e.note = "joint " + std::to_string(f.min_joint_limit_margin_joint) +
-                 " leaves its range by " + fmt(-f.min_joint_limit_margin_rad, "rad");
+      mark_stopped(e, f, kValuesUpToThen);
+      return e;
     }
-    cl.evaluations.push_back(e);
-  }
-  finish_claim(cl, "min_joint_limit_margin_rad", "rad", false);
-  return cl;
+    e.verdict = f.joint_limits_respected && f.min_joint_limit_margin_rad >= 0
+                    ? Verdict::holds
+                    : Verdict::does_not_hold;
+    if (e.verdict == Verdict::does_not_hold)
+      e.note = "joint " + std::to_string(f.min_joint_limit_margin_joint) + " leaves its range by " +
+               fmt(-f.min_joint_limit_margin_rad, "rad");
+    return e;
+  };
+  return judged_per_run(std::move(cl), xs, evaluate, "min_joint_limit_margin_rad", "rad", false);
 }
 
 // Precision of `better` against `worse` (the thesis' expected ordering): free-phase max
@@ -848,206 +865,201 @@ std::string case_key(const ExperimentFacts& f) {
          (f.has_disturbance ? "1" : "0") + "/" + (f.has_stiffness_steps ? "1" : "0");
 }
 
-Claim dnl_vs_passive_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c,
-                           bool large_error) {
-  Claim cl;
-  cl.id = large_error ? "7b" : "7a";
-  cl.text = large_error
-                ? "Passive/PID is more precise than DNL/PID with a model error of 50 % and more"
-                : "DNL/PID is more precise than Passive/PID with a negligible model error";
-  cl.source = large_error ? "§3.5: « La commande passive devient meilleure en termes de précision "
-                            "pour des erreurs paramétriques non "
-                            "négligeables (de l'ordre de 50% et plus) »"
-                          : "§3.5: « La commande par découplage non linéaire offre une meilleure "
-                            "précision dans le cas d'erreurs "
-                            "paramétriques négligeables »";
-  cl.thesis_value = large_error ? "e(Passive) < e(DNL)" : "e(DNL) < e(Passive)";
-  cl.measurement =
-      "pairs of runs with the same task, model error and environment events, one per controller; "
-      "precision = "
-      "free-phase max |p^d - p| and settled hybrid max(|x_c|, |y_c|) (the position loops differ, "
-      "the force loop is "
-      "the same); orientation errors reported";
-  cl.criterion = std::string("the ") + (large_error ? "Passive" : "DNL") +
-                 " error is strictly smaller on both measures, for every pair with model error " +
-                 (large_error ? ">= " : "< ") + fmt(c.large_model_error_percent) + " %";
+// Claims 7 and 8 compare runs in pairs: within a group (same `group_key`), every run of the
+// first kind against every run of the second kind, groups in key order. `kind` places a run:
+// +1 first, -1 second, 0 neither (not compared); the thesis expects the first kind to be the
+// more precise when `first_is_better`, else the second.
+template <class GroupKey, class Kind>
+void compare_pairs(Claim& cl, const std::vector<ExperimentFacts>& xs, GroupKey group_key, Kind kind,
+                   const std::string& first_label, const std::string& second_label,
+                   bool first_is_better, const Criteria& c) {
   std::map<std::string,
            std::pair<std::vector<const ExperimentFacts*>, std::vector<const ExperimentFacts*>>>
       groups;
   for (const ExperimentFacts& f : xs) {
-    if ((f.model_error_percent >= c.large_model_error_percent) != large_error) continue;
-    auto& g = groups[f.task + "/" + case_key(f)];
-    if (f.controller == "dnl_pid")
-      g.first.push_back(&f);
-    else if (f.controller == "passive_pid")
-      g.second.push_back(&f);
+    const int k = kind(f);
+    if (k == 0) continue;
+    auto& g = groups[group_key(f)];
+    (k > 0 ? g.first : g.second).push_back(&f);
   }
   for (const auto& [key, g] : groups)
-    for (const ExperimentFacts* d : g.first)
-      for (const ExperimentFacts* p : g.second)
-        cl.evaluations.push_back(large_error ? compare_precision(*p, *d, "Passive", "DNL", c)
-                                             : compare_precision(*d, *p, "DNL", "Passive", c));
+    for (const ExperimentFacts* a : g.first)
+      for (const ExperimentFacts* b : g.second)
+        cl.evaluations.push_back(first_is_better
+                                     ? compare_precision(*a, *b, first_label, second_label, c)
+                                     : compare_precision(*b, *a, second_label, first_label, c));
   finish_claim(cl);
+}
+
+Claim dnl_vs_passive_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c,
+                           bool large_error) {
+  Claim cl = stated(
+      {.id = large_error ? "7b" : "7a",
+       .text = large_error
+                   ? "Passive/PID is more precise than DNL/PID with a model error of 50 % and more"
+                   : "DNL/PID is more precise than Passive/PID with a negligible model error",
+       .source = large_error ? "§3.5: « La commande passive devient meilleure en termes de "
+                               "précision pour des erreurs paramétriques non négligeables (de "
+                               "l'ordre de 50% et plus) »"
+                             : "§3.5: « La commande par découplage non linéaire offre une "
+                               "meilleure précision dans le cas d'erreurs paramétriques "
+                               "négligeables »",
+       .thesis_value = large_error ? "e(Passive) < e(DNL)" : "e(DNL) < e(Passive)",
+       .measurement = "pairs of runs with the same task, model error and environment events, one "
+                      "per controller; precision = free-phase max |p^d - p| and settled hybrid "
+                      "max(|x_c|, |y_c|) (the position loops differ, the force loop is the same); "
+                      "orientation errors reported",
+       .criterion = std::string("the ") + (large_error ? "Passive" : "DNL") +
+                    " error is strictly smaller on both measures, for every pair with model "
+                    "error " +
+                    (large_error ? ">= " : "< ") + fmt(c.large_model_error_percent) + " %"});
+  compare_pairs(
+      cl, xs, [](const ExperimentFacts& f) { return f.task + "/" + case_key(f); },
+      [&](const ExperimentFacts& f) {
+        if ((f.model_error_percent >= c.large_model_error_percent) != large_error) return 0;
+        return f.controller == "dnl_pid" ? 1 : f.controller == "passive_pid" ? -1 : 0;
+      },
+      "DNL", "Passive", !large_error, c);
   return cl;
 }
 
 Claim planar_vs_sphere_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl;
-  cl.id = "8";
-  cl.text = "3-D results are less precise than planar results";
-  cl.source =
-      "§3.4.4: « les erreurs sont relativement grandes par rapport au cas plan »; §3.5: « les "
-      "résultats obtenus dans "
-      "l'espace sont moins bons que ceux obtenus dans le plan »";
-  cl.thesis_value = "e(3-D) > e(planar)";
-  cl.measurement =
-      "pairs of runs with the same controller, model error and kind of environment events, one per "
-      "task; "
-      "precision = free-phase max |p^d - p| and settled hybrid max(|x_c|, |y_c|); orientation "
-      "errors reported";
-  cl.criterion = "the 3-D error is strictly larger on both measures, for every pair";
-  std::map<std::string,
-           std::pair<std::vector<const ExperimentFacts*>, std::vector<const ExperimentFacts*>>>
-      groups;
-  for (const ExperimentFacts& f : xs) {
-    auto& g = groups[f.controller + "/" + case_key(f)];
-    if (f.task == "planar")
-      g.first.push_back(&f);
-    else
-      g.second.push_back(&f);
-  }
-  for (const auto& [key, g] : groups)
-    for (const ExperimentFacts* p : g.first)
-      for (const ExperimentFacts* s : g.second)
-        cl.evaluations.push_back(compare_precision(*p, *s, "planar", "3-D", c));
-  finish_claim(cl);
+  Claim cl = stated(
+      {.id = "8",
+       .text = "3-D results are less precise than planar results",
+       .source = "§3.4.4: « les erreurs sont relativement grandes par rapport au cas plan »; "
+                 "§3.5: « les résultats obtenus dans l'espace sont moins bons que ceux obtenus "
+                 "dans le plan »",
+       .thesis_value = "e(3-D) > e(planar)",
+       .measurement = "pairs of runs with the same controller, model error and kind of "
+                      "environment events, one per task; precision = free-phase max |p^d - p| "
+                      "and settled hybrid max(|x_c|, |y_c|); orientation errors reported",
+       .criterion = "the 3-D error is strictly larger on both measures, for every pair"});
+  compare_pairs(
+      cl, xs, [](const ExperimentFacts& f) { return f.controller + "/" + case_key(f); },
+      [](const ExperimentFacts& f) { return f.task == "planar" ? 1 : -1; }, "planar", "3-D", true,
+      c);
   return cl;
+}
+
+// Claims 9 and 10 on one run: the recovery after each of its events of the claim's kind.
+std::optional<Evaluation> events_on(const ExperimentFacts& f, const Criteria& c, bool disturbance) {
+  std::vector<const EventResponse*> evs;
+  for (const EventResponse& r : f.events)
+    if ((r.kind == "stiffness step") != disturbance) evs.push_back(&r);
+  if (evs.empty()) return std::nullopt;
+  Evaluation e = run_evaluation(f, {});
+  bool ok = true;
+  std::string fail;
+  double last_end = 0;
+  for (const EventResponse* r : evs) {
+    const std::string k = r->kind == "disturbance on"    ? "on"
+                          : r->kind == "disturbance off" ? "off"
+                                                         : "step@" + fmt(r->t_s, "s");
+    e.values.emplace_back(k + " t_s", r->t_s);
+    e.values.emplace_back(k + " peak_force_error_N", r->peak_force_error_N);
+    e.values.emplace_back(k + " baseline_max_force_error_N", r->baseline_max_force_error_N);
+    e.values.emplace_back(k + " recovery_s", r->recovery_s);
+    if (!e.measured.empty()) e.measured += "; ";
+    e.measured += r->description + " at " + fmt_t(r->t_s, "s") + ": " +
+                  (r->samples == 0 ? std::string("not reached")
+                                   : "peak " + fmt(r->peak_force_error_N, "N") + " (baseline " +
+                                         fmt(r->baseline_max_force_error_N, "N") + "), recovery " +
+                                         fmt(r->recovery_s, "s"));
+    last_end = std::max(last_end, r->window_end_s);
+    if (r->recovery_s > c.recovery_limit_s) {
+      ok = false;
+      fail += (fail.empty() ? "" : "; ") + r->description + " at " + fmt(r->t_s, "s") +
+              ": back within " + fmt(c.force_tolerance_fraction * f.F_desired_N, "N") +
+              " only after " + fmt(r->recovery_s, "s");
+    }
+  }
+  if (!disturbance) {
+    e.values.emplace_back("contact_releases", static_cast<double>(f.contact_releases));
+    if (f.contact_releases > 0) {
+      ok = false;
+      fail +=
+          (fail.empty() ? "" : "; ") + std::to_string(f.contact_releases) + " contact release(s)";
+    }
+  }
+  if (!reached(f, last_end)) {
+    mark_stopped(e, f);
+    return e;
+  }
+  e.verdict = ok ? Verdict::holds : Verdict::does_not_hold;
+  e.note = fail;
+  if (ok && disturbance) {
+    // What the pulse adds to the error already there, against its amplitude.
+    double added = 0, amplitude = 0;
+    for (const EventResponse* r : evs) {
+      added = std::max(added, r->peak_force_error_N - r->baseline_max_force_error_N);
+      amplitude = std::max({amplitude, std::abs(r->before), std::abs(r->after)});
+    }
+    if (amplitude > 0)
+      e.note = "the pulse adds at most " + fmt(std::max(added, 0.0), "N") + " to |F - F^d| (" +
+               fmt(100 * std::max(added, 0.0) / amplitude) + " % of its amplitude)";
+  }
+  return e;
 }
 
 // Claims 9 and 10: the force error after environment events of the given kinds.
 Claim event_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c, bool disturbance) {
-  Claim cl;
-  cl.id = disturbance ? "9" : "10";
-  cl.text = disturbance ? "Case 2: the square force disturbance is rapidly attenuated"
-                        : "Case 3: the stiffness change 2000 -> 3000 -> 2000 N/m is handled (the "
-                          "loop is little sensitive to it)";
-  cl.source = disturbance ? "§3.3.4.1/2, 2nd case: « Les perturbations en sortie introduites dans "
-                            "la boucle de force sont rapidement atténuées »"
-                          : "§3.3.4.1, 3rd case: « la boucle de commande est peu sensible "
-                            "vis-à-vis de la variation des paramètres de "
-                            "l'environnement, dans ce cas la raideur »";
-  cl.thesis_value = disturbance ? "rapid attenuation (no number printed)"
-                                : "little sensitivity (no number printed)";
-  cl.measurement =
-      std::string("after each ") +
-      (disturbance ? "edge of the pulse f^p (environment.disturbance)" : "stiffness step") +
-      ", over a window up to the next event or " + fmt(c.event_window_s, "s") +
-      ": the peak |F - F^d| and the recovery time (the first sample after which |F - F^d| stays "
-      "within " +
-      fmt(100 * c.force_tolerance_fraction) +
-      " % of F^d for the rest of the window; 0 if it never left); the max "
-      "over the 0.5 s before the event is the baseline";
-  cl.criterion = "recovery <= " + fmt(c.recovery_limit_s, "s") + " after every " +
-                 (disturbance ? "edge" : "step") +
-                 (disturbance ? "" : ", and the contact is kept (no release)");
-  for (const ExperimentFacts& f : xs) {
-    std::vector<const EventResponse*> evs;
-    for (const EventResponse& r : f.events)
-      if ((r.kind == "stiffness step") != disturbance) evs.push_back(&r);
-    if (evs.empty()) continue;
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
-    bool ok = true;
-    std::string fail;
-    double last_end = 0;
-    for (const EventResponse* r : evs) {
-      const std::string k = r->kind == "disturbance on"    ? "on"
-                            : r->kind == "disturbance off" ? "off"
-                                                           : "step@" + fmt(r->t_s, "s");
-      e.values.emplace_back(k + " t_s", r->t_s);
-      e.values.emplace_back(k + " peak_force_error_N", r->peak_force_error_N);
-      e.values.emplace_back(k + " baseline_max_force_error_N", r->baseline_max_force_error_N);
-      e.values.emplace_back(k + " recovery_s", r->recovery_s);
-      if (!e.measured.empty()) e.measured += "; ";
-      e.measured += r->description + " at " + fmt_t(r->t_s, "s") + ": " +
-                    (r->samples == 0 ? std::string("not reached")
-                                     : "peak " + fmt(r->peak_force_error_N, "N") + " (baseline " +
-                                           fmt(r->baseline_max_force_error_N, "N") +
-                                           "), recovery " + fmt(r->recovery_s, "s"));
-      last_end = std::max(last_end, r->window_end_s);
-      if (r->recovery_s > c.recovery_limit_s) {
-        ok = false;
-        fail += (fail.empty() ? "" : "; ") + r->description + " at " + fmt(r->t_s, "s") +
-                ": back within " + fmt(c.force_tolerance_fraction * f.F_desired_N, "N") +
-                " only after " + fmt(r->recovery_s, "s");
-      }
-    }
-    if (!disturbance) {
-      e.values.emplace_back("contact_releases", static_cast<double>(f.contact_releases));
-      if (f.contact_releases > 0) {
-        ok = false;
-        fail +=
-            (fail.empty() ? "" : "; ") + std::to_string(f.contact_releases) + " contact release(s)";
-      }
-    }
-    if (!reached(f, last_end)) {
-      e.verdict = Verdict::not_evaluable;
-      e.note = stopped_note(f);
-    } else {
-      e.verdict = ok ? Verdict::holds : Verdict::does_not_hold;
-      e.note = fail;
-      if (ok && disturbance) {
-        // What the pulse adds to the error already there, against its amplitude.
-        double added = 0, amplitude = 0;
-        for (const EventResponse* r : evs) {
-          added = std::max(added, r->peak_force_error_N - r->baseline_max_force_error_N);
-          amplitude = std::max({amplitude, std::abs(r->before), std::abs(r->after)});
-        }
-        if (amplitude > 0)
-          e.note = "the pulse adds at most " + fmt(std::max(added, 0.0), "N") + " to |F - F^d| (" +
-                   fmt(100 * std::max(added, 0.0) / amplitude) + " % of its amplitude)";
-      }
-    }
-    cl.evaluations.push_back(e);
-  }
-  finish_claim(cl);
-  return cl;
+  Claim cl = stated(
+      {.id = disturbance ? "9" : "10",
+       .text = disturbance ? "Case 2: the square force disturbance is rapidly attenuated"
+                           : "Case 3: the stiffness change 2000 -> 3000 -> 2000 N/m is handled "
+                             "(the loop is little sensitive to it)",
+       .source = disturbance ? "§3.3.4.1/2, 2nd case: « Les perturbations en sortie introduites "
+                               "dans la boucle de force sont rapidement atténuées »"
+                             : "§3.3.4.1, 3rd case: « la boucle de commande est peu sensible "
+                               "vis-à-vis de la variation des paramètres de l'environnement, dans "
+                               "ce cas la raideur »",
+       .thesis_value = disturbance ? "rapid attenuation (no number printed)"
+                                   : "little sensitivity (no number printed)",
+       .measurement =
+           std::string("after each ") +
+           (disturbance ? "edge of the pulse f^p (environment.disturbance)" : "stiffness step") +
+           ", over a window up to the next event or " + fmt(c.event_window_s, "s") +
+           ": the peak |F - F^d| and the recovery time (the first sample after which |F - F^d| "
+           "stays within " +
+           fmt(100 * c.force_tolerance_fraction) +
+           " % of F^d for the rest of the window; 0 if it never left); the max over the 0.5 s "
+           "before the event is the baseline",
+       .criterion = "recovery <= " + fmt(c.recovery_limit_s, "s") + " after every " +
+                    (disturbance ? "edge" : "step") +
+                    (disturbance ? "" : ", and the contact is kept (no release)")});
+  return judged_per_run(std::move(cl), xs,
+                        [&](const ExperimentFacts& f) { return events_on(f, c, disturbance); });
 }
 
 Claim stability_claim(const std::vector<ExperimentFacts>& xs) {
-  Claim cl;
-  cl.id = "11";
-  cl.text = "Every run is stable (both controllers, every case, planar and 3-D)";
-  cl.source =
-      "§3.4.4: « Les résultats obtenus avec les deux techniques dans les deux cas de figures "
-      "restent satisfaisants en termes de "
-      "stabilité »; §3.5: DNL « assure toujours la stabilité »";
-  cl.thesis_value = "no divergence";
-  cl.measurement =
-      "the simulation status: completed, or diverged (non-finite state, joint speed or penetration "
-      "past its bound) "
-      "or failed (the simulator could not go on), with its time and message";
-  cl.criterion = "status completed";
-  for (const ExperimentFacts& f : xs) {
-    Evaluation e;
-    e.subject = f.name;
-    e.runs = {f.name};
-    e.values = {{"reached_s", f.reached_s}, {"planned_end_s", f.planned_end_s}};
+  Claim cl = stated(
+      {.id = "11",
+       .text = "Every run is stable (both controllers, every case, planar and 3-D)",
+       .source = "§3.4.4: « Les résultats obtenus avec les deux techniques dans les deux cas de "
+                 "figures restent satisfaisants en termes de stabilité »; §3.5: DNL « assure "
+                 "toujours la stabilité »",
+       .thesis_value = "no divergence",
+       .measurement = "the simulation status: completed, or diverged (non-finite state, joint "
+                      "speed or penetration past its bound) or failed (the simulator could not go "
+                      "on), with its time and message",
+       .criterion = "status completed"});
+  auto evaluate = [](const ExperimentFacts& f) -> std::optional<Evaluation> {
+    Evaluation e =
+        run_evaluation(f, {{"reached_s", f.reached_s}, {"planned_end_s", f.planned_end_s}});
     e.measured = f.status + (f.status == "completed" ? "" : " at t = " + fmt(f.reached_s, "s"));
-    if (f.status == "completed")
+    if (f.status == "completed") {
       e.verdict = Verdict::holds;
-    else if (f.status == "diverged") {
+    } else if (f.status == "diverged") {
       e.verdict = Verdict::does_not_hold;
       e.note = f.message;
     } else {
       e.verdict = Verdict::not_evaluable;
       e.note = "the simulation failed, which says nothing about stability: " + f.message;
     }
-    cl.evaluations.push_back(e);
-  }
-  finish_claim(cl);
-  return cl;
+    return e;
+  };
+  return judged_per_run(std::move(cl), xs, evaluate);
 }
 
 }  // namespace
