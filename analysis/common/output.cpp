@@ -1,5 +1,6 @@
 #include "output.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
@@ -10,17 +11,22 @@
 
 namespace puma::analysis {
 
-std::string markdown_table_cell(const std::string& s) {
+std::string escape_characters(const std::string& s,
+                              std::initializer_list<std::pair<char, std::string_view>> escapes) {
   std::string out;
-  for (char ch : s) {
-    if (ch == '|')
-      out += "\\|";
-    else if (ch == '\n')
-      out += ' ';
-    else
+  for (const char ch : s) {
+    const auto* e =
+        std::find_if(escapes.begin(), escapes.end(), [ch](const auto& x) { return x.first == ch; });
+    if (e == escapes.end())
       out += ch;
+    else
+      out += e->second;
   }
   return out;
+}
+
+std::string markdown_table_cell(const std::string& s) {
+  return escape_characters(s, {{'|', "\\|"}, {'\n', " "}});
 }
 
 namespace fs = std::filesystem;

@@ -2,7 +2,10 @@
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace puma::analysis {
 
@@ -13,6 +16,11 @@ void create_output_folder(const std::filesystem::path& out);
 // Proves `out` writable by writing and removing the file out/<probe_name> (before a long run);
 // InputError "the output folder '<out>' is not writable" otherwise.
 void check_output_writable(const std::filesystem::path& out, const std::string& probe_name);
+
+// `s` with every character listed in `escapes` replaced by its text there (the escaping of a
+// text format: Markdown cells, XML/SVG text), the other characters kept.
+std::string escape_characters(const std::string& s,
+                              std::initializer_list<std::pair<char, std::string_view>> escapes);
 
 // `s` as the text of one Markdown table cell: '|' escaped, newlines as spaces.
 std::string markdown_table_cell(const std::string& s);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "output.hpp"
 #include "puma560/output/number_format.hpp"
 
 namespace puma::workspace {
@@ -14,18 +15,7 @@ namespace puma::workspace {
 namespace {
 
 std::string escape(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
+  return analysis::escape_characters(s, {{'<', "&lt;"}, {'>', "&gt;"}, {'&', "&amp;"}});
 }
 
 // A perceptually ordered colour scale (dark blue -> yellow), t in [0, 1].

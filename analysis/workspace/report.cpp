@@ -198,12 +198,21 @@ std::string convergence_csv(const Result& r) {
   return out.str();
 }
 
-std::string mesh_off(const TriangleMesh& m) {
-  std::ostringstream out;
-  out << "OFF\n" << m.vertices.size() << ' ' << m.triangles.size() << " 0\n";
+namespace {
+
+// The vertex and face lines, the same in OFF and in ASCII PLY: "x y z", then "3 i j k".
+void mesh_body(std::ostream& out, const TriangleMesh& m) {
   for (const Eigen::Vector3d& v : m.vertices)
     out << round_trip(v.x()) << ' ' << round_trip(v.y()) << ' ' << round_trip(v.z()) << '\n';
   for (const auto& t : m.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+}
+
+}  // namespace
+
+std::string mesh_off(const TriangleMesh& m) {
+  std::ostringstream out;
+  out << "OFF\n" << m.vertices.size() << ' ' << m.triangles.size() << " 0\n";
+  mesh_body(out, m);
   return out.str();
 }
 
@@ -214,9 +223,7 @@ std::string mesh_ply(const TriangleMesh& m) {
       << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "element face " << m.triangles.size()
       << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Eigen::Vector3d& v : m.vertices)
-    out << round_trip(v.x()) << ' ' << round_trip(v.y()) << ' ' << round_trip(v.z()) << '\n';
-  for (const auto& t : m.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  mesh_body(out, m);
   return out.str();
 }
 

@@ -1,6 +1,7 @@
 #include "workspace.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -47,6 +48,38 @@ Map empty_map(double extent_m, double cell_m) {
   m.x0_m = m.z0_m = -0.5 * m.nx * cell_m + 0.5 * cell_m;
   m.value.assign(static_cast<std::size_t>(m.nx) * m.nz, kNaN);
   return m;
+}
+
+// The centre of cell c of an arm-plane map, in frame 0 (the plane y0 = o_m).
+Eigen::Vector3d cell_centre(const Map& m, std::size_t c, double o_m) {
+  const int ix = static_cast<int>(c % static_cast<std::size_t>(m.nx));
+  const int iz = static_cast<int>(c / static_cast<std::size_t>(m.nx));
+  return {m.x0_m + ix * m.cell_m, o_m, m.z0_m + iz * m.cell_m};
+}
+
+// Every cell of `m` set to value(x), x its centre (cell_centre), on `threads` threads.
+template <class CellValue>
+void fill_map(Map& m, double o_m, int threads, CellValue value,
+              const std::function<void(std::size_t, std::size_t)>& progress) {
+  parallel_for(
+      0, m.value.size(), threads,
+      [&](std::size_t c) { m.value[c] = value(cell_centre(m, c, o_m)); }, progress);
+}
+
+// of(q) for n configurations q uniform in `box`, sample i from (seed, stream, i) alone.
+template <class Of>
+auto sample_configurations(const JointBox& box, std::uint64_t seed, Stream stream, std::size_t n,
+                           int threads, Of of,
+                           const std::function<void(std::size_t, std::size_t)>& progress = {}) {
+  std::vector<decltype(of(JointVector{}))> out(n);
+  parallel_for(
+      0, n, threads,
+      [&](std::size_t i) {
+        SplitMix64 g = sample_generator(seed, stream, i);
+        out[i] = of(uniform_joint_vector(box, g));
+      },
+      progress);
+  return out;
 }
 
 double quantile(const std::vector<double>& sorted, double q) {
@@ -101,35 +134,24 @@ std::vector<std::size_t> level_sizes(std::size_t base, int levels) {
 std::vector<Eigen::Vector3d> sample_wrist_centres(const KinematicParameters& p, const JointBox& box,
                                                   std::uint64_t seed, Stream stream, std::size_t n,
                                                   int threads) {
-  std::vector<Eigen::Vector3d> out(n);
-  parallel_for(0, n, threads, [&](std::size_t i) {
-    SplitMix64 g = sample_generator(seed, stream, i);
-    out[i] = wrist_centre(p, uniform_joint_vector(box, g));
-  });
-  return out;
+  return sample_configurations(box, seed, stream, n, threads,
+                               [&p](const JointVector& q) { return wrist_centre(p, q); });
 }
 
 std::vector<Eigen::Vector3d> sample_tool_points(const KinematicParameters& p, const JointBox& box,
                                                 std::uint64_t seed, Stream stream, std::size_t n,
                                                 int threads) {
-  std::vector<Eigen::Vector3d> out(n);
-  parallel_for(0, n, threads, [&](std::size_t i) {
-    SplitMix64 g = sample_generator(seed, stream, i);
-    out[i] = forward_kinematics(p, uniform_joint_vector(box, g)).translation();
+  return sample_configurations(box, seed, stream, n, threads, [&p](const JointVector& q) {
+    return Eigen::Vector3d(forward_kinematics(p, q).translation());
   });
-  return out;
 }
 
 std::vector<Eigen::Vector2d> sample_arm_plane(const KinematicParameters& p, const JointBox& box,
                                               std::uint64_t seed, Stream stream, std::size_t n,
                                               int threads) {
-  std::vector<Eigen::Vector2d> out(n);
-  parallel_for(0, n, threads, [&](std::size_t i) {
-    SplitMix64 g = sample_generator(seed, stream, i);
-    const JointVector q = uniform_joint_vector(box, g);
-    out[i] = arm_plane_wrist(p, q[1], q[2]);
+  return sample_configurations(box, seed, stream, n, threads, [&p](const JointVector& q) {
+    return Eigen::Vector2d(arm_plane_wrist(p, q[1], q[2]));
   });
-  return out;
 }
 
 PlaneSample sample_horizontal_plane(const KinematicParameters& p, const JointBox& box, double z_m,
@@ -412,9 +434,6 @@ Section horizontal_section(const Setup& w, const Options& o, const Progress& pro
 // allow it.
 Dexterity dexterity(const Setup& w, const Options& o, const Progress& progress) {
   const KinematicParameters& p = w.p;
-  const JointBox& limits = w.limits;
-  const Annulus& annulus = w.annulus;
-  const double o_m = w.o_m;
   Dexterity d;
   const std::vector<Eigen::Matrix3d> R = test_orientations(o.seed, o.orientations);
   d.orientations = o.orientations;
@@ -423,35 +442,30 @@ Dexterity dexterity(const Setup& w, const Options& o, const Progress& progress) 
     if (t >= 1 && (d.tested.empty() || t > d.tested.back())) d.tested.push_back(t);
   KinematicParameters at_wrist = p;
   at_wrist.tool_length_m = 0;
-  std::vector<int> prefix_tool(d.positions), prefix_wrist(d.positions);
-  parallel_for(
-      0, d.positions, o.threads,
-      [&](std::size_t i) {
-        SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
-        const JointVector q = uniform_joint_vector(limits, g);
-        prefix_tool[i] = reachable_orientation_prefix(p, forward_kinematics(p, q).translation(), R);
-        prefix_wrist[i] = reachable_orientation_prefix(at_wrist, wrist_centre(p, q), R);
+  // How many test orientations, in order, each sampled position reaches: {tool, wrist centre}.
+  const std::vector<std::array<int, 2>> prefix = sample_configurations(
+      w.limits, o.seed, Stream::dexterity, d.positions, o.threads,
+      [&](const JointVector& q) {
+        return std::array{
+            reachable_orientation_prefix(p, forward_kinematics(p, q).translation(), R),
+            reachable_orientation_prefix(at_wrist, wrist_centre(p, q), R)};
       },
       stage(progress, "dexterity of sampled positions"));
   for (const int t : d.tested) {
     std::size_t nt = 0, nw = 0;
-    for (std::size_t i = 0; i < d.positions; ++i) {
-      nt += prefix_tool[i] >= t ? 1 : 0;
-      nw += prefix_wrist[i] >= t ? 1 : 0;
+    for (const std::array<int, 2>& reached : prefix) {
+      nt += reached[0] >= t ? 1 : 0;
+      nw += reached[1] >= t ? 1 : 0;
     }
     d.fraction_tool.push_back(static_cast<double>(nt) / static_cast<double>(d.positions));
     d.fraction_wrist.push_back(static_cast<double>(nw) / static_cast<double>(d.positions));
   }
-  d.map = empty_map(annulus.outer_m + o.tool_length_m + o.map_cell_m, o.map_cell_m);
-  parallel_for(
-      0, d.map.value.size(), o.threads,
-      [&](std::size_t c) {
-        const int ix = static_cast<int>(c % static_cast<std::size_t>(d.map.nx));
-        const int iz = static_cast<int>(c / static_cast<std::size_t>(d.map.nx));
-        const Eigen::Vector3d x(d.map.x0_m + ix * d.map.cell_m, o_m,
-                                d.map.z0_m + iz * d.map.cell_m);
+  d.map = empty_map(w.annulus.outer_m + o.tool_length_m + o.map_cell_m, o.map_cell_m);
+  fill_map(
+      d.map, w.o_m, o.threads,
+      [&](const Eigen::Vector3d& x) {
         const int n = reachable_orientation_count(p, x, R);
-        d.map.value[c] = n == 0 ? kNaN : static_cast<double>(n) / o.orientations;
+        return n == 0 ? kNaN : static_cast<double>(n) / o.orientations;
       },
       stage(progress, "dexterity map"));
   for (const double v : d.map.value) {
@@ -466,14 +480,9 @@ Dexterity dexterity(const Setup& w, const Options& o, const Progress& progress) 
     exact = false;  // limits without the structure the exact test needs
   }
   if (exact) {
-    std::vector<double> margin(d.positions);
-    parallel_for(
-        0, d.positions, o.threads,
-        [&](std::size_t i) {
-          SplitMix64 g = sample_generator(o.seed, Stream::dexterity, i);
-          margin[i] =
-              wrist_dexterity_exact(p, wrist_centre(p, uniform_joint_vector(limits, g))).margin;
-        },
+    const std::vector<double> margin = sample_configurations(
+        w.limits, o.seed, Stream::dexterity, d.positions, o.threads,
+        [&p](const JointVector& q) { return wrist_dexterity_exact(p, wrist_centre(p, q)).margin; },
         stage(progress, "exact wrist dexterity of sampled positions"));
     std::size_t n = 0;
     d.exact_max_margin = -INFINITY;
@@ -482,16 +491,12 @@ Dexterity dexterity(const Setup& w, const Options& o, const Progress& progress) 
       d.exact_max_margin = std::max(d.exact_max_margin, m);
     }
     d.exact_fraction_wrist = static_cast<double>(n) / static_cast<double>(d.positions);
-    d.margin_map = empty_map(annulus.outer_m + o.map_cell_m, o.map_cell_m);
-    parallel_for(
-        0, d.margin_map.value.size(), o.threads,
-        [&](std::size_t c) {
-          const int ix = static_cast<int>(c % static_cast<std::size_t>(d.margin_map.nx));
-          const int iz = static_cast<int>(c / static_cast<std::size_t>(d.margin_map.nx));
-          const Eigen::Vector3d x(d.margin_map.x0_m + ix * d.margin_map.cell_m, o_m,
-                                  d.margin_map.z0_m + iz * d.margin_map.cell_m);
-          const WristDexterity w = wrist_dexterity_exact(p, x);
-          d.margin_map.value[c] = w.arm_solutions == 0 ? kNaN : w.margin;
+    d.margin_map = empty_map(w.annulus.outer_m + o.map_cell_m, o.map_cell_m);
+    fill_map(
+        d.margin_map, w.o_m, o.threads,
+        [&p](const Eigen::Vector3d& x) {
+          const WristDexterity wd = wrist_dexterity_exact(p, x);
+          return wd.arm_solutions == 0 ? kNaN : wd.margin;
         },
         stage(progress, "exact wrist dexterity map"));
     for (const double v : d.margin_map.value) d.margin_map_dexterous_cells += v >= 0 ? 1 : 0;
@@ -503,20 +508,12 @@ Dexterity dexterity(const Setup& w, const Options& o, const Progress& progress) 
 // random configurations and its best value over the arm plane.
 Singularity distance_to_singularity(const Setup& w, const Options& o, const Progress& progress) {
   const KinematicParameters& p = w.p;
-  const JointBox& limits = w.limits;
-  const Annulus& annulus = w.annulus;
-  const double o_m = w.o_m;
   Singularity s;
   s.samples = o.samples;
-  std::vector<double> sigma(s.samples);
-  parallel_for(
-      0, s.samples, o.threads,
-      [&](std::size_t i) {
-        SplitMix64 g = sample_generator(o.seed, Stream::sigma, i);
-        sigma[i] = sigma_min_wrist(p, uniform_joint_vector(limits, g));
-      },
+  std::vector<double> sorted = sample_configurations(
+      w.limits, o.seed, Stream::sigma, s.samples, o.threads,
+      [&p](const JointVector& q) { return sigma_min_wrist(p, q); },
       stage(progress, "sigma_min of random configurations"));
-  std::vector<double> sorted = sigma;
   std::sort(sorted.begin(), sorted.end());
   for (const double q : {0.0, 0.01, 0.1, 0.5, 0.9, 0.99, 1.0})
     s.quantiles.emplace_back(q, quantile(sorted, q));
@@ -525,15 +522,11 @@ Singularity distance_to_singularity(const Setup& w, const Options& o, const Prog
     s.below.emplace_back(
         t, static_cast<double>(it - sorted.begin()) / static_cast<double>(sorted.size()));
   }
-  const KinematicParameters wrist = wrist_centre_parameters(p, limits);
-  s.map = empty_map(annulus.outer_m + o.map_cell_m, o.map_cell_m);
-  parallel_for(
-      0, s.map.value.size(), o.threads,
-      [&](std::size_t c) {
-        const int ix = static_cast<int>(c % static_cast<std::size_t>(s.map.nx));
-        const int iz = static_cast<int>(c / static_cast<std::size_t>(s.map.nx));
-        const Eigen::Vector3d x(s.map.x0_m + ix * s.map.cell_m, o_m,
-                                s.map.z0_m + iz * s.map.cell_m);
+  const KinematicParameters wrist = wrist_centre_parameters(p, w.limits);
+  s.map = empty_map(w.annulus.outer_m + o.map_cell_m, o.map_cell_m);
+  fill_map(
+      s.map, w.o_m, o.threads,
+      [&](const Eigen::Vector3d& x) {
         double best = kNaN;
         for (JointVector q : wrist_centre_solutions(wrist, x)) {
           q[3] = 0;
@@ -542,7 +535,7 @@ Singularity distance_to_singularity(const Setup& w, const Options& o, const Prog
           const double v = sigma_min_wrist(p, q);
           if (std::isnan(best) || v > best) best = v;
         }
-        s.map.value[c] = best;
+        return best;
       },
       stage(progress, "sigma_min map"));
   return s;
