@@ -92,6 +92,26 @@ ReferenceSample FrozenReference::sample(double t_s) const {
   return s;
 }
 
+namespace {
+
+// The position-loop gains of the experiment's scenario, for its law: Passive (Lambda, K_D) or
+// DNL (K_p, K_v), over the task's dimension.
+PositionLawGains scenario_position_gains(const Experiment& e) {
+  const ControllerGains& g = e.scenario.controller.gains;
+  const Eigen::Index m = static_cast<Eigen::Index>(e.scenario.task_dimension());
+  if (e.controller->is_passive()) {
+    PassiveGains pg;
+    pg.Lambda = Eigen::Map<const Eigen::VectorXd>(g.Lambda.data(), m);
+    pg.K_D =
+        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
+    return pg;
+  }
+  return DnlGains{Eigen::Map<const Eigen::VectorXd>(g.Kp.data(), m),
+                  Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), m)};
+}
+
+}  // namespace
+
 OperatingSetup make_operating_setup(const Experiment& e, double t0_s, double k_e_N_m,
                                     const ForceLoopGains& force, const DynamicModel& estimate,
                                     const std::optional<PositionLawGains>& position_gains) {
@@ -114,23 +134,7 @@ OperatingSetup make_operating_setup(const Experiment& e, double t0_s, double k_e
     throw std::invalid_argument("operating setup: t0 = " + std::to_string(t0_s) +
                                 " s is not in the contact phase");
   }
-  PositionLawGains law;
-  if (position_gains) {
-    law = *position_gains;
-  } else {
-    const ControllerGains& g = e.scenario.controller.gains;
-    const Eigen::Index m = static_cast<Eigen::Index>(e.scenario.task_dimension());
-    if (e.controller->is_passive()) {
-      PassiveGains pg;
-      pg.Lambda = Eigen::Map<const Eigen::VectorXd>(g.Lambda.data(), m);
-      pg.K_D =
-          Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
-      law = pg;
-    } else {
-      law = DnlGains{Eigen::Map<const Eigen::VectorXd>(g.Kp.data(), m),
-                     Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), m)};
-    }
-  }
+  const PositionLawGains law = position_gains ? *position_gains : scenario_position_gains(e);
   // The scenario's law options, except the contact entry: the frozen reference holds contact
   // mode with F^d at its full value (the settled contact the analysis is about).
   HybridControllerOptions co;
@@ -376,19 +380,7 @@ PositionLoopLinearisation linearise_position_loop(const Experiment& e, double t0
     FrozenReference f_;
   };
   const auto ref = std::make_shared<FreeMode>(e.reference, t0_s);
-  const ControllerGains& g = e.scenario.controller.gains;
-  const Eigen::Index mdim = static_cast<Eigen::Index>(e.scenario.task_dimension());
-  PositionLawGains law;
-  if (e.controller->is_passive()) {
-    PassiveGains pg;
-    pg.Lambda = Eigen::Map<const Eigen::VectorXd>(g.Lambda.data(), mdim);
-    pg.K_D =
-        Eigen::Map<const Eigen::VectorXd>(g.K_D.data(), static_cast<Eigen::Index>(g.K_D.size()));
-    law = pg;
-  } else {
-    law = DnlGains{Eigen::Map<const Eigen::VectorXd>(g.Kp.data(), mdim),
-                   Eigen::Map<const Eigen::VectorXd>(g.Kv.data(), mdim)};
-  }
+  const PositionLawGains law = scenario_position_gains(e);
   HybridControllerOptions co;
   co.dnl_inverse = e.scenario.controller.pseudo_inverse;
   DynamicModel est = estimate;
