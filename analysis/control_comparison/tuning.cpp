@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
@@ -80,27 +82,25 @@ ImpedanceParameters impedance_filter(const TuningTarget& t, const Eigen::VectorX
 }
 
 std::string rule_statement(const std::string& r) {
-  if (r == kRuleThesis) return "the gains printed in the thesis (scenario file)";
-  if (r == kRuleDecoupled) return "K_p = w^2, K_v = 2 z w (acceleration units)";
-  if (r == kRuleJointPd) return "K_p = w^2 A(q_c), K_v = 2 z w A(q_c)";
-  if (r == kRuleJointPid) {
-    return "A(q_c) (s^2 + 2 z w s + w^2)(s + z w): K_p = (1 + 2 z^2) w^2 A, K_v = 3 z w A, "
-           "K_I = z w^3 A";
-  }
-  if (r == kRuleDecentralised) {
-    return "joint_pid on a_j = A_jj(q_c), per joint (the structure is diagonal)";
-  }
-  if (r == kRuleCartesian) {
-    return "K = w^2 Lambda_c(q_c), B = 2 z w Lambda_c(q_c) (J_c^T K J_c = w^2 A)";
-  }
-  if (r == kRulePassivity) return "Lambda = w, K_D = w A(q_c): double pole at -w (zeta 1)";
-  if (r == kRuleExternal) {
-    return "C_p = 0, C_i = s (w^2 - 2 s^2) / (w^2 k_e), s = 2 z w / 3: the cascade's three "
-           "poles at Re = -s";
-  }
-  if (r == kRuleFilter) {
-    return "per axis of c: Lambda = m_i (effective mass at q_c), B = 2 z w m_i, K = w^2 m_i";
-  }
+  // Each rule and how it sets the gains, as the report states it.
+  static constexpr std::pair<std::string_view, std::string_view> kStatements[] = {
+      {kRuleThesis, "the gains printed in the thesis (scenario file)"},
+      {kRuleDecoupled, "K_p = w^2, K_v = 2 z w (acceleration units)"},
+      {kRuleJointPd, "K_p = w^2 A(q_c), K_v = 2 z w A(q_c)"},
+      {kRuleJointPid,
+       "A(q_c) (s^2 + 2 z w s + w^2)(s + z w): K_p = (1 + 2 z^2) w^2 A, K_v = 3 z w A, "
+       "K_I = z w^3 A"},
+      {kRuleDecentralised, "joint_pid on a_j = A_jj(q_c), per joint (the structure is diagonal)"},
+      {kRuleCartesian, "K = w^2 Lambda_c(q_c), B = 2 z w Lambda_c(q_c) (J_c^T K J_c = w^2 A)"},
+      {kRulePassivity, "Lambda = w, K_D = w A(q_c): double pole at -w (zeta 1)"},
+      {kRuleExternal,
+       "C_p = 0, C_i = s (w^2 - 2 s^2) / (w^2 k_e), s = 2 z w / 3: the cascade's three poles at "
+       "Re = -s"},
+      {kRuleFilter,
+       "per axis of c: Lambda = m_i (effective mass at q_c), B = 2 z w m_i, K = w^2 m_i"},
+  };
+  for (const auto& [rule, statement] : kStatements)
+    if (r == rule) return std::string(statement);
   throw std::invalid_argument("unknown tuning rule '" + r + "'");
 }
 
