@@ -29,6 +29,23 @@ JointVector random_configuration(const KinematicParameters& p, SplitMix64& rng) 
   return q;
 }
 
+// of(q) for `samples` configurations q uniform in the joint limits, sample i drawn from
+// sample_rng(seed, stream, i) alone, so the results (in index order) do not depend on `threads`.
+template <class OfConfiguration>
+auto over_random_configurations(const KinematicParameters& p, int samples, std::uint64_t seed,
+                                Stream stream, int threads, const std::string& progress_label,
+                                OfConfiguration of) {
+  std::vector<decltype(of(JointVector{}))> out(static_cast<std::size_t>(std::max(0, samples)));
+  parallel_for(
+      out.size(), threads,
+      [&](std::size_t i) {
+        SplitMix64 rng = sample_rng(seed, stream, i);
+        out[i] = of(random_configuration(p, rng));
+      },
+      progress_label);
+  return out;
+}
+
 bool inside_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& x) noexcept {
   bool in = false;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
@@ -143,30 +160,27 @@ LabelConstancy check_label_constancy(const KinematicParameters& p,
     int face = -1;
     int outcome = 0;  // 0 match, 1 mismatch, 2 unlocated, 3 near singular, 4 IK failure
   };
-  std::vector<One> results(static_cast<std::size_t>(std::max(0, samples)));
-  parallel_for(
-      results.size(), threads,
-      [&](std::size_t i) {
-        SplitMix64 rng = sample_rng(seed, Stream::label_constancy, i);
-        const JointVector q = random_configuration(p, rng);
-        One& r = results[i];
+  const std::vector<One> results = over_random_configurations(
+      p, samples, seed, Stream::label_constancy, threads, "label constancy",
+      [&](const JointVector& q) {
+        One r;
         if (singular_margin(p, q) < kNearSingular_m) {
           r.outcome = 3;
-          return;
+          return r;
         }
         r.face = locator.locate({q[1], q[2]});
         if (r.face < 0) {
           r.outcome = 2;
-          return;
+          return r;
         }
         const auto b = ik_branch_of(p, q);
         if (!b) {
           r.outcome = 4;
-          return;
+          return r;
         }
         r.outcome = ArmLabel{b->shoulder, b->elbow} == labels[r.face].ik ? 0 : 1;
-      },
-      "label constancy");
+        return r;
+      });
   LabelConstancy out;
   out.samples.assign(faces.size(), 0);
   out.mismatches.assign(faces.size(), 0);
@@ -199,14 +213,10 @@ CuspidalityCheck check_non_cuspidality(const KinematicParameters& p,
     bool torus_generic = false, torus_eight = false, torus_violation = false;
     JointVector q = JointVector::Zero();
   };
-  std::vector<One> results(static_cast<std::size_t>(std::max(0, samples)));
-  parallel_for(
-      results.size(), threads,
-      [&](std::size_t i) {
-        SplitMix64 rng = sample_rng(seed, Stream::cuspidality, i);
-        const JointVector q = random_configuration(p, rng);
+  const std::vector<One> results = over_random_configurations(
+      p, samples, seed, Stream::cuspidality, threads, "non-cuspidality", [&](const JointVector& q) {
         const Pose X = forward_kinematics(p, q);
-        One& r = results[i];
+        One r;
         r.q = q;
 
         // On the torus: every solution, no limits.
@@ -232,7 +242,7 @@ CuspidalityCheck check_non_cuspidality(const KinematicParameters& p,
         bool generic = in.status == IkStatus::regular && torus_generic;
         for (int s = 0; s < in.count && generic; ++s)
           generic = singular_margin(p, in.solutions[s].q_rad) >= kGenericMargin;
-        if (!generic) return;
+        if (!generic) return r;
         r.generic = true;
         r.in_limit = in.count;
         std::vector<int> count(n_aspects, 0);
@@ -255,8 +265,8 @@ CuspidalityCheck check_non_cuspidality(const KinematicParameters& p,
           if (++count[a] == 1) r.aspects.push_back(a);
           r.max_in_one = std::max(r.max_in_one, count[a]);
         }
-      },
-      "non-cuspidality");
+        return r;
+      });
 
   CuspidalityCheck out;
   out.poses = static_cast<std::int64_t>(results.size());
