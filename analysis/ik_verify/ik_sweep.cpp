@@ -167,6 +167,21 @@ void update_worst(double value, std::int64_t index, double& worst,
   }
 }
 
+// A count of a pose record and the problem bit it raises.
+struct ProblemCount {
+  int& count;
+  Problem flag;
+};
+
+// One more wrong or missing solution: counted and flagged as `near_singular_case` when it lies
+// near a singularity (where the closed form may merge solutions), else as `generic_case`.
+void count_problem(PoseRecord& r, bool near_singular, ProblemCount generic_case,
+                   ProblemCount near_singular_case) {
+  ProblemCount& c = near_singular ? near_singular_case : generic_case;
+  ++c.count;
+  r.problems |= c.flag;
+}
+
 }  // namespace
 
 const char* to_string(PoseSet s) {
@@ -449,15 +464,9 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
     r.worst_position_m = std::max(r.worst_position_m, dp);
     r.worst_rotation_rad = std::max(r.worst_rotation_rad, dr);
     const double residual = std::max(dp, dr);
-    if (residual > s.residual_tolerance) {
-      if (prox < thr) {
-        ++r.wrong_near_singular;
-        r.problems |= kWrongSolutionNearSingular;
-      } else {
-        ++r.wrong;
-        r.problems |= kWrongSolution;
-      }
-    }
+    if (residual > s.residual_tolerance)
+      count_problem(r, prox < thr, {r.wrong, kWrongSolution},
+                    {r.wrong_near_singular, kWrongSolutionNearSingular});
     if (std::abs(sol.residual() - residual) > s.residual_tolerance)
       r.problems |= kReportedResidualMismatch;
     for (int k = i + 1; k < a.count; ++k)
@@ -506,13 +515,8 @@ PoseRecord classify_pose(const KinematicParameters& p, const SweepSettings& s, c
       const double prox = singular_proximity(p, n.q_rad);
       r.pose_proximity = std::min(r.pose_proximity, prox);
       if (min_distance(a, n.q_rad) <= tol) continue;
-      if (prox < thr) {
-        ++r.missing_near_singular;
-        r.problems |= kMissingSolutionNearSingular;
-      } else {
-        ++r.missing;
-        r.problems |= kMissingSolution;
-      }
+      count_problem(r, prox < thr, {r.missing, kMissingSolution},
+                    {r.missing_near_singular, kMissingSolutionNearSingular});
     }
     for (int i = 0; i < a.count; ++i) {
       const bool found = std::any_of(
