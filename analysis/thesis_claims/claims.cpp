@@ -389,22 +389,6 @@ bool is_case1(const ExperimentFacts& f) {
   return f.model_error_kind == "none" && !f.has_disturbance && !f.has_stiffness_steps;
 }
 
-// What a claim states and how it is checked, as written before any run is judged.
-struct Statement {
-  std::string id, text, source, thesis_value, measurement, criterion;
-};
-
-Claim stated(Statement s) {
-  Claim cl;
-  cl.id = std::move(s.id);
-  cl.text = std::move(s.text);
-  cl.source = std::move(s.source);
-  cl.thesis_value = std::move(s.thesis_value);
-  cl.measurement = std::move(s.measurement);
-  cl.criterion = std::move(s.criterion);
-  return cl;
-}
-
 // The evaluation of one run: named after it, with the values it measures.
 Evaluation run_evaluation(const ExperimentFacts& f,
                           std::vector<std::pair<std::string, double>> values) {
@@ -440,25 +424,23 @@ Claim judged_per_run(Claim cl, const std::vector<ExperimentFacts>& xs, EvaluateR
 Claim free_phase_order_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c,
                              std::string id, const std::string& controller, bool orientation,
                              double thesis_value, std::string source) {
+  Claim cl;
+  cl.id = std::move(id);
   const std::string who = controller == "dnl_pid" ? "DNL/PID" : "Passive/PID";
-  Claim cl = stated(
-      {.id = std::move(id),
-       .text = "Free motion, " + who + ", case 1 (exact model, no disturbance): " +
-               (orientation ? "orientation" : "position") + " errors of order " +
-               fmt(thesis_value, orientation ? "degree" : "m"),
-       .source = std::move(source),
-       .thesis_value = fmt(thesis_value, orientation ? "deg" : "m"),
-       .measurement =
-           std::string(
-               orientation
-                   ? "max over the free phase [0, T1) of the rotation angle of R^d R^T (deg), "
-                     "planar run"
-                   : "max over the free phase [0, T1) of |p^d - p| in frame 0 (m), planar run") +
-           " (the thesis gives this number for the planar task only)",
-       .criterion = "of order: measured within [v/" + fmt(c.order_factor) + ", " +
-                    fmt(c.order_factor) + " v]; below v/" + fmt(c.order_factor) +
-                    " also holds (read as an upper bound); above " + fmt(c.order_factor) +
-                    " v does not hold"});
+  cl.text = "Free motion, " + who + ", case 1 (exact model, no disturbance): " +
+            (orientation ? "orientation" : "position") + " errors of order " +
+            fmt(thesis_value, orientation ? "degree" : "m");
+  cl.source = std::move(source);
+  cl.thesis_value = fmt(thesis_value, orientation ? "deg" : "m");
+  cl.measurement =
+      orientation
+          ? "max over the free phase [0, T1) of the rotation angle of R^d R^T (deg), planar run"
+          : "max over the free phase [0, T1) of |p^d - p| in frame 0 (m), planar run";
+  cl.measurement += " (the thesis gives this number for the planar task only)";
+  cl.criterion = "of order: measured within [v/" + fmt(c.order_factor) + ", " +
+                 fmt(c.order_factor) + " v]; below v/" + fmt(c.order_factor) +
+                 " also holds (read as an upper bound); above " + fmt(c.order_factor) +
+                 " v does not hold";
   auto evaluate = [&](const ExperimentFacts& f) -> std::optional<Evaluation> {
     if (f.task != "planar" || f.controller != controller || !is_case1(f)) return std::nullopt;
     const double max = orientation ? f.free_max_rotation_deg : f.free_max_position_error_m;
@@ -506,21 +488,22 @@ bool hybrid_verdict(Evaluation& e, const ExperimentFacts& f, bool ok,
 }
 
 Claim force_tracked_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl = stated(
-      {.id = "3a",
-       .text = "Hybrid phase: the force is tracked",
-       .source = "§3.3.4.1/2: « La poursuite en force est réalisée »; §3.4.4: results "
-                 "satisfactory; §3.5: same force performance for both structures",
-       .thesis_value = "F -> F^d (no number printed)",
-       .measurement = "RMS of |F - F^d| (F = k_e delta, the measured force) over the settled "
-                      "hybrid phase, from contact onset + " +
-                      fmt(c.settle_window_s, "s") +
-                      " to the end; the whole-phase RMS and max (onset transient at F = 0 "
-                      "included) are reported",
-       .criterion = "settled RMS |F - F^d| <= " + fmt(100 * c.force_tolerance_fraction) +
-                    " % of F^d (tight enough to fail on a lost or drifting contact; the "
-                    "disturbance pulse and stiffness steps, which fall in the settled part, are "
-                    "judged separately by claims 9 and 10)"});
+  Claim cl;
+  cl.id = "3a";
+  cl.text = "Hybrid phase: the force is tracked";
+  cl.source =
+      "§3.3.4.1/2: « La poursuite en force est réalisée »; §3.4.4: results satisfactory; §3.5: "
+      "same force performance for both structures";
+  cl.thesis_value = "F -> F^d (no number printed)";
+  cl.measurement =
+      "RMS of |F - F^d| (F = k_e delta, the measured force) over the settled hybrid phase, from "
+      "contact onset + " +
+      fmt(c.settle_window_s, "s") +
+      " to the end; the whole-phase RMS and max (onset transient at F = 0 included) are reported";
+  cl.criterion = "settled RMS |F - F^d| <= " + fmt(100 * c.force_tolerance_fraction) +
+                 " % of F^d (tight enough to fail on a lost or drifting contact; the disturbance "
+                 "pulse and stiffness steps, "
+                 "which fall in the settled part, are judged separately by claims 9 and 10)";
   auto evaluate = [&c](const ExperimentFacts& f) -> std::optional<Evaluation> {
     if (!contact_in_scope(f, c)) return std::nullopt;
     const double tol = c.force_tolerance_fraction * f.F_desired_N;
@@ -544,21 +527,24 @@ Claim force_tracked_claim(const std::vector<ExperimentFacts>& xs, const Criteria
 }
 
 Claim tangential_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl = stated(
-      {.id = "3b",
-       .text = "Hybrid phase: position errors below 1 mm in the position-controlled directions of "
-               "the compliance frame",
-       .source = "§3.3.4.1: « inférieures à 1 millimètre pour la position … sauf pour la "
-                 "direction z du repère de compliance »",
-       .thesis_value = "< " + fmt(c.tangential_bound_m * 1e3, "mm"),
-       .measurement = "max of max(|x_c|, |y_c|) (compliance-frame components of p^d - p; z_c, the "
-                      "force-controlled normal, excluded) over the settled hybrid phase (from "
-                      "onset + " +
-                      fmt(c.settle_window_s, "s") +
-                      "); the whole-phase max and the settled max outside the settle window "
-                      "after each environment event are reported. Applied to the 3-D runs too "
-                      "(the thesis calls them satisfactory without a number)",
-       .criterion = "settled max < " + fmt(c.tangential_bound_m, "m")});
+  Claim cl;
+  cl.id = "3b";
+  cl.text =
+      "Hybrid phase: position errors below 1 mm in the position-controlled directions of the "
+      "compliance frame";
+  cl.source =
+      "§3.3.4.1: « inférieures à 1 millimètre pour la position … sauf pour la direction z du "
+      "repère de compliance »";
+  cl.thesis_value = "< " + fmt(c.tangential_bound_m * 1e3, "mm");
+  cl.measurement =
+      "max of max(|x_c|, |y_c|) (compliance-frame components of p^d - p; z_c, the force-controlled "
+      "normal, excluded) "
+      "over the settled hybrid phase (from onset + " +
+      fmt(c.settle_window_s, "s") +
+      "); the whole-phase max and the settled max outside the settle window after each environment "
+      "event are reported. "
+      "Applied to the 3-D runs too (the thesis calls them satisfactory without a number)";
+  cl.criterion = "settled max < " + fmt(c.tangential_bound_m, "m");
   auto evaluate = [&c](const ExperimentFacts& f) -> std::optional<Evaluation> {
     if (!contact_in_scope(f, c)) return std::nullopt;
     Evaluation e =
@@ -581,19 +567,21 @@ Claim tangential_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c
 }
 
 Claim orientation_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl = stated(
-      {.id = "3c",
-       .text = "Hybrid phase: orientation errors below 0.1 degree",
-       .source = "§3.3.4.1: « … et à un dixième de degrés pour l'orientation »",
-       .thesis_value = "< " + fmt(c.orientation_bound_deg, "deg"),
-       .measurement = "max of the rotation angle of R^d R^T (deg; the orientation is "
-                      "position-controlled in every direction) over the settled hybrid phase "
-                      "(from onset + " +
-                      fmt(c.settle_window_s, "s") +
-                      "); the whole-phase max, the settled max outside the settle window after "
-                      "each environment event and the control-coordinate errors (planar phi; 3-D "
-                      "Euler alpha, beta, gamma) are reported. Applied to the 3-D runs too",
-       .criterion = "settled max < " + fmt(c.orientation_bound_deg, "deg")});
+  Claim cl;
+  cl.id = "3c";
+  cl.text = "Hybrid phase: orientation errors below 0.1 degree";
+  cl.source = "§3.3.4.1: « … et à un dixième de degrés pour l'orientation »";
+  cl.thesis_value = "< " + fmt(c.orientation_bound_deg, "deg");
+  cl.measurement =
+      "max of the rotation angle of R^d R^T (deg; the orientation is position-controlled in every "
+      "direction) over the "
+      "settled hybrid phase (from onset + " +
+      fmt(c.settle_window_s, "s") +
+      "); the whole-phase max, the settled max outside the settle window after each environment "
+      "event and the "
+      "control-coordinate errors (planar phi; 3-D Euler alpha, beta, gamma) are reported. Applied "
+      "to the 3-D runs too";
+  cl.criterion = "settled max < " + fmt(c.orientation_bound_deg, "deg");
   auto evaluate = [&c](const ExperimentFacts& f) -> std::optional<Evaluation> {
     if (!contact_in_scope(f, c)) return std::nullopt;
     Evaluation e = run_evaluation(f, {{"settled_max_rotation_deg", f.settled_max_rotation_deg},
@@ -655,17 +643,19 @@ std::optional<Evaluation> onset_on(const ExperimentFacts& f, const Criteria& c) 
 }
 
 Claim onset_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl = stated(
-      {.id = "4",
-       .text = "Contact is reached with almost zero normal velocity",
-       .source = "§3.3.4.1/2: « arrive sur la surface … avec une vitesse quasiment nulle selon la "
-                 "direction normale »",
-       .thesis_value = "~0 m/s",
-       .measurement = "|normal speed| of the tool (delta_dot) at the first contact onset, compared "
-                      "with the peak speed of the desired free-phase trajectory; the gap "
-                      "tool-surface when the hybrid law starts is reported",
-       .criterion = "onset speed <= " + fmt(100 * c.onset_speed_fraction) +
-                    " % of the free phase's peak desired speed"});
+  Claim cl;
+  cl.id = "4";
+  cl.text = "Contact is reached with almost zero normal velocity";
+  cl.source =
+      "§3.3.4.1/2: « arrive sur la surface … avec une vitesse quasiment nulle selon la direction "
+      "normale »";
+  cl.thesis_value = "~0 m/s";
+  cl.measurement =
+      "|normal speed| of the tool (delta_dot) at the first contact onset, compared with the peak "
+      "speed of the "
+      "desired free-phase trajectory; the gap tool-surface when the hybrid law starts is reported";
+  cl.criterion = "onset speed <= " + fmt(100 * c.onset_speed_fraction) +
+                 " % of the free phase's peak desired speed";
   return judged_per_run(
       std::move(cl), xs, [&c](const ExperimentFacts& f) { return onset_on(f, c); },
       "onset_normal_speed_m_s", "m/s");
@@ -727,18 +717,20 @@ std::string torque_peaks_explanation(const std::vector<ExperimentFacts>& xs) {
 }
 
 Claim torque_claim(const std::vector<ExperimentFacts>& xs) {
-  Claim cl = stated(
-      {.id = "5",
-       .text = "Joint torques stay within their limits in both phases",
-       .source = "§3.3.4.1/2: « La commande … reste dans la plage admissible pour les deux phases "
-                 "qui sont loin des valeurs max » (the same paragraphs add « des couples "
-                 "considérables juste après la mise en contact »)",
-       .thesis_value = "max |tau_j| / limit_j < 1",
-       .measurement = "max over the run and the joints of |tau_j| / limit_j (limits from the "
-                      "model data file; the thesis' Table 1.2 is missing); the time spent over a "
-                      "limit, the free-phase max and the max from onset + settle window on are "
-                      "reported",
-       .criterion = "max ratio <= 1"});
+  Claim cl;
+  cl.id = "5";
+  cl.text = "Joint torques stay within their limits in both phases";
+  cl.source =
+      "§3.3.4.1/2: « La commande … reste dans la plage admissible pour les deux phases qui sont "
+      "loin des valeurs max » "
+      "(the same paragraphs add « des couples considérables juste après la mise en contact »)";
+  cl.thesis_value = "max |tau_j| / limit_j < 1";
+  cl.measurement =
+      "max over the run and the joints of |tau_j| / limit_j (limits from the model data file; the "
+      "thesis' Table 1.2 is "
+      "missing); the time spent over a limit, the free-phase max and the max from onset + settle "
+      "window on are reported";
+  cl.criterion = "max ratio <= 1";
   cl.explanation = torque_peaks_explanation(xs);
   return judged_per_run(
       std::move(cl), xs, [](const ExperimentFacts& f) { return std::optional(torque_on(f)); },
@@ -746,15 +738,15 @@ Claim torque_claim(const std::vector<ExperimentFacts>& xs) {
 }
 
 Claim joint_limit_claim(const std::vector<ExperimentFacts>& xs) {
-  Claim cl =
-      stated({.id = "6",
-              .text = "Joint limits are respected",
-              .source = "§3.3.4.1: « la trajectoire choisie respecte les butées mécaniques » (fig. "
-                        "3.13.2)",
-              .thesis_value = "every q_j inside its limits",
-              .measurement = "minimum over the run and the joints of the distance of q_j to its "
-                             "nearer limit (rad; model data file limits)",
-              .criterion = "min margin >= 0"});
+  Claim cl;
+  cl.id = "6";
+  cl.text = "Joint limits are respected";
+  cl.source = "§3.3.4.1: « la trajectoire choisie respecte les butées mécaniques » (fig. 3.13.2)";
+  cl.thesis_value = "every q_j inside its limits";
+  cl.measurement =
+      "minimum over the run and the joints of the distance of q_j to its nearer limit (rad; model "
+      "data file limits)";
+  cl.criterion = "min margin >= 0";
   auto evaluate = [](const ExperimentFacts& f) -> std::optional<Evaluation> {
     Evaluation e = run_evaluation(
         f, {{"min_joint_limit_margin_rad", f.min_joint_limit_margin_rad},
@@ -893,26 +885,27 @@ void compare_pairs(Claim& cl, const std::vector<ExperimentFacts>& xs, GroupKey g
 
 Claim dnl_vs_passive_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c,
                            bool large_error) {
-  Claim cl = stated(
-      {.id = large_error ? "7b" : "7a",
-       .text = large_error
-                   ? "Passive/PID is more precise than DNL/PID with a model error of 50 % and more"
-                   : "DNL/PID is more precise than Passive/PID with a negligible model error",
-       .source = large_error ? "§3.5: « La commande passive devient meilleure en termes de "
-                               "précision pour des erreurs paramétriques non négligeables (de "
-                               "l'ordre de 50% et plus) »"
-                             : "§3.5: « La commande par découplage non linéaire offre une "
-                               "meilleure précision dans le cas d'erreurs paramétriques "
-                               "négligeables »",
-       .thesis_value = large_error ? "e(Passive) < e(DNL)" : "e(DNL) < e(Passive)",
-       .measurement = "pairs of runs with the same task, model error and environment events, one "
-                      "per controller; precision = free-phase max |p^d - p| and settled hybrid "
-                      "max(|x_c|, |y_c|) (the position loops differ, the force loop is the same); "
-                      "orientation errors reported",
-       .criterion = std::string("the ") + (large_error ? "Passive" : "DNL") +
-                    " error is strictly smaller on both measures, for every pair with model "
-                    "error " +
-                    (large_error ? ">= " : "< ") + fmt(c.large_model_error_percent) + " %"});
+  Claim cl;
+  cl.id = large_error ? "7b" : "7a";
+  cl.text = large_error
+                ? "Passive/PID is more precise than DNL/PID with a model error of 50 % and more"
+                : "DNL/PID is more precise than Passive/PID with a negligible model error";
+  cl.source = large_error ? "§3.5: « La commande passive devient meilleure en termes de précision "
+                            "pour des erreurs paramétriques non "
+                            "négligeables (de l'ordre de 50% et plus) »"
+                          : "§3.5: « La commande par découplage non linéaire offre une meilleure "
+                            "précision dans le cas d'erreurs "
+                            "paramétriques négligeables »";
+  cl.thesis_value = large_error ? "e(Passive) < e(DNL)" : "e(DNL) < e(Passive)";
+  cl.measurement =
+      "pairs of runs with the same task, model error and environment events, one per controller; "
+      "precision = "
+      "free-phase max |p^d - p| and settled hybrid max(|x_c|, |y_c|) (the position loops differ, "
+      "the force loop is "
+      "the same); orientation errors reported";
+  cl.criterion = std::string("the ") + (large_error ? "Passive" : "DNL") +
+                 " error is strictly smaller on both measures, for every pair with model error " +
+                 (large_error ? ">= " : "< ") + fmt(c.large_model_error_percent) + " %";
   compare_pairs(
       cl, xs, [](const ExperimentFacts& f) { return f.task + "/" + case_key(f); },
       [&](const ExperimentFacts& f) {
@@ -924,17 +917,20 @@ Claim dnl_vs_passive_claim(const std::vector<ExperimentFacts>& xs, const Criteri
 }
 
 Claim planar_vs_sphere_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c) {
-  Claim cl = stated(
-      {.id = "8",
-       .text = "3-D results are less precise than planar results",
-       .source = "§3.4.4: « les erreurs sont relativement grandes par rapport au cas plan »; "
-                 "§3.5: « les résultats obtenus dans l'espace sont moins bons que ceux obtenus "
-                 "dans le plan »",
-       .thesis_value = "e(3-D) > e(planar)",
-       .measurement = "pairs of runs with the same controller, model error and kind of "
-                      "environment events, one per task; precision = free-phase max |p^d - p| "
-                      "and settled hybrid max(|x_c|, |y_c|); orientation errors reported",
-       .criterion = "the 3-D error is strictly larger on both measures, for every pair"});
+  Claim cl;
+  cl.id = "8";
+  cl.text = "3-D results are less precise than planar results";
+  cl.source =
+      "§3.4.4: « les erreurs sont relativement grandes par rapport au cas plan »; §3.5: « les "
+      "résultats obtenus dans "
+      "l'espace sont moins bons que ceux obtenus dans le plan »";
+  cl.thesis_value = "e(3-D) > e(planar)";
+  cl.measurement =
+      "pairs of runs with the same controller, model error and kind of environment events, one per "
+      "task; "
+      "precision = free-phase max |p^d - p| and settled hybrid max(|x_c|, |y_c|); orientation "
+      "errors reported";
+  cl.criterion = "the 3-D error is strictly larger on both measures, for every pair";
   compare_pairs(
       cl, xs, [](const ExperimentFacts& f) { return f.controller + "/" + case_key(f); },
       [](const ExperimentFacts& f) { return f.task == "planar" ? 1 : -1; }, "planar", "3-D", true,
@@ -1004,46 +1000,48 @@ std::optional<Evaluation> events_on(const ExperimentFacts& f, const Criteria& c,
 
 // Claims 9 and 10: the force error after environment events of the given kinds.
 Claim event_claim(const std::vector<ExperimentFacts>& xs, const Criteria& c, bool disturbance) {
-  Claim cl = stated(
-      {.id = disturbance ? "9" : "10",
-       .text = disturbance ? "Case 2: the square force disturbance is rapidly attenuated"
-                           : "Case 3: the stiffness change 2000 -> 3000 -> 2000 N/m is handled "
-                             "(the loop is little sensitive to it)",
-       .source = disturbance ? "§3.3.4.1/2, 2nd case: « Les perturbations en sortie introduites "
-                               "dans la boucle de force sont rapidement atténuées »"
-                             : "§3.3.4.1, 3rd case: « la boucle de commande est peu sensible "
-                               "vis-à-vis de la variation des paramètres de l'environnement, dans "
-                               "ce cas la raideur »",
-       .thesis_value = disturbance ? "rapid attenuation (no number printed)"
-                                   : "little sensitivity (no number printed)",
-       .measurement =
-           std::string("after each ") +
-           (disturbance ? "edge of the pulse f^p (environment.disturbance)" : "stiffness step") +
-           ", over a window up to the next event or " + fmt(c.event_window_s, "s") +
-           ": the peak |F - F^d| and the recovery time (the first sample after which |F - F^d| "
-           "stays within " +
-           fmt(100 * c.force_tolerance_fraction) +
-           " % of F^d for the rest of the window; 0 if it never left); the max over the 0.5 s "
-           "before the event is the baseline",
-       .criterion = "recovery <= " + fmt(c.recovery_limit_s, "s") + " after every " +
-                    (disturbance ? "edge" : "step") +
-                    (disturbance ? "" : ", and the contact is kept (no release)")});
+  Claim cl;
+  cl.id = disturbance ? "9" : "10";
+  cl.text = disturbance ? "Case 2: the square force disturbance is rapidly attenuated"
+                        : "Case 3: the stiffness change 2000 -> 3000 -> 2000 N/m is handled (the "
+                          "loop is little sensitive to it)";
+  cl.source = disturbance ? "§3.3.4.1/2, 2nd case: « Les perturbations en sortie introduites dans "
+                            "la boucle de force sont rapidement atténuées »"
+                          : "§3.3.4.1, 3rd case: « la boucle de commande est peu sensible "
+                            "vis-à-vis de la variation des paramètres de "
+                            "l'environnement, dans ce cas la raideur »";
+  cl.thesis_value = disturbance ? "rapid attenuation (no number printed)"
+                                : "little sensitivity (no number printed)";
+  cl.measurement =
+      std::string("after each ") +
+      (disturbance ? "edge of the pulse f^p (environment.disturbance)" : "stiffness step") +
+      ", over a window up to the next event or " + fmt(c.event_window_s, "s") +
+      ": the peak |F - F^d| and the recovery time (the first sample after which |F - F^d| stays "
+      "within " +
+      fmt(100 * c.force_tolerance_fraction) +
+      " % of F^d for the rest of the window; 0 if it never left); the max "
+      "over the 0.5 s before the event is the baseline";
+  cl.criterion = "recovery <= " + fmt(c.recovery_limit_s, "s") + " after every " +
+                 (disturbance ? "edge" : "step") +
+                 (disturbance ? "" : ", and the contact is kept (no release)");
   return judged_per_run(std::move(cl), xs,
                         [&](const ExperimentFacts& f) { return events_on(f, c, disturbance); });
 }
 
 Claim stability_claim(const std::vector<ExperimentFacts>& xs) {
-  Claim cl = stated(
-      {.id = "11",
-       .text = "Every run is stable (both controllers, every case, planar and 3-D)",
-       .source = "§3.4.4: « Les résultats obtenus avec les deux techniques dans les deux cas de "
-                 "figures restent satisfaisants en termes de stabilité »; §3.5: DNL « assure "
-                 "toujours la stabilité »",
-       .thesis_value = "no divergence",
-       .measurement = "the simulation status: completed, or diverged (non-finite state, joint "
-                      "speed or penetration past its bound) or failed (the simulator could not go "
-                      "on), with its time and message",
-       .criterion = "status completed"});
+  Claim cl;
+  cl.id = "11";
+  cl.text = "Every run is stable (both controllers, every case, planar and 3-D)";
+  cl.source =
+      "§3.4.4: « Les résultats obtenus avec les deux techniques dans les deux cas de figures "
+      "restent satisfaisants en termes de "
+      "stabilité »; §3.5: DNL « assure toujours la stabilité »";
+  cl.thesis_value = "no divergence";
+  cl.measurement =
+      "the simulation status: completed, or diverged (non-finite state, joint speed or penetration "
+      "past its bound) "
+      "or failed (the simulator could not go on), with its time and message";
+  cl.criterion = "status completed";
   auto evaluate = [](const ExperimentFacts& f) -> std::optional<Evaluation> {
     Evaluation e =
         run_evaluation(f, {{"reached_s", f.reached_s}, {"planned_end_s", f.planned_end_s}});
