@@ -142,6 +142,13 @@ Json case_json(const CaseResult& c) {
   return o;
 }
 
+// The cases in their order, each as case_json writes it.
+Json cases_json(const std::vector<CaseResult>& cases) {
+  Json out = Json::array();
+  for (const CaseResult& c : cases) out.push_back(case_json(c));
+  return out;
+}
+
 const char* const kReadingPolynomials =
     "p(s) per sensor reading (J^T F_e compensated): rigid_surface m s^3 + K_fv s^2 + K_f k_e s + "
     "K_fi k_e; moving_mass_penetration (m + M_e) s^3 + (K_fv + B_e) s^2 + K_f k_e s + K_fi k_e; "
@@ -243,14 +250,10 @@ std::string report_json(const Report& r) {
       "at t_k; gain margins multiply the whole bracket (3.28) (K_f, K_fv, K_fi together)";
   j["settings"] = st;
   j["dnl_position_loop_zoh_limit_closed_form_s"] = num(r.dnl_zoh_limit_closed_form_s);
-  Json cases = Json::array();
-  for (const CaseResult& c : s.cases) cases.push_back(case_json(c));
-  j["cases"] = cases;
+  j["cases"] = cases_json(s.cases);
   // The first case of every scenario under each of the three sensor readings (the scenario's
   // own one flagged scenario_reading).
-  Json cmp = Json::array();
-  for (const CaseResult& c : s.reading_comparison) cmp.push_back(case_json(c));
-  j["sensor_reading_comparison"] = cmp;
+  j["sensor_reading_comparison"] = cases_json(s.reading_comparison);
   Json conf = Json::array();
   for (const BoundaryConfirmation& b : r.confirmations) {
     conf.push_back(Json{{"scenario", b.scenario},
