@@ -49,6 +49,12 @@ CLI::Option* add_joint_vector_option(CommandOptions& options, const std::string&
                             angles);
 }
 
+void add_configuration_options(CommandOptions& options, ConfigurationSettings& at) {
+  add_joint_vector_option(options, "--q", "Q", "joint configuration", at.q)->required();
+  add_deg_option(options, "Q", at.deg);
+  add_tool_option(options, at.tool_length_m);
+}
+
 CLI::Option* add_out_option(CommandOptions& options, const std::string& help,
                             std::optional<std::string>& dir) {
   return add_text_option(options, "--out", "DIR", help, dir);

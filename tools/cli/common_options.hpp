@@ -33,6 +33,14 @@ CLI::Option* add_deg_option(CommandOptions& options, const std::string& applies_
 CLI::Option* add_joint_vector_option(CommandOptions& options, const std::string& name,
                                      const std::string& metavar, const std::string& what,
                                      std::vector<double>& angles);
+// The configuration a command evaluates the arm at (fk, jac): --q, --deg and --tool.
+struct ConfigurationSettings {
+  std::vector<double> q;  // as given: radians, or degrees with --deg
+  bool deg = false;
+  std::optional<double> tool_length_m;
+};
+// Adds --q Q (the joint configuration, required), --deg and --tool.
+void add_configuration_options(CommandOptions& options, ConfigurationSettings& at);
 // --out DIR: a folder the command writes into (create_out_directory).
 CLI::Option* add_out_option(CommandOptions& options, const std::string& help,
                             std::optional<std::string>& dir);

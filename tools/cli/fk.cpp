@@ -40,25 +40,21 @@ const char* to_string(EulerCase c) {
 }
 
 struct FkSettings {
-  std::vector<double> q;  // as given: radians, or degrees with --deg
-  bool deg = false;
-  std::optional<double> tool_length_m;
+  ConfigurationSettings at;
   std::optional<std::string> model_file;
   bool json = false;
 };
 
 void declare_fk_options(CommandOptions& o, FkSettings& s) {
-  add_joint_vector_option(o, "--q", "Q", "joint configuration", s.q)->required();
-  add_deg_option(o, "Q", s.deg);
-  add_tool_option(o, s.tool_length_m);
+  add_configuration_options(o, s.at);
   add_model_option(o, s.model_file);
   add_json_option(o, s.json);
 }
 
 int run_fk(const FkSettings& s) {
-  const JointVector q = joint_vector(s.q, s.deg);
+  const JointVector q = joint_vector(s.at.q, s.at.deg);
   const Model model = model_from_file(s.model_file);
-  const KinematicParameters p = kinematics_with_tool(model, s.tool_length_m);
+  const KinematicParameters p = kinematics_with_tool(model, s.at.tool_length_m);
 
   const Pose X_0E = forward_kinematics(p, q);
   const Eigen::Matrix4d& T = X_0E.matrix();

@@ -37,9 +37,7 @@ or the frame.)",
 };
 
 struct JacSettings {
-  std::vector<double> q;  // as given: radians, or degrees with --deg
-  bool deg = false;
-  std::optional<double> tool_length_m;
+  ConfigurationSettings at;
   std::string frame_name = "base";
   std::string point_name = "tool";
   std::optional<std::string> model_file;
@@ -47,9 +45,7 @@ struct JacSettings {
 };
 
 void declare_jac_options(CommandOptions& o, JacSettings& s) {
-  add_joint_vector_option(o, "--q", "Q", "joint configuration", s.q)->required();
-  add_deg_option(o, "Q", s.deg);
-  add_tool_option(o, s.tool_length_m);
+  add_configuration_options(o, s.at);
   add_choice_option(o, "--frame", {"base", "tool"},
                     "frame both halves of the twist are expressed in: base (frame 0,\n"
                     "default) or tool (frame E)",
@@ -63,11 +59,11 @@ void declare_jac_options(CommandOptions& o, JacSettings& s) {
 }
 
 int run_jac(const JacSettings& s) {
-  const JointVector q = joint_vector(s.q, s.deg);
+  const JointVector q = joint_vector(s.at.q, s.at.deg);
   const std::string& frame_name = s.frame_name;
   const std::string& point_name = s.point_name;
   const Model model = model_from_file(s.model_file);
-  const KinematicParameters p = kinematics_with_tool(model, s.tool_length_m);
+  const KinematicParameters p = kinematics_with_tool(model, s.at.tool_length_m);
 
   const JacobianFrame frame = frame_name == "tool" ? JacobianFrame::tool : JacobianFrame::base;
   const JacobianPoint point = point_name == "wrist" ? JacobianPoint::wrist : JacobianPoint::tool;
