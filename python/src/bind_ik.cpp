@@ -12,6 +12,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "puma560/kinematics/ik_names.hpp"
 #include "puma560/kinematics/inverse_kinematics.hpp"
 
 namespace puma::python {
@@ -19,22 +20,6 @@ namespace puma::python {
 namespace {
 
 constexpr int kMaxSolutions = 8;
-
-std::vector<std::string> flag_names(std::uint32_t flags) {
-  std::vector<std::string> names;
-  const auto all = ik_flag_names();
-  for (std::size_t bit = 0; bit < all.size(); ++bit)
-    if (flags & (1u << bit)) names.emplace_back(all[bit]);
-  return names;
-}
-
-std::vector<std::string> singularity_names(std::uint32_t mask) {
-  std::vector<std::string> names;
-  if (mask & kSingularShoulder) names.emplace_back("shoulder");
-  if (mask & kSingularElbow) names.emplace_back("elbow");
-  if (mask & kSingularWrist) names.emplace_back("wrist");
-  return names;
-}
 
 // The labels of a branch, indexed as branch_code() numbers them.
 std::vector<std::string> branch_names() {
@@ -206,7 +191,7 @@ void bind_solution(py::module_& m) {
           "'shoulder/elbow/wrist', e.g. 'left/up/no_flip' (geometric meaning: "
           "lib/puma560/kinematics/inverse_kinematics.hpp).")
       .def_property_readonly(
-          "flags", [](const IkSolution& s) { return flag_names(s.flags); },
+          "flags", [](const IkSolution& s) { return ik_flag_name_list(s.flags); },
           "Names of the flags set: shoulder_singular, elbow_singular, wrist_singular, "
           "one_parameter_family, aliased, within_limits (as `puma ik --json`).")
       .def_property_readonly("flags_mask", [](const IkSolution& s) { return s.flags; })
@@ -229,7 +214,7 @@ void bind_results(py::module_& m) {
           "'regular', 'singular', 'unreachable_shoulder', 'unreachable_elbow' or "
           "'outside_joint_limits' (never NaN: an unreachable pose has no solutions).")
       .def_property_readonly(
-          "singularities", [](const IkResult& r) { return singularity_names(r.singularities); },
+          "singularities", [](const IkResult& r) { return singularity_name_list(r.singularities); },
           "Those of 'shoulder', 'elbow', 'wrist' the pose is at.")
       .def_property_readonly(
           "solutions",

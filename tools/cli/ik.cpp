@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "common_options.hpp"
 #include "json_output.hpp"
+#include "puma560/kinematics/ik_names.hpp"
 #include "puma560/kinematics/inverse_kinematics.hpp"
 #include "text_output.hpp"
 
@@ -87,27 +88,6 @@ Pose pose_from_rows(const std::vector<double>& v) {
   return X;
 }
 
-std::vector<std::string> flag_names(std::uint32_t flags) {
-  std::vector<std::string> names;
-  const auto all = ik_flag_names();
-  for (std::size_t bit = 0; bit < all.size(); ++bit)
-    if (flags & (1u << bit)) names.emplace_back(all[bit]);
-  return names;
-}
-
-std::vector<std::string> singularity_names(std::uint32_t mask) {
-  std::vector<std::string> names;
-  const std::string s = singularities_to_string(mask);
-  std::size_t start = 0;
-  while (start < s.size()) {
-    const std::size_t plus = s.find('+', start);
-    names.push_back(s.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
-    if (plus == std::string::npos) break;
-    start = plus + 1;
-  }
-  return names;
-}
-
 int run_ik(const IkSettings& s) {
   const Pose X_0E = pose_from_rows(s.pose);
   IkOptions options;
@@ -132,7 +112,7 @@ int run_ik(const IkSettings& s) {
   if (s.json) {
     Json out;
     out["status"] = to_string(r.status);
-    out["singularities"] = singularity_names(r.singularities);
+    out["singularities"] = singularity_name_list(r.singularities);
     out["solutions"] = Json::array();
     for (int i = 0; i < r.count; ++i) {
       const IkSolution& s = r.solutions[i];
@@ -142,7 +122,7 @@ int run_ik(const IkSettings& s) {
       js["residual"] = s.residual();
       js["position_error"] = s.position_error_m;
       js["rotation_error"] = s.rotation_error_rad;
-      js["flags"] = flag_names(s.flags);
+      js["flags"] = ik_flag_name_list(s.flags);
       out["solutions"].push_back(js);
     }
     out["rejected_by_limits"] = r.rejected_by_limits;
@@ -151,7 +131,7 @@ int run_ik(const IkSettings& s) {
   }
 
   std::string sing;
-  for (const std::string& n : singularity_names(r.singularities))
+  for (const std::string& n : singularity_name_list(r.singularities))
     sing += (sing.empty() ? "" : ", ") + n;
   std::cout << "inverse kinematics (1.19)-(1.59), l6 = " << format_double(p.tool_length_m) << " m"
             << (options.apply_joint_limits ? ", joint limits on" : "")
@@ -175,7 +155,7 @@ int run_ik(const IkSettings& s) {
   for (int i = 0; i < r.count; ++i) {
     const IkSolution& s = r.solutions[i];
     std::string flags;
-    for (const std::string& f : flag_names(s.flags)) flags += (flags.empty() ? "" : ",") + f;
+    for (const std::string& f : ik_flag_name_list(s.flags)) flags += (flags.empty() ? "" : ",") + f;
     std::cout << "  " << i + 1 << " " << column(to_string(s.branch), 18) << " ";
     for (int j = 0; j < kDof; ++j) std::cout << column(number(s.q_rad[j])) << " ";
     std::cout << column(number(s.residual())) << " " << (flags.empty() ? "-" : flags) << "\n";
