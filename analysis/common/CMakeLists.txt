@@ -11,4 +11,5 @@ add_library(analysis_common STATIC program_options.cpp output.cpp parallel.cpp
 target_include_directories(analysis_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # {fmt} for the programs' text layouts (aligned columns); the shared number formats are
 # lib/puma560/output/number_format.hpp.
-target_link_libraries(analysis_common PUBLIC puma560 Threads::Threads fmt::fmt CLI11::CLI11)
+target_link_libraries(analysis_common PUBLIC puma560 Threads::Threads fmt::fmt CLI11::CLI11
+                      PRIVATE cli11_rules)

@@ -6,9 +6,11 @@
 #include <exception>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
-#include <string_view>
+#include <vector>
 
+#include "cli11_rules.hpp"
 #include "puma560/io/data_file.hpp"
 #include "puma560/output/atomic_file.hpp"
 #include "puma560/output/number_format.hpp"
@@ -26,11 +28,8 @@ std::string data_file_note() {
 
 namespace {
 
-// The token that ends the options (POSIX): what follows it are positional values.
-constexpr std::string_view kEndOfOptions = "--";
-
-// An option that takes no value (--quiet).
-bool is_flag(const CLI::Option& opt) { return opt.get_items_expected_max() == 0; }
+using cli11_rules::all_options;
+using cli11_rules::is_flag;
 
 constexpr std::size_t kHelpWidth = 100;    // columns of the --help text
 constexpr std::size_t kOptionColumn = 28;  // where the options' descriptions start
@@ -131,16 +130,6 @@ std::string stated(const NumberRange& range) {
   return (r.front() == '[' || r.front() == '(' ? "in " : "") + r;
 }
 
-// Every option of `app` and of its subcommands.
-std::vector<const CLI::Option*> all_options(const CLI::App& app) {
-  std::vector<const CLI::Option*> all = app.get_options();
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-    const std::vector<const CLI::Option*> more = all_options(*sub);
-    all.insert(all.end(), more.begin(), more.end());
-  }
-  return all;
-}
-
 // The last of two values silently winning is two meanings for one run: CLI11's default for
 // options and flags (TakeLast) becomes a refusal; a flag takes no value.
 void hold_to_conventions(CLI::App& app) {
@@ -202,6 +191,28 @@ void set_help(CLI::App& app, const std::string& footer) {
   app.set_help_flag("-h,--help", "prints this help and exits (status 0)");
 }
 
+std::string exit_status_note(const ExitStatuses& statuses) {
+  // 89 columns: the width the programs' hand-wrapped help paragraphs kept.
+  constexpr std::size_t kNoteWidth = 89;
+  const std::string ran = statuses.ran.empty() ? "" : " " + statuses.ran;
+  const std::string failed = statuses.check_failed.empty() ? "" : ", 1 " + statuses.check_failed;
+  return wrap("Exit status: 0 when it ran" + ran + failed + ", 2 on bad usage or " +
+                  statuses.bad_input + ", 3 on an internal error.",
+              kNoteWidth) +
+         "\n";
+}
+
+std::string footer_text(const HelpFooter& footer) {
+  return (footer.prints.empty() ? "" : footer.prints + "\n") +
+         exit_status_note(footer.exit_statuses);
+}
+
+ProgramApp::ProgramApp(const std::string& name, const std::string& description,
+                       const HelpFooter& footer)
+    : CLI::App(description, name) {
+  set_help(*this, footer_text(footer));
+}
+
 // CLI11 2.1's messages (CLI/Error.hpp) name the option first: "--out: At Most 1 required but
 // received 2", "--out: 1 required DIR missing", "--seed: expects ...", "--out is required",
 // "quiet was given a disallowed flag override", "--a excludes --b".
@@ -252,21 +263,6 @@ InputError usage_error(const CLI::App& app, const CLI::ParseError& e) {
   return InputError(puma::printable(what) + " (see --help)");
 }
 
-// CLI11 reads `--quiet=true` and `--quiet=` as the bare flag: a flag given a value, whatever
-// the value, is refused like `--quiet=yes`.
-void refuse_flag_values(const CLI::App& app, int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == kEndOfOptions) return;  // the rest are values, whatever they look like
-    const std::size_t eq = a.find('=');
-    if (a.rfind("--", 0) != 0 || eq == std::string::npos) continue;
-    const std::string name = a.substr(0, eq);
-    for (const CLI::Option* opt : all_options(app))
-      if (is_flag(*opt) && opt->check_name(name))
-        throw InputError("option " + name + " takes no value");
-  }
-}
-
 void parse(CLI::App& app, int argc, char** argv) {
   hold_to_conventions(app);
   try {
@@ -279,7 +275,9 @@ void parse(CLI::App& app, int argc, char** argv) {
     throw usage_error(app, e);
   }
   refuse_empty_values(app);
-  refuse_flag_values(app, argc, argv);
+  if (const std::optional<std::string> refusal =
+          cli11_rules::flag_value_refusal(app, std::vector<std::string>(argv + 1, argv + argc)))
+    throw InputError(*refusal);
   // CLI11 keeps a "--" (its end of the options) among the extras but does not count it as one.
   if (const std::vector<std::string> extra = app.remaining(true); !extra.empty())
     throw InputError("unknown argument '" + puma::printable(extra.front()) + "' (see --help)");
@@ -393,14 +391,34 @@ CLI::Option* add_value_option(CLI::App& app, const ValueOption& spec,
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& value,
                                const NumberRange& range, const std::string& placeholder,
                                const std::string& help) {
+  return add_number_option(app, name, value, range, placeholder, help, shortest(value));
+}
+
+CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& value,
+                               const NumberRange& range, const std::string& placeholder,
+                               const std::string& help, const std::string& default_text) {
   return add_value_option(app,
                           {.name = name,
                            .placeholder = placeholder,
                            .help = help,
                            .range = stated(range),
-                           .default_text = shortest(value),
+                           .default_text = default_text,
                            .check = number_in(range)},
                           [&value](const std::string& v) { value = to_number(v); });
+}
+
+CLI::Option* add_name_list_option(CLI::App& app, const std::string& name,
+                                  std::vector<std::string>& items, std::size_t max_items,
+                                  const std::string& placeholder, const std::string& help,
+                                  const std::string& default_text) {
+  return add_value_option(app,
+                          {.name = name,
+                           .placeholder = placeholder,
+                           .help = help,
+                           .range = "at most " + std::to_string(max_items) + " names",
+                           .default_text = default_text,
+                           .check = list_of(max_items)},
+                          [&items](const std::string& v) { items = split_list(v); });
 }
 
 CLI::Option* add_word_list_option(CLI::App& app, const std::string& name,
@@ -521,6 +539,18 @@ int run_main(const char* program, const std::function<int()>& run) {
     return kExitUsage;
   }
   return code;
+}
+
+int run_main_refusing_settings(const char* program, const std::function<int()>& run) {
+  return run_main(program, [&run] {
+    try {
+      return run();
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    } catch (const puma::ModelError& e) {
+      throw InputError(e.what());
+    }
+  });
 }
 
 }  // namespace puma::analysis

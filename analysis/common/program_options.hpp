@@ -55,6 +55,37 @@ std::string data_file_note();
 // data_file_note().
 void set_help(CLI::App& app, const std::string& footer);
 
+// What a program's exit statuses mean, each with the program's own qualification; README.md
+// ("Bad input") promises the three, 0 ran, 2 bad usage or input, 3 internal, and status 1
+// where a program documents a failed check.
+struct ExitStatuses {
+  std::string ran = "";           // after "0 when it ran": "(whatever it found)"
+  std::string check_failed = "";  // status 1, where there is one: "when a draw's residual ..."
+  std::string bad_input = "bad input";  // after "2 on bad usage or ": "input", "bad input (...)"
+};
+
+// The help's sentence on the exit status, word-wrapped in 89 columns and ended by a newline:
+// "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
+// "internal error.\n".
+std::string exit_status_note(const ExitStatuses& statuses = {});
+
+// The last lines of a program's help before data_file_note(): what it prints where (one
+// line, or empty), then its exit statuses.
+struct HelpFooter {
+  std::string prints = "";  // "Prints a summary on stdout and progress on stderr."
+  ExitStatuses exit_statuses = {};
+};
+// `footer` as the help prints it: the `prints` line(s), then exit_status_note().
+std::string footer_text(const HelpFooter& footer);
+
+// The command line of one analysis program: a CLI::App named `name` (its usage line) with
+// `description` and the help of set_help, ended by `footer`. The program adds its options to
+// it and calls parse().
+class ProgramApp : public CLI::App {
+ public:
+  ProgramApp(const std::string& name, const std::string& description, const HelpFooter& footer);
+};
+
 // Parses argv[1..] into the options of `app` and of its subcommands, held to the conventions
 // of every analysis program:
 // - -h or --help where an option may stand prints the help on stdout and throws HelpShown;
@@ -71,6 +102,19 @@ void set_help(CLI::App& app, const std::string& footer);
 // - CLI::ExcludesError is worded "--a and --b exclude each other".
 // Every refusal is an InputError (exit 2).
 void parse(CLI::App& app, int argc, char** argv);
+
+// The command line of program `name`, parsed into `o` (holding the defaults): a ProgramApp of
+// `name`, `description` and `footer`, the options `declare(app, o)` adds (in --help order),
+// then parse(). A program's options are declared in its `declare` alone.
+template <class Options, class Declare>
+Options parse_program(int argc, char** argv, const std::string& name,
+                      const std::string& description, const HelpFooter& footer, Declare declare,
+                      Options o = {}) {
+  ProgramApp app(name, description, footer);
+  declare(app, o);
+  parse(app, argc, argv);
+  return o;
+}
 
 // The InputError that words `e`, a parse error of `app` (parse() throws it). Exposed for
 // tests/analysis/common.
@@ -154,6 +198,11 @@ CLI::Option* add_integer_option(CLI::App& app, const std::string& name, T& value
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& value,
                                const NumberRange& range, const std::string& placeholder,
                                const std::string& help);
+// The same for a number whose default is a rule, not a value: --help states `default_text`
+// ("each scenario's own"), and `value` keeps the program's sentinel until the option is given.
+CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& value,
+                               const NumberRange& range, const std::string& placeholder,
+                               const std::string& help, const std::string& default_text);
 
 // A file or folder name (any non-empty text).
 CLI::Option* add_path_option(CLI::App& app, const std::string& name, std::filesystem::path& value,
@@ -166,6 +215,12 @@ CLI::Option* add_word_list_option(CLI::App& app, const std::string& name,
                                   std::vector<std::string>& items,
                                   const std::vector<std::string>& words,
                                   const std::string& placeholder, const std::string& help);
+// --name A,B,...: a list (list_of) of at most `max_items` names, any text but empty or
+// repeated; --help states `default_text` (what runs without the option).
+CLI::Option* add_name_list_option(CLI::App& app, const std::string& name,
+                                  std::vector<std::string>& items, std::size_t max_items,
+                                  const std::string& placeholder, const std::string& help,
+                                  const std::string& default_text);
 // --name X1,X2,...: a list (list_of) of at most `max_items` numbers, each in `range`.
 CLI::Option* add_number_list_option(CLI::App& app, const std::string& name,
                                     std::vector<double>& items, std::size_t max_items,
@@ -217,5 +272,10 @@ puma::Model load_model(const std::string& file);
 // what the run printed did not all reach stdout (a full disk, a closed stdout). Messages
 // are printed with their control characters escaped (puma::printable_message).
 int run_main(const char* program, const std::function<int()>& run);
+
+// run_main for a program whose analysis refuses its settings or its model itself: a
+// std::invalid_argument (a setting out of the analysis' range) or puma::ModelError (a DH
+// table without the PUMA 560 structure) from `run` is bad input (exit 2) too.
+int run_main_refusing_settings(const char* program, const std::function<int()>& run);
 
 }  // namespace puma::analysis

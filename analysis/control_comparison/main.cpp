@@ -3,6 +3,7 @@
 // comparison_report.hpp). Runs go in parallel (--threads); rows are kept in (task, structure)
 // order, so the files are byte-identical for any thread count. Exit status: 0 when it ran, 2 on bad
 // usage or bad input, 3 on an internal error.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -35,9 +36,6 @@ const char* kDescription =
     "the thesis DNL's omega_n = 158.1 rad/s, zeta = 0.4997 at the contact pose with each\n"
     "structure's own inertia (the files state each row's rule and gains).\n";
 
-const char* kFooter =
-    "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,29 +45,17 @@ int main(int argc, char** argv) {
     fs::path out = "reports/control_comparison";
     int threads = 2;
     std::vector<std::string> tasks = {"planar", "sphere"};
-    CLI::App app(kDescription, "control_comparison");
-    set_help(app, kFooter);
+    ProgramApp app("control_comparison", kDescription, {});
     add_scenarios_option(app, s.scenarios_dir);
     add_out_option(app, out);
     add_threads_option(app, threads, 256);
     app.add_flag(
         "--quick", s.quick,
         "every run ends 0.6 s after the planned contact, RK4 step 0.2 ms (the smoke test)");
-    add_value_option(app,
-                     {.name = "--tasks",
-                      .placeholder = "planar,sphere",
-                      .help = "the tasks, planar run first",
-                      .range = "each of planar, sphere at most once",
-                      .default_text = "planar,sphere",
-                      .check = list_of(2, one_of({"planar", "sphere"}))},
-                     [&tasks](const std::string& v) {
-                       const std::vector<std::string> given = split_list(v);
-                       tasks.clear();
-                       for (const std::string t : {"planar", "sphere"})
-                         if (std::find(given.begin(), given.end(), t) != given.end())
-                           tasks.push_back(t);
-                     });
+    add_word_list_option(app, "--tasks", tasks, {"planar", "sphere"}, "planar,sphere",
+                         "the tasks, planar run first");
     parse(app, argc, argv);
+    std::sort(tasks.begin(), tasks.end());  // "planar" < "sphere": the planar run first
     if (!fs::is_directory(s.scenarios_dir))
       throw InputError("no scenario folder '" + puma::printable(s.scenarios_dir) + "'");
     create_output_folder(out);

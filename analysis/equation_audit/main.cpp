@@ -30,10 +30,6 @@ const char* kDescription =
     "--threads) and OUT/equation_audit.md; --errata FILE also writes the generated errata\n"
     "(proofs/errata.md).\n";
 
-const char* kFooter =
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
-    "internal error.\n";
-
 int run(int argc, char** argv) {
   namespace pa = puma::analysis;
   puma::equation_audit::AuditSettings settings;
@@ -41,8 +37,8 @@ int run(int argc, char** argv) {
   fs::path out = "reports/equation_audit";
   std::string model_file, errata;
   bool quiet = false;
-  CLI::App app(kDescription, "equation_audit");
-  pa::set_help(app, kFooter);
+  pa::ProgramApp app("equation_audit", kDescription,
+                     {.exit_statuses = {.ran = "(whatever it found)"}});
   pa::add_samples_option(app, settings.samples, 1, 1'000'000, "random states per equation");
   pa::add_seed_option(app, settings.seed);
   pa::add_threads_option(app, settings.threads, 1024);

@@ -25,6 +25,7 @@
 #include "report.hpp"
 
 namespace fs = std::filesystem;
+namespace pa = puma::analysis;
 using namespace puma::gain_margins;
 using puma::analysis::InputError;
 
@@ -53,15 +54,8 @@ const char* kDescription =
     "boundaries with full-robot simulations.\n"
     "Writes OUT/gain_margins.json and OUT/gain_margins.md, byte-identical for any --threads.\n";
 
-const char* kFooter =
-    "Summary on stdout, progress on stderr.\n"
-    "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
-
-Options parse_options(int argc, char** argv) {
-  namespace pa = puma::analysis;
-  Options o;
-  CLI::App app(kDescription, "gain_margins");
-  pa::set_help(app, kFooter);
+// The options, in --help order.
+void declare_options(CLI::App& app, Options& o) {
   pa::add_out_option(app, o.out);
   pa::add_threads_option(app, o.threads, 256);
   pa::add_scenarios_option(app, o.scenarios);
@@ -73,8 +67,6 @@ Options parse_options(int argc, char** argv) {
   pa::add_number_option(app, "--confirm-duration", o.confirm_duration_s,
                         {.lo = 0.3, .hi = 20, .what = "seconds"}, "S",
                         "the length of each confirming simulation (s)");
-  pa::parse(app, argc, argv);
-  return o;
 }
 
 // One simulation a thread at a time: analysis::parallel_for in chunks of 1 (the exception of
@@ -84,7 +76,9 @@ void parallel_for(std::size_t count, int threads, const std::function<void(std::
 }
 
 int run(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  const Options o = pa::parse_program<Options>(argc, argv, "gain_margins", kDescription,
+                                               {.prints = "Summary on stdout, progress on stderr."},
+                                               declare_options);
   SweepSettings s;
   // The old sphere placement (issue 17) is where the thesis' 3-D DNL loop is unstable; the
   // reference placement keeps its mobility positive.

@@ -97,6 +97,16 @@ CLI::Validator header_text() {
           ""};
 }
 
+// A required option of assemble whose text goes into a header line of every CSV (--reason,
+// --date).
+void add_header_option(CLI::App& mode, const std::string& name, const std::string& placeholder,
+                       const std::string& help, std::string& value) {
+  puma::analysis::add_value_option(
+      mode, {.name = name, .placeholder = placeholder, .help = help, .check = header_text()},
+      [&value](const std::string& v) { value = v; })
+      ->required();
+}
+
 void check_set_names(const std::vector<std::string>& all, const Options& o) {
   const std::size_t scenarios = all.size() - 2;  // then ik_reference, dynamics_reference
   for (std::size_t i = 0; i < scenarios; ++i) {
@@ -407,20 +417,9 @@ int run(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)  // one --variant per variant
       ->check(header_text().application_index(1))
       ->required();
-  pa::add_value_option(*assemble_mode,
-                       {.name = "--reason",
-                        .placeholder = "TEXT",
-                        .help = "why the golden sets are regenerated",
-                        .check = header_text()},
-                       [&o](const std::string& v) { o.reason = v; })
-      ->required();
-  pa::add_value_option(*assemble_mode,
-                       {.name = "--date",
-                        .placeholder = "DATE",
-                        .help = "the date of the regeneration",
-                        .check = header_text()},
-                       [&o](const std::string& v) { o.date = v; })
-      ->required();
+  add_header_option(*assemble_mode, "--reason", "TEXT", "why the golden sets are regenerated",
+                    o.reason);
+  add_header_option(*assemble_mode, "--date", "DATE", "the date of the regeneration", o.date);
   pa::add_out_option(*assemble_mode, o.out)->required();
 
   CLI::App* compare_mode = app.add_subcommand("compare", kCompare);

@@ -27,6 +27,7 @@
 #include "puma560/model/model.hpp"
 
 namespace fs = std::filesystem;
+namespace pa = puma::analysis;
 
 namespace {
 
@@ -52,16 +53,8 @@ const char* kDescription =
     "Writes OUT/ik_verify.json (format puma560-ik-verify/1; byte-identical for any --threads),\n"
     "OUT/worst_cases.csv and OUT/timing.json (throughput).\n";
 
-const char* kFooter =
-    "Prints a summary on stdout and progress on stderr (--quiet: none).\n"
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
-    "internal error.\n";
-
-Options parse_options(int argc, char** argv) {
-  namespace pa = puma::analysis;
-  Options o;
-  CLI::App app(kDescription, "ik_verify");
-  pa::set_help(app, kFooter);
+// The options, in --help order.
+void declare_options(CLI::App& app, Options& o) {
   // 1e8: each 4096-pose chunk keeps its worst cases until the merge (about 50 B a pose).
   pa::add_samples_option(app, o.sweep.samples, 1, 100'000'000, "poses to verify");
   pa::add_seed_option(app, o.sweep.seed);
@@ -78,12 +71,14 @@ Options parse_options(int argc, char** argv) {
   pa::add_model_option(app, o.model_file);
   pa::add_out_option(app, o.out);
   pa::add_quiet_option(app, o.quiet);
-  pa::parse(app, argc, argv);
-  return o;
 }
 
 int run(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  const Options o = pa::parse_program<Options>(
+      argc, argv, "ik_verify", kDescription,
+      {.prints = "Prints a summary on stdout and progress on stderr (--quiet: none).",
+       .exit_statuses = {.ran = "(whatever it found)"}},
+      declare_options);
   const puma::Model model = puma::analysis::load_model(o.model_file);
   try {
     puma::ik_verify::validate_settings(o.sweep, o.threads);

@@ -23,6 +23,7 @@
 #include "report.hpp"
 
 namespace fs = std::filesystem;
+namespace pa = puma::analysis;
 
 namespace {
 
@@ -45,19 +46,16 @@ const char* kDescription =
     "--proofs FILE rewrites the generated table of FILE (proofs/lyapunov_bounds.md). Results\n"
     "are byte-identical for any --threads.\n";
 
-const char* kFooter =
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
-    "internal error.\n";
-
-int run(int argc, char** argv) {
-  namespace pa = puma::analysis;
-  puma::lyapunov::Settings s;
-  s.scenarios_dir = (puma::data_directory() / "scenarios").string();
+struct Options {
+  puma::lyapunov::Settings settings;
   fs::path out = "reports/lyapunov_check";
-  std::string proofs;
+  std::string proofs;  // empty: none rewritten
   bool quiet = false;
-  CLI::App app(kDescription, "lyapunov_check");
-  pa::set_help(app, kFooter);
+};
+
+// The options, in --help order.
+void declare_options(CLI::App& app, Options& cli) {
+  puma::lyapunov::Settings& s = cli.settings;
   pa::add_samples_option(app, s.samples, 1, 10'000'000, "random states of the skew-symmetry check");
   pa::add_integer_option(app, "--bound-samples", s.bound_samples, 0, 10'000'000, "M",
                          "random configurations against the certified bounds");
@@ -66,14 +64,8 @@ int run(int argc, char** argv) {
   pa::add_scenarios_option(app, s.scenarios_dir);
   // 1e300 s was std::terminate in a worker thread, 1e-300 s an internal error.
   const pa::NumberRange run_length{.lo = 1e-3, .hi = 1000, .what = "a run length", .unit = "s"};
-  pa::add_value_option(app,
-                       {.name = "--end-time",
-                        .placeholder = "T_END",
-                        .help = "the length of every run, for smoke tests",
-                        .range = "in " + pa::range_text(run_length),
-                        .default_text = "each scenario's own",
-                        .check = pa::number_in(run_length)},
-                       [&s](const std::string& v) { s.end_time_s = pa::to_number(v); });
+  pa::add_number_option(app, "--end-time", s.end_time_s, run_length, "T_END",
+                        "the length of every run, for smoke tests", "each scenario's own");
   pa::add_integer_option(app, "--identity-samples", s.identity_samples, 0, 1'000'000, "K",
                          "perturbed states of the closed-loop identity a run");
   // Up to D^6 initial boxes, all evaluated whatever B: 8 takes about 20 s, 12 over a minute,
@@ -86,11 +78,22 @@ int run(int argc, char** argv) {
                         {.lo = 0, .lo_open = true}, "G",
                         "the relative gap between the bounds that ends the refinement");
   pa::add_model_option(app, s.model_file);
-  pa::add_out_option(app, out);
-  pa::add_path_option(app, "--proofs", proofs, "FILE",
+  pa::add_out_option(app, cli.out);
+  pa::add_path_option(app, "--proofs", cli.proofs, "FILE",
                       "a file whose generated table to rewrite (proofs/lyapunov_bounds.md)");
-  pa::add_quiet_option(app, quiet);
-  pa::parse(app, argc, argv);
+  pa::add_quiet_option(app, cli.quiet);
+}
+
+int run(int argc, char** argv) {
+  Options defaults;
+  defaults.settings.scenarios_dir = (puma::data_directory() / "scenarios").string();
+  const Options cli = pa::parse_program(argc, argv, "lyapunov_check", kDescription,
+                                        {.exit_statuses = {.ran = "(whatever it found)"}},
+                                        declare_options, defaults);
+  const puma::lyapunov::Settings& s = cli.settings;
+  const fs::path& out = cli.out;
+  const std::string& proofs = cli.proofs;
+  const bool quiet = cli.quiet;
   (void)puma::analysis::load_model(s.model_file);  // a bad model file is an InputError
   std::string proofs_text;
   if (!proofs.empty()) {

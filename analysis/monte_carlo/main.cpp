@@ -50,10 +50,11 @@ const char* kDescription =
 
 const char* kMerge = "combine shard folders (of one study) into the files of a one-machine run";
 
-const char* kFooter =
-    "Exit status: 0 when it ran, 1 when a draw's residual exceeds worst_case's KKT-verified\n"
-    "local maximum, 2 on bad usage or bad input (also shards of different studies, overlapping\n"
-    "or missing shards), 3 on an internal error.\n";
+const HelpFooter kFooter{
+    .exit_statuses = {
+        .check_failed = "when a draw's residual exceeds worst_case's KKT-verified local maximum",
+        .bad_input =
+            "bad input (also shards of different studies, overlapping or missing shards)"}};
 
 const char* kDefaultWorstCase = "reports/worst_case/worst_case.json";
 
@@ -345,26 +346,16 @@ void add_study_options(CLI::App& app, Options& o) {
                      if (twice != o.percents.end())
                        throw InputError("--percents: " + std::to_string(*twice) + " given twice");
                    });
-  add_value_option(app,
-                   {.name = "--experiments",
-                    .placeholder = "NAME,...",
-                    .help = "only these scenarios of the folder (names without .json)",
-                    .range = "at most 100 names",
-                    .default_text = "every scenario file",
-                    .check = list_of(100)},
-                   [&o](const std::string& v) { o.experiments = split_list(v); });
+  add_name_list_option(app, "--experiments", o.experiments, 100, "NAME,...",
+                       "only these scenarios of the folder (names without .json)",
+                       "every scenario file");
   const NumberRange run_length{
       .lo = 0, .hi = 1000, .lo_open = true, .what = "a run length", .unit = "s"};
-  add_value_option(app,
-                   {.name = "--end-time",
-                    .placeholder = "T",
-                    .help = "every run ends at T (short studies for the tests); a T beyond a "
-                            "scenario's max_steps or max_trace_samples (about 180 s at the "
-                            "shipped 1e-4 s step) is refused before any draw",
-                    .range = "in " + range_text(run_length),
-                    .default_text = "each scenario's end time",
-                    .check = number_in(run_length)},
-                   [&o](const std::string& v) { o.end_time_s = to_number(v); });
+  add_number_option(app, "--end-time", o.end_time_s, run_length, "T",
+                    "every run ends at T (short studies for the tests); a T beyond a "
+                    "scenario's max_steps or max_trace_samples (about 180 s at the "
+                    "shipped 1e-4 s step) is refused before any draw",
+                    "each scenario's end time");
   add_value_option(app,
                    {.name = "--shard",
                     .placeholder = "K/N",
@@ -379,8 +370,7 @@ void add_study_options(CLI::App& app, Options& o) {
 
 int run(int argc, char** argv) {
   Options o;
-  CLI::App app(kDescription, "monte_carlo");
-  set_help(app, kFooter);
+  ProgramApp app("monte_carlo", kDescription, kFooter);
   app.fallthrough();  // merge DIR... --out DIR: the options are accepted after the mode
   add_study_options(app, o);
   CLI::Option* worst_case = add_path_option(
@@ -393,7 +383,7 @@ int run(int argc, char** argv) {
   no_worst_case->excludes(worst_case);
   add_quiet_option(app, o.quiet, "no summary or progress");
   CLI::App* merge = app.add_subcommand("merge", kMerge);
-  set_help(*merge, kFooter);
+  set_help(*merge, footer_text(kFooter));
   merge->add_option("shards", o.shard_folders, "the shard folders")->type_name("DIR...");
   parse(app, argc, argv);
   o.worst_case_given = worst_case->count() > 0;

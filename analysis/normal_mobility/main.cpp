@@ -62,10 +62,6 @@ const char* kDescription =
     "scenario task block and writes placement.json (puma560-sphere-placement/1) into the\n"
     "output folder.\n";
 
-const char* kFooter =
-    "Exit status: 0 when it ran (whatever it found), 2 on bad usage or input, 3 on an internal\n"
-    "error.\n";
-
 // Four angles in degrees, each within +-360.
 CLI::Validator four_angles_deg() {
   return {[](std::string& v) -> std::string {
@@ -95,8 +91,8 @@ Options parse_options(int argc, char** argv) {
   o.slice.mark_label = "reference sphere contact pose (-82, 182) deg";
   std::uint64_t seed = o.study.seed;
   int threads = o.study.threads;
-  CLI::App app(kDescription, "normal_mobility");
-  pa::set_help(app, kFooter);
+  pa::ProgramApp app("normal_mobility", kDescription,
+                     {.exit_statuses = {.ran = "(whatever it found)", .bad_input = "input"}});
   pa::add_out_option(app, o.out);
   pa::add_samples_option(app, o.study.samples, 1, 100'000'000, "random in-limit poses");
   pa::add_seed_option(app, seed);
@@ -166,13 +162,6 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return puma::analysis::run_main("normal_mobility", [&] {
-    try {
-      return run(argc, argv);
-    } catch (const puma::ModelError& e) {
-      throw InputError(e.what());
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
-  });
+  return puma::analysis::run_main_refusing_settings("normal_mobility",
+                                                    [&] { return run(argc, argv); });
 }

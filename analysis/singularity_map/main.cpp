@@ -22,6 +22,7 @@
 #include "singularity_map.hpp"
 
 namespace fs = std::filesystem;
+namespace pa = puma::analysis;
 
 namespace {
 
@@ -45,16 +46,8 @@ const char* kDescription =
     "Writes into the output folder: singularity_map.json (format puma560-singularity-map/1),\n"
     "curves.csv, aspect_map.svg, cartesian_section.svg and *.off meshes.\n";
 
-const char* kFooter =
-    "Prints a summary on stdout and progress on stderr.\n"
-    "Exit status: 0 when it ran (even when a check fails), 2 on bad usage or input, 3 on an\n"
-    "internal error.\n";
-
-Options parse_options(int argc, char** argv) {
-  namespace pa = puma::analysis;
-  Options o;
-  CLI::App app(kDescription, "singularity_map");
-  pa::set_help(app, kFooter);
+// The options, in --help order.
+void declare_options(CLI::App& app, Options& o) {
   pa::add_out_option(app, o.out);
   pa::add_samples_option(app, o.map.samples, 1, 100'000'000,
                          "random states of the det J check and random poses of the "
@@ -68,20 +61,18 @@ Options parse_options(int argc, char** argv) {
                         {.lo = 1e-12, .hi = 0.1, .hi_open = true, .what = "a number of radians"},
                         "RAD", "how far the arrangement's polylines may lie from the curves");
   pa::add_model_option(app, o.model_file);
-  pa::parse(app, argc, argv);
-  return o;
 }
 
 int run(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  const Options o = pa::parse_program<Options>(
+      argc, argv, "singularity_map", kDescription,
+      {.prints = "Prints a summary on stdout and progress on stderr.",
+       .exit_statuses = {.ran = "(even when a check fails)", .bad_input = "input"}},
+      declare_options);
   const puma::Model model = puma::analysis::load_model(o.model_file);
   puma::analysis::create_output_folder(o.out);
-  puma::singularity_map::MapResults r;
-  try {
-    r = puma::singularity_map::run_singularity_map(model, o.map);
-  } catch (const puma::ModelError& e) {
-    throw InputError(e.what());  // the DH table does not have the PUMA 560 structure
-  }
+  const puma::singularity_map::MapResults r =
+      puma::singularity_map::run_singularity_map(model, o.map);
   const auto files = puma::singularity_map::write_outputs(r, o.out);
   std::cout << puma::singularity_map::summary_text(r);
   fmt::print(stderr, "singularity_map: wrote {} files into {}\n", files.size(), o.out.string());
@@ -91,11 +82,6 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return puma::analysis::run_main("singularity_map", [&] {
-    try {
-      return run(argc, argv);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());  // bad settings refused by the analysis: bad input
-    }
-  });
+  return puma::analysis::run_main_refusing_settings("singularity_map",
+                                                    [&] { return run(argc, argv); });
 }

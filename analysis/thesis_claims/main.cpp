@@ -43,6 +43,7 @@
 #include "variants_manifest.hpp"
 
 namespace fs = std::filesystem;
+namespace pa = puma::analysis;
 
 namespace {
 
@@ -69,17 +70,15 @@ const char* kDescription =
     "OUT/<scenario>/summary.json + trace.csv and OUT/variants/<variant>/summary.json +\n"
     "trace.csv (OUT relative to the current folder); the output does not depend on --threads.\n";
 
-const char* kFooter =
-    "Prints the claims table (reference and stress-variant columns) on stdout and one\n"
-    "progress line per finished experiment on stderr.\n"
-    "Exit status: 0 when it ran (even when claims do not hold or a variant does not\n"
-    "demonstrate its finding), 2 on bad usage or bad input, 3 on an internal error.\n";
+const puma::analysis::HelpFooter kFooter{
+    .prints =
+        "Prints the claims table (reference and stress-variant columns) on stdout and one\n"
+        "progress line per finished experiment on stderr.",
+    .exit_statuses = {
+        .ran = "(even when claims do not hold or a variant does not demonstrate its finding)"}};
 
-Options parse_options(int argc, char** argv) {
-  namespace pa = puma::analysis;
-  Options o;
-  CLI::App app(kDescription, "thesis_claims");
-  pa::set_help(app, kFooter);
+// The options, in --help order.
+void declare_options(CLI::App& app, Options& o) {
   pa::add_scenarios_option(app, o.scenarios);
   CLI::Option* variants =
       pa::add_path_option(app, "--variants", o.variants, "DIR",
@@ -87,8 +86,6 @@ Options parse_options(int argc, char** argv) {
   app.add_flag("--no-variants", o.no_variants, "runs no variant")->excludes(variants);
   pa::add_out_option(app, o.out);
   pa::add_threads_option(app, o.threads, 256);
-  pa::parse(app, argc, argv);
-  return o;
 }
 
 struct Job {
@@ -269,7 +266,8 @@ std::optional<fs::path> variants_folder(const Options& o) {
 }
 
 int run(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  const Options o = pa::parse_program<Options>(argc, argv, "thesis_claims", kDescription, kFooter,
+                                               declare_options);
   std::vector<Job> reference = load_jobs(o.scenarios, o.out);
   const std::optional<fs::path> variants_dir = variants_folder(o);
   Variants variants;

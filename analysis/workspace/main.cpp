@@ -50,9 +50,6 @@ const char* kDescription =
     "SVG/PNG plots into the output folder; the files do not depend on --threads and are\n"
     "deterministic for a given --seed.\n";
 
-const char* kFooter =
-    "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
-
 struct Cli {
   puma::workspace::Options options;
   fs::path out = "reports/workspace";
@@ -64,8 +61,7 @@ Cli parse(int argc, char** argv) {
   namespace pa = puma::analysis;
   Cli c;
   puma::workspace::Options& o = c.options;
-  CLI::App app(kDescription, "workspace");
-  pa::set_help(app, kFooter);
+  pa::ProgramApp app("workspace", kDescription, {});
   pa::add_samples_option(app, o.samples, 100, 100'000'000, "samples of the first level, N");
   pa::add_integer_option(app, "--levels", o.levels, 1, 8, "L", "levels of the convergence study");
   pa::add_seed_option(app, o.seed);

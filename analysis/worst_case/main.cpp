@@ -19,6 +19,7 @@
 #include "study.hpp"
 
 namespace fs = std::filesystem;
+namespace pa = puma::analysis;
 
 namespace {
 
@@ -37,10 +38,6 @@ const char* kDescription =
     "Writes OUT/worst_case.json (format puma560-worst-case/1; byte-identical for any\n"
     "--threads) and OUT/worst_case.md.\n";
 
-const char* kFooter =
-    "Summary on stdout, progress on stderr.\n"
-    "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n";
-
 // 50 and 5e1 are one box: a list of percents whose numbers differ ("--box-percents: 5e1
 // given twice").
 CLI::Validator distinct_numbers() {
@@ -55,18 +52,20 @@ CLI::Validator distinct_numbers() {
           ""};
 }
 
-int run(int argc, char** argv) {
-  namespace pa = puma::analysis;
-  puma::worst_case::StudyOptions o;
-  o.scenario_dir = (puma::data_directory() / "scenarios").string();
+struct Options {
+  puma::worst_case::StudyOptions study;
   fs::path out = "reports/worst_case";
-  bool quiet = false, quick = false;
-  CLI::App app(kDescription, "worst_case");
-  pa::set_help(app, kFooter);
-  pa::add_out_option(app, out);
+  bool quiet = false;
+  bool quick = false;
+};
+
+// The options, in --help order.
+void declare_options(CLI::App& app, Options& cli) {
+  puma::worst_case::StudyOptions& o = cli.study;
+  pa::add_out_option(app, cli.out);
   pa::add_threads_option(app, o.threads, 1024);
   pa::add_seed_option(app, o.seed);
-  app.add_flag("--quick", quick, "50 % only, the planar task, tiny budgets (the smoke test)");
+  app.add_flag("--quick", cli.quick, "50 % only, the planar task, tiny budgets (the smoke test)");
   pa::add_scenarios_option(app, o.scenario_dir);
   pa::add_number_list_option(app, "--box-percents", o.box_percents, 20, {.lo = 1e-6, .hi = 1000},
                              "P1,P2,...", "the error bounds x (%)")
@@ -95,9 +94,19 @@ int run(int argc, char** argv) {
       "--no-simulation", [&o] { o.simulate = false; }, "no simulation cross-check");
   app.add_flag_callback(
       "--no-ipopt", [&o] { o.ipopt = false; }, "no Ipopt confirmation");
-  pa::add_quiet_option(app, quiet);
-  pa::parse(app, argc, argv);
-  if (quick) {
+  pa::add_quiet_option(app, cli.quiet);
+}
+
+int run(int argc, char** argv) {
+  Options defaults;
+  defaults.study.scenario_dir = (puma::data_directory() / "scenarios").string();
+  Options cli = pa::parse_program(argc, argv, "worst_case", kDescription,
+                                  {.prints = "Summary on stdout, progress on stderr."},
+                                  declare_options, defaults);
+  puma::worst_case::StudyOptions& o = cli.study;
+  const fs::path& out = cli.out;
+  const bool quiet = cli.quiet;
+  if (cli.quick) {
     o.box_percents = {50};
     o.tasks = {"planar"};
     o.sample_period_s = 0.1;

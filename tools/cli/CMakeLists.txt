@@ -4,6 +4,7 @@
 # Everything but main() is the library puma_cli, which the CLI unit tests and the cli_args
 # fuzz target link.
 find_package(CLI11 CONFIG REQUIRED)
+add_subdirectory(cli11_rules)  # the CLI11 conventions puma_cli and analysis_common share
 
 # The report page (`puma report`): its documents, the Markdown -> HTML of cmark-gfm and the
 # page template reports/page_template.html embedded at build time, as a static library that
@@ -61,7 +62,7 @@ add_library(puma_cli STATIC
   check_dh.cpp)
 target_include_directories(puma_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(puma_cli PUBLIC puma560 CLI11::CLI11
-                      PRIVATE puma_report_page nlohmann_json::nlohmann_json)
+                      PRIVATE cli11_rules puma_report_page nlohmann_json::nlohmann_json)
 
 add_executable(puma main.cpp)
 target_link_libraries(puma PRIVATE puma_cli)

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cli11_rules.hpp"
 #include "command.hpp"
 #include "help_format.hpp"
 #include "options.hpp"
@@ -25,9 +26,6 @@
 namespace puma::cli {
 
 namespace {
-
-// The token that ends the options (POSIX): what follows it are positional values.
-constexpr std::string_view kEndOfOptions = "--";
 
 std::vector<Command> commands() {
   return {fk_command(),  ik_command(),     jac_command(),    dyn_command(),
@@ -176,20 +174,6 @@ int print_help_of(const CommandLine& cl, std::ostream& err) {
   return kExitUsage;
 }
 
-// CLI11 reads `--json=true` and `--json=` as the bare flag: a flag given a value, whatever
-// the value, is refused like `--json=yes` (README: a flag takes no value). Throws UsageError.
-void refuse_flag_values(const CLI::App& command, const std::vector<std::string>& args) {
-  for (const std::string& a : args) {
-    if (a == kEndOfOptions) return;  // the rest are values, whatever they look like
-    const std::size_t eq = a.find('=');
-    if (a.rfind("--", 0) != 0 || eq == std::string::npos) continue;
-    const std::string name = a.substr(0, eq);
-    const CLI::Option* opt = command.get_option_no_throw(name);
-    if (opt && opt->get_items_expected_max() == 0)
-      throw UsageError("option " + name + " takes no value");
-  }
-}
-
 // Parses `args` into `cl`. Returns the exit code when the command line is served by the
 // parse (--help, --version, `puma help`, a refusal before a command is known); nullopt when
 // cl.selected() is to run. Throws UsageError for the bad usage of a command, with `program`
@@ -223,7 +207,10 @@ std::optional<int> parse(CommandLine& cl, const std::vector<std::string>& args, 
     return kExitUsage;
   }
   program = "puma " + cl.selected()->app->get_name();
-  refuse_flag_values(*cl.selected()->app, args);
+  // README: a flag takes no value (--json=true included).
+  if (const std::optional<std::string> refusal =
+          cli11_rules::flag_value_refusal(*cl.selected()->app, args))
+    throw UsageError(*refusal);
   return std::nullopt;
 }
 

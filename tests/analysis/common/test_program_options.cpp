@@ -58,6 +58,22 @@ struct Program {
   }
 };
 
+// A command line and the message parse() refuses it with.
+struct Refusal {
+  std::vector<std::string> args;
+  std::string message;
+};
+
+// Parses each case's command line on a fresh Program.
+void expect_refusals(const std::vector<Refusal>& cases) {
+  for (const Refusal& c : cases) {
+    Program p;
+    std::string line;
+    for (const std::string& a : c.args) line += " " + a;
+    EXPECT_EQ(refusal(p.app, c.args), c.message) << "prog" << line;
+  }
+}
+
 TEST(ProgramOptions, AcceptedValuesAreStoredAsDecimalNumbers) {
   Program p;
   EXPECT_EQ(refusal(p.app, {"--samples", "010", "--seed", "18446744073709551615", "--tool", "0.3",
@@ -94,13 +110,11 @@ TEST(ProgramOptions, AValueOutOfRangeIsRefusedNamingTheOptionAndTheRange) {
 }
 
 TEST(ProgramOptions, AnOptionGivenTwiceIsRefused) {
-  Program a;
-  EXPECT_EQ(refusal(a.app, {"--out", "x", "--out", "x"}), "option --out given more than once");
-  Program b;
-  EXPECT_EQ(refusal(b.app, {"--quiet", "--quiet"}), "option --quiet given more than once");
-  Program c;
-  EXPECT_EQ(refusal(c.app, {"--samples", "3", "--samples", "4"}),
-            "option --samples given more than once");
+  expect_refusals({
+      {{"--out", "x", "--out", "x"}, "option --out given more than once"},
+      {{"--quiet", "--quiet"}, "option --quiet given more than once"},
+      {{"--samples", "3", "--samples", "4"}, "option --samples given more than once"},
+  });
 }
 
 TEST(ProgramOptions, AnOptionDeclaredRepeatableMayBeGivenTwice) {
@@ -130,38 +144,26 @@ TEST(ProgramOptions, ARepeatableOptionOfTwoValuesNeedsBothEachTime) {
 }
 
 TEST(ProgramOptions, AMissingOrEmptyValueIsRefusedNamingTheOption) {
-  Program a;
-  EXPECT_EQ(refusal(a.app, {"--samples"}), "option --samples needs a value N");
-  Program b;
-  EXPECT_EQ(refusal(b.app, {"--out", ""}), "option --out needs a value DIR, got an empty one");
-  Program c;
-  EXPECT_EQ(refusal(c.app, {"--samples", ""}),
-            "option --samples needs a value N, got an empty one");
-  Program d;
-  EXPECT_EQ(refusal(d.app, {"--quiet=yes"}), "option --quiet takes no value");
-  // CLI11 reads these two as the bare flag; they are a value all the same.
-  Program e;
-  EXPECT_EQ(refusal(e.app, {"--quiet=true"}), "option --quiet takes no value");
-  Program f;
-  EXPECT_EQ(refusal(f.app, {"--quiet="}), "option --quiet takes no value");
+  expect_refusals({
+      {{"--samples"}, "option --samples needs a value N"},
+      {{"--out", ""}, "option --out needs a value DIR, got an empty one"},
+      {{"--samples", ""}, "option --samples needs a value N, got an empty one"},
+      {{"--quiet=yes"}, "option --quiet takes no value"},
+      // CLI11 reads these two as the bare flag; they are a value all the same.
+      {{"--quiet=true"}, "option --quiet takes no value"},
+      {{"--quiet="}, "option --quiet takes no value"},
+  });
 }
 
 TEST(ProgramOptions, AnUnknownOrStrayArgumentIsRefusedNamingIt) {
-  Program a;
-  EXPECT_EQ(refusal(a.app, {"--frobnicate"}), "unknown argument '--frobnicate' (see --help)");
-  Program b;
-  EXPECT_EQ(refusal(b.app, {"--out", "x", "stray", "--frobnicate"}),
-            "unknown argument 'stray' (see --help)");
-  Program c;
-  EXPECT_EQ(refusal(c.app, {"--no\x1b[2J\nsuch"}),
-            "unknown argument '--no\\x1b[2J\\x0asuch' (see --help)");
-  Program d;
-  EXPECT_EQ(refusal(d.app, {"-x"}), "unknown argument '-x' (see --help)");
-  Program e;
-  EXPECT_EQ(refusal(e.app, {"--"}), "unknown argument '--' (see --help)");
-  Program f;
-  EXPECT_EQ(refusal(f.app, {"--out", "x", "--", "--samples", "3"}),
-            "unknown argument '--' (see --help)");
+  expect_refusals({
+      {{"--frobnicate"}, "unknown argument '--frobnicate' (see --help)"},
+      {{"--out", "x", "stray", "--frobnicate"}, "unknown argument 'stray' (see --help)"},
+      {{"--no\x1b[2J\nsuch"}, "unknown argument '--no\\x1b[2J\\x0asuch' (see --help)"},
+      {{"-x"}, "unknown argument '-x' (see --help)"},
+      {{"--"}, "unknown argument '--' (see --help)"},
+      {{"--out", "x", "--", "--samples", "3"}, "unknown argument '--' (see --help)"},
+  });
 }
 
 TEST(ProgramOptions, HelpAsTheValueOfAnOptionIsThatValue) {
@@ -237,3 +239,46 @@ TEST(ProgramOptions, RangesAreStatedWithTheirOpenEndsAndTheFewestDigits) {
 }
 
 }  // namespace
+
+TEST(ProgramOptions, TheExitStatusNoteStatesEachStatusWrappedIn89Columns) {
+  EXPECT_EQ(pa::exit_status_note(),
+            "Exit status: 0 when it ran, 2 on bad usage or bad input, 3 on an internal error.\n");
+  EXPECT_EQ(pa::exit_status_note({.ran = "(whatever it found)"}),
+            "Exit status: 0 when it ran (whatever it found), 2 on bad usage or bad input, 3 on an\n"
+            "internal error.\n");
+  EXPECT_EQ(pa::exit_status_note({.check_failed = "when a check fails", .bad_input = "input"}),
+            "Exit status: 0 when it ran, 1 when a check fails, 2 on bad usage or input, 3 on an\n"
+            "internal error.\n");
+}
+
+TEST(ProgramOptions, AProgramsHelpEndsWithWhatItPrintsItsExitStatusAndTheDataFileNote) {
+  pa::ProgramApp app("prog", "Does things.\n",
+                     {.prints = "Prints a summary.", .exit_statuses = {.ran = "(always)"}});
+  const std::string help = app.help();
+  EXPECT_EQ(help.rfind("usage: prog [OPTIONS]\n\nDoes things.\n", 0), 0u) << help;
+  const std::string end =
+      "Prints a summary.\nExit status: 0 when it ran (always), 2 on bad usage or "
+      "bad input, 3 on an internal error.\n" +
+      pa::data_file_note();
+  ASSERT_GE(help.size(), end.size());
+  EXPECT_EQ(help.substr(help.size() - end.size()), end) << help;
+}
+
+TEST(ProgramOptions, ANameListRefusesEmptyAndRepeatedNamesAndStatesItsDefault) {
+  std::vector<std::string> names;
+  auto parsed = [&names](std::vector<std::string> args) {
+    CLI::App app("Does things.", "prog");
+    pa::set_help(app, "");
+    pa::add_name_list_option(app, "--experiments", names, 3, "NAME,...", "only these",
+                             "every scenario");
+    EXPECT_NE(app.help().find("only these (at most 3 names, default every scenario)"),
+              std::string::npos)
+        << app.help();
+    return refusal(app, std::move(args));
+  };
+  EXPECT_EQ(parsed({"--experiments", "a,b"}), "");
+  EXPECT_EQ(names, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(parsed({"--experiments", "a,a"}), "--experiments: 'a' given twice");
+  EXPECT_EQ(parsed({"--experiments", "a,,b"}), "--experiments: an empty item in 'a,,b'");
+  EXPECT_EQ(parsed({"--experiments", "a,b,c,d"}), "--experiments: at most 3 items, got 4");
+}
