@@ -4,13 +4,15 @@
 // validators that word a refused value, and the parse that holds every option to the
 // conventions of README.md ("Bad input") and words CLI11's errors as that table promises.
 //
-// A program declares each option once, with its placeholder, help, range and default; the
-// --help text is generated from those declarations:
-//   CLI::App app(kDescription, "singularity_map");
-//   puma::analysis::set_help(app, kFooter);
-//   puma::analysis::add_samples_option(app, o.samples, 1, 100'000'000, "random states");
-//   puma::analysis::add_integer_option(app, "--grid", o.grid, 8, 4000, "N", "cells a side");
-//   puma::analysis::parse(app, argc, argv);
+// A program declares each option once, in one function, with its placeholder, help, range
+// and default; the --help text is generated from those declarations:
+//   void declare_options(CLI::App& app, Options& o) {
+//     pa::add_samples_option(app, o.samples, 1, 100'000'000, "random states");
+//     pa::add_integer_option(app, "--grid", o.grid, 8, 4000, "N", "cells a side");
+//   }
+//   const Options o = pa::parse_program<Options>(argc, argv, "singularity_map", kDescription,
+//       {.prints = "Prints a summary on stdout.", .exit_statuses = {.ran = "(whatever it found)"}},
+//       declare_options);
 #pragma once
 
 #include <CLI/CLI.hpp>
