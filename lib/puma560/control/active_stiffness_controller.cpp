@@ -19,14 +19,12 @@ ActiveStiffnessController::ActiveStiffnessController(
     DynamicModel estimate, std::vector<int> free_joints, ControlSpace space,
     const Eigen::Matrix3d& R_c0, std::shared_ptr<const JointReference> reference,
     Eigen::MatrixXd K_c, Eigen::MatrixXd K_v)
-    : estimate_(std::move(estimate)),
-      free_joints_(std::move(free_joints)),
+    : ModelBasedController(std::move(estimate), std::move(free_joints), std::move(reference),
+                           "active stiffness"),
       space_(space),
       R_c0_(R_c0),
-      reference_(std::move(reference)),
       K_c_(std::move(K_c)),
       K_v_(std::move(K_v)) {
-  if (!reference_) throw std::invalid_argument("active stiffness: no joint reference");
   const bool planar = space_ == ControlSpace::planar;
   if (!fits_space(free_joints_, space_)) {
     throw std::invalid_argument("active stiffness: free joints do not fit the space");

@@ -17,6 +17,7 @@
 #include "puma560/control/free_joints.hpp"
 #include "puma560/control/gain_matrix.hpp"
 #include "puma560/control/joint_reference.hpp"
+#include "puma560/control/model_based_controller.hpp"
 #include "puma560/control/task_coordinates.hpp"
 #include "puma560/control/task_reference.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
@@ -24,7 +25,7 @@
 
 namespace puma {
 
-class ActiveStiffnessController final : public Controller {
+class ActiveStiffnessController final : public ModelBasedController<JointReference> {
  public:
   // Throws std::invalid_argument: sizes, non-finite or negative entries, a singular J_c(q^d)
   // is not checked (K_q is then only semi-definite, as (2.12) allows).
@@ -44,13 +45,9 @@ class ActiveStiffnessController final : public Controller {
 
  private:
   TaskMatrix joint_stiffness(const JointReferenceSample& d) const;  // no heap
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
   ControlSpace space_;
   Eigen::Matrix3d R_c0_;
-  std::shared_ptr<const JointReference> reference_;
   Eigen::MatrixXd K_c_, K_v_;
-  JointIndices free_;   // free_joints_ for the step
   TaskMatrix Kc_, Kv_;  // K_c_, K_v_ in fixed-capacity storage
 };
 

@@ -13,11 +13,9 @@ namespace puma {
 AdaptiveComputedTorqueController::AdaptiveComputedTorqueController(
     DynamicModel initial_estimate, std::vector<int> free_joints,
     std::shared_ptr<const JointReference> reference, AdaptiveComputedTorqueGains gains)
-    : estimate_(std::move(initial_estimate)),
-      free_joints_(std::move(free_joints)),
-      reference_(std::move(reference)),
+    : ModelBasedController(std::move(initial_estimate), std::move(free_joints),
+                           std::move(reference), "adaptive computed torque"),
       gains_(std::move(gains)) {
-  if (!reference_) throw std::invalid_argument("adaptive computed torque: no joint reference");
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
   const auto& g = gains_;
   if (g.Kp.size() != n || g.Kv.size() != n || g.Psi.size() != n || !(g.Kp.minCoeff() > 0) ||

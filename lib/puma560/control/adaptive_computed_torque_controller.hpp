@@ -32,6 +32,7 @@
 
 #include "puma560/control/free_joints.hpp"
 #include "puma560/control/joint_reference.hpp"
+#include "puma560/control/model_based_controller.hpp"
 #include "puma560/dynamics/regressor.hpp"
 #include "puma560/sim/controller.hpp"
 
@@ -45,7 +46,7 @@ struct AdaptiveComputedTorqueGains {
   std::function<JointVector(const ControllerInput&, const JointVector& tau)> acceleration_sensor;
 };
 
-class AdaptiveComputedTorqueController final : public Controller {
+class AdaptiveComputedTorqueController final : public ModelBasedController<JointReference> {
  public:
   // Throws std::invalid_argument: gains of the wrong size, Kp, Kv <= 0, Psi not in (0, Kv),
   // Gamma^-1 < 0, tau <= 0 without a sensor, no reference.
@@ -62,10 +63,6 @@ class AdaptiveComputedTorqueController final : public Controller {
 
  private:
   ParameterVector chi_hat(const ControllerInput& in) const;
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
-  JointIndices free_;  // free_joints_ for the step
-  std::shared_ptr<const JointReference> reference_;
   AdaptiveComputedTorqueGains gains_;
 };
 

@@ -16,11 +16,9 @@ Regressor slotine_li_regressor(const DynamicModel& dm, const JointVector& q, con
 SlotineLiAdaptiveController::SlotineLiAdaptiveController(
     DynamicModel initial_estimate, std::vector<int> free_joints,
     std::shared_ptr<const JointReference> reference, SlotineLiAdaptiveGains gains)
-    : estimate_(std::move(initial_estimate)),
-      free_joints_(std::move(free_joints)),
-      reference_(std::move(reference)),
+    : ModelBasedController(std::move(initial_estimate), std::move(free_joints),
+                           std::move(reference), "adaptive Slotine-Li"),
       gains_(std::move(gains)) {
-  if (!reference_) throw std::invalid_argument("adaptive Slotine-Li: no joint reference");
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
   if (gains_.Lambda_1_s.size() != n || !(gains_.Lambda_1_s.minCoeff() > 0) ||
       !(gains_.Gamma_inverse.minCoeff() >= 0)) {

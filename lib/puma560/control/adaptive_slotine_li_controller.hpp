@@ -18,6 +18,7 @@
 
 #include "puma560/control/free_joints.hpp"
 #include "puma560/control/joint_reference.hpp"
+#include "puma560/control/model_based_controller.hpp"
 #include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/regressor.hpp"
 #include "puma560/sim/controller.hpp"
@@ -34,7 +35,7 @@ struct SlotineLiAdaptiveGains {
 Regressor slotine_li_regressor(const DynamicModel& dm, const JointVector& q, const JointVector& qd,
                                const JointVector& qd_r, const JointVector& qdd_r);
 
-class SlotineLiAdaptiveController final : public Controller {
+class SlotineLiAdaptiveController final : public ModelBasedController<JointReference> {
  public:
   SlotineLiAdaptiveController(DynamicModel initial_estimate, std::vector<int> free_joints,
                               std::shared_ptr<const JointReference> reference,
@@ -53,10 +54,6 @@ class SlotineLiAdaptiveController final : public Controller {
     JointVector r;
   };
   Terms terms(const ControllerInput& in) const;
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
-  JointIndices free_;  // free_joints_ for the step
-  std::shared_ptr<const JointReference> reference_;
   SlotineLiAdaptiveGains gains_;
   TaskMatrix K_D_;  // gains_.K_D_N_m_s_rad in fixed-capacity storage
 };

@@ -44,12 +44,10 @@ ComputedTorqueController::ComputedTorqueController(DynamicModel estimate,
                                                    std::shared_ptr<const JointReference> reference,
                                                    JointPidMatrixGains gains,
                                                    ModelPoint model_point)
-    : estimate_(std::move(estimate)),
-      free_joints_(std::move(free_joints)),
-      reference_(std::move(reference)),
+    : ModelBasedController(std::move(estimate), std::move(free_joints), std::move(reference),
+                           "computed torque"),
       gains_(std::move(gains)),
       model_point_(model_point) {
-  if (!reference_) throw std::invalid_argument("computed torque: no joint reference");
   const auto n = static_cast<Eigen::Index>(free_joints_.size());
   validate_gain_matrix(gains_.Kp, n, true, "computed torque", "Kp");
   validate_gain_matrix(gains_.Kv, n, true, "computed torque", "Kv");

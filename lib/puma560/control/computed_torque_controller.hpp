@@ -18,6 +18,7 @@
 
 #include "puma560/control/free_joints.hpp"
 #include "puma560/control/joint_reference.hpp"
+#include "puma560/control/model_based_controller.hpp"
 #include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
@@ -39,7 +40,7 @@ enum class ModelPoint {
   actual_state,   // (2.23) with u = q_dd^d + PID: gains in acceleration units
 };
 
-class ComputedTorqueController final : public Controller {
+class ComputedTorqueController final : public ModelBasedController<JointReference> {
  public:
   // Throws std::invalid_argument: gains of the wrong size, negative or not finite.
   ComputedTorqueController(DynamicModel estimate, std::vector<int> free_joints,
@@ -57,11 +58,7 @@ class ComputedTorqueController final : public Controller {
   void state_rate(const ControllerInput& in, std::span<double> rate) const override;
 
  private:
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
-  std::shared_ptr<const JointReference> reference_;
   JointPidMatrixGains gains_;
-  JointIndices free_;        // free_joints_ for the step
   TaskMatrix Kp_, Kv_, Ki_;  // gains_ in fixed-capacity storage
   ModelPoint model_point_;
 };

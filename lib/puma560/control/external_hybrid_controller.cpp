@@ -12,12 +12,10 @@ ExternalHybridController::ExternalHybridController(DynamicModel estimate,
                                                    std::vector<int> free_joints,
                                                    std::shared_ptr<const TaskReference> reference,
                                                    DnlGains inner, ExternalForceLoopGains force)
-    : estimate_(std::move(estimate)),
-      free_joints_(std::move(free_joints)),
-      reference_(std::move(reference)),
+    : ModelBasedController(std::move(estimate), std::move(free_joints), std::move(reference),
+                           "external hybrid"),
       inner_(std::move(inner)),
       force_(force) {
-  if (!reference_) throw std::invalid_argument("external hybrid: no task reference");
   free_ = free_joints_of(reference_->space());
   if (!fits_space(free_joints_, reference_->space())) {
     throw std::invalid_argument("external hybrid: free joints do not fit the task space");

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "puma560/control/hybrid_controller.hpp"
+#include "puma560/control/model_based_controller.hpp"
 #include "puma560/control/task_reference.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
@@ -26,7 +27,7 @@ struct ExternalForceLoopGains {
   double F_desired_N = 10;
 };
 
-class ExternalHybridController final : public Controller {
+class ExternalHybridController final : public ModelBasedController<TaskReference> {
  public:
   ExternalHybridController(DynamicModel estimate, std::vector<int> free_joints,
                            std::shared_ptr<const TaskReference> reference, DnlGains inner,
@@ -36,10 +37,6 @@ class ExternalHybridController final : public Controller {
   void state_rate(const ControllerInput& in, std::span<double> rate) const override;
 
  private:
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
-  JointIndices free_;  // free_joints_ for the step
-  std::shared_ptr<const TaskReference> reference_;
   DnlGains inner_;
   ExternalForceLoopGains force_;
 };

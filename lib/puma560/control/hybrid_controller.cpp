@@ -121,13 +121,11 @@ HybridController::HybridController(DynamicModel estimate, std::vector<int> free_
                                    std::shared_ptr<const TaskReference> reference,
                                    PositionLawGains gains, ForceLoopGains force_gains,
                                    HybridControllerOptions options)
-    : estimate_(std::move(estimate)),
-      free_joints_(std::move(free_joints)),
-      reference_(std::move(reference)),
+    : ModelBasedController(std::move(estimate), std::move(free_joints), std::move(reference),
+                           "hybrid controller"),
       gains_(std::move(gains)),
       force_(force_gains),
       options_(options) {
-  if (!reference_) throw std::invalid_argument("hybrid controller: no task reference");
   const ControlSpace space = reference_->space();
   if (!fits_space(free_joints_, space)) {
     throw std::invalid_argument(

@@ -28,6 +28,7 @@
 
 #include "puma560/control/force_loop.hpp"
 #include "puma560/control/free_joints.hpp"
+#include "puma560/control/model_based_controller.hpp"
 #include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
@@ -133,7 +134,7 @@ struct HybridEvaluation {
   JointVector tau_N_m = JointVector::Zero();  // Gamma of (3.29), zero on locked joints
 };
 
-class HybridController final : public Controller {
+class HybridController final : public ModelBasedController<TaskReference> {
  public:
   // Throws std::invalid_argument: gains of the wrong size, non-finite or non-positive;
   // free joints that do not fit the reference's space.
@@ -169,10 +170,6 @@ class HybridController final : public Controller {
   HybridEvaluation evaluate_law(const ControllerInput& in, ReferenceSample ref,
                                 const Phase& ph) const;
 
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
-  JointIndices free_;  // the same joints, for the step (no heap)
-  std::shared_ptr<const TaskReference> reference_;
   PositionLawGains gains_;
   ForceLoopGains force_;
   HybridControllerOptions options_;

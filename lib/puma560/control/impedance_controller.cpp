@@ -11,9 +11,9 @@
 namespace puma {
 
 namespace {
+// The reference is there (ModelBasedController checked it); the free joints must be its space's.
 void check_space(const std::shared_ptr<const TaskReference>& r, const std::vector<int>& f,
                  const char* who) {
-  if (!r) throw std::invalid_argument(std::string(who) + ": no task reference");
   if (!fits_space(f, r->space())) {
     throw std::invalid_argument(std::string(who) + ": free joints do not fit the task space");
   }
@@ -58,9 +58,8 @@ ImpedanceController::ImpedanceController(DynamicModel estimate, std::vector<int>
 ImpedanceController::ImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
                                          std::shared_ptr<const TaskReference> reference,
                                          Eigen::MatrixXd K_c, Eigen::MatrixXd B_c)
-    : estimate_(std::move(estimate)),
-      free_joints_(std::move(free_joints)),
-      reference_(std::move(reference)),
+    : ModelBasedController(std::move(estimate), std::move(free_joints), std::move(reference),
+                           "impedance"),
       K_c_(std::move(K_c)),
       B_c_(std::move(B_c)) {
   check_space(reference_, free_joints_, "impedance");
@@ -99,9 +98,8 @@ JointVector ImpedanceController::torque(const ControllerInput& in) const {
 AdmittanceImpedanceController::AdmittanceImpedanceController(
     DynamicModel estimate, std::vector<int> free_joints,
     std::shared_ptr<const TaskReference> reference, ImpedanceParameters Z, DnlGains inner)
-    : estimate_(std::move(estimate)),
-      free_joints_(std::move(free_joints)),
-      reference_(std::move(reference)),
+    : ModelBasedController(std::move(estimate), std::move(free_joints), std::move(reference),
+                           "impedance (force measured)"),
       Z_(std::move(Z)),
       inner_(std::move(inner)) {
   check_space(reference_, free_joints_, "impedance (force measured)");

@@ -22,6 +22,7 @@
 
 #include "puma560/control/free_joints.hpp"
 #include "puma560/control/hybrid_controller.hpp"
+#include "puma560/control/model_based_controller.hpp"
 #include "puma560/control/task_reference.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
@@ -38,7 +39,7 @@ struct ImpedanceParameters {
 // Fig. 2.8. K_c, B_c per compliance coordinate (3 planar, 6 spatial: translations then
 // rotations), or as symmetric positive semi-definite m x m matrices in c (gain_matrix.hpp);
 // the nominal pose from the reference (its compliance frame at time t).
-class ImpedanceController final : public Controller {
+class ImpedanceController final : public ModelBasedController<TaskReference> {
  public:
   ImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
                       std::shared_ptr<const TaskReference> reference, Eigen::VectorXd K_c,
@@ -50,16 +51,12 @@ class ImpedanceController final : public Controller {
   JointVector torque(const ControllerInput& in) const override;
 
  private:
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
-  std::shared_ptr<const TaskReference> reference_;
   Eigen::MatrixXd K_c_, B_c_;
-  JointIndices free_;  // free_joints_ for the step
-  TaskMatrix K_, B_;   // K_c_, B_c_ in fixed-capacity storage
+  TaskMatrix K_, B_;  // K_c_, B_c_ in fixed-capacity storage
 };
 
 // Fig. 2.9. State: (d, d_dot) per position coordinate of c.
-class AdmittanceImpedanceController final : public Controller {
+class AdmittanceImpedanceController final : public ModelBasedController<TaskReference> {
  public:
   AdmittanceImpedanceController(DynamicModel estimate, std::vector<int> free_joints,
                                 std::shared_ptr<const TaskReference> reference,
@@ -71,10 +68,6 @@ class AdmittanceImpedanceController final : public Controller {
  private:
   ReferenceSample corrected_reference(const ControllerInput& in,
                                       CompliancePositionVector* d_dd) const;
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
-  JointIndices free_;  // free_joints_ for the step
-  std::shared_ptr<const TaskReference> reference_;
   ImpedanceParameters Z_;
   DnlGains inner_;
 };

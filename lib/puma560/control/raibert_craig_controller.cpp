@@ -63,14 +63,12 @@ RaibertCraigController::RaibertCraigController(DynamicModel estimate, std::vecto
                                                JointPdMatrixGains gains, ForceLoopGains force_gains,
                                                SelectionInverse inverse,
                                                RaibertCraigOptions options)
-    : estimate_(std::move(estimate)),
-      free_joints_(std::move(free_joints)),
-      reference_(std::move(reference)),
+    : ModelBasedController(std::move(estimate), std::move(free_joints), std::move(reference),
+                           "Raibert-Craig controller"),
       gains_(std::move(gains)),
       force_(force_gains),
       inverse_(inverse),
       options_(options) {
-  if (!reference_) throw std::invalid_argument("Raibert-Craig controller: no task reference");
   const bool planar = reference_->space() == ControlSpace::planar;
   if (!fits_space(free_joints_, planar ? ControlSpace::planar : ControlSpace::spatial)) {
     throw std::invalid_argument("Raibert-Craig controller: free joints do not fit the task space");

@@ -22,6 +22,7 @@
 
 #include "puma560/control/force_loop.hpp"
 #include "puma560/control/free_joints.hpp"
+#include "puma560/control/model_based_controller.hpp"
 #include "puma560/control/task_coordinates.hpp"
 #include "puma560/dynamics/dynamic_model.hpp"
 #include "puma560/sim/controller.hpp"
@@ -50,7 +51,7 @@ struct RaibertCraigOptions {
   double initial_force_integral_N_s = 0;  // the integrator's initial state
 };
 
-class RaibertCraigController final : public Controller {
+class RaibertCraigController final : public ModelBasedController<TaskReference> {
  public:
   // Throws std::invalid_argument: gains of the wrong size or not finite and > 0, free
   // joints that do not fit the reference's space, no reference.
@@ -80,11 +81,7 @@ class RaibertCraigController final : public Controller {
   SelectionInverse inverse() const noexcept { return inverse_; }
 
  private:
-  DynamicModel estimate_;
-  std::vector<int> free_joints_;
-  std::shared_ptr<const TaskReference> reference_;
   JointPdMatrixGains gains_;
-  JointIndices free_;   // free_joints_ for the step
   TaskMatrix Kp_, Kv_;  // gains_ in fixed-capacity storage
   ForceLoopGains force_;
   SelectionInverse inverse_;
