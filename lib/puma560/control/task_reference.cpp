@@ -37,7 +37,8 @@ Eigen::Matrix3d planar_compliance_rotation(const ContactPlane& plane) noexcept {
 }
 
 PlanarTaskReference::PlanarTaskReference(PlanarTrajectory trajectory)
-    : traj_(trajectory), R_c0_(planar_compliance_rotation(planar_contact_plane(traj_))) {}
+    : TrajectoryTaskReference(trajectory),
+      R_c0_(planar_compliance_rotation(planar_contact_plane(traj_))) {}
 
 ReferenceSample PlanarTaskReference::sample(double t_s) const {
   ReferenceSample s;
@@ -66,7 +67,7 @@ std::vector<double> SphereTaskReference::switching_times() const {
 }
 
 SphereTaskReference::SphereTaskReference(SphereTrajectory trajectory)
-    : traj_(std::move(trajectory)) {}
+    : TrajectoryTaskReference(std::move(trajectory)) {}
 
 ReferenceSample SphereTaskReference::sample(double t_s) const {
   ReferenceSample s;

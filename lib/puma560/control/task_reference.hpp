@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -57,35 +58,41 @@ class TaskReference {
   virtual double planned_contact_time_s() const noexcept { return INFINITY; }
 };
 
+// A reference that follows a planned task trajectory (planar or 3-D): the space it is planned
+// in, the trajectory and its planned arrival on the surface, where the mode switches.
+template <class Trajectory, ControlSpace Space>
+class TrajectoryTaskReference : public TaskReference {
+ public:
+  ControlSpace space() const noexcept override { return Space; }
+  double planned_contact_time_s() const noexcept override { return traj_.contact_time_s; }
+  const Trajectory& trajectory() const noexcept { return traj_; }
+
+ protected:
+  explicit TrajectoryTaskReference(Trajectory trajectory) : traj_(std::move(trajectory)) {}
+  Trajectory traj_;
+};
+
 // The planar task of §3.3 (lib/puma560/trajectory/planar_task.hpp): free motion until the arrival
 // at A (t < T1), contact mode from then on (dwell and sliding).
-class PlanarTaskReference final : public TaskReference {
+class PlanarTaskReference final
+    : public TrajectoryTaskReference<PlanarTrajectory, ControlSpace::planar> {
  public:
   explicit PlanarTaskReference(PlanarTrajectory trajectory);
-  ControlSpace space() const noexcept override { return ControlSpace::planar; }
   ReferenceSample sample(double t_s) const override;
   std::vector<double> switching_times() const override;
-  double planned_contact_time_s() const noexcept override { return traj_.contact_time_s; }
-  const PlanarTrajectory& trajectory() const noexcept { return traj_; }
 
  private:
-  PlanarTrajectory traj_;
   Eigen::Matrix3d R_c0_;
 };
 
 // The 3-D task of §3.4 (lib/puma560/trajectory/sphere_task.hpp): free approach until t < T1,
 // contact mode from then on.
-class SphereTaskReference final : public TaskReference {
+class SphereTaskReference final
+    : public TrajectoryTaskReference<SphereTrajectory, ControlSpace::spatial> {
  public:
   explicit SphereTaskReference(SphereTrajectory trajectory);
-  ControlSpace space() const noexcept override { return ControlSpace::spatial; }
   ReferenceSample sample(double t_s) const override;
   std::vector<double> switching_times() const override;
-  double planned_contact_time_s() const noexcept override { return traj_.contact_time_s; }
-  const SphereTrajectory& trajectory() const noexcept { return traj_; }
-
- private:
-  SphereTrajectory traj_;
 };
 
 // A fixed pose held for ever, in free-motion mode, compliance frame = frame 0 (tests of the
