@@ -84,6 +84,10 @@ constexpr std::array<std::string_view, 2> kPassiveDampingNames{"joint", "positio
 constexpr std::array<std::string_view, 2> kDynamicsNames{"mass_damper_spring", "rigid_surface"};
 constexpr std::array<std::string_view, 2> kSensorNames{"penetration", "interaction_force"};
 constexpr std::array<std::string_view, 2> kDisturbanceInputNames{"environment", "measured_force"};
+constexpr std::array<std::string_view, 2> kPseudoInverseNames{"euclidean", "inertia_weighted"};
+constexpr std::array<std::string_view, 2> kContactLawNames{"unilateral", "bilateral"};
+// The JSON spelling of Integrator::dormand_prince is its usual short name.
+constexpr std::array<std::string_view, 2> kIntegratorNames{"rk4", "dopri5"};
 
 ContactTransition read_contact_entry(const Reader& r, const json& parent,
                                      const std::string& parent_key) {
@@ -113,15 +117,7 @@ ControllerSpec read_controller(const Reader& r, const json& root, int n) {
   c.type = r.text(j, key, "type");
   if (c.type.empty()) r.fail(key + ".type", "expected a controller name, got an empty string");
   c.friction_compensation = r.boolean(j, key, "friction_compensation");
-  const std::string pinv = r.text(j, key, "pseudo_inverse");
-  if (pinv == "euclidean") {
-    c.pseudo_inverse = PseudoInverse::euclidean;
-  } else if (pinv == "inertia_weighted") {
-    c.pseudo_inverse = PseudoInverse::inertia_weighted;
-  } else {
-    r.fail(key + ".pseudo_inverse",
-           "expected \"euclidean\" or \"inertia_weighted\", got \"" + pinv + "\"");
-  }
+  c.pseudo_inverse = read_choice<PseudoInverse>(r, j, key, "pseudo_inverse", kPseudoInverseNames);
   if (j.contains("contact_entry")) c.contact_entry = read_contact_entry(r, j, key);
   if (j.contains("passive_damping"))
     c.passive_damping =
@@ -217,14 +213,7 @@ EnvironmentParameters read_environment(const Reader& r, const json& root) {
   if (j.contains("sensor"))
     env.sensor = read_choice<ForceSensor>(r, j, key, "sensor", kSensorNames);
   if (j.contains("standoff_m")) env.standoff_m = r.number(j, key, "standoff_m", 0.0, 0.1);
-  const std::string contact = r.text(j, key, "contact");
-  if (contact == "unilateral") {
-    env.contact = ContactLaw::unilateral;
-  } else if (contact == "bilateral") {
-    env.contact = ContactLaw::bilateral;
-  } else {
-    r.fail(key + ".contact", "expected \"unilateral\" or \"bilateral\", got \"" + contact + "\"");
-  }
+  env.contact = read_choice<ContactLaw>(r, j, key, "contact", kContactLawNames);
   env.mass_kg = r.number(j, key, "M_e_kg", 0.0, 1e4);
   env.damping_N_s_m = r.number(j, key, "B_e_N_s_m", 0.0, 1e7);
   const std::string kk = key + ".k_e";
@@ -276,13 +265,7 @@ SimulationOptions read_simulation(const Reader& r, const json& root) {
           "end_time_s", "controller_sample_period_s", "log_interval_s", "max_joint_speed_rad_s",
           "max_penetration_m", "event_time_tolerance_s", "max_steps", "max_trace_samples"});
   SimulationOptions o;
-  const std::string integ = r.text(j, key, "integrator");
-  if (integ == "rk4")
-    o.integrator = Integrator::rk4;
-  else if (integ == "dopri5")
-    o.integrator = Integrator::dormand_prince;
-  else
-    r.fail(key + ".integrator", "expected \"rk4\" or \"dopri5\", got \"" + integ + "\"");
+  o.integrator = read_choice<Integrator>(r, j, key, "integrator", kIntegratorNames);
   o.step_s = r.positive(j, key, "step_s", 1.0);
   o.max_step_s = r.positive(j, key, "max_step_s", 10.0);
   o.absolute_tolerance = r.positive(j, key, "absolute_tolerance", 1.0);
@@ -445,7 +428,7 @@ std::string scenario_to_json(const Scenario& s) {
   c["type"] = s.controller.type;
   c["friction_compensation"] = s.controller.friction_compensation;
   c["pseudo_inverse"] =
-      s.controller.pseudo_inverse == PseudoInverse::euclidean ? "euclidean" : "inertia_weighted";
+      std::string(kPseudoInverseNames[static_cast<std::size_t>(s.controller.pseudo_inverse)]);
   const ContactTransition& ce = s.controller.contact_entry;
   ojson entry;
   entry["rule"] = std::string(kContactEntryNames[static_cast<std::size_t>(ce.rule)]);
@@ -509,7 +492,7 @@ std::string scenario_to_json(const Scenario& s) {
   root["task"] = t;
 
   ojson e;
-  e["contact"] = s.environment.contact == ContactLaw::unilateral ? "unilateral" : "bilateral";
+  e["contact"] = std::string(kContactLawNames[static_cast<std::size_t>(s.environment.contact)]);
   e["dynamics"] = std::string(kDynamicsNames[static_cast<std::size_t>(s.environment.dynamics)]);
   e["sensor"] = std::string(kSensorNames[static_cast<std::size_t>(s.environment.sensor)]);
   e["M_e_kg"] = s.environment.mass_kg;
@@ -530,7 +513,7 @@ std::string scenario_to_json(const Scenario& s) {
 
   const auto& o = s.simulation;
   ojson sim;
-  sim["integrator"] = o.integrator == Integrator::rk4 ? "rk4" : "dopri5";
+  sim["integrator"] = std::string(kIntegratorNames[static_cast<std::size_t>(o.integrator)]);
   sim["step_s"] = o.step_s;
   sim["max_step_s"] = o.max_step_s;
   sim["absolute_tolerance"] = o.absolute_tolerance;
