@@ -49,6 +49,31 @@ constexpr std::array<ReferenceJoint, 6> kJoints = {{
 constexpr double kGravity_m_s2 = 9.81;
 constexpr double kToolLength_m = 0.0;
 
+// The data file's key of each scalar field of a joint (after "joints[i]."), in file order: the
+// DH row, limits and link mass, then (after the link's COM and inertia arrays) the motor.
+struct FieldKey {
+  const char* key;
+  double ReferenceJoint::*value;
+};
+constexpr std::array<FieldKey, 14> kScalarKeys = {{
+    {"dh.alpha_prev_deg", &ReferenceJoint::alpha_prev_deg},
+    {"dh.a_prev_m", &ReferenceJoint::a_prev_m},
+    {"dh.d_m", &ReferenceJoint::d_m},
+    {"limits_deg[0]", &ReferenceJoint::limit_lower_deg},
+    {"limits_deg[1]", &ReferenceJoint::limit_upper_deg},
+    {"torque_limit_N_m", &ReferenceJoint::torque_limit_N_m},
+    {"link.mass_kg", &ReferenceJoint::mass_kg},
+    {"motor.inertia_kg_m2", &ReferenceJoint::motor_inertia_kg_m2},
+    {"motor.gear_ratio", &ReferenceJoint::gear_ratio},
+    {"motor.viscous_friction_N_m_s_rad", &ReferenceJoint::viscous_N_m_s_rad},
+    {"motor.coulomb_friction_positive_N_m", &ReferenceJoint::coulomb_positive_N_m},
+    {"motor.coulomb_friction_negative_N_m", &ReferenceJoint::coulomb_negative_N_m},
+    {"stribeck.amplitude_N_m", &ReferenceJoint::stribeck_amplitude_N_m},
+    {"stribeck.velocity_rad_s", &ReferenceJoint::stribeck_velocity_rad_s},
+}};
+// The link's arrays stand between "link.mass_kg" and the motor's keys.
+constexpr std::size_t kScalarsBeforeArrays = 7;
+
 DataEntries make_entries() {
   DataEntries e;
   e.push_back({"gravity_m_s2", kGravity_m_s2});
@@ -58,24 +83,16 @@ DataEntries make_entries() {
   for (std::size_t i = 0; i < kJoints.size(); ++i) {
     const ReferenceJoint& j = kJoints[i];
     const std::string p = "joints[" + std::to_string(i) + "].";
-    e.push_back({p + "dh.alpha_prev_deg", j.alpha_prev_deg});
-    e.push_back({p + "dh.a_prev_m", j.a_prev_m});
-    e.push_back({p + "dh.d_m", j.d_m});
-    e.push_back({p + "limits_deg[0]", j.limit_lower_deg});
-    e.push_back({p + "limits_deg[1]", j.limit_upper_deg});
-    e.push_back({p + "torque_limit_N_m", j.torque_limit_N_m});
-    e.push_back({p + "link.mass_kg", j.mass_kg});
+    const auto scalars = [&](std::size_t from, std::size_t to) {
+      for (std::size_t k = from; k < to; ++k)
+        e.push_back({p + kScalarKeys[k].key, j.*kScalarKeys[k].value});
+    };
+    scalars(0, kScalarsBeforeArrays);
     for (std::size_t k = 0; k < 3; ++k)
       e.push_back({p + "link.com_m[" + kAxes[k] + "]", j.com_m[k]});
     for (std::size_t k = 0; k < 6; ++k)
       e.push_back({p + "link.inertia_com_kg_m2." + kInertiaKeys[k], j.inertia_com_kg_m2[k]});
-    e.push_back({p + "motor.inertia_kg_m2", j.motor_inertia_kg_m2});
-    e.push_back({p + "motor.gear_ratio", j.gear_ratio});
-    e.push_back({p + "motor.viscous_friction_N_m_s_rad", j.viscous_N_m_s_rad});
-    e.push_back({p + "motor.coulomb_friction_positive_N_m", j.coulomb_positive_N_m});
-    e.push_back({p + "motor.coulomb_friction_negative_N_m", j.coulomb_negative_N_m});
-    e.push_back({p + "stribeck.amplitude_N_m", j.stribeck_amplitude_N_m});
-    e.push_back({p + "stribeck.velocity_rad_s", j.stribeck_velocity_rad_s});
+    scalars(kScalarsBeforeArrays, kScalarKeys.size());
   }
   return e;
 }
