@@ -136,12 +136,24 @@ PlanarJoints planar_friction_torque(const PlanarDynamicParameters& dp,
   return tau;
 }
 
+namespace {
+
+// A(q), C(q, q_dot), g(q) for the two dynamics directions, once the direction's own input
+// (q_ddot or tau, named `input_name` in the error) and the wrench F_e are checked finite.
+PlanarDynamicTerms checked_terms(const PlanarDynamicParameters& dp, const PlanarJoints& q,
+                                 const PlanarJoints& qd, const PlanarJoints& input,
+                                 const char* input_name, const PlanarWrench& F_e) {
+  require_finite3(input, input_name);
+  require_finite3(F_e, "F_e");
+  return planar_dynamic_terms(dp, q, qd);
+}
+
+}  // namespace
+
 PlanarJoints planar_inverse_dynamics(const PlanarDynamicParameters& dp, const PlanarJoints& q,
                                      const PlanarJoints& qd, const PlanarJoints& qdd,
                                      const PlanarWrench& F_e) {
-  require_finite3(qdd, "q_ddot");
-  require_finite3(F_e, "F_e");
-  const PlanarDynamicTerms t = planar_dynamic_terms(dp, q, qd);
+  const PlanarDynamicTerms t = checked_terms(dp, q, qd, qdd, "q_ddot", F_e);
   return t.A * qdd + t.C * qd + t.g + planar_friction_torque(dp, qd) +
          planar_jacobian(dp.kinematics, q).transpose() * F_e;
 }
@@ -149,9 +161,7 @@ PlanarJoints planar_inverse_dynamics(const PlanarDynamicParameters& dp, const Pl
 PlanarJoints planar_forward_dynamics(const PlanarDynamicParameters& dp, const PlanarJoints& q,
                                      const PlanarJoints& qd, const PlanarJoints& tau,
                                      const PlanarWrench& F_e) {
-  require_finite3(tau, "tau");
-  require_finite3(F_e, "F_e");
-  const PlanarDynamicTerms t = planar_dynamic_terms(dp, q, qd);
+  const PlanarDynamicTerms t = checked_terms(dp, q, qd, tau, "tau", F_e);
   const Eigen::LLT<PlanarMatrix> llt(t.A);
   if (llt.info() != Eigen::Success)
     throw std::domain_error("planar forward dynamics: A(q) is not positive definite");
