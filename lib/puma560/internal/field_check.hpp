@@ -36,6 +36,13 @@ class FieldCheck {
          "in (0, " + std::string(duration_field) + " / 2] = (0, " + std::to_string(0.5 * T) + "]",
          t1);
   }
+  // A bang-bang phase (lib/puma560/trajectory/bang_bang.hpp): its duration T finite and > 0,
+  // then its acceleration time t1 in (0, T / 2].
+  void bang_bang_phase(std::string_view duration_field, double T,
+                       std::string_view acceleration_field, double t1) const {
+    positive(duration_field, T);
+    acceleration_time(acceleration_field, t1, duration_field, T);
+  }
 
  private:
   std::string owner_;

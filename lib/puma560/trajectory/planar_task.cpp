@@ -22,15 +22,11 @@ void validate(const PlanarTaskParameters& p) {
   check.positive("radius_m", p.radius_m);
   check.that(std::isfinite(p.plane_angle_rad) && std::abs(p.plane_angle_rad) < kPi,
              "plane_angle_rad", "finite and in (-pi, pi)", p.plane_angle_rad);
-  check.positive("free_duration_s", p.free_duration_s);
-  check.finite("free_acceleration_time_s", p.free_acceleration_time_s);
-  check.acceleration_time("free_acceleration_time_s", p.free_acceleration_time_s, "free_duration_s",
-                          p.free_duration_s);
+  check.bang_bang_phase("free_duration_s", p.free_duration_s, "free_acceleration_time_s",
+                        p.free_acceleration_time_s);
   check.non_negative("contact_dwell_s", p.contact_dwell_s);
-  check.positive("sliding_duration_s", p.sliding_duration_s);
-  check.finite("sliding_acceleration_time_s", p.sliding_acceleration_time_s);
-  check.acceleration_time("sliding_acceleration_time_s", p.sliding_acceleration_time_s,
-                          "sliding_duration_s", p.sliding_duration_s);
+  check.bang_bang_phase("sliding_duration_s", p.sliding_duration_s, "sliding_acceleration_time_s",
+                        p.sliding_acceleration_time_s);
   check.finite("sliding_end_r_m", p.sliding_end_r_m);
 }
 

@@ -38,13 +38,11 @@ void validate(const SphereTaskParameters& p) {
   check.finite("approach_start_orientation.alpha_rad", e.alpha_rad);
   check.finite("approach_start_orientation.beta_rad", e.beta_rad);
   check.finite("approach_start_orientation.gamma_rad", e.gamma_rad);
-  check.positive("approach_duration_s", p.approach_duration_s);
-  check.acceleration_time("approach_acceleration_time_s", p.approach_acceleration_time_s,
-                          "approach_duration_s", p.approach_duration_s);
+  check.bang_bang_phase("approach_duration_s", p.approach_duration_s,
+                        "approach_acceleration_time_s", p.approach_acceleration_time_s);
   check.non_negative("contact_dwell_s", p.contact_dwell_s);
-  check.positive("path_duration_s", p.path_duration_s);
-  check.acceleration_time("path_acceleration_time_s", p.path_acceleration_time_s, "path_duration_s",
-                          p.path_duration_s);
+  check.bang_bang_phase("path_duration_s", p.path_duration_s, "path_acceleration_time_s",
+                        p.path_acceleration_time_s);
   check.that(
       std::isfinite(p.euler_margin_rad) && p.euler_margin_rad > 0 && p.euler_margin_rad < 0.5 * kPi,
       "euler_margin_rad", "finite and in (0, pi/2)", p.euler_margin_rad);
