@@ -33,8 +33,7 @@ class ModelBasedController : public Controller {
       : estimate_(std::move(estimate)),
         free_joints_(std::move(free_joints)),
         reference_(std::move(reference)) {
-    constexpr std::string_view kind =
-        std::is_same_v<Reference, JointReference> ? "joint" : "task";
+    constexpr std::string_view kind = std::is_same_v<Reference, JointReference> ? "joint" : "task";
     if (!reference_) {
       throw std::invalid_argument(std::string(law) + ": no " + std::string(kind) + " reference");
     }

@@ -1,6 +1,7 @@
 #include "puma560/control/task_reference.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <stdexcept>
 
 namespace puma {
@@ -14,13 +15,16 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w) noexcept {
   return S;
 }
 
-// The corners of a bang-bang profile: start, end of acceleration, start of deceleration, end.
-void append_corners(const BangBangProfile& p, std::vector<double>& out) {
-  const double t0 = p.start_time_s, t1 = p.acceleration_time_s, T = p.duration_s;
-  for (double t : {t0, t0 + t1, t0 + T - t1, t0 + T}) out.push_back(t);
-}
-
-std::vector<double> sorted_unique(std::vector<double> v) {
+// The corners of each bang-bang profile (start, end of acceleration, start of deceleration,
+// end) and the contact time, sorted, each once.
+std::vector<double> switching_times_of(std::initializer_list<const BangBangProfile*> profiles,
+                                       double contact_time_s) {
+  std::vector<double> v;
+  for (const BangBangProfile* p : profiles) {
+    const double t0 = p->start_time_s, t1 = p->acceleration_time_s, T = p->duration_s;
+    for (double t : {t0, t0 + t1, t0 + T - t1, t0 + T}) v.push_back(t);
+  }
+  v.push_back(contact_time_s);
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
   return v;
@@ -37,33 +41,24 @@ Eigen::Matrix3d planar_compliance_rotation(const ContactPlane& plane) noexcept {
 }
 
 PlanarTaskReference::PlanarTaskReference(PlanarTrajectory trajectory)
-    : TrajectoryTaskReference(trajectory),
+    : TrajectoryTaskReference(std::move(trajectory)),
       R_c0_(planar_compliance_rotation(planar_contact_plane(traj_))) {}
 
 ReferenceSample PlanarTaskReference::sample(double t_s) const {
   ReferenceSample s;
   s.desired = planar_task_sample(traj_, t_s).cartesian;
-  s.mode = t_s < traj_.contact_time_s ? ControlMode::free_motion : ControlMode::contact;
+  s.mode = mode_at(t_s);
   s.R_c0 = R_c0_;
   s.R_c0_dot.setZero();
   return s;
 }
 
-std::vector<double> PlanarTaskReference::switching_times() const {
-  std::vector<double> t;
-  append_corners(traj_.alpha, t);
-  append_corners(traj_.r, t);
-  t.push_back(traj_.contact_time_s);
-  return sorted_unique(std::move(t));
+std::vector<double> task_switching_times(const PlanarTrajectory& t) {
+  return switching_times_of({&t.alpha, &t.r}, t.contact_time_s);
 }
 
-std::vector<double> SphereTaskReference::switching_times() const {
-  std::vector<double> t;
-  append_corners(traj_.approach, t);
-  append_corners(traj_.u, t);
-  append_corners(traj_.v, t);
-  t.push_back(traj_.contact_time_s);
-  return sorted_unique(std::move(t));
+std::vector<double> task_switching_times(const SphereTrajectory& t) {
+  return switching_times_of({&t.approach, &t.u, &t.v}, t.contact_time_s);
 }
 
 SphereTaskReference::SphereTaskReference(SphereTrajectory trajectory)
@@ -72,7 +67,7 @@ SphereTaskReference::SphereTaskReference(SphereTrajectory trajectory)
 ReferenceSample SphereTaskReference::sample(double t_s) const {
   ReferenceSample s;
   s.desired = sphere_task_sample(traj_, t_s);
-  s.mode = t_s < traj_.contact_time_s ? ControlMode::free_motion : ControlMode::contact;
+  s.mode = mode_at(t_s);
   // c = E^d: R_c0 = R_0E^d^T, d/dt R_0E^d^T = ([w]x R_0E^d)^T = -R_c0 [w]x.
   s.R_c0 = s.desired.R_0E.transpose();
   s.R_c0_dot = -s.R_c0 * skew(s.desired.w_0E_rad_s);

@@ -58,17 +58,27 @@ class TaskReference {
   virtual double planned_contact_time_s() const noexcept { return INFINITY; }
 };
 
+// Where a task trajectory's reference jumps: the corners of its bang-bang profiles (the
+// acceleration switches) and its planned contact time (the mode switch), sorted, each once.
+std::vector<double> task_switching_times(const PlanarTrajectory& trajectory);
+std::vector<double> task_switching_times(const SphereTrajectory& trajectory);
+
 // A reference that follows a planned task trajectory (planar or 3-D): the space it is planned
 // in, the trajectory and its planned arrival on the surface, where the mode switches.
 template <class Trajectory, ControlSpace Space>
 class TrajectoryTaskReference : public TaskReference {
  public:
   ControlSpace space() const noexcept override { return Space; }
+  std::vector<double> switching_times() const override { return task_switching_times(traj_); }
   double planned_contact_time_s() const noexcept override { return traj_.contact_time_s; }
   const Trajectory& trajectory() const noexcept { return traj_; }
 
  protected:
   explicit TrajectoryTaskReference(Trajectory trajectory) : traj_(std::move(trajectory)) {}
+  // Free motion before the planned contact time, contact mode from then on.
+  ControlMode mode_at(double t_s) const noexcept {
+    return t_s < traj_.contact_time_s ? ControlMode::free_motion : ControlMode::contact;
+  }
   Trajectory traj_;
 };
 
@@ -79,7 +89,6 @@ class PlanarTaskReference final
  public:
   explicit PlanarTaskReference(PlanarTrajectory trajectory);
   ReferenceSample sample(double t_s) const override;
-  std::vector<double> switching_times() const override;
 
  private:
   Eigen::Matrix3d R_c0_;
@@ -92,7 +101,6 @@ class SphereTaskReference final
  public:
   explicit SphereTaskReference(SphereTrajectory trajectory);
   ReferenceSample sample(double t_s) const override;
-  std::vector<double> switching_times() const override;
 };
 
 // A fixed pose held for ever, in free-motion mode, compliance frame = frame 0 (tests of the
