@@ -6,10 +6,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "json_fields.hpp"
 #include "puma560/model/model.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT
 #include "puma560/output/number_format.hpp"
 
 namespace puma::workspace {
+
+// workspace.json's "options": the settings that change the results (not --threads or the mesh
+// export; the tool length is in "model").
+PUMA_JSON_FIELDS(Options, samples, levels, seed, alpha_3d_m, alpha_2d_m, heights_m, orientations,
+                 dexterity_positions, map_cell_m, reference_intervals)
 
 namespace {
 
@@ -87,16 +93,7 @@ std::string result_json(const Result& r, const KinematicParameters& p,
                 {"tool_length_m", o.tool_length_m},
                 {"lower_limits_rad", vector_json(p.lower_limit_rad)},
                 {"upper_limits_rad", vector_json(p.upper_limit_rad)}};
-  j["options"] = {{"samples", o.samples},
-                  {"levels", o.levels},
-                  {"seed", o.seed},
-                  {"alpha_3d_m", o.alpha_3d_m},
-                  {"alpha_2d_m", o.alpha_2d_m},
-                  {"heights_m", o.heights_m},
-                  {"orientations", o.orientations},
-                  {"dexterity_positions", o.dexterity_positions},
-                  {"map_cell_m", o.map_cell_m},
-                  {"reference_intervals", o.reference_intervals}};
+  j["options"] = o;
   j["planar_wrist_annulus"] = {{"inner_radius_m", a.inner_m},
                                {"outer_radius_m", a.outer_m},
                                {"area_m2", a.area_m2()},

@@ -9,10 +9,17 @@
 #include <nlohmann/json.hpp>
 
 #include "json_arrays.hpp"
+#include "json_fields.hpp"
 #include "markdown_table.hpp"
 #include "puma560/output/number_format.hpp"
 
 namespace puma::worst_case {
+
+// worst_case.json's "settings": the search settings (the scenario folder, --threads, the optional
+// stages and the task list are not among them).
+PUMA_JSON_FIELDS(StudyOptions, box_percents, min_inertia_ratio, sample_period_s, rate_factor,
+                 box_evaluations, isres_evaluations, polish_evaluations, refine, seed,
+                 position_budget_m, orientation_budget_rad)
 namespace {
 
 using analysis::json_array;
@@ -179,17 +186,7 @@ std::string study_json(const StudyResult& r) {
   const StudyOptions& o = r.options;
   ordered_json j;
   j["format"] = "puma560-worst-case/1";
-  j["settings"] = {{"box_percents", o.box_percents},
-                   {"min_inertia_ratio", o.min_inertia_ratio},
-                   {"sample_period_s", o.sample_period_s},
-                   {"rate_factor", o.rate_factor},
-                   {"box_evaluations", o.box_evaluations},
-                   {"isres_evaluations", o.isres_evaluations},
-                   {"polish_evaluations", o.polish_evaluations},
-                   {"refine", o.refine},
-                   {"seed", o.seed},
-                   {"position_budget_m", o.position_budget_m},
-                   {"orientation_budget_rad", o.orientation_budget_rad}};
+  j["settings"] = o;
   ordered_json tasks = ordered_json::array();
   for (const TaskInfo& t : r.tasks) {
     tasks.push_back({{"task", t.task},
