@@ -57,12 +57,25 @@ void check_only_this_reports_inputs(std::vector<ReportStep>& steps) {
   }
 }
 
-std::vector<ReportStep> report_steps(const ReportSettings& s) {
-  const bool q = s.quick;
-  const std::string threads = std::to_string(s.threads);
-  const std::string scenarios = s.source_dir + "/scenarios";
-  const std::string golden_dir = s.source_dir + "/tests/golden/traces";
-  std::vector<ReportStep> steps;
+namespace {
+
+// What the steps' arguments share: the quick mode, the thread count and the source tree's
+// scenario and golden-trace folders.
+struct StepArguments {
+  bool quick;
+  std::string threads, scenarios, golden_dir;
+};
+
+StepArguments step_arguments(const ReportSettings& s) {
+  return {.quick = s.quick,
+          .threads = std::to_string(s.threads),
+          .scenarios = s.source_dir + "/scenarios",
+          .golden_dir = s.source_dir + "/tests/golden/traces"};
+}
+
+// The model's checks, the kinematic studies, the thesis' claims and their figures.
+void add_model_and_thesis_steps(const ReportSettings& s, std::vector<ReportStep>& steps) {
+  const auto [q, threads, scenarios, golden_dir] = step_arguments(s);
 
   steps.push_back({.name = "verify",
                    .title = "Kinematics and dynamics verification",
@@ -143,6 +156,11 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
                    .title = "Figures of the experiments (Fig. 3.13.x-3.25.x)",
                    .runner = StepRunner::script,
                    .program = s.source_dir + "/tools/plot-experiment"});
+}
+
+// The robustness and stability studies, the chapter-2 comparison and the golden comparisons.
+void add_study_steps(const ReportSettings& s, std::vector<ReportStep>& steps) {
+  const auto [q, threads, scenarios, golden_dir] = step_arguments(s);
   steps.push_back({.name = "worst_case",
                    .title = "Worst-case model error (NLopt, Ipopt)",
                    .program = "worst_case",
@@ -219,6 +237,14 @@ std::vector<ReportStep> report_steps(const ReportSettings& s) {
        .json = "golden_traces.json",
        .markdown = {"golden_traces.md"},
        .headlines = {{.label = "every set within tolerance", .pointer = "/pass"}}});
+}
+
+}  // namespace
+
+std::vector<ReportStep> report_steps(const ReportSettings& s) {
+  std::vector<ReportStep> steps;
+  add_model_and_thesis_steps(s, steps);
+  add_study_steps(s, steps);
   return steps;
 }
 
