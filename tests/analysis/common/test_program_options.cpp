@@ -64,14 +64,20 @@ struct Refusal {
   std::string message;
 };
 
-// Parses each case's command line on a fresh Program.
-void expect_refusals(const std::vector<Refusal>& cases) {
+// Parses each case's command line on a fresh Program: success when every case is refused with
+// exactly its message; otherwise every case that was not, with the message it got.
+::testing::AssertionResult refused_as_stated(const std::vector<Refusal>& cases) {
+  std::string wrong;
   for (const Refusal& c : cases) {
     Program p;
-    std::string line;
+    std::string line = "prog";
     for (const std::string& a : c.args) line += " " + a;
-    EXPECT_EQ(refusal(p.app, c.args), c.message) << "prog" << line;
+    const std::string got = refusal(p.app, c.args);
+    if (got != c.message)
+      wrong += "\n  " + line + ": got \"" + got + "\", expected \"" + c.message + "\"";
   }
+  if (wrong.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "refusals not as stated:" << wrong;
 }
 
 TEST(ProgramOptions, AcceptedValuesAreStoredAsDecimalNumbers) {
@@ -110,11 +116,11 @@ TEST(ProgramOptions, AValueOutOfRangeIsRefusedNamingTheOptionAndTheRange) {
 }
 
 TEST(ProgramOptions, AnOptionGivenTwiceIsRefused) {
-  expect_refusals({
+  EXPECT_TRUE(refused_as_stated({
       {{"--out", "x", "--out", "x"}, "option --out given more than once"},
       {{"--quiet", "--quiet"}, "option --quiet given more than once"},
       {{"--samples", "3", "--samples", "4"}, "option --samples given more than once"},
-  });
+  }));
 }
 
 TEST(ProgramOptions, AnOptionDeclaredRepeatableMayBeGivenTwice) {
@@ -144,7 +150,7 @@ TEST(ProgramOptions, ARepeatableOptionOfTwoValuesNeedsBothEachTime) {
 }
 
 TEST(ProgramOptions, AMissingOrEmptyValueIsRefusedNamingTheOption) {
-  expect_refusals({
+  EXPECT_TRUE(refused_as_stated({
       {{"--samples"}, "option --samples needs a value N"},
       {{"--out", ""}, "option --out needs a value DIR, got an empty one"},
       {{"--samples", ""}, "option --samples needs a value N, got an empty one"},
@@ -152,18 +158,18 @@ TEST(ProgramOptions, AMissingOrEmptyValueIsRefusedNamingTheOption) {
       // CLI11 reads these two as the bare flag; they are a value all the same.
       {{"--quiet=true"}, "option --quiet takes no value"},
       {{"--quiet="}, "option --quiet takes no value"},
-  });
+  }));
 }
 
 TEST(ProgramOptions, AnUnknownOrStrayArgumentIsRefusedNamingIt) {
-  expect_refusals({
+  EXPECT_TRUE(refused_as_stated({
       {{"--frobnicate"}, "unknown argument '--frobnicate' (see --help)"},
       {{"--out", "x", "stray", "--frobnicate"}, "unknown argument 'stray' (see --help)"},
       {{"--no\x1b[2J\nsuch"}, "unknown argument '--no\\x1b[2J\\x0asuch' (see --help)"},
       {{"-x"}, "unknown argument '-x' (see --help)"},
       {{"--"}, "unknown argument '--' (see --help)"},
       {{"--out", "x", "--", "--samples", "3"}, "unknown argument '--' (see --help)"},
-  });
+  }));
 }
 
 TEST(ProgramOptions, HelpAsTheValueOfAnOptionIsThatValue) {
