@@ -9,9 +9,10 @@
 
 namespace puma::analysis {
 
-template <class Derived>
-nlohmann::ordered_json json_array(const Eigen::DenseBase<Derived>& v) {
-  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+// Json: nlohmann::ordered_json (the default) or nlohmann::json, the type of the file written.
+template <class Json = nlohmann::ordered_json, class Derived>
+Json json_array(const Eigen::DenseBase<Derived>& v) {
+  Json a = Json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(static_cast<double>(v(i)));
   return a;
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "json_arrays.hpp"
 #include "output.hpp"
 #include "puma560/output/number_format.hpp"
 #include "svg_plots.hpp"
@@ -19,13 +20,9 @@ namespace {
 using json = nlohmann::ordered_json;
 constexpr double kDeg = 180 / std::numbers::pi;
 
-json vec(const JointVector& q) {
-  json a = json::array();
-  for (int j = 0; j < kDof; ++j) a.push_back(q[j]);
-  return a;
-}
 json pt(const Eigen::Vector2d& x) { return json::array({x.x(), x.y()}); }
 
+using puma::analysis::json_array;
 using puma::analysis::write_file;
 
 }  // namespace
@@ -104,7 +101,7 @@ json non_cuspidality(const CuspidalityCheck& c) {
       {"in_limit_solutions_histogram", c.in_limit_solutions},
       {"poses_with_two_solutions_in_one_aspect", c.violations},
       {"max_solutions_in_one_aspect", c.max_in_one_aspect},
-      {"first_violation_state_rad", vec(c.first_violation_q)},
+      {"first_violation_state_rad", json_array(c.first_violation_q)},
       {"generating_configuration_recovered", c.generating_recovered},
       {"solution_label_mismatches", c.label_mismatches},
       {"solutions_not_located", c.unlocated},
@@ -138,10 +135,10 @@ std::string results_json(const MapResults& r) {
       {"jacobians_per_state_and_tool", "tool and wrist point x base and tool frame"},
       {"comparisons", d.comparisons},
       {"worst_relative_mismatch", d.worst_relative},
-      {"worst_relative_state_rad", vec(d.worst_relative_q)},
+      {"worst_relative_state_rad", json_array(d.worst_relative_q)},
       {"worst_relative_closed_form_m3", d.worst_relative_closed},
       {"worst_mismatch_over_hadamard_bound", d.worst_scaled},
-      {"worst_scaled_state_rad", vec(d.worst_scaled_q)},
+      {"worst_scaled_state_rad", json_array(d.worst_scaled_q)},
       {"smallest_abs_det_sampled_m3", d.smallest_abs_closed}};
 
   j["joint_box"] = {{"theta2_rad", {r.box.theta2_min, r.box.theta2_max}},

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "json_arrays.hpp"
 #include "json_fields.hpp"
 #include "puma560/model/model.hpp"  // PUMA_VERSION, PUMA_GIT_COMMIT
 #include "puma560/output/number_format.hpp"
@@ -19,15 +20,10 @@ PUMA_JSON_FIELDS(Options, samples, levels, seed, alpha_3d_m, alpha_2d_m, heights
 
 namespace {
 
+using analysis::json_array;
 using nlohmann::json;
 
 json optional_number(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
-
-json vector_json(const JointVector& v) {
-  json a = json::array();
-  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
 
 json levels_json(const std::vector<Level>& levels, const std::string& unit) {
   json a = json::array();
@@ -91,8 +87,8 @@ std::string result_json(const Result& r, const KinematicParameters& p,
                 {"d4_m", p.d4_m},
                 {"shoulder_offset_m", p.shoulder_offset_m()},
                 {"tool_length_m", o.tool_length_m},
-                {"lower_limits_rad", vector_json(p.lower_limit_rad)},
-                {"upper_limits_rad", vector_json(p.upper_limit_rad)}};
+                {"lower_limits_rad", json_array<json>(p.lower_limit_rad)},
+                {"upper_limits_rad", json_array<json>(p.upper_limit_rad)}};
   j["options"] = o;
   j["planar_wrist_annulus"] = {{"inner_radius_m", a.inner_m},
                                {"outer_radius_m", a.outer_m},

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "puma560/kinematics/ik_names.hpp"
 #include "puma560/kinematics/rotation_error.hpp"
 #include "puma560/model/angles.hpp"
 #include "puma560/output/number_format.hpp"
@@ -380,13 +381,7 @@ std::string to_string(IkStatus s) {
 
 std::string singularities_to_string(std::uint32_t mask) {
   std::string s;
-  auto add = [&](const char* name) {
-    if (!s.empty()) s += "+";
-    s += name;
-  };
-  if (mask & kSingularShoulder) add("shoulder");
-  if (mask & kSingularElbow) add("elbow");
-  if (mask & kSingularWrist) add("wrist");
+  for (const std::string& name : singularity_name_list(mask)) s += (s.empty() ? "" : "+") + name;
   return s;
 }
 
