@@ -4,6 +4,8 @@
 // output file whose name is taken by a folder: exit status 2 and a message naming what could
 // not be written, never exit 0 with a result that did not arrive (check-dh saying PASS beside
 // a 0-byte check_dh.md).
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -129,6 +131,25 @@ TEST(BadInput, AnOutputFileWhoseNameIsAFolderIsAFailedWriteNamingIt) {
         failed_write(r, joined(args), "cannot write '" + taken.string() + "'", "directory"));
     EXPECT_EQ(r.out.find("PASS"), std::string::npos) << joined(args) << "\n" << r.out;
   }
+}
+
+// A device, pipe or socket named as an output file is refused, never replaced by a regular
+// file: renaming the finished file over it would turn /dev/null or a FIFO a reader waits on into
+// a plain file (a hostile-user pass found `equation_audit --errata /dev/full` doing it). Files
+// inside an --out folder are the program's own and are removed before a run writes them anew.
+TEST(BadInput, AnOutputFileWhoseNameIsAPipeIsAFailedWriteThatLeavesThePipe) {
+  const std::string equation_audit = path_of("equation_audit");
+  ASSERT_FALSE(equation_audit.empty());
+  const TempDir dir;
+  const fs::path pipe = dir.path() / "errata.md";
+  ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0) << pipe;
+  const std::vector<std::string> args = {
+      "--samples", "1",          "--quiet", "--out", (dir.path() / "out").string(),
+      "--errata",  pipe.string()};
+  const Outcome r = run_program(equation_audit, args);
+  EXPECT_TRUE(failed_write(r, "equation_audit " + joined(args),
+                           "cannot write '" + pipe.string() + "'", "device, pipe or socket"));
+  EXPECT_TRUE(fs::is_fifo(pipe)) << pipe << " was replaced";
 }
 
 TEST(BadInput, AnAnalysisProgramReportsAFileItCouldNotWrite) {

@@ -1,6 +1,7 @@
 #include "puma560/output/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -45,9 +46,21 @@ int write_all(int fd, std::string_view text) {
   return 0;
 }
 
+// A device, pipe or socket of that name: renaming over it would replace it by a regular file
+// (/dev/null, a FIFO a reader waits on), so it is refused before anything is written.
+void refuse_special_target(const fs::path& path) {
+  struct stat target {};
+  if (lstat(path.c_str(), &target) != 0) return;  // no such file yet, or the rename will say
+  if (S_ISCHR(target.st_mode) || S_ISBLK(target.st_mode) || S_ISFIFO(target.st_mode) ||
+      S_ISSOCK(target.st_mode))
+    throw WriteError("cannot write '" + printable(path.string()) +
+                     "': it is a device, pipe or socket, not a regular file");
+}
+
 }  // namespace
 
 void write_file_atomically(const fs::path& path, std::string_view text) {
+  refuse_special_target(path);
   fs::path temporary;
   const int fd = open_temporary(path, temporary);
   if (fd < 0) fail(path, errno);

@@ -22,7 +22,8 @@ class WriteError : public std::runtime_error {
 // close are checked, and the temporary file is renamed over `path`. Atomic against an
 // interrupted or killed program; not synced to the disk (a power cut may lose the file).
 // Thread-safe. Throws WriteError "cannot write '<path>': <reason>" (the temporary file is
-// removed, `path` is left as it was).
+// removed, `path` is left as it was); a `path` that is a device, pipe or socket is refused
+// before anything is written.
 void write_file_atomically(const std::filesystem::path& path, std::string_view text);
 
 }  // namespace puma
